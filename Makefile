@@ -1,0 +1,35 @@
+# steerid: every target installs into a local virtual environment first (.venv).
+PY ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+OUT ?= demo-out
+
+.PHONY: install demo test bench example clean
+
+$(STAMP): pyproject.toml
+	$(PY) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+## demo: run every steerid command in pipeline order on recordings/example and summarise
+demo: $(STAMP)
+	$(BIN)/python -m steerid.demo recordings/example $(OUT)
+
+## test: the whole test suite
+test: $(STAMP)
+	$(BIN)/python -m pytest -q
+
+## bench: performance figures (never part of the tests)
+bench: $(STAMP)
+	$(BIN)/python benchmarks/run.py
+
+## example: regenerate recordings/example from configs/ (deterministic, seeded)
+example: $(STAMP)
+	$(BIN)/steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example
+
+clean:
+	rm -rf $(VENV) $(OUT) .pytest_cache

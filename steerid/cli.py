@@ -1,0 +1,151 @@
+"""The command line: each command parses, reads, calls one core function and writes.
+
+Library errors become a one-line message on stderr and the exit status of cli-contract.md
+(0 done, 1 the data does not allow an answer, 2 bad usage or input); never a traceback.
+"""
+
+from __future__ import annotations
+
+import functools
+import sys
+from pathlib import Path
+from typing import Callable, Optional
+
+import typer
+
+from . import __version__
+from .errors import SteeridError
+
+app = typer.Typer(
+    name="steerid",
+    help=("Models and controller settings from recorded bench tests of a steering actuator.\n\n"
+          "Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/"),
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+)
+
+
+def _err(msg: str) -> None:
+    typer.echo(f"steerid: error: {msg}", err=True)
+
+
+def _warn(msg: str) -> None:
+    typer.echo(f"steerid: warning: {msg}", err=True)
+
+
+def command(fn: Callable) -> Callable:
+    """Turn library errors into their message and exit status."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            return fn(*args, **kwargs)
+        except SteeridError as exc:
+            _err(str(exc))
+            raise typer.Exit(exc.exit_code) from None
+        except KeyboardInterrupt:
+            _err("interrupted")
+            raise typer.Exit(130) from None
+
+    return wrapper
+
+
+def _version(value: bool) -> None:
+    if value:
+        typer.echo(f"steerid {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def _main(version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+                                       help="Print the version and exit.")) -> None:
+    pass
+
+
+SET_HELP = "Recording set: its folder or its manifest.yaml."
+REPORT_HELP = "Folder for PNG figures (none are written without it)."
+
+
+@app.command("fit-motor")
+@command
+def fit_motor_cmd(
+    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
+    out: Path = typer.Option(Path("motor.yaml"), "-o", "--out", help="Where to write the motor constants."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
+) -> None:
+    """Derive the motor constants K, kg, kt, b, Tcf, tau, Jm (and R) from bare-motor experiments.
+
+    Reads speed-vs-voltage, generator, torque-arm, breakaway and motor-step experiments;
+    writes motor.yaml with each constant's value, unit and standard error, plus the
+    consistency checks. A drive current limit seen in the voltage steps is detected and
+    modelled.
+
+    Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/
+    """
+    from .core.motor_fit import fit_motor
+    from .io.motor_out import motor_yaml
+    from .io.recordings import read_set
+    from .io.yamlio import write_yaml
+
+    rset = read_set(set_path)
+    res = fit_motor(rset)
+    write_yaml(out, motor_yaml(res, rset), header=f"steerid {__version__} fit-motor {rset.manifest}")
+    for w in res.warnings:
+        _warn(w)
+    if report is not None:
+        from .io.plots_motor import motor_report
+        for p in motor_report(res, rset, report):
+            if not quiet:
+                typer.echo(f"figure: {p}")
+    if not quiet:
+        typer.echo(res.summary())
+        typer.echo(f"wrote {out}")
+
+
+@app.command("simulate")
+@command
+def simulate_cmd(
+    model: Path = typer.Option(..., "--model", help="Model file (model.yaml schema; motor.yaml works too)."),
+    plan: Path = typer.Option(..., "--plan", help="Plan: experiments, voltages, durations, rates, noise, seed."),
+    out: Path = typer.Option(..., "-o", "--out", help="Folder to write the recording set into (replaced)."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but errors."),
+) -> None:
+    """Write a recording set (format steerid/1) simulated from a model and a plan.
+
+    The simulation is the exact stick-slip base model plus the drive effects current-limit
+    and dead-time; encoder counts are quantised and voltages and currents carry noise drawn
+    from the plan's seed, so the same inputs give the same files.
+
+    Example:  steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example
+    """
+    from .core.simulate import simulate_plan
+    from .io.models import read_model
+    from .io.recordings import load_yaml, read_set
+    from .io.writeset import write_set
+
+    m = read_model(model)
+    doc = load_yaml(plan, "plan") if plan.is_file() else None
+    if doc is None:
+        raise SteeridError(f"{plan}: plan file does not exist or is empty")
+    sim = simulate_plan(m, doc, str(plan))
+    write_set(sim, out, header=f"simulated by steerid {__version__} from {model.name} and {plan.name}")
+    read_set(out)           # what we wrote must read back under the contract
+    if report is not None:
+        from .io.plots_sim import sim_report
+        sim_report(read_set(out), report)
+    if not quiet:
+        typer.echo(f"wrote {len(sim.experiments)} experiments to {out}")
+
+
+def main() -> None:
+    try:
+        app()
+    except SystemExit:
+        raise
+    except Exception as exc:  # pragma: no cover - the last line of defence
+        _err(f"internal error ({type(exc).__name__}: {exc}); please report it")
+        sys.exit(3)

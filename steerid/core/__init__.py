@@ -1,0 +1,1 @@
+"""Pure computations: units, recordings, signal processing, least squares, motor fits."""

@@ -1,0 +1,107 @@
+"""Least squares with standard errors: robust linear regression (Huber IRLS) and bounded
+nonlinear fits (scipy.optimize.least_squares) with the parameter covariance from the Jacobian."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Sequence
+
+import numpy as np
+from scipy.optimize import least_squares
+
+
+@dataclass(frozen=True, eq=False)
+class FitResult:
+    """Outcome of a fit: estimates, standard errors, covariance and correlations, residuals."""
+
+    x: np.ndarray
+    std: np.ndarray
+    cov: np.ndarray
+    residuals: np.ndarray
+    dof: int
+    names: tuple[str, ...] = ()
+    weights: np.ndarray | None = None     # robust weights (1 = full inlier)
+    success: bool = True
+    message: str = ""
+
+    @property
+    def corr(self) -> np.ndarray:
+        d = np.sqrt(np.clip(np.diag(self.cov), 1e-300, None))
+        return self.cov / np.outer(d, d)
+
+    @property
+    def rms(self) -> float:
+        return float(np.sqrt(np.mean(self.residuals**2)))
+
+    @property
+    def sse(self) -> float:
+        return float(np.sum(self.residuals**2))
+
+    def __getitem__(self, name: str) -> float:
+        return float(self.x[self.names.index(name)])
+
+    def std_of(self, name: str) -> float:
+        return float(self.std[self.names.index(name)])
+
+
+def _cov(J: np.ndarray, s2: float) -> np.ndarray:
+    # SVD pseudo-inverse: well defined when a parameter is poorly determined (its std is then large)
+    _, s, vt = np.linalg.svd(J, full_matrices=False)
+    tol = np.finfo(float).eps * max(J.shape) * (s[0] if s.size else 0.0)
+    inv = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0) ** 2, 0.0)
+    return (vt.T * inv) @ vt * s2
+
+
+def robust_linear(X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: float = 1.345,
+                  iters: int = 50) -> FitResult:
+    """Huber M-estimate of y = X beta by iteratively reweighted least squares.
+
+    The scale is the MAD of the residuals (1.4826 MAD, re-estimated each iteration); the
+    covariance is s^2 (X' W X)^-1 with s^2 = sum(w r^2) / (sum(w) - p). With no outliers this
+    is ordinary least squares to within a few percent of efficiency.
+    """
+    X = np.asarray(X, float)
+    y = np.asarray(y, float)
+    n, p = X.shape
+    if n <= p:
+        raise ValueError(f"{n} points cannot determine {p} parameters")
+    w = np.ones(n)
+    beta = np.linalg.lstsq(X, y, rcond=None)[0]
+    for _ in range(iters):
+        r = y - X @ beta
+        scale = 1.4826 * np.median(np.abs(r - np.median(r)))
+        if scale <= 1e-15 * max(1.0, float(np.max(np.abs(y)))):
+            break
+        u = np.abs(r) / (c * scale)
+        w_new = np.where(u <= 1.0, 1.0, 1.0 / np.maximum(u, 1e-300))
+        sw = np.sqrt(w_new)
+        beta_new = np.linalg.lstsq(X * sw[:, None], y * sw, rcond=None)[0]
+        done = np.allclose(beta_new, beta, rtol=1e-10, atol=1e-14)
+        beta, w = beta_new, w_new
+        if done:
+            break
+    r = y - X @ beta
+    s2 = float(np.sum(w * r**2) / max(np.sum(w) - p, 1.0))
+    cov = _cov(X * np.sqrt(w)[:, None], s2)
+    return FitResult(beta, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), w)
+
+
+def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Sequence[str] = (),
+        bounds: tuple[Sequence[float], Sequence[float]] | None = None, **options) -> FitResult:
+    """Bounded nonlinear least squares of the residual vector ``fun(x)``.
+
+    The covariance is s^2 (J'J)^-1 at the solution with s^2 = SSE / (n - p). Options go to
+    scipy.optimize.least_squares (``x_scale='jac'`` unless given).
+    """
+    x0 = np.asarray(x0, float)
+    lb, ub = (np.full(x0.size, -np.inf), np.full(x0.size, np.inf)) if bounds is None else bounds
+    x0 = np.clip(x0, np.asarray(lb, float), np.asarray(ub, float))
+    options.setdefault("x_scale", "jac")
+    res = least_squares(fun, x0, bounds=(lb, ub), **options)
+    r = res.fun
+    n, p = r.size, x0.size
+    s2 = float(np.sum(r**2) / max(n - p, 1))
+    J = res.jac.toarray() if hasattr(res.jac, "toarray") else np.asarray(res.jac)
+    cov = _cov(J, s2)
+    return FitResult(res.x, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), None,
+                     bool(res.success), str(res.message))

@@ -1,0 +1,377 @@
+"""``fit-motor``: motor constants from the bare-motor experiments, the G-CART way but better.
+
+* K (rad/s per V): speed-vs-voltage line w = K (V - sgn(V) V0), robust (Huber) regression.
+* kg (V s/rad): generated voltage against encoder speed (Savitzky-Golay derivative, both
+  signals through the same filter), robust regression with an offset.
+* kt (N m/A): torque-arm current against m g l, robust line; its intercept is the friction.
+* Tcf (N m): kt times the break-away current, the onset refined by fitting the cubic start
+  of motion theta ~ (t - t_b)^3 of a current ramp, not by a threshold crossing.
+* tau (s): every voltage step fitted in closed form (:mod:`.motor_steps`) with a delay and,
+  when the data show it, a drive current limit; reported with its spread over the trials.
+* b = kt (1/K - kg) / R and Jm = tau kt / (R K): the steady-state and first-order relations.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..errors import InputError, NoAnswerError
+from ..models.params import MotorParams
+from .lsq import FitResult, fit, robust_linear
+from .motor_steps import StepData, StepFit, cut_step, fit_steps
+from .recording import Recording, RecordingSet
+from .signal import sg_derivative, sg_smooth, uniform
+
+G = 9.80665
+MOTOR_KINDS = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
+
+
+@dataclass(frozen=True, eq=False)
+class LineFit:
+    """A regression of one experiment, with what the report plots."""
+
+    id: str
+    x: np.ndarray
+    y: np.ndarray
+    used: np.ndarray
+    result: FitResult
+    predict: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class BreakawayFit:
+    id: str
+    t: np.ndarray
+    current: np.ndarray
+    theta: np.ndarray
+    t_break: float
+    i_break: float
+    i_break_std: float
+    window: slice
+    model: np.ndarray       # cubic onset model over the window
+
+
+@dataclass(frozen=True)
+class Check:
+    name: str
+    passed: bool
+    message: str
+    values: dict = field(default_factory=dict)
+
+
+@dataclass(frozen=True, eq=False)
+class MotorFit:
+    motor: MotorParams
+    std: dict
+    tau_spread: float
+    tau_trials: int
+    current_limit: float | None
+    current_limit_std: float | None
+    delay: float
+    speed: LineFit | None
+    generator: LineFit | None
+    arm: LineFit | None
+    breakaways: tuple[BreakawayFit, ...]
+    steps: StepFit | None
+    excluded_steps: tuple[str, ...]
+    V0: float | None
+    Tcf_arm: float | None
+    Tcf_arm_std: float | None
+    checks: tuple[Check, ...]
+    warnings: tuple[str, ...]
+    notes: tuple[str, ...]
+
+    def summary(self) -> str:
+        m, s = self.motor, self.std
+        rows = [("K", m.K, "rad/s/V"), ("kg", m.kg, "V s/rad"), ("kt", m.kt, "N m/A"), ("b", m.b, "N m s/rad"),
+                ("Tcf", m.Tcf, "N m"), ("tau", m.tau, "s"), ("Jm", m.Jm, "kg m^2"), ("R", m.R, "ohm")]
+        lines = ["motor constants:"]
+        for k, v, u in rows:
+            sd = s.get(k)
+            lines.append(f"  {k:4s} = {v:11.5g} {u:10s}" + (f" +- {sd:.2g}" if sd and math.isfinite(sd) else ""))
+        if self.current_limit is not None:
+            lines.append(f"  drive current limit detected: {self.current_limit:.3g} A "
+                         f"+- {self.current_limit_std:.2g} (modelled in the step fits)")
+        lines.append(f"  tau spread over {self.tau_trials} steps: {self.tau_spread:.3g} s")
+        bad = [c for c in self.checks if not c.passed]
+        lines.append(f"  checks: {len(self.checks) - len(bad)} of {len(self.checks)} passed")
+        return "\n".join(lines)
+
+
+def _rpm_ok(n: int, need: int, rec_id: str, kind: str, what: str) -> None:
+    if n < need:
+        raise NoAnswerError(f"experiment '{rec_id}' ({kind}): {n} usable {what}, at least {need} needed")
+
+
+def fit_speed_voltage(rec: Recording) -> LineFit:
+    V, w = rec["voltage"], rec["speed"]
+    moving = np.abs(w) > 1e-9 * max(1.0, float(np.max(np.abs(w))))
+    _rpm_ok(int(moving.sum()), 3, rec.id, rec.kind, "points with the shaft turning")
+    if len(np.unique(np.round(V[moving], 6))) < 2:
+        raise NoAnswerError(f"experiment '{rec.id}' ({rec.kind}): all points at one voltage; no slope")
+    X = np.column_stack([V[moving], -np.sign(V[moving])])
+    res = robust_linear(X, w[moving], ("K", "K*V0"))
+    pred = X @ res.x
+    return LineFit(rec.id, V, w, moving, res, np.where(moving, np.column_stack([V, -np.sign(V)]) @ res.x, 0.0))
+
+
+def fit_generator(rec: Recording) -> tuple[LineFit, list[str]]:
+    notes = []
+    t, (th, V), resampled = uniform(rec.t, rec["position"], rec["voltage"])
+    if resampled:
+        notes.append(f"{rec.id}: time not uniform; resampled to {1 / (t[1] - t[0]):.4g} Hz")
+    if len(t) < 20:
+        raise NoAnswerError(f"experiment '{rec.id}' (generator): {len(t)} samples, at least 20 needed")
+    w = sg_derivative(t, th)
+    Vs = sg_smooth(t, V)
+    if np.max(np.abs(w)) < 1.0:
+        raise NoAnswerError(f"experiment '{rec.id}' (generator): the shaft hardly turned "
+                            f"(peak speed {np.max(np.abs(w)):.2g} rad/s)")
+    X = np.column_stack([w, np.ones_like(w)])
+    res = robust_linear(X, Vs, ("kg", "offset"))
+    # neighbouring filtered samples are correlated: the effective number of points is about n / window
+    win = max(int(round(0.05 / (t[1] - t[0]))), 1)
+    res = FitResult(res.x, res.std * math.sqrt(win), res.cov * win, res.residuals, res.dof, res.names, res.weights)
+    return LineFit(rec.id, w, Vs, np.ones_like(w, bool), res, X @ res.x), notes
+
+
+def fit_torque_arm(rec: Recording) -> LineFit:
+    torque = rec["mass"] * G * float(rec.keys["arm_length_m"])
+    i = rec["current"]
+    _rpm_ok(len(i), 3, rec.id, rec.kind, "weights")
+    if np.ptp(torque) <= 0:
+        raise NoAnswerError(f"experiment '{rec.id}' (torque-arm): every row has the same weight; no slope")
+    X = np.column_stack([torque, np.ones_like(torque)])
+    res = robust_linear(X, i, ("1/kt", "Tcf/kt"))
+    return LineFit(rec.id, torque, i, np.ones_like(i, bool), res, X @ res.x)
+
+
+def fit_breakaway(rec: Recording, quantum: float) -> BreakawayFit:
+    t, (i, th), _ = uniform(rec.t, rec["current"], rec["position"])
+    n0 = max(3, len(t) // 20)
+    th0 = float(np.median(th[:n0]))
+    moved = np.abs(th - th0) >= 2 * quantum - 1e-12
+    if not moved.any():
+        raise NoAnswerError(f"experiment '{rec.id}' (breakaway): no motion; the shaft never turned "
+                            f"(current reached {np.max(i):.3g} A)")
+    kd = int(np.argmax(moved))
+    if kd < 5:
+        raise NoAnswerError(f"experiment '{rec.id}' (breakaway): the shaft moves from the first samples; "
+                            "it was not at rest")
+    sgn = math.copysign(1.0, th[kd] - th0)
+    far = np.abs(th - th0) >= 20 * quantum
+    k_end = int(np.argmax(far)) if far.any() else len(t) - 1
+    k_end = max(k_end, kd + 3)
+    dt = float(t[1] - t[0])
+    k_start = max(0, kd - int(round(0.3 / dt)))
+    win = slice(k_start, k_end + 1)
+    tw, yw = t[win], (th[win] - th0) * sgn
+
+    def resid(x):
+        tb, c = x
+        return c * np.maximum(tw - tb, 0.0) ** 3 - yw
+
+    tb0 = float(t[kd])
+    span = max(t[k_end] - tb0, dt)
+    c0 = max(float(yw[-1]) / span**3, 1e-12)
+    res = fit(resid, [tb0 - 0.3 * span, c0], ("t_break", "c"),
+              ([t[k_start], 0.0], [t[kd], np.inf]), method="trf")
+    tb = float(res.x[0])
+    # current at the onset: a robust line through the ramp just before it
+    pre = (t <= tb) & (t >= tb - 0.3)
+    if pre.sum() < 5:
+        pre = np.zeros_like(t, bool)
+        pre[max(0, kd - 10):kd + 1] = True
+    line = robust_linear(np.column_stack([t[pre] - tb, np.ones(pre.sum())]), i[pre])
+    ib = float(line.x[1])
+    slope = float(line.x[0])
+    ib_std = float(math.hypot(line.std[1], slope * res.std[0]))
+    model = th0 + sgn * res.x[1] * np.maximum(tw - tb, 0.0) ** 3
+    return BreakawayFit(rec.id, t, i, th, tb, abs(ib), ib_std, win, model)
+
+
+def _mean_spread(vals: np.ndarray) -> tuple[float, float, float]:
+    """Mean, sample spread (std) and standard error of the mean."""
+    n = len(vals)
+    m = float(np.mean(vals))
+    sp = float(np.std(vals, ddof=1)) if n > 1 else 0.0
+    return m, sp, sp / math.sqrt(n) if n > 1 else math.nan
+
+
+def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
+    """Derive MotorParams with standard errors and consistency checks from ``rset``."""
+    present = rset.kinds() & set(MOTOR_KINDS)
+    if not present:
+        raise NoAnswerError(f"{rset.manifest}: no bare-motor experiments (kinds {', '.join(MOTOR_KINDS)})")
+    R = rset.rig.motor_resistance_ohm
+    if R is None:
+        raise InputError(f"{rset.manifest}: key 'rig.motor_resistance_ohm': fit-motor needs the measured "
+                         "terminal resistance")
+    quantum = rset.rig.position_quantum or 1e-4
+    warnings: list[str] = []
+    notes: list[str] = []
+    std: dict[str, float] = {"R": math.nan}
+
+    def one(kind):
+        recs = rset.of_kind(kind)
+        if len(recs) > 1:
+            notes.append(f"{len(recs)} {kind} experiments: using '{recs[0].id}' for the line and the rest as checks")
+        return recs[0] if recs else None
+
+    sv_rec, gen_rec, arm_rec = one("speed-vs-voltage"), one("generator"), one("torque-arm")
+    speed = fit_speed_voltage(sv_rec) if sv_rec else None
+    gen = None
+    if gen_rec:
+        gen, n = fit_generator(gen_rec)
+        notes += n
+    arm = fit_torque_arm(arm_rec) if arm_rec else None
+    breaks = tuple(fit_breakaway(r, quantum) for r in rset.of_kind("breakaway"))
+
+    # --- kg and kt (each the other's stand-in: equal in SI units) ---
+    if gen is None and arm is None:
+        raise NoAnswerError(f"{rset.manifest}: neither a generator nor a torque-arm experiment; "
+                            "kg and kt cannot be found")
+    if gen is not None:
+        kg, std["kg"] = float(gen.result.x[0]), float(gen.result.std[0])
+    if arm is not None:
+        a, sa = float(arm.result.x[0]), float(arm.result.std[0])
+        if a <= 0:
+            raise NoAnswerError(f"experiment '{arm.id}' (torque-arm): current falls with the weight; no kt")
+        kt, std["kt"] = 1.0 / a, sa / a**2
+        Tcf_arm = float(arm.result.x[1]) / a
+        Tcf_arm_std = math.hypot(float(arm.result.std[1]) / a, float(arm.result.x[1]) * sa / a**2)
+    else:
+        Tcf_arm = Tcf_arm_std = None
+    if gen is None:
+        kg, std["kg"] = kt, std["kt"]
+        warnings.append("no generator experiment: kg taken equal to kt (they agree in SI units)")
+    if arm is None:
+        kt, std["kt"] = kg, std["kg"]
+        warnings.append("no torque-arm experiment: kt taken equal to kg (they agree in SI units)")
+
+    # --- steps (tau, delay, current limit) ---
+    step_recs = rset.of_kind("motor-step")
+    steps: list[StepData] = []
+    excluded = []
+    for r in step_recs:
+        s = cut_step(r, quantum)
+        if s is None:
+            excluded.append(r.id)
+            warnings.append(f"experiment '{r.id}' (motor-step): the shaft did not move at "
+                            f"{np.max(np.abs(r['voltage'])):.3g} V (below break-away); step excluded")
+        else:
+            steps.append(s)
+
+    # --- K: the speed line, or the steps' steady speeds when there is no line ---
+    V0 = None
+    if speed is not None:
+        K, std["K"] = float(speed.result.x[0]), float(speed.result.std[0])
+        V0 = float(speed.result.x[1]) / K
+    elif steps:
+        pre = fit_steps(steps, 1.0, kg, R, model_limit=False)
+        Vs = np.array([abs(s.V) for s in steps])
+        line = robust_linear(np.column_stack([Vs, -np.ones_like(Vs)]), pre.wss)
+        K, std["K"] = float(line.x[0]), float(line.std[0])
+        V0 = float(line.x[1]) / K
+        warnings.append("no speed-vs-voltage experiment: K from the steady speeds of the voltage steps")
+    else:
+        raise NoAnswerError(f"{rset.manifest}: neither speed-vs-voltage nor motor-step experiments; K cannot be found")
+
+    sf: StepFit | None = None
+    if steps:
+        sf = fit_steps(steps, K, kg, R, model_limit=model_limit)
+        for i, s in enumerate(sf.steps):
+            if sf.tau[i] * 3 > s.t_end:
+                raise NoAnswerError(
+                    f"experiment '{s.id}' (motor-step): the step never settles: fitted tau = {sf.tau[i]:.3g} s "
+                    f"but the level lasts only {s.t_end:.3g} s (at least 3 tau needed)")
+        tau, tau_spread, std["tau"] = _mean_spread(sf.tau)
+        if len(sf.tau) == 1:
+            std["tau"] = float(sf.tau_std[0])
+        if sf.detected:
+            n_aff = int(sf.limited.sum())
+            warnings.append(f"drive current limit detected at {sf.ilim:.3g} A (+- {sf.ilim_std:.2g}): "
+                            f"{n_aff} of {len(sf.steps)} steps start with a ramp (V/R above the limit); "
+                            f"modelled in their fits (F = {sf.F:.3g})")
+    elif rset.of_kind("motor-step"):
+        raise NoAnswerError(f"{rset.manifest}: no motor-step experiment moved the shaft; tau cannot be found")
+    else:
+        raise NoAnswerError(f"{rset.manifest}: no motor-step experiment; tau and Jm cannot be found")
+
+    # --- friction from the break-away current ---
+    if breaks:
+        ib = np.array([b.i_break for b in breaks])
+        ib_m, ib_sp, ib_se = _mean_spread(ib)
+        if len(ib) == 1:
+            ib_se = breaks[0].i_break_std
+        Tcf = kt * ib_m
+        std["Tcf"] = math.hypot(kt * ib_se, ib_m * std["kt"])
+    elif Tcf_arm is not None:
+        Tcf, std["Tcf"] = Tcf_arm, Tcf_arm_std
+        warnings.append("no breakaway experiment: Tcf from the torque-arm intercept")
+    else:
+        Tcf, std["Tcf"] = kt * V0 / R, math.nan
+        warnings.append("no breakaway or torque-arm experiment: Tcf from the speed line's intercept")
+
+    # --- steady-state and first-order relations ---
+    b = kt * (1.0 / K - kg) / R
+    std["b"] = math.sqrt(((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2
+                         + (kt / R * std["kg"]) ** 2)
+    Jm = tau * kt / (R * K)
+    std["Jm"] = Jm * math.sqrt((std["tau"] / tau) ** 2 + (std["kt"] / kt) ** 2 + (std["K"] / K) ** 2)
+    motor = MotorParams(kt=kt, kg=kg, R=R, Jm=Jm, b=b, Tcf=Tcf)
+    # std of tau as reported is of the mean; K is then reported as measured
+    checks = _checks(motor, std, K, V0, Tcf_arm, Tcf_arm_std, breaks, sf)
+    for c in checks:
+        if not c.passed:
+            warnings.append(f"check {c.name} failed: {c.message}")
+    return MotorFit(motor=motor, std=std, tau_spread=tau_spread, tau_trials=len(sf.tau),
+                    current_limit=sf.ilim if sf.detected else None,
+                    current_limit_std=sf.ilim_std if sf.detected else None,
+                    delay=float(np.median(sf.delay)), speed=speed, generator=gen, arm=arm, breakaways=breaks,
+                    steps=sf, excluded_steps=tuple(excluded), V0=V0, Tcf_arm=Tcf_arm, Tcf_arm_std=Tcf_arm_std,
+                    checks=tuple(checks), warnings=tuple(warnings), notes=tuple(notes))
+
+
+def _agree(a: float, b: float, sa: float, sb: float, rel: float) -> tuple[bool, float, float]:
+    diff = abs(a - b)
+    sig = math.hypot(sa if math.isfinite(sa) else 0.0, sb if math.isfinite(sb) else 0.0)
+    ref = 0.5 * (abs(a) + abs(b))
+    return diff <= max(rel * ref, 3.0 * sig), diff / ref * 100 if ref else 0.0, sig
+
+
+def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std, breaks, sf: StepFit) -> list[Check]:
+    out = []
+    ok, pct, _ = _agree(m.kt, m.kg, std["kt"], std["kg"], 0.05)
+    out.append(Check("kt_equals_kg", ok, f"kt = {m.kt:.4g} N m/A and kg = {m.kg:.4g} V s/rad differ by {pct:.1f} % "
+                     "(equal in SI units for a PM motor; limit 5 % or 3 sigma)", {"kt": m.kt, "kg": m.kg, "diff_pct": pct}))
+    if Tcf_arm is not None and breaks:
+        ok, pct, _ = _agree(Tcf_arm, m.Tcf, Tcf_arm_std, std["Tcf"], 0.25)
+        out.append(Check("arm_intercept_equals_breakaway", ok,
+                         f"torque-arm intercept {Tcf_arm:.4g} N m vs break-away friction {m.Tcf:.4g} N m: "
+                         f"{pct:.1f} % apart (limit 25 % or 3 sigma)",
+                         {"arm_intercept_N_m": Tcf_arm, "breakaway_N_m": m.Tcf, "diff_pct": pct}))
+    if V0 is not None and breaks:
+        Tc_line = m.kt * V0 / m.R
+        ok, pct, _ = _agree(Tc_line, m.Tcf, 0.0, std["Tcf"], 0.25)
+        out.append(Check("speed_line_intercept_equals_breakaway", ok,
+                         f"speed line starts at {V0:.3g} V, i.e. friction kt V0/R = {Tc_line:.4g} N m, vs break-away "
+                         f"{m.Tcf:.4g} N m: {pct:.1f} % apart (limit 25 %)",
+                         {"V0_V": V0, "friction_N_m": Tc_line, "diff_pct": pct}))
+    if sf is not None:
+        Vs = np.array([abs(s.V) for s in sf.steps])
+        pred = K * (Vs - V0)
+        dev = (sf.wss - pred) / np.maximum(pred, 1e-12) * 100
+        worst = int(np.argmax(np.abs(dev)))
+        ok = bool(np.max(np.abs(dev)) <= 3.0)
+        out.append(Check("step_speeds_follow_K", ok,
+                         f"steady speeds of the steps vs the speed line: worst {dev[worst]:+.1f} % at "
+                         f"{Vs[worst]:.3g} V ('{sf.steps[worst].id}'; limit 3 %)",
+                         {"worst_pct": float(dev[worst]), "worst_step": sf.steps[worst].id}))
+    ok = 1.0 / K - m.kg > 0
+    out.append(Check("viscous_friction_positive", ok, f"1/K - kg = {1 / K - m.kg:.4g} V s/rad gives b = {m.b:.4g} "
+                     "N m s/rad (must be > 0: otherwise K and kg disagree)", {"b": m.b}))
+    return out

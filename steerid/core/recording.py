@@ -1,0 +1,136 @@
+"""What the rest of steerid sees of a recording set: frozen dataclasses, already in SI units."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Mapping
+
+import numpy as np
+
+FORMAT = "steerid/1"
+
+
+@dataclass(frozen=True)
+class KindSpec:
+    """Columns (quantities) and manifest keys of one experiment kind."""
+
+    name: str
+    columns: tuple[str, ...]
+    keys: tuple[str, ...] = ()
+    optional: tuple[str, ...] = ()
+    rig: tuple[str, ...] = ()          # rig facts the kind needs
+    group: str = "motor"               # motor | loaded | bench
+
+
+KINDS: dict[str, KindSpec] = {k.name: k for k in (
+    KindSpec("speed-vs-voltage", ("voltage", "speed")),
+    KindSpec("generator", ("time", "position", "voltage")),
+    KindSpec("torque-arm", ("mass", "current"), keys=("arm_length_m",)),
+    KindSpec("breakaway", ("time", "current", "position")),
+    KindSpec("motor-step", ("time", "voltage", "position")),
+    KindSpec("open-loop-step", ("time", "voltage", "position"), group="loaded"),
+    KindSpec("loaded-breakaway", ("time", "voltage", "position"), rig=("motor_resistance_ohm",),
+             group="loaded"),
+    KindSpec("closed-loop", ("time", "reference", "position", "voltage"), keys=("controller",),
+             rig=("voltage_limit_V",), group="loaded"),
+    # torque or force: checked by the reader against the rig's axis
+    KindSpec("effort-log", ("time", "position"), optional=("reference",), group="loaded"),
+    KindSpec("ratio-sweep", ("time", "steering_angle", "rack_position"), group="bench"),
+    KindSpec("guidance-sweep", ("time", "steering_angle", "rack_position", "force_ref", "force_meas"),
+             keys=("virtual_stiffness_N_per_mm", "compensation"), group="bench"),
+    KindSpec("feedback-sweep", ("time", "force_ref", "force_meas"), keys=("amplitude_N", "offset_N"),
+             optional=("torsion_torque",), group="bench"),
+)}
+
+
+@dataclass(frozen=True)
+class Rig:
+    """Facts of the rig from the manifest's ``rig`` block (SI)."""
+
+    gear_ratio: float | None = None
+    encoder_counts_per_rev: float | None = None
+    motor_resistance_ohm: float | None = None
+    voltage_limit_V: float | None = None
+    axis: str = "rotary"
+    extra: Mapping[str, Any] = field(default_factory=dict)
+
+    @property
+    def linear(self) -> bool:
+        return self.axis == "linear"
+
+    @property
+    def position_quantum(self) -> float | None:
+        """One encoder count in rad (None when the resolution is not known)."""
+        if self.encoder_counts_per_rev is None:
+            return None
+        return 2.0 * np.pi / self.encoder_counts_per_rev
+
+
+@dataclass(frozen=True)
+class Profile:
+    """Trapezoidal move profile a controller applies to each new target."""
+
+    max_speed: float        # rad/s (m/s on a linear axis)
+    max_accel: float        # rad/s^2
+
+
+@dataclass(frozen=True)
+class Controller:
+    """The discrete PID of a closed-loop experiment (recordings-format.md)."""
+
+    kp: float
+    ki: float
+    kd: float
+    rate_hz: float
+    profile: Profile | None = None
+    derivative: str = "error"            # error | measurement
+    anti_windup: str = "conditional"     # conditional | none
+
+
+@dataclass(frozen=True, eq=False)
+class Recording:
+    """One experiment: its columns by quantity, in SI units, and its manifest keys."""
+
+    id: str
+    kind: str
+    file: Path
+    data: Mapping[str, np.ndarray]
+    keys: Mapping[str, Any] = field(default_factory=dict)
+    controller: Controller | None = None
+    columns: Mapping[str, str] = field(default_factory=dict)   # quantity -> original header
+
+    def __getitem__(self, quantity: str) -> np.ndarray:
+        return self.data[quantity]
+
+    def has(self, quantity: str) -> bool:
+        return quantity in self.data
+
+    @property
+    def t(self) -> np.ndarray:
+        return self.data["time"]
+
+    def __len__(self) -> int:
+        return len(next(iter(self.data.values())))
+
+
+@dataclass(frozen=True, eq=False)
+class RecordingSet:
+    """A manifest and its experiments."""
+
+    name: str
+    manifest: Path
+    rig: Rig
+    recordings: tuple[Recording, ...]
+
+    def of_kind(self, *kinds: str) -> list[Recording]:
+        return [r for r in self.recordings if r.kind in kinds]
+
+    def kinds(self) -> set[str]:
+        return {r.kind for r in self.recordings}
+
+    def by_id(self, rid: str) -> Recording:
+        for r in self.recordings:
+            if r.id == rid:
+                return r
+        raise KeyError(rid)

@@ -1,0 +1,346 @@
+"""``steerid simulate``: recording sets made from a model and a plan (the example's and the tests' data).
+
+A plan is a mapping::
+
+    name: my-set
+    seed: 1                      # every random draw comes from numpy's Generator(PCG64(seed))
+    rig: {encoder_counts_per_rev: 4096, voltage_limit_V: 20}
+    noise: {voltage_V: 0.02, current_A: 0.005, speed_rel: 0.003, speed_rpm: 1.0}
+    experiments:
+      - {kind: motor-step, voltages_V: [4, 8, 12], trials: 2, duration_s: 0.5, rate_hz: 1000}
+      ...
+
+The simulation is the exact kernel (:mod:`steerid.models.kernel`); sensors are modelled as
+the contract says: the encoder is floored to whole counts, voltages and currents carry
+Gaussian noise, the speed reading of a speed-vs-voltage point a relative and an absolute error.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from ..errors import InputError
+from ..models.kernel import kernel_params, simulate_segments
+from ..models.params import Model
+from .pid import simulate_closed_loop
+from .recording import KINDS, Controller, Profile
+
+G = 9.80665
+SIMULATED_EFFECTS = ("current-limit", "dead-time")
+DEFAULT_NOISE = {"voltage_V": 0.02, "current_A": 0.005, "speed_rel": 0.003, "speed_rpm": 1.0,
+                 "time_jitter_s": 0.0}
+
+
+@dataclass(frozen=True)
+class SimExperiment:
+    """One simulated experiment: manifest entry and columns (header -> values as written)."""
+
+    id: str
+    kind: str
+    file: str
+    columns: dict[str, np.ndarray]
+    keys: dict[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True)
+class SimSet:
+    name: str
+    rig: dict[str, Any]
+    experiments: tuple[SimExperiment, ...]
+
+
+class _Ctx:
+    """Plan-level facts every experiment generator needs."""
+
+    def __init__(self, model: Model, plan: dict, where: str):
+        self.model, self.where = model, where
+        self.rng = np.random.Generator(np.random.PCG64(int(plan.get("seed", 0))))
+        self.noise = {**DEFAULT_NOISE, **(plan.get("noise") or {})}
+        rig = dict(plan.get("rig") or {})
+        if model.motor is not None:
+            rig.setdefault("motor_resistance_ohm", model.motor.R)
+        rig.setdefault("gear_ratio", model.gear_ratio)
+        rig.setdefault("encoder_counts_per_rev", 4096)
+        rig.setdefault("voltage_limit_V", 24.0)
+        if model.axis == "linear":
+            rig["axis"] = "linear"
+        self.rig = rig
+        self.cpr = float(rig["encoder_counts_per_rev"])
+        self.vmax = float(rig["voltage_limit_V"])
+
+    def counts(self, theta: np.ndarray) -> np.ndarray:
+        return np.floor(theta * self.cpr / (2 * math.pi)).astype(np.int64)
+
+    def free_angle(self) -> float:
+        """Where a free motor shaft happens to rest: a random fraction of a count past zero."""
+        return float(self.rng.uniform(0.0, 2 * math.pi / self.cpr))
+
+    def times(self, duration: float, rate: float) -> np.ndarray:
+        t = np.arange(int(round(duration * rate)) + 1) / rate
+        jit = float(self.noise["time_jitter_s"])
+        if jit > 0:
+            t = t + self.rng.normal(0.0, jit, t.shape)
+            t[0] = 0.0
+            t = np.maximum.accumulate(t)
+            t[1:] = np.maximum(t[1:], t[:-1] + 1e-9)
+        return t
+
+    def volts_logged(self, v: np.ndarray) -> np.ndarray:
+        return v + self.rng.normal(0.0, float(self.noise["voltage_V"]), np.shape(v))
+
+
+def _get(exp: dict, key: str, where: str, default: Any = None, kind: type = float) -> Any:
+    if key not in exp:
+        if default is None:
+            raise InputError(f"{where}: key '{key}': missing required key")
+        return default
+    v = exp[key]
+    try:
+        if kind is list:
+            if not isinstance(v, list) or not v:
+                raise TypeError
+            return [float(x) for x in v]
+        if isinstance(v, bool):
+            raise TypeError
+        out = kind(v)
+        if isinstance(out, float) and not math.isfinite(out):
+            raise TypeError
+        return out
+    except (TypeError, ValueError):
+        raise InputError(f"{where}: key '{key}': {'a non-empty list of numbers' if kind is list else 'a number'} "
+                         f"expected, not {v!r}") from None
+
+
+def _check_volts(ctx: _Ctx, volts, where: str) -> None:
+    for v in volts:
+        if abs(v) > ctx.vmax + 1e-12:
+            raise InputError(f"{where}: voltage {v:g} V exceeds rig.voltage_limit_V = {ctx.vmax:g} V")
+
+
+def _run_voltage(ctx: _Ctx, model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarray,
+                 theta0: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Simulate a voltage-driven experiment exactly, dead time included."""
+    th, w = simulate_segments(seg_t + model.delay, seg_u, t, theta0, 0.0, model.kernel())
+    return th, w
+
+
+def _need_motor(ctx: _Ctx, where: str) -> None:
+    if ctx.model.motor is None:
+        raise InputError(f"{where}: needs a model with a motor block")
+
+
+def _speed_vs_voltage(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(ctx, where)
+    volts = _get(exp, "voltages_V", where, kind=list)
+    _check_volts(ctx, volts, where)
+    settle = _get(exp, "settle_s", where, 3.0)
+    bare = ctx.model.without_load()
+    speeds = []
+    for v in volts:
+        t = np.array([0.0, settle])
+        _, w = _run_voltage(ctx, bare, t, np.array([0.0]), np.array([v]))
+        speeds.append(w[-1])
+    speeds = np.array(speeds)
+    moving = speeds != 0.0
+    noisy = speeds * (1 + ctx.rng.normal(0, ctx.noise["speed_rel"], speeds.shape))
+    noisy += ctx.rng.normal(0, ctx.noise["speed_rpm"] * 2 * math.pi / 60, speeds.shape)
+    rpm = np.where(moving, noisy * 60 / (2 * math.pi), 0.0)
+    return SimExperiment(eid, "speed-vs-voltage", f"motor/{eid}.csv",
+                         {"voltage_V": ctx.volts_logged(np.array(volts)), "speed_rpm": rpm})
+
+
+def _generator(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(ctx, where)
+    dur = _get(exp, "duration_s", where, 8.0)
+    rate = _get(exp, "rate_hz", where, 1000.0)
+    peak = _get(exp, "peak_speed_rad_per_s", where, 150.0)
+    t = ctx.times(dur, rate)
+    f = ctx.rng.uniform(0.2, 1.2, 3)
+    ph = ctx.rng.uniform(0, 2 * math.pi, 3)
+    amp = ctx.rng.uniform(0.5, 1.0, 3)
+    env = np.sin(math.pi * t / dur) ** 2              # hand starts and ends at rest
+    raw = sum(a * np.sin(2 * math.pi * fi * t + p) for a, fi, p in zip(amp, f, ph))
+    w = env * raw
+    w *= peak / max(np.max(np.abs(w)), 1e-12)
+    theta = np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(t))])
+    return SimExperiment(eid, "generator", f"motor/{eid}.csv",
+                         {"time_s": t, "position_counts": ctx.counts(theta),
+                          "voltage_V": ctx.volts_logged(ctx.model.motor.kg * w)})
+
+
+def _torque_arm(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(ctx, where)
+    arm = _get(exp, "arm_length_m", where, 0.05)
+    masses = np.array(_get(exp, "masses_kg", where, kind=list))
+    m = ctx.model.motor
+    cur = (masses * G * arm + m.Tcf) / m.kt
+    cur = cur + ctx.rng.normal(0, ctx.noise["current_A"], cur.shape)
+    return SimExperiment(eid, "torque-arm", f"motor/{eid}.csv", {"mass_kg": masses, "current_A": cur},
+                         {"arm_length_m": arm})
+
+
+def _breakaway(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(ctx, where)
+    m = ctx.model.motor
+    ramp = _get(exp, "ramp_A_per_s", where, 0.2)
+    rate = _get(exp, "rate_hz", where, 1000.0)
+    i_break = m.Tcf / m.kt
+    dur = _get(exp, "duration_s", where, 1.5 * i_break / ramp + 0.2)
+    t = ctx.times(dur, rate)
+    i = ramp * t
+    J, b, Tc = ctx.model.without_load().shaft()
+    th, _ = simulate_segments(t, i, t, ctx.free_angle(), 0.0, kernel_params(J, b, Tc, m.kt, 0.0))
+    turned = np.flatnonzero(th >= 4 * math.pi)      # the operator stops after two turns
+    cut = slice(0, int(turned[0]) + 1 if turned.size else len(t))
+    cur = i + ctx.rng.normal(0, ctx.noise["current_A"], i.shape)
+    return SimExperiment(eid, "breakaway", f"motor/{eid}.csv",
+                         {"time_s": t[cut], "current_A": cur[cut], "position_counts": ctx.counts(th)[cut]})
+
+
+def _motor_steps(ctx: _Ctx, exp: dict, eid: str, where: str) -> list[SimExperiment]:
+    _need_motor(ctx, where)
+    volts = _get(exp, "voltages_V", where, kind=list)
+    _check_volts(ctx, volts, where)
+    trials = _get(exp, "trials", where, 1, kind=int)
+    dur = _get(exp, "duration_s", where, 0.5)
+    rate = _get(exp, "rate_hz", where, 1000.0)
+    t_step = _get(exp, "step_at_s", where, 0.05)
+    bare = ctx.model.without_load()
+    out = []
+    for v in volts:
+        for k in range(trials):
+            t = ctx.times(dur, rate)
+            ks = int(np.searchsorted(t, t_step))
+            # the operator's command reaches the drive between two logger samples
+            t_cmd = t[ks] - ctx.rng.uniform(0.0, 1.0) * (t[ks] - t[ks - 1])
+            th, _ = _run_voltage(ctx, bare, t, np.array([0.0, t_cmd]), np.array([0.0, v]), ctx.free_angle())
+            logged = np.where(np.arange(len(t)) >= ks, v, 0.0)
+            sid = f"{eid}-{'m' if v < 0 else ''}{abs(v):04.1f}V-{k + 1}".replace(".", "p")
+            out.append(SimExperiment(sid, "motor-step", f"motor/steps/{sid}.csv",
+                                     {"time_s": t, "voltage_V": ctx.volts_logged(logged),
+                                      "position_counts": ctx.counts(th)}))
+    return out
+
+
+def _sequence(exp: dict, where: str) -> list[tuple[float, float]]:
+    seq = exp.get("sequence")
+    if not isinstance(seq, list) or not seq:
+        raise InputError(f"{where}: key 'sequence': a list of [voltage_V, duration_s] pairs expected")
+    out = []
+    for j, pair in enumerate(seq):
+        if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(x, (int, float)) for x in pair)
+                and pair[1] > 0):
+            raise InputError(f"{where}: key 'sequence[{j}]': [voltage_V, duration_s > 0] expected, not {pair!r}")
+        out.append((float(pair[0]), float(pair[1])))
+    return out
+
+
+def _open_loop(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(ctx, where)
+    seq = _sequence(exp, where)
+    _check_volts(ctx, [v for v, _ in seq], where)
+    rate = _get(exp, "rate_hz", where, 200.0)
+    start = _get(exp, "start_rad", where, 0.0)
+    starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
+    t = ctx.times(starts[-1], rate)
+    ks = np.searchsorted(t, starts[:-1] - 1e-12)
+    seg_t = t[np.minimum(ks, len(t) - 1)]
+    seg_u = np.array([v for v, _ in seq])
+    th, _ = _run_voltage(ctx, ctx.model, t, seg_t, seg_u, start)
+    logged = seg_u[np.searchsorted(seg_t, t, side="right") - 1]
+    return SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
+                         {"time_s": t, "voltage_V": ctx.volts_logged(logged), "position_counts": ctx.counts(th)})
+
+
+def _loaded_breakaway(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(ctx, where)
+    ramp = _get(exp, "ramp_V_per_s", where, 1.0)
+    rate = _get(exp, "rate_hz", where, 200.0)
+    start = _get(exp, "start_rad", where, 0.0)
+    m = ctx.model.motor
+    _, _, Tc = ctx.model.shaft()
+    v_break = Tc * m.R / m.kt
+    dur = _get(exp, "duration_s", where, min(1.3 * v_break / ramp + 0.3, ctx.vmax / ramp))
+    t = ctx.times(dur, rate)
+    v = np.minimum(ramp * t, ctx.vmax)
+    th, _ = _run_voltage(ctx, ctx.model, t, t, v, start)
+    return SimExperiment(eid, "loaded-breakaway", f"loaded/{eid}.csv",
+                         {"time_s": t, "voltage_V": ctx.volts_logged(v), "position_counts": ctx.counts(th)})
+
+
+def _closed_loop(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(ctx, where)
+    raw = exp.get("controller")
+    if not isinstance(raw, dict):
+        raise InputError(f"{where}: key 'controller': missing required key (kp, ki, kd, rate_hz)")
+    prof = raw.get("profile")
+    ctrl = Controller(kp=_get(raw, "kp", where), ki=_get(raw, "ki", where), kd=_get(raw, "kd", where),
+                      rate_hz=_get(raw, "rate_hz", where),
+                      profile=Profile(float(prof["max_speed_rad_per_s"]), float(prof["max_accel_rad_per_s2"]))
+                      if prof else None,
+                      derivative=raw.get("derivative", "error"), anti_windup=raw.get("anti_windup", "conditional"))
+    targets = exp.get("targets")
+    if not isinstance(targets, list) or not targets:
+        raise InputError(f"{where}: key 'targets': a list of [time_s, position_rad] pairs expected")
+    rate = _get(exp, "rate_hz", where, 200.0)
+    dur = _get(exp, "duration_s", where)
+    start = _get(exp, "start_rad", where, 0.0)
+    t = ctx.times(dur, rate)
+    tt = np.array([float(a) for a, _ in targets])
+    rr = np.array([float(b) for _, b in targets])
+    res = simulate_closed_loop(ctx.model.kernel(), ctrl, t, tt, rr, ctx.vmax, theta0=start,
+                               quantum=2 * math.pi / ctx.cpr, delay=ctx.model.delay)
+    ref_logged = rr[np.maximum(np.searchsorted(tt, t, side="right") - 1, 0)]
+    ctrl_doc = {k: v for k, v in raw.items()}
+    return SimExperiment(eid, "closed-loop", f"loaded/{eid}.csv",
+                         {"time_s": t, "reference_rad": ref_logged, "position_counts": ctx.counts(res.position),
+                          "voltage_V": res.voltage}, {"controller": ctrl_doc})
+
+
+_GENERATORS = {
+    "speed-vs-voltage": _speed_vs_voltage,
+    "generator": _generator,
+    "torque-arm": _torque_arm,
+    "breakaway": _breakaway,
+    "motor-step": _motor_steps,
+    "open-loop-step": _open_loop,
+    "loaded-breakaway": _loaded_breakaway,
+    "closed-loop": _closed_loop,
+}
+
+
+def simulate_plan(model: Model, plan: dict, plan_name: str = "plan") -> SimSet:
+    """Run every experiment of ``plan`` on ``model``; deterministic for a given seed."""
+    if not isinstance(plan, dict) or not isinstance(plan.get("experiments"), list) or not plan["experiments"]:
+        raise InputError(f"{plan_name}: key 'experiments': a plan needs a non-empty list of experiments")
+    for ext in model.extensions:
+        if ext.name not in SIMULATED_EFFECTS:
+            raise InputError(f"model extension '{ext.name}' is not simulated by this steerid version "
+                             f"(simulated: {', '.join(SIMULATED_EFFECTS)})")
+    ctx = _Ctx(model, plan, plan_name)
+    out: list[SimExperiment] = []
+    for i, exp in enumerate(plan["experiments"]):
+        where = f"{plan_name}: experiment #{i + 1}"
+        if not isinstance(exp, dict) or "kind" not in exp:
+            raise InputError(f"{where}: key 'kind': missing required key")
+        kind = exp["kind"]
+        where = f"{where} ({kind})"
+        if kind not in _GENERATORS:
+            known = ", ".join(_GENERATORS)
+            extra = " (a known kind, but not simulated)" if kind in KINDS else ""
+            raise InputError(f"{where}: key 'kind': cannot simulate {kind!r}{extra}; simulated kinds: {known}")
+        eid = str(exp.get("id", kind))
+        res = _GENERATORS[kind](ctx, exp, eid, where)
+        for r in res if isinstance(res, list) else [res]:
+            if "notes" in exp:
+                r.keys["notes"] = exp["notes"]
+            out.append(r)
+    ids = [e.id for e in out]
+    dup = {i for i in ids if ids.count(i) > 1}
+    if dup:
+        raise InputError(f"{plan_name}: experiment id(s) used twice: {', '.join(sorted(dup))}")
+    return SimSet(name=str(plan.get("name", "simulated")), rig=ctx.rig, experiments=tuple(out))

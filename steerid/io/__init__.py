@@ -1,0 +1,1 @@
+"""All disk, YAML, CSV (pandas) and figure (matplotlib) work of steerid."""

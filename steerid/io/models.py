@@ -1,0 +1,112 @@
+"""Model files (motor.yaml, model.yaml, diagnosis.yaml's ``model``) to and from :class:`Model`."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+from ..errors import InputError
+from ..models.params import Extension, LoadParams, Model, MotorParams
+from .recordings import load_yaml
+from .yamlio import figure
+
+MOTOR_UNITS = {"K": "rad_per_s_per_V", "kg": "V_s_per_rad", "kt": "N_m_per_A", "b": "N_m_s_per_rad",
+               "Tcf": "N_m", "tau": "s", "Jm": "kg_m2", "R": "ohm"}
+ROTARY_LOAD_UNITS = {"J": "kg_m2", "b": "N_m_s_per_rad", "Tc": "N_m"}
+LINEAR_LOAD_UNITS = {"J": "kg", "b": "N_s_per_m", "Tc": "N"}
+_PRIMARY = ("kt", "kg", "R", "Jm", "b", "Tcf")
+
+
+def _value(block: dict, key: str, unit: str, ctx: str, allow_zero: bool = True) -> float:
+    if key not in block:
+        raise InputError(f"{ctx}: key '{key}': missing required key")
+    raw = block[key]
+    if isinstance(raw, dict):
+        if "value" not in raw:
+            raise InputError(f"{ctx}: key '{key}.value': missing required key")
+        if "unit" in raw and unit and raw["unit"] != unit:
+            raise InputError(f"{ctx}: key '{key}.unit': expected {unit!r}, not {raw['unit']!r}")
+        raw = raw["value"]
+    if isinstance(raw, bool) or not isinstance(raw, (int, float)) or not math.isfinite(raw) \
+            or raw < 0 or (raw == 0 and not allow_zero):
+        raise InputError(f"{ctx}: key '{key}': must be a {'non-negative' if allow_zero else 'positive'} "
+                         f"number, not {raw!r}")
+    return float(raw)
+
+
+def model_from_doc(doc: Any, path: Path) -> Model:
+    """Build a Model from a parsed model file; a diagnosis file's ``model`` block is taken as well."""
+    if not isinstance(doc, dict):
+        raise InputError(f"{path}: a model file must be a YAML mapping")
+    if "model" in doc and isinstance(doc["model"], dict) and "motor" not in doc:
+        doc = doc["model"]
+    axis = doc.get("axis", "rotary")
+    if axis not in ("rotary", "linear"):
+        raise InputError(f"{path}: key 'axis': must be rotary or linear, not {axis!r}")
+    motor = None
+    if doc.get("motor") is not None:
+        mb = doc["motor"]
+        if not isinstance(mb, dict):
+            raise InputError(f"{path}: key 'motor': must be a mapping")
+        ctx = f"{path}: motor"
+        vals = {k: _value(mb, k, MOTOR_UNITS[k], ctx, allow_zero=k in ("b", "Tcf")) for k in _PRIMARY}
+        motor = MotorParams(**vals)
+    gear = _value(doc, "gear_ratio", "", str(path), allow_zero=False) if "gear_ratio" in doc else 1.0
+    load = None
+    if doc.get("load") is not None:
+        lb = doc["load"]
+        if not isinstance(lb, dict):
+            raise InputError(f"{path}: key 'load': must be a mapping with J, b, Tc")
+        units = LINEAR_LOAD_UNITS if axis == "linear" else ROTARY_LOAD_UNITS
+        load = LoadParams(**{k: _value(lb, k, u, f"{path}: load") for k, u in units.items()})
+    exts = []
+    raw_ext = doc.get("extensions") or []
+    if not isinstance(raw_ext, list):
+        raise InputError(f"{path}: key 'extensions': must be a list of {{name, parameters}}")
+    for i, e in enumerate(raw_ext):
+        if not isinstance(e, dict) or "name" not in e:
+            raise InputError(f"{path}: key 'extensions[{i}].name': missing required key")
+        params = e.get("parameters") or {}
+        if not isinstance(params, dict):
+            raise InputError(f"{path}: key 'extensions[{i}].parameters': must be a mapping")
+        clean = {}
+        for k, v in params.items():
+            if isinstance(v, dict):
+                v = v.get("value")
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+                raise InputError(f"{path}: key 'extensions[{i}].parameters.{k}': must be a number, not {v!r}")
+            clean[str(k)] = float(v)
+        exts.append(Extension(str(e["name"]), clean))
+    if motor is None and load is None:
+        raise InputError(f"{path}: a model needs a 'motor' block, a 'load' block or both")
+    return Model(motor=motor, gear_ratio=gear, load=load, extensions=tuple(exts), axis=axis)
+
+
+def read_model(path: str | Path) -> Model:
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: model file does not exist")
+    return model_from_doc(load_yaml(path, "model file"), path)
+
+
+def motor_doc(m: MotorParams, std: dict | None = None) -> dict:
+    """The ``motor`` block: every constant as a figure with unit (and std where known)."""
+    std = std or {}
+    vals = {"K": m.K, "kg": m.kg, "kt": m.kt, "b": m.b, "Tcf": m.Tcf, "tau": m.tau, "Jm": m.Jm, "R": m.R}
+    return {k: figure(v, MOTOR_UNITS[k], std.get(k)) for k, v in vals.items()}
+
+
+def model_doc(model: Model) -> dict:
+    """model.yaml's schema (cli-contract.md)."""
+    doc: dict[str, Any] = {}
+    if model.motor is not None:
+        doc["motor"] = motor_doc(model.motor)
+    doc["gear_ratio"] = model.gear_ratio
+    if model.axis != "rotary":
+        doc["axis"] = model.axis
+    if model.load is not None:
+        units = LINEAR_LOAD_UNITS if model.axis == "linear" else ROTARY_LOAD_UNITS
+        doc["load"] = {k: figure(getattr(model.load, k), u) for k, u in units.items()}
+    doc["extensions"] = [{"name": e.name, "parameters": dict(e.parameters)} for e in model.extensions]
+    return doc

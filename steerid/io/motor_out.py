@@ -1,0 +1,45 @@
+"""motor.yaml: the motor constants (cli-contract keys) with the details a reviewer wants."""
+
+from __future__ import annotations
+
+from ..core.motor_fit import MotorFit
+from ..core.recording import RecordingSet
+from .models import motor_doc
+from .yamlio import figure
+
+
+def motor_yaml(res: MotorFit, rset: RecordingSet) -> dict:
+    doc: dict = {"motor": motor_doc(res.motor, res.std)}
+    doc["motor"]["tau"]["spread"] = res.tau_spread
+    doc["motor"]["tau"]["trials"] = res.tau_trials
+    drive: dict = {"delay": figure(res.delay, "s")}
+    if res.current_limit is not None:
+        drive["current_limit"] = figure(res.current_limit, "A", res.current_limit_std)
+    doc["drive"] = drive
+    # the drive effect as a model extension, so that model files built on motor.yaml carry it
+    doc["extensions"] = ([{"name": "current-limit", "parameters": {"current_limit": res.current_limit}}]
+                         if res.current_limit is not None else [])
+    sf = res.steps
+    if sf is not None:
+        doc["steps"] = [
+            {"id": s.id, "voltage_V": s.V, "tau_s": float(sf.tau[i]), "tau_std_s": float(sf.tau_std[i]),
+             "steady_speed_rad_per_s": float(sf.wss[i]), "delay_s": float(sf.delay[i]),
+             "current_limited": bool(sf.limited[i]), "rms_position_error_rad": float(sf.rms[i])}
+            for i, s in enumerate(sf.steps)]
+        if res.excluded_steps:
+            doc["steps_excluded"] = list(res.excluded_steps)
+    ev: dict = {}
+    if res.speed is not None:
+        ev["speed_line_V0"] = figure(res.V0, "V")
+    if res.Tcf_arm is not None:
+        ev["torque_arm_intercept"] = figure(res.Tcf_arm, "N_m", res.Tcf_arm_std)
+    if res.breakaways:
+        ev["breakaway_current"] = [{"id": b.id, **figure(b.i_break, "A", b.i_break_std)} for b in res.breakaways]
+    if res.generator is not None:
+        ev["generator_offset"] = figure(res.generator.result.x[1], "V", res.generator.result.std[1])
+    doc["evidence"] = ev
+    doc["checks"] = [{"name": c.name, "passed": c.passed, "message": c.message} for c in res.checks]
+    doc["warnings"] = list(res.warnings)
+    doc["notes"] = list(res.notes)
+    doc["source"] = {"set": rset.name, "manifest": str(rset.manifest)}
+    return doc

@@ -1,0 +1,114 @@
+"""fit-motor's report: one PNG per experiment kind with data, fit and residuals."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..core.motor_fit import MotorFit
+from ..core.motor_steps import step_position
+from ..core.recording import RecordingSet
+from ..core.signal import sg_derivative, uniform
+from .figures import new_figure, save
+
+
+def _line(res_fit, title, xlabel, ylabel, folder, name, xs=1.0, ys=1.0, label="fit"):
+    fig, ax = new_figure(2, 1, (8, 6), heights=[3, 1.3], sharex=True)
+    a, r = ax[0, 0], ax[1, 0]
+    x, y, used = res_fit.x * xs, res_fit.y * ys, res_fit.used
+    step = max(1, len(x) // 4000)
+    a.plot(x[used][::step], y[used][::step], ".", ms=3, label="measured")
+    if (~used).any():
+        a.plot(x[~used], y[~used], "x", color="grey", label="not used (shaft at rest)")
+    order = np.argsort(x)
+    a.plot(x[order], res_fit.predict[order] * ys, "-", color="C3", lw=1.5, label=label)
+    a.set_ylabel(ylabel)
+    a.set_title(title)
+    a.legend()
+    resid = (y - res_fit.predict * ys)
+    r.plot(x[used][::step], resid[used][::step], ".", ms=3, color="C0")
+    r.axhline(0, color="k", lw=0.8)
+    r.set_xlabel(xlabel)
+    r.set_ylabel(f"residual\n{ylabel.split('(')[-1].rstrip(')') if '(' in ylabel else ''}")
+    return save(fig, folder, name)
+
+
+def motor_report(res: MotorFit, rset: RecordingSet, folder: str | Path) -> list[Path]:
+    """Write the figures; returns their paths."""
+    out = []
+    m = res.motor
+    if res.speed is not None:
+        K, sK = m.K, res.std["K"]
+        out.append(_line(res.speed, f"speed vs voltage '{res.speed.id}': K = {K:.4g} +- {sK:.2g} rad/s per V, "
+                         f"V0 = {res.V0:.3g} V", "voltage (V)", "steady speed (rad/s)", folder, "speed-vs-voltage"))
+    if res.generator is not None:
+        g = res.generator.result
+        out.append(_line(res.generator, f"generator '{res.generator.id}': kg = {g.x[0]:.5g} +- {g.std[0]:.2g} V s/rad",
+                         "encoder speed, Savitzky-Golay (rad/s)", "generated voltage (V)", folder, "generator"))
+    if res.arm is not None:
+        out.append(_line(res.arm, f"torque arm '{res.arm.id}': kt = {m.kt:.5g} +- {res.std['kt']:.2g} N m/A, "
+                         f"intercept friction {res.Tcf_arm:.3g} N m", "load torque m g l (N m)", "current (A)",
+                         folder, "torque-arm"))
+    if res.breakaways:
+        out.append(_breakaway(res, folder))
+    if res.steps is not None:
+        out.append(_steps(res, folder))
+    return out
+
+
+def _breakaway(res: MotorFit, folder) -> Path:
+    fig, ax = new_figure(2, 1, (8, 6), heights=[3, 1.3])
+    a, r = ax[0, 0], ax[1, 0]
+    for j, b in enumerate(res.breakaways):
+        w = b.window
+        tw = b.t[w] - b.t_break
+        c = f"C{j % 10}"
+        a.plot(tw, b.theta[w] - b.model[0], ".", ms=3, color=c, label=f"'{b.id}': {b.i_break:.4g} A")
+        a.plot(tw, b.model - b.model[0], "-", color=c, lw=1)
+        r.plot(tw, b.theta[w] - b.model, ".", ms=2, color=c)
+    a.axvline(0, color="k", lw=0.8, ls="--")
+    a.set_ylabel("shaft angle (rad)")
+    a.set_title(f"break-away: cubic onset fit, Tcf = kt i_break = {res.motor.Tcf:.4g} +- {res.std['Tcf']:.2g} N m")
+    a.legend(title="break-away current")
+    r.axhline(0, color="k", lw=0.8)
+    r.set_xlabel("time from fitted onset (s)")
+    r.set_ylabel("residual (rad)")
+    return save(fig, folder, "breakaway")
+
+
+def _steps(res: MotorFit, folder) -> Path:
+    sf = res.steps
+    m = res.motor
+    K = m.K
+    fig, ax = new_figure(3, 1, (8, 9), heights=[3, 1.3, 1.8])
+    a, r, tt = ax[0, 0], ax[1, 0], ax[2, 0]
+    ilim = sf.ilim
+    for i, s in enumerate(sf.steps):
+        c = f"C{i % 10}"
+        tu, (th,), _ = uniform(s.t, s.theta)
+        w_meas = sg_derivative(tu, th, window_s=max(0.01, 5 * s.dt))
+        th_fit, w_fit = step_position(s.t, s.V, sf.tau[i], sf.wss[i], sf.delay[i], K, m.kg, m.R, ilim)
+        a.plot(tu, w_meas, "-", color=c, lw=1, alpha=0.6)
+        a.plot(s.t, w_fit, "--", color=c, lw=1, label=f"{s.V:.3g} V" if i % 2 == 0 else None)
+        r.plot(s.t, s.theta - th_fit, "-", color=c, lw=0.7)
+    a.set_ylabel("speed (rad/s)")
+    lim = f"current limit {ilim:.3g} A modelled" if np.isfinite(ilim) else "no current limit seen"
+    a.set_title(f"voltage steps: measured (solid, S-G speed) and fitted (dashed); {lim}")
+    a.legend(ncol=5, fontsize=7)
+    r.axhline(0, color="k", lw=0.8)
+    r.set_xlabel("time from step (s)")
+    r.set_ylabel("position residual (rad)")
+    Vs = np.array([abs(s.V) for s in sf.steps])
+    tt.errorbar(Vs, sf.tau * 1e3, yerr=sf.tau_std * 1e3, fmt="o", ms=4, label="per step")
+    mark = sf.limited
+    if mark.any():
+        tt.plot(Vs[mark], sf.tau[mark] * 1e3, "s", mfc="none", ms=8, color="C3", label="current-limited start")
+    tt.axhline(m.tau * 1e3, color="k", lw=1, label=f"mean {m.tau * 1e3:.4g} ms")
+    tt.axhspan((m.tau - res.tau_spread) * 1e3, (m.tau + res.tau_spread) * 1e3, color="grey", alpha=0.2,
+               label=f"spread +- {res.tau_spread * 1e3:.2g} ms")
+    tt.set_xlabel("step voltage (V)")
+    tt.set_ylabel("tau (ms)")
+    tt.legend(fontsize=7)
+    fig.tight_layout()
+    return save(fig, folder, "motor-step")

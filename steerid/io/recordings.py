@@ -1,0 +1,245 @@
+"""Read a recording set (format steerid/1) into :class:`~steerid.core.recording.RecordingSet`."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pandas as pd
+import yaml
+
+from ..core.recording import FORMAT, KINDS, Controller, Profile, Recording, RecordingSet, Rig
+from ..core.units import explain_bad_column, parse_column, si_factor
+from ..errors import InputError, where
+
+_RIG_NUMBERS = ("gear_ratio", "encoder_counts_per_rev", "motor_resistance_ohm", "voltage_limit_V")
+
+
+def manifest_path(path: str | Path) -> Path:
+    """The manifest of SET, given its folder or the manifest itself."""
+    p = Path(path)
+    if p.is_dir():
+        p = p / "manifest.yaml"
+    if not p.exists():
+        raise InputError(f"{p}: no recording set here (expected a folder with manifest.yaml, or the manifest)")
+    return p
+
+
+def load_yaml(path: Path, what: str = "file") -> Any:
+    """Parse a YAML file; syntax errors become an InputError naming the file and line."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(f"{path}: cannot read {what}: {exc}") from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        at = f" at line {mark.line + 1}" if mark is not None else ""
+        raise InputError(f"{path}: not valid YAML{at}: {getattr(exc, 'problem', exc)}") from None
+
+
+def read_set(path: str | Path) -> RecordingSet:
+    """Read the recording set at ``path`` (folder or manifest.yaml), checking every contract rule."""
+    mpath = manifest_path(path)
+    doc = load_yaml(mpath, "manifest")
+    if not isinstance(doc, dict):
+        raise InputError(f"{mpath}: the manifest must be a YAML mapping with keys format, name, experiments")
+    for key in ("format", "name", "experiments"):
+        if key not in doc:
+            raise InputError(f"{where(mpath, key=key)}: missing required key")
+    if doc["format"] != FORMAT:
+        raise InputError(f"{where(mpath, key='format')}: unknown format {doc['format']!r} (this steerid reads {FORMAT!r})")
+    name = doc["name"]
+    if not isinstance(name, str) or "\n" in name or not name.strip():
+        raise InputError(f"{where(mpath, key='name')}: must be free text on one line")
+    rig = _read_rig(mpath, doc.get("rig") or {})
+    exps = doc["experiments"]
+    if not isinstance(exps, list) or not exps:
+        raise InputError(f"{where(mpath, key='experiments')}: must be a list of at least one experiment")
+    seen: dict[str, int] = {}
+    recs = []
+    for i, exp in enumerate(exps):
+        recs.append(_read_experiment(mpath, rig, exp, i, seen))
+    return RecordingSet(name=name, manifest=mpath, rig=rig, recordings=tuple(recs))
+
+
+def _read_rig(mpath: Path, raw: Any) -> Rig:
+    if not isinstance(raw, dict):
+        raise InputError(f"{where(mpath, key='rig')}: must be a mapping")
+    vals: dict[str, Any] = {}
+    for key in _RIG_NUMBERS:
+        if key in raw and raw[key] is not None:
+            vals[key] = _positive(raw[key], f"{where(mpath, key='rig.' + key)}")
+    axis = raw.get("axis", "rotary")
+    if axis not in ("rotary", "linear"):
+        raise InputError(f"{where(mpath, key='rig.axis')}: must be 'rotary' or 'linear', not {axis!r}")
+    extra = {k: v for k, v in raw.items() if k not in _RIG_NUMBERS and k != "axis"}
+    return Rig(axis=axis, extra=extra, **vals)
+
+
+def _positive(value: Any, at: str, allow_zero: bool = False) -> float:
+    ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    if not ok or value < 0 or (value == 0 and not allow_zero):
+        need = "a non-negative" if allow_zero else "a positive"
+        raise InputError(f"{at}: must be {need} number, not {value!r}")
+    return float(value)
+
+
+def _number(value: Any, at: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+        raise InputError(f"{at}: must be a finite number, not {value!r}")
+    return float(value)
+
+
+def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str, int]) -> Recording:
+    label = f"#{index + 1}"
+    if not isinstance(exp, dict):
+        raise InputError(f"{where(mpath, experiment=label)}: an experiment must be a mapping with file and kind")
+    if "file" in exp and isinstance(exp["file"], str):
+        label = f"#{index + 1} ({exp['file']})"
+    for key in ("file", "kind"):
+        if key not in exp or exp[key] in (None, ""):
+            raise InputError(f"{where(mpath, experiment=label, key=key)}: missing required key")
+    rel = exp["file"]
+    if not isinstance(rel, str):
+        raise InputError(f"{where(mpath, experiment=label, key='file')}: must be a path, not {rel!r}")
+    rid = exp.get("id", str(Path(rel).with_suffix("")))
+    if not isinstance(rid, str) or not rid:
+        raise InputError(f"{where(mpath, experiment=label, key='id')}: must be a non-empty string")
+    if rid in seen:
+        raise InputError(f"{where(mpath, experiment=rid, key='id')}: id used twice "
+                         f"(experiments #{seen[rid] + 1} and #{index + 1})")
+    seen[rid] = index
+    kind = exp["kind"]
+    if kind not in KINDS:
+        raise InputError(f"{where(mpath, experiment=rid, key='kind')}: unknown kind {kind!r} "
+                         f"(known: {', '.join(KINDS)})")
+    spec = KINDS[kind]
+    for key in spec.keys:
+        if key not in exp or exp[key] is None:
+            raise InputError(f"{where(mpath, experiment=rid, key=key)}: missing required key of kind {kind}")
+    for fact in spec.rig:
+        if getattr(rig, fact) is None:
+            raise InputError(f"{where(mpath, experiment=rid, key='rig.' + fact)}: kind {kind} needs this rig fact")
+    fpath = (mpath.parent / rel)
+    if not fpath.is_file():
+        raise InputError(f"{where(mpath, experiment=rid, key='file')}: file {fpath} does not exist")
+    fctx = where(mpath, experiment=rid, file=fpath)
+    data, headers = read_csv(fpath, rig, fctx)
+    _check_columns(fctx, kind, rig, data)
+    keys = {k: v for k, v in exp.items() if k not in ("file", "kind", "id")}
+    ctx = where(mpath, experiment=rid)
+    _check_keys(ctx, kind, keys)
+    controller = _read_controller(ctx, keys["controller"]) if kind == "closed-loop" else None
+    return Recording(id=rid, kind=kind, file=fpath, data=data, keys=keys, controller=controller,
+                     columns=headers)
+
+
+def _check_keys(ctx: str, kind: str, keys: dict) -> None:
+    if kind == "torque-arm":
+        keys["arm_length_m"] = _positive(keys["arm_length_m"], f"{ctx}: key 'arm_length_m'")
+    elif kind == "guidance-sweep":
+        keys["virtual_stiffness_N_per_mm"] = _positive(
+            keys["virtual_stiffness_N_per_mm"], f"{ctx}: key 'virtual_stiffness_N_per_mm'")
+        comp = keys["compensation"]
+        if not isinstance(comp, dict):
+            raise InputError(f"{ctx}: key 'compensation': must be a mapping with inertia_mass_kg and delay_ms")
+        for sub in ("inertia_mass_kg", "delay_ms"):
+            if sub not in comp:
+                raise InputError(f"{ctx}: key 'compensation.{sub}': missing required key")
+            comp[sub] = _positive(comp[sub], f"{ctx}: key 'compensation.{sub}'", allow_zero=True)
+    elif kind == "feedback-sweep":
+        keys["amplitude_N"] = _positive(keys["amplitude_N"], f"{ctx}: key 'amplitude_N'")
+        keys["offset_N"] = _number(keys["offset_N"], f"{ctx}: key 'offset_N'")
+
+
+def _read_controller(ctx: str, raw: Any) -> Controller:
+    if not isinstance(raw, dict):
+        raise InputError(f"{ctx}: key 'controller': must be a mapping with kp, ki, kd, rate_hz")
+    vals = {}
+    for key in ("kp", "ki", "kd"):
+        if key not in raw:
+            raise InputError(f"{ctx}: key 'controller.{key}': missing required key")
+        vals[key] = _positive(raw[key], f"{ctx}: key 'controller.{key}'", allow_zero=True)
+    if "rate_hz" not in raw:
+        raise InputError(f"{ctx}: key 'controller.rate_hz': missing required key")
+    vals["rate_hz"] = _positive(raw["rate_hz"], f"{ctx}: key 'controller.rate_hz'")
+    prof = raw.get("profile")
+    if prof is not None:
+        if not isinstance(prof, dict):
+            raise InputError(f"{ctx}: key 'controller.profile': must be a mapping")
+        for sub in ("max_speed_rad_per_s", "max_accel_rad_per_s2"):
+            if sub not in prof:
+                raise InputError(f"{ctx}: key 'controller.profile.{sub}': missing required key")
+        prof = Profile(_positive(prof["max_speed_rad_per_s"], f"{ctx}: key 'controller.profile.max_speed_rad_per_s'"),
+                       _positive(prof["max_accel_rad_per_s2"], f"{ctx}: key 'controller.profile.max_accel_rad_per_s2'"))
+    deriv = raw.get("derivative", "error")
+    if deriv not in ("error", "measurement"):
+        raise InputError(f"{ctx}: key 'controller.derivative': must be 'error' or 'measurement', not {deriv!r}")
+    aw = raw.get("anti_windup", "conditional")
+    if aw not in ("conditional", "none"):
+        raise InputError(f"{ctx}: key 'controller.anti_windup': must be 'conditional' or 'none', not {aw!r}")
+    return Controller(profile=prof, derivative=deriv, anti_windup=aw, **vals)
+
+
+def read_csv(fpath: Path, rig: Rig, ctx: str | None = None) -> tuple[dict[str, np.ndarray], dict[str, str]]:
+    """Read one data file; returns quantity -> SI array and quantity -> header.
+
+    ``ctx`` starts every error message (manifest, experiment and file); default: the file.
+    """
+    ctx = ctx or str(fpath)
+    try:
+        frame = pd.read_csv(fpath, sep=",", header=0, index_col=False, dtype=str,
+                            keep_default_na=False, encoding="utf-8", skipinitialspace=True)
+    except UnicodeDecodeError:
+        raise InputError(f"{ctx}: not UTF-8 text") from None
+    except pd.errors.EmptyDataError:
+        raise InputError(f"{ctx}: empty file (expected one header row and data rows)") from None
+    except pd.errors.ParserError as exc:
+        raise InputError(f"{ctx}: not a CSV file this format allows: {exc}") from None
+    if len(frame) == 0:
+        raise InputError(f"{ctx}: no data rows below the header")
+    data: dict[str, np.ndarray] = {}
+    headers: dict[str, str] = {}
+    for name in frame.columns:
+        name = str(name).strip()
+        col = parse_column(name)
+        if col is None:
+            raise InputError(f"{ctx}: column '{name}': {explain_bad_column(name)}")
+        if col.quantity in data:
+            raise InputError(f"{ctx}: column '{name}': quantity '{col.quantity}' appears twice "
+                             f"(also as '{headers[col.quantity]}')")
+        try:
+            factor = si_factor(col, rig.axis, rig.encoder_counts_per_rev)
+        except ValueError as exc:
+            raise InputError(f"{ctx}: column '{name}': {exc}") from None
+        raw = frame[name].to_numpy()
+        values = pd.to_numeric(pd.Series(raw).str.strip(), errors="coerce").to_numpy(dtype=float)
+        bad = ~np.isfinite(values)
+        if bad.any():
+            row = int(np.argmax(bad))
+            raise InputError(f"{ctx}: column '{name}': row {row + 1} (line {row + 2}): "
+                             f"value {raw[row]!r} is not a finite number")
+        data[col.quantity] = values * factor
+        headers[col.quantity] = name
+    if "time" in data:
+        dt = np.diff(data["time"])
+        if (dt <= 0).any():
+            row = int(np.argmax(dt <= 0)) + 1
+            raise InputError(f"{ctx}: column '{headers['time']}': row {row + 1} (line {row + 2}): "
+                             f"time does not increase ({data['time'][row - 1]:g} s then {data['time'][row]:g} s)")
+    return data, headers
+
+
+def _check_columns(ctx: str, kind: str, rig: Rig, data: dict) -> None:
+    spec = KINDS[kind]
+    need = list(spec.columns)
+    if kind == "effort-log":
+        need.append("force" if rig.linear else "torque")
+    missing = [q for q in need if q not in data]
+    if missing:
+        raise InputError(f"{ctx}: kind {kind} needs column(s) "
+                         f"{', '.join(q + '_<unit>' for q in missing)}; the file has {', '.join(data)}")

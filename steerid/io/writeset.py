@@ -1,0 +1,47 @@
+"""Write a simulated recording set to disk: CSV files and manifest, swapped in whole."""
+
+from __future__ import annotations
+
+import shutil
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from ..core.recording import FORMAT
+from ..core.simulate import SimSet
+from .yamlio import dump
+
+
+def _frame(columns: dict[str, np.ndarray]) -> pd.DataFrame:
+    return pd.DataFrame({k: np.asarray(v) for k, v in columns.items()})
+
+
+def write_set(sim: SimSet, out: str | Path, header: str = "") -> Path:
+    """Write ``sim`` as a recording set in folder ``out`` (replacing what was there)."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    try:
+        entries = []
+        for e in sim.experiments:
+            path = tmp / e.file
+            path.parent.mkdir(parents=True, exist_ok=True)
+            _frame(e.columns).to_csv(path, index=False, float_format="%.9g", lineterminator="\n")
+            entries.append({"file": e.file, "kind": e.kind, "id": e.id, **e.keys})
+        doc = {"format": FORMAT, "name": sim.name, "rig": sim.rig, "experiments": entries}
+        text = "".join(f"# {line}\n" for line in header.splitlines()) + dump(doc)
+        (tmp / "manifest.yaml").write_text(text, encoding="utf-8")
+        if out.exists():
+            old = out.with_name(f".{out.name}.old")
+            shutil.rmtree(old, ignore_errors=True)
+            out.rename(old)
+            tmp.rename(out)
+            shutil.rmtree(old, ignore_errors=True)
+        else:
+            tmp.rename(out)
+    except BaseException:
+        shutil.rmtree(tmp, ignore_errors=True)
+        raise
+    return out

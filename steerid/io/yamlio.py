@@ -1,0 +1,67 @@
+"""YAML output: physical figures, atomic writes (write a temporary file, then rename)."""
+
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+
+def figure(value: float, unit: str, std: float | None = None, **extra: Any) -> dict:
+    """A physical figure ``{value, unit[, std]}`` as cli-contract.md defines it."""
+    out: dict[str, Any] = {"value": _plain(value), "unit": unit}
+    if std is not None and math.isfinite(std):
+        out["std"] = _plain(std)
+    out.update({k: _plain(v) for k, v in extra.items()})
+    return out
+
+
+def _plain(v: Any) -> Any:
+    """numpy scalars and arrays to plain Python, floats rounded to 6 significant digits."""
+    if isinstance(v, dict):
+        return {str(k): _plain(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_plain(x) for x in v]
+    if isinstance(v, np.ndarray):
+        return [_plain(x) for x in v.tolist()]
+    if isinstance(v, (bool, np.bool_)):
+        return bool(v)
+    if isinstance(v, (int, np.integer)):
+        return int(v)
+    if isinstance(v, (float, np.floating)):
+        f = float(v)
+        if not math.isfinite(f):
+            return None
+        return float(f"{f:.6g}")
+    return v
+
+
+def dump(doc: Any) -> str:
+    return yaml.safe_dump(_plain(doc), sort_keys=False, default_flow_style=False, allow_unicode=True, width=100)
+
+
+def atomic_write_text(path: str | Path, text: str) -> Path:
+    """Write ``text`` to ``path`` without ever leaving a half-written file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def write_yaml(path: str | Path, doc: Any, header: str | None = None) -> Path:
+    text = dump(doc)
+    if header:
+        text = "".join(f"# {line}\n" for line in header.splitlines()) + text
+    return atomic_write_text(path, text)

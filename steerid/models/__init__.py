@@ -1,0 +1,1 @@
+"""Model parameter dataclasses and the simulation kernels."""

@@ -1,0 +1,195 @@
+"""Exact simulation of the base model with stick-slip and a torque (current) limit.
+
+Between input changes the base model is piecewise linear in the speed w::
+
+    J dw/dt = T(u, w) - b w - Tc sgn(w)        T = clip(a u - c w, -Tlim, +Tlim)
+
+(voltage drive: a = kt/R, c = kt kg/R, Tlim = kt * current_limit; effort drive: a = 1,
+c = 0, Tlim = inf). In each regime (moving up or down, torque limited or not) the speed
+follows w(t) = w0 e^{-Bt} + A (1 - e^{-Bt})/B exactly, and the regime changes only when w
+reaches zero or the torque reaches the limit, both at times solvable in closed form.
+:func:`advance` steps through those events, so the solution is exact (to rounding) for any
+piecewise-constant input, whatever the step size: stick-slip is exact (speed held at exactly
+zero while |T| <= Tc), without chattering and without a fine time step.
+
+Parameters are passed as a float64 array ``p = [J, b, Tc, a, c, Tlim]`` (see :data:`P_J` ...).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+P_J, P_B, P_TC, P_A, P_C, P_TLIM = range(6)
+_MAX_EVENTS = 64
+
+
+@njit(cache=True, inline="always")
+def _phi(B, h):
+    """(1 - exp(-B h)) / B, finite for B -> 0."""
+    x = B * h
+    if abs(x) < 1e-6:
+        return h * (1.0 - x * 0.5 + x * x / 6.0)
+    return -math.expm1(-x) / B
+
+
+@njit(cache=True, inline="always")
+def _psi(B, h):
+    """Integral of _phi(B, s) ds from 0 to h, finite for B -> 0."""
+    x = B * h
+    if abs(x) < 1e-4:
+        return h * h * (0.5 - x / 6.0 + x * x / 24.0)
+    return (x + math.expm1(-x)) / (B * B)
+
+
+@njit(cache=True, inline="always")
+def _time_to(w0, wt, A, B):
+    """Time for dw/dt = A - B w to go from w0 to wt (inf when it never gets there)."""
+    den = B * w0 - A
+    if den == 0.0:
+        return math.inf
+    q = (wt - w0) / den
+    if q >= 0.0:
+        return math.inf
+    x = B * q
+    if x <= -1.0:
+        return math.inf
+    if abs(x) < 1e-8:
+        return -q * (1.0 - 0.5 * x)
+    return -math.log1p(x) / B
+
+
+@njit(cache=True)
+def _regime(u, w, s, p):
+    """Torque regime: 0 linear, +1 / -1 at the positive / negative limit."""
+    J, b, Tc, a, c, Tlim = p[0], p[1], p[2], p[3], p[4], p[5]
+    if not Tlim < math.inf:
+        return 0
+    raw = a * u - c * w
+    tol = 1e-12 * max(Tlim, 1.0)
+    if raw > Tlim + tol:
+        return 1
+    if raw < -Tlim - tol:
+        return -1
+    d = (a * u - s * Tc - (b + c) * w) / J      # acceleration if unlimited
+    if raw >= Tlim - tol and c * d < 0.0:       # at the upper boundary and heading into it
+        return 1
+    if raw <= -Tlim + tol and c * d > 0.0:
+        return -1
+    return 0
+
+
+@njit(cache=True)
+def advance(theta, w, u, h, p):
+    """State (theta, w) after time ``h`` with constant input ``u``; exact."""
+    J, b, Tc, a, c, Tlim = p[0], p[1], p[2], p[3], p[4], p[5]
+    remaining = h
+    for _ in range(_MAX_EVENTS):
+        if remaining <= 0.0:
+            return theta, w
+        if w == 0.0:
+            T0 = a * u
+            if T0 > Tlim:
+                T0 = Tlim
+            elif T0 < -Tlim:
+                T0 = -Tlim
+            if abs(T0) <= Tc:
+                return theta, 0.0            # stuck for the rest of the interval
+            s = 1.0 if T0 > 0.0 else -1.0
+        else:
+            s = 1.0 if w > 0.0 else -1.0
+        reg = _regime(u, w, s, p)
+        if reg == 0:
+            A = (a * u - s * Tc) / J
+            B = (b + c) / J
+        else:
+            A = (reg * Tlim - s * Tc) / J
+            B = b / J
+        t_ev = remaining
+        event = 0
+        w_event = 0.0
+        if w != 0.0:
+            tz = _time_to(w, 0.0, A, B)
+            if tz < t_ev:
+                t_ev, event, w_event = tz, 1, 0.0
+        if c > 0.0 and Tlim < math.inf:
+            if reg == 0:
+                for sign in (1.0, -1.0):
+                    wb = (a * u - sign * Tlim) / c
+                    tb = _time_to(w, wb, A, B)
+                    if tb < t_ev:
+                        t_ev, event, w_event = tb, 2, wb
+            else:
+                wb = (a * u - reg * Tlim) / c
+                tb = _time_to(w, wb, A, B)
+                if tb < t_ev:
+                    t_ev, event, w_event = tb, 2, wb
+        theta += w * _phi(B, t_ev) + A * _psi(B, t_ev)
+        if event == 0:
+            w = w * math.exp(-B * t_ev) + A * _phi(B, t_ev)
+        else:
+            w = w_event
+        remaining -= t_ev
+    # pathological event storm (never seen in tests): finish in the last regime
+    if remaining > 0.0:
+        theta += w * _phi(B, remaining) + A * _psi(B, remaining)
+        w = w * math.exp(-B * remaining) + A * _phi(B, remaining)
+    return theta, w
+
+
+@njit(cache=True)
+def simulate_zoh(t, u, theta0, w0, p):
+    """Positions and speeds at the sample times ``t`` with u[k] held on [t[k], t[k+1])."""
+    n = t.shape[0]
+    th = np.empty(n)
+    om = np.empty(n)
+    theta, w = theta0, w0
+    th[0], om[0] = theta, w
+    for k in range(n - 1):
+        theta, w = advance(theta, w, u[k], t[k + 1] - t[k], p)
+        th[k + 1], om[k + 1] = theta, w
+    return th, om
+
+
+@njit(cache=True)
+def simulate_segments(seg_t, seg_u, t_out, theta0, w0, p):
+    """Like :func:`simulate_zoh` with input breakpoints ``seg_t`` apart from the output times.
+
+    The input is seg_u[j] on [seg_t[j], seg_t[j+1]) and seg_u[0] before seg_t[0]; this is
+    how a dead time (breakpoints shifted by the delay) is simulated exactly.
+    """
+    n = t_out.shape[0]
+    m = seg_t.shape[0]
+    th = np.empty(n)
+    om = np.empty(n)
+    theta, w = theta0, w0
+    th[0], om[0] = theta, w
+    j = 0
+    while j + 1 < m and seg_t[j + 1] <= t_out[0]:
+        j += 1
+    t_now = t_out[0]
+    for k in range(1, n):
+        t_end = t_out[k]
+        while j + 1 < m and seg_t[j + 1] < t_end:
+            tb = seg_t[j + 1]
+            if tb > t_now:
+                theta, w = advance(theta, w, seg_u[j], tb - t_now, p)
+                t_now = tb
+            j += 1
+        uj = seg_u[j] if seg_t[j] <= t_now or j > 0 else seg_u[0]
+        theta, w = advance(theta, w, uj, t_end - t_now, p)
+        t_now = t_end
+        th[k], om[k] = theta, w
+    return th, om
+
+
+def kernel_params(J, b, Tc, a, c, Tlim=math.inf) -> np.ndarray:
+    """Pack shaft parameters for the kernel, checking them by name."""
+    vals = {"J": J, "b": b, "Tc": Tc, "a": a, "c": c, "Tlim": Tlim}
+    for name, v in vals.items():
+        if not (v >= 0) or (name == "J" and not v > 0) or (name != "Tlim" and not math.isfinite(v)):
+            raise ValueError(f"kernel parameter {name} must be {'positive' if name == 'J' else 'non-negative'} "
+                             f"and finite, got {v!r}")
+    return np.array([J, b, Tc, a, c, Tlim], dtype=np.float64)
