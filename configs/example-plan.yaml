@@ -35,9 +35,9 @@ experiments:
     rate_hz: 1000
   # --- motor driving the steering, 200 Hz logs ---
   - kind: open-loop-step
-    id: ol-03V
+    id: ol-04V
     start_rad: -10
-    sequence: [[0, 0.2], [3, 2.0], [0, 0.5], [-3, 2.0], [0, 0.5]]
+    sequence: [[0, 0.2], [4, 2.0], [0, 0.5], [-4, 2.0], [0, 0.5]]
   - kind: open-loop-step
     id: ol-06V
     start_rad: -15
@@ -70,5 +70,5 @@ experiments:
     id: closed-loop
     start_rad: 0
     duration_s: 16
-    controller: {kp: 1.2, ki: 0.1, kd: 0.08, rate_hz: 20}
+    controller: {kp: 1.5, ki: 1.0, kd: 0.1, rate_hz: 20}
     targets: [[0, 0], [0.5, 30], [4.5, -30], [8.5, 10], [12.5, 0]]

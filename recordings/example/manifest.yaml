@@ -86,9 +86,9 @@ experiments:
 - file: motor/steps/step-20p0V-2.csv
   kind: motor-step
   id: step-20p0V-2
-- file: loaded/ol-03V.csv
+- file: loaded/ol-04V.csv
   kind: open-loop-step
-  id: ol-03V
+  id: ol-04V
 - file: loaded/ol-06V.csv
   kind: open-loop-step
   id: ol-06V
@@ -114,7 +114,7 @@ experiments:
   kind: closed-loop
   id: closed-loop
   controller:
-    kp: 1.2
-    ki: 0.1
-    kd: 0.08
+    kp: 1.5
+    ki: 1.0
+    kd: 0.1
     rate_hz: 20

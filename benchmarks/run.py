@@ -1,0 +1,80 @@
+"""make bench: performance figures, measured in one run on this machine (never in tests)."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from steerid.models.kernel import kernel_params, simulate_zoh  # noqa: E402
+
+KT = KG = 0.06
+R = 2.0
+J, B, TC = 2.06e-3, 2.2e-3, 0.1
+ILIM = 5.0
+
+
+def solve_ivp_model(t, u):
+    """A straightforward solve_ivp implementation of the same model (smoothed sign, clip)."""
+    eps = 1e-3
+
+    def rhs(tt, y):
+        k = min(int(np.searchsorted(t, tt, side="right")) - 1, len(u) - 1)
+        T = min(max(KT / R * (u[k] - KG * y[1]), -KT * ILIM), KT * ILIM)
+        return [y[1], (T - B * y[1] - TC * math.tanh(y[1] / eps)) / J]
+
+    sol = solve_ivp(rhs, (t[0], t[-1]), [0.0, 0.0], t_eval=t, method="LSODA", rtol=1e-6, atol=1e-9,
+                    max_step=t[1] - t[0])
+    return sol.y[0]
+
+
+def bench_kernel():
+    rng = np.random.default_rng(0)
+    t = np.arange(0, 20.0, 0.005)
+    u = np.repeat(rng.uniform(-20, 20, 40), len(t) // 40 + 1)[: len(t)]
+    p = kernel_params(J, B, TC, KT / R, KT * KG / R, KT * ILIM)
+    simulate_zoh(t[:10], u[:10], 0.0, 0.0, p)        # compile outside the timing
+    reps = 50
+    t0 = time.perf_counter()
+    for _ in range(reps):
+        simulate_zoh(t, u, 0.0, 0.0, p)
+    k_rate = reps * len(t) / (time.perf_counter() - t0)
+    ts = t[: len(t) // 4]
+    t0 = time.perf_counter()
+    solve_ivp_model(ts, u[: len(ts)])
+    s_rate = len(ts) / (time.perf_counter() - t0)
+    print(f"kernel:     {k_rate:12.4g} samples/s   (exact stick-slip, current limit, 200 Hz)")
+    print(f"solve_ivp:  {s_rate:12.4g} samples/s   (LSODA, tanh friction, same model)")
+    print(f"ratio:      {k_rate / s_rate:12.4g} x")
+
+
+def bench_command(name, args):
+    t0 = time.perf_counter()
+    p = subprocess.run([sys.executable, "-m", "steerid", *args], capture_output=True, text=True, cwd=ROOT)
+    dt = time.perf_counter() - t0
+    status = "ok" if p.returncode == 0 else f"exit {p.returncode}"
+    print(f"{name:28s} {dt:6.2f} s wall, start-up included ({status})")
+
+
+def main():
+    print(f"steerid benchmarks on {sys.platform}, python {sys.version.split()[0]}")
+    bench_kernel()
+    out = ROOT / "demo-out" / "bench"
+    bench_command("fit-motor on the example", ["fit-motor", "recordings/example", "-o", str(out / "motor.yaml"),
+                                               "-q"])
+    bench_command("fit-motor example + report", ["fit-motor", "recordings/example", "-o", str(out / "motor.yaml"),
+                                                 "--report", str(out / "fig"), "-q"])
+    bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
+                                           "configs/example-plan.yaml", "--out", str(out / "example"), "-q"])
+
+
+if __name__ == "__main__":
+    main()

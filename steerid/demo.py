@@ -1,0 +1,89 @@
+"""``make demo``: every steerid command that exists, in pipeline order, on the shipped example.
+
+Usage: python -m steerid.demo SET OUT
+"""
+
+from __future__ import annotations
+
+import filecmp
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+EXAMPLE_MODEL = "configs/example-model.yaml"
+EXAMPLE_PLAN = "configs/example-plan.yaml"
+
+
+def _run(args: list[str]) -> tuple[int, str, float]:
+    t0 = time.perf_counter()
+    p = subprocess.run([sys.executable, "-m", "steerid", *args], capture_output=True, text=True)
+    dt = time.perf_counter() - t0
+    if p.returncode not in (0,):
+        sys.stderr.write(p.stdout + p.stderr)
+    return p.returncode, p.stdout + p.stderr, dt
+
+
+def _same_tree(a: Path, b: Path) -> bool:
+    cmp = filecmp.dircmp(a, b)
+    if cmp.left_only or cmp.right_only or cmp.diff_files or cmp.funny_files:
+        return False
+    _, mismatch, errors = filecmp.cmpfiles(a, b, cmp.common_files, shallow=False)
+    return not mismatch and not errors and all(_same_tree(a / d, b / d) for d in cmp.common_dirs)
+
+
+def main(argv: list[str]) -> int:
+    if len(argv) != 2:
+        print(__doc__)
+        return 2
+    set_dir, out = Path(argv[0]), Path(argv[1])
+    out.mkdir(parents=True, exist_ok=True)
+    failures = 0
+    print(f"steerid demo on {set_dir} -> {out}/")
+
+    # 1. simulate: the shipped set is exactly what its documented model and plan give
+    if Path(EXAMPLE_MODEL).exists() and Path(EXAMPLE_PLAN).exists():
+        rc, text, dt = _run(["simulate", "--model", EXAMPLE_MODEL, "--plan", EXAMPLE_PLAN,
+                             "--out", str(out / "regenerated"), "-q"])
+        same = rc == 0 and _same_tree(set_dir, out / "regenerated")
+        failures += rc != 0
+        print(f"[simulate]  {dt:5.1f} s  regenerated the example from {EXAMPLE_MODEL}: "
+              f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}")
+
+    # 2. fit-motor
+    rc, text, dt = _run(["fit-motor", str(set_dir), "-o", str(out / "motor.yaml"), "--report", str(out / "figures"),
+                         "-q"])
+    failures += rc != 0
+    if rc == 0:
+        doc = yaml.safe_load((out / "motor.yaml").read_text())
+        m = doc["motor"]
+        truth = None
+        if Path(EXAMPLE_MODEL).exists():
+            from .io.models import read_model
+            truth = read_model(EXAMPLE_MODEL).motor
+        parts = []
+        for k in ("K", "kg", "kt", "b", "Tcf", "tau", "Jm"):
+            v = m[k]["value"]
+            if truth is not None:
+                ref = getattr(truth, k)
+                parts.append(f"{k} {v:.4g} ({(v - ref) / ref * 100:+.1f} %)")
+            else:
+                parts.append(f"{k} {v:.4g}")
+        print(f"[fit-motor] {dt:5.1f} s  " + ", ".join(parts) + ("  [vs generating model]" if truth else ""))
+        lim = doc.get("drive", {}).get("current_limit")
+        if lim:
+            print(f"            drive current limit found: {lim['value']:.3g} A")
+        failed = [c["name"] for c in doc.get("checks", []) if not c["passed"]]
+        print(f"            checks: {len(doc['checks']) - len(failed)}/{len(doc['checks'])} passed"
+              + (f" (failed: {', '.join(failed)})" if failed else ""))
+        print(f"            figures in {out / 'figures'}/")
+    else:
+        print(f"[fit-motor] FAILED (exit {rc})")
+    print("later pipeline steps (fit-load, diagnose, tune-pid, calibrate-bench, batch) are not built yet")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

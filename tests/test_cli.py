@@ -1,0 +1,133 @@
+"""The command line: help texts, exit statuses, messages, outputs (cli-contract.md)."""
+
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from steerid.core.simulate import simulate_plan
+from steerid.io.models import read_model
+from steerid.io.writeset import write_set
+from conftest import CONFIGS, EXAMPLE
+
+COMMANDS = ["fit-motor", "simulate"]
+
+
+def run(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "steerid", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd)
+
+
+def small_set(tmp_path, experiments, name="set"):
+    model = read_model(CONFIGS / "example-model.yaml").without_load()
+    plan = {"seed": 3, "rig": {"encoder_counts_per_rev": 4096, "voltage_limit_V": 24}, "experiments": experiments}
+    return write_set(simulate_plan(model, plan), tmp_path / name)
+
+
+GOOD = [
+    {"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [2, 4, 6, 8, 10]},
+    {"kind": "generator", "id": "gen", "duration_s": 4},
+    {"kind": "torque-arm", "id": "arm", "masses_kg": [0.1, 0.2, 0.3, 0.4]},
+    {"kind": "breakaway", "id": "brk"},
+    {"kind": "motor-step", "id": "step", "voltages_V": [4, 8], "duration_s": 0.3},
+]
+
+
+def test_help_explains_with_an_example():
+    top = run("--help")
+    assert top.returncode == 0 and "Example" in top.stdout
+    for cmd in COMMANDS:
+        assert cmd in top.stdout
+        h = run(cmd, "--help")
+        assert h.returncode == 0, h.stderr
+        assert "Example:" in h.stdout and f"steerid {cmd}" in h.stdout
+
+
+def test_fit_motor_writes_contract_keys_and_figures(tmp_path):
+    out = tmp_path / "motor.yaml"
+    p = run("fit-motor", EXAMPLE, "-o", out, "--report", tmp_path / "fig")
+    assert p.returncode == 0, p.stderr
+    doc = yaml.safe_load(out.read_text())
+    units = {"K": "rad_per_s_per_V", "kg": "V_s_per_rad", "kt": "N_m_per_A", "b": "N_m_s_per_rad",
+             "Tcf": "N_m", "tau": "s", "Jm": "kg_m2", "R": "ohm"}
+    for k, u in units.items():
+        assert isinstance(doc["motor"][k]["value"], float) and doc["motor"][k]["unit"] == u
+        if k != "R":
+            assert doc["motor"][k]["std"] > 0
+    assert doc["motor"]["tau"]["trials"] == 20 and doc["motor"]["tau"]["spread"] > 0
+    figs = sorted(f.name for f in (tmp_path / "fig").iterdir())
+    assert figs == ["breakaway.png", "generator.png", "motor-step.png", "speed-vs-voltage.png", "torque-arm.png"]
+    for f in (tmp_path / "fig").iterdir():
+        assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_no_figures_without_report(tmp_path):
+    p = run("fit-motor", EXAMPLE, "-o", "m.yaml", cwd=tmp_path)
+    assert p.returncode == 0
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["m.yaml"]
+
+
+@pytest.mark.parametrize("change,fragments", [
+    ({"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [3, 6]}, ["experiment 'sv'", "at least 3"]),
+    ({"kind": "breakaway", "id": "brk", "ramp_A_per_s": 0.01, "duration_s": 1.0},
+     ["experiment 'brk'", "no motion"]),
+    ({"kind": "motor-step", "id": "step", "voltages_V": [4, 8], "duration_s": 0.1, "step_at_s": 0.05},
+     ["experiment 'step-04p0V-1'", "never settles", "tau"]),
+])
+def test_data_without_an_answer_exits_1(tmp_path, change, fragments):
+    exps = [change if e["kind"] == change["kind"] else e for e in GOOD]
+    s = small_set(tmp_path, exps)
+    out = tmp_path / "motor.yaml"
+    p = run("fit-motor", s, "-o", out)
+    assert p.returncode == 1, p.stdout + p.stderr
+    for f in fragments:
+        assert f in p.stderr
+    assert "Traceback" not in p.stderr
+    assert not out.exists()                        # nothing half-written
+
+
+def test_good_small_set_fits(tmp_path):
+    s = small_set(tmp_path, GOOD)
+    p = run("fit-motor", s, "-o", tmp_path / "m.yaml")
+    assert p.returncode == 0, p.stderr
+
+
+def test_bad_input_exits_2_with_names(tmp_path):
+    p = run("fit-motor", tmp_path / "nowhere")
+    assert p.returncode == 2 and "no recording set here" in p.stderr
+    s = small_set(tmp_path, GOOD)
+    (s / "motor" / "sv.csv").write_text("voltage_V,speed_furlongs\n1,2\n")
+    p = run("fit-motor", s, "-o", tmp_path / "m.yaml")
+    assert p.returncode == 2
+    assert "experiment 'sv'" in p.stderr and "column 'speed_furlongs'" in p.stderr
+    assert "Traceback" not in p.stderr
+
+
+def test_bad_usage_exits_2():
+    assert run("fit-motor").returncode == 2
+    assert run("no-such-command").returncode == 2
+
+
+def test_simulate_is_deterministic_and_reads_back(tmp_path):
+    args = ["--model", CONFIGS / "example-model.yaml", "--plan", CONFIGS / "example-plan.yaml"]
+    a = run("simulate", *args, "--out", tmp_path / "a")
+    b = run("simulate", *args, "--out", tmp_path / "b")
+    assert a.returncode == 0 and b.returncode == 0, a.stderr
+    for f in (tmp_path / "a").rglob("*.csv"):
+        assert f.read_bytes() == (tmp_path / "b" / f.relative_to(tmp_path / "a")).read_bytes()
+    # and the shipped example is exactly this output
+    for f in EXAMPLE.rglob("*"):
+        if f.is_file():
+            assert f.read_bytes() == (tmp_path / "a" / f.relative_to(EXAMPLE)).read_bytes(), f
+
+
+def test_simulate_bad_plan_names_the_key(tmp_path):
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("experiments:\n  - kind: motor-step\n    voltages_V: [40]\n")
+    p = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", plan, "--out", tmp_path / "o")
+    assert p.returncode == 2 and "experiment #1 (motor-step)" in p.stderr and "exceeds" in p.stderr
+    plan.write_text("experiments:\n  - kind: motor-step\n")
+    p = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", plan, "--out", tmp_path / "o")
+    assert p.returncode == 2 and "key 'voltages_V'" in p.stderr
+    assert not (tmp_path / "o").exists()

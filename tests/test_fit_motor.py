@@ -1,0 +1,71 @@
+"""fit-motor recovers the generating model: on the shipped example and on random motors."""
+
+import math
+
+import numpy as np
+import pytest
+
+from steerid.core.motor_fit import fit_motor
+from steerid.core.simulate import simulate_plan
+from steerid.io.models import read_model
+from steerid.io.recordings import read_set
+from steerid.io.writeset import write_set
+from conftest import CONFIGS, EXAMPLE
+from motors import random_motor
+
+TIGHT = ("K", "kg", "kt", "tau", "Jm")      # within 5 %
+LOOSE = ("b", "Tcf")                        # within 20 %
+
+
+def _compare(fitted, truth):
+    errs = {}
+    for k in TIGHT + LOOSE:
+        errs[k] = (getattr(fitted, k) - getattr(truth, k)) / getattr(truth, k)
+    return errs
+
+
+def _assert_recovered(res, truth, label):
+    errs = _compare(res.motor, truth)
+    bad = {k: f"{e * 100:+.1f} %" for k, e in errs.items() if abs(e) > (0.05 if k in TIGHT else 0.20)}
+    assert not bad, f"{label}: outside tolerance: {bad}"
+
+
+def test_example_set_recovers_generating_model():
+    truth = read_model(CONFIGS / "example-model.yaml")
+    res = fit_motor(read_set(EXAMPLE))
+    _assert_recovered(res, truth.motor, "example")
+    # the drive's 5 A limit is found and modelled
+    assert res.current_limit == pytest.approx(truth.extension("current-limit").parameters["current_limit"], rel=0.05)
+    assert all(c.passed for c in res.checks), [c.message for c in res.checks if not c.passed]
+    # the standard errors are honest: the true value lies within 5 sigma
+    for k in TIGHT + LOOSE:
+        est, sd = getattr(res.motor, k), res.std[k]
+        assert abs(est - getattr(truth.motor, k)) < 5 * sd + 1e-3 * abs(est), k
+
+
+@pytest.mark.parametrize("seed", range(101, 111))
+def test_random_motors(tmp_path, seed):
+    model, plan = random_motor(seed)
+    write_set(simulate_plan(model, plan), tmp_path / "set")
+    res = fit_motor(read_set(tmp_path / "set"))
+    _assert_recovered(res, model.motor, f"seed {seed}")
+    lim = model.extension("current-limit")
+    affected = lim is not None and max(plan["experiments"][-1]["voltages_V"]) / model.motor.R > \
+        1.15 * lim.parameters["current_limit"]
+    if affected:
+        assert res.current_limit == pytest.approx(lim.parameters["current_limit"], rel=0.1)
+    if lim is None:
+        assert res.current_limit is None, "a current limit was reported where there is none"
+
+
+def test_without_current_limit_modelling_the_high_steps_bias_tau():
+    """Why the limit matters: ignoring it inflates tau on the example's high-voltage steps."""
+    truth = read_model(CONFIGS / "example-model.yaml").motor
+    rset = read_set(EXAMPLE)
+    naive = fit_motor(rset, model_limit=False)
+    good = fit_motor(rset)
+    Vs = np.array([s.V for s in naive.steps.steps])
+    top = Vs > 19
+    assert np.all(naive.steps.tau[top] > 1.1 * truth.tau)             # +12 %: the ramp reads as lag
+    assert np.all(np.abs(good.steps.tau[top] / truth.tau - 1) < 0.01)
+    assert np.all(naive.steps.rms[top] > 3 * good.steps.rms[top])     # and the fit is visibly wrong

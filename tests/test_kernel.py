@@ -1,0 +1,119 @@
+"""The exact kernel against closed forms and an independent fine-step reference (tests/reference.py)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from steerid.models.kernel import kernel_params, simulate_segments, simulate_zoh
+from reference import reference_zoh
+
+# a G-CART-like loaded shaft and a bare motor, both voltage driven (a = kt/R, c = kt kg/R)
+KT = KG = 0.06
+R = 2.0
+CASES = {
+    "bare motor": dict(J=6e-5, b=2e-4, Tc=0.02),
+    "loaded": dict(J=2.06e-3, b=2.2e-3, Tc=0.1),
+    "heavy friction": dict(J=1e-3, b=1e-4, Tc=0.25),
+}
+
+
+def params(case, ilim=math.inf):
+    c = CASES[case]
+    return kernel_params(c["J"], c["b"], c["Tc"], KT / R, KT * KG / R, KT * ilim)
+
+
+def test_linear_regime_closed_form():
+    """Steady speed (kt V/R - Tc)/(b + kt kg/R) and exponential approach with tau = J/(b + kt kg/R)."""
+    for case in CASES:
+        c = CASES[case]
+        beta = c["b"] + KT * KG / R
+        tau = c["J"] / beta
+        t = np.linspace(0, 8 * tau, 2001)
+        V = 12.0
+        th, w = simulate_zoh(t, np.full_like(t, V), 0.0, 0.0, params(case))
+        wss = (KT * V / R - c["Tc"]) / beta
+        assert np.max(np.abs(w - wss * (1 - np.exp(-t / tau)))) < 1e-9 * wss
+        assert np.max(np.abs(th - wss * (t - tau * (1 - np.exp(-t / tau))))) < 1e-9 * wss * t[-1]
+
+
+def test_stuck_below_friction_exactly():
+    for case in CASES:
+        c = CASES[case]
+        v_break = c["Tc"] * R / KT
+        t = np.linspace(0, 1, 201)
+        th, w = simulate_zoh(t, np.full_like(t, 0.999 * v_break), 0.1, 0.0, params(case))
+        assert np.all(w == 0.0) and np.all(th == 0.1)
+        th, w = simulate_zoh(t, np.full_like(t, 1.01 * v_break), 0.1, 0.0, params(case))
+        assert w[-1] > 0
+
+
+def test_no_chattering_after_stop():
+    """A coasting shaft stops and stays at exactly zero speed: no sign flipping around zero."""
+    p = params("loaded")
+    t = np.linspace(0, 3, 601)
+    u = np.where(t < 1.0, 10.0, 0.0)
+    th, w = simulate_zoh(t, u, 0.0, 0.0, p)
+    stopped = np.flatnonzero(w == 0.0)
+    first = stopped[stopped > 200][0]
+    assert np.all(w[first:] == 0.0)
+    assert np.all(th[first:] == th[first])
+    assert np.all(np.diff(th[200:first + 1]) >= 0)      # never moves backwards
+
+
+def _random_input(rng, n_seg, vmax):
+    levels = rng.choice([-1.0, 1.0], n_seg) * rng.uniform(0.0, vmax, n_seg)
+    levels[rng.random(n_seg) < 0.25] = 0.0               # stops
+    return levels
+
+
+@pytest.mark.parametrize("case", list(CASES))
+@pytest.mark.parametrize("ilim", [math.inf, 5.0, 2.0])
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_against_fine_step_reference(case, ilim, seed):
+    """Random piecewise-constant voltages with reversals and stops; 200 Hz output."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(0, 4.0, 0.005)
+    seg = np.repeat(_random_input(rng, 16, 20.0), len(t) // 16 + 1)[: len(t)]
+    c = CASES[case]
+    th, w = simulate_zoh(t, seg, 0.0, 0.0, params(case, ilim))
+    ref_th, ref_w = reference_zoh(t, seg, c["J"], c["b"], c["Tc"], KT / R, KT * KG / R, KT * ilim)
+    travel = np.ptp(ref_th)
+    if KT * ilim <= c["Tc"]:          # the limited torque never beats friction: both stay put
+        assert travel == 0.0 and np.all(th == 0.0)
+        return
+    assert travel > 1.0
+    err = np.max(np.abs(th - ref_th))
+    assert err < 0.005 * travel, f"kernel differs from the reference by {err / travel * 100:.3g} % of travel"
+    assert err < 1e-6 * travel        # in fact it is exact to the reference's tolerance
+    assert np.all((ref_w == 0) <= (np.abs(w) < 1e-6))
+
+
+def test_effort_drive_matches_reference():
+    rng = np.random.default_rng(7)
+    t = np.arange(0, 3.0, 0.001)
+    force = np.repeat(rng.normal(0, 40.0, 30), 100)[: len(t)]
+    th, _ = simulate_zoh(t, force, 0.0, 0.0, kernel_params(95.0, 200.0, 20.0, 1.0, 0.0))
+    ref, _ = reference_zoh(t, force, 95.0, 200.0, 20.0, 1.0, 0.0)
+    assert np.max(np.abs(th - ref)) < 1e-6 * max(np.ptp(ref), 1e-6)
+
+
+def test_segments_equal_zoh_and_shift_for_dead_time():
+    p = params("loaded", 5.0)
+    t = np.arange(0, 2.0, 0.005)
+    u = np.where((t > 0.3) & (t < 1.2), 18.0, -6.0 * (t >= 1.2))
+    th1, _ = simulate_zoh(t, u, 0.0, 0.0, p)
+    th2, _ = simulate_segments(t, u, t, 0.0, 0.0, p)
+    assert np.allclose(th1, th2, atol=1e-12)
+    # a delay of exactly 3 samples equals the input shifted by 3 samples
+    th3, _ = simulate_segments(t + 0.015, u, t, 0.0, 0.0, p)
+    u_shift = np.concatenate([np.full(3, u[0]), u[:-3]])
+    th4, _ = simulate_zoh(t, u_shift, 0.0, 0.0, p)
+    assert np.allclose(th3, th4, atol=1e-9)
+
+
+def test_parameter_checks_name_the_parameter():
+    with pytest.raises(ValueError, match="kernel parameter J"):
+        kernel_params(0.0, 1.0, 1.0, 1.0, 0.0)
+    with pytest.raises(ValueError, match="kernel parameter Tc"):
+        kernel_params(1.0, 1.0, -1.0, 1.0, 0.0)

@@ -1,0 +1,234 @@
+"""The reader against recordings-format.md: conversions, and every rule that says 'error'."""
+
+import math
+import textwrap
+
+import numpy as np
+import pytest
+
+from steerid.errors import InputError
+from steerid.io.recordings import read_set
+from conftest import EMPS, EXAMPLE
+
+
+def make_set(tmp_path, manifest: str, files: dict[str, str]):
+    (tmp_path / "manifest.yaml").write_text(textwrap.dedent(manifest))
+    for name, text in files.items():
+        p = tmp_path / name
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_text(textwrap.dedent(text).lstrip())
+    return tmp_path
+
+
+GOOD_STEP = """
+    time_ms,voltage_V,position_counts
+    0,0,0
+    1,5,0
+    2,5,3
+    3,5,10
+"""
+
+BASE = """
+    format: steerid/1
+    name: test set
+    rig:
+      gear_ratio: 5.0
+      encoder_counts_per_rev: 4096
+      motor_resistance_ohm: 2.0
+      voltage_limit_V: 24
+    experiments:
+      - file: motor/step.csv
+        kind: motor-step
+"""
+
+
+def expect_error(tmp_path, manifest, files, *fragments):
+    make_set(tmp_path, manifest, files)
+    with pytest.raises(InputError) as err:
+        read_set(tmp_path)
+    msg = str(err.value)
+    for f in fragments:
+        assert f in msg, f"{f!r} not in message: {msg}"
+    return msg
+
+
+# --- a good set and the conversions -------------------------------------------------------
+
+def test_good_set_converts_to_si(tmp_path):
+    make_set(tmp_path, BASE, {"motor/step.csv": GOOD_STEP})
+    s = read_set(tmp_path / "manifest.yaml")
+    r = s.recordings[0]
+    assert r.id == "motor/step"                                # default id: path without suffix
+    assert np.allclose(r.t, [0, 1e-3, 2e-3, 3e-3])             # ms -> s
+    assert np.allclose(r["position"], np.array([0, 0, 3, 10]) * 2 * math.pi / 4096)
+    assert s.rig.gear_ratio == 5.0 and s.rig.axis == "rotary"
+
+
+@pytest.mark.parametrize("header,values,factor", [
+    ("speed_rpm", [60.0], 2 * math.pi / 60),
+    ("speed_rad_per_s", [3.0], 1.0),
+    ("position_deg", [180.0], math.pi / 180),
+    ("position_rev", [1.0], 2 * math.pi),
+    ("position_rad", [2.0], 1.0),
+])
+def test_units(tmp_path, header, values, factor):
+    qty = header.split("_")[0]
+    man = BASE.replace("motor/step.csv\n        kind: motor-step", "motor/sv.csv\n        kind: speed-vs-voltage")
+    other = "voltage_V" if qty != "voltage" else "speed_rpm"
+    cols = f"{other},{header}\n1,{values[0]}\n"
+    if qty == "position":
+        man = man.replace("speed-vs-voltage", "generator")
+        cols = f"time_s,voltage_V,{header}\n0,0,{values[0]}\n"
+    make_set(tmp_path, man, {"motor/sv.csv": cols})
+    r = read_set(tmp_path).recordings[0]
+    assert r[qty][0] == pytest.approx(values[0] * factor)
+
+
+def test_bench_units_and_unknown_keys_kept(tmp_path):
+    man = """
+        format: steerid/1
+        name: bench
+        experiments:
+          - file: g.csv
+            kind: guidance-sweep
+            virtual_stiffness_N_per_mm: 400
+            compensation: {inertia_mass_kg: 0, delay_ms: 0}
+            vehicle_speed_kmh: 30
+            my_own_key: kept
+    """
+    data = "time_s,steering_angle_deg,rack_position_mm,force_ref_kN,force_meas_N\n0,90,2,1.5,1400\n0.1,91,3,1.6,1500\n"
+    make_set(tmp_path, man, {"g.csv": data})
+    r = read_set(tmp_path).recordings[0]
+    assert r["rack_position"][0] == pytest.approx(2e-3)
+    assert r["force_ref"][0] == pytest.approx(1500.0)
+    assert r["steering_angle"][0] == pytest.approx(math.pi / 2)
+    assert r.keys["my_own_key"] == "kept" and r.keys["vehicle_speed_kmh"] == 30
+
+
+def test_non_uniform_time_is_accepted(tmp_path):
+    data = "time_s,voltage_V,position_rad\n0,0,0\n0.001,1,0\n0.0023,1,0.1\n0.0029,1,0.2\n"
+    make_set(tmp_path, BASE, {"motor/step.csv": data})
+    assert len(read_set(tmp_path).recordings[0]) == 4
+
+
+def test_shipped_sets_read():
+    ex = read_set(EXAMPLE)
+    assert {"speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step", "open-loop-step",
+            "loaded-breakaway", "closed-loop"} <= ex.kinds()
+    cl = ex.of_kind("closed-loop")[0]
+    assert cl.controller.rate_hz == 20
+    emps = read_set(EMPS)
+    assert emps.rig.linear
+    est = emps.by_id("estimation")
+    assert len(est) == 24841 and est.has("force") and est.has("reference")
+
+
+# --- manifest rules: the message names manifest, experiment and key ------------------------
+
+@pytest.mark.parametrize("key", ["format", "name", "experiments"])
+def test_missing_top_level_key(tmp_path, key):
+    lines = [l for l in BASE.splitlines() if not l.strip().startswith(key + ":")]
+    if key == "experiments":
+        lines = [l for l in lines if "motor/step.csv" not in l and "kind:" not in l]
+    expect_error(tmp_path, "\n".join(lines), {"motor/step.csv": GOOD_STEP},
+                 "manifest.yaml", f"key '{key}'", "missing required key")
+
+
+@pytest.mark.parametrize("key", ["file", "kind"])
+def test_missing_experiment_key(tmp_path, key):
+    man = BASE + "      - file: motor/step.csv\n        kind: motor-step\n        id: second\n"
+    if key == "file":
+        man = man.replace("      - file: motor/step.csv\n        kind: motor-step\n        id: second\n",
+                          "      - kind: motor-step\n        id: second\n")
+    else:
+        man = man.replace("        kind: motor-step\n        id: second\n", "        id: second\n")
+    expect_error(tmp_path, man, {"motor/step.csv": GOOD_STEP}, "manifest.yaml", "experiment '#2",
+                 f"key '{key}'", "missing required key")
+
+
+def test_unknown_format(tmp_path):
+    expect_error(tmp_path, BASE.replace("steerid/1", "steerid/9"), {"motor/step.csv": GOOD_STEP},
+                 "manifest.yaml", "key 'format'", "unknown format 'steerid/9'")
+
+
+def test_unknown_kind(tmp_path):
+    expect_error(tmp_path, BASE.replace("kind: motor-step", "kind: motor-stepp"), {"motor/step.csv": GOOD_STEP},
+                 "manifest.yaml", "experiment 'motor/step'", "key 'kind'", "unknown kind 'motor-stepp'")
+
+
+def test_missing_file(tmp_path):
+    expect_error(tmp_path, BASE, {}, "manifest.yaml", "experiment 'motor/step'", "key 'file'", "does not exist")
+
+
+def test_id_used_twice(tmp_path):
+    man = BASE + "        id: a\n      - file: motor/step.csv\n        kind: motor-step\n        id: a\n"
+    expect_error(tmp_path, man, {"motor/step.csv": GOOD_STEP}, "manifest.yaml", "experiment 'a'", "key 'id'",
+                 "used twice")
+
+
+def test_missing_kind_key(tmp_path):
+    man = BASE.replace("motor/step.csv\n        kind: motor-step", "motor/arm.csv\n        kind: torque-arm")
+    expect_error(tmp_path, man, {"motor/arm.csv": "mass_kg,current_A\n0.1,1\n"}, "manifest.yaml",
+                 "experiment 'motor/arm'", "key 'arm_length_m'", "missing required key")
+
+
+def test_missing_controller_gain(tmp_path):
+    man = BASE.replace("motor/step.csv\n        kind: motor-step",
+                       "cl.csv\n        kind: closed-loop\n        controller: {kp: 1, kd: 0, rate_hz: 20}")
+    expect_error(tmp_path, man, {"cl.csv": "time_s,reference_rad,position_counts,voltage_V\n0,0,0,0\n"},
+                 "manifest.yaml", "experiment 'cl'", "key 'controller.ki'", "missing required key")
+
+
+def test_counts_need_encoder_resolution(tmp_path):
+    man = "\n".join(l for l in BASE.splitlines() if "encoder_counts_per_rev" not in l)
+    expect_error(tmp_path, man, {"motor/step.csv": GOOD_STEP}, "manifest.yaml", "experiment 'motor/step'",
+                 "step.csv", "column 'position_counts'", "rig.encoder_counts_per_rev")
+
+
+# --- data-file rules: the message names file, column and row ------------------------------
+
+@pytest.mark.parametrize("bad", ["nan", "inf", "-inf", "", "abc"])
+def test_non_finite_value(tmp_path, bad):
+    data = f"time_s,voltage_V,position_counts\n0,0,0\n0.001,{bad},1\n0.002,5,2\n"
+    expect_error(tmp_path, BASE, {"motor/step.csv": data}, "manifest.yaml", "experiment 'motor/step'",
+                 "step.csv", "column 'voltage_V'", "row 2 (line 3)", "not a finite number")
+
+
+@pytest.mark.parametrize("times", [(0, 0.002, 0.001), (0, 0.001, 0.001)])
+def test_time_not_increasing(tmp_path, times):
+    data = "time_s,voltage_V,position_counts\n" + "".join(f"{t},1,0\n" for t in times)
+    expect_error(tmp_path, BASE, {"motor/step.csv": data}, "step.csv", "column 'time_s'", "row 3 (line 4)",
+                 "does not increase")
+
+
+def test_unknown_quantity(tmp_path):
+    data = "time_s,voltage_V,position_counts,temperature_C\n0,0,0,20\n"
+    expect_error(tmp_path, BASE, {"motor/step.csv": data}, "step.csv", "column 'temperature_C'", "unknown quantity")
+
+
+def test_unknown_unit(tmp_path):
+    data = "time_s,voltage_mV,position_counts\n0,0,0\n"
+    expect_error(tmp_path, BASE, {"motor/step.csv": data}, "step.csv", "column 'voltage_mV'",
+                 "unknown unit 'mV' for quantity 'voltage'", "accepted: V")
+
+
+def test_length_on_rotary_axis(tmp_path):
+    data = "time_s,voltage_V,position_mm\n0,0,0\n"
+    expect_error(tmp_path, BASE, {"motor/step.csv": data}, "column 'position_mm'", "rotary")
+
+
+def test_kind_needs_columns(tmp_path):
+    data = "time_s,voltage_V\n0,0\n"
+    expect_error(tmp_path, BASE, {"motor/step.csv": data}, "experiment 'motor/step'", "step.csv",
+                 "kind motor-step needs column(s) position_<unit>")
+
+
+def test_empty_file(tmp_path):
+    expect_error(tmp_path, BASE, {"motor/step.csv": "time_s,voltage_V,position_counts\n"}, "step.csv",
+                 "no data rows")
+
+
+def test_manifest_not_yaml(tmp_path):
+    (tmp_path / "manifest.yaml").write_text("format: [unclosed\n")
+    with pytest.raises(InputError, match="not valid YAML at line"):
+        read_set(tmp_path)
