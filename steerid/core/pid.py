@@ -82,7 +82,8 @@ def simulate_closed_loop(p: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_r
     # events: (time, order, payload); order: 0 apply voltage, 1 controller tick, 2 log
     events: list[tuple[float, int, int]] = [(float(t), 1, i) for i, t in enumerate(ticks)]
     events += [(float(t), 2, i) for i, t in enumerate(t_log)]
-    events.sort()
+    # a tick and a log sample at the same instant (to rounding) are one instant: tick first
+    events.sort(key=lambda e: (round(e[0], 9), e[1]))
     applied = 0.0
     pending: list[tuple[float, float]] = []
     theta, w, t_now = theta0, 0.0, t0

@@ -83,10 +83,10 @@ class _Ctx:
         t = np.arange(int(round(duration * rate)) + 1) / rate
         jit = float(self.noise["time_jitter_s"])
         if jit > 0:
-            t = t + self.rng.normal(0.0, jit, t.shape)
-            t[0] = 0.0
-            t = np.maximum.accumulate(t)
-            t[1:] = np.maximum(t[1:], t[:-1] + 1e-9)
+            # logger jitter, bounded so that time still increases after rounding to 9 digits
+            j = np.clip(self.rng.normal(0.0, jit, t.shape), -0.4 / rate, 0.4 / rate)
+            j[0] = 0.0
+            t = t + j
         return t
 
     def volts_logged(self, v: np.ndarray) -> np.ndarray:
