@@ -101,7 +101,7 @@ class MotorFit:
         return "\n".join(lines)
 
 
-def _rpm_ok(n: int, need: int, rec_id: str, kind: str, what: str) -> None:
+def _need_points(n: int, need: int, rec_id: str, kind: str, what: str) -> None:
     if n < need:
         raise NoAnswerError(f"experiment '{rec_id}' ({kind}): {n} usable {what}, at least {need} needed")
 
@@ -109,12 +109,11 @@ def _rpm_ok(n: int, need: int, rec_id: str, kind: str, what: str) -> None:
 def fit_speed_voltage(rec: Recording) -> LineFit:
     V, w = rec["voltage"], rec["speed"]
     moving = np.abs(w) > 1e-9 * max(1.0, float(np.max(np.abs(w))))
-    _rpm_ok(int(moving.sum()), 3, rec.id, rec.kind, "points with the shaft turning")
+    _need_points(int(moving.sum()), 3, rec.id, rec.kind, "points with the shaft turning")
     if len(np.unique(np.round(V[moving], 6))) < 2:
         raise NoAnswerError(f"experiment '{rec.id}' ({rec.kind}): all points at one voltage; no slope")
     X = np.column_stack([V[moving], -np.sign(V[moving])])
     res = robust_linear(X, w[moving], ("K", "K*V0"))
-    pred = X @ res.x
     return LineFit(rec.id, V, w, moving, res, np.where(moving, np.column_stack([V, -np.sign(V)]) @ res.x, 0.0))
 
 
@@ -141,7 +140,7 @@ def fit_generator(rec: Recording) -> tuple[LineFit, list[str]]:
 def fit_torque_arm(rec: Recording) -> LineFit:
     torque = rec["mass"] * G * float(rec.keys["arm_length_m"])
     i = rec["current"]
-    _rpm_ok(len(i), 3, rec.id, rec.kind, "weights")
+    _need_points(len(i), 3, rec.id, rec.kind, "weights")
     if np.ptp(torque) <= 0:
         raise NoAnswerError(f"experiment '{rec.id}' (torque-arm): every row has the same weight; no slope")
     X = np.column_stack([torque, np.ones_like(torque)])

@@ -137,7 +137,7 @@ def cut_step(rec: Recording, quantum: float) -> StepData | None:
     return StepData(rec.id, tt, rel, float(np.mean(V[k:end])), float(np.median(np.diff(t))), float(tt[-1]))
 
 
-def _initial(step: StepData) -> tuple[float, float, float]:
+def _initial(step: StepData) -> tuple[float, float]:
     """Data-driven start: steady speed from the last third, tau from the position lag."""
     n = len(step.t)
     tail = slice(2 * n // 3, n)
@@ -145,7 +145,7 @@ def _initial(step: StepData) -> tuple[float, float, float]:
     wss = float(a)
     # theta -> wss (t - td - tau) for t >> tau: the intercept gives td + tau
     lag = max(-c / wss, 2 * step.dt) if wss != 0 else 0.05
-    return abs(wss), float(lag), 0.0
+    return abs(wss), float(lag)
 
 
 def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit: bool = True) -> StepFit:
@@ -153,7 +153,6 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
     n = len(steps)
     lens = [len(s.t) for s in steps]
     offs = np.concatenate([[0], np.cumsum(lens)])
-    scale = np.concatenate([np.full(len(s.t), 1.0) for s in steps])
 
     def resid(x, ilim):
         out = np.empty(offs[-1])
@@ -161,11 +160,11 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
             tau, wss, td = x[3 * i:3 * i + 3]
             th, _ = step_position(s.t, s.V, tau, wss, td, K, kg, R, ilim)
             out[offs[i]:offs[i + 1]] = th - s.theta
-        return out * scale
+        return out
 
     x0, lb, ub, names = [], [], [], []
     for s in steps:
-        wss, lag, _ = _initial(s)
+        wss, lag = _initial(s)
         tau0 = max(min(lag, s.t_end / 3), 3 * s.dt)
         x0 += [tau0, wss, 0.0]
         lb += [0.5 * s.dt, 0.0, -0.5 * s.dt]

@@ -28,23 +28,26 @@ def window_samples(dt: float, window_s: float, order: int) -> int:
     return n if n % 2 == 1 else n + 1
 
 
+def _fit_window(t: np.ndarray, n_samples: int, window_s: float, order: int) -> int | None:
+    """The window for a signal of ``n_samples``; None when it is too short for a filter."""
+    n = window_samples(float(t[1] - t[0]), window_s, order)
+    if n > n_samples:
+        n = n_samples if n_samples % 2 == 1 else n_samples - 1
+    return n if n > order else None
+
+
 def sg_derivative(t: np.ndarray, y: np.ndarray, window_s: float = 0.05, order: int = 3) -> np.ndarray:
     """Smoothing first derivative of ``y`` on the uniform grid ``t`` (no quantisation amplification)."""
     dt = float(t[1] - t[0])
-    n = window_samples(dt, window_s, order)
-    if n > len(y):
-        n = len(y) if len(y) % 2 == 1 else len(y) - 1
-    if n <= order:
+    n = _fit_window(t, len(y), window_s, order)
+    if n is None:
         return np.gradient(y, dt)
     return savgol_filter(y, n, order, deriv=1, delta=dt, mode="interp")
 
 
 def sg_smooth(t: np.ndarray, y: np.ndarray, window_s: float = 0.05, order: int = 3) -> np.ndarray:
     """The same Savitzky-Golay filter without differentiation (equal bandwidth for regressions)."""
-    dt = float(t[1] - t[0])
-    n = window_samples(dt, window_s, order)
-    if n > len(y):
-        n = len(y) if len(y) % 2 == 1 else len(y) - 1
-    if n <= order:
+    n = _fit_window(t, len(y), window_s, order)
+    if n is None:
         return y.copy()
     return savgol_filter(y, n, order, mode="interp")

@@ -121,11 +121,10 @@ def _check_volts(ctx: _Ctx, volts, where: str) -> None:
             raise InputError(f"{where}: voltage {v:g} V exceeds rig.voltage_limit_V = {ctx.vmax:g} V")
 
 
-def _run_voltage(ctx: _Ctx, model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarray,
+def _run_voltage(model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarray,
                  theta0: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Simulate a voltage-driven experiment exactly, dead time included."""
-    th, w = simulate_segments(seg_t + model.delay, seg_u, t, theta0, 0.0, model.kernel())
-    return th, w
+    return simulate_segments(seg_t + model.delay, seg_u, t, theta0, 0.0, model.kernel())
 
 
 def _need_motor(ctx: _Ctx, where: str) -> None:
@@ -142,7 +141,7 @@ def _speed_vs_voltage(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperime
     speeds = []
     for v in volts:
         t = np.array([0.0, settle])
-        _, w = _run_voltage(ctx, bare, t, np.array([0.0]), np.array([v]))
+        _, w = _run_voltage(bare, t, np.array([0.0]), np.array([v]))
         speeds.append(w[-1])
     speeds = np.array(speeds)
     moving = speeds != 0.0
@@ -217,7 +216,7 @@ def _motor_steps(ctx: _Ctx, exp: dict, eid: str, where: str) -> list[SimExperime
             ks = int(np.searchsorted(t, t_step))
             # the operator's command reaches the drive between two logger samples
             t_cmd = t[ks] - ctx.rng.uniform(0.0, 1.0) * (t[ks] - t[ks - 1])
-            th, _ = _run_voltage(ctx, bare, t, np.array([0.0, t_cmd]), np.array([0.0, v]), ctx.free_angle())
+            th, _ = _run_voltage(bare, t, np.array([0.0, t_cmd]), np.array([0.0, v]), ctx.free_angle())
             logged = np.where(np.arange(len(t)) >= ks, v, 0.0)
             sid = f"{eid}-{'m' if v < 0 else ''}{abs(v):04.1f}V-{k + 1}".replace(".", "p")
             out.append(SimExperiment(sid, "motor-step", f"motor/steps/{sid}.csv",
@@ -250,7 +249,7 @@ def _open_loop(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
     ks = np.searchsorted(t, starts[:-1] - 1e-12)
     seg_t = t[np.minimum(ks, len(t) - 1)]
     seg_u = np.array([v for v, _ in seq])
-    th, _ = _run_voltage(ctx, ctx.model, t, seg_t, seg_u, start)
+    th, _ = _run_voltage(ctx.model, t, seg_t, seg_u, start)
     logged = seg_u[np.searchsorted(seg_t, t, side="right") - 1]
     return SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
                          {"time_s": t, "voltage_V": ctx.volts_logged(logged), "position_counts": ctx.counts(th)})
@@ -267,7 +266,7 @@ def _loaded_breakaway(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperime
     dur = _get(exp, "duration_s", where, min(1.3 * v_break / ramp + 0.3, ctx.vmax / ramp))
     t = ctx.times(dur, rate)
     v = np.minimum(ramp * t, ctx.vmax)
-    th, _ = _run_voltage(ctx, ctx.model, t, t, v, start)
+    th, _ = _run_voltage(ctx.model, t, t, v, start)
     return SimExperiment(eid, "loaded-breakaway", f"loaded/{eid}.csv",
                          {"time_s": t, "voltage_V": ctx.volts_logged(v), "position_counts": ctx.counts(th)})
 

@@ -178,8 +178,7 @@ def simulate_segments(seg_t, seg_u, t_out, theta0, w0, p):
                 theta, w = advance(theta, w, seg_u[j], tb - t_now, p)
                 t_now = tb
             j += 1
-        uj = seg_u[j] if seg_t[j] <= t_now or j > 0 else seg_u[0]
-        theta, w = advance(theta, w, uj, t_end - t_now, p)
+        theta, w = advance(theta, w, seg_u[j], t_end - t_now, p)
         t_now = t_end
         th[k], om[k] = theta, w
     return th, om
