@@ -13,7 +13,7 @@ from ..core.signal import sg_derivative, uniform
 from .figures import new_figure, save
 
 
-def _line(res_fit, title, xlabel, ylabel, folder, name, xs=1.0, ys=1.0, label="fit"):
+def _line(res_fit, title, xlabel, ylabel, folder, name, xs=1.0, ys=1.0, label="fit", curve=None):
     fig, ax = new_figure(2, 1, (8, 6), heights=[3, 1.3], sharex=True)
     a, r = ax[0, 0], ax[1, 0]
     x, y, used = res_fit.x * xs, res_fit.y * ys, res_fit.used
@@ -21,8 +21,10 @@ def _line(res_fit, title, xlabel, ylabel, folder, name, xs=1.0, ys=1.0, label="f
     a.plot(x[used][::step], y[used][::step], ".", ms=3, label="measured")
     if (~used).any():
         a.plot(x[~used], y[~used], "x", color="grey", label="not used (shaft at rest)")
-    order = np.argsort(x)
-    a.plot(x[order], res_fit.predict[order] * ys, "-", color="C3", lw=1.5, label=label)
+    if curve is None:
+        order = np.argsort(x)
+        curve = (x[order], res_fit.predict[order] * ys)
+    a.plot(*curve, "-", color="C3", lw=1.5, label=label)
     a.set_ylabel(ylabel)
     a.set_title(title)
     a.legend()
@@ -40,8 +42,11 @@ def motor_report(res: MotorFit, rset: RecordingSet, folder: str | Path) -> list[
     m = res.motor
     if res.speed is not None:
         K, sK = m.K, res.std["K"]
+        V = np.linspace(min(res.speed.x.min(), 0.0), max(res.speed.x.max(), 0.0), 801)
+        w = np.where(np.abs(V) > res.V0, K * (V - np.sign(V) * res.V0), 0.0)
         out.append(_line(res.speed, f"speed vs voltage '{res.speed.id}': K = {K:.4g} +- {sK:.2g} rad/s per V, "
-                         f"V0 = {res.V0:.3g} V", "voltage (V)", "steady speed (rad/s)", folder, "speed-vs-voltage"))
+                         f"V0 = {res.V0:.3g} V", "voltage (V)", "steady speed (rad/s)", folder, "speed-vs-voltage",
+                         label="fit: w = K (V - sgn(V) V0), at rest for |V| < V0", curve=(V, w)))
     if res.generator is not None:
         g = res.generator.result
         out.append(_line(res.generator, f"generator '{res.generator.id}': kg = {g.x[0]:.5g} +- {g.std[0]:.2g} V s/rad",
