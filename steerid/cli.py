@@ -133,10 +133,10 @@ def simulate_cmd(
         raise SteeridError(f"{plan}: plan file does not exist or is empty")
     sim = simulate_plan(m, doc, str(plan))
     write_set(sim, out, header=f"simulated by steerid {__version__} from {model.name} and {plan.name}")
-    read_set(out)           # what we wrote must read back under the contract
+    written = read_set(out)           # what we wrote must read back under the contract
     if report is not None:
         from .io.plots_sim import sim_report
-        sim_report(read_set(out), report)
+        sim_report(written, report)
     if not quiet:
         typer.echo(f"wrote {len(sim.experiments)} experiments to {out}")
 
