@@ -17,13 +17,14 @@ EXAMPLE_MODEL = "configs/example-model.yaml"
 EXAMPLE_PLAN = "configs/example-plan.yaml"
 
 
-def _run(args: list[str]) -> tuple[int, str, float]:
+def _run(args: list[str]) -> tuple[int, float]:
+    """Run one steerid command; its output is shown only when it fails."""
     t0 = time.perf_counter()
     p = subprocess.run([sys.executable, "-m", "steerid", *args], capture_output=True, text=True)
     dt = time.perf_counter() - t0
-    if p.returncode not in (0,):
+    if p.returncode != 0:
         sys.stderr.write(p.stdout + p.stderr)
-    return p.returncode, p.stdout + p.stderr, dt
+    return p.returncode, dt
 
 
 def _same_tree(a: Path, b: Path) -> bool:
@@ -45,7 +46,7 @@ def main(argv: list[str]) -> int:
 
     # 1. simulate: the shipped set is exactly what its documented model and plan give
     if Path(EXAMPLE_MODEL).exists() and Path(EXAMPLE_PLAN).exists():
-        rc, text, dt = _run(["simulate", "--model", EXAMPLE_MODEL, "--plan", EXAMPLE_PLAN,
+        rc, dt = _run(["simulate", "--model", EXAMPLE_MODEL, "--plan", EXAMPLE_PLAN,
                              "--out", str(out / "regenerated"), "-q"])
         same = rc == 0 and _same_tree(set_dir, out / "regenerated")
         failures += rc != 0
@@ -53,7 +54,7 @@ def main(argv: list[str]) -> int:
               f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}")
 
     # 2. fit-motor
-    rc, text, dt = _run(["fit-motor", str(set_dir), "-o", str(out / "motor.yaml"), "--report", str(out / "figures"),
+    rc, dt = _run(["fit-motor", str(set_dir), "-o", str(out / "motor.yaml"), "--report", str(out / "figures"),
                          "-q"])
     failures += rc != 0
     if rc == 0:

@@ -106,15 +106,21 @@ def _need_points(n: int, need: int, rec_id: str, kind: str, what: str) -> None:
         raise NoAnswerError(f"experiment '{rec_id}' ({kind}): {n} usable {what}, at least {need} needed")
 
 
+def speed_line(V: np.ndarray, K: float, V0: float) -> np.ndarray:
+    """Steady speed of the speed-vs-voltage model: K (V - sgn(V) V0), at rest for |V| <= V0."""
+    V = np.asarray(V, float)
+    return np.where(np.abs(V) > V0, K * (V - np.sign(V) * V0), 0.0)
+
+
 def fit_speed_voltage(rec: Recording) -> LineFit:
     V, w = rec["voltage"], rec["speed"]
     moving = np.abs(w) > 1e-9 * max(1.0, float(np.max(np.abs(w))))
     _need_points(int(moving.sum()), 3, rec.id, rec.kind, "points with the shaft turning")
     if len(np.unique(np.round(V[moving], 6))) < 2:
         raise NoAnswerError(f"experiment '{rec.id}' ({rec.kind}): all points at one voltage; no slope")
-    X = np.column_stack([V[moving], -np.sign(V[moving])])
-    res = robust_linear(X, w[moving], ("K", "K*V0"))
-    return LineFit(rec.id, V, w, moving, res, np.where(moving, np.column_stack([V, -np.sign(V)]) @ res.x, 0.0))
+    X = np.column_stack([V, -np.sign(V)])
+    res = robust_linear(X[moving], w[moving], ("K", "K*V0"))
+    return LineFit(rec.id, V, w, moving, res, np.where(moving, X @ res.x, 0.0))
 
 
 def fit_generator(rec: Recording) -> tuple[LineFit, list[str]]:
@@ -362,7 +368,7 @@ def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std
                          {"V0_V": V0, "friction_N_m": Tc_line, "diff_pct": pct}))
     if sf is not None:
         Vs = np.array([abs(s.V) for s in sf.steps])
-        pred = K * (Vs - V0)
+        pred = speed_line(Vs, K, V0)
         dev = (sf.wss - pred) / np.maximum(pred, 1e-12) * 100
         worst = int(np.argmax(np.abs(dev)))
         ok = bool(np.max(np.abs(dev)) <= 3.0)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.motor_fit import MotorFit
+from ..core.motor_fit import MotorFit, speed_line
 from ..core.motor_steps import step_position
 from ..core.recording import RecordingSet
 from ..core.signal import sg_derivative, uniform
@@ -43,7 +43,7 @@ def motor_report(res: MotorFit, rset: RecordingSet, folder: str | Path) -> list[
     if res.speed is not None:
         K, sK = m.K, res.std["K"]
         V = np.linspace(min(res.speed.x.min(), 0.0), max(res.speed.x.max(), 0.0), 801)
-        w = np.where(np.abs(V) > res.V0, K * (V - np.sign(V) * res.V0), 0.0)
+        w = speed_line(V, K, res.V0)
         out.append(_line(res.speed, f"speed vs voltage '{res.speed.id}': K = {K:.4g} +- {sK:.2g} rad/s per V, "
                          f"V0 = {res.V0:.3g} V", "voltage (V)", "steady speed (rad/s)", folder, "speed-vs-voltage",
                          label="fit: w = K (V - sgn(V) V0), at rest for |V| < V0", curve=(V, w)))
