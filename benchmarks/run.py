@@ -53,15 +53,16 @@ def bench_kernel():
     s_rate = len(ts) / (time.perf_counter() - t0)
     print(f"kernel:     {k_rate:12.4g} samples/s   (exact stick-slip, current limit, 200 Hz)")
     print(f"solve_ivp:  {s_rate:12.4g} samples/s   (LSODA, tanh friction, same model)")
-    print(f"ratio:      {k_rate / s_rate:12.4g} x")
+    print(f"ratio:      {k_rate / s_rate:12.4g} x   target >= 100 x: {'met' if k_rate >= 100 * s_rate else 'MISSED'}")
 
 
-def bench_command(name, args):
+def bench_command(name, args, target=None):
     t0 = time.perf_counter()
     p = subprocess.run([sys.executable, "-m", "steerid", *args], capture_output=True, text=True, cwd=ROOT)
     dt = time.perf_counter() - t0
     status = "ok" if p.returncode == 0 else f"exit {p.returncode}"
-    print(f"{name:28s} {dt:6.2f} s wall, start-up included ({status})")
+    goal = "" if target is None else f"  target < {target:g} s: {'met' if dt < target else 'MISSED'}"
+    print(f"{name:28s} {dt:6.2f} s wall, start-up included ({status}){goal}")
 
 
 def main():
@@ -72,6 +73,12 @@ def main():
                                                "-q"])
     bench_command("fit-motor example + report", ["fit-motor", "recordings/example", "-o", str(out / "motor.yaml"),
                                                  "--report", str(out / "fig"), "-q"])
+    bench_command("fit-load on the example", ["fit-load", "recordings/example", "--motor", str(out / "motor.yaml"),
+                                              "-o", str(out / "model.yaml"), "-q"], target=3.0)
+    bench_command("fit-load example + report", ["fit-load", "recordings/example", "--motor", str(out / "motor.yaml"),
+                                                "-o", str(out / "model.yaml"), "--report", str(out / "fig"), "-q"])
+    bench_command("fit-load on EMPS (real)", ["fit-load", "recordings/emps", "--holdout", "validation-pulses",
+                                              "-o", str(out / "emps-model.yaml"), "-q"])
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
                                            "configs/example-plan.yaml", "--out", str(out / "example"), "-q"])
 

@@ -105,6 +105,53 @@ def fit_motor_cmd(
         typer.echo(f"wrote {out}")
 
 
+@app.command("fit-load")
+@command
+def fit_load_cmd(
+    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
+    motor: Optional[Path] = typer.Option(None, "--motor", help="motor.yaml from fit-motor (needed for "
+                                         "voltage-driven experiments, not for effort-log)."),
+    out: Path = typer.Option(Path("model.yaml"), "-o", "--out", help="Where to write the model."),
+    holdout: Optional[str] = typer.Option(None, "--holdout", help="Comma-separated experiment ids to leave "
+                                          "out of the fit and only predict."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
+) -> None:
+    """Fit the steering-column load J, b, Tc to the loaded experiments of SET.
+
+    Voltage-driven open-loop-step experiments are simulated with the motor constants of
+    --motor held fixed; effort-log experiments of a current-controlled drive need no motor
+    file. The simulated position is fitted to the encoder by bounded least squares from an
+    inverse-dynamics (IDIM-LS) start; long closed-loop logs are cut into windows that each
+    start from the logged state (multiple shooting). Writes model.yaml with standard errors,
+    correlations, fit % per experiment (as MATLAB compare) and the hold-out errors.
+
+    Example:  steerid fit-load recordings/example --motor motor.yaml -o model.yaml --report figures/
+    """
+    from .core.load_fit import fit_load
+    from .io.load_out import load_yaml_doc
+    from .io.models import read_model
+    from .io.recordings import read_set
+    from .io.yamlio import write_yaml
+
+    m, std = read_model(motor, with_std=True) if motor is not None else (None, None)
+    rset = read_set(set_path)
+    ids = tuple(h.strip() for h in holdout.split(",") if h.strip()) if holdout else ()
+    res = fit_load(rset, m, std, holdout=ids)
+    write_yaml(out, load_yaml_doc(res, rset, std),
+               header=f"steerid {__version__} fit-load {rset.manifest}" + (f" --motor {motor}" if motor else ""))
+    for w in res.warnings:
+        _warn(w)
+    if report is not None:
+        from .io.plots_load import load_report
+        for p in load_report(res, report, rset.rig.linear):
+            if not quiet:
+                typer.echo(f"figure: {p}")
+    if not quiet:
+        typer.echo(res.summary())
+        typer.echo(f"wrote {out}")
+
+
 @app.command("simulate")
 @command
 def simulate_cmd(

@@ -5,8 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from steerid.models.kernel import kernel_params, simulate_segments, simulate_zoh
-from reference import reference_zoh
+from steerid.core.shots import cut, pack
+from steerid.models.kernel import kernel_params, simulate_packed, simulate_segments, simulate_zoh
+from reference import reference_piecewise, reference_zoh
 
 # a G-CART-like loaded shaft and a bare motor, both voltage driven (a = kt/R, c = kt kg/R)
 KT = KG = 0.06
@@ -117,3 +118,36 @@ def test_parameter_checks_name_the_parameter():
         kernel_params(0.0, 1.0, 1.0, 1.0, 0.0)
     with pytest.raises(ValueError, match="kernel parameter Tc"):
         kernel_params(1.0, 1.0, -1.0, 1.0, 0.0)
+
+
+def test_packed_shots_equal_separate_runs():
+    """Many shots in one call are the same as each shot on its own, dead time included."""
+    rng = np.random.default_rng(11)
+    t = np.arange(0, 3.0, 0.005)
+    u = np.repeat(_random_input(rng, 12, 20.0), len(t) // 12 + 1)[: len(t)]
+    y = np.cumsum(rng.normal(size=len(t)))
+    speed = rng.normal(0, 5.0, len(t))
+    shots = cut("e", t, y, u, speed, 0.4, 0.0)
+    P = pack(shots)
+    assert len(shots) == 8 and P.fitted.sum() == len(t) - 1          # windows tile the log once
+    p = params("loaded", 5.0)
+    for delay in (0.0, 0.012):
+        th, om = simulate_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, p, delay)
+        for i, s in enumerate(shots):
+            a, b = P.o_out[i], P.o_out[i + 1]
+            ref, ref_w = simulate_segments(s.t_in + delay, s.u_in, s.t, s.y[0], s.w0, p)
+            assert np.array_equal(th[a:b], ref) and np.array_equal(om[a:b], ref_w)
+
+
+def test_piecewise_reference_agrees_with_the_kernel_and_the_per_sample_reference():
+    """tests/rigs.py simulates with reference_piecewise; it is checked here against both."""
+    c = CASES["loaded"]
+    t = np.arange(0, 4.0, 0.005)
+    breaks = np.array([0.0, 0.2, 1.2, 1.7, 2.7, 3.2])
+    vals = np.array([0.0, 16.0, 0.0, -9.0, 4.0, 0.0])
+    u = vals[np.searchsorted(breaks, t, side="right") - 1]
+    th = reference_piecewise(t, breaks, vals, c["J"], c["b"], c["Tc"], KT / R, KT * KG / R, KT * 5.0, 0.3)
+    k, _ = simulate_zoh(t, u, 0.3, 0.0, params("loaded", 5.0))
+    r, _ = reference_zoh(t, u, c["J"], c["b"], c["Tc"], KT / R, KT * KG / R, KT * 5.0, 0.3)
+    travel = np.ptp(r)
+    assert np.max(np.abs(th - r)) < 1e-6 * travel and np.max(np.abs(th - k)) < 1e-6 * travel

@@ -44,7 +44,7 @@ class FitResult:
         return float(self.std[self.names.index(name)])
 
 
-def _cov(J: np.ndarray, s2: float) -> np.ndarray:
+def covariance(J: np.ndarray, s2: float) -> np.ndarray:
     # SVD pseudo-inverse: well defined when a parameter is poorly determined (its std is then large)
     _, s, vt = np.linalg.svd(J, full_matrices=False)
     tol = np.finfo(float).eps * max(J.shape) * (s[0] if s.size else 0.0)
@@ -82,7 +82,7 @@ def robust_linear(X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: fl
             break
     r = y - X @ beta
     s2 = float(np.sum(w * r**2) / max(np.sum(w) - p, 1.0))
-    cov = _cov(X * np.sqrt(w)[:, None], s2)
+    cov = covariance(X * np.sqrt(w)[:, None], s2)
     return FitResult(beta, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), w)
 
 
@@ -102,6 +102,6 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     n, p = r.size, x0.size
     s2 = float(np.sum(r**2) / max(n - p, 1))
     J = res.jac.toarray() if hasattr(res.jac, "toarray") else np.asarray(res.jac)
-    cov = _cov(J, s2)
+    cov = covariance(J, s2)
     return FitResult(res.x, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), None,
                      bool(res.success), str(res.message))

@@ -154,17 +154,18 @@ def fit_torque_arm(rec: Recording) -> LineFit:
     return LineFit(rec.id, torque, i, np.ones_like(i, bool), res, X @ res.x)
 
 
-def fit_breakaway(rec: Recording, quantum: float) -> BreakawayFit:
-    t, (i, th), _ = uniform(rec.t, rec["current"], rec["position"])
+def fit_breakaway(rec: Recording, quantum: float, current: np.ndarray | None = None) -> BreakawayFit:
+    """Break-away current of a slow ramp from rest; ``current`` overrides the column (loaded-breakaway: V/R)."""
+    t, (i, th), _ = uniform(rec.t, rec["current"] if current is None else current, rec["position"])
     n0 = max(3, len(t) // 20)
     th0 = float(np.median(th[:n0]))
     moved = np.abs(th - th0) >= 2 * quantum - 1e-12
     if not moved.any():
-        raise NoAnswerError(f"experiment '{rec.id}' (breakaway): no motion; the shaft never turned "
+        raise NoAnswerError(f"experiment '{rec.id}' ({rec.kind}): no motion; the shaft never turned "
                             f"(current reached {np.max(i):.3g} A)")
     kd = int(np.argmax(moved))
     if kd < 5:
-        raise NoAnswerError(f"experiment '{rec.id}' (breakaway): the shaft moves from the first samples; "
+        raise NoAnswerError(f"experiment '{rec.id}' ({rec.kind}): the shaft moves from the first samples; "
                             "it was not at rest")
     sgn = math.copysign(1.0, th[kd] - th0)
     far = np.abs(th - th0) >= 20 * quantum

@@ -1,9 +1,42 @@
-"""Signal helpers: uniform resampling and Savitzky-Golay smoothing derivatives."""
+"""Signal helpers: uniform resampling and Savitzky-Golay smoothing derivatives.
+
+The Savitzky-Golay filter is written out in numpy (the same numbers as scipy.signal's
+``savgol_filter(..., mode="interp")``, which tests/test_signal.py checks) because importing
+scipy.signal costs more start-up time than every fit-load computation together.
+"""
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
-from scipy.signal import savgol_filter
+
+
+def savgol(y: np.ndarray, window: int, order: int, deriv: int = 0, delta: float = 1.0) -> np.ndarray:
+    """Savitzky-Golay filter of odd length ``window``: a least-squares polynomial of ``order``
+    through each window, its ``deriv``-th derivative at the centre; the first and last half
+    windows use the polynomial of the first and last full window (scipy's mode="interp")."""
+    y = np.asarray(y, float)
+    n = len(y)
+    if window % 2 != 1 or window <= order or window > n:
+        raise ValueError(f"window must be odd, above order {order} and at most {n}, not {window}")
+    half = window // 2
+    x = np.arange(-half, half + 1, dtype=float)
+    V = np.vander(x, order + 1, increasing=True)           # columns x^0 .. x^order
+    pinv = np.linalg.pinv(V)                                # coefficients c = pinv @ y_window
+    coef = pinv[deriv] * math.factorial(deriv) / delta**deriv
+    out = np.convolve(y, coef[::-1], mode="same") if n >= window else np.empty(n)
+    # edges: derivative of the fitted polynomial of the first / last window, at each edge point
+    powers = np.arange(order + 1)
+    for sl, xs in ((slice(0, window), x[:half]), (slice(n - window, n), x[half + 1:])):
+        c = pinv @ y[sl]
+        dc = c[deriv:] * np.array([math.factorial(k) / math.factorial(k - deriv) for k in powers[deriv:]])
+        vals = np.vander(xs, order + 1 - deriv, increasing=True) @ dc / delta**deriv
+        if sl.start == 0:
+            out[:half] = vals
+        else:
+            out[n - half:] = vals
+    return out
 
 
 def uniform(t: np.ndarray, *ys: np.ndarray, tol: float = 0.01) -> tuple[np.ndarray, list[np.ndarray], bool]:
@@ -42,7 +75,7 @@ def sg_derivative(t: np.ndarray, y: np.ndarray, window_s: float = 0.05, order: i
     n = _fit_window(t, len(y), window_s, order)
     if n is None:
         return np.gradient(y, dt)
-    return savgol_filter(y, n, order, deriv=1, delta=dt, mode="interp")
+    return savgol(y, n, order, deriv=1, delta=dt)
 
 
 def sg_smooth(t: np.ndarray, y: np.ndarray, window_s: float = 0.05, order: int = 3) -> np.ndarray:
@@ -50,4 +83,13 @@ def sg_smooth(t: np.ndarray, y: np.ndarray, window_s: float = 0.05, order: int =
     n = _fit_window(t, len(y), window_s, order)
     if n is None:
         return y.copy()
-    return savgol_filter(y, n, order, mode="interp")
+    return savgol(y, n, order)
+
+
+def fit_percent(y: np.ndarray, yhat: np.ndarray) -> float:
+    """Normalised RMSE fit as MATLAB's ``compare`` reports it: 100 (1 - |y - yhat| / |y - mean(y)|)."""
+    y = np.asarray(y, float)
+    den = float(np.linalg.norm(y - np.mean(y)))
+    if den == 0.0:
+        return float("nan")
+    return 100.0 * (1.0 - float(np.linalg.norm(y - np.asarray(yhat, float))) / den)

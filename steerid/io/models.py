@@ -83,11 +83,26 @@ def model_from_doc(doc: Any, path: Path) -> Model:
     return Model(motor=motor, gear_ratio=gear, load=load, extensions=tuple(exts), axis=axis)
 
 
-def read_model(path: str | Path) -> Model:
+def _motor_std(doc: Any) -> dict[str, float]:
+    """Standard errors the file gives for the motor constants (``motor.<key>.std``)."""
+    if isinstance(doc, dict) and "motor" not in doc and isinstance(doc.get("model"), dict):
+        doc = doc["model"]
+    mb = doc.get("motor") if isinstance(doc, dict) else None
+    out = {}
+    for k, v in (mb or {}).items():
+        if isinstance(v, dict) and isinstance(v.get("std"), (int, float)) and math.isfinite(v["std"]):
+            out[str(k)] = float(v["std"])
+    return out
+
+
+def read_model(path: str | Path, with_std: bool = False):
+    """The model in ``path``; with ``with_std`` also the motor constants' standard errors (a dict)."""
     path = Path(path)
     if not path.is_file():
         raise InputError(f"{path}: model file does not exist")
-    return model_from_doc(load_yaml(path, "model file"), path)
+    doc = load_yaml(path, "model file")
+    model = model_from_doc(doc, path)
+    return (model, _motor_std(doc)) if with_std else model
 
 
 def motor_doc(m: MotorParams, std: dict | None = None) -> dict:
@@ -97,16 +112,17 @@ def motor_doc(m: MotorParams, std: dict | None = None) -> dict:
     return {k: figure(v, MOTOR_UNITS[k], std.get(k)) for k, v in vals.items()}
 
 
-def model_doc(model: Model) -> dict:
+def model_doc(model: Model, motor_std: dict | None = None, load_std: dict | None = None) -> dict:
     """model.yaml's schema (cli-contract.md)."""
     doc: dict[str, Any] = {}
     if model.motor is not None:
-        doc["motor"] = motor_doc(model.motor)
+        doc["motor"] = motor_doc(model.motor, motor_std)
     doc["gear_ratio"] = model.gear_ratio
     if model.axis != "rotary":
         doc["axis"] = model.axis
     if model.load is not None:
         units = LINEAR_LOAD_UNITS if model.axis == "linear" else ROTARY_LOAD_UNITS
-        doc["load"] = {k: figure(getattr(model.load, k), u) for k, u in units.items()}
+        load_std = load_std or {}
+        doc["load"] = {k: figure(getattr(model.load, k), u, load_std.get(k)) for k, u in units.items()}
     doc["extensions"] = [{"name": e.name, "parameters": dict(e.parameters)} for e in model.extensions]
     return doc

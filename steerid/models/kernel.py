@@ -192,3 +192,37 @@ def kernel_params(J, b, Tc, a, c, Tlim=math.inf) -> np.ndarray:
             raise ValueError(f"kernel parameter {name} must be {'positive' if name == 'J' else 'non-negative'} "
                              f"and finite, got {v!r}")
     return np.array([J, b, Tc, a, c, Tlim], dtype=np.float64)
+
+
+@njit(cache=True)
+def simulate_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, p, delay):
+    """Many independent runs ("shots") in one call, their arrays packed end to end.
+
+    Shot ``s`` has output times ``t_out[o_out[s]:o_out[s+1]]`` (the first is its start state
+    ``theta0[s], w0[s]``) and input ``u_in[j]`` from ``t_in[j] + delay`` on, for ``j`` in
+    ``o_in[s]:o_in[s+1]`` (see :func:`simulate_segments`). Returns packed positions and speeds.
+    """
+    th = np.empty(t_out.shape[0])
+    om = np.empty(t_out.shape[0])
+    for s in range(o_out.shape[0] - 1):
+        a, b = o_out[s], o_out[s + 1]
+        c, d = o_in[s], o_in[s + 1]
+        x, v = simulate_segments(t_in[c:d] + delay, u_in[c:d], t_out[a:b], theta0[s], w0[s], p)
+        th[a:b] = x
+        om[a:b] = v
+    return th, om
+
+
+def warm() -> None:
+    """Compile (or load from numba's cache) every kernel, so that the first fit does not pay for it."""
+    t = np.array([0.0, 0.01, 0.02])
+    u = np.array([1.0, -1.0, 0.0])
+    p = kernel_params(1.0, 0.1, 0.1, 1.0, 0.1, 5.0)
+    simulate_zoh(t, u, 0.0, 0.0, p)
+    simulate_segments(t, u, t, 0.0, 0.0, p)
+    o = np.array([0, 3], dtype=np.int64)
+    simulate_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), p, 0.0)
+
+
+if __name__ == "__main__":
+    warm()

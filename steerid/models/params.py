@@ -71,11 +71,16 @@ class Model:
         return replace(self, load=None)
 
     def shaft(self) -> tuple[float, float, float]:
-        """(J, b, Tc) seen by the motor shaft: J = Jm + J_load/N^2, b = bm + b_load/N^2, Tc = Tcm + Tc_load/N."""
+        """(J, b, Tc) seen by the motor shaft: J = Jm + J_load/N^2, b = bm + b_load/N^2, Tc = Tcm + Tc_load/N.
+
+        Without a motor (an effort-driven rig) the load terms are already the totals the effort sees.
+        """
+        if self.motor is None:
+            if self.load is None:
+                raise ValueError("a model needs a motor, a load or both")
+            return self.load.J, self.load.b, self.load.Tc
         N = self.gear_ratio
-        J = b = Tc = 0.0
-        if self.motor is not None:
-            J, b, Tc = self.motor.Jm, self.motor.b, self.motor.Tcf
+        J, b, Tc = self.motor.Jm, self.motor.b, self.motor.Tcf
         if self.load is not None:
             J += self.load.J / N**2
             b += self.load.b / N**2

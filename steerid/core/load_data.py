@@ -1,0 +1,114 @@
+"""The loaded experiments fit-load uses, checked and put on a uniform grid.
+
+Which experiments are fitted: the voltage-driven ``open-loop-step`` logs when there are any
+(they need the motor's constants), else ``effort-log`` logs of a current-controlled drive,
+else, as a last resort, the logged voltage of ``closed-loop`` experiments. Closed-loop
+experiments that are not fitted are kept to validate the result by replaying their controller.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError, NoAnswerError
+from ..models.params import Model
+from .idim import States, states
+from .recording import Recording, RecordingSet
+from .signal import uniform
+
+MIN_SAMPLES = 20
+
+
+@dataclass(frozen=True, eq=False)
+class ExpData:
+    """One loaded experiment on a uniform grid, SI, position centred in its encoder count."""
+
+    rec: Recording
+    t: np.ndarray
+    y: np.ndarray
+    u: np.ndarray            # drive input: voltage (V) or effort (N m or N)
+    effort: bool
+    st: States
+    resampled: bool
+
+    @property
+    def id(self) -> str:
+        return self.rec.id
+
+    @property
+    def kind(self) -> str:
+        return self.rec.kind
+
+
+@dataclass(frozen=True, eq=False)
+class LoadData:
+    fitted: tuple[ExpData, ...]
+    validation: tuple[ExpData, ...]      # closed-loop experiments replayed with their controller
+    breakaways: tuple[Recording, ...]
+    effort: bool
+    gear_ratio: float
+    notes: tuple[str, ...]
+
+
+def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
+    where = f"experiment '{rec.id}' ({rec.kind}, {rec.file.name})"
+    col = ("force" if rset.rig.linear else "torque") if effort else "voltage"
+    t, (y, u), resampled = uniform(rec.t, rec["position"], rec[col])
+    if len(t) < MIN_SAMPLES:
+        raise NoAnswerError(f"{where}: {len(t)} samples, at least {MIN_SAMPLES} needed")
+    q = rset.rig.position_quantum
+    span = float(np.ptp(y))
+    if span <= 3 * (q if q is not None and not rset.rig.linear else 1e-9):
+        raise NoAnswerError(f"{where}: no motion: column 'position' spans only {span:.3g} "
+                            f"{'m' if rset.rig.linear else 'rad'}; nothing to fit")
+    vmax = rset.rig.voltage_limit_V
+    if not effort and vmax is not None and np.all(np.abs(u) >= 0.98 * vmax):
+        raise NoAnswerError(f"{where}: column 'voltage' is at the rig's voltage limit ({vmax:g} V) in every "
+                            "sample: the drive was saturated throughout and the response carries no information")
+    if q is not None and not rset.rig.linear:
+        y = y + 0.5 * q            # the encoder floors: the shaft lies on average half a count above
+    return ExpData(rec, t, y, u, effort, states(t, y), resampled)
+
+
+def select(rset: RecordingSet, motor: Model | None) -> LoadData:
+    """The experiments to fit and to validate with, or a clear error when there are none."""
+    ol = rset.of_kind("open-loop-step")
+    eff = rset.of_kind("effort-log")
+    cl = rset.of_kind("closed-loop")
+    notes = []
+    if ol or (cl and not eff):
+        effort, fit_recs, val_recs = False, (ol or cl), (cl if ol else [])
+        if not ol:
+            notes.append("no open-loop-step experiments: fitting the logged voltage of the closed-loop experiments "
+                         "(multiple shooting)")
+        if eff:
+            notes.append(f"{len(eff)} effort-log experiment(s) not used: the voltage-driven experiments are fitted")
+        if motor is None or motor.motor is None:
+            ids = ", ".join(r.id for r in fit_recs)
+            raise InputError(f"{rset.manifest}: experiments {ids} are voltage driven: fit-load needs the motor "
+                             "constants (--motor motor.yaml from fit-motor)")
+        N = rset.rig.gear_ratio
+        if N is None:
+            raise InputError(f"{rset.manifest}: key 'rig.gear_ratio': needed to reflect the load to the motor shaft")
+        R = rset.rig.motor_resistance_ohm
+        if R is not None and not math.isclose(R, motor.motor.R, rel_tol=0.02):
+            notes.append(f"rig.motor_resistance_ohm = {R:g} ohm but the motor file has R = {motor.motor.R:g} ohm; "
+                         "using the motor file")
+    elif eff:
+        effort, fit_recs, val_recs = True, eff, []
+        N = rset.rig.gear_ratio or 1.0
+        if cl:
+            notes.append(f"{len(cl)} closed-loop experiment(s) not used: the effort-log experiments are fitted")
+    else:
+        raise NoAnswerError(f"{rset.manifest}: no loaded experiments to fit (kinds open-loop-step, effort-log, "
+                            "closed-loop)")
+    fitted = tuple(_prepare(r, rset, effort) for r in fit_recs)
+    validation = tuple(_prepare(r, rset, False) for r in val_recs)
+    for d in fitted + validation:
+        if d.resampled:
+            notes.append(f"{d.id}: time not uniform; resampled to {1 / (d.t[1] - d.t[0]):.4g} Hz")
+    brk = tuple(rset.of_kind("loaded-breakaway")) if not effort else ()
+    return LoadData(fitted, validation, brk, effort, float(N), tuple(notes))

@@ -1,0 +1,382 @@
+"""``fit-load``: the steering-column load (J, b, Tc) fitted to loaded experiments.
+
+1. Start: inverse-dynamics least squares (:mod:`.idim`, IDIM-LS) on filtered states; the
+   break-away voltage of ``loaded-breakaway`` experiments, when present, gives Tc's start.
+2. Refine by simulation: the exact kernel simulates every experiment from its logged state
+   (one shot per open-loop experiment, windows with fitted initial speeds for long logs,
+   :mod:`.shots`) and bounded least squares fits the simulated position to the encoder
+   (:mod:`.oe`), the motor constants held at the motor file's values.
+3. Judge: fit % per experiment as MATLAB's ``compare`` (NRMSE), leave-one-experiment-out
+   hold-out, closed-loop experiments replayed with their own controller, break-away cross-check.
+
+For a voltage-driven rig J, b, Tc are column-side (shaft: J/N^2, b/N^2, Tc/N on top of the
+motor's); for an effort-driven rig (no motor) they are the totals the effort sees.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ..errors import InputError, NoAnswerError
+from ..models.kernel import simulate_packed
+from ..models.params import LoadParams, Model
+from .idim import moving_mask, regress
+from .load_data import ExpData, LoadData, select
+from .lsq import FitResult
+from .motor_fit import fit_breakaway
+from .oe import OEFit, fit_oe, predict
+from .pid import simulate_closed_loop
+from .recording import RecordingSet
+from .shots import Packed, Shot, cut, pack
+from .signal import fit_percent
+
+NAMES = ("J", "b", "Tc")
+WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start
+WINDOW_MAX_S = 1.0
+MOVING_FRACTION = 0.02    # IDIM uses samples faster than this share of the top speed
+
+
+@dataclass(frozen=True)
+class Quality:
+    """How well the fitted model reproduces one experiment."""
+
+    id: str
+    kind: str
+    role: str                      # fit | held-out (not fitted, predicted) | validation (controller replayed)
+    n: int
+    fit_pct: float                 # position, NRMSE fit % (MATLAB compare)
+    rms: float                     # position error RMS (rad or m)
+    speed_fit_pct: float           # speed against the smoothed derivative (plots only)
+    heldout_fit_pct: float | None = None
+    heldout_rms: float | None = None
+
+
+@dataclass(frozen=True, eq=False)
+class Trace:
+    """Measured and simulated signals of one experiment, for the report."""
+
+    id: str
+    kind: str
+    t: np.ndarray
+    y: np.ndarray
+    theta: np.ndarray
+    speed_meas: np.ndarray
+    speed_sim: np.ndarray
+    starts: np.ndarray            # times where a shot starts from the logged state
+
+
+@dataclass(frozen=True)
+class BreakawayCheck:
+    id: str
+    Tc: float
+    std: float
+    voltage: float                # break-away voltage
+
+
+@dataclass(frozen=True, eq=False)
+class LoadFit:
+    model: Model
+    result: FitResult             # J, b, Tc; covariance from the Jacobian plus the motor constants' share
+    data: FitResult               # the same from the data alone (the Jacobian)
+    start: FitResult              # IDIM-LS start
+    tc_start: str                 # where Tc's start value came from
+    quality: tuple[Quality, ...]
+    traces: tuple[Trace, ...]
+    breakaways: tuple[BreakawayCheck, ...]
+    window_s: float | None
+    holdout: str
+    jackknife_std: np.ndarray | None
+    effort: bool
+    warnings: tuple[str, ...]
+    notes: tuple[str, ...]
+
+    def summary(self) -> str:
+        u = ("kg", "N s/m", "N") if self.model.axis == "linear" else ("kg m^2", "N m s/rad", "N m")
+        side = "totals" if self.effort else "column side"
+        lines = [f"load ({side}):"]
+        for i, k in enumerate(NAMES):
+            lines.append(f"  {k:3s} = {self.result.x[i]:.5g} {u[i]}  (std {self.result.std[i]:.2g})")
+        for q in self.quality:
+            ho = f", held out {q.heldout_fit_pct:.1f} %" if q.heldout_fit_pct is not None else ""
+            lines.append(f"  {q.id:18s} {q.role:10s} fit {q.fit_pct:6.2f} %{ho}")
+        for b in self.breakaways:
+            lines.append(f"  break-away {b.id}: Tc = {b.Tc:.4g} +- {b.std:.2g} {u[2]} "
+                         f"(fitted {self.result.x[2]:.4g})")
+        return "\n".join(lines)
+
+
+# --- the model as a function of the load parameters -------------------------------------
+
+class _Plant:
+    """Maps x = (J, b, Tc) of the load to the kernel's parameters; simulates packed shots."""
+
+    def __init__(self, base: Model, effort: bool, gear_ratio: float):
+        self.base = replace(base, gear_ratio=gear_ratio, load=None)
+        self.effort = effort
+        self.delay = base.delay
+
+    def model(self, x) -> Model:
+        return replace(self.base, load=LoadParams(float(x[0]), float(x[1]), float(x[2])))
+
+    def kernel(self, x) -> np.ndarray:
+        return self.model(x).kernel(self.effort)
+
+    def __call__(self, x, packed: Packed, w0: np.ndarray):
+        return simulate_packed(packed.t_out, packed.o_out, packed.t_in, packed.u_in, packed.o_in,
+                               packed.theta0, w0, self.kernel(x), self.delay)
+
+    def regressors(self, d: ExpData):
+        """IDIM rows: (X, y) with y = effort minus the motor's own terms, X = [a, w, sgn w] reflected."""
+        st = d.st
+        w, a = st.speed, st.accel
+        if self.base.motor is None:
+            return np.column_stack([a, w, np.sign(w)]), st.smooth(d.u)
+        m = self.base.motor
+        N = self.base.gear_ratio
+        if self.effort:
+            T = st.smooth(d.u)
+        else:
+            T = m.kt / m.R * (st.smooth(d.u) - m.kg * w)
+            lim = self.base.extension("current-limit")
+            if lim is not None:
+                Tl = m.kt * lim.parameters["current_limit"]
+                T = np.clip(T, -Tl, Tl)
+        y = T - m.Jm * a - m.b * w - m.Tcf * np.sign(w)
+        return np.column_stack([a / N**2, w / N**2, np.sign(w) / N]), y
+
+    def tau(self, x) -> float:
+        J, b, _, _, c, _ = self.kernel(x)
+        return J / (b + c) if b + c > 0 else math.inf
+
+
+# --- steps of the fit -----------------------------------------------------------------------
+
+def _idim(plant: _Plant, data: tuple[ExpData, ...]) -> FitResult:
+    top = max(float(np.percentile(np.abs(d.st.speed), 99)) for d in data)
+    rows, rhs = [], []
+    for d in data:
+        X, y = plant.regressors(d)
+        m = moving_mask(d.st, MOVING_FRACTION * top)
+        rows.append(X[m])
+        rhs.append(y[m])
+    n = sum(len(r) for r in rhs)
+    if n < 10:
+        raise NoAnswerError("the loaded experiments hardly move: too few moving samples for a fit "
+                            f"({n}; experiments {', '.join(d.id for d in data)})")
+    return regress(rows, rhs, NAMES)
+
+
+def _breakaways(ld: LoadData, base: Model, quantum: float) -> tuple[BreakawayCheck, ...]:
+    m = base.motor
+    out = []
+    for rec in ld.breakaways:
+        bf = fit_breakaway(rec, quantum, current=rec["voltage"] / m.R)
+        Tc = ld.gear_ratio * (m.kt * bf.i_break - m.Tcf)
+        out.append(BreakawayCheck(rec.id, Tc, ld.gear_ratio * m.kt * bf.i_break_std, bf.i_break * m.R))
+    return tuple(out)
+
+
+def _shots(data: tuple[ExpData, ...], window: float | None, quantum: float | None) -> list[Shot]:
+    shots: list[Shot] = []
+    for d in data:
+        dt = float(d.t[1] - d.t[0])
+        rest = (2.0 * quantum / 0.05) if quantum else 1e-3 * float(np.max(np.abs(d.st.speed)))
+        win = None if d.kind == "open-loop-step" else window
+        if win is not None:
+            win = max(win, 20 * dt)
+        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest)
+    return shots
+
+
+def _quality(d: ExpData, th: np.ndarray, om: np.ndarray, role: str) -> Quality:
+    return Quality(d.id, d.kind, role, len(d.t), fit_percent(d.y[1:], th[1:]),
+                   float(np.sqrt(np.mean((d.y[1:] - th[1:]) ** 2))), fit_percent(d.st.speed, om))
+
+
+def _per_exp(packed: Packed, d: ExpData, th: np.ndarray, om: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One experiment's simulated samples in its own index (fitted samples; start = logged)."""
+    T, W = d.y.copy(), d.st.speed.copy()
+    for i, s in enumerate(packed.shots):
+        if s.exp != d.id:
+            continue
+        a, b = packed.o_out[i], packed.o_out[i + 1]
+        T[s.start + 1:s.start + (b - a)] = th[a + 1:b]
+        W[s.start + 1:s.start + (b - a)] = om[a + 1:b]
+        if s.start == 0:
+            T[0], W[0] = th[a], om[a]
+    return T, W
+
+
+def _replay(plant: _Plant, x, d: ExpData, v_limit: float, quantum: float | None):
+    rec = d.rec
+    res = simulate_closed_loop(plant.kernel(x), rec.controller, d.t, d.t,
+                               np.interp(d.t, rec.t, rec["reference"]), v_limit, theta0=float(d.y[0]),
+                               quantum=quantum or 0.0, delay=plant.delay)
+    return res.position, res.speed
+
+
+def _motor_cov(plant: _Plant, packed: Packed, oe: OEFit, motor_std: dict[str, float]) -> np.ndarray:
+    """Covariance the motor constants' uncertainty adds to the load: S diag(std^2) S', S = -J_x^+ J_motor."""
+    m = plant.base.motor
+    x = oe.result.x
+
+    def resid(pl: _Plant, xx) -> np.ndarray:
+        return pl(xx, packed, oe.w0)[0][packed.fitted]
+
+    r0 = resid(plant, x)
+    hx = np.maximum(np.abs(x), 1e-12) * 1e-6
+    Jx = np.column_stack([(resid(plant, x + hx[i] * np.eye(3)[i]) - r0) / hx[i] for i in range(3)])
+    cols, var = [], []
+    for k in ("kt", "kg", "Jm", "b", "Tcf"):
+        sd = motor_std.get(k)
+        if not sd or not math.isfinite(sd):
+            continue
+        h = max(abs(getattr(m, k)), 1e-12) * 1e-6
+        pl = _Plant(replace(plant.base, motor=replace(m, **{k: getattr(m, k) + h})), plant.effort,
+                    plant.base.gear_ratio)
+        cols.append((resid(pl, x) - r0) / h)
+        var.append(sd * sd)
+    if not cols:
+        return np.zeros((3, 3))
+    S = -np.linalg.lstsq(Jx, np.column_stack(cols), rcond=None)[0]
+    return (S * np.array(var)) @ S.T
+
+
+def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str, float] | None = None,
+             holdout: tuple[str, ...] = ()) -> LoadFit:
+    """Fit the load of ``rset``'s loaded experiments.
+
+    ``motor`` holds the motor constants of a voltage-driven rig (and drive effects among its
+    extensions); ``motor_std`` their standard errors, which are propagated into the load's.
+    ``holdout`` names experiments to leave out of the fit and only predict.
+    """
+    ld = select(rset, motor)
+    known = [d.id for d in ld.fitted]
+    for h in holdout:
+        if h not in known:
+            raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the fitted experiments "
+                             f"({', '.join(known)})")
+    held = tuple(d for d in ld.fitted if d.id in holdout)
+    ld = replace(ld, fitted=tuple(d for d in ld.fitted if d.id not in holdout))
+    if not ld.fitted:
+        raise InputError(f"{rset.manifest}: --holdout leaves no experiment to fit")
+    base = motor if motor is not None else Model(motor=None, axis=rset.rig.axis)
+    if base.axis != rset.rig.axis:
+        base = replace(base, axis=rset.rig.axis)
+    plant = _Plant(base, ld.effort, ld.gear_ratio)
+    q = rset.rig.position_quantum if not rset.rig.linear else None
+    warnings: list[str] = []
+    notes = list(ld.notes)
+    if plant.delay > 0:
+        notes.append(f"the model's dead time ({plant.delay * 1e3:.3g} ms) is simulated; the IDIM start ignores it")
+
+    start = _idim(plant, ld.fitted)
+    x0 = np.array(start.x, float)
+    tc_start = "IDIM-LS"
+    brk = _breakaways(ld, base, q or 1e-4) if ld.breakaways else ()
+    if brk:
+        x0[2] = float(np.mean([b.Tc for b in brk]))
+        tc_start = "loaded-breakaway"
+    floor = np.abs(x0) * 1e-3 + 1e-12
+    if np.any(x0 <= 0):
+        bad = [NAMES[i] for i in range(3) if x0[i] <= 0]
+        notes.append(f"IDIM-LS start not physical for {', '.join(bad)} ({x0.round(6).tolist()}); clipped")
+        x0 = np.maximum(x0, np.where(x0 > 0, x0, [max(abs(start.x[0]), 1e-9), 1e-9, 1e-9]))
+    tau = plant.tau(x0)
+    window = min(WINDOW_TAU * tau, WINDOW_MAX_S)
+    long_logs = any(d.kind != "open-loop-step" for d in ld.fitted + held)
+    shots = _shots(ld.fitted, window, q)
+    packed = pack(shots)
+    lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
+    oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES)
+    res = oe.result
+    if not res.success:
+        raise NoAnswerError(f"the load fit did not converge: {res.message}")
+    data_res = res
+    if motor_std and base.motor is not None:
+        cov = res.cov + _motor_cov(plant, packed, oe, motor_std)
+        res = replace(res, cov=cov, std=np.sqrt(np.diag(cov)))
+
+    # --- quality, hold-out, validation ---
+    quality, traces = [], []
+    ho, jk, holdout = _holdout(plant, ld.fitted, shots, oe, lb)
+    for d in ld.fitted:
+        th, om = _per_exp(packed, d, oe.theta, oe.speed)
+        qd = _quality(d, th, om, "fit")
+        if d.id in ho:
+            qd = replace(qd, heldout_fit_pct=ho[d.id][0], heldout_rms=ho[d.id][1])
+        quality.append(qd)
+        starts = np.array([d.t[s.start] for s in shots if s.exp == d.id])
+        traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, starts))
+    if held:
+        hp = pack(_shots(held, window, q))
+        th_h, om_h, _ = predict(plant, hp, res.x)
+        for d in held:
+            th, om = _per_exp(hp, d, th_h, om_h)
+            quality.append(_quality(d, th, om, "held-out"))
+            traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om,
+                                np.array([d.t[s.start] for s in hp.shots if s.exp == d.id])))
+    for d in ld.validation:
+        th, om = _replay(plant, res.x, d, rset.rig.voltage_limit_V, q)
+        quality.append(_quality(d, th, om, "validation"))
+        traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, d.t[:1]))
+
+    # --- warnings a reviewer needs ---
+    for i, k in enumerate(NAMES):
+        if res.x[i] <= lb[i] + 1e-12 * max(1.0, abs(x0[i])):
+            warnings.append(f"load {k} ended at its bound {lb[i]:g}: the data do not support a positive value")
+    corr = data_res.corr
+    for i in range(3):
+        for j in range(i + 1, 3):
+            if abs(corr[i, j]) > 0.95:
+                warnings.append(f"load {NAMES[i]} and {NAMES[j]} are strongly correlated ({corr[i, j]:+.3f}): "
+                                "the experiments hardly separate them")
+    for b in brk:
+        diff = abs(b.Tc - res.x[2])
+        if diff > 3 * math.hypot(b.std, res.std[2]) + 0.1 * abs(res.x[2]):
+            warnings.append(f"break-away {b.id} gives Tc = {b.Tc:.4g}, the fit {res.x[2]:.4g}: they disagree "
+                            "(breakaway friction above sliding friction points at Stribeck friction)")
+    for qd in quality:
+        if qd.fit_pct < 80:
+            warnings.append(f"experiment '{qd.id}': position fit only {qd.fit_pct:.1f} % ({qd.role}); "
+                            "run steerid diagnose")
+    return LoadFit(plant.model(res.x), res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
+                   window if long_logs else None, holdout, jk, ld.effort, tuple(warnings), tuple(notes))
+
+
+def _holdout(plant: _Plant, data: tuple[ExpData, ...], shots: list[Shot], oe: OEFit, lb):
+    """Leave one experiment out (or, with one experiment, one half of its windows)."""
+    groups: list[tuple[str, list[Shot], list[Shot]]] = []
+    if len(data) >= 2:
+        method = "leave-one-experiment-out"
+        for d in data:
+            groups.append((d.id, [s for s in shots if s.exp != d.id], [s for s in shots if s.exp == d.id]))
+    elif len(shots) >= 4:
+        method = "one experiment: fit on one half of its windows, predict the other"
+        h = len(shots) // 2
+        groups = [(data[0].id, shots[h:], shots[:h]), (data[0].id, shots[:h], shots[h:])]
+    else:
+        return {}, None, "none: a single open-loop experiment cannot be split"
+    out: dict[str, list] = {}
+    xs = []
+    for eid, train, test in groups:
+        fit = fit_oe(plant, pack(train), oe.result.x, lb, [np.inf] * 3, NAMES)
+        xs.append(fit.result.x)
+        tp = pack(test)
+        th, _, _ = predict(plant, tp, fit.result.x)
+        y, yh = tp.y[tp.fitted], th[tp.fitted]
+        out.setdefault(eid, []).append((y, yh))
+    ho = {}
+    for eid, parts in out.items():
+        y = np.concatenate([p[0] for p in parts])
+        yh = np.concatenate([p[1] for p in parts])
+        ho[eid] = (fit_percent(y, yh), float(np.sqrt(np.mean((y - yh) ** 2))))
+    jk = None
+    if len(data) >= 3:
+        X = np.array(xs)
+        n = len(X)
+        jk = np.sqrt((n - 1) / n * np.sum((X - X.mean(axis=0)) ** 2, axis=0))
+    return ho, jk, method

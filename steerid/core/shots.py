@@ -1,0 +1,105 @@
+"""Shots: stretches of a log, each simulated from its own logged starting state.
+
+A single shot covers a whole open-loop experiment (it starts at rest and the friction brings
+it back to rest, so a pure simulation stays well posed). A long log of a free axis under
+closed-loop control is cut into windows (multiple shooting): each window starts at its logged
+position with its initial speed as a fitted unknown, so a model error cannot build up over
+the whole record. The shots of a fit are packed end to end so that one call of the kernel
+(:func:`steerid.models.kernel.simulate_packed`) runs them all.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+LEAD_S = 0.25          # input kept before a window's start, for a model with a dead time
+
+
+@dataclass(frozen=True, eq=False)
+class Shot:
+    """One stretch of one experiment, simulated from (``y[0]``, ``w0``)."""
+
+    exp: str                 # experiment id
+    start: int               # index of t[0] in the experiment's (uniform) samples
+    t: np.ndarray            # output times; t[0] is the start state
+    y: np.ndarray            # measured position at t (centred in the encoder count)
+    t_in: np.ndarray         # input breakpoints, from up to LEAD_S before t[0]
+    u_in: np.ndarray         # input held from t_in[j]
+    w0: float                # initial speed: fixed, or the start value when free
+    free: bool               # the initial speed is a fitted unknown
+
+
+@dataclass(frozen=True, eq=False)
+class Packed:
+    """Shots packed end to end for the kernel."""
+
+    shots: tuple[Shot, ...]
+    t_out: np.ndarray
+    o_out: np.ndarray
+    t_in: np.ndarray
+    u_in: np.ndarray
+    o_in: np.ndarray
+    theta0: np.ndarray
+    w0: np.ndarray
+    free: np.ndarray         # shot indices whose w0 is fitted
+    y: np.ndarray            # measured positions, packed like t_out
+    fitted: np.ndarray       # mask of the packed samples that enter a residual (not start states)
+
+    @property
+    def n_free(self) -> int:
+        return int(self.free.size)
+
+    def w0_with(self, w_free: np.ndarray) -> np.ndarray:
+        w = self.w0.copy()
+        w[self.free] = w_free
+        return w
+
+    def rows_of(self, exp: str) -> np.ndarray:
+        """Packed sample indices of experiment ``exp``."""
+        idx = [np.arange(self.o_out[i], self.o_out[i + 1]) for i, s in enumerate(self.shots) if s.exp == exp]
+        return np.concatenate(idx) if idx else np.zeros(0, int)
+
+
+def pack(shots: list[Shot] | tuple[Shot, ...]) -> Packed:
+    shots = tuple(shots)
+    if not shots:
+        raise ValueError("no shots to pack")
+    o_out = np.concatenate([[0], np.cumsum([len(s.t) for s in shots])]).astype(np.int64)
+    o_in = np.concatenate([[0], np.cumsum([len(s.t_in) for s in shots])]).astype(np.int64)
+    fitted = np.ones(int(o_out[-1]), bool)
+    fitted[o_out[:-1]] = False
+    return Packed(shots, np.concatenate([s.t for s in shots]), o_out,
+                  np.concatenate([s.t_in for s in shots]), np.concatenate([s.u_in for s in shots]), o_in,
+                  np.array([s.y[0] for s in shots]), np.array([s.w0 for s in shots], float),
+                  np.array([i for i, s in enumerate(shots) if s.free], np.int64),
+                  np.concatenate([s.y for s in shots]), fitted)
+
+
+def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray, window: float | None,
+        at_rest: float) -> list[Shot]:
+    """Shots of one experiment on a uniform grid.
+
+    ``window`` None: one shot; otherwise windows of about ``window`` seconds. ``speed`` is a
+    smoothed speed estimate (start values); a shot starting with ``|speed| <= at_rest`` and
+    no count change over its first samples starts at rest with its speed fixed at zero.
+    """
+    n = len(t)
+    dt = float(t[1] - t[0])
+    step = n if window is None else max(int(round(window / dt)), 10)
+    lead = int(round(LEAD_S / dt))
+    shots = []
+    for s in range(0, n - 1, step):
+        e = min(s + step + 1, n)
+        if e - s < 3:
+            break
+        if n - e < max(step // 3, 2):         # fold a short tail into the last window
+            e = n
+        probe = y[s:min(s + max(5, int(round(0.05 / dt))), e)]
+        rest = abs(speed[s]) <= at_rest and np.ptp(probe) == 0.0
+        a = max(s - lead, 0)
+        shots.append(Shot(exp, s, t[s:e], y[s:e], t[a:e], u[a:e], 0.0 if rest else float(speed[s]), not rest))
+        if e == n:
+            break
+    return shots

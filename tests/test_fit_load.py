@@ -1,0 +1,121 @@
+"""fit-load recovers generating loads (example, random rigs, an effort-driven axis) and the
+published EMPS parameters; the data of the random cases come from the independent reference."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from steerid.core.load_fit import fit_load
+from steerid.core.motor_fit import fit_motor
+from steerid.core.simulate import simulate_plan
+from steerid.io.models import read_model
+from steerid.io.recordings import read_set
+from steerid.io.writeset import write_set
+from conftest import CONFIGS, EMPS, EXAMPLE
+from motors import random_motor
+from rigs import effort_axis, random_rig, rig_set
+
+TOL = np.array([0.10, 0.25, 0.10])          # J, b, Tc (issue 3)
+
+
+def _errors(res, truth):
+    return (res.result.x - truth) / truth
+
+
+def _motor_from_fit(mf):
+    """The model fit-motor hands on (its constants, its detected drive limit) and the std."""
+    from steerid.models.params import Extension, Model
+    exts = (Extension("current-limit", {"current_limit": mf.current_limit}),) if mf.current_limit else ()
+    return Model(mf.motor, extensions=exts), dict(mf.std)
+
+
+@pytest.fixture(scope="module")
+def example_fit():
+    rset = read_set(EXAMPLE)
+    motor, std = _motor_from_fit(fit_motor(rset))
+    return fit_load(rset, motor, std)
+
+
+def test_example_recovers_the_generating_load(example_fit):
+    truth = read_model(CONFIGS / "example-model.yaml")
+    tr = np.array([truth.load.J, truth.load.b, truth.load.Tc])
+    err = _errors(example_fit, tr)
+    assert np.all(np.abs(err) < TOL), err
+    assert np.all(np.abs(err) < 0.01), err        # what it actually achieves: within 1 %
+    # honest standard errors: they carry the motor constants' uncertainty, so the truth is inside 4 sigma
+    assert np.all(np.abs(example_fit.result.x - tr) < 4 * example_fit.result.std)
+    # the data-only std would claim far more than the data can give
+    assert np.all(example_fit.data.std < example_fit.result.std / 5)
+
+
+def test_example_quality_holdout_and_validation(example_fit):
+    q = {x.id: x for x in example_fit.quality}
+    fitted = [x for x in example_fit.quality if x.role == "fit"]
+    assert len(fitted) == 7 and example_fit.holdout == "leave-one-experiment-out"
+    for x in fitted:
+        assert x.fit_pct > 99.0 and x.heldout_fit_pct is not None and x.heldout_fit_pct > 99.0
+        assert x.heldout_rms >= 0.9 * x.rms          # held-out error is not better than in-sample
+    # the closed-loop log is replayed with its own controller, not fitted
+    assert q["closed-loop"].role == "validation" and q["closed-loop"].fit_pct > 99.0
+    assert example_fit.jackknife_std is not None
+
+
+def test_loaded_breakaway_starts_and_checks_tc(example_fit):
+    truth = read_model(CONFIGS / "example-model.yaml").load.Tc
+    (b,) = example_fit.breakaways
+    assert example_fit.tc_start == "loaded-breakaway"
+    assert b.Tc == pytest.approx(truth, rel=0.02)
+    assert not [w for w in example_fit.warnings if "break-away" in w]
+
+
+@pytest.mark.parametrize("seed", range(201, 211))
+def test_random_rigs_through_fit_motor(tmp_path, seed):
+    """Bare-motor experiments -> fit-motor -> motor constants; loaded steps from the reference -> fit-load."""
+    model, vr = random_rig(seed)
+    _, plan = random_motor(seed)
+    write_set(simulate_plan(model.without_load(), plan), tmp_path / "motor")
+    motor, std = _motor_from_fit(fit_motor(read_set(tmp_path / "motor")))
+    write_set(rig_set(model, vr, seed), tmp_path / "loaded")
+    res = fit_load(read_set(tmp_path / "loaded"), motor, std)
+    tr = np.array([model.load.J, model.load.b, model.load.Tc])
+    err = _errors(res, tr)
+    assert np.all(np.abs(err) < TOL), f"seed {seed}: errors {np.round(err * 100, 2)} %"
+    assert np.all(np.abs(res.result.x - tr) < 5 * res.result.std + 0.002 * tr), \
+        f"seed {seed}: std {res.result.std} does not cover the error {res.result.x - tr}"
+
+
+@pytest.mark.parametrize("seed", [1, 2, 4])
+def test_effort_axis_multiple_shooting(tmp_path, seed):
+    truth, sim = effort_axis(seed)
+    write_set(sim, tmp_path / "set")
+    res = fit_load(read_set(tmp_path / "set"))
+    assert res.effort and res.model.motor is None and res.window_s is not None
+    err = _errors(res, np.array(truth))
+    assert np.all(np.abs(err) < 0.02), err
+    assert all(q.heldout_fit_pct > 99.0 for q in res.quality)
+
+
+def test_closed_loop_only_is_fitted_by_multiple_shooting():
+    rset = read_set(EXAMPLE)
+    only = replace(rset, recordings=tuple(r for r in rset.recordings if r.kind == "closed-loop"))
+    truth = read_model(CONFIGS / "example-model.yaml")
+    res = fit_load(only, truth.without_load())
+    assert res.window_s is not None and any("closed-loop" in n for n in res.notes)
+    err = _errors(res, np.array([truth.load.J, truth.load.b, truth.load.Tc]))
+    assert np.all(np.abs(err) < TOL), err
+
+
+def test_emps_recovers_the_published_parameters():
+    """Real data: fit on the estimation file, the pulses file held out (EMPS, PROVENANCE.md)."""
+    res = fit_load(read_set(EMPS), holdout=("validation-pulses",))
+    published = np.array([95.1089, 203.5034, 20.3935])
+    err = _errors(res, published)
+    assert np.all(np.abs(err) < np.array([0.02, 0.05, 0.05])), err
+    # the IDIM-LS start is the benchmark's own method: within 1 %
+    assert np.all(np.abs(res.start.x / published - 1) < 0.01), res.start.x
+    q = {x.id: x for x in res.quality}
+    assert q["validation-pulses"].role == "held-out"
+    # predicting the unseen file is as good as fitting the seen one (windows from the logged states)
+    assert q["validation-pulses"].rms < 1.2 * q["estimation"].rms
+    assert res.model.axis == "linear" and res.model.motor is None
