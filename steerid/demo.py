@@ -82,7 +82,38 @@ def main(argv: list[str]) -> int:
         print(f"            figures in {out / 'figures'}/")
     else:
         print(f"[fit-motor] FAILED (exit {rc})")
-    print("later pipeline steps (fit-load, diagnose, tune-pid, calibrate-bench, batch) are not built yet")
+        return 1
+
+    # 3. fit-load with the motor constants just found
+    rc, dt = _run(["fit-load", str(set_dir), "--motor", str(out / "motor.yaml"), "-o", str(out / "model.yaml"),
+                   "--report", str(out / "figures"), "-q"])
+    failures += rc != 0
+    if rc == 0:
+        doc = yaml.safe_load((out / "model.yaml").read_text())
+        load = doc["load"]
+        truth = None
+        if Path(EXAMPLE_MODEL).exists():
+            from .io.models import read_model
+            truth = read_model(EXAMPLE_MODEL).load
+        parts = []
+        for k in ("J", "b", "Tc"):
+            v, sd = load[k]["value"], load[k]["std"]
+            ref = f" ({(v - getattr(truth, k)) / getattr(truth, k) * 100:+.2f} %)" if truth else ""
+            parts.append(f"{k} {v:.4g} +- {sd:.2g}{ref}")
+        print(f"[fit-load]  {dt:5.1f} s  column side: " + ", ".join(parts) + ("  [vs generating model]" if truth else ""))
+        exps = doc["fit"]["experiments"]
+        fitted = [e for e in exps if e["role"] == "fit"]
+        print(f"            fit % (MATLAB compare) on {len(fitted)} fitted experiments: "
+              f"{min(e['fit_pct'] for e in fitted):.2f} .. {max(e['fit_pct'] for e in fitted):.2f}; "
+              f"held out ({doc['fit']['holdout']['method']}): median {doc['fit']['holdout'].get('median_fit_pct', float('nan')):.2f}")
+        for e in exps:
+            if e["role"] == "validation":
+                print(f"            {e['id']}: controller replayed, fit {e['fit_pct']:.2f} %")
+        for b in doc.get("breakaway", []):
+            print(f"            loaded break-away {b['id']}: Tc {b['Tc']['value']:.4g} N m (fitted {load['Tc']['value']:.4g})")
+    else:
+        print(f"[fit-load]  FAILED (exit {rc})")
+    print("later pipeline steps (diagnose, tune-pid, calibrate-bench, batch) are not built yet")
     return 1 if failures else 0
 
 

@@ -30,7 +30,7 @@ def _overlay(tr: Trace, q, linear: bool, folder: Path) -> Path:
     ho = f", held-out fit {q.heldout_fit_pct:.2f} %" if q.heldout_fit_pct is not None else ""
     a.set_title(f"{tr.id} ({tr.kind}, {ROLE_LABEL.get(q.role, q.role)}): position fit {q.fit_pct:.2f} %{ho}")
     a.legend(loc="best")
-    v.plot(tr.t, tr.speed_meas * s, color="C0", lw=1.0, label="measured (zero-phase filtered derivative)")
+    v.plot(tr.t, tr.speed_meas * s, color="C0", lw=1.0, label="measured (Savitzky-Golay derivative of the encoder)")
     v.plot(tr.t, tr.speed_sim * s, color="C3", lw=1.0, ls="--", label="model")
     v.set_ylabel(f"speed ({vu})")
     v.set_title(f"speed fit {q.speed_fit_pct:.1f} % (for judgement only; the fit uses position)")
