@@ -35,6 +35,15 @@ def _same_tree(a: Path, b: Path) -> bool:
     return not mismatch and not errors and all(_same_tree(a / d, b / d) for d in cmp.common_dirs)
 
 
+def _versus(values: dict[str, str], numbers: dict[str, float], truth) -> str:
+    """'k value (+x.x %)' for each key, the percentage against ``truth``'s attribute when known."""
+    parts = []
+    for k, text in values.items():
+        ref = getattr(truth, k) if truth is not None else None
+        parts.append(f"{k} {text}" + (f" ({(numbers[k] - ref) / ref * 100:+.2f} %)" if ref else ""))
+    return ", ".join(parts) + ("  [vs generating model]" if truth is not None else "")
+
+
 def main(argv: list[str]) -> int:
     if len(argv) != 2:
         print(__doc__)
@@ -43,6 +52,10 @@ def main(argv: list[str]) -> int:
     out.mkdir(parents=True, exist_ok=True)
     failures = 0
     print(f"steerid demo on {set_dir} -> {out}/")
+    truth = None
+    if Path(EXAMPLE_MODEL).exists():
+        from .io.models import read_model
+        truth = read_model(EXAMPLE_MODEL)
 
     # 1. simulate: the shipped set is exactly what its documented model and plan give
     if Path(EXAMPLE_MODEL).exists() and Path(EXAMPLE_PLAN).exists():
@@ -59,20 +72,9 @@ def main(argv: list[str]) -> int:
     failures += rc != 0
     if rc == 0:
         doc = yaml.safe_load((out / "motor.yaml").read_text())
-        m = doc["motor"]
-        truth = None
-        if Path(EXAMPLE_MODEL).exists():
-            from .io.models import read_model
-            truth = read_model(EXAMPLE_MODEL).motor
-        parts = []
-        for k in ("K", "kg", "kt", "b", "Tcf", "tau", "Jm"):
-            v = m[k]["value"]
-            if truth is not None:
-                ref = getattr(truth, k)
-                parts.append(f"{k} {v:.4g} ({(v - ref) / ref * 100:+.1f} %)")
-            else:
-                parts.append(f"{k} {v:.4g}")
-        print(f"[fit-motor] {dt:5.1f} s  " + ", ".join(parts) + ("  [vs generating model]" if truth else ""))
+        m = {k: doc["motor"][k]["value"] for k in ("K", "kg", "kt", "b", "Tcf", "tau", "Jm")}
+        print(f"[fit-motor] {dt:5.1f} s  "
+              + _versus({k: f"{v:.4g}" for k, v in m.items()}, m, truth.motor if truth else None))
         lim = doc.get("drive", {}).get("current_limit")
         if lim:
             print(f"            drive current limit found: {lim['value']:.3g} A")
@@ -91,16 +93,10 @@ def main(argv: list[str]) -> int:
     if rc == 0:
         doc = yaml.safe_load((out / "model.yaml").read_text())
         load = doc["load"]
-        truth = None
-        if Path(EXAMPLE_MODEL).exists():
-            from .io.models import read_model
-            truth = read_model(EXAMPLE_MODEL).load
-        parts = []
-        for k in ("J", "b", "Tc"):
-            v, sd = load[k]["value"], load[k]["std"]
-            ref = f" ({(v - getattr(truth, k)) / getattr(truth, k) * 100:+.2f} %)" if truth else ""
-            parts.append(f"{k} {v:.4g} +- {sd:.2g}{ref}")
-        print(f"[fit-load]  {dt:5.1f} s  column side: " + ", ".join(parts) + ("  [vs generating model]" if truth else ""))
+        vals = {k: load[k]["value"] for k in ("J", "b", "Tc")}
+        print(f"[fit-load]  {dt:5.1f} s  column side: "
+              + _versus({k: f"{v:.4g} +- {load[k]['std']:.2g}" for k, v in vals.items()}, vals,
+                        truth.load if truth else None))
         exps = doc["fit"]["experiments"]
         fitted = [e for e in exps if e["role"] == "fit"]
         print(f"            fit % (MATLAB compare) on {len(fitted)} fitted experiments: "
