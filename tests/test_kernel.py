@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from steerid.core.shots import cut, pack
-from steerid.models.kernel import kernel_params, simulate_packed, simulate_segments, simulate_zoh
+from steerid.models.ext_kernel import ext_array, simulate_ext_packed
+from steerid.models.kernel import kernel_params, simulate_segments, simulate_zoh
 from reference import reference_piecewise, reference_zoh
 
 # a G-CART-like loaded shaft and a bare motor, both voltage driven (a = kt/R, c = kt kg/R)
@@ -131,12 +132,14 @@ def test_packed_shots_equal_separate_runs():
     P = pack(shots)
     assert len(shots) == 8 and P.fitted.sum() == len(t) - 1          # windows tile the log once
     p = params("loaded", 5.0)
+    c = CASES["loaded"]
+    E = ext_array(JL=c["J"], BL=c["b"], TCP=c["Tc"], TCN=c["Tc"], A=KT / R, C=KT * KG / R, TLIM=KT * 5.0)
     for delay in (0.0, 0.012):
-        th, om = simulate_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, p, delay)
+        th, om = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay)
         for i, s in enumerate(shots):
             a, b = P.o_out[i], P.o_out[i + 1]
             ref, ref_w = simulate_segments(s.t_in + delay, s.u_in, s.t, s.y[0], s.w0, p)
-            assert np.array_equal(th[a:b], ref) and np.array_equal(om[a:b], ref_w)
+            assert np.allclose(th[a:b], ref, rtol=0, atol=1e-12) and np.allclose(om[a:b], ref_w, rtol=0, atol=1e-10)
 
 
 def test_piecewise_reference_agrees_with_the_kernel_and_the_per_sample_reference():

@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from steerid.core.plant import ext_params
 from steerid.core.pid import simulate_closed_loop, trapezoid
 from steerid.core.recording import Controller, Profile
 from steerid.io.models import read_model
@@ -42,7 +43,7 @@ def test_trapezoid_profile():
 
 def test_closed_loop_pid_clamp_and_friction_deadband():
     model = read_model(CONFIGS / "example-model.yaml")
-    p = model.kernel()
+    p, _ = ext_params(model, False)
     t = np.arange(0, 6, 0.005)
     ctrl = Controller(kp=2.0, ki=0.0, kd=0.0, rate_hz=20)
     res = simulate_closed_loop(p, ctrl, t, np.array([0.0, 0.5]), np.array([0.0, 30.0]), 24.0)
@@ -59,7 +60,7 @@ def test_closed_loop_pid_clamp_and_friction_deadband():
 
 def test_integral_removes_the_friction_offset_and_anti_windup_limits_overshoot():
     model = read_model(CONFIGS / "example-model.yaml")
-    p = model.kernel()
+    p, _ = ext_params(model, False)
     t = np.arange(0, 12, 0.005)
     kw = dict(kp=1.5, ki=1.0, kd=0.1, rate_hz=20)
     aw = simulate_closed_loop(p, Controller(**kw), t, np.array([0.0, 0.5]), np.array([0.0, 30.0]), 24.0)

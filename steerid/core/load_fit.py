@@ -21,7 +21,6 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import InputError, NoAnswerError
-from ..models.kernel import simulate_packed
 from ..models.params import LoadParams, Model
 from .idim import moving_mask, regress
 from .load_data import ExpData, LoadData, select
@@ -29,6 +28,7 @@ from .lsq import FitResult
 from .motor_fit import fit_breakaway
 from .oe import OEFit, fit_oe, predict
 from .pid import simulate_closed_loop
+from .plant import LOAD, Plant, context, ext_params
 from .recording import RecordingSet
 from .shots import Packed, Shot, cut, pack
 from .signal import fit_percent
@@ -110,55 +110,39 @@ class LoadFit:
 
 # --- the model as a function of the load parameters -------------------------------------
 
-class _Plant:
-    """Maps x = (J, b, Tc) of the load to the kernel's parameters; simulates packed shots."""
+def _plant(base: Model, effort: bool) -> Plant:
+    """The load terms J, b, Tc free over ``base`` (motor, gear, drive extensions)."""
+    return Plant(base, effort, [(LOAD, k) for k in NAMES], context(base, effort))
 
-    def __init__(self, base: Model, effort: bool, gear_ratio: float):
-        self.base = replace(base, gear_ratio=gear_ratio, load=None)
-        self.effort = effort
-        self.delay = base.delay
 
-    def model(self, x) -> Model:
-        return replace(self.base, load=LoadParams(float(x[0]), float(x[1]), float(x[2])))
-
-    def kernel(self, x) -> np.ndarray:
-        return self.model(x).kernel(self.effort)
-
-    def __call__(self, x, packed: Packed, w0: np.ndarray):
-        return simulate_packed(packed.t_out, packed.o_out, packed.t_in, packed.u_in, packed.o_in,
-                               packed.theta0, w0, self.kernel(x), self.delay)
-
-    def regressors(self, d: ExpData):
-        """IDIM rows: (X, y) with y = effort minus the motor's own terms, X = [a, w, sgn w] reflected."""
-        st = d.st
-        w, a = st.speed, st.accel
-        if self.base.motor is None:
-            return np.column_stack([a, w, np.sign(w)]), st.smooth(d.u)
-        m = self.base.motor
-        N = self.base.gear_ratio
-        if self.effort:
-            T = st.smooth(d.u)
-        else:
-            T = m.kt / m.R * (st.smooth(d.u) - m.kg * w)
-            lim = self.base.extension("current-limit")
-            if lim is not None:
-                Tl = m.kt * lim.parameters["current_limit"]
-                T = np.clip(T, -Tl, Tl)
-        y = T - m.Jm * a - m.b * w - m.Tcf * np.sign(w)
-        return np.column_stack([a / N**2, w / N**2, np.sign(w) / N]), y
-
-    def tau(self, x) -> float:
-        J, b, _, _, c, _ = self.kernel(x)
-        return J / (b + c) if b + c > 0 else math.inf
+def _regressors(plant: Plant, d: ExpData):
+    """IDIM rows: (X, y) with y = effort minus the motor's own terms, X = [a, w, sgn w] reflected."""
+    st = d.st
+    w, a = st.speed, st.accel
+    base = plant.base
+    if base.motor is None:
+        return np.column_stack([a, w, np.sign(w)]), st.smooth(d.u)
+    m = base.motor
+    N = base.gear_ratio
+    if plant.effort:
+        T = st.smooth(d.u)
+    else:
+        T = m.kt / m.R * (st.smooth(d.u) - m.kg * w)
+        lim = base.extension("current-limit")
+        if lim is not None:
+            Tl = m.kt * lim.parameters["current_limit"]
+            T = np.clip(T, -Tl, Tl)
+    y = T - m.Jm * a - m.b * w - m.Tcf * np.sign(w)
+    return np.column_stack([a / N**2, w / N**2, np.sign(w) / N]), y
 
 
 # --- steps of the fit -----------------------------------------------------------------------
 
-def _idim(plant: _Plant, data: tuple[ExpData, ...]) -> FitResult:
+def _idim(plant: Plant, data: tuple[ExpData, ...]) -> FitResult:
     top = max(float(np.percentile(np.abs(d.st.speed), 99)) for d in data)
     rows, rhs = [], []
     for d in data:
-        X, y = plant.regressors(d)
+        X, y = _regressors(plant, d)
         m = moving_mask(d.st, MOVING_FRACTION * top)
         rows.append(X[m])
         rhs.append(y[m])
@@ -210,20 +194,20 @@ def _per_exp(packed: Packed, d: ExpData, th: np.ndarray, om: np.ndarray) -> tupl
     return T, W
 
 
-def _replay(plant: _Plant, x, d: ExpData, v_limit: float, quantum: float | None):
+def _replay(plant: Plant, x, d: ExpData, v_limit: float, quantum: float | None):
     rec = d.rec
-    res = simulate_closed_loop(plant.kernel(x), rec.controller, d.t, d.t,
-                               np.interp(d.t, rec.t, rec["reference"]), v_limit, theta0=float(d.y[0]),
-                               quantum=quantum or 0.0, delay=plant.delay)
+    E, delay = ext_params(plant.model(x), plant.effort, plant.ctx)
+    res = simulate_closed_loop(E, rec.controller, d.t, d.t, np.interp(d.t, rec.t, rec["reference"]), v_limit,
+                               theta0=float(d.y[0]), quantum=quantum or 0.0, delay=delay)
     return res.position, res.speed
 
 
-def _motor_cov(plant: _Plant, packed: Packed, oe: OEFit, motor_std: dict[str, float]) -> np.ndarray:
+def _motor_cov(plant: Plant, packed: Packed, oe: OEFit, motor_std: dict[str, float]) -> np.ndarray:
     """Covariance the motor constants' uncertainty adds to the load: S diag(std^2) S', S = -J_x^+ J_motor."""
     m = plant.base.motor
     x = oe.result.x
 
-    def resid(pl: _Plant, xx) -> np.ndarray:
+    def resid(pl: Plant, xx) -> np.ndarray:
         return pl(xx, packed, oe.w0)[0][packed.fitted]
 
     r0 = resid(plant, x)
@@ -235,8 +219,7 @@ def _motor_cov(plant: _Plant, packed: Packed, oe: OEFit, motor_std: dict[str, fl
         if not sd or not math.isfinite(sd):
             continue
         h = max(abs(getattr(m, k)), 1e-12) * 1e-6
-        pl = _Plant(replace(plant.base, motor=replace(m, **{k: getattr(m, k) + h})), plant.effort,
-                    plant.base.gear_ratio)
+        pl = _plant(replace(plant.base, motor=replace(m, **{k: getattr(m, k) + h})), plant.effort)
         cols.append((resid(pl, x) - r0) / h)
         var.append(sd * sd)
     if not cols:
@@ -266,12 +249,13 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     base = motor if motor is not None else Model(motor=None, axis=rset.rig.axis)
     if base.axis != rset.rig.axis:
         base = replace(base, axis=rset.rig.axis)
-    plant = _Plant(base, ld.effort, ld.gear_ratio)
+    plant = _plant(replace(base, gear_ratio=ld.gear_ratio, load=None), ld.effort)
+    delay = ext_params(plant.base, ld.effort)[1]
     q = rset.rig.position_quantum if not rset.rig.linear else None
     warnings: list[str] = []
     notes = list(ld.notes)
-    if plant.delay > 0:
-        notes.append(f"the model's dead time ({plant.delay * 1e3:.3g} ms) is simulated; the IDIM start ignores it")
+    if delay > 0:
+        notes.append(f"the model's dead time ({delay * 1e3:.3g} ms) is simulated; the IDIM start ignores it")
 
     start = _idim(plant, ld.fitted)
     x0 = np.array(start.x, float)
@@ -347,7 +331,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
                    window if long_logs else None, holdout, jk, ld.effort, tuple(warnings), tuple(notes))
 
 
-def _holdout(plant: _Plant, data: tuple[ExpData, ...], shots: list[Shot], oe: OEFit, lb):
+def _holdout(plant: Plant, data: tuple[ExpData, ...], shots: list[Shot], oe: OEFit, lb):
     """Leave one experiment out (or, with one experiment, one half of its windows)."""
     groups: list[tuple[str, list[Shot], list[Shot]]] = []
     if len(data) >= 2:

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..models.kernel import advance
+from ..models.ext_kernel import _advance
 from .recording import Controller, Profile
 
 
@@ -67,10 +67,11 @@ class _Setpoint:
         return float(self.start_pos + trapezoid(self.target - self.start_pos, self.profile, t - self.start_t))
 
 
-def simulate_closed_loop(p: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_ref: np.ndarray,
+def simulate_closed_loop(E: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_ref: np.ndarray,
                          ref: np.ndarray, v_limit: float, theta0: float = 0.0, quantum: float = 0.0,
                          delay: float = 0.0) -> ClosedLoopResult:
-    """Run the PID of ``ctrl`` on the plant ``p`` (kernel parameters) and sample at ``t_log``.
+    """Run the PID of ``ctrl`` on the plant ``E`` (fine-step kernel parameters, any extended
+    model: :func:`steerid.core.plant.ext_params`) and sample at ``t_log``.
 
     ``ref`` holds the targets as commanded at times ``t_ref``; the encoder reading is the
     shaft angle floored to ``quantum`` (0: exact); ``delay`` delays the applied voltage.
@@ -86,7 +87,9 @@ def simulate_closed_loop(p: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_r
     events.sort(key=lambda e: (round(e[0], 9), e[1]))
     applied = 0.0
     pending: list[tuple[float, float]] = []
-    theta, w, t_now = theta0, 0.0, t0
+    st = np.zeros(6)
+    st[0] = st[2] = theta0
+    t_now = t0
     integ, e_prev, y_prev, u_hold = 0.0, None, None, 0.0
     n = len(t_log)
     pos, spd, volt, sp = (np.empty(n) for _ in range(4))
@@ -98,8 +101,9 @@ def simulate_closed_loop(p: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_r
             t_next, kind, payload = events[i_ev]
             i_ev += 1
         if t_next > t_now:
-            theta, w = advance(theta, w, applied, t_next - t_now, p)
+            _advance(st, applied, t_next - t_now, E)
             t_now = t_next
+        theta, w = st[0], st[1]
         if kind == 0:
             applied = pending.pop(0)[1]
             continue

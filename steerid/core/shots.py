@@ -5,7 +5,7 @@ it back to rest, so a pure simulation stays well posed). A long log of a free ax
 closed-loop control is cut into windows (multiple shooting): each window starts at its logged
 position with its initial speed as a fitted unknown, so a model error cannot build up over
 the whole record. The shots of a fit are packed end to end so that one call of the kernel
-(:func:`steerid.models.kernel.simulate_packed`) runs them all.
+(:func:`steerid.models.ext_kernel.simulate_ext_packed`) runs them all.
 """
 
 from __future__ import annotations

@@ -24,13 +24,14 @@ from typing import Any
 import numpy as np
 
 from ..errors import InputError
+from .. import effects
 from ..models.kernel import kernel_params, simulate_segments
 from ..models.params import Model
 from .pid import simulate_closed_loop
+from .plant import ext_params, simulate_model
 from .recording import KINDS, Controller, Profile
 
 G = 9.80665
-SIMULATED_EFFECTS = ("current-limit", "dead-time")
 DEFAULT_NOISE = {"voltage_V": 0.02, "current_A": 0.005, "speed_rel": 0.003, "speed_rpm": 1.0,
                  "time_jitter_s": 0.0}
 
@@ -123,8 +124,8 @@ def _check_volts(ctx: _Ctx, volts, where: str) -> None:
 
 def _run_voltage(model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarray,
                  theta0: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
-    """Simulate a voltage-driven experiment exactly, dead time included."""
-    return simulate_segments(seg_t + model.delay, seg_u, t, theta0, 0.0, model.kernel())
+    """Simulate a voltage-driven experiment, every extension of the model included."""
+    return simulate_model(model, False, seg_t, seg_u, t, theta0)
 
 
 def _need_motor(ctx: _Ctx, where: str) -> None:
@@ -291,8 +292,9 @@ def _closed_loop(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
     t = ctx.times(dur, rate)
     tt = np.array([float(a) for a, _ in targets])
     rr = np.array([float(b) for _, b in targets])
-    res = simulate_closed_loop(ctx.model.kernel(), ctrl, t, tt, rr, ctx.vmax, theta0=start,
-                               quantum=2 * math.pi / ctx.cpr, delay=ctx.model.delay)
+    E, delay = ext_params(ctx.model, False)
+    res = simulate_closed_loop(E, ctrl, t, tt, rr, ctx.vmax, theta0=start, quantum=2 * math.pi / ctx.cpr,
+                               delay=delay)
     ref_logged = rr[np.maximum(np.searchsorted(tt, t, side="right") - 1, 0)]
     ctrl_doc = {k: v for k, v in raw.items()}
     return SimExperiment(eid, "closed-loop", f"loaded/{eid}.csv",
@@ -316,10 +318,11 @@ def simulate_plan(model: Model, plan: dict, plan_name: str = "plan") -> SimSet:
     """Run every experiment of ``plan`` on ``model``; deterministic for a given seed."""
     if not isinstance(plan, dict) or not isinstance(plan.get("experiments"), list) or not plan["experiments"]:
         raise InputError(f"{plan_name}: key 'experiments': a plan needs a non-empty list of experiments")
+    known = effects.registry()
     for ext in model.extensions:
-        if ext.name not in SIMULATED_EFFECTS:
-            raise InputError(f"model extension '{ext.name}' is not simulated by this steerid version "
-                             f"(simulated: {', '.join(SIMULATED_EFFECTS)})")
+        if ext.name not in known:
+            raise InputError(f"model extension '{ext.name}' is not an effect steerid knows "
+                             f"(known: {', '.join(known)})")
     ctx = _Ctx(model, plan, plan_name)
     out: list[SimExperiment] = []
     for i, exp in enumerate(plan["experiments"]):

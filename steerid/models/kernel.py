@@ -12,7 +12,9 @@ reaches zero or the torque reaches the limit, both at times solvable in closed f
 piecewise-constant input, whatever the step size: stick-slip is exact (speed held at exactly
 zero while |T| <= Tc), without chattering and without a fine time step.
 
-Parameters are passed as a float64 array ``p = [J, b, Tc, a, c, Tlim]`` (see :data:`P_J` ...).
+Parameters are passed as a float64 array ``p = [J, b, Tc, a, c, Tlim, Tc_neg, load]`` (see
+:data:`P_J` ...): Coulomb friction Tc for w > 0 and Tc_neg for w < 0 (asymmetric friction),
+and a constant torque ``load`` opposing positive motion (both also piecewise linear, so exact).
 """
 
 from __future__ import annotations
@@ -22,7 +24,7 @@ import math
 import numpy as np
 from numba import njit
 
-P_J, P_B, P_TC, P_A, P_C, P_TLIM = range(6)
+P_J, P_B, P_TC, P_A, P_C, P_TLIM, P_TCN, P_LOAD = range(8)
 _MAX_EVENTS = 64
 
 
@@ -64,7 +66,8 @@ def _time_to(w0, wt, A, B):
 @njit(cache=True)
 def _regime(u, w, s, p):
     """Torque regime: 0 linear, +1 / -1 at the positive / negative limit."""
-    J, b, Tc, a, c, Tlim = p[0], p[1], p[2], p[3], p[4], p[5]
+    J, b, a, c, Tlim = p[0], p[1], p[3], p[4], p[5]
+    Tc = p[2] if s > 0.0 else p[6]
     if not Tlim < math.inf:
         return 0
     raw = a * u - c * w
@@ -73,7 +76,7 @@ def _regime(u, w, s, p):
         return 1
     if raw < -Tlim - tol:
         return -1
-    d = (a * u - s * Tc - (b + c) * w) / J      # acceleration if unlimited
+    d = (a * u - s * Tc - p[7] - (b + c) * w) / J      # acceleration if unlimited
     if raw >= Tlim - tol and c * d < 0.0:       # at the upper boundary and heading into it
         return 1
     if raw <= -Tlim + tol and c * d > 0.0:
@@ -84,7 +87,7 @@ def _regime(u, w, s, p):
 @njit(cache=True)
 def advance(theta, w, u, h, p):
     """State (theta, w) after time ``h`` with constant input ``u``; exact."""
-    J, b, Tc, a, c, Tlim = p[0], p[1], p[2], p[3], p[4], p[5]
+    J, b, a, c, Tlim, load = p[0], p[1], p[3], p[4], p[5], p[7]
     remaining = h
     for _ in range(_MAX_EVENTS):
         if remaining <= 0.0:
@@ -95,17 +98,19 @@ def advance(theta, w, u, h, p):
                 T0 = Tlim
             elif T0 < -Tlim:
                 T0 = -Tlim
-            if abs(T0) <= Tc:
+            T0 -= load
+            if -p[6] <= T0 <= p[2]:
                 return theta, 0.0            # stuck for the rest of the interval
             s = 1.0 if T0 > 0.0 else -1.0
         else:
             s = 1.0 if w > 0.0 else -1.0
+        Tc = p[2] if s > 0.0 else p[6]
         reg = _regime(u, w, s, p)
         if reg == 0:
-            A = (a * u - s * Tc) / J
+            A = (a * u - s * Tc - load) / J
             B = (b + c) / J
         else:
-            A = (reg * Tlim - s * Tc) / J
+            A = (reg * Tlim - s * Tc - load) / J
             B = b / J
         t_ev = remaining
         event = 0
@@ -184,33 +189,17 @@ def simulate_segments(seg_t, seg_u, t_out, theta0, w0, p):
     return th, om
 
 
-def kernel_params(J, b, Tc, a, c, Tlim=math.inf) -> np.ndarray:
-    """Pack shaft parameters for the kernel, checking them by name."""
-    vals = {"J": J, "b": b, "Tc": Tc, "a": a, "c": c, "Tlim": Tlim}
+def kernel_params(J, b, Tc, a, c, Tlim=math.inf, Tc_neg=None, load=0.0) -> np.ndarray:
+    """Pack shaft parameters for the kernel, checking them by name (Tc_neg defaults to Tc)."""
+    Tc_neg = Tc if Tc_neg is None else Tc_neg
+    vals = {"J": J, "b": b, "Tc": Tc, "a": a, "c": c, "Tlim": Tlim, "Tc_neg": Tc_neg}
     for name, v in vals.items():
         if not (v >= 0) or (name == "J" and not v > 0) or (name != "Tlim" and not math.isfinite(v)):
             raise ValueError(f"kernel parameter {name} must be {'positive' if name == 'J' else 'non-negative'} "
                              f"and finite, got {v!r}")
-    return np.array([J, b, Tc, a, c, Tlim], dtype=np.float64)
-
-
-@njit(cache=True)
-def simulate_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, p, delay):
-    """Many independent runs ("shots") in one call, their arrays packed end to end.
-
-    Shot ``s`` has output times ``t_out[o_out[s]:o_out[s+1]]`` (the first is its start state
-    ``theta0[s], w0[s]``) and input ``u_in[j]`` from ``t_in[j] + delay`` on, for ``j`` in
-    ``o_in[s]:o_in[s+1]`` (see :func:`simulate_segments`). Returns packed positions and speeds.
-    """
-    th = np.empty(t_out.shape[0])
-    om = np.empty(t_out.shape[0])
-    for s in range(o_out.shape[0] - 1):
-        a, b = o_out[s], o_out[s + 1]
-        c, d = o_in[s], o_in[s + 1]
-        x, v = simulate_segments(t_in[c:d] + delay, u_in[c:d], t_out[a:b], theta0[s], w0[s], p)
-        th[a:b] = x
-        om[a:b] = v
-    return th, om
+    if not math.isfinite(load):
+        raise ValueError(f"kernel parameter load must be finite, got {load!r}")
+    return np.array([J, b, Tc, a, c, Tlim, Tc_neg, load], dtype=np.float64)
 
 
 def warm() -> None:
@@ -220,8 +209,10 @@ def warm() -> None:
     p = kernel_params(1.0, 0.1, 0.1, 1.0, 0.1, 5.0)
     simulate_zoh(t, u, 0.0, 0.0, p)
     simulate_segments(t, u, t, 0.0, 0.0, p)
+    from .ext_kernel import ext_array, simulate_ext_packed
     o = np.array([0, 3], dtype=np.int64)
-    simulate_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), p, 0.0)
+    for E in (ext_array(JM=1.0, A=1.0, TLIM=5.0), ext_array(JM=1.0, JL=1.0, A=1.0, MODE=2, GAP=0.1, TAUE=0.01)):
+        simulate_ext_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0)
 
 
 if __name__ == "__main__":

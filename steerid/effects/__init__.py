@@ -1,0 +1,38 @@
+"""The registry of effects (model-effects.md): one module per effect, found by discovery.
+
+Adding an effect means adding one module to this package that defines ``EFFECT``, an
+instance of :class:`steerid.effects.base.Effect`; tests/test_effects.py checks the contract
+for every member.
+"""
+
+from __future__ import annotations
+
+import importlib
+import pkgutil
+
+from .base import Context, Effect
+
+_REGISTRY: dict[str, Effect] = {}
+
+
+def registry() -> dict[str, Effect]:
+    """Every effect by name, in a stable order (the modules' names)."""
+    if not _REGISTRY:
+        for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
+            if info.name == "base":
+                continue
+            mod = importlib.import_module(f"{__name__}.{info.name}")
+            eff = getattr(mod, "EFFECT", None)
+            if isinstance(eff, Effect):
+                _REGISTRY[eff.name] = eff
+    return _REGISTRY
+
+
+def get(name: str) -> Effect:
+    reg = registry()
+    if name not in reg:
+        raise KeyError(f"unknown effect {name!r}; known: {', '.join(reg)}")
+    return reg[name]
+
+
+__all__ = ["Context", "Effect", "registry", "get"]

@@ -1,0 +1,29 @@
+"""asymmetric-friction: Coulomb friction Tc+ for w > 0 and Tc- for w < 0 (magnitudes, totals)."""
+
+from ..models.ext_kernel import X_MODE, X_TCM, X_TCN, X_TCP
+from .base import Context, Effect
+
+
+class AsymmetricFriction(Effect):
+    name = "asymmetric-friction"
+    params = ("coulomb_pos", "coulomb_neg")
+    units = ("N_m", "N_m")
+    linear_units = ("N", "N")
+    description = "Coulomb friction differs by direction"
+    replaces_tc = True
+    priority = 20
+    evidence = ("direction",)
+
+    def bounds(self, ctx: Context):
+        return {"coulomb_pos": (0.0, 5.0 * ctx.Tc), "coulomb_neg": (0.0, 5.0 * ctx.Tc)}
+
+    def starts(self, ctx: Context):
+        return [{"coulomb_pos": ctx.Tc * (1 + d), "coulomb_neg": ctx.Tc * (1 - d)} for d in (-0.2, 0.0, 0.2)]
+
+    def apply(self, E, p, ctx):
+        lo = 0.0 if E[X_MODE] != 0 else -E[X_TCM]
+        E[X_TCP] = max(float(p["coulomb_pos"]) - E[X_TCM], lo)
+        E[X_TCN] = max(float(p["coulomb_neg"]) - E[X_TCM], lo)
+
+
+EFFECT = AsymmetricFriction()

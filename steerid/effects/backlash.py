@@ -1,0 +1,34 @@
+"""backlash: free play in the chain; inside the gap the motor turns alone and the steering stays."""
+
+from ..models.ext_kernel import X_GAP, X_MODE, X_TCN, X_TCP
+from .base import Context, Effect
+
+
+class Backlash(Effect):
+    name = "backlash"
+    params = ("backlash",)
+    units = ("rad",)
+    linear_units = ("m",)
+    description = "free play between motor and steering (total gap width, motor-shaft angle)"
+    needs_two_body = True
+    step_s = 1e-4
+    priority = 10
+    evidence = ("direction reversal", "speed near zero")
+
+    def _scale(self, ctx: Context) -> float:
+        return max(ctx.pos_max - ctx.pos_min, 1e-9)
+
+    def bounds(self, ctx: Context):
+        return {"backlash": (0.0, 0.25 * self._scale(ctx))}
+
+    def starts(self, ctx: Context):
+        return [{"backlash": f * self._scale(ctx)} for f in (0.001, 0.003, 0.01, 0.03)]
+
+    def apply(self, E, p, ctx):
+        E[X_MODE] = 2.0
+        E[X_GAP] = float(p["backlash"])
+        E[X_TCP] = max(E[X_TCP], 0.0)
+        E[X_TCN] = max(E[X_TCN], 0.0)
+
+
+EFFECT = Backlash()

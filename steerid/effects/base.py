@@ -1,0 +1,90 @@
+"""What every effect provides: its parameters, bounds, data-driven starts and simulation change."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Mapping
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Context:
+    """Facts an effect needs about the rig, the base model and the data (motor-shaft SI)."""
+
+    effort: bool                  # effort-driven rig (no voltage, no back-EMF)
+    linear: bool                  # linear axis: m, N instead of rad, N m
+    R: float | None               # motor resistance (voltage rigs)
+    kt: float | None
+    Jm: float                     # motor-side body (0 for an effort rig without motor)
+    Tcm: float
+    J: float                      # totals on the motor shaft
+    b: float
+    Tc: float
+    u_max: float = math.nan       # largest |input| in the data (V, or N m / N)
+    w_max: float = math.nan       # largest |speed| in the data
+    pos_min: float = math.nan
+    pos_max: float = math.nan
+    dt: float = math.nan          # logging step
+
+    @property
+    def two_body(self) -> bool:
+        """Can a second body be split off? (needs the motor's own inertia)"""
+        return self.Jm > 0 and self.J > self.Jm
+
+    @property
+    def J_load(self) -> float:
+        return self.J - self.Jm
+
+    @property
+    def angle(self) -> str:
+        return "m" if self.linear else "rad"
+
+
+class Effect:
+    """One named extension of the base model.
+
+    Subclasses set ``name``, ``params`` (the model-effects.md names), ``units`` (rotary
+    units; linear ones in ``linear_units``), ``description`` and ``applies`` (``"voltage"``,
+    ``"effort"`` or both), and implement :meth:`bounds`, :meth:`starts` and :meth:`apply`.
+    """
+
+    name: str = ""
+    params: tuple[str, ...] = ()
+    units: tuple[str, ...] = ()
+    linear_units: tuple[str, ...] = ()
+    description: str = ""
+    applies: tuple[str, ...] = ("voltage", "effort")
+    needs_two_body: bool = False
+    replaces_tc: bool = False       # its parameters take over the base Coulomb friction
+    priority: int = 50              # order of application (two-body layouts first, Stribeck last)
+    step_s: float = math.inf        # largest sub-step the fine-step kernel may take with it
+    evidence: tuple[str, ...] = ()  # residual structures (residuals.CONDITIONS) it explains
+
+    def usable(self, ctx: Context) -> str | None:
+        """None when the effect can be tried on this rig, else the reason it cannot."""
+        drive = "effort" if ctx.effort else "voltage"
+        if drive not in self.applies:
+            return f"does not apply to a {drive}-driven rig"
+        if self.needs_two_body and not ctx.two_body:
+            return "needs the motor's own inertia (a motor file) to split off the steering"
+        return None
+
+    def unit_of(self, ctx: Context) -> tuple[str, ...]:
+        return self.linear_units if ctx.linear and self.linear_units else self.units
+
+    def bounds(self, ctx: Context) -> Mapping[str, tuple[float, float]]:
+        raise NotImplementedError
+
+    def starts(self, ctx: Context) -> list[dict[str, float]]:
+        """Candidate starting values from the data's scales; the fitter keeps the best."""
+        raise NotImplementedError
+
+    def apply(self, E: np.ndarray, p: Mapping[str, float], ctx: Context) -> None:
+        """Change the fine-step kernel's parameter array ``E`` (steerid.models.ext_kernel)."""
+        raise NotImplementedError
+
+    def delay(self, p: Mapping[str, float]) -> float:
+        """Dead time this effect adds to the input (s)."""
+        return 0.0

@@ -1,0 +1,34 @@
+"""centering-spring: the steering pulls back toward a centre, extra torque -k (theta - theta0)."""
+
+from ..models.ext_kernel import X_K, X_X0
+from .base import Context, Effect
+
+
+class CenteringSpring(Effect):
+    name = "centering-spring"
+    params = ("stiffness", "center")
+    units = ("N_m_per_rad", "rad")
+    linear_units = ("N_per_m", "m")
+    description = "the steering pulls back toward a centre (tyre and geometry)"
+    step_s = 1e-3
+    evidence = ("position in the range",)
+
+    def _half(self, ctx: Context) -> float:
+        return max(0.5 * (ctx.pos_max - ctx.pos_min), 1e-9)
+
+    def bounds(self, ctx: Context):
+        span = ctx.pos_max - ctx.pos_min
+        return {"stiffness": (0.0, 20.0 * ctx.Tc / self._half(ctx)),
+                "center": (ctx.pos_min - span, ctx.pos_max + span)}
+
+    def starts(self, ctx: Context):
+        mid = 0.5 * (ctx.pos_min + ctx.pos_max)
+        return [{"stiffness": f * ctx.Tc / self._half(ctx), "center": c}
+                for f in (0.2, 0.6) for c in (mid, 0.0)]
+
+    def apply(self, E, p, ctx):
+        E[X_K] += float(p["stiffness"])
+        E[X_X0] = float(p["center"])
+
+
+EFFECT = CenteringSpring()

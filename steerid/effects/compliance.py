@@ -1,0 +1,46 @@
+"""compliance: motor and steering joined by a spring-damper instead of a rigid chain."""
+
+import math
+
+from ..models.ext_kernel import X_DC, X_KC, X_MODE, X_TCN, X_TCP
+from .base import Context, Effect
+
+
+class Compliance(Effect):
+    name = "compliance"
+    params = ("stiffness", "damping")
+    units = ("N_m_per_rad", "N_m_s_per_rad")
+    linear_units = ("N_per_m", "N_s_per_m")
+    description = "motor and steering joined by a spring-damper (chain and column compliance)"
+    needs_two_body = True
+    step_s = 1e-4
+    priority = 10
+    evidence = ("time since a step", "direction reversal")
+
+    def _jred(self, ctx: Context) -> float:
+        return ctx.Jm * ctx.J_load / ctx.J
+
+    def _k(self, ctx: Context, f_hz: float) -> float:
+        return (2 * math.pi * f_hz) ** 2 * self._jred(ctx)
+
+    def bounds(self, ctx: Context):
+        k_hi = self._k(ctx, 0.4 / ctx.dt)          # resonance up to 0.4 x the logging rate
+        return {"stiffness": (self._k(ctx, 0.5), k_hi), "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))}
+
+    def starts(self, ctx: Context):
+        out = []
+        for f in (5.0, 10.0, 20.0, 40.0):
+            if f < 0.4 / ctx.dt:
+                k = self._k(ctx, f)
+                out.append({"stiffness": k, "damping": 2 * 0.2 * math.sqrt(k * self._jred(ctx))})
+        return out
+
+    def apply(self, E, p, ctx):
+        E[X_MODE] = 1.0
+        E[X_KC] = float(p["stiffness"])
+        E[X_DC] = float(p["damping"])
+        E[X_TCP] = max(E[X_TCP], 0.0)
+        E[X_TCN] = max(E[X_TCN], 0.0)
+
+
+EFFECT = Compliance()

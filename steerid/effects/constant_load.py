@@ -1,0 +1,25 @@
+"""constant-load: a constant torque on the steering whatever it does (extra torque -load)."""
+
+from ..models.ext_kernel import X_LOAD
+from .base import Context, Effect
+
+
+class ConstantLoad(Effect):
+    name = "constant-load"
+    params = ("load",)
+    units = ("N_m",)
+    linear_units = ("N",)
+    description = "a constant torque acts on the steering (gravity, a preloaded cable, a force offset)"
+    evidence = ("direction", "position in the range")
+
+    def bounds(self, ctx: Context):
+        return {"load": (-3.0 * ctx.Tc, 3.0 * ctx.Tc)}
+
+    def starts(self, ctx: Context):
+        return [{"load": f * ctx.Tc} for f in (-0.3, -0.1, 0.1, 0.3)]
+
+    def apply(self, E, p, ctx):
+        E[X_LOAD] += float(p["load"])
+
+
+EFFECT = ConstantLoad()

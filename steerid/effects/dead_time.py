@@ -1,0 +1,26 @@
+"""dead-time: the drive applies the logged input late, V_applied(t) = V_logged(t - delay)."""
+
+from .base import Context, Effect
+
+
+class DeadTime(Effect):
+    name = "dead-time"
+    params = ("delay",)
+    units = ("s",)
+    description = "the drive applies the logged voltage (or effort) late"
+    evidence = ("time since a step", "input cross-correlation")
+
+    def bounds(self, ctx: Context):
+        return {"delay": (0.0, 0.2)}
+
+    def starts(self, ctx: Context):
+        return [{"delay": d} for d in (0.5 * ctx.dt, ctx.dt, 2 * ctx.dt, 4 * ctx.dt, 8 * ctx.dt)]
+
+    def apply(self, E, p, ctx):
+        pass
+
+    def delay(self, p):
+        return float(p["delay"])
+
+
+EFFECT = DeadTime()

@@ -1,0 +1,30 @@
+"""stribeck: breakaway friction above sliding, Tf = sgn(w) (Tc + (Ts - Tc) exp(-(w/ws)^2))."""
+
+from ..models.ext_kernel import X_TCM, X_TCN, X_TCP, X_TSX, X_WS
+from .base import Context, Effect
+
+
+class Stribeck(Effect):
+    name = "stribeck"
+    params = ("static_friction", "stribeck_speed")
+    units = ("N_m", "rad_per_s")
+    linear_units = ("N", "m_per_s")
+    description = "static (breakaway) friction above the sliding Coulomb friction, fading with speed"
+    step_s = 2.5e-4
+    priority = 90
+    evidence = ("speed near zero", "time since a step", "direction reversal")
+
+    def bounds(self, ctx: Context):
+        return {"static_friction": (0.0, 5.0 * ctx.Tc), "stribeck_speed": (1e-3 * ctx.w_max, 0.5 * ctx.w_max)}
+
+    def starts(self, ctx: Context):
+        return [{"static_friction": r * ctx.Tc, "stribeck_speed": f * ctx.w_max}
+                for r in (1.2, 1.6) for f in (0.005, 0.02, 0.08)]
+
+    def apply(self, E, p, ctx):
+        tc = E[X_TCM] + 0.5 * (E[X_TCP] + E[X_TCN])
+        E[X_TSX] = max(float(p["static_friction"]) - tc, 0.0)
+        E[X_WS] = float(p["stribeck_speed"])
+
+
+EFFECT = Stribeck()

@@ -1,0 +1,232 @@
+"""Fine-step simulation of the extended model: every effect of model-effects.md.
+
+The base model with the drive's current limit and dead time has an exact solution
+(:mod:`.kernel`). The other effects (an electrical lag, Stribeck friction, a spring, a
+second body behind a compliant or slack chain) do not, so this kernel steps in sub-steps of
+at most ``E[X_H]`` seconds. Within a sub-step each body is advanced with its linear part
+(viscous friction, back-EMF) solved exactly and the rest (Coulomb/Stribeck friction, spring,
+link torque, drive torque) held, so the base model stays exact at any step and only the
+effects carry an O(h) error. Stick-slip is Karnopp's: a body at rest stays at rest while the
+torque on it stays within its static friction, and a body whose speed would cross zero
+within a sub-step stops there.
+
+Layout ``mode``: 0 one rigid body; 1 motor and steering joined by a spring-damper
+(compliance); 2 motor and steering joined through a gap (backlash, inelastic contact). In
+two-body modes the motor body has the motor's own inertia and friction and the steering
+body the load's (reflected to the motor shaft); the encoder measures the motor body. At the
+start of every shot the two bodies are aligned (a compliant chain unloaded, the slack
+centred).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .kernel import _phi, _psi, _time_to, advance
+
+# parameter array layout (all on the motor shaft, SI)
+(X_JM, X_BM, X_TCM, X_JL, X_BL, X_TCP, X_TCN, X_TSX, X_WS, X_LOAD, X_K, X_X0,
+ X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H) = range(21)
+N_X = 21
+
+
+def ext_array(**values: float) -> np.ndarray:
+    """A parameter array with ``values`` by name (J_m=..., see the X_* constants) and defaults."""
+    names = ["JM", "BM", "TCM", "JL", "BL", "TCP", "TCN", "TSX", "WS", "LOAD", "K", "X0",
+             "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H"]
+    E = np.zeros(N_X)
+    E[X_TLIM] = math.inf
+    E[X_H] = 2e-4
+    for k, v in values.items():
+        E[names.index(k.upper())] = float(v)
+    return E
+
+
+@njit(cache=True, inline="always")
+def _body(th, w, F, B, J, tcp, tcn, tsx, ws, h):
+    """One sub-step of a body: torque F held, linear damping B exact, Karnopp stick-slip.
+
+    A body that stops within the sub-step spends the rest of it stuck or moving off the
+    other way, as the held torque decides (so a reversal costs no time).
+    """
+    Bj = B / J
+    left = h
+    for _ in range(3):
+        if w == 0.0:
+            if F > tcp + tsx:
+                s = 1.0
+            elif F < -(tcn + tsx):
+                s = -1.0
+            else:
+                return th, 0.0
+        else:
+            s = 1.0 if w > 0.0 else -1.0
+        tc = tcp if s > 0.0 else tcn
+        fr = tc + tsx * math.exp(-(w / ws) ** 2) if ws > 0.0 else tc
+        A = (F - s * fr) / J
+        w1 = w * math.exp(-Bj * left) + A * _phi(Bj, left)
+        if w1 * s > 0.0:
+            return th + w * _phi(Bj, left) + A * _psi(Bj, left), w1
+        tz = _time_to(w, 0.0, A, Bj) if w != 0.0 else 0.0
+        if tz > left:
+            tz = left
+        th += w * _phi(Bj, tz) + A * _psi(Bj, tz)
+        w = 0.0
+        left -= tz
+        if left <= 0.0 or tz == 0.0:
+            return th, 0.0
+    return th, w
+
+
+@njit(cache=True, inline="always")
+def _drive(u, w, T, E):
+    """(torque held over the sub-step, extra linear damping) of the drive."""
+    a, c, Tlim = E[X_A], E[X_C], E[X_TLIM]
+    if E[X_TAUE] > 0.0:
+        return T, 0.0                      # the lagged torque state carries the back-EMF
+    raw = a * u - c * w
+    if raw > Tlim:
+        return Tlim, 0.0
+    if raw < -Tlim:
+        return -Tlim, 0.0
+    return a * u, c
+
+
+@njit(cache=True)
+def _rigid_exact(E) -> bool:
+    """One rigid body without lag, Stribeck or spring: the exact kernel solves it at any step."""
+    return E[X_MODE] == 0.0 and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and E[X_K] == 0.0
+
+
+@njit(cache=True)
+def _exact_params(E):
+    p = np.empty(8)
+    p[0] = E[X_JM] + E[X_JL]
+    p[1] = E[X_BM] + E[X_BL]
+    p[2] = E[X_TCM] + E[X_TCP]
+    p[3], p[4], p[5] = E[X_A], E[X_C], E[X_TLIM]
+    p[6] = E[X_TCM] + E[X_TCN]
+    p[7] = E[X_LOAD]
+    return p
+
+
+@njit(cache=True)
+def _advance(st, u, h_total, E):
+    """Advance state st = [th_m, w_m, th_l, w_l, T, engaged] by h_total with input u."""
+    if _rigid_exact(E):
+        th, w = advance(st[0], st[1], u, h_total, _exact_params(E))
+        st[0], st[1], st[2], st[3] = th, w, th, w
+        return
+    n = int(math.ceil(h_total / E[X_H] - 1e-9))
+    if n < 1:
+        n = 1
+    h = h_total / n
+    mode = int(E[X_MODE])
+    Jm, Bm, Tcm = E[X_JM], E[X_BM], E[X_TCM]
+    Jl, Bl = E[X_JL], E[X_BL]
+    tcp, tcn, tsx, ws = E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS]
+    load, k, x0 = E[X_LOAD], E[X_K], E[X_X0]
+    taue = E[X_TAUE]
+    for _ in range(n):
+        thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]
+        F, Bd = _drive(u, wm, T, E)
+        if mode == 0:
+            Fl = F - load - k * (thm - x0)
+            thm, wm = _body(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h)
+            thl, wl = thm, wm
+        elif mode == 1:
+            link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
+            thm1, wm1 = _body(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
+            thl, wl = _body(thl, wl, link - load - k * (thl - x0), Bl, Jl, tcp, tcn, tsx, ws, h)
+            thm, wm = thm1, wm1
+        else:
+            half = 0.5 * E[X_GAP]
+            Fl_ext = -load - k * (thl - x0)
+            if eng != 0.0:
+                # engaged: does the motor keep pushing the steering? (else it leaves the contact)
+                J = Jm + Jl
+                if wm == 0.0:
+                    apart = eng * F < -Tcm            # the motor breaks away backwards on its own
+                else:
+                    s = 1.0 if wm > 0.0 else -1.0
+                    frl = (tcp if s > 0.0 else tcn) + (tsx * math.exp(-(wm / ws) ** 2) if ws > 0.0 else 0.0)
+                    alpha = (F + Fl_ext - s * (Tcm + frl) - (Bm + Bl + Bd) * wm) / J
+                    link = F - s * Tcm - (Bm + Bd) * wm - Jm * alpha
+                    apart = eng * link < 0.0
+                if apart:
+                    eng = 0.0
+                else:
+                    thm, wm = _body(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h)
+                    thl, wl = thm - eng * half, wm
+            if eng == 0.0:
+                thm, wm = _body(thm, wm, F, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
+                thl, wl = _body(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h)
+                d = thm - thl
+                if d >= half or d <= -half:
+                    eng = 1.0 if d > 0.0 else -1.0
+                    wc = (Jm * wm + Jl * wl) / (Jm + Jl)      # inelastic contact
+                    wm, wl = wc, wc
+                    thl = thm - eng * half
+        if taue > 0.0:
+            target = E[X_A] * u - E[X_C] * wm
+            g = math.exp(-h / taue)
+            T = T * g + target * (1.0 - g)
+            Tlim = E[X_TLIM]
+            if T > Tlim:
+                T = Tlim
+            elif T < -Tlim:
+                T = -Tlim
+        st[0], st[1], st[2], st[3], st[4], st[5] = thm, wm, thl, wl, T, eng
+
+
+@njit(cache=True)
+def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E):
+    """Motor-shaft position and speed at ``t_out``; input seg_u[j] from seg_t[j] (seg_u[0] before)."""
+    n = t_out.shape[0]
+    m = seg_t.shape[0]
+    th = np.empty(n)
+    om = np.empty(n)
+    st = np.zeros(6)
+    st[0], st[1], st[2], st[3] = theta0, w0, theta0, w0
+    j = 0
+    while j + 1 < m and seg_t[j + 1] <= t_out[0]:
+        j += 1
+    if E[X_TAUE] > 0.0:                       # the drive starts in its steady state
+        raw = E[X_A] * seg_u[j] - E[X_C] * w0
+        st[4] = min(max(raw, -E[X_TLIM]), E[X_TLIM])
+    th[0], om[0] = theta0, w0
+    t_now = t_out[0]
+    for k in range(1, n):
+        t_end = t_out[k]
+        while j + 1 < m and seg_t[j + 1] < t_end:
+            tb = seg_t[j + 1]
+            if tb > t_now:
+                _advance(st, seg_u[j], tb - t_now, E)
+                t_now = tb
+            j += 1
+        _advance(st, seg_u[j], t_end - t_now, E)
+        t_now = t_end
+        th[k], om[k] = st[0], st[1]
+    return th, om
+
+
+@njit(cache=True)
+def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay):
+    """:func:`simulate_ext` over many shots in one call, their arrays packed end to end.
+
+    Shot ``s`` has output times ``t_out[o_out[s]:o_out[s+1]]`` (the first is its start state
+    ``theta0[s], w0[s]``) and input ``u_in[j]`` from ``t_in[j] + delay`` on, for ``j`` in
+    ``o_in[s]:o_in[s+1]``. Returns packed positions and speeds.
+    """
+    th = np.empty(t_out.shape[0])
+    om = np.empty(t_out.shape[0])
+    for s in range(o_out.shape[0] - 1):
+        a, b = o_out[s], o_out[s + 1]
+        c, d = o_in[s], o_in[s + 1]
+        x, v = simulate_ext(t_in[c:d] + delay, u_in[c:d], t_out[a:b], theta0[s], w0[s], E)
+        th[a:b] = x
+        om[a:b] = v
+    return th, om
