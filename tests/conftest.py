@@ -1,6 +1,4 @@
-import os
 import shutil
-import sys
 from pathlib import Path
 
 import pytest

@@ -1,6 +1,5 @@
 """fit-motor recovers the generating model: on the shipped example and on random motors."""
 
-import math
 
 import numpy as np
 import pytest

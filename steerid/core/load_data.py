@@ -17,6 +17,7 @@ from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from .idim import States, states
 from .recording import Recording, RecordingSet
+from .shots import Packed, Shot, cut
 from .signal import uniform
 
 MIN_SAMPLES = 20
@@ -112,3 +113,30 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
             notes.append(f"{d.id}: time not uniform; resampled to {1 / (d.t[1] - d.t[0]):.4g} Hz")
     brk = tuple(rset.of_kind("loaded-breakaway")) if not effort else ()
     return LoadData(fitted, validation, brk, effort, float(N), tuple(notes))
+
+
+def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float | None) -> list[Shot]:
+    """Shots of the experiments: one per open-loop experiment, windows of ``window`` s for long logs."""
+    shots: list[Shot] = []
+    for d in data:
+        dt = float(d.t[1] - d.t[0])
+        rest = (2.0 * quantum / 0.05) if quantum else 1e-3 * float(np.max(np.abs(d.st.speed)))
+        win = None if d.kind == "open-loop-step" else window
+        if win is not None:
+            win = max(win, 20 * dt)
+        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest)
+    return shots
+
+
+def per_experiment(packed: Packed, d: ExpData, th: np.ndarray, om: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """One experiment's simulated samples in its own index (fitted samples; start = logged)."""
+    T, W = d.y.copy(), d.st.speed.copy()
+    for i, s in enumerate(packed.shots):
+        if s.exp != d.id:
+            continue
+        a, b = packed.o_out[i], packed.o_out[i + 1]
+        T[s.start + 1:s.start + (b - a)] = th[a + 1:b]
+        W[s.start + 1:s.start + (b - a)] = om[a + 1:b]
+        if s.start == 0:
+            T[0], W[0] = th[a], om[a]
+    return T, W

@@ -21,16 +21,16 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..errors import InputError, NoAnswerError
-from ..models.params import LoadParams, Model
+from ..models.params import Model
 from .idim import moving_mask, regress
-from .load_data import ExpData, LoadData, select
+from .load_data import ExpData, LoadData, make_shots, per_experiment, select
 from .lsq import FitResult
 from .motor_fit import fit_breakaway
 from .oe import OEFit, fit_oe, predict
 from .pid import simulate_closed_loop
 from .plant import LOAD, Plant, context, ext_params
 from .recording import RecordingSet
-from .shots import Packed, Shot, cut, pack
+from .shots import Packed, Shot, pack
 from .signal import fit_percent
 
 NAMES = ("J", "b", "Tc")
@@ -163,35 +163,9 @@ def _breakaways(ld: LoadData, base: Model, quantum: float) -> tuple[BreakawayChe
     return tuple(out)
 
 
-def _shots(data: tuple[ExpData, ...], window: float | None, quantum: float | None) -> list[Shot]:
-    shots: list[Shot] = []
-    for d in data:
-        dt = float(d.t[1] - d.t[0])
-        rest = (2.0 * quantum / 0.05) if quantum else 1e-3 * float(np.max(np.abs(d.st.speed)))
-        win = None if d.kind == "open-loop-step" else window
-        if win is not None:
-            win = max(win, 20 * dt)
-        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest)
-    return shots
-
-
 def _quality(d: ExpData, th: np.ndarray, om: np.ndarray, role: str) -> Quality:
     return Quality(d.id, d.kind, role, len(d.t), fit_percent(d.y[1:], th[1:]),
                    float(np.sqrt(np.mean((d.y[1:] - th[1:]) ** 2))), fit_percent(d.st.speed, om))
-
-
-def _per_exp(packed: Packed, d: ExpData, th: np.ndarray, om: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """One experiment's simulated samples in its own index (fitted samples; start = logged)."""
-    T, W = d.y.copy(), d.st.speed.copy()
-    for i, s in enumerate(packed.shots):
-        if s.exp != d.id:
-            continue
-        a, b = packed.o_out[i], packed.o_out[i + 1]
-        T[s.start + 1:s.start + (b - a)] = th[a + 1:b]
-        W[s.start + 1:s.start + (b - a)] = om[a + 1:b]
-        if s.start == 0:
-            T[0], W[0] = th[a], om[a]
-    return T, W
 
 
 def _replay(plant: Plant, x, d: ExpData, v_limit: float, quantum: float | None):
@@ -272,7 +246,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     tau = plant.tau(x0)
     window = min(WINDOW_TAU * tau, WINDOW_MAX_S)
     long_logs = any(d.kind != "open-loop-step" for d in ld.fitted + held)
-    shots = _shots(ld.fitted, window, q)
+    shots = make_shots(ld.fitted, window, q)
     packed = pack(shots)
     lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
     oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES)
@@ -288,7 +262,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     quality, traces = [], []
     ho, jk, holdout = _holdout(plant, ld.fitted, shots, oe, lb)
     for d in ld.fitted:
-        th, om = _per_exp(packed, d, oe.theta, oe.speed)
+        th, om = per_experiment(packed, d, oe.theta, oe.speed)
         qd = _quality(d, th, om, "fit")
         if d.id in ho:
             qd = replace(qd, heldout_fit_pct=ho[d.id][0], heldout_rms=ho[d.id][1])
@@ -296,10 +270,10 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
         starts = np.array([d.t[s.start] for s in shots if s.exp == d.id])
         traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, starts))
     if held:
-        hp = pack(_shots(held, window, q))
+        hp = pack(make_shots(held, window, q))
         th_h, om_h, _ = predict(plant, hp, res.x)
         for d in held:
-            th, om = _per_exp(hp, d, th_h, om_h)
+            th, om = per_experiment(hp, d, th_h, om_h)
             quality.append(_quality(d, th, om, "held-out"))
             traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om,
                                 np.array([d.t[s.start] for s in hp.shots if s.exp == d.id])))
