@@ -23,6 +23,30 @@ from .signal import uniform
 MIN_SAMPLES = 20
 
 
+def step_command(u: np.ndarray) -> tuple[np.ndarray, float, np.ndarray | None]:
+    """The commanded steps behind a logged voltage, when the log is piecewise constant.
+
+    An open-loop-step log is a piecewise-constant command measured with noise; simulated as
+    logged, a white 0.02 V noise drives a random walk of the position of about 0.01 rad (20
+    times the encoder's resolution). Samples between jumps larger than 10 noise sigmas (the
+    sigma from the sample-to-sample differences) are replaced by their mean; a log that is not
+    piecewise constant (what is left is not noise) is returned unchanged. Returns (command,
+    noise sigma of the log, segment boundaries or None when unchanged).
+    """
+    if len(u) < 5:
+        return u, 0.0, None
+    sigma = _noise(u)
+    if sigma == 0.0:
+        return u, 0.0, None
+    cuts = np.concatenate([[0], np.flatnonzero(np.abs(np.diff(u)) > 10.0 * sigma) + 1, [len(u)]])
+    out = np.empty_like(u)
+    for a, b in zip(cuts[:-1], cuts[1:]):
+        out[a:b] = u[a:b].mean()
+    if float(np.std(u - out)) > 1.5 * sigma:
+        return u, sigma, None
+    return out, sigma, cuts
+
+
 @dataclass(frozen=True, eq=False)
 class ExpData:
     """One loaded experiment on a uniform grid, SI, position centred in its encoder count."""
@@ -34,6 +58,8 @@ class ExpData:
     effort: bool
     st: States
     resampled: bool
+    u_sigma: float = 0.0                 # noise of the logged voltage (0 for an applied effort)
+    u_cuts: np.ndarray | None = None     # step boundaries when the log was restored to its command
 
     @property
     def id(self) -> str:
@@ -71,7 +97,16 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
                             "sample: the drive was saturated throughout and the response carries no information")
     if q is not None and not rset.rig.linear:
         y = y + 0.5 * q            # the encoder floors: the shaft lies on average half a count above
-    return ExpData(rec, t, y, u, effort, states(t, y), resampled)
+    u_sigma, cuts = 0.0, None
+    if not effort:
+        u, u_sigma, cuts = step_command(u) if rec.kind == "open-loop-step" else (u, _noise(u), None)
+    return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts)
+
+
+def _noise(u: np.ndarray) -> float:
+    """Noise sigma of a logged signal from its sample-to-sample differences (robust)."""
+    d = np.diff(u)
+    return 1.4826 * float(np.median(np.abs(d - np.median(d)))) / math.sqrt(2.0) if d.size else 0.0
 
 
 def select(rset: RecordingSet, motor: Model | None) -> LoadData:

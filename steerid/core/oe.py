@@ -32,6 +32,7 @@ class OEFit:
     theta: np.ndarray            # simulated positions, packed
     speed: np.ndarray            # simulated speeds, packed
     packed: Packed
+    nfev: int = 0                # simulations the solver needed
 
 
 def _sparsity(packed: Packed, n_phys: int):
@@ -47,8 +48,11 @@ def _sparsity(packed: Packed, n_phys: int):
 
 
 def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[float], ub: Sequence[float],
-           names: Sequence[str]) -> OEFit:
-    """Fit the physical parameters (and free initial speeds) to the packed positions."""
+           names: Sequence[str], max_nfev: int | None = None) -> OEFit:
+    """Fit the physical parameters (and free initial speeds) to the packed positions.
+
+    ``max_nfev`` caps the solver's function evaluations (scipy's default: 100 per unknown).
+    """
     n_phys = len(x0)
     nf = packed.n_free
     y = packed.y[packed.fitted]
@@ -57,17 +61,25 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
         th, _ = sim(z[:n_phys], packed, packed.w0_with(z[n_phys:]))
         return th[packed.fitted] - y
 
+    calls = [0]
+
+    def counted(z):
+        calls[0] += 1
+        return resid(z)
+
     z0 = np.concatenate([np.asarray(x0, float), packed.w0[packed.free]])
     lo = np.concatenate([np.asarray(lb, float), np.full(nf, -np.inf)])
     hi = np.concatenate([np.asarray(ub, float), np.full(nf, np.inf)])
     opts = {"jac_sparsity": _sparsity(packed, n_phys)} if nf else {"method": "trf"}
-    full = fit(resid, z0, tuple(names) + tuple(f"w0[{i}]" for i in packed.free), (lo, hi), **opts)
+    if max_nfev is not None:
+        opts["max_nfev"] = max_nfev
+    full = fit(counted, z0, tuple(names) + tuple(f"w0[{i}]" for i in packed.free), (lo, hi), **opts)
     sub = slice(0, n_phys)
     res = FitResult(full.x[sub], full.std[sub], full.cov[sub, sub], full.residuals, full.dof, tuple(names),
                     None, full.success, full.message)
     w0 = packed.w0_with(full.x[n_phys:])
     th, om = sim(res.x, packed, w0)
-    return OEFit(res, w0, th, om, packed)
+    return OEFit(res, w0, th, om, packed, calls[0])
 
 
 def predict(sim: Simulator, packed: Packed, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

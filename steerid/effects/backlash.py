@@ -11,7 +11,7 @@ class Backlash(Effect):
     linear_units = ("m",)
     description = "free play between motor and steering (total gap width, motor-shaft angle)"
     needs_two_body = True
-    step_s = 1e-4
+    step_s = 2.5e-4
     priority = 10
     evidence = ("direction reversal", "speed near zero")
 

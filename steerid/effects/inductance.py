@@ -10,7 +10,7 @@ class Inductance(Effect):
     units = ("H",)
     description = "the motor current lags the voltage with L/R"
     applies = ("voltage",)
-    step_s = 2.5e-4
+    step_s = 5e-4
     evidence = ("time since a step", "input cross-correlation")
 
     def bounds(self, ctx: Context):

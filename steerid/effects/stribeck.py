@@ -10,7 +10,7 @@ class Stribeck(Effect):
     units = ("N_m", "rad_per_s")
     linear_units = ("N", "m_per_s")
     description = "static (breakaway) friction above the sliding Coulomb friction, fading with speed"
-    step_s = 2.5e-4
+    step_s = 5e-4
     priority = 90
     evidence = ("speed near zero", "time since a step", "direction reversal")
 

@@ -45,7 +45,7 @@ def ext_array(**values: float) -> np.ndarray:
     return E
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _body(th, w, F, B, J, tcp, tcn, tsx, ws, h):
     """One sub-step of a body: torque F held, linear damping B exact, Karnopp stick-slip.
 
@@ -81,7 +81,7 @@ def _body(th, w, F, B, J, tcp, tcn, tsx, ws, h):
     return th, w
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _drive(u, w, T, E):
     """(torque held over the sub-step, extra linear damping) of the drive."""
     a, c, Tlim = E[X_A], E[X_C], E[X_TLIM]
@@ -95,13 +95,13 @@ def _drive(u, w, T, E):
     return a * u, c
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _rigid_exact(E) -> bool:
     """One rigid body without lag, Stribeck or spring: the exact kernel solves it at any step."""
     return E[X_MODE] == 0.0 and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and E[X_K] == 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _exact_params(E):
     p = np.empty(8)
     p[0] = E[X_JM] + E[X_JL]
@@ -113,7 +113,7 @@ def _exact_params(E):
     return p
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _advance(st, u, h_total, E):
     """Advance state st = [th_m, w_m, th_l, w_l, T, engaged] by h_total with input u."""
     if _rigid_exact(E):
@@ -182,7 +182,7 @@ def _advance(st, u, h_total, E):
         st[0], st[1], st[2], st[3], st[4], st[5] = thm, wm, thl, wl, T, eng
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E):
     """Motor-shaft position and speed at ``t_out``; input seg_u[j] from seg_t[j] (seg_u[0] before)."""
     n = t_out.shape[0]
@@ -213,7 +213,7 @@ def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E):
     return th, om
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay):
     """:func:`simulate_ext` over many shots in one call, their arrays packed end to end.
 

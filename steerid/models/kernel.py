@@ -28,7 +28,7 @@ P_J, P_B, P_TC, P_A, P_C, P_TLIM, P_TCN, P_LOAD = range(8)
 _MAX_EVENTS = 64
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _phi(B, h):
     """(1 - exp(-B h)) / B, finite for B -> 0."""
     x = B * h
@@ -37,7 +37,7 @@ def _phi(B, h):
     return -math.expm1(-x) / B
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _psi(B, h):
     """Integral of _phi(B, s) ds from 0 to h, finite for B -> 0."""
     x = B * h
@@ -46,7 +46,7 @@ def _psi(B, h):
     return (x + math.expm1(-x)) / (B * B)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, nogil=True, inline="always")
 def _time_to(w0, wt, A, B):
     """Time for dw/dt = A - B w to go from w0 to wt (inf when it never gets there)."""
     den = B * w0 - A
@@ -63,7 +63,7 @@ def _time_to(w0, wt, A, B):
     return -math.log1p(x) / B
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _regime(u, w, s, p):
     """Torque regime: 0 linear, +1 / -1 at the positive / negative limit."""
     J, b, a, c, Tlim = p[0], p[1], p[3], p[4], p[5]
@@ -84,7 +84,7 @@ def _regime(u, w, s, p):
     return 0
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def advance(theta, w, u, h, p):
     """State (theta, w) after time ``h`` with constant input ``u``; exact."""
     J, b, a, c, Tlim, load = p[0], p[1], p[3], p[4], p[5], p[7]
@@ -144,7 +144,7 @@ def advance(theta, w, u, h, p):
     return theta, w
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def simulate_zoh(t, u, theta0, w0, p):
     """Positions and speeds at the sample times ``t`` with u[k] held on [t[k], t[k+1])."""
     n = t.shape[0]
@@ -158,7 +158,7 @@ def simulate_zoh(t, u, theta0, w0, p):
     return th, om
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def simulate_segments(seg_t, seg_u, t_out, theta0, w0, p):
     """Like :func:`simulate_zoh` with input breakpoints ``seg_t`` apart from the output times.
 

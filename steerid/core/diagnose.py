@@ -1,0 +1,452 @@
+"""``diagnose``: what the simulation gets wrong, the physical cause, the extended model, the gain.
+
+For each round (at most ``max_effects``):
+
+1. the round's base model (the given model; after a first finding, the model with it) is
+   refitted (load terms, and the found effects' parameters) on all experiments, and its
+   residuals are analysed (:mod:`.residuals`);
+2. every effect of the registry that applies to the rig is fitted together with the load
+   terms, from the best of its data-driven starting values; the fits are ranked by BIC
+   (with the effective number of independent samples);
+3. the best candidates by BIC and the base are refitted on folds of experiments and
+   predict the experiments they did not see (leave-experiments-out);
+4. a candidate is the cause when its held-out error is at least MIN_IMPROVEMENT_PCT below
+   the base's, the error it removes (sqrt(before^2 - after^2)) is at least MIN_REMOVED_NOISE
+   noise floors, it improves a clear majority of the held-out units (experiments, or windows
+   of a long log), and its BIC is lower: what noise and the extra parameters cannot explain.
+   Candidates within TIE_PCT of the winner's held-out error are reported as explaining the
+   data about equally. No candidate passing means the model is adequate: cause ``none``.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, replace
+from typing import Callable
+
+import numpy as np
+
+from .. import effects
+from ..errors import InputError, NoAnswerError
+from ..models.params import Model
+from .load_data import ExpData, make_shots, per_experiment, select
+from .load_fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
+from .oe import fit_oe, predict
+from .plant import LOAD, Plant, context
+from .recording import RecordingSet
+from .residuals import Analysis, Series, analyse
+from .shots import Packed, Shot, pack
+
+MIN_IMPROVEMENT_PCT = 10.0
+MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - after^2), in noise floors
+MIN_WIN_SHARE = 0.6
+TIE_PCT = 10.0
+CV_TOP = 3
+MAX_FOLDS = 4
+MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
+
+
+@dataclass(frozen=True)
+class Candidate:
+    name: str
+    status: str                      # "fitted" or why it was not tried
+    parameters: dict                 # the effect's parameters (model-effects.md names)
+    std: dict
+    rms: float = math.nan            # in-sample position RMS
+    delta_bic: float = math.nan      # BIC minus the base's (negative: better)
+    heldout_rms: float | None = None
+    improvement_pct: float | None = None
+    win_share: float | None = None
+    qualifies: bool = False
+    removes: tuple[str, ...] = ()    # residual structures it removes
+
+
+@dataclass(frozen=True, eq=False)
+class Round:
+    base: str                        # "base model" or the effects found so far
+    heldout_before: float
+    candidates: tuple[Candidate, ...]   # ranked: qualifying by held-out error, then by BIC
+    winner: str | None
+    ties: tuple[str, ...]
+    analysis_before: Analysis
+    analysis_after: Analysis | None
+
+
+@dataclass(frozen=True, eq=False)
+class Trace:
+    id: str
+    t: np.ndarray
+    y: np.ndarray
+    before: np.ndarray
+    after: np.ndarray
+    speed: np.ndarray
+    speed_before: np.ndarray
+    speed_after: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class Diagnosis:
+    cause: str                       # an effect name or "none"
+    parameters: dict
+    found: tuple[tuple[str, dict], ...]     # every effect found, in order
+    before: float                    # held-out position RMS, base model
+    after: float                     # held-out position RMS, extended model
+    model: Model
+    rounds: tuple[Round, ...]
+    noise: float                     # position noise floor
+    heldout: tuple[tuple[str, float, float], ...]   # per experiment: id, before, after
+    traces: tuple[Trace, ...]
+    folds: str
+    notes: tuple[str, ...]
+
+    @property
+    def improvement_pct(self) -> float:
+        return 100.0 * (self.before - self.after) / self.before if self.before > 0 else 0.0
+
+    @property
+    def ties(self) -> tuple[str, ...]:
+        return self.rounds[0].ties if self.rounds else ()
+
+    def verdict(self) -> str:
+        if self.cause == "none":
+            r = self.rounds[0]
+            best = next((c for c in r.candidates if c.status == "fitted"), None)
+            extra = f"; the best candidate, {best.name}, improves held-out error by {best.improvement_pct:.1f} %" \
+                if best is not None and best.improvement_pct is not None else ""
+            return (f"the model is adequate: no extension beats it on held-out data beyond what noise explains "
+                    f"(held-out RMS {self.before:.3g}, noise floor {self.noise:.2g}{extra})")
+        names = " then ".join(n for n, _ in self.found)
+        tie = f" ({', '.join(self.ties)} explain the data about equally)" if self.ties else ""
+        return (f"cause: {names}{tie}; held-out RMS {self.before:.3g} -> {self.after:.3g} "
+                f"({self.improvement_pct:.1f} % better)")
+
+
+# --- one model structure -----------------------------------------------------------------
+
+class _Structure:
+    """Load terms plus the parameters of ``effect_names`` free over ``base``."""
+
+    def __init__(self, base: Model, effort: bool, ctx: effects.Context, effect_names: tuple[str, ...]):
+        effs = [effects.get(n) for n in effect_names]
+        names = [(LOAD, "J"), (LOAD, "b")]
+        if not any(e.replaces_tc for e in effs):
+            names.append((LOAD, "Tc"))
+        for e in effs:
+            names += [(e.name, p) for p in e.params]
+        self.effects = effs
+        self.plant = Plant(base, effort, names, ctx)
+        j_lo = 0.0 if base.motor is not None else 1e-9 * max(ctx.J, 1e-12)
+        lb = [j_lo, 0.0] + ([0.0] if (LOAD, "Tc") in names else [])
+        ub = [np.inf] * len(lb)
+        for e in effs:
+            bd = e.bounds(ctx)
+            lb += [bd[p][0] for p in e.params]
+            ub += [bd[p][1] for p in e.params]
+        self.lb, self.ub = np.array(lb), np.array(ub)
+
+    def fit(self, packed: Packed, x0: np.ndarray):
+        x0 = np.clip(x0, self.lb, np.where(np.isfinite(self.ub), self.ub, np.inf))
+        return fit_oe(self.plant, packed, x0, self.lb, self.ub, self.plant.labels, max_nfev=MAX_NFEV)
+
+
+def _sse(plant: Plant, x, packed: Packed) -> float:
+    th, _ = plant(x, packed, packed.w0)
+    r = (th - packed.y)[packed.fitted]
+    return float(r @ r)
+
+
+def _unit_sse(packed: Packed, th: np.ndarray, by_exp: bool) -> dict[str, float]:
+    """SSE per held-out unit: an experiment, or one window of a long log."""
+    out: dict[str, float] = {}
+    for i, s in enumerate(packed.shots):
+        a, b = packed.o_out[i] + 1, packed.o_out[i + 1]
+        r = th[a:b] - packed.y[a:b]
+        key = s.exp if by_exp else f"{s.exp}#{s.start}"
+        out[key] = out.get(key, 0.0) + float(r @ r)
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class _CV:
+    rms: float
+    units: dict[str, float]          # SSE per unit
+    per_exp: dict[str, float]        # RMS per experiment
+    n: int
+
+
+class _Search:
+    def __init__(self, data: tuple[ExpData, ...], base: Model, effort: bool, ctx: effects.Context,
+                 window: float | None, quantum: float | None, holdout: tuple[str, ...],
+                 progress: Callable[[str], None]):
+        self.data, self.effort, self.ctx, self.progress = data, effort, ctx, progress
+        self.window = window
+        self.shots = make_shots(data, window, quantum)
+        self.packed = pack(self.shots)
+        self.by_exp = all(d.kind == "open-loop-step" for d in data)
+        ids = [d.id for d in data]
+        if holdout:
+            self.folds = [tuple(h for h in holdout)]
+            self.fold_text = f"held out: {', '.join(holdout)}"
+        elif len(ids) >= 2:
+            k = min(len(ids), MAX_FOLDS)
+            self.folds = [tuple(ids[i::k]) for i in range(k)]
+            self.fold_text = f"{k}-fold leave-experiments-out"
+        else:
+            self.folds = []
+            self.fold_text = "one long log: fit on half of its windows, predict the other half"
+        n_base_unit = len(self.shots)
+        if not self.folds and n_base_unit < 4:
+            raise NoAnswerError(f"experiment '{ids[0]}': a single open-loop experiment cannot be held out; "
+                                "diagnose needs two or more loaded experiments")
+
+    def _splits(self):
+        if self.folds:
+            for f in self.folds:
+                train = [s for s in self.shots if s.exp not in f]
+                test = [s for s in self.shots if s.exp in f]
+                if train and test:
+                    yield train, test
+        else:
+            h = len(self.shots) // 2
+            yield self.shots[h:], self.shots[:h]
+            yield self.shots[:h], self.shots[h:]
+
+    def cv(self, st: _Structure, x_full: np.ndarray) -> _CV:
+        units: dict[str, float] = {}
+        sq: dict[str, list[float]] = {}
+        n = 0
+        for train, test in self._splits():
+            fit = st.fit(pack(train), x_full)
+            tp = pack(test)
+            th, _, _ = predict(st.plant, tp, fit.result.x)
+            units.update(_unit_sse(tp, th, self.by_exp))
+            r = (th - tp.y)[tp.fitted]
+            n += r.size
+            for i, s in enumerate(tp.shots):
+                a, b = tp.o_out[i] + 1, tp.o_out[i + 1]
+                sq.setdefault(s.exp, []).extend(((th[a:b] - tp.y[a:b]) ** 2).tolist())
+        total = sum(units.values())
+        return _CV(math.sqrt(total / max(n, 1)), units, {k: math.sqrt(float(np.mean(v))) for k, v in sq.items()}, n)
+
+    def series(self, th: np.ndarray, om: np.ndarray) -> list[Series]:
+        out = []
+        for d in self.data:
+            T, W = per_experiment(self.packed, d, th, om)
+            out.append(Series(d.t, d.u, d.y, d.st.speed, T, W))
+        return out
+
+
+def _bic(sse: float, n: int, p: int, ratio: float) -> float:
+    ne = max(n * ratio, p + 2.0)
+    return ne * math.log(max(sse, 1e-300) / n) + p * math.log(ne)
+
+
+def _noise_floor(search: "_Search", st: "_Structure", x: np.ndarray, quantum: float | None) -> float:
+    """Position error no model can remove: the encoder's, and what the logged input's own
+    uncertainty does to a simulation (three seeded perturbations of the input as measured:
+    each restored step level by its standard error, a raw log by its sample noise)."""
+    q = quantum / math.sqrt(12.0) if quantum else 0.0
+    d2 = np.concatenate([np.diff(d.y, 2) for d in search.data])
+    floor = max(q, 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0))
+    if not any(d.u_sigma > 0 for d in search.data):
+        return floor
+    rng = np.random.Generator(np.random.PCG64(20261213))
+    th0, _ = st.plant(x, search.packed, search.packed.w0)
+    sq = []
+    for _ in range(3):
+        pert = []
+        for d in search.data:
+            if d.u_cuts is not None:
+                e = np.empty_like(d.u)
+                for a, b in zip(d.u_cuts[:-1], d.u_cuts[1:]):
+                    e[a:b] = rng.normal(0.0, d.u_sigma / math.sqrt(b - a))
+            else:
+                e = rng.normal(0.0, d.u_sigma, d.u.shape)
+            pert.append(replace(d, u=d.u + e))
+        pk = pack(make_shots(tuple(pert), search.window, quantum))
+        th, _ = st.plant(x, pk, search.packed.w0)
+        sq.append(float(np.mean(((th - th0)[search.packed.fitted]) ** 2)))
+    return math.sqrt(floor**2 + float(np.mean(sq)))
+
+
+_POOL = None
+
+
+def _pool():
+    """Two worker threads (the machines have 2 cores; the kernels release the GIL)."""
+    global _POOL
+    if _POOL is None:
+        import os
+        from concurrent.futures import ThreadPoolExecutor
+        _POOL = ThreadPoolExecutor(max_workers=max(1, min(2, os.cpu_count() or 1)))
+    return _POOL
+
+
+def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: float | None,
+           allowed: set[str] | None = None):
+    """One round: base refit, candidates, CV, decision. Returns (Round, winner fit info, base info)."""
+    ctx = search.ctx
+    packed = search.packed
+    n = int(packed.fitted.sum())
+    base_st = _Structure(base, search.effort, ctx, found)
+    search.progress(f"fitting {'the base model' if not found else 'base + ' + ' + '.join(found)}")
+    x_base0 = base_st.plant.x_of(base)
+    base_fit = base_st.fit(packed, x_base0)
+    base_an = analyse(search.series(base_fit.theta, base_fit.speed))
+    # effective share of independent samples, from the first round's base residuals
+    ratio = min(max(base_an.n_eff / n, 1e-4), 1.0) if ratio_hint is None else ratio_hint
+    p_base = len(base_st.plant.names)
+    sse_base = float(base_fit.result.sse)
+    bic_base = _bic(sse_base, n, p_base, ratio)
+    base_model = base_st.plant.model(base_fit.result.x)
+    fitted_x = dict(zip(base_st.plant.names, base_fit.result.x))     # load terms and earlier findings
+
+    def one(name: str):
+        t0 = time.perf_counter()
+        eff = effects.get(name)
+        st = _Structure(base_model, search.effort, ctx, found + (name,))
+        best, best_x = math.inf, None
+        for start in eff.starts(ctx):
+            x = np.clip([start[nm[1]] if nm[0] == name else fitted_x[nm] for nm in st.plant.names], st.lb, st.ub)
+            s = _sse(st.plant, x, packed)
+            if s < best:
+                best, best_x = s, x
+        f = st.fit(packed, best_x)
+        k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
+        params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
+        stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
+        search.progress(f"  {name}: fitted in {time.perf_counter() - t0:.1f} s ({f.nfev} simulations)")
+        return (Candidate(name, "fitted", params, stds, f.result.rms,
+                          _bic(float(f.result.sse), n, len(st.plant.names), ratio) - bic_base), (st, f))
+
+    cands: list[Candidate] = []
+    todo = []
+    for name, eff in effects.registry().items():
+        if name in found or base.extension(name) is not None:
+            continue
+        why = eff.usable(ctx)
+        if why is None and allowed is not None and name not in allowed:
+            why = "showed no evidence on its own in the first round"
+        if why is not None:
+            cands.append(Candidate(name, f"not tried: {why}", {}, {}))
+        else:
+            todo.append(name)
+    search.progress(f"fitting {len(todo)} candidates: {', '.join(todo)}")
+    fits = {}
+    for cand, fit in _pool().map(one, todo):
+        cands.append(cand)
+        fits[cand.name] = fit
+    # cross-validate the base and the best candidates by BIC
+    ranked = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.delta_bic)
+    top = [c for c in ranked if c.delta_bic < 0][:CV_TOP]
+    search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
+    jobs = [(base_st, base_fit.result.x)] + [(fits[c.name][0], fits[c.name][1].result.x) for c in top]
+    results = list(_pool().map(lambda job: search.cv(*job), jobs))
+    base_cv = results[0]
+    cvs = {}
+    for c, cv in zip(top, results[1:]):
+        cvs[c.name] = cv
+        keys = [u for u in base_cv.units if u in cv.units]
+        wins = sum(cv.units[u] < base_cv.units[u] for u in keys) / max(len(keys), 1)
+        imp = 100.0 * (base_cv.rms - cv.rms) / base_cv.rms if base_cv.rms > 0 else 0.0
+        removed = math.sqrt(max(base_cv.rms**2 - cv.rms**2, 0.0))
+        ok = (imp >= MIN_IMPROVEMENT_PCT and wins >= MIN_WIN_SHARE and c.delta_bic < 0
+              and removed >= MIN_REMOVED_NOISE * search.noise)
+        cands[cands.index(c)] = replace(c, heldout_rms=cv.rms, improvement_pct=imp, win_share=wins, qualifies=ok)
+    qual = sorted([c for c in cands if c.qualifies], key=lambda c: c.heldout_rms)
+    winner = qual[0] if qual else None
+    ties = tuple(c.name for c in qual[1:] if c.heldout_rms <= winner.heldout_rms * (1 + TIE_PCT / 100))
+    after_an = None
+    if winner is not None:
+        st, f = fits[winner.name]
+        after_an = analyse(search.series(f.theta, f.speed))
+        removed = tuple(cn.name for cn in base_an.conditions if cn.structured and
+                        after_an.condition(cn.name).eta2 <= 0.5 * cn.eta2)
+        cands[cands.index(winner)] = winner = replace(winner, removes=removed)
+    order = {c.name: i for i, c in enumerate(qual)}
+    cands.sort(key=lambda c: (0 if c.qualifies else 1 if c.status == "fitted" else 2,
+                              order.get(c.name, 0), c.heldout_rms if c.heldout_rms is not None else math.inf,
+                              c.delta_bic if math.isfinite(c.delta_bic) else math.inf))
+    label = "base model" if not found else "base + " + " + ".join(found)
+    rnd = Round(label, base_cv.rms, tuple(cands), winner.name if winner else None, ties, base_an, after_an)
+    win_info = (fits[winner.name], cvs[winner.name]) if winner else None
+    return rnd, win_info, (base_st, base_fit, base_cv), ratio
+
+
+def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), max_effects: int = 2,
+             progress: Callable[[str], None] | None = None) -> Diagnosis:
+    """Diagnose ``model`` on the loaded experiments of ``rset``."""
+    progress = progress or (lambda msg: None)
+    if model.load is None:
+        raise InputError("the model has no load block: run fit-load first (diagnose needs model.yaml)")
+    ld = select(rset, model if model.motor is not None else None)
+    known = [d.id for d in ld.fitted]
+    for h in holdout:
+        if h not in known:
+            raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the loaded experiments "
+                             f"({', '.join(known)})")
+    if ld.effort and model.motor is not None:
+        model = replace(model, motor=None)      # an effort rig's load terms are the totals
+    model = replace(model, gear_ratio=ld.gear_ratio, axis=rset.rig.axis)
+    data = ld.fitted
+    u_max = max(float(np.max(np.abs(d.u))) for d in data)
+    w_max = max(float(np.max(np.abs(d.st.speed))) for d in data)
+    ctx = context(model, ld.effort, u_max=u_max, w_max=w_max, pos_min=min(float(d.y.min()) for d in data),
+                  pos_max=max(float(d.y.max()) for d in data), dt=float(data[0].t[1] - data[0].t[0]))
+    q = rset.rig.position_quantum if not rset.rig.linear else None
+    base_plant = Plant(model, ld.effort, [(LOAD, k) for k in NAMES], ctx)
+    window = min(WINDOW_TAU * base_plant.tau(base_plant.x_of(model)), WINDOW_MAX_S)
+    search = _Search(data, model, ld.effort, ctx, window, q, holdout, progress)
+    st0 = _Structure(model, ld.effort, ctx, ())
+    noise = search.noise = _noise_floor(search, st0, st0.plant.x_of(model), q)
+    notes = list(ld.notes)
+    rounds: list[Round] = []
+    found: list[tuple[str, dict]] = []
+    current = model
+    first_base = None
+    last_cv = None
+    ratio = None
+    allowed = None
+    for _ in range(max_effects):
+        rnd, win, base_info, ratio = _round(search, current, tuple(n for n, _ in found), ratio, allowed)
+        rounds.append(rnd)
+        allowed = {c.name for c in rnd.candidates if c.status == "fitted" and c.delta_bic < 0}
+        if first_base is None:
+            first_base = base_info
+            last_cv = base_info[2]
+            if base_info[2].rms <= 1.5 * noise:
+                notes.append(f"the base model's held-out error ({base_info[2].rms:.3g}) is at the noise floor "
+                             f"({noise:.3g})")
+        if win is None:
+            break
+        (st, f), cv = win
+        current = st.plant.model(f.result.x)
+        found.append((rnd.winner, dict(current.extension(rnd.winner).parameters)))
+        last_cv = cv
+    base_st, base_fit, base_cv = first_base
+    # the final model: the base when nothing was found, else the last winner's full fit
+    if not found:
+        final = base_st.plant.model(base_fit.result.x)
+        th_after, om_after = base_fit.theta, base_fit.speed
+    else:
+        final = current
+        st = _Structure(model, ld.effort, ctx, tuple(n for n, _ in found))
+        th_after, om_after = st.plant(st.plant.x_of(final), search.packed, _w0(search, st, final))
+    traces = []
+    for d in data:
+        T0, W0 = per_experiment(search.packed, d, base_fit.theta, base_fit.speed)
+        T1, W1 = per_experiment(search.packed, d, th_after, om_after)
+        traces.append(Trace(d.id, d.t, d.y, T0, T1, d.st.speed, W0, W1))
+    per = tuple((k, base_cv.per_exp[k], last_cv.per_exp.get(k, math.nan)) for k in base_cv.per_exp)
+    cause = found[0][0] if found else "none"
+    params = found[0][1] if found else {}
+    return Diagnosis(cause, params, tuple(found), base_cv.rms, last_cv.rms, final, tuple(rounds), noise, per,
+                     tuple(traces), search.fold_text, tuple(notes))
+
+
+def _w0(search: _Search, st: _Structure, model: Model) -> np.ndarray:
+    """Initial speeds of the final model's simulation (fitted for windows, as in a prediction)."""
+    if not search.packed.n_free:
+        return search.packed.w0
+    return predict(st.plant, search.packed, st.plant.x_of(model))[2]

@@ -1,0 +1,101 @@
+"""Recording sets with one effect hidden in them, from the independent reference (tests/reference_effects.py).
+
+The rig is G-CART-like (the example's motor, 5:1 chain, 4096-count encoder, 200 Hz logs,
+0.02 V voltage noise); the load and the effect's magnitude vary with the seed, within what
+a real steering column shows, not exaggerated.
+"""
+
+import math
+
+import numpy as np
+
+from steerid.core.simulate import SimExperiment, SimSet
+from steerid.io.models import read_model
+from steerid.models.params import Model
+from conftest import CONFIGS
+from reference_effects import ref_params, ref_simulate
+
+EFFECT_NAMES = ("dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
+                "constant-load", "centering-spring", "compliance")
+
+# open-loop voltage sequences: steps of both signs at several levels, a mixed one, a slow one near break-away
+SEQUENCES = {
+    "ol-05V": [[0, 0.2], [5, 1.6], [0, 0.6], [-5, 1.6], [0, 0.6]],
+    "ol-08V": [[0, 0.2], [8, 1.1], [0, 0.6], [-8, 1.1], [0, 0.6]],
+    "ol-12V": [[0, 0.2], [12, 0.8], [0, 0.6], [-12, 0.8], [0, 0.6]],
+    "ol-16V": [[0, 0.2], [16, 0.6], [0, 0.6], [-16, 0.6], [0, 0.6]],
+    "ol-20V": [[0, 0.2], [20, 0.5], [0, 0.6], [-20, 0.5], [0, 0.6]],
+    "ol-mixed": [[0, 0.2], [9, 0.6], [-5, 0.9], [14, 0.4], [0, 0.5], [-18, 0.4], [0, 0.5]],
+    "ol-slow": [[0, 0.2], [6, 1.2], [0, 0.6], [-6, 1.2], [0, 0.6], [6.5, 0.8], [0, 0.5]],
+}
+
+
+def motor() -> Model:
+    """The true motor (constants only, no drive effects), as a motor file would give it."""
+    return Model(read_model(CONFIGS / "example-model.yaml").motor, gear_ratio=5.0)
+
+
+def hidden_set(effect: str | None, seed: int, rate: float = 200.0):
+    """(SimSet, true effect parameters, true load (J, b, Tc) column side) for ``effect`` (None: clean)."""
+    rng = np.random.default_rng(seed)
+    m = motor().motor
+    N = 5.0
+    J_L = 0.05 * rng.uniform(0.8, 1.25)
+    b_L = 0.05 * rng.uniform(0.8, 1.25)
+    Tc_L = 0.4 * rng.uniform(0.85, 1.15)
+    Tc_tot = m.Tcf + Tc_L / N
+    kw = dict(Jm=m.Jm, bm=m.b, Tcm=m.Tcf, Jl=J_L / N**2, bl=b_L / N**2, Tcl_pos=Tc_L / N, Tcl_neg=Tc_L / N,
+              kt=m.kt, kg=m.kg, R=m.R)
+    truth: dict[str, float] = {}
+    delay, h = 0.0, 4e-6
+    if effect == "dead-time":
+        delay = truth["delay"] = float(rng.uniform(0.006, 0.015))
+    elif effect == "current-limit":
+        kw["ilim"] = truth["current_limit"] = float(rng.uniform(3.0, 5.0))
+    elif effect == "inductance":
+        truth["inductance"] = float(rng.uniform(0.004, 0.008) * m.R)
+        kw["L"] = truth["inductance"]
+    elif effect == "backlash":
+        kw["bodies"], kw["gap"] = 2, float(rng.uniform(0.08, 0.2))
+        truth["backlash"] = kw["gap"]
+        h = 2e-6
+    elif effect == "stribeck":
+        Ts = Tc_tot * float(rng.uniform(1.3, 1.6))
+        kw["Ts_extra"], kw["ws"] = Ts - Tc_tot, float(rng.uniform(1.0, 3.0))
+        truth["static_friction"], truth["stribeck_speed"] = Ts, kw["ws"]
+    elif effect == "asymmetric-friction":
+        pos, neg = Tc_tot * float(rng.uniform(1.15, 1.3)), Tc_tot * float(rng.uniform(0.75, 0.9))
+        kw["Tcl_pos"], kw["Tcl_neg"] = pos - m.Tcf, neg - m.Tcf
+        truth["coulomb_pos"], truth["coulomb_neg"] = pos, neg
+    elif effect == "constant-load":
+        kw["load"] = truth["load"] = float(rng.choice([-1, 1]) * rng.uniform(0.2, 0.4) * Tc_tot)
+    elif effect == "centering-spring":
+        kw["k"] = truth["stiffness"] = float(rng.uniform(0.3, 0.6) * Tc_tot / 20.0)
+        kw["x0"] = truth["center"] = float(rng.uniform(-10, 10))
+    elif effect == "compliance":
+        jred = kw["Jm"] * kw["Jl"] / (kw["Jm"] + kw["Jl"])
+        f = float(rng.uniform(12.0, 25.0))
+        kc = (2 * math.pi * f) ** 2 * jred
+        dc = 2 * float(rng.uniform(0.1, 0.25)) * math.sqrt(kc * jred)
+        kw["bodies"], kw["kc"], kw["dc"] = 1, kc, dc
+        truth["stiffness"], truth["damping"] = kc, dc
+        h = 2e-6
+    elif effect is not None:
+        raise ValueError(effect)
+    p = ref_params(**kw)
+    cpr = 4096
+    exps = []
+    for eid, seq in SEQUENCES.items():
+        starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
+        t = np.arange(int(round(starts[-1] * rate)) + 1) / rate
+        k = np.searchsorted(t, starts[:-1] - 1e-12)
+        breaks = t[np.minimum(k, len(t) - 1)]
+        vals = np.array([float(v) for v, _ in seq])
+        theta0 = float(rng.uniform(-30, 30))
+        th = ref_simulate(t, breaks, vals, p, delay, h, theta0)
+        logged = vals[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 0.02, t.shape)
+        counts = np.floor(th * cpr / (2 * math.pi)).astype(np.int64)
+        exps.append(SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
+                                  {"time_s": t, "voltage_V": logged, "position_counts": counts}))
+    rig = {"gear_ratio": N, "encoder_counts_per_rev": cpr, "voltage_limit_V": 24.0, "motor_resistance_ohm": m.R}
+    return SimSet(f"hidden-{effect or 'clean'}-{seed}", rig, tuple(exps)), truth, (J_L, b_L, Tc_L)

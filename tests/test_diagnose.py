@@ -1,0 +1,162 @@
+"""diagnose: the registry contract, the effects against the independent reference, hidden effects
+found (and named right, parameters within 25 %), clean sets answered 'none', and EMPS."""
+
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from steerid import effects
+from steerid.core.diagnose import diagnose
+from steerid.core.load_fit import fit_load
+from steerid.core.plant import context, simulate_model
+from steerid.io.models import read_model
+from steerid.io.recordings import read_set
+from steerid.io.writeset import write_set
+from steerid.models.params import Extension, LoadParams
+from conftest import CONFIGS, EMPS
+from hidden import EFFECT_NAMES, hidden_set, motor
+from reference_effects import ref_params, ref_simulate
+
+CONTRACT_PARAMS = {      # model-effects.md
+    "dead-time": ("delay",), "current-limit": ("current_limit",), "inductance": ("inductance",),
+    "backlash": ("backlash",), "stribeck": ("static_friction", "stribeck_speed"),
+    "asymmetric-friction": ("coulomb_pos", "coulomb_neg"), "constant-load": ("load",),
+    "centering-spring": ("stiffness", "center"), "compliance": ("stiffness", "damping"),
+}
+
+
+def _example_model():
+    m = read_model(CONFIGS / "example-model.yaml")
+    return replace(m, extensions=())
+
+
+def _ctx(model):
+    return context(model, False, u_max=20.0, w_max=300.0, pos_min=-40.0, pos_max=40.0, dt=0.005)
+
+
+def test_registry_holds_the_nine_effects_of_the_contract():
+    reg = effects.registry()
+    assert set(reg) == set(CONTRACT_PARAMS)
+    for name, eff in reg.items():
+        assert eff.params == CONTRACT_PARAMS[name], name
+
+
+@pytest.mark.parametrize("name", sorted(CONTRACT_PARAMS))
+def test_registry_contract(name):
+    """Every member: units per parameter, bounds that hold its starts, and a change to the simulation."""
+    eff = effects.get(name)
+    model = _example_model()
+    ctx = _ctx(model)
+    assert eff.description and len(eff.units) == len(eff.params)
+    assert eff.step_s > 0 and eff.usable(ctx) is None
+    bounds = eff.bounds(ctx)
+    assert set(bounds) == set(eff.params)
+    for p, (lo, hi) in bounds.items():
+        assert lo < hi, (name, p)
+    starts = eff.starts(ctx)
+    assert starts
+    t = np.arange(0, 3.0, 0.005)
+    breaks, vals = np.array([0.0, 0.2, 1.2, 1.7, 2.5]), np.array([0.0, 16.0, 0.0, -9.0, 0.0])
+    base, _ = simulate_model(model, False, breaks, vals, t, 2.0)
+    changes = []
+    for s in starts:
+        assert set(s) == set(eff.params)
+        for p, v in s.items():
+            assert bounds[p][0] <= v <= bounds[p][1], (name, p, v)
+        ext = replace(model, extensions=(Extension(name, s),))
+        th, _ = simulate_model(ext, False, breaks, vals, t, 2.0)
+        assert np.all(np.isfinite(th))
+        changes.append(float(np.max(np.abs(th - base))))
+    assert max(changes) > 1e-3, f"{name}: no starting value changes the simulation"
+
+
+def test_effects_needing_a_motor_are_not_tried_on_an_effort_rig():
+    from steerid.models.params import Model
+    m = Model(None, load=LoadParams(95.0, 200.0, 20.0), axis="linear")
+    ctx = context(m, True, u_max=100, w_max=0.2, pos_min=0, pos_max=0.25, dt=0.001)
+    usable = {n for n, e in effects.registry().items() if e.usable(ctx) is None}
+    assert usable == {"dead-time", "stribeck", "asymmetric-friction", "constant-load", "centering-spring"}
+
+
+REF_CASES = {
+    "dead-time": ({}, {"delay": 0.01}, 0.01),
+    "current-limit": ({"ilim": 3.0}, {"current_limit": 3.0}, 0.0),
+    "inductance": ({"L": 0.012}, {"inductance": 0.012}, 0.0),
+    "backlash": ({"bodies": 2, "gap": 0.15}, {"backlash": 0.15}, 0.0),
+    "stribeck": ({"Ts_extra": 0.05, "ws": 2.0}, {"static_friction": 0.15, "stribeck_speed": 2.0}, 0.0),
+    "asymmetric-friction": ({"Tcl_pos": 0.1, "Tcl_neg": 0.06}, {"coulomb_pos": 0.12, "coulomb_neg": 0.08}, 0.0),
+    "constant-load": ({"load": 0.03}, {"load": 0.03}, 0.0),
+    "centering-spring": ({"k": 0.004, "x0": -5.0}, {"stiffness": 0.004, "center": -5.0}, 0.0),
+    "compliance": ({"bodies": 1, "kc": 0.8, "dc": 0.001}, {"stiffness": 0.8, "damping": 0.001}, 0.0),
+}
+
+
+@pytest.mark.parametrize("name", sorted(REF_CASES))
+def test_simulate_runs_every_effect_as_the_independent_reference(name):
+    """steerid's extended kernel against tests/reference_effects.py (fine Euler steps, two real bodies)."""
+    model = _example_model()
+    m = model.motor
+    rp, params, delay = REF_CASES[name]
+    base = dict(Jm=m.Jm, bm=m.b, Tcm=m.Tcf, Jl=0.05 / 25, bl=0.05 / 25, Tcl_pos=0.08, Tcl_neg=0.08,
+                kt=m.kt, kg=m.kg, R=m.R)
+    t = np.arange(0, 4.0, 0.005)
+    breaks, vals = np.array([0, 0.2, 1.0, 1.5, 2.3, 3.0]), np.array([0, 12.0, 0, -8.0, 4.0, 0])
+    h = 2e-6 if name in ("backlash", "compliance") else 4e-6
+    ref = ref_simulate(t, breaks, vals, ref_params(**{**base, **rp}), delay, h, 0.0)
+    th, _ = simulate_model(replace(model, extensions=(Extension(name, params),)), False, breaks, vals, t, 0.0)
+    plain, _ = simulate_model(model, False, breaks, vals, t, 0.0)
+    travel = np.ptp(ref)
+    err = np.max(np.abs(th - ref))
+    assert err < 0.005 * travel, f"{name}: {err / travel * 100:.3f} % of travel"
+    assert np.max(np.abs(plain - ref)) > 5 * err, f"{name}: the effect is not what makes the difference"
+
+
+def _diagnosed(tmp_path, effect, seed):
+    sim, truth, _ = hidden_set(effect, seed)
+    write_set(sim, tmp_path / "set")
+    rset = read_set(tmp_path / "set")
+    model = fit_load(rset, motor()).model             # the base model as fit-load hands it on
+    return diagnose(rset, model), truth
+
+
+def _named(d, effect):
+    """The effect is the cause, or exactly tied with it (constant-load and asymmetric-friction are
+    indistinguishable in a rigid model: the same torques while moving and the same break-away)."""
+    first = d.rounds[0]
+    return d.cause == effect or (effect in first.ties and first.winner is not None)
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+@pytest.mark.parametrize("effect", EFFECT_NAMES)
+def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
+    d, truth = _diagnosed(tmp_path, effect, seed)
+    assert _named(d, effect), f"{effect} seed {seed}: diagnosed {d.cause} (ties {d.ties})"
+    cand = next(c for c in d.rounds[0].candidates if c.name == effect)
+    for k, v in truth.items():
+        assert abs(cand.parameters[k] - v) <= 0.25 * abs(v), f"{effect}.{k}: {cand.parameters[k]:.4g} vs {v:.4g}"
+    assert d.improvement_pct > 50
+    assert [n for n, _ in d.found] == [d.cause]          # no second effect invented
+    assert d.model.extension(d.cause) is not None
+
+
+@pytest.mark.parametrize("seed", [11, 12, 13])
+def test_clean_sets_are_adequate(tmp_path, seed):
+    d, _ = _diagnosed(tmp_path, None, seed)
+    assert d.cause == "none" and not d.found, d.verdict()
+    assert d.after == d.before and "adequate" in d.verdict()
+
+
+def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
+    """Real data: the benchmark's authors report direction-dependent friction (screw fatigue)."""
+    rset = read_set(EMPS)
+    model = fit_load(rset, holdout=("validation-pulses",)).model
+    d = diagnose(rset, model)
+    assert d.cause in ("asymmetric-friction", "constant-load"), d.verdict()
+    per = {k: (b, a) for k, b, a in d.heldout}
+    before, after = per["validation-pulses"]
+    assert 100 * (before - after) / before > 30
+    if d.cause == "constant-load":     # the published offset is -3.16 N (force = ... + offset)
+        assert d.parameters["load"] == pytest.approx(-3.1648, rel=0.15)
+    else:
+        assert d.parameters["coulomb_neg"] > d.parameters["coulomb_pos"]
