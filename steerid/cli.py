@@ -152,6 +152,52 @@ def fit_load_cmd(
         typer.echo(f"wrote {out}")
 
 
+@app.command("diagnose")
+@command
+def diagnose_cmd(
+    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
+    model: Path = typer.Option(..., "--model", help="model.yaml from fit-load (or a diagnosis.yaml)."),
+    out: Path = typer.Option(Path("diagnosis.yaml"), "-o", "--out", help="Where to write the diagnosis."),
+    holdout: Optional[str] = typer.Option(None, "--holdout", help="Comma-separated experiment ids to hold out "
+                                          "(default: folds of experiments)."),
+    max_effects: int = typer.Option(2, "--max-effects", min=1, max=4, help="Effects to look for, one after "
+                                    "the other."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
+) -> None:
+    """Show what the model gets wrong on SET, name the physical cause, extend the model, measure the gain.
+
+    Simulates every loaded experiment, analyses the residuals (whiteness, correlation with
+    the input, structure by input level, direction, reversals, low speed, position, time
+    since a step), fits every effect of the registry with the load terms, and compares them
+    on experiments the fit did not see and by BIC. Writes diagnosis.yaml with the cause (or
+    'none' when the model is adequate), its parameters, the held-out error before and after,
+    every candidate's score and the extended model.
+
+    Example:  steerid diagnose recordings/example --model model.yaml -o diagnosis.yaml --report figures/
+    """
+    from .core.diagnose import diagnose
+    from .io.diag_out import diagnosis_doc
+    from .io.models import read_model
+    from .io.recordings import read_set
+    from .io.yamlio import write_yaml
+
+    m = read_model(model)
+    rset = read_set(set_path)
+    ids = tuple(h.strip() for h in holdout.split(",") if h.strip()) if holdout else ()
+    progress = None if quiet else (lambda msg: typer.echo(f"steerid: diagnose: {msg}", err=True))
+    res = diagnose(rset, m, holdout=ids, max_effects=max_effects, progress=progress)
+    write_yaml(out, diagnosis_doc(res, rset), header=f"steerid {__version__} diagnose {rset.manifest} --model {model}")
+    if report is not None:
+        from .io.plots_diag import diagnose_report
+        for p in diagnose_report(res, report, rset.rig.linear):
+            if not quiet:
+                typer.echo(f"figure: {p}")
+    if not quiet:
+        typer.echo(res.verdict())
+        typer.echo(f"wrote {out}")
+
+
 @app.command("simulate")
 @command
 def simulate_cmd(

@@ -111,9 +111,10 @@ class Diagnosis:
     def verdict(self) -> str:
         if self.cause == "none":
             r = self.rounds[0]
-            best = next((c for c in r.candidates if c.status == "fitted"), None)
-            extra = f"; the best candidate, {best.name}, improves held-out error by {best.improvement_pct:.1f} %" \
-                if best is not None and best.improvement_pct is not None else ""
+            tried = [c for c in r.candidates if c.improvement_pct is not None]
+            best = max(tried, key=lambda c: c.improvement_pct) if tried else None
+            extra = f"; the best candidate, {best.name}, changes held-out error by {-best.improvement_pct:+.1f} %" \
+                if best is not None else ""
             return (f"the model is adequate: no extension beats it on held-out data beyond what noise explains "
                     f"(held-out RMS {self.before:.3g}, noise floor {self.noise:.2g}{extra})")
         names = " then ".join(n for n, _ in self.found)

@@ -1,0 +1,66 @@
+"""diagnosis.yaml: the contract keys (cli-contract.md) and the evidence behind the verdict."""
+
+from __future__ import annotations
+
+from ..core.diagnose import Candidate, Diagnosis
+from ..core.recording import RecordingSet
+from ..core.residuals import Analysis
+from .models import model_doc
+
+
+def _candidate(c: Candidate) -> dict:
+    out: dict = {"name": c.name, "status": c.status}
+    if c.status == "fitted":
+        out["score"] = {"heldout_rms": c.heldout_rms, "improvement_pct": c.improvement_pct,
+                        "delta_bic": c.delta_bic, "win_share": c.win_share, "rms_in_sample": c.rms}
+        out["qualifies"] = c.qualifies
+        out["parameters"] = {k: float(v) for k, v in c.parameters.items()}
+        out["std"] = {k: float(v) for k, v in c.std.items()}
+        if c.removes:
+            out["removes"] = list(c.removes)
+    return out
+
+
+def _analysis(a: Analysis | None) -> dict | None:
+    if a is None:
+        return None
+    return {
+        "rms_position": a.rms, "rms_speed": a.speed_rms, "effective_samples": a.n_eff,
+        "whiteness": {"white": a.white, "band_99pct": a.band,
+                      "share_of_lags_outside": float((abs(a.acf[1:]) > a.band).mean())},
+        "input_cross_correlation": {"correlated": a.input_correlated, "max_abs": float(abs(a.ccf).max())},
+        "conditions": [{"name": c.name, "structured": c.structured, "eta2": c.eta2, "p": c.p,
+                        "bins": [{"label": lb, "mean_speed_residual": m, "samples": n}
+                                 for lb, m, n in zip(c.labels, c.means, c.counts)]}
+                       for c in a.conditions],
+        "structured": a.structured,
+    }
+
+
+def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
+    first = d.rounds[0]
+    diag: dict = {
+        "cause": d.cause,
+        "parameters": {k: float(v) for k, v in d.parameters.items()},
+        "gain": {"before": d.before, "after": d.after, "improvement_pct": d.improvement_pct,
+                 "unit": "m" if d.model.axis == "linear" else "rad",
+                 "measure": f"held-out position RMS ({d.folds})"},
+        "candidates": [_candidate(c) for c in first.candidates],
+        "verdict": d.verdict(),
+        "ties": list(d.ties),
+        "found": [{"name": n, "parameters": {k: float(v) for k, v in p.items()}} for n, p in d.found],
+        "noise_floor": d.noise,
+        "heldout": [{"id": k, "before": b, "after": a} for k, b, a in d.heldout],
+        "rounds": [{"base": r.base, "heldout_before": r.heldout_before, "winner": r.winner,
+                    "ties": list(r.ties), "candidates": [_candidate(c) for c in r.candidates]}
+                   for r in d.rounds],
+    }
+    win = next((c for c in first.candidates if c.name == d.cause), None)
+    if win is not None and win.removes:
+        diag["evidence"] = f"removes the residual structure in: {', '.join(win.removes)}"
+    after = next((r.analysis_after for r in reversed(d.rounds) if r.analysis_after is not None), None)
+    diag["residuals"] = {"before": _analysis(first.analysis_before), "after": _analysis(after)}
+    doc = {"diagnosis": diag, "model": model_doc(d.model)}
+    doc["notes"] = list(d.notes)
+    doc["source"] = {"set": rset.name, "manifest": str(rset.manifest)}
+    return doc
