@@ -79,6 +79,10 @@ def main():
                                                 "-o", str(out / "model.yaml"), "--report", str(out / "fig"), "-q"])
     bench_command("fit-load on EMPS (real)", ["fit-load", "recordings/emps", "--holdout", "validation-pulses",
                                               "-o", str(out / "emps-model.yaml"), "-q"])
+    bench_command("diagnose on the example", ["diagnose", "recordings/example", "--model", str(out / "model.yaml"),
+                                              "-o", str(out / "diagnosis.yaml"), "-q"], target=60.0)
+    bench_command("diagnose on EMPS (real)", ["diagnose", "recordings/emps", "--model", str(out / "emps-model.yaml"),
+                                              "-o", str(out / "emps-diagnosis.yaml"), "-q"], target=60.0)
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
                                            "configs/example-plan.yaml", "--out", str(out / "example"), "-q"])
 

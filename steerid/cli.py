@@ -209,8 +209,8 @@ def simulate_cmd(
 ) -> None:
     """Write a recording set (format steerid/1) simulated from a model and a plan.
 
-    The simulation is the exact stick-slip base model plus the drive effects current-limit
-    and dead-time; encoder counts are quantised and voltages and currents carry noise drawn
+    The simulation is the exact stick-slip base model plus any of the nine effects the model
+    lists under extensions (docs/model.md); encoder counts are quantised and voltages and currents carry noise drawn
     from the plan's seed, so the same inputs give the same files.
 
     Example:  steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example

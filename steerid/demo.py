@@ -109,7 +109,32 @@ def main(argv: list[str]) -> int:
             print(f"            loaded break-away {b['id']}: Tc {b['Tc']['value']:.4g} N m (fitted {load['Tc']['value']:.4g})")
     else:
         print(f"[fit-load]  FAILED (exit {rc})")
-    print("later pipeline steps (diagnose, tune-pid, calibrate-bench, batch) are not built yet")
+        return 1
+
+    # 4. diagnose the fitted model, then the G-CART story: a motor file that does not know the drive's limit
+    rc, dt = _run(["diagnose", str(set_dir), "--model", str(out / "model.yaml"), "-o", str(out / "diagnosis.yaml"),
+                   "--report", str(out / "figures" / "diagnose"), "-q"])
+    failures += rc != 0
+    if rc == 0:
+        diag = yaml.safe_load((out / "diagnosis.yaml").read_text())["diagnosis"]
+        print(f"[diagnose]  {dt:5.1f} s  {diag['verdict']}")
+    plain = yaml.safe_load((out / "motor.yaml").read_text())
+    if plain.get("extensions"):
+        plain["extensions"] = []
+        (out / "motor-without-limit.yaml").write_text(yaml.safe_dump(plain, sort_keys=False))
+        rc1, dt1 = _run(["fit-load", str(set_dir), "--motor", str(out / "motor-without-limit.yaml"),
+                         "-o", str(out / "model-without-limit.yaml"), "-q"])
+        rc2, dt2 = _run(["diagnose", str(set_dir), "--model", str(out / "model-without-limit.yaml"),
+                         "-o", str(out / "diagnosis-without-limit.yaml"),
+                         "--report", str(out / "figures" / "diagnose-without-limit"), "-q"])
+        failures += (rc1 != 0) + (rc2 != 0)
+        if rc1 == 0 and rc2 == 0:
+            doc = yaml.safe_load((out / "diagnosis-without-limit.yaml").read_text())["diagnosis"]
+            par = ", ".join(f"{k} = {v:.4g}" for k, v in doc["parameters"].items())
+            print(f"[diagnose]  {dt2:5.1f} s  the same set with a motor file that does not know the drive's limit:")
+            print(f"            {doc['verdict']}")
+            print(f"            {doc['cause']}: {par}  (figures in {out / 'figures' / 'diagnose-without-limit'}/)")
+    print("later pipeline steps (tune-pid, calibrate-bench, batch) are not built yet")
     return 1 if failures else 0
 
 

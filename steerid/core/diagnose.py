@@ -44,6 +44,7 @@ MIN_WIN_SHARE = 0.6
 TIE_PCT = 10.0
 CV_TOP = 3
 MAX_FOLDS = 4
+FINE_DIFF_STEP = 1e-3        # relative Jacobian step for models on the fine-step path
 MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
 
 
@@ -145,10 +146,13 @@ class _Structure:
             lb += [bd[p][0] for p in e.params]
             ub += [bd[p][1] for p in e.params]
         self.lb, self.ub = np.array(lb), np.array(ub)
+        # a model on the fine-step path changes in small jumps as an event moves across a sub-step
+        self.diff_step = FINE_DIFF_STEP if any(math.isfinite(e.step_s) for e in effs) else None
 
     def fit(self, packed: Packed, x0: np.ndarray):
         x0 = np.clip(x0, self.lb, np.where(np.isfinite(self.ub), self.ub, np.inf))
-        return fit_oe(self.plant, packed, x0, self.lb, self.ub, self.plant.labels, max_nfev=MAX_NFEV)
+        return fit_oe(self.plant, packed, x0, self.lb, self.ub, self.plant.labels, max_nfev=MAX_NFEV,
+                      diff_step=self.diff_step)
 
 
 def _sse(plant: Plant, x, packed: Packed) -> float:

@@ -48,10 +48,13 @@ def _sparsity(packed: Packed, n_phys: int):
 
 
 def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[float], ub: Sequence[float],
-           names: Sequence[str], max_nfev: int | None = None) -> OEFit:
+           names: Sequence[str], max_nfev: int | None = None, diff_step: float | None = None) -> OEFit:
     """Fit the physical parameters (and free initial speeds) to the packed positions.
 
-    ``max_nfev`` caps the solver's function evaluations (scipy's default: 100 per unknown).
+    ``max_nfev`` caps the solver's function evaluations (scipy's default: 100 per unknown);
+    ``diff_step`` is the relative finite-difference step of the Jacobian (a fine-step model
+    is piecewise smooth at the scale of its sub-step, so it needs a larger one than the
+    default square root of the machine epsilon).
     """
     n_phys = len(x0)
     nf = packed.n_free
@@ -73,6 +76,8 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     opts = {"jac_sparsity": _sparsity(packed, n_phys)} if nf else {"method": "trf"}
     if max_nfev is not None:
         opts["max_nfev"] = max_nfev
+    if diff_step is not None:
+        opts["diff_step"] = diff_step
     full = fit(counted, z0, tuple(names) + tuple(f"w0[{i}]" for i in packed.free), (lo, hi), **opts)
     sub = slice(0, n_phys)
     res = FitResult(full.x[sub], full.std[sub], full.cov[sub, sub], full.residuals, full.dof, tuple(names),

@@ -13,7 +13,7 @@ class Compliance(Effect):
     linear_units = ("N_per_m", "N_s_per_m")
     description = "motor and steering joined by a spring-damper (chain and column compliance)"
     needs_two_body = True
-    step_s = 2.5e-4
+    step_s = 1e-4
     priority = 10
     evidence = ("time since a step", "direction reversal")
 

@@ -162,14 +162,27 @@ def _advance(st, u, h_total, E):
                     thm, wm = _body(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h)
                     thl, wl = thm - eng * half, wm
             if eng == 0.0:
-                thm, wm = _body(thm, wm, F, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
-                thl, wl = _body(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h)
-                d = thm - thl
-                if d >= half or d <= -half:
-                    eng = 1.0 if d > 0.0 else -1.0
-                    wc = (Jm * wm + Jl * wl) / (Jm + Jl)      # inelastic contact
+                d0 = thm - thl
+                thm1, wm1 = _body(thm, wm, F, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
+                thl1, wl1 = _body(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h)
+                d1 = thm1 - thl1
+                if d1 >= half or d1 <= -half:
+                    # contact within the sub-step: at the fraction f where the gap closed (linear in
+                    # the relative motion), merge inelastically, and go on together for the rest
+                    eng = 1.0 if d1 > 0.0 else -1.0
+                    den = eng * (d1 - d0)
+                    f = (half - eng * d0) / den if den > 0.0 else 1.0
+                    f = min(max(f, 0.0), 1.0)
+                    thm = thm + f * (thm1 - thm)
+                    wc = (Jm * (wm + f * (wm1 - wm)) + Jl * (wl + f * (wl1 - wl))) / (Jm + Jl)
+                    rest = (1.0 - f) * h
+                    if rest > 0.0:
+                        thm, wc = _body(thm, wc, F + Fl_ext, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx,
+                                        ws, rest)
                     wm, wl = wc, wc
                     thl = thm - eng * half
+                else:
+                    thm, wm, thl, wl = thm1, wm1, thl1, wl1
         if taue > 0.0:
             target = E[X_A] * u - E[X_C] * wm
             g = math.exp(-h / taue)
