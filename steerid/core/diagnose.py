@@ -36,7 +36,7 @@ from .oe import fit_oe, predict
 from .plant import LOAD, Plant, context
 from .recording import RecordingSet
 from .residuals import Analysis, Series, analyse
-from .shots import Packed, Shot, pack
+from .shots import Packed, pack
 
 MIN_IMPROVEMENT_PCT = 10.0
 MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - after^2), in noise floors
