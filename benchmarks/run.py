@@ -83,6 +83,8 @@ def main():
                                               "-o", str(out / "diagnosis.yaml"), "-q"], target=60.0)
     bench_command("diagnose on EMPS (real)", ["diagnose", "recordings/emps", "--model", str(out / "emps-model.yaml"),
                                               "-o", str(out / "emps-diagnosis.yaml"), "-q"], target=60.0)
+    bench_command("tune-pid on the example", ["tune-pid", "--model", str(out / "model.yaml"), "--baseline",
+                                              "recordings/example", "-o", str(out / "pid.yaml"), "-q"], target=10.0)
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
                                            "configs/example-plan.yaml", "--out", str(out / "example"), "-q"])
 

@@ -198,6 +198,83 @@ def diagnose_cmd(
         typer.echo(f"wrote {out}")
 
 
+@app.command("tune-pid")
+@command
+def tune_pid_cmd(
+    model: Path = typer.Option(..., "--model", help="model.yaml from fit-load, or diagnosis.yaml (extended model)."),
+    config: Optional[Path] = typer.Option(None, "--config", help="tune.yaml: scenario, controller rate and "
+                                          "profile, weights Q and R (or auto), initial gains, voltage limit."),
+    baseline: Optional[Path] = typer.Option(None, "--baseline", help="Recording set whose closed-loop "
+                                            "experiment holds the original controller."),
+    out: Path = typer.Option(Path("pid.yaml"), "-o", "--out", help="Where to write the gains and metrics."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
+) -> None:
+    """Tune the position loop's PID gains on the model by Nelder-Mead (fminsearch's rules).
+
+    Minimises J = sum (Q e^2 + R u^2) dt over a step scenario in both directions, the
+    voltage clamped at the limit; with R: auto (the default) the effort weight is the
+    smallest for which the tuned loop never asks for more than the limit. Reports stepinfo
+    metrics, the original controller's beside them (--baseline), the worst case on plants
+    with inertia and friction +-20 %, and the linearised gain and phase margins.
+
+    Example:  steerid tune-pid --model diagnosis.yaml --baseline recordings/example -o pid.yaml --report figures/
+    """
+    import math as _math
+
+    from .core.tune import Scenario, replay, tune
+    from .io.models import read_model
+    from .io.recordings import read_set
+    from .io.tune_io import pid_doc, read_config
+    from .io.yamlio import write_yaml
+
+    m = read_model(model)
+    sc = Scenario()
+    ctrl = None
+    rec = None
+    if baseline is not None:
+        bset = read_set(baseline)
+        recs = bset.of_kind("closed-loop")
+        if not recs:
+            raise SteeridError(f"{bset.manifest}: --baseline: no closed-loop experiment holds an original controller")
+        rec = recs[0]
+        ctrl = rec.controller
+        q = bset.rig.position_quantum if not bset.rig.linear else None
+        sc = Scenario(rate_hz=ctrl.rate_hz, v_limit=bset.rig.voltage_limit_V or sc.v_limit, quantum=q or 0.0,
+                      profile=ctrl.profile)
+    sc, x0, perturb = read_config(config, sc)
+    if x0 is None:
+        x0 = (ctrl.kp, ctrl.ki, ctrl.kd) if ctrl is not None else (1.0, 0.1, 0.05)
+    res = tune(m, sc, x0=x0, baseline=ctrl, perturb=perturb)
+    rp = replay(m, rec, sc.v_limit, sc.quantum or None) if rec is not None else None
+    replay_doc = {"experiment": rp.id, "fit_pct": rp.fit_pct, "rms_rad": rp.rms} if rp is not None else None
+    final_sc = sc if sc.R is not None else __import__("dataclasses").replace(sc, R=res.R)
+    write_yaml(out, pid_doc(res, final_sc, replay_doc), header=f"steerid {__version__} tune-pid --model {model}")
+    for n in res.notes:
+        _warn(n)
+    if report is not None:
+        from .io.plots_tune import tune_report
+        for p in tune_report(res, rp, report):
+            if not quiet:
+                typer.echo(f"figure: {p}")
+    if not quiet:
+        kp, ki, kd = res.gains
+        mt = res.metrics
+        typer.echo(f"pid: kp {kp:.4g} V/rad, ki {ki:.4g} V/(rad s), kd {kd:.4g} V s/rad at {sc.rate_hz:g} Hz "
+                   f"(R = {res.R:.3g})")
+        typer.echo(f"tuned:    rise {mt.rise_time_s:.3g} s, overshoot {mt.overshoot_pct:.3g} %, settling "
+                   f"{mt.settling_time_s:.3g} s, peak {mt.peak_voltage_V:.3g} V")
+        if res.baseline is not None:
+            bm = res.baseline[1]
+            typer.echo(f"baseline: rise {bm.rise_time_s:.3g} s, overshoot {bm.overshoot_pct:.3g} %, settling "
+                       f"{bm.settling_time_s:.3g} s, peak {bm.peak_voltage_V:.3g} V")
+        worst = max((r[1].rise_time_s for r in res.robustness), default=_math.nan)
+        typer.echo(f"robustness: {sum(ok for _, _, ok in res.robustness)}/{len(res.robustness)} perturbed plants "
+                   f"stable; worst rise {worst:.3g} s; margins {res.margins.get('gain_margin_dB', _math.nan):.3g} dB, "
+                   f"{res.margins.get('phase_margin_deg', _math.nan):.3g} deg")
+        typer.echo(f"wrote {out}")
+
+
 @app.command("simulate")
 @command
 def simulate_cmd(

@@ -134,7 +134,25 @@ def main(argv: list[str]) -> int:
             print(f"[diagnose]  {dt2:5.1f} s  the same set with a motor file that does not know the drive's limit:")
             print(f"            {doc['verdict']}")
             print(f"            {doc['cause']}: {par}  (figures in {out / 'figures' / 'diagnose-without-limit'}/)")
-    print("later pipeline steps (tune-pid, calibrate-bench, batch) are not built yet")
+    # 5. tune-pid on the diagnosed model, against the original controller of the closed-loop log
+    rc, dt = _run(["tune-pid", "--model", str(out / "diagnosis.yaml"), "--baseline", str(set_dir),
+                   "-o", str(out / "pid.yaml"), "--report", str(out / "figures" / "tune"), "-q"])
+    failures += rc != 0
+    if rc == 0:
+        doc = yaml.safe_load((out / "pid.yaml").read_text())
+        p, m, b = doc["pid"], doc["metrics"], doc.get("baseline", {})
+        print(f"[tune-pid]  {dt:5.1f} s  kp {p['kp']:.3g}, ki {p['ki']:.3g}, kd {p['kd']:.3g} at {p['rate_hz']:g} Hz "
+              f"(R = {doc['weights']['R']:.3g}, found)")
+        print(f"            rise {m['rise_time_s']:.3g} s (original {b.get('rise_time_s', float('nan')):.3g} s), "
+              f"overshoot {m['overshoot_pct']:.3g} % (original {b.get('overshoot_pct', float('nan')):.3g} %), "
+              f"peak {m['peak_voltage_V']:.3g} V")
+        rob = doc["robustness"]
+        print(f"            stable on {sum(r['stable'] for r in rob)}/{len(rob)} perturbed plants; "
+              f"margins {doc['margins']['gain_margin_dB']:.3g} dB, {doc['margins']['phase_margin_deg']:.3g} deg; "
+              f"the model replays the original loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %")
+    else:
+        print(f"[tune-pid]  FAILED (exit {rc})")
+    print("later pipeline steps (calibrate-bench, batch) are not built yet")
     return 1 if failures else 0
 
 
