@@ -7,31 +7,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..models.closed_loop import _trapezoid
 from ..models.ext_kernel import _advance
 from .recording import Controller, Profile
 
 
 def trapezoid(distance: float, prof: Profile, t: float) -> float:
-    """Travelled fraction of a rest-to-rest trapezoidal move of ``distance`` after time ``t``."""
-    D = abs(distance)
-    if D == 0.0 or t <= 0.0:
-        return 0.0
-    v, a = prof.max_speed, prof.max_accel
-    ta = v / a
-    if D < v * ta:                       # triangular: never reaches max speed
-        ta = math.sqrt(D / a)
-        v = a * ta
-    tc = (D - v * ta) / v
-    if t < ta:
-        s = 0.5 * a * t * t
-    elif t < ta + tc:
-        s = 0.5 * v * ta + v * (t - ta)
-    elif t < 2 * ta + tc:
-        r = 2 * ta + tc - t
-        s = D - 0.5 * a * r * r
-    else:
-        s = D
-    return math.copysign(s, distance)
+    """Travelled distance of a rest-to-rest trapezoidal move of ``distance`` after time ``t``."""
+    return float(_trapezoid(float(distance), prof.max_speed, prof.max_accel, float(t)))
 
 
 @dataclass(frozen=True)
