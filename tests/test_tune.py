@@ -14,7 +14,6 @@ from steerid.core.recording import Controller
 from steerid.core.stepinfo import stepinfo
 from steerid.core.tune import Scenario, simulate, tune
 from steerid.io.models import read_model
-from steerid.models.closed_loop import closed_loop
 from conftest import CONFIGS, EXAMPLE
 from test_cli import run
 
@@ -64,16 +63,33 @@ def test_stepinfo_second_order_against_closed_form_and_python_control(zeta):
     assert s.overshoot_pct == pytest.approx(ref["Overshoot"], rel=1e-3)
 
 
-def test_compiled_loop_equals_the_replay_loop():
-    model = read_model(CONFIGS / "example-model.yaml")
-    E, delay = ext_params(model, False)
-    t_ref, ref = np.array([0.0, 0.5, 3.0]), np.array([0.0, 8.0, -4.0])
-    q = 2 * math.pi / 4096
-    t, y, _, u, _, _, _ = closed_loop(E, delay, 1.5, 1.0, 0.1, 0.0, 0, 1, 20.0, 120, 10, t_ref, ref, 24.0, 0.0, q,
-                                      0.0, 0.0)
-    slow = simulate_closed_loop(E, Controller(1.5, 1.0, 0.1, 20.0), t, t_ref, ref, 24.0, theta0=0.0, quantum=q)
-    assert np.max(np.abs(slow.position - y)) < 1e-9 * max(1.0, np.ptp(y))
-    assert np.max(np.abs(slow.voltage[:-1] - u[:-1])) < 1e-9     # (the replay logs the final tick's new output)
+def test_closed_loop_matches_the_discrete_linear_recursion():
+    """Without friction and clamp the loop is linear: x+ = Ad x + Bd u, u = PID(e) held (ZOH) -- by hand."""
+    from dataclasses import replace
+    from scipy.linalg import expm
+    from steerid.models.params import LoadParams
+    model = replace(read_model(CONFIGS / "example-model.yaml"), extensions=())
+    model = replace(model, motor=replace(model.motor, Tcf=0.0), load=LoadParams(0.05, 0.05, 0.0))
+    E, _ = ext_params(model, False)
+    J, b, _ = model.shaft()
+    m = model.motor
+    a, B = m.kt / m.R, b + m.kt * m.kg / m.R
+    T = 0.05
+    M = expm(np.block([[np.array([[0.0, 1.0], [0.0, -B / J]]), np.array([[0.0], [a / J]])], [np.zeros((1, 3))]]) * T)
+    Ad, Bd = M[:2, :2], M[:2, 2]
+    kp, ki, kd, r = 1.2, 0.4, 0.08, 3.0
+    x, integ, e_prev, ys = np.zeros(2), 0.0, None, []
+    for _ in range(60):
+        e = r - x[0]
+        e_prev = e if e_prev is None else e_prev
+        integ += e * T
+        u = kp * e + ki * integ + kd * (e - e_prev) / T
+        e_prev = e
+        ys.append(x[0])
+        x = Ad @ x + Bd * u
+    t = np.arange(60) * T
+    res = simulate_closed_loop(E, Controller(kp, ki, kd, 20.0), t, np.array([0.0]), np.array([r]), 1e6)
+    assert np.max(np.abs(res.position - np.array(ys))) < 1e-9 * r
 
 
 def test_diverging_gains_get_a_finite_penalty():

@@ -85,17 +85,15 @@ class Tuning:
 def simulate(model: Model, gains, sc: Scenario) -> Response:
     E, delay = ext_params(model, False)
     dt = 1.0 / sc.rate_hz
-    if delay >= dt:
-        raise InputError(f"the model's dead time ({delay * 1e3:.3g} ms) is not below one controller period "
-                         f"({dt * 1e3:.3g} ms); tune-pid simulates delays below one period")
     n_ticks = int(round(sc.duration * sc.rate_hz))
+    t = np.arange(n_ticks * LOG_PER_TICK + 1) * (dt / LOG_PER_TICK)
     t_ref = np.array([a for a, _ in sc.targets], float)
     ref = np.array([b for _, b in sc.targets], float)
     vp, ap = (sc.profile.max_speed, sc.profile.max_accel) if sc.profile else (0.0, 0.0)
     kp, ki, kd = (abs(float(g)) for g in gains)
-    t, y, w, u, sp, e, raw = closed_loop(E, delay, kp, ki, kd, sc.d_filter, 0, 1, sc.rate_hz, n_ticks, LOG_PER_TICK,
-                                         t_ref, ref, sc.v_limit, sc.start, sc.quantum, vp, ap)
-    u_tick = u[:-1:LOG_PER_TICK]
+    y, w, u, sp, _, e, raw = closed_loop(E, delay, kp, ki, kd, sc.d_filter, 0, 1, sc.rate_hz, t, t_ref, ref,
+                                         sc.v_limit, sc.start, sc.quantum, vp, ap)
+    u_tick = np.clip(raw, -sc.v_limit, sc.v_limit)
     R = sc.R if sc.R is not None else 0.0
     big = 10.0 * max(float(np.max(np.abs(np.diff(np.concatenate([[sc.start], ref]))))), 1e-9)
     ok = bool(np.all(np.isfinite(y)) and np.max(np.abs(e)) < big)

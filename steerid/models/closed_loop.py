@@ -3,13 +3,13 @@
 Every 1/rate the controller reads the (quantised) encoder, computes
 u = kp e + ki sum(e dt) + kd d, clamps u to +-vmax (conditional anti-windup: it stops
 integrating while clamped), and holds u until the next update; the drive applies it
-``delay`` later (a delay below one controller period). d is the error's (or, with
+``delay`` later. d is the error's (or, with
 ``deriv_meas``, minus the measurement's) backward difference, through a first-order filter
 of time constant ``tf`` (0: unfiltered, the contract's textbook PID). A trapezoidal profile
 (``vprof``, ``aprof`` > 0) turns each new target into a rest-to-rest move that starts where
-the profile is. The plant is the fine-step kernel (:mod:`.ext_kernel`). The pure-Python
-:func:`steerid.core.pid.simulate_closed_loop` replays recorded logs at arbitrary log times;
-tests/test_tune.py checks that both give the same loop.
+the profile is. The plant is the fine-step kernel (:mod:`.ext_kernel`); the log times are arbitrary, so the
+same loop replays recorded logs (fit-load, tune-pid's baseline, simulate) and runs tuning
+scenarios.
 """
 
 from __future__ import annotations
@@ -45,52 +45,85 @@ def _trapezoid(D, v, a, t):
 
 
 @njit(cache=True, nogil=True)
-def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, n_ticks, n_sub, t_ref, ref, vmax,
-                theta0, quantum, vprof, aprof):
-    """Simulate ``n_ticks`` controller periods; log ``n_sub`` times per period.
+def _setpoint(state, t, t_ref, ref, vprof, aprof):
+    """The controller's setpoint at ``t``; state = [target, move start, move start time]."""
+    k = np.searchsorted(t_ref, t, side="right") - 1
+    target = ref[k if k > 0 else 0]
+    if vprof <= 0.0:
+        return target
+    if target != state[0]:              # a new target: start a move from where the profile is now
+        state[1] = state[1] + _trapezoid(state[0] - state[1], vprof, aprof, t - state[2])
+        state[2] = t
+        state[0] = target
+    return state[1] + _trapezoid(state[0] - state[1], vprof, aprof, t - state[2])
 
-    Returns (t, position, speed, voltage applied by the controller, setpoint) at the log
-    times, and per tick (error, controller output before the clamp).
+
+@njit(cache=True, nogil=True)
+def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, t_log, t_ref, ref, vmax, theta0, quantum,
+                vprof, aprof):
+    """Run the loop from t_log[0] to t_log[-1] and sample it at ``t_log``.
+
+    Controller updates fall at t_log[0] + k / rate; an update and a log sample at the same
+    instant (within 1 ns) are one instant, the update first. Returns position, speed, the
+    controller's held output and the setpoint at the log times, and per update its time, the
+    error and the output before the clamp.
     """
     dt = 1.0 / rate
-    n_log = n_ticks * n_sub + 1
-    t_log = np.empty(n_log)
-    pos = np.empty(n_log)
-    spd = np.empty(n_log)
-    volt = np.empty(n_log)
-    sp_log = np.empty(n_log)
+    t0 = t_log[0]
+    t_end = t_log[-1]
+    n_ticks = int(math.floor((t_end - t0) / dt + 1e-9)) + 1
+    n = t_log.shape[0]
+    pos = np.empty(n)
+    spd = np.empty(n)
+    volt = np.empty(n)
+    sp_log = np.empty(n)
+    t_tick = np.empty(n_ticks)
     e_tick = np.empty(n_ticks)
     raw_tick = np.empty(n_ticks)
     st = np.zeros(6)
     st[0] = theta0
     st[2] = theta0
+    sps = np.array([ref[0], ref[0], t_ref[0]])
+    m = int(math.ceil(delay / dt)) + 3
+    pend_t = np.empty(m)
+    pend_u = np.empty(m)
+    head = 0
+    tail = 0
     integ = 0.0
     e_prev = 0.0
     y_prev = 0.0
     d_f = 0.0
     u_hold = 0.0
     applied = 0.0
-    target = ref[0]
-    start_pos = ref[0]
-    start_t = t_ref[0]
-    kref = 0
-    t0 = 0.0
-    sp = ref[0]
-    for k in range(n_ticks):
-        t = t0 + k * dt
-        while kref + 1 < ref.shape[0] and t_ref[kref + 1] <= t + 1e-12:
-            kref += 1
-        new = ref[kref]
-        if vprof > 0.0:
-            if new != target:
-                start_pos = start_pos + _trapezoid(target - start_pos, vprof, aprof, t - start_t)
-                start_t = t
-                target = new
-            sp = start_pos + _trapezoid(target - start_pos, vprof, aprof, t - start_t)
+    t_now = t0
+    k = 0
+    i = 0
+    while k < n_ticks or i < n or head != tail:
+        tk = t0 + k * dt if k < n_ticks else math.inf
+        tl = t_log[i] if i < n else math.inf
+        if tk <= tl + 1e-9:
+            t_ev, kind = tk, 1
         else:
-            sp = new
+            t_ev, kind = tl, 2
+        if head != tail and pend_t[head % m] <= t_ev:
+            t_ev, kind = pend_t[head % m], 0
+        if t_ev > t_now:
+            _advance(st, applied, t_ev - t_now, E)
+            t_now = t_ev
+        if kind == 0:
+            applied = pend_u[head % m]
+            head += 1
+            continue
+        if kind == 2:
+            pos[i] = st[0]
+            spd[i] = st[1]
+            volt[i] = u_hold
+            sp_log[i] = _setpoint(sps, t_now, t_ref, ref, vprof, aprof)
+            i += 1
+            continue
         y = math.floor(st[0] / quantum) * quantum if quantum > 0.0 else st[0]
-        e = sp - y
+        r = _setpoint(sps, t_now, t_ref, ref, vprof, aprof)
+        e = r - y
         if k == 0:
             e_prev = e
             y_prev = y
@@ -102,8 +135,9 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, n_ticks, n_
             d_f = dd
         cand = integ + e * dt
         u = kp * e + ki * cand + kd * d_f
-        raw_tick[k] = u
+        t_tick[k] = t_now
         e_tick[k] = e
+        raw_tick[k] = u
         if abs(u) > vmax:
             u = vmax if u > 0 else -vmax
             if aw_cond == 0:
@@ -113,31 +147,12 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, n_ticks, n_
         e_prev = e
         y_prev = y
         u_hold = u
-        if delay <= 0.0:
+        if delay > 0.0:
+            if t_now + delay <= t_end:
+                pend_t[tail % m] = t_now + delay
+                pend_u[tail % m] = u
+                tail += 1
+        else:
             applied = u
-        # log the state at the tick (before advancing), then advance the period in n_sub pieces
-        i0 = k * n_sub
-        for j in range(n_sub):
-            tj = t + j * dt / n_sub
-            t_log[i0 + j] = tj
-            pos[i0 + j] = st[0]
-            spd[i0 + j] = st[1]
-            volt[i0 + j] = u_hold
-            sp_log[i0 + j] = sp
-            h = dt / n_sub
-            if delay > 0.0:
-                ts = t + delay
-                if tj < ts < tj + h:
-                    _advance(st, applied, ts - tj, E)
-                    applied = u_hold
-                    _advance(st, applied, tj + h - ts, E)
-                    continue
-                if ts <= tj:
-                    applied = u_hold
-            _advance(st, applied, h, E)
-    t_log[n_log - 1] = t0 + n_ticks * dt
-    pos[n_log - 1] = st[0]
-    spd[n_log - 1] = st[1]
-    volt[n_log - 1] = u_hold
-    sp_log[n_log - 1] = sp
-    return t_log, pos, spd, volt, sp_log, e_tick, raw_tick
+        k += 1
+    return pos, spd, volt, sp_log, t_tick, e_tick, raw_tick
