@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from steerid.core.shots import cut, pack
-from steerid.models.ext_kernel import ext_array, simulate_ext_packed
-from steerid.models.kernel import kernel_params, simulate_segments, simulate_zoh
+from steerid.models.ext_kernel import ext_array, simulate_ext, simulate_ext_packed
+from steerid.models.kernel import kernel_params, simulate_zoh
 from reference import reference_piecewise, reference_zoh
 
 # a G-CART-like loaded shaft and a bare motor, both voltage driven (a = kt/R, c = kt kg/R)
@@ -100,15 +100,21 @@ def test_effort_drive_matches_reference():
     assert np.max(np.abs(th - ref)) < 1e-6 * max(np.ptp(ref), 1e-6)
 
 
+def _ext(case, ilim=math.inf):
+    c = CASES[case]
+    return ext_array(JL=c["J"], BL=c["b"], TCP=c["Tc"], TCN=c["Tc"], A=KT / R, C=KT * KG / R, TLIM=KT * ilim)
+
+
 def test_segments_equal_zoh_and_shift_for_dead_time():
     p = params("loaded", 5.0)
+    E = _ext("loaded", 5.0)
     t = np.arange(0, 2.0, 0.005)
     u = np.where((t > 0.3) & (t < 1.2), 18.0, -6.0 * (t >= 1.2))
     th1, _ = simulate_zoh(t, u, 0.0, 0.0, p)
-    th2, _ = simulate_segments(t, u, t, 0.0, 0.0, p)
+    th2, _ = simulate_ext(t, u, t, 0.0, 0.0, E)
     assert np.allclose(th1, th2, atol=1e-12)
     # a delay of exactly 3 samples equals the input shifted by 3 samples
-    th3, _ = simulate_segments(t + 0.015, u, t, 0.0, 0.0, p)
+    th3, _ = simulate_ext(t + 0.015, u, t, 0.0, 0.0, E)
     u_shift = np.concatenate([np.full(3, u[0]), u[:-3]])
     th4, _ = simulate_zoh(t, u_shift, 0.0, 0.0, p)
     assert np.allclose(th3, th4, atol=1e-9)
@@ -132,13 +138,15 @@ def test_packed_shots_equal_separate_runs():
     P = pack(shots)
     assert len(shots) == 8 and P.fitted.sum() == len(t) - 1          # windows tile the log once
     p = params("loaded", 5.0)
-    c = CASES["loaded"]
-    E = ext_array(JL=c["J"], BL=c["b"], TCP=c["Tc"], TCN=c["Tc"], A=KT / R, C=KT * KG / R, TLIM=KT * 5.0)
+    E = _ext("loaded", 5.0)
     for delay in (0.0, 0.012):
         th, om = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay)
         for i, s in enumerate(shots):
             a, b = P.o_out[i], P.o_out[i + 1]
-            ref, ref_w = simulate_segments(s.t_in + delay, s.u_in, s.t, s.y[0], s.w0, p)
+            if delay == 0.0:        # against the exact kernel: the input of sample k held to sample k+1
+                ref, ref_w = simulate_zoh(s.t, s.u_in[len(s.u_in) - len(s.t):], s.y[0], s.w0, p)
+            else:
+                ref, ref_w = simulate_ext(s.t_in + delay, s.u_in, s.t, s.y[0], s.w0, E)
             assert np.allclose(th[a:b], ref, rtol=0, atol=1e-12) and np.allclose(om[a:b], ref_w, rtol=0, atol=1e-10)
 
 

@@ -18,14 +18,13 @@ Gaussian noise, the speed reading of a speed-vs-voltage point a relative and an 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
 
 from ..errors import InputError
 from .. import effects
-from ..models.kernel import kernel_params, simulate_segments
 from ..models.params import Model
 from .pid import simulate_closed_loop
 from .plant import ext_params, simulate_model
@@ -192,8 +191,9 @@ def _breakaway(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
     dur = _get(exp, "duration_s", where, 1.5 * i_break / ramp + 0.2)
     t = ctx.times(dur, rate)
     i = ramp * t
-    J, b, Tc = ctx.model.without_load().shaft()
-    th, _ = simulate_segments(t, i, t, ctx.free_angle(), 0.0, kernel_params(J, b, Tc, m.kt, 0.0))
+    # a current-controlled test: the torque kt i is the applied effort, no back-EMF, no drive effects
+    bare = replace(ctx.model.without_load(), extensions=())
+    th, _ = simulate_model(bare, True, t, m.kt * i, t, ctx.free_angle())
     turned = np.flatnonzero(th >= 4 * math.pi)      # the operator stops after two turns
     cut = slice(0, int(turned[0]) + 1 if turned.size else len(t))
     cur = i + ctx.rng.normal(0, ctx.noise["current_A"], i.shape)

@@ -158,37 +158,6 @@ def simulate_zoh(t, u, theta0, w0, p):
     return th, om
 
 
-@njit(cache=True, nogil=True)
-def simulate_segments(seg_t, seg_u, t_out, theta0, w0, p):
-    """Like :func:`simulate_zoh` with input breakpoints ``seg_t`` apart from the output times.
-
-    The input is seg_u[j] on [seg_t[j], seg_t[j+1]) and seg_u[0] before seg_t[0]; this is
-    how a dead time (breakpoints shifted by the delay) is simulated exactly.
-    """
-    n = t_out.shape[0]
-    m = seg_t.shape[0]
-    th = np.empty(n)
-    om = np.empty(n)
-    theta, w = theta0, w0
-    th[0], om[0] = theta, w
-    j = 0
-    while j + 1 < m and seg_t[j + 1] <= t_out[0]:
-        j += 1
-    t_now = t_out[0]
-    for k in range(1, n):
-        t_end = t_out[k]
-        while j + 1 < m and seg_t[j + 1] < t_end:
-            tb = seg_t[j + 1]
-            if tb > t_now:
-                theta, w = advance(theta, w, seg_u[j], tb - t_now, p)
-                t_now = tb
-            j += 1
-        theta, w = advance(theta, w, seg_u[j], t_end - t_now, p)
-        t_now = t_end
-        th[k], om[k] = theta, w
-    return th, om
-
-
 def kernel_params(J, b, Tc, a, c, Tlim=math.inf, Tc_neg=None, load=0.0) -> np.ndarray:
     """Pack shaft parameters for the kernel, checking them by name (Tc_neg defaults to Tc)."""
     Tc_neg = Tc if Tc_neg is None else Tc_neg
@@ -208,7 +177,6 @@ def warm() -> None:
     u = np.array([1.0, -1.0, 0.0])
     p = kernel_params(1.0, 0.1, 0.1, 1.0, 0.1, 5.0)
     simulate_zoh(t, u, 0.0, 0.0, p)
-    simulate_segments(t, u, t, 0.0, 0.0, p)
     from .ext_kernel import ext_array, simulate_ext_packed
     o = np.array([0, 3], dtype=np.int64)
     for E in (ext_array(JM=1.0, A=1.0, TLIM=5.0), ext_array(JM=1.0, JL=1.0, A=1.0, MODE=2, GAP=0.1, TAUE=0.01)):
