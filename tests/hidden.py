@@ -35,8 +35,9 @@ def motor() -> Model:
     return Model(read_model(CONFIGS / "example-model.yaml").motor, gear_ratio=5.0)
 
 
-def hidden_set(effect: str | None, seed: int, rate: float = 200.0):
-    """(SimSet, true effect parameters, true load (J, b, Tc) column side) for ``effect`` (None: clean)."""
+def hidden_set(effect: str | None, seed: int, rate: float = 200.0, also: str | None = None):
+    """(SimSet, true effect parameters, true load (J, b, Tc) column side) for ``effect`` (None: clean);
+    ``also`` hides a second effect (its parameters join the first's)."""
     rng = np.random.default_rng(seed)
     m = motor().motor
     N = 5.0
@@ -48,40 +49,41 @@ def hidden_set(effect: str | None, seed: int, rate: float = 200.0):
               kt=m.kt, kg=m.kg, R=m.R)
     truth: dict[str, float] = {}
     delay, h = 0.0, 4e-6
-    if effect == "dead-time":
-        delay = truth["delay"] = float(rng.uniform(0.006, 0.015))
-    elif effect == "current-limit":
-        kw["ilim"] = truth["current_limit"] = float(rng.uniform(3.0, 5.0))
-    elif effect == "inductance":
-        truth["inductance"] = float(rng.uniform(0.004, 0.008) * m.R)
-        kw["L"] = truth["inductance"]
-    elif effect == "backlash":
-        kw["bodies"], kw["gap"] = 2, float(rng.uniform(0.08, 0.2))
-        truth["backlash"] = kw["gap"]
-        h = 2e-6
-    elif effect == "stribeck":
-        Ts = Tc_tot * float(rng.uniform(1.3, 1.6))
-        kw["Ts_extra"], kw["ws"] = Ts - Tc_tot, float(rng.uniform(1.0, 3.0))
-        truth["static_friction"], truth["stribeck_speed"] = Ts, kw["ws"]
-    elif effect == "asymmetric-friction":
-        pos, neg = Tc_tot * float(rng.uniform(1.15, 1.3)), Tc_tot * float(rng.uniform(0.75, 0.9))
-        kw["Tcl_pos"], kw["Tcl_neg"] = pos - m.Tcf, neg - m.Tcf
-        truth["coulomb_pos"], truth["coulomb_neg"] = pos, neg
-    elif effect == "constant-load":
-        kw["load"] = truth["load"] = float(rng.choice([-1, 1]) * rng.uniform(0.2, 0.4) * Tc_tot)
-    elif effect == "centering-spring":
-        kw["k"] = truth["stiffness"] = float(rng.uniform(0.3, 0.6) * Tc_tot / 20.0)
-        kw["x0"] = truth["center"] = float(rng.uniform(-10, 10))
-    elif effect == "compliance":
-        jred = kw["Jm"] * kw["Jl"] / (kw["Jm"] + kw["Jl"])
-        f = float(rng.uniform(12.0, 25.0))
-        kc = (2 * math.pi * f) ** 2 * jred
-        dc = 2 * float(rng.uniform(0.1, 0.25)) * math.sqrt(kc * jred)
-        kw["bodies"], kw["kc"], kw["dc"] = 1, kc, dc
-        truth["stiffness"], truth["damping"] = kc, dc
-        h = 2e-6
-    elif effect is not None:
-        raise ValueError(effect)
+    for effect in (effect, also):
+        if effect == "dead-time":
+            delay = truth["delay"] = float(rng.uniform(0.006, 0.015))
+        elif effect == "current-limit":
+            kw["ilim"] = truth["current_limit"] = float(rng.uniform(3.0, 5.0))
+        elif effect == "inductance":
+            truth["inductance"] = float(rng.uniform(0.004, 0.008) * m.R)
+            kw["L"] = truth["inductance"]
+        elif effect == "backlash":
+            kw["bodies"], kw["gap"] = 2, float(rng.uniform(0.08, 0.2))
+            truth["backlash"] = kw["gap"]
+            h = 2e-6
+        elif effect == "stribeck":
+            Ts = Tc_tot * float(rng.uniform(1.3, 1.6))
+            kw["Ts_extra"], kw["ws"] = Ts - Tc_tot, float(rng.uniform(1.0, 3.0))
+            truth["static_friction"], truth["stribeck_speed"] = Ts, kw["ws"]
+        elif effect == "asymmetric-friction":
+            pos, neg = Tc_tot * float(rng.uniform(1.15, 1.3)), Tc_tot * float(rng.uniform(0.75, 0.9))
+            kw["Tcl_pos"], kw["Tcl_neg"] = pos - m.Tcf, neg - m.Tcf
+            truth["coulomb_pos"], truth["coulomb_neg"] = pos, neg
+        elif effect == "constant-load":
+            kw["load"] = truth["load"] = float(rng.choice([-1, 1]) * rng.uniform(0.2, 0.4) * Tc_tot)
+        elif effect == "centering-spring":
+            kw["k"] = truth["stiffness"] = float(rng.uniform(0.3, 0.6) * Tc_tot / 20.0)
+            kw["x0"] = truth["center"] = float(rng.uniform(-10, 10))
+        elif effect == "compliance":
+            jred = kw["Jm"] * kw["Jl"] / (kw["Jm"] + kw["Jl"])
+            f = float(rng.uniform(12.0, 25.0))
+            kc = (2 * math.pi * f) ** 2 * jred
+            dc = 2 * float(rng.uniform(0.1, 0.25)) * math.sqrt(kc * jred)
+            kw["bodies"], kw["kc"], kw["dc"] = 1, kc, dc
+            truth["stiffness"], truth["damping"] = kc, dc
+            h = 2e-6
+        elif effect is not None:
+            raise ValueError(effect)
     p = ref_params(**kw)
     cpr = 4096
     exps = []
@@ -98,4 +100,4 @@ def hidden_set(effect: str | None, seed: int, rate: float = 200.0):
         exps.append(SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
                                   {"time_s": t, "voltage_V": logged, "position_counts": counts}))
     rig = {"gear_ratio": N, "encoder_counts_per_rev": cpr, "voltage_limit_V": 24.0, "motor_resistance_ohm": m.R}
-    return SimSet(f"hidden-{effect or 'clean'}-{seed}", rig, tuple(exps)), truth, (J_L, b_L, Tc_L)
+    return SimSet(f"hidden-{seed}", rig, tuple(exps)), truth, (J_L, b_L, Tc_L)

@@ -160,3 +160,16 @@ def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
         assert d.parameters["load"] == pytest.approx(-3.1648, rel=0.15)
     else:
         assert d.parameters["coulomb_neg"] > d.parameters["coulomb_pos"]
+
+
+def test_a_second_effect_is_found_after_the_first(tmp_path):
+    """Two effects hidden at once: the second round finds the one the first left."""
+    sim, truth, _ = hidden_set("dead-time", 1, also="centering-spring")
+    write_set(sim, tmp_path / "set")
+    rset = read_set(tmp_path / "set")
+    d = diagnose(rset, fit_load(rset, motor()).model)
+    found = dict(d.found)
+    assert set(found) == {"dead-time", "centering-spring"}, d.verdict()
+    assert found["dead-time"]["delay"] == pytest.approx(truth["delay"], rel=0.25)
+    assert found["centering-spring"]["stiffness"] == pytest.approx(truth["stiffness"], rel=0.25)
+    assert {e.name for e in d.model.extensions} == {"dead-time", "centering-spring"}

@@ -8,7 +8,7 @@ For each round (at most ``max_effects``):
 2. every effect of the registry that applies to the rig is fitted together with the load
    terms, from the best of its data-driven starting values; the fits are ranked by BIC
    (with the effective number of independent samples);
-3. the best candidates by BIC and the base are refitted on folds of experiments and
+3. the best candidates by BIC (whose parameters do not leave the effect off) and the base are refitted on folds of experiments and
    predict the experiments they did not see (leave-experiments-out);
 4. a candidate is the cause when its held-out error is at least MIN_IMPROVEMENT_PCT below
    the base's, the error it removes (sqrt(before^2 - after^2)) is at least MIN_REMOVED_NOISE
@@ -61,6 +61,7 @@ class Candidate:
     win_share: float | None = None
     qualifies: bool = False
     removes: tuple[str, ...] = ()    # residual structures it removes
+    negligible: bool = False         # its parameters leave the effect off: any gain is the load terms'
 
 
 @dataclass(frozen=True, eq=False)
@@ -149,9 +150,9 @@ class _Structure:
         # a model on the fine-step path changes in small jumps as an event moves across a sub-step
         self.diff_step = FINE_DIFF_STEP if any(math.isfinite(e.step_s) for e in effs) else None
 
-    def fit(self, packed: Packed, x0: np.ndarray):
+    def fit(self, packed: Packed, x0: np.ndarray, max_nfev: int | None = MAX_NFEV):
         x0 = np.clip(x0, self.lb, np.where(np.isfinite(self.ub), self.ub, np.inf))
-        return fit_oe(self.plant, packed, x0, self.lb, self.ub, self.plant.labels, max_nfev=MAX_NFEV,
+        return fit_oe(self.plant, packed, x0, self.lb, self.ub, self.plant.labels, max_nfev=max_nfev,
                       diff_step=self.diff_step)
 
 
@@ -297,7 +298,8 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     base_st = _Structure(base, search.effort, ctx, found)
     search.progress(f"fitting {'the base model' if not found else 'base + ' + ' + '.join(found)}")
     x_base0 = base_st.plant.x_of(base)
-    base_fit = base_st.fit(packed, x_base0)
+    # the base gets every evaluation it needs: a candidate must not win by a better-converged load alone
+    base_fit = base_st.fit(packed, x_base0, max_nfev=None)
     base_an = analyse(search.series(base_fit.theta, base_fit.speed))
     # effective share of independent samples, from the first round's base residuals
     ratio = min(max(base_an.n_eff / n, 1e-4), 1.0) if ratio_hint is None else ratio_hint
@@ -323,7 +325,8 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
         search.progress(f"  {name}: fitted in {time.perf_counter() - t0:.1f} s ({f.nfev} simulations)")
         return (Candidate(name, "fitted", params, stds, f.result.rms,
-                          _bic(float(f.result.sse), n, len(st.plant.names), ratio) - bic_base), (st, f))
+                          _bic(float(f.result.sse), n, len(st.plant.names), ratio) - bic_base,
+                          negligible=eff.negligible(params, ctx)), (st, f))
 
     cands: list[Candidate] = []
     todo = []
@@ -342,9 +345,25 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     for cand, fit in _pool().map(one, todo):
         cands.append(cand)
         fits[cand.name] = fit
+    # multi-start for the base: the load terms the best candidates ended at may be a better basin for the
+    # base model too (a candidate must not win by having found a better load alone)
+    best_c = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.rms)[:3]
+    refit = False
+    for c in best_c:
+        st_c, f_c = fits[c.name]
+        x_c = dict(zip(st_c.plant.names, f_c.result.x))
+        x0 = np.array([x_c.get(nm, fitted_x[nm]) for nm in base_st.plant.names])
+        alt = base_st.fit(packed, x0, max_nfev=None)
+        if alt.result.sse < base_fit.result.sse * (1 - 1e-6):
+            base_fit, refit = alt, True
+    if refit:
+        base_an = analyse(search.series(base_fit.theta, base_fit.speed))
+        new_bic = _bic(float(base_fit.result.sse), n, p_base, ratio)
+        cands = [replace(c, delta_bic=c.delta_bic + bic_base - new_bic) if c.status == "fitted" else c for c in cands]
+        bic_base = new_bic
     # cross-validate the base and the best candidates by BIC
     ranked = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.delta_bic)
-    top = [c for c in ranked if c.delta_bic < 0][:CV_TOP]
+    top = [c for c in ranked if c.delta_bic < 0 and not c.negligible][:CV_TOP]
     search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
     jobs = [(base_st, base_fit.result.x)] + [(fits[c.name][0], fits[c.name][1].result.x) for c in top]
     results = list(_pool().map(lambda job: search.cv(*job), jobs))
@@ -416,7 +435,7 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     for _ in range(max_effects):
         rnd, win, base_info, ratio = _round(search, current, tuple(n for n, _ in found), ratio, allowed)
         rounds.append(rnd)
-        allowed = {c.name for c in rnd.candidates if c.status == "fitted" and c.delta_bic < 0}
+        allowed = None      # every remaining effect is tried again on top of the finding
         if first_base is None:
             first_base = base_info
             last_cv = base_info[2]

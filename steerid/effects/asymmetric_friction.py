@@ -25,5 +25,8 @@ class AsymmetricFriction(Effect):
         E[X_TCP] = max(float(p["coulomb_pos"]) - E[X_TCM], lo)
         E[X_TCN] = max(float(p["coulomb_neg"]) - E[X_TCM], lo)
 
+    def negligible(self, p, ctx):
+        return abs(p["coulomb_pos"] - p["coulomb_neg"]) < 0.01 * ctx.Tc
+
 
 EFFECT = AsymmetricFriction()

@@ -30,5 +30,8 @@ class Backlash(Effect):
         E[X_TCP] = max(E[X_TCP], 0.0)
         E[X_TCN] = max(E[X_TCN], 0.0)
 
+    def negligible(self, p, ctx):
+        return p["backlash"] < 1e-4 * self._scale(ctx)
+
 
 EFFECT = Backlash()

@@ -88,3 +88,8 @@ class Effect:
     def delay(self, p: Mapping[str, float]) -> float:
         """Dead time this effect adds to the input (s)."""
         return 0.0
+
+    def negligible(self, p: Mapping[str, float], ctx: Context) -> bool:
+        """True when the fitted parameters leave the effect switched off (a fit that improves on the
+        base with such parameters owes its gain to the load terms, not to the effect)."""
+        return False

@@ -30,5 +30,8 @@ class CenteringSpring(Effect):
         E[X_K] += float(p["stiffness"])
         E[X_X0] = float(p["center"])
 
+    def negligible(self, p, ctx):
+        return p["stiffness"] * self._half(ctx) < 0.01 * ctx.Tc
+
 
 EFFECT = CenteringSpring()

@@ -42,5 +42,8 @@ class Compliance(Effect):
         E[X_TCP] = max(E[X_TCP], 0.0)
         E[X_TCN] = max(E[X_TCN], 0.0)
 
+    def negligible(self, p, ctx):
+        return p["stiffness"] >= 0.99 * self.bounds(ctx)["stiffness"][1]
+
 
 EFFECT = Compliance()

@@ -21,5 +21,8 @@ class ConstantLoad(Effect):
     def apply(self, E, p, ctx):
         E[X_LOAD] += float(p["load"])
 
+    def negligible(self, p, ctx):
+        return abs(p["load"]) < 0.01 * ctx.Tc
+
 
 EFFECT = ConstantLoad()

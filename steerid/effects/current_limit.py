@@ -24,5 +24,8 @@ class CurrentLimit(Effect):
     def apply(self, E, p, ctx):
         E[X_TLIM] = min(E[X_TLIM], ctx.kt * float(p["current_limit"]))
 
+    def negligible(self, p, ctx):
+        return p["current_limit"] >= self._stall(ctx)
+
 
 EFFECT = CurrentLimit()

@@ -22,5 +22,8 @@ class DeadTime(Effect):
     def delay(self, p):
         return float(p["delay"])
 
+    def negligible(self, p, ctx):
+        return p["delay"] < 0.1 * ctx.dt
+
 
 EFFECT = DeadTime()

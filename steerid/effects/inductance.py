@@ -22,5 +22,8 @@ class Inductance(Effect):
     def apply(self, E, p, ctx):
         E[X_TAUE] = float(p["inductance"]) / ctx.R
 
+    def negligible(self, p, ctx):
+        return p["inductance"] / ctx.R < 0.1 * ctx.dt
+
 
 EFFECT = Inductance()

@@ -26,5 +26,8 @@ class Stribeck(Effect):
         E[X_TSX] = max(float(p["static_friction"]) - tc, 0.0)
         E[X_WS] = float(p["stribeck_speed"])
 
+    def negligible(self, p, ctx):
+        return p["static_friction"] < 1.01 * ctx.Tc
+
 
 EFFECT = Stribeck()

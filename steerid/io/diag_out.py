@@ -14,6 +14,8 @@ def _candidate(c: Candidate) -> dict:
         out["score"] = {"heldout_rms": c.heldout_rms, "improvement_pct": c.improvement_pct,
                         "delta_bic": c.delta_bic, "win_share": c.win_share, "rms_in_sample": c.rms}
         out["qualifies"] = c.qualifies
+        if c.negligible:
+            out["negligible"] = True        # the fitted parameters leave the effect off
         out["parameters"] = {k: float(v) for k, v in c.parameters.items()}
         out["std"] = {k: float(v) for k, v in c.std.items()}
         if c.removes:
