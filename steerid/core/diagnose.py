@@ -289,8 +289,7 @@ def _pool():
     return _POOL
 
 
-def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: float | None,
-           allowed: set[str] | None = None):
+def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: float | None):
     """One round: base refit, candidates, CV, decision. Returns (Round, winner fit info, base info)."""
     ctx = search.ctx
     packed = search.packed
@@ -334,8 +333,6 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         if name in found or base.extension(name) is not None:
             continue
         why = eff.usable(ctx)
-        if why is None and allowed is not None and name not in allowed:
-            why = "showed no evidence on its own in the first round"
         if why is not None:
             cands.append(Candidate(name, f"not tried: {why}", {}, {}))
         else:
@@ -431,11 +428,9 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     first_base = None
     last_cv = None
     ratio = None
-    allowed = None
     for _ in range(max_effects):
-        rnd, win, base_info, ratio = _round(search, current, tuple(n for n, _ in found), ratio, allowed)
+        rnd, win, base_info, ratio = _round(search, current, tuple(n for n, _ in found), ratio)
         rounds.append(rnd)
-        allowed = None      # every remaining effect is tried again on top of the finding
         if first_base is None:
             first_base = base_info
             last_cv = base_info[2]
