@@ -1,0 +1,130 @@
+"""The test-bench criteria of Haas et al. 2023 (Actuators 12, 186) as bench-calibration.md writes them.
+
+Pure functions on uniformly sampled sweeps: the feed-forward transfer function G_FF from the
+rack position to the load-cell force over the whole record (paper eq. 5), the stiffness and
+phase errors over the 0.5-4.5 Hz bins, the optimum of a compensation setting between grid
+points, the frequency-dependent delay table, and peak value control (PVC).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+BAND = (0.5, 4.5)
+BREAKPOINTS = tuple(0.5 * k for k in range(1, 10))     # 0.5, 1.0, ..., 4.5 Hz
+HALF_WIDTH = 0.25
+
+
+def g_ff(t: np.ndarray, x: np.ndarray, force: np.ndarray, band=BAND) -> tuple[np.ndarray, np.ndarray]:
+    """(frequencies, G) with G = FFT(force) / FFT(x) at the FFT bins inside ``band`` (Hz)."""
+    t = np.asarray(t, float)
+    dt = float(np.median(np.diff(t)))
+    if np.max(np.abs(np.diff(t) - dt)) > 0.01 * dt:
+        raise ValueError("g_ff needs a uniformly sampled record (resample first)")
+    X = np.fft.rfft(np.asarray(x, float) - np.mean(x))
+    F = np.fft.rfft(np.asarray(force, float) - np.mean(force))
+    f = np.fft.rfftfreq(len(t), dt)
+    m = (f >= band[0]) & (f <= band[1]) & (np.abs(X) > 0)
+    return f[m], F[m] / X[m]
+
+
+def stiffness_error(G: np.ndarray, k_virt: float) -> float:
+    """Sum over the bins of (|G_FF| / k_virt - 1)^2."""
+    return float(np.sum((np.abs(G) / k_virt - 1.0) ** 2))
+
+
+def phase_error(G: np.ndarray) -> float:
+    """Sum over the bins of (arg G_FF)^2 (radians)."""
+    return float(np.sum(np.angle(G) ** 2))
+
+
+def optimum_between(settings, errors) -> float:
+    """The setting that minimises the error between grid points: the vertex of the parabola
+    through the best grid point and its two neighbours (the error is close to a parabola in a
+    linear compensation); at the edge of the grid, the edge point's three nearest."""
+    s = np.asarray(settings, float)
+    e = np.asarray(errors, float)
+    order = np.argsort(s)
+    s, e = s[order], e[order]
+    if len(s) < 3:
+        raise ValueError("optimum_between needs at least three settings")
+    k = int(np.argmin(e))
+    k = min(max(k, 1), len(s) - 2)
+    a, b, c = np.polyfit(s[k - 1:k + 2], e[k - 1:k + 2], 2)
+    if a <= 0:
+        return float(s[int(np.argmin(e))])
+    return float(min(max(-b / (2 * a), s[0]), s[-1]))
+
+
+def delay_table(f: np.ndarray, G_by_delay: dict[float, np.ndarray], breakpoints=BREAKPOINTS,
+                half_width: float = HALF_WIDTH) -> list[tuple[float, float]]:
+    """DCvar: per breakpoint the delay minimising the phase error over bins within +-half_width."""
+    delays = sorted(G_by_delay)
+    out = []
+    for fb in breakpoints:
+        m = np.abs(f - fb) <= half_width + 1e-12
+        if not m.any():
+            continue
+        errs = [phase_error(G_by_delay[d][m]) for d in delays]
+        out.append((fb, optimum_between(delays, errs)))
+    return out
+
+
+def peaks(y: np.ndarray, threshold: float) -> tuple[np.ndarray, np.ndarray]:
+    """(high points, low points) of ``y``: a high point is confirmed when the signal has fallen
+    ``threshold`` below it, a low point when it has risen ``threshold`` above it (noise below the
+    threshold makes no peak)."""
+    hi, lo = [], []
+    y = np.asarray(y, float)
+    i_max = i_min = 0
+    looking = 0          # +1 for a high, -1 for a low, 0 undecided (the record's start is no extreme)
+    for i in range(1, len(y)):
+        if y[i] > y[i_max]:
+            i_max = i
+        if y[i] < y[i_min]:
+            i_min = i
+        if looking == 0:
+            if y[i] - y[i_min] > threshold:
+                looking, i_max = 1, i
+            elif y[i_max] - y[i] > threshold:
+                looking, i_min = -1, i
+        elif looking > 0 and y[i_max] - y[i] > threshold:
+            hi.append(i_max)
+            looking, i_min = -1, i
+        elif looking < 0 and y[i] - y[i_min] > threshold:
+            lo.append(i_min)
+            looking, i_max = 1, i
+    return np.array(hi, int), np.array(lo, int)
+
+
+def pvc_update(lam_hi: float, lam_lo: float, hp_ref: float, hp_meas: float, lp_ref: float, lp_meas: float,
+               offset: float) -> tuple[float, float]:
+    """lambda(i+1) = lambda(i) HP_ref / HP_meas (LP likewise), peaks taken with the offset removed."""
+    hr, hm = hp_ref - offset, hp_meas - offset
+    lr, lm = lp_ref - offset, lp_meas - offset
+    new_hi = lam_hi * hr / hm if hm != 0 and hr / hm > 0 else lam_hi
+    new_lo = lam_lo * lr / lm if lm != 0 and lr / lm > 0 else lam_lo
+    return float(new_hi), float(new_lo)
+
+
+def pvc_reference(ref: np.ndarray, offset: float, lam_hi: float, lam_lo: float) -> np.ndarray:
+    """The harmonic part of the reference scaled by lambda (high half-waves by lam_hi, low ones
+    by lam_lo); the offset is not scaled."""
+    h = np.asarray(ref, float) - offset
+    return offset + np.where(h >= 0, lam_hi, lam_lo) * h
+
+
+def amplitude_deviation(ref: np.ndarray, meas: np.ndarray, threshold: float, offset: float) -> float:
+    """Mean relative deviation (%) of the measured peaks from the reference's, peak by peak."""
+    hr, lr = peaks(ref, threshold)
+    hm, lm = peaks(meas, threshold)
+    devs = []
+    for a, b in ((hr, hm), (lr, lm)):
+        n = min(len(a), len(b))
+        for i in range(n):
+            r, m = ref[a[i]] - offset, meas[b[i]] - offset
+            if r != 0:
+                devs.append(abs(m - r) / abs(r))
+    return 100.0 * float(np.mean(devs)) if devs else math.nan
