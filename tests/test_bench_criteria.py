@@ -75,3 +75,16 @@ def test_pvc_restores_the_amplitude_of_a_loop_that_loses_gain():
     after = amplitude_deviation(ref, bench(pvc_reference(ref, offset, lam_hi, lam_lo)), 10.0, offset)
     assert after < 1.0
     assert lam_hi == pytest.approx(1 / 0.7, rel=1e-3) and lam_lo == pytest.approx(1 / 0.8, rel=1e-3)
+
+
+def test_ratio_table_keeps_the_gimbal_error():
+    """rack = r0 (phi + e sin 2 phi): the ratio r0 (1 + 2 e cos 2 phi) varies twice per revolution."""
+    from steerid.bench.criteria import ratio_table
+    r0, e = 8.0, 0.03                                    # mm per rad, gimbal error amplitude
+    phi = np.linspace(-8.0, 8.0, 20001)                  # lock to lock, about +-460 degrees
+    rng = np.random.default_rng(5)
+    rack = r0 * (phi + e * np.sin(2 * phi)) + rng.normal(0, 0.002, phi.size)
+    table = ratio_table(phi, rack)
+    assert len(table) > 80
+    for a, ratio in table:
+        assert ratio == pytest.approx(r0 * (1 + 2 * e * math.cos(2 * a)), rel=0.005)

@@ -128,3 +128,26 @@ def amplitude_deviation(ref: np.ndarray, meas: np.ndarray, threshold: float, off
             if r != 0:
                 devs.append(abs(m - r) / abs(r))
     return 100.0 * float(np.mean(devs)) if devs else math.nan
+
+
+def ratio_table(angle: np.ndarray, rack: np.ndarray, step: float = math.radians(10.0),
+                window: float = math.radians(20.0)) -> list[tuple[float, float]]:
+    """Rack travel per steering-wheel radian against the steering angle, from a slow lock-to-lock
+    sweep: at every ``step`` of angle, the slope of a quadratic fitted to the samples within
+    +-``window``/2 of it (so the universal joints' twice-per-revolution error stays in).
+    Returns (steering angle rad, ratio in the rack's units per rad)."""
+    a = np.asarray(angle, float)
+    r = np.asarray(rack, float)
+    order = np.argsort(a)
+    a, r = a[order], r[order]
+    if np.ptp(a) < window:
+        raise ValueError("the sweep covers less steering angle than one fitting window")
+    grid = np.arange(math.ceil((a[0] + window / 2) / step) * step, a[-1] - window / 2 + 1e-12, step)
+    out = []
+    for g in grid:
+        m = np.abs(a - g) <= window / 2
+        if m.sum() < 5:
+            continue
+        c = np.polyfit(a[m] - g, r[m], 2)
+        out.append((float(g), float(c[1])))
+    return out
