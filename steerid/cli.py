@@ -65,6 +65,11 @@ def _main(version: bool = typer.Option(False, "--version", callback=_version, is
 
 
 SET_HELP = "Recording set: its folder or its manifest.yaml."
+
+
+def _id_list(text: Optional[str]) -> tuple[str, ...]:
+    """Experiment ids from a comma-separated option value."""
+    return tuple(h.strip() for h in text.split(",") if h.strip()) if text else ()
 REPORT_HELP = "Folder for PNG figures (none are written without it)."
 
 
@@ -136,7 +141,7 @@ def fit_load_cmd(
 
     m, std = read_model(motor, with_std=True) if motor is not None else (None, None)
     rset = read_set(set_path)
-    ids = tuple(h.strip() for h in holdout.split(",") if h.strip()) if holdout else ()
+    ids = _id_list(holdout)
     res = fit_load(rset, m, std, holdout=ids)
     write_yaml(out, load_yaml_doc(res, rset, std),
                header=f"steerid {__version__} fit-load {rset.manifest}" + (f" --motor {motor}" if motor else ""))
@@ -184,7 +189,7 @@ def diagnose_cmd(
 
     m = read_model(model)
     rset = read_set(set_path)
-    ids = tuple(h.strip() for h in holdout.split(",") if h.strip()) if holdout else ()
+    ids = _id_list(holdout)
     progress = None if quiet else (lambda msg: typer.echo(f"steerid: diagnose: {msg}", err=True))
     res = diagnose(rset, m, holdout=ids, max_effects=max_effects, progress=progress)
     write_yaml(out, diagnosis_doc(res, rset), header=f"steerid {__version__} diagnose {rset.manifest} --model {model}")
