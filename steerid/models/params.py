@@ -2,13 +2,10 @@
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field, replace
 from typing import Mapping
 
-import numpy as np
 
-from .kernel import kernel_params
 
 
 @dataclass(frozen=True)
@@ -87,17 +84,3 @@ class Model:
             Tc += self.load.Tc / N
         return J, b, Tc
 
-    def kernel(self, effort: bool = False) -> np.ndarray:
-        """Kernel parameter array; ``effort`` for an effort-driven experiment (torque or force input)."""
-        J, b, Tc = self.shaft()
-        if effort or self.motor is None:
-            return kernel_params(J, b, Tc, 1.0, 0.0, math.inf)
-        m = self.motor
-        lim = self.extension("current-limit")
-        Tlim = m.kt * lim.parameters["current_limit"] if lim is not None else math.inf
-        return kernel_params(J, b, Tc, m.kt / m.R, m.kt * m.kg / m.R, Tlim)
-
-    @property
-    def delay(self) -> float:
-        ext = self.extension("dead-time")
-        return float(ext.parameters["delay"]) if ext is not None else 0.0
