@@ -12,6 +12,7 @@ $(STAMP): pyproject.toml
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[test]'
 	$(BIN)/python -m steerid.models.kernel
+	$(BIN)/python -m steerid.bench.sim
 	touch $(STAMP)
 
 install: $(STAMP)
@@ -28,9 +29,10 @@ test: $(STAMP)
 bench: $(STAMP)
 	$(BIN)/python benchmarks/run.py
 
-## example: regenerate recordings/example from configs/ (deterministic, seeded)
+## example: regenerate recordings/example and recordings/bench-example from configs/ (deterministic, seeded)
 example: $(STAMP)
 	$(BIN)/steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example
+	$(BIN)/steerid simulate --plan configs/bench-plan.yaml --out recordings/bench-example
 
 clean:
 	rm -rf $(VENV) $(OUT) .pytest_cache

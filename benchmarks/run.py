@@ -87,6 +87,47 @@ def main():
                                               "recordings/example", "-o", str(out / "pid.yaml"), "-q"], target=10.0)
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
                                            "configs/example-plan.yaml", "--out", str(out / "example"), "-q"])
+    bench_command("calibrate-bench on the example", ["calibrate-bench", "recordings/bench-example",
+                                                     "-o", str(out / "bench.yaml"), "-q"])
+    ten = ten_sweeps(out / "ten-sweeps")
+    bench_command("calibrate-bench, 10 x 50 s 1 kHz", ["calibrate-bench", str(ten), "-o", str(out / "ten.yaml"), "-q"],
+                  target=30.0)
+    bench_command("  the same + report", ["calibrate-bench", str(ten), "-o", str(out / "ten.yaml"),
+                                          "--report", str(out / "ten-fig"), "-q"])
+    fleet = twelve_sets(out / "fleet")
+    for w in (1, 2):
+        bench_command(f"batch, 12 example sets, {w} worker{'s' if w > 1 else ''}",
+                      ["batch", str(fleet), "-o", str(out / f"fleet-out-{w}"), "--workers", str(w), "--force", "-q"])
+    bench_command("batch rerun, nothing changed", ["batch", str(fleet), "-o", str(out / "fleet-out-2"), "-q"])
+
+
+def twelve_sets(folder: Path) -> Path:
+    """Twelve copies of the example set (each one runs fit-motor, fit-load, diagnose, tune-pid)."""
+    import shutil
+    for i in range(12):
+        dst = folder / f"rig-{i + 1:02d}"
+        if not dst.exists():
+            shutil.copytree(ROOT / "recordings" / "example", dst)
+    return folder
+
+
+def ten_sweeps(folder: Path) -> Path:
+    """Ten 50 s guidance and feedback sweeps logged at 1 kHz (issue 6's performance case)."""
+    import yaml
+    sweep = {"duration_s": 50.0, "rate_hz": 1000.0, "virtual_stiffness_N_per_mm": 400}
+    exps = [{"kind": "guidance-sweep", "id": f"ic-{mc}", "compensation": {"inertia_mass_kg": mc, "delay_ms": 0},
+             **sweep} for mc in (0, 160, 185, 210, 235)]
+    exps += [{"kind": "guidance-sweep", "id": f"dc-{td}", "compensation": {"inertia_mass_kg": 210, "delay_ms": td},
+              **sweep} for td in (5.0, 6.5, 8.0, 9.5)]
+    exps += [{"kind": "feedback-sweep", "id": "feedback", "amplitude_N": 500, "offset_N": 100, "duration_s": 50.0,
+              "rate_hz": 1000.0}]
+    plan = yaml.safe_load((ROOT / "configs" / "bench-plan.yaml").read_text())
+    plan["experiments"] = exps
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / "plan.yaml").write_text(yaml.safe_dump(plan))
+    subprocess.run([sys.executable, "-m", "steerid", "simulate", "--plan", str(folder / "plan.yaml"), "--out",
+                    str(folder / "set"), "-q"], check=True, cwd=ROOT)
+    return folder / "set"
 
 
 if __name__ == "__main__":

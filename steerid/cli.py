@@ -280,11 +280,61 @@ def tune_pid_cmd(
         typer.echo(f"wrote {out}")
 
 
+@app.command("calibrate-bench")
+@command
+def calibrate_bench_cmd(
+    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
+    out: Path = typer.Option(Path("bench.yaml"), "-o", "--out", help="Where to write the calibration."),
+    pvc_threshold: float = typer.Option(0.05, "--pvc-threshold", min=0.001, max=0.9,
+                                        help="Peak detector threshold of peak value control, as a fraction of "
+                                        "a feedback sweep's amplitude."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
+) -> None:
+    """Calibrate a steering HiL test bench from its sweeps (Haas et al. 2023, docs/calibrate-bench.md).
+
+    Ratio table from a ratio-sweep; G_FF and G_FB (contract FFT bins and H1 with coherence)
+    with the stiffness deviation and phase delay of every sweep; the inertia-compensation mass
+    and delay-compensation time between the grid points of sweeps run at several settings and,
+    from one uncompensated sweep, by fitting a bench model (moving mass, force loop, delay);
+    the frequency-dependent delay table; peak value control simulated on the fitted bench for
+    every feedback sweep. Writes bench.yaml.
+
+    Example:  steerid calibrate-bench recordings/bench-example -o bench.yaml --report figures/
+    """
+    from .bench.calibrate import calibrate
+    from .io.bench_out import bench_doc
+    from .io.recordings import read_set
+    from .io.yamlio import write_yaml
+
+    rset = read_set(set_path)
+    res = calibrate(rset, pvc_threshold=pvc_threshold)
+    write_yaml(out, bench_doc(res), header=f"steerid {__version__} calibrate-bench {rset.manifest}")
+    if report is not None:
+        from .io.plots_bench import bench_report
+        for p in bench_report(res, report):
+            if not quiet:
+                typer.echo(f"figure: {p}")
+    for n in res.notes:
+        _warn(n)
+    if not quiet:
+        if res.mass:
+            typer.echo(f"inertia compensation: {res.mass[0]:.1f} kg ({res.mass[1]})")
+        if res.delay:
+            typer.echo(f"delay compensation: {res.delay[0] * 1e3:.2f} ms ({res.delay[1]})")
+        for fb in res.feedback:
+            typer.echo(f"{fb.id}: amplitude deviation {fb.deviation[0]:.1f} % measured; simulated "
+                       f"{fb.deviation_without[0]:.1f} % without, {fb.deviation_with[0]:.1f} % with peak value control")
+        typer.echo(f"wrote {out}")
+
+
 @app.command("simulate")
 @command
 def simulate_cmd(
-    model: Path = typer.Option(..., "--model", help="Model file (model.yaml schema; motor.yaml works too)."),
-    plan: Path = typer.Option(..., "--plan", help="Plan: experiments, voltages, durations, rates, noise, seed."),
+    model: Optional[Path] = typer.Option(None, "--model", help="Model file (model.yaml schema; motor.yaml works "
+                                         "too); not needed for a plan of bench kinds only."),
+    plan: Path = typer.Option(..., "--plan", help="Plan: experiments, voltages, durations, rates, noise, seed; "
+                              "a bench block for the bench kinds."),
     out: Path = typer.Option(..., "-o", "--out", help="Folder to write the recording set into (replaced)."),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but errors."),
@@ -293,7 +343,8 @@ def simulate_cmd(
 
     The simulation is the exact stick-slip base model plus any of the nine effects the model
     lists under extensions (docs/model.md); encoder counts are quantised and voltages and currents carry noise drawn
-    from the plan's seed, so the same inputs give the same files.
+    from the plan's seed, so the same inputs give the same files. Bench kinds (ratio-, guidance- and
+    feedback-sweep) run on the test-bench model of the plan's bench block (docs/calibrate-bench.md).
 
     Example:  steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example
     """
@@ -302,12 +353,13 @@ def simulate_cmd(
     from .io.recordings import load_yaml, read_set
     from .io.writeset import write_set
 
-    m = read_model(model)
+    m = read_model(model) if model is not None else None
     doc = load_yaml(plan, "plan") if plan.is_file() else None
     if doc is None:
         raise SteeridError(f"{plan}: plan file does not exist or is empty")
     sim = simulate_plan(m, doc, str(plan))
-    write_set(sim, out, header=f"simulated by steerid {__version__} from {model.name} and {plan.name}")
+    source = f"{model.name} and {plan.name}" if model is not None else plan.name
+    write_set(sim, out, header=f"simulated by steerid {__version__} from {source}")
     written = read_set(out)           # what we wrote must read back under the contract
     if report is not None:
         from .io.plots_sim import sim_report

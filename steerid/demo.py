@@ -15,6 +15,8 @@ import yaml
 
 EXAMPLE_MODEL = "configs/example-model.yaml"
 EXAMPLE_PLAN = "configs/example-plan.yaml"
+BENCH_SET = "recordings/bench-example"
+BENCH_PLAN = "configs/bench-plan.yaml"
 
 
 def _run(args: list[str]) -> tuple[int, float]:
@@ -152,8 +154,44 @@ def main(argv: list[str]) -> int:
               f"the model replays the original loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %")
     else:
         print(f"[tune-pid]  FAILED (exit {rc})")
-    print("later pipeline steps (calibrate-bench, batch) are not built yet")
+    failures += _bench(out)
     return 1 if failures else 0
+
+
+def _bench(out: Path) -> int:
+    """The test-bench half: regenerate the bench example, then calibrate-bench on it."""
+    bench_set = Path(BENCH_SET)
+    if not bench_set.exists():
+        return 0
+    failures = 0
+    if Path(BENCH_PLAN).exists():
+        rc, dt = _run(["simulate", "--plan", BENCH_PLAN, "--out", str(out / "bench-regenerated"), "-q"])
+        same = rc == 0 and _same_tree(bench_set, out / "bench-regenerated")
+        failures += rc != 0
+        print(f"[simulate]  {dt:5.1f} s  regenerated the bench example from {BENCH_PLAN}: "
+              f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}")
+    rc, dt = _run(["calibrate-bench", str(bench_set), "-o", str(out / "bench.yaml"),
+                   "--report", str(out / "figures" / "bench"), "-q"])
+    failures += rc != 0
+    if rc != 0:
+        print(f"[calibrate-bench] FAILED (exit {rc})")
+        return failures
+    doc = yaml.safe_load((out / "bench.yaml").read_text())
+    ic, dc = doc["inertia_compensation"], doc["delay_compensation"]
+    im, dm = ic["from_model"], dc["from_model"]
+    print(f"[calibrate-bench] {dt:5.1f} s  on {bench_set}: inertia compensation {ic['mass_kg']:.1f} kg "
+          f"(between the sweeps' grid points; bench model from one uncompensated sweep "
+          f"{im['mass_kg']:.1f} +- {im['std_kg']:.1f} kg)")
+    print(f"            delay compensation {dc['delay_ms']:.2f} ms (model {dm['delay_ms']:.2f} +- {dm['std_ms']:.2f} ms); "
+          f"DCvar {dc['table'][0]['delay_ms']:.2f} ms at 0.5 Hz .. {dc['table'][-1]['delay_ms']:.2f} ms at 4.5 Hz")
+    print(f"            IC cuts the stiffness error by {im['reduction_pct']:.1f} %, IC + DC the phase error by "
+          f"{dm['reduction_pct']:.1f} % (bench model)")
+    for fb in doc["feedback_sweeps"]:
+        print(f"            {fb['id']}: amplitude deviation {fb['measured']['mean_pct']:.1f} % measured, "
+              f"{fb['simulated_with_pvc']['mean_pct']:.1f} % (max {fb['simulated_with_pvc']['max_pct']:.1f} %) "
+              f"with peak value control on the fitted bench")
+    print(f"            tables in {out / 'figures' / 'bench' / 'bench-tables.md'}")
+    return failures
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE = ROOT / "recordings" / "example"
+BENCH_EXAMPLE = ROOT / "recordings" / "bench-example"
 EMPS = ROOT / "recordings" / "emps"
 CONFIGS = ROOT / "configs"
 

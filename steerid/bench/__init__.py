@@ -1,1 +1,1 @@
-"""Steering test-bench calibration (issue 6, in progress): the criteria of bench-calibration.md."""
+"""The steering HiL test bench: its model and simulation, the criteria of Haas et al. 2023, calibration."""

@@ -12,6 +12,8 @@ import math
 
 import numpy as np
 
+from .peaks import find_peaks
+
 BAND = (0.5, 4.5)
 BREAKPOINTS = tuple(0.5 * k for k in range(1, 10))     # 0.5, 1.0, ..., 4.5 Hz
 HALF_WIDTH = 0.25
@@ -75,28 +77,8 @@ def delay_table(f: np.ndarray, G_by_delay: dict[float, np.ndarray], breakpoints=
 def peaks(y: np.ndarray, threshold: float) -> tuple[np.ndarray, np.ndarray]:
     """(high points, low points) of ``y``: a high point is confirmed when the signal has fallen
     ``threshold`` below it, a low point when it has risen ``threshold`` above it (noise below the
-    threshold makes no peak)."""
-    hi, lo = [], []
-    y = np.asarray(y, float)
-    i_max = i_min = 0
-    looking = 0          # +1 for a high, -1 for a low, 0 undecided (the record's start is no extreme)
-    for i in range(1, len(y)):
-        if y[i] > y[i_max]:
-            i_max = i
-        if y[i] < y[i_min]:
-            i_min = i
-        if looking == 0:
-            if y[i] - y[i_min] > threshold:
-                looking, i_max = 1, i
-            elif y[i_max] - y[i] > threshold:
-                looking, i_min = -1, i
-        elif looking > 0 and y[i_max] - y[i] > threshold:
-            hi.append(i_max)
-            looking, i_min = -1, i
-        elif looking < 0 and y[i] - y[i_min] > threshold:
-            lo.append(i_min)
-            looking, i_max = 1, i
-    return np.array(hi, int), np.array(lo, int)
+    threshold makes no peak); the record's start is not an extreme."""
+    return find_peaks(np.ascontiguousarray(y, dtype=float), float(threshold))
 
 
 def pvc_update(lam_hi: float, lam_lo: float, hp_ref: float, hp_meas: float, lp_ref: float, lp_meas: float,
@@ -151,3 +133,33 @@ def ratio_table(angle: np.ndarray, rack: np.ndarray, step: float = math.radians(
         c = np.polyfit(a[m] - g, r[m], 2)
         out.append((float(g), float(c[1])))
     return out
+
+
+def amplitude_deviation_nominal(meas: np.ndarray, threshold: float, offset: float,
+                                amplitude: float) -> tuple[float, float, int]:
+    """(mean %, max %, number of peaks): deviation of the measured peaks (offset removed) from the
+    nominal amplitude of a harmonic reference, high and low points alike."""
+    hi, lo = peaks(np.asarray(meas, float) - offset, threshold)
+    y = np.asarray(meas, float) - offset
+    p = np.abs(np.concatenate([y[hi], y[lo]]))
+    if p.size == 0:
+        return math.nan, math.nan, 0
+    dev = 100.0 * np.abs(p - amplitude) / amplitude
+    return float(np.mean(dev)), float(np.max(dev)), int(p.size)
+
+
+def harmonic_phase(t: np.ndarray, ref: np.ndarray, offset: float, degree: int = 3) -> np.ndarray:
+    """The phase of a harmonic reference from its zero crossings (rising at 2 pi n, falling at
+    pi (2 n + 1)), a polynomial in time; unchanged by any scaling of the half-waves (PVC)."""
+    h = np.asarray(ref, float) - offset
+    s = np.signbit(h)
+    k = np.flatnonzero(s[1:] != s[:-1])
+    if k.size < degree + 2:
+        raise ValueError("too few zero crossings to follow the reference's phase")
+    tc = t[k] + (t[k + 1] - t[k]) * h[k] / (h[k] - h[k + 1])
+    rising = h[k + 1] > h[k]
+    # number the crossings: each one adds pi; the first rising one is at 2 pi n
+    ph = math.pi * np.arange(k.size)
+    ph = ph + (0.0 if rising[0] else math.pi)
+    c = np.polyfit(tc - t[0], ph, degree)
+    return np.polyval(c, np.asarray(t, float) - t[0])

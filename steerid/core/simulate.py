@@ -18,59 +18,47 @@ Gaussian noise, the speed reading of a speed-vs-voltage point a relative and an 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
-from typing import Any
+from dataclasses import replace
 
 import numpy as np
 
 from ..errors import InputError
 from .. import effects
+from ..bench import plan as bench_plan
+from ..bench.model import bench_from_yaml
 from ..models.params import Model
 from .pid import simulate_closed_loop
 from .plant import ext_params, simulate_model
 from .recording import KINDS, Controller, Profile
+from .simexp import SimExperiment, SimSet, get_key as _get
 
 G = 9.80665
 DEFAULT_NOISE = {"voltage_V": 0.02, "current_A": 0.005, "speed_rel": 0.003, "speed_rpm": 1.0,
-                 "time_jitter_s": 0.0}
-
-
-@dataclass(frozen=True)
-class SimExperiment:
-    """One simulated experiment: manifest entry and columns (header -> values as written)."""
-
-    id: str
-    kind: str
-    file: str
-    columns: dict[str, np.ndarray]
-    keys: dict[str, Any] = field(default_factory=dict)
-
-
-@dataclass(frozen=True)
-class SimSet:
-    name: str
-    rig: dict[str, Any]
-    experiments: tuple[SimExperiment, ...]
+                 "time_jitter_s": 0.0,
+                 # bench sensors: load cell, rack position, steering angle
+                 "force_N": 2.0, "rack_mm": 0.0005, "angle_deg": 0.002}
 
 
 class _Ctx:
     """Plan-level facts every experiment generator needs."""
 
-    def __init__(self, model: Model, plan: dict, where: str):
+    def __init__(self, model: Model | None, plan: dict, where: str):
         self.model, self.where = model, where
         self.rng = np.random.Generator(np.random.PCG64(int(plan.get("seed", 0))))
         self.noise = {**DEFAULT_NOISE, **(plan.get("noise") or {})}
         rig = dict(plan.get("rig") or {})
-        if model.motor is not None:
-            rig.setdefault("motor_resistance_ohm", model.motor.R)
-        rig.setdefault("gear_ratio", model.gear_ratio)
-        rig.setdefault("encoder_counts_per_rev", 4096)
-        rig.setdefault("voltage_limit_V", 24.0)
-        if model.axis == "linear":
-            rig["axis"] = "linear"
+        if model is not None:
+            if model.motor is not None:
+                rig.setdefault("motor_resistance_ohm", model.motor.R)
+            rig.setdefault("gear_ratio", model.gear_ratio)
+            rig.setdefault("encoder_counts_per_rev", 4096)
+            rig.setdefault("voltage_limit_V", 24.0)
+            if model.axis == "linear":
+                rig["axis"] = "linear"
         self.rig = rig
-        self.cpr = float(rig["encoder_counts_per_rev"])
-        self.vmax = float(rig["voltage_limit_V"])
+        self.bench = bench_from_yaml(plan.get("bench"), f"{where}: key 'bench'")
+        self.cpr = float(rig.get("encoder_counts_per_rev", 4096))
+        self.vmax = float(rig.get("voltage_limit_V", 24.0))
 
     def counts(self, theta: np.ndarray) -> np.ndarray:
         return np.floor(theta * self.cpr / (2 * math.pi)).astype(np.int64)
@@ -93,28 +81,6 @@ class _Ctx:
         return v + self.rng.normal(0.0, float(self.noise["voltage_V"]), np.shape(v))
 
 
-def _get(exp: dict, key: str, where: str, default: Any = None, kind: type = float) -> Any:
-    if key not in exp:
-        if default is None:
-            raise InputError(f"{where}: key '{key}': missing required key")
-        return default
-    v = exp[key]
-    try:
-        if kind is list:
-            if not isinstance(v, list) or not v:
-                raise TypeError
-            return [float(x) for x in v]
-        if isinstance(v, bool):
-            raise TypeError
-        out = kind(v)
-        if isinstance(out, float) and not math.isfinite(out):
-            raise TypeError
-        return out
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: key '{key}': {'a non-empty list of numbers' if kind is list else 'a number'} "
-                         f"expected, not {v!r}") from None
-
-
 def _check_volts(ctx: _Ctx, volts, where: str) -> None:
     for v in volts:
         if abs(v) > ctx.vmax + 1e-12:
@@ -128,6 +94,8 @@ def _run_voltage(model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarr
 
 
 def _need_motor(ctx: _Ctx, where: str) -> None:
+    if ctx.model is None:
+        raise InputError(f"{where}: needs a model (--model): only bench kinds are simulated without one")
     if ctx.model.motor is None:
         raise InputError(f"{where}: needs a model with a motor block")
 
@@ -311,15 +279,17 @@ _GENERATORS = {
     "open-loop-step": _open_loop,
     "loaded-breakaway": _loaded_breakaway,
     "closed-loop": _closed_loop,
+    **bench_plan.GENERATORS,
 }
 
 
-def simulate_plan(model: Model, plan: dict, plan_name: str = "plan") -> SimSet:
-    """Run every experiment of ``plan`` on ``model``; deterministic for a given seed."""
+def simulate_plan(model: Model | None, plan: dict, plan_name: str = "plan") -> SimSet:
+    """Run every experiment of ``plan`` on ``model`` (None for a plan of bench kinds only, whose
+    bench is the plan's ``bench`` block); deterministic for a given seed."""
     if not isinstance(plan, dict) or not isinstance(plan.get("experiments"), list) or not plan["experiments"]:
         raise InputError(f"{plan_name}: key 'experiments': a plan needs a non-empty list of experiments")
     known = effects.registry()
-    for ext in model.extensions:
+    for ext in (model.extensions if model is not None else ()):
         if ext.name not in known:
             raise InputError(f"model extension '{ext.name}' is not an effect steerid knows "
                              f"(known: {', '.join(known)})")

@@ -1,0 +1,284 @@
+"""``steerid calibrate-bench``: ratio table, transfer functions, inertia and delay compensation,
+peak value control, from the bench experiments of one recording set (bench-calibration.md).
+
+The inertia-compensation mass and the delay-compensation time are found two ways:
+
+- **sweeps**: guidance sweeps run at several settings; the error of each (stiffness error for
+  the mass, among sweeps without delay compensation; phase error for the delay, among sweeps
+  at one inertia-compensation mass) and the optimum between the grid points;
+- **model**: one guidance sweep (the uncompensated one when there is one) fitted with the bench
+  model (moving mass, force loop, delay), whose optimum is then computed on the same bins.
+
+The answer written as ``mass_kg`` / ``delay_ms`` is the sweeps' when the set has a grid, the
+model's otherwise; both are reported.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import Counter
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..core.recording import Recording, RecordingSet
+from ..errors import NoAnswerError
+from .criteria import (amplitude_deviation_nominal, delay_table, g_ff, harmonic_phase, optimum_between,
+                       phase_error, ratio_table, stiffness_error)
+from .fit import BenchFit, delay_table_model, fit_feedback, fit_guidance, optimum_delay, optimum_mass
+from .model import BenchModel, g_ff_model
+from .sim import feedback_run
+from .tf import Bode, h1, sweep_table, uniform
+
+BENCH_KINDS = ("ratio-sweep", "guidance-sweep", "feedback-sweep")
+BOOTSTRAP = 30
+
+
+@dataclass(frozen=True, eq=False)
+class Guidance:
+    """One guidance sweep: its settings, the contract's G_FF bins, an H1 Bode estimate, its table row."""
+
+    id: str
+    k_virt: float            # N/m
+    mass_c: float            # kg
+    t_dc: float              # s
+    f: np.ndarray
+    G: np.ndarray
+    bode: Bode
+    table: dict
+    stiffness_error: float
+    phase_error: float
+    resampled: bool
+
+
+@dataclass(frozen=True, eq=False)
+class Feedback:
+    """One feedback sweep: G_FB, the measured amplitude deviation and the PVC simulation."""
+
+    id: str
+    amplitude: float
+    offset: float
+    threshold: float
+    bode: Bode
+    deviation: tuple[float, float, int]           # measured: mean %, max %, peaks
+    fit: BenchFit
+    sim_t: np.ndarray
+    sim_target: np.ndarray
+    sim_without: np.ndarray
+    sim_with: np.ndarray
+    deviation_without: tuple[float, float, int]   # simulated on the fitted bench
+    deviation_with: tuple[float, float, int]
+
+
+@dataclass(frozen=True)
+class GridOptimum:
+    """The optimum between the grid points of sweeps run at several settings."""
+
+    value: float
+    settings: tuple[float, ...]
+    errors: tuple[float, ...]
+    ids: tuple[str, ...]
+    at_edge: bool
+    held: float = math.nan     # the other setting, held fixed across the group
+
+
+@dataclass(frozen=True, eq=False)
+class ModelOptimum:
+    id: str
+    fit: BenchFit
+    mass: float
+    mass_std: float
+    delay: float
+    delay_std: float
+    table: list
+    stiffness_error: tuple[float, float]     # uncompensated, with the mass
+    phase_error: tuple[float, float]         # uncompensated, with mass and delay
+
+
+@dataclass(frozen=True, eq=False)
+class BenchResult:
+    ratio: list                              # (steering angle rad, ratio m/rad)
+    ratio_id: str | None
+    guidance: tuple[Guidance, ...]
+    feedback: tuple[Feedback, ...]
+    mass_grid: GridOptimum | None
+    delay_grid: GridOptimum | None
+    table_grid: list | None
+    model: ModelOptimum | None
+    notes: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def mass(self) -> tuple[float, str] | None:
+        if self.mass_grid is not None:
+            return self.mass_grid.value, "sweeps"
+        return (self.model.mass, "model") if self.model else None
+
+    @property
+    def delay(self) -> tuple[float, str] | None:
+        if self.delay_grid is not None:
+            return self.delay_grid.value, "sweeps"
+        return (self.model.delay, "model") if self.model else None
+
+    @property
+    def table(self) -> tuple[list, str] | None:
+        if self.table_grid is not None:
+            return self.table_grid, "sweeps"
+        return (self.model.table, "model") if self.model else None
+
+
+def _guidance(r: Recording, notes: list) -> Guidance:
+    comp = r.keys["compensation"]
+    k = float(r.keys["virtual_stiffness_N_per_mm"]) * 1e3
+    res, t, (x, fm) = uniform(r.t, r["rack_position"], r["force_meas"])
+    if res:
+        notes.append(f"{r.id}: time not uniform, resampled at the median step for the FFT")
+    f, G = g_ff(t, x, fm)
+    if f.size < 5:
+        raise NoAnswerError(f"experiment '{r.id}': fewer than 5 FFT bins between 0.5 and 4.5 Hz "
+                            f"(the record is {t[-1] - t[0]:.3g} s long)")
+    return Guidance(r.id, k, float(comp["inertia_mass_kg"]), float(comp["delay_ms"]) * 1e-3, f, G,
+                    h1(t, x, fm), sweep_table(f, G, k), stiffness_error(G, k), phase_error(G), res)
+
+
+def _on(f0: np.ndarray, f: np.ndarray, G: np.ndarray) -> np.ndarray:
+    if f.shape == f0.shape and np.allclose(f, f0):
+        return G
+    return np.interp(f0, f, G.real) + 1j * np.interp(f0, f, G.imag)
+
+
+def _grid(group: list[Guidance], setting: str, error: str, held: float) -> GridOptimum | None:
+    vals = sorted({getattr(g, setting) for g in group})
+    if len(vals) < 3:
+        return None
+    best = {}
+    for g in group:                      # repeated settings: the mean error
+        best.setdefault(getattr(g, setting), []).append(g)
+    s = np.array(vals)
+    e = np.array([np.mean([getattr(g, error) for g in best[v]]) for v in vals])
+    k = int(np.argmin(e))
+    return GridOptimum(optimum_between(s, e), tuple(map(float, s)), tuple(map(float, e)),
+                       tuple(g.id for g in group), k in (0, len(s) - 1), held)
+
+
+def _mass_group(gs: list[Guidance]) -> list[Guidance]:
+    return [g for g in gs if g.t_dc == 0.0]
+
+
+def _delay_group(gs: list[Guidance]) -> tuple[list[Guidance], float]:
+    by_mass = Counter(g.mass_c for g in gs if g.mass_c > 0)
+    if not by_mass:
+        return [], math.nan
+    counts = {mc: len({g.t_dc for g in gs if g.mass_c == mc}) for mc in by_mass}
+    mc = max(counts, key=lambda m: (counts[m], -m))
+    return [g for g in gs if g.mass_c == mc], mc
+
+
+def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
+    bf = fit_guidance(g.f, g.G, g.k_virt, g.mass_c, g.t_dc)
+    m, f, k = bf.model, g.f, g.k_virt
+    mass = optimum_mass(m, f, k)
+    delay = optimum_delay(m, f, k, mass)
+    # spread of the predicted optimum by a parametric bootstrap: the bins perturbed by the fit's
+    # residual noise, refitted from the estimate (the bench's loop parameters are not all determined
+    # by 0.5-4.5 Hz, the optimum they predict is)
+    sigma = k * bf.misfit / math.sqrt(2.0)
+    model_G = g_ff_model(m, f, k, g.mass_c, g.t_dc)
+    ms, ds = [], []
+    for _ in range(BOOTSTRAP):
+        Gb = model_G + rng.normal(0.0, sigma, f.shape) + 1j * rng.normal(0.0, sigma, f.shape)
+        mb = fit_guidance(f, Gb, k, g.mass_c, g.t_dc, starts=[bf.result.x]).model
+        mo = optimum_mass(mb, f, k)
+        ms.append(mo)
+        ds.append(optimum_delay(mb, f, k, mo))
+    mass_std, delay_std = np.std(ms, ddof=1), np.std(ds, ddof=1)
+    return ModelOptimum(g.id, bf, mass, float(mass_std), delay, float(delay_std),
+                        delay_table_model(m, f, k, mass),
+                        (stiffness_error(g_ff_model(m, f, k), k), stiffness_error(g_ff_model(m, f, k, mass), k)),
+                        (phase_error(g_ff_model(m, f, k)), phase_error(g_ff_model(m, f, k, mass, delay))))
+
+
+def _feedback(r: Recording, base: BenchModel | None, threshold_rel: float, notes: list) -> Feedback:
+    amp, off = float(r.keys["amplitude_N"]), float(r.keys["offset_N"])
+    thr = threshold_rel * amp
+    res, t, (ref, meas) = uniform(r.t, r["force_ref"], r["force_meas"])
+    if res:
+        notes.append(f"{r.id}: time not uniform, resampled at the median step")
+    bode = h1(t, ref, meas)
+    fb = fit_feedback(bode.f, bode.H, bode.coherence, base, fixed_guidance=base is not None)
+    try:
+        phase = harmonic_phase(t, ref, off)
+    except ValueError as exc:
+        raise NoAnswerError(f"experiment '{r.id}': {exc}") from None
+    m = fb.model
+    tg = np.arange(int(round((t[-1] - t[0]) / m.period)) + 1) * m.period
+    h = amp * np.sin(np.interp(tg, t - t[0], phase))
+    zero = np.zeros_like(tg)
+    _, without = feedback_run(m, h, off, zero, False, thr)
+    _, with_pvc = feedback_run(m, h, off, zero, True, thr)
+    every = max(1, int(round(float(np.median(np.diff(t))) / m.period)))
+    sl = slice(0, None, every)
+    return Feedback(r.id, amp, off, thr, bode, amplitude_deviation_nominal(meas, thr, off, amp), fb,
+                    tg[sl], off + h[sl], without[sl], with_pvc[sl],
+                    amplitude_deviation_nominal(without, thr, off, amp),
+                    amplitude_deviation_nominal(with_pvc, thr, off, amp))
+
+
+def calibrate(rs: RecordingSet, pvc_threshold: float = 0.05, seed: int = 0) -> BenchResult:
+    """Everything calibrate-bench reports for the bench experiments of ``rs``.
+
+    Parameters
+    ----------
+    rs : the recording set (needs at least one ratio-, guidance- or feedback-sweep)
+    pvc_threshold : the peak detector's threshold as a fraction of a feedback sweep's amplitude
+    seed : seed of the bootstrap that gives the model optimum's standard deviation
+    """
+    if not 0 < pvc_threshold < 1:
+        raise ValueError("pvc_threshold must be a fraction of the amplitude between 0 and 1")
+    if not rs.of_kind(*BENCH_KINDS):
+        raise NoAnswerError(f"{rs.manifest}: no bench experiments (kinds {', '.join(BENCH_KINDS)}); "
+                            f"this set has {', '.join(sorted(rs.kinds()))}")
+    notes: list[str] = []
+    rng = np.random.Generator(np.random.PCG64(seed))
+    ratio, ratio_id = [], None
+    sweeps = rs.of_kind("ratio-sweep")
+    if sweeps:
+        r = sweeps[0]
+        try:
+            ratio = ratio_table(r["steering_angle"], r["rack_position"])
+        except ValueError as exc:
+            raise NoAnswerError(f"experiment '{r.id}': {exc}") from None
+        ratio_id = r.id
+        if len(sweeps) > 1:
+            notes.append(f"ratio table from {r.id}; other ratio sweeps ignored: "
+                         + ", ".join(s.id for s in sweeps[1:]))
+    gs = [_guidance(r, notes) for r in rs.of_kind("guidance-sweep")]
+    mass_grid = _grid(_mass_group(gs), "mass_c", "stiffness_error", 0.0)
+    dgroup, dmass = _delay_group(gs)
+    delay_grid = _grid(dgroup, "t_dc", "phase_error", dmass) if dgroup else None
+    table_grid = None
+    if delay_grid is not None:
+        f0 = dgroup[0].f
+        by_delay: dict[float, list] = {}
+        for g in dgroup:
+            by_delay.setdefault(g.t_dc, []).append(_on(f0, g.f, g.G))
+        table_grid = delay_table(f0, {d: np.mean(v, axis=0) for d, v in by_delay.items()})
+    if table_grid is not None:
+        lo, hi = delay_grid.settings[0], delay_grid.settings[-1]
+        edge = [f"{fb:g}" for fb, d in table_grid if d <= lo + 1e-12 or d >= hi - 1e-12]
+        if edge:
+            notes.append(f"delay table: at {', '.join(edge)} Hz the best delay is at the edge of the sweeps' grid "
+                         f"({lo * 1e3:g}..{hi * 1e3:g} ms)")
+    for grid, what in ((mass_grid, "inertia-compensation mass"), (delay_grid, "delay-compensation time")):
+        if grid is not None and grid.at_edge:
+            notes.append(f"the best {what} of the sweeps is at the edge of their grid "
+                         f"({grid.settings[0]:g}..{grid.settings[-1]:g}); extend the grid to bracket it")
+    model = None
+    if gs:
+        plain = [g for g in gs if g.mass_c == 0.0 and g.t_dc == 0.0]
+        model = _model(plain[0] if plain else gs[0], rng)
+        if not plain:
+            notes.append(f"no uncompensated guidance sweep; the bench model is fitted to {gs[0].id} "
+                         f"with its compensation")
+    base = model.fit.model if model else None
+    fbs = tuple(_feedback(r, base, pvc_threshold, notes) for r in rs.of_kind("feedback-sweep"))
+    return BenchResult(ratio, ratio_id, tuple(gs), fbs, mass_grid, delay_grid, table_grid, model, tuple(notes))

@@ -1,0 +1,97 @@
+"""bench.yaml: the contract keys (cli-contract.md) and the tables behind them (Haas et al. tables 3, 5, 6)."""
+
+from __future__ import annotations
+
+import math
+
+from ..bench.calibrate import BenchResult, Feedback, GridOptimum
+from ..bench.fit import BenchFit
+from ..bench.model import YAML_FIELDS, bench_to_yaml
+
+
+def _fit_doc(bf: BenchFit) -> dict:
+    scale = {attr: (name, s) for name, attr, s in YAML_FIELDS}
+    r = bf.result
+    out = {}
+    for i, n in enumerate(r.names):
+        name, s = scale[n]
+        out[name] = {"value": float(r.x[i] / s), "std": float(r.std[i] / s)}
+    return {"fitted": out, "misfit_rms_rel": bf.misfit,
+            "correlations": {f"{a}~{b}": float(r.corr[i, j]) for i, a in enumerate(r.names)
+                             for j, b in enumerate(r.names) if j > i and abs(r.corr[i, j]) > 0.9}}
+
+
+def _grid_doc(g: GridOptimum | None, setting: str, scale: float, error: str, held: str | None) -> dict | None:
+    if g is None:
+        return None
+    doc = {setting: g.value / scale, "settings": [{setting: s / scale, error: e} for s, e in zip(g.settings, g.errors)],
+           "experiments": list(g.ids), "at_edge_of_grid": g.at_edge}
+    if held:
+        doc[held] = g.held
+    return doc
+
+
+def _table(rows, scale=1e3) -> list[dict]:
+    return [{"frequency_Hz": float(f), "delay_ms": float(d * scale)} for f, d in rows]
+
+
+def _feedback(fb: Feedback) -> dict:
+    def dev(d):
+        return {"mean_pct": d[0], "max_pct": d[1], "peaks": d[2]}
+    return {"id": fb.id, "amplitude_N": fb.amplitude, "offset_N": fb.offset, "threshold_N": fb.threshold,
+            "measured": dev(fb.deviation), "simulated_without_pvc": dev(fb.deviation_without),
+            "simulated_with_pvc": dev(fb.deviation_with),
+            "resonance_Hz": float(fb.bode.f[int(abs(fb.bode.H).argmax())]),
+            "resonance_gain": float(abs(fb.bode.H).max()),
+            "bench_fit": _fit_doc(fb.fit)}
+
+
+def bench_doc(res: BenchResult) -> dict:
+    doc: dict = {}
+    mass, delay, table = res.mass, res.delay, res.table
+    mo = res.model
+    ic = {"mass_kg": mass[0] if mass else None, "method": mass[1] if mass else None,
+          "from_sweeps": _grid_doc(res.mass_grid, "mass_kg", 1.0, "stiffness_error", None),
+          "from_model": None if mo is None else {
+              "mass_kg": mo.mass, "std_kg": mo.mass_std, "experiment": mo.id,
+              "stiffness_error_uncompensated": mo.stiffness_error[0],
+              "stiffness_error_compensated": mo.stiffness_error[1],
+              "reduction_pct": 100 * (1 - mo.stiffness_error[1] / mo.stiffness_error[0])}}
+    dc = {"delay_ms": delay[0] * 1e3 if delay else None, "method": delay[1] if delay else None,
+          "table": _table(table[0]) if table else [],
+          "from_sweeps": _grid_doc(res.delay_grid, "delay_ms", 1e-3, "phase_error", "inertia_mass_kg"),
+          "from_model": None if mo is None else {
+              "delay_ms": mo.delay * 1e3, "std_ms": mo.delay_std * 1e3, "table": _table(mo.table),
+              "with_inertia_mass_kg": mo.mass,
+              "phase_error_uncompensated": mo.phase_error[0], "phase_error_compensated": mo.phase_error[1],
+              "reduction_pct": 100 * (1 - mo.phase_error[1] / mo.phase_error[0])}}
+    if res.table_grid is not None and mo is not None:
+        dc["from_sweeps"]["table"] = _table(res.table_grid)
+    doc["inertia_compensation"] = ic
+    doc["delay_compensation"] = dc
+    doc["ratio"] = {"experiment": res.ratio_id,
+                    "table": [{"steering_angle_deg": math.degrees(a), "ratio_mm_per_rad": r * 1e3}
+                              for a, r in res.ratio]}
+    gs = list(res.guidance)
+    plain = [g for g in gs if g.mass_c == 0 and g.t_dc == 0]
+    ref = plain[0] if plain else None
+    rows = []
+    for g in gs:
+        row = {"id": g.id, "virtual_stiffness_N_per_mm": g.k_virt / 1e3, "inertia_mass_kg": g.mass_c,
+               "delay_ms": g.t_dc * 1e3, "stiffness_error": g.stiffness_error, "phase_error": g.phase_error,
+               **g.table}
+        if ref is not None and g is not ref:
+            row["stiffness_error_reduction_pct"] = 100 * (1 - g.stiffness_error / ref.stiffness_error)
+            row["phase_error_reduction_pct"] = 100 * (1 - g.phase_error / ref.phase_error)
+        rows.append(row)
+    doc["guidance_sweeps"] = rows
+    doc["feedback_sweeps"] = [_feedback(fb) for fb in res.feedback]
+    if mo is not None:
+        doc["bench_model"] = {"experiment": mo.id, **_fit_doc(mo.fit),
+                              "parameters": bench_to_yaml(mo.fit.model)}
+    doc["criteria"] = {"band_Hz": [0.5, 4.5], "stiffness_error": "sum over FFT bins of (|G_FF|/k_virt - 1)^2",
+                       "phase_error": "sum over FFT bins of (arg G_FF)^2, rad^2",
+                       "delay_table": "per breakpoint, bins within +-0.25 Hz"}
+    doc["notes"] = list(res.notes)
+    return doc
+
