@@ -67,6 +67,19 @@ def _main(version: bool = typer.Option(False, "--version", callback=_version, is
 SET_HELP = "Recording set: its folder or its manifest.yaml."
 
 
+def _echo_run(run, quiet: bool) -> None:
+    """Print what a step wrote: figures, warnings, its summary lines."""
+    for p in run.figures:
+        if not quiet:
+            typer.echo(f"figure: {p}")
+    for w in run.warnings:
+        _warn(w)
+    if not quiet:
+        for line in run.lines:
+            typer.echo(line)
+        typer.echo(f"wrote {run.out}")
+
+
 def _id_list(text: Optional[str]) -> tuple[str, ...]:
     """Experiment ids from a comma-separated option value."""
     return tuple(h.strip() for h in text.split(",") if h.strip()) if text else ()
@@ -90,24 +103,9 @@ def fit_motor_cmd(
 
     Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/
     """
-    from .core.motor_fit import fit_motor
-    from .io.motor_out import motor_yaml
-    from .io.recordings import read_set
-    from .io.yamlio import write_yaml
+    from .io.steps import fit_motor_step
 
-    rset = read_set(set_path)
-    res = fit_motor(rset)
-    write_yaml(out, motor_yaml(res, rset), header=f"steerid {__version__} fit-motor {rset.manifest}")
-    for w in res.warnings:
-        _warn(w)
-    if report is not None:
-        from .io.plots_motor import motor_report
-        for p in motor_report(res, rset, report):
-            if not quiet:
-                typer.echo(f"figure: {p}")
-    if not quiet:
-        typer.echo(res.summary())
-        typer.echo(f"wrote {out}")
+    _echo_run(fit_motor_step(set_path, out, report), quiet)
 
 
 @app.command("fit-load")
@@ -133,28 +131,9 @@ def fit_load_cmd(
 
     Example:  steerid fit-load recordings/example --motor motor.yaml -o model.yaml --report figures/
     """
-    from .core.load_fit import fit_load
-    from .io.load_out import load_yaml_doc
-    from .io.models import read_model
-    from .io.recordings import read_set
-    from .io.yamlio import write_yaml
+    from .io.steps import fit_load_step
 
-    m, std = read_model(motor, with_std=True) if motor is not None else (None, None)
-    rset = read_set(set_path)
-    ids = _id_list(holdout)
-    res = fit_load(rset, m, std, holdout=ids)
-    write_yaml(out, load_yaml_doc(res, rset, std),
-               header=f"steerid {__version__} fit-load {rset.manifest}" + (f" --motor {motor}" if motor else ""))
-    for w in res.warnings:
-        _warn(w)
-    if report is not None:
-        from .io.plots_load import load_report
-        for p in load_report(res, report, rset.rig.linear):
-            if not quiet:
-                typer.echo(f"figure: {p}")
-    if not quiet:
-        typer.echo(res.summary())
-        typer.echo(f"wrote {out}")
+    _echo_run(fit_load_step(set_path, motor, out, _id_list(holdout), report), quiet)
 
 
 @app.command("diagnose")
@@ -181,26 +160,10 @@ def diagnose_cmd(
 
     Example:  steerid diagnose recordings/example --model model.yaml -o diagnosis.yaml --report figures/
     """
-    from .core.diagnose import diagnose
-    from .io.diag_out import diagnosis_doc
-    from .io.models import read_model
-    from .io.recordings import read_set
-    from .io.yamlio import write_yaml
+    from .io.steps import diagnose_step
 
-    m = read_model(model)
-    rset = read_set(set_path)
-    ids = _id_list(holdout)
     progress = None if quiet else (lambda msg: typer.echo(f"steerid: diagnose: {msg}", err=True))
-    res = diagnose(rset, m, holdout=ids, max_effects=max_effects, progress=progress)
-    write_yaml(out, diagnosis_doc(res, rset), header=f"steerid {__version__} diagnose {rset.manifest} --model {model}")
-    if report is not None:
-        from .io.plots_diag import diagnose_report
-        for p in diagnose_report(res, report, rset.rig.linear):
-            if not quiet:
-                typer.echo(f"figure: {p}")
-    if not quiet:
-        typer.echo(res.verdict())
-        typer.echo(f"wrote {out}")
+    _echo_run(diagnose_step(set_path, model, out, _id_list(holdout), max_effects, report, progress), quiet)
 
 
 @app.command("tune-pid")
@@ -225,59 +188,9 @@ def tune_pid_cmd(
 
     Example:  steerid tune-pid --model diagnosis.yaml --baseline recordings/example -o pid.yaml --report figures/
     """
-    import math as _math
+    from .io.steps import tune_pid_step
 
-    from .core.tune import Scenario, replay, tune
-    from .io.models import read_model
-    from .io.recordings import read_set
-    from .io.tune_io import pid_doc, read_config
-    from .io.yamlio import write_yaml
-
-    m = read_model(model)
-    sc = Scenario()
-    ctrl = None
-    rec = None
-    if baseline is not None:
-        bset = read_set(baseline)
-        recs = bset.of_kind("closed-loop")
-        if not recs:
-            raise SteeridError(f"{bset.manifest}: --baseline: no closed-loop experiment holds an original controller")
-        rec = recs[0]
-        ctrl = rec.controller
-        q = bset.rig.position_quantum if not bset.rig.linear else None
-        sc = Scenario(rate_hz=ctrl.rate_hz, v_limit=bset.rig.voltage_limit_V or sc.v_limit, quantum=q or 0.0,
-                      profile=ctrl.profile)
-    sc, x0, perturb = read_config(config, sc)
-    if x0 is None:
-        x0 = (ctrl.kp, ctrl.ki, ctrl.kd) if ctrl is not None else (1.0, 0.1, 0.05)
-    res = tune(m, sc, x0=x0, baseline=ctrl, perturb=perturb)
-    rp = replay(m, rec, sc.v_limit, sc.quantum or None) if rec is not None else None
-    replay_doc = {"experiment": rp.id, "fit_pct": rp.fit_pct, "rms_rad": rp.rms} if rp is not None else None
-    final_sc = sc if sc.R is not None else __import__("dataclasses").replace(sc, R=res.R)
-    write_yaml(out, pid_doc(res, final_sc, replay_doc), header=f"steerid {__version__} tune-pid --model {model}")
-    for n in res.notes:
-        _warn(n)
-    if report is not None:
-        from .io.plots_tune import tune_report
-        for p in tune_report(res, rp, report):
-            if not quiet:
-                typer.echo(f"figure: {p}")
-    if not quiet:
-        kp, ki, kd = res.gains
-        mt = res.metrics
-        typer.echo(f"pid: kp {kp:.4g} V/rad, ki {ki:.4g} V/(rad s), kd {kd:.4g} V s/rad at {sc.rate_hz:g} Hz "
-                   f"(R = {res.R:.3g})")
-        typer.echo(f"tuned:    rise {mt.rise_time_s:.3g} s, overshoot {mt.overshoot_pct:.3g} %, settling "
-                   f"{mt.settling_time_s:.3g} s, peak {mt.peak_voltage_V:.3g} V")
-        if res.baseline is not None:
-            bm = res.baseline[1]
-            typer.echo(f"baseline: rise {bm.rise_time_s:.3g} s, overshoot {bm.overshoot_pct:.3g} %, settling "
-                       f"{bm.settling_time_s:.3g} s, peak {bm.peak_voltage_V:.3g} V")
-        worst = max((r[1].rise_time_s for r in res.robustness), default=_math.nan)
-        typer.echo(f"robustness: {sum(ok for _, _, ok in res.robustness)}/{len(res.robustness)} perturbed plants "
-                   f"stable; worst rise {worst:.3g} s; margins {res.margins.get('gain_margin_dB', _math.nan):.3g} dB, "
-                   f"{res.margins.get('phase_margin_deg', _math.nan):.3g} deg")
-        typer.echo(f"wrote {out}")
+    _echo_run(tune_pid_step(model, out, config, baseline, report), quiet)
 
 
 @app.command("calibrate-bench")
@@ -302,30 +215,64 @@ def calibrate_bench_cmd(
 
     Example:  steerid calibrate-bench recordings/bench-example -o bench.yaml --report figures/
     """
-    from .bench.calibrate import calibrate
-    from .io.bench_out import bench_doc
-    from .io.recordings import read_set
-    from .io.yamlio import write_yaml
+    from .io.steps import calibrate_bench_step
 
-    rset = read_set(set_path)
-    res = calibrate(rset, pvc_threshold=pvc_threshold)
-    write_yaml(out, bench_doc(res), header=f"steerid {__version__} calibrate-bench {rset.manifest}")
-    if report is not None:
-        from .io.plots_bench import bench_report
-        for p in bench_report(res, report):
-            if not quiet:
-                typer.echo(f"figure: {p}")
-    for n in res.notes:
-        _warn(n)
+    _echo_run(calibrate_bench_step(set_path, out, pvc_threshold, report), quiet)
+
+
+@app.command("batch")
+@command
+def batch_cmd(
+    root: Path = typer.Argument(..., metavar="DIR", help="Folder whose recording sets (every manifest.yaml below "
+                                "it) are run."),
+    config: Optional[Path] = typer.Option(None, "--config", help="batch.yaml: steps, their options, checks "
+                                          "against tolerances and reference files, per-set overrides."),
+    out: Path = typer.Option(Path("batch-out"), "-o", "--out", help="Folder of results: one sub-folder per set, "
+                             "summary.md, summary.json, junit.xml."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1, help="Sets run in parallel on this "
+                                          "machine (default: its cores, or the config's workers)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="Address of a Dask distributed scheduler "
+                                            "(e.g. tcp://10.0.0.5:8786) to run the sets on its workers."),
+    force: bool = typer.Option(False, "--force", help="Rerun every set, even those whose inputs and steerid "
+                               "version did not change."),
+    no_figures: bool = typer.Option(False, "--no-figures", help="Write no PNG figures (batch writes them by default)."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but problems and errors."),
+) -> None:
+    """Run the whole pipeline over every recording set below DIR, check tolerances, summarise.
+
+    Each set gets the steps its experiment kinds allow (fit-motor, fit-load, diagnose,
+    tune-pid, calibrate-bench) with outputs and figures in OUT/<set>/; the checks of
+    --config (values within a percentage of a reference file, bounds, diagnose naming no new
+    effect) decide pass or fail. Writes OUT/summary.md, summary.json and junit.xml (one test
+    case per set). A broken set is reported and the others still run; a set whose inputs and
+    steerid version did not change is not rerun. Exit status 1 when any set failed or is
+    broken, naming set, step and figure.
+
+    Example:  steerid batch recordings --config batch.yaml -o batch-out --workers 2
+    """
+    from .batch.config import parse_config
+    from .batch.engine import run_batch
+    from .io.batch_out import problems, write_summaries
+    from .io.recordings import load_yaml
+    from .io.progress import BatchProgress
+
+    if config is not None and not config.is_file():
+        raise SteeridError(f"{config}: batch config file does not exist")
+    cfg = parse_config(load_yaml(config, "batch config") if config else None, config)
+    with BatchProgress(quiet) as prog:
+        summary = run_batch(root, out, cfg, workers=workers, scheduler=scheduler, force=force,
+                            report=not no_figures, progress=prog.update, started=prog.start)
+    paths = write_summaries(summary, out)
+    for p in problems(summary):
+        _err(p)
+    c = summary["counts"]
     if not quiet:
-        if res.mass:
-            typer.echo(f"inertia compensation: {res.mass[0]:.1f} kg ({res.mass[1]})")
-        if res.delay:
-            typer.echo(f"delay compensation: {res.delay[0] * 1e3:.2f} ms ({res.delay[1]})")
-        for fb in res.feedback:
-            typer.echo(f"{fb.id}: amplitude deviation {fb.deviation[0]:.1f} % measured; simulated "
-                       f"{fb.deviation_without[0]:.1f} % without, {fb.deviation_with[0]:.1f} % with peak value control")
-        typer.echo(f"wrote {out}")
+        typer.echo(f"{c['pass']} passed, {c['fail']} failed, {c['broken']} broken "
+                   f"({summary['cached']} unchanged, not rerun); {summary['engine']}")
+        for p in paths:
+            typer.echo(f"wrote {p}")
+    if c["fail"] or c["broken"]:
+        raise typer.Exit(1)
 
 
 @app.command("simulate")

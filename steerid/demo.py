@@ -1,4 +1,4 @@
-"""``make demo``: every steerid command that exists, in pipeline order, on the shipped example.
+"""``make demo``: every steerid command, in pipeline order, on the shipped example recordings.
 
 Usage: python -m steerid.demo SET OUT
 """
@@ -6,6 +6,7 @@ Usage: python -m steerid.demo SET OUT
 from __future__ import annotations
 
 import filecmp
+import json
 import subprocess
 import sys
 import time
@@ -17,6 +18,7 @@ EXAMPLE_MODEL = "configs/example-model.yaml"
 EXAMPLE_PLAN = "configs/example-plan.yaml"
 BENCH_SET = "recordings/bench-example"
 BENCH_PLAN = "configs/bench-plan.yaml"
+BATCH_CONFIG = "configs/batch.yaml"
 
 
 def _run(args: list[str]) -> tuple[int, float]:
@@ -155,7 +157,29 @@ def main(argv: list[str]) -> int:
     else:
         print(f"[tune-pid]  FAILED (exit {rc})")
     failures += _bench(out)
+    failures += _batch(out)
     return 1 if failures else 0
+
+
+def _batch(out: Path) -> int:
+    """The whole pipeline over every shipped recording set, as a CI job would run it."""
+    if not Path(BATCH_CONFIG).exists():
+        return 0
+    rc, dt = _run(["batch", "recordings", "--config", BATCH_CONFIG, "-o", str(out / "batch"), "--force", "-q"])
+    try:
+        doc = json.loads((out / "batch" / "summary.json").read_text())
+    except (OSError, ValueError):
+        print(f"[batch]     FAILED (exit {rc}, no summary)")
+        return 1
+    c = doc["counts"]
+    print(f"[batch]     {dt:5.1f} s  every set below recordings/ against {BATCH_CONFIG}: {c['pass']} passed, "
+          f"{c['fail']} failed, {c['broken']} broken ({doc['engine']})")
+    for s in doc["sets"]:
+        steps = ", ".join(f"{st['step']} {st['status']}" for st in s["result"].get("steps", []))
+        ok = sum(x["passed"] for x in s["checks"])
+        print(f"            {s['name']}: {s['status']} ({steps}; checks {ok}/{len(s['checks'])})")
+    print(f"            summaries: {out / 'batch' / 'summary.md'}, summary.json, junit.xml")
+    return 0 if rc == 0 else 1
 
 
 def _bench(out: Path) -> int:

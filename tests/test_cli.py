@@ -11,7 +11,7 @@ from steerid.io.models import read_model
 from steerid.io.writeset import write_set
 from conftest import CONFIGS, EXAMPLE
 
-COMMANDS = ["fit-motor", "fit-load", "diagnose", "tune-pid", "calibrate-bench", "simulate"]
+COMMANDS = ["fit-motor", "fit-load", "diagnose", "tune-pid", "calibrate-bench", "simulate", "batch"]
 
 
 def run(*args, cwd=None):

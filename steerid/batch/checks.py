@@ -1,0 +1,107 @@
+"""Tolerance checks on a set's step outputs (the YAML files the steps wrote)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from .worker import OUTPUT
+
+# which figure shows a key best; otherwise the step's main figure
+FIGURES = {
+    "fit-motor": [("motor.K", "speed-vs-voltage.png"), ("motor.kg", "generator.png"), ("motor.kt", "torque-arm.png"),
+                  ("motor.Tcf", "breakaway.png"), ("motor.tau", "motor-step.png"), ("motor.Jm", "motor-step.png"),
+                  ("motor.b", "speed-vs-voltage.png"), ("", "speed-vs-voltage.png")],
+    "fit-load": [("", "load-summary.png")],
+    "diagnose": [("", "diagnose-candidates.png")],
+    "tune-pid": [("", "tune-scenario.png")],
+    "calibrate-bench": [("delay", "bench-delay-compensation.png"), ("inertia", "bench-inertia-compensation.png"),
+                        ("ratio", "bench-ratio.png"), ("", "bench-optimum.png")],
+}
+
+
+def lookup(doc: Any, key: str) -> Any:
+    """The value at a dotted key; a physical figure {value, unit} gives its value."""
+    cur = doc
+    for part in key.split("."):
+        if isinstance(cur, dict) and part in cur:
+            cur = cur[part]
+        elif isinstance(cur, list) and part.isdigit() and int(part) < len(cur):
+            cur = cur[int(part)]
+        else:
+            raise KeyError(key)
+    if isinstance(cur, dict) and "value" in cur:
+        cur = cur["value"]
+    return cur
+
+
+def figure_for(step: str, key: str, figures: list[str]) -> str | None:
+    for prefix, name in FIGURES.get(step, []):
+        if key.startswith(prefix):
+            hit = [f for f in figures if f.endswith("/" + name)]
+            if hit:
+                return hit[0]
+    return figures[0] if figures else None
+
+
+def _num(v: Any) -> float | None:
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) else None
+
+
+def evaluate(result: dict, checks: dict, out_dir: Path) -> list[dict]:
+    """Every check of every step that ran; a check on a step that failed or was skipped fails too."""
+    out = []
+    steps = {s["step"]: s for s in result.get("steps", [])}
+    for step, c in checks.items():
+        s = steps.get(step)
+        if s is None or s["status"] == "not-applicable":
+            continue            # the set has no experiments for this step, or no use for it
+        base = {"step": step}
+        if s["status"] != "ok":
+            out.append({**base, "name": f"{step} ran", "passed": False,
+                        "message": f"{step} {s['status']}: {s.get('error') or s.get('reason')}", "figure": None})
+            continue
+        doc = yaml.safe_load((out_dir / OUTPUT[step]).read_text())
+        figs = s.get("figures", [])
+
+        def add(key, passed, message, value=None, limit=None):
+            out.append({**base, "name": f"{step} {key}", "key": key, "passed": bool(passed), "value": value,
+                        "limit": limit, "message": message, "figure": figure_for(step, key, figs)})
+
+        def get(key):
+            try:
+                return lookup(doc, key)
+            except KeyError:
+                return KeyError
+        if "within_pct" in c:
+            ref = yaml.safe_load(Path(c["reference"]).read_text())
+            for key, pct in c["within_pct"].items():
+                v, r = _num(get(key)), None
+                try:
+                    r = _num(lookup(ref, key))
+                except KeyError:
+                    pass
+                if v is None or r is None or r == 0:
+                    add(key, False, f"{key}: no number to compare (output {get(key)!r}, reference {r!r})")
+                    continue
+                dev = 100.0 * (v / r - 1.0)
+                add(key, abs(dev) <= pct, f"{key} = {v:.6g}, {dev:+.2f} % from the reference {r:.6g} "
+                    f"(tolerance +-{pct:g} %)", v, {"reference": r, "within_pct": pct})
+        for kind, op in (("min", lambda v, b: v >= b), ("max", lambda v, b: v <= b)):
+            for key, bound in c.get(kind, {}).items():
+                v = _num(get(key))
+                if v is None:
+                    add(key, False, f"{key}: no number in the output ({get(key)!r})", None, {kind: bound})
+                    continue
+                word = "at least" if kind == "min" else "at most"
+                add(key, op(v, bound), f"{key} = {v:.6g}, must be {word} {bound:g}", v, {kind: bound})
+        if "allowed_causes" in c:
+            cause = get("diagnosis.cause")
+            ok = cause in c["allowed_causes"]
+            add("diagnosis.cause", ok, f"diagnose names {cause!r}" + ("" if ok else
+                f", not one of the allowed {', '.join(c['allowed_causes'])}: a new effect"), cause,
+                {"allowed": c["allowed_causes"]})
+    return out

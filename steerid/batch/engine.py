@@ -1,0 +1,137 @@
+"""The batch front door: discover, skip what did not change, run the rest in parallel, check.
+
+Sets run on a ``concurrent.futures`` executor: in this process (one worker), a local process pool
+(several), or a Dask cluster given its scheduler address (``Client(address).get_executor()``),
+the same ``run_set`` either way. For a cluster, DIR and OUT must be paths every worker sees.
+"""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from pathlib import Path
+from typing import Callable
+
+from .. import __version__
+from ..errors import InputError, NoAnswerError
+from ..io.yamlio import atomic_write_text
+from .checks import evaluate
+from .config import BatchConfig
+from .discover import code_fingerprint, content_hash, find_sets
+from .worker import run_set
+
+STATE = "batch-state.json"
+
+
+class _Inline(Executor):
+    """Runs each job when it is submitted (one worker: no pool, no pickling)."""
+
+    def submit(self, fn, /, *args, **kwargs):
+        f: Future = Future()
+        try:
+            f.set_result(fn(*args, **kwargs))
+        except BaseException as exc:  # pragma: no cover - run_set catches what it can
+            f.set_exception(exc)
+        return f
+
+
+def make_executor(workers: int, scheduler: str | None) -> tuple[Executor, Callable[[], None], str]:
+    """(executor, close, description)."""
+    if scheduler:
+        try:
+            from distributed import Client
+        except ImportError:
+            raise InputError("--scheduler needs the 'distributed' package: pip install 'steerid[dask]'") from None
+        try:
+            client = Client(scheduler, timeout=20)
+        except (OSError, TimeoutError) as exc:
+            raise InputError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
+        n = len(client.scheduler_info().get("workers", {}))
+        return client.get_executor(pure=False), client.close, f"Dask scheduler {scheduler} ({n} workers)"
+    if workers <= 1:
+        return _Inline(), lambda: None, "1 worker (this process)"
+    # spawn: a fresh interpreter per worker, never a fork of a process that runs a progress thread
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+    return pool, pool.shutdown, f"{workers} local worker processes"
+
+
+def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = None, scheduler: str | None = None,
+              force: bool = False, report: bool = True,
+              progress: Callable[[str, dict, int, int], None] | None = None,
+              started: Callable[[int, int, str], None] | None = None) -> dict:
+    """Run every set below ``root``; returns the summary (also what summary.json holds)."""
+    root, out = Path(root).resolve(), Path(out).resolve()
+    if not root.is_dir():
+        raise InputError(f"{root}: not a folder")
+    sets = find_sets(root, skip=(out,))
+    if not sets:
+        raise NoAnswerError(f"{root}: no recording set (no manifest.yaml) below this folder")
+    names = [s.name for s in sets]
+    workers = workers or config.workers or os.cpu_count() or 1
+    jobs, results, cached = {}, {}, set()
+    for s in sets:
+        cfg = config.for_set(s.name)
+        settings = {"steps": list(cfg.steps), "options": cfg.options, "report": report}
+        h = content_hash(s, settings)
+        state = out / s.name / STATE
+        prev = _read_state(state)
+        if not force and prev is not None and prev.get("hash") == h:
+            results[s.name] = prev["result"]
+            cached.add(s.name)
+            continue
+        jobs[s.name] = ({"name": s.name, "folder": str(s.folder), "out": str(out / s.name), "steps": list(cfg.steps),
+                         "options": cfg.options, "report": report}, h)
+    done = len(cached)
+    engine = "nothing to run (every set unchanged)"
+    if jobs:
+        ex, close, engine = make_executor(min(workers, len(jobs)) if not scheduler else workers, scheduler)
+        if started:
+            started(len(sets), done, engine)
+        try:
+            futs = {ex.submit(run_set, job): (name, h) for name, (job, h) in jobs.items()}
+            for f in as_completed(futs):
+                name, h = futs[f]
+                try:
+                    r = f.result()
+                except Exception as exc:       # a worker died or the cluster lost it
+                    r = {"name": name, "status": "broken", "steps": [], "seconds": 0.0, "exit_code": 3,
+                         "error": f"the worker running this set failed ({type(exc).__name__}: {exc})"}
+                results[name] = r
+                (out / name).mkdir(parents=True, exist_ok=True)
+                atomic_write_text(out / name / STATE, json.dumps({"hash": h, "steerid": code_fingerprint(), "result": r},
+                                                                  indent=1, sort_keys=True))
+                done += 1
+                if progress:
+                    progress(name, r, done, len(sets))
+        finally:
+            close()
+    elif started:
+        started(len(sets), done, engine)
+    summary_sets = []
+    for s in sets:
+        r = results[s.name]
+        cfg = config.for_set(s.name)
+        checks = evaluate(r, cfg.checks, out / s.name) if r.get("status") != "broken" else []
+        if r.get("status") == "broken":
+            status = "broken"
+        elif r.get("status") == "failed" or not all(c["passed"] for c in checks):
+            status = "fail"
+        else:
+            status = "pass"
+        summary_sets.append({"name": s.name, "folder": str(s.folder), "status": status, "cached": s.name in cached,
+                             "result": r, "checks": checks})
+    counts = {k: sum(x["status"] == k for x in summary_sets) for k in ("pass", "fail", "broken")}
+    return {"steerid": __version__, "root": str(root), "out": str(out), "engine": engine,
+            "config": str(config.path) if config.path else None, "sets": summary_sets, "counts": counts,
+            "cached": len(cached), "order": names}
+
+
+def _read_state(path: Path) -> dict | None:
+    try:
+        doc = json.loads(path.read_text())
+    except (OSError, ValueError):
+        return None
+    return doc if isinstance(doc, dict) and "result" in doc and "hash" in doc else None
+

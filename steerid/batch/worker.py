@@ -1,0 +1,128 @@
+"""One recording set through the pipeline, in whichever process runs it (local pool or a Dask worker).
+
+``run_set`` takes and returns plain dictionaries so that any executor can ship them. A step that
+fails is recorded with its message and exit status; the steps that needed it are skipped.
+"""
+
+from __future__ import annotations
+
+import time
+import traceback
+from pathlib import Path
+
+from ..core.recording import KINDS
+from ..errors import SteeridError
+
+OUTPUT = {"fit-motor": "motor.yaml", "fit-load": "model.yaml", "diagnose": "diagnosis.yaml",
+          "tune-pid": "pid.yaml", "calibrate-bench": "bench.yaml"}
+
+
+def _groups(kinds: set[str]) -> set[str]:
+    return {KINDS[k].group for k in kinds if k in KINDS}
+
+
+def _run_step(step: str, fn, record: list, out_dir: Path) -> bool:
+    t0 = time.perf_counter()
+    entry = {"step": step, "output": OUTPUT[step], "figures": [], "warnings": []}
+    try:
+        run = fn()
+        entry.update(status="ok", summary=run.lines, warnings=run.warnings,
+                     figures=[Path(f).relative_to(out_dir).as_posix() for f in run.figures])
+        ok = True
+    except SteeridError as exc:
+        entry.update(status="failed", error=str(exc), exit_code=exc.exit_code)
+        ok = False
+    except Exception as exc:  # a bug must not stop the other sets; keep what a report needs
+        entry.update(status="failed", error=f"internal error ({type(exc).__name__}: {exc})", exit_code=3,
+                     traceback=traceback.format_exc(limit=5))
+        ok = False
+    entry["seconds"] = round(time.perf_counter() - t0, 3)
+    record.append(entry)
+    return ok
+
+
+def _skip(step: str, why: str, record: list, status: str = "skipped") -> None:
+    """``skipped``: a step it needs failed or lacks input; ``not-applicable``: this rig has no use for it."""
+    record.append({"step": step, "status": status, "reason": why, "output": OUTPUT[step], "figures": []})
+
+
+def run_set(job: dict) -> dict:
+    """Run the steps of one set. ``job``: name, folder, out, steps, options, report (bool)."""
+    from ..io import steps as S
+    from ..io.recordings import read_set
+
+    out_dir = Path(job["out"])
+    out_dir.mkdir(parents=True, exist_ok=True)
+    folder = Path(job["folder"])
+    want = job["steps"]
+    opts = job.get("options", {})
+    res = {"name": job["name"], "folder": str(folder), "steps": []}
+    t0 = time.perf_counter()
+    try:
+        rset = read_set(folder)
+    except SteeridError as exc:
+        res.update(status="broken", error=str(exc), exit_code=exc.exit_code, seconds=0.0)
+        return res
+    except Exception as exc:
+        res.update(status="broken", error=f"internal error ({type(exc).__name__}: {exc})", exit_code=3, seconds=0.0)
+        return res
+    kinds = rset.kinds()
+    groups = _groups(kinds)
+    rec = res["steps"]
+
+    def fig(step):
+        return out_dir / "figures" / step if job.get("report", True) else None
+
+    def out(step):
+        return out_dir / OUTPUT[step]
+
+    motor = None
+    if "fit-motor" in want and "motor" in groups:
+        if _run_step("fit-motor", lambda: S.fit_motor_step(folder, out("fit-motor"), fig("fit-motor")), rec, out_dir):
+            motor = out("fit-motor")
+    loaded = "loaded" in groups
+    diag_ok = False
+    if "fit-load" in want and loaded:
+        effort_only = kinds & {"open-loop-step", "loaded-breakaway", "closed-loop"} == set()
+        if motor is None and opts.get("fit-load", {}).get("motor"):
+            motor = Path(opts["fit-load"]["motor"])
+        if motor is None and not effort_only:
+            why = ("fit-motor failed" if any(s["step"] == "fit-motor" for s in rec)
+                   else "no motor constants: no motor experiments and no options.fit-load.motor")
+            _skip("fit-load", why, rec)
+        else:
+            hold = tuple(opts.get("fit-load", {}).get("holdout", ()))
+            load_ok = _run_step("fit-load", lambda: S.fit_load_step(folder, motor, out("fit-load"), hold,
+                                                                     fig("fit-load")), rec, out_dir)
+            if "diagnose" in want:
+                if load_ok:
+                    d = opts.get("diagnose", {})
+                    diag_ok = _run_step("diagnose", lambda: S.diagnose_step(
+                        folder, out("fit-load"), out("diagnose"), tuple(d.get("holdout", ())),
+                        int(d.get("max_effects", 2)), fig("diagnose")), rec, out_dir)
+                else:
+                    _skip("diagnose", "fit-load failed", rec)
+    if "tune-pid" in want and loaded:
+        model = out("diagnose") if diag_ok else (out("fit-load") if "diagnose" not in want and
+                                                  any(s["step"] == "fit-load" and s["status"] == "ok" for s in rec)
+                                                  else None)
+        if model is None:
+            _skip("tune-pid", "no model: an earlier step failed or was skipped", rec)
+        elif rset.rig.linear or "effort-log" in kinds and motor is None:
+            _skip("tune-pid", "the PID tuning needs a voltage-driven rotary motor model", rec, "not-applicable")
+        else:
+            base = folder if "closed-loop" in kinds else None
+            cfg = opts.get("tune-pid", {}).get("config")
+            _run_step("tune-pid", lambda: S.tune_pid_step(model, out("tune-pid"), Path(cfg) if cfg else None, base,
+                                                          fig("tune-pid")), rec, out_dir)
+    if "calibrate-bench" in want and "bench" in groups:
+        thr = float(opts.get("calibrate-bench", {}).get("pvc_threshold", 0.05))
+        _run_step("calibrate-bench", lambda: S.calibrate_bench_step(folder, out("calibrate-bench"), thr,
+                                                                    fig("calibrate-bench")), rec, out_dir)
+    if not rec:
+        res.update(status="broken", error=f"{rset.manifest}: no experiment kind any configured step uses "
+                   f"(kinds {', '.join(sorted(kinds))}; steps {', '.join(want)})", exit_code=1)
+    else:
+        res["status"] = "failed" if any(s["status"] == "failed" for s in rec) else "ok"
+    res["seconds"] = round(time.perf_counter() - t0, 3)
+    return res

@@ -1,0 +1,191 @@
+"""steerid batch (issue 7) over a generated fleet: healthy rigs, one drifted, one broken, one whose fit fails.
+
+The summary, the JUnit file and the exit status must say exactly that; the same run on a local
+Dask cluster (loopback) must give the same results; a rerun must skip what did not change.
+"""
+
+import json
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+from dataclasses import replace
+
+import pytest
+import yaml
+
+from steerid.core.simulate import simulate_plan
+from steerid.io.models import read_model
+from steerid.io.writeset import write_set
+from conftest import CONFIGS, EXAMPLE
+
+MOTOR_EXPS = [
+    {"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [2, 4, 6, 8, 10, 12]},
+    {"kind": "generator", "id": "gen", "duration_s": 4},
+    {"kind": "torque-arm", "id": "arm", "masses_kg": [0.1, 0.2, 0.3, 0.4]},
+    {"kind": "breakaway", "id": "brk"},
+    {"kind": "motor-step", "id": "step", "voltages_V": [4, 8], "duration_s": 0.3},
+]
+BENCH_EXPS = [
+    {"kind": "ratio-sweep", "id": "ratio", "lock_deg": 500, "duration_s": 30, "rate_hz": 50},
+    *[{"kind": "guidance-sweep", "id": f"ic-{mc}", "virtual_stiffness_N_per_mm": 400, "duration_s": 20,
+       "rate_hz": 200, "compensation": {"inertia_mass_kg": mc, "delay_ms": 0}} for mc in (0, 170, 200, 230)],
+]
+
+
+def run(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "steerid", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd)
+
+
+def motor_set(path, seed, kt_scale=1.0, exps=MOTOR_EXPS):
+    m = read_model(CONFIGS / "example-model.yaml").without_load()
+    m = replace(m, motor=replace(m.motor, kt=m.motor.kt * kt_scale, kg=m.motor.kg * kt_scale))
+    plan = {"name": path.name, "seed": seed, "rig": {"encoder_counts_per_rev": 4096, "voltage_limit_V": 24},
+            "experiments": exps}
+    return write_set(simulate_plan(m, plan), path)
+
+
+@pytest.fixture(scope="module")
+def fleet(tmp_path_factory):
+    root = tmp_path_factory.mktemp("fleet")
+    recs = root / "recordings"
+    for i, name in enumerate(("line-1/rig-a", "line-1/rig-b", "line-2/rig-c")):
+        motor_set(recs / name, seed=10 + i)
+    motor_set(recs / "line-2/rig-drifted", seed=20, kt_scale=1.15)           # a worn motor: kt and kg +15 %
+    bad_fit = [dict(e, voltages_V=[3, 6]) if e["kind"] == "speed-vs-voltage" else e for e in MOTOR_EXPS]
+    motor_set(recs / "line-2/rig-short", seed=21, exps=bad_fit)              # fit-motor cannot answer
+    shutil.copytree(EXAMPLE, recs / "vehicle/example")                       # the whole motor pipeline
+    bench = {"name": "bench", "seed": 3, "bench": {"moving_mass_kg": 200.0}, "experiments": BENCH_EXPS}
+    write_set(simulate_plan(None, bench), recs / "hil/bench-1")
+    broken = recs / "line-3/rig-broken"
+    broken.mkdir(parents=True)
+    (broken / "manifest.yaml").write_text("format: steerid/1\nname: broken\nexperiments:\n"
+                                          "  - {file: nowhere.csv, kind: speed-vs-voltage, id: sv}\n")
+    # the reference: what a healthy rig of this line gave at commissioning
+    ref = root / "refs"
+    p = run("fit-motor", recs / "line-1/rig-a", "-o", ref / "motor.yaml")
+    assert p.returncode == 0, p.stderr
+    cfg = root / "batch.yaml"
+    cfg.write_text(yaml.safe_dump({
+        "options": {"diagnose": {"max_effects": 1}},
+        "checks": {
+            "fit-motor": {"reference": "refs/motor.yaml", "within_pct": {"motor.K": 5, "motor.kt": 5, "motor.tau": 15}},
+            "diagnose": {"allowed_causes": ["none"]},
+            "tune-pid": {"max": {"metrics.rise_time_s": 0.5, "metrics.overshoot_pct": 10}},
+            "calibrate-bench": {"min": {"inertia_compensation.mass_kg": 180}, "max": {"inertia_compensation.mass_kg": 220}},
+        },
+        "sets": {"vehicle/*": {"checks": {"fit-motor": {"max": {"motor.tau": 0.04}}}}},
+    }))
+    out = root / "out"
+    p = run("batch", recs, "--config", cfg, "-o", out, "--workers", "2")
+    return {"root": root, "recs": recs, "cfg": cfg, "out": out, "proc": p}
+
+
+def test_batch_says_exactly_which_sets_fail(fleet):
+    p, out = fleet["proc"], fleet["out"]
+    assert p.returncode == 1, p.stdout + p.stderr
+    assert "Traceback" not in p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    status = {x["name"]: x["status"] for x in s["sets"]}
+    assert status == {"hil/bench-1": "pass", "line-1/rig-a": "pass", "line-1/rig-b": "pass", "line-2/rig-c": "pass",
+                      "line-2/rig-drifted": "fail", "line-2/rig-short": "fail", "line-3/rig-broken": "broken",
+                      "vehicle/example": "pass"}
+    sets = {x["name"]: x for x in s["sets"]}
+    # the drifted rig: K (about 1/kg), kt and tau (1/(kt kg)) out of tolerance, each named with its figure
+    failed = {c["key"]: c for c in sets["line-2/rig-drifted"]["checks"] if not c["passed"]}
+    assert set(failed) == {"motor.K", "motor.kt", "motor.tau"}
+    assert failed["motor.K"]["value"] == pytest.approx(failed["motor.K"]["limit"]["reference"] / 1.15, rel=0.02)
+    assert failed["motor.kt"]["figure"] == "figures/fit-motor/torque-arm.png"
+    assert (out / "line-2/rig-drifted" / failed["motor.kt"]["figure"]).is_file()
+    assert "rig-drifted: fit-motor: check failed: motor.kt" in p.stderr and "torque-arm.png" in p.stderr
+    # the rig whose fit cannot answer: fit-motor failed with its reason; the others still ran
+    st = sets["line-2/rig-short"]["result"]["steps"][0]
+    assert st["status"] == "failed" and st["exit_code"] == 1 and "at least 3" in st["error"]
+    assert "file" in sets["line-3/rig-broken"]["result"]["error"] and "nowhere.csv" in sets["line-3/rig-broken"]["result"]["error"]
+    # the example went through the whole motor pipeline and its checks
+    steps = [x["step"] for x in sets["vehicle/example"]["result"]["steps"]]
+    assert steps == ["fit-motor", "fit-load", "diagnose", "tune-pid"]
+    assert all(c["passed"] for c in sets["vehicle/example"]["checks"])
+    assert {c["key"] for c in sets["vehicle/example"]["checks"]} == {"motor.tau", "diagnosis.cause",
+                                                                    "metrics.rise_time_s", "metrics.overshoot_pct"}
+    for f in ("motor.yaml", "model.yaml", "diagnosis.yaml", "pid.yaml", "figures/tune-pid/tune-scenario.png"):
+        assert (out / "vehicle/example" / f).is_file(), f
+    assert (out / "hil/bench-1/bench.yaml").is_file()
+
+
+def test_junit_and_markdown_summaries(fleet):
+    out = fleet["out"]
+    root = ET.parse(out / "junit.xml").getroot()
+    suite = root.find("testsuite")
+    assert suite.get("tests") == "8" and suite.get("failures") == "2" and suite.get("errors") == "1"
+    cases = {c.get("name"): c for c in suite.findall("testcase")}
+    assert set(cases) == {"hil/bench-1", "line-1/rig-a", "line-1/rig-b", "line-2/rig-c", "line-2/rig-drifted",
+                          "line-2/rig-short", "line-3/rig-broken", "vehicle/example"}
+    assert cases["line-2/rig-drifted"].find("failure") is not None
+    assert "motor.kt" in cases["line-2/rig-drifted"].find("failure").text
+    assert cases["line-3/rig-broken"].find("error") is not None
+    assert cases["line-1/rig-a"].find("failure") is None and cases["line-1/rig-a"].find("error") is None
+    md = (out / "summary.md").read_text()
+    assert md.startswith("# steerid batch: 5 passed, 2 failed, 1 broken")
+    assert "| [line-2/rig-drifted](line-2/rig-drifted/) | **FAIL**" in md
+    assert "**BROKEN**" in md and "## fit-motor" in md and "## calibrate-bench" in md and "## tune-pid" in md
+    assert "(line-2/rig-drifted/figures/fit-motor/torque-arm.png)" in md
+
+
+def _results(out):
+    """What a run decided, without timings, paths and the engine."""
+    s = json.loads((out / "summary.json").read_text())
+    res = {}
+    for x in s["sets"]:
+        steps = [(st["step"], st["status"], st.get("error", "").replace(str(out), "OUT")) for st in x["result"]["steps"]]
+        checks = [(c["name"], c["passed"], c.get("value")) for c in x["checks"]]
+        yamls = {}
+        for f in sorted((out / x["name"]).glob("*.yaml")):
+            yamls[f.name] = "\n".join(ln for ln in f.read_text().splitlines() if not ln.startswith("#"))
+        res[x["name"]] = (x["status"], steps, checks, yamls)
+    return res
+
+
+def test_rerun_skips_unchanged_sets_and_reruns_a_changed_one(fleet, tmp_path):
+    out = tmp_path / "out"
+    shutil.copytree(fleet["out"], out)
+    p = run("batch", fleet["recs"], "--config", fleet["cfg"], "-o", out, "--workers", "2")
+    assert p.returncode == 1
+    s = json.loads((out / "summary.json").read_text())
+    assert s["cached"] == 8 and all(x["cached"] for x in s["sets"])
+    assert _results(out) == _results(fleet["out"])
+    # a changed recording reruns that set only
+    man = fleet["recs"] / "line-1/rig-b/manifest.yaml"
+    original = man.read_text()
+    try:
+        man.write_text(original + "\n# re-recorded\n")
+        p = run("batch", fleet["recs"], "--config", fleet["cfg"], "-o", out, "--workers", "2")
+        s = json.loads((out / "summary.json").read_text())
+        assert [x["name"] for x in s["sets"] if not x["cached"]] == ["line-1/rig-b"]
+    finally:
+        man.write_text(original)
+
+
+def test_the_same_run_on_a_local_dask_cluster_gives_the_same_results(fleet, tmp_path):
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
+                                  dashboard_address=None) as cluster:
+        out = tmp_path / "out-dask"
+        p = run("batch", fleet["recs"], "--config", fleet["cfg"], "-o", out, "--scheduler", cluster.scheduler_address)
+    assert p.returncode == 1, p.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["engine"].startswith("Dask scheduler tcp://127.0.0.1")
+    assert _results(out) == _results(fleet["out"])
+
+
+def test_bad_config_names_the_key(tmp_path, fleet):
+    cfg = tmp_path / "batch.yaml"
+    cfg.write_text("checks:\n  fit-motor:\n    within: {motor.K: 3}\n")
+    p = run("batch", fleet["recs"], "--config", cfg, "-o", tmp_path / "o")
+    assert p.returncode == 2 and "key 'checks.fit-motor.within'" in p.stderr and "not a check" in p.stderr
+    cfg.write_text("steps: [fit-motor, tune]\n")
+    p = run("batch", fleet["recs"], "--config", cfg, "-o", tmp_path / "o")
+    assert p.returncode == 2 and "unknown step 'tune'" in p.stderr
+    p = run("batch", tmp_path / "empty-nowhere", "-o", tmp_path / "o")
+    assert p.returncode == 2
