@@ -52,7 +52,7 @@ def h1(t: np.ndarray, x: np.ndarray, y: np.ndarray, resolution_hz: float = 0.1, 
     pyy = uniform_filter1d(np.abs(Y) ** 2, width, mode="nearest")
     m = (f >= band[0]) & (f <= band[1]) & (pxx > 0)
     # keep one bin per averaging width: independent estimates
-    idx = np.flatnonzero(m)[::max(1, width // 2)]
+    idx = np.flatnonzero(m)[::width]
     return Bode(f[idx], pxy[idx] / pxx[idx], np.clip(np.abs(pxy[idx]) ** 2 / (pxx[idx] * pyy[idx]), 0.0, 1.0))
 
 

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
+
 from ..bench.calibrate import BenchResult, Feedback, GridOptimum
 from ..bench.fit import BenchFit
 from ..bench.model import YAML_FIELDS, bench_to_yaml
@@ -35,6 +37,12 @@ def _table(rows, scale=1e3) -> list[dict]:
     return [{"frequency_Hz": float(f), "delay_ms": float(d * scale)} for f, d in rows]
 
 
+def _bode(b, scale: float = 1.0) -> list[dict]:
+    """An H1 estimate as rows: frequency, magnitude (divided by ``scale``), phase, coherence."""
+    return [{"frequency_Hz": float(f), "magnitude": float(abs(h) / scale), "phase_deg": float(np.degrees(np.angle(h))),
+             "coherence": float(c)} for f, h, c in zip(b.f, b.H, b.coherence)]
+
+
 def _feedback(fb: Feedback) -> dict:
     def dev(d):
         return {"mean_pct": d[0], "max_pct": d[1], "peaks": d[2]}
@@ -43,7 +51,7 @@ def _feedback(fb: Feedback) -> dict:
             "simulated_with_pvc": dev(fb.deviation_with),
             "resonance_Hz": float(fb.bode.f[int(abs(fb.bode.H).argmax())]),
             "resonance_gain": float(abs(fb.bode.H).max()),
-            "bench_fit": _fit_doc(fb.fit)}
+            "bench_fit": _fit_doc(fb.fit), "g_fb": _bode(fb.bode)}
 
 
 def bench_doc(res: BenchResult) -> dict:
@@ -79,7 +87,7 @@ def bench_doc(res: BenchResult) -> dict:
     for g in gs:
         row = {"id": g.id, "virtual_stiffness_N_per_mm": g.k_virt / 1e3, "inertia_mass_kg": g.mass_c,
                "delay_ms": g.t_dc * 1e3, "stiffness_error": g.stiffness_error, "phase_error": g.phase_error,
-               **g.table}
+               **g.table, "g_ff_over_k_virt": _bode(g.bode, g.k_virt)}
         if ref is not None and g is not ref:
             row["stiffness_error_reduction_pct"] = 100 * (1 - g.stiffness_error / ref.stiffness_error)
             row["phase_error_reduction_pct"] = 100 * (1 - g.phase_error / ref.phase_error)
