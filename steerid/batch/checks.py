@@ -51,6 +51,56 @@ def _num(v: Any) -> float | None:
     return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) else None
 
 
+_MISSING = object()
+
+
+def _get(doc: Any, key: str) -> Any:
+    try:
+        return lookup(doc, key)
+    except KeyError:
+        return _MISSING
+
+
+def _step_checks(step: str, c: dict, doc: Any, figs: list[str]) -> list[dict]:
+    out = []
+
+    def add(key, passed, message, value=None, limit=None):
+        out.append({"step": step, "name": f"{step} {key}", "key": key, "passed": bool(passed), "value": value,
+                    "limit": limit, "message": message, "figure": figure_for(step, key, figs)})
+
+    def shown(v):
+        return "missing" if v is _MISSING else repr(v)
+
+    if "within_pct" in c:
+        ref = yaml.safe_load(Path(c["reference"]).read_text())
+        for key, pct in c["within_pct"].items():
+            raw = _get(doc, key)
+            v, r = _num(raw), _num(_get(ref, key))
+            if v is None or r is None or r == 0:
+                add(key, False, f"{key}: no number to compare (output {shown(raw)}, reference "
+                    f"{shown(_get(ref, key))})")
+                continue
+            dev = 100.0 * (v / r - 1.0)
+            add(key, abs(dev) <= pct, f"{key} = {v:.6g}, {dev:+.2f} % from the reference {r:.6g} "
+                f"(tolerance +-{pct:g} %)", v, {"reference": r, "within_pct": pct})
+    for kind, word in (("min", "at least"), ("max", "at most")):
+        for key, bound in c.get(kind, {}).items():
+            raw = _get(doc, key)
+            v = _num(raw)
+            if v is None:
+                add(key, False, f"{key}: no number in the output ({shown(raw)})", None, {kind: bound})
+                continue
+            add(key, v >= bound if kind == "min" else v <= bound, f"{key} = {v:.6g}, must be {word} {bound:g}",
+                v, {kind: bound})
+    if "allowed_causes" in c:
+        cause = _get(doc, "diagnosis.cause")
+        ok = cause in c["allowed_causes"]
+        add("diagnosis.cause", ok, f"diagnose names {shown(cause)}" + ("" if ok else
+            f", not one of the allowed {', '.join(c['allowed_causes'])}: a new effect"),
+            None if cause is _MISSING else cause, {"allowed": c["allowed_causes"]})
+    return out
+
+
 def evaluate(result: dict, checks: dict, out_dir: Path) -> list[dict]:
     """Every check of every step that ran; a check on a step that failed or was skipped fails too."""
     out = []
@@ -59,49 +109,10 @@ def evaluate(result: dict, checks: dict, out_dir: Path) -> list[dict]:
         s = steps.get(step)
         if s is None or s["status"] == "not-applicable":
             continue            # the set has no experiments for this step, or no use for it
-        base = {"step": step}
         if s["status"] != "ok":
-            out.append({**base, "name": f"{step} ran", "passed": False,
+            out.append({"step": step, "name": f"{step} ran", "passed": False,
                         "message": f"{step} {s['status']}: {s.get('error') or s.get('reason')}", "figure": None})
             continue
         doc = yaml.safe_load((out_dir / OUTPUT[step]).read_text())
-        figs = s.get("figures", [])
-
-        def add(key, passed, message, value=None, limit=None):
-            out.append({**base, "name": f"{step} {key}", "key": key, "passed": bool(passed), "value": value,
-                        "limit": limit, "message": message, "figure": figure_for(step, key, figs)})
-
-        def get(key):
-            try:
-                return lookup(doc, key)
-            except KeyError:
-                return KeyError
-        if "within_pct" in c:
-            ref = yaml.safe_load(Path(c["reference"]).read_text())
-            for key, pct in c["within_pct"].items():
-                v, r = _num(get(key)), None
-                try:
-                    r = _num(lookup(ref, key))
-                except KeyError:
-                    pass
-                if v is None or r is None or r == 0:
-                    add(key, False, f"{key}: no number to compare (output {get(key)!r}, reference {r!r})")
-                    continue
-                dev = 100.0 * (v / r - 1.0)
-                add(key, abs(dev) <= pct, f"{key} = {v:.6g}, {dev:+.2f} % from the reference {r:.6g} "
-                    f"(tolerance +-{pct:g} %)", v, {"reference": r, "within_pct": pct})
-        for kind, op in (("min", lambda v, b: v >= b), ("max", lambda v, b: v <= b)):
-            for key, bound in c.get(kind, {}).items():
-                v = _num(get(key))
-                if v is None:
-                    add(key, False, f"{key}: no number in the output ({get(key)!r})", None, {kind: bound})
-                    continue
-                word = "at least" if kind == "min" else "at most"
-                add(key, op(v, bound), f"{key} = {v:.6g}, must be {word} {bound:g}", v, {kind: bound})
-        if "allowed_causes" in c:
-            cause = get("diagnosis.cause")
-            ok = cause in c["allowed_causes"]
-            add("diagnosis.cause", ok, f"diagnose names {cause!r}" + ("" if ok else
-                f", not one of the allowed {', '.join(c['allowed_causes'])}: a new effect"), cause,
-                {"allowed": c["allowed_causes"]})
+        out.extend(_step_checks(step, c, doc, s.get("figures", [])))
     return out

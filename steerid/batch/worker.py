@@ -81,9 +81,9 @@ def run_set(job: dict) -> dict:
         if _run_step("fit-motor", lambda: S.fit_motor_step(folder, out("fit-motor"), fig("fit-motor")), rec, out_dir):
             motor = out("fit-motor")
     loaded = "loaded" in groups
-    diag_ok = False
+    model = None            # the model the next step builds on: fit-load's, then diagnose's
     if "fit-load" in want and loaded:
-        effort_only = kinds & {"open-loop-step", "loaded-breakaway", "closed-loop"} == set()
+        effort_only = not kinds & {"open-loop-step", "loaded-breakaway", "closed-loop"}
         if motor is None and opts.get("fit-load", {}).get("motor"):
             motor = Path(opts["fit-load"]["motor"])
         if motor is None and not effort_only:
@@ -92,23 +92,22 @@ def run_set(job: dict) -> dict:
             _skip("fit-load", why, rec)
         else:
             hold = tuple(opts.get("fit-load", {}).get("holdout", ()))
-            load_ok = _run_step("fit-load", lambda: S.fit_load_step(folder, motor, out("fit-load"), hold,
-                                                                     fig("fit-load")), rec, out_dir)
+            if _run_step("fit-load", lambda: S.fit_load_step(folder, motor, out("fit-load"), hold, fig("fit-load")),
+                         rec, out_dir):
+                model = out("fit-load")
             if "diagnose" in want:
-                if load_ok:
-                    d = opts.get("diagnose", {})
-                    diag_ok = _run_step("diagnose", lambda: S.diagnose_step(
-                        folder, out("fit-load"), out("diagnose"), tuple(d.get("holdout", ())),
-                        int(d.get("max_effects", 2)), fig("diagnose")), rec, out_dir)
-                else:
+                if model is None:
                     _skip("diagnose", "fit-load failed", rec)
+                else:
+                    d = opts.get("diagnose", {})
+                    ok = _run_step("diagnose", lambda: S.diagnose_step(
+                        folder, model, out("diagnose"), tuple(d.get("holdout", ())), int(d.get("max_effects", 2)),
+                        fig("diagnose")), rec, out_dir)
+                    model = out("diagnose") if ok else None
     if "tune-pid" in want and loaded:
-        model = out("diagnose") if diag_ok else (out("fit-load") if "diagnose" not in want and
-                                                  any(s["step"] == "fit-load" and s["status"] == "ok" for s in rec)
-                                                  else None)
         if model is None:
             _skip("tune-pid", "no model: an earlier step failed or was skipped", rec)
-        elif rset.rig.linear or "effort-log" in kinds and motor is None:
+        elif rset.rig.linear or ("effort-log" in kinds and motor is None):
             _skip("tune-pid", "the PID tuning needs a voltage-driven rotary motor model", rec, "not-applicable")
         else:
             base = folder if "closed-loop" in kinds else None
