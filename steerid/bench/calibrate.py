@@ -28,7 +28,8 @@ from .criteria import (amplitude_deviation_nominal, delay_table, g_ff, harmonic_
 from .fit import BenchFit, delay_table_model, fit_feedback, fit_guidance, optimum_delay, optimum_mass
 from .model import BenchModel, g_ff_model
 from .sim import feedback_run
-from .tf import Bode, h1, sweep_table, uniform
+from ..core.signal import uniform
+from .tf import Bode, h1, sweep_table
 
 BENCH_KINDS = ("ratio-sweep", "guidance-sweep", "feedback-sweep")
 BOOTSTRAP = 30
@@ -129,7 +130,7 @@ class BenchResult:
 def _guidance(r: Recording, notes: list) -> Guidance:
     comp = r.keys["compensation"]
     k = float(r.keys["virtual_stiffness_N_per_mm"]) * 1e3
-    res, t, (x, fm) = uniform(r.t, r["rack_position"], r["force_meas"])
+    t, (x, fm), res = uniform(r.t, r["rack_position"], r["force_meas"])
     if res:
         notes.append(f"{r.id}: time not uniform, resampled at the median step for the FFT")
     f, G = g_ff(t, x, fm)
@@ -200,7 +201,7 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
 def _feedback(r: Recording, base: BenchModel | None, threshold_rel: float, notes: list) -> Feedback:
     amp, off = float(r.keys["amplitude_N"]), float(r.keys["offset_N"])
     thr = threshold_rel * amp
-    res, t, (ref, meas) = uniform(r.t, r["force_ref"], r["force_meas"])
+    t, (ref, meas), res = uniform(r.t, r["force_ref"], r["force_meas"])
     if res:
         notes.append(f"{r.id}: time not uniform, resampled at the median step")
     bode = h1(t, ref, meas)

@@ -25,18 +25,6 @@ class Bode:
     coherence: np.ndarray
 
 
-def uniform(t: np.ndarray, *columns: np.ndarray) -> tuple[bool, np.ndarray, list[np.ndarray]]:
-    """Resample onto a uniform grid at the median step when the logger jittered (> 1 % of a step).
-
-    Returns (resampled?, t, columns)."""
-    t = np.asarray(t, float)
-    dt = float(np.median(np.diff(t)))
-    if np.max(np.abs(np.diff(t) - dt)) <= 0.01 * dt:
-        return False, t, [np.asarray(c, float) for c in columns]
-    tu = t[0] + dt * np.arange(int(math.floor((t[-1] - t[0]) / dt)) + 1)
-    return True, tu, [np.interp(tu, t, c) for c in columns]
-
-
 def h1(t: np.ndarray, x: np.ndarray, y: np.ndarray, resolution_hz: float = 0.1, band=(0.2, 5.0)) -> Bode:
     """H1 estimate of y/x with its coherence, for a sweep: the whole record's spectra averaged over
     adjacent bins (Daniell, ``resolution_hz`` wide), H1 = <Y X*> / <X X*>. A sweep visits each
