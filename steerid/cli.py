@@ -78,6 +78,9 @@ def _echo_run(run, quiet: bool) -> None:
         for line in run.lines:
             typer.echo(line)
         typer.echo(f"wrote {run.out}")
+    if run.exit_code:
+        _err(run.error)
+        raise typer.Exit(run.exit_code)
 
 
 def _id_list(text: Optional[str]) -> tuple[str, ...]:
@@ -288,7 +291,7 @@ def simulate_cmd(
 ) -> None:
     """Write a recording set (format steerid/1) simulated from a model and a plan.
 
-    The simulation is the exact stick-slip base model plus any of the nine effects the model
+    The simulation is the exact stick-slip base model plus any of the ten effects the model
     lists under extensions (docs/model.md); encoder counts are quantised and voltages and currents carry noise drawn
     from the plan's seed, so the same inputs give the same files. Bench kinds (ratio-, guidance- and
     feedback-sweep) run on the test-bench model of the plan's bench block (docs/calibrate-bench.md).

@@ -15,7 +15,9 @@ from steerid.models.params import Model
 from conftest import CONFIGS
 from reference_effects import ref_params, ref_simulate
 
+CPR = 4096
 EFFECT_NAMES = ("dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
+                "asymmetric-viscous",
                 "constant-load", "centering-spring", "compliance")
 
 # open-loop voltage sequences: steps of both signs at several levels, a mixed one, a slow one near break-away
@@ -69,6 +71,11 @@ def hidden_set(effect: str | None, seed: int, rate: float = 200.0, also: str | N
             pos, neg = Tc_tot * float(rng.uniform(1.15, 1.3)), Tc_tot * float(rng.uniform(0.75, 0.9))
             kw["Tcl_pos"], kw["Tcl_neg"] = pos - m.Tcf, neg - m.Tcf
             truth["coulomb_pos"], truth["coulomb_neg"] = pos, neg
+        elif effect == "asymmetric-viscous":
+            b_tot = m.b + b_L / N**2
+            pos, neg = b_tot * float(rng.uniform(1.2, 1.4)), b_tot * float(rng.uniform(0.6, 0.8))
+            kw["bl"], kw["bl_neg"] = pos - m.b, neg - m.b
+            truth["viscous_pos"], truth["viscous_neg"] = pos, neg
         elif effect == "constant-load":
             kw["load"] = truth["load"] = float(rng.choice([-1, 1]) * rng.uniform(0.2, 0.4) * Tc_tot)
         elif effect == "centering-spring":
@@ -84,8 +91,15 @@ def hidden_set(effect: str | None, seed: int, rate: float = 200.0, also: str | N
             h = 2e-6
         elif effect is not None:
             raise ValueError(effect)
-    p = ref_params(**kw)
-    cpr = 4096
+    exps = open_loop_logs(kw, delay, h, rng, rate)
+    rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m.R}
+    return SimSet(f"hidden-{seed}", rig, tuple(exps)), truth, (J_L, b_L, Tc_L)
+
+
+def open_loop_logs(kw: dict, delay: float, h: float, rng, rate: float = 200.0,
+                   gap: float | None = None) -> list[SimExperiment]:
+    """The SEQUENCES as open-loop-step logs of the reference plant ``kw`` (ref_params names), each from a
+    random place in the travel; with ``gap``, each also from a random place in the slack."""
     exps = []
     for eid, seq in SEQUENCES.items():
         starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
@@ -93,11 +107,11 @@ def hidden_set(effect: str | None, seed: int, rate: float = 200.0, also: str | N
         k = np.searchsorted(t, starts[:-1] - 1e-12)
         breaks = t[np.minimum(k, len(t) - 1)]
         vals = np.array([float(v) for v, _ in seq])
+        slack = {} if gap is None else {"slack0": float(rng.uniform(-0.5, 0.5)) * gap}
         theta0 = float(rng.uniform(-30, 30))
-        th = ref_simulate(t, breaks, vals, p, delay, h, theta0)
+        th = ref_simulate(t, breaks, vals, ref_params(**kw, **slack), delay, h, theta0)
         logged = vals[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 0.02, t.shape)
-        counts = np.floor(th * cpr / (2 * math.pi)).astype(np.int64)
+        counts = np.floor(th * CPR / (2 * math.pi)).astype(np.int64)
         exps.append(SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
                                   {"time_s": t, "voltage_V": logged, "position_counts": counts}))
-    rig = {"gear_ratio": N, "encoder_counts_per_rev": cpr, "voltage_limit_V": 24.0, "motor_resistance_ohm": m.R}
-    return SimSet(f"hidden-{seed}", rig, tuple(exps)), truth, (J_L, b_L, Tc_L)
+    return exps

@@ -13,15 +13,18 @@ from numba import njit
 
 # parameter vector of the reference (motor shaft, SI)
 NAMES = ("Jm", "bm", "Tcm", "Jl", "bl", "Tcl_pos", "Tcl_neg", "Ts_extra", "ws", "load", "k", "x0",
-         "kt", "kg", "R", "L", "ilim", "bodies", "kc", "dc", "gap", "effort")
+         "kt", "kg", "R", "L", "ilim", "bodies", "kc", "dc", "gap", "effort", "bl_neg", "slack0", "cog", "ncog")
 
 
 def ref_params(**kw):
     p = np.zeros(len(NAMES))
     p[NAMES.index("ilim")] = np.inf
     p[NAMES.index("R")] = 1.0
+    p[NAMES.index("bl_neg")] = np.nan          # nan: the same viscous friction both ways
     for k, v in kw.items():
         p[NAMES.index(k)] = v
+    if np.isnan(p[NAMES.index("bl_neg")]):
+        p[NAMES.index("bl_neg")] = p[NAMES.index("bl")]
     return p
 
 
@@ -45,10 +48,11 @@ def ref_simulate(t_out, breaks, values, p, delay, h, theta0):
     Jm, bm, Tcm, Jl, bl = p[0], p[1], p[2], p[3], p[4]
     tcp, tcn, tsx, ws, load, k, x0 = p[5], p[6], p[7], p[8], p[9], p[10], p[11]
     kt, kg, R, L, ilim = p[12], p[13], p[14], p[15], p[16]
-    bodies, kc, dc, gap, effort = p[17], p[18], p[19], p[20], p[21]
+    bodies, kc, dc, gap, effort, bl_neg = p[17], p[18], p[19], p[20], p[21], p[22]
+    cog, ncog = p[24], p[25]          # cogging torque cog sin(ncog theta_m): no effect of the registry
     n = t_out.shape[0]
     out = np.empty(n)
-    thm, wm, thl, wl = theta0, 0.0, theta0, 0.0
+    thm, wm, thl, wl = theta0, 0.0, theta0 - p[23], 0.0      # slack0: where in the gap the steering starts
     cur = 0.0
     t = t_out[0]
     j = 0
@@ -74,13 +78,16 @@ def ref_simulate(t_out, breaks, values, p, delay, h, theta0):
                 elif cur < -ilim:
                     cur = -ilim
                 T = kt * cur
+            if cog != 0.0:
+                T -= cog * math.sin(ncog * thm)
             if bodies == 0:
                 F = T - load - k * (thm - x0)
-                fr, stuck = _friction(wm, F - (bm + bl) * wm, Tcm + tcp, Tcm + tcn, tsx, ws)
+                bv = bm + (bl if wm >= 0 else bl_neg)
+                fr, stuck = _friction(wm, F - bv * wm, Tcm + tcp, Tcm + tcn, tsx, ws)
                 if stuck:
                     wm = 0.0
                 else:
-                    w_new = wm + dt * (F - (bm + bl) * wm - fr) / (Jm + Jl)
+                    w_new = wm + dt * (F - bv * wm - fr) / (Jm + Jl)
                     wm = 0.0 if w_new * wm < 0 else w_new
                 thm += dt * wm
             else:
@@ -96,7 +103,8 @@ def ref_simulate(t_out, breaks, values, p, delay, h, theta0):
                 Fm = T - link
                 frm, stm = _friction(wm, Fm - bm * wm, Tcm, Tcm, 0.0, 0.0)
                 Fl = link - load - k * (thl - x0)
-                frl, stl = _friction(wl, Fl - bl * wl, tcp, tcn, tsx, ws)
+                blv = bl if wl >= 0 else bl_neg
+                frl, stl = _friction(wl, Fl - blv * wl, tcp, tcn, tsx, ws)
                 if stm:
                     wm = 0.0
                 else:
@@ -105,7 +113,7 @@ def ref_simulate(t_out, breaks, values, p, delay, h, theta0):
                 if stl:
                     wl = 0.0
                 else:
-                    w_new = wl + dt * (Fl - bl * wl - frl) / Jl
+                    w_new = wl + dt * (Fl - blv * wl - frl) / Jl
                     wl = 0.0 if w_new * wl < 0 else w_new
                 thm += dt * wm
                 thl += dt * wl

@@ -72,8 +72,8 @@ def test_no_figures_without_report(tmp_path):
     ({"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [3, 6]}, ["experiment 'sv'", "at least 3"]),
     ({"kind": "breakaway", "id": "brk", "ramp_A_per_s": 0.01, "duration_s": 1.0},
      ["experiment 'brk'", "no motion"]),
-    ({"kind": "motor-step", "id": "step", "voltages_V": [4, 8], "duration_s": 0.1, "step_at_s": 0.05},
-     ["experiment 'step-04p0V-1'", "never settles", "tau"]),
+    ({"kind": "motor-step", "id": "step", "voltages_V": [4, 8], "duration_s": 0.058, "step_at_s": 0.05},
+     ["experiment 'step-", "(motor-step): no step determines tau", "relative standard error"]),
 ])
 def test_data_without_an_answer_exits_1(tmp_path, change, fragments):
     exps = [change if e["kind"] == change["kind"] else e for e in GOOD]

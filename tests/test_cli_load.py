@@ -69,20 +69,32 @@ def test_voltage_driven_set_without_motor_exits_2(tmp_path):
     assert not out.exists()
 
 
-@pytest.mark.parametrize("exp,fragments", [
-    ({"kind": "open-loop-step", "id": "ol-weak", "sequence": [[0, 0.2], [1.0, 1.0], [0, 0.5]]},
-     ["experiment 'ol-weak'", "no motion"]),
-    ({"kind": "open-loop-step", "id": "ol-sat", "sequence": [[24, 0.8]]},
+WEAK = {"kind": "open-loop-step", "id": "ol-weak", "sequence": [[0, 0.2], [1.0, 1.0], [0, 0.5]]}
+
+
+@pytest.mark.parametrize("exps,fragments", [
+    ([WEAK], ["no motion in any loaded experiment", "ol-weak", "never broke away"]),
+    (STEPS + [{"kind": "open-loop-step", "id": "ol-sat", "sequence": [[24, 0.8]]}],
      ["experiment 'ol-sat'", "saturated", "column 'voltage'"]),
 ])
-def test_unfittable_experiment_exits_1(tmp_path, motor_yaml, exp, fragments):
-    s = loaded_set(tmp_path, STEPS + [exp])
+def test_unfittable_experiment_exits_1(tmp_path, motor_yaml, exps, fragments):
+    s = loaded_set(tmp_path, exps)
     out = tmp_path / "model.yaml"
     p = run("fit-load", s, "--motor", motor_yaml, "-o", out)
     assert p.returncode == 1, p.stdout + p.stderr
     for f in fragments:
         assert f in p.stderr, p.stderr
     assert "Traceback" not in p.stderr and not out.exists()
+
+
+def test_a_log_the_steering_never_moved_in_is_fitted_as_evidence(tmp_path, motor_yaml):
+    """A voltage below break-away holds the steering: that is evidence of the friction, not an error."""
+    s = loaded_set(tmp_path, STEPS + [WEAK])
+    out = tmp_path / "model.yaml"
+    p = run("fit-load", s, "--motor", motor_yaml, "-o", out)
+    assert p.returncode == 0, p.stderr
+    doc = yaml.safe_load(out.read_text())
+    assert any("ol-weak" in n and "never broke away" in n for n in doc["notes"]), doc["notes"]
 
 
 def test_nan_in_a_loaded_log_exits_2_naming_file_column_row(tmp_path, motor_yaml):

@@ -21,7 +21,8 @@ from reference_effects import ref_params, ref_simulate
 CONTRACT_PARAMS = {      # model-effects.md
     "dead-time": ("delay",), "current-limit": ("current_limit",), "inductance": ("inductance",),
     "backlash": ("backlash",), "stribeck": ("static_friction", "stribeck_speed"),
-    "asymmetric-friction": ("coulomb_pos", "coulomb_neg"), "constant-load": ("load",),
+    "asymmetric-friction": ("coulomb_pos", "coulomb_neg"), "asymmetric-viscous": ("viscous_pos", "viscous_neg"),
+    "constant-load": ("load",),
     "centering-spring": ("stiffness", "center"), "compliance": ("stiffness", "damping"),
 }
 
@@ -35,7 +36,7 @@ def _ctx(model):
     return context(model, False, u_max=20.0, w_max=300.0, pos_min=-40.0, pos_max=40.0, dt=0.005)
 
 
-def test_registry_holds_the_nine_effects_of_the_contract():
+def test_registry_holds_the_ten_effects_of_the_contract():
     reg = effects.registry()
     assert set(reg) == set(CONTRACT_PARAMS)
     for name, eff in reg.items():
@@ -61,6 +62,7 @@ def test_registry_contract(name):
     base, _ = simulate_model(model, False, breaks, vals, t, 2.0)
     changes = []
     for s in starts:
+        s = {k: v for k, v in s.items() if k != effects.TC_SCALE}     # a start may rescale the base's Tc
         assert set(s) == set(eff.params)
         for p, v in s.items():
             assert bounds[p][0] <= v <= bounds[p][1], (name, p, v)
@@ -76,7 +78,8 @@ def test_effects_needing_a_motor_are_not_tried_on_an_effort_rig():
     m = Model(None, load=LoadParams(95.0, 200.0, 20.0), axis="linear")
     ctx = context(m, True, u_max=100, w_max=0.2, pos_min=0, pos_max=0.25, dt=0.001)
     usable = {n for n, e in effects.registry().items() if e.usable(ctx) is None}
-    assert usable == {"dead-time", "stribeck", "asymmetric-friction", "constant-load", "centering-spring"}
+    assert usable == {"dead-time", "stribeck", "asymmetric-friction", "asymmetric-viscous", "constant-load",
+                      "centering-spring"}
 
 
 REF_CASES = {
@@ -86,6 +89,8 @@ REF_CASES = {
     "backlash": ({"bodies": 2, "gap": 0.15}, {"backlash": 0.15}, 0.0),
     "stribeck": ({"Ts_extra": 0.05, "ws": 2.0}, {"static_friction": 0.15, "stribeck_speed": 2.0}, 0.0),
     "asymmetric-friction": ({"Tcl_pos": 0.1, "Tcl_neg": 0.06}, {"coulomb_pos": 0.12, "coulomb_neg": 0.08}, 0.0),
+    "asymmetric-viscous": ({"bl": 0.003, "bl_neg": 0.0012}, {"viscous_pos": 0.003 + 2.0e-4,
+                                                           "viscous_neg": 0.0012 + 2.0e-4}, 0.0),
     "constant-load": ({"load": 0.03}, {"load": 0.03}, 0.0),
     "centering-spring": ({"k": 0.004, "x0": -5.0}, {"stiffness": 0.004, "center": -5.0}, 0.0),
     "compliance": ({"bodies": 1, "kc": 0.8, "dc": 0.001}, {"stiffness": 0.8, "damping": 0.001}, 0.0),
@@ -127,7 +132,7 @@ def _named(d, effect):
     return d.cause == effect or (effect in first.ties and first.winner is not None)
 
 
-@pytest.mark.parametrize("seed", [1, 2])
+@pytest.mark.parametrize("seed", [1])         # more seeds, on whole sets through the pipeline: test_pipeline.py
 @pytest.mark.parametrize("effect", EFFECT_NAMES)
 def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
     d, truth = _diagnosed(tmp_path, effect, seed)
@@ -148,18 +153,21 @@ def test_clean_sets_are_adequate(tmp_path, seed):
 
 
 def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
-    """Real data: the benchmark's authors report direction-dependent friction (screw fatigue)."""
+    """Real data: the benchmark's authors report friction per direction with no offset (screw fatigue),
+    Fv+ 166.71 and Fv- 240.42 N s/m; diagnose arrives at their model and gains on the pulses file."""
     rset = read_set(EMPS)
     model = fit_load(rset, holdout=("validation-pulses",)).model
     d = diagnose(rset, model)
-    assert d.cause in ("asymmetric-friction", "constant-load"), d.verdict()
+    assert d.cause == "asymmetric-viscous", d.verdict()
+    assert d.parameters["viscous_pos"] == pytest.approx(166.71, rel=0.10)
+    assert d.parameters["viscous_neg"] == pytest.approx(240.42, rel=0.10)
     per = {k: (b, a) for k, b, a in d.heldout}
     before, after = per["validation-pulses"]
-    assert 100 * (before - after) / before > 30
-    if d.cause == "constant-load":     # the published offset is -3.16 N (force = ... + offset)
-        assert d.parameters["load"] == pytest.approx(-3.1648, rel=0.15)
-    else:
-        assert d.parameters["coulomb_neg"] > d.parameters["coulomb_pos"]
+    assert 100 * (before - after) / before > 50
+    # the symmetric-viscous explanations (a force offset, Coulomb friction per direction) come second
+    first = d.rounds[0]
+    other = {c.name: c for c in first.candidates}
+    assert other["constant-load"].heldout_rms > 1.2 * other["asymmetric-viscous"].heldout_rms
 
 
 def test_a_second_effect_is_found_after_the_first(tmp_path):

@@ -140,7 +140,7 @@ def test_packed_shots_equal_separate_runs():
     p = params("loaded", 5.0)
     E = _ext("loaded", 5.0)
     for delay in (0.0, 0.012):
-        th, om = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay)
+        th, om = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay, np.zeros(len(P.shots)))
         for i, s in enumerate(shots):
             a, b = P.o_out[i], P.o_out[i + 1]
             if delay == 0.0:        # against the exact kernel: the input of sample k held to sample k+1

@@ -29,6 +29,9 @@ def _run_step(step: str, fn, record: list, out_dir: Path) -> bool:
         entry.update(status="ok", summary=run.lines, warnings=run.warnings,
                      figures=[Path(f).relative_to(out_dir).as_posix() for f in run.figures])
         ok = True
+        if run.exit_code:       # written, but no answer (diagnose: unexplained): later steps must not build on it
+            entry.update(status="failed", error=run.error, exit_code=run.exit_code)
+            ok = False
     except SteeridError as exc:
         entry.update(status="failed", error=str(exc), exit_code=exc.exit_code)
         ok = False

@@ -15,7 +15,12 @@ For each round (at most ``max_effects``):
    noise floors, it improves a clear majority of the held-out units (experiments, or windows
    of a long log), and its BIC is lower: what noise and the extra parameters cannot explain.
    Candidates within TIE_PCT of the winner's held-out error are reported as explaining the
-   data about equally. No candidate passing means the model is adequate: cause ``none``.
+   data about equally.
+
+No candidate passing means the model is adequate (cause ``none``) only when the base model's
+held-out error is within what noise explains (at most UNEXPLAINED_NOISE noise floors);
+above that the cause is ``unexplained``, with the residual structure as evidence: a confident
+"adequate" far above the noise would be a wrong answer.
 """
 
 from __future__ import annotations
@@ -30,7 +35,7 @@ import numpy as np
 from .. import effects
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
-from .load_data import ExpData, make_shots, per_experiment, select
+from .load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
 from .load_fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
 from .oe import fit_oe, predict
 from .plant import LOAD, Plant, context
@@ -41,6 +46,7 @@ from .shots import Packed, pack
 MIN_IMPROVEMENT_PCT = 10.0
 MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - after^2), in noise floors
 MIN_WIN_SHARE = 0.6
+UNEXPLAINED_NOISE = 3.0      # base held-out error above this many noise floors is not noise
 TIE_PCT = 10.0
 CV_TOP = 3
 MAX_FOLDS = 4
@@ -89,7 +95,7 @@ class Trace:
 
 @dataclass(frozen=True, eq=False)
 class Diagnosis:
-    cause: str                       # an effect name or "none"
+    cause: str                       # an effect name, "none" (adequate) or "unexplained"
     parameters: dict
     found: tuple[tuple[str, dict], ...]     # every effect found, in order
     before: float                    # held-out position RMS, base model
@@ -110,7 +116,29 @@ class Diagnosis:
     def ties(self) -> tuple[str, ...]:
         return self.rounds[0].ties if self.rounds else ()
 
+    @property
+    def noise_ratio(self) -> float:
+        """Held-out error of the final model in noise floors."""
+        return self.after / self.noise if self.noise > 0 else math.inf
+
+    def structure(self) -> list[tuple[str, float]]:
+        """(condition, eta^2) of the residual structure the final model leaves, largest first."""
+        r = self.rounds[-1]         # its base holds every earlier finding; its winner, if any, the last one
+        an = r.analysis_after if r.winner is not None else r.analysis_before
+        return sorted(((c.name, c.eta2) for c in an.conditions if c.structured), key=lambda x: -x[1])
+
     def verdict(self) -> str:
+        if self.cause == "unexplained":
+            r = self.rounds[0]
+            tried = sorted([c for c in r.candidates if c.improvement_pct is not None],
+                           key=lambda c: -c.improvement_pct)[:3]
+            best = "; best candidates: " + ", ".join(f"{c.name} (held-out error {-c.improvement_pct:+.1f} %)"
+                                                     for c in tried) if tried else ""
+            st = self.structure()
+            where = ("; the residual carries structure in " + ", ".join(f"{n} (eta2 {e:.2f})" for n, e in st)
+                     if st else "; no residual condition carries structure")
+            return (f"unexplained: the base model's held-out RMS {self.before:.3g} is {self.noise_ratio:.0f} noise "
+                    f"floors ({self.noise:.2g}) and no known effect removes it beyond noise{where}{best}")
         if self.cause == "none":
             r = self.rounds[0]
             tried = [c for c in r.candidates if c.improvement_pct is not None]
@@ -121,8 +149,10 @@ class Diagnosis:
                     f"(held-out RMS {self.before:.3g}, noise floor {self.noise:.2g}{extra})")
         names = " then ".join(n for n, _ in self.found)
         tie = f" ({', '.join(self.ties)} explain the data about equally)" if self.ties else ""
+        left = (f"; left unexplained: {self.noise_ratio:.0f} noise floors" if self.noise_ratio > UNEXPLAINED_NOISE
+                else "")
         return (f"cause: {names}{tie}; held-out RMS {self.before:.3g} -> {self.after:.3g} "
-                f"({self.improvement_pct:.1f} % better)")
+                f"({self.improvement_pct:.1f} % better){left}")
 
 
 # --- one model structure -----------------------------------------------------------------
@@ -132,7 +162,9 @@ class _Structure:
 
     def __init__(self, base: Model, effort: bool, ctx: effects.Context, effect_names: tuple[str, ...]):
         effs = [effects.get(n) for n in effect_names]
-        names = [(LOAD, "J"), (LOAD, "b")]
+        names = [(LOAD, "J")]
+        if not any(e.replaces_b for e in effs):
+            names.append((LOAD, "b"))
         if not any(e.replaces_tc for e in effs):
             names.append((LOAD, "Tc"))
         for e in effs:
@@ -140,7 +172,7 @@ class _Structure:
         self.effects = effs
         self.plant = Plant(base, effort, names, ctx)
         j_lo = 0.0 if base.motor is not None else 1e-9 * max(ctx.J, 1e-12)
-        lb = [j_lo, 0.0] + ([0.0] if (LOAD, "Tc") in names else [])
+        lb = [j_lo] + [0.0] * (sum(o == LOAD for o, _ in names) - 1)
         ub = [np.inf] * len(lb)
         for e in effs:
             bd = e.bounds(ctx)
@@ -189,7 +221,7 @@ class _Search:
         self.window = window
         self.shots = make_shots(data, window, quantum)
         self.packed = pack(self.shots)
-        self.by_exp = all(d.kind == "open-loop-step" for d in data)
+        self.by_exp = all(d.kind in SINGLE_SHOT for d in data)
         ids = [d.id for d in data]
         if holdout:
             self.folds = [tuple(h for h in holdout)]
@@ -225,7 +257,7 @@ class _Search:
         for train, test in self._splits():
             fit = st.fit(pack(train), x_full)
             tp = pack(test)
-            th, _, _ = predict(st.plant, tp, fit.result.x)
+            th = predict(st.plant, tp, fit.result.x)[0]
             units.update(_unit_sse(tp, th, self.by_exp))
             r = (th - tp.y)[tp.fitted]
             n += r.size
@@ -302,7 +334,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     base_an = analyse(search.series(base_fit.theta, base_fit.speed))
     # effective share of independent samples, from the first round's base residuals
     ratio = min(max(base_an.n_eff / n, 1e-4), 1.0) if ratio_hint is None else ratio_hint
-    p_base = len(base_st.plant.names)
+    p_base = _n_params(base_st.plant, packed)
     sse_base = float(base_fit.result.sse)
     bic_base = _bic(sse_base, n, p_base, ratio)
     base_model = base_st.plant.model(base_fit.result.x)
@@ -314,7 +346,11 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         st = _Structure(base_model, search.effort, ctx, found + (name,))
         best, best_x = math.inf, None
         for start in eff.starts(ctx):
-            x = np.clip([start[nm[1]] if nm[0] == name else fitted_x[nm] for nm in st.plant.names], st.lb, st.ub)
+            # a start may also rescale the base's fitted Coulomb friction (TC_SCALE): a strong effect can
+            # have pulled it far from where the effect leaves it (Stribeck: the base Tc sits near Ts)
+            x = np.clip([start[nm[1]] if nm[0] == name else
+                         fitted_x[nm] * start.get(effects.TC_SCALE, 1.0) if nm == (LOAD, "Tc") else fitted_x[nm]
+                         for nm in st.plant.names], st.lb, st.ub)
             s = _sse(st.plant, x, packed)
             if s < best:
                 best, best_x = s, x
@@ -324,7 +360,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
         search.progress(f"  {name}: fitted in {time.perf_counter() - t0:.1f} s ({f.nfev} simulations)")
         return (Candidate(name, "fitted", params, stds, f.result.rms,
-                          _bic(float(f.result.sse), n, len(st.plant.names), ratio) - bic_base,
+                          _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
                           negligible=eff.negligible(params, ctx)), (st, f))
 
     cands: list[Candidate] = []
@@ -402,7 +438,7 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     if model.load is None:
         raise InputError("the model has no load block: run fit-load first (diagnose needs model.yaml)")
     ld = select(rset, model if model.motor is not None else None)
-    known = [d.id for d in ld.fitted]
+    known = [d.id for d in ld.fitted] + [r.id for r in ld.breakaways]
     for h in holdout:
         if h not in known:
             raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the loaded experiments "
@@ -410,7 +446,8 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     if ld.effort and model.motor is not None:
         model = replace(model, motor=None)      # an effort rig's load terms are the totals
     model = replace(model, gear_ratio=ld.gear_ratio, axis=rset.rig.axis)
-    data = ld.fitted
+    # every experiment is evidence: the loaded break-away ramps show static friction that steps hide
+    data = ld.fitted + breakaway_data(rset, ld)
     u_max = max(float(np.max(np.abs(d.u))) for d in data)
     w_max = max(float(np.max(np.abs(d.st.speed))) for d in data)
     ctx = context(model, ld.effort, u_max=u_max, w_max=w_max, pos_min=min(float(d.y.min()) for d in data),
@@ -428,8 +465,11 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     first_base = None
     last_cv = None
     ratio = None
+    # the drive effects the model carries (fit-motor's, from the bare motor) are refined on the loaded logs with
+    # the load terms: measured with K, kg, R held, a limit off by 0.3 % biases minutes of limited acceleration
+    carried = tuple(e.name for e in model.extensions)
     for _ in range(max_effects):
-        rnd, win, base_info, ratio = _round(search, current, tuple(n for n, _ in found), ratio)
+        rnd, win, base_info, ratio = _round(search, current, carried + tuple(n for n, _ in found), ratio)
         rounds.append(rnd)
         if first_base is None:
             first_base = base_info
@@ -450,22 +490,31 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
         th_after, om_after = base_fit.theta, base_fit.speed
     else:
         final = current
-        st = _Structure(model, ld.effort, ctx, tuple(n for n, _ in found))
-        th_after, om_after = st.plant(st.plant.x_of(final), search.packed, _w0(search, st, final))
+        st = _Structure(model, ld.effort, ctx, carried + tuple(n for n, _ in found))
+        th_after, om_after = st.plant(st.plant.x_of(final), search.packed, *_states(search, st, final))
     traces = []
     for d in data:
         T0, W0 = per_experiment(search.packed, d, base_fit.theta, base_fit.speed)
         T1, W1 = per_experiment(search.packed, d, th_after, om_after)
         traces.append(Trace(d.id, d.t, d.y, T0, T1, d.st.speed, W0, W1))
     per = tuple((k, base_cv.per_exp[k], last_cv.per_exp.get(k, math.nan)) for k in base_cv.per_exp)
-    cause = found[0][0] if found else "none"
+    if found:
+        cause = found[0][0]
+    else:
+        cause = "unexplained" if base_cv.rms > UNEXPLAINED_NOISE * noise else "none"
     params = found[0][1] if found else {}
     return Diagnosis(cause, params, tuple(found), base_cv.rms, last_cv.rms, final, tuple(rounds), noise, per,
                      tuple(traces), search.fold_text, tuple(notes))
 
 
-def _w0(search: _Search, st: _Structure, model: Model) -> np.ndarray:
-    """Initial speeds of the final model's simulation (fitted for windows, as in a prediction)."""
-    if not search.packed.n_free:
-        return search.packed.w0
-    return predict(st.plant, search.packed, st.plant.x_of(model))[2]
+def _states(search: _Search, st: _Structure, model: Model) -> tuple[np.ndarray, np.ndarray | None]:
+    """Initial states of the final model's simulation (speeds of windows, starts in the slack; fitted as
+    in a prediction)."""
+    if not search.packed.n_free and not st.plant.slack:
+        return search.packed.w0, None
+    return predict(st.plant, search.packed, st.plant.x_of(model))[2:]
+
+
+def _n_params(plant: Plant, packed: Packed) -> int:
+    """Fitted numbers of a structure for BIC: its parameters, and each shot's start in the slack."""
+    return len(plant.names) + (len(packed.shots) if plant.slack else 0)

@@ -88,9 +88,10 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
         raise NoAnswerError(f"{where}: {len(t)} samples, at least {MIN_SAMPLES} needed")
     q = rset.rig.position_quantum
     span = float(np.ptp(y))
-    if span <= 3 * (q if q is not None and not rset.rig.linear else 1e-9):
+    # a log that never breaks away is evidence too (friction held the driven steering), unless nothing drove it
+    if span <= _still(rset) and not np.ptp(u) > 0:
         raise NoAnswerError(f"{where}: no motion: column 'position' spans only {span:.3g} "
-                            f"{'m' if rset.rig.linear else 'rad'}; nothing to fit")
+                            f"{'m' if rset.rig.linear else 'rad'} and column '{col}' is constant; nothing to fit")
     vmax = rset.rig.voltage_limit_V
     if not effort and vmax is not None and np.all(np.abs(u) >= 0.98 * vmax):
         raise NoAnswerError(f"{where}: column 'voltage' is at the rig's voltage limit ({vmax:g} V) in every "
@@ -101,6 +102,12 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
     if not effort:
         u, u_sigma, cuts = step_command(u) if rec.kind == "open-loop-step" else (u, _noise(u), None)
     return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts)
+
+
+def _still(rset: RecordingSet) -> float:
+    """Largest position span that is no motion (three encoder counts)."""
+    q = rset.rig.position_quantum
+    return 3 * (q if q is not None and not rset.rig.linear else 1e-9)
 
 
 def _noise(u: np.ndarray) -> float:
@@ -142,6 +149,13 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
         raise NoAnswerError(f"{rset.manifest}: no loaded experiments to fit (kinds open-loop-step, effort-log, "
                             "closed-loop)")
     fitted = tuple(_prepare(r, rset, effort) for r in fit_recs)
+    still = [d.id for d in fitted if float(np.ptp(d.y)) <= _still(rset)]
+    if len(still) == len(fitted):
+        raise NoAnswerError(f"{rset.manifest}: no motion in any loaded experiment ({', '.join(still)}): the steering "
+                            "never broke away; nothing to fit")
+    if still:
+        notes.append(f"experiments {', '.join(still)}: the steering never broke away (friction held it); "
+                     "fitted as evidence of the friction")
     validation = tuple(_prepare(r, rset, False) for r in val_recs)
     for d in fitted + validation:
         if d.resampled:
@@ -150,13 +164,21 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
     return LoadData(fitted, validation, brk, effort, float(N), tuple(notes))
 
 
+SINGLE_SHOT = ("open-loop-step", "loaded-breakaway")      # from rest back to rest: simulated whole
+
+
+def breakaway_data(rset: RecordingSet, ld: LoadData) -> tuple[ExpData, ...]:
+    """The loaded break-away ramps as data to simulate (diagnose's evidence of static friction)."""
+    return tuple(_prepare(r, rset, False) for r in ld.breakaways)
+
+
 def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float | None) -> list[Shot]:
     """Shots of the experiments: one per open-loop experiment, windows of ``window`` s for long logs."""
     shots: list[Shot] = []
     for d in data:
         dt = float(d.t[1] - d.t[0])
         rest = (2.0 * quantum / 0.05) if quantum else 1e-3 * float(np.max(np.abs(d.st.speed)))
-        win = None if d.kind == "open-loop-step" else window
+        win = None if d.kind in SINGLE_SHOT else window
         if win is not None:
             win = max(win, 20 * dt)
         shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest)

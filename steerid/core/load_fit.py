@@ -271,7 +271,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
         traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, starts))
     if held:
         hp = pack(make_shots(held, window, q))
-        th_h, om_h, _ = predict(plant, hp, res.x)
+        th_h, om_h = predict(plant, hp, res.x)[:2]
         for d in held:
             th, om = per_experiment(hp, d, th_h, om_h)
             quality.append(_quality(d, th, om, "held-out"))
@@ -324,7 +324,7 @@ def _holdout(plant: Plant, data: tuple[ExpData, ...], shots: list[Shot], oe: OEF
         fit = fit_oe(plant, pack(train), oe.result.x, lb, [np.inf] * 3, NAMES)
         xs.append(fit.result.x)
         tp = pack(test)
-        th, _, _ = predict(plant, tp, fit.result.x)
+        th = predict(plant, tp, fit.result.x)[0]
         y, yh = tp.y[tp.fitted], th[tp.fitted]
         out.setdefault(eid, []).append((y, yh))
     ho = {}

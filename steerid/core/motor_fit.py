@@ -7,8 +7,14 @@
 * Tcf (N m): kt times the break-away current, the onset refined by fitting the cubic start
   of motion theta ~ (t - t_b)^3 of a current ramp, not by a threshold crossing.
 * tau (s): every voltage step fitted in closed form (:mod:`.motor_steps`) with a delay and,
-  when the data show it, a drive current limit; reported with its spread over the trials.
+  when the data show it, a drive current limit or an electrical lag (L/R); the mean over the
+  steps whose fit determines tau (relative standard error at most TAU_REL_MAX), with its spread.
 * b = kt (1/K - kg) / R and Jm = tau kt / (R K): the steady-state and first-order relations.
+  A b that is not positive beyond its standard error is reported as an upper bound and the
+  model gets b = 0 (no viscous friction measurable beside the back-EMF).
+* The drive effects the steps show (current limit, inductance, a dead time longer than
+  DELAY_MIN and 3 standard errors) go into motor.yaml's extensions, so that fit-load and
+  diagnose start from them.
 """
 
 from __future__ import annotations
@@ -26,6 +32,8 @@ from .recording import Recording, RecordingSet
 from .signal import sg_derivative, sg_smooth, uniform
 
 G = 9.80665
+TAU_REL_MAX = 0.10       # a step whose tau has a larger relative standard error does not determine it
+DELAY_MIN = 1e-3         # a drive dead time shorter than this (or than 2 samples) is not modelled
 MOTOR_KINDS = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
 
 
@@ -71,6 +79,12 @@ class MotorFit:
     current_limit: float | None
     current_limit_std: float | None
     delay: float
+    delay_std: float
+    delay_modelled: bool             # the dead time is significant and goes into the extensions
+    inductance: float | None         # H, when the steps show an electrical lag
+    inductance_std: float | None
+    b_upper: float | None            # b not positive beyond its standard error: the bound reported
+    tau_steps: tuple[str, ...]       # the steps whose fit determines tau
     speed: LineFit | None
     generator: LineFit | None
     arm: LineFit | None
@@ -95,6 +109,13 @@ class MotorFit:
         if self.current_limit is not None:
             lines.append(f"  drive current limit detected: {self.current_limit:.3g} A "
                          f"+- {self.current_limit_std:.2g} (modelled in the step fits)")
+        if self.inductance is not None:
+            lines.append(f"  electrical lag detected: L = {self.inductance:.3g} H +- {self.inductance_std:.2g} "
+                         f"(L/R = {self.inductance / self.motor.R * 1e3:.3g} ms, modelled in the step fits)")
+        if self.delay_modelled:
+            lines.append(f"  drive dead time detected: {self.delay * 1e3:.3g} ms +- {self.delay_std * 1e3:.2g}")
+        if self.b_upper is not None:
+            lines.append(f"  b not measurable: below {self.b_upper:.3g} N m s/rad (model uses 0)")
         lines.append(f"  tau spread over {self.tau_trials} steps: {self.tau_spread:.3g} s")
         bad = [c for c in self.checks if not c.passed]
         lines.append(f"  checks: {len(self.checks) - len(bad)} of {len(self.checks)} passed")
@@ -277,7 +298,7 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
         K, std["K"] = float(speed.result.x[0]), float(speed.result.std[0])
         V0 = float(speed.result.x[1]) / K
     elif steps:
-        pre = fit_steps(steps, 1.0, kg, R, model_limit=False)
+        pre = fit_steps(steps, 1.0, kg, R, model_limit=False, model_lag=False)
         Vs = np.array([abs(s.V) for s in steps])
         line = robust_linear(np.column_stack([Vs, -np.ones_like(Vs)]), pre.wss)
         K, std["K"] = float(line.x[0]), float(line.std[0])
@@ -289,19 +310,30 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     sf: StepFit | None = None
     if steps:
         sf = fit_steps(steps, K, kg, R, model_limit=model_limit)
-        for i, s in enumerate(sf.steps):
-            if sf.tau[i] * 3 > s.t_end:
-                raise NoAnswerError(
-                    f"experiment '{s.id}' (motor-step): the step never settles: fitted tau = {sf.tau[i]:.3g} s "
-                    f"but the level lasts only {s.t_end:.3g} s (at least 3 tau needed)")
-        tau, tau_spread, std["tau"] = _mean_spread(sf.tau)
-        if len(sf.tau) == 1:
-            std["tau"] = float(sf.tau_std[0])
+        rel = sf.tau_std / np.maximum(sf.tau, 1e-300)
+        good = np.isfinite(rel) & (rel <= TAU_REL_MAX)
+        if not good.any():
+            i = int(np.nanargmin(np.where(np.isfinite(rel), rel, np.inf))) if np.isfinite(rel).any() else 0
+            raise NoAnswerError(
+                f"experiment '{sf.steps[i].id}' (motor-step): no step determines tau; the best, "
+                f"tau = {sf.tau[i]:.3g} s over a {sf.steps[i].t_end:.3g} s level, has a relative standard error "
+                f"of {rel[i] * 100:.3g} % (at most {TAU_REL_MAX * 100:.0f} % needed: longer levels)")
+        for i in np.flatnonzero(~good):
+            s = sf.steps[i]
+            warnings.append(f"experiment '{s.id}' (motor-step): tau = {sf.tau[i]:.3g} s is not determined by a "
+                            f"{s.t_end:.3g} s level (relative standard error {rel[i] * 100:.3g} %); not used for tau")
+        tau, tau_spread, std["tau"] = _mean_spread(sf.tau[good])
+        if good.sum() == 1:
+            std["tau"] = float(sf.tau_std[good][0])
         if sf.detected:
             n_aff = int(sf.limited.sum())
             warnings.append(f"drive current limit detected at {sf.ilim:.3g} A (+- {sf.ilim_std:.2g}): "
                             f"{n_aff} of {len(sf.steps)} steps start with a ramp (V/R above the limit); "
                             f"modelled in their fits (F = {sf.F:.3g})")
+        if sf.lag_detected:
+            warnings.append(f"electrical lag detected: L/R = {sf.taue * 1e3:.3g} ms (+- {sf.taue_std * 1e3:.2g}), "
+                            f"L = {sf.taue * R:.3g} H: the steps start smoothly, not at once; modelled in their "
+                            f"fits (F = {sf.F_lag:.3g})")
     elif rset.of_kind("motor-step"):
         raise NoAnswerError(f"{rset.manifest}: no motor-step experiment moved the shaft; tau cannot be found")
     else:
@@ -326,6 +358,13 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     b = kt * (1.0 / K - kg) / R
     std["b"] = math.sqrt(((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2
                          + (kt / R * std["kg"]) ** 2)
+    b_upper = None
+    if not b > std["b"]:
+        b_upper = max(b, 0.0) + 2.0 * std["b"]
+        warnings.append(f"b = kt (1/K - kg)/R = {b:.3g} +- {std['b']:.2g} N m s/rad is not positive beyond its "
+                        f"standard error: the motor's viscous friction is below {b_upper:.3g} N m s/rad (b + 2 std), "
+                        "too small to separate from the back-EMF; the model uses b = 0")
+        b = 0.0
     Jm = tau * kt / (R * K)
     std["Jm"] = Jm * math.sqrt((std["tau"] / tau) ** 2 + (std["kt"] / kt) ** 2 + (std["K"] / K) ** 2)
     motor = MotorParams(kt=kt, kg=kg, R=R, Jm=Jm, b=b, Tcf=Tcf)
@@ -334,10 +373,23 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     for c in checks:
         if not c.passed:
             warnings.append(f"check {c.name} failed: {c.message}")
-    return MotorFit(motor=motor, std=std, tau_spread=tau_spread, tau_trials=len(sf.tau),
+    d_good = sf.delay[good]
+    delay = float(np.median(d_good))
+    delay_se = (float(np.std(d_good, ddof=1)) / math.sqrt(len(d_good)) if len(d_good) > 2
+                else float(np.median(sf.delay_std[good])))
+    dt_steps = min(s.dt for s in sf.steps)
+    delay_on = bool(delay > max(DELAY_MIN, 2 * dt_steps, 3 * delay_se))
+    if delay_on:
+        warnings.append(f"drive dead time detected: {delay * 1e3:.3g} ms (+- {delay_se * 1e3:.2g}) between the logged "
+                        "step and the motion; carried in the model's extensions")
+    return MotorFit(motor=motor, std=std, tau_spread=tau_spread, tau_trials=int(good.sum()),
                     current_limit=sf.ilim if sf.detected else None,
                     current_limit_std=sf.ilim_std if sf.detected else None,
-                    delay=float(np.median(sf.delay)), speed=speed, generator=gen, arm=arm, breakaways=breaks,
+                    delay=delay, delay_std=delay_se, delay_modelled=delay_on,
+                    inductance=sf.taue * R if sf.lag_detected else None,
+                    inductance_std=sf.taue_std * R if sf.lag_detected else None, b_upper=b_upper,
+                    tau_steps=tuple(s.id for s, g in zip(sf.steps, good) if g),
+                    speed=speed, generator=gen, arm=arm, breakaways=breaks,
                     steps=sf, excluded_steps=tuple(excluded), V0=V0, Tcf_arm=Tcf_arm, Tcf_arm_std=Tcf_arm_std,
                     checks=tuple(checks), warnings=tuple(warnings), notes=tuple(notes))
 
@@ -371,13 +423,15 @@ def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std
         Vs = np.array([abs(s.V) for s in sf.steps])
         pred = speed_line(Vs, K, V0)
         dev = (sf.wss - pred) / np.maximum(pred, 1e-12) * 100
-        worst = int(np.argmax(np.abs(dev)))
-        ok = bool(np.max(np.abs(dev)) <= 3.0)
+        allowed = np.maximum(3.0, 300.0 * sf.wss_std / np.maximum(pred, 1e-12))   # 3 %, or 3 sigma of a short step
+        worst = int(np.argmax(np.abs(dev) / allowed))
+        ok = bool(np.all(np.abs(dev) <= allowed))
         out.append(Check("step_speeds_follow_K", ok,
                          f"steady speeds of the steps vs the speed line: worst {dev[worst]:+.1f} % at "
                          f"{Vs[worst]:.3g} V ('{sf.steps[worst].id}'; limit 3 %)",
                          {"worst_pct": float(dev[worst]), "worst_step": sf.steps[worst].id}))
     ok = 1.0 / K - m.kg > 0
-    out.append(Check("viscous_friction_positive", ok, f"1/K - kg = {1 / K - m.kg:.4g} V s/rad gives b = {m.b:.4g} "
-                     "N m s/rad (must be > 0: otherwise K and kg disagree)", {"b": m.b}))
+    b_raw = m.kt * (1.0 / K - m.kg) / m.R
+    out.append(Check("viscous_friction_positive", ok, f"1/K - kg = {1 / K - m.kg:.4g} V s/rad gives b = {b_raw:.4g} "
+                     "N m s/rad (must be > 0: otherwise K and kg disagree)", {"b": b_raw}))
     return out

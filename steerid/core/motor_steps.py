@@ -78,6 +78,44 @@ def step_position(t: np.ndarray, V: float, tau: float, wss: float, td: float, K:
     return s * theta, s * w
 
 
+def step_position_lag(t: np.ndarray, V: float, tau: float, wss: float, td: float, K: float, kg: float,
+                      taue: float) -> tuple[np.ndarray, np.ndarray]:
+    """Position and speed after a step of ``V`` at t = td, from rest at 0, with an electrical lag.
+
+    With the current as a state (time constant ``taue`` = L/R) and j = R i in volts, the base
+    model's step (tau, w_ss, K, kg as in :func:`step_position`) becomes, while moving::
+
+        dw/dt = (K j - (1 - K kg) w - (K V - w_ss)) / tau
+        taue dj/dt = V - j - kg w
+
+    The shaft stays at rest while K j <= K V - w_ss (friction holds it), i.e. until
+    t_b = taue ln(K V / w_ss) after the step; from there the linear system is solved in closed
+    form through the eigenvalues of its 2x2 matrix (complex ones included).
+    """
+    s = 1.0 if V >= 0 else -1.0
+    V, wss = abs(V), abs(wss)
+    h = np.maximum(np.asarray(t, float) - td, 0.0)
+    theta = np.zeros_like(h)
+    w = np.zeros_like(h)
+    if wss <= 0 or K * V <= wss or taue <= 0:
+        return theta, w
+    tb = taue * np.log(K * V / wss)
+    A = np.array([[-(1.0 - K * kg) / tau, K / tau], [-kg / taue, -1.0 / taue]])
+    lam, P = np.linalg.eig(A.astype(complex))
+    if abs(lam[0] - lam[1]) < 1e-9 * max(abs(lam[0]), 1.0):       # repeated root: nudge (error ~1e-9)
+        A[0, 0] *= 1 + 1e-6
+        lam, P = np.linalg.eig(A.astype(complex))
+    y0 = np.array([0.0 - wss, (V - wss / K) - (V - kg * wss)], complex)    # deviation from equilibrium
+    c = np.linalg.solve(P, y0)
+    moving = h > tb
+    r = h[moving] - tb
+    e = np.exp(np.outer(r, lam))                                   # (n, 2)
+    integ = (e - 1.0) / lam
+    w[moving] = wss + np.real((e * c) @ P[0])
+    theta[moving] = wss * r + np.real((integ * c) @ P[0])
+    return s * theta, s * w
+
+
 @dataclass(frozen=True, eq=False)
 class StepData:
     """One voltage step cut out of a motor-step experiment."""
@@ -92,7 +130,8 @@ class StepData:
 
 @dataclass(frozen=True, eq=False)
 class StepFit:
-    """Result of fitting every step: per-step tau, steady speed, delay, and the shared limit."""
+    """Result of fitting every step: per-step tau, steady speed, delay, and the shared drive effect
+    (a current limit or an electrical lag) when the data show one."""
 
     steps: tuple[StepData, ...]
     tau: np.ndarray
@@ -100,15 +139,32 @@ class StepFit:
     wss: np.ndarray
     wss_std: np.ndarray
     delay: np.ndarray
+    delay_std: np.ndarray
     rms: np.ndarray               # position residual rms per step (rad)
     ilim: float                   # inf: none modelled
     ilim_std: float
     limited: np.ndarray           # bool per step: the limit acts at its start
-    sse_free: float               # SSE without a limit
+    sse_free: float               # SSE of the first-order steps alone
     sse_limited: float            # SSE with the fitted limit
-    detected: bool
+    detected: bool                # the current limit is detected and modelled
     F: float                      # F statistic of the limit
     result: FitResult
+    K: float
+    kg: float
+    R: float
+    taue: float = 0.0             # electrical time constant L/R; 0: none modelled
+    taue_std: float = float("nan")
+    lag_detected: bool = False
+    F_lag: float = 0.0
+    sse_lag: float = float("nan")
+
+    def position(self, i: int, t: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Fitted position and speed of step ``i`` (at its sample times, or at ``t``)."""
+        s = self.steps[i]
+        t = s.t if t is None else t
+        if self.lag_detected:
+            return step_position_lag(t, s.V, self.tau[i], self.wss[i], self.delay[i], self.K, self.kg, self.taue)
+        return step_position(t, s.V, self.tau[i], self.wss[i], self.delay[i], self.K, self.kg, self.R, self.ilim)
 
 
 def cut_step(rec: Recording, quantum: float) -> StepData | None:
@@ -148,18 +204,30 @@ def _initial(step: StepData) -> tuple[float, float]:
     return abs(wss), float(lag)
 
 
-def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit: bool = True) -> StepFit:
-    """Fit every step (tau, w_ss, delay each) without and with a shared drive current limit."""
+F_MIN = 30.0          # a shared drive effect needs an F statistic this large ...
+SSE_GAIN = 0.95       # ... and at most this share of the first-order steps' squared error
+
+
+def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit: bool = True,
+              model_lag: bool = True) -> StepFit:
+    """Fit every step (tau, w_ss, delay each); then, sharing one parameter over all steps, a drive
+    current limit and an electrical lag (L/R). The drive effect that the data show (F statistic
+    above F_MIN and a clear drop in squared error) and that fits best is kept."""
     n = len(steps)
     lens = [len(s.t) for s in steps]
     offs = np.concatenate([[0], np.cumsum(lens)])
+    N = offs[-1]
 
-    def resid(x, ilim):
-        out = np.empty(offs[-1])
+    def first(st, x, shared):
+        return step_position(st.t, st.V, *x, K, kg, R, shared)[0]
+
+    def lagged(st, x, shared):
+        return step_position_lag(st.t, st.V, *x, K, kg, shared)[0]
+
+    def resid(x, fn, shared):
+        out = np.empty(N)
         for i, s in enumerate(steps):
-            tau, wss, td = x[3 * i:3 * i + 3]
-            th, _ = step_position(s.t, s.V, tau, wss, td, K, kg, R, ilim)
-            out[offs[i]:offs[i + 1]] = th - s.theta
+            out[offs[i]:offs[i + 1]] = fn(s, x[3 * i:3 * i + 3], shared) - s.theta
         return out
 
     x0, lb, ub, names = [], [], [], []
@@ -170,45 +238,78 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
         lb += [0.5 * s.dt, 0.0, -0.5 * s.dt]
         ub += [10 * s.t_end, 10 * wss + 1.0, max(0.1 * s.t_end, 3 * s.dt)]
         names += [f"tau[{s.id}]", f"wss[{s.id}]", f"delay[{s.id}]"]
-    sparsity = lil_matrix((offs[-1], 3 * n + 1), dtype=int)
+    sparsity = lil_matrix((N, 3 * n + 1), dtype=int)
     for i in range(n):
         sparsity[offs[i]:offs[i + 1], 3 * i:3 * i + 3] = 1
         sparsity[offs[i]:offs[i + 1], 3 * n] = 1
-    # without a limit the steps are independent: one small fit each, then the joint covariance
+    # without a shared effect the steps are independent: one small fit each, then the joint covariance
     x_free = np.array(x0)
     for i, st in enumerate(steps):
         sl = slice(3 * i, 3 * i + 3)
-        one = fit(lambda x, st=st: step_position(st.t, st.V, *x, K, kg, R)[0] - st.theta, x_free[sl],
-                  bounds=(lb[sl], ub[sl]), method="trf")
+        one = fit(lambda x, st=st: first(st, x, np.inf) - st.theta, x_free[sl], bounds=(lb[sl], ub[sl]),
+                  method="trf")
         x_free[sl] = one.x
-    free = fit(lambda x: resid(x, np.inf), x_free, names, (lb, ub), jac_sparsity=sparsity[:, :3 * n],
+    free = fit(lambda x: resid(x, first, np.inf), x_free, names, (lb, ub), jac_sparsity=sparsity[:, :3 * n],
                method="trf", max_nfev=5)
-    best = free
-    ilim, ilim_std, F, detected = np.inf, np.nan, 0.0, False
-    vmax = max(abs(s.V) for s in steps)
-    if model_limit:
-        # the step with the highest voltage shows a limit best: find its start value there
+
+    # a drive effect distorts some steps' first-order tau (a long current-limited start looks like a slow
+    # motor): the shared fits start every step from the median tau where its own is far from it
+    x_start = x_free.copy()
+    taus = x_start[0:3 * n:3]
+    med = float(np.median(taus))
+    x_start[0:3 * n:3] = np.clip(np.where(np.abs(taus / med - 1.0) > 0.5, med, taus), lb[0:3 * n:3], ub[0:3 * n:3])
+
+    def shared_fit(fn, name, fracs, scale, lo, hi, x_start=x_start, ub=ub):
+        """Joint fit with one shared parameter, started from the best of ``fracs * scale`` on the top step."""
         top = int(np.argmax([abs(s.V) for s in steps]))
         st, sl = steps[top], slice(3 * top, 3 * top + 3)
-        starts = []
-        for frac in (0.2, 0.4, 0.6, 0.8):
-            one = fit(lambda x: step_position(st.t, st.V, *x[:3], K, kg, R, x[3])[0] - st.theta,
-                      list(x_free[sl]) + [frac * vmax / R], bounds=(lb[sl] + [1e-6], ub[sl] + [10 * vmax / R]),
-                      method="trf")
-            starts.append(one)
-        i0 = float(min(starts, key=lambda r: r.sse).x[3])
-        lim = fit(lambda x: resid(x[:-1], x[-1]), list(x_free) + [i0], names + ["current_limit"],
-                  (lb + [1e-6], ub + [10 * vmax / R]), jac_sparsity=sparsity, method="trf")
-        N = offs[-1]
-        F = (free.sse - lim.sse) / max(lim.sse / max(N - len(lim.x), 1), 1e-300)
+        starts = [fit(lambda x: fn(st, x[:3], x[3]) - st.theta, list(x_start[sl]) + [f * scale],
+                      bounds=(lb[sl] + [lo], ub[sl] + [hi]), method="trf") for f in fracs]
+        best = min(starts, key=lambda r: r.sse)
+        x0 = x_start.copy()
+        x0[sl] = best.x[:3]
+        res = fit(lambda x: resid(x[:-1], fn, x[-1]), list(x0) + [float(best.x[3])], names + [name],
+                  (lb + [lo], list(ub) + [hi]), jac_sparsity=sparsity, method="trf")
+        F = (free.sse - res.sse) / max(res.sse / max(N - len(res.x), 1), 1e-300)
+        return res, float(F)
+
+    vmax = max(abs(s.V) for s in steps)
+    ilim, ilim_std, F, detected, lim = np.inf, np.nan, 0.0, False, None
+    if model_limit:
+        lim, F = shared_fit(first, "current_limit", (0.2, 0.4, 0.6, 0.8), vmax / R, 1e-6, 10 * vmax / R)
         acts = lim.x[-1] < vmax / R * 0.98
-        # strong evidence and a real effect: F far above chance and >= 5 % less squared error
-        detected = bool(acts and F > 30.0 and lim.sse < 0.95 * free.sse)
-        if detected:
-            best, ilim, ilim_std = lim, float(lim.x[-1]), float(lim.std[-1])
+        detected = bool(acts and F > F_MIN and lim.sse < SSE_GAIN * free.sse)
+    taue, taue_std, F_lag, lag_ok, lag = 0.0, np.nan, 0.0, False, None
+    if model_lag:
+        dt = min(s.dt for s in steps)
+        # an electrical lag looks like a delay to the first-order fit: start near the delays it found
+        d_free = max(float(np.median(free.x[2:3 * n:3])), 2 * dt)
+        t_end = min(s.t_end for s in steps)
+        x_nodelay = x_start.copy()
+        x_nodelay[2:3 * n:3] = 0.0          # the lag takes over what the first-order fits saw as a delay
+        # friction makes w_ss < K |V| (the lagged current must reach K V - w_ss before the shaft moves);
+        # a short level's first-order fit may overshoot it
+        ub_lag = list(ub)
+        for i, st in enumerate(steps):
+            top_w = (1.0 - 1e-6) * K * abs(st.V)
+            ub_lag[3 * i + 1] = min(ub[3 * i + 1], top_w)
+            x_nodelay[3 * i + 1] = min(x_nodelay[3 * i + 1], 0.97 * top_w)
+        lag, F_lag = shared_fit(lagged, "taue", (0.3, 0.7, 1.2), d_free, 0.1 * dt, 0.5 * t_end, x_nodelay, ub_lag)
+        lag_ok = bool(lag.x[-1] > 0.5 * dt and F_lag > F_MIN and lag.sse < SSE_GAIN * free.sse)
+    best = free
+    if detected and lag_ok:             # both explain something: keep the one that fits better
+        if lag.sse < lim.sse:
+            detected = False
+        else:
+            lag_ok = False
+    if detected:
+        best, ilim, ilim_std = lim, float(lim.x[-1]), float(lim.std[-1])
+    elif lag_ok:
+        best, taue, taue_std = lag, float(lag.x[-1]), float(lag.std[-1])
     x, sd = best.x, best.std
     tau, wss, td = x[0:3 * n:3], x[1:3 * n:3], x[2:3 * n:3]
     rms = np.array([np.sqrt(np.mean(best.residuals[offs[i]:offs[i + 1]] ** 2)) for i in range(n)])
     limited = np.array([np.isfinite(ilim) and abs(s.V) / R > ilim for s in steps])
-    return StepFit(tuple(steps), tau, sd[0:3 * n:3], wss, sd[1:3 * n:3], td, rms, ilim, ilim_std, limited,
-                   free.sse, best.sse if detected else free.sse, detected, float(F), best)
+    return StepFit(tuple(steps), tau, sd[0:3 * n:3], wss, sd[1:3 * n:3], td, sd[2:3 * n:3], rms, ilim, ilim_std,
+                   limited, free.sse, lim.sse if detected else free.sse, detected, float(F), best, K, kg, R,
+                   taue, taue_std, lag_ok, float(F_lag), lag.sse if lag is not None else float("nan"))

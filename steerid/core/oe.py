@@ -1,10 +1,12 @@
 """Output-error fits: simulated position against the encoder, over packed shots.
 
 The unknowns are the physical parameters plus the initial speed of every shot that does not
-start at rest (multiple shooting). scipy's bounded ``least_squares`` is told the Jacobian's
-sparsity: a shot's initial speed moves only that shot's samples, so all of them cost one
-extra simulation per Jacobian. Standard errors and correlations of the physical parameters
-come from the Jacobian at the solution (:func:`steerid.core.lsq.fit`).
+start at rest (multiple shooting) and, for a model with backlash, where in the slack every
+shot starts (a state the log does not show: a fraction of half the gap, -1 to 1). scipy's
+bounded ``least_squares`` is told the Jacobian's sparsity: a shot's initial state moves only
+that shot's samples, so all of them cost one extra simulation per Jacobian. Standard errors and
+correlations of the physical parameters come from the Jacobian at the solution
+(:func:`steerid.core.lsq.fit`).
 """
 
 from __future__ import annotations
@@ -19,8 +21,8 @@ from scipy.sparse import csr_matrix, hstack
 from .lsq import FitResult, fit
 from .shots import Packed
 
-# sim(x, packed, w0) -> (theta, speed), both packed like packed.t_out
-Simulator = Callable[[np.ndarray, Packed, np.ndarray], tuple[np.ndarray, np.ndarray]]
+# sim(x, packed, w0, s0) -> (theta, speed), both packed like packed.t_out; ``sim.slack``: s0 is fitted
+Simulator = Callable[..., tuple[np.ndarray, np.ndarray]]
 
 
 @dataclass(frozen=True, eq=False)
@@ -33,23 +35,39 @@ class OEFit:
     speed: np.ndarray            # simulated speeds, packed
     packed: Packed
     nfev: int = 0                # simulations the solver needed
+    s0: np.ndarray | None = None  # every shot's start in the slack (backlash), else None
 
 
-def _sparsity(packed: Packed, n_phys: int):
+def _n_slack(sim: Simulator, packed: Packed) -> int:
+    return len(packed.shots) if getattr(sim, "slack", False) else 0
+
+
+def _sparsity(packed: Packed, n_phys: int, n_slack: int = 0):
     rows = np.flatnonzero(packed.fitted)
     shot_of_row = np.searchsorted(packed.o_out, rows, side="right") - 1
     col_of_shot = np.full(len(packed.shots), -1)
     col_of_shot[packed.free] = np.arange(packed.n_free)
     cols = col_of_shot[shot_of_row]
     keep = cols >= 0
-    free_part = csr_matrix((np.ones(int(keep.sum())), (np.flatnonzero(keep), cols[keep])),
-                           shape=(rows.size, packed.n_free))
-    return hstack([csr_matrix(np.ones((rows.size, n_phys))), free_part]).tocsr()
+    parts = [csr_matrix(np.ones((rows.size, n_phys))),
+             csr_matrix((np.ones(int(keep.sum())), (np.flatnonzero(keep), cols[keep])),
+                        shape=(rows.size, packed.n_free))]
+    if n_slack:
+        parts.append(csr_matrix((np.ones(rows.size), (np.arange(rows.size), shot_of_row)),
+                                shape=(rows.size, n_slack)))
+    return hstack(parts).tocsr()
+
+
+def _split(z: np.ndarray, n_phys: int, packed: Packed, ns: int):
+    """(physical parameters, every shot's w0, every shot's s0 or None) of an unknown vector."""
+    nf = packed.n_free
+    w0 = packed.w0_with(z[n_phys:n_phys + nf])
+    return z[:n_phys], w0, (z[n_phys + nf:] if ns else None)
 
 
 def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[float], ub: Sequence[float],
            names: Sequence[str], max_nfev: int | None = None, diff_step: float | None = None) -> OEFit:
-    """Fit the physical parameters (and free initial speeds) to the packed positions.
+    """Fit the physical parameters (and free initial states) to the packed positions.
 
     ``max_nfev`` caps the solver's function evaluations (scipy's default: 100 per unknown);
     ``diff_step`` is the relative finite-difference step of the Jacobian (a fine-step model
@@ -57,49 +75,52 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     default square root of the machine epsilon).
     """
     n_phys = len(x0)
-    nf = packed.n_free
+    nf, ns = packed.n_free, _n_slack(sim, packed)
     y = packed.y[packed.fitted]
-
-    def resid(z):
-        th, _ = sim(z[:n_phys], packed, packed.w0_with(z[n_phys:]))
-        return th[packed.fitted] - y
-
     calls = [0]
 
-    def counted(z):
+    def resid(z):
         calls[0] += 1
-        return resid(z)
+        x, w0, s0 = _split(z, n_phys, packed, ns)
+        th, _ = sim(x, packed, w0, s0)
+        return th[packed.fitted] - y
 
-    z0 = np.concatenate([np.asarray(x0, float), packed.w0[packed.free]])
-    lo = np.concatenate([np.asarray(lb, float), np.full(nf, -np.inf)])
-    hi = np.concatenate([np.asarray(ub, float), np.full(nf, np.inf)])
-    opts = {"jac_sparsity": _sparsity(packed, n_phys)} if nf else {"method": "trf"}
+    z0 = np.concatenate([np.asarray(x0, float), packed.w0[packed.free], np.zeros(ns)])
+    lo = np.concatenate([np.asarray(lb, float), np.full(nf, -np.inf), np.full(ns, -1.0)])
+    hi = np.concatenate([np.asarray(ub, float), np.full(nf, np.inf), np.full(ns, 1.0)])
+    opts = {"jac_sparsity": _sparsity(packed, n_phys, ns)} if nf + ns else {"method": "trf"}
     if max_nfev is not None:
         opts["max_nfev"] = max_nfev
     if diff_step is not None:
         opts["diff_step"] = diff_step
-    full = fit(counted, z0, tuple(names) + tuple(f"w0[{i}]" for i in packed.free), (lo, hi), **opts)
+    labels = tuple(names) + tuple(f"w0[{i}]" for i in packed.free) + tuple(f"s0[{i}]" for i in range(ns))
+    full = fit(resid, z0, labels, (lo, hi), **opts)
     sub = slice(0, n_phys)
     res = FitResult(full.x[sub], full.std[sub], full.cov[sub, sub], full.residuals, full.dof, tuple(names),
                     None, full.success, full.message)
-    w0 = packed.w0_with(full.x[n_phys:])
-    th, om = sim(res.x, packed, w0)
-    return OEFit(res, w0, th, om, packed, calls[0])
+    _, w0, s0 = _split(full.x, n_phys, packed, ns)
+    th, om = sim(res.x, packed, w0, s0)
+    return OEFit(res, w0, th, om, packed, calls[0], s0)
 
 
-def predict(sim: Simulator, packed: Packed, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Simulate at ``x``; free initial speeds (states, not parameters) are fitted with ``x`` held."""
+def predict(sim: Simulator, packed: Packed, x: np.ndarray):
+    """Simulate at ``x``; free initial states (states, not parameters: speeds of windows, starts in the
+    slack) are fitted with ``x`` held. Returns (theta, speed, w0, s0)."""
     x = np.asarray(x, float)
-    w0 = packed.w0
-    if packed.n_free:
+    nf, ns = packed.n_free, _n_slack(sim, packed)
+    w0, s0 = packed.w0, None
+    if nf + ns:
         y = packed.y[packed.fitted]
 
-        def resid(wf):
-            return sim(x, packed, packed.w0_with(wf))[0][packed.fitted] - y
+        def resid(z):
+            return sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, ns)[1:])[0][packed.fitted] - y
 
+        z0 = np.concatenate([packed.w0[packed.free], np.zeros(ns)])
+        bounds = (np.concatenate([np.full(nf, -np.inf), np.full(ns, -1.0)]),
+                  np.concatenate([np.full(nf, np.inf), np.full(ns, 1.0)]))
         # (scipy's sparse trust-region step fails for a single unknown: dense then)
-        opts = {"jac_sparsity": _sparsity(packed, 0)} if packed.n_free > 1 else {}
-        sol = least_squares(resid, packed.w0[packed.free], x_scale="jac", **opts)
-        w0 = packed.w0_with(sol.x)
-    th, om = sim(x, packed, w0)
-    return th, om, w0
+        opts = {"jac_sparsity": _sparsity(packed, 0, ns)} if nf + ns > 1 else {}
+        sol = least_squares(resid, z0, x_scale="jac", bounds=bounds, **opts)
+        _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, ns)
+    th, om = sim(x, packed, w0, s0)
+    return th, om, w0, s0

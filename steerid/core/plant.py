@@ -75,6 +75,9 @@ class Plant:
 
     def __init__(self, base: Model, effort: bool, names: Sequence[tuple[str, str]], ctx: effects.Context):
         self.base, self.effort, self.names, self.ctx = base, effort, tuple(names), ctx
+        owners = {o for o, _ in self.names if o != LOAD} | {e.name for e in base.extensions}
+        # with backlash each shot's start in the slack is a state to fit, like a window's initial speed
+        self.slack = any(effects.get(o).shot_state for o in owners)
 
     @property
     def labels(self) -> tuple[str, ...]:
@@ -102,10 +105,11 @@ class Plant:
                 out.append(model.extension(owner).parameters[name])
         return np.array(out, float)
 
-    def __call__(self, x, packed: Packed, w0: np.ndarray):
+    def __call__(self, x, packed: Packed, w0: np.ndarray, s0: np.ndarray | None = None):
         E, delay = ext_params(self.model(x), self.effort, self.ctx)
+        s0 = np.zeros(len(packed.shots)) if s0 is None else np.asarray(s0, float)
         return simulate_ext_packed(packed.t_out, packed.o_out, packed.t_in, packed.u_in, packed.o_in,
-                                   packed.theta0, w0, E, delay)
+                                   packed.theta0, w0, E, delay, s0)
 
     def tau(self, x) -> float:
         J, b, _ = self.model(x).shaft()

@@ -8,6 +8,8 @@ from typing import Mapping
 
 import numpy as np
 
+TC_SCALE = "load.Tc scale"     # a key of a start: multiply the base model's fitted Tc by it
+
 
 @dataclass(frozen=True)
 class Context:
@@ -58,6 +60,8 @@ class Effect:
     applies: tuple[str, ...] = ("voltage", "effort")
     needs_two_body: bool = False
     replaces_tc: bool = False       # its parameters take over the base Coulomb friction
+    replaces_b: bool = False        # its parameters take over the base viscous friction
+    shot_state: bool = False        # each shot's start in the effect's state (the slack) is fitted
     priority: int = 50              # order of application (two-body layouts first, Stribeck last)
     step_s: float = math.inf        # largest sub-step the fine-step kernel may take with it
     evidence: tuple[str, ...] = ()  # residual structures (residuals.CONDITIONS) it explains
@@ -78,7 +82,8 @@ class Effect:
         raise NotImplementedError
 
     def starts(self, ctx: Context) -> list[dict[str, float]]:
-        """Candidate starting values from the data's scales; the fitter keeps the best."""
+        """Candidate starting values from the data's scales; the fitter keeps the best. A start may
+        hold :data:`TC_SCALE` to start the load's Coulomb friction at that share of the base fit's."""
         raise NotImplementedError
 
     def apply(self, E: np.ndarray, p: Mapping[str, float], ctx: Context) -> None:

@@ -1,7 +1,7 @@
 """stribeck: breakaway friction above sliding, Tf = sgn(w) (Tc + (Ts - Tc) exp(-(w/ws)^2))."""
 
 from ..models.ext_kernel import X_TCM, X_TCN, X_TCP, X_TSX, X_WS
-from .base import Context, Effect
+from .base import TC_SCALE, Context, Effect
 
 
 class Stribeck(Effect):
@@ -18,8 +18,12 @@ class Stribeck(Effect):
         return {"static_friction": (0.0, 5.0 * ctx.Tc), "stribeck_speed": (1e-3 * ctx.w_max, 0.5 * ctx.w_max)}
 
     def starts(self, ctx: Context):
-        return [{"static_friction": r * ctx.Tc, "stribeck_speed": f * ctx.w_max}
+        near = [{"static_friction": r * ctx.Tc, "stribeck_speed": f * ctx.w_max}
                 for r in (1.2, 1.6) for f in (0.005, 0.02, 0.08)]
+        # a strong break-away pulls the base model's Tc up toward Ts: start sliding friction well below it
+        strong = [{"static_friction": ctx.Tc, "stribeck_speed": f * ctx.w_max, TC_SCALE: k}
+                  for k in (0.45, 0.7) for f in (0.005, 0.02)]
+        return near + strong
 
     def apply(self, E, p, ctx):
         tc = E[X_TCM] + 0.5 * (E[X_TCP] + E[X_TCN])

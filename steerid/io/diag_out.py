@@ -52,6 +52,8 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
         "ties": list(d.ties),
         "found": [{"name": n, "parameters": {k: float(v) for k, v in p.items()}} for n, p in d.found],
         "noise_floor": d.noise,
+        "heldout_in_noise_floors": d.noise_ratio,
+        "unexplained_structure": [{"condition": n, "eta2": e} for n, e in d.structure()],
         "heldout": [{"id": k, "before": b, "after": a} for k, b, a in d.heldout],
         "rounds": [{"base": r.base, "heldout_before": r.heldout_before, "winner": r.winner,
                     "ties": list(r.ties), "candidates": [_candidate(c) for c in r.candidates]}

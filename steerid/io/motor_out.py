@@ -12,18 +12,29 @@ def motor_yaml(res: MotorFit, rset: RecordingSet) -> dict:
     doc: dict = {"motor": motor_doc(res.motor, res.std)}
     doc["motor"]["tau"]["spread"] = res.tau_spread
     doc["motor"]["tau"]["trials"] = res.tau_trials
-    drive: dict = {"delay": figure(res.delay, "s")}
+    if res.b_upper is not None:
+        doc["motor"]["b"]["upper_bound"] = res.b_upper
+    drive: dict = {"delay": figure(res.delay, "s", res.delay_std), "delay_modelled": res.delay_modelled}
     if res.current_limit is not None:
         drive["current_limit"] = figure(res.current_limit, "A", res.current_limit_std)
+    if res.inductance is not None:
+        drive["inductance"] = figure(res.inductance, "H", res.inductance_std)
     doc["drive"] = drive
-    # the drive effect as a model extension, so that model files built on motor.yaml carry it
-    doc["extensions"] = ([{"name": "current-limit", "parameters": {"current_limit": res.current_limit}}]
-                         if res.current_limit is not None else [])
+    # the drive effects as model extensions, so that model files built on motor.yaml carry them
+    ext = []
+    if res.current_limit is not None:
+        ext.append({"name": "current-limit", "parameters": {"current_limit": res.current_limit}})
+    if res.inductance is not None:
+        ext.append({"name": "inductance", "parameters": {"inductance": res.inductance}})
+    if res.delay_modelled:
+        ext.append({"name": "dead-time", "parameters": {"delay": res.delay}})
+    doc["extensions"] = ext
     sf = res.steps
     if sf is not None:
         doc["steps"] = [
             {"id": s.id, "voltage_V": s.V, "tau_s": float(sf.tau[i]), "tau_std_s": float(sf.tau_std[i]),
              "steady_speed_rad_per_s": float(sf.wss[i]), "delay_s": float(sf.delay[i]),
+             "determines_tau": s.id in res.tau_steps,
              "current_limited": bool(sf.limited[i]), "rms_position_error_rad": float(sf.rms[i])}
             for i, s in enumerate(sf.steps)]
         if res.excluded_steps:

@@ -7,7 +7,6 @@ from pathlib import Path
 import numpy as np
 
 from ..core.motor_fit import MotorFit, speed_line
-from ..core.motor_steps import step_position
 from ..core.recording import RecordingSet
 from ..core.signal import sg_derivative, uniform
 from .figures import new_figure, save
@@ -85,7 +84,6 @@ def _breakaway(res: MotorFit, folder) -> Path:
 def _steps(res: MotorFit, folder) -> Path:
     sf = res.steps
     m = res.motor
-    K = m.K
     fig, ax = new_figure(3, 1, (8, 9), heights=[3, 1.3, 1.8])
     a, r, tt = ax[0, 0], ax[1, 0], ax[2, 0]
     ilim = sf.ilim
@@ -93,12 +91,13 @@ def _steps(res: MotorFit, folder) -> Path:
         c = f"C{i % 10}"
         tu, (th,), _ = uniform(s.t, s.theta)
         w_meas = sg_derivative(tu, th, window_s=max(0.01, 5 * s.dt))
-        th_fit, w_fit = step_position(s.t, s.V, sf.tau[i], sf.wss[i], sf.delay[i], K, m.kg, m.R, ilim)
+        th_fit, w_fit = sf.position(i)
         a.plot(tu, w_meas, "-", color=c, lw=1, alpha=0.6)
         a.plot(s.t, w_fit, "--", color=c, lw=1, label=f"{s.V:.3g} V" if i % 2 == 0 else None)
         r.plot(s.t, s.theta - th_fit, "-", color=c, lw=0.7)
     a.set_ylabel("speed (rad/s)")
-    lim = f"current limit {ilim:.3g} A modelled" if np.isfinite(ilim) else "no current limit seen"
+    lim = (f"current limit {ilim:.3g} A modelled" if np.isfinite(ilim) else
+           f"electrical lag L/R {sf.taue * 1e3:.3g} ms modelled" if sf.lag_detected else "no drive effect seen")
     a.set_title(f"voltage steps: measured (solid, S-G speed) and fitted (dashed); {lim}")
     a.legend(ncol=5, fontsize=7)
     r.axhline(0, color="k", lw=0.8)

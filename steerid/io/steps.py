@@ -23,6 +23,8 @@ class StepRun:
     figures: list[Path] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     lines: list[str] = field(default_factory=list)
+    exit_code: int = 0          # 1: the output is written but says the data allow no answer
+    error: str = ""             # why, when exit_code is not 0
 
 
 def fit_motor_step(set_path: Path, out: Path, report: Path | None = None) -> StepRun:
@@ -77,6 +79,10 @@ def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ..
     if report is not None:
         from .plots_diag import diagnose_report
         run.figures = list(diagnose_report(res, report, rset.rig.linear))
+    if res.cause == "unexplained":
+        run.exit_code = 1
+        run.error = (f"{rset.manifest}: no known effect explains what the base model gets wrong "
+                     f"(held-out error {res.noise_ratio:.0f} times the noise floor); see {out}")
     return run
 
 

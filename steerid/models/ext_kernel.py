@@ -15,7 +15,8 @@ Layout ``mode``: 0 one rigid body; 1 motor and steering joined by a spring-dampe
 two-body modes the motor body has the motor's own inertia and friction and the steering
 body the load's (reflected to the motor shaft); the encoder measures the motor body. At the
 start of every shot the two bodies are aligned (a compliant chain unloaded, the slack
-centred).
+centred), unless the shot says where in the slack it starts (``s0``: the motor's lead over the
+steering as a fraction of half the gap, -1 to 1).
 """
 
 from __future__ import annotations
@@ -29,14 +30,14 @@ from .kernel import _phi, _psi, _time_to, advance
 
 # parameter array layout (all on the motor shaft, SI)
 (X_JM, X_BM, X_TCM, X_JL, X_BL, X_TCP, X_TCN, X_TSX, X_WS, X_LOAD, X_K, X_X0,
- X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H) = range(21)
-N_X = 21
+ X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H, X_DBN) = range(22)
+N_X = 22                  # X_DBN: extra viscous friction of the steering body while it moves backwards
 
 
 def ext_array(**values: float) -> np.ndarray:
     """A parameter array with ``values`` by name (J_m=..., see the X_* constants) and defaults."""
     names = ["JM", "BM", "TCM", "JL", "BL", "TCP", "TCN", "TSX", "WS", "LOAD", "K", "X0",
-             "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H"]
+             "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H", "DBN"]
     E = np.zeros(N_X)
     E[X_TLIM] = math.inf
     E[X_H] = 2e-4
@@ -46,13 +47,13 @@ def ext_array(**values: float) -> np.ndarray:
 
 
 @njit(cache=True, nogil=True, inline="always")
-def _body(th, w, F, B, J, tcp, tcn, tsx, ws, h):
-    """One sub-step of a body: torque F held, linear damping B exact, Karnopp stick-slip.
+def _body(th, w, F, B, J, tcp, tcn, tsx, ws, h, dbn=0.0):
+    """One sub-step of a body: torque F held, linear damping B exact (B + dbn while moving
+    backwards), Karnopp stick-slip.
 
     A body that stops within the sub-step spends the rest of it stuck or moving off the
     other way, as the held torque decides (so a reversal costs no time).
     """
-    Bj = B / J
     left = h
     for _ in range(3):
         if w == 0.0:
@@ -65,6 +66,7 @@ def _body(th, w, F, B, J, tcp, tcn, tsx, ws, h):
         else:
             s = 1.0 if w > 0.0 else -1.0
         tc = tcp if s > 0.0 else tcn
+        Bj = (B if s > 0.0 else B + dbn) / J
         fr = tc + tsx * math.exp(-(w / ws) ** 2) if ws > 0.0 else tc
         A = (F - s * fr) / J
         w1 = w * math.exp(-Bj * left) + A * _phi(Bj, left)
@@ -103,13 +105,14 @@ def _rigid_exact(E) -> bool:
 
 @njit(cache=True, nogil=True)
 def _exact_params(E):
-    p = np.empty(8)
+    p = np.empty(9)
     p[0] = E[X_JM] + E[X_JL]
     p[1] = E[X_BM] + E[X_BL]
     p[2] = E[X_TCM] + E[X_TCP]
     p[3], p[4], p[5] = E[X_A], E[X_C], E[X_TLIM]
     p[6] = E[X_TCM] + E[X_TCN]
     p[7] = E[X_LOAD]
+    p[8] = p[1] + E[X_DBN]
     return p
 
 
@@ -130,17 +133,18 @@ def _advance(st, u, h_total, E):
     tcp, tcn, tsx, ws = E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS]
     load, k, x0 = E[X_LOAD], E[X_K], E[X_X0]
     taue = E[X_TAUE]
+    dbn = E[X_DBN]
     for _ in range(n):
         thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]
         F, Bd = _drive(u, wm, T, E)
         if mode == 0:
             Fl = F - load - k * (thm - x0)
-            thm, wm = _body(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h)
+            thm, wm = _body(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
             thl, wl = thm, wm
         elif mode == 1:
             link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
             thm1, wm1 = _body(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
-            thl, wl = _body(thl, wl, link - load - k * (thl - x0), Bl, Jl, tcp, tcn, tsx, ws, h)
+            thl, wl = _body(thl, wl, link - load - k * (thl - x0), Bl, Jl, tcp, tcn, tsx, ws, h, dbn)
             thm, wm = thm1, wm1
         else:
             half = 0.5 * E[X_GAP]
@@ -153,18 +157,19 @@ def _advance(st, u, h_total, E):
                 else:
                     s = 1.0 if wm > 0.0 else -1.0
                     frl = (tcp if s > 0.0 else tcn) + (tsx * math.exp(-(wm / ws) ** 2) if ws > 0.0 else 0.0)
-                    alpha = (F + Fl_ext - s * (Tcm + frl) - (Bm + Bl + Bd) * wm) / J
+                    bl_s = Bl if s > 0.0 else Bl + dbn
+                    alpha = (F + Fl_ext - s * (Tcm + frl) - (Bm + bl_s + Bd) * wm) / J
                     link = F - s * Tcm - (Bm + Bd) * wm - Jm * alpha
                     apart = eng * link < 0.0
                 if apart:
                     eng = 0.0
                 else:
-                    thm, wm = _body(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h)
+                    thm, wm = _body(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
                     thl, wl = thm - eng * half, wm
             if eng == 0.0:
                 d0 = thm - thl
                 thm1, wm1 = _body(thm, wm, F, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
-                thl1, wl1 = _body(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h)
+                thl1, wl1 = _body(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h, dbn)
                 d1 = thm1 - thl1
                 if d1 >= half or d1 <= -half:
                     # contact within the sub-step: at the fraction f where the gap closed (linear in
@@ -178,7 +183,7 @@ def _advance(st, u, h_total, E):
                     rest = (1.0 - f) * h
                     if rest > 0.0:
                         thm, wc = _body(thm, wc, F + Fl_ext, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx,
-                                        ws, rest)
+                                        ws, rest, dbn)
                     wm, wl = wc, wc
                     thl = thm - eng * half
                 else:
@@ -196,14 +201,19 @@ def _advance(st, u, h_total, E):
 
 
 @njit(cache=True, nogil=True)
-def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E):
-    """Motor-shaft position and speed at ``t_out``; input seg_u[j] from seg_t[j] (seg_u[0] before)."""
+def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0):
+    """Motor-shaft position and speed at ``t_out``; input seg_u[j] from seg_t[j] (seg_u[0] before).
+
+    ``s0``: with backlash, where in the gap the shot starts (motor ahead of the steering by
+    s0 half-gaps); 0 centred."""
     n = t_out.shape[0]
     m = seg_t.shape[0]
     th = np.empty(n)
     om = np.empty(n)
     st = np.zeros(6)
     st[0], st[1], st[2], st[3] = theta0, w0, theta0, w0
+    if E[X_MODE] == 2.0:
+        st[2] = theta0 - s0 * 0.5 * E[X_GAP]
     j = 0
     while j + 1 < m and seg_t[j + 1] <= t_out[0]:
         j += 1
@@ -227,11 +237,11 @@ def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E):
 
 
 @njit(cache=True, nogil=True)
-def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay):
+def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0):
     """:func:`simulate_ext` over many shots in one call, their arrays packed end to end.
 
     Shot ``s`` has output times ``t_out[o_out[s]:o_out[s+1]]`` (the first is its start state
-    ``theta0[s], w0[s]``) and input ``u_in[j]`` from ``t_in[j] + delay`` on, for ``j`` in
+    ``theta0[s], w0[s]``, ``s0[s]`` in the slack) and input ``u_in[j]`` from ``t_in[j] + delay`` on, for ``j`` in
     ``o_in[s]:o_in[s+1]``. Returns packed positions and speeds.
     """
     th = np.empty(t_out.shape[0])
@@ -239,7 +249,7 @@ def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay):
     for s in range(o_out.shape[0] - 1):
         a, b = o_out[s], o_out[s + 1]
         c, d = o_in[s], o_in[s + 1]
-        x, v = simulate_ext(t_in[c:d] + delay, u_in[c:d], t_out[a:b], theta0[s], w0[s], E)
+        x, v = simulate_ext(t_in[c:d] + delay, u_in[c:d], t_out[a:b], theta0[s], w0[s], E, s0[s])
         th[a:b] = x
         om[a:b] = v
     return th, om

@@ -12,9 +12,10 @@ reaches zero or the torque reaches the limit, both at times solvable in closed f
 piecewise-constant input, whatever the step size: stick-slip is exact (speed held at exactly
 zero while |T| <= Tc), without chattering and without a fine time step.
 
-Parameters are passed as a float64 array ``p = [J, b, Tc, a, c, Tlim, Tc_neg, load]`` (see
-:data:`P_J` ...): Coulomb friction Tc for w > 0 and Tc_neg for w < 0 (asymmetric friction),
-and a constant torque ``load`` opposing positive motion (both also piecewise linear, so exact).
+Parameters are passed as a float64 array ``p = [J, b, Tc, a, c, Tlim, Tc_neg, load, b_neg]``
+(see :data:`P_J` ...): Coulomb friction Tc and viscous friction b for w > 0, Tc_neg and b_neg
+for w < 0 (friction per direction), and a constant torque ``load`` opposing positive motion
+(all piecewise linear in w, so still exact).
 """
 
 from __future__ import annotations
@@ -24,7 +25,8 @@ import math
 import numpy as np
 from numba import njit
 
-P_J, P_B, P_TC, P_A, P_C, P_TLIM, P_TCN, P_LOAD = range(8)
+P_J, P_B, P_TC, P_A, P_C, P_TLIM, P_TCN, P_LOAD, P_BN = range(9)
+N_P = 9
 _MAX_EVENTS = 64
 
 
@@ -66,8 +68,9 @@ def _time_to(w0, wt, A, B):
 @njit(cache=True, nogil=True)
 def _regime(u, w, s, p):
     """Torque regime: 0 linear, +1 / -1 at the positive / negative limit."""
-    J, b, a, c, Tlim = p[0], p[1], p[3], p[4], p[5]
+    J, a, c, Tlim = p[0], p[3], p[4], p[5]
     Tc = p[2] if s > 0.0 else p[6]
+    b = p[1] if s > 0.0 else p[8]
     if not Tlim < math.inf:
         return 0
     raw = a * u - c * w
@@ -87,7 +90,7 @@ def _regime(u, w, s, p):
 @njit(cache=True, nogil=True)
 def advance(theta, w, u, h, p):
     """State (theta, w) after time ``h`` with constant input ``u``; exact."""
-    J, b, a, c, Tlim, load = p[0], p[1], p[3], p[4], p[5], p[7]
+    J, a, c, Tlim, load = p[0], p[3], p[4], p[5], p[7]
     remaining = h
     for _ in range(_MAX_EVENTS):
         if remaining <= 0.0:
@@ -105,6 +108,7 @@ def advance(theta, w, u, h, p):
         else:
             s = 1.0 if w > 0.0 else -1.0
         Tc = p[2] if s > 0.0 else p[6]
+        b = p[1] if s > 0.0 else p[8]
         reg = _regime(u, w, s, p)
         if reg == 0:
             A = (a * u - s * Tc - load) / J
@@ -139,6 +143,11 @@ def advance(theta, w, u, h, p):
         remaining -= t_ev
     # pathological event storm (never seen in tests): finish in the last regime
     if remaining > 0.0:
+        s = 1.0 if w >= 0.0 else -1.0
+        Tc = p[2] if s > 0.0 else p[6]
+        b = p[1] if s > 0.0 else p[8]
+        A = (a * u - s * Tc - load) / J
+        B = (b + c) / J
         theta += w * _phi(B, remaining) + A * _psi(B, remaining)
         w = w * math.exp(-B * remaining) + A * _phi(B, remaining)
     return theta, w
@@ -158,17 +167,18 @@ def simulate_zoh(t, u, theta0, w0, p):
     return th, om
 
 
-def kernel_params(J, b, Tc, a, c, Tlim=math.inf, Tc_neg=None, load=0.0) -> np.ndarray:
-    """Pack shaft parameters for the kernel, checking them by name (Tc_neg defaults to Tc)."""
+def kernel_params(J, b, Tc, a, c, Tlim=math.inf, Tc_neg=None, load=0.0, b_neg=None) -> np.ndarray:
+    """Pack shaft parameters for the kernel, checking them by name (Tc_neg and b_neg default to Tc, b)."""
     Tc_neg = Tc if Tc_neg is None else Tc_neg
-    vals = {"J": J, "b": b, "Tc": Tc, "a": a, "c": c, "Tlim": Tlim, "Tc_neg": Tc_neg}
+    b_neg = b if b_neg is None else b_neg
+    vals = {"J": J, "b": b, "Tc": Tc, "a": a, "c": c, "Tlim": Tlim, "Tc_neg": Tc_neg, "b_neg": b_neg}
     for name, v in vals.items():
         if not (v >= 0) or (name == "J" and not v > 0) or (name != "Tlim" and not math.isfinite(v)):
             raise ValueError(f"kernel parameter {name} must be {'positive' if name == 'J' else 'non-negative'} "
                              f"and finite, got {v!r}")
     if not math.isfinite(load):
         raise ValueError(f"kernel parameter load must be finite, got {load!r}")
-    return np.array([J, b, Tc, a, c, Tlim, Tc_neg, load], dtype=np.float64)
+    return np.array([J, b, Tc, a, c, Tlim, Tc_neg, load, b_neg], dtype=np.float64)
 
 
 def warm() -> None:
@@ -180,7 +190,7 @@ def warm() -> None:
     from .ext_kernel import ext_array, simulate_ext_packed
     o = np.array([0, 3], dtype=np.int64)
     for E in (ext_array(JM=1.0, A=1.0, TLIM=5.0), ext_array(JM=1.0, JL=1.0, A=1.0, MODE=2, GAP=0.1, TAUE=0.01)):
-        simulate_ext_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0)
+        simulate_ext_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0, np.zeros(1))
 
 
 if __name__ == "__main__":

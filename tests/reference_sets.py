@@ -1,0 +1,183 @@
+"""Whole recording sets from one independent reference plant: bare-motor and loaded experiments.
+
+Every experiment of a set comes from the same plant (motor, drive, chain, steering column,
+one or two hidden effects), simulated by tests/reference_effects.py (semi-implicit Euler at
+microsecond steps, two real bodies) or by closed forms of the physics, never by steerid's
+kernels. Each effect acts wherever it physically acts: the drive's dead time, current limit
+and electrical lag in the bare-motor steps as in the loaded logs; the friction effects, the
+load, the spring and the two-body effects on the steering side. A two-body log starts wherever
+the previous motion left the slack. The ranges are wider than the hidden-effect sets' (issue 12):
+motor time constants 20-250 ms with step levels as short as 2.5 tau, L/R 2-25 ms, static over
+sliding friction 1.3-2.5 with Stribeck speeds 0.5-5 rad/s, backlash 0.05-0.6 rad, a constant
+load up to 60 % of the friction, a spring centred anywhere in the travel.
+
+The sets are written as a bench would record them (counts floored, noisy voltages and currents)
+and read back by steerid as a user's files are.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from steerid.core.simexp import SimExperiment, SimSet
+from hidden import open_loop_logs
+from reference_effects import ref_params, ref_simulate
+
+G = 9.80665
+N = 5.0
+CPR = 4096
+NOISE_V, NOISE_I = 0.02, 0.005
+WHOLE_EFFECTS = ("dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
+                 "asymmetric-viscous", "constant-load", "centering-spring", "compliance")
+
+
+def draw_plant(effect: str | None, seed: int, also: str | None = None) -> dict:
+    """A random plant (motor, drive, load on the motor shaft) with ``effect`` (and ``also``) hidden."""
+    rng = np.random.default_rng(1000 + seed)
+    kt = 0.06 * rng.uniform(0.85, 1.15)
+    R = 2.0 * rng.uniform(0.85, 1.15)
+    bm = 2.0e-4 * rng.uniform(0.7, 1.4)
+    Tcm = 0.02 * rng.uniform(0.8, 1.25)
+    tau_m = float(rng.uniform(0.02, 0.25))
+    Jm = tau_m * (R * bm + kt * kt) / R
+    J_L, b_L, Tc_L = 0.05 * rng.uniform(0.8, 1.25), 0.05 * rng.uniform(0.8, 1.25), 0.4 * rng.uniform(0.85, 1.15)
+    p = dict(Jm=Jm, bm=bm, Tcm=Tcm, Jl=J_L / N**2, bl=b_L / N**2, Tcl_pos=Tc_L / N, Tcl_neg=Tc_L / N,
+             kt=kt, kg=kt, R=R)
+    plant = {"params": p, "delay": 0.0, "h": 4e-6, "truth": {}, "effects": [e for e in (effect, also) if e],
+             "load": (J_L, b_L, Tc_L), "motor": {"kt": kt, "kg": kt, "R": R, "Jm": Jm, "b": bm, "Tcf": Tcm,
+                                                 "tau": tau_m, "K": kt / (R * bm + kt * kt)},
+             "rng_seed": seed}
+    truth = plant["truth"]
+    Tc_tot = Tcm + Tc_L / N
+    for eff in plant["effects"]:
+        if eff == "dead-time":
+            plant["delay"] = truth["delay"] = float(rng.uniform(0.006, 0.024))
+        elif eff == "current-limit":
+            p["ilim"] = truth["current_limit"] = float(rng.uniform(3.0, 5.0))
+        elif eff == "inductance":
+            p["L"] = truth["inductance"] = float(rng.uniform(0.002, 0.025) * R)
+        elif eff == "backlash":
+            p["bodies"], p["gap"] = 2, float(rng.uniform(0.05, 0.6))
+            truth["backlash"] = p["gap"]
+            plant["h"] = 2e-6
+        elif eff == "stribeck":
+            Ts = Tc_tot * float(rng.uniform(1.3, 2.5))
+            p["Ts_extra"], p["ws"] = Ts - Tc_tot, float(rng.uniform(0.5, 5.0))
+            truth["static_friction"], truth["stribeck_speed"] = Ts, p["ws"]
+        elif eff == "asymmetric-friction":
+            pos, neg = Tc_tot * float(rng.uniform(1.15, 1.3)), Tc_tot * float(rng.uniform(0.75, 0.9))
+            p["Tcl_pos"], p["Tcl_neg"] = pos - Tcm, neg - Tcm
+            truth["coulomb_pos"], truth["coulomb_neg"] = pos, neg
+        elif eff == "asymmetric-viscous":
+            b_tot = bm + b_L / N**2
+            pos, neg = b_tot * float(rng.uniform(1.2, 1.4)), b_tot * float(rng.uniform(0.6, 0.8))
+            p["bl"], p["bl_neg"] = pos - bm, neg - bm
+            truth["viscous_pos"], truth["viscous_neg"] = pos, neg
+        elif eff == "constant-load":
+            p["load"] = truth["load"] = float(rng.choice([-1, 1]) * rng.uniform(0.2, 0.6) * Tc_tot)
+        elif eff == "centering-spring":
+            p["k"] = truth["stiffness"] = float(rng.uniform(0.3, 0.6) * Tc_tot / 20.0)
+            p["x0"] = truth["center"] = float(rng.uniform(-30, 30))
+        elif eff == "cogging":           # not in the registry: diagnose must not name a cause for it
+            p["cog"], p["ncog"] = float(rng.uniform(0.3, 0.5)) * Tc_tot, 6.0
+        elif eff == "compliance":
+            jred = p["Jm"] * p["Jl"] / (p["Jm"] + p["Jl"])
+            kc = (2 * math.pi * float(rng.uniform(12.0, 25.0))) ** 2 * jred
+            p["bodies"], p["kc"] = 1, kc
+            p["dc"] = 2 * float(rng.uniform(0.1, 0.25)) * math.sqrt(kc * jred)
+            truth["stiffness"], truth["damping"] = kc, p["dc"]
+            plant["h"] = 2e-6
+        else:
+            raise ValueError(eff)
+    return plant
+
+
+def _counts(th):
+    return np.floor(th * CPR / (2 * math.pi)).astype(np.int64)
+
+
+def _bare(plant: dict, effort: bool = False) -> np.ndarray:
+    """The motor alone: no steering body, no load-side friction or effects; the drive's effects stay."""
+    p = plant["params"]
+    keep = {k: p[k] for k in ("Jm", "bm", "Tcm", "kt", "kg", "R", "L", "ilim") if k in p}
+    return ref_params(**keep, effort=1.0 if effort else 0.0)
+
+
+def _motor_experiments(plant: dict, rng) -> list[SimExperiment]:
+    m = plant["motor"]
+    kt, kg, R, bm, Tcm = m["kt"], m["kg"], m["R"], m["b"], m["Tcf"]
+    out = []
+    # speed vs voltage: steady state of the physics (the drive's effects have died away)
+    volts = np.array([1.0, 2, 3.5, 5, 6.5, 8, 10, 12, 14, 16, 18, 20, -5, -10, -15, -20])
+    w = np.where(kt * np.abs(volts) / R > Tcm, np.sign(volts) * (kt * np.abs(volts) / R - Tcm) / (bm + kt * kg / R), 0)
+    w_noisy = np.where(w != 0, w * (1 + rng.normal(0, 0.003, w.shape)) + rng.normal(0, 2 * math.pi / 60, w.shape), 0)
+    out.append(SimExperiment("speed-sweep", "speed-vs-voltage", "motor/speed.csv",
+                             {"voltage_V": volts + rng.normal(0, NOISE_V, volts.shape),
+                              "speed_rpm": w_noisy * 60 / (2 * math.pi)}))
+    # generator: the shaft turned by hand, open terminals
+    t = np.arange(0, 8.0, 1e-3)
+    prof = np.sin(math.pi * t / 8.0) ** 2 * (np.sin(2 * math.pi * 0.4 * t) + 0.6 * np.sin(2 * math.pi * 1.1 * t + 1))
+    wg = 200.0 * prof / np.max(np.abs(prof))
+    th = np.concatenate([[0.0], np.cumsum(0.5 * (wg[1:] + wg[:-1]) * 1e-3)])
+    out.append(SimExperiment("generator", "generator", "motor/generator.csv",
+                             {"time_s": t, "position_counts": _counts(th),
+                              "voltage_V": kg * wg + rng.normal(0, NOISE_V, t.shape)}))
+    # torque arm: lifting slowly, friction against the lift
+    masses = np.linspace(0.05, 0.5, 10)
+    cur = (masses * G * 0.05 + Tcm) / kt + rng.normal(0, NOISE_I, masses.shape)
+    out.append(SimExperiment("torque-arm", "torque-arm", "motor/arm.csv", {"mass_kg": masses, "current_A": cur},
+                             {"arm_length_m": 0.05}))
+    # break-away: a current ramp from rest (current controlled: no back-EMF, no drive effects)
+    for k in range(2):
+        ramp = 0.2
+        t = np.arange(0, 1.5 * Tcm / kt / ramp + 0.3, 1e-3)
+        i = ramp * t
+        th = ref_simulate(t, t, kt * i, _bare(plant, effort=True), 0.0, 2e-5, 0.0)
+        out.append(SimExperiment(f"breakaway-{k + 1}", "breakaway", f"motor/breakaway-{k + 1}.csv",
+                                 {"time_s": t, "current_A": i + rng.normal(0, NOISE_I, t.shape),
+                                  "position_counts": _counts(th)}))
+    # voltage steps: the drive's dead time, current limit and lag act; levels from 2.5 tau
+    p = _bare(plant)
+    for v in (3.0, 6.0, 10.0, 14.0, 18.0):
+        dur = float(rng.uniform(2.5, 4.0)) * m["tau"] + 0.05
+        t = np.arange(0, dur, 1e-3)
+        ks = int(np.searchsorted(t, 0.05))
+        t_cmd = t[ks] - float(rng.uniform(0, 1)) * 1e-3
+        th = ref_simulate(t, np.array([0.0, t_cmd]), np.array([0.0, v]), p, plant["delay"], 2e-6, 0.0)
+        logged = np.where(np.arange(len(t)) >= ks, v, 0.0) + rng.normal(0, NOISE_V, t.shape)
+        sid = f"step-{v:04.1f}V".replace(".", "p")
+        out.append(SimExperiment(sid, "motor-step", f"motor/{sid}.csv",
+                                 {"time_s": t, "voltage_V": logged, "position_counts": _counts(th)}))
+    return out
+
+
+def _loaded_experiments(plant: dict, rng, rate: float = 200.0) -> list[SimExperiment]:
+    p0 = plant["params"]
+    gap = p0.get("gap", 0.0)
+    out = open_loop_logs(p0, plant["delay"], plant["h"], rng, rate, gap)
+    # loaded break-away: the voltage raised slowly from rest until the steering moves
+    m = plant["motor"]
+    Ts = plant["truth"].get("static_friction", m["Tcf"] + plant["load"][2] / N)
+    v_break = Ts * m["R"] / m["kt"]
+    ramp = 2.0
+    t = np.arange(int((1.3 * v_break / ramp + 0.5) * rate)) / rate
+    v = ramp * t
+    p = ref_params(**p0, slack0=float(rng.uniform(-0.5, 0.5)) * gap)
+    th = ref_simulate(t, t, v, p, plant["delay"], plant["h"], float(rng.uniform(-30, 30)))
+    out.append(SimExperiment("loaded-breakaway", "loaded-breakaway", "loaded/breakaway.csv",
+                             {"time_s": t, "voltage_V": v + rng.normal(0, NOISE_V, t.shape),
+                              "position_counts": _counts(th)}))
+    return out
+
+
+def whole_set(effect: str | None, seed: int, also: str | None = None) -> tuple[SimSet, dict]:
+    """(SimSet, plant) of one plant with ``effect`` hidden: bare-motor and loaded experiments."""
+    plant = draw_plant(effect, seed, also)
+    rng = np.random.default_rng(2000 + seed)
+    exps = _motor_experiments(plant, rng) + _loaded_experiments(plant, rng)
+    m = plant["motor"]
+    rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
+    name = f"whole-{effect or 'clean'}-{seed}"
+    return SimSet(name, rig, tuple(exps)), plant

@@ -1,0 +1,31 @@
+"""The whole pipeline end to end, from the files, on whole sets from the independent reference plant.
+
+fit-motor -> fit-load -> diagnose through the commands' step functions, on sets where every
+effect acts wherever it physically acts (tests/reference_sets.py): one seed per effect, two
+clean sets, and a cogging torque (no effect of the registry: the answer must be `unexplained`
+with exit status 1, never "adequate"). The criteria are issue 12's (tests/pipeline.py).
+"""
+
+import pytest
+
+from pipeline import judge, run_pipeline, text
+from reference_sets import WHOLE_EFFECTS
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("effect,seed", [(e, 1) for e in WHOLE_EFFECTS] + [(None, 1), (None, 2)])
+def test_pipeline_names_the_cause_and_measures_it(tmp_path, effect, seed):
+    res = run_pipeline(tmp_path, effect, seed)
+    verdict = judge(res)
+    assert all(ok for ok, _ in verdict.values()), text(res, verdict)
+
+
+@pytest.mark.slow
+def test_an_effect_outside_the_registry_is_unexplained_not_adequate(tmp_path):
+    res = run_pipeline(tmp_path, "cogging", 1)
+    d = res["diagnose"]["diagnosis"]
+    assert d["cause"] == "unexplained", d["verdict"]
+    assert res["exit"][:2] == ("diagnose", 1)
+    assert d["heldout_in_noise_floors"] > 3
+    assert d["unexplained_structure"], "the residual evidence is reported"
+    assert "unexplained" in d["verdict"] and "noise floors" in d["verdict"]
