@@ -25,4 +25,4 @@ sets:
         reference: emps-published.yaml
         within_pct: {load.J: 3, load.b: 5, load.Tc: 5}
       diagnose:
-        allowed_causes: [none, constant-load, asymmetric-friction]   # the known offset / asymmetric friction
+        allowed_causes: [asymmetric-viscous, constant-load, asymmetric-friction]   # friction per direction (the authors)

@@ -181,3 +181,42 @@ def whole_set(effect: str | None, seed: int, also: str | None = None) -> tuple[S
     rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
     name = f"whole-{effect or 'clean'}-{seed}"
     return SimSet(name, rig, tuple(exps)), plant
+
+
+def effort_set(effect: str | None, seed: int) -> tuple[SimSet, dict]:
+    """A current-driven rotary axis without motor constants (gearbox and belt to the steering):
+    open-loop torque sines of 0.5-20 Hz at 1 kHz, the encoder on the driven (motor) side.
+
+    ``effect`` "compliance": the belt is a spring-damper between the driven body (a share of the
+    inertia, a tenth of the friction) and the steering, resonating at 6-12 Hz."""
+    rng = np.random.default_rng(3000 + seed)
+    J, b, Tc = 2e-3 * rng.uniform(0.8, 1.25), 4e-3 * rng.uniform(0.8, 1.25), 0.02 * rng.uniform(0.8, 1.25)
+    truth: dict = {}
+    kw = dict(Jm=J, bm=b, Tcm=Tc, effort=1.0)
+    h = 2e-5
+    if effect == "compliance":
+        share = float(rng.uniform(0.2, 0.4))
+        Jm, Jl = share * J, (1 - share) * J
+        jred = Jm * Jl / J
+        kc = (2 * math.pi * float(rng.uniform(6.0, 12.0))) ** 2 * jred
+        dc = 2 * float(rng.uniform(0.1, 0.2)) * math.sqrt(kc * jred)
+        kw = dict(Jm=Jm, bm=0.1 * b, Tcm=0.1 * Tc, Jl=Jl, bl=0.9 * b, Tcl_pos=0.9 * Tc, Tcl_neg=0.9 * Tc,
+                  bodies=1.0, kc=kc, dc=dc, effort=1.0)
+        truth = {"stiffness": kc, "damping": dc, "inertia_share": share}
+        h = 5e-6
+    elif effect is not None:
+        raise ValueError(effect)
+    p = ref_params(**kw)
+    exps = []
+    for f in (0.5, 1.0, 2.0, 5.0, 10.0, 20.0):
+        t = np.arange(0, 4.0, 1e-3)
+        amp = 3.0 * Tc
+        tq = amp * np.sin(2 * math.pi * f * t) * np.minimum(t / 0.2, 1.0)
+        th = ref_simulate(t, t, tq, p, 0.0, h, float(rng.uniform(-3, 3)))
+        eid = f"sine-{f:g}Hz".replace(".", "p")
+        exps.append(SimExperiment(eid, "effort-log", f"loaded/{eid}.csv",
+                                  {"time_s": t, "position_counts": _counts(th),
+                                   "torque_N_m": tq + rng.normal(0, 0.002 * amp, t.shape)}))
+    rig = {"gear_ratio": 1.0, "encoder_counts_per_rev": CPR}
+    plant = {"load": (J, b, Tc), "truth": truth, "effects": [effect] if effect else []}
+    return SimSet(f"effort-{effect or 'clean'}-{seed}", rig, tuple(exps)), plant

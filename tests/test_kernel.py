@@ -139,14 +139,19 @@ def test_packed_shots_equal_separate_runs():
     assert len(shots) == 8 and P.fitted.sum() == len(t) - 1          # windows tile the log once
     p = params("loaded", 5.0)
     E = _ext("loaded", 5.0)
+    # the windows after the first continue its speed; only the first one's initial speed is an unknown
+    assert P.chain.tolist() == [0] + [1] * 7 and P.free.tolist() == [0]
     for delay in (0.0, 0.012):
-        th, om = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay, np.zeros(len(P.shots)))
+        th, om = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay,
+                                     np.zeros(len(P.shots)), P.chain)
+        ref_w = None
         for i, s in enumerate(shots):
             a, b = P.o_out[i], P.o_out[i + 1]
+            w_start = ref_w[-1] if P.chain[i] else s.w0
             if delay == 0.0:        # against the exact kernel: the input of sample k held to sample k+1
-                ref, ref_w = simulate_zoh(s.t, s.u_in[len(s.u_in) - len(s.t):], s.y[0], s.w0, p)
+                ref, ref_w = simulate_zoh(s.t, s.u_in[len(s.u_in) - len(s.t):], s.y[0], w_start, p)
             else:
-                ref, ref_w = simulate_ext(s.t_in + delay, s.u_in, s.t, s.y[0], s.w0, E)
+                ref, ref_w = simulate_ext(s.t_in + delay, s.u_in, s.t, s.y[0], w_start, E)
             assert np.allclose(th[a:b], ref, rtol=0, atol=1e-12) and np.allclose(om[a:b], ref_w, rtol=0, atol=1e-10)
 
 

@@ -47,6 +47,7 @@ MIN_IMPROVEMENT_PCT = 10.0
 MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - after^2), in noise floors
 MIN_WIN_SHARE = 0.6
 UNEXPLAINED_NOISE = 3.0      # base held-out error above this many noise floors is not noise
+MIN_EXPLAINED = 0.5          # a cause removes at least this share of the held-out squared error above noise
 TIE_PCT = 10.0
 CV_TOP = 3
 MAX_FOLDS = 4
@@ -68,6 +69,7 @@ class Candidate:
     qualifies: bool = False
     removes: tuple[str, ...] = ()    # residual structures it removes
     negligible: bool = False         # its parameters leave the effect off: any gain is the load terms'
+    explained: float | None = None   # share of the base's held-out squared error above noise it removes
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,13 +134,14 @@ class Diagnosis:
             r = self.rounds[0]
             tried = sorted([c for c in r.candidates if c.improvement_pct is not None],
                            key=lambda c: -c.improvement_pct)[:3]
-            best = "; best candidates: " + ", ".join(f"{c.name} (held-out error {-c.improvement_pct:+.1f} %)"
-                                                     for c in tried) if tried else ""
+            best = "; best candidates: " + ", ".join(
+                f"{c.name} (held-out error {-c.improvement_pct:+.1f} %, {100 * max(c.explained or 0.0, 0.0):.0f} % "
+                "of the error above noise)" for c in tried) if tried else ""
             st = self.structure()
             where = ("; the residual carries structure in " + ", ".join(f"{n} (eta2 {e:.2f})" for n, e in st)
                      if st else "; no residual condition carries structure")
             return (f"unexplained: the base model's held-out RMS {self.before:.3g} is {self.noise_ratio:.0f} noise "
-                    f"floors ({self.noise:.2g}) and no known effect removes it beyond noise{where}{best}")
+                    f"floors ({self.noise:.2g}) and no known effect explains it{where}{best}")
         if self.cause == "none":
             r = self.rounds[0]
             tried = [c for c in r.candidates if c.improvement_pct is not None]
@@ -275,6 +278,12 @@ class _Search:
         return out
 
 
+def _explained(before: float, after: float, noise: float) -> float:
+    """Share of the held-out squared error above the noise floor that an extension removes."""
+    excess = before**2 - noise**2
+    return (before**2 - after**2) / excess if excess > 0 else 0.0
+
+
 def _bic(sse: float, n: int, p: int, ratio: float) -> float:
     ne = max(n * ratio, p + 2.0)
     return ne * math.log(max(sse, 1e-300) / n) + p * math.log(ne)
@@ -408,9 +417,11 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         wins = sum(cv.units[u] < base_cv.units[u] for u in keys) / max(len(keys), 1)
         imp = 100.0 * (base_cv.rms - cv.rms) / base_cv.rms if base_cv.rms > 0 else 0.0
         removed = math.sqrt(max(base_cv.rms**2 - cv.rms**2, 0.0))
+        share = _explained(base_cv.rms, cv.rms, search.noise)
         ok = (imp >= MIN_IMPROVEMENT_PCT and wins >= MIN_WIN_SHARE and c.delta_bic < 0
-              and removed >= MIN_REMOVED_NOISE * search.noise)
-        cands[cands.index(c)] = replace(c, heldout_rms=cv.rms, improvement_pct=imp, win_share=wins, qualifies=ok)
+              and removed >= MIN_REMOVED_NOISE * search.noise and share >= MIN_EXPLAINED)
+        cands[cands.index(c)] = replace(c, heldout_rms=cv.rms, improvement_pct=imp, win_share=wins, qualifies=ok,
+                                        explained=share)
     qual = sorted([c for c in cands if c.qualifies], key=lambda c: c.heldout_rms)
     winner = qual[0] if qual else None
     ties = tuple(c.name for c in qual[1:] if c.heldout_rms <= winner.heldout_rms * (1 + TIE_PCT / 100))

@@ -164,7 +164,10 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
     return LoadData(fitted, validation, brk, effort, float(N), tuple(notes))
 
 
-SINGLE_SHOT = ("open-loop-step", "loaded-breakaway")      # from rest back to rest: simulated whole
+SINGLE_SHOT = ("open-loop-step", "loaded-breakaway")
+# windows whose speeds run on from one to the next: 4 windows of 0.4 tau = 1.6 tau, long enough for a step to
+# show its steady speed (80 % of the way), short enough that a misfit does not build up over the whole log
+CHAIN_WINDOWS = 4      # from rest back to rest: simulated whole
 
 
 def breakaway_data(rset: RecordingSet, ld: LoadData) -> tuple[ExpData, ...]:
@@ -181,7 +184,7 @@ def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float |
         win = None if d.kind in SINGLE_SHOT else window
         if win is not None:
             win = max(win, 20 * dt)
-        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest)
+        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest, CHAIN_WINDOWS * win if win else np.inf)
     return shots
 
 

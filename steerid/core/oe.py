@@ -43,18 +43,31 @@ def _n_slack(sim: Simulator, packed: Packed) -> int:
 
 
 def _sparsity(packed: Packed, n_phys: int, n_slack: int = 0):
+    """Which unknowns move which residual rows: the parameters all of them; a shot's initial states
+    its own samples and those of the windows that continue its speed (``packed.chain``)."""
     rows = np.flatnonzero(packed.fitted)
     shot_of_row = np.searchsorted(packed.o_out, rows, side="right") - 1
-    col_of_shot = np.full(len(packed.shots), -1)
+    n_shots = len(packed.shots)
+    head = np.arange(n_shots)                 # the first shot of each chain of continued windows
+    for i in range(1, n_shots):
+        if packed.chain[i]:
+            head[i] = head[i - 1]
+    col_of_shot = np.full(n_shots, -1)
     col_of_shot[packed.free] = np.arange(packed.n_free)
-    cols = col_of_shot[shot_of_row]
+    cols = col_of_shot[head[shot_of_row]]
     keep = cols >= 0
     parts = [csr_matrix(np.ones((rows.size, n_phys))),
              csr_matrix((np.ones(int(keep.sum())), (np.flatnonzero(keep), cols[keep])),
                         shape=(rows.size, packed.n_free))]
     if n_slack:
-        parts.append(csr_matrix((np.ones(rows.size), (np.arange(rows.size), shot_of_row)),
-                                shape=(rows.size, n_slack)))
+        r_idx, c_idx = [], []
+        for j in range(n_shots):              # rows of shot j depend on the slack of j and its chain ancestors
+            rj = np.flatnonzero(shot_of_row == j)
+            for k in range(head[j], j + 1):
+                r_idx.append(rj)
+                c_idx.append(np.full(rj.size, k))
+        r_idx, c_idx = np.concatenate(r_idx), np.concatenate(c_idx)
+        parts.append(csr_matrix((np.ones(r_idx.size), (r_idx, c_idx)), shape=(rows.size, n_slack)))
     return hstack(parts).tocsr()
 
 

@@ -109,7 +109,7 @@ class Plant:
         E, delay = ext_params(self.model(x), self.effort, self.ctx)
         s0 = np.zeros(len(packed.shots)) if s0 is None else np.asarray(s0, float)
         return simulate_ext_packed(packed.t_out, packed.o_out, packed.t_in, packed.u_in, packed.o_in,
-                                   packed.theta0, w0, E, delay, s0)
+                                   packed.theta0, w0, E, delay, s0, packed.chain)
 
     def tau(self, x) -> float:
         J, b, _ = self.model(x).shaft()

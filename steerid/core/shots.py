@@ -3,9 +3,14 @@
 A single shot covers a whole open-loop experiment (it starts at rest and the friction brings
 it back to rest, so a pure simulation stays well posed). A long log of a free axis under
 closed-loop control is cut into windows (multiple shooting): each window starts at its logged
-position with its initial speed as a fitted unknown, so a model error cannot build up over
-the whole record. The shots of a fit are packed end to end so that one call of the kernel
-(:func:`steerid.models.ext_kernel.simulate_ext_packed`) runs them all.
+position, so a position error (the integral of any model error) cannot build up over the whole
+record. The speed is continuous: a window starts with the speed at which the previous one
+ended (the speed dynamics are stable, J/b), and only the first window of a stretch has its
+initial speed as a fitted unknown. A fitted initial speed per window would let a friction
+offset or a constant load hide in the speeds: the model could climb in every window and start
+each one low again, throwing away what the steady speeds say. The shots of a fit are packed end
+to end so that one call of the kernel (:func:`steerid.models.ext_kernel.simulate_ext_packed`)
+runs them all.
 """
 
 from __future__ import annotations
@@ -28,7 +33,8 @@ class Shot:
     t_in: np.ndarray         # input breakpoints, from up to LEAD_S before t[0]
     u_in: np.ndarray         # input held from t_in[j]
     w0: float                # initial speed: fixed, or the start value when free
-    free: bool               # the initial speed is a fitted unknown
+    free: bool               # the initial speed is unknown (not at rest): fitted, or the previous window's end
+    link: bool = True        # it may continue the previous window's speed (False: a chained stretch starts)
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,6 +52,7 @@ class Packed:
     free: np.ndarray         # shot indices whose w0 is fitted
     y: np.ndarray            # measured positions, packed like t_out
     fitted: np.ndarray       # mask of the packed samples that enter a residual (not start states)
+    chain: np.ndarray        # per shot: 1 when it starts with the speed the previous packed shot ended with
 
     @property
     def n_free(self) -> int:
@@ -70,27 +77,38 @@ def pack(shots: list[Shot] | tuple[Shot, ...]) -> Packed:
     o_in = np.concatenate([[0], np.cumsum([len(s.t_in) for s in shots])]).astype(np.int64)
     fitted = np.ones(int(o_out[-1]), bool)
     fitted[o_out[:-1]] = False
+    # a window continues the previous packed shot when that is the window before it in the same log
+    chain = np.array([i > 0 and s.free and s.link and follows(shots[i - 1], s) for i, s in enumerate(shots)],
+                     np.int64)
     return Packed(shots, np.concatenate([s.t for s in shots]), o_out,
                   np.concatenate([s.t_in for s in shots]), np.concatenate([s.u_in for s in shots]), o_in,
                   np.array([s.y[0] for s in shots]), np.array([s.w0 for s in shots], float),
-                  np.array([i for i, s in enumerate(shots) if s.free], np.int64),
-                  np.concatenate([s.y for s in shots]), fitted)
+                  np.array([i for i, s in enumerate(shots) if s.free and not chain[i]], np.int64),
+                  np.concatenate([s.y for s in shots]), fitted, chain)
+
+
+def follows(a: Shot, b: Shot) -> bool:
+    """``b`` is the window right after ``a`` in the same log (its first sample is a's last)."""
+    return a.exp == b.exp and a.start + len(a.t) - 1 == b.start
 
 
 def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray, window: float | None,
-        at_rest: float) -> list[Shot]:
+        at_rest: float, chain_s: float = np.inf) -> list[Shot]:
     """Shots of one experiment on a uniform grid.
 
-    ``window`` None: one shot; otherwise windows of about ``window`` seconds. ``speed`` is a
-    smoothed speed estimate (start values); a shot starting with ``|speed| <= at_rest`` and
-    no count change over its first samples starts at rest with its speed fixed at zero.
+    ``window`` None: one shot; otherwise windows of about ``window`` seconds, whose speeds run on
+    from one window to the next over stretches of at most ``chain_s`` seconds (then a window's
+    initial speed is fitted again). ``speed`` is a smoothed speed estimate (start values); a shot
+    starting with ``|speed| <= at_rest`` and no count change over its first samples starts at
+    rest with its speed fixed at zero.
     """
     n = len(t)
     dt = float(t[1] - t[0])
     step = n if window is None else max(int(round(window / dt)), 10)
     lead = int(round(LEAD_S / dt))
     shots = []
-    for s in range(0, n - 1, step):
+    per_chain = max(int(chain_s / (step * dt) + 1e-9), 1) if np.isfinite(chain_s) else n
+    for k, s in enumerate(range(0, n - 1, step)):
         e = min(s + step + 1, n)
         if e - s < 3:
             break
@@ -99,7 +117,8 @@ def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray
         probe = y[s:min(s + max(5, int(round(0.05 / dt))), e)]
         rest = abs(speed[s]) <= at_rest and np.ptp(probe) == 0.0
         a = max(s - lead, 0)
-        shots.append(Shot(exp, s, t[s:e], y[s:e], t[a:e], u[a:e], 0.0 if rest else float(speed[s]), not rest))
+        shots.append(Shot(exp, s, t[s:e], y[s:e], t[a:e], u[a:e], 0.0 if rest else float(speed[s]), not rest,
+                          k % per_chain != 0))
         if e == n:
             break
     return shots

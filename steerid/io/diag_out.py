@@ -12,7 +12,8 @@ def _candidate(c: Candidate) -> dict:
     out: dict = {"name": c.name, "status": c.status}
     if c.status == "fitted":
         out["score"] = {"heldout_rms": c.heldout_rms, "improvement_pct": c.improvement_pct,
-                        "delta_bic": c.delta_bic, "win_share": c.win_share, "rms_in_sample": c.rms}
+                        "delta_bic": c.delta_bic, "win_share": c.win_share, "rms_in_sample": c.rms,
+                        "explained_share": c.explained}
         out["qualifies"] = c.qualifies
         if c.negligible:
             out["negligible"] = True        # the fitted parameters leave the effect off

@@ -237,19 +237,21 @@ def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0):
 
 
 @njit(cache=True, nogil=True)
-def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0):
+def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0, chain):
     """:func:`simulate_ext` over many shots in one call, their arrays packed end to end.
 
     Shot ``s`` has output times ``t_out[o_out[s]:o_out[s+1]]`` (the first is its start state
     ``theta0[s], w0[s]``, ``s0[s]`` in the slack) and input ``u_in[j]`` from ``t_in[j] + delay`` on, for ``j`` in
-    ``o_in[s]:o_in[s+1]``. Returns packed positions and speeds.
+    ``o_in[s]:o_in[s+1]``. A shot with ``chain[s]`` starts with the speed the shot before it
+    ended with (``w0[s]`` is then ignored). Returns packed positions and speeds.
     """
     th = np.empty(t_out.shape[0])
     om = np.empty(t_out.shape[0])
     for s in range(o_out.shape[0] - 1):
         a, b = o_out[s], o_out[s + 1]
         c, d = o_in[s], o_in[s + 1]
-        x, v = simulate_ext(t_in[c:d] + delay, u_in[c:d], t_out[a:b], theta0[s], w0[s], E, s0[s])
+        ws = om[a - 1] if chain[s] != 0 and s > 0 else w0[s]
+        x, v = simulate_ext(t_in[c:d] + delay, u_in[c:d], t_out[a:b], theta0[s], ws, E, s0[s])
         th[a:b] = x
         om[a:b] = v
     return th, om

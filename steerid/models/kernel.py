@@ -190,7 +190,7 @@ def warm() -> None:
     from .ext_kernel import ext_array, simulate_ext_packed
     o = np.array([0, 3], dtype=np.int64)
     for E in (ext_array(JM=1.0, A=1.0, TLIM=5.0), ext_array(JM=1.0, JL=1.0, A=1.0, MODE=2, GAP=0.1, TAUE=0.01)):
-        simulate_ext_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0, np.zeros(1))
+        simulate_ext_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0, np.zeros(1), np.zeros(1, np.int64))
 
 
 if __name__ == "__main__":
