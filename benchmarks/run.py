@@ -12,7 +12,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+sys.path[:0] = [str(ROOT), str(ROOT / "tests")]     # the tests' independent reference simulator
 
 from steerid.models.kernel import kernel_params, simulate_zoh  # noqa: E402
 
@@ -82,7 +82,12 @@ def main():
     bench_command("diagnose on the example", ["diagnose", "recordings/example", "--model", str(out / "model.yaml"),
                                               "-o", str(out / "diagnosis.yaml"), "-q"], target=60.0)
     bench_command("diagnose on EMPS (real)", ["diagnose", "recordings/emps", "--model", str(out / "emps-model.yaml"),
-                                              "-o", str(out / "emps-diagnosis.yaml"), "-q"], target=60.0)
+                                              "-o", str(out / "emps-diagnosis.yaml"), "-q"], target=30.0)
+    logs = twelve_effort_logs(out / "effort-logs")
+    bench_command("fit-load, 12 effort logs x 10k", ["fit-load", str(logs), "-o", str(out / "effort-model.yaml"), "-q"],
+                  target=10.0)
+    bench_command("diagnose, 12 effort logs x 10k", ["diagnose", str(logs), "--model", str(out / "effort-model.yaml"),
+                                                     "-o", str(out / "effort-diagnosis.yaml"), "-q"], target=20.0)
     bench_command("tune-pid on the example", ["tune-pid", "--model", str(out / "model.yaml"), "--baseline",
                                               "recordings/example", "-o", str(out / "pid.yaml"), "-q"], target=10.0)
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
@@ -99,6 +104,30 @@ def main():
         bench_command(f"batch, 12 example sets, {w} worker{'s' if w > 1 else ''}",
                       ["batch", str(fleet), "-o", str(out / f"fleet-out-{w}"), "--workers", str(w), "--force", "-q"])
     bench_command("batch rerun, nothing changed", ["batch", str(fleet), "-o", str(out / "fleet-out-2"), "-q"])
+
+
+def twelve_effort_logs(folder: Path) -> Path:
+    """Twelve effort logs of 10,000 samples (1 kHz, 10 s): torque steps at operating points in both
+    directions on a motor with friction per direction (issue 12's second real rig), from the independent
+    reference simulator of the tests."""
+    from reference_effects import ref_params, ref_simulate
+    from steerid.core.simexp import SimExperiment, SimSet
+    from steerid.io.writeset import write_set
+
+    rng = np.random.default_rng(12)
+    p = ref_params(Jl=2e-3, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.003, effort=1.0)
+    exps = []
+    for k in range(12):
+        t = np.arange(10000) / 1000.0
+        levels = rng.uniform(0.04, 0.15, 5) * rng.choice([-1, 1], 5)
+        breaks = np.arange(5) * 2.0
+        th = ref_simulate(t, breaks, levels, p, 0.0, 2e-5, 0.0)
+        tq = levels[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 5e-4, t.shape)
+        exps.append(SimExperiment(f"ops-{k:02d}", "effort-log", f"logs/ops-{k:02d}.csv",
+                                  {"time_s": t, "position_counts": np.floor(th * 4096 / (2 * math.pi)).astype(np.int64),
+                                   "torque_N_m": tq}))
+    write_set(SimSet("twelve-effort-logs", {"gear_ratio": 1.0, "encoder_counts_per_rev": 4096}, tuple(exps)), folder)
+    return folder
 
 
 def twelve_sets(folder: Path) -> Path:

@@ -106,4 +106,18 @@ def judge(res: dict) -> dict:
 
 def text(res: dict, verdict: dict) -> str:
     tag = f"{res['effect'] or 'clean'} seed {res['seed']}"
-    return tag + ": " + "; ".join(f"{k} {'ok' if ok else 'FAIL'} ({msg})" for k, (ok, msg) in verdict.items())
+    secs = ", ".join(f"{k} {v:.1f} s" for k, v in res["seconds"].items())
+    return tag + ": " + "; ".join(f"{k} {'ok' if ok else 'FAIL'} ({msg})" for k, (ok, msg) in verdict.items()) + \
+        f" [{secs}]"
+
+
+def run_effort_pipeline(tmp: Path, effect: str | None, seed: int, duration: float = 2.0) -> dict:
+    """fit-load (no motor file) -> diagnose on a current-driven axis from tests/reference_sets.effort_set."""
+    from reference_sets import effort_set
+    sim, plant = effort_set(effect, seed, duration)
+    folder = tmp / sim.name
+    write_set(sim, folder)
+    steps.fit_load_step(folder, None, tmp / "model.yaml")
+    run = steps.diagnose_step(folder, tmp / "model.yaml", tmp / "diagnosis.yaml")
+    return {"plant": plant, "fit-load": yaml.safe_load((tmp / "model.yaml").read_text()),
+            "diagnose": yaml.safe_load(Path(run.out).read_text()), "exit": run.exit_code}

@@ -183,7 +183,7 @@ def whole_set(effect: str | None, seed: int, also: str | None = None) -> tuple[S
     return SimSet(name, rig, tuple(exps)), plant
 
 
-def effort_set(effect: str | None, seed: int) -> tuple[SimSet, dict]:
+def effort_set(effect: str | None, seed: int, duration: float = 4.0) -> tuple[SimSet, dict]:
     """A current-driven rotary axis without motor constants (gearbox and belt to the steering):
     open-loop torque sines of 0.5-20 Hz at 1 kHz, the encoder on the driven (motor) side.
 
@@ -209,7 +209,7 @@ def effort_set(effect: str | None, seed: int) -> tuple[SimSet, dict]:
     p = ref_params(**kw)
     exps = []
     for f in (0.5, 1.0, 2.0, 5.0, 10.0, 20.0):
-        t = np.arange(0, 4.0, 1e-3)
+        t = np.arange(0, duration, 1e-3)
         amp = 3.0 * Tc
         tq = amp * np.sin(2 * math.pi * f * t) * np.minimum(t / 0.2, 1.0)
         th = ref_simulate(t, t, tq, p, 0.0, h, float(rng.uniform(-3, 3)))

@@ -62,7 +62,7 @@ def test_registry_contract(name):
     base, _ = simulate_model(model, False, breaks, vals, t, 2.0)
     changes = []
     for s in starts:
-        s = {k: v for k, v in s.items() if k != effects.TC_SCALE}     # a start may rescale the base's Tc
+        s = {k: v for k, v in s.items() if not k.startswith("load.")}     # a start may rescale the base's terms
         assert set(s) == set(eff.params)
         for p, v in s.items():
             assert bounds[p][0] <= v <= bounds[p][1], (name, p, v)
@@ -73,13 +73,21 @@ def test_registry_contract(name):
     assert max(changes) > 1e-3, f"{name}: no starting value changes the simulation"
 
 
-def test_effects_needing_a_motor_are_not_tried_on_an_effort_rig():
+def test_an_effort_rig_tries_two_body_effects_with_the_inertia_split_fitted():
+    """No motor constants: the voltage-drive effects cannot apply; backlash and compliance fit the driven
+    body's share of the inertia beside their own parameters."""
     from steerid.models.params import Model
     m = Model(None, load=LoadParams(95.0, 200.0, 20.0), axis="linear")
     ctx = context(m, True, u_max=100, w_max=0.2, pos_min=0, pos_max=0.25, dt=0.001)
     usable = {n for n, e in effects.registry().items() if e.usable(ctx) is None}
     assert usable == {"dead-time", "stribeck", "asymmetric-friction", "asymmetric-viscous", "constant-load",
-                      "centering-spring"}
+                      "centering-spring", "backlash", "compliance"}
+    for name in ("backlash", "compliance"):
+        eff = effects.get(name)
+        assert eff.fitted_params(ctx) == eff.params + (effects.INERTIA_SHARE,)
+        assert set(eff.bounds(ctx)) == set(eff.fitted_params(ctx))
+        assert all(set(k for k in s if not k.startswith("load.")) == set(eff.fitted_params(ctx))
+                   for s in eff.starts(ctx))
 
 
 REF_CASES = {

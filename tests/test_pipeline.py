@@ -29,3 +29,23 @@ def test_an_effect_outside_the_registry_is_unexplained_not_adequate(tmp_path):
     assert d["heldout_in_noise_floors"] > 3
     assert d["unexplained_structure"], "the residual evidence is reported"
     assert "unexplained" in d["verdict"] and "noise floors" in d["verdict"]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("effect", ["compliance", None])
+def test_a_current_driven_axis_without_motor_constants(tmp_path, effect):
+    """Open-loop torque sines 0.5-20 Hz on an axis with a belt: the rigid model fits the slow sines and
+    fails the fast ones; diagnose tries compliance with the split of the inertia fitted and names it (or
+    finds the rigid model adequate when the belt is stiff)."""
+    from pipeline import run_effort_pipeline
+    res = run_effort_pipeline(tmp_path, effect, 1)
+    d = res["diagnose"]["diagnosis"]
+    if effect is None:
+        assert d["cause"] == "none", d["verdict"]
+        return
+    assert d["cause"] == "compliance", d["verdict"]
+    for k, v in res["plant"]["truth"].items():
+        assert d["parameters"][k] == pytest.approx(v, rel=0.25), k
+    assert d["gain"]["improvement_pct"] > 80
+    fits = {e["id"]: e["fit_pct"] for e in res["fit-load"]["fit"]["experiments"]}
+    assert fits["sine-0p5Hz"] > 95 > fits["sine-20Hz"]        # the symptom: rigid at low, not at high frequency

@@ -171,7 +171,7 @@ class _Structure:
         if not any(e.replaces_tc for e in effs):
             names.append((LOAD, "Tc"))
         for e in effs:
-            names += [(e.name, p) for p in e.params]
+            names += [(e.name, p) for p in e.fitted_params(ctx)]
         self.effects = effs
         self.plant = Plant(base, effort, names, ctx)
         j_lo = 0.0 if base.motor is not None else 1e-9 * max(ctx.J, 1e-12)
@@ -179,8 +179,8 @@ class _Structure:
         ub = [np.inf] * len(lb)
         for e in effs:
             bd = e.bounds(ctx)
-            lb += [bd[p][0] for p in e.params]
-            ub += [bd[p][1] for p in e.params]
+            lb += [bd[p][0] for p in e.fitted_params(ctx)]
+            ub += [bd[p][1] for p in e.fitted_params(ctx)]
         self.lb, self.ub = np.array(lb), np.array(ub)
         # a model on the fine-step path changes in small jumps as an event moves across a sub-step
         self.diff_step = FINE_DIFF_STEP if any(math.isfinite(e.step_s) for e in effs) else None
@@ -355,10 +355,10 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         st = _Structure(base_model, search.effort, ctx, found + (name,))
         best, best_x = math.inf, None
         for start in eff.starts(ctx):
-            # a start may also rescale the base's fitted Coulomb friction (TC_SCALE): a strong effect can
-            # have pulled it far from where the effect leaves it (Stribeck: the base Tc sits near Ts)
+            # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
+            # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts)
             x = np.clip([start[nm[1]] if nm[0] == name else
-                         fitted_x[nm] * start.get(effects.TC_SCALE, 1.0) if nm == (LOAD, "Tc") else fitted_x[nm]
+                         fitted_x[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
                          for nm in st.plant.names], st.lb, st.ub)
             s = _sse(st.plant, x, packed)
             if s < best:
@@ -528,4 +528,4 @@ def _states(search: _Search, st: _Structure, model: Model) -> tuple[np.ndarray, 
 
 def _n_params(plant: Plant, packed: Packed) -> int:
     """Fitted numbers of a structure for BIC: its parameters, and each shot's start in the slack."""
-    return len(plant.names) + (len(packed.shots) if plant.slack else 0)
+    return len(plant.names) + (int(np.sum(packed.chain == 0)) if plant.slack else 0)

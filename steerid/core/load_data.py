@@ -164,10 +164,10 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
     return LoadData(fitted, validation, brk, effort, float(N), tuple(notes))
 
 
-SINGLE_SHOT = ("open-loop-step", "loaded-breakaway")
+SINGLE_SHOT = ("open-loop-step", "loaded-breakaway")      # from rest back to rest: simulated whole
 # windows whose speeds run on from one to the next: 4 windows of 0.4 tau = 1.6 tau, long enough for a step to
 # show its steady speed (80 % of the way), short enough that a misfit does not build up over the whole log
-CHAIN_WINDOWS = 4      # from rest back to rest: simulated whole
+CHAIN_WINDOWS = 4
 
 
 def breakaway_data(rset: RecordingSet, ld: LoadData) -> tuple[ExpData, ...]:

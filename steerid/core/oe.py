@@ -38,8 +38,11 @@ class OEFit:
     s0: np.ndarray | None = None  # every shot's start in the slack (backlash), else None
 
 
-def _n_slack(sim: Simulator, packed: Packed) -> int:
-    return len(packed.shots) if getattr(sim, "slack", False) else 0
+def _slack_shots(sim: Simulator, packed: Packed) -> np.ndarray:
+    """The shots whose start in the slack is an unknown (with backlash: those that do not continue another)."""
+    if not getattr(sim, "slack", False):
+        return np.zeros(0, np.int64)
+    return np.flatnonzero(packed.chain == 0)
 
 
 def _sparsity(packed: Packed, n_phys: int, n_slack: int = 0):
@@ -50,7 +53,7 @@ def _sparsity(packed: Packed, n_phys: int, n_slack: int = 0):
     n_shots = len(packed.shots)
     head = np.arange(n_shots)                 # the first shot of each chain of continued windows
     for i in range(1, n_shots):
-        if packed.chain[i]:
+        if packed.chain[i] == 1:
             head[i] = head[i - 1]
     col_of_shot = np.full(n_shots, -1)
     col_of_shot[packed.free] = np.arange(packed.n_free)
@@ -59,23 +62,27 @@ def _sparsity(packed: Packed, n_phys: int, n_slack: int = 0):
     parts = [csr_matrix(np.ones((rows.size, n_phys))),
              csr_matrix((np.ones(int(keep.sum())), (np.flatnonzero(keep), cols[keep])),
                         shape=(rows.size, packed.n_free))]
-    if n_slack:
-        r_idx, c_idx = [], []
-        for j in range(n_shots):              # rows of shot j depend on the slack of j and its chain ancestors
-            rj = np.flatnonzero(shot_of_row == j)
-            for k in range(head[j], j + 1):
-                r_idx.append(rj)
-                c_idx.append(np.full(rj.size, k))
-        r_idx, c_idx = np.concatenate(r_idx), np.concatenate(c_idx)
-        parts.append(csr_matrix((np.ones(r_idx.size), (r_idx, c_idx)), shape=(rows.size, n_slack)))
+    if n_slack:                               # a fresh shot's start in the slack moves every shot that runs on
+        fresh = np.arange(n_shots)
+        for i in range(1, n_shots):
+            if packed.chain[i] != 0:
+                fresh[i] = fresh[i - 1]
+        col_of_fresh = np.full(n_shots, -1)
+        col_of_fresh[np.flatnonzero(packed.chain == 0)] = np.arange(n_slack)
+        c_idx = col_of_fresh[fresh[shot_of_row]]
+        parts.append(csr_matrix((np.ones(rows.size), (np.arange(rows.size), c_idx)), shape=(rows.size, n_slack)))
     return hstack(parts).tocsr()
 
 
-def _split(z: np.ndarray, n_phys: int, packed: Packed, ns: int):
+def _split(z: np.ndarray, n_phys: int, packed: Packed, slack: np.ndarray):
     """(physical parameters, every shot's w0, every shot's s0 or None) of an unknown vector."""
     nf = packed.n_free
     w0 = packed.w0_with(z[n_phys:n_phys + nf])
-    return z[:n_phys], w0, (z[n_phys + nf:] if ns else None)
+    if not slack.size:
+        return z[:n_phys], w0, None
+    s0 = np.zeros(len(packed.shots))
+    s0[slack] = z[n_phys + nf:]
+    return z[:n_phys], w0, s0
 
 
 def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[float], ub: Sequence[float],
@@ -88,13 +95,14 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     default square root of the machine epsilon).
     """
     n_phys = len(x0)
-    nf, ns = packed.n_free, _n_slack(sim, packed)
+    slack = _slack_shots(sim, packed)
+    nf, ns = packed.n_free, slack.size
     y = packed.y[packed.fitted]
     calls = [0]
 
     def resid(z):
         calls[0] += 1
-        x, w0, s0 = _split(z, n_phys, packed, ns)
+        x, w0, s0 = _split(z, n_phys, packed, slack)
         th, _ = sim(x, packed, w0, s0)
         return th[packed.fitted] - y
 
@@ -106,12 +114,12 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
         opts["max_nfev"] = max_nfev
     if diff_step is not None:
         opts["diff_step"] = diff_step
-    labels = tuple(names) + tuple(f"w0[{i}]" for i in packed.free) + tuple(f"s0[{i}]" for i in range(ns))
+    labels = tuple(names) + tuple(f"w0[{i}]" for i in packed.free) + tuple(f"s0[{i}]" for i in slack)
     full = fit(resid, z0, labels, (lo, hi), **opts)
     sub = slice(0, n_phys)
     res = FitResult(full.x[sub], full.std[sub], full.cov[sub, sub], full.residuals, full.dof, tuple(names),
                     None, full.success, full.message)
-    _, w0, s0 = _split(full.x, n_phys, packed, ns)
+    _, w0, s0 = _split(full.x, n_phys, packed, slack)
     th, om = sim(res.x, packed, w0, s0)
     return OEFit(res, w0, th, om, packed, calls[0], s0)
 
@@ -120,13 +128,14 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray):
     """Simulate at ``x``; free initial states (states, not parameters: speeds of windows, starts in the
     slack) are fitted with ``x`` held. Returns (theta, speed, w0, s0)."""
     x = np.asarray(x, float)
-    nf, ns = packed.n_free, _n_slack(sim, packed)
+    slack = _slack_shots(sim, packed)
+    nf, ns = packed.n_free, slack.size
     w0, s0 = packed.w0, None
     if nf + ns:
         y = packed.y[packed.fitted]
 
         def resid(z):
-            return sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, ns)[1:])[0][packed.fitted] - y
+            return sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])[0][packed.fitted] - y
 
         z0 = np.concatenate([packed.w0[packed.free], np.zeros(ns)])
         bounds = (np.concatenate([np.full(nf, -np.inf), np.full(ns, -1.0)]),
@@ -134,6 +143,6 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray):
         # (scipy's sparse trust-region step fails for a single unknown: dense then)
         opts = {"jac_sparsity": _sparsity(packed, 0, ns)} if nf + ns > 1 else {}
         sol = least_squares(resid, z0, x_scale="jac", bounds=bounds, **opts)
-        _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, ns)
+        _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, slack)
     th, om = sim(x, packed, w0, s0)
     return th, om, w0, s0

@@ -52,7 +52,8 @@ class Packed:
     free: np.ndarray         # shot indices whose w0 is fitted
     y: np.ndarray            # measured positions, packed like t_out
     fitted: np.ndarray       # mask of the packed samples that enter a residual (not start states)
-    chain: np.ndarray        # per shot: 1 when it starts with the speed the previous packed shot ended with
+    chain: np.ndarray        # per shot: 1 it continues the previous packed shot's state; 2 the same with its own
+                             # (fitted) speed; 0 it starts afresh
 
     @property
     def n_free(self) -> int:
@@ -77,13 +78,14 @@ def pack(shots: list[Shot] | tuple[Shot, ...]) -> Packed:
     o_in = np.concatenate([[0], np.cumsum([len(s.t_in) for s in shots])]).astype(np.int64)
     fitted = np.ones(int(o_out[-1]), bool)
     fitted[o_out[:-1]] = False
-    # a window continues the previous packed shot when that is the window before it in the same log
-    chain = np.array([i > 0 and s.free and s.link and follows(shots[i - 1], s) for i, s in enumerate(shots)],
-                     np.int64)
+    # a window continues the previous packed shot when that is the window before it in the same log: all of
+    # its state (1), or all but the speed, which a new stretch fits (2)
+    chain = np.array([0 if not (i > 0 and s.free and follows(shots[i - 1], s)) else 1 if s.link else 2
+                      for i, s in enumerate(shots)], np.int64)
     return Packed(shots, np.concatenate([s.t for s in shots]), o_out,
                   np.concatenate([s.t_in for s in shots]), np.concatenate([s.u_in for s in shots]), o_in,
                   np.array([s.y[0] for s in shots]), np.array([s.w0 for s in shots], float),
-                  np.array([i for i, s in enumerate(shots) if s.free and not chain[i]], np.int64),
+                  np.array([i for i, s in enumerate(shots) if s.free and chain[i] != 1], np.int64),
                   np.concatenate([s.y for s in shots]), fitted, chain)
 
 

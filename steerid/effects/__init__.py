@@ -10,7 +10,7 @@ from __future__ import annotations
 import importlib
 import pkgutil
 
-from .base import TC_SCALE, Context, Effect
+from .base import INERTIA_SHARE, TC_SCALE, Context, Effect, scale_key
 
 _REGISTRY: dict[str, Effect] = {}
 
@@ -35,4 +35,4 @@ def get(name: str) -> Effect:
     return reg[name]
 
 
-__all__ = ["Context", "Effect", "TC_SCALE", "registry", "get"]
+__all__ = ["Context", "Effect", "INERTIA_SHARE", "TC_SCALE", "registry", "get", "scale_key"]

@@ -20,12 +20,13 @@ class Backlash(Effect):
         return max(ctx.pos_max - ctx.pos_min, 1e-9)
 
     def bounds(self, ctx: Context):
-        return {"backlash": (0.0, 0.25 * self._scale(ctx))}
+        return self.with_share(ctx, {"backlash": (0.0, 0.25 * self._scale(ctx))}, [])[0]
 
     def starts(self, ctx: Context):
-        return [{"backlash": f * self._scale(ctx)} for f in (0.001, 0.003, 0.01, 0.03)]
+        return self.with_share(ctx, {}, [{"backlash": f * self._scale(ctx)} for f in (0.001, 0.003, 0.01, 0.03)])[1]
 
     def apply(self, E, p, ctx):
+        self.split(E, p)
         E[X_MODE] = 2.0
         E[X_GAP] = float(p["backlash"])
         E[X_TCP] = max(E[X_TCP], 0.0)

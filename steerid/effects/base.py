@@ -8,7 +8,14 @@ from typing import Mapping
 
 import numpy as np
 
-TC_SCALE = "load.Tc scale"     # a key of a start: multiply the base model's fitted Tc by it
+def scale_key(term: str) -> str:
+    """Key of a start that multiplies the base model's fitted load term ``term`` (J, b, Tc) by its value."""
+    return f"load.{term} scale"
+
+
+TC_SCALE = scale_key("Tc")     # a key of a start: multiply the base model's fitted Tc by it
+INERTIA_SHARE = "inertia_share"  # the driven (encoder) body's share of the total inertia, when it is fitted
+SHARE_STARTS = (0.1, 0.3, 0.6)
 
 
 @dataclass(frozen=True)
@@ -34,6 +41,11 @@ class Context:
     def two_body(self) -> bool:
         """Can a second body be split off? (needs the motor's own inertia)"""
         return self.Jm > 0 and self.J > self.Jm
+
+    @property
+    def split_fitted(self) -> bool:
+        """An effort-driven rig without motor constants: a two-body effect fits the split of the inertia."""
+        return self.effort and self.Jm == 0 and self.J > 0
 
     @property
     def J_load(self) -> float:
@@ -71,9 +83,35 @@ class Effect:
         drive = "effort" if ctx.effort else "voltage"
         if drive not in self.applies:
             return f"does not apply to a {drive}-driven rig"
-        if self.needs_two_body and not ctx.two_body:
+        if self.needs_two_body and not ctx.two_body and not ctx.split_fitted:
             return "needs the motor's own inertia (a motor file) to split off the steering"
         return None
+
+    def fitted_params(self, ctx: Context) -> tuple[str, ...]:
+        """The parameters fitted on this rig: the contract's, and for a two-body effect on an effort rig
+        without motor constants the driven body's share of the inertia (:data:`INERTIA_SHARE`)."""
+        if self.needs_two_body and not ctx.two_body and ctx.split_fitted:
+            return self.params + (INERTIA_SHARE,)
+        return self.params
+
+    @staticmethod
+    def with_share(ctx: Context, bounds: dict, starts: list[dict]) -> tuple[dict, list[dict]]:
+        """Bounds and starts with the inertia share added, where it is fitted."""
+        if not (ctx.split_fitted and not ctx.two_body):
+            return bounds, starts
+        # a rigid fit of a compliant axis sees mostly the driven body: its J comes out low, its b high
+        rigid_bias = ({}, {scale_key("J"): 1.7, scale_key("b"): 0.6})
+        return ({**bounds, INERTIA_SHARE: (0.05, 0.9)},
+                [{**s, INERTIA_SHARE: f, **r} for s in starts for f in SHARE_STARTS for r in rigid_bias])
+
+    @staticmethod
+    def split(E: np.ndarray, p: Mapping[str, float]) -> None:
+        """Move the fitted share of the inertia to the driven body (an effort rig without motor constants)."""
+        if INERTIA_SHARE in p:
+            from ..models.ext_kernel import X_JL, X_JM
+            total = E[X_JM] + E[X_JL]
+            share = float(p[INERTIA_SHARE])
+            E[X_JM], E[X_JL] = share * total, (1.0 - share) * total
 
     def unit_of(self, ctx: Context) -> tuple[str, ...]:
         return self.linear_units if ctx.linear and self.linear_units else self.units

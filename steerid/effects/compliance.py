@@ -2,8 +2,11 @@
 
 import math
 
-from ..models.ext_kernel import X_DC, X_KC, X_MODE, X_TCN, X_TCP
+from ..models.ext_kernel import X_DC, X_H, X_JL, X_JM, X_KC, X_MODE, X_TCN, X_TCP
 from .base import Context, Effect
+
+
+H_MIN = 1e-5          # the smallest sub-step a stiff or strongly damped link gets
 
 
 class Compliance(Effect):
@@ -18,6 +21,8 @@ class Compliance(Effect):
     evidence = ("time since a step", "direction reversal")
 
     def _jred(self, ctx: Context) -> float:
+        if not ctx.two_body:                        # effort rig, split fitted: scale by a nominal 30 / 70 split
+            return 0.3 * 0.7 * ctx.J
         return ctx.Jm * ctx.J_load / ctx.J
 
     def _k(self, ctx: Context, f_hz: float) -> float:
@@ -25,7 +30,10 @@ class Compliance(Effect):
 
     def bounds(self, ctx: Context):
         k_hi = self._k(ctx, 0.4 / ctx.dt)          # resonance up to 0.4 x the logging rate
-        return {"stiffness": (self._k(ctx, 0.5), k_hi), "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))}
+        if not ctx.two_body:
+            k_hi *= 4.0                             # the split is fitted: the reduced inertia may be larger
+        return self.with_share(ctx, {"stiffness": (self._k(ctx, 0.5), k_hi),
+                                     "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))}, [])[0]
 
     def starts(self, ctx: Context):
         out = []
@@ -33,12 +41,20 @@ class Compliance(Effect):
             if f < 0.4 / ctx.dt:
                 k = self._k(ctx, f)
                 out.append({"stiffness": k, "damping": 2 * 0.2 * math.sqrt(k * self._jred(ctx))})
-        return out
+        return self.with_share(ctx, {}, out)[1]
 
     def apply(self, E, p, ctx):
+        self.split(E, p)
         E[X_MODE] = 1.0
-        E[X_KC] = float(p["stiffness"])
-        E[X_DC] = float(p["damping"])
+        E[X_KC] = kc = float(p["stiffness"])
+        E[X_DC] = dc = float(p["damping"])
+        # the link torque is held over a sub-step: keep it well inside the explicit stability limits
+        jm, jl = E[X_JM], E[X_JL]
+        if jm > 0 and jl > 0 and kc > 0:
+            h = 0.3 * math.sqrt(jm * jl / (jm + jl) / kc)
+            if dc > 0:
+                h = min(h, 0.5 * min(jm, jl) / dc)
+            E[X_H] = min(E[X_H], max(h, H_MIN))
         E[X_TCP] = max(E[X_TCP], 0.0)
         E[X_TCN] = max(E[X_TCN], 0.0)
 

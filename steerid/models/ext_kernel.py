@@ -201,26 +201,33 @@ def _advance(st, u, h_total, E):
 
 
 @njit(cache=True, nogil=True)
-def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0):
-    """Motor-shaft position and speed at ``t_out``; input seg_u[j] from seg_t[j] (seg_u[0] before).
-
-    ``s0``: with backlash, where in the gap the shot starts (motor ahead of the steering by
-    s0 half-gaps); 0 centred."""
-    n = t_out.shape[0]
-    m = seg_t.shape[0]
-    th = np.empty(n)
-    om = np.empty(n)
+def start_state(seg_t, seg_u, t0, theta0, w0, E, s0=0.0):
+    """The state [th_m, w_m, th_l, w_l, T, engaged] a shot starts in: both bodies at ``theta0`` moving at
+    ``w0`` (with backlash, the motor ``s0`` half-gaps ahead of the steering), the drive in its steady state."""
     st = np.zeros(6)
     st[0], st[1], st[2], st[3] = theta0, w0, theta0, w0
     if E[X_MODE] == 2.0:
         st[2] = theta0 - s0 * 0.5 * E[X_GAP]
+    if E[X_TAUE] > 0.0:
+        j = 0
+        while j + 1 < seg_t.shape[0] and seg_t[j + 1] <= t0:
+            j += 1
+        raw = E[X_A] * seg_u[j] - E[X_C] * w0
+        st[4] = min(max(raw, -E[X_TLIM]), E[X_TLIM])
+    return st
+
+
+@njit(cache=True, nogil=True)
+def run_from(seg_t, seg_u, t_out, st, E):
+    """Motor-shaft position and speed at ``t_out`` from the state ``st`` at ``t_out[0]`` (advanced in place)."""
+    n = t_out.shape[0]
+    m = seg_t.shape[0]
+    th = np.empty(n)
+    om = np.empty(n)
     j = 0
     while j + 1 < m and seg_t[j + 1] <= t_out[0]:
         j += 1
-    if E[X_TAUE] > 0.0:                       # the drive starts in its steady state
-        raw = E[X_A] * seg_u[j] - E[X_C] * w0
-        st[4] = min(max(raw, -E[X_TLIM]), E[X_TLIM])
-    th[0], om[0] = theta0, w0
+    th[0], om[0] = st[0], st[1]
     t_now = t_out[0]
     for k in range(1, n):
         t_end = t_out[k]
@@ -237,21 +244,45 @@ def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0):
 
 
 @njit(cache=True, nogil=True)
+def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0):
+    """Motor-shaft position and speed at ``t_out``; input seg_u[j] from seg_t[j] (seg_u[0] before).
+
+    ``s0``: with backlash, where in the gap the shot starts (motor ahead of the steering by
+    s0 half-gaps); 0 centred."""
+    st = start_state(seg_t, seg_u, t_out[0], theta0, w0, E, s0)
+    return run_from(seg_t, seg_u, t_out, st, E)
+
+
+@njit(cache=True, nogil=True)
 def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0, chain):
     """:func:`simulate_ext` over many shots in one call, their arrays packed end to end.
 
     Shot ``s`` has output times ``t_out[o_out[s]:o_out[s+1]]`` (the first is its start state
     ``theta0[s], w0[s]``, ``s0[s]`` in the slack) and input ``u_in[j]`` from ``t_in[j] + delay`` on, for ``j`` in
-    ``o_in[s]:o_in[s+1]``. A shot with ``chain[s]`` starts with the speed the shot before it
-    ended with (``w0[s]`` is then ignored). Returns packed positions and speeds.
+    ``o_in[s]:o_in[s+1]``. A shot with ``chain[s]`` 1 starts in the state the shot before it ended
+    in (speeds, the drive's lagged torque, the wind-up or the place in the slack), moved to its
+    logged position ``theta0[s]``; ``w0[s]`` and ``s0[s]`` are then ignored. With ``chain[s]`` 2
+    the same, but both bodies' speeds shifted so that the motor starts at ``w0[s]``. Returns
+    packed positions and speeds.
     """
     th = np.empty(t_out.shape[0])
     om = np.empty(t_out.shape[0])
+    st = np.zeros(6)
     for s in range(o_out.shape[0] - 1):
         a, b = o_out[s], o_out[s + 1]
         c, d = o_in[s], o_in[s + 1]
-        ws = om[a - 1] if chain[s] != 0 and s > 0 else w0[s]
-        x, v = simulate_ext(t_in[c:d] + delay, u_in[c:d], t_out[a:b], theta0[s], ws, E, s0[s])
+        seg_t = t_in[c:d] + delay
+        if chain[s] != 0 and s > 0:
+            shift = theta0[s] - st[0]          # the encoder says where the motor is; the rest runs on
+            st[0] += shift
+            st[2] += shift
+            if chain[s] == 2:                  # a new stretch: its speed is w0[s], the inner states run on
+                dv = w0[s] - st[1]
+                st[1] += dv
+                st[3] += dv
+        else:
+            st = start_state(seg_t, u_in[c:d], t_out[a], theta0[s], w0[s], E, s0[s])
+        x, v = run_from(seg_t, u_in[c:d], t_out[a:b], st, E)
         th[a:b] = x
         om[a:b] = v
     return th, om
