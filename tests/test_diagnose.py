@@ -165,7 +165,7 @@ def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
     Fv+ 166.71 and Fv- 240.42 N s/m; diagnose arrives at their model and gains on the pulses file."""
     rset = read_set(EMPS)
     model = fit_load(rset, holdout=("validation-pulses",)).model
-    d = diagnose(rset, model)
+    d = diagnose(rset, model, max_effects=1)         # the first round is the claim (the demo runs both)
     assert d.cause == "asymmetric-viscous", d.verdict()
     assert d.parameters["viscous_pos"] == pytest.approx(166.71, rel=0.10)
     assert d.parameters["viscous_neg"] == pytest.approx(240.42, rel=0.10)

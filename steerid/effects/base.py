@@ -15,7 +15,7 @@ def scale_key(term: str) -> str:
 
 TC_SCALE = scale_key("Tc")     # a key of a start: multiply the base model's fitted Tc by it
 INERTIA_SHARE = "inertia_share"  # the driven (encoder) body's share of the total inertia, when it is fitted
-SHARE_STARTS = (0.1, 0.3, 0.6)
+SHARE_STARTS = (0.15, 0.4)
 
 
 @dataclass(frozen=True)
