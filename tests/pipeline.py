@@ -24,8 +24,8 @@ from reference_sets import N, whole_set
 SAME = {"constant-load": "asymmetric-friction", "asymmetric-friction": "constant-load"}
 
 
-def run_pipeline(tmp: Path, effect: str | None, seed: int, also: str | None = None) -> dict:
-    sim, plant = whole_set(effect, seed, also)
+def run_pipeline(tmp: Path, effect: str | None, seed: int, also: str | None = None, **plant_kw) -> dict:
+    sim, plant = whole_set(effect, seed, also, **plant_kw)
     folder = tmp / sim.name
     write_set(sim, folder)
     out = {"plant": plant, "effect": effect, "seed": seed, "errors": [], "seconds": {}}
@@ -88,7 +88,10 @@ def judge(res: dict) -> dict:
         e = _pct(got, v) if k != "center" else 100 * (got - v) / 20.0
         if abs(e) > 25:
             perr.append(f"{k} {e:+.1f} %")
-    verdict["parameters"] = (not perr, ", ".join(perr) or "effect parameters within 25 %")
+    worst = max((abs(_pct(next((p[k] for p in ext.values() if k in p), v), v)) if k != "center" else
+                 abs(100 * (next((p[k] for p in ext.values() if k in p), v) - v) / 20.0) for k, v in plant["truth"].items()),
+                default=0.0)
+    verdict["parameters"] = (not perr, ", ".join(perr) or f"effect parameters within 25 % (worst {worst:.1f} %)")
     J_L, b_L, Tc_L = plant["load"]
     ld = final["load"]
     lerr = []
@@ -101,6 +104,9 @@ def judge(res: dict) -> dict:
         if abs(e) > tol:
             lerr.append(f"{k} {e:+.1f} %")
     verdict["load"] = (not lerr, ", ".join(lerr) or "load J, b, Tc within 15/30/15 %")
+    g = d["gain"]
+    verdict["gain"] = (True, f"held-out {g['before']:.3g} -> {g['after']:.3g} ({g['improvement_pct']:.1f} %), "
+                             f"{d['heldout_in_noise_floors']:.1f} noise floors left")
     return verdict
 
 

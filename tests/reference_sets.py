@@ -172,9 +172,16 @@ def _loaded_experiments(plant: dict, rng, rate: float = 200.0) -> list[SimExperi
     return out
 
 
-def whole_set(effect: str | None, seed: int, also: str | None = None) -> tuple[SimSet, dict]:
-    """(SimSet, plant) of one plant with ``effect`` hidden: bare-motor and loaded experiments."""
+def whole_set(effect: str | None, seed: int, also: str | None = None, motor_b: float | None = None
+              ) -> tuple[SimSet, dict]:
+    """(SimSet, plant) of one plant with ``effect`` hidden: bare-motor and loaded experiments.
+    ``motor_b`` overrides the motor's own viscous friction (0: none to measure)."""
     plant = draw_plant(effect, seed, also)
+    if motor_b is not None:
+        plant["params"]["bm"] = plant["motor"]["b"] = motor_b
+        m = plant["motor"]
+        m["K"] = m["kt"] / (m["R"] * motor_b + m["kt"] * m["kg"])
+        m["tau"] = m["Jm"] * m["R"] / (m["R"] * motor_b + m["kt"] * m["kg"])
     rng = np.random.default_rng(2000 + seed)
     exps = _motor_experiments(plant, rng) + _loaded_experiments(plant, rng)
     m = plant["motor"]

@@ -49,3 +49,17 @@ def test_a_current_driven_axis_without_motor_constants(tmp_path, effect):
     assert d["gain"]["improvement_pct"] > 80
     fits = {e["id"]: e["fit_pct"] for e in res["fit-load"]["fit"]["experiments"]}
     assert fits["sine-0p5Hz"] > 95 > fits["sine-20Hz"]        # the symptom: rigid at low, not at high frequency
+
+
+@pytest.mark.slow
+def test_what_fit_motor_writes_on_a_warning_path_the_next_steps_read(tmp_path):
+    """A motor with no viscous friction of its own: b = kt (1/K - kg)/R comes out at zero within its
+    standard error (it was written negative before, and fit-load refused the file). fit-motor reports an
+    upper bound, gives the model b = 0, and fit-load and diagnose take the file."""
+    res = run_pipeline(tmp_path, None, 2, motor_b=0.0)
+    assert not res["errors"], res["errors"]
+    b = res["fit-motor"]["motor"]["b"]
+    assert b["value"] == 0.0 and 0 < b["upper_bound"] < 1e-4
+    assert any("not positive beyond its standard error" in w for w in res["fit-motor"]["warnings"])
+    assert res["fit-load"]["motor"]["b"]["value"] == 0.0
+    assert res["diagnose"]["diagnosis"]["cause"] == "none"
