@@ -37,6 +37,63 @@ def motor() -> Model:
     return Model(read_model(CONFIGS / "example-model.yaml").motor, gear_ratio=5.0)
 
 
+# magnitudes of the hidden effects: these sets (not exaggerated, a G-CART-like column), and the wider ranges
+# of the whole reference sets (tests/reference_sets.py, issue 12)
+HIDDEN_RANGES = {"delay": (0.006, 0.015), "L_over_R": (0.004, 0.008), "backlash": (0.08, 0.2),
+                 "ts_ratio": (1.3, 1.6), "ws": (1.0, 3.0), "load": (0.2, 0.4), "center": (-10, 10)}
+WHOLE_RANGES = {"delay": (0.006, 0.024), "L_over_R": (0.002, 0.025), "backlash": (0.05, 0.6),
+                "ts_ratio": (1.3, 2.5), "ws": (0.5, 5.0), "load": (0.2, 0.6), "center": (-30, 30)}
+
+
+def hide(names: list[str], rng, p: dict, ranges: dict) -> tuple[dict, float, float]:
+    """Put the effects ``names`` into the reference parameters ``p`` (ref_params names, changed in place)
+    with magnitudes drawn from ``ranges``; returns (their true parameters, dead time, reference step)."""
+    truth: dict[str, float] = {}
+    delay, h = 0.0, 4e-6
+    Tc_tot = p["Tcm"] + p["Tcl_pos"]
+    for effect in names:
+        if effect == "dead-time":
+            delay = truth["delay"] = float(rng.uniform(*ranges["delay"]))
+        elif effect == "current-limit":
+            p["ilim"] = truth["current_limit"] = float(rng.uniform(3.0, 5.0))
+        elif effect == "inductance":
+            p["L"] = truth["inductance"] = float(rng.uniform(*ranges["L_over_R"]) * p["R"])
+        elif effect == "backlash":
+            p["bodies"], p["gap"] = 2, float(rng.uniform(*ranges["backlash"]))
+            truth["backlash"] = p["gap"]
+            h = 2e-6
+        elif effect == "stribeck":
+            Ts = Tc_tot * float(rng.uniform(*ranges["ts_ratio"]))
+            p["Ts_extra"], p["ws"] = Ts - Tc_tot, float(rng.uniform(*ranges["ws"]))
+            truth["static_friction"], truth["stribeck_speed"] = Ts, p["ws"]
+        elif effect == "asymmetric-friction":
+            pos, neg = Tc_tot * float(rng.uniform(1.15, 1.3)), Tc_tot * float(rng.uniform(0.75, 0.9))
+            p["Tcl_pos"], p["Tcl_neg"] = pos - p["Tcm"], neg - p["Tcm"]
+            truth["coulomb_pos"], truth["coulomb_neg"] = pos, neg
+        elif effect == "asymmetric-viscous":
+            b_tot = p["bm"] + p["bl"]
+            pos, neg = b_tot * float(rng.uniform(1.2, 1.4)), b_tot * float(rng.uniform(0.6, 0.8))
+            p["bl"], p["bl_neg"] = pos - p["bm"], neg - p["bm"]
+            truth["viscous_pos"], truth["viscous_neg"] = pos, neg
+        elif effect == "constant-load":
+            p["load"] = truth["load"] = float(rng.choice([-1, 1]) * rng.uniform(*ranges["load"]) * Tc_tot)
+        elif effect == "centering-spring":
+            p["k"] = truth["stiffness"] = float(rng.uniform(0.3, 0.6) * Tc_tot / 20.0)
+            p["x0"] = truth["center"] = float(rng.uniform(*ranges["center"]))
+        elif effect == "cogging":           # not in the registry: diagnose must not name a cause for it
+            p["cog"], p["ncog"] = float(rng.uniform(0.3, 0.5)) * Tc_tot, 6.0
+        elif effect == "compliance":
+            jred = p["Jm"] * p["Jl"] / (p["Jm"] + p["Jl"])
+            kc = (2 * math.pi * float(rng.uniform(12.0, 25.0))) ** 2 * jred
+            p["bodies"], p["kc"] = 1, kc
+            p["dc"] = 2 * float(rng.uniform(0.1, 0.25)) * math.sqrt(kc * jred)
+            truth["stiffness"], truth["damping"] = kc, p["dc"]
+            h = 2e-6
+        else:
+            raise ValueError(effect)
+    return truth, delay, h
+
+
 def hidden_set(effect: str | None, seed: int, rate: float = 200.0, also: str | None = None):
     """(SimSet, true effect parameters, true load (J, b, Tc) column side) for ``effect`` (None: clean);
     ``also`` hides a second effect (its parameters join the first's)."""
@@ -49,48 +106,7 @@ def hidden_set(effect: str | None, seed: int, rate: float = 200.0, also: str | N
     Tc_tot = m.Tcf + Tc_L / N
     kw = dict(Jm=m.Jm, bm=m.b, Tcm=m.Tcf, Jl=J_L / N**2, bl=b_L / N**2, Tcl_pos=Tc_L / N, Tcl_neg=Tc_L / N,
               kt=m.kt, kg=m.kg, R=m.R)
-    truth: dict[str, float] = {}
-    delay, h = 0.0, 4e-6
-    for effect in (effect, also):
-        if effect == "dead-time":
-            delay = truth["delay"] = float(rng.uniform(0.006, 0.015))
-        elif effect == "current-limit":
-            kw["ilim"] = truth["current_limit"] = float(rng.uniform(3.0, 5.0))
-        elif effect == "inductance":
-            truth["inductance"] = float(rng.uniform(0.004, 0.008) * m.R)
-            kw["L"] = truth["inductance"]
-        elif effect == "backlash":
-            kw["bodies"], kw["gap"] = 2, float(rng.uniform(0.08, 0.2))
-            truth["backlash"] = kw["gap"]
-            h = 2e-6
-        elif effect == "stribeck":
-            Ts = Tc_tot * float(rng.uniform(1.3, 1.6))
-            kw["Ts_extra"], kw["ws"] = Ts - Tc_tot, float(rng.uniform(1.0, 3.0))
-            truth["static_friction"], truth["stribeck_speed"] = Ts, kw["ws"]
-        elif effect == "asymmetric-friction":
-            pos, neg = Tc_tot * float(rng.uniform(1.15, 1.3)), Tc_tot * float(rng.uniform(0.75, 0.9))
-            kw["Tcl_pos"], kw["Tcl_neg"] = pos - m.Tcf, neg - m.Tcf
-            truth["coulomb_pos"], truth["coulomb_neg"] = pos, neg
-        elif effect == "asymmetric-viscous":
-            b_tot = m.b + b_L / N**2
-            pos, neg = b_tot * float(rng.uniform(1.2, 1.4)), b_tot * float(rng.uniform(0.6, 0.8))
-            kw["bl"], kw["bl_neg"] = pos - m.b, neg - m.b
-            truth["viscous_pos"], truth["viscous_neg"] = pos, neg
-        elif effect == "constant-load":
-            kw["load"] = truth["load"] = float(rng.choice([-1, 1]) * rng.uniform(0.2, 0.4) * Tc_tot)
-        elif effect == "centering-spring":
-            kw["k"] = truth["stiffness"] = float(rng.uniform(0.3, 0.6) * Tc_tot / 20.0)
-            kw["x0"] = truth["center"] = float(rng.uniform(-10, 10))
-        elif effect == "compliance":
-            jred = kw["Jm"] * kw["Jl"] / (kw["Jm"] + kw["Jl"])
-            f = float(rng.uniform(12.0, 25.0))
-            kc = (2 * math.pi * f) ** 2 * jred
-            dc = 2 * float(rng.uniform(0.1, 0.25)) * math.sqrt(kc * jred)
-            kw["bodies"], kw["kc"], kw["dc"] = 1, kc, dc
-            truth["stiffness"], truth["damping"] = kc, dc
-            h = 2e-6
-        elif effect is not None:
-            raise ValueError(effect)
+    truth, delay, h = hide([e for e in (effect, also) if e], rng, kw, HIDDEN_RANGES)
     exps = open_loop_logs(kw, delay, h, rng, rate)
     rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m.R}
     return SimSet(f"hidden-{seed}", rig, tuple(exps)), truth, (J_L, b_L, Tc_L)

@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from steerid.core.simexp import SimExperiment, SimSet
-from hidden import open_loop_logs
+from hidden import WHOLE_RANGES, hide, open_loop_logs
 from reference_effects import ref_params, ref_simulate
 
 G = 9.80665
@@ -49,48 +49,7 @@ def draw_plant(effect: str | None, seed: int, also: str | None = None) -> dict:
              "load": (J_L, b_L, Tc_L), "motor": {"kt": kt, "kg": kt, "R": R, "Jm": Jm, "b": bm, "Tcf": Tcm,
                                                  "tau": tau_m, "K": kt / (R * bm + kt * kt)},
              "rng_seed": seed}
-    truth = plant["truth"]
-    Tc_tot = Tcm + Tc_L / N
-    for eff in plant["effects"]:
-        if eff == "dead-time":
-            plant["delay"] = truth["delay"] = float(rng.uniform(0.006, 0.024))
-        elif eff == "current-limit":
-            p["ilim"] = truth["current_limit"] = float(rng.uniform(3.0, 5.0))
-        elif eff == "inductance":
-            p["L"] = truth["inductance"] = float(rng.uniform(0.002, 0.025) * R)
-        elif eff == "backlash":
-            p["bodies"], p["gap"] = 2, float(rng.uniform(0.05, 0.6))
-            truth["backlash"] = p["gap"]
-            plant["h"] = 2e-6
-        elif eff == "stribeck":
-            Ts = Tc_tot * float(rng.uniform(1.3, 2.5))
-            p["Ts_extra"], p["ws"] = Ts - Tc_tot, float(rng.uniform(0.5, 5.0))
-            truth["static_friction"], truth["stribeck_speed"] = Ts, p["ws"]
-        elif eff == "asymmetric-friction":
-            pos, neg = Tc_tot * float(rng.uniform(1.15, 1.3)), Tc_tot * float(rng.uniform(0.75, 0.9))
-            p["Tcl_pos"], p["Tcl_neg"] = pos - Tcm, neg - Tcm
-            truth["coulomb_pos"], truth["coulomb_neg"] = pos, neg
-        elif eff == "asymmetric-viscous":
-            b_tot = bm + b_L / N**2
-            pos, neg = b_tot * float(rng.uniform(1.2, 1.4)), b_tot * float(rng.uniform(0.6, 0.8))
-            p["bl"], p["bl_neg"] = pos - bm, neg - bm
-            truth["viscous_pos"], truth["viscous_neg"] = pos, neg
-        elif eff == "constant-load":
-            p["load"] = truth["load"] = float(rng.choice([-1, 1]) * rng.uniform(0.2, 0.6) * Tc_tot)
-        elif eff == "centering-spring":
-            p["k"] = truth["stiffness"] = float(rng.uniform(0.3, 0.6) * Tc_tot / 20.0)
-            p["x0"] = truth["center"] = float(rng.uniform(-30, 30))
-        elif eff == "cogging":           # not in the registry: diagnose must not name a cause for it
-            p["cog"], p["ncog"] = float(rng.uniform(0.3, 0.5)) * Tc_tot, 6.0
-        elif eff == "compliance":
-            jred = p["Jm"] * p["Jl"] / (p["Jm"] + p["Jl"])
-            kc = (2 * math.pi * float(rng.uniform(12.0, 25.0))) ** 2 * jred
-            p["bodies"], p["kc"] = 1, kc
-            p["dc"] = 2 * float(rng.uniform(0.1, 0.25)) * math.sqrt(kc * jred)
-            truth["stiffness"], truth["damping"] = kc, p["dc"]
-            plant["h"] = 2e-6
-        else:
-            raise ValueError(eff)
+    plant["truth"], plant["delay"], plant["h"] = hide(plant["effects"], rng, p, WHOLE_RANGES)
     return plant
 
 
