@@ -20,10 +20,10 @@ class Backlash(Effect):
         return max(ctx.pos_max - ctx.pos_min, 1e-9)
 
     def bounds(self, ctx: Context):
-        return self.with_share(ctx, {"backlash": (0.0, 0.25 * self._scale(ctx))}, [])[0]
+        return self.share_bounds(ctx, {"backlash": (0.0, 0.25 * self._scale(ctx))})
 
     def starts(self, ctx: Context):
-        return self.with_share(ctx, {}, [{"backlash": f * self._scale(ctx)} for f in (0.001, 0.003, 0.01, 0.03)])[1]
+        return self.share_starts(ctx, [{"backlash": f * self._scale(ctx)} for f in (0.001, 0.003, 0.01, 0.03)])
 
     def apply(self, E, p, ctx):
         self.split(E, p)

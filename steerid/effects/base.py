@@ -8,6 +8,8 @@ from typing import Mapping
 
 import numpy as np
 
+from ..models.ext_kernel import X_JL, X_JM
+
 def scale_key(term: str) -> str:
     """Key of a start that multiplies the base model's fitted load term ``term`` (J, b, Tc) by its value."""
     return f"load.{term} scale"
@@ -44,7 +46,8 @@ class Context:
 
     @property
     def split_fitted(self) -> bool:
-        """An effort-driven rig without motor constants: a two-body effect fits the split of the inertia."""
+        """An effort-driven rig without motor constants (so no known two-body split): a two-body effect fits
+        the split of the inertia."""
         return self.effort and self.Jm == 0 and self.J > 0
 
     @property
@@ -90,25 +93,28 @@ class Effect:
     def fitted_params(self, ctx: Context) -> tuple[str, ...]:
         """The parameters fitted on this rig: the contract's, and for a two-body effect on an effort rig
         without motor constants the driven body's share of the inertia (:data:`INERTIA_SHARE`)."""
-        if self.needs_two_body and not ctx.two_body and ctx.split_fitted:
+        if self.needs_two_body and ctx.split_fitted:
             return self.params + (INERTIA_SHARE,)
         return self.params
 
     @staticmethod
-    def with_share(ctx: Context, bounds: dict, starts: list[dict]) -> tuple[dict, list[dict]]:
-        """Bounds and starts with the inertia share added, where it is fitted."""
-        if not (ctx.split_fitted and not ctx.two_body):
-            return bounds, starts
+    def share_bounds(ctx: Context, bounds: dict) -> dict:
+        """``bounds`` with the inertia share's, where it is fitted."""
+        return {**bounds, INERTIA_SHARE: (0.05, 0.9)} if ctx.split_fitted else bounds
+
+    @staticmethod
+    def share_starts(ctx: Context, starts: list[dict]) -> list[dict]:
+        """``starts`` crossed with the inertia shares, where the share is fitted."""
+        if not ctx.split_fitted:
+            return starts
         # a rigid fit of a compliant axis sees mostly the driven body: its J comes out low, its b high
         rigid_bias = ({}, {scale_key("J"): 1.7, scale_key("b"): 0.6})
-        return ({**bounds, INERTIA_SHARE: (0.05, 0.9)},
-                [{**s, INERTIA_SHARE: f, **r} for s in starts for f in SHARE_STARTS for r in rigid_bias])
+        return [{**s, INERTIA_SHARE: f, **r} for s in starts for f in SHARE_STARTS for r in rigid_bias]
 
     @staticmethod
     def split(E: np.ndarray, p: Mapping[str, float]) -> None:
         """Move the fitted share of the inertia to the driven body (an effort rig without motor constants)."""
         if INERTIA_SHARE in p:
-            from ..models.ext_kernel import X_JL, X_JM
             total = E[X_JM] + E[X_JL]
             share = float(p[INERTIA_SHARE])
             E[X_JM], E[X_JL] = share * total, (1.0 - share) * total

@@ -21,7 +21,7 @@ class Compliance(Effect):
     evidence = ("time since a step", "direction reversal")
 
     def _jred(self, ctx: Context) -> float:
-        if not ctx.two_body:                        # effort rig, split fitted: scale by a nominal 30 / 70 split
+        if ctx.split_fitted:                        # effort rig, split fitted: scale by a nominal 30 / 70 split
             return 0.3 * 0.7 * ctx.J
         return ctx.Jm * ctx.J_load / ctx.J
 
@@ -30,10 +30,10 @@ class Compliance(Effect):
 
     def bounds(self, ctx: Context):
         k_hi = self._k(ctx, 0.4 / ctx.dt)          # resonance up to 0.4 x the logging rate
-        if not ctx.two_body:
+        if ctx.split_fitted:
             k_hi *= 4.0                             # the split is fitted: the reduced inertia may be larger
-        return self.with_share(ctx, {"stiffness": (self._k(ctx, 0.5), k_hi),
-                                     "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))}, [])[0]
+        return self.share_bounds(ctx, {"stiffness": (self._k(ctx, 0.5), k_hi),
+                                       "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))})
 
     def starts(self, ctx: Context):
         out = []
@@ -41,7 +41,7 @@ class Compliance(Effect):
             if f < 0.4 / ctx.dt:
                 k = self._k(ctx, f)
                 out.append({"stiffness": k, "damping": 2 * 0.2 * math.sqrt(k * self._jred(ctx))})
-        return self.with_share(ctx, {}, out)[1]
+        return self.share_starts(ctx, out)
 
     def apply(self, E, p, ctx):
         self.split(E, p)
