@@ -184,7 +184,7 @@ def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float |
         win = None if d.kind in SINGLE_SHOT else window
         if win is not None:
             win = max(win, 20 * dt)
-        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest, CHAIN_WINDOWS * win if win else np.inf)
+        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest, CHAIN_WINDOWS)
     return shots
 
 

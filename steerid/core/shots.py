@@ -95,12 +95,12 @@ def follows(a: Shot, b: Shot) -> bool:
 
 
 def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray, window: float | None,
-        at_rest: float, chain_s: float = np.inf) -> list[Shot]:
+        at_rest: float, per_stretch: int | None = None) -> list[Shot]:
     """Shots of one experiment on a uniform grid.
 
-    ``window`` None: one shot; otherwise windows of about ``window`` seconds, whose speeds run on
-    from one window to the next over stretches of at most ``chain_s`` seconds (then a window's
-    initial speed is fitted again). ``speed`` is a smoothed speed estimate (start values); a shot
+    ``window`` None: one shot; otherwise windows of about ``window`` seconds, whose states run on
+    from one window to the next over stretches of ``per_stretch`` windows (then a window's initial
+    speed is fitted again; None: the whole log is one stretch). ``speed`` is a smoothed speed estimate (start values); a shot
     starting with ``|speed| <= at_rest`` and no count change over its first samples starts at
     rest with its speed fixed at zero.
     """
@@ -109,7 +109,7 @@ def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray
     step = n if window is None else max(int(round(window / dt)), 10)
     lead = int(round(LEAD_S / dt))
     shots = []
-    per_chain = max(int(chain_s / (step * dt) + 1e-9), 1) if np.isfinite(chain_s) else n
+    per_chain = n if per_stretch is None else max(int(per_stretch), 1)
     for k, s in enumerate(range(0, n - 1, step)):
         e = min(s + step + 1, n)
         if e - s < 3:
