@@ -80,17 +80,15 @@ def judge(res: dict) -> dict:
     verdict["cause"] = (ok and not extra, f"named {found} (carried {carried}) for {sorted(want)}")
     final = res["diagnose"]["model"]
     ext = {e["name"]: e["parameters"] for e in final["extensions"]}
-    perr = []
+    perr, worst = [], 0.0
     for k, v in plant["truth"].items():
         got = next((p[k] for p in ext.values() if k in p), None)
         if got is None:
             continue
         e = _pct(got, v) if k != "center" else 100 * (got - v) / 20.0
+        worst = max(worst, abs(e))
         if abs(e) > 25:
             perr.append(f"{k} {e:+.1f} %")
-    worst = max((abs(_pct(next((p[k] for p in ext.values() if k in p), v), v)) if k != "center" else
-                 abs(100 * (next((p[k] for p in ext.values() if k in p), v) - v) / 20.0) for k, v in plant["truth"].items()),
-                default=0.0)
     verdict["parameters"] = (not perr, ", ".join(perr) or f"effect parameters within 25 % (worst {worst:.1f} %)")
     J_L, b_L, Tc_L = plant["load"]
     ld = final["load"]
@@ -98,7 +96,7 @@ def judge(res: dict) -> dict:
     for k, true, tol in (("J", J_L, 15), ("b", b_L, 30), ("Tc", Tc_L, 15)):
         if k == "b" and "asymmetric-viscous" in ext:
             continue
-        if k == "Tc" and ("asymmetric-friction" in ext or "stribeck" in ext and False):
+        if k == "Tc" and "asymmetric-friction" in ext:
             continue
         e = _pct(ld[k]["value"], true)
         if abs(e) > tol:
