@@ -89,7 +89,7 @@ def main():
     bench_command("diagnose, 12 effort logs x 10k", ["diagnose", str(logs), "--model", str(out / "effort-model.yaml"),
                                                      "-o", str(out / "effort-diagnosis.yaml"), "-q"], target=20.0)
     bench_command("tune-pid on the example", ["tune-pid", "--model", str(out / "model.yaml"), "--baseline",
-                                              "recordings/example", "-o", str(out / "pid.yaml"), "-q"], target=10.0)
+                                              "recordings/example", "-o", str(out / "pid.yaml"), "-q"], target=3.0)
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
                                            "configs/example-plan.yaml", "--out", str(out / "example"), "-q"])
     bench_command("calibrate-bench on the example", ["calibrate-bench", "recordings/bench-example",

@@ -12,7 +12,8 @@ checks:
   diagnose:
     allowed_causes: [none]   # a new effect on a rig that was adequate fails the build
   tune-pid:
-    max: {metrics.rise_time_s: 0.5, metrics.overshoot_pct: 10, metrics.peak_voltage_V: 24}
+    min: {margins.phase_margin_deg: 45, margins.gain_margin_dB: 6}
+    max: {metrics.rise_time_s: 1.5, metrics.overshoot_pct: 20, metrics.peak_voltage_V: 24, margins.peak_sensitivity: 2}
   calibrate-bench:
     min: {inertia_compensation.mass_kg: 190, delay_compensation.delay_ms: 5}
     max: {inertia_compensation.mass_kg: 215, delay_compensation.delay_ms: 9}

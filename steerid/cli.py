@@ -19,6 +19,8 @@ from .errors import SteeridError
 app = typer.Typer(
     name="steerid",
     help=("Models and controller settings from recorded bench tests of a steering actuator.\n\n"
+          "Exit status: 0 done, 1 the data do not allow an answer, 2 bad usage or input, 3 a defect of "
+          "steerid (add --debug anywhere for its traceback).\n\n"
           "Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/"),
     no_args_is_help=True,
     add_completion=False,
@@ -319,10 +321,21 @@ def simulate_cmd(
 
 
 def main() -> None:
+    """The console entry point: exit 3 on a defect of steerid (cli-contract.md), with the traceback
+    only under ``--debug`` (accepted anywhere on the command line)."""
+    args = sys.argv[1:]
+    debug = "--debug" in args
+    if debug:
+        sys.argv = [sys.argv[0]] + [a for a in args if a != "--debug"]
     try:
         app()
     except SystemExit:
         raise
-    except Exception as exc:  # pragma: no cover - the last line of defence
-        _err(f"internal error ({type(exc).__name__}: {exc}); please report it")
+    except Exception as exc:  # the last line of defence
+        if debug:
+            import traceback
+            traceback.print_exc()
+        cmd = " ".join(a for a in sys.argv[1:])
+        _err(f"internal error in 'steerid {cmd}' ({type(exc).__name__}: {exc}); please report it"
+             f"{'' if debug else ' (rerun with --debug for the traceback)'}")
         sys.exit(3)

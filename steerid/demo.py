@@ -146,14 +146,17 @@ def main(argv: list[str]) -> int:
         doc = yaml.safe_load((out / "pid.yaml").read_text())
         p, m, b = doc["pid"], doc["metrics"], doc.get("baseline", {})
         print(f"[tune-pid]  {dt:5.1f} s  kp {p['kp']:.3g}, ki {p['ki']:.3g}, kd {p['kd']:.3g} at {p['rate_hz']:g} Hz "
-              f"(R = {doc['weights']['R']:.3g}, found)")
-        print(f"            rise {m['rise_time_s']:.3g} s (original {b.get('rise_time_s', float('nan')):.3g} s), "
-              f"overshoot {m['overshoot_pct']:.3g} % (original {b.get('overshoot_pct', float('nan')):.3g} %), "
-              f"peak {m['peak_voltage_V']:.3g} V")
+              f"(R = {doc['weights']['R']:.3g}) on the recorded moves")
+        mg, bm = doc["margins"], b.get("margins", {})
+        print(f"            margins {mg['gain_margin_dB']:.3g} dB, {mg['phase_margin_deg']:.3g} deg, Ms "
+              f"{mg['peak_sensitivity']:.3g} (original {bm.get('gain_margin_dB', float('nan')):.3g} dB, "
+              f"{bm.get('phase_margin_deg', float('nan')):.3g} deg, Ms {bm.get('peak_sensitivity', float('nan')):.3g})")
+        print(f"            overshoot {m['overshoot_pct']:.3g} % (original {b.get('overshoot_pct', float('nan')):.3g} %), "
+              f"final error {m['steady_state_error_rad']:.3g} rad (original "
+              f"{b.get('steady_state_error_rad', float('nan')):.3g} rad), peak {m['peak_voltage_V']:.3g} V")
         rob = doc["robustness"]
-        print(f"            stable on {sum(r['stable'] for r in rob)}/{len(rob)} perturbed plants; "
-              f"margins {doc['margins']['gain_margin_dB']:.3g} dB, {doc['margins']['phase_margin_deg']:.3g} deg; "
-              f"the model replays the original loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %")
+        print(f"            holds on {sum(r['holds'] for r in rob)}/{len(rob)} plants; the model replays the original "
+              f"loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %")
     else:
         print(f"[tune-pid]  FAILED (exit {rc})")
     failures += _bench(out)

@@ -22,13 +22,23 @@ from steerid.io.writeset import write_set
 from reference_sets import N, whole_set
 
 SAME = {"constant-load": "asymmetric-friction", "asymmetric-friction": "constant-load"}
+_RUNS: dict = {}
+
+
+def pipeline_once(tmp_factory, effect: str | None, seed: int, also: str | None = None) -> tuple[Path, dict]:
+    """(folder, result) of run_pipeline, computed once per session (the tune tests reuse the diagnosis)."""
+    key = (effect, seed, also)
+    if key not in _RUNS:
+        tmp = tmp_factory.mktemp(f"pipeline-{effect or 'clean'}-{seed}")
+        _RUNS[key] = (tmp, run_pipeline(tmp, effect, seed, also))
+    return _RUNS[key]
 
 
 def run_pipeline(tmp: Path, effect: str | None, seed: int, also: str | None = None, **plant_kw) -> dict:
     sim, plant = whole_set(effect, seed, also, **plant_kw)
     folder = tmp / sim.name
     write_set(sim, folder)
-    out = {"plant": plant, "effect": effect, "seed": seed, "errors": [], "seconds": {}}
+    out = {"plant": plant, "effect": effect, "seed": seed, "errors": [], "seconds": {}, "set": folder}
     for name, fn in (("fit-motor", lambda: steps.fit_motor_step(folder, tmp / "motor.yaml")),
                      ("fit-load", lambda: steps.fit_load_step(folder, tmp / "motor.yaml", tmp / "model.yaml")),
                      ("diagnose", lambda: steps.diagnose_step(folder, tmp / "model.yaml", tmp / "diagnosis.yaml"))):
@@ -125,3 +135,133 @@ def run_effort_pipeline(tmp: Path, effect: str | None, seed: int, duration: floa
     run = steps.diagnose_step(folder, tmp / "model.yaml", tmp / "diagnosis.yaml")
     return {"plant": plant, "fit-load": yaml.safe_load((tmp / "model.yaml").read_text()),
             "diagnose": yaml.safe_load(Path(run.out).read_text()), "exit": run.exit_code}
+
+
+def run_tune(tmp: Path, res: dict, config: Path | None = None) -> dict:
+    """tune-pid on the pipeline's final model with the set's closed-loop log as the baseline."""
+    model = tmp / ("diagnosis.yaml" if res.get("diagnose") and not res.get("exit") else "model.yaml")
+    t0 = time.perf_counter()
+    run = steps.tune_pid_step(model, tmp / "pid.yaml", config, res["set"])
+    return {"pid": yaml.safe_load(Path(run.out).read_text()), "seconds": time.perf_counter() - t0,
+            "warnings": run.warnings}
+
+
+def judge_tune(res: dict, tuned: dict) -> dict:
+    """Issue 13's criteria, on the truth plant (the reference simulator), never on the fitted model: the
+    tuned loop on the recorded moves is bounded, stops within the tolerance of every target (or 5 %
+    of the move, whichever is larger: pid.yaml's reach criterion), overshoots less than 20 %, beats
+    the original on rise time or final error, keeps the voltage within the limit, and meets the margins on the truth's own linearisation
+    (python-control, independent of steerid's)."""
+    import numpy as np
+    pid = tuned["pid"]
+    tol = pid["metrics"]["steady_state_tolerance_rad"]
+    runs = truth_runs(res, tuned)
+    out = {}
+    tu, og = runs["tuned"], runs["original"]
+    out["bounded"] = (tu["bounded"], f"max |error| {tu['max_error']:.3g} rad")
+    band = np.maximum(tol, 0.01 * pid["constraints"]["reach_pct"] * tu["sizes"])
+    reach = bool(np.all(tu["finals"] <= band + 1e-12))
+    out["reaches"] = (reach, "final errors " + ", ".join(f"{e:.3g}" for e in tu["finals"]) +
+                      " rad (original " + ", ".join(f"{e:.3g}" for e in og["finals"]) + ")")
+    out["overshoot"] = (tu["overshoot"] < 20.0, f"{tu['overshoot']:.1f} % (original {og['overshoot']:.1f} %)")
+    better = tu["rise"] < og["rise"] or tu["finals"].max() < og["finals"].max()
+    out["beats original"] = (bool(better), f"rise {tu['rise']:.3g} vs {og['rise']:.3g} s, final error "
+                                           f"{tu['finals'].max():.3g} vs {og['finals'].max():.3g} rad")
+    out["voltage"] = (tu["peak_u"] <= 24.0 + 1e-9, f"peak {tu['peak_u']:.3g} V")
+    m = runs["margins"]
+    c = pid["constraints"]
+    ok = m["stable"] and m["gm"] >= c["gain_margin_dB"] - 0.5 and m["pm"] >= c["phase_margin_deg"] - 3 and \
+        m["ms"] <= c["peak_sensitivity"] + 0.1
+    out["truth margins"] = (ok, f"{m['gm']:.3g} dB, {m['pm']:.3g} deg, Ms {m['ms']:.3g} on the truth "
+                                f"(model: {pid['margins']['gain_margin_dB']:.3g} dB, "
+                                f"{pid['margins']['phase_margin_deg']:.3g} deg)")
+    return out
+
+
+def truth_runs(res: dict, tuned: dict) -> dict:
+    """The tuned and the original gains on the truth plant's loop over pid.yaml's scenario, and the
+    tuned loop's margins on the truth's linearisation."""
+    from reference_sets import CPR, ORIGINAL, run_loop
+    plant, pid = res["plant"], tuned["pid"]
+    sc = pid["scenario"]
+    targets = [tuple(p) for p in sc["targets"]]
+    gains = (pid["pid"]["kp"], pid["pid"]["ki"], pid["pid"]["kd"])
+    runs = {}
+    for name, g in (("tuned", gains), ("original", ORIGINAL)):
+        t, _, y, u = run_loop(plant, g, targets, sc["duration_s"], 0.005, theta0=sc["start_rad"])
+        runs[name] = _loop_figures(t, y, u, targets, sc["duration_s"], 2 * math.pi / CPR)
+    runs["margins"] = truth_margins(plant, gains, 1.0 / pid["pid"]["rate_hz"])
+    return runs
+
+
+def _loop_figures(t, y, u, targets, duration, q) -> dict:
+    import numpy as np
+    yq = np.floor(y / q) * q
+    finals, sizes, over, rise = [], [], 0.0, 0.0
+    start = y[0]
+    for i, (ts, target) in enumerate(targets):
+        te = targets[i + 1][0] if i + 1 < len(targets) else duration
+        m = (t >= ts) & (t < te - 1e-9)
+        y0 = float(np.interp(ts, t, y)) if i else start
+        step = target - y0
+        finals.append(abs(target - float(yq[m][-1])))
+        sizes.append(abs(step))
+        if abs(step) > 2 * q:
+            s = math.copysign(1.0, step)
+            over = max(over, 100.0 * float(np.max((y[m] - target) * s)) / abs(step))
+            z = (y[m] - y0) * s / abs(step)
+            k10, k90 = np.flatnonzero(z >= 0.1), np.flatnonzero(z >= 0.9)
+            rise = max(rise, float(t[m][k90[0]] - t[m][k10[0]]) if k90.size else math.inf)
+    err = np.abs(np.interp(t, [a for a, _ in targets], [b for _, b in targets]) - y)
+    return {"finals": np.array(finals), "sizes": np.array(sizes), "overshoot": over, "rise": rise,
+            "peak_u": float(np.max(np.abs(u))), "bounded": bool(np.all(np.isfinite(y)) and err.max() < 10 * 60),
+            "max_error": float(err.max())}
+
+
+def truth_margins(plant: dict, gains, T: float) -> dict:
+    """Margins of the loop around the truth plant linearised in its sliding regime, by python-control:
+    the plant's ODE as a state space, the dead time as a 9th-order Pade approximant, ZOH at T, the discrete
+    PID as a transfer function; Ms from the frequency response."""
+    import control
+    import numpy as np
+    p = plant["params"]
+    kt, kg, R, L = p["kt"], p["kg"], p["R"], p.get("L", 0.0)
+    Jm, Jl, bm = p["Jm"], p["Jl"], p["bm"]
+    bl = min(p["bl"], p.get("bl_neg", p["bl"]))
+    k = p.get("k", 0.0)
+    if p.get("bodies", 0.0) == 1.0:          # compliance: th_m, w_m, th_l, w_l
+        kc, dc = p["kc"], p["dc"]
+        A = [[0, 1, 0, 0], [-kc / Jm, -(bm + dc) / Jm, kc / Jm, dc / Jm], [0, 0, 0, 1],
+             [kc / Jl, dc / Jl, -(kc + k) / Jl, -(bl + dc) / Jl]]
+        Jd = Jm
+    else:
+        Jd = Jm + Jl
+        A = [[0, 1], [-k / Jd, -(bm + bl) / Jd]]
+    n = len(A)
+    if L > 0:                                 # the current as a state: L di/dt = u - R i - kg w
+        A = [row + [0.0] for row in A] + [[0.0] * (n + 1)]
+        A[1][n] = kt / Jd
+        A[n][1] = -kg / L
+        A[n][n] = -R / L
+        B = [[0.0]] * n + [[1.0 / L]]
+    else:
+        A[1][1] -= kt * kg / (R * Jd)
+        B = [[0.0]] * n
+        B[1] = [kt / (R * Jd)]
+    C = [[1.0] + [0.0] * (len(A) - 1)]
+    P = control.ss(np.array(A, float), np.array(B, float), np.array(C), 0.0)
+    if plant["delay"] > 0:
+        num, den = control.pade(plant["delay"], 9)
+        P = P * control.tf(num, den)
+    Pd = control.c2d(P, T, "zoh")
+    z = control.tf([1, 0], [1], T)
+    kp, ki, kd = gains
+    Cz = kp + ki * T * z / (z - 1) + kd * (z - 1) / (T * z)
+    Lz = Cz * Pd
+    gm, pm, _, _ = control.margin(Lz)
+    w = np.logspace(-3, np.log10(np.pi / T * 0.999), 20000)
+    Lw = Lz(np.exp(1j * w * T))
+    cl = control.feedback(Lz, 1)
+    stable = bool(np.all(np.abs(control.poles(cl)) < 1.0))
+    return {"gm": 20 * np.log10(gm) if np.isfinite(gm) else math.inf, "pm": float(pm),
+            "ms": float(np.max(np.abs(1 / (1 + Lw)))), "stable": stable}

@@ -23,12 +23,15 @@ import numpy as np
 
 from steerid.core.simexp import SimExperiment, SimSet
 from hidden import WHOLE_RANGES, hide, open_loop_logs
-from reference_effects import ref_params, ref_simulate
+from reference_effects import ref_closed_loop, ref_params, ref_simulate
 
 G = 9.80665
 N = 5.0
 CPR = 4096
 NOISE_V, NOISE_I = 0.02, 0.005
+ORIGINAL = (1.5, 1.0, 0.1)             # the rig's original position controller (V/rad, V/(rad s), V s/rad)
+LOOP_RATE = 20.0
+PROFILE = (30.0, 60.0)                 # its trapezoidal move profile: rad/s, rad/s^2 at the motor
 WHOLE_EFFECTS = ("dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
                  "asymmetric-viscous", "constant-load", "centering-spring", "compliance")
 
@@ -128,7 +131,35 @@ def _loaded_experiments(plant: dict, rng, rate: float = 200.0) -> list[SimExperi
     out.append(SimExperiment("loaded-breakaway", "loaded-breakaway", "loaded/breakaway.csv",
                              {"time_s": t, "voltage_V": v + rng.normal(0, NOISE_V, t.shape),
                               "position_counts": _counts(th)}))
+    out.append(closed_loop_log(plant, rng, rate))
     return out
+
+
+def closed_loop_log(plant: dict, rng, rate: float = 200.0, gains=ORIGINAL, targets=None,
+                    theta0: float | None = None) -> SimExperiment:
+    """The rig's position loop with its original controller (20 Hz, trapezoidal profile) on the
+    plant: moves of 30, 60, 40 and 10 rad at the motor, both ways, held 4 s each."""
+    th0 = float(rng.uniform(-20, 20)) if theta0 is None else theta0
+    slack0 = float(rng.uniform(-0.5, 0.5)) * plant["params"].get("gap", 0.0)
+    if targets is None:
+        targets = [(0.0, th0), (0.5, th0 + 30.0), (4.5, th0 - 30.0), (8.5, th0 + 10.0), (12.5, th0)]
+    t, r, y, u = run_loop(plant, gains, targets, 16.0, 1.0 / rate, theta0=th0, slack0=slack0)
+    ctrl = {"kp": gains[0], "ki": gains[1], "kd": gains[2], "rate_hz": LOOP_RATE,
+            "profile": {"max_speed_rad_per_s": PROFILE[0], "max_accel_rad_per_s2": PROFILE[1]}}
+    return SimExperiment("closed-loop", "closed-loop", "loaded/closed-loop.csv",
+                         {"time_s": t, "reference_rad": r, "position_counts": _counts(y), "voltage_V": u},
+                         {"controller": ctrl})
+
+
+def run_loop(plant: dict, gains, targets, duration: float, log_dt: float, theta0: float = 0.0,
+             slack0: float = 0.0, rate: float = LOOP_RATE, profile=PROFILE, v_limit: float = 24.0):
+    """(t, commanded target, shaft angle, controller output) of the loop on the reference plant."""
+    p = ref_params(**plant["params"], slack0=slack0)
+    tr = np.array([a for a, _ in targets], float)
+    rv = np.array([b for _, b in targets], float)
+    return ref_closed_loop(p, plant["delay"], plant["h"], float(gains[0]), float(gains[1]), float(gains[2]),
+                           rate, tr, rv, v_limit, 2 * math.pi / CPR, profile[0], profile[1], theta0, duration,
+                           log_dt)
 
 
 def whole_set(effect: str | None, seed: int, also: str | None = None, motor_b: float | None = None

@@ -72,7 +72,7 @@ def fleet(tmp_path_factory):
         "checks": {
             "fit-motor": {"reference": "refs/motor.yaml", "within_pct": {"motor.K": 5, "motor.kt": 5, "motor.tau": 15}},
             "diagnose": {"allowed_causes": ["none"]},
-            "tune-pid": {"max": {"metrics.rise_time_s": 0.5, "metrics.overshoot_pct": 10}},
+            "tune-pid": {"max": {"metrics.rise_time_s": 1.5, "metrics.overshoot_pct": 20}},
             "calibrate-bench": {"min": {"inertia_compensation.mass_kg": 180}, "max": {"inertia_compensation.mass_kg": 220}},
         },
         "sets": {"vehicle/*": {"checks": {"fit-motor": {"max": {"motor.tau": 0.04}}}}},

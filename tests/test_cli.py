@@ -131,3 +131,23 @@ def test_simulate_bad_plan_names_the_key(tmp_path):
     p = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", plan, "--out", tmp_path / "o")
     assert p.returncode == 2 and "key 'voltages_V'" in p.stderr
     assert not (tmp_path / "o").exists()
+
+
+def test_a_defect_is_exit_3_one_line_and_the_traceback_only_with_debug(monkeypatch, capsys, tmp_path):
+    """cli-contract.md: exit 3 names command and input in one line; --debug (anywhere) adds the traceback."""
+    import sys
+    from steerid import cli
+    from steerid.io import steps
+
+    def broken(*a, **k):
+        raise ZeroDivisionError("a defect")
+    monkeypatch.setattr(steps, "fit_motor_step", broken)
+    for extra, traceback in (([], False), (["--debug"], True)):
+        monkeypatch.setattr(sys, "argv", ["steerid", "fit-motor", str(EXAMPLE), "-o", str(tmp_path / "m.yaml")] + extra)
+        with pytest.raises(SystemExit) as exc:
+            cli.main()
+        assert exc.value.code == 3
+        err = capsys.readouterr().err
+        assert f"internal error in 'steerid fit-motor {EXAMPLE}" in err and "ZeroDivisionError: a defect" in err
+        assert ("Traceback" in err) == traceback
+        assert not (tmp_path / "m.yaml").exists()

@@ -8,14 +8,14 @@ with exit status 1, never "adequate"). The criteria are issue 12's (tests/pipeli
 
 import pytest
 
-from pipeline import judge, run_pipeline, text
+from pipeline import judge, pipeline_once, run_pipeline, text
 from reference_sets import WHOLE_EFFECTS
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("effect,seed", [(e, 1) for e in WHOLE_EFFECTS] + [(None, 1), (None, 2)])
-def test_pipeline_names_the_cause_and_measures_it(tmp_path, effect, seed):
-    res = run_pipeline(tmp_path, effect, seed)
+def test_pipeline_names_the_cause_and_measures_it(tmp_path_factory, effect, seed):
+    _, res = pipeline_once(tmp_path_factory, effect, seed)
     verdict = judge(res)
     assert all(ok for ok, _ in verdict.values()), text(res, verdict)
 

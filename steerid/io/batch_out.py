@@ -22,6 +22,7 @@ COLUMNS = {
     "diagnose": [("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f")],
     "tune-pid": [("kp", "pid.kp", ".4g"), ("ki", "pid.ki", ".4g"), ("kd", "pid.kd", ".4g"),
                  ("rise (s)", "metrics.rise_time_s", ".3g"), ("overshoot %", "metrics.overshoot_pct", ".3g"),
+                 ("phase margin (deg)", "margins.phase_margin_deg", ".3g"), ("Ms", "margins.peak_sensitivity", ".3g"),
                  ("baseline rise (s)", "baseline.rise_time_s", ".3g")],
     "calibrate-bench": [("IC mass (kg)", "inertia_compensation.mass_kg", ".1f"),
                         ("DC delay (ms)", "delay_compensation.delay_ms", ".2f"),

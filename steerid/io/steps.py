@@ -88,12 +88,11 @@ def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ..
 
 def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: Path | None = None,
                   report: Path | None = None) -> StepRun:
-    import math
-
-    from ..core.tune import Scenario, replay, tune
+    from ..tune.document import pid_doc, read_config
+    from ..tune.scenario import Scenario, from_log, replay
+    from ..tune.search import tune
     from .models import read_model
     from .recordings import read_set
-    from .tune_io import pid_doc, read_config
     from .yamlio import write_yaml
 
     m = read_model(model)
@@ -107,33 +106,38 @@ def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: 
         rec = recs[0]
         ctrl = rec.controller
         q = bset.rig.position_quantum if not bset.rig.linear else None
-        sc = Scenario(rate_hz=ctrl.rate_hz, v_limit=bset.rig.voltage_limit_V or sc.v_limit, quantum=q or 0.0,
-                      profile=ctrl.profile)
-    sc, x0, perturb = read_config(config, sc)
-    if x0 is None:
-        x0 = (ctrl.kp, ctrl.ki, ctrl.kd) if ctrl is not None else (1.0, 0.1, 0.05)
-    res = tune(m, sc, x0=x0, baseline=ctrl, perturb=perturb)
+        sc = from_log(rec, bset.rig.voltage_limit_V or sc.v_limit, q or 0.0)
+    sc, x0, cons = read_config(config, sc)
+    if x0 is None and ctrl is not None:
+        x0 = (ctrl.kp, ctrl.ki, ctrl.kd)
+    res = tune(m, sc, x0=x0, baseline=ctrl, constraints=cons)
     rp = replay(m, rec, sc.v_limit, sc.quantum or None) if rec is not None else None
     replay_doc = {"experiment": rp.id, "fit_pct": rp.fit_pct, "rms_rad": rp.rms} if rp is not None else None
-    final_sc = sc if sc.R is not None else dataclasses.replace(sc, R=res.R)
+    final_sc = dataclasses.replace(sc, R=res.R)
     write_yaml(out, pid_doc(res, final_sc, replay_doc), header=f"steerid {__version__} tune-pid --model {model}")
     kp, ki, kd = res.gains
-    mt = res.metrics
+    mt, mg = res.metrics, res.margins
     lines = [f"pid: kp {kp:.4g} V/rad, ki {ki:.4g} V/(rad s), kd {kd:.4g} V s/rad at {sc.rate_hz:g} Hz "
-             f"(R = {res.R:.3g})",
+             f"(R = {res.R:.3g}; search from the {res.start})",
              f"tuned:    rise {mt.rise_time_s:.3g} s, overshoot {mt.overshoot_pct:.3g} %, settling "
-             f"{mt.settling_time_s:.3g} s, peak {mt.peak_voltage_V:.3g} V"]
+             f"{mt.settling_time_s:.3g} s, final error {mt.steady_state_error:.3g} rad, peak {mt.peak_voltage_V:.3g} V; "
+             f"margins {mg.gain_margin_dB:.3g} dB, {mg.phase_margin_deg:.3g} deg, Ms {mg.peak_sensitivity:.3g}"]
+    dm, dg = res.design_metrics, res.design.margins
+    lines.append(f"SIMC:     kp {res.design.gains[0]:.4g}, ki {res.design.gains[1]:.4g}, kd {res.design.gains[2]:.4g}: "
+                 f"rise {dm.rise_time_s:.3g} s, overshoot {dm.overshoot_pct:.3g} %, final error "
+                 f"{dm.steady_state_error:.3g} rad; margins {dg.gain_margin_dB:.3g} dB, {dg.phase_margin_deg:.3g} deg, "
+                 f"Ms {dg.peak_sensitivity:.3g}")
     if res.baseline is not None:
-        bm = res.baseline[1]
+        bm, bg = res.baseline[1], res.baseline[3]
         lines.append(f"baseline: rise {bm.rise_time_s:.3g} s, overshoot {bm.overshoot_pct:.3g} %, settling "
-                     f"{bm.settling_time_s:.3g} s, peak {bm.peak_voltage_V:.3g} V")
-    worst = max((r[1].rise_time_s for r in res.robustness), default=math.nan)
-    lines.append(f"robustness: {sum(ok for _, _, ok in res.robustness)}/{len(res.robustness)} perturbed plants "
-                 f"stable; worst rise {worst:.3g} s; margins {res.margins.get('gain_margin_dB', math.nan):.3g} dB, "
-                 f"{res.margins.get('phase_margin_deg', math.nan):.3g} deg")
+                     f"{bm.settling_time_s:.3g} s, final error {bm.steady_state_error:.3g} rad, peak "
+                     f"{bm.peak_voltage_V:.3g} V; margins {bg.gain_margin_dB:.3g} dB, {bg.phase_margin_deg:.3g} deg, "
+                     f"Ms {bg.peak_sensitivity:.3g}")
+    lines.append(f"robustness: the loop holds on {sum(ok for *_, ok in res.cases)}/{len(res.cases)} plants "
+                 f"(model, inertia and friction +-{cons.perturbation:.0%}, base model, one more sample of delay)")
     run = StepRun(Path(out), warnings=list(res.notes), lines=lines)
     if report is not None:
-        from .plots_tune import tune_report
+        from ..tune.figures import tune_report
         run.figures = list(tune_report(res, rp, report))
     return run
 

@@ -1,0 +1,168 @@
+"""tune-pid's files: the optional tune.yaml config and pid.yaml (cli-contract.md keys)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+from ..core.recording import Profile
+from ..errors import InputError
+from ..io.recordings import load_yaml
+from .linear import LoopMargins
+from .scenario import Metrics, Scenario
+from .search import Constraints, Tuning
+
+CONFIG_KEYS = {"scenario", "controller", "weights", "initial", "voltage_limit_V", "robustness", "constraints"}
+CONSTRAINT_KEYS = ("gain_margin_dB", "phase_margin_deg", "peak_sensitivity", "max_overshoot_pct", "reach_pct",
+                   "tolerance_counts", "tolerance_rad", "perturbation", "extra_delay_samples")
+
+
+def _num(block: dict, key: str, where: str, default: float | None = None, positive: bool = False) -> float:
+    if not isinstance(block, dict):
+        raise InputError(f"{where}: a mapping expected, not {block!r}")
+    if key not in block:
+        if default is None:
+            raise InputError(f"{where}: key '{key}': missing required key")
+        return default
+    v = block[key]
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or (positive and v <= 0):
+        raise InputError(f"{where}: key '{key}': must be a {'positive ' if positive else ''}number, not {v!r}")
+    return float(v)
+
+
+def read_config(path: Path | None, sc: Scenario) -> tuple[Scenario, tuple[float, float, float] | None, Constraints]:
+    """(scenario, initial gains or None, constraints) from tune.yaml over ``sc``'s defaults."""
+    if path is None:
+        return sc, None, Constraints()
+    if not Path(path).is_file():
+        raise InputError(f"{path}: config file does not exist")
+    doc: Any = load_yaml(Path(path), "tune config") or {}
+    if not isinstance(doc, dict):
+        raise InputError(f"{path}: a tune config must be a YAML mapping")
+    unknown = set(doc) - CONFIG_KEYS
+    if unknown:
+        raise InputError(f"{path}: unknown key(s) {', '.join(sorted(unknown))}; known: {', '.join(sorted(CONFIG_KEYS))}")
+    where = str(path)
+    s = doc.get("scenario") or {}
+    if "targets" in s:
+        targets = s["targets"]
+        if not isinstance(targets, list) or not targets or not all(
+                isinstance(p, list) and len(p) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                            and math.isfinite(x) for x in p) for p in targets):
+            raise InputError(f"{where}: key 'scenario.targets': a list of [time_s, position_rad] pairs expected")
+        targets = tuple((float(a), float(b)) for a, b in targets)
+        if any(b[0] <= a[0] for a, b in zip(targets, targets[1:])):
+            raise InputError(f"{where}: key 'scenario.targets': times must increase")
+        sc = replace(sc, targets=targets, duration=max(a for a, _ in targets) + 3.0, start=targets[0][1],
+                     source="config")
+    c = doc.get("controller") or {}
+    prof = c.get("profile")
+    profile = sc.profile
+    if prof is not None:
+        profile = Profile(_num(prof, "max_speed_rad_per_s", f"{where}: controller.profile", positive=True),
+                          _num(prof, "max_accel_rad_per_s2", f"{where}: controller.profile", positive=True))
+    w = doc.get("weights") or {}
+    R = w.get("R", "auto")
+    if R != "auto":
+        R = _num(w, "R", f"{where}: weights", positive=True)
+    sc = replace(sc, duration=_num(s, "duration_s", f"{where}: scenario", sc.duration, True),
+                 start=_num(s, "start_rad", f"{where}: scenario", sc.start),
+                 rate_hz=_num(c, "rate_hz", f"{where}: controller", sc.rate_hz, True),
+                 d_filter=_num(c, "derivative_filter_s", f"{where}: controller", sc.d_filter),
+                 profile=profile, Q=_num(w, "Q", f"{where}: weights", 1.0, True),
+                 R=None if R == "auto" else R,
+                 v_limit=_num(doc, "voltage_limit_V", where, sc.v_limit, True))
+    if sc.duration <= sc.targets[-1][0]:
+        raise InputError(f"{where}: key 'scenario.duration_s': {sc.duration:g} s ends before the last target "
+                         f"({sc.targets[-1][0]:g} s)")
+    init = doc.get("initial")
+    x0 = None
+    if init is not None:
+        x0 = tuple(_num(init, k, f"{where}: initial") for k in ("kp", "ki", "kd"))
+    cons = Constraints()
+    rob = doc.get("robustness") or {}
+    cons = replace(cons, perturbation=_num(rob, "perturbation", f"{where}: robustness", cons.perturbation, True))
+    cblock = doc.get("constraints") or {}
+    if not isinstance(cblock, dict):
+        raise InputError(f"{where}: key 'constraints': a mapping expected")
+    bad = set(cblock) - set(CONSTRAINT_KEYS)
+    if bad:
+        raise InputError(f"{where}: constraints: unknown key(s) {', '.join(sorted(bad))}; known: "
+                         f"{', '.join(CONSTRAINT_KEYS)}")
+    cons = replace(cons, **{k: _num(cblock, k, f"{where}: constraints", getattr(cons, k),
+                                    positive=k not in ("extra_delay_samples", "gain_margin_dB", "phase_margin_deg"))
+                            for k in cblock})
+    if cons.perturbation >= 1:
+        raise InputError(f"{where}: key 'robustness.perturbation': {cons.perturbation:g} must be below 1 (a fraction)")
+    return sc, x0, cons
+
+
+def _metrics(m: Metrics, quantum: float = 0.0, tol: float | None = None) -> dict:
+    d = {"rise_time_s": m.rise_time_s, "overshoot_pct": m.overshoot_pct, "settling_time_s": m.settling_time_s,
+         "peak_voltage_V": m.peak_voltage_V, "peak_demand_V": m.peak_demand_V,
+         "steady_state_error_rad": m.steady_state_error, "index": m.index}
+    if quantum > 0:
+        d["steady_state_error_counts"] = m.steady_state_error / quantum
+    if tol is not None:
+        d["within_tolerance"] = bool(m.steady_state_error <= tol)
+    return d
+
+
+def _margins(m: LoopMargins) -> dict:
+    return m.to_dict()
+
+
+def pid_doc(tu: Tuning, sc: Scenario, replay: dict | None = None) -> dict:
+    kp, ki, kd = tu.gains
+    c = tu.constraints
+    tol = c.tolerance(sc.quantum)
+    doc: dict = {"pid": {"kp": kp, "ki": ki, "kd": kd, "rate_hz": sc.rate_hz, "derivative_filter_s": sc.d_filter,
+                         "anti_windup": "conditional", "derivative": "error"}}
+    if sc.profile is not None:
+        doc["pid"]["profile"] = {"max_speed_rad_per_s": sc.profile.max_speed,
+                                 "max_accel_rad_per_s2": sc.profile.max_accel}
+    doc["metrics"] = _metrics(tu.metrics, sc.quantum, tol)
+    doc["metrics"]["steady_state_tolerance_rad"] = tol
+    doc["metrics"]["definition"] = ("MATLAB stepinfo per move of the scenario (rise 10-90 %, settling to 2 % of the "
+                                    "peak error, overshoot in % of the move), worst move reported; steady-state "
+                                    "error: what the encoder reads at the end of each hold, worst move")
+    doc["metrics"]["steps"] = [{"rise_time_s": s.rise_time, "overshoot_pct": s.overshoot_pct,
+                                "settling_time_s": s.settling_time, "steady_state_error_rad": s.steady_state_error}
+                               for s in tu.response.steps]
+    doc["margins"] = {**_margins(tu.margins),
+                      "definition": "the loop linearised about the sliding regime: discrete PID, held output, exact "
+                                    "dead time; MATLAB margin conventions, Ms = max |1/(1+L)|"}
+    doc["constraints"] = {"gain_margin_dB": c.gain_margin_dB, "phase_margin_deg": c.phase_margin_deg,
+                          "peak_sensitivity": c.peak_sensitivity, "max_overshoot_pct": c.max_overshoot_pct,
+                          "reach_pct": c.reach_pct, "tolerance_rad": tol, "perturbation": c.perturbation,
+                          "extra_delay_samples": c.extra_delay_samples, "met": True}
+    d = tu.design
+    doc["reference_design"] = {"rule": d.rule, "tau_c_s": d.tau_c, "theta_s": d.theta, "meets_margins": d.meets,
+                               "kp": d.gains[0], "ki": d.gains[1], "kd": d.gains[2],
+                               "margins": _margins(d.margins), "metrics": _metrics(tu.design_metrics, sc.quantum, tol)}
+    doc["weights"] = {"Q": sc.Q, "R": tu.R, "R_rule": tu.R_rule}
+    doc["scenario"] = {"source": sc.source, "targets": [list(p) for p in sc.targets], "duration_s": sc.duration,
+                       "start_rad": sc.start, "voltage_limit_V": sc.v_limit}
+    doc["optimiser"] = {"method": "Nelder-Mead, fminsearch defaults (5 % simplex, TolX = TolFun = 1e-4, "
+                                  "200 n iterations and evaluations), constraints as a penalty above any index",
+                        "start": tu.start, "evaluations": tu.nfev, "iterations": tu.nit, "message": tu.message}
+    if tu.baseline is not None:
+        ctrl, bm, _, bmarg = tu.baseline
+        b = _metrics(bm, sc.quantum, tol)
+        b.update({"kp": ctrl.kp, "ki": ctrl.ki, "kd": ctrl.kd, "rate_hz": ctrl.rate_hz})
+        b["margins"] = _margins(bmarg)
+        imp = {}
+        for k in ("rise_time_s", "overshoot_pct", "settling_time_s", "steady_state_error", "index"):
+            old, new = getattr(bm, k), getattr(tu.metrics, k)
+            if math.isfinite(old) and math.isfinite(new) and old != 0:
+                imp[k if k != "steady_state_error" else "steady_state_error_rad"] = 100.0 * (old - new) / old
+        b["improvement_pct"] = imp
+        if replay:
+            b["model_vs_recorded"] = replay
+        doc["baseline"] = b
+    doc["robustness"] = [{"plant": name, "holds": ok, "margins": _margins(m), **_metrics(mt, sc.quantum, tol)}
+                         for name, m, mt, ok in tu.cases]
+    doc["notes"] = list(tu.notes)
+    return doc

@@ -1,0 +1,215 @@
+"""The position loop as the rig runs it, linearised: margins, peak sensitivity, stability.
+
+The plant is the (extended) model about its sliding regime: Coulomb friction, the current
+limit and the clamp drop out; viscous friction, back-EMF, the electrical lag, a centering
+spring and a compliant chain stay (a chain with backlash is linearised in contact, rigid).
+The drive's dead time is exact, not a Pade approximation: with tau = l T + m (0 <= m < T)
+the held input reaches the plant as x[k+1] = Phi x[k] + G0 u[k-l] + G1 u[k-l-1]
+(the modified z-transform, Astrom and Wittenmark, Computer-Controlled Systems, ch. 2).
+The controller is the discrete PID of recordings-format.md with the derivative filter of
+tune.yaml; the loop is closed at the sample instants.
+
+Margins follow MATLAB's ``margin``: the gain margin is the smallest gain increase that
+brings the Nyquist curve onto -1 (20 log10 of 1/|L| where L crosses the negative real axis
+with |L| < 1); the phase margin is the angular distance of L from -1 at every gain
+crossover, the smallest reported; Ms = max |1 / (1 + L)|. Stability is read from the
+closed loop's eigenvalues, not from the margins.
+
+Examples
+--------
+>>> import numpy as np
+>>> p = plant_from_matrices(np.array([[0.0, 1.0], [0.0, -1.0]]), np.array([0.0, 10.0]), 0.0, 0.05)
+>>> m = analyse(p, (1.0, 0.0, 0.1))
+>>> m.stable, round(m.phase_margin_deg), round(m.gain_margin_dB, 1)
+(True, 30, 28.1)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.linalg import expm
+
+from ..core.plant import ext_params
+from ..models.ext_kernel import (X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_MODE, X_TAUE)
+from ..models.params import Model
+
+N_FREQ = 1500
+
+
+@dataclass(frozen=True, eq=False)
+class LinearPlant:
+    """A sampled plant from the held controller output (V) to the measured motor angle (rad)."""
+
+    Phi: np.ndarray
+    G0: np.ndarray
+    G1: np.ndarray
+    C: np.ndarray
+    lag: int                 # whole samples of dead time, l
+    T: float                 # controller period
+    w: np.ndarray            # frequency grid (rad/s), up to the Nyquist frequency
+    P: np.ndarray            # frequency response on the grid
+
+
+@dataclass(frozen=True)
+class LoopMargins:
+    gain_margin_dB: float
+    phase_margin_deg: float
+    peak_sensitivity: float
+    crossover_rad_per_s: float
+    stable: bool
+
+    def to_dict(self) -> dict:
+        return {"gain_margin_dB": self.gain_margin_dB, "phase_margin_deg": self.phase_margin_deg,
+                "peak_sensitivity": self.peak_sensitivity, "crossover_rad_per_s": self.crossover_rad_per_s,
+                "stable": self.stable}
+
+
+def continuous_plant(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(A, B, C) of ``model`` linearised about its sliding regime: u (V or effort) -> motor angle."""
+    E, _ = ext_params(model, model.motor is None)
+    a, c, taue, k = E[X_A], E[X_C], E[X_TAUE], E[X_K]
+    bl = E[X_BL] + min(E[X_DBN], 0.0)          # direction-dependent viscous friction: the lighter one
+    if E[X_MODE] == 1.0:                        # compliance: two bodies, states th_m, w_m, th_l, w_l
+        Jm, Jl, kc, dc = E[X_JM], E[X_JL], E[X_KC], E[X_DC]
+        A = np.array([[0, 1, 0, 0],
+                      [-kc / Jm, -(E[X_BM] + dc) / Jm, kc / Jm, dc / Jm],
+                      [0, 0, 0, 1],
+                      [kc / Jl, dc / Jl, -(kc + k) / Jl, -(bl + dc) / Jl]], float)
+        Jd = Jm
+    else:                                       # one rigid body (backlash linearised in contact)
+        Jd = E[X_JM] + E[X_JL]
+        A = np.array([[0, 1], [-k / Jd, -(E[X_BM] + bl) / Jd]], float)
+    n = A.shape[0]                              # the drive acts on the motor body: row 1 is its acceleration
+    if taue > 0.0:                              # lagged drive torque T as a state: taue T' = a u - c w - T
+        A = np.pad(A, ((0, 1), (0, 1)))
+        A[1, n] = 1.0 / Jd
+        A[n, 1] = -c / taue
+        A[n, n] = -1.0 / taue
+        B = np.zeros(n + 1)
+        B[n] = a / taue
+    else:
+        A[1, 1] -= c / Jd
+        B = np.zeros(n)
+        B[1] = a / Jd
+    C = np.zeros(A.shape[0])
+    C[0] = 1.0
+    return A, B, C
+
+
+def _hold(A: np.ndarray, B: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarray]:
+    """(e^{A h}, integral_0^h e^{A s} ds B)."""
+    n = A.shape[0]
+    M = np.zeros((n + 1, n + 1))
+    M[:n, :n], M[:n, n] = A, B
+    X = expm(M * h)
+    return X[:n, :n], X[:n, n]
+
+
+def plant_from_matrices(A: np.ndarray, B: np.ndarray, delay: float, T: float, C: np.ndarray | None = None
+                        ) -> LinearPlant:
+    """The sampled plant of x' = A x + B u(t - delay), y = C x (default: the first state), input held over T."""
+    if not (T > 0 and math.isfinite(T)):
+        raise ValueError(f"T: the controller period must be positive, not {T!r}")
+    if not (delay >= 0 and math.isfinite(delay)):
+        raise ValueError(f"delay: must be a non-negative number of seconds, not {delay!r}")
+    A, B = np.asarray(A, float), np.asarray(B, float)
+    C = np.eye(A.shape[0])[0] if C is None else np.asarray(C, float)
+    lag = int(math.floor(delay / T + 1e-9))
+    m = max(delay - lag * T, 0.0)
+    Phi, _ = _hold(A, B, T)
+    Em, G0 = _hold(A, B, T - m)                  # the input of this period acts over its last T - m
+    Pm, Im = _hold(A, B, m)
+    G1 = Em @ Im                                 # the previous period's input acts over the first m
+    w = np.logspace(math.log10(1e-3 * math.pi / T), math.log10(math.pi / T * 0.9995), N_FREQ)
+    z = np.exp(1j * w * T)
+    I = np.eye(A.shape[0])
+    X = np.linalg.solve(z[:, None, None] * I - Phi, np.stack([G0, G1], axis=1)[None, :, :] + 0j)
+    resp = (C @ X)                               # (n_freq, 2)
+    P = (resp[:, 0] + resp[:, 1] / z) * z ** (-lag)
+    return LinearPlant(Phi, G0, G1, C, lag, float(T), w, P)
+
+
+def linear_plant(model: Model, T: float, extra_delay: float = 0.0) -> LinearPlant:
+    """The sampled, linearised loop plant of ``model`` at controller period ``T``."""
+    A, B, C = continuous_plant(model)
+    _, delay = ext_params(model, model.motor is None)
+    return plant_from_matrices(A, B, delay + extra_delay, T, C)
+
+
+def pid_matrices(gains, T: float, tf: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """(Ac, Bc, Cc, Dc) of the discrete PID from e to u; states (integral before, e before, filtered d before)."""
+    kp, ki, kd = (abs(float(g)) for g in gains)
+    al = tf / (tf + T) if tf > 0 else 0.0
+    g = (1.0 - al) / T
+    Ac = np.array([[1.0, 0, 0], [0, 0, 0], [0, -g, al]])
+    Bc = np.array([T, 1.0, g])
+    Cc = np.array([ki, -kd * g, kd * al])
+    return Ac, Bc, Cc, kp + ki * T + kd * g
+
+
+def pid_response(gains, T: float, w: np.ndarray, tf: float = 0.0) -> np.ndarray:
+    """C(e^{j w T}) of the discrete PID."""
+    kp, ki, kd = (abs(float(g)) for g in gains)
+    zi = np.exp(-1j * w * T)
+    al = tf / (tf + T) if tf > 0 else 0.0
+    D = (1 - al) * (1 - zi) / (T * (1 - al * zi))
+    return kp + ki * T / (1 - zi) + kd * D
+
+
+def closed_loop_matrix(p: LinearPlant, gains, tf: float = 0.0) -> np.ndarray:
+    """The loop's state matrix: plant, the input's delay line u[k-1..k-l-1], the PID's states."""
+    n, l = p.Phi.shape[0], p.lag
+    nb = l + 1
+    Ac, Bc, Cc, Dc = pid_matrices(gains, p.T, tf)
+    N = n + nb + 3
+    M = np.zeros((N, N))
+    # u[k] = Cc xc - Dc C x
+    u_x = -Dc * p.C
+    M[:n, :n] = p.Phi
+    if l == 0:
+        M[:n, :n] += np.outer(p.G0, u_x)
+        M[:n, n + nb:] += np.outer(p.G0, Cc)
+    else:
+        M[:n, n + l - 1] += p.G0
+    M[:n, n + l] += p.G1
+    M[n, :n] = u_x                                # delay line: b1+ = u[k], bj+ = b(j-1)
+    M[n, n + nb:] = Cc
+    for j in range(1, nb):
+        M[n + j, n + j - 1] = 1.0
+    M[n + nb:, :n] = -np.outer(Bc, p.C)
+    M[n + nb:, n + nb:] = Ac
+    if abs(float(gains[1])) == 0.0:              # no integral action: its (unobserved) integrator is not a mode
+        keep = np.arange(N) != n + nb
+        M = M[np.ix_(keep, keep)]
+    return M
+
+
+def analyse(p: LinearPlant, gains, tf: float = 0.0) -> LoopMargins:
+    """Margins, Ms and stability of the loop of ``gains`` around ``p``."""
+    L = pid_response(gains, p.T, p.w, tf) * p.P
+    rho = float(np.max(np.abs(np.linalg.eigvals(closed_loop_matrix(p, gains, tf)))))
+    stable = rho < 1.0 - 1e-9
+    ms = float(np.max(np.abs(1.0 / (1.0 + L))))
+    mag = np.abs(L)
+    # gain crossovers: the phase margin is L's angular distance from -1 there
+    ic = np.flatnonzero((mag[:-1] - 1.0) * (mag[1:] - 1.0) <= 0.0)
+    pm, wc = math.inf, math.nan
+    for k in ic:
+        f = (1.0 - mag[k]) / (mag[k + 1] - mag[k]) if mag[k + 1] != mag[k] else 0.0
+        Lc = L[k] + f * (L[k + 1] - L[k])
+        d = 180.0 - abs(math.degrees(math.atan2(Lc.imag, Lc.real)))
+        if d < pm:
+            pm, wc = d, float(p.w[k] + f * (p.w[k + 1] - p.w[k]))
+    # crossings of the negative real axis inside the unit circle: the gain margin
+    im = L.imag
+    ix = np.flatnonzero((im[:-1] * im[1:] <= 0.0) & (im[:-1] != im[1:]))
+    gm = math.inf
+    for k in ix:
+        f = im[k] / (im[k] - im[k + 1])
+        re = L[k].real + f * (L[k + 1].real - L[k].real)
+        if -1.0 < re < 0.0:
+            gm = min(gm, -20.0 * math.log10(-re))
+    return LoopMargins(float(gm), float(pm), ms, wc, stable)
