@@ -320,6 +320,36 @@ def simulate_cmd(
         typer.echo(f"wrote {len(sim.experiments)} experiments to {out}")
 
 
+@app.command("import")
+@command
+def import_cmd(
+    target: Path = typer.Argument(..., metavar="MAP_OR_FILE", help="The import map (MAP.yaml), or with --list a "
+                                  "source file."),
+    out: Optional[Path] = typer.Option(None, "-o", "--out", help="Folder to write the recording set into "
+                                       "(replaced whole)."),
+    list_: bool = typer.Option(False, "--list", help="Print what the source file holds (channels as a map names "
+                               "them, unit, samples, rate, time base, first and last time) and exit."),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but errors."),
+) -> None:
+    """Turn the files a bench wrote (CSV dialects, LVM, MAT v5/v7.3, TDMS, MDF 3/4, Parquet) into a
+    recording set, as an import map says (docs/recordings.md).
+
+    Examples:  steerid import --list raw/run3.tdms
+               steerid import map.yaml -o recordings/gcart-2026-03-10
+    """
+    if list_:
+        from .ingest.listing import list_file
+        for line in list_file(target):
+            typer.echo(line)
+        return
+    if out is None:
+        raise SteeridError("import: -o/--out SET_DIR is needed (or --list FILE to see what a file holds)")
+    from .ingest.build import import_set
+    path, sim = import_set(target, out)
+    if not quiet:
+        typer.echo(f"wrote {len(sim.experiments)} experiments to {path}")
+
+
 def main() -> None:
     """The console entry point: exit 3 on a defect of steerid (cli-contract.md), with the traceback
     only under ``--debug`` (accepted anywhere on the command line)."""

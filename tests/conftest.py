@@ -15,3 +15,27 @@ def example_copy(tmp_path):
     dst = tmp_path / "example"
     shutil.copytree(EXAMPLE, dst)
     return dst
+
+
+class Ran:
+    """What a command run in-process gave: as subprocess.CompletedProcess (returncode, stdout, stderr)."""
+
+    def __init__(self, result):
+        self.returncode, self.stdout, self.stderr = result.exit_code, result.stdout, result.stderr
+
+
+def cli(*args):
+    """Run a steerid command in this process (Typer's CliRunner): the CLI's parsing, messages and exit
+    status without a Python start-up per call. An exception that is not steerid's propagates."""
+    from typer.testing import CliRunner
+    from steerid.cli import app
+    result = CliRunner().invoke(app, [str(a) for a in args], catch_exceptions=False)
+    return Ran(result)
+
+
+@pytest.fixture(scope="session")
+def example_motor_fit():
+    """fit_motor on the shipped example, once per session."""
+    from steerid.core.motor_fit import fit_motor
+    from steerid.io.recordings import read_set
+    return fit_motor(read_set(EXAMPLE))

@@ -29,9 +29,9 @@ def _assert_recovered(res, truth, label):
     assert not bad, f"{label}: outside tolerance: {bad}"
 
 
-def test_example_set_recovers_generating_model():
+def test_example_set_recovers_generating_model(example_motor_fit):
     truth = read_model(CONFIGS / "example-model.yaml")
-    res = fit_motor(read_set(EXAMPLE))
+    res = example_motor_fit
     _assert_recovered(res, truth.motor, "example")
     # the drive's 5 A limit is found and modelled
     assert res.current_limit == pytest.approx(truth.extension("current-limit").parameters["current_limit"], rel=0.05)

@@ -33,15 +33,20 @@ def write_set(sim: SimSet, out: str | Path, header: str = "") -> Path:
         doc = {"format": FORMAT, "name": sim.name, "rig": sim.rig, "experiments": entries}
         text = "".join(f"# {line}\n" for line in header.splitlines()) + dump(doc)
         (tmp / "manifest.yaml").write_text(text, encoding="utf-8")
-        if out.exists():
-            old = out.with_name(f".{out.name}.old")
-            shutil.rmtree(old, ignore_errors=True)
-            out.rename(old)
-            tmp.rename(out)
-            shutil.rmtree(old, ignore_errors=True)
-        else:
-            tmp.rename(out)
+        replace_dir(tmp, out)
     except BaseException:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return out
+
+
+def replace_dir(new: Path, out: Path) -> None:
+    """Put folder ``new`` in the place of ``out`` (renames on one file system: never half of either)."""
+    if out.exists():
+        old = out.with_name(f".{out.name}.old")
+        shutil.rmtree(old, ignore_errors=True)
+        out.rename(old)
+        new.rename(out)
+        shutil.rmtree(old, ignore_errors=True)
+    else:
+        new.rename(out)
