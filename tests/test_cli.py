@@ -9,12 +9,20 @@ import yaml
 from steerid.core.simulate import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.writeset import write_set
-from conftest import CONFIGS, EXAMPLE
+from conftest import CONFIGS, EXAMPLE, cli
 
 COMMANDS = ["fit-motor", "fit-load", "diagnose", "tune-pid", "calibrate-bench", "simulate", "batch"]
 
 
 def run(*args, cwd=None):
+    """A steerid command: in this process (conftest.cli), or as a real process where ``cwd`` matters."""
+    if cwd is None:
+        return cli(*args)
+    return run_process(*args, cwd=cwd)
+
+
+def run_process(*args, cwd=None):
+    """``python -m steerid ...`` as a user runs it: the entry point, its exit statuses, a fresh interpreter."""
     return subprocess.run([sys.executable, "-m", "steerid", *map(str, args)], capture_output=True, text=True,
                           cwd=cwd)
 
@@ -62,8 +70,9 @@ def test_fit_motor_writes_contract_keys_and_figures(tmp_path):
         assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_no_figures_without_report(tmp_path):
-    p = run("fit-motor", EXAMPLE, "-o", "m.yaml", cwd=tmp_path)
+def test_no_figures_without_report(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    p = run("fit-motor", EXAMPLE, "-o", "m.yaml")
     assert p.returncode == 0
     assert sorted(f.name for f in tmp_path.iterdir()) == ["m.yaml"]
 
@@ -105,8 +114,9 @@ def test_bad_input_exits_2_with_names(tmp_path):
 
 
 def test_bad_usage_exits_2():
-    assert run("fit-motor").returncode == 2
-    assert run("no-such-command").returncode == 2
+    """Through the real entry point (python -m steerid), as a script calls it."""
+    assert run_process("fit-motor").returncode == 2
+    assert run_process("no-such-command").returncode == 2
 
 
 def test_simulate_is_deterministic_and_reads_back(tmp_path):
