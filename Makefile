@@ -5,13 +5,13 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= demo-out
 
-.PHONY: install demo test bench example clean
+.PHONY: install demo test check bench example clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[test]'
-	$(BIN)/python -m steerid.models.kernel
+	$(BIN)/python -m steerid.models.warm
 	$(BIN)/python -m steerid.bench.sim
 	touch $(STAMP)
 
@@ -21,9 +21,13 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/python -m steerid.demo recordings/example $(OUT)
 
-## test: the whole test suite
+## test: the whole test suite (CI), on both cores, each file's tests in one worker
 test: $(STAMP)
-	$(BIN)/python -m pytest -q
+	$(BIN)/python -m pytest -q -n 2 --dist loadfile
+
+## check: the fast inner loop: every module, one seed per scorecard (tests not marked slow), under 90 s
+check: $(STAMP)
+	$(BIN)/python -m pytest -q -m "not slow" -n 2
 
 ## bench: performance figures (never part of the tests)
 bench: $(STAMP)

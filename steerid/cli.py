@@ -13,7 +13,7 @@ from typing import Callable, Optional
 
 import typer
 
-from . import __version__
+from .version import __version__
 from .errors import SteeridError
 
 app = typer.Typer(
@@ -108,7 +108,7 @@ def fit_motor_cmd(
 
     Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/
     """
-    from .io.steps import fit_motor_step
+    from .steps import fit_motor_step
 
     _echo_run(fit_motor_step(set_path, out, report), quiet)
 
@@ -136,7 +136,7 @@ def fit_load_cmd(
 
     Example:  steerid fit-load recordings/example --motor motor.yaml -o model.yaml --report figures/
     """
-    from .io.steps import fit_load_step
+    from .steps import fit_load_step
 
     _echo_run(fit_load_step(set_path, motor, out, _id_list(holdout), report), quiet)
 
@@ -165,7 +165,7 @@ def diagnose_cmd(
 
     Example:  steerid diagnose recordings/example --model model.yaml -o diagnosis.yaml --report figures/
     """
-    from .io.steps import diagnose_step
+    from .steps import diagnose_step
 
     progress = None if quiet else (lambda msg: typer.echo(f"steerid: diagnose: {msg}", err=True))
     _echo_run(diagnose_step(set_path, model, out, _id_list(holdout), max_effects, report, progress), quiet)
@@ -193,7 +193,7 @@ def tune_pid_cmd(
 
     Example:  steerid tune-pid --model diagnosis.yaml --baseline recordings/example -o pid.yaml --report figures/
     """
-    from .io.steps import tune_pid_step
+    from .steps import tune_pid_step
 
     _echo_run(tune_pid_step(model, out, config, baseline, report), quiet)
 
@@ -220,7 +220,7 @@ def calibrate_bench_cmd(
 
     Example:  steerid calibrate-bench recordings/bench-example -o bench.yaml --report figures/
     """
-    from .io.steps import calibrate_bench_step
+    from .steps import calibrate_bench_step
 
     _echo_run(calibrate_bench_step(set_path, out, pvc_threshold, report), quiet)
 
@@ -257,7 +257,7 @@ def batch_cmd(
     """
     from .batch.config import parse_config
     from .batch.engine import run_batch
-    from .io.batch_out import problems, write_summaries
+    from .batch.summary import problems, write_summaries
     from .io.recordings import load_yaml
     from .io.progress import BatchProgress
 
@@ -300,7 +300,7 @@ def simulate_cmd(
 
     Example:  steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example
     """
-    from .core.simulate import simulate_plan
+    from .simulation.plan import simulate_plan
     from .io.models import read_model
     from .io.recordings import load_yaml, read_set
     from .io.writeset import write_set
@@ -314,7 +314,7 @@ def simulate_cmd(
     write_set(sim, out, header=f"simulated by steerid {__version__} from {source}")
     written = read_set(out)           # what we wrote must read back under the contract
     if report is not None:
-        from .io.plots_sim import sim_report
+        from .simulation.figures import sim_report
         sim_report(written, report)
     if not quiet:
         typer.echo(f"wrote {len(sim.experiments)} experiments to {out}")

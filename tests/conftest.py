@@ -36,6 +36,6 @@ def cli(*args):
 @pytest.fixture(scope="session")
 def example_motor_fit():
     """fit_motor on the shipped example, once per session."""
-    from steerid.core.motor_fit import fit_motor
+    from steerid.motor.fit import fit_motor
     from steerid.io.recordings import read_set
     return fit_motor(read_set(EXAMPLE))

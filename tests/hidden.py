@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from steerid.core.simulate import SimExperiment, SimSet
+from steerid.simulation.plan import SimExperiment, SimSet
 from steerid.io.models import read_model
 from steerid.models.params import Model
 from conftest import CONFIGS

@@ -17,7 +17,7 @@ from pathlib import Path
 import yaml
 
 from steerid.errors import SteeridError
-from steerid.io import steps
+from steerid import steps
 from steerid.io.writeset import write_set
 from reference_sets import N, whole_set
 

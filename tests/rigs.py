@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 
-from steerid.core.simulate import SimExperiment, SimSet
+from steerid.simulation.plan import SimExperiment, SimSet
 from steerid.models.params import LoadParams, Model
 from motors import random_motor
 from reference import reference_piecewise

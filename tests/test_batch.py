@@ -12,9 +12,11 @@ import xml.etree.ElementTree as ET
 from dataclasses import replace
 
 import pytest
+
+pytestmark = pytest.mark.slow          # the fleet takes 20 s to run; make check leaves batch to make test
 import yaml
 
-from steerid.core.simulate import simulate_plan
+from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.writeset import write_set
 from conftest import CONFIGS, EXAMPLE

@@ -16,7 +16,7 @@ from steerid.bench.criteria import amplitude_deviation_nominal, g_ff, harmonic_p
 from steerid.bench.model import BenchModel, bench_from_yaml, g_ff_model
 from steerid.bench.sim import Sweep, feedback, guidance
 from steerid.bench.tf import h1
-from steerid.core.simulate import simulate_plan
+from steerid.simulation.plan import simulate_plan
 from steerid.errors import InputError
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
@@ -36,6 +36,7 @@ BENCHES = {
 SWEEP = dict(duration_s=30.0, rate_hz=500.0, amplitude_deg=20.0)
 
 
+@pytest.mark.slow
 def test_guidance_simulation_matches_an_independent_ode_reference():
     m = BenchModel(moving_mass=170, loop_frequency=70, loop_damping=0.6, delay=4e-3, ratio=8e-3,
                    gimbal_error=0.03, gimbal_phase=0.2)
@@ -130,6 +131,7 @@ def _brute_force(m: BenchModel, k: float) -> tuple[float, ...]:
     return mass, delay, stiffness_error(G0, k), phase_error(G0), se, pe
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(BENCHES))
 def test_calibration_finds_the_brute_force_optimum(tmp_path, name):
     spec = BENCHES[name]

@@ -6,7 +6,7 @@ import sys
 import pytest
 import yaml
 
-from steerid.core.simulate import simulate_plan
+from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.writeset import write_set
 from conftest import CONFIGS, EXAMPLE, cli
@@ -71,10 +71,11 @@ def test_fit_motor_writes_contract_keys_and_figures(tmp_path):
 
 
 def test_no_figures_without_report(tmp_path, monkeypatch):
+    s = small_set(tmp_path / "in", GOOD)
     monkeypatch.chdir(tmp_path)
-    p = run("fit-motor", EXAMPLE, "-o", "m.yaml")
-    assert p.returncode == 0
-    assert sorted(f.name for f in tmp_path.iterdir()) == ["m.yaml"]
+    p = run("fit-motor", s, "-o", "m.yaml")
+    assert p.returncode == 0, p.stderr
+    assert sorted(f.name for f in tmp_path.iterdir()) == ["in", "m.yaml"]
 
 
 @pytest.mark.parametrize("change,fragments", [
@@ -147,7 +148,7 @@ def test_a_defect_is_exit_3_one_line_and_the_traceback_only_with_debug(monkeypat
     """cli-contract.md: exit 3 names command and input in one line; --debug (anywhere) adds the traceback."""
     import sys
     from steerid import cli
-    from steerid.io import steps
+    from steerid import steps
 
     def broken(*a, **k):
         raise ZeroDivisionError("a defect")

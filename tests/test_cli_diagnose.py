@@ -1,5 +1,6 @@
 """steerid diagnose on the command line: contract keys, figures, exit statuses; the G-CART story."""
 
+import pytest
 import yaml
 
 from conftest import EMPS, EXAMPLE
@@ -7,6 +8,7 @@ from test_cli import run
 from test_cli_load import motor_yaml  # noqa: F401  (fixture)
 
 
+@pytest.mark.slow
 def test_diagnose_names_the_current_limit_a_motor_file_did_not_know(tmp_path, motor_yaml):  # noqa: F811
     """The G-CART story: a model without the drive's limit matches at 6 V, not at 20 V; diagnose says why."""
     doc = yaml.safe_load(motor_yaml.read_text())

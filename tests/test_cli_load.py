@@ -3,7 +3,7 @@
 import pytest
 import yaml
 
-from steerid.core.simulate import simulate_plan
+from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.writeset import write_set
 from conftest import CONFIGS, EMPS, EXAMPLE

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from steerid import effects
-from steerid.core.diagnose import diagnose
-from steerid.core.load_fit import fit_load
+from steerid.diagnosis.search import diagnose
+from steerid.load.fit import fit_load
 from steerid.core.plant import context, simulate_model
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
@@ -141,7 +141,8 @@ def _named(d, effect):
 
 
 @pytest.mark.parametrize("seed", [1])         # more seeds, on whole sets through the pipeline: test_pipeline.py
-@pytest.mark.parametrize("effect", EFFECT_NAMES)
+@pytest.mark.parametrize("effect", [e if e == "dead-time" else pytest.param(e, marks=pytest.mark.slow)
+                                    for e in EFFECT_NAMES])     # make check: one effect
 def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
     d, truth = _diagnosed(tmp_path, effect, seed)
     assert _named(d, effect), f"{effect} seed {seed}: diagnosed {d.cause} (ties {d.ties})"
@@ -153,13 +154,14 @@ def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
     assert d.model.extension(d.cause) is not None
 
 
-@pytest.mark.parametrize("seed", [11, 12, 13])
+@pytest.mark.parametrize("seed", [11, pytest.param(12, marks=pytest.mark.slow), pytest.param(13, marks=pytest.mark.slow)])
 def test_clean_sets_are_adequate(tmp_path, seed):
     d, _ = _diagnosed(tmp_path, None, seed)
     assert d.cause == "none" and not d.found, d.verdict()
     assert d.after == d.before and "adequate" in d.verdict()
 
 
+@pytest.mark.slow
 def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
     """Real data: the benchmark's authors report friction per direction with no offset (screw fatigue),
     Fv+ 166.71 and Fv- 240.42 N s/m; diagnose arrives at their model and gains on the pulses file."""
@@ -178,6 +180,7 @@ def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
     assert other["constant-load"].heldout_rms > 1.2 * other["asymmetric-viscous"].heldout_rms
 
 
+@pytest.mark.slow
 def test_a_second_effect_is_found_after_the_first(tmp_path):
     """Two effects hidden at once: the second round finds the one the first left."""
     sim, truth, _ = hidden_set("dead-time", 1, also="centering-spring")

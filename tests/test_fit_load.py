@@ -6,9 +6,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from steerid.core.load_fit import fit_load
-from steerid.core.motor_fit import fit_motor
-from steerid.core.simulate import simulate_plan
+from steerid.load.fit import fit_load
+from steerid.motor.fit import fit_motor
+from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
@@ -37,6 +37,7 @@ def example_fit():
     return fit_load(rset, motor, std)
 
 
+@pytest.mark.slow
 def test_example_recovers_the_generating_load(example_fit):
     truth = read_model(CONFIGS / "example-model.yaml")
     tr = np.array([truth.load.J, truth.load.b, truth.load.Tc])
@@ -49,6 +50,7 @@ def test_example_recovers_the_generating_load(example_fit):
     assert np.all(example_fit.data.std < example_fit.result.std / 5)
 
 
+@pytest.mark.slow
 def test_example_quality_holdout_and_validation(example_fit):
     q = {x.id: x for x in example_fit.quality}
     fitted = [x for x in example_fit.quality if x.role == "fit"]
@@ -61,6 +63,7 @@ def test_example_quality_holdout_and_validation(example_fit):
     assert example_fit.jackknife_std is not None
 
 
+@pytest.mark.slow
 def test_loaded_breakaway_starts_and_checks_tc(example_fit):
     truth = read_model(CONFIGS / "example-model.yaml").load.Tc
     (b,) = example_fit.breakaways
@@ -69,7 +72,7 @@ def test_loaded_breakaway_starts_and_checks_tc(example_fit):
     assert not [w for w in example_fit.warnings if "break-away" in w]
 
 
-@pytest.mark.parametrize("seed", range(201, 211))
+@pytest.mark.parametrize("seed", [201] + [pytest.param(s, marks=pytest.mark.slow) for s in range(202, 211)])
 def test_random_rigs_through_fit_motor(tmp_path, seed):
     """Bare-motor experiments -> fit-motor -> motor constants; loaded steps from the reference -> fit-load."""
     model, vr = random_rig(seed)
@@ -85,7 +88,7 @@ def test_random_rigs_through_fit_motor(tmp_path, seed):
         f"seed {seed}: std {res.result.std} does not cover the error {res.result.x - tr}"
 
 
-@pytest.mark.parametrize("seed", [1, 2, 4])
+@pytest.mark.parametrize("seed", [1, pytest.param(2, marks=pytest.mark.slow), pytest.param(4, marks=pytest.mark.slow)])
 def test_effort_axis_multiple_shooting(tmp_path, seed):
     truth, sim = effort_axis(seed)
     write_set(sim, tmp_path / "set")

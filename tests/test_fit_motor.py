@@ -4,8 +4,8 @@
 import numpy as np
 import pytest
 
-from steerid.core.motor_fit import fit_motor
-from steerid.core.simulate import simulate_plan
+from steerid.motor.fit import fit_motor
+from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
@@ -42,7 +42,7 @@ def test_example_set_recovers_generating_model(example_motor_fit):
         assert abs(est - getattr(truth.motor, k)) < 5 * sd + 1e-3 * abs(est), k
 
 
-@pytest.mark.parametrize("seed", range(101, 111))
+@pytest.mark.parametrize("seed", [101] + [pytest.param(s, marks=pytest.mark.slow) for s in range(102, 111)])
 def test_random_motors(tmp_path, seed):
     model, plan = random_motor(seed)
     write_set(simulate_plan(model, plan), tmp_path / "set")
@@ -57,6 +57,7 @@ def test_random_motors(tmp_path, seed):
         assert res.current_limit is None, "a current limit was reported where there is none"
 
 
+@pytest.mark.slow
 def test_without_current_limit_modelling_the_high_steps_bias_tau():
     """Why the limit matters: ignoring it inflates tau on the example's high-voltage steps."""
     truth = read_model(CONFIGS / "example-model.yaml").motor

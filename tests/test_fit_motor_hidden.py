@@ -5,8 +5,8 @@ import dataclasses
 import pandas as pd
 import pytest
 
-from steerid.core.motor_fit import fit_motor
-from steerid.core.simulate import simulate_plan
+from steerid.motor.fit import fit_motor
+from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set

@@ -60,8 +60,9 @@ def test_every_format_round_trips_to_identical_csvs(tmp_path, example, exported,
     assert doc["rig"] == man["rig"]
 
 
+@pytest.mark.slow
 def test_fit_motor_on_an_imported_set_gives_the_same_motor_constants(tmp_path, exported, example_motor_fit):
-    from steerid.core.motor_fit import fit_motor
+    from steerid.motor.fit import fit_motor
     from steerid.io.recordings import read_set
     path, _ = exported["tdms"]
     p = run("import", path, "-o", tmp_path / "set")

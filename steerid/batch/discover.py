@@ -10,7 +10,7 @@ from pathlib import Path
 
 import yaml
 
-from .. import __version__
+from ..version import __version__
 
 
 @dataclass(frozen=True)

@@ -14,7 +14,7 @@ from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_complet
 from pathlib import Path
 from typing import Callable
 
-from .. import __version__
+from ..version import __version__
 from ..errors import InputError, NoAnswerError
 from ..io.yamlio import atomic_write_text
 from .checks import evaluate

@@ -51,7 +51,7 @@ def _skip(step: str, why: str, record: list, status: str = "skipped") -> None:
 
 def run_set(job: dict) -> dict:
     """Run the steps of one set. ``job``: name, folder, out, steps, options, report (bool)."""
-    from ..io import steps as S
+    from .. import steps as S
     from ..io.recordings import read_set
 
     out_dir = Path(job["out"])

@@ -6,13 +6,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..models.closed_loop import _trapezoid, closed_loop
+from ..models.closed_loop import closed_loop, trapezoid_distance
 from .recording import Controller, Profile
 
 
 def trapezoid(distance: float, prof: Profile, t: float) -> float:
     """Travelled distance of a rest-to-rest trapezoidal move of ``distance`` after time ``t``."""
-    return float(_trapezoid(float(distance), prof.max_speed, prof.max_accel, float(t)))
+    return float(trapezoid_distance(float(distance), prof.max_speed, prof.max_accel, float(t)))
 
 
 @dataclass(frozen=True)

@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .. import __version__
+from ..version import __version__
 from ..core.recording import KINDS
 from ..core.simexp import SimExperiment, SimSet
 from ..core.units import parse_column

@@ -83,7 +83,7 @@ def model_from_doc(doc: Any, path: Path) -> Model:
     return Model(motor=motor, gear_ratio=gear, load=load, extensions=tuple(exts), axis=axis)
 
 
-def _motor_std(doc: Any) -> dict[str, float]:
+def motor_std(doc: Any) -> dict[str, float]:
     """Standard errors the file gives for the motor constants (``motor.<key>.std``)."""
     if isinstance(doc, dict) and "motor" not in doc and isinstance(doc.get("model"), dict):
         doc = doc["model"]
@@ -102,7 +102,7 @@ def read_model(path: str | Path, with_std: bool = False):
         raise InputError(f"{path}: model file does not exist")
     doc = load_yaml(path, "model file")
     model = model_from_doc(doc, path)
-    return (model, _motor_std(doc)) if with_std else model
+    return (model, motor_std(doc)) if with_std else model
 
 
 def motor_doc(m: MotorParams, std: dict | None = None) -> dict:

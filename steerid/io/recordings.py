@@ -45,6 +45,77 @@ def read_set(path: str | Path) -> RecordingSet:
     """Read the recording set at ``path`` (folder or manifest.yaml), checking every contract rule."""
     mpath = manifest_path(path)
     doc = load_yaml(mpath, "manifest")
+
+    def load(exp: dict, rid: str, rig: Rig):
+        fpath = mpath.parent / exp["file"]
+        if not fpath.is_file():
+            raise InputError(f"{where(mpath, experiment=rid, key='file')}: file {fpath} does not exist")
+        fctx = where(mpath, experiment=rid, file=fpath)
+        data, headers = read_csv(fpath, rig, fctx)
+        return fpath, fctx, data, headers
+
+    return _parse_set(doc, mpath, load, needs_file=True)
+
+
+def recording_set(frames, rig: dict | None = None, experiments: list | None = None, name: str = "notebook"
+                  ) -> RecordingSet:
+    """A recording set from pandas DataFrames, checked as :func:`read_set` checks a set on disk.
+
+    Parameters
+    ----------
+    frames : mapping of str to pandas.DataFrame
+        Experiment id -> its data, columns named as in the format (``time_s``, ``voltage_V``,
+        ``position_counts``, ...), converted to SI as the reader converts them.
+    rig : dict, optional
+        The manifest's ``rig`` block (``gear_ratio``, ``encoder_counts_per_rev``, ...).
+    experiments : list of dict
+        The manifest's experiments (``id``, ``kind`` and the kind's keys); ``file`` is not needed.
+        Every id must have a frame and every frame an experiment.
+    name : str
+        The set's name.
+
+    Returns
+    -------
+    RecordingSet
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> frames = {"sv": pd.DataFrame({"voltage_V": [2.0, 4.0, 6.0], "speed_rpm": [100.0, 240.0, 380.0]})}
+    >>> rs = recording_set(frames, rig={}, experiments=[{"id": "sv", "kind": "speed-vs-voltage"}])
+    >>> rs.of_kind("speed-vs-voltage")[0]["speed"].round(2).tolist()
+    [10.47, 25.13, 39.79]
+    """
+    if not hasattr(frames, "items"):
+        raise InputError(f"recording_set: frames must map experiment ids to DataFrames, not {type(frames).__name__}")
+    if not isinstance(experiments, list) or not experiments:
+        raise InputError("recording_set: experiments: a list of the manifest's experiments (id, kind, keys) expected")
+    mpath = Path(f"<{name}>")
+    exps = []
+    for i, e in enumerate(experiments):
+        if not isinstance(e, dict) or not isinstance(e.get("id"), str):
+            raise InputError(f"{where(mpath, experiment=f'#{i + 1}', key='id')}: every experiment needs an id "
+                             f"(the key of its frame)")
+        if e["id"] not in frames:
+            raise InputError(f"{where(mpath, experiment=e['id'])}: no frame for this experiment")
+        exps.append({"file": f"{e['id']}.csv", **e})
+    extra = set(frames) - {e["id"] for e in exps}
+    if extra:
+        raise InputError(f"{mpath}: frames without an experiment: {', '.join(sorted(map(str, extra)))}")
+    doc = {"format": FORMAT, "name": name, "rig": rig or {}, "experiments": exps}
+
+    def load(exp: dict, rid: str, rig: Rig):
+        frame = frames[rid]
+        if not isinstance(frame, pd.DataFrame):
+            raise InputError(f"{where(mpath, experiment=rid)}: a pandas DataFrame expected, not {type(frame).__name__}")
+        fctx = where(mpath, experiment=rid)
+        data, headers = frame_data(frame, rig, fctx)
+        return Path(exp["file"]), fctx, data, headers
+
+    return _parse_set(doc, mpath, load, needs_file=False)
+
+
+def _parse_set(doc: Any, mpath: Path, load, needs_file: bool) -> RecordingSet:
     if not isinstance(doc, dict):
         raise InputError(f"{mpath}: the manifest must be a YAML mapping with keys format, name, experiments")
     for key in ("format", "name", "experiments"):
@@ -62,7 +133,7 @@ def read_set(path: str | Path) -> RecordingSet:
     seen: dict[str, int] = {}
     recs = []
     for i, exp in enumerate(exps):
-        recs.append(_read_experiment(mpath, rig, exp, i, seen))
+        recs.append(_read_experiment(mpath, rig, exp, i, seen, load))
     return RecordingSet(name=name, manifest=mpath, rig=rig, recordings=tuple(recs))
 
 
@@ -94,7 +165,7 @@ def _number(value: Any, at: str) -> float:
     return float(value)
 
 
-def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str, int]) -> Recording:
+def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str, int], load) -> Recording:
     label = f"#{index + 1}"
     if not isinstance(exp, dict):
         raise InputError(f"{where(mpath, experiment=label)}: an experiment must be a mapping with file and kind")
@@ -124,11 +195,7 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
     for fact in spec.rig:
         if getattr(rig, fact) is None:
             raise InputError(f"{where(mpath, experiment=rid, key='rig.' + fact)}: kind {kind} needs this rig fact")
-    fpath = (mpath.parent / rel)
-    if not fpath.is_file():
-        raise InputError(f"{where(mpath, experiment=rid, key='file')}: file {fpath} does not exist")
-    fctx = where(mpath, experiment=rid, file=fpath)
-    data, headers = read_csv(fpath, rig, fctx)
+    fpath, fctx, data, headers = load(exp, rid, rig)
     _check_columns(fctx, kind, rig, data)
     keys = {k: v for k, v in exp.items() if k not in ("file", "kind", "id")}
     ctx = where(mpath, experiment=rid)
@@ -200,12 +267,18 @@ def read_csv(fpath: Path, rig: Rig, ctx: str | None = None) -> tuple[dict[str, n
         raise InputError(f"{ctx}: empty file (expected one header row and data rows)") from None
     except pd.errors.ParserError as exc:
         raise InputError(f"{ctx}: not a CSV file this format allows: {exc}") from None
+    return frame_data(frame, rig, ctx)
+
+
+def frame_data(frame: pd.DataFrame, rig: Rig, ctx: str) -> tuple[dict[str, np.ndarray], dict[str, str]]:
+    """The columns of ``frame`` (text as read from a CSV, or numbers) checked and in SI:
+    quantity -> array, quantity -> header."""
     if len(frame) == 0:
         raise InputError(f"{ctx}: no data rows below the header")
     data: dict[str, np.ndarray] = {}
     headers: dict[str, str] = {}
-    for name in frame.columns:
-        name = str(name).strip()
+    for orig in frame.columns:
+        name = str(orig).strip()
         col = parse_column(name)
         if col is None:
             raise InputError(f"{ctx}: column '{name}': {explain_bad_column(name)}")
@@ -216,8 +289,11 @@ def read_csv(fpath: Path, rig: Rig, ctx: str | None = None) -> tuple[dict[str, n
             factor = si_factor(col, rig.axis, rig.encoder_counts_per_rev)
         except ValueError as exc:
             raise InputError(f"{ctx}: column '{name}': {exc}") from None
-        raw = frame[name].to_numpy()
-        values = pd.to_numeric(pd.Series(raw).str.strip(), errors="coerce").to_numpy(dtype=float)
+        raw = frame[orig].to_numpy()
+        series = pd.Series(raw)
+        if series.dtype.kind not in "biuf":             # text as read from a CSV
+            series = series.astype(str).str.strip()
+        values = pd.to_numeric(series, errors="coerce").to_numpy(dtype=float)
         bad = ~np.isfinite(values)
         if bad.any():
             row = int(np.argmax(bad))

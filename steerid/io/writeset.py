@@ -10,7 +10,7 @@ import numpy as np
 import pandas as pd
 
 from ..core.recording import FORMAT
-from ..core.simulate import SimSet
+from ..core.simexp import SimSet
 from .yamlio import dump
 
 

@@ -23,7 +23,8 @@ from .ext_kernel import _advance
 
 
 @njit(cache=True, nogil=True)
-def _trapezoid(D, v, a, t):
+def trapezoid_distance(D, v, a, t):
+    """Distance travelled after ``t`` by a rest-to-rest trapezoidal move of ``D`` (speed v, acceleration a)."""
     s_abs = abs(D)
     if s_abs == 0.0 or t <= 0.0:
         return 0.0
@@ -52,10 +53,10 @@ def _setpoint(state, t, t_ref, ref, vprof, aprof):
     if vprof <= 0.0:
         return target
     if target != state[0]:              # a new target: start a move from where the profile is now
-        state[1] = state[1] + _trapezoid(state[0] - state[1], vprof, aprof, t - state[2])
+        state[1] = state[1] + trapezoid_distance(state[0] - state[1], vprof, aprof, t - state[2])
         state[2] = t
         state[0] = target
-    return state[1] + _trapezoid(state[0] - state[1], vprof, aprof, t - state[2])
+    return state[1] + trapezoid_distance(state[0] - state[1], vprof, aprof, t - state[2])
 
 
 @njit(cache=True, nogil=True)

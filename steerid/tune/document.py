@@ -38,13 +38,18 @@ def read_config(path: Path | None, sc: Scenario) -> tuple[Scenario, tuple[float,
         return sc, None, Constraints()
     if not Path(path).is_file():
         raise InputError(f"{path}: config file does not exist")
-    doc: Any = load_yaml(Path(path), "tune config") or {}
+    return parse_config(load_yaml(Path(path), "tune config") or {}, str(path), sc)
+
+
+def parse_config(doc: Any, where: str, sc: Scenario
+                 ) -> tuple[Scenario, tuple[float, float, float] | None, Constraints]:
+    """:func:`read_config` of a parsed document (``where`` names it in errors)."""
+    path = where
     if not isinstance(doc, dict):
         raise InputError(f"{path}: a tune config must be a YAML mapping")
     unknown = set(doc) - CONFIG_KEYS
     if unknown:
         raise InputError(f"{path}: unknown key(s) {', '.join(sorted(unknown))}; known: {', '.join(sorted(CONFIG_KEYS))}")
-    where = str(path)
     s = doc.get("scenario") or {}
     if "targets" in s:
         targets = s["targets"]

@@ -7,9 +7,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.diagnose import Diagnosis
-from ..core.residuals import Analysis
-from .figures import new_figure, save
+from .search import Diagnosis
+from .residuals import Analysis
+from ..io.figures import new_figure, save
 
 
 def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, unit: str) -> Path:

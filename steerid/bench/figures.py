@@ -7,10 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..bench.calibrate import BenchResult, Guidance
-from ..bench.model import g_fb_model, g_ff_model
-from .figures import new_figure, save
-from .yamlio import atomic_write_text
+from .calibrate import BenchResult, Guidance
+from .model import g_fb_model, g_ff_model
+from ..io.figures import new_figure, save
+from ..io.yamlio import atomic_write_text
 
 
 def _bode(ax_mag, ax_ph, gs: list[Guidance], label, title: str) -> None:

@@ -35,13 +35,13 @@ import numpy as np
 from .. import effects
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
-from .load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
-from .load_fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
-from .oe import fit_oe, predict
-from .plant import LOAD, Plant, context
-from .recording import RecordingSet
+from ..core.load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
+from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
+from ..core.oe import fit_oe, predict
+from ..core.plant import LOAD, Plant, context
+from ..core.recording import RecordingSet
 from .residuals import Analysis, Series, analyse
-from .shots import Packed, pack
+from ..core.shots import Packed, pack
 
 MIN_IMPROVEMENT_PCT = 10.0
 MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - after^2), in noise floors

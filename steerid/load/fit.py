@@ -22,16 +22,16 @@ import numpy as np
 
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
-from .idim import moving_mask, regress
-from .load_data import ExpData, LoadData, make_shots, per_experiment, select
-from .lsq import FitResult
-from .motor_fit import fit_breakaway
-from .oe import OEFit, fit_oe, predict
-from .pid import simulate_closed_loop
-from .plant import LOAD, Plant, context, ext_params
-from .recording import RecordingSet
-from .shots import Packed, Shot, pack
-from .signal import fit_percent
+from ..core.idim import moving_mask, regress
+from ..core.load_data import ExpData, LoadData, make_shots, per_experiment, select
+from ..core.lsq import FitResult
+from ..motor.fit import fit_breakaway
+from ..core.oe import OEFit, fit_oe, predict
+from ..core.pid import simulate_closed_loop
+from ..core.plant import LOAD, Plant, context, ext_params
+from ..core.recording import RecordingSet
+from ..core.shots import Packed, Shot, pack
+from ..core.signal import fit_percent
 
 NAMES = ("J", "b", "Tc")
 WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start

@@ -20,8 +20,8 @@ import numpy as np
 from scipy.sparse import lil_matrix
 
 from ..errors import NoAnswerError
-from .lsq import FitResult, fit
-from .recording import Recording
+from ..core.lsq import FitResult, fit
+from ..core.recording import Recording
 
 
 def _phi(B: float, h: np.ndarray) -> np.ndarray:

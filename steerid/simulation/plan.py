@@ -27,10 +27,10 @@ from .. import effects
 from ..bench import plan as bench_plan
 from ..bench.model import bench_from_yaml
 from ..models.params import Model
-from .pid import simulate_closed_loop
-from .plant import ext_params, simulate_model
-from .recording import KINDS, Controller, Profile
-from .simexp import SimExperiment, SimSet, get_key as _get
+from ..core.pid import simulate_closed_loop
+from ..core.plant import ext_params, simulate_model
+from ..core.recording import KINDS, Controller, Profile
+from ..core.simexp import SimExperiment, SimSet, get_key as _get
 
 G = 9.80665
 DEFAULT_NOISE = {"voltage_V": 0.02, "current_A": 0.005, "speed_rel": 0.003, "speed_rpm": 1.0,

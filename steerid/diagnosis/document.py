@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from ..core.diagnose import Candidate, Diagnosis
+from .search import Candidate, Diagnosis
 from ..core.recording import RecordingSet
-from ..core.residuals import Analysis
-from .models import model_doc
+from .residuals import Analysis
+from ..io.models import model_doc
 
 
 def _candidate(c: Candidate) -> dict:

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-from ..core.motor_fit import MotorFit
+from .fit import MotorFit
 from ..core.recording import RecordingSet
-from .models import motor_doc
-from .yamlio import figure
+from ..io.models import motor_doc
+from ..io.yamlio import figure
 
 
 def motor_yaml(res: MotorFit, rset: RecordingSet) -> dict:

@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..core.load_fit import NAMES, LoadFit
+from .fit import NAMES, LoadFit
 from ..core.recording import RecordingSet
-from .models import LINEAR_LOAD_UNITS, ROTARY_LOAD_UNITS, model_doc
-from .yamlio import figure
+from ..io.models import LINEAR_LOAD_UNITS, ROTARY_LOAD_UNITS, model_doc
+from ..io.yamlio import figure
 
 
 def load_yaml_doc(res: LoadFit, rset: RecordingSet, motor_std: dict | None = None) -> dict:

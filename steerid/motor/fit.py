@@ -26,10 +26,10 @@ import numpy as np
 
 from ..errors import InputError, NoAnswerError
 from ..models.params import MotorParams
-from .lsq import FitResult, fit, robust_linear
-from .motor_steps import StepData, StepFit, cut_step, fit_steps
-from .recording import Recording, RecordingSet
-from .signal import sg_derivative, sg_smooth, uniform
+from ..core.lsq import FitResult, fit, robust_linear
+from .steps import StepData, StepFit, cut_step, fit_steps
+from ..core.recording import Recording, RecordingSet
+from ..core.signal import sg_derivative, sg_smooth, uniform
 
 G = 9.80665
 TAU_REL_MAX = 0.10       # a step whose tau has a larger relative standard error does not determine it

@@ -6,10 +6,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.motor_fit import MotorFit, speed_line
+from .fit import MotorFit, speed_line
 from ..core.recording import RecordingSet
 from ..core.signal import sg_derivative, uniform
-from .figures import new_figure, save
+from ..io.figures import new_figure, save
 
 
 def _line(res_fit, title, xlabel, ylabel, folder, name, xs=1.0, ys=1.0, label="fit", curve=None):

@@ -6,9 +6,9 @@ import math
 
 import numpy as np
 
-from ..bench.calibrate import BenchResult, Feedback, GridOptimum
-from ..bench.fit import BenchFit
-from ..bench.model import YAML_FIELDS, bench_to_yaml
+from .calibrate import BenchResult, Feedback, GridOptimum
+from .fit import BenchFit
+from .model import YAML_FIELDS, bench_to_yaml
 
 
 def _fit_doc(bf: BenchFit) -> dict:
@@ -103,3 +103,16 @@ def bench_doc(res: BenchResult) -> dict:
     doc["notes"] = list(res.notes)
     return doc
 
+
+
+def bench_lines(res: BenchResult) -> list[str]:
+    """What calibrate-bench prints."""
+    lines = []
+    if res.mass:
+        lines.append(f"inertia compensation: {res.mass[0]:.1f} kg ({res.mass[1]})")
+    if res.delay:
+        lines.append(f"delay compensation: {res.delay[0] * 1e3:.2f} ms ({res.delay[1]})")
+    for fb in res.feedback:
+        lines.append(f"{fb.id}: amplitude deviation {fb.deviation[0]:.1f} % measured; simulated "
+                     f"{fb.deviation_without[0]:.1f} % without, {fb.deviation_with[0]:.1f} % with peak value control")
+    return lines

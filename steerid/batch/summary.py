@@ -9,9 +9,9 @@ from pathlib import Path
 
 import yaml
 
-from ..batch.checks import lookup
-from ..batch.worker import OUTPUT
-from .yamlio import atomic_write_text
+from .checks import lookup
+from .worker import OUTPUT
+from ..io.yamlio import atomic_write_text
 
 # per step: the columns of its table (header, key in its output, format)
 COLUMNS = {

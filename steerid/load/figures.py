@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..core.load_fit import NAMES, LoadFit, Trace
-from .figures import new_figure, save
+from .fit import NAMES, LoadFit, Trace
+from ..io.figures import new_figure, save
 
 ROLE_LABEL = {"fit": "fitted", "held-out": "held out (not fitted)", "validation": "controller replayed (not fitted)"}
 

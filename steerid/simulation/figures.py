@@ -5,7 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..core.recording import RecordingSet
-from .figures import new_figure, save
+from ..io.figures import new_figure, save
 
 _LABELS = {"time": "s", "voltage": "V", "current": "A", "position": "rad", "reference": "rad",
            "speed": "rad/s", "mass": "kg", "torque": "N m", "force": "N"}

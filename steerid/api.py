@@ -1,0 +1,172 @@
+"""The Python face of steerid: the pipeline's steps as functions, the same code the commands run.
+
+Each step takes recording sets and models as objects or as paths and returns a :class:`Result`:
+``.summary()`` (what the command prints), ``.to_dict()`` (the YAML document the command writes),
+``.to_yaml(path)``, ``.plot(folder)`` (the command's ``--report`` figures) and ``.model`` (the
+model it hands on: a motor fit is directly usable as ``fit_load(..., motor=fit)``, a load fit or
+a diagnosis as ``diagnose(..., fit)`` or ``tune_pid(fit)``). The hand-off goes through the YAML
+document exactly as on disk, so a notebook and the command line give the same numbers.
+
+Examples
+--------
+>>> import steerid
+>>> rset = steerid.read_set("recordings/example")                     # doctest: +SKIP
+>>> motor = steerid.fit_motor(rset)                                   # doctest: +SKIP
+>>> load = steerid.fit_load(rset, motor=motor)                        # doctest: +SKIP
+>>> round(load.to_dict()["load"]["J"]["value"], 3)                    # doctest: +SKIP
+0.05
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Callable, Mapping
+
+from .core.recording import RecordingSet
+from .errors import InputError
+from .io.models import motor_std, read_model
+from .io.recordings import read_set as _read
+from .io.recordings import recording_set
+from .io.result import Result
+from .models.params import Model
+from .version import __version__
+
+
+def read_set(path: str | Path) -> RecordingSet:
+    """The recording set at ``path`` (its folder or manifest.yaml), checked under the format.
+
+    Examples
+    --------
+    >>> read_set("recordings/example").name                            # doctest: +SKIP
+    'steerid-example-gcart-like'
+    """
+    return _read(path)
+
+
+def load_model(path: str | Path) -> Model:
+    """The model in a model.yaml, motor.yaml or diagnosis.yaml (its extended model)."""
+    return read_model(path)
+
+
+def _set(rset) -> RecordingSet:
+    if isinstance(rset, RecordingSet):
+        return rset
+    if isinstance(rset, (str, Path)):
+        return _read(rset)
+    raise InputError(f"rset: a RecordingSet or the path of one expected, not {type(rset).__name__}")
+
+
+def as_set(rset) -> RecordingSet:
+    """``rset`` as a RecordingSet (read when it is a path)."""
+    return _set(rset)
+
+
+def _model(model, what: str = "model") -> tuple[Model, dict | None]:
+    """(model, motor std) from a Result, a Model or a path."""
+    if isinstance(model, Result):
+        doc = model._as_read()
+        return model.model, motor_std(doc if model.step != "diagnose" else doc["model"])
+    if isinstance(model, Model):
+        return model, None
+    if isinstance(model, (str, Path)):
+        return read_model(model, with_std=True)
+    raise InputError(f"{what}: a Result, a Model or the path of a model file expected, not {type(model).__name__}")
+
+
+def fit_motor(rset) -> Result:
+    """The motor constants from the bare-motor experiments (``steerid fit-motor``).
+
+    Parameters
+    ----------
+    rset : RecordingSet or path
+
+    Returns
+    -------
+    Result
+        ``value`` is a :class:`steerid.motor.fit.MotorFit`; the document is motor.yaml's.
+    """
+    from .motor.document import motor_yaml
+    from .motor.fit import fit_motor as fit
+    from .motor.figures import motor_report
+    rs = _set(rset)
+    res = fit(rs)
+    return Result("fit-motor", res, motor_yaml(res, rs), (res.summary(),), tuple(res.warnings),
+                  f"steerid {__version__} fit-motor {rs.manifest}", lambda f: motor_report(res, rs, f))
+
+
+def fit_load(rset, motor=None, holdout=()) -> Result:
+    """The steering-column load from the loaded experiments (``steerid fit-load``).
+
+    Parameters
+    ----------
+    rset : RecordingSet or path
+    motor : Result of :func:`fit_motor`, Model or path, optional
+        Needed for voltage-driven experiments, not for effort logs.
+    holdout : sequence of str
+        Experiment ids to leave out of the fit and only predict.
+    """
+    from .load.document import load_yaml_doc
+    from .load.figures import load_report
+    from .load.fit import fit_load as fit
+    rs = _set(rset)
+    m, std = _model(motor, "motor") if motor is not None else (None, None)
+    res = fit(rs, m, std, holdout=tuple(holdout))
+    head = f"steerid {__version__} fit-load {rs.manifest}" + (f" --motor {motor}" if isinstance(motor, (str, Path))
+                                                             else "")
+    return Result("fit-load", res, load_yaml_doc(res, rs, std), (res.summary(),), tuple(res.warnings), head,
+                  lambda f: load_report(res, f, rs.rig.linear))
+
+
+def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[str], None] | None = None) -> Result:
+    """What the model gets wrong, its cause, the extended model and the gain (``steerid diagnose``).
+
+    ``exit_code`` is 1 when the answer is ``unexplained``."""
+    from .diagnosis.document import diagnosis_doc
+    from .diagnosis.figures import diagnose_report
+    from .diagnosis.search import diagnose as search
+    rs = _set(rset)
+    m, _ = _model(model)
+    if not 1 <= int(max_effects) <= 4:
+        raise InputError(f"max_effects: 1 to 4, not {max_effects!r}")
+    res = search(rs, m, holdout=tuple(holdout), max_effects=int(max_effects), progress=progress)
+    return Result("diagnose", res, diagnosis_doc(res, rs), (res.verdict(),), (),
+                  f"steerid {__version__} diagnose {rs.manifest} --model {model if isinstance(model, (str, Path)) else '<model>'}",
+                  lambda f: diagnose_report(res, f, rs.rig.linear), 1 if res.cause == "unexplained" else 0)
+
+
+def tune_pid(model, baseline=None, config: str | Path | Mapping | None = None) -> Result:
+    """PID gains under the robustness constraints (``steerid tune-pid``); raises
+    :class:`~steerid.errors.NoAnswerError` when no gains meet them."""
+    from .tune.run import tune_result
+    base = None if baseline is None else _set(baseline)
+    return tune_result(_model(model)[0], model, base, config)
+
+
+def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
+    """The test bench's compensation settings from its sweeps (``steerid calibrate-bench``)."""
+    from .bench.calibrate import calibrate
+    from .bench.document import bench_doc, bench_lines
+    from .bench.figures import bench_report
+    rs = _set(rset)
+    res = calibrate(rs, pvc_threshold=pvc_threshold)
+    return Result("calibrate-bench", res, bench_doc(res), tuple(bench_lines(res)), tuple(res.notes),
+                  f"steerid {__version__} calibrate-bench {rs.manifest}", lambda f: bench_report(res, f))
+
+
+def simulate(model, plan: Mapping | str | Path) -> RecordingSet:
+    """The recording set ``plan`` describes, simulated on ``model`` (None: bench kinds only), in memory."""
+    from .simulation.plan import simulate_plan
+    from .io.recordings import load_yaml
+    m = None if model is None else _model(model)[0]
+    name = "plan"
+    if isinstance(plan, (str, Path)):
+        name = Path(plan).name
+        plan = load_yaml(Path(plan), "plan")
+    sim = simulate_plan(m, plan, name)
+    frames = {e.id: __import__("pandas").DataFrame(e.columns) for e in sim.experiments}
+    exps = [{"id": e.id, "kind": e.kind, **e.keys} for e in sim.experiments]
+    return recording_set(frames, rig=sim.rig, experiments=exps, name=sim.name)
+
+
+__all__ = ["Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose", "tune_pid",
+           "calibrate_bench", "simulate"]

@@ -1,0 +1,23 @@
+"""Compile (or load from numba's cache) every kernel: ``python -m steerid.models.warm`` (make install)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from .ext_kernel import ext_array, simulate_ext_packed
+from .kernel import kernel_params, simulate_zoh
+
+
+def warm() -> None:
+    """Compile (or load from numba's cache) every kernel, so that the first fit does not pay for it."""
+    t = np.array([0.0, 0.01, 0.02])
+    u = np.array([1.0, -1.0, 0.0])
+    p = kernel_params(1.0, 0.1, 0.1, 1.0, 0.1, 5.0)
+    simulate_zoh(t, u, 0.0, 0.0, p)
+    o = np.array([0, 3], dtype=np.int64)
+    for E in (ext_array(JM=1.0, A=1.0, TLIM=5.0), ext_array(JM=1.0, JL=1.0, A=1.0, MODE=2, GAP=0.1, TAUE=0.01)):
+        simulate_ext_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0, np.zeros(1), np.zeros(1, np.int64))
+
+
+if __name__ == "__main__":
+    warm()

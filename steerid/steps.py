@@ -1,0 +1,67 @@
+"""Each pipeline step as one function: read, call the core, write the YAML (and figures).
+
+The command line and ``steerid batch`` both run these, so a step does the same thing however
+it is started. A step returns what it wrote and what it has to say; printing is the caller's.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Callable
+
+from . import api
+from .errors import InputError
+
+
+@dataclass
+class StepRun:
+    """What one step wrote (``out``, ``figures``), its warnings and its summary lines."""
+
+    out: Path
+    figures: list[Path] = field(default_factory=list)
+    warnings: list[str] = field(default_factory=list)
+    lines: list[str] = field(default_factory=list)
+    exit_code: int = 0          # 1: the output is written but says the data allow no answer
+    error: str = ""             # why, when exit_code is not 0
+
+
+def _written(r, out: Path, report: Path | None) -> StepRun:
+    """Write a step's result where the command writes it: the YAML, then the figures."""
+    r.to_yaml(out)
+    run = StepRun(Path(out), warnings=list(r.warnings), lines=list(r.lines))
+    if report is not None:
+        run.figures = r.plot(report)
+    return run
+
+
+def fit_motor_step(set_path: Path, out: Path, report: Path | None = None) -> StepRun:
+    return _written(api.fit_motor(api.read_set(set_path)), out, report)
+
+
+def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[str, ...] = (),
+                  report: Path | None = None) -> StepRun:
+    motor = Path(motor) if motor is not None else None
+    return _written(api.fit_load(api.read_set(set_path), motor, holdout), out, report)
+
+
+def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ...] = (), max_effects: int = 2,
+                  report: Path | None = None, progress: Callable[[str], None] | None = None) -> StepRun:
+    rset = api.read_set(set_path)
+    r = api.diagnose(rset, Path(model), holdout, max_effects, progress)
+    run = _written(r, out, report)
+    if r.exit_code:
+        run.exit_code = 1
+        run.error = (f"{rset.manifest}: no known effect explains what the base model gets wrong "
+                     f"(held-out error {r.value.noise_ratio:.0f} times the noise floor); see {out}")
+    return run
+
+
+def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: Path | None = None,
+                  report: Path | None = None) -> StepRun:
+    return _written(api.tune_pid(Path(model), Path(baseline) if baseline is not None else None, config), out, report)
+
+
+def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05,
+                         report: Path | None = None) -> StepRun:
+    return _written(api.calibrate_bench(api.read_set(set_path), pvc_threshold), out, report)

@@ -1,0 +1,3 @@
+"""The version of steerid (one place: pyproject.toml reads the same number)."""
+
+__version__ = "0.1.0"

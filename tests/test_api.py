@@ -1,0 +1,200 @@
+"""The Python API (issue 15): docs/api.md executed block by block, its documents equal to the commands'
+stored outputs (tests/reference_outputs, written by `make demo` before the layout changed), the
+doctests, recording_set against read_set, and an import structure without cycles or upward imports."""
+
+import ast
+import doctest
+import importlib
+import math
+import re
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+import yaml
+
+import steerid
+from steerid.io.yamlio import dump
+from conftest import EXAMPLE, ROOT
+
+REF = Path(__file__).parent / "reference_outputs"
+IGNORE = {"source", "manifest"}         # paths of the machine that wrote them
+
+
+def same(a, b, path=""):
+    """Differences between two YAML documents (floats exactly, nan equal to nan)."""
+    out = []
+    if isinstance(a, dict) and isinstance(b, dict):
+        for k in set(a) | set(b):
+            if k in IGNORE:
+                continue
+            if k not in a or k not in b:
+                out.append(f"{path}.{k}: missing on one side")
+            else:
+                out += same(a[k], b[k], f"{path}.{k}")
+    elif isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
+        for i, (x, y) in enumerate(zip(a, b)):
+            out += same(x, y, f"{path}[{i}]")
+    elif isinstance(a, float) and isinstance(b, float):
+        if not (a == b or (math.isnan(a) and math.isnan(b))):
+            out.append(f"{path}: {a} vs {b}")
+    elif a != b:
+        out.append(f"{path}: {a!r} vs {b!r}")
+    return out
+
+
+@pytest.fixture(scope="module")
+def walk(tmp_path_factory):
+    """docs/api.md's blocks, run in order from the repository's root (figures to a temporary folder)."""
+    text = (ROOT / "docs" / "api.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, re.S)
+    assert len(blocks) >= 4
+    out = tmp_path_factory.mktemp("api")
+    ns: dict = {}
+    import os
+    here = os.getcwd()
+    os.chdir(ROOT)
+    try:
+        for b in blocks:
+            exec(compile(b.replace('"api-figures', f'"{out}/api-figures'), "docs/api.md", "exec"), ns)
+    finally:
+        os.chdir(here)
+    return ns, out
+
+
+def _ref(name):
+    return yaml.safe_load((REF / name).read_text())
+
+
+def test_the_walk_gives_what_the_commands_wrote(walk):
+    ns, out = walk
+    for var, ref in (("motor", "example-motor.yaml"), ("load", "example-model.yaml"),
+                     ("diagnosis", "example-diagnosis.yaml"), ("pid", "example-pid.yaml"),
+                     ("bench", "bench-example-bench.yaml")):
+        diff = same(yaml.safe_load(dump(ns[var].to_dict())), _ref(ref))      # as written: 6 digits
+        assert not diff, f"{var}: " + "; ".join(diff[:5])
+    assert {p.name for p in ns["figures"]} >= {"tune-scenario.png", "tune-loop.png"}
+    assert same(yaml.safe_load((out / "api-figures" / "pid.yaml").read_text()), _ref("example-pid.yaml")) == []
+    assert ns["diagnosis"].exit_code == 0 and "adequate" in ns["diagnosis"].summary()
+
+
+def test_a_result_hands_on_the_model_the_file_would(walk, tmp_path):
+    ns, _ = walk
+    from steerid.io.models import read_model
+    path = ns["load"].to_yaml(tmp_path / "model.yaml")
+    assert read_model(path) == ns["load"].model
+    assert ns["motor"].model.motor == read_model(ns["motor"].to_yaml(tmp_path / "motor.yaml")).motor
+
+
+def test_recording_set_from_frames_fits_as_read_set():
+    """The example's motor experiments as DataFrames: the same fit as from the files."""
+    man = yaml.safe_load((EXAMPLE / "manifest.yaml").read_text())
+    motor_kinds = {"speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step"}
+    exps = [e for e in man["experiments"] if e["kind"] in motor_kinds][:12]
+    frames = {e["id"]: pd.read_csv(EXAMPLE / e["file"]) for e in exps}
+    meta = [{k: v for k, v in e.items() if k != "file"} for e in exps]
+    a = steerid.fit_motor(steerid.recording_set(frames, rig=man["rig"], experiments=meta, name=man["name"]))
+    files = {**man, "experiments": exps}
+    import tempfile
+    with tempfile.TemporaryDirectory() as td:
+        (Path(td) / "manifest.yaml").write_text(yaml.safe_dump(files))
+        for e in exps:
+            (Path(td) / e["file"]).parent.mkdir(parents=True, exist_ok=True)
+            (Path(td) / e["file"]).write_bytes((EXAMPLE / e["file"]).read_bytes())
+        b = steerid.fit_motor(steerid.read_set(td))
+    assert same(a.to_dict()["motor"], b.to_dict()["motor"]) == []
+
+
+def test_recording_set_checks_as_the_reader_does():
+    from steerid.errors import InputError
+    frames = {"sv": pd.DataFrame({"voltage_V": [1.0, 2.0], "speed_furlongs": [1.0, 2.0]})}
+    with pytest.raises(InputError, match=r"<notebook>: experiment 'sv': column 'speed_furlongs'"):
+        steerid.recording_set(frames, experiments=[{"id": "sv", "kind": "speed-vs-voltage"}])
+    with pytest.raises(InputError, match="no frame for this experiment"):
+        steerid.recording_set({}, experiments=[{"id": "sv", "kind": "speed-vs-voltage"}])
+    frames = {"sv": pd.DataFrame({"voltage_V": [1.0, np.nan], "speed_rpm": [1.0, 2.0]})}
+    with pytest.raises(InputError, match="row 2 .* is not a finite number"):
+        steerid.recording_set(frames, experiments=[{"id": "sv", "kind": "speed-vs-voltage"}])
+
+
+@pytest.mark.parametrize("module", ["steerid", "steerid.api", "steerid.io.recordings", "steerid.tune.linear"])
+def test_doctests(module, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    res = doctest.testmod(importlib.import_module(module), optionflags=doctest.ELLIPSIS)
+    assert res.failed == 0 and res.attempted > 0
+
+
+# --- the import structure --------------------------------------------------------------------------
+# layers from the bottom; a module may import its own layer's packages only as listed in ORDER
+LAYERS = [{"errors", "version", "models"}, {"effects"}, {"core"}, {"io"},
+          {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest"}, {"api"}, {"steps"},
+          {"batch"}, {"cli", "demo", "__main__", ""}]
+ORDER = {"load": {"motor"}, "diagnosis": {"load"}, "simulation": {"bench"}, "__main__": {"cli"}, "": {"api", "version"}}
+
+
+def _graph():
+    """(module, imported module, name) of every import inside steerid, relative imports resolved; a name
+    that is a module of its own (``from .. import effects``) is that module."""
+    pkg = ROOT / "steerid"
+    mods = {".".join(p.relative_to(pkg).with_suffix("").parts).removesuffix(".__init__").removesuffix("__init__")
+            for p in pkg.rglob("*.py")}
+    edges = []
+    for p in pkg.rglob("*.py"):
+        parts = list(p.relative_to(pkg).with_suffix("").parts)
+        is_init = parts[-1] == "__init__"
+        mod = parts[:-1] if is_init else parts
+        for node in ast.walk(ast.parse(p.read_text())):
+            if isinstance(node, ast.ImportFrom) and node.level:
+                base = mod if is_init else mod[:-1]
+                base = base[:len(base) - (node.level - 1)]
+                target = base + (node.module.split(".") if node.module else [])
+                for a in node.names:
+                    sub = ".".join(target + [a.name])
+                    edges.append((".".join(mod), sub if sub in mods else ".".join(target), a.name))
+            elif isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("steerid"):
+                for a in node.names:
+                    edges.append((".".join(mod), node.module[len("steerid."):] if "." in node.module else "", a.name))
+    return edges
+
+
+def _top(m: str) -> str:
+    return m.split(".")[0] if m else ""
+
+
+def test_no_upward_imports_no_private_names_across_packages_no_cycles():
+    layer = {name: i for i, names in enumerate(LAYERS) for name in names}
+    bad = []
+    pk_edges = set()
+    for src, dst, name in _graph():
+        a, b = _top(src), _top(dst)
+        if a == b:
+            continue
+        pk_edges.add((a, b))
+        if (layer[b] > layer[a] and b not in ORDER.get(a, set())) or \
+                (layer[b] == layer[a] and b not in ORDER.get(a, set())):
+            bad.append(f"steerid.{src} imports steerid.{dst} (layer {layer[b]} from {layer[a]})")
+        if name.startswith("_") and not name.startswith("__"):
+            bad.append(f"steerid.{src} imports the private {name} of steerid.{dst}")
+    assert not bad, "\n".join(bad)
+    # and no cycle between modules (relative imports resolved to modules)
+    mods = {".".join(p.relative_to(ROOT / "steerid").with_suffix("").parts).removesuffix(".__init__")
+            for p in (ROOT / "steerid").rglob("*.py")}
+    g: dict = {}
+    for src, dst, name in _graph():
+        t = f"{dst}.{name}" if f"{dst}.{name}" in mods else dst
+        if t in mods and t != src:
+            g.setdefault(src, set()).add(t)
+    state: dict = {}
+
+    def visit(m, stack):
+        state[m] = 1
+        for n in g.get(m, ()):
+            if state.get(n) == 1:
+                raise AssertionError("import cycle: " + " -> ".join(stack + [m, n]))
+            if n not in state:
+                visit(n, stack + [m])
+        state[m] = 2
+    for m in sorted(g):
+        if m not in state:
+            visit(m, [])
