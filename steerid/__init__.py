@@ -1,15 +1,25 @@
 """steerid: models and controller settings from recorded bench tests of a steering actuator.
 
-The pipeline as Python functions (the same code the commands run; docs/api.md):
+The pipeline as Python functions (the same code the commands run; docs/api.md), loaded on first
+use so that the command line starts fast:
 
 >>> import steerid
->>> sorted(steerid.__all__)[:4]
-['Result', '__version__', 'calibrate_bench', 'diagnose']
+>>> steerid.fit_motor.__module__, sorted(steerid.__all__)[:3]
+('steerid.api', ['Result', '__version__', 'calibrate_bench'])
 """
 
-from .api import (Result, calibrate_bench, diagnose, fit_load, fit_motor, load_model, read_set, recording_set,
-                  simulate, tune_pid)
 from .version import __version__
 
 __all__ = ["__version__", "Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose",
            "tune_pid", "calibrate_bench", "simulate"]
+
+
+def __getattr__(name: str):
+    if name in __all__:
+        from . import api
+        return getattr(api, name)
+    raise AttributeError(f"module 'steerid' has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

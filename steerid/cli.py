@@ -1,6 +1,6 @@
 """The command line: each command parses, reads, calls one core function and writes.
 
-Library errors become a one-line message on stderr and the exit status of cli-contract.md
+Library errors become a one-line message on stderr and the exit status of docs/cli.md
 (0 done, 1 the data does not allow an answer, 2 bad usage or input); never a traceback.
 """
 
@@ -351,7 +351,7 @@ def import_cmd(
 
 
 def main() -> None:
-    """The console entry point: exit 3 on a defect of steerid (cli-contract.md), with the traceback
+    """The console entry point: exit 3 on a defect of steerid (docs/cli.md), with the traceback
     only under ``--debug`` (accepted anywhere on the command line)."""
     args = sys.argv[1:]
     debug = "--debug" in args

@@ -65,3 +65,39 @@ def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: 
 def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05,
                          report: Path | None = None) -> StepRun:
     return _written(api.calibrate_bench(api.read_set(set_path), pvc_threshold), out, report)
+
+
+@dataclass(frozen=True)
+class Step:
+    """One pipeline step as the CLI, batch and their summaries see it."""
+
+    name: str
+    output: str                                   # the file it writes by default
+    runner: Callable[..., StepRun]
+    figures: tuple[tuple[str, str], ...]          # (output key prefix, the figure that shows it), "" for any
+    columns: tuple[tuple[str, str, str], ...]     # the batch summary's columns: header, output key, format
+
+
+STEPS: dict[str, Step] = {s.name: s for s in (
+    Step("fit-motor", "motor.yaml", fit_motor_step,
+         (("motor.K", "speed-vs-voltage.png"), ("motor.kg", "generator.png"), ("motor.kt", "torque-arm.png"),
+          ("motor.Tcf", "breakaway.png"), ("motor.tau", "motor-step.png"), ("motor.Jm", "motor-step.png"),
+          ("motor.b", "speed-vs-voltage.png"), ("", "speed-vs-voltage.png")),
+         (("K", "motor.K", ".4g"), ("kt", "motor.kt", ".4g"), ("tau (s)", "motor.tau", ".4g"),
+          ("Jm", "motor.Jm", ".4g"), ("Tcf", "motor.Tcf", ".4g"))),
+    Step("fit-load", "model.yaml", fit_load_step, (("", "load-summary.png"),),
+         (("J", "load.J", ".4g"), ("b", "load.b", ".4g"), ("Tc", "load.Tc", ".4g"),
+          ("held-out fit %", "fit.holdout.median_fit_pct", ".2f"))),
+    Step("diagnose", "diagnosis.yaml", diagnose_step, (("", "diagnose-candidates.png"),),
+         (("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f"))),
+    Step("tune-pid", "pid.yaml", tune_pid_step, (("margins", "tune-loop.png"), ("", "tune-scenario.png")),
+         (("kp", "pid.kp", ".4g"), ("ki", "pid.ki", ".4g"), ("kd", "pid.kd", ".4g"),
+          ("rise (s)", "metrics.rise_time_s", ".3g"), ("overshoot %", "metrics.overshoot_pct", ".3g"),
+          ("phase margin (deg)", "margins.phase_margin_deg", ".3g"), ("Ms", "margins.peak_sensitivity", ".3g"),
+          ("baseline rise (s)", "baseline.rise_time_s", ".3g"))),
+    Step("calibrate-bench", "bench.yaml", calibrate_bench_step,
+         (("delay", "bench-delay-compensation.png"), ("inertia", "bench-inertia-compensation.png"),
+          ("ratio", "bench-ratio.png"), ("", "bench-optimum.png")),
+         (("IC mass (kg)", "inertia_compensation.mass_kg", ".1f"), ("DC delay (ms)", "delay_compensation.delay_ms", ".2f"),
+          ("method", "inertia_compensation.method", "s"))),
+)}

@@ -1,6 +1,6 @@
 """An independent fine-step simulator of every effect, for the hidden-effect tests.
 
-It shares no code with steerid's kernels and is written straight from model-effects.md:
+It shares no code with steerid's kernels and is written straight from docs/model.md:
 semi-implicit Euler at a step of a few microseconds, Karnopp stick-slip with a small speed
 band, the current as a state when there is an inductance, and two real bodies for backlash
 (a gap closed by a stiff, damped contact spring) and compliance (a spring-damper).
@@ -166,7 +166,7 @@ def _profile(p0, target, t, vmax, amax):
 @njit(cache=True)
 def ref_closed_loop(p, delay, h, kp, ki, kd, rate, t_ref, ref, vmax, quantum, vprof, aprof, theta0, t_end,
                     log_dt):
-    """The rig's position loop around the reference plant, written from recordings-format.md:
+    """The rig's position loop around the reference plant, written from docs/recordings.md:
     every 1/rate the controller reads the encoder (floored to ``quantum``), e = setpoint - reading,
     u = kp e + ki sum(e dt) + kd (e - e_prev) / dt, clamps u to +-vmax and stops integrating while
     clamped, holds u; the drive applies it ``delay`` later. Each new target starts a trapezoidal

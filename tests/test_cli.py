@@ -1,4 +1,4 @@
-"""The command line: help texts, exit statuses, messages, outputs (cli-contract.md)."""
+"""The command line: help texts, exit statuses, messages, outputs (docs/cli.md)."""
 
 import subprocess
 import sys
@@ -145,7 +145,7 @@ def test_simulate_bad_plan_names_the_key(tmp_path):
 
 
 def test_a_defect_is_exit_3_one_line_and_the_traceback_only_with_debug(monkeypatch, capsys, tmp_path):
-    """cli-contract.md: exit 3 names command and input in one line; --debug (anywhere) adds the traceback."""
+    """docs/cli.md: exit 3 names command and input in one line; --debug (anywhere) adds the traceback."""
     import sys
     from steerid import cli
     from steerid import steps

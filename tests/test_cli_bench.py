@@ -1,4 +1,4 @@
-"""calibrate-bench and the bench kinds of simulate on the command line (cli-contract.md)."""
+"""calibrate-bench and the bench kinds of simulate on the command line (docs/cli.md)."""
 
 import shutil
 

@@ -18,7 +18,7 @@ from conftest import CONFIGS, EMPS
 from hidden import EFFECT_NAMES, hidden_set, motor
 from reference_effects import ref_params, ref_simulate
 
-CONTRACT_PARAMS = {      # model-effects.md
+CONTRACT_PARAMS = {      # docs/model.md
     "dead-time": ("delay",), "current-limit": ("current_limit",), "inductance": ("inductance",),
     "backlash": ("backlash",), "stribeck": ("static_friction", "stribeck_speed"),
     "asymmetric-friction": ("coulomb_pos", "coulomb_neg"), "asymmetric-viscous": ("viscous_pos", "viscous_neg"),

@@ -1,4 +1,4 @@
-"""The reader against recordings-format.md: conversions, and every rule that says 'error'."""
+"""The reader against docs/recordings.md: conversions, and every rule that says 'error'."""
 
 import math
 import textwrap

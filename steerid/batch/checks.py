@@ -8,19 +8,11 @@ from typing import Any
 
 import yaml
 
+from ..steps import STEPS
 from .worker import OUTPUT
 
 # which figure shows a key best; otherwise the step's main figure
-FIGURES = {
-    "fit-motor": [("motor.K", "speed-vs-voltage.png"), ("motor.kg", "generator.png"), ("motor.kt", "torque-arm.png"),
-                  ("motor.Tcf", "breakaway.png"), ("motor.tau", "motor-step.png"), ("motor.Jm", "motor-step.png"),
-                  ("motor.b", "speed-vs-voltage.png"), ("", "speed-vs-voltage.png")],
-    "fit-load": [("", "load-summary.png")],
-    "diagnose": [("", "diagnose-candidates.png")],
-    "tune-pid": [("", "tune-scenario.png")],
-    "calibrate-bench": [("delay", "bench-delay-compensation.png"), ("inertia", "bench-inertia-compensation.png"),
-                        ("ratio", "bench-ratio.png"), ("", "bench-optimum.png")],
-}
+FIGURES = {name: s.figures for name, s in STEPS.items()}
 
 
 def lookup(doc: Any, key: str) -> Any:

@@ -10,24 +10,12 @@ from pathlib import Path
 import yaml
 
 from .checks import lookup
+from ..steps import STEPS
 from .worker import OUTPUT
 from ..io.yamlio import atomic_write_text
 
 # per step: the columns of its table (header, key in its output, format)
-COLUMNS = {
-    "fit-motor": [("K", "motor.K", ".4g"), ("kt", "motor.kt", ".4g"), ("tau (s)", "motor.tau", ".4g"),
-                  ("Jm", "motor.Jm", ".4g"), ("Tcf", "motor.Tcf", ".4g")],
-    "fit-load": [("J", "load.J", ".4g"), ("b", "load.b", ".4g"), ("Tc", "load.Tc", ".4g"),
-                 ("held-out fit %", "fit.holdout.median_fit_pct", ".2f")],
-    "diagnose": [("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f")],
-    "tune-pid": [("kp", "pid.kp", ".4g"), ("ki", "pid.ki", ".4g"), ("kd", "pid.kd", ".4g"),
-                 ("rise (s)", "metrics.rise_time_s", ".3g"), ("overshoot %", "metrics.overshoot_pct", ".3g"),
-                 ("phase margin (deg)", "margins.phase_margin_deg", ".3g"), ("Ms", "margins.peak_sensitivity", ".3g"),
-                 ("baseline rise (s)", "baseline.rise_time_s", ".3g")],
-    "calibrate-bench": [("IC mass (kg)", "inertia_compensation.mass_kg", ".1f"),
-                        ("DC delay (ms)", "delay_compensation.delay_ms", ".2f"),
-                        ("method", "inertia_compensation.method", "s")],
-}
+COLUMNS = {name: s.columns for name, s in STEPS.items()}
 
 
 def _cell(doc, key, fmt) -> str:

@@ -13,8 +13,9 @@ from pathlib import Path
 from ..core.recording import KINDS
 from ..errors import SteeridError
 
-OUTPUT = {"fit-motor": "motor.yaml", "fit-load": "model.yaml", "diagnose": "diagnosis.yaml",
-          "tune-pid": "pid.yaml", "calibrate-bench": "bench.yaml"}
+from ..steps import STEPS
+
+OUTPUT = {name: s.output for name, s in STEPS.items()}
 
 
 def _groups(kinds: set[str]) -> set[str]:

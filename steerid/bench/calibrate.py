@@ -1,5 +1,5 @@
 """``steerid calibrate-bench``: ratio table, transfer functions, inertia and delay compensation,
-peak value control, from the bench experiments of one recording set (bench-calibration.md).
+peak value control, from the bench experiments of one recording set (docs/calibrate-bench.md).
 
 The inertia-compensation mass and the delay-compensation time are found two ways:
 

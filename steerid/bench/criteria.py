@@ -1,4 +1,4 @@
-"""The test-bench criteria of Haas et al. 2023 (Actuators 12, 186) as bench-calibration.md writes them.
+"""The test-bench criteria of Haas et al. 2023 (Actuators 12, 186) as docs/calibrate-bench.md writes them.
 
 Pure functions on uniformly sampled sweeps: the feed-forward transfer function G_FF from the
 rack position to the load-cell force over the whole record (paper eq. 5), the stiffness and

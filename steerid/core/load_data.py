@@ -170,9 +170,9 @@ SINGLE_SHOT = ("open-loop-step", "loaded-breakaway")      # from rest back to re
 CHAIN_WINDOWS = 4
 
 
-def breakaway_data(rset: RecordingSet, ld: LoadData) -> tuple[ExpData, ...]:
+def breakaway_data(rset: RecordingSet, loaded_data: LoadData) -> tuple[ExpData, ...]:
     """The loaded break-away ramps as data to simulate (diagnose's evidence of static friction)."""
-    return tuple(_prepare(r, rset, False) for r in ld.breakaways)
+    return tuple(_prepare(r, rset, False) for r in loaded_data.breakaways)
 
 
 def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float | None) -> list[Shot]:

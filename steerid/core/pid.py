@@ -1,4 +1,4 @@
-"""Closed-loop simulation: the discrete PID of recordings-format.md around the simulation kernel."""
+"""Closed-loop simulation: the discrete PID of docs/recordings.md around the simulation kernel."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """A Model (base + extensions) as something to simulate and to fit.
 
 :func:`ext_params` turns a model into the fine-step kernel's parameter array by applying
-each extension's effect (:mod:`steerid.effects`); :class:`Plant` simulates packed shots and
+each extension's effect (:mod:`steerid.effects`); :class:`FreeParameters` simulates packed shots and
 maps a vector of free parameters (load terms and effect parameters) onto the model, which is
 what fit-load and diagnose hand to the least-squares solver.
 """
@@ -70,7 +70,7 @@ def simulate_model(model: Model, effort: bool, seg_t: np.ndarray, seg_u: np.ndar
                         float(theta0), float(w0), E)
 
 
-class Plant:
+class FreeParameters:
     """Free parameters ``names`` (pairs (owner, name); owner 'load' or an effect) over ``base``."""
 
     def __init__(self, base: Model, effort: bool, names: Sequence[tuple[str, str]], ctx: effects.Context):

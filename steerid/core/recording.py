@@ -77,7 +77,7 @@ class Profile:
 
 @dataclass(frozen=True)
 class Controller:
-    """The discrete PID of a closed-loop experiment (recordings-format.md)."""
+    """The discrete PID of a closed-loop experiment (docs/recordings.md)."""
 
     kp: float
     ki: float

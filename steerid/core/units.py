@@ -1,4 +1,4 @@
-"""Column names ``<quantity>_<unit>`` and their conversion to SI (recordings-format.md)."""
+"""Column names ``<quantity>_<unit>`` and their conversion to SI (docs/recordings.md)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""diagnosis.yaml: the contract keys (cli-contract.md) and the evidence behind the verdict."""
+"""diagnosis.yaml: the contract keys (docs/cli.md) and the evidence behind the verdict."""
 
 from __future__ import annotations
 

@@ -38,7 +38,7 @@ from ..models.params import Model
 from ..core.load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
 from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
 from ..core.oe import fit_oe, predict
-from ..core.plant import LOAD, Plant, context
+from ..core.plant import LOAD, FreeParameters, context
 from ..core.recording import RecordingSet
 from .residuals import Analysis, Series, analyse
 from ..core.shots import Packed, pack
@@ -84,7 +84,7 @@ class Round:
 
 
 @dataclass(frozen=True, eq=False)
-class Trace:
+class BeforeAfterTrace:
     id: str
     t: np.ndarray
     y: np.ndarray
@@ -106,7 +106,7 @@ class Diagnosis:
     rounds: tuple[Round, ...]
     noise: float                     # position noise floor
     heldout: tuple[tuple[str, float, float], ...]   # per experiment: id, before, after
-    traces: tuple[Trace, ...]
+    traces: tuple[BeforeAfterTrace, ...]
     folds: str
     notes: tuple[str, ...]
 
@@ -173,7 +173,7 @@ class _Structure:
         for e in effs:
             names += [(e.name, p) for p in e.fitted_params(ctx)]
         self.effects = effs
-        self.plant = Plant(base, effort, names, ctx)
+        self.plant = FreeParameters(base, effort, names, ctx)
         j_lo = 0.0 if base.motor is not None else 1e-9 * max(ctx.J, 1e-12)
         lb = [j_lo] + [0.0] * (sum(o == LOAD for o, _ in names) - 1)
         ub = [np.inf] * len(lb)
@@ -191,7 +191,7 @@ class _Structure:
                       diff_step=self.diff_step)
 
 
-def _sse(plant: Plant, x, packed: Packed) -> float:
+def _sse(plant: FreeParameters, x, packed: Packed) -> float:
     th, _ = plant(x, packed, packed.w0)
     r = (th - packed.y)[packed.fitted]
     return float(r @ r)
@@ -448,28 +448,28 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     progress = progress or (lambda msg: None)
     if model.load is None:
         raise InputError("the model has no load block: run fit-load first (diagnose needs model.yaml)")
-    ld = select(rset, model if model.motor is not None else None)
-    known = [d.id for d in ld.fitted] + [r.id for r in ld.breakaways]
+    loaded_data = select(rset, model if model.motor is not None else None)
+    known = [d.id for d in loaded_data.fitted] + [r.id for r in loaded_data.breakaways]
     for h in holdout:
         if h not in known:
             raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the loaded experiments "
                              f"({', '.join(known)})")
-    if ld.effort and model.motor is not None:
+    if loaded_data.effort and model.motor is not None:
         model = replace(model, motor=None)      # an effort rig's load terms are the totals
-    model = replace(model, gear_ratio=ld.gear_ratio, axis=rset.rig.axis)
+    model = replace(model, gear_ratio=loaded_data.gear_ratio, axis=rset.rig.axis)
     # every experiment is evidence: the loaded break-away ramps show static friction that steps hide
-    data = ld.fitted + breakaway_data(rset, ld)
+    data = loaded_data.fitted + breakaway_data(rset, loaded_data)
     u_max = max(float(np.max(np.abs(d.u))) for d in data)
     w_max = max(float(np.max(np.abs(d.st.speed))) for d in data)
-    ctx = context(model, ld.effort, u_max=u_max, w_max=w_max, pos_min=min(float(d.y.min()) for d in data),
+    ctx = context(model, loaded_data.effort, u_max=u_max, w_max=w_max, pos_min=min(float(d.y.min()) for d in data),
                   pos_max=max(float(d.y.max()) for d in data), dt=float(data[0].t[1] - data[0].t[0]))
     q = rset.rig.position_quantum if not rset.rig.linear else None
-    base_plant = Plant(model, ld.effort, [(LOAD, k) for k in NAMES], ctx)
+    base_plant = FreeParameters(model, loaded_data.effort, [(LOAD, k) for k in NAMES], ctx)
     window = min(WINDOW_TAU * base_plant.tau(base_plant.x_of(model)), WINDOW_MAX_S)
-    search = _Search(data, model, ld.effort, ctx, window, q, holdout, progress)
-    st0 = _Structure(model, ld.effort, ctx, ())
+    search = _Search(data, model, loaded_data.effort, ctx, window, q, holdout, progress)
+    st0 = _Structure(model, loaded_data.effort, ctx, ())
     noise = search.noise = _noise_floor(search, st0, st0.plant.x_of(model), q)
-    notes = list(ld.notes)
+    notes = list(loaded_data.notes)
     rounds: list[Round] = []
     found: list[tuple[str, dict]] = []
     current = model
@@ -501,13 +501,13 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
         th_after, om_after = base_fit.theta, base_fit.speed
     else:
         final = current
-        st = _Structure(model, ld.effort, ctx, carried + tuple(n for n, _ in found))
+        st = _Structure(model, loaded_data.effort, ctx, carried + tuple(n for n, _ in found))
         th_after, om_after = st.plant(st.plant.x_of(final), search.packed, *_states(search, st, final))
     traces = []
     for d in data:
         T0, W0 = per_experiment(search.packed, d, base_fit.theta, base_fit.speed)
         T1, W1 = per_experiment(search.packed, d, th_after, om_after)
-        traces.append(Trace(d.id, d.t, d.y, T0, T1, d.st.speed, W0, W1))
+        traces.append(BeforeAfterTrace(d.id, d.t, d.y, T0, T1, d.st.speed, W0, W1))
     per = tuple((k, base_cv.per_exp[k], last_cv.per_exp.get(k, math.nan)) for k in base_cv.per_exp)
     if found:
         cause = found[0][0]
@@ -526,6 +526,6 @@ def _states(search: _Search, st: _Structure, model: Model) -> tuple[np.ndarray, 
     return predict(st.plant, search.packed, st.plant.x_of(model))[2:]
 
 
-def _n_params(plant: Plant, packed: Packed) -> int:
+def _n_params(plant: FreeParameters, packed: Packed) -> int:
     """Fitted numbers of a structure for BIC: its parameters, and each shot's start in the slack."""
     return len(plant.names) + (int(np.sum(packed.chain == 0)) if plant.slack else 0)

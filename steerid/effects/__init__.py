@@ -1,4 +1,4 @@
-"""The registry of effects (model-effects.md): one module per effect, found by discovery.
+"""The registry of effects (docs/model.md): one module per effect, found by discovery.
 
 Adding an effect means adding one module to this package that defines ``EFFECT``, an
 instance of :class:`steerid.effects.base.Effect`; tests/test_effects.py checks the contract

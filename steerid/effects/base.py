@@ -62,7 +62,7 @@ class Context:
 class Effect:
     """One named extension of the base model.
 
-    Subclasses set ``name``, ``params`` (the model-effects.md names), ``units`` (rotary
+    Subclasses set ``name``, ``params`` (the docs/model.md names), ``units`` (rotary
     units; linear ones in ``linear_units``), ``description`` and ``applies`` (``"voltage"``,
     ``"effort"`` or both), and implement :meth:`bounds`, :meth:`starts` and :meth:`apply`.
     """

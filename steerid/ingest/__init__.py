@@ -1,4 +1,4 @@
-"""``steerid import``: recording sets from the files benches really write (import-mapping.md).
+"""``steerid import``: recording sets from the files benches really write (docs/recordings.md).
 
 - :mod:`.channels`: what a source holds (channels, units, time bases) and the optional readers;
 - :mod:`.textsrc`, :mod:`.matsrc`, :mod:`.binsrc`: CSV dialects and LVM; MAT v5 and v7.3; TDMS,

@@ -1,6 +1,6 @@
 """``steerid import``: a recording set (steerid/1) from the files a bench wrote and an import map.
 
-The rules of import-mapping.md (docs/recordings.md): a channel's own time base is used unless
+The rules of docs/recordings.md (docs/recordings.md): a channel's own time base is used unless
 the map's ``time`` names one; channels of one experiment on different time bases are an error
 naming both unless ``resample`` says onto which and how (nothing is interpolated silently); a
 unit the source states must agree with the target column's after ``scale`` unless the map

@@ -62,7 +62,7 @@ def need(module: str, path: Path, what: str):
                          f"pip install 'steerid[{extra}]' (or steerid[import] for every reader)") from None
 
 
-# stated unit (lower case, spaces removed) -> the unit token of recordings-format.md
+# stated unit (lower case, spaces removed) -> the unit token of docs/recordings.md
 UNIT_ALIASES = {
     "s": "s", "sec": "s", "second": "s", "seconds": "s", "ms": "ms",
     "v": "V", "volt": "V", "volts": "V",

@@ -85,7 +85,7 @@ def _experiment(e, k: int, where: str, base: Path, seen: set) -> ExperimentMap:
         raise InputError(f"{w}: unknown key(s) {', '.join(sorted(map(str, bad)))} (known: {', '.join(sorted(EXP_KEYS))})")
     kind = e.get("kind")
     if not isinstance(kind, str) or kind not in KINDS:
-        raise InputError(f"{w}: key 'kind': {kind!r} is not a kind of recordings-format.md "
+        raise InputError(f"{w}: key 'kind': {kind!r} is not a kind of docs/recordings.md "
                          f"({', '.join(KINDS)})")
     src = e.get("source")
     if not isinstance(src, str) or not src.strip():

@@ -1,4 +1,4 @@
-"""Which reader opens a file: by its suffix (import-mapping.md's table)."""
+"""Which reader opens a file: by its suffix (docs/recordings.md's table)."""
 
 from __future__ import annotations
 

@@ -113,7 +113,7 @@ def motor_doc(m: MotorParams, std: dict | None = None) -> dict:
 
 
 def model_doc(model: Model, motor_std: dict | None = None, load_std: dict | None = None) -> dict:
-    """model.yaml's schema (cli-contract.md)."""
+    """model.yaml's schema (docs/cli.md)."""
     doc: dict[str, Any] = {}
     if model.motor is not None:
         doc["motor"] = motor_doc(model.motor, motor_std)

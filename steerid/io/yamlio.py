@@ -13,7 +13,7 @@ import yaml
 
 
 def figure(value: float, unit: str, std: float | None = None, **extra: Any) -> dict:
-    """A physical figure ``{value, unit[, std]}`` as cli-contract.md defines it."""
+    """A physical figure ``{value, unit[, std]}`` as docs/cli.md defines it."""
     out: dict[str, Any] = {"value": _plain(value), "unit": unit}
     if std is not None and math.isfinite(std):
         out["std"] = _plain(std)

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .fit import NAMES, LoadFit, Trace
+from .fit import NAMES, LoadFit, FitTrace
 from ..io.figures import new_figure, save
 
 ROLE_LABEL = {"fit": "fitted", "held-out": "held out (not fitted)", "validation": "controller replayed (not fitted)"}
@@ -17,7 +17,7 @@ def _units(linear: bool) -> tuple[str, str, float]:
     return ("mm", "mm/s", 1e3) if linear else ("rad", "rad/s", 1.0)
 
 
-def _overlay(tr: Trace, q, linear: bool, folder: Path) -> Path:
+def _overlay(tr: FitTrace, q, linear: bool, folder: Path) -> Path:
     pu, vu, s = _units(linear)
     fig, ax = new_figure(3, 1, (9, 7.5), heights=[3, 2.2, 1.5], sharex=True)
     a, v, r = ax[0, 0], ax[1, 0], ax[2, 0]

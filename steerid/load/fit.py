@@ -28,7 +28,7 @@ from ..core.lsq import FitResult
 from ..motor.fit import fit_breakaway
 from ..core.oe import OEFit, fit_oe, predict
 from ..core.pid import simulate_closed_loop
-from ..core.plant import LOAD, Plant, context, ext_params
+from ..core.plant import LOAD, FreeParameters, context, ext_params
 from ..core.recording import RecordingSet
 from ..core.shots import Packed, Shot, pack
 from ..core.signal import fit_percent
@@ -55,7 +55,7 @@ class Quality:
 
 
 @dataclass(frozen=True, eq=False)
-class Trace:
+class FitTrace:
     """Measured and simulated signals of one experiment, for the report."""
 
     id: str
@@ -84,7 +84,7 @@ class LoadFit:
     start: FitResult              # IDIM-LS start
     tc_start: str                 # where Tc's start value came from
     quality: tuple[Quality, ...]
-    traces: tuple[Trace, ...]
+    traces: tuple[FitTrace, ...]
     breakaways: tuple[BreakawayCheck, ...]
     window_s: float | None
     holdout: str
@@ -110,12 +110,12 @@ class LoadFit:
 
 # --- the model as a function of the load parameters -------------------------------------
 
-def _plant(base: Model, effort: bool) -> Plant:
+def _plant(base: Model, effort: bool) -> FreeParameters:
     """The load terms J, b, Tc free over ``base`` (motor, gear, drive extensions)."""
-    return Plant(base, effort, [(LOAD, k) for k in NAMES], context(base, effort))
+    return FreeParameters(base, effort, [(LOAD, k) for k in NAMES], context(base, effort))
 
 
-def _regressors(plant: Plant, d: ExpData):
+def _regressors(plant: FreeParameters, d: ExpData):
     """IDIM rows: (X, y) with y = effort minus the motor's own terms, X = [a, w, sgn w] reflected."""
     st = d.st
     w, a = st.speed, st.accel
@@ -138,7 +138,7 @@ def _regressors(plant: Plant, d: ExpData):
 
 # --- steps of the fit -----------------------------------------------------------------------
 
-def _idim(plant: Plant, data: tuple[ExpData, ...]) -> FitResult:
+def _idim(plant: FreeParameters, data: tuple[ExpData, ...]) -> FitResult:
     top = max(float(np.percentile(np.abs(d.st.speed), 99)) for d in data)
     rows, rhs = [], []
     for d in data:
@@ -153,13 +153,13 @@ def _idim(plant: Plant, data: tuple[ExpData, ...]) -> FitResult:
     return regress(rows, rhs, NAMES)
 
 
-def _breakaways(ld: LoadData, base: Model, quantum: float) -> tuple[BreakawayCheck, ...]:
+def _breakaways(loaded_data: LoadData, base: Model, quantum: float) -> tuple[BreakawayCheck, ...]:
     m = base.motor
     out = []
-    for rec in ld.breakaways:
+    for rec in loaded_data.breakaways:
         bf = fit_breakaway(rec, quantum, current=rec["voltage"] / m.R)
-        Tc = ld.gear_ratio * (m.kt * bf.i_break - m.Tcf)
-        out.append(BreakawayCheck(rec.id, Tc, ld.gear_ratio * m.kt * bf.i_break_std, bf.i_break * m.R))
+        Tc = loaded_data.gear_ratio * (m.kt * bf.i_break - m.Tcf)
+        out.append(BreakawayCheck(rec.id, Tc, loaded_data.gear_ratio * m.kt * bf.i_break_std, bf.i_break * m.R))
     return tuple(out)
 
 
@@ -168,7 +168,7 @@ def _quality(d: ExpData, th: np.ndarray, om: np.ndarray, role: str) -> Quality:
                    float(np.sqrt(np.mean((d.y[1:] - th[1:]) ** 2))), fit_percent(d.st.speed, om))
 
 
-def _replay(plant: Plant, x, d: ExpData, v_limit: float, quantum: float | None):
+def _replay(plant: FreeParameters, x, d: ExpData, v_limit: float, quantum: float | None):
     rec = d.rec
     E, delay = ext_params(plant.model(x), plant.effort, plant.ctx)
     res = simulate_closed_loop(E, rec.controller, d.t, d.t, np.interp(d.t, rec.t, rec["reference"]), v_limit,
@@ -176,12 +176,12 @@ def _replay(plant: Plant, x, d: ExpData, v_limit: float, quantum: float | None):
     return res.position, res.speed
 
 
-def _motor_cov(plant: Plant, packed: Packed, oe: OEFit, motor_std: dict[str, float]) -> np.ndarray:
+def _motor_cov(plant: FreeParameters, packed: Packed, oe: OEFit, motor_std: dict[str, float]) -> np.ndarray:
     """Covariance the motor constants' uncertainty adds to the load: S diag(std^2) S', S = -J_x^+ J_motor."""
     m = plant.base.motor
     x = oe.result.x
 
-    def resid(pl: Plant, xx) -> np.ndarray:
+    def resid(pl: FreeParameters, xx) -> np.ndarray:
         return pl(xx, packed, oe.w0)[0][packed.fitted]
 
     r0 = resid(plant, x)
@@ -210,31 +210,31 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     extensions); ``motor_std`` their standard errors, which are propagated into the load's.
     ``holdout`` names experiments to leave out of the fit and only predict.
     """
-    ld = select(rset, motor)
-    known = [d.id for d in ld.fitted]
+    loaded_data = select(rset, motor)
+    known = [d.id for d in loaded_data.fitted]
     for h in holdout:
         if h not in known:
             raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the fitted experiments "
                              f"({', '.join(known)})")
-    held = tuple(d for d in ld.fitted if d.id in holdout)
-    ld = replace(ld, fitted=tuple(d for d in ld.fitted if d.id not in holdout))
-    if not ld.fitted:
+    held = tuple(d for d in loaded_data.fitted if d.id in holdout)
+    loaded_data = replace(loaded_data, fitted=tuple(d for d in loaded_data.fitted if d.id not in holdout))
+    if not loaded_data.fitted:
         raise InputError(f"{rset.manifest}: --holdout leaves no experiment to fit")
     base = motor if motor is not None else Model(motor=None, axis=rset.rig.axis)
     if base.axis != rset.rig.axis:
         base = replace(base, axis=rset.rig.axis)
-    plant = _plant(replace(base, gear_ratio=ld.gear_ratio, load=None), ld.effort)
-    delay = ext_params(plant.base, ld.effort)[1]
+    plant = _plant(replace(base, gear_ratio=loaded_data.gear_ratio, load=None), loaded_data.effort)
+    delay = ext_params(plant.base, loaded_data.effort)[1]
     q = rset.rig.position_quantum if not rset.rig.linear else None
     warnings: list[str] = []
-    notes = list(ld.notes)
+    notes = list(loaded_data.notes)
     if delay > 0:
         notes.append(f"the model's dead time ({delay * 1e3:.3g} ms) is simulated; the IDIM start ignores it")
 
-    start = _idim(plant, ld.fitted)
+    start = _idim(plant, loaded_data.fitted)
     x0 = np.array(start.x, float)
     tc_start = "IDIM-LS"
-    brk = _breakaways(ld, base, q or 1e-4) if ld.breakaways else ()
+    brk = _breakaways(loaded_data, base, q or 1e-4) if loaded_data.breakaways else ()
     if brk:
         x0[2] = float(np.mean([b.Tc for b in brk]))
         tc_start = "loaded-breakaway"
@@ -245,8 +245,8 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
         x0 = np.maximum(x0, np.where(x0 > 0, x0, [max(abs(start.x[0]), 1e-9), 1e-9, 1e-9]))
     tau = plant.tau(x0)
     window = min(WINDOW_TAU * tau, WINDOW_MAX_S)
-    long_logs = any(d.kind != "open-loop-step" for d in ld.fitted + held)
-    shots = make_shots(ld.fitted, window, q)
+    long_logs = any(d.kind != "open-loop-step" for d in loaded_data.fitted + held)
+    shots = make_shots(loaded_data.fitted, window, q)
     packed = pack(shots)
     lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
     oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES)
@@ -260,27 +260,27 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
 
     # --- quality, hold-out, validation ---
     quality, traces = [], []
-    ho, jk, holdout = _holdout(plant, ld.fitted, shots, oe, lb)
-    for d in ld.fitted:
+    ho, jk, holdout = _holdout(plant, loaded_data.fitted, shots, oe, lb)
+    for d in loaded_data.fitted:
         th, om = per_experiment(packed, d, oe.theta, oe.speed)
         qd = _quality(d, th, om, "fit")
         if d.id in ho:
             qd = replace(qd, heldout_fit_pct=ho[d.id][0], heldout_rms=ho[d.id][1])
         quality.append(qd)
         starts = np.array([d.t[s.start] for s in shots if s.exp == d.id])
-        traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, starts))
+        traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, starts))
     if held:
         hp = pack(make_shots(held, window, q))
         th_h, om_h = predict(plant, hp, res.x)[:2]
         for d in held:
             th, om = per_experiment(hp, d, th_h, om_h)
             quality.append(_quality(d, th, om, "held-out"))
-            traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om,
+            traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om,
                                 np.array([d.t[s.start] for s in hp.shots if s.exp == d.id])))
-    for d in ld.validation:
+    for d in loaded_data.validation:
         th, om = _replay(plant, res.x, d, rset.rig.voltage_limit_V, q)
         quality.append(_quality(d, th, om, "validation"))
-        traces.append(Trace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, d.t[:1]))
+        traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, d.t[:1]))
 
     # --- warnings a reviewer needs ---
     for i, k in enumerate(NAMES):
@@ -302,10 +302,10 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
             warnings.append(f"experiment '{qd.id}': position fit only {qd.fit_pct:.1f} % ({qd.role}); "
                             "run steerid diagnose")
     return LoadFit(plant.model(res.x), res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
-                   window if long_logs else None, holdout, jk, ld.effort, tuple(warnings), tuple(notes))
+                   window if long_logs else None, holdout, jk, loaded_data.effort, tuple(warnings), tuple(notes))
 
 
-def _holdout(plant: Plant, data: tuple[ExpData, ...], shots: list[Shot], oe: OEFit, lb):
+def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot], oe: OEFit, lb):
     """Leave one experiment out (or, with one experiment, one half of its windows)."""
     groups: list[tuple[str, list[Shot], list[Shot]]] = []
     if len(data) >= 2:

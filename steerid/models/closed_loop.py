@@ -1,4 +1,4 @@
-"""A compiled closed loop for tuning: the discrete PID of recordings-format.md on any model.
+"""A compiled closed loop for tuning: the discrete PID of docs/recordings.md on any model.
 
 Every 1/rate the controller reads the (quantised) encoder, computes
 u = kp e + ki sum(e dt) + kd d, clamps u to +-vmax (conditional anti-windup: it stops

@@ -1,4 +1,4 @@
-"""Fine-step simulation of the extended model: every effect of model-effects.md.
+"""Fine-step simulation of the extended model: every effect of docs/model.md.
 
 The base model with the drive's current limit and dead time has an exact solution
 (:mod:`.kernel`). The other effects (an electrical lag, Stribeck friction, a spring, a

@@ -1,4 +1,4 @@
-"""Parameter dataclasses of the base model (model-effects.md) and their reflection to the motor shaft."""
+"""Parameter dataclasses of the base model (docs/model.md) and their reflection to the motor shaft."""
 
 from __future__ import annotations
 
@@ -41,7 +41,7 @@ class LoadParams:
 
 @dataclass(frozen=True)
 class Extension:
-    """One named effect of model-effects.md with its parameters (SI)."""
+    """One named effect of docs/model.md with its parameters (SI)."""
 
     name: str
     parameters: Mapping[str, float] = field(default_factory=dict)

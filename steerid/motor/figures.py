@@ -82,32 +82,32 @@ def _breakaway(res: MotorFit, folder) -> Path:
 
 
 def _steps(res: MotorFit, folder) -> Path:
-    sf = res.steps
+    step_fits = res.steps
     m = res.motor
     fig, ax = new_figure(3, 1, (8, 9), heights=[3, 1.3, 1.8])
     a, r, tt = ax[0, 0], ax[1, 0], ax[2, 0]
-    ilim = sf.ilim
-    for i, s in enumerate(sf.steps):
+    ilim = step_fits.ilim
+    for i, s in enumerate(step_fits.steps):
         c = f"C{i % 10}"
         tu, (th,), _ = uniform(s.t, s.theta)
         w_meas = sg_derivative(tu, th, window_s=max(0.01, 5 * s.dt))
-        th_fit, w_fit = sf.position(i)
+        th_fit, w_fit = step_fits.position(i)
         a.plot(tu, w_meas, "-", color=c, lw=1, alpha=0.6)
         a.plot(s.t, w_fit, "--", color=c, lw=1, label=f"{s.V:.3g} V" if i % 2 == 0 else None)
         r.plot(s.t, s.theta - th_fit, "-", color=c, lw=0.7)
     a.set_ylabel("speed (rad/s)")
     lim = (f"current limit {ilim:.3g} A modelled" if np.isfinite(ilim) else
-           f"electrical lag L/R {sf.taue * 1e3:.3g} ms modelled" if sf.lag_detected else "no drive effect seen")
+           f"electrical lag L/R {step_fits.taue * 1e3:.3g} ms modelled" if step_fits.lag_detected else "no drive effect seen")
     a.set_title(f"voltage steps: measured (solid, S-G speed) and fitted (dashed); {lim}")
     a.legend(ncol=5, fontsize=7)
     r.axhline(0, color="k", lw=0.8)
     r.set_xlabel("time from step (s)")
     r.set_ylabel("position residual (rad)")
-    Vs = np.array([abs(s.V) for s in sf.steps])
-    tt.errorbar(Vs, sf.tau * 1e3, yerr=sf.tau_std * 1e3, fmt="o", ms=4, label="per step")
-    mark = sf.limited
+    Vs = np.array([abs(s.V) for s in step_fits.steps])
+    tt.errorbar(Vs, step_fits.tau * 1e3, yerr=step_fits.tau_std * 1e3, fmt="o", ms=4, label="per step")
+    mark = step_fits.limited
     if mark.any():
-        tt.plot(Vs[mark], sf.tau[mark] * 1e3, "s", mfc="none", ms=8, color="C3", label="current-limited start")
+        tt.plot(Vs[mark], step_fits.tau[mark] * 1e3, "s", mfc="none", ms=8, color="C3", label="current-limited start")
     tt.axhline(m.tau * 1e3, color="k", lw=1, label=f"mean {m.tau * 1e3:.4g} ms")
     tt.axhspan((m.tau - res.tau_spread) * 1e3, (m.tau + res.tau_spread) * 1e3, color="grey", alpha=0.2,
                label=f"spread +- {res.tau_spread * 1e3:.2g} ms")

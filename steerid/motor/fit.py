@@ -307,33 +307,33 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     else:
         raise NoAnswerError(f"{rset.manifest}: neither speed-vs-voltage nor motor-step experiments; K cannot be found")
 
-    sf: StepFit | None = None
+    step_fits: StepFit | None = None
     if steps:
-        sf = fit_steps(steps, K, kg, R, model_limit=model_limit)
-        rel = sf.tau_std / np.maximum(sf.tau, 1e-300)
+        step_fits = fit_steps(steps, K, kg, R, model_limit=model_limit)
+        rel = step_fits.tau_std / np.maximum(step_fits.tau, 1e-300)
         good = np.isfinite(rel) & (rel <= TAU_REL_MAX)
         if not good.any():
             i = int(np.nanargmin(np.where(np.isfinite(rel), rel, np.inf))) if np.isfinite(rel).any() else 0
             raise NoAnswerError(
-                f"experiment '{sf.steps[i].id}' (motor-step): no step determines tau; the best, "
-                f"tau = {sf.tau[i]:.3g} s over a {sf.steps[i].t_end:.3g} s level, has a relative standard error "
+                f"experiment '{step_fits.steps[i].id}' (motor-step): no step determines tau; the best, "
+                f"tau = {step_fits.tau[i]:.3g} s over a {step_fits.steps[i].t_end:.3g} s level, has a relative standard error "
                 f"of {rel[i] * 100:.3g} % (at most {TAU_REL_MAX * 100:.0f} % needed: longer levels)")
         for i in np.flatnonzero(~good):
-            s = sf.steps[i]
-            warnings.append(f"experiment '{s.id}' (motor-step): tau = {sf.tau[i]:.3g} s is not determined by a "
+            s = step_fits.steps[i]
+            warnings.append(f"experiment '{s.id}' (motor-step): tau = {step_fits.tau[i]:.3g} s is not determined by a "
                             f"{s.t_end:.3g} s level (relative standard error {rel[i] * 100:.3g} %); not used for tau")
-        tau, tau_spread, std["tau"] = _mean_spread(sf.tau[good])
+        tau, tau_spread, std["tau"] = _mean_spread(step_fits.tau[good])
         if good.sum() == 1:
-            std["tau"] = float(sf.tau_std[good][0])
-        if sf.detected:
-            n_aff = int(sf.limited.sum())
-            warnings.append(f"drive current limit detected at {sf.ilim:.3g} A (+- {sf.ilim_std:.2g}): "
-                            f"{n_aff} of {len(sf.steps)} steps start with a ramp (V/R above the limit); "
-                            f"modelled in their fits (F = {sf.F:.3g})")
-        if sf.lag_detected:
-            warnings.append(f"electrical lag detected: L/R = {sf.taue * 1e3:.3g} ms (+- {sf.taue_std * 1e3:.2g}), "
-                            f"L = {sf.taue * R:.3g} H: the steps start smoothly, not at once; modelled in their "
-                            f"fits (F = {sf.F_lag:.3g})")
+            std["tau"] = float(step_fits.tau_std[good][0])
+        if step_fits.detected:
+            n_aff = int(step_fits.limited.sum())
+            warnings.append(f"drive current limit detected at {step_fits.ilim:.3g} A (+- {step_fits.ilim_std:.2g}): "
+                            f"{n_aff} of {len(step_fits.steps)} steps start with a ramp (V/R above the limit); "
+                            f"modelled in their fits (F = {step_fits.F:.3g})")
+        if step_fits.lag_detected:
+            warnings.append(f"electrical lag detected: L/R = {step_fits.taue * 1e3:.3g} ms (+- {step_fits.taue_std * 1e3:.2g}), "
+                            f"L = {step_fits.taue * R:.3g} H: the steps start smoothly, not at once; modelled in their "
+                            f"fits (F = {step_fits.F_lag:.3g})")
     elif rset.of_kind("motor-step"):
         raise NoAnswerError(f"{rset.manifest}: no motor-step experiment moved the shaft; tau cannot be found")
     else:
@@ -369,28 +369,28 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     std["Jm"] = Jm * math.sqrt((std["tau"] / tau) ** 2 + (std["kt"] / kt) ** 2 + (std["K"] / K) ** 2)
     motor = MotorParams(kt=kt, kg=kg, R=R, Jm=Jm, b=b, Tcf=Tcf)
     # std of tau as reported is of the mean; K is then reported as measured
-    checks = _checks(motor, std, K, V0, Tcf_arm, Tcf_arm_std, breaks, sf)
+    checks = _checks(motor, std, K, V0, Tcf_arm, Tcf_arm_std, breaks, step_fits)
     for c in checks:
         if not c.passed:
             warnings.append(f"check {c.name} failed: {c.message}")
-    d_good = sf.delay[good]
+    d_good = step_fits.delay[good]
     delay = float(np.median(d_good))
     delay_se = (float(np.std(d_good, ddof=1)) / math.sqrt(len(d_good)) if len(d_good) > 2
-                else float(np.median(sf.delay_std[good])))
-    dt_steps = min(s.dt for s in sf.steps)
+                else float(np.median(step_fits.delay_std[good])))
+    dt_steps = min(s.dt for s in step_fits.steps)
     delay_on = bool(delay > max(DELAY_MIN, 2 * dt_steps, 3 * delay_se))
     if delay_on:
         warnings.append(f"drive dead time detected: {delay * 1e3:.3g} ms (+- {delay_se * 1e3:.2g}) between the logged "
                         "step and the motion; carried in the model's extensions")
     return MotorFit(motor=motor, std=std, tau_spread=tau_spread, tau_trials=int(good.sum()),
-                    current_limit=sf.ilim if sf.detected else None,
-                    current_limit_std=sf.ilim_std if sf.detected else None,
+                    current_limit=step_fits.ilim if step_fits.detected else None,
+                    current_limit_std=step_fits.ilim_std if step_fits.detected else None,
                     delay=delay, delay_std=delay_se, delay_modelled=delay_on,
-                    inductance=sf.taue * R if sf.lag_detected else None,
-                    inductance_std=sf.taue_std * R if sf.lag_detected else None, b_upper=b_upper,
-                    tau_steps=tuple(s.id for s, g in zip(sf.steps, good) if g),
+                    inductance=step_fits.taue * R if step_fits.lag_detected else None,
+                    inductance_std=step_fits.taue_std * R if step_fits.lag_detected else None, b_upper=b_upper,
+                    tau_steps=tuple(s.id for s, g in zip(step_fits.steps, good) if g),
                     speed=speed, generator=gen, arm=arm, breakaways=breaks,
-                    steps=sf, excluded_steps=tuple(excluded), V0=V0, Tcf_arm=Tcf_arm, Tcf_arm_std=Tcf_arm_std,
+                    steps=step_fits, excluded_steps=tuple(excluded), V0=V0, Tcf_arm=Tcf_arm, Tcf_arm_std=Tcf_arm_std,
                     checks=tuple(checks), warnings=tuple(warnings), notes=tuple(notes))
 
 
@@ -401,7 +401,7 @@ def _agree(a: float, b: float, sa: float, sb: float, rel: float) -> tuple[bool, 
     return diff <= max(rel * ref, 3.0 * sig), diff / ref * 100 if ref else 0.0, sig
 
 
-def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std, breaks, sf: StepFit) -> list[Check]:
+def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std, breaks, step_fits: StepFit) -> list[Check]:
     out = []
     ok, pct, _ = _agree(m.kt, m.kg, std["kt"], std["kg"], 0.05)
     out.append(Check("kt_equals_kg", ok, f"kt = {m.kt:.4g} N m/A and kg = {m.kg:.4g} V s/rad differ by {pct:.1f} % "
@@ -419,17 +419,17 @@ def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std
                          f"speed line starts at {V0:.3g} V, i.e. friction kt V0/R = {Tc_line:.4g} N m, vs break-away "
                          f"{m.Tcf:.4g} N m: {pct:.1f} % apart (limit 25 %)",
                          {"V0_V": V0, "friction_N_m": Tc_line, "diff_pct": pct}))
-    if sf is not None:
-        Vs = np.array([abs(s.V) for s in sf.steps])
+    if step_fits is not None:
+        Vs = np.array([abs(s.V) for s in step_fits.steps])
         pred = speed_line(Vs, K, V0)
-        dev = (sf.wss - pred) / np.maximum(pred, 1e-12) * 100
-        allowed = np.maximum(3.0, 300.0 * sf.wss_std / np.maximum(pred, 1e-12))   # 3 %, or 3 sigma of a short step
+        dev = (step_fits.wss - pred) / np.maximum(pred, 1e-12) * 100
+        allowed = np.maximum(3.0, 300.0 * step_fits.wss_std / np.maximum(pred, 1e-12))   # 3 %, or 3 sigma of a short step
         worst = int(np.argmax(np.abs(dev) / allowed))
         ok = bool(np.all(np.abs(dev) <= allowed))
         out.append(Check("step_speeds_follow_K", ok,
                          f"steady speeds of the steps vs the speed line: worst {dev[worst]:+.1f} % at "
-                         f"{Vs[worst]:.3g} V ('{sf.steps[worst].id}'; limit 3 %)",
-                         {"worst_pct": float(dev[worst]), "worst_step": sf.steps[worst].id}))
+                         f"{Vs[worst]:.3g} V ('{step_fits.steps[worst].id}'; limit 3 %)",
+                         {"worst_pct": float(dev[worst]), "worst_step": step_fits.steps[worst].id}))
     ok = 1.0 / K - m.kg > 0
     b_raw = m.kt * (1.0 / K - m.kg) / m.R
     out.append(Check("viscous_friction_positive", ok, f"1/K - kg = {1 / K - m.kg:.4g} V s/rad gives b = {b_raw:.4g} "

@@ -2,7 +2,7 @@
 drive current limit, in closed form (independent of the simulation kernel).
 
 For a step of V > 0 from rest, with tau and the steady speed w_ss of that step and the
-motor's K (speed per volt) and kg, the speed obeys (model-effects.md base model)::
+motor's K (speed per volt) and kg, the speed obeys (docs/model.md base model)::
 
     dw/dt = (w_ss - w) / tau                                    current below the limit
     dw/dt = (w_ss - K (V - R Ilim) - (1 - K kg) w) / tau        while (V - kg w)/R > Ilim

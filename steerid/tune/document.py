@@ -1,4 +1,4 @@
-"""tune-pid's files: the optional tune.yaml config and pid.yaml (cli-contract.md keys)."""
+"""tune-pid's files: the optional tune.yaml config and pid.yaml (docs/cli.md keys)."""
 
 from __future__ import annotations
 

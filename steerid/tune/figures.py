@@ -111,24 +111,24 @@ def _robustness(tu: Tuning, folder: Path) -> Path:
     return save(fig, folder, "tune-robustness")
 
 
-def _replay(rp: Replay, folder: Path) -> Path:
+def _replay(replay_run: Replay, folder: Path) -> Path:
     fig, ax = new_figure(2, 1, (9, 6), heights=[3, 1.5], sharex=True)
     a, e = ax[0, 0], ax[1, 0]
-    a.plot(rp.t, rp.recorded, color="C0", lw=1.2, label="recorded")
-    a.plot(rp.t, rp.model, color="C3", lw=1.0, ls="--", label="model with the original controller")
-    a.set_title(f"{rp.id}: the model predicts the real loop with fit {rp.fit_pct:.2f} %")
+    a.plot(replay_run.t, replay_run.recorded, color="C0", lw=1.2, label="recorded")
+    a.plot(replay_run.t, replay_run.model, color="C3", lw=1.0, ls="--", label="model with the original controller")
+    a.set_title(f"{replay_run.id}: the model predicts the real loop with fit {replay_run.fit_pct:.2f} %")
     a.set_ylabel("position (rad)")
     a.legend()
-    e.plot(rp.t, rp.model - rp.recorded, color="C2", lw=0.8)
+    e.plot(replay_run.t, replay_run.model - replay_run.recorded, color="C2", lw=0.8)
     e.set_ylabel("model - recorded (rad)")
     e.set_xlabel("time (s)")
-    e.set_title(f"RMS {rp.rms:.3g} rad")
+    e.set_title(f"RMS {replay_run.rms:.3g} rad")
     return save(fig, folder, "tune-baseline-replay")
 
 
-def tune_report(tu: Tuning, rp: Replay | None, folder: str | Path) -> list[Path]:
+def tune_report(tu: Tuning, replay_run: Replay | None, folder: str | Path) -> list[Path]:
     folder = Path(folder)
     out = [_scenario(tu, folder), _loop(tu, folder), _robustness(tu, folder)]
-    if rp is not None:
-        out.append(_replay(rp, folder))
+    if replay_run is not None:
+        out.append(_replay(replay_run, folder))
     return out

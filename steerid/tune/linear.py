@@ -6,7 +6,7 @@ spring and a compliant chain stay (a chain with backlash is linearised in contac
 The drive's dead time is exact, not a Pade approximation: with tau = l T + m (0 <= m < T)
 the held input reaches the plant as x[k+1] = Phi x[k] + G0 u[k-l] + G1 u[k-l-1]
 (the modified z-transform, Astrom and Wittenmark, Computer-Controlled Systems, ch. 2).
-The controller is the discrete PID of recordings-format.md with the derivative filter of
+The controller is the discrete PID of docs/recordings.md with the derivative filter of
 tune.yaml; the loop is closed at the sample instants.
 
 Margins follow MATLAB's ``margin``: the gain margin is the smallest gain increase that

@@ -63,9 +63,9 @@ def tune_result(m: Model, model_arg, bset: RecordingSet | None, config: str | Pa
     if x0 is None and ctrl is not None:
         x0 = (ctrl.kp, ctrl.ki, ctrl.kd)
     res = tune(m, sc, x0=x0, baseline=ctrl, constraints=cons)
-    rp = replay(m, rec, sc.v_limit, sc.quantum or None) if rec is not None else None
-    replay_doc = {"experiment": rp.id, "fit_pct": rp.fit_pct, "rms_rad": rp.rms} if rp is not None else None
+    replay_run = replay(m, rec, sc.v_limit, sc.quantum or None) if rec is not None else None
+    replay_doc = {"experiment": replay_run.id, "fit_pct": replay_run.fit_pct, "rms_rad": replay_run.rms} if replay_run is not None else None
     final_sc = dataclasses.replace(sc, R=res.R)
     name = model_arg if isinstance(model_arg, (str, Path)) else "<model>"
     return Result("tune-pid", res, pid_doc(res, final_sc, replay_doc), tuple(_lines(res, sc)), tuple(res.notes),
-                  f"steerid {__version__} tune-pid --model {name}", lambda f: tune_report(res, rp, f))
+                  f"steerid {__version__} tune-pid --model {name}", lambda f: tune_report(res, replay_run, f))
