@@ -220,9 +220,10 @@ def test_tune_pid_bad_input_exits_2(tmp_path):
     assert p.returncode == 2 and not (tmp_path / "p.yaml").exists()
 
 
-# one plant per kind of effect the loop feels most (the drive, the slack, the friction, the spring) and a
-# clean one; every effect in benchmarks/tune_cases.py (docs/tune-pid.md), to keep the suite under its budget
-TRUTH_CASES = ["dead-time", "inductance", "backlash", "stribeck", "centering-spring", None]
+# one plant per kind of effect and a clean one (the compliant chain below gets no controller); more seeds in
+# benchmarks/tune_cases.py (docs/tune-pid.md)
+TRUTH_CASES = ["dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
+               "asymmetric-viscous", "constant-load", "centering-spring", None]
 
 
 @pytest.mark.slow

@@ -202,6 +202,75 @@ def _motor_cov(plant: FreeParameters, packed: Packed, oe: OEFit, motor_std: dict
     return (S * np.array(var)) @ S.T
 
 
+def _start(plant, loaded_data, base: Model, q, notes: list):
+    """(IDIM-LS start, the start used, where its Tc came from, the break-away checks, the inertia floor): Tc from the
+    loaded break-away where there is one; a start that is not physical clipped."""
+    start = _idim(plant, loaded_data.fitted)
+    x0 = np.array(start.x, float)
+    tc_start = "IDIM-LS"
+    brk = _breakaways(loaded_data, base, q or 1e-4) if loaded_data.breakaways else ()
+    if brk:
+        x0[2] = float(np.mean([b.Tc for b in brk]))
+        tc_start = "loaded-breakaway"
+    floor = np.abs(x0) * 1e-3 + 1e-12             # an effort rig's inertia bound, from the start before clipping
+    if np.any(x0 <= 0):
+        bad = [NAMES[i] for i in range(3) if x0[i] <= 0]
+        notes.append(f"IDIM-LS start not physical for {', '.join(bad)} ({x0.round(6).tolist()}); clipped")
+        x0 = np.maximum(x0, np.where(x0 > 0, x0, [max(abs(start.x[0]), 1e-9), 1e-9, 1e-9]))
+    return start, x0, tc_start, brk, floor
+
+
+def _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho: dict, window: float, q, v_limit):
+    """Fit % and traces of every experiment: fitted (with its hold-out figures), held out, replayed."""
+    quality, traces = [], []
+    for d in loaded_data.fitted:
+        th, om = per_experiment(packed, d, oe.theta, oe.speed)
+        qd = _quality(d, th, om, "fit")
+        if d.id in ho:
+            qd = replace(qd, heldout_fit_pct=ho[d.id][0], heldout_rms=ho[d.id][1])
+        quality.append(qd)
+        starts = np.array([d.t[s.start] for s in shots if s.exp == d.id])
+        traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, starts))
+    if held:
+        hp = pack(make_shots(held, window, q))
+        th_h, om_h = predict(plant, hp, res.x)[:2]
+        for d in held:
+            th, om = per_experiment(hp, d, th_h, om_h)
+            quality.append(_quality(d, th, om, "held-out"))
+            traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om,
+                                   np.array([d.t[s.start] for s in hp.shots if s.exp == d.id])))
+    for d in loaded_data.validation:
+        th, om = _replay(plant, res.x, d, v_limit, q)
+        quality.append(_quality(d, th, om, "validation"))
+        traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, d.t[:1]))
+    return quality, traces
+
+
+def _review(res, data_res, lb, x0, brk, quality) -> list[str]:
+    """The warnings a reviewer needs: bounds reached, parameters the data hardly separate, a break-away
+    that disagrees, experiments the model does not fit."""
+    warnings = []
+    for i, k in enumerate(NAMES):
+        if res.x[i] <= lb[i] + 1e-12 * max(1.0, abs(x0[i])):
+            warnings.append(f"load {k} ended at its bound {lb[i]:g}: the data do not support a positive value")
+    corr = data_res.corr
+    for i in range(3):
+        for j in range(i + 1, 3):
+            if abs(corr[i, j]) > 0.95:
+                warnings.append(f"load {NAMES[i]} and {NAMES[j]} are strongly correlated ({corr[i, j]:+.3f}): "
+                                "the experiments hardly separate them")
+    for b in brk:
+        diff = abs(b.Tc - res.x[2])
+        if diff > 3 * math.hypot(b.std, res.std[2]) + 0.1 * abs(res.x[2]):
+            warnings.append(f"break-away {b.id} gives Tc = {b.Tc:.4g}, the fit {res.x[2]:.4g}: they disagree "
+                            "(breakaway friction above sliding friction points at Stribeck friction)")
+    for qd in quality:
+        if qd.fit_pct < 80:
+            warnings.append(f"experiment '{qd.id}': position fit only {qd.fit_pct:.1f} % ({qd.role}); "
+                            "run steerid diagnose")
+    return warnings
+
+
 def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str, float] | None = None,
              holdout: tuple[str, ...] = ()) -> LoadFit:
     """Fit the load of ``rset``'s loaded experiments.
@@ -231,18 +300,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     if delay > 0:
         notes.append(f"the model's dead time ({delay * 1e3:.3g} ms) is simulated; the IDIM start ignores it")
 
-    start = _idim(plant, loaded_data.fitted)
-    x0 = np.array(start.x, float)
-    tc_start = "IDIM-LS"
-    brk = _breakaways(loaded_data, base, q or 1e-4) if loaded_data.breakaways else ()
-    if brk:
-        x0[2] = float(np.mean([b.Tc for b in brk]))
-        tc_start = "loaded-breakaway"
-    floor = np.abs(x0) * 1e-3 + 1e-12
-    if np.any(x0 <= 0):
-        bad = [NAMES[i] for i in range(3) if x0[i] <= 0]
-        notes.append(f"IDIM-LS start not physical for {', '.join(bad)} ({x0.round(6).tolist()}); clipped")
-        x0 = np.maximum(x0, np.where(x0 > 0, x0, [max(abs(start.x[0]), 1e-9), 1e-9, 1e-9]))
+    start, x0, tc_start, brk, floor = _start(plant, loaded_data, base, q, notes)
     tau = plant.tau(x0)
     window = min(WINDOW_TAU * tau, WINDOW_MAX_S)
     long_logs = any(d.kind != "open-loop-step" for d in loaded_data.fitted + held)
@@ -259,48 +317,10 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
         res = replace(res, cov=cov, std=np.sqrt(np.diag(cov)))
 
     # --- quality, hold-out, validation ---
-    quality, traces = [], []
     ho, jk, holdout = _holdout(plant, loaded_data.fitted, shots, oe, lb)
-    for d in loaded_data.fitted:
-        th, om = per_experiment(packed, d, oe.theta, oe.speed)
-        qd = _quality(d, th, om, "fit")
-        if d.id in ho:
-            qd = replace(qd, heldout_fit_pct=ho[d.id][0], heldout_rms=ho[d.id][1])
-        quality.append(qd)
-        starts = np.array([d.t[s.start] for s in shots if s.exp == d.id])
-        traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, starts))
-    if held:
-        hp = pack(make_shots(held, window, q))
-        th_h, om_h = predict(plant, hp, res.x)[:2]
-        for d in held:
-            th, om = per_experiment(hp, d, th_h, om_h)
-            quality.append(_quality(d, th, om, "held-out"))
-            traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om,
-                                np.array([d.t[s.start] for s in hp.shots if s.exp == d.id])))
-    for d in loaded_data.validation:
-        th, om = _replay(plant, res.x, d, rset.rig.voltage_limit_V, q)
-        quality.append(_quality(d, th, om, "validation"))
-        traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om, d.t[:1]))
-
-    # --- warnings a reviewer needs ---
-    for i, k in enumerate(NAMES):
-        if res.x[i] <= lb[i] + 1e-12 * max(1.0, abs(x0[i])):
-            warnings.append(f"load {k} ended at its bound {lb[i]:g}: the data do not support a positive value")
-    corr = data_res.corr
-    for i in range(3):
-        for j in range(i + 1, 3):
-            if abs(corr[i, j]) > 0.95:
-                warnings.append(f"load {NAMES[i]} and {NAMES[j]} are strongly correlated ({corr[i, j]:+.3f}): "
-                                "the experiments hardly separate them")
-    for b in brk:
-        diff = abs(b.Tc - res.x[2])
-        if diff > 3 * math.hypot(b.std, res.std[2]) + 0.1 * abs(res.x[2]):
-            warnings.append(f"break-away {b.id} gives Tc = {b.Tc:.4g}, the fit {res.x[2]:.4g}: they disagree "
-                            "(breakaway friction above sliding friction points at Stribeck friction)")
-    for qd in quality:
-        if qd.fit_pct < 80:
-            warnings.append(f"experiment '{qd.id}': position fit only {qd.fit_pct:.1f} % ({qd.role}); "
-                            "run steerid diagnose")
+    quality, traces = _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho, window, q,
+                                      rset.rig.voltage_limit_V)
+    warnings += _review(res, data_res, lb, x0, brk, quality)
     return LoadFit(plant.model(res.x), res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
                    window if long_logs else None, holdout, jk, loaded_data.effort, tuple(warnings), tuple(notes))
 

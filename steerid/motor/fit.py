@@ -228,6 +228,139 @@ def _mean_spread(vals: np.ndarray) -> tuple[float, float, float]:
     return m, sp, sp / math.sqrt(n) if n > 1 else math.nan
 
 
+def _gains(gen, arm, std: dict, warnings: list, where) -> tuple[float, float, float | None, float | None]:
+    """(kg, kt, Tcf from the torque arm, its std): each constant the other's stand-in (equal in SI units)."""
+    if gen is None and arm is None:
+        raise NoAnswerError(f"{where}: neither a generator nor a torque-arm experiment; kg and kt cannot be found")
+    kg = kt = Tcf_arm = Tcf_arm_std = None
+    if gen is not None:
+        kg, std["kg"] = float(gen.result.x[0]), float(gen.result.std[0])
+    if arm is not None:
+        a, sa = float(arm.result.x[0]), float(arm.result.std[0])
+        if a <= 0:
+            raise NoAnswerError(f"experiment '{arm.id}' (torque-arm): current falls with the weight; no kt")
+        kt, std["kt"] = 1.0 / a, sa / a**2
+        Tcf_arm = float(arm.result.x[1]) / a
+        Tcf_arm_std = math.hypot(float(arm.result.std[1]) / a, float(arm.result.x[1]) * sa / a**2)
+    if gen is None:
+        kg, std["kg"] = kt, std["kt"]
+        warnings.append("no generator experiment: kg taken equal to kt (they agree in SI units)")
+    if arm is None:
+        kt, std["kt"] = kg, std["kg"]
+        warnings.append("no torque-arm experiment: kt taken equal to kg (they agree in SI units)")
+    return kg, kt, Tcf_arm, Tcf_arm_std
+
+
+def _cut_steps(rset: RecordingSet, quantum: float, warnings: list) -> tuple[list[StepData], list[str]]:
+    """The motor steps that moved the shaft, and the ids of those that did not."""
+    steps: list[StepData] = []
+    excluded = []
+    for r in rset.of_kind("motor-step"):
+        s = cut_step(r, quantum)
+        if s is None:
+            excluded.append(r.id)
+            warnings.append(f"experiment '{r.id}' (motor-step): the shaft did not move at "
+                            f"{np.max(np.abs(r['voltage'])):.3g} V (below break-away); step excluded")
+        else:
+            steps.append(s)
+    return steps, excluded
+
+
+def _speed_constant(speed, steps, kg: float, R: float, std: dict, warnings: list, where) -> tuple[float, float]:
+    """(K, V0): the speed line, or the steps' steady speeds when there is no line."""
+    if speed is not None:
+        K, std["K"] = float(speed.result.x[0]), float(speed.result.std[0])
+        return K, float(speed.result.x[1]) / K
+    if steps:
+        pre = fit_steps(steps, 1.0, kg, R, model_limit=False, model_lag=False)
+        Vs = np.array([abs(s.V) for s in steps])
+        line = robust_linear(np.column_stack([Vs, -np.ones_like(Vs)]), pre.wss)
+        K, std["K"] = float(line.x[0]), float(line.std[0])
+        warnings.append("no speed-vs-voltage experiment: K from the steady speeds of the voltage steps")
+        return K, float(line.x[1]) / K
+    raise NoAnswerError(f"{where}: neither speed-vs-voltage nor motor-step experiments; K cannot be found")
+
+
+def _time_constant(rset, steps, K: float, kg: float, R: float, model_limit: bool, std: dict, warnings: list):
+    """(step fits, the steps that determine tau, tau, its spread), with the drive's limit and lag."""
+    if not steps:
+        if rset.of_kind("motor-step"):
+            raise NoAnswerError(f"{rset.manifest}: no motor-step experiment moved the shaft; tau cannot be found")
+        raise NoAnswerError(f"{rset.manifest}: no motor-step experiment; tau and Jm cannot be found")
+    step_fits = fit_steps(steps, K, kg, R, model_limit=model_limit)
+    rel = step_fits.tau_std / np.maximum(step_fits.tau, 1e-300)
+    good = np.isfinite(rel) & (rel <= TAU_REL_MAX)
+    if not good.any():
+        i = int(np.nanargmin(np.where(np.isfinite(rel), rel, np.inf))) if np.isfinite(rel).any() else 0
+        raise NoAnswerError(
+            f"experiment '{step_fits.steps[i].id}' (motor-step): no step determines tau; the best, "
+            f"tau = {step_fits.tau[i]:.3g} s over a {step_fits.steps[i].t_end:.3g} s level, has a relative standard "
+            f"error of {rel[i] * 100:.3g} % (at most {TAU_REL_MAX * 100:.0f} % needed: longer levels)")
+    for i in np.flatnonzero(~good):
+        s = step_fits.steps[i]
+        warnings.append(f"experiment '{s.id}' (motor-step): tau = {step_fits.tau[i]:.3g} s is not determined by a "
+                        f"{s.t_end:.3g} s level (relative standard error {rel[i] * 100:.3g} %); not used for tau")
+    tau, tau_spread, std["tau"] = _mean_spread(step_fits.tau[good])
+    if good.sum() == 1:
+        std["tau"] = float(step_fits.tau_std[good][0])
+    if step_fits.detected:
+        n_aff = int(step_fits.limited.sum())
+        warnings.append(f"drive current limit detected at {step_fits.ilim:.3g} A (+- {step_fits.ilim_std:.2g}): "
+                        f"{n_aff} of {len(step_fits.steps)} steps start with a ramp (V/R above the limit); "
+                        f"modelled in their fits (F = {step_fits.F:.3g})")
+    if step_fits.lag_detected:
+        warnings.append(f"electrical lag detected: L/R = {step_fits.taue * 1e3:.3g} ms (+- "
+                        f"{step_fits.taue_std * 1e3:.2g}), L = {step_fits.taue * R:.3g} H: the steps start smoothly, "
+                        f"not at once; modelled in their fits (F = {step_fits.F_lag:.3g})")
+    return step_fits, good, tau, tau_spread
+
+
+def _coulomb(breaks, kt: float, Tcf_arm, Tcf_arm_std, V0: float, R: float, std: dict, warnings: list) -> float:
+    """Tcf from the break-away current (else the torque arm's intercept, else the speed line's)."""
+    if breaks:
+        ib = np.array([b.i_break for b in breaks])
+        ib_m, ib_sp, ib_se = _mean_spread(ib)
+        if len(ib) == 1:
+            ib_se = breaks[0].i_break_std
+        std["Tcf"] = math.hypot(kt * ib_se, ib_m * std["kt"])
+        return kt * ib_m
+    if Tcf_arm is not None:
+        std["Tcf"] = Tcf_arm_std
+        warnings.append("no breakaway experiment: Tcf from the torque-arm intercept")
+        return Tcf_arm
+    std["Tcf"] = math.nan
+    warnings.append("no breakaway or torque-arm experiment: Tcf from the speed line's intercept")
+    return kt * V0 / R
+
+
+def _viscous(kt: float, K: float, kg: float, R: float, std: dict, warnings: list) -> tuple[float, float | None]:
+    """(b, an upper bound where b is not positive beyond its standard error): b = kt (1/K - kg)/R."""
+    b = kt * (1.0 / K - kg) / R
+    std["b"] = math.sqrt(((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2
+                         + (kt / R * std["kg"]) ** 2)
+    if b > std["b"]:
+        return b, None
+    b_upper = max(b, 0.0) + 2.0 * std["b"]
+    warnings.append(f"b = kt (1/K - kg)/R = {b:.3g} +- {std['b']:.2g} N m s/rad is not positive beyond its "
+                    f"standard error: the motor's viscous friction is below {b_upper:.3g} N m s/rad (b + 2 std), "
+                    "too small to separate from the back-EMF; the model uses b = 0")
+    return 0.0, b_upper
+
+
+def _dead_time(step_fits: StepFit, good: np.ndarray, warnings: list) -> tuple[float, float, bool]:
+    """(delay, its standard error, whether it is carried as an extension)."""
+    d_good = step_fits.delay[good]
+    delay = float(np.median(d_good))
+    delay_se = (float(np.std(d_good, ddof=1)) / math.sqrt(len(d_good)) if len(d_good) > 2
+                else float(np.median(step_fits.delay_std[good])))
+    dt_steps = min(s.dt for s in step_fits.steps)
+    delay_on = bool(delay > max(DELAY_MIN, 2 * dt_steps, 3 * delay_se))
+    if delay_on:
+        warnings.append(f"drive dead time detected: {delay * 1e3:.3g} ms (+- {delay_se * 1e3:.2g}) between the logged "
+                        "step and the motion; carried in the model's extensions")
+    return delay, delay_se, delay_on
+
+
 def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     """Derive MotorParams with standard errors and consistency checks from ``rset``."""
     present = rset.kinds() & set(MOTOR_KINDS)
@@ -257,114 +390,12 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     arm = fit_torque_arm(arm_rec) if arm_rec else None
     breaks = tuple(fit_breakaway(r, quantum) for r in rset.of_kind("breakaway"))
 
-    # --- kg and kt (each the other's stand-in: equal in SI units) ---
-    if gen is None and arm is None:
-        raise NoAnswerError(f"{rset.manifest}: neither a generator nor a torque-arm experiment; "
-                            "kg and kt cannot be found")
-    if gen is not None:
-        kg, std["kg"] = float(gen.result.x[0]), float(gen.result.std[0])
-    if arm is not None:
-        a, sa = float(arm.result.x[0]), float(arm.result.std[0])
-        if a <= 0:
-            raise NoAnswerError(f"experiment '{arm.id}' (torque-arm): current falls with the weight; no kt")
-        kt, std["kt"] = 1.0 / a, sa / a**2
-        Tcf_arm = float(arm.result.x[1]) / a
-        Tcf_arm_std = math.hypot(float(arm.result.std[1]) / a, float(arm.result.x[1]) * sa / a**2)
-    else:
-        Tcf_arm = Tcf_arm_std = None
-    if gen is None:
-        kg, std["kg"] = kt, std["kt"]
-        warnings.append("no generator experiment: kg taken equal to kt (they agree in SI units)")
-    if arm is None:
-        kt, std["kt"] = kg, std["kg"]
-        warnings.append("no torque-arm experiment: kt taken equal to kg (they agree in SI units)")
-
-    # --- steps (tau, delay, current limit) ---
-    step_recs = rset.of_kind("motor-step")
-    steps: list[StepData] = []
-    excluded = []
-    for r in step_recs:
-        s = cut_step(r, quantum)
-        if s is None:
-            excluded.append(r.id)
-            warnings.append(f"experiment '{r.id}' (motor-step): the shaft did not move at "
-                            f"{np.max(np.abs(r['voltage'])):.3g} V (below break-away); step excluded")
-        else:
-            steps.append(s)
-
-    # --- K: the speed line, or the steps' steady speeds when there is no line ---
-    V0 = None
-    if speed is not None:
-        K, std["K"] = float(speed.result.x[0]), float(speed.result.std[0])
-        V0 = float(speed.result.x[1]) / K
-    elif steps:
-        pre = fit_steps(steps, 1.0, kg, R, model_limit=False, model_lag=False)
-        Vs = np.array([abs(s.V) for s in steps])
-        line = robust_linear(np.column_stack([Vs, -np.ones_like(Vs)]), pre.wss)
-        K, std["K"] = float(line.x[0]), float(line.std[0])
-        V0 = float(line.x[1]) / K
-        warnings.append("no speed-vs-voltage experiment: K from the steady speeds of the voltage steps")
-    else:
-        raise NoAnswerError(f"{rset.manifest}: neither speed-vs-voltage nor motor-step experiments; K cannot be found")
-
-    step_fits: StepFit | None = None
-    if steps:
-        step_fits = fit_steps(steps, K, kg, R, model_limit=model_limit)
-        rel = step_fits.tau_std / np.maximum(step_fits.tau, 1e-300)
-        good = np.isfinite(rel) & (rel <= TAU_REL_MAX)
-        if not good.any():
-            i = int(np.nanargmin(np.where(np.isfinite(rel), rel, np.inf))) if np.isfinite(rel).any() else 0
-            raise NoAnswerError(
-                f"experiment '{step_fits.steps[i].id}' (motor-step): no step determines tau; the best, "
-                f"tau = {step_fits.tau[i]:.3g} s over a {step_fits.steps[i].t_end:.3g} s level, has a relative standard error "
-                f"of {rel[i] * 100:.3g} % (at most {TAU_REL_MAX * 100:.0f} % needed: longer levels)")
-        for i in np.flatnonzero(~good):
-            s = step_fits.steps[i]
-            warnings.append(f"experiment '{s.id}' (motor-step): tau = {step_fits.tau[i]:.3g} s is not determined by a "
-                            f"{s.t_end:.3g} s level (relative standard error {rel[i] * 100:.3g} %); not used for tau")
-        tau, tau_spread, std["tau"] = _mean_spread(step_fits.tau[good])
-        if good.sum() == 1:
-            std["tau"] = float(step_fits.tau_std[good][0])
-        if step_fits.detected:
-            n_aff = int(step_fits.limited.sum())
-            warnings.append(f"drive current limit detected at {step_fits.ilim:.3g} A (+- {step_fits.ilim_std:.2g}): "
-                            f"{n_aff} of {len(step_fits.steps)} steps start with a ramp (V/R above the limit); "
-                            f"modelled in their fits (F = {step_fits.F:.3g})")
-        if step_fits.lag_detected:
-            warnings.append(f"electrical lag detected: L/R = {step_fits.taue * 1e3:.3g} ms (+- {step_fits.taue_std * 1e3:.2g}), "
-                            f"L = {step_fits.taue * R:.3g} H: the steps start smoothly, not at once; modelled in their "
-                            f"fits (F = {step_fits.F_lag:.3g})")
-    elif rset.of_kind("motor-step"):
-        raise NoAnswerError(f"{rset.manifest}: no motor-step experiment moved the shaft; tau cannot be found")
-    else:
-        raise NoAnswerError(f"{rset.manifest}: no motor-step experiment; tau and Jm cannot be found")
-
-    # --- friction from the break-away current ---
-    if breaks:
-        ib = np.array([b.i_break for b in breaks])
-        ib_m, ib_sp, ib_se = _mean_spread(ib)
-        if len(ib) == 1:
-            ib_se = breaks[0].i_break_std
-        Tcf = kt * ib_m
-        std["Tcf"] = math.hypot(kt * ib_se, ib_m * std["kt"])
-    elif Tcf_arm is not None:
-        Tcf, std["Tcf"] = Tcf_arm, Tcf_arm_std
-        warnings.append("no breakaway experiment: Tcf from the torque-arm intercept")
-    else:
-        Tcf, std["Tcf"] = kt * V0 / R, math.nan
-        warnings.append("no breakaway or torque-arm experiment: Tcf from the speed line's intercept")
-
-    # --- steady-state and first-order relations ---
-    b = kt * (1.0 / K - kg) / R
-    std["b"] = math.sqrt(((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2
-                         + (kt / R * std["kg"]) ** 2)
-    b_upper = None
-    if not b > std["b"]:
-        b_upper = max(b, 0.0) + 2.0 * std["b"]
-        warnings.append(f"b = kt (1/K - kg)/R = {b:.3g} +- {std['b']:.2g} N m s/rad is not positive beyond its "
-                        f"standard error: the motor's viscous friction is below {b_upper:.3g} N m s/rad (b + 2 std), "
-                        "too small to separate from the back-EMF; the model uses b = 0")
-        b = 0.0
+    kg, kt, Tcf_arm, Tcf_arm_std = _gains(gen, arm, std, warnings, rset.manifest)
+    steps, excluded = _cut_steps(rset, quantum, warnings)
+    K, V0 = _speed_constant(speed, steps, kg, R, std, warnings, rset.manifest)
+    step_fits, good, tau, tau_spread = _time_constant(rset, steps, K, kg, R, model_limit, std, warnings)
+    Tcf = _coulomb(breaks, kt, Tcf_arm, Tcf_arm_std, V0, R, std, warnings)
+    b, b_upper = _viscous(kt, K, kg, R, std, warnings)
     Jm = tau * kt / (R * K)
     std["Jm"] = Jm * math.sqrt((std["tau"] / tau) ** 2 + (std["kt"] / kt) ** 2 + (std["K"] / K) ** 2)
     motor = MotorParams(kt=kt, kg=kg, R=R, Jm=Jm, b=b, Tcf=Tcf)
@@ -373,15 +404,7 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     for c in checks:
         if not c.passed:
             warnings.append(f"check {c.name} failed: {c.message}")
-    d_good = step_fits.delay[good]
-    delay = float(np.median(d_good))
-    delay_se = (float(np.std(d_good, ddof=1)) / math.sqrt(len(d_good)) if len(d_good) > 2
-                else float(np.median(step_fits.delay_std[good])))
-    dt_steps = min(s.dt for s in step_fits.steps)
-    delay_on = bool(delay > max(DELAY_MIN, 2 * dt_steps, 3 * delay_se))
-    if delay_on:
-        warnings.append(f"drive dead time detected: {delay * 1e3:.3g} ms (+- {delay_se * 1e3:.2g}) between the logged "
-                        "step and the motion; carried in the model's extensions")
+    delay, delay_se, delay_on = _dead_time(step_fits, good, warnings)
     return MotorFit(motor=motor, std=std, tau_spread=tau_spread, tau_trials=int(good.sum()),
                     current_limit=step_fits.ilim if step_fits.detected else None,
                     current_limit_std=step_fits.ilim_std if step_fits.detected else None,
