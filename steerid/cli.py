@@ -15,6 +15,7 @@ import typer
 
 from .version import __version__
 from .errors import SteeridError
+from .steps import STEPS
 
 app = typer.Typer(
     name="steerid",
@@ -95,7 +96,7 @@ REPORT_HELP = "Folder for PNG figures (none are written without it)."
 @command
 def fit_motor_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    out: Path = typer.Option(Path("motor.yaml"), "-o", "--out", help="Where to write the motor constants."),
+    out: Path = typer.Option(Path(STEPS["fit-motor"].output), "-o", "--out", help="Where to write the motor constants."),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -119,7 +120,7 @@ def fit_load_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
     motor: Optional[Path] = typer.Option(None, "--motor", help="motor.yaml from fit-motor (needed for "
                                          "voltage-driven experiments, not for effort-log)."),
-    out: Path = typer.Option(Path("model.yaml"), "-o", "--out", help="Where to write the model."),
+    out: Path = typer.Option(Path(STEPS["fit-load"].output), "-o", "--out", help="Where to write the model."),
     holdout: Optional[str] = typer.Option(None, "--holdout", help="Comma-separated experiment ids to leave "
                                           "out of the fit and only predict."),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
@@ -146,7 +147,7 @@ def fit_load_cmd(
 def diagnose_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
     model: Path = typer.Option(..., "--model", help="model.yaml from fit-load (or a diagnosis.yaml)."),
-    out: Path = typer.Option(Path("diagnosis.yaml"), "-o", "--out", help="Where to write the diagnosis."),
+    out: Path = typer.Option(Path(STEPS["diagnose"].output), "-o", "--out", help="Where to write the diagnosis."),
     holdout: Optional[str] = typer.Option(None, "--holdout", help="Comma-separated experiment ids to hold out "
                                           "(default: folds of experiments)."),
     max_effects: int = typer.Option(2, "--max-effects", min=1, max=4, help="Effects to look for, one after "
@@ -179,7 +180,7 @@ def tune_pid_cmd(
                                           "profile, weights Q and R (or auto), initial gains, voltage limit."),
     baseline: Optional[Path] = typer.Option(None, "--baseline", help="Recording set whose closed-loop "
                                             "experiment holds the original controller."),
-    out: Path = typer.Option(Path("pid.yaml"), "-o", "--out", help="Where to write the gains and metrics."),
+    out: Path = typer.Option(Path(STEPS["tune-pid"].output), "-o", "--out", help="Where to write the gains and metrics."),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -202,7 +203,7 @@ def tune_pid_cmd(
 @command
 def calibrate_bench_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    out: Path = typer.Option(Path("bench.yaml"), "-o", "--out", help="Where to write the calibration."),
+    out: Path = typer.Option(Path(STEPS["calibrate-bench"].output), "-o", "--out", help="Where to write the calibration."),
     pvc_threshold: float = typer.Option(0.05, "--pvc-threshold", min=0.001, max=0.9,
                                         help="Peak detector threshold of peak value control, as a fraction of "
                                         "a feedback sweep's amplitude."),

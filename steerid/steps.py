@@ -10,8 +10,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
-from . import api
-from .errors import InputError
 
 
 @dataclass
@@ -36,17 +34,20 @@ def _written(r, out: Path, report: Path | None) -> StepRun:
 
 
 def fit_motor_step(set_path: Path, out: Path, report: Path | None = None) -> StepRun:
+    from . import api
     return _written(api.fit_motor(api.read_set(set_path)), out, report)
 
 
 def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[str, ...] = (),
                   report: Path | None = None) -> StepRun:
+    from . import api
     motor = Path(motor) if motor is not None else None
     return _written(api.fit_load(api.read_set(set_path), motor, holdout), out, report)
 
 
 def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ...] = (), max_effects: int = 2,
                   report: Path | None = None, progress: Callable[[str], None] | None = None) -> StepRun:
+    from . import api
     rset = api.read_set(set_path)
     r = api.diagnose(rset, Path(model), holdout, max_effects, progress)
     run = _written(r, out, report)
@@ -59,11 +60,13 @@ def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ..
 
 def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: Path | None = None,
                   report: Path | None = None) -> StepRun:
+    from . import api
     return _written(api.tune_pid(Path(model), Path(baseline) if baseline is not None else None, config), out, report)
 
 
 def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05,
                          report: Path | None = None) -> StepRun:
+    from . import api
     return _written(api.calibrate_bench(api.read_set(set_path), pvc_threshold), out, report)
 
 
