@@ -358,6 +358,12 @@ def main() -> None:
     debug = "--debug" in args
     if debug:
         sys.argv = [sys.argv[0]] + [a for a in args if a != "--debug"]
+    else:
+        # numpy's overflow/invalid-value notes from trial points of a fit, LAPACK's and pandas' parser notes
+        # say nothing to a user: steerid checks its inputs and results itself (--debug shows them)
+        import warnings
+        warnings.filterwarnings("ignore", category=RuntimeWarning)
+        warnings.filterwarnings("ignore", message=".*Length of header or names does not match.*")
     try:
         app()
     except SystemExit:

@@ -232,3 +232,39 @@ def test_manifest_not_yaml(tmp_path):
     (tmp_path / "manifest.yaml").write_text("format: [unclosed\n")
     with pytest.raises(InputError, match="not valid YAML at line"):
         read_set(tmp_path)
+
+
+# --- hostile input (issue 16): each case the fuzzer found, with the message it now gives ---------
+
+@pytest.mark.parametrize("file", ['"."', '"  "', "motor/..", '"/"'])
+def test_a_file_that_names_no_file(tmp_path, file):
+    expect_error(tmp_path, BASE.replace("file: motor/step.csv", f"file: {file}"), {"motor/step.csv": GOOD_STEP},
+                 "manifest.yaml", "key 'file'", "must be the path of a file")
+
+
+def test_a_kind_that_is_a_mapping(tmp_path):
+    expect_error(tmp_path, BASE.replace("kind: motor-step", "kind: {a: 1}"), {"motor/step.csv": GOOD_STEP},
+                 "manifest.yaml", "experiment 'motor/step'", "key 'kind'", "unknown kind {'a': 1}")
+
+
+@pytest.mark.parametrize("key,value", [("gear_ratio", "1.0e+308"), ("motor_resistance_ohm", "1.0e+300"),
+                                       ("encoder_counts_per_rev", "1.0e+12"), ("voltage_limit_V", "1.0e+9")])
+def test_rig_facts_outside_any_rig(tmp_path, key, value):
+    text = "\n".join(f"      {key}: {value}" if ln.strip().startswith(key + ":") else ln for ln in BASE.splitlines())
+    expect_error(tmp_path, text, {"motor/step.csv": GOOD_STEP}, "manifest.yaml", f"key 'rig.{key}'",
+                 "outside any plausible rig")
+
+
+def test_an_arm_length_outside_any_rig(tmp_path):
+    manifest = BASE.replace("""      - file: motor/step.csv
+        kind: motor-step""", """      - file: motor/arm.csv
+        kind: torque-arm
+        arm_length_m: 1.0e+308""")
+    expect_error(tmp_path, manifest, {"motor/arm.csv": "mass_kg,current_A\n0.1,1\n0.2,2\n"},
+                 "experiment 'motor/arm'", "key 'arm_length_m'", "outside any plausible rig (at most 100)")
+
+
+@pytest.mark.parametrize("cell", ["1e308", "-1e300", "inf", "nan", "text", ""])
+def test_a_cell_that_is_no_measurement(tmp_path, cell):
+    expect_error(tmp_path, BASE, {"motor/step.csv": GOOD_STEP.replace("2,5,3", f"2,{cell},3")},
+                 "experiment 'motor/step'", "column 'voltage_V'", "row 3")

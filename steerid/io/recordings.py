@@ -15,6 +15,11 @@ from ..core.units import explain_bad_column, parse_column, si_factor
 from ..errors import InputError, where
 
 _RIG_NUMBERS = ("gear_ratio", "encoder_counts_per_rev", "motor_resistance_ohm", "voltage_limit_V")
+# the largest value of a rig fact or key that any rig could have (a value above is a typo or a mutation)
+PLAUSIBLE = {"gear_ratio": 1e4, "encoder_counts_per_rev": 1e9, "motor_resistance_ohm": 1e4, "voltage_limit_V": 1e5,
+             "arm_length_m": 100.0, "virtual_stiffness_N_per_mm": 1e6, "amplitude_N": 1e7, "offset_N": 1e7,
+             "inertia_mass_kg": 1e5, "delay_ms": 1e4}
+MAX_MAGNITUDE = 1e15          # any data value beyond this is not a measurement
 
 
 def manifest_path(path: str | Path) -> Path:
@@ -143,7 +148,7 @@ def _read_rig(mpath: Path, raw: Any) -> Rig:
     vals: dict[str, Any] = {}
     for key in _RIG_NUMBERS:
         if key in raw and raw[key] is not None:
-            vals[key] = _positive(raw[key], f"{where(mpath, key='rig.' + key)}")
+            vals[key] = _positive(raw[key], f"{where(mpath, key='rig.' + key)}", limit=PLAUSIBLE[key])
     axis = raw.get("axis", "rotary")
     if axis not in ("rotary", "linear"):
         raise InputError(f"{where(mpath, key='rig.axis')}: must be 'rotary' or 'linear', not {axis!r}")
@@ -151,11 +156,13 @@ def _read_rig(mpath: Path, raw: Any) -> Rig:
     return Rig(axis=axis, extra=extra, **vals)
 
 
-def _positive(value: Any, at: str, allow_zero: bool = False) -> float:
+def _positive(value: Any, at: str, allow_zero: bool = False, limit: float = math.inf) -> float:
     ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
     if not ok or value < 0 or (value == 0 and not allow_zero):
         need = "a non-negative" if allow_zero else "a positive"
         raise InputError(f"{at}: must be {need} number, not {value!r}")
+    if value > limit:
+        raise InputError(f"{at}: {value!r} is outside any plausible rig (at most {limit:g})")
     return float(value)
 
 
@@ -175,8 +182,8 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
         if key not in exp or exp[key] in (None, ""):
             raise InputError(f"{where(mpath, experiment=label, key=key)}: missing required key")
     rel = exp["file"]
-    if not isinstance(rel, str):
-        raise InputError(f"{where(mpath, experiment=label, key='file')}: must be a path, not {rel!r}")
+    if not isinstance(rel, str) or not rel.strip() or Path(rel).name in ("", ".", ".."):
+        raise InputError(f"{where(mpath, experiment=label, key='file')}: must be the path of a file, not {rel!r}")
     rid = exp.get("id", str(Path(rel).with_suffix("")))
     if not isinstance(rid, str) or not rid:
         raise InputError(f"{where(mpath, experiment=label, key='id')}: must be a non-empty string")
@@ -185,7 +192,7 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
                          f"(experiments #{seen[rid] + 1} and #{index + 1})")
     seen[rid] = index
     kind = exp["kind"]
-    if kind not in KINDS:
+    if not isinstance(kind, str) or kind not in KINDS:
         raise InputError(f"{where(mpath, experiment=rid, key='kind')}: unknown kind {kind!r} "
                          f"(known: {', '.join(KINDS)})")
     spec = KINDS[kind]
@@ -207,19 +214,21 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
 
 def _check_keys(ctx: str, kind: str, keys: dict) -> None:
     if kind == "torque-arm":
-        keys["arm_length_m"] = _positive(keys["arm_length_m"], f"{ctx}: key 'arm_length_m'")
+        keys["arm_length_m"] = _positive(keys["arm_length_m"], f"{ctx}: key 'arm_length_m'",
+                                         limit=PLAUSIBLE["arm_length_m"])
     elif kind == "guidance-sweep":
         keys["virtual_stiffness_N_per_mm"] = _positive(
-            keys["virtual_stiffness_N_per_mm"], f"{ctx}: key 'virtual_stiffness_N_per_mm'")
+            keys["virtual_stiffness_N_per_mm"], f"{ctx}: key 'virtual_stiffness_N_per_mm'",
+            limit=PLAUSIBLE["virtual_stiffness_N_per_mm"])
         comp = keys["compensation"]
         if not isinstance(comp, dict):
             raise InputError(f"{ctx}: key 'compensation': must be a mapping with inertia_mass_kg and delay_ms")
         for sub in ("inertia_mass_kg", "delay_ms"):
             if sub not in comp:
                 raise InputError(f"{ctx}: key 'compensation.{sub}': missing required key")
-            comp[sub] = _positive(comp[sub], f"{ctx}: key 'compensation.{sub}'", allow_zero=True)
+            comp[sub] = _positive(comp[sub], f"{ctx}: key 'compensation.{sub}'", allow_zero=True, limit=PLAUSIBLE[sub])
     elif kind == "feedback-sweep":
-        keys["amplitude_N"] = _positive(keys["amplitude_N"], f"{ctx}: key 'amplitude_N'")
+        keys["amplitude_N"] = _positive(keys["amplitude_N"], f"{ctx}: key 'amplitude_N'", limit=PLAUSIBLE["amplitude_N"])
         keys["offset_N"] = _number(keys["offset_N"], f"{ctx}: key 'offset_N'")
 
 
@@ -294,11 +303,11 @@ def frame_data(frame: pd.DataFrame, rig: Rig, ctx: str) -> tuple[dict[str, np.nd
         if series.dtype.kind not in "biuf":             # text as read from a CSV
             series = series.astype(str).str.strip()
         values = pd.to_numeric(series, errors="coerce").to_numpy(dtype=float)
-        bad = ~np.isfinite(values)
+        bad = ~np.isfinite(values) | (np.abs(values) > MAX_MAGNITUDE)
         if bad.any():
             row = int(np.argmax(bad))
             raise InputError(f"{ctx}: column '{name}': row {row + 1} (line {row + 2}): "
-                             f"value {raw[row]!r} is not a finite number")
+                             f"value {raw[row]!r} is not a finite number of at most {MAX_MAGNITUDE:g}")
         data[col.quantity] = values * factor
         headers[col.quantity] = name
     if "time" in data:
