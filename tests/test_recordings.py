@@ -268,3 +268,29 @@ def test_an_arm_length_outside_any_rig(tmp_path):
 def test_a_cell_that_is_no_measurement(tmp_path, cell):
     expect_error(tmp_path, BASE, {"motor/step.csv": GOOD_STEP.replace("2,5,3", f"2,{cell},3")},
                  "experiment 'motor/step'", "column 'voltage_V'", "row 3")
+
+
+def test_odd_files_get_a_clear_answer(tmp_path):
+    """A BOM, CRLF line ends and trailing blank lines are read; a folder where the file should be, and
+    bytes that are not UTF-8, are errors naming the experiment and the file."""
+    for text in ("\ufeff" + GOOD_STEP.strip() + "\n", GOOD_STEP.strip().replace("\n", "\r\n") + "\r\n",
+                 GOOD_STEP.strip() + "\n\n\n"):
+        d = tmp_path / f"s{len(list(tmp_path.iterdir()))}"
+        d.mkdir()
+        make_set(d, BASE, {})
+        (d / "motor").mkdir()
+        (d / "motor" / "step.csv").write_bytes(text.encode("utf-8"))
+        assert read_set(d).recordings[0].data["time"][-1] == pytest.approx(0.003)
+    d = tmp_path / "folder"
+    d.mkdir()
+    make_set(d, BASE, {})
+    (d / "motor" / "step.csv").mkdir(parents=True)
+    with pytest.raises(InputError, match=r"experiment 'motor/step': key 'file': .*step.csv is a folder, not a data file"):
+        read_set(d)
+    d = tmp_path / "latin"
+    d.mkdir()
+    make_set(d, BASE, {})
+    (d / "motor").mkdir()
+    (d / "motor" / "step.csv").write_bytes(b"time_ms,voltage_V,position_counts\n0,0,0\n1,5\xb5,0\n")
+    with pytest.raises(InputError, match=r"experiment 'motor/step': file .*step.csv: not UTF-8 text"):
+        read_set(d)

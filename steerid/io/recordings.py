@@ -53,6 +53,8 @@ def read_set(path: str | Path) -> RecordingSet:
 
     def load(exp: dict, rid: str, rig: Rig):
         fpath = mpath.parent / exp["file"]
+        if fpath.is_dir():
+            raise InputError(f"{where(mpath, experiment=rid, key='file')}: {fpath} is a folder, not a data file")
         if not fpath.is_file():
             raise InputError(f"{where(mpath, experiment=rid, key='file')}: file {fpath} does not exist")
         fctx = where(mpath, experiment=rid, file=fpath)
