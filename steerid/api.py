@@ -56,15 +56,10 @@ def _set(rset) -> RecordingSet:
     raise InputError(f"rset: a RecordingSet or the path of one expected, not {type(rset).__name__}")
 
 
-def as_set(rset) -> RecordingSet:
-    """``rset`` as a RecordingSet (read when it is a path)."""
-    return _set(rset)
-
-
 def _model(model, what: str = "model") -> tuple[Model, dict | None]:
     """(model, motor std) from a Result, a Model or a path."""
     if isinstance(model, Result):
-        doc = model._as_read()
+        doc = model.as_read()
         return model.model, motor_std(doc if model.step != "diagnose" else doc["model"])
     if isinstance(model, Model):
         return model, None

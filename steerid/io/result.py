@@ -50,11 +50,12 @@ class Result:
     @property
     def model(self) -> Model:
         """The model this step hands on, read from its document as the next command reads the file."""
-        doc = self._as_read()
+        doc = self.as_read()
         if self.step == "diagnose":
             doc = doc["model"]
         return model_from_doc(doc, Path(f"<{self.step} result>"))
 
-    def _as_read(self) -> dict:
+    def as_read(self) -> dict:
+        """The document as the next command reads it back from the YAML (numbers as written)."""
         import yaml
         return yaml.safe_load(dump(self.document))

@@ -223,8 +223,8 @@ def tune(model: Model, sc: Scenario, x0=None, baseline: Controller | None = None
     Raises
     ------
     NoAnswerError
-        When no start ends with gains that meet every constraint (the message names the
-        binding one and the best margins reached).
+        When no gains the search evaluated meet every constraint (the message names the
+        binding one and the margins the least infeasible gains reached).
     """
     if model.motor is None or model.load is None:
         raise InputError("tune-pid needs a voltage-driven model with a motor and a load block (model.yaml)")
@@ -233,7 +233,6 @@ def tune(model: Model, sc: Scenario, x0=None, baseline: Controller | None = None
     sc = replace(sc, R=R)
     c = constraints
     prob = Problem(model, sc, c)
-    T = 1.0 / sc.rate_hz
     design = simc(model, prob.cases[0].linear, sc.d_filter,
                   (c.gain_margin_dB, c.phase_margin_deg, c.peak_sensitivity))
     # the start: the best of the initial gains, the SIMC design and a scan around it (a multi-start:
