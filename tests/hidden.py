@@ -103,7 +103,6 @@ def hidden_set(effect: str | None, seed: int, rate: float = 200.0, also: str | N
     J_L = 0.05 * rng.uniform(0.8, 1.25)
     b_L = 0.05 * rng.uniform(0.8, 1.25)
     Tc_L = 0.4 * rng.uniform(0.85, 1.15)
-    Tc_tot = m.Tcf + Tc_L / N
     kw = dict(Jm=m.Jm, bm=m.b, Tcm=m.Tcf, Jl=J_L / N**2, bl=b_L / N**2, Tcl_pos=Tc_L / N, Tcl_neg=Tc_L / N,
               kt=m.kt, kg=m.kg, R=m.R)
     truth, delay, h = hide([e for e in (effect, also) if e], rng, kw, HIDDEN_RANGES)

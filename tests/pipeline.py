@@ -19,7 +19,7 @@ import yaml
 from steerid.errors import SteeridError
 from steerid import steps
 from steerid.io.writeset import write_set
-from reference_sets import N, whole_set
+from reference_sets import whole_set
 
 SAME = {"constant-load": "asymmetric-friction", "asymmetric-friction": "constant-load"}
 _RUNS: dict = {}
@@ -62,7 +62,7 @@ def _pct(a: float, b: float) -> float:
 
 def judge(res: dict) -> dict:
     """The criteria, each as (passed, text)."""
-    plant, effect = res["plant"], res["effect"]
+    plant = res["plant"]
     verdict: dict = {}
     if res["errors"]:
         verdict["commands"] = (False, "; ".join(res["errors"]))
