@@ -25,6 +25,7 @@ above that the cause is ``unexplained``, with the residual structure as evidence
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from dataclasses import dataclass, replace
@@ -330,6 +331,57 @@ def _pool():
     return _POOL
 
 
+def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], fitted_x: dict, n: int, ratio: float,
+                   bic_base: float, name: str):
+    """Fit effect ``name`` on top of the base (from the best of its starts): its candidate entry and its fit."""
+    t0 = time.perf_counter()
+    ctx, packed = search.ctx, search.packed
+    eff = effects.get(name)
+    st = _Structure(base_model, search.effort, ctx, found + (name,))
+    best, best_x = math.inf, None
+    for start in eff.starts(ctx):
+        # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
+        # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts)
+        x = np.clip([start[nm[1]] if nm[0] == name else
+                     fitted_x[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
+                     for nm in st.plant.names], st.lb, st.ub)
+        s = _sse(st.plant, x, packed)
+        if s < best:
+            best, best_x = s, x
+    f = st.fit(packed, best_x)
+    k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
+    params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
+    stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
+    search.progress(f"  {name}: fitted in {time.perf_counter() - t0:.1f} s ({f.nfev} simulations)")
+    return (Candidate(name, "fitted", params, stds, f.result.rms,
+                      _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
+                      negligible=eff.negligible(params, ctx)), (st, f))
+
+
+def _cross_validate(search: _Search, cands: list, fits: dict, base_st, base_fit):
+    """Held-out errors of the base and of the best candidates by BIC (at most CV_TOP); each candidate's
+    entry in ``cands`` gets its held-out figures and whether it qualifies. (base CV, CVs by name)."""
+    ranked = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.delta_bic)
+    top = [c for c in ranked if c.delta_bic < 0 and not c.negligible][:CV_TOP]
+    search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
+    jobs = [(base_st, base_fit.result.x)] + [(fits[c.name][0], fits[c.name][1].result.x) for c in top]
+    results = list(_pool().map(lambda job: search.cv(*job), jobs))
+    base_cv = results[0]
+    cvs = {}
+    for c, cv in zip(top, results[1:]):
+        cvs[c.name] = cv
+        keys = [u for u in base_cv.units if u in cv.units]
+        wins = sum(cv.units[u] < base_cv.units[u] for u in keys) / max(len(keys), 1)
+        imp = 100.0 * (base_cv.rms - cv.rms) / base_cv.rms if base_cv.rms > 0 else 0.0
+        removed = math.sqrt(max(base_cv.rms**2 - cv.rms**2, 0.0))
+        share = _explained(base_cv.rms, cv.rms, search.noise)
+        ok = (imp >= MIN_IMPROVEMENT_PCT and wins >= MIN_WIN_SHARE and c.delta_bic < 0
+              and removed >= MIN_REMOVED_NOISE * search.noise and share >= MIN_EXPLAINED)
+        cands[cands.index(c)] = replace(c, heldout_rms=cv.rms, improvement_pct=imp, win_share=wins, qualifies=ok,
+                                        explained=share)
+    return base_cv, cvs
+
+
 def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: float | None):
     """One round: base refit, candidates, CV, decision. Returns (Round, winner fit info, base info)."""
     ctx = search.ctx
@@ -349,29 +401,6 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     base_model = base_st.plant.model(base_fit.result.x)
     fitted_x = dict(zip(base_st.plant.names, base_fit.result.x))     # load terms and earlier findings
 
-    def one(name: str):
-        t0 = time.perf_counter()
-        eff = effects.get(name)
-        st = _Structure(base_model, search.effort, ctx, found + (name,))
-        best, best_x = math.inf, None
-        for start in eff.starts(ctx):
-            # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
-            # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts)
-            x = np.clip([start[nm[1]] if nm[0] == name else
-                         fitted_x[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
-                         for nm in st.plant.names], st.lb, st.ub)
-            s = _sse(st.plant, x, packed)
-            if s < best:
-                best, best_x = s, x
-        f = st.fit(packed, best_x)
-        k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
-        params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
-        stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
-        search.progress(f"  {name}: fitted in {time.perf_counter() - t0:.1f} s ({f.nfev} simulations)")
-        return (Candidate(name, "fitted", params, stds, f.result.rms,
-                          _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
-                          negligible=eff.negligible(params, ctx)), (st, f))
-
     cands: list[Candidate] = []
     todo = []
     for name, eff in effects.registry().items():
@@ -384,7 +413,8 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
             todo.append(name)
     search.progress(f"fitting {len(todo)} candidates: {', '.join(todo)}")
     fits = {}
-    for cand, fit in _pool().map(one, todo):
+    score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, n, ratio, bic_base)
+    for cand, fit in _pool().map(score, todo):
         cands.append(cand)
         fits[cand.name] = fit
     # multi-start for the base: the load terms the best candidates ended at may be a better basin for the
@@ -404,24 +434,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         cands = [replace(c, delta_bic=c.delta_bic + bic_base - new_bic) if c.status == "fitted" else c for c in cands]
         bic_base = new_bic
     # cross-validate the base and the best candidates by BIC
-    ranked = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.delta_bic)
-    top = [c for c in ranked if c.delta_bic < 0 and not c.negligible][:CV_TOP]
-    search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
-    jobs = [(base_st, base_fit.result.x)] + [(fits[c.name][0], fits[c.name][1].result.x) for c in top]
-    results = list(_pool().map(lambda job: search.cv(*job), jobs))
-    base_cv = results[0]
-    cvs = {}
-    for c, cv in zip(top, results[1:]):
-        cvs[c.name] = cv
-        keys = [u for u in base_cv.units if u in cv.units]
-        wins = sum(cv.units[u] < base_cv.units[u] for u in keys) / max(len(keys), 1)
-        imp = 100.0 * (base_cv.rms - cv.rms) / base_cv.rms if base_cv.rms > 0 else 0.0
-        removed = math.sqrt(max(base_cv.rms**2 - cv.rms**2, 0.0))
-        share = _explained(base_cv.rms, cv.rms, search.noise)
-        ok = (imp >= MIN_IMPROVEMENT_PCT and wins >= MIN_WIN_SHARE and c.delta_bic < 0
-              and removed >= MIN_REMOVED_NOISE * search.noise and share >= MIN_EXPLAINED)
-        cands[cands.index(c)] = replace(c, heldout_rms=cv.rms, improvement_pct=imp, win_share=wins, qualifies=ok,
-                                        explained=share)
+    base_cv, cvs = _cross_validate(search, cands, fits, base_st, base_fit)
     qual = sorted([c for c in cands if c.qualifies], key=lambda c: c.heldout_rms)
     winner = qual[0] if qual else None
     ties = tuple(c.name for c in qual[1:] if c.heldout_rms <= winner.heldout_rms * (1 + TIE_PCT / 100))
