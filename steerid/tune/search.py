@@ -256,7 +256,7 @@ def tune(model: Model, sc: Scenario, x0=None, baseline: Controller | None = None
     resp = simulate(model, gains, sc)
     table = []
     for cs in prob.cases:
-        r = simulate(cs.model, gains, sc)
+        r = resp if cs.model is model else simulate(cs.model, gains, sc)      # the first case is the model
         m = analyse(cs.linear, gains, sc.d_filter)
         holds = bool(r.stable and np.all(r.final_errors <= np.maximum(prob.reach, prob.tol)) and m.stable)
         table.append((cs.name, m, metrics(r), holds))
