@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= demo-out
 
-.PHONY: install demo test check bench example clean
+.PHONY: install demo test check fuzz bench example clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -28,6 +28,10 @@ test: $(STAMP)
 ## check: the fast inner loop: every module, one seed per scorecard (tests not marked slow), under 90 s
 check: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow" -n 2
+
+## fuzz: the long hostile-input campaign: 20,000 mutated sets and YAML inputs (make test runs 2,000)
+fuzz: $(STAMP)
+	STEERID_FUZZ_CASES=$${STEERID_FUZZ_CASES:-20000} $(BIN)/python -m pytest -q -s tests/test_fuzz.py -k never_crash
 
 ## bench: performance figures (never part of the tests)
 bench: $(STAMP)

@@ -10,10 +10,10 @@ document exactly as on disk, so a notebook and the command line give the same nu
 Examples
 --------
 >>> import steerid
->>> rset = steerid.read_set("recordings/example")                     # doctest: +SKIP
->>> motor = steerid.fit_motor(rset)                                   # doctest: +SKIP
->>> load = steerid.fit_load(rset, motor=motor)                        # doctest: +SKIP
->>> round(load.to_dict()["load"]["J"]["value"], 3)                    # doctest: +SKIP
+>>> rset = steerid.read_set("recordings/example")
+>>> motor = steerid.fit_motor(rset)
+>>> load = steerid.fit_load(rset, motor=motor)
+>>> round(load.to_dict()["load"]["J"]["value"], 3)
 0.05
 """
 
@@ -35,16 +35,47 @@ from .version import __version__
 def read_set(path: str | Path) -> RecordingSet:
     """The recording set at ``path`` (its folder or manifest.yaml), checked under the format.
 
+    Parameters
+    ----------
+    path : str or Path
+        The set's folder, or its manifest.yaml.
+
+    Returns
+    -------
+    RecordingSet
+        Every experiment converted to SI, as the commands read it.
+
+    Raises
+    ------
+    InputError
+        Anything the format forbids, naming manifest, experiment, file and key or column.
+
     Examples
     --------
-    >>> read_set("recordings/example").name                            # doctest: +SKIP
-    'steerid-example-gcart-like'
+    >>> rset = read_set("recordings/example")
+    >>> len(rset.recordings), sorted(rset.kinds())[:3]
+    (35, ['breakaway', 'closed-loop', 'generator'])
     """
     return _read(path)
 
 
 def load_model(path: str | Path) -> Model:
-    """The model in a model.yaml, motor.yaml or diagnosis.yaml (its extended model)."""
+    """The model in a model.yaml, motor.yaml or diagnosis.yaml (its extended model).
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Returns
+    -------
+    Model
+
+    Examples
+    --------
+    >>> m = load_model("configs/example-model.yaml")
+    >>> m.gear_ratio, round(m.motor.kt, 3), round(m.load.J, 3)
+    (5.0, 0.06, 0.05)
+    """
     return read_model(path)
 
 
@@ -79,6 +110,15 @@ def fit_motor(rset) -> Result:
     -------
     Result
         ``value`` is a :class:`steerid.motor.fit.MotorFit`; the document is motor.yaml's.
+
+    Examples
+    --------
+    >>> fit = fit_motor("recordings/example")
+    >>> doc = fit.to_dict()["motor"]
+    >>> round(doc["kt"]["value"], 4), doc["kt"]["unit"], round(doc["tau"]["value"], 4)
+    (0.06, 'N_m_per_A', 0.03)
+    >>> [e.name for e in fit.model.extensions]          # the drive's current limit, measured on the bare motor
+    ['current-limit']
     """
     from .motor.document import motor_yaml
     from .motor.fit import fit_motor as fit
@@ -99,6 +139,17 @@ def fit_load(rset, motor=None, holdout=()) -> Result:
         Needed for voltage-driven experiments, not for effort logs.
     holdout : sequence of str
         Experiment ids to leave out of the fit and only predict.
+
+    Returns
+    -------
+    Result
+        The document is model.yaml's (load on the steering-column side, fit quality per experiment).
+
+    Examples
+    --------
+    >>> fit = fit_load("recordings/example", motor="configs/example-model.yaml")
+    >>> {k: round(v["value"], 3) for k, v in fit.to_dict()["load"].items() if isinstance(v, dict)}
+    {'J': 0.05, 'b': 0.05, 'Tc': 0.4}
     """
     from .load.document import load_yaml_doc
     from .load.figures import load_report
@@ -115,7 +166,28 @@ def fit_load(rset, motor=None, holdout=()) -> Result:
 def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[str], None] | None = None) -> Result:
     """What the model gets wrong, its cause, the extended model and the gain (``steerid diagnose``).
 
-    ``exit_code`` is 1 when the answer is ``unexplained``."""
+    Parameters
+    ----------
+    rset : RecordingSet or path
+    model : Result of :func:`fit_load`, Model or path
+    holdout : sequence of str
+        Experiments to hold out (default: 4-fold leave-experiments-out).
+    max_effects : int
+        Effects found one after the other, 1 to 4.
+    progress : callable, optional
+        Called with a line of text at every stage.
+
+    Returns
+    -------
+    Result
+        The document is diagnosis.yaml's; ``exit_code`` is 1 when the answer is ``unexplained``.
+
+    Examples
+    --------
+    >>> d = diagnose("recordings/example", "configs/example-model.yaml")
+    >>> d.to_dict()["diagnosis"]["cause"], d.exit_code
+    ('none', 0)
+    """
     from .diagnosis.document import diagnosis_doc
     from .diagnosis.figures import diagnose_report
     from .diagnosis.search import diagnose as search
@@ -130,15 +202,60 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
 
 
 def tune_pid(model, baseline=None, config: str | Path | Mapping | None = None) -> Result:
-    """PID gains under the robustness constraints (``steerid tune-pid``); raises
-    :class:`~steerid.errors.NoAnswerError` when no gains meet them."""
+    """PID gains under the robustness constraints (``steerid tune-pid``).
+
+    Parameters
+    ----------
+    model : Result, Model or path
+        The plant to tune on (model.yaml or diagnosis.yaml).
+    baseline : RecordingSet or path, optional
+        A set with a closed-loop log: its moves, rate and profile are the scenario, its
+        controller the one to beat.
+    config : path or mapping, optional
+        tune.yaml (docs/tune-pid.md).
+
+    Returns
+    -------
+    Result
+        The document is pid.yaml's.
+
+    Raises
+    ------
+    NoAnswerError
+        When no gains meet the constraints (the message names the binding one).
+
+    Examples
+    --------
+    >>> pid = tune_pid("configs/example-model.yaml", baseline="recordings/example")
+    >>> m = pid.to_dict()["margins"]
+    >>> m["gain_margin_dB"] >= 6, m["phase_margin_deg"] >= 45 - 1e-6, m["peak_sensitivity"] <= 2
+    (True, True, True)
+    """
     from .tune.run import tune_result
     base = None if baseline is None else _set(baseline)
     return tune_result(_model(model)[0], model, base, config)
 
 
 def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
-    """The test bench's compensation settings from its sweeps (``steerid calibrate-bench``)."""
+    """The test bench's compensation settings from its sweeps (``steerid calibrate-bench``).
+
+    Parameters
+    ----------
+    rset : RecordingSet or path
+    pvc_threshold : float
+        The peak detector's threshold for peak-value control, a fraction of the amplitude.
+
+    Returns
+    -------
+    Result
+        The document is bench.yaml's.
+
+    Examples
+    --------
+    >>> b = calibrate_bench("recordings/bench-example").to_dict()
+    >>> round(b["inertia_compensation"]["mass_kg"]), round(b["delay_compensation"]["delay_ms"], 1)
+    (203, 7.3)
+    """
     from .bench.calibrate import calibrate
     from .bench.document import bench_doc, bench_lines
     from .bench.figures import bench_report
@@ -149,7 +266,27 @@ def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
 
 
 def simulate(model, plan: Mapping | str | Path) -> RecordingSet:
-    """The recording set ``plan`` describes, simulated on ``model`` (None: bench kinds only), in memory."""
+    """The recording set ``plan`` describes, simulated on ``model`` (None: bench kinds only), in memory.
+
+    Parameters
+    ----------
+    model : Result, Model, path or None
+    plan : mapping or path
+        A plan (docs/cli.md): name, seed, rig and experiments.
+
+    Returns
+    -------
+    RecordingSet
+        Read back through the same checks as a set on disk.
+
+    Examples
+    --------
+    >>> plan = {"name": "two-steps", "seed": 1,
+    ...         "experiments": [{"kind": "motor-step", "id": "s", "voltages_V": [4, 8], "duration_s": 0.2}]}
+    >>> rset = simulate("configs/example-model.yaml", plan)
+    >>> [r.id for r in rset.recordings], rset.recordings[0].kind
+    (['s-04p0V-1', 's-08p0V-1'], 'motor-step')
+    """
     from .simulation.plan import simulate_plan
     from .io.recordings import load_yaml
     m = None if model is None else _model(model)[0]

@@ -21,6 +21,15 @@ BENCH_PLAN = "configs/bench-plan.yaml"
 BATCH_CONFIG = "configs/batch.yaml"
 
 
+def _outputs() -> dict[str, str]:
+    """Each step's output file, from the one table of steps (steerid/steps.py) the CLI and batch use."""
+    from .steps import STEPS
+    return {name: step.output for name, step in STEPS.items()}
+
+
+OUT = _outputs()
+
+
 def _run(args: list[str]) -> tuple[int, float]:
     """Run one steerid command; its output is shown only when it fails."""
     t0 = time.perf_counter()
@@ -71,11 +80,11 @@ def main(argv: list[str]) -> int:
               f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}")
 
     # 2. fit-motor
-    rc, dt = _run(["fit-motor", str(set_dir), "-o", str(out / "motor.yaml"), "--report", str(out / "figures"),
+    rc, dt = _run(["fit-motor", str(set_dir), "-o", str(out / OUT["fit-motor"]), "--report", str(out / "figures"),
                          "-q"])
     failures += rc != 0
     if rc == 0:
-        doc = yaml.safe_load((out / "motor.yaml").read_text())
+        doc = yaml.safe_load((out / OUT["fit-motor"]).read_text())
         m = {k: doc["motor"][k]["value"] for k in ("K", "kg", "kt", "b", "Tcf", "tau", "Jm")}
         print(f"[fit-motor] {dt:5.1f} s  "
               + _versus({k: f"{v:.4g}" for k, v in m.items()}, m, truth.motor if truth else None))
@@ -91,11 +100,11 @@ def main(argv: list[str]) -> int:
         return 1
 
     # 3. fit-load with the motor constants just found
-    rc, dt = _run(["fit-load", str(set_dir), "--motor", str(out / "motor.yaml"), "-o", str(out / "model.yaml"),
+    rc, dt = _run(["fit-load", str(set_dir), "--motor", str(out / OUT["fit-motor"]), "-o", str(out / OUT["fit-load"]),
                    "--report", str(out / "figures"), "-q"])
     failures += rc != 0
     if rc == 0:
-        doc = yaml.safe_load((out / "model.yaml").read_text())
+        doc = yaml.safe_load((out / OUT["fit-load"]).read_text())
         load = doc["load"]
         vals = {k: load[k]["value"] for k in ("J", "b", "Tc")}
         print(f"[fit-load]  {dt:5.1f} s  column side: "
@@ -116,13 +125,13 @@ def main(argv: list[str]) -> int:
         return 1
 
     # 4. diagnose the fitted model, then the G-CART story: a motor file that does not know the drive's limit
-    rc, dt = _run(["diagnose", str(set_dir), "--model", str(out / "model.yaml"), "-o", str(out / "diagnosis.yaml"),
+    rc, dt = _run(["diagnose", str(set_dir), "--model", str(out / OUT["fit-load"]), "-o", str(out / OUT["diagnose"]),
                    "--report", str(out / "figures" / "diagnose"), "-q"])
     failures += rc != 0
     if rc == 0:
-        diag = yaml.safe_load((out / "diagnosis.yaml").read_text())["diagnosis"]
+        diag = yaml.safe_load((out / OUT["diagnose"]).read_text())["diagnosis"]
         print(f"[diagnose]  {dt:5.1f} s  {diag['verdict']}")
-    plain = yaml.safe_load((out / "motor.yaml").read_text())
+    plain = yaml.safe_load((out / OUT["fit-motor"]).read_text())
     if plain.get("extensions"):
         plain["extensions"] = []
         (out / "motor-without-limit.yaml").write_text(yaml.safe_dump(plain, sort_keys=False))
@@ -139,11 +148,11 @@ def main(argv: list[str]) -> int:
             print(f"            {doc['verdict']}")
             print(f"            {doc['cause']}: {par}  (figures in {out / 'figures' / 'diagnose-without-limit'}/)")
     # 5. tune-pid on the diagnosed model, against the original controller of the closed-loop log
-    rc, dt = _run(["tune-pid", "--model", str(out / "diagnosis.yaml"), "--baseline", str(set_dir),
-                   "-o", str(out / "pid.yaml"), "--report", str(out / "figures" / "tune"), "-q"])
+    rc, dt = _run(["tune-pid", "--model", str(out / OUT["diagnose"]), "--baseline", str(set_dir),
+                   "-o", str(out / OUT["tune-pid"]), "--report", str(out / "figures" / "tune"), "-q"])
     failures += rc != 0
     if rc == 0:
-        doc = yaml.safe_load((out / "pid.yaml").read_text())
+        doc = yaml.safe_load((out / OUT["tune-pid"]).read_text())
         p, m, b = doc["pid"], doc["metrics"], doc.get("baseline", {})
         print(f"[tune-pid]  {dt:5.1f} s  kp {p['kp']:.3g}, ki {p['ki']:.3g}, kd {p['kd']:.3g} at {p['rate_hz']:g} Hz "
               f"(R = {doc['weights']['R']:.3g}) on the recorded moves")
@@ -197,13 +206,13 @@ def _bench(out: Path) -> int:
         failures += rc != 0
         print(f"[simulate]  {dt:5.1f} s  regenerated the bench example from {BENCH_PLAN}: "
               f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}")
-    rc, dt = _run(["calibrate-bench", str(bench_set), "-o", str(out / "bench.yaml"),
+    rc, dt = _run(["calibrate-bench", str(bench_set), "-o", str(out / OUT["calibrate-bench"]),
                    "--report", str(out / "figures" / "bench"), "-q"])
     failures += rc != 0
     if rc != 0:
         print(f"[calibrate-bench] FAILED (exit {rc})")
         return failures
-    doc = yaml.safe_load((out / "bench.yaml").read_text())
+    doc = yaml.safe_load((out / OUT["calibrate-bench"]).read_text())
     ic, dc = doc["inertia_compensation"], doc["delay_compensation"]
     im, dm = ic["from_model"], dc["from_model"]
     print(f"[calibrate-bench] {dt:5.1f} s  on {bench_set}: inertia compensation {ic['mass_kg']:.1f} kg "

@@ -191,3 +191,76 @@ def test_bad_config_names_the_key(tmp_path, fleet):
     assert p.returncode == 2 and "unknown step 'tune'" in p.stderr
     p = run("batch", tmp_path / "empty-nowhere", "-o", tmp_path / "o")
     assert p.returncode == 2
+
+
+# --- killed runs lose nothing (issue 16) ---------------------------------------------------------
+
+def _kill_when(args, ready, timeout=120.0):
+    """Start ``steerid ARGS``, SIGKILL it (and its workers) as soon as ``ready()`` holds; True if it was killed
+    before finishing."""
+    import os
+    import signal
+    import time
+    p = subprocess.Popen([sys.executable, "-m", "steerid", *map(str, args)], stdout=subprocess.DEVNULL,
+                         stderr=subprocess.DEVNULL, start_new_session=True)
+    t0 = time.monotonic()
+    while p.poll() is None and time.monotonic() - t0 < timeout:
+        if ready():
+            os.killpg(p.pid, signal.SIGKILL)
+            p.wait()
+            return True
+        time.sleep(0.01)
+    p.wait()
+    return False
+
+
+def _no_partial_file(folder):
+    """Every file under ``folder`` under its real name is whole: YAML and JSON parse, PNGs end in IEND;
+    staged leftovers (hidden, named after their dead writer) are listed, not judged."""
+    staged = []
+    for f in folder.rglob("*"):
+        if any(part.startswith(".") for part in f.relative_to(folder).parts):
+            staged.append(f)
+            continue
+        if f.suffix == ".yaml":
+            assert isinstance(yaml.safe_load(f.read_text()), dict), f
+        elif f.suffix == ".json":
+            json.loads(f.read_text())
+        elif f.suffix == ".png":
+            assert f.read_bytes()[-8:-4] == b"IEND", f"{f}: a truncated PNG"
+    return staged
+
+
+def test_batch_killed_mid_run_resumes_and_leaves_no_partial_file(tmp_path):
+    recs = tmp_path / "recs"
+    for i in range(3):
+        motor_set(recs / f"rig-{i}", seed=30 + i)
+    out = tmp_path / "out"
+    first = out / "rig-0" / "batch-state.json"
+    # one worker: the sets run one after the other; kill while the second one is under way
+    killed = _kill_when(("batch", recs, "-o", out, "--workers", "1"), first.exists)
+    assert killed, "the batch finished before it could be killed"
+    staged = _no_partial_file(out)
+    assert not (out / "rig-1").exists() and not (out / "rig-2").exists()    # nothing half-done in a result's place
+    assert staged and all(".steerid-" in str(s) for s in staged)
+    p = run("batch", recs, "-o", out, "--workers", "1")
+    assert p.returncode == 0, p.stdout + p.stderr
+    summary = json.loads((out / "summary.json").read_text())
+    assert {s["name"]: s["cached"] for s in summary["sets"]} == {"rig-0": True, "rig-1": False, "rig-2": False}
+    assert all(s["status"] == "pass" for s in summary["sets"])
+    assert _no_partial_file(out) == []                  # the killed run's staging swept by the rerun
+    for i in range(3):
+        assert (out / f"rig-{i}" / "motor.yaml").exists()
+
+
+def test_a_command_killed_while_writing_figures_leaves_whole_files_only(tmp_path):
+    motor_set(tmp_path / "set", seed=40)
+    fig = tmp_path / "fig"
+    killed = _kill_when(("fit-motor", tmp_path / "set", "-o", tmp_path / "motor.yaml", "--report", fig),
+                        lambda: fig.exists() and any(p.suffix == ".png" for p in fig.iterdir()))
+    assert killed
+    _no_partial_file(tmp_path)
+    p = run("fit-motor", tmp_path / "set", "-o", tmp_path / "motor.yaml", "--report", fig)
+    assert p.returncode == 0, p.stderr
+    assert _no_partial_file(tmp_path) == []             # the killed writer's staged PNG swept
+    assert (tmp_path / "motor.yaml").exists()

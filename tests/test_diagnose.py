@@ -3,6 +3,8 @@ found (and named right, parameters within 25 %), clean sets answered 'none', and
 
 from dataclasses import replace
 
+import math
+
 import numpy as np
 import pytest
 
@@ -57,6 +59,12 @@ def test_registry_contract(name):
         assert lo < hi, (name, p)
     starts = eff.starts(ctx)
     assert starts
+    # what a model file may hold for it (io/models.py): its starts pass, a negative or missing value does not
+    for start in starts:
+        assert eff.check({p: float(start[p]) for p in eff.params}) is None, (name, start)
+    assert eff.check({}) is not None and eff.check({p: math.nan for p in eff.params}) is not None
+    if set(eff.params) - set(eff.signed):
+        assert eff.check({p: -1.0 for p in eff.params}) is not None, name
     t = np.arange(0, 3.0, 0.005)
     breaks, vals = np.array([0.0, 0.2, 1.2, 1.7, 2.5]), np.array([0.0, 16.0, 0.0, -9.0, 0.0])
     base, _ = simulate_model(model, False, breaks, vals, t, 2.0)

@@ -122,3 +122,36 @@ def test_emps_recovers_the_published_parameters():
     # predicting the unseen file is as good as fitting the seen one (windows from the logged states)
     assert q["validation-pulses"].rms < 1.2 * q["estimation"].rms
     assert res.model.axis == "linear" and res.model.motor is None
+
+
+@pytest.mark.parametrize("which", ["example", "emps"])
+def test_one_step_leave_out_refits_agree_with_real_refits(which, monkeypatch):
+    """fit-load's leave-one-experiment-out refits each training set by one Gauss-Newton step from the full
+    fit; against real refits (scipy to convergence from the full fit) the parameters agree within 2 % (1.3 %
+    on EMPS, where the training set is one of two experiments) and the held-out RMS within 0.5 %."""
+    import steerid.load.fit as lf
+    from steerid.core.oe import fit_oe, predict
+    from steerid.core.shots import pack
+    seen = {}
+
+    def spy(plant, data, shots, oe, lb):
+        seen.update(plant=plant, data=data, shots=shots, oe=oe, lb=lb)
+        return orig(plant, data, shots, oe, lb)
+
+    orig = lf._holdout
+    monkeypatch.setattr(lf, "_holdout", spy)
+    if which == "example":
+        fit_load(read_set(EXAMPLE), read_model(CONFIGS / "example-model.yaml"))
+    else:
+        fit_load(read_set(EMPS))
+    plant, oe, shots = seen["plant"], seen["oe"], seen["shots"]
+    for d in seen["data"]:
+        test = [s for s in shots if s.exp == d.id]
+        one = oe.without(test)
+        assert one is not None, d.id
+        real = fit_oe(plant, pack([s for s in shots if s.exp != d.id]), oe.result.x, seen["lb"],
+                      [np.inf] * 3, lf.NAMES).result.x
+        np.testing.assert_allclose(one, real, rtol=0.02, err_msg=d.id)
+        tp = pack(test)
+        rms = [float(np.sqrt(np.mean((predict(plant, tp, x)[0] - tp.y)[tp.fitted] ** 2))) for x in (one, real)]
+        assert rms[0] == pytest.approx(rms[1], rel=0.005), d.id

@@ -4,6 +4,8 @@ import math
 import textwrap
 
 import numpy as np
+import pandas as pd
+from pathlib import Path
 import pytest
 
 from steerid.errors import InputError
@@ -294,3 +296,62 @@ def test_odd_files_get_a_clear_answer(tmp_path):
     (d / "motor" / "step.csv").write_bytes(b"time_ms,voltage_V,position_counts\n0,0,0\n1,5\xb5,0\n")
     with pytest.raises(InputError, match=r"experiment 'motor/step': file .*step.csv: not UTF-8 text"):
         read_set(d)
+
+
+def test_a_row_with_more_fields_than_the_header(tmp_path):
+    """pandas would drop the extra field with a warning; the reader names the line instead."""
+    (tmp_path / "a").mkdir()
+    (tmp_path / "b").mkdir()
+    expect_error(tmp_path / "a", BASE, {"motor/step.csv": GOOD_STEP.replace("0,0,0", "0,0,0,7")},
+                 "experiment 'motor/step'", "line 2 has 4 fields, the header 3")
+    expect_error(tmp_path / "b", BASE, {"motor/step.csv": GOOD_STEP.replace("2,5,3", "2,5,3,7")},
+                 "experiment 'motor/step'", "Expected 3 fields in line 4, saw 4")
+
+
+@pytest.mark.parametrize("key,value", [("encoder_counts_per_rev", "1.0e-320"), ("gear_ratio", "1.0e-9")])
+def test_rig_facts_too_small_for_any_rig(tmp_path, key, value):
+    text = "\n".join(f"      {key}: {value}" if ln.strip().startswith(key + ":") else ln for ln in BASE.splitlines())
+    expect_error(tmp_path, text, {"motor/step.csv": GOOD_STEP}, f"key 'rig.{key}'", "at least")
+
+
+def test_big_files_are_parsed_to_numbers_first_with_the_same_result(tmp_path, monkeypatch):
+    import steerid.io.recordings as R
+    example = Path(__file__).resolve().parents[1] / "recordings" / "example"
+    slow = read_set(example)
+    monkeypatch.setattr(R, "NUMERIC_FIRST_BYTES", 0)
+    fast = read_set(example)
+    for a, b in zip(slow.recordings, fast.recordings):
+        assert a.data.keys() == b.data.keys() and all(np.array_equal(a.data[k], b.data[k]) for k in a.data), a.id
+    # a bad cell in a big file is still named with its row and text
+    expect_error(tmp_path, BASE, {"motor/step.csv": GOOD_STEP.replace("2,5,3", "2,five,3")},
+                 "column 'voltage_V'", "row 3", "'five'")
+
+
+def test_a_file_beyond_the_size_limit_is_refused_with_the_limit(tmp_path, monkeypatch):
+    import steerid.io.recordings as R
+    monkeypatch.setattr(R, "MAX_FILE_BYTES", 40)
+    expect_error(tmp_path, BASE, {"motor/step.csv": GOOD_STEP + "4,5,20\n" * 10}, "experiment 'motor/step'",
+                 "steerid reads data files of up to", "MiB")
+
+
+@pytest.mark.slow
+def test_ten_million_rows_read_in_bounded_memory_and_fit_load_names_its_limit(tmp_path):
+    """A 10-million-row effort log (280 MB) reads in seconds under 1.5 GB; fit-load refuses it with its limit."""
+    import subprocess
+    import sys
+    n = 10_000_000
+    t = np.arange(n) / 1000.0
+    with open(tmp_path / "log.csv", "w") as fh:
+        fh.write("time_s,torque_N_m,position_counts\n")
+        pd.DataFrame({"t": t, "q": np.round(np.sin(t) * 0.1, 6), "x": (t * 100).astype(np.int64)}).to_csv(
+            fh, header=False, index=False)
+    (tmp_path / "manifest.yaml").write_text("format: steerid/1\nname: big\nrig: {encoder_counts_per_rev: 4096}\n"
+                                            "experiments:\n  - {file: log.csv, kind: effort-log, id: big}\n")
+    code = ("import resource, sys; from steerid.io.recordings import read_set; r = read_set(sys.argv[1]); "
+            "print(len(r.by_id('big')['time']), resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)")
+    p = subprocess.run([sys.executable, "-c", code, str(tmp_path)], capture_output=True, text=True)
+    rows, peak_kb = map(int, p.stdout.split())
+    assert rows == n and peak_kb < 1.5 * 2**20, p.stdout
+    p = subprocess.run([sys.executable, "-m", "steerid", "fit-load", str(tmp_path), "-o", str(tmp_path / "m.yaml")],
+                       capture_output=True, text=True)
+    assert p.returncode == 2 and "10,000,000 samples" in p.stderr and "at most 2,000,000" in p.stderr, p.stderr

@@ -105,7 +105,17 @@ def _options(v: Any, f: str, path: tuple, root: Path) -> dict:
                 o[k] = str(p)
         if "holdout" in o:
             h = o["holdout"]
-            o["holdout"] = [h] if isinstance(h, str) else list(h)
+            h = [h] if isinstance(h, str) else h
+            if not isinstance(h, list) or not all(isinstance(x, str) and x for x in h):
+                raise InputError(f"{_at(f, *path, step, 'holdout')}: an experiment id or a list of them expected, "
+                                 f"not {o['holdout']!r}")
+            o["holdout"] = list(h)
+        if "max_effects" in o and (isinstance(o["max_effects"], bool) or o["max_effects"] not in (1, 2, 3, 4)):
+            raise InputError(f"{_at(f, *path, step, 'max_effects')}: 1 to 4, not {o['max_effects']!r}")
+        if "pvc_threshold" in o:
+            t = o["pvc_threshold"]
+            if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0 < t < 1:
+                raise InputError(f"{_at(f, *path, step, 'pvc_threshold')}: a fraction between 0 and 1, not {t!r}")
         out[step] = o
     return out
 

@@ -10,13 +10,14 @@ from __future__ import annotations
 import json
 import multiprocessing
 import os
+import shutil
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Callable
 
 from ..version import __version__
 from ..errors import InputError, NoAnswerError
-from ..io.yamlio import atomic_write_text
+from ..io.atomic import atomic_write_text, replace_dir, staged_dir
 from .checks import evaluate
 from .config import BatchConfig
 from .discover import code_fingerprint, content_hash, find_sets
@@ -81,7 +82,10 @@ def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = 
             results[s.name] = prev["result"]
             cached.add(s.name)
             continue
-        jobs[s.name] = ({"name": s.name, "folder": str(s.folder), "out": str(out / s.name), "steps": list(cfg.steps),
+        # the set runs in a staging folder beside its result folder, swapped in when it has finished: a run
+        # killed half-way leaves the last finished result (or nothing) and a staging folder the next run sweeps
+        stage = staged_dir(out / s.name)
+        jobs[s.name] = ({"name": s.name, "folder": str(s.folder), "out": str(stage), "steps": list(cfg.steps),
                          "options": cfg.options, "report": report}, h)
     done = len(cached)
     engine = "nothing to run (every set unchanged)"
@@ -89,24 +93,36 @@ def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = 
         ex, close, engine = make_executor(min(workers, len(jobs)) if not scheduler else workers, scheduler)
         if started:
             started(len(sets), done, engine)
+        def finish(name: str, h: str, f: Future) -> None:
+            nonlocal done
+            try:
+                r = f.result()
+            except Exception as exc:       # a worker died or the cluster lost it
+                r = {"name": name, "status": "broken", "steps": [], "seconds": 0.0, "exit_code": 3,
+                     "error": f"the worker running this set failed ({type(exc).__name__}: {exc})"}
+            results[name] = r
+            stage = Path(jobs[name][0]["out"])
+            stage.mkdir(parents=True, exist_ok=True)
+            atomic_write_text(stage / STATE, json.dumps({"hash": h, "steerid": code_fingerprint(), "result": r},
+                                                         indent=1, sort_keys=True))
+            _rebase_headers(stage, out / name)
+            replace_dir(stage, out / name)
+            done += 1
+            if progress:
+                progress(name, r, done, len(sets))
+
         try:
-            futs = {ex.submit(run_set, job): (name, h) for name, (job, h) in jobs.items()}
-            for f in as_completed(futs):
-                name, h = futs[f]
-                try:
-                    r = f.result()
-                except Exception as exc:       # a worker died or the cluster lost it
-                    r = {"name": name, "status": "broken", "steps": [], "seconds": 0.0, "exit_code": 3,
-                         "error": f"the worker running this set failed ({type(exc).__name__}: {exc})"}
-                results[name] = r
-                (out / name).mkdir(parents=True, exist_ok=True)
-                atomic_write_text(out / name / STATE, json.dumps({"hash": h, "steerid": code_fingerprint(), "result": r},
-                                                                  indent=1, sort_keys=True))
-                done += 1
-                if progress:
-                    progress(name, r, done, len(sets))
+            if isinstance(ex, _Inline):       # one set after the other, each one committed when it is done
+                for name, (job, h) in jobs.items():
+                    finish(name, h, ex.submit(run_set, job))
+            else:
+                futs = {ex.submit(run_set, job): (name, h) for name, (job, h) in jobs.items()}
+                for f in as_completed(futs):
+                    finish(*futs[f], f)
         finally:
             close()
+            for job, _ in jobs.values():          # sets that never finished (an exception stopped the run)
+                shutil.rmtree(job["out"], ignore_errors=True)
     elif started:
         started(len(sets), done, engine)
     summary_sets = []
@@ -126,6 +142,17 @@ def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = 
     return {"steerid": __version__, "root": str(root), "out": str(out), "engine": engine,
             "config": str(config.path) if config.path else None, "sets": summary_sets, "counts": counts,
             "cached": len(cached), "order": names}
+
+
+def _rebase_headers(stage: Path, final: Path) -> None:
+    """The comment lines atop the set's YAML files name their inputs: name them where they will be."""
+    for f in stage.glob("*.yaml"):
+        text = f.read_text(encoding="utf-8")
+        lines = text.splitlines(keepends=True)
+        n = next((i for i, line in enumerate(lines) if not line.startswith("#")), len(lines))
+        head = "".join(lines[:n])
+        if str(stage) in head:
+            atomic_write_text(f, head.replace(str(stage), str(final)) + "".join(lines[n:]))
 
 
 def _read_state(path: Path) -> dict | None:

@@ -19,8 +19,8 @@ from ..errors import InputError
 from .sim import Sweep, feedback, grid, guidance, ratio_sweep
 
 
-def _noise(ctx) -> dict:
-    n = ctx.noise
+def _noise(facts) -> dict:
+    n = facts.noise
     return {"angle_rad": math.radians(float(n["angle_deg"])), "rack_m": float(n["rack_mm"]) * 1e-3,
             "force_N": float(n["force_N"])}
 
@@ -36,24 +36,24 @@ def _sweep(exp, where, amplitude, offset, unit_scale=1.0) -> tuple[Sweep, float]
     return Sweep(dur, f0, f1, amplitude * unit_scale, offset * unit_scale), rate
 
 
-def _check_rate(ctx, rate, where):
+def _check_rate(facts, rate, where):
     try:
-        grid(0.0, rate, ctx.bench.period)
+        grid(0.0, rate, facts.bench.period)
     except ValueError as exc:
         raise InputError(f"{where}: key 'rate_hz': {exc}") from None
 
 
-def ratio(ctx, exp, eid, where):
+def ratio(facts, exp, eid, where):
     lock = get(exp, "lock_deg", where, 540.0)
     dur = get(exp, "duration_s", where, 60.0)
     rate = get(exp, "rate_hz", where, 100.0)
-    d = ratio_sweep(ctx.bench, math.radians(lock), dur, rate, ctx.rng, _noise(ctx))
+    d = ratio_sweep(facts.bench, math.radians(lock), dur, rate, facts.rng, _noise(facts))
     return SimExperiment(eid, "ratio-sweep", f"bench/{eid}.csv",
                          {"time_s": d["time"], "steering_angle_deg": np.round(np.degrees(d["steering_angle"]), 4),
                           "rack_position_mm": np.round(d["rack_position"] * 1e3, 5)})
 
 
-def guidance_sweep(ctx, exp, eid, where):
+def guidance_sweep(facts, exp, eid, where):
     k = get(exp, "virtual_stiffness_N_per_mm", where, 400.0)
     comp = exp.get("compensation") or {}
     if not isinstance(comp, dict):
@@ -62,8 +62,8 @@ def guidance_sweep(ctx, exp, eid, where):
     td = get(comp, "delay_ms", f"{where}: compensation", 0.0)
     sweep, rate = _sweep(exp, where, get(exp, "amplitude_deg", where, 20.0),
                          get(exp, "center_deg", where, 0.0), math.pi / 180)
-    _check_rate(ctx, rate, where)
-    d = guidance(ctx.bench, sweep, k * 1e3, mc, td * 1e-3, rate, ctx.rng, _noise(ctx))
+    _check_rate(facts, rate, where)
+    d = guidance(facts.bench, sweep, k * 1e3, mc, td * 1e-3, rate, facts.rng, _noise(facts))
     return SimExperiment(eid, "guidance-sweep", f"bench/{eid}.csv",
                          {"time_s": d["time"], "steering_angle_deg": np.round(np.degrees(d["steering_angle"]), 4),
                           "rack_position_mm": np.round(d["rack_position"] * 1e3, 5),
@@ -72,7 +72,7 @@ def guidance_sweep(ctx, exp, eid, where):
                           "compensation": {"inertia_mass_kg": mc, "delay_ms": td}})
 
 
-def feedback_sweep(ctx, exp, eid, where):
+def feedback_sweep(facts, exp, eid, where):
     amp = get(exp, "amplitude_N", where, 500.0)
     off = get(exp, "offset_N", where, 0.0)
     pvc = exp.get("pvc", False)
@@ -80,8 +80,8 @@ def feedback_sweep(ctx, exp, eid, where):
         raise InputError(f"{where}: key 'pvc': true or false expected, not {pvc!r}")
     thr = get(exp, "pvc_threshold_N", where, 0.05 * amp)
     sweep, rate = _sweep(exp, where, amp, off)
-    _check_rate(ctx, rate, where)
-    d = feedback(ctx.bench, sweep, rate, ctx.rng, _noise(ctx), pvc, thr)
+    _check_rate(facts, rate, where)
+    d = feedback(facts.bench, sweep, rate, facts.rng, _noise(facts), pvc, thr)
     keys = {"amplitude_N": amp, "offset_N": off}
     if pvc:
         keys["pvc"] = {"on": True, "threshold_N": thr}

@@ -21,6 +21,7 @@ from .shots import Packed, Shot, cut
 from .signal import uniform
 
 MIN_SAMPLES = 20
+MAX_FIT_SAMPLES = 2_000_000     # loaded samples fit-load and diagnose take (12 x 10k: 4 s and 30 s)
 
 
 def step_command(u: np.ndarray) -> tuple[np.ndarray, float, np.ndarray | None]:
@@ -148,6 +149,12 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
     else:
         raise NoAnswerError(f"{rset.manifest}: no loaded experiments to fit (kinds open-loop-step, effort-log, "
                             "closed-loop)")
+    total = sum(len(r.t) for r in fit_recs)
+    if total > MAX_FIT_SAMPLES:
+        big = max(fit_recs, key=lambda r: len(r.t))
+        raise InputError(f"{rset.manifest}: the loaded experiments hold {total:,} samples ({big.id}: {len(big.t):,}); "
+                         f"fit-load and diagnose fit at most {MAX_FIT_SAMPLES:,} (fit-load takes about half a minute "
+                         "per million, diagnose minutes): cut the logs to the stretches that excite the steering, or log at a lower rate")
     fitted = tuple(_prepare(r, rset, effort) for r in fit_recs)
     still = [d.id for d in fitted if float(np.ptp(d.y)) <= _still(rset)]
     if len(still) == len(fitted):

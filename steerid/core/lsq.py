@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import numpy as np
+from scipy import sparse
 from scipy.optimize import least_squares
 
 
@@ -23,6 +24,7 @@ class FitResult:
     weights: np.ndarray | None = None     # robust weights (1 = full inlier)
     success: bool = True
     message: str = ""
+    jac: object = None                    # Jacobian at the solution (a nonlinear fit's; sparse or dense)
 
     @property
     def corr(self) -> np.ndarray:
@@ -44,8 +46,22 @@ class FitResult:
         return float(self.std[self.names.index(name)])
 
 
-def covariance(J: np.ndarray, s2: float) -> np.ndarray:
-    # SVD pseudo-inverse: well defined when a parameter is poorly determined (its std is then large)
+def covariance(J, s2: float) -> np.ndarray:
+    """s2 (J'J)^+ by the SVD pseudo-inverse: well defined when a parameter is poorly determined (its
+    std is then large). A sparse ``J`` (multiple shooting: a window's start touches its samples only)
+    goes through its small normal matrix with the columns scaled to unit norm, and to the dense SVD
+    only when that matrix is too ill-conditioned to trust (condition above 1e10)."""
+    if sparse.issparse(J):
+        norms = np.sqrt(np.asarray(J.multiply(J).sum(axis=0)).ravel())
+        used = np.flatnonzero(norms > 0)
+        Js = J[:, used] @ sparse.diags(1.0 / norms[used])
+        lam, v = np.linalg.eigh((Js.T @ Js).toarray())
+        if used.size and lam[0] > 1e-10 * lam[-1]:
+            cov = np.zeros((J.shape[1], J.shape[1]))
+            d = 1.0 / norms[used]
+            cov[np.ix_(used, used)] = (v / lam) @ v.T * np.outer(d, d) * s2
+            return cov
+        J = J.toarray()
     _, s, vt = np.linalg.svd(J, full_matrices=False)
     tol = np.finfo(float).eps * max(J.shape) * (s[0] if s.size else 0.0)
     inv = np.where(s > tol, 1.0 / np.where(s > tol, s, 1.0) ** 2, 0.0)
@@ -101,7 +117,7 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     r = res.fun
     n, p = r.size, x0.size
     s2 = float(np.sum(r**2) / max(n - p, 1))
-    J = res.jac.toarray() if hasattr(res.jac, "toarray") else np.asarray(res.jac)
+    J = res.jac.tocsr() if sparse.issparse(res.jac) else np.asarray(res.jac)
     cov = covariance(J, s2)
     return FitResult(res.x, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), None,
-                     bool(res.success), str(res.message))
+                     bool(res.success), str(res.message), J)

@@ -16,6 +16,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 from scipy.optimize import least_squares
+from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
 from .lsq import FitResult, fit
@@ -36,6 +37,58 @@ class OEFit:
     packed: Packed
     nfev: int = 0                # simulations the solver needed
     s0: np.ndarray | None = None  # every shot's start in the slack (backlash), else None
+    full: FitResult | None = None  # every unknown (parameters, then initial states), with the Jacobian
+    bounds: tuple[np.ndarray, np.ndarray] | None = None   # of every unknown
+
+    def without(self, shots_out) -> np.ndarray | None:
+        """The physical parameters refitted without ``shots_out`` (shots of ``packed``), by one
+        Gauss-Newton step from this fit: exact for a model linear in its unknowns, and the standard
+        approximate leave-out refit otherwise (the unknowns move little when one experiment of many
+        is left out). Unknowns at a bound stay there; None when the step would cross a bound
+        (then only a real refit answers)."""
+        if self.full is None or self.full.jac is None:
+            return None
+        out = {id(s) for s in shots_out}
+        drop = np.array([id(s) in out for s in self.packed.shots])
+        rows = np.flatnonzero(self.packed.fitted)
+        keep = ~drop[np.searchsorted(self.packed.o_out, rows, side="right") - 1]
+        z = self.full.x
+        step = gauss_newton_step(self.full.jac, self.full.residuals, keep, z, self.bounds)
+        if step is None:
+            return None
+        return (z + step)[: self.result.x.size]
+
+
+def gauss_newton_step(jac, resid: np.ndarray, rows: np.ndarray, z: np.ndarray,
+                      bounds: tuple[np.ndarray, np.ndarray] | None) -> np.ndarray | None:
+    """The Gauss-Newton step of the least-squares problem restricted to residual ``rows`` (a mask), from
+    ``z``: unknowns those rows do not depend on, and unknowns at a bound, do not move. None when the step
+    leaves the bounds or the restricted problem does not determine it."""
+    J = jac[rows] if sparse.issparse(jac) else np.asarray(jac)[rows]
+    r = resid[rows]
+    norms = np.sqrt(np.asarray(J.multiply(J).sum(axis=0)).ravel()) if sparse.issparse(J) \
+        else np.sqrt(np.sum(J * J, axis=0))
+    free = norms > 0
+    if bounds is not None:
+        lo, hi = bounds
+        span = np.where(np.isfinite(hi - lo), hi - lo, np.maximum(np.abs(z), 1.0))
+        free &= (z - lo > 1e-9 * span) & (hi - z > 1e-9 * span)
+    cols = np.flatnonzero(free)
+    if not cols.size:
+        return np.zeros_like(z)
+    d = 1.0 / norms[cols]
+    Js = (J[:, cols] @ sparse.diags(d)) if sparse.issparse(J) else J[:, cols] * d
+    N = Js.T @ Js
+    N = N.toarray() if sparse.issparse(N) else N
+    lam, v = np.linalg.eigh(N)
+    if lam[0] <= 1e-10 * lam[-1]:
+        return None
+    g = Js.T @ r
+    dz = np.zeros_like(z)
+    dz[cols] = -(v @ ((v.T @ g) / lam)) * d
+    if bounds is not None and (np.any(z + dz < bounds[0]) or np.any(z + dz > bounds[1])):
+        return None
+    return dz
 
 
 def _slack_shots(sim: Simulator, packed: Packed) -> np.ndarray:
@@ -86,13 +139,15 @@ def _split(z: np.ndarray, n_phys: int, packed: Packed, slack: np.ndarray):
 
 
 def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[float], ub: Sequence[float],
-           names: Sequence[str], max_nfev: int | None = None, diff_step: float | None = None) -> OEFit:
+           names: Sequence[str], max_nfev: int | None = None, diff_step: float | None = None,
+           ftol: float | None = None) -> OEFit:
     """Fit the physical parameters (and free initial states) to the packed positions.
 
     ``max_nfev`` caps the solver's function evaluations (scipy's default: 100 per unknown);
     ``diff_step`` is the relative finite-difference step of the Jacobian (a fine-step model
     is piecewise smooth at the scale of its sub-step, so it needs a larger one than the
-    default square root of the machine epsilon).
+    default square root of the machine epsilon); ``ftol`` the relative change of the cost at which the
+    solver stops (scipy's default 1e-8).
     """
     n_phys = len(x0)
     slack = _slack_shots(sim, packed)
@@ -114,6 +169,8 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
         opts["max_nfev"] = max_nfev
     if diff_step is not None:
         opts["diff_step"] = diff_step
+    if ftol is not None:
+        opts["ftol"] = ftol
     labels = tuple(names) + tuple(f"w0[{i}]" for i in packed.free) + tuple(f"s0[{i}]" for i in slack)
     full = fit(resid, z0, labels, (lo, hi), **opts)
     sub = slice(0, n_phys)
@@ -121,7 +178,7 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
                     None, full.success, full.message)
     _, w0, s0 = _split(full.x, n_phys, packed, slack)
     th, om = sim(res.x, packed, w0, s0)
-    return OEFit(res, w0, th, om, packed, calls[0], s0)
+    return OEFit(res, w0, th, om, packed, calls[0], s0, full, (lo, hi))
 
 
 def predict(sim: Simulator, packed: Packed, x: np.ndarray):

@@ -29,23 +29,33 @@ class SimSet:
     experiments: tuple[SimExperiment, ...]
 
 
+MAX_PLAN_VALUE = 1e9        # no plan key (durations, rates, voltages, masses in SI) is larger in any rig
+MAX_PLAN_COUNT = 10_000     # items of a list, trials of a step
+
+
 def get_key(exp: dict, key: str, where: str, default: Any = None, kind: type = float) -> Any:
+    """A plan key: a finite number (or a non-empty list of them, or an int) of at most
+    ``MAX_PLAN_VALUE`` in magnitude; an error naming ``where`` and the key otherwise."""
     if key not in exp:
         if default is None:
             raise InputError(f"{where}: key '{key}': missing required key")
         return default
     v = exp[key]
+    what = "a non-empty list of numbers" if kind is list else "a whole number" if kind is int else "a number"
     try:
         if kind is list:
-            if not isinstance(v, list) or not v:
+            if not isinstance(v, list) or not v or len(v) > MAX_PLAN_COUNT or any(isinstance(x, bool) for x in v):
                 raise TypeError
-            return [float(x) for x in v]
-        if isinstance(v, bool):
+            out = [float(x) for x in v]
+            if not all(math.isfinite(x) and abs(x) <= MAX_PLAN_VALUE for x in out):
+                raise TypeError
+            return out
+        if isinstance(v, bool) or (kind is int and not isinstance(v, int)):
             raise TypeError
         out = kind(v)
-        if isinstance(out, float) and not math.isfinite(out):
+        if not math.isfinite(out) or abs(out) > (MAX_PLAN_COUNT if kind is int else MAX_PLAN_VALUE):
             raise TypeError
         return out
-    except (TypeError, ValueError):
-        raise InputError(f"{where}: key '{key}': {'a non-empty list of numbers' if kind is list else 'a number'} "
-                         f"expected, not {v!r}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise InputError(f"{where}: key '{key}': {what} expected (at most {MAX_PLAN_VALUE:g} in magnitude), "
+                         f"not {v!r}") from None

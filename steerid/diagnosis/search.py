@@ -38,7 +38,7 @@ from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from ..core.load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
 from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
-from ..core.oe import fit_oe, predict
+from ..core.oe import OEFit, fit_oe, predict
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.recording import RecordingSet
 from .residuals import Analysis, Series, analyse
@@ -53,6 +53,7 @@ TIE_PCT = 10.0
 CV_TOP = 3
 MAX_FOLDS = 4
 FINE_DIFF_STEP = 1e-3        # relative Jacobian step for models on the fine-step path
+CANDIDATE_FTOL = 1e-6        # a candidate's fit stops when its cost changes by less (its BIC then moves < 0.01)
 MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
 
 
@@ -189,6 +190,7 @@ class _Structure:
     def fit(self, packed: Packed, x0: np.ndarray, max_nfev: int | None = MAX_NFEV):
         x0 = np.clip(x0, self.lb, np.where(np.isfinite(self.ub), self.ub, np.inf))
         return fit_oe(self.plant, packed, x0, self.lb, self.ub, self.plant.labels, max_nfev=max_nfev,
+                      ftol=CANDIDATE_FTOL if max_nfev is not None else None,
                       diff_step=self.diff_step)
 
 
@@ -225,7 +227,9 @@ class _Search:
         self.window = window
         self.shots = make_shots(data, window, quantum)
         self.packed = pack(self.shots)
-        self.by_exp = all(d.kind in SINGLE_SHOT for d in data)
+        # held-out units: whole experiments where there are runs from rest to rest (a long log among them is
+        # one unit too), else the windows of the long logs
+        self.by_exp = any(d.kind in SINGLE_SHOT for d in data)
         ids = [d.id for d in data]
         if holdout:
             self.folds = [tuple(h for h in holdout)]
@@ -254,14 +258,18 @@ class _Search:
             yield self.shots[h:], self.shots[:h]
             yield self.shots[:h], self.shots[h:]
 
-    def cv(self, st: _Structure, x_full: np.ndarray) -> _CV:
+    def cv(self, st: _Structure, full: OEFit) -> _CV:
+        """Held-out errors of structure ``st``: each fold refit by one Gauss-Newton step from the fit on
+        all the data, ``full`` (:meth:`OEFit.without`; a real refit where that step crosses a bound)."""
         units: dict[str, float] = {}
         sq: dict[str, list[float]] = {}
         n = 0
         for train, test in self._splits():
-            fit = st.fit(pack(train), x_full)
+            x = full.without(test)
+            if x is None:
+                x = st.fit(pack(train), full.result.x).result.x
             tp = pack(test)
-            th = predict(st.plant, tp, fit.result.x)[0]
+            th = predict(st.plant, tp, x)[0]
             units.update(_unit_sse(tp, th, self.by_exp))
             r = (th - tp.y)[tp.fitted]
             n += r.size
@@ -272,8 +280,12 @@ class _Search:
         return _CV(math.sqrt(total / max(n, 1)), units, {k: math.sqrt(float(np.mean(v))) for k, v in sq.items()}, n)
 
     def series(self, th: np.ndarray, om: np.ndarray) -> list[Series]:
+        """The residual analysis' series: every experiment but the closed-loop logs, whose input is made
+        from the error itself (feedback confounds every input-conditioned bin and cross-correlation)."""
         out = []
         for d in self.data:
+            if d.kind == "closed-loop":
+                continue
             T, W = per_experiment(self.packed, d, th, om)
             out.append(Series(d.t, d.u, d.y, d.st.speed, T, W))
         return out
@@ -364,7 +376,7 @@ def _cross_validate(search: _Search, cands: list, fits: dict, base_st, base_fit)
     ranked = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.delta_bic)
     top = [c for c in ranked if c.delta_bic < 0 and not c.negligible][:CV_TOP]
     search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
-    jobs = [(base_st, base_fit.result.x)] + [(fits[c.name][0], fits[c.name][1].result.x) for c in top]
+    jobs = [(base_st, base_fit)] + [fits[c.name] for c in top]
     results = list(_pool().map(lambda job: search.cv(*job), jobs))
     base_cv = results[0]
     cvs = {}
@@ -412,6 +424,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         else:
             todo.append(name)
     search.progress(f"fitting {len(todo)} candidates: {', '.join(todo)}")
+    todo.sort(key=lambda name: not effects.get(name).needs_two_body)   # the slowest first: two threads finish together
     fits = {}
     score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, n, ratio, bic_base)
     for cand, fit in _pool().map(score, todo):
@@ -421,11 +434,12 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     # base model too (a candidate must not win by having found a better load alone)
     best_c = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.rms)[:3]
     refit = False
+    starts = []
     for c in best_c:
         st_c, f_c = fits[c.name]
         x_c = dict(zip(st_c.plant.names, f_c.result.x))
-        x0 = np.array([x_c.get(nm, fitted_x[nm]) for nm in base_st.plant.names])
-        alt = base_st.fit(packed, x0, max_nfev=None)
+        starts.append(np.array([x_c.get(nm, fitted_x[nm]) for nm in base_st.plant.names]))
+    for alt in _pool().map(lambda x0: base_st.fit(packed, x0, max_nfev=None), starts):
         if alt.result.sse < base_fit.result.sse * (1 - 1e-6):
             base_fit, refit = alt, True
     if refit:
@@ -462,7 +476,7 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     if model.load is None:
         raise InputError("the model has no load block: run fit-load first (diagnose needs model.yaml)")
     loaded_data = select(rset, model if model.motor is not None else None)
-    known = [d.id for d in loaded_data.fitted] + [r.id for r in loaded_data.breakaways]
+    known = [d.id for d in loaded_data.fitted + loaded_data.validation] + [r.id for r in loaded_data.breakaways]
     for h in holdout:
         if h not in known:
             raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the loaded experiments "
@@ -470,8 +484,9 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     if loaded_data.effort and model.motor is not None:
         model = replace(model, motor=None)      # an effort rig's load terms are the totals
     model = replace(model, gear_ratio=loaded_data.gear_ratio, axis=rset.rig.axis)
-    # every experiment is evidence: the loaded break-away ramps show static friction that steps hide
-    data = loaded_data.fitted + breakaway_data(rset, loaded_data)
+    # every experiment is evidence: the loaded break-away ramps show static friction that steps hide, the
+    # closed-loop logs (their logged voltage, in windows) the small moves and reversals around a target
+    data = loaded_data.fitted + loaded_data.validation + breakaway_data(rset, loaded_data)
     u_max = max(float(np.max(np.abs(d.u))) for d in data)
     w_max = max(float(np.max(np.abs(d.st.speed))) for d in data)
     ctx = context(model, loaded_data.effort, u_max=u_max, w_max=w_max, pos_min=min(float(d.y.min()) for d in data),
@@ -507,6 +522,11 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
         current = st.plant.model(f.result.x)
         found.append((rnd.winner, dict(current.extension(rnd.winner).parameters)))
         last_cv = cv
+        if len(found) < max_effects and cv.rms < 0.9 * MIN_REMOVED_NOISE * noise:
+            # no further effect can qualify: it would have to remove at least MIN_REMOVED_NOISE noise floors
+            notes.append(f"no further round: the held-out error left ({cv.rms:.3g}) is below "
+                         f"{MIN_REMOVED_NOISE:g} noise floors ({noise:.3g}), less than any further cause must remove")
+            break
     base_st, base_fit, base_cv = first_base
     # the final model: the base when nothing was found, else the last winner's full fit
     if not found:

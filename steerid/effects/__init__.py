@@ -1,8 +1,8 @@
 """The registry of effects (docs/model.md): one module per effect, found by discovery.
 
 Adding an effect means adding one module to this package that defines ``EFFECT``, an
-instance of :class:`steerid.effects.base.Effect`; tests/test_effects.py checks the contract
-for every member.
+instance of :class:`steerid.effects.base.Effect`; tests/test_diagnose.py (test_registry_contract)
+checks the contract for every member.
 """
 
 from __future__ import annotations

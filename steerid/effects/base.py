@@ -59,6 +59,9 @@ class Context:
         return "m" if self.linear else "rad"
 
 
+MAX_PARAMETER = 1e9            # no effect parameter of a rig is larger in SI
+
+
 class Effect:
     """One named extension of the base model.
 
@@ -80,6 +83,23 @@ class Effect:
     priority: int = 50              # order of application (two-body layouts first, Stribeck last)
     step_s: float = math.inf        # largest sub-step the fine-step kernel may take with it
     evidence: tuple[str, ...] = ()  # residual structures (residuals.CONDITIONS) it explains
+    signed: tuple[str, ...] = ()    # parameters that may be negative (a load's direction, a centre)
+
+    def check(self, p: Mapping[str, float]) -> str | None:
+        """None when ``p`` can be this effect's parameters (from a file), else what is wrong: every
+        parameter present, finite, of at most 1e9 in SI, non-negative unless signed, a share in (0, 1)."""
+        missing = [k for k in self.params if k not in p]
+        if missing:
+            return f"missing parameter(s) {', '.join(missing)} (has {', '.join(p) or 'none'})"
+        for k, v in p.items():
+            if not math.isfinite(v) or abs(v) > MAX_PARAMETER:
+                return f"parameter {k}: {v!r} is not a finite number of at most {MAX_PARAMETER:g}"
+            if k in self.params and k not in self.signed and v < 0:
+                return f"parameter {k}: {v!r} cannot be negative"
+        share = p.get(INERTIA_SHARE)
+        if share is not None and not 0.0 < share < 1.0:
+            return f"parameter {INERTIA_SHARE}: {share!r} must be a share between 0 and 1"
+        return None
 
     def usable(self, ctx: Context) -> str | None:
         """None when the effect can be tried on this rig, else the reason it cannot."""

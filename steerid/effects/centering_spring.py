@@ -7,6 +7,7 @@ from .base import Context, Effect
 class CenteringSpring(Effect):
     name = "centering-spring"
     params = ("stiffness", "center")
+    signed = ("center",)
     units = ("N_m_per_rad", "rad")
     linear_units = ("N_per_m", "m")
     description = "the steering pulls back toward a centre (tyre and geometry)"

@@ -7,6 +7,7 @@ from .base import Context, Effect
 class ConstantLoad(Effect):
     name = "constant-load"
     params = ("load",)
+    signed = ("load",)
     units = ("N_m",)
     linear_units = ("N",)
     description = "a constant torque acts on the steering (gravity, a preloaded cable, a force offset)"

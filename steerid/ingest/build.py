@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import hashlib
 import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -147,14 +146,15 @@ def build(imap: ImportMap) -> SimSet:
 def import_set(map_path: Path, out: Path) -> tuple[Path, SimSet]:
     """Read the map, build the set, write it to ``out`` (replaced whole) after reading it back."""
     from ..io.recordings import read_set
-    from ..io.writeset import replace_dir, write_set
+    from ..io.atomic import replace_dir, staged_dir
+    from ..io.writeset import write_set
     out = Path(out)
     if out.exists() and not out.is_dir():
         raise InputError(f"{out}: -o/--out must be a folder for the recording set, not a file")
     imap = read_map(map_path)
     sim = build(imap)
     out.parent.mkdir(parents=True, exist_ok=True)
-    stage = Path(tempfile.mkdtemp(prefix=f".{out.name}.import.", dir=out.parent))
+    stage = staged_dir(out)
     try:
         written = write_set(sim, stage / "set", header=f"imported by steerid {__version__} from {map_path.name}")
         read_set(written)                # what we wrote must read back under the contract

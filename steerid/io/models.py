@@ -6,6 +6,7 @@ import math
 from pathlib import Path
 from typing import Any
 
+from .. import effects
 from ..errors import InputError
 from ..models.params import Extension, LoadParams, Model, MotorParams
 from .recordings import load_yaml
@@ -16,6 +17,12 @@ MOTOR_UNITS = {"K": "rad_per_s_per_V", "kg": "V_s_per_rad", "kt": "N_m_per_A", "
 ROTARY_LOAD_UNITS = {"J": "kg_m2", "b": "N_m_s_per_rad", "Tc": "N_m"}
 LINEAR_LOAD_UNITS = {"J": "kg", "b": "N_s_per_m", "Tc": "N"}
 _PRIMARY = ("kt", "kg", "R", "Jm", "b", "Tcf")
+
+
+# the largest value of a constant in any rig (SI; a value above is a typo or a damaged file)
+LIMITS = {"K": 1e5, "kg": 1e4, "kt": 1e4, "b": 1e4, "Tcf": 1e5, "tau": 1e4, "Jm": 1e3, "R": 1e4,
+          "gear_ratio": 1e4, "J": 1e6, "Tc": 1e9}
+SMALLEST = 1e-12          # a positive constant below this is not a measurement either
 
 
 def _value(block: dict, key: str, unit: str, ctx: str, allow_zero: bool = True) -> float:
@@ -32,6 +39,9 @@ def _value(block: dict, key: str, unit: str, ctx: str, allow_zero: bool = True) 
             or raw < 0 or (raw == 0 and not allow_zero):
         raise InputError(f"{ctx}: key '{key}': must be a {'non-negative' if allow_zero else 'positive'} "
                          f"number, not {raw!r}")
+    limit = LIMITS.get(key, 1e9)
+    if raw > limit or 0 < raw < SMALLEST:
+        raise InputError(f"{ctx}: key '{key}': {raw!r} is outside any plausible rig ({SMALLEST:g} to {limit:g})")
     return float(raw)
 
 
@@ -77,7 +87,15 @@ def model_from_doc(doc: Any, path: Path) -> Model:
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
                 raise InputError(f"{path}: key 'extensions[{i}].parameters.{k}': must be a number, not {v!r}")
             clean[str(k)] = float(v)
-        exts.append(Extension(str(e["name"]), clean))
+        name = e["name"]
+        eff = effects.registry().get(name) if isinstance(name, str) else None
+        if eff is None:
+            raise InputError(f"{path}: key 'extensions[{i}].name': {name!r} is not an effect steerid knows "
+                             f"(known: {', '.join(effects.registry())})")
+        why = eff.check(clean)
+        if why:
+            raise InputError(f"{path}: key 'extensions[{i}].parameters' ({name}): {why}")
+        exts.append(Extension(name, clean))
     if motor is None and load is None:
         raise InputError(f"{path}: a model needs a 'motor' block, a 'load' block or both")
     return Model(motor=motor, gear_ratio=gear, load=load, extensions=tuple(exts), axis=axis)

@@ -2,7 +2,9 @@
 
 from __future__ import annotations
 
+import csv
 import math
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -18,7 +20,11 @@ _RIG_NUMBERS = ("gear_ratio", "encoder_counts_per_rev", "motor_resistance_ohm", 
 # the largest value of a rig fact or key that any rig could have (a value above is a typo or a mutation)
 PLAUSIBLE = {"gear_ratio": 1e4, "encoder_counts_per_rev": 1e9, "motor_resistance_ohm": 1e4, "voltage_limit_V": 1e5,
              "arm_length_m": 100.0, "virtual_stiffness_N_per_mm": 1e6, "amplitude_N": 1e7, "offset_N": 1e7,
-             "inertia_mass_kg": 1e5, "delay_ms": 1e4}
+             "inertia_mass_kg": 1e5, "delay_ms": 1e4,
+             "gain": 1e6, "rate_hz": 1e6, "speed": 1e7, "accel": 1e9}     # a controller's
+SMALLEST = {"gear_ratio": 1e-3, "encoder_counts_per_rev": 1.0, "motor_resistance_ohm": 1e-4, "voltage_limit_V": 1e-2}
+MAX_FILE_BYTES = 2**30        # the largest data file read (1 GiB)
+NUMERIC_FIRST_BYTES = 2**23   # files above 8 MiB are parsed to numbers first (bounded memory)
 MAX_MAGNITUDE = 1e15          # any data value beyond this is not a measurement
 
 
@@ -57,9 +63,9 @@ def read_set(path: str | Path) -> RecordingSet:
             raise InputError(f"{where(mpath, experiment=rid, key='file')}: {fpath} is a folder, not a data file")
         if not fpath.is_file():
             raise InputError(f"{where(mpath, experiment=rid, key='file')}: file {fpath} does not exist")
-        fctx = where(mpath, experiment=rid, file=fpath)
-        data, headers = read_csv(fpath, rig, fctx)
-        return fpath, fctx, data, headers
+        file_at = where(mpath, experiment=rid, file=fpath)
+        data, headers = read_csv(fpath, rig, file_at)
+        return fpath, file_at, data, headers
 
     return _parse_set(doc, mpath, load, needs_file=True)
 
@@ -115,9 +121,9 @@ def recording_set(frames, rig: dict | None = None, experiments: list | None = No
         frame = frames[rid]
         if not isinstance(frame, pd.DataFrame):
             raise InputError(f"{where(mpath, experiment=rid)}: a pandas DataFrame expected, not {type(frame).__name__}")
-        fctx = where(mpath, experiment=rid)
-        data, headers = frame_data(frame, rig, fctx)
-        return Path(exp["file"]), fctx, data, headers
+        file_at = where(mpath, experiment=rid)
+        data, headers = frame_data(frame, rig, file_at)
+        return Path(exp["file"]), file_at, data, headers
 
     return _parse_set(doc, mpath, load, needs_file=False)
 
@@ -133,7 +139,7 @@ def _parse_set(doc: Any, mpath: Path, load, needs_file: bool) -> RecordingSet:
     name = doc["name"]
     if not isinstance(name, str) or "\n" in name or not name.strip():
         raise InputError(f"{where(mpath, key='name')}: must be free text on one line")
-    rig = _read_rig(mpath, doc.get("rig") or {})
+    rig = read_rig(mpath, doc.get("rig") or {})
     exps = doc["experiments"]
     if not isinstance(exps, list) or not exps:
         raise InputError(f"{where(mpath, key='experiments')}: must be a list of at least one experiment")
@@ -144,13 +150,15 @@ def _parse_set(doc: Any, mpath: Path, load, needs_file: bool) -> RecordingSet:
     return RecordingSet(name=name, manifest=mpath, rig=rig, recordings=tuple(recs))
 
 
-def _read_rig(mpath: Path, raw: Any) -> Rig:
+def read_rig(mpath: Path | str, raw: Any) -> Rig:
+    """The ``rig`` block of a manifest (or of a plan): every fact a plausible positive number."""
     if not isinstance(raw, dict):
         raise InputError(f"{where(mpath, key='rig')}: must be a mapping")
     vals: dict[str, Any] = {}
     for key in _RIG_NUMBERS:
         if key in raw and raw[key] is not None:
-            vals[key] = _positive(raw[key], f"{where(mpath, key='rig.' + key)}", limit=PLAUSIBLE[key])
+            vals[key] = _positive(raw[key], f"{where(mpath, key='rig.' + key)}", limit=PLAUSIBLE[key],
+                                  smallest=SMALLEST[key])
     axis = raw.get("axis", "rotary")
     if axis not in ("rotary", "linear"):
         raise InputError(f"{where(mpath, key='rig.axis')}: must be 'rotary' or 'linear', not {axis!r}")
@@ -158,13 +166,16 @@ def _read_rig(mpath: Path, raw: Any) -> Rig:
     return Rig(axis=axis, extra=extra, **vals)
 
 
-def _positive(value: Any, at: str, allow_zero: bool = False, limit: float = math.inf) -> float:
+def _positive(value: Any, at: str, allow_zero: bool = False, limit: float = math.inf, smallest: float = 1e-12
+              ) -> float:
     ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
     if not ok or value < 0 or (value == 0 and not allow_zero):
         need = "a non-negative" if allow_zero else "a positive"
         raise InputError(f"{at}: must be {need} number, not {value!r}")
     if value > limit:
         raise InputError(f"{at}: {value!r} is outside any plausible rig (at most {limit:g})")
+    if 0 < value < smallest:
+        raise InputError(f"{at}: {value!r} is outside any plausible rig (at least {smallest:g})")
     return float(value)
 
 
@@ -204,102 +215,137 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
     for fact in spec.rig:
         if getattr(rig, fact) is None:
             raise InputError(f"{where(mpath, experiment=rid, key='rig.' + fact)}: kind {kind} needs this rig fact")
-    fpath, fctx, data, headers = load(exp, rid, rig)
-    _check_columns(fctx, kind, rig, data)
+    fpath, file_at, data, headers = load(exp, rid, rig)
+    _check_columns(file_at, kind, rig, data)
     keys = {k: v for k, v in exp.items() if k not in ("file", "kind", "id")}
-    ctx = where(mpath, experiment=rid)
-    _check_keys(ctx, kind, keys)
-    controller = _read_controller(ctx, keys["controller"]) if kind == "closed-loop" else None
+    at = where(mpath, experiment=rid)
+    _check_keys(at, kind, keys)
+    controller = read_controller(at, keys["controller"]) if kind == "closed-loop" else None
     return Recording(id=rid, kind=kind, file=fpath, data=data, keys=keys, controller=controller,
                      columns=headers)
 
 
-def _check_keys(ctx: str, kind: str, keys: dict) -> None:
+def _check_keys(at: str, kind: str, keys: dict) -> None:
     if kind == "torque-arm":
-        keys["arm_length_m"] = _positive(keys["arm_length_m"], f"{ctx}: key 'arm_length_m'",
+        keys["arm_length_m"] = _positive(keys["arm_length_m"], f"{at}: key 'arm_length_m'",
                                          limit=PLAUSIBLE["arm_length_m"])
     elif kind == "guidance-sweep":
         keys["virtual_stiffness_N_per_mm"] = _positive(
-            keys["virtual_stiffness_N_per_mm"], f"{ctx}: key 'virtual_stiffness_N_per_mm'",
+            keys["virtual_stiffness_N_per_mm"], f"{at}: key 'virtual_stiffness_N_per_mm'",
             limit=PLAUSIBLE["virtual_stiffness_N_per_mm"])
         comp = keys["compensation"]
         if not isinstance(comp, dict):
-            raise InputError(f"{ctx}: key 'compensation': must be a mapping with inertia_mass_kg and delay_ms")
+            raise InputError(f"{at}: key 'compensation': must be a mapping with inertia_mass_kg and delay_ms")
         for sub in ("inertia_mass_kg", "delay_ms"):
             if sub not in comp:
-                raise InputError(f"{ctx}: key 'compensation.{sub}': missing required key")
-            comp[sub] = _positive(comp[sub], f"{ctx}: key 'compensation.{sub}'", allow_zero=True, limit=PLAUSIBLE[sub])
+                raise InputError(f"{at}: key 'compensation.{sub}': missing required key")
+            comp[sub] = _positive(comp[sub], f"{at}: key 'compensation.{sub}'", allow_zero=True, limit=PLAUSIBLE[sub])
     elif kind == "feedback-sweep":
-        keys["amplitude_N"] = _positive(keys["amplitude_N"], f"{ctx}: key 'amplitude_N'", limit=PLAUSIBLE["amplitude_N"])
-        keys["offset_N"] = _number(keys["offset_N"], f"{ctx}: key 'offset_N'")
+        keys["amplitude_N"] = _positive(keys["amplitude_N"], f"{at}: key 'amplitude_N'", limit=PLAUSIBLE["amplitude_N"])
+        keys["offset_N"] = _number(keys["offset_N"], f"{at}: key 'offset_N'")
 
 
-def _read_controller(ctx: str, raw: Any) -> Controller:
+def read_controller(at: str, raw: Any) -> Controller:
+    """A closed-loop experiment's ``controller`` block (``at`` names it in errors)."""
     if not isinstance(raw, dict):
-        raise InputError(f"{ctx}: key 'controller': must be a mapping with kp, ki, kd, rate_hz")
+        raise InputError(f"{at}: key 'controller': must be a mapping with kp, ki, kd, rate_hz")
     vals = {}
     for key in ("kp", "ki", "kd"):
         if key not in raw:
-            raise InputError(f"{ctx}: key 'controller.{key}': missing required key")
-        vals[key] = _positive(raw[key], f"{ctx}: key 'controller.{key}'", allow_zero=True)
+            raise InputError(f"{at}: key 'controller.{key}': missing required key")
+        vals[key] = _positive(raw[key], f"{at}: key 'controller.{key}'", allow_zero=True, limit=PLAUSIBLE["gain"])
     if "rate_hz" not in raw:
-        raise InputError(f"{ctx}: key 'controller.rate_hz': missing required key")
-    vals["rate_hz"] = _positive(raw["rate_hz"], f"{ctx}: key 'controller.rate_hz'")
+        raise InputError(f"{at}: key 'controller.rate_hz': missing required key")
+    vals["rate_hz"] = _positive(raw["rate_hz"], f"{at}: key 'controller.rate_hz'", limit=PLAUSIBLE["rate_hz"])
     prof = raw.get("profile")
     if prof is not None:
         if not isinstance(prof, dict):
-            raise InputError(f"{ctx}: key 'controller.profile': must be a mapping")
+            raise InputError(f"{at}: key 'controller.profile': must be a mapping")
         for sub in ("max_speed_rad_per_s", "max_accel_rad_per_s2"):
             if sub not in prof:
-                raise InputError(f"{ctx}: key 'controller.profile.{sub}': missing required key")
-        prof = Profile(_positive(prof["max_speed_rad_per_s"], f"{ctx}: key 'controller.profile.max_speed_rad_per_s'"),
-                       _positive(prof["max_accel_rad_per_s2"], f"{ctx}: key 'controller.profile.max_accel_rad_per_s2'"))
+                raise InputError(f"{at}: key 'controller.profile.{sub}': missing required key")
+        prof = Profile(_positive(prof["max_speed_rad_per_s"], f"{at}: key 'controller.profile.max_speed_rad_per_s'",
+                                 limit=PLAUSIBLE["speed"]),
+                       _positive(prof["max_accel_rad_per_s2"], f"{at}: key 'controller.profile.max_accel_rad_per_s2'",
+                                 limit=PLAUSIBLE["accel"]))
     deriv = raw.get("derivative", "error")
     if deriv not in ("error", "measurement"):
-        raise InputError(f"{ctx}: key 'controller.derivative': must be 'error' or 'measurement', not {deriv!r}")
+        raise InputError(f"{at}: key 'controller.derivative': must be 'error' or 'measurement', not {deriv!r}")
     aw = raw.get("anti_windup", "conditional")
     if aw not in ("conditional", "none"):
-        raise InputError(f"{ctx}: key 'controller.anti_windup': must be 'conditional' or 'none', not {aw!r}")
+        raise InputError(f"{at}: key 'controller.anti_windup': must be 'conditional' or 'none', not {aw!r}")
     return Controller(profile=prof, derivative=deriv, anti_windup=aw, **vals)
 
 
-def read_csv(fpath: Path, rig: Rig, ctx: str | None = None) -> tuple[dict[str, np.ndarray], dict[str, str]]:
+def read_csv(fpath: Path, rig: Rig, at: str | None = None) -> tuple[dict[str, np.ndarray], dict[str, str]]:
     """Read one data file; returns quantity -> SI array and quantity -> header.
 
-    ``ctx`` starts every error message (manifest, experiment and file); default: the file.
+    ``at`` starts every error message (manifest, experiment and file); default: the file.
     """
-    ctx = ctx or str(fpath)
+    at = at or str(fpath)
+    size = fpath.stat().st_size
+    if size > MAX_FILE_BYTES:
+        raise InputError(f"{at}: {size / 2**20:.0f} MiB: steerid reads data files of up to {MAX_FILE_BYTES / 2**20:.0f} "
+                         "MiB (some 40 million rows of three columns); cut the log into experiments of their own")
+    if size > NUMERIC_FIRST_BYTES:
+        # a big file is read straight to float64 (8 bytes a value, not a Python string each); a file that does
+        # not parse so, or holds a non-finite value, is read again as text to name the row and the value
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", pd.errors.ParserWarning)
+                frame = pd.read_csv(fpath, sep=",", header=0, index_col=False, dtype=np.float64, na_filter=False,
+                                    encoding="utf-8", skipinitialspace=True)
+            if len(frame) and np.isfinite(frame.to_numpy()).all():
+                return frame_data(frame, rig, at)
+        except (ValueError, TypeError, pd.errors.ParserError, pd.errors.ParserWarning, UnicodeDecodeError):
+            pass
     try:
-        frame = pd.read_csv(fpath, sep=",", header=0, index_col=False, dtype=str,
-                            keep_default_na=False, encoding="utf-8", skipinitialspace=True)
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", pd.errors.ParserWarning)   # pandas would drop the extra fields
+            frame = pd.read_csv(fpath, sep=",", header=0, index_col=False, dtype=str,
+                                keep_default_na=False, encoding="utf-8", skipinitialspace=True)
+    except pd.errors.ParserWarning:
+        raise InputError(f"{at}: {_ragged_line(fpath)}") from None
     except UnicodeDecodeError:
-        raise InputError(f"{ctx}: not UTF-8 text") from None
+        raise InputError(f"{at}: not UTF-8 text") from None
     except pd.errors.EmptyDataError:
-        raise InputError(f"{ctx}: empty file (expected one header row and data rows)") from None
+        raise InputError(f"{at}: empty file (expected one header row and data rows)") from None
     except pd.errors.ParserError as exc:
-        raise InputError(f"{ctx}: not a CSV file this format allows: {exc}") from None
-    return frame_data(frame, rig, ctx)
+        raise InputError(f"{at}: not a CSV file this format allows: {exc}") from None
+    return frame_data(frame, rig, at)
 
 
-def frame_data(frame: pd.DataFrame, rig: Rig, ctx: str) -> tuple[dict[str, np.ndarray], dict[str, str]]:
+def _ragged_line(fpath: Path) -> str:
+    """Which line has more fields than the header (what pandas warns about without saying where)."""
+    with open(fpath, encoding="utf-8-sig", newline="") as fh:
+        rows = csv.reader(fh)
+        header = next(rows, [])
+        for i, row in enumerate(rows, start=2):
+            if len(row) > len(header):
+                return (f"line {i} has {len(row)} fields, the header {len(header)} "
+                        f"({', '.join(header)}): a row cannot have more fields than the header has columns")
+    return "a row has more fields than the header has columns"
+
+
+def frame_data(frame: pd.DataFrame, rig: Rig, at: str) -> tuple[dict[str, np.ndarray], dict[str, str]]:
     """The columns of ``frame`` (text as read from a CSV, or numbers) checked and in SI:
     quantity -> array, quantity -> header."""
     if len(frame) == 0:
-        raise InputError(f"{ctx}: no data rows below the header")
+        raise InputError(f"{at}: no data rows below the header")
     data: dict[str, np.ndarray] = {}
     headers: dict[str, str] = {}
     for orig in frame.columns:
         name = str(orig).strip()
         col = parse_column(name)
         if col is None:
-            raise InputError(f"{ctx}: column '{name}': {explain_bad_column(name)}")
+            raise InputError(f"{at}: column '{name}': {explain_bad_column(name)}")
         if col.quantity in data:
-            raise InputError(f"{ctx}: column '{name}': quantity '{col.quantity}' appears twice "
+            raise InputError(f"{at}: column '{name}': quantity '{col.quantity}' appears twice "
                              f"(also as '{headers[col.quantity]}')")
         try:
             factor = si_factor(col, rig.axis, rig.encoder_counts_per_rev)
         except ValueError as exc:
-            raise InputError(f"{ctx}: column '{name}': {exc}") from None
+            raise InputError(f"{at}: column '{name}': {exc}") from None
         raw = frame[orig].to_numpy()
         series = pd.Series(raw)
         if series.dtype.kind not in "biuf":             # text as read from a CSV
@@ -308,25 +354,30 @@ def frame_data(frame: pd.DataFrame, rig: Rig, ctx: str) -> tuple[dict[str, np.nd
         bad = ~np.isfinite(values) | (np.abs(values) > MAX_MAGNITUDE)
         if bad.any():
             row = int(np.argmax(bad))
-            raise InputError(f"{ctx}: column '{name}': row {row + 1} (line {row + 2}): "
+            raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): "
                              f"value {raw[row]!r} is not a finite number of at most {MAX_MAGNITUDE:g}")
-        data[col.quantity] = values * factor
+        si = values * factor
+        if not np.all(np.isfinite(si)):
+            row = int(np.argmax(~np.isfinite(si)))
+            raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): value {raw[row]!r} is not "
+                             "finite in SI units")
+        data[col.quantity] = si
         headers[col.quantity] = name
     if "time" in data:
         dt = np.diff(data["time"])
         if (dt <= 0).any():
             row = int(np.argmax(dt <= 0)) + 1
-            raise InputError(f"{ctx}: column '{headers['time']}': row {row + 1} (line {row + 2}): "
+            raise InputError(f"{at}: column '{headers['time']}': row {row + 1} (line {row + 2}): "
                              f"time does not increase ({data['time'][row - 1]:g} s then {data['time'][row]:g} s)")
     return data, headers
 
 
-def _check_columns(ctx: str, kind: str, rig: Rig, data: dict) -> None:
+def _check_columns(at: str, kind: str, rig: Rig, data: dict) -> None:
     spec = KINDS[kind]
     need = list(spec.columns)
     if kind == "effort-log":
         need.append("force" if rig.linear else "torque")
     missing = [q for q in need if q not in data]
     if missing:
-        raise InputError(f"{ctx}: kind {kind} needs column(s) "
+        raise InputError(f"{at}: kind {kind} needs column(s) "
                          f"{', '.join(q + '_<unit>' for q in missing)}; the file has {', '.join(data)}")

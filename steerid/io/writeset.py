@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import shutil
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -11,6 +10,7 @@ import pandas as pd
 
 from ..core.recording import FORMAT
 from ..core.simexp import SimSet
+from .atomic import replace_dir, staged_dir
 from .yamlio import dump
 
 
@@ -22,7 +22,7 @@ def write_set(sim: SimSet, out: str | Path, header: str = "") -> Path:
     """Write ``sim`` as a recording set in folder ``out`` (replacing what was there)."""
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(prefix=f".{out.name}.", dir=out.parent))
+    tmp = staged_dir(out)
     try:
         entries = []
         for e in sim.experiments:
@@ -38,15 +38,3 @@ def write_set(sim: SimSet, out: str | Path, header: str = "") -> Path:
         shutil.rmtree(tmp, ignore_errors=True)
         raise
     return out
-
-
-def replace_dir(new: Path, out: Path) -> None:
-    """Put folder ``new`` in the place of ``out`` (renames on one file system: never half of either)."""
-    if out.exists():
-        old = out.with_name(f".{out.name}.old")
-        shutil.rmtree(old, ignore_errors=True)
-        out.rename(old)
-        new.rename(out)
-        shutil.rmtree(old, ignore_errors=True)
-    else:
-        new.rename(out)

@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import yaml
+
+from .atomic import atomic_write_text
+
+__all__ = ["atomic_write_text", "dump", "figure", "write_yaml"]
 
 
 def figure(value: float, unit: str, std: float | None = None, **extra: Any) -> dict:
@@ -43,21 +45,6 @@ def _plain(v: Any) -> Any:
 
 def dump(doc: Any) -> str:
     return yaml.safe_dump(_plain(doc), sort_keys=False, default_flow_style=False, allow_unicode=True, width=100)
-
-
-def atomic_write_text(path: str | Path, text: str) -> Path:
-    """Write ``text`` to ``path`` without ever leaving a half-written file."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
 
 
 def write_yaml(path: str | Path, doc: Any, header: str | None = None) -> Path:

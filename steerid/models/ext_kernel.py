@@ -26,7 +26,8 @@ import math
 import numpy as np
 from numba import njit
 
-from .kernel import _phi, _psi, _time_to, advance
+from .kernel import (N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, _phi, _psi, _time_to,
+                     advance)
 
 # parameter array layout (all on the motor shaft, SI)
 (X_JM, X_BM, X_TCM, X_JL, X_BL, X_TCP, X_TCN, X_TSX, X_WS, X_LOAD, X_K, X_X0,
@@ -105,14 +106,14 @@ def _rigid_exact(E) -> bool:
 
 @njit(cache=True, nogil=True)
 def _exact_params(E):
-    p = np.empty(9)
-    p[0] = E[X_JM] + E[X_JL]
-    p[1] = E[X_BM] + E[X_BL]
-    p[2] = E[X_TCM] + E[X_TCP]
-    p[3], p[4], p[5] = E[X_A], E[X_C], E[X_TLIM]
-    p[6] = E[X_TCM] + E[X_TCN]
-    p[7] = E[X_LOAD]
-    p[8] = p[1] + E[X_DBN]
+    p = np.empty(N_P)
+    p[P_J] = E[X_JM] + E[X_JL]
+    p[P_B] = E[X_BM] + E[X_BL]
+    p[P_TC] = E[X_TCM] + E[X_TCP]
+    p[P_A], p[P_C], p[P_TLIM] = E[X_A], E[X_C], E[X_TLIM]
+    p[P_TCN] = E[X_TCM] + E[X_TCN]
+    p[P_LOAD] = E[X_LOAD]
+    p[P_BN] = p[P_B] + E[X_DBN]
     return p
 
 

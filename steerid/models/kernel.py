@@ -68,9 +68,9 @@ def _time_to(w0, wt, A, B):
 @njit(cache=True, nogil=True)
 def _regime(u, w, s, p):
     """Torque regime: 0 linear, +1 / -1 at the positive / negative limit."""
-    J, a, c, Tlim = p[0], p[3], p[4], p[5]
-    Tc = p[2] if s > 0.0 else p[6]
-    b = p[1] if s > 0.0 else p[8]
+    J, a, c, Tlim = p[P_J], p[P_A], p[P_C], p[P_TLIM]
+    Tc = p[P_TC] if s > 0.0 else p[P_TCN]
+    b = p[P_B] if s > 0.0 else p[P_BN]
     if not Tlim < math.inf:
         return 0
     raw = a * u - c * w
@@ -79,7 +79,7 @@ def _regime(u, w, s, p):
         return 1
     if raw < -Tlim - tol:
         return -1
-    d = (a * u - s * Tc - p[7] - (b + c) * w) / J      # acceleration if unlimited
+    d = (a * u - s * Tc - p[P_LOAD] - (b + c) * w) / J      # acceleration if unlimited
     if raw >= Tlim - tol and c * d < 0.0:       # at the upper boundary and heading into it
         return 1
     if raw <= -Tlim + tol and c * d > 0.0:
@@ -90,7 +90,7 @@ def _regime(u, w, s, p):
 @njit(cache=True, nogil=True)
 def advance(theta, w, u, h, p):
     """State (theta, w) after time ``h`` with constant input ``u``; exact."""
-    J, a, c, Tlim, load = p[0], p[3], p[4], p[5], p[7]
+    J, a, c, Tlim, load = p[P_J], p[P_A], p[P_C], p[P_TLIM], p[P_LOAD]
     remaining = h
     for _ in range(_MAX_EVENTS):
         if remaining <= 0.0:
@@ -102,13 +102,13 @@ def advance(theta, w, u, h, p):
             elif T0 < -Tlim:
                 T0 = -Tlim
             T0 -= load
-            if -p[6] <= T0 <= p[2]:
+            if -p[P_TCN] <= T0 <= p[P_TC]:
                 return theta, 0.0            # stuck for the rest of the interval
             s = 1.0 if T0 > 0.0 else -1.0
         else:
             s = 1.0 if w > 0.0 else -1.0
-        Tc = p[2] if s > 0.0 else p[6]
-        b = p[1] if s > 0.0 else p[8]
+        Tc = p[P_TC] if s > 0.0 else p[P_TCN]
+        b = p[P_B] if s > 0.0 else p[P_BN]
         reg = _regime(u, w, s, p)
         if reg == 0:
             A = (a * u - s * Tc - load) / J
@@ -144,8 +144,8 @@ def advance(theta, w, u, h, p):
     # pathological event storm (never seen in tests): finish in the last regime
     if remaining > 0.0:
         s = 1.0 if w >= 0.0 else -1.0
-        Tc = p[2] if s > 0.0 else p[6]
-        b = p[1] if s > 0.0 else p[8]
+        Tc = p[P_TC] if s > 0.0 else p[P_TCN]
+        b = p[P_B] if s > 0.0 else p[P_BN]
         A = (a * u - s * Tc - load) / J
         B = (b + c) / J
         theta += w * _phi(B, remaining) + A * _psi(B, remaining)

@@ -29,24 +29,36 @@ from ..bench.model import bench_from_yaml
 from ..models.params import Model
 from ..core.pid import simulate_closed_loop
 from ..core.plant import ext_params, simulate_model
-from ..core.recording import KINDS, Controller, Profile
+from ..core.recording import KINDS
+from ..io.recordings import read_controller, read_rig
 from ..core.simexp import SimExperiment, SimSet, get_key as _get
 
 G = 9.80665
+MAX_SAMPLES = 5e7             # samples of one simulated experiment (400 MB per column)
 DEFAULT_NOISE = {"voltage_V": 0.02, "current_A": 0.005, "speed_rel": 0.003, "speed_rpm": 1.0,
                  "time_jitter_s": 0.0,
                  # bench sensors: load cell, rack position, steering angle
                  "force_N": 2.0, "rack_mm": 0.0005, "angle_deg": 0.002}
 
 
-class _Ctx:
+class _PlanFacts:
     """Plan-level facts every experiment generator needs."""
 
     def __init__(self, model: Model | None, plan: dict, where: str):
         self.model, self.where = model, where
-        self.rng = np.random.Generator(np.random.PCG64(int(plan.get("seed", 0))))
-        self.noise = {**DEFAULT_NOISE, **(plan.get("noise") or {})}
-        rig = dict(plan.get("rig") or {})
+        seed = plan.get("seed", 0)
+        if isinstance(seed, bool) or not isinstance(seed, int) or seed < 0:
+            raise InputError(f"{where}: key 'seed': a non-negative whole number expected, not {seed!r}")
+        self.rng = np.random.Generator(np.random.PCG64(seed))
+        noise = plan.get("noise") or {}
+        if not isinstance(noise, dict) or set(noise) - set(DEFAULT_NOISE):
+            raise InputError(f"{where}: key 'noise': a mapping of {', '.join(DEFAULT_NOISE)} expected, not {noise!r}")
+        self.noise = {**DEFAULT_NOISE, **{k: _get(noise, k, f"{where}: noise") for k in noise}}
+        if any(v < 0 for v in self.noise.values()):
+            raise InputError(f"{where}: key 'noise': noise levels cannot be negative ({noise!r})")
+        raw_rig = plan.get("rig") or {}
+        read_rig(where, raw_rig)                     # the facts the manifest will carry must read back
+        rig = dict(raw_rig)
         if model is not None:
             if model.motor is not None:
                 rig.setdefault("motor_resistance_ohm", model.motor.R)
@@ -68,7 +80,11 @@ class _Ctx:
         return float(self.rng.uniform(0.0, 2 * math.pi / self.cpr))
 
     def times(self, duration: float, rate: float) -> np.ndarray:
-        t = np.arange(int(round(duration * rate)) + 1) / rate
+        n = duration * rate
+        if not (duration > 0 and rate > 0 and 1 <= n <= MAX_SAMPLES):
+            raise InputError(f"{self.where}: duration {duration:g} s at {rate:g} Hz: between 1 and {MAX_SAMPLES:g} "
+                             "samples per experiment can be simulated")
+        t = np.arange(int(round(n)) + 1) / rate
         jit = float(self.noise["time_jitter_s"])
         if jit > 0:
             # logger jitter, bounded so that time still increases after rounding to 9 digits
@@ -81,10 +97,10 @@ class _Ctx:
         return v + self.rng.normal(0.0, float(self.noise["voltage_V"]), np.shape(v))
 
 
-def _check_volts(ctx: _Ctx, volts, where: str) -> None:
+def _check_volts(facts: _PlanFacts, volts, where: str) -> None:
     for v in volts:
-        if abs(v) > ctx.vmax + 1e-12:
-            raise InputError(f"{where}: voltage {v:g} V exceeds rig.voltage_limit_V = {ctx.vmax:g} V")
+        if abs(v) > facts.vmax + 1e-12:
+            raise InputError(f"{where}: voltage {v:g} V exceeds rig.voltage_limit_V = {facts.vmax:g} V")
 
 
 def _run_voltage(model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarray,
@@ -93,19 +109,19 @@ def _run_voltage(model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarr
     return simulate_model(model, False, seg_t, seg_u, t, theta0)
 
 
-def _need_motor(ctx: _Ctx, where: str) -> None:
-    if ctx.model is None:
+def _need_motor(facts: _PlanFacts, where: str) -> None:
+    if facts.model is None:
         raise InputError(f"{where}: needs a model (--model): only bench kinds are simulated without one")
-    if ctx.model.motor is None:
+    if facts.model.motor is None:
         raise InputError(f"{where}: needs a model with a motor block")
 
 
-def _speed_vs_voltage(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
-    _need_motor(ctx, where)
+def _speed_vs_voltage(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(facts, where)
     volts = _get(exp, "voltages_V", where, kind=list)
-    _check_volts(ctx, volts, where)
+    _check_volts(facts, volts, where)
     settle = _get(exp, "settle_s", where, 3.0)
-    bare = ctx.model.without_load()
+    bare = facts.model.without_load()
     speeds = []
     for v in volts:
         t = np.array([0.0, settle])
@@ -113,84 +129,84 @@ def _speed_vs_voltage(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperime
         speeds.append(w[-1])
     speeds = np.array(speeds)
     moving = speeds != 0.0
-    noisy = speeds * (1 + ctx.rng.normal(0, ctx.noise["speed_rel"], speeds.shape))
-    noisy += ctx.rng.normal(0, ctx.noise["speed_rpm"] * 2 * math.pi / 60, speeds.shape)
+    noisy = speeds * (1 + facts.rng.normal(0, facts.noise["speed_rel"], speeds.shape))
+    noisy += facts.rng.normal(0, facts.noise["speed_rpm"] * 2 * math.pi / 60, speeds.shape)
     rpm = np.where(moving, noisy * 60 / (2 * math.pi), 0.0)
     return SimExperiment(eid, "speed-vs-voltage", f"motor/{eid}.csv",
-                         {"voltage_V": ctx.volts_logged(np.array(volts)), "speed_rpm": rpm})
+                         {"voltage_V": facts.volts_logged(np.array(volts)), "speed_rpm": rpm})
 
 
-def _generator(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
-    _need_motor(ctx, where)
+def _generator(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(facts, where)
     dur = _get(exp, "duration_s", where, 8.0)
     rate = _get(exp, "rate_hz", where, 1000.0)
     peak = _get(exp, "peak_speed_rad_per_s", where, 150.0)
-    t = ctx.times(dur, rate)
-    f = ctx.rng.uniform(0.2, 1.2, 3)
-    ph = ctx.rng.uniform(0, 2 * math.pi, 3)
-    amp = ctx.rng.uniform(0.5, 1.0, 3)
+    t = facts.times(dur, rate)
+    f = facts.rng.uniform(0.2, 1.2, 3)
+    ph = facts.rng.uniform(0, 2 * math.pi, 3)
+    amp = facts.rng.uniform(0.5, 1.0, 3)
     env = np.sin(math.pi * t / dur) ** 2              # hand starts and ends at rest
     raw = sum(a * np.sin(2 * math.pi * fi * t + p) for a, fi, p in zip(amp, f, ph))
     w = env * raw
     w *= peak / max(np.max(np.abs(w)), 1e-12)
     theta = np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(t))])
     return SimExperiment(eid, "generator", f"motor/{eid}.csv",
-                         {"time_s": t, "position_counts": ctx.counts(theta),
-                          "voltage_V": ctx.volts_logged(ctx.model.motor.kg * w)})
+                         {"time_s": t, "position_counts": facts.counts(theta),
+                          "voltage_V": facts.volts_logged(facts.model.motor.kg * w)})
 
 
-def _torque_arm(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
-    _need_motor(ctx, where)
+def _torque_arm(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(facts, where)
     arm = _get(exp, "arm_length_m", where, 0.05)
     masses = np.array(_get(exp, "masses_kg", where, kind=list))
-    m = ctx.model.motor
+    m = facts.model.motor
     cur = (masses * G * arm + m.Tcf) / m.kt
-    cur = cur + ctx.rng.normal(0, ctx.noise["current_A"], cur.shape)
+    cur = cur + facts.rng.normal(0, facts.noise["current_A"], cur.shape)
     return SimExperiment(eid, "torque-arm", f"motor/{eid}.csv", {"mass_kg": masses, "current_A": cur},
                          {"arm_length_m": arm})
 
 
-def _breakaway(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
-    _need_motor(ctx, where)
-    m = ctx.model.motor
+def _breakaway(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(facts, where)
+    m = facts.model.motor
     ramp = _get(exp, "ramp_A_per_s", where, 0.2)
     rate = _get(exp, "rate_hz", where, 1000.0)
     i_break = m.Tcf / m.kt
     dur = _get(exp, "duration_s", where, 1.5 * i_break / ramp + 0.2)
-    t = ctx.times(dur, rate)
+    t = facts.times(dur, rate)
     i = ramp * t
     # a current-controlled test: the torque kt i is the applied effort, no back-EMF, no drive effects
-    bare = replace(ctx.model.without_load(), extensions=())
-    th, _ = simulate_model(bare, True, t, m.kt * i, t, ctx.free_angle())
+    bare = replace(facts.model.without_load(), extensions=())
+    th, _ = simulate_model(bare, True, t, m.kt * i, t, facts.free_angle())
     turned = np.flatnonzero(th >= 4 * math.pi)      # the operator stops after two turns
     cut = slice(0, int(turned[0]) + 1 if turned.size else len(t))
-    cur = i + ctx.rng.normal(0, ctx.noise["current_A"], i.shape)
+    cur = i + facts.rng.normal(0, facts.noise["current_A"], i.shape)
     return SimExperiment(eid, "breakaway", f"motor/{eid}.csv",
-                         {"time_s": t[cut], "current_A": cur[cut], "position_counts": ctx.counts(th)[cut]})
+                         {"time_s": t[cut], "current_A": cur[cut], "position_counts": facts.counts(th)[cut]})
 
 
-def _motor_steps(ctx: _Ctx, exp: dict, eid: str, where: str) -> list[SimExperiment]:
-    _need_motor(ctx, where)
+def _motor_steps(facts: _PlanFacts, exp: dict, eid: str, where: str) -> list[SimExperiment]:
+    _need_motor(facts, where)
     volts = _get(exp, "voltages_V", where, kind=list)
-    _check_volts(ctx, volts, where)
+    _check_volts(facts, volts, where)
     trials = _get(exp, "trials", where, 1, kind=int)
     dur = _get(exp, "duration_s", where, 0.5)
     rate = _get(exp, "rate_hz", where, 1000.0)
     t_step = _get(exp, "step_at_s", where, 0.05)
-    bare = ctx.model.without_load()
+    bare = facts.model.without_load()
     out = []
     for v in volts:
         for k in range(trials):
-            t = ctx.times(dur, rate)
+            t = facts.times(dur, rate)
             ks = int(np.searchsorted(t, t_step))
             # the operator's command reaches the drive between two logger samples
-            t_cmd = t[ks] - ctx.rng.uniform(0.0, 1.0) * (t[ks] - t[ks - 1])
-            th, _ = _run_voltage(bare, t, np.array([0.0, t_cmd]), np.array([0.0, v]), ctx.free_angle())
+            t_cmd = t[ks] - facts.rng.uniform(0.0, 1.0) * (t[ks] - t[ks - 1])
+            th, _ = _run_voltage(bare, t, np.array([0.0, t_cmd]), np.array([0.0, v]), facts.free_angle())
             logged = np.where(np.arange(len(t)) >= ks, v, 0.0)
             sid = f"{eid}-{'m' if v < 0 else ''}{abs(v):04.1f}V-{k + 1}".replace(".", "p")
             out.append(SimExperiment(sid, "motor-step", f"motor/steps/{sid}.csv",
-                                     {"time_s": t, "voltage_V": ctx.volts_logged(logged),
-                                      "position_counts": ctx.counts(th)}))
+                                     {"time_s": t, "voltage_V": facts.volts_logged(logged),
+                                      "position_counts": facts.counts(th)}))
     return out
 
 
@@ -200,73 +216,70 @@ def _sequence(exp: dict, where: str) -> list[tuple[float, float]]:
         raise InputError(f"{where}: key 'sequence': a list of [voltage_V, duration_s] pairs expected")
     out = []
     for j, pair in enumerate(seq):
-        if not (isinstance(pair, list) and len(pair) == 2 and all(isinstance(x, (int, float)) for x in pair)
-                and pair[1] > 0):
+        if not (isinstance(pair, list) and len(pair) == 2
+                and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
+                        and abs(x) <= 1e9 for x in pair) and pair[1] > 0):
             raise InputError(f"{where}: key 'sequence[{j}]': [voltage_V, duration_s > 0] expected, not {pair!r}")
         out.append((float(pair[0]), float(pair[1])))
     return out
 
 
-def _open_loop(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
-    _need_motor(ctx, where)
+def _open_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(facts, where)
     seq = _sequence(exp, where)
-    _check_volts(ctx, [v for v, _ in seq], where)
+    _check_volts(facts, [v for v, _ in seq], where)
     rate = _get(exp, "rate_hz", where, 200.0)
     start = _get(exp, "start_rad", where, 0.0)
     starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
-    t = ctx.times(starts[-1], rate)
+    t = facts.times(starts[-1], rate)
     ks = np.searchsorted(t, starts[:-1] - 1e-12)
     seg_t = t[np.minimum(ks, len(t) - 1)]
     seg_u = np.array([v for v, _ in seq])
-    th, _ = _run_voltage(ctx.model, t, seg_t, seg_u, start)
+    th, _ = _run_voltage(facts.model, t, seg_t, seg_u, start)
     logged = seg_u[np.searchsorted(seg_t, t, side="right") - 1]
     return SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
-                         {"time_s": t, "voltage_V": ctx.volts_logged(logged), "position_counts": ctx.counts(th)})
+                         {"time_s": t, "voltage_V": facts.volts_logged(logged), "position_counts": facts.counts(th)})
 
 
-def _loaded_breakaway(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
-    _need_motor(ctx, where)
+def _loaded_breakaway(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(facts, where)
     ramp = _get(exp, "ramp_V_per_s", where, 1.0)
     rate = _get(exp, "rate_hz", where, 200.0)
     start = _get(exp, "start_rad", where, 0.0)
-    m = ctx.model.motor
-    _, _, Tc = ctx.model.shaft()
+    m = facts.model.motor
+    _, _, Tc = facts.model.shaft()
     v_break = Tc * m.R / m.kt
-    dur = _get(exp, "duration_s", where, min(1.3 * v_break / ramp + 0.3, ctx.vmax / ramp))
-    t = ctx.times(dur, rate)
-    v = np.minimum(ramp * t, ctx.vmax)
-    th, _ = _run_voltage(ctx.model, t, t, v, start)
+    dur = _get(exp, "duration_s", where, min(1.3 * v_break / ramp + 0.3, facts.vmax / ramp))
+    t = facts.times(dur, rate)
+    v = np.minimum(ramp * t, facts.vmax)
+    th, _ = _run_voltage(facts.model, t, t, v, start)
     return SimExperiment(eid, "loaded-breakaway", f"loaded/{eid}.csv",
-                         {"time_s": t, "voltage_V": ctx.volts_logged(v), "position_counts": ctx.counts(th)})
+                         {"time_s": t, "voltage_V": facts.volts_logged(v), "position_counts": facts.counts(th)})
 
 
-def _closed_loop(ctx: _Ctx, exp: dict, eid: str, where: str) -> SimExperiment:
-    _need_motor(ctx, where)
+def _closed_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    _need_motor(facts, where)
     raw = exp.get("controller")
-    if not isinstance(raw, dict):
-        raise InputError(f"{where}: key 'controller': missing required key (kp, ki, kd, rate_hz)")
-    prof = raw.get("profile")
-    ctrl = Controller(kp=_get(raw, "kp", where), ki=_get(raw, "ki", where), kd=_get(raw, "kd", where),
-                      rate_hz=_get(raw, "rate_hz", where),
-                      profile=Profile(float(prof["max_speed_rad_per_s"]), float(prof["max_accel_rad_per_s2"]))
-                      if prof else None,
-                      derivative=raw.get("derivative", "error"), anti_windup=raw.get("anti_windup", "conditional"))
+    ctrl = read_controller(where, raw)          # as the reader will read it back
     targets = exp.get("targets")
-    if not isinstance(targets, list) or not targets:
+    if not isinstance(targets, list) or not targets or not all(
+            isinstance(p, list) and len(p) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
+                                                        and math.isfinite(x) and abs(x) <= 1e9 for x in p)
+            for p in targets):
         raise InputError(f"{where}: key 'targets': a list of [time_s, position_rad] pairs expected")
     rate = _get(exp, "rate_hz", where, 200.0)
     dur = _get(exp, "duration_s", where)
     start = _get(exp, "start_rad", where, 0.0)
-    t = ctx.times(dur, rate)
+    t = facts.times(dur, rate)
     tt = np.array([float(a) for a, _ in targets])
     rr = np.array([float(b) for _, b in targets])
-    E, delay = ext_params(ctx.model, False)
-    res = simulate_closed_loop(E, ctrl, t, tt, rr, ctx.vmax, theta0=start, quantum=2 * math.pi / ctx.cpr,
+    E, delay = ext_params(facts.model, False)
+    res = simulate_closed_loop(E, ctrl, t, tt, rr, facts.vmax, theta0=start, quantum=2 * math.pi / facts.cpr,
                                delay=delay)
     ref_logged = rr[np.maximum(np.searchsorted(tt, t, side="right") - 1, 0)]
     ctrl_doc = {k: v for k, v in raw.items()}
     return SimExperiment(eid, "closed-loop", f"loaded/{eid}.csv",
-                         {"time_s": t, "reference_rad": ref_logged, "position_counts": ctx.counts(res.position),
+                         {"time_s": t, "reference_rad": ref_logged, "position_counts": facts.counts(res.position),
                           "voltage_V": res.voltage}, {"controller": ctrl_doc})
 
 
@@ -293,20 +306,24 @@ def simulate_plan(model: Model | None, plan: dict, plan_name: str = "plan") -> S
         if ext.name not in known:
             raise InputError(f"model extension '{ext.name}' is not an effect steerid knows "
                              f"(known: {', '.join(known)})")
-    ctx = _Ctx(model, plan, plan_name)
+    facts = _PlanFacts(model, plan, plan_name)
     out: list[SimExperiment] = []
     for i, exp in enumerate(plan["experiments"]):
         where = f"{plan_name}: experiment #{i + 1}"
         if not isinstance(exp, dict) or "kind" not in exp:
             raise InputError(f"{where}: key 'kind': missing required key")
         kind = exp["kind"]
+        if not isinstance(kind, str):
+            raise InputError(f"{where}: key 'kind': a kind's name expected, not {kind!r}")
         where = f"{where} ({kind})"
         if kind not in _GENERATORS:
             known = ", ".join(_GENERATORS)
             extra = " (a known kind, but not simulated)" if kind in KINDS else ""
             raise InputError(f"{where}: key 'kind': cannot simulate {kind!r}{extra}; simulated kinds: {known}")
-        eid = str(exp.get("id", kind))
-        res = _GENERATORS[kind](ctx, exp, eid, where)
+        eid = exp.get("id", kind)
+        if not isinstance(eid, str) or not eid.strip() or "/" in eid or "\\" in eid or eid in (".", ".."):
+            raise InputError(f"{where}: key 'id': a name without slashes expected, not {eid!r}")
+        res = _GENERATORS[kind](facts, exp, eid, where)
         for r in res if isinstance(res, list) else [res]:
             if "notes" in exp:
                 r.keys["notes"] = exp["notes"]
@@ -315,4 +332,4 @@ def simulate_plan(model: Model | None, plan: dict, plan_name: str = "plan") -> S
     dup = {i for i in ids if ids.count(i) > 1}
     if dup:
         raise InputError(f"{plan_name}: experiment id(s) used twice: {', '.join(sorted(dup))}")
-    return SimSet(name=str(plan.get("name", "simulated")), rig=ctx.rig, experiments=tuple(out))
+    return SimSet(name=str(plan.get("name", "simulated")), rig=facts.rig, experiments=tuple(out))

@@ -19,6 +19,12 @@ CONSTRAINT_KEYS = ("gain_margin_dB", "phase_margin_deg", "peak_sensitivity", "ma
                    "tolerance_counts", "tolerance_rad", "perturbation", "extra_delay_samples")
 
 
+# the largest value any tuning could ask for (a value above is a typo): durations s, rates Hz, volts, gains
+LIMITS = {"duration_s": 3600.0, "rate_hz": 1e5, "voltage_limit_V": 1e5, "kp": 1e6, "ki": 1e6, "kd": 1e6,
+          "extra_delay_samples": 100.0, "start_rad": 1e7, "derivative_filter_s": 10.0}
+MAX_ABS = 1e9
+
+
 def _num(block: dict, key: str, where: str, default: float | None = None, positive: bool = False) -> float:
     if not isinstance(block, dict):
         raise InputError(f"{where}: a mapping expected, not {block!r}")
@@ -29,7 +35,20 @@ def _num(block: dict, key: str, where: str, default: float | None = None, positi
     v = block[key]
     if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or (positive and v <= 0):
         raise InputError(f"{where}: key '{key}': must be a {'positive ' if positive else ''}number, not {v!r}")
+    limit = LIMITS.get(key, MAX_ABS)
+    if abs(v) > limit:
+        raise InputError(f"{where}: key '{key}': {v!r} is beyond any tuning (at most {limit:g})")
     return float(v)
+
+
+def _block(doc: dict, key: str, where: str) -> dict:
+    """A sub-mapping of the config (absent or null: empty)."""
+    v = doc.get(key)
+    if v is None:
+        return {}
+    if not isinstance(v, dict):
+        raise InputError(f"{where}: key '{key}': a mapping expected, not {v!r}")
+    return v
 
 
 def read_config(path: Path | None, sc: Scenario) -> tuple[Scenario, tuple[float, float, float] | None, Constraints]:
@@ -50,25 +69,26 @@ def parse_config(doc: Any, where: str, sc: Scenario
     unknown = set(doc) - CONFIG_KEYS
     if unknown:
         raise InputError(f"{path}: unknown key(s) {', '.join(sorted(unknown))}; known: {', '.join(sorted(CONFIG_KEYS))}")
-    s = doc.get("scenario") or {}
+    s = _block(doc, "scenario", where)
     if "targets" in s:
         targets = s["targets"]
-        if not isinstance(targets, list) or not targets or not all(
+        if not isinstance(targets, list) or not targets or len(targets) > 1000 or not all(
                 isinstance(p, list) and len(p) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                                                            and math.isfinite(x) for x in p) for p in targets):
+                                                            and math.isfinite(x) and abs(x) <= 1e7 for x in p)
+                for p in targets):
             raise InputError(f"{where}: key 'scenario.targets': a list of [time_s, position_rad] pairs expected")
         targets = tuple((float(a), float(b)) for a, b in targets)
         if any(b[0] <= a[0] for a, b in zip(targets, targets[1:])):
             raise InputError(f"{where}: key 'scenario.targets': times must increase")
         sc = replace(sc, targets=targets, duration=max(a for a, _ in targets) + 3.0, start=targets[0][1],
                      source="config")
-    c = doc.get("controller") or {}
+    c = _block(doc, "controller", where)
     prof = c.get("profile")
     profile = sc.profile
     if prof is not None:
         profile = Profile(_num(prof, "max_speed_rad_per_s", f"{where}: controller.profile", positive=True),
                           _num(prof, "max_accel_rad_per_s2", f"{where}: controller.profile", positive=True))
-    w = doc.get("weights") or {}
+    w = _block(doc, "weights", where)
     R = w.get("R", "auto")
     if R != "auto":
         R = _num(w, "R", f"{where}: weights", positive=True)
@@ -79,6 +99,9 @@ def parse_config(doc: Any, where: str, sc: Scenario
                  profile=profile, Q=_num(w, "Q", f"{where}: weights", 1.0, True),
                  R=None if R == "auto" else R,
                  v_limit=_num(doc, "voltage_limit_V", where, sc.v_limit, True))
+    if sc.duration > LIMITS["duration_s"]:
+        raise InputError(f"{where}: key 'scenario': {sc.duration:g} s of scenario is beyond any tuning (at most "
+                         f"{LIMITS['duration_s']:g} s)")
     if sc.duration <= sc.targets[-1][0]:
         raise InputError(f"{where}: key 'scenario.duration_s': {sc.duration:g} s ends before the last target "
                          f"({sc.targets[-1][0]:g} s)")
@@ -87,11 +110,9 @@ def parse_config(doc: Any, where: str, sc: Scenario
     if init is not None:
         x0 = tuple(_num(init, k, f"{where}: initial") for k in ("kp", "ki", "kd"))
     cons = Constraints()
-    rob = doc.get("robustness") or {}
+    rob = _block(doc, "robustness", where)
     cons = replace(cons, perturbation=_num(rob, "perturbation", f"{where}: robustness", cons.perturbation, True))
-    cblock = doc.get("constraints") or {}
-    if not isinstance(cblock, dict):
-        raise InputError(f"{where}: key 'constraints': a mapping expected")
+    cblock = _block(doc, "constraints", where)
     bad = set(cblock) - set(CONSTRAINT_KEYS)
     if bad:
         raise InputError(f"{where}: constraints: unknown key(s) {', '.join(sorted(bad))}; known: "

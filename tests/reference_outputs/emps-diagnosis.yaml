@@ -1,25 +1,25 @@
-# steerid 0.1.0 diagnose /tmp/ref15/recordings/emps/manifest.yaml --model /tmp/ref15/out/batch/emps/model.yaml
+# steerid 0.1.0 diagnose recordings/emps/manifest.yaml --model tests/reference_outputs/emps-model.yaml
 diagnosis:
   cause: asymmetric-viscous
   parameters:
     viscous_pos: 159.41
     viscous_neg: 239.769
   gain:
-    before: 0.0007024
-    after: 0.000214547
-    improvement_pct: 69.4551
+    before: 0.000702505
+    after: 0.000213456
+    improvement_pct: 69.6151
     unit: m
     measure: held-out position RMS (2-fold leave-experiments-out)
   candidates:
   - name: asymmetric-viscous
     status: fitted
     score:
-      heldout_rms: 0.000214547
-      improvement_pct: 69.4551
+      heldout_rms: 0.000213456
+      improvement_pct: 69.6151
       delta_bic: -2352.95
       win_share: 0.886861
       rms_in_sample: 0.000131488
-      explained_share: 0.906701
+      explained_share: 0.907676
     qualifies: true
     parameters:
       viscous_pos: 159.41
@@ -30,12 +30,12 @@ diagnosis:
   - name: asymmetric-friction
     status: fitted
     score:
-      heldout_rms: 0.000322647
-      improvement_pct: 54.0651
+      heldout_rms: 0.000323244
+      improvement_pct: 53.9869
       delta_bic: -1323.4
-      win_share: 0.784672
+      win_share: 0.79927
       rms_in_sample: 0.000269777
-      explained_share: 0.788999
+      explained_share: 0.78828
     qualifies: true
     parameters:
       coulomb_pos: 18.0499
@@ -46,17 +46,17 @@ diagnosis:
   - name: constant-load
     status: fitted
     score:
-      heldout_rms: 0.000322675
-      improvement_pct: 54.0611
+      heldout_rms: 0.000323299
+      improvement_pct: 53.9791
       delta_bic: -1323.16
-      win_share: 0.784672
+      win_share: 0.79927
       rms_in_sample: 0.000269822
-      explained_share: 0.788962
+      explained_share: 0.788208
     qualifies: true
     parameters:
-      load: -3.43663
+      load: -3.43664
     std:
-      load: 0.00647252
+      load: 0.00646447
   - name: centering-spring
     status: fitted
     score:
@@ -78,7 +78,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 7.00818
+      delta_bic: 7.0082
       win_share: null
       rms_in_sample: 0.000682855
       explained_share: null
@@ -86,7 +86,7 @@ diagnosis:
     parameters:
       delay: 0.000137841
     std:
-      delay: 0.000141889
+      delay: 0.000144012
   - name: compliance
     status: fitted
     score:
@@ -126,23 +126,23 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 14.5462
+      delta_bic: 14.5464
       win_share: null
       rms_in_sample: 0.000677072
       explained_share: null
     qualifies: false
     parameters:
       backlash: 0.000124898
-      inertia_share: 0.307696
+      inertia_share: 0.307697
     std:
-      backlash: 8.4471e-06
-      inertia_share: 0.0218688
+      backlash: 8.62298e-06
+      inertia_share: 0.0220503
   - name: current-limit
     status: 'not tried: does not apply to a effort-driven rig'
   - name: inductance
     status: 'not tried: does not apply to a effort-driven rig'
-  verdict: 'cause: asymmetric-viscous; held-out RMS 0.000702 -> 0.000215 (69.5 % better); left unexplained:
-    7089 noise floors'
+  verdict: 'cause: asymmetric-viscous; held-out RMS 0.000703 -> 0.000213 (69.6 % better); left unexplained:
+    7053 noise floors'
   ties: []
   found:
   - name: asymmetric-viscous
@@ -150,32 +150,32 @@ diagnosis:
       viscous_pos: 159.41
       viscous_neg: 239.769
   noise_floor: 3.02634e-08
-  heldout_in_noise_floors: 7089.32
+  heldout_in_noise_floors: 7053.25
   unexplained_structure:
   - condition: position in the range
-    eta2: 0.0710821
+    eta2: 0.0653561
   heldout:
   - id: estimation
-    before: 0.000698919
-    after: 0.00021035
+    before: 0.000697171
+    after: 0.000207951
   - id: validation-pulses
-    before: 0.000705864
-    after: 0.000218664
+    before: 0.0007078
+    after: 0.000218822
   rounds:
   - base: base model
-    heldout_before: 0.0007024
+    heldout_before: 0.000702505
     winner: asymmetric-viscous
     ties: []
     candidates:
     - name: asymmetric-viscous
       status: fitted
       score:
-        heldout_rms: 0.000214547
-        improvement_pct: 69.4551
+        heldout_rms: 0.000213456
+        improvement_pct: 69.6151
         delta_bic: -2352.95
         win_share: 0.886861
         rms_in_sample: 0.000131488
-        explained_share: 0.906701
+        explained_share: 0.907676
       qualifies: true
       parameters:
         viscous_pos: 159.41
@@ -186,12 +186,12 @@ diagnosis:
     - name: asymmetric-friction
       status: fitted
       score:
-        heldout_rms: 0.000322647
-        improvement_pct: 54.0651
+        heldout_rms: 0.000323244
+        improvement_pct: 53.9869
         delta_bic: -1323.4
-        win_share: 0.784672
+        win_share: 0.79927
         rms_in_sample: 0.000269777
-        explained_share: 0.788999
+        explained_share: 0.78828
       qualifies: true
       parameters:
         coulomb_pos: 18.0499
@@ -202,17 +202,17 @@ diagnosis:
     - name: constant-load
       status: fitted
       score:
-        heldout_rms: 0.000322675
-        improvement_pct: 54.0611
+        heldout_rms: 0.000323299
+        improvement_pct: 53.9791
         delta_bic: -1323.16
-        win_share: 0.784672
+        win_share: 0.79927
         rms_in_sample: 0.000269822
-        explained_share: 0.788962
+        explained_share: 0.788208
       qualifies: true
       parameters:
-        load: -3.43663
+        load: -3.43664
       std:
-        load: 0.00647252
+        load: 0.00646447
     - name: centering-spring
       status: fitted
       score:
@@ -234,7 +234,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 7.00818
+        delta_bic: 7.0082
         win_share: null
         rms_in_sample: 0.000682855
         explained_share: null
@@ -242,7 +242,7 @@ diagnosis:
       parameters:
         delay: 0.000137841
       std:
-        delay: 0.000141889
+        delay: 0.000144012
     - name: compliance
       status: fitted
       score:
@@ -282,17 +282,138 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 14.5462
+        delta_bic: 14.5464
         win_share: null
         rms_in_sample: 0.000677072
         explained_share: null
       qualifies: false
       parameters:
         backlash: 0.000124898
-        inertia_share: 0.307696
+        inertia_share: 0.307697
       std:
-        backlash: 8.4471e-06
-        inertia_share: 0.0218688
+        backlash: 8.62298e-06
+        inertia_share: 0.0220503
+    - name: current-limit
+      status: 'not tried: does not apply to a effort-driven rig'
+    - name: inductance
+      status: 'not tried: does not apply to a effort-driven rig'
+  - base: base + asymmetric-viscous
+    heldout_before: 0.000213488
+    winner: null
+    ties: []
+    candidates:
+    - name: centering-spring
+      status: fitted
+      score:
+        heldout_rms: 0.000209813
+        improvement_pct: 1.72127
+        delta_bic: -39.658
+        win_share: 0.580292
+        rms_in_sample: 0.000126996
+        explained_share: 0.0341291
+      qualifies: false
+      parameters:
+        stiffness: 2.63062
+        center: 0.199204
+      std:
+        stiffness: 0.0461336
+        center: 0.00354824
+    - name: asymmetric-friction
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 1.31237
+        win_share: null
+        rms_in_sample: 0.000131281
+        explained_share: null
+      qualifies: false
+      parameters:
+        coulomb_pos: 21.3192
+        coulomb_neg: 21.6699
+      std:
+        coulomb_pos: 0.013801
+        coulomb_neg: 0.0146831
+    - name: constant-load
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 1.31237
+        win_share: null
+        rms_in_sample: 0.000131281
+        explained_share: null
+      qualifies: false
+      negligible: true
+      parameters:
+        load: -0.175343
+      std:
+        load: 0.00919744
+    - name: dead-time
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 6.57408
+        win_share: null
+        rms_in_sample: 0.000131764
+        explained_share: null
+      qualifies: false
+      negligible: true
+      parameters:
+        delay: 5.0901e-12
+      std:
+        delay: 3.04448e-05
+    - name: stribeck
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 12.499
+        win_share: null
+        rms_in_sample: 0.000131704
+        explained_share: null
+      qualifies: false
+      parameters:
+        static_friction: 24.5964
+        stribeck_speed: 0.00161785
+      std:
+        static_friction: 1.38321
+        stribeck_speed: 0.00103782
+    - name: compliance
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 21.9358
+        win_share: null
+        rms_in_sample: 0.000131968
+        explained_share: null
+      qualifies: false
+      parameters:
+        stiffness: 2972640.0
+        damping: 49789.0
+        inertia_share: 0.2994
+      std:
+        stiffness: 361227.0
+        damping: 4937.17
+        inertia_share: 0.0452226
+    - name: backlash
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 439.518
+        win_share: null
+        rms_in_sample: 0.00017582
+        explained_share: null
+      qualifies: false
+      parameters:
+        backlash: 0.000142227
+        inertia_share: 0.483947
+      std:
+        backlash: 2.71764e-06
+        inertia_share: 0.00204169
     - name: current-limit
       status: 'not tried: does not apply to a effort-driven rig'
     - name: inductance
@@ -308,11 +429,11 @@ diagnosis:
         share_of_lags_outside: 1.0
       input_cross_correlation:
         correlated: true
-        max_abs: 0.0561864
+        max_abs: 0.0561863
       conditions:
       - name: input level
         structured: false
-        eta2: 0.00832923
+        eta2: 0.00832922
         p: 0.0578963
         bins:
         - label: low |input|
@@ -326,7 +447,7 @@ diagnosis:
           samples: 56
       - name: direction
         structured: false
-        eta2: 0.0037496
+        eta2: 0.00374959
         p: 0.105792
         bins:
         - label: negative
@@ -350,7 +471,7 @@ diagnosis:
           mean_speed_residual: 0.00340391
           samples: 40528
         - label: no reversal yet
-          mean_speed_residual: 0.00281484
+          mean_speed_residual: 0.00281483
           samples: 6227
       - name: speed near zero
         structured: false
@@ -381,11 +502,11 @@ diagnosis:
           mean_speed_residual: 0.00474304
           samples: 8206
         - label: position 5/5
-          mean_speed_residual: 0.00223737
+          mean_speed_residual: 0.00223738
           samples: 12900
       - name: time since a step
         structured: false
-        eta2: 0.000228131
+        eta2: 0.000228132
         p: 0.983308
         bins:
         - label: < 20 ms
@@ -404,104 +525,104 @@ diagnosis:
     after:
       rms_position: 0.000131485
       rms_speed: 0.0013619
-      effective_samples: 686.412
+      effective_samples: 686.411
       whiteness:
         white: false
         band_99pct: 0.011575
         share_of_lags_outside: 1.0
       input_cross_correlation:
         correlated: true
-        max_abs: 0.0742477
+        max_abs: 0.0742549
       conditions:
       - name: input level
         structured: false
-        eta2: 0.00485188
-        p: 0.204398
+        eta2: 0.00485145
+        p: 0.204427
         bins:
         - label: low |input|
-          mean_speed_residual: 5.47495e-05
+          mean_speed_residual: 5.47369e-05
           samples: 43880
         - label: mid |input|
-          mean_speed_residual: 0.000425326
+          mean_speed_residual: 0.000425297
           samples: 3322
         - label: high |input|
-          mean_speed_residual: 0.000265202
+          mean_speed_residual: 0.000265189
           samples: 56
       - name: direction
         structured: false
-        eta2: 0.00036255
-        p: 0.622781
+        eta2: 0.000362929
+        p: 0.622599
         bins:
         - label: negative
-          mean_speed_residual: 5.91401e-05
+          mean_speed_residual: 5.9113e-05
           samples: 24059
         - label: positive
           mean_speed_residual: 0.000110817
           samples: 24279
       - name: direction reversal
         structured: false
-        eta2: 0.000829861
-        p: 0.903513
+        eta2: 0.000829802
+        p: 0.903522
         bins:
         - label: < 50 ms after
-          mean_speed_residual: 0.00035755
+          mean_speed_residual: 0.000357546
           samples: 707
         - label: 50-200 ms after
-          mean_speed_residual: 3.86255e-06
+          mean_speed_residual: 3.85915e-06
           samples: 2104
         - label: '> 200 ms after'
-          mean_speed_residual: 8.85578e-05
+          mean_speed_residual: 8.85419e-05
           samples: 40528
         - label: no reversal yet
-          mean_speed_residual: 4.63523e-05
+          mean_speed_residual: 4.63486e-05
           samples: 6227
       - name: speed near zero
         structured: false
-        eta2: 5.44178e-05
-        p: 0.846981
+        eta2: 5.4424e-05
+        p: 0.846973
         bins:
         - label: near zero
-          mean_speed_residual: 2.05563e-05
+          mean_speed_residual: 2.0539e-05
           samples: 1228
         - label: moving
-          mean_speed_residual: 8.50961e-05
+          mean_speed_residual: 8.50826e-05
           samples: 48338
       - name: position in the range
         structured: true
-        eta2: 0.0710821
-        p: 5.05797e-10
+        eta2: 0.0710836
+        p: 5.0554e-10
         bins:
         - label: position 1/5
           mean_speed_residual: 0.000589312
           samples: 12702
         - label: position 2/5
-          mean_speed_residual: -0.000491197
+          mean_speed_residual: -0.000491203
           samples: 8208
         - label: position 3/5
-          mean_speed_residual: -0.000123763
+          mean_speed_residual: -0.000123797
           samples: 6322
         - label: position 4/5
-          mean_speed_residual: 0.000150253
+          mean_speed_residual: 0.000150223
           samples: 8206
         - label: position 5/5
-          mean_speed_residual: 1.62113e-05
+          mean_speed_residual: 1.62008e-05
           samples: 12900
       - name: time since a step
         structured: false
-        eta2: 0.00333268
-        p: 0.514914
+        eta2: 0.00333309
+        p: 0.51486
         bins:
         - label: < 20 ms
-          mean_speed_residual: 0.000130794
+          mean_speed_residual: 0.000130783
           samples: 1548
         - label: 20-100 ms
-          mean_speed_residual: 4.65038e-05
+          mean_speed_residual: 4.64979e-05
           samples: 3907
         - label: 0.1-0.5 s
-          mean_speed_residual: 0.000179457
+          mean_speed_residual: 0.000179449
           samples: 18982
         - label: '> 0.5 s'
-          mean_speed_residual: 1.38487e-05
+          mean_speed_residual: 1.38295e-05
           samples: 25129
       structured:
       - position in the range
@@ -510,7 +631,7 @@ model:
   axis: linear
   load:
     J:
-      value: 92.7097
+      value: 92.7098
       unit: kg
     b:
       value: 218.231
@@ -526,4 +647,4 @@ model:
 notes: []
 source:
   set: emps-janot-gautier-brunot-2019
-  manifest: /tmp/ref15/recordings/emps/manifest.yaml
+  manifest: recordings/emps/manifest.yaml

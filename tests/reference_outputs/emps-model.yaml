@@ -1,4 +1,4 @@
-# steerid 0.1.0 fit-load /tmp/ref15/recordings/emps/manifest.yaml
+# steerid 0.1.0 fit-load recordings/emps/manifest.yaml
 gear_ratio: 1.0
 axis: linear
 load:
@@ -48,8 +48,8 @@ fit:
     fit_pct: 99.1215
     rms_position: 0.0007262
     speed_fit_pct: 92.1611
-    heldout_fit_pct: 99.1242
-    heldout_rms_position: 0.000723915
+    heldout_fit_pct: 99.1227
+    heldout_rms_position: 0.000725184
   - id: validation-pulses
     kind: effort-log
     role: held-out
@@ -59,10 +59,10 @@ fit:
     speed_fit_pct: 91.6843
   holdout:
     method: 'one experiment: fit on one half of its windows, predict the other'
-    median_fit_pct: 99.0948
+    median_fit_pct: 99.094
   window_s: 0.189269
 warnings: []
 notes: []
 source:
   set: emps-janot-gautier-brunot-2019
-  manifest: /tmp/ref15/recordings/emps/manifest.yaml
+  manifest: recordings/emps/manifest.yaml

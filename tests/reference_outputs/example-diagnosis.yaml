@@ -1,10 +1,10 @@
-# steerid 0.1.0 diagnose recordings/example/manifest.yaml --model /tmp/ref15/out/model.yaml
+# steerid 0.1.0 diagnose recordings/example/manifest.yaml --model tests/reference_outputs/example-model.yaml
 diagnosis:
   cause: none
   parameters: {}
   gain:
-    before: 0.0108234
-    after: 0.0108234
+    before: 0.00845979
+    after: 0.00845979
     improvement_pct: 0.0
     unit: rad
     measure: held-out position RMS (4-fold leave-experiments-out)
@@ -14,127 +14,127 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -2184.67
+      delta_bic: -2004.13
       win_share: null
-      rms_in_sample: 0.00384483
+      rms_in_sample: 0.00309022
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      backlash: 0.00148807
+      backlash: 0.00148803
     std:
-      backlash: 0.000196382
+      backlash: 0.000146886
   - name: asymmetric-viscous
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -17.4924
+      delta_bic: -15.8835
       win_share: null
-      rms_in_sample: 0.0064998
+      rms_in_sample: 0.00519174
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      viscous_pos: 0.00219928
-      viscous_neg: 0.00220006
+      viscous_pos: 0.00219925
+      viscous_neg: 0.00219999
     std:
-      viscous_pos: 9.01638e-08
-      viscous_neg: 1.57541e-07
+      viscous_pos: 7.05062e-08
+      viscous_neg: 1.22182e-07
   - name: dead-time
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -1.23463
+      delta_bic: -0.509966
       win_share: null
-      rms_in_sample: 0.00652474
+      rms_in_sample: 0.00521057
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      delay: 5.25747e-05
+      delay: 4.85946e-05
     std:
-      delay: 1.09162e-05
-  - name: constant-load
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: 1.71403
-      win_share: null
-      rms_in_sample: 0.00652928
-      explained_share: null
-    qualifies: false
-    negligible: true
-    parameters:
-      load: 1.77233e-06
-    std:
-      load: 4.50242e-07
+      delay: 8.37104e-06
   - name: asymmetric-friction
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 1.71403
+      delta_bic: 1.40445
       win_share: null
-      rms_in_sample: 0.00652928
+      rms_in_sample: 0.00521292
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
       coulomb_pos: 0.100085
-      coulomb_neg: 0.100082
+      coulomb_neg: 0.100081
     std:
-      coulomb_pos: 9.51162e-07
-      coulomb_neg: 1.30109e-06
-  - name: centering-spring
+      coulomb_pos: 7.57589e-07
+      coulomb_neg: 1.03705e-06
+  - name: constant-load
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 14.7509
+      delta_bic: 1.40446
       win_share: null
-      rms_in_sample: 0.00653756
+      rms_in_sample: 0.00521292
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 2.91497e-09
-      center: -77.4177
+      load: 1.81689e-06
     std:
-      stiffness: 5.75253e-08
-      center: 1481.56
+      load: 3.58399e-07
   - name: stribeck
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 15.3205
+      delta_bic: 15.3211
       win_share: null
-      rms_in_sample: 0.00653843
+      rms_in_sample: 0.00522061
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      static_friction: 0.0765518
-      stribeck_speed: 7.44285
+      static_friction: 0.0793809
+      stribeck_speed: 13.6816
     std:
       static_friction: 0.0
       stribeck_speed: 0.0
+  - name: centering-spring
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: 15.3258
+      win_share: null
+      rms_in_sample: 0.00522061
+      explained_share: null
+    qualifies: false
+    negligible: true
+    parameters:
+      stiffness: 5.12043e-17
+      center: -14.3698
+    std:
+      stiffness: 2.52043e-08
+      center: 7838480000.0
   - name: inductance
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 566.613
+      delta_bic: 615.512
       win_share: null
-      rms_in_sample: 0.00745877
+      rms_in_sample: 0.0060242
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      inductance: 2.50287e-09
+      inductance: 2.36703e-09
     std:
       inductance: 0.0
   - name: compliance
@@ -142,53 +142,56 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 4117.67
+      delta_bic: 4164.96
       win_share: null
-      rms_in_sample: 0.0171885
+      rms_in_sample: 0.0138738
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 14.744
-      damping: 0.0363968
+      stiffness: 14.7441
+      damping: 0.0364088
     std:
-      stiffness: 0.256938
-      damping: 0.000957692
+      stiffness: 0.202204
+      damping: 0.000749711
   verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains (held-out
-    RMS 0.0108, noise floor 0.0083)'
+    RMS 0.00846, noise floor 0.0081)'
   ties: []
   found: []
-  noise_floor: 0.00826602
-  heldout_in_noise_floors: 1.30938
+  noise_floor: 0.00808018
+  heldout_in_noise_floors: 1.04698
   unexplained_structure: []
   heldout:
   - id: ol-04V
-    before: 0.0149221
-    after: 0.0149221
+    before: 0.0146849
+    after: 0.0146849
   - id: ol-16V
-    before: 0.00258192
-    after: 0.00258192
-  - id: ol-06V
-    before: 0.0136191
-    after: 0.0136191
-  - id: ol-20V
-    before: 0.00356511
-    after: 0.00356511
-  - id: ol-09V
-    before: 0.0188156
-    after: 0.0188156
-  - id: ol-mixed
-    before: 0.00435702
-    after: 0.00435702
-  - id: ol-12V
-    before: 0.00540584
-    after: 0.00540584
+    before: 0.00252546
+    after: 0.00252546
   - id: loaded-breakaway
-    before: 0.0033493
-    after: 0.0033493
+    before: 0.000763064
+    after: 0.000763064
+  - id: ol-06V
+    before: 0.0135865
+    after: 0.0135865
+  - id: ol-20V
+    before: 0.00355113
+    after: 0.00355113
+  - id: ol-09V
+    before: 0.0186561
+    after: 0.0186561
+  - id: ol-mixed
+    before: 0.00420819
+    after: 0.00420819
+  - id: ol-12V
+    before: 0.0050332
+    after: 0.0050332
+  - id: closed-loop
+    before: 0.000733117
+    after: 0.000733117
   rounds:
   - base: base + current-limit
-    heldout_before: 0.0108234
+    heldout_before: 0.00845979
     winner: null
     ties: []
     candidates:
@@ -197,127 +200,127 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -2184.67
+        delta_bic: -2004.13
         win_share: null
-        rms_in_sample: 0.00384483
+        rms_in_sample: 0.00309022
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        backlash: 0.00148807
+        backlash: 0.00148803
       std:
-        backlash: 0.000196382
+        backlash: 0.000146886
     - name: asymmetric-viscous
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -17.4924
+        delta_bic: -15.8835
         win_share: null
-        rms_in_sample: 0.0064998
+        rms_in_sample: 0.00519174
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        viscous_pos: 0.00219928
-        viscous_neg: 0.00220006
+        viscous_pos: 0.00219925
+        viscous_neg: 0.00219999
       std:
-        viscous_pos: 9.01638e-08
-        viscous_neg: 1.57541e-07
+        viscous_pos: 7.05062e-08
+        viscous_neg: 1.22182e-07
     - name: dead-time
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -1.23463
+        delta_bic: -0.509966
         win_share: null
-        rms_in_sample: 0.00652474
+        rms_in_sample: 0.00521057
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        delay: 5.25747e-05
+        delay: 4.85946e-05
       std:
-        delay: 1.09162e-05
-    - name: constant-load
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 1.71403
-        win_share: null
-        rms_in_sample: 0.00652928
-        explained_share: null
-      qualifies: false
-      negligible: true
-      parameters:
-        load: 1.77233e-06
-      std:
-        load: 4.50242e-07
+        delay: 8.37104e-06
     - name: asymmetric-friction
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 1.71403
+        delta_bic: 1.40445
         win_share: null
-        rms_in_sample: 0.00652928
+        rms_in_sample: 0.00521292
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
         coulomb_pos: 0.100085
-        coulomb_neg: 0.100082
+        coulomb_neg: 0.100081
       std:
-        coulomb_pos: 9.51162e-07
-        coulomb_neg: 1.30109e-06
-    - name: centering-spring
+        coulomb_pos: 7.57589e-07
+        coulomb_neg: 1.03705e-06
+    - name: constant-load
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 14.7509
+        delta_bic: 1.40446
         win_share: null
-        rms_in_sample: 0.00653756
+        rms_in_sample: 0.00521292
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 2.91497e-09
-        center: -77.4177
+        load: 1.81689e-06
       std:
-        stiffness: 5.75253e-08
-        center: 1481.56
+        load: 3.58399e-07
     - name: stribeck
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 15.3205
+        delta_bic: 15.3211
         win_share: null
-        rms_in_sample: 0.00653843
+        rms_in_sample: 0.00522061
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        static_friction: 0.0765518
-        stribeck_speed: 7.44285
+        static_friction: 0.0793809
+        stribeck_speed: 13.6816
       std:
         static_friction: 0.0
         stribeck_speed: 0.0
+    - name: centering-spring
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 15.3258
+        win_share: null
+        rms_in_sample: 0.00522061
+        explained_share: null
+      qualifies: false
+      negligible: true
+      parameters:
+        stiffness: 5.12043e-17
+        center: -14.3698
+      std:
+        stiffness: 2.52043e-08
+        center: 7838480000.0
     - name: inductance
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 566.613
+        delta_bic: 615.512
         win_share: null
-        rms_in_sample: 0.00745877
+        rms_in_sample: 0.0060242
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        inductance: 2.50287e-09
+        inductance: 2.36703e-09
       std:
         inductance: 0.0
     - name: compliance
@@ -325,120 +328,120 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 4117.67
+        delta_bic: 4164.96
         win_share: null
-        rms_in_sample: 0.0171885
+        rms_in_sample: 0.0138738
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 14.744
-        damping: 0.0363968
+        stiffness: 14.7441
+        damping: 0.0364088
       std:
-        stiffness: 0.256938
-        damping: 0.000957692
+        stiffness: 0.202204
+        damping: 0.000749711
   residuals:
     before:
-      rms_position: 0.00653371
-      rms_speed: 0.0368446
-      effective_samples: 2122.18
+      rms_position: 0.00653376
+      rms_speed: 0.0368403
+      effective_samples: 2122.82
       whiteness:
         white: false
         band_99pct: 0.0346785
         share_of_lags_outside: 1.0
       input_cross_correlation:
         correlated: true
-        max_abs: 0.0911577
+        max_abs: 0.0920856
       conditions:
       - name: input level
         structured: false
-        eta2: 0.000877374
-        p: 0.624699
+        eta2: 0.000879247
+        p: 0.623983
         bins:
         - label: low |input|
-          mean_speed_residual: 0.00153838
+          mean_speed_residual: 0.00153688
           samples: 1503
         - label: mid |input|
-          mean_speed_residual: -7.09775e-05
+          mean_speed_residual: -6.32197e-05
           samples: 822
         - label: high |input|
-          mean_speed_residual: -5.44486e-05
+          mean_speed_residual: -7.60432e-05
           samples: 474
       - name: direction
         structured: false
-        eta2: 0.000125646
-        p: 0.669867
+        eta2: 0.000117398
+        p: 0.680222
         bins:
         - label: negative
-          mean_speed_residual: 0.000877404
+          mean_speed_residual: 0.000860023
           samples: 1807
         - label: positive
-          mean_speed_residual: 2.36299e-05
+          mean_speed_residual: 3.48736e-05
           samples: 1969
       - name: direction reversal
         structured: false
-        eta2: 0.00012468
-        p: 0.97382
+        eta2: 0.000125932
+        p: 0.973431
         bins:
         - label: < 50 ms after
-          mean_speed_residual: 0.00118993
+          mean_speed_residual: 0.00117398
           samples: 93
         - label: 50-200 ms after
-          mean_speed_residual: 0.00120994
+          mean_speed_residual: 0.00118178
           samples: 272
         - label: '> 200 ms after'
-          mean_speed_residual: -0.000148068
+          mean_speed_residual: -0.00015773
           samples: 1619
         - label: no reversal yet
-          mean_speed_residual: 0.000631281
+          mean_speed_residual: 0.00063574
           samples: 2680
       - name: speed near zero
         structured: false
-        eta2: 2.01554e-06
-        p: 0.952144
+        eta2: 2.06142e-06
+        p: 0.951596
         bins:
         - label: near zero
-          mean_speed_residual: 0.000292659
+          mean_speed_residual: 0.000288643
           samples: 888
         - label: moving
-          mean_speed_residual: 0.000432202
+          mean_speed_residual: 0.000429748
           samples: 3776
       - name: position in the range
         structured: false
-        eta2: 0.00130004
-        p: 0.757419
+        eta2: 0.00126547
+        p: 0.766504
         bins:
         - label: position 1/5
-          mean_speed_residual: -0.00161114
+          mean_speed_residual: -0.00157016
           samples: 784
         - label: position 2/5
-          mean_speed_residual: 4.4506e-06
+          mean_speed_residual: -1.80827e-06
           samples: 1385
         - label: position 3/5
-          mean_speed_residual: 0.00187642
+          mean_speed_residual: 0.00184695
           samples: 944
         - label: position 4/5
-          mean_speed_residual: 0.00231213
+          mean_speed_residual: 0.00231743
           samples: 455
         - label: position 5/5
-          mean_speed_residual: 0.000315439
+          mean_speed_residual: 0.000280219
           samples: 208
       - name: time since a step
         structured: false
-        eta2: 0.000479909
-        p: 0.835575
+        eta2: 0.000480459
+        p: 0.835276
         bins:
         - label: < 20 ms
-          mean_speed_residual: 0.0018934
+          mean_speed_residual: 0.00188935
           samples: 129
         - label: 20-100 ms
-          mean_speed_residual: -0.000487306
+          mean_speed_residual: -0.000491854
           samples: 472
         - label: 0.1-0.5 s
-          mean_speed_residual: -0.00037492
+          mean_speed_residual: -0.000377716
           samples: 1962
         - label: '> 0.5 s'
-          mean_speed_residual: 0.0012438
+          mean_speed_residual: 0.00124158
           samples: 2101
       structured: []
     after: null
@@ -471,20 +474,20 @@ model:
   gear_ratio: 5.0
   load:
     J:
-      value: 0.049993
+      value: 0.0499932
       unit: kg_m2
     b:
-      value: 0.0499055
+      value: 0.0499056
       unit: N_m_s_per_rad
     Tc:
-      value: 0.400523
+      value: 0.400522
       unit: N_m
   extensions:
   - name: current-limit
     parameters:
       current_limit: 4.99872
 notes:
-- the base model's held-out error (0.0108) is at the noise floor (0.00827)
+- the base model's held-out error (0.00846) is at the noise floor (0.00808)
 source:
   set: steerid-example-gcart-like
   manifest: recordings/example/manifest.yaml

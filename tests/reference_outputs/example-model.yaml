@@ -1,4 +1,4 @@
-# steerid 0.1.0 fit-load recordings/example/manifest.yaml --motor /tmp/ref15/out/motor.yaml
+# steerid 0.1.0 fit-load recordings/example/manifest.yaml --motor tests/reference_outputs/example-motor.yaml
 motor:
   K:
     value: 14.9796
@@ -38,19 +38,19 @@ load:
     unit: kg_m2
     std: 6.46987e-05
     std_data: 1.37924e-06
-    std_jackknife: 1.14002e-05
+    std_jackknife: 1.13976e-05
   b:
     value: 0.0498835
     unit: N_m_s_per_rad
     std: 9.16329e-05
     std_data: 2.4229e-06
-    std_jackknife: 6.83367e-05
+    std_jackknife: 6.83311e-05
   Tc:
     value: 0.400565
     unit: N_m
     std: 0.000670491
     std_data: 5.80431e-06
-    std_jackknife: 0.000235395
+    std_jackknife: 0.0002353
   side: steering column
 extensions:
 - name: current-limit
@@ -96,8 +96,8 @@ fit:
     fit_pct: 99.7702
     rms_position: 0.00647713
     speed_fit_pct: 99.5198
-    heldout_fit_pct: 99.5156
-    heldout_rms_position: 0.0136534
+    heldout_fit_pct: 99.5158
+    heldout_rms_position: 0.0136493
   - id: ol-06V
     kind: open-loop-step
     role: fit
@@ -106,7 +106,7 @@ fit:
     rms_position: 0.00861022
     speed_fit_pct: 99.8194
     heldout_fit_pct: 99.8724
-    heldout_rms_position: 0.0106871
+    heldout_rms_position: 0.010687
   - id: ol-09V
     kind: open-loop-step
     role: fit
@@ -115,7 +115,7 @@ fit:
     rms_position: 0.0145543
     speed_fit_pct: 99.8118
     heldout_fit_pct: 99.8154
-    heldout_rms_position: 0.0185617
+    heldout_rms_position: 0.0185627
   - id: ol-12V
     kind: open-loop-step
     role: fit
@@ -124,7 +124,7 @@ fit:
     rms_position: 0.00175312
     speed_fit_pct: 99.8017
     heldout_fit_pct: 99.9796
-    heldout_rms_position: 0.00219824
+    heldout_rms_position: 0.00219821
   - id: ol-16V
     kind: open-loop-step
     role: fit
@@ -133,7 +133,7 @@ fit:
     rms_position: 0.00696495
     speed_fit_pct: 99.7697
     heldout_fit_pct: 99.8972
-    heldout_rms_position: 0.00804107
+    heldout_rms_position: 0.00804093
   - id: ol-20V
     kind: open-loop-step
     role: fit
@@ -142,7 +142,7 @@ fit:
     rms_position: 0.00713225
     speed_fit_pct: 99.7014
     heldout_fit_pct: 99.8704
-    heldout_rms_position: 0.00756955
+    heldout_rms_position: 0.0075695
   - id: ol-mixed
     kind: open-loop-step
     role: fit

@@ -1,48 +1,48 @@
-# steerid 0.1.0 tune-pid --model /tmp/ref15/out/diagnosis.yaml
+# steerid 0.1.0 tune-pid --model tests/reference_outputs/example-diagnosis.yaml
 pid:
-  kp: 3.25656
-  ki: 1.05251
-  kd: 0.548577
+  kp: 3.20555
+  ki: 1.045
+  kd: 0.536323
   rate_hz: 20.0
   derivative_filter_s: 0.0
   anti_windup: conditional
   derivative: error
 metrics:
-  rise_time_s: 0.965884
+  rise_time_s: 0.936411
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 853.482
-  steady_state_error_rad: 0.506151
-  index: 3981.88
-  steady_state_error_counts: 329.959
+  peak_demand_V: 835.719
+  steady_state_error_rad: 0.512287
+  index: 3977.61
+  steady_state_error_counts: 333.959
   within_tolerance: false
   steady_state_tolerance_rad: 0.00460194
   definition: 'MATLAB stepinfo per move of the scenario (rise 10-90 %, settling to 2 % of the peak error,
     overshoot in % of the move), worst move reported; steady-state error: what the encoder reads at the
     end of each hold, worst move'
   steps:
-  - rise_time_s: 0.631607
+  - rise_time_s: 0.630863
     overshoot_pct: 0.0
-    settling_time_s: 1.03713
-    steady_state_error_rad: 0.0920087
-  - rise_time_s: 0.937127
+    settling_time_s: 1.03011
+    steady_state_error_rad: 0.114821
+  - rise_time_s: 0.936411
     overshoot_pct: 0.0
-    settling_time_s: 1.53216
-    steady_state_error_rad: 0.498749
-  - rise_time_s: 0.735887
+    settling_time_s: 1.51843
+    steady_state_error_rad: 0.504949
+  - rise_time_s: 0.735311
     overshoot_pct: 0.0
-    settling_time_s: 1.23002
-    steady_state_error_rad: 0.249296
-  - rise_time_s: 0.965884
+    settling_time_s: 1.21986
+    steady_state_error_rad: 0.262551
+  - rise_time_s: 0.534508
     overshoot_pct: 0.0
     settling_time_s: null
-    steady_state_error_rad: 0.429344
+    steady_state_error_rad: 0.376369
 margins:
-  gain_margin_dB: 12.0819
-  phase_margin_deg: 45.0027
-  peak_sensitivity: 1.61898
-  crossover_rad_per_s: 9.8366
+  gain_margin_dB: 12.2612
+  phase_margin_deg: 45.0759
+  peak_sensitivity: 1.60744
+  crossover_rad_per_s: 9.6708
   stable: true
   definition: 'the loop linearised about the sliding regime: discrete PID, held output, exact dead time;
     MATLAB margin conventions, Ms = max |1/(1+L)|'
@@ -63,7 +63,7 @@ reference_design:
   meets_margins: true
   kp: 3.06531
   ki: 3.35525
-  kd: 0.688742
+  kd: 0.688745
   margins:
     gain_margin_dB: 10.6804
     phase_margin_deg: 47.1876
@@ -71,13 +71,13 @@ reference_design:
     crossover_rad_per_s: 11.1023
     stable: true
   metrics:
-    rise_time_s: 0.939259
-    overshoot_pct: 13.2839
+    rise_time_s: 0.939298
+    overshoot_pct: 13.293
     settling_time_s: null
     peak_voltage_V: 24.0
-    peak_demand_V: 1023.83
+    peak_demand_V: 1023.81
     steady_state_error_rad: 0.527752
-    index: 4071.92
+    index: 4071.31
     steady_state_error_counts: 344.041
     within_tolerance: false
 weights:
@@ -104,17 +104,17 @@ optimiser:
   method: Nelder-Mead, fminsearch defaults (5 % simplex, TolX = TolFun = 1e-4, 200 n iterations and evaluations),
     constraints as a penalty above any index
   start: scan around the SIMC design
-  evaluations: 383
-  iterations: 148
+  evaluations: 358
+  iterations: 146
   message: Optimization terminated successfully.
 baseline:
-  rise_time_s: 0.926912
-  overshoot_pct: 44.4014
+  rise_time_s: 0.926913
+  overshoot_pct: 44.4019
   settling_time_s: null
   peak_voltage_V: 24.0
   peak_demand_V: 216.359
   steady_state_error_rad: 0.948021
-  index: 4218.94
+  index: 4218.95
   steady_state_error_counts: 618.014
   within_tolerance: false
   kp: 1.5
@@ -122,139 +122,139 @@ baseline:
   kd: 0.1
   rate_hz: 20.0
   margins:
-    gain_margin_dB: 22.9834
-    phase_margin_deg: 24.907
+    gain_margin_dB: 22.9835
+    phase_margin_deg: 24.9069
     peak_sensitivity: 2.39482
-    crossover_rad_per_s: 4.62675
+    crossover_rad_per_s: 4.62674
     stable: true
   improvement_pct:
-    rise_time_s: -4.20443
+    rise_time_s: -1.02466
     overshoot_pct: 100.0
-    steady_state_error_rad: 46.6097
-    index: 5.61882
+    steady_state_error_rad: 45.9624
+    index: 5.72047
   model_vs_recorded:
     experiment: closed-loop
-    fit_pct: 99.9862
-    rms_rad: 0.00296622
+    fit_pct: 99.9863
+    rms_rad: 0.00295618
 robustness:
 - plant: model
   holds: true
   margins:
-    gain_margin_dB: 12.0819
-    phase_margin_deg: 45.0027
-    peak_sensitivity: 1.61898
-    crossover_rad_per_s: 9.8366
+    gain_margin_dB: 12.2612
+    phase_margin_deg: 45.0759
+    peak_sensitivity: 1.60744
+    crossover_rad_per_s: 9.6708
     stable: true
-  rise_time_s: 0.965884
+  rise_time_s: 0.936411
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 853.482
-  steady_state_error_rad: 0.506151
-  index: 3981.88
-  steady_state_error_counts: 329.959
+  peak_demand_V: 835.719
+  steady_state_error_rad: 0.512287
+  index: 3977.61
+  steady_state_error_counts: 333.959
   within_tolerance: false
 - plant: inertia 80%, friction 80%
   holds: true
   margins:
-    gain_margin_dB: 10.2879
-    phase_margin_deg: 43.113
-    peak_sensitivity: 1.77301
-    crossover_rad_per_s: 11.7543
+    gain_margin_dB: 10.4673
+    phase_margin_deg: 43.3456
+    peak_sensitivity: 1.7551
+    crossover_rad_per_s: 11.5483
     stable: true
-  rise_time_s: 0.793097
+  rise_time_s: 0.792534
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 854.038
-  steady_state_error_rad: 0.32054
-  index: 3423.48
-  steady_state_error_counts: 208.959
+  peak_demand_V: 836.246
+  steady_state_error_rad: 0.32821
+  index: 3422.6
+  steady_state_error_counts: 213.959
   within_tolerance: false
 - plant: inertia 80%, friction 120%
   holds: true
   margins:
-    gain_margin_dB: 10.4575
-    phase_margin_deg: 45.5236
-    peak_sensitivity: 1.73322
-    crossover_rad_per_s: 11.6731
+    gain_margin_dB: 10.6372
+    phase_margin_deg: 45.7926
+    peak_sensitivity: 1.7157
+    crossover_rad_per_s: 11.466
     stable: true
-  rise_time_s: 1.24391
+  rise_time_s: 1.29782
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 852.978
-  steady_state_error_rad: 0.536831
-  index: 3920.89
-  steady_state_error_counts: 349.959
+  peak_demand_V: 835.171
+  steady_state_error_rad: 0.547569
+  index: 3919.41
+  steady_state_error_counts: 356.959
   within_tolerance: false
 - plant: inertia 120%, friction 80%
   holds: true
   margins:
-    gain_margin_dB: 13.451
-    phase_margin_deg: 43.4846
-    peak_sensitivity: 1.56304
-    crossover_rad_per_s: 8.57819
+    gain_margin_dB: 13.6299
+    phase_margin_deg: 43.4205
+    peak_sensitivity: 1.55637
+    crossover_rad_per_s: 8.44109
     stable: true
-  rise_time_s: 0.910952
-  overshoot_pct: 4.00338
+  rise_time_s: 0.911136
+  overshoot_pct: 4.29522
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 858.482
-  steady_state_error_rad: 0.849846
-  index: 4193.48
-  steady_state_error_counts: 554.014
+  peak_demand_V: 841.098
+  steady_state_error_rad: 0.832972
+  index: 4203.19
+  steady_state_error_counts: 543.014
   within_tolerance: false
 - plant: inertia 120%, friction 120%
   holds: true
   margins:
-    gain_margin_dB: 13.5682
-    phase_margin_deg: 45.6244
-    peak_sensitivity: 1.5315
-    crossover_rad_per_s: 8.53048
+    gain_margin_dB: 13.7474
+    phase_margin_deg: 45.5901
+    peak_sensitivity: 1.52403
+    crossover_rad_per_s: 8.39285
     stable: true
-  rise_time_s: 1.09846
-  overshoot_pct: 0.0
+  rise_time_s: 1.10081
+  overshoot_pct: 0.539762
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 853.96
-  steady_state_error_rad: 0.542967
-  index: 4578.22
-  steady_state_error_counts: 353.959
+  peak_demand_V: 837.143
+  steady_state_error_rad: 0.435651
+  index: 4617.33
+  steady_state_error_counts: 284.0
   within_tolerance: false
 - plant: base model (no extensions)
   holds: true
   margins:
-    gain_margin_dB: 12.0819
-    phase_margin_deg: 45.0027
-    peak_sensitivity: 1.61898
-    crossover_rad_per_s: 9.8366
+    gain_margin_dB: 12.2612
+    phase_margin_deg: 45.0759
+    peak_sensitivity: 1.60744
+    crossover_rad_per_s: 9.6708
     stable: true
-  rise_time_s: 1.41379
+  rise_time_s: 1.44055
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 853.519
+  peak_demand_V: 835.854
   steady_state_error_rad: 0.498544
-  index: 2358.48
+  index: 2356.08
   steady_state_error_counts: 325.0
   within_tolerance: false
 - plant: 1 more sample of dead time
   holds: true
   margins:
-    gain_margin_dB: 3.29587
-    phase_margin_deg: 16.8231
-    peak_sensitivity: 4.41408
-    crossover_rad_per_s: 9.8366
+    gain_margin_dB: 3.46028
+    phase_margin_deg: 17.3711
+    peak_sensitivity: 4.24882
+    crossover_rad_per_s: 9.6708
     stable: true
-  rise_time_s: 0.930028
-  overshoot_pct: 4.88688
+  rise_time_s: 0.930351
+  overshoot_pct: 5.00988
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 859.456
-  steady_state_error_rad: 0.946487
-  index: 4494.33
-  steady_state_error_counts: 617.014
+  peak_demand_V: 841.916
+  steady_state_error_rad: 0.941926
+  index: 4500.83
+  steady_state_error_counts: 614.041
   within_tolerance: false
 notes:
 - 'the original controller misses the margins on the model: gain margin 23 dB, phase margin 24.9 deg,

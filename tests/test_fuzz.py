@@ -1,0 +1,190 @@
+"""Hostile input (issue 16): mutation fuzzing of the shipped sets and of every YAML input, and
+property-based tests (hypothesis) of the reader and the YAML readers.
+
+Whatever the input, a reader (and, for every fourth accepted set, the fit) ends in success or in
+steerid's own error naming where; never another exception. ``make test`` runs a fixed-seed
+campaign of 2,000 cases; ``make fuzz`` (``STEERID_FUZZ_CASES``, default 20,000) the long one.
+"""
+
+import math
+import os
+
+import numpy as np
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+import fuzz
+from steerid.errors import InputError, SteeridError
+from steerid.io.models import read_model
+from steerid.io.recordings import read_set
+
+CASES = int(os.environ.get("STEERID_FUZZ_CASES", "2000"))
+FIRST = int(os.environ.get("STEERID_FUZZ_FIRST", "1"))
+
+
+def test_mutated_sets_and_yaml_inputs_never_crash(tmp_path):
+    cases, crashes = fuzz.campaign(CASES, FIRST, tmp_path)
+    text = fuzz.report(cases, crashes, limit=5)
+    print(text)
+    assert len(cases) == CASES
+    accepted = sum(c.outcome == "accepted" for c in cases)
+    fitted = sum(c.mutations[:1] == ["[read and fit]"] for c in cases)
+    # the campaign is not trivial: it exercises both outcomes and the fits
+    assert accepted >= CASES // 20 and fitted >= CASES // 100, text
+    assert not crashes, text
+
+
+def test_every_rejection_names_where(tmp_path):
+    """A rejected set's message names the manifest or the file, and a key, column, line or experiment."""
+    base = fuzz.base_set()
+    for seed in range(1, 200):
+        c = fuzz.run_case(base, seed, tmp_path / "s")
+        if c.outcome == "rejected":
+            assert str(tmp_path) in c.message, (c.mutations, c.message)
+            assert any(w in c.message for w in ("key '", "column '", "line ", "experiment", "manifest", "YAML",
+                                                "UTF-8", "empty file", "folder", "does not exist", "CSV")), \
+                (c.mutations, c.message)
+
+
+# --- property-based: the reader ---------------------------------------------------------------------
+
+def _write_set(folder, columns: dict[str, list], kind="motor-step", rig=None):
+    folder.mkdir(parents=True, exist_ok=True)
+    names = list(columns)
+    n = max(len(v) for v in columns.values())
+    lines = [",".join(names)]
+    for i in range(n):
+        lines.append(",".join(columns[k][i] if i < len(columns[k]) else "" for k in names))
+    (folder / "d.csv").write_text("\n".join(lines) + "\n", encoding="utf-8", errors="surrogatepass")
+    man = {"format": "steerid/1", "name": "h", "rig": rig or {"encoder_counts_per_rev": 4096},
+           "experiments": [{"file": "d.csv", "kind": kind, "id": "e"}]}
+    (folder / "manifest.yaml").write_text(yaml.safe_dump(man))
+
+
+NUMBER_TEXT = st.one_of(
+    st.floats(allow_nan=True, allow_infinity=True).map(repr),
+    st.integers(min_value=-10**30, max_value=10**30).map(str),
+    st.sampled_from(["nan", "inf", "-inf", "1e308", "1e-320", "", " ", "abc", "1,5", "0x1p3", "1e999", "+1", "-0"]),
+)
+HEADERS = st.sampled_from(["time_s", "time_ms", "voltage_V", "position_counts", "position_rad", "position_deg",
+                           "speed_rpm", "position", "voltage_mV", "x_y", "time_h", "Time_s", " voltage_V"])
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(n=st.integers(2, 40), volts=st.floats(-30, 30, allow_nan=False), cpr=st.sampled_from([1, 500, 4096, 10**6]),
+       bad=st.lists(st.tuples(st.integers(0, 40), st.integers(0, 2), NUMBER_TEXT), max_size=3),
+       header=st.one_of(st.none(), st.tuples(st.integers(0, 2), HEADERS)))
+def test_reader_takes_a_valid_file_and_nothing_it_cannot_stand_behind(tmp_path_factory, n, volts, cpr, bad, header):
+    """A valid motor step always reads, as written; a corrupted one either reads to finite numbers with time
+    increasing or gives steerid's error."""
+    cols = {"time_s": [f"{i * 0.001:.6f}" for i in range(n)],
+            "voltage_V": [repr(0.0 if i == 0 else volts) for i in range(n)],
+            "position_counts": [str(i * i) for i in range(n)]}
+    names = list(cols)
+    for row, col, text in bad:
+        if row < n:
+            cols[names[col]][row] = text
+    if header is not None:
+        cols = {(header[1] if i == header[0] else k): v for i, (k, v) in enumerate(cols.items())}
+    folder = tmp_path_factory.mktemp("h")
+    _write_set(folder, cols, rig={"encoder_counts_per_rev": cpr})
+    clean = not any(row < n for row, _, _ in bad) and header is None
+    try:
+        rset = read_set(folder)
+    except InputError as exc:
+        assert not clean, f"a valid file was refused: {exc}"
+        assert str(exc).strip()
+        return
+    rec = rset.by_id("e")
+    for q in ("time", "voltage", "position"):
+        if rec.has(q):
+            assert np.all(np.isfinite(rec[q])), q
+    if rec.has("time"):
+        assert np.all(np.diff(rec["time"]) > 0)
+    if clean:
+        assert np.allclose(rec["position"], np.arange(n) ** 2 * 2 * math.pi / cpr)
+        assert rec["voltage"][-1] == volts
+
+
+YAML_VALUES = st.recursive(
+    st.one_of(st.none(), st.booleans(), st.integers(min_value=-10**20, max_value=10**20),
+              st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8)),
+    lambda inner: st.one_of(st.lists(inner, max_size=3), st.dictionaries(st.text(max_size=6), inner, max_size=3)),
+    max_leaves=6)
+
+
+def _paths(doc, path=()):
+    yield path
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            yield from _paths(v, path + (k,))
+    elif isinstance(doc, list):
+        for i, v in enumerate(doc):
+            yield from _paths(v, path + (i,))
+
+
+def _replace(doc, path, value):
+    if not path:
+        return value
+    node = doc
+    for k in path[:-1]:
+        node = node[k]
+    node[path[-1]] = value
+    return doc
+
+
+@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(data=st.data())
+def test_manifest_values_of_any_type_give_steerid_errors(tmp_path_factory, data):
+    folder = tmp_path_factory.mktemp("m")
+    base = fuzz.base_set()
+    for rel, b in base.items():
+        p = folder / rel
+        p.parent.mkdir(parents=True, exist_ok=True)
+        p.write_bytes(b)
+    doc = yaml.safe_load(base["manifest.yaml"])
+    path = data.draw(st.sampled_from(list(_paths(doc))))
+    doc = _replace(doc, path, data.draw(YAML_VALUES))
+    (folder / "manifest.yaml").write_text(yaml.safe_dump(doc, allow_unicode=True))
+    try:
+        read_set(folder)
+    except SteeridError as exc:
+        assert str(exc).strip()
+
+
+@pytest.mark.parametrize("name", sorted(fuzz.yaml_inputs()))
+def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factory, name):
+    text, reader = fuzz.yaml_inputs()[name]
+    doc0 = yaml.safe_load(text)
+
+    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @given(data=st.data())
+    def check(data):
+        folder = tmp_path_factory.mktemp("y")
+        doc = yaml.safe_load(yaml.safe_dump(doc0))
+        path = data.draw(st.sampled_from(list(_paths(doc))))
+        doc = _replace(doc, path, data.draw(YAML_VALUES))
+        c = fuzz.run_yaml_case(name, yaml.safe_dump(doc, allow_unicode=True).encode(), reader, 0, folder)
+        assert c.outcome != "crash", c.message
+
+    check()
+
+
+@settings(max_examples=100, deadline=None)
+@given(value=st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**40, 10**40)),
+       key=st.sampled_from(["K", "kg", "kt", "b", "Tcf", "tau", "Jm", "R"]))
+def test_a_model_file_holds_only_physical_numbers(tmp_path_factory, value, key):
+    """A motor constant read from a file is finite, in range and of the right sign, or the reader says which key."""
+    doc = yaml.safe_load((fuzz.ROOT / "tests" / "reference_outputs" / "example-model.yaml").read_text())
+    doc["motor"][key]["value"] = value
+    p = tmp_path_factory.mktemp("mod") / "model.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    try:
+        m = read_model(p)
+    except InputError as exc:
+        assert "key" in str(exc)
+        return
+    for v in (m.motor.kt, m.motor.kg, m.motor.R, m.motor.Jm, m.motor.b, m.motor.Tcf):
+        assert math.isfinite(v) and v >= 0
+    assert m.motor.kt > 0 and m.motor.R > 0 and m.motor.Jm > 0
