@@ -13,7 +13,6 @@ crash: the case's seed and mutations are reported so that it can be replayed.
 
 from __future__ import annotations
 
-import math
 import random
 import shutil
 import sys
@@ -64,18 +63,18 @@ def base_set() -> dict[str, bytes]:
 
 # --- mutations ----------------------------------------------------------------------------------
 
-def _leaves(doc, path=()):
+def leaves(doc, path=()):
     """Every (path, value) of a YAML tree, mappings and lists included."""
     yield path, doc
     if isinstance(doc, dict):
         for k, v in doc.items():
-            yield from _leaves(v, path + (k,))
+            yield from leaves(v, path + (k,))
     elif isinstance(doc, list):
         for i, v in enumerate(doc):
-            yield from _leaves(v, path + (i,))
+            yield from leaves(v, path + (i,))
 
 
-def _set(doc, path, value, delete=False):
+def set_at(doc, path, value, delete=False):
     if not path:
         return value
     node = doc
@@ -94,22 +93,22 @@ def mutate_yaml(text: bytes, rng: random.Random) -> tuple[bytes, str]:
         doc = yaml.safe_load(text)
     except yaml.YAMLError:
         return mutate_bytes(text, rng)
-    spots = list(_leaves(doc))
+    spots = list(leaves(doc))
     path, old = rng.choice(spots)
     op = rng.random()
     if op < 0.15 and path:
-        doc = _set(doc, path, None, delete=True)
+        doc = set_at(doc, path, None, delete=True)
         what = f"deleted {'.'.join(map(str, path))}"
     elif op < 0.25 and isinstance(old, dict):
         old[rng.choice(["x", "file", "kind", "id", "value", "unit", "std", "name"])] = rng.choice(VALUES)
         what = f"added a key under {'.'.join(map(str, path)) or 'the root'}"
     elif op < 0.35 and isinstance(old, (int, float)) and not isinstance(old, bool):
         new = old * rng.choice([-1, 0, 1e6, 1e-6, 1e300, float("nan")])
-        doc = _set(doc, path, new)
+        doc = set_at(doc, path, new)
         what = f"{'.'.join(map(str, path))}: {old!r} -> {new!r}"
     else:
         new = rng.choice(VALUES)
-        doc = _set(doc, path, new)
+        doc = set_at(doc, path, new)
         what = f"{'.'.join(map(str, path)) or 'the root'} -> {new!r}"
     return yaml.safe_dump(doc, sort_keys=False, allow_unicode=True).encode(), what
 

@@ -253,14 +253,40 @@ def test_batch_killed_mid_run_resumes_and_leaves_no_partial_file(tmp_path):
         assert (out / f"rig-{i}" / "motor.yaml").exists()
 
 
-def test_a_command_killed_while_writing_figures_leaves_whole_files_only(tmp_path):
-    motor_set(tmp_path / "set", seed=40)
-    fig = tmp_path / "fig"
-    killed = _kill_when(("fit-motor", tmp_path / "set", "-o", tmp_path / "motor.yaml", "--report", fig),
-                        lambda: fig.exists() and any(p.suffix == ".png" for p in fig.iterdir()))
-    assert killed
-    _no_partial_file(tmp_path)
-    p = run("fit-motor", tmp_path / "set", "-o", tmp_path / "motor.yaml", "--report", fig)
+KILLED = {
+    "fit-motor": lambda d: ("fit-motor", d / "set", "-o", d / "out" / "motor.yaml", "--report", d / "out" / "fig"),
+    "fit-load": lambda d: ("fit-load", EXAMPLE, "--motor", CONFIGS / "example-model.yaml", "-o",
+                           d / "out" / "model.yaml", "--report", d / "out" / "fig"),
+    "diagnose": lambda d: ("diagnose", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o",
+                           d / "out" / "diagnosis.yaml", "--report", d / "out" / "fig"),
+    "tune-pid": lambda d: ("tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "-o",
+                           d / "out" / "pid.yaml", "--report", d / "out" / "fig"),
+    "calibrate-bench": lambda d: ("calibrate-bench", EXAMPLE.parent / "bench-example", "-o", d / "out" / "bench.yaml",
+                                  "--report", d / "out" / "fig"),
+    "simulate": lambda d: ("simulate", "--model", CONFIGS / "example-model.yaml", "--plan",
+                           CONFIGS / "example-plan.yaml", "--out", d / "out" / "set"),
+}
+
+
+@pytest.mark.parametrize("command", sorted(KILLED))
+def test_a_command_killed_while_writing_leaves_whole_files_only(tmp_path, command):
+    """SIGKILL as soon as the command's first output (a figure, or the staged set) appears: every file under
+    a real name is whole; the rerun succeeds and sweeps what the killed process left."""
+    if command == "fit-motor":
+        motor_set(tmp_path / "set", seed=40)
+    out = tmp_path / "out"
+    args = KILLED[command](tmp_path)
+
+    def writing():
+        fig = out / "fig"
+        if fig.exists() and any(p.suffix == ".png" for p in fig.iterdir()):
+            return True
+        return command == "simulate" and out.exists() and any(p.name.startswith(".set.") for p in out.iterdir())
+
+    assert _kill_when(args, writing), f"{command} finished before it could be killed"
+    staged = _no_partial_file(tmp_path)
+    if command == "simulate":
+        assert not (out / "set").exists() and staged       # only a staged folder, never half a set
+    p = run(*args)
     assert p.returncode == 0, p.stderr
-    assert _no_partial_file(tmp_path) == []             # the killed writer's staged PNG swept
-    assert (tmp_path / "motor.yaml").exists()
+    assert _no_partial_file(tmp_path) == []                 # the killed writer's staging swept

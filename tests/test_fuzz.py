@@ -23,6 +23,7 @@ CASES = int(os.environ.get("STEERID_FUZZ_CASES", "2000"))
 FIRST = int(os.environ.get("STEERID_FUZZ_FIRST", "1"))
 
 
+@pytest.mark.slow
 def test_mutated_sets_and_yaml_inputs_never_crash(tmp_path):
     cases, crashes = fuzz.campaign(CASES, FIRST, tmp_path)
     text = fuzz.report(cases, crashes, limit=5)
@@ -114,24 +115,8 @@ YAML_VALUES = st.recursive(
     max_leaves=6)
 
 
-def _paths(doc, path=()):
-    yield path
-    if isinstance(doc, dict):
-        for k, v in doc.items():
-            yield from _paths(v, path + (k,))
-    elif isinstance(doc, list):
-        for i, v in enumerate(doc):
-            yield from _paths(v, path + (i,))
-
-
-def _replace(doc, path, value):
-    if not path:
-        return value
-    node = doc
-    for k in path[:-1]:
-        node = node[k]
-    node[path[-1]] = value
-    return doc
+def _paths(doc):
+    return [path for path, _ in fuzz.leaves(doc)]
 
 
 @settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
@@ -145,7 +130,7 @@ def test_manifest_values_of_any_type_give_steerid_errors(tmp_path_factory, data)
         p.write_bytes(b)
     doc = yaml.safe_load(base["manifest.yaml"])
     path = data.draw(st.sampled_from(list(_paths(doc))))
-    doc = _replace(doc, path, data.draw(YAML_VALUES))
+    doc = fuzz.set_at(doc, path, data.draw(YAML_VALUES))
     (folder / "manifest.yaml").write_text(yaml.safe_dump(doc, allow_unicode=True))
     try:
         read_set(folder)
@@ -153,6 +138,7 @@ def test_manifest_values_of_any_type_give_steerid_errors(tmp_path_factory, data)
         assert str(exc).strip()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(fuzz.yaml_inputs()))
 def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factory, name):
     text, reader = fuzz.yaml_inputs()[name]
@@ -164,7 +150,7 @@ def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factor
         folder = tmp_path_factory.mktemp("y")
         doc = yaml.safe_load(yaml.safe_dump(doc0))
         path = data.draw(st.sampled_from(list(_paths(doc))))
-        doc = _replace(doc, path, data.draw(YAML_VALUES))
+        doc = fuzz.set_at(doc, path, data.draw(YAML_VALUES))
         c = fuzz.run_yaml_case(name, yaml.safe_dump(doc, allow_unicode=True).encode(), reader, 0, folder)
         assert c.outcome != "crash", c.message
 

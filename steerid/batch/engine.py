@@ -93,6 +93,7 @@ def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = 
         ex, close, engine = make_executor(min(workers, len(jobs)) if not scheduler else workers, scheduler)
         if started:
             started(len(sets), done, engine)
+
         def finish(name: str, h: str, f: Future) -> None:
             nonlocal done
             try:
