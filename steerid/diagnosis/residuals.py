@@ -51,6 +51,12 @@ class Analysis:
     rms: float                      # position residual RMS
     speed_rms: float
     n_eff: float                    # effective number of independent samples
+    n: int = 0                      # samples analysed
+
+    @property
+    def eff_ratio(self) -> float:
+        """Effective independent samples per sample analysed."""
+        return self.n_eff / self.n if self.n else 1.0
 
     @property
     def white(self) -> bool:
@@ -187,4 +193,4 @@ def analyse(series: list[Series]) -> Analysis:
         conds.append(Condition(name, labels, means, counts, eta2, p))
     e_all = np.concatenate(e)
     return Analysis(np.arange(L + 1), acf, np.arange(-L, L + 1), ccf, band, tuple(conds),
-                    float(np.sqrt(np.mean(e_all**2))), float(np.sqrt(np.mean(r_all**2))), N * ratio)
+                    float(np.sqrt(np.mean(e_all**2))), float(np.sqrt(np.mean(r_all**2))), N * ratio, int(N))

@@ -406,7 +406,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     base_fit = base_st.fit(packed, x_base0, max_nfev=None)
     base_an = analyse(search.series(base_fit.theta, base_fit.speed))
     # effective share of independent samples, from the first round's base residuals
-    ratio = min(max(base_an.n_eff / n, 1e-4), 1.0) if ratio_hint is None else ratio_hint
+    ratio = min(max(base_an.eff_ratio, 1e-4), 1.0) if ratio_hint is None else ratio_hint
     p_base = _n_params(base_st.plant, packed)
     sse_base = float(base_fit.result.sse)
     bic_base = _bic(sse_base, n, p_base, ratio)

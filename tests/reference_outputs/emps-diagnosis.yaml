@@ -16,7 +16,7 @@ diagnosis:
     score:
       heldout_rms: 0.000213456
       improvement_pct: 69.6151
-      delta_bic: -2352.95
+      delta_bic: -2352.86
       win_share: 0.886861
       rms_in_sample: 0.000131488
       explained_share: 0.907676
@@ -32,7 +32,7 @@ diagnosis:
     score:
       heldout_rms: 0.000323244
       improvement_pct: 53.9869
-      delta_bic: -1323.4
+      delta_bic: -1323.34
       win_share: 0.79927
       rms_in_sample: 0.000269777
       explained_share: 0.78828
@@ -48,7 +48,7 @@ diagnosis:
     score:
       heldout_rms: 0.000323299
       improvement_pct: 53.9791
-      delta_bic: -1323.16
+      delta_bic: -1323.1
       win_share: 0.79927
       rms_in_sample: 0.000269822
       explained_share: 0.788208
@@ -62,7 +62,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -1276.65
+      delta_bic: -1276.6
       win_share: null
       rms_in_sample: 0.000277449
       explained_share: null
@@ -78,7 +78,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 7.0082
+      delta_bic: 7.00814
       win_share: null
       rms_in_sample: 0.000682855
       explained_share: null
@@ -92,7 +92,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 7.24369
+      delta_bic: 7.24407
       win_share: null
       rms_in_sample: 0.000676727
       explained_share: null
@@ -110,7 +110,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 12.7551
+      delta_bic: 12.755
       win_share: null
       rms_in_sample: 0.000682461
       explained_share: null
@@ -126,7 +126,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 14.5464
+      delta_bic: 14.5467
       win_share: null
       rms_in_sample: 0.000677072
       explained_share: null
@@ -172,7 +172,7 @@ diagnosis:
       score:
         heldout_rms: 0.000213456
         improvement_pct: 69.6151
-        delta_bic: -2352.95
+        delta_bic: -2352.86
         win_share: 0.886861
         rms_in_sample: 0.000131488
         explained_share: 0.907676
@@ -188,7 +188,7 @@ diagnosis:
       score:
         heldout_rms: 0.000323244
         improvement_pct: 53.9869
-        delta_bic: -1323.4
+        delta_bic: -1323.34
         win_share: 0.79927
         rms_in_sample: 0.000269777
         explained_share: 0.78828
@@ -204,7 +204,7 @@ diagnosis:
       score:
         heldout_rms: 0.000323299
         improvement_pct: 53.9791
-        delta_bic: -1323.16
+        delta_bic: -1323.1
         win_share: 0.79927
         rms_in_sample: 0.000269822
         explained_share: 0.788208
@@ -218,7 +218,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -1276.65
+        delta_bic: -1276.6
         win_share: null
         rms_in_sample: 0.000277449
         explained_share: null
@@ -234,7 +234,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 7.0082
+        delta_bic: 7.00814
         win_share: null
         rms_in_sample: 0.000682855
         explained_share: null
@@ -248,7 +248,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 7.24369
+        delta_bic: 7.24407
         win_share: null
         rms_in_sample: 0.000676727
         explained_share: null
@@ -266,7 +266,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 12.7551
+        delta_bic: 12.755
         win_share: null
         rms_in_sample: 0.000682461
         explained_share: null
@@ -282,7 +282,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 14.5464
+        delta_bic: 14.5467
         win_share: null
         rms_in_sample: 0.000677072
         explained_share: null
@@ -307,7 +307,7 @@ diagnosis:
       score:
         heldout_rms: 0.000209813
         improvement_pct: 1.72127
-        delta_bic: -39.658
+        delta_bic: -39.6559
         win_share: 0.580292
         rms_in_sample: 0.000126996
         explained_share: 0.0341291
@@ -323,7 +323,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 1.31237
+        delta_bic: 1.31254
         win_share: null
         rms_in_sample: 0.000131281
         explained_share: null
@@ -339,7 +339,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 1.31237
+        delta_bic: 1.31254
         win_share: null
         rms_in_sample: 0.000131281
         explained_share: null
@@ -354,7 +354,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6.57408
+        delta_bic: 6.57404
         win_share: null
         rms_in_sample: 0.000131764
         explained_share: null
@@ -369,7 +369,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 12.499
+        delta_bic: 12.4989
         win_share: null
         rms_in_sample: 0.000131704
         explained_share: null
@@ -385,7 +385,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 21.9358
+        delta_bic: 21.9356
         win_share: null
         rms_in_sample: 0.000131968
         explained_share: null
@@ -403,7 +403,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 439.518
+        delta_bic: 439.501
         win_share: null
         rms_in_sample: 0.00017582
         explained_share: null

@@ -14,7 +14,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -2004.13
+      delta_bic: -3274.81
       win_share: null
       rms_in_sample: 0.00309022
       explained_share: null
@@ -29,7 +29,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -15.8835
+      delta_bic: -29.0059
       win_share: null
       rms_in_sample: 0.00519174
       explained_share: null
@@ -46,7 +46,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -0.509966
+      delta_bic: -4.76649
       win_share: null
       rms_in_sample: 0.00521057
       explained_share: null
@@ -61,7 +61,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 1.40445
+      delta_bic: -1.74804
       win_share: null
       rms_in_sample: 0.00521292
       explained_share: null
@@ -78,7 +78,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 1.40446
+      delta_bic: -1.74803
       win_share: null
       rms_in_sample: 0.00521292
       explained_share: null
@@ -93,7 +93,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 15.3211
+      delta_bic: 16.2318
       win_share: null
       rms_in_sample: 0.00522061
       explained_share: null
@@ -110,7 +110,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 15.3258
+      delta_bic: 16.2392
       win_share: null
       rms_in_sample: 0.00522061
       explained_share: null
@@ -127,7 +127,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 615.512
+      delta_bic: 966.512
       win_share: null
       rms_in_sample: 0.0060242
       explained_share: null
@@ -142,7 +142,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 4164.96
+      delta_bic: 6558.94
       win_share: null
       rms_in_sample: 0.0138738
       explained_share: null
@@ -200,7 +200,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -2004.13
+        delta_bic: -3274.81
         win_share: null
         rms_in_sample: 0.00309022
         explained_share: null
@@ -215,7 +215,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -15.8835
+        delta_bic: -29.0059
         win_share: null
         rms_in_sample: 0.00519174
         explained_share: null
@@ -232,7 +232,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -0.509966
+        delta_bic: -4.76649
         win_share: null
         rms_in_sample: 0.00521057
         explained_share: null
@@ -247,7 +247,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 1.40445
+        delta_bic: -1.74804
         win_share: null
         rms_in_sample: 0.00521292
         explained_share: null
@@ -264,7 +264,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 1.40446
+        delta_bic: -1.74803
         win_share: null
         rms_in_sample: 0.00521292
         explained_share: null
@@ -279,7 +279,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 15.3211
+        delta_bic: 16.2318
         win_share: null
         rms_in_sample: 0.00522061
         explained_share: null
@@ -296,7 +296,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 15.3258
+        delta_bic: 16.2392
         win_share: null
         rms_in_sample: 0.00522061
         explained_share: null
@@ -313,7 +313,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 615.512
+        delta_bic: 966.512
         win_share: null
         rms_in_sample: 0.0060242
         explained_share: null
@@ -328,7 +328,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 4164.96
+        delta_bic: 6558.94
         win_share: null
         rms_in_sample: 0.0138738
         explained_share: null
