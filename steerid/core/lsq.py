@@ -46,21 +46,37 @@ class FitResult:
         return float(self.std[self.names.index(name)])
 
 
+def column_norms(J) -> np.ndarray:
+    """The Euclidean norm of every column of a dense or sparse matrix."""
+    if sparse.issparse(J):
+        return np.sqrt(np.asarray(J.multiply(J).sum(axis=0)).ravel())
+    return np.sqrt(np.sum(np.asarray(J) ** 2, axis=0))
+
+
+def scaled_normal(J, cols: np.ndarray, norms: np.ndarray):
+    """Eigen-decomposition of the normal matrix of ``J``'s columns ``cols`` scaled to unit norm:
+    (d, eigenvalues ascending, eigenvectors, the scaled columns), d the scale 1 / norm of each column."""
+    d = 1.0 / norms[cols]
+    Js = (J[:, cols] @ sparse.diags(d)) if sparse.issparse(J) else np.asarray(J)[:, cols] * d
+    N = Js.T @ Js
+    lam, v = np.linalg.eigh(N.toarray() if sparse.issparse(N) else N)
+    return d, lam, v, Js
+
+
 def covariance(J, s2: float) -> np.ndarray:
     """s2 (J'J)^+ by the SVD pseudo-inverse: well defined when a parameter is poorly determined (its
     std is then large). A sparse ``J`` (multiple shooting: a window's start touches its samples only)
     goes through its small normal matrix with the columns scaled to unit norm, and to the dense SVD
     only when that matrix is too ill-conditioned to trust (condition above 1e10)."""
     if sparse.issparse(J):
-        norms = np.sqrt(np.asarray(J.multiply(J).sum(axis=0)).ravel())
+        norms = column_norms(J)
         used = np.flatnonzero(norms > 0)
-        Js = J[:, used] @ sparse.diags(1.0 / norms[used])
-        lam, v = np.linalg.eigh((Js.T @ Js).toarray())
-        if used.size and lam[0] > 1e-10 * lam[-1]:
-            cov = np.zeros((J.shape[1], J.shape[1]))
-            d = 1.0 / norms[used]
-            cov[np.ix_(used, used)] = (v / lam) @ v.T * np.outer(d, d) * s2
-            return cov
+        if used.size:
+            d, lam, v, _ = scaled_normal(J, used, norms)
+            if lam[0] > 1e-10 * lam[-1]:
+                cov = np.zeros((J.shape[1], J.shape[1]))
+                cov[np.ix_(used, used)] = (v / lam) @ v.T * np.outer(d, d) * s2
+                return cov
         J = J.toarray()
     _, s, vt = np.linalg.svd(J, full_matrices=False)
     tol = np.finfo(float).eps * max(J.shape) * (s[0] if s.size else 0.0)

@@ -19,7 +19,7 @@ from scipy.optimize import least_squares
 from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
-from .lsq import FitResult, fit
+from .lsq import FitResult, column_norms, fit, scaled_normal
 from .shots import Packed
 
 # sim(x, packed, w0, s0) -> (theta, speed), both packed like packed.t_out; ``sim.slack``: s0 is fitted
@@ -66,8 +66,7 @@ def gauss_newton_step(jac, resid: np.ndarray, rows: np.ndarray, z: np.ndarray,
     leaves the bounds or the restricted problem does not determine it."""
     J = jac[rows] if sparse.issparse(jac) else np.asarray(jac)[rows]
     r = resid[rows]
-    norms = np.sqrt(np.asarray(J.multiply(J).sum(axis=0)).ravel()) if sparse.issparse(J) \
-        else np.sqrt(np.sum(J * J, axis=0))
+    norms = column_norms(J)
     free = norms > 0
     if bounds is not None:
         lo, hi = bounds
@@ -76,11 +75,7 @@ def gauss_newton_step(jac, resid: np.ndarray, rows: np.ndarray, z: np.ndarray,
     cols = np.flatnonzero(free)
     if not cols.size:
         return np.zeros_like(z)
-    d = 1.0 / norms[cols]
-    Js = (J[:, cols] @ sparse.diags(d)) if sparse.issparse(J) else J[:, cols] * d
-    N = Js.T @ Js
-    N = N.toarray() if sparse.issparse(N) else N
-    lam, v = np.linalg.eigh(N)
+    d, lam, v, Js = scaled_normal(J, cols, norms)
     if lam[0] <= 1e-10 * lam[-1]:
         return None
     g = Js.T @ r
