@@ -4,14 +4,23 @@ writes, its summary, its figures (:mod:`steerid.api`)."""
 from __future__ import annotations
 
 import copy
+import math
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-from ..errors import InputError
+from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from .models import model_from_doc
 from .yamlio import dump, write_yaml
+
+
+ANSWER_KEYS = {
+    "fit-motor": tuple(f"motor.{k}" for k in ("K", "kg", "kt", "b", "Tcf", "tau", "Jm", "R")),
+    "fit-load": ("load.J", "load.b", "load.Tc"),
+    "tune-pid": ("pid.kp", "pid.ki", "pid.kd"),
+    "calibrate-bench": ("inertia_compensation.mass_kg", "delay_compensation.delay_ms"),
+}
 
 
 @dataclass(frozen=True, eq=False)
@@ -27,6 +36,18 @@ class Result:
     header: str = ""
     draw: Callable[[Path], list] | None = None
     exit_code: int = 0                      # 1: written, but the data allow no answer (diagnose: unexplained)
+
+    def __post_init__(self):
+        # the keys scripts read (docs/cli.md) are never written as null for a number that is not finite
+        for path in ANSWER_KEYS.get(self.step, ()):
+            node = self.document
+            for k in path.split("."):
+                node = node.get(k) if isinstance(node, dict) else None
+            if isinstance(node, dict) and "value" in node:
+                node = node["value"]
+            if node is not None and not (isinstance(node, (int, float)) and math.isfinite(node)):
+                raise NoAnswerError(f"{self.step}: {path} came out as {node!r}, not a finite number: the data "
+                                    "do not determine it")
 
     def summary(self) -> str:
         """The lines the command prints."""
