@@ -174,3 +174,19 @@ def test_a_model_file_holds_only_physical_numbers(tmp_path_factory, value, key):
     for v in (m.motor.kt, m.motor.kg, m.motor.R, m.motor.Jm, m.motor.b, m.motor.Tcf):
         assert math.isfinite(v) and v >= 0
     assert m.motor.kt > 0 and m.motor.R > 0 and m.motor.Jm > 0
+
+
+def test_friction_that_fits_to_nothing_reads_back(tmp_path):
+    """fit-load may fit a friction term to 1e-20 (no friction there): the file it writes must read back
+    (the scorecard's Stribeck and constant-load sets did, until a lower bound refused them); a constant that
+    must be positive may not be that small."""
+    doc = yaml.safe_load((fuzz.ROOT / "tests" / "reference_outputs" / "example-model.yaml").read_text())
+    doc["load"]["b"]["value"], doc["load"]["Tc"]["value"], doc["motor"]["Tcf"]["value"] = 2.1e-20, 1.0e-18, 0.0
+    p = tmp_path / "model.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    m = read_model(p)
+    assert m.load.b == 2.1e-20 and m.load.Tc == 1e-18 and m.motor.Tcf == 0.0
+    doc["motor"]["kt"]["value"] = 1e-20
+    p.write_text(yaml.safe_dump(doc))
+    with pytest.raises(InputError, match="key 'kt': 1e-20 is outside any plausible rig"):
+        read_model(p)

@@ -22,7 +22,8 @@ _PRIMARY = ("kt", "kg", "R", "Jm", "b", "Tcf")
 # the largest value of a constant in any rig (SI; a value above is a typo or a damaged file)
 LIMITS = {"K": 1e5, "kg": 1e4, "kt": 1e4, "b": 1e4, "Tcf": 1e5, "tau": 1e4, "Jm": 1e3, "R": 1e4,
           "gear_ratio": 1e4, "J": 1e6, "Tc": 1e9}
-SMALLEST = 1e-12          # a positive constant below this is not a measurement either
+SMALLEST = 1e-12          # a constant that must be positive (kt, kg, R, Jm, N) is not a measurement below this;
+                          # friction and load terms may fit to any tiny value (a friction that is not there)
 
 
 def _value(block: dict, key: str, unit: str, ctx: str, allow_zero: bool = True) -> float:
@@ -40,8 +41,9 @@ def _value(block: dict, key: str, unit: str, ctx: str, allow_zero: bool = True) 
         raise InputError(f"{ctx}: key '{key}': must be a {'non-negative' if allow_zero else 'positive'} "
                          f"number, not {raw!r}")
     limit = LIMITS.get(key, 1e9)
-    if raw > limit or 0 < raw < SMALLEST:
-        raise InputError(f"{ctx}: key '{key}': {raw!r} is outside any plausible rig ({SMALLEST:g} to {limit:g})")
+    if raw > limit or (not allow_zero and raw < SMALLEST):
+        low = 0 if allow_zero else SMALLEST
+        raise InputError(f"{ctx}: key '{key}': {raw!r} is outside any plausible rig ({low:g} to {limit:g})")
     return float(raw)
 
 

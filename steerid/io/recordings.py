@@ -174,7 +174,7 @@ def _positive(value: Any, at: str, allow_zero: bool = False, limit: float = math
         raise InputError(f"{at}: must be {need} number, not {value!r}")
     if value > limit:
         raise InputError(f"{at}: {value!r} is outside any plausible rig (at most {limit:g})")
-    if 0 < value < smallest:
+    if not allow_zero and value < smallest:
         raise InputError(f"{at}: {value!r} is outside any plausible rig (at least {smallest:g})")
     return float(value)
 
