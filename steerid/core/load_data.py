@@ -154,7 +154,8 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
         big = max(fit_recs, key=lambda r: len(r.t))
         raise InputError(f"{rset.manifest}: the loaded experiments hold {total:,} samples ({big.id}: {len(big.t):,}); "
                          f"fit-load and diagnose fit at most {MAX_FIT_SAMPLES:,} (fit-load takes about half a minute "
-                         "per million, diagnose minutes): cut the logs to the stretches that excite the steering, or log at a lower rate")
+                         "per million, diagnose minutes): cut the logs to the stretches that excite the steering, "
+                         "or log at a lower rate")
     fitted = tuple(_prepare(r, rset, effort) for r in fit_recs)
     still = [d.id for d in fitted if float(np.ptp(d.y)) <= _still(rset)]
     if len(still) == len(fitted):

@@ -291,19 +291,13 @@ def read_csv(fpath: Path, rig: Rig, at: str | None = None) -> tuple[dict[str, np
         # a big file is read straight to float64 (8 bytes a value, not a Python string each); a file that does
         # not parse so, or holds a non-finite value, is read again as text to name the row and the value
         try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("error", pd.errors.ParserWarning)
-                frame = pd.read_csv(fpath, sep=",", header=0, index_col=False, dtype=np.float64, na_filter=False,
-                                    encoding="utf-8", skipinitialspace=True)
+            frame = _read_frame(fpath, dtype=np.float64, na_filter=False)
             if len(frame) and np.isfinite(frame.to_numpy()).all():
                 return frame_data(frame, rig, at)
         except (ValueError, TypeError, pd.errors.ParserError, pd.errors.ParserWarning, UnicodeDecodeError):
             pass
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("error", pd.errors.ParserWarning)   # pandas would drop the extra fields
-            frame = pd.read_csv(fpath, sep=",", header=0, index_col=False, dtype=str,
-                                keep_default_na=False, encoding="utf-8", skipinitialspace=True)
+        frame = _read_frame(fpath, dtype=str, keep_default_na=False)
     except pd.errors.ParserWarning:
         raise InputError(f"{at}: {_ragged_line(fpath)}") from None
     except UnicodeDecodeError:
@@ -313,6 +307,14 @@ def read_csv(fpath: Path, rig: Rig, at: str | None = None) -> tuple[dict[str, np
     except pd.errors.ParserError as exc:
         raise InputError(f"{at}: not a CSV file this format allows: {exc}") from None
     return frame_data(frame, rig, at)
+
+
+def _read_frame(fpath: Path, **kw) -> pd.DataFrame:
+    """The file under the format's CSV rules; a row with more fields than the header raises pandas'
+    ParserWarning as an error (pandas would drop the extra fields)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", pd.errors.ParserWarning)
+        return pd.read_csv(fpath, sep=",", header=0, index_col=False, encoding="utf-8", skipinitialspace=True, **kw)
 
 
 def _ragged_line(fpath: Path) -> str:

@@ -31,7 +31,7 @@ from ..core.pid import simulate_closed_loop
 from ..core.plant import ext_params, simulate_model
 from ..core.recording import KINDS
 from ..io.recordings import read_controller, read_rig
-from ..core.simexp import SimExperiment, SimSet, get_key as _get
+from ..core.simexp import SimExperiment, SimSet, get_key as _get, number_pairs
 
 G = 9.80665
 MAX_SAMPLES = 5e7             # samples of one simulated experiment (400 MB per column)
@@ -211,16 +211,11 @@ def _motor_steps(facts: _PlanFacts, exp: dict, eid: str, where: str) -> list[Sim
 
 
 def _sequence(exp: dict, where: str) -> list[tuple[float, float]]:
-    seq = exp.get("sequence")
-    if not isinstance(seq, list) or not seq:
-        raise InputError(f"{where}: key 'sequence': a list of [voltage_V, duration_s] pairs expected")
-    out = []
-    for j, pair in enumerate(seq):
-        if not (isinstance(pair, list) and len(pair) == 2
-                and all(isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x)
-                        and abs(x) <= 1e9 for x in pair) and pair[1] > 0):
-            raise InputError(f"{where}: key 'sequence[{j}]': [voltage_V, duration_s > 0] expected, not {pair!r}")
-        out.append((float(pair[0]), float(pair[1])))
+    out = number_pairs(exp.get("sequence"), f"{where}: key 'sequence'", "[voltage_V, duration_s]")
+    for j, (_, dur) in enumerate(out):
+        if dur <= 0:
+            raise InputError(f"{where}: key 'sequence[{j}]': [voltage_V, duration_s > 0] expected, not "
+                             f"{exp['sequence'][j]!r}")
     return out
 
 
@@ -261,12 +256,7 @@ def _closed_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExper
     _need_motor(facts, where)
     raw = exp.get("controller")
     ctrl = read_controller(where, raw)          # as the reader will read it back
-    targets = exp.get("targets")
-    if not isinstance(targets, list) or not targets or not all(
-            isinstance(p, list) and len(p) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                                                        and math.isfinite(x) and abs(x) <= 1e9 for x in p)
-            for p in targets):
-        raise InputError(f"{where}: key 'targets': a list of [time_s, position_rad] pairs expected")
+    targets = number_pairs(exp.get("targets"), f"{where}: key 'targets'", "[time_s, position_rad]")
     rate = _get(exp, "rate_hz", where, 200.0)
     dur = _get(exp, "duration_s", where)
     start = _get(exp, "start_rad", where, 0.0)

@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from ..core.recording import Profile
+from ..core.simexp import number_pairs
 from ..errors import InputError
 from ..io.recordings import load_yaml
 from .linear import LoopMargins
@@ -71,13 +72,8 @@ def parse_config(doc: Any, where: str, sc: Scenario
         raise InputError(f"{path}: unknown key(s) {', '.join(sorted(unknown))}; known: {', '.join(sorted(CONFIG_KEYS))}")
     s = _block(doc, "scenario", where)
     if "targets" in s:
-        targets = s["targets"]
-        if not isinstance(targets, list) or not targets or len(targets) > 1000 or not all(
-                isinstance(p, list) and len(p) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                                                            and math.isfinite(x) and abs(x) <= 1e7 for x in p)
-                for p in targets):
-            raise InputError(f"{where}: key 'scenario.targets': a list of [time_s, position_rad] pairs expected")
-        targets = tuple((float(a), float(b)) for a, b in targets)
+        targets = tuple(number_pairs(s["targets"], f"{where}: key 'scenario.targets'", "[time_s, position_rad]",
+                                     limit=1e7, max_items=1000))
         if any(b[0] <= a[0] for a, b in zip(targets, targets[1:])):
             raise InputError(f"{where}: key 'scenario.targets': times must increase")
         sc = replace(sc, targets=targets, duration=max(a for a, _ in targets) + 3.0, start=targets[0][1],
