@@ -31,7 +31,8 @@ check: $(STAMP)
 
 ## fuzz: the long hostile-input campaign: 20,000 mutated sets and YAML inputs (make test runs 2,000)
 fuzz: $(STAMP)
-	STEERID_FUZZ_CASES=$${STEERID_FUZZ_CASES:-20000} $(BIN)/python -m pytest -q -s tests/test_fuzz.py -k never_crash
+	HYPOTHESIS_PROFILE=explore STEERID_FUZZ_CASES=$${STEERID_FUZZ_CASES:-20000} STEERID_FUZZ_EXAMPLES=$${STEERID_FUZZ_EXAMPLES:-10} \
+	  $(BIN)/python -m pytest -q -s tests/test_fuzz.py
 
 ## bench: performance figures (never part of the tests)
 bench: $(STAMP)

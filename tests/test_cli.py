@@ -144,6 +144,17 @@ def test_simulate_bad_plan_names_the_key(tmp_path):
     assert not (tmp_path / "o").exists()
 
 
+def test_a_null_rig_fact_in_a_plan_reads_as_absent(tmp_path):
+    """Found by the property tests in CI: `encoder_counts_per_rev: null` was a TypeError (exit 3)."""
+    plan = tmp_path / "plan.yaml"
+    plan.write_text("rig: {encoder_counts_per_rev: null, voltage_limit_V: null}\n"
+                    "experiments:\n  - kind: motor-step\n    voltages_V: [6]\n    duration_s: 1\n")
+    p = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", plan, "--out", tmp_path / "o")
+    assert p.returncode == 0, p.stderr
+    man = yaml.safe_load((tmp_path / "o" / "manifest.yaml").read_text())
+    assert man["rig"]["encoder_counts_per_rev"] == 4096
+
+
 def test_a_defect_is_exit_3_one_line_and_the_traceback_only_with_debug(monkeypatch, capsys, tmp_path):
     """docs/cli.md: exit 3 names command and input in one line; --debug (anywhere) adds the traceback."""
     import sys

@@ -21,6 +21,7 @@ from steerid.io.recordings import read_set
 
 CASES = int(os.environ.get("STEERID_FUZZ_CASES", "2000"))
 FIRST = int(os.environ.get("STEERID_FUZZ_FIRST", "1"))
+SCALE = int(os.environ.get("STEERID_FUZZ_EXAMPLES", "1"))   # `make fuzz`: ten times the property examples
 
 
 @pytest.mark.slow
@@ -72,7 +73,7 @@ HEADERS = st.sampled_from(["time_s", "time_ms", "voltage_V", "position_counts", 
                            "speed_rpm", "position", "voltage_mV", "x_y", "time_h", "Time_s", " voltage_V"])
 
 
-@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=150 * SCALE, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(n=st.integers(2, 40), volts=st.floats(-30, 30, allow_nan=False), cpr=st.sampled_from([1, 500, 4096, 10**6]),
        bad=st.lists(st.tuples(st.integers(0, 40), st.integers(0, 2), NUMBER_TEXT), max_size=3),
        header=st.one_of(st.none(), st.tuples(st.integers(0, 2), HEADERS)))
@@ -119,7 +120,7 @@ def _paths(doc):
     return [path for path, _ in fuzz.leaves(doc)]
 
 
-@settings(max_examples=200, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=200 * SCALE, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(data=st.data())
 def test_manifest_values_of_any_type_give_steerid_errors(tmp_path_factory, data):
     folder = tmp_path_factory.mktemp("m")
@@ -144,7 +145,7 @@ def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factor
     text, reader = fuzz.yaml_inputs()[name]
     doc0 = yaml.safe_load(text)
 
-    @settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+    @settings(max_examples=60 * SCALE, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
     @given(data=st.data())
     def check(data):
         folder = tmp_path_factory.mktemp("y")
@@ -157,7 +158,7 @@ def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factor
     check()
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=100 * SCALE, deadline=None)
 @given(value=st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**40, 10**40)),
        key=st.sampled_from(["K", "kg", "kt", "b", "Tcf", "tau", "Jm", "R"]))
 def test_a_model_file_holds_only_physical_numbers(tmp_path_factory, value, key):

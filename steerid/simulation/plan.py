@@ -58,7 +58,7 @@ class _PlanFacts:
             raise InputError(f"{where}: key 'noise': noise levels cannot be negative ({noise!r})")
         raw_rig = plan.get("rig") or {}
         read_rig(where, raw_rig)                     # the facts the manifest will carry must read back
-        rig = dict(raw_rig)
+        rig = {k: v for k, v in raw_rig.items() if v is not None}   # a null fact reads as absent
         if model is not None:
             if model.motor is not None:
                 rig.setdefault("motor_resistance_ohm", model.motor.R)
