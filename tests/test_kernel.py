@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from steerid.core.shots import cut, pack
-from steerid.models.ext_kernel import ext_array, simulate_ext, simulate_ext_packed
+from steerid.models.ext_kernel import simulate_ext, simulate_ext_packed
+from steerid.models.layout import X_GAP, X_MODE, ext_array
 from steerid.models.kernel import kernel_params, simulate_zoh
 from reference import reference_piecewise, reference_zoh
 
@@ -167,3 +168,70 @@ def test_piecewise_reference_agrees_with_the_kernel_and_the_per_sample_reference
     r, _ = reference_zoh(t, u, c["J"], c["b"], c["Tc"], KT / R, KT * KG / R, KT * 5.0, 0.3)
     travel = np.ptp(r)
     assert np.max(np.abs(th - r)) < 1e-6 * travel and np.max(np.abs(th - k)) < 1e-6 * travel
+
+
+# --- the two-body layouts' exact steps (models/link.py, models/slack.py) ------------------------------
+
+def test_expm_pair_equals_scipy():
+    """Phi = expm(A h) and Gam = int_0^h expm(A s) ds (from the block exponential of [[A, I], [0, 0]] h),
+    for link matrices from soft to stiff and strongly damped, and for random matrices."""
+    from scipy.linalg import expm
+    from steerid.models.link import expm_pair, link_matrix
+    rng = np.random.default_rng(4)
+    mats = []
+    for Jm, kc, dc in ((6e-5, 0.8, 1e-3), (1.6e-4, 4689.0, 8.66), (43.0, 1e6, 83.0), (6e-5, 20.0, 0.5)):
+        A = np.empty((4, 4))
+        link_matrix(Jm, 2e-4, 30 * Jm, 1.5e-3, kc, dc, 0.004, A)
+        mats.append(A)
+    mats += [rng.normal(0, 10.0 ** rng.uniform(-1, 4), (4, 4)) for _ in range(20)]
+    for A in mats:
+        for h in (1e-5, 1e-4, 1e-3):
+            phi, gam = np.empty((4, 4)), np.empty((4, 4))
+            expm_pair(A, h, phi, gam)
+            big = np.zeros((8, 8))
+            big[:4, :4], big[:4, 4:] = A * h, np.eye(4) * h
+            ref = expm(big)
+            scale = max(1.0, np.max(np.abs(ref[:4, :4])))
+            # (to rounding relative to the largest entry: both are scaled and squared)
+            assert np.max(np.abs(phi - ref[:4, :4])) < 1e-9 * scale
+            assert np.max(np.abs(gam - ref[:4, 4:])) < 1e-9 * max(h, np.max(np.abs(ref[:4, 4:])))
+
+
+def _jittered(t_end, rate, seed):
+    t = np.arange(0, t_end, 1.0 / rate)
+    t[1:] += np.random.default_rng(seed).normal(0, 2e-5 / rate, t.size - 1)    # a logger's clock
+    return t
+
+
+TWO_BODY = {
+    # the effort logs' fitted link (8.7 N m s/rad: the explicit step needed 10 us), load sticking in pauses
+    "compliance, stiff and overdamped": dict(bodies=1, kc=4689.0, dc=8.66),
+    "compliance, soft and light": dict(bodies=1, kc=0.6, dc=2e-4),
+    "backlash, wide": dict(bodies=2, gap=0.6),
+    "backlash, narrow": dict(bodies=2, gap=0.02),
+}
+
+
+@pytest.mark.parametrize("case", sorted(TWO_BODY))
+def test_exact_two_body_steps_against_the_reference(case):
+    """An effort-driven two-body rig (friction per direction on the steering, the motor frictionless as
+    on an effort rig) with torque steps, pauses and reversals on a jittered 1 kHz clock: the kernel's
+    exact steps against the independent reference at 1 us Euler steps."""
+    from reference_effects import ref_params, ref_simulate
+    kw = TWO_BODY[case]
+    Jm, Jl = 1.6e-4, 1.84e-3
+    p = ref_params(Jm=Jm, Jl=Jl, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.003, effort=1.0, **kw)
+    t = _jittered(3.0, 1000.0, 3)
+    breaks = np.array([0.0, 0.1, 0.7, 1.0, 1.6, 1.9, 2.5])
+    vals = np.array([0.0, 0.12, 0.0, -0.09, 0.05, 0.0, -0.15])
+    ref = ref_simulate(t, breaks, vals, p, 0.0, 1e-6, 0.0)
+    E = ext_array(JM=Jm, JL=Jl, BL=1.5e-3, TCP=0.03, TCN=0.003, A=1.0, H=1e-3 if kw["bodies"] == 1 else 2.5e-4)
+    if kw["bodies"] == 1:
+        from steerid.effects.compliance import EFFECT
+        EFFECT.apply(E, {"stiffness": kw["kc"], "damping": kw["dc"]}, None)
+    else:
+        E[X_MODE], E[X_GAP] = 2.0, kw["gap"]
+    th, _ = simulate_ext(breaks, vals, t, 0.0, 0.0, E)
+    travel = np.ptp(ref)
+    err = np.max(np.abs(th - ref))
+    assert err < 2e-3 * travel, f"{case}: {err / travel * 100:.3f} % of travel"

@@ -15,8 +15,8 @@ from typing import Sequence
 import numpy as np
 
 from .. import effects
-from ..models.ext_kernel import (X_A, X_BL, X_BM, X_C, X_H, X_JL, X_JM, X_TCM, X_TCN, X_TCP, X_TLIM, ext_array,
-                                 simulate_ext, simulate_ext_packed)
+from ..models.ext_kernel import simulate_ext, simulate_ext_packed
+from ..models.layout import (X_A, X_BL, X_BM, X_C, X_H, X_JL, X_JM, X_TCM, X_TCN, X_TCP, X_TLIM, ext_array)
 from ..models.params import Extension, LoadParams, Model
 from .shots import Packed
 

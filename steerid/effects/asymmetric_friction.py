@@ -1,6 +1,6 @@
 """asymmetric-friction: Coulomb friction Tc+ for w > 0 and Tc- for w < 0 (magnitudes, totals)."""
 
-from ..models.ext_kernel import X_MODE, X_TCM, X_TCN, X_TCP
+from ..models.layout import X_MODE, X_TCM, X_TCN, X_TCP
 from .base import Context, Effect
 
 

@@ -1,6 +1,6 @@
 """asymmetric-viscous: viscous friction b+ for w > 0 and b- for w < 0 (totals on the motor shaft)."""
 
-from ..models.ext_kernel import X_BL, X_BM, X_DBN, X_MODE
+from ..models.layout import X_BL, X_BM, X_DBN, X_MODE
 from .base import Context, Effect
 
 

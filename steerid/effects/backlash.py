@@ -1,6 +1,6 @@
 """backlash: free play in the chain; inside the gap the motor turns alone and the steering stays."""
 
-from ..models.ext_kernel import X_GAP, X_MODE, X_TCN, X_TCP
+from ..models.layout import X_GAP, X_MODE, X_TCN, X_TCP
 from .base import Context, Effect
 
 

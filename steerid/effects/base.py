@@ -8,7 +8,7 @@ from typing import Mapping
 
 import numpy as np
 
-from ..models.ext_kernel import X_JL, X_JM
+from ..models.layout import X_JL, X_JM
 
 def scale_key(term: str) -> str:
     """Key of a start that multiplies the base model's fitted load term ``term`` (J, b, Tc) by its value."""

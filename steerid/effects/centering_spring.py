@@ -1,6 +1,6 @@
 """centering-spring: the steering pulls back toward a centre, extra torque -k (theta - theta0)."""
 
-from ..models.ext_kernel import X_K, X_X0
+from ..models.layout import X_K, X_X0
 from .base import Context, Effect
 
 

@@ -2,11 +2,12 @@
 
 import math
 
-from ..models.ext_kernel import X_DC, X_H, X_JL, X_JM, X_KC, X_MODE, X_TCN, X_TCP
+from ..models.layout import X_DC, X_HL, X_JL, X_JM, X_KC, X_MODE, X_TCN, X_TCP
 from .base import Context, Effect
 
 
-H_MIN = 1e-5          # the smallest sub-step a stiff or strongly damped link gets
+H_MIN = 1e-5          # the smallest explicit sub-step a stiff or strongly damped link gets
+H_TURN = 1e-4         # the largest: a stop or reversal is resolved to this
 
 
 class Compliance(Effect):
@@ -16,7 +17,7 @@ class Compliance(Effect):
     linear_units = ("N_per_m", "N_s_per_m")
     description = "motor and steering joined by a spring-damper (chain and column compliance)"
     needs_two_body = True
-    step_s = 1e-4
+    step_s = 1e-3          # the link is stepped exactly: the sub-step only holds friction and drive torque
     priority = 10
     evidence = ("time since a step", "direction reversal")
 
@@ -48,13 +49,15 @@ class Compliance(Effect):
         E[X_MODE] = 1.0
         E[X_KC] = kc = float(p["stiffness"])
         E[X_DC] = dc = float(p["damping"])
-        # the link torque is held over a sub-step: keep it well inside the explicit stability limits
+        # the kernel steps the link exactly while both bodies move; around stops and reversals it holds
+        # the link torque over sub-steps of E[X_HL]: keep those well inside the explicit stability limits
         jm, jl = E[X_JM], E[X_JL]
+        E[X_HL] = H_TURN
         if jm > 0 and jl > 0 and kc > 0:
             h = 0.3 * math.sqrt(jm * jl / (jm + jl) / kc)
             if dc > 0:
                 h = min(h, 0.5 * min(jm, jl) / dc)
-            E[X_H] = min(E[X_H], max(h, H_MIN))
+            E[X_HL] = min(max(h, H_MIN), H_TURN)
         E[X_TCP] = max(E[X_TCP], 0.0)
         E[X_TCN] = max(E[X_TCN], 0.0)
 

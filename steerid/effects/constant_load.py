@@ -1,6 +1,6 @@
 """constant-load: a constant torque on the steering whatever it does (extra torque -load)."""
 
-from ..models.ext_kernel import X_LOAD
+from ..models.layout import X_LOAD
 from .base import Context, Effect
 
 

@@ -1,6 +1,6 @@
 """current-limit: the drive cannot deliver more than a limit, i = clip((V - kg w)/R, +-limit)."""
 
-from ..models.ext_kernel import X_TLIM
+from ..models.layout import X_TLIM
 from .base import Context, Effect
 
 

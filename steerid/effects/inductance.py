@@ -1,6 +1,6 @@
 """inductance: the electrical lag is not negligible, L di/dt = V - R i - kg w."""
 
-from ..models.ext_kernel import X_TAUE
+from ..models.layout import X_TAUE
 from .base import Context, Effect
 
 

@@ -1,6 +1,6 @@
 """stribeck: breakaway friction above sliding, Tf = sgn(w) (Tc + (Ts - Tc) exp(-(w/ws)^2))."""
 
-from ..models.ext_kernel import X_TCM, X_TCN, X_TCP, X_TSX, X_WS
+from ..models.layout import X_TCM, X_TCN, X_TCP, X_TSX, X_WS
 from .base import TC_SCALE, Context, Effect
 
 

@@ -19,7 +19,8 @@ import math
 import numpy as np
 from numba import njit
 
-from .ext_kernel import _advance
+from .ext_kernel import _advance_p, _exact_params, _rigid_exact
+from .layout import N_S, S_KEY
 
 
 @njit(cache=True, nogil=True)
@@ -81,7 +82,9 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, t_log, t_re
     t_tick = np.empty(n_ticks)
     e_tick = np.empty(n_ticks)
     raw_tick = np.empty(n_ticks)
-    st = np.zeros(6)
+    st = np.zeros(N_S)
+    p_exact, rigid = _exact_params(E), _rigid_exact(E)
+    st[S_KEY + 3] = math.inf          # no exact link step cached yet
     st[0] = theta0
     st[2] = theta0
     sps = np.array([ref[0], ref[0], t_ref[0]])
@@ -109,7 +112,7 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, t_log, t_re
         if head != tail and pend_t[head % m] <= t_ev:
             t_ev, kind = pend_t[head % m], 0
         if t_ev > t_now:
-            _advance(st, applied, t_ev - t_now, E)
+            _advance_p(st, applied, t_ev - t_now, E, p_exact, rigid)
             t_now = t_ev
         if kind == 0:
             applied = pend_u[head % m]

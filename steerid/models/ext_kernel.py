@@ -10,6 +10,12 @@ effects carry an O(h) error. Stick-slip is Karnopp's: a body at rest stays at re
 torque on it stays within its static friction, and a body whose speed would cross zero
 within a sub-step stops there.
 
+Two layouts have exact steps of their own, so that a stiff link or a wide gap costs no more than
+the rigid model: a compliant pair advances by its linear system's matrix exponential while neither
+body stops or turns (:mod:`.link`), a pair with backlash by one body step per interval while the
+contact neither closes nor opens (:mod:`.slack`); sub-steps resolve the events in between. The array
+layouts are in :mod:`.layout`, one body's step and the drive's torque in :mod:`.bodies`.
+
 Layout ``mode``: 0 one rigid body; 1 motor and steering joined by a spring-damper
 (compliance); 2 motor and steering joined through a gap (backlash, inelastic contact). In
 two-body modes the motor body has the motor's own inertia and friction and the steering
@@ -26,77 +32,12 @@ import math
 import numpy as np
 from numba import njit
 
-from .kernel import (N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, _phi, _psi, _time_to,
-                     advance)
-
-# parameter array layout (all on the motor shaft, SI)
-(X_JM, X_BM, X_TCM, X_JL, X_BL, X_TCP, X_TCN, X_TSX, X_WS, X_LOAD, X_K, X_X0,
- X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H, X_DBN) = range(22)
-N_X = 22                  # X_DBN: extra viscous friction of the steering body while it moves backwards
-
-
-def ext_array(**values: float) -> np.ndarray:
-    """A parameter array with ``values`` by name (J_m=..., see the X_* constants) and defaults."""
-    names = ["JM", "BM", "TCM", "JL", "BL", "TCP", "TCN", "TSX", "WS", "LOAD", "K", "X0",
-             "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H", "DBN"]
-    E = np.zeros(N_X)
-    E[X_TLIM] = math.inf
-    E[X_H] = 2e-4
-    for k, v in values.items():
-        E[names.index(k.upper())] = float(v)
-    return E
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _body(th, w, F, B, J, tcp, tcn, tsx, ws, h, dbn=0.0):
-    """One sub-step of a body: torque F held, linear damping B exact (B + dbn while moving
-    backwards), Karnopp stick-slip.
-
-    A body that stops within the sub-step spends the rest of it stuck or moving off the
-    other way, as the held torque decides (so a reversal costs no time).
-    """
-    left = h
-    for _ in range(3):
-        if w == 0.0:
-            if F > tcp + tsx:
-                s = 1.0
-            elif F < -(tcn + tsx):
-                s = -1.0
-            else:
-                return th, 0.0
-        else:
-            s = 1.0 if w > 0.0 else -1.0
-        tc = tcp if s > 0.0 else tcn
-        Bj = (B if s > 0.0 else B + dbn) / J
-        fr = tc + tsx * math.exp(-(w / ws) ** 2) if ws > 0.0 else tc
-        A = (F - s * fr) / J
-        w1 = w * math.exp(-Bj * left) + A * _phi(Bj, left)
-        if w1 * s > 0.0:
-            return th + w * _phi(Bj, left) + A * _psi(Bj, left), w1
-        tz = _time_to(w, 0.0, A, Bj) if w != 0.0 else 0.0
-        if tz > left:
-            tz = left
-        th += w * _phi(Bj, tz) + A * _psi(Bj, tz)
-        w = 0.0
-        left -= tz
-        if left <= 0.0 or tz == 0.0:
-            return th, 0.0
-    return th, w
-
-
-@njit(cache=True, nogil=True, inline="always")
-def _drive(u, w, T, E):
-    """(torque held over the sub-step, extra linear damping) of the drive."""
-    a, c, Tlim = E[X_A], E[X_C], E[X_TLIM]
-    if E[X_TAUE] > 0.0:
-        return T, 0.0                      # the lagged torque state carries the back-EMF
-    raw = a * u - c * w
-    if raw > Tlim:
-        return Tlim, 0.0
-    if raw < -Tlim:
-        return -Tlim, 0.0
-    return a * u, c
-
+from .bodies import body_step, drive_torque
+from .kernel import N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
+from .layout import (N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_GAP, X_H, X_HL, X_JL, X_JM, X_K, X_KC,
+                     X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP, X_TLIM, X_TSX, X_WS, X_X0)
+from .link import link_exact
+from .slack import contact_opens, slack_exact
 
 @njit(cache=True, nogil=True)
 def _rigid_exact(E) -> bool:
@@ -118,13 +59,17 @@ def _exact_params(E):
 
 
 @njit(cache=True, nogil=True)
-def _advance(st, u, h_total, E):
-    """Advance state st = [th_m, w_m, th_l, w_l, T, engaged] by h_total with input u."""
-    if _rigid_exact(E):
-        th, w = advance(st[0], st[1], u, h_total, _exact_params(E))
+def _advance_p(st, u, h_total, E, p, rigid):
+    """Advance state st = [th_m, w_m, th_l, w_l, T, engaged] by h_total with input u; ``p`` the exact
+    kernel's parameters (:func:`_exact_params`) and ``rigid`` whether it applies (:func:`_rigid_exact`)."""
+    if rigid:
+        th, w = advance(st[0], st[1], u, h_total, p)
         st[0], st[1], st[2], st[3] = th, w, th, w
         return
-    n = int(math.ceil(h_total / E[X_H] - 1e-9))
+    if (E[X_MODE] == 2.0 and E[X_K] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and E[X_TAUE] == 0.0
+            and slack_exact(st, u, h_total, E)):
+        return
+    n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
     if n < 1:
         n = 1
     h = h_total / n
@@ -137,40 +82,38 @@ def _advance(st, u, h_total, E):
     dbn = E[X_DBN]
     for _ in range(n):
         thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]
-        F, Bd = _drive(u, wm, T, E)
+        F, Bd = drive_torque(u, wm, T, E)
         if mode == 0:
             Fl = F - load - k * (thm - x0)
-            thm, wm = _body(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
+            thm, wm = body_step(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
             thl, wl = thm, wm
         elif mode == 1:
-            link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
-            thm1, wm1 = _body(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
-            thl, wl = _body(thl, wl, link - load - k * (thl - x0), Bl, Jl, tcp, tcn, tsx, ws, h, dbn)
-            thm, wm = thm1, wm1
+            if not link_exact(st, F, Bd, h, E):
+                # a body at rest or turning within the sub-step: explicit sub-steps (link torque held)
+                nf = int(math.ceil(h / E[X_HL] - 1e-9)) if E[X_HL] > 0.0 else 1
+                hf = h / max(nf, 1)
+                for _f in range(max(nf, 1)):
+                    link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
+                    thm1, wm1 = body_step(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, hf)
+                    thl, wl = body_step(thl, wl, link - load - k * (thl - x0), Bl, Jl, tcp, tcn, tsx, ws, hf, dbn)
+                    thm, wm = thm1, wm1
+            else:
+                thm, wm, thl, wl = st[0], st[1], st[2], st[3]
         else:
             half = 0.5 * E[X_GAP]
             Fl_ext = -load - k * (thl - x0)
             if eng != 0.0:
                 # engaged: does the motor keep pushing the steering? (else it leaves the contact)
                 J = Jm + Jl
-                if wm == 0.0:
-                    apart = eng * F < -Tcm            # the motor breaks away backwards on its own
-                else:
-                    s = 1.0 if wm > 0.0 else -1.0
-                    frl = (tcp if s > 0.0 else tcn) + (tsx * math.exp(-(wm / ws) ** 2) if ws > 0.0 else 0.0)
-                    bl_s = Bl if s > 0.0 else Bl + dbn
-                    alpha = (F + Fl_ext - s * (Tcm + frl) - (Bm + bl_s + Bd) * wm) / J
-                    link = F - s * Tcm - (Bm + Bd) * wm - Jm * alpha
-                    apart = eng * link < 0.0
-                if apart:
+                if contact_opens(eng, F, Bd, wm, Fl_ext, E):
                     eng = 0.0
                 else:
-                    thm, wm = _body(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
+                    thm, wm = body_step(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
                     thl, wl = thm - eng * half, wm
             if eng == 0.0:
                 d0 = thm - thl
-                thm1, wm1 = _body(thm, wm, F, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
-                thl1, wl1 = _body(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h, dbn)
+                thm1, wm1 = body_step(thm, wm, F, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
+                thl1, wl1 = body_step(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h, dbn)
                 d1 = thm1 - thl1
                 if d1 >= half or d1 <= -half:
                     # contact within the sub-step: at the fraction f where the gap closed (linear in
@@ -183,7 +126,7 @@ def _advance(st, u, h_total, E):
                     wc = (Jm * (wm + f * (wm1 - wm)) + Jl * (wl + f * (wl1 - wl))) / (Jm + Jl)
                     rest = (1.0 - f) * h
                     if rest > 0.0:
-                        thm, wc = _body(thm, wc, F + Fl_ext, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx,
+                        thm, wc = body_step(thm, wc, F + Fl_ext, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx,
                                         ws, rest, dbn)
                     wm, wl = wc, wc
                     thl = thm - eng * half
@@ -205,7 +148,8 @@ def _advance(st, u, h_total, E):
 def start_state(seg_t, seg_u, t0, theta0, w0, E, s0=0.0):
     """The state [th_m, w_m, th_l, w_l, T, engaged] a shot starts in: both bodies at ``theta0`` moving at
     ``w0`` (with backlash, the motor ``s0`` half-gaps ahead of the steering), the drive in its steady state."""
-    st = np.zeros(6)
+    st = np.zeros(N_S)
+    st[S_KEY + 3] = math.inf                           # no exact link step cached yet
     st[0], st[1], st[2], st[3] = theta0, w0, theta0, w0
     if E[X_MODE] == 2.0:
         st[2] = theta0 - s0 * 0.5 * E[X_GAP]
@@ -230,15 +174,16 @@ def run_from(seg_t, seg_u, t_out, st, E):
         j += 1
     th[0], om[0] = st[0], st[1]
     t_now = t_out[0]
+    p, rigid = _exact_params(E), _rigid_exact(E)
     for k in range(1, n):
         t_end = t_out[k]
         while j + 1 < m and seg_t[j + 1] < t_end:
             tb = seg_t[j + 1]
             if tb > t_now:
-                _advance(st, seg_u[j], tb - t_now, E)
+                _advance_p(st, seg_u[j], tb - t_now, E, p, rigid)
                 t_now = tb
             j += 1
-        _advance(st, seg_u[j], t_end - t_now, E)
+        _advance_p(st, seg_u[j], t_end - t_now, E, p, rigid)
         t_now = t_end
         th[k], om[k] = st[0], st[1]
     return th, om
@@ -268,7 +213,7 @@ def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0
     """
     th = np.empty(t_out.shape[0])
     om = np.empty(t_out.shape[0])
-    st = np.zeros(6)
+    st = np.zeros(N_S)
     for s in range(o_out.shape[0] - 1):
         a, b = o_out[s], o_out[s + 1]
         c, d = o_in[s], o_in[s + 1]

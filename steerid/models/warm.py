@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .ext_kernel import ext_array, simulate_ext_packed
+from .ext_kernel import simulate_ext_packed
+from .layout import ext_array
 from .kernel import kernel_params, simulate_zoh
 
 

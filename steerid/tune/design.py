@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 from ..core.plant import ext_params
 from ..models.params import Model
-from ..models.ext_kernel import X_A, X_BL, X_BM, X_C, X_JL, X_JM, X_TAUE
+from ..models.layout import X_A, X_BL, X_BM, X_C, X_JL, X_JM, X_TAUE
 from .linear import LinearPlant, LoopMargins, analyse
 
 

@@ -33,7 +33,7 @@ import numpy as np
 from scipy.linalg import expm
 
 from ..core.plant import ext_params
-from ..models.ext_kernel import (X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_MODE, X_TAUE)
+from ..models.layout import (X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_MODE, X_TAUE)
 from ..models.params import Model
 
 N_FREQ = 1500

@@ -64,15 +64,33 @@ diagnosis:
       improvement_pct: null
       delta_bic: -1276.6
       win_share: null
-      rms_in_sample: 0.000277449
+      rms_in_sample: 0.00027745
       explained_share: null
     qualifies: false
     parameters:
-      stiffness: 8.97559
+      stiffness: 8.97556
       center: 0.493036
     std:
       stiffness: 0.10819
-      center: 0.004586
+      center: 0.00458606
+  - name: compliance
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: -2.20074
+      win_share: null
+      rms_in_sample: 0.00067228
+      explained_share: null
+    qualifies: false
+    parameters:
+      stiffness: 1005800.0
+      damping: 178.984
+      inertia_share: 0.496407
+    std:
+      stiffness: 5112.28
+      damping: 27.097
+      inertia_share: 0.0291933
   - name: dead-time
     status: fitted
     score:
@@ -87,56 +105,38 @@ diagnosis:
       delay: 0.000137841
     std:
       delay: 0.000144012
-  - name: compliance
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: 7.24407
-      win_share: null
-      rms_in_sample: 0.000676727
-      explained_share: null
-    qualifies: false
-    parameters:
-      stiffness: 931653.0
-      damping: 1413.12
-      inertia_share: 0.530339
-    std:
-      stiffness: 36624.3
-      damping: 309.228
-      inertia_share: 0.0410517
   - name: stribeck
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 12.755
+      delta_bic: 12.7799
       win_share: null
-      rms_in_sample: 0.000682461
+      rms_in_sample: 0.000682472
       explained_share: null
     qualifies: false
     parameters:
-      static_friction: 25.5503
-      stribeck_speed: 0.0214968
+      static_friction: 25.5234
+      stribeck_speed: 0.021443
     std:
-      static_friction: 0.664381
-      stribeck_speed: 0.00162816
+      static_friction: 0.668089
+      stribeck_speed: 0.0016524
   - name: backlash
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 14.5467
+      delta_bic: 14.6771
       win_share: null
-      rms_in_sample: 0.000677072
+      rms_in_sample: 0.000677133
       explained_share: null
     qualifies: false
     parameters:
-      backlash: 0.000124898
-      inertia_share: 0.307697
+      backlash: 0.000136751
+      inertia_share: 0.307357
     std:
-      backlash: 8.62298e-06
-      inertia_share: 0.0220503
+      backlash: 8.94777e-06
+      inertia_share: 0.0238573
   - name: current-limit
     status: 'not tried: does not apply to a effort-driven rig'
   - name: inductance
@@ -220,15 +220,33 @@ diagnosis:
         improvement_pct: null
         delta_bic: -1276.6
         win_share: null
-        rms_in_sample: 0.000277449
+        rms_in_sample: 0.00027745
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 8.97559
+        stiffness: 8.97556
         center: 0.493036
       std:
         stiffness: 0.10819
-        center: 0.004586
+        center: 0.00458606
+    - name: compliance
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: -2.20074
+        win_share: null
+        rms_in_sample: 0.00067228
+        explained_share: null
+      qualifies: false
+      parameters:
+        stiffness: 1005800.0
+        damping: 178.984
+        inertia_share: 0.496407
+      std:
+        stiffness: 5112.28
+        damping: 27.097
+        inertia_share: 0.0291933
     - name: dead-time
       status: fitted
       score:
@@ -243,56 +261,38 @@ diagnosis:
         delay: 0.000137841
       std:
         delay: 0.000144012
-    - name: compliance
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 7.24407
-        win_share: null
-        rms_in_sample: 0.000676727
-        explained_share: null
-      qualifies: false
-      parameters:
-        stiffness: 931653.0
-        damping: 1413.12
-        inertia_share: 0.530339
-      std:
-        stiffness: 36624.3
-        damping: 309.228
-        inertia_share: 0.0410517
     - name: stribeck
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 12.755
+        delta_bic: 12.7799
         win_share: null
-        rms_in_sample: 0.000682461
+        rms_in_sample: 0.000682472
         explained_share: null
       qualifies: false
       parameters:
-        static_friction: 25.5503
-        stribeck_speed: 0.0214968
+        static_friction: 25.5234
+        stribeck_speed: 0.021443
       std:
-        static_friction: 0.664381
-        stribeck_speed: 0.00162816
+        static_friction: 0.668089
+        stribeck_speed: 0.0016524
     - name: backlash
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 14.5467
+        delta_bic: 14.6771
         win_share: null
-        rms_in_sample: 0.000677072
+        rms_in_sample: 0.000677133
         explained_share: null
       qualifies: false
       parameters:
-        backlash: 0.000124898
-        inertia_share: 0.307697
+        backlash: 0.000136751
+        inertia_share: 0.307357
       std:
-        backlash: 8.62298e-06
-        inertia_share: 0.0220503
+        backlash: 8.94777e-06
+        inertia_share: 0.0238573
     - name: current-limit
       status: 'not tried: does not apply to a effort-driven rig'
     - name: inductance
@@ -305,19 +305,19 @@ diagnosis:
     - name: centering-spring
       status: fitted
       score:
-        heldout_rms: 0.000209813
-        improvement_pct: 1.72127
-        delta_bic: -39.6559
-        win_share: 0.580292
+        heldout_rms: 0.000209815
+        improvement_pct: 1.72054
+        delta_bic: -39.6459
+        win_share: 0.583942
         rms_in_sample: 0.000126996
-        explained_share: 0.0341291
+        explained_share: 0.0341147
       qualifies: false
       parameters:
-        stiffness: 2.63062
-        center: 0.199204
+        stiffness: 2.63032
+        center: 0.199217
       std:
-        stiffness: 0.0461336
-        center: 0.00354824
+        stiffness: 0.0461339
+        center: 0.00354874
     - name: asymmetric-friction
       status: fitted
       score:
@@ -369,51 +369,51 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 12.4989
+        delta_bic: 12.5246
         win_share: null
-        rms_in_sample: 0.000131704
+        rms_in_sample: 0.000131707
         explained_share: null
       qualifies: false
       parameters:
-        static_friction: 24.5964
-        stribeck_speed: 0.00161785
+        static_friction: 24.4463
+        stribeck_speed: 0.00162921
       std:
-        static_friction: 1.38321
-        stribeck_speed: 0.00103782
+        static_friction: 1.37695
+        stribeck_speed: 0.00109552
     - name: compliance
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 21.9356
+        delta_bic: 23.2347
         win_share: null
-        rms_in_sample: 0.000131968
+        rms_in_sample: 0.000132088
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 2972640.0
-        damping: 49789.0
-        inertia_share: 0.2994
+        stiffness: 3090730.0
+        damping: 45946.8
+        inertia_share: 0.323997
       std:
-        stiffness: 361227.0
-        damping: 4937.17
-        inertia_share: 0.0452226
+        stiffness: 314635.0
+        damping: 4625.06
+        inertia_share: 0.00730976
     - name: backlash
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 439.501
+        delta_bic: 400.489
         win_share: null
-        rms_in_sample: 0.00017582
+        rms_in_sample: 0.000171097
         explained_share: null
       qualifies: false
       parameters:
-        backlash: 0.000142227
-        inertia_share: 0.483947
+        backlash: 0.000100062
+        inertia_share: 0.55447
       std:
-        backlash: 2.71764e-06
-        inertia_share: 0.00204169
+        backlash: 4.10881e-07
+        inertia_share: 0.00456837
     - name: current-limit
       status: 'not tried: does not apply to a effort-driven rig'
     - name: inductance

@@ -14,16 +14,16 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -3274.81
+      delta_bic: -3274.77
       win_share: null
-      rms_in_sample: 0.00309022
+      rms_in_sample: 0.00309024
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      backlash: 0.00148803
+      backlash: 0.00148801
     std:
-      backlash: 0.000146886
+      backlash: 0.000146979
   - name: asymmetric-viscous
     status: fitted
     score:
@@ -142,18 +142,18 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 6558.94
+      delta_bic: 6568.65
       win_share: null
-      rms_in_sample: 0.0138738
+      rms_in_sample: 0.013894
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 14.7441
-      damping: 0.0364088
+      stiffness: 14.744
+      damping: 0.03601
     std:
-      stiffness: 0.202204
-      damping: 0.000749711
+      stiffness: 0.200146
+      damping: 0.000744556
   verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains (held-out
     RMS 0.00846, noise floor 0.0081)'
   ties: []
@@ -200,16 +200,16 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -3274.81
+        delta_bic: -3274.77
         win_share: null
-        rms_in_sample: 0.00309022
+        rms_in_sample: 0.00309024
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        backlash: 0.00148803
+        backlash: 0.00148801
       std:
-        backlash: 0.000146886
+        backlash: 0.000146979
     - name: asymmetric-viscous
       status: fitted
       score:
@@ -328,18 +328,18 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6558.94
+        delta_bic: 6568.65
         win_share: null
-        rms_in_sample: 0.0138738
+        rms_in_sample: 0.013894
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 14.7441
-        damping: 0.0364088
+        stiffness: 14.744
+        damping: 0.03601
       std:
-        stiffness: 0.202204
-        damping: 0.000749711
+        stiffness: 0.200146
+        damping: 0.000744556
   residuals:
     before:
       rms_position: 0.00653376

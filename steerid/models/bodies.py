@@ -1,0 +1,61 @@
+"""One body's sub-step and the drive's torque: the pieces every layout of the fine-step kernel is made of."""
+
+from __future__ import annotations
+
+import math
+
+from numba import njit
+
+from .kernel import _phi, _psi, _time_to
+from .layout import X_A, X_C, X_TAUE, X_TLIM
+
+
+@njit(cache=True, nogil=True, inline="always")
+def body_step(th, w, F, B, J, tcp, tcn, tsx, ws, h, dbn=0.0):
+    """One sub-step of a body: torque F held, linear damping B exact (B + dbn while moving
+    backwards), Karnopp stick-slip.
+
+    A body that stops within the sub-step spends the rest of it stuck or moving off the
+    other way, as the held torque decides (so a reversal costs no time).
+    """
+    left = h
+    for _ in range(3):
+        if w == 0.0:
+            if F > tcp + tsx:
+                s = 1.0
+            elif F < -(tcn + tsx):
+                s = -1.0
+            else:
+                return th, 0.0
+        else:
+            s = 1.0 if w > 0.0 else -1.0
+        tc = tcp if s > 0.0 else tcn
+        Bj = (B if s > 0.0 else B + dbn) / J
+        fr = tc + tsx * math.exp(-(w / ws) ** 2) if ws > 0.0 else tc
+        A = (F - s * fr) / J
+        w1 = w * math.exp(-Bj * left) + A * _phi(Bj, left)
+        if w1 * s > 0.0:
+            return th + w * _phi(Bj, left) + A * _psi(Bj, left), w1
+        tz = _time_to(w, 0.0, A, Bj) if w != 0.0 else 0.0
+        if tz > left:
+            tz = left
+        th += w * _phi(Bj, tz) + A * _psi(Bj, tz)
+        w = 0.0
+        left -= tz
+        if left <= 0.0 or tz == 0.0:
+            return th, 0.0
+    return th, w
+
+
+@njit(cache=True, nogil=True, inline="always")
+def drive_torque(u, w, T, E):
+    """(torque held over the sub-step, extra linear damping) of the drive."""
+    a, c, Tlim = E[X_A], E[X_C], E[X_TLIM]
+    if E[X_TAUE] > 0.0:
+        return T, 0.0                      # the lagged torque state carries the back-EMF
+    raw = a * u - c * w
+    if raw > Tlim:
+        return Tlim, 0.0
+    if raw < -Tlim:
+        return -Tlim, 0.0
+    return a * u, c

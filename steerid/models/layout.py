@@ -1,0 +1,35 @@
+"""The fine-step kernel's array layouts: the parameter array E (all on the motor shaft, SI) and the state.
+
+Shared by the kernel (:mod:`.ext_kernel`), its exact steps (:mod:`.link`, :mod:`.slack`) and the
+effects, which write their parameters into E by these names.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+# parameter array layout (all on the motor shaft, SI)
+(X_JM, X_BM, X_TCM, X_JL, X_BL, X_TCP, X_TCN, X_TSX, X_WS, X_LOAD, X_K, X_X0,
+ X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H, X_DBN, X_HL) = range(23)
+N_X = 23                  # X_DBN: extra viscous friction of the steering body while it moves backwards;
+#                           X_HL: the compliant link's explicit sub-step, where its exact step does not apply
+
+# state layout: [th_m, w_m, th_l, w_l, T, engaged], then the compliant link's cached exact step
+# (the sub-step, drive damping and steering damping it is for, and ||A||; Phi, Gam and A, 16 numbers each)
+S_KEY, S_PHI, S_GAM, S_A = 6, 10, 26, 42
+N_S = 58
+DT_SLACK = 0.01        # a sub-step within 0.01 / ||A|| of the cached one: the cached step plus a Taylor correction
+
+
+def ext_array(**values: float) -> np.ndarray:
+    """A parameter array with ``values`` by name (J_m=..., see the X_* constants) and defaults."""
+    names = ["JM", "BM", "TCM", "JL", "BL", "TCP", "TCN", "TSX", "WS", "LOAD", "K", "X0",
+             "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H", "DBN", "HL"]
+    E = np.zeros(N_X)
+    E[X_TLIM] = math.inf
+    E[X_H] = 2e-4
+    for k, v in values.items():
+        E[names.index(k.upper())] = float(v)
+    return E
