@@ -32,6 +32,30 @@ def test_an_effect_outside_the_registry_is_unexplained_not_adequate(tmp_path):
 
 
 @pytest.mark.slow
+def test_a_known_effect_that_explains_part_of_an_unknown_one_is_not_named(tmp_path):
+    """Cogging seed 4: backlash (its fitted start in the slack) removes 57 % of the held-out squared error
+    above noise and passes every per-candidate test, but leaves 58 noise floors: not a cause."""
+    res = run_pipeline(tmp_path, "cogging", 4)
+    d = res["diagnose"]["diagnosis"]
+    assert d["cause"] == "unexplained", d["verdict"]
+    assert res["exit"][:2] == ("diagnose", 1)
+    assert "backlash (held-out error" in d["verdict"]          # the partial explanation is reported
+    assert any("backlash would remove" in n and "not named" in n for n in res["diagnose"]["notes"])
+
+
+@pytest.mark.slow
+def test_a_resonance_between_the_starts_is_found():
+    """Compliance seed 3 (25 Hz): with starts an octave apart the fit converged to 41 Hz (+177 % stiffness,
+    and confident: 1 % standard error); the half-octave grid of starts finds it."""
+    import tempfile
+    from pathlib import Path
+    with tempfile.TemporaryDirectory() as td:
+        res = run_pipeline(Path(td), "compliance", 3)
+    verdict = judge(res)
+    assert all(ok for ok, _ in verdict.values()), text(res, verdict)
+
+
+@pytest.mark.slow
 @pytest.mark.parametrize("effect", ["compliance", None])
 def test_a_current_driven_axis_without_motor_constants(tmp_path, effect):
     """Open-loop torque sines 0.5-20 Hz on an axis with a belt: the rigid model fits the slow sines and

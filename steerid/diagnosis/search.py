@@ -49,6 +49,7 @@ MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - a
 MIN_WIN_SHARE = 0.6
 UNEXPLAINED_NOISE = 3.0      # base held-out error above this many noise floors is not noise
 MIN_EXPLAINED = 0.5          # a cause removes at least this share of the held-out squared error above noise
+MIN_EXPLAINED_ALL = 0.8      # ... and with whatever is found after it, this share, unless it leaves only noise
 TIE_PCT = 10.0
 CV_TOP = 3
 MAX_FOLDS = 4
@@ -528,6 +529,15 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
                          f"{MIN_REMOVED_NOISE:g} noise floors ({noise:.3g}), less than any further cause must remove")
             break
     base_st, base_fit, base_cv = first_base
+    if found:
+        share = _explained(base_cv.rms, last_cv.rms, noise)
+        if share < MIN_EXPLAINED_ALL and last_cv.rms > UNEXPLAINED_NOISE * noise:
+            # part of the story is not a cause: a known effect that removes some of an unknown one's error
+            names = " + ".join(n for n, _ in found)
+            notes.append(f"{names} would remove {100 * share:.0f} % of the held-out squared error above noise and "
+                         f"leave {last_cv.rms / noise:.0f} noise floors; a cause must explain at least "
+                         f"{100 * MIN_EXPLAINED_ALL:.0f} % (or leave only noise): not named")
+            found, current, last_cv = [], model, base_cv
     # the final model: the base when nothing was found, else the last winner's full fit
     if not found:
         final = base_st.plant.model(base_fit.result.x)

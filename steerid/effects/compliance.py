@@ -37,11 +37,15 @@ class Compliance(Effect):
                                        "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))})
 
     def starts(self, ctx: Context):
+        # the misfit of a resonance has a minimum near every frequency the data half-fit (a start an
+        # octave off converged to 41 Hz for 25 Hz, scorecard compliance seed 3): a half-octave grid
+        # from 5 Hz to 0.4 x the logging rate
         out = []
-        for f in (5.0, 10.0, 20.0, 40.0):
-            if f < 0.4 / ctx.dt:
-                k = self._k(ctx, f)
-                out.append({"stiffness": k, "damping": 2 * 0.2 * math.sqrt(k * self._jred(ctx))})
+        f = 5.0
+        while f < 0.4 / ctx.dt:
+            k = self._k(ctx, f)
+            out.append({"stiffness": k, "damping": 2 * 0.2 * math.sqrt(k * self._jred(ctx))})
+            f *= math.sqrt(2.0)
         return self.share_starts(ctx, out)
 
     def apply(self, E, p, ctx):

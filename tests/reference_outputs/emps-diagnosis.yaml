@@ -73,24 +73,6 @@ diagnosis:
     std:
       stiffness: 0.10819
       center: 0.00458606
-  - name: compliance
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: -2.20074
-      win_share: null
-      rms_in_sample: 0.00067228
-      explained_share: null
-    qualifies: false
-    parameters:
-      stiffness: 1005800.0
-      damping: 178.984
-      inertia_share: 0.496407
-    std:
-      stiffness: 5112.28
-      damping: 27.097
-      inertia_share: 0.0291933
   - name: dead-time
     status: fitted
     score:
@@ -105,6 +87,24 @@ diagnosis:
       delay: 0.000137841
     std:
       delay: 0.000144012
+  - name: compliance
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: 9.40711
+      win_share: null
+      rms_in_sample: 0.00067775
+      explained_share: null
+    qualifies: false
+    parameters:
+      stiffness: 1020770.0
+      damping: 2588.91
+      inertia_share: 0.463073
+    std:
+      stiffness: 75365.5
+      damping: 629.942
+      inertia_share: 0.0175173
   - name: stribeck
     status: fitted
     score:
@@ -229,24 +229,6 @@ diagnosis:
       std:
         stiffness: 0.10819
         center: 0.00458606
-    - name: compliance
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: -2.20074
-        win_share: null
-        rms_in_sample: 0.00067228
-        explained_share: null
-      qualifies: false
-      parameters:
-        stiffness: 1005800.0
-        damping: 178.984
-        inertia_share: 0.496407
-      std:
-        stiffness: 5112.28
-        damping: 27.097
-        inertia_share: 0.0291933
     - name: dead-time
       status: fitted
       score:
@@ -261,6 +243,24 @@ diagnosis:
         delay: 0.000137841
       std:
         delay: 0.000144012
+    - name: compliance
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 9.40711
+        win_share: null
+        rms_in_sample: 0.00067775
+        explained_share: null
+      qualifies: false
+      parameters:
+        stiffness: 1020770.0
+        damping: 2588.91
+        inertia_share: 0.463073
+      std:
+        stiffness: 75365.5
+        damping: 629.942
+        inertia_share: 0.0175173
     - name: stribeck
       status: fitted
       score:
@@ -364,6 +364,24 @@ diagnosis:
         delay: 5.0901e-12
       std:
         delay: 3.04448e-05
+    - name: compliance
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 10.0518
+        win_share: null
+        rms_in_sample: 0.000130878
+        explained_share: null
+      qualifies: false
+      parameters:
+        stiffness: 1888770.0
+        damping: 79747.0
+        inertia_share: 0.0500002
+      std:
+        stiffness: 155101.0
+        damping: 8524.09
+        inertia_share: 0.0493858
     - name: stribeck
       status: fitted
       score:
@@ -380,24 +398,6 @@ diagnosis:
       std:
         static_friction: 1.37695
         stribeck_speed: 0.00109552
-    - name: compliance
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 23.2347
-        win_share: null
-        rms_in_sample: 0.000132088
-        explained_share: null
-      qualifies: false
-      parameters:
-        stiffness: 3090730.0
-        damping: 45946.8
-        inertia_share: 0.323997
-      std:
-        stiffness: 314635.0
-        damping: 4625.06
-        inertia_share: 0.00730976
     - name: backlash
       status: fitted
       score:

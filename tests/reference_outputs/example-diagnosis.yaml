@@ -142,18 +142,18 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 6568.65
+      delta_bic: 6568.63
       win_share: null
-      rms_in_sample: 0.013894
+      rms_in_sample: 0.0138939
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 14.744
-      damping: 0.03601
+      stiffness: 14.7441
+      damping: 0.0360144
     std:
-      stiffness: 0.200146
-      damping: 0.000744556
+      stiffness: 0.200143
+      damping: 0.000743195
   verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains (held-out
     RMS 0.00846, noise floor 0.0081)'
   ties: []
@@ -328,18 +328,18 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6568.65
+        delta_bic: 6568.63
         win_share: null
-        rms_in_sample: 0.013894
+        rms_in_sample: 0.0138939
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 14.744
-        damping: 0.03601
+        stiffness: 14.7441
+        damping: 0.0360144
       std:
-        stiffness: 0.200146
-        damping: 0.000744556
+        stiffness: 0.200143
+        damping: 0.000743195
   residuals:
     before:
       rms_position: 0.00653376
