@@ -351,16 +351,17 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     ctx, packed = search.ctx, search.packed
     eff = effects.get(name)
     st = _Structure(base_model, search.effort, ctx, found + (name,))
-    best, best_x = math.inf, None
-    for start in eff.starts(ctx):
-        # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
-        # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts)
-        x = np.clip([start[nm[1]] if nm[0] == name else
-                     fitted_x[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
-                     for nm in st.plant.names], st.lb, st.ub)
-        s = _sse(st.plant, x, packed)
-        if s < best:
-            best, best_x = s, x
+    best, best_x, best_start = math.inf, None, None
+    for stage in range(2):
+        for start in eff.starts(ctx) if stage == 0 else eff.refine_starts(ctx, best_start):
+            # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
+            # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts)
+            x = np.clip([start[nm[1]] if nm[0] == name else
+                         fitted_x[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
+                         for nm in st.plant.names], st.lb, st.ub)
+            s = _sse(st.plant, x, packed)
+            if s < best:
+                best, best_x, best_start = s, x, start
     f = st.fit(packed, best_x)
     k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
     params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
@@ -371,18 +372,17 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
                       negligible=eff.negligible(params, ctx)), (st, f))
 
 
-def _cross_validate(search: _Search, cands: list, fits: dict, base_st, base_fit):
-    """Held-out errors of the base and of the best candidates by BIC (at most CV_TOP); each candidate's
-    entry in ``cands`` gets its held-out figures and whether it qualifies. (base CV, CVs by name)."""
+def _cv_top(cands: list) -> list:
+    """The candidates to cross-validate: the best by BIC (at most CV_TOP) that beat the base and leave the
+    effect on. A refit of the base shifts every delta_bic alike, so the top after it is a prefix of this."""
     ranked = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.delta_bic)
-    top = [c for c in ranked if c.delta_bic < 0 and not c.negligible][:CV_TOP]
-    search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
-    jobs = [(base_st, base_fit)] + [fits[c.name] for c in top]
-    results = list(_pool().map(lambda job: search.cv(*job), jobs))
-    base_cv = results[0]
-    cvs = {}
-    for c, cv in zip(top, results[1:]):
-        cvs[c.name] = cv
+    return [c for c in ranked if c.delta_bic < 0 and not c.negligible][:CV_TOP]
+
+
+def _score(search: _Search, cands: list, base_cv: _CV, cvs: dict) -> None:
+    """Each cross-validated candidate's entry in ``cands`` gets its held-out figures and whether it qualifies."""
+    for c in _cv_top(cands):
+        cv = cvs[c.name]
         keys = [u for u in base_cv.units if u in cv.units]
         wins = sum(cv.units[u] < base_cv.units[u] for u in keys) / max(len(keys), 1)
         imp = 100.0 * (base_cv.rms - cv.rms) / base_cv.rms if base_cv.rms > 0 else 0.0
@@ -392,7 +392,6 @@ def _cross_validate(search: _Search, cands: list, fits: dict, base_st, base_fit)
               and removed >= MIN_REMOVED_NOISE * search.noise and share >= MIN_EXPLAINED)
         cands[cands.index(c)] = replace(c, heldout_rms=cv.rms, improvement_pct=imp, win_share=wins, qualifies=ok,
                                         explained=share)
-    return base_cv, cvs
 
 
 def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: float | None):
@@ -432,15 +431,24 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         cands.append(cand)
         fits[cand.name] = fit
     # multi-start for the base: the load terms the best candidates ended at may be a better basin for the
-    # base model too (a candidate must not win by having found a better load alone)
+    # base model too (a candidate must not win by having found a better load alone). The held-out
+    # predictions of the base and the best candidates run beside those restarts; the base's is redone
+    # in the rare case that a restart improves it
     best_c = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.rms)[:3]
-    refit = False
     starts = []
     for c in best_c:
         st_c, f_c = fits[c.name]
         x_c = dict(zip(st_c.plant.names, f_c.result.x))
         starts.append(np.array([x_c.get(nm, fitted_x[nm]) for nm in base_st.plant.names]))
-    for alt in _pool().map(lambda x0: base_st.fit(packed, x0, max_nfev=None), starts):
+    top = _cv_top(cands)
+    search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
+    pool = _pool()
+    restarts = [pool.submit(base_st.fit, packed, x0, None) for x0 in starts]
+    cv_jobs = {c.name: pool.submit(search.cv, *fits[c.name]) for c in top}
+    base_job = pool.submit(search.cv, base_st, base_fit)
+    refit = False
+    for job in restarts:
+        alt = job.result()
         if alt.result.sse < base_fit.result.sse * (1 - 1e-6):
             base_fit, refit = alt, True
     if refit:
@@ -448,8 +456,9 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         new_bic = _bic(float(base_fit.result.sse), n, p_base, ratio)
         cands = [replace(c, delta_bic=c.delta_bic + bic_base - new_bic) if c.status == "fitted" else c for c in cands]
         bic_base = new_bic
-    # cross-validate the base and the best candidates by BIC
-    base_cv, cvs = _cross_validate(search, cands, fits, base_st, base_fit)
+    base_cv = base_job.result() if not refit else search.cv(base_st, base_fit)
+    cvs = {name: job.result() for name, job in cv_jobs.items()}
+    _score(search, cands, base_cv, cvs)
     qual = sorted([c for c in cands if c.qualifies], key=lambda c: c.heldout_rms)
     winner = qual[0] if qual else None
     ties = tuple(c.name for c in qual[1:] if c.heldout_rms <= winner.heldout_rms * (1 + TIE_PCT / 100))

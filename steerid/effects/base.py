@@ -150,6 +150,10 @@ class Effect:
         hold :data:`TC_SCALE` to start the load's Coulomb friction at that share of the base fit's."""
         raise NotImplementedError
 
+    def refine_starts(self, ctx: Context, best: Mapping[str, float]) -> list[dict[str, float]]:
+        """A second stage of starts, tried after ``best``, the best of :meth:`starts` (none by default)."""
+        return []
+
     def apply(self, E: np.ndarray, p: Mapping[str, float], ctx: Context) -> None:
         """Change the fine-step kernel's parameter array ``E`` (steerid.models.ext_kernel)."""
         raise NotImplementedError

@@ -36,17 +36,26 @@ class Compliance(Effect):
         return self.share_bounds(ctx, {"stiffness": (self._k(ctx, 0.5), k_hi),
                                        "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))})
 
+    def _start(self, ctx: Context, f_hz: float) -> dict:
+        k = self._k(ctx, f_hz)
+        return {"stiffness": k, "damping": 2 * 0.2 * math.sqrt(k * self._jred(ctx))}
+
     def starts(self, ctx: Context):
-        # the misfit of a resonance has a minimum near every frequency the data half-fit (a start an
-        # octave off converged to 41 Hz for 25 Hz, scorecard compliance seed 3): a half-octave grid
-        # from 5 Hz to 0.4 x the logging rate
+        # an octave grid from 5 Hz to 0.4 x the logging rate, then (refine_starts) the half octaves next
+        # to the best: the misfit of a resonance has a minimum near every frequency the data half-fit, and
+        # from the 40 Hz start a 25 Hz resonance converged to 41 Hz (scorecard compliance seed 3)
         out = []
         f = 5.0
         while f < 0.4 / ctx.dt:
-            k = self._k(ctx, f)
-            out.append({"stiffness": k, "damping": 2 * 0.2 * math.sqrt(k * self._jred(ctx))})
-            f *= math.sqrt(2.0)
+            out.append(self._start(ctx, f))
+            f *= 2.0
         return self.share_starts(ctx, out)
+
+    def refine_starts(self, ctx: Context, best):
+        f = math.sqrt(best["stiffness"] / self._jred(ctx)) / (2 * math.pi)
+        extra = {k: v for k, v in best.items() if k not in ("stiffness", "damping")}   # its share, scales
+        return [{**self._start(ctx, g), **extra} for g in (f / math.sqrt(2.0), f * math.sqrt(2.0))
+                if 5.0 / math.sqrt(2.0) < g < 0.4 / ctx.dt]
 
     def apply(self, E, p, ctx):
         self.split(E, p)

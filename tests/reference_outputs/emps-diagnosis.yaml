@@ -87,24 +87,6 @@ diagnosis:
       delay: 0.000137841
     std:
       delay: 0.000144012
-  - name: compliance
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: 9.40711
-      win_share: null
-      rms_in_sample: 0.00067775
-      explained_share: null
-    qualifies: false
-    parameters:
-      stiffness: 1020770.0
-      damping: 2588.91
-      inertia_share: 0.463073
-    std:
-      stiffness: 75365.5
-      damping: 629.942
-      inertia_share: 0.0175173
   - name: stribeck
     status: fitted
     score:
@@ -137,6 +119,24 @@ diagnosis:
     std:
       backlash: 8.94777e-06
       inertia_share: 0.0238573
+  - name: compliance
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: 15.1244
+      win_share: null
+      rms_in_sample: 0.00068046
+      explained_share: null
+    qualifies: false
+    parameters:
+      stiffness: 5861290.0
+      damping: 891.972
+      inertia_share: 0.661283
+    std:
+      stiffness: 822878.0
+      damping: 780.138
+      inertia_share: 0.0867617
   - name: current-limit
     status: 'not tried: does not apply to a effort-driven rig'
   - name: inductance
@@ -243,24 +243,6 @@ diagnosis:
         delay: 0.000137841
       std:
         delay: 0.000144012
-    - name: compliance
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 9.40711
-        win_share: null
-        rms_in_sample: 0.00067775
-        explained_share: null
-      qualifies: false
-      parameters:
-        stiffness: 1020770.0
-        damping: 2588.91
-        inertia_share: 0.463073
-      std:
-        stiffness: 75365.5
-        damping: 629.942
-        inertia_share: 0.0175173
     - name: stribeck
       status: fitted
       score:
@@ -293,6 +275,24 @@ diagnosis:
       std:
         backlash: 8.94777e-06
         inertia_share: 0.0238573
+    - name: compliance
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 15.1244
+        win_share: null
+        rms_in_sample: 0.00068046
+        explained_share: null
+      qualifies: false
+      parameters:
+        stiffness: 5861290.0
+        damping: 891.972
+        inertia_share: 0.661283
+      std:
+        stiffness: 822878.0
+        damping: 780.138
+        inertia_share: 0.0867617
     - name: current-limit
       status: 'not tried: does not apply to a effort-driven rig'
     - name: inductance
@@ -369,19 +369,19 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 10.0518
+        delta_bic: 10.052
         win_share: null
         rms_in_sample: 0.000130878
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 1888770.0
-        damping: 79747.0
-        inertia_share: 0.0500002
+        stiffness: 1867920.0
+        damping: 80711.7
+        inertia_share: 0.05
       std:
-        stiffness: 155101.0
-        damping: 8524.09
-        inertia_share: 0.0493858
+        stiffness: 156230.0
+        damping: 8724.15
+        inertia_share: 0.0503513
     - name: stribeck
       status: fitted
       score:

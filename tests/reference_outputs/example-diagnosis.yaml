@@ -142,7 +142,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 6568.63
+      delta_bic: 6568.64
       win_share: null
       rms_in_sample: 0.0138939
       explained_share: null
@@ -150,10 +150,10 @@ diagnosis:
     negligible: true
     parameters:
       stiffness: 14.7441
-      damping: 0.0360144
+      damping: 0.0360132
     std:
-      stiffness: 0.200143
-      damping: 0.000743195
+      stiffness: 0.200145
+      damping: 0.000743705
   verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains (held-out
     RMS 0.00846, noise floor 0.0081)'
   ties: []
@@ -328,7 +328,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6568.63
+        delta_bic: 6568.64
         win_share: null
         rms_in_sample: 0.0138939
         explained_share: null
@@ -336,10 +336,10 @@ diagnosis:
       negligible: true
       parameters:
         stiffness: 14.7441
-        damping: 0.0360144
+        damping: 0.0360132
       std:
-        stiffness: 0.200143
-        damping: 0.000743195
+        stiffness: 0.200145
+        damping: 0.000743705
   residuals:
     before:
       rms_position: 0.00653376
