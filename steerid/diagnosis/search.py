@@ -344,8 +344,8 @@ def _pool():
     return _POOL
 
 
-def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], fitted_x: dict, n: int, ratio: float,
-                   bic_base: float, name: str):
+def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], fitted_x: dict, base_w0: np.ndarray,
+                   n: int, ratio: float, bic_base: float, name: str):
     """Fit effect ``name`` on top of the base (from the best of its starts): its candidate entry and its fit."""
     t0 = time.perf_counter()
     ctx, packed = search.ctx, search.packed
@@ -362,7 +362,10 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
             s = _sse(st.plant, x, packed)
             if s < best:
                 best, best_x, best_start = s, x, start
-    f = st.fit(packed, best_x)
+    # the fit's window speeds start where the base fit left them (the effect changes them little); the
+    # starts above are judged with the data's own (judged with the base's, compliance seed 3 of the
+    # scorecard picked a start an octave off and converged there)
+    f = st.fit(replace(packed, w0=base_w0), best_x)
     k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
     params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
     stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
@@ -426,7 +429,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     search.progress(f"fitting {len(todo)} candidates: {', '.join(todo)}")
     todo.sort(key=lambda name: not effects.get(name).needs_two_body)   # the slowest first: two threads finish together
     fits = {}
-    score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, n, ratio, bic_base)
+    score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, base_fit.w0, n, ratio, bic_base)
     for cand, fit in _pool().map(score, todo):
         cands.append(cand)
         fits[cand.name] = fit

@@ -14,16 +14,16 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -3274.77
+      delta_bic: -3274.79
       win_share: null
-      rms_in_sample: 0.00309024
+      rms_in_sample: 0.00309023
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      backlash: 0.00148801
+      backlash: 0.00148808
     std:
-      backlash: 0.000146979
+      backlash: 0.000146887
   - name: asymmetric-viscous
     status: fitted
     score:
@@ -53,9 +53,9 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      delay: 4.85946e-05
+      delay: 4.85941e-05
     std:
-      delay: 8.37104e-06
+      delay: 8.37103e-06
   - name: asymmetric-friction
     status: fitted
     score:
@@ -100,8 +100,8 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      static_friction: 0.0793809
-      stribeck_speed: 13.6816
+      static_friction: 0.0793806
+      stribeck_speed: 13.6821
     std:
       static_friction: 0.0
       stribeck_speed: 0.0
@@ -117,11 +117,11 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 5.12043e-17
-      center: -14.3698
+      stiffness: 5.17619e-17
+      center: -14.3676
     std:
-      stiffness: 2.52043e-08
-      center: 7838480000.0
+      stiffness: 0.0
+      center: 12553600000.0
   - name: inductance
     status: fitted
     score:
@@ -134,7 +134,7 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      inductance: 2.36703e-09
+      inductance: 2.36667e-09
     std:
       inductance: 0.0
   - name: compliance
@@ -142,7 +142,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 6568.64
+      delta_bic: 6568.63
       win_share: null
       rms_in_sample: 0.0138939
       explained_share: null
@@ -150,10 +150,10 @@ diagnosis:
     negligible: true
     parameters:
       stiffness: 14.7441
-      damping: 0.0360132
+      damping: 0.0360103
     std:
       stiffness: 0.200145
-      damping: 0.000743705
+      damping: 0.000744223
   verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains (held-out
     RMS 0.00846, noise floor 0.0081)'
   ties: []
@@ -200,16 +200,16 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -3274.77
+        delta_bic: -3274.79
         win_share: null
-        rms_in_sample: 0.00309024
+        rms_in_sample: 0.00309023
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        backlash: 0.00148801
+        backlash: 0.00148808
       std:
-        backlash: 0.000146979
+        backlash: 0.000146887
     - name: asymmetric-viscous
       status: fitted
       score:
@@ -239,9 +239,9 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        delay: 4.85946e-05
+        delay: 4.85941e-05
       std:
-        delay: 8.37104e-06
+        delay: 8.37103e-06
     - name: asymmetric-friction
       status: fitted
       score:
@@ -286,8 +286,8 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        static_friction: 0.0793809
-        stribeck_speed: 13.6816
+        static_friction: 0.0793806
+        stribeck_speed: 13.6821
       std:
         static_friction: 0.0
         stribeck_speed: 0.0
@@ -303,11 +303,11 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 5.12043e-17
-        center: -14.3698
+        stiffness: 5.17619e-17
+        center: -14.3676
       std:
-        stiffness: 2.52043e-08
-        center: 7838480000.0
+        stiffness: 0.0
+        center: 12553600000.0
     - name: inductance
       status: fitted
       score:
@@ -320,7 +320,7 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        inductance: 2.36703e-09
+        inductance: 2.36667e-09
       std:
         inductance: 0.0
     - name: compliance
@@ -328,7 +328,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6568.64
+        delta_bic: 6568.63
         win_share: null
         rms_in_sample: 0.0138939
         explained_share: null
@@ -336,10 +336,10 @@ diagnosis:
       negligible: true
       parameters:
         stiffness: 14.7441
-        damping: 0.0360132
+        damping: 0.0360103
       std:
         stiffness: 0.200145
-        damping: 0.000743705
+        damping: 0.000744223
   residuals:
     before:
       rms_position: 0.00653376
