@@ -39,6 +39,7 @@ from .layout import (N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_GAP, X_H, 
 from .link import link_exact
 from .slack import contact_opens, slack_exact
 
+
 @njit(cache=True, nogil=True)
 def _rigid_exact(E) -> bool:
     """One rigid body without lag, Stribeck or spring: the exact kernel solves it at any step."""
@@ -66,8 +67,7 @@ def _advance_p(st, u, h_total, E, p, rigid):
         th, w = advance(st[0], st[1], u, h_total, p)
         st[0], st[1], st[2], st[3] = th, w, th, w
         return
-    if (E[X_MODE] == 2.0 and E[X_K] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and E[X_TAUE] == 0.0
-            and slack_exact(st, u, h_total, E)):
+    if E[X_MODE] == 2.0 and slack_exact(st, u, h_total, E):
         return
     n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
     if n < 1:
@@ -90,9 +90,9 @@ def _advance_p(st, u, h_total, E, p, rigid):
         elif mode == 1:
             if not link_exact(st, F, Bd, h, E):
                 # a body at rest or turning within the sub-step: explicit sub-steps (link torque held)
-                nf = int(math.ceil(h / E[X_HL] - 1e-9)) if E[X_HL] > 0.0 else 1
-                hf = h / max(nf, 1)
-                for _f in range(max(nf, 1)):
+                nf = max(1, int(math.ceil(h / E[X_HL] - 1e-9))) if E[X_HL] > 0.0 else 1
+                hf = h / nf
+                for _f in range(nf):
                     link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
                     thm1, wm1 = body_step(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, hf)
                     thl, wl = body_step(thl, wl, link - load - k * (thl - x0), Bl, Jl, tcp, tcn, tsx, ws, hf, dbn)

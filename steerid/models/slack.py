@@ -7,7 +7,7 @@ import math
 from numba import njit
 
 from .bodies import body_step, drive_torque
-from .layout import X_BL, X_BM, X_DBN, X_GAP, X_JL, X_JM, X_LOAD, X_TCM, X_TCN, X_TCP, X_TSX, X_WS
+from .layout import X_BL, X_BM, X_DBN, X_GAP, X_JL, X_JM, X_K, X_LOAD, X_TAUE, X_TCM, X_TCN, X_TCP, X_TSX, X_WS
 
 
 @njit(cache=True, nogil=True, inline="always")
@@ -39,6 +39,8 @@ def slack_exact(st, u, h, E) -> bool:
     step is at most h times the sum of their largest end speeds: no contact while that is less than
     the play left.
     """
+    if E[X_K] != 0.0 or (E[X_WS] > 0.0 and E[X_TSX] > 0.0) or E[X_TAUE] > 0.0:
+        return False                                 # position- or time-dependent forces: sub-steps
     thm, wm, thl, wl, eng = st[0], st[1], st[2], st[3], st[5]
     F, Bd = drive_torque(u, wm, st[4], E)
     Fl_ext = -E[X_LOAD]
