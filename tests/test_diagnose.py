@@ -81,6 +81,22 @@ def test_registry_contract(name):
     assert max(changes) > 1e-3, f"{name}: no starting value changes the simulation"
 
 
+def test_compliance_starts_an_octave_apart_then_the_half_octaves_next_to_the_best():
+    eff = effects.get("compliance")
+    ctx = _ctx(_example_model())                        # 200 Hz: 5, 10, 20, 40 Hz (below 0.4 x the rate)
+    jred = ctx.Jm * ctx.J_load / ctx.J
+
+    def hz(s):
+        return math.sqrt(s["stiffness"] / jred) / (2 * math.pi)
+    assert [round(hz(s), 6) for s in eff.starts(ctx)] == [5.0, 10.0, 20.0, 40.0]
+    best = eff.starts(ctx)[3]
+    assert [round(hz(s), 4) for s in eff.refine_starts(ctx, best)] == [round(40 / math.sqrt(2), 4),
+                                                                       round(40 * math.sqrt(2), 4)]
+    assert [round(hz(s), 4) for s in eff.refine_starts(ctx, eff.starts(ctx)[0])] == [round(5 * math.sqrt(2), 4)]
+    # a log too slow for any resonance the grid holds: no start (diagnose then lists it as not tried)
+    assert eff.starts(replace(ctx, dt=0.1)) == []
+
+
 def test_an_effort_rig_tries_two_body_effects_with_the_inertia_split_fitted():
     """No motor constants: the voltage-drive effects cannot apply; backlash and compliance fit the driven
     body's share of the inertia beside their own parameters."""

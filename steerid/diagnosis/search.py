@@ -353,6 +353,9 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     st = _Structure(base_model, search.effort, ctx, found + (name,))
     best, best_x, best_start = math.inf, None, None
     for stage in range(2):
+        if stage == 1 and best_start is None:
+            search.progress(f"  {name}: no starting value at this logging rate")
+            return Candidate(name, "not tried: no starting value at this logging rate", {}, {}), None
         for start in eff.starts(ctx) if stage == 0 else eff.refine_starts(ctx, best_start):
             # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
             # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts)
