@@ -116,8 +116,9 @@ def taylor_rest(st, z0, z1, z2, z3, f1, f3, delta):
 
 @njit(cache=True, nogil=True)
 def link_exact(st, F, Bd, h, E) -> bool:
-    """The compliant link's exact sub-step (:mod:`.link`): st advanced in place and True when
-    neither body stops, turns or breaks away within it; else st untouched and False.
+    """The compliant link's exact sub-step: the state in st advanced in place and True when neither
+    body stops, turns or breaks away within it; else the state untouched and False (st's cached
+    matrices may be renewed either way).
 
     Both bodies moving, each in its direction: the pair's linear system. The steering at rest and
     held by its static friction to the end of the sub-step: the motor's system against a fixed end.
