@@ -37,16 +37,22 @@ def _mul(a, b, out):
             out[i, j] = s
 
 
-@njit(cache=True, nogil=True)
-def expm_pair(A, h, phi, gam):
-    """Phi = expm(A h) and Gam = int_0^h expm(A s) ds of a 4 x 4 matrix ``A``, written into phi, gam."""
+@njit(cache=True, nogil=True, inline="always")
+def row_norm(A):
+    """||A||, the largest row sum of |A| of a 4 x 4 matrix."""
     norm = 0.0
     for i in range(4):
         r = 0.0
         for j in range(4):
             r += abs(A[i, j])
         norm = max(norm, r)
-    norm *= h
+    return norm
+
+
+@njit(cache=True, nogil=True)
+def expm_pair(A, h, phi, gam):
+    """Phi = expm(A h) and Gam = int_0^h expm(A s) ds of a 4 x 4 matrix ``A``, written into phi, gam."""
+    norm = row_norm(A) * h
     s = 0
     while norm > 0.25 and s < 60:
         norm *= 0.5
@@ -153,16 +159,12 @@ def link_exact(st, F, Bd, h, E) -> bool:
         phi = np.empty((4, 4))
         gam = np.empty((4, 4))
         expm_pair(A, h, phi, gam)
-        norm = 0.0
         for i in range(4):
-            row = 0.0
             for j in range(4):
                 st[S_PHI + 4 * i + j] = phi[i, j]
                 st[S_GAM + 4 * i + j] = gam[i, j]
                 st[S_A + 4 * i + j] = A[i, j]
-                row += abs(A[i, j])
-            norm = max(norm, row)
-        st[S_KEY], st[S_KEY + 1], st[S_KEY + 2], st[S_KEY + 3] = h, Bd, Bls, max(norm, 1e-300)
+        st[S_KEY], st[S_KEY + 1], st[S_KEY + 2], st[S_KEY + 3] = h, Bd, Bls, max(row_norm(A), 1e-300)
         delta = 0.0
     frl = (tcp if sl > 0.0 else tcn) + (tsx * math.exp(-(wl / ws) ** 2) if ws > 0.0 else 0.0)
     # positions relative to the motor's (the link and the friction do not care where the pair is)
