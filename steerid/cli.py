@@ -306,13 +306,17 @@ def simulate_cmd(
     from .io.recordings import load_yaml, read_set
     from .io.writeset import write_set
 
+    from .io.outputs import claim_dir, mark
+    claim_dir(out, [model, plan])
+    if report is not None:
+        mark(claim_dir(report, [model, plan], option="--report"))
     m = read_model(model) if model is not None else None
     doc = load_yaml(plan, "plan") if plan.is_file() else None
     if doc is None:
         raise SteeridError(f"{plan}: plan file does not exist or is empty")
     sim = simulate_plan(m, doc, str(plan))
     source = f"{model.name} and {plan.name}" if model is not None else plan.name
-    write_set(sim, out, header=f"simulated by steerid {__version__} from {source}")
+    write_set(sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan])
     written = read_set(out)           # what we wrote must read back under the contract
     if report is not None:
         from .simulation.figures import sim_report

@@ -24,6 +24,14 @@ class StepRun:
     error: str = ""             # why, when exit_code is not 0
 
 
+def _claim(out: Path, report: Path | None, *inputs) -> None:
+    """Refuse, before any computation, outputs that would overwrite an input or someone else's files."""
+    from .io.outputs import claim_dir, claim_file, mark
+    claim_file(out, inputs)
+    if report is not None:
+        mark(claim_dir(report, inputs, option="--report"))
+
+
 def _written(r, out: Path, report: Path | None) -> StepRun:
     """Write a step's result where the command writes it: the YAML, then the figures."""
     r.to_yaml(out)
@@ -35,6 +43,7 @@ def _written(r, out: Path, report: Path | None) -> StepRun:
 
 def fit_motor_step(set_path: Path, out: Path, report: Path | None = None) -> StepRun:
     from . import api
+    _claim(out, report, set_path)
     return _written(api.fit_motor(api.read_set(set_path)), out, report)
 
 
@@ -42,12 +51,14 @@ def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[
                   report: Path | None = None) -> StepRun:
     from . import api
     motor = Path(motor) if motor is not None else None
+    _claim(out, report, set_path, motor)
     return _written(api.fit_load(api.read_set(set_path), motor, holdout), out, report)
 
 
 def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ...] = (), max_effects: int = 2,
                   report: Path | None = None, progress: Callable[[str], None] | None = None) -> StepRun:
     from . import api
+    _claim(out, report, set_path, model)
     rset = api.read_set(set_path)
     r = api.diagnose(rset, Path(model), holdout, max_effects, progress)
     run = _written(r, out, report)
@@ -61,12 +72,14 @@ def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ..
 def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: Path | None = None,
                   report: Path | None = None) -> StepRun:
     from . import api
+    _claim(out, report, model, config, baseline)
     return _written(api.tune_pid(Path(model), Path(baseline) if baseline is not None else None, config), out, report)
 
 
 def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05,
                          report: Path | None = None) -> StepRun:
     from . import api
+    _claim(out, report, set_path)
     return _written(api.calibrate_bench(api.read_set(set_path), pvc_threshold), out, report)
 
 

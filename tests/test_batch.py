@@ -219,6 +219,8 @@ def _no_partial_file(folder):
     staged leftovers (hidden, named after their dead writer) are listed, not judged."""
     staged = []
     for f in folder.rglob("*"):
+        if f.name == ".steerid" and not any(".steerid-" in part for part in f.relative_to(folder).parts):
+            continue                     # steerid's marker of a folder it wrote
         if any(part.startswith(".") for part in f.relative_to(folder).parts):
             staged.append(f)
             continue

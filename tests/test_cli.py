@@ -64,9 +64,9 @@ def test_fit_motor_writes_contract_keys_and_figures(tmp_path):
         if k != "R":
             assert doc["motor"][k]["std"] > 0
     assert doc["motor"]["tau"]["trials"] == 20 and doc["motor"]["tau"]["spread"] > 0
-    figs = sorted(f.name for f in (tmp_path / "fig").iterdir())
+    figs = sorted(f.name for f in (tmp_path / "fig").glob("*.png"))
     assert figs == ["breakaway.png", "generator.png", "motor-step.png", "speed-vs-voltage.png", "torque-arm.png"]
-    for f in (tmp_path / "fig").iterdir():
+    for f in (tmp_path / "fig").glob("*.png"):
         assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 

@@ -26,7 +26,7 @@ def test_calibrate_bench_writes_the_contract_keys_and_figures(tmp_path):
     fb = {f["id"]: f for f in doc["feedback_sweeps"]}
     assert fb["feedback"]["measured"]["mean_pct"] > 25 and fb["feedback"]["simulated_with_pvc"]["max_pct"] < 10
     assert fb["feedback-pvc"]["measured"]["max_pct"] < 10
-    names = sorted(f.name for f in (tmp_path / "fig").iterdir())
+    names = sorted(f.name for f in (tmp_path / "fig").glob("[!.]*"))
     assert names == ["bench-delay-compensation.png", "bench-feedback-feedback-pvc.png", "bench-feedback-feedback.png",
                      "bench-gff.png", "bench-inertia-compensation.png", "bench-optimum.png", "bench-ratio.png",
                      "bench-tables.md"]

@@ -32,7 +32,7 @@ def test_diagnose_names_the_current_limit_a_motor_file_did_not_know(tmp_path, mo
     # the extended model is a model: it holds the extension, and simulate and fit-load's readers take it
     assert d["model"]["extensions"][0]["name"] == "current-limit"
     assert {"J", "b", "Tc"} <= set(d["model"]["load"])
-    figs = {f.name for f in (tmp_path / "fig").iterdir()}
+    figs = {f.name for f in (tmp_path / "fig").glob("*.png")}
     assert {"diagnose-residuals-before.png", "diagnose-residuals-after.png", "diagnose-candidates.png",
             "diagnose-gain.png"} <= figs
     assert any(f.startswith("diagnose-overlay-") for f in figs)

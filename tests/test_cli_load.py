@@ -43,7 +43,7 @@ def test_fit_load_writes_contract_keys_and_figures(tmp_path, motor_yaml):
     exps = {e["id"]: e for e in doc["fit"]["experiments"]}
     assert exps["ol-20V"]["role"] == "fit" and exps["ol-20V"]["heldout_fit_pct"] > 99
     assert exps["closed-loop"]["role"] == "validation"
-    figs = sorted(f.name for f in (tmp_path / "fig").iterdir())
+    figs = sorted(f.name for f in (tmp_path / "fig").glob("*.png"))
     assert "load-summary.png" in figs and "load-ol-mixed.png" in figs and "load-closed-loop.png" in figs
     # model.yaml is a model: steerid simulate runs it
     plan = tmp_path / "plan.yaml"

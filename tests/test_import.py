@@ -224,8 +224,13 @@ def test_import_replaces_a_set_whole_and_needs_an_output(tmp_path, exported):
     out = tmp_path / "set"
     out.mkdir()
     (out / "stale.csv").write_text("old")
-    assert run("import", path, "-o", out, "-q").returncode == 0
-    assert not (out / "stale.csv").exists() and (out / "manifest.yaml").is_file()
+    p = run("import", path, "-o", out, "-q")          # a folder steerid did not write: refused, untouched
+    assert p.returncode == 2 and "did not write (stale.csv)" in p.stderr and (out / "stale.csv").read_text() == "old"
+    (out / "stale.csv").unlink()
+    assert run("import", path, "-o", out, "-q").returncode == 0        # empty: written, marked
+    (out / "stale.csv").write_text("old")                                # beside steerid's own files
+    assert run("import", path, "-o", out, "-q").returncode == 0        # marked: replaced whole
+    assert not (out / "stale.csv").exists() and (out / "manifest.yaml").is_file() and (out / ".steerid").is_file()
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".set")]      # no staging left behind
     p = run("import", path)
     assert p.returncode == 2 and "-o/--out" in p.stderr

@@ -145,7 +145,7 @@ def test_tune_pid_command_writes_the_contract_keys(tmp_path):
     assert "steady_state_error_counts" in d["metrics"] and "within_tolerance" in d["metrics"]
     assert [r["plant"] for r in d["robustness"]][0] == "model" and all(r["holds"] for r in d["robustness"])
     assert d["baseline"]["model_vs_recorded"]["fit_pct"] > 99
-    assert {f.name for f in (tmp_path / "fig").iterdir()} == {"tune-scenario.png", "tune-baseline-replay.png",
+    assert {f.name for f in (tmp_path / "fig").glob("*.png")} == {"tune-scenario.png", "tune-baseline-replay.png",
                                                              "tune-robustness.png", "tune-loop.png"}
 
 

@@ -17,7 +17,8 @@ from typing import Callable
 
 from ..version import __version__
 from ..errors import InputError, NoAnswerError
-from ..io.atomic import atomic_write_text, replace_dir, staged_dir
+from ..io.atomic import atomic_write_text, exclusive, replace_dir, staged_dir
+from ..io.outputs import claim_dir, mark
 from .checks import evaluate
 from .config import BatchConfig
 from .discover import code_fingerprint, content_hash, find_sets
@@ -63,9 +64,17 @@ def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = 
               progress: Callable[[str, dict, int, int], None] | None = None,
               started: Callable[[int, int, str], None] | None = None) -> dict:
     """Run every set below ``root``; returns the summary (also what summary.json holds)."""
+    given = Path(out)
     root, out = Path(root).resolve(), Path(out).resolve()
     if not root.is_dir():
         raise InputError(f"{root}: not a folder")
+    claim_dir(given, [root, config.path], option="-o/--out")
+    mark(out)
+    with exclusive(out, given):
+        return _run(root, out, config, workers, scheduler, force, report, progress, started)
+
+
+def _run(root: Path, out: Path, config: BatchConfig, workers, scheduler, force, report, progress, started) -> dict:
     sets = find_sets(root, skip=(out,))
     if not sets:
         raise NoAnswerError(f"{root}: no recording set (no manifest.yaml) below this folder")

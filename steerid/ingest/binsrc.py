@@ -7,12 +7,12 @@ from pathlib import Path
 import numpy as np
 
 from ..errors import InputError
-from .channels import Channel, Source, as_vector, need
+from .channels import Channel, Source, as_vector, datetime_ns, need
 
 
 def read_tdms(path: Path) -> Source:
     """``group/channel``; the unit from ``unit_string``; a waveform channel's time from
-    ``wf_start_offset`` + n ``wf_increment``."""
+    ``wf_start_offset`` + n ``wf_increment``, its absolute start from ``wf_start_time``."""
     nptdms = need("nptdms", path, "a TDMS file")
     try:
         f = nptdms.TdmsFile.read(path)
@@ -24,13 +24,16 @@ def read_tdms(path: Path) -> Source:
             name = f"{g.name}/{c.name}"
             props = c.properties
             v = as_vector(c[:], f"{path}: channel '{name}'")
-            t, base = None, f"group {g.name} (no time base)"
+            t, base, start = None, f"group {g.name} (no time base)", None
             if "wf_increment" in props:
                 inc, off = float(props["wf_increment"]), float(props.get("wf_start_offset", 0.0))
                 t = off + np.arange(len(v)) * inc
-                base = f"waveform: start {off:g} s, increment {inc:g} s"
+                base = f"waveform: increment {inc:g} s"
+                if "wf_start_time" in props:
+                    start = int(datetime_ns([props["wf_start_time"]], f"{path}: channel '{name}': property "
+                                                                      f"'wf_start_time'")[0])
             unit = props.get("unit_string")
-            chans[name] = Channel(name, v, str(unit) if unit not in (None, "") else None, t, base)
+            chans[name] = Channel(name, v, str(unit) if unit not in (None, "") else None, t, base, start)
     return Source(path, "tdms", chans)
 
 
@@ -44,6 +47,7 @@ def read_mdf(path: Path) -> Source:
         raise InputError(f"{path}: cannot read the MDF file: {exc}") from None
     chans = {}
     try:
+        start = _mdf_start(mdf, path)
         masters = {g: m for g, m in mdf.masters_db.items()}
         for name, entries in mdf.channels_db.items():
             for gi, ci in entries:
@@ -52,7 +56,7 @@ def read_mdf(path: Path) -> Source:
                 sig = mdf.get(name, group=gi, index=ci)
                 v = as_vector(sig.samples, f"{path}: channel '{name}@{gi}'")
                 t = np.asarray(sig.timestamps, float)
-                ch = Channel(f"{name}@{gi}", v, str(sig.unit) or None, t, f"group {gi}")
+                ch = Channel(f"{name}@{gi}", v, str(sig.unit) or None, t, f"group {gi}", start)
                 chans[f"{name}@{gi}"] = ch
         names = {}
         for key in chans:
@@ -60,27 +64,65 @@ def read_mdf(path: Path) -> Source:
         for plain, keys in names.items():
             if len(keys) == 1:                     # a unique name needs no @group
                 ch = chans.pop(keys[0])
-                chans[plain] = Channel(plain, ch.values, ch.unit, ch.time, ch.base)
+                chans[plain] = Channel(plain, ch.values, ch.unit, ch.time, ch.base, ch.start_ns)
     finally:
         mdf.close()
     return Source(path, "mdf", chans)
 
 
+def _mdf_start(mdf, path: Path) -> int | None:
+    """The measurement's start (the header's start time; every group's timestamps count from it)."""
+    st = getattr(mdf.header, "start_time", None)
+    if st is None:
+        return None
+    return int(datetime_ns([st], f"{path}: the header's start time")[0])
+
+
 def read_parquet(path: Path) -> Source:
-    """The column name; the unit from the field's metadata key ``unit``."""
+    """The column name (pandas' index under its name, ``index`` when unnamed); the unit from the field's
+    metadata key ``unit``. A datetime column (or DatetimeIndex) is the time base of the other columns
+    when it is the only one, its first value their absolute start; as a channel it reads as seconds
+    from that start."""
     need("pyarrow", path, "a Parquet file")
     import pyarrow.parquet as pq
+    import pyarrow.types as pat
     try:
         table = pq.read_table(path)
     except Exception as exc:                      # pyarrow raises ArrowInvalid on a bad file
         raise InputError(f"{path}: cannot read the Parquet file: {exc}") from None
+    names = _pandas_names(table.schema)
+    stamps = [f.name for f in table.schema if pat.is_timestamp(f.type) or pat.is_date(f.type)]
+    clock = None
+    if len(stamps) == 1:
+        ns = datetime_ns(table.column(stamps[0]).to_numpy(), f"{path}: column '{names.get(stamps[0], stamps[0])}'")
+        clock = ((ns - ns[0]) / 1e9, int(ns[0]), f"column '{names.get(stamps[0], stamps[0])}'")
     chans = {}
     for field in table.schema:
         meta = field.metadata or {}
         unit = meta.get(b"unit") or meta.get(b"units")
-        v = as_vector(table.column(field.name).to_numpy(), f"{path}: column '{field.name}'")
-        chans[field.name] = Channel(field.name, v, unit.decode() if unit else None, None, "rows")
+        name = names.get(field.name, field.name)
+        where = f"{path}: column '{name}'"
+        if field.name in stamps:
+            ns = datetime_ns(table.column(field.name).to_numpy(), where)
+            chans[name] = Channel(name, (ns - ns[0]) / 1e9, "s", None, "datetimes", int(ns[0]))
+            continue
+        v = as_vector(table.column(field.name).to_numpy(), where)
+        if clock is not None:
+            chans[name] = Channel(name, v, unit.decode() if unit else None, clock[0], clock[2], clock[1])
+        else:
+            chans[name] = Channel(name, v, unit.decode() if unit else None, None, "rows")
     return Source(path, "parquet", chans)
+
+
+def _pandas_names(schema) -> dict[str, str]:
+    """pandas' stored index columns under the names a user knows: the index's own name, else ``index``."""
+    meta = schema.pandas_metadata or {}
+    out = {}
+    for k, col in enumerate(meta.get("index_columns", [])):
+        if isinstance(col, str):
+            own = next((c.get("name") for c in meta.get("columns", []) if c.get("field_name") == col), None)
+            out[col] = own if own not in (None, col) else ("index" if k == 0 else f"index_{k}")
+    return out
 
 
 def get_channel(src: Source, spec: str, where: str) -> Channel:

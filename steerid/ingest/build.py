@@ -23,7 +23,7 @@ from ..core.recording import KINDS
 from ..core.simexp import SimExperiment, SimSet
 from ..core.units import parse_column
 from ..errors import InputError
-from .channels import Channel, Source, normal_unit
+from .channels import Channel, Source, iso, normal_unit
 from .mapping import ExperimentMap, ImportMap, read_map
 from .sources import channel, open_source
 
@@ -67,6 +67,50 @@ def _resample(t_from: np.ndarray, v: np.ndarray, t_to: np.ndarray, method: str, 
     return v[np.clip(k, 0, len(v) - 1)]
 
 
+def _start(src: Source, e: ExperimentMap, ch: Channel, w: str) -> int | None:
+    """The absolute start of ``ch``'s time base: the named time channel's when the map names one."""
+    if e.time is not None:
+        return channel(src, e.time.channel, f"{w}: key 'time'").start_ns
+    return ch.start_ns
+
+
+def _one_clock(src: Source, e: ExperimentMap, chans, times, w: str):
+    """The channels' times on one clock: each shifted by its absolute start's offset from the earliest
+    start, then all by the earliest sample (the experiment's time 0). A channel with a stated start beside
+    one without cannot be placed: an error naming both, never a silent 0."""
+    timed = [(ch, t, _start(src, e, ch, w)) for (_, ch), t in zip(chans, times) if t is not None]
+    clock = {"start": None, "zero": 0.0, "shift": {}, "ref": None}
+    if not timed:
+        return times, clock
+    stated = [x for x in timed if x[2] is not None]
+    if stated and len(stated) != len(timed):
+        a = stated[0][0]
+        b = next(x[0] for x in timed if x[2] is None)
+        raise InputError(f"{w}: channel '{a.name}' states its absolute start ({iso(stated[0][2])}), channel "
+                         f"'{b.name}' none: they cannot be placed on one clock; map channels with one kind of "
+                         f"time base, or name one with 'time: {{channel: ...}}'")
+    ref = min(x[2] for x in stated) if stated else None
+    shift = {ch.name: ((s - ref) / 1e9 if ref is not None else 0.0) for ch, _, s in timed}
+    zero = min(float(t[0]) + shift[ch.name] for ch, t, _ in timed if len(t))
+    clock.update(start=(ref + round(zero * 1e9)) if ref is not None else None, zero=zero, ref=ref,
+                 shift={k: v - zero for k, v in shift.items()})
+    out = []
+    for (_, ch), t in zip(chans, times):
+        d = clock["shift"].get(ch.name, 0.0) if t is not None else 0.0
+        out.append(t + d if (t is not None and d != 0.0) else t)
+    return out, clock
+
+
+def _shift_of(ch: Channel, clock: dict, w: str, key: str) -> float:
+    """The shift onto the experiment's clock of a channel that is not itself mapped (resample.to)."""
+    if clock["ref"] is None and ch.start_ns is None:
+        return -clock["zero"]
+    if clock["ref"] is None or ch.start_ns is None:
+        raise InputError(f"{w}: key '{key}': channel '{ch.name}' and the mapped channels do not share a kind of "
+                         f"clock (one states an absolute start, the other none)")
+    return (ch.start_ns - clock["ref"]) / 1e9 - clock["zero"]
+
+
 def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
     w = f"{where}: experiment '{e.id}'"
     chans = [(spec, channel(src, spec.channel, f"{w}: key 'columns.{spec.target}'")) for spec in e.columns]
@@ -79,6 +123,7 @@ def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
         ch = chans[[t is None for t in times].index(True)][1]
         raise InputError(f"{w}: channel '{ch.name}' has no time base of its own: name one with "
                          f"'time: {{channel: ...}}' or map a time_s column")
+    times, clock = _one_clock(src, e, chans, times, w)
     values = [ch.values for _, ch in chans]
     base = None
     if not explicit_time and any(t is not None for t in times):
@@ -88,7 +133,14 @@ def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
             base = _time_of(src, e, tch, w)
             if base is None:
                 raise InputError(f"{w}: key 'resample.to': channel '{to}' has no time base to resample onto")
-            values = [v if (t is not None and len(t) == len(base) and np.array_equal(t, base)) else
+            d = clock["shift"][tch.name] if tch.name in clock["shift"] else _shift_of(tch, clock, w, "resample.to")
+            base = base + d if d != 0.0 else base
+            full = base
+            if e.window is not None and not any(parse_column(s.target).unit == "ms" for s, _ in chans):
+                keep = (base >= e.window[0] - 1e-12) & (base <= e.window[1] + 1e-12)   # resample the window only
+                base = base[keep]
+            values = [(v if len(base) == len(full) else v[keep])
+                      if (t is not None and len(t) == len(full) and np.array_equal(t, full)) else
                       _resample(t, v, base, method, ch.name, w) for (_, ch), t, v in zip(chans, times, values)]
         else:
             base = times[0]
@@ -105,6 +157,11 @@ def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
         cols["time_s"] = base
     for (spec, _), v in zip(chans, values):
         cols[spec.target] = spec.scale * v + spec.offset if (spec.scale != 1.0 or spec.offset != 0.0) else v
+    if explicit_time:                  # a mapped time column counts from its first sample (the file's start)
+        tname = next(c for c in cols if parse_column(c).quantity == "time")
+        clock["zero"] = float(np.min(cols[tname])) if len(cols[tname]) else 0.0
+        if clock["zero"] != 0.0:
+            cols[tname] = cols[tname] - clock["zero"]
     if e.window is not None:
         tname = next((c for c in cols if parse_column(c).quantity == "time"), None)
         if tname is None:
@@ -125,6 +182,9 @@ def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
                                     "unit": ch.unit} for s, ch in chans},
             "time": ({"channel": e.time.channel, "scale": e.time.scale, "offset": e.time.offset} if e.time else
                      ("the channels' own" if base is not None else "mapped column" if explicit_time else "none")),
+            "clock": {"start": iso(clock["start"]), "zero_s": clock["zero"],
+                      "channels": {sp.target: {"start": iso(ch.start_ns), "offset_s": clock["shift"].get(ch.name, 0.0)}
+                                   for sp, ch in chans}},
             "window_s": list(e.window) if e.window else None,
             "resample": {"to": e.resample[0], "method": e.resample[1]} if e.resample else None,
             "imported_by": f"steerid {__version__}"}
@@ -144,21 +204,25 @@ def build(imap: ImportMap) -> SimSet:
 
 
 def import_set(map_path: Path, out: Path) -> tuple[Path, SimSet]:
-    """Read the map, build the set, write it to ``out`` (replaced whole) after reading it back."""
+    """Read the map, build the set, write it to ``out`` (replaced whole, only when steerid wrote it or it
+    is new or empty, and never a folder holding the map or a source) after reading it back."""
     from ..io.recordings import read_set
-    from ..io.atomic import replace_dir, staged_dir
+    from ..io.atomic import exclusive, replace_dir, staged_dir
+    from ..io.outputs import claim_dir
     from ..io.writeset import write_set
     out = Path(out)
-    if out.exists() and not out.is_dir():
-        raise InputError(f"{out}: -o/--out must be a folder for the recording set, not a file")
+    claim_dir(out, [map_path], option="-o/--out")
     imap = read_map(map_path)
+    claim_dir(out, [map_path, *(e.source for e in imap.experiments)], option="-o/--out")
     sim = build(imap)
     out.parent.mkdir(parents=True, exist_ok=True)
-    stage = staged_dir(out)
-    try:
-        written = write_set(sim, stage / "set", header=f"imported by steerid {__version__} from {map_path.name}")
-        read_set(written)                # what we wrote must read back under the contract
-        replace_dir(written, out)
-    finally:
-        shutil.rmtree(stage, ignore_errors=True)
+    with exclusive(out.parent, out):
+        stage = staged_dir(out)
+        try:
+            written = write_set(sim, stage / "set", header=f"imported by steerid {__version__} from {map_path.name}",
+                                lock=False)
+            read_set(written)                # what we wrote must read back under the contract
+            replace_dir(written, out)
+        finally:
+            shutil.rmtree(stage, ignore_errors=True)
     return out, sim

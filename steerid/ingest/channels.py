@@ -27,6 +27,8 @@ class Channel:
     unit: str | None = None
     time: np.ndarray | None = None        # seconds, where the source carries one for this channel
     base: str = "rows"                    # the time-base group, as the listing shows it
+    start_ns: int | None = None           # the absolute instant of time 0 (ns since 1970 UTC), where the
+                                          # source states one (TDMS wf_start_time, MDF start, datetimes)
 
 
 @dataclass(frozen=True, eq=False)
@@ -70,7 +72,7 @@ UNIT_ALIASES = {
     "rad": "rad", "deg": "deg", "°": "deg", "degree": "deg", "degrees": "deg", "rev": "rev",
     "counts": "counts", "count": "counts", "cnt": "counts", "cnts": "counts", "inc": "counts",
     "increments": "counts", "ticks": "counts",
-    "rpm": "rpm", "1/min": "rpm", "rad/s": "rad_per_s", "rad_per_s": "rad_per_s",
+    "rpm": "rpm", "1/min": "rpm", "u/min": "rpm", "min^-1": "rpm", "min-1": "rpm", "r/min": "rpm", "upm": "rpm", "rad/s": "rad_per_s", "rad_per_s": "rad_per_s",
     "kg": "kg", "n": "N", "kn": "kN", "mm": "mm", "m": "m",
     "nm": "N_m", "n·m": "N_m", "n*m": "N_m", "n.m": "N_m", "n_m": "N_m", "newtonmeter": "N_m",
 }
@@ -98,6 +100,27 @@ def as_vector(values, where: str) -> np.ndarray:
     if a.ndim != 1:
         raise InputError(f"{where}: a vector expected, not an array of shape {np.shape(values)}")
     return a.astype(np.float64) if a.dtype.kind in "bf" and a.dtype != np.float64 else a
+
+
+def iso(start_ns: int | None) -> str | None:
+    """An absolute start as ISO 8601 text (UTC, to the nanosecond it carries), None for none."""
+    if start_ns is None:
+        return None
+    return str(np.datetime64(int(start_ns), "ns")) + "Z"
+
+
+def datetime_ns(values, where: str) -> np.ndarray:
+    """Datetimes (numpy datetime64, pandas Timestamps, tz-aware or not: taken as UTC) as int64 ns since
+    1970; an error naming ``where`` for a missing (NaT) one, which no clock can place."""
+    a = np.asarray(values)
+    if a.dtype.kind != "M":
+        import pandas as pd
+        a = pd.to_datetime(pd.Series(values), utc=True).dt.tz_convert(None).to_numpy()
+    ns = a.astype("datetime64[ns]").astype(np.int64)
+    bad = np.flatnonzero(ns == np.iinfo(np.int64).min)
+    if bad.size:
+        raise InputError(f"{where}: row {int(bad[0]) + 1} has no time (NaT): a clock cannot place it")
+    return ns
 
 
 def regular_rate(t: np.ndarray | None) -> float | None:

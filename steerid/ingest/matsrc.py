@@ -26,6 +26,10 @@ class _Tree:
         self.lines: list[str] = []
 
     def leaf(self, name: str, value, depth: int, time=None, base: str = "rows") -> None:
+        a = np.asarray(value)
+        if a.ndim == 2 and min(a.shape) > 1 and a.dtype.kind in "biuf":
+            self._matrix(name, a, depth)
+            return
         try:
             v = as_vector(value, f"{self.path}: variable '{name}'")
         except InputError:
@@ -33,6 +37,19 @@ class _Tree:
             return
         self.chans[name] = Channel(name, v, None, time, base)
         self.lines.append("  " * depth + f"{name}  [{len(v)}]" + (f"  time base: {base}" if time is not None else ""))
+
+    def _matrix(self, name: str, a: np.ndarray, depth: int) -> None:
+        """A matrix of signals (``data = [t u y]``): its columns as ``name(:,j)`` (MATLAB's 1-based
+        indices), and its rows as ``name(i,:)`` where it is wider than tall (signals stored as rows)."""
+        rows, cols = a.shape
+        self.lines.append("  " * depth + f"{name}  matrix {rows} x {cols}: columns {name}(:,1) .. {name}(:,{cols})"
+                          + (f", rows {name}(1,:) .. {name}({rows},:)" if cols > rows else ""))
+        for j in range(cols):
+            self.chans[f"{name}(:,{j + 1})"] = Channel(f"{name}(:,{j + 1})", as_vector(a[:, j], name), None, None, "rows")
+        if cols > rows:
+            for i in range(rows):
+                self.chans[f"{name}({i + 1},:)"] = Channel(f"{name}({i + 1},:)", as_vector(a[i, :], name), None, None,
+                                                           "rows")
 
 
 def _signals_with_time(tree: _Tree, name: str, get, depth: int) -> bool:

@@ -12,7 +12,9 @@ from ..errors import InputError
 from .channels import Channel, Source
 
 DELIMITERS = (";", "\t", ",")
-_NUM = re.compile(r"^[+-]?(\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$|^[+-]?(nan|inf|infinity)$", re.IGNORECASE)
+_NUM = re.compile(r"^[+-]?(\d{1,3}([.,']\d{3})+([.,]\d*)?|\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$"
+                  r"|^[+-]?(nan|inf|infinity)$", re.IGNORECASE)
+_GROUPED = {m: re.compile(r"^[+-]?\d{1,3}(" + re.escape(m) + r"\d{3})+([.,]\d*)?([eE][+-]?\d+)?$") for m in ".,'"}
 
 
 def _text(path: Path) -> str:
@@ -52,6 +54,38 @@ def _dialect(lines: list[str], path: Path) -> tuple[str, int]:
     return best[0], best[1]
 
 
+def _marks(rows: list[list[str]], d: str) -> tuple[str, str | None]:
+    """(decimal mark, thousands separator) of the data rows. A number that holds both '.' and ',' says
+    which is which (the last is the decimal mark); else a ',' in a file not separated by ',' is the
+    decimal mark; an apostrophe only ever groups thousands."""
+    both = [x for row in rows[:2000] for x in row if "." in x and "," in x]
+    if both:
+        last = max(both[0].rfind("."), both[0].rfind(","))
+        decimal = both[0][last]
+    else:
+        decimal = "," if d != "," and any("," in x for row in rows[:50] for x in row) else "."
+    other = "." if decimal == "," else ("," if d != "," else None)
+    if any("'" in x for row in rows[:2000] for x in row):
+        return decimal, "'"
+    return decimal, other
+
+
+def _number(tok: str, decimal: str, thousands: str | None, where: str) -> float:
+    """A token as a float under the file's decimal mark and thousands separator; grouping that is not in
+    threes is an error (it cannot be told from a decimal mark)."""
+    if thousands and thousands in tok:
+        if not _GROUPED[thousands].match(tok):
+            raise InputError(f"{where}: {tok!r} is not a number under this file's marks (decimal '{decimal}', "
+                             f"thousands '{thousands}')")
+        tok = tok.replace(thousands, "")
+    if decimal == ",":
+        tok = tok.replace(",", ".")
+    try:
+        return float(tok)
+    except ValueError:
+        raise InputError(f"{where}: {tok!r} is not a number (decimal mark '{decimal}')") from None
+
+
 def read_csv(path: Path) -> Source:
     lines = _text(path).splitlines()
     while lines and not lines[-1].strip():
@@ -77,18 +111,18 @@ def read_csv(path: Path) -> Source:
         units, head = head, _fields(lines[k - 2], d)        # a header row, then a row of units
     if len(head) != nf:
         raise InputError(f"{path}: the header row has {len(head)} fields, the data rows {nf}")
-    decimal = "," if d != "," and any("," in x for ln in lines[k:k + 50] for x in _fields(ln, d)) else "."
     rows = [_fields(ln, d) for ln in lines[k:]]
+    decimal, thousands = _marks(rows, d)
     if len(set(head)) != len(head):
         raise InputError(f"{path}: column names repeat in the header: {head}")
     chans = {}
     for j, name in enumerate(head):
         col = []
         for r, row in enumerate(rows):
-            tok = row[j].replace(decimal, ".") if decimal == "," else row[j]
+            tok = row[j]
             if tok == "":
                 raise InputError(f"{path}: column '{name}', row {k + r + 1}: empty cell")
-            col.append(float(tok))
+            col.append(_number(tok, decimal, thousands, f"{path}: column '{name}', row {k + r + 1}"))
         unit = units[j] if units else None
         chans[name] = Channel(name, np.array(col), unit or None, None, "rows")
     return Source(path, "csv", chans)

@@ -12,6 +12,7 @@ import os
 import re
 import shutil
 import tempfile
+from contextlib import contextmanager
 from pathlib import Path
 
 TAG = "steerid-"
@@ -94,7 +95,13 @@ def atomic_write_text(path: str | Path, text: str) -> Path:
 
 
 def replace_dir(new: Path, out: Path) -> None:
-    """Put folder ``new`` in the place of ``out`` (renames on one file system: never half of either)."""
+    """Put folder ``new`` in the place of ``out`` (renames on one file system: never half of either).
+
+    ``new`` gets steerid's marker; ``out`` is replaced only when it is empty or carries the marker
+    (:func:`steerid.io.outputs.claim_dir` refuses anything else, and nothing of it is touched)."""
+    from .outputs import claim_dir, mark
+    claim_dir(out)
+    mark(new)
     if out.exists():
         old = Path(tempfile.mkdtemp(prefix=prefix(out.name) + "old-", dir=out.parent))
         old.rmdir()
@@ -103,3 +110,31 @@ def replace_dir(new: Path, out: Path) -> None:
         shutil.rmtree(old, ignore_errors=True)
     else:
         new.rename(out)
+
+
+@contextmanager
+def exclusive(folder: Path, what: Path | None = None):
+    """Hold steerid's write lock on ``folder`` (made if need be) for the ``with`` block.
+
+    A second steerid process that wants the same lock while the first holds it gets an
+    :class:`~steerid.errors.InputError` at once (it never waits, and never writes half a set
+    over the first's). The lock is the kernel's (``flock``): a killed writer releases it.
+    ``what`` names the output in the message (default ``folder``)."""
+    from ..errors import InputError
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        import fcntl
+    except ImportError:                  # no flock on this system: nothing to hold
+        yield
+        return
+    fd = os.open(folder, os.O_RDONLY)
+    try:
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise InputError(f"{what or folder}: another steerid process is writing there now; wait for it to "
+                             f"finish, or write somewhere else") from None
+        yield
+    finally:
+        os.close(fd)                     # closing the descriptor releases the lock

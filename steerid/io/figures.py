@@ -11,6 +11,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .atomic import staged_file  # noqa: E402
+from .outputs import claim_dir, is_marked, mark  # noqa: E402
 
 STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9,
          "axes.titlesize": 10, "legend.fontsize": 8, "figure.autolayout": False}
@@ -25,7 +26,8 @@ def new_figure(rows: int = 2, cols: int = 1, size=(8.0, 6.0), heights=None, **kw
 def save(fig, folder: str | Path, name: str) -> Path:
     """Write ``fig`` to folder/name.png atomically and close it."""
     folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
+    if not is_marked(folder):          # figures go only where steerid may write (io.outputs)
+        mark(claim_dir(folder, option="--report"))
     path = folder / f"{name}.png"
     tmp = staged_file(path, ".png")
     try:

@@ -10,7 +10,8 @@ import pandas as pd
 
 from ..core.recording import FORMAT
 from ..core.simexp import SimSet
-from .atomic import replace_dir, staged_dir
+from .atomic import exclusive, replace_dir, staged_dir
+from .outputs import claim_dir
 from .yamlio import dump
 
 
@@ -18,10 +19,20 @@ def _frame(columns: dict[str, np.ndarray]) -> pd.DataFrame:
     return pd.DataFrame({k: np.asarray(v) for k, v in columns.items()})
 
 
-def write_set(sim: SimSet, out: str | Path, header: str = "") -> Path:
-    """Write ``sim`` as a recording set in folder ``out`` (replacing what was there)."""
+def write_set(sim: SimSet, out: str | Path, header: str = "", inputs=(), lock: bool = True) -> Path:
+    """Write ``sim`` as a recording set in folder ``out``, replacing what was there only when steerid
+    wrote it (io.outputs.claim_dir: ``inputs`` are the run's input files, which ``out`` must not hold).
+    ``lock`` holds the folder's write lock (a second writer of the same folder gets an error)."""
     out = Path(out)
+    claim_dir(out, inputs)
     out.parent.mkdir(parents=True, exist_ok=True)
+    if lock:
+        with exclusive(out.parent, out):
+            return _write(sim, out, header)
+    return _write(sim, out, header)
+
+
+def _write(sim: SimSet, out: Path, header: str) -> Path:
     tmp = staged_dir(out)
     try:
         entries = []
