@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= demo-out
 
-.PHONY: install demo test check fuzz bench example clean
+.PHONY: install demo test check fuzz bench example reference clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -42,6 +42,11 @@ bench: $(STAMP)
 example: $(STAMP)
 	$(BIN)/steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example
 	$(BIN)/steerid simulate --plan configs/bench-plan.yaml --out recordings/bench-example
+
+## reference: rewrite tests/reference_outputs from the shipped sets (a deliberate change of an answer only) and
+## record the machine and libraries in tests/reference_outputs/ENVIRONMENT.md; REF=DIR writes elsewhere
+reference: $(STAMP)
+	$(BIN)/python tests/regenerate_reference.py $(REF)
 
 clean:
 	rm -rf $(VENV) $(OUT) .pytest_cache

@@ -310,13 +310,16 @@ def simulate_cmd(
     claim_dir(out, [model, plan])
     if report is not None:
         mark(claim_dir(report, [model, plan], option="--report"))
+    from .io.atomic import exclusive
     m = read_model(model) if model is not None else None
     doc = load_yaml(plan, "plan") if plan.is_file() else None
     if doc is None:
         raise SteeridError(f"{plan}: plan file does not exist or is empty")
-    sim = simulate_plan(m, doc, str(plan))
-    source = f"{model.name} and {plan.name}" if model is not None else plan.name
-    write_set(sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan])
+    with exclusive(out.parent, out):     # a second writer of the same folder is refused while this one runs
+        sim = simulate_plan(m, doc, str(plan))
+        source = f"{model.name} and {plan.name}" if model is not None else plan.name
+        write_set(sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan],
+                  lock=False)
     written = read_set(out)           # what we wrote must read back under the contract
     if report is not None:
         from .simulation.figures import sim_report
@@ -365,9 +368,12 @@ def main() -> None:
     else:
         # numpy's overflow/invalid-value notes from trial points of a fit, LAPACK's and pandas' parser notes
         # say nothing to a user: steerid checks its inputs and results itself (--debug shows them)
+        # (and every other library warning: numpy's RankWarning, scipy's OptimizeWarning, pandas' notes);
+        # steerid's own warnings (SteeridWarning) are printed as the commands' "steerid: warning:" lines
         import warnings
-        warnings.filterwarnings("ignore", category=RuntimeWarning)
-        warnings.filterwarnings("ignore", message=".*Length of header or names does not match.*")
+        from .errors import SteeridWarning
+        warnings.filterwarnings("ignore")
+        warnings.filterwarnings("default", category=SteeridWarning)
     try:
         app()
     except SystemExit:

@@ -14,6 +14,10 @@ from pathlib import Path
 
 import yaml
 
+from .errors import SteeridError
+from .io.outputs import claim_dir, mark
+from .io.setdiff import set_differences
+
 EXAMPLE_MODEL = "configs/example-model.yaml"
 EXAMPLE_PLAN = "configs/example-plan.yaml"
 BENCH_SET = "recordings/bench-example"
@@ -62,7 +66,11 @@ def main(argv: list[str]) -> int:
         print(__doc__)
         return 2
     set_dir, out = Path(argv[0]), Path(argv[1])
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        mark(claim_dir(out, [set_dir, EXAMPLE_MODEL, EXAMPLE_PLAN], option="the demo's output folder"))
+    except SteeridError as exc:
+        print(f"steerid demo: error: {exc}", file=sys.stderr)
+        return 2
     failures = 0
     print(f"steerid demo on {set_dir} -> {out}/")
     truth = None
@@ -75,9 +83,12 @@ def main(argv: list[str]) -> int:
         rc, dt = _run(["simulate", "--model", EXAMPLE_MODEL, "--plan", EXAMPLE_PLAN,
                              "--out", str(out / "regenerated"), "-q"])
         same = rc == 0 and _same_tree(set_dir, out / "regenerated")
+        diff = set_differences(set_dir, out / "regenerated") if rc == 0 and not same else []
         failures += rc != 0
         print(f"[simulate]  {dt:5.1f} s  regenerated the example from {EXAMPLE_MODEL}: "
-              f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}")
+              + ("byte-identical to the shipped set" if same else
+                 "the shipped set within this CPU's rounding (one count, 1e-6)" if rc == 0 and not diff else
+                 "DIFFERS from the shipped set" + (f" ({diff[0]})" if diff else "")))
 
     # 2. fit-motor
     rc, dt = _run(["fit-motor", str(set_dir), "-o", str(out / OUT["fit-motor"]), "--report", str(out / "figures"),

@@ -21,6 +21,10 @@ class NoAnswerError(SteeridError):
     exit_code = 1
 
 
+class SteeridWarning(UserWarning):
+    """A warning of steerid's about the data or the answer (the library's numerical notes are not)."""
+
+
 def where(manifest=None, experiment=None, file=None, column=None, row=None, key=None) -> str:
     """Format the location part of an error message: ``manifest.yaml: experiment 'x': file ...``."""
     parts = []

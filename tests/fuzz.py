@@ -41,6 +41,11 @@ VALUES = (None, True, False, 0, -1, 1e308, -1e308, 1e-320, float("nan"), float("
           {}, {"a": 1}, "1e3", 10**30, -0.0, "rotary", "linear", "steerid/1", "counts")
 
 
+def base_set_entries() -> list[str]:
+    """The ids of the base set's experiments, in order."""
+    return [i for ids in PICK.values() for i in ids]
+
+
 def base_set() -> dict[str, bytes]:
     """The small valid set every recording case starts from: relative path -> bytes."""
     files: dict[str, bytes] = {}

@@ -17,31 +17,14 @@ import yaml
 import steerid
 from steerid.io.yamlio import dump
 from conftest import EXAMPLE, ROOT
+from tolerance import differences, tuning_differences
 
 REF = Path(__file__).parent / "reference_outputs"
-IGNORE = {"source", "manifest"}         # paths of the machine that wrote them
 
 
 def same(a, b, path=""):
-    """Differences between two YAML documents (floats exactly, nan equal to nan)."""
-    out = []
-    if isinstance(a, dict) and isinstance(b, dict):
-        for k in set(a) | set(b):
-            if k in IGNORE:
-                continue
-            if k not in a or k not in b:
-                out.append(f"{path}.{k}: missing on one side")
-            else:
-                out += same(a[k], b[k], f"{path}.{k}")
-    elif isinstance(a, list) and isinstance(b, list) and len(a) == len(b):
-        for i, (x, y) in enumerate(zip(a, b)):
-            out += same(x, y, f"{path}[{i}]")
-    elif isinstance(a, float) and isinstance(b, float):
-        if not (a == b or (math.isnan(a) and math.isnan(b))):
-            out.append(f"{path}: {a} vs {b}")
-    elif a != b:
-        out.append(f"{path}: {a!r} vs {b!r}")
-    return out
+    """Differences between two YAML documents beyond what another CPU explains (tests/tolerance.py)."""
+    return differences(a, b, path)
 
 
 @pytest.fixture(scope="module")
@@ -70,12 +53,13 @@ def _ref(name):
 def test_the_walk_gives_what_the_commands_wrote(walk):
     ns, out = walk
     for var, ref in (("motor", "example-motor.yaml"), ("load", "example-model.yaml"),
-                     ("diagnosis", "example-diagnosis.yaml"), ("pid", "example-pid.yaml"),
-                     ("bench", "bench-example-bench.yaml")):
-        diff = same(yaml.safe_load(dump(ns[var].to_dict())), _ref(ref))      # as written: 6 digits
-        assert not diff, f"{var}: " + "; ".join(diff[:5])
+                     ("diagnosis", "example-diagnosis.yaml"), ("bench", "bench-example-bench.yaml")):
+        diff = same(yaml.safe_load(dump(ns[var].to_dict())), _ref(ref))      # per key, with tolerances
+        assert not diff, f"{var}: " + "; ".join(diff[:10])
+    pid = yaml.safe_load(dump(ns["pid"].to_dict()))
+    assert tuning_differences(pid, _ref("example-pid.yaml")) == []
     assert {p.name for p in ns["figures"]} >= {"tune-scenario.png", "tune-loop.png"}
-    assert same(yaml.safe_load((out / "api-figures" / "pid.yaml").read_text()), _ref("example-pid.yaml")) == []
+    assert yaml.safe_load((out / "api-figures" / "pid.yaml").read_text()) == pid     # what the API wrote
     assert ns["diagnosis"].exit_code == 0 and "adequate" in ns["diagnosis"].summary()
 
 

@@ -4,6 +4,7 @@ import shutil
 
 import yaml
 
+from tolerance import set_differences
 from conftest import BENCH_EXAMPLE, CONFIGS, EXAMPLE
 from test_cli import run
 
@@ -54,6 +55,4 @@ def test_calibrate_bench_bad_manifest_names_experiment_and_key(tmp_path):
 def test_shipped_bench_example_is_what_its_plan_gives(tmp_path):
     p = run("simulate", "--plan", CONFIGS / "bench-plan.yaml", "--out", tmp_path / "b")
     assert p.returncode == 0, p.stderr
-    for f in BENCH_EXAMPLE.rglob("*"):
-        if f.is_file():
-            assert f.read_bytes() == (tmp_path / "b" / f.relative_to(BENCH_EXAMPLE)).read_bytes(), f
+    assert set_differences(BENCH_EXAMPLE, tmp_path / "b") == []      # within another CPU's rounding

@@ -191,3 +191,61 @@ def test_friction_that_fits_to_nothing_reads_back(tmp_path):
     p.write_text(yaml.safe_dump(doc))
     with pytest.raises(InputError, match="key 'kt': 1e-20 is outside any plausible rig"):
         read_model(p)
+
+
+@pytest.mark.parametrize("index", range(len(fuzz.base_set_entries())))
+def test_a_kind_changed_under_an_entry_gives_steerids_error_or_an_answer(tmp_path, index):
+    """Every entry of the base set relabelled with every kind of the format (the family of the fuzzed
+    torque-arm entry that became a motor-step): read and fit end in an answer or steerid's error, and no
+    library warning but numpy's floating-point notes (which the CLI silences) is raised."""
+    import warnings
+    from steerid.core.recording import KINDS
+    base = fuzz.base_set()
+    doc = yaml.safe_load(base["manifest.yaml"])
+    for kind in KINDS:
+        files = dict(base)
+        d = yaml.safe_load(base["manifest.yaml"])
+        d["experiments"][index]["kind"] = kind
+        files["manifest.yaml"] = yaml.safe_dump(d, sort_keys=False).encode()
+        folder = tmp_path / kind
+        for rel, data in files.items():
+            (folder / rel).parent.mkdir(parents=True, exist_ok=True)
+            (folder / rel).write_bytes(data)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            try:
+                fuzz._fit(read_set(folder))
+            except SteeridError as exc:
+                assert str(exc).strip()
+        loud = [w for w in caught if not issubclass(w.category, RuntimeWarning)]
+        assert not loud, (doc["experiments"][index]["id"], kind, [str(w.message) for w in loud])
+
+
+def test_bounds_that_cross_are_steerids_no_answer():
+    from steerid.core.lsq import fit
+    from steerid.errors import NoAnswerError
+    with pytest.raises(NoAnswerError, match=r"no range for tau\[step-1\]"):
+        fit(lambda x: x - 1.0, [0.5, 0.5], ["w", "tau[step-1]"], ([0.0, 2.0], [1.0, 1.0]))
+    with pytest.raises(NoAnswerError, match="no range for w"):
+        fit(lambda x: x - 1.0, [0.5], ["w"], ([float("nan")], [1.0]))
+
+
+def test_the_cli_silences_library_warnings_but_not_its_own(monkeypatch):
+    import sys
+    import warnings
+    import steerid.cli as cli
+    from steerid.errors import SteeridWarning
+    seen = {}
+
+    def fake_app():
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.warn("a library's note", DeprecationWarning)
+            warnings.warn("polyfit may be poorly conditioned", UserWarning)
+            warnings.warn("steerid's own", SteeridWarning)
+            seen["caught"] = [str(w.message) for w in caught]
+
+    with warnings.catch_warnings():
+        monkeypatch.setattr(cli, "app", fake_app)
+        monkeypatch.setattr(sys, "argv", ["steerid", "fit-motor"])
+        cli.main()
+    assert seen["caught"] == ["steerid's own"]

@@ -11,6 +11,8 @@ from pathlib import Path
 import yaml
 
 from ..version import __version__
+from ..errors import InputError
+from ..io.recordings import inside_set
 
 
 @dataclass(frozen=True)
@@ -47,7 +49,10 @@ def _files(manifest: Path) -> list[Path]:
     files = []
     for e in exps if isinstance(exps, list) else []:
         if isinstance(e, dict) and isinstance(e.get("file"), str):
-            files.append(manifest.parent / e["file"])
+            try:                     # only files inside the set (read_set refuses the others, naming them)
+                files.append(inside_set(manifest, e["file"], str(manifest)))
+            except InputError:
+                continue
     return sorted(set(files))
 
 

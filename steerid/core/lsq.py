@@ -7,6 +7,8 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import numpy as np
+
+from ..errors import NoAnswerError
 from scipy import sparse
 from scipy.optimize import least_squares
 
@@ -127,7 +129,14 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     """
     x0 = np.asarray(x0, float)
     lb, ub = (np.full(x0.size, -np.inf), np.full(x0.size, np.inf)) if bounds is None else bounds
-    x0 = np.clip(x0, np.asarray(lb, float), np.asarray(ub, float))
+    lb, ub = np.asarray(lb, float), np.asarray(ub, float)
+    crossed = np.flatnonzero(~(lb < ub))       # NaN bounds count as crossed
+    if crossed.size:
+        i = int(crossed[0])
+        name = names[i] if i < len(names) else f"parameter {i + 1}"
+        raise NoAnswerError(f"the data leave no range for {name} (from {lb[i]:g} to {ub[i]:g}): the experiment "
+                            f"is too short or its time column is not what its kind needs")
+    x0 = np.clip(x0, lb, ub)
     options.setdefault("x_scale", "jac")
     res = least_squares(fun, x0, bounds=(lb, ub), **options)
     r = res.fun

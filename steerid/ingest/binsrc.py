@@ -104,7 +104,8 @@ def read_parquet(path: Path) -> Source:
         where = f"{path}: column '{name}'"
         if field.name in stamps:
             ns = datetime_ns(table.column(field.name).to_numpy(), where)
-            chans[name] = Channel(name, (ns - ns[0]) / 1e9, "s", None, "datetimes", int(ns[0]))
+            rel = (ns - ns[0]) / 1e9
+            chans[name] = Channel(name, rel, "s", rel, "datetimes (the rows' clock)", int(ns[0]))
             continue
         v = as_vector(table.column(field.name).to_numpy(), where)
         if clock is not None:
@@ -121,7 +122,8 @@ def _pandas_names(schema) -> dict[str, str]:
     for k, col in enumerate(meta.get("index_columns", [])):
         if isinstance(col, str):
             own = next((c.get("name") for c in meta.get("columns", []) if c.get("field_name") == col), None)
-            out[col] = own if own not in (None, col) else ("index" if k == 0 else f"index_{k}")
+            if col.startswith("__index_level_"):
+                out[col] = own if own is not None else ("index" if k == 0 else f"index_{k}")
     return out
 
 

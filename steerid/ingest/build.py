@@ -203,6 +203,18 @@ def build(imap: ImportMap) -> SimSet:
     return SimSet(imap.name, imap.rig, tuple(exps))
 
 
+def _in_map_terms(msg: str, written: Path, map_path: Path) -> str:
+    """A reader's message about the staged set, in the terms of what the user wrote: the map, its
+    experiment and key or column, never the staging folder."""
+    for spelled in (str(written / "manifest.yaml"), str(written.resolve() / "manifest.yaml")):
+        msg = msg.replace(spelled, str(map_path))
+    for spelled in (str(written.resolve()) + "/", str(written) + "/"):
+        msg = msg.replace("file " + spelled, "the file it makes, ").replace(spelled, "")
+    msg = msg.replace("key 'rig.", "key 'rig: ").replace("missing required key of kind",
+                                                              "missing required key (under the experiment's 'keys') of kind")
+    return msg
+
+
 def import_set(map_path: Path, out: Path) -> tuple[Path, SimSet]:
     """Read the map, build the set, write it to ``out`` (replaced whole, only when steerid wrote it or it
     is new or empty, and never a folder holding the map or a source) after reading it back."""
@@ -211,17 +223,18 @@ def import_set(map_path: Path, out: Path) -> tuple[Path, SimSet]:
     from ..io.outputs import claim_dir
     from ..io.writeset import write_set
     out = Path(out)
-    claim_dir(out, [map_path], option="-o/--out")
-    imap = read_map(map_path)
+    imap = read_map(map_path)            # reads only; the output is judged with every input known
     claim_dir(out, [map_path, *(e.source for e in imap.experiments)], option="-o/--out")
-    sim = build(imap)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    with exclusive(out.parent, out):
+    with exclusive(out.parent, out):     # from the first read to the rename: a second writer is refused
+        sim = build(imap)
         stage = staged_dir(out)
         try:
             written = write_set(sim, stage / "set", header=f"imported by steerid {__version__} from {map_path.name}",
                                 lock=False)
-            read_set(written)                # what we wrote must read back under the contract
+            try:
+                read_set(written)            # what we wrote must read back under the contract
+            except InputError as exc:
+                raise InputError(_in_map_terms(str(exc), written, map_path)) from None
             replace_dir(written, out)
         finally:
             shutil.rmtree(stage, ignore_errors=True)

@@ -12,8 +12,9 @@ from ..errors import InputError
 from .channels import Channel, Source
 
 DELIMITERS = (";", "\t", ",")
-_NUM = re.compile(r"^[+-]?(\d{1,3}([.,']\d{3})+([.,]\d*)?|\d+([.,]\d*)?|[.,]\d+)([eE][+-]?\d+)?$"
-                  r"|^[+-]?(nan|inf|infinity)$", re.IGNORECASE)
+# a number as a row detector sees it (digits with any '.', ',' or "'" marks); _number then reads it under the
+# file's marks and names the cell it cannot read, so a badly grouped number is an error, never a header
+_NUM = re.compile(r"^[+-]?([\d.,']*\d[\d.,']*|[.,]\d+)([eE][+-]?\d+)?$|^[+-]?(nan|inf|infinity)$", re.IGNORECASE)
 _GROUPED = {m: re.compile(r"^[+-]?\d{1,3}(" + re.escape(m) + r"\d{3})+([.,]\d*)?([eE][+-]?\d+)?$") for m in ".,'"}
 
 

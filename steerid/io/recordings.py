@@ -52,13 +52,31 @@ def load_yaml(path: Path, what: str = "file") -> Any:
         raise InputError(f"{path}: not valid YAML{at}: {getattr(exc, 'problem', exc)}") from None
 
 
+def inside_set(mpath: Path, rel: str, at: str) -> Path:
+    """The data file ``rel`` of the manifest at ``mpath``, which must lie inside the set's folder: an
+    absolute path, a ``..`` that climbs out, or a symbolic link that leads out is an InputError naming
+    the entry (a set others contribute must not make steerid read any file of the machine)."""
+    p = Path(rel)
+    if p.is_absolute() or p.drive:
+        raise InputError(f"{at}: {rel!r} is an absolute path; a data file is named relative to the manifest, "
+                         f"inside the set's folder")
+    root = mpath.parent.resolve()
+    full = mpath.parent / p
+    real = full.resolve()
+    if real != root and root not in real.parents:
+        how = "leads out of" if ".." not in p.parts else "climbs out of"
+        raise InputError(f"{at}: {rel!r} {how} the set's folder {mpath.parent} (to {real}); a data file must lie "
+                         f"inside it")
+    return full
+
+
 def read_set(path: str | Path) -> RecordingSet:
     """Read the recording set at ``path`` (folder or manifest.yaml), checking every contract rule."""
     mpath = manifest_path(path)
     doc = load_yaml(mpath, "manifest")
 
     def load(exp: dict, rid: str, rig: Rig):
-        fpath = mpath.parent / exp["file"]
+        fpath = inside_set(mpath, exp["file"], where(mpath, experiment=rid, key='file'))
         if fpath.is_dir():
             raise InputError(f"{where(mpath, experiment=rid, key='file')}: {fpath} is a folder, not a data file")
         if not fpath.is_file():
@@ -217,6 +235,7 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
             raise InputError(f"{where(mpath, experiment=rid, key='rig.' + fact)}: kind {kind} needs this rig fact")
     fpath, file_at, data, headers = load(exp, rid, rig)
     _check_columns(file_at, kind, rig, data)
+    check_plausible(file_at, kind, rig, data, headers)
     keys = {k: v for k, v in exp.items() if k not in ("file", "kind", "id")}
     at = where(mpath, experiment=rid)
     _check_keys(at, kind, keys)
@@ -329,6 +348,18 @@ def _ragged_line(fpath: Path) -> str:
     return "a row has more fields than the header has columns"
 
 
+def _shown(value) -> str:
+    """A cell as a user wrote it: text quoted, a number plainly (never numpy's ``np.float64(nan)``)."""
+    if isinstance(value, (str, bytes)):
+        return repr(value if isinstance(value, str) else value.decode(errors="replace"))
+    if value is None or value is pd.NA or value is pd.NaT:
+        return "empty"
+    try:
+        return f"{float(value):g}"
+    except (TypeError, ValueError):
+        return repr(str(value))
+
+
 def frame_data(frame: pd.DataFrame, rig: Rig, at: str) -> tuple[dict[str, np.ndarray], dict[str, str]]:
     """The columns of ``frame`` (text as read from a CSV, or numbers) checked and in SI:
     quantity -> array, quantity -> header."""
@@ -357,11 +388,11 @@ def frame_data(frame: pd.DataFrame, rig: Rig, at: str) -> tuple[dict[str, np.nda
         if bad.any():
             row = int(np.argmax(bad))
             raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): "
-                             f"value {raw[row]!r} is not a finite number of at most {MAX_MAGNITUDE:g}")
+                             f"value {_shown(raw[row])} is not a finite number of at most {MAX_MAGNITUDE:g}")
         si = values * factor
         if not np.all(np.isfinite(si)):
             row = int(np.argmax(~np.isfinite(si)))
-            raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): value {raw[row]!r} is not "
+            raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): value {_shown(raw[row])} is not "
                              "finite in SI units")
         data[col.quantity] = si
         headers[col.quantity] = name
@@ -372,6 +403,67 @@ def frame_data(frame: pd.DataFrame, rig: Rig, at: str) -> tuple[dict[str, np.nda
             raise InputError(f"{at}: column '{headers['time']}': row {row + 1} (line {row + 2}): "
                              f"time does not increase ({data['time'][row - 1]:g} s then {data['time'][row]:g} s)")
     return data, headers
+
+
+ENCODER_COUNT_RATE_HZ = 10e6   # a quadrature counter's ceiling, unless the rig states encoder_max_count_rate_Hz
+CURRENT_MARGIN = 2.2           # a reversal can draw (V + K w) / R, about twice the stall current V / R
+LINEAR_SPEED_LIMIT = 20.0      # m/s: beyond any steering rack or linear bench
+
+
+def _peak(values: np.ndarray) -> tuple[int, float]:
+    row = int(np.argmax(np.abs(values)))
+    return row, float(values[row])
+
+
+def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> None:
+    """Signals the rig cannot have produced, by its stated facts: a voltage beyond voltage_limit_V (10 %
+    margin; not a generator's, which the motor makes), a current beyond the stated drive limit
+    (``rig.current_limit_A``) or twice the stall current voltage_limit_V / motor_resistance_ohm, a speed the
+    encoder cannot count. An InputError naming the column, the peak and its row, and the likely cause."""
+    def fail(q: str, row: int, value: float, limit: str, cause: str) -> None:
+        raise InputError(f"{at}: column '{headers[q]}': row {row + 1} (line {row + 2}): {value:.6g} {limit}; "
+                         f"{cause}")
+
+    vmax = rig.voltage_limit_V
+    if "voltage" in data and vmax and kind != "generator":
+        row, v = _peak(data["voltage"])
+        if abs(v) > 1.1 * vmax:
+            cause = ("logged in mV? (steerid import: give the channel scale 0.001)" if abs(v) / 1000 <= 1.1 * vmax
+                     else "a voltage in other units, or a wrong rig.voltage_limit_V?")
+            fail("voltage", row, v, f"V is beyond the rig's voltage_limit_V {vmax:g} V (+10 %)", cause)
+    if "current" in data:
+        stated = _rig_number(rig, "current_limit_A")
+        limit = stated * 1.1 if stated else (CURRENT_MARGIN * vmax / rig.motor_resistance_ohm
+                                             if vmax and rig.motor_resistance_ohm else None)
+        row, i = _peak(data["current"])
+        if limit and abs(i) > limit:
+            what = (f"A is beyond the rig's current_limit_A {stated:g} A (+10 %)" if stated else
+                    f"A is beyond {CURRENT_MARGIN:g} x the stall current voltage_limit_V / motor_resistance_ohm "
+                    f"({vmax / rig.motor_resistance_ohm:.4g} A)")
+            cause = ("logged in mA? (steerid import: give the channel scale 0.001)" if abs(i) / 1000 <= limit
+                     else "a current in other units, or a wrong rig fact?")
+            fail("current", row, i, what, cause)
+    if "position" in data and "time" in data and len(data["time"]) > 1:
+        dt = np.diff(data["time"])
+        w = np.abs(np.diff(data["position"])) / dt
+        if rig.linear:
+            limit, what = LINEAR_SPEED_LIMIT, f"m/s between rows is beyond any linear axis ({LINEAR_SPEED_LIMIT:g} m/s)"
+        elif rig.encoder_counts_per_rev:
+            rate = _rig_number(rig, "encoder_max_count_rate_Hz") or ENCODER_COUNT_RATE_HZ
+            limit = rate * 2 * np.pi / rig.encoder_counts_per_rev
+            what = (f"rad/s between rows is beyond what the encoder can count ({rate:g} counts/s at "
+                    f"{rig.encoder_counts_per_rev:g} counts/rev: {limit:.4g} rad/s)")
+        else:
+            limit = None
+        if limit is not None and np.max(w) > limit:
+            row = int(np.argmax(w)) + 1
+            fail("position", row, float(w[row - 1]), what,
+                 "the position in other units than its column says (counts as rad? mm as m?)")
+
+
+def _rig_number(rig: Rig, key: str) -> float | None:
+    v = rig.extra.get(key) if rig.extra else None
+    return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) and v > 0 else None
 
 
 def _check_columns(at: str, kind: str, rig: Rig, data: dict) -> None:

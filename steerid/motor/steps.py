@@ -197,7 +197,10 @@ def _initial(step: StepData) -> tuple[float, float]:
     """Data-driven start: steady speed from the last third, tau from the position lag."""
     n = len(step.t)
     tail = slice(2 * n // 3, n)
-    a, c = np.polyfit(step.t[tail], step.theta[tail], 1)
+    t, th = step.t[tail], step.theta[tail]
+    if len(t) < 2 or np.ptp(t) <= 0:          # a tail of one instant: no slope to read (no RankWarning)
+        return 0.0, max(2 * step.dt, 0.05)
+    (a, c), *_ = np.linalg.lstsq(np.column_stack([t, np.ones_like(t)]), th, rcond=None)
     wss = float(a)
     # theta -> wss (t - td - tau) for t >> tau: the intercept gives td + tau
     lag = max(-c / wss, 2 * step.dt) if wss != 0 else 0.05
@@ -236,7 +239,7 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
         tau0 = max(min(lag, s.t_end / 3), 3 * s.dt)
         x0 += [tau0, wss, 0.0]
         lb += [0.5 * s.dt, 0.0, -0.5 * s.dt]
-        ub += [10 * s.t_end, 10 * wss + 1.0, max(0.1 * s.t_end, 3 * s.dt)]
+        ub += [max(10 * s.t_end, s.dt), 10 * wss + 1.0, max(0.1 * s.t_end, 3 * s.dt)]
         names += [f"tau[{s.id}]", f"wss[{s.id}]", f"delay[{s.id}]"]
     sparsity = lil_matrix((N, 3 * n + 1), dtype=int)
     for i in range(n):
