@@ -188,3 +188,16 @@ def test_a_data_file_outside_the_set_is_refused(tmp_path, entry):
     # batch neither reads it into its hash nor runs it
     p = run("batch", tmp_path / "set", "-o", tmp_path / "b", "--workers", "1", "--no-figures")
     assert p.returncode == 1 and "key 'file'" in (p.stdout + p.stderr + (tmp_path / "b" / "summary.md").read_text())
+
+
+def test_a_folder_of_steerids_own_yaml_takes_its_figures(tmp_path):
+    """`-o results/motor.yaml --report results`: a file with steerid's header is steerid's."""
+    from steerid.errors import InputError
+    from steerid.io.outputs import claim_dir
+    r = tmp_path / "results"
+    r.mkdir()
+    (r / "motor.yaml").write_text("# steerid 0.1.0 fit-motor recordings/example/manifest.yaml\nmotor: {}\n")
+    assert claim_dir(r, option="--report") == r
+    (r / "motor-notes.yaml").write_text("motor: mine\n")
+    with pytest.raises(InputError, match=r"did not write \(motor-notes.yaml\)"):
+        claim_dir(r, option="--report")

@@ -58,10 +58,12 @@ def mark(folder: str | Path) -> Path:
 
 
 def _foreign(folder: Path) -> list[str]:
-    """The entries of ``folder`` that steerid did not write (none when it is marked)."""
+    """The entries of ``folder`` that steerid did not write (none when it is marked): not its staging
+    leftovers, not a file with steerid's header (``-o results/motor.yaml --report results``)."""
     if is_marked(folder):
         return []
-    return sorted(p.name for p in folder.iterdir() if _STAGING not in p.name)
+    return sorted(p.name for p in folder.iterdir()
+                  if _STAGING not in p.name and not (p.is_file() and _written_by_steerid(p)))
 
 
 def claim_dir(path: str | Path, inputs: Iterable[str | Path | None] = (), option: str = "--out") -> Path:
