@@ -300,5 +300,42 @@ def simulate(model, plan: Mapping | str | Path) -> RecordingSet:
     return recording_set(frames, rig=sim.rig, experiments=exps, name=sim.name)
 
 
+def compare(model, rset) -> Result:
+    """The model's free run on the set's loaded experiments, nothing refitted (``steerid compare``).
+
+    Each experiment is simulated from its start with only the initial speed estimated and never
+    restarted (MATLAB ``compare``): the position and speed fit % and the steady speed of every held
+    segment, measured and predicted.
+
+    Parameters
+    ----------
+    model : Result of :func:`fit_load` or :func:`diagnose`, Model or path
+        The model to judge (model.yaml or diagnosis.yaml: its extended model).
+    rset : RecordingSet or path
+        The set whose loaded experiments it runs on (any set of the same rig, fitted or not).
+
+    Returns
+    -------
+    Result
+        The document is compare.yaml's (``experiments[].free_run``).
+
+    Examples
+    --------
+    >>> c = compare("configs/example-model.yaml", "recordings/example")
+    >>> c.to_dict()["experiments"][0]["free_run"]["position_fit_pct"] > 99
+    True
+    """
+    from .compare.document import compare_doc
+    from .compare.figures import compare_report
+    from .compare.run import compare_model
+    rs = _set(rset)
+    m, _ = _model(model)
+    res = compare_model(m, rs)
+    name = model if isinstance(model, (str, Path)) else "<model>"
+    return Result("compare", res, compare_doc(res, rs), (res.summary(),), tuple(res.warnings),
+                  f"steerid {__version__} compare {rs.manifest} --model {name}",
+                  lambda f: compare_report(res, f, rs.rig.linear))
+
+
 __all__ = ["Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose", "tune_pid",
-           "calibrate_bench", "simulate"]
+           "calibrate_bench", "simulate", "compare"]

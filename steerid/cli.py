@@ -226,6 +226,30 @@ def calibrate_bench_cmd(
     _echo_run(calibrate_bench_step(set_path, out, pvc_threshold, report), quiet)
 
 
+@app.command("compare")
+@command
+def compare_cmd(
+    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
+    model: Path = typer.Option(..., "--model", help="The model to judge: model.yaml (fit-load) or diagnosis.yaml "
+                               "(its extended model)."),
+    out: Path = typer.Option(Path(STEPS["compare"].output), "-o", "--out", help="Where to write the free-run "
+                             "figures."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
+) -> None:
+    """Run a model on a set's loaded experiments, nothing refitted, as MATLAB's compare does.
+
+    Each experiment is simulated from its start with only the initial speed estimated and
+    never restarted in windows: the position and speed fit % (a position that ramps over
+    many revolutions is judged on speed) and, for every segment where the input is held long
+    enough to settle, the steady speed the rig ran and the one the model predicts.
+
+    Example:  steerid compare recordings/example --model model.yaml -o compare.yaml --report figures/
+    """
+    from .steps import compare_step
+    _echo_run(compare_step(set_path, model, out, report), quiet)
+
+
 @app.command("batch")
 @command
 def batch_cmd(

@@ -83,6 +83,12 @@ def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05,
     return _written(api.calibrate_bench(api.read_set(set_path), pvc_threshold), out, report)
 
 
+def compare_step(set_path: Path, model: Path, out: Path, report: Path | None = None) -> StepRun:
+    from . import api
+    _claim(out, report, set_path, model)
+    return _written(api.compare(Path(model), api.read_set(set_path)), out, report)
+
+
 @dataclass(frozen=True)
 class Step:
     """One pipeline step as the CLI, batch and their summaries see it."""
@@ -103,7 +109,7 @@ STEPS: dict[str, Step] = {s.name: s for s in (
           ("Jm", "motor.Jm", ".4g"), ("Tcf", "motor.Tcf", ".4g"))),
     Step("fit-load", "model.yaml", fit_load_step, (("", "load-summary.png"),),
          (("J", "load.J", ".4g"), ("b", "load.b", ".4g"), ("Tc", "load.Tc", ".4g"),
-          ("held-out fit %", "fit.holdout.median_fit_pct", ".2f"))),
+          ("held-out fit %", "fit.holdout.median_fit_pct", ".2f"), ("free-run fit %", "fit.free_run.median_fit_pct", ".2f"))),
     Step("diagnose", "diagnosis.yaml", diagnose_step, (("", "diagnose-candidates.png"),),
          (("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f"))),
     Step("tune-pid", "pid.yaml", tune_pid_step, (("margins", "tune-loop.png"), ("", "tune-scenario.png")),
@@ -116,4 +122,6 @@ STEPS: dict[str, Step] = {s.name: s for s in (
           ("ratio", "bench-ratio.png"), ("", "bench-optimum.png")),
          (("IC mass (kg)", "inertia_compensation.mass_kg", ".1f"), ("DC delay (ms)", "delay_compensation.delay_ms", ".2f"),
           ("method", "inertia_compensation.method", "s"))),
+    Step("compare", "compare.yaml", compare_step, (("", "compare-"),),
+         (("free-run fit %", "free_run.median_fit_pct", ".2f"),)),
 )}

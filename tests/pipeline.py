@@ -252,13 +252,16 @@ def truth_margins(plant: dict, gains, T: float) -> dict:
     P = control.ss(np.array(A, float), np.array(B, float), np.array(C), 0.0)
     if plant["delay"] > 0:
         num, den = control.pade(plant["delay"], 9)
-        P = P * control.tf(num, den)
+        P = P * control.ss(control.tf(num, den))
     Pd = control.c2d(P, T, "zoh")
     z = control.tf([1, 0], [1], T)
     kp, ki, kd = gains
     Cz = kp + ki * T * z / (z - 1) + kd * (z - 1) / (T * z)
-    Lz = Cz * Pd
-    gm, pm, _, _ = control.margin(Lz)
+    # the loop in state space and its margins from the frequency response: the polynomial (tf) form of a
+    # 9th-order Pade loop is ill-conditioned, and its margins moved with the BLAS kernel (a gain margin of
+    # 17.78 dB read as -13.4 dB under OPENBLAS_CORETYPE=Prescott)
+    Lz = control.ss(Cz) * Pd
+    gm, pm = control.stability_margins(Lz, method="frd")[:2]
     w = np.logspace(-3, np.log10(np.pi / T * 0.999), 20000)
     Lw = Lz(np.exp(1j * w * T))
     cl = control.feedback(Lz, 1)

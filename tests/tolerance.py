@@ -9,6 +9,8 @@ elsewhere. So stored outputs are compared per key, never at fixed digits:
 - a float whose sibling key holds its standard error (``tau_s`` beside ``tau_std_s``): as a figure;
 - an uncertainty itself (``std``, ``spread``, ``*_std_*``): within UNC_REL, as an estimate of a
   spread is itself uncertain;
+- a ``parameters`` mapping beside ``fitted`` figures: each fitted one as that figure;
+- the std of a figure whose std is at least its value (not determined): not compared;
 - a candidate's ``std`` mapping beside its ``parameters``: each within UNC_REL, except for a parameter
   the data do not determine (std at least its value on either side, or a value at zero), whose std's
   size means nothing;
@@ -91,6 +93,31 @@ def _stds(a: dict, b: dict, va: dict, vb: dict, path: str) -> list[str]:
     return out
 
 
+def _undetermined(a: dict, b: dict) -> bool:
+    """A figure ``{value, std}`` whose std is at least its value on either side."""
+    try:
+        return any(abs(float(x["std"])) >= abs(float(x["value"])) for x in (a, b))
+    except (KeyError, TypeError, ValueError):
+        return False
+
+
+def _against(a: dict, b: dict, fa: dict, fb: dict, path: str) -> list[str]:
+    """A ``parameters`` mapping whose fitted entries are figures beside it (``fitted``): each such value
+    within STD_SHARE of that figure's std; the others as any value."""
+    out = []
+    for k in sorted(set(b)):
+        if k not in a:
+            out.append(f"{path}.{k}: missing from the new output")
+        elif isinstance(fa.get(k), dict) and isinstance(fb.get(k), dict) and "std" in fa[k] and "std" in fb[k]:
+            sd = max(abs(float(fa[k]["std"])), abs(float(fb[k]["std"])))
+            tol = max(STD_SHARE * sd, REL * max(abs(a[k]), abs(b[k])), ABS)
+            if not _close(float(a[k]), float(b[k]), tol):
+                out.append(f"{path}.{k}: {a[k]} vs {b[k]} (std {sd:.3g})")
+        else:
+            out += differences(a[k], b[k], f"{path}.{k}")
+    return out
+
+
 def _std_of(a: dict, b: dict, k: str) -> float | None:
     """The standard error of key ``k`` of the mappings (``value`` -> ``std``, ``tau_s`` -> ``tau_std_s``),
     the larger of the two sides; None when there is none."""
@@ -103,16 +130,23 @@ def _std_of(a: dict, b: dict, k: str) -> float | None:
 
 
 def differences(a, b, path: str = "") -> list[str]:
-    """Where documents ``a`` and ``b`` differ beyond what another CPU explains (empty: the same)."""
+    """Where the new document ``a`` differs from the stored ``b`` beyond what another CPU explains (empty:
+    the same). A key only ``a`` has is accepted: the contract adds keys, never drops them."""
     out: list[str] = []
     if isinstance(a, dict) and isinstance(b, dict):
         for k in sorted(set(a) | set(b), key=str):
             if k in IGNORE:
                 continue
-            if k not in a or k not in b:
-                out.append(f"{path}.{k}: missing on one side")
+            if k not in b:
+                continue                      # a key the stored output predates (keys are only ever added)
+            if k not in a:
+                out.append(f"{path}.{k}: missing from the new output")
             elif k == "std" and isinstance(a[k], dict) and isinstance(b[k], dict) and isinstance(a.get("parameters"), dict):
                 out += _stds(a[k], b[k], a["parameters"], b.get("parameters") or {}, f"{path}.std")
+            elif k == "parameters" and isinstance(a[k], dict) and isinstance(a.get("fitted"), dict):
+                out += _against(a[k], b[k], a["fitted"], b.get("fitted") or {}, f"{path}.parameters")
+            elif k == "std" and _undetermined(a, b):
+                continue                      # a std at least its value: its size means nothing
             elif isinstance(a[k], float) and isinstance(b[k], float) and _std_of(a, b, k) is not None:
                 sd = _std_of(a, b, k)
                 tol = max(STD_SHARE * sd, REL * max(abs(a[k]), abs(b[k])), ABS)
@@ -170,8 +204,8 @@ def _paths(doc, path=""):
 def tuning_differences(a: dict, b: dict) -> list[str]:
     """Where two pid.yaml documents differ beyond another CPU's rounding (see the module's note)."""
     out = []
-    if _paths(a) != _paths(b):
-        out.append(f"keys on one side only: {sorted(_paths(a) ^ _paths(b))[:6]}")
+    if not _paths(b) <= _paths(a):
+        out.append(f"keys missing from the new output: {sorted(_paths(b) - _paths(a))[:6]}")
     for k in ("kp", "ki", "kd"):
         x, y = a["pid"][k], b["pid"][k]
         if not _close(x, y, GAIN_REL * max(abs(x), abs(y))):

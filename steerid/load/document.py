@@ -8,6 +8,7 @@ from .fit import NAMES, LoadFit
 from ..core.recording import RecordingSet
 from ..io.models import LINEAR_LOAD_UNITS, ROTARY_LOAD_UNITS, model_doc
 from ..io.yamlio import figure
+from ..core.freerun import summary_figures
 
 
 def load_yaml_doc(res: LoadFit, rset: RecordingSet, motor_std: dict | None = None) -> dict:
@@ -25,6 +26,7 @@ def load_yaml_doc(res: LoadFit, rset: RecordingSet, motor_std: dict | None = Non
         doc["shaft"] = {"J": figure(J, shaft_units["J"]), "b": figure(b, shaft_units["b"]),
                         "Tc": figure(Tc, shaft_units["Tc"])}
     corr = res.result.corr
+    runs = {r.id: r for r in res.free_runs}
     fit: dict = {
         "method": ("output error: simulated position against the encoder, bounded least squares, "
                    + ("multiple shooting" if res.window_s else "each experiment simulated whole from its "
@@ -33,11 +35,15 @@ def load_yaml_doc(res: LoadFit, rset: RecordingSet, motor_std: dict | None = Non
         "start_method": "IDIM-LS (inverse dynamics, zero-phase filtered states)",
         "tc_start_from": res.tc_start,
         "correlations": {f"{NAMES[i]}-{NAMES[j]}": float(corr[i, j]) for i in range(3) for j in range(i + 1, 3)},
-        "experiments": [_quality(q) for q in res.quality],
+        "experiments": [_quality(q, runs.get(q.id)) for q in res.quality],
         "holdout": {"method": res.holdout},
     }
     if res.window_s is not None:
         fit["window_s"] = res.window_s
+    fit["figures"] = ("free_run: simulated from each experiment's start, only the initial speed estimated, "
+                      "never restarted (MATLAB compare); fit_pct: the fit's own "
+                      + ("windowed (multiple shooting) " if res.window_s else "") + "position fit")
+    fit["free_run"] = summary_figures(list(res.free_runs))
     held = [q.heldout_fit_pct for q in res.quality if q.heldout_fit_pct is not None]
     held += [q.fit_pct for q in res.quality if q.role == "held-out"]
     if held:
@@ -53,9 +59,11 @@ def load_yaml_doc(res: LoadFit, rset: RecordingSet, motor_std: dict | None = Non
     return doc
 
 
-def _quality(q) -> dict:
+def _quality(q, run=None) -> dict:
     out = {"id": q.id, "kind": q.kind, "role": q.role, "samples": q.n, "fit_pct": q.fit_pct,
            "rms_position": q.rms, "speed_fit_pct": q.speed_fit_pct}
+    if run is not None:
+        out["free_run"] = run.as_dict()
     if q.heldout_fit_pct is not None:
         out["heldout_fit_pct"] = q.heldout_fit_pct
         out["heldout_rms_position"] = q.heldout_rms

@@ -32,6 +32,7 @@ from ..core.plant import LOAD, FreeParameters, context, ext_params
 from ..core.recording import RecordingSet
 from ..core.shots import Packed, Shot, pack
 from ..core.signal import fit_percent
+from ..core.freerun import FreeRun, free_run
 
 NAMES = ("J", "b", "Tc")
 WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start
@@ -92,6 +93,7 @@ class LoadFit:
     effort: bool
     warnings: tuple[str, ...]
     notes: tuple[str, ...]
+    free_runs: tuple[FreeRun, ...] = ()   # the free-run figure (MATLAB compare) of every experiment
 
     def summary(self) -> str:
         u = ("kg", "N s/m", "N") if self.model.axis == "linear" else ("kg m^2", "N m s/rad", "N m")
@@ -99,9 +101,12 @@ class LoadFit:
         lines = [f"load ({side}):"]
         for i, k in enumerate(NAMES):
             lines.append(f"  {k:3s} = {self.result.x[i]:.5g} {u[i]}  (std {self.result.std[i]:.2g})")
+        runs = {r.id: r for r in self.free_runs}
         for q in self.quality:
             ho = f", held out {q.heldout_fit_pct:.1f} %" if q.heldout_fit_pct is not None else ""
-            lines.append(f"  {q.id:18s} {q.role:10s} fit {q.fit_pct:6.2f} %{ho}")
+            fr = runs.get(q.id)
+            free = (f"free run {fr.figure:6.2f} % ({fr.judged_on})  " if fr is not None else "")
+            lines.append(f"  {q.id:18s} {q.role:10s} {free}windowed fit {q.fit_pct:6.2f} %{ho}")
         for b in self.breakaways:
             lines.append(f"  break-away {b.id}: Tc = {b.Tc:.4g} +- {b.std:.2g} {u[2]} "
                          f"(fitted {self.result.x[2]:.4g})")
@@ -246,7 +251,7 @@ def _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho: dict, 
     return quality, traces
 
 
-def _review(res, data_res, lb, x0, brk, quality) -> list[str]:
+def _review(res, data_res, lb, x0, brk, quality, runs=()) -> list[str]:
     """The warnings a reviewer needs: bounds reached, parameters the data hardly separate, a break-away
     that disagrees, experiments the model does not fit."""
     warnings = []
@@ -266,8 +271,19 @@ def _review(res, data_res, lb, x0, brk, quality) -> list[str]:
                             "(breakaway friction above sliding friction points at Stribeck friction)")
     for qd in quality:
         if qd.fit_pct < 80:
-            warnings.append(f"experiment '{qd.id}': position fit only {qd.fit_pct:.1f} % ({qd.role}); "
+            warnings.append(f"experiment '{qd.id}': windowed position fit only {qd.fit_pct:.1f} % ({qd.role}); "
                             "run steerid diagnose")
+    for r in runs:
+        if r.figure < 80:
+            warnings.append(f"experiment '{r.id}': free-run {r.judged_on} fit only {r.figure:.1f} % (simulated "
+                            f"from its start, never restarted); run steerid diagnose")
+        off = [s for s in r.steady_speeds if abs(s.predicted - s.measured) > 0.1 * abs(s.measured) + 1e-9
+               and abs(s.measured) > 0]
+        if off:
+            s = max(off, key=lambda s: abs(s.predicted - s.measured) / abs(s.measured))
+            warnings.append(f"experiment '{r.id}': the model settles at {s.predicted:.4g} where the rig ran "
+                            f"{s.measured:.4g} ({s.t_from:.3g}-{s.t_to:.3g} s; {len(off)} of "
+                            f"{len(r.steady_speeds)} held segments off by more than 10 %)")
     return warnings
 
 
@@ -320,9 +336,13 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     ho, jk, holdout = _holdout(plant, loaded_data.fitted, shots, oe, lb)
     quality, traces = _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho, window, q,
                                       rset.rig.voltage_limit_V)
-    warnings += _review(res, data_res, lb, x0, brk, quality)
-    return LoadFit(plant.model(res.x), res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
-                   window if long_logs else None, holdout, jk, loaded_data.effort, tuple(warnings), tuple(notes))
+    model = plant.model(res.x)
+    runs = tuple(free_run(model, d, loaded_data.effort, q)
+                 for d in loaded_data.fitted + held + loaded_data.validation)
+    warnings += _review(res, data_res, lb, x0, brk, quality, runs)
+    return LoadFit(model, res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
+                   window if long_logs else None, holdout, jk, loaded_data.effort, tuple(warnings), tuple(notes),
+                   runs)
 
 
 def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot], oe: OEFit, lb):

@@ -1,0 +1,20 @@
+"""compare.yaml: the free-run figures per experiment (docs/cli.md)."""
+
+from __future__ import annotations
+
+from ..core.freerun import summary_figures
+from ..core.recording import RecordingSet
+from ..io.models import model_doc
+from .run import Comparison
+
+
+def compare_doc(c: Comparison, rset: RecordingSet) -> dict:
+    return {
+        "method": "free run (MATLAB compare): the model simulated from each experiment's start, only the "
+                  "initial speed estimated, never restarted in windows; nothing refitted",
+        "experiments": [{"id": r.id, "kind": r.kind, "free_run": r.as_dict()} for r in c.runs],
+        "free_run": summary_figures(list(c.runs)),
+        "model": model_doc(c.model),
+        "warnings": list(c.warnings),
+        "source": {"set": rset.name, "manifest": str(rset.manifest)},
+    }

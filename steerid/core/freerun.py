@@ -1,0 +1,181 @@
+"""The free-run figure, as MATLAB's ``compare``: a model simulated on an experiment from its start.
+
+Only the initial state is estimated (the position is the logged one; the speed is zero when the
+axis starts at rest, else the value that best fits the first stretch); the simulation is never
+restarted in windows, so an error in the model's dynamics shows as the drift it causes. The
+figures: the fit % of the position and of the speed (100 (1 - |y - y_hat| / |y - mean(y)|), the
+speed from the encoder), and, for every segment where the input is held long enough for the
+measured speed to settle, the steady speed measured and predicted. A position that ramps over many
+revolutions is judged on speed (its position fit % is near 100 for any model that roughly follows
+the ramp).
+
+Examples
+--------
+>>> import numpy as np
+>>> fit_pct(np.array([0.0, 1.0, 2.0]), np.array([0.0, 1.0, 2.0]))
+100.0
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import minimize_scalar
+
+from ..models.params import Model
+from .load_data import ExpData, step_command
+from .plant import simulate_model
+from .signal import fit_percent
+
+RAMP_REVOLUTIONS = 10.0   # a rotary position that ends more than this from its start is judged on speed
+SETTLED_SHARE = 1 / 3     # the measured speed is read over this last share of a held segment
+SETTLED_DRIFT = 0.03      # ... and counts as settled when its two halves differ by less than this share
+START_S = 0.5             # the stretch the initial speed is estimated on
+MIN_SEGMENT = 20          # samples of a held segment
+
+
+def fit_pct(y: np.ndarray, yhat: np.ndarray) -> float:
+    """NRMSE fit % (MATLAB ``compare``); -inf-safe: a constant ``y`` gives 100 for an exact ``yhat``."""
+    return float(fit_percent(np.asarray(y, float), np.asarray(yhat, float)))
+
+
+@dataclass(frozen=True)
+class SteadySpeed:
+    """A held segment of the input and the speed it settles to, measured and predicted."""
+
+    t_from: float
+    t_to: float
+    measured: float
+    predicted: float
+
+
+@dataclass(frozen=True, eq=False)
+class FreeRun:
+    """The free-run figure of one experiment.
+
+    Attributes
+    ----------
+    id, kind : str
+        The experiment.
+    position_fit_pct, speed_fit_pct : float
+        Fit % of the simulated position and speed against the measured ones.
+    judged_on : str
+        ``speed`` for a position that ramps over many revolutions, else ``position``.
+    w0 : float
+        The estimated initial speed.
+    steady_speeds : tuple of SteadySpeed
+        Every held segment whose measured speed settled.
+    t, y, theta, speed, speed_sim : ndarray
+        The traces (time, measured and simulated position, measured and simulated speed).
+    """
+
+    id: str
+    kind: str
+    position_fit_pct: float
+    speed_fit_pct: float
+    judged_on: str
+    w0: float
+    steady_speeds: tuple[SteadySpeed, ...]
+    t: np.ndarray
+    y: np.ndarray
+    theta: np.ndarray
+    speed: np.ndarray
+    speed_sim: np.ndarray
+
+    @property
+    def figure(self) -> float:
+        """The fit % the experiment is judged on."""
+        return self.speed_fit_pct if self.judged_on == "speed" else self.position_fit_pct
+
+    def as_dict(self) -> dict:
+        """The YAML mapping (docs/cli.md: ``free_run``)."""
+        return {"position_fit_pct": self.position_fit_pct, "speed_fit_pct": self.speed_fit_pct,
+                "judged_on": self.judged_on, "initial_speed": self.w0,
+                "steady_speeds": [{"t_from": s.t_from, "t_to": s.t_to, "measured": s.measured,
+                                   "predicted": s.predicted} for s in self.steady_speeds]}
+
+
+def _initial_speed(model: Model, d: ExpData, effort: bool, quantum: float | None) -> float:
+    """The start speed: 0 at rest, else the one that best fits the first START_S of the position."""
+    w = d.st.speed
+    dt = float(d.t[1] - d.t[0])
+    k = int(min(len(d.t), max(MIN_SEGMENT, START_S / dt)))
+    rest = (2.0 * quantum / 0.05) if quantum else 1e-3 * float(np.max(np.abs(w)))   # as the fit's shots judge it
+    if abs(w[0]) <= rest:
+        return 0.0
+    t, u, y = d.t[:k], d.u[:k], d.y[:k]
+
+    def sse(w0: float) -> float:
+        th = simulate_model(model, effort, t, u, t, float(y[0]), float(w0))[0]
+        return float(np.sum((th - y) ** 2))
+
+    span = max(abs(w[0]), rest)
+    res = minimize_scalar(sse, bounds=(w[0] - span, w[0] + span), method="bounded",
+                          options={"xatol": 1e-6 * span + 1e-12})
+    return float(res.x) if res.success and sse(res.x) <= sse(w[0]) else float(w[0])
+
+
+def held_segments(d: ExpData) -> list[tuple[int, int]]:
+    """Index ranges [a, b) where the input is held (a piecewise-constant command)."""
+    cuts = d.u_cuts
+    if cuts is None:
+        cuts = step_command(d.u)[2]
+    if cuts is None and np.ptp(d.u) > 0 and np.count_nonzero(np.diff(d.u)) < len(d.u) // MIN_SEGMENT:
+        # a noiseless piecewise-constant input (an applied torque logged as set): cut where it changes
+        cuts = np.concatenate([[0], np.flatnonzero(np.diff(d.u) != 0) + 1, [len(d.u)]])
+    if cuts is None:
+        return []
+    return [(int(a), int(b)) for a, b in zip(cuts[:-1], cuts[1:]) if b - a >= MIN_SEGMENT]
+
+
+def steady_speeds(d: ExpData, w_sim: np.ndarray, quantum: float | None) -> tuple[SteadySpeed, ...]:
+    """The settled speeds of the held segments, measured (encoder) and predicted."""
+    out = []
+    dt = float(d.t[1] - d.t[0])
+    floor = (quantum or 0.0) / dt
+    for a, b in held_segments(d):
+        n = max(int((b - a) * SETTLED_SHARE), 4)
+        tail = slice(b - n, b)
+        half = n // 2
+        w = d.st.speed[tail]
+        m1, m2 = float(np.mean(w[:half])), float(np.mean(w[half:]))
+        mean = float(np.mean(w))
+        if abs(m1 - m2) > SETTLED_DRIFT * abs(mean) + 2.0 * floor:
+            continue                                  # still accelerating: not a steady state
+        # the measured speed from the position over the tail: the encoder's own average
+        measured = float((d.y[b - 1] - d.y[b - n]) / (d.t[b - 1] - d.t[b - n]))
+        predicted = float(np.mean(w_sim[tail]))
+        out.append(SteadySpeed(float(d.t[b - n]), float(d.t[b - 1]), measured, predicted))
+    return tuple(out)
+
+
+def free_run(model: Model, d: ExpData, effort: bool, quantum: float | None = None) -> FreeRun:
+    """The free run of ``model`` on experiment ``d`` (module docstring).
+
+    Parameters
+    ----------
+    model : Model
+        The model (its extensions are simulated).
+    d : ExpData
+        The experiment on its uniform grid (:func:`steerid.core.load_data.select`).
+    effort : bool
+        The input is an applied effort (torque or force), not a voltage.
+    quantum : float, optional
+        One encoder count in the position's units (rad), for what counts as settled.
+    """
+    w0 = _initial_speed(model, d, effort, quantum)
+    theta, w = simulate_model(model, effort, d.t, d.u, d.t, float(d.y[0]), w0)
+    ramp = model.axis != "linear" and abs(float(d.y[-1] - d.y[0])) > RAMP_REVOLUTIONS * 2.0 * math.pi
+    return FreeRun(d.id, d.kind, fit_pct(d.y, theta), fit_pct(d.st.speed, w), "speed" if ramp else "position",
+                   w0, steady_speeds(d, w, quantum), d.t, d.y, theta, d.st.speed, w)
+
+
+def summary_figures(runs: list[FreeRun]) -> dict:
+    """The medians over experiments (the figure each is judged on, and position and speed)."""
+    if not runs:
+        return {}
+    return {"median_fit_pct": float(np.median([r.figure for r in runs])),
+            "median_position_fit_pct": float(np.median([r.position_fit_pct for r in runs])),
+            "median_speed_fit_pct": float(np.median([r.speed_fit_pct for r in runs]))}
