@@ -104,6 +104,10 @@ def main():
         bench_command(f"batch, 12 example sets, {w} worker{'s' if w > 1 else ''}",
                       ["batch", str(fleet), "-o", str(out / f"fleet-out-{w}"), "--workers", str(w), "--force", "-q"])
     bench_command("batch rerun, nothing changed", ["batch", str(fleet), "-o", str(out / "fleet-out-2"), "-q"])
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import big_inputs                       # a 10-million-row experiment, CSV and Parquet: time and peak memory
+    for line in big_inputs.main():
+        print(line, flush=True)
 
 
 def twelve_effort_logs(folder: Path) -> Path:

@@ -108,3 +108,17 @@ def test_import_errors_name_the_map_not_the_staging_folder(tmp_path):
     assert p.returncode == 2 and ".steerid-" not in p.stderr and "/set/manifest.yaml" not in p.stderr, p.stderr
     assert p.stderr.startswith(f"steerid: error: {tmp_path / 'map.yaml'}: experiment 'arm': key 'arm_length_m'")
     assert "under the experiment's 'keys'" in p.stderr
+
+
+def test_a_source_beyond_the_import_limits_is_refused_before_it_is_read(tmp_path, monkeypatch):
+    pytest.importorskip("pyarrow")
+    from steerid.ingest import binsrc, textsrc
+    from steerid.ingest.sources import open_source
+    pd.DataFrame({"a": np.arange(1000.0), "b": np.arange(1000.0)}).to_parquet(tmp_path / "big.parquet")
+    (tmp_path / "big.csv").write_text("a,b\n" + "1,2\n" * 1000)
+    monkeypatch.setattr(binsrc, "MAX_VALUES", 1999)
+    monkeypatch.setattr(textsrc, "MAX_TEXT_BYTES", 1000)
+    with pytest.raises(InputError, match="1,000 rows x 2 columns: steerid imports at most 1,999 values"):
+        open_source(tmp_path / "big.parquet")
+    with pytest.raises(InputError, match="CSV-dialect reader takes text files of up to"):
+        open_source(tmp_path / "big.csv")

@@ -15,7 +15,7 @@ from numba import njit
 STATE_SIZE = 7
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def new_state(y0: float) -> np.ndarray:
     st = np.zeros(STATE_SIZE)
     st[1] = y0
@@ -23,7 +23,7 @@ def new_state(y0: float) -> np.ndarray:
     return st
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def peak_step(st: np.ndarray, i: int, y: float, threshold: float) -> int:
     """Feed sample ``i`` with value ``y``; +1 when a high point is confirmed, -1 a low point, else 0
     (the confirmed peak's value and index are left in st[5], st[6])."""
@@ -59,7 +59,7 @@ def peak_step(st: np.ndarray, i: int, y: float, threshold: float) -> int:
     return 0
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def find_peaks(y: np.ndarray, threshold: float):
     """Indices of the confirmed high points and low points of ``y``."""
     hi = np.empty(len(y), np.int64)

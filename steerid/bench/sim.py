@@ -121,7 +121,7 @@ def feedback_ss(m: BenchModel):
             float(np.ravel(Dd)[0]))
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _feedback_loop(h, offset, Ad, Bd, Cd, Dd, x0, n_del, frac, noise, threshold, pvc):
     """The feedback sweep sample by sample; with ``pvc`` the harmonic part ``h`` of the target is
     scaled by lambda, latched at each half-wave's start and updated when a measured peak is

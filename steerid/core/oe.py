@@ -15,6 +15,8 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import numpy as np
+
+from ..errors import NoAnswerError
 from scipy.optimize import least_squares
 from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
@@ -154,7 +156,7 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
         calls[0] += 1
         x, w0, s0 = _split(z, n_phys, packed, slack)
         th, _ = sim(x, packed, w0, s0)
-        return th[packed.fitted] - y
+        return finite_residual(th[packed.fitted] - y, y)
 
     z0 = np.concatenate([np.asarray(x0, float), packed.w0[packed.free], np.zeros(ns)])
     lo = np.concatenate([np.asarray(lb, float), np.full(nf, -np.inf), np.full(ns, -1.0)])
@@ -173,7 +175,24 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
                     None, full.success, full.message)
     _, w0, s0 = _split(full.x, n_phys, packed, slack)
     th, om = sim(res.x, packed, w0, s0)
+    if not np.all(np.isfinite(th[packed.fitted])):
+        raise NoAnswerError(f"the model cannot be simulated at the parameters the fit ended at "
+                            f"({', '.join(f'{k} {v:.4g}' for k, v in zip(names, res.x))}): its positions are not "
+                            f"finite (a vanishing inertia or a degenerate stiffness)")
     return OEFit(res, w0, th, om, packed, calls[0], s0, full, (lo, hi))
+
+
+PENALTY = 1e3           # a sample the model cannot simulate counts as this many times the data's span
+
+
+def finite_residual(r: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``r`` with every non-finite entry (a trial point where the model's simulation breaks down: a
+    vanishing inertia, a stiffness at a degenerate bound) replaced by PENALTY times the data's span,
+    so the solver turns away from it instead of stopping."""
+    bad = ~np.isfinite(r)
+    if bad.any():
+        r = np.where(bad, PENALTY * (float(np.ptp(y)) + 1e-12), r)
+    return r
 
 
 def predict(sim: Simulator, packed: Packed, x: np.ndarray):
@@ -187,7 +206,8 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray):
         y = packed.y[packed.fitted]
 
         def resid(z):
-            return sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])[0][packed.fitted] - y
+            return finite_residual(sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])[0]
+                                   [packed.fitted] - y, y)
 
         z0 = np.concatenate([packed.w0[packed.free], np.zeros(ns)])
         bounds = (np.concatenate([np.full(nf, -np.inf), np.full(ns, -1.0)]),

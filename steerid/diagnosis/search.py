@@ -38,7 +38,7 @@ from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from ..core.load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
 from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
-from ..core.oe import OEFit, fit_oe, predict
+from ..core.oe import OEFit, finite_residual, fit_oe, predict
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.recording import RecordingSet
 from .residuals import Analysis, Series, analyse
@@ -197,7 +197,7 @@ class _Structure:
 
 def _sse(plant: FreeParameters, x, packed: Packed) -> float:
     th, _ = plant(x, packed, packed.w0)
-    r = (th - packed.y)[packed.fitted]
+    r = finite_residual((th - packed.y)[packed.fitted], packed.y)
     return float(r @ r)
 
 
@@ -206,7 +206,7 @@ def _unit_sse(packed: Packed, th: np.ndarray, by_exp: bool) -> dict[str, float]:
     out: dict[str, float] = {}
     for i, s in enumerate(packed.shots):
         a, b = packed.o_out[i] + 1, packed.o_out[i + 1]
-        r = th[a:b] - packed.y[a:b]
+        r = finite_residual(th[a:b] - packed.y[a:b], packed.y)
         key = s.exp if by_exp else f"{s.exp}#{s.start}"
         out[key] = out.get(key, 0.0) + float(r @ r)
     return out
@@ -368,7 +368,13 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     # the fit's window speeds start where the base fit left them (the effect changes them little); the
     # starts above are judged with the data's own (judged with the base's, compliance seed 3 of the
     # scorecard picked a start an octave off and converged there)
-    f = st.fit(replace(packed, w0=base_w0), best_x)
+    if best_x is None:                # every start breaks the simulation down
+        return Candidate(name, "not tried: the model cannot be simulated from any of its starts", {}, {}), None
+    try:
+        f = st.fit(replace(packed, w0=base_w0), best_x)
+    except NoAnswerError as exc:       # the fit ended where the simulation breaks down: no candidate
+        search.progress(f"  {name}: {exc}")
+        return Candidate(name, f"failed: {exc}", {}, {}), None
     k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
     params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
     stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}

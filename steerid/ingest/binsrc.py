@@ -10,6 +10,9 @@ from ..errors import InputError
 from .channels import Channel, Source, as_vector, datetime_ns, need
 
 
+MAX_VALUES = 250_000_000       # values one binary source may hold (2 GiB as float64), checked before reading
+
+
 def read_tdms(path: Path) -> Source:
     """``group/channel``; the unit from ``unit_string``; a waveform channel's time from
     ``wf_start_offset`` + n ``wf_increment``, its absolute start from ``wf_start_time``."""
@@ -87,7 +90,15 @@ def read_parquet(path: Path) -> Source:
     import pyarrow.parquet as pq
     import pyarrow.types as pat
     try:
+        meta = pq.ParquetFile(path).metadata
+        values = meta.num_rows * meta.num_columns
+        if values > MAX_VALUES:
+            raise InputError(f"{path}: {meta.num_rows:,} rows x {meta.num_columns} columns: steerid imports at most "
+                             f"{MAX_VALUES:,} values from one file ({MAX_VALUES * 8 / 2**30:.0f} GiB as float64); "
+                             f"write the log as several files or cut it with window_s after splitting")
         table = pq.read_table(path)
+    except InputError:
+        raise
     except Exception as exc:                      # pyarrow raises ArrowInvalid on a bad file
         raise InputError(f"{path}: cannot read the Parquet file: {exc}") from None
     names = _pandas_names(table.schema)

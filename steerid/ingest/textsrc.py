@@ -18,7 +18,15 @@ _NUM = re.compile(r"^[+-]?([\d.,']*\d[\d.,']*|[.,]\d+)([eE][+-]?\d+)?$|^[+-]?(na
 _GROUPED = {m: re.compile(r"^[+-]?\d{1,3}(" + re.escape(m) + r"\d{3})+([.,]\d*)?([eE][+-]?\d+)?$") for m in ".,'"}
 
 
+MAX_TEXT_BYTES = 512 * 2**20   # a text source is parsed line by line in Python: about 10 times its size in memory
+
+
 def _text(path: Path) -> str:
+    size = path.stat().st_size
+    if size > MAX_TEXT_BYTES:
+        raise InputError(f"{path}: {size / 2**20:,.0f} MiB: steerid's CSV-dialect reader takes text files of up to "
+                         f"{MAX_TEXT_BYTES / 2**20:.0f} MiB (about 15 million rows of three columns); export the log "
+                         f"as Parquet, or as several files")
     raw = path.read_bytes()
     for enc in ("utf-8-sig", "cp1252"):                # a DAQ on Windows writes its code page
         try:

@@ -311,8 +311,8 @@ def read_csv(fpath: Path, rig: Rig, at: str | None = None) -> tuple[dict[str, np
         # not parse so, or holds a non-finite value, is read again as text to name the row and the value
         try:
             frame = _read_frame(fpath, dtype=np.float64, na_filter=False)
-            if len(frame) and np.isfinite(frame.to_numpy()).all():
-                return frame_data(frame, rig, at)
+            if len(frame) and all(_all_finite(frame[c].to_numpy()) for c in frame.columns):
+                return frame_data(frame, rig, at, owned=True)
         except (ValueError, TypeError, pd.errors.ParserError, pd.errors.ParserWarning, UnicodeDecodeError):
             pass
     try:
@@ -360,9 +360,19 @@ def _shown(value) -> str:
         return repr(str(value))
 
 
-def frame_data(frame: pd.DataFrame, rig: Rig, at: str) -> tuple[dict[str, np.ndarray], dict[str, str]]:
+def _all_finite(v: np.ndarray) -> bool:
+    """Every value finite and within MAX_MAGNITUDE, without a temporary array of the column's size."""
+    if v.dtype.kind not in "biuf" or not len(v):
+        return False
+    lo, hi = float(np.min(v)), float(np.max(v))         # nan propagates into both
+    return math.isfinite(lo) and math.isfinite(hi) and -MAX_MAGNITUDE <= lo and hi <= MAX_MAGNITUDE
+
+
+def frame_data(frame: pd.DataFrame, rig: Rig, at: str, owned: bool = False
+               ) -> tuple[dict[str, np.ndarray], dict[str, str]]:
     """The columns of ``frame`` (text as read from a CSV, or numbers) checked and in SI:
-    quantity -> array, quantity -> header."""
+    quantity -> array, quantity -> header. ``owned``: the frame is the reader's own (its float columns
+    may be converted in place, so a big file needs no second copy); a user's frame is never changed."""
     if len(frame) == 0:
         raise InputError(f"{at}: no data rows below the header")
     data: dict[str, np.ndarray] = {}
@@ -380,17 +390,27 @@ def frame_data(frame: pd.DataFrame, rig: Rig, at: str) -> tuple[dict[str, np.nda
         except ValueError as exc:
             raise InputError(f"{at}: column '{name}': {exc}") from None
         raw = frame[orig].to_numpy()
-        series = pd.Series(raw)
-        if series.dtype.kind not in "biuf":             # text as read from a CSV
-            series = series.astype(str).str.strip()
-        values = pd.to_numeric(series, errors="coerce").to_numpy(dtype=float)
-        bad = ~np.isfinite(values) | (np.abs(values) > MAX_MAGNITUDE)
-        if bad.any():
+        if raw.dtype == np.float64 and _all_finite(raw):          # numbers already: no copy, no mask
+            values = raw
+            bad = None
+        else:
+            series = pd.Series(raw)
+            if series.dtype.kind not in "biuf":             # text as read from a CSV
+                series = series.astype(str).str.strip()
+            values = pd.to_numeric(series, errors="coerce").to_numpy(dtype=float)
+            bad = ~np.isfinite(values) | (np.abs(values) > MAX_MAGNITUDE)
+        if bad is not None and bad.any():
             row = int(np.argmax(bad))
             raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): "
                              f"value {_shown(raw[row])} is not a finite number of at most {MAX_MAGNITUDE:g}")
-        si = values * factor
-        if not np.all(np.isfinite(si)):
+        if factor == 1.0:
+            si = values if (owned or values is not raw) else values.copy()
+        elif owned and values.flags.writeable:
+            si = values
+            si *= factor                                  # the reader's own column: converted in place
+        else:
+            si = values * factor
+        if not _all_finite(si):
             row = int(np.argmax(~np.isfinite(si)))
             raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): value {_shown(raw[row])} is not "
                              "finite in SI units")
@@ -444,8 +464,7 @@ def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> 
                      else "a current in other units, or a wrong rig fact?")
             fail("current", row, i, what, cause)
     if "position" in data and "time" in data and len(data["time"]) > 1:
-        dt = np.diff(data["time"])
-        w = np.abs(np.diff(data["position"])) / dt
+        w = _step_speeds(data["time"], data["position"])
         if rig.linear:
             limit, what = LINEAR_SPEED_LIMIT, f"m/s between rows is beyond any linear axis ({LINEAR_SPEED_LIMIT:g} m/s)"
         elif rig.encoder_counts_per_rev:
@@ -459,6 +478,16 @@ def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> 
             row = int(np.argmax(w)) + 1
             fail("position", row, float(w[row - 1]), what,
                  "the position in other units than its column says (counts as rad? mm as m?)")
+
+
+def _step_speeds(t: np.ndarray, pos: np.ndarray, chunk: int = 1 << 20) -> np.ndarray:
+    """|position change| / time step between rows, in float32 blocks (a 10-million-row file's check
+    needs no temporaries of its size in float64)."""
+    out = np.empty(len(t) - 1, np.float32)
+    for a in range(0, len(t) - 1, chunk):
+        b = min(a + chunk, len(t) - 1)
+        out[a:b] = np.abs(np.diff(pos[a:b + 1])) / np.diff(t[a:b + 1])
+    return out
 
 
 def _rig_number(rig: Rig, key: str) -> float | None:

@@ -10,7 +10,7 @@ from .kernel import _phi, _psi, _time_to
 from .layout import X_A, X_C, X_TAUE, X_TLIM
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def body_step(th, w, F, B, J, tcp, tcn, tsx, ws, h, dbn=0.0):
     """One sub-step of a body: torque F held, linear damping B exact (B + dbn while moving
     backwards), Karnopp stick-slip.
@@ -47,7 +47,7 @@ def body_step(th, w, F, B, J, tcp, tcn, tsx, ws, h, dbn=0.0):
     return th, w
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def drive_torque(u, w, T, E):
     """(torque held over the sub-step, extra linear damping) of the drive."""
     a, c, Tlim = E[X_A], E[X_C], E[X_TLIM]

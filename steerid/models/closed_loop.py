@@ -23,7 +23,7 @@ from .ext_kernel import _advance_p, _exact_params, _rigid_exact
 from .layout import N_S, S_KEY
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def trapezoid_distance(D, v, a, t):
     """Distance travelled after ``t`` by a rest-to-rest trapezoidal move of ``D`` (speed v, acceleration a)."""
     s_abs = abs(D)
@@ -46,7 +46,7 @@ def trapezoid_distance(D, v, a, t):
     return s if D >= 0 else -s
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _setpoint(state, t, t_ref, ref, vprof, aprof):
     """The controller's setpoint at ``t``; state = [target, move start, move start time]."""
     k = np.searchsorted(t_ref, t, side="right") - 1
@@ -60,7 +60,7 @@ def _setpoint(state, t, t_ref, ref, vprof, aprof):
     return state[1] + trapezoid_distance(state[0] - state[1], vprof, aprof, t - state[2])
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, t_log, t_ref, ref, vmax, theta0, quantum,
                 vprof, aprof):
     """Run the loop from t_log[0] to t_log[-1] and sample it at ``t_log``.

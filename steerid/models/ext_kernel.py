@@ -40,13 +40,13 @@ from .link import link_exact
 from .slack import contact_opens, slack_exact
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _rigid_exact(E) -> bool:
     """One rigid body without lag, Stribeck or spring: the exact kernel solves it at any step."""
     return E[X_MODE] == 0.0 and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and E[X_K] == 0.0
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _exact_params(E):
     p = np.empty(N_P)
     p[P_J] = E[X_JM] + E[X_JL]
@@ -59,7 +59,7 @@ def _exact_params(E):
     return p
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _advance_p(st, u, h_total, E, p, rigid):
     """Advance state st = [th_m, w_m, th_l, w_l, T, engaged] by h_total with input u; ``p`` the exact
     kernel's parameters (:func:`_exact_params`) and ``rigid`` whether it applies (:func:`_rigid_exact`)."""
@@ -144,7 +144,7 @@ def _advance_p(st, u, h_total, E, p, rigid):
         st[0], st[1], st[2], st[3], st[4], st[5] = thm, wm, thl, wl, T, eng
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def start_state(seg_t, seg_u, t0, theta0, w0, E, s0=0.0):
     """The state [th_m, w_m, th_l, w_l, T, engaged] a shot starts in: both bodies at ``theta0`` moving at
     ``w0`` (with backlash, the motor ``s0`` half-gaps ahead of the steering), the drive in its steady state."""
@@ -162,7 +162,7 @@ def start_state(seg_t, seg_u, t0, theta0, w0, E, s0=0.0):
     return st
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def run_from(seg_t, seg_u, t_out, st, E):
     """Motor-shaft position and speed at ``t_out`` from the state ``st`` at ``t_out[0]`` (advanced in place)."""
     n = t_out.shape[0]
@@ -189,7 +189,7 @@ def run_from(seg_t, seg_u, t_out, st, E):
     return th, om
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0):
     """Motor-shaft position and speed at ``t_out``; input seg_u[j] from seg_t[j] (seg_u[0] before).
 
@@ -199,7 +199,7 @@ def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0):
     return run_from(seg_t, seg_u, t_out, st, E)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0, chain):
     """:func:`simulate_ext` over many shots in one call, their arrays packed end to end.
 

@@ -30,7 +30,7 @@ N_P = 9
 _MAX_EVENTS = 64
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def _phi(B, h):
     """(1 - exp(-B h)) / B, finite for B -> 0."""
     x = B * h
@@ -39,7 +39,7 @@ def _phi(B, h):
     return -math.expm1(-x) / B
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def _psi(B, h):
     """Integral of _phi(B, s) ds from 0 to h, finite for B -> 0."""
     x = B * h
@@ -48,7 +48,7 @@ def _psi(B, h):
     return (x + math.expm1(-x)) / (B * B)
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def _time_to(w0, wt, A, B):
     """Time for dw/dt = A - B w to go from w0 to wt (inf when it never gets there)."""
     den = B * w0 - A
@@ -65,7 +65,7 @@ def _time_to(w0, wt, A, B):
     return -math.log1p(x) / B
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def _regime(u, w, s, p):
     """Torque regime: 0 linear, +1 / -1 at the positive / negative limit."""
     J, a, c, Tlim = p[P_J], p[P_A], p[P_C], p[P_TLIM]
@@ -87,7 +87,7 @@ def _regime(u, w, s, p):
     return 0
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def advance(theta, w, u, h, p):
     """State (theta, w) after time ``h`` with constant input ``u``; exact."""
     J, a, c, Tlim, load = p[P_J], p[P_A], p[P_C], p[P_TLIM], p[P_LOAD]
@@ -153,7 +153,7 @@ def advance(theta, w, u, h, p):
     return theta, w
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def simulate_zoh(t, u, theta0, w0, p):
     """Positions and speeds at the sample times ``t`` with u[k] held on [t[k], t[k+1])."""
     n = t.shape[0]

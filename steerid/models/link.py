@@ -27,7 +27,7 @@ from .layout import (DT_SLACK, S_A, S_GAM, S_KEY, S_PHI, X_BL, X_BM, X_DBN, X_DC
 TERMS = 12
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def _mul(a, b, out):
     for i in range(4):
         for j in range(4):
@@ -37,7 +37,7 @@ def _mul(a, b, out):
             out[i, j] = s
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def row_norm(A):
     """||A||, the largest row sum of |A| of a 4 x 4 matrix."""
     norm = 0.0
@@ -49,7 +49,7 @@ def row_norm(A):
     return norm
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def expm_pair(A, h, phi, gam):
     """Phi = expm(A h) and Gam = int_0^h expm(A s) ds of a 4 x 4 matrix ``A``, written into phi, gam."""
     norm = row_norm(A) * h
@@ -82,7 +82,7 @@ def expm_pair(A, h, phi, gam):
         phi[:, :] = tmp
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def link_matrix(Jm, Bm, Jl, Bl, kc, dc, k, A):
     """A of the two bodies: motor (Jm, viscous Bm), steering (Jl, Bl, centering stiffness k), the
     link's stiffness kc and damping dc between them."""
@@ -99,7 +99,7 @@ def link_matrix(Jm, Bm, Jl, Bl, kc, dc, k, A):
     A[3, 3] = -(Bl + dc) / Jl
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def taylor_rest(st, z0, z1, z2, z3, f1, f3, delta):
     """z advanced by a short ``delta`` (|A delta| <= DT_SLACK): three Taylor terms of dz/dt = A z + f
     (truncation below 1e-9 relative)."""
@@ -120,7 +120,7 @@ def taylor_rest(st, z0, z1, z2, z3, f1, f3, delta):
     return z0, z1, z2, z3
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def link_exact(st, F, Bd, h, E) -> bool:
     """The compliant link's exact sub-step: the state in st advanced in place and True when neither
     body stops, turns or breaks away within it; else the state untouched and False (st's cached

@@ -10,7 +10,7 @@ from .bodies import body_step, drive_torque
 from .layout import X_BL, X_BM, X_DBN, X_GAP, X_JL, X_JM, X_K, X_LOAD, X_TAUE, X_TCM, X_TCN, X_TCP, X_TSX, X_WS
 
 
-@njit(cache=True, nogil=True, inline="always")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def contact_opens(eng, F, Bd, wm, Fl_ext, E) -> bool:
     """Backlash, engaged in direction ``eng``: does the motor leave the contact (the contact torque that
     moving the pair together needs would pull)?"""
@@ -26,7 +26,7 @@ def contact_opens(eng, F, Bd, wm, Fl_ext, E) -> bool:
     return eng * link < 0.0
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, error_model="numpy")
 def slack_exact(st, u, h, E) -> bool:
     """Backlash through all of ``h`` in one exact step (st advanced in place, True) when the contact
     neither closes nor opens within it; else st untouched and False (the sub-steps resolve the event).
