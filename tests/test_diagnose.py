@@ -202,6 +202,12 @@ def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
     first = d.rounds[0]
     other = {c.name: c for c in first.candidates}
     assert other["constant-load"].heldout_rms > 1.2 * other["asymmetric-viscous"].heldout_rms
+    # the free run (MATLAB compare: from the start, never restarted) shows what the windowed figure hid: the
+    # symmetric model drifts off driven by the logged force, the extended one follows the rig
+    free = {r.id: (r, a) for r, a in zip(d.free_before, d.free_after)}
+    before, after = free["validation-pulses"]
+    assert before.position_fit_pct < 0 < 90 < after.position_fit_pct, (before.position_fit_pct, after.position_fit_pct)
+    assert d.effects == ("asymmetric-viscous",) and "free run from each start" in d.verdict()
 
 
 @pytest.mark.slow

@@ -111,3 +111,18 @@ def test_fit_load_reports_the_free_run_beside_the_windowed_figure(tmp_path):
         assert {"position_fit_pct", "speed_fit_pct", "steady_speeds", "judged_on"} <= set(e["free_run"])
     assert doc["fit"]["free_run"]["median_fit_pct"] > 99
     assert "free run" in res.summary() and "windowed fit" in res.summary()
+
+
+def test_diagnose_reports_the_free_run_before_and_after_and_every_effect_named():
+    from steerid.diagnosis.document import diagnosis_doc
+    from steerid.diagnosis.search import diagnose
+    from steerid.io.models import read_model
+    from steerid.io.recordings import read_set
+    rs = read_set(EXAMPLE)
+    d = diagnose(rs, read_model(CONFIGS / "example-model.yaml"), max_effects=1)
+    doc = diagnosis_doc(d, rs)["diagnosis"]
+    assert doc["cause"] == "none" and doc["effects"] == []
+    fr = doc["free_run"]
+    assert fr["before"]["median_fit_pct"] > 99 and fr["after"] == fr["before"]
+    assert {e["id"] for e in fr["experiments"]} >= {"ol-06V", "closed-loop"}
+    assert "free run from each start (MATLAB compare)" in doc["verdict"]

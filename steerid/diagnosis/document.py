@@ -5,6 +5,7 @@ from __future__ import annotations
 from .search import Candidate, Diagnosis
 from ..core.recording import RecordingSet
 from .residuals import Analysis
+from ..core.freerun import summary_figures
 from ..io.models import model_doc
 
 
@@ -44,6 +45,7 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
     first = d.rounds[0]
     diag: dict = {
         "cause": d.cause,
+        "effects": list(d.effects),
         "parameters": {k: float(v) for k, v in d.parameters.items()},
         "gain": {"before": d.before, "after": d.after, "improvement_pct": d.improvement_pct,
                  "unit": "m" if d.model.axis == "linear" else "rad",
@@ -65,6 +67,12 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
         diag["evidence"] = f"removes the residual structure in: {', '.join(win.removes)}"
     after = next((r.analysis_after for r in reversed(d.rounds) if r.analysis_after is not None), None)
     diag["residuals"] = {"before": _analysis(first.analysis_before), "after": _analysis(after)}
+    after_by_id = {r.id: r for r in d.free_after}
+    diag["free_run"] = {
+        "before": summary_figures(list(d.free_before)), "after": summary_figures(list(d.free_after)),
+        "experiments": [{"id": r.id, "kind": r.kind, "before": r.as_dict(),
+                         "after": after_by_id[r.id].as_dict() if r.id in after_by_id else None}
+                        for r in d.free_before]}
     doc = {"diagnosis": diag, "model": model_doc(d.model)}
     doc["notes"] = list(d.notes)
     doc["source"] = {"set": rset.name, "manifest": str(rset.manifest)}

@@ -39,6 +39,7 @@ from ..models.params import Model
 from ..core.load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
 from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
 from ..core.oe import OEFit, finite_residual, fit_oe, predict
+from ..core.freerun import FreeRun, free_run, summary_figures
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.recording import RecordingSet
 from .residuals import Analysis, Series, analyse
@@ -112,6 +113,13 @@ class Diagnosis:
     traces: tuple[BeforeAfterTrace, ...]
     folds: str
     notes: tuple[str, ...]
+    free_before: tuple[FreeRun, ...] = ()     # the free run (MATLAB compare) of the base model
+    free_after: tuple[FreeRun, ...] = ()      # ... and of the extended model
+
+    @property
+    def effects(self) -> tuple[str, ...]:
+        """Every effect named, in order (the cause first)."""
+        return tuple(n for n, _ in self.found)
 
     @property
     def improvement_pct(self) -> float:
@@ -133,6 +141,18 @@ class Diagnosis:
         return sorted(((c.name, c.eta2) for c in an.conditions if c.structured), key=lambda x: -x[1])
 
     def verdict(self) -> str:
+        """The one-paragraph answer, with the free-run figure of the model before and after."""
+        return self._verdict() + self._free_text()
+
+    def _free_text(self) -> str:
+        if not self.free_before:
+            return ""
+        b = summary_figures(list(self.free_before))["median_fit_pct"]
+        a = summary_figures(list(self.free_after))["median_fit_pct"]
+        return (f"; free run from each start (MATLAB compare) {b:.1f} %" +
+                (f" -> {a:.1f} %" if self.found else ""))
+
+    def _verdict(self) -> str:
         if self.cause == "unexplained":
             r = self.rounds[0]
             tried = sorted([c for c in r.candidates if c.improvement_pct is not None],
@@ -578,8 +598,13 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     else:
         cause = "unexplained" if base_cv.rms > UNEXPLAINED_NOISE * noise else "none"
     params = found[0][1] if found else {}
+    # the free run (from each experiment's start, never restarted) of the model as given and of the final one;
+    # the break-away ramps are evidence for the fits, not experiments a free run judges
+    judged = loaded_data.fitted + loaded_data.validation
+    free_before = tuple(free_run(model, d, loaded_data.effort, q) for d in judged)
+    free_after = tuple(free_run(final, d, loaded_data.effort, q) for d in judged) if found else free_before
     return Diagnosis(cause, params, tuple(found), base_cv.rms, last_cv.rms, final, tuple(rounds), noise, per,
-                     tuple(traces), search.fold_text, tuple(notes))
+                     tuple(traces), search.fold_text, tuple(notes), free_before, free_after)
 
 
 def _states(search: _Search, st: _Structure, model: Model) -> tuple[np.ndarray, np.ndarray | None]:
