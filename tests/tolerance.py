@@ -20,7 +20,8 @@ elsewhere. So stored outputs are compared per key, never at fixed digits:
 - a float of KEY_ABS (a delay far below the sample interval): within that absolute tolerance;
 - an integer: exactly, except evaluation counts (``nfev``, ``iterations`` ...), which an optimiser's
   path changes;
-- a string: its text exactly, the numbers printed in it within REL or one unit of their last digit.
+- a string: its text exactly, the numbers printed in it within REL or one unit of their last digit; the
+  new text may go on after the stored one (a verdict that now says more).
 
 A tuning (pid.yaml) is the optimum of a flat index under constraints that bind: another CPU's
 rounding of the model moves the gains by percents and the step metrics that follow from them by
@@ -68,8 +69,8 @@ def _close(a: float, b: float, tol: float) -> bool:
 def _strings(a: str, b: str, path: str) -> list[str]:
     if a == b:
         return []
-    if _NUM.sub("#", a) != _NUM.sub("#", b):
-        return [f"{path}: {a!r} vs {b!r}"]
+    if _NUM.sub("#", a) != _NUM.sub("#", b) and not _NUM.sub("#", a).startswith(_NUM.sub("#", b)):
+        return [f"{path}: {a!r} vs {b!r}"]        # (a new text may go on after the stored one: it says more)
     for x, y in zip(_NUM.findall(a), _NUM.findall(b)):
         fx, fy = float(x), float(y)
         tol = max(REL * max(abs(fx), abs(fy)), 1.01 * max(_printed_unit(x), _printed_unit(y)))
