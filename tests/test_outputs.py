@@ -4,7 +4,6 @@ did not write, a folder holding an input of the same run, the current folder and
 file output that is an input, or a file steerid did not write. Two writers of one output: one
 whole set, the other an error. Data files outside the set are refused."""
 
-import fcntl
 import os
 import shutil
 import signal
@@ -142,15 +141,15 @@ def test_a_file_output_that_is_an_input_or_not_steerids_is_refused(tmp_path):
 
 
 def _held(folder) -> bool:
-    """True while some process holds steerid's write lock on ``folder``."""
-    fd = os.open(folder, os.O_RDONLY)
+    """True while some process holds a flock on ``folder`` (read from /proc/locks: probing with a lock of
+    our own could itself refuse the writer)."""
+    ino = os.stat(folder).st_ino
     try:
-        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-    except BlockingIOError:
-        return True
-    finally:
-        os.close(fd)
-    return False
+        lines = open("/proc/locks").read().splitlines()
+    except OSError:
+        pytest.skip("no /proc/locks")
+    return any(ln.split()[1] == "FLOCK" and ln.split()[5].rsplit(":", 1)[-1] == str(ino) for ln in lines
+               if len(ln.split()) > 5)
 
 
 def test_two_writers_of_one_set_one_whole_the_other_an_error(tmp_path):
