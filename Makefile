@@ -25,7 +25,7 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest -q -n 2 --dist loadfile
 
-## check: the fast inner loop: every module, one seed per scorecard (tests not marked slow), under 90 s
+## check: the fast inner loop: every module, one seed per scorecard (tests not marked slow), about 2 min
 check: $(STAMP)
 	$(BIN)/python -m pytest -q -m "not slow" -n 2
 
