@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..core.freerun import FreeRun, free_run, summary_figures
+from ..core.freerun import FreeRun, free_run, summary_figures, warnings_of
 from ..core.load_data import select
 from ..core.recording import RecordingSet
 from ..errors import InputError
@@ -44,9 +44,8 @@ class Comparison:
     def summary(self) -> str:
         lines = ["free run (simulated from each experiment's start, never restarted):"]
         for r in self.runs:
-            ss = (f", {len(r.steady_speeds)} steady speeds, worst "
-                  f"{max(abs(s.predicted - s.measured) / max(abs(s.measured), 1e-12) for s in r.steady_speeds if abs(s.measured) > 0) * 100:.1f} % off"
-                  if any(abs(s.measured) > 0 for s in r.steady_speeds) else "")
+            moving = [abs(s.predicted - s.measured) / abs(s.measured) for s in r.steady_speeds if abs(s.measured) > 0]
+            ss = f", {len(r.steady_speeds)} steady speeds, worst {100 * max(moving):.1f} % off" if moving else ""
             lines.append(f"  {r.id:18s} position {r.position_fit_pct:7.2f} %  speed {r.speed_fit_pct:7.2f} %  "
                          f"(judged on {r.judged_on}){ss}")
         med = summary_figures(list(self.runs))
@@ -63,14 +62,4 @@ def compare_model(model: Model, rset: RecordingSet) -> Comparison:
     data = select(rset, model if model.motor is not None else None)
     q = rset.rig.position_quantum if not rset.rig.linear else None
     runs = tuple(free_run(model, d, data.effort, q) for d in data.fitted + data.validation)
-    warnings = []
-    for r in runs:
-        if r.figure < 80:
-            warnings.append(f"experiment '{r.id}': free-run {r.judged_on} fit only {r.figure:.1f} %")
-        off = [s for s in r.steady_speeds if abs(s.measured) > 0 and
-               abs(s.predicted - s.measured) > 0.1 * abs(s.measured)]
-        if off:
-            s = max(off, key=lambda s: abs(s.predicted - s.measured) / abs(s.measured))
-            warnings.append(f"experiment '{r.id}': the model settles at {s.predicted:.4g} where the rig ran "
-                            f"{s.measured:.4g} ({s.t_from:.3g}-{s.t_to:.3g} s)")
-    return Comparison(model, runs, data.effort, tuple(warnings))
+    return Comparison(model, runs, data.effort, tuple(warnings_of(runs)))

@@ -172,6 +172,24 @@ def free_run(model: Model, d: ExpData, effort: bool, quantum: float | None = Non
                    w0, steady_speeds(d, w, quantum), d.t, d.y, theta, d.st.speed, w)
 
 
+def warnings_of(runs) -> list[str]:
+    """What a reviewer must hear of the free runs: an experiment below 80 % on the figure it is judged on,
+    and one whose model settles more than 10 % off a steady speed the rig ran."""
+    out = []
+    for r in runs:
+        if r.figure < 80:
+            out.append(f"experiment '{r.id}': free-run {r.judged_on} fit only {r.figure:.1f} % (simulated from its "
+                       f"start, never restarted); run steerid diagnose")
+        off = [s for s in r.steady_speeds if abs(s.measured) > 0 and
+               abs(s.predicted - s.measured) > 0.1 * abs(s.measured)]
+        if off:
+            s = max(off, key=lambda s: abs(s.predicted - s.measured) / abs(s.measured))
+            out.append(f"experiment '{r.id}': the model settles at {s.predicted:.4g} where the rig ran "
+                       f"{s.measured:.4g} ({s.t_from:.3g}-{s.t_to:.3g} s; {len(off)} of {len(r.steady_speeds)} "
+                       f"held segments off by more than 10 %)")
+    return out
+
+
 def summary_figures(runs: list[FreeRun]) -> dict:
     """The medians over experiments (the figure each is judged on, and position and speed)."""
     if not runs:

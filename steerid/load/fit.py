@@ -32,7 +32,7 @@ from ..core.plant import LOAD, FreeParameters, context, ext_params
 from ..core.recording import RecordingSet
 from ..core.shots import Packed, Shot, pack
 from ..core.signal import fit_percent
-from ..core.freerun import FreeRun, free_run
+from ..core.freerun import FreeRun, free_run, warnings_of
 
 NAMES = ("J", "b", "Tc")
 WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start
@@ -271,19 +271,9 @@ def _review(res, data_res, lb, x0, brk, quality, runs=()) -> list[str]:
                             "(breakaway friction above sliding friction points at Stribeck friction)")
     for qd in quality:
         if qd.fit_pct < 80:
-            warnings.append(f"experiment '{qd.id}': windowed position fit only {qd.fit_pct:.1f} % ({qd.role}); "
+            warnings.append(f"experiment '{qd.id}': position fit only {qd.fit_pct:.1f} % ({qd.role}); "
                             "run steerid diagnose")
-    for r in runs:
-        if r.figure < 80:
-            warnings.append(f"experiment '{r.id}': free-run {r.judged_on} fit only {r.figure:.1f} % (simulated "
-                            f"from its start, never restarted); run steerid diagnose")
-        off = [s for s in r.steady_speeds if abs(s.predicted - s.measured) > 0.1 * abs(s.measured) + 1e-9
-               and abs(s.measured) > 0]
-        if off:
-            s = max(off, key=lambda s: abs(s.predicted - s.measured) / abs(s.measured))
-            warnings.append(f"experiment '{r.id}': the model settles at {s.predicted:.4g} where the rig ran "
-                            f"{s.measured:.4g} ({s.t_from:.3g}-{s.t_to:.3g} s; {len(off)} of "
-                            f"{len(r.steady_speeds)} held segments off by more than 10 %)")
+    warnings += warnings_of(runs)
     return warnings
 
 
