@@ -44,6 +44,12 @@ def load_yaml_doc(res: LoadFit, rset: RecordingSet, motor_std: dict | None = Non
                       "never restarted (MATLAB compare); fit_pct: the fit's own "
                       + ("windowed (multiple shooting) " if res.window_s else "") + "position fit")
     fit["free_run"] = summary_figures(list(res.free_runs))
+    if res.refinement:
+        fit["refinement"] = {
+            "rule": "the answer best on the free run of held-out experiments that also settles closer to the "
+                    "rig's steady speeds; the first unless another beats it on both",
+            "kept": next(a.name for a in res.refinement if a.kept),
+            "answers": [a.as_dict(NAMES) for a in res.refinement]}
     held = [q.heldout_fit_pct for q in res.quality if q.heldout_fit_pct is not None]
     held += [q.fit_pct for q in res.quality if q.role == "held-out"]
     if held:

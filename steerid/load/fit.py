@@ -23,7 +23,7 @@ import numpy as np
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from ..core.idim import moving_mask, regress
-from ..core.load_data import ExpData, LoadData, make_shots, per_experiment, select
+from ..core.load_data import SINGLE_SHOT, ExpData, LoadData, make_shots, per_experiment, select
 from ..core.lsq import FitResult
 from ..motor.fit import fit_breakaway
 from ..core.oe import OEFit, fit_oe, predict
@@ -33,6 +33,7 @@ from ..core.recording import RecordingSet
 from ..core.shots import Packed, Shot, pack
 from ..core.signal import fit_percent
 from ..core.freerun import FreeRun, free_run, warnings_of
+from . import refine
 
 NAMES = ("J", "b", "Tc")
 WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start
@@ -94,6 +95,7 @@ class LoadFit:
     warnings: tuple[str, ...]
     notes: tuple[str, ...]
     free_runs: tuple[FreeRun, ...] = ()   # the free-run figure (MATLAB compare) of every experiment
+    refinement: tuple[refine.Scored, ...] = ()   # the answers weighed (load/refine.py), the kept one marked
 
     def summary(self) -> str:
         u = ("kg", "N s/m", "N") if self.model.axis == "linear" else ("kg m^2", "N m s/rad", "N m")
@@ -107,6 +109,10 @@ class LoadFit:
             fr = runs.get(q.id)
             free = (f"free run {fr.figure:6.2f} % ({fr.judged_on})  " if fr is not None else "")
             lines.append(f"  {q.id:18s} {q.role:10s} {free}windowed fit {q.fit_pct:6.2f} %{ho}")
+        kept = [a for a in self.refinement if a.kept]
+        if kept and kept[0] is not self.refinement[0]:
+            lines.append(f"  kept: {kept[0].name} (held-out free run {kept[0].heldout_free_run_pct:.1f} % against "
+                         f"{self.refinement[0].heldout_free_run_pct:.1f} % for {self.refinement[0].name})")
         for b in self.breakaways:
             lines.append(f"  break-away {b.id}: Tc = {b.Tc:.4g} +- {b.std:.2g} {u[2]} "
                          f"(fitted {self.result.x[2]:.4g})")
@@ -310,10 +316,32 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     tau = plant.tau(x0)
     window = min(WINDOW_TAU * tau, WINDOW_MAX_S)
     long_logs = any(d.kind != "open-loop-step" for d in loaded_data.fitted + held)
+    windowed = any(d.kind not in SINGLE_SHOT for d in loaded_data.fitted)
+    lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
     shots = make_shots(loaded_data.fitted, window, q)
     packed = pack(shots)
-    lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
     oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES)
+    answers = [refine.Answer("output error, windows" if windowed else "output error", oe.result.x,
+                             _oe_refit(plant, shots, oe, lb))]
+    if windowed:
+        free_shots = make_shots(loaded_data.fitted, None, q)
+        oe_free = fit_oe(plant, pack(free_shots), x0, lb, [np.inf] * 3, NAMES)
+        answers.append(refine.Answer("output error, each experiment whole", oe_free.result.x,
+                                     _oe_refit(plant, free_shots, oe_free, lb)))
+    answers.append(refine.Answer("IDIM-LS start", x0, lambda held: _start_without(plant, loaded_data, held, x0,
+                                                                                  tc_start)))
+    kept, refinement = refine.choose(answers, plant.model, loaded_data.fitted, loaded_data.effort, q)
+    refit = None
+    if answers[kept].name.endswith("whole"):
+        oe, shots, window, long_logs = oe_free, free_shots, None, False
+        packed = oe.packed
+    elif answers[kept].name == "IDIM-LS start":
+        th, om, w0 = predict(plant, packed, x0)[:3]
+        oe = OEFit(replace(start, x=x0), w0, th, om, packed)
+        refit = lambda train: _start_without(plant, loaded_data, _ids(loaded_data.fitted) - _ids(train), x0,
+                                             tc_start)
+        notes.append("the output-error refinements ran worse than the IDIM-LS start on the free run of experiments "
+                     "they did not see: the start is the answer")
     res = oe.result
     if not res.success:
         raise NoAnswerError(f"the load fit did not converge: {res.message}")
@@ -323,7 +351,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
         res = replace(res, cov=cov, std=np.sqrt(np.diag(cov)))
 
     # --- quality, hold-out, validation ---
-    ho, jk, holdout = _holdout(plant, loaded_data.fitted, shots, oe, lb)
+    ho, jk, holdout = _holdout(plant, loaded_data.fitted, shots, oe, lb, refit)
     quality, traces = _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho, window, q,
                                       rset.rig.voltage_limit_V)
     model = plant.model(res.x)
@@ -332,10 +360,35 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     warnings += _review(res, data_res, lb, x0, brk, quality, runs)
     return LoadFit(model, res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
                    window if long_logs else None, holdout, jk, loaded_data.effort, tuple(warnings), tuple(notes),
-                   runs)
+                   runs, refinement)
 
 
-def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot], oe: OEFit, lb):
+def _ids(items) -> frozenset:
+    return frozenset(getattr(i, "exp", None) or i.id for i in items)
+
+
+def _oe_refit(plant: FreeParameters, shots: list[Shot], oe: OEFit, lb):
+    """refit(held): the output-error answer without the experiments ``held`` (one Gauss-Newton step, a real
+    refit where it crosses a bound)."""
+    def refit(held: frozenset) -> np.ndarray:
+        test = [s for s in shots if s.exp in held]
+        x = oe.without(test)
+        if x is None:
+            x = fit_oe(plant, pack([s for s in shots if s.exp not in held]), oe.result.x, lb, [np.inf] * 3,
+                       NAMES).result.x
+        return x
+    return refit
+
+
+def _start_without(plant: FreeParameters, loaded_data: LoadData, held: frozenset, x0: np.ndarray, tc_start: str):
+    """The IDIM-LS start from the experiments not in ``held`` (clipped as the start is; a break-away's Tc kept)."""
+    x = np.array(_idim(plant, tuple(d for d in loaded_data.fitted if d.id not in held)).x, float)
+    if tc_start != "IDIM-LS":
+        x[2] = x0[2]
+    return np.where(x > 0, x, x0)
+
+
+def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot], oe: OEFit, lb, refit=None):
     """Leave one experiment out (or, with one experiment, one half of its windows), each refit by one
     Gauss-Newton step from the full fit (:meth:`OEFit.without`; a real refit where the step would cross
     a bound): exact for a model linear in its unknowns, within 0.6 % of real refits in held-out RMS
@@ -354,7 +407,7 @@ def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot]
     out: dict[str, list] = {}
     xs = []
     for eid, train, test in groups:
-        x = oe.without(test)
+        x = refit(train) if refit is not None else oe.without(test)
         if x is None:              # the one-step refit crosses a bound: refit for real
             x = fit_oe(plant, pack(train), oe.result.x, lb, [np.inf] * 3, NAMES).result.x
         xs.append(x)

@@ -1,0 +1,52 @@
+"""Rigs shaped like the measured ones of issue 22, simulated by the independent reference
+(tests/reference_effects.py): long torque-step logs of a free motor with friction per direction in
+both parts, replicates that differ run to run, and a pendulum under gravity.
+
+None of these shares code with steerid's kernels; the logs are written as a bench would (counts
+floored, a noisy torque estimate).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from steerid.core.simexp import SimExperiment, SimSet
+from reference_effects import ref_params, ref_simulate
+
+CPR = 4096
+
+
+def _counts(th: np.ndarray, cpr: int = CPR) -> np.ndarray:
+    return np.floor(th * cpr / (2 * math.pi)).astype(np.int64)
+
+
+# the torque-step motor of issue 22: J 1.2e-4 (catalogue), forward Tc 0.037 / b 9.5e-5, backward 0.003 / 1.75e-4
+TORQUE_STEP_MOTOR = dict(J=1.2e-4, tc_pos=0.037, b_pos=9.5e-5, tc_neg=0.003, b_neg=1.75e-4)
+
+
+def torque_step_set(seed: int = 0, replicates: int = 3, rate: float = 1000.0, duration: float = 20.0,
+                    run_to_run: float = 0.0, levels=((0.05, 1.3), (0.045, 1.5), (-0.02, 1.4), (-0.025, 1.25)),
+                    plant: dict | None = None, name: str = "torque-steps") -> tuple[SimSet, dict]:
+    """Torque held for half the log, then stepped up by a factor, both directions, ``replicates`` runs each.
+
+    ``run_to_run``: the relative spread of the friction between replicate runs (the rig's repeatability;
+    drawn per run, uniform in +- run_to_run)."""
+    pl = dict(TORQUE_STEP_MOTOR, **(plant or {}))
+    rng = np.random.default_rng(7000 + seed)
+    t = np.arange(0.0, duration, 1.0 / rate)
+    exps = []
+    for li, (T0, up) in enumerate(levels):
+        for r in range(replicates):
+            f = 1.0 + (float(rng.uniform(-run_to_run, run_to_run)) if run_to_run else 0.0)
+            p = ref_params(Jm=pl["J"], Tcl_pos=pl["tc_pos"] * f, Tcl_neg=pl["tc_neg"] * f, bl=pl["b_pos"] * f,
+                           bl_neg=pl["b_neg"] * f, effort=1.0)
+            tq = np.where(t < duration / 2, T0, T0 * up)
+            th = ref_simulate(t, t, tq, p, 0.0, 2e-5, 0.0)
+            eid = f"step{li}-run{r + 1}"
+            exps.append(SimExperiment(eid, "effort-log", f"loaded/{eid}.csv",
+                                      {"time_s": t, "position_counts": _counts(th),
+                                       "torque_N_m": tq + rng.normal(0.0, 2e-4, t.shape)}))
+    rig = {"gear_ratio": 1.0, "encoder_counts_per_rev": CPR}
+    return SimSet(f"{name}-{seed}", rig, tuple(exps)), pl
