@@ -45,7 +45,7 @@ WHOLE_RANGES = {"delay": (0.006, 0.024), "L_over_R": (0.002, 0.025), "backlash":
                 "ts_ratio": (1.3, 2.5), "ws": (0.5, 5.0), "load": (0.2, 0.6), "center": (-30, 30)}
 
 
-def hide(names: list[str], rng, p: dict, ranges: dict) -> tuple[dict, float, float]:
+def hide(names: list[str], rng, p: dict, ranges: dict, gear: float = 5.0) -> tuple[dict, float, float]:
     """Put the effects ``names`` into the reference parameters ``p`` (ref_params names, changed in place)
     with magnitudes drawn from ``ranges``; returns (their true parameters, dead time, reference step)."""
     truth: dict[str, float] = {}
@@ -80,8 +80,14 @@ def hide(names: list[str], rng, p: dict, ranges: dict) -> tuple[dict, float, flo
         elif effect == "centering-spring":
             p["k"] = truth["stiffness"] = float(rng.uniform(0.3, 0.6) * Tc_tot / 20.0)
             p["x0"] = truth["center"] = float(rng.uniform(*ranges["center"]))
-        elif effect == "cogging":           # not in the registry: diagnose must not name a cause for it
+        elif effect == "cogging":
             p["cog"], p["ncog"] = float(rng.uniform(0.3, 0.5)) * Tc_tot, 6.0
+            truth["cogging_torque"], truth["cogging_period"], truth["cogging_phase"] = p["cog"], 2 * math.pi / 6, 0.0
+        elif effect == "gravity":
+            p["grav"], p["gn"], p["gz"] = float(rng.uniform(0.5, 1.0)) * Tc_tot, 1.0 / gear, float(rng.uniform(-1, 1))
+            truth["gravity_torque"], truth["zero_angle"] = p["grav"], p["gz"]
+        elif effect == "drift":             # not in the registry: diagnose must not name a cause for it
+            p["drift"] = float(rng.uniform(0.3, 0.45))
         elif effect == "compliance":
             jred = p["Jm"] * p["Jl"] / (p["Jm"] + p["Jl"])
             kc = (2 * math.pi * float(rng.uniform(12.0, 25.0))) ** 2 * jred

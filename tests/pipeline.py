@@ -21,6 +21,7 @@ from steerid import steps
 from steerid.io.writeset import write_set
 from reference_sets import whole_set
 
+UNKNOWN = "drift"            # the effect outside the registry (tests/reference_effects.py): never a named cause
 SAME = {"constant-load": "asymmetric-friction", "asymmetric-friction": "constant-load"}
 _RUNS: dict = {}
 
@@ -80,7 +81,7 @@ def judge(res: dict) -> dict:
     verdict["motor"] = (not bad, ", ".join(bad) or "motor constants within 10 % (b within 3 std)")
     d = res["diagnose"]["diagnosis"]
     cause = d["cause"]
-    want = set(plant["effects"]) - {"cogging"} or ({"unexplained"} if "cogging" in plant["effects"] else {"none"})
+    want = set(plant["effects"]) - {UNKNOWN} or ({"unexplained"} if UNKNOWN in plant["effects"] else {"none"})
     found = [f["name"] for f in d["found"]] or [cause]
     # drive effects fit-motor found and carried in the model count as found
     carried = [e["name"] for e in res["fit-load"]["extensions"]]

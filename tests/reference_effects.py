@@ -13,7 +13,8 @@ from numba import njit
 
 # parameter vector of the reference (motor shaft, SI)
 NAMES = ("Jm", "bm", "Tcm", "Jl", "bl", "Tcl_pos", "Tcl_neg", "Ts_extra", "ws", "load", "k", "x0",
-         "kt", "kg", "R", "L", "ilim", "bodies", "kc", "dc", "gap", "effort", "bl_neg", "slack0", "cog", "ncog")
+         "kt", "kg", "R", "L", "ilim", "bodies", "kc", "dc", "gap", "effort", "bl_neg", "slack0", "cog", "ncog",
+         "grav", "gn", "gz", "drift")
 
 
 def ref_params(**kw):
@@ -26,6 +27,9 @@ def ref_params(**kw):
     if np.isnan(p[NAMES.index("bl_neg")]):
         p[NAMES.index("bl_neg")] = p[NAMES.index("bl")]
     return p
+
+
+DRIFT_TRAVEL = 150.0      # rad of travel over which the drifting friction warms up (e-folding)
 
 
 @njit(cache=True)
@@ -50,7 +54,12 @@ def _step(s, u, dt, p, k_ct, d_ct):
     tcp, tcn, tsx, ws, load, k, x0 = p[5], p[6], p[7], p[8], p[9], p[10], p[11]
     kt, kg, R, L, ilim = p[12], p[13], p[14], p[15], p[16]
     bodies, kc, dc, gap, effort, bl_neg = p[17], p[18], p[19], p[20], p[21], p[22]
-    cog, ncog = p[24], p[25]          # cogging torque cog sin(ncog theta_m): no effect of the registry
+    cog, ncog = p[24], p[25]          # cogging torque cog sin(ncog theta_m)
+    grav, gn, gz = p[26], p[27], p[28]  # gravity on the steering: grav sin(gn theta_l - gz)
+    drift = p[29]                     # no effect of the registry: the steering's friction falls as it warms up,
+    if drift != 0.0:                  # by up to drift, with its travel since the log began (s[5], rad)
+        f = 1.0 - drift * (1.0 - math.exp(-s[5] / DRIFT_TRAVEL))
+        tcp, tcn, bl, bl_neg = f * tcp, f * tcn, f * bl, f * bl_neg
     thm, wm, thl, wl, cur = s[0], s[1], s[2], s[3], s[4]
     if effort > 0:
         T = u
@@ -67,7 +76,7 @@ def _step(s, u, dt, p, k_ct, d_ct):
     if cog != 0.0:
         T -= cog * math.sin(ncog * thm)
     if bodies == 0:
-        F = T - load - k * (thm - x0)
+        F = T - load - k * (thm - x0) - grav * math.sin(gn * thm - gz)
         bv = bm + (bl if wm >= 0 else bl_neg)
         fr, stuck = _friction(wm, F - bv * wm, Tcm + tcp, Tcm + tcn, tsx, ws)
         if stuck:
@@ -76,6 +85,7 @@ def _step(s, u, dt, p, k_ct, d_ct):
             w_new = wm + dt * (F - bv * wm - fr) / (Jm + Jl)
             wm = 0.0 if w_new * wm < 0 else w_new
         thm += dt * wm
+        s[5] += dt * abs(wm)
     else:
         if bodies == 1:
             link = kc * (thm - thl) + dc * (wm - wl)
@@ -88,7 +98,7 @@ def _step(s, u, dt, p, k_ct, d_ct):
                 link = sg * max(0.0, k_ct * pen + d_ct * sg * (wm - wl))
         Fm = T - link
         frm, stm = _friction(wm, Fm - bm * wm, Tcm, Tcm, 0.0, 0.0)
-        Fl = link - load - k * (thl - x0)
+        Fl = link - load - k * (thl - x0) - grav * math.sin(gn * thl - gz)
         blv = bl if wl >= 0 else bl_neg
         frl, stl = _friction(wl, Fl - blv * wl, tcp, tcn, tsx, ws)
         if stm:
@@ -103,6 +113,7 @@ def _step(s, u, dt, p, k_ct, d_ct):
             wl = 0.0 if w_new * wl < 0 else w_new
         thm += dt * wm
         thl += dt * wl
+        s[5] += dt * abs(wl)
     s[0], s[1], s[2], s[3], s[4] = thm, wm, thl, wl, cur
 
 
@@ -117,7 +128,7 @@ def _contact(p):
 def ref_simulate(t_out, breaks, values, p, delay, h, theta0):
     n = t_out.shape[0]
     out = np.empty(n)
-    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0])      # slack0: where in the gap the steering starts
+    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0, 0.0])      # slack0: where in the gap the steering starts
     t = t_out[0]
     j = 0
     sh = breaks + delay
@@ -177,7 +188,7 @@ def ref_closed_loop(p, delay, h, kp, ki, kd, rate, t_ref, ref, vmax, quantum, vp
     y_log = np.empty(n_log)
     r_log = np.empty(n_log)
     u_log = np.empty(n_log)
-    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0])
+    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0, 0.0])
     k_ct, d_ct = _contact(p)
     T = 1.0 / rate
     n_tick = int(math.floor(t_end / T + 1e-9)) + 1

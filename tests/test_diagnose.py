@@ -26,6 +26,7 @@ CONTRACT_PARAMS = {      # docs/model.md
     "asymmetric-friction": ("coulomb_pos", "coulomb_neg"), "asymmetric-viscous": ("viscous_pos", "viscous_neg"),
     "constant-load": ("load",),
     "centering-spring": ("stiffness", "center"), "compliance": ("stiffness", "damping"),
+    "gravity": ("gravity_torque", "zero_angle"), "cogging": ("cogging_torque", "cogging_period", "cogging_phase"),
 }
 
 
@@ -38,7 +39,7 @@ def _ctx(model):
     return context(model, False, u_max=20.0, w_max=300.0, pos_min=-40.0, pos_max=40.0, dt=0.005)
 
 
-def test_registry_holds_the_ten_effects_of_the_contract():
+def test_registry_holds_the_twelve_effects_of_the_contract():
     reg = effects.registry()
     assert set(reg) == set(CONTRACT_PARAMS)
     for name, eff in reg.items():

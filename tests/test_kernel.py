@@ -7,7 +7,7 @@ import pytest
 
 from steerid.core.shots import cut, pack
 from steerid.models.ext_kernel import simulate_ext, simulate_ext_packed
-from steerid.models.layout import X_GAP, X_MODE, ext_array
+from steerid.models.layout import X_GAP, X_H, X_MODE, ext_array
 from steerid.models.kernel import kernel_params, simulate_zoh
 from reference import reference_piecewise, reference_zoh
 
@@ -235,3 +235,52 @@ def test_exact_two_body_steps_against_the_reference(case):
     travel = np.ptp(ref)
     err = np.max(np.abs(th - ref))
     assert err < 2e-3 * travel, f"{case}: {err / travel * 100:.3f} % of travel"
+
+
+ANGLE = {
+    # a pendulum on a 5:1 gear (zero angle off centre) and a motor's detents (6 per revolution), alone and
+    # behind a compliant chain
+    "gravity, rigid": (dict(grav=0.05, gn=0.2, gz=0.4), dict(), {"gravity": {"gravity_torque": 0.05, "zero_angle": 0.4}}),
+    "cogging, rigid": (dict(cog=0.02, ncog=6.0), dict(), {"cogging": {"cogging_torque": 0.02,
+                                                                      "cogging_period": 2 * math.pi / 6,
+                                                                      "cogging_phase": 0.0}}),
+    "gravity and cogging, compliant": (dict(grav=0.04, gn=0.2, gz=-0.3, cog=0.015, ncog=6.0, bodies=1, kc=40.0,
+                                            dc=0.05),
+                                       dict(stiffness=40.0, damping=0.05),
+                                       {"gravity": {"gravity_torque": 0.04, "zero_angle": -0.3},
+                                        "cogging": {"cogging_torque": 0.015, "cogging_period": 2 * math.pi / 6,
+                                                    "cogging_phase": 0.0}}),
+}
+
+
+@pytest.mark.parametrize("case", sorted(ANGLE))
+def test_angle_torques_against_the_reference(case):
+    """gravity (-G sin(theta/N - z) on the steering) and cogging (-C sin(2 pi theta/P + phase) on the motor), as
+    the effects write them into the kernel, against the independent reference (1 us Euler) on an effort rig with
+    torque steps, stops and reversals on a jittered clock."""
+    from reference_effects import ref_params, ref_simulate
+    from steerid import effects
+    ref_kw, link, effs = ANGLE[case]
+    Jm, Jl = 1.6e-4, 1.84e-3
+    p = ref_params(Jm=Jm, Jl=Jl, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.02, effort=1.0, **ref_kw)
+    t = _jittered(3.0, 1000.0, 5)
+    breaks = np.array([0.0, 0.1, 0.7, 1.0, 1.6, 1.9, 2.5])
+    vals = np.array([0.0, 0.12, 0.0, -0.09, 0.05, 0.0, -0.15])
+    ref = ref_simulate(t, breaks, vals, p, 0.0, 1e-6, 0.0)
+    ctx = effects.Context(effort=True, linear=False, R=None, kt=None, Jm=Jm, Tcm=0.0, J=Jm + Jl, b=1.5e-3, Tc=0.03,
+                          u_max=0.15, w_max=60.0, gear_ratio=5.0)
+    E = ext_array(JM=Jm if link else 0.0, JL=Jl if link else Jm + Jl, BL=1.5e-3, TCP=0.03, TCN=0.02, A=1.0, H=1e-3)
+    if link:
+        effects.get("compliance").apply(E, link, ctx)
+    for name, params in effs.items():
+        effects.get(name).apply(E, params, ctx)
+        E[X_H] = min(E[X_H], effects.get(name).step_s)
+    th, _ = simulate_ext(breaks, vals, t, 0.0, 0.0, E)
+    travel = np.ptp(ref)
+    err = np.max(np.abs(th - ref))
+    assert err < 3e-3 * travel, f"{case}: {err / travel * 100:.3f} % of travel"
+    # and the effects change the motion (the test would pass on a kernel that ignored them otherwise)
+    plain = ref_simulate(t, breaks, vals, ref_params(Jm=Jm, Jl=Jl, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.02, effort=1.0,
+                                                     **{k: v for k, v in ref_kw.items() if k in ("bodies", "kc", "dc")}),
+                         0.0, 1e-6, 0.0)
+    assert np.max(np.abs(plain - ref)) > 30 * err

@@ -30,7 +30,7 @@ def context(model: Model, effort: bool, **data: float) -> effects.Context:
     m = model.motor
     return effects.Context(effort=effort, linear=model.axis == "linear", R=m.R if m else None,
                            kt=m.kt if m else None, Jm=m.Jm if m else 0.0, Tcm=m.Tcf if m else 0.0,
-                           J=J, b=b, Tc=Tc, **data)
+                           J=J, b=b, Tc=Tc, gear_ratio=float(model.gear_ratio or 1.0), **data)
 
 
 def ext_params(model: Model, effort: bool, ctx: effects.Context | None = None) -> tuple[np.ndarray, float]:

@@ -51,6 +51,7 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
                  "unit": "m" if d.model.axis == "linear" else "rad",
                  "measure": f"held-out position RMS ({d.folds})"},
         "candidates": [_candidate(c) for c in first.candidates],
+        "combinations": [_candidate(c) for c in d.pairs],
         "verdict": d.verdict(),
         "ties": list(d.ties),
         "found": [{"name": n, "parameters": {k: float(v) for k, v in p.items()}} for n, p in d.found],

@@ -21,6 +21,9 @@ from scipy.special import fdtrc
 
 CONDITIONS = ("input level", "direction", "direction reversal", "speed near zero", "position in the range",
               "time since a step")
+PERIODIC = "position, periodic"   # the speed residual by the angle modulo a period (cogging, gravity)
+PERIODS_PER_REV = (1, 2, 3, 4, 6, 8, 12, 18, 24, 36)
+PHASE_BINS = 6
 ETA2_MIN = 0.02
 P_MAX = 1e-3
 MAX_LAG = 40
@@ -165,6 +168,24 @@ def _anova(r: np.ndarray, idx: np.ndarray, k: int, n_eff_ratio: float) -> tuple[
     return tuple(float(m) for m in means), tuple(int(c) for c in counts), eta2, p
 
 
+def _periodic(series: list[Series], r_all: np.ndarray, ratio: float) -> Condition:
+    """The speed residual by the measured angle modulo 2 pi / n, for the n per revolution that structures it most
+    (the label names the period); moving samples only."""
+    w_max = max(float(np.max(np.abs(s.w))) for s in series) or 1.0
+    best = None
+    for n in PERIODS_PER_REV:
+        period = 2.0 * math.pi / n
+        idx = np.concatenate([np.where(np.abs(s.w) > 0.02 * w_max,
+                                       np.minimum((np.mod(s.y, period) / period * PHASE_BINS).astype(int),
+                                                  PHASE_BINS - 1), -1) for s in series])
+        means, counts, eta2, p = _anova(r_all, idx, PHASE_BINS, ratio)
+        if best is None or eta2 > best[2]:
+            labels = tuple(f"{n}/rev phase {k + 1}/{PHASE_BINS}" for k in range(PHASE_BINS))
+            best = (labels, means, counts, eta2, p)
+    labels, means, counts, eta2, p = best
+    return Condition(PERIODIC, labels, means, counts, eta2, p)
+
+
 def analyse(series: list[Series]) -> Analysis:
     """Residual analysis pooled over experiments."""
     e = [s.y - s.y_sim for s in series]
@@ -191,6 +212,7 @@ def analyse(series: list[Series]) -> Analysis:
         idx = np.concatenate([p[name][1] for p in per])
         means, counts, eta2, p = _anova(r_all, idx, len(labels), ratio)
         conds.append(Condition(name, labels, means, counts, eta2, p))
+    conds.append(_periodic(series, r_all, ratio))
     e_all = np.concatenate(e)
     return Analysis(np.arange(L + 1), acf, np.arange(-L, L + 1), ccf, band, tuple(conds),
                     float(np.sqrt(np.mean(e_all**2))), float(np.sqrt(np.mean(r_all**2))), N * ratio, int(N))

@@ -37,7 +37,7 @@ from .. import effects
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from ..core.load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
-from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU
+from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU, idim_fit
 from ..core.oe import OEFit, finite_residual, fit_oe, predict
 from ..core.freerun import FreeRun, free_run, summary_figures
 from ..core.plant import LOAD, FreeParameters, context
@@ -53,6 +53,7 @@ MIN_EXPLAINED = 0.5          # a cause removes at least this share of the held-o
 MIN_EXPLAINED_ALL = 0.8      # ... and with whatever is found after it, this share, unless it leaves only noise
 TIE_PCT = 10.0
 CV_TOP = 3
+PAIR_TOP = 4                 # pairs are formed from this many of the best single candidates by BIC
 MAX_FOLDS = 4
 FINE_DIFF_STEP = 1e-3        # relative Jacobian step for models on the fine-step path
 CANDIDATE_FTOL = 1e-6        # a candidate's fit stops when its cost changes by less (its BIC then moves < 0.01)
@@ -115,6 +116,7 @@ class Diagnosis:
     notes: tuple[str, ...]
     free_before: tuple[FreeRun, ...] = ()     # the free run (MATLAB compare) of the base model
     free_after: tuple[FreeRun, ...] = ()      # ... and of the extended model
+    pairs: tuple[Candidate, ...] = ()         # effects fitted two at once, when no single one qualified
 
     @property
     def effects(self) -> tuple[str, ...]:
@@ -173,7 +175,10 @@ class Diagnosis:
                 if best is not None else ""
             return (f"the model is adequate: no extension beats it on held-out data beyond what noise explains "
                     f"(held-out RMS {self.before:.3g}, noise floor {self.noise:.2g}{extra})")
-        names = " then ".join(n for n, _ in self.found)
+        together = any(c.qualifies for c in self.pairs)
+        names = (" + ".join if together else " then ".join)(n for n, _ in self.found)
+        if together:
+            names += " (fitted together: neither alone explains the data)"
         tie = f" ({', '.join(self.ties)} explain the data about equally)" if self.ties else ""
         left = (f"; left unexplained: {self.noise_ratio:.0f} noise floors" if self.noise_ratio > UNEXPLAINED_NOISE
                 else "")
@@ -246,6 +251,8 @@ class _Search:
                  progress: Callable[[str], None]):
         self.data, self.effort, self.ctx, self.progress = data, effort, ctx, progress
         self.window = window
+        self.idim_x: dict = {}        # the load terms' IDIM-LS start, where it differs from the model's
+        self.last_fits: dict = {}     # the last round's candidate fits by name
         self.shots = make_shots(data, window, quantum)
         self.packed = pack(self.shots)
         # held-out units: whole experiments where there are runs from rest to rest (a long log among them is
@@ -371,20 +378,25 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     ctx, packed = search.ctx, search.packed
     eff = effects.get(name)
     st = _Structure(base_model, search.effort, ctx, found + (name,))
-    best, best_x, best_start = math.inf, None, None
+    best, best_x, best_start, best_loads = math.inf, None, None, fitted_x
     for stage in range(2):
         if stage == 1 and best_start is None:
             search.progress(f"  {name}: no starting value at this logging rate")
             return Candidate(name, "not tried: no starting value at this logging rate", {}, {}), None
         for start in eff.starts(ctx) if stage == 0 else eff.refine_starts(ctx, best_start):
             # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
-            # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts)
-            x = np.clip([start[nm[1]] if nm[0] == name else
-                         fitted_x[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
-                         for nm in st.plant.names], st.lb, st.ub)
-            s = _sse(st.plant, x, packed)
-            if s < best:
-                best, best_x, best_start = s, x, start
+            # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts); and the
+            # load terms may start from the IDIM-LS start instead (a wrong structure's output-error fit can sit in a
+            # basin far from it: an inertia 8x too large on long torque-step logs)
+            for loads in (fitted_x, search.idim_x or fitted_x) if stage == 0 else (best_loads,):
+                x = np.clip([start[nm[1]] if nm[0] == name else
+                             loads[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
+                             for nm in st.plant.names], st.lb, st.ub)
+                s = _sse(st.plant, x, packed)
+                if s < best:
+                    best, best_x, best_start, best_loads = s, x, start, loads
+            if stage == 0 and not search.idim_x:
+                continue
     # the fit's window speeds start where the base fit left them (the effect changes them little); the
     # starts above are judged with the data's own (judged with the base's, compliance seed 3 of the
     # scorecard picked a start an octave off and converged there)
@@ -467,7 +479,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     # predictions of the base and the best candidates run beside those restarts; the base's is redone
     # in the rare case that a restart improves it
     best_c = sorted([c for c in cands if c.status == "fitted"], key=lambda c: c.rms)[:3]
-    starts = []
+    starts = [np.array([search.idim_x.get(nm, fitted_x[nm]) for nm in base_st.plant.names])] if search.idim_x else []
     for c in best_c:
         st_c, f_c = fits[c.name]
         x_c = dict(zip(st_c.plant.names, f_c.result.x))
@@ -508,7 +520,70 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     label = "base model" if not found else "base + " + " + ".join(found)
     rnd = Round(label, base_cv.rms, tuple(cands), winner.name if winner else None, ties, base_an, after_an)
     win_info = (fits[winner.name], cvs[winner.name]) if winner else None
+    search.last_fits = fits
     return rnd, win_info, (base_st, base_fit, base_cv), ratio
+
+
+def compatible(a: str, b: str) -> bool:
+    """Can effects ``a`` and ``b`` act in one model? (one two-body layout at most; each base friction term
+    taken over by one effect at most)"""
+    ea, eb = effects.get(a), effects.get(b)
+    return not ((ea.needs_two_body and eb.needs_two_body) or (ea.replaces_tc and eb.replaces_tc)
+                or (ea.replaces_b and eb.replaces_b))
+
+
+def _pairs(search: _Search, rnd: Round, base_info, ratio: float, found: tuple[str, ...]):
+    """When no single effect qualifies: the best PAIR_TOP candidates by BIC fitted jointly, pair by pair, from
+    the two single fits' parameters, and judged by the single effects' rules against the same base. Returns
+    (the pairs' entries, the winner's (structure, fit), its CV) or (entries, None, None)."""
+    base_st, base_fit, base_cv = base_info
+    fits = search.last_fits
+    ranked = sorted([c for c in rnd.candidates if c.status == "fitted" and not c.negligible and fits.get(c.name)],
+                    key=lambda c: c.delta_bic)[:PAIR_TOP]
+    pairs = [(a.name, b.name) for i, a in enumerate(ranked) for b in ranked[i + 1:] if compatible(a.name, b.name)]
+    if not pairs:
+        return (), None, None
+    packed = search.packed
+    n = int(packed.fitted.sum())
+    bic_base = _bic(float(base_fit.result.sse), n, _n_params(base_st.plant, packed), ratio)
+    search.progress(f"no single effect explains the data: fitting {len(pairs)} pairs: "
+                    + ", ".join(" + ".join(p) for p in pairs))
+
+    def fit_pair(pair):
+        st = _Structure(base_st.plant.base, search.effort, search.ctx, found + pair)
+        best = None
+        single = [dict(zip(fits[o][0].plant.names, fits[o][1].result.x)) for o in pair]
+        for k in range(2):                      # the load terms of either single fit, each effect from its own
+            vals = {**single[1 - k], **single[k]}
+            x0 = np.clip([vals[nm] for nm in st.plant.names], st.lb, st.ub)
+            s = _sse(st.plant, x0, packed)
+            if best is None or s < best[0]:
+                best = (s, x0)
+        try:
+            f = st.fit(replace(packed, w0=base_fit.w0), best[1])
+        except NoAnswerError as exc:
+            return Candidate(" + ".join(pair), f"failed: {exc}", {}, {}), None
+        params = {f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.x) if nm[0] in pair}
+        stds = {f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.std) if nm[0] in pair}
+        neg = any(effects.get(e).negligible({nm[1]: v for nm, v in zip(st.plant.names, f.result.x) if nm[0] == e},
+                                            search.ctx) for e in pair)
+        cand = Candidate(" + ".join(pair), "fitted", params, stds, f.result.rms,
+                         _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base, negligible=neg)
+        return cand, (st, f)
+
+    out = list(_pool().map(fit_pair, pairs))
+    cands = [c for c, _ in out]
+    pfits = {c.name: fit for c, fit in out}
+    top = _cv_top(cands)
+    cvs = dict(zip([c.name for c in top], _pool().map(lambda c: search.cv(*pfits[c.name]), top)))
+    _score(search, cands, base_cv, cvs)
+    qual = sorted([c for c in cands if c.qualifies], key=lambda c: c.heldout_rms)
+    cands.sort(key=lambda c: (not c.qualifies, c.heldout_rms if c.heldout_rms is not None else math.inf,
+                              c.delta_bic if math.isfinite(c.delta_bic) else math.inf))
+    if not qual:
+        return tuple(cands), None, None
+    w = qual[0]
+    return tuple(cands), pfits[w.name], cvs[w.name]
 
 
 def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), max_effects: int = 2,
@@ -537,6 +612,7 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     base_plant = FreeParameters(model, loaded_data.effort, [(LOAD, k) for k in NAMES], ctx)
     window = min(WINDOW_TAU * base_plant.tau(base_plant.x_of(model)), WINDOW_MAX_S)
     search = _Search(data, model, loaded_data.effort, ctx, window, q, holdout, progress)
+    search.idim_x = _idim_start(base_plant, loaded_data.fitted, model)
     st0 = _Structure(model, loaded_data.effort, ctx, ())
     noise = search.noise = _noise_floor(search, st0, st0.plant.x_of(model), q)
     notes = list(loaded_data.notes)
@@ -570,6 +646,17 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
                          f"{MIN_REMOVED_NOISE:g} noise floors ({noise:.3g}), less than any further cause must remove")
             break
     base_st, base_fit, base_cv = first_base
+    pair_cands: tuple[Candidate, ...] = ()
+    if not found and max_effects >= 2 and base_cv.rms > UNEXPLAINED_NOISE * noise:
+        # no single effect explains it: two at once may (friction per direction in both its parts)
+        pair_cands, pfit, pcv = _pairs(search, rounds[0], first_base, ratio, carried)
+        if pfit is not None:
+            st, f = pfit
+            current = st.plant.model(f.result.x)
+            single = {c.name: c for c in rounds[0].candidates}
+            names = sorted([e.name for e in st.effects if e.name not in carried], key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
+            found = [(e, dict(current.extension(e).parameters)) for e in names]
+            last_cv = pcv
     if found:
         share = _explained(base_cv.rms, last_cv.rms, noise)
         if share < MIN_EXPLAINED_ALL and last_cv.rms > UNEXPLAINED_NOISE * noise:
@@ -604,7 +691,20 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     free_before = tuple(free_run(model, d, loaded_data.effort, q) for d in judged)
     free_after = tuple(free_run(final, d, loaded_data.effort, q) for d in judged) if found else free_before
     return Diagnosis(cause, params, tuple(found), base_cv.rms, last_cv.rms, final, tuple(rounds), noise, per,
-                     tuple(traces), search.fold_text, tuple(notes), free_before, free_after)
+                     tuple(traces), search.fold_text, tuple(notes), free_before, free_after, pair_cands)
+
+
+def _idim_start(plant: FreeParameters, data: tuple[ExpData, ...], model: Model) -> dict:
+    """The load terms' IDIM-LS start on these experiments (by structure name), where it is physical and differs
+    from the model's; else empty."""
+    try:
+        x = idim_fit(plant, data).x
+    except (NoAnswerError, ValueError, np.linalg.LinAlgError):
+        return {}
+    cur = plant.x_of(model)
+    if np.any(x <= 0) or np.allclose(x, cur, rtol=0.05):
+        return {}
+    return {(LOAD, k): float(v) for k, v in zip(NAMES, x)}
 
 
 def _states(search: _Search, st: _Structure, model: Model) -> tuple[np.ndarray, np.ndarray | None]:

@@ -15,10 +15,11 @@ class AsymmetricFriction(Effect):
     evidence = ("direction",)
 
     def bounds(self, ctx: Context):
-        return {"coulomb_pos": (0.0, 5.0 * ctx.Tc), "coulomb_neg": (0.0, 5.0 * ctx.Tc)}
+        return {"coulomb_pos": (0.0, 5.0 * ctx.friction_scale), "coulomb_neg": (0.0, 5.0 * ctx.friction_scale)}
 
     def starts(self, ctx: Context):
-        return [{"coulomb_pos": ctx.Tc * (1 + d), "coulomb_neg": ctx.Tc * (1 - d)} for d in (-0.2, 0.0, 0.2)]
+        c = ctx.friction_scale
+        return [{"coulomb_pos": c * (1 + d), "coulomb_neg": c * (1 - d)} for d in (-0.2, 0.0, 0.2)]
 
     def apply(self, E, p, ctx):
         lo = 0.0 if E[X_MODE] != 0 else -E[X_TCM]
@@ -26,7 +27,7 @@ class AsymmetricFriction(Effect):
         E[X_TCN] = max(float(p["coulomb_neg"]) - E[X_TCM], lo)
 
     def negligible(self, p, ctx):
-        return abs(p["coulomb_pos"] - p["coulomb_neg"]) < 0.01 * ctx.Tc
+        return abs(p["coulomb_pos"] - p["coulomb_neg"]) < 0.01 * ctx.friction_scale
 
 
 EFFECT = AsymmetricFriction()

@@ -38,6 +38,21 @@ class Context:
     pos_min: float = math.nan
     pos_max: float = math.nan
     dt: float = math.nan          # logging step
+    gear_ratio: float = 1.0       # N: the steering turns theta / N for the motor's theta
+
+    @property
+    def friction_scale(self) -> float:
+        """The Coulomb friction the effects' bounds and starts scale with: the model's, but at least 2 % of the
+        largest driving torque (a base fit can leave Tc at its bound 0, and every scale with it)."""
+        tm = self.torque_max
+        return max(self.Tc, 0.02 * tm) if math.isfinite(tm) else self.Tc
+
+    @property
+    def torque_max(self) -> float:
+        """The largest driving torque the data show (N m or N): the effort, or kt/R times the voltage."""
+        if self.effort or self.R is None:
+            return self.u_max
+        return self.u_max * (self.kt or 0.0) / self.R
 
     @property
     def two_body(self) -> bool:

@@ -19,12 +19,12 @@ class CenteringSpring(Effect):
 
     def bounds(self, ctx: Context):
         span = ctx.pos_max - ctx.pos_min
-        return {"stiffness": (0.0, 20.0 * ctx.Tc / self._half(ctx)),
+        return {"stiffness": (0.0, 20.0 * ctx.friction_scale / self._half(ctx)),
                 "center": (ctx.pos_min - span, ctx.pos_max + span)}
 
     def starts(self, ctx: Context):
         mid = 0.5 * (ctx.pos_min + ctx.pos_max)
-        return [{"stiffness": f * ctx.Tc / self._half(ctx), "center": c}
+        return [{"stiffness": f * ctx.friction_scale / self._half(ctx), "center": c}
                 for f in (0.2, 0.6) for c in (mid, 0.0)]
 
     def apply(self, E, p, ctx):
@@ -32,7 +32,7 @@ class CenteringSpring(Effect):
         E[X_X0] = float(p["center"])
 
     def negligible(self, p, ctx):
-        return p["stiffness"] * self._half(ctx) < 0.01 * ctx.Tc
+        return p["stiffness"] * self._half(ctx) < 0.01 * ctx.friction_scale
 
 
 EFFECT = CenteringSpring()

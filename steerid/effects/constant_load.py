@@ -14,16 +14,16 @@ class ConstantLoad(Effect):
     evidence = ("direction", "position in the range")
 
     def bounds(self, ctx: Context):
-        return {"load": (-3.0 * ctx.Tc, 3.0 * ctx.Tc)}
+        return {"load": (-3.0 * ctx.friction_scale, 3.0 * ctx.friction_scale)}
 
     def starts(self, ctx: Context):
-        return [{"load": f * ctx.Tc} for f in (-0.3, -0.1, 0.1, 0.3)]
+        return [{"load": f * ctx.friction_scale} for f in (-0.3, -0.1, 0.1, 0.3)]
 
     def apply(self, E, p, ctx):
         E[X_LOAD] += float(p["load"])
 
     def negligible(self, p, ctx):
-        return abs(p["load"]) < 0.01 * ctx.Tc
+        return abs(p["load"]) < 0.01 * ctx.friction_scale
 
 
 EFFECT = ConstantLoad()

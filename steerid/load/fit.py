@@ -149,7 +149,7 @@ def _regressors(plant: FreeParameters, d: ExpData):
 
 # --- steps of the fit -----------------------------------------------------------------------
 
-def _idim(plant: FreeParameters, data: tuple[ExpData, ...]) -> FitResult:
+def idim_fit(plant: FreeParameters, data: tuple[ExpData, ...]) -> FitResult:
     top = max(float(np.percentile(np.abs(d.st.speed), 99)) for d in data)
     rows, rhs = [], []
     for d in data:
@@ -216,7 +216,7 @@ def _motor_cov(plant: FreeParameters, packed: Packed, oe: OEFit, motor_std: dict
 def _start(plant, loaded_data, base: Model, q, notes: list):
     """(IDIM-LS start, the start used, where its Tc came from, the break-away checks, the inertia floor): Tc from the
     loaded break-away where there is one; a start that is not physical clipped."""
-    start = _idim(plant, loaded_data.fitted)
+    start = idim_fit(plant, loaded_data.fitted)
     x0 = np.array(start.x, float)
     tc_start = "IDIM-LS"
     brk = _breakaways(loaded_data, base, q or 1e-4) if loaded_data.breakaways else ()
@@ -382,7 +382,7 @@ def _oe_refit(plant: FreeParameters, shots: list[Shot], oe: OEFit, lb):
 
 def _start_without(plant: FreeParameters, loaded_data: LoadData, held: frozenset, x0: np.ndarray, tc_start: str):
     """The IDIM-LS start from the experiments not in ``held`` (clipped as the start is; a break-away's Tc kept)."""
-    x = np.array(_idim(plant, tuple(d for d in loaded_data.fitted if d.id not in held)).x, float)
+    x = np.array(idim_fit(plant, tuple(d for d in loaded_data.fitted if d.id not in held)).x, float)
     if tc_start != "IDIM-LS":
         x[2] = x0[2]
     return np.where(x > 0, x, x0)

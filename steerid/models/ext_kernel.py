@@ -34,7 +34,7 @@ from numba import njit
 
 from .bodies import body_step, drive_torque
 from .kernel import N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
-from .layout import (N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_GAP, X_H, X_HL, X_JL, X_JM, X_K, X_KC,
+from .layout import (N_S, S_KEY, X_COG, X_GRAV, angle_dependent, angle_torques, X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_GAP, X_H, X_HL, X_JL, X_JM, X_K, X_KC,
                      X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP, X_TLIM, X_TSX, X_WS, X_X0)
 from .link import link_exact
 from .slack import contact_opens, slack_exact
@@ -43,7 +43,7 @@ from .slack import contact_opens, slack_exact
 @njit(cache=True, nogil=True, error_model="numpy")
 def _rigid_exact(E) -> bool:
     """One rigid body without lag, Stribeck or spring: the exact kernel solves it at any step."""
-    return E[X_MODE] == 0.0 and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and E[X_K] == 0.0
+    return E[X_MODE] == 0.0 and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and not angle_dependent(E)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -67,7 +67,7 @@ def _advance_p(st, u, h_total, E, p, rigid):
         th, w = advance(st[0], st[1], u, h_total, p)
         st[0], st[1], st[2], st[3] = th, w, th, w
         return
-    if E[X_MODE] == 2.0 and slack_exact(st, u, h_total, E):
+    if E[X_MODE] == 2.0 and not angle_dependent(E) and slack_exact(st, u, h_total, E):
         return
     n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
     if n < 1:
@@ -80,28 +80,33 @@ def _advance_p(st, u, h_total, E, p, rigid):
     load, k, x0 = E[X_LOAD], E[X_K], E[X_X0]
     taue = E[X_TAUE]
     dbn = E[X_DBN]
+    angular = E[X_GRAV] != 0.0 or E[X_COG] != 0.0     # the compliant pair's exact step holds no angle torques
     for _ in range(n):
         thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]
         F, Bd = drive_torque(u, wm, T, E)
+        cog, grav = angle_torques(thm, thl, E)
+        F -= cog                                        # cogging acts on the motor, gravity on the steering
         if mode == 0:
-            Fl = F - load - k * (thm - x0)
+            Fl = F - load - k * (thm - x0) - grav
             thm, wm = body_step(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
             thl, wl = thm, wm
         elif mode == 1:
-            if not link_exact(st, F, Bd, h, E):
+            if angular or not link_exact(st, F, Bd, h, E):
                 # a body at rest or turning within the sub-step: explicit sub-steps (link torque held)
                 nf = max(1, int(math.ceil(h / E[X_HL] - 1e-9))) if E[X_HL] > 0.0 else 1
                 hf = h / nf
                 for _f in range(nf):
                     link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
                     thm1, wm1 = body_step(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, hf)
-                    thl, wl = body_step(thl, wl, link - load - k * (thl - x0), Bl, Jl, tcp, tcn, tsx, ws, hf, dbn)
+                    grav = angle_torques(thm, thl, E)[1] if angular else 0.0
+                    thl, wl = body_step(thl, wl, link - load - k * (thl - x0) - grav, Bl, Jl, tcp, tcn, tsx, ws, hf,
+                                        dbn)
                     thm, wm = thm1, wm1
             else:
                 thm, wm, thl, wl = st[0], st[1], st[2], st[3]
         else:
             half = 0.5 * E[X_GAP]
-            Fl_ext = -load - k * (thl - x0)
+            Fl_ext = -load - k * (thl - x0) - grav
             if eng != 0.0:
                 # engaged: does the motor keep pushing the steering? (else it leaves the contact)
                 J = Jm + Jl

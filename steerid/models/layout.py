@@ -9,12 +9,16 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numba import njit
 
 # parameter array layout (all on the motor shaft, SI)
 (X_JM, X_BM, X_TCM, X_JL, X_BL, X_TCP, X_TCN, X_TSX, X_WS, X_LOAD, X_K, X_X0,
- X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H, X_DBN, X_HL) = range(23)
-N_X = 23                  # X_DBN: extra viscous friction of the steering body while it moves backwards;
-#                           X_HL: the compliant link's explicit sub-step, where its exact step does not apply
+ X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H, X_DBN, X_HL,
+ X_GRAV, X_GN, X_GZ, X_COG, X_CK, X_CPH) = range(29)
+N_X = 29                  # X_DBN: extra viscous friction of the steering body while it moves backwards;
+#                           X_HL: the compliant link's explicit sub-step, where its exact step does not apply;
+#                           gravity on the steering: X_GRAV sin(X_GN theta - X_GZ) (X_GN = 1/N);
+#                           cogging on the motor: X_COG sin(X_CK theta + X_CPH) (X_CK = 2 pi / period)
 
 # state layout: [th_m, w_m, th_l, w_l, T, engaged], then the compliant link's cached exact step
 # (the sub-step, drive damping and steering damping it is for, and ||A||; Phi, Gam and A, 16 numbers each)
@@ -26,10 +30,26 @@ DT_SLACK = 0.01        # a sub-step within 0.01 / ||A|| of the cached one: the c
 def ext_array(**values: float) -> np.ndarray:
     """A parameter array with ``values`` by name (J_m=..., see the X_* constants) and defaults."""
     names = ["JM", "BM", "TCM", "JL", "BL", "TCP", "TCN", "TSX", "WS", "LOAD", "K", "X0",
-             "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H", "DBN", "HL"]
+             "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H", "DBN", "HL",
+             "GRAV", "GN", "GZ", "COG", "CK", "CPH"]
     E = np.zeros(N_X)
     E[X_TLIM] = math.inf
     E[X_H] = 2e-4
     for k, v in values.items():
         E[names.index(k.upper())] = float(v)
     return E
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def angle_torques(thm, thl, E):
+    """(cogging torque on the motor body, gravity torque on the steering body) at these angles (opposing,
+    as the friction: subtract them from the driving torque)."""
+    cog = E[X_COG] * math.sin(E[X_CK] * thm + E[X_CPH]) if E[X_COG] != 0.0 else 0.0
+    grav = E[X_GRAV] * math.sin(E[X_GN] * thl - E[X_GZ]) if E[X_GRAV] != 0.0 else 0.0
+    return cog, grav
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def angle_dependent(E) -> bool:
+    """Does a torque depend on the angle (a spring, gravity, cogging)? Then no exact step over a long interval."""
+    return E[X_K] != 0.0 or E[X_GRAV] != 0.0 or E[X_COG] != 0.0
