@@ -33,7 +33,7 @@ ORIGINAL = (1.5, 1.0, 0.1)             # the rig's original position controller 
 LOOP_RATE = 20.0
 PROFILE = (30.0, 60.0)                 # its trapezoidal move profile: rad/s, rad/s^2 at the motor
 WHOLE_EFFECTS = ("dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
-                 "asymmetric-viscous", "constant-load", "centering-spring", "compliance")
+                 "asymmetric-viscous", "constant-load", "centering-spring", "compliance", "gravity")
 
 
 def draw_plant(effect: str | None, seed: int, also: str | None = None) -> dict:

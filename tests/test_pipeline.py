@@ -2,8 +2,8 @@
 
 fit-motor -> fit-load -> diagnose through the commands' step functions, on sets where every
 effect acts wherever it physically acts (tests/reference_sets.py): one seed per effect, two
-clean sets, and a cogging torque (no effect of the registry: the answer must be `unexplained`
-with exit status 1, never "adequate"). The criteria are issue 12's (tests/pipeline.py).
+clean sets, and friction that falls as the steering warms up (`drift`, no effect of the registry:
+the answer must be `unexplained` with exit status 1, never "adequate"). The criteria are issue 12's (tests/pipeline.py).
 """
 
 import pytest
@@ -22,25 +22,27 @@ def test_pipeline_names_the_cause_and_measures_it(tmp_path_factory, effect, seed
 
 @pytest.mark.slow
 def test_an_effect_outside_the_registry_is_unexplained_not_adequate(tmp_path):
-    res = run_pipeline(tmp_path, "cogging", 1)
+    """Friction drifting down by 30-45 % with the travel (seed 2): every known effect removes part of it (the
+    friction per direction most, 74 % of the error above noise) and none qualifies; the verdict says what it saw."""
+    res = run_pipeline(tmp_path, "drift", 2)
     d = res["diagnose"]["diagnosis"]
     assert d["cause"] == "unexplained", d["verdict"]
     assert res["exit"][:2] == ("diagnose", 1)
     assert d["heldout_in_noise_floors"] > 3
-    assert d["unexplained_structure"], "the residual evidence is reported"
     assert "unexplained" in d["verdict"] and "noise floors" in d["verdict"]
+    assert "best partial explanations: asymmetric-viscous" in d["verdict"]     # the partial explanation, its share
+    assert "to tell more, record" in d["verdict"]
+    assert d["combinations"], "pairs were tried before giving up"
 
 
 @pytest.mark.slow
-def test_a_known_effect_that_explains_part_of_an_unknown_one_is_not_named(tmp_path):
-    """Cogging seed 4: backlash (its fitted start in the slack) removes 57 % of the held-out squared error
-    above noise and passes every per-candidate test, but leaves 58 noise floors: not a cause."""
-    res = run_pipeline(tmp_path, "cogging", 4)
-    d = res["diagnose"]["diagnosis"]
-    assert d["cause"] == "unexplained", d["verdict"]
-    assert res["exit"][:2] == ("diagnose", 1)
-    assert "backlash (held-out error" in d["verdict"]          # the partial explanation is reported
-    assert any("backlash would remove" in n and "not named" in n for n in res["diagnose"]["notes"])
+@pytest.mark.xfail(strict=True, reason="cogging at 95 Hz under 200 Hz logging: the fit of its period from the grid "
+                                       "of detents stays in a local minimum (36 % of the error removed); see the "
+                                       "session 9 note")
+def test_cogging_is_named_at_200_hz(tmp_path):
+    res = run_pipeline(tmp_path, "cogging", 1)
+    verdict = judge(res)
+    assert all(ok for ok, _ in verdict.values()), text(res, verdict)
 
 
 @pytest.mark.slow

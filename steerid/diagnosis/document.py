@@ -55,7 +55,8 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
         "verdict": d.verdict(),
         "ties": list(d.ties),
         "found": [{"name": n, "parameters": {k: float(v) for k, v in p.items()}} for n, p in d.found],
-        "noise_floor": d.noise,
+        "noise_floor": d.sensor_noise,
+        "floor": {"value": d.noise, "judged_against": d.floor_name[:-1]},
         "heldout_in_noise_floors": d.noise_ratio,
         "unexplained_structure": [{"condition": n, "eta2": e} for n, e in d.structure()],
         "heldout": [{"id": k, "before": b, "after": a} for k, b, a in d.heldout],
@@ -63,6 +64,8 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
                     "ties": list(r.ties), "candidates": [_candidate(c) for c in r.candidates]}
                    for r in d.rounds],
     }
+    if d.repeat is not None and d.repeat.groups:
+        diag["repeatability_floor"] = d.repeat.as_dict()
     win = next((c for c in first.candidates if c.name == d.cause), None)
     if win is not None and win.removes:
         diag["evidence"] = f"removes the residual structure in: {', '.join(win.removes)}"

@@ -179,7 +179,7 @@ def _periodic(series: list[Series], r_all: np.ndarray, ratio: float) -> Conditio
                                        np.minimum((np.mod(s.y, period) / period * PHASE_BINS).astype(int),
                                                   PHASE_BINS - 1), -1) for s in series])
         means, counts, eta2, p = _anova(r_all, idx, PHASE_BINS, ratio)
-        if best is None or eta2 > best[2]:
+        if best is None or eta2 > best[3]:
             labels = tuple(f"{n}/rev phase {k + 1}/{PHASE_BINS}" for k in range(PHASE_BINS))
             best = (labels, means, counts, eta2, p)
     labels, means, counts, eta2, p = best

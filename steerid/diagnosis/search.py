@@ -42,7 +42,8 @@ from ..core.oe import OEFit, finite_residual, fit_oe, predict
 from ..core.freerun import FreeRun, free_run, summary_figures
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.recording import RecordingSet
-from .residuals import Analysis, Series, analyse
+from .repeat import Repeatability, repeatability
+from .residuals import PERIODIC, Analysis, Series, analyse
 from ..core.shots import Packed, pack
 
 MIN_IMPROVEMENT_PCT = 10.0
@@ -109,7 +110,7 @@ class Diagnosis:
     after: float                     # held-out position RMS, extended model
     model: Model
     rounds: tuple[Round, ...]
-    noise: float                     # position noise floor
+    noise: float                     # the floor the verdict is judged against (the larger of the two below)
     heldout: tuple[tuple[str, float, float], ...]   # per experiment: id, before, after
     traces: tuple[BeforeAfterTrace, ...]
     folds: str
@@ -117,6 +118,8 @@ class Diagnosis:
     free_before: tuple[FreeRun, ...] = ()     # the free run (MATLAB compare) of the base model
     free_after: tuple[FreeRun, ...] = ()      # ... and of the extended model
     pairs: tuple[Candidate, ...] = ()         # effects fitted two at once, when no single one qualified
+    sensor_noise: float = math.nan            # the position error noise alone explains
+    repeat: Repeatability | None = None       # the replicate experiments' floor
 
     @property
     def effects(self) -> tuple[str, ...]:
@@ -154,19 +157,36 @@ class Diagnosis:
         return (f"; free run from each start (MATLAB compare) {b:.1f} %" +
                 (f" -> {a:.1f} %" if self.found else ""))
 
+    @property
+    def floor_name(self) -> str:
+        """What the verdict is judged against: the larger of the sensor noise and the replicates' repeatability."""
+        return "repeatability floors" if self.repeat is not None and self.repeat.floor > self.sensor_noise \
+            else "noise floors"
+
+    def _floor_text(self) -> str:
+        if self.repeat is None or not self.repeat.groups:
+            return ""
+        n = sum(len(g) for g in self.repeat.groups)
+        rel = self.repeat.floor / self.sensor_noise if self.sensor_noise > 0 else math.inf
+        return (f"; {n} replicate runs in {len(self.repeat.groups)} groups repeat to {self.repeat.floor:.2g} "
+                f"({rel:.0f}x the sensor noise {self.sensor_noise:.2g}): " +
+                ("the verdict is judged against the rig's repeatability" if self.floor_name.startswith("repeat")
+                 else "within the sensor noise"))
+
     def _verdict(self) -> str:
         if self.cause == "unexplained":
             r = self.rounds[0]
-            tried = sorted([c for c in r.candidates if c.improvement_pct is not None],
+            tried = sorted([c for c in list(r.candidates) + list(self.pairs) if c.improvement_pct is not None],
                            key=lambda c: -c.improvement_pct)[:3]
-            best = "; best candidates: " + ", ".join(
+            best = "; best partial explanations: " + ", ".join(
                 f"{c.name} (held-out error {-c.improvement_pct:+.1f} %, {100 * max(c.explained or 0.0, 0.0):.0f} % "
-                "of the error above noise)" for c in tried) if tried else ""
+                "of the error above the floor)" for c in tried) if tried else ""
             st = self.structure()
             where = ("; the residual carries structure in " + ", ".join(f"{n} (eta2 {e:.2f})" for n, e in st)
                      if st else "; no residual condition carries structure")
-            return (f"unexplained: the base model's held-out RMS {self.before:.3g} is {self.noise_ratio:.0f} noise "
-                    f"floors ({self.noise:.2g}) and no known effect explains it{where}{best}")
+            return (f"unexplained: the base model's held-out RMS {self.before:.3g} is {self.noise_ratio:.0f} "
+                    f"{self.floor_name} ({self.noise:.2g}) and no known effect, alone or two together, explains it"
+                    f"{where}{best}{self._floor_text()}; to tell more, record {next_experiment(st, self.repeat)}")
         if self.cause == "none":
             r = self.rounds[0]
             tried = [c for c in r.candidates if c.improvement_pct is not None]
@@ -174,14 +194,15 @@ class Diagnosis:
             extra = f"; the best candidate, {best.name}, changes held-out error by {-best.improvement_pct:+.1f} %" \
                 if best is not None else ""
             return (f"the model is adequate: no extension beats it on held-out data beyond what noise explains "
-                    f"(held-out RMS {self.before:.3g}, noise floor {self.noise:.2g}{extra})")
+                    f"(held-out RMS {self.before:.3g}, {self.floor_name[:-1]} {self.noise:.2g}{extra})"
+                    f"{self._floor_text()}")
         together = any(c.qualifies for c in self.pairs)
         names = (" + ".join if together else " then ".join)(n for n, _ in self.found)
         if together:
             names += " (fitted together: neither alone explains the data)"
         tie = f" ({', '.join(self.ties)} explain the data about equally)" if self.ties else ""
-        left = (f"; left unexplained: {self.noise_ratio:.0f} noise floors" if self.noise_ratio > UNEXPLAINED_NOISE
-                else "")
+        left = (f"; left unexplained: {self.noise_ratio:.0f} {self.floor_name}"
+                if self.noise_ratio > UNEXPLAINED_NOISE else "") + self._floor_text()
         return (f"cause: {names}{tie}; held-out RMS {self.before:.3g} -> {self.after:.3g} "
                 f"({self.improvement_pct:.1f} % better){left}")
 
@@ -614,7 +635,10 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     search = _Search(data, model, loaded_data.effort, ctx, window, q, holdout, progress)
     search.idim_x = _idim_start(base_plant, loaded_data.fitted, model)
     st0 = _Structure(model, loaded_data.effort, ctx, ())
-    noise = search.noise = _noise_floor(search, st0, st0.plant.x_of(model), q)
+    sensor = _noise_floor(search, st0, st0.plant.x_of(model), q)
+    rep = repeatability(data, search.shots)
+    # the rules judge against the larger of the sensor noise and the rig's repeatability
+    noise = search.noise = max(sensor, rep.floor)
     notes = list(loaded_data.notes)
     rounds: list[Round] = []
     found: list[tuple[str, dict]] = []
@@ -691,7 +715,28 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     free_before = tuple(free_run(model, d, loaded_data.effort, q) for d in judged)
     free_after = tuple(free_run(final, d, loaded_data.effort, q) for d in judged) if found else free_before
     return Diagnosis(cause, params, tuple(found), base_cv.rms, last_cv.rms, final, tuple(rounds), noise, per,
-                     tuple(traces), search.fold_text, tuple(notes), free_before, free_after, pair_cands)
+                     tuple(traces), search.fold_text, tuple(notes), free_before, free_after, pair_cands, sensor, rep)
+
+
+NEXT = {   # the residual condition that carries the structure -> what to record to tell the causes apart
+    "direction": "steps of both signs at three or more levels each (friction per direction, a load)",
+    "position in the range": "a slow sweep over the whole travel in both directions (a torque by angle: spring, "
+                             "gravity, a load that moves)",
+    PERIODIC: "a slow constant-speed run over several motor revolutions (a torque periodic in the angle: cogging)",
+    "speed near zero": "slow reversals and break-away ramps (friction at low speed)",
+    "direction reversal": "reversals at several speeds (play, static friction)",
+    "input level": "steps at more levels, up to the drive's limit (a limit, friction rising with speed)",
+    "time since a step": "steps held longer than five time constants (the transient against the steady state)",
+}
+
+
+def next_experiment(structure: list[tuple[str, float]], repeat: Repeatability | None) -> str:
+    """A sentence: the experiment that would tell more (steerid next-experiment makes it a plan)."""
+    if structure:
+        return NEXT.get(structure[0][0], NEXT["direction"])
+    if repeat is None or not repeat.groups:
+        return "three replicate runs of one input (the rig's own repeatability) and one long log (drift over time)"
+    return "one long log at a constant input (drift over time: friction that changes as the rig warms up)"
 
 
 def _idim_start(plant: FreeParameters, data: tuple[ExpData, ...], model: Model) -> dict:

@@ -21,6 +21,12 @@ class Cogging(Effect):
     step_s = 2e-4
     evidence = ("position, periodic", "speed near zero")
 
+    def usable(self, ctx: Context):
+        if ctx.linear:
+            return ("a linear axis logs metres: its detents' period is the motor's per revolution through the screw "
+                    "pitch, which the rig file does not give")
+        return super().usable(ctx)
+
     def bounds(self, ctx: Context):
         return {"cogging_torque": (0.0, 5.0 * max(ctx.friction_scale, 1e-12)),
                 "cogging_period": (2.0 * math.pi / 200.0, 2.0 * math.pi),

@@ -1,0 +1,105 @@
+"""The rig's repeatability: how well the best time-invariant model could do on replicate experiments.
+
+Replicates are experiments of the same kind whose inputs agree sample for sample within their
+quantisation and noise (all but one sample in a thousand differ by at most :data:`SAME_INPUT` of
+the input's range plus six times the difference's robust spread) on the same time grid. A model that is the same on every run can at best predict a
+replicate as the others ran, so the rig's run-to-run differences (friction that changes with
+temperature, a load that moves) are an error no model of the kind diagnose fits can remove. The
+floor is measured as the held-out error is (:mod:`.search`): the position error over the same
+shots (windows of a long log restart at the logged position), each replicate against the mean
+of the other replicates of its group, leave-one-out.
+
+Examples
+--------
+>>> import numpy as np
+>>> same_input(np.array([0.0, 1.0, 1.0]), np.array([0.0, 1.0, 1.001]))
+True
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..core.load_data import ExpData
+from ..core.shots import Shot
+
+SAME_INPUT = 0.01
+
+
+@dataclass(frozen=True)
+class Repeatability:
+    """The replicate groups of a set and the error they allow.
+
+    Attributes
+    ----------
+    floor : float
+        The held-out position RMS the replicates allow (rad or m); 0 without replicates.
+    groups : tuple of tuple of str
+        The experiment ids of every group of two or more replicates.
+    samples : int
+        The samples the floor is measured on.
+    """
+
+    floor: float
+    groups: tuple[tuple[str, ...], ...]
+    samples: int
+
+    def as_dict(self) -> dict:
+        return {"value": self.floor, "groups": [list(g) for g in self.groups], "samples": self.samples,
+                "measure": "held-out position RMS of each replicate against the mean of its group's others, "
+                           "over the diagnosis' shots"}
+
+
+def same_input(a: np.ndarray, b: np.ndarray) -> bool:
+    """The same input sequence within its quantisation and noise (see the module docstring)."""
+    if a.shape != b.shape:
+        return False
+    span = max(float(np.max(np.abs(a))), float(np.max(np.abs(b))))
+    if span == 0.0:
+        return True
+    d = a - b
+    spread = 1.4826 * float(np.median(np.abs(d - np.median(d))))       # the logged inputs' noise, robustly
+    # all but the odd single-sample spike (one in a thousand) agree within noise and the quantisation share
+    return float(np.quantile(np.abs(d), 0.999)) <= SAME_INPUT * span + 6.0 * spread
+
+
+def groups(data: tuple[ExpData, ...]) -> list[list[ExpData]]:
+    """Groups of two or more replicates (same kind, same time grid, same input)."""
+    out: list[list[ExpData]] = []
+    for d in data:
+        for g in out:
+            r = g[0]
+            if (r.kind == d.kind and len(r.t) == len(d.t) and np.allclose(r.t - r.t[0], d.t - d.t[0],
+                                                                          atol=1e-6 * float(r.t[-1] - r.t[0]))
+                    and same_input(r.u, d.u)):
+                g.append(d)
+                break
+        else:
+            out.append([d])
+    return [g for g in out if len(g) >= 2]
+
+
+def repeatability(data: tuple[ExpData, ...], shots: list[Shot]) -> Repeatability:
+    """The repeatability floor of ``data`` over ``shots`` (:func:`steerid.core.load_data.make_shots` of it)."""
+    reps = groups(data)
+    if not reps:
+        return Repeatability(0.0, (), 0)
+    sq, n = 0.0, 0
+    for g in reps:
+        ids = [d.id for d in g]
+        # every replicate's displacement from each of its shots' start (the shots of replicates coincide)
+        starts = sorted({(s.start, len(s.t)) for s in shots if s.exp == ids[0]})
+        for a, m in starts:
+            disp = np.array([d.y[a:a + m] - d.y[a] for d in g])[:, 1:]
+            k = len(g)
+            total = disp.sum(axis=0)
+            for i in range(k):
+                other = (total - disp[i]) / (k - 1)
+                r = disp[i] - other
+                sq += float(r @ r)
+                n += r.size
+    floor = math.sqrt(sq / n) if n else 0.0
+    return Repeatability(floor, tuple(tuple(d.id for d in g) for g in reps), n)
