@@ -1,5 +1,5 @@
-"""Two effects at once (friction and the chain; tests/test_two_effects_position.py the rest),,
-end to end from the files
+"""Two effects at once (friction and the chain; tests/test_two_effects_position.py the rest),
+end to end from the files (fit-motor -> fit-load -> diagnose) on whole sets from the
 independent reference plant (tests/reference_sets.py): both named, in the extended model, with their parameters
 within the scorecard's 25 %, and no third effect named. Each pair acts where it physically acts (the drive's
 effects in the bare-motor logs too).
