@@ -50,3 +50,32 @@ def torque_step_set(seed: int = 0, replicates: int = 3, rate: float = 1000.0, du
                                        "torque_N_m": tq + rng.normal(0.0, 2e-4, t.shape)}))
     rig = {"gear_ratio": 1.0, "encoder_counts_per_rev": CPR}
     return SimSet(f"{name}-{seed}", rig, tuple(exps)), pl
+
+
+# a pendulum on a direct-drive motor (issue 22: J 0.063 published; fit-load without gravity answered 0.22)
+PENDULUM = dict(J=0.063, b=0.012, Tc=0.03, G=1.2, zero=0.0)
+
+
+def pendulum_set(seed: int = 0, rates=(300.0, 400.0, 500.0), duration: float = 12.0, spikes: float = 1e-3,
+                 plant: dict | None = None, name: str = "pendulum") -> tuple[SimSet, dict]:
+    """Three effort logs of a pendulum (-G sin(theta - zero)) swung by torque sines of rising amplitude, from
+    hanging to near the top (0 to about pi), torque estimated from the drive current: a little noise and a
+    share ``spikes`` of single-sample spikes ten times the torque's range."""
+    pl = dict(PENDULUM, **(plant or {}))
+    rng = np.random.default_rng(8000 + seed)
+    exps = []
+    for i, rate in enumerate(rates):
+        t = np.arange(0.0, duration, 1.0 / rate)
+        f = (0.3, 0.45, 0.6)[i % 3]
+        amp = pl["G"] * np.minimum(0.2 + 0.8 * t / duration, 1.0) * 0.35
+        tq = amp * np.sin(2 * math.pi * f * t) + 0.15 * pl["G"] * np.sin(2 * math.pi * 2.3 * f * t + i)
+        p = ref_params(Jm=pl["J"], bm=pl["b"], Tcm=pl["Tc"], effort=1.0, grav=pl["G"], gn=1.0, gz=pl["zero"])
+        th = ref_simulate(t, t, tq, p, 0.0, 2e-5, 0.0)
+        logged = tq + rng.normal(0.0, 0.005 * pl["G"], t.shape)
+        hit = rng.random(t.shape) < spikes
+        logged[hit] += rng.choice([-1.0, 1.0], hit.sum()) * 10.0 * float(np.ptp(tq))
+        eid = f"swing-{int(rate)}Hz"
+        exps.append(SimExperiment(eid, "effort-log", f"loaded/{eid}.csv",
+                                  {"time_s": t, "position_counts": _counts(th, 8192), "torque_N_m": logged}))
+    rig = {"gear_ratio": 1.0, "encoder_counts_per_rev": 8192}
+    return SimSet(f"{name}-{seed}", rig, tuple(exps)), pl

@@ -28,7 +28,7 @@ def test_diagnose_names_the_current_limit_a_motor_file_did_not_know(tmp_path, mo
     assert g["after"] < g["before"] and abs(g["improvement_pct"] - 100 * (g["before"] - g["after"]) / g["before"]) < 1e-3   # figures carry 6 digits
     names = {c["name"] for c in diag["candidates"]}
     assert names == {"dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
-                     "asymmetric-viscous", "constant-load", "centering-spring", "compliance"}
+                     "asymmetric-viscous", "constant-load", "centering-spring", "compliance", "gravity", "cogging"}
     # the extended model is a model: it holds the extension, and simulate and fit-load's readers take it
     assert d["model"]["extensions"][0]["name"] == "current-limit"
     assert {"J", "b", "Tc"} <= set(d["model"]["load"])

@@ -134,9 +134,9 @@ def test_one_step_leave_out_refits_agree_with_real_refits(which, monkeypatch):
     from steerid.core.shots import pack
     seen = {}
 
-    def spy(plant, data, shots, oe, lb):
+    def spy(plant, data, shots, oe, lb, refit=None):
         seen.update(plant=plant, data=data, shots=shots, oe=oe, lb=lb)
-        return orig(plant, data, shots, oe, lb)
+        return orig(plant, data, shots, oe, lb, refit)
 
     orig = lf._holdout
     monkeypatch.setattr(lf, "_holdout", spy)

@@ -38,10 +38,10 @@ class States:
         return savgol(x, self.window, ORDER)
 
 
-def states(t: np.ndarray, theta: np.ndarray) -> States:
-    """Filtered states on a uniform grid ``t`` (needs at least ORDER + 2 samples)."""
+def states(t: np.ndarray, theta: np.ndarray, window: int = WINDOW) -> States:
+    """Filtered states on a uniform grid ``t`` (needs at least ORDER + 2 samples); ``window`` samples (odd)."""
     dt = float(t[1] - t[0])
-    n = min(WINDOW, len(t) if len(t) % 2 else len(t) - 1)
+    n = min(window, len(t) if len(t) % 2 else len(t) - 1)
     return States(t, savgol(theta, n, ORDER), savgol(theta, n, ORDER, 1, dt), savgol(theta, n, ORDER, 2, dt), n)
 
 

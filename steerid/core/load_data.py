@@ -61,6 +61,7 @@ class ExpData:
     resampled: bool
     u_sigma: float = 0.0                 # noise of the logged voltage (0 for an applied effort)
     u_cuts: np.ndarray | None = None     # step boundaries when the log was restored to its command
+    spikes: tuple[int, float] = (0, 0.0)  # single-sample spikes of the effort replaced (how many, the largest)
 
     @property
     def id(self) -> str:
@@ -100,9 +101,46 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
     if q is not None and not rset.rig.linear:
         y = y + 0.5 * q            # the encoder floors: the shaft lies on average half a count above
     u_sigma, cuts = 0.0, None
+    spikes: tuple[int, float] = (0, 0.0)
     if not effort:
         u, u_sigma, cuts = step_command(u) if rec.kind == "open-loop-step" else (u, _noise(u), None)
-    return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts)
+    else:
+        u, spikes = despike(u)
+    return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts, spikes)
+
+
+SPIKE_SIGMAS = 8.0        # a sample this many robust sigmas off the median of its neighbours ...
+SPIKE_SHARE = 0.05        # ... and by more than this share of the signal's range is a spike
+
+
+def despike(u: np.ndarray) -> tuple[np.ndarray, tuple[int, float]]:
+    """``u`` with its single-sample spikes (a torque estimated from a drive's current: one sample ten times the
+    rest) replaced by the median of the five samples around them; (how many, the largest jump). A step keeps
+    its edge (a running median follows a step exactly); two or more samples in a row are motion, not a spike.
+
+    Examples
+    --------
+    >>> u = np.zeros(50); u[20] = 10.0; u[30:] = 1.0
+    >>> clean, (n, big) = despike(u)
+    >>> n, float(clean[20]), float(clean[35])
+    (1, 0.0, 1.0)
+    """
+    if u.size < 5:
+        return u, (0, 0.0)
+    from scipy.ndimage import median_filter
+    med = median_filter(u, size=5, mode="nearest")
+    r = u - med
+    sigma = 1.4826 * float(np.median(np.abs(r - np.median(r))))
+    lim = max(SPIKE_SIGMAS * sigma, SPIKE_SHARE * float(np.ptp(med)))
+    bad = np.abs(r) > lim
+    if lim <= 0 or not bad.any():
+        return u, (0, 0.0)
+    single = bad & ~np.roll(bad, 1) & ~np.roll(bad, -1)
+    if not single.any():
+        return u, (0, 0.0)
+    out = u.copy()
+    out[single] = med[single]
+    return out, (int(single.sum()), float(np.max(np.abs(r[single]))))
 
 
 def _still(rset: RecordingSet) -> float:
@@ -165,6 +203,11 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
         notes.append(f"experiments {', '.join(still)}: the steering never broke away (friction held it); "
                      "fitted as evidence of the friction")
     validation = tuple(_prepare(r, rset, False) for r in val_recs)
+    for d in fitted:
+        if d.spikes[0]:
+            notes.append(f"{d.id}: {d.spikes[0]} single-sample spike(s) in the {'force' if rset.rig.linear else 'torque'}"
+                         f" (up to {d.spikes[1]:.3g} off its neighbours) replaced by the median of the five samples "
+                         "around them")
     for d in fitted + validation:
         if d.resampled:
             notes.append(f"{d.id}: time not uniform; resampled to {1 / (d.t[1] - d.t[0]):.4g} Hz")

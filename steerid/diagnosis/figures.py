@@ -13,7 +13,8 @@ from ..io.figures import new_figure, save
 
 
 def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, unit: str) -> Path:
-    fig, ax = new_figure(3, 3, (13, 9.5))
+    rows = 1 + -(-len(a.conditions) // 3)          # the correlations and the text, then three conditions a row
+    fig, ax = new_figure(rows, 3, (13, 3.2 * rows))
     acf, ccf = ax[0, 0], ax[0, 1]
     acf.bar(a.lags[1:], a.acf[1:], color="C0")
     for s in (-1, 1):
@@ -42,6 +43,8 @@ def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, u
         axk.set_xticks(range(len(c.labels)), [f"{lb}\n(n={n})" for lb, n in zip(c.labels, c.counts)], fontsize=7)
         axk.set_title(f"by {c.name}: eta^2 {c.eta2 * 100:.1f} %" + (" (structured)" if c.structured else ""))
         axk.set_ylabel(f"mean speed residual ({unit}/s)")
+    for k in range(len(a.conditions), 3 * (rows - 1)):
+        ax[1 + k // 3, k % 3].axis("off")
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     return save(fig, folder, name)

@@ -2,7 +2,9 @@
 
 Replicates are experiments of the same kind whose inputs agree sample for sample within their
 quantisation and noise (all but one sample in a thousand differ by at most :data:`SAME_INPUT` of
-the input's range plus six times the difference's robust spread) on the same time grid. A model that is the same on every run can at best predict a
+the input's range plus six times the two logs' sample noise, robustly from their sample-to-sample
+changes) on the same time grid. A model
+that is the same on every run can at best predict a
 replicate as the others ran, so the rig's run-to-run differences (friction that changes with
 temperature, a load that moves) are an error no model of the kind diagnose fits can remove. The
 floor is measured as the held-out error is (:mod:`.search`): the position error over the same
@@ -60,10 +62,16 @@ def same_input(a: np.ndarray, b: np.ndarray) -> bool:
     span = max(float(np.max(np.abs(a))), float(np.max(np.abs(b))))
     if span == 0.0:
         return True
-    d = a - b
-    spread = 1.4826 * float(np.median(np.abs(d - np.median(d))))       # the logged inputs' noise, robustly
+    # each log's own sample noise, robustly from its sample-to-sample changes (a held or smooth input changes by
+    # its noise alone between most samples)
+    noise = math.hypot(_noise(a), _noise(b))
     # all but the odd single-sample spike (one in a thousand) agree within noise and the quantisation share
-    return float(np.quantile(np.abs(d), 0.999)) <= SAME_INPUT * span + 6.0 * spread
+    return float(np.quantile(np.abs(a - b), 0.999)) <= SAME_INPUT * span + 6.0 * noise
+
+
+def _noise(x: np.ndarray) -> float:
+    dx = np.diff(x)
+    return 1.4826 * float(np.median(np.abs(dx - np.median(dx)))) / math.sqrt(2.0) if dx.size else 0.0
 
 
 def groups(data: tuple[ExpData, ...]) -> list[list[ExpData]]:

@@ -37,6 +37,7 @@ class Condition:
     counts: tuple[int, ...]
     eta2: float
     p: float
+    per_rev: int = 0               # the periodic condition's period: this many per revolution (0: not periodic)
 
     @property
     def structured(self) -> bool:
@@ -181,9 +182,9 @@ def _periodic(series: list[Series], r_all: np.ndarray, ratio: float) -> Conditio
         means, counts, eta2, p = _anova(r_all, idx, PHASE_BINS, ratio)
         if best is None or eta2 > best[3]:
             labels = tuple(f"{n}/rev phase {k + 1}/{PHASE_BINS}" for k in range(PHASE_BINS))
-            best = (labels, means, counts, eta2, p)
-    labels, means, counts, eta2, p = best
-    return Condition(PERIODIC, labels, means, counts, eta2, p)
+            best = (labels, means, counts, eta2, p, n)
+    labels, means, counts, eta2, p, n = best
+    return Condition(PERIODIC, labels, means, counts, eta2, p, n)
 
 
 def analyse(series: list[Series]) -> Analysis:

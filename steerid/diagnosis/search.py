@@ -42,6 +42,7 @@ from ..core.oe import OEFit, finite_residual, fit_oe, predict
 from ..core.freerun import FreeRun, free_run, summary_figures
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.recording import RecordingSet
+from .linear_start import structure_start
 from .repeat import Repeatability, repeatability
 from .residuals import PERIODIC, Analysis, Series, analyse
 from ..core.shots import Packed, pack
@@ -400,6 +401,7 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     eff = effects.get(name)
     st = _Structure(base_model, search.effort, ctx, found + (name,))
     best, best_x, best_start, best_loads = math.inf, None, None, fitted_x
+    linear = False                    # the best start is the structure's inverse-dynamics one
     for stage in range(2):
         if stage == 1 and best_start is None:
             search.progress(f"  {name}: no starting value at this logging rate")
@@ -409,22 +411,29 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
             # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts); and the
             # load terms may start from the IDIM-LS start instead (a wrong structure's output-error fit can sit in a
             # basin far from it: an inertia 8x too large on long torque-step logs)
-            for loads in (fitted_x, search.idim_x or fitted_x) if stage == 0 else (best_loads,):
+            for loads in ((fitted_x,) + ((search.idim_x,) if search.idim_x else ())) if stage == 0 else (best_loads,):
                 x = np.clip([start[nm[1]] if nm[0] == name else
                              loads[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
                              for nm in st.plant.names], st.lb, st.ub)
                 s = _sse(st.plant, x, packed)
                 if s < best:
-                    best, best_x, best_start, best_loads = s, x, start, loads
-            if stage == 0 and not search.idim_x:
-                continue
+                    best, best_x, best_start, best_loads, linear = s, x, start, loads, False
+        if stage == 0:
+            # the structure's own inverse-dynamics start, where every effect in it is linear in its parameters
+            x = structure_start(st.plant, search.data)
+            if x is not None:
+                x = np.clip(x, st.lb, st.ub)
+                s = _sse(st.plant, x, packed)
+                if s < best:
+                    best, best_x, linear = s, x, True
     # the fit's window speeds start where the base fit left them (the effect changes them little); the
     # starts above are judged with the data's own (judged with the base's, compliance seed 3 of the
     # scorecard picked a start an octave off and converged there)
     if best_x is None:                # every start breaks the simulation down
         return Candidate(name, "not tried: the model cannot be simulated from any of its starts", {}, {}), None
     try:
-        f = st.fit(replace(packed, w0=base_w0), best_x)
+        # (an inverse-dynamics start owes nothing to the base fit: its window speeds are the data's own)
+        f = st.fit(packed if linear else replace(packed, w0=base_w0), best_x)
     except NoAnswerError as exc:       # the fit ended where the simulation breaks down: no candidate
         search.progress(f"  {name}: {exc}")
         return Candidate(name, f"failed: {exc}", {}, {}), None
@@ -470,6 +479,9 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     # the base gets every evaluation it needs: a candidate must not win by a better-converged load alone
     base_fit = base_st.fit(packed, x_base0, max_nfev=None)
     base_an = analyse(search.series(base_fit.theta, base_fit.speed))
+    periodic = base_an.condition(PERIODIC)
+    # a periodic structure in the residual gives the period a candidate starts from (cogging)
+    search.ctx = ctx = replace(ctx, per_rev=periodic.per_rev if periodic.structured else 0)
     # effective share of independent samples, from the first round's base residuals
     ratio = min(max(base_an.eff_ratio, 1e-4), 1.0) if ratio_hint is None else ratio_hint
     p_base = _n_params(base_st.plant, packed)
@@ -559,13 +571,26 @@ def _pairs(search: _Search, rnd: Round, base_info, ratio: float, found: tuple[st
     (the pairs' entries, the winner's (structure, fit), its CV) or (entries, None, None)."""
     base_st, base_fit, base_cv = base_info
     fits = search.last_fits
-    ranked = sorted([c for c in rnd.candidates if c.status == "fitted" and not c.negligible and fits.get(c.name)],
-                    key=lambda c: c.delta_bic)[:PAIR_TOP]
+    usable = sorted([c for c in rnd.candidates if c.status == "fitted" and fits.get(c.name)],
+                    key=lambda c: c.delta_bic)
+    ranked = [c for c in usable if not c.negligible][:PAIR_TOP]
     pairs = [(a.name, b.name) for i, a in enumerate(ranked) for b in ranked[i + 1:] if compatible(a.name, b.name)]
-    if not pairs:
-        return (), None, None
     packed = search.packed
     n = int(packed.fitted.sum())
+    # and every other pair whose inverse-dynamics start alone already beats the best single fit: two effects that
+    # each look useless alone (friction per direction in its viscous part, beside its Coulomb part) can be the answer
+    best_single = min((c.rms for c in usable), default=math.inf) ** 2 * n
+    for i, a in enumerate(usable):
+        for b in usable[i + 1:]:
+            pair = (a.name, b.name)
+            if pair in pairs or (b.name, a.name) in pairs or not compatible(*pair):
+                continue
+            st = _Structure(base_st.plant.base, search.effort, search.ctx, found + pair)
+            lin = structure_start(st.plant, search.data)
+            if lin is not None and _sse(st.plant, np.clip(lin, st.lb, st.ub), packed) < best_single:
+                pairs.append(pair)
+    if not pairs:
+        return (), None, None
     bic_base = _bic(float(base_fit.result.sse), n, _n_params(base_st.plant, packed), ratio)
     search.progress(f"no single effect explains the data: fitting {len(pairs)} pairs: "
                     + ", ".join(" + ".join(p) for p in pairs))
@@ -574,9 +599,11 @@ def _pairs(search: _Search, rnd: Round, base_info, ratio: float, found: tuple[st
         st = _Structure(base_st.plant.base, search.effort, search.ctx, found + pair)
         best = None
         single = [dict(zip(fits[o][0].plant.names, fits[o][1].result.x)) for o in pair]
-        for k in range(2):                      # the load terms of either single fit, each effect from its own
-            vals = {**single[1 - k], **single[k]}
-            x0 = np.clip([vals[nm] for nm in st.plant.names], st.lb, st.ub)
+        starts = [np.array([{**single[1 - k], **single[k]}[nm] for nm in st.plant.names]) for k in range(2)]
+        # (the load terms of either single fit, each effect from its own; and the pair's inverse-dynamics start)
+        lin = structure_start(st.plant, search.data)
+        for x0 in starts + ([lin] if lin is not None else []):
+            x0 = np.clip(x0, st.lb, st.ub)
             s = _sse(st.plant, x0, packed)
             if best is None or s < best[0]:
                 best = (s, x0)
@@ -678,7 +705,8 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
             st, f = pfit
             current = st.plant.model(f.result.x)
             single = {c.name: c for c in rounds[0].candidates}
-            names = sorted([e.name for e in st.effects if e.name not in carried], key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
+            names = sorted([e.name for e in st.effects if e.name not in carried],
+                           key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
             found = [(e, dict(current.extension(e).parameters)) for e in names]
             last_cv = pcv
     if found:

@@ -21,6 +21,12 @@ class AsymmetricFriction(Effect):
         c = ctx.friction_scale
         return [{"coulomb_pos": c * (1 + d), "coulomb_neg": c * (1 - d)} for d in (-0.2, 0.0, 0.2)]
 
+    def idim_columns(self, w, theta, ctx):
+        return [("pos", (w > 0).astype(float)), ("neg", -(w < 0).astype(float))]
+
+    def from_idim(self, c, ctx):
+        return {"coulomb_pos": c["pos"], "coulomb_neg": c["neg"]}
+
     def apply(self, E, p, ctx):
         lo = 0.0 if E[X_MODE] != 0 else -E[X_TCM]
         E[X_TCP] = max(float(p["coulomb_pos"]) - E[X_TCM], lo)

@@ -1,5 +1,7 @@
 """asymmetric-viscous: viscous friction b+ for w > 0 and b- for w < 0 (totals on the motor shaft)."""
 
+import numpy as np
+
 from ..models.layout import X_BL, X_BM, X_DBN, X_MODE
 from .base import Context, Effect
 
@@ -20,6 +22,12 @@ class AsymmetricViscous(Effect):
 
     def starts(self, ctx: Context):
         return [{"viscous_pos": ctx.b * (1 + d), "viscous_neg": ctx.b * (1 - d)} for d in (-0.2, 0.0, 0.2)]
+
+    def idim_columns(self, w, theta, ctx):
+        return [("pos", np.where(w > 0, w, 0.0)), ("neg", np.where(w < 0, w, 0.0))]
+
+    def from_idim(self, c, ctx):
+        return {"viscous_pos": c["pos"], "viscous_neg": c["neg"]}
 
     def apply(self, E, p, ctx):
         # the steering body carries the direction dependence (the motor's own b is measured bare)

@@ -1,5 +1,7 @@
 """backlash: free play in the chain; inside the gap the motor turns alone and the steering stays."""
 
+import math
+
 from ..models.layout import X_GAP, X_MODE, X_TCN, X_TCP
 from .base import Context, Effect
 
@@ -17,7 +19,11 @@ class Backlash(Effect):
     evidence = ("direction reversal", "speed near zero")
 
     def _scale(self, ctx: Context) -> float:
-        return max(ctx.pos_max - ctx.pos_min, 1e-9)
+        travel = max(ctx.pos_max - ctx.pos_min, 1e-9)
+        if ctx.linear:
+            return travel
+        # play wider than a quarter turn of the steering is no play: a long ramp's travel is no scale for it
+        return min(travel, 2.0 * math.pi * (ctx.gear_ratio or 1.0))
 
     def bounds(self, ctx: Context):
         return self.share_bounds(ctx, {"backlash": (0.0, 0.25 * self._scale(ctx))})

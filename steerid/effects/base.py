@@ -39,13 +39,18 @@ class Context:
     pos_max: float = math.nan
     dt: float = math.nan          # logging step
     gear_ratio: float = 1.0       # N: the steering turns theta / N for the motor's theta
+    per_rev: int = 0              # the period per revolution that structures the base's residual most (0: unknown)
 
     @property
     def friction_scale(self) -> float:
-        """The Coulomb friction the effects' bounds and starts scale with: the model's, but at least 2 % of the
-        largest driving torque (a base fit can leave Tc at its bound 0, and every scale with it)."""
+        """The Coulomb friction the effects' bounds and starts scale with: the model's, unless the base fit left it
+        at next to nothing (below 2 % of the largest driving torque: at its bound 0, where every scale would
+        vanish with it), then a fifth of that torque (on the torque-step motor Tc came out 1.7e-12 with the
+        friction per direction at 0.037 and 0.003 N m: 63 % and 5 % of the largest torque)."""
         tm = self.torque_max
-        return max(self.Tc, 0.02 * tm) if math.isfinite(tm) else self.Tc
+        if not math.isfinite(tm) or self.Tc >= 0.02 * tm:
+            return self.Tc
+        return 0.2 * tm
 
     @property
     def torque_max(self) -> float:
@@ -168,6 +173,17 @@ class Effect:
     def refine_starts(self, ctx: Context, best: Mapping[str, float]) -> list[dict[str, float]]:
         """A second stage of starts, tried after ``best``, the best of :meth:`starts` (none by default)."""
         return []
+
+    def idim_columns(self, w: np.ndarray, theta: np.ndarray, ctx: Context) -> list[tuple[str, np.ndarray]] | None:
+        """Regressors of the effect's torque where it is linear in its parameters: (key, column) pairs whose
+        coefficients, fitted with the base's in inverse-dynamics least squares (driving torque = J a + friction +
+        sum of coefficient x column, every term on the motor shaft), give its parameters through
+        :meth:`from_idim`. None (the default): the effect is not linear in its parameters (a delay, a gap)."""
+        return None
+
+    def from_idim(self, c: Mapping[str, float], ctx: Context) -> dict[str, float]:
+        """The effect's parameters from its columns' coefficients ``c`` (by key)."""
+        raise NotImplementedError
 
     def apply(self, E: np.ndarray, p: Mapping[str, float], ctx: Context) -> None:
         """Change the fine-step kernel's parameter array ``E`` (steerid.models.ext_kernel)."""

@@ -1,5 +1,7 @@
 """centering-spring: the steering pulls back toward a centre, extra torque -k (theta - theta0)."""
 
+import numpy as np
+
 from ..models.layout import X_K, X_X0
 from .base import Context, Effect
 
@@ -19,13 +21,23 @@ class CenteringSpring(Effect):
 
     def bounds(self, ctx: Context):
         span = ctx.pos_max - ctx.pos_min
+        # a centre far outside the travel makes the spring a constant load in disguise (on a long ramp it fitted
+        # the friction per direction with a centre 5,000 rad away): within a quarter of the travel beyond its ends
         return {"stiffness": (0.0, 20.0 * ctx.friction_scale / self._half(ctx)),
-                "center": (ctx.pos_min - span, ctx.pos_max + span)}
+                "center": (ctx.pos_min - 0.25 * span, ctx.pos_max + 0.25 * span)}
 
     def starts(self, ctx: Context):
         mid = 0.5 * (ctx.pos_min + ctx.pos_max)
+        lo, hi = self.bounds(ctx)["center"]
         return [{"stiffness": f * ctx.friction_scale / self._half(ctx), "center": c}
-                for f in (0.2, 0.6) for c in (mid, 0.0)]
+                for f in (0.2, 0.6) for c in (mid, min(max(0.0, lo), hi))]
+
+    def idim_columns(self, w, theta, ctx):
+        return [("k", theta), ("offset", np.ones_like(w))]
+
+    def from_idim(self, c, ctx):
+        k = c["k"]
+        return {"stiffness": k, "center": -c["offset"] / k if k != 0 else 0.5 * (ctx.pos_min + ctx.pos_max)}
 
     def apply(self, E, p, ctx):
         E[X_K] += float(p["stiffness"])

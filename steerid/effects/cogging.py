@@ -33,9 +33,11 @@ class Cogging(Effect):
                 "cogging_phase": (-2.0 * math.pi, 2.0 * math.pi)}
 
     def starts(self, ctx: Context):
+        # the period the base model's residual shows (diagnosis/residuals.py), else every one of the grid
+        periods = (ctx.per_rev,) if ctx.per_rev else PERIODS
         return [{"cogging_torque": 0.3 * ctx.friction_scale, "cogging_period": 2.0 * math.pi / n,
                  "cogging_phase": ph}
-                for n in PERIODS for ph in (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)]
+                for n in periods for ph in (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)]
 
     def refine_starts(self, ctx: Context, best):
         # the best period's neighbourhood, and the torque's scale

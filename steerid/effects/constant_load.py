@@ -1,5 +1,7 @@
 """constant-load: a constant torque on the steering whatever it does (extra torque -load)."""
 
+import numpy as np
+
 from ..models.layout import X_LOAD
 from .base import Context, Effect
 
@@ -18,6 +20,12 @@ class ConstantLoad(Effect):
 
     def starts(self, ctx: Context):
         return [{"load": f * ctx.friction_scale} for f in (-0.3, -0.1, 0.1, 0.3)]
+
+    def idim_columns(self, w, theta, ctx):
+        return [("load", np.ones_like(w))]
+
+    def from_idim(self, c, ctx):
+        return {"load": c["load"]}
 
     def apply(self, E, p, ctx):
         E[X_LOAD] += float(p["load"])

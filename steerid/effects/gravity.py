@@ -3,6 +3,8 @@ torque from kingpin inclination): extra torque on the motor shaft -gravity_torqu
 
 import math
 
+import numpy as np
+
 from ..models.layout import X_GN, X_GRAV, X_GZ
 from .base import Context, Effect
 
@@ -33,6 +35,14 @@ class Gravity(Effect):
         mags = sorted({0.5 * ctx.friction_scale, 0.3 * self._scale(ctx), 0.8 * self._scale(ctx)})
         return [{"gravity_torque": g, "zero_angle": z} for g in mags
                 for z in (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)]
+
+    def idim_columns(self, w, theta, ctx):
+        q = theta / (ctx.gear_ratio or 1.0)
+        return [("sin", np.sin(q)), ("cos", np.cos(q))]
+
+    def from_idim(self, c, ctx):
+        # G sin(q - z) = G cos z sin q - G sin z cos q
+        return {"gravity_torque": math.hypot(c["sin"], c["cos"]), "zero_angle": math.atan2(-c["cos"], c["sin"])}
 
     def apply(self, E, p, ctx):
         E[X_GRAV] = float(p["gravity_torque"])

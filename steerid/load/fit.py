@@ -39,6 +39,8 @@ NAMES = ("J", "b", "Tc")
 WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start
 WINDOW_MAX_S = 1.0
 MOVING_FRACTION = 0.02    # IDIM uses samples faster than this share of the top speed
+REFIT_NFEV = 30           # a leave-out refit starts at the full fit: it needs few steps (a wrong structure's would
+#                           run to scipy's 100 per unknown, window speeds included: minutes on a pendulum log)
 
 
 @dataclass(frozen=True)
@@ -126,23 +128,32 @@ def _plant(base: Model, effort: bool) -> FreeParameters:
     return FreeParameters(base, effort, [(LOAD, k) for k in NAMES], context(base, effort))
 
 
+def drive_torque(plant: FreeParameters, d: ExpData) -> np.ndarray:
+    """The torque (or force) that drives the axis, smoothed as the states are: the effort, or kt/R (V - kg w)
+    clipped at a current limit the model carries."""
+    st = d.st
+    base = plant.base
+    if base.motor is None or plant.effort:
+        return st.smooth(d.u)
+    m = base.motor
+    T = m.kt / m.R * (st.smooth(d.u) - m.kg * st.speed)
+    lim = base.extension("current-limit")
+    if lim is not None:
+        Tl = m.kt * lim.parameters["current_limit"]
+        T = np.clip(T, -Tl, Tl)
+    return T
+
+
 def _regressors(plant: FreeParameters, d: ExpData):
     """IDIM rows: (X, y) with y = effort minus the motor's own terms, X = [a, w, sgn w] reflected."""
     st = d.st
     w, a = st.speed, st.accel
     base = plant.base
+    T = drive_torque(plant, d)
     if base.motor is None:
-        return np.column_stack([a, w, np.sign(w)]), st.smooth(d.u)
+        return np.column_stack([a, w, np.sign(w)]), T
     m = base.motor
     N = base.gear_ratio
-    if plant.effort:
-        T = st.smooth(d.u)
-    else:
-        T = m.kt / m.R * (st.smooth(d.u) - m.kg * w)
-        lim = base.extension("current-limit")
-        if lim is not None:
-            Tl = m.kt * lim.parameters["current_limit"]
-            T = np.clip(T, -Tl, Tl)
     y = T - m.Jm * a - m.b * w - m.Tcf * np.sign(w)
     return np.column_stack([a / N**2, w / N**2, np.sign(w) / N]), y
 
@@ -375,7 +386,7 @@ def _oe_refit(plant: FreeParameters, shots: list[Shot], oe: OEFit, lb):
         x = oe.without(test)
         if x is None:
             x = fit_oe(plant, pack([s for s in shots if s.exp not in held]), oe.result.x, lb, [np.inf] * 3,
-                       NAMES).result.x
+                       NAMES, max_nfev=REFIT_NFEV).result.x
         return x
     return refit
 
@@ -409,7 +420,7 @@ def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot]
     for eid, train, test in groups:
         x = refit(train) if refit is not None else oe.without(test)
         if x is None:              # the one-step refit crosses a bound: refit for real
-            x = fit_oe(plant, pack(train), oe.result.x, lb, [np.inf] * 3, NAMES).result.x
+            x = fit_oe(plant, pack(train), oe.result.x, lb, [np.inf] * 3, NAMES, max_nfev=REFIT_NFEV).result.x
         xs.append(x)
         tp = pack(test)
         th = predict(plant, tp, x)[0]
