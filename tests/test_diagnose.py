@@ -36,7 +36,7 @@ def _example_model():
 
 
 def _ctx(model):
-    return context(model, False, u_max=20.0, w_max=300.0, pos_min=-40.0, pos_max=40.0, dt=0.005)
+    return context(model, False, u_max=20.0, w_max=300.0, pos_min=-40.0, pos_max=40.0, dt=0.005, per_rev=6)     # (a periodic residual: cogging is tried)
 
 
 def test_registry_holds_the_twelve_effects_of_the_contract():

@@ -74,7 +74,8 @@ def test_every_effect_at_its_bounds_and_degenerate_values_runs_or_says_why(layou
     data = select(rs, base if not effort else None)
     d = data.fitted[0]
     ctx = context(base, effort, u_max=float(np.max(np.abs(d.u))), w_max=float(np.max(np.abs(d.st.speed))) + 1e-9,
-                  pos_min=float(d.y.min()), pos_max=float(d.y.max()), dt=float(d.t[1] - d.t[0]))
+                  pos_min=float(d.y.min()), pos_max=float(d.y.max()), dt=float(d.t[1] - d.t[0]),
+                  per_rev=6)      # (cogging is tried where the residual is periodic: here it always is)
     packed = pack(make_shots(data.fitted, 0.3, None))
     counts = {"ran": 0, "refused": 0, "non-finite": 0}
     tried = 0

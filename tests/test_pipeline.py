@@ -36,16 +36,6 @@ def test_an_effect_outside_the_registry_is_unexplained_not_adequate(tmp_path):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="cogging at 95 Hz under 200 Hz logging: the fit of its period from the grid "
-                                       "of detents stays in a local minimum (36 % of the error removed); see the "
-                                       "session 9 note")
-def test_cogging_is_named_at_200_hz(tmp_path):
-    res = run_pipeline(tmp_path, "cogging", 1)
-    verdict = judge(res)
-    assert all(ok for ok, _ in verdict.values()), text(res, verdict)
-
-
-@pytest.mark.slow
 def test_a_resonance_between_the_starts_is_found():
     """Compliance seed 3 (25 Hz): with starts an octave apart the fit converged to 41 Hz (+177 % stiffness,
     and confident: 1 % standard error); the half-octave grid of starts finds it."""

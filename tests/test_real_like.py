@@ -14,7 +14,7 @@ from real_like import pendulum_set, torque_step_set
 
 @pytest.mark.slow
 def test_a_spiky_pendulum_is_diagnosed_as_gravity_with_its_published_inertia(tmp_path):
-    sim, pl = pendulum_set(0)
+    sim, pl = pendulum_set(0, duration=8.0)
     folder = tmp_path / sim.name
     write_set(sim, folder)
     run = steps.fit_load_step(folder, None, tmp_path / "model.yaml")

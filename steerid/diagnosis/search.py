@@ -186,7 +186,8 @@ class Diagnosis:
             where = ("; the residual carries structure in " + ", ".join(f"{n} (eta2 {e:.2f})" for n, e in st)
                      if st else "; no residual condition carries structure")
             return (f"unexplained: the base model's held-out RMS {self.before:.3g} is {self.noise_ratio:.0f} "
-                    f"{self.floor_name} ({self.noise:.2g}) and no known effect, alone or two together, explains it"
+                    f"{self.floor_name} ({self.noise:.2g}) and no known effect, alone"
+                    f"{' or two together' if self.pairs else ''}, explains it"
                     f"{where}{best}{self._floor_text()}; to tell more, record {next_experiment(st, self.repeat)}")
         if self.cause == "none":
             r = self.rounds[0]
@@ -274,7 +275,7 @@ class _Search:
         self.data, self.effort, self.ctx, self.progress = data, effort, ctx, progress
         self.window = window
         self.idim_x: dict = {}        # the load terms' IDIM-LS start, where it differs from the model's
-        self.last_fits: dict = {}     # the last round's candidate fits by name
+        self.first_fits: dict = {}    # the first round's candidate fits by name (pairs are made of them)
         self.shots = make_shots(data, window, quantum)
         self.packed = pack(self.shots)
         # held-out units: whole experiments where there are runs from rest to rest (a long log among them is
@@ -553,7 +554,8 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     label = "base model" if not found else "base + " + " + ".join(found)
     rnd = Round(label, base_cv.rms, tuple(cands), winner.name if winner else None, ties, base_an, after_an)
     win_info = (fits[winner.name], cvs[winner.name]) if winner else None
-    search.last_fits = fits
+    if not search.first_fits:
+        search.first_fits = fits
     return rnd, win_info, (base_st, base_fit, base_cv), ratio
 
 
@@ -565,12 +567,11 @@ def compatible(a: str, b: str) -> bool:
                 or (ea.replaces_b and eb.replaces_b))
 
 
-def _pairs(search: _Search, rnd: Round, base_info, ratio: float, found: tuple[str, ...]):
+def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, found: tuple[str, ...]):
     """When no single effect qualifies: the best PAIR_TOP candidates by BIC fitted jointly, pair by pair, from
     the two single fits' parameters, and judged by the single effects' rules against the same base. Returns
     (the pairs' entries, the winner's (structure, fit), its CV) or (entries, None, None)."""
     base_st, base_fit, base_cv = base_info
-    fits = search.last_fits
     usable = sorted([c for c in rnd.candidates if c.status == "fitted" and fits.get(c.name)],
                     key=lambda c: c.delta_bic)
     ranked = [c for c in usable if not c.negligible][:PAIR_TOP]
@@ -697,27 +698,33 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
                          f"{MIN_REMOVED_NOISE:g} noise floors ({noise:.3g}), less than any further cause must remove")
             break
     base_st, base_fit, base_cv = first_base
-    pair_cands: tuple[Candidate, ...] = ()
-    if not found and max_effects >= 2 and base_cv.rms > UNEXPLAINED_NOISE * noise:
-        # no single effect explains it: two at once may (friction per direction in both its parts)
-        pair_cands, pfit, pcv = _pairs(search, rounds[0], first_base, ratio, carried)
-        if pfit is not None:
-            st, f = pfit
-            current = st.plant.model(f.result.x)
-            single = {c.name: c for c in rounds[0].candidates}
-            names = sorted([e.name for e in st.effects if e.name not in carried],
-                           key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
-            found = [(e, dict(current.extension(e).parameters)) for e in names]
-            last_cv = pcv
-    if found:
+    def story(found, current, last_cv):
+        """Part of the story is not a cause: effects that remove some of an unknown one's error are not named."""
+        if not found:
+            return found, current, last_cv
         share = _explained(base_cv.rms, last_cv.rms, noise)
         if share < MIN_EXPLAINED_ALL and last_cv.rms > UNEXPLAINED_NOISE * noise:
-            # part of the story is not a cause: a known effect that removes some of an unknown one's error
             names = " + ".join(n for n, _ in found)
             notes.append(f"{names} would remove {100 * share:.0f} % of the held-out squared error above noise and "
                          f"leave {last_cv.rms / noise:.0f} noise floors; a cause must explain at least "
                          f"{100 * MIN_EXPLAINED_ALL:.0f} % (or leave only noise): not named")
-            found, current, last_cv = [], model, base_cv
+            return [], model, base_cv
+        return found, current, last_cv
+
+    found, current, last_cv = story(found, current, last_cv)
+    pair_cands: tuple[Candidate, ...] = ()
+    if not found and max_effects >= 2 and base_cv.rms > UNEXPLAINED_NOISE * noise:
+        # no single effect explains it: two at once may (friction per direction in both its parts)
+        first = rounds[0]
+        pair_cands, pfit, pcv = _pairs(search, first, search.first_fits, first_base, ratio, carried)
+        if pfit is not None:
+            st, f = pfit
+            pair_model = st.plant.model(f.result.x)
+            single = {c.name: c for c in first.candidates}
+            names = sorted([e.name for e in st.effects if e.name not in carried],
+                           key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
+            found, current, last_cv = story([(e, dict(pair_model.extension(e).parameters)) for e in names],
+                                            pair_model, pcv)
     # the final model: the base when nothing was found, else the last winner's full fit
     if not found:
         final = base_st.plant.model(base_fit.result.x)

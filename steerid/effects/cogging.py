@@ -25,6 +25,9 @@ class Cogging(Effect):
         if ctx.linear:
             return ("a linear axis logs metres: its detents' period is the motor's per revolution through the screw "
                     "pitch, which the rig file does not give")
+        if not ctx.per_rev:
+            return ("no periodic structure in the base model's residual (the speed residual by the angle modulo "
+                    "2 pi / n, n = 1-36 per revolution)")
         return super().usable(ctx)
 
     def bounds(self, ctx: Context):
@@ -33,8 +36,9 @@ class Cogging(Effect):
                 "cogging_phase": (-2.0 * math.pi, 2.0 * math.pi)}
 
     def starts(self, ctx: Context):
-        # the period the base model's residual shows (diagnosis/residuals.py), else every one of the grid
-        periods = (ctx.per_rev,) if ctx.per_rev else PERIODS
+        # the period the base model's residual shows (diagnosis/residuals.py), and its neighbours on the grid
+        i = PERIODS.index(ctx.per_rev) if ctx.per_rev in PERIODS else None
+        periods = PERIODS if i is None else PERIODS[max(i - 1, 0):i + 2]
         return [{"cogging_torque": 0.3 * ctx.friction_scale, "cogging_period": 2.0 * math.pi / n,
                  "cogging_phase": ph}
                 for n in periods for ph in (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)]
