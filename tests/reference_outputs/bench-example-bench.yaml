@@ -24,10 +24,10 @@ inertia_compensation:
     at_edge_of_grid: false
   from_model:
     mass_kg: 202.809
-    std_kg: 2.76683
+    std_kg: 2.77947
     experiment: uncompensated
     stiffness_error_uncompensated: 4.47955
-    stiffness_error_compensated: 5.38701e-05
+    stiffness_error_compensated: 5.3857e-05
     reduction_pct: 99.9988
 delay_compensation:
   delay_ms: 7.2822
@@ -92,30 +92,30 @@ delay_compensation:
     - frequency_Hz: 4.5
       delay_ms: 8.30232
   from_model:
-    delay_ms: 7.24054
-    std_ms: 0.102866
+    delay_ms: 7.24057
+    std_ms: 0.106131
     table:
     - frequency_Hz: 0.5
-      delay_ms: 5.61111
+      delay_ms: 5.61114
     - frequency_Hz: 1.0
-      delay_ms: 5.70479
+      delay_ms: 5.70482
     - frequency_Hz: 1.5
-      delay_ms: 5.87735
+      delay_ms: 5.87738
     - frequency_Hz: 2.0
-      delay_ms: 6.11897
+      delay_ms: 6.119
     - frequency_Hz: 2.5
-      delay_ms: 6.42989
+      delay_ms: 6.42992
     - frequency_Hz: 3.0
-      delay_ms: 6.81025
+      delay_ms: 6.81028
     - frequency_Hz: 3.5
-      delay_ms: 7.26033
+      delay_ms: 7.26036
     - frequency_Hz: 4.0
-      delay_ms: 7.78038
+      delay_ms: 7.78041
     - frequency_Hz: 4.5
-      delay_ms: 8.21651
+      delay_ms: 8.21655
     with_inertia_mass_kg: 202.809
-    phase_error_uncompensated: 2.06972
-    phase_error_compensated: 0.019242
+    phase_error_uncompensated: 2.06973
+    phase_error_compensated: 0.0192421
     reduction_pct: 99.0703
 ratio:
   experiment: ratio
@@ -2197,24 +2197,24 @@ feedback_sweeps:
     max_pct: 52.662
     peaks: 152
   simulated_without_pvc:
-    mean_pct: 29.4103
-    max_pct: 51.8671
+    mean_pct: 29.4102
+    max_pct: 51.867
     peaks: 152
   simulated_with_pvc:
     mean_pct: 1.10544
-    max_pct: 2.56681
+    max_pct: 2.5668
     peaks: 152
   resonance_Hz: 2.8331
   resonance_gain: 1.52281
   bench_fit:
     fitted:
       steering_stiffness_N_per_mm:
-        value: 98.7274
+        value: 98.7271
         std: 0.266741
       steering_damping_N_s_per_mm:
-        value: 4.15433
+        value: 4.15431
         std: 0.011706
-    misfit_rms_rel: 0.0196549
+    misfit_rms_rel: 0.019655
     correlations: {}
   g_fb:
   - frequency_Hz: 0.233314
@@ -2418,22 +2418,22 @@ feedback_sweeps:
     max_pct: 5.286
     peaks: 152
   simulated_without_pvc:
-    mean_pct: 29.3134
+    mean_pct: 29.3133
     max_pct: 51.7578
     peaks: 152
   simulated_with_pvc:
     mean_pct: 1.10496
-    max_pct: 2.57014
+    max_pct: 2.57013
     peaks: 152
   resonance_Hz: 2.8331
   resonance_gain: 1.52721
   bench_fit:
     fitted:
       steering_stiffness_N_per_mm:
-        value: 98.5848
+        value: 98.5845
         std: 0.307347
       steering_damping_N_s_per_mm:
-        value: 4.15717
+        value: 4.15715
         std: 0.0134934
     misfit_rms_rel: 0.0226217
     correlations: {}
@@ -2634,30 +2634,30 @@ bench_model:
   experiment: uncompensated
   fitted:
     moving_mass_kg:
-      value: 202.349
-      std: 173.008
+      value: 202.348
+      std: 170.075
     loop_frequency_Hz:
-      value: 158.999
-      std: 1113070.0
+      value: 159.261
+      std: 1103200.0
     loop_damping:
-      value: 1.82309
-      std: 10784.6
+      value: 1.826
+      std: 10694.8
     delay_ms:
-      value: 1.84049
-      std: 3959.88
+      value: 1.84071
+      std: 3905.23
   misfit_rms_rel: 0.0135411
   correlations:
-    moving_mass~loop_frequency: 0.998021
-    moving_mass~loop_damping: 0.997999
-    moving_mass~delay: 0.998135
+    moving_mass~loop_frequency: 0.997952
+    moving_mass~loop_damping: 0.99793
+    moving_mass~delay: 0.99807
     loop_frequency~loop_damping: 1.0
     loop_frequency~delay: 0.999998
     loop_damping~delay: 0.999998
   parameters:
-    moving_mass_kg: 202.349
-    loop_frequency_Hz: 158.999
-    loop_damping: 1.82309
-    delay_ms: 1.84049
+    moving_mass_kg: 202.348
+    loop_frequency_Hz: 159.261
+    loop_damping: 1.826
+    delay_ms: 1.84071
     steering_stiffness_N_per_mm: 100.0
     steering_damping_N_s_per_mm: 1.5
     ratio_mm_per_rad: 8.0

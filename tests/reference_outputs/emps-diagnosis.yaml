@@ -1,650 +1,759 @@
 # steerid 0.1.0 diagnose recordings/emps/manifest.yaml --model tests/reference_outputs/emps-model.yaml
 diagnosis:
   cause: asymmetric-viscous
+  effects:
+  - asymmetric-viscous
   parameters:
-    viscous_pos: 159.413
-    viscous_neg: 239.772
+    viscous_pos: 158.884
+    viscous_neg: 239.544
   gain:
-    before: 0.000702821
-    after: 0.000213456
-    improvement_pct: 69.6287
+    before: 0.000693189
+    after: 0.000209768
+    improvement_pct: 69.7387
     unit: m
     measure: held-out position RMS (2-fold leave-experiments-out)
   candidates:
   - name: asymmetric-viscous
     status: fitted
     score:
-      heldout_rms: 0.000213456
-      improvement_pct: 69.6287
-      delta_bic: -2352.9
-      win_share: 0.879562
-      rms_in_sample: 0.000131488
-      explained_share: 0.907759
+      heldout_rms: 0.000209768
+      improvement_pct: 69.7387
+      delta_bic: -2349.25
+      win_share: 0.873188
+      rms_in_sample: 0.000130859
+      explained_share: 0.908425
     qualifies: true
     parameters:
-      viscous_pos: 159.413
-      viscous_neg: 239.772
+      viscous_pos: 158.884
+      viscous_neg: 239.544
     std:
-      viscous_pos: 0.116448
-      viscous_neg: 0.116705
-  - name: constant-load
-    status: fitted
-    score:
-      heldout_rms: 0.000323688
-      improvement_pct: 53.9444
-      delta_bic: -1323.97
-      win_share: 0.79927
-      rms_in_sample: 0.000269666
-      explained_share: 0.787888
-    qualifies: true
-    parameters:
-      load: -3.43982
-    std:
-      load: 0.00646533
+      viscous_pos: 0.114726
+      viscous_neg: 0.115339
   - name: asymmetric-friction
     status: fitted
     score:
-      heldout_rms: 0.000323689
-      improvement_pct: 53.9443
-      delta_bic: -1323.99
-      win_share: 0.79927
-      rms_in_sample: 0.000269663
-      explained_share: 0.787888
+      heldout_rms: 0.000321764
+      improvement_pct: 53.582
+      delta_bic: -1292.93
+      win_share: 0.789855
+      rms_in_sample: 0.000273154
+      explained_share: 0.784537
     qualifies: true
     parameters:
-      coulomb_pos: 18.108
-      coulomb_neg: 24.9876
+      coulomb_pos: 18.0908
+      coulomb_neg: 24.9499
     std:
-      coulomb_pos: 0.0208074
-      coulomb_neg: 0.0223751
+      coulomb_pos: 0.0207982
+      coulomb_neg: 0.0225137
+  - name: constant-load
+    status: fitted
+    score:
+      heldout_rms: 0.000321766
+      improvement_pct: 53.5818
+      delta_bic: -1292.93
+      win_share: 0.789855
+      rms_in_sample: 0.000273154
+      explained_share: 0.784535
+    qualifies: true
+    parameters:
+      load: -3.43078
+    std:
+      load: 0.0066242
   - name: centering-spring
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -1276.64
+      delta_bic: -1068.35
       win_share: null
-      rms_in_sample: 0.00027745
+      rms_in_sample: 0.000317957
       explained_share: null
     qualifies: false
     parameters:
-      stiffness: 8.97556
-      center: 0.493037
+      stiffness: 16.2911
+      center: 0.30814
     std:
-      stiffness: 0.10819
-      center: 0.00458606
-  - name: dead-time
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: 8.59111
-      win_share: null
-      rms_in_sample: 0.000683629
-      explained_share: null
-    qualifies: false
-    parameters:
-      delay: 0.00049917
-    std:
-      delay: 0.000142032
-  - name: stribeck
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: 12.6971
-      win_share: null
-      rms_in_sample: 0.000682452
-      explained_share: null
-    qualifies: false
-    parameters:
-      static_friction: 24.1966
-      stribeck_speed: 0.0114075
-    std:
-      static_friction: 1.85853
-      stribeck_speed: 0.00562621
-  - name: backlash
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: 14.5442
-      win_share: null
-      rms_in_sample: 0.00067709
-      explained_share: null
-    qualifies: false
-    parameters:
-      backlash: 0.000130468
-      inertia_share: 0.306398
-    std:
-      backlash: 8.79804e-06
-      inertia_share: 0.0234804
+      stiffness: 0.129402
+      center: 0.0016025
   - name: compliance
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 14.9049
+      delta_bic: 3.29521
       win_share: null
-      rms_in_sample: 0.000680375
+      rms_in_sample: 0.000667754
       explained_share: null
     qualifies: false
     parameters:
-      stiffness: 4951930.0
-      damping: 4073.06
-      inertia_share: 0.419153
+      stiffness: 1444610.0
+      damping: 203.351
+      inertia_share: 0.412721
     std:
-      stiffness: 1227500.0
-      damping: 4752.85
-      inertia_share: 0.155722
+      stiffness: 8284.61
+      damping: 20.1742
+      inertia_share: 0.0067062
+  - name: dead-time
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: 6.49545
+      win_share: null
+      rms_in_sample: 0.000675405
+      explained_share: null
+    qualifies: false
+    parameters:
+      delay: 0.000130009
+    std:
+      delay: 0.000139772
+  - name: backlash
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: 11.8473
+      win_share: null
+      rms_in_sample: 0.000668674
+      explained_share: null
+    qualifies: false
+    parameters:
+      backlash: 0.000272117
+      inertia_share: 0.431176
+    std:
+      backlash: 1.40233e-05
+      inertia_share: 0.0122712
+  - name: stribeck
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: 13.0552
+      win_share: null
+      rms_in_sample: 0.000675398
+      explained_share: null
+    qualifies: false
+    parameters:
+      static_friction: 24.6669
+      stribeck_speed: 0.00069105
+    std:
+      static_friction: 12.2518
+      stribeck_speed: 0.0033674
+  - name: cogging
+    status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
+      through the screw pitch, which the rig file does not give'
   - name: current-limit
     status: 'not tried: does not apply to a effort-driven rig'
+  - name: gravity
+    status: 'not tried: a linear axis has no angle for gravity to act on (a slope is a constant load)'
   - name: inductance
     status: 'not tried: does not apply to a effort-driven rig'
-  verdict: 'cause: asymmetric-viscous; held-out RMS 0.000703 -> 0.000213 (69.6 % better); left unexplained:
-    7053 noise floors'
+  combinations: []
+  verdict: 'cause: asymmetric-viscous; held-out RMS 0.000693 -> 0.00021 (69.7 % better); left unexplained:
+    6931 noise floors; free run from each start (MATLAB compare) -101.9 % -> 96.5 %'
   ties: []
   found:
   - name: asymmetric-viscous
     parameters:
-      viscous_pos: 159.413
-      viscous_neg: 239.772
+      viscous_pos: 158.884
+      viscous_neg: 239.544
   noise_floor: 3.02634e-08
-  heldout_in_noise_floors: 7053.25
+  floor:
+    value: 3.02634e-08
+    judged_against: noise floor
+  heldout_in_noise_floors: 6931.41
   unexplained_structure:
+  - condition: position, periodic
+    eta2: 0.102745
   - condition: position in the range
-    eta2: 0.065356
+    eta2: 0.0709419
   heldout:
   - id: estimation
-    before: 0.00069719
-    after: 0.000207951
+    before: 0.000687005
+    after: 0.000205858
   - id: validation-pulses
-    before: 0.000708408
-    after: 0.000218822
+    before: 0.000699318
+    after: 0.000213607
   rounds:
   - base: base model
-    heldout_before: 0.000702821
+    heldout_before: 0.000693189
     winner: asymmetric-viscous
     ties: []
     candidates:
     - name: asymmetric-viscous
       status: fitted
       score:
-        heldout_rms: 0.000213456
-        improvement_pct: 69.6287
-        delta_bic: -2352.9
-        win_share: 0.879562
-        rms_in_sample: 0.000131488
-        explained_share: 0.907759
+        heldout_rms: 0.000209768
+        improvement_pct: 69.7387
+        delta_bic: -2349.25
+        win_share: 0.873188
+        rms_in_sample: 0.000130859
+        explained_share: 0.908425
       qualifies: true
       parameters:
-        viscous_pos: 159.413
-        viscous_neg: 239.772
+        viscous_pos: 158.884
+        viscous_neg: 239.544
       std:
-        viscous_pos: 0.116448
-        viscous_neg: 0.116705
-    - name: constant-load
-      status: fitted
-      score:
-        heldout_rms: 0.000323688
-        improvement_pct: 53.9444
-        delta_bic: -1323.97
-        win_share: 0.79927
-        rms_in_sample: 0.000269666
-        explained_share: 0.787888
-      qualifies: true
-      parameters:
-        load: -3.43982
-      std:
-        load: 0.00646533
+        viscous_pos: 0.114726
+        viscous_neg: 0.115339
     - name: asymmetric-friction
       status: fitted
       score:
-        heldout_rms: 0.000323689
-        improvement_pct: 53.9443
-        delta_bic: -1323.99
-        win_share: 0.79927
-        rms_in_sample: 0.000269663
-        explained_share: 0.787888
+        heldout_rms: 0.000321764
+        improvement_pct: 53.582
+        delta_bic: -1292.93
+        win_share: 0.789855
+        rms_in_sample: 0.000273154
+        explained_share: 0.784537
       qualifies: true
       parameters:
-        coulomb_pos: 18.108
-        coulomb_neg: 24.9876
+        coulomb_pos: 18.0908
+        coulomb_neg: 24.9499
       std:
-        coulomb_pos: 0.0208074
-        coulomb_neg: 0.0223751
+        coulomb_pos: 0.0207982
+        coulomb_neg: 0.0225137
+    - name: constant-load
+      status: fitted
+      score:
+        heldout_rms: 0.000321766
+        improvement_pct: 53.5818
+        delta_bic: -1292.93
+        win_share: 0.789855
+        rms_in_sample: 0.000273154
+        explained_share: 0.784535
+      qualifies: true
+      parameters:
+        load: -3.43078
+      std:
+        load: 0.0066242
     - name: centering-spring
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -1276.64
+        delta_bic: -1068.35
         win_share: null
-        rms_in_sample: 0.00027745
+        rms_in_sample: 0.000317957
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 8.97556
-        center: 0.493037
+        stiffness: 16.2911
+        center: 0.30814
       std:
-        stiffness: 0.10819
-        center: 0.00458606
-    - name: dead-time
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 8.59111
-        win_share: null
-        rms_in_sample: 0.000683629
-        explained_share: null
-      qualifies: false
-      parameters:
-        delay: 0.00049917
-      std:
-        delay: 0.000142032
-    - name: stribeck
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 12.6971
-        win_share: null
-        rms_in_sample: 0.000682452
-        explained_share: null
-      qualifies: false
-      parameters:
-        static_friction: 24.1966
-        stribeck_speed: 0.0114075
-      std:
-        static_friction: 1.85853
-        stribeck_speed: 0.00562621
-    - name: backlash
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 14.5442
-        win_share: null
-        rms_in_sample: 0.00067709
-        explained_share: null
-      qualifies: false
-      parameters:
-        backlash: 0.000130468
-        inertia_share: 0.306398
-      std:
-        backlash: 8.79804e-06
-        inertia_share: 0.0234804
+        stiffness: 0.129402
+        center: 0.0016025
     - name: compliance
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 14.9049
+        delta_bic: 3.29521
         win_share: null
-        rms_in_sample: 0.000680375
+        rms_in_sample: 0.000667754
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 4951930.0
-        damping: 4073.06
-        inertia_share: 0.419153
+        stiffness: 1444610.0
+        damping: 203.351
+        inertia_share: 0.412721
       std:
-        stiffness: 1227500.0
-        damping: 4752.85
-        inertia_share: 0.155722
+        stiffness: 8284.61
+        damping: 20.1742
+        inertia_share: 0.0067062
+    - name: dead-time
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 6.49545
+        win_share: null
+        rms_in_sample: 0.000675405
+        explained_share: null
+      qualifies: false
+      parameters:
+        delay: 0.000130009
+      std:
+        delay: 0.000139772
+    - name: backlash
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 11.8473
+        win_share: null
+        rms_in_sample: 0.000668674
+        explained_share: null
+      qualifies: false
+      parameters:
+        backlash: 0.000272117
+        inertia_share: 0.431176
+      std:
+        backlash: 1.40233e-05
+        inertia_share: 0.0122712
+    - name: stribeck
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 13.0552
+        win_share: null
+        rms_in_sample: 0.000675398
+        explained_share: null
+      qualifies: false
+      parameters:
+        static_friction: 24.6669
+        stribeck_speed: 0.00069105
+      std:
+        static_friction: 12.2518
+        stribeck_speed: 0.0033674
+    - name: cogging
+      status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
+        through the screw pitch, which the rig file does not give'
     - name: current-limit
       status: 'not tried: does not apply to a effort-driven rig'
+    - name: gravity
+      status: 'not tried: a linear axis has no angle for gravity to act on (a slope is a constant load)'
     - name: inductance
       status: 'not tried: does not apply to a effort-driven rig'
   - base: base + asymmetric-viscous
-    heldout_before: 0.000213488
+    heldout_before: 0.000209635
     winner: null
     ties: []
     candidates:
     - name: centering-spring
       status: fitted
       score:
-        heldout_rms: 0.000209815
-        improvement_pct: 1.7206
-        delta_bic: -39.6461
-        win_share: 0.580292
-        rms_in_sample: 0.000126996
-        explained_share: 0.034116
+        heldout_rms: 0.000205854
+        improvement_pct: 1.80368
+        delta_bic: -45.4551
+        win_share: 0.557971
+        rms_in_sample: 0.000125852
+        explained_share: 0.0357482
       qualifies: false
       parameters:
-        stiffness: 2.62895
-        center: 0.199541
+        stiffness: 2.90868
+        center: 0.185683
       std:
-        stiffness: 0.0461337
-        center: 0.00355262
+        stiffness: 0.0442403
+        center: 0.00312253
     - name: asymmetric-friction
       status: fitted
       score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 1.31254
-        win_share: null
-        rms_in_sample: 0.000131281
-        explained_share: null
+        heldout_rms: 0.000209253
+        improvement_pct: 0.182309
+        delta_bic: -0.959475
+        win_share: 0.532609
+        rms_in_sample: 0.000130411
+        explained_share: 0.00364286
       qualifies: false
       parameters:
-        coulomb_pos: 21.3192
-        coulomb_neg: 21.6699
+        coulomb_pos: 21.3331
+        coulomb_neg: 21.7376
       std:
-        coulomb_pos: 0.013801
-        coulomb_neg: 0.0146831
+        coulomb_pos: 0.0135956
+        coulomb_neg: 0.014031
     - name: constant-load
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 1.31254
+        delta_bic: -0.959268
         win_share: null
-        rms_in_sample: 0.000131281
+        rms_in_sample: 0.000130411
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        load: -0.175346
+        load: -0.202332
       std:
-        load: 0.00919734
+        load: 0.00886753
     - name: dead-time
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6.57404
+        delta_bic: 6.57608
         win_share: null
-        rms_in_sample: 0.000131764
+        rms_in_sample: 0.000131097
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        delay: 1.41065e-10
+        delay: 8.5467e-10
       std:
-        delay: 3.04448e-05
-    - name: compliance
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 10.0516
-        win_share: null
-        rms_in_sample: 0.000130878
-        explained_share: null
-      qualifies: false
-      parameters:
-        stiffness: 1885510.0
-        damping: 80565.4
-        inertia_share: 0.05
-      std:
-        stiffness: 156932.0
-        damping: 8694.6
-        inertia_share: 0.050078
+        delay: 3.05959e-05
     - name: stribeck
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 12.5228
+        delta_bic: 10.1502
         win_share: null
-        rms_in_sample: 0.000131707
+        rms_in_sample: 0.000130823
         explained_share: null
       qualifies: false
       parameters:
-        static_friction: 24.7069
-        stribeck_speed: 0.00156404
+        static_friction: 32.4337
+        stribeck_speed: 0.000735509
       std:
-        static_friction: 1.36668
-        stribeck_speed: 0.000961647
+        static_friction: 1.31013
+        stribeck_speed: 0.000145252
+    - name: compliance
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 19.1452
+        win_share: null
+        rms_in_sample: 0.000131044
+        explained_share: null
+      qualifies: false
+      parameters:
+        stiffness: 84321900.0
+        damping: 12068.8
+        inertia_share: 0.128896
+      std:
+        stiffness: 77214600.0
+        damping: 60521.8
+        inertia_share: 0.159172
     - name: backlash
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 38.0934
+        delta_bic: 123.062
         win_share: null
-        rms_in_sample: 0.000132854
+        rms_in_sample: 0.000140239
         explained_share: null
       qualifies: false
-      negligible: true
       parameters:
-        backlash: 4.15273e-06
-        inertia_share: 0.163473
+        backlash: 6.63919e-05
+        inertia_share: 0.304148
       std:
-        backlash: 1.27381e-06
-        inertia_share: 0.052383
+        backlash: 1.70489e-06
+        inertia_share: 0.0095922
+    - name: cogging
+      status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
+        through the screw pitch, which the rig file does not give'
     - name: current-limit
       status: 'not tried: does not apply to a effort-driven rig'
+    - name: gravity
+      status: 'not tried: a linear axis has no angle for gravity to act on (a slope is a constant load)'
     - name: inductance
       status: 'not tried: does not apply to a effort-driven rig'
   residuals:
     before:
-      rms_position: 0.000682653
-      rms_speed: 0.0067586
-      effective_samples: 716.283
+      rms_position: 0.00067543
+      rms_speed: 0.00674265
+      effective_samples: 717.724
       whiteness:
         white: false
         band_99pct: 0.011575
         share_of_lags_outside: 1.0
       input_cross_correlation:
         correlated: true
-        max_abs: 0.0554916
+        max_abs: 0.0689494
       conditions:
       - name: input level
         structured: false
-        eta2: 0.00830304
-        p: 0.0584167
+        eta2: 0.0121677
+        p: 0.01532
         bins:
         - label: low |input|
-          mean_speed_residual: 0.00338332
+          mean_speed_residual: 0.00323236
           samples: 43880
         - label: mid |input|
-          mean_speed_residual: 0.00124567
+          mean_speed_residual: 0.000604548
           samples: 3322
         - label: high |input|
-          mean_speed_residual: 0.00325573
+          mean_speed_residual: 0.00225553
           samples: 56
       - name: direction
         structured: false
-        eta2: 0.00364087
-        p: 0.110993
+        eta2: 0.00338536
+        p: 0.123986
         bins:
         - label: negative
-          mean_speed_residual: 0.00286058
+          mean_speed_residual: 0.0026799
           samples: 24059
         - label: positive
-          mean_speed_residual: 0.00358149
+          mean_speed_residual: 0.00338675
           samples: 24279
       - name: direction reversal
         structured: false
-        eta2: 0.00864488
-        p: 0.101905
+        eta2: 0.00977684
+        p: 0.0706553
         bins:
         - label: < 50 ms after
-          mean_speed_residual: 0.00134853
+          mean_speed_residual: -0.000205767
           samples: 707
         - label: 50-200 ms after
-          mean_speed_residual: 0.00100549
+          mean_speed_residual: 0.00101683
           samples: 2104
         - label: '> 200 ms after'
-          mean_speed_residual: 0.00340613
+          mean_speed_residual: 0.00320227
           samples: 40528
         - label: no reversal yet
-          mean_speed_residual: 0.00281588
+          mean_speed_residual: 0.00271675
           samples: 6227
       - name: speed near zero
         structured: false
-        eta2: 0.000534946
-        p: 0.536483
+        eta2: 0.00132297
+        p: 0.330424
         bins:
         - label: near zero
-          mean_speed_residual: 0.00233654
+          mean_speed_residual: 0.00162079
           samples: 1228
         - label: moving
-          mean_speed_residual: 0.00322268
-          samples: 48338
-      - name: position in the range
-        structured: false
-        eta2: 0.0240011
-        p: 0.00197515
-        bins:
-        - label: position 1/5
-          mean_speed_residual: 0.00362642
-          samples: 12702
-        - label: position 2/5
-          mean_speed_residual: 0.00229533
-          samples: 8208
-        - label: position 3/5
-          mean_speed_residual: 0.00360344
-          samples: 6322
-        - label: position 4/5
-          mean_speed_residual: 0.00475447
-          samples: 8206
-        - label: position 5/5
-          mean_speed_residual: 0.00225417
-          samples: 12900
-      - name: time since a step
-        structured: false
-        eta2: 0.000229541
-        p: 0.983157
-        bins:
-        - label: < 20 ms
-          mean_speed_residual: 0.00336255
-          samples: 1548
-        - label: 20-100 ms
-          mean_speed_residual: 0.00343501
-          samples: 3907
-        - label: 0.1-0.5 s
-          mean_speed_residual: 0.00323373
-          samples: 18982
-        - label: '> 0.5 s'
-          mean_speed_residual: 0.0031294
-          samples: 25129
-      structured: []
-    after:
-      rms_position: 0.000131485
-      rms_speed: 0.00136192
-      effective_samples: 686.396
-      whiteness:
-        white: false
-        band_99pct: 0.011575
-        share_of_lags_outside: 1.0
-      input_cross_correlation:
-        correlated: true
-        max_abs: 0.0742548
-      conditions:
-      - name: input level
-        structured: false
-        eta2: 0.00485078
-        p: 0.204479
-        bins:
-        - label: low |input|
-          mean_speed_residual: 5.47131e-05
-          samples: 43880
-        - label: mid |input|
-          mean_speed_residual: 0.000425254
-          samples: 3322
-        - label: high |input|
-          mean_speed_residual: 0.000265165
-          samples: 56
-      - name: direction
-        structured: false
-        eta2: 0.000361809
-        p: 0.62314
-        bins:
-        - label: negative
-          mean_speed_residual: 5.91274e-05
-          samples: 24059
-        - label: positive
-          mean_speed_residual: 0.000110752
-          samples: 24279
-      - name: direction reversal
-        structured: false
-        eta2: 0.000830005
-        p: 0.903494
-        bins:
-        - label: < 50 ms after
-          mean_speed_residual: 0.000357552
-          samples: 707
-        - label: 50-200 ms after
-          mean_speed_residual: 3.8751e-06
-          samples: 2104
-        - label: '> 200 ms after'
-          mean_speed_residual: 8.85211e-05
-          samples: 40528
-        - label: no reversal yet
-          mean_speed_residual: 4.62779e-05
-          samples: 6227
-      - name: speed near zero
-        structured: false
-        eta2: 5.44174e-05
-        p: 0.846983
-        bins:
-        - label: near zero
-          mean_speed_residual: 2.05166e-05
-          samples: 1228
-        - label: moving
-          mean_speed_residual: 8.50574e-05
+          mean_speed_residual: 0.00303493
           samples: 48338
       - name: position in the range
         structured: true
-        eta2: 0.0710776
-        p: 5.06852e-10
+        eta2: 0.0286606
+        p: 0.000429522
         bins:
         - label: position 1/5
-          mean_speed_residual: 0.000589278
+          mean_speed_residual: 0.00381097
           samples: 12702
         - label: position 2/5
-          mean_speed_residual: -0.000491191
+          mean_speed_residual: 0.00179505
           samples: 8208
         - label: position 3/5
-          mean_speed_residual: -0.000123893
+          mean_speed_residual: 0.00420647
           samples: 6322
         - label: position 4/5
-          mean_speed_residual: 0.000150199
+          mean_speed_residual: 0.00391328
           samples: 8206
         - label: position 5/5
-          mean_speed_residual: 1.61945e-05
+          mean_speed_residual: 0.00192683
           samples: 12900
       - name: time since a step
         structured: false
-        eta2: 0.00333397
-        p: 0.514753
+        eta2: 7.56625e-05
+        p: 0.996697
         bins:
         - label: < 20 ms
-          mean_speed_residual: 0.00013076
+          mean_speed_residual: 0.0030445
           samples: 1548
         - label: 20-100 ms
-          mean_speed_residual: 4.65165e-05
+          mean_speed_residual: 0.00316724
           samples: 3907
         - label: 0.1-0.5 s
-          mean_speed_residual: 0.000179437
+          mean_speed_residual: 0.00300298
           samples: 18982
         - label: '> 0.5 s'
-          mean_speed_residual: 1.37879e-05
+          mean_speed_residual: 0.0029688
           samples: 25129
+      - name: position, periodic
+        structured: true
+        eta2: 0.0338627
+        p: 0.000181081
+        bins:
+        - label: 24/rev phase 1/6
+          mean_speed_residual: 0.00376288
+          samples: 11993
+        - label: 24/rev phase 2/6
+          mean_speed_residual: 0.00291702
+          samples: 7698
+        - label: 24/rev phase 3/6
+          mean_speed_residual: 0.00181638
+          samples: 5632
+        - label: 24/rev phase 4/6
+          mean_speed_residual: 0.00461044
+          samples: 6806
+        - label: 24/rev phase 5/6
+          mean_speed_residual: 0.0035765
+          samples: 7032
+        - label: 24/rev phase 6/6
+          mean_speed_residual: 0.00137247
+          samples: 9796
       structured:
       - position in the range
+      - position, periodic
+    after:
+      rms_position: 0.000130857
+      rms_speed: 0.00136414
+      effective_samples: 699.951
+      whiteness:
+        white: false
+        band_99pct: 0.011575
+        share_of_lags_outside: 1.0
+      input_cross_correlation:
+        correlated: true
+        max_abs: 0.124865
+      conditions:
+      - name: input level
+        structured: false
+        eta2: 0.00496283
+        p: 0.190879
+        bins:
+        - label: low |input|
+          mean_speed_residual: 6.65426e-05
+          samples: 43880
+        - label: mid |input|
+          mean_speed_residual: 0.000441477
+          samples: 3322
+        - label: high |input|
+          mean_speed_residual: 0.000197009
+          samples: 56
+      - name: direction
+        structured: false
+        eta2: 0.0001575
+        p: 0.743372
+        bins:
+        - label: negative
+          mean_speed_residual: 7.95279e-05
+          samples: 24059
+        - label: positive
+          mean_speed_residual: 0.000113557
+          samples: 24279
+      - name: direction reversal
+        structured: false
+        eta2: 0.00130231
+        p: 0.822871
+        bins:
+        - label: < 50 ms after
+          mean_speed_residual: 0.000307163
+          samples: 707
+        - label: 50-200 ms after
+          mean_speed_residual: -7.1888e-05
+          samples: 2104
+        - label: '> 200 ms after'
+          mean_speed_residual: 0.000105006
+          samples: 40528
+        - label: no reversal yet
+          mean_speed_residual: 3.04078e-05
+          samples: 6227
+      - name: speed near zero
+        structured: false
+        eta2: 0.000668495
+        p: 0.494545
+        bins:
+        - label: near zero
+          mean_speed_residual: -0.000129864
+          samples: 1228
+        - label: moving
+          mean_speed_residual: 9.66198e-05
+          samples: 48338
+      - name: position in the range
+        structured: true
+        eta2: 0.064603
+        p: 3.08123e-09
+        bins:
+        - label: position 1/5
+          mean_speed_residual: 0.000608921
+          samples: 12702
+        - label: position 2/5
+          mean_speed_residual: -0.000385059
+          samples: 8208
+        - label: position 3/5
+          mean_speed_residual: -8.69887e-05
+          samples: 6322
+        - label: position 4/5
+          mean_speed_residual: 0.000151654
+          samples: 8206
+        - label: position 5/5
+          mean_speed_residual: -4.63614e-05
+          samples: 12900
+      - name: time since a step
+        structured: false
+        eta2: 0.00229738
+        p: 0.657768
+        bins:
+        - label: < 20 ms
+          mean_speed_residual: 5.99177e-05
+          samples: 1548
+        - label: 20-100 ms
+          mean_speed_residual: 0.000245531
+          samples: 3907
+        - label: 0.1-0.5 s
+          mean_speed_residual: 0.000135694
+          samples: 18982
+        - label: '> 0.5 s'
+          mean_speed_residual: 3.51444e-05
+          samples: 25129
+      - name: position, periodic
+        structured: true
+        eta2: 0.095369
+        p: 1.47221e-13
+        bins:
+        - label: 24/rev phase 1/6
+          mean_speed_residual: 0.000635745
+          samples: 11993
+        - label: 24/rev phase 2/6
+          mean_speed_residual: -0.000217585
+          samples: 7698
+        - label: 24/rev phase 3/6
+          mean_speed_residual: -0.000580377
+          samples: 5632
+        - label: 24/rev phase 4/6
+          mean_speed_residual: 0.00050757
+          samples: 6806
+        - label: 24/rev phase 5/6
+          mean_speed_residual: -0.000180977
+          samples: 7032
+        - label: 24/rev phase 6/6
+          mean_speed_residual: -2.70414e-05
+          samples: 9796
+      structured:
+      - position in the range
+      - position, periodic
+  free_run:
+    before:
+      median_fit_pct: -101.904
+      median_position_fit_pct: -101.904
+      median_speed_fit_pct: 84.4846
+    after:
+      median_fit_pct: 96.5287
+      median_position_fit_pct: 96.5287
+      median_speed_fit_pct: 97.4853
+    experiments:
+    - id: estimation
+      kind: effort-log
+      before:
+        position_fit_pct: -93.0818
+        speed_fit_pct: 84.9031
+        judged_on: position
+        initial_speed: 0.010277
+        steady_speeds: []
+      after:
+        position_fit_pct: 97.0056
+        speed_fit_pct: 97.5959
+        judged_on: position
+        initial_speed: 0.00697997
+        steady_speeds: []
+    - id: validation-pulses
+      kind: effort-log
+      before:
+        position_fit_pct: -110.726
+        speed_fit_pct: 84.0661
+        judged_on: position
+        initial_speed: 0.00932273
+        steady_speeds: []
+      after:
+        position_fit_pct: 96.0518
+        speed_fit_pct: 97.3746
+        judged_on: position
+        initial_speed: 0.00600695
+        steady_speeds: []
 model:
   gear_ratio: 1.0
   axis: linear
   load:
     J:
-      value: 92.7095
+      value: 92.7702
       unit: kg
     b:
-      value: 218.231
+      value: 216.398
       unit: N_s_per_m
     Tc:
-      value: 21.4684
+      value: 21.4972
       unit: N
   extensions:
   - name: asymmetric-viscous
     parameters:
-      viscous_pos: 159.413
-      viscous_neg: 239.772
+      viscous_pos: 158.884
+      viscous_neg: 239.544
 notes: []
 source:
   set: emps-janot-gautier-brunot-2019

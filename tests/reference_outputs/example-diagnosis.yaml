@@ -1,6 +1,7 @@
 # steerid 0.1.0 diagnose recordings/example/manifest.yaml --model tests/reference_outputs/example-model.yaml
 diagnosis:
   cause: none
+  effects: []
   parameters: {}
   gain:
     before: 0.00845979
@@ -14,16 +15,33 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -3274.79
+      delta_bic: -3278.71
       win_share: null
-      rms_in_sample: 0.00309023
+      rms_in_sample: 0.00308842
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      backlash: 0.00148808
+      backlash: 0.00148803
     std:
-      backlash: 0.000146887
+      backlash: 0.000146892
+  - name: gravity
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: -791.246
+      win_share: null
+      rms_in_sample: 0.00462737
+      explained_share: null
+    qualifies: false
+    negligible: true
+    parameters:
+      gravity_torque: 2.36786e-05
+      zero_angle: -2.49894
+    std:
+      gravity_torque: 5.7464e-07
+      zero_angle: 0.0506323
   - name: asymmetric-viscous
     status: fitted
     score:
@@ -46,14 +64,14 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -4.76649
+      delta_bic: -4.76648
       win_share: null
       rms_in_sample: 0.00521057
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      delay: 4.85941e-05
+      delay: 4.85939e-05
     std:
       delay: 8.37103e-06
   - name: asymmetric-friction
@@ -61,7 +79,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -1.74804
+      delta_bic: -1.74803
       win_share: null
       rms_in_sample: 0.00521292
       explained_share: null
@@ -78,7 +96,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -1.74803
+      delta_bic: -1.74802
       win_share: null
       rms_in_sample: 0.00521292
       explained_share: null
@@ -117,24 +135,24 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 5.17619e-17
-      center: -14.3676
+      stiffness: 2.00351e-17
+      center: -13.3605
     std:
       stiffness: 0.0
-      center: 12553600000.0
+      center: 0.0
   - name: inductance
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 966.512
+      delta_bic: 966.511
       win_share: null
       rms_in_sample: 0.0060242
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      inductance: 2.36667e-09
+      inductance: 2.36668e-09
     std:
       inductance: 0.0
   - name: compliance
@@ -150,16 +168,23 @@ diagnosis:
     negligible: true
     parameters:
       stiffness: 14.7441
-      damping: 0.0360103
+      damping: 0.0360281
     std:
-      stiffness: 0.200145
-      damping: 0.000744223
+      stiffness: 0.200131
+      damping: 0.000737659
+  - name: cogging
+    status: 'not tried: no periodic structure in the base model''s residual (the speed residual by the
+      angle modulo 2 pi / n, n = 1-36 per revolution)'
+  combinations: []
   verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains (held-out
-    RMS 0.00846, noise floor 0.0081)'
+    RMS 0.00846, noise floor 0.0081); free run from each start (MATLAB compare) 99.9 %'
   ties: []
   found: []
-  noise_floor: 0.00808018
-  heldout_in_noise_floors: 1.04698
+  noise_floor: 0.00808022
+  floor:
+    value: 0.00808022
+    judged_against: noise floor
+  heldout_in_noise_floors: 1.04697
   unexplained_structure: []
   heldout:
   - id: ol-04V
@@ -200,16 +225,33 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -3274.79
+        delta_bic: -3278.71
         win_share: null
-        rms_in_sample: 0.00309023
+        rms_in_sample: 0.00308842
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        backlash: 0.00148808
+        backlash: 0.00148803
       std:
-        backlash: 0.000146887
+        backlash: 0.000146892
+    - name: gravity
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: -791.246
+        win_share: null
+        rms_in_sample: 0.00462737
+        explained_share: null
+      qualifies: false
+      negligible: true
+      parameters:
+        gravity_torque: 2.36786e-05
+        zero_angle: -2.49894
+      std:
+        gravity_torque: 5.7464e-07
+        zero_angle: 0.0506323
     - name: asymmetric-viscous
       status: fitted
       score:
@@ -232,14 +274,14 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -4.76649
+        delta_bic: -4.76648
         win_share: null
         rms_in_sample: 0.00521057
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        delay: 4.85941e-05
+        delay: 4.85939e-05
       std:
         delay: 8.37103e-06
     - name: asymmetric-friction
@@ -247,7 +289,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -1.74804
+        delta_bic: -1.74803
         win_share: null
         rms_in_sample: 0.00521292
         explained_share: null
@@ -264,7 +306,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -1.74803
+        delta_bic: -1.74802
         win_share: null
         rms_in_sample: 0.00521292
         explained_share: null
@@ -303,24 +345,24 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 5.17619e-17
-        center: -14.3676
+        stiffness: 2.00351e-17
+        center: -13.3605
       std:
         stiffness: 0.0
-        center: 12553600000.0
+        center: 0.0
     - name: inductance
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 966.512
+        delta_bic: 966.511
         win_share: null
         rms_in_sample: 0.0060242
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        inductance: 2.36667e-09
+        inductance: 2.36668e-09
       std:
         inductance: 0.0
     - name: compliance
@@ -336,115 +378,391 @@ diagnosis:
       negligible: true
       parameters:
         stiffness: 14.7441
-        damping: 0.0360103
+        damping: 0.0360281
       std:
-        stiffness: 0.200145
-        damping: 0.000744223
+        stiffness: 0.200131
+        damping: 0.000737659
+    - name: cogging
+      status: 'not tried: no periodic structure in the base model''s residual (the speed residual by the
+        angle modulo 2 pi / n, n = 1-36 per revolution)'
   residuals:
     before:
       rms_position: 0.00653376
       rms_speed: 0.0368403
-      effective_samples: 2122.82
+      effective_samples: 2122.81
       whiteness:
         white: false
         band_99pct: 0.0346785
         share_of_lags_outside: 1.0
       input_cross_correlation:
         correlated: true
-        max_abs: 0.0920856
+        max_abs: 0.0920817
       conditions:
       - name: input level
         structured: false
-        eta2: 0.000879247
-        p: 0.623983
+        eta2: 0.000879218
+        p: 0.623993
         bins:
         - label: low |input|
-          mean_speed_residual: 0.00153688
+          mean_speed_residual: 0.00153689
           samples: 1503
         - label: mid |input|
-          mean_speed_residual: -6.32197e-05
+          mean_speed_residual: -6.31847e-05
           samples: 822
         - label: high |input|
-          mean_speed_residual: -7.60432e-05
+          mean_speed_residual: -7.59956e-05
           samples: 474
       - name: direction
         structured: false
-        eta2: 0.000117398
-        p: 0.680222
+        eta2: 0.000117357
+        p: 0.680274
         bins:
         - label: negative
-          mean_speed_residual: 0.000860023
+          mean_speed_residual: 0.000859977
           samples: 1807
         - label: positive
-          mean_speed_residual: 3.48736e-05
+          mean_speed_residual: 3.49689e-05
           samples: 1969
       - name: direction reversal
         structured: false
-        eta2: 0.000125932
-        p: 0.973431
+        eta2: 0.000125954
+        p: 0.973425
         bins:
         - label: < 50 ms after
-          mean_speed_residual: 0.00117398
+          mean_speed_residual: 0.00117396
           samples: 93
         - label: 50-200 ms after
           mean_speed_residual: 0.00118178
           samples: 272
         - label: '> 200 ms after'
-          mean_speed_residual: -0.00015773
+          mean_speed_residual: -0.000157769
           samples: 1619
         - label: no reversal yet
-          mean_speed_residual: 0.00063574
+          mean_speed_residual: 0.000635808
           samples: 2680
       - name: speed near zero
         structured: false
-        eta2: 2.06142e-06
-        p: 0.951596
+        eta2: 2.0618e-06
+        p: 0.951592
         bins:
         - label: near zero
-          mean_speed_residual: 0.000288643
+          mean_speed_residual: 0.000288657
           samples: 888
         - label: moving
-          mean_speed_residual: 0.000429748
+          mean_speed_residual: 0.000429775
           samples: 3776
       - name: position in the range
         structured: false
-        eta2: 0.00126547
-        p: 0.766504
+        eta2: 0.00126553
+        p: 0.76649
         bins:
         - label: position 1/5
-          mean_speed_residual: -0.00157016
+          mean_speed_residual: -0.00157017
           samples: 784
         - label: position 2/5
-          mean_speed_residual: -1.80827e-06
+          mean_speed_residual: -1.81547e-06
           samples: 1385
         - label: position 3/5
-          mean_speed_residual: 0.00184695
+          mean_speed_residual: 0.001847
           samples: 944
         - label: position 4/5
-          mean_speed_residual: 0.00231743
+          mean_speed_residual: 0.0023175
           samples: 455
         - label: position 5/5
-          mean_speed_residual: 0.000280219
+          mean_speed_residual: 0.000280422
           samples: 208
       - name: time since a step
         structured: false
-        eta2: 0.000480459
-        p: 0.835276
+        eta2: 0.00048045
+        p: 0.83528
         bins:
         - label: < 20 ms
-          mean_speed_residual: 0.00188935
+          mean_speed_residual: 0.00188937
           samples: 129
         - label: 20-100 ms
-          mean_speed_residual: -0.000491854
+          mean_speed_residual: -0.000491825
           samples: 472
         - label: 0.1-0.5 s
-          mean_speed_residual: -0.000377716
+          mean_speed_residual: -0.000377682
           samples: 1962
         - label: '> 0.5 s'
-          mean_speed_residual: 0.00124158
+          mean_speed_residual: 0.00124159
           samples: 2101
+      - name: position, periodic
+        structured: false
+        eta2: 0.00483546
+        p: 0.181364
+        bins:
+        - label: 1/rev phase 1/6
+          mean_speed_residual: 0.00146903
+          samples: 812
+        - label: 1/rev phase 2/6
+          mean_speed_residual: 0.00257497
+          samples: 786
+        - label: 1/rev phase 3/6
+          mean_speed_residual: 0.00236497
+          samples: 766
+        - label: 1/rev phase 4/6
+          mean_speed_residual: -0.00293533
+          samples: 648
+        - label: 1/rev phase 5/6
+          mean_speed_residual: 0.00111841
+          samples: 512
+        - label: 1/rev phase 6/6
+          mean_speed_residual: -0.00458103
+          samples: 552
       structured: []
     after: null
+  free_run:
+    before:
+      median_fit_pct: 99.9036
+      median_position_fit_pct: 99.9036
+      median_speed_fit_pct: 99.7856
+    after:
+      median_fit_pct: 99.9036
+      median_position_fit_pct: 99.9036
+      median_speed_fit_pct: 99.7856
+    experiments:
+    - id: ol-04V
+      kind: open-loop-step
+      before:
+        position_fit_pct: 99.7704
+        speed_fit_pct: 99.5198
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 1.535
+          t_to: 2.195
+          measured: 4.78788
+          predicted: 4.78864
+        - t_from: 2.535
+          t_to: 2.695
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 4.035
+          t_to: 4.695
+          measured: -4.7902
+          predicted: -4.77978
+        - t_from: 5.04
+          t_to: 5.2
+          measured: 0.0
+          predicted: 0.0
+      after:
+        position_fit_pct: 99.7704
+        speed_fit_pct: 99.5198
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 1.535
+          t_to: 2.195
+          measured: 4.78788
+          predicted: 4.78864
+        - t_from: 2.535
+          t_to: 2.695
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 4.035
+          t_to: 4.695
+          measured: -4.7902
+          predicted: -4.77978
+        - t_from: 5.04
+          t_to: 5.2
+          measured: 0.0
+          predicted: 0.0
+    - id: ol-06V
+      kind: open-loop-step
+      before:
+        position_fit_pct: 99.8977
+        speed_fit_pct: 99.8194
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 1.2
+          t_to: 1.695
+          measured: 18.1568
+          predicted: 18.1513
+        - t_from: 2.035
+          t_to: 2.195
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 3.2
+          t_to: 3.695
+          measured: -18.1568
+          predicted: -18.1608
+        - t_from: 4.04
+          t_to: 4.2
+          measured: 0.0
+          predicted: 0.0
+      after:
+        position_fit_pct: 99.8977
+        speed_fit_pct: 99.8194
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 1.2
+          t_to: 1.695
+          measured: 18.1568
+          predicted: 18.1513
+        - t_from: 2.035
+          t_to: 2.195
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 3.2
+          t_to: 3.695
+          measured: -18.1568
+          predicted: -18.1608
+        - t_from: 4.04
+          t_to: 4.2
+          measured: 0.0
+          predicted: 0.0
+    - id: ol-09V
+      kind: open-loop-step
+      before:
+        position_fit_pct: 99.8546
+        speed_fit_pct: 99.8115
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+      after:
+        position_fit_pct: 99.8546
+        speed_fit_pct: 99.8115
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+    - id: ol-12V
+      kind: open-loop-step
+      before:
+        position_fit_pct: 99.983
+        speed_fit_pct: 99.8017
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+      after:
+        position_fit_pct: 99.983
+        speed_fit_pct: 99.8017
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+    - id: ol-16V
+      kind: open-loop-step
+      before:
+        position_fit_pct: 99.9094
+        speed_fit_pct: 99.7694
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+      after:
+        position_fit_pct: 99.9094
+        speed_fit_pct: 99.7694
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+    - id: ol-20V
+      kind: open-loop-step
+      before:
+        position_fit_pct: 99.8764
+        speed_fit_pct: 99.7011
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+      after:
+        position_fit_pct: 99.8764
+        speed_fit_pct: 99.7011
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+    - id: ol-mixed
+      kind: open-loop-step
+      before:
+        position_fit_pct: 99.9554
+        speed_fit_pct: 99.6562
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 1.47
+          t_to: 1.795
+          measured: -3.5494
+          predicted: -3.55758
+      after:
+        position_fit_pct: 99.9554
+        speed_fit_pct: 99.6562
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds:
+        - t_from: 0.135
+          t_to: 0.195
+          measured: 0.0
+          predicted: 0.0
+        - t_from: 1.47
+          t_to: 1.795
+          measured: -3.5494
+          predicted: -3.55758
+    - id: closed-loop
+      kind: closed-loop
+      before:
+        position_fit_pct: 99.9124
+        speed_fit_pct: 99.8752
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds: []
+      after:
+        position_fit_pct: 99.9124
+        speed_fit_pct: 99.8752
+        judged_on: position
+        initial_speed: 0.0
+        steady_speeds: []
 model:
   motor:
     K:
@@ -466,7 +784,7 @@ model:
       value: 0.0300016
       unit: s
     Jm:
-      value: 6.01098e-05
+      value: 6.01097e-05
       unit: kg_m2
     R:
       value: 2.0
@@ -474,7 +792,7 @@ model:
   gear_ratio: 5.0
   load:
     J:
-      value: 0.0499932
+      value: 0.0499933
       unit: kg_m2
     b:
       value: 0.0499056

@@ -1,48 +1,48 @@
 # steerid 0.1.0 tune-pid --model tests/reference_outputs/example-diagnosis.yaml
 pid:
-  kp: 3.20555
-  ki: 1.045
-  kd: 0.536323
+  kp: 3.2664
+  ki: 1.05029
+  kd: 0.563434
   rate_hz: 20.0
   derivative_filter_s: 0.0
   anti_windup: conditional
   derivative: error
 metrics:
-  rise_time_s: 0.936411
+  rise_time_s: 0.953405
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 835.719
-  steady_state_error_rad: 0.512287
-  index: 3977.61
-  steady_state_error_counts: 333.959
+  peak_demand_V: 871.9
+  steady_state_error_rad: 0.496948
+  index: 3984.08
+  steady_state_error_counts: 323.959
   within_tolerance: false
   steady_state_tolerance_rad: 0.00460194
   definition: 'MATLAB stepinfo per move of the scenario (rise 10-90 %, settling to 2 % of the peak error,
     overshoot in % of the move), worst move reported; steady-state error: what the encoder reads at the
     end of each hold, worst move'
   steps:
-  - rise_time_s: 0.630863
+  - rise_time_s: 0.635476
     overshoot_pct: 0.0
-    settling_time_s: 1.03011
-    steady_state_error_rad: 0.114821
-  - rise_time_s: 0.936411
+    settling_time_s: 1.05864
+    steady_state_error_rad: 0.0781791
+  - rise_time_s: 0.939951
     overshoot_pct: 0.0
-    settling_time_s: 1.51843
-    steady_state_error_rad: 0.504949
-  - rise_time_s: 0.735311
+    settling_time_s: 1.58743
+    steady_state_error_rad: 0.490181
+  - rise_time_s: 0.739713
     overshoot_pct: 0.0
-    settling_time_s: 1.21986
-    steady_state_error_rad: 0.262551
-  - rise_time_s: 0.534508
+    settling_time_s: 1.2664
+    steady_state_error_rad: 0.243117
+  - rise_time_s: 0.953405
     overshoot_pct: 0.0
     settling_time_s: null
-    steady_state_error_rad: 0.376369
+    steady_state_error_rad: 0.428623
 margins:
-  gain_margin_dB: 12.2612
-  phase_margin_deg: 45.0759
-  peak_sensitivity: 1.60744
-  crossover_rad_per_s: 9.6708
+  gain_margin_dB: 11.9075
+  phase_margin_deg: 45.2725
+  peak_sensitivity: 1.62646
+  crossover_rad_per_s: 9.99808
   stable: true
   definition: 'the loop linearised about the sliding regime: discrete PID, held output, exact dead time;
     MATLAB margin conventions, Ms = max |1/(1+L)|'
@@ -61,9 +61,9 @@ reference_design:
   tau_c_s: 0.0746496
   theta_s: 0.025
   meets_margins: true
-  kp: 3.06531
+  kp: 3.06532
   ki: 3.35525
-  kd: 0.688745
+  kd: 0.688746
   margins:
     gain_margin_dB: 10.6804
     phase_margin_deg: 47.1876
@@ -71,14 +71,14 @@ reference_design:
     crossover_rad_per_s: 11.1023
     stable: true
   metrics:
-    rise_time_s: 0.939298
-    overshoot_pct: 13.293
+    rise_time_s: 0.939318
+    overshoot_pct: 13.304
     settling_time_s: null
     peak_voltage_V: 24.0
-    peak_demand_V: 1023.81
-    steady_state_error_rad: 0.527752
-    index: 4071.31
-    steady_state_error_counts: 344.041
+    peak_demand_V: 1023.82
+    steady_state_error_rad: 0.526218
+    index: 4071.49
+    steady_state_error_counts: 343.041
     within_tolerance: false
 weights:
   Q: 1.0
@@ -104,17 +104,17 @@ optimiser:
   method: Nelder-Mead, fminsearch defaults (5 % simplex, TolX = TolFun = 1e-4, 200 n iterations and evaluations),
     constraints as a penalty above any index
   start: scan around the SIMC design
-  evaluations: 358
-  iterations: 146
+  evaluations: 386
+  iterations: 141
   message: Optimization terminated successfully.
 baseline:
-  rise_time_s: 0.926913
-  overshoot_pct: 44.4019
+  rise_time_s: 0.926917
+  overshoot_pct: 44.4032
   settling_time_s: null
   peak_voltage_V: 24.0
   peak_demand_V: 216.359
   steady_state_error_rad: 0.948021
-  index: 4218.95
+  index: 4218.98
   steady_state_error_counts: 618.014
   within_tolerance: false
   kp: 1.5
@@ -124,137 +124,137 @@ baseline:
   margins:
     gain_margin_dB: 22.9835
     phase_margin_deg: 24.9069
-    peak_sensitivity: 2.39482
+    peak_sensitivity: 2.39483
     crossover_rad_per_s: 4.62674
     stable: true
   improvement_pct:
-    rise_time_s: -1.02466
+    rise_time_s: -2.8577
     overshoot_pct: 100.0
-    steady_state_error_rad: 45.9624
-    index: 5.72047
+    steady_state_error_rad: 47.5805
+    index: 5.56778
   model_vs_recorded:
     experiment: closed-loop
-    fit_pct: 99.9863
-    rms_rad: 0.00295618
+    fit_pct: 99.9868
+    rms_rad: 0.00284724
 robustness:
 - plant: model
   holds: true
   margins:
-    gain_margin_dB: 12.2612
-    phase_margin_deg: 45.0759
-    peak_sensitivity: 1.60744
-    crossover_rad_per_s: 9.6708
+    gain_margin_dB: 11.9075
+    phase_margin_deg: 45.2725
+    peak_sensitivity: 1.62646
+    crossover_rad_per_s: 9.99808
     stable: true
-  rise_time_s: 0.936411
+  rise_time_s: 0.953405
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 835.719
-  steady_state_error_rad: 0.512287
-  index: 3977.61
-  steady_state_error_counts: 333.959
+  peak_demand_V: 871.9
+  steady_state_error_rad: 0.496948
+  index: 3984.08
+  steady_state_error_counts: 323.959
   within_tolerance: false
 - plant: inertia 80%, friction 80%
   holds: true
   margins:
-    gain_margin_dB: 10.4673
-    phase_margin_deg: 43.3456
-    peak_sensitivity: 1.7551
-    crossover_rad_per_s: 11.5483
+    gain_margin_dB: 10.1129
+    phase_margin_deg: 43.1705
+    peak_sensitivity: 1.78736
+    crossover_rad_per_s: 11.963
     stable: true
-  rise_time_s: 0.792534
+  rise_time_s: 0.796686
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 836.246
-  steady_state_error_rad: 0.32821
-  index: 3422.6
-  steady_state_error_counts: 213.959
+  peak_demand_V: 872.451
+  steady_state_error_rad: 0.326738
+  index: 3425.45
+  steady_state_error_counts: 213.0
   within_tolerance: false
 - plant: inertia 80%, friction 120%
   holds: true
   margins:
-    gain_margin_dB: 10.6372
-    phase_margin_deg: 45.7926
-    peak_sensitivity: 1.7157
-    crossover_rad_per_s: 11.466
+    gain_margin_dB: 10.2817
+    phase_margin_deg: 45.5474
+    peak_sensitivity: 1.74778
+    crossover_rad_per_s: 11.8828
     stable: true
-  rise_time_s: 1.29782
+  rise_time_s: 1.23446
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 835.171
-  steady_state_error_rad: 0.547569
-  index: 3919.41
-  steady_state_error_counts: 356.959
+  peak_demand_V: 871.393
+  steady_state_error_rad: 0.530695
+  index: 3922.4
+  steady_state_error_counts: 345.959
   within_tolerance: false
 - plant: inertia 120%, friction 80%
   holds: true
   margins:
-    gain_margin_dB: 13.6299
-    phase_margin_deg: 43.4205
-    peak_sensitivity: 1.55637
-    crossover_rad_per_s: 8.44109
+    gain_margin_dB: 13.2776
+    phase_margin_deg: 43.9225
+    peak_sensitivity: 1.56404
+    crossover_rad_per_s: 8.7066
     stable: true
-  rise_time_s: 0.911136
-  overshoot_pct: 4.29522
+  rise_time_s: 0.911268
+  overshoot_pct: 3.42212
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 841.098
-  steady_state_error_rad: 0.832972
-  index: 4203.19
-  steady_state_error_counts: 543.014
+  peak_demand_V: 876.025
+  steady_state_error_rad: 0.949555
+  index: 4174.82
+  steady_state_error_counts: 619.014
   within_tolerance: false
 - plant: inertia 120%, friction 120%
   holds: true
   margins:
-    gain_margin_dB: 13.7474
-    phase_margin_deg: 45.5901
-    peak_sensitivity: 1.52403
-    crossover_rad_per_s: 8.39285
+    gain_margin_dB: 13.3941
+    phase_margin_deg: 46.0367
+    peak_sensitivity: 1.53422
+    crossover_rad_per_s: 8.65904
     stable: true
-  rise_time_s: 1.10081
-  overshoot_pct: 0.539762
+  rise_time_s: 1.20196
+  overshoot_pct: 0.0906335
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 837.143
-  steady_state_error_rad: 0.435651
-  index: 4617.33
-  steady_state_error_counts: 284.0
+  peak_demand_V: 872.465
+  steady_state_error_rad: 0.638074
+  index: 4592.26
+  steady_state_error_counts: 415.959
   within_tolerance: false
 - plant: base model (no extensions)
   holds: true
   margins:
-    gain_margin_dB: 12.2612
-    phase_margin_deg: 45.0759
-    peak_sensitivity: 1.60744
-    crossover_rad_per_s: 9.6708
+    gain_margin_dB: 11.9075
+    phase_margin_deg: 45.2725
+    peak_sensitivity: 1.62646
+    crossover_rad_per_s: 9.99808
     stable: true
-  rise_time_s: 1.44055
+  rise_time_s: 1.40982
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 835.854
+  peak_demand_V: 871.916
   steady_state_error_rad: 0.498544
-  index: 2356.08
+  index: 2361.19
   steady_state_error_counts: 325.0
   within_tolerance: false
 - plant: 1 more sample of dead time
   holds: true
   margins:
-    gain_margin_dB: 3.46028
-    phase_margin_deg: 17.3711
-    peak_sensitivity: 4.24882
-    crossover_rad_per_s: 9.6708
+    gain_margin_dB: 3.17168
+    phase_margin_deg: 16.6303
+    peak_sensitivity: 4.51752
+    crossover_rad_per_s: 9.99808
     stable: true
-  rise_time_s: 0.930351
-  overshoot_pct: 5.00988
+  rise_time_s: 0.928892
+  overshoot_pct: 4.39372
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 841.916
-  steady_state_error_rad: 0.941926
-  index: 4500.83
-  steady_state_error_counts: 614.041
+  peak_demand_V: 876.778
+  steady_state_error_rad: 1.03699
+  index: 4469.96
+  steady_state_error_counts: 676.014
   within_tolerance: false
 notes:
 - 'the original controller misses the margins on the model: gain margin 23 dB, phase margin 24.9 deg,
