@@ -70,7 +70,7 @@ def main():
     bench_kernel()
     out = ROOT / "demo-out" / "bench"
     bench_command("fit-motor on the example", ["fit-motor", "recordings/example", "-o", str(out / "motor.yaml"),
-                                               "-q"])
+                                               "-q"], target=3.0)
     bench_command("fit-motor example + report", ["fit-motor", "recordings/example", "-o", str(out / "motor.yaml"),
                                                  "--report", str(out / "fig"), "-q"])
     bench_command("fit-load on the example", ["fit-load", "recordings/example", "--motor", str(out / "motor.yaml"),
@@ -82,12 +82,12 @@ def main():
     bench_command("diagnose on the example", ["diagnose", "recordings/example", "--model", str(out / "model.yaml"),
                                               "-o", str(out / "diagnosis.yaml"), "-q"], target=60.0)
     bench_command("diagnose on EMPS (real)", ["diagnose", "recordings/emps", "--model", str(out / "emps-model.yaml"),
-                                              "-o", str(out / "emps-diagnosis.yaml"), "-q"], target=30.0)
+                                              "-o", str(out / "emps-diagnosis.yaml"), "-q"], target=15.0)
     logs = twelve_effort_logs(out / "effort-logs")
     bench_command("fit-load, 12 effort logs x 10k", ["fit-load", str(logs), "-o", str(out / "effort-model.yaml"), "-q"],
-                  target=10.0)
+                  target=3.0)
     bench_command("diagnose, 12 effort logs x 10k", ["diagnose", str(logs), "--model", str(out / "effort-model.yaml"),
-                                                     "-o", str(out / "effort-diagnosis.yaml"), "-q"], target=20.0)
+                                                     "-o", str(out / "effort-diagnosis.yaml"), "-q"], target=12.0)
     bench_command("tune-pid on the example", ["tune-pid", "--model", str(out / "model.yaml"), "--baseline",
                                               "recordings/example", "-o", str(out / "pid.yaml"), "-q"], target=3.0)
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",

@@ -269,3 +269,15 @@ def truth_margins(plant: dict, gains, T: float) -> dict:
     stable = bool(np.all(np.abs(control.poles(cl)) < 1.0))
     return {"gm": 20 * np.log10(gm) if np.isfinite(gm) else math.inf, "pm": float(pm),
             "ms": float(np.max(np.abs(1 / (1 + Lw)))), "stable": stable}
+
+
+def check_two_effects(tmp: Path, effect: str, also: str, seed: int) -> None:
+    """Two effects at once, end to end from the files (fit-motor -> fit-load -> diagnose) on a whole set from the
+    independent reference plant: both named (or carried from fit-motor), in the extended model, with their
+    parameters within the scorecard's 25 %, and no third effect named (tests/test_two_effects*.py)."""
+    res = run_pipeline(tmp, effect, seed, also=also)
+    verdict = judge(res)
+    assert all(ok for ok, _ in verdict.values()), text(res, verdict)
+    d = res["diagnose"]["diagnosis"]
+    named = set(d["effects"]) | {e["name"] for e in res["fit-load"]["extensions"]}
+    assert len(named) >= 2, d["verdict"]

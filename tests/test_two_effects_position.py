@@ -1,8 +1,5 @@
-"""Two effects at once, one of them a torque by angle or a delay (see tests/test_two_effects.py),
-end to end from the files (fit-motor -> fit-load -> diagnose) on whole sets from the
-independent reference plant (tests/reference_sets.py): both named, in the extended model, with their parameters
-within the scorecard's 25 %, and no third effect named. Each pair acts where it physically acts (the drive's
-effects in the bare-motor logs too).
+"""Two effects at once, one of them a torque by angle or a delay (tests/test_two_effects.py the
+rest; the check is tests/pipeline.py check_two_effects).
 
 A constant load with a centring spring is not among them: -k (theta - c) - L is a spring centred at c - L/k,
 the same model, and diagnose rightly names the spring alone (its centre moved by L/k).
@@ -10,7 +7,7 @@ the same model, and diagnose rightly names the spring alone (its centre moved by
 
 import pytest
 
-from pipeline import judge, run_pipeline, text
+from pipeline import check_two_effects
 
 PAIRS = [
     ("gravity", "asymmetric-viscous", 2),
@@ -22,9 +19,4 @@ PAIRS = [
 @pytest.mark.slow
 @pytest.mark.parametrize("effect,also,seed", PAIRS, ids=[f"{a}+{b}-{s}" for a, b, s in PAIRS])
 def test_two_effects_are_both_named(tmp_path, effect, also, seed):
-    res = run_pipeline(tmp_path, effect, seed, also=also)
-    verdict = judge(res)
-    assert all(ok for ok, _ in verdict.values()), text(res, verdict)
-    d = res["diagnose"]["diagnosis"]
-    named = set(d["effects"]) | {e["name"] for e in res["fit-load"]["extensions"]}
-    assert len(named) >= 2, d["verdict"]
+    check_two_effects(tmp_path, effect, also, seed)
