@@ -334,19 +334,22 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES)
     answers = [refine.Answer("output error, windows" if windowed else "output error", oe.result.x,
                              _oe_refit(plant, shots, oe, lb))]
+    whole = None                            # the index of the whole-experiment answer, where there is one
     if windowed:
         free_shots = make_shots(loaded_data.fitted, None, q)
         oe_free = fit_oe(plant, pack(free_shots), x0, lb, [np.inf] * 3, NAMES)
+        whole = len(answers)
         answers.append(refine.Answer("output error, each experiment whole", oe_free.result.x,
                                      _oe_refit(plant, free_shots, oe_free, lb)))
+    idim = len(answers)
     answers.append(refine.Answer("IDIM-LS start", x0, lambda held: _start_without(plant, loaded_data, held, x0,
                                                                                   tc_start)))
     kept, refinement = refine.choose(answers, plant.model, loaded_data.fitted, loaded_data.effort, q)
     refit = None
-    if answers[kept].name.endswith("whole"):
+    if kept == whole:
         oe, shots, window, long_logs = oe_free, free_shots, None, False
         packed = oe.packed
-    elif answers[kept].name == "IDIM-LS start":
+    elif kept == idim:
         th, om, w0 = predict(plant, packed, x0)[:3]
         oe = OEFit(replace(start, x=x0), w0, th, om, packed)
         refit = lambda train: _start_without(plant, loaded_data, _ids(loaded_data.fitted) - _ids(train), x0,
