@@ -39,10 +39,15 @@ def _wide(d: ExpData) -> ExpData:
     return d if n == d.st.window else replace(d, st=states(d.t, d.y, n))
 
 
+def widened(data: tuple[ExpData, ...]) -> tuple[ExpData, ...]:
+    """``data`` with the states :func:`structure_start` uses (filter once, start many structures from them)."""
+    return tuple(_wide(d) for d in data if len(d.t) > 4 * WINDOW)
+
+
 def structure_start(plant: FreeParameters, data: tuple[ExpData, ...]) -> np.ndarray | None:
     """The parameters of ``plant`` (its names' order) by IDIM-LS, or None where an effect is not linear in its
     parameters, a parameter comes out unphysical, or the data do not determine them."""
-    data = tuple(_wide(d) for d in data if len(d.t) > 4 * WINDOW)
+    data = widened(data)             # (already widened data pass through unfiltered again)
     if not data:
         return None
     owners = [o for o, _ in plant.names if o != LOAD]

@@ -42,7 +42,7 @@ from ..core.oe import OEFit, finite_residual, fit_oe, predict
 from ..core.freerun import FreeRun, free_run, summary_figures
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.recording import RecordingSet
-from .linear_start import structure_start
+from .linear_start import structure_start, widened
 from .repeat import Repeatability, repeatability
 from .residuals import PERIODIC, Analysis, Series, analyse
 from ..core.shots import Packed, pack
@@ -276,6 +276,7 @@ class _Search:
         self.window = window
         self.idim_x: dict = {}        # the load terms' IDIM-LS start, where it differs from the model's
         self.first_fits: dict = {}    # the first round's candidate fits by name (pairs are made of them)
+        self.idim_data: tuple = data  # the experiments with the inverse-dynamics starts' states
         self.shots = make_shots(data, window, quantum)
         self.packed = pack(self.shots)
         # held-out units: whole experiments where there are runs from rest to rest (a long log among them is
@@ -421,7 +422,7 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
                     best, best_x, best_start, best_loads, linear = s, x, start, loads, False
         if stage == 0:
             # the structure's own inverse-dynamics start, where every effect in it is linear in its parameters
-            x = structure_start(st.plant, search.data)
+            x = structure_start(st.plant, search.idim_data)
             if x is not None:
                 x = np.clip(x, st.lb, st.ub)
                 s = _sse(st.plant, x, packed)
@@ -587,7 +588,7 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
             if pair in pairs or (b.name, a.name) in pairs or not compatible(*pair):
                 continue
             st = _Structure(base_st.plant.base, search.effort, search.ctx, found + pair)
-            lin = structure_start(st.plant, search.data)
+            lin = structure_start(st.plant, search.idim_data)
             if lin is not None and _sse(st.plant, np.clip(lin, st.lb, st.ub), packed) < best_single:
                 pairs.append(pair)
     if not pairs:
@@ -602,7 +603,7 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
         single = [dict(zip(fits[o][0].plant.names, fits[o][1].result.x)) for o in pair]
         starts = [np.array([{**single[1 - k], **single[k]}[nm] for nm in st.plant.names]) for k in range(2)]
         # (the load terms of either single fit, each effect from its own; and the pair's inverse-dynamics start)
-        lin = structure_start(st.plant, search.data)
+        lin = structure_start(st.plant, search.idim_data)
         for x0 in starts + ([lin] if lin is not None else []):
             x0 = np.clip(x0, st.lb, st.ub)
             s = _sse(st.plant, x0, packed)
@@ -662,6 +663,7 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     window = min(WINDOW_TAU * base_plant.tau(base_plant.x_of(model)), WINDOW_MAX_S)
     search = _Search(data, model, loaded_data.effort, ctx, window, q, holdout, progress)
     search.idim_x = _idim_start(base_plant, loaded_data.fitted, model)
+    search.idim_data = widened(data)       # the states every structure's inverse-dynamics start uses
     st0 = _Structure(model, loaded_data.effort, ctx, ())
     sensor = _noise_floor(search, st0, st0.plant.x_of(model), q)
     rep = repeatability(data, search.shots)
