@@ -46,7 +46,8 @@ def test_replicates_whose_friction_differs_run_to_run_set_the_floor(tmp_path):
     assert steps.fit_load_step(folder, None, tmp_path / "model.yaml").exit_code == 0
     run = steps.diagnose_step(folder, tmp_path / "model.yaml", tmp_path / "diagnosis.yaml")
     d = yaml.safe_load((tmp_path / "diagnosis.yaml").read_text())["diagnosis"]
-    rep = d["repeatability_floor"]
+    rep = d["repeatability"]
+    assert d["repeatability_floor"] == pytest.approx(rep["value"])
     assert sorted(len(g) for g in rep["groups"]) == [3, 3]
     assert rep["value"] > 10 * d["noise_floor"]
     assert d["floor"] == {"value": pytest.approx(rep["value"]), "judged_against": "repeatability floor"}

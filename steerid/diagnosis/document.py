@@ -65,7 +65,8 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
                    for r in d.rounds],
     }
     if d.repeat is not None and d.repeat.groups:
-        diag["repeatability_floor"] = d.repeat.as_dict()
+        diag["repeatability_floor"] = d.repeat.floor          # a float, as noise_floor (cli-contract.md)
+        diag["repeatability"] = d.repeat.as_dict()
     win = next((c for c in first.candidates if c.name == d.cause), None)
     if win is not None and win.removes:
         diag["evidence"] = f"removes the residual structure in: {', '.join(win.removes)}"
