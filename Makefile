@@ -23,11 +23,11 @@ demo: $(STAMP)
 
 ## test: the whole test suite (CI), on both cores, each file's tests in one worker
 test: $(STAMP)
-	$(BIN)/python -m pytest -q -n 2 --dist loadfile
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -n 2 --dist loadfile
 
 ## check: the fast inner loop: every module, one seed per scorecard (tests not marked slow), about 2 min
 check: $(STAMP)
-	$(BIN)/python -m pytest -q -m "not slow" -n 2
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slow" -n 2
 
 ## fuzz: the long hostile-input campaign: 20,000 mutated sets and YAML inputs (make test runs 2,000)
 fuzz: $(STAMP)

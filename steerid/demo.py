@@ -12,11 +12,10 @@ import sys
 import time
 from pathlib import Path
 
-import yaml
-
 from .errors import SteeridError
 from .io.outputs import claim_dir, mark
 from .io.setdiff import set_differences
+from .io.yamlio import dump, parse
 
 EXAMPLE_MODEL = "configs/example-model.yaml"
 EXAMPLE_PLAN = "configs/example-plan.yaml"
@@ -95,7 +94,7 @@ def main(argv: list[str]) -> int:
                          "-q"])
     failures += rc != 0
     if rc == 0:
-        doc = yaml.safe_load((out / OUT["fit-motor"]).read_text())
+        doc = parse((out / OUT["fit-motor"]).read_text())
         m = {k: doc["motor"][k]["value"] for k in ("K", "kg", "kt", "b", "Tcf", "tau", "Jm")}
         print(f"[fit-motor] {dt:5.1f} s  "
               + _versus({k: f"{v:.4g}" for k, v in m.items()}, m, truth.motor if truth else None))
@@ -115,7 +114,7 @@ def main(argv: list[str]) -> int:
                    "--report", str(out / "figures"), "-q"])
     failures += rc != 0
     if rc == 0:
-        doc = yaml.safe_load((out / OUT["fit-load"]).read_text())
+        doc = parse((out / OUT["fit-load"]).read_text())
         load = doc["load"]
         vals = {k: load[k]["value"] for k in ("J", "b", "Tc")}
         print(f"[fit-load]  {dt:5.1f} s  column side: "
@@ -140,12 +139,12 @@ def main(argv: list[str]) -> int:
                    "--report", str(out / "figures" / "diagnose"), "-q"])
     failures += rc != 0
     if rc == 0:
-        diag = yaml.safe_load((out / OUT["diagnose"]).read_text())["diagnosis"]
+        diag = parse((out / OUT["diagnose"]).read_text())["diagnosis"]
         print(f"[diagnose]  {dt:5.1f} s  {diag['verdict']}")
-    plain = yaml.safe_load((out / OUT["fit-motor"]).read_text())
+    plain = parse((out / OUT["fit-motor"]).read_text())
     if plain.get("extensions"):
         plain["extensions"] = []
-        (out / "motor-without-limit.yaml").write_text(yaml.safe_dump(plain, sort_keys=False))
+        (out / "motor-without-limit.yaml").write_text(dump(plain))
         rc1, dt1 = _run(["fit-load", str(set_dir), "--motor", str(out / "motor-without-limit.yaml"),
                          "-o", str(out / "model-without-limit.yaml"), "-q"])
         rc2, dt2 = _run(["diagnose", str(set_dir), "--model", str(out / "model-without-limit.yaml"),
@@ -153,7 +152,7 @@ def main(argv: list[str]) -> int:
                          "--report", str(out / "figures" / "diagnose-without-limit"), "-q"])
         failures += (rc1 != 0) + (rc2 != 0)
         if rc1 == 0 and rc2 == 0:
-            doc = yaml.safe_load((out / "diagnosis-without-limit.yaml").read_text())["diagnosis"]
+            doc = parse((out / "diagnosis-without-limit.yaml").read_text())["diagnosis"]
             par = ", ".join(f"{k} = {v:.4g}" for k, v in doc["parameters"].items())
             print(f"[diagnose]  {dt2:5.1f} s  the same set with a motor file that does not know the drive's limit:")
             print(f"            {doc['verdict']}")
@@ -163,7 +162,7 @@ def main(argv: list[str]) -> int:
                    "-o", str(out / OUT["tune-pid"]), "--report", str(out / "figures" / "tune"), "-q"])
     failures += rc != 0
     if rc == 0:
-        doc = yaml.safe_load((out / OUT["tune-pid"]).read_text())
+        doc = parse((out / OUT["tune-pid"]).read_text())
         p, m, b = doc["pid"], doc["metrics"], doc.get("baseline", {})
         print(f"[tune-pid]  {dt:5.1f} s  kp {p['kp']:.3g}, ki {p['ki']:.3g}, kd {p['kd']:.3g} at {p['rate_hz']:g} Hz "
               f"(R = {doc['weights']['R']:.3g}) on the recorded moves")
@@ -223,7 +222,7 @@ def _bench(out: Path) -> int:
     if rc != 0:
         print(f"[calibrate-bench] FAILED (exit {rc})")
         return failures
-    doc = yaml.safe_load((out / OUT["calibrate-bench"]).read_text())
+    doc = parse((out / OUT["calibrate-bench"]).read_text())
     ic, dc = doc["inertia_compensation"], doc["delay_compensation"]
     im, dm = ic["from_model"], dc["from_model"]
     print(f"[calibrate-bench] {dt:5.1f} s  on {bench_set}: inertia compensation {ic['mass_kg']:.1f} kg "

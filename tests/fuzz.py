@@ -27,6 +27,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from steerid.errors import SteeridError  # noqa: E402
+from steerid.io.yamlio import parse  # noqa: E402
 
 EXAMPLE = ROOT / "recordings" / "example"
 BENCH = ROOT / "recordings" / "bench-example"
@@ -41,6 +42,11 @@ VALUES = (None, True, False, 0, -1, 1e308, -1e308, 1e-320, float("nan"), float("
           {}, {"a": 1}, "1e3", 10**30, -0.0, "rotary", "linear", "steerid/1", "counts")
 
 
+def yaml_text(doc, **options):
+    """yaml.safe_dump through libyaml's emitter where PyYAML has it (the campaign writes thousands)."""
+    return yaml.dump(doc, Dumper=getattr(yaml, "CSafeDumper", yaml.SafeDumper), **options)
+
+
 def base_set_entries() -> list[str]:
     """The ids of the base set's experiments, in order."""
     return [i for ids in PICK.values() for i in ids]
@@ -52,7 +58,7 @@ def base_set() -> dict[str, bytes]:
     entries = []
     rig = {}
     for src, ids in PICK.items():
-        man = yaml.safe_load((src / "manifest.yaml").read_text())
+        man = parse((src / "manifest.yaml").read_text())
         rig.update(man.get("rig") or {})
         by_id = {e.get("id", Path(e["file"]).with_suffix("").as_posix()): e for e in man["experiments"]}
         for i in ids:
@@ -61,8 +67,8 @@ def base_set() -> dict[str, bytes]:
             rel = f"{src.name}/{e['file']}"
             files[rel] = "".join(lines).encode()
             entries.append({**e, "file": rel, "id": i})
-    files["manifest.yaml"] = yaml.safe_dump({"format": "steerid/1", "name": "fuzz", "rig": rig,
-                                             "experiments": entries}, sort_keys=False).encode()
+    files["manifest.yaml"] = yaml_text({"format": "steerid/1", "name": "fuzz", "rig": rig,
+                                        "experiments": entries}, sort_keys=False).encode()
     return files
 
 
@@ -95,7 +101,7 @@ def set_at(doc, path, value, delete=False):
 def mutate_yaml(text: bytes, rng: random.Random) -> tuple[bytes, str]:
     """A structural mutation of a YAML document (or a byte-level one when it no longer parses)."""
     try:
-        doc = yaml.safe_load(text)
+        doc = parse(text)
     except yaml.YAMLError:
         return mutate_bytes(text, rng)
     spots = list(leaves(doc))
@@ -115,7 +121,7 @@ def mutate_yaml(text: bytes, rng: random.Random) -> tuple[bytes, str]:
         new = rng.choice(VALUES)
         doc = set_at(doc, path, new)
         what = f"{'.'.join(map(str, path)) or 'the root'} -> {new!r}"
-    return yaml.safe_dump(doc, sort_keys=False, allow_unicode=True).encode(), what
+    return yaml_text(doc, sort_keys=False, allow_unicode=True).encode(), what
 
 
 def mutate_bytes(data: bytes, rng: random.Random) -> tuple[bytes, str]:

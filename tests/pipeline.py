@@ -10,7 +10,10 @@ motor constants within 10 % (b: within 3 standard errors), no command failing.
 
 from __future__ import annotations
 
+import fcntl
 import math
+import os
+import pickle
 import time
 from pathlib import Path
 
@@ -27,11 +30,24 @@ _RUNS: dict = {}
 
 
 def pipeline_once(tmp_factory, effect: str | None, seed: int, also: str | None = None) -> tuple[Path, dict]:
-    """(folder, result) of run_pipeline, computed once per session (the tune tests reuse the diagnosis)."""
+    """(folder, result) of run_pipeline, computed once per test session, whichever worker asks first (the tune
+    tests reuse the pipeline tests' diagnoses): under pytest-xdist the run is kept in the session's shared
+    temporary folder, under a lock, so a second worker waits for it and reads it instead of running it again."""
     key = (effect, seed, also)
     if key not in _RUNS:
-        tmp = tmp_factory.mktemp(f"pipeline-{effect or 'clean'}-{seed}")
-        _RUNS[key] = (tmp, run_pipeline(tmp, effect, seed, also))
+        base = tmp_factory.getbasetemp()
+        shared = base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
+        tmp = shared / "pipeline-runs" / f"{effect or 'clean'}-{seed}-{also or 'alone'}"
+        tmp.mkdir(parents=True, exist_ok=True)
+        with open(tmp.with_suffix(".lock"), "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            done = tmp / "result.pickle"
+            if done.exists():
+                res = pickle.loads(done.read_bytes())
+            else:
+                res = run_pipeline(tmp, effect, seed, also)
+                done.write_bytes(pickle.dumps(res))
+        _RUNS[key] = (tmp, res)
     return _RUNS[key]
 
 

@@ -9,6 +9,7 @@ import shutil
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+from pathlib import Path
 from dataclasses import replace
 
 import pytest
@@ -135,16 +136,18 @@ def test_junit_and_markdown_summaries(fleet):
     assert "(line-2/rig-drifted/figures/fit-motor/torque-arm.png)" in md
 
 
-def _results(out):
-    """What a run decided, without timings, paths and the engine."""
+def _results(out, recs=None):
+    """What a run decided, without timings, paths (of the results, and of the recordings ``recs``) and the engine."""
     s = json.loads((out / "summary.json").read_text())
     res = {}
     for x in s["sets"]:
-        steps = [(st["step"], st["status"], st.get("error", "").replace(str(out), "OUT")) for st in x["result"]["steps"]]
+        steps = [(st["step"], st["status"], st.get("error", "").replace(str(out), "OUT")
+                  .replace(str(recs or out), "RECS")) for st in x["result"]["steps"]]
         checks = [(c["name"], c["passed"], c.get("value")) for c in x["checks"]]
         yamls = {}
         for f in sorted((out / x["name"]).glob("*.yaml")):
-            yamls[f.name] = "\n".join(ln for ln in f.read_text().splitlines() if not ln.startswith("#"))
+            text = "\n".join(ln for ln in f.read_text().splitlines() if not ln.startswith("#"))
+            yamls[f.name] = text.replace(str(recs), "RECS") if recs is not None else text
         res[x["name"]] = (x["status"], steps, checks, yamls)
     return res
 
@@ -170,15 +173,20 @@ def test_rerun_skips_unchanged_sets_and_reruns_a_changed_one(fleet, tmp_path):
 
 
 def test_the_same_run_on_a_local_dask_cluster_gives_the_same_results(fleet, tmp_path):
+    """The fleet but its whole-pipeline set (vehicle/example: a minute of the suite, and no step the motor sets
+    and the bench do not also send to the cluster) on a local Dask cluster: the same decisions and files."""
     distributed = pytest.importorskip("distributed")
+    recs = tmp_path / "recordings"
+    shutil.copytree(fleet["recs"], recs, ignore=lambda d, names: ["vehicle"] if Path(d) == fleet["recs"] else [])
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
                                   dashboard_address=None) as cluster:
         out = tmp_path / "out-dask"
-        p = run("batch", fleet["recs"], "--config", fleet["cfg"], "-o", out, "--scheduler", cluster.scheduler_address)
+        p = run("batch", recs, "--config", fleet["cfg"], "-o", out, "--scheduler", cluster.scheduler_address)
     assert p.returncode == 1, p.stderr
     s = json.loads((out / "summary.json").read_text())
     assert s["engine"].startswith("Dask scheduler tcp://127.0.0.1")
-    assert _results(out) == _results(fleet["out"])
+    local = {k: v for k, v in _results(fleet["out"], fleet["recs"]).items() if not k.startswith("vehicle/")}
+    assert len(local) == 7 and _results(out, recs) == local
 
 
 def test_bad_config_names_the_key(tmp_path, fleet):

@@ -18,6 +18,7 @@ import fuzz
 from steerid.errors import InputError, SteeridError
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
+from steerid.io.yamlio import parse
 
 CASES = int(os.environ.get("STEERID_FUZZ_CASES", "2000"))
 FIRST = int(os.environ.get("STEERID_FUZZ_FIRST", "1"))
@@ -61,7 +62,7 @@ def _write_set(folder, columns: dict[str, list], kind="motor-step", rig=None):
     (folder / "d.csv").write_text("\n".join(lines) + "\n", encoding="utf-8", errors="surrogatepass")
     man = {"format": "steerid/1", "name": "h", "rig": rig or {"encoder_counts_per_rev": 4096},
            "experiments": [{"file": "d.csv", "kind": kind, "id": "e"}]}
-    (folder / "manifest.yaml").write_text(yaml.safe_dump(man))
+    (folder / "manifest.yaml").write_text(fuzz.yaml_text(man))
 
 
 NUMBER_TEXT = st.one_of(
@@ -129,10 +130,10 @@ def test_manifest_values_of_any_type_give_steerid_errors(tmp_path_factory, data)
         p = folder / rel
         p.parent.mkdir(parents=True, exist_ok=True)
         p.write_bytes(b)
-    doc = yaml.safe_load(base["manifest.yaml"])
+    doc = parse(base["manifest.yaml"])
     path = data.draw(st.sampled_from(list(_paths(doc))))
     doc = fuzz.set_at(doc, path, data.draw(YAML_VALUES))
-    (folder / "manifest.yaml").write_text(yaml.safe_dump(doc, allow_unicode=True))
+    (folder / "manifest.yaml").write_text(fuzz.yaml_text(doc, allow_unicode=True))
     try:
         read_set(folder)
     except SteeridError as exc:
@@ -143,16 +144,16 @@ def test_manifest_values_of_any_type_give_steerid_errors(tmp_path_factory, data)
 @pytest.mark.parametrize("name", sorted(fuzz.yaml_inputs()))
 def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factory, name):
     text, reader = fuzz.yaml_inputs()[name]
-    doc0 = yaml.safe_load(text)
+    doc0 = parse(text)
 
     @settings(max_examples=60 * SCALE, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
     @given(data=st.data())
     def check(data):
         folder = tmp_path_factory.mktemp("y")
-        doc = yaml.safe_load(yaml.safe_dump(doc0))
+        doc = parse(fuzz.yaml_text(doc0))
         path = data.draw(st.sampled_from(list(_paths(doc))))
         doc = fuzz.set_at(doc, path, data.draw(YAML_VALUES))
-        c = fuzz.run_yaml_case(name, yaml.safe_dump(doc, allow_unicode=True).encode(), reader, 0, folder)
+        c = fuzz.run_yaml_case(name, fuzz.yaml_text(doc, allow_unicode=True).encode(), reader, 0, folder)
         assert c.outcome != "crash", c.message
 
     check()
@@ -163,10 +164,10 @@ def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factor
        key=st.sampled_from(["K", "kg", "kt", "b", "Tcf", "tau", "Jm", "R"]))
 def test_a_model_file_holds_only_physical_numbers(tmp_path_factory, value, key):
     """A motor constant read from a file is finite, in range and of the right sign, or the reader says which key."""
-    doc = yaml.safe_load((fuzz.ROOT / "tests" / "reference_outputs" / "example-model.yaml").read_text())
+    doc = parse((fuzz.ROOT / "tests" / "reference_outputs" / "example-model.yaml").read_text())
     doc["motor"][key]["value"] = value
     p = tmp_path_factory.mktemp("mod") / "model.yaml"
-    p.write_text(yaml.safe_dump(doc))
+    p.write_text(fuzz.yaml_text(doc))
     try:
         m = read_model(p)
     except InputError as exc:
@@ -181,14 +182,14 @@ def test_friction_that_fits_to_nothing_reads_back(tmp_path):
     """fit-load may fit a friction term to 1e-20 (no friction there): the file it writes must read back
     (the scorecard's Stribeck and constant-load sets did, until a lower bound refused them); a constant that
     must be positive may not be that small."""
-    doc = yaml.safe_load((fuzz.ROOT / "tests" / "reference_outputs" / "example-model.yaml").read_text())
+    doc = parse((fuzz.ROOT / "tests" / "reference_outputs" / "example-model.yaml").read_text())
     doc["load"]["b"]["value"], doc["load"]["Tc"]["value"], doc["motor"]["Tcf"]["value"] = 2.1e-20, 1.0e-18, 0.0
     p = tmp_path / "model.yaml"
-    p.write_text(yaml.safe_dump(doc))
+    p.write_text(fuzz.yaml_text(doc))
     m = read_model(p)
     assert m.load.b == 2.1e-20 and m.load.Tc == 1e-18 and m.motor.Tcf == 0.0
     doc["motor"]["kt"]["value"] = 1e-20
-    p.write_text(yaml.safe_dump(doc))
+    p.write_text(fuzz.yaml_text(doc))
     with pytest.raises(InputError, match="key 'kt': 1e-20 is outside any plausible rig"):
         read_model(p)
 
@@ -201,12 +202,12 @@ def test_a_kind_changed_under_an_entry_gives_steerids_error_or_an_answer(tmp_pat
     import warnings
     from steerid.core.recording import KINDS
     base = fuzz.base_set()
-    doc = yaml.safe_load(base["manifest.yaml"])
+    doc = parse(base["manifest.yaml"])
     for kind in KINDS:
         files = dict(base)
-        d = yaml.safe_load(base["manifest.yaml"])
+        d = parse(base["manifest.yaml"])
         d["experiments"][index]["kind"] = kind
-        files["manifest.yaml"] = yaml.safe_dump(d, sort_keys=False).encode()
+        files["manifest.yaml"] = fuzz.yaml_text(d, sort_keys=False).encode()
         folder = tmp_path / kind
         for rel, data in files.items():
             (folder / rel).parent.mkdir(parents=True, exist_ok=True)

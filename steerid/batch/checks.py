@@ -6,10 +6,10 @@ import math
 from pathlib import Path
 from typing import Any
 
-import yaml
 
 from ..steps import STEPS
 from .worker import OUTPUT
+from ..io.yamlio import parse
 
 # which figure shows a key best; otherwise the step's main figure
 FIGURES = {name: s.figures for name, s in STEPS.items()}
@@ -64,7 +64,7 @@ def _step_checks(step: str, c: dict, doc: Any, figs: list[str]) -> list[dict]:
         return "missing" if v is _MISSING else repr(v)
 
     if "within_pct" in c:
-        ref = yaml.safe_load(Path(c["reference"]).read_text())
+        ref = parse(Path(c["reference"]).read_text())
         for key, pct in c["within_pct"].items():
             raw = _get(doc, key)
             v, r = _num(raw), _num(_get(ref, key))
@@ -105,6 +105,6 @@ def evaluate(result: dict, checks: dict, out_dir: Path) -> list[dict]:
             out.append({"step": step, "name": f"{step} ran", "passed": False,
                         "message": f"{step} {s['status']}: {s.get('error') or s.get('reason')}", "figure": None})
             continue
-        doc = yaml.safe_load((out_dir / OUTPUT[step]).read_text())
+        doc = parse((out_dir / OUTPUT[step]).read_text())
         out.extend(_step_checks(step, c, doc, s.get("figures", [])))
     return out

@@ -13,6 +13,7 @@ import yaml
 from ..version import __version__
 from ..errors import InputError
 from ..io.recordings import inside_set
+from ..io.yamlio import parse
 
 
 @dataclass(frozen=True)
@@ -42,7 +43,7 @@ def find_sets(root: Path, skip: tuple[Path, ...] = ()) -> list[FoundSet]:
 def _files(manifest: Path) -> list[Path]:
     """The data files a manifest names (as far as it can be read)."""
     try:
-        doc = yaml.safe_load(manifest.read_text(encoding="utf-8"))
+        doc = parse(manifest.read_text(encoding="utf-8"))
     except (OSError, UnicodeDecodeError, yaml.YAMLError):
         return []
     exps = doc.get("experiments") if isinstance(doc, dict) else None

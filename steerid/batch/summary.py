@@ -12,7 +12,7 @@ import yaml
 from .checks import lookup
 from ..steps import STEPS
 from .worker import OUTPUT
-from ..io.yamlio import atomic_write_text
+from ..io.yamlio import atomic_write_text, parse
 
 # per step: the columns of its table (header, key in its output, format)
 COLUMNS = {name: s.columns for name, s in STEPS.items()}
@@ -30,7 +30,7 @@ def _cell(doc, key, fmt) -> str:
 
 def _load(out: Path, name: str, step: str):
     try:
-        return yaml.safe_load((out / name / OUTPUT[step]).read_text())
+        return parse((out / name / OUTPUT[step]).read_text())
     except (OSError, yaml.YAMLError):
         return None
 

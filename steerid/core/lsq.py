@@ -11,6 +11,11 @@ import numpy as np
 from ..errors import NoAnswerError
 from scipy import sparse
 from scipy.optimize import least_squares
+from scipy.optimize._numdiff import approx_derivative, group_columns
+
+# a sparse-structured Jacobian is solved dense (the exact trust-region step, one SVD per iteration) while that SVD
+# costs less than LSMR's iterations: rows x columns^2 up to this (7040 x 61: 28 ms; 49680 x 75 would take 0.4 s)
+DENSE_MAX = 50_000_000
 
 
 @dataclass(frozen=True, eq=False)
@@ -27,6 +32,7 @@ class FitResult:
     success: bool = True
     message: str = ""
     jac: object = None                    # Jacobian at the solution (a nonlinear fit's; sparse or dense)
+    status: int = 1                       # scipy's: 0 stopped at max_nfev, < 0 failed, > 0 converged
 
     @property
     def corr(self) -> np.ndarray:
@@ -86,6 +92,28 @@ def covariance(J, s2: float) -> np.ndarray:
     return (vt.T * inv) @ vt * s2
 
 
+def _grouped_differences(fun, sparsity, bounds, diff_step):
+    """``fun`` remembering its last value, and the Jacobian scipy would form from ``sparsity`` (forward
+    differences of column groups that share no row), returned dense: a moderate problem then gets the exact
+    trust-region step (SVD) instead of LSMR's iterations, the same answer for less time."""
+    structure = sparse.csc_matrix(sparsity)
+    groups = group_columns(structure)
+    last: list = [None, None]
+
+    def remembered(x):
+        f = np.atleast_1d(fun(x))
+        last[0], last[1] = np.array(x, copy=True), f
+        return f
+
+    def jac(x):
+        f0 = last[1] if last[0] is not None and np.array_equal(last[0], x) else None
+        J = approx_derivative(fun, x, method="2-point", rel_step=diff_step, f0=f0, bounds=bounds,
+                              sparsity=(structure, groups))
+        return J.toarray() if sparse.issparse(J) else np.atleast_2d(J)
+
+    return remembered, jac
+
+
 def robust_linear(X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: float = 1.345,
                   iters: int = 50) -> FitResult:
     """Huber M-estimate of y = X beta by iteratively reweighted least squares.
@@ -138,6 +166,11 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
                             f"is too short or its time column is not what its kind needs")
     x0 = np.clip(x0, lb, ub)
     options.setdefault("x_scale", "jac")
+    sp = options.get("jac_sparsity")
+    if sp is not None and "jac" not in options and sp.shape[0] * sp.shape[1] ** 2 <= DENSE_MAX:
+        del options["jac_sparsity"]
+        fun, options["jac"] = _grouped_differences(fun, sp, (lb, ub), options.get("diff_step"))
+        options.setdefault("tr_solver", "exact")
     res = least_squares(fun, x0, bounds=(lb, ub), **options)
     r = res.fun
     n, p = r.size, x0.size
@@ -145,4 +178,4 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     J = res.jac.tocsr() if sparse.issparse(res.jac) else np.asarray(res.jac)
     cov = covariance(J, s2)
     return FitResult(res.x, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), None,
-                     bool(res.success), str(res.message), J)
+                     bool(res.success), str(res.message), J, int(res.status))

@@ -172,7 +172,7 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     full = fit(resid, z0, labels, (lo, hi), **opts)
     sub = slice(0, n_phys)
     res = FitResult(full.x[sub], full.std[sub], full.cov[sub, sub], full.residuals, full.dof, tuple(names),
-                    None, full.success, full.message)
+                    None, full.success, full.message, status=full.status)
     _, w0, s0 = _split(full.x, n_phys, packed, slack)
     th, om = sim(res.x, packed, w0, s0)
     if not np.all(np.isfinite(th[packed.fitted])):

@@ -15,6 +15,7 @@ import yaml
 from ..core.recording import FORMAT, KINDS, Controller, Profile, Recording, RecordingSet, Rig
 from ..core.units import explain_bad_column, parse_column, si_factor
 from ..errors import InputError, where
+from .yamlio import parse
 
 _RIG_NUMBERS = ("gear_ratio", "encoder_counts_per_rev", "motor_resistance_ohm", "voltage_limit_V")
 # the largest value of a rig fact or key that any rig could have (a value above is a typo or a mutation)
@@ -45,7 +46,7 @@ def load_yaml(path: Path, what: str = "file") -> Any:
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(f"{path}: cannot read {what}: {exc}") from None
     try:
-        return yaml.safe_load(text)
+        return parse(text)
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         at = f" at line {mark.line + 1}" if mark is not None else ""

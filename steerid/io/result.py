@@ -12,7 +12,7 @@ from typing import Any, Callable
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from .models import model_from_doc
-from .yamlio import dump, write_yaml
+from .yamlio import dump, parse, write_yaml
 
 
 ANSWER_KEYS = {
@@ -78,5 +78,4 @@ class Result:
 
     def as_read(self) -> dict:
         """The document as the next command reads it back from the YAML (numbers as written)."""
-        import yaml
-        return yaml.safe_load(dump(self.document))
+        return parse(dump(self.document))

@@ -14,7 +14,7 @@ from typing import Callable
 
 import numpy as np
 import pandas as pd
-import yaml
+from .yamlio import parse
 
 SET_REL = 1e-6          # of a column's largest magnitude
 COUNT_ROWS = 0.01       # share of an encoder column's rows that may differ, by one count
@@ -35,7 +35,7 @@ def set_differences(a: str | Path, b: str | Path, documents: Callable | None = N
         if x.read_bytes() == y.read_bytes():
             continue
         if rel.suffix == ".yaml":
-            dx, dy = yaml.safe_load(x.read_text()), yaml.safe_load(y.read_text())
+            dx, dy = parse(x.read_text()), parse(y.read_text())
             out += documents(dx, dy, str(rel)) if documents else ([] if dx == dy else [f"{rel}: documents differ"])
         elif rel.suffix == ".csv":
             out += _csv_differences(pd.read_csv(x), pd.read_csv(y), str(rel))

@@ -11,7 +11,17 @@ import yaml
 
 from .atomic import atomic_write_text
 
-__all__ = ["atomic_write_text", "dump", "figure", "write_yaml"]
+__all__ = ["atomic_write_text", "dump", "figure", "parse", "write_yaml"]
+
+# libyaml's parser and emitter where PyYAML was built with it (ten times the pure-Python speed; the same
+# documents): reading manifests, models and diagnoses is most of a small command's YAML time
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+_DUMPER = getattr(yaml, "CSafeDumper", yaml.SafeDumper)
+
+
+def parse(text: str) -> Any:
+    """The YAML document in ``text`` (safe types only); raises yaml.YAMLError on a syntax error."""
+    return yaml.load(text, Loader=_LOADER)
 
 
 def figure(value: float, unit: str, std: float | None = None, **extra: Any) -> dict:
@@ -44,7 +54,8 @@ def _plain(v: Any) -> Any:
 
 
 def dump(doc: Any) -> str:
-    return yaml.safe_dump(_plain(doc), sort_keys=False, default_flow_style=False, allow_unicode=True, width=100)
+    return yaml.dump(_plain(doc), Dumper=_DUMPER, sort_keys=False, default_flow_style=False, allow_unicode=True,
+                     width=100)
 
 
 def write_yaml(path: str | Path, doc: Any, header: str | None = None) -> Path:

@@ -39,6 +39,8 @@ NAMES = ("J", "b", "Tc")
 WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start
 WINDOW_MAX_S = 1.0
 MOVING_FRACTION = 0.02    # IDIM uses samples faster than this share of the top speed
+FIT_NFEV = 300            # solver evaluations of a load fit: a right structure converges in well under a hundred;
+                          # a wrong one (gravity unmodelled) wanders for thousands, minutes of time, to no answer
 REFIT_NFEV = 30           # a leave-out refit starts at the full fit: it needs few steps (a wrong structure's would
 #                           run to scipy's 100 per unknown, window speeds included: minutes on a pendulum log)
 
@@ -331,13 +333,13 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
     shots = make_shots(loaded_data.fitted, window, q)
     packed = pack(shots)
-    oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES)
+    oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES, max_nfev=FIT_NFEV)
     answers = [refine.Answer("output error, windows" if windowed else "output error", oe.result.x,
                              _oe_refit(plant, shots, oe, lb))]
     whole = None                            # the index of the whole-experiment answer, where there is one
     if windowed:
         free_shots = make_shots(loaded_data.fitted, None, q)
-        oe_free = fit_oe(plant, pack(free_shots), x0, lb, [np.inf] * 3, NAMES)
+        oe_free = fit_oe(plant, pack(free_shots), x0, lb, [np.inf] * 3, NAMES, max_nfev=FIT_NFEV)
         whole = len(answers)
         answers.append(refine.Answer("output error, each experiment whole", oe_free.result.x,
                                      _oe_refit(plant, free_shots, oe_free, lb)))
@@ -357,7 +359,11 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
         notes.append("the output-error refinements ran worse than the IDIM-LS start on the free run of experiments "
                      "they did not see: the start is the answer")
     res = oe.result
-    if not res.success:
+    if res.status == 0:
+        warnings.append(f"the load fit stopped at its {FIT_NFEV} solver evaluations before converging: the base "
+                        "model does not settle on these data (an effect it lacks: run steerid diagnose); the "
+                        "free-run figures say how far its answer is from the rig")
+    elif not res.success:
         raise NoAnswerError(f"the load fit did not converge: {res.message}")
     data_res = res
     if motor_std and base.motor is not None:

@@ -7,9 +7,9 @@ diagnosis:
     viscous_pos: 158.884
     viscous_neg: 239.544
   gain:
-    before: 0.000693189
+    before: 0.000693203
     after: 0.000209768
-    improvement_pct: 69.7387
+    improvement_pct: 69.7393
     unit: m
     measure: held-out position RMS (2-fold leave-experiments-out)
   candidates:
@@ -17,27 +17,27 @@ diagnosis:
     status: fitted
     score:
       heldout_rms: 0.000209768
-      improvement_pct: 69.7387
+      improvement_pct: 69.7393
       delta_bic: -2349.25
       win_share: 0.873188
       rms_in_sample: 0.000130859
-      explained_share: 0.908425
+      explained_share: 0.908429
     qualifies: true
     parameters:
       viscous_pos: 158.884
       viscous_neg: 239.544
     std:
-      viscous_pos: 0.114726
+      viscous_pos: 0.114725
       viscous_neg: 0.115339
   - name: asymmetric-friction
     status: fitted
     score:
       heldout_rms: 0.000321764
-      improvement_pct: 53.582
+      improvement_pct: 53.583
       delta_bic: -1292.93
       win_share: 0.789855
       rms_in_sample: 0.000273154
-      explained_share: 0.784537
+      explained_share: 0.784546
     qualifies: true
     parameters:
       coulomb_pos: 18.0908
@@ -48,15 +48,15 @@ diagnosis:
   - name: constant-load
     status: fitted
     score:
-      heldout_rms: 0.000321766
-      improvement_pct: 53.5818
+      heldout_rms: 0.000321765
+      improvement_pct: 53.5828
       delta_bic: -1292.93
       win_share: 0.789855
       rms_in_sample: 0.000273154
-      explained_share: 0.784535
+      explained_share: 0.784544
     qualifies: true
     parameters:
-      load: -3.43078
+      load: -3.43079
     std:
       load: 0.0066242
   - name: centering-spring
@@ -80,31 +80,31 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 3.29521
+      delta_bic: 3.59677
       win_share: null
-      rms_in_sample: 0.000667754
+      rms_in_sample: 0.000667895
       explained_share: null
     qualifies: false
     parameters:
-      stiffness: 1444610.0
-      damping: 203.351
-      inertia_share: 0.412721
+      stiffness: 1447910.0
+      damping: 225.116
+      inertia_share: 0.420394
     std:
-      stiffness: 8284.61
-      damping: 20.1742
-      inertia_share: 0.0067062
+      stiffness: 17605.4
+      damping: 31.2167
+      inertia_share: 0.0194712
   - name: dead-time
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 6.49545
+      delta_bic: 6.49547
       win_share: null
       rms_in_sample: 0.000675405
       explained_share: null
     qualifies: false
     parameters:
-      delay: 0.000130009
+      delay: 0.00013001
     std:
       delay: 0.000139772
   - name: backlash
@@ -112,7 +112,7 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 11.8473
+      delta_bic: 11.8474
       win_share: null
       rms_in_sample: 0.000668674
       explained_share: null
@@ -121,8 +121,8 @@ diagnosis:
       backlash: 0.000272117
       inertia_share: 0.431176
     std:
-      backlash: 1.40233e-05
-      inertia_share: 0.0122712
+      backlash: 1.40235e-05
+      inertia_share: 0.0122711
   - name: stribeck
     status: fitted
     score:
@@ -137,8 +137,8 @@ diagnosis:
       static_friction: 24.6669
       stribeck_speed: 0.00069105
     std:
-      static_friction: 12.2518
-      stribeck_speed: 0.0033674
+      static_friction: 12.2516
+      stribeck_speed: 0.00336741
   - name: cogging
     status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
       through the screw pitch, which the rig file does not give'
@@ -166,17 +166,17 @@ diagnosis:
   - condition: position, periodic
     eta2: 0.102745
   - condition: position in the range
-    eta2: 0.0709419
+    eta2: 0.0709418
   heldout:
   - id: estimation
     before: 0.000687005
     after: 0.000205858
   - id: validation-pulses
-    before: 0.000699318
+    before: 0.000699345
     after: 0.000213607
   rounds:
   - base: base model
-    heldout_before: 0.000693189
+    heldout_before: 0.000693203
     winner: asymmetric-viscous
     ties: []
     candidates:
@@ -184,27 +184,27 @@ diagnosis:
       status: fitted
       score:
         heldout_rms: 0.000209768
-        improvement_pct: 69.7387
+        improvement_pct: 69.7393
         delta_bic: -2349.25
         win_share: 0.873188
         rms_in_sample: 0.000130859
-        explained_share: 0.908425
+        explained_share: 0.908429
       qualifies: true
       parameters:
         viscous_pos: 158.884
         viscous_neg: 239.544
       std:
-        viscous_pos: 0.114726
+        viscous_pos: 0.114725
         viscous_neg: 0.115339
     - name: asymmetric-friction
       status: fitted
       score:
         heldout_rms: 0.000321764
-        improvement_pct: 53.582
+        improvement_pct: 53.583
         delta_bic: -1292.93
         win_share: 0.789855
         rms_in_sample: 0.000273154
-        explained_share: 0.784537
+        explained_share: 0.784546
       qualifies: true
       parameters:
         coulomb_pos: 18.0908
@@ -215,15 +215,15 @@ diagnosis:
     - name: constant-load
       status: fitted
       score:
-        heldout_rms: 0.000321766
-        improvement_pct: 53.5818
+        heldout_rms: 0.000321765
+        improvement_pct: 53.5828
         delta_bic: -1292.93
         win_share: 0.789855
         rms_in_sample: 0.000273154
-        explained_share: 0.784535
+        explained_share: 0.784544
       qualifies: true
       parameters:
-        load: -3.43078
+        load: -3.43079
       std:
         load: 0.0066242
     - name: centering-spring
@@ -247,31 +247,31 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 3.29521
+        delta_bic: 3.59677
         win_share: null
-        rms_in_sample: 0.000667754
+        rms_in_sample: 0.000667895
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 1444610.0
-        damping: 203.351
-        inertia_share: 0.412721
+        stiffness: 1447910.0
+        damping: 225.116
+        inertia_share: 0.420394
       std:
-        stiffness: 8284.61
-        damping: 20.1742
-        inertia_share: 0.0067062
+        stiffness: 17605.4
+        damping: 31.2167
+        inertia_share: 0.0194712
     - name: dead-time
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6.49545
+        delta_bic: 6.49547
         win_share: null
         rms_in_sample: 0.000675405
         explained_share: null
       qualifies: false
       parameters:
-        delay: 0.000130009
+        delay: 0.00013001
       std:
         delay: 0.000139772
     - name: backlash
@@ -279,7 +279,7 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 11.8473
+        delta_bic: 11.8474
         win_share: null
         rms_in_sample: 0.000668674
         explained_share: null
@@ -288,8 +288,8 @@ diagnosis:
         backlash: 0.000272117
         inertia_share: 0.431176
       std:
-        backlash: 1.40233e-05
-        inertia_share: 0.0122712
+        backlash: 1.40235e-05
+        inertia_share: 0.0122711
     - name: stribeck
       status: fitted
       score:
@@ -304,8 +304,8 @@ diagnosis:
         static_friction: 24.6669
         stribeck_speed: 0.00069105
       std:
-        static_friction: 12.2518
-        stribeck_speed: 0.0033674
+        static_friction: 12.2516
+        stribeck_speed: 0.00336741
     - name: cogging
       status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
         through the screw pitch, which the rig file does not give'
@@ -316,7 +316,7 @@ diagnosis:
     - name: inductance
       status: 'not tried: does not apply to a effort-driven rig'
   - base: base + asymmetric-viscous
-    heldout_before: 0.000209635
+    heldout_before: 0.000209616
     winner: null
     ties: []
     candidates:
@@ -324,11 +324,11 @@ diagnosis:
       status: fitted
       score:
         heldout_rms: 0.000205854
-        improvement_pct: 1.80368
+        improvement_pct: 1.79476
         delta_bic: -45.4551
         win_share: 0.557971
         rms_in_sample: 0.000125852
-        explained_share: 0.0357482
+        explained_share: 0.0355731
       qualifies: false
       parameters:
         stiffness: 2.90868
@@ -340,11 +340,11 @@ diagnosis:
       status: fitted
       score:
         heldout_rms: 0.000209253
-        improvement_pct: 0.182309
-        delta_bic: -0.959475
-        win_share: 0.532609
+        improvement_pct: 0.173244
+        delta_bic: -0.959477
+        win_share: 0.528986
         rms_in_sample: 0.000130411
-        explained_share: 0.00364286
+        explained_share: 0.00346187
       qualifies: false
       parameters:
         coulomb_pos: 21.3331
@@ -357,16 +357,16 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -0.959268
+        delta_bic: -0.959272
         win_share: null
         rms_in_sample: 0.000130411
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        load: -0.202332
+        load: -0.202349
       std:
-        load: 0.00886753
+        load: 0.00886744
     - name: dead-time
       status: fitted
       score:
@@ -379,7 +379,7 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        delay: 8.5467e-10
+        delay: 8.52062e-10
       std:
         delay: 3.05959e-05
     - name: stribeck
@@ -394,7 +394,7 @@ diagnosis:
       qualifies: false
       parameters:
         static_friction: 32.4337
-        stribeck_speed: 0.000735509
+        stribeck_speed: 0.000735512
       std:
         static_friction: 1.31013
         stribeck_speed: 0.000145252
@@ -403,19 +403,19 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 19.1452
+        delta_bic: 19.1444
         win_share: null
         rms_in_sample: 0.000131044
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 84321900.0
-        damping: 12068.8
-        inertia_share: 0.128896
+        stiffness: 84188300.0
+        damping: 12068.2
+        inertia_share: 0.128848
       std:
-        stiffness: 77214600.0
-        damping: 60521.8
-        inertia_share: 0.159172
+        stiffness: 64983000.0
+        damping: 46565.7
+        inertia_share: 0.00486063
     - name: backlash
       status: fitted
       score:
@@ -430,8 +430,8 @@ diagnosis:
         backlash: 6.63919e-05
         inertia_share: 0.304148
       std:
-        backlash: 1.70489e-06
-        inertia_share: 0.0095922
+        backlash: 1.70488e-06
+        inertia_share: 0.00959209
     - name: cogging
       status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
         through the screw pitch, which the rig file does not give'
@@ -452,7 +452,7 @@ diagnosis:
         share_of_lags_outside: 1.0
       input_cross_correlation:
         correlated: true
-        max_abs: 0.0689494
+        max_abs: 0.0689495
       conditions:
       - name: input level
         structured: false
@@ -463,15 +463,15 @@ diagnosis:
           mean_speed_residual: 0.00323236
           samples: 43880
         - label: mid |input|
-          mean_speed_residual: 0.000604548
+          mean_speed_residual: 0.000604547
           samples: 3322
         - label: high |input|
           mean_speed_residual: 0.00225553
           samples: 56
       - name: direction
         structured: false
-        eta2: 0.00338536
-        p: 0.123986
+        eta2: 0.00338538
+        p: 0.123985
         bins:
         - label: negative
           mean_speed_residual: 0.0026799
@@ -482,7 +482,7 @@ diagnosis:
       - name: direction reversal
         structured: false
         eta2: 0.00977684
-        p: 0.0706553
+        p: 0.0706554
         bins:
         - label: < 50 ms after
           mean_speed_residual: -0.000205767
@@ -510,7 +510,7 @@ diagnosis:
       - name: position in the range
         structured: true
         eta2: 0.0286606
-        p: 0.000429522
+        p: 0.000429523
         bins:
         - label: position 1/5
           mean_speed_residual: 0.00381097
@@ -547,13 +547,13 @@ diagnosis:
       - name: position, periodic
         structured: true
         eta2: 0.0338627
-        p: 0.000181081
+        p: 0.000181083
         bins:
         - label: 24/rev phase 1/6
           mean_speed_residual: 0.00376288
           samples: 11993
         - label: 24/rev phase 2/6
-          mean_speed_residual: 0.00291702
+          mean_speed_residual: 0.00291703
           samples: 7698
         - label: 24/rev phase 3/6
           mean_speed_residual: 0.00181638
@@ -584,7 +584,7 @@ diagnosis:
       conditions:
       - name: input level
         structured: false
-        eta2: 0.00496283
+        eta2: 0.00496282
         p: 0.190879
         bins:
         - label: low |input|
@@ -598,7 +598,7 @@ diagnosis:
           samples: 56
       - name: direction
         structured: false
-        eta2: 0.0001575
+        eta2: 0.000157499
         p: 0.743372
         bins:
         - label: negative
@@ -609,14 +609,14 @@ diagnosis:
           samples: 24279
       - name: direction reversal
         structured: false
-        eta2: 0.00130231
+        eta2: 0.0013023
         p: 0.822871
         bins:
         - label: < 50 ms after
           mean_speed_residual: 0.000307163
           samples: 707
         - label: 50-200 ms after
-          mean_speed_residual: -7.1888e-05
+          mean_speed_residual: -7.18879e-05
           samples: 2104
         - label: '> 200 ms after'
           mean_speed_residual: 0.000105006
@@ -626,19 +626,19 @@ diagnosis:
           samples: 6227
       - name: speed near zero
         structured: false
-        eta2: 0.000668495
+        eta2: 0.000668496
         p: 0.494545
         bins:
         - label: near zero
           mean_speed_residual: -0.000129864
           samples: 1228
         - label: moving
-          mean_speed_residual: 9.66198e-05
+          mean_speed_residual: 9.66199e-05
           samples: 48338
       - name: position in the range
         structured: true
         eta2: 0.064603
-        p: 3.08123e-09
+        p: 3.08122e-09
         bins:
         - label: position 1/5
           mean_speed_residual: 0.000608921
@@ -653,7 +653,7 @@ diagnosis:
           mean_speed_residual: 0.000151654
           samples: 8206
         - label: position 5/5
-          mean_speed_residual: -4.63614e-05
+          mean_speed_residual: -4.63613e-05
           samples: 12900
       - name: time since a step
         structured: false
@@ -664,7 +664,7 @@ diagnosis:
           mean_speed_residual: 5.99177e-05
           samples: 1548
         - label: 20-100 ms
-          mean_speed_residual: 0.000245531
+          mean_speed_residual: 0.000245532
           samples: 3907
         - label: 0.1-0.5 s
           mean_speed_residual: 0.000135694
@@ -674,8 +674,8 @@ diagnosis:
           samples: 25129
       - name: position, periodic
         structured: true
-        eta2: 0.095369
-        p: 1.47221e-13
+        eta2: 0.0953691
+        p: 1.4722e-13
         bins:
         - label: 24/rev phase 1/6
           mean_speed_residual: 0.000635745

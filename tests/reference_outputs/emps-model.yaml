@@ -37,8 +37,8 @@ fit:
   start_method: IDIM-LS (inverse dynamics, zero-phase filtered states)
   tc_start_from: IDIM-LS
   correlations:
-    J-b: 0.215251
-    J-Tc: -0.278568
+    J-b: 0.215252
+    J-Tc: -0.278569
     b-Tc: -0.942926
   experiments:
   - id: estimation
@@ -97,11 +97,11 @@ fit:
       kept: true
     - name: output error, each experiment whole
       parameters:
-        J: 196.329
-        b: 598.22
-        Tc: 1.16415e-14
-      heldout_free_run_pct: -19.0392
-      free_run_pct: -19.0483
+        J: 196.371
+        b: 598.201
+        Tc: 7.37454e-36
+      heldout_free_run_pct: -19.0407
+      free_run_pct: -19.0459
       steady_speed_error_pct: null
       kept: false
     - name: IDIM-LS start

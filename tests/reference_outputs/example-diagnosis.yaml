@@ -15,33 +15,33 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -3278.71
+      delta_bic: -3280.01
       win_share: null
-      rms_in_sample: 0.00308842
+      rms_in_sample: 0.00308782
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      backlash: 0.00148803
+      backlash: 0.00148817
     std:
-      backlash: 0.000146892
+      backlash: 0.000146772
   - name: gravity
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -791.246
+      delta_bic: -791.253
       win_share: null
-      rms_in_sample: 0.00462737
+      rms_in_sample: 0.00462736
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      gravity_torque: 2.36786e-05
-      zero_angle: -2.49894
+      gravity_torque: 2.36445e-05
+      zero_angle: -2.50492
     std:
-      gravity_torque: 5.7464e-07
-      zero_angle: 0.0506323
+      gravity_torque: 5.70832e-07
+      zero_angle: 0.0507822
   - name: asymmetric-viscous
     status: fitted
     score:
@@ -64,16 +64,31 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -4.76648
+      delta_bic: -4.76652
       win_share: null
       rms_in_sample: 0.00521057
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      delay: 4.85939e-05
+      delay: 4.85063e-05
     std:
-      delay: 8.37103e-06
+      delay: 8.37104e-06
+  - name: constant-load
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: -1.74803
+      win_share: null
+      rms_in_sample: 0.00521292
+      explained_share: null
+    qualifies: false
+    negligible: true
+    parameters:
+      load: 1.81681e-06
+    std:
+      load: 3.58399e-07
   - name: asymmetric-friction
     status: fitted
     score:
@@ -91,55 +106,23 @@ diagnosis:
     std:
       coulomb_pos: 7.57589e-07
       coulomb_neg: 1.03705e-06
-  - name: constant-load
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: -1.74802
-      win_share: null
-      rms_in_sample: 0.00521292
-      explained_share: null
-    qualifies: false
-    negligible: true
-    parameters:
-      load: 1.81689e-06
-    std:
-      load: 3.58399e-07
-  - name: stribeck
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: 16.2318
-      win_share: null
-      rms_in_sample: 0.00522061
-      explained_share: null
-    qualifies: false
-    negligible: true
-    parameters:
-      static_friction: 0.0793806
-      stribeck_speed: 13.6821
-    std:
-      static_friction: 0.0
-      stribeck_speed: 0.0
   - name: centering-spring
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 16.2392
+      delta_bic: 15.8108
       win_share: null
-      rms_in_sample: 0.00522061
+      rms_in_sample: 0.00522028
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 2.00351e-17
-      center: -13.3605
+      stiffness: 5.47016e-10
+      center: -32.6413
     std:
-      stiffness: 0.0
-      center: 0.0
+      stiffness: 4.56364e-08
+      center: 2576.78
   - name: inductance
     status: fitted
     score:
@@ -152,26 +135,43 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      inductance: 2.36668e-09
+      inductance: 1.36854e-08
     std:
-      inductance: 0.0
+      inductance: 9.43758e-18
   - name: compliance
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 6568.63
+      delta_bic: 6568.66
       win_share: null
-      rms_in_sample: 0.0138939
+      rms_in_sample: 0.013894
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 14.7441
-      damping: 0.0360281
+      stiffness: 14.744
+      damping: 0.0360157
     std:
-      stiffness: 0.200131
-      damping: 0.000737659
+      stiffness: 0.20014
+      damping: 0.00074216
+  - name: stribeck
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: 22675.1
+      win_share: null
+      rms_in_sample: 0.154091
+      explained_share: null
+    qualifies: false
+    negligible: true
+    parameters:
+      static_friction: 0.0789501
+      stribeck_speed: 13.8739
+    std:
+      static_friction: 4.20716e-15
+      stribeck_speed: 2.95891e-15
   - name: cogging
     status: 'not tried: no periodic structure in the base model''s residual (the speed residual by the
       angle modulo 2 pi / n, n = 1-36 per revolution)'
@@ -180,11 +180,11 @@ diagnosis:
     RMS 0.00846, noise floor 0.0081); free run from each start (MATLAB compare) 99.9 %'
   ties: []
   found: []
-  noise_floor: 0.00808022
+  noise_floor: 0.00808045
   floor:
-    value: 0.00808022
+    value: 0.00808045
     judged_against: noise floor
-  heldout_in_noise_floors: 1.04697
+  heldout_in_noise_floors: 1.04694
   unexplained_structure: []
   heldout:
   - id: ol-04V
@@ -194,8 +194,8 @@ diagnosis:
     before: 0.00252546
     after: 0.00252546
   - id: loaded-breakaway
-    before: 0.000763064
-    after: 0.000763064
+    before: 0.000763065
+    after: 0.000763065
   - id: ol-06V
     before: 0.0135865
     after: 0.0135865
@@ -225,33 +225,33 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -3278.71
+        delta_bic: -3280.01
         win_share: null
-        rms_in_sample: 0.00308842
+        rms_in_sample: 0.00308782
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        backlash: 0.00148803
+        backlash: 0.00148817
       std:
-        backlash: 0.000146892
+        backlash: 0.000146772
     - name: gravity
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -791.246
+        delta_bic: -791.253
         win_share: null
-        rms_in_sample: 0.00462737
+        rms_in_sample: 0.00462736
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        gravity_torque: 2.36786e-05
-        zero_angle: -2.49894
+        gravity_torque: 2.36445e-05
+        zero_angle: -2.50492
       std:
-        gravity_torque: 5.7464e-07
-        zero_angle: 0.0506323
+        gravity_torque: 5.70832e-07
+        zero_angle: 0.0507822
     - name: asymmetric-viscous
       status: fitted
       score:
@@ -274,16 +274,31 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -4.76648
+        delta_bic: -4.76652
         win_share: null
         rms_in_sample: 0.00521057
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        delay: 4.85939e-05
+        delay: 4.85063e-05
       std:
-        delay: 8.37103e-06
+        delay: 8.37104e-06
+    - name: constant-load
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: -1.74803
+        win_share: null
+        rms_in_sample: 0.00521292
+        explained_share: null
+      qualifies: false
+      negligible: true
+      parameters:
+        load: 1.81681e-06
+      std:
+        load: 3.58399e-07
     - name: asymmetric-friction
       status: fitted
       score:
@@ -301,55 +316,23 @@ diagnosis:
       std:
         coulomb_pos: 7.57589e-07
         coulomb_neg: 1.03705e-06
-    - name: constant-load
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: -1.74802
-        win_share: null
-        rms_in_sample: 0.00521292
-        explained_share: null
-      qualifies: false
-      negligible: true
-      parameters:
-        load: 1.81689e-06
-      std:
-        load: 3.58399e-07
-    - name: stribeck
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: 16.2318
-        win_share: null
-        rms_in_sample: 0.00522061
-        explained_share: null
-      qualifies: false
-      negligible: true
-      parameters:
-        static_friction: 0.0793806
-        stribeck_speed: 13.6821
-      std:
-        static_friction: 0.0
-        stribeck_speed: 0.0
     - name: centering-spring
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 16.2392
+        delta_bic: 15.8108
         win_share: null
-        rms_in_sample: 0.00522061
+        rms_in_sample: 0.00522028
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 2.00351e-17
-        center: -13.3605
+        stiffness: 5.47016e-10
+        center: -32.6413
       std:
-        stiffness: 0.0
-        center: 0.0
+        stiffness: 4.56364e-08
+        center: 2576.78
     - name: inductance
       status: fitted
       score:
@@ -362,26 +345,43 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        inductance: 2.36668e-09
+        inductance: 1.36854e-08
       std:
-        inductance: 0.0
+        inductance: 9.43758e-18
     - name: compliance
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6568.63
+        delta_bic: 6568.66
         win_share: null
-        rms_in_sample: 0.0138939
+        rms_in_sample: 0.013894
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 14.7441
-        damping: 0.0360281
+        stiffness: 14.744
+        damping: 0.0360157
       std:
-        stiffness: 0.200131
-        damping: 0.000737659
+        stiffness: 0.20014
+        damping: 0.00074216
+    - name: stribeck
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: 22675.1
+        win_share: null
+        rms_in_sample: 0.154091
+        explained_share: null
+      qualifies: false
+      negligible: true
+      parameters:
+        static_friction: 0.0789501
+        stribeck_speed: 13.8739
+      std:
+        static_friction: 4.20716e-15
+        stribeck_speed: 2.95891e-15
     - name: cogging
       status: 'not tried: no periodic structure in the base model''s residual (the speed residual by the
         angle modulo 2 pi / n, n = 1-36 per revolution)'
@@ -396,117 +396,117 @@ diagnosis:
         share_of_lags_outside: 1.0
       input_cross_correlation:
         correlated: true
-        max_abs: 0.0920817
+        max_abs: 0.0920834
       conditions:
       - name: input level
         structured: false
-        eta2: 0.000879218
-        p: 0.623993
+        eta2: 0.000879226
+        p: 0.62399
         bins:
         - label: low |input|
           mean_speed_residual: 0.00153689
           samples: 1503
         - label: mid |input|
-          mean_speed_residual: -6.31847e-05
+          mean_speed_residual: -6.31813e-05
           samples: 822
         - label: high |input|
-          mean_speed_residual: -7.59956e-05
+          mean_speed_residual: -7.60208e-05
           samples: 474
       - name: direction
         structured: false
-        eta2: 0.000117357
-        p: 0.680274
+        eta2: 0.000117351
+        p: 0.680283
         bins:
         - label: negative
-          mean_speed_residual: 0.000859977
+          mean_speed_residual: 0.000859961
           samples: 1807
         - label: positive
-          mean_speed_residual: 3.49689e-05
+          mean_speed_residual: 3.49769e-05
           samples: 1969
       - name: direction reversal
         structured: false
-        eta2: 0.000125954
+        eta2: 0.000125951
         p: 0.973425
         bins:
         - label: < 50 ms after
-          mean_speed_residual: 0.00117396
+          mean_speed_residual: 0.00117392
           samples: 93
         - label: 50-200 ms after
-          mean_speed_residual: 0.00118178
+          mean_speed_residual: 0.00118172
           samples: 272
         - label: '> 200 ms after'
-          mean_speed_residual: -0.000157769
+          mean_speed_residual: -0.000157773
           samples: 1619
         - label: no reversal yet
-          mean_speed_residual: 0.000635808
+          mean_speed_residual: 0.000635813
           samples: 2680
       - name: speed near zero
         structured: false
-        eta2: 2.0618e-06
-        p: 0.951592
+        eta2: 2.06171e-06
+        p: 0.951593
         bins:
         - label: near zero
           mean_speed_residual: 0.000288657
           samples: 888
         - label: moving
-          mean_speed_residual: 0.000429775
+          mean_speed_residual: 0.000429772
           samples: 3776
       - name: position in the range
         structured: false
-        eta2: 0.00126553
-        p: 0.76649
+        eta2: 0.00126546
+        p: 0.766508
         bins:
         - label: position 1/5
-          mean_speed_residual: -0.00157017
+          mean_speed_residual: -0.00157009
           samples: 784
         - label: position 2/5
-          mean_speed_residual: -1.81547e-06
+          mean_speed_residual: -1.82595e-06
           samples: 1385
         - label: position 3/5
-          mean_speed_residual: 0.001847
+          mean_speed_residual: 0.00184696
           samples: 944
         - label: position 4/5
-          mean_speed_residual: 0.0023175
+          mean_speed_residual: 0.00231749
           samples: 455
         - label: position 5/5
-          mean_speed_residual: 0.000280422
+          mean_speed_residual: 0.000280359
           samples: 208
       - name: time since a step
         structured: false
-        eta2: 0.00048045
-        p: 0.83528
+        eta2: 0.000480454
+        p: 0.835278
         bins:
         - label: < 20 ms
-          mean_speed_residual: 0.00188937
+          mean_speed_residual: 0.00188936
           samples: 129
         - label: 20-100 ms
-          mean_speed_residual: -0.000491825
+          mean_speed_residual: -0.000491833
           samples: 472
         - label: 0.1-0.5 s
-          mean_speed_residual: -0.000377682
+          mean_speed_residual: -0.000377688
           samples: 1962
         - label: '> 0.5 s'
           mean_speed_residual: 0.00124159
           samples: 2101
       - name: position, periodic
         structured: false
-        eta2: 0.00483546
+        eta2: 0.00483545
         p: 0.181364
         bins:
         - label: 1/rev phase 1/6
           mean_speed_residual: 0.00146903
           samples: 812
         - label: 1/rev phase 2/6
-          mean_speed_residual: 0.00257497
+          mean_speed_residual: 0.00257496
           samples: 786
         - label: 1/rev phase 3/6
-          mean_speed_residual: 0.00236497
+          mean_speed_residual: 0.00236496
           samples: 766
         - label: 1/rev phase 4/6
-          mean_speed_residual: -0.00293533
+          mean_speed_residual: -0.00293534
           samples: 648
         - label: 1/rev phase 5/6
-          mean_speed_residual: 0.00111841
+          mean_speed_residual: 0.00111842
           samples: 512
         - label: 1/rev phase 6/6
           mean_speed_residual: -0.00458103
@@ -515,19 +515,19 @@ diagnosis:
     after: null
   free_run:
     before:
-      median_fit_pct: 99.9036
-      median_position_fit_pct: 99.9036
-      median_speed_fit_pct: 99.7856
+      median_fit_pct: 99.8996
+      median_position_fit_pct: 99.8996
+      median_speed_fit_pct: 99.7846
     after:
-      median_fit_pct: 99.9036
-      median_position_fit_pct: 99.9036
-      median_speed_fit_pct: 99.7856
+      median_fit_pct: 99.8996
+      median_position_fit_pct: 99.8996
+      median_speed_fit_pct: 99.7846
     experiments:
     - id: ol-04V
       kind: open-loop-step
       before:
-        position_fit_pct: 99.7704
-        speed_fit_pct: 99.5198
+        position_fit_pct: 99.771
+        speed_fit_pct: 99.5196
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -538,7 +538,7 @@ diagnosis:
         - t_from: 1.535
           t_to: 2.195
           measured: 4.78788
-          predicted: 4.78864
+          predicted: 4.78859
         - t_from: 2.535
           t_to: 2.695
           measured: 0.0
@@ -546,14 +546,14 @@ diagnosis:
         - t_from: 4.035
           t_to: 4.695
           measured: -4.7902
-          predicted: -4.77978
+          predicted: -4.77973
         - t_from: 5.04
           t_to: 5.2
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.7704
-        speed_fit_pct: 99.5198
+        position_fit_pct: 99.771
+        speed_fit_pct: 99.5196
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -564,7 +564,7 @@ diagnosis:
         - t_from: 1.535
           t_to: 2.195
           measured: 4.78788
-          predicted: 4.78864
+          predicted: 4.78859
         - t_from: 2.535
           t_to: 2.695
           measured: 0.0
@@ -572,7 +572,7 @@ diagnosis:
         - t_from: 4.035
           t_to: 4.695
           measured: -4.7902
-          predicted: -4.77978
+          predicted: -4.77973
         - t_from: 5.04
           t_to: 5.2
           measured: 0.0
@@ -580,8 +580,8 @@ diagnosis:
     - id: ol-06V
       kind: open-loop-step
       before:
-        position_fit_pct: 99.8977
-        speed_fit_pct: 99.8194
+        position_fit_pct: 99.8996
+        speed_fit_pct: 99.8191
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -592,7 +592,7 @@ diagnosis:
         - t_from: 1.2
           t_to: 1.695
           measured: 18.1568
-          predicted: 18.1513
+          predicted: 18.1517
         - t_from: 2.035
           t_to: 2.195
           measured: 0.0
@@ -600,14 +600,14 @@ diagnosis:
         - t_from: 3.2
           t_to: 3.695
           measured: -18.1568
-          predicted: -18.1608
+          predicted: -18.1612
         - t_from: 4.04
           t_to: 4.2
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.8977
-        speed_fit_pct: 99.8194
+        position_fit_pct: 99.8996
+        speed_fit_pct: 99.8191
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -618,7 +618,7 @@ diagnosis:
         - t_from: 1.2
           t_to: 1.695
           measured: 18.1568
-          predicted: 18.1513
+          predicted: 18.1517
         - t_from: 2.035
           t_to: 2.195
           measured: 0.0
@@ -626,7 +626,7 @@ diagnosis:
         - t_from: 3.2
           t_to: 3.695
           measured: -18.1568
-          predicted: -18.1608
+          predicted: -18.1612
         - t_from: 4.04
           t_to: 4.2
           measured: 0.0
@@ -634,8 +634,8 @@ diagnosis:
     - id: ol-09V
       kind: open-loop-step
       before:
-        position_fit_pct: 99.8546
-        speed_fit_pct: 99.8115
+        position_fit_pct: 99.85
+        speed_fit_pct: 99.81
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -644,8 +644,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.8546
-        speed_fit_pct: 99.8115
+        position_fit_pct: 99.85
+        speed_fit_pct: 99.81
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -656,8 +656,8 @@ diagnosis:
     - id: ol-12V
       kind: open-loop-step
       before:
-        position_fit_pct: 99.983
-        speed_fit_pct: 99.8017
+        position_fit_pct: 99.9785
+        speed_fit_pct: 99.8014
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -666,8 +666,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.983
-        speed_fit_pct: 99.8017
+        position_fit_pct: 99.9785
+        speed_fit_pct: 99.8014
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -678,8 +678,8 @@ diagnosis:
     - id: ol-16V
       kind: open-loop-step
       before:
-        position_fit_pct: 99.9094
-        speed_fit_pct: 99.7694
+        position_fit_pct: 99.8996
+        speed_fit_pct: 99.7678
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -688,8 +688,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.9094
-        speed_fit_pct: 99.7694
+        position_fit_pct: 99.8996
+        speed_fit_pct: 99.7678
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -700,8 +700,8 @@ diagnosis:
     - id: ol-20V
       kind: open-loop-step
       before:
-        position_fit_pct: 99.8764
-        speed_fit_pct: 99.7011
+        position_fit_pct: 99.8664
+        speed_fit_pct: 99.6997
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -710,8 +710,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.8764
-        speed_fit_pct: 99.7011
+        position_fit_pct: 99.8664
+        speed_fit_pct: 99.6997
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -722,8 +722,8 @@ diagnosis:
     - id: ol-mixed
       kind: open-loop-step
       before:
-        position_fit_pct: 99.9554
-        speed_fit_pct: 99.6562
+        position_fit_pct: 99.9493
+        speed_fit_pct: 99.6554
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -734,10 +734,10 @@ diagnosis:
         - t_from: 1.47
           t_to: 1.795
           measured: -3.5494
-          predicted: -3.55758
+          predicted: -3.5576
       after:
-        position_fit_pct: 99.9554
-        speed_fit_pct: 99.6562
+        position_fit_pct: 99.9493
+        speed_fit_pct: 99.6554
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -748,18 +748,18 @@ diagnosis:
         - t_from: 1.47
           t_to: 1.795
           measured: -3.5494
-          predicted: -3.55758
+          predicted: -3.5576
     - id: closed-loop
       kind: closed-loop
       before:
-        position_fit_pct: 99.9124
-        speed_fit_pct: 99.8752
+        position_fit_pct: 99.9085
+        speed_fit_pct: 99.8735
         judged_on: position
         initial_speed: 0.0
         steady_speeds: []
       after:
-        position_fit_pct: 99.9124
-        speed_fit_pct: 99.8752
+        position_fit_pct: 99.9085
+        speed_fit_pct: 99.8735
         judged_on: position
         initial_speed: 0.0
         steady_speeds: []
@@ -781,10 +781,10 @@ model:
       value: 0.0199806
       unit: N_m
     tau:
-      value: 0.0300016
+      value: 0.0300014
       unit: s
     Jm:
-      value: 6.01097e-05
+      value: 6.01094e-05
       unit: kg_m2
     R:
       value: 2.0

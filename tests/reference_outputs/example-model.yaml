@@ -21,11 +21,11 @@ motor:
     unit: N_m
     std: 4.67701e-05
   tau:
-    value: 0.0300016
+    value: 0.0300014
     unit: s
-    std: 2.06189e-06
+    std: 2.06723e-06
   Jm:
-    value: 6.01097e-05
+    value: 6.01094e-05
     unit: kg_m2
     std: 1.04268e-07
   R:
@@ -34,34 +34,34 @@ motor:
 gear_ratio: 5.0
 load:
   J:
-    value: 0.0499731
+    value: 0.0499702
     unit: kg_m2
-    std: 6.46982e-05
-    std_data: 1.38607e-06
-    std_jackknife: 1.14893e-05
+    std: 6.46956e-05
+    std_data: 1.42824e-06
+    std_jackknife: 1.2066e-05
   b:
-    value: 0.049883
+    value: 0.0498805
     unit: N_m_s_per_rad
-    std: 9.16328e-05
-    std_data: 2.43491e-06
-    std_jackknife: 6.83676e-05
+    std: 9.16324e-05
+    std_data: 2.50902e-06
+    std_jackknife: 6.86971e-05
   Tc:
-    value: 0.400565
+    value: 0.400569
     unit: N_m
-    std: 0.000670492
-    std_data: 5.83307e-06
-    std_jackknife: 0.000234779
+    std: 0.000670498
+    std_data: 6.01054e-06
+    std_jackknife: 0.000231823
   side: steering column
 extensions:
 - name: current-limit
   parameters:
-    current_limit: 4.99663
+    current_limit: 4.99634
 shaft:
   J:
-    value: 0.00205903
+    value: 0.00205892
     unit: kg_m2
   b:
-    value: 0.00219807
+    value: 0.00219797
     unit: N_m_s_per_rad
   Tc:
     value: 0.100094
@@ -71,34 +71,34 @@ fit:
     simulated whole from its logged start'
   start:
     J:
-      value: 0.0508511
+      value: 0.0508494
       unit: kg_m2
-      std: 6.67988e-05
+      std: 6.67998e-05
     b:
-      value: 0.0493182
+      value: 0.049315
       unit: N_m_s_per_rad
-      std: 0.000341323
+      std: 0.000341328
     Tc:
-      value: 0.400749
+      value: 0.400744
       unit: N_m
-      std: 0.00126749
+      std: 0.00126751
   start_method: IDIM-LS (inverse dynamics, zero-phase filtered states)
   tc_start_from: loaded-breakaway
   correlations:
-    J-b: 0.751827
-    J-Tc: 0.93618
-    b-Tc: 0.705487
+    J-b: 0.751769
+    J-Tc: 0.936165
+    b-Tc: 0.705447
   experiments:
   - id: ol-04V
     kind: open-loop-step
     role: fit
     samples: 1041
-    fit_pct: 99.7703
-    rms_position: 0.0064748
-    speed_fit_pct: 99.5198
+    fit_pct: 99.7708
+    rms_position: 0.00646136
+    speed_fit_pct: 99.5196
     free_run:
-      position_fit_pct: 99.7705
-      speed_fit_pct: 99.5198
+      position_fit_pct: 99.771
+      speed_fit_pct: 99.5196
       judged_on: position
       initial_speed: 0.0
       steady_speeds:
@@ -109,7 +109,7 @@ fit:
       - t_from: 1.535
         t_to: 2.195
         measured: 4.78788
-        predicted: 4.78863
+        predicted: 4.78859
       - t_from: 2.535
         t_to: 2.695
         measured: 0.0
@@ -117,23 +117,23 @@ fit:
       - t_from: 4.035
         t_to: 4.695
         measured: -4.7902
-        predicted: -4.77977
+        predicted: -4.77973
       - t_from: 5.04
         t_to: 5.2
         measured: 0.0
         predicted: 0.0
-    heldout_fit_pct: 99.5167
-    heldout_rms_position: 0.013624
+    heldout_fit_pct: 99.5219
+    heldout_rms_position: 0.0134777
   - id: ol-06V
     kind: open-loop-step
     role: fit
     samples: 841
-    fit_pct: 99.8975
-    rms_position: 0.00858174
-    speed_fit_pct: 99.8194
+    fit_pct: 99.8994
+    rms_position: 0.00842192
+    speed_fit_pct: 99.8192
     free_run:
-      position_fit_pct: 99.8976
-      speed_fit_pct: 99.8194
+      position_fit_pct: 99.8995
+      speed_fit_pct: 99.8192
       judged_on: position
       initial_speed: 0.0
       steady_speeds:
@@ -144,7 +144,7 @@ fit:
       - t_from: 1.2
         t_to: 1.695
         measured: 18.1568
-        predicted: 18.1513
+        predicted: 18.1517
       - t_from: 2.035
         t_to: 2.195
         measured: 0.0
@@ -152,23 +152,23 @@ fit:
       - t_from: 3.2
         t_to: 3.695
         measured: -18.1568
-        predicted: -18.1608
+        predicted: -18.1612
       - t_from: 4.04
         t_to: 4.2
         measured: 0.0
         predicted: 0.0
-    heldout_fit_pct: 99.873
-    heldout_rms_position: 0.0106361
+    heldout_fit_pct: 99.8764
+    heldout_rms_position: 0.0103467
   - id: ol-09V
     kind: open-loop-step
     role: fit
     samples: 601
-    fit_pct: 99.8545
-    rms_position: 0.0146348
-    speed_fit_pct: 99.8115
+    fit_pct: 99.8498
+    rms_position: 0.0151028
+    speed_fit_pct: 99.8101
     free_run:
-      position_fit_pct: 99.8547
-      speed_fit_pct: 99.8115
+      position_fit_pct: 99.85
+      speed_fit_pct: 99.8101
       judged_on: position
       initial_speed: 0.0
       steady_speeds:
@@ -176,18 +176,18 @@ fit:
         t_to: 0.195
         measured: 0.0
         predicted: 0.0
-    heldout_fit_pct: 99.8144
-    heldout_rms_position: 0.0186641
+    heldout_fit_pct: 99.8086
+    heldout_rms_position: 0.0192528
   - id: ol-12V
     kind: open-loop-step
     role: fit
     samples: 521
-    fit_pct: 99.983
-    rms_position: 0.00183205
-    speed_fit_pct: 99.8017
+    fit_pct: 99.9784
+    rms_position: 0.00231764
+    speed_fit_pct: 99.8014
     free_run:
-      position_fit_pct: 99.983
-      speed_fit_pct: 99.8017
+      position_fit_pct: 99.9785
+      speed_fit_pct: 99.8014
       judged_on: position
       initial_speed: 0.0
       steady_speeds:
@@ -195,18 +195,18 @@ fit:
         t_to: 0.195
         measured: 0.0
         predicted: 0.0
-    heldout_fit_pct: 99.9784
-    heldout_rms_position: 0.00232606
+    heldout_fit_pct: 99.9711
+    heldout_rms_position: 0.00310514
   - id: ol-16V
     kind: open-loop-step
     role: fit
     samples: 461
-    fit_pct: 99.9092
-    rms_position: 0.0070986
-    speed_fit_pct: 99.7694
+    fit_pct: 99.8993
+    rms_position: 0.00787396
+    speed_fit_pct: 99.7678
     free_run:
-      position_fit_pct: 99.9094
-      speed_fit_pct: 99.7694
+      position_fit_pct: 99.8995
+      speed_fit_pct: 99.7678
       judged_on: position
       initial_speed: 0.0
       steady_speeds:
@@ -214,18 +214,18 @@ fit:
         t_to: 0.195
         measured: 0.0
         predicted: 0.0
-    heldout_fit_pct: 99.8952
-    heldout_rms_position: 0.00819577
+    heldout_fit_pct: 99.8837
+    heldout_rms_position: 0.009094
   - id: ol-20V
     kind: open-loop-step
     role: fit
     samples: 421
-    fit_pct: 99.8762
-    rms_position: 0.00723339
-    speed_fit_pct: 99.7011
+    fit_pct: 99.8661
+    rms_position: 0.00782085
+    speed_fit_pct: 99.6996
     free_run:
-      position_fit_pct: 99.8764
-      speed_fit_pct: 99.7011
+      position_fit_pct: 99.8664
+      speed_fit_pct: 99.6996
       judged_on: position
       initial_speed: 0.0
       steady_speeds:
@@ -233,18 +233,18 @@ fit:
         t_to: 0.195
         measured: 0.0
         predicted: 0.0
-    heldout_fit_pct: 99.8686
-    heldout_rms_position: 0.00767805
+    heldout_fit_pct: 99.8578
+    heldout_rms_position: 0.00830852
   - id: ol-mixed
     kind: open-loop-step
     role: fit
     samples: 721
-    fit_pct: 99.9553
-    rms_position: 0.0028972
-    speed_fit_pct: 99.6562
+    fit_pct: 99.9492
+    rms_position: 0.00329131
+    speed_fit_pct: 99.6554
     free_run:
-      position_fit_pct: 99.9554
-      speed_fit_pct: 99.6562
+      position_fit_pct: 99.9493
+      speed_fit_pct: 99.6554
       judged_on: position
       initial_speed: 0.0
       steady_speeds:
@@ -255,31 +255,31 @@ fit:
       - t_from: 1.47
         t_to: 1.795
         measured: -3.5494
-        predicted: -3.55758
-    heldout_fit_pct: 99.9543
-    heldout_rms_position: 0.0029645
+        predicted: -3.5576
+    heldout_fit_pct: 99.9473
+    heldout_rms_position: 0.00341807
   - id: closed-loop
     kind: closed-loop
     role: validation
     samples: 3201
-    fit_pct: 99.9698
-    rms_position: 0.00652558
-    speed_fit_pct: 99.8667
+    fit_pct: 99.9663
+    rms_position: 0.00727784
+    speed_fit_pct: 99.862
     free_run:
-      position_fit_pct: 99.9123
-      speed_fit_pct: 99.8751
+      position_fit_pct: 99.9084
+      speed_fit_pct: 99.8735
       judged_on: position
       initial_speed: 0.0
       steady_speeds: []
   holdout:
     method: leave-one-experiment-out
-    median_fit_pct: 99.873
+    median_fit_pct: 99.8764
   figures: 'free_run: simulated from each experiment''s start, only the initial speed estimated, never
     restarted (MATLAB compare); fit_pct: the fit''s own position fit'
   free_run:
-    median_fit_pct: 99.9035
-    median_position_fit_pct: 99.9035
-    median_speed_fit_pct: 99.7856
+    median_fit_pct: 99.8995
+    median_position_fit_pct: 99.8995
+    median_speed_fit_pct: 99.7846
   refinement:
     rule: the answer best on the free run of held-out experiments that also settles closer to the rig's
       steady speeds; the first unless another beats it on both
@@ -287,21 +287,21 @@ fit:
     answers:
     - name: output error
       parameters:
-        J: 0.0499731
-        b: 0.049883
-        Tc: 0.400565
-      heldout_free_run_pct: 99.8671
-      free_run_pct: 99.8976
-      steady_speed_error_pct: 0.0300527
+        J: 0.0499702
+        b: 0.0498805
+        Tc: 0.400569
+      heldout_free_run_pct: 99.8704
+      free_run_pct: 99.8995
+      steady_speed_error_pct: 0.0277803
       kept: true
     - name: IDIM-LS start
       parameters:
-        J: 0.0508511
-        b: 0.0493182
+        J: 0.0508494
+        b: 0.049315
         Tc: 0.402047
-      heldout_free_run_pct: 98.5959
-      free_run_pct: 98.6245
-      steady_speed_error_pct: 1.22037
+      heldout_free_run_pct: 98.5869
+      free_run_pct: 98.6269
+      steady_speed_error_pct: 1.21718
       kept: false
 breakaway:
 - id: loaded-breakaway
@@ -311,9 +311,9 @@ breakaway:
     std: 0.000747132
   voltage_V: 3.34496
   fitted_Tc:
-    value: 0.400565
+    value: 0.400569
     unit: N_m
-    std: 0.000670492
+    std: 0.000670498
 warnings: []
 notes: []
 source:

@@ -21,13 +21,13 @@ motor:
     unit: N_m
     std: 4.67701e-05
   tau:
-    value: 0.0300016
+    value: 0.0300014
     unit: s
-    std: 2.06189e-06
-    spread: 9.22104e-06
+    std: 2.06723e-06
+    spread: 9.24492e-06
     trials: 20
   Jm:
-    value: 6.01097e-05
+    value: 6.01094e-05
     unit: kg_m2
     std: 1.04268e-07
   R:
@@ -35,50 +35,50 @@ motor:
     unit: ohm
 drive:
   delay:
-    value: 7.49251e-06
+    value: 7.13494e-06
     unit: s
-    std: 7.27485e-05
+    std: 7.27648e-05
   delay_modelled: false
   current_limit:
-    value: 4.99663
+    value: 4.99634
     unit: A
-    std: 0.00030791
+    std: 0.00030783
 extensions:
 - name: current-limit
   parameters:
-    current_limit: 4.99663
+    current_limit: 4.99634
 steps:
 - id: step-02p0V-1
   voltage_V: 2.00015
   tau_s: 0.0300175
-  tau_std_s: 1.3318e-05
+  tau_std_s: 1.33167e-05
   steady_speed_rad_per_s: 20.0001
-  delay_s: -5.54316e-06
+  delay_s: -5.54473e-06
   determines_tau: true
   current_limited: false
   rms_position_error_rad: 0.000428498
 - id: step-02p0V-2
   voltage_V: 1.99889
-  tau_s: 0.029974
-  tau_std_s: 1.33266e-05
+  tau_s: 0.0299741
+  tau_std_s: 1.33252e-05
   steady_speed_rad_per_s: 19.9995
-  delay_s: 0.00043452
+  delay_s: 0.000434428
   determines_tau: true
   current_limited: false
   rms_position_error_rad: 0.000417443
 - id: step-04p0V-1
   voltage_V: 3.99769
   tau_s: 0.030009
-  tau_std_s: 5.32429e-06
+  tau_std_s: 5.32375e-06
   steady_speed_rad_per_s: 49.9999
-  delay_s: -0.000322202
+  delay_s: -0.000322201
   determines_tau: true
   current_limited: false
   rms_position_error_rad: 0.000458312
 - id: step-04p0V-2
   voltage_V: 3.99986
   tau_s: 0.0300141
-  tau_std_s: 5.3232e-06
+  tau_std_s: 5.32266e-06
   steady_speed_rad_per_s: 50.0009
   delay_s: -0.000442322
   determines_tau: true
@@ -87,25 +87,25 @@ steps:
 - id: step-06p0V-1
   voltage_V: 5.99959
   tau_s: 0.0299916
-  tau_std_s: 3.32779e-06
+  tau_std_s: 3.32745e-06
   steady_speed_rad_per_s: 79.9994
-  delay_s: -0.000276265
+  delay_s: -0.000276266
   determines_tau: true
   current_limited: false
   rms_position_error_rad: 0.00045604
 - id: step-06p0V-2
   voltage_V: 6.00093
   tau_s: 0.0300064
-  tau_std_s: 3.33168e-06
+  tau_std_s: 3.33134e-06
   steady_speed_rad_per_s: 80.0
-  delay_s: 0.000396856
+  delay_s: 0.000396835
   determines_tau: true
   current_limited: false
   rms_position_error_rad: 0.000433657
 - id: step-08p0V-1
   voltage_V: 8.0008
   tau_s: 0.0300057
-  tau_std_s: 2.42337e-06
+  tau_std_s: 2.42313e-06
   steady_speed_rad_per_s: 110.0
   delay_s: 0.000483
   determines_tau: true
@@ -114,7 +114,7 @@ steps:
 - id: step-08p0V-2
   voltage_V: 8.00026
   tau_s: 0.0300104
-  tau_std_s: 2.42016e-06
+  tau_std_s: 2.41991e-06
   steady_speed_rad_per_s: 110.001
   delay_s: -0.000313458
   determines_tau: true
@@ -123,111 +123,111 @@ steps:
 - id: step-10p0V-1
   voltage_V: 10.0016
   tau_s: 0.030004
-  tau_std_s: 1.90328e-06
+  tau_std_s: 1.90309e-06
   steady_speed_rad_per_s: 140.001
-  delay_s: 0.000236951
+  delay_s: 0.000236949
   determines_tau: true
   current_limited: true
   rms_position_error_rad: 0.000441798
 - id: step-10p0V-2
   voltage_V: 9.99827
   tau_s: 0.030003
-  tau_std_s: 1.90123e-06
+  tau_std_s: 1.90104e-06
   steady_speed_rad_per_s: 140.0
-  delay_s: -0.000405615
+  delay_s: -0.000405617
   determines_tau: true
   current_limited: true
   rms_position_error_rad: 0.000453846
 - id: step-12p0V-1
   voltage_V: 12.0
-  tau_s: 0.0300043
-  tau_std_s: 1.56568e-06
+  tau_s: 0.0300042
+  tau_std_s: 1.56552e-06
   steady_speed_rad_per_s: 170.0
-  delay_s: -0.000225586
+  delay_s: -0.000225968
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000441021
+  rms_position_error_rad: 0.000440916
 - id: step-12p0V-2
   voltage_V: 11.9998
   tau_s: 0.0300006
-  tau_std_s: 1.56671e-06
+  tau_std_s: 1.56655e-06
   steady_speed_rad_per_s: 170.0
-  delay_s: 0.000170838
+  delay_s: 0.000170483
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000434792
+  rms_position_error_rad: 0.00043486
 - id: step-14p0V-1
   voltage_V: 13.9997
-  tau_s: 0.0300015
-  tau_std_s: 1.33595e-06
+  tau_s: 0.0300013
+  tau_std_s: 1.33581e-06
   steady_speed_rad_per_s: 200.0
-  delay_s: 6.9185e-05
+  delay_s: 6.85999e-05
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000439397
+  rms_position_error_rad: 0.000439167
 - id: step-14p0V-2
   voltage_V: 13.9986
-  tau_s: 0.0300047
-  tau_std_s: 1.33606e-06
+  tau_s: 0.0300045
+  tau_std_s: 1.33593e-06
   steady_speed_rad_per_s: 200.001
-  delay_s: 0.00011957
+  delay_s: 0.000118992
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000452116
+  rms_position_error_rad: 0.000451501
 - id: step-16p0V-1
   voltage_V: 15.9979
-  tau_s: 0.0299974
-  tau_std_s: 1.20322e-06
+  tau_s: 0.029997
+  tau_std_s: 1.2031e-06
   steady_speed_rad_per_s: 230.0
-  delay_s: 0.000387458
+  delay_s: 0.000386767
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.00045589
+  rms_position_error_rad: 0.000456837
 - id: step-16p0V-2
   voltage_V: 15.9997
-  tau_s: 0.0299949
-  tau_std_s: 1.20228e-06
-  steady_speed_rad_per_s: 230.0
-  delay_s: -0.000130965
+  tau_s: 0.0299945
+  tau_std_s: 1.20216e-06
+  steady_speed_rad_per_s: 229.999
+  delay_s: -0.00013171
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000456572
+  rms_position_error_rad: 0.000457555
 - id: step-18p0V-1
   voltage_V: 17.9977
-  tau_s: 0.0299952
-  tau_std_s: 1.17475e-06
+  tau_s: 0.029995
+  tau_std_s: 1.17465e-06
   steady_speed_rad_per_s: 259.999
-  delay_s: -0.000467596
+  delay_s: -0.000468768
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.00042714
+  rms_position_error_rad: 0.00042837
 - id: step-18p0V-2
   voltage_V: 17.9998
-  tau_s: 0.0299951
-  tau_std_s: 1.17506e-06
+  tau_s: 0.0299949
+  tau_std_s: 1.17496e-06
   steady_speed_rad_per_s: 260.0
-  delay_s: -0.000468852
+  delay_s: -0.000470052
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000456893
+  rms_position_error_rad: 0.000458026
 - id: step-20p0V-1
   voltage_V: 19.9991
-  tau_s: 0.0300002
-  tau_std_s: 1.2447e-06
+  tau_s: 0.0299994
+  tau_std_s: 1.24457e-06
   steady_speed_rad_per_s: 290.001
-  delay_s: 0.000212841
+  delay_s: 0.000212127
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000457432
+  rms_position_error_rad: 0.000455358
 - id: step-20p0V-2
   voltage_V: 19.999
-  tau_s: 0.0300024
-  tau_std_s: 1.24442e-06
+  tau_s: 0.0300015
+  tau_std_s: 1.24429e-06
   steady_speed_rad_per_s: 290.001
-  delay_s: 2.05282e-05
+  delay_s: 1.98146e-05
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000496773
+  rms_position_error_rad: 0.000494778
 evidence:
   speed_line_V0:
     value: 0.645143

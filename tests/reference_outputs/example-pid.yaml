@@ -1,48 +1,48 @@
 # steerid 0.1.0 tune-pid --model tests/reference_outputs/example-diagnosis.yaml
 pid:
-  kp: 3.2664
-  ki: 1.05029
-  kd: 0.563434
+  kp: 3.30251
+  ki: 1.05131
+  kd: 0.563025
   rate_hz: 20.0
   derivative_filter_s: 0.0
   anti_windup: conditional
   derivative: error
 metrics:
-  rise_time_s: 0.953405
+  rise_time_s: 0.938309
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 871.9
-  steady_state_error_rad: 0.496948
-  index: 3984.08
-  steady_state_error_counts: 323.959
+  peak_demand_V: 873.581
+  steady_state_error_rad: 0.501549
+  index: 3983.58
+  steady_state_error_counts: 326.959
   within_tolerance: false
   steady_state_tolerance_rad: 0.00460194
   definition: 'MATLAB stepinfo per move of the scenario (rise 10-90 %, settling to 2 % of the peak error,
     overshoot in % of the move), worst move reported; steady-state error: what the encoder reads at the
     end of each hold, worst move'
   steps:
-  - rise_time_s: 0.635476
+  - rise_time_s: 0.633369
     overshoot_pct: 0.0
-    settling_time_s: 1.05864
-    steady_state_error_rad: 0.0781791
-  - rise_time_s: 0.939951
+    settling_time_s: 1.05004
+    steady_state_error_rad: 0.0801494
+  - rise_time_s: 0.938309
     overshoot_pct: 0.0
-    settling_time_s: 1.58743
-    steady_state_error_rad: 0.490181
-  - rise_time_s: 0.739713
+    settling_time_s: 1.55827
+    steady_state_error_rad: 0.493823
+  - rise_time_s: 0.737418
     overshoot_pct: 0.0
-    settling_time_s: 1.2664
-    steady_state_error_rad: 0.243117
-  - rise_time_s: 0.953405
+    settling_time_s: 1.25044
+    steady_state_error_rad: 0.242137
+  - rise_time_s: 0.924237
     overshoot_pct: 0.0
     settling_time_s: null
-    steady_state_error_rad: 0.428623
+    steady_state_error_rad: 0.42865
 margins:
-  gain_margin_dB: 11.9075
-  phase_margin_deg: 45.2725
-  peak_sensitivity: 1.62646
-  crossover_rad_per_s: 9.99808
+  gain_margin_dB: 11.8858
+  phase_margin_deg: 45.0038
+  peak_sensitivity: 1.63108
+  crossover_rad_per_s: 10.022
   stable: true
   definition: 'the loop linearised about the sliding regime: discrete PID, held output, exact dead time;
     MATLAB margin conventions, Ms = max |1/(1+L)|'
@@ -104,17 +104,17 @@ optimiser:
   method: Nelder-Mead, fminsearch defaults (5 % simplex, TolX = TolFun = 1e-4, 200 n iterations and evaluations),
     constraints as a penalty above any index
   start: scan around the SIMC design
-  evaluations: 386
-  iterations: 141
+  evaluations: 395
+  iterations: 156
   message: Optimization terminated successfully.
 baseline:
-  rise_time_s: 0.926917
-  overshoot_pct: 44.4032
+  rise_time_s: 0.926913
+  overshoot_pct: 44.4039
   settling_time_s: null
   peak_voltage_V: 24.0
   peak_demand_V: 216.359
   steady_state_error_rad: 0.948021
-  index: 4218.98
+  index: 4219.0
   steady_state_error_counts: 618.014
   within_tolerance: false
   kp: 1.5
@@ -128,133 +128,133 @@ baseline:
     crossover_rad_per_s: 4.62674
     stable: true
   improvement_pct:
-    rise_time_s: -2.8577
+    rise_time_s: -1.22946
     overshoot_pct: 100.0
-    steady_state_error_rad: 47.5805
-    index: 5.56778
+    steady_state_error_rad: 47.0951
+    index: 5.58
   model_vs_recorded:
     experiment: closed-loop
-    fit_pct: 99.9868
-    rms_rad: 0.00284724
+    fit_pct: 99.9863
+    rms_rad: 0.00295115
 robustness:
 - plant: model
   holds: true
   margins:
-    gain_margin_dB: 11.9075
-    phase_margin_deg: 45.2725
-    peak_sensitivity: 1.62646
-    crossover_rad_per_s: 9.99808
+    gain_margin_dB: 11.8858
+    phase_margin_deg: 45.0038
+    peak_sensitivity: 1.63108
+    crossover_rad_per_s: 10.022
     stable: true
-  rise_time_s: 0.953405
+  rise_time_s: 0.938309
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 871.9
-  steady_state_error_rad: 0.496948
-  index: 3984.08
-  steady_state_error_counts: 323.959
+  peak_demand_V: 873.581
+  steady_state_error_rad: 0.501549
+  index: 3983.58
+  steady_state_error_counts: 326.959
   within_tolerance: false
 - plant: inertia 80%, friction 80%
   holds: true
   margins:
-    gain_margin_dB: 10.1129
-    phase_margin_deg: 43.1705
-    peak_sensitivity: 1.78736
-    crossover_rad_per_s: 11.963
+    gain_margin_dB: 10.0915
+    phase_margin_deg: 42.9204
+    peak_sensitivity: 1.79249
+    crossover_rad_per_s: 11.9864
     stable: true
-  rise_time_s: 0.796686
+  rise_time_s: 0.794539
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 872.451
-  steady_state_error_rad: 0.326738
-  index: 3425.45
-  steady_state_error_counts: 213.0
+  peak_demand_V: 874.149
+  steady_state_error_rad: 0.314404
+  index: 3424.8
+  steady_state_error_counts: 204.959
   within_tolerance: false
 - plant: inertia 80%, friction 120%
   holds: true
   margins:
-    gain_margin_dB: 10.2817
-    phase_margin_deg: 45.5474
-    peak_sensitivity: 1.74778
-    crossover_rad_per_s: 11.8828
+    gain_margin_dB: 10.2607
+    phase_margin_deg: 45.2918
+    peak_sensitivity: 1.75235
+    crossover_rad_per_s: 11.9065
     stable: true
-  rise_time_s: 1.23446
+  rise_time_s: 1.20565
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 871.393
-  steady_state_error_rad: 0.530695
-  index: 3922.4
-  steady_state_error_counts: 345.959
+  peak_demand_V: 873.07
+  steady_state_error_rad: 0.532229
+  index: 3922.04
+  steady_state_error_counts: 346.959
   within_tolerance: false
 - plant: inertia 120%, friction 80%
   holds: true
   margins:
-    gain_margin_dB: 13.2776
-    phase_margin_deg: 43.9225
-    peak_sensitivity: 1.56404
-    crossover_rad_per_s: 8.7066
+    gain_margin_dB: 13.2553
+    phase_margin_deg: 43.649
+    peak_sensitivity: 1.56933
+    crossover_rad_per_s: 8.73043
     stable: true
-  rise_time_s: 0.911268
-  overshoot_pct: 3.42212
+  rise_time_s: 0.910616
+  overshoot_pct: 3.7501
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 876.025
-  steady_state_error_rad: 0.949555
-  index: 4174.82
-  steady_state_error_counts: 619.014
+  peak_demand_V: 877.989
+  steady_state_error_rad: 0.892798
+  index: 4180.33
+  steady_state_error_counts: 582.014
   within_tolerance: false
 - plant: inertia 120%, friction 120%
   holds: true
   margins:
-    gain_margin_dB: 13.3941
-    phase_margin_deg: 46.0367
-    peak_sensitivity: 1.53422
-    crossover_rad_per_s: 8.65904
+    gain_margin_dB: 13.3722
+    phase_margin_deg: 45.7572
+    peak_sensitivity: 1.53885
+    crossover_rad_per_s: 8.68317
     stable: true
-  rise_time_s: 1.20196
-  overshoot_pct: 0.0906335
+  rise_time_s: 1.09872
+  overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 872.465
-  steady_state_error_rad: 0.638074
-  index: 4592.26
-  steady_state_error_counts: 415.959
+  peak_demand_V: 873.651
+  steady_state_error_rad: 0.645744
+  index: 4567.4
+  steady_state_error_counts: 420.959
   within_tolerance: false
 - plant: base model (no extensions)
   holds: true
   margins:
-    gain_margin_dB: 11.9075
-    phase_margin_deg: 45.2725
-    peak_sensitivity: 1.62646
-    crossover_rad_per_s: 9.99808
+    gain_margin_dB: 11.8858
+    phase_margin_deg: 45.0038
+    peak_sensitivity: 1.63108
+    crossover_rad_per_s: 10.022
     stable: true
-  rise_time_s: 1.40982
+  rise_time_s: 1.3851
   overshoot_pct: 0.0
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 871.916
+  peak_demand_V: 873.572
   steady_state_error_rad: 0.498544
-  index: 2361.19
+  index: 2360.42
   steady_state_error_counts: 325.0
   within_tolerance: false
 - plant: 1 more sample of dead time
   holds: true
   margins:
-    gain_margin_dB: 3.17168
-    phase_margin_deg: 16.6303
-    peak_sensitivity: 4.51752
-    crossover_rad_per_s: 9.99808
+    gain_margin_dB: 3.12548
+    phase_margin_deg: 16.2931
+    peak_sensitivity: 4.59575
+    crossover_rad_per_s: 10.022
     stable: true
-  rise_time_s: 0.928892
-  overshoot_pct: 4.39372
+  rise_time_s: 0.92943
+  overshoot_pct: 4.64449
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 876.778
-  steady_state_error_rad: 1.03699
-  index: 4469.96
-  steady_state_error_counts: 676.014
+  peak_demand_V: 879.023
+  steady_state_error_rad: 0.990972
+  index: 4482.03
+  steady_state_error_counts: 646.014
   within_tolerance: false
 notes:
 - 'the original controller misses the margins on the model: gain margin 23 dB, phase margin 24.9 deg,
