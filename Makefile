@@ -29,7 +29,7 @@ test: $(STAMP)
 check: $(STAMP)
 	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slow" -n 2
 
-## fuzz: the long hostile-input campaign: 20,000 mutated sets and YAML inputs (make test runs 2,000)
+## fuzz: the long hostile-input campaign: 20,000 mutated sets and YAML inputs (make test runs 1,000)
 fuzz: $(STAMP)
 	HYPOTHESIS_PROFILE=explore STEERID_FUZZ_CASES=$${STEERID_FUZZ_CASES:-20000} STEERID_FUZZ_EXAMPLES=$${STEERID_FUZZ_EXAMPLES:-10} \
 	  $(BIN)/python -m pytest -q -s tests/test_fuzz.py

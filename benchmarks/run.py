@@ -56,13 +56,35 @@ def bench_kernel():
     print(f"ratio:      {k_rate / s_rate:12.4g} x   target >= 100 x: {'met' if k_rate >= 100 * s_rate else 'MISSED'}")
 
 
-def bench_command(name, args, target=None):
+# runs steerid's command line in this process and, however it ends, writes the process's peak resident memory
+_PEAK = ("import sys, pathlib, atexit\n"
+         "def peak():\n"
+         "    for ln in pathlib.Path('/proc/self/status').read_text().splitlines():\n"
+         "        if ln.startswith('VmHWM'): sys.stderr.write(f'PEAK_KB {ln.split()[1]}\\n')\n"
+         "atexit.register(peak)\n"
+         "sys.argv = ['steerid'] + sys.argv[1:]\n"
+         "from steerid.cli import main\n"
+         "main()\n")
+
+
+def bench_command(name, args, target=None, memory_gb=None, timeout=None):
+    """One command's wall time (start-up included) against ``target`` seconds; with ``memory_gb``, its peak
+    resident memory too (VmHWM) against that many GB."""
     t0 = time.perf_counter()
-    p = subprocess.run([sys.executable, "-m", "steerid", *args], capture_output=True, text=True, cwd=ROOT)
+    cmd = [sys.executable, "-c", _PEAK] if memory_gb is not None else [sys.executable, "-m", "steerid"]
+    try:
+        p = subprocess.run([*cmd, *args], capture_output=True, text=True, cwd=ROOT, timeout=timeout)
+        status = "ok" if p.returncode == 0 else f"exit {p.returncode}"
+        err = p.stderr
+    except subprocess.TimeoutExpired:
+        status, err = f"stopped after {timeout:g} s", ""
     dt = time.perf_counter() - t0
-    status = "ok" if p.returncode == 0 else f"exit {p.returncode}"
     goal = "" if target is None else f"  target < {target:g} s: {'met' if dt < target else 'MISSED'}"
-    print(f"{name:28s} {dt:6.2f} s wall, start-up included ({status}){goal}")
+    if memory_gb is not None:
+        kb = [int(ln.split()[1]) for ln in err.splitlines() if ln.startswith("PEAK_KB")]
+        gb = kb[-1] / 2**20 if kb else math.nan
+        goal += f"; peak memory {gb:.2f} GB, target < {memory_gb:g} GB: {'met' if gb < memory_gb else 'MISSED'}"
+    print(f"{name:28s} {dt:6.2f} s wall, start-up included ({status}){goal}", flush=True)
 
 
 def main():
@@ -83,11 +105,19 @@ def main():
                                               "-o", str(out / "diagnosis.yaml"), "-q"], target=60.0)
     bench_command("diagnose on EMPS (real)", ["diagnose", "recordings/emps", "--model", str(out / "emps-model.yaml"),
                                               "-o", str(out / "emps-diagnosis.yaml"), "-q"], target=15.0)
-    logs = twelve_effort_logs(out / "effort-logs")
+    logs = effort_logs(out / "effort-logs", 12)
     bench_command("fit-load, 12 effort logs x 10k", ["fit-load", str(logs), "-o", str(out / "effort-model.yaml"), "-q"],
-                  target=3.0)
+                  target=3.0, memory_gb=4.0)
     bench_command("diagnose, 12 effort logs x 10k", ["diagnose", str(logs), "--model", str(out / "effort-model.yaml"),
-                                                     "-o", str(out / "effort-diagnosis.yaml"), "-q"], target=12.0)
+                                                     "-o", str(out / "effort-diagnosis.yaml"), "-q"], target=12.0,
+                  memory_gb=4.0)
+    # ten times the data (1.2 million samples): time and peak memory should grow no worse than linearly
+    big = effort_logs(out / "effort-logs-120", 120)
+    bench_command("fit-load, 120 effort logs", ["fit-load", str(big), "-o", str(out / "effort-120-model.yaml"), "-q"],
+                  target=30.0, memory_gb=4.0, timeout=900)
+    bench_command("diagnose, 120 effort logs", ["diagnose", str(big), "--model", str(out / "effort-120-model.yaml"),
+                                                "-o", str(out / "effort-120-diagnosis.yaml"), "-q"], target=120.0,
+                  memory_gb=4.0, timeout=900)
     bench_command("tune-pid on the example", ["tune-pid", "--model", str(out / "model.yaml"), "--baseline",
                                               "recordings/example", "-o", str(out / "pid.yaml"), "-q"], target=3.0)
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
@@ -110,10 +140,10 @@ def main():
         print(line, flush=True)
 
 
-def twelve_effort_logs(folder: Path) -> Path:
-    """Twelve effort logs of 10,000 samples (1 kHz, 10 s): torque steps at operating points in both
+def effort_logs(folder: Path, n: int) -> Path:
+    """``n`` effort logs of 10,000 samples (1 kHz, 10 s): torque steps at operating points in both
     directions on a motor with friction per direction (issue 12's second real rig), from the independent
-    reference simulator of the tests."""
+    reference simulator of the tests. The first twelve are the same whatever ``n``."""
     from reference_effects import ref_params, ref_simulate
     from steerid.core.simexp import SimExperiment, SimSet
     from steerid.io.writeset import write_set
@@ -121,7 +151,7 @@ def twelve_effort_logs(folder: Path) -> Path:
     rng = np.random.default_rng(12)
     p = ref_params(Jl=2e-3, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.003, effort=1.0)
     exps = []
-    for k in range(12):
+    for k in range(n):
         t = np.arange(10000) / 1000.0
         levels = rng.uniform(0.04, 0.15, 5) * rng.choice([-1, 1], 5)
         breaks = np.arange(5) * 2.0
@@ -130,7 +160,7 @@ def twelve_effort_logs(folder: Path) -> Path:
         exps.append(SimExperiment(f"ops-{k:02d}", "effort-log", f"logs/ops-{k:02d}.csv",
                                   {"time_s": t, "position_counts": np.floor(th * 4096 / (2 * math.pi)).astype(np.int64),
                                    "torque_N_m": tq}))
-    write_set(SimSet("twelve-effort-logs", {"gear_ratio": 1.0, "encoder_counts_per_rev": 4096}, tuple(exps)), folder)
+    write_set(SimSet(f"{n}-effort-logs", {"gear_ratio": 1.0, "encoder_counts_per_rev": 4096}, tuple(exps)), folder)
     return folder
 
 

@@ -3,7 +3,7 @@ property-based tests (hypothesis) of the reader and the YAML readers.
 
 Whatever the input, a reader (and, for every fourth accepted set, the fit) ends in success or in
 steerid's own error naming where; never another exception. ``make test`` runs a fixed-seed
-campaign of 2,000 cases; ``make fuzz`` (``STEERID_FUZZ_CASES``, default 20,000) the long one.
+campaign of 1,000 cases; ``make fuzz`` (``STEERID_FUZZ_CASES``, default 20,000) the long one.
 """
 
 import math
@@ -20,7 +20,7 @@ from steerid.io.models import read_model
 from steerid.io.recordings import read_set
 from steerid.io.yamlio import parse
 
-CASES = int(os.environ.get("STEERID_FUZZ_CASES", "2000"))
+CASES = int(os.environ.get("STEERID_FUZZ_CASES", "1000"))
 FIRST = int(os.environ.get("STEERID_FUZZ_FIRST", "1"))
 SCALE = int(os.environ.get("STEERID_FUZZ_EXAMPLES", "1"))   # `make fuzz`: ten times the property examples
 

@@ -16,6 +16,7 @@ from scipy.optimize._numdiff import approx_derivative, group_columns
 # a sparse-structured Jacobian is solved dense (the exact trust-region step, one SVD per iteration) while that SVD
 # costs less than LSMR's iterations: rows x columns^2 up to this (7040 x 61: 28 ms; 49680 x 75 would take 0.4 s)
 DENSE_MAX = 50_000_000
+DENSE_COV_MAX = 20_000_000    # entries of a sparse Jacobian that may be made dense for its covariance (160 MB)
 
 
 @dataclass(frozen=True, eq=False)
@@ -81,9 +82,13 @@ def covariance(J, s2: float) -> np.ndarray:
         used = np.flatnonzero(norms > 0)
         if used.size:
             d, lam, v, _ = scaled_normal(J, used, norms)
-            if lam[0] > 1e-10 * lam[-1]:
+            big = J.shape[0] * J.shape[1] > DENSE_COV_MAX
+            if lam[0] > 1e-10 * lam[-1] or big:
+                # (a Jacobian too big to make dense: the pseudo-inverse of its scaled normal matrix, directions
+                # below the normal matrix's own precision left out as the SVD leaves out its small values)
+                inv = np.where(lam > 1e-14 * lam[-1], 1.0 / np.where(lam > 0, lam, 1.0), 0.0)
                 cov = np.zeros((J.shape[1], J.shape[1]))
-                cov[np.ix_(used, used)] = (v / lam) @ v.T * np.outer(d, d) * s2
+                cov[np.ix_(used, used)] = (v * inv) @ v.T * np.outer(d, d) * s2
                 return cov
         J = J.toarray()
     _, s, vt = np.linalg.svd(J, full_matrices=False)
