@@ -4,7 +4,6 @@ import math
 import textwrap
 
 import numpy as np
-import pandas as pd
 from pathlib import Path
 import pytest
 
@@ -341,10 +340,12 @@ def test_ten_million_rows_read_in_bounded_memory_and_fit_load_names_its_limit(tm
     import sys
     n = 10_000_000
     t = np.arange(n) / 1000.0
-    with open(tmp_path / "log.csv", "w") as fh:
-        fh.write("time_s,torque_N_m,position_counts\n")
-        pd.DataFrame({"t": t, "q": np.round(np.sin(t) * 0.1, 6), "x": (t * 100).astype(np.int64)}).to_csv(
-            fh, header=False, index=False)
+    import pyarrow as pa
+    import pyarrow.csv as pcsv
+    with open(tmp_path / "log.csv", "wb") as fh:       # (pyarrow's writer: 4 s where pandas' takes 39)
+        fh.write(b"time_s,torque_N_m,position_counts\n")
+        table = pa.table({"t": t, "q": np.round(np.sin(t) * 0.1, 6), "x": (t * 100).astype(np.int64)})
+        pcsv.write_csv(table, fh, write_options=pcsv.WriteOptions(include_header=False))
     (tmp_path / "manifest.yaml").write_text("format: steerid/1\nname: big\nrig: {encoder_counts_per_rev: 4096}\n"
                                             "experiments:\n  - {file: log.csv, kind: effort-log, id: big}\n")
     code = ("import resource, sys; from steerid.io.recordings import read_set; r = read_set(sys.argv[1]); "
