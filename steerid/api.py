@@ -28,6 +28,7 @@ from .io.models import motor_std, read_model
 from .io.recordings import read_set as _read
 from .io.recordings import recording_set
 from .io.result import Result
+from .lazy import lazy
 from .models.params import Model
 from .version import __version__
 
@@ -122,7 +123,7 @@ def fit_motor(rset) -> Result:
     """
     from .motor.document import motor_yaml
     from .motor.fit import fit_motor as fit
-    from .motor.figures import motor_report
+    motor_report = lazy("steerid.motor.figures", "motor_report")
     rs = _set(rset)
     res = fit(rs)
     return Result("fit-motor", res, motor_yaml(res, rs), (res.summary(),), tuple(res.warnings),
@@ -152,7 +153,7 @@ def fit_load(rset, motor=None, holdout=()) -> Result:
     {'J': 0.05, 'b': 0.05, 'Tc': 0.4}
     """
     from .load.document import load_yaml_doc
-    from .load.figures import load_report
+    load_report = lazy("steerid.load.figures", "load_report")
     from .load.fit import fit_load as fit
     rs = _set(rset)
     m, std = _model(motor, "motor") if motor is not None else (None, None)
@@ -189,7 +190,7 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
     ('none', 0)
     """
     from .diagnosis.document import diagnosis_doc
-    from .diagnosis.figures import diagnose_report
+    diagnose_report = lazy("steerid.diagnosis.figures", "diagnose_report")
     from .diagnosis.search import diagnose as search
     rs = _set(rset)
     m, _ = _model(model)
@@ -258,7 +259,7 @@ def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
     """
     from .bench.calibrate import calibrate
     from .bench.document import bench_doc, bench_lines
-    from .bench.figures import bench_report
+    bench_report = lazy("steerid.bench.figures", "bench_report")
     rs = _set(rset)
     res = calibrate(rs, pvc_threshold=pvc_threshold)
     return Result("calibrate-bench", res, bench_doc(res), tuple(bench_lines(res)), tuple(res.notes),
@@ -326,7 +327,7 @@ def compare(model, rset) -> Result:
     True
     """
     from .compare.document import compare_doc
-    from .compare.figures import compare_report
+    compare_report = lazy("steerid.compare.figures", "compare_report")
     from .compare.run import compare_model
     rs = _set(rset)
     m, _ = _model(model)

@@ -375,8 +375,9 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     quality, traces = _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho, window, q,
                                       rset.rig.voltage_limit_V)
     model = plant.model(res.x)
-    runs = tuple(free_run(model, d, loaded_data.effort, q)
-                 for d in loaded_data.fitted + held + loaded_data.validation)
+    # (the fitted experiments' free runs at the kept answer were run when it was chosen)
+    runs = refinement[kept].runs + tuple(free_run(model, d, loaded_data.effort, q)
+                                         for d in held + loaded_data.validation)
     warnings += _review(res, data_res, lb, x0, brk, quality, runs)
     return LoadFit(model, res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
                    window if long_logs else None, holdout, jk, loaded_data.effort, tuple(warnings), tuple(notes),

@@ -30,7 +30,7 @@ nothing can be held out and the free run of that experiment decides.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from typing import Callable, Sequence
 
 import numpy as np
@@ -66,6 +66,7 @@ class Scored:
     free_run_pct: float
     steady_speed_error: float        # median relative error of the steady speeds (nan: no held segment)
     kept: bool = False
+    runs: tuple = field(default=(), repr=False, compare=False)   # the free runs of the full answer, per experiment
 
     def as_dict(self, names: Sequence[str]) -> dict:
         return {"name": self.name, "parameters": dict(zip(names, self.x)),
@@ -73,11 +74,11 @@ class Scored:
                 "steady_speed_error_pct": 100.0 * self.steady_speed_error, "kept": self.kept}
 
 
-def _figure(model: Model, d: ExpData, effort: bool, quantum: float | None) -> tuple[float, list[float]]:
-    """(the free-run figure, the relative error of every steady speed) of ``model`` on ``d``."""
+def _figure(model: Model, d: ExpData, effort: bool, quantum: float | None):
+    """(the free-run figure, the relative error of every steady speed, the free run) of ``model`` on ``d``."""
     r = free_run(model, d, effort, quantum)
     f = r.figure if math.isfinite(r.figure) else -1e9
-    return f, [abs(s.predicted - s.measured) / abs(s.measured) for s in r.steady_speeds if s.measured != 0]
+    return f, [abs(s.predicted - s.measured) / abs(s.measured) for s in r.steady_speeds if s.measured != 0], r
 
 
 def folds(ids: Sequence[str]) -> list[frozenset]:
@@ -97,8 +98,8 @@ def choose(answers: Sequence[Answer], model_of: Callable[[np.ndarray], Model], d
     for a in answers:
         full = model_of(a.x)
         runs = [_figure(full, d, effort, quantum) for d in data]
-        inside = [f for f, _ in runs]
-        steady = [e for _, errs in runs for e in errs]
+        inside = [f for f, _, _ in runs]
+        steady = [e for _, errs, _ in runs for e in errs]
         if fl:
             held = []
             for f in fl:
@@ -111,7 +112,7 @@ def choose(answers: Sequence[Answer], model_of: Callable[[np.ndarray], Model], d
         else:
             held = inside
         scored.append(Scored(a.name, tuple(float(v) for v in a.x), float(np.median(held)), float(np.median(inside)),
-                             float(np.median(steady)) if steady else math.nan))
+                             float(np.median(steady)) if steady else math.nan, runs=tuple(r for _, _, r in runs)))
     best = 0
     for i in range(1, len(scored)):
         s, b = scored[i], scored[best]

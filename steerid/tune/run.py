@@ -10,12 +10,14 @@ from typing import Mapping
 from ..core.recording import RecordingSet
 from ..errors import InputError
 from ..io.result import Result
+from ..lazy import lazy
 from ..models.params import Model
 from ..version import __version__
 from .document import parse_config, pid_doc, read_config
-from .figures import tune_report
 from .scenario import Scenario, from_log, replay
 from .search import Tuning, tune
+
+tune_report = lazy("steerid.tune.figures", "tune_report")
 
 
 def _lines(res: Tuning, sc: Scenario) -> list[str]:
