@@ -35,7 +35,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from ..core.freerun import free_run
+from ..core.freerun import FreeRun, free_run
 from ..errors import SteeridError
 from ..core.load_data import ExpData
 from ..models.params import Model
@@ -74,7 +74,7 @@ class Scored:
                 "steady_speed_error_pct": 100.0 * self.steady_speed_error, "kept": self.kept}
 
 
-def _figure(model: Model, d: ExpData, effort: bool, quantum: float | None):
+def _figure(model: Model, d: ExpData, effort: bool, quantum: float | None) -> tuple[float, list[float], FreeRun]:
     """(the free-run figure, the relative error of every steady speed, the free run) of ``model`` on ``d``."""
     r = free_run(model, d, effort, quantum)
     f = r.figure if math.isfinite(r.figure) else -1e9
