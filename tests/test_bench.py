@@ -226,3 +226,23 @@ def test_bench_parameters_are_checked_by_name():
         simulate_plan(None, {"experiments": [{"kind": "guidance-sweep", "rate_hz": 3000.0}]})
     with pytest.raises(InputError, match="needs a model"):
         simulate_plan(None, {"experiments": [{"kind": "motor-step", "voltages_V": [1.0]}]})
+
+
+def test_the_guidance_jacobian_is_the_derivative_of_the_model():
+    """g_ff_jacobian against scipy's central differences of g_ff_model, with compensation on."""
+    from scipy.optimize._numdiff import approx_derivative
+    from dataclasses import replace
+    from steerid.bench.model import g_ff_jacobian
+    f = np.linspace(0.5, 30.0, 60)
+    base = BenchModel(moving_mass=180.0, loop_frequency=42.0, loop_damping=0.6, delay=4e-3)
+    x0 = np.array([base.moving_mass, base.loop_frequency, base.loop_damping, base.delay])
+    names = ("moving_mass", "loop_frequency", "loop_damping", "delay")
+
+    def g(x):
+        G = g_ff_model(replace(base, **dict(zip(names, x))), f, 4e5, 150.0, 2e-3)
+        return np.concatenate([G.real, G.imag])
+
+    num = approx_derivative(g, x0, method="3-point", rel_step=1e-6)
+    Ja = g_ff_jacobian(base, f, 4e5, 150.0, 2e-3)
+    exact = np.concatenate([Ja.real, Ja.imag])
+    assert np.allclose(exact, num, rtol=1e-5, atol=1e-6 * np.max(np.abs(num), axis=0))

@@ -18,7 +18,7 @@ from scipy.optimize import minimize_scalar
 
 from ..core.lsq import FitResult, fit
 from .criteria import BREAKPOINTS, HALF_WIDTH, phase_error, stiffness_error
-from .model import BenchModel, g_fb_model, g_ff_model
+from .model import BenchModel, g_fb_model, g_ff_jacobian, g_ff_model
 
 GUIDANCE_PARAMS = ("moving_mass", "loop_frequency", "loop_damping", "delay")
 FEEDBACK_PARAMS = ("steering_stiffness", "steering_damping")
@@ -33,7 +33,9 @@ class BenchFit:
     misfit: float            # RMS |G_model - G| / scale over the bins
 
 
-def _fit_params(base: BenchModel, names, f, G, model_fn, scale, weights, x0s, lb, ub) -> BenchFit:
+def _fit_params(base: BenchModel, names, f, G, model_fn, scale, weights, x0s, lb, ub, jac_fn=None) -> BenchFit:
+    """The best of bounded least-squares fits from ``x0s``; ``jac_fn(m, f)``, where given, is the exact
+    d model / d parameters (one complex column per name), else scipy differences the residual."""
     w = np.ones(len(f)) if weights is None else np.sqrt(np.clip(weights, 0.0, None))
 
     def resid(p):
@@ -41,9 +43,16 @@ def _fit_params(base: BenchModel, names, f, G, model_fn, scale, weights, x0s, lb
         d = (model_fn(m, f) - G) / scale * w
         return np.concatenate([d.real, d.imag])
 
+    options = {}
+    if jac_fn is not None:
+        def jac(p):
+            d = jac_fn(replace(base, **dict(zip(names, p))), f) / scale * w[:, None]
+            return np.concatenate([d.real, d.imag])
+        options["jac"] = jac
+
     best = None
     for x0 in x0s:
-        r = fit(resid, x0, names, (lb, ub), max_nfev=400)
+        r = fit(resid, x0, names, (lb, ub), max_nfev=400, **options)
         if best is None or r.sse < best.sse:
             best = r
     m = replace(base, **dict(zip(names, best.x)))
@@ -73,7 +82,8 @@ def fit_guidance(f: np.ndarray, G: np.ndarray, k_virt: float, mass_c: float = 0.
             starts.append([m0, fl, 0.7, tau])
     lb = [0.0, 2.0, 0.05, 0.0]
     ub = [1e4, 2000.0, 5.0, 0.1]
-    return _fit_params(base, GUIDANCE_PARAMS, f, G, model_fn, k_virt, None, starts, lb, ub)
+    return _fit_params(base, GUIDANCE_PARAMS, f, G, model_fn, k_virt, None, starts, lb, ub,
+                       lambda m, ff: g_ff_jacobian(m, ff, k_virt, mass_c, t_dc))
 
 
 def fit_feedback(f: np.ndarray, G: np.ndarray, coherence: np.ndarray | None = None,

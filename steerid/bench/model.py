@@ -143,6 +143,20 @@ def g_ff_model(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float = 0.0,
     return loop(m, f) * ref - m.moving_mass * w**2
 
 
+def g_ff_jacobian(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float = 0.0,
+                  t_dc: float = 0.0) -> np.ndarray:
+    """d G_FF / d (moving_mass, loop_frequency, loop_damping, delay) at frequencies ``f``: one column per
+    parameter (SI, loop_frequency in Hz), the exact derivative of :func:`g_ff_model`."""
+    f = np.asarray(f, float)
+    w = 2 * math.pi * f
+    s = 1j * w
+    wl, z = 2 * math.pi * m.loop_frequency, m.loop_damping
+    den = s**2 + 2 * z * wl * s + wl**2
+    lr = loop(m, f) * (k_virt * (1 + 1j * w * t_dc) + mass_c * w**2 * accel_filter(m, f))
+    d_wl = lr * (2 / wl - (2 * z * s + 2 * wl) / den)
+    return np.column_stack([-w**2 + 0j, 2 * math.pi * d_wl, -lr * 2 * wl * s / den, -s * lr])
+
+
 def g_fb_model(m: BenchModel, f: np.ndarray) -> np.ndarray:
     """G_FB(j w) = f_meas / f_ref of a feedback sweep (rack held by the steering's spring-damper)."""
     s = 2j * math.pi * np.asarray(f, float)

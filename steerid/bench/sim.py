@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
-from scipy import signal
+from scipy.linalg import expm
 
 from .model import BenchModel
 from .peaks import new_state, peak_step
@@ -63,12 +63,14 @@ def _delayed(u: np.ndarray, delay: float, period: float) -> np.ndarray:
 
 
 def _zoh(num, den, period: float) -> tuple[np.ndarray, np.ndarray]:
+    from scipy import signal     # a second of start-up: only simulate's guidance sweeps need it
     b, a, _ = signal.cont2discrete((num, den), period, method="zoh")
     return np.ravel(b), np.ravel(a)
 
 
 def _filter_from_rest(b, a, u: np.ndarray) -> np.ndarray:
     """lfilter started in the steady state of a constant input u[0]."""
+    from scipy import signal
     zi = signal.lfilter_zi(b, a) * u[0]
     return signal.lfilter(b, a, u, zi=zi)[0]
 
@@ -80,6 +82,7 @@ def loop_tf(m: BenchModel) -> tuple[list, list]:
 
 def accel_estimate(m: BenchModel, v: np.ndarray) -> np.ndarray:
     """a_est from the velocity estimate through s K_D / (1 + s T_D), Tustin at the controller period."""
+    from scipy import signal
     b, a = signal.bilinear([m.K_D, 0.0], [m.T_D, 1.0], fs=1.0 / m.period)
     return _filter_from_rest(b, a, v)
 
@@ -115,10 +118,26 @@ def feedback_ss(m: BenchModel):
     num_l, den_l = loop_tf(m)
     num = np.polymul(num_l, [m.steering_damping, m.steering_stiffness])
     den = np.polymul(den_l, [m.moving_mass, m.steering_damping, m.steering_stiffness])
-    A, B, C, D = signal.tf2ss(num, den)
-    Ad, Bd, Cd, Dd, _ = signal.cont2discrete((A, B, C, D), m.period, method="zoh")
-    return (np.ascontiguousarray(Ad), np.ascontiguousarray(np.ravel(Bd)), np.ascontiguousarray(np.ravel(Cd)),
-            float(np.ravel(Dd)[0]))
+    A, B, C, D = _tf2ss(num, den)
+    n = len(A)
+    M = np.zeros((n + 1, n + 1))
+    M[:n, :n], M[:n, n] = A, B
+    E = expm(M * m.period)                 # zero-order hold: [[Ad, Bd], [0, 1]] = expm([[A, B], [0, 0]] T)
+    return np.ascontiguousarray(E[:n, :n]), np.ascontiguousarray(E[:n, n]), np.ascontiguousarray(C), D
+
+
+def _tf2ss(num, den):
+    """Controller canonical form of a proper num/den (scipy.signal.tf2ss's), with D a float."""
+    num, den = np.atleast_1d(np.asarray(num, float)), np.atleast_1d(np.asarray(den, float))
+    num, den = num / den[0], den / den[0]
+    n = len(den) - 1
+    num = np.concatenate([np.zeros(n + 1 - len(num)), num])
+    A = np.zeros((n, n))
+    A[0] = -den[1:]
+    A[1:, :-1] = np.eye(n - 1)
+    B = np.zeros(n)
+    B[0] = 1.0
+    return A, B, num[1:] - num[0] * den[1:], float(num[0])
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
