@@ -25,6 +25,19 @@ def example_copy(tmp_path):
     return dst
 
 
+def subset(src: Path, dst: Path, ids) -> Path:
+    """A copy of the recording set ``src`` at ``dst`` with only the experiments ``ids`` (files and manifest)."""
+    import yaml
+    man = yaml.safe_load((src / "manifest.yaml").read_text())
+    man["experiments"] = [e for e in man["experiments"] if e["id"] in set(ids)]
+    assert len(man["experiments"]) == len(set(ids)), f"{src}: not every one of {sorted(ids)} is in it"
+    for e in man["experiments"]:
+        (dst / e["file"]).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copyfile(src / e["file"], dst / e["file"])
+    (dst / "manifest.yaml").write_text(yaml.safe_dump(man, sort_keys=False))
+    return dst
+
+
 class Ran:
     """What a command run in-process gave: as subprocess.CompletedProcess (returncode, stdout, stderr)."""
 

@@ -20,7 +20,7 @@ import yaml
 from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.writeset import write_set
-from conftest import CONFIGS, EXAMPLE
+from conftest import BENCH_EXAMPLE, CONFIGS, EXAMPLE, subset
 
 MOTOR_EXPS = [
     {"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [2, 4, 6, 8, 10, 12]},
@@ -263,15 +263,18 @@ def test_batch_killed_mid_run_resumes_and_leaves_no_partial_file(tmp_path):
         assert (out / f"rig-{i}" / "motor.yaml").exists()
 
 
+# each command on a small set of its kinds (what is written, and how, is the same as on the whole example)
+LOADED = ("ol-04V", "ol-12V", "ol-20V", "loaded-breakaway", "closed-loop")
+SWEEPS = ("ratio", "uncompensated", "ic-210", "feedback")
 KILLED = {
     "fit-motor": lambda d: ("fit-motor", d / "set", "-o", d / "out" / "motor.yaml", "--report", d / "out" / "fig"),
-    "fit-load": lambda d: ("fit-load", EXAMPLE, "--motor", CONFIGS / "example-model.yaml", "-o",
+    "fit-load": lambda d: ("fit-load", d / "set", "--motor", CONFIGS / "example-model.yaml", "-o",
                            d / "out" / "model.yaml", "--report", d / "out" / "fig"),
-    "diagnose": lambda d: ("diagnose", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o",
+    "diagnose": lambda d: ("diagnose", d / "set", "--model", CONFIGS / "example-model.yaml", "-o",
                            d / "out" / "diagnosis.yaml", "--report", d / "out" / "fig"),
-    "tune-pid": lambda d: ("tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "-o",
+    "tune-pid": lambda d: ("tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", d / "set", "-o",
                            d / "out" / "pid.yaml", "--report", d / "out" / "fig"),
-    "calibrate-bench": lambda d: ("calibrate-bench", EXAMPLE.parent / "bench-example", "-o", d / "out" / "bench.yaml",
+    "calibrate-bench": lambda d: ("calibrate-bench", d / "set", "-o", d / "out" / "bench.yaml",
                                   "--report", d / "out" / "fig"),
     "simulate": lambda d: ("simulate", "--model", CONFIGS / "example-model.yaml", "--plan",
                            CONFIGS / "example-plan.yaml", "--out", d / "out" / "set"),
@@ -284,6 +287,10 @@ def test_a_command_killed_while_writing_leaves_whole_files_only(tmp_path, comman
     a real name is whole; the rerun succeeds and sweeps what the killed process left."""
     if command == "fit-motor":
         motor_set(tmp_path / "set", seed=40)
+    elif command == "calibrate-bench":
+        subset(BENCH_EXAMPLE, tmp_path / "set", SWEEPS)
+    elif command != "simulate":
+        subset(EXAMPLE, tmp_path / "set", LOADED)
     out = tmp_path / "out"
     args = KILLED[command](tmp_path)
 

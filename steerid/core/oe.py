@@ -12,6 +12,7 @@ correlations of the physical parameters come from the Jacobian at the solution
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Callable, Sequence
 
 import numpy as np
@@ -21,7 +22,7 @@ from scipy.optimize import least_squares
 from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
-from .lsq import FitResult, column_norms, fit, scaled_normal
+from .lsq import FitResult, fit
 from .shots import Packed
 
 # sim(x, packed, w0, s0) -> (theta, speed), both packed like packed.t_out; ``sim.slack``: s0 is fitted
@@ -47,18 +48,36 @@ class OEFit:
         Gauss-Newton step from this fit: exact for a model linear in its unknowns, and the standard
         approximate leave-out refit otherwise (the unknowns move little when one experiment of many
         is left out). Unknowns at a bound stay there; None when the step would cross a bound
-        (then only a real refit answers)."""
+        (then only a real refit answers). The normal equations of all the data are formed once; each
+        leave-out takes off the left-out rows' share, so n leave-outs cost n times those rows, not n
+        times the data."""
         if self.full is None or self.full.jac is None:
             return None
         out = {id(s) for s in shots_out}
         drop = np.array([id(s) in out for s in self.packed.shots])
         rows = np.flatnonzero(self.packed.fitted)
-        keep = ~drop[np.searchsorted(self.packed.o_out, rows, side="right") - 1]
+        left = drop[np.searchsorted(self.packed.o_out, rows, side="right") - 1]
+        N, g = self._normal
+        No, go = normal_equations(self.full.jac, self.full.residuals, left)
         z = self.full.x
-        step = gauss_newton_step(self.full.jac, self.full.residuals, keep, z, self.bounds)
+        step = gauss_newton_from_normal(N - No, g - go, z, self.bounds, np.diag(N))
         if step is None:
             return None
         return (z + step)[: self.result.x.size]
+
+    @cached_property
+    def _normal(self) -> tuple[np.ndarray, np.ndarray]:
+        """J'J and J'r of every unknown over all the data (:meth:`without`'s start)."""
+        return normal_equations(self.full.jac, self.full.residuals, None)
+
+
+def normal_equations(jac, resid: np.ndarray, rows: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+    """(J'J dense, J'r) of the residual ``rows`` (a mask; None: all of them)."""
+    if rows is not None:
+        jac = jac[rows] if sparse.issparse(jac) else np.asarray(jac)[rows]
+        resid = resid[rows]
+    N = jac.T @ jac
+    return (N.toarray() if sparse.issparse(N) else np.asarray(N)), np.asarray(jac.T @ resid).ravel()
 
 
 def gauss_newton_step(jac, resid: np.ndarray, rows: np.ndarray, z: np.ndarray,
@@ -66,10 +85,20 @@ def gauss_newton_step(jac, resid: np.ndarray, rows: np.ndarray, z: np.ndarray,
     """The Gauss-Newton step of the least-squares problem restricted to residual ``rows`` (a mask), from
     ``z``: unknowns those rows do not depend on, and unknowns at a bound, do not move. None when the step
     leaves the bounds or the restricted problem does not determine it."""
-    J = jac[rows] if sparse.issparse(jac) else np.asarray(jac)[rows]
-    r = resid[rows]
-    norms = column_norms(J)
-    free = norms > 0
+    N, g = normal_equations(jac, resid, rows)
+    return gauss_newton_from_normal(N, g, z, bounds)
+
+
+def gauss_newton_from_normal(N: np.ndarray, g: np.ndarray, z: np.ndarray,
+                             bounds: tuple[np.ndarray, np.ndarray] | None,
+                             scale: np.ndarray | None = None) -> np.ndarray | None:
+    """:func:`gauss_newton_step` from the normal equations N = J'J, g = J'r. An unknown whose column
+    square norm (N's diagonal) is below 1e-12 of ``scale`` (its square norm before rows were taken off;
+    default: no rows were) does not move: the rows left do not depend on it."""
+    sq = np.diag(N).copy()
+    ref = sq if scale is None else scale
+    free = sq > 1e-12 * ref
+    free &= ref > 0
     if bounds is not None:
         lo, hi = bounds
         span = np.where(np.isfinite(hi - lo), hi - lo, np.maximum(np.abs(z), 1.0))
@@ -77,12 +106,13 @@ def gauss_newton_step(jac, resid: np.ndarray, rows: np.ndarray, z: np.ndarray,
     cols = np.flatnonzero(free)
     if not cols.size:
         return np.zeros_like(z)
-    d, lam, v, Js = scaled_normal(J, cols, norms)
+    d = 1.0 / np.sqrt(sq[cols])
+    lam, v = np.linalg.eigh(N[np.ix_(cols, cols)] * np.outer(d, d))
     if lam[0] <= 1e-10 * lam[-1]:
         return None
-    g = Js.T @ r
+    gs = g[cols] * d
     dz = np.zeros_like(z)
-    dz[cols] = -(v @ ((v.T @ g) / lam)) * d
+    dz[cols] = -(v @ ((v.T @ gs) / lam)) * d
     if bounds is not None and (np.any(z + dz < bounds[0]) or np.any(z + dz > bounds[1])):
         return None
     return dz
