@@ -313,15 +313,16 @@ def test_rig_facts_too_small_for_any_rig(tmp_path, key, value):
     expect_error(tmp_path, text, {"motor/step.csv": GOOD_STEP}, f"key 'rig.{key}'", "at least")
 
 
-def test_big_files_are_parsed_to_numbers_first_with_the_same_result(tmp_path, monkeypatch):
+def test_files_parsed_to_numbers_first_give_what_the_text_pass_gives(tmp_path, monkeypatch):
     import steerid.io.recordings as R
     example = Path(__file__).resolve().parents[1] / "recordings" / "example"
-    slow = read_set(example)
-    monkeypatch.setattr(R, "NUMERIC_FIRST_BYTES", 0)
     fast = read_set(example)
+    monkeypatch.setattr(R, "NUMERIC_FIRST_BYTES", R.MAX_FILE_BYTES)       # every file through the text pass
+    slow = read_set(example)
     for a, b in zip(slow.recordings, fast.recordings):
         assert a.data.keys() == b.data.keys() and all(np.array_equal(a.data[k], b.data[k]) for k in a.data), a.id
-    # a bad cell in a big file is still named with its row and text
+    monkeypatch.setattr(R, "NUMERIC_FIRST_BYTES", 0)
+    # a bad cell in a file parsed to numbers first is still named with its row and text
     expect_error(tmp_path, BASE, {"motor/step.csv": GOOD_STEP.replace("2,5,3", "2,five,3")},
                  "column 'voltage_V'", "row 3", "'five'")
 
