@@ -82,3 +82,26 @@ def test_torque_steps_with_friction_per_direction_in_both_parts(tmp_path):
     assert doc["model"]["load"]["J"]["value"] == pytest.approx(pl["J"], rel=0.05)
     assert d["free_run"]["after"]["median_fit_pct"] > 95
     assert any(c["qualifies"] for c in d["combinations"])
+
+
+def test_same_input_with_its_cheap_refusal_is_the_plain_definition():
+    """The probe that refuses most pairs from 64 samples never changes an answer: against the definition
+    (the 0.999 quantile of |a - b| within 1 % of the span plus six times the two logs' noise) on random pairs,
+    spikes included."""
+    import numpy as np
+    from steerid.diagnosis import repeat as R
+    rng = np.random.default_rng(1)
+    same = 0
+    for _ in range(3000):
+        n = int(rng.integers(3, 3000))
+        a = rng.normal(size=n) * rng.choice([0.001, 0.01, 1])
+        b = a + rng.normal(size=n) * rng.choice([0, 1e-4, 1e-2, 1])
+        if rng.random() < 0.5:
+            idx = rng.integers(0, n, int(rng.integers(0, max(2, n // 200))))
+            b[idx] += rng.normal(size=idx.size) * 10
+        span = max(np.max(np.abs(a)), np.max(np.abs(b)))
+        tol = R.SAME_INPUT * span + 6 * np.hypot(R._noise(a), R._noise(b))
+        want = bool(np.quantile(np.abs(a - b), 0.999) <= tol)
+        assert R.same_input(a, b) == want
+        same += want
+    assert 300 < same < 2700            # both answers drawn often

@@ -55,8 +55,9 @@ class Repeatability:
                            "over the diagnosis' shots"}
 
 
-def same_input(a: np.ndarray, b: np.ndarray) -> bool:
-    """The same input sequence within its quantisation and noise (see the module docstring)."""
+def same_input(a: np.ndarray, b: np.ndarray, noise_a: float | None = None, noise_b: float | None = None) -> bool:
+    """The same input sequence within its quantisation and noise (see the module docstring); ``noise_a``,
+    ``noise_b``: each log's sample noise where it is known already (:func:`_noise`)."""
     if a.shape != b.shape:
         return False
     span = max(float(np.max(np.abs(a))), float(np.max(np.abs(b))))
@@ -64,9 +65,18 @@ def same_input(a: np.ndarray, b: np.ndarray) -> bool:
         return True
     # each log's own sample noise, robustly from its sample-to-sample changes (a held or smooth input changes by
     # its noise alone between most samples)
-    noise = math.hypot(_noise(a), _noise(b))
+    noise = math.hypot(_noise(a) if noise_a is None else noise_a, _noise(b) if noise_b is None else noise_b)
+    tol = SAME_INPUT * span + 6.0 * noise
+    # a cheap refusal first, exact: if more of PROBE evenly spaced samples differ by more than the tolerance than
+    # the 0.1 % (and one for the quantile's interpolation) all samples may, the 0.999 quantile is above it
+    k = np.linspace(0, a.size - 1, min(PROBE, a.size)).astype(np.int64)
+    if int(np.count_nonzero(np.abs(a[k] - b[k]) > tol)) > 1e-3 * (a.size - 1) + 1:
+        return False
     # all but the odd single-sample spike (one in a thousand) agree within noise and the quantisation share
-    return float(np.quantile(np.abs(a - b), 0.999)) <= SAME_INPUT * span + 6.0 * noise
+    return float(np.quantile(np.abs(a - b), 0.999)) <= tol
+
+
+PROBE = 64
 
 
 def _noise(x: np.ndarray) -> float:
@@ -75,14 +85,22 @@ def _noise(x: np.ndarray) -> float:
 
 
 def groups(data: tuple[ExpData, ...]) -> list[list[ExpData]]:
-    """Groups of two or more replicates (same kind, same time grid, same input)."""
+    """Groups of two or more replicates (same kind, same time grid, same input). Each log's noise is
+    measured once, not once for every pair it is compared in."""
     out: list[list[ExpData]] = []
+    noise: dict[int, float] = {}
+
+    def noise_of(d: ExpData) -> float:
+        if id(d) not in noise:
+            noise[id(d)] = _noise(d.u)
+        return noise[id(d)]
+
     for d in data:
         for g in out:
             r = g[0]
             if (r.kind == d.kind and len(r.t) == len(d.t) and np.allclose(r.t - r.t[0], d.t - d.t[0],
                                                                           atol=1e-6 * float(r.t[-1] - r.t[0]))
-                    and same_input(r.u, d.u)):
+                    and same_input(r.u, d.u, noise_of(r), noise_of(d))):
                 g.append(d)
                 break
         else:

@@ -583,6 +583,7 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     # and every other pair whose inverse-dynamics start alone already beats the best single fit: two effects that
     # each look useless alone (friction per direction in its viscous part, beside its Coulomb part) can be the answer
     best_single = min((c.rms for c in usable), default=math.inf) ** 2 * n
+    screened: dict = {}             # pair -> (its inverse-dynamics start within the bounds, that start's SSE)
     for i, a in enumerate(usable):
         for b in usable[i + 1:]:
             pair = (a.name, b.name)
@@ -590,7 +591,11 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
                 continue
             st = _Structure(base_st.plant.base, search.effort, search.ctx, found + pair)
             lin = structure_start(st.plant, search.idim_data)
-            if lin is not None and _sse(st.plant, np.clip(lin, st.lb, st.ub), packed) < best_single:
+            if lin is None:
+                continue
+            x0 = np.clip(lin, st.lb, st.ub)
+            screened[pair] = (_sse(st.plant, x0, packed), x0)
+            if screened[pair][0] < best_single:
                 pairs.append(pair)
     if not pairs:
         return (), None, None
@@ -600,16 +605,19 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
 
     def fit_pair(pair):
         st = _Structure(base_st.plant.base, search.effort, search.ctx, found + pair)
-        best = None
         single = [dict(zip(fits[o][0].plant.names, fits[o][1].result.x)) for o in pair]
         starts = [np.array([{**single[1 - k], **single[k]}[nm] for nm in st.plant.names]) for k in range(2)]
-        # (the load terms of either single fit, each effect from its own; and the pair's inverse-dynamics start)
-        lin = structure_start(st.plant, search.idim_data)
-        for x0 in starts + ([lin] if lin is not None else []):
-            x0 = np.clip(x0, st.lb, st.ub)
-            s = _sse(st.plant, x0, packed)
-            if best is None or s < best[0]:
-                best = (s, x0)
+        # (the load terms of either single fit, each effect from its own; and the pair's inverse-dynamics start,
+        # judged already where the pair was screened)
+        tried = [(_sse(st.plant, x0, packed), x0) for x0 in (np.clip(x, st.lb, st.ub) for x in starts)]
+        if pair in screened:
+            tried.append(screened[pair])
+        else:
+            lin = structure_start(st.plant, search.idim_data)
+            if lin is not None:
+                x0 = np.clip(lin, st.lb, st.ub)
+                tried.append((_sse(st.plant, x0, packed), x0))
+        best = min(tried, key=lambda t: t[0])
         try:
             f = st.fit(replace(packed, w0=base_fit.w0), best[1])
         except NoAnswerError as exc:
