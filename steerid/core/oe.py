@@ -60,7 +60,7 @@ class OEFit:
         N, g = self._normal
         No, go = normal_equations(self.full.jac, self.full.residuals, left)
         z = self.full.x
-        step = gauss_newton_from_normal(N - No, g - go, z, self.bounds, np.diag(N))
+        step = gauss_newton_step(N - No, g - go, z, self.bounds, np.diag(N))
         if step is None:
             return None
         return (z + step)[: self.result.x.size]
@@ -80,21 +80,13 @@ def normal_equations(jac, resid: np.ndarray, rows: np.ndarray | None) -> tuple[n
     return (N.toarray() if sparse.issparse(N) else np.asarray(N)), np.asarray(jac.T @ resid).ravel()
 
 
-def gauss_newton_step(jac, resid: np.ndarray, rows: np.ndarray, z: np.ndarray,
-                      bounds: tuple[np.ndarray, np.ndarray] | None) -> np.ndarray | None:
-    """The Gauss-Newton step of the least-squares problem restricted to residual ``rows`` (a mask), from
-    ``z``: unknowns those rows do not depend on, and unknowns at a bound, do not move. None when the step
-    leaves the bounds or the restricted problem does not determine it."""
-    N, g = normal_equations(jac, resid, rows)
-    return gauss_newton_from_normal(N, g, z, bounds)
-
-
-def gauss_newton_from_normal(N: np.ndarray, g: np.ndarray, z: np.ndarray,
-                             bounds: tuple[np.ndarray, np.ndarray] | None,
-                             scale: np.ndarray | None = None) -> np.ndarray | None:
-    """:func:`gauss_newton_step` from the normal equations N = J'J, g = J'r. An unknown whose column
-    square norm (N's diagonal) is below 1e-12 of ``scale`` (its square norm before rows were taken off;
-    default: no rows were) does not move: the rows left do not depend on it."""
+def gauss_newton_step(N: np.ndarray, g: np.ndarray, z: np.ndarray, bounds: tuple[np.ndarray, np.ndarray] | None,
+                      scale: np.ndarray | None = None) -> np.ndarray | None:
+    """The Gauss-Newton step from ``z`` of the least-squares problem with normal equations N = J'J, g = J'r:
+    unknowns the rows do not depend on, and unknowns at a bound, do not move. None when the step leaves the
+    bounds or the problem does not determine it. An unknown counts as independent of the rows when its
+    column's square norm (N's diagonal) is below 1e-12 of ``scale`` (its square norm before rows were taken
+    off; default: no rows were)."""
     sq = np.diag(N).copy()
     ref = sq if scale is None else scale
     free = sq > 1e-12 * ref
