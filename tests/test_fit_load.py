@@ -155,3 +155,21 @@ def test_one_step_leave_out_refits_agree_with_real_refits(which, monkeypatch):
         tp = pack(test)
         rms = [float(np.sqrt(np.mean((predict(plant, tp, x)[0] - tp.y)[tp.fitted] ** 2))) for x in (one, real)]
         assert rms[0] == pytest.approx(rms[1], rel=0.005), d.id
+
+
+def test_a_loaded_breakaway_that_never_turned_is_left_out_with_a_warning(tmp_path):
+    """An unbalanced load (gravity seed 3 of the scorecard) holds the shaft through the whole break-away ramp:
+    fit-load names the experiment and the current it reached, leaves it out of the Coulomb start and fits the rest,
+    where it used to exit 1."""
+    import pandas as pd
+    from conftest import subset
+    rs_dir = subset(EXAMPLE, tmp_path / "set", ("ol-04V", "ol-12V", "ol-20V", "loaded-breakaway"))
+    f = rs_dir / "loaded" / "loaded-breakaway.csv"
+    df = pd.read_csv(f)
+    df["position_counts"] = df["position_counts"].iloc[0]
+    df.to_csv(f, index=False)
+    res = fit_load(read_set(rs_dir), motor=read_model(CONFIGS / "example-model.yaml"))
+    assert any("'loaded-breakaway'" in w and "never turned" in w and "left out" in w for w in res.warnings)
+    assert res.breakaways == () and res.tc_start == "IDIM-LS"
+    truth = read_model(CONFIGS / "example-model.yaml").load
+    assert res.model.load.J == pytest.approx(truth.J, rel=0.15)

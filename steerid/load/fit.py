@@ -25,7 +25,7 @@ from ..models.params import Model
 from ..core.idim import moving_mask, regress
 from ..core.load_data import SINGLE_SHOT, ExpData, LoadData, make_shots, per_experiment, select
 from ..core.lsq import FitResult
-from ..motor.fit import fit_breakaway
+from ..motor.fit import NoMotion, fit_breakaway
 from ..core.oe import OEFit, fit_oe, predict
 from ..core.pid import simulate_closed_loop
 from ..core.plant import LOAD, FreeParameters, context, ext_params
@@ -177,11 +177,18 @@ def idim_fit(plant: FreeParameters, data: tuple[ExpData, ...]) -> FitResult:
     return regress(rows, rhs, NAMES)
 
 
-def _breakaways(loaded_data: LoadData, base: Model, quantum: float) -> tuple[BreakawayCheck, ...]:
+def _breakaways(loaded_data: LoadData, base: Model, quantum: float, warnings: list) -> tuple[BreakawayCheck, ...]:
+    """The loaded break-away ramps' Coulomb friction; a ramp along which the shaft never turned (an unbalanced
+    load or static friction above what the drive gave) is left out of it with a warning, not the whole fit."""
     m = base.motor
     out = []
     for rec in loaded_data.breakaways:
-        bf = fit_breakaway(rec, quantum, current=rec["voltage"] / m.R)
+        try:
+            bf = fit_breakaway(rec, quantum, current=rec["voltage"] / m.R)
+        except NoMotion as exc:
+            warnings.append(f"{exc}: the static torque there is above what the ramp gave; left out of the "
+                            "Coulomb friction's start (diagnose still simulates it)")
+            continue
         Tc = loaded_data.gear_ratio * (m.kt * bf.i_break - m.Tcf)
         out.append(BreakawayCheck(rec.id, Tc, loaded_data.gear_ratio * m.kt * bf.i_break_std, bf.i_break * m.R))
     return tuple(out)
@@ -226,13 +233,13 @@ def _motor_cov(plant: FreeParameters, packed: Packed, oe: OEFit, motor_std: dict
     return (S * np.array(var)) @ S.T
 
 
-def _start(plant, loaded_data, base: Model, q, notes: list):
+def _start(plant, loaded_data, base: Model, q, notes: list, warnings: list):
     """(IDIM-LS start, the start used, where its Tc came from, the break-away checks, the inertia floor): Tc from the
     loaded break-away where there is one; a start that is not physical clipped."""
     start = idim_fit(plant, loaded_data.fitted)
     x0 = np.array(start.x, float)
     tc_start = "IDIM-LS"
-    brk = _breakaways(loaded_data, base, q or 1e-4) if loaded_data.breakaways else ()
+    brk = _breakaways(loaded_data, base, q or 1e-4, warnings) if loaded_data.breakaways else ()
     if brk:
         x0[2] = float(np.mean([b.Tc for b in brk]))
         tc_start = "loaded-breakaway"
@@ -325,7 +332,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     if delay > 0:
         notes.append(f"the model's dead time ({delay * 1e3:.3g} ms) is simulated; the IDIM start ignores it")
 
-    start, x0, tc_start, brk, floor = _start(plant, loaded_data, base, q, notes)
+    start, x0, tc_start, brk, floor = _start(plant, loaded_data, base, q, notes, warnings)
     tau = plant.tau(x0)
     window = min(WINDOW_TAU * tau, WINDOW_MAX_S)
     long_logs = any(d.kind != "open-loop-step" for d in loaded_data.fitted + held)

@@ -175,6 +175,10 @@ def fit_torque_arm(rec: Recording) -> LineFit:
     return LineFit(rec.id, torque, i, np.ones_like(i, bool), res, X @ res.x)
 
 
+class NoMotion(NoAnswerError):
+    """A break-away ramp along which the shaft never turned: its static torque is above what the ramp gave."""
+
+
 def fit_breakaway(rec: Recording, quantum: float, current: np.ndarray | None = None) -> BreakawayFit:
     """Break-away current of a slow ramp from rest; ``current`` overrides the column (loaded-breakaway: V/R)."""
     t, (i, th), _ = uniform(rec.t, rec["current"] if current is None else current, rec["position"])
@@ -182,7 +186,7 @@ def fit_breakaway(rec: Recording, quantum: float, current: np.ndarray | None = N
     th0 = float(np.median(th[:n0]))
     moved = np.abs(th - th0) >= 2 * quantum - 1e-12
     if not moved.any():
-        raise NoAnswerError(f"experiment '{rec.id}' ({rec.kind}): no motion; the shaft never turned "
+        raise NoMotion(f"experiment '{rec.id}' ({rec.kind}): no motion; the shaft never turned "
                             f"(current reached {np.max(i):.3g} A)")
     kd = int(np.argmax(moved))
     if kd < 5:
