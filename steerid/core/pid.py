@@ -35,10 +35,12 @@ def simulate_closed_loop(E: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_r
     """
     prof = ctrl.profile
     t_log = np.asarray(t_log, float)
-    pos, spd, volt, sp, *_ = closed_loop(E, float(delay), ctrl.kp, ctrl.ki, ctrl.kd, 0.0,
-                                         1 if ctrl.derivative == "measurement" else 0,
-                                         1 if ctrl.anti_windup == "conditional" else 0, ctrl.rate_hz, t_log,
-                                         np.asarray(t_ref, float), np.asarray(ref, float), float(v_limit),
-                                         float(theta0), float(quantum), prof.max_speed if prof else 0.0,
-                                         prof.max_accel if prof else 0.0)
+    t_log = np.ascontiguousarray(t_log)
+    # (every argument of one type, arrays contiguous: one compiled signature, the one make install caches)
+    pos, spd, volt, sp, *_ = closed_loop(np.ascontiguousarray(E, float), float(delay), float(ctrl.kp), float(ctrl.ki),
+                                         float(ctrl.kd), 0.0, 1 if ctrl.derivative == "measurement" else 0,
+                                         1 if ctrl.anti_windup == "conditional" else 0, float(ctrl.rate_hz), t_log,
+                                         np.ascontiguousarray(t_ref, float), np.ascontiguousarray(ref, float),
+                                         float(v_limit), float(theta0), float(quantum),
+                                         float(prof.max_speed) if prof else 0.0, float(prof.max_accel) if prof else 0.0)
     return ClosedLoopResult(t_log, pos, spd, volt, sp)

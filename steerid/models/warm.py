@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .ext_kernel import simulate_ext_packed
+from .closed_loop import closed_loop
+from .ext_kernel import simulate_ext, simulate_ext_packed
 from .layout import ext_array
 from .kernel import kernel_params, simulate_zoh
 
@@ -18,7 +19,13 @@ def warm() -> None:
     o = np.array([0, 3], dtype=np.int64)
     for E in (ext_array(JM=1.0, A=1.0, TLIM=5.0), ext_array(JM=1.0, JL=1.0, A=1.0, MODE=2, GAP=0.1, TAUE=0.01)):
         simulate_ext_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0, np.zeros(1), np.zeros(1, np.int64))
-
+        simulate_ext(t, u, t, 0.0, 0.0, E, 0.0)
+    # the closed loop as fit-load's replays, simulate and tune-pid run it: their wrappers (core/pid.py,
+    # tune/scenario.py) pass these types, so that this is the one signature compiled
+    E = ext_array(JM=1.0, A=1.0, TLIM=5.0)
+    for vprof, aprof in ((0.0, 0.0), (1.0, 1.0)):
+        closed_loop(E, 0.0, 1.0, 0.1, 0.01, 0.0, 0, 1, 100.0, t, t[:1].copy(), u[:1].copy(), 24.0, 0.0, 0.0,
+                    vprof, aprof)
 
 if __name__ == "__main__":
     warm()

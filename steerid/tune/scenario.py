@@ -130,8 +130,10 @@ def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TI
     kp, ki, kd = (abs(float(g)) for g in gains)
     dmeas = 1 if ctrl is not None and ctrl.derivative == "measurement" else 0
     aw = 0 if ctrl is not None and ctrl.anti_windup == "none" else 1
-    y, w, u, sp, t_tick, e, raw = closed_loop(E, delay, kp, ki, kd, sc.d_filter, dmeas, aw, sc.rate_hz, t, t_ref,
-                                              ref, sc.v_limit, sc.start, sc.quantum, vp, ap)
+    y, w, u, sp, t_tick, e, raw = closed_loop(np.ascontiguousarray(E, float), float(delay), kp, ki, kd,
+                                              float(sc.d_filter), dmeas, aw, float(sc.rate_hz), t, t_ref, ref,
+                                              float(sc.v_limit), float(sc.start), float(sc.quantum), float(vp),
+                                              float(ap))
     u_tick = np.clip(raw, -sc.v_limit, sc.v_limit)
     R = sc.R if sc.R is not None else 0.0
     big = 10.0 * sc.largest_move()
