@@ -7,6 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..models.closed_loop import closed_loop, trapezoid_distance
+from ..models.layout import kernel_array
 from .recording import Controller, Profile
 
 
@@ -35,12 +36,13 @@ def simulate_closed_loop(E: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_r
     """
     prof = ctrl.profile
     t_log = np.asarray(t_log, float)
-    t_log = np.ascontiguousarray(t_log)
-    # (every argument of one type, arrays contiguous: one compiled signature, the one make install caches)
-    pos, spd, volt, sp, *_ = closed_loop(np.ascontiguousarray(E, float), float(delay), float(ctrl.kp), float(ctrl.ki),
+    t_log = kernel_array(t_log)
+    # (every argument of one type, arrays writeable and contiguous: one compiled signature, the one make install
+    # caches; numba compiles a read-only array, as a recording's are, anew)
+    pos, spd, volt, sp, *_ = closed_loop(kernel_array(E), float(delay), float(ctrl.kp), float(ctrl.ki),
                                          float(ctrl.kd), 0.0, 1 if ctrl.derivative == "measurement" else 0,
                                          1 if ctrl.anti_windup == "conditional" else 0, float(ctrl.rate_hz), t_log,
-                                         np.ascontiguousarray(t_ref, float), np.ascontiguousarray(ref, float),
+                                         kernel_array(t_ref), kernel_array(ref),
                                          float(v_limit), float(theta0), float(quantum),
                                          float(prof.max_speed) if prof else 0.0, float(prof.max_accel) if prof else 0.0)
     return ClosedLoopResult(t_log, pos, spd, volt, sp)

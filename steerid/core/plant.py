@@ -16,7 +16,8 @@ import numpy as np
 
 from .. import effects
 from ..models.ext_kernel import simulate_ext, simulate_ext_packed
-from ..models.layout import (X_A, X_BL, X_BM, X_C, X_H, X_JL, X_JM, X_TCM, X_TCN, X_TCP, X_TLIM, ext_array)
+from ..models.layout import (X_A, X_BL, X_BM, X_C, X_H, X_JL, X_JM, X_TCM, X_TCN, X_TCP, X_TLIM, ext_array,
+                             kernel_array)
 from ..models.params import Extension, LoadParams, Model
 from .shots import Packed
 
@@ -66,8 +67,10 @@ def simulate_model(model: Model, effort: bool, seg_t: np.ndarray, seg_u: np.ndar
                    theta0: float = 0.0, w0: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Motor-shaft position and speed of ``model`` at ``t_out``; input seg_u[j] from seg_t[j]."""
     E, delay = ext_params(model, effort)
-    return simulate_ext(np.asarray(seg_t, float) + delay, np.asarray(seg_u, float), np.asarray(t_out, float),
-                        float(theta0), float(w0), E)
+    # (writeable contiguous arrays and every argument given: the one signature make install compiles; a
+    # recording's arrays are read-only, and numba compiles read-only arrays anew)
+    return simulate_ext(np.asarray(seg_t, float) + delay, kernel_array(seg_u), kernel_array(t_out), float(theta0),
+                        float(w0), E, 0.0)
 
 
 class FreeParameters:

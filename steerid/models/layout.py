@@ -53,3 +53,9 @@ def angle_torques(thm, thl, E):
 def angle_dependent(E) -> bool:
     """Does a torque depend on the angle (a spring, gravity, cogging)? Then no exact step over a long interval."""
     return E[X_K] != 0.0 or E[X_GRAV] != 0.0 or E[X_COG] != 0.0
+
+
+def kernel_array(a) -> np.ndarray:
+    """``a`` as a writeable, contiguous float64 array, a copy only where it is not one: numba compiles a kernel
+    anew for a read-only array (a recording's are), so the callers pass this one kind (make install caches it)."""
+    return np.require(a, np.float64, ("C", "W"))

@@ -25,6 +25,7 @@ from ..core.plant import ext_params
 from ..core.recording import Controller, Profile, Recording
 from ..core.stepinfo import StepInfo, stepinfo
 from ..models.closed_loop import closed_loop
+from ..models.layout import kernel_array
 from ..models.params import Model
 
 # motor-shaft rad: small (5 rad, 1 rad at a 5:1 column) and large (30 rad) moves, both ways
@@ -130,7 +131,7 @@ def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TI
     kp, ki, kd = (abs(float(g)) for g in gains)
     dmeas = 1 if ctrl is not None and ctrl.derivative == "measurement" else 0
     aw = 0 if ctrl is not None and ctrl.anti_windup == "none" else 1
-    y, w, u, sp, t_tick, e, raw = closed_loop(np.ascontiguousarray(E, float), float(delay), kp, ki, kd,
+    y, w, u, sp, t_tick, e, raw = closed_loop(kernel_array(E), float(delay), kp, ki, kd,
                                               float(sc.d_filter), dmeas, aw, float(sc.rate_hz), t, t_ref, ref,
                                               float(sc.v_limit), float(sc.start), float(sc.quantum), float(vp),
                                               float(ap))
