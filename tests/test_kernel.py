@@ -284,3 +284,25 @@ def test_angle_torques_against_the_reference(case):
                                                      **{k: v for k, v in ref_kw.items() if k in ("bodies", "kc", "dc")}),
                          0.0, 1e-6, 0.0)
     assert np.max(np.abs(plain - ref)) > 30 * err
+
+
+def test_the_commands_call_each_kernel_with_the_one_signature_make_install_compiles():
+    """numba compiles a kernel anew for every argument type (a read-only array is another): after
+    steerid.models.warm, fit-load, diagnose and tune-pid on the example add no signature, so the first run
+    after install pays no compilation (it paid 6 s)."""
+    import subprocess
+    import sys
+    code = ("import steerid\n"
+            "from steerid.models import warm, ext_kernel, closed_loop, kernel\n"
+            "warm.warm()\n"
+            "fs = (ext_kernel.simulate_ext, ext_kernel.simulate_ext_packed, closed_loop.closed_loop, kernel.simulate_zoh)\n"
+            "before = [len(f.signatures) for f in fs]\n"
+            "steerid.fit_load('recordings/example', motor='configs/example-model.yaml')\n"
+            "steerid.diagnose('recordings/example', 'configs/example-model.yaml')\n"
+            "steerid.tune_pid('configs/example-model.yaml', baseline='recordings/example')\n"
+            "print(*before)\nprint(*[len(f.signatures) for f in fs])\n")
+    from conftest import ROOT
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
+    assert p.returncode == 0, p.stderr
+    before, after = p.stdout.split("\n")[-3:-1]
+    assert before == after == "1 1 1 1", p.stdout

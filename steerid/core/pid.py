@@ -35,7 +35,6 @@ def simulate_closed_loop(E: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_r
     shaft angle floored to ``quantum`` (0: exact); ``delay`` delays the applied voltage.
     """
     prof = ctrl.profile
-    t_log = np.asarray(t_log, float)
     t_log = kernel_array(t_log)
     # (every argument of one type, arrays writeable and contiguous: one compiled signature, the one make install
     # caches; numba compiles a read-only array, as a recording's are, anew)
