@@ -6,10 +6,9 @@ import math
 from pathlib import Path
 from typing import Any
 
-
+from ..io.yamlio import parse
 from ..steps import STEPS
 from .worker import OUTPUT
-from ..io.yamlio import parse
 
 # which figure shows a key best; otherwise the step's main figure
 FIGURES = {name: s.figures for name, s in STEPS.items()}
