@@ -7,11 +7,11 @@ from dataclasses import dataclass
 from typing import Callable, Sequence
 
 import numpy as np
-
-from ..errors import NoAnswerError
 from scipy import sparse
 from scipy.optimize import least_squares
-from scipy.optimize._numdiff import approx_derivative, group_columns
+
+from ..errors import NoAnswerError
+from .fdjac import Differences
 
 # a sparse-structured Jacobian is solved dense (the exact trust-region step, one SVD per iteration) while that SVD
 # costs less than LSMR's iterations: rows x columns^2 up to this (7040 x 61: 28 ms; 49680 x 75 would take 0.4 s)
@@ -97,28 +97,6 @@ def covariance(J, s2: float) -> np.ndarray:
     return (vt.T * inv) @ vt * s2
 
 
-def _grouped_differences(fun, sparsity, bounds, diff_step):
-    """``fun`` remembering its last value, and the Jacobian scipy would form from ``sparsity`` (forward
-    differences of column groups that share no row), returned dense: a moderate problem then gets the exact
-    trust-region step (SVD) instead of LSMR's iterations, the same answer for less time."""
-    structure = sparse.csc_matrix(sparsity)
-    groups = group_columns(structure)
-    last: list = [None, None]
-
-    def remembered(x):
-        f = np.atleast_1d(fun(x))
-        last[0], last[1] = np.array(x, copy=True), f
-        return f
-
-    def jac(x):
-        f0 = last[1] if last[0] is not None and np.array_equal(last[0], x) else None
-        J = approx_derivative(fun, x, method="2-point", rel_step=diff_step, f0=f0, bounds=bounds,
-                              sparsity=(structure, groups))
-        return J.toarray() if sparse.issparse(J) else np.atleast_2d(J)
-
-    return remembered, jac
-
-
 def robust_linear(X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: float = 1.345,
                   iters: int = 50) -> FitResult:
     """Huber M-estimate of y = X beta by iteratively reweighted least squares.
@@ -158,7 +136,8 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     """Bounded nonlinear least squares of the residual vector ``fun(x)``.
 
     The covariance is s^2 (J'J)^-1 at the solution with s^2 = SSE / (n - p). Options go to
-    scipy.optimize.least_squares (``x_scale='jac'`` unless given).
+    scipy.optimize.least_squares (``x_scale='jac'`` unless given); ``workers`` (a map, as scipy's) evaluates
+    the finite-difference columns, so ``fun`` must then be safe to call from several threads at once.
     """
     x0 = np.asarray(x0, float)
     lb, ub = (np.full(x0.size, -np.inf), np.full(x0.size, np.inf)) if bounds is None else bounds
@@ -171,11 +150,17 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
                             f"is too short or its time column is not what its kind needs")
     x0 = np.clip(x0, lb, ub)
     options.setdefault("x_scale", "jac")
-    sp = options.get("jac_sparsity")
-    if sp is not None and "jac" not in options and sp.shape[0] * sp.shape[1] ** 2 <= DENSE_MAX:
-        del options["jac_sparsity"]
-        fun, options["jac"] = _grouped_differences(fun, sp, (lb, ub), options.get("diff_step"))
-        options.setdefault("tr_solver", "exact")
+    sp = options.pop("jac_sparsity", None)
+    if sp is not None and "jac" not in options:
+        # the Jacobian scipy would form from the sparsity, its structure indexed once (core.fdjac); dense while a
+        # moderate problem's exact trust-region step (SVD) costs less than LSMR's iterations
+        dense = sp.shape[0] * sp.shape[1] ** 2 <= DENSE_MAX
+        fun = Differences(fun, sp, (lb, ub), options.get("diff_step"), options.pop("workers", None), dense)
+        options["jac"] = fun.jac
+        if dense:
+            options.setdefault("tr_solver", "exact")
+    elif sp is not None:
+        options["jac_sparsity"] = sp
     res = least_squares(fun, x0, bounds=(lb, ub), **options)
     r = res.fun
     n, p = r.size, x0.size

@@ -11,6 +11,7 @@ correlations of the physical parameters come from the Jacobian at the solution
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Callable, Sequence
@@ -23,6 +24,7 @@ from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
 from .lsq import FitResult, fit
+from .threads import columns
 from .shots import Packed
 
 # sim(x, packed, w0, s0) -> (theta, speed), both packed like packed.t_out; ``sim.slack``: s0 is fitted
@@ -172,10 +174,10 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     slack = _slack_shots(sim, packed)
     nf, ns = packed.n_free, slack.size
     y = packed.y[packed.fitted]
-    calls = [0]
+    calls = itertools.count()        # (thread-safe: the Jacobian's columns run on several threads)
 
     def resid(z):
-        calls[0] += 1
+        next(calls)
         x, w0, s0 = _split(z, n_phys, packed, slack)
         th, _ = sim(x, packed, w0, s0)
         return finite_residual(th[packed.fitted] - y, y)
@@ -190,6 +192,7 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
         opts["diff_step"] = diff_step
     if ftol is not None:
         opts["ftol"] = ftol
+    opts["workers"] = columns()
     labels = tuple(names) + tuple(f"w0[{i}]" for i in packed.free) + tuple(f"s0[{i}]" for i in slack)
     full = fit(resid, z0, labels, (lo, hi), **opts)
     sub = slice(0, n_phys)
@@ -201,7 +204,7 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
         raise NoAnswerError(f"the model cannot be simulated at the parameters the fit ended at "
                             f"({', '.join(f'{k} {v:.4g}' for k, v in zip(names, res.x))}): its positions are not "
                             f"finite (a vanishing inertia or a degenerate stiffness)")
-    return OEFit(res, w0, th, om, packed, calls[0], s0, full, (lo, hi))
+    return OEFit(res, w0, th, om, packed, next(calls), s0, full, (lo, hi))
 
 
 PENALTY = 1e3           # a sample the model cannot simulate counts as this many times the data's span
@@ -236,7 +239,7 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray):
                   np.concatenate([np.full(nf, np.inf), np.full(ns, 1.0)]))
         # (scipy's sparse trust-region step fails for a single unknown: dense then)
         opts = {"jac_sparsity": _sparsity(packed, 0, ns)} if nf + ns > 1 else {}
-        sol = least_squares(resid, z0, x_scale="jac", bounds=bounds, **opts)
+        sol = least_squares(resid, z0, x_scale="jac", bounds=bounds, workers=columns(), **opts)
         _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, slack)
     th, om = sim(x, packed, w0, s0)
     return th, om, w0, s0

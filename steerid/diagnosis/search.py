@@ -46,6 +46,7 @@ from .linear_start import structure_start, widened
 from .repeat import Repeatability, repeatability
 from .residuals import PERIODIC, Analysis, Series, analyse
 from ..core.shots import Packed, pack
+from ..core.threads import tasks
 
 MIN_IMPROVEMENT_PCT = 10.0
 MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - after^2), in noise floors
@@ -383,19 +384,6 @@ def _noise_floor(search: "_Search", st: "_Structure", x: np.ndarray, quantum: fl
     return math.sqrt(floor**2 + float(np.mean(sq)))
 
 
-_POOL = None
-
-
-def _pool():
-    """Two worker threads (the machines have 2 cores; the kernels release the GIL)."""
-    global _POOL
-    if _POOL is None:
-        import os
-        from concurrent.futures import ThreadPoolExecutor
-        _POOL = ThreadPoolExecutor(max_workers=max(1, min(2, os.cpu_count() or 1)))
-    return _POOL
-
-
 def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], fitted_x: dict, base_w0: np.ndarray,
                    n: int, ratio: float, bic_base: float, name: str):
     """Fit effect ``name`` on top of the base (from the best of its starts): its candidate entry and its fit."""
@@ -507,7 +495,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     todo.sort(key=lambda name: not effects.get(name).needs_two_body)   # the slowest first: two threads finish together
     fits = {}
     score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, base_fit.w0, n, ratio, bic_base)
-    for cand, fit in _pool().map(score, todo):
+    for cand, fit in tasks().map(score, todo):
         cands.append(cand)
         fits[cand.name] = fit
     # multi-start for the base: the load terms the best candidates ended at may be a better basin for the
@@ -522,7 +510,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         starts.append(np.array([x_c.get(nm, fitted_x[nm]) for nm in base_st.plant.names]))
     top = _cv_top(cands)
     search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
-    pool = _pool()
+    pool = tasks()
     restarts = [pool.submit(base_st.fit, packed, x0, None) for x0 in starts]
     cv_jobs = {c.name: pool.submit(search.cv, *fits[c.name]) for c in top}
     base_job = pool.submit(search.cv, base_st, base_fit)
@@ -630,11 +618,11 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
                          _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base, negligible=neg)
         return cand, (st, f)
 
-    out = list(_pool().map(fit_pair, pairs))
+    out = list(tasks().map(fit_pair, pairs))
     cands = [c for c, _ in out]
     pfits = {c.name: fit for c, fit in out}
     top = _cv_top(cands)
-    cvs = dict(zip([c.name for c in top], _pool().map(lambda c: search.cv(*pfits[c.name]), top)))
+    cvs = dict(zip([c.name for c in top], tasks().map(lambda c: search.cv(*pfits[c.name]), top)))
     _score(search, cands, base_cv, cvs)
     qual = sorted([c for c in cands if c.qualifies], key=lambda c: c.heldout_rms)
     cands.sort(key=lambda c: (not c.qualifies, c.heldout_rms if c.heldout_rms is not None else math.inf,

@@ -32,6 +32,7 @@ from ..core.plant import LOAD, FreeParameters, context, ext_params
 from ..core.recording import RecordingSet
 from ..core.shots import Packed, Shot, pack
 from ..core.signal import fit_percent
+from ..core.threads import tasks
 from ..core.freerun import FreeRun, free_run, warnings_of
 from . import refine
 
@@ -340,13 +341,15 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
     shots = make_shots(loaded_data.fitted, window, q)
     packed = pack(shots)
+    whole = None                            # the index of the whole-experiment answer, where there is one
+    if windowed:                            # (the two refinements side by side)
+        free_shots = make_shots(loaded_data.fitted, None, q)
+        job = tasks().submit(fit_oe, plant, pack(free_shots), x0, lb, [np.inf] * 3, NAMES, max_nfev=FIT_NFEV)
     oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES, max_nfev=FIT_NFEV)
     answers = [refine.Answer("output error, windows" if windowed else "output error", oe.result.x,
                              _oe_refit(plant, shots, oe, lb))]
-    whole = None                            # the index of the whole-experiment answer, where there is one
     if windowed:
-        free_shots = make_shots(loaded_data.fitted, None, q)
-        oe_free = fit_oe(plant, pack(free_shots), x0, lb, [np.inf] * 3, NAMES, max_nfev=FIT_NFEV)
+        oe_free = job.result()
         whole = len(answers)
         answers.append(refine.Answer("output error, each experiment whole", oe_free.result.x,
                                      _oe_refit(plant, free_shots, oe_free, lb)))

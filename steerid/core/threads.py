@@ -1,0 +1,69 @@
+"""The two thread pools of one steerid process: fits side by side, and a Jacobian's columns.
+
+The simulation kernels release the GIL, so two threads keep the machines' two cores busy. Independent
+fits (diagnose's candidates, fit-load's windowed and whole-experiment refinements) run on :func:`tasks`;
+the finite-difference columns of any one fit run on :func:`columns`, a pool of their own, so that a fit
+running on a task thread never waits for a thread that waits for it. ``STEERID_THREADS`` caps both
+(1: everything in the calling thread).
+"""
+
+from __future__ import annotations
+
+import os
+import threading
+from concurrent.futures import Future, ThreadPoolExecutor
+from typing import Callable
+
+_POOLS: dict[str, ThreadPoolExecutor | None] = {}
+_LOCK = threading.Lock()
+TASK_PREFIX = "steerid-task"
+
+
+def n_threads() -> int:
+    """Threads per pool: the cores, at most 2, at most STEERID_THREADS."""
+    n = min(2, os.cpu_count() or 1)
+    try:
+        n = min(n, int(os.environ.get("STEERID_THREADS", n)))
+    except ValueError:
+        pass
+    return max(n, 1)
+
+
+def _pool(name: str) -> ThreadPoolExecutor | None:
+    with _LOCK:
+        if name not in _POOLS:
+            n = n_threads()
+            _POOLS[name] = ThreadPoolExecutor(max_workers=n, thread_name_prefix=f"steerid-{name}") if n > 1 else None
+        return _POOLS[name]
+
+
+class _InThread:
+    """An executor's map and submit run in the calling thread (one core, or already on a task thread)."""
+
+    @staticmethod
+    def map(fn, *iterables):
+        return list(map(fn, *iterables))
+
+    @staticmethod
+    def submit(fn, *args, **kwargs):
+        fut: Future = Future()
+        try:
+            fut.set_result(fn(*args, **kwargs))
+        except BaseException as exc:       # noqa: BLE001 (handed to whoever asks for the result)
+            fut.set_exception(exc)
+        return fut
+
+
+def tasks():
+    """The executor for independent fits (``map`` and ``submit``). On a task thread itself, the calling
+    thread: a task that waited for tasks queued behind it could wait for ever."""
+    pool = _pool("task")
+    if pool is None or threading.current_thread().name.startswith(TASK_PREFIX):
+        return _InThread()
+    return pool
+
+
+def columns() -> Callable | None:
+    """The map for a Jacobian's finite-difference columns (scipy's ``workers``), None on one core."""
+    pool = _pool("jac")
+    return pool.map if pool is not None else None

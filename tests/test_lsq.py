@@ -1,0 +1,84 @@
+"""core.fdjac against scipy's own finite differences, and core.threads' nesting rule."""
+
+import threading
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+from scipy import sparse
+from scipy.optimize._numdiff import approx_derivative
+
+from steerid.core import threads
+from steerid.core.fdjac import Differences
+
+
+def _problem(seed):
+    """Residuals of 3 shared unknowns and 5 per-block unknowns (each moves its own block of rows), nonlinear."""
+    rng = np.random.default_rng(seed)
+    m, blocks = 60, 5
+    block = np.repeat(np.arange(blocks), m // blocks)
+    A = rng.normal(size=(m, 3))
+
+    def fun(z):
+        p, w = z[:3], z[3:]
+        return np.sin(A @ p) * np.exp(0.3 * w[block]) + p[0] * w[block] ** 2
+
+    S = np.zeros((m, 3 + blocks))
+    S[:, :3] = 1.0
+    S[np.arange(m), 3 + block] = 1.0
+    return fun, S, rng
+
+
+@pytest.mark.parametrize("rel_step", [None, 1e-4])
+@pytest.mark.parametrize("dense", [False, True])
+def test_differences_are_scipys(rel_step, dense):
+    fun, S, rng = _problem(1)
+    x = rng.normal(size=S.shape[1])
+    lb, ub = np.full(x.size, -np.inf), np.full(x.size, np.inf)
+    lb[0], ub[4] = x[0], x[4]           # two unknowns at a bound: their steps go the other way (scipy's 1-sided rule)
+    lb[6] = x[6] - 1e-12                # and one whose forward step is cut to the distance left
+    ub[6] = x[6] + 1e-12
+    ref = approx_derivative(fun, x, method="2-point", rel_step=rel_step, bounds=(lb, ub),
+                            sparsity=sparse.csr_matrix(S)).toarray()
+    d = Differences(fun, sparse.csr_matrix(S), (lb, ub), rel_step, dense=dense)
+    d(x)                                # remembered as the Jacobian's f0
+    J = d.jac(x)
+    J = J if dense else J.toarray()
+    np.testing.assert_allclose(J, ref, rtol=1e-12, atol=1e-14)
+    assert np.count_nonzero(J[:, 3:]) == S.shape[0]          # the structure kept: one per-block entry a row
+
+
+def test_differences_on_threads_are_the_same():
+    fun, S, rng = _problem(2)
+    x = rng.normal(size=S.shape[1])
+    bounds = (np.full(x.size, -np.inf), np.full(x.size, np.inf))
+    with ThreadPoolExecutor(2) as pool:
+        a = Differences(fun, S, bounds, workers=pool.map).jac(x).toarray()
+    b = Differences(fun, S, bounds).jac(x).toarray()
+    assert np.array_equal(a, b)
+
+
+def test_a_task_that_waits_for_tasks_does_not_wait_for_ever(monkeypatch):
+    monkeypatch.setattr(threads, "n_threads", lambda: 2)
+    monkeypatch.setattr(threads, "_POOLS", {})
+    names = []
+
+    def inner():
+        names.append(threading.current_thread().name)
+        return 1
+
+    def outer():
+        # both task threads busy with outer(): the inner tasks run where they are asked for
+        return sum(threads.tasks().map(lambda _: inner(), range(3)))
+
+    out = list(threads.tasks().map(lambda _: outer(), range(2)))
+    assert out == [3, 3]
+    assert all(n.startswith(threads.TASK_PREFIX) for n in names)
+
+
+def test_one_thread_runs_in_the_caller(monkeypatch):
+    monkeypatch.setenv("STEERID_THREADS", "1")
+    monkeypatch.setattr(threads, "_POOLS", {})
+    assert threads.columns() is None
+    fut = threads.tasks().submit(lambda: threading.current_thread().name)
+    assert fut.result() == threading.current_thread().name
