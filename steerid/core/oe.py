@@ -212,11 +212,12 @@ PENALTY = 1e3           # a sample the model cannot simulate counts as this many
 
 def finite_residual(r: np.ndarray, y: np.ndarray) -> np.ndarray:
     """``r`` with every non-finite entry (a trial point where the model's simulation breaks down: a
-    vanishing inertia, a stiffness at a degenerate bound) replaced by PENALTY times the data's span,
-    so the solver turns away from it instead of stopping."""
-    bad = ~np.isfinite(r)
+    vanishing inertia, a stiffness at a degenerate bound), and every one beyond PENALTY times the data's
+    span, replaced by that much, so the solver turns away from it instead of stopping."""
+    cap = PENALTY * (float(np.ptp(y)) + 1e-12)
+    bad = ~(np.abs(r) <= cap)       # (and a finite value beyond it: its square would overflow the cost)
     if bad.any():
-        r = np.where(bad, PENALTY * (float(np.ptp(y)) + 1e-12), r)
+        r = np.where(bad, np.where(r < 0, -cap, cap), r)
     return r
 
 
