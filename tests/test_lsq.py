@@ -82,3 +82,26 @@ def test_one_thread_runs_in_the_caller(monkeypatch):
     assert threads.columns() is None
     fut = threads.tasks().submit(lambda: threading.current_thread().name)
     assert fut.result() == threading.current_thread().name
+
+
+def test_the_schur_step_is_the_least_squares_step():
+    """gauss_newton_step through the Schur complement of the initial states' diagonal block: the step lstsq
+    takes, as the whole-matrix route gives it; and both refuse a problem that does not determine its step."""
+    from steerid.core.oe import gauss_newton_step
+    rng = np.random.default_rng(3)
+    m, p, k = 400, 3, 30
+    rows = np.arange(m)
+    J = np.zeros((m, p + k))
+    J[:, :p] = rng.normal(size=(m, p)) * [1.0, 1e3, 1e-3]          # badly scaled parameters
+    J[rows, p + rows % k] = rng.normal(size=m)
+    r = rng.normal(size=m)
+    z = rng.normal(size=p + k)
+    N, g = J.T @ J, J.T @ r
+    ref = -np.linalg.lstsq(J, r, rcond=None)[0]
+    for n_dense in (p, None):
+        np.testing.assert_allclose(gauss_newton_step(N, g, z, None, None, n_dense=n_dense), ref,
+                                   rtol=1e-9, atol=1e-12 * np.abs(ref).max())
+    J[:, 1] = 2.0 * J[:, 0]                                           # two parameters the data cannot tell apart
+    N, g = J.T @ J, J.T @ r
+    assert gauss_newton_step(N, g, z, None, None, n_dense=p) is None
+    assert gauss_newton_step(N, g, z, None, None) is None

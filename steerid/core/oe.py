@@ -23,7 +23,8 @@ from scipy.optimize import least_squares
 from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
-from .lsq import FitResult, fit
+from .fdjac import Differences
+from .lsq import DENSE_MAX, FitResult, fit
 from .threads import columns
 from .shots import Packed
 
@@ -57,15 +58,19 @@ class OEFit:
             return None
         out = {id(s) for s in shots_out}
         drop = np.array([id(s) in out for s in self.packed.shots])
-        rows = np.flatnonzero(self.packed.fitted)
-        left = drop[np.searchsorted(self.packed.o_out, rows, side="right") - 1]
+        left = drop[self._row_shot]
         N, g = self._normal
         No, go = normal_equations(self.full.jac, self.full.residuals, left)
         z = self.full.x
-        step = gauss_newton_step(N - No, g - go, z, self.bounds, np.diag(N))
+        step = gauss_newton_step(N - No, g - go, z, self.bounds, np.diag(N), n_dense=self.result.x.size)
         if step is None:
             return None
         return (z + step)[: self.result.x.size]
+
+    @cached_property
+    def _row_shot(self) -> np.ndarray:
+        """The shot of every residual row."""
+        return np.searchsorted(self.packed.o_out, np.flatnonzero(self.packed.fitted), side="right") - 1
 
     @cached_property
     def _normal(self) -> tuple[np.ndarray, np.ndarray]:
@@ -83,12 +88,18 @@ def normal_equations(jac, resid: np.ndarray, rows: np.ndarray | None) -> tuple[n
 
 
 def gauss_newton_step(N: np.ndarray, g: np.ndarray, z: np.ndarray, bounds: tuple[np.ndarray, np.ndarray] | None,
-                      scale: np.ndarray | None = None) -> np.ndarray | None:
+                      scale: np.ndarray | None = None, n_dense: int | None = None) -> np.ndarray | None:
     """The Gauss-Newton step from ``z`` of the least-squares problem with normal equations N = J'J, g = J'r:
     unknowns the rows do not depend on, and unknowns at a bound, do not move. None when the step leaves the
-    bounds or the problem does not determine it. An unknown counts as independent of the rows when its
-    column's square norm (N's diagonal) is below 1e-12 of ``scale`` (its square norm before rows were taken
-    off; default: no rows were)."""
+    bounds or the problem does not determine it (the normal matrix, scaled to a unit diagonal, has an eigenvalue
+    below 1e-10 of its largest). An unknown counts as independent of the rows when its column's square norm
+    (N's diagonal) is below 1e-12 of ``scale`` (its square norm before rows were taken off; default: no rows
+    were).
+
+    ``n_dense``: the unknowns after the first ``n_dense`` may be coupled only to those (each shot's initial
+    speed moves its own rows only); where their block of N is diagonal the step is solved through the Schur
+    complement of that block, p x p instead of the whole matrix (120 effort logs: 400 unknowns, 21 ms an
+    eigendecomposition, for 3 parameters)."""
     sq = np.diag(N).copy()
     ref = sq if scale is None else scale
     free = sq > 1e-12 * ref
@@ -101,12 +112,26 @@ def gauss_newton_step(N: np.ndarray, g: np.ndarray, z: np.ndarray, bounds: tuple
     if not cols.size:
         return np.zeros_like(z)
     d = 1.0 / np.sqrt(sq[cols])
-    lam, v = np.linalg.eigh(N[np.ix_(cols, cols)] * np.outer(d, d))
-    if lam[0] <= 1e-10 * lam[-1]:
-        return None
+    M = N[np.ix_(cols, cols)] * np.outer(d, d)
     gs = g[cols] * d
     dz = np.zeros_like(z)
-    dz[cols] = -(v @ ((v.T @ gs) / lam)) * d
+    k = int(np.searchsorted(cols, n_dense)) if n_dense is not None else cols.size
+    Q = M[k:, k:]
+    if 0 < k < cols.size and not np.any(Q - np.diag(np.diag(Q))):
+        # a diagonal block q (ones, to round-off): S = A - B q^-1 B', x_p = S^-1 (g_p - B q^-1 g_w),
+        # x_w = q^-1 (g_w - B' x_p)
+        B, q = M[:k, k:], np.diag(Q)
+        lam, v = np.linalg.eigh(M[:k, :k] - (B / q) @ B.T)
+        if lam[0] <= 1e-10 * max(lam[-1], 1.0):
+            return None
+        xp = v @ ((v.T @ (gs[:k] - B @ (gs[k:] / q))) / lam)
+        x = np.concatenate([xp, (gs[k:] - B.T @ xp) / q])
+    else:
+        lam, v = np.linalg.eigh(M)
+        if lam[0] <= 1e-10 * lam[-1]:
+            return None
+        x = v @ ((v.T @ gs) / lam)
+    dz[cols] = -x * d
     if bounds is not None and (np.any(z + dz < bounds[0]) or np.any(z + dz > bounds[1])):
         return None
     return dz
@@ -239,8 +264,13 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray):
         bounds = (np.concatenate([np.full(nf, -np.inf), np.full(ns, -1.0)]),
                   np.concatenate([np.full(nf, np.inf), np.full(ns, 1.0)]))
         # (scipy's sparse trust-region step fails for a single unknown: dense then)
-        opts = {"jac_sparsity": _sparsity(packed, 0, ns)} if nf + ns > 1 else {}
-        sol = least_squares(resid, z0, x_scale="jac", bounds=bounds, workers=columns(), **opts)
+        fun, opts = resid, {"workers": columns()}
+        if nf + ns > 1:
+            sp = _sparsity(packed, 0, ns)
+            dense = sp.shape[0] * sp.shape[1] ** 2 <= DENSE_MAX
+            fun = Differences(resid, sp, bounds, None, columns(), dense)
+            opts = {"jac": fun.jac, "tr_solver": "exact" if dense else "lsmr"}
+        sol = least_squares(fun, z0, x_scale="jac", bounds=bounds, **opts)
         _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, slack)
     th, om = sim(x, packed, w0, s0)
     return th, om, w0, s0

@@ -435,16 +435,21 @@ def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot]
         groups = [(data[0].id, shots[h:], shots[:h]), (data[0].id, shots[:h], shots[h:])]
     else:
         return {}, None, "none: a single open-loop experiment cannot be split"
-    out: dict[str, list] = {}
-    xs = []
-    for eid, train, test in groups:
+    def one(group):
+        eid, train, test = group
         x = refit(train) if refit is not None else oe.without(test)
         if x is None:              # the one-step refit crosses a bound: refit for real
             x = fit_oe(plant, pack(train), oe.result.x, lb, [np.inf] * 3, NAMES, max_nfev=REFIT_NFEV).result.x
-        xs.append(x)
         tp = pack(test)
         th = predict(plant, tp, x)[0]
-        y, yh = tp.y[tp.fitted], th[tp.fitted]
+        return eid, x, tp.y[tp.fitted], th[tp.fitted]
+
+    out: dict[str, list] = {}
+    xs = []
+    if refit is None:
+        oe.without([])             # (the normal equations of all the data, once, before the threads need them)
+    for eid, x, y, yh in tasks().map(one, groups):      # (the leave-outs side by side, in their order)
+        xs.append(x)
         out.setdefault(eid, []).append((y, yh))
     ho = {}
     for eid, parts in out.items():

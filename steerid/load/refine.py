@@ -36,6 +36,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from ..core.freerun import FreeRun, free_run
+from ..core.threads import tasks
 from ..errors import SteeridError
 from ..core.load_data import ExpData
 from ..models.params import Model
@@ -97,7 +98,7 @@ def choose(answers: Sequence[Answer], model_of: Callable[[np.ndarray], Model], d
     scored = []
     for a in answers:
         full = model_of(a.x)
-        runs = [_figure(full, d, effort, quantum) for d in data]
+        runs = list(tasks().map(lambda d: _figure(full, d, effort, quantum), data))     # (free runs side by side)
         inside = [f for f, _, _ in runs]
         steady = [e for _, errs, _ in runs for e in errs]
         if fl:
@@ -108,7 +109,8 @@ def choose(answers: Sequence[Answer], model_of: Callable[[np.ndarray], Model], d
                 except (ValueError, np.linalg.LinAlgError, SteeridError):
                     held += [-1e9] * len(f)
                     continue
-                held += [_figure(m, d, effort, quantum)[0] for d in data if d.id in f]
+                held += [r[0] for r in tasks().map(lambda d: _figure(m, d, effort, quantum), [d for d in data
+                                                                                            if d.id in f])]
         else:
             held = inside
         scored.append(Scored(a.name, tuple(float(v) for v in a.x), float(np.median(held)), float(np.median(inside)),
