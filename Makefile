@@ -21,13 +21,13 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/python -m steerid.demo recordings/example $(OUT)
 
-## test: the whole test suite (CI), on both cores, each file's tests in one worker
+## test: the whole test suite (CI), on both cores, each file's tests in one worker (one steerid thread each: the workers fill the cores)
 test: $(STAMP)
-	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -n 2 --dist loadfile
+	STEERID_THREADS=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -n 2 --dist loadfile
 
 ## check: the fast inner loop: every module, one seed per scorecard (tests not marked slow), about 2 min
 check: $(STAMP)
-	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slow" -n 2
+	STEERID_THREADS=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slow" -n 2
 
 ## fuzz: the long hostile-input campaign: 20,000 mutated sets and YAML inputs (make test runs 1,000)
 fuzz: $(STAMP)

@@ -105,3 +105,30 @@ def test_the_schur_step_is_the_least_squares_step():
     N, g = J.T @ J, J.T @ r
     assert gauss_newton_step(N, g, z, None, None, n_dense=p) is None
     assert gauss_newton_step(N, g, z, None, None) is None
+
+
+@pytest.mark.parametrize("which", ["example", "emps"])
+def test_threads_do_not_change_an_answer(which, monkeypatch):
+    """fit-load on one thread and on two (Jacobian columns, refinements, leave-outs and free runs side by side):
+    the same numbers to the last bit."""
+    from conftest import EMPS, EXAMPLE
+    from steerid.io.recordings import read_set
+    from steerid.load.fit import fit_load
+    from steerid.motor.fit import fit_motor
+    from steerid.models.params import Extension, Model
+
+    rset = read_set(EXAMPLE if which == "example" else EMPS)
+    kw = {"holdout": ("validation-pulses",)} if which == "emps" else {}
+    if which == "example":
+        mf = fit_motor(rset)
+        exts = (Extension("current-limit", {"current_limit": mf.current_limit}),) if mf.current_limit else ()
+        kw.update(motor=Model(mf.motor, extensions=exts), motor_std=dict(mf.std))
+    runs = []
+    for n in (1, 2):
+        monkeypatch.setattr(threads, "n_threads", lambda n=n: n)
+        monkeypatch.setattr(threads, "_POOLS", {})
+        res = fit_load(rset, **kw)
+        runs.append((res.result.x, res.result.std, [(q.id, q.rms, q.fit_pct) for q in res.quality]))
+    (x1, s1, q1), (x2, s2, q2) = runs
+    assert np.array_equal(x1, x2) and np.array_equal(s1, s2)
+    assert q1 == q2

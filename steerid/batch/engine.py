@@ -55,8 +55,16 @@ def make_executor(workers: int, scheduler: str | None) -> tuple[Executor, Callab
     if workers <= 1:
         return _Inline(), lambda: None, "1 worker (this process)"
     # spawn: a fresh interpreter per worker, never a fork of a process that runs a progress thread
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"))
+    # (each with its share of the cores for its own threads: core/threads.py)
+    share = str(max(1, (os.cpu_count() or 1) // workers))
+    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
+                               initializer=_threads_each, initargs=(share,))
     return pool, pool.shutdown, f"{workers} local worker processes"
+
+
+def _threads_each(share: str) -> None:
+    """A worker process's steerid threads: its share of the cores, unless the user set STEERID_THREADS."""
+    os.environ.setdefault("STEERID_THREADS", share)
 
 
 def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = None, scheduler: str | None = None,
