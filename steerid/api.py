@@ -164,7 +164,8 @@ def fit_load(rset, motor=None, holdout=()) -> Result:
                   lambda f: load_report(res, f, rs.rig.linear))
 
 
-def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[str], None] | None = None) -> Result:
+def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[str], None] | None = None,
+             scheduler: str | None = None) -> Result:
     """What the model gets wrong, its cause, the extended model and the gain (``steerid diagnose``).
 
     Parameters
@@ -177,6 +178,9 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
         Effects found one after the other, 1 to 4.
     progress : callable, optional
         Called with a line of text at every stage.
+    scheduler : str, optional
+        A Dask distributed scheduler's address (``tcp://host:8786``): the candidate fits run on its workers
+        (the ``dask`` extra; steerid installed on every worker). The answer is the one this machine gives.
 
     Returns
     -------
@@ -196,7 +200,8 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
     m, _ = _model(model)
     if not 1 <= int(max_effects) <= 4:
         raise InputError(f"max_effects: 1 to 4, not {max_effects!r}")
-    res = search(rs, m, holdout=tuple(holdout), max_effects=int(max_effects), progress=progress)
+    res = search(rs, m, holdout=tuple(holdout), max_effects=int(max_effects), progress=progress,
+                 scheduler=scheduler)
     return Result("diagnose", res, diagnosis_doc(res, rs), (res.verdict(),), (),
                   f"steerid {__version__} diagnose {rs.manifest} --model {model if isinstance(model, (str, Path)) else '<model>'}",
                   lambda f: diagnose_report(res, f, rs.rig.linear), 1 if res.cause == "unexplained" else 0)

@@ -160,6 +160,9 @@ def diagnose_cmd(
     max_effects: int = typer.Option(2, "--max-effects", min=1, max=4, help="Effects to look for, one after "
                                     "the other."),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="Address of a Dask distributed scheduler "
+                                            "(tcp://host:8786): the candidate fits run on its workers (pip install "
+                                            "'steerid[dask]'; steerid on every worker)."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
     """Show what the model gets wrong on SET, name the physical cause, extend the model, measure the gain.
@@ -176,7 +179,8 @@ def diagnose_cmd(
     from .steps import diagnose_step
 
     progress = None if quiet else (lambda msg: typer.echo(f"steerid: diagnose: {msg}", err=True))
-    _echo_run(diagnose_step(set_path, model, out, _id_list(holdout), max_effects, report, progress), quiet)
+    _echo_run(diagnose_step(set_path, model, out, _id_list(holdout), max_effects, report, progress, scheduler),
+              quiet)
 
 
 @app.command("tune-pid")

@@ -56,11 +56,12 @@ def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[
 
 
 def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ...] = (), max_effects: int = 2,
-                  report: Path | None = None, progress: Callable[[str], None] | None = None) -> StepRun:
+                  report: Path | None = None, progress: Callable[[str], None] | None = None,
+                  scheduler: str | None = None) -> StepRun:
     from . import api
     _claim(out, report, set_path, model)
     rset = api.read_set(set_path)
-    r = api.diagnose(rset, Path(model), holdout, max_effects, progress)
+    r = api.diagnose(rset, Path(model), holdout, max_effects, progress, scheduler)
     run = _written(r, out, report)
     if r.exit_code:
         run.exit_code = 1

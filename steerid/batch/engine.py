@@ -16,6 +16,7 @@ from pathlib import Path
 from typing import Callable
 
 from ..version import __version__
+from ..core.cluster import dask_executor
 from ..errors import InputError, NoAnswerError
 from ..io.atomic import atomic_write_text, exclusive, replace_dir, staged_dir
 from ..io.outputs import claim_dir, mark
@@ -42,16 +43,7 @@ class _Inline(Executor):
 def make_executor(workers: int, scheduler: str | None) -> tuple[Executor, Callable[[], None], str]:
     """(executor, close, description)."""
     if scheduler:
-        try:
-            from distributed import Client
-        except ImportError:
-            raise InputError("--scheduler needs the 'distributed' package: pip install 'steerid[dask]'") from None
-        try:
-            client = Client(scheduler, timeout=20)
-        except (OSError, TimeoutError) as exc:
-            raise InputError(f"--scheduler {scheduler}: cannot connect ({exc})") from None
-        n = len(client.scheduler_info().get("workers", {}))
-        return client.get_executor(pure=False), client.close, f"Dask scheduler {scheduler} ({n} workers)"
+        return dask_executor(scheduler)
     if workers <= 1:
         return _Inline(), lambda: None, "1 worker (this process)"
     # spawn: a fresh interpreter per worker, never a fork of a process that runs a progress thread

@@ -56,8 +56,9 @@ class OEFit:
         times the data."""
         if self.full is None or self.full.jac is None:
             return None
-        out = {id(s) for s in shots_out}
-        drop = np.array([id(s) in out for s in self.packed.shots])
+        # (a shot by what it is, not by identity: a fit that came back from a cluster's worker holds copies)
+        out = {_key(s) for s in shots_out}
+        drop = np.array([_key(s) in out for s in self.packed.shots])
         left = drop[self._row_shot]
         N, g = self._normal
         No, go = normal_equations(self.full.jac, self.full.residuals, left)
@@ -76,6 +77,11 @@ class OEFit:
     def _normal(self) -> tuple[np.ndarray, np.ndarray]:
         """J'J and J'r of every unknown over all the data (:meth:`without`'s start)."""
         return normal_equations(self.full.jac, self.full.residuals, None)
+
+
+def _key(shot) -> tuple:
+    """What names a shot: its experiment, its first sample and its length."""
+    return shot.exp, shot.start, shot.t.size
 
 
 def normal_equations(jac, resid: np.ndarray, rows: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:

@@ -25,6 +25,7 @@ above that the cause is ``unexplained``, with the residual structure as evidence
 
 from __future__ import annotations
 
+import copy
 import functools
 import math
 import time
@@ -46,6 +47,7 @@ from .linear_start import structure_start, widened
 from .repeat import Repeatability, repeatability
 from .residuals import PERIODIC, Analysis, Series, analyse
 from ..core.shots import Packed, pack
+from ..core.cluster import dask_executor
 from ..core.threads import tasks
 
 MIN_IMPROVEMENT_PCT = 10.0
@@ -278,6 +280,7 @@ class _Search:
         self.window = window
         self.idim_x: dict = {}        # the load terms' IDIM-LS start, where it differs from the model's
         self.first_fits: dict = {}    # the first round's candidate fits by name (pairs are made of them)
+        self.remote = None            # an executor on a Dask cluster for the candidate fits (None: this machine)
         self.idim_data: tuple = data  # the experiments with the inverse-dynamics starts' states
         self.shots = make_shots(data, window, quantum)
         self.packed = pack(self.shots)
@@ -494,8 +497,19 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     search.progress(f"fitting {len(todo)} candidates: {', '.join(todo)}")
     todo.sort(key=lambda name: not effects.get(name).needs_two_body)   # the slowest first: two threads finish together
     fits = {}
-    score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, base_fit.w0, n, ratio, bic_base)
-    for cand, fit in tasks().map(score, todo):
+    if search.remote is None:
+        score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, base_fit.w0, n, ratio,
+                                  bic_base)
+        done = tasks().map(score, todo)
+    else:
+        # the search as the workers get it: no progress lines, no cluster of its own (the results come back in order)
+        far = copy.copy(search)
+        far.progress, far.remote = _quiet, None
+        score = functools.partial(_fit_candidate, far, base_model, found, fitted_x, base_fit.w0, n, ratio, bic_base)
+        done = search.remote.map(score, todo)
+    for cand, fit in done:
+        if search.remote is not None:
+            search.progress(f"  {cand.name}: {cand.status} (on the cluster)")
         cands.append(cand)
         fits[cand.name] = fit
     # multi-start for the base: the load terms the best candidates ended at may be a better basin for the
@@ -634,9 +648,26 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
 
 
 def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), max_effects: int = 2,
-             progress: Callable[[str], None] | None = None) -> Diagnosis:
-    """Diagnose ``model`` on the loaded experiments of ``rset``."""
-    progress = progress or (lambda msg: None)
+             progress: Callable[[str], None] | None = None, scheduler: str | None = None) -> Diagnosis:
+    """Diagnose ``model`` on the loaded experiments of ``rset``; with ``scheduler`` (a Dask scheduler's
+    address) the candidate fits run on that cluster."""
+    if scheduler:
+        ex, close, where = dask_executor(scheduler)
+        (progress or _quiet)(f"candidate fits on the {where}")
+        try:
+            return _diagnose(rset, model, holdout, max_effects, progress, ex)
+        finally:
+            close()
+    return _diagnose(rset, model, holdout, max_effects, progress, None)
+
+
+def _quiet(msg: str) -> None:
+    """No progress lines (a candidate fit on a cluster's worker)."""
+
+
+def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_effects: int,
+              progress: Callable[[str], None] | None, remote) -> Diagnosis:
+    progress = progress or _quiet
     if model.load is None:
         raise InputError("the model has no load block: run fit-load first (diagnose needs model.yaml)")
     loaded_data = select(rset, model if model.motor is not None else None)
@@ -659,6 +690,7 @@ def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), ma
     base_plant = FreeParameters(model, loaded_data.effort, [(LOAD, k) for k in NAMES], ctx)
     window = min(WINDOW_TAU * base_plant.tau(base_plant.x_of(model)), WINDOW_MAX_S)
     search = _Search(data, model, loaded_data.effort, ctx, window, q, holdout, progress)
+    search.remote = remote
     search.idim_x = _idim_start(base_plant, loaded_data.fitted, model)
     search.idim_data = widened(data)       # the states every structure's inverse-dynamics start uses
     st0 = _Structure(model, loaded_data.effort, ctx, ())
