@@ -112,7 +112,9 @@ def judge(res: dict) -> dict:
         got = next((p[k] for p in ext.values() if k in p), None)
         if got is None:
             continue
-        e = _pct(got, v) if k != "center" else 100 * (got - v) / 20.0
+        # (a spring's centre against 20 rad of travel; a detent's phase, wrapped, against a detent: 2 pi)
+        e = 100 * (got - v) / 20.0 if k == "center" else \
+            100 * math.remainder(got - v, 2 * math.pi) / (2 * math.pi) if k == "cogging_phase" else _pct(got, v)
         worst = max(worst, abs(e))
         if abs(e) > 25:
             perr.append(f"{k} {e:+.1f} %")

@@ -179,6 +179,24 @@ def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
     assert d.model.extension(d.cause) is not None
 
 
+@pytest.mark.parametrize("seed", [1, pytest.param(3, marks=pytest.mark.slow)])
+def test_cogging_at_200_hz_is_found_though_its_ripple_is_not_significant(tmp_path, seed):
+    """Six detents a revolution, 0.3-0.5 of the Coulomb friction, in 200 Hz open-loop steps: the speed ripple
+    is below a count of speed quantisation (its periodic condition never reaches p < 1e-3), the base model's
+    friction absorbs the detents' mean drag, and nothing else explains the data. The detent count the ripple
+    hints at (6) is tried last, its period held for a first fit: cogging named, within 25 % and its period
+    within 0.5 %."""
+    d, truth = _diagnosed(tmp_path, "cogging", seed)
+    assert not d.rounds[0].analysis_before.condition("position, periodic").structured     # (what made it hard)
+    assert d.rounds[0].analysis_before.hint[0] == 6
+    assert d.cause == "cogging" and [n for n, _ in d.found] == ["cogging"], d.verdict()
+    p = d.parameters
+    assert p["cogging_torque"] == pytest.approx(truth["cogging_torque"], rel=0.25)
+    assert p["cogging_period"] == pytest.approx(truth["cogging_period"], rel=0.005)
+    assert abs(math.remainder(p["cogging_phase"] - truth["cogging_phase"], 2 * math.pi)) < 0.3
+    assert d.improvement_pct > 80
+
+
 @pytest.mark.parametrize("seed", [11, pytest.param(12, marks=pytest.mark.slow), pytest.param(13, marks=pytest.mark.slow)])
 def test_clean_sets_are_adequate(tmp_path, seed):
     d, _ = _diagnosed(tmp_path, None, seed)

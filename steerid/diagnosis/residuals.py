@@ -17,6 +17,7 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.ndimage import uniform_filter1d
 from scipy.special import fdtrc
 
 CONDITIONS = ("input level", "direction", "direction reversal", "speed near zero", "position in the range",
@@ -27,6 +28,7 @@ PHASE_BINS = 6
 ETA2_MIN = 0.02
 P_MAX = 1e-3
 MAX_LAG = 40
+HINT_WINDOW_S = 0.055    # the detent hint's high-pass: the speed residual less its moving mean over this long
 
 
 @dataclass(frozen=True)
@@ -56,6 +58,7 @@ class Analysis:
     speed_rms: float
     n_eff: float                    # effective number of independent samples
     n: int = 0                      # samples analysed
+    hint: tuple[int, float] = (0, 1.0)   # (detents per revolution, p) of the fastest speed ripple (_detent_hint)
 
     @property
     def eff_ratio(self) -> float:
@@ -187,6 +190,46 @@ def _periodic(series: list[Series], r_all: np.ndarray, ratio: float) -> Conditio
     return Condition(PERIODIC, labels, means, counts, eta2, p, n)
 
 
+def _detent_hint(series: list[Series], w_max: float) -> tuple[int, float]:
+    """(n, p): the detents per revolution whose ripple the speed residual carries most, and its p.
+
+    A detent torque -C sin(n theta + phi) makes the speed ripple at n times the shaft's speed, far above the
+    slow mismatch of a model that misses it (which also absorbs its mean drag into the friction): the residual
+    less its moving mean over HINT_WINDOW_S is regressed on cos(n theta) and sin(n theta) of the moving samples,
+    an F test with the effective samples of the high-passed residual. At 200 Hz logs of open-loop steps the
+    ripple is below a count of speed quantisation, so this is a hint that makes cogging worth a fit, not the
+    structure that names it (p < 1e-3 rarely comes)."""
+    rs, ths = [], []
+    ne = 0.0
+    for s in series:
+        if len(s.t) < 8:
+            continue
+        dt = float(np.median(np.diff(s.t))) if len(s.t) > 1 else 0.0
+        k = max(3, int(round(HINT_WINDOW_S / dt))) if dt > 0 else 3
+        r = s.w - s.w_sim
+        hp = r - uniform_filter1d(r, k, mode="nearest")
+        a = _acf(hp, min(MAX_LAG, len(hp) // 4))[1:]
+        cut = int(np.argmax(a <= 0)) if np.any(a <= 0) else len(a)
+        moving = np.abs(s.w) > 0.02 * w_max
+        ne += float(np.sum(moving)) / (1.0 + 2.0 * float(np.sum(a[:cut])))
+        rs.append(hp[moving])
+        ths.append(s.y[moving])
+    r = np.concatenate(rs) if rs else np.zeros(0)
+    th = np.concatenate(ths) if ths else np.zeros(0)
+    N = r.size
+    ss_t = float(r @ r)
+    if N < 20 or ss_t <= 0.0 or ne <= 4.0:
+        return 0, 1.0
+    best = (1.0, 0)
+    for n in PERIODS_PER_REV:      # (every whole count 1-36 was tried: more chances to pick a wrong one, 7 for 6)
+        X = np.column_stack([np.cos(n * th), np.sin(n * th)])
+        beta = np.linalg.lstsq(X, r, rcond=None)[0]
+        ss_b = float(np.sum((X @ beta) ** 2))
+        F = (ss_b / 2.0) / max((ss_t - ss_b) / (N - 2), 1e-300) * (ne / N)
+        best = min(best, (float(fdtrc(2, ne - 2.0, F)), n))
+    return best[1], best[0]
+
+
 def analyse(series: list[Series]) -> Analysis:
     """Residual analysis pooled over experiments."""
     e = [s.y - s.y_sim for s in series]
@@ -216,4 +259,5 @@ def analyse(series: list[Series]) -> Analysis:
     conds.append(_periodic(series, r_all, ratio))
     e_all = np.concatenate(e)
     return Analysis(np.arange(L + 1), acf, np.arange(-L, L + 1), ccf, band, tuple(conds),
-                    float(np.sqrt(np.mean(e_all**2))), float(np.sqrt(np.mean(r_all**2))), N * ratio, int(N))
+                    float(np.sqrt(np.mean(e_all**2))), float(np.sqrt(np.mean(r_all**2))), N * ratio, int(N),
+                    _detent_hint(series, w_max))

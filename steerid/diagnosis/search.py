@@ -53,6 +53,7 @@ from ..core.threads import tasks
 MIN_IMPROVEMENT_PCT = 10.0
 MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - after^2), in noise floors
 MIN_WIN_SHARE = 0.6
+HOLD_REL = 1e-9             # a held parameter's range in its first fit, relative
 UNEXPLAINED_NOISE = 3.0      # base held-out error above this many noise floors is not noise
 MIN_EXPLAINED = 0.5          # a cause removes at least this share of the held-out squared error above noise
 MIN_EXPLAINED_ALL = 0.8      # ... and with whatever is found after it, this share, unless it leaves only noise
@@ -227,7 +228,7 @@ class _Structure:
             names.append((LOAD, "Tc"))
         for e in effs:
             names += [(e.name, p) for p in e.fitted_params(ctx)]
-        self.effects = effs
+        self.effects, self.ctx = effs, ctx
         self.plant = FreeParameters(base, effort, names, ctx)
         j_lo = 0.0 if base.motor is not None else 1e-9 * max(ctx.J, 1e-12)
         lb = [j_lo] + [0.0] * (sum(o == LOAD for o, _ in names) - 1)
@@ -241,8 +242,22 @@ class _Structure:
         self.diff_step = FINE_DIFF_STEP if any(math.isfinite(e.step_s) for e in effs) else None
 
     def fit(self, packed: Packed, x0: np.ndarray, max_nfev: int | None = MAX_NFEV):
+        """The output-error fit from ``x0``; the parameters an effect holds (Effect.held) first at their value in
+        ``x0``, then released from that fit's answer."""
         x0 = np.clip(x0, self.lb, np.where(np.isfinite(self.ub), self.ub, np.inf))
-        return fit_oe(self.plant, packed, x0, self.lb, self.ub, self.plant.labels, max_nfev=max_nfev,
+        held = [i for i, nm in enumerate(self.plant.names)
+                if nm[0] != LOAD and nm[1] in effects.get(nm[0]).held(self.ctx)]
+        if held:
+            lb, ub = self.lb.copy(), self.ub.copy()
+            lb[held] = x0[held] * (1.0 - HOLD_REL)
+            ub[held] = x0[held] * (1.0 + HOLD_REL)
+            first = self._fit(packed, x0, max_nfev, lb, ub)
+            x0 = np.clip(first.result.x, self.lb, self.ub)
+            packed = replace(packed, w0=first.w0)
+        return self._fit(packed, x0, max_nfev, self.lb, self.ub)
+
+    def _fit(self, packed: Packed, x0: np.ndarray, max_nfev: int | None, lb: np.ndarray, ub: np.ndarray):
+        return fit_oe(self.plant, packed, x0, lb, ub, self.plant.labels, max_nfev=max_nfev,
                       ftol=CANDIDATE_FTOL if max_nfev is not None else None,
                       diff_step=self.diff_step)
 
@@ -416,10 +431,14 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
             # the structure's own inverse-dynamics start, where every effect in it is linear in its parameters
             x = structure_start(st.plant, search.idim_data)
             if x is not None:
-                x = np.clip(x, st.lb, st.ub)
-                s = _sse(st.plant, x, packed)
-                if s < best:
-                    best, best_x, linear = s, x, True
+                own = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
+                for v in eff.idim_variants({st.plant.names[i][1]: float(x[i]) for i in own}, ctx):
+                    xv = np.array(x, float)
+                    xv[own] = [v[st.plant.names[i][1]] for i in own]
+                    xv = np.clip(xv, st.lb, st.ub)
+                    s = _sse(st.plant, xv, packed)
+                    if s < best:
+                        best, best_x, linear = s, xv, True
     # the fit's window speeds start where the base fit left them (the effect changes them little); the
     # starts above are judged with the data's own (judged with the base's, compliance seed 3 of the
     # scorecard picked a start an octave off and converged there)
@@ -561,6 +580,49 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     if not search.first_fits:
         search.first_fits = fits
     return rnd, win_info, (base_st, base_fit, base_cv), ratio
+
+
+def _late_cogging(search: _Search, first: Round, base_info, ratio: float, carried: tuple[str, ...]):
+    """Cogging, when the first round left it untried for want of a periodic structure and nothing else explains
+    the data: fitted from the period the speed ripple hints at (residuals._detent_hint; at 200 Hz the detents'
+    ripple stays below significance though the fit finds them) and judged by the first round's rules against
+    its base. Returns (the round with the cogging entry, ((structure, fit), CV) when it qualifies, else None)."""
+    entry = next((c for c in first.candidates if c.name == "cogging"), None)
+    if entry is None or entry.status == "fitted" or search.ctx.linear or not first.analysis_before.hint[0]:
+        return first, None
+    base_st, base_fit, base_cv = base_info
+    late = copy.copy(search)
+    late.ctx = replace(search.ctx, per_rev=first.analysis_before.hint[0])
+    if effects.get("cogging").usable(late.ctx) is not None:
+        return first, None
+    packed = search.packed
+    n = int(packed.fitted.sum())
+    search.progress(f"nothing explains the data: cogging at {late.ctx.per_rev} detents a revolution (the speed "
+                    f"ripple's hint, p {first.analysis_before.hint[1]:.2g})")
+    bic_base = _bic(float(base_fit.result.sse), n, _n_params(base_st.plant, packed), ratio)
+    cand, fit = _fit_candidate(late, base_st.plant.model(base_fit.result.x), carried,
+                               dict(zip(base_st.plant.names, base_fit.result.x)), base_fit.w0, n, ratio, bic_base,
+                               "cogging")
+    cv = None
+    if fit is not None:
+        search.first_fits = {**search.first_fits, "cogging": fit}
+        if _cv_top([cand]):
+            cv = search.cv(*fit)
+            scored = [cand]
+            _score(late, scored, base_cv, {"cogging": cv})
+            cand = scored[0]
+    cands = [c for c in first.candidates if c.name != "cogging"] + [cand]
+    cands.sort(key=lambda c: (0 if c.qualifies else 1 if c.status == "fitted" else 2,
+                              c.heldout_rms if c.heldout_rms is not None else math.inf,
+                              c.delta_bic if math.isfinite(c.delta_bic) else math.inf))
+    if not cand.qualifies:
+        return replace(first, candidates=tuple(cands)), None
+    st, f = fit
+    after = analyse(search.series(f.theta, f.speed))
+    before = first.analysis_before
+    removed = tuple(cn.name for cn in before.conditions if cn.structured and after.condition(cn.name).eta2 <= 0.5 * cn.eta2)
+    cands[cands.index(cand)] = replace(cand, removes=removed)
+    return replace(first, candidates=tuple(cands), winner="cogging", ties=(), analysis_after=after), (fit, cv)
 
 
 def compatible(a: str, b: str) -> bool:
@@ -743,6 +805,14 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
         return found, current, last_cv
 
     found, current, last_cv = story(found, current, last_cv)
+    if not found and base_cv.rms > UNEXPLAINED_NOISE * noise:
+        # nothing explains it: the effect whose residual structure a log can hide is tried at its hinted period
+        rounds[0], late = _late_cogging(search, rounds[0], first_base, ratio, carried)
+        if late is not None:
+            (st, f), cv = late
+            current = st.plant.model(f.result.x)
+            found, current, last_cv = story([("cogging", dict(current.extension("cogging").parameters))], current,
+                                            cv)
     pair_cands: tuple[Candidate, ...] = ()
     if not found and max_effects >= 2 and base_cv.rms > UNEXPLAINED_NOISE * noise:
         # no single effect explains it: two at once may (friction per direction in both its parts)

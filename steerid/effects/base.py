@@ -174,6 +174,11 @@ class Effect:
         """A second stage of starts, tried after ``best``, the best of :meth:`starts` (none by default)."""
         return []
 
+    def held(self, ctx: Context) -> tuple[str, ...]:
+        """Parameters held at their start's value in a first fit and released in a second (none by default): a
+        parameter whose start is physically exact and whose free fit from a rough start of the others wanders."""
+        return ()
+
     def idim_columns(self, w: np.ndarray, theta: np.ndarray, ctx: Context) -> list[tuple[str, np.ndarray]] | None:
         """Regressors of the effect's torque where it is linear in its parameters: (key, column) pairs whose
         coefficients, fitted with the base's in inverse-dynamics least squares (driving torque = J a + friction +
@@ -184,6 +189,11 @@ class Effect:
     def from_idim(self, c: Mapping[str, float], ctx: Context) -> dict[str, float]:
         """The effect's parameters from its columns' coefficients ``c`` (by key)."""
         raise NotImplementedError
+
+    def idim_variants(self, p: Mapping[str, float], ctx: Context) -> list[dict[str, float]]:
+        """Starts made of the inverse-dynamics parameters ``p`` (just ``p`` by default): where that estimate is
+        known to be biased, its corrections as further starts."""
+        return [dict(p)]
 
     def apply(self, E: np.ndarray, p: Mapping[str, float], ctx: Context) -> None:
         """Change the fine-step kernel's parameter array ``E`` (steerid.models.ext_kernel)."""
