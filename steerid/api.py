@@ -2,7 +2,8 @@
 
 Each step takes recording sets and models as objects or as paths and returns a :class:`Result`:
 ``.summary()`` (what the command prints), ``.to_dict()`` (the YAML document the command writes),
-``.to_yaml(path)``, ``.plot(folder)`` (the command's ``--report`` figures) and ``.model`` (the
+``.to_yaml(path)``, ``.plot()`` (the command's ``--report`` figures, open), ``.save(folder)`` (them, written)
+and ``.model`` (the
 model it hands on: a motor fit is directly usable as ``fit_load(..., motor=fit)``, a load fit or
 a diagnosis as ``diagnose(..., fit)`` or ``tune_pid(fit)``). The hand-off goes through the YAML
 document exactly as on disk, so a notebook and the command line give the same numbers.
@@ -19,11 +20,13 @@ Examples
 
 from __future__ import annotations
 
+import functools
+import warnings
 from pathlib import Path
 from typing import Callable, Mapping
 
 from .core.recording import RecordingSet
-from .errors import InputError
+from .errors import InputError, SteeridWarning
 from .io.models import motor_std, read_model
 from .io.recordings import read_set as _read
 from .io.recordings import recording_set
@@ -31,6 +34,18 @@ from .io.result import Result
 from .lazy import lazy
 from .models.params import Model
 from .version import __version__
+
+
+def _warns(step):
+    """The step's warnings also issued as :class:`~steerid.errors.SteeridWarning` (a notebook shows them; the
+    command line prints them as its "steerid: warning:" lines instead)."""
+    @functools.wraps(step)
+    def run(*args, **kwargs):
+        res = step(*args, **kwargs)
+        for w in res.warnings:
+            warnings.warn(f"steerid {res.step}: {w}", SteeridWarning, stacklevel=2)
+        return res
+    return run
 
 
 def read_set(path: str | Path) -> RecordingSet:
@@ -100,6 +115,7 @@ def _model(model, what: str = "model") -> tuple[Model, dict | None]:
     raise InputError(f"{what}: a Result, a Model or the path of a model file expected, not {type(model).__name__}")
 
 
+@_warns
 def fit_motor(rset) -> Result:
     """The motor constants from the bare-motor experiments (``steerid fit-motor``).
 
@@ -130,6 +146,7 @@ def fit_motor(rset) -> Result:
                   f"steerid {__version__} fit-motor {rs.manifest}", lambda f: motor_report(res, rs, f))
 
 
+@_warns
 def fit_load(rset, motor=None, holdout=()) -> Result:
     """The steering-column load from the loaded experiments (``steerid fit-load``).
 
@@ -164,6 +181,7 @@ def fit_load(rset, motor=None, holdout=()) -> Result:
                   lambda f: load_report(res, f, rs.rig.linear))
 
 
+@_warns
 def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[str], None] | None = None,
              scheduler: str | None = None) -> Result:
     """What the model gets wrong, its cause, the extended model and the gain (``steerid diagnose``).
@@ -207,6 +225,7 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
                   lambda f: diagnose_report(res, f, rs.rig.linear), 1 if res.cause == "unexplained" else 0)
 
 
+@_warns
 def tune_pid(model, baseline=None, config: str | Path | Mapping | None = None) -> Result:
     """PID gains under the robustness constraints (``steerid tune-pid``).
 
@@ -242,6 +261,7 @@ def tune_pid(model, baseline=None, config: str | Path | Mapping | None = None) -
     return tune_result(_model(model)[0], model, base, config)
 
 
+@_warns
 def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
     """The test bench's compensation settings from its sweeps (``steerid calibrate-bench``).
 
@@ -306,6 +326,7 @@ def simulate(model, plan: Mapping | str | Path) -> RecordingSet:
     return recording_set(frames, rig=sim.rig, experiments=exps, name=sim.name)
 
 
+@_warns
 def compare(model, rset) -> Result:
     """The model's free run on the set's loaded experiments, nothing refitted (``steerid compare``).
 

@@ -71,7 +71,10 @@ def _version(value: bool) -> None:
 @app.callback()
 def _main(version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
                                        help="Print the version and exit.")) -> None:
-    pass
+    # a command prints its warnings as "steerid: warning:" lines: the API's SteeridWarning would say them twice
+    import warnings
+    from .errors import SteeridWarning
+    warnings.filterwarnings("ignore", category=SteeridWarning)
 
 
 SET_HELP = "Recording set: its folder or its manifest.yaml."
@@ -404,11 +407,10 @@ def main() -> None:
         # numpy's overflow/invalid-value notes from trial points of a fit, LAPACK's and pandas' parser notes
         # say nothing to a user: steerid checks its inputs and results itself (--debug shows them)
         # (and every other library warning: numpy's RankWarning, scipy's OptimizeWarning, pandas' notes);
-        # steerid's own warnings (SteeridWarning) are printed as the commands' "steerid: warning:" lines
+        # steerid's own warnings (SteeridWarning, which the Python API issues) are printed as the commands'
+        # "steerid: warning:" lines
         import warnings
-        from .errors import SteeridWarning
         warnings.filterwarnings("ignore")
-        warnings.filterwarnings("default", category=SteeridWarning)
     try:
         app()
     except SystemExit:

@@ -37,7 +37,7 @@ def _written(r, out: Path, report: Path | None) -> StepRun:
     r.to_yaml(out)
     run = StepRun(Path(out), warnings=list(r.warnings), lines=list(r.lines))
     if report is not None:
-        run.figures = r.plot(report)
+        run.figures = r.save(report)
     return run
 
 

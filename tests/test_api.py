@@ -58,7 +58,8 @@ def test_the_walk_gives_what_the_commands_wrote(walk):
         assert not diff, f"{var}: " + "; ".join(diff[:10])
     pid = yaml.safe_load(dump(ns["pid"].to_dict()))
     assert tuning_differences(pid, _ref("example-pid.yaml")) == []
-    assert {p.name for p in ns["figures"]} >= {"tune-scenario.png", "tune-loop.png"}
+    assert {p.name for p in ns["paths"]} >= {"tune-scenario.png", "tune-loop.png"}
+    assert [f.get_label() for f in ns["figures"]] == [p.stem for p in ns["paths"]]     # plot() is what save() writes
     assert yaml.safe_load((out / "api-figures" / "pid.yaml").read_text()) == pid     # what the API wrote
     assert ns["diagnosis"].exit_code == 0 and "adequate" in ns["diagnosis"].summary()
 

@@ -20,6 +20,10 @@ elsewhere. So stored outputs are compared per key, never at fixed digits:
 - a float of KEY_ABS (a delay far below the sample interval): within that absolute tolerance;
 - an integer: exactly, except evaluation counts (``nfev``, ``iterations`` ...), which an optimiser's
   path changes;
+- a candidate that both documents mark ``negligible`` (its fit left the effect switched off: an inductance
+  of 1e-8 H, a spring of 1e-10 N m/rad): its ``parameters`` and ``std`` are not compared, as a flat cost
+  leaves them anywhere near zero (the example's inductance candidate: 1.4e-8 H on one machine, 2.5e-9 on
+  another, each with a std of 1e-17);
 - a string: its text exactly, the numbers printed in it within REL or one unit of their last digit; the
   new text may go on after the stored one (a verdict that now says more).
 
@@ -142,6 +146,8 @@ def differences(a, b, path: str = "") -> list[str]:
                 continue                      # a key the stored output predates (keys are only ever added)
             if k not in a:
                 out.append(f"{path}.{k}: missing from the new output")
+            elif k in ("parameters", "std") and a.get("negligible") is True and b.get("negligible") is True:
+                continue                      # a candidate whose fit left its effect off: numbers a flat cost left
             elif k == "std" and isinstance(a[k], dict) and isinstance(b[k], dict) and isinstance(a.get("parameters"), dict):
                 out += _stds(a[k], b[k], a["parameters"], b.get("parameters") or {}, f"{path}.std")
             elif k == "parameters" and isinstance(a[k], dict) and isinstance(a.get("fitted"), dict):

@@ -11,6 +11,7 @@ import json
 import multiprocessing
 import os
 import shutil
+import warnings
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
 from pathlib import Path
 from typing import Callable
@@ -55,8 +56,10 @@ def make_executor(workers: int, scheduler: str | None) -> tuple[Executor, Callab
 
 
 def _threads_each(share: str) -> None:
-    """A worker process's steerid threads: its share of the cores, unless the user set STEERID_THREADS."""
+    """A worker process's steerid threads: its share of the cores, unless the user set STEERID_THREADS; and no
+    warnings on its stderr (each set's warnings are in its summary, as on the command line)."""
     os.environ.setdefault("STEERID_THREADS", share)
+    warnings.filterwarnings("ignore")
 
 
 def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = None, scheduler: str | None = None,

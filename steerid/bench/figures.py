@@ -9,7 +9,7 @@ import numpy as np
 
 from .calibrate import BenchResult, Guidance
 from .model import g_fb_model, g_ff_model
-from ..io.figures import new_figure, save
+from ..io.figures import collecting_figures, new_figure, save
 from ..io.yamlio import atomic_write_text
 
 
@@ -124,8 +124,9 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
         a.set_ylabel("ratio (mm/rad)")
         a.set_title(f"{res.ratio_id}: rack travel per steering-wheel radian (universal-joint error included)")
         out.append(save(fig, folder, "bench-ratio"))
-    folder.mkdir(parents=True, exist_ok=True)
-    out.append(atomic_write_text(folder / "bench-tables.md", tables_md(res)))
+    if not collecting_figures():         # (Result.plot: the figures only, nothing written)
+        folder.mkdir(parents=True, exist_ok=True)
+        out.append(atomic_write_text(folder / "bench-tables.md", tables_md(res)))
     return out
 
 

@@ -113,6 +113,16 @@ class Recording:
     def __len__(self) -> int:
         return len(next(iter(self.data.values())))
 
+    def _span(self) -> str:
+        t = self.data.get("time")
+        if t is None or len(t) < 2:
+            return f"{len(self)} samples"
+        dt = float(np.median(np.diff(t)))
+        return f"{len(t)} samples, {float(t[-1] - t[0]):.4g} s" + (f" at {1.0 / dt:.4g} Hz" if dt > 0 else "")
+
+    def __repr__(self) -> str:
+        return f"<Recording '{self.id}' ({self.kind}): {self._span()}; {', '.join(self.data)}>"
+
 
 @dataclass(frozen=True, eq=False)
 class RecordingSet:
@@ -122,6 +132,21 @@ class RecordingSet:
     manifest: Path
     rig: Rig
     recordings: tuple[Recording, ...]
+
+    def __repr__(self) -> str:
+        kinds = sorted(self.kinds())
+        counts = ", ".join(f"{k} {len(self.of_kind(k))}" for k in kinds)
+        return (f"<RecordingSet '{self.name}': {len(self.recordings)} experiments ({counts}); "
+                f"{self.manifest}>")
+
+    def _repr_html_(self) -> str:
+        """The experiments as a table (a notebook's view of a set)."""
+        import html
+        rows = "".join(f"<tr><td>{html.escape(r.id)}</td><td>{html.escape(r.kind)}</td><td>{html.escape(r._span())}"
+                       f"</td><td>{html.escape(', '.join(r.data))}</td></tr>" for r in self.recordings)
+        return (f"<div><b>{html.escape(self.name)}</b>: {len(self.recordings)} experiments "
+                f"({html.escape(str(self.manifest))})<table><tr><th>id</th><th>kind</th><th>samples</th>"
+                f"<th>quantities (SI)</th></tr>{rows}</table></div>")
 
     def of_kind(self, *kinds: str) -> list[Recording]:
         return [r for r in self.recordings if r.kind in kinds]

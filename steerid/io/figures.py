@@ -2,16 +2,36 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
+import sys
+from contextvars import ContextVar
 from pathlib import Path
 
 import matplotlib
 
-matplotlib.use("Agg")
+# headless unless the user chose a backend: a notebook's kernel sets MPLBACKEND (its inline backend), and a
+# session that has imported pyplot has one already
+if not os.environ.get("MPLBACKEND") and "matplotlib.pyplot" not in sys.modules:
+    matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .atomic import staged_file  # noqa: E402
 from .outputs import claim_dir, is_marked, mark  # noqa: E402
+
+# while set (Result.plot), the figures a report draws are collected open, by name, instead of written
+_COLLECTED: ContextVar[list | None] = ContextVar("steerid_figures", default=None)
+
+
+@contextlib.contextmanager
+def collecting():
+    """Collect the figures drawn inside, as (name, Figure) pairs, open; nothing is written."""
+    out: list = []
+    token = _COLLECTED.set(out)
+    try:
+        yield out
+    finally:
+        _COLLECTED.reset(token)
 
 STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9,
          "axes.titlesize": 10, "legend.fontsize": 8, "figure.autolayout": False}
@@ -23,9 +43,20 @@ def new_figure(rows: int = 2, cols: int = 1, size=(8.0, 6.0), heights=None, **kw
     return plt.subplots(rows, cols, figsize=size, gridspec_kw=gs, squeeze=False, **kw)
 
 
+def collecting_figures() -> bool:
+    """True inside :func:`collecting` (a report draws, nothing is written)."""
+    return _COLLECTED.get() is not None
+
+
 def save(fig, folder: str | Path, name: str) -> Path:
-    """Write ``fig`` to folder/name.png atomically and close it."""
+    """Write ``fig`` to folder/name.png atomically and close it (inside :func:`collecting`: keep it open and
+    write nothing)."""
     folder = Path(folder)
+    collected = _COLLECTED.get()
+    if collected is not None:
+        fig.set_label(name)
+        collected.append((name, fig))
+        return folder / f"{name}.png"
     if not is_marked(folder):          # figures go only where steerid may write (io.outputs)
         mark(claim_dir(folder, option="--report"))
     path = folder / f"{name}.png"

@@ -4,7 +4,9 @@ writes, its summary, its figures (:mod:`steerid.api`)."""
 from __future__ import annotations
 
 import copy
+import html
 import math
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable
@@ -21,6 +23,7 @@ ANSWER_KEYS = {
     "tune-pid": ("pid.kp", "pid.ki", "pid.kd"),
     "calibrate-bench": ("inertia_compensation.mass_kg", "delay_compensation.delay_ms"),
 }
+REPR_LINES = 8          # summary lines a result's repr shows
 
 
 @dataclass(frozen=True, eq=False)
@@ -62,11 +65,48 @@ class Result:
         write_yaml(Path(path), self.document, header=self.header)
         return Path(path)
 
-    def plot(self, folder: str | Path) -> list[Path]:
-        """Write the command's ``--report`` figures into ``folder``; their paths."""
+    def plot(self, folder: str | Path | None = None) -> list:
+        """The command's ``--report`` figures as open matplotlib Figures (a notebook shows them inline; each
+        figure's label is its file's name). Nothing is written: :meth:`save` writes them.
+
+        ``plot(folder)``, the old spelling of ``save(folder)``, still writes them (with a DeprecationWarning).
+        """
+        if folder is not None:
+            warnings.warn("Result.plot(folder) writes the figures: call Result.save(folder); plot() returns them",
+                          DeprecationWarning, stacklevel=2)
+            return self.save(folder)
+        if self.draw is None:
+            raise InputError(f"{self.step}: draws no figures")
+        from .figures import collecting
+        with collecting() as figs:
+            self.draw(Path(f"<{self.step} figures>"))
+        return [fig for _, fig in figs]
+
+    def save(self, folder: str | Path) -> list[Path]:
+        """Write the command's ``--report`` figures into ``folder`` (a new folder, or one steerid wrote); their
+        paths."""
         if self.draw is None:
             raise InputError(f"{self.step}: draws no figures")
         return list(self.draw(Path(folder)))
+
+    def __repr__(self) -> str:
+        head = f"<steerid {self.step} result" + (f", exit {self.exit_code}" if self.exit_code else "") + ">"
+        lines = [ln for part in self.lines for ln in str(part).splitlines()]
+        body = lines[:REPR_LINES] + ([f"... ({len(lines) - REPR_LINES} more lines: .summary())"]
+                                     if len(lines) > REPR_LINES else [])
+        warn = [f"warning: {w}" for w in self.warnings[:2]]
+        if len(self.warnings) > 2:
+            warn.append(f"... {len(self.warnings) - 2} more warnings: .warnings")
+        return "\n".join([head] + [f"  {ln}" for ln in body + warn])
+
+    def _repr_html_(self) -> str:
+        """The summary and warnings as a notebook shows a result."""
+        rows = "".join(f"<tr><td style='text-align:left'>{html.escape(ln)}</td></tr>"
+                       for part in self.lines for ln in str(part).splitlines())
+        warn = "".join(f"<li>{html.escape(w)}</li>" for w in self.warnings)
+        return (f"<div><b>steerid {html.escape(self.step)}</b>"
+                + (f" (exit {self.exit_code})" if self.exit_code else "")
+                + f"<table>{rows}</table>" + (f"<p>Warnings:</p><ul>{warn}</ul>" if warn else "") + "</div>")
 
     @property
     def model(self) -> Model:
