@@ -231,7 +231,9 @@ def test_bounds_that_cross_are_steerids_no_answer():
         fit(lambda x: x - 1.0, [0.5], ["w"], ([float("nan")], [1.0]))
 
 
-def test_the_cli_silences_library_warnings_but_not_its_own(monkeypatch):
+def test_the_cli_silences_library_warnings_and_the_apis(monkeypatch):
+    """Library notes say nothing to a user, and the API's SteeridWarnings are the lines a command prints
+    itself ("steerid: warning: ..."; once: tests/test_notebook.py): the warnings module shows none."""
     import sys
     import warnings
     import steerid.cli as cli
@@ -249,4 +251,4 @@ def test_the_cli_silences_library_warnings_but_not_its_own(monkeypatch):
         monkeypatch.setattr(cli, "app", fake_app)
         monkeypatch.setattr(sys, "argv", ["steerid", "fit-motor"])
         cli.main()
-    assert seen["caught"] == ["steerid's own"]
+    assert seen["caught"] == []
