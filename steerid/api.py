@@ -21,6 +21,7 @@ Examples
 from __future__ import annotations
 
 import functools
+import math
 import warnings
 from pathlib import Path
 from typing import Callable, Mapping
@@ -291,19 +292,36 @@ def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
                   f"steerid {__version__} calibrate-bench {rs.manifest}", lambda f: bench_report(res, f))
 
 
-def simulate(model, plan: Mapping | str | Path) -> RecordingSet:
-    """The recording set ``plan`` describes, simulated on ``model`` (None: bench kinds only), in memory.
+def simulate(model, plan, u=None, theta0: float = 0.0, w0: float = 0.0):
+    """Simulate ``model``: on a plan (a recording set, as ``steerid simulate``) or on arrays (python-control's
+    ``forced_response`` habit: the signals as a DataFrame).
 
     Parameters
     ----------
     model : Result, Model, path or None
-    plan : mapping or path
-        A plan (docs/cli.md): name, seed, rig and experiments.
+        None: a plan of bench kinds only.
+    plan : mapping, path, or array of float
+        A plan (docs/cli.md: name, seed, rig and experiments); or the times (s, increasing) at which to
+        simulate, with ``u``.
+    u : array of float, optional
+        With times for ``plan``: the input at each time, held until the next one (zero-order hold, as a drive
+        holds a sampled command): volts for a model with a motor, the applied torque (N m; N on a linear
+        axis) for one without.
+    theta0, w0 : float
+        The motor shaft's position (rad; m on a linear axis) and speed at the first time.
 
     Returns
     -------
-    RecordingSet
-        Read back through the same checks as a set on disk.
+    RecordingSet or pandas.DataFrame
+        The plan's set, read back through the same checks as a set on disk; or, for arrays, the columns
+        ``time_s``, the input (``voltage_V``, ``torque_N_m`` or ``force_N``), ``position_rad`` and
+        ``speed_rad_per_s`` of the motor shaft (``position_m``, ``speed_m_per_s`` on a linear axis) and
+        ``steering_angle_rad`` (the position over the gear ratio), in the recordings' column names.
+
+    Raises
+    ------
+    InputError
+        Times that do not increase, or ``u`` of another length, naming the parameter.
 
     Examples
     --------
@@ -312,7 +330,14 @@ def simulate(model, plan: Mapping | str | Path) -> RecordingSet:
     >>> rset = simulate("configs/example-model.yaml", plan)
     >>> [r.id for r in rset.recordings], rset.recordings[0].kind
     (['s-04p0V-1', 's-08p0V-1'], 'motor-step')
+    >>> import numpy as np
+    >>> t = np.arange(0, 2.0, 0.005)
+    >>> df = simulate("configs/example-model.yaml", t, np.where(t < 1.0, 6.0, 0.0))
+    >>> list(df.columns)
+    ['time_s', 'voltage_V', 'position_rad', 'speed_rad_per_s', 'steering_angle_rad']
     """
+    if u is not None or not isinstance(plan, (Mapping, str, Path)):
+        return _simulate_arrays(model, plan, u, theta0, w0)
     from .simulation.plan import simulate_plan
     from .io.recordings import load_yaml
     m = None if model is None else _model(model)[0]
@@ -324,6 +349,66 @@ def simulate(model, plan: Mapping | str | Path) -> RecordingSet:
     frames = {e.id: __import__("pandas").DataFrame(e.columns) for e in sim.experiments}
     exps = [{"id": e.id, "kind": e.kind, **e.keys} for e in sim.experiments]
     return recording_set(frames, rig=sim.rig, experiments=exps, name=sim.name)
+
+
+def _simulate_arrays(model, t, u, theta0: float, w0: float):
+    import numpy as np
+    import pandas as pd
+    from .core.plant import simulate_model
+    if model is None:
+        raise InputError("simulate: model: arrays need a model (a model.yaml, motor.yaml or diagnosis)")
+    if u is None:
+        raise InputError("simulate: u: give the input at each time of t (or a plan instead of times)")
+    m, _ = _model(model)
+    if m.load is None and m.motor is None:
+        raise InputError("simulate: model: neither a motor nor a load to simulate")
+    try:
+        t = np.array(t, dtype=float).ravel()
+        u = np.array(u, dtype=float).ravel()
+    except (TypeError, ValueError) as exc:
+        raise InputError(f"simulate: t and u must be arrays of numbers ({exc})") from None
+    if t.size < 2 or not np.all(np.isfinite(t)) or np.any(np.diff(t) <= 0):
+        raise InputError(f"simulate: t: at least two finite times, each after the one before ({t.size} given)")
+    if u.size != t.size:
+        raise InputError(f"simulate: u: one value per time of t ({u.size} values for {t.size} times)")
+    if not np.all(np.isfinite(u)):
+        raise InputError(f"simulate: u: not finite at t = {t[~np.isfinite(u)][0]:g} s")
+    if not (math.isfinite(theta0) and math.isfinite(w0)):
+        raise InputError("simulate: theta0 and w0 must be finite")
+    effort = m.motor is None
+    theta, w = simulate_model(m, effort, t, u, t, float(theta0), float(w0))
+    linear = m.axis == "linear"
+    inp = "force_N" if (effort and linear) else "torque_N_m" if effort else "voltage_V"
+    pos, spd = ("position_m", "speed_m_per_s") if linear else ("position_rad", "speed_rad_per_s")
+    cols = {"time_s": t, inp: u, pos: theta, spd: w}
+    if not linear:
+        cols["steering_angle_rad"] = theta / (m.gear_ratio or 1.0)
+    return pd.DataFrame(cols)
+
+
+def to_control(model, pade_order: int = 3):
+    """The model's loaded plant, linearised as tune-pid does, as a python-control StateSpace (u -> motor angle).
+
+    Parameters
+    ----------
+    model : Result, Model or path
+    pade_order : int
+        Order of the Pade approximant of the drive's dead time (python-control has no exact delay).
+
+    Returns
+    -------
+    control.StateSpace
+        Continuous time; input the voltage (or the effort), output the motor angle (rad; m on a linear axis).
+        Coulomb friction and the current limit drop out (:func:`steerid.tune.linear.to_control`).
+
+    Examples
+    --------
+    >>> P = to_control("configs/example-model.yaml")
+    >>> P.nstates, P.ninputs, P.noutputs
+    (2, 1, 1)
+    """
+    from .tune.linear import to_control as linearised
+    return linearised(_model(model)[0], pade_order)
 
 
 @_warns

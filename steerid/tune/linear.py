@@ -139,6 +139,54 @@ def linear_plant(model: Model, T: float, extra_delay: float = 0.0) -> LinearPlan
     return plant_from_matrices(A, B, delay + extra_delay, T, C)
 
 
+def to_control(model: Model, pade_order: int = 3):
+    """The linearised loaded plant as a python-control StateSpace: input u (V, or the effort), output the motor
+    angle (rad; m on a linear axis), continuous time.
+
+    Parameters
+    ----------
+    model : Model
+        Linearised about its sliding regime (module docstring: Coulomb friction, the current limit and the
+        clamp drop out).
+    pade_order : int
+        The order of the Pade approximant of the drive's dead time (python-control has no exact delay);
+        steerid's own margins use the exact sampled delay instead.
+
+    Returns
+    -------
+    control.StateSpace
+        States: motor angle and speed (then the load's angle and speed for a compliant chain, then the drive
+        torque where it lags), then the approximant's.
+
+    Raises
+    ------
+    InputError
+        When python-control is not installed (``pip install 'steerid[control]'``).
+
+    Examples
+    --------
+    >>> from steerid.io.models import read_model
+    >>> P = to_control(read_model("configs/example-model.yaml"))
+    >>> P.nstates, P.ninputs, P.noutputs
+    (2, 1, 1)
+    """
+    try:
+        import control
+    except ImportError:
+        from ..errors import InputError
+        raise InputError("to_control needs python-control: pip install 'steerid[control]'") from None
+    if int(pade_order) < 1:
+        raise ValueError(f"pade_order: at least 1, not {pade_order!r}")
+    A, B, C = continuous_plant(model)
+    unit = "m" if model.axis == "linear" else "rad"
+    P = control.ss(A, B[:, None], C[None, :], np.zeros((1, 1)), inputs=["u"], outputs=[f"motor angle ({unit})"])
+    _, delay = ext_params(model, model.motor is None)
+    if delay > 0.0:
+        num, den = control.pade(delay, int(pade_order))
+        P = control.series(control.tf2ss(control.tf(num, den)), P)
+    return P
+
+
 def pid_matrices(gains, T: float, tf: float = 0.0) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
     """(Ac, Bc, Cc, Dc) of the discrete PID from e to u; states (integral before, e before, filtered d before)."""
     kp, ki, kd = (abs(float(g)) for g in gains)
