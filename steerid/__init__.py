@@ -16,8 +16,15 @@ __all__ = ["__version__", "Result", "read_set", "recording_set", "load_model", "
 
 def __getattr__(name: str):
     if name in __all__:
+        import importlib
         from . import api
-        return getattr(api, name)
+        # the subpackage steerid.compare would bind its module to the name compare once imported (the compare
+        # step imports it): import it first, then bind the functions, which nothing rebinds later
+        importlib.import_module(".compare", __name__)
+        g = globals()
+        for n in __all__[1:]:
+            g[n] = getattr(api, n)
+        return g[name]
     raise AttributeError(f"module 'steerid' has no attribute {name!r}")
 
 

@@ -1,12 +1,13 @@
 """The API as a notebook uses it: figures that show themselves, short reprs, warnings a notebook sees."""
 
+import importlib
 import warnings
 
 import matplotlib.pyplot as plt
 import pytest
 
 import steerid
-from conftest import EXAMPLE, cli
+from conftest import CONFIGS, EXAMPLE, cli
 from steerid.errors import SteeridWarning
 
 
@@ -62,3 +63,13 @@ def test_warnings_reach_python_and_the_terminal_once(fitted, tmp_path):
     assert len(seen) == len(res.warnings) and any("current limit" in w for w in res.warnings)    # and kept
     p = cli("fit-motor", str(EXAMPLE), "-o", str(tmp_path / "motor.yaml"))
     assert p.returncode == 0 and p.stderr.count("current limit detected") == 1, p.stderr
+
+
+def test_compare_stays_the_function_beside_its_subpackage():
+    """steerid.compare (the function) shares its name with the subpackage steerid.compare, which Python binds
+    on the package once imported: a second call, or an import of the subpackage, must not turn it into it."""
+    rset = steerid.read_set(EXAMPLE)
+    model = steerid.load_model(CONFIGS / "example-model.yaml")
+    first = steerid.compare(model, rset)
+    importlib.import_module("steerid.compare.run")
+    assert callable(steerid.compare) and steerid.compare(model, rset).step == first.step == "compare"

@@ -3,13 +3,14 @@ held-out experiment, and before/after overlays of the experiments that show the 
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import numpy as np
 
 from .search import Diagnosis
 from .residuals import Analysis
-from ..io.figures import new_figure, save
+from ..io.figures import new_figure, save, table
 
 
 def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, unit: str) -> Path:
@@ -19,7 +20,8 @@ def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, u
     acf.bar(a.lags[1:], a.acf[1:], color="C0")
     for s in (-1, 1):
         acf.axhline(s * a.band, color="C3", ls="--", lw=0.8)
-    acf.set_title(f"autocorrelation of the position residual ({'white' if a.white else 'not white'})")
+    # (a residual of positions is never white at 200 Hz: a model can be adequate without it, see the verdict)
+    acf.set_title(f"autocorrelation of the position residual ({'white' if a.white else 'not white'})", fontsize=9)
     acf.set_xlabel("lag (samples)")
     ccf.bar(a.ccf_lags, a.ccf, color="C1")
     for s in (-1, 1):
@@ -40,8 +42,13 @@ def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, u
         means = np.array([m if m == m else 0.0 for m in c.means]) * scale
         axk.bar(range(len(c.labels)), means, color="C3" if c.structured else "C7")
         axk.axhline(0, color="k", lw=0.8)
-        axk.set_xticks(range(len(c.labels)), [f"{lb}\n(n={n})" for lb, n in zip(c.labels, c.counts)], fontsize=7)
-        axk.set_title(f"by {c.name}: eta^2 {c.eta2 * 100:.1f} %" + (" (structured)" if c.structured else ""))
+        # (the periodic condition's bins by their phase: its period is in the title)
+        labels = [lb.split(" phase ")[-1] if c.per_rev else lb for lb in c.labels]
+        axk.set_xticks(range(len(c.labels)), [f"{textwrap.fill(lb, 10)}\n(n={n})" for lb, n in zip(labels, c.counts)],
+                       fontsize=7)
+        what = f"{c.name} ({c.per_rev}/rev, phase)" if c.per_rev else c.name
+        axk.set_title(f"by {what}: eta^2 {c.eta2 * 100:.1f} %" + (" (structured)" if c.structured else ""),
+                      fontsize=9)
         axk.set_ylabel(f"mean speed residual ({unit}/s)")
     for k in range(len(a.conditions), 3 * (rows - 1)):
         ax[1 + k // 3, k % 3].axis("off")
@@ -58,9 +65,14 @@ def _candidates(d: Diagnosis, folder: Path) -> Path:
     names = [c.name for c in fitted]
     imp = [c.improvement_pct if c.improvement_pct is not None else np.nan for c in fitted]
     colors = ["C2" if c.qualifies else "C7" for c in fitted]
-    b.barh(range(len(names))[::-1], imp, color=colors)
+    b.barh(range(len(names))[::-1], np.nan_to_num(imp, nan=0.0), color=colors)
     b.set_yticks(range(len(names))[::-1], names)
     b.axvline(10.0, color="C3", ls="--", lw=0.8, label="10 % needed")
+    if not np.any(np.isfinite(imp)):
+        # (no candidate beat the base by BIC: none was cross-validated, an empty chart says nothing)
+        b.set_xlim(-10.0, 100.0)
+        b.text(0.5, 0.5, "no candidate was cross-validated: none beat the\nbase model by BIC with its effect on",
+               ha="center", va="center", transform=b.transAxes, fontsize=9, color="C7")
     b.set_xlabel("held-out error improvement over the base model (%); grey: not better / not cross-validated")
     b.set_title(f"candidates, round 1 ({d.folds})")
     b.legend(loc="lower right")
@@ -71,12 +83,8 @@ def _candidates(d: Diagnosis, folder: Path) -> Path:
         score = f"{c.improvement_pct:+.1f} %" if c.improvement_pct is not None else "-"
         bic = f"{c.delta_bic:+.0f}" if c.delta_bic == c.delta_bic else "-"
         rows.append([c.name, score, bic, par[:48]])
-    tab = t.table(cellText=rows, colLabels=["effect", "held-out", "dBIC", "parameters / status"], loc="upper center",
-                  cellLoc="left", colWidths=[0.22, 0.1, 0.1, 0.58])
-    tab.auto_set_font_size(False)
-    tab.set_fontsize(7)
-    tab.scale(1.0, 1.3)
-    t.set_title(d.verdict()[:110], fontsize=8)
+    table(t, rows, ["effect", "held-out", "dBIC", "parameters / status"], fontsize=7, cell_loc="left")
+    t.set_title(textwrap.fill(d.verdict(), 90), fontsize=8)
     return save(fig, folder, "diagnose-candidates")
 
 
@@ -88,7 +96,7 @@ def _gain(d: Diagnosis, folder: Path, scale: float, unit: str) -> Path:
     a.bar(x - 0.2, [b * scale for _, b, _ in d.heldout], 0.4, label="base model", color="C7")
     a.bar(x + 0.2, [v * scale for _, _, v in d.heldout], 0.4, label="extended model", color="C2")
     a.axhline(d.noise * scale, color="C3", ls="--", lw=0.8, label="noise floor")
-    a.set_xticks(x, ids, rotation=20)
+    a.set_xticks(x, ids, rotation=90, fontsize=8)
     a.set_ylabel(f"held-out position RMS ({unit})")
     a.set_title(f"gain on experiments the fit did not see: {d.improvement_pct:.1f} % ({d.folds})")
     a.legend()

@@ -43,6 +43,18 @@ def new_figure(rows: int = 2, cols: int = 1, size=(8.0, 6.0), heights=None, **kw
     return plt.subplots(rows, cols, figsize=size, gridspec_kw=gs, squeeze=False, **kw)
 
 
+def table(ax, rows, head, fontsize: float = 8, loc: str = "upper center", cell_loc: str = "center",
+          row_scale: float = 1.3):
+    """A table on ``ax`` whose columns are as wide as their widest text (matplotlib's default widths cut
+    "asymmetric-viscous" and "inertia 80%, friction 120%")."""
+    tab = ax.table(cellText=rows, colLabels=head, loc=loc, cellLoc=cell_loc)
+    tab.auto_set_font_size(False)
+    tab.set_fontsize(fontsize)
+    tab.auto_set_column_width(list(range(len(head))))
+    tab.scale(1.0, row_scale)
+    return tab
+
+
 def collecting_figures() -> bool:
     """True inside :func:`collecting` (a report draws, nothing is written)."""
     return _COLLECTED.get() is not None

@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from .fit import NAMES, LoadFit, FitTrace
-from ..io.figures import new_figure, save
+from ..io.figures import new_figure, save, table
 
 ROLE_LABEL = {"fit": "fitted", "held-out": "held out (not fitted)", "validation": "controller replayed (not fitted)"}
 
@@ -52,12 +52,12 @@ def _summary(res: LoadFit, linear: bool, folder: Path) -> Path:
         "C0" if q.role == "fit" else "C1" if q.role == "held-out" else "C4" for q in qs])
     ho = [q.heldout_fit_pct if q.heldout_fit_pct is not None else np.nan for q in qs]
     b.bar(x + 0.2, ho, 0.4, color="C2", label="left out of the fit, predicted")
-    b.set_xticks(x, [f"{q.id}\n({q.role})" for q in qs], rotation=30, ha="right", fontsize=7)
+    b.set_xticks(x, [f"{q.id} ({q.role})" for q in qs], rotation=90, fontsize=7)
     lo = min([q.fit_pct for q in qs] + [h for h in ho if np.isfinite(h)])
     b.set_ylim(max(0.0, min(lo - 2.0, 95.0)), 100.2)
     b.set_ylabel("position fit % (NRMSE, as MATLAB compare)")
-    b.set_title(f"fit per experiment; hold-out: {res.holdout}", fontsize=8)
-    b.legend(loc="lower left")
+    b.set_title(f"fit per experiment; hold-out: {res.holdout}", fontsize=8, pad=26)
+    b.legend(loc="lower center", bbox_to_anchor=(0.5, 1.01), ncol=2)     # (above the bars, not over them)
     u = ("kg", "N s/m", "N") if linear else ("kg m^2", "N m s/rad", "N m")
     rows = []
     for i, k in enumerate(NAMES):
@@ -65,11 +65,7 @@ def _summary(res: LoadFit, linear: bool, folder: Path) -> Path:
         rows.append([k, f"{res.result.x[i]:.5g}", f"{res.result.std[i]:.2g}", f"{res.data.std[i]:.2g}", jk,
                      f"{res.start.x[i]:.5g}", u[i]])
     t.axis("off")
-    tab = t.table(cellText=rows, colLabels=["", "fitted", "std", "std (data)", "std (jackknife)", "IDIM-LS start",
-                                            "unit"], loc="upper center", cellLoc="center")
-    tab.auto_set_font_size(False)
-    tab.set_fontsize(8)
-    tab.scale(1.0, 1.5)
+    table(t, rows, ["", "fitted", "std", "std (data)", "std (jackknife)", "IDIM-LS start", "unit"], row_scale=1.5)
     c = res.data.corr
     lines = [f"correlations (data): J-b {c[0, 1]:+.3f}, J-Tc {c[0, 2]:+.3f}, b-Tc {c[1, 2]:+.3f}"]
     for br in res.breakaways:

@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..io.figures import new_figure, save
+from ..io.figures import new_figure, save, table
 from .linear import pid_response
 from .scenario import Replay
 from .search import Tuning
@@ -100,10 +100,7 @@ def _robustness(tu: Tuning, folder: Path) -> Path:
     cells = [[name, "yes" if ok else "NO", f"{m.gain_margin_dB:.3g}", f"{m.phase_margin_deg:.3g}",
               f"{m.peak_sensitivity:.3g}", f"{mt.rise_time_s:.3g}", f"{mt.overshoot_pct:.3g}",
               f"{mt.steady_state_error:.3g}"] for name, m, mt, ok in tu.cases]
-    t = a.table(cellText=cells, colLabels=head, loc="center", cellLoc="center")
-    t.auto_set_font_size(False)
-    t.set_fontsize(8)
-    t.scale(1, 1.3)
+    t = table(a, cells, head, loc="center")
     for i, (*_, ok) in enumerate(tu.cases):
         t[i + 1, 1].set_facecolor("#d8f0d8" if ok else "#f4c7c3")
     a.set_title("tuned gains on the model and the perturbed plants (margins linearised; the rest on the "

@@ -1,0 +1,101 @@
+"""Every figure the commands draw on the shipped sets (the example, its bench, EMPS): no text over other text,
+no text cut by its table cell.
+
+The figures are written with ``bbox_inches="tight"`` (the file, and a notebook's inline view, grow to hold
+every text), so the figure's edge cuts nothing; what can still go wrong is text drawn over text (tick labels,
+titles, legends, table cells) and a table cell narrower than its text. matplotlib's renderer gives every
+text's extent; rotated labels are judged by their axis-aligned boxes, which is stricter than the glyphs.
+"""
+
+import warnings
+
+import pytest
+
+import steerid
+from conftest import EXAMPLE, ROOT
+from steerid.errors import SteeridWarning
+from steerid.models.params import Model
+
+OVERLAP_PX = 1.5        # two boxes that share more than this in both directions overlap
+
+
+def _texts(fig):
+    """Every visible, non-empty text drawn on ``fig``, with what it belongs to."""
+    out = [("figure", t) for t in fig.texts]
+    for ax in fig.axes:
+        if not ax.get_visible():
+            continue
+        out += [(ax, t) for t in (ax.title, ax._left_title, ax._right_title)] + [(ax, t) for t in ax.texts]
+        if ax.axison:
+            for axis in (ax.xaxis, ax.yaxis):
+                out += [(ax, axis.label), (ax, axis.offsetText)]
+                for tick in axis._update_ticks():         # the ticks drawn (within the view)
+                    out += [(ax, tick.label1), (ax, tick.label2)]
+        leg = ax.get_legend()
+        if leg is not None:
+            out += [(leg, t) for t in leg.get_texts()] + [(leg, leg.get_title())]
+        for tab in ax.tables:
+            out += [(tab, cell.get_text()) for cell in tab.get_celld().values()]
+    return [(o, t) for o, t in out if t.get_visible() and t.get_text().strip()]
+
+
+def text_problems(fig, name: str) -> list[str]:
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    boxes = [(t, t.get_window_extent(r)) for _, t in _texts(fig)]
+    out = []
+    for ax in fig.axes:
+        for tab in ax.tables:
+            for cell in tab.get_celld().values():
+                tb, cb = cell.get_text().get_window_extent(r), cell.get_window_extent(r)
+                if cell.get_text().get_text().strip() and (tb.width > cb.width + 1 or tb.height > cb.height + 1):
+                    out.append(f"{name}: a table cell cuts {cell.get_text().get_text()[:40]!r}")
+    for i, (ta, a) in enumerate(boxes):
+        for tb, b in boxes[i + 1:]:
+            if min(a.x1, b.x1) - max(a.x0, b.x0) > OVERLAP_PX and min(a.y1, b.y1) - max(a.y0, b.y0) > OVERLAP_PX:
+                out.append(f"{name}: {ta.get_text()[:40]!r} over {tb.get_text()[:40]!r}")
+    return out
+
+
+@pytest.fixture(scope="module")
+def results():
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", SteeridWarning)
+        rset = steerid.read_set(EXAMPLE)
+        motor = steerid.fit_motor(rset)
+        load = steerid.fit_load(rset, motor=motor)
+        diag = steerid.diagnose(rset, load)
+        # an effect found (the residuals after, the overlays): the example without the drive's current limit
+        plain = steerid.fit_load(rset, Model(motor.value.motor))
+        emps = steerid.read_set(ROOT / "recordings" / "emps")         # a linear axis
+        emps_load = steerid.fit_load(emps, holdout=("validation-pulses",))
+        return [motor, load, diag, steerid.tune_pid(diag, baseline=rset),
+                steerid.calibrate_bench(ROOT / "recordings" / "bench-example"), steerid.compare(load, rset),
+                steerid.diagnose(rset, plain), emps_load, steerid.compare(emps_load, emps)]
+
+
+def test_no_figure_draws_text_over_text(results):
+    import matplotlib.pyplot as plt
+    problems, n = [], 0
+    for res in results:
+        for fig in res.plot():
+            n += 1
+            problems += text_problems(fig, f"{res.step}/{fig.get_label()}")
+            plt.close(fig)
+    assert n >= 50, n             # every command's figures on the example (39), its story (8) and EMPS (6)
+    assert not problems, "\n".join(problems)
+
+
+def test_the_checker_sees_an_overlap_and_a_cut_cell():
+    """The check itself: two labels at one place, and a table whose cell is narrower than its text."""
+    import matplotlib.pyplot as plt
+    fig, (a, b) = plt.subplots(1, 2)
+    a.text(0.5, 0.5, "one label here", transform=a.transAxes)
+    a.text(0.52, 0.5, "and another", transform=a.transAxes)
+    b.axis("off")
+    tab = b.table(cellText=[["a cell text far too long for its width"]], colWidths=[0.1])
+    tab.auto_set_font_size(False)                       # (as steerid's tables: no shrinking to fit)
+    tab.set_fontsize(10)
+    found = text_problems(fig, "probe")
+    plt.close(fig)
+    assert any("over" in p for p in found) and any("cell cuts" in p for p in found), found
