@@ -90,7 +90,7 @@ def bench_command(name, args, target=None, memory_gb=None, timeout=None):
 def main():
     print(f"steerid benchmarks on {sys.platform}, python {sys.version.split()[0]}")
     bench_kernel()
-    out = ROOT / "demo-out" / "bench"
+    out = ROOT / "bench-out"           # (its own folder: make demo claims demo-out and refuses what it did not write)
     bench_command("fit-motor on the example", ["fit-motor", "recordings/example", "-o", str(out / "motor.yaml"),
                                                "-q"], target=3.0)
     bench_command("fit-motor example + report", ["fit-motor", "recordings/example", "-o", str(out / "motor.yaml"),

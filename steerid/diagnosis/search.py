@@ -620,7 +620,8 @@ def _late_cogging(search: _Search, first: Round, base_info, ratio: float, carrie
     st, f = fit
     after = analyse(search.series(f.theta, f.speed))
     before = first.analysis_before
-    removed = tuple(cn.name for cn in before.conditions if cn.structured and after.condition(cn.name).eta2 <= 0.5 * cn.eta2)
+    removed = tuple(cn.name for cn in before.conditions
+                    if cn.structured and after.condition(cn.name).eta2 <= 0.5 * cn.eta2)
     cands[cands.index(cand)] = replace(cand, removes=removed)
     return replace(first, candidates=tuple(cands), winner="cogging", ties=(), analysis_after=after), (fit, cv)
 
