@@ -131,6 +131,16 @@ def robust_linear(X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: fl
     return FitResult(beta, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), w)
 
 
+def sparse_jacobian(fun: Callable[[np.ndarray], np.ndarray], sparsity, bounds, diff_step: float | None = None,
+                    workers=None) -> tuple[Differences, dict]:
+    """(``fun`` remembering its last value, least_squares' ``jac`` and ``tr_solver`` options): the Jacobian scipy
+    would form from ``sparsity``, its structure indexed once (core.fdjac); dense, with the exact trust-region step,
+    while that SVD costs less than LSMR's iterations (rows x columns^2 up to DENSE_MAX)."""
+    dense = sparsity.shape[0] * sparsity.shape[1] ** 2 <= DENSE_MAX
+    d = Differences(fun, sparsity, bounds, diff_step, workers, dense)
+    return d, {"jac": d.jac, "tr_solver": "exact" if dense else "lsmr"}
+
+
 def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Sequence[str] = (),
         bounds: tuple[Sequence[float], Sequence[float]] | None = None, **options) -> FitResult:
     """Bounded nonlinear least squares of the residual vector ``fun(x)``.
@@ -152,13 +162,9 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     options.setdefault("x_scale", "jac")
     sp = options.pop("jac_sparsity", None)
     if sp is not None and "jac" not in options:
-        # the Jacobian scipy would form from the sparsity, its structure indexed once (core.fdjac); dense while a
-        # moderate problem's exact trust-region step (SVD) costs less than LSMR's iterations
-        dense = sp.shape[0] * sp.shape[1] ** 2 <= DENSE_MAX
-        fun = Differences(fun, sp, (lb, ub), options.get("diff_step"), options.pop("workers", None), dense)
-        options["jac"] = fun.jac
-        if dense:
-            options.setdefault("tr_solver", "exact")
+        fun, jac_opts = sparse_jacobian(fun, sp, (lb, ub), options.get("diff_step"), options.pop("workers", None))
+        options["jac"] = jac_opts["jac"]
+        options.setdefault("tr_solver", jac_opts["tr_solver"])
     elif sp is not None:
         options["jac_sparsity"] = sp
     res = least_squares(fun, x0, bounds=(lb, ub), **options)

@@ -23,8 +23,7 @@ from scipy.optimize import least_squares
 from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
-from .fdjac import Differences
-from .lsq import DENSE_MAX, FitResult, fit
+from .lsq import FitResult, fit, sparse_jacobian
 from .threads import columns
 from .shots import Packed
 
@@ -272,10 +271,7 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray):
         # (scipy's sparse trust-region step fails for a single unknown: dense then)
         fun, opts = resid, {"workers": columns()}
         if nf + ns > 1:
-            sp = _sparsity(packed, 0, ns)
-            dense = sp.shape[0] * sp.shape[1] ** 2 <= DENSE_MAX
-            fun = Differences(resid, sp, bounds, None, columns(), dense)
-            opts = {"jac": fun.jac, "tr_solver": "exact" if dense else "lsmr"}
+            fun, opts = sparse_jacobian(resid, _sparsity(packed, 0, ns), bounds, None, columns())
         sol = least_squares(fun, z0, x_scale="jac", bounds=bounds, **opts)
         _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, slack)
     th, om = sim(x, packed, w0, s0)

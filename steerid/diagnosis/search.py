@@ -228,8 +228,10 @@ class _Structure:
             names.append((LOAD, "Tc"))
         for e in effs:
             names += [(e.name, p) for p in e.fitted_params(ctx)]
-        self.effects, self.ctx = effs, ctx
+        self.effects = effs
         self.plant = FreeParameters(base, effort, names, ctx)
+        # the parameters held for a first fit (Effect.held)
+        self.held = [i for i, nm in enumerate(names) if nm[0] != LOAD and nm[1] in effects.get(nm[0]).held(ctx)]
         j_lo = 0.0 if base.motor is not None else 1e-9 * max(ctx.J, 1e-12)
         lb = [j_lo] + [0.0] * (sum(o == LOAD for o, _ in names) - 1)
         ub = [np.inf] * len(lb)
@@ -245,8 +247,7 @@ class _Structure:
         """The output-error fit from ``x0``; the parameters an effect holds (Effect.held) first at their value in
         ``x0``, then released from that fit's answer."""
         x0 = np.clip(x0, self.lb, np.where(np.isfinite(self.ub), self.ub, np.inf))
-        held = [i for i, nm in enumerate(self.plant.names)
-                if nm[0] != LOAD and nm[1] in effects.get(nm[0]).held(self.ctx)]
+        held = self.held
         if held:
             lb, ub = self.lb.copy(), self.ub.copy()
             lb[held] = x0[held] * (1.0 - HOLD_REL)
@@ -567,13 +568,8 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     if winner is not None:
         st, f = fits[winner.name]
         after_an = analyse(search.series(f.theta, f.speed))
-        removed = tuple(cn.name for cn in base_an.conditions if cn.structured and
-                        after_an.condition(cn.name).eta2 <= 0.5 * cn.eta2)
-        cands[cands.index(winner)] = winner = replace(winner, removes=removed)
-    order = {c.name: i for i, c in enumerate(qual)}
-    cands.sort(key=lambda c: (0 if c.qualifies else 1 if c.status == "fitted" else 2,
-                              order.get(c.name, 0), c.heldout_rms if c.heldout_rms is not None else math.inf,
-                              c.delta_bic if math.isfinite(c.delta_bic) else math.inf))
+        cands[cands.index(winner)] = winner = replace(winner, removes=_removes(base_an, after_an))
+    _rank(cands, {c.name: i for i, c in enumerate(qual)})
     label = "base model" if not found else "base + " + " + ".join(found)
     rnd = Round(label, base_cv.rms, tuple(cands), winner.name if winner else None, ties, base_an, after_an)
     win_info = (fits[winner.name], cvs[winner.name]) if winner else None
@@ -582,13 +578,28 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     return rnd, win_info, (base_st, base_fit, base_cv), ratio
 
 
+def _removes(before: Analysis, after: Analysis) -> tuple[str, ...]:
+    """The residual conditions structured before whose eta^2 the extension at least halves."""
+    return tuple(cn.name for cn in before.conditions if cn.structured and
+                 after.condition(cn.name).eta2 <= 0.5 * cn.eta2)
+
+
+def _rank(cands: list, order: dict | None = None) -> None:
+    """Sort a round's entries in place: qualifying (in ``order``, by name), then fitted, then the rest; each by
+    held-out error, then BIC."""
+    order = order or {}
+    cands.sort(key=lambda c: (0 if c.qualifies else 1 if c.status == "fitted" else 2,
+                              order.get(c.name, 0), c.heldout_rms if c.heldout_rms is not None else math.inf,
+                              c.delta_bic if math.isfinite(c.delta_bic) else math.inf))
+
+
 def _late_cogging(search: _Search, first: Round, base_info, ratio: float, carried: tuple[str, ...]):
     """Cogging, when the first round left it untried for want of a periodic structure and nothing else explains
     the data: fitted from the period the speed ripple hints at (residuals._detent_hint; at 200 Hz the detents'
     ripple stays below significance though the fit finds them) and judged by the first round's rules against
     its base. Returns (the round with the cogging entry, ((structure, fit), CV) when it qualifies, else None)."""
     entry = next((c for c in first.candidates if c.name == "cogging"), None)
-    if entry is None or entry.status == "fitted" or search.ctx.linear or not first.analysis_before.hint[0]:
+    if entry is None or entry.status == "fitted" or not first.analysis_before.hint[0]:
         return first, None
     base_st, base_fit, base_cv = base_info
     late = copy.copy(search)
@@ -612,17 +623,12 @@ def _late_cogging(search: _Search, first: Round, base_info, ratio: float, carrie
             _score(late, scored, base_cv, {"cogging": cv})
             cand = scored[0]
     cands = [c for c in first.candidates if c.name != "cogging"] + [cand]
-    cands.sort(key=lambda c: (0 if c.qualifies else 1 if c.status == "fitted" else 2,
-                              c.heldout_rms if c.heldout_rms is not None else math.inf,
-                              c.delta_bic if math.isfinite(c.delta_bic) else math.inf))
+    _rank(cands)
     if not cand.qualifies:
         return replace(first, candidates=tuple(cands)), None
     st, f = fit
     after = analyse(search.series(f.theta, f.speed))
-    before = first.analysis_before
-    removed = tuple(cn.name for cn in before.conditions
-                    if cn.structured and after.condition(cn.name).eta2 <= 0.5 * cn.eta2)
-    cands[cands.index(cand)] = replace(cand, removes=removed)
+    cands[cands.index(cand)] = replace(cand, removes=_removes(first.analysis_before, after))
     return replace(first, candidates=tuple(cands), winner="cogging", ties=(), analysis_after=after), (fit, cv)
 
 
