@@ -172,9 +172,12 @@ def main(argv: list[str]) -> int:
               f"{bm.get('phase_margin_deg', float('nan')):.3g} deg, Ms {bm.get('peak_sensitivity', float('nan')):.3g})")
         print(f"            overshoot {m['overshoot_pct']:.3g} % (original {b.get('overshoot_pct', float('nan')):.3g} %), "
               f"final error {m['steady_state_error_rad']:.3g} rad (original "
-              f"{b.get('steady_state_error_rad', float('nan')):.3g} rad), peak {m['peak_voltage_V']:.3g} V")
+              f"{b.get('steady_state_error_rad', float('nan')):.3g} rad; "
+              f"{'within' if m['within_tolerance'] else 'NOT within'} the {m['steady_state_tolerance_rad']:.2g} rad "
+              f"tolerance), peak {m['peak_voltage_V']:.3g} V (demand {m['peak_demand_V']:.3g} V)")
         rob = doc["robustness"]
-        print(f"            holds on {sum(r['holds'] for r in rob)}/{len(rob)} plants; the model replays the original "
+        print(f"            stable on {sum(r['stable'] for r in rob)}/{len(rob)} plants, meets the constraints on "
+              f"{sum(r['meets_constraints'] for r in rob)}/{len(rob)}; the model replays the original "
               f"loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %")
     else:
         print(f"[tune-pid]  FAILED (exit {rc})")

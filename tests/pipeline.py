@@ -167,8 +167,8 @@ def run_tune(tmp: Path, res: dict, config: Path | None = None) -> dict:
 
 def judge_tune(res: dict, tuned: dict) -> dict:
     """Issue 13's criteria, on the truth plant (the reference simulator), never on the fitted model: the
-    tuned loop on the recorded moves is bounded, stops within the tolerance of every target (or 5 %
-    of the move, whichever is larger: pid.yaml's reach criterion), overshoots less than 20 %, beats
+    tuned loop on the recorded moves is bounded, stops within the tolerance of every target where pid.yaml
+    claims it does (otherwise within 5 % of the move), overshoots less than 20 %, beats
     the original on rise time or final error, keeps the voltage within the limit, and meets the margins on the truth's own linearisation
     (python-control, independent of steerid's)."""
     import numpy as np
@@ -178,9 +178,13 @@ def judge_tune(res: dict, tuned: dict) -> dict:
     out = {}
     tu, og = runs["tuned"], runs["original"]
     out["bounded"] = (tu["bounded"], f"max |error| {tu['max_error']:.3g} rad")
-    band = np.maximum(tol, 0.01 * pid["constraints"]["reach_pct"] * tu["sizes"])
+    # where pid.yaml says every move ends within the tolerance, the truth must too (a tolerance's worth of
+    # slack for the model's own error); where it says not, within 5 % of the move (issue 13's criterion)
+    claimed = pid["metrics"]["within_tolerance"]
+    band = np.full_like(tu["sizes"], 2.0 * tol) if claimed else np.maximum(tol, 0.05 * tu["sizes"])
     reach = bool(np.all(tu["finals"] <= band + 1e-12))
-    out["reaches"] = (reach, "final errors " + ", ".join(f"{e:.3g}" for e in tu["finals"]) +
+    out["reaches"] = (reach, ("within the tolerance claimed: " if claimed else "within 5 %: ") + "final errors " +
+                      ", ".join(f"{e:.3g}" for e in tu["finals"]) +
                       " rad (original " + ", ".join(f"{e:.3g}" for e in og["finals"]) + ")")
     out["overshoot"] = (tu["overshoot"] < 20.0, f"{tu['overshoot']:.1f} % (original {og['overshoot']:.1f} %)")
     better = tu["rise"] < og["rise"] or tu["finals"].max() < og["finals"].max()
@@ -191,8 +195,9 @@ def judge_tune(res: dict, tuned: dict) -> dict:
     c = pid["constraints"]
     ok = m["stable"] and m["gm"] >= c["gain_margin_dB"] - 0.5 and m["pm"] >= c["phase_margin_deg"] - 3 and \
         m["ms"] <= c["peak_sensitivity"] + 0.1
+    gm_model = pid["margins"]["gain_margin_dB"]        # null in YAML: an infinite gain margin
     out["truth margins"] = (ok, f"{m['gm']:.3g} dB, {m['pm']:.3g} deg, Ms {m['ms']:.3g} on the truth "
-                                f"(model: {pid['margins']['gain_margin_dB']:.3g} dB, "
+                                f"(model: {math.inf if gm_model is None else gm_model:.3g} dB, "
                                 f"{pid['margins']['phase_margin_deg']:.3g} deg)")
     return out
 

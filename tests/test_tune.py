@@ -93,6 +93,39 @@ def test_closed_loop_matches_the_discrete_linear_recursion():
     assert np.max(np.abs(res.position - np.array(ys))) < 1e-9 * r
 
 
+def test_the_forms_setpoint_weight_measured_derivative_and_friction_compensation_by_hand():
+    """The tuning loop's other forms against the same hand recursion: u = kp (b r - y) + ki sum(e T)
+    - kd (y - y_prev) / T + uf sign(e) while |e| > deadband."""
+    from dataclasses import replace
+    from scipy.linalg import expm
+    from steerid.models.params import LoadParams
+    from steerid.tune.scenario import Form, Pid, run
+    model = replace(read_model(CONFIGS / "example-model.yaml"), extensions=())
+    model = replace(model, motor=replace(model.motor, Tcf=0.0), load=LoadParams(0.05, 0.05, 0.0))
+    J, b, _ = model.shaft()
+    m = model.motor
+    a, B = m.kt / m.R, b + m.kt * m.kg / m.R
+    T = 0.05
+    M = expm(np.block([[np.array([[0.0, 1.0], [0.0, -B / J]]), np.array([[0.0], [a / J]])], [np.zeros((1, 3))]]) * T)
+    Ad, Bd = M[:2, :2], M[:2, 2]
+    kp, ki, kd, bw, uf, band, r = 1.2, 0.4, 0.08, 0.6, 0.3, 0.05, 3.0
+    x, integ, y_prev, ys = np.zeros(2), 0.0, 0.0, []
+    for _ in range(61):
+        y = x[0]
+        e = r - y
+        integ += e * T
+        u = kp * (bw * r - y) + ki * integ - kd * (y - y_prev) / T + (uf * np.sign(e) if abs(e) > band else 0.0)
+        y_prev = y
+        ys.append(y)
+        x = Ad @ x + Bd * u
+    form = Form(derivative="measurement", setpoint_weight=None, friction_compensation_V=None, deadband_rad=band)
+    sc = Scenario(targets=((0.0, r),), duration=3.0, start=0.0, v_limit=1e6, form=form)
+    o = run(model, Pid(kp, ki, kd, bw, uf), sc, log_per_tick=1)
+    assert np.max(np.abs(o.y - np.array(ys))) < 1e-9 * r
+    assert form.free == ("setpoint_weight", "friction_compensation_V")
+    assert form.settings((kp, ki, kd, 1.7, -uf)) == Pid(kp, ki, kd, 1.0, uf)       # b clipped to 1, |uf|
+
+
 def test_diverging_gains_get_a_finite_penalty():
     from dataclasses import replace
     model = replace(read_model(CONFIGS / "example-model.yaml"), extensions=())     # no current limit: truly unstable
@@ -113,7 +146,7 @@ def example_tuning():
 def test_tuned_gains_meet_the_constraints_and_beat_the_original(example_tuning):
     tu, sc = example_tuning
     c = tu.constraints
-    _, base, _, base_margins = tu.baseline
+    base, base_margins = tu.baseline.metrics, tu.baseline.margins
     assert sc.targets[1:] == ((0.5, 30.0), (4.5, -30.0), (8.5, 10.0), (12.5, 0.0))    # the recorded moves
     m = tu.margins
     assert m.stable and m.gain_margin_dB >= c.gain_margin_dB and m.phase_margin_deg >= c.phase_margin_deg
@@ -123,14 +156,22 @@ def test_tuned_gains_meet_the_constraints_and_beat_the_original(example_tuning):
     assert tu.metrics.overshoot_pct <= c.max_overshoot_pct < base.overshoot_pct          # ... and overshoots 44 %
     assert tu.metrics.steady_state_error < base.steady_state_error
     assert tu.metrics.peak_voltage_V <= 24.0
-    assert all(ok for *_, ok in tu.cases) and len(tu.cases) == 7     # model, 4 perturbed, base model, +1 sample
+    assert all(q.stable for q in tu.plants) and len(tu.plants) == 7     # model, 4 perturbed, base model, +1 sample
     assert tu.design.meets and tu.design.margins.phase_margin_deg >= c.phase_margin_deg
+    # a textbook PID cannot finish the recorded moves against 3.3 V of Coulomb friction within their holds
+    # (0.24 rad left on the model, 0.52 rad on a plant without the current limit; the tolerance is 3 counts):
+    # the best gains are answered, said not to reach it, with the friction and the error named
+    assert not tu.within_tolerance and tu.metrics.steady_state_error > tu.tolerance_rad
+    note = next(n for n in tu.notes if "steady-state tolerance" in n)
+    assert "Coulomb friction of 3.33 V" in note and "counts" in note and "within_tolerance: false" in note
+    assert any("saturates the drive" in n for n in tu.notes)          # 60 rad steps: the clamp is named
+    assert tu.metrics.saturated_s > 0 and tu.metrics.peak_demand_V > 24.0
 
 
 def test_tune_pid_command_writes_the_contract_keys(tmp_path):
     out = tmp_path / "pid.yaml"
     p = run("tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "-o", out,
-            "--report", tmp_path / "fig", "-q")
+            "--report", tmp_path / "fig")
     assert p.returncode == 0, p.stderr
     d = yaml.safe_load(out.read_text())
     for k in ("kp", "ki", "kd", "rate_hz"):
@@ -143,7 +184,16 @@ def test_tune_pid_command_writes_the_contract_keys(tmp_path):
     assert d["margins"]["phase_margin_deg"] >= d["constraints"]["phase_margin_deg"] == 45.0
     assert d["constraints"]["met"] is True
     assert "steady_state_error_counts" in d["metrics"] and "within_tolerance" in d["metrics"]
-    assert [r["plant"] for r in d["robustness"]][0] == "model" and all(r["holds"] for r in d["robustness"])
+    rob = d["robustness"]
+    assert [r["plant"] for r in rob][0] == "model" and all(r["stable"] for r in rob)
+    assert all(r["meets_constraints"] == (r["margins_met"] and r["within_tolerance"]) for r in rob)
+    assert d["metrics"]["within_tolerance"] is False and d["constraints"]["tolerance_met"] is False
+    assert d["saturation"]["saturates"] is True and d["saturation"]["peak_demand_V"] > 24.0
+    assert d["pid"]["derivative"] == "error" and d["pid"]["setpoint_weight"] == 1.0
+    # the summary says what pid.yaml says: no "inf", the tolerance missed, stable and meets apart
+    assert " inf " not in p.stdout and "NOT within the tolerance" in p.stdout
+    assert "stable on 7/7 plants, meets the constraints" in p.stdout
+    assert "steady-state tolerance" in p.stderr and "saturates the drive" in p.stderr
     assert d["baseline"]["model_vs_recorded"]["fit_pct"] > 99
     assert {f.name for f in (tmp_path / "fig").glob("*.png")} == {"tune-scenario.png", "tune-baseline-replay.png",
                                                              "tune-robustness.png", "tune-loop.png"}
@@ -163,6 +213,88 @@ def test_no_gains_meet_the_constraints_exit_1_naming_the_binding_one(tmp_path):
     assert "no PID gains meet the constraints at 5 Hz: the binding constraint is the" in p.stderr
     assert "phase margin" in p.stderr and "Ms" in p.stderr
     assert not out.exists()
+
+
+def test_a_hard_tolerance_refuses_what_a_soft_one_warns_about(tmp_path):
+    """tune.yaml's tolerance_hard: the example's textbook PID leaves 0.24 rad: exit 1, the friction named."""
+    cfg = tmp_path / "tune.yaml"
+    cfg.write_text("constraints: {tolerance_hard: true}\n")
+    out = tmp_path / "pid.yaml"
+    p = run("tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "--config", cfg, "-o", out)
+    assert p.returncode == 1, p.stderr
+    assert "no PID gains reach the steady-state tolerance" in p.stderr and "Coulomb friction" in p.stderr
+    assert not out.exists()
+    cfg.write_text("constraints: {tolerance_hard: 1}\n")
+    p = run("tune-pid", "--model", CONFIGS / "example-model.yaml", "--config", cfg, "-o", out)
+    assert p.returncode == 2 and "tolerance_hard" in p.stderr
+
+
+def test_a_rig_that_allows_it_gets_friction_compensation_and_no_derivative_kick(example_tuning, tmp_path):
+    """Declared in tune.yaml (derivative of the measurement, friction compensation tuned): on the example the
+    moves end within a few counts on the model (1-5 seen, 9 allowed, against 0.24 rad = 160 counts for the textbook
+    PID; the 3-count tolerance on every perturbed plant too is out of reach in the recorded holds, and
+    pid.yaml says so), and the demand is the proportional term's, not the derivative kick of a 60 rad
+    step (1,060 V)."""
+    plain, _ = example_tuning
+    cfg = tmp_path / "tune.yaml"
+    cfg.write_text("controller: {derivative: measurement, friction_compensation_V: auto}\n")
+    out = tmp_path / "pid.yaml"
+    p = run("tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "--config", cfg, "-o", out)
+    assert p.returncode == 0, p.stderr
+    d = yaml.safe_load(out.read_text())
+    pid, mt = d["pid"], d["metrics"]
+    assert pid["derivative"] == "measurement" and 1.0 < pid["friction_compensation_V"] < 3.33     # below break-away
+    assert pid["deadband_rad"] == pytest.approx(mt["steady_state_tolerance_rad"])
+    assert mt["steady_state_error_rad"] <= 3.0 * mt["steady_state_tolerance_rad"]
+    assert mt["steady_state_error_rad"] < 0.05 * plain.metrics.steady_state_error
+    assert mt["within_tolerance"] == all(r["within_tolerance"] for r in d["robustness"])
+    assert mt["peak_demand_V"] < 0.3 * plain.metrics.peak_demand_V
+    assert d["margins"]["phase_margin_deg"] >= 45.0 and mt["overshoot_pct"] <= 20.0
+
+
+@pytest.mark.parametrize("seed", [1, 2, 3, 4, 5, 6])
+def test_a_current_limited_rigid_plant_at_20_hz_is_tuned_not_refused(seed):
+    """The refusal of a 4.8 A current-limited rig (every figure in its message met its bound) came from a
+    final-error test the message did not name and a 'still following' test that took a slow last move for a
+    diverging loop; plants with current limits of 3.3-4.9 A are now tuned, with the margins met."""
+    from reference_sets import draw_plant
+    from steerid.models.params import Extension, LoadParams, Model, MotorParams
+    plant = draw_plant("current-limit", seed)
+    mt = plant["motor"]
+    model = Model(MotorParams(kt=mt["kt"], kg=mt["kg"], R=mt["R"], Jm=mt["Jm"], b=mt["b"], Tcf=mt["Tcf"]), 5.0,
+                  LoadParams(*plant["load"]),
+                  (Extension("current-limit", {"current_limit": plant["truth"]["current_limit"]}),))
+    assert 3.0 <= plant["truth"]["current_limit"] <= 6.0
+    tu = tune(model, Scenario())
+    c = tu.constraints
+    assert tu.margins.stable and tu.margins.phase_margin_deg >= c.phase_margin_deg * (1 - 5e-3)
+    assert tu.margins.gain_margin_dB >= c.gain_margin_dB and tu.margins.peak_sensitivity <= c.peak_sensitivity
+    assert tu.metrics.overshoot_pct <= c.max_overshoot_pct * (1 + 5e-3) and tu.response.stable
+    if tu.metrics.overshoot_pct > c.max_overshoot_pct:        # on the boundary: said so
+        assert any("within 0.5 %: accepted" in n for n in tu.notes)
+
+
+def test_plants_with_a_feasible_simc_design_are_never_refused():
+    """A sweep of simple plants (inertia, friction, dead time): wherever the SIMC design itself meets every
+    hard constraint, a feasible PID is known to exist, and tune-pid answers one at least as good."""
+    from dataclasses import replace as dc_replace
+    from steerid.models.params import Extension, LoadParams
+    from steerid.tune.search import Constraints, Problem, auto_R
+    base = dc_replace(read_model(CONFIGS / "example-model.yaml"), extensions=())
+    known = 0
+    for J, b, Tc, delay in ((0.02, 0.02, 0.1, 0.0), (0.05, 0.05, 0.4, 0.0), (0.1, 0.02, 0.2, 0.01),
+                            (0.05, 0.1, 0.0, 0.02), (0.2, 0.05, 0.3, 0.0), (0.03, 0.01, 0.05, 0.03)):
+        model = dc_replace(base, load=LoadParams(J, b, Tc),
+                           extensions=(Extension("dead-time", {"delay": delay}),) if delay else ())
+        sc = dc_replace(Scenario(), R=auto_R(Scenario()))
+        prob = Problem(model, sc, Constraints())
+        tu = tune(model, Scenario())                                   # never NoAnswerError
+        from steerid.tune.design import simc
+        d = simc(model, prob.cases[0].linear, 0.0, (6.0, 45.0, 2.0))
+        if prob.check(d.gains, full=True).hard == 0:
+            known += 1
+            assert tu.metrics.index <= prob.check(d.gains).index * (1 + 1e-9) or not tu.within_tolerance
+    assert known >= 3
 
 
 def test_linearised_margins_match_python_control(tmp_path):
@@ -242,15 +374,21 @@ def test_tuned_on_the_fitted_model_judged_on_the_truth(tmp_path_factory, effect)
 
 
 @pytest.mark.slow
-def test_a_compliant_chain_at_20_hz_gets_no_controller_rather_than_a_failing_one(tmp_path_factory):
-    """The compliance plant (a spring of 0.67 N m/rad): no PID at 20 Hz keeps Ms <= 2 with every move
-    reached; tune-pid says so (exit 1, the binding constraint), and the original controller does not
-    meet the constraints on the truth either."""
-    from pipeline import pipeline_once, run_tune, truth_margins
-    from reference_sets import ORIGINAL
-    from steerid.errors import NoAnswerError
+def test_a_compliant_chain_at_20_hz_gets_the_best_slow_loop_with_its_shortfall_named(tmp_path_factory):
+    """The compliance plant (a spring of 0.67 N m/rad): at 20 Hz the margins allow only a slow loop, which
+    cannot finish the moves in their holds. That is not infeasible: tune-pid answers the best such loop
+    (exit 0) with within_tolerance false and the error it leaves named, and the truth bears both out: the
+    loop is stable with its margins on the truth's own linearisation, and it leaves errors of the size
+    pid.yaml says (within a factor 2), outside the tolerance."""
+    from pipeline import pipeline_once, run_tune, truth_runs
     tmp, res = pipeline_once(tmp_path_factory, "compliance", 1)
-    with pytest.raises(NoAnswerError, match="the binding constraint is the"):
-        run_tune(tmp, res)
-    m = truth_margins(res["plant"], ORIGINAL, 0.05)
-    assert m["pm"] < 45 or m["ms"] > 2
+    tuned = run_tune(tmp, res)
+    pid = tuned["pid"]
+    assert pid["metrics"]["within_tolerance"] is False
+    r = truth_runs(res, tuned)
+    m = r["margins"]
+    assert m["stable"] and m["pm"] >= 45 - 3 and m["ms"] <= 2 + 0.1
+    worst_model = max(q["steady_state_error_rad"] for q in pid["robustness"])
+    worst_truth = float(r["tuned"]["finals"].max())
+    assert worst_truth > pid["metrics"]["steady_state_tolerance_rad"]
+    assert 0.5 * worst_model <= worst_truth <= 2.0 * worst_model

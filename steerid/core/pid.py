@@ -40,7 +40,8 @@ def simulate_closed_loop(E: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_r
     # caches; numba compiles a read-only array, as a recording's are, anew)
     pos, spd, volt, sp, *_ = closed_loop(kernel_array(E), float(delay), float(ctrl.kp), float(ctrl.ki),
                                          float(ctrl.kd), 0.0, 1 if ctrl.derivative == "measurement" else 0,
-                                         1 if ctrl.anti_windup == "conditional" else 0, float(ctrl.rate_hz), t_log,
+                                         1 if ctrl.anti_windup == "conditional" else 0, 1.0, 0.0, 0.0,
+                                         float(ctrl.rate_hz), t_log,
                                          kernel_array(t_ref), kernel_array(ref),
                                          float(v_limit), float(theta0), float(quantum),
                                          float(prof.max_speed) if prof else 0.0, float(prof.max_accel) if prof else 0.0)

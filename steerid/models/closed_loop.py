@@ -1,7 +1,8 @@
 """A compiled closed loop for tuning: the discrete PID of docs/recordings.md on any model.
 
 Every 1/rate the controller reads the (quantised) encoder, computes
-u = kp e + ki sum(e dt) + kd d, clamps u to +-vmax (conditional anti-windup: it stops
+u = kp (bw r - y) + ki sum(e dt) + kd d (+ a friction compensation), clamps u to +-vmax
+(conditional anti-windup: it stops
 integrating while clamped), and holds u until the next update; the drive applies it
 ``delay`` later. d is the error's (or, with
 ``deriv_meas``, minus the measurement's) backward difference, through a first-order filter
@@ -61,9 +62,13 @@ def _setpoint(state, t, t_ref, ref, vprof, aprof):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, t_log, t_ref, ref, vmax, theta0, quantum,
-                vprof, aprof):
+def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, rate, t_log, t_ref, ref, vmax, theta0,
+                quantum, vprof, aprof):
     """Run the loop from t_log[0] to t_log[-1] and sample it at ``t_log``.
+
+    ``bw`` weights the setpoint in the proportional term (kp (bw r - y); 1: the textbook PID);
+    ``uf`` > 0 adds a Coulomb friction compensation of ``uf`` volts in the direction of the error
+    while |e| exceeds ``dband`` (0: none).
 
     Controller updates fall at t_log[0] + k / rate; an update and a log sample at the same
     instant (within 1 ns) are one instant, the update first. Returns position, speed, the
@@ -138,7 +143,9 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, rate, t_log, t_re
         else:
             d_f = dd
         cand = integ + e * dt
-        u = kp * e + ki * cand + kd * d_f
+        u = kp * (bw * r - y) + ki * cand + kd * d_f
+        if uf > 0.0 and abs(e) > dband:
+            u += uf if e > 0.0 else -uf
         t_tick[k] = t_now
         e_tick[k] = e
         raw_tick[k] = u

@@ -22,7 +22,8 @@ def warm() -> None:
         simulate_ext(t, u, t, 0.0, 0.0, E, 0.0)
     # the closed loop as fit-load's replays, simulate and tune-pid run it: their wrappers (core/pid.py,
     # tune/scenario.py) pass these types, so that this is the one signature compiled
-    closed_loop(ext_array(JM=1.0, A=1.0, TLIM=5.0), 0.0, 1.0, 0.1, 0.01, 0.0, 0, 1, 100.0, t, t[:1].copy(),
+    closed_loop(ext_array(JM=1.0, A=1.0, TLIM=5.0), 0.0, 1.0, 0.1, 0.01, 0.0, 0, 1, 1.0, 0.0, 0.0, 100.0, t,
+                t[:1].copy(),
                 u[:1].copy(), 24.0, 0.0, 0.0, 1.0, 1.0)
 
 

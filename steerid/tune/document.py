@@ -12,12 +12,15 @@ from ..core.simexp import number_pairs
 from ..errors import InputError
 from ..io.recordings import load_yaml
 from .linear import LoopMargins
-from .scenario import Metrics, Scenario
+from .scenario import Form, Metrics, Scenario
 from .search import Constraints, Tuning
 
 CONFIG_KEYS = {"scenario", "controller", "weights", "initial", "voltage_limit_V", "robustness", "constraints"}
 CONSTRAINT_KEYS = ("gain_margin_dB", "phase_margin_deg", "peak_sensitivity", "max_overshoot_pct", "reach_pct",
-                   "tolerance_counts", "tolerance_rad", "perturbation", "extra_delay_samples")
+                   "tolerance_counts", "tolerance_rad", "tolerance_hard", "perturbation", "extra_delay_samples")
+CONTROLLER_KEYS = ("rate_hz", "derivative_filter_s", "profile", "derivative", "anti_windup", "setpoint_weight",
+                   "friction_compensation_V", "deadband_rad")
+CHOICES = {"derivative": ("error", "measurement"), "anti_windup": ("conditional", "none")}
 
 
 # the largest value any tuning could ask for (a value above is a typo): durations s, rates Hz, volts, gains
@@ -79,6 +82,11 @@ def parse_config(doc: Any, where: str, sc: Scenario
         sc = replace(sc, targets=targets, duration=max(a for a, _ in targets) + 3.0, start=targets[0][1],
                      source="config")
     c = _block(doc, "controller", where)
+    bad = set(c) - set(CONTROLLER_KEYS)
+    if bad:
+        raise InputError(f"{where}: controller: unknown key(s) {', '.join(sorted(bad))}; known: "
+                         f"{', '.join(CONTROLLER_KEYS)}")
+    sc = replace(sc, form=_form(c, f"{where}: controller", sc.form))
     prof = c.get("profile")
     profile = sc.profile
     if prof is not None:
@@ -113,18 +121,52 @@ def parse_config(doc: Any, where: str, sc: Scenario
     if bad:
         raise InputError(f"{where}: constraints: unknown key(s) {', '.join(sorted(bad))}; known: "
                          f"{', '.join(CONSTRAINT_KEYS)}")
-    cons = replace(cons, **{k: _num(cblock, k, f"{where}: constraints", getattr(cons, k),
-                                    positive=k not in ("extra_delay_samples", "gain_margin_dB", "phase_margin_deg"))
-                            for k in cblock})
+    hard = cblock.get("tolerance_hard", False)
+    if not isinstance(hard, bool):
+        raise InputError(f"{where}: constraints: key 'tolerance_hard': true or false, not {hard!r}")
+    cons = replace(cons, tolerance_hard=hard,
+                   **{k: _num(cblock, k, f"{where}: constraints", getattr(cons, k),
+                              positive=k not in ("extra_delay_samples", "gain_margin_dB", "phase_margin_deg",
+                                                 "reach_pct"))
+                      for k in cblock if k != "tolerance_hard"})
     if cons.perturbation >= 1:
         raise InputError(f"{where}: key 'robustness.perturbation': {cons.perturbation:g} must be below 1 (a fraction)")
     return sc, x0, cons
 
 
+def _form(c: dict, where: str, form: Form) -> Form:
+    """The controller form of tune.yaml's controller block over ``form`` (the baseline's, else the textbook PID)."""
+    kw = {}
+    for k, options in CHOICES.items():
+        if k in c:
+            if c[k] not in options:
+                raise InputError(f"{where}: key '{k}': one of {', '.join(options)}, not {c[k]!r}")
+            kw[k] = c[k]
+    for k, hi in (("setpoint_weight", 1.0), ("friction_compensation_V", None)):
+        if k not in c:
+            continue
+        v = c[k]
+        if v == "auto":
+            kw[k] = None
+        elif v is False and k == "friction_compensation_V":
+            kw[k] = 0.0
+        else:
+            x = _num(c, k, where)
+            if x < 0 or (hi is not None and x > hi):
+                raise InputError(f"{where}: key '{k}': {x:g} is outside [0, {hi if hi is not None else 'inf'}] "
+                                 f"(or 'auto': tuned)")
+            kw[k] = x
+    if "deadband_rad" in c:
+        kw["deadband_rad"] = _num(c, "deadband_rad", where)
+        if kw["deadband_rad"] < 0:
+            raise InputError(f"{where}: key 'deadband_rad': must not be negative, not {kw['deadband_rad']:g}")
+    return replace(form, **kw)
+
+
 def _metrics(m: Metrics, quantum: float = 0.0, tol: float | None = None) -> dict:
     d = {"rise_time_s": m.rise_time_s, "overshoot_pct": m.overshoot_pct, "settling_time_s": m.settling_time_s,
          "peak_voltage_V": m.peak_voltage_V, "peak_demand_V": m.peak_demand_V,
-         "steady_state_error_rad": m.steady_state_error, "index": m.index}
+         "steady_state_error_rad": m.steady_state_error, "index": m.index, "saturated_s": m.saturated_s}
     if quantum > 0:
         d["steady_state_error_counts"] = m.steady_state_error / quantum
     if tol is not None:
@@ -137,19 +179,30 @@ def _margins(m: LoopMargins) -> dict:
 
 
 def pid_doc(tu: Tuning, sc: Scenario, replay: dict | None = None) -> dict:
-    kp, ki, kd = tu.gains
+    p, f = tu.pid, tu.form
     c = tu.constraints
-    tol = c.tolerance(sc.quantum)
-    doc: dict = {"pid": {"kp": kp, "ki": ki, "kd": kd, "rate_hz": sc.rate_hz, "derivative_filter_s": sc.d_filter,
-                         "anti_windup": "conditional", "derivative": "error"}}
+    tol = tu.tolerance_rad
+    doc: dict = {"pid": {"kp": p.kp, "ki": p.ki, "kd": p.kd, "rate_hz": sc.rate_hz, "derivative_filter_s": sc.d_filter,
+                         "anti_windup": f.anti_windup, "derivative": f.derivative,
+                         "setpoint_weight": p.setpoint_weight, "friction_compensation_V": p.friction_V,
+                         "deadband_rad": f.deadband_rad if p.friction_V > 0 else 0.0,
+                         "form": "textbook PID (docs/recordings.md)" if f.plain and p.friction_V == 0 else
+                                 "u = kp (b r - y) + ki sum(e dt) + kd d + uf sign(e) outside the deadband "
+                                 "(docs/tune-pid.md)"}}
     if sc.profile is not None:
         doc["pid"]["profile"] = {"max_speed_rad_per_s": sc.profile.max_speed,
                                  "max_accel_rad_per_s2": sc.profile.max_accel}
     doc["metrics"] = _metrics(tu.metrics, sc.quantum, tol)
+    doc["metrics"]["within_tolerance"] = tu.within_tolerance     # on the model and on every perturbed plant
     doc["metrics"]["steady_state_tolerance_rad"] = tol
+    doc["saturation"] = {"voltage_limit_V": sc.v_limit, "peak_demand_V": tu.metrics.peak_demand_V,
+                         "saturated_s": tu.metrics.saturated_s,
+                         "saturates": bool(tu.metrics.saturated_s > 0),
+                         "note": "the drive clamps the demand; every metric is the clamped loop's, as simulated"}
     doc["metrics"]["definition"] = ("MATLAB stepinfo per move of the scenario (rise 10-90 %, settling to 2 % of the "
                                     "peak error, overshoot in % of the move), worst move reported; steady-state "
-                                    "error: what the encoder reads at the end of each hold, worst move")
+                                    "error: the largest the encoder reads over the last 0.25 s of each hold, "
+                                    "worst move; within_tolerance: on the model and every perturbed plant")
     doc["metrics"]["steps"] = [{"rise_time_s": s.rise_time, "overshoot_pct": s.overshoot_pct,
                                 "settling_time_s": s.settling_time, "steady_state_error_rad": s.steady_state_error}
                                for s in tu.response.steps]
@@ -158,8 +211,9 @@ def pid_doc(tu: Tuning, sc: Scenario, replay: dict | None = None) -> dict:
                                     "dead time; MATLAB margin conventions, Ms = max |1/(1+L)|"}
     doc["constraints"] = {"gain_margin_dB": c.gain_margin_dB, "phase_margin_deg": c.phase_margin_deg,
                           "peak_sensitivity": c.peak_sensitivity, "max_overshoot_pct": c.max_overshoot_pct,
-                          "reach_pct": c.reach_pct, "tolerance_rad": tol, "perturbation": c.perturbation,
-                          "extra_delay_samples": c.extra_delay_samples, "met": True}
+                          "reach_pct": c.reach_pct, "tolerance_rad": tol, "tolerance_hard": c.tolerance_hard,
+                          "perturbation": c.perturbation, "extra_delay_samples": c.extra_delay_samples,
+                          "met": True, "tolerance_met": tu.within_tolerance}
     d = tu.design
     doc["reference_design"] = {"rule": d.rule, "tau_c_s": d.tau_c, "theta_s": d.theta, "meets_margins": d.meets,
                                "kp": d.gains[0], "ki": d.gains[1], "kd": d.gains[2],
@@ -171,7 +225,7 @@ def pid_doc(tu: Tuning, sc: Scenario, replay: dict | None = None) -> dict:
                                   "200 n iterations and evaluations), constraints as a penalty above any index",
                         "start": tu.start, "evaluations": tu.nfev, "iterations": tu.nit, "message": tu.message}
     if tu.baseline is not None:
-        ctrl, bm, _, bmarg = tu.baseline
+        ctrl, bm, bmarg = tu.baseline.controller, tu.baseline.metrics, tu.baseline.margins
         b = _metrics(bm, sc.quantum, tol)
         b.update({"kp": ctrl.kp, "ki": ctrl.ki, "kd": ctrl.kd, "rate_hz": ctrl.rate_hz})
         b["margins"] = _margins(bmarg)
@@ -184,7 +238,8 @@ def pid_doc(tu: Tuning, sc: Scenario, replay: dict | None = None) -> dict:
         if replay:
             b["model_vs_recorded"] = replay
         doc["baseline"] = b
-    doc["robustness"] = [{"plant": name, "holds": ok, "margins": _margins(m), **_metrics(mt, sc.quantum, tol)}
-                         for name, m, mt, ok in tu.cases]
+    doc["robustness"] = [{"plant": q.name, "stable": q.stable, "margins_met": q.margins_met,
+                          "meets_constraints": q.meets, "margins": _margins(q.margins),
+                          **_metrics(q.metrics, sc.quantum, tol)} for q in tu.plants]
     doc["notes"] = list(tu.notes)
     return doc

@@ -5,6 +5,7 @@ original controller replayed on the model against its recorded log."""
 from __future__ import annotations
 
 import math
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -22,8 +23,8 @@ def _loops(tu: Tuning):
             pid_response(tu.gains, p.T, p.w) * p.P, p.w),
            (f"SIMC kp {tu.design.gains[0]:.3g}, ki {tu.design.gains[1]:.3g}, kd {tu.design.gains[2]:.3g}", "C1", "-.",
             pid_response(tu.design.gains, p.T, p.w) * p.P, p.w)]
-    if tu.baseline is not None and tu.baseline_plant is not None:
-        c, b = tu.baseline[0], tu.baseline_plant
+    if tu.baseline is not None:
+        c, b = tu.baseline.controller, tu.baseline.plant
         out.append((f"original kp {c.kp:.3g}, ki {c.ki:.3g}, kd {c.kd:.3g}", "C7", "--",
                     pid_response((c.kp, c.ki, c.kd), b.T, b.w) * b.P, b.w))
     return out
@@ -37,7 +38,7 @@ def _scenario(tu: Tuning, folder: Path) -> Path:
     rows = [(r, "C2", "-", f"tuned kp {tu.gains[0]:.3g}, ki {tu.gains[1]:.3g}, kd {tu.gains[2]:.3g}"),
             (tu.design_response, "C1", "-.", "SIMC reference design")]
     if tu.baseline is not None:
-        c, _, br, _ = tu.baseline
+        c, br = tu.baseline.controller, tu.baseline.response
         rows.append((br, "C7", "--", f"original kp {c.kp:.3g}, ki {c.ki:.3g}, kd {c.kd:.3g}"))
     for resp, col, ls, lab in rows:
         p.plot(resp.t, resp.y, color=col, lw=1.1, ls=ls, label=lab)
@@ -45,7 +46,8 @@ def _scenario(tu: Tuning, folder: Path) -> Path:
     m = tu.metrics
     p.set_ylabel("motor-shaft position (rad)")
     p.set_title(f"on the model: rise {m.rise_time_s:.3g} s, overshoot {m.overshoot_pct:.3g} %, final error "
-                f"{m.steady_state_error:.3g} rad, peak {m.peak_voltage_V:.3g} V")
+                f"{m.steady_state_error:.3g} rad ({'within' if tu.within_tolerance else 'NOT within'} "
+                f"{tu.tolerance_rad:.3g}), peak {m.peak_voltage_V:.3g} V")
     p.legend(fontsize=8)
     u.set_ylabel("controller output (V)")
     u.set_xlabel("time (s)")
@@ -93,18 +95,31 @@ def _loop(tu: Tuning, folder: Path) -> Path:
 
 
 def _robustness(tu: Tuning, folder: Path) -> Path:
-    fig, ax = new_figure(1, 1, (12, 1.2 + 0.42 * (len(tu.cases) + 1)))
+    notes = [textwrap.fill(n, 150) for n in tu.notes]
+    n_lines = sum(n.count("\n") + 1 for n in notes)
+    table_h = 1.2 + 0.42 * (len(tu.plants) + 1)
+    notes_h = 0.3 + 0.2 * n_lines if notes else 0.0
+    fig, ax = new_figure(2 if notes else 1, 1, (13, table_h + notes_h),
+                         heights=[table_h, notes_h] if notes else None)
     a = ax[0, 0]
     a.axis("off")
-    head = ["plant", "holds", "gain margin dB", "phase margin deg", "Ms", "rise s", "overshoot %", "final error rad"]
-    cells = [[name, "yes" if ok else "NO", f"{m.gain_margin_dB:.3g}", f"{m.phase_margin_deg:.3g}",
-              f"{m.peak_sensitivity:.3g}", f"{mt.rise_time_s:.3g}", f"{mt.overshoot_pct:.3g}",
-              f"{mt.steady_state_error:.3g}"] for name, m, mt, ok in tu.cases]
+    if notes:                       # the warnings the terminal printed, in the report too
+        w = ax[1, 0]
+        w.axis("off")
+        w.text(0.0, 1.0, "\n".join("warning: " + n for n in notes), va="top", ha="left", fontsize=7.5,
+               transform=w.transAxes, color="#8a3b00")
+    head = ["plant", "stable", "meets", "gain margin dB", "phase margin deg", "Ms", "rise s", "overshoot %",
+            "final error rad"]
+    cells = [[q.name, "yes" if q.stable else "NO", "yes" if q.meets else "no", f"{q.margins.gain_margin_dB:.3g}",
+              f"{q.margins.phase_margin_deg:.3g}", f"{q.margins.peak_sensitivity:.3g}",
+              f"{q.metrics.rise_time_s:.3g}" if math.isfinite(q.metrics.rise_time_s) else "-",
+              f"{q.metrics.overshoot_pct:.3g}", f"{q.metrics.steady_state_error:.3g}"] for q in tu.plants]
     t = table(a, cells, head, loc="center")
-    for i, (*_, ok) in enumerate(tu.cases):
-        t[i + 1, 1].set_facecolor("#d8f0d8" if ok else "#f4c7c3")
+    for i, q in enumerate(tu.plants):
+        t[i + 1, 1].set_facecolor("#d8f0d8" if q.stable else "#f4c7c3")
+        t[i + 1, 2].set_facecolor("#d8f0d8" if q.meets else "#fbe3b0")
     a.set_title("tuned gains on the model and the perturbed plants (margins linearised; the rest on the "
-                "nonlinear loop)")
+                f"nonlinear loop; meets: margins and the {tu.tolerance_rad:.3g} rad tolerance)")
     return save(fig, folder, "tune-robustness")
 
 

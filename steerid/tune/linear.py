@@ -27,7 +27,7 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.linalg import expm
@@ -51,6 +51,18 @@ class LinearPlant:
     T: float                 # controller period
     w: np.ndarray            # frequency grid (rad/s), up to the Nyquist frequency
     P: np.ndarray            # frequency response on the grid
+    _bases: dict = field(default_factory=dict, repr=False)
+
+    def loop_bases(self, tf: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(P, I P, D P) on the grid, I and D the discrete PID's integral and (filtered) derivative, so that
+        the loop gain of kp, ki, kd is kp P + ki I P + kd D P."""
+        key = float(tf)
+        if key not in self._bases:
+            zi = np.exp(-1j * self.w * self.T)
+            al = tf / (tf + self.T) if tf > 0 else 0.0
+            D = (1 - al) * (1 - zi) / (self.T * (1 - al * zi))
+            self._bases[key] = (self.P, self.T / (1 - zi) * self.P, D * self.P)
+        return self._bases[key]
 
 
 @dataclass(frozen=True)
@@ -235,11 +247,17 @@ def closed_loop_matrix(p: LinearPlant, gains, tf: float = 0.0) -> np.ndarray:
     return M
 
 
+def is_stable(p: LinearPlant, gains, tf: float = 0.0) -> bool:
+    """Whether the loop of ``gains`` around ``p`` is stable (its eigenvalues; :func:`analyse` without margins)."""
+    return float(np.max(np.abs(np.linalg.eigvals(closed_loop_matrix(p, gains, tf))))) < 1.0 - 1e-9
+
+
 def analyse(p: LinearPlant, gains, tf: float = 0.0) -> LoopMargins:
     """Margins, Ms and stability of the loop of ``gains`` around ``p``."""
-    L = pid_response(gains, p.T, p.w, tf) * p.P
-    rho = float(np.max(np.abs(np.linalg.eigvals(closed_loop_matrix(p, gains, tf)))))
-    stable = rho < 1.0 - 1e-9
+    kp, ki, kd = (abs(float(g)) for g in gains)
+    P, IP, DP = p.loop_bases(tf)
+    L = kp * P + ki * IP + kd * DP
+    stable = is_stable(p, gains, tf)
     ms = float(np.max(np.abs(1.0 / (1.0 + L))))
     mag = np.abs(L)
     # gain crossovers: the phase margin is L's angular distance from -1 there

@@ -4,6 +4,7 @@ the original controller, pid.yaml's document, the summary and the figures (a :cl
 from __future__ import annotations
 
 import dataclasses
+import math
 from pathlib import Path
 from typing import Mapping
 
@@ -14,34 +15,45 @@ from ..lazy import lazy
 from ..models.params import Model
 from ..version import __version__
 from .document import parse_config, pid_doc, read_config
-from .scenario import Scenario, from_log, replay
+from .linear import LoopMargins
+from .scenario import Metrics, Scenario, from_log, replay
 from .search import Tuning, tune
 
 tune_report = lazy("steerid.tune.figures", "tune_report")
 
 
+def _seconds(v: float) -> str:
+    return f"{v:.3g} s" if math.isfinite(v) else "not reached"
+
+
+def _run_line(label: str, mt: Metrics, mg: LoopMargins) -> str:
+    return (f"{label} rise {_seconds(mt.rise_time_s)}, overshoot {mt.overshoot_pct:.3g} %, settling "
+            f"{_seconds(mt.settling_time_s)}, final error {mt.steady_state_error:.3g} rad, "
+            f"peak {mt.peak_voltage_V:.3g} V "
+            f"(demand {mt.peak_demand_V:.3g} V); margins {mg.gain_margin_dB:.3g} dB, {mg.phase_margin_deg:.3g} deg, "
+            f"Ms {mg.peak_sensitivity:.3g}")
+
+
 def _lines(res: Tuning, sc: Scenario) -> list[str]:
-    kp, ki, kd = res.gains
-    mt, mg = res.metrics, res.margins
-    lines = [f"pid: kp {kp:.4g} V/rad, ki {ki:.4g} V/(rad s), kd {kd:.4g} V s/rad at {sc.rate_hz:g} Hz "
-             f"(R = {res.R:.3g}; search from the {res.start})",
-             f"tuned:    rise {mt.rise_time_s:.3g} s, overshoot {mt.overshoot_pct:.3g} %, settling "
-             f"{mt.settling_time_s:.3g} s, final error {mt.steady_state_error:.3g} rad, peak {mt.peak_voltage_V:.3g} V; "
-             f"margins {mg.gain_margin_dB:.3g} dB, {mg.phase_margin_deg:.3g} deg, Ms {mg.peak_sensitivity:.3g}"]
-    dm, dg = res.design_metrics, res.design.margins
-    lines.append(f"SIMC:     kp {res.design.gains[0]:.4g}, ki {res.design.gains[1]:.4g}, kd {res.design.gains[2]:.4g}: "
-                 f"rise {dm.rise_time_s:.3g} s, overshoot {dm.overshoot_pct:.3g} %, final error "
-                 f"{dm.steady_state_error:.3g} rad; margins {dg.gain_margin_dB:.3g} dB, {dg.phase_margin_deg:.3g} deg, "
-                 f"Ms {dg.peak_sensitivity:.3g}")
+    p = res.pid
+    extra = ""
+    if "setpoint_weight" in res.form.free or p.setpoint_weight != 1.0:
+        extra += f", setpoint weight {p.setpoint_weight:.3g}"
+    if p.friction_V > 0:
+        extra += f", friction compensation {p.friction_V:.3g} V outside {res.form.deadband_rad:.3g} rad"
+    lines = [f"pid: kp {p.kp:.4g} V/rad, ki {p.ki:.4g} V/(rad s), kd {p.kd:.4g} V s/rad{extra} at {sc.rate_hz:g} Hz "
+             f"(derivative of the {res.form.derivative}; R = {res.R:.3g}; search from the {res.start})",
+             _run_line("tuned:   ", res.metrics, res.margins)
+             + f"; {'within' if res.within_tolerance else 'NOT within'} the tolerance {res.tolerance_rad:.3g} rad"]
+    d = res.design
+    lines.append(f"SIMC:     kp {d.gains[0]:.4g}, ki {d.gains[1]:.4g}, kd {d.gains[2]:.4g}: "
+                 + _run_line("", res.design_metrics, d.margins).strip())
     if res.baseline is not None:
-        bm, bg = res.baseline[1], res.baseline[3]
-        lines.append(f"baseline: rise {bm.rise_time_s:.3g} s, overshoot {bm.overshoot_pct:.3g} %, settling "
-                     f"{bm.settling_time_s:.3g} s, final error {bm.steady_state_error:.3g} rad, peak "
-                     f"{bm.peak_voltage_V:.3g} V; margins {bg.gain_margin_dB:.3g} dB, {bg.phase_margin_deg:.3g} deg, "
-                     f"Ms {bg.peak_sensitivity:.3g}")
-    lines.append(f"robustness: the loop holds on {sum(ok for *_, ok in res.cases)}/{len(res.cases)} plants "
-                 f"(model, inertia and friction +-{res.constraints.perturbation:.0%}, base model, one more sample "
-                 f"of delay)")
+        lines.append(_run_line("baseline:", res.baseline.metrics, res.baseline.margins))
+    n = len(res.plants)
+    lines.append(f"robustness: stable on {sum(q.stable for q in res.plants)}/{n} plants, meets the constraints "
+                 f"(margins, tolerance) on {sum(q.meets for q in res.plants)}/{n} (model, inertia and friction "
+                 f"+-{res.constraints.perturbation:.0%}, base model, one more sample of delay)")
     return lines
 
 

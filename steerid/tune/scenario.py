@@ -10,14 +10,23 @@ it spans small and large moves both ways (:data:`DEFAULT_TARGETS`).
 the quantised encoder, the clamp, conditional anti-windup, the model's dead time) and
 returns an :class:`Outcome`: the index J = sum (Q e^2 + R u^2) dt over every controller
 update (holds included, so a loop that sticks short of a target pays for it), whether the
-loop stayed bounded, the worst overshoot, the error left at the end of each hold, the peak
-demand. :func:`simulate` adds MATLAB ``stepinfo`` per move for the report.
+loop stayed bounded, the worst overshoot, the error left at the end of each hold (the largest
+the encoder reads over the hold's last :data:`FINAL_WINDOW_S`, so a loop that hunts across the
+target is not judged by the instant it passes it), the peak demand and the time the drive is
+saturated. :func:`simulate` adds MATLAB ``stepinfo`` per move for the report.
+
+The controller's form (:class:`Form`, tune.yaml's ``controller`` block) is the textbook PID by
+default; a rig whose controller allows it may take the derivative of the measurement (no kick
+on a new target), weight the setpoint in the proportional term (kp (b r - y)) and add a Coulomb
+friction compensation (uf sign(e) while |e| exceeds a deadband): the parameters a form leaves
+free (``None``) are tuned with the gains (:class:`Pid` holds one setting).
 """
 
 from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import lru_cache
 
 import numpy as np
 
@@ -35,6 +44,100 @@ DEFAULT_DURATION = 28.5
 PENALTY = 1e12                  # a diverging loop's index: finite, and above anything a bounded loop scores
 LOG_PER_TICK = 10               # samples per controller period in the reported responses
 SEARCH_LOG_PER_TICK = 2         # ... and in the search, where only the updates and the peaks count
+FINAL_WINDOW_S = 0.25           # the final error of a hold: the largest over its last 0.25 s (at least 3
+FINAL_TICKS = 3                 # controller updates, at most half the hold)
+
+
+@dataclass(frozen=True)
+class Form:
+    """The controller the rig runs, as tune.yaml declares it; ``None`` marks a parameter tuned.
+
+    Attributes
+    ----------
+    derivative : str
+        ``"error"`` (the textbook PID) or ``"measurement"`` (minus the measured angle's derivative).
+    anti_windup : str
+        ``"conditional"`` (no integration while clamped) or ``"none"``.
+    setpoint_weight : float or None
+        b of kp (b r - y), in [0, 1]; 1 is the textbook PID; None: tuned.
+    friction_compensation_V : float or None
+        Volts added in the direction of the error while |e| > ``deadband_rad`` (0: none); None: tuned.
+    deadband_rad : float
+        Where the friction compensation stops (tune-pid sets it to the steady-state tolerance).
+    """
+
+    derivative: str = "error"
+    anti_windup: str = "conditional"
+    setpoint_weight: float | None = 1.0
+    friction_compensation_V: float | None = 0.0
+    deadband_rad: float = 0.0
+
+    @property
+    def free(self) -> tuple[str, ...]:
+        """The form's parameters tuned with kp, ki, kd, in the order of the search vector."""
+        return tuple(k for k, v in (("setpoint_weight", self.setpoint_weight),
+                                    ("friction_compensation_V", self.friction_compensation_V)) if v is None)
+
+    @property
+    def plain(self) -> bool:
+        """The textbook PID of a closed-loop log (docs/recordings.md)."""
+        return (self.derivative == "error" and self.setpoint_weight == 1.0 and self.friction_compensation_V == 0.0)
+
+    def settings(self, x) -> "Pid":
+        """The :class:`Pid` of a search vector (kp, ki, kd, then the free parameters; |x| taken, b clipped to 1)."""
+        x = [abs(float(v)) for v in x]
+        extra = dict(zip(self.free, x[3:]))
+        b = extra.get("setpoint_weight", self.setpoint_weight)
+        uf = extra.get("friction_compensation_V", self.friction_compensation_V)
+        return Pid(x[0], x[1], x[2], min(float(b), 1.0), float(uf))
+
+    def describe(self) -> str:
+        parts = [f"derivative of the {self.derivative}", f"{self.anti_windup} anti-windup"]
+        parts.append("setpoint weight tuned" if self.setpoint_weight is None else
+                     f"setpoint weight {self.setpoint_weight:g}")
+        if self.friction_compensation_V != 0.0:
+            parts.append("friction compensation " + ("tuned" if self.friction_compensation_V is None else
+                                                     f"{self.friction_compensation_V:g} V") +
+                         f" outside {self.deadband_rad:.3g} rad")
+        return ", ".join(parts)
+
+
+@dataclass(frozen=True)
+class Pid:
+    """One controller setting: the gains and the form's tuned parameters.
+
+    Attributes
+    ----------
+    kp, ki, kd : float
+        V/rad, V/(rad s), V s/rad.
+    setpoint_weight : float
+        b of kp (b r - y).
+    friction_V : float
+        The friction compensation (0: none).
+    """
+
+    kp: float
+    ki: float
+    kd: float
+    setpoint_weight: float = 1.0
+    friction_V: float = 0.0
+
+    @property
+    def gains(self) -> tuple[float, float, float]:
+        return (self.kp, self.ki, self.kd)
+
+    def vector(self, form: Form) -> tuple[float, ...]:
+        """The search vector of this setting under ``form``."""
+        extra = {"setpoint_weight": self.setpoint_weight, "friction_compensation_V": self.friction_V}
+        return self.gains + tuple(extra[k] for k in form.free)
+
+
+def as_pid(gains) -> Pid:
+    """A :class:`Pid` from a Pid or a (kp, ki, kd) sequence."""
+    if isinstance(gains, Pid):
+        return gains
+    kp, ki, kd = (abs(float(g)) for g in gains)
+    return Pid(kp, ki, kd)
 
 
 @dataclass(frozen=True)
@@ -50,10 +153,11 @@ class Scenario:
     Q: float = 1.0
     R: float | None = None           # None: auto (Bryson's rule, see tune.search)
     source: str = "default"          # "default", "config" or the recorded experiment's id
+    form: Form = Form()
 
     def largest_move(self) -> float:
-        levels = np.array([self.start] + [b for _, b in self.targets], float)
-        return float(max(np.max(np.abs(np.diff(levels))), 1e-9))
+        levels = [self.start] + [b for _, b in self.targets]
+        return float(max(max(abs(b - a) for a, b in zip(levels, levels[1:])), 1e-9))
 
 
 @dataclass(frozen=True, eq=False)
@@ -61,11 +165,12 @@ class Outcome:
     """What one run of the scenario measures (cheap: no stepinfo)."""
 
     index: float
-    bounded: bool                    # finite, never 10 moves away, still following at the end
+    bounded: bool                    # finite, never 10 moves away, the last hold ending within half a move
     overshoot_pct: float             # worst move
     final_errors: np.ndarray         # |error| the encoder reads at the end of each hold (rad)
     peak_demand: float               # largest |controller output| before the clamp
     peak_u: float                    # ... after it
+    saturated_s: float               # time the controller's output is at the clamp
     t: np.ndarray
     y: np.ndarray
     u: np.ndarray
@@ -81,6 +186,7 @@ class Response:
     index: float
     peak_u: float
     peak_demand: float
+    saturated_s: float
     steps: tuple[StepInfo, ...]
     stable: bool
     final_errors: np.ndarray
@@ -94,7 +200,8 @@ def from_log(rec: Recording, v_limit: float, quantum: float) -> Scenario:
     ctrl = rec.controller
     start = float(rec["position"][0]) + 0.5 * quantum
     return Scenario(targets=tuple(targets), duration=float(t[-1] - t[0]), start=start, rate_hz=ctrl.rate_hz,
-                    v_limit=v_limit, quantum=quantum, profile=ctrl.profile, source=rec.id)
+                    v_limit=v_limit, quantum=quantum, profile=ctrl.profile, source=rec.id,
+                    form=Form(derivative=ctrl.derivative, anti_windup=ctrl.anti_windup))
 
 
 def move_sizes(sc: Scenario) -> np.ndarray:
@@ -117,49 +224,94 @@ def _moves(sc: Scenario):
     return out
 
 
-def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TICK,
-        ctrl: Controller | None = None) -> Outcome:
-    """Run the scenario with ``gains`` (taken as |gains|) on ``model``; ``ctrl`` gives a recorded
-    controller's derivative and anti-windup variants (default: error derivative, conditional)."""
-    E, delay = ext_params(model, model.motor is None)
+@dataclass(frozen=True, eq=False)
+class _Grid:
+    """What every run of one scenario shares: the log and tick times and each move's slices of them."""
+
+    t: np.ndarray
+    t_ref: np.ndarray
+    ref: np.ndarray
+    moves: tuple            # per move: (target, start index or -1 at t = 0, slice of t, slice of the ticks, step?)
+
+
+@lru_cache(maxsize=32)
+def _grid(sc: Scenario, log_per_tick: int) -> _Grid:
     dt = 1.0 / sc.rate_hz
     n_ticks = int(round(sc.duration * sc.rate_hz))
     t = np.arange(n_ticks * log_per_tick + 1) * (dt / log_per_tick)
-    t_ref = np.array([a for a, _ in sc.targets], float)
-    ref = np.array([b for _, b in sc.targets], float)
+    t_tick = np.arange(int(math.floor(t[-1] / dt + 1e-9)) + 1) * dt       # the kernel's update times
+    moves = []
+    for ts, te, target in _moves(sc):
+        i0, i1 = np.searchsorted(t, ts - 1e-9, "left"), np.searchsorted(t, te + 1e-9, "right")
+        if i1 <= i0:
+            continue
+        k0, k1 = np.searchsorted(t_tick, ts - 1e-9, "left"), np.searchsorted(t_tick, te - 1e-9, "right")
+        if k1 > k0:
+            window = min(max(FINAL_WINDOW_S, FINAL_TICKS * dt), 0.5 * (te - ts))
+            k0 = max(k0, int(np.searchsorted(t_tick, t_tick[k1 - 1] - window - 1e-9, "left")))
+        moves.append((float(ts), float(target), slice(int(i0), int(i1)), slice(int(k0), int(k1))))
+    return _Grid(t, np.array([a for a, _ in sc.targets], float), np.array([b for _, b in sc.targets], float),
+                 tuple(moves))
+
+
+def kernel_plant(model: Model) -> tuple[np.ndarray, float]:
+    """(kernel parameter array, dead time) of ``model``, as :func:`run` takes them precomputed."""
+    E, delay = ext_params(model, model.motor is None)
+    return kernel_array(E), float(delay)
+
+
+def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TICK,
+        ctrl: Controller | None = None, plant: tuple[np.ndarray, float] | None = None) -> Outcome:
+    """Run the scenario with ``gains`` (a :class:`Pid`, or kp, ki, kd taken as |gains|) on ``model``
+    under the scenario's :class:`Form`; ``ctrl`` gives a recorded controller's derivative and
+    anti-windup variants instead (a textbook PID otherwise); ``plant`` is ``kernel_plant(model)``
+    where the caller runs one model many times."""
+    E, delay = plant if plant is not None else kernel_plant(model)
+    dt = 1.0 / sc.rate_hz
+    g = _grid(sc, int(log_per_tick))
+    t = g.t
     vp, ap = (sc.profile.max_speed, sc.profile.max_accel) if sc.profile else (0.0, 0.0)
-    kp, ki, kd = (abs(float(g)) for g in gains)
-    dmeas = 1 if ctrl is not None and ctrl.derivative == "measurement" else 0
-    aw = 0 if ctrl is not None and ctrl.anti_windup == "none" else 1
-    y, w, u, sp, t_tick, e, raw = closed_loop(kernel_array(E), float(delay), kp, ki, kd,
-                                              float(sc.d_filter), dmeas, aw, float(sc.rate_hz), t, t_ref, ref,
+    pid = as_pid(gains)
+    derivative, anti_windup = (ctrl.derivative, ctrl.anti_windup) if ctrl is not None else \
+        (sc.form.derivative, sc.form.anti_windup)
+    dmeas = 1 if derivative == "measurement" else 0
+    aw = 0 if anti_windup == "none" else 1
+    uf = pid.friction_V if ctrl is None else 0.0
+    bw = pid.setpoint_weight if ctrl is None else 1.0
+    y, w, u, sp, t_tick, e, raw = closed_loop(E, delay, pid.kp, pid.ki, pid.kd,
+                                              float(sc.d_filter), dmeas, aw, float(bw), float(uf),
+                                              float(sc.form.deadband_rad), float(sc.rate_hz), t, g.t_ref, g.ref,
                                               float(sc.v_limit), float(sc.start), float(sc.quantum), float(vp),
                                               float(ap))
-    u_tick = np.clip(raw, -sc.v_limit, sc.v_limit)
     R = sc.R if sc.R is not None else 0.0
     big = 10.0 * sc.largest_move()
-    finite = bool(np.all(np.isfinite(y)) and np.all(np.isfinite(e)))
-    ok = finite and float(np.max(np.abs(e))) < big
-    tail = np.abs(sp - y)[-max(len(y) // 10, 2):]
-    ok = ok and bool(np.max(tail) <= 0.5 * big / 10.0 + 1e-9)
-    if finite and float(np.max(np.abs(e))) < big:
-        index = float(np.sum(sc.Q * e**2 + R * u_tick**2) * dt)
+    abs_e = np.abs(e)
+    e_max = float(abs_e.max())
+    finite = math.isfinite(e_max) and math.isfinite(float(y.max())) and math.isfinite(float(y.min()))
+    ok = finite and e_max < big
+    if finite and e_max < big:
+        u_tick = np.clip(raw, -sc.v_limit, sc.v_limit)
+        index = float((sc.Q * np.dot(e, e) + R * np.dot(u_tick, u_tick)) * dt)
     else:
-        index = PENALTY * (1.0 + (float(np.nanmax(np.abs(e))) if np.any(np.isfinite(e)) else 1e6))
+        index = PENALTY * (1.0 + (float(np.nanmax(abs_e)) if np.any(np.isfinite(e)) else 1e6))
     over, finals = 0.0, []
-    y0 = sc.start
-    for ts, te, target in _moves(sc):
-        m = (t >= ts - 1e-9) & (t <= te + 1e-9)
-        if not np.any(m):
-            continue
-        start = float(np.interp(ts, t, y)) if ts > 0 else y0
+    still = _still(sc)
+    for ts, target, seg, ticks in g.moves:
+        start = float(np.interp(ts, t, y)) if ts > 0 else sc.start
         step = target - start
-        if abs(step) > _still(sc) and finite:
-            over = max(over, 100.0 * float(np.max((y[m] - target) * math.copysign(1.0, step))) / abs(step))
-        k = np.flatnonzero(t_tick <= te - 1e-9)
-        finals.append(abs(float(e[k[-1]])) if k.size and finite else math.inf)
-    return Outcome(index, ok, over, np.array(finals), float(np.max(np.abs(raw))) if finite else math.inf,
-                   float(np.max(np.abs(u))) if finite else math.inf, t, y, u, sp)
+        if abs(step) > still and finite:
+            ys = y[seg]
+            peak = float(ys.max()) - target if step > 0 else target - float(ys.min())
+            over = max(over, 100.0 * peak / abs(step))
+        finals.append(float(abs_e[ticks].max()) if ticks.stop > ticks.start and finite else math.inf)
+    if ok and finals:       # still following at the end: the last hold ends within half the largest move
+        ok = finals[-1] <= 0.5 * big / 10.0 + 1e-9
+    if finite:
+        abs_raw = np.abs(raw)
+        sat = float(np.count_nonzero(abs_raw > sc.v_limit) * dt)
+        return Outcome(index, ok, over, np.array(finals), float(abs_raw.max()), float(np.abs(u).max()), sat,
+                       t, y, u, sp)
+    return Outcome(index, ok, over, np.array(finals), math.inf, math.inf, math.inf, t, y, u, sp)
 
 
 def simulate(model: Model, gains, sc: Scenario, ctrl: Controller | None = None) -> Response:
@@ -176,7 +328,8 @@ def simulate(model: Model, gains, sc: Scenario, ctrl: Controller | None = None) 
             continue
         s = stepinfo(t[m] - ts, y[m], yinit=y0, yfinal=target, target=target)
         steps.append(replace(s, steady_state_error=abs(target - float(y[m][-1]))))
-    return Response(t, y, o.u, o.sp, o.index, o.peak_u, o.peak_demand, tuple(steps), o.bounded, o.final_errors)
+    return Response(t, y, o.u, o.sp, o.index, o.peak_u, o.peak_demand, o.saturated_s, tuple(steps), o.bounded,
+                    o.final_errors)
 
 
 @dataclass(frozen=True)
@@ -188,6 +341,7 @@ class Metrics:
     steady_state_error: float
     index: float
     peak_demand_V: float = math.nan
+    saturated_s: float = 0.0
 
 
 def metrics(r: Response) -> Metrics:
@@ -197,7 +351,7 @@ def metrics(r: Response) -> Metrics:
         return float(max(vals)) if vals and all(math.isfinite(v) for v in vals) else math.inf
     sse = float(np.max(r.final_errors)) if r.final_errors.size else math.nan
     return Metrics(worst("rise_time"), worst("overshoot_pct"), worst("settling_time"), r.peak_u, sse, r.index,
-                   r.peak_demand)
+                   r.peak_demand, r.saturated_s)
 
 
 @dataclass(frozen=True, eq=False)
