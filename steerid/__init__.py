@@ -11,7 +11,7 @@ use so that the command line starts fast:
 from .version import __version__
 
 __all__ = ["__version__", "Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose",
-           "tune_pid", "calibrate_bench", "simulate", "compare", "to_control"]
+           "tune_pid", "calibrate_bench", "simulate", "compare", "to_control", "next_experiment"]
 
 
 def __getattr__(name: str):

@@ -449,5 +449,42 @@ def compare(model, rset) -> Result:
                   lambda f: compare_report(res, f, rs.rig.linear))
 
 
+def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
+    """The experiments to record next and the standard errors they are predicted to bring
+    (``steerid next-experiment``).
+
+    Parameters
+    ----------
+    rset : RecordingSet or path
+        The set the model was fitted to.
+    model : Result of :func:`fit_load` or :func:`diagnose`, Model or path
+        Its load's J, b and Tc are what the plan is for (a diagnosis's effects are held at their values).
+    budget_s : float
+        Rig time for the new experiments (s).
+
+    Returns
+    -------
+    Result
+        The document is next-plan.yaml's: a plan :func:`simulate` runs (``experiments``) with its
+        ``prediction`` (per parameter ``std_now``, ``std_after``).
+
+    Examples
+    --------
+    >>> p = next_experiment("recordings/example", "configs/example-model.yaml", budget_s=20)
+    >>> p.to_dict()["used_s"] <= 20 and p.to_dict()["experiments"][0]["kind"]
+    'open-loop-step'
+    """
+    from .nextexp.document import plan_doc, plan_lines
+    from .nextexp.search import next_experiment as _next
+    plan_report = lazy("steerid.nextexp.figures", "plan_report")
+    rs = _set(rset)
+    m, _ = _model(model)
+    res = _next(rs, m, budget_s)
+    name = model if isinstance(model, (str, Path)) else "<model>"
+    return Result("next-experiment", res, plan_doc(res, rs.name), tuple(plan_lines(res)), tuple(res.notes),
+                  f"steerid {__version__} next-experiment {rs.manifest} --model {name} --budget-s {budget_s:g}",
+                  lambda f: plan_report(res, f))
+
+
 __all__ = ["Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose", "tune_pid",
-           "calibrate_bench", "simulate", "compare"]
+           "calibrate_bench", "simulate", "compare", "next_experiment"]

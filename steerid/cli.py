@@ -264,6 +264,31 @@ def compare_cmd(
     _echo_run(compare_step(set_path, model, out, report), quiet)
 
 
+@app.command("next-experiment")
+@command
+def next_experiment_cmd(
+    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
+    model: Path = typer.Option(..., "--model", help="The fitted model: model.yaml (fit-load) or diagnosis.yaml "
+                               "(its effects held at their values)."),
+    budget_s: float = typer.Option(120.0, "--budget-s", help="Rig time for the new experiments, seconds."),
+    out: Path = typer.Option(Path(STEPS["next-experiment"].output), "-o", "--out",
+                             help="Where to write the plan (simulate's plan format, with its predictions)."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
+    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
+) -> None:
+    """Propose the experiments to record next, with the standard errors they are predicted to bring.
+
+    From the model's sensitivities (the information of the output-error fit fit-load solves, with
+    the residual the model leaves on the set), open-loop steps within the drive's limit and the
+    travel the set covered are chosen greedily to lower the worst relative standard error of the
+    load's J, b and Tc within the budget. The plan runs as it is in `steerid simulate` or on the rig.
+
+    Example:  steerid next-experiment recordings/example --model model.yaml --budget-s 60 -o next-plan.yaml
+    """
+    from .steps import next_experiment_step
+    _echo_run(next_experiment_step(set_path, model, out, budget_s, report), quiet)
+
+
 @app.command("batch")
 @command
 def batch_cmd(

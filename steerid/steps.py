@@ -90,6 +90,13 @@ def compare_step(set_path: Path, model: Path, out: Path, report: Path | None = N
     return _written(api.compare(Path(model), api.read_set(set_path)), out, report)
 
 
+def next_experiment_step(set_path: Path, model: Path, out: Path, budget_s: float = 120.0,
+                         report: Path | None = None) -> StepRun:
+    from . import api
+    _claim(out, report, set_path, model)
+    return _written(api.next_experiment(api.read_set(set_path), Path(model), budget_s), out, report)
+
+
 @dataclass(frozen=True)
 class Step:
     """One pipeline step as the CLI, batch and their summaries see it."""
@@ -125,4 +132,6 @@ STEPS: dict[str, Step] = {s.name: s for s in (
           ("method", "inertia_compensation.method", "s"))),
     Step("compare", "compare.yaml", compare_step, (("", "compare-"),),
          (("free-run fit %", "free_run.median_fit_pct", ".2f"),)),
+    Step("next-experiment", "next-plan.yaml", next_experiment_step, (("", "next-experiment.png"),),
+         (("worst rel. std after", "prediction.criterion_after", ".3g"),)),
 )}

@@ -113,7 +113,8 @@ def test_doctests(module, monkeypatch):
 # --- the import structure --------------------------------------------------------------------------
 # layers from the bottom; a module may import its own layer's packages only as listed in ORDER
 LAYERS = [{"errors", "version", "lazy", "models"}, {"effects"}, {"core"}, {"io"},
-          {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest", "compare"}, {"api"}, {"steps"},
+          {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest", "compare", "nextexp"}, {"api"},
+          {"steps"},
           {"batch"}, {"cli", "demo", "__main__", ""}]
 ORDER = {"load": {"motor"}, "diagnosis": {"load"}, "simulation": {"bench"}, "__main__": {"cli"}, "": {"api", "version"}}
 

@@ -69,3 +69,25 @@ def test_without_current_limit_modelling_the_high_steps_bias_tau():
     assert np.all(naive.steps.tau[top] > 1.1 * truth.tau)             # +12 %: the ramp reads as lag
     assert np.all(np.abs(good.steps.tau[top] / truth.tau - 1) < 0.01)
     assert np.all(naive.steps.rms[top] > 3 * good.steps.rms[top])     # and the fit is visibly wrong
+
+
+def test_every_speed_sweep_counts(tmp_path):
+    """A set with two speed-vs-voltage experiments (the old sweep and a new one): both enter one line (the
+    second was silently dropped before), so K is known about sqrt(2) better than from either alone and the
+    figure shows every point; the note names both."""
+    import yaml
+    model = read_model(CONFIGS / "example-model.yaml")
+    plan = yaml.safe_load((CONFIGS / "example-plan.yaml").read_text())
+    motor_kinds = [e for e in plan["experiments"] if e["kind"] in ("speed-vs-voltage", "generator", "torque-arm",
+                                                                    "breakaway", "motor-step")]
+    sweep2 = dict(motor_kinds[0], id="speed-sweep-2")
+    one = dict(plan, experiments=motor_kinds)
+    two = dict(plan, experiments=motor_kinds + [sweep2])
+    write_set(simulate_plan(model, one), tmp_path / "one")
+    write_set(simulate_plan(model, two), tmp_path / "two")
+    r1, r2 = fit_motor(read_set(tmp_path / "one")), fit_motor(read_set(tmp_path / "two"))
+    n = len(motor_kinds[0]["voltages_V"])
+    assert r1.speed.x.size == n and r2.speed.x.size == 2 * n and r2.speed.id == "speed-sweep+speed-sweep-2"
+    assert any("speed-sweep, speed-sweep-2" in note for note in r2.notes)
+    assert r2.std["K"] == pytest.approx(r1.std["K"] / np.sqrt(2), rel=0.35)
+    assert abs(r2.motor.K - model.motor.K) < 4 * r2.std["K"]

@@ -37,6 +37,7 @@ from ..core.freerun import FreeRun, free_run, warnings_of
 from . import refine
 
 NAMES = ("J", "b", "Tc")
+WIDE_STD = 0.10                # a standard error above this share of its value is named in the summary
 WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start
 WINDOW_MAX_S = 1.0
 MOVING_FRACTION = 0.02    # IDIM uses samples faster than this share of the top speed
@@ -121,6 +122,11 @@ class LoadFit:
         for b in self.breakaways:
             lines.append(f"  break-away {b.id}: Tc = {b.Tc:.4g} +- {b.std:.2g} {u[2]} "
                          f"(fitted {self.result.x[2]:.4g})")
+        wide = [k for i, k in enumerate(NAMES)
+                if self.result.x[i] != 0 and self.result.std[i] > WIDE_STD * abs(self.result.x[i])]
+        if wide and not self.effort:
+            lines.append(f"  {', '.join(wide)}: std above {WIDE_STD:.0%} of the value; steerid next-experiment "
+                         "proposes the open-loop steps that lower it, with the std predicted")
         return "\n".join(lines)
 
 

@@ -167,3 +167,67 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, ra
             applied = u
         k += 1
     return pos, spd, volt, sp_log, t_tick, e_tick, raw_tick
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def loop_outcome(t, y, u, e, raw, vmax, Q, R, dt, big, still, start, m_ts, m_target, m_i0, m_i1, m_k0, m_k1):
+    """What a tuning run measures, from :func:`closed_loop`'s output (tune/scenario.py ``run``): whether
+    it is finite, the index sum (Q e^2 + R clamp(raw)^2) dt, the largest |e|, the worst overshoot in %
+    of its move (moves larger than ``still``, from ``start`` or the position at the move's time), each
+    move's largest |e| over its ticks m_k0..m_k1, the peak demand and output, and the updates at the clamp.
+    """
+    n = y.shape[0]
+    finite = True
+    for i in range(n):
+        if not math.isfinite(y[i]):
+            finite = False
+            break
+    e_max = 0.0
+    index = 0.0
+    peak_d = 0.0
+    sat = 0
+    for k in range(e.shape[0]):
+        a = abs(e[k])
+        if not math.isfinite(a):
+            finite = False
+        if a > e_max:
+            e_max = a
+        r = raw[k]
+        ar = abs(r)
+        if ar > peak_d:
+            peak_d = ar
+        if ar > vmax:
+            sat += 1
+            r = vmax if r > 0 else -vmax
+        index += Q * e[k] * e[k] + R * r * r
+    peak_u = 0.0
+    for i in range(n):
+        if abs(u[i]) > peak_u:
+            peak_u = abs(u[i])
+    nm = m_ts.shape[0]
+    finals = np.empty(nm)
+    over = 0.0
+    h = t[1] - t[0] if n > 1 else 1.0
+    for j in range(nm):
+        ts, target = m_ts[j], m_target[j]
+        if ts > 0:
+            x = (ts - t[0]) / h
+            i0 = min(max(int(math.floor(x)), 0), n - 2)
+            f = x - i0
+            s0 = y[i0] + f * (y[i0 + 1] - y[i0])
+        else:
+            s0 = start
+        step = target - s0
+        if abs(step) > still:
+            pk = -math.inf
+            for i in range(m_i0[j], m_i1[j]):
+                v = y[i] - target if step > 0 else target - y[i]
+                if v > pk:
+                    pk = v
+            over = max(over, 100.0 * pk / abs(step))
+        fm = -1.0
+        for k in range(m_k0[j], m_k1[j]):
+            if abs(e[k]) > fm:
+                fm = abs(e[k])
+        finals[j] = fm if fm >= 0.0 else math.inf
+    return finite, index * dt, e_max, over, finals, peak_d, peak_u, sat * dt

@@ -133,46 +133,69 @@ def speed_line(V: np.ndarray, K: float, V0: float) -> np.ndarray:
     return np.where(np.abs(V) > V0, K * (V - np.sign(V) * V0), 0.0)
 
 
-def fit_speed_voltage(rec: Recording) -> LineFit:
-    V, w = rec["voltage"], rec["speed"]
+def _ids(recs) -> str:
+    return "+".join(r.id for r in recs)
+
+
+def _many(recs) -> list[Recording]:
+    return [recs] if isinstance(recs, Recording) else list(recs)
+
+
+def fit_speed_voltage(recs) -> LineFit:
+    """K and V0 from the points of every speed-vs-voltage experiment in ``recs`` (a Recording or several):
+    one line through all of them."""
+    recs = _many(recs)
+    V = np.concatenate([r["voltage"] for r in recs])
+    w = np.concatenate([r["speed"] for r in recs])
+    rid, kind = _ids(recs), recs[0].kind
     moving = np.abs(w) > 1e-9 * max(1.0, float(np.max(np.abs(w))))
-    _need_points(int(moving.sum()), 3, rec.id, rec.kind, "points with the shaft turning")
+    _need_points(int(moving.sum()), 3, rid, kind, "points with the shaft turning")
     if len(np.unique(np.round(V[moving], 6))) < 2:
-        raise NoAnswerError(f"experiment '{rec.id}' ({rec.kind}): all points at one voltage; no slope")
+        raise NoAnswerError(f"experiment '{rid}' ({kind}): all points at one voltage; no slope")
     X = np.column_stack([V, -np.sign(V)])
     res = robust_linear(X[moving], w[moving], ("K", "K*V0"))
-    return LineFit(rec.id, V, w, moving, res, np.where(moving, X @ res.x, 0.0))
+    return LineFit(rid, V, w, moving, res, np.where(moving, X @ res.x, 0.0))
 
 
-def fit_generator(rec: Recording) -> tuple[LineFit, list[str]]:
+def fit_generator(recs) -> tuple[LineFit, list[str]]:
+    """kg from every generator experiment in ``recs``: the filtered speed and voltage of each, one line
+    through all (each experiment filtered on its own, so no derivative spans two of them)."""
     notes = []
-    t, (th, V), resampled = uniform(rec.t, rec["position"], rec["voltage"])
-    if resampled:
-        notes.append(f"{rec.id}: time not uniform; resampled to {1 / (t[1] - t[0]):.4g} Hz")
-    if len(t) < 20:
-        raise NoAnswerError(f"experiment '{rec.id}' (generator): {len(t)} samples, at least 20 needed")
-    w = sg_derivative(t, th)
-    Vs = sg_smooth(t, V)
-    if np.max(np.abs(w)) < 1.0:
-        raise NoAnswerError(f"experiment '{rec.id}' (generator): the shaft hardly turned "
-                            f"(peak speed {np.max(np.abs(w)):.2g} rad/s)")
+    ws, vs = [], []
+    recs = _many(recs)
+    for rec in recs:
+        t, (th, V), resampled = uniform(rec.t, rec["position"], rec["voltage"])
+        if resampled:
+            notes.append(f"{rec.id}: time not uniform; resampled to {1 / (t[1] - t[0]):.4g} Hz")
+        if len(t) < 20:
+            raise NoAnswerError(f"experiment '{rec.id}' (generator): {len(t)} samples, at least 20 needed")
+        w = sg_derivative(t, th)
+        if np.max(np.abs(w)) < 1.0:
+            raise NoAnswerError(f"experiment '{rec.id}' (generator): the shaft hardly turned "
+                                f"(peak speed {np.max(np.abs(w)):.2g} rad/s)")
+        ws.append(w)
+        vs.append(sg_smooth(t, V))
+        win = max(int(round(0.05 / (t[1] - t[0]))), 1)
+    w, Vs = np.concatenate(ws), np.concatenate(vs)
     X = np.column_stack([w, np.ones_like(w)])
     res = robust_linear(X, Vs, ("kg", "offset"))
     # neighbouring filtered samples are correlated: the effective number of points is about n / window
-    win = max(int(round(0.05 / (t[1] - t[0]))), 1)
     res = FitResult(res.x, res.std * math.sqrt(win), res.cov * win, res.residuals, res.dof, res.names, res.weights)
-    return LineFit(rec.id, w, Vs, np.ones_like(w, bool), res, X @ res.x), notes
+    return LineFit(_ids(recs), w, Vs, np.ones_like(w, bool), res, X @ res.x), notes
 
 
-def fit_torque_arm(rec: Recording) -> LineFit:
-    torque = rec["mass"] * G * float(rec.keys["arm_length_m"])
-    i = rec["current"]
-    _need_points(len(i), 3, rec.id, rec.kind, "weights")
+def fit_torque_arm(recs) -> LineFit:
+    """kt and Tcf from every torque-arm experiment in ``recs`` (each with its own arm length): one line."""
+    recs = _many(recs)
+    torque = np.concatenate([r["mass"] * G * float(r.keys["arm_length_m"]) for r in recs])
+    i = np.concatenate([r["current"] for r in recs])
+    rid, kind = _ids(recs), recs[0].kind
+    _need_points(len(i), 3, rid, kind, "weights")
     if np.ptp(torque) <= 0:
-        raise NoAnswerError(f"experiment '{rec.id}' (torque-arm): every row has the same weight; no slope")
+        raise NoAnswerError(f"experiment '{rid}' (torque-arm): every row has the same weight; no slope")
     X = np.column_stack([torque, np.ones_like(torque)])
     res = robust_linear(X, i, ("1/kt", "Tcf/kt"))
-    return LineFit(rec.id, torque, i, np.ones_like(i, bool), res, X @ res.x)
+    return LineFit(rid, torque, i, np.ones_like(i, bool), res, X @ res.x)
 
 
 class NoMotion(NoAnswerError):
@@ -379,19 +402,20 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     notes: list[str] = []
     std: dict[str, float] = {"R": math.nan}
 
-    def one(kind):
+    def every(kind):
         recs = rset.of_kind(kind)
         if len(recs) > 1:
-            notes.append(f"{len(recs)} {kind} experiments: using '{recs[0].id}' for the line and the rest as checks")
-        return recs[0] if recs else None
+            notes.append(f"{len(recs)} {kind} experiments ({', '.join(r.id for r in recs)}): one line through the "
+                         "points of all of them")
+        return recs
 
-    sv_rec, gen_rec, arm_rec = one("speed-vs-voltage"), one("generator"), one("torque-arm")
-    speed = fit_speed_voltage(sv_rec) if sv_rec else None
+    sv_recs, gen_recs, arm_recs = every("speed-vs-voltage"), every("generator"), every("torque-arm")
+    speed = fit_speed_voltage(sv_recs) if sv_recs else None
     gen = None
-    if gen_rec:
-        gen, n = fit_generator(gen_rec)
+    if gen_recs:
+        gen, n = fit_generator(gen_recs)
         notes += n
-    arm = fit_torque_arm(arm_rec) if arm_rec else None
+    arm = fit_torque_arm(arm_recs) if arm_recs else None
     breaks = tuple(fit_breakaway(r, quantum) for r in rset.of_kind("breakaway"))
 
     kg, kt, Tcf_arm, Tcf_arm_std = _gains(gen, arm, std, warnings, rset.manifest)

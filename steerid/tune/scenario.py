@@ -33,7 +33,7 @@ import numpy as np
 from ..core.plant import ext_params
 from ..core.recording import Controller, Profile, Recording
 from ..core.stepinfo import StepInfo, stepinfo
-from ..models.closed_loop import closed_loop
+from ..models.closed_loop import closed_loop, loop_outcome
 from ..models.layout import kernel_array
 from ..models.params import Model
 
@@ -231,7 +231,8 @@ class _Grid:
     t: np.ndarray
     t_ref: np.ndarray
     ref: np.ndarray
-    moves: tuple            # per move: (target, start index or -1 at t = 0, slice of t, slice of the ticks, step?)
+    moves: tuple            # per move: (start time, target, slice of t, slice of the ticks)
+    arrays: tuple           # the same as arrays for the compiled outcome (models.closed_loop.loop_outcome)
 
 
 @lru_cache(maxsize=32)
@@ -250,8 +251,11 @@ def _grid(sc: Scenario, log_per_tick: int) -> _Grid:
             window = min(max(FINAL_WINDOW_S, FINAL_TICKS * dt), 0.5 * (te - ts))
             k0 = max(k0, int(np.searchsorted(t_tick, t_tick[k1 - 1] - window - 1e-9, "left")))
         moves.append((float(ts), float(target), slice(int(i0), int(i1)), slice(int(k0), int(k1))))
+    arrays = (np.array([m[0] for m in moves], float), np.array([m[1] for m in moves], float),
+              np.array([m[2].start for m in moves], np.int64), np.array([m[2].stop for m in moves], np.int64),
+              np.array([m[3].start for m in moves], np.int64), np.array([m[3].stop for m in moves], np.int64))
     return _Grid(t, np.array([a for a, _ in sc.targets], float), np.array([b for _, b in sc.targets], float),
-                 tuple(moves))
+                 tuple(moves), arrays)
 
 
 def kernel_plant(model: Model) -> tuple[np.ndarray, float]:
@@ -285,6 +289,13 @@ def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TI
                                               float(ap))
     R = sc.R if sc.R is not None else 0.0
     big = 10.0 * sc.largest_move()
+    finite, index, e_max, over, finals, peak_d, peak_u, sat = loop_outcome(
+        t, y, u, e, raw, float(sc.v_limit), float(sc.Q), float(R), dt, big, _still(sc), float(sc.start), *g.arrays)
+    if finite:
+        ok = e_max < big and (finals.size == 0 or finals[-1] <= 0.5 * big / 10.0 + 1e-9)
+        if e_max >= big:
+            index = PENALTY * (1.0 + e_max)
+        return Outcome(index, bool(ok), over, finals, peak_d, peak_u, sat, t, y, u, sp)
     abs_e = np.abs(e)
     e_max = float(abs_e.max())
     finite = math.isfinite(e_max) and math.isfinite(float(y.max())) and math.isfinite(float(y.min()))

@@ -1,0 +1,58 @@
+"""next-plan.yaml: a plan ``steerid simulate`` runs (and the rig's operator follows), with its predictions."""
+
+from __future__ import annotations
+
+from .search import NextPlan
+
+UNITS = {"J": "kg_m2", "b": "N_m_s_per_rad", "Tc": "N_m"}
+
+
+def plan_doc(p: NextPlan, set_name: str) -> dict:
+    """The document: ``name``, ``seed``, ``rig``, ``experiments`` (simulate's plan format) and ``prediction``."""
+    exps = [{"kind": "open-loop-step", "id": f"next-{i + 1:02d}", "start_rad": float(c.start_rad),
+             "rate_hz": float(p.rate_hz), "sequence": [[float(v), float(d)] for v, d in c.sequence],
+             "notes": f"{c.voltage_V:g} V pulses of {c.hold_s:g} s both ways; moves the motor shaft "
+                      f"{c.span_rad:.3g} rad peak to peak on the model"}
+            for i, c in enumerate(p.chosen)]
+    params = {}
+    for k, v, a, b in zip(p.names, p.values, p.std_now, p.std_after):
+        params[k] = {"value": float(v), "unit": UNITS.get(k, ""), "std_now": float(a), "std_after": float(b),
+                     "reduction_pct": float(100.0 * (1.0 - b / a)) if a > 0 else 0.0}
+    return {
+        "name": f"{set_name}-next",
+        "seed": 1,
+        "rig": dict(p.rig),
+        "experiments": exps,
+        "budget_s": p.budget_s,
+        "used_s": p.used_s,
+        "prediction": {
+            "parameters": params,
+            "criterion": "the worst relative standard error (std / |value|) of the load's J, b and Tc, "
+                         "lowered greedily per second of rig time",
+            "criterion_now": p.criterion_now,
+            "criterion_after": p.criterion_after,
+            "definition": "standard errors of the output-error fit fit-load solves (the data part, std_data): "
+                          "s^2 (J'J_now + J'J_new)^-1 from the model's sensitivities on the set's experiments and "
+                          "on the proposed ones; s^2 the refit's residual level predicted from white encoder "
+                          "noise (noise_rad) and the logged voltage's noise (noise_V) averaged over each held level",
+            "noise_rad": p.noise_rad,
+            "noise_V": p.noise_V,
+            "travel_rad": [float(p.travel_rad[0]), float(p.travel_rad[1])],
+            "causes": [],
+        },
+        "notes": list(p.notes),
+    }
+
+
+def plan_lines(p: NextPlan) -> list[str]:
+    lines = [f"next-experiment: {len(p.chosen)} open-loop step(s), {p.used_s:.3g} s of the {p.budget_s:g} s budget; "
+             f"worst relative std {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %"]
+    for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):
+        lines.append(f"  {k}: std {a:.3g} -> {b:.3g} ({100 * a / abs(v):.3g} % -> {100 * b / abs(v):.3g} % of "
+                     f"{v:.4g})")
+    kinds = {}
+    for c in p.chosen:
+        kinds[(c.voltage_V, c.hold_s)] = kinds.get((c.voltage_V, c.hold_s), 0) + 1
+    for (v, h), n in kinds.items():
+        lines.append(f"  record {n} x: {v:g} V for {h:g} s, then {-v:g} V for {h:g} s (rests between)")
+    return lines

@@ -1,0 +1,35 @@
+"""next-experiment's report: the predicted standard errors before and after, and the proposed inputs."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from ..io.figures import new_figure, save
+from .search import NextPlan
+
+
+def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
+    folder = Path(folder)
+    fig, ax = new_figure(1, 2, (12, 4.5))
+    a, b = ax[0, 0], ax[0, 1]
+    k = np.arange(len(p.names))
+    rel_now = 100 * p.std_now / np.abs(p.values)
+    rel_after = 100 * p.std_after / np.abs(p.values)
+    a.bar(k - 0.2, rel_now, 0.4, label="now", color="C7")
+    a.bar(k + 0.2, rel_after, 0.4, label="after the plan (predicted)", color="C2")
+    a.set_xticks(k, p.names)
+    a.set_ylabel("standard error (% of the value)")
+    a.set_title(f"predicted: worst {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %")
+    a.legend(fontsize=8)
+    t0 = 0.0
+    for i, c in enumerate(p.chosen):
+        ts = np.concatenate([[0.0], np.cumsum([d for _, d in c.sequence])]) + t0
+        vs = [v for v, _ in c.sequence]
+        b.step(ts, vs + [vs[-1]], where="post", color=f"C{i % 10}", lw=1.0)
+        t0 = ts[-1]
+    b.set_xlabel("rig time (s), experiments end to end")
+    b.set_ylabel("voltage (V)")
+    b.set_title(f"{len(p.chosen)} open-loop steps, {p.used_s:.3g} s of {p.budget_s:g} s")
+    return [save(fig, folder, "next-experiment")]

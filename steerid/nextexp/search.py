@@ -1,0 +1,295 @@
+"""``next-experiment``'s front door: the open-loop steps that most reduce the load parameters' worst
+relative standard error within a budget of rig time.
+
+Candidates are what a steering rig runs without its position loop (recordings-format.md's
+``open-loop-step``): a rest, a voltage V held for d seconds, a rest, -V for d, a rest, at the
+set's log rate, for V from a sixth of the drive's limit to the limit and d from 0.25 to 2 s. A
+candidate is kept only where the model says it moves the axis (more than 20 encoder counts) and
+stays within the travel the set's own loaded experiments covered (a steering column has end
+stops: the start is placed so that the whole move lies inside that span, 5 % from its ends).
+
+The prediction (:mod:`.fisher`): the covariance fit-load will report, s^2 (J'J)^-1, from the model's
+sensitivities on the set's experiments and the chosen ones, with s^2 the residual level predicted
+from the set's (white encoder noise plus the logged voltage's noise averaged over each held level,
+which weighs more in a fast, long pulse). The choice is greedy
+and stated: each step adds the candidate that most lowers the worst relative standard error
+(std / |value|) of J, b and Tc per second of rig time, until the budget is spent or a step would
+lower it by less than 1 %.
+
+Examples
+--------
+>>> from steerid.io.models import read_model
+>>> from steerid.io.recordings import read_set
+>>> plan = next_experiment(read_set("recordings/example"), read_model("configs/example-model.yaml"), 20.0)
+>>> plan.used_s <= 20.0 and all(a <= b for a, b in zip(plan.std_after, plan.std_now))
+True
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+from ..core.idim import states
+from ..core.load_data import ExpData, select
+from ..core.plant import LOAD, FreeParameters, context, simulate_model
+from ..core.recording import Recording, RecordingSet
+from ..errors import InputError, NoAnswerError
+from ..models.params import Model
+from .fisher import input_variance, jacobians, schur
+
+NAMES = ("J", "b", "Tc")
+DEFAULT_BUDGET_S = 120.0
+LEVELS = (1 / 6, 0.25, 0.4, 0.6, 0.8, 1.0)        # of the drive's voltage limit
+HOLDS_S = (0.25, 0.5, 1.0, 2.0)
+REST_S = (0.2, 0.5, 0.5)                         # before, between and after the two pulses
+MIN_COUNTS = 20                                  # a candidate must move the axis at least this far
+TRAVEL_MARGIN = 0.05
+MIN_GAIN = 0.01                                  # a step that lowers the criterion by less is not taken
+MAX_STEPS = 12
+
+
+@dataclass(frozen=True, eq=False)
+class Candidate:
+    """One open-loop step the rig could run.
+
+    Attributes
+    ----------
+    voltage_V, hold_s, start_rad : float
+        The pulse's level and length, and where the motor shaft starts (rad).
+    sequence : tuple of (float, float)
+        (voltage, duration) pairs, as simulate's plan writes them.
+    jtj : ndarray
+        Its J'J on (J, b, Tc) (free initial speeds taken out), unscaled.
+    samples : int
+        Its residuals.
+    rss : float
+        The residual sum of squares it is expected to add (encoder noise and voltage noise).
+    span_rad : float
+        How far it moves the motor shaft, peak to peak, on the model.
+    """
+
+    voltage_V: float
+    hold_s: float
+    start_rad: float
+    sequence: tuple[tuple[float, float], ...]
+    jtj: np.ndarray
+    samples: int
+    rss: float
+    span_rad: float
+
+    @property
+    def duration_s(self) -> float:
+        return float(sum(d for _, d in self.sequence))
+
+
+@dataclass(frozen=True, eq=False)
+class NextPlan:
+    """What :func:`next_experiment` proposes and predicts.
+
+    Attributes
+    ----------
+    names : tuple of str
+        The parameters ("J", "b", "Tc": the load on the steering side, SI).
+    values : ndarray
+        Their values in the model.
+    std_now, std_after : ndarray
+        The predicted standard errors from the set as it is and with the chosen experiments added.
+    chosen : tuple of Candidate
+        In the order the greedy choice took them (a candidate may be chosen more than once: replicates).
+    criterion_now, criterion_after : float
+        The worst relative standard error, before and after.
+    budget_s, used_s : float
+        Rig time allowed and used.
+    noise_rad : float
+        The white encoder-side noise the prediction assumes (what the set's residual leaves beyond the
+        voltage noise's share).
+    noise_V : float
+        The logged voltage's noise (the set's), whose average over each held level the fit takes as exact.
+    rate_hz : float
+        The log rate of the proposed experiments (the set's).
+    travel_rad : tuple of float
+        The span of motor-shaft positions the set's loaded experiments covered.
+    rig : dict
+        The set's rig facts, for the plan.
+    notes : tuple of str
+    """
+
+    names: tuple[str, ...]
+    values: np.ndarray
+    std_now: np.ndarray
+    std_after: np.ndarray
+    chosen: tuple[Candidate, ...]
+    criterion_now: float
+    criterion_after: float
+    budget_s: float
+    used_s: float
+    noise_rad: float
+    noise_V: float
+    rate_hz: float
+    travel_rad: tuple[float, float]
+    rig: dict
+    notes: tuple[str, ...] = ()
+
+
+def _worst(cov: np.ndarray, values: np.ndarray) -> float:
+    return float(np.max(np.sqrt(np.maximum(np.diag(cov), 0.0)) / np.maximum(np.abs(values), 1e-300)))
+
+
+def _cov(jtj: np.ndarray, s2: float) -> np.ndarray:
+    try:
+        return s2 * np.linalg.inv(jtj)
+    except np.linalg.LinAlgError:
+        return s2 * np.linalg.pinv(jtj)
+
+
+@dataclass(frozen=True)
+class _Now:
+    """The set as it is: J'J, its residual sum of squares, residuals, unknowns, the white noise level."""
+
+    jtj: np.ndarray
+    rss: float
+    n: int
+    p: int
+    sigma_y2: float
+
+    def cov(self, chosen) -> np.ndarray:
+        jtj = self.jtj + sum((c.jtj for c in chosen), np.zeros_like(self.jtj))
+        rss = self.rss + sum(c.rss for c in chosen)
+        n = self.n + sum(c.samples for c in chosen)
+        return _cov(jtj, rss / max(n - self.p, 1))
+
+
+def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str) -> tuple[ExpData, np.ndarray]:
+    """The candidate as the fit would see it: the model's noise-free response, logged at ``t``, its command
+    restored to the held levels."""
+    starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])[:-1]
+    seg_u = np.array([v for v, _ in seq], float)
+    th, _ = simulate_model(model, False, starts, seg_u, t, start)
+    u = seg_u[np.searchsorted(starts, t, side="right") - 1]
+    cuts = np.unique(np.concatenate([[0], np.searchsorted(t, starts - 1e-12), [t.size]]))
+    rec = Recording(eid, "open-loop-step", Path(f"{eid}.csv"), {"time": t, "position": th, "voltage": u})
+    return ExpData(rec, t, th, u, False, states(t, th), False, 0.0, cuts), th
+
+
+def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float, vmax: float,
+                travel: tuple[float, float], quantum: float | None, sigma_y2: float, sigma_u: float
+                ) -> list[Candidate]:
+    lo, hi = travel
+    room = (hi - lo) * (1 - 2 * TRAVEL_MARGIN)
+    out = []
+    for frac in LEVELS:
+        for hold in HOLDS_S:
+            v = round(frac * vmax, 2)
+            seq = ((0.0, REST_S[0]), (v, hold), (0.0, REST_S[1]), (-v, hold), (0.0, REST_S[2]))
+            dur = sum(d for _, d in seq)
+            t = np.arange(int(round(dur * rate)) + 1) / rate
+            _, th = _synthetic(model, seq, t, 0.0, "probe")
+            span = float(np.ptp(th))
+            if not np.all(np.isfinite(th)) or span > room or (quantum and span < MIN_COUNTS * quantum):
+                continue
+            start = lo + TRAVEL_MARGIN * (hi - lo) - float(np.min(th))
+            d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}V-{hold:g}s")
+            r, Jx, Jz = jacobians(plant, x, (d,), quantum)
+            jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
+            rss = r.size * sigma_y2 + input_variance(plant, x, d, quantum, sigma_u)
+            out.append(Candidate(v, hold, start, seq, jtj, int(r.size), rss, span))
+    return out
+
+
+def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_BUDGET_S) -> NextPlan:
+    """Propose the open-loop steps to record next on ``rset``'s rig for ``model``'s load parameters.
+
+    Parameters
+    ----------
+    rset : RecordingSet
+        The set the model was fitted to (its loaded experiments give the information now, the noise
+        and the travel).
+    model : Model
+        A voltage-driven model with a load block (model.yaml from fit-load, or diagnosis.yaml: its
+        effects are held at their values).
+    budget_s : float
+        Rig time for the new experiments, seconds (> 0).
+
+    Returns
+    -------
+    NextPlan
+
+    Raises
+    ------
+    InputError
+        ``budget_s`` not a positive number; a model without a motor or a load.
+    NoAnswerError
+        No candidate fits the rig's travel, or the set's experiments do not determine the parameters.
+    """
+    if isinstance(budget_s, bool) or not isinstance(budget_s, (int, float)) or not (budget_s > 0) or \
+            not math.isfinite(budget_s):
+        raise InputError(f"budget_s: a positive number of seconds, not {budget_s!r}")
+    if model.motor is None or model.load is None:
+        raise InputError("next-experiment needs a voltage-driven model with a motor and a load block (model.yaml "
+                         "from fit-load or diagnosis.yaml)")
+    data = select(rset, model)
+    if data.effort:
+        raise InputError(f"{rset.manifest}: next-experiment proposes voltage-driven open-loop steps; this set's loaded "
+                         "experiments are effort logs")
+    q = rset.rig.position_quantum if not rset.rig.linear else None
+    base = replace(model, gear_ratio=data.gear_ratio)
+    plant = FreeParameters(base, False, [(LOAD, k) for k in NAMES], context(base, False))
+    x = plant.x_of(base)
+    if np.any(x <= 0):
+        raise NoAnswerError(f"the model's load has a zero parameter ({', '.join(f'{k} {v:g}' for k, v in zip(NAMES, x))}): "
+                            "its relative standard error is not defined")
+    r, Jx, Jz = jacobians(plant, x, data.fitted, q)
+    rss = float(r @ r)
+    p = Jx.shape[1] + Jz.shape[1]
+    jtj_now = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
+    if np.linalg.matrix_rank(jtj_now) < len(NAMES):
+        raise NoAnswerError("the set's loaded experiments do not determine J, b and Tc together (the information "
+                            "matrix is singular): fit-load could not have fitted them")
+    sig_u = [d.u_sigma for d in data.fitted if d.u_cuts is not None and d.u_sigma > 0]
+    sigma_u = float(np.median(sig_u)) if sig_u else 0.0
+    v_in = sum(input_variance(plant, x, d, q, sigma_u) for d in data.fitted)
+    floor = (q * q / 12.0) if q else 0.0
+    sigma_y2 = max((rss - v_in) / max(r.size, 1), floor, 1e-30)
+    if not rss > 0:
+        rss = sigma_y2 * r.size                     # a perfect fit: the encoder's rounding is the floor
+    now = _Now(jtj_now, rss, int(r.size), p, sigma_y2)
+    cov_now = now.cov(())
+    ys = np.concatenate([d.y for d in data.fitted])
+    travel = (float(np.min(ys)), float(np.max(ys)))
+    rate = float(np.median([1.0 / (d.t[1] - d.t[0]) for d in data.fitted]))
+    vmax = rset.rig.voltage_limit_V or float(np.max(np.abs(np.concatenate([d.u for d in data.fitted]))))
+    cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_y2, sigma_u)
+    notes = []
+    if not cands:
+        raise NoAnswerError(f"no open-loop step fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "
+                            "at the motor) and moves the axis: record the set's own steps again")
+    chosen: list[Candidate] = []
+    used = 0.0
+    crit = _worst(cov_now, x)
+    for _ in range(MAX_STEPS):
+        best = None
+        for c in cands:
+            if used + c.duration_s > budget_s + 1e-9:
+                continue
+            new = _worst(now.cov(chosen + [c]), x)
+            rate_of_gain = (crit - new) / c.duration_s
+            if best is None or rate_of_gain > best[0]:
+                best = (rate_of_gain, c, new)
+        if best is None or crit - best[2] < MIN_GAIN * crit:
+            break
+        _, c, crit = best
+        chosen.append(c)
+        used += c.duration_s
+    if not chosen:
+        notes.append("no candidate within the budget lowers the worst relative standard error by 1 % or more")
+    cov_after = now.cov(chosen)
+    rig = {k: v for k, v in (("encoder_counts_per_rev", rset.rig.encoder_counts_per_rev),
+                             ("voltage_limit_V", rset.rig.voltage_limit_V), ("gear_ratio", data.gear_ratio),
+                             ("motor_resistance_ohm", rset.rig.motor_resistance_ohm)) if v is not None}
+    return NextPlan(NAMES, x, np.sqrt(np.diag(cov_now)), np.sqrt(np.maximum(np.diag(cov_after), 0.0)), tuple(chosen),
+                    _worst(cov_now, x), _worst(cov_after, x), float(budget_s), used, math.sqrt(sigma_y2), sigma_u,
+                    rate, travel, rig, tuple(notes))
