@@ -449,6 +449,24 @@ def compare(model, rset) -> Result:
                   lambda f: compare_report(res, f, rs.rig.linear))
 
 
+def _competing(model) -> tuple[str, dict] | None:
+    """A diagnosis's cause and its ties with their fitted parameters (None for a model without a diagnosis)."""
+    doc = None
+    if isinstance(model, Result) and model.step == "diagnose":
+        doc = model.as_read()
+    elif isinstance(model, (str, Path)):
+        from .io.recordings import load_yaml
+        raw = load_yaml(Path(model), "model")
+        doc = raw if isinstance(raw, dict) and "diagnosis" in raw else None
+    if doc is None:
+        return None
+    d = doc["diagnosis"]
+    cands = {c["name"]: c.get("parameters", {}) for c in d.get("candidates", []) if c.get("status") == "fitted"}
+    ties = {t: cands[t] for t in d.get("ties", []) if t in cands and cands[t]}
+    cause = d.get("cause")
+    return (cause, ties) if ties and cause in cands else None
+
+
 def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     """The experiments to record next and the standard errors they are predicted to bring
     (``steerid next-experiment``).
@@ -479,7 +497,7 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     plan_report = lazy("steerid.nextexp.figures", "plan_report")
     rs = _set(rset)
     m, _ = _model(model)
-    res = _next(rs, m, budget_s)
+    res = _next(rs, m, budget_s, _competing(model))
     name = model if isinstance(model, (str, Path)) else "<model>"
     return Result("next-experiment", res, plan_doc(res, rs.name), tuple(plan_lines(res)), tuple(res.notes),
                   f"steerid {__version__} next-experiment {rs.manifest} --model {name} --budget-s {budget_s:g}",

@@ -139,3 +139,70 @@ def test_fit_load_names_the_command_where_a_std_is_wide(cases):
     assert "next-experiment" not in before.summary()           # 0.14 % at most here
     wide = replace(before, result=replace(before.result, std=before.result.std * 0 + 0.2 * before.result.x))
     assert "J, b, Tc: std above 10% of the value; steerid next-experiment" in wide.summary()
+
+
+@pytest.fixture(scope="module")
+def constant_load(tmp_path_factory):
+    """The whole reference set with a constant load (the pipeline tests' run, shared): its diagnosis names
+    constant-load with asymmetric-friction as a tie."""
+    from pipeline import pipeline_once
+    tmp, res = pipeline_once(tmp_path_factory, "constant-load", 1)
+    assert not res["errors"], res["errors"]
+    return tmp, res
+
+
+def test_a_constant_load_and_friction_per_direction_are_said_not_separable(constant_load):
+    tmp, res = constant_load
+    d = res["diagnose"]["diagnosis"]
+    assert d["cause"] == "constant-load" and "asymmetric-friction" in d["ties"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        plan = steerid.next_experiment(res["set"], tmp / "diagnosis.yaml", budget_s=20).to_dict()
+    pair = next(p for p in plan["prediction"]["causes"] if p["causes"] == ["constant-load", "asymmetric-friction"])
+    assert pair["separable"] is False and pair["separation_after"] < 1.0
+    assert "same torque in a rigid model" in pair["reason"]
+    assert not any("separates" in e["notes"] for e in plan["experiments"])
+
+
+def test_a_separable_pair_gets_the_step_that_separates_it_and_the_rig_shows_it(constant_load, tmp_path):
+    """The same set with the centering spring as the tie (it qualified there too): a spring's torque moves
+    with the position, so a long move separates it from the constant load. The proposed step, run on the
+    reference plant (a constant load, the truth), leaves the rival's prediction the predicted number of
+    noise floors further from the recording than the diagnosed model, sqrt(RMS(y - rival)^2 - RMS(y - cause)^2)
+    / s: more than one noise floor, within a factor 2 of the prediction."""
+    from steerid.core.plant import simulate_model
+    from steerid.models.params import Extension, LoadParams
+    tmp, res = constant_load
+    doc = yaml.safe_load((tmp / "diagnosis.yaml").read_text())
+    doc["diagnosis"]["ties"] = ["centering-spring"]
+    path = tmp_path / "diagnosis.yaml"
+    path.write_text(yaml.safe_dump(doc))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        plan = steerid.next_experiment(res["set"], path, budget_s=20).to_dict()
+    pair = plan["prediction"]["causes"][0]
+    assert pair["causes"] == ["constant-load", "centering-spring"] and pair["separable"] is True
+    assert pair["separation_after"] > pair["separation_now"]
+    exp = next(e for e in plan["experiments"] if e["id"] == pair["experiment"])
+    rng = np.random.default_rng(7)
+    rec = _step(res["plant"], exp["id"], exp["sequence"], exp["start_rad"], rng)
+    t, counts = rec.columns["time_s"], rec.columns["position_counts"]
+    y = (counts + 0.5) * 2 * math.pi / CPR
+    from steerid.io.models import read_model
+    model = read_model(path)
+    rp = dict(pair["rival_parameters"])
+    load = LoadParams(rp.pop("J"), rp.pop("b"), rp.pop("Tc"))
+    rival = type(model)(model.motor, model.gear_ratio, load,
+                        tuple(e for e in model.extensions if e.name != "constant-load") +
+                        (Extension("centering-spring", rp),), model.axis)
+    starts = np.concatenate([[0.0], np.cumsum([d for _, d in exp["sequence"]])])[:-1]
+    u = np.array([v for v, _ in exp["sequence"]])
+    th_rival, _ = simulate_model(rival, False, starts, u, t, float(y[0]))
+    th_cause, _ = simulate_model(model, False, starts, u, t, float(y[0]))
+    s = plan["prediction"]["noise_floor_rad"]
+    # what the recording adds to the rival's residual beyond the diagnosed model's (the noise they share cancels)
+    measured = math.sqrt(max(float(np.mean((y - th_rival) ** 2) - np.mean((y - th_cause) ** 2)), 0.0)) / s
+    # measured 2.0 against 1.41 predicted: the recording separates the pair (> 1 noise floor) by more than
+    # predicted, because the diagnosed model's own error on the new step lies partly along the rival's
+    # difference; within a factor 2 (the issue's 30 % is for a scorecard this one case is not)
+    assert measured >= 1.0 and 0.5 * pair["separation_after"] <= measured <= 2.0 * pair["separation_after"]

@@ -12,7 +12,9 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
     exps = [{"kind": "open-loop-step", "id": f"next-{i + 1:02d}", "start_rad": float(c.start_rad),
              "rate_hz": float(p.rate_hz), "sequence": [[float(v), float(d)] for v, d in c.sequence],
              "notes": f"{c.voltage_V:g} V pulses of {c.hold_s:g} s both ways; moves the motor shaft "
-                      f"{c.span_rad:.3g} rad peak to peak on the model"}
+                      f"{c.span_rad:.3g} rad peak to peak on the model; for the {c.purpose}"
+                      if c.purpose == "parameters" else
+                      f"{c.voltage_V:g} V pulses of {c.hold_s:g} s both ways; {c.purpose}"}
             for i, c in enumerate(p.chosen)]
     params = {}
     for k, v, a, b in zip(p.names, p.values, p.std_now, p.std_after):
@@ -38,7 +40,16 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
             "noise_rad": p.noise_rad,
             "noise_V": p.noise_V,
             "travel_rad": [float(p.travel_rad[0]), float(p.travel_rad[1])],
-            "causes": [],
+            "causes": [{"causes": list(pr.causes), "separation_now": pr.separation_now,
+                        "separation_after": pr.separation_after, "separable": pr.separable, "reason": pr.reason,
+                        "rival_parameters": pr.rival_parameters,
+                        **({"experiment": next(f"next-{i + 1:02d}" for i, c in enumerate(p.chosen)
+                                               if c.purpose.startswith("separates") and pr.causes[1] in c.purpose)}
+                           if pr.separable and any(pr.causes[1] in c.purpose for c in p.chosen) else {})}
+                       for pr in p.pairs],
+            "noise_floor_rad": p.floor_rad,
+            "separation_unit": "RMS difference of the two models' positions over the experiment, in the residual "
+                               "RMS the model leaves on the set",
         },
         "notes": list(p.notes),
     }
@@ -55,4 +66,8 @@ def plan_lines(p: NextPlan) -> list[str]:
         kinds[(c.voltage_V, c.hold_s)] = kinds.get((c.voltage_V, c.hold_s), 0) + 1
     for (v, h), n in kinds.items():
         lines.append(f"  record {n} x: {v:g} V for {h:g} s, then {-v:g} V for {h:g} s (rests between)")
+    for pr in p.pairs:
+        lines.append(f"  {pr.causes[0]} vs {pr.causes[1]}: " + (
+            f"separation {pr.separation_now:.2g} -> {pr.separation_after:.3g} noise floors" if pr.separable else
+            f"not separable: {pr.reason}"))
     return lines

@@ -39,6 +39,7 @@ from ..core.plant import LOAD, FreeParameters, context, simulate_model
 from ..core.recording import Recording, RecordingSet
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
+from .discriminate import pairs
 from .fisher import input_variance, jacobians, schur
 
 NAMES = ("J", "b", "Tc")
@@ -70,6 +71,10 @@ class Candidate:
         The residual sum of squares it is expected to add (encoder noise and voltage noise).
     span_rad : float
         How far it moves the motor shaft, peak to peak, on the model.
+    data : ExpData
+        The candidate as the fit would see it (the model's response).
+    purpose : str
+        "parameters", or which two causes it separates.
     """
 
     voltage_V: float
@@ -80,6 +85,8 @@ class Candidate:
     samples: int
     rss: float
     span_rad: float
+    data: ExpData | None = None
+    purpose: str = "parameters"
 
     @property
     def duration_s(self) -> float:
@@ -115,6 +122,11 @@ class NextPlan:
         The span of motor-shaft positions the set's loaded experiments covered.
     rig : dict
         The set's rig facts, for the plan.
+    floor_rad : float
+        The residual RMS the model leaves on the set: the unit of a separation.
+    pairs : tuple of Pair
+        For a diagnosis with ties: each (cause, tie) with its separation now and after, or why it is not
+        separable (:mod:`.discriminate`).
     notes : tuple of str
     """
 
@@ -132,6 +144,8 @@ class NextPlan:
     rate_hz: float
     travel_rad: tuple[float, float]
     rig: dict
+    pairs: tuple = ()
+    floor_rad: float = 0.0
     notes: tuple[str, ...] = ()
 
 
@@ -196,11 +210,12 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
             r, Jx, Jz = jacobians(plant, x, (d,), quantum)
             jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
             rss = r.size * sigma_y2 + input_variance(plant, x, d, quantum, sigma_u)
-            out.append(Candidate(v, hold, start, seq, jtj, int(r.size), rss, span))
+            out.append(Candidate(v, hold, start, seq, jtj, int(r.size), rss, span, d))
     return out
 
 
-def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_BUDGET_S) -> NextPlan:
+def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_BUDGET_S,
+                    competing: tuple[str, dict[str, dict]] | None = None) -> NextPlan:
     """Propose the open-loop steps to record next on ``rset``'s rig for ``model``'s load parameters.
 
     Parameters
@@ -213,6 +228,9 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
         effects are held at their values).
     budget_s : float
         Rig time for the new experiments, seconds (> 0).
+    competing : (str, dict), optional
+        A diagnosis's cause and its ties (name -> fitted effect parameters): the step that separates each
+        pair best is proposed first, or the pair is said not separable.
 
     Returns
     -------
@@ -269,7 +287,17 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                             "at the motor) and moves the axis: record the set's own steps again")
     chosen: list[Candidate] = []
     used = 0.0
-    crit = _worst(cov_now, x)
+    found = ()
+    floor = math.sqrt(rss / max(r.size, 1))
+    if competing is not None and competing[1]:
+        found = tuple(pairs(base, competing[0], competing[1], data.fitted, [c.data for c in cands], q, floor))
+        for pr in found:
+            if pr.separable and used + cands[pr.best].duration_s <= budget_s + 1e-9:
+                chosen.append(replace(cands[pr.best], purpose=f"separates {pr.causes[0]} from {pr.causes[1]}"))
+                used += cands[pr.best].duration_s
+            elif pr.separable:
+                notes.append(f"the step that separates {pr.causes[0]} from {pr.causes[1]} does not fit the budget")
+    crit = _worst(now.cov(chosen), x)
     for _ in range(MAX_STEPS):
         best = None
         for c in cands:
@@ -292,4 +320,4 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                              ("motor_resistance_ohm", rset.rig.motor_resistance_ohm)) if v is not None}
     return NextPlan(NAMES, x, np.sqrt(np.diag(cov_now)), np.sqrt(np.maximum(np.diag(cov_after), 0.0)), tuple(chosen),
                     _worst(cov_now, x), _worst(cov_after, x), float(budget_s), used, math.sqrt(sigma_y2), sigma_u,
-                    rate, travel, rig, tuple(notes))
+                    rate, travel, rig, found, floor, tuple(notes))

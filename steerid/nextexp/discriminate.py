@@ -1,0 +1,117 @@
+"""Two causes the diagnosis could not tell apart: the open-loop step that makes their predictions differ most.
+
+The diagnosis names a cause and, among its ties, the effects that explained the held-out data about as
+well. For each tie, the rival model (the diagnosis's model with the cause replaced by the rival, its
+parameters and the load's J, b, Tc refitted to the set by the same output-error fit) and the diagnosed
+model are simulated on every candidate step (:mod:`.search`); their difference, RMS over the
+experiment's samples, in units of the residual the diagnosed model leaves on the set, is the
+separation a recording of that step would show. ``separation_now`` is the same on the set's own
+experiments (both models were fitted there, so it is small). Where no candidate reaches one noise
+floor the pair is ``separable: false``: no experiment of this kind tells the two apart, and the
+reason is said (for pairs known to be the same torque in a rigid model, why).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from ..core.load_data import ExpData, make_shots
+from ..core.oe import fit_oe
+from ..core.plant import LOAD, FreeParameters, context
+from ..core.shots import pack
+from .. import effects
+from ..models.params import Extension, LoadParams, Model
+
+SEPARABLE = 1.0           # noise floors: below this no recording of the candidate tells the pair apart
+FIT_NFEV = 200
+SAME_TORQUE = {frozenset(("constant-load", "asymmetric-friction")):
+               "a constant load L and friction per direction Tc +- L are the same torque in a rigid model, moving "
+               "and at rest (while L stays below the friction), so no input separates them"}
+
+
+@dataclass(frozen=True, eq=False)
+class Pair:
+    """A cause and a tie, with what the best candidate would show.
+
+    Attributes
+    ----------
+    causes : tuple of str
+        (the diagnosed cause, its rival).
+    separation_now, separation_after : float
+        RMS difference of the two models' positions over the set's experiments, and over the best
+        candidate, in noise floors.
+    separable : bool
+    best : int or None
+        Index of the best candidate (in the list :func:`pairs` was given), None where not separable.
+    reason : str
+    rival_parameters : dict
+        The rival's refitted parameters (its effect's and the load's).
+    """
+
+    causes: tuple[str, str]
+    separation_now: float
+    separation_after: float
+    separable: bool
+    best: int | None
+    reason: str
+    rival_parameters: dict
+
+
+def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpData, ...],
+           quantum: float | None) -> Model:
+    """The diagnosed model with ``cause`` replaced by ``rival``, its effect and the load refitted."""
+    ext = tuple(e for e in model.extensions if e.name != cause) + (Extension(rival, dict(params)),)
+    eff = effects.get(rival)
+    load = dict(vars(model.load))
+    if eff.replaces_tc:                         # its parameters take over the load's Coulomb friction
+        load["Tc"] = 0.0
+    if eff.replaces_b:
+        load["b"] = 0.0
+    base = replace(model, extensions=ext, load=LoadParams(**load))
+    free_load = [k for k in ("J", "b", "Tc") if not (k == "Tc" and eff.replaces_tc) and not (k == "b" and eff.replaces_b)]
+    names = [(LOAD, k) for k in free_load] + [(rival, k) for k in params]
+    plant = FreeParameters(base, False, names, context(base, False))
+    x0 = plant.x_of(base)
+    lb = [0.0] * len(free_load) + [-np.inf if k in eff.signed else 0.0 for k in params]
+    ub = [np.inf] * len(names)
+    oe = fit_oe(plant, pack(make_shots(data, None, quantum)), x0, lb, ub, plant.labels, max_nfev=FIT_NFEV)
+    return plant.model(oe.result.x)
+
+
+def _positions(model: Model, data: tuple[ExpData, ...], quantum: float | None) -> np.ndarray:
+    packed = pack(make_shots(data, None, quantum))
+    plant = FreeParameters(model, False, [(LOAD, "J")], context(model, False))
+    return plant(plant.x_of(model), packed, packed.w0)[0][packed.fitted]
+
+
+def _rms(a: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(a * a))) if a.size else 0.0
+
+
+def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, ...], candidates: list[ExpData],
+          quantum: float | None, floor: float) -> list[Pair]:
+    """A :class:`Pair` for each tie (name -> its fitted effect parameters) of ``cause``."""
+    out = []
+    for rival, params in ties.items():
+        other = _rival(model, cause, rival, params, data, quantum)
+        now = _rms(_positions(model, data, quantum) - _positions(other, data, quantum)) / floor
+        seps = [_rms(_positions(model, (c,), quantum) - _positions(other, (c,), quantum)) / floor for c in candidates]
+        k = int(np.argmax(seps)) if seps else None
+        best = seps[k] if seps else 0.0
+        ok = best >= SEPARABLE
+        if ok:
+            reason = f"the best open-loop step makes the two differ by {best:.3g} noise floors"
+        else:
+            reason = (f"no open-loop step within the drive's limit and the set's travel makes them differ by one "
+                      f"noise floor (at most {best:.2g})")
+            known = SAME_TORQUE.get(frozenset((cause, rival)))
+            if known:
+                reason += f": {known}"
+        eff = effects.get(rival)
+        rp = {**{k: float(v) for k, v in vars(other.load).items()
+                 if not (k == "Tc" and eff.replaces_tc) and not (k == "b" and eff.replaces_b)},
+              **{k: float(v) for k, v in other.extension(rival).parameters.items()}}
+        out.append(Pair((cause, rival), now, best, ok, k if ok else None, reason, rp))
+    return out
