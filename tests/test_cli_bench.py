@@ -30,7 +30,7 @@ def test_calibrate_bench_writes_the_contract_keys_and_figures(tmp_path):
     names = sorted(f.name for f in (tmp_path / "fig").glob("[!.]*"))
     assert names == ["bench-delay-compensation.png", "bench-feedback-feedback-pvc.png", "bench-feedback-feedback.png",
                      "bench-gff.png", "bench-inertia-compensation.png", "bench-optimum.png", "bench-ratio.png",
-                     "bench-tables.md"]
+                     "bench-tables.md", "index.html", "report-calibrate-bench.html"]
     assert "table 3" in (tmp_path / "fig" / "bench-tables.md").read_text()
 
 

@@ -379,7 +379,7 @@ def test_a_compliant_chain_at_20_hz_gets_the_best_slow_loop_with_its_shortfall_n
     cannot finish the moves in their holds. That is not infeasible: tune-pid answers the best such loop
     (exit 0) with within_tolerance false and the error it leaves named, and the truth bears both out: the
     loop is stable with its margins on the truth's own linearisation, and it leaves errors of the size
-    pid.yaml says (within a factor 2), outside the tolerance."""
+    pid.yaml says for the model (within a factor 2), outside the tolerance."""
     from pipeline import pipeline_once, run_tune, truth_runs
     tmp, res = pipeline_once(tmp_path_factory, "compliance", 1)
     tuned = run_tune(tmp, res)
@@ -388,7 +388,7 @@ def test_a_compliant_chain_at_20_hz_gets_the_best_slow_loop_with_its_shortfall_n
     r = truth_runs(res, tuned)
     m = r["margins"]
     assert m["stable"] and m["pm"] >= 45 - 3 and m["ms"] <= 2 + 0.1
-    worst_model = max(q["steady_state_error_rad"] for q in pid["robustness"])
+    on_model = pid["metrics"]["steady_state_error_rad"]
     worst_truth = float(r["tuned"]["finals"].max())
     assert worst_truth > pid["metrics"]["steady_state_tolerance_rad"]
-    assert 0.5 * worst_model <= worst_truth <= 2.0 * worst_model
+    assert 0.5 * on_model <= worst_truth <= 2.0 * on_model, (on_model, worst_truth)

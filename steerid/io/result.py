@@ -83,11 +83,14 @@ class Result:
         return [fig for _, fig in figs]
 
     def save(self, folder: str | Path) -> list[Path]:
-        """Write the command's ``--report`` figures into ``folder`` (a new folder, or one steerid wrote); their
-        paths."""
+        """Write the command's ``--report`` figures into ``folder`` (a new folder, or one steerid wrote), with the
+        design-review page (``index.html``, :mod:`steerid.io.report`); the figures' paths."""
         if self.draw is None:
             raise InputError(f"{self.step}: draws no figures")
-        return list(self.draw(Path(folder)))
+        paths = list(self.draw(Path(folder)))
+        from .report import write_report_page
+        write_report_page(folder, self.step, self.header, self.lines, self.warnings, paths)
+        return paths
 
     def __repr__(self) -> str:
         head = f"<steerid {self.step} result" + (f", exit {self.exit_code}" if self.exit_code else "") + ">"

@@ -1,0 +1,77 @@
+"""The design-review page of a ``--report`` folder: ``index.html``, one section per step that wrote there.
+
+Each step's :meth:`steerid.io.result.Result.save` writes its figures, then ``report-<step>.html`` (the
+command line, its summary, its warnings, its figures with their names) and rebuilds ``index.html`` from
+every step page in the folder, in pipeline order: a reviewer opens one page. The pages are plain HTML
+with relative image paths (the folder can be zipped or served as it is); a short script marks the body
+with how many figures loaded (``data-figures-loaded``), so a browser check (tests/test_report_page.py,
+headless chromium) can tell a broken page from a good one, and the page says so to its reader.
+"""
+
+from __future__ import annotations
+
+import html
+import os
+import re
+from pathlib import Path
+
+ORDER = ("fit-motor", "fit-load", "diagnose", "compare", "tune-pid", "next-experiment", "calibrate-bench",
+         "simulate")
+_SECTION = re.compile(r"<!-- section:(?P<step>[\w-]+) -->(?P<body>.*?)<!-- /section -->", re.S)
+
+STYLE = """body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#222}
+h1{font-size:1.5em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em}
+pre{background:#f6f6f6;padding:.8em;overflow-x:auto;font-size:.85em}
+.cmd{font-family:monospace;color:#555}.warn{color:#8a3b00}
+figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.8em;color:#666}
+#broken{display:none;background:#f4c7c3;padding:.5em}"""
+
+SCRIPT = """window.addEventListener('load',function(){var imgs=document.images,ok=0;
+for(var i=0;i<imgs.length;i++){if(imgs[i].complete&&imgs[i].naturalWidth>0){ok++;}}
+document.body.setAttribute('data-figures-loaded',ok);document.body.setAttribute('data-figures',imgs.length);
+if(ok<imgs.length){var b=document.getElementById('broken');b.style.display='block';
+b.textContent=(imgs.length-ok)+' of '+imgs.length+' figures did not load';}});"""
+
+
+def _section(step: str, header: str, lines, warnings, figures) -> str:
+    out = [f"<!-- section:{step} -->", f'<section id="{html.escape(step)}">', f"<h2>{html.escape(step)}</h2>"]
+    if header:
+        out.append(f'<p class="cmd">{html.escape(header)}</p>')
+    text = "\n".join(str(x) for x in lines)
+    if text:
+        out.append(f"<pre>{html.escape(text)}</pre>")
+    if warnings:
+        out.append('<ul class="warn">' + "".join(f"<li>warning: {html.escape(w)}</li>" for w in warnings) + "</ul>")
+    for f in figures:
+        name = html.escape(Path(f).name)
+        out.append(f'<figure><img src="{name}" alt="{name}"><figcaption>{name}</figcaption></figure>')
+    out += ["</section>", "<!-- /section -->"]
+    return "\n".join(out)
+
+
+def _page(title: str, sections: list[str]) -> str:
+    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+            f"<title>{html.escape(title)}</title><style>{STYLE}</style><script>{SCRIPT}</script></head>\n"
+            f"<body><h1>{html.escape(title)}</h1><p id=\"broken\"></p>\n" + "\n".join(sections) + "\n</body></html>\n")
+
+
+def _write(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text, encoding="utf-8")
+    os.replace(tmp, path)                     # never a half-written page
+
+
+def write_report_page(folder: str | Path, step: str, header: str, lines, warnings, figures) -> Path:
+    """Write ``report-<step>.html`` into ``folder`` and rebuild its ``index.html``; the index's path."""
+    folder = Path(folder)
+    sec = _section(step, header, lines, warnings, figures)
+    _write(folder / f"report-{step}.html", _page(f"steerid {step}", [sec]))
+    found = {}
+    for p in folder.glob("report-*.html"):
+        m = _SECTION.search(p.read_text(encoding="utf-8"))
+        if m:
+            found[m.group("step")] = m.group(0)
+    order = sorted(found, key=lambda s: (ORDER.index(s) if s in ORDER else len(ORDER), s))
+    index = folder / "index.html"
+    _write(index, _page("steerid design review: " + ", ".join(order), [found[s] for s in order]))
+    return index

@@ -1,0 +1,80 @@
+"""The design-review page (index.html of a --report folder), checked in a real browser: headless chromium
+loads it, every figure loads, and a page with a missing figure says so."""
+
+import re
+import shutil
+import subprocess
+from html.parser import HTMLParser
+
+import numpy as np
+import pytest
+
+from conftest import CONFIGS, EXAMPLE
+from test_cli import run
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser") or shutil.which("google-chrome")
+
+
+class _Images(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.src, self.sections = [], []
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "img":
+            self.src.append(a["src"])
+        if tag == "section":
+            self.sections.append(a["id"])
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("page")
+    fig = tmp / "review"
+    for args in (["tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "-o", tmp / "pid.yaml"],
+                 ["fit-motor", EXAMPLE, "-o", tmp / "motor.yaml"]):
+        p = run(*args, "--report", fig, "-q")
+        assert p.returncode == 0, p.stderr
+    return fig
+
+
+def test_one_page_holds_every_step_in_pipeline_order_with_its_figures_and_warnings(report):
+    page = (report / "index.html").read_text()
+    parsed = _Images()
+    parsed.feed(page)
+    assert parsed.sections == ["fit-motor", "tune-pid"]             # pipeline order, not the order they ran
+    pngs = {p.name for p in report.glob("*.png")}
+    assert set(parsed.src) == pngs and len(pngs) == 9
+    assert "warning: drive current limit detected" in page and "steady-state tolerance" in page
+    assert (report / "report-fit-motor.html").is_file() and (report / "report-tune-pid.html").is_file()
+
+
+def _dom(page):
+    out = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=10000",
+                          "--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=120)
+    return out.stdout
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+def test_chromium_loads_every_figure_and_draws_the_page(report, tmp_path):
+    dom = _dom(report / "index.html")
+    m = re.search(r'data-figures-loaded="(\d+)" data-figures="(\d+)"', dom)
+    assert m and m.group(1) == m.group(2) == "9", dom[:300]
+    shot = tmp_path / "page.png"
+    subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+                    "--window-size=1300,1800", f"--screenshot={shot}", (report / "index.html").as_uri()],
+                   capture_output=True, timeout=120, cwd=tmp_path)
+    import matplotlib.image as mpimg
+    img = mpimg.imread(shot)
+    assert img.shape[0] == 1800 and float(np.std(img[..., :3])) > 0.05       # not a blank page
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+def test_a_page_with_a_missing_figure_says_so(report, tmp_path):
+    copy = tmp_path / "review"
+    shutil.copytree(report, copy)
+    (copy / "tune-loop.png").unlink()
+    dom = _dom(copy / "index.html")
+    assert 'data-figures-loaded="8" data-figures="9"' in dom
+    assert "1 of 9 figures did not load" in dom
