@@ -231,3 +231,30 @@ def loop_outcome(t, y, u, e, raw, vmax, Q, R, dt, big, still, start, m_ts, m_tar
                 fm = abs(e[k])
         finals[j] = fm if fm >= 0.0 else math.inf
     return finite, index * dt, e_max, over, finals, peak_d, peak_u, sat * dt
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def loop_outcomes(Es, delays, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, rate, t_log, t_ref, ref, vmax,
+                  theta0, quantum, vprof, aprof, Q, R, big, still, m_ts, m_target, m_i0, m_i1, m_k0, m_k1):
+    """:func:`closed_loop` and :func:`loop_outcome` for each plant (row of ``Es``, dead time in ``delays``)
+    with one controller: per plant whether it is finite, its index, largest |e|, worst overshoot and the
+    final error of every move (the tuning search's perturbed plants in one call)."""
+    k = Es.shape[0]
+    finite = np.empty(k, np.bool_)
+    index = np.empty(k)
+    e_max = np.empty(k)
+    over = np.empty(k)
+    finals = np.empty((k, m_ts.shape[0]))
+    dt = 1.0 / rate
+    for j in range(k):
+        y, w, u, sp, t_tick, e, raw = closed_loop(Es[j], delays[j], kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf,
+                                                  dband, rate, t_log, t_ref, ref, vmax, theta0, quantum, vprof,
+                                                  aprof)
+        f, ix, em, ov, fi, _, _, _ = loop_outcome(t_log, y, u, e, raw, vmax, Q, R, dt, big, still, theta0, m_ts,
+                                                  m_target, m_i0, m_i1, m_k0, m_k1)
+        finite[j] = f
+        index[j] = ix
+        e_max[j] = em
+        over[j] = ov
+        finals[j, :] = fi
+    return finite, index, e_max, over, finals

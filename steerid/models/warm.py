@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .closed_loop import closed_loop, loop_outcome
+from .closed_loop import closed_loop, loop_outcome, loop_outcomes
 from .ext_kernel import simulate_ext, simulate_ext_packed
 from .layout import ext_array
 from .kernel import kernel_params, simulate_zoh
@@ -27,6 +27,9 @@ def warm() -> None:
                 u[:1].copy(), 24.0, 0.0, 0.0, 1.0, 1.0)
     i = np.array([0], dtype=np.int64)
     loop_outcome(t, u, u, u, u, 24.0, 1.0, 0.1, 0.01, 10.0, 0.0, 0.0, t[:1].copy(), u[:1].copy(), i, i + 2, i, i + 2)
+    Es = np.stack([ext_array(JM=1.0, A=1.0, TLIM=5.0)] * 2)
+    loop_outcomes(Es, np.zeros(2), 1.0, 0.1, 0.01, 0.0, 0, 1, 1.0, 0.0, 0.0, 100.0, t, t[:1].copy(), u[:1].copy(),
+                  24.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.1, 10.0, 0.0, t[:1].copy(), u[:1].copy(), i, i + 2, i, i + 2)
 
 
 if __name__ == "__main__":

@@ -33,7 +33,7 @@ import numpy as np
 from ..core.plant import ext_params
 from ..core.recording import Controller, Profile, Recording
 from ..core.stepinfo import StepInfo, stepinfo
-from ..models.closed_loop import closed_loop, loop_outcome
+from ..models.closed_loop import closed_loop, loop_outcome, loop_outcomes
 from ..models.layout import kernel_array
 from ..models.params import Model
 
@@ -323,6 +323,43 @@ def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TI
         return Outcome(index, ok, over, np.array(finals), float(abs_raw.max()), float(np.abs(u).max()), sat,
                        t, y, u, sp)
     return Outcome(index, ok, over, np.array(finals), math.inf, math.inf, math.inf, t, y, u, sp)
+
+
+@dataclass(frozen=True, eq=False)
+class Brief:
+    """What the search needs of one plant's run (:func:`run_plants`)."""
+
+    index: float
+    bounded: bool
+    overshoot_pct: float
+    final_errors: np.ndarray
+
+
+def run_plants(plants: list[tuple[np.ndarray, float]], gains, sc: Scenario) -> list[Brief]:
+    """The scenario on several plants (``kernel_plant`` of each) with one setting, in one compiled call: the
+    same numbers :func:`run` gives, without its logs."""
+    pid = as_pid(gains)
+    g = _grid(sc, SEARCH_LOG_PER_TICK)
+    vp, ap = (sc.profile.max_speed, sc.profile.max_accel) if sc.profile else (0.0, 0.0)
+    big = 10.0 * sc.largest_move()
+    Es = np.ascontiguousarray(np.stack([E for E, _ in plants]))
+    delays = np.array([d for _, d in plants], float)
+    finite, index, e_max, over, finals = loop_outcomes(
+        Es, delays, pid.kp, pid.ki, pid.kd, float(sc.d_filter), 1 if sc.form.derivative == "measurement" else 0,
+        0 if sc.form.anti_windup == "none" else 1, float(pid.setpoint_weight), float(pid.friction_V),
+        float(sc.form.deadband_rad), float(sc.rate_hz), g.t, g.t_ref, g.ref, float(sc.v_limit), float(sc.start),
+        float(sc.quantum), float(vp), float(ap), float(sc.Q), float(sc.R if sc.R is not None else 0.0), big,
+        _still(sc), *g.arrays)
+    out = []
+    for j in range(len(plants)):
+        if not finite[j]:
+            out.append(Brief(PENALTY * 2.0, False, math.inf, np.full(finals.shape[1], math.inf)))
+            continue
+        f = finals[j]
+        ok = bool(e_max[j] < big and (f.size == 0 or f[-1] <= 0.5 * big / 10.0 + 1e-9))
+        out.append(Brief(float(index[j]) if e_max[j] < big else PENALTY * (1.0 + float(e_max[j])), ok,
+                         float(over[j]), f.copy()))
+    return out
 
 
 def simulate(model: Model, gains, sc: Scenario, ctrl: Controller | None = None) -> Response:

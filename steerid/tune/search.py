@@ -48,7 +48,8 @@ from ..models.layout import X_A, X_TCM, X_TCN, X_TCP, X_TSX
 from ..models.params import Extension, LoadParams, Model
 from .design import Design, simc
 from .linear import LinearPlant, LoopMargins, analyse, is_stable, linear_plant
-from .scenario import Metrics, Pid, Response, Scenario, kernel_plant, metrics, move_sizes, run, simulate
+from .scenario import (Metrics, Pid, Response, Scenario, kernel_plant, metrics, move_sizes, run, run_plants,
+                       simulate)
 
 HARD = 1e9                      # objective scale of a point that breaks a hard constraint ...
 SOFT = 1e5                      # ... and of one that breaks only the tolerance (times the reference index)
@@ -331,8 +332,8 @@ class Problem:
         if sum(hard.values()) > 0 and not full:
             add(hard, {"not simulated": 1.0})
             return Check(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
-        for cs in self.cases[1:]:
-            h, sft = self._sim_parts(run(cs.model, pid, self.sc, plant=cs.kernel), False)
+        for o in run_plants([cs.kernel for cs in self.cases[1:]], pid, self.sc) if len(self.cases) > 1 else ():
+            h, sft = self._sim_parts(o, False)
             add(hard, h)
             add(soft, sft)
         return Check(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
