@@ -94,6 +94,12 @@ class ModelOptimum:
     table: list
     stiffness_error: tuple[float, float]     # uncompensated, with the mass
     phase_error: tuple[float, float]         # uncompensated, with mass and delay
+    mass_direct: float = math.nan            # the omega^2 term of G_FF by least squares: the cross-check
+    withheld: str | None = None              # why the model's figures are not answers (None: they are)
+
+    @property
+    def usable(self) -> bool:
+        return self.withheld is None
 
 
 @dataclass(frozen=True, eq=False)
@@ -112,19 +118,19 @@ class BenchResult:
     def mass(self) -> tuple[float, str] | None:
         if self.mass_grid is not None:
             return self.mass_grid.value, "sweeps"
-        return (self.model.mass, "model") if self.model else None
+        return (self.model.mass, "model") if self.model and self.model.usable else None
 
     @property
     def delay(self) -> tuple[float, str] | None:
         if self.delay_grid is not None:
             return self.delay_grid.value, "sweeps"
-        return (self.model.delay, "model") if self.model else None
+        return (self.model.delay, "model") if self.model and self.model.usable else None
 
     @property
     def table(self) -> tuple[list, str] | None:
         if self.table_grid is not None:
             return self.table_grid, "sweeps"
-        return (self.model.table, "model") if self.model else None
+        return (self.model.table, "model") if self.model and self.model.usable else None
 
 
 def _guidance(r: Recording, notes: list) -> Guidance:
@@ -192,10 +198,44 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
         ms.append(mo)
         ds.append(optimum_delay(mb, f, k, mo))
     mass_std, delay_std = np.std(ms, ddof=1), np.std(ds, ddof=1)
+    direct = direct_mass(g)
     return ModelOptimum(g.id, bf, mass, float(mass_std), delay, float(delay_std),
                         delay_table_model(m, f, k, mass),
                         (stiffness_error(g_ff_model(m, f, k), k), stiffness_error(g_ff_model(m, f, k, mass), k)),
-                        (phase_error(g_ff_model(m, f, k)), phase_error(g_ff_model(m, f, k, mass, delay))))
+                        (phase_error(g_ff_model(m, f, k)), phase_error(g_ff_model(m, f, k, mass, delay))),
+                        direct, _withheld(bf.misfit, mass, float(mass_std), delay, float(delay_std), direct))
+
+
+MAX_MISFIT = 0.10        # RMS |G_model - G| / k_virt above which the bench model does not explain the sweep
+AGREE = 2.0              # the model's mass within this factor of the omega^2 term of G_FF (the loop's own
+                         # omega^2 terms move the optimum 10-20 % from it on a feed-forward + PI bench; a
+                         # collapsed fit is orders of magnitude away)
+
+
+def direct_mass(g: Guidance) -> float:
+    """The mass in the omega^2 term of G_FF's real part, by least squares over the sweep's band (Re G ~
+    k - (m - m_c) w^2 at low frequency): the order any bench model's mass must have. (The optimum
+    compensation is not this mass: the force loop's own omega^2 terms move it, by 2 % on the shipped
+    bench and 10-20 % on a feed-forward + PI loop; tests/test_bench_model_guard.py.)"""
+    w = 2 * math.pi * g.f
+    c = np.linalg.lstsq(np.column_stack([np.ones_like(w), w**2]), g.G.real, rcond=None)[0]
+    return float(-(c[1] - g.mass_c * c[0] / g.k_virt))
+
+
+def _withheld(misfit: float, mass: float, mass_std: float, delay: float, delay_std: float, direct: float
+              ) -> str | None:
+    """Why the model's figures are no answer, or None."""
+    if not misfit <= MAX_MISFIT:
+        return (f"the bench model explains the sweep poorly (RMS misfit {100 * misfit:.3g} % of the virtual "
+                f"stiffness, at most {100 * MAX_MISFIT:g} %): its structure is not this bench's")
+    if not (mass > 0 and mass_std < abs(mass)):
+        return f"its inertia-compensation mass {mass:.4g} +- {mass_std:.2g} kg is not determined"
+    if not (direct > 0 and direct / AGREE <= mass <= direct * AGREE):
+        return (f"its inertia-compensation mass {mass:.4g} kg is not of the order of the omega^2 term of the "
+                f"measured G_FF ({direct:.4g} kg; more than a factor {AGREE:g} apart): the fit has collapsed")
+    if not (delay_std < abs(delay)):
+        return f"its delay-compensation time {delay * 1e3:.3g} +- {delay_std * 1e3:.2g} ms is not determined"
+    return None
 
 
 def _feedback(r: Recording, base: BenchModel | None, threshold_rel: float, notes: list) -> Feedback:
@@ -280,6 +320,8 @@ def calibrate(rs: RecordingSet, pvc_threshold: float = 0.05, seed: int = 0) -> B
         if not plain:
             notes.append(f"no uncompensated guidance sweep; the bench model is fitted to {gs[0].id} "
                          f"with its compensation")
+    if model is not None and not model.usable:
+        notes.append(f"the model-based mass and delay (sweep {model.id}) are withheld: {model.withheld}")
     base = model.fit.model if model else None
     fbs = tuple(_feedback(r, base, pvc_threshold, notes) for r in rs.of_kind("feedback-sweep"))
     return BenchResult(ratio, ratio_id, tuple(gs), fbs, mass_grid, delay_grid, table_grid, model, tuple(notes))

@@ -61,7 +61,9 @@ def bench_doc(res: BenchResult) -> dict:
     ic = {"mass_kg": mass[0] if mass else None, "method": mass[1] if mass else None,
           "from_sweeps": _grid_doc(res.mass_grid, "mass_kg", 1.0, "stiffness_error", None),
           "from_model": None if mo is None else {
-              "mass_kg": mo.mass, "std_kg": mo.mass_std, "experiment": mo.id,
+              "mass_kg": mo.mass if mo.usable else None, "std_kg": mo.mass_std if mo.usable else None,
+              "experiment": mo.id, "direct_mass_kg": mo.mass_direct, "withheld": mo.withheld,
+              "fitted_mass_kg": mo.mass,
               "stiffness_error_uncompensated": mo.stiffness_error[0],
               "stiffness_error_compensated": mo.stiffness_error[1],
               "reduction_pct": 100 * (1 - mo.stiffness_error[1] / mo.stiffness_error[0])}}
@@ -69,7 +71,8 @@ def bench_doc(res: BenchResult) -> dict:
           "table": _table(table[0]) if table else [],
           "from_sweeps": _grid_doc(res.delay_grid, "delay_ms", 1e-3, "phase_error", "inertia_mass_kg"),
           "from_model": None if mo is None else {
-              "delay_ms": mo.delay * 1e3, "std_ms": mo.delay_std * 1e3, "table": _table(mo.table),
+              "delay_ms": mo.delay * 1e3 if mo.usable else None, "std_ms": mo.delay_std * 1e3 if mo.usable else None,
+              "table": _table(mo.table) if mo.usable else [], "withheld": mo.withheld,
               "with_inertia_mass_kg": mo.mass,
               "phase_error_uncompensated": mo.phase_error[0], "phase_error_compensated": mo.phase_error[1],
               "reduction_pct": 100 * (1 - mo.phase_error[1] / mo.phase_error[0])}}

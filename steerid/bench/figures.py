@@ -43,7 +43,7 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
         sel = plain[:1] + [g for g in best if g not in plain[:1]]
         _bode(ax[0, 0], ax[1, 0], sel, lambda g: f"{g.id}: m_c {g.mass_c:g} kg, t_dc {g.t_dc * 1e3:g} ms",
               "G_FF, rack position to load-cell force: uncompensated and the best recorded setting")
-        if res.model is not None:
+        if res.model is not None and res.model.usable:
             mo, g0 = res.model, res.model.fit.model
             f = np.linspace(0.1, 6.0, 300)
             k = gs[0].k_virt
@@ -69,8 +69,8 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
     if res.mass_grid is not None or res.delay_grid is not None or res.model is not None:
         fig, ax = new_figure(1, 3, (13, 4))
         for a, grid, scale, unit, what, mval in (
-                (ax[0, 0], res.mass_grid, 1.0, "kg", "stiffness error", res.model.mass if res.model else None),
-                (ax[0, 1], res.delay_grid, 1e-3, "ms", "phase error", res.model.delay if res.model else None)):
+                (ax[0, 0], res.mass_grid, 1.0, "kg", "stiffness error", res.model.mass if res.model and res.model.usable else None),
+                (ax[0, 1], res.delay_grid, 1e-3, "ms", "phase error", res.model.delay if res.model and res.model.usable else None)):
             if grid is not None:
                 s = np.array(grid.settings) / scale
                 a.plot(s, grid.errors, "o-", color="C0", label="sweeps")
@@ -85,7 +85,7 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
         if res.table is not None:
             rows, how = res.table
             a.plot([f for f, _ in rows], [d * 1e3 for _, d in rows], "o-", color="C0", label=f"DCvar ({how})")
-        if res.model is not None and res.table is not None and res.table[1] != "model":
+        if res.model is not None and res.model.usable and res.table is not None and res.table[1] != "model":
             a.plot([f for f, _ in res.model.table], [d * 1e3 for _, d in res.model.table], "s--", color="C3",
                    label="DCvar (bench model)")
         a.set_xlabel("frequency (Hz)")
@@ -143,10 +143,12 @@ def tables_md(res: BenchResult) -> str:
                      f"{t['phase_delay_mean_deg']:.1f} | {g.stiffness_error:.4g} | {g.phase_error:.4g} |")
     lines += ["", "## Compensation", "", "| | sweeps | bench model |", "|---|---|---|"]
     mg, dg, mo = res.mass_grid, res.delay_grid, res.model
+    withheld = f"withheld ({mo.withheld})" if mo is not None and not mo.usable else None
+    mo = mo if mo is not None and mo.usable else None
     lines.append(f"| inertia compensation mass (kg) | {f'{mg.value:.1f}' if mg else '-'} | "
-                 f"{f'{mo.mass:.1f} +- {mo.mass_std:.1f}' if mo else '-'} |")
+                 f"{f'{mo.mass:.1f} +- {mo.mass_std:.1f}' if mo else withheld or '-'} |")
     lines.append(f"| delay compensation (ms) | {f'{dg.value * 1e3:.2f}' if dg else '-'} | "
-                 f"{f'{mo.delay * 1e3:.2f} +- {mo.delay_std * 1e3:.2f}' if mo else '-'} |")
+                 f"{f'{mo.delay * 1e3:.2f} +- {mo.delay_std * 1e3:.2f}' if mo else withheld or '-'} |")
     if res.feedback:
         lines += ["", "## Feedback sweeps (table 3): amplitude deviation", "",
                   "| experiment | measured (%) | simulated without PVC (%) | simulated with PVC (%) | max with PVC (%) |",

@@ -1,0 +1,68 @@
+"""The one-sweep bench model's answer is an answer only where it holds: a feed-forward + PI force loop (a
+structure the bench model does not have, written here in closed form, independent of steerid.bench.model),
+a frame mode inside the band, and a collapsed fit."""
+
+import math
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from steerid.bench.calibrate import _model, _withheld, calibrate
+from steerid.bench.criteria import stiffness_error
+from steerid.io.recordings import read_set
+from conftest import ROOT
+
+K = 1e5          # N/m: a 100 N/mm virtual spring
+
+
+def _g_ff(f, m, kff, kp, ki, tau, lag, mc=0.0, frame=None):
+    """G_FF of a bench whose force loop is feed-forward plus PI around an actuator with delay and lag:
+    G_L = (kff + C) P / (1 + C P), C = kp + ki/s, P = exp(-s tau) / (lag s + 1); optionally a frame mode."""
+    s = 2j * np.pi * f
+    P = np.exp(-s * tau) / (lag * s + 1)
+    C = kp + ki / s
+    G = (kff + C) * P / (1 + C * P) * (K + mc * (2 * np.pi * f) ** 2) - m * (2 * np.pi * f) ** 2
+    if frame is not None:
+        fr, zeta = frame
+        G = G / (1 - (f / fr) ** 2 + 2j * zeta * f / fr)
+    return G
+
+
+@pytest.fixture(scope="module")
+def sweep():
+    return calibrate(read_set(ROOT / "recordings" / "bench-example")).guidance[0]
+
+
+BENCHES = [(200, 1.0, 0.3, 20, 6e-3, 1.5e-3), (175, 1.0, 0.2, 10, 8e-3, 2e-3), (216, 0.9, 0.5, 30, 4e-3, 1e-3),
+           (190, 1.0, 0.1, 5, 5e-3, 1e-3)]
+
+
+@pytest.mark.parametrize("bench", BENCHES)
+def test_a_feed_forward_pi_bench_gets_the_brute_force_mass_or_none(sweep, bench):
+    """Measured: the model's mass 2-3 % under the brute-force optimum (168 / 173, 141 / 145, 212 / 214,
+    174 / 177 kg), within three of its standard deviations; never withheld here."""
+    f = sweep.f
+    grid = np.arange(100.0, 300.0, 0.1)
+    best = grid[int(np.argmin([stiffness_error(_g_ff(f, *bench, mc=mc), K) for mc in grid]))]
+    rng = np.random.default_rng(0)
+    G = _g_ff(f, *bench) + rng.normal(0, 300, f.shape) + 1j * rng.normal(0, 300, f.shape)
+    mo = _model(replace(sweep, id="pi", G=G, k_virt=K, mass_c=0.0, t_dc=0.0), np.random.default_rng(1))
+    if mo.usable:
+        assert abs(mo.mass - best) < max(3 * mo.mass_std, 2.0), (mo.mass, mo.mass_std, best)
+    else:
+        assert mo.withheld
+
+
+def test_a_frame_mode_in_the_band_withholds_the_model_answer(sweep):
+    G = _g_ff(sweep.f, 200, 1.0, 0.3, 20, 6e-3, 1.5e-3, frame=(3.0, 0.05))
+    mo = _model(replace(sweep, id="frame", G=G, k_virt=K, mass_c=0.0, t_dc=0.0), np.random.default_rng(1))
+    assert not mo.usable and "explains the sweep poorly" in mo.withheld
+
+
+def test_a_collapsed_fit_is_withheld_not_answered():
+    """The independent benches of the issue: 0.000596 +- 5e-5 kg where the omega^2 term says 200 kg."""
+    why = _withheld(0.01, 0.000596, 5e-5, 6e-3, 5e-5, 200.0)
+    assert why and "collapsed" in why
+    assert _withheld(0.01, 202.8, 2.7, 7.24e-3, 1e-4, 210.1) is None          # the shipped bench's figures
+    assert "not determined" in _withheld(0.01, 20.0, 25.0, 7e-3, 1e-4, 25.0)
