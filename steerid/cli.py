@@ -226,7 +226,7 @@ def calibrate_bench_cmd(
 ) -> None:
     """Calibrate a steering HiL test bench from its sweeps (Haas et al. 2023, docs/calibrate-bench.md).
 
-    Ratio table from a ratio-sweep; G_FF and G_FB (contract FFT bins and H1 with coherence)
+    Ratio table from a ratio-sweep; G_FF and G_FB (the FFT bins of docs/calibrate-bench.md and H1 with coherence)
     with the stiffness deviation and phase delay of every sweep; the inertia-compensation mass
     and delay-compensation time between the grid points of sweeps run at several settings and,
     from one uncompensated sweep, by fitting a bench model (moving mass, force loop, delay);
@@ -383,7 +383,7 @@ def simulate_cmd(
         source = f"{model.name} and {plan.name}" if model is not None else plan.name
         write_set(sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan],
                   lock=False)
-    written = read_set(out)           # what we wrote must read back under the contract
+    written = read_set(out)           # what we wrote must read back through the reader (docs/recordings.md)
     if report is not None:
         from .simulation.figures import sim_report
         sim_report(written, report)

@@ -1,4 +1,4 @@
-"""Library errors and the exit status each one maps to (cli-contract: 1 no answer, 2 bad input)."""
+"""Library errors and the exit status each one maps to (docs/cli.md: 1 no answer, 2 bad input)."""
 
 from __future__ import annotations
 

@@ -37,7 +37,7 @@ BOOTSTRAP = 30
 
 @dataclass(frozen=True, eq=False)
 class Guidance:
-    """One guidance sweep: its settings, the contract's G_FF bins, an H1 Bode estimate, its table row."""
+    """One guidance sweep: its settings, the G_FF bins of docs/calibrate-bench.md, an H1 Bode estimate, its table row."""
 
     id: str
     k_virt: float            # N/m

@@ -1,4 +1,4 @@
-"""bench.yaml: the contract keys (docs/cli.md) and the tables behind them (Haas et al. tables 3, 5, 6)."""
+"""bench.yaml: the keys scripts read (docs/cli.md) and the tables behind them (Haas et al. tables 3, 5, 6)."""
 
 from __future__ import annotations
 

@@ -4,7 +4,7 @@ One guidance sweep (any known compensation, usually none) determines the moving 
 force loop and its delay: G_FF = G_L exp(-j w tau) (k (1 + j w t_dc) + m_c w^2 D) - m w^2 is
 fitted to the measured G_FF bins by bounded least squares on the complex residual relative to
 k_virt, from several starts of the loop frequency. The fitted bench then predicts the
-compensation that minimises the contract's criteria on the same bins. A feedback sweep adds
+compensation that minimises the criteria (docs/calibrate-bench.md) on the same bins. A feedback sweep adds
 the steering's stiffness and damping (G_FB), the rest held from the guidance fit when there is one.
 """
 

@@ -15,7 +15,7 @@ Physics (SI inside; the YAML names carry units):
 - in a feedback sweep the rack is held by the steering, a spring-damper ``k_s, c_s``
   (steering-wheel side held): ``f_meas = -(k_s x + c_s x_dot)``;
 - the bench's real-time controller runs every 125 us: reference ``f_ref = k_virt (x + t_dc x_dot)
-  - m_c a_est`` (delay compensation t_dc, inertia compensation m_c; in the contract's words the
+  - m_c a_est`` (delay compensation t_dc, inertia compensation m_c; in docs/calibrate-bench.md's words the
   compensation "adds m_c a_est" to the force on the rack, which has the opposite sign), where
   ``a_est = s K_D / (1 + s T_D)`` applied to ``ratio(delta) * delta_dot``.
 """

@@ -1,9 +1,9 @@
-"""Transfer functions of bench sweeps: the contract's FFT ratio and a noise-tolerant H1 estimate.
+"""Transfer functions of bench sweeps: the FFT ratio of docs/calibrate-bench.md and a noise-tolerant H1 estimate.
 
 H1 = P_xy / P_xx (cross- and auto-spectra averaged over adjacent bins) is unbiased for noise on
 the output; the coherence |P_xy|^2 / (P_xx P_yy) says where the estimate can be trusted.
 The tables of Haas et al. (tables 5 and 6: maximum and average stiffness deviation and phase
-delay) are computed on the contract's FFT bins from 0.5 to 4.5 Hz so that two tools agree.
+delay) are computed on the FFT bins of docs/calibrate-bench.md from 0.5 to 4.5 Hz so that two tools agree.
 """
 
 from __future__ import annotations

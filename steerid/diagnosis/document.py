@@ -1,4 +1,4 @@
-"""diagnosis.yaml: the contract keys (docs/cli.md) and the evidence behind the verdict."""
+"""diagnosis.yaml: the keys scripts read (docs/cli.md) and the evidence behind the verdict."""
 
 from __future__ import annotations
 
@@ -65,7 +65,7 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
                    for r in d.rounds],
     }
     if d.repeat is not None and d.repeat.groups:
-        diag["repeatability_floor"] = d.repeat.floor          # a float, as noise_floor (cli-contract.md)
+        diag["repeatability_floor"] = d.repeat.floor          # a float, as noise_floor (docs/cli.md)
         diag["repeatability"] = d.repeat.as_dict()
     win = next((c for c in first.candidates if c.name == d.cause), None)
     if win is not None and win.removes:

@@ -70,7 +70,7 @@ MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parame
 class Candidate:
     name: str
     status: str                      # "fitted" or why it was not tried
-    parameters: dict                 # the effect's parameters (model-effects.md names)
+    parameters: dict                 # the effect's parameters (docs/model.md names)
     std: dict
     rms: float = math.nan            # in-sample position RMS
     delta_bic: float = math.nan      # BIC minus the base's (negative: better)

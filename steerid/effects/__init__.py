@@ -2,7 +2,7 @@
 
 Adding an effect means adding one module to this package that defines ``EFFECT``, an
 instance of :class:`steerid.effects.base.Effect`; tests/test_diagnose.py (test_registry_contract)
-checks the contract for every member.
+checks the interface for every member.
 """
 
 from __future__ import annotations

@@ -131,7 +131,7 @@ class Effect:
         return None
 
     def fitted_params(self, ctx: Context) -> tuple[str, ...]:
-        """The parameters fitted on this rig: the contract's, and for a two-body effect on an effort rig
+        """The parameters fitted on this rig: the documented ones (docs/model.md), and for a two-body effect on an effort rig
         without motor constants the driven body's share of the inertia (:data:`INERTIA_SHARE`)."""
         if self.needs_two_body and ctx.split_fitted:
             return self.params + (INERTIA_SHARE,)

@@ -6,7 +6,7 @@ naming both unless ``resample`` says onto which and how (nothing is interpolated
 unit the source states must agree with the target column's after ``scale`` unless the map
 gives ``scale``; ``window_s`` keeps a span of the record, re-based to 0. The CSVs are written
 as ``steerid simulate`` writes them (:func:`steerid.io.writeset.write_set`), with provenance per
-experiment, into a temporary folder that is read back under the contract and only then put in
+experiment, into a temporary folder that is read back through the set reader and only then put in
 place: a failed import leaves nothing behind.
 """
 
@@ -232,7 +232,7 @@ def import_set(map_path: Path, out: Path) -> tuple[Path, SimSet]:
             written = write_set(sim, stage / "set", header=f"imported by steerid {__version__} from {map_path.name}",
                                 lock=False)
             try:
-                read_set(written)            # what we wrote must read back under the contract
+                read_set(written)            # what we wrote must read back through the reader
             except InputError as exc:
                 raise InputError(_in_map_terms(str(exc), written, map_path)) from None
             replace_dir(written, out)

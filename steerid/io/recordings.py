@@ -72,7 +72,7 @@ def inside_set(mpath: Path, rel: str, at: str) -> Path:
 
 
 def read_set(path: str | Path) -> RecordingSet:
-    """Read the recording set at ``path`` (folder or manifest.yaml), checking every contract rule."""
+    """Read the recording set at ``path`` (folder or manifest.yaml), checking every rule of docs/recordings.md."""
     mpath = manifest_path(path)
     doc = load_yaml(mpath, "manifest")
 

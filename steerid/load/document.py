@@ -1,4 +1,4 @@
-"""model.yaml from fit-load: the contract keys (docs/cli.md) and the evidence behind them."""
+"""model.yaml from fit-load: the keys scripts read (docs/cli.md) and the evidence behind them."""
 
 from __future__ import annotations
 

@@ -6,7 +6,7 @@ u = kp (bw r - y) + ki sum(e dt) + kd d (+ a friction compensation), clamps u to
 integrating while clamped), and holds u until the next update; the drive applies it
 ``delay`` later. d is the error's (or, with
 ``deriv_meas``, minus the measurement's) backward difference, through a first-order filter
-of time constant ``tf`` (0: unfiltered, the contract's textbook PID). A trapezoidal profile
+of time constant ``tf`` (0: unfiltered, docs/recordings.md's textbook PID). A trapezoidal profile
 (``vprof``, ``aprof`` > 0) turns each new target into a rest-to-rest move that starts where
 the profile is. The plant is the fine-step kernel (:mod:`.ext_kernel`); the log times are arbitrary, so the
 same loop replays recorded logs (fit-load, tune-pid's baseline, simulate) and runs tuning

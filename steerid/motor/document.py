@@ -1,4 +1,4 @@
-"""motor.yaml: the motor constants (cli-contract keys) with the details a reviewer wants."""
+"""motor.yaml: the motor constants (the keys scripts read, docs/cli.md) with the details a reviewer wants."""
 
 from __future__ import annotations
 

@@ -1,7 +1,7 @@
 """``next-experiment``'s front door: the open-loop steps that most reduce the load parameters' worst
 relative standard error within a budget of rig time.
 
-Candidates are what a steering rig runs without its position loop (recordings-format.md's
+Candidates are what a steering rig runs without its position loop (docs/recordings.md's
 ``open-loop-step``): a rest, a voltage V held for d seconds, a rest, -V for d, a rest, at the
 set's log rate, for V from a sixth of the drive's limit to the limit and d from 0.25 to 2 s. A
 candidate is kept only where the model says it moves the axis (more than 20 encoder counts) and

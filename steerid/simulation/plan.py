@@ -11,7 +11,7 @@ A plan is a mapping::
       ...
 
 The simulation is the exact kernel (:mod:`steerid.models.kernel`); sensors are modelled as
-the contract says: the encoder is floored to whole counts, voltages and currents carry
+docs/recordings.md says: the encoder is floored to whole counts, voltages and currents carry
 Gaussian noise, the speed reading of a speed-vs-voltage point a relative and an absolute error.
 """
 
