@@ -1,4 +1,4 @@
-"""The end-to-end scorecard (issue 12): fit-motor -> fit-load -> diagnose from the files, on whole
+"""The end-to-end scorecard: fit-motor -> fit-load -> diagnose from the files, on whole
 sets from the independent reference plant (tests/reference_sets.py), every effect and clean sets.
 
 Prints one line per case with each criterion of tests/pipeline.py, then the totals quoted in

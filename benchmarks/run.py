@@ -142,7 +142,7 @@ def main():
 
 def effort_logs(folder: Path, n: int) -> Path:
     """``n`` effort logs of 10,000 samples (1 kHz, 10 s): torque steps at operating points in both
-    directions on a motor with friction per direction (issue 12's second real rig), from the independent
+    directions on a motor with friction per direction (the second measured rig), from the independent
     reference simulator of the tests. The first twelve are the same whatever ``n``."""
     from reference_effects import ref_params, ref_simulate
     from steerid.core.simexp import SimExperiment, SimSet
@@ -175,7 +175,7 @@ def twelve_sets(folder: Path) -> Path:
 
 
 def ten_sweeps(folder: Path) -> Path:
-    """Ten 50 s guidance and feedback sweeps logged at 1 kHz (issue 6's performance case)."""
+    """Ten 50 s guidance and feedback sweeps logged at 1 kHz (the performance case)."""
     import yaml
     sweep = {"duration_s": 50.0, "rate_hz": 1000.0, "virtual_stiffness_N_per_mm": 400}
     exps = [{"kind": "guidance-sweep", "id": f"ic-{mc}", "compensation": {"inertia_mass_kg": mc, "delay_ms": 0},

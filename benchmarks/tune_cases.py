@@ -1,4 +1,4 @@
-"""tune-pid judged on the truth (issue 13): fit-motor -> fit-load -> diagnose -> tune-pid --baseline on
+"""tune-pid judged on the truth: fit-motor -> fit-load -> diagnose -> tune-pid --baseline on
 whole reference sets, the tuned and the original controllers then run on the truth plant's own loop
 (tests/reference_effects.ref_closed_loop) and linearised by python-control (tests/pipeline.py).
 

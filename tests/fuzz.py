@@ -1,4 +1,4 @@
-"""Mutation fuzzing of recording sets and of every YAML input (issue 16).
+"""Mutation fuzzing of recording sets and of every YAML input.
 
 A case takes a small valid input (a cut-down copy of the shipped example and bench sets, or one
 of the YAML files the commands read), applies one to three random mutations of the kinds a

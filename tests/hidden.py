@@ -38,7 +38,7 @@ def motor() -> Model:
 
 
 # magnitudes of the hidden effects: these sets (not exaggerated, a G-CART-like column), and the wider ranges
-# of the whole reference sets (tests/reference_sets.py, issue 12)
+# of the whole reference sets (tests/reference_sets.py)
 HIDDEN_RANGES = {"delay": (0.006, 0.015), "L_over_R": (0.004, 0.008), "backlash": (0.08, 0.2),
                  "ts_ratio": (1.3, 1.6), "ws": (1.0, 3.0), "load": (0.2, 0.4), "center": (-10, 10)}
 WHOLE_RANGES = {"delay": (0.006, 0.024), "L_over_R": (0.002, 0.025), "backlash": (0.05, 0.6),

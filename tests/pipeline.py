@@ -2,7 +2,7 @@
 
 ``run_pipeline`` writes a set from tests/reference_sets.py, then runs the commands' own step
 functions (the code the CLI and batch run): fit-motor -> motor.yaml -> fit-load -> model.yaml
--> diagnose -> diagnosis.yaml, and reads the YAML files back. ``judge`` applies issue 12's
+-> diagnose -> diagnosis.yaml, and reads the YAML files back. ``judge`` applies the scorecard's
 criteria to the outcome: the cause named right (constant-load and asymmetric-friction count as
 one answer), effect parameters within 25 %, the final model's J, b, Tc within 15/30/15 %, the
 motor constants within 10 % (b: within 3 standard errors), no command failing.
@@ -166,7 +166,7 @@ def run_tune(tmp: Path, res: dict, config: Path | None = None) -> dict:
 
 
 def judge_tune(res: dict, tuned: dict) -> dict:
-    """Issue 13's criteria, on the truth plant (the reference simulator), never on the fitted model: the
+    """The tuning criteria, on the truth plant (the reference simulator), never on the fitted model: the
     tuned loop on the recorded moves is bounded, stops within the tolerance of every target where pid.yaml
     claims it does (otherwise within 5 % of the move), overshoots less than 20 %, beats
     the original on rise time or final error, keeps the voltage within the limit, and meets the margins on the truth's own linearisation
@@ -179,7 +179,7 @@ def judge_tune(res: dict, tuned: dict) -> dict:
     tu, og = runs["tuned"], runs["original"]
     out["bounded"] = (tu["bounded"], f"max |error| {tu['max_error']:.3g} rad")
     # where pid.yaml says every move ends within the tolerance, the truth must too (a tolerance's worth of
-    # slack for the model's own error); where it says not, within 5 % of the move (issue 13's criterion)
+    # slack for the model's own error); where it says not, within 5 % of the move (the tuning criterion)
     claimed = pid["metrics"]["within_tolerance"]
     band = np.full_like(tu["sizes"], 2.0 * tol) if claimed else np.maximum(tol, 0.05 * tu["sizes"])
     reach = bool(np.all(tu["finals"] <= band + 1e-12))

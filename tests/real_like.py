@@ -1,4 +1,4 @@
-"""Rigs shaped like the measured ones of issue 22, simulated by the independent reference
+"""Rigs shaped like the measured ones users reported, simulated by the independent reference
 (tests/reference_effects.py): long torque-step logs of a free motor with friction per direction in
 both parts, replicates that differ run to run, and a pendulum under gravity.
 
@@ -22,7 +22,7 @@ def _counts(th: np.ndarray, cpr: int = CPR) -> np.ndarray:
     return np.floor(th * cpr / (2 * math.pi)).astype(np.int64)
 
 
-# the torque-step motor of issue 22: J 1.2e-4 (catalogue), forward Tc 0.037 / b 9.5e-5, backward 0.003 / 1.75e-4
+# the measured torque-step motor: J 1.2e-4 (catalogue), forward Tc 0.037 / b 9.5e-5, backward 0.003 / 1.75e-4
 TORQUE_STEP_MOTOR = dict(J=1.2e-4, tc_pos=0.037, b_pos=9.5e-5, tc_neg=0.003, b_neg=1.75e-4)
 
 
@@ -52,7 +52,7 @@ def torque_step_set(seed: int = 0, replicates: int = 3, rate: float = 1000.0, du
     return SimSet(f"{name}-{seed}", rig, tuple(exps)), pl
 
 
-# a pendulum on a direct-drive motor (issue 22: J 0.063 published; fit-load without gravity answered 0.22)
+# a pendulum on a direct-drive motor (J 0.063 published; fit-load without gravity answered 0.22)
 PENDULUM = dict(J=0.063, b=0.012, Tc=0.03, G=1.2, zero=0.0)
 
 

@@ -6,7 +6,7 @@ microsecond steps, two real bodies) or by closed forms of the physics, never by 
 kernels. Each effect acts wherever it physically acts: the drive's dead time, current limit
 and electrical lag in the bare-motor steps as in the loaded logs; the friction effects, the
 load, the spring and the two-body effects on the steering side. A two-body log starts wherever
-the previous motion left the slack. The ranges are wider than the hidden-effect sets' (issue 12):
+the previous motion left the slack. The ranges are wider than the hidden-effect sets':
 motor time constants 20-250 ms with step levels as short as 2.5 tau, L/R 2-25 ms, static over
 sliding friction 1.3-2.5 with Stribeck speeds 0.5-5 rad/s, backlash 0.05-0.6 rad, a constant
 load up to 60 % of the friction, a spring centred anywhere in the travel.

@@ -1,4 +1,4 @@
-"""The Python API (issue 15): docs/api.md executed block by block, its documents equal to the commands'
+"""The Python API: docs/api.md executed block by block, its documents equal to the commands'
 stored outputs (tests/reference_outputs, written by `make demo` before the layout changed), the
 doctests, recording_set against read_set, and an import structure without cycles or upward imports."""
 

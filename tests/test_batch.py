@@ -1,4 +1,4 @@
-"""steerid batch (issue 7) over a generated fleet: healthy rigs, one drifted, one broken, one whose fit fails.
+"""steerid batch over a generated fleet: healthy rigs, one drifted, one broken, one whose fit fails.
 
 The summary, the JUnit file and the exit status must say exactly that; the same run on a local
 Dask cluster (loopback) must give the same results; a rerun must skip what did not change.
@@ -201,7 +201,7 @@ def test_bad_config_names_the_key(tmp_path, fleet):
     assert p.returncode == 2
 
 
-# --- killed runs lose nothing (issue 16) ---------------------------------------------------------
+# --- killed runs lose nothing ---------------------------------------------------------
 
 def _kill_when(args, ready, timeout=120.0):
     """Start ``steerid ARGS``, SIGKILL it (and its workers) as soon as ``ready()`` holds; True if it was killed

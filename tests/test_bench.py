@@ -1,4 +1,4 @@
-"""calibrate-bench (issue 6) on simulated benches with known mass, loop and delay (not the paper's numbers).
+"""calibrate-bench on simulated benches with known mass, loop and delay (not the paper's numbers).
 
 The bench simulator is checked against an independent solve_ivp reference and the closed-form
 frequency response; the calibration against the optimum that a brute-force search over the

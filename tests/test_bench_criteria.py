@@ -1,4 +1,4 @@
-"""The docs/calibrate-bench.md criteria against closed forms (issue 6, foundations)."""
+"""The docs/calibrate-bench.md criteria against closed forms (foundations)."""
 
 import math
 

@@ -16,7 +16,7 @@ from conftest import CONFIGS, EMPS, EXAMPLE
 from motors import random_motor
 from rigs import effort_axis, random_rig, rig_set
 
-TOL = np.array([0.10, 0.25, 0.10])          # J, b, Tc (issue 3)
+TOL = np.array([0.10, 0.25, 0.10])          # J, b, Tc
 
 
 def _errors(res, truth):

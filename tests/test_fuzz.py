@@ -1,4 +1,4 @@
-"""Hostile input (issue 16): mutation fuzzing of the shipped sets and of every YAML input, and
+"""Hostile input: mutation fuzzing of the shipped sets and of every YAML input, and
 property-based tests (hypothesis) of the reader and the YAML readers.
 
 Whatever the input, a reader (and, for every fourth accepted set, the fit) ends in success or in

@@ -1,4 +1,4 @@
-"""steerid import (issue 14): the shipped example exported to every format a bench writes, with the
+"""steerid import: the shipped example exported to every format a bench writes, with the
 libraries that write them (tests/exporters.py), imported back byte-identical; the rules' errors; the
 listing of every format."""
 

@@ -3,7 +3,7 @@
 fit-motor -> fit-load -> diagnose through the commands' step functions, on sets where every
 effect acts wherever it physically acts (tests/reference_sets.py): one seed per effect, two
 clean sets, and friction that falls as the steering warms up (`drift`, no effect of the registry:
-the answer must be `unexplained` with exit status 1, never "adequate"). The criteria are issue 12's (tests/pipeline.py).
+the answer must be `unexplained` with exit status 1, never "adequate"). The criteria are the scorecard's (tests/pipeline.py).
 """
 
 import pytest

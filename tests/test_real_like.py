@@ -1,4 +1,4 @@
-"""Rigs shaped like issue 22's measured ones (tests/real_like.py), end to end through the commands' steps:
+"""Rigs shaped like the measured ones users reported (tests/real_like.py), end to end through the commands' steps:
 a pendulum whose torque estimate carries single-sample spikes (diagnose used to stop with exit 3 in the kernel;
 fit-load, without gravity, answered an inertia 3.5x the published one), and replicate torque-step runs whose
 friction differs run to run (the rig's repeatability, not its sensor noise, is the floor)."""
@@ -58,7 +58,7 @@ def test_replicates_whose_friction_differs_run_to_run_set_the_floor(tmp_path):
 
 @pytest.mark.slow
 def test_torque_steps_with_friction_per_direction_in_both_parts(tmp_path):
-    """Issue 22's torque-driven motor (catalogue J 1.2e-4; forward Coulomb 0.037 N m and viscous 9.5e-5, backward
+    """The measured torque-driven motor (catalogue J 1.2e-4; forward Coulomb 0.037 N m and viscous 9.5e-5, backward
     0.003 and 1.75e-4), one run of each of four torque-step sequences at 500 Hz: the base model's windowed fit
     hides an inertia 8x too large; the pair is named, fitted together, and the inertia comes out at the catalogue's."""
     sim, pl = torque_step_set(0, replicates=1, rate=500.0, duration=12.0)

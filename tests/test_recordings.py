@@ -235,7 +235,7 @@ def test_manifest_not_yaml(tmp_path):
         read_set(tmp_path)
 
 
-# --- hostile input (issue 16): each case the fuzzer found, with the message it now gives ---------
+# --- hostile input: each case the fuzzer found, with the message it now gives ---------
 
 @pytest.mark.parametrize("file", ['"."', '"  "', "motor/..", '"/"'])
 def test_a_file_that_names_no_file(tmp_path, file):

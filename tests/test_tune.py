@@ -363,7 +363,7 @@ TRUTH_CASES = ["dead-time", "current-limit", "inductance", "backlash", "stribeck
 def test_tuned_on_the_fitted_model_judged_on_the_truth(tmp_path_factory, effect):
     """fit-motor -> fit-load -> diagnose -> tune-pid --baseline SET on a whole reference set (one seed per
     effect), the tuned and the original controllers then run on the truth plant's own loop (the reference
-    simulator, never the fitted model) on the recorded moves: issue 13's criteria (tests/pipeline.py)."""
+    simulator, never the fitted model) on the recorded moves: the tuning criteria (tests/pipeline.py)."""
     from pipeline import judge_tune, pipeline_once, run_tune
     tmp, res = pipeline_once(tmp_path_factory, effect, 1)
     assert not res["errors"], res["errors"]
