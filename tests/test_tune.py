@@ -64,20 +64,25 @@ def test_stepinfo_second_order_against_closed_form_and_python_control(zeta):
     assert s.overshoot_pct == pytest.approx(ref["Overshoot"], rel=1e-3)
 
 
-def test_closed_loop_matches_the_discrete_linear_recursion():
-    """Without friction and clamp the loop is linear: x+ = Ad x + Bd u, u = PID(e) held (ZOH) -- by hand."""
+def _frictionless(T: float = 0.05):
+    """The example without friction or current limit, and its ZOH discretisation (Ad, Bd) at period T, by hand."""
     from dataclasses import replace
     from scipy.linalg import expm
     from steerid.models.params import LoadParams
     model = replace(read_model(CONFIGS / "example-model.yaml"), extensions=())
     model = replace(model, motor=replace(model.motor, Tcf=0.0), load=LoadParams(0.05, 0.05, 0.0))
-    E, _ = ext_params(model, False)
     J, b, _ = model.shaft()
     m = model.motor
     a, B = m.kt / m.R, b + m.kt * m.kg / m.R
-    T = 0.05
     M = expm(np.block([[np.array([[0.0, 1.0], [0.0, -B / J]]), np.array([[0.0], [a / J]])], [np.zeros((1, 3))]]) * T)
-    Ad, Bd = M[:2, :2], M[:2, 2]
+    return model, M[:2, :2], M[:2, 2]
+
+
+def test_closed_loop_matches_the_discrete_linear_recursion():
+    """Without friction and clamp the loop is linear: x+ = Ad x + Bd u, u = PID(e) held (ZOH) -- by hand."""
+    T = 0.05
+    model, Ad, Bd = _frictionless(T)
+    E, _ = ext_params(model, False)
     kp, ki, kd, r = 1.2, 0.4, 0.08, 3.0
     x, integ, e_prev, ys = np.zeros(2), 0.0, None, []
     for _ in range(60):
@@ -96,18 +101,9 @@ def test_closed_loop_matches_the_discrete_linear_recursion():
 def test_the_forms_setpoint_weight_measured_derivative_and_friction_compensation_by_hand():
     """The tuning loop's other forms against the same hand recursion: u = kp (b r - y) + ki sum(e T)
     - kd (y - y_prev) / T + uf sign(e) while |e| > deadband."""
-    from dataclasses import replace
-    from scipy.linalg import expm
-    from steerid.models.params import LoadParams
     from steerid.tune.scenario import Form, Pid, run
-    model = replace(read_model(CONFIGS / "example-model.yaml"), extensions=())
-    model = replace(model, motor=replace(model.motor, Tcf=0.0), load=LoadParams(0.05, 0.05, 0.0))
-    J, b, _ = model.shaft()
-    m = model.motor
-    a, B = m.kt / m.R, b + m.kt * m.kg / m.R
     T = 0.05
-    M = expm(np.block([[np.array([[0.0, 1.0], [0.0, -B / J]]), np.array([[0.0], [a / J]])], [np.zeros((1, 3))]]) * T)
-    Ad, Bd = M[:2, :2], M[:2, 2]
+    model, Ad, Bd = _frictionless(T)
     kp, ki, kd, bw, uf, band, r = 1.2, 0.4, 0.08, 0.6, 0.3, 0.05, 3.0
     x, integ, y_prev, ys = np.zeros(2), 0.0, 0.0, []
     for _ in range(61):
