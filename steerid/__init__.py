@@ -11,7 +11,8 @@ use so that the command line starts fast:
 from .version import __version__
 
 __all__ = ["__version__", "Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose",
-           "tune_pid", "calibrate_bench", "simulate", "compare", "to_control", "next_experiment"]
+           "tune_pid", "calibrate_bench", "simulate", "compare", "to_control", "next_experiment",
+           "import_set"]
 
 
 def __getattr__(name: str):

@@ -504,5 +504,30 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
                   lambda f: plan_report(res, f))
 
 
+def import_set(import_map, out) -> RecordingSet:
+    """A recording set from the files a bench wrote, as an import map says (``steerid import MAP -o OUT``).
+
+    Parameters
+    ----------
+    import_map : path
+        The import map (docs/recordings.md: the source files, their channels, units, start times).
+    out : path
+        The folder to write the set into: new, empty or one steerid wrote (never someone else's).
+
+    Returns
+    -------
+    RecordingSet
+        The set as written, read back through the same checks as any set on disk.
+
+    Raises
+    ------
+    InputError
+        A map or source that does not say what the set needs, naming the file, the experiment and the key.
+    """
+    from .ingest.build import import_set as _import
+    path, _ = _import(Path(import_map), Path(out))
+    return _read(path)
+
+
 __all__ = ["Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose", "tune_pid",
-           "calibrate_bench", "simulate", "compare", "next_experiment"]
+           "calibrate_bench", "simulate", "compare", "next_experiment", "import_set"]

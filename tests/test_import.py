@@ -235,3 +235,15 @@ def test_import_replaces_a_set_whole_and_needs_an_output(tmp_path, exported):
     p = run("import", path)
     assert p.returncode == 2 and "-o/--out" in p.stderr
     shutil.rmtree(out)
+
+
+def test_the_python_api_imports_a_set_as_the_command_does(tmp_path, exported):
+    """steerid.import_set: the set written and read back, the same files as `steerid import`."""
+    import steerid
+    path, _ = exported[next(iter(FORMATS))]
+    rs = steerid.import_set(path, tmp_path / "api")
+    p = run("import", path, "-o", tmp_path / "cli", "-q")
+    assert p.returncode == 0, p.stderr
+    assert sorted(r.id for r in rs.recordings) == sorted(r.id for r in steerid.read_set(tmp_path / "cli").recordings)
+    for f in (tmp_path / "cli").rglob("*.csv"):
+        assert (tmp_path / "api" / f.relative_to(tmp_path / "cli")).read_bytes() == f.read_bytes()
