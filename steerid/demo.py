@@ -181,6 +181,7 @@ def main(argv: list[str]) -> int:
               f"loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %")
     else:
         print(f"[tune-pid]  FAILED (exit {rc})")
+    failures += _next(set_dir, out)
     failures += _bench(out)
     failures += _batch(out)
     return 1 if failures else 0
@@ -205,6 +206,21 @@ def _batch(out: Path) -> int:
         print(f"            {s['name']}: {s['status']} ({steps}; checks {ok}/{len(s['checks'])})")
     print(f"            summaries: {out / 'batch' / 'summary.md'}, summary.json, junit.xml")
     return 0 if rc == 0 else 1
+
+
+def _next(set_dir: Path, out: Path) -> int:
+    """next-experiment on the fitted load: the open-loop steps to record next and the std they would bring."""
+    rc, dt = _run(["next-experiment", str(set_dir), "--model", str(out / OUT["fit-load"]), "--budget-s", "60",
+                   "-o", str(out / OUT["next-experiment"]), "--report", str(out / "figures" / "next"), "-q"])
+    if rc != 0:
+        print(f"[next-experiment]  FAILED (exit {rc})")
+        return 1
+    doc = parse((out / OUT["next-experiment"]).read_text())
+    pred = doc["prediction"]["parameters"]
+    print(f"[next-exp]  {dt:5.1f} s  {len(doc['experiments'])} open-loop steps, {doc['used_s']:.3g} of "
+          f"{doc['budget_s']:g} s: " + ", ".join(f"{k} std {v['std_now']:.3g} -> {v['std_after']:.3g}"
+                                               for k, v in pred.items()))
+    return 0
 
 
 def _bench(out: Path) -> int:
