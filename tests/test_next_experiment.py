@@ -155,6 +155,7 @@ def test_a_constant_load_and_friction_per_direction_are_said_not_separable(const
     tmp, res = constant_load
     d = res["diagnose"]["diagnosis"]
     assert d["cause"] == "constant-load" and "asymmetric-friction" in d["ties"]
+    assert "steerid next-experiment --model diagnosis.yaml proposes the step" in d["verdict"]   # the tie names it
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         plan = steerid.next_experiment(res["set"], tmp / "diagnosis.yaml", budget_s=20).to_dict()

@@ -206,8 +206,9 @@ class Diagnosis:
         names = (" + ".join if together else " then ".join)(n for n, _ in self.found)
         if together:
             names += " (fitted together: neither alone explains the data)"
-        tie = (f" ({', '.join(self.ties)} {'explains' if len(self.ties) == 1 else 'explain'} the data about equally)"
-               if self.ties else "")
+        tie = (f" ({', '.join(self.ties)} {'explains' if len(self.ties) == 1 else 'explain'} the data about equally; "
+               "steerid next-experiment --model diagnosis.yaml proposes the step that tells them apart, or says "
+               "none can)" if self.ties else "")
         left = (f"; left unexplained: {self.noise_ratio:.0f} {self.floor_name}"
                 if self.noise_ratio > UNEXPLAINED_NOISE else "") + self._floor_text()
         return (f"cause: {names}{tie}; held-out RMS {self.before:.3g} -> {self.after:.3g} "
