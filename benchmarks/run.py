@@ -120,6 +120,9 @@ def main():
                   memory_gb=4.0, timeout=900)
     bench_command("tune-pid on the example", ["tune-pid", "--model", str(out / "model.yaml"), "--baseline",
                                               "recordings/example", "-o", str(out / "pid.yaml"), "-q"], target=2.0)
+    bench_command("next-experiment on the example", ["next-experiment", "recordings/example", "--model",
+                                                     str(out / "model.yaml"), "-o", str(out / "next-plan.yaml"),
+                                                     "-q"], target=30.0)
     bench_command("simulate the example", ["simulate", "--model", "configs/example-model.yaml", "--plan",
                                            "configs/example-plan.yaml", "--out", str(out / "example"), "-q"])
     bench_command("calibrate-bench on the example", ["calibrate-bench", "recordings/bench-example",
