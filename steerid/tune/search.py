@@ -48,7 +48,7 @@ from ..models.layout import X_A, X_TCM, X_TCN, X_TCP, X_TSX
 from ..models.params import Extension, LoadParams, Model
 from .design import Design, simc
 from .linear import LinearPlant, LoopMargins, analyse, is_stable, linear_plant
-from .scenario import (Metrics, Pid, Response, Scenario, kernel_plant, metrics, move_sizes, run, run_plants,
+from .scenario import (Form, Metrics, Pid, Response, Scenario, kernel_plant, metrics, move_sizes, run, run_plants,
                        simulate)
 
 HARD = 1e9                      # objective scale of a point that breaks a hard constraint ...
@@ -202,7 +202,7 @@ class Tuning:
     """
 
     pid: Pid
-    form: object
+    form: Form
     R: float
     metrics: Metrics
     response: Response
