@@ -239,19 +239,23 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     Raises
     ------
     InputError
-        ``budget_s`` not a positive number; a model without a motor or a load.
+        ``budget_s`` not a positive number; a model without a load block.
     NoAnswerError
-        No candidate fits the rig's travel, or the set's experiments do not determine the parameters.
+        An effort-driven rig (not planned yet); no candidate fits the rig's travel; the set's experiments
+        do not determine the parameters.
     """
     if isinstance(budget_s, bool) or not isinstance(budget_s, (int, float)) or not (budget_s > 0) or \
             not math.isfinite(budget_s):
         raise InputError(f"budget_s: a positive number of seconds, not {budget_s!r}")
-    if model.motor is None or model.load is None:
-        raise InputError("next-experiment needs a voltage-driven model with a motor and a load block (model.yaml "
-                         "from fit-load or diagnosis.yaml)")
+    if model.load is None:
+        raise InputError("next-experiment needs a model with a load block (model.yaml from fit-load or "
+                         "diagnosis.yaml), not a motor file alone")
+    if model.motor is None:
+        raise NoAnswerError("next-experiment plans voltage-driven rigs (open-loop steps); this model is of an "
+                            "effort-driven rig (no motor block), which it does not plan yet")
     data = select(rset, model)
     if data.effort:
-        raise InputError(f"{rset.manifest}: next-experiment proposes voltage-driven open-loop steps; this set's loaded "
+        raise NoAnswerError(f"{rset.manifest}: next-experiment proposes voltage-driven open-loop steps; this set's loaded "
                          "experiments are effort logs")
     q = rset.rig.position_quantum if not rset.rig.linear else None
     base = replace(model, gear_ratio=data.gear_ratio)
