@@ -492,11 +492,20 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     >>> p.to_dict()["used_s"] <= 20 and p.to_dict()["experiments"][0]["kind"]
     'open-loop-step'
     """
-    from .nextexp.document import plan_doc, plan_lines
+    from .nextexp.document import motor_plan_doc, motor_plan_lines, plan_doc, plan_lines
     from .nextexp.search import next_experiment as _next
     plan_report = lazy("steerid.nextexp.figures", "plan_report")
     rs = _set(rset)
     m, _ = _model(model)
+    if m.load is None and m.motor is not None:              # a motor file: the motor constants' plan
+        from .nextexp.motor import motor_plan
+        if isinstance(budget_s, bool) or not isinstance(budget_s, (int, float)) or not budget_s > 0 or \
+                not math.isfinite(budget_s):
+            raise InputError(f"budget_s: a positive number of seconds, not {budget_s!r}")
+        mp = motor_plan(rs, float(budget_s))
+        name = model if isinstance(model, (str, Path)) else "<model>"
+        return Result("next-experiment", mp, motor_plan_doc(mp, rs.name), tuple(motor_plan_lines(mp)), tuple(mp.notes),
+                      f"steerid {__version__} next-experiment {rs.manifest} --model {name} --budget-s {budget_s:g}")
     res = _next(rs, m, budget_s, _competing(model))
     name = model if isinstance(model, (str, Path)) else "<model>"
     return Result("next-experiment", res, plan_doc(res, rs.name), tuple(plan_lines(res)), tuple(res.notes),

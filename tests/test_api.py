@@ -116,7 +116,8 @@ LAYERS = [{"errors", "version", "lazy", "models"}, {"effects"}, {"core"}, {"io"}
           {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest", "compare", "nextexp"}, {"api"},
           {"steps"},
           {"batch"}, {"cli", "demo", "__main__", ""}]
-ORDER = {"load": {"motor"}, "diagnosis": {"load"}, "simulation": {"bench"}, "__main__": {"cli"}, "": {"api", "version"}}
+ORDER = {"load": {"motor"}, "diagnosis": {"load"}, "simulation": {"bench"}, "nextexp": {"motor"}, "__main__": {"cli"},
+         "": {"api", "version"}}
 
 
 def _graph():

@@ -211,3 +211,67 @@ def test_a_separable_pair_gets_the_step_that_separates_it_and_the_rig_shows_it(c
     # predicted, because the diagnosed model's own error on the new step lies partly along the rival's
     # difference; within a factor 2 (the issue's 30 % is for a scorecard this one case is not)
     assert measured >= 1.0 and 0.5 * pair["separation_after"] <= measured <= 2.0 * pair["separation_after"]
+
+
+# --- the motor constants: a motor file's plan --------------------------------------------------------------
+
+def _speed_points(plant, volts, rng) -> SimExperiment:
+    """Steady speeds of the reference motor at ``volts`` (the same physics and reading noise as the reference
+    sets' sweep: 0.3 % and 1 rpm)."""
+    m = plant["motor"]
+    kt, kg, R, bm, Tcm = m["kt"], m["kg"], m["R"], m["b"], m["Tcf"]
+    v = np.asarray(volts, float)
+    w = np.where(kt * np.abs(v) / R > Tcm, np.sign(v) * (kt * np.abs(v) / R - Tcm) / (bm + kt * kg / R), 0.0)
+    w = np.where(w != 0, w * (1 + rng.normal(0, 0.003, w.shape)) + rng.normal(0, 2 * math.pi / 60, w.shape), 0.0)
+    return SimExperiment("next-speed", "speed-vs-voltage", "motor/next-speed.csv",
+                         {"voltage_V": v + rng.normal(0, 0.02, v.shape), "speed_rpm": w * 60 / (2 * math.pi)})
+
+
+def _arm_readings(plant, masses, arm, rng) -> SimExperiment:
+    """Currents of the reference motor lifting ``masses`` on the arm (friction against the lift, 5 mA noise)."""
+    m = plant["motor"]
+    mass = np.asarray(masses, float)
+    cur = (mass * 9.80665 * arm + m["Tcf"]) / m["kt"] + rng.normal(0, 0.005, mass.shape)
+    return SimExperiment("next-arm", "torque-arm", "motor/next-arm.csv", {"mass_kg": mass, "current_A": cur},
+                         {"arm_length_m": arm})
+
+
+def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
+    """Eight reference motors (tests/reference_sets.py's bare-motor experiments): the plan for 60 s, its speed
+    points read on the reference motor, fit-motor again: b's std (the worst relative one) within 30 % of the
+    prediction on at least 80 % of the rigs with a plan, and lower than before on all but one. Measured: 7
+    plans (one rig where nothing gains 1 %), ratios 0.94, 0.90, 1.76, 0.94, 1.06, 1.02, 0.81: 6 of 7 within
+    30 %; on the 1.76 rig the std rose (its sweep showed no relative reading error; the new fast readings
+    carried one)."""
+    from reference_sets import whole_set
+    from steerid.motor.fit import fit_motor
+    kinds = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
+    ratios, fell, empty = [], [], 0
+    for seed in range(1, 9):
+        sim, plant = whole_set(None, seed)
+        exps = tuple(e for e in sim.experiments if e.kind in kinds)
+        rs = steerid.read_set(write_set(SimSet(sim.name, sim.rig, exps), tmp_path / f"m{seed}"))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            motor = steerid.fit_motor(rs)
+            plan = steerid.next_experiment(rs, motor, budget_s=60).to_dict()
+        pred = plan["prediction"]["parameters"]["b"]
+        rng = np.random.default_rng(900 + seed)
+        new = []
+        for e in plan["experiments"]:
+            if e["kind"] == "speed-vs-voltage":
+                new.append(_speed_points(plant, e["voltages_V"], rng))
+            else:
+                new.append(_arm_readings(plant, e["masses_kg"], e["arm_length_m"], rng))
+        if not new:                       # nothing lowers the worst relative std by 1 %: a plan of nothing
+            assert plan["prediction"]["criterion_after"] == plan["prediction"]["criterion_now"]
+            empty += 1
+            continue
+        more = SimSet(sim.name, sim.rig, exps + tuple(new))
+        after = fit_motor(steerid.read_set(write_set(more, tmp_path / f"m{seed}-more")))
+        ratios.append(after.std["b"] / pred["std_after"])
+        fell.append(after.std["b"] < pred["std_now"])
+        assert pred["std_now"] == pytest.approx(motor.value.std["b"], rel=1e-6)
+    assert len(ratios) >= 6
+    assert sum(0.7 <= r <= 1.3 for r in ratios) >= 0.8 * len(ratios), [f"{r:.2f}" for r in ratios]
+    assert sum(fell) >= len(fell) - 1          # the 1.76 rig: its fast readings noisier than the sweep showed

@@ -71,3 +71,49 @@ def plan_lines(p: NextPlan) -> list[str]:
             f"separation {pr.separation_now:.2g} -> {pr.separation_after:.3g} noise floors" if pr.separable else
             f"not separable: {pr.reason}"))
     return lines
+
+
+MOTOR_UNITS = {"K": "rad_per_s_per_V", "kt": "N_m_per_A", "kg": "V_s_per_rad", "b": "N_m_s_per_rad"}
+
+
+def motor_plan_doc(p, set_name: str) -> dict:
+    """next-plan.yaml of a motor plan (:mod:`.motor`): one speed-vs-voltage experiment with every point
+    chosen, one torque-arm experiment with every weight chosen."""
+    volts = [v for c in p.chosen if c.kind == "speed-vs-voltage" for v in c.values]
+    masses = [v for c in p.chosen if c.kind == "torque-arm" for v in c.values]
+    exps = []
+    if volts:
+        exps.append({"kind": "speed-vs-voltage", "id": "next-speed", "voltages_V": [float(v) for v in volts],
+                     "notes": f"{len(volts)} steady-speed readings at the drive's upper voltages, both ways"})
+    if masses:
+        exps.append({"kind": "torque-arm", "id": "next-arm", "arm_length_m": p.arm_length_m,
+                     "masses_kg": [float(v) for v in masses],
+                     "notes": f"{len(masses)} more readings with the heaviest weight of the set's arm"})
+    params = {k: {"value": float(v), "unit": MOTOR_UNITS[k], "std_now": float(a), "std_after": float(b),
+                  "reduction_pct": float(100.0 * (1.0 - b / a)) if a > 0 else 0.0}
+              for k, v, a, b in zip(p.names, p.values, p.std_now, p.std_after)}
+    return {"name": f"{set_name}-next", "seed": 1, "rig": dict(p.rig), "experiments": exps,
+            "budget_s": p.budget_s, "used_s": p.used_s,
+            "prediction": {"parameters": params,
+                           "criterion": "the worst relative standard error of the motor's K, kt, kg and b, "
+                                        "lowered greedily per second of rig time",
+                           "criterion_now": p.criterion_now, "criterion_after": p.criterion_after,
+                           "definition": "fit-motor's line fits (speed vs voltage for K, torque arm for kt): their "
+                                         "information plus x x' / s^2 of each new point, s^2 the line's residual "
+                                         "variance; b = kt (1/K - kg)/R propagated as fit-motor does",
+                           "causes": []},
+            "notes": list(p.notes)}
+
+
+def motor_plan_lines(p) -> list[str]:
+    lines = [f"next-experiment (motor): {len(p.chosen)} addition(s), {p.used_s:.3g} s of the {p.budget_s:g} s "
+             f"budget; worst relative std {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %"]
+    for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):
+        lines.append(f"  {k}: std {a:.3g} -> {b:.3g} ({100 * a / abs(v):.3g} % -> {100 * b / abs(v):.3g} %)")
+    volts = [v for c in p.chosen if c.kind == "speed-vs-voltage" for v in c.values]
+    if volts:
+        lines.append(f"  record steady speeds at {', '.join(f'{v:g}' for v in volts)} V")
+    n = sum(len(c.values) for c in p.chosen if c.kind == "torque-arm")
+    if n:
+        lines.append(f"  record {n} more torque-arm readings at the heaviest weight")
+    return lines
