@@ -504,8 +504,10 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
             raise InputError(f"budget_s: a positive number of seconds, not {budget_s!r}")
         mp = motor_plan(rs, float(budget_s))
         name = model if isinstance(model, (str, Path)) else "<model>"
+        motor_report = lazy("steerid.nextexp.figures", "motor_plan_report")
         return Result("next-experiment", mp, motor_plan_doc(mp, rs.name), tuple(motor_plan_lines(mp)), tuple(mp.notes),
-                      f"steerid {__version__} next-experiment {rs.manifest} --model {name} --budget-s {budget_s:g}")
+                      f"steerid {__version__} next-experiment {rs.manifest} --model {name} --budget-s {budget_s:g}",
+                      lambda f: motor_report(mp, f))
     res = _next(rs, m, budget_s, _competing(model))
     name = model if isinstance(model, (str, Path)) else "<model>"
     return Result("next-experiment", res, plan_doc(res, rs.name), tuple(plan_lines(res)), tuple(res.notes),

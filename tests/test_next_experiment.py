@@ -275,3 +275,18 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     assert len(ratios) >= 6
     assert sum(0.7 <= r <= 1.3 for r in ratios) >= 0.8 * len(ratios), [f"{r:.2f}" for r in ratios]
     assert sum(fell) >= len(fell) - 1          # the 1.76 rig: its fast readings noisier than the sweep showed
+
+
+def test_a_motor_files_plan_on_the_command_line(tmp_path):
+    from conftest import ROOT
+    out = tmp_path / "next-plan.yaml"
+    p = run("next-experiment", EXAMPLE, "--model", ROOT / "tests" / "reference_outputs" / "example-motor.yaml",
+            "--budget-s", "30", "-o", out, "--report", tmp_path / "fig")
+    assert p.returncode == 0, p.stderr
+    doc = yaml.safe_load(out.read_text())
+    assert [e["kind"] for e in doc["experiments"]] == ["speed-vs-voltage"]
+    b = doc["prediction"]["parameters"]["b"]
+    assert b["std_after"] < 0.7 * b["std_now"] and doc["used_s"] <= 30
+    assert (tmp_path / "fig" / "next-experiment.png").is_file() and "b: std" in p.stdout
+    sim = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", out, "--out", tmp_path / "sim", "-q")
+    assert sim.returncode == 0, sim.stderr

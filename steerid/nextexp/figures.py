@@ -10,19 +10,29 @@ from ..io.figures import new_figure, save
 from .search import NextPlan
 
 
-def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
-    folder = Path(folder)
-    fig, ax = new_figure(1, 2, (12, 4.5))
-    a, b = ax[0, 0], ax[0, 1]
+def _bars(a, p) -> None:
+    """Relative standard errors now and predicted after, per parameter."""
     k = np.arange(len(p.names))
-    rel_now = 100 * p.std_now / np.abs(p.values)
-    rel_after = 100 * p.std_after / np.abs(p.values)
-    a.bar(k - 0.2, rel_now, 0.4, label="now", color="C7")
-    a.bar(k + 0.2, rel_after, 0.4, label="after the plan (predicted)", color="C2")
+    a.bar(k - 0.2, 100 * p.std_now / np.abs(p.values), 0.4, label="now", color="C7")
+    a.bar(k + 0.2, 100 * p.std_after / np.abs(p.values), 0.4, label="after the plan (predicted)", color="C2")
     a.set_xticks(k, p.names)
     a.set_ylabel("standard error (% of the value)")
     a.set_title(f"predicted: worst {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %")
     a.legend(fontsize=8)
+
+
+def motor_plan_report(p, folder: str | Path) -> list[Path]:
+    """A motor file's plan: the constants' relative standard errors now and predicted after."""
+    fig, ax = new_figure(1, 1, (7, 4.5))
+    _bars(ax[0, 0], p)
+    return [save(fig, Path(folder), "next-experiment")]
+
+
+def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
+    folder = Path(folder)
+    fig, ax = new_figure(1, 2, (12, 4.5))
+    a, b = ax[0, 0], ax[0, 1]
+    _bars(a, p)
     t0 = 0.0
     for i, c in enumerate(p.chosen):
         ts = np.concatenate([[0.0], np.cumsum([d for _, d in c.sequence])]) + t0
