@@ -23,6 +23,7 @@ import numpy as np
 from ..core.recording import RecordingSet
 from ..errors import NoAnswerError
 from ..motor.fit import G, MotorFit, fit_motor
+from .greedy import PlanBase, greedy
 
 SPEED_POINT_S = 3.0
 ARM_WEIGHT_S = 10.0
@@ -41,20 +42,10 @@ class MotorCandidate:
 
 
 @dataclass(frozen=True, eq=False)
-class MotorPlan:
-    """What :func:`motor_plan` proposes: the constants, their std now and predicted after, the points chosen
-    (in order), the criterion before and after, the budget and the time used, the arm length the weights
-    hang on."""
+class MotorPlan(PlanBase):
+    """What :func:`motor_plan` proposes (:class:`~steerid.nextexp.greedy.PlanBase`, the K, kt, kg, b of the
+    motor; ``chosen`` holds :class:`MotorCandidate`), and the arm length the weights hang on."""
 
-    names: tuple[str, ...]
-    values: np.ndarray
-    std_now: np.ndarray
-    std_after: np.ndarray
-    chosen: tuple[MotorCandidate, ...]
-    criterion_now: float
-    criterion_after: float
-    budget_s: float
-    used_s: float
     arm_length_m: float | None
     rig: dict
     notes: tuple[str, ...] = ()
@@ -156,23 +147,8 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
     def worst(chosen):
         return float(np.max(_stds(fit, *infos(chosen)) / np.abs(values)))
 
-    chosen: list[MotorCandidate] = []
-    used, crit0 = 0.0, worst([])
-    crit = crit0
-    for _ in range(MAX_STEPS):
-        best = None
-        for c in cands:
-            if used + c.seconds > budget_s + 1e-9:
-                continue
-            new = worst(chosen + [c])
-            gain = (crit - new) / c.seconds
-            if best is None or gain > best[0]:
-                best = (gain, c, new)
-        if best is None or crit - best[2] < MIN_GAIN * crit:
-            break
-        _, c, crit = best
-        chosen.append(c)
-        used += c.seconds
+    crit0 = worst([])
+    chosen, used, crit = greedy(cands, worst, lambda c: c.seconds, budget_s, max_steps=MAX_STEPS, min_gain=MIN_GAIN)
     notes = []
     if fit.b_upper is not None:
         notes.append(f"b is not positive beyond its standard error now (below {fit.b_upper:.3g} N m s/rad): the "

@@ -41,6 +41,7 @@ from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from .discriminate import pairs
 from .fisher import input_variance, jacobians, schur
+from .greedy import PlanBase, greedy
 
 NAMES = ("J", "b", "Tc")
 DEFAULT_BUDGET_S = 120.0
@@ -94,7 +95,7 @@ class Candidate:
 
 
 @dataclass(frozen=True, eq=False)
-class NextPlan:
+class NextPlan(PlanBase):
     """What :func:`next_experiment` proposes and predicts.
 
     Attributes
@@ -130,15 +131,6 @@ class NextPlan:
     notes : tuple of str
     """
 
-    names: tuple[str, ...]
-    values: np.ndarray
-    std_now: np.ndarray
-    std_after: np.ndarray
-    chosen: tuple[Candidate, ...]
-    criterion_now: float
-    criterion_after: float
-    budget_s: float
-    used_s: float
     noise_rad: float
     noise_V: float
     rate_hz: float
@@ -301,21 +293,8 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                 used += cands[pr.best].duration_s
             elif pr.separable:
                 notes.append(f"the step that separates {pr.causes[0]} from {pr.causes[1]} does not fit the budget")
-    crit = _worst(now.cov(chosen), x)
-    for _ in range(MAX_STEPS):
-        best = None
-        for c in cands:
-            if used + c.duration_s > budget_s + 1e-9:
-                continue
-            new = _worst(now.cov(chosen + [c]), x)
-            rate_of_gain = (crit - new) / c.duration_s
-            if best is None or rate_of_gain > best[0]:
-                best = (rate_of_gain, c, new)
-        if best is None or crit - best[2] < MIN_GAIN * crit:
-            break
-        _, c, crit = best
-        chosen.append(c)
-        used += c.duration_s
+    chosen, used, _ = greedy(cands, lambda ch: _worst(now.cov(ch), x), lambda c: c.duration_s, budget_s, chosen,
+                             used, MAX_STEPS, MIN_GAIN)
     if not chosen:
         notes.append("no candidate within the budget lowers the worst relative standard error by 1 % or more")
     cov_after = now.cov(chosen)

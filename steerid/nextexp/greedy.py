@@ -1,0 +1,58 @@
+"""What both plans share: their common fields and the greedy choice (the candidate that most lowers the
+criterion per second of rig time)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Callable, Sequence, TypeVar
+
+import numpy as np
+
+C = TypeVar("C")
+
+
+@dataclass(frozen=True, eq=False)
+class PlanBase:
+    """What every plan holds: the parameters, their values, the std now and predicted after, the candidates
+    chosen (in order), the criterion before and after, the budget and the rig time used."""
+
+    names: tuple[str, ...]
+    values: np.ndarray
+    std_now: np.ndarray
+    std_after: np.ndarray
+    chosen: tuple
+    criterion_now: float
+    criterion_after: float
+    budget_s: float
+    used_s: float
+
+
+def greedy(cands: Sequence[C], criterion: Callable[[list], float], seconds: Callable[[C], float], budget_s: float,
+           chosen: Sequence[C] = (), used: float = 0.0, max_steps: int = 12, min_gain: float = 0.01
+           ) -> tuple[list[C], float, float]:
+    """Add candidates to ``chosen`` one at a time, each the one whose criterion drop per second is largest,
+    while the budget allows and a step lowers the criterion by at least ``min_gain`` of it; a candidate may
+    be taken again (replicates). Returns (chosen, seconds used, criterion after).
+
+    Examples
+    --------
+    >>> greedy([1.0, 2.0], lambda ch: 10.0 / (1 + sum(ch)), lambda c: c, 3.0)
+    ([1.0, 1.0, 1.0], 3.0, 2.5)
+    """
+    chosen = list(chosen)
+    crit = criterion(chosen)
+    for _ in range(max_steps):
+        best = None
+        for c in cands:
+            if used + seconds(c) > budget_s + 1e-9:
+                continue
+            new = criterion(chosen + [c])
+            gain = (crit - new) / seconds(c)
+            if best is None or gain > best[0]:
+                best = (gain, c, new)
+        if best is None or crit - best[2] < min_gain * crit:
+            break
+        _, c, crit = best
+        chosen.append(c)
+        used += seconds(c)
+    return chosen, used, crit
