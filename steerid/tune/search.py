@@ -332,8 +332,8 @@ class Problem:
         if sum(hard.values()) > 0 and not full:
             add(hard, {"not simulated": 1.0})
             return Check(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
-        for o in run_plants([cs.kernel for cs in self.cases[1:]], pid, self.sc) if len(self.cases) > 1 else ():
-            h, sft = self._sim_parts(o, False)
+        for other in run_plants([cs.kernel for cs in self.cases[1:]], pid, self.sc) if len(self.cases) > 1 else ():
+            h, sft = self._sim_parts(other, False)
             add(hard, h)
             add(soft, sft)
         return Check(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
