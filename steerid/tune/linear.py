@@ -58,10 +58,8 @@ class LinearPlant:
         the loop gain of kp, ki, kd is kp P + ki I P + kd D P."""
         key = float(tf)
         if key not in self._bases:
-            zi = np.exp(-1j * self.w * self.T)
-            al = tf / (tf + self.T) if tf > 0 else 0.0
-            D = (1 - al) * (1 - zi) / (self.T * (1 - al * zi))
-            self._bases[key] = (self.P, self.T / (1 - zi) * self.P, D * self.P)
+            I, D = pid_terms(self.T, self.w, tf)
+            self._bases[key] = (self.P, I * self.P, D * self.P)
         return self._bases[key]
 
 
@@ -210,13 +208,19 @@ def pid_matrices(gains, T: float, tf: float = 0.0) -> tuple[np.ndarray, np.ndarr
     return Ac, Bc, Cc, kp + ki * T + kd * g
 
 
+def pid_terms(T: float, w: np.ndarray, tf: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """(I, D) on e^{j w T}: the discrete PID's integral T / (1 - z^-1) and its derivative through the filter
+    of time constant ``tf``, so that C = kp + ki I + kd D."""
+    zi = np.exp(-1j * w * T)
+    al = tf / (tf + T) if tf > 0 else 0.0
+    return T / (1 - zi), (1 - al) * (1 - zi) / (T * (1 - al * zi))
+
+
 def pid_response(gains, T: float, w: np.ndarray, tf: float = 0.0) -> np.ndarray:
     """C(e^{j w T}) of the discrete PID."""
     kp, ki, kd = (abs(float(g)) for g in gains)
-    zi = np.exp(-1j * w * T)
-    al = tf / (tf + T) if tf > 0 else 0.0
-    D = (1 - al) * (1 - zi) / (T * (1 - al * zi))
-    return kp + ki * T / (1 - zi) + kd * D
+    I, D = pid_terms(T, w, tf)
+    return kp + ki * I + kd * D
 
 
 def closed_loop_matrix(p: LinearPlant, gains, tf: float = 0.0) -> np.ndarray:

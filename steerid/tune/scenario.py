@@ -91,16 +91,6 @@ class Form:
         uf = extra.get("friction_compensation_V", self.friction_compensation_V)
         return Pid(x[0], x[1], x[2], min(float(b), 1.0), float(uf))
 
-    def describe(self) -> str:
-        parts = [f"derivative of the {self.derivative}", f"{self.anti_windup} anti-windup"]
-        parts.append("setpoint weight tuned" if self.setpoint_weight is None else
-                     f"setpoint weight {self.setpoint_weight:g}")
-        if self.friction_compensation_V != 0.0:
-            parts.append("friction compensation " + ("tuned" if self.friction_compensation_V is None else
-                                                     f"{self.friction_compensation_V:g} V") +
-                         f" outside {self.deadband_rad:.3g} rad")
-        return ", ".join(parts)
-
 
 @dataclass(frozen=True)
 class Pid:
@@ -125,11 +115,6 @@ class Pid:
     @property
     def gains(self) -> tuple[float, float, float]:
         return (self.kp, self.ki, self.kd)
-
-    def vector(self, form: Form) -> tuple[float, ...]:
-        """The search vector of this setting under ``form``."""
-        extra = {"setpoint_weight": self.setpoint_weight, "friction_compensation_V": self.friction_V}
-        return self.gains + tuple(extra[k] for k in form.free)
 
 
 def as_pid(gains) -> Pid:
@@ -278,8 +263,7 @@ def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TI
     pid = as_pid(gains)
     derivative, anti_windup = (ctrl.derivative, ctrl.anti_windup) if ctrl is not None else \
         (sc.form.derivative, sc.form.anti_windup)
-    dmeas = 1 if derivative == "measurement" else 0
-    aw = 0 if anti_windup == "none" else 1
+    dmeas, aw = _switches(derivative, anti_windup)
     uf = pid.friction_V if ctrl is None else 0.0
     bw = pid.setpoint_weight if ctrl is None else 1.0
     y, w, u, sp, t_tick, e, raw = closed_loop(E, delay, pid.kp, pid.ki, pid.kd,
@@ -292,44 +276,29 @@ def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TI
     finite, index, e_max, over, finals, peak_d, peak_u, sat = loop_outcome(
         t, y, u, e, raw, float(sc.v_limit), float(sc.Q), float(R), dt, big, _still(sc), float(sc.start), *g.arrays)
     if finite:
-        ok = e_max < big and (finals.size == 0 or finals[-1] <= 0.5 * big / 10.0 + 1e-9)
-        if e_max >= big:
-            index = PENALTY * (1.0 + e_max)
-        return Outcome(index, bool(ok), over, finals, peak_d, peak_u, sat, t, y, u, sp)
-    abs_e = np.abs(e)
-    e_max = float(abs_e.max())
-    finite = math.isfinite(e_max) and math.isfinite(float(y.max())) and math.isfinite(float(y.min()))
-    ok = finite and e_max < big
-    if finite and e_max < big:
-        u_tick = np.clip(raw, -sc.v_limit, sc.v_limit)
-        index = float((sc.Q * np.dot(e, e) + R * np.dot(u_tick, u_tick)) * dt)
-    else:
-        index = PENALTY * (1.0 + (float(np.nanmax(abs_e)) if np.any(np.isfinite(e)) else 1e6))
-    over, finals = 0.0, []
-    still = _still(sc)
-    for ts, target, seg, ticks in g.moves:
-        start = float(np.interp(ts, t, y)) if ts > 0 else sc.start
-        step = target - start
-        if abs(step) > still and finite:
-            ys = y[seg]
-            peak = float(ys.max()) - target if step > 0 else target - float(ys.min())
-            over = max(over, 100.0 * peak / abs(step))
-        finals.append(float(abs_e[ticks].max()) if ticks.stop > ticks.start and finite else math.inf)
-    if ok and finals:       # still following at the end: the last hold ends within half the largest move
-        ok = finals[-1] <= 0.5 * big / 10.0 + 1e-9
-    if finite:
-        abs_raw = np.abs(raw)
-        sat = float(np.count_nonzero(abs_raw > sc.v_limit) * dt)
-        return Outcome(index, ok, over, np.array(finals), float(abs_raw.max()), float(np.abs(u).max()), sat,
-                       t, y, u, sp)
-    return Outcome(index, ok, over, np.array(finals), math.inf, math.inf, math.inf, t, y, u, sp)
+        index, ok = _verdict(index, e_max, finals, big)
+        return Outcome(index, ok, over, finals, peak_d, peak_u, sat, t, y, u, sp)
+    # a loop whose simulation blew up: no overshoot or final error to speak of, a penalty above any index
+    index = PENALTY * (1.0 + (float(np.nanmax(np.abs(e))) if np.any(np.isfinite(e)) else 1e6))
+    return Outcome(index, False, 0.0, np.full(len(g.moves), math.inf), math.inf, math.inf, math.inf, t, y, u, sp)
+
+
+def _verdict(index: float, e_max: float, finals: np.ndarray, big: float) -> tuple[float, bool]:
+    """(index, bounded) of a finite run: never ``big`` (10 moves) away, the last hold ending within half the
+    largest move; a run that went that far scores the penalty instead of its index."""
+    ok = bool(e_max < big and (finals.size == 0 or finals[-1] <= 0.5 * big / 10.0 + 1e-9))
+    return (float(index) if e_max < big else PENALTY * (1.0 + float(e_max))), ok
+
+
+def _switches(derivative: str, anti_windup: str) -> tuple[int, int]:
+    """The compiled loop's flags: derivative of the measurement, conditional anti-windup."""
+    return (1 if derivative == "measurement" else 0), (0 if anti_windup == "none" else 1)
 
 
 @dataclass(frozen=True, eq=False)
 class Brief:
-    """What the search needs of one plant's run (:func:`run_plants`)."""
+    """What the search needs of one perturbed plant's run (:func:`run_plants`)."""
 
-    index: float
     bounded: bool
     overshoot_pct: float
     final_errors: np.ndarray
@@ -337,7 +306,7 @@ class Brief:
 
 def run_plants(plants: list[tuple[np.ndarray, float]], gains, sc: Scenario) -> list[Brief]:
     """The scenario on several plants (``kernel_plant`` of each) with one setting, in one compiled call: the
-    same numbers :func:`run` gives, without its logs."""
+    same bounded, overshoot and final errors :func:`run` gives, without its logs."""
     pid = as_pid(gains)
     g = _grid(sc, SEARCH_LOG_PER_TICK)
     vp, ap = (sc.profile.max_speed, sc.profile.max_accel) if sc.profile else (0.0, 0.0)
@@ -345,20 +314,18 @@ def run_plants(plants: list[tuple[np.ndarray, float]], gains, sc: Scenario) -> l
     Es = np.ascontiguousarray(np.stack([E for E, _ in plants]))
     delays = np.array([d for _, d in plants], float)
     finite, index, e_max, over, finals = loop_outcomes(
-        Es, delays, pid.kp, pid.ki, pid.kd, float(sc.d_filter), 1 if sc.form.derivative == "measurement" else 0,
-        0 if sc.form.anti_windup == "none" else 1, float(pid.setpoint_weight), float(pid.friction_V),
+        Es, delays, pid.kp, pid.ki, pid.kd, float(sc.d_filter), *_switches(sc.form.derivative, sc.form.anti_windup),
+        float(pid.setpoint_weight), float(pid.friction_V),
         float(sc.form.deadband_rad), float(sc.rate_hz), g.t, g.t_ref, g.ref, float(sc.v_limit), float(sc.start),
         float(sc.quantum), float(vp), float(ap), float(sc.Q), float(sc.R if sc.R is not None else 0.0), big,
         _still(sc), *g.arrays)
     out = []
     for j in range(len(plants)):
         if not finite[j]:
-            out.append(Brief(PENALTY * 2.0, False, math.inf, np.full(finals.shape[1], math.inf)))
+            out.append(Brief(False, 0.0, np.full(finals.shape[1], math.inf)))
             continue
-        f = finals[j]
-        ok = bool(e_max[j] < big and (f.size == 0 or f[-1] <= 0.5 * big / 10.0 + 1e-9))
-        out.append(Brief(float(index[j]) if e_max[j] < big else PENALTY * (1.0 + float(e_max[j])), ok,
-                         float(over[j]), f.copy()))
+        _, ok = _verdict(index[j], e_max[j], finals[j], big)
+        out.append(Brief(ok, float(over[j]), finals[j].copy()))
     return out
 
 

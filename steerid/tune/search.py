@@ -439,7 +439,7 @@ def tune(model: Model, sc: Scenario, x0=None, baseline: Controller | None = None
         nit += int(res.nit)
         x = prob.answer()
     else:
-        ch, x = prob.closest
+        _, x = prob.closest
         full = prob.check(x, full=True)
         missed = {k: v for k, v in full.parts.items() if v > 0}
         if any(v > ACCEPT for k, v in missed.items() if k != "steady-state tolerance"):
@@ -463,9 +463,9 @@ def _result(model, sc, prob: Problem, pid: Pid, design: Design, baseline, start,
                                  bool(np.all(r.final_errors <= prob.tol))))
     within = all(p.within_tolerance for p in plants)
     if not within and c.tolerance_hard:
-        raise NoAnswerError(_tolerance_message(prob, plants, model, sc, vb, hard=True))
+        raise NoAnswerError(_tolerance_message(prob, plants, sc, vb, hard=True))
     if not within:
-        notes.append(_tolerance_message(prob, plants, model, sc, vb, hard=False))
+        notes.append(_tolerance_message(prob, plants, sc, vb, hard=False))
     mt = plants[0].metrics
     if mt.overshoot_pct > c.max_overshoot_pct:        # the search samples twice per update, the report ten times
         notes.append(f"the overshoot sampled finely is {_fmt(mt.overshoot_pct, c.max_overshoot_pct)} % against a "
@@ -503,7 +503,7 @@ def _result(model, sc, prob: Problem, pid: Pid, design: Design, baseline, start,
                   prob.cases[0].linear, base, tuple(notes))
 
 
-def _tolerance_message(prob: Problem, plants, model: Model, sc: Scenario, vb: float, hard: bool) -> str:
+def _tolerance_message(prob: Problem, plants, sc: Scenario, vb: float, hard: bool) -> str:
     worst = max(plants, key=lambda p: p.metrics.steady_state_error)
     err = worst.metrics.steady_state_error
     counts = f" ({err / sc.quantum:.0f} counts)" if sc.quantum > 0 else ""
