@@ -499,10 +499,7 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     m, _ = _model(model)
     if m.load is None and m.motor is not None:              # a motor file: the motor constants' plan
         from .nextexp.motor import motor_plan
-        if isinstance(budget_s, bool) or not isinstance(budget_s, (int, float)) or not budget_s > 0 or \
-                not math.isfinite(budget_s):
-            raise InputError(f"budget_s: a positive number of seconds, not {budget_s!r}")
-        mp = motor_plan(rs, float(budget_s))
+        mp = motor_plan(rs, budget_s)
         name = model if isinstance(model, (str, Path)) else "<model>"
         motor_report = lazy("steerid.nextexp.figures", "motor_plan_report")
         return Result("next-experiment", mp, motor_plan_doc(mp, rs.name), tuple(motor_plan_lines(mp)), tuple(mp.notes),

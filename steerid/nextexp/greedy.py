@@ -3,10 +3,13 @@ criterion per second of rig time)."""
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Callable, Sequence, TypeVar
 
 import numpy as np
+
+from ..errors import InputError
 
 C = TypeVar("C")
 
@@ -25,6 +28,14 @@ class PlanBase:
     criterion_after: float
     budget_s: float
     used_s: float
+
+
+def check_budget(budget_s) -> float:
+    """``budget_s`` as seconds of rig time, or InputError naming it."""
+    if isinstance(budget_s, bool) or not isinstance(budget_s, (int, float)) or not (budget_s > 0) or \
+            not math.isfinite(budget_s):
+        raise InputError(f"budget_s: a positive number of seconds, not {budget_s!r}")
+    return float(budget_s)
 
 
 def greedy(cands: Sequence[C], criterion: Callable[[list], float], seconds: Callable[[C], float], budget_s: float,

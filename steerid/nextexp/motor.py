@@ -23,7 +23,7 @@ import numpy as np
 from ..core.recording import RecordingSet
 from ..errors import NoAnswerError
 from ..motor.fit import G, MotorFit, fit_motor
-from .greedy import PlanBase, greedy
+from .greedy import PlanBase, check_budget, greedy
 
 SPEED_POINT_S = 3.0
 ARM_WEIGHT_S = 10.0
@@ -114,6 +114,7 @@ def _stds(fit: MotorFit, cov_sv, cov_arm) -> np.ndarray:
 
 def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
     """Propose speed-vs-voltage points and torque-arm weights for ``rset``'s motor (fit-motor refitted)."""
+    budget_s = check_budget(budget_s)
     fit = fit_motor(rset)
     if fit.speed is None:
         raise NoAnswerError(f"{rset.manifest}: no speed-vs-voltage experiment: K comes from the voltage steps, "

@@ -41,7 +41,7 @@ from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from .discriminate import pairs
 from .fisher import input_variance, jacobians, schur
-from .greedy import PlanBase, greedy
+from .greedy import PlanBase, check_budget, greedy
 
 NAMES = ("J", "b", "Tc")
 DEFAULT_BUDGET_S = 120.0
@@ -236,9 +236,7 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
         An effort-driven rig (not planned yet); no candidate fits the rig's travel; the set's experiments
         do not determine the parameters.
     """
-    if isinstance(budget_s, bool) or not isinstance(budget_s, (int, float)) or not (budget_s > 0) or \
-            not math.isfinite(budget_s):
-        raise InputError(f"budget_s: a positive number of seconds, not {budget_s!r}")
+    budget_s = check_budget(budget_s)
     if model.load is None:
         raise InputError("next-experiment needs a model with a load block (model.yaml from fit-load or "
                          "diagnosis.yaml), not a motor file alone")
