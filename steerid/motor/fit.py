@@ -161,7 +161,7 @@ def fit_generator(recs) -> tuple[LineFit, list[str]]:
     """kg from every generator experiment in ``recs``: the filtered speed and voltage of each, one line
     through all (each experiment filtered on its own, so no derivative spans two of them)."""
     notes = []
-    ws, vs = [], []
+    ws, vs, wins = [], [], []
     recs = _many(recs)
     for rec in recs:
         t, (th, V), resampled = uniform(rec.t, rec["position"], rec["voltage"])
@@ -175,11 +175,13 @@ def fit_generator(recs) -> tuple[LineFit, list[str]]:
                                 f"(peak speed {np.max(np.abs(w)):.2g} rad/s)")
         ws.append(w)
         vs.append(sg_smooth(t, V))
-        win = max(int(round(0.05 / (t[1] - t[0]))), 1)
+        wins.append(max(int(round(0.05 / (t[1] - t[0]))), 1))
     w, Vs = np.concatenate(ws), np.concatenate(vs)
     X = np.column_stack([w, np.ones_like(w)])
     res = robust_linear(X, Vs, ("kg", "offset"))
-    # neighbouring filtered samples are correlated: the effective number of points is about n / window
+    # neighbouring filtered samples are correlated: the effective number of points is about n / window, each
+    # experiment's own window at its own rate
+    win = w.size / sum(x.size / k for x, k in zip(ws, wins))
     res = FitResult(res.x, res.std * math.sqrt(win), res.cov * win, res.residuals, res.dof, res.names, res.weights)
     return LineFit(_ids(recs), w, Vs, np.ones_like(w, bool), res, X @ res.x), notes
 
