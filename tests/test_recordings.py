@@ -313,14 +313,20 @@ def test_rig_facts_too_small_for_any_rig(tmp_path, key, value):
     expect_error(tmp_path, text, {"motor/step.csv": GOOD_STEP}, f"key 'rig.{key}'", "at least")
 
 
+def _same_sets(a, b):
+    for x, y in zip(a.recordings, b.recordings, strict=True):
+        assert x.columns == y.columns and x.data.keys() == y.data.keys(), x.id
+        assert all(np.array_equal(x.data[k], y.data[k]) for k in x.data), x.id
+
+
 def test_files_parsed_to_numbers_first_give_what_the_text_pass_gives(tmp_path, monkeypatch):
     import steerid.io.recordings as R
     example = Path(__file__).resolve().parents[1] / "recordings" / "example"
+    monkeypatch.setattr(R, "PLAIN_MAX_BYTES", -1)                         # pandas only
     fast = read_set(example)
     monkeypatch.setattr(R, "NUMERIC_FIRST_BYTES", R.MAX_FILE_BYTES)       # every file through the text pass
     slow = read_set(example)
-    for a, b in zip(slow.recordings, fast.recordings):
-        assert a.data.keys() == b.data.keys() and all(np.array_equal(a.data[k], b.data[k]) for k in a.data), a.id
+    _same_sets(slow, fast)
     monkeypatch.setattr(R, "NUMERIC_FIRST_BYTES", 0)
     # a bad cell in a file parsed to numbers first is still named with its row and text
     expect_error(tmp_path, BASE, {"motor/step.csv": GOOD_STEP.replace("2,5,3", "2,five,3")},
@@ -357,3 +363,47 @@ def test_ten_million_rows_read_in_bounded_memory_and_fit_load_names_its_limit(tm
     p = subprocess.run([sys.executable, "-m", "steerid", "fit-load", str(tmp_path), "-o", str(tmp_path / "m.yaml")],
                        capture_output=True, text=True)
     assert p.returncode == 2 and "10,000,000 samples" in p.stderr and "at most 2,000,000" in p.stderr, p.stderr
+
+
+def test_plain_files_read_by_numpy_give_what_pandas_gives(tmp_path, monkeypatch):
+    """Small plain files are read without pandas (half a second of every command's start-up): the same
+    doubles, bit for bit, on the shipped sets and on numbers of every magnitude and spelling; anything
+    not plain (quotes, spaces, BOM, CRLF, blank lines, bad cells) still reads or is named as before."""
+    import steerid.io.recordings as R
+    root = Path(__file__).resolve().parents[1] / "recordings"
+    rng = np.random.default_rng(7)
+    x = rng.standard_normal((3000, 2)) * 10.0 ** rng.integers(-12, 12, (3000, 2))
+    cells = [[repr(float(v)), f"{v:.6g}", f"{v:.3e}", f"{v:+.17g}"][i % 4] for i, v in enumerate(x.ravel())]
+    rows = [",".join(cells[2 * i:2 * i + 2]) for i in range(3000)]
+    body = "\n".join(f"{0.001 * i!r},{r}" for i, r in enumerate(rows))
+    for name in ("spaced", "quoted"):
+        (tmp_path / name).mkdir()
+    digits = tmp_path / "digits.csv"
+    digits.write_text("time_s,voltage_V,position_rad\n" + body)
+    by_numpy = R._read_plain(digits)
+    by_pandas = R._read_frame(digits, dtype=np.float64, na_filter=False)
+    assert list(by_numpy) == list(by_pandas.columns)
+    assert all(np.array_equal(by_numpy[c], by_pandas[c].to_numpy()) for c in by_numpy)
+    assert np.array_equal(by_numpy["voltage_V"], np.array([float(c) for c in cells[0::2]]))
+    spaced = make_set(tmp_path / "spaced", BASE, {"motor/step.csv": "time_ms, voltage_V , position_counts\n"
+                                                  "0, 0,0\n1,5 ,0\n\n2,5,3\n3,5,10\n"})
+    quoted = make_set(tmp_path / "quoted", BASE, {"motor/step.csv": '"time_ms","voltage_V","position_counts"\n'
+                                                  + GOOD_STEP.strip().split("\n", 1)[1]})
+    for folder in (root / "example", root / "emps", spaced, quoted):
+        plain = read_set(folder)
+        monkeypatch.setattr(R, "PLAIN_MAX_BYTES", -1)
+        _same_sets(plain, read_set(folder))
+        monkeypatch.setattr(R, "PLAIN_MAX_BYTES", 8 << 20)
+    assert read_set(spaced).recordings[0].data["voltage"].tolist() == [0.0, 5.0, 5.0, 5.0]
+    assert R._read_plain(quoted / "motor" / "step.csv") is None
+
+
+def test_a_command_that_reads_plain_files_imports_no_pandas():
+    import subprocess
+    import sys
+    code = ("import sys, steerid, steerid.api, steerid.cli\n"
+            "from steerid.io.recordings import read_set\n"
+            f"read_set({str(EXAMPLE)!r})\n"
+            "print('pandas' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == "False"

@@ -6,16 +6,18 @@ import csv
 import math
 import warnings
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
-import pandas as pd
 import yaml
 
 from ..core.recording import FORMAT, KINDS, Controller, Profile, Recording, RecordingSet, Rig
 from ..core.units import explain_bad_column, parse_column, si_factor
 from ..errors import InputError, where
 from .yamlio import parse
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 _RIG_NUMBERS = ("gear_ratio", "encoder_counts_per_rev", "motor_resistance_ohm", "voltage_limit_V")
 # the largest value of a rig fact or key that any rig could have (a value above is a typo or a mutation)
@@ -25,6 +27,7 @@ PLAUSIBLE = {"gear_ratio": 1e4, "encoder_counts_per_rev": 1e9, "motor_resistance
              "gain": 1e6, "rate_hz": 1e6, "speed": 1e7, "accel": 1e9}     # a controller's
 SMALLEST = {"gear_ratio": 1e-3, "encoder_counts_per_rev": 1.0, "motor_resistance_ohm": 1e-4, "voltage_limit_V": 1e-2}
 MAX_FILE_BYTES = 2**30        # the largest data file read (1 GiB)
+PLAIN_MAX_BYTES = 8 << 20    # plain files up to this size are read by numpy alone (larger: pandas' faster parser)
 NUMERIC_FIRST_BYTES = 0       # files above this are parsed to numbers first: every file (10x faster than text, bounded memory)
 MAX_MAGNITUDE = 1e15          # any data value beyond this is not a measurement
 
@@ -137,6 +140,7 @@ def recording_set(frames, rig: dict | None = None, experiments: list | None = No
     doc = {"format": FORMAT, "name": name, "rig": rig or {}, "experiments": exps}
 
     def load(exp: dict, rid: str, rig: Rig):
+        import pandas as pd
         frame = frames[rid]
         if not isinstance(frame, pd.DataFrame):
             raise InputError(f"{where(mpath, experiment=rid)}: a pandas DataFrame expected, not {type(frame).__name__}")
@@ -307,6 +311,11 @@ def read_csv(fpath: Path, rig: Rig, at: str | None = None) -> tuple[dict[str, np
     if size > MAX_FILE_BYTES:
         raise InputError(f"{at}: {size / 2**20:.0f} MiB: steerid reads data files of up to {MAX_FILE_BYTES / 2**20:.0f} "
                          "MiB (some 40 million rows of three columns); cut the log into experiments of their own")
+    if size <= PLAIN_MAX_BYTES:
+        plain = _read_plain(fpath)
+        if plain is not None:
+            return frame_data(plain, rig, at, owned=True)
+    import pandas as pd          # (here, not at the top: 0.5 s of every command's start-up, and a plain file needs none)
     if size > NUMERIC_FIRST_BYTES:
         # read straight to float64 (8 bytes a value, not a Python string each; 3.5 ms for a 10,000-row log where
         # text and its conversion take 38); a file that does not parse so, or holds a non-finite value, is read
@@ -330,9 +339,34 @@ def read_csv(fpath: Path, rig: Rig, at: str | None = None) -> tuple[dict[str, np
     return frame_data(frame, rig, at)
 
 
+def _read_plain(fpath: Path) -> dict[str, np.ndarray] | None:
+    """A plain file (a header of distinct unquoted names, then rows of finite numbers, as many as the header has
+    names) read by numpy alone: header name -> float64 column. ``None`` for anything else, which the pandas
+    reader then reads or names (quotes, ragged rows, text, non-finite values, no rows). Both parse a number to
+    the same double (tested)."""
+    try:
+        with open(fpath, encoding="utf-8-sig", newline="") as fh:
+            header = fh.readline()
+            if '"' in header or not header.strip():
+                return None
+            names = [n.strip() for n in header.rstrip("\r\n").split(",")]
+            if not all(names) or len(set(names)) != len(names):
+                return None
+            with warnings.catch_warnings():
+                warnings.simplefilter("error")       # numpy warns (not raises) on a file with no data rows
+                table = np.loadtxt(fh, delimiter=",", comments=None, ndmin=2, dtype=np.float64)
+    except (ValueError, UnicodeDecodeError, UserWarning):
+        return None
+    if table.shape[0] == 0 or table.shape[1] != len(names) or not _all_finite(table):
+        return None
+    cols = np.ascontiguousarray(table.T)
+    return {n: cols[j] for j, n in enumerate(names)}
+
+
 def _read_frame(fpath: Path, **kw) -> pd.DataFrame:
     """The file under the format's CSV rules; a row with more fields than the header raises pandas'
     ParserWarning as an error (pandas would drop the extra fields)."""
+    import pandas as pd
     with warnings.catch_warnings():
         warnings.simplefilter("error", pd.errors.ParserWarning)
         return pd.read_csv(fpath, sep=",", header=0, index_col=False, encoding="utf-8", skipinitialspace=True, **kw)
@@ -354,7 +388,7 @@ def _shown(value) -> str:
     """A cell as a user wrote it: text quoted, a number plainly (never numpy's ``np.float64(nan)``)."""
     if isinstance(value, (str, bytes)):
         return repr(value if isinstance(value, str) else value.decode(errors="replace"))
-    if value is None or value is pd.NA or value is pd.NaT:
+    if value is None or type(value).__name__ in ("NAType", "NaTType"):
         return "empty"
     try:
         return f"{float(value):g}"
@@ -370,16 +404,23 @@ def _all_finite(v: np.ndarray) -> bool:
     return math.isfinite(lo) and math.isfinite(hi) and -MAX_MAGNITUDE <= lo and hi <= MAX_MAGNITUDE
 
 
-def frame_data(frame: pd.DataFrame, rig: Rig, at: str, owned: bool = False
+def frame_data(frame: pd.DataFrame | dict[str, np.ndarray], rig: Rig, at: str, owned: bool = False
                ) -> tuple[dict[str, np.ndarray], dict[str, str]]:
-    """The columns of ``frame`` (text as read from a CSV, or numbers) checked and in SI:
-    quantity -> array, quantity -> header. ``owned``: the frame is the reader's own (its float columns
-    may be converted in place, so a big file needs no second copy); a user's frame is never changed."""
-    if len(frame) == 0:
+    """The columns of ``frame`` (a DataFrame of text as read from a CSV or of numbers, or header -> float64
+    column) checked and in SI: quantity -> array, quantity -> header. ``owned``: the frame is the reader's own
+    (its float columns may be converted in place, so a big file needs no second copy); a user's frame is never
+    changed."""
+    if isinstance(frame, dict):
+        columns = list(frame.items())
+        rows = len(columns[0][1]) if columns else 0
+    else:
+        columns = [(c, frame.iloc[:, j].to_numpy()) for j, c in enumerate(frame.columns)]
+        rows = len(frame)
+    if rows == 0:
         raise InputError(f"{at}: no data rows below the header")
     data: dict[str, np.ndarray] = {}
     headers: dict[str, str] = {}
-    for orig in frame.columns:
+    for orig, raw in columns:
         name = str(orig).strip()
         col = parse_column(name)
         if col is None:
@@ -391,11 +432,11 @@ def frame_data(frame: pd.DataFrame, rig: Rig, at: str, owned: bool = False
             factor = si_factor(col, rig.axis, rig.encoder_counts_per_rev)
         except ValueError as exc:
             raise InputError(f"{at}: column '{name}': {exc}") from None
-        raw = frame[orig].to_numpy()
         if raw.dtype == np.float64 and _all_finite(raw):          # numbers already: no copy, no mask
             values = raw
             bad = None
         else:
+            import pandas as pd
             series = pd.Series(raw)
             if series.dtype.kind not in "biuf":             # text as read from a CSV
                 series = series.astype(str).str.strip()

@@ -62,6 +62,16 @@ class LinearPlant:
             self._bases[key] = (self.P, I * self.P, D * self.P)
         return self._bases[key]
 
+    def loop_matrix_terms(self, tf: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """(M0, Mp, Mi, Md): the loop's state matrix is M0 + kp Mp + ki Mi + kd Md (it is affine in the
+        gains), so a stability check per gains is a sum and the eigenvalues."""
+        key = ("M", float(tf))
+        if key not in self._bases:
+            M0 = _loop_matrix(self, (0.0, 0.0, 0.0), tf)
+            self._bases[key] = (M0, *(_loop_matrix(self, g, tf) - M0
+                                      for g in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))))
+        return self._bases[key]
+
 
 @dataclass(frozen=True)
 class LoopMargins:
@@ -224,7 +234,19 @@ def pid_response(gains, T: float, w: np.ndarray, tf: float = 0.0) -> np.ndarray:
 
 
 def closed_loop_matrix(p: LinearPlant, gains, tf: float = 0.0) -> np.ndarray:
-    """The loop's state matrix: plant, the input's delay line u[k-1..k-l-1], the PID's states."""
+    """The loop's state matrix: plant, the input's delay line u[k-1..k-l-1], the PID's states (without the
+    integral's when ``ki`` is 0: unobserved, not a mode)."""
+    kp, ki, kd = (abs(float(g)) for g in gains)
+    M0, Mp, Mi, Md = p.loop_matrix_terms(tf)
+    M = M0 + kp * Mp + ki * Mi + kd * Md
+    if ki == 0.0:
+        keep = np.arange(M.shape[0]) != M.shape[0] - 3
+        M = M[np.ix_(keep, keep)]
+    return M
+
+
+def _loop_matrix(p: LinearPlant, gains, tf: float) -> np.ndarray:
+    """:func:`closed_loop_matrix` built from its blocks, the integral's state always kept."""
     n, l = p.Phi.shape[0], p.lag
     nb = l + 1
     Ac, Bc, Cc, Dc = pid_matrices(gains, p.T, tf)
@@ -245,15 +267,24 @@ def closed_loop_matrix(p: LinearPlant, gains, tf: float = 0.0) -> np.ndarray:
         M[n + j, n + j - 1] = 1.0
     M[n + nb:, :n] = -np.outer(Bc, p.C)
     M[n + nb:, n + nb:] = Ac
-    if abs(float(gains[1])) == 0.0:              # no integral action: its (unobserved) integrator is not a mode
-        keep = np.arange(N) != n + nb
-        M = M[np.ix_(keep, keep)]
     return M
 
 
 def is_stable(p: LinearPlant, gains, tf: float = 0.0) -> bool:
     """Whether the loop of ``gains`` around ``p`` is stable (its eigenvalues; :func:`analyse` without margins)."""
     return float(np.max(np.abs(np.linalg.eigvals(closed_loop_matrix(p, gains, tf))))) < 1.0 - 1e-9
+
+
+def are_stable(plants, gains, tf: float = 0.0) -> list[bool]:
+    """:func:`is_stable` for each of ``plants``, the loops of one size in one eigenvalue call."""
+    mats = [closed_loop_matrix(p, gains, tf) for p in plants]
+    out = [False] * len(mats)
+    for size in {m.shape[0] for m in mats}:
+        idx = [i for i, m in enumerate(mats) if m.shape[0] == size]
+        radius = np.max(np.abs(np.linalg.eigvals(np.stack([mats[i] for i in idx]))), axis=1)
+        for i, r in zip(idx, radius):
+            out[i] = bool(r < 1.0 - 1e-9)
+    return out
 
 
 def analyse(p: LinearPlant, gains, tf: float = 0.0) -> LoopMargins:

@@ -47,7 +47,7 @@ from ..errors import InputError, NoAnswerError
 from ..models.layout import X_A, X_TCM, X_TCN, X_TCP, X_TSX
 from ..models.params import Extension, LoadParams, Model
 from .design import Design, simc
-from .linear import LinearPlant, LoopMargins, analyse, is_stable, linear_plant
+from .linear import LinearPlant, LoopMargins, analyse, are_stable, linear_plant
 from .scenario import (Form, Metrics, Pid, Response, Scenario, kernel_plant, metrics, move_sizes, run, run_plants,
                        simulate)
 
@@ -311,13 +311,17 @@ class Problem:
             for k, v in d.items():
                 into[k] = into.get(k, 0.0) + float(v)
 
+        stable_plain = None                                # the plants without margins: one batched check
         for i, cs in enumerate(self.cases):
             if cs.margins_apply:
                 m = analyse(cs.linear, pid.gains, self.sc.d_filter)
                 stable = m.stable
                 add(hard, margin_parts(m, self.c))
             else:
-                stable = is_stable(cs.linear, pid.gains, self.sc.d_filter)
+                if stable_plain is None:
+                    stable_plain = iter(are_stable([c.linear for c in self.cases[i:] if not c.margins_apply],
+                                                   pid.gains, self.sc.d_filter))
+                stable = next(stable_plain)
             if not stable:
                 add(hard, {"stability": 1.0})
             if i == 0 and sum(hard.values()) > 0 and not full:
