@@ -18,7 +18,7 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
-from hidden import EFFECT_NAMES, hidden_set, motor  # noqa: E402
+from support.hidden import EFFECT_NAMES, hidden_set, motor  # noqa: E402
 from steerid.diagnosis.search import diagnose  # noqa: E402
 from steerid.load.fit import fit_load  # noqa: E402
 from steerid.io.recordings import read_set  # noqa: E402

@@ -1,7 +1,7 @@
 """The end-to-end scorecard: fit-motor -> fit-load -> diagnose from the files, on whole
-sets from the independent reference plant (tests/reference_sets.py), every effect and clean sets.
+sets from the independent reference plant (tests/support/reference_sets.py), every effect and clean sets.
 
-Prints one line per case with each criterion of tests/pipeline.py, then the totals quoted in
+Prints one line per case with each criterion of tests/support/pipeline.py, then the totals quoted in
 docs/diagnose.md: causes named right, false alarms, parameters, final model and motor constants
 within their bars, failing commands, and the diagnose wall times.
 Usage: python benchmarks/pipeline_cases.py [seeds...]   (default 1 2 3; clean sets 1-6)
@@ -18,8 +18,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
-from pipeline import judge, run_pipeline, text  # noqa: E402
-from reference_sets import WHOLE_EFFECTS  # noqa: E402
+from support.pipeline import judge, run_pipeline, text  # noqa: E402
+from support.reference_sets import WHOLE_EFFECTS  # noqa: E402
 
 
 def main(seeds):

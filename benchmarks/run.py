@@ -147,7 +147,7 @@ def effort_logs(folder: Path, n: int) -> Path:
     """``n`` effort logs of 10,000 samples (1 kHz, 10 s): torque steps at operating points in both
     directions on a motor with friction per direction (the second measured rig), from the independent
     reference simulator of the tests. The first twelve are the same whatever ``n``."""
-    from reference_effects import ref_params, ref_simulate
+    from support.reference_effects import ref_params, ref_simulate
     from steerid.core.simexp import SimExperiment, SimSet
     from steerid.io.writeset import write_set
 

@@ -1,6 +1,6 @@
 """tune-pid judged on the truth: fit-motor -> fit-load -> diagnose -> tune-pid --baseline on
 whole reference sets, the tuned and the original controllers then run on the truth plant's own loop
-(tests/reference_effects.ref_closed_loop) and linearised by python-control (tests/pipeline.py).
+(tests/reference_effects.ref_closed_loop) and linearised by python-control (tests/support/pipeline.py).
 
 Prints a markdown table (docs/tune-pid.md): per effect and seed, the gains, the margins on the
 model and on the truth, the worst final error and overshoot on the truth against the original's,
@@ -18,8 +18,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path[:0] = [str(ROOT), str(ROOT / "tests")]
 
-from pipeline import judge_tune, run_pipeline, run_tune, truth_runs  # noqa: E402
-from reference_sets import WHOLE_EFFECTS  # noqa: E402
+from support.pipeline import judge_tune, run_pipeline, run_tune, truth_runs  # noqa: E402
+from support.reference_sets import WHOLE_EFFECTS  # noqa: E402
 from steerid.errors import NoAnswerError  # noqa: E402
 
 

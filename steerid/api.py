@@ -531,6 +531,21 @@ def import_set(import_map, out) -> RecordingSet:
     ------
     InputError
         A map or source that does not say what the set needs, naming the file, the experiment and the key.
+
+    Examples
+    --------
+    >>> import tempfile, yaml
+    >>> folder = Path(tempfile.mkdtemp())
+    >>> _ = (folder / "run3.csv").write_text("t,volts,counts\\n0,0,0\\n0.005,6,0\\n0.01,6,12\\n0.015,6,40\\n")
+    >>> imap = {"format": "steerid-import/1", "name": "bench run 3",
+    ...         "rig": {"encoder_counts_per_rev": 4096, "voltage_limit_V": 24},
+    ...         "experiments": [{"id": "step-6V", "kind": "motor-step", "source": "run3.csv",
+    ...                          "columns": {"time_s": {"channel": "t"}, "voltage_V": {"channel": "volts"},
+    ...                                      "position_counts": {"channel": "counts"}}}]}
+    >>> _ = (folder / "map.yaml").write_text(yaml.safe_dump(imap))
+    >>> rset = import_set(folder / "map.yaml", folder / "set")
+    >>> rset.by_id("step-6V")["position"].round(4).tolist()          # rad on the motor shaft
+    [0.0, 0.0, 0.0184, 0.0614]
     """
     from .ingest.build import import_set as _import
     path, _ = _import(Path(import_map), Path(out))

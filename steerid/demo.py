@@ -61,6 +61,7 @@ def _versus(values: dict[str, str], numbers: dict[str, float], truth) -> str:
 
 
 def main(argv: list[str]) -> int:
+    """``make demo``: every command on the set in ``argv[0]``, outputs in ``argv[1]``; the exit status."""
     if len(argv) != 2:
         print(__doc__)
         return 2

@@ -42,6 +42,7 @@ def _written(r, out: Path, report: Path | None) -> StepRun:
 
 
 def fit_motor_step(set_path: Path, out: Path, report: Path | None = None) -> StepRun:
+    """``steerid fit-motor``: claim the outputs, fit, write motor.yaml (and figures)."""
     from . import api
     _claim(out, report, set_path)
     return _written(api.fit_motor(api.read_set(set_path)), out, report)
@@ -49,6 +50,7 @@ def fit_motor_step(set_path: Path, out: Path, report: Path | None = None) -> Ste
 
 def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[str, ...] = (),
                   report: Path | None = None) -> StepRun:
+    """``steerid fit-load``: claim the outputs, fit, write model.yaml (and figures)."""
     from . import api
     motor = Path(motor) if motor is not None else None
     _claim(out, report, set_path, motor)
@@ -58,6 +60,7 @@ def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[
 def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ...] = (), max_effects: int = 2,
                   report: Path | None = None, progress: Callable[[str], None] | None = None,
                   scheduler: str | None = None) -> StepRun:
+    """``steerid diagnose``: claim the outputs, diagnose, write diagnosis.yaml (and figures); exit 1 for unexplained."""
     from . import api
     _claim(out, report, set_path, model)
     rset = api.read_set(set_path)
@@ -72,6 +75,7 @@ def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ..
 
 def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: Path | None = None,
                   report: Path | None = None) -> StepRun:
+    """``steerid tune-pid``: claim the outputs, tune, write pid.yaml (and figures)."""
     from . import api
     _claim(out, report, model, config, baseline)
     return _written(api.tune_pid(Path(model), Path(baseline) if baseline is not None else None, config), out, report)
@@ -79,12 +83,14 @@ def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: 
 
 def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05,
                          report: Path | None = None) -> StepRun:
+    """``steerid calibrate-bench``: claim the outputs, calibrate, write bench.yaml (and figures)."""
     from . import api
     _claim(out, report, set_path)
     return _written(api.calibrate_bench(api.read_set(set_path), pvc_threshold), out, report)
 
 
 def compare_step(set_path: Path, model: Path, out: Path, report: Path | None = None) -> StepRun:
+    """``steerid compare``: claim the outputs, run the free run, write compare.yaml (and figures)."""
     from . import api
     _claim(out, report, set_path, model)
     return _written(api.compare(Path(model), api.read_set(set_path)), out, report)
@@ -92,6 +98,7 @@ def compare_step(set_path: Path, model: Path, out: Path, report: Path | None = N
 
 def next_experiment_step(set_path: Path, model: Path, out: Path, budget_s: float = 120.0,
                          report: Path | None = None) -> StepRun:
+    """``steerid next-experiment``: claim the outputs, plan, write next-plan.yaml (and figures)."""
     from . import api
     _claim(out, report, set_path, model)
     return _written(api.next_experiment(api.read_set(set_path), Path(model), budget_s), out, report)

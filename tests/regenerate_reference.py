@@ -1,7 +1,7 @@
 """`make reference`: rewrite tests/reference_outputs from the shipped sets and record the environment.
 
 The stored outputs are what the commands wrote on one machine; the tests compare against them per key
-with tolerances (tests/tolerance.py), so a machine whose rounding differs passes. Rewrite them only
+with tolerances (tests/support/tolerance.py), so a machine whose rounding differs passes. Rewrite them only
 for a deliberate change of an answer, and say why in the commit. ENVIRONMENT.md records the machine,
 the libraries and the BLAS kernel they were written with.
 

@@ -5,7 +5,6 @@ doctests, recording_set against read_set, and an import structure without cycles
 import ast
 import doctest
 import importlib
-import math
 import re
 from pathlib import Path
 
@@ -16,14 +15,14 @@ import yaml
 
 import steerid
 from steerid.io.yamlio import dump
-from conftest import EXAMPLE, ROOT
-from tolerance import differences, tuning_differences
+from support import EXAMPLE, ROOT
+from support.tolerance import differences, tuning_differences
 
 REF = Path(__file__).parent / "reference_outputs"
 
 
 def same(a, b, path=""):
-    """Differences between two YAML documents beyond what another CPU explains (tests/tolerance.py)."""
+    """Differences between two YAML documents beyond what another CPU explains (tests/support/tolerance.py)."""
     return differences(a, b, path)
 
 

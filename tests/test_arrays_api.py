@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import steerid
-from conftest import CONFIGS
+from support import CONFIGS
 from steerid.errors import InputError
 from steerid.models.params import Extension, LoadParams, Model
 from steerid.tune.linear import analyse, linear_plant

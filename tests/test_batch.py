@@ -20,7 +20,8 @@ import yaml
 from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.writeset import write_set
-from conftest import BENCH_EXAMPLE, CONFIGS, EXAMPLE, subset
+from support import BENCH_EXAMPLE, CONFIGS, EXAMPLE, subset
+from support.commands import run_process as run
 
 MOTOR_EXPS = [
     {"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [2, 4, 6, 8, 10, 12]},
@@ -34,11 +35,6 @@ BENCH_EXPS = [
     *[{"kind": "guidance-sweep", "id": f"ic-{mc}", "virtual_stiffness_N_per_mm": 400, "duration_s": 20,
        "rate_hz": 200, "compensation": {"inertia_mass_kg": mc, "delay_ms": 0}} for mc in (0, 170, 200, 230)],
 ]
-
-
-def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "steerid", *map(str, args)], capture_output=True, text=True,
-                          cwd=cwd)
 
 
 def motor_set(path, seed, kt_scale=1.0, exps=MOTOR_EXPS):

@@ -20,7 +20,7 @@ from steerid.simulation.plan import simulate_plan
 from steerid.errors import InputError
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
-from reference_bench import guidance_reference
+from support.reference_bench import guidance_reference
 
 QUIET = {"angle_rad": 0.0, "rack_m": 0.0, "force_N": 0.0}
 

@@ -2,7 +2,6 @@
 structure the bench model does not have, written here in closed form, independent of steerid.bench.model),
 a frame mode inside the band, and a collapsed fit."""
 
-import math
 from dataclasses import replace
 
 import numpy as np
@@ -11,7 +10,7 @@ import pytest
 from steerid.bench.calibrate import _model, _withheld, calibrate
 from steerid.bench.criteria import stiffness_error
 from steerid.io.recordings import read_set
-from conftest import ROOT
+from support import ROOT
 
 K = 1e5          # N/m: a 100 N/mm virtual spring
 

@@ -1,31 +1,16 @@
 """The command line: help texts, exit statuses, messages, outputs (docs/cli.md)."""
 
-import subprocess
-import sys
-
 import pytest
 import yaml
 
 from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.writeset import write_set
-from tolerance import set_differences
-from conftest import CONFIGS, EXAMPLE, cli
+from support.tolerance import set_differences
+from support import CONFIGS, EXAMPLE
+from support.commands import run, run_process
 
 COMMANDS = ["fit-motor", "fit-load", "diagnose", "tune-pid", "calibrate-bench", "simulate", "batch"]
-
-
-def run(*args, cwd=None):
-    """A steerid command: in this process (conftest.cli), or as a real process where ``cwd`` matters."""
-    if cwd is None:
-        return cli(*args)
-    return run_process(*args, cwd=cwd)
-
-
-def run_process(*args, cwd=None):
-    """``python -m steerid ...`` as a user runs it: the entry point, its exit statuses, a fresh interpreter."""
-    return subprocess.run([sys.executable, "-m", "steerid", *map(str, args)], capture_output=True, text=True,
-                          cwd=cwd)
 
 
 def small_set(tmp_path, experiments, name="set"):
@@ -128,7 +113,7 @@ def test_simulate_is_deterministic_and_reads_back(tmp_path):
     assert a.returncode == 0 and b.returncode == 0, a.stderr
     for f in (tmp_path / "a").rglob("*.csv"):
         assert f.read_bytes() == (tmp_path / "b" / f.relative_to(tmp_path / "a")).read_bytes()
-    # and the shipped example is this output, to within another CPU's rounding (tests/tolerance.py)
+    # and the shipped example is this output, to within another CPU's rounding (tests/support/tolerance.py)
     assert set_differences(EXAMPLE, tmp_path / "a") == []
 
 

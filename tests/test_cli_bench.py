@@ -4,9 +4,9 @@ import shutil
 
 import yaml
 
-from tolerance import set_differences
-from conftest import BENCH_EXAMPLE, CONFIGS, EXAMPLE
-from test_cli import run
+from support.tolerance import set_differences
+from support import BENCH_EXAMPLE, CONFIGS, EXAMPLE
+from support.commands import run
 
 
 def test_calibrate_bench_writes_the_contract_keys_and_figures(tmp_path):

@@ -3,9 +3,8 @@
 import pytest
 import yaml
 
-from conftest import EMPS, EXAMPLE
-from test_cli import run
-from test_cli_load import motor_yaml  # noqa: F401  (fixture)
+from support import EMPS, EXAMPLE
+from support.commands import run
 
 
 @pytest.mark.slow

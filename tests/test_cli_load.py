@@ -6,19 +6,11 @@ import yaml
 from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.writeset import write_set
-from conftest import CONFIGS, EMPS, EXAMPLE
-from test_cli import run
+from support import CONFIGS, EMPS, EXAMPLE
+from support.commands import run
 
 STEPS = [{"kind": "open-loop-step", "id": "ol-a", "sequence": [[0, 0.2], [8, 1.0], [0, 0.5], [-8, 1.0], [0, 0.5]]},
          {"kind": "open-loop-step", "id": "ol-b", "sequence": [[0, 0.2], [14, 0.6], [0, 0.5], [-6, 1.0], [0, 0.5]]}]
-
-
-@pytest.fixture(scope="module")
-def motor_yaml(tmp_path_factory):
-    out = tmp_path_factory.mktemp("motor") / "motor.yaml"
-    p = run("fit-motor", EXAMPLE, "-o", out, "-q")
-    assert p.returncode == 0, p.stderr
-    return out
 
 
 def loaded_set(tmp_path, experiments, name="set"):

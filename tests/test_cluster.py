@@ -3,7 +3,7 @@
 import pytest
 
 import steerid
-from conftest import EXAMPLE
+from support import EXAMPLE
 from steerid.errors import InputError
 from steerid.models.params import Model
 

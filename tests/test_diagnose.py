@@ -16,9 +16,9 @@ from steerid.io.models import read_model
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
 from steerid.models.params import Extension, LoadParams
-from conftest import CONFIGS, EMPS
-from hidden import EFFECT_NAMES, hidden_set, motor
-from reference_effects import ref_params, ref_simulate
+from support import CONFIGS, EMPS
+from support.hidden import EFFECT_NAMES, hidden_set, motor
+from support.reference_effects import ref_params, ref_simulate
 
 CONTRACT_PARAMS = {      # docs/model.md
     "dead-time": ("delay",), "current-limit": ("current_limit",), "inductance": ("inductance",),
@@ -132,7 +132,7 @@ REF_CASES = {
 
 @pytest.mark.parametrize("name", sorted(REF_CASES))
 def test_simulate_runs_every_effect_as_the_independent_reference(name):
-    """steerid's extended kernel against tests/reference_effects.py (fine Euler steps, two real bodies)."""
+    """steerid's extended kernel against tests/support/reference_effects.py (fine Euler steps, two real bodies)."""
     model = _example_model()
     m = model.motor
     rp, params, delay = REF_CASES[name]

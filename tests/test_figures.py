@@ -12,7 +12,7 @@ import warnings
 import pytest
 
 import steerid
-from conftest import EXAMPLE, ROOT
+from support import EXAMPLE, ROOT
 from steerid.errors import SteeridWarning
 from steerid.models.params import Model
 

@@ -12,9 +12,9 @@ from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
-from conftest import CONFIGS, EMPS, EXAMPLE
-from motors import random_motor
-from rigs import effort_axis, random_rig, rig_set
+from support import CONFIGS, EMPS, EXAMPLE
+from support.motors import random_motor
+from support.rigs import effort_axis, random_rig, rig_set
 
 TOL = np.array([0.10, 0.25, 0.10])          # J, b, Tc
 
@@ -162,7 +162,7 @@ def test_a_loaded_breakaway_that_never_turned_is_left_out_with_a_warning(tmp_pat
     fit-load names the experiment and the current it reached, leaves it out of the Coulomb start and fits the rest,
     where it used to exit 1."""
     import pandas as pd
-    from conftest import subset
+    from support import subset
     rs_dir = subset(EXAMPLE, tmp_path / "set", ("ol-04V", "ol-12V", "ol-20V", "loaded-breakaway"))
     f = rs_dir / "loaded" / "loaded-breakaway.csv"
     df = pd.read_csv(f)

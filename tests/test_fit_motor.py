@@ -9,8 +9,8 @@ from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
-from conftest import CONFIGS, EXAMPLE
-from motors import random_motor
+from support import CONFIGS, EXAMPLE
+from support.motors import random_motor
 
 TIGHT = ("K", "kg", "kt", "tau", "Jm")      # within 5 %
 LOOSE = ("b", "Tcf")                        # within 20 %

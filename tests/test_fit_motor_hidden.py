@@ -10,7 +10,7 @@ from steerid.simulation.plan import simulate_plan
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
-from conftest import CONFIGS
+from support import CONFIGS
 
 EXPS = [
     {"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [2, 4, 6, 8, 10, 12, 14, 16, 18, 20]},

@@ -13,8 +13,8 @@ from steerid.core.freerun import free_run
 from steerid.core.load_data import select
 from steerid.io.recordings import recording_set
 from steerid.models.params import LoadParams, Model
-from conftest import CONFIGS, EXAMPLE
-from conftest import cli as run
+from support import CONFIGS, EXAMPLE
+from support.commands import cli as run
 
 J, B = 1.2e-4, 1.35e-4            # a torque-driven motor: tau = J/b = 0.89 s
 RATE = 1000.0

@@ -11,10 +11,9 @@ import os
 
 import numpy as np
 import pytest
-import yaml
 from hypothesis import HealthCheck, given, settings, strategies as st
 
-import fuzz
+from support import fuzz
 from steerid.errors import InputError, SteeridError
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set

@@ -1,5 +1,5 @@
 """steerid import: the shipped example exported to every format a bench writes, with the
-libraries that write them (tests/exporters.py), imported back byte-identical; the rules' errors; the
+libraries that write them (tests/support/exporters.py), imported back byte-identical; the rules' errors; the
 listing of every format."""
 
 import shutil
@@ -11,9 +11,9 @@ import yaml
 
 from steerid.errors import InputError
 from steerid.ingest.build import import_set
-from conftest import EXAMPLE
-from conftest import cli as run
-from exporters import FORMATS, example_experiments
+from support import EXAMPLE
+from support.commands import cli as run
+from support.exporters import FORMATS, example_experiments
 
 
 @pytest.fixture(scope="module")

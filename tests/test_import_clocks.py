@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from steerid.io.recordings import read_set
-from conftest import cli as run
+from support.commands import cli as run
 
 RIG = {"gear_ratio": 5.0, "encoder_counts_per_rev": 4096, "motor_resistance_ohm": 1.0, "voltage_limit_V": 24.0}
 DT = 0.005

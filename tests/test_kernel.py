@@ -1,4 +1,4 @@
-"""The exact kernel against closed forms and an independent fine-step reference (tests/reference.py)."""
+"""The exact kernel against closed forms and an independent fine-step reference (tests/support/reference.py)."""
 
 import math
 
@@ -9,7 +9,7 @@ from steerid.core.shots import cut, pack
 from steerid.models.ext_kernel import simulate_ext, simulate_ext_packed
 from steerid.models.layout import X_GAP, X_H, X_MODE, ext_array
 from steerid.models.kernel import kernel_params, simulate_zoh
-from reference import reference_piecewise, reference_zoh
+from support.reference import reference_piecewise, reference_zoh
 
 # a G-CART-like loaded shaft and a bare motor, both voltage driven (a = kt/R, c = kt kg/R)
 KT = KG = 0.06
@@ -157,7 +157,7 @@ def test_packed_shots_equal_separate_runs():
 
 
 def test_piecewise_reference_agrees_with_the_kernel_and_the_per_sample_reference():
-    """tests/rigs.py simulates with reference_piecewise; it is checked here against both."""
+    """tests/support/rigs.py simulates with reference_piecewise; it is checked here against both."""
     c = CASES["loaded"]
     t = np.arange(0, 4.0, 0.005)
     breaks = np.array([0.0, 0.2, 1.2, 1.7, 2.7, 3.2])
@@ -217,7 +217,7 @@ def test_exact_two_body_steps_against_the_reference(case):
     """An effort-driven two-body rig (friction per direction on the steering, the motor frictionless as
     on an effort rig) with torque steps, pauses and reversals on a jittered 1 kHz clock: the kernel's
     exact steps against the independent reference at 1 us Euler steps."""
-    from reference_effects import ref_params, ref_simulate
+    from support.reference_effects import ref_params, ref_simulate
     kw = TWO_BODY[case]
     Jm, Jl = 1.6e-4, 1.84e-3
     p = ref_params(Jm=Jm, Jl=Jl, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.003, effort=1.0, **kw)
@@ -258,7 +258,7 @@ def test_angle_torques_against_the_reference(case):
     """gravity (-G sin(theta/N - z) on the steering) and cogging (-C sin(2 pi theta/P + phase) on the motor), as
     the effects write them into the kernel, against the independent reference (1 us Euler) on an effort rig with
     torque steps, stops and reversals on a jittered clock."""
-    from reference_effects import ref_params, ref_simulate
+    from support.reference_effects import ref_params, ref_simulate
     from steerid import effects
     ref_kw, link, effs = ANGLE[case]
     Jm, Jl = 1.6e-4, 1.84e-3
@@ -301,7 +301,7 @@ def test_the_commands_call_each_kernel_with_the_one_signature_make_install_compi
             "steerid.diagnose('recordings/example', 'configs/example-model.yaml')\n"
             "steerid.tune_pid('configs/example-model.yaml', baseline='recordings/example')\n"
             "print(*before)\nprint(*[len(f.signatures) for f in fs])\n")
-    from conftest import ROOT
+    from support import ROOT
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert p.returncode == 0, p.stderr
     before, after = p.stdout.split("\n")[-3:-1]

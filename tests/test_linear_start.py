@@ -1,7 +1,6 @@
 """The inverse-dynamics start of a structure (diagnosis/linear_start.py) on data from the independent reference:
 friction per direction in both parts on torque steps, a pendulum under gravity. A start, not a fit: within 10 %."""
 
-import math
 
 import numpy as np
 import pytest
@@ -13,7 +12,7 @@ from steerid.io.recordings import read_set
 from steerid.io.writeset import write_set
 from steerid.models.params import Model
 
-from real_like import pendulum_set, torque_step_set
+from support.real_like import pendulum_set, torque_step_set
 
 
 def _plant(rset, names):

@@ -111,7 +111,7 @@ def test_the_schur_step_is_the_least_squares_step():
 def test_threads_do_not_change_an_answer(which, monkeypatch):
     """fit-load on one thread and on two (Jacobian columns, refinements, leave-outs and free runs side by side):
     the same numbers to the last bit."""
-    from conftest import EMPS, EXAMPLE
+    from support import EMPS, EXAMPLE
     from steerid.io.recordings import read_set
     from steerid.load.fit import fit_load
     from steerid.motor.fit import fit_motor

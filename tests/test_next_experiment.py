@@ -1,6 +1,6 @@
 """next-experiment: checked, not promised. A weakly determined set of a reference plant (two short
 open-loop steps), fit-load on it, the plan next-experiment proposes, that plan run on the reference
-plant (tests/reference_effects.py: written from recordings-format.md, no steerid code), the set refitted
+plant (tests/support/reference_effects.py: written from docs/recordings.md, no steerid code), the set refitted
 with the new experiments: the measured standard errors against the predicted ones."""
 
 import math
@@ -14,10 +14,10 @@ import steerid
 from steerid.core.simexp import SimExperiment, SimSet
 from steerid.io.writeset import write_set
 from steerid.models.params import Model, MotorParams
-from conftest import CONFIGS, EXAMPLE
-from reference_effects import ref_params, ref_simulate
-from reference_sets import CPR, N, draw_plant
-from test_cli import run
+from support import CONFIGS, EXAMPLE
+from support.reference_effects import ref_params, ref_simulate
+from support.reference_sets import CPR, N, draw_plant
+from support.commands import run
 
 WEAK = {"ol-a": [[0, 0.2], [5, 0.3], [0, 0.4], [-5, 0.3], [0, 0.4]],
         "ol-b": [[0, 0.2], [7, 0.25], [0, 0.4], [-7, 0.25], [0, 0.4]]}
@@ -130,7 +130,7 @@ def test_bad_budget_and_an_effort_set_are_clear_errors(tmp_path):
     p = run("next-experiment", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "--budget-s", "-5", "-o",
             tmp_path / "p.yaml")
     assert p.returncode == 2 and "budget_s" in p.stderr and not (tmp_path / "p.yaml").exists()
-    from conftest import ROOT
+    from support import ROOT
     p = run("next-experiment", ROOT / "recordings" / "emps", "--model", ROOT / "tests" / "reference_outputs" /
             "emps-model.yaml", "-o", tmp_path / "e.yaml")
     assert p.returncode == 1 and "effort-driven rig" in p.stderr and not (tmp_path / "e.yaml").exists()
@@ -149,7 +149,7 @@ def test_fit_load_names_the_command_where_a_std_is_wide(cases):
 def constant_load(tmp_path_factory):
     """The whole reference set with a constant load (the pipeline tests' run, shared): its diagnosis names
     constant-load with asymmetric-friction as a tie."""
-    from pipeline import pipeline_once
+    from support.pipeline import pipeline_once
     tmp, res = pipeline_once(tmp_path_factory, "constant-load", 1)
     assert not res["errors"], res["errors"]
     return tmp, res
@@ -237,13 +237,13 @@ def _arm_readings(plant, masses, arm, rng) -> SimExperiment:
 
 
 def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
-    """Eight reference motors (tests/reference_sets.py's bare-motor experiments): the plan for 60 s, its speed
+    """Eight reference motors (tests/support/reference_sets.py's bare-motor experiments): the plan for 60 s, its speed
     points read on the reference motor, fit-motor again: b's std (the worst relative one) within 30 % of the
     prediction on at least 80 % of the rigs with a plan, and lower than before on all but one. Measured: 7
     plans (one rig where nothing gains 1 %), ratios 0.94, 0.90, 1.76, 0.94, 1.06, 1.02, 0.81: 6 of 7 within
     30 %; on the 1.76 rig the std rose (its sweep showed no relative reading error; the new fast readings
     carried one)."""
-    from reference_sets import whole_set
+    from support.reference_sets import whole_set
     from steerid.motor.fit import fit_motor
     kinds = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
     ratios, fell, empty = [], [], 0
@@ -278,7 +278,7 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
 
 
 def test_a_motor_files_plan_on_the_command_line(tmp_path):
-    from conftest import ROOT
+    from support import ROOT
     out = tmp_path / "next-plan.yaml"
     p = run("next-experiment", EXAMPLE, "--model", ROOT / "tests" / "reference_outputs" / "example-motor.yaml",
             "--budget-s", "30", "-o", out, "--report", tmp_path / "fig")

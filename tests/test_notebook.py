@@ -7,7 +7,8 @@ import matplotlib.pyplot as plt
 import pytest
 
 import steerid
-from conftest import CONFIGS, EXAMPLE, cli
+from support import CONFIGS, EXAMPLE
+from support.commands import cli
 from steerid.errors import SteeridWarning
 
 

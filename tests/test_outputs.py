@@ -14,9 +14,9 @@ import time
 import pytest
 import yaml
 
-from tolerance import set_differences
-from conftest import BENCH_EXAMPLE, CONFIGS, EXAMPLE, ROOT
-from conftest import cli as run
+from support.tolerance import set_differences
+from support import BENCH_EXAMPLE, CONFIGS, EXAMPLE, ROOT
+from support.commands import cli as run
 
 MODEL = CONFIGS / "example-model.yaml"
 PLAN = CONFIGS / "example-plan.yaml"

@@ -1,15 +1,15 @@
 """The whole pipeline end to end, from the files, on whole sets from the independent reference plant.
 
 fit-motor -> fit-load -> diagnose through the commands' step functions, on sets where every
-effect acts wherever it physically acts (tests/reference_sets.py): one seed per effect, two
+effect acts wherever it physically acts (tests/support/reference_sets.py): one seed per effect, two
 clean sets, and friction that falls as the steering warms up (`drift`, no effect of the registry:
-the answer must be `unexplained` with exit status 1, never "adequate"). The criteria are the scorecard's (tests/pipeline.py).
+the answer must be `unexplained` with exit status 1, never "adequate"). The criteria are the scorecard's (tests/support/pipeline.py).
 """
 
 import pytest
 
-from pipeline import judge, pipeline_once, run_pipeline, text
-from reference_sets import WHOLE_EFFECTS
+from support.pipeline import judge, pipeline_once, run_pipeline, text
+from support.reference_sets import WHOLE_EFFECTS
 
 
 @pytest.mark.slow
@@ -53,7 +53,7 @@ def test_a_current_driven_axis_without_motor_constants(tmp_path, effect):
     """Open-loop torque sines 0.5-20 Hz on an axis with a belt: the rigid model fits the slow sines and
     fails the fast ones; diagnose tries compliance with the split of the inertia fitted and names it (or
     finds the rigid model adequate when the belt is stiff)."""
-    from pipeline import run_effort_pipeline
+    from support.pipeline import run_effort_pipeline
     res = run_effort_pipeline(tmp_path, effect, 1)
     d = res["diagnose"]["diagnosis"]
     if effect is None:

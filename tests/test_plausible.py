@@ -11,8 +11,8 @@ import yaml
 
 from steerid.errors import InputError
 from steerid.io.recordings import read_set, recording_set
-from conftest import CONFIGS, EXAMPLE
-from conftest import cli as run
+from support import CONFIGS, EXAMPLE
+from support.commands import cli as run
 
 RIG = {"gear_ratio": 5.0, "encoder_counts_per_rev": 4096, "motor_resistance_ohm": 1.0, "voltage_limit_V": 24.0}
 

@@ -1,4 +1,4 @@
-"""Rigs shaped like the measured ones users reported (tests/real_like.py), end to end through the commands' steps:
+"""Rigs shaped like the measured ones users reported (tests/support/real_like.py), end to end through the commands' steps:
 a pendulum whose torque estimate carries single-sample spikes (diagnose used to stop with exit 3 in the kernel;
 fit-load, without gravity, answered an inertia 3.5x the published one), and replicate torque-step runs whose
 friction differs run to run (the rig's repeatability, not its sensor noise, is the floor)."""
@@ -9,7 +9,7 @@ import pytest
 from steerid import steps
 from steerid.io.writeset import write_set
 
-from real_like import pendulum_set, torque_step_set
+from support.real_like import pendulum_set, torque_step_set
 
 
 @pytest.mark.slow

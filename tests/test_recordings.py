@@ -9,7 +9,7 @@ import pytest
 
 from steerid.errors import InputError
 from steerid.io.recordings import read_set
-from conftest import EMPS, EXAMPLE
+from support import EMPS, EXAMPLE
 
 
 def make_set(tmp_path, manifest: str, files: dict[str, str]):

@@ -15,7 +15,7 @@ from steerid.load import refine
 from steerid.load.fit import NAMES, fit_load
 from steerid.models.params import Model
 
-from real_like import torque_step_set
+from support.real_like import torque_step_set
 
 SYMMETRIC = dict(tc_neg=0.012, b_neg=9.5e-5, tc_pos=0.012)
 LEVELS = ((0.03, 1.3), (-0.03, 1.4))

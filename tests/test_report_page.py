@@ -9,8 +9,8 @@ from html.parser import HTMLParser
 import numpy as np
 import pytest
 
-from conftest import CONFIGS, EXAMPLE
-from test_cli import run
+from support import CONFIGS, EXAMPLE
+from support.commands import run
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser") or shutil.which("google-chrome")
 

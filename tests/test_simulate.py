@@ -10,7 +10,7 @@ from steerid.core.pid import simulate_closed_loop, trapezoid
 from steerid.core.recording import Controller, Profile
 from steerid.io.models import read_model
 from steerid.io.recordings import read_set
-from conftest import CONFIGS, EXAMPLE
+from support import CONFIGS, EXAMPLE
 
 
 def test_speed_line_points_follow_the_closed_form():

@@ -15,8 +15,8 @@ from steerid.core.stepinfo import stepinfo
 from steerid.tune.scenario import Scenario, from_log, simulate
 from steerid.tune.search import tune
 from steerid.io.models import read_model
-from conftest import CONFIGS, EXAMPLE
-from test_cli import run
+from support import CONFIGS, EXAMPLE
+from support.commands import run
 
 
 def banana(x):
@@ -253,7 +253,7 @@ def test_a_current_limited_rigid_plant_at_20_hz_is_tuned_not_refused(seed):
     """The refusal of a 4.8 A current-limited rig (every figure in its message met its bound) came from a
     final-error test the message did not name and a 'still following' test that took a slow last move for a
     diverging loop; plants with current limits of 3.3-4.9 A are now tuned, with the margins met."""
-    from reference_sets import draw_plant
+    from support.reference_sets import draw_plant
     from steerid.models.params import Extension, LoadParams, Model, MotorParams
     plant = draw_plant("current-limit", seed)
     mt = plant["motor"]
@@ -297,8 +297,8 @@ def test_linearised_margins_match_python_control(tmp_path):
     """steerid's sampled loop (exact dead time, electrical lag) against python-control's (ZOH of the ODE,
     the dead time as a 9th-order Pade approximant), on reference plants."""
     pytest.importorskip("control")
-    from pipeline import truth_margins
-    from reference_sets import draw_plant
+    from support.pipeline import truth_margins
+    from support.reference_sets import draw_plant
     from steerid.models.params import Extension, LoadParams, Model, MotorParams
     from steerid.tune.linear import analyse, linear_plant
     for effect, seed in (("dead-time", 1), ("inductance", 2), (None, 3)):
@@ -323,7 +323,7 @@ def test_linearised_margins_match_python_control(tmp_path):
 def test_the_reference_loop_and_steerids_loop_agree():
     """Two implementations of the rig's loop (tests/reference_effects.ref_closed_loop and steerid's compiled
     loop) on the same plant, controller, profile and encoder: within one encoder count over 16 s."""
-    from reference_sets import CPR, ORIGINAL, PROFILE, draw_plant, run_loop
+    from support.reference_sets import CPR, ORIGINAL, PROFILE, draw_plant, run_loop
     from steerid.core.recording import Profile
     from steerid.models.params import Extension, LoadParams, Model, MotorParams
     plant = draw_plant("dead-time", 1)
@@ -359,8 +359,8 @@ TRUTH_CASES = ["dead-time", "current-limit", "inductance", "backlash", "stribeck
 def test_tuned_on_the_fitted_model_judged_on_the_truth(tmp_path_factory, effect):
     """fit-motor -> fit-load -> diagnose -> tune-pid --baseline SET on a whole reference set (one seed per
     effect), the tuned and the original controllers then run on the truth plant's own loop (the reference
-    simulator, never the fitted model) on the recorded moves: the tuning criteria (tests/pipeline.py)."""
-    from pipeline import judge_tune, pipeline_once, run_tune
+    simulator, never the fitted model) on the recorded moves: the tuning criteria (tests/support/pipeline.py)."""
+    from support.pipeline import judge_tune, pipeline_once, run_tune
     tmp, res = pipeline_once(tmp_path_factory, effect, 1)
     assert not res["errors"], res["errors"]
     tuned = run_tune(tmp, res)
@@ -376,7 +376,7 @@ def test_a_compliant_chain_at_20_hz_gets_the_best_slow_loop_with_its_shortfall_n
     (exit 0) with within_tolerance false and the error it leaves named, and the truth bears both out: the
     loop is stable with its margins on the truth's own linearisation, and it leaves errors of the size
     pid.yaml says for the model (within a factor 2), outside the tolerance."""
-    from pipeline import pipeline_once, run_tune, truth_runs
+    from support.pipeline import pipeline_once, run_tune, truth_runs
     tmp, res = pipeline_once(tmp_path_factory, "compliance", 1)
     tuned = run_tune(tmp, res)
     pid = tuned["pid"]

@@ -1,5 +1,5 @@
 """Two effects at once: friction and the chain (tests/test_two_effects_position.py the rest;
-the check is tests/pipeline.py check_two_effects).
+the check is tests/support/pipeline.py check_two_effects).
 
 A constant load with a centring spring is not among them: -k (theta - c) - L is a spring centred at c - L/k,
 the same model, and diagnose rightly names the spring alone (its centre moved by L/k).
@@ -7,7 +7,7 @@ the same model, and diagnose rightly names the spring alone (its centre moved by
 
 import pytest
 
-from pipeline import check_two_effects
+from support.pipeline import check_two_effects
 
 PAIRS = [
     ("asymmetric-friction", "asymmetric-viscous", 1),     # friction per direction in both its parts (EMPS's kind)

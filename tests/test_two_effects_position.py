@@ -1,5 +1,5 @@
 """Two effects at once, one of them a torque by angle or a delay (tests/test_two_effects.py the
-rest; the check is tests/pipeline.py check_two_effects).
+rest; the check is tests/support/pipeline.py check_two_effects).
 
 A constant load with a centring spring is not among them: -k (theta - c) - L is a spring centred at c - L/k,
 the same model, and diagnose rightly names the spring alone (its centre moved by L/k).
@@ -7,7 +7,7 @@ the same model, and diagnose rightly names the spring alone (its centre moved by
 
 import pytest
 
-from pipeline import check_two_effects
+from support.pipeline import check_two_effects
 
 PAIRS = [
     ("gravity", "asymmetric-viscous", 2),

@@ -30,6 +30,7 @@ def lookup(doc: Any, key: str) -> Any:
 
 
 def figure_for(step: str, key: str, figures: list[str]) -> str | None:
+    """The figure that shows ``key`` of ``step`` among the set's written ``figures`` (the step's first, else None)."""
     for prefix, name in FIGURES.get(step, []):
         if key.startswith(prefix):
             hit = [f for f in figures if f.endswith("/" + name)]

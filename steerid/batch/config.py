@@ -59,6 +59,8 @@ class BatchConfig:
     sets: tuple[tuple[str, dict], ...] = ()
 
     def for_set(self, name: str) -> SetConfig:
+        """The steps, options and checks for the set ``name``: the base ones with every matching pattern's overrides, in
+        order."""
         steps, options, checks = self.base.steps, copy.deepcopy(self.base.options), copy.deepcopy(self.base.checks)
         for pattern, over in self.sets:
             if fnmatch.fnmatch(name, pattern):

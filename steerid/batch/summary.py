@@ -52,6 +52,7 @@ def _failures(s: dict) -> list[str]:
 
 
 def summary_md(summary: dict) -> str:
+    """summary.md: the batch's counts and a row per set (status, steps, failed checks, time)."""
     out = Path(summary["out"])
     c = summary["counts"]
     lines = [f"# steerid batch: {c['pass']} passed, {c['fail']} failed, {c['broken']} broken", "",
@@ -111,6 +112,7 @@ def junit_xml(summary: dict) -> str:
 
 
 def write_summaries(summary: dict, out: Path) -> list[Path]:
+    """Write summary.md, summary.json and junit.xml into ``out`` (each atomically); their paths."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     return [atomic_write_text(out / "summary.md", summary_md(summary)),
@@ -119,4 +121,5 @@ def write_summaries(summary: dict, out: Path) -> list[Path]:
 
 
 def problems(summary: dict) -> list[str]:
+    """Every failed check and broken step of the batch, one line each."""
     return [p for s in summary["sets"] for p in _failures(s)]

@@ -99,6 +99,7 @@ class ModelOptimum:
 
     @property
     def usable(self) -> bool:
+        """Whether the one-sweep model's answers are given (not withheld)."""
         return self.withheld is None
 
 
@@ -116,18 +117,21 @@ class BenchResult:
 
     @property
     def mass(self) -> tuple[float, str] | None:
+        """The inertia-compensation mass (kg) and how it was found (``sweeps`` or ``model``), or None."""
         if self.mass_grid is not None:
             return self.mass_grid.value, "sweeps"
         return (self.model.mass, "model") if self.model and self.model.usable else None
 
     @property
     def delay(self) -> tuple[float, str] | None:
+        """The delay-compensation time (s) and how it was found (``sweeps`` or ``model``), or None."""
         if self.delay_grid is not None:
             return self.delay_grid.value, "sweeps"
         return (self.model.delay, "model") if self.model and self.model.usable else None
 
     @property
     def table(self) -> tuple[list, str] | None:
+        """The frequency-dependent delay table and how it was found (``sweeps`` or ``model``), or None."""
         if self.table_grid is not None:
             return self.table_grid, "sweeps"
         return (self.model.table, "model") if self.model and self.model.usable else None

@@ -55,6 +55,7 @@ def _feedback(fb: Feedback) -> dict:
 
 
 def bench_doc(res: BenchResult) -> dict:
+    """bench.yaml's document from a calibration (docs/cli.md's keys, then the evidence)."""
     doc: dict = {}
     mass, delay, table = res.mass, res.delay, res.table
     mo = res.model

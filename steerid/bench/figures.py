@@ -32,6 +32,7 @@ def _bode(ax_mag, ax_ph, gs: list[Guidance], label, title: str) -> None:
 
 
 def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
+    """Draw calibrate-bench's figures into ``folder``; their paths."""
     folder = Path(folder)
     out: list[Path] = []
     gs = list(res.guidance)
@@ -131,6 +132,7 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
 
 
 def tables_md(res: BenchResult) -> str:
+    """The calibration's tables (guidance and feedback sweeps, the optimum) as Markdown."""
     lines = ["# calibrate-bench tables", "",
              "## Guidance sweeps (tables 5 and 6): stiffness deviation and phase delay over 0.5-4.5 Hz", "",
              "| experiment | m_c (kg) | t_dc (ms) | max dev (%) | mean dev (%) | max phase (deg) | mean phase (deg) "

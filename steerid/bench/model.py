@@ -115,6 +115,7 @@ def bench_from_yaml(doc: dict | None, where: str) -> BenchModel:
 
 
 def bench_to_yaml(m: BenchModel) -> dict:
+    """A bench model as YAML numbers under their unit-carrying names."""
     d = asdict(m)
     return {name: float(d[attr] / scale) for name, attr, scale in YAML_FIELDS}
 

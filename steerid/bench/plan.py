@@ -44,6 +44,7 @@ def _check_rate(facts, rate, where):
 
 
 def ratio(facts, exp, eid, where):
+    """A simulated ratio sweep (steering angle -> rack position) from a plan entry."""
     lock = get(exp, "lock_deg", where, 540.0)
     dur = get(exp, "duration_s", where, 60.0)
     rate = get(exp, "rate_hz", where, 100.0)
@@ -54,6 +55,7 @@ def ratio(facts, exp, eid, where):
 
 
 def guidance_sweep(facts, exp, eid, where):
+    """A simulated guidance sweep (virtual spring, optional compensation) from a plan entry."""
     k = get(exp, "virtual_stiffness_N_per_mm", where, 400.0)
     comp = exp.get("compensation") or {}
     if not isinstance(comp, dict):
@@ -73,6 +75,7 @@ def guidance_sweep(facts, exp, eid, where):
 
 
 def feedback_sweep(facts, exp, eid, where):
+    """A simulated feedback sweep (force reference, optional peak-value control) from a plan entry."""
     amp = get(exp, "amplitude_N", where, 500.0)
     off = get(exp, "offset_N", where, 0.0)
     pvc = exp.get("pvc", False)

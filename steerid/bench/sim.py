@@ -39,6 +39,7 @@ class Sweep:
         return ph, 2 * math.pi * (self.f0 + rate * t), 2 * math.pi * rate
 
     def value(self, t: np.ndarray) -> np.ndarray:
+        """The sweep's value at times ``t``."""
         return self.offset + self.amplitude * np.sin(self.phase(t)[0])
 
 
@@ -76,6 +77,7 @@ def _filter_from_rest(b, a, u: np.ndarray) -> np.ndarray:
 
 
 def loop_tf(m: BenchModel) -> tuple[list, list]:
+    """(numerator, denominator) of the force loop's second-order transfer function in s."""
     wl = 2 * math.pi * m.loop_frequency
     return [wl**2], [1.0, 2 * m.loop_damping * wl, wl**2]
 
@@ -218,6 +220,7 @@ def ratio_sweep(m: BenchModel, lock: float, duration: float, rate_hz: float, rng
 
 
 def warm() -> None:
+    """Compile the bench's numba loops once (the install's warm-up)."""
     m = BenchModel()
     Ad, Bd, Cd, Dd = feedback_ss(m)
     h = np.sin(np.linspace(0, 10, 50))

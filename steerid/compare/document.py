@@ -9,6 +9,7 @@ from .run import Comparison
 
 
 def compare_doc(c: Comparison, rset: RecordingSet) -> dict:
+    """compare.yaml's document: per experiment the free-run figures, their medians, the model."""
     return {
         "method": "free run (MATLAB compare): the model simulated from each experiment's start, only the "
                   "initial speed estimated, never restarted in windows; nothing refitted",

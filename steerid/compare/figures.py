@@ -9,6 +9,7 @@ from .run import Comparison
 
 
 def compare_report(c: Comparison, folder: str | Path, linear: bool = False) -> list[Path]:
+    """Draw measured against free-run position and speed per experiment into ``folder``; their paths."""
     unit = "m" if linear else "rad"
     out = []
     for r in c.runs:

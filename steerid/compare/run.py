@@ -42,6 +42,7 @@ class Comparison:
     warnings: tuple[str, ...]
 
     def summary(self) -> str:
+        """The lines ``steerid compare`` prints: free-run fit per experiment and the medians."""
         lines = ["free run (simulated from each experiment's start, never restarted):"]
         for r in self.runs:
             moving = [abs(s.predicted - s.measured) / abs(s.measured) for s in r.steady_speeds if abs(s.measured) > 0]

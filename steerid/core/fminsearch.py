@@ -19,6 +19,7 @@ ZERO_TERM_DELTA = 0.00025
 
 
 def initial_simplex(x0) -> np.ndarray:
+    """MATLAB fminsearch's initial simplex around ``x0``: 5 % along each axis, 0.00025 for a zero entry."""
     x0 = np.asarray(x0, float)
     rows = [x0]
     for j in range(x0.size):

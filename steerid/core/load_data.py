@@ -65,10 +65,12 @@ class ExpData:
 
     @property
     def id(self) -> str:
+        """The experiment's id."""
         return self.rec.id
 
     @property
     def kind(self) -> str:
+        """The experiment's kind."""
         return self.rec.kind
 
 

@@ -37,21 +37,25 @@ class FitResult:
 
     @property
     def corr(self) -> np.ndarray:
+        """The parameters' correlation matrix (from ``cov``)."""
         d = np.sqrt(np.clip(np.diag(self.cov), 1e-300, None))
         return self.cov / np.outer(d, d)
 
     @property
     def rms(self) -> float:
+        """Root mean square of the residuals."""
         return float(np.sqrt(np.mean(self.residuals**2)))
 
     @property
     def sse(self) -> float:
+        """Sum of the squared residuals."""
         return float(np.sum(self.residuals**2))
 
     def __getitem__(self, name: str) -> float:
         return float(self.x[self.names.index(name)])
 
     def std_of(self, name: str) -> float:
+        """The standard error of the parameter ``name``."""
         return float(self.std[self.names.index(name)])
 
 

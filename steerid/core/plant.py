@@ -84,9 +84,11 @@ class FreeParameters:
 
     @property
     def labels(self) -> tuple[str, ...]:
+        """The free parameters' names (``J``, ``b``, ``Tc`` or ``effect.parameter``)."""
         return tuple(n if o == LOAD else f"{o}.{n}" for o, n in self.names)
 
     def model(self, x) -> Model:
+        """The base model with the free parameters set to ``x``."""
         load = dict(vars(self.base.load)) if self.base.load is not None else {"J": 0.0, "b": 0.0, "Tc": 0.0}
         ext = {e.name: dict(e.parameters) for e in self.base.extensions}
         for (owner, name), v in zip(self.names, x):
@@ -100,6 +102,7 @@ class FreeParameters:
                        extensions=tuple(Extension(n, ext[n]) for n in order))
 
     def x_of(self, model: Model) -> np.ndarray:
+        """The free parameters' values in ``model``."""
         out = []
         for owner, name in self.names:
             if owner == LOAD:
@@ -115,6 +118,7 @@ class FreeParameters:
                                    packed.theta0, w0, E, delay, s0, packed.chain)
 
     def tau(self, x) -> float:
+        """The mechanical time constant (s) of the model at ``x``: inertia over viscous plus back-EMF damping."""
         J, b, _ = self.model(x).shaft()
         m = self.base.motor
         c = 0.0 if (self.effort or m is None) else m.kt * m.kg / m.R

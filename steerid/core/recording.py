@@ -57,6 +57,7 @@ class Rig:
 
     @property
     def linear(self) -> bool:
+        """Whether the axis is linear (positions in m, forces in N)."""
         return self.axis == "linear"
 
     @property
@@ -104,10 +105,12 @@ class Recording:
         return self.data[quantity]
 
     def has(self, quantity: str) -> bool:
+        """Whether the experiment has the column of ``quantity``."""
         return quantity in self.data
 
     @property
     def t(self) -> np.ndarray:
+        """The time column (s)."""
         return self.data["time"]
 
     def __len__(self) -> int:
@@ -149,12 +152,15 @@ class RecordingSet:
                 f"<th>quantities (SI)</th></tr>{rows}</table></div>")
 
     def of_kind(self, *kinds: str) -> list[Recording]:
+        """The experiments of any of ``kinds``, in manifest order."""
         return [r for r in self.recordings if r.kind in kinds]
 
     def kinds(self) -> set[str]:
+        """The kinds the set holds."""
         return {r.kind for r in self.recordings}
 
     def by_id(self, rid: str) -> Recording:
+        """The experiment ``rid`` (KeyError if there is none)."""
         for r in self.recordings:
             if r.id == rid:
                 return r

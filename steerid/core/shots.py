@@ -57,9 +57,11 @@ class Packed:
 
     @property
     def n_free(self) -> int:
+        """How many shots have a fitted initial speed."""
         return int(self.free.size)
 
     def w0_with(self, w_free: np.ndarray) -> np.ndarray:
+        """The initial speeds with the fitted ones set to ``w_free``."""
         w = self.w0.copy()
         w[self.free] = w_free
         return w
@@ -71,6 +73,7 @@ class Packed:
 
 
 def pack(shots: list[Shot] | tuple[Shot, ...]) -> Packed:
+    """Shots concatenated for the packed kernel: offsets, inputs, fitted-sample mask."""
     shots = tuple(shots)
     if not shots:
         raise ValueError("no shots to pack")

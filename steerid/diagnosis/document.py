@@ -42,6 +42,7 @@ def _analysis(a: Analysis | None) -> dict | None:
 
 
 def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
+    """diagnosis.yaml's document: cause, effects, parameters, gain, verdict, candidates, the extended model."""
     first = d.rounds[0]
     diag: dict = {
         "cause": d.cause,

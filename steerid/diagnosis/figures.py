@@ -127,6 +127,7 @@ def _overlay(d: Diagnosis, tr, folder: Path, scale: float, unit: str) -> Path:
 
 
 def diagnose_report(d: Diagnosis, folder: str | Path, linear: bool = False, overlays: int = 3) -> list[Path]:
+    """Draw diagnose's figures (residuals before and after, candidates, overlays) into ``folder``; their paths."""
     folder = Path(folder)
     scale, unit = (1e3, "mm") if linear else (1.0, "rad")
     out = [_residuals(d.rounds[0].analysis_before, "residuals of the base model", folder,

@@ -50,6 +50,7 @@ class Repeatability:
     samples: int
 
     def as_dict(self) -> dict:
+        """The repeatability floor as diagnosis.yaml writes it."""
         return {"value": self.floor, "groups": [list(g) for g in self.groups], "samples": self.samples,
                 "measure": "held-out position RMS of each replicate against the mean of its group's others, "
                            "over the diagnosis' shots"}

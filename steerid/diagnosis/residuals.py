@@ -43,6 +43,7 @@ class Condition:
 
     @property
     def structured(self) -> bool:
+        """Whether the residual depends on this condition (effect size and p-value both past their bars)."""
         return self.eta2 >= ETA2_MIN and self.p < P_MAX
 
 
@@ -67,17 +68,21 @@ class Analysis:
 
     @property
     def white(self) -> bool:
+        """Whether the residual's autocorrelation stays within its band (at most 5 % of lags outside)."""
         return float(np.mean(np.abs(self.acf[1:]) > self.band)) <= 0.05
 
     @property
     def input_correlated(self) -> bool:
+        """Whether the residual correlates with the input at any lag beyond the band."""
         return bool(np.any(np.abs(self.ccf) > self.band))
 
     @property
     def structured(self) -> list[str]:
+        """The names of the conditions the residual depends on."""
         return [c.name for c in self.conditions if c.structured]
 
     def condition(self, name: str) -> Condition:
+        """The condition ``name``."""
         return next(c for c in self.conditions if c.name == name)
 
 

@@ -133,10 +133,12 @@ class Diagnosis:
 
     @property
     def improvement_pct(self) -> float:
+        """How much of the base model's held-out error the extended model removes (%)."""
         return 100.0 * (self.before - self.after) / self.before if self.before > 0 else 0.0
 
     @property
     def ties(self) -> tuple[str, ...]:
+        """The effects the first round could not tell from the cause."""
         return self.rounds[0].ties if self.rounds else ()
 
     @property

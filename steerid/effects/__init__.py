@@ -29,6 +29,7 @@ def registry() -> dict[str, Effect]:
 
 
 def get(name: str) -> Effect:
+    """The registered effect ``name`` (KeyError naming the known ones)."""
     reg = registry()
     if name not in reg:
         raise KeyError(f"unknown effect {name!r}; known: {', '.join(reg)}")

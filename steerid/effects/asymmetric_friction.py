@@ -1,10 +1,11 @@
 """asymmetric-friction: Coulomb friction Tc+ for w > 0 and Tc- for w < 0 (magnitudes, totals)."""
 
-from ..models.layout import X_MODE, X_TCM, X_TCN, X_TCP
+from ..models.layout import MODE_RIGID, X_MODE, X_TCM, X_TCN, X_TCP
 from .base import Context, Effect
 
 
 class AsymmetricFriction(Effect):
+    """Coulomb friction per direction (``coulomb_pos``, ``coulomb_neg``), replacing the load's Tc."""
     name = "asymmetric-friction"
     params = ("coulomb_pos", "coulomb_neg")
     units = ("N_m", "N_m")
@@ -28,7 +29,7 @@ class AsymmetricFriction(Effect):
         return {"coulomb_pos": c["pos"], "coulomb_neg": c["neg"]}
 
     def apply(self, E, p, ctx):
-        lo = 0.0 if E[X_MODE] != 0 else -E[X_TCM]
+        lo = 0.0 if E[X_MODE] != MODE_RIGID else -E[X_TCM]
         E[X_TCP] = max(float(p["coulomb_pos"]) - E[X_TCM], lo)
         E[X_TCN] = max(float(p["coulomb_neg"]) - E[X_TCM], lo)
 

@@ -2,11 +2,12 @@
 
 import numpy as np
 
-from ..models.layout import X_BL, X_BM, X_DBN, X_MODE
+from ..models.layout import MODE_RIGID, X_BL, X_BM, X_DBN, X_MODE
 from .base import Context, Effect
 
 
 class AsymmetricViscous(Effect):
+    """Viscous friction per direction (``viscous_pos``, ``viscous_neg``), replacing the load's b."""
     name = "asymmetric-viscous"
     params = ("viscous_pos", "viscous_neg")
     units = ("N_m_s_per_rad", "N_m_s_per_rad")
@@ -31,7 +32,7 @@ class AsymmetricViscous(Effect):
 
     def apply(self, E, p, ctx):
         # the steering body carries the direction dependence (the motor's own b is measured bare)
-        lo = 0.0 if E[X_MODE] != 0 else -E[X_BM]
+        lo = 0.0 if E[X_MODE] != MODE_RIGID else -E[X_BM]
         pos = max(float(p["viscous_pos"]) - E[X_BM], lo)
         neg = max(float(p["viscous_neg"]) - E[X_BM], lo)
         E[X_BL] = pos

@@ -2,11 +2,12 @@
 
 import math
 
-from ..models.layout import X_GAP, X_MODE, X_TCN, X_TCP
+from ..models.layout import MODE_BACKLASH, X_GAP, X_MODE, X_TCN, X_TCP
 from .base import Context, Effect
 
 
 class Backlash(Effect):
+    """A gap of width ``backlash`` (motor-shaft angle) between motor and steering."""
     name = "backlash"
     params = ("backlash",)
     units = ("rad",)
@@ -33,7 +34,7 @@ class Backlash(Effect):
 
     def apply(self, E, p, ctx):
         self.split(E, p)
-        E[X_MODE] = 2.0
+        E[X_MODE] = MODE_BACKLASH
         E[X_GAP] = float(p["backlash"])
         E[X_TCP] = max(E[X_TCP], 0.0)
         E[X_TCN] = max(E[X_TCN], 0.0)

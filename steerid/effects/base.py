@@ -72,10 +72,12 @@ class Context:
 
     @property
     def J_load(self) -> float:
+        """The steering side's share of the inertia (kg m^2, motor shaft)."""
         return self.J - self.Jm
 
     @property
     def angle(self) -> str:
+        """The unit of a position on this axis (``rad`` or ``m``)."""
         return "m" if self.linear else "rad"
 
 
@@ -160,9 +162,11 @@ class Effect:
             E[X_JM], E[X_JL] = share * total, (1.0 - share) * total
 
     def unit_of(self, ctx: Context) -> tuple[str, ...]:
+        """The units of the effect's parameters on this axis."""
         return self.linear_units if ctx.linear and self.linear_units else self.units
 
     def bounds(self, ctx: Context) -> Mapping[str, tuple[float, float]]:
+        """Each parameter's (lower, upper) bound for a fit on this rig."""
         raise NotImplementedError
 
     def starts(self, ctx: Context) -> list[dict[str, float]]:

@@ -7,6 +7,7 @@ from .base import Context, Effect
 
 
 class CenteringSpring(Effect):
+    """A spring of ``stiffness`` pulling the steering toward ``center``."""
     name = "centering-spring"
     params = ("stiffness", "center")
     signed = ("center",)

@@ -2,7 +2,7 @@
 
 import math
 
-from ..models.layout import X_DC, X_HL, X_JL, X_JM, X_KC, X_MODE, X_TCN, X_TCP
+from ..models.layout import MODE_COMPLIANCE, X_DC, X_HL, X_JL, X_JM, X_KC, X_MODE, X_TCN, X_TCP
 from .base import Context, Effect
 
 
@@ -11,6 +11,7 @@ H_TURN = 1e-4         # the largest: a stop or reversal is resolved to this
 
 
 class Compliance(Effect):
+    """Motor and steering joined by a spring-damper (``stiffness``, ``damping``)."""
     name = "compliance"
     params = ("stiffness", "damping")
     units = ("N_m_per_rad", "N_m_s_per_rad")
@@ -59,7 +60,7 @@ class Compliance(Effect):
 
     def apply(self, E, p, ctx):
         self.split(E, p)
-        E[X_MODE] = 1.0
+        E[X_MODE] = MODE_COMPLIANCE
         E[X_KC] = kc = float(p["stiffness"])
         E[X_DC] = dc = float(p["damping"])
         # the kernel steps the link exactly while both bodies move; around stops and reversals it holds

@@ -5,6 +5,7 @@ from .base import Context, Effect
 
 
 class CurrentLimit(Effect):
+    """The drive's current clamped at ``current_limit``."""
     name = "current-limit"
     params = ("current_limit",)
     units = ("A",)

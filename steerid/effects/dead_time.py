@@ -4,6 +4,7 @@ from .base import Context, Effect
 
 
 class DeadTime(Effect):
+    """The input applied ``delay`` seconds late."""
     name = "dead-time"
     params = ("delay",)
     units = ("s",)

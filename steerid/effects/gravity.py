@@ -10,6 +10,7 @@ from .base import Context, Effect
 
 
 class Gravity(Effect):
+    """A pendulum torque -``gravity_torque`` sin(theta / N - ``zero_angle``) on the steering."""
     name = "gravity"
     params = ("gravity_torque", "zero_angle")
     signed = ("zero_angle",)

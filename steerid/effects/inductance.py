@@ -5,6 +5,7 @@ from .base import Context, Effect
 
 
 class Inductance(Effect):
+    """The motor current lagging the voltage with L/R (``inductance``)."""
     name = "inductance"
     params = ("inductance",)
     units = ("H",)

@@ -5,6 +5,7 @@ from .base import TC_SCALE, Context, Effect
 
 
 class Stribeck(Effect):
+    """Break-away friction ``static_friction`` fading to Coulomb with ``stribeck_speed``."""
     name = "stribeck"
     params = ("static_friction", "stribeck_speed")
     units = ("N_m", "rad_per_s")

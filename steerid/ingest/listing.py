@@ -36,4 +36,5 @@ def listing(src: Source) -> list[str]:
 
 
 def list_file(path: Path) -> list[str]:
+    """The channels ``steerid import --list`` shows for a bench file, one line each."""
     return listing(open_source(Path(path)))

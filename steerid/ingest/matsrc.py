@@ -113,6 +113,7 @@ def _v5_walk(tree: _Tree, name: str, v, depth: int) -> None:
 
 
 def read_mat(path: Path) -> Source:
+    """A MAT file's channels (v4 to v7 by scipy, v7.3 by h5py)."""
     with open(path, "rb") as fh:
         head = fh.read(128)
     if b"MATLAB 7.3" in head or _is_hdf5(path):
@@ -208,6 +209,7 @@ def _h5_walk(f, tree: _Tree, name: str, obj, depth: int) -> None:
 
 
 def read_mat73(path: Path) -> Source:
+    """A MAT v7.3 (HDF5) file's channels."""
     h5py = need("h5py", path, "a MAT v7.3 file")
     tree = _Tree(path)
     try:

@@ -36,5 +36,6 @@ def open_source(path: Path, where: str = "") -> Source:
 
 
 def channel(src: Source, name: str, where: str) -> Channel:
+    """The channel ``name`` of ``src`` (an error naming ``where`` if there is none)."""
     from .binsrc import get_channel
     return get_channel(src, name, where)

@@ -96,6 +96,7 @@ def _number(tok: str, decimal: str, thousands: str | None, where: str) -> float:
 
 
 def read_csv(path: Path) -> Source:
+    """A bench's text export: its delimiter and header found, the numeric rows as channels."""
     lines = _text(path).splitlines()
     while lines and not lines[-1].strip():
         lines.pop()

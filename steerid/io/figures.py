@@ -38,6 +38,7 @@ STYLE = {"figure.dpi": 110, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9
 
 
 def new_figure(rows: int = 2, cols: int = 1, size=(8.0, 6.0), heights=None, **kw):
+    """A figure in steerid's style with a ``rows`` x ``cols`` grid of axes (always 2-D)."""
     plt.rcParams.update(STYLE)
     gs = {"height_ratios": heights} if heights else None
     return plt.subplots(rows, cols, figsize=size, gridspec_kw=gs, squeeze=False, **kw)

@@ -6,6 +6,7 @@ import sys
 
 
 class BatchProgress:
+    """batch's progress on stderr: a bar on a terminal, a line per set otherwise, nothing when quiet."""
     def __init__(self, quiet: bool = False):
         self.quiet = quiet
         self.bar = None
@@ -20,6 +21,7 @@ class BatchProgress:
         return False
 
     def start(self, total: int, cached: int, engine: str) -> None:
+        """Begin: ``total`` sets to run, ``cached`` unchanged, on ``engine``."""
         if self.quiet:
             return
         if sys.stderr.isatty():
@@ -33,6 +35,7 @@ class BatchProgress:
             print(f"steerid: batch: {total} sets, {cached} unchanged; {engine}", file=sys.stderr, flush=True)
 
     def update(self, name: str, result: dict, done: int, total: int) -> None:
+        """A set is done: its status and time."""
         if self.quiet:
             return
         status = result.get("status")

@@ -12,6 +12,7 @@ from ..core.freerun import summary_figures
 
 
 def load_yaml_doc(res: LoadFit, rset: RecordingSet, motor_std: dict | None = None) -> dict:
+    """model.yaml's document from a load fit: the model with every std, fit quality per experiment, free runs."""
     model = res.model
     units = LINEAR_LOAD_UNITS if model.axis == "linear" else ROTARY_LOAD_UNITS
     doc = model_doc(model, motor_std, dict(zip(NAMES, res.result.std)))

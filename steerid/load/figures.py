@@ -82,6 +82,7 @@ def _summary(res: LoadFit, linear: bool, folder: Path) -> Path:
 
 
 def load_report(res: LoadFit, folder: str | Path, linear: bool = False) -> list[Path]:
+    """Draw fit-load's figures (an overlay per experiment, the summary) into ``folder``; their paths."""
     folder = Path(folder)
     by_id = {q.id: q for q in res.quality}
     out = [_overlay(tr, by_id[tr.id], linear, folder) for tr in res.traces]

@@ -104,6 +104,7 @@ class LoadFit:
     refinement: tuple[refine.Scored, ...] = ()   # the answers weighed (load/refine.py), the kept one marked
 
     def summary(self) -> str:
+        """The lines ``steerid fit-load`` prints."""
         u = ("kg", "N s/m", "N") if self.model.axis == "linear" else ("kg m^2", "N m s/rad", "N m")
         side = "totals" if self.effort else "column side"
         lines = [f"load ({side}):"]
@@ -170,6 +171,7 @@ def _regressors(plant: FreeParameters, d: ExpData):
 # --- steps of the fit -----------------------------------------------------------------------
 
 def idim_fit(plant: FreeParameters, data: tuple[ExpData, ...]) -> FitResult:
+    """The inverse-dynamics least-squares fit (IDIM-LS) of J, b, Tc on the moving samples: the output-error fit's start."""
     top = max(float(np.percentile(np.abs(d.st.speed), 99)) for d in data)
     rows, rhs = [], []
     for d in data:

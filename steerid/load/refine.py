@@ -70,6 +70,7 @@ class Scored:
     runs: tuple = field(default=(), repr=False, compare=False)   # the free runs of the full answer, per experiment
 
     def as_dict(self, names: Sequence[str]) -> dict:
+        """The refinement as model.yaml's ``fit.refinement`` lists it."""
         return {"name": self.name, "parameters": dict(zip(names, self.x)),
                 "heldout_free_run_pct": self.heldout_free_run_pct, "free_run_pct": self.free_run_pct,
                 "steady_speed_error_pct": 100.0 * self.steady_speed_error, "kept": self.kept}

@@ -34,8 +34,9 @@ from numba import njit
 
 from .bodies import body_step, drive_torque
 from .kernel import N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
-from .layout import (N_S, S_KEY, X_COG, X_GRAV, angle_dependent, angle_torques, X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_GAP, X_H, X_HL, X_JL, X_JM, X_K, X_KC,
-                     X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP, X_TLIM, X_TSX, X_WS, X_X0)
+from .layout import (MODE_BACKLASH, MODE_COMPLIANCE, MODE_RIGID, N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_COG, X_DBN, X_DC,
+                     X_GAP, X_GRAV, X_H, X_HL, X_JL, X_JM, X_K, X_KC, X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP,
+                     X_TLIM, X_TSX, X_WS, X_X0, angle_dependent, angle_torques)
 from .link import link_exact
 from .slack import contact_opens, slack_exact
 
@@ -43,7 +44,7 @@ from .slack import contact_opens, slack_exact
 @njit(cache=True, nogil=True, error_model="numpy")
 def _rigid_exact(E) -> bool:
     """One rigid body without lag, Stribeck or spring: the exact kernel solves it at any step."""
-    return E[X_MODE] == 0.0 and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and not angle_dependent(E)
+    return E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and not angle_dependent(E)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -67,13 +68,13 @@ def _advance_p(st, u, h_total, E, p, rigid):
         th, w = advance(st[0], st[1], u, h_total, p)
         st[0], st[1], st[2], st[3] = th, w, th, w
         return
-    if E[X_MODE] == 2.0 and not angle_dependent(E) and slack_exact(st, u, h_total, E):
+    if E[X_MODE] == MODE_BACKLASH and not angle_dependent(E) and slack_exact(st, u, h_total, E):
         return
     n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
     if n < 1:
         n = 1
     h = h_total / n
-    mode = int(E[X_MODE])
+    mode = E[X_MODE]
     Jm, Bm, Tcm = E[X_JM], E[X_BM], E[X_TCM]
     Jl, Bl = E[X_JL], E[X_BL]
     tcp, tcn, tsx, ws = E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS]
@@ -86,11 +87,11 @@ def _advance_p(st, u, h_total, E, p, rigid):
         F, Bd = drive_torque(u, wm, T, E)
         cog, grav = angle_torques(thm, thl, E)
         F -= cog                                        # cogging acts on the motor, gravity on the steering
-        if mode == 0:
+        if mode == MODE_RIGID:
             Fl = F - load - k * (thm - x0) - grav
             thm, wm = body_step(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
             thl, wl = thm, wm
-        elif mode == 1:
+        elif mode == MODE_COMPLIANCE:
             if angular or not link_exact(st, F, Bd, h, E):
                 # a body at rest or turning within the sub-step: explicit sub-steps (link torque held)
                 nf = max(1, int(math.ceil(h / E[X_HL] - 1e-9))) if E[X_HL] > 0.0 else 1
@@ -156,7 +157,7 @@ def start_state(seg_t, seg_u, t0, theta0, w0, E, s0=0.0):
     st = np.zeros(N_S)
     st[S_KEY + 3] = math.inf                           # no exact link step cached yet
     st[0], st[1], st[2], st[3] = theta0, w0, theta0, w0
-    if E[X_MODE] == 2.0:
+    if E[X_MODE] == MODE_BACKLASH:
         st[2] = theta0 - s0 * 0.5 * E[X_GAP]
     if E[X_TAUE] > 0.0:
         j = 0

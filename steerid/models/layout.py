@@ -20,6 +20,11 @@ N_X = 29                  # X_DBN: extra viscous friction of the steering body w
 #                           gravity on the steering: X_GRAV sin(X_GN theta - X_GZ) (X_GN = 1/N);
 #                           cogging on the motor: X_COG sin(X_CK theta + X_CPH) (X_CK = 2 pi / period)
 
+# E[X_MODE]: how the motor and the steering are joined
+MODE_RIGID = 0.0          # one body
+MODE_COMPLIANCE = 1.0     # a spring-damper between two bodies (compliance)
+MODE_BACKLASH = 2.0       # a gap: the bodies move apart until the slack is taken up (backlash)
+
 # state layout: [th_m, w_m, th_l, w_l, T, engaged], then the compliant link's cached exact step
 # (the sub-step, drive damping and steering damping it is for, and ||A||; Phi, Gam and A, 16 numbers each)
 S_KEY, S_PHI, S_GAM, S_A = 6, 10, 26, 42

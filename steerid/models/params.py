@@ -58,6 +58,7 @@ class Model:
     axis: str = "rotary"
 
     def extension(self, name: str) -> Extension | None:
+        """The extension ``name``, or None."""
         for e in self.extensions:
             if e.name == name:
                 return e

@@ -9,6 +9,7 @@ from ..io.yamlio import figure
 
 
 def motor_yaml(res: MotorFit, rset: RecordingSet) -> dict:
+    """motor.yaml's document from a motor fit: the constants with std, the drive, the checks and evidence."""
     doc: dict = {"motor": motor_doc(res.motor, res.std)}
     doc["motor"]["tau"]["spread"] = res.tau_spread
     doc["motor"]["tau"]["trials"] = res.tau_trials

@@ -99,6 +99,7 @@ class MotorFit:
     notes: tuple[str, ...]
 
     def summary(self) -> str:
+        """The lines ``steerid fit-motor`` prints."""
         m, s = self.motor, self.std
         rows = [("K", m.K, "rad/s/V"), ("kg", m.kg, "V s/rad"), ("kt", m.kt, "N m/A"), ("b", m.b, "N m s/rad"),
                 ("Tcf", m.Tcf, "N m"), ("tau", m.tau, "s"), ("Jm", m.Jm, "kg m^2"), ("R", m.R, "ohm")]

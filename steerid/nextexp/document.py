@@ -56,6 +56,7 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
 
 
 def plan_lines(p: NextPlan) -> list[str]:
+    """The lines ``steerid next-experiment`` prints for a load plan."""
     lines = [f"next-experiment: {len(p.chosen)} open-loop step(s), {p.used_s:.3g} s of the {p.budget_s:g} s budget; "
              f"worst relative std {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %"]
     for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):
@@ -106,6 +107,7 @@ def motor_plan_doc(p, set_name: str) -> dict:
 
 
 def motor_plan_lines(p) -> list[str]:
+    """The lines ``steerid next-experiment`` prints for a motor plan."""
     lines = [f"next-experiment (motor): {len(p.chosen)} addition(s), {p.used_s:.3g} s of the {p.budget_s:g} s "
              f"budget; worst relative std {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %"]
     for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):

@@ -29,6 +29,7 @@ def motor_plan_report(p, folder: str | Path) -> list[Path]:
 
 
 def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
+    """Draw the plan (std now and after, the chosen inputs) into ``folder``; their paths."""
     folder = Path(folder)
     fig, ax = new_figure(1, 2, (12, 4.5))
     a, b = ax[0, 0], ax[0, 1]

@@ -91,6 +91,7 @@ class Candidate:
 
     @property
     def duration_s(self) -> float:
+        """The candidate's length of rig time (s)."""
         return float(sum(d for _, d in self.sequence))
 
 

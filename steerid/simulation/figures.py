@@ -12,6 +12,7 @@ _LABELS = {"time": "s", "voltage": "V", "current": "A", "position": "rad", "refe
 
 
 def sim_report(rset: RecordingSet, folder: str | Path) -> list[Path]:
+    """Draw each kind's simulated signals into ``folder``; their paths."""
     out = []
     for kind in sorted(rset.kinds()):
         recs = rset.of_kind(kind)

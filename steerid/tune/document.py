@@ -179,6 +179,7 @@ def _margins(m: LoopMargins) -> dict:
 
 
 def pid_doc(tu: Tuning, sc: Scenario, replay: dict | None = None) -> dict:
+    """pid.yaml's document: the gains and their form, margins, metrics, constraints, robustness, baseline."""
     p, f = tu.pid, tu.form
     c = tu.constraints
     tol = tu.tolerance_rad

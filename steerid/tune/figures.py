@@ -139,6 +139,7 @@ def _replay(replay_run: Replay, folder: Path) -> Path:
 
 
 def tune_report(tu: Tuning, replay_run: Replay | None, folder: str | Path) -> list[Path]:
+    """Draw tune-pid's figures (scenario, loop, robustness, the replay) into ``folder``; their paths."""
     folder = Path(folder)
     out = [_scenario(tu, folder), _loop(tu, folder), _robustness(tu, folder)]
     if replay_run is not None:

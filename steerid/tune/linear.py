@@ -33,7 +33,8 @@ import numpy as np
 from scipy.linalg import expm
 
 from ..core.plant import ext_params
-from ..models.layout import (X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_MODE, X_TAUE)
+from ..models.layout import (MODE_COMPLIANCE, X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_MODE,
+                             X_TAUE)
 from ..models.params import Model
 
 N_FREQ = 1500
@@ -82,6 +83,7 @@ class LoopMargins:
     stable: bool
 
     def to_dict(self) -> dict:
+        """The margins as pid.yaml writes them."""
         return {"gain_margin_dB": self.gain_margin_dB, "phase_margin_deg": self.phase_margin_deg,
                 "peak_sensitivity": self.peak_sensitivity, "crossover_rad_per_s": self.crossover_rad_per_s,
                 "stable": self.stable}
@@ -92,7 +94,7 @@ def continuous_plant(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     E, _ = ext_params(model, model.motor is None)
     a, c, taue, k = E[X_A], E[X_C], E[X_TAUE], E[X_K]
     bl = E[X_BL] + min(E[X_DBN], 0.0)          # direction-dependent viscous friction: the lighter one
-    if E[X_MODE] == 1.0:                        # compliance: two bodies, states th_m, w_m, th_l, w_l
+    if E[X_MODE] == MODE_COMPLIANCE:                        # compliance: two bodies, states th_m, w_m, th_l, w_l
         Jm, Jl, kc, dc = E[X_JM], E[X_JL], E[X_KC], E[X_DC]
         A = np.array([[0, 1, 0, 0],
                       [-kc / Jm, -(E[X_BM] + dc) / Jm, kc / Jm, dc / Jm],

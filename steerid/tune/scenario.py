@@ -114,6 +114,7 @@ class Pid:
 
     @property
     def gains(self) -> tuple[float, float, float]:
+        """(kp, ki, kd)."""
         return (self.kp, self.ki, self.kd)
 
 
@@ -141,6 +142,7 @@ class Scenario:
     form: Form = Form()
 
     def largest_move(self) -> float:
+        """The largest step between successive targets (rad)."""
         levels = [self.start] + [b for _, b in self.targets]
         return float(max(max(abs(b - a) for a, b in zip(levels, levels[1:])), 1e-9))
 

@@ -96,6 +96,7 @@ class Constraints:
     extra_delay_samples: float = 1.0
 
     def tolerance(self, quantum: float) -> float:
+        """The steady-state tolerance (rad): the counts times the encoder's ``quantum``, else tolerance_rad."""
         return self.tolerance_counts * quantum if quantum > 0 else self.tolerance_rad
 
 
@@ -152,6 +153,7 @@ class PlantCheck:
 
     @property
     def meets(self) -> bool:
+        """Stable, within the margins and the tolerance."""
         return self.stable and self.margins_met and self.within_tolerance
 
 
@@ -225,6 +227,7 @@ class Tuning:
 
     @property
     def gains(self) -> tuple[float, float, float]:
+        """(kp, ki, kd)."""
         return self.pid.gains
 
 
@@ -343,6 +346,7 @@ class Problem:
         return Check(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
 
     def objective(self, x) -> float:
+        """fminsearch's objective: the index J where every constraint is met, else a penalty above every feasible J."""
         ch = self.check(x)
         x = np.abs(np.asarray(x, float))
         if ch.hard > 0:

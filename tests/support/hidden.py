@@ -1,4 +1,4 @@
-"""Recording sets with one effect hidden in them, from the independent reference (tests/reference_effects.py).
+"""Recording sets with one effect hidden in them, from the independent reference (tests/support/reference_effects.py).
 
 The rig is G-CART-like (the example's motor, 5:1 chain, 4096-count encoder, 200 Hz logs,
 0.02 V voltage noise); the load and the effect's magnitude vary with the seed, within what
@@ -12,8 +12,8 @@ import numpy as np
 from steerid.simulation.plan import SimExperiment, SimSet
 from steerid.io.models import read_model
 from steerid.models.params import Model
-from conftest import CONFIGS
-from reference_effects import ref_params, ref_simulate
+from support import CONFIGS
+from support.reference_effects import ref_params, ref_simulate
 
 CPR = 4096
 EFFECT_NAMES = ("dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
@@ -38,7 +38,7 @@ def motor() -> Model:
 
 
 # magnitudes of the hidden effects: these sets (not exaggerated, a G-CART-like column), and the wider ranges
-# of the whole reference sets (tests/reference_sets.py)
+# of the whole reference sets (tests/support/reference_sets.py)
 HIDDEN_RANGES = {"delay": (0.006, 0.015), "L_over_R": (0.004, 0.008), "backlash": (0.08, 0.2),
                  "ts_ratio": (1.3, 1.6), "ws": (1.0, 3.0), "load": (0.2, 0.4), "center": (-10, 10)}
 WHOLE_RANGES = {"delay": (0.006, 0.024), "L_over_R": (0.002, 0.025), "backlash": (0.05, 0.6),

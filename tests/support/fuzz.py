@@ -8,7 +8,7 @@ values of the wrong type, keys removed, files replaced by folders or emptied), a
 reader, and for some accepted cases the fit. Anything but success or steerid's own error is a
 crash: the case's seed and mutations are reported so that it can be replayed.
 
-``python tests/fuzz.py N [first_seed]`` runs N cases from the command line (``make fuzz``).
+``python tests/support/fuzz.py N [first_seed]`` runs N cases from the command line (``make fuzz``).
 """
 
 from __future__ import annotations
@@ -22,7 +22,7 @@ from pathlib import Path
 
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 

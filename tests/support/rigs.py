@@ -6,8 +6,8 @@ import numpy as np
 
 from steerid.simulation.plan import SimExperiment, SimSet
 from steerid.models.params import LoadParams, Model
-from motors import random_motor
-from reference import reference_piecewise
+from support.motors import random_motor
+from support.reference import reference_piecewise
 
 
 def random_rig(seed: int) -> tuple[Model, float]:

@@ -1,5 +1,5 @@
 """Rigs shaped like the measured ones users reported, simulated by the independent reference
-(tests/reference_effects.py): long torque-step logs of a free motor with friction per direction in
+(tests/support/reference_effects.py): long torque-step logs of a free motor with friction per direction in
 both parts, replicates that differ run to run, and a pendulum under gravity.
 
 None of these shares code with steerid's kernels; the logs are written as a bench would (counts
@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from steerid.core.simexp import SimExperiment, SimSet
-from reference_effects import ref_params, ref_simulate
+from support.reference_effects import ref_params, ref_simulate
 
 CPR = 4096
 

@@ -1,6 +1,6 @@
 """The whole pipeline on a whole reference set, from the files, as a user runs it.
 
-``run_pipeline`` writes a set from tests/reference_sets.py, then runs the commands' own step
+``run_pipeline`` writes a set from tests/support/reference_sets.py, then runs the commands' own step
 functions (the code the CLI and batch run): fit-motor -> motor.yaml -> fit-load -> model.yaml
 -> diagnose -> diagnosis.yaml, and reads the YAML files back. ``judge`` applies the scorecard's
 criteria to the outcome: the cause named right (constant-load and asymmetric-friction count as
@@ -22,9 +22,9 @@ import yaml
 from steerid.errors import SteeridError
 from steerid import steps
 from steerid.io.writeset import write_set
-from reference_sets import whole_set
+from support.reference_sets import whole_set
 
-UNKNOWN = "drift"            # the effect outside the registry (tests/reference_effects.py): never a named cause
+UNKNOWN = "drift"            # the effect outside the registry (tests/support/reference_effects.py): never a named cause
 SAME = {"constant-load": "asymmetric-friction", "asymmetric-friction": "constant-load"}
 _RUNS: dict = {}
 
@@ -146,7 +146,7 @@ def text(res: dict, verdict: dict) -> str:
 
 def run_effort_pipeline(tmp: Path, effect: str | None, seed: int, duration: float = 2.0) -> dict:
     """fit-load (no motor file) -> diagnose on a current-driven axis from tests/reference_sets.effort_set."""
-    from reference_sets import effort_set
+    from support.reference_sets import effort_set
     sim, plant = effort_set(effect, seed, duration)
     folder = tmp / sim.name
     write_set(sim, folder)
@@ -205,7 +205,7 @@ def judge_tune(res: dict, tuned: dict) -> dict:
 def truth_runs(res: dict, tuned: dict) -> dict:
     """The tuned and the original gains on the truth plant's loop over pid.yaml's scenario, and the
     tuned loop's margins on the truth's linearisation."""
-    from reference_sets import CPR, ORIGINAL, run_loop
+    from support.reference_sets import CPR, ORIGINAL, run_loop
     plant, pid = res["plant"], tuned["pid"]
     sc = pid["scenario"]
     targets = [tuple(p) for p in sc["targets"]]

@@ -1,7 +1,7 @@
 """Whole recording sets from one independent reference plant: bare-motor and loaded experiments.
 
 Every experiment of a set comes from the same plant (motor, drive, chain, steering column,
-one or two hidden effects), simulated by tests/reference_effects.py (semi-implicit Euler at
+one or two hidden effects), simulated by tests/support/reference_effects.py (semi-implicit Euler at
 microsecond steps, two real bodies) or by closed forms of the physics, never by steerid's
 kernels. Each effect acts wherever it physically acts: the drive's dead time, current limit
 and electrical lag in the bare-motor steps as in the loaded logs; the friction effects, the
@@ -22,8 +22,8 @@ import math
 import numpy as np
 
 from steerid.core.simexp import SimExperiment, SimSet
-from hidden import WHOLE_RANGES, hide, open_loop_logs
-from reference_effects import ref_closed_loop, ref_params, ref_simulate
+from support.hidden import WHOLE_RANGES, hide, open_loop_logs
+from support.reference_effects import ref_closed_loop, ref_params, ref_simulate
 
 G = 9.80665
 N = 5.0

@@ -1,0 +1,96 @@
+"""The repository a newcomer reads: every public function documented, the README's layout true to
+the tree, no reference to anything outside the repository, test modules that import only helpers."""
+
+import ast
+import importlib
+import inspect
+import pkgutil
+import posixpath
+import re
+import subprocess
+
+import steerid
+from support import ROOT
+
+
+def _public_objects():
+    for m in pkgutil.walk_packages(steerid.__path__, "steerid."):
+        if m.name.rsplit(".", 1)[-1].startswith("_"):
+            continue
+        mod = importlib.import_module(m.name)
+        for name, obj in vars(mod).items():
+            if name.startswith("_") or getattr(obj, "__module__", None) != mod.__name__:
+                continue
+            if inspect.isfunction(obj) or inspect.isclass(obj):
+                yield f"{m.name}.{name}", obj, obj.__doc__ if inspect.isclass(obj) else inspect.getdoc(obj)
+            if inspect.isclass(obj):
+                for an, a in vars(obj).items():
+                    f = a.fget if isinstance(a, property) else getattr(a, "__func__", a)
+                    if not an.startswith("_") and inspect.isfunction(f):
+                        yield f"{m.name}.{name}.{an}", f, inspect.getdoc(a if isinstance(a, property) else
+                                                                           getattr(obj, an))
+
+
+def test_every_public_function_class_and_method_has_a_docstring():
+    missing = [q for q, _, doc in _public_objects() if not doc]
+    assert not missing, f"{len(missing)} without a docstring: " + ", ".join(missing[:20])
+
+
+def test_the_api_functions_have_numpydoc_sections():
+    import steerid.api as api
+    for name in steerid.__all__ if hasattr(steerid, "__all__") else dir(api):
+        f = getattr(api, name, None)
+        if not inspect.isfunction(f) or f.__module__ != "steerid.api" or name.startswith("_"):
+            continue
+        doc = inspect.getdoc(f)
+        for section in ("Parameters", "Returns", "Examples"):
+            assert re.search(rf"^{section}\n-+$", doc, re.M), f"steerid.{name}: no {section} section"
+
+
+def _tracked(*patterns):
+    out = subprocess.run(["git", "ls-files", *patterns], cwd=ROOT, capture_output=True, text=True).stdout.split()
+    return [ROOT / p for p in out if (ROOT / p).is_file()]
+
+
+def test_nothing_refers_to_files_outside_the_repository_or_to_issue_numbers():
+    outside = re.compile(r"\.\./shared|cli-contract\.md|recordings-format\.md|model-effects\.md|"
+                         r"bench-calibration\.md|import-mapping\.md|\bissue #?\d+|\bissues \d+", re.I)
+    hits = []
+    for f in _tracked("*.py", "*.md", "*.yaml", "*.toml", "Makefile", ".ci/run"):
+        if "reference_outputs" in f.parts:
+            continue
+        for i, line in enumerate(f.read_text(errors="replace").splitlines(), 1):
+            if outside.search(line) and "outside = re.compile" not in line and 'r"bench-calibration' not in line:
+                hits.append(f"{f.relative_to(ROOT)}:{i}: {line.strip()[:80]}")
+    assert not hits, "\n".join(hits[:20])
+
+
+def test_the_readme_layout_table_names_every_package_and_only_what_exists():
+    text = (ROOT / "README.md").read_text()
+    table = text[text.index("## Layout"):text.index("## Documentation")]
+    named: set[str] = set()
+    for row in re.findall(r"^\| (.*?) \|", table, re.M):
+        base = ""
+        for item in re.findall(r"`([^`]+)`", row):
+            if "/" in item.rstrip("/"):          # a path from the root; the items after it are its siblings
+                path = item
+                base = posixpath.dirname(item.rstrip("/")) + "/"
+            else:
+                path = base + item
+            named.add(path.rstrip("/"))
+            assert (ROOT / path).exists(), f"README's layout names {path}, which is not in the tree"
+    pkg = ROOT / "steerid"
+    packages = {f"steerid/{p.name}" for p in pkg.iterdir() if (p / "__init__.py").exists()}
+    modules = {f"steerid/{p.name}" for p in pkg.glob("*.py") if p.name != "__init__.py"}
+    missing = sorted((packages | modules) - named)
+    assert not missing, f"README's layout table does not name {missing}"
+
+
+def test_test_modules_import_helpers_not_other_test_modules():
+    bad = []
+    for f in sorted((ROOT / "tests").glob("test_*.py")):
+        for node in ast.walk(ast.parse(f.read_text())):
+            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
+                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            bad += [f"{f.name} imports {n}" for n in names if n.split(".")[0].startswith(("test_", "conftest"))]
+    assert not bad, bad
