@@ -31,7 +31,7 @@ from .errors import InputError, SteeridWarning
 from .io.models import motor_std, read_model
 from .io.recordings import read_set as _read
 from .io.recordings import recording_set
-from .io.result import Result
+from .result import Result
 from .lazy import lazy
 from .models.params import Model
 from .version import __version__
@@ -104,6 +104,11 @@ def _set(rset) -> RecordingSet:
     raise InputError(f"rset: a RecordingSet or the path of one expected, not {type(rset).__name__}")
 
 
+def _name(model) -> str:
+    """How a model argument is named in the YAML's header line."""
+    return str(model) if isinstance(model, (str, Path)) else "<model>"
+
+
 def _model(model, what: str = "model") -> tuple[Model, dict | None]:
     """(model, motor std) from a Result, a Model or a path."""
     if isinstance(model, Result):
@@ -138,13 +143,8 @@ def fit_motor(rset) -> Result:
     >>> [e.name for e in fit.model.extensions]          # the drive's current limit, measured on the bare motor
     ['current-limit']
     """
-    from .motor.document import motor_yaml
-    from .motor.fit import fit_motor as fit
-    motor_report = lazy("steerid.motor.figures", "motor_report")
-    rs = _set(rset)
-    res = fit(rs)
-    return Result("fit-motor", res, motor_yaml(res, rs), (res.summary(),), tuple(res.warnings),
-                  f"steerid {__version__} fit-motor {rs.manifest}", lambda f: motor_report(res, rs, f))
+    from .motor.command import run
+    return run(_set(rset))
 
 
 @_warns
@@ -170,16 +170,10 @@ def fit_load(rset, motor=None, holdout=()) -> Result:
     >>> {k: round(v["value"], 3) for k, v in fit.to_dict()["load"].items() if isinstance(v, dict)}
     {'J': 0.05, 'b': 0.05, 'Tc': 0.4}
     """
-    from .load.document import load_yaml_doc
-    load_report = lazy("steerid.load.figures", "load_report")
-    from .load.fit import fit_load as fit
+    from .load.command import run
     rs = _set(rset)
     m, std = _model(motor, "motor") if motor is not None else (None, None)
-    res = fit(rs, m, std, holdout=tuple(holdout))
-    head = f"steerid {__version__} fit-load {rs.manifest}" + (f" --motor {motor}" if isinstance(motor, (str, Path))
-                                                             else "")
-    return Result("fit-load", res, load_yaml_doc(res, rs, std), (res.summary(),), tuple(res.warnings), head,
-                  lambda f: load_report(res, f, rs.rig.linear))
+    return run(rs, m, std, tuple(holdout), str(motor) if isinstance(motor, (str, Path)) else "")
 
 
 @_warns
@@ -212,18 +206,12 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
     >>> d.to_dict()["diagnosis"]["cause"], d.exit_code
     ('none', 0)
     """
-    from .diagnosis.document import diagnosis_doc
-    diagnose_report = lazy("steerid.diagnosis.figures", "diagnose_report")
-    from .diagnosis.search import diagnose as search
+    from .diagnosis.command import run
     rs = _set(rset)
     m, _ = _model(model)
     if not 1 <= int(max_effects) <= 4:
         raise InputError(f"max_effects: 1 to 4, not {max_effects!r}")
-    res = search(rs, m, holdout=tuple(holdout), max_effects=int(max_effects), progress=progress,
-                 scheduler=scheduler)
-    return Result("diagnose", res, diagnosis_doc(res, rs), (res.verdict(),), (),
-                  f"steerid {__version__} diagnose {rs.manifest} --model {model if isinstance(model, (str, Path)) else '<model>'}",
-                  lambda f: diagnose_report(res, f, rs.rig.linear), 1 if res.cause == "unexplained" else 0)
+    return run(rs, m, tuple(holdout), int(max_effects), progress, scheduler, _name(model))
 
 
 @_warns
@@ -283,13 +271,8 @@ def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
     >>> round(b["inertia_compensation"]["mass_kg"]), round(b["delay_compensation"]["delay_ms"], 1)
     (203, 7.3)
     """
-    from .bench.calibrate import calibrate
-    from .bench.document import bench_doc, bench_lines
-    bench_report = lazy("steerid.bench.figures", "bench_report")
-    rs = _set(rset)
-    res = calibrate(rs, pvc_threshold=pvc_threshold)
-    return Result("calibrate-bench", res, bench_doc(res), tuple(bench_lines(res)), tuple(res.notes),
-                  f"steerid {__version__} calibrate-bench {rs.manifest}", lambda f: bench_report(res, f))
+    from .bench.command import run
+    return run(_set(rset), pvc_threshold)
 
 
 def simulate(model, plan, u=None, theta0: float = 0.0, w0: float = 0.0):
@@ -338,14 +321,14 @@ def simulate(model, plan, u=None, theta0: float = 0.0, w0: float = 0.0):
     """
     if u is not None or not isinstance(plan, (Mapping, str, Path)):
         return _simulate_arrays(model, plan, u, theta0, w0)
-    from .simulation.plan import simulate_plan
+    from .simulation.command import run
     from .io.recordings import load_yaml
     m = None if model is None else _model(model)[0]
     name = "plan"
     if isinstance(plan, (str, Path)):
         name = Path(plan).name
         plan = load_yaml(Path(plan), "plan")
-    sim = simulate_plan(m, plan, name)
+    sim = run(m, plan, name)
     frames = {e.id: __import__("pandas").DataFrame(e.columns) for e in sim.experiments}
     exps = [{"id": e.id, "kind": e.kind, **e.keys} for e in sim.experiments]
     return recording_set(frames, rig=sim.rig, experiments=exps, name=sim.name)
@@ -437,16 +420,9 @@ def compare(model, rset) -> Result:
     >>> c.to_dict()["experiments"][0]["free_run"]["position_fit_pct"] > 99
     True
     """
-    from .compare.document import compare_doc
-    compare_report = lazy("steerid.compare.figures", "compare_report")
-    from .compare.run import compare_model
+    from .compare.command import run
     rs = _set(rset)
-    m, _ = _model(model)
-    res = compare_model(m, rs)
-    name = model if isinstance(model, (str, Path)) else "<model>"
-    return Result("compare", res, compare_doc(res, rs), (res.summary(),), tuple(res.warnings),
-                  f"steerid {__version__} compare {rs.manifest} --model {name}",
-                  lambda f: compare_report(res, f, rs.rig.linear))
+    return run(rs, _model(model)[0], _name(model))
 
 
 def _competing(model) -> tuple[str, dict] | None:
@@ -492,24 +468,10 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     >>> p.to_dict()["used_s"] <= 20 and p.to_dict()["experiments"][0]["kind"]
     'open-loop-step'
     """
-    from .nextexp.document import motor_plan_doc, motor_plan_lines, plan_doc, plan_lines
-    from .nextexp.search import next_experiment as _next
-    plan_report = lazy("steerid.nextexp.figures", "plan_report")
+    from .nextexp.command import run
     rs = _set(rset)
     m, _ = _model(model)
-    if m.load is None and m.motor is not None:              # a motor file: the motor constants' plan
-        from .nextexp.motor import motor_plan
-        mp = motor_plan(rs, budget_s)
-        name = model if isinstance(model, (str, Path)) else "<model>"
-        motor_report = lazy("steerid.nextexp.figures", "motor_plan_report")
-        return Result("next-experiment", mp, motor_plan_doc(mp, rs.name), tuple(motor_plan_lines(mp)), tuple(mp.notes),
-                      f"steerid {__version__} next-experiment {rs.manifest} --model {name} --budget-s {budget_s:g}",
-                      lambda f: motor_report(mp, f))
-    res = _next(rs, m, budget_s, _competing(model))
-    name = model if isinstance(model, (str, Path)) else "<model>"
-    return Result("next-experiment", res, plan_doc(res, rs.name), tuple(plan_lines(res)), tuple(res.notes),
-                  f"steerid {__version__} next-experiment {rs.manifest} --model {name} --budget-s {budget_s:g}",
-                  lambda f: plan_report(res, f))
+    return run(rs, m, budget_s, None if (m.load is None and m.motor is not None) else _competing(model), _name(model))
 
 
 def import_set(import_map, out) -> RecordingSet:
@@ -547,8 +509,8 @@ def import_set(import_map, out) -> RecordingSet:
     >>> rset.by_id("step-6V")["position"].round(4).tolist()          # rad on the motor shaft
     [0.0, 0.0, 0.0184, 0.0614]
     """
-    from .ingest.build import import_set as _import
-    path, _ = _import(Path(import_map), Path(out))
+    from .ingest.command import run
+    path, _ = run(Path(import_map), Path(out))
     return _read(path)
 
 

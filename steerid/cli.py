@@ -90,7 +90,7 @@ def _echo_run(run, quiet: bool) -> None:
     if not quiet:
         for line in run.lines:
             typer.echo(line)
-        typer.echo(f"wrote {run.out}")
+        typer.echo(f"wrote {run.wrote or run.out}")
     if run.exit_code:
         _err(run.error)
         raise typer.Exit(run.exit_code)
@@ -319,7 +319,7 @@ def batch_cmd(
 
     Example:  steerid batch recordings --config batch.yaml -o batch-out --workers 2
     """
-    from .batch.config import parse_config
+    from .batch.config import parse_batch_config
     from .batch.engine import run_batch
     from .batch.summary import problems, write_summaries
     from .io.recordings import load_yaml
@@ -327,7 +327,7 @@ def batch_cmd(
 
     if config is not None and not config.is_file():
         raise SteeridError(f"{config}: batch config file does not exist")
-    cfg = parse_config(load_yaml(config, "batch config") if config else None, config)
+    cfg = parse_batch_config(load_yaml(config, "batch config") if config else None, config)
     with BatchProgress(quiet) as prog:
         summary = run_batch(root, out, cfg, workers=workers, scheduler=scheduler, force=force,
                             report=not no_figures, progress=prog.update, started=prog.start)
@@ -364,31 +364,8 @@ def simulate_cmd(
 
     Example:  steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example
     """
-    from .simulation.plan import simulate_plan
-    from .io.models import read_model
-    from .io.recordings import load_yaml, read_set
-    from .io.writeset import write_set
-
-    from .io.outputs import claim_dir, mark
-    claim_dir(out, [model, plan])
-    if report is not None:
-        mark(claim_dir(report, [model, plan], option="--report"))
-    from .io.atomic import exclusive
-    m = read_model(model) if model is not None else None
-    doc = load_yaml(plan, "plan") if plan.is_file() else None
-    if doc is None:
-        raise SteeridError(f"{plan}: plan file does not exist or is empty")
-    with exclusive(out.parent, out):     # a second writer of the same folder is refused while this one runs
-        sim = simulate_plan(m, doc, str(plan))
-        source = f"{model.name} and {plan.name}" if model is not None else plan.name
-        write_set(sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan],
-                  lock=False)
-    written = read_set(out)           # what we wrote must read back through the reader (docs/recordings.md)
-    if report is not None:
-        from .simulation.figures import sim_report
-        sim_report(written, report)
-    if not quiet:
-        typer.echo(f"wrote {len(sim.experiments)} experiments to {out}")
+    from .steps import simulate_step
+    _echo_run(simulate_step(model, plan, out, report), quiet)
 
 
 @app.command("import")
@@ -415,10 +392,8 @@ def import_cmd(
         return
     if out is None:
         raise SteeridError("import: -o/--out SET_DIR is needed (or --list FILE to see what a file holds)")
-    from .ingest.build import import_set
-    path, sim = import_set(target, out)
-    if not quiet:
-        typer.echo(f"wrote {len(sim.experiments)} experiments to {path}")
+    from .steps import import_step
+    _echo_run(import_step(target, out), quiet)
 
 
 def main() -> None:

@@ -1,4 +1,4 @@
-"""Each pipeline step as one function: read, call the core, write the YAML (and figures).
+"""Each pipeline step as one function: read, call its package's declared step, write the YAML (and figures).
 
 The command line and ``steerid batch`` both run these, so a step does the same thing however
 it is started. A step returns what it wrote and what it has to say; printing is the caller's.
@@ -10,6 +10,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
+from .result import StepSpec
 
 
 @dataclass
@@ -22,6 +23,7 @@ class StepRun:
     lines: list[str] = field(default_factory=list)
     exit_code: int = 0          # 1: the output is written but says the data allow no answer
     error: str = ""             # why, when exit_code is not 0
+    wrote: str = ""             # what the "wrote ..." line says, when more than ``out``
 
 
 def _claim(out: Path, report: Path | None, *inputs) -> None:
@@ -104,41 +106,92 @@ def next_experiment_step(set_path: Path, model: Path, out: Path, budget_s: float
     return _written(api.next_experiment(api.read_set(set_path), Path(model), budget_s), out, report)
 
 
+def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None = None) -> StepRun:
+    """``steerid simulate``: claim the outputs, simulate the plan, write the set (and figures); it reads back
+    through the reader as any set on disk."""
+    from .errors import SteeridError
+    from .io.atomic import exclusive
+    from .io.models import read_model
+    from .io.recordings import load_yaml, read_set
+    from .io.writeset import write_set
+    from .simulation.command import run
+    from .version import __version__
+    _claim_set(out, report, model, plan)
+    m = read_model(model) if model is not None else None
+    doc = load_yaml(plan, "plan") if plan.is_file() else None
+    if doc is None:
+        raise SteeridError(f"{plan}: plan file does not exist or is empty")
+    with exclusive(out.parent, out):     # a second writer of the same folder is refused while this one runs
+        sim = run(m, doc, str(plan))
+        source = f"{model.name} and {plan.name}" if model is not None else plan.name
+        write_set(sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan],
+                  lock=False)
+    written = read_set(out)           # what was written must read back through the reader
+    done = StepRun(Path(out), wrote=f"{len(sim.experiments)} experiments to {out}")
+    if report is not None:
+        from .simulation.figures import sim_report
+        done.figures = sim_report(written, report)
+    return done
+
+
+def import_step(import_map: Path, out: Path) -> StepRun:
+    """``steerid import``: the set the map describes, written into ``out`` (claimed by the import itself)."""
+    from .ingest.command import run
+    path, sim = run(import_map, out)
+    return StepRun(Path(path).parent, wrote=f"{len(sim.experiments)} experiments to {Path(path).parent}")
+
+
+def _claim_set(out: Path, report: Path | None, *inputs) -> None:
+    from .io.outputs import claim_dir, mark
+    claim_dir(out, [i for i in inputs if i is not None])
+    if report is not None:
+        mark(claim_dir(report, [i for i in inputs if i is not None], option="--report"))
+
+
 @dataclass(frozen=True)
 class Step:
-    """One pipeline step as the CLI, batch and their summaries see it."""
+    """One pipeline step as the CLI, batch, the demo and their summaries see it: its declaration
+    (:class:`~steerid.result.StepSpec`, in its package) and the function that runs it as its command does."""
 
-    name: str
-    output: str                                   # the file it writes by default
+    spec: StepSpec
     runner: Callable[..., StepRun]
-    figures: tuple[tuple[str, str], ...]          # (output key prefix, the figure that shows it), "" for any
-    columns: tuple[tuple[str, str, str], ...]     # the batch summary's columns: header, output key, format
+
+    @property
+    def name(self) -> str:
+        """The command's name."""
+        return self.spec.name
+
+    @property
+    def output(self) -> str:
+        """The file (or folder) it writes by default."""
+        return self.spec.output
+
+    @property
+    def figures(self) -> tuple[tuple[str, str], ...]:
+        """(output key prefix, the figure that shows it)."""
+        return self.spec.figures
+
+    @property
+    def columns(self) -> tuple[tuple[str, str, str], ...]:
+        """Its columns in batch's summary."""
+        return self.spec.columns
 
 
-STEPS: dict[str, Step] = {s.name: s for s in (
-    Step("fit-motor", "motor.yaml", fit_motor_step,
-         (("motor.K", "speed-vs-voltage.png"), ("motor.kg", "generator.png"), ("motor.kt", "torque-arm.png"),
-          ("motor.Tcf", "breakaway.png"), ("motor.tau", "motor-step.png"), ("motor.Jm", "motor-step.png"),
-          ("motor.b", "speed-vs-voltage.png"), ("", "speed-vs-voltage.png")),
-         (("K", "motor.K", ".4g"), ("kt", "motor.kt", ".4g"), ("tau (s)", "motor.tau", ".4g"),
-          ("Jm", "motor.Jm", ".4g"), ("Tcf", "motor.Tcf", ".4g"))),
-    Step("fit-load", "model.yaml", fit_load_step, (("", "load-summary.png"),),
-         (("J", "load.J", ".4g"), ("b", "load.b", ".4g"), ("Tc", "load.Tc", ".4g"),
-          ("held-out fit %", "fit.holdout.median_fit_pct", ".2f"), ("free-run fit %", "fit.free_run.median_fit_pct", ".2f"))),
-    Step("diagnose", "diagnosis.yaml", diagnose_step, (("", "diagnose-candidates.png"),),
-         (("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f"))),
-    Step("tune-pid", "pid.yaml", tune_pid_step, (("margins", "tune-loop.png"), ("", "tune-scenario.png")),
-         (("kp", "pid.kp", ".4g"), ("ki", "pid.ki", ".4g"), ("kd", "pid.kd", ".4g"),
-          ("rise (s)", "metrics.rise_time_s", ".3g"), ("overshoot %", "metrics.overshoot_pct", ".3g"),
-          ("phase margin (deg)", "margins.phase_margin_deg", ".3g"), ("Ms", "margins.peak_sensitivity", ".3g"),
-          ("baseline rise (s)", "baseline.rise_time_s", ".3g"))),
-    Step("calibrate-bench", "bench.yaml", calibrate_bench_step,
-         (("delay", "bench-delay-compensation.png"), ("inertia", "bench-inertia-compensation.png"),
-          ("ratio", "bench-ratio.png"), ("", "bench-optimum.png")),
-         (("IC mass (kg)", "inertia_compensation.mass_kg", ".1f"), ("DC delay (ms)", "delay_compensation.delay_ms", ".2f"),
-          ("method", "inertia_compensation.method", "s"))),
-    Step("compare", "compare.yaml", compare_step, (("", "compare-"),),
-         (("free-run fit %", "free_run.median_fit_pct", ".2f"),)),
-    Step("next-experiment", "next-plan.yaml", next_experiment_step, (("", "next-experiment.png"),),
-         (("worst rel. std after", "prediction.criterion_after", ".3g"),)),
-)}
+def _steps() -> dict[str, Step]:
+    from .bench.command import SPEC as bench
+    from .compare.command import SPEC as compare
+    from .diagnosis.command import SPEC as diagnose
+    from .ingest.command import SPEC as imp
+    from .load.command import SPEC as load
+    from .motor.command import SPEC as motor
+    from .nextexp.command import SPEC as nextexp
+    from .simulation.command import SPEC as simulate
+    from .tune.command import SPEC as tune
+    return {s.name: s for s in (
+        Step(motor, fit_motor_step), Step(load, fit_load_step), Step(diagnose, diagnose_step),
+        Step(tune, tune_pid_step), Step(bench, calibrate_bench_step), Step(compare, compare_step),
+        Step(nextexp, next_experiment_step), Step(simulate, simulate_step), Step(imp, import_step))}
+
+
+STEPS: dict[str, Step] = _steps()
+"""Every step, in pipeline order: the one table the CLI, batch and the demo read."""

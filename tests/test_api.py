@@ -111,7 +111,7 @@ def test_doctests(module, monkeypatch):
 
 # --- the import structure --------------------------------------------------------------------------
 # layers from the bottom; a module may import its own layer's packages only as listed in ORDER
-LAYERS = [{"errors", "version", "lazy", "models"}, {"effects"}, {"core"}, {"io"},
+LAYERS = [{"errors", "version", "lazy", "models"}, {"effects"}, {"core"}, {"io"}, {"result"},
           {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest", "compare", "nextexp"}, {"api"},
           {"steps"},
           {"batch"}, {"cli", "demo", "__main__", ""}]

@@ -303,3 +303,20 @@ def test_a_command_killed_while_writing_leaves_whole_files_only(tmp_path, comman
     p = run(*args)
     assert p.returncode == 0, p.stderr
     assert _no_partial_file(tmp_path) == []                 # the killed writer's staging swept
+
+
+def test_the_batch_index_links_every_set_to_its_step_pages(fleet):
+    """index.html over the sets: every set with its status, each step linked to the design-review page its
+    --report folder holds, the failed checks by name; every link resolves to a page whose figures exist."""
+    import re
+    out = fleet["out"]
+    page = (out / "index.html").read_text()
+    for name, status in (("line-2/rig-drifted", "fail"), ("line-3/rig-broken", "broken"), ("vehicle/example", "pass")):
+        assert re.search(rf'<tr class="{status}"><td>{re.escape(name)}</td>', page), name
+    assert "fit-motor: motor.kt" in page.replace("<br>", " ") or "motor.kt" in page
+    links = re.findall(r'href="([^"]+/index\.html)"', page)
+    assert "vehicle/example/figures/tune-pid/index.html" in links and len(links) >= 8
+    for link in links:
+        step_page = (out / link).read_text()
+        for src in re.findall(r'<img src="([^"]+)"', step_page):
+            assert (out / link).parent.joinpath(src).is_file(), (link, src)

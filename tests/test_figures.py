@@ -99,3 +99,14 @@ def test_the_checker_sees_an_overlap_and_a_cut_cell():
     found = text_problems(fig, "probe")
     plt.close(fig)
     assert any("over" in p for p in found) and any("cell cuts" in p for p in found), found
+
+
+def test_an_adequate_verdict_says_on_its_residual_figure_why_the_structure_is_no_cause(results):
+    """The example's diagnosis is adequate while its position residual is not white: the figure says why."""
+    import matplotlib.pyplot as plt
+    diag = results[2]
+    assert diag.value.cause == "none"
+    fig = next(f for f in diag.plot() if f.get_label() == "diagnose-residuals-before")
+    text = " ".join(" ".join(t.get_text() for t in fig.findobj(match=lambda o: hasattr(o, "get_text"))).split())
+    plt.close("all")
+    assert "not white" in text and "Why no cause" in text and "verdict is adequate" in text

@@ -94,3 +94,26 @@ def test_test_modules_import_helpers_not_other_test_modules():
                 [node.module or ""] if isinstance(node, ast.ImportFrom) else []
             bad += [f"{f.name} imports {n}" for n in names if n.split(".")[0].startswith(("test_", "conftest"))]
     assert not bad, bad
+
+
+def test_a_step_is_declared_once_in_its_package_and_read_from_there():
+    """Each step's StepSpec lives in its package's command.py; STEPS (the CLI, batch, the demo) holds those
+    very objects; every CLI command but batch is a step; a Result carries its step's answer keys."""
+    from typer.main import get_command
+
+    from steerid.batch.config import STEPS as BATCH_STEPS
+    from steerid.cli import app
+    from steerid.result import StepSpec
+    from steerid.steps import STEPS
+    declared = {}
+    for f in sorted((ROOT / "steerid").glob("*/command.py")):
+        mod = importlib.import_module(f"steerid.{f.parent.name}.command")
+        assert isinstance(mod.SPEC, StepSpec), f
+        declared[mod.SPEC.name] = mod.SPEC
+    assert {n: s.spec for n, s in STEPS.items()} == declared
+    assert all(STEPS[n].spec is declared[n] for n in declared)
+    commands = set(get_command(app).commands) - {"batch"}
+    assert commands == set(STEPS), commands ^ set(STEPS)
+    assert set(BATCH_STEPS) == {n for n, s in declared.items() if s.batch}
+    res = steerid.fit_motor(ROOT / "recordings" / "example")
+    assert res.answer_keys == declared["fit-motor"].answer_keys and "motor.kt" in res.answer_keys

@@ -33,9 +33,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..steps import STEPS as ALL_STEPS
 from ..errors import InputError
 
-STEPS = ("fit-motor", "fit-load", "diagnose", "tune-pid", "calibrate-bench")
+STEPS = tuple(name for name, step in ALL_STEPS.items() if step.spec.batch)   # in pipeline order
 OPTIONS = {"fit-motor": set(), "fit-load": {"motor", "holdout"}, "diagnose": {"max_effects", "holdout"},
            "tune-pid": {"config"}, "calibrate-bench": {"pvc_threshold"}}
 CHECK_KEYS = {"reference", "within_pct", "min", "max", "allowed_causes"}
@@ -179,7 +180,7 @@ def _block(doc: dict, f: str, path: tuple, root: Path) -> dict:
     return out
 
 
-def parse_config(doc: Any, path: Path | None) -> BatchConfig:
+def parse_batch_config(doc: Any, path: Path | None) -> BatchConfig:
     """Validate a batch.yaml document; every error names the file and the key."""
     where = str(path) if path else "batch config"
     if doc is None:

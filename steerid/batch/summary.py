@@ -112,12 +112,15 @@ def junit_xml(summary: dict) -> str:
 
 
 def write_summaries(summary: dict, out: Path) -> list[Path]:
-    """Write summary.md, summary.json and junit.xml into ``out`` (each atomically); their paths."""
+    """Write summary.md, summary.json, junit.xml and index.html (the design-review index over the sets) into ``out``
+    (each atomically); their paths."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
+    from ..io.report import batch_index_html
     return [atomic_write_text(out / "summary.md", summary_md(summary)),
             atomic_write_text(out / "summary.json", json.dumps(summary, indent=1, sort_keys=True, default=str) + "\n"),
-            atomic_write_text(out / "junit.xml", junit_xml(summary))]
+            atomic_write_text(out / "junit.xml", junit_xml(summary)),
+            atomic_write_text(out / "index.html", batch_index_html(summary))]
 
 
 def problems(summary: dict) -> list[str]:

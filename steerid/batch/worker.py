@@ -22,6 +22,11 @@ def _groups(kinds: set[str]) -> set[str]:
     return {KINDS[k].group for k in kinds if k in KINDS}
 
 
+def _applies(step: str, groups: set[str]) -> bool:
+    """Whether the set holds the group of kinds ``step`` reads (its declaration's ``needs``)."""
+    return STEPS[step].spec.needs in groups
+
+
 def _run_step(step: str, fn, record: list, out_dir: Path) -> bool:
     t0 = time.perf_counter()
     entry = {"step": step, "output": OUTPUT[step], "figures": [], "warnings": []}
@@ -81,10 +86,10 @@ def run_set(job: dict) -> dict:
         return out_dir / OUTPUT[step]
 
     motor = None
-    if "fit-motor" in want and "motor" in groups:
+    if "fit-motor" in want and _applies("fit-motor", groups):
         if _run_step("fit-motor", lambda: S.fit_motor_step(folder, out("fit-motor"), fig("fit-motor")), rec, out_dir):
             motor = out("fit-motor")
-    loaded = "loaded" in groups
+    loaded = _applies("fit-load", groups)
     model = None            # the model the next step builds on: fit-load's, then diagnose's
     if "fit-load" in want and loaded:
         effort_only = not kinds & {"open-loop-step", "loaded-breakaway", "closed-loop"}
@@ -108,7 +113,7 @@ def run_set(job: dict) -> dict:
                         folder, model, out("diagnose"), tuple(d.get("holdout", ())), int(d.get("max_effects", 2)),
                         fig("diagnose")), rec, out_dir)
                     model = out("diagnose") if ok else None
-    if "tune-pid" in want and loaded:
+    if "tune-pid" in want and _applies("tune-pid", groups):
         if model is None:
             _skip("tune-pid", "no model: an earlier step failed or was skipped", rec)
         elif rset.rig.linear or ("effort-log" in kinds and motor is None):
@@ -118,7 +123,7 @@ def run_set(job: dict) -> dict:
             cfg = opts.get("tune-pid", {}).get("config")
             _run_step("tune-pid", lambda: S.tune_pid_step(model, out("tune-pid"), Path(cfg) if cfg else None, base,
                                                           fig("tune-pid")), rec, out_dir)
-    if "calibrate-bench" in want and "bench" in groups:
+    if "calibrate-bench" in want and _applies("calibrate-bench", groups):
         thr = float(opts.get("calibrate-bench", {}).get("pvc_threshold", 0.05))
         _run_step("calibrate-bench", lambda: S.calibrate_bench_step(folder, out("calibrate-bench"), thr,
                                                                     fig("calibrate-bench")), rec, out_dir)

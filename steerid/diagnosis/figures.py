@@ -13,7 +13,7 @@ from .residuals import Analysis
 from ..io.figures import new_figure, save, table
 
 
-def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, unit: str) -> Path:
+def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, unit: str, note: str = "") -> Path:
     rows = 1 + -(-len(a.conditions) // 3)          # the correlations and the text, then three conditions a row
     fig, ax = new_figure(rows, 3, (13, 3.2 * rows))
     acf, ccf = ax[0, 0], ax[0, 1]
@@ -36,7 +36,11 @@ def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, u
              "structure (eta^2 >= 2 %, p < 1e-3):"]
     lines += [f"  {c.name}: eta^2 {c.eta2 * 100:.1f} %, p {c.p:.1e}" + ("  <- structured" if c.structured else "")
               for c in a.conditions]
-    txt.text(0, 1, "\n".join(lines), va="top", fontsize=8, family="monospace", transform=txt.transAxes)
+    free = [ax[1 + k // 3, k % 3] for k in range(len(a.conditions), 3 * (rows - 1))]
+    if note and not free:
+        lines += [""] + textwrap.wrap(note, 56)
+    txt.text(0, 1, "\n".join(lines), va="top", fontsize=8 if not (note and not free) else 7, family="monospace",
+             transform=txt.transAxes)
     for k, c in enumerate(a.conditions):
         axk = ax[1 + k // 3, k % 3]
         means = np.array([m if m == m else 0.0 for m in c.means]) * scale
@@ -52,6 +56,9 @@ def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, u
         axk.set_ylabel(f"mean speed residual ({unit}/s)")
     for k in range(len(a.conditions), 3 * (rows - 1)):
         ax[1 + k // 3, k % 3].axis("off")
+    if note and free:
+        free[0].text(0.02, 0.95, "\n".join(textwrap.wrap(note, 52)), va="top", fontsize=8,
+                     transform=free[0].transAxes)
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     return save(fig, folder, name)
@@ -126,12 +133,25 @@ def _overlay(d: Diagnosis, tr, folder: Path, scale: float, unit: str) -> Path:
     return save(fig, folder, f"diagnose-overlay-{tr.id}")
 
 
+def _why_no_cause(d: Diagnosis, a: Analysis, scale: float, unit: str) -> str:
+    """Why a residual that is not white, or structured by a condition, names no cause (the verdict adequate)."""
+    if d.cause != "none" or (a.white and not a.structured):
+        return ""
+    seen = ", ".join(a.structured) if a.structured else "autocorrelation" + (
+        ", input correlation" if a.input_correlated else "")
+    return (f"Why no cause although the residual is not white ({seen}): the verdict is adequate. No candidate "
+            f"fitted to this structure beats the base model on the experiments it did not see by more than noise "
+            f"explains (held-out RMS {d.before * scale:.3g} {unit}, floor {d.noise * scale:.2g} {unit}). A position "
+            "residual sampled this fast is correlated from sample to sample even when the model is right.")
+
+
 def diagnose_report(d: Diagnosis, folder: str | Path, linear: bool = False, overlays: int = 3) -> list[Path]:
     """Draw diagnose's figures (residuals before and after, candidates, overlays) into ``folder``; their paths."""
     folder = Path(folder)
     scale, unit = (1e3, "mm") if linear else (1.0, "rad")
-    out = [_residuals(d.rounds[0].analysis_before, "residuals of the base model", folder,
-                      "diagnose-residuals-before", scale, unit)]
+    before = d.rounds[0].analysis_before
+    out = [_residuals(before, "residuals of the base model", folder, "diagnose-residuals-before", scale, unit,
+                      _why_no_cause(d, before, scale, unit))]
     after = next((r.analysis_after for r in reversed(d.rounds) if r.analysis_after is not None), None)
     if after is not None:
         out.append(_residuals(after, "residuals of the extended model: " + " + ".join(n for n, _ in d.found),

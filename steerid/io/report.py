@@ -1,6 +1,6 @@
 """The design-review page of a ``--report`` folder: ``index.html``, one section per step that wrote there.
 
-Each step's :meth:`steerid.io.result.Result.save` writes its figures, then ``report-<step>.html`` (the
+Each step's :meth:`steerid.result.Result.save` writes its figures, then ``report-<step>.html`` (the
 command line, its summary, its warnings, its figures with their names) and rebuilds ``index.html`` from
 every step page in the folder, in pipeline order: a reviewer opens one page. The pages are plain HTML
 with relative image paths (the folder can be zipped or served as it is); a short script marks the body
@@ -75,3 +75,33 @@ def write_report_page(folder: str | Path, step: str, header: str, lines, warning
     index = folder / "index.html"
     _write(index, _page("steerid design review: " + ", ".join(order), [found[s] for s in order]))
     return index
+
+
+def batch_index_html(summary: dict) -> str:
+    """The batch's design-review index: a row per set (status, time), each step's status linked to that
+    step's page in the set's report folder (``<set>/figures/<step>/index.html``), the failed checks."""
+    out = Path(summary["out"])
+    c = summary["counts"]
+    rows = ["<table><tr><th>set</th><th>status</th><th>steps</th><th>failed checks</th><th>time (s)</th></tr>"]
+    for s in summary["sets"]:
+        r = s["result"]
+        steps = []
+        for st in r.get("steps", []):
+            page = Path(s["name"]) / "figures" / st["step"] / "index.html"
+            label = html.escape(f"{st['step']} {st['status']}")
+            steps.append(f'<a href="{html.escape(page.as_posix())}">{label}</a>' if (out / page).exists() else label)
+        failed = [x for x in s["checks"] if not x["passed"]]
+        checks = "<br>".join(html.escape(f"{x['step']}: {x['message']}") for x in failed) or "-"
+        status = s["status"] + (" (cached)" if s.get("cached") else "")
+        if s["status"] == "broken" and r.get("error"):
+            status += ": " + str(r["error"])
+        rows.append(f"<tr class=\"{html.escape(s['status'])}\"><td>{html.escape(s['name'])}</td>"
+                    f"<td>{html.escape(status)}</td><td>{', '.join(steps) or '-'}</td><td>{checks}</td>"
+                    f"<td>{r.get('seconds', 0):.1f}</td></tr>")
+    rows.append("</table>")
+    intro = (f"<p>{c['pass']} passed, {c['fail']} failed, {c['broken']} broken; steerid {html.escape(str(summary['steerid']))} "
+             f"on <code>{html.escape(str(summary['root']))}</code>; the tables of every step in "
+             f"<a href=\"summary.md\">summary.md</a>.</p>")
+    css = ("table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:left;"
+           "vertical-align:top}tr.fail td:nth-child(2),tr.broken td:nth-child(2){color:#a00;font-weight:bold}")
+    return _page("steerid batch", [f"<style>{css}</style>", intro, "\n".join(rows)])

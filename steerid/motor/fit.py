@@ -27,7 +27,7 @@ import numpy as np
 from ..errors import InputError, NoAnswerError
 from ..models.params import MotorParams
 from ..core.lsq import FitResult, fit, robust_linear
-from .steps import StepData, StepFit, cut_step, fit_steps
+from .step_response import StepData, StepFit, cut_step, fit_steps
 from ..core.recording import Recording, RecordingSet
 from ..core.signal import sg_derivative, sg_smooth, uniform
 
@@ -63,7 +63,7 @@ class BreakawayFit:
 
 
 @dataclass(frozen=True)
-class Check:
+class ConsistencyCheck:
     name: str
     passed: bool
     message: str
@@ -94,7 +94,7 @@ class MotorFit:
     V0: float | None
     Tcf_arm: float | None
     Tcf_arm_std: float | None
-    checks: tuple[Check, ...]
+    checks: tuple[ConsistencyCheck, ...]
     warnings: tuple[str, ...]
     notes: tuple[str, ...]
 
@@ -455,21 +455,21 @@ def _agree(a: float, b: float, sa: float, sb: float, rel: float) -> tuple[bool, 
     return diff <= max(rel * ref, 3.0 * sig), diff / ref * 100 if ref else 0.0, sig
 
 
-def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std, breaks, step_fits: StepFit) -> list[Check]:
+def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std, breaks, step_fits: StepFit) -> list[ConsistencyCheck]:
     out = []
     ok, pct, _ = _agree(m.kt, m.kg, std["kt"], std["kg"], 0.05)
-    out.append(Check("kt_equals_kg", ok, f"kt = {m.kt:.4g} N m/A and kg = {m.kg:.4g} V s/rad differ by {pct:.1f} % "
+    out.append(ConsistencyCheck("kt_equals_kg", ok, f"kt = {m.kt:.4g} N m/A and kg = {m.kg:.4g} V s/rad differ by {pct:.1f} % "
                      "(equal in SI units for a PM motor; limit 5 % or 3 sigma)", {"kt": m.kt, "kg": m.kg, "diff_pct": pct}))
     if Tcf_arm is not None and breaks:
         ok, pct, _ = _agree(Tcf_arm, m.Tcf, Tcf_arm_std, std["Tcf"], 0.25)
-        out.append(Check("arm_intercept_equals_breakaway", ok,
+        out.append(ConsistencyCheck("arm_intercept_equals_breakaway", ok,
                          f"torque-arm intercept {Tcf_arm:.4g} N m vs break-away friction {m.Tcf:.4g} N m: "
                          f"{pct:.1f} % apart (limit 25 % or 3 sigma)",
                          {"arm_intercept_N_m": Tcf_arm, "breakaway_N_m": m.Tcf, "diff_pct": pct}))
     if V0 is not None and breaks:
         Tc_line = m.kt * V0 / m.R
         ok, pct, _ = _agree(Tc_line, m.Tcf, 0.0, std["Tcf"], 0.25)
-        out.append(Check("speed_line_intercept_equals_breakaway", ok,
+        out.append(ConsistencyCheck("speed_line_intercept_equals_breakaway", ok,
                          f"speed line starts at {V0:.3g} V, i.e. friction kt V0/R = {Tc_line:.4g} N m, vs break-away "
                          f"{m.Tcf:.4g} N m: {pct:.1f} % apart (limit 25 %)",
                          {"V0_V": V0, "friction_N_m": Tc_line, "diff_pct": pct}))
@@ -480,12 +480,12 @@ def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std
         allowed = np.maximum(3.0, 300.0 * step_fits.wss_std / np.maximum(pred, 1e-12))   # 3 %, or 3 sigma of a short step
         worst = int(np.argmax(np.abs(dev) / allowed))
         ok = bool(np.all(np.abs(dev) <= allowed))
-        out.append(Check("step_speeds_follow_K", ok,
+        out.append(ConsistencyCheck("step_speeds_follow_K", ok,
                          f"steady speeds of the steps vs the speed line: worst {dev[worst]:+.1f} % at "
                          f"{Vs[worst]:.3g} V ('{step_fits.steps[worst].id}'; limit 3 %)",
                          {"worst_pct": float(dev[worst]), "worst_step": step_fits.steps[worst].id}))
     ok = 1.0 / K - m.kg > 0
     b_raw = m.kt * (1.0 / K - m.kg) / m.R
-    out.append(Check("viscous_friction_positive", ok, f"1/K - kg = {1 / K - m.kg:.4g} V s/rad gives b = {b_raw:.4g} "
+    out.append(ConsistencyCheck("viscous_friction_positive", ok, f"1/K - kg = {1 / K - m.kg:.4g} V s/rad gives b = {b_raw:.4g} "
                      "N m s/rad (must be > 0: otherwise K and kg disagree)", {"b": b_raw}))
     return out

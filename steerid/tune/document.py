@@ -61,10 +61,10 @@ def read_config(path: Path | None, sc: Scenario) -> tuple[Scenario, tuple[float,
         return sc, None, Constraints()
     if not Path(path).is_file():
         raise InputError(f"{path}: config file does not exist")
-    return parse_config(load_yaml(Path(path), "tune config") or {}, str(path), sc)
+    return parse_tune_config(load_yaml(Path(path), "tune config") or {}, str(path), sc)
 
 
-def parse_config(doc: Any, where: str, sc: Scenario
+def parse_tune_config(doc: Any, where: str, sc: Scenario
                  ) -> tuple[Scenario, tuple[float, float, float] | None, Constraints]:
     """:func:`read_config` of a parsed document (``where`` names it in errors)."""
     path = where

@@ -10,11 +10,12 @@ from typing import Mapping
 
 from ..core.recording import RecordingSet
 from ..errors import InputError
-from ..io.result import Result
+from ..result import Result
+from .command import SPEC
 from ..lazy import lazy
 from ..models.params import Model
 from ..version import __version__
-from .document import parse_config, pid_doc, read_config
+from .document import parse_tune_config, pid_doc, read_config
 from .linear import LoopMargins
 from .scenario import Metrics, Scenario, from_log, replay
 from .search import Tuning, tune
@@ -71,7 +72,7 @@ def tune_result(m: Model, model_arg, bset: RecordingSet | None, config: str | Pa
         q = bset.rig.position_quantum if not bset.rig.linear else None
         sc = from_log(rec, bset.rig.voltage_limit_V or sc.v_limit, q or 0.0)
     if isinstance(config, Mapping):
-        sc, x0, cons = parse_config(dict(config), "tune config", sc)
+        sc, x0, cons = parse_tune_config(dict(config), "tune config", sc)
     else:
         sc, x0, cons = read_config(Path(config) if config is not None else None, sc)
     if x0 is None and ctrl is not None:
@@ -81,5 +82,5 @@ def tune_result(m: Model, model_arg, bset: RecordingSet | None, config: str | Pa
     replay_doc = {"experiment": replay_run.id, "fit_pct": replay_run.fit_pct, "rms_rad": replay_run.rms} if replay_run is not None else None
     final_sc = dataclasses.replace(sc, R=res.R)
     name = model_arg if isinstance(model_arg, (str, Path)) else "<model>"
-    return Result("tune-pid", res, pid_doc(res, final_sc, replay_doc), tuple(_lines(res, sc)), tuple(res.notes),
-                  f"steerid {__version__} tune-pid --model {name}", lambda f: tune_report(res, replay_run, f))
+    return SPEC.result(res, pid_doc(res, final_sc, replay_doc), _lines(res, sc), res.notes,
+                       f"steerid {__version__} tune-pid --model {name}", lambda f: tune_report(res, replay_run, f))

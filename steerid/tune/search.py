@@ -115,7 +115,7 @@ class Case:
 
 
 @dataclass(frozen=True, eq=False)
-class Check:
+class Evaluation:
     """One evaluation: ``hard`` and ``soft`` (tolerance) violations, by constraint in ``parts``."""
 
     hard: float
@@ -284,7 +284,7 @@ class Problem:
         self.nfev = 0
         self.best: tuple[float, np.ndarray] | None = None     # the best point meeting everything (index, x)
         self.near: tuple[float, np.ndarray] | None = None     # ... meeting the hard constraints (soft, x)
-        self.closest: tuple[Check, np.ndarray] | None = None  # the least infeasible point
+        self.closest: tuple[Evaluation, np.ndarray] | None = None  # the least infeasible point
 
     def _sim_parts(self, o, nominal: bool) -> tuple[dict, dict]:
         hard = {"bounded": 0.0 if o.bounded else 1.0}
@@ -302,7 +302,7 @@ class Problem:
         # model, the best estimate of the rig, weighs NOMINAL_WEIGHT times a perturbed plant
         return hard, {"steady-state tolerance": err * (NOMINAL_WEIGHT if nominal else 1.0)}
 
-    def check(self, x, full: bool = False) -> Check:
+    def check(self, x, full: bool = False) -> Evaluation:
         """Evaluate the search vector ``x``; ``full`` runs every simulation even where a cheaper check
         already fails (the refusal message's numbers)."""
         self.nfev += 1
@@ -331,19 +331,19 @@ class Problem:
                 break                                      # the perturbed plants are not analysed either
         if sum(hard.values()) > 0 and not full:           # the simulations are not run for a loop the
             add(hard, {"not simulated": 1.0})              # linear checks already reject
-            return Check(sum(hard.values()), 0.0, {**hard}, math.inf)
+            return Evaluation(sum(hard.values()), 0.0, {**hard}, math.inf)
         o = run(self.model, pid, self.sc, plant=self.cases[0].kernel)
         h, sft = self._sim_parts(o, True)
         add(hard, h)
         add(soft, sft)
         if sum(hard.values()) > 0 and not full:
             add(hard, {"not simulated": 1.0})
-            return Check(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
+            return Evaluation(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
         for other in run_plants([cs.kernel for cs in self.cases[1:]], pid, self.sc) if len(self.cases) > 1 else ():
             h, sft = self._sim_parts(other, False)
             add(hard, h)
             add(soft, sft)
-        return Check(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
+        return Evaluation(sum(hard.values()), sum(soft.values()), {**hard, **soft}, o.index)
 
     def objective(self, x) -> float:
         """fminsearch's objective: the index J where every constraint is met, else a penalty above every feasible J."""
@@ -581,7 +581,7 @@ def _grid(g0) -> list[tuple[float, float, float]]:
     return [(g0[0] * fp, g0[1] * fi, g0[2] * fd) for fp in SCAN[0] for fi in SCAN[1] for fd in SCAN[2]]
 
 
-def _no_answer(prob: Problem, x, ch: Check, sc: Scenario) -> str:
+def _no_answer(prob: Problem, x, ch: Evaluation, sc: Scenario) -> str:
     missed = {k: v for k, v in ch.parts.items() if v > 0 and k not in ("not simulated", "steady-state tolerance")}
     worst = max(missed, key=lambda k: missed[k], default="?")
     pid = sc.form.settings(x)

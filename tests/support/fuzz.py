@@ -254,7 +254,7 @@ def run_case(base, seed: int, folder: Path, fit: bool = False) -> Case:
 
 def yaml_inputs() -> dict[str, tuple[bytes, object]]:
     """Every YAML a command reads: a valid instance of each and how the command reads it (path -> anything)."""
-    from steerid.batch.config import parse_config as batch_config
+    from steerid.batch.config import parse_batch_config as batch_config
     from steerid.ingest.build import build
     from steerid.ingest.mapping import read_map
     from steerid.io.models import read_model

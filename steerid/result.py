@@ -1,5 +1,13 @@
-"""A step's result as the Python API returns it: the computation's object, the document its command
-writes, its summary, its figures (:mod:`steerid.api`)."""
+"""What a pipeline step is and what it returns.
+
+:class:`StepSpec` declares a step once, in its package (``steerid/<package>/command.py``): its name, the
+file it writes, the kinds of experiment it reads, the steps whose output it builds on, the keys scripts
+read from its document, the figure that shows each key and its columns in batch's summary. The command
+line, the API, batch and the demo read that declaration (:data:`steerid.steps.STEPS`).
+
+:class:`Result` is what a step computed, as the Python API returns it: the computation's object, the
+document its command writes, its summary, its figures.
+"""
 
 from __future__ import annotations
 
@@ -7,29 +15,98 @@ import copy
 import html
 import math
 import warnings
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import TYPE_CHECKING, Any, Callable
 
-from ..errors import InputError, NoAnswerError
-from ..models.params import Model
-from .models import model_from_doc
-from .yamlio import dump, parse, write_yaml
+from .errors import InputError, NoAnswerError
+from .core.recording import KINDS
+from .io.yamlio import dump, parse, write_yaml
+
+if TYPE_CHECKING:
+    from .models.params import Model
 
 
-ANSWER_KEYS = {
-    "fit-motor": tuple(f"motor.{k}" for k in ("K", "kg", "kt", "b", "Tcf", "tau", "Jm", "R")),
-    "fit-load": ("load.J", "load.b", "load.Tc"),
-    "tune-pid": ("pid.kp", "pid.ki", "pid.kd"),
-    "calibrate-bench": ("inertia_compensation.mass_kg", "delay_compensation.delay_ms"),
-}
 REPR_LINES = 8          # summary lines a result's repr shows
+
+
+def kinds_of(group: str) -> tuple[str, ...]:
+    """The experiment kinds of ``group`` (``motor``, ``loaded``, ``bench``), in the format's order."""
+    return tuple(k for k, spec in KINDS.items() if spec.group == group)
+
+
+@dataclass(frozen=True)
+class StepSpec:
+    """One pipeline step, declared once in its package.
+
+    Attributes
+    ----------
+    name : str
+        The command's name (``fit-motor``).
+    output : str
+        The file (or folder) it writes by default.
+    help : str
+        What it does, in a line (the command's help).
+    needs : str or None
+        The group of experiment kinds it reads (``motor``, ``loaded``, ``bench``; docs/recordings.md), None for
+        a step that reads no set (``import``) or any (``compare``).
+    kinds : tuple of str
+        The kinds of experiment it reads.
+    follows : tuple of str
+        The steps whose output it can build on, in order of preference.
+    answer_keys : tuple of str
+        The document's keys scripts read: never written as null for a number that is not finite.
+    figures : tuple of (str, str)
+        (output key prefix, the figure that shows it); prefix "" for any key.
+    columns : tuple of (str, str, str)
+        Its columns in batch's summary: header, output key, format.
+    batch : bool
+        Whether ``steerid batch`` runs it on every set whose kinds it needs.
+    """
+
+    name: str
+    output: str
+    help: str
+    needs: str | None = None
+    kinds: tuple[str, ...] = ()
+    follows: tuple[str, ...] = ()
+    answer_keys: tuple[str, ...] = ()
+    figures: tuple[tuple[str, str], ...] = ()
+    columns: tuple[tuple[str, str, str], ...] = ()
+    batch: bool = True
+
+    def result(self, value: Any, document: dict, lines, warnings=(), header: str = "",
+               draw: Callable[[Path], list] | None = None, exit_code: int = 0) -> "Result":
+        """This step's :class:`Result` (its answer keys checked)."""
+        return Result(self.name, value, document, tuple(lines), tuple(warnings), header, draw, exit_code,
+                      self.answer_keys)
 
 
 @dataclass(frozen=True, eq=False)
 class Result:
-    """What one step computed: the computation's own object (``value``), the document its command
-    writes, its summary lines and warnings, and how to draw its figures."""
+    """What one step computed.
+
+    Attributes
+    ----------
+    step : str
+        The step's name.
+    value : object
+        The computation's own object (a documented dataclass: MotorFit, LoadFit, Diagnosis, Tuning, ...).
+    document : dict
+        The YAML document its command writes (:meth:`to_dict` returns a copy).
+    lines : tuple of str
+        The summary the command prints (:meth:`summary`).
+    warnings : tuple of str
+        What the command prints as warnings (also issued as SteeridWarning by the API).
+    header : str
+        The comment line above the YAML (the command that wrote it).
+    draw : callable or None
+        Draws the ``--report`` figures into a folder (:meth:`plot`, :meth:`save`).
+    exit_code : int
+        1 when the document is written but the data allow no answer (diagnose: ``unexplained``).
+    answer_keys : tuple of str
+        The document's keys scripts read, checked finite on construction.
+    """
 
     step: str
     value: Any
@@ -39,10 +116,11 @@ class Result:
     header: str = ""
     draw: Callable[[Path], list] | None = None
     exit_code: int = 0                      # 1: written, but the data allow no answer (diagnose: unexplained)
+    answer_keys: tuple[str, ...] = field(default=(), repr=False)   # the step's (StepSpec.answer_keys)
 
     def __post_init__(self):
         # the keys scripts read (docs/cli.md) are never written as null for a number that is not finite
-        for path in ANSWER_KEYS.get(self.step, ()):
+        for path in self.answer_keys:
             node = self.document
             for k in path.split("."):
                 node = node.get(k) if isinstance(node, dict) else None
@@ -77,7 +155,7 @@ class Result:
             return self.save(folder)
         if self.draw is None:
             raise InputError(f"{self.step}: draws no figures")
-        from .figures import collecting
+        from .io.figures import collecting
         with collecting() as figs:
             self.draw(Path(f"<{self.step} figures>"))
         return [fig for _, fig in figs]
@@ -88,7 +166,7 @@ class Result:
         if self.draw is None:
             raise InputError(f"{self.step}: draws no figures")
         paths = list(self.draw(Path(folder)))
-        from .report import write_report_page
+        from .io.report import write_report_page
         write_report_page(folder, self.step, self.header, self.lines, self.warnings, paths)
         return paths
 
@@ -117,6 +195,7 @@ class Result:
         doc = self.as_read()
         if self.step == "diagnose":
             doc = doc["model"]
+        from .io.models import model_from_doc
         return model_from_doc(doc, Path(f"<{self.step} result>"))
 
     def as_read(self) -> dict:

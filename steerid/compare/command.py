@@ -1,0 +1,24 @@
+"""``steerid compare`` declared: a model's free run on a set (MATLAB ``compare``), nothing refitted."""
+
+from __future__ import annotations
+
+from ..lazy import lazy
+from ..result import Result, StepSpec, kinds_of
+from ..version import __version__
+
+SPEC = StepSpec(
+    name="compare", output="compare.yaml", help="A model's free run on a set's loaded experiments, nothing refitted.",
+    needs="loaded", kinds=kinds_of("loaded"), follows=("diagnose", "fit-load"),
+    figures=(("", "compare-"),), columns=(("free-run fit %", "free_run.median_fit_pct", ".2f"),), batch=False)
+
+
+def run(rs, model, model_name: str = "<model>") -> Result:
+    """The free run of ``model`` on ``rs``: the :class:`~steerid.compare.run.Comparison`, compare.yaml's
+    document, the figures."""
+    from .document import compare_doc
+    from .run import compare_model
+    compare_report = lazy("steerid.compare.figures", "compare_report")
+    res = compare_model(model, rs)
+    return SPEC.result(res, compare_doc(res, rs), (res.summary(),), res.warnings,
+                       f"steerid {__version__} compare {rs.manifest} --model {model_name}",
+                       lambda f: compare_report(res, f, rs.rig.linear))

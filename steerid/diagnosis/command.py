@@ -1,0 +1,27 @@
+"""``steerid diagnose`` declared: what the model gets wrong, its cause, the extended model and the gain."""
+
+from __future__ import annotations
+
+from ..lazy import lazy
+from ..result import Result, StepSpec, kinds_of
+from ..version import __version__
+
+SPEC = StepSpec(
+    name="diagnose", output="diagnosis.yaml", help="What the model gets wrong, its physical cause and the gain.",
+    needs="loaded", kinds=kinds_of("loaded"), follows=("fit-load",),
+    figures=(("", "diagnose-candidates.png"),),
+    columns=(("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f")))
+
+
+def run(rs, model, holdout: tuple[str, ...] = (), max_effects: int = 2, progress=None, scheduler=None,
+        model_name: str = "<model>") -> Result:
+    """diagnose the model ``model`` on the set ``rs``: the :class:`~steerid.diagnosis.search.Diagnosis`,
+    diagnosis.yaml's document, the figures; exit code 1 for ``unexplained``."""
+    from .document import diagnosis_doc
+    from .search import diagnose
+    diagnose_report = lazy("steerid.diagnosis.figures", "diagnose_report")
+    res = diagnose(rs, model, holdout=tuple(holdout), max_effects=int(max_effects), progress=progress,
+                   scheduler=scheduler)
+    return SPEC.result(res, diagnosis_doc(res, rs), (res.verdict(),), (),
+                       f"steerid {__version__} diagnose {rs.manifest} --model {model_name}",
+                       lambda f: diagnose_report(res, f, rs.rig.linear), 1 if res.cause == "unexplained" else 0)

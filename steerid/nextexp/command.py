@@ -1,0 +1,32 @@
+"""``steerid next-experiment`` declared: which experiments to record next, with the gain predicted."""
+
+from __future__ import annotations
+
+from ..lazy import lazy
+from ..result import Result, StepSpec, kinds_of
+from ..version import __version__
+
+SPEC = StepSpec(
+    name="next-experiment", output="next-plan.yaml",
+    help="The experiments to record next within a time budget, with the standard errors they bring.",
+    needs="loaded", kinds=kinds_of("loaded") + kinds_of("motor"), follows=("diagnose", "fit-load", "fit-motor"),
+    figures=(("", "next-experiment.png"),), columns=(("worst rel. std after", "prediction.criterion_after", ".3g"),),
+    batch=False)
+
+
+def run(rs, model, budget_s: float = 120.0, competing=None, model_name: str = "<model>") -> Result:
+    """The plan for ``model`` (a motor file: the motor constants'; else the load's) on ``rs`` within
+    ``budget_s``; ``competing`` is a diagnosis's cause and ties (model discrimination)."""
+    head = f"steerid {__version__} next-experiment {rs.manifest} --model {model_name} --budget-s {budget_s:g}"
+    if model.load is None and model.motor is not None:
+        from .document import motor_plan_doc, motor_plan_lines
+        from .motor import motor_plan
+        motor_report = lazy("steerid.nextexp.figures", "motor_plan_report")
+        mp = motor_plan(rs, budget_s)
+        return SPEC.result(mp, motor_plan_doc(mp, rs.name), motor_plan_lines(mp), mp.notes, head,
+                           lambda f: motor_report(mp, f))
+    from .document import plan_doc, plan_lines
+    from .search import next_experiment
+    plan_report = lazy("steerid.nextexp.figures", "plan_report")
+    res = next_experiment(rs, model, budget_s, competing)
+    return SPEC.result(res, plan_doc(res, rs.name), plan_lines(res), res.notes, head, lambda f: plan_report(res, f))
