@@ -46,8 +46,11 @@ def test_example_recovers_the_generating_load(example_fit):
     assert np.all(np.abs(err) < 0.01), err        # what it actually achieves: within 1 %
     # honest standard errors: they carry the motor constants' uncertainty, so the truth is inside 4 sigma
     assert np.all(np.abs(example_fit.result.x - tr) < 4 * example_fit.result.std)
-    # the data-only std would claim far more than the data can give
-    assert np.all(example_fit.data.std < example_fit.result.std / 5)
+    # the data's own share (the restored voltage levels counted as errors in variables) is a real part of it,
+    # of the order of the leave-one-out spread (a white-residual std was 10-50x below that)
+    assert np.all(example_fit.data.std <= example_fit.result.std)
+    jk = example_fit.jackknife_std
+    assert np.all((example_fit.data.std > jk / 3) & (example_fit.data.std < 3 * jk)), (example_fit.data.std, jk)
 
 
 @pytest.mark.slow

@@ -76,23 +76,31 @@ def test_the_prediction_of_the_set_as_it_is_is_fit_loads_own_standard_error(case
 
 
 def test_the_plan_run_on_the_reference_plant_gives_the_predicted_standard_errors(cases):
-    """The scorecard over ten rigs: the std the refit reports against the predicted std_after. Within a rig
-    the three ratios agree (the information's shape is exact); across rigs they scatter with the residual
-    level the refit happens to see (the voltage noise's share is a chi-square with two degrees of freedom
-    per experiment). Measured: 21 of 30 within 30 % (ratios 0.61-1.56, median 0.9); the issue's 80 % is not
-    reached, the prediction is unbiased. Every plan within its budget and lowering the worst relative std."""
+    """The scorecard over ten rigs: the std the refit reports against the predicted std_after, within 30 % on
+    at least 80 % of the 30 cases. Both are fit-load's errors-in-variables covariance (the restored levels'
+    pulls and the white encoder noise, steerid/load/levels.py), so the refit's figure does not hang on the
+    residual its voltage noise happens to leave. Measured: 30 of 30 within 30 % (ratios 0.98-1.16, median
+    1.01). Every plan within its budget and lowering the worst relative std."""
     ratios = []
     for _, before, doc, after in cases:
         assert doc["used_s"] <= doc["budget_s"] and doc["experiments"]
         assert doc["prediction"]["criterion_after"] < doc["prediction"]["criterion_now"]
         pred = doc["prediction"]["parameters"]
-        rig = [std / pred[k]["std_after"] for k, std in zip(("J", "b", "Tc"), after.data.std)]
-        assert max(rig) / min(rig) < 1.05, rig
-        ratios += rig
+        ratios += [std / pred[k]["std_after"] for k, std in zip(("J", "b", "Tc"), after.data.std)]
     ratios = np.array(ratios)
-    assert 0.8 <= float(np.median(ratios)) <= 1.25, ratios
-    assert np.mean((ratios >= 0.7) & (ratios <= 1.3)) >= 2 / 3, ratios
+    assert np.mean((ratios >= 0.7) & (ratios <= 1.3)) >= 0.8, ratios
+    assert 0.85 <= float(np.median(ratios)) <= 1.15, ratios
     assert np.all((ratios > 0.5) & (ratios < 2.0)), ratios
+
+
+def test_the_standard_errors_are_honest_against_the_truth(cases):
+    """fit-load's std against the reference plant's truth, before and after the plan: the errors over their
+    std have an RMS near one on each parameter (measured 0.8-1.3 over ten rigs; a fit that takes the
+    restored voltage levels as exact gave 7-15, its std 10-100 times too small)."""
+    for which in (1, 3):
+        z = np.array([(c[which].result.x - np.array(c[0]["load"])) / c[which].data.std for c in cases])
+        rms = np.sqrt(np.mean(z ** 2, axis=0))
+        assert np.all((rms > 0.5) & (rms < 2.0)), (which, rms)
 
 
 def test_the_worst_determined_parameter_gets_closer_to_the_truth(cases):

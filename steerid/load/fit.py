@@ -35,6 +35,7 @@ from ..core.signal import fit_percent
 from ..core.threads import tasks
 from ..core.freerun import FreeRun, free_run, warnings_of
 from . import refine
+from .levels import level_covariance, with_levels
 
 NAMES = ("J", "b", "Tc")
 WIDE_STD = 0.10                # a standard error above this share of its value is named in the summary
@@ -383,6 +384,8 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
                         "free-run figures say how far its answer is from the rig")
     elif not res.success:
         raise NoAnswerError(f"the load fit did not converge: {res.message}")
+    if kept != idim:                       # the restored step levels' errors (errors in variables)
+        res = with_levels(res, level_covariance(plant, loaded_data.fitted, oe), q)
     data_res = res
     if motor_std and base.motor is not None:
         cov = res.cov + _motor_cov(plant, packed, oe, motor_std)

@@ -10,12 +10,14 @@ their rows are taken out by the Schur complement, as the fit's covariance of the
 does. J'J adds over independent experiments, so the covariance after recording new ones is
 s_after^2 (J'J_now + J'J_new)^-1: a prediction from sensitivities, no refit.
 
-The residual level s_after^2 the refit will report is predicted too, from a stated noise model: white
-encoder noise (sigma_y, what the set's residual leaves after the next part, at least the encoder's
-rounding q^2/12) plus the logged voltage's noise, which the fit averages over each held level: a level
-of n samples is known to sigma_u / sqrt(n), and that error moves the simulated position by
-dtheta/du_level times it over the rest of the experiment (:func:`input_variance`). A fast, long pulse
-therefore carries more residual than a slow one: the prediction says so before the rig runs it.
+The noise model is fit-load's: white encoder noise (sigma_y, what the set's residual leaves beyond the
+levels' share, at least the encoder's rounding q^2/12) plus the logged voltage's noise, which the fit
+averages over each held level: a level of n samples is known to sigma_u / sqrt(n), an error in a variable
+that moves the simulated position by dtheta/du_level times it over the rest of the experiment
+(:func:`level_terms`, :mod:`steerid.load.levels`). The covariance is S^-1 (sigma_y^2 S + L L') S^-1
+(:func:`eiv_cov`), S the information of the experiments and L the levels' pulls, both adding over
+experiments: a fast, long pulse carries a larger pull than a slow one, and the prediction says so before
+the rig runs it.
 
 Examples
 --------
@@ -84,16 +86,38 @@ def information(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...],
     return schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz) / s2
 
 
-def input_variance(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, sigma_u: float) -> float:
-    """The expected residual sum of squares the voltage noise adds to ``d``'s shot: sum over its held levels
-    of |dtheta/du_level|^2 sigma_u^2 / n_level (levels from the command the fit restored, ``d.u_cuts``)."""
+def level_terms(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, sigma_u: float,
+                Jx: np.ndarray, Jz: np.ndarray) -> tuple[np.ndarray, float]:
+    """The restored levels of ``d`` as errors in variables (:mod:`steerid.load.levels`): (the p x L matrix whose
+    column l is sqrt(var_l) b_l, b_l = Jx~' g_l the level's pull on the physical parameters with ``d``'s
+    nuisance initial speeds taken out, var_l = sigma_u^2 / n_l; the residual the levels leave beyond the
+    nuisance's share, sum_l var_l (|g_l|^2 - g_l' P_z g_l)). ``Jx``, ``Jz``: ``d``'s own Jacobians."""
+    p = Jx.shape[1]
     if sigma_u <= 0 or d.u_cuts is None:
-        return 0.0
-    base = jacobians_u(plant, x, d, quantum)
-    total = 0.0
-    for (a, b), col in zip(zip(d.u_cuts[:-1], d.u_cuts[1:]), base):
-        total += float(col @ col) * sigma_u ** 2 / max(int(b - a), 1)
-    return total
+        return np.zeros((p, 0)), 0.0
+    cols, left = [], 0.0
+    for (a, b), g in zip(zip(d.u_cuts[:-1], d.u_cuts[1:]), jacobians_u(plant, x, d, quantum)):
+        var = sigma_u ** 2 / max(int(b - a), 1)
+        bz = Jz.T @ g
+        if Jz.shape[1]:
+            proj = np.linalg.solve(Jz.T @ Jz, bz)
+            bx = Jx.T @ g - Jx.T @ Jz @ proj
+            left += var * max(float(g @ g - bz @ proj), 0.0)
+        else:
+            bx = Jx.T @ g
+            left += var * float(g @ g)
+        cols.append(np.sqrt(var) * bx)
+    return (np.column_stack(cols) if cols else np.zeros((p, 0))), left
+
+
+def eiv_cov(S: np.ndarray, L: np.ndarray, sigma_y2: float) -> np.ndarray:
+    """S^-1 (sigma_y^2 S + L L') S^-1: white noise on the information ``S`` and the levels' pulls ``L``."""
+    try:
+        Si = np.linalg.inv(S)
+    except np.linalg.LinAlgError:
+        Si = np.linalg.pinv(S)
+    SL = Si @ L
+    return sigma_y2 * Si + SL @ SL.T
 
 
 def jacobians_u(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, h: float = 0.01

@@ -40,7 +40,7 @@ from ..core.recording import Recording, RecordingSet
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from .discriminate import pairs
-from .fisher import input_variance, jacobians, schur
+from .fisher import eiv_cov, jacobians, level_terms, schur
 from .greedy import PlanBase, check_budget, greedy
 
 NAMES = ("J", "b", "Tc")
@@ -68,8 +68,8 @@ class Candidate:
         Its J'J on (J, b, Tc) (free initial speeds taken out), unscaled.
     samples : int
         Its residuals.
-    rss : float
-        The residual sum of squares it is expected to add (encoder noise and voltage noise).
+    levels : ndarray
+        The pulls of its restored levels on (J, b, Tc) (columns sqrt(var) b, :func:`~.fisher.level_terms`).
     span_rad : float
         How far it moves the motor shaft, peak to peak, on the model.
     data : ExpData
@@ -84,7 +84,7 @@ class Candidate:
     sequence: tuple[tuple[float, float], ...]
     jtj: np.ndarray
     samples: int
-    rss: float
+    levels: np.ndarray
     span_rad: float
     data: ExpData | None = None
     purpose: str = "parameters"
@@ -146,28 +146,19 @@ def _worst(cov: np.ndarray, values: np.ndarray) -> float:
     return float(np.max(np.sqrt(np.maximum(np.diag(cov), 0.0)) / np.maximum(np.abs(values), 1e-300)))
 
 
-def _cov(jtj: np.ndarray, s2: float) -> np.ndarray:
-    try:
-        return s2 * np.linalg.inv(jtj)
-    except np.linalg.LinAlgError:
-        return s2 * np.linalg.pinv(jtj)
-
-
 @dataclass(frozen=True)
 class _Now:
-    """The set as it is: J'J, its residual sum of squares, residuals, unknowns, the white noise level."""
+    """The set as it is: its information, its levels' pulls, the white noise level."""
 
     jtj: np.ndarray
-    rss: float
-    n: int
-    p: int
+    levels: np.ndarray
     sigma_y2: float
 
     def cov(self, chosen) -> np.ndarray:
+        """The covariance with the ``chosen`` candidates added (errors in variables, :func:`~.fisher.eiv_cov`)."""
         jtj = self.jtj + sum((c.jtj for c in chosen), np.zeros_like(self.jtj))
-        rss = self.rss + sum(c.rss for c in chosen)
-        n = self.n + sum(c.samples for c in chosen)
-        return _cov(jtj, rss / max(n - self.p, 1))
+        L = np.hstack([self.levels] + [c.levels for c in chosen])
+        return eiv_cov(jtj, L, self.sigma_y2)
 
 
 def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str) -> tuple[ExpData, np.ndarray]:
@@ -202,8 +193,8 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
             d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}V-{hold:g}s")
             r, Jx, Jz = jacobians(plant, x, (d,), quantum)
             jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
-            rss = r.size * sigma_y2 + input_variance(plant, x, d, quantum, sigma_u)
-            out.append(Candidate(v, hold, start, seq, jtj, int(r.size), rss, span, d))
+            L, _ = level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)
+            out.append(Candidate(v, hold, start, seq, jtj, int(r.size), L, span, d))
     return out
 
 
@@ -264,12 +255,19 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                             "matrix is singular): fit-load could not have fitted them")
     sig_u = [d.u_sigma for d in data.fitted if d.u_cuts is not None and d.u_sigma > 0]
     sigma_u = float(np.median(sig_u)) if sig_u else 0.0
-    v_in = sum(input_variance(plant, x, d, q, sigma_u) for d in data.fitted)
+    # the levels as fit-load takes them: each experiment's own voltage noise, its own nuisance speeds
+    pulls, left = [], 0.0
+    for d in data.fitted:
+        _, Jx_d, Jz_d = jacobians(plant, x, (d,), q)
+        L_d, left_d = level_terms(plant, x, d, q, d.u_sigma, Jx_d, Jz_d)
+        pulls.append(L_d)
+        left += left_d
+    L_now = np.hstack(pulls) if pulls else np.zeros((len(NAMES), 0))
+    S_inv = np.linalg.pinv(jtj_now)
+    v_in = max(left - float(np.sum(L_now * (S_inv @ L_now))), 0.0)   # the levels' residual the parameters leave
     floor = (q * q / 12.0) if q else 0.0
-    sigma_y2 = max((rss - v_in) / max(r.size, 1), floor, 1e-30)
-    if not rss > 0:
-        rss = sigma_y2 * r.size                     # a perfect fit: the encoder's rounding is the floor
-    now = _Now(jtj_now, rss, int(r.size), p, sigma_y2)
+    sigma_y2 = max((rss - v_in) / max(r.size - p, 1), floor, 1e-30)
+    now = _Now(jtj_now, L_now, sigma_y2)
     cov_now = now.cov(())
     ys = np.concatenate([d.y for d in data.fitted])
     travel = (float(np.min(ys)), float(np.max(ys)))

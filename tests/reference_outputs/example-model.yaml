@@ -36,20 +36,20 @@ load:
   J:
     value: 0.0499702
     unit: kg_m2
-    std: 6.46956e-05
-    std_data: 1.42824e-06
+    std: 6.55171e-05
+    std_data: 1.04405e-05
     std_jackknife: 1.2066e-05
   b:
     value: 0.0498805
     unit: N_m_s_per_rad
-    std: 9.16324e-05
-    std_data: 2.50902e-06
+    std: 0.000105821
+    std_data: 5.29903e-05
     std_jackknife: 6.86971e-05
   Tc:
     value: 0.400569
     unit: N_m
-    std: 0.000670498
-    std_data: 6.01054e-06
+    std: 0.000697554
+    std_data: 0.000192481
     std_jackknife: 0.000231823
   side: steering column
 extensions:
@@ -85,9 +85,9 @@ fit:
   start_method: IDIM-LS (inverse dynamics, zero-phase filtered states)
   tc_start_from: loaded-breakaway
   correlations:
-    J-b: 0.751769
-    J-Tc: 0.936165
-    b-Tc: 0.705447
+    J-b: 0.639657
+    J-Tc: 0.873106
+    b-Tc: 0.472657
   experiments:
   - id: ol-04V
     kind: open-loop-step
@@ -183,7 +183,7 @@ fit:
     role: fit
     samples: 521
     fit_pct: 99.9784
-    rms_position: 0.00231764
+    rms_position: 0.00231763
     speed_fit_pct: 99.8014
     free_run:
       position_fit_pct: 99.9785
@@ -313,7 +313,7 @@ breakaway:
   fitted_Tc:
     value: 0.400569
     unit: N_m
-    std: 0.000670498
+    std: 0.000697554
 warnings: []
 notes: []
 source:
