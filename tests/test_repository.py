@@ -117,3 +117,31 @@ def test_a_step_is_declared_once_in_its_package_and_read_from_there():
     assert set(BATCH_STEPS) == {n for n, s in declared.items() if s.batch}
     res = steerid.fit_motor(ROOT / "recordings" / "example")
     assert res.answer_keys == declared["fit-motor"].answer_keys and "motor.kt" in res.answer_keys
+
+
+def test_every_public_class_has_its_own_docstring_and_the_results_an_attributes_section():
+    """A dataclass's generated signature is no documentation: the source must say what the class is; each
+    step's result (the ``value`` of its Result) lists every field in an Attributes section, as scipy's
+    OptimizeResult does."""
+    import dataclasses
+    bare = []
+    for f in sorted((ROOT / "steerid").rglob("*.py")):
+        for node in ast.parse(f.read_text()).body:
+            if isinstance(node, ast.ClassDef) and not node.name.startswith("_") and not ast.get_docstring(node):
+                bare.append(f"{f.relative_to(ROOT)}:{node.name}")
+    assert not bare, bare
+    from steerid.bench.calibrate import BenchResult
+    from steerid.compare.run import Comparison
+    from steerid.diagnosis.search import Diagnosis
+    from steerid.load.fit import LoadFit
+    from steerid.motor.fit import MotorFit
+    from steerid.nextexp.search import NextPlan
+    from steerid.tune.search import Tuning
+    for cls in (MotorFit, LoadFit, Diagnosis, Tuning, BenchResult, Comparison, NextPlan):
+        doc = inspect.getdoc(cls)
+        assert re.search(r"^Attributes\n-+$", doc, re.M), cls.__name__
+        section = doc[doc.index("Attributes"):]
+        listed = set(re.findall(r"^(\w+)(?:, \w+)*\s*:", section, re.M)) | {
+            n.strip() for line in re.findall(r"^([\w, ]+) :", section, re.M) for n in line.split(",")}
+        missing = [f.name for f in dataclasses.fields(cls) if f.name not in listed]
+        assert not missing, (cls.__name__, missing)

@@ -54,6 +54,19 @@ class SetConfig:
 
 @dataclass(frozen=True)
 class BatchConfig:
+    """batch.yaml as parsed.
+
+    Attributes
+    ----------
+    path : Path | None
+        The file it was read from (None: the defaults).
+    workers : int | None
+        Sets run in parallel (None: the machine's cores).
+    base : SetConfig
+        The steps, options and checks every set gets.
+    sets : tuple[tuple[str, dict], ...]
+        (name pattern, overrides) in the file's order; :meth:`for_set` applies them.
+    """
     path: Path | None = None
     workers: int | None = None
     base: SetConfig = field(default_factory=SetConfig)

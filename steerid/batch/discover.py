@@ -18,6 +18,17 @@ from ..io.yamlio import parse
 
 @dataclass(frozen=True)
 class FoundSet:
+    """A recording set batch found below its root.
+
+    Attributes
+    ----------
+    name : str
+        Its path relative to the root, '/'-separated ('.' becomes the root's name).
+    folder : Path
+        Its folder.
+    manifest : Path
+        Its manifest.yaml.
+    """
     name: str          # path relative to the root, '/'-separated ('.' becomes the root's name)
     folder: Path
     manifest: Path

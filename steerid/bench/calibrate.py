@@ -85,6 +85,33 @@ class GridOptimum:
 
 @dataclass(frozen=True, eq=False)
 class ModelOptimum:
+    """The one-sweep bench model's answers (the uncompensated guidance sweep fitted by the bench model).
+
+    Attributes
+    ----------
+    id : str
+        The sweep it was fitted to.
+    fit : BenchFit
+        The bench-model fit.
+    mass : float
+        Inertia-compensation mass (kg) the model puts at the optimum.
+    mass_std : float
+        Its standard error (kg).
+    delay : float
+        Delay-compensation time (s).
+    delay_std : float
+        Its standard error (s).
+    table : list
+        The frequency-dependent delay table [(Hz, s)].
+    stiffness_error : tuple[float, float]
+        The stiffness criterion: (uncompensated, with the mass).
+    phase_error : tuple[float, float]
+        The phase criterion: (uncompensated, with mass and delay).
+    mass_direct : float
+        The omega^2 term of G_FF by least squares: the cross-check (kg).
+    withheld : str | None
+        Why the model's figures are not answers (None: they are).
+    """
     id: str
     fit: BenchFit
     mass: float
@@ -105,6 +132,29 @@ class ModelOptimum:
 
 @dataclass(frozen=True, eq=False)
 class BenchResult:
+    """What calibrate-bench found.
+
+    Attributes
+    ----------
+    ratio : list
+        The steering ratio [(steering angle rad, ratio m/rad)].
+    ratio_id : str | None
+        The ratio sweep it came from.
+    guidance : tuple[Guidance, ...]
+        Every guidance sweep's transfer function and criteria.
+    feedback : tuple[Feedback, ...]
+        Every feedback sweep's transfer function and peak-value control.
+    mass_grid : GridOptimum | None
+        The inertia-compensation optimum from sweeps at several masses (None without them).
+    delay_grid : GridOptimum | None
+        The delay-compensation optimum from sweeps at several delays.
+    table_grid : list | None
+        The frequency-dependent delay table from the sweeps.
+    model : ModelOptimum | None
+        The one-sweep bench model's answers (None without an uncompensated sweep).
+    notes : tuple[str, ...]
+        What the calibration noticed.
+    """
     ratio: list                              # (steering angle rad, ratio m/rad)
     ratio_id: str | None
     guidance: tuple[Guidance, ...]

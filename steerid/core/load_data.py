@@ -76,6 +76,23 @@ class ExpData:
 
 @dataclass(frozen=True, eq=False)
 class LoadData:
+    """A set's loaded experiments as fit-load and diagnose use them.
+
+    Attributes
+    ----------
+    fitted : tuple[ExpData, ...]
+        The experiments fitted (open-loop steps, effort logs).
+    validation : tuple[ExpData, ...]
+        Closed-loop experiments, replayed with their controller.
+    breakaways : tuple[Recording, ...]
+        Loaded break-away ramps (Tc's start and check).
+    effort : bool
+        Whether the logs carry the applied effort (no motor model).
+    gear_ratio : float
+        The rig's gear ratio.
+    notes : tuple[str, ...]
+        What the selection noticed.
+    """
     fitted: tuple[ExpData, ...]
     validation: tuple[ExpData, ...]      # closed-loop experiments replayed with their controller
     breakaways: tuple[Recording, ...]

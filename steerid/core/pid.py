@@ -18,6 +18,21 @@ def trapezoid(distance: float, prof: Profile, t: float) -> float:
 
 @dataclass(frozen=True)
 class ClosedLoopResult:
+    """A closed-loop log replayed (:func:`simulate_closed_loop`).
+
+    Attributes
+    ----------
+    t : np.ndarray
+        Log times (s).
+    position : np.ndarray
+        True shaft angle at the log times.
+    speed : np.ndarray
+        Shaft speed at the log times.
+    voltage : np.ndarray
+        The controller's output after the clamp (V, or the effort) at each log time.
+    setpoint : np.ndarray
+        The profiled setpoint at each log time.
+    """
     t: np.ndarray            # log times
     position: np.ndarray     # true shaft angle at the log times
     speed: np.ndarray

@@ -24,6 +24,17 @@ class SimExperiment:
 
 @dataclass(frozen=True)
 class SimSet:
+    """A simulated recording set, ready to be written.
+
+    Attributes
+    ----------
+    name : str
+        The set's name.
+    rig : dict[str, Any]
+        The manifest's rig block.
+    experiments : tuple[SimExperiment, ...]
+        The experiments with their columns and keys.
+    """
     name: str
     rig: dict[str, Any]
     experiments: tuple[SimExperiment, ...]

@@ -15,6 +15,25 @@ import numpy as np
 
 @dataclass(frozen=True)
 class StepInfo:
+    """MATLAB ``stepinfo`` of one step response (its default 10-90 % rise, 2 % settling).
+
+    Attributes
+    ----------
+    rise_time : float
+        Rise time (s).
+    settling_time : float
+        Settling time (s; inf when it never settles).
+    overshoot_pct : float
+        Overshoot (% of the step).
+    undershoot_pct : float
+        Undershoot (% of the step).
+    peak : float
+        Peak absolute value.
+    peak_time : float
+        Time of the peak (s).
+    steady_state_error : float
+        Final value's distance from the target.
+    """
     rise_time: float
     settling_time: float
     overshoot_pct: float

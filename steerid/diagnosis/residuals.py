@@ -33,6 +33,25 @@ HINT_WINDOW_S = 0.055    # the detent hint's high-pass: the speed residual less 
 
 @dataclass(frozen=True)
 class Condition:
+    """The speed residual binned by one condition (direction, input level, position, ...).
+
+    Attributes
+    ----------
+    name : str
+        The condition.
+    labels : tuple[str, ...]
+        The bins' labels.
+    means : tuple[float, ...]
+        Mean speed residual per bin (measured - model).
+    counts : tuple[int, ...]
+        Samples per bin.
+    eta2 : float
+        The share of the residual's variance the bins explain.
+    p : float
+        The F test's p-value.
+    per_rev : int
+        The periodic condition's period: this many per revolution (0: not periodic).
+    """
     name: str
     labels: tuple[str, ...]
     means: tuple[float, ...]       # mean speed residual per bin (measured - model)
@@ -49,6 +68,33 @@ class Condition:
 
 @dataclass(frozen=True, eq=False)
 class Analysis:
+    """What a model's residual shows: whiteness, input correlation, structure by condition.
+
+    Attributes
+    ----------
+    lags : np.ndarray
+        Autocorrelation lags (samples).
+    acf : np.ndarray
+        Autocorrelation of the position residual.
+    ccf_lags : np.ndarray
+        Cross-correlation lags.
+    ccf : np.ndarray
+        Cross-correlation with the input.
+    band : float
+        The 99 % band of a white residual.
+    conditions : tuple[Condition, ...]
+        The residual by each condition.
+    rms : float
+        Position residual RMS.
+    speed_rms : float
+        Speed residual RMS.
+    n_eff : float
+        Effective number of independent samples.
+    n : int
+        Samples analysed.
+    hint : tuple[int, float]
+        (detents per revolution, p) of the fastest speed ripple.
+    """
     lags: np.ndarray
     acf: np.ndarray
     ccf_lags: np.ndarray

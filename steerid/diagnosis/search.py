@@ -68,6 +68,37 @@ MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parame
 
 @dataclass(frozen=True)
 class Candidate:
+    """One effect (or pair) tried in a diagnose round.
+
+    Attributes
+    ----------
+    name : str
+        The effect (``a+b`` for a pair).
+    status : str
+        "fitted" or why it was not tried.
+    parameters : dict
+        The effect's parameters (docs/model.md names).
+    std : dict
+        Their standard errors.
+    rms : float
+        In-sample position RMS.
+    delta_bic : float
+        BIC minus the base's (negative: better).
+    heldout_rms : float | None
+        Held-out position RMS.
+    improvement_pct : float | None
+        Held-out error removed against the base (%).
+    win_share : float | None
+        Share of the held-out folds it wins.
+    qualifies : bool
+        Whether it meets the answer rule.
+    removes : tuple[str, ...]
+        Residual structures it removes.
+    negligible : bool
+        Its parameters leave the effect off: any gain is the load terms'.
+    explained : float | None
+        Share of the base's held-out squared error above noise it removes.
+    """
     name: str
     status: str                      # "fitted" or why it was not tried
     parameters: dict                 # the effect's parameters (docs/model.md names)
@@ -85,6 +116,25 @@ class Candidate:
 
 @dataclass(frozen=True, eq=False)
 class Round:
+    """One round of diagnose: the effects tried over the model so far.
+
+    Attributes
+    ----------
+    base : str
+        "base model" or the effects found so far.
+    heldout_before : float
+        The model's held-out position RMS before the round.
+    candidates : tuple[Candidate, ...]
+        Ranked: qualifying by held-out error, then by BIC.
+    winner : str | None
+        The effect the round names (None: none qualifies).
+    ties : tuple[str, ...]
+        Effects that explain the data about as well as the winner.
+    analysis_before : Analysis
+        The residual of the model before the round.
+    analysis_after : Analysis | None
+        The residual with the winner (None without one).
+    """
     base: str                        # "base model" or the effects found so far
     heldout_before: float
     candidates: tuple[Candidate, ...]   # ranked: qualifying by held-out error, then by BIC
@@ -96,6 +146,27 @@ class Round:
 
 @dataclass(frozen=True, eq=False)
 class BeforeAfterTrace:
+    """One experiment's measured and simulated signals before and after the extension.
+
+    Attributes
+    ----------
+    id : str
+        The experiment.
+    t : np.ndarray
+        Times (s).
+    y : np.ndarray
+        Measured position.
+    before : np.ndarray
+        Position simulated by the base model.
+    after : np.ndarray
+        Position simulated by the extended model.
+    speed : np.ndarray
+        Measured speed (filtered derivative).
+    speed_before : np.ndarray
+        Speed of the base model.
+    speed_after : np.ndarray
+        Speed of the extended model.
+    """
     id: str
     t: np.ndarray
     y: np.ndarray
@@ -108,6 +179,45 @@ class BeforeAfterTrace:
 
 @dataclass(frozen=True, eq=False)
 class Diagnosis:
+    """What diagnose found (``steerid diagnose``).
+
+    Attributes
+    ----------
+    cause : str
+        An effect name, "none" (adequate) or "unexplained".
+    parameters : dict
+        The cause's parameters (docs/model.md names).
+    found : tuple[tuple[str, dict], ...]
+        Every effect found, in order: (name, parameters) pairs.
+    before : float
+        Held-out position RMS of the base model.
+    after : float
+        Held-out position RMS of the extended model.
+    model : Model
+        The extended model.
+    rounds : tuple[Round, ...]
+        Every round, the first one's candidates included.
+    noise : float
+        The floor the verdict is judged against (the larger of sensor noise and repeatability).
+    heldout : tuple[tuple[str, float, float], ...]
+        Per experiment: (id, before, after) held-out RMS.
+    traces : tuple[BeforeAfterTrace, ...]
+        Measured and simulated signals per experiment.
+    folds : str
+        How the experiments were held out.
+    notes : tuple[str, ...]
+        What diagnose noticed.
+    free_before : tuple[FreeRun, ...]
+        The free run (MATLAB compare) of the base model.
+    free_after : tuple[FreeRun, ...]
+        The free run of the extended model.
+    pairs : tuple[Candidate, ...]
+        Effects fitted two at once, when no single one qualified.
+    sensor_noise : float
+        The position error sensor noise alone explains.
+    repeat : Repeatability | None
+        The replicate experiments' floor (None without replicates).
+    """
     cause: str                       # an effect name, "none" (adequate) or "unexplained"
     parameters: dict
     found: tuple[tuple[str, dict], ...]     # every effect found, in order

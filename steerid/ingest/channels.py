@@ -33,6 +33,19 @@ class Channel:
 
 @dataclass(frozen=True, eq=False)
 class Source:
+    """A bench file's channels as ``steerid import`` reads them.
+
+    Attributes
+    ----------
+    path : Path
+        The file.
+    format : str
+        Its format (csv, lvm, mat, tdms, mdf, parquet).
+    channels : dict[str, Channel]
+        Channel name (as a map writes it) -> its samples, unit and time base.
+    tree : tuple[str, ...]
+        A MAT file's variable tree, for ``--list``.
+    """
     path: Path
     format: str
     channels: dict[str, Channel]

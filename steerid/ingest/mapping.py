@@ -22,6 +22,21 @@ METHODS = ("previous", "linear")
 
 @dataclass(frozen=True)
 class ColumnSpec:
+    """One target column of an import map: channel, scale and offset.
+
+    Attributes
+    ----------
+    target : str
+        The column (quantity_unit).
+    channel : str
+        The source channel.
+    scale : float
+        value = scale * raw + offset.
+    offset : float
+        See scale.
+    scale_given : bool
+        Whether the map gave the scale (a unit that disagrees is then accepted).
+    """
     target: str                    # quantity_unit
     channel: str
     scale: float = 1.0
@@ -31,6 +46,31 @@ class ColumnSpec:
 
 @dataclass(frozen=True)
 class ExperimentMap:
+    """One experiment of an import map.
+
+    Attributes
+    ----------
+    id : str
+        The experiment's id.
+    kind : str
+        Its kind.
+    source : Path
+        The source file, resolved.
+    source_text : str
+        The source as the map writes it.
+    columns : tuple[ColumnSpec, ...]
+        The columns to write.
+    window : tuple[float, float] | None
+        (start, end) s of the source, or None.
+    time : ColumnSpec | None
+        The channel that holds the time, or None.
+    resample : tuple[str, str] | None
+        (onto channel, method), or None.
+    keys : dict[str, Any]
+        The kind's keys, copied as written.
+    file : str
+        Where the CSV goes in the set.
+    """
     id: str
     kind: str
     source: Path                   # resolved
@@ -45,6 +85,19 @@ class ExperimentMap:
 
 @dataclass(frozen=True)
 class ImportMap:
+    """An import map (``steerid-import/1``) as parsed.
+
+    Attributes
+    ----------
+    path : Path
+        The map's file.
+    name : str
+        The set's name.
+    rig : dict[str, Any]
+        The rig block.
+    experiments : tuple[ExperimentMap, ...]
+        The experiments to write.
+    """
     path: Path
     name: str
     rig: dict[str, Any]

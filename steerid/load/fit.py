@@ -79,6 +79,19 @@ class FitTrace:
 
 @dataclass(frozen=True)
 class BreakawayCheck:
+    """A loaded break-away ramp's Tc beside the fitted one.
+
+    Attributes
+    ----------
+    id : str
+        The experiment.
+    Tc : float
+        Coulomb friction at break-away (N m, column side).
+    std : float
+        Its standard error.
+    voltage : float
+        The break-away voltage.
+    """
     id: str
     Tc: float
     std: float
@@ -87,6 +100,43 @@ class BreakawayCheck:
 
 @dataclass(frozen=True, eq=False)
 class LoadFit:
+    """What fit-load found (``steerid fit-load``).
+
+    Attributes
+    ----------
+    model : Model
+        The loaded model (motor, load, extensions).
+    result : FitResult
+        J, b, Tc with the covariance of the data and the motor constants' share.
+    data : FitResult
+        The same from the data alone (white noise and the restored levels as errors in variables).
+    start : FitResult
+        The IDIM-LS start.
+    tc_start : str
+        Where Tc's start came from (IDIM-LS or a loaded break-away).
+    quality : tuple[Quality, ...]
+        Fit, hold-out and validation figures per experiment.
+    traces : tuple[FitTrace, ...]
+        Measured and simulated signals per experiment.
+    breakaways : tuple[BreakawayCheck, ...]
+        The loaded break-away checks.
+    window_s : float | None
+        The shooting windows' length (None: whole experiments).
+    holdout : str
+        How the experiments were held out.
+    jackknife_std : np.ndarray | None
+        Leave-one-out spread of J, b, Tc (None with fewer than three experiments).
+    effort : bool
+        Whether the fit is on the applied effort (no motor model).
+    warnings : tuple[str, ...]
+        What the command prints as warnings.
+    notes : tuple[str, ...]
+        What the fit noticed.
+    free_runs : tuple[FreeRun, ...]
+        The free-run figure (MATLAB compare) of every experiment.
+    refinement : tuple[refine.Scored, ...]
+        The answers weighed (load/refine.py), the kept one marked.
+    """
     model: Model
     result: FitResult             # J, b, Tc; covariance from the Jacobian plus the motor constants' share
     data: FitResult               # the same from the data alone (the Jacobian)

@@ -51,6 +51,29 @@ class LineFit:
 
 @dataclass(frozen=True, eq=False)
 class BreakawayFit:
+    """A bare-motor break-away ramp's onset fit.
+
+    Attributes
+    ----------
+    id : str
+        The experiment.
+    t : np.ndarray
+        Times (s).
+    current : np.ndarray
+        Measured current (A).
+    theta : np.ndarray
+        Measured shaft angle.
+    t_break : float
+        When the shaft starts to turn (s).
+    i_break : float
+        The current then (A).
+    i_break_std : float
+        Its standard error.
+    window : slice
+        The samples the onset model is fitted on.
+    model : np.ndarray
+        The cubic onset model over the window.
+    """
     id: str
     t: np.ndarray
     current: np.ndarray
@@ -64,6 +87,19 @@ class BreakawayFit:
 
 @dataclass(frozen=True)
 class ConsistencyCheck:
+    """One cross-check between fit-motor's experiments.
+
+    Attributes
+    ----------
+    name : str
+        The check (``kt_equals_kg``, ...).
+    passed : bool
+        Whether it holds.
+    message : str
+        What it found, in numbers.
+    values : dict
+        The numbers, for motor.yaml.
+    """
     name: str
     passed: bool
     message: str
@@ -72,6 +108,61 @@ class ConsistencyCheck:
 
 @dataclass(frozen=True, eq=False)
 class MotorFit:
+    """What fit-motor found (``steerid fit-motor``).
+
+    Attributes
+    ----------
+    motor : MotorParams
+        K, kg, kt, b, Tcf, tau, Jm, R.
+    std : dict
+        Their standard errors by name.
+    tau_spread : float
+        Spread of tau over the steps that determine it.
+    tau_trials : int
+        Steps tried for tau.
+    current_limit : float | None
+        The drive's current limit (A), when the steps show one.
+    current_limit_std : float | None
+        Its standard error.
+    delay : float
+        The drive's dead time (s).
+    delay_std : float
+        Its standard error.
+    delay_modelled : bool
+        The dead time is significant and goes into the extensions.
+    inductance : float | None
+        H, when the steps show an electrical lag.
+    inductance_std : float | None
+        Its standard error.
+    b_upper : float | None
+        b not positive beyond its standard error: the bound reported.
+    tau_steps : tuple[str, ...]
+        The steps whose fit determines tau.
+    speed : LineFit | None
+        The speed-vs-voltage line.
+    generator : LineFit | None
+        The generator line.
+    arm : LineFit | None
+        The torque-arm line.
+    breakaways : tuple[BreakawayFit, ...]
+        The break-away ramps' onsets.
+    steps : StepFit | None
+        The voltage steps' fits.
+    excluded_steps : tuple[str, ...]
+        Steps left out, and why in the notes.
+    V0 : float | None
+        The speed line's voltage intercept (break-away).
+    Tcf_arm : float | None
+        Coulomb friction from the torque arm's intercept.
+    Tcf_arm_std : float | None
+        Its standard error.
+    checks : tuple[ConsistencyCheck, ...]
+        The cross-checks between experiments.
+    warnings : tuple[str, ...]
+        What the command prints as warnings.
+    notes : tuple[str, ...]
+        What the fit noticed.
+    """
     motor: MotorParams
     std: dict
     tau_spread: float

@@ -25,6 +25,23 @@ from .linear import LinearPlant, LoopMargins, analyse
 
 @dataclass(frozen=True)
 class Design:
+    """A rule-based PID design (SIMC) with its margins.
+
+    Attributes
+    ----------
+    gains : tuple[float, float, float]
+        (kp, ki, kd).
+    tau_c : float
+        The closed-loop time constant asked (s).
+    theta : float
+        The effective dead time (s).
+    margins : LoopMargins
+        Its margins on the model.
+    meets : bool
+        The margins meet the constraints.
+    rule : str
+        Which rule.
+    """
     gains: tuple[float, float, float]
     tau_c: float
     theta: float

@@ -76,6 +76,21 @@ class LinearPlant:
 
 @dataclass(frozen=True)
 class LoopMargins:
+    """A sampled loop's margins and stability.
+
+    Attributes
+    ----------
+    gain_margin_dB : float
+        Gain margin (dB; inf when the phase never crosses -180 deg).
+    phase_margin_deg : float
+        Phase margin (deg).
+    peak_sensitivity : float
+        Ms, the peak of |1 / (1 + L)|.
+    crossover_rad_per_s : float
+        Gain crossover (rad/s).
+    stable : bool
+        Whether the closed loop is stable (its eigenvalues).
+    """
     gain_margin_dB: float
     phase_margin_deg: float
     peak_sensitivity: float

@@ -128,6 +128,35 @@ def as_pid(gains) -> Pid:
 
 @dataclass(frozen=True)
 class Scenario:
+    """What tune-pid simulates and judges: the moves, the loop's rate and limits, the index.
+
+    Attributes
+    ----------
+    targets : tuple[tuple[float, float], ...]
+        (time s, target rad) of every move.
+    duration : float
+        Length (s).
+    start : float
+        The starting position (rad).
+    rate_hz : float
+        The controller's rate.
+    v_limit : float
+        The drive's voltage limit.
+    quantum : float
+        The encoder's count (rad; 0 for none).
+    profile : Profile | None
+        The setpoint profile, if the rig's controller has one.
+    d_filter : float
+        The derivative filter's time constant (s).
+    Q : float
+        Weight of e^2 in J.
+    R : float | None
+        Weight of u^2 (None: Bryson's rule).
+    source : str
+        "default", "config" or the recorded experiment's id.
+    form : Form
+        The controller's form (derivative, setpoint weight, friction compensation, anti-windup).
+    """
     targets: tuple[tuple[float, float], ...] = DEFAULT_TARGETS
     duration: float = DEFAULT_DURATION
     start: float = 0.0
@@ -166,6 +195,33 @@ class Outcome:
 
 @dataclass(frozen=True, eq=False)
 class Response:
+    """One closed-loop simulation of a scenario.
+
+    Attributes
+    ----------
+    t : np.ndarray
+        Times (s).
+    y : np.ndarray
+        Position.
+    u : np.ndarray
+        Controller output after the clamp.
+    sp : np.ndarray
+        Setpoint.
+    index : float
+        J = sum(Q e^2 + R u^2).
+    peak_u : float
+        Largest output after the clamp.
+    peak_demand : float
+        Largest output asked before the clamp.
+    saturated_s : float
+        Time spent at the clamp (s).
+    steps : tuple[StepInfo, ...]
+        stepinfo of every move.
+    stable : bool
+        Whether it stayed bounded.
+    final_errors : np.ndarray
+        Each hold's final error (rad).
+    """
     t: np.ndarray
     y: np.ndarray
     u: np.ndarray
@@ -351,6 +407,27 @@ def simulate(model: Model, gains, sc: Scenario, ctrl: Controller | None = None) 
 
 @dataclass(frozen=True)
 class Metrics:
+    """The figures a tuned or original loop is judged by.
+
+    Attributes
+    ----------
+    rise_time_s : float
+        Worst rise time over the moves.
+    overshoot_pct : float
+        Worst overshoot.
+    settling_time_s : float
+        Worst settling time (inf: not reached).
+    peak_voltage_V : float
+        Largest output after the clamp.
+    steady_state_error : float
+        Largest final error (rad).
+    index : float
+        J.
+    peak_demand_V : float
+        Largest output asked before the clamp.
+    saturated_s : float
+        Time at the clamp (s).
+    """
     rise_time_s: float
     overshoot_pct: float
     settling_time_s: float
@@ -373,6 +450,23 @@ def metrics(r: Response) -> Metrics:
 
 @dataclass(frozen=True, eq=False)
 class Replay:
+    """The original controller replayed on the model against its recorded log.
+
+    Attributes
+    ----------
+    id : str
+        The closed-loop experiment.
+    t : np.ndarray
+        Times (s).
+    recorded : np.ndarray
+        Recorded position.
+    model : np.ndarray
+        Position the model gives with the same controller.
+    fit_pct : float
+        NRMSE fit (%).
+    rms : float
+        RMS difference (rad).
+    """
     id: str
     t: np.ndarray
     recorded: np.ndarray
