@@ -34,29 +34,47 @@ def sweep():
 
 
 BENCHES = [(200, 1.0, 0.3, 20, 6e-3, 1.5e-3), (175, 1.0, 0.2, 10, 8e-3, 2e-3), (216, 0.9, 0.5, 30, 4e-3, 1e-3),
-           (190, 1.0, 0.1, 5, 5e-3, 1e-3)]
+           (190, 1.0, 0.1, 5, 5e-3, 1e-3),
+           # a weak PI, and a feed-forward gain of 0.9 (a structure without a free static gain fits it 4.5 % off
+           # and its mass 228 kg against the brute force's 248)
+           (200, 1.0, 0.05, 2, 6e-3, 1.5e-3), (216, 0.9, 0.1, 3, 4e-3, 1e-3)]
 
 
 @pytest.mark.parametrize("bench", BENCHES)
 def test_a_feed_forward_pi_bench_gets_the_brute_force_mass_or_none(sweep, bench):
-    """Measured: the model's mass 2-3 % under the brute-force optimum (168 / 173, 141 / 145, 212 / 214,
-    174 / 177 kg), within three of its standard deviations; never withheld here."""
+    """The force loop's structure is chosen by held-out bands; its optimum against the brute force on the
+    closed form. Measured: within 0.6-2 % of it (e.g. 244.0 against 247.8 kg, 170.6 against 172.7 kg, where
+    the second-order structure alone gave 228.3 and 168.0), within three of the stated std; never withheld."""
     f = sweep.f
     grid = np.arange(100.0, 300.0, 0.1)
     best = grid[int(np.argmin([stiffness_error(_g_ff(f, *bench, mc=mc), K) for mc in grid]))]
     rng = np.random.default_rng(0)
     G = _g_ff(f, *bench) + rng.normal(0, 300, f.shape) + 1j * rng.normal(0, 300, f.shape)
     mo = _model(replace(sweep, id="pi", G=G, k_virt=K, mass_c=0.0, t_dc=0.0), np.random.default_rng(1))
+    assert {r.name for r in mo.structures} >= {"second-order", "feed-forward + PI"}
     if mo.usable:
-        assert abs(mo.mass - best) < max(3 * mo.mass_std, 2.0), (mo.mass, mo.mass_std, best)
+        assert abs(mo.mass - best) < max(3 * mo.mass_std, 0.025 * best), (mo.structure, mo.mass, mo.mass_std, best)
+        assert mo.mass_std >= mo.mass_std_jackknife
     else:
         assert mo.withheld
+
+
+def test_the_example_bench_keeps_its_structure_and_answer(sweep):
+    """The shipped bench (a second-order loop): that structure chosen, the mass 202.8 kg as before."""
+    plain = next(g for g in calibrate(read_set(ROOT / "recordings" / "bench-example")).guidance
+                 if g.mass_c == 0 and g.t_dc == 0)
+    mo = _model(plain, np.random.default_rng(0))
+    assert mo.structure == "second-order" and mo.usable
+    assert mo.mass == pytest.approx(202.8, abs=mo.mass_std) and 1.0 < mo.mass_std < 6.0
 
 
 def test_a_frame_mode_in_the_band_withholds_the_model_answer(sweep):
     G = _g_ff(sweep.f, 200, 1.0, 0.3, 20, 6e-3, 1.5e-3, frame=(3.0, 0.05))
     mo = _model(replace(sweep, id="frame", G=G, k_virt=K, mass_c=0.0, t_dc=0.0), np.random.default_rng(1))
-    assert not mo.usable and "explains the sweep poorly" in mo.withheld
+    # the frame structure explains the sweep (held-out bands), and no compensation puts the mass at the
+    # omega^2 term with a frame resonance inside the band: withheld, the reason named
+    assert mo.structure == "second-order, gain + frame"
+    assert not mo.usable and ("collapsed" in mo.withheld or "explains the sweep poorly" in mo.withheld)
 
 
 def test_a_collapsed_fit_is_withheld_not_answered():

@@ -25,7 +25,9 @@ from ..core.recording import Recording, RecordingSet
 from ..errors import NoAnswerError
 from .criteria import (amplitude_deviation_nominal, delay_table, g_ff, harmonic_phase, optimum_between,
                        phase_error, ratio_table, stiffness_error)
-from .fit import BenchFit, delay_table_model, fit_feedback, fit_guidance, optimum_delay, optimum_mass
+from .fit import BenchFit, fit_feedback, fit_guidance
+from .structures import choose, fit_all, optimum, optimum_std
+from .structures import delay_table as structure_delay_table
 from .model import BenchModel, g_ff_model
 from .sim import feedback_run
 from ..core.signal import uniform
@@ -83,6 +85,27 @@ class GridOptimum:
     held: float = math.nan     # the other setting, held fixed across the group
 
 
+@dataclass(frozen=True)
+class StructureRow:
+    """One force-loop structure tried on the sweep.
+
+    Attributes
+    ----------
+    name : str
+    misfit : float
+        RMS |G_model - G| / k_virt over the bins.
+    heldout : float
+        The same of each band predicted by the fit on the other bands.
+    mass : float
+        The inertia-compensation mass its optimum puts (kg).
+    """
+
+    name: str
+    misfit: float
+    heldout: float
+    mass: float
+
+
 @dataclass(frozen=True, eq=False)
 class ModelOptimum:
     """The one-sweep bench model's answers (the uncompensated guidance sweep fitted by the bench model).
@@ -111,6 +134,15 @@ class ModelOptimum:
         The omega^2 term of G_FF by least squares: the cross-check (kg).
     withheld : str | None
         Why the model's figures are not answers (None: they are).
+    structure : str
+        The force loop's structure chosen by held-out bands (bench/structures.py).
+    structures : tuple[StructureRow, ...]
+        Every structure tried: its misfit, held-out band misfit and the mass it puts at the optimum.
+    mass_std_jackknife : float
+        The jackknife over the frequency bands of the mass (kg); ``mass_std`` is the larger of it and the
+        bootstrap's.
+    delay_std_jackknife : float
+        The same of the delay (s).
     """
     id: str
     fit: BenchFit
@@ -123,6 +155,10 @@ class ModelOptimum:
     phase_error: tuple[float, float]         # uncompensated, with mass and delay
     mass_direct: float = math.nan            # the omega^2 term of G_FF by least squares: the cross-check
     withheld: str | None = None              # why the model's figures are not answers (None: they are)
+    structure: str = "second-order"
+    structures: tuple = ()
+    mass_std_jackknife: float = math.nan
+    delay_std_jackknife: float = math.nan
 
     @property
     def usable(self) -> bool:
@@ -235,29 +271,25 @@ def _delay_group(gs: list[Guidance]) -> tuple[list[Guidance], float]:
 
 
 def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
+    """The one-sweep model's answer: the force loop's structure chosen from the sweep (bench/structures.py),
+    its optimum compensation with the larger of the bootstrap's and the band jackknife's std; the
+    second-order bench model beside it (the feedback sweeps and peak-value control are simulated on it)."""
     bf = fit_guidance(g.f, g.G, g.k_virt, g.mass_c, g.t_dc)
-    m, f, k = bf.model, g.f, g.k_virt
-    mass = optimum_mass(m, f, k)
-    delay = optimum_delay(m, f, k, mass)
-    # spread of the predicted optimum by a parametric bootstrap: the bins perturbed by the fit's
-    # residual noise, refitted from the estimate (the bench's loop parameters are not all determined
-    # by 0.5-4.5 Hz, the optimum they predict is)
-    sigma = k * bf.misfit / math.sqrt(2.0)
-    model_G = g_ff_model(m, f, k, g.mass_c, g.t_dc)
-    ms, ds = [], []
-    for _ in range(BOOTSTRAP):
-        Gb = model_G + rng.normal(0.0, sigma, f.shape) + 1j * rng.normal(0.0, sigma, f.shape)
-        mb = fit_guidance(f, Gb, k, g.mass_c, g.t_dc, starts=[bf.result.x]).model
-        mo = optimum_mass(mb, f, k)
-        ms.append(mo)
-        ds.append(optimum_delay(mb, f, k, mo))
-    mass_std, delay_std = np.std(ms, ddof=1), np.std(ds, ddof=1)
+    f, k = g.f, g.k_virt
+    fits = fit_all(f, g.G, k, g.mass_c, g.t_dc)
+    ch = choose(fits)
+    st, x = ch.structure, ch.x
+    mass, delay = optimum(st, x, f, k)
+    boot, jk = optimum_std(ch, f, g.G, k, g.mass_c, g.t_dc, rng, BOOTSTRAP)
+    mass_std, delay_std = float(max(boot[0], jk[0])), float(max(boot[1], jk[1]))
     direct = direct_mass(g)
-    return ModelOptimum(g.id, bf, mass, float(mass_std), delay, float(delay_std),
-                        delay_table_model(m, f, k, mass),
-                        (stiffness_error(g_ff_model(m, f, k), k), stiffness_error(g_ff_model(m, f, k, mass), k)),
-                        (phase_error(g_ff_model(m, f, k)), phase_error(g_ff_model(m, f, k, mass, delay))),
-                        direct, _withheld(bf.misfit, mass, float(mass_std), delay, float(delay_std), direct))
+    rows = tuple(StructureRow(sf.structure.name, sf.misfit, sf.heldout, optimum(sf.structure, sf.x, f, k)[0])
+                 for sf in fits)
+    return ModelOptimum(g.id, bf, mass, mass_std, delay, delay_std, structure_delay_table(st, x, f, k, mass),
+                        (stiffness_error(st.g_ff(x, f, k), k), stiffness_error(st.g_ff(x, f, k, mass), k)),
+                        (phase_error(st.g_ff(x, f, k)), phase_error(st.g_ff(x, f, k, mass, delay))),
+                        direct, _withheld(ch.misfit, mass, mass_std, delay, delay_std, direct), st.name, rows,
+                        float(jk[0]), float(jk[1]))
 
 
 MAX_MISFIT = 0.10        # RMS |G_model - G| / k_virt above which the bench model does not explain the sweep

@@ -17,7 +17,7 @@ import numpy as np
 from scipy.optimize import minimize_scalar
 
 from ..core.lsq import FitResult, fit
-from .criteria import BREAKPOINTS, HALF_WIDTH, phase_error, stiffness_error
+from .criteria import phase_error, stiffness_error
 from .model import BenchModel, g_fb_model, g_ff_jacobian, g_ff_model
 
 GUIDANCE_PARAMS = ("moving_mass", "loop_frequency", "loop_damping", "delay")
@@ -118,14 +118,3 @@ def optimum_delay(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float) ->
     r = minimize_scalar(lambda td: phase_error(g_ff_model(m, f, k_virt, mass_c, td)),
                         bounds=(0.0, 0.1), method="bounded", options={"xatol": 1e-7})
     return float(r.x)
-
-
-def delay_table_model(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float,
-                      breakpoints=BREAKPOINTS, half_width: float = HALF_WIDTH) -> list[tuple[float, float]]:
-    """DCvar from the model: per breakpoint the delay minimising the phase error within +-half_width."""
-    out = []
-    for fb in breakpoints:
-        sel = f[np.abs(f - fb) <= half_width + 1e-12]
-        if sel.size:
-            out.append((fb, optimum_delay(m, sel, k_virt, mass_c)))
-    return out
