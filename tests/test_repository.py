@@ -132,7 +132,7 @@ def test_every_public_class_has_its_own_docstring_and_the_results_an_attributes_
     assert not bare, bare
     from steerid.bench.calibrate import BenchResult
     from steerid.compare.run import Comparison
-    from steerid.diagnosis.search import Diagnosis
+    from steerid.diagnosis.result import Diagnosis
     from steerid.load.fit import LoadFit
     from steerid.motor.fit import MotorFit
     from steerid.nextexp.search import NextPlan

@@ -15,7 +15,7 @@ SPEC = StepSpec(
 
 def run(rs, model, holdout: tuple[str, ...] = (), max_effects: int = 2, progress=None, scheduler=None,
         model_name: str = "<model>") -> Result:
-    """diagnose the model ``model`` on the set ``rs``: the :class:`~steerid.diagnosis.search.Diagnosis`,
+    """diagnose the model ``model`` on the set ``rs``: the :class:`~steerid.diagnosis.result.Diagnosis`,
     diagnosis.yaml's document, the figures; exit code 1 for ``unexplained``."""
     from .document import diagnosis_doc
     from .search import diagnose

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .search import Candidate, Diagnosis
+from .result import Candidate, Diagnosis
 from ..core.recording import RecordingSet
 from .residuals import Analysis
 from ..core.freerun import summary_figures

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .search import Diagnosis
+from .result import Diagnosis
 from .residuals import Analysis
 from ..io.figures import new_figure, save, table
 
