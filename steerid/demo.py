@@ -205,7 +205,8 @@ def _batch(out: Path) -> int:
         steps = ", ".join(f"{st['step']} {st['status']}" for st in s["result"].get("steps", []))
         ok = sum(x["passed"] for x in s["checks"])
         print(f"            {s['name']}: {s['status']} ({steps}; checks {ok}/{len(s['checks'])})")
-    print(f"            summaries: {out / 'batch' / 'summary.md'}, summary.json, junit.xml")
+    print(f"            summaries: {out / 'batch' / 'summary.md'}, summary.json, junit.xml, index.html (the design "
+          "review over the sets)")
     return 0 if rc == 0 else 1
 
 
