@@ -98,12 +98,15 @@ class StructureRow:
         The same of each band predicted by the fit on the other bands.
     mass : float
         The inertia-compensation mass its optimum puts (kg).
+    delay : float
+        The delay-compensation time it puts with that mass (s).
     """
 
     name: str
     misfit: float
     heldout: float
     mass: float
+    delay: float
 
 
 @dataclass(frozen=True, eq=False)
@@ -143,6 +146,13 @@ class ModelOptimum:
         bootstrap's.
     delay_std_jackknife : float
         The same of the delay (s).
+    mass_std_structures : float
+        Half the range of the masses the plausible structures put (kg): an uncompensated sweep fixes
+        G_L k - m w^2, not how it splits into the loop and the mass.
+    delay_std_structures : float
+        The same of the delay (s).
+    plausible : tuple[str, ...]
+        The structures that explain the sweep (held-out misfit within MAX_MISFIT of the virtual stiffness).
     """
     id: str
     fit: BenchFit
@@ -159,6 +169,9 @@ class ModelOptimum:
     structures: tuple = ()
     mass_std_jackknife: float = math.nan
     delay_std_jackknife: float = math.nan
+    mass_std_structures: float = math.nan
+    delay_std_structures: float = math.nan
+    plausible: tuple = ()
 
     @property
     def usable(self) -> bool:
@@ -281,15 +294,24 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
     st, x = ch.structure, ch.x
     mass, delay = optimum(st, x, f, k)
     boot, jk = optimum_std(ch, f, g.G, k, g.mass_c, g.t_dc, rng, BOOTSTRAP)
-    mass_std, delay_std = float(max(boot[0], jk[0])), float(max(boot[1], jk[1]))
-    direct = direct_mass(g)
-    rows = tuple(StructureRow(sf.structure.name, sf.misfit, sf.heldout, optimum(sf.structure, sf.x, f, k)[0])
+    rows = tuple(StructureRow(sf.structure.name, sf.misfit, sf.heldout, *optimum(sf.structure, sf.x, f, k))
                  for sf in fits)
+    # every structure that explains the sweep (held-out misfit within MAX_MISFIT): an uncompensated sweep fixes
+    # G_L k - m w^2, not how it splits into the loop and the mass, and each split puts the optimum elsewhere; a
+    # structure that fits at the noise can still split it wrongly (a frame mode above the band read as loop
+    # dynamics: 4-16 of its bootstrap stds off), so their spread is part of the answer's uncertainty
+    plausible = [r for r in rows if r.heldout <= MAX_MISFIT]
+    plausible = plausible or [next(r for r in rows if r.name == st.name)]
+    spread = (0.5 * (max(r.mass for r in plausible) - min(r.mass for r in plausible)),
+              0.5 * (max(r.delay for r in plausible) - min(r.delay for r in plausible)))
+    mass_std, delay_std = float(max(boot[0], jk[0], spread[0])), float(max(boot[1], jk[1], spread[1]))
+    direct = direct_mass(g)
     return ModelOptimum(g.id, bf, mass, mass_std, delay, delay_std, structure_delay_table(st, x, f, k, mass),
                         (stiffness_error(st.g_ff(x, f, k), k), stiffness_error(st.g_ff(x, f, k, mass), k)),
                         (phase_error(st.g_ff(x, f, k)), phase_error(st.g_ff(x, f, k, mass, delay))),
                         direct, _withheld(ch.misfit, mass, mass_std, delay, delay_std, direct), st.name, rows,
-                        float(jk[0]), float(jk[1]))
+                        float(jk[0]), float(jk[1]), float(spread[0]), float(spread[1]),
+                        tuple(r.name for r in plausible))
 
 
 MAX_MISFIT = 0.10        # RMS |G_model - G| / k_virt above which the bench model does not explain the sweep

@@ -63,7 +63,7 @@ def bench_doc(res: BenchResult) -> dict:
           "from_sweeps": _grid_doc(res.mass_grid, "mass_kg", 1.0, "stiffness_error", None),
           "from_model": None if mo is None else {
               "mass_kg": mo.mass if mo.usable else None, "std_kg": mo.mass_std if mo.usable else None,
-              "std_jackknife_kg": mo.mass_std_jackknife,
+              "std_jackknife_kg": mo.mass_std_jackknife, "std_structures_kg": mo.mass_std_structures,
               "experiment": mo.id, "structure": mo.structure, "direct_mass_kg": mo.mass_direct,
               "withheld": mo.withheld,
               "fitted_mass_kg": mo.mass,
@@ -75,7 +75,8 @@ def bench_doc(res: BenchResult) -> dict:
           "from_sweeps": _grid_doc(res.delay_grid, "delay_ms", 1e-3, "phase_error", "inertia_mass_kg"),
           "from_model": None if mo is None else {
               "delay_ms": mo.delay * 1e3 if mo.usable else None, "std_ms": mo.delay_std * 1e3 if mo.usable else None,
-              "std_jackknife_ms": mo.delay_std_jackknife * 1e3, "structure": mo.structure,
+              "std_jackknife_ms": mo.delay_std_jackknife * 1e3,
+              "std_structures_ms": mo.delay_std_structures * 1e3, "structure": mo.structure,
               "table": _table(mo.table) if mo.usable else [], "withheld": mo.withheld,
               "with_inertia_mass_kg": mo.mass,
               "phase_error_uncompensated": mo.phase_error[0], "phase_error_compensated": mo.phase_error[1],
@@ -108,8 +109,10 @@ def bench_doc(res: BenchResult) -> dict:
                                   "chosen": mo.structure,
                                   "method": "held-out frequency bands (4), the fewest parameters within 10 % of the "
                                             "best held-out misfit",
+                                  "plausible": list(mo.plausible),
                                   "structures": [{"name": r.name, "misfit": r.misfit, "heldout_misfit": r.heldout,
-                                                  "mass_kg": r.mass} for r in mo.structures]}}
+                                                  "mass_kg": r.mass, "delay_ms": r.delay * 1e3}
+                                                 for r in mo.structures]}}
     doc["criteria"] = {"band_Hz": [0.5, 4.5], "stiffness_error": "sum over FFT bins of (|G_FF|/k_virt - 1)^2",
                        "phase_error": "sum over FFT bins of (arg G_FF)^2, rad^2",
                        "delay_table": "per breakpoint, bins within +-0.25 Hz"}

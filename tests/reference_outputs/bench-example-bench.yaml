@@ -24,10 +24,16 @@ inertia_compensation:
     at_edge_of_grid: false
   from_model:
     mass_kg: 202.809
-    std_kg: 2.77947
+    std_kg: 8.5507
+    std_jackknife_kg: 0.577364
+    std_structures_kg: 8.5507
     experiment: uncompensated
+    structure: second-order
+    direct_mass_kg: 210.085
+    withheld: null
+    fitted_mass_kg: 202.809
     stiffness_error_uncompensated: 4.47955
-    stiffness_error_compensated: 5.3857e-05
+    stiffness_error_compensated: 5.38651e-05
     reduction_pct: 99.9988
 delay_compensation:
   delay_ms: 7.2822
@@ -92,30 +98,34 @@ delay_compensation:
     - frequency_Hz: 4.5
       delay_ms: 8.30232
   from_model:
-    delay_ms: 7.24057
-    std_ms: 0.106131
+    delay_ms: 7.24056
+    std_ms: 0.310415
+    std_jackknife_ms: 0.0274695
+    std_structures_ms: 0.310415
+    structure: second-order
     table:
     - frequency_Hz: 0.5
-      delay_ms: 5.61114
+      delay_ms: 5.61113
     - frequency_Hz: 1.0
-      delay_ms: 5.70482
+      delay_ms: 5.70481
     - frequency_Hz: 1.5
-      delay_ms: 5.87738
+      delay_ms: 5.87737
     - frequency_Hz: 2.0
-      delay_ms: 6.119
+      delay_ms: 6.11899
     - frequency_Hz: 2.5
-      delay_ms: 6.42992
+      delay_ms: 6.42991
     - frequency_Hz: 3.0
-      delay_ms: 6.81028
+      delay_ms: 6.81027
     - frequency_Hz: 3.5
       delay_ms: 7.26036
     - frequency_Hz: 4.0
       delay_ms: 7.78041
     - frequency_Hz: 4.5
       delay_ms: 8.21655
+    withheld: null
     with_inertia_mass_kg: 202.809
     phase_error_uncompensated: 2.06973
-    phase_error_compensated: 0.0192421
+    phase_error_compensated: 0.0192422
     reduction_pct: 99.0703
 ratio:
   experiment: ratio
@@ -2212,8 +2222,8 @@ feedback_sweeps:
         value: 98.7271
         std: 0.266741
       steering_damping_N_s_per_mm:
-        value: 4.15431
-        std: 0.011706
+        value: 4.1543
+        std: 0.0117061
     misfit_rms_rel: 0.019655
     correlations: {}
   g_fb:
@@ -2435,7 +2445,7 @@ feedback_sweeps:
       steering_damping_N_s_per_mm:
         value: 4.15715
         std: 0.0134934
-    misfit_rms_rel: 0.0226217
+    misfit_rms_rel: 0.0226218
     correlations: {}
   g_fb:
   - frequency_Hz: 0.233314
@@ -2635,29 +2645,29 @@ bench_model:
   fitted:
     moving_mass_kg:
       value: 202.348
-      std: 170.075
+      std: 174.3
     loop_frequency_Hz:
-      value: 159.261
-      std: 1103200.0
+      value: 158.633
+      std: 1109340.0
     loop_damping:
-      value: 1.826
-      std: 10694.8
+      value: 1.81991
+      std: 10747.2
     delay_ms:
-      value: 1.84071
-      std: 3905.23
+      value: 1.8385
+      std: 3972.19
   misfit_rms_rel: 0.0135411
   correlations:
-    moving_mass~loop_frequency: 0.997952
-    moving_mass~loop_damping: 0.99793
-    moving_mass~delay: 0.99807
+    moving_mass~loop_frequency: 0.998051
+    moving_mass~loop_damping: 0.998029
+    moving_mass~delay: 0.998164
     loop_frequency~loop_damping: 1.0
     loop_frequency~delay: 0.999998
     loop_damping~delay: 0.999998
   parameters:
     moving_mass_kg: 202.348
-    loop_frequency_Hz: 159.261
-    loop_damping: 1.826
-    delay_ms: 1.84071
+    loop_frequency_Hz: 158.633
+    loop_damping: 1.81991
+    delay_ms: 1.8385
     steering_stiffness_N_per_mm: 100.0
     steering_damping_N_s_per_mm: 1.5
     ratio_mm_per_rad: 8.0
@@ -2667,6 +2677,41 @@ bench_model:
     controller_period_us: 125.0
     ic_filter_T_D_ms: 1.25
     ic_filter_K_D: 1.0
+  structure_selection:
+    chosen: second-order
+    method: held-out frequency bands (4), the fewest parameters within 10 % of the best held-out misfit
+    plausible:
+    - second-order
+    - delay and lag
+    - second-order, gain
+    - feed-forward + PI
+    - second-order, gain + frame
+    structures:
+    - name: second-order
+      misfit: 0.0135411
+      heldout_misfit: 0.0135472
+      mass_kg: 202.809
+      delay_ms: 7.24056
+    - name: delay and lag
+      misfit: 0.0135332
+      heldout_misfit: 0.0135492
+      mass_kg: 202.837
+      delay_ms: 7.24234
+    - name: second-order, gain
+      misfit: 0.0135332
+      heldout_misfit: 0.0135491
+      mass_kg: 202.838
+      delay_ms: 7.24242
+    - name: feed-forward + PI
+      misfit: 0.013528
+      heldout_misfit: 0.0139802
+      mass_kg: 185.737
+      delay_ms: 6.62159
+    - name: second-order, gain + frame
+      misfit: 0.0135333
+      heldout_misfit: 0.0135536
+      mass_kg: 202.813
+      delay_ms: 7.24173
 criteria:
   band_Hz:
   - 0.5
