@@ -50,15 +50,22 @@ def test_one_page_holds_every_step_in_pipeline_order_with_its_figures_and_warnin
     assert (report / "report-fit-motor.html").is_file() and (report / "report-tune-pid.html").is_file()
 
 
-def _dom(page):
+def _load(page):
+    """(the DOM after the page's scripts ran, its console messages: console.log/error and uncaught errors)."""
     out = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=10000",
-                          "--dump-dom", page.as_uri()], capture_output=True, text=True, timeout=120)
-    return out.stdout
+                          "--enable-logging=stderr", "--v=0", "--dump-dom", page.as_uri()],
+                         capture_output=True, text=True, timeout=120)
+    return out.stdout, [ln for ln in out.stderr.splitlines() if ":CONSOLE" in ln]
+
+
+def _dom(page):
+    return _load(page)[0]
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
 def test_chromium_loads_every_figure_and_draws_the_page(report, tmp_path):
-    dom = _dom(report / "index.html")
+    dom, console = _load(report / "index.html")
+    assert console == [], console                                   # no console message, no script error
     m = re.search(r'data-figures-loaded="(\d+)" data-figures="(\d+)"', dom)
     assert m and m.group(1) == m.group(2) == "9", dom[:300]
     shot = tmp_path / "page.png"
@@ -78,3 +85,11 @@ def test_a_page_with_a_missing_figure_says_so(report, tmp_path):
     dom = _dom(copy / "index.html")
     assert 'data-figures-loaded="8" data-figures="9"' in dom
     assert "1 of 9 figures did not load" in dom
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+def test_the_console_check_sees_a_script_error(tmp_path):
+    page = tmp_path / "bad.html"
+    page.write_text("<html><body><script>undefinedFunction();</script></body></html>")
+    _, console = _load(page)
+    assert any("Uncaught ReferenceError" in ln for ln in console), console

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 
@@ -14,6 +15,21 @@ from .repeat import Repeatability
 from .residuals import PERIODIC, Analysis
 
 UNEXPLAINED_NOISE = 3.0      # base held-out error above this many noise floors is not noise
+
+
+class Found(NamedTuple):
+    """An effect diagnose found: its name and fitted parameters (docs/model.md names)."""
+
+    name: str
+    parameters: dict
+
+
+class HeldOut(NamedTuple):
+    """One experiment's held-out position RMS, base model and extended model."""
+
+    id: str
+    before: float
+    after: float
 
 
 @dataclass(frozen=True)
@@ -137,8 +153,8 @@ class Diagnosis:
         An effect name, "none" (adequate) or "unexplained".
     parameters : dict
         The cause's parameters (docs/model.md names).
-    found : tuple[tuple[str, dict], ...]
-        Every effect found, in order: (name, parameters) pairs.
+    found : tuple[Found, ...]
+        Every effect found, in order (name, parameters).
     before : float
         Held-out position RMS of the base model.
     after : float
@@ -149,7 +165,7 @@ class Diagnosis:
         Every round, the first one's candidates included.
     noise : float
         The floor the verdict is judged against (the larger of sensor noise and repeatability).
-    heldout : tuple[tuple[str, float, float], ...]
+    heldout : tuple[HeldOut, ...]
         Per experiment: (id, before, after) held-out RMS.
     traces : tuple[BeforeAfterTrace, ...]
         Measured and simulated signals per experiment.
@@ -170,13 +186,13 @@ class Diagnosis:
     """
     cause: str                       # an effect name, "none" (adequate) or "unexplained"
     parameters: dict
-    found: tuple[tuple[str, dict], ...]     # every effect found, in order
+    found: tuple[Found, ...]         # every effect found, in order
     before: float                    # held-out position RMS, base model
     after: float                     # held-out position RMS, extended model
     model: Model
     rounds: tuple[Round, ...]
     noise: float                     # the floor the verdict is judged against (the larger of the two below)
-    heldout: tuple[tuple[str, float, float], ...]   # per experiment: id, before, after
+    heldout: tuple[HeldOut, ...]     # per experiment: id, before, after
     traces: tuple[BeforeAfterTrace, ...]
     folds: str
     notes: tuple[str, ...]

@@ -46,7 +46,8 @@ from ..core.recording import RecordingSet
 from .linear_start import structure_start, widened
 from .repeat import repeatability
 from .residuals import PERIODIC, Analysis, Series, analyse
-from .result import UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Round  # noqa: F401 (re-exported)
+from .result import (UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Found, HeldOut,  # noqa: F401
+                     Round)
 from ..core.shots import Packed, pack
 from ..core.cluster import dask_executor
 from ..core.threads import tasks
@@ -621,7 +622,7 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
     noise = search.noise = max(sensor, rep.floor)
     notes = list(loaded_data.notes)
     rounds: list[Round] = []
-    found: list[tuple[str, dict]] = []
+    found: list[Found] = []
     current = model
     first_base = None
     last_cv = None
@@ -642,7 +643,7 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
             break
         (st, f), cv = win
         current = st.plant.model(f.result.x)
-        found.append((rnd.winner, dict(current.extension(rnd.winner).parameters)))
+        found.append(Found(rnd.winner, dict(current.extension(rnd.winner).parameters)))
         last_cv = cv
         if len(found) < max_effects and cv.rms < 0.9 * MIN_REMOVED_NOISE * noise:
             # no further effect can qualify: it would have to remove at least MIN_REMOVED_NOISE noise floors
@@ -670,7 +671,7 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
         if late is not None:
             (st, f), cv = late
             current = st.plant.model(f.result.x)
-            found, current, last_cv = story([("cogging", dict(current.extension("cogging").parameters))], current,
+            found, current, last_cv = story([Found("cogging", dict(current.extension("cogging").parameters))], current,
                                             cv)
     pair_cands: tuple[Candidate, ...] = ()
     if not found and max_effects >= 2 and base_cv.rms > UNEXPLAINED_NOISE * noise:
@@ -683,7 +684,7 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
             single = {c.name: c for c in first.candidates}
             names = sorted([e.name for e in st.effects if e.name not in carried],
                            key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
-            found, current, last_cv = story([(e, dict(pair_model.extension(e).parameters)) for e in names],
+            found, current, last_cv = story([Found(e, dict(pair_model.extension(e).parameters)) for e in names],
                                             pair_model, pcv)
     # the final model: the base when nothing was found, else the last winner's full fit
     if not found:
@@ -698,12 +699,12 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
         T0, W0 = per_experiment(search.packed, d, base_fit.theta, base_fit.speed)
         T1, W1 = per_experiment(search.packed, d, th_after, om_after)
         traces.append(BeforeAfterTrace(d.id, d.t, d.y, T0, T1, d.st.speed, W0, W1))
-    per = tuple((k, base_cv.per_exp[k], last_cv.per_exp.get(k, math.nan)) for k in base_cv.per_exp)
+    per = tuple(HeldOut(k, base_cv.per_exp[k], last_cv.per_exp.get(k, math.nan)) for k in base_cv.per_exp)
     if found:
-        cause = found[0][0]
+        cause = found[0].name
     else:
         cause = "unexplained" if base_cv.rms > UNEXPLAINED_NOISE * noise else "none"
-    params = found[0][1] if found else {}
+    params = found[0].parameters if found else {}
     # the free run (from each experiment's start, never restarted) of the model as given and of the final one;
     # the break-away ramps are evidence for the fits, not experiments a free run judges
     judged = loaded_data.fitted + loaded_data.validation
