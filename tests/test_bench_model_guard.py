@@ -7,7 +7,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from steerid.bench.calibrate import _model, _withheld, calibrate
+from steerid.bench.calibrate import _model, _over_repeats, _withheld, calibrate
 from steerid.bench.criteria import stiffness_error
 from steerid.io.recordings import read_set
 from support import ROOT
@@ -109,3 +109,23 @@ def test_a_collapsed_fit_is_withheld_not_answered():
     assert why and "collapsed" in why
     assert _withheld(0.01, 202.8, 2.7, 7.24e-3, 1e-4, 210.1) is None          # the shipped bench's figures
     assert "not determined" in _withheld(0.01, 20.0, 25.0, 7e-3, 1e-4, 25.0)
+
+
+def test_repeated_sweeps_check_the_model_answer(sweep):
+    """Two uncompensated sweeps of one bench (new noise): the answer's std covers their spread; two sweeps that
+    disagree (the second of a bench 25 % heavier: the rig changed between them) widen it past the answer's
+    own spread, named in std_sweeps."""
+    bench = (200, 1.0, 0.3, 20, 6e-3, 1.5e-3)
+
+    def sweep_of(b, seed):
+        rng = np.random.default_rng(seed)
+        G = _g_ff(sweep.f, *b) + rng.normal(0, 300, sweep.f.shape) + 1j * rng.normal(0, 300, sweep.f.shape)
+        return replace(sweep, id=f"s{seed}", G=G, k_virt=K, mass_c=0.0, t_dc=0.0)
+
+    first = sweep_of(bench, 0)
+    mo = _model(first, np.random.default_rng(1))
+    same = _over_repeats(mo, first, [sweep_of(bench, 1), sweep_of(bench, 2)])
+    assert same.sweeps == ("s0", "s1", "s2") and np.isfinite(same.mass_std_sweeps)
+    assert same.mass == mo.mass and same.mass_std >= max(mo.mass_std, same.mass_std_sweeps)
+    heavier = _over_repeats(mo, first, [sweep_of((250,) + bench[1:], 3)])
+    assert heavier.mass_std_sweeps > 10.0 and heavier.mass_std >= heavier.mass_std_sweeps

@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 from collections import Counter
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -153,6 +153,13 @@ class ModelOptimum:
         The same of the delay (s).
     plausible : tuple[str, ...]
         The structures that explain the sweep (held-out misfit within MAX_MISFIT of the virtual stiffness).
+    mass_std_sweeps : float
+        With repeated uncompensated sweeps: the sample std of the masses the chosen structure puts on each
+        (kg; nan with one sweep).
+    delay_std_sweeps : float
+        The same of the delay (s).
+    sweeps : tuple[str, ...]
+        The repeated sweeps it was checked over (empty with one).
     """
     id: str
     fit: BenchFit
@@ -172,6 +179,9 @@ class ModelOptimum:
     mass_std_structures: float = math.nan
     delay_std_structures: float = math.nan
     plausible: tuple = ()
+    mass_std_sweeps: float = math.nan
+    delay_std_sweeps: float = math.nan
+    sweeps: tuple = ()
 
     @property
     def usable(self) -> bool:
@@ -314,6 +324,27 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
                         tuple(r.name for r in plausible))
 
 
+def _over_repeats(mo: ModelOptimum, first: Guidance, others: list[Guidance]) -> ModelOptimum:
+    """The model's answer checked over repeated uncompensated sweeps: the chosen structure fitted to each, the
+    spread (sample std) of their optima joins the stated std; withheld again if it swamps the answer."""
+    from .structures import STRUCTURES, fit_structure
+    st = next(s for s in STRUCTURES if s.name == mo.structure)
+    opts = [(mo.mass, mo.delay)]
+    for g in others:
+        sf = fit_structure(st, g.f, g.G, g.k_virt, g.mass_c, g.t_dc)
+        if sf is not None:
+            opts.append(optimum(st, sf.x, g.f, g.k_virt))
+    if len(opts) < 2:
+        return mo
+    sd = np.std(np.array(opts), axis=0, ddof=1)
+    mass_std, delay_std = max(mo.mass_std, float(sd[0])), max(mo.delay_std, float(sd[1]))
+    misfit = next(r.misfit for r in mo.structures if r.name == mo.structure)
+    withheld = mo.withheld or _withheld(misfit, mo.mass, mass_std, mo.delay, delay_std, mo.mass_direct)
+    return replace(mo, mass_std=mass_std, delay_std=delay_std, mass_std_sweeps=float(sd[0]),
+                   delay_std_sweeps=float(sd[1]), sweeps=(first.id,) + tuple(g.id for g in others),
+                   withheld=withheld)
+
+
 MAX_MISFIT = 0.10        # RMS |G_model - G| / k_virt above which the bench model does not explain the sweep
 AGREE = 2.0              # the model's mass within this factor of the omega^2 term of G_FF (the loop's own
                          # omega^2 terms move the optimum 10-20 % from it on a feed-forward + PI bench; a
@@ -425,6 +456,9 @@ def calibrate(rs: RecordingSet, pvc_threshold: float = 0.05, seed: int = 0) -> B
     if gs:
         plain = [g for g in gs if g.mass_c == 0.0 and g.t_dc == 0.0]
         model = _model(plain[0] if plain else gs[0], rng)
+        same = [g for g in plain[1:] if g.k_virt == plain[0].k_virt]
+        if same:
+            model = _over_repeats(model, plain[0], same)
         if not plain:
             notes.append(f"no uncompensated guidance sweep; the bench model is fitted to {gs[0].id} "
                          f"with its compensation")

@@ -64,6 +64,7 @@ def bench_doc(res: BenchResult) -> dict:
           "from_model": None if mo is None else {
               "mass_kg": mo.mass if mo.usable else None, "std_kg": mo.mass_std if mo.usable else None,
               "std_jackknife_kg": mo.mass_std_jackknife, "std_structures_kg": mo.mass_std_structures,
+              "std_sweeps_kg": mo.mass_std_sweeps, "repeated_sweeps": list(mo.sweeps),
               "experiment": mo.id, "structure": mo.structure, "direct_mass_kg": mo.mass_direct,
               "withheld": mo.withheld,
               "fitted_mass_kg": mo.mass,
@@ -76,7 +77,8 @@ def bench_doc(res: BenchResult) -> dict:
           "from_model": None if mo is None else {
               "delay_ms": mo.delay * 1e3 if mo.usable else None, "std_ms": mo.delay_std * 1e3 if mo.usable else None,
               "std_jackknife_ms": mo.delay_std_jackknife * 1e3,
-              "std_structures_ms": mo.delay_std_structures * 1e3, "structure": mo.structure,
+              "std_structures_ms": mo.delay_std_structures * 1e3, "std_sweeps_ms": mo.delay_std_sweeps * 1e3,
+              "structure": mo.structure,
               "table": _table(mo.table) if mo.usable else [], "withheld": mo.withheld,
               "with_inertia_mass_kg": mo.mass,
               "phase_error_uncompensated": mo.phase_error[0], "phase_error_compensated": mo.phase_error[1],
