@@ -1,0 +1,40 @@
+"""calibrate-bench on reference benches it was not written for (tests/support/bench_benches.py: closed-form
+physics, no steerid.bench code): two feed-forward + PI force loops and a second-order loop, each clean, with a
+load cell drifting 40 N over the record, reading 1 % high, and with a frame mode at 40 Hz; 15 N of noise. Every
+answer against the brute-force optimum of the bench as its load cell reads it."""
+
+import warnings
+
+import numpy as np
+import pytest
+
+from steerid.bench.calibrate import calibrate
+from support.bench_benches import bench_set, brute_force
+
+K = 1e5
+BENCHES = {"ff-pi": dict(loop="ff-pi", m=200, kff=1.0, kp=0.3, ki=20, tau=6e-3, lag=1.5e-3),
+           "ff-pi weak": dict(loop="ff-pi", m=216, kff=0.9, kp=0.1, ki=3, tau=4e-3, lag=1e-3),
+           "second-order": dict(loop="second", m=190, fl=35.0, zeta=0.7, tau=6e-3, lag=0.0)}
+EFFECTS = {"clean": {}, "drift 40 N": {"drift_N": 40.0}, "gain 1.01": {"gain": 1.01}, "frame 40 Hz": {}}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("bench", list(BENCHES))
+def test_calibrate_bench_against_the_brute_force(bench):
+    """Measured (mass kg; brute force / sweeps / model +- std): ff-pi 172.0 / 172.0 / 152.3 +- 27.0, with drift
+    172.0 / 172.0 / 153.4 +- 28.3; ff-pi weak 247.0 / 247.4 / 234.7 +- 8.7; second-order 170.7 / 170.5 /
+    170.9 +- 0.9, with the frame 169.0 / 168.8 / 175.8 +- 4.6. The sweeps within 0.5 kg of the brute force on
+    all twelve; the model within 2.5 of its stated std (at most 1.5 seen on the mass, 2.1 on the delay)."""
+    for name, eff in EFFECTS.items():
+        b = dict(BENCHES[bench], frame=(40.0, 0.05)) if name.startswith("frame") else BENCHES[bench]
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            res = calibrate(bench_set(b, K, [150, 175, 200, 225, 250], [0, 4, 8, 12], 7, **eff))
+        mass_bf, delay_bf = brute_force(b, K, res.guidance[0].f, eff.get("gain", 1.0))
+        assert res.mass[1] == "sweeps" and res.mass[0] == pytest.approx(mass_bf, abs=max(1.0, 0.005 * mass_bf)), name
+        mo = res.model
+        if mo.usable:
+            assert abs(mo.mass - mass_bf) <= 2.5 * mo.mass_std, (name, mo.structure, mo.mass, mo.mass_std, mass_bf)
+            assert abs(mo.delay - delay_bf) <= 2.5 * mo.delay_std, (name, mo.delay, mo.delay_std, delay_bf)
+        else:
+            assert mo.withheld
