@@ -38,3 +38,35 @@ def test_calibrate_bench_against_the_brute_force(bench):
             assert abs(mo.delay - delay_bf) <= 2.5 * mo.delay_std, (name, mo.delay, mo.delay_std, delay_bf)
         else:
             assert mo.withheld
+
+
+@pytest.mark.slow
+def test_the_dcvar_table_against_the_brute_force():
+    """The frequency-dependent delay table (per breakpoint, bins within +-0.25 Hz) from delay sweeps at 0-28 ms
+    against the brute force at the same inertia-compensation mass. Measured: within 0.07 ms at 1.5-4.5 Hz on
+    both loops where the grid brackets the optimum; at 0.5-1 Hz the bins carry little phase and the table is off
+    by up to 1 ms; where the optimum is beyond the grid (the second-order loop at 4-4.5 Hz: 30.8 and 34.4 ms) the
+    table stops at its edge and a note says so. The model's table on the second-order loop: within 0.03 ms."""
+    from support.bench_benches import g_ff
+    tds = np.arange(0.0, 0.04, 1e-5)
+    for name in ("ff-pi", "second-order"):
+        b = BENCHES[name]
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            res = calibrate(bench_set(b, K, [150, 175, 200, 225, 250], [0, 4, 8, 12, 16, 20, 24, 28], 7))
+        f, mc = res.guidance[0].f, res.delay_grid.held
+
+        def brute(fb, mass):
+            sel = f[np.abs(f - fb) <= 0.25 + 1e-12]
+            return tds[int(np.argmin([np.sum(np.angle(g_ff(sel, b, K, mass, td)) ** 2) for td in tds]))]
+
+        edge = res.delay_grid.settings[-1]
+        for fb, d in res.table_grid:
+            bf = brute(fb, mc)
+            if fb >= 1.5 and bf < edge - 1e-9:
+                assert d == pytest.approx(bf, abs=0.2e-3), (name, fb, d, bf)
+            elif bf >= edge:
+                assert d == pytest.approx(edge) and any("edge of the sweeps' grid" in n for n in res.notes)
+        if name == "second-order":
+            for fb, d in res.model.table:
+                assert d == pytest.approx(brute(fb, res.model.mass), abs=0.1e-3), (fb, d)
