@@ -24,13 +24,22 @@ def test_calibrate_bench_against_the_brute_force(bench):
     """Measured (mass kg; brute force / sweeps / model +- std): ff-pi 172.0 / 172.0 / 152.3 +- 27.0, with drift
     172.0 / 172.0 / 153.4 +- 28.3; ff-pi weak 247.0 / 247.4 / 234.7 +- 8.7; second-order 170.7 / 170.5 /
     170.9 +- 0.9, with the frame 169.0 / 168.8 / 175.8 +- 4.6. The sweeps within 0.5 kg of the brute force on
-    all twelve; the model within 2.5 of its stated std (at most 1.5 seen on the mass, 2.1 on the delay)."""
+    all twelve; the model within 2.5 of its stated std (at most 1.5 seen on the mass, 2.1 on the delay). G_FF
+    as estimated within 1 % of k_virt RMS of the bench's (the noise: up to 3 % in a bin); a load cell drifting
+    40 N leaks up to 5 % into the lowest bins, and the answers hold."""
     for name, eff in EFFECTS.items():
         b = dict(BENCHES[bench], frame=(40.0, 0.05)) if name.startswith("frame") else BENCHES[bench]
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             res = calibrate(bench_set(b, K, [150, 175, 200, 225, 250], [0, 4, 8, 12], 7, **eff))
         mass_bf, delay_bf = brute_force(b, K, res.guidance[0].f, eff.get("gain", 1.0))
+        from support.bench_benches import g_ff
+        for g in res.guidance:                  # G_FF as estimated, against the bench's as its load cell reads it
+            truth = eff.get("gain", 1.0) * g_ff(g.f, b, K, g.mass_c, g.t_dc)
+            err = np.abs(g.G - truth) / K       # (a drifting cell leaks into the lowest bins: up to 5 % of k)
+            rms = float(np.sqrt(np.mean(err ** 2)))
+            assert rms < (0.02 if "drift" in name else 0.01) and np.max(err) < (0.06 if "drift" in name else 0.03), \
+                (name, g.id, rms, float(np.max(err)))
         assert res.mass[1] == "sweeps" and res.mass[0] == pytest.approx(mass_bf, abs=max(1.0, 0.005 * mass_bf)), name
         mo = res.model
         if mo.usable:
