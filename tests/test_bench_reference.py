@@ -55,7 +55,8 @@ def test_the_dcvar_table_against_the_brute_force():
     against the brute force at the same inertia-compensation mass. Measured: within 0.07 ms at 1.5-4.5 Hz on
     both loops where the grid brackets the optimum; at 0.5-1 Hz the bins carry little phase and the table is off
     by up to 1 ms; where the optimum is beyond the grid (the second-order loop at 4-4.5 Hz: 30.8 and 34.4 ms) the
-    table stops at its edge and a note says so. The model's table on the second-order loop: within 0.03 ms."""
+    table stops at its edge and a note says so. The model's table on the second-order loop: within 0.03 ms;
+    on a feed-forward + PI loop within 2.5 of its stated std per breakpoint."""
     from support.bench_benches import g_ff
     tds = np.arange(0.0, 0.04, 1e-5)
     for name in ("ff-pi", "second-order"):
@@ -76,6 +77,6 @@ def test_the_dcvar_table_against_the_brute_force():
                 assert d == pytest.approx(bf, abs=0.2e-3), (name, fb, d, bf)
             elif bf >= edge:
                 assert d == pytest.approx(edge) and any("edge of the sweeps' grid" in n for n in res.notes)
-        if name == "second-order":
-            for fb, d in res.model.table:
-                assert d == pytest.approx(brute(fb, res.model.mass), abs=0.1e-3), (fb, d)
+        for (fb, d), sd in zip(res.model.table, res.model.table_std):   # the model's, at its own mass
+            tol = 0.1e-3 if name == "second-order" else max(2.5 * sd, 0.1e-3)
+            assert d == pytest.approx(brute(fb, res.model.mass), abs=tol), (name, fb, d, sd)

@@ -160,6 +160,9 @@ class ModelOptimum:
         The same of the delay (s).
     sweeps : tuple[str, ...]
         The repeated sweeps it was checked over (empty with one).
+    table_std : tuple[float, ...]
+        Per breakpoint of ``table``, its std (s): the larger of the band jackknife and the plausible
+        structures' spread.
     """
     id: str
     fit: BenchFit
@@ -182,6 +185,7 @@ class ModelOptimum:
     mass_std_sweeps: float = math.nan
     delay_std_sweeps: float = math.nan
     sweeps: tuple = ()
+    table_std: tuple = ()
 
     @property
     def usable(self) -> bool:
@@ -316,12 +320,26 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
               0.5 * (max(r.delay for r in plausible) - min(r.delay for r in plausible)))
     mass_std, delay_std = float(max(boot[0], jk[0], spread[0])), float(max(boot[1], jk[1], spread[1]))
     direct = direct_mass(g)
-    return ModelOptimum(g.id, bf, mass, mass_std, delay, delay_std, structure_delay_table(st, x, f, k, mass),
+    table = structure_delay_table(st, x, f, k, mass)
+    # per breakpoint: the band jackknife of the chosen structure and the plausible structures' spread (each at
+    # its own optimum mass), the larger
+    names = {r.name for r in plausible}
+    others = [structure_delay_table(sf.structure, sf.x, f, k, optimum(sf.structure, sf.x, f, k)[0])
+              for sf in fits if sf.structure.name in names]
+    bands = [structure_delay_table(st, xb, f, k, mass) for xb in ch.band_x]
+    table_std = []
+    for i, _ in enumerate(table):
+        vals = np.array([t[i][1] for t in others if len(t) == len(table)])
+        jv = np.array([t[i][1] for t in bands if len(t) == len(table)])
+        half = 0.5 * float(np.ptp(vals)) if vals.size else 0.0
+        jstd = float(np.sqrt((jv.size - 1) / jv.size * np.sum((jv - jv.mean()) ** 2))) if jv.size > 1 else 0.0
+        table_std.append(max(half, jstd))
+    return ModelOptimum(g.id, bf, mass, mass_std, delay, delay_std, table,
                         (stiffness_error(st.g_ff(x, f, k), k), stiffness_error(st.g_ff(x, f, k, mass), k)),
                         (phase_error(st.g_ff(x, f, k)), phase_error(st.g_ff(x, f, k, mass, delay))),
                         direct, _withheld(ch.misfit, mass, mass_std, delay, delay_std, direct), st.name, rows,
                         float(jk[0]), float(jk[1]), float(spread[0]), float(spread[1]),
-                        tuple(r.name for r in plausible))
+                        tuple(r.name for r in plausible), table_std=tuple(table_std))
 
 
 def _over_repeats(mo: ModelOptimum, first: Guidance, others: list[Guidance]) -> ModelOptimum:

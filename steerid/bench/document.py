@@ -79,7 +79,8 @@ def bench_doc(res: BenchResult) -> dict:
               "std_jackknife_ms": mo.delay_std_jackknife * 1e3,
               "std_structures_ms": mo.delay_std_structures * 1e3, "std_sweeps_ms": mo.delay_std_sweeps * 1e3,
               "structure": mo.structure,
-              "table": _table(mo.table) if mo.usable else [], "withheld": mo.withheld,
+              "table": ([dict(row, std_ms=float(sd * 1e3)) for row, sd in zip(_table(mo.table), mo.table_std)]
+                        if mo.usable else []), "withheld": mo.withheld,
               "with_inertia_mass_kg": mo.mass,
               "phase_error_uncompensated": mo.phase_error[0], "phase_error_compensated": mo.phase_error[1],
               "reduction_pct": 100 * (1 - mo.phase_error[1] / mo.phase_error[0])}}

@@ -27,6 +27,8 @@ inertia_compensation:
     std_kg: 8.5507
     std_jackknife_kg: 0.577364
     std_structures_kg: 8.5507
+    std_sweeps_kg: null
+    repeated_sweeps: []
     experiment: uncompensated
     structure: second-order
     direct_mass_kg: 210.085
@@ -102,26 +104,36 @@ delay_compensation:
     std_ms: 0.310415
     std_jackknife_ms: 0.0274695
     std_structures_ms: 0.310415
+    std_sweeps_ms: null
     structure: second-order
     table:
     - frequency_Hz: 0.5
       delay_ms: 5.61113
+      std_ms: 0.0441726
     - frequency_Hz: 1.0
       delay_ms: 5.70481
+      std_ms: 0.0546832
     - frequency_Hz: 1.5
       delay_ms: 5.87737
+      std_ms: 0.0755816
     - frequency_Hz: 2.0
       delay_ms: 6.11899
+      std_ms: 0.108058
     - frequency_Hz: 2.5
       delay_ms: 6.42991
+      std_ms: 0.155169
     - frequency_Hz: 3.0
       delay_ms: 6.81027
+      std_ms: 0.220856
     - frequency_Hz: 3.5
       delay_ms: 7.26036
+      std_ms: 0.309987
     - frequency_Hz: 4.0
       delay_ms: 7.78041
+      std_ms: 0.428453
     - frequency_Hz: 4.5
       delay_ms: 8.21655
+      std_ms: 0.540297
     withheld: null
     with_inertia_mass_kg: 202.809
     phase_error_uncompensated: 2.06973
