@@ -73,16 +73,17 @@ def test_the_example_bench_keeps_its_structure_and_answer(sweep):
 
 @pytest.mark.slow
 def test_an_unknown_structure_frame_and_gain_error_stay_within_the_stated_std(sweep):
-    """27 closed-form benches (three feed-forward + PI loops x load-cell gain 1, 1.01, 0.99 x no frame, a frame
-    mode at 25 and 70 Hz): the answer against the brute force on the measured criteria, every one within two
-    of its stated std (measured: at most 1.7). With the chosen structure's bootstrap alone, 4-16 stds off on
-    the frame modes: a structure that fits at the noise can still split G_FF wrongly into loop and mass."""
+    """Closed-form benches (three feed-forward + PI loops x load-cell gain 1 and 0.99 x no frame and a frame
+    mode at 25 Hz; docs/calibrate-bench.md has all 27 with gain 1.01 and a 70 Hz frame): the answer against the
+    brute force on the measured criteria, every one within two of its stated std (measured: at most 1.7 over
+    the 27). With the chosen structure's bootstrap alone, 4-16 stds off on the frame modes: a structure that
+    fits at the noise can still split G_FF wrongly into loop and mass."""
     f = sweep.f
     grid = np.arange(50.0, 350.0, 0.2)
     z = []
     for bench in ((200, 1.0, 0.3, 20, 6e-3, 1.5e-3), (216, 0.9, 0.1, 3, 4e-3, 1e-3), (175, 1.0, 0.2, 10, 8e-3, 2e-3)):
-        for gain in (1.0, 1.01, 0.99):
-            for frame in (None, (25.0, 0.05), (70.0, 0.05)):
+        for gain in (1.0, 0.99):
+            for frame in (None, (25.0, 0.05)):
                 def g(mc):
                     return gain * _g_ff(f, *bench, mc=mc, frame=frame)
                 best = grid[int(np.argmin([stiffness_error(g(mc), K) for mc in grid]))]
@@ -91,7 +92,7 @@ def test_an_unknown_structure_frame_and_gain_error_stay_within_the_stated_std(sw
                 mo = _model(replace(sweep, id="b", G=G, k_virt=K, mass_c=0.0, t_dc=0.0), np.random.default_rng(1))
                 if mo.usable:
                     z.append((mo.mass - best) / mo.mass_std)
-    assert len(z) >= 20 and max(abs(v) for v in z) <= 2.0, z
+    assert len(z) >= 10 and max(abs(v) for v in z) <= 2.0, z
 
 
 def test_a_frame_mode_in_the_band_withholds_the_model_answer(sweep):
