@@ -26,7 +26,7 @@ from ..errors import NoAnswerError
 from .criteria import (amplitude_deviation_nominal, delay_table, g_ff, harmonic_phase, optimum_between,
                        phase_error, ratio_table, stiffness_error)
 from .fit import BenchFit, fit_feedback, fit_guidance
-from .structures import choose, fit_all, optimum, optimum_std
+from .structures import STRUCTURES, choose, fit_all, fit_structure, optimum, optimum_std
 from .structures import delay_table as structure_delay_table
 from .model import BenchModel, g_ff_model
 from .sim import feedback_run
@@ -323,9 +323,9 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
     table = structure_delay_table(st, x, f, k, mass)
     # per breakpoint: the band jackknife of the chosen structure and the plausible structures' spread (each at
     # its own optimum mass), the larger
-    names = {r.name for r in plausible}
-    others = [structure_delay_table(sf.structure, sf.x, f, k, optimum(sf.structure, sf.x, f, k)[0])
-              for sf in fits if sf.structure.name in names]
+    mass_of = {r.name: r.mass for r in plausible}
+    others = [structure_delay_table(sf.structure, sf.x, f, k, mass_of[sf.structure.name])
+              for sf in fits if sf.structure.name in mass_of]
     bands = [structure_delay_table(st, xb, f, k, mass) for xb in ch.band_x]
     table_std = []
     for i, _ in enumerate(table):
@@ -345,7 +345,6 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
 def _over_repeats(mo: ModelOptimum, first: Guidance, others: list[Guidance]) -> ModelOptimum:
     """The model's answer checked over repeated uncompensated sweeps: the chosen structure fitted to each, the
     spread (sample std) of their optima joins the stated std; withheld again if it swamps the answer."""
-    from .structures import STRUCTURES, fit_structure
     st = next(s for s in STRUCTURES if s.name == mo.structure)
     opts = [(mo.mass, mo.delay)]
     for g in others:

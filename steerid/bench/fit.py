@@ -19,6 +19,7 @@ from scipy.optimize import minimize_scalar
 from ..core.lsq import FitResult, fit
 from .criteria import phase_error, stiffness_error
 from .model import BenchModel, g_fb_model, g_ff_jacobian, g_ff_model
+from .structures import SECOND_ORDER, start_values, starts_for
 
 GUIDANCE_PARAMS = ("moving_mass", "loop_frequency", "loop_damping", "delay")
 FEEDBACK_PARAMS = ("steering_stiffness", "steering_damping")
@@ -65,21 +66,12 @@ def fit_guidance(f: np.ndarray, G: np.ndarray, k_virt: float, mass_c: float = 0.
     """Moving mass, force loop (frequency, damping) and delay from one guidance sweep's G_FF bins
     (``starts``: the starting points, by default four loop frequencies from a linear start)."""
     base = base or BenchModel()
-    w = 2 * math.pi * f
 
     def model_fn(m, ff):
         return g_ff_model(m, ff, k_virt, mass_c, t_dc)
 
-    # start: |G| ~ k - m_eff w^2 gives the mass, the phase slope the total lag
-    X = np.column_stack([np.ones_like(w), w**2])
-    c = np.linalg.lstsq(X, G.real, rcond=None)[0]
-    m0 = float(np.clip(-(c[1] - mass_c * c[0] / k_virt), 1.0, 5000.0))
-    lag = float(np.clip(np.median(-np.unwrap(np.angle(G)) / w), 1e-4, 0.04))
-    if starts is None:
-        starts = []
-        for fl in (15.0, 40.0, 100.0, 250.0):
-            tau = max(lag - 2 * 0.7 / (2 * math.pi * fl), 0.0)
-            starts.append([m0, fl, 0.7, tau])
+    if starts is None:          # the second-order structure's: mass from the omega^2 term, the phase's lag
+        starts = starts_for(SECOND_ORDER, *start_values(f, G, k_virt, mass_c))
     lb = [0.0, 2.0, 0.05, 0.0]
     ub = [1e4, 2000.0, 5.0, 0.1]
     return _fit_params(base, GUIDANCE_PARAMS, f, G, model_fn, k_virt, None, starts, lb, ub,

@@ -103,9 +103,10 @@ STRUCTURES = (
                                 ("lag_s", 0.0, 0.05), ("delay_s", 0.0, 0.1)), _ff_pi),
     _make("second-order, gain + frame", _GAIN + _LOOP2, _second_gain, frame=True),
 )
+SECOND_ORDER = STRUCTURES[0]          # the bench model's own loop (bench/model.py)
 
 
-def _starts(st: Structure, m0: float, lag: float) -> list[list[float]]:
+def starts_for(st: Structure, m0: float, lag: float) -> list[list[float]]:
     """Starting points: the mass from G_FF's omega^2 term, the phase's slope as the loop's total lag."""
     out = []
     if st.name.startswith("second-order"):
@@ -164,14 +165,20 @@ def _fit_one(st: Structure, f, G, k, mc, tdc, starts):
     return best
 
 
+def start_values(f, G, k, mc=0.0) -> tuple[float, float]:
+    """(mass, total lag) to start a fit from: the mass from the omega^2 term of Re G_FF, the lag from the
+    phase's slope."""
+    w = 2 * math.pi * f
+    c = np.linalg.lstsq(np.column_stack([np.ones_like(w), w**2]), G.real, rcond=None)[0]
+    m0 = float(np.clip(-(c[1] - mc * c[0] / k), 1.0, 5000.0))
+    lag = float(np.clip(np.median(-np.unwrap(np.angle(G)) / w), 1e-4, 0.04))
+    return m0, lag
+
+
 def fit_structure(st: Structure, f, G, k, mc=0.0, tdc=0.0, starts=None) -> StructureFit | None:
     """``st`` fitted to the bins, with its held-out band misfit; None when no start converges."""
     if starts is None:
-        w = 2 * math.pi * f
-        c = np.linalg.lstsq(np.column_stack([np.ones_like(w), w**2]), G.real, rcond=None)[0]
-        m0 = float(np.clip(-(c[1] - mc * c[0] / k), 1.0, 5000.0))
-        lag = float(np.clip(np.median(-np.unwrap(np.angle(G)) / w), 1e-4, 0.04))
-        starts = _starts(st, m0, lag)
+        starts = starts_for(st, *start_values(f, G, k, mc))
     full = _fit_one(st, f, G, k, mc, tdc, starts)
     if full is None:
         return None

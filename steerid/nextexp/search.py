@@ -66,8 +66,6 @@ class Candidate:
         (voltage, duration) pairs, as simulate's plan writes them.
     jtj : ndarray
         Its J'J on (J, b, Tc) (free initial speeds taken out), unscaled.
-    samples : int
-        Its residuals.
     levels : ndarray
         The pulls of its restored levels on (J, b, Tc) (columns sqrt(var) b, :func:`~.fisher.level_terms`).
     span_rad : float
@@ -83,7 +81,6 @@ class Candidate:
     start_rad: float
     sequence: tuple[tuple[float, float], ...]
     jtj: np.ndarray
-    samples: int
     levels: np.ndarray
     span_rad: float
     data: ExpData | None = None
@@ -174,7 +171,7 @@ def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str) -> tupl
 
 
 def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float, vmax: float,
-                travel: tuple[float, float], quantum: float | None, sigma_y2: float, sigma_u: float
+                travel: tuple[float, float], quantum: float | None, sigma_u: float
                 ) -> list[Candidate]:
     lo, hi = travel
     room = (hi - lo) * (1 - 2 * TRAVEL_MARGIN)
@@ -191,10 +188,10 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
                 continue
             start = lo + TRAVEL_MARGIN * (hi - lo) - float(np.min(th))
             d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}V-{hold:g}s")
-            r, Jx, Jz = jacobians(plant, x, (d,), quantum)
+            _, Jx, Jz = jacobians(plant, x, (d,), quantum)
             jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
             L, _ = level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)
-            out.append(Candidate(v, hold, start, seq, jtj, int(r.size), L, span, d))
+            out.append(Candidate(v, hold, start, seq, jtj, L, span, d))
     return out
 
 
@@ -273,7 +270,7 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     travel = (float(np.min(ys)), float(np.max(ys)))
     rate = float(np.median([1.0 / (d.t[1] - d.t[0]) for d in data.fitted]))
     vmax = rset.rig.voltage_limit_V or float(np.max(np.abs(np.concatenate([d.u for d in data.fitted]))))
-    cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_y2, sigma_u)
+    cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u)
     notes = []
     if not cands:
         raise NoAnswerError(f"no open-loop step fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "

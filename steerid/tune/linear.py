@@ -289,7 +289,7 @@ def _loop_matrix(p: LinearPlant, gains, tf: float) -> np.ndarray:
 
 def is_stable(p: LinearPlant, gains, tf: float = 0.0) -> bool:
     """Whether the loop of ``gains`` around ``p`` is stable (its eigenvalues; :func:`analyse` without margins)."""
-    return float(np.max(np.abs(np.linalg.eigvals(closed_loop_matrix(p, gains, tf))))) < 1.0 - 1e-9
+    return are_stable((p,), gains, tf)[0]
 
 
 def are_stable(plants, gains, tf: float = 0.0) -> list[bool]:
