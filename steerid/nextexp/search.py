@@ -243,27 +243,30 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     if np.any(x <= 0):
         raise NoAnswerError(f"the model's load has a zero parameter ({', '.join(f'{k} {v:g}' for k, v in zip(NAMES, x))}): "
                             "its relative standard error is not defined")
-    r, Jx, Jz = jacobians(plant, x, data.fitted, q)
-    rss = float(r @ r)
-    p = Jx.shape[1] + Jz.shape[1]
-    jtj_now = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
+    # one experiment at a time: its free initial speeds are its own, so the information (their Schur
+    # complements), the RSS and the restored levels' pulls (each with its own voltage noise) add
+    rss, n, p = 0.0, 0, len(NAMES)
+    jtj_now = np.zeros((len(NAMES), len(NAMES)))
+    pulls, left = [], 0.0
+    for d in data.fitted:
+        r_d, Jx_d, Jz_d = jacobians(plant, x, (d,), q)
+        rss += float(r_d @ r_d)
+        n += r_d.size
+        p += Jz_d.shape[1]
+        jtj_now += schur(Jx_d.T @ Jx_d, Jx_d.T @ Jz_d, Jz_d.T @ Jz_d)
+        L_d, left_d = level_terms(plant, x, d, q, d.u_sigma, Jx_d, Jz_d)
+        pulls.append(L_d)
+        left += left_d
     if np.linalg.matrix_rank(jtj_now) < len(NAMES):
         raise NoAnswerError("the set's loaded experiments do not determine J, b and Tc together (the information "
                             "matrix is singular): fit-load could not have fitted them")
     sig_u = [d.u_sigma for d in data.fitted if d.u_cuts is not None and d.u_sigma > 0]
     sigma_u = float(np.median(sig_u)) if sig_u else 0.0
-    # the levels as fit-load takes them: each experiment's own voltage noise, its own nuisance speeds
-    pulls, left = [], 0.0
-    for d in data.fitted:
-        _, Jx_d, Jz_d = jacobians(plant, x, (d,), q)
-        L_d, left_d = level_terms(plant, x, d, q, d.u_sigma, Jx_d, Jz_d)
-        pulls.append(L_d)
-        left += left_d
     L_now = np.hstack(pulls) if pulls else np.zeros((len(NAMES), 0))
     S_inv = np.linalg.pinv(jtj_now)
     v_in = max(left - float(np.sum(L_now * (S_inv @ L_now))), 0.0)   # the levels' residual the parameters leave
     floor = (q * q / 12.0) if q else 0.0
-    sigma_y2 = max((rss - v_in) / max(r.size - p, 1), floor, 1e-30)
+    sigma_y2 = max((rss - v_in) / max(n - p, 1), floor, 1e-30)
     now = _Now(jtj_now, L_now, sigma_y2)
     cov_now = now.cov(())
     ys = np.concatenate([d.y for d in data.fitted])
@@ -278,7 +281,7 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     chosen: list[Candidate] = []
     used = 0.0
     found = ()
-    floor = math.sqrt(rss / max(r.size, 1))
+    floor = math.sqrt(rss / max(n, 1))
     if competing is not None and competing[1]:
         found = tuple(pairs(base, competing[0], competing[1], data.fitted, [c.data for c in cands], q, floor))
         for pr in found:
