@@ -26,10 +26,11 @@ class StepRun:
     wrote: str = ""             # what the "wrote ..." line says, when more than ``out``
 
 
-def _claim(out: Path, report: Path | None, *inputs) -> None:
-    """Refuse, before any computation, outputs that would overwrite an input or someone else's files."""
+def _claim(out: Path, report: Path | None, *inputs, folder: bool = False) -> None:
+    """Refuse, before any computation, outputs that would overwrite an input or someone else's files
+    (``folder``: ``out`` is a set's folder, not a file)."""
     from .io.outputs import claim_dir, claim_file, mark
-    claim_file(out, inputs)
+    (claim_dir if folder else claim_file)(out, inputs)
     if report is not None:
         mark(claim_dir(report, inputs, option="--report"))
 
@@ -116,7 +117,7 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
     from .io.writeset import write_set
     from .simulation.command import run
     from .version import __version__
-    _claim_set(out, report, model, plan)
+    _claim(out, report, model, plan, folder=True)
     m = read_model(model) if model is not None else None
     doc = load_yaml(plan, "plan") if plan.is_file() else None
     if doc is None:
@@ -139,13 +140,6 @@ def import_step(import_map: Path, out: Path) -> StepRun:
     from .ingest.command import run
     path, sim = run(import_map, out)
     return StepRun(Path(path).parent, wrote=f"{len(sim.experiments)} experiments to {Path(path).parent}")
-
-
-def _claim_set(out: Path, report: Path | None, *inputs) -> None:
-    from .io.outputs import claim_dir, mark
-    claim_dir(out, [i for i in inputs if i is not None])
-    if report is not None:
-        mark(claim_dir(report, [i for i in inputs if i is not None], option="--report"))
 
 
 @dataclass(frozen=True)
