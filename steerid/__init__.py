@@ -8,7 +8,10 @@ use so that the command line starts fast:
 ('steerid.api', ['Result', '__version__', 'calibrate_bench'])
 """
 
+from . import jitcache
 from .version import __version__
+
+jitcache.check()         # numba's caches of kernels whose sources changed are dropped (see jitcache)
 
 __all__ = ["__version__", "Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose",
            "tune_pid", "calibrate_bench", "simulate", "compare", "to_control", "next_experiment",

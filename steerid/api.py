@@ -33,16 +33,19 @@ from .io.recordings import read_set as _read
 from .io.recordings import recording_set
 from .result import Result
 from .lazy import lazy
+from .core.threads import one_blas_thread
 from .models.params import Model
 from .version import __version__
 
 
 def _warns(step):
-    """The step's warnings also issued as :class:`~steerid.errors.SteeridWarning` (a notebook shows them; the
-    command line prints them as its "steerid: warning:" lines instead)."""
+    """The step on one BLAS thread (:func:`~steerid.core.threads.one_blas_thread`), its warnings also issued as
+    :class:`~steerid.errors.SteeridWarning` (a notebook shows them; the command line prints them as its
+    "steerid: warning:" lines instead)."""
     @functools.wraps(step)
     def run(*args, **kwargs):
-        res = step(*args, **kwargs)
+        with one_blas_thread():
+            res = step(*args, **kwargs)
         for w in res.warnings:
             warnings.warn(f"steerid {res.step}: {w}", SteeridWarning, stacklevel=2)
         return res
@@ -471,7 +474,8 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     from .nextexp.command import run
     rs = _set(rset)
     m, _ = _model(model)
-    return run(rs, m, budget_s, None if (m.load is None and m.motor is not None) else _competing(model), _name(model))
+    with one_blas_thread():
+        return run(rs, m, budget_s, None if (m.load is None and m.motor is not None) else _competing(model), _name(model))
 
 
 def import_set(import_map, out) -> RecordingSet:

@@ -111,12 +111,12 @@ def test_doctests(module, monkeypatch):
 
 # --- the import structure --------------------------------------------------------------------------
 # layers from the bottom; a module may import its own layer's packages only as listed in ORDER
-LAYERS = [{"errors", "version", "lazy", "models"}, {"effects"}, {"core"}, {"io"}, {"result"},
+LAYERS = [{"errors", "version", "lazy", "jitcache", "models"}, {"effects"}, {"core"}, {"io"}, {"result"},
           {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest", "compare", "nextexp"}, {"api"},
           {"steps"},
           {"batch"}, {"cli", "demo", "__main__", ""}]
 ORDER = {"load": {"motor"}, "diagnosis": {"load"}, "simulation": {"bench"}, "nextexp": {"motor"}, "__main__": {"cli"},
-         "": {"api", "version"}}
+         "": {"api", "version", "jitcache"}}
 
 
 def _graph():
@@ -184,3 +184,38 @@ def test_no_upward_imports_no_private_names_across_packages_no_cycles():
     for m in sorted(g):
         if m not in state:
             visit(m, [])
+
+
+def test_the_python_api_runs_blas_on_one_thread_unless_the_user_chose():
+    """From Python numpy is loaded before steerid can set the BLAS variables the command line sets: the steps
+    limit BLAS to one thread while they run (two BLAS threads beside steerid's two made diagnose on EMPS 25 s
+    instead of 16 s), and leave a user's own choice alone."""
+    import os
+    import subprocess
+    import sys
+    code = ("from threadpoolctl import threadpool_info\n"
+            "from steerid import api\n"
+            "def blas():\n"
+            "    return max([i['num_threads'] for i in threadpool_info() if i['user_api'] == 'blas'] or [0])\n"
+            "seen = []\n"
+            "@api._warns\n"
+            "def step():\n"
+            "    seen.append(blas())\n"
+            "    class R:\n"
+            "        warnings = ()\n"
+            "    return R()\n"
+            "step()\n"
+            "print(seen[0], blas())\n")
+    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
+                                                             "MKL_NUM_THREADS")}
+    inside, outside = map(int, subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                                              check=True, cwd=ROOT).stdout.split())
+    assert inside == 1
+    if (os.cpu_count() or 1) > 1:
+        assert outside > 1                          # (the test would pass on a machine that never had more)
+    env["OPENBLAS_NUM_THREADS"] = "2"
+    inside, _ = map(int, subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
+                                        check=True, cwd=ROOT).stdout.split())
+    assert inside == 2 or (os.cpu_count() or 1) == 1
+    for name in ("fit_motor", "fit_load", "diagnose", "tune_pid", "calibrate_bench", "compare"):
+        assert hasattr(getattr(steerid, name), "__wrapped__"), name

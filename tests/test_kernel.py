@@ -197,6 +197,35 @@ def test_expm_pair_equals_scipy():
             assert np.max(np.abs(gam - ref[:4, 4:])) < 1e-9 * max(h, np.max(np.abs(ref[:4, 4:])))
 
 
+@pytest.mark.parametrize("kc", [1.5e6, 8e7, 3.2e8])
+def test_a_cached_link_step_corrected_for_clock_jitter_equals_a_fresh_one(kc):
+    """A logger's clock jitters by 1e-8 s. The compliant link reuses its cached exact step for a sub-step up to
+    DT_SLACK / ||A|| longer or shorter and corrects it by a Taylor series: on EMPS's stiff fitted link (||A||
+    5e6/s) that correction, not a new matrix exponential, is what a jittered step gets, and it must equal the
+    freshly computed step (both moving, no stop): to 1e-10 of the state (three Taylor terms would leave 6e-6
+    at EMPS's jitter, the fresh exponential's own squaring rounds at 1e-12)."""
+    from steerid.models.layout import DT_SLACK, N_S, S_KEY
+    from steerid.models.link import link_exact
+    E = ext_array(JM=14.3, JL=81.0, BL=215.0, TCP=20.3, TCN=20.3, A=1.0)
+    from steerid.effects.compliance import EFFECT
+    EFFECT.apply(E, {"stiffness": kc, "damping": 1.6e4}, None)
+    h0 = 1e-3
+    for jitter in (2e-8, -4e-8, 3e-7):
+        st = np.zeros(N_S)
+        st[S_KEY + 3] = math.inf
+        st[:4] = (0.1, 0.05, 0.1 - 2e-7, 0.05)
+        warm = st.copy()
+        assert link_exact(warm, 120.0, 0.0, h0, E)              # the cache now holds the step h0
+        cached, fresh = warm.copy(), warm.copy()
+        fresh[S_KEY + 3] = math.inf
+        assert link_exact(cached, 120.0, 0.0, h0 + jitter, E) and link_exact(fresh, 120.0, 0.0, h0 + jitter, E)
+        reused = abs(jitter) * warm[S_KEY + 3] <= DT_SLACK
+        assert reused == (cached[S_KEY] == h0)                   # reused where it is within DT_SLACK
+        scale = np.abs(fresh[:4]) + np.abs(fresh[:4] - warm[:4])
+        assert np.all(np.abs(cached[:4] - fresh[:4]) <= 1e-10 * scale + 1e-18), (kc, jitter)
+    if kc <= 8e7:
+        assert abs(2e-8) * warm[S_KEY + 3] <= DT_SLACK             # EMPS's link and jitter: a reuse
+
 def _jittered(t_end, rate, seed):
     t = np.arange(0, t_end, 1.0 / rate)
     t[1:] += np.random.default_rng(seed).normal(0, 2e-5 / rate, t.size - 1)    # a logger's clock

@@ -145,3 +145,33 @@ def test_every_public_class_has_its_own_docstring_and_the_results_an_attributes_
             n.strip() for line in re.findall(r"^([\w, ]+) :", section, re.M) for n in line.split(",")}
         missing = [f.name for f in dataclasses.fields(cls) if f.name not in listed]
         assert not missing, (cls.__name__, missing)
+
+
+def test_every_file_with_numba_kernels_is_watched_by_the_cache_guard(tmp_path):
+    """numba keys a cached kernel by its own file only, so a caller keeps an edited callee's old code
+    (steerid/jitcache.py): every file that imports numba is among the guard's sources, and an edit of one
+    empties the caches and rewrites the stamp."""
+    from steerid import jitcache
+    watched = set(jitcache.sources())
+    with_numba = {p.resolve() for p in (ROOT / "steerid").rglob("*.py") if "from numba import" in p.read_text()
+                  or "import numba" in p.read_text()}
+    assert with_numba and with_numba <= watched, sorted(str(p) for p in with_numba - watched)
+    # the guard on a copy of the package's layout: an edited source drops the caches beside it
+    import shutil
+    root = tmp_path / "pkg"
+    shutil.copytree(ROOT / "steerid" / "models", root / "models", ignore=shutil.ignore_patterns("__pycache__"))
+    cache = root / "models" / "__pycache__"
+    cache.mkdir()
+    (cache / "kernel.advance-1.py311.nbi").write_text("")
+    (cache / "kernel.advance-1.py311.1.nbc").write_text("")
+    old_root, old_stamp = jitcache.ROOT, jitcache.STAMP
+    try:
+        jitcache.ROOT, jitcache.STAMP = root, root / "__pycache__" / "numba-sources.stamp"
+        assert jitcache.check() and not list(cache.glob("*.nb*"))       # no stamp yet: dropped, stamp written
+        (cache / "kernel.advance-1.py311.nbi").write_text("")
+        assert not jitcache.check() and list(cache.glob("*.nbi"))        # nothing changed: kept
+        src = root / "models" / "link.py"
+        src.write_text(src.read_text() + "\n# edited\n")
+        assert jitcache.check() and not list(cache.glob("*.nb*"))       # an edit: dropped
+    finally:
+        jitcache.ROOT, jitcache.STAMP = old_root, old_stamp

@@ -251,9 +251,10 @@ def finite_residual(r: np.ndarray, y: np.ndarray) -> np.ndarray:
     return r
 
 
-def predict(sim: Simulator, packed: Packed, x: np.ndarray):
+def predict(sim: Simulator, packed: Packed, x: np.ndarray, tol: float = 1e-8):
     """Simulate at ``x``; free initial states (states, not parameters: speeds of windows, starts in the
-    slack) are fitted with ``x`` held. Returns (theta, speed, w0, s0)."""
+    slack) are fitted with ``x`` held, to the relative tolerance ``tol`` of the cost and of the states
+    (least_squares' ftol and xtol). Returns (theta, speed, w0, s0)."""
     x = np.asarray(x, float)
     slack = _slack_shots(sim, packed)
     nf, ns = packed.n_free, slack.size
@@ -272,7 +273,7 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray):
         fun, opts = resid, {"workers": columns()}
         if nf + ns > 1:
             fun, opts = sparse_jacobian(resid, _sparsity(packed, 0, ns), bounds, None, columns())
-        sol = least_squares(fun, z0, x_scale="jac", bounds=bounds, **opts)
+        sol = least_squares(fun, z0, x_scale="jac", bounds=bounds, ftol=tol, xtol=tol, **opts)
         _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, slack)
     th, om = sim(x, packed, w0, s0)
     return th, om, w0, s0

@@ -67,3 +67,20 @@ def columns() -> Callable | None:
     """The map for a Jacobian's finite-difference columns (scipy's ``workers``), None on one core."""
     pool = _pool("jac")
     return pool.map if pool is not None else None
+
+
+BLAS_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def one_blas_thread():
+    """A context in which BLAS runs on one thread, unless the user chose its threads (one of BLAS_VARS set).
+
+    steerid's matrices are small and its own two threads keep the cores busy: BLAS's threads beside them
+    contend (diagnose on EMPS from Python: 25 s against 16 s with one BLAS thread). The command line sets
+    the variables before numpy loads; the Python API, called where numpy is already loaded, limits here.
+    """
+    import contextlib
+    if any(v in os.environ for v in BLAS_VARS):
+        return contextlib.nullcontext()
+    from threadpoolctl import threadpool_limits
+    return threadpool_limits(1, user_api="blas")

@@ -59,11 +59,16 @@ HOLD_REL = 1e-9             # a held parameter's range in its first fit, relativ
 MIN_EXPLAINED = 0.5          # a cause removes at least this share of the held-out squared error above noise
 MIN_EXPLAINED_ALL = 0.8      # ... and with whatever is found after it, this share, unless it leaves only noise
 TIE_PCT = 10.0
+SAME_REL = 1e-6             # held-out errors this close are the same number (_by_heldout)
 CV_TOP = 3
 PAIR_TOP = 4                 # pairs are formed from this many of the best single candidates by BIC
 MAX_FOLDS = 4
 FINE_DIFF_STEP = 1e-3        # relative Jacobian step for models on the fine-step path
 CANDIDATE_FTOL = 1e-6        # a candidate's fit stops when its cost changes by less (its BIC then moves < 0.01)
+# the held-out windows' free initial speeds are fitted to this relative tolerance: their cost to 1e-4 moves the
+# held-out RMS by 5e-5 of itself (the rules compare it in tens of per cent), and the 1e-8 default took 60 to 100
+# evaluations on EMPS's stick-slip windows for nothing more
+CV_STATE_TOL = 1e-4
 MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
 
 
@@ -195,7 +200,7 @@ class _Search:
             if x is None:
                 x = st.fit(pack(train), full.result.x).result.x
             tp = pack(test)
-            th = predict(st.plant, tp, x)[0]
+            th = predict(st.plant, tp, x, tol=CV_STATE_TOL)[0]
             units.update(_unit_sse(tp, th, self.by_exp))
             r = (th - tp.y)[tp.fitted]
             n += r.size
@@ -414,7 +419,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     base_cv = base_job.result() if not refit else search.cv(base_st, base_fit)
     cvs = {name: job.result() for name, job in cv_jobs.items()}
     _score(search, cands, base_cv, cvs)
-    qual = sorted([c for c in cands if c.qualifies], key=lambda c: c.heldout_rms)
+    qual = _by_heldout([c for c in cands if c.qualifies])
     winner = qual[0] if qual else None
     ties = tuple(c.name for c in qual[1:] if c.heldout_rms <= winner.heldout_rms * (1 + TIE_PCT / 100))
     after_an = None
@@ -429,6 +434,17 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     if not search.first_fits:
         search.first_fits = fits
     return rnd, win_info, (base_st, base_fit, base_cv), ratio
+
+
+def _by_heldout(qual: list) -> list:
+    """Qualifying candidates by held-out error; those equal to the best within SAME_REL (a constant load and
+    friction per direction in a rigid model: the same torque, the same numbers to six digits) in the order of
+    the fewest parameters of their own, then by name, so that rounding does not choose between them."""
+    if not qual:
+        return []
+    best = min(c.heldout_rms for c in qual)
+    return sorted(qual, key=lambda c: (max(c.heldout_rms, best * (1 + SAME_REL)), len(effects.get(c.name).params),
+                                       c.name))
 
 
 def _removes(before: Analysis, after: Analysis) -> tuple[str, ...]:

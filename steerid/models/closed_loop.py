@@ -21,6 +21,7 @@ import numpy as np
 from numba import njit
 
 from .ext_kernel import _advance_p, _exact_params, _rigid_exact
+from .kernel import N_CACHE
 from .layout import N_S, S_KEY
 
 
@@ -89,6 +90,7 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, ra
     raw_tick = np.empty(n_ticks)
     st = np.zeros(N_S)
     p_exact, rigid = _exact_params(E), _rigid_exact(E)
+    cc = np.full(N_CACHE, np.nan)              # the exact kernel's coefficient cache
     st[S_KEY + 3] = math.inf          # no exact link step cached yet
     st[0] = theta0
     st[2] = theta0
@@ -117,7 +119,7 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, ra
         if head != tail and pend_t[head % m] <= t_ev:
             t_ev, kind = pend_t[head % m], 0
         if t_ev > t_now:
-            _advance_p(st, applied, t_ev - t_now, E, p_exact, rigid)
+            _advance_p(st, applied, t_ev - t_now, E, p_exact, rigid, cc)
             t_now = t_ev
         if kind == 0:
             applied = pend_u[head % m]

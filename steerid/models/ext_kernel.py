@@ -33,7 +33,7 @@ import numpy as np
 from numba import njit
 
 from .bodies import body_step, drive_torque
-from .kernel import N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
+from .kernel import N_CACHE, N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
 from .layout import (MODE_BACKLASH, MODE_COMPLIANCE, MODE_RIGID, N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_COG, X_DBN, X_DC,
                      X_GAP, X_GRAV, X_H, X_HL, X_JL, X_JM, X_K, X_KC, X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP,
                      X_TLIM, X_TSX, X_WS, X_X0, angle_dependent, angle_torques)
@@ -61,11 +61,12 @@ def _exact_params(E):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def _advance_p(st, u, h_total, E, p, rigid):
+def _advance_p(st, u, h_total, E, p, rigid, cc):
     """Advance state st = [th_m, w_m, th_l, w_l, T, engaged] by h_total with input u; ``p`` the exact
-    kernel's parameters (:func:`_exact_params`) and ``rigid`` whether it applies (:func:`_rigid_exact`)."""
+    kernel's parameters (:func:`_exact_params`), ``rigid`` whether it applies (:func:`_rigid_exact`) and ``cc``
+    its coefficient cache."""
     if rigid:
-        th, w = advance(st[0], st[1], u, h_total, p)
+        th, w = advance(st[0], st[1], u, h_total, p, cc)
         st[0], st[1], st[2], st[3] = th, w, th, w
         return
     if E[X_MODE] == MODE_BACKLASH and not angle_dependent(E) and slack_exact(st, u, h_total, E):
@@ -181,15 +182,16 @@ def run_from(seg_t, seg_u, t_out, st, E):
     th[0], om[0] = st[0], st[1]
     t_now = t_out[0]
     p, rigid = _exact_params(E), _rigid_exact(E)
+    cc = np.full(N_CACHE, np.nan)
     for k in range(1, n):
         t_end = t_out[k]
         while j + 1 < m and seg_t[j + 1] < t_end:
             tb = seg_t[j + 1]
             if tb > t_now:
-                _advance_p(st, seg_u[j], tb - t_now, E, p, rigid)
+                _advance_p(st, seg_u[j], tb - t_now, E, p, rigid, cc)
                 t_now = tb
             j += 1
-        _advance_p(st, seg_u[j], t_end - t_now, E, p, rigid)
+        _advance_p(st, seg_u[j], t_end - t_now, E, p, rigid, cc)
         t_now = t_end
         th[k], om[k] = st[0], st[1]
     return th, om

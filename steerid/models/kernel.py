@@ -27,6 +27,7 @@ from numba import njit
 
 P_J, P_B, P_TC, P_A, P_C, P_TLIM, P_TCN, P_LOAD, P_BN = range(9)
 N_P = 9
+N_CACHE = 5             # advance's coefficient cache: one per simulation (threads must not share one)
 _MAX_EVENTS = 64
 
 
@@ -87,9 +88,26 @@ def _regime(u, w, s, p):
     return 0
 
 
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def _coeffs(B, h, cc):
+    """(exp(-B h), _phi(B, h), _psi(B, h)): from the cache ``cc`` = [h, B, the three] when it holds this B and h,
+    else computed and cached. A log's samples mostly share one interval and one regime: the three
+    transcendental functions are then computed once, not per sample (the rigid kernel 3-4x faster)."""
+    if cc[0] == h and cc[1] == B:
+        return cc[2], cc[3], cc[4]
+    e, f, g = math.exp(-B * h), _phi(B, h), _psi(B, h)
+    cc[0], cc[1], cc[2], cc[3], cc[4] = h, B, e, f, g
+    return e, f, g
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
-def advance(theta, w, u, h, p):
-    """State (theta, w) after time ``h`` with constant input ``u``; exact."""
+def advance(theta, w, u, h, p, cc):
+    """State (theta, w) after time ``h`` with constant input ``u``; exact. ``cc``: the simulation's coefficient
+    cache (N_CACHE floats, NaN when new: :func:`_coeffs`).
+
+    The speed is monotone within a regime, so it reaches zero (or a torque-limit boundary) within the
+    interval exactly when its value at the interval's end lies on the other side: only then is the event's
+    time (a logarithm) computed."""
     J, a, c, Tlim, load = p[P_J], p[P_A], p[P_C], p[P_TLIM], p[P_LOAD]
     remaining = h
     for _ in range(_MAX_EVENTS):
@@ -116,10 +134,12 @@ def advance(theta, w, u, h, p):
         else:
             A = (reg * Tlim - s * Tc - load) / J
             B = b / J
+        e, f, g = _coeffs(B, remaining, cc)
+        w_end = w * e + A * f                 # the speed at the interval's end if no event comes first
         t_ev = remaining
         event = 0
         w_event = 0.0
-        if w != 0.0:
+        if w != 0.0 and not w_end * s > 0.0:
             tz = _time_to(w, 0.0, A, B)
             if tz < t_ev:
                 t_ev, event, w_event = tz, 1, 0.0
@@ -127,18 +147,21 @@ def advance(theta, w, u, h, p):
             if reg == 0:
                 for sign in (1.0, -1.0):
                     wb = (a * u - sign * Tlim) / c
+                    if (w - wb) * (w_end - wb) <= 0.0:
+                        tb = _time_to(w, wb, A, B)
+                        if tb < t_ev:
+                            t_ev, event, w_event = tb, 2, wb
+            else:
+                wb = (a * u - reg * Tlim) / c
+                if (w - wb) * (w_end - wb) <= 0.0:
                     tb = _time_to(w, wb, A, B)
                     if tb < t_ev:
                         t_ev, event, w_event = tb, 2, wb
-            else:
-                wb = (a * u - reg * Tlim) / c
-                tb = _time_to(w, wb, A, B)
-                if tb < t_ev:
-                    t_ev, event, w_event = tb, 2, wb
-        theta += w * _phi(B, t_ev) + A * _psi(B, t_ev)
         if event == 0:
-            w = w * math.exp(-B * t_ev) + A * _phi(B, t_ev)
+            theta += w * f + A * g
+            w = w_end
         else:
+            theta += w * _phi(B, t_ev) + A * _psi(B, t_ev)
             w = w_event
         remaining -= t_ev
     # pathological event storm (never seen in tests): finish in the last regime
@@ -161,8 +184,9 @@ def simulate_zoh(t, u, theta0, w0, p):
     om = np.empty(n)
     theta, w = theta0, w0
     th[0], om[0] = theta, w
+    cc = np.full(N_CACHE, np.nan)
     for k in range(n - 1):
-        theta, w = advance(theta, w, u[k], t[k + 1] - t[k], p)
+        theta, w = advance(theta, w, u[k], t[k + 1] - t[k], p, cc)
         th[k + 1], om[k + 1] = theta, w
     return th, om
 

@@ -29,7 +29,8 @@ MODE_BACKLASH = 2.0       # a gap: the bodies move apart until the slack is take
 # (the sub-step, drive damping and steering damping it is for, and ||A||; Phi, Gam and A, 16 numbers each)
 S_KEY, S_PHI, S_GAM, S_A = 6, 10, 26, 42
 N_S = 58
-DT_SLACK = 0.01        # a sub-step within 0.01 / ||A|| of the cached one: the cached step plus a Taylor correction
+DT_SLACK = 0.5         # a sub-step within 0.5 / ||A|| of the cached one: the cached step plus a Taylor correction
+#                       (a logger's clock jitters by 1e-8 s: a stiff link's ||A|| of 5e6/s made every step a new expm)
 
 
 def ext_array(**values: float) -> np.ndarray:

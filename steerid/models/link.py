@@ -25,6 +25,7 @@ from .layout import (DT_SLACK, S_A, S_GAM, S_KEY, S_PHI, X_BL, X_BM, X_DBN, X_DC
                      X_TCM, X_TCN, X_TCP, X_TSX, X_WS, X_X0)
 
 TERMS = 12
+TAYLOR_TOL = 1e-14     # a cached step's Taylor correction stops when its next term is this small, relative
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
@@ -101,16 +102,21 @@ def link_matrix(Jm, Bm, Jl, Bl, kc, dc, k, A):
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def taylor_rest(st, z0, z1, z2, z3, f1, f3, delta):
-    """z advanced by a short ``delta`` (|A delta| <= DT_SLACK): three Taylor terms of dz/dt = A z + f
-    (truncation below 1e-9 relative)."""
+    """z advanced by a short ``delta`` (|A delta| <= DT_SLACK): the Taylor series of dz/dt = A z + f, summed
+    until its next term is below TAYLOR_TOL of the state's scale (about 5 terms at |A delta| = 0.01, 14 at 0.5)."""
     A = S_A
     v0 = st[A] * z0 + st[A + 1] * z1 + st[A + 2] * z2 + st[A + 3] * z3
     v1 = st[A + 4] * z0 + st[A + 5] * z1 + st[A + 6] * z2 + st[A + 7] * z3 + f1
     v2 = st[A + 8] * z0 + st[A + 9] * z1 + st[A + 10] * z2 + st[A + 11] * z3
     v3 = st[A + 12] * z0 + st[A + 13] * z1 + st[A + 14] * z2 + st[A + 15] * z3 + f3
+    x = abs(delta) * st[S_KEY + 3]                     # |A delta|: the n-th term is at most x^n / n! of the first
+    bound = 1.0
     c = delta
-    for n in range(1, 4):
+    for n in range(1, 40):
         z0, z1, z2, z3 = z0 + c * v0, z1 + c * v1, z2 + c * v2, z3 + c * v3
+        bound *= x / (n + 1)
+        if bound < TAYLOR_TOL:
+            break
         c *= delta / (n + 1)
         w0 = st[A] * v0 + st[A + 1] * v1 + st[A + 2] * v2 + st[A + 3] * v3
         w1 = st[A + 4] * v0 + st[A + 5] * v1 + st[A + 6] * v2 + st[A + 7] * v3
