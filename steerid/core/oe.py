@@ -45,12 +45,13 @@ class OEFit:
     full: FitResult | None = None  # every unknown (parameters, then initial states), with the Jacobian
     bounds: tuple[np.ndarray, np.ndarray] | None = None   # of every unknown
 
-    def without(self, shots_out) -> np.ndarray | None:
+    def without(self, shots_out, clip: bool = False) -> np.ndarray | None:
         """The physical parameters refitted without ``shots_out`` (shots of ``packed``), by one
         Gauss-Newton step from this fit: exact for a model linear in its unknowns, and the standard
         approximate leave-out refit otherwise (the unknowns move little when one experiment of many
         is left out). Unknowns at a bound stay there; None when the step would cross a bound
-        (then only a real refit answers). The normal equations of all the data are formed once; each
+        (then only a real refit answers; with ``clip`` the step cut at the bounds instead, the approximate
+        answer where a real refit costs too much). The normal equations of all the data are formed once; each
         leave-out takes off the left-out rows' share, so n leave-outs cost n times those rows, not n
         times the data."""
         if self.full is None or self.full.jac is None:
@@ -62,7 +63,7 @@ class OEFit:
         N, g = self._normal
         No, go = normal_equations(self.full.jac, self.full.residuals, left)
         z = self.full.x
-        step = gauss_newton_step(N - No, g - go, z, self.bounds, np.diag(N), n_dense=self.result.x.size)
+        step = gauss_newton_step(N - No, g - go, z, self.bounds, np.diag(N), n_dense=self.result.x.size, clip=clip)
         if step is None:
             return None
         return (z + step)[: self.result.x.size]
@@ -93,7 +94,8 @@ def normal_equations(jac, resid: np.ndarray, rows: np.ndarray | None) -> tuple[n
 
 
 def gauss_newton_step(N: np.ndarray, g: np.ndarray, z: np.ndarray, bounds: tuple[np.ndarray, np.ndarray] | None,
-                      scale: np.ndarray | None = None, n_dense: int | None = None) -> np.ndarray | None:
+                      scale: np.ndarray | None = None, n_dense: int | None = None,
+                      clip: bool = False) -> np.ndarray | None:
     """The Gauss-Newton step from ``z`` of the least-squares problem with normal equations N = J'J, g = J'r:
     unknowns the rows do not depend on, and unknowns at a bound, do not move. None when the step leaves the
     bounds or the problem does not determine it (the normal matrix, scaled to a unit diagonal, has an eigenvalue
@@ -104,7 +106,9 @@ def gauss_newton_step(N: np.ndarray, g: np.ndarray, z: np.ndarray, bounds: tuple
     ``n_dense``: the unknowns after the first ``n_dense`` may be coupled only to those (each shot's initial
     speed moves its own rows only); where their block of N is diagonal the step is solved through the Schur
     complement of that block, p x p instead of the whole matrix (120 effort logs: 400 unknowns, 21 ms an
-    eigendecomposition, for 3 parameters)."""
+    eigendecomposition, for 3 parameters).
+
+    ``clip``: a step that leaves the bounds is cut at them (each unknown on its own) instead of None."""
     sq = np.diag(N).copy()
     ref = sq if scale is None else scale
     free = sq > 1e-12 * ref
@@ -138,7 +142,7 @@ def gauss_newton_step(N: np.ndarray, g: np.ndarray, z: np.ndarray, bounds: tuple
         x = v @ ((v.T @ gs) / lam)
     dz[cols] = -x * d
     if bounds is not None and (np.any(z + dz < bounds[0]) or np.any(z + dz > bounds[1])):
-        return None
+        return np.clip(z + dz, bounds[0], bounds[1]) - z if clip else None
     return dz
 
 

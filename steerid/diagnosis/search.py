@@ -69,6 +69,12 @@ CANDIDATE_FTOL = 1e-6        # a candidate's fit stops when its cost changes by 
 # held-out RMS by 5e-5 of itself (the rules compare it in tens of per cent), and the 1e-8 default took 60 to 100
 # evaluations on EMPS's stick-slip windows for nothing more
 CV_STATE_TOL = 1e-4
+# a set of many experiments (120 effort logs): each candidate's starts are judged, and its first fit run, on every
+# k-th experiment (at most SCREEN_EXPS of them), and that answer is polished on all the data: the same optimum from a
+# start beside it, for a tenth of the simulations of the whole set
+SCREEN_MIN_EXPS = 24
+SCREEN_EXPS = 12
+POLISH_NFEV = 15             # solver evaluations of that polish (a start beside the optimum needs a few)
 MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
 
 
@@ -158,6 +164,7 @@ class _Search:
         self.idim_data: tuple = data  # the experiments with the inverse-dynamics starts' states
         self.shots = make_shots(data, window, quantum)
         self.packed = pack(self.shots)
+        self.screen, self.screen_idx = _screen(data, self.shots)
         # held-out units: whole experiments where there are runs from rest to rest (a long log among them is
         # one unit too), else the windows of the long logs
         self.by_exp = any(d.kind in SINGLE_SHOT for d in data)
@@ -196,7 +203,9 @@ class _Search:
         sq: dict[str, list[float]] = {}
         n = 0
         for train, test in self._splits():
-            x = full.without(test)
+            # (on a screened set, the one-step refit cut at the bounds where it crosses them: a real refit of three
+            # quarters of 120 logs per fold cost 25 s for one candidate)
+            x = full.without(test, clip=self.screen is not None)
             if x is None:
                 x = st.fit(pack(train), full.result.x).result.x
             tp = pack(test)
@@ -220,6 +229,18 @@ class _Search:
             T, W = per_experiment(self.packed, d, th, om)
             out.append(Series(d.t, d.u, d.y, d.st.speed, T, W))
         return out
+
+
+def _screen(data: tuple[ExpData, ...], shots: list) -> tuple[Packed | None, np.ndarray | None]:
+    """(the shots of every k-th experiment, at most SCREEN_EXPS of them, packed; their indices in ``shots``) when
+    the set has SCREEN_MIN_EXPS experiments or more, else (None, None): the candidates are fitted on all the data
+    from the start."""
+    ids = list(dict.fromkeys(d.id for d in data))
+    if len(ids) < SCREEN_MIN_EXPS:
+        return None, None
+    keep = set(ids[::math.ceil(len(ids) / SCREEN_EXPS)])
+    idx = np.array([i for i, s in enumerate(shots) if s.exp in keep])
+    return pack([shots[i] for i in idx]), idx
 
 
 def _explained(before: float, after: float, noise: float) -> float:
@@ -266,6 +287,7 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     """Fit effect ``name`` on top of the base (from the best of its starts): its candidate entry and its fit."""
     t0 = time.perf_counter()
     ctx, packed = search.ctx, search.packed
+    judge = packed if search.screen is None else search.screen       # where the starts are judged
     eff = effects.get(name)
     st = _Structure(base_model, search.effort, ctx, found + (name,))
     best, best_x, best_start, best_loads = math.inf, None, None, fitted_x
@@ -283,7 +305,7 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
                 x = np.clip([start[nm[1]] if nm[0] == name else
                              loads[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
                              for nm in st.plant.names], st.lb, st.ub)
-                s = _sse(st.plant, x, packed)
+                s = _sse(st.plant, x, judge)
                 if s < best:
                     best, best_x, best_start, best_loads, linear = s, x, start, loads, False
         if stage == 0:
@@ -295,7 +317,7 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
                     xv = np.array(x, float)
                     xv[own] = [v[st.plant.names[i][1]] for i in own]
                     xv = np.clip(xv, st.lb, st.ub)
-                    s = _sse(st.plant, xv, packed)
+                    s = _sse(st.plant, xv, judge)
                     if s < best:
                         best, best_x, linear = s, xv, True
     # the fit's window speeds start where the base fit left them (the effect changes them little); the
@@ -303,16 +325,22 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     # scorecard picked a start an octave off and converged there)
     if best_x is None:                # every start breaks the simulation down
         return Candidate(name, "not tried: the model cannot be simulated from any of its starts", {}, {}), None
+    nfev = 0
     try:
         # (an inverse-dynamics start owes nothing to the base fit: its window speeds are the data's own)
-        f = st.fit(packed if linear else replace(packed, w0=base_w0), best_x)
+        if search.screen is not None:         # the first fit on the screen's experiments, then all the data from it
+            first = st.fit(judge if linear else replace(judge, w0=base_w0[search.screen_idx]), best_x)
+            best_x, nfev = np.clip(first.result.x, st.lb, st.ub), first.nfev
+        f = st.fit(packed if linear else replace(packed, w0=base_w0), best_x,
+                   MAX_NFEV if search.screen is None else POLISH_NFEV)
     except NoAnswerError as exc:       # the fit ended where the simulation breaks down: no candidate
         search.progress(f"  {name}: {exc}")
         return Candidate(name, f"failed: {exc}", {}, {}), None
     k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
     params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
     stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
-    search.progress(f"  {name}: fitted in {time.perf_counter() - t0:.1f} s ({f.nfev} simulations)")
+    search.progress(f"  {name}: fitted in {time.perf_counter() - t0:.1f} s ({f.nfev} simulations"
+                    + (f" of all the data, {nfev} of the screen's experiments)" if search.screen is not None else ")"))
     return (Candidate(name, "fitted", params, stds, f.result.rms,
                       _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
                       negligible=eff.negligible(params, ctx)), (st, f))
@@ -403,7 +431,10 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     top = _cv_top(cands)
     search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
     pool = tasks()
-    restarts = [pool.submit(base_st.fit, packed, x0, None) for x0 in starts]
+    if search.screen is None:
+        restarts = [pool.submit(base_st.fit, packed, x0, None) for x0 in starts]
+    else:
+        restarts = [pool.submit(_screened_restart, search, base_st, base_fit, starts)] if starts else []
     cv_jobs = {c.name: pool.submit(search.cv, *fits[c.name]) for c in top}
     base_job = pool.submit(search.cv, base_st, base_fit)
     refit = False
@@ -445,6 +476,16 @@ def _by_heldout(qual: list) -> list:
     best = min(c.heldout_rms for c in qual)
     return sorted(qual, key=lambda c: (max(c.heldout_rms, best * (1 + SAME_REL)), len(effects.get(c.name).params),
                                        c.name))
+
+
+def _screened_restart(search: _Search, st: _Structure, base_fit: OEFit, starts: list) -> OEFit:
+    """The base refitted from each of ``starts`` on the screen's experiments, and the one best on all the data
+    polished there (a multi-start on a tenth of the data, one fit on all of it)."""
+    w_all = replace(search.packed, w0=base_fit.w0)
+    w_screen = replace(search.screen, w0=base_fit.w0[search.screen_idx])
+    xs = [st.fit(w_screen, x0, None).result.x for x0 in starts]
+    best = min(xs, key=lambda x: _sse(st.plant, x, w_all))
+    return st.fit(w_all, best, POLISH_NFEV)
 
 
 def _removes(before: Analysis, after: Analysis) -> tuple[str, ...]:
