@@ -147,24 +147,8 @@ def effort_logs(folder: Path, n: int) -> Path:
     """``n`` effort logs of 10,000 samples (1 kHz, 10 s): torque steps at operating points in both
     directions on a motor with friction per direction (the second measured rig), from the independent
     reference simulator of the tests. The first twelve are the same whatever ``n``."""
-    from support.reference_effects import ref_params, ref_simulate
-    from steerid.core.simexp import SimExperiment, SimSet
-    from steerid.io.writeset import write_set
-
-    rng = np.random.default_rng(12)
-    p = ref_params(Jl=2e-3, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.003, effort=1.0)
-    exps = []
-    for k in range(n):
-        t = np.arange(10000) / 1000.0
-        levels = rng.uniform(0.04, 0.15, 5) * rng.choice([-1, 1], 5)
-        breaks = np.arange(5) * 2.0
-        th = ref_simulate(t, breaks, levels, p, 0.0, 2e-5, 0.0)
-        tq = levels[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 5e-4, t.shape)
-        exps.append(SimExperiment(f"ops-{k:02d}", "effort-log", f"logs/ops-{k:02d}.csv",
-                                  {"time_s": t, "position_counts": np.floor(th * 4096 / (2 * math.pi)).astype(np.int64),
-                                   "torque_N_m": tq}))
-    write_set(SimSet(f"{n}-effort-logs", {"gear_ratio": 1.0, "encoder_counts_per_rev": 4096}, tuple(exps)), folder)
-    return folder
+    from support.effort_logs import effort_logs as logs
+    return logs(folder, n, seed=12, steps=5, step_s=2.0)
 
 
 def twelve_sets(folder: Path) -> Path:

@@ -1,41 +1,18 @@
 """diagnose on a set of many experiments: the candidates' starts and first fits on a screen of every k-th
 experiment, polished on all the data, give the answer the unscreened search gives."""
 
-import math
-
-import numpy as np
 import pytest
 
-from steerid.core.simexp import SimExperiment, SimSet
 from steerid.diagnosis import search
 from steerid.io.recordings import read_set
-from steerid.io.writeset import write_set
 from steerid.load.fit import fit_load
-from support.reference_effects import ref_params, ref_simulate
-
-
-def _logs(folder, n, seed):
-    """``n`` effort logs of 3 s at 1 kHz: torque steps both ways on a motor with friction per direction (0.03 and
-    0.003 N m), from the independent reference simulator."""
-    rng = np.random.default_rng(seed)
-    p = ref_params(Jl=2e-3, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.003, effort=1.0)
-    exps = []
-    for k in range(n):
-        t = np.arange(3000) / 1000.0
-        levels = rng.uniform(0.04, 0.15, 3) * rng.choice([-1, 1], 3)
-        breaks = np.arange(3) * 1.0
-        th = ref_simulate(t, breaks, levels, p, 0.0, 2e-5, 0.0)
-        tq = levels[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 5e-4, t.shape)
-        exps.append(SimExperiment(f"ops-{k:02d}", "effort-log", f"logs/ops-{k:02d}.csv",
-                                  {"time_s": t, "position_counts": np.floor(th * 4096 / (2 * math.pi)).astype(np.int64),
-                                   "torque_N_m": tq}))
-    write_set(SimSet(f"{n}-logs", {"gear_ratio": 1.0, "encoder_counts_per_rev": 4096}, tuple(exps)), folder)
-    return folder
+from support.effort_logs import effort_logs
 
 
 @pytest.mark.slow
 def test_a_screened_search_names_what_the_full_search_names(tmp_path, monkeypatch):
-    rset = read_set(_logs(tmp_path / "logs", search.SCREEN_MIN_EXPS, 3))
+    # 24 logs of three 1 s torque steps
+    rset = read_set(effort_logs(tmp_path / "logs", search.SCREEN_MIN_EXPS, seed=3, steps=3, step_s=1.0))
     model = fit_load(rset).model
     lines = []
     screened = search.diagnose(rset, model, max_effects=1, progress=lines.append)
