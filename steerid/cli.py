@@ -13,7 +13,9 @@ import sys
 # The commands' linear algebra is on small matrices, where one BLAS thread is faster than several (the SVD
 # of a 7040 x 61 Jacobian: 28 ms on one thread, 48 ms on two) and leaves the other cores to batch's
 # workers. Set before numpy loads; a user's own setting of these variables wins.
-for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+from .core.threads import BLAS_VARS     # (no numpy behind it)
+
+for _var in BLAS_VARS:
     os.environ.setdefault(_var, "1")
 from pathlib import Path
 from typing import Callable, Optional

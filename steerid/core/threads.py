@@ -9,6 +9,7 @@ running on a task thread never waits for a thread that waits for it. ``STEERID_T
 
 from __future__ import annotations
 
+import contextlib
 import os
 import threading
 from concurrent.futures import Future, ThreadPoolExecutor
@@ -79,7 +80,6 @@ def one_blas_thread():
     contend (diagnose on EMPS from Python: 25 s against 16 s with one BLAS thread). The command line sets
     the variables before numpy loads; the Python API, called where numpy is already loaded, limits here.
     """
-    import contextlib
     if any(v in os.environ for v in BLAS_VARS):
         return contextlib.nullcontext()
     from threadpoolctl import threadpool_limits

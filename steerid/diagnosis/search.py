@@ -184,6 +184,10 @@ class _Search:
             raise NoAnswerError(f"experiment '{ids[0]}': a single open-loop experiment cannot be held out; "
                                 "diagnose needs two or more loaded experiments")
 
+    def on_screen(self, w0: np.ndarray) -> Packed:
+        """The screen's shots starting at ``w0`` (initial speeds of every shot of :attr:`packed`)."""
+        return replace(self.screen, w0=w0[self.screen_idx])
+
     def _splits(self):
         if self.folds:
             for f in self.folds:
@@ -329,7 +333,7 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     try:
         # (an inverse-dynamics start owes nothing to the base fit: its window speeds are the data's own)
         if search.screen is not None:         # the first fit on the screen's experiments, then all the data from it
-            first = st.fit(judge if linear else replace(judge, w0=base_w0[search.screen_idx]), best_x)
+            first = st.fit(judge if linear else search.on_screen(base_w0), best_x)
             best_x, nfev = np.clip(first.result.x, st.lb, st.ub), first.nfev
         f = st.fit(packed if linear else replace(packed, w0=base_w0), best_x,
                    MAX_NFEV if search.screen is None else POLISH_NFEV)
@@ -482,8 +486,7 @@ def _screened_restart(search: _Search, st: _Structure, base_fit: OEFit, starts: 
     """The base refitted from each of ``starts`` on the screen's experiments, and the one best on all the data
     polished there (a multi-start on a tenth of the data, one fit on all of it)."""
     w_all = replace(search.packed, w0=base_fit.w0)
-    w_screen = replace(search.screen, w0=base_fit.w0[search.screen_idx])
-    xs = [st.fit(w_screen, x0, None).result.x for x0 in starts]
+    xs = [st.fit(search.on_screen(base_fit.w0), x0, None).result.x for x0 in starts]
     best = min(xs, key=lambda x: _sse(st.plant, x, w_all))
     return st.fit(w_all, best, POLISH_NFEV)
 
