@@ -401,6 +401,10 @@ def import_cmd(
 def main() -> None:
     """The console entry point: exit 3 on a defect of steerid (docs/cli.md), with the traceback
     only under ``--debug`` (accepted anywhere on the command line)."""
+    import gc
+    # a command allocates few reference cycles and many objects (imports, numba's typing): the collector's
+    # youngest generation at 50,000 objects instead of 700 (0.12 -> 0.05 s a fit-load of twelve logs)
+    gc.set_threshold(50_000, 20, 20)
     args = sys.argv[1:]
     debug = "--debug" in args
     if debug:
@@ -425,3 +429,7 @@ def main() -> None:
         _err(f"internal error in 'steerid {cmd}' ({type(exc).__name__}: {exc}); please report it"
              f"{'' if debug else ' (rerun with --debug for the traceback)'}")
         sys.exit(3)
+    finally:
+        # what the run leaves alive (numba's typing registries, the data) is freed with the process: kept out of
+        # the interpreter's last garbage collection, which otherwise walks it for 0.15-0.2 s at exit
+        gc.freeze()

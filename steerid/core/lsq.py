@@ -16,6 +16,11 @@ from .fdjac import Differences
 # a sparse-structured Jacobian is solved dense (the exact trust-region step, one SVD per iteration) while that SVD
 # costs less than LSMR's iterations: rows x columns^2 up to this (7040 x 61: 28 ms; 49680 x 75 would take 0.4 s)
 DENSE_MAX = 50_000_000
+# ... and while it has at most this many rows: the SVD's cost per row (forming U, rows x columns, at 20-30 ns a
+# row and column on one core) grows with the rows where LSMR's grows with the nonzeros only; twelve whole 10k-sample
+# effort logs (120,000 x 15, four nonzeros a row) took 80 ms an SVD, 1.83 s a fit, 0.78 s with LSMR for the same
+# answer within 0.1 of its std
+DENSE_ROWS = 60_000
 DENSE_COV_MAX = 20_000_000    # entries of a sparse Jacobian that may be made dense for its covariance (160 MB)
 
 
@@ -139,8 +144,9 @@ def sparse_jacobian(fun: Callable[[np.ndarray], np.ndarray], sparsity, bounds, d
                     workers=None) -> tuple[Differences, dict]:
     """(``fun`` remembering its last value, least_squares' ``jac`` and ``tr_solver`` options): the Jacobian scipy
     would form from ``sparsity``, its structure indexed once (core.fdjac); dense, with the exact trust-region step,
-    while that SVD costs less than LSMR's iterations (rows x columns^2 up to DENSE_MAX)."""
-    dense = sparsity.shape[0] * sparsity.shape[1] ** 2 <= DENSE_MAX
+    while that SVD costs less than LSMR's iterations (rows x columns^2 up to DENSE_MAX, rows up to DENSE_ROWS)."""
+    m, n = sparsity.shape
+    dense = m * n * n <= DENSE_MAX and m <= DENSE_ROWS
     d = Differences(fun, sparsity, bounds, diff_step, workers, dense)
     return d, {"jac": d.jac, "tr_solver": "exact" if dense else "lsmr"}
 
