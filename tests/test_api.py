@@ -115,7 +115,7 @@ LAYERS = [{"errors", "version", "lazy", "jitcache", "models"}, {"effects"}, {"co
           {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest", "compare", "nextexp"}, {"api"},
           {"steps"},
           {"batch"}, {"cli", "demo", "__main__", ""}]
-ORDER = {"load": {"motor"}, "diagnosis": {"load"}, "simulation": {"bench"}, "nextexp": {"motor"}, "__main__": {"cli"},
+ORDER = {"load": {"motor"}, "diagnosis": {"load"}, "simulation": {"bench"}, "nextexp": {"motor", "load"}, "__main__": {"cli"},
          "": {"api", "version", "jitcache"}}
 
 

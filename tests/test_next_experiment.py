@@ -134,14 +134,10 @@ def test_the_command_writes_a_plan_simulate_runs(tmp_path):
     assert len(list((tmp_path / "sim" / "loaded").glob("*.csv"))) == len(doc["experiments"])
 
 
-def test_bad_budget_and_an_effort_set_are_clear_errors(tmp_path):
+def test_a_bad_budget_is_a_clear_error(tmp_path):
     p = run("next-experiment", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "--budget-s", "-5", "-o",
             tmp_path / "p.yaml")
     assert p.returncode == 2 and "budget_s" in p.stderr and not (tmp_path / "p.yaml").exists()
-    from support import ROOT
-    p = run("next-experiment", ROOT / "recordings" / "emps", "--model", ROOT / "tests" / "reference_outputs" /
-            "emps-model.yaml", "-o", tmp_path / "e.yaml")
-    assert p.returncode == 1 and "effort-driven rig" in p.stderr and not (tmp_path / "e.yaml").exists()
 
 
 def test_fit_load_names_the_command_where_a_std_is_wide(cases):

@@ -36,7 +36,7 @@ def step_command(u: np.ndarray) -> tuple[np.ndarray, float, np.ndarray | None]:
     """
     if len(u) < 5:
         return u, 0.0, None
-    sigma = _noise(u)
+    sigma = noise_of(u)
     if sigma == 0.0:
         return u, 0.0, None
     cuts = np.concatenate([[0], np.flatnonzero(np.abs(np.diff(u)) > 10.0 * sigma) + 1, [len(u)]])
@@ -122,7 +122,7 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
     u_sigma, cuts = 0.0, None
     spikes: tuple[int, float] = (0, 0.0)
     if not effort:
-        u, u_sigma, cuts = step_command(u) if rec.kind == "open-loop-step" else (u, _noise(u), None)
+        u, u_sigma, cuts = step_command(u) if rec.kind == "open-loop-step" else (u, noise_of(u), None)
     else:
         u, spikes = despike(u)
     return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts, spikes)
@@ -168,7 +168,7 @@ def _still(rset: RecordingSet) -> float:
     return 3 * (q if q is not None and not rset.rig.linear else 1e-9)
 
 
-def _noise(u: np.ndarray) -> float:
+def noise_of(u: np.ndarray) -> float:
     """Noise sigma of a logged signal from its sample-to-sample differences (robust)."""
     d = np.diff(u)
     return 1.4826 * float(np.median(np.abs(d - np.median(d)))) / math.sqrt(2.0) if d.size else 0.0

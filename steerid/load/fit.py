@@ -311,6 +311,19 @@ def _start(plant, loaded_data, base: Model, q, notes: list, warnings: list):
     return start, x0, tc_start, brk, floor
 
 
+def _window(plant: FreeParameters, x0: np.ndarray) -> float:
+    """The shooting windows' length: WINDOW_TAU time constants of the start, at most WINDOW_MAX_S."""
+    return min(WINDOW_TAU * plant.tau(x0), WINDOW_MAX_S)
+
+
+def shooting_window(loaded_data: LoadData, base: Model, quantum: float | None) -> float:
+    """The windows (s) fit-load cuts ``loaded_data``'s long logs into over ``base`` (its load ignored): from the
+    IDIM-LS start, so that a prediction of fit-load's standard errors (next-experiment) uses its very shots."""
+    plant = _plant(replace(base, gear_ratio=loaded_data.gear_ratio, load=None), loaded_data.effort)
+    x0 = _start(plant, loaded_data, base, quantum, [], [])[1]
+    return _window(plant, x0)
+
+
 def _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho: dict, window: float, q, v_limit):
     """Fit % and traces of every experiment: fitted (with its hold-out figures), held out, replayed."""
     quality, traces = [], []
@@ -393,8 +406,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
         notes.append(f"the model's dead time ({delay * 1e3:.3g} ms) is simulated; the IDIM start ignores it")
 
     start, x0, tc_start, brk, floor = _start(plant, loaded_data, base, q, notes, warnings)
-    tau = plant.tau(x0)
-    window = min(WINDOW_TAU * tau, WINDOW_MAX_S)
+    window = _window(plant, x0)
     long_logs = any(d.kind != "open-loop-step" for d in loaded_data.fitted + held)
     windowed = any(d.kind not in SINGLE_SHOT for d in loaded_data.fitted)
     lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]

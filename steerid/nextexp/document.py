@@ -7,14 +7,22 @@ from .search import NextPlan
 UNITS = {"J": "kg_m2", "b": "N_m_s_per_rad", "Tc": "N_m"}
 
 
+def level_unit(p: NextPlan) -> str:
+    """The unit of a candidate's level: V, or the effort's N m (N on a linear axis)."""
+    if not p.effort:
+        return "V"
+    return "N" if p.rig.get("axis") == "linear" else "N m"
+
+
 def plan_doc(p: NextPlan, set_name: str) -> dict:
     """The document: ``name``, ``seed``, ``rig``, ``experiments`` (simulate's plan format) and ``prediction``."""
-    exps = [{"kind": "open-loop-step", "id": f"next-{i + 1:02d}", "start_rad": float(c.start_rad),
+    u = level_unit(p)
+    exps = [{"kind": c.kind, "id": f"next-{i + 1:02d}", "start_rad": float(c.start_rad),
              "rate_hz": float(p.rate_hz), "sequence": [[float(v), float(d)] for v, d in c.sequence],
-             "notes": f"{c.voltage_V:g} V pulses of {c.hold_s:g} s both ways; moves the motor shaft "
+             "notes": f"{c.voltage_V:g} {u} pulses of {c.hold_s:g} s both ways; moves the motor shaft "
                       f"{c.span_rad:.3g} rad peak to peak on the model; for the {c.purpose}"
                       if c.purpose == "parameters" else
-                      f"{c.voltage_V:g} V pulses of {c.hold_s:g} s both ways; {c.purpose}"}
+                      f"{c.voltage_V:g} {u} pulses of {c.hold_s:g} s both ways; {c.purpose}"}
             for i, c in enumerate(p.chosen)]
     params = {}
     for k, v, a, b in zip(p.names, p.values, p.std_now, p.std_after):
@@ -36,7 +44,9 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
             "definition": "standard errors of the output-error fit fit-load solves (the data part, std_data): "
                           "s^2 (J'J_now + J'J_new)^-1 from the model's sensitivities on the set's experiments and "
                           "on the proposed ones; s^2 the refit's residual level predicted from white encoder "
-                          "noise (noise_rad) and the logged voltage's noise (noise_V) averaged over each held level",
+                          "noise (noise_rad) and the logged voltage's noise (noise_V) averaged over each held level"
+                          + ("; effort logs in fit-load's shooting windows, the logged effort the input as it is"
+                             if p.effort else ""),
             "noise_rad": p.noise_rad,
             "noise_V": p.noise_V,
             "travel_rad": [float(p.travel_rad[0]), float(p.travel_rad[1])],
@@ -57,7 +67,8 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
 
 def plan_lines(p: NextPlan) -> list[str]:
     """The lines ``steerid next-experiment`` prints for a load plan."""
-    lines = [f"next-experiment: {len(p.chosen)} open-loop step(s), {p.used_s:.3g} s of the {p.budget_s:g} s budget; "
+    what, u = ("effort pulse(s)" if p.effort else "open-loop step(s)"), level_unit(p)
+    lines = [f"next-experiment: {len(p.chosen)} {what}, {p.used_s:.3g} s of the {p.budget_s:g} s budget; "
              f"worst relative std {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %"]
     for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):
         lines.append(f"  {k}: std {a:.3g} -> {b:.3g} ({100 * a / abs(v):.3g} % -> {100 * b / abs(v):.3g} % of "
@@ -66,7 +77,7 @@ def plan_lines(p: NextPlan) -> list[str]:
     for c in p.chosen:
         kinds[(c.voltage_V, c.hold_s)] = kinds.get((c.voltage_V, c.hold_s), 0) + 1
     for (v, h), n in kinds.items():
-        lines.append(f"  record {n} x: {v:g} V for {h:g} s, then {-v:g} V for {h:g} s (rests between)")
+        lines.append(f"  record {n} x: {v:g} {u} for {h:g} s, then {-v:g} {u} for {h:g} s (rests between)")
     for pr in p.pairs:
         lines.append(f"  {pr.causes[0]} vs {pr.causes[1]}: " + (
             f"separation {pr.separation_now:.2g} -> {pr.separation_after:.3g} noise floors" if pr.separable else

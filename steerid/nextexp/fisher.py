@@ -35,6 +35,7 @@ from dataclasses import replace
 
 from ..core.load_data import ExpData, make_shots
 from ..core.plant import FreeParameters
+from ..core.oe import predict
 from ..core.shots import pack
 
 REL_STEP = 1e-3          # central differences, relative to the parameter (a fine-step model is piecewise smooth)
@@ -47,12 +48,14 @@ def schur(Axx: np.ndarray, Axz: np.ndarray, Azz: np.ndarray) -> np.ndarray:
     return Axx - Axz @ np.linalg.solve(Azz, Axz.T)
 
 
-def jacobians(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None
-              ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(residuals at x, dtheta/dx, dtheta/dz) over the fitted samples of ``data``'s shots; z the free
-    initial speeds."""
-    packed = pack(make_shots(data, None, quantum))
+def jacobians(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None,
+              window: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(residuals at x, dtheta/dx, dtheta/dz) over the fitted samples of ``data``'s shots (whole experiments, or
+    shooting windows of ``window`` s for long logs, as fit-load cuts them); z the free initial speeds."""
+    packed = pack(make_shots(data, window, quantum))
     w0 = packed.w0.copy()
+    if window is not None and packed.n_free:       # windows' speeds as the fit ends with them, not as logged
+        w0 = np.array(predict(plant, packed, x)[2], float)
     fit = packed.fitted
 
     def sim(xx, ww):

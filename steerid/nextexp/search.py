@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 
 from ..core.idim import states
-from ..core.load_data import ExpData, select
+from ..core.load_data import ExpData, LoadData, noise_of, select
 from ..core.plant import LOAD, FreeParameters, context, simulate_model
 from ..core.recording import Recording, RecordingSet
 from ..errors import InputError, NoAnswerError
@@ -42,6 +42,7 @@ from ..models.params import Model
 from .discriminate import pairs
 from .fisher import eiv_cov, jacobians, level_terms, schur
 from .greedy import PlanBase, check_budget, greedy
+from ..load.fit import shooting_window
 
 NAMES = ("J", "b", "Tc")
 DEFAULT_BUDGET_S = 120.0
@@ -61,9 +62,10 @@ class Candidate:
     Attributes
     ----------
     voltage_V, hold_s, start_rad : float
-        The pulse's level and length, and where the motor shaft starts (rad).
+        The pulse's level (volts; on an effort-driven rig the effort, N m or N) and length, and where the motor
+        shaft starts (rad).
     sequence : tuple of (float, float)
-        (voltage, duration) pairs, as simulate's plan writes them.
+        (voltage or effort, duration) pairs, as simulate's plan writes them.
     jtj : ndarray
         Its J'J on (J, b, Tc) (free initial speeds taken out), unscaled.
     levels : ndarray
@@ -85,6 +87,7 @@ class Candidate:
     span_rad: float
     data: ExpData | None = None
     purpose: str = "parameters"
+    kind: str = "open-loop-step"
 
     @property
     def duration_s(self) -> float:
@@ -127,6 +130,8 @@ class NextPlan(PlanBase):
         For a diagnosis with ties: each (cause, tie) with its separation now and after, or why it is not
         separable (:mod:`.discriminate`).
     notes : tuple of str
+    effort : bool
+        Whether the rig is effort-driven (the candidates are effort-log pulses, their levels in N m or N).
     """
 
     noise_rad: float
@@ -137,6 +142,7 @@ class NextPlan(PlanBase):
     pairs: tuple = ()
     floor_rad: float = 0.0
     notes: tuple[str, ...] = ()
+    effort: bool = False
 
 
 def _worst(cov: np.ndarray, values: np.ndarray) -> float:
@@ -158,40 +164,108 @@ class _Now:
         return eiv_cov(jtj, L, self.sigma_y2)
 
 
-def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str) -> tuple[ExpData, np.ndarray]:
+def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: float | None, window: float | None
+         ) -> tuple[_Now, float, int, int]:
+    """(the set's information, levels' pulls and white noise level; its RSS; its residual count; its unknowns, free
+    initial speeds included) over fit-load's shots of ``fitted`` (whole experiments, or windows of ``window`` s)."""
+    # one experiment at a time: its free initial speeds are its own, so the information (their Schur
+    # complements), the RSS and the restored levels' pulls (each with its own voltage noise) add
+    rss, n, p = 0.0, 0, len(NAMES)
+    jtj = np.zeros((len(NAMES), len(NAMES)))
+    pulls, left = [], 0.0
+    for d in fitted:
+        r_d, Jx_d, Jz_d = jacobians(plant, x, (d,), q, window)
+        rss += float(r_d @ r_d)
+        n += r_d.size
+        p += Jz_d.shape[1]
+        jtj += schur(Jx_d.T @ Jx_d, Jx_d.T @ Jz_d, Jz_d.T @ Jz_d)
+        L_d, left_d = level_terms(plant, x, d, q, d.u_sigma, Jx_d, Jz_d)
+        pulls.append(L_d)
+        left += left_d
+    L = np.hstack(pulls) if pulls else np.zeros((len(NAMES), 0))
+    v_in = max(left - float(np.sum(L * (np.linalg.pinv(jtj) @ L))), 0.0)   # the levels' residual the parameters leave
+    floor = (q * q / 12.0) if q else 0.0
+    return _Now(jtj, L, max((rss - v_in) / max(n - p, 1), floor, 1e-30)), rss, n, p
+
+
+def _as_logged(chosen, fitted: tuple[ExpData, ...], q: float | None) -> tuple[ExpData, ...]:
+    """The chosen effort pulses as the rig will log them: the set's effort noise added (seeded), the position
+    floored to the encoder's counts (what the IDIM-LS start of fit-load sees: its differentiated states)."""
+    rng = np.random.default_rng(0)
+    sig = float(np.median([noise_of(d.u) for d in fitted]))
+    out = []
+    for c in chosen:
+        d = c.data
+        y = np.floor(d.y / q + 1e-9) * q if q else d.y
+        u = d.u + rng.normal(0.0, sig, d.u.shape)
+        out.append(replace(d, y=y, u=u, st=states(d.t, y)))
+    return tuple(out)
+
+
+def _rewindowed(plant, x, data: LoadData, base: Model, q, window: float, chosen, notes: list):
+    """The covariance after the ``chosen`` effort pulses, as fit-load will fit the set with them: its windows from
+    the IDIM-LS start of that set (the start moves with the new logs, and with it the windows and the information),
+    the residual level from the set's own residual and the new logs' as the rig will log them (the set's effort
+    noise, the encoder's counts: an effort log's residual is the effort noise integrated over a window, which
+    depends on the log)."""
+    logged = _as_logged(chosen, data.fitted, q)
+    after = shooting_window(replace(data, fitted=data.fitted + logged), base, q)
+    if abs(after - window) > 0.02 * window:
+        notes.append(f"fit-load's shooting windows move from {window:.3g} s to {after:.3g} s with the new logs (its "
+                     "IDIM-LS start moves): the prediction is made with the new windows")
+    now, rss, n, p = _now(plant, x, data.fitted, q, after)
+    jtj = now.jtj.copy()
+    for d in logged:
+        r, Jx, Jz = jacobians(plant, x, (d,), q, after)
+        jtj += schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
+        rss += float(r @ r)
+        n += r.size
+        p += Jz.shape[1]
+    floor = (q * q / 12.0) if q else 0.0
+    return _Now(jtj, now.levels, max(rss / max(n - p, 1), floor, 1e-30)).cov(())
+
+
+def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str, effort: bool = False
+               ) -> tuple[ExpData, np.ndarray]:
     """The candidate as the fit would see it: the model's noise-free response, logged at ``t``, its command
-    restored to the held levels."""
+    restored to the held levels (an effort log's effort is the fit's input as logged: no levels)."""
     starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])[:-1]
     seg_u = np.array([v for v, _ in seq], float)
-    th, _ = simulate_model(model, False, starts, seg_u, t, start)
+    th, _ = simulate_model(model, effort, starts, seg_u, t, start)
     u = seg_u[np.searchsorted(starts, t, side="right") - 1]
+    if effort:
+        col = "force" if model.axis == "linear" else "torque"
+        rec = Recording(eid, "effort-log", Path(f"{eid}.csv"), {"time": t, "position": th, col: u})
+        return ExpData(rec, t, th, u, True, states(t, th), False, 0.0, None), th
     cuts = np.unique(np.concatenate([[0], np.searchsorted(t, starts - 1e-12), [t.size]]))
     rec = Recording(eid, "open-loop-step", Path(f"{eid}.csv"), {"time": t, "position": th, "voltage": u})
     return ExpData(rec, t, th, u, False, states(t, th), False, 0.0, cuts), th
 
 
 def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float, vmax: float,
-                travel: tuple[float, float], quantum: float | None, sigma_u: float
+                travel: tuple[float, float], quantum: float | None, sigma_u: float, window: float | None = None
                 ) -> list[Candidate]:
     lo, hi = travel
     room = (hi - lo) * (1 - 2 * TRAVEL_MARGIN)
+    effort = plant.effort
     out = []
     for frac in LEVELS:
         for hold in HOLDS_S:
-            v = round(frac * vmax, 2)
+            v = float(f"{frac * vmax:.3g}") if effort else round(frac * vmax, 2)
             seq = ((0.0, REST_S[0]), (v, hold), (0.0, REST_S[1]), (-v, hold), (0.0, REST_S[2]))
             dur = sum(d for _, d in seq)
             t = np.arange(int(round(dur * rate)) + 1) / rate
-            _, th = _synthetic(model, seq, t, 0.0, "probe")
+            _, th = _synthetic(model, seq, t, 0.0, "probe", effort)
             span = float(np.ptp(th))
             if not np.all(np.isfinite(th)) or span > room or (quantum and span < MIN_COUNTS * quantum):
                 continue
             start = lo + TRAVEL_MARGIN * (hi - lo) - float(np.min(th))
-            d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}V-{hold:g}s")
-            _, Jx, Jz = jacobians(plant, x, (d,), quantum)
+            d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}{'E' if effort else 'V'}-{hold:g}s", effort)
+            _, Jx, Jz = jacobians(plant, x, (d,), quantum, window)
             jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
             L, _ = level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)
-            out.append(Candidate(v, hold, start, seq, jtj, L, span, d))
+            out.append(Candidate(v, hold, start, seq, jtj, L, span, d, kind="effort-log" if effort else
+                                 "open-loop-step"))
     return out
 
 
@@ -222,62 +296,48 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     InputError
         ``budget_s`` not a positive number; a model without a load block.
     NoAnswerError
-        An effort-driven rig (not planned yet); no candidate fits the rig's travel; the set's experiments
-        do not determine the parameters.
+        No candidate fits the rig's travel; the set's experiments do not determine the parameters.
     """
     budget_s = check_budget(budget_s)
     if model.load is None:
         raise InputError("next-experiment needs a model with a load block (model.yaml from fit-load or "
                          "diagnosis.yaml), not a motor file alone")
-    if model.motor is None:
-        raise NoAnswerError("next-experiment plans voltage-driven rigs (open-loop steps); this model is of an "
-                            "effort-driven rig (no motor block), which it does not plan yet")
-    data = select(rset, model)
-    if data.effort:
-        raise NoAnswerError(f"{rset.manifest}: next-experiment proposes voltage-driven open-loop steps; this set's loaded "
-                         "experiments are effort logs")
+    data = select(rset, model if model.motor is not None else None)
+    effort = data.effort
+    if model.motor is None and not effort:
+        raise InputError(f"{rset.manifest}: the model has no motor block (an effort-driven rig's) but the set's loaded "
+                         "experiments are voltage-driven: give the model fit-load made of this set")
     q = rset.rig.position_quantum if not rset.rig.linear else None
     base = replace(model, gear_ratio=data.gear_ratio)
-    plant = FreeParameters(base, False, [(LOAD, k) for k in NAMES], context(base, False))
+    plant = FreeParameters(base, effort, [(LOAD, k) for k in NAMES], context(base, effort))
     x = plant.x_of(base)
+    # fit-load fits effort logs in shooting windows first (docs/fit-load.md): the very same shots here
+    window = shooting_window(data, replace(base, load=None), q) if effort else None
     if np.any(x <= 0):
         raise NoAnswerError(f"the model's load has a zero parameter ({', '.join(f'{k} {v:g}' for k, v in zip(NAMES, x))}): "
                             "its relative standard error is not defined")
-    # one experiment at a time: its free initial speeds are its own, so the information (their Schur
-    # complements), the RSS and the restored levels' pulls (each with its own voltage noise) add
-    rss, n, p = 0.0, 0, len(NAMES)
-    jtj_now = np.zeros((len(NAMES), len(NAMES)))
-    pulls, left = [], 0.0
-    for d in data.fitted:
-        r_d, Jx_d, Jz_d = jacobians(plant, x, (d,), q)
-        rss += float(r_d @ r_d)
-        n += r_d.size
-        p += Jz_d.shape[1]
-        jtj_now += schur(Jx_d.T @ Jx_d, Jx_d.T @ Jz_d, Jz_d.T @ Jz_d)
-        L_d, left_d = level_terms(plant, x, d, q, d.u_sigma, Jx_d, Jz_d)
-        pulls.append(L_d)
-        left += left_d
-    if np.linalg.matrix_rank(jtj_now) < len(NAMES):
+    now, rss, n, _ = _now(plant, x, data.fitted, q, window)
+    if np.linalg.matrix_rank(now.jtj) < len(NAMES):
         raise NoAnswerError("the set's loaded experiments do not determine J, b and Tc together (the information "
                             "matrix is singular): fit-load could not have fitted them")
     sig_u = [d.u_sigma for d in data.fitted if d.u_cuts is not None and d.u_sigma > 0]
     sigma_u = float(np.median(sig_u)) if sig_u else 0.0
-    L_now = np.hstack(pulls) if pulls else np.zeros((len(NAMES), 0))
-    S_inv = np.linalg.pinv(jtj_now)
-    v_in = max(left - float(np.sum(L_now * (S_inv @ L_now))), 0.0)   # the levels' residual the parameters leave
-    floor = (q * q / 12.0) if q else 0.0
-    sigma_y2 = max((rss - v_in) / max(n - p, 1), floor, 1e-30)
-    now = _Now(jtj_now, L_now, sigma_y2)
     cov_now = now.cov(())
     ys = np.concatenate([d.y for d in data.fitted])
     travel = (float(np.min(ys)), float(np.max(ys)))
     rate = float(np.median([1.0 / (d.t[1] - d.t[0]) for d in data.fitted]))
-    vmax = rset.rig.voltage_limit_V or float(np.max(np.abs(np.concatenate([d.u for d in data.fitted]))))
-    cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u)
     notes = []
+    if effort:           # no effort limit among the rig's facts: the largest the set's own logs applied (99.5th pct)
+        vmax = float(np.percentile(np.abs(np.concatenate([d.u for d in data.fitted])), 99.5))
+        notes.append(f"effort-driven rig: pulses up to the largest effort the set applied ({vmax:.4g}), the limit a "
+                     "recording has shown the drive gives")
+    else:
+        vmax = rset.rig.voltage_limit_V or float(np.max(np.abs(np.concatenate([d.u for d in data.fitted]))))
+    cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u, window)
     if not cands:
-        raise NoAnswerError(f"no open-loop step fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "
-                            "at the motor) and moves the axis: record the set's own steps again")
+        what = "effort pulse" if effort else "open-loop step"
+        raise NoAnswerError(f"no {what} fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "
+                            "at the motor) and moves the axis: record the set's own experiments again")
     chosen: list[Candidate] = []
     used = 0.0
     found = ()
@@ -295,9 +355,14 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     if not chosen:
         notes.append("no candidate within the budget lowers the worst relative standard error by 1 % or more")
     cov_after = now.cov(chosen)
+    if effort:
+        if chosen:
+            cov_after = _rewindowed(plant, x, data, replace(base, load=None), q, window, chosen, notes)
     rig = {k: v for k, v in (("encoder_counts_per_rev", rset.rig.encoder_counts_per_rev),
                              ("voltage_limit_V", rset.rig.voltage_limit_V), ("gear_ratio", data.gear_ratio),
                              ("motor_resistance_ohm", rset.rig.motor_resistance_ohm)) if v is not None}
+    if rset.rig.linear:
+        rig["axis"] = "linear"
     return NextPlan(NAMES, x, np.sqrt(np.diag(cov_now)), np.sqrt(np.maximum(np.diag(cov_after), 0.0)), tuple(chosen),
-                    _worst(cov_now, x), _worst(cov_after, x), float(budget_s), used, math.sqrt(sigma_y2), sigma_u,
-                    rate, travel, rig, found, floor, tuple(notes))
+                    _worst(cov_now, x), _worst(cov_after, x), float(budget_s), used, math.sqrt(now.sigma_y2), sigma_u,
+                    rate, travel, rig, found, floor, tuple(notes), effort)

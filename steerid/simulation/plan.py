@@ -38,7 +38,9 @@ MAX_SAMPLES = 5e7             # samples of one simulated experiment (400 MB per 
 DEFAULT_NOISE = {"voltage_V": 0.02, "current_A": 0.005, "speed_rel": 0.003, "speed_rpm": 1.0,
                  "time_jitter_s": 0.0,
                  # bench sensors: load cell, rack position, steering angle
-                 "force_N": 2.0, "rack_mm": 0.0005, "angle_deg": 0.002}
+                 "force_N": 2.0, "rack_mm": 0.0005, "angle_deg": 0.002,
+                 # a current-controlled drive's logged effort (N m, or N on a linear axis): its current estimate
+                 "effort": 0.0005}
 
 
 class _PlanFacts:
@@ -64,7 +66,8 @@ class _PlanFacts:
                 rig.setdefault("motor_resistance_ohm", model.motor.R)
             rig.setdefault("gear_ratio", model.gear_ratio)
             rig.setdefault("encoder_counts_per_rev", 4096)
-            rig.setdefault("voltage_limit_V", 24.0)
+            if model.motor is not None:                  # (an effort-driven rig has no voltage limit)
+                rig.setdefault("voltage_limit_V", 24.0)
             if model.axis == "linear":
                 rig["axis"] = "linear"
         self.rig = rig
@@ -273,6 +276,30 @@ def _closed_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExper
                           "voltage_V": res.voltage}, {"controller": ctrl_doc})
 
 
+def _effort_log(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    """A current-controlled drive applying the ``sequence`` of [effort, duration_s] (N m, or N on a linear axis)."""
+    if facts.model is None:
+        raise InputError(f"{where}: needs a model (--model): only bench kinds are simulated without one")
+    seq = number_pairs(exp.get("sequence"), f"{where}: key 'sequence'", "[effort, duration_s]")
+    for j, (_, dur) in enumerate(seq):
+        if dur <= 0:
+            raise InputError(f"{where}: key 'sequence[{j}]': [effort, duration_s > 0] expected, not "
+                             f"{exp['sequence'][j]!r}")
+    rate = _get(exp, "rate_hz", where, 1000.0)
+    start = _get(exp, "start_rad", where, 0.0)
+    starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
+    t = facts.times(starts[-1], rate)
+    seg_u = np.array([v for v, _ in seq])
+    th, _ = simulate_model(facts.model, True, starts[:-1], seg_u, t, start)
+    applied = seg_u[np.searchsorted(starts[:-1], t, side="right") - 1]
+    logged = applied + facts.rng.normal(0.0, float(facts.noise["effort"]), t.shape)
+    if facts.model.axis == "linear":
+        cols = {"time_s": t, "position_m": th, "force_N": logged}
+    else:
+        cols = {"time_s": t, "position_counts": facts.counts(th), "torque_N_m": logged}
+    return SimExperiment(eid, "effort-log", f"loaded/{eid}.csv", cols)
+
+
 _GENERATORS = {
     "speed-vs-voltage": _speed_vs_voltage,
     "generator": _generator,
@@ -282,6 +309,7 @@ _GENERATORS = {
     "open-loop-step": _open_loop,
     "loaded-breakaway": _loaded_breakaway,
     "closed-loop": _closed_loop,
+    "effort-log": _effort_log,
     **bench_plan.GENERATORS,
 }
 
