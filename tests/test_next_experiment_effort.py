@@ -32,10 +32,11 @@ def _plant(seed: int) -> dict:
 def _log(plant: dict, eid: str, seq, theta0: float, rng) -> SimExperiment:
     starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
     t = np.arange(int(round(starts[-1] * RATE)) + 1) / RATE
+    breaks = t[np.minimum(np.searchsorted(t, starts[:-1] - 1e-12), len(t) - 1)]     # (levels start on a sample)
     vals = np.array([float(v) for v, _ in seq])
     p = ref_params(Jl=plant["J"], bl=plant["b"], Tcl_pos=plant["Tc"], Tcl_neg=plant["Tc"], effort=1.0)
-    th = ref_simulate(t, starts[:-1], vals, p, 0.0, 2e-5, theta0)
-    tq = vals[np.searchsorted(starts[:-1], t, side="right") - 1] + rng.normal(0, NOISE, t.shape)
+    th = ref_simulate(t, breaks, vals, p, 0.0, 2e-5, theta0)
+    tq = vals[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, NOISE, t.shape)
     return SimExperiment(eid, "effort-log", f"logs/{eid}.csv",
                          {"time_s": t, "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64),
                           "torque_N_m": tq})
@@ -95,6 +96,18 @@ def test_effort_pulses_run_on_the_reference_plant_give_the_predicted_std(cases):
     assert np.mean((ratios >= 0.7) & (ratios <= 1.3)) >= 0.8, ratios
     assert np.all((ratios > 0.5) & (ratios < 2.0)), ratios
     assert float(np.median(err_after)) < float(np.median(err_before)), (err_before, err_after)
+
+
+def test_an_effort_fits_std_is_honest_against_the_truth(cases):
+    """fit-load's std_data against the reference plant's truth, before and after the plan: the errors over their std
+    have an RMS near one on each parameter (measured 1.24-1.33 before, 0.82-1.48 after). Before the shots' rounded
+    starts and the logged effort's noise were counted as errors in variables (steerid/load/levels.py) it was 9-31:
+    the white-residual std of a windowed fit 10-30 times too small."""
+    for which in (1, 3):
+        z = np.array([(c[which].result.x - np.array([c[0]["J"], c[0]["b"], c[0]["Tc"]])) / c[which].data.std
+                      for c in cases])
+        rms = np.sqrt(np.mean(z ** 2, axis=0))
+        assert np.all((rms > 0.4) & (rms < 2.2)), (which, rms)
 
 
 def test_the_command_plans_an_effort_rig_and_simulate_runs_the_plan(cases, tmp_path):

@@ -447,7 +447,7 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     elif not res.success:
         raise NoAnswerError(f"the load fit did not converge: {res.message}")
     if kept != idim:                       # the restored step levels' errors (errors in variables)
-        res = with_levels(res, level_covariance(plant, loaded_data.fitted, oe), q)
+        res = with_levels(res, level_covariance(plant, loaded_data.fitted, oe, q), q)
     data_res = res
     if motor_std and base.motor is not None:
         cov = res.cov + _motor_cov(plant, packed, oe, motor_std)

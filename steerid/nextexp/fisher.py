@@ -29,14 +29,16 @@ Examples
 
 from __future__ import annotations
 
-import numpy as np
-
+import math
 from dataclasses import replace
+
+import numpy as np
 
 from ..core.load_data import ExpData, make_shots
 from ..core.plant import FreeParameters
 from ..core.oe import predict
 from ..core.shots import pack
+from ..load.levels import NEGLIGIBLE, input_noise_draws, start_indicator
 
 REL_STEP = 1e-3          # central differences, relative to the parameter (a fine-step model is piecewise smooth)
 
@@ -111,6 +113,67 @@ def level_terms(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float
             left += var * float(g @ g)
         cols.append(np.sqrt(var) * bx)
     return (np.column_stack(cols) if cols else np.zeros((p, 0))), left
+
+
+def _tilde(Jx: np.ndarray, Jz: np.ndarray, G: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(Jx~' G, the columns' |g|^2 - g' P_z g): ``G``'s columns' pulls on the physical parameters with the nuisance
+    initial speeds taken out, and the residual each leaves beyond the nuisance's share."""
+    gg = np.sum(G * G, axis=0)
+    if not Jz.shape[1]:
+        return Jx.T @ G, gg
+    zg = Jz.T @ G
+    proj = np.linalg.solve(Jz.T @ Jz, zg)
+    return Jx.T @ G - (Jx.T @ Jz) @ proj, gg - np.sum(zg * proj, axis=0)
+
+
+def start_terms(d: ExpData, quantum: float | None, window: float | None, Jx: np.ndarray, Jz: np.ndarray
+                ) -> tuple[np.ndarray, float]:
+    """The shots' logged start positions as errors in variables (:mod:`steerid.load.levels`): each rounded by the
+    encoder (q^2/12), moving its shot's samples. (p x shots pulls, the residual they leave beyond the nuisance's
+    share)."""
+    if not quantum:
+        return np.zeros((Jx.shape[1], 0)), 0.0
+    G = start_indicator(pack(make_shots((d,), window, quantum))).toarray()
+    B, left = _tilde(Jx, Jz, G)
+    var = quantum * quantum / 12.0
+    return math.sqrt(var) * B, var * float(np.sum(np.maximum(left, 0.0)))
+
+
+def noise_terms(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None,
+                window: float | None, sigmas: dict[str, float], parts: list, white: np.ndarray | None
+                ) -> tuple[np.ndarray, float]:
+    """An effort log's logged input noise as errors in variables, by fit-load's very draws
+    (:func:`steerid.load.levels.input_noise_draws`) over ``data`` packed as the fit packs it: (p x K pulls / sqrt(K),
+    the residual they leave beyond the nuisance's share). ``parts``: each experiment's (Jx, Jz); ``white``: the
+    white-noise variances for the rule that stops after the first draws (None: every draw)."""
+    p = parts[0][0].shape[1]
+    if not any(v > 0 for v in sigmas.values()):
+        return np.zeros((p, 0)), 0.0
+    packed = pack(make_shots(data, window, quantum))
+    w0 = np.array(predict(plant, packed, x)[2], float) if packed.n_free else packed.w0
+    fit = packed.fitted
+    base = plant(x, packed, w0)[0][fit]
+    sizes = np.cumsum([0] + [Jx.shape[0] for Jx, _ in parts])
+    S = sum(schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz) for Jx, Jz in parts)
+    Si = np.linalg.pinv(S)
+
+    def respond(e):
+        g = plant(x, replace(packed, u_in=packed.u_in + e), w0)[0][fit] - base
+        if not np.all(np.isfinite(g)):
+            return np.zeros(p), 0.0, np.zeros(p)
+        b, left = np.zeros(p), 0.0
+        for (Jx, Jz), a, z in zip(parts, sizes[:-1], sizes[1:]):
+            bd, ld = _tilde(Jx, Jz, g[a:z, None])
+            b += bd[:, 0]
+            left += float(ld[0])
+        dz = Si @ b
+        return dz * dz, left, b
+
+    never = (lambda rs: False) if white is None else \
+        (lambda rs: np.sum([r[0] for r in rs], axis=0) / len(rs) <= NEGLIGIBLE * white)
+    got = input_noise_draws(packed, sigmas, respond, never)
+    B = np.column_stack([r[2] for r in got]) / math.sqrt(len(got))
+    return B, sum(r[1] for r in got) / len(got)
 
 
 def eiv_cov(S: np.ndarray, L: np.ndarray, sigma_y2: float) -> np.ndarray:

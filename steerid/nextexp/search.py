@@ -40,7 +40,7 @@ from ..core.recording import Recording, RecordingSet
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from .discriminate import pairs
-from .fisher import eiv_cov, jacobians, level_terms, schur
+from .fisher import eiv_cov, jacobians, level_terms, noise_terms, schur, start_terms
 from .greedy import PlanBase, check_budget, greedy
 from ..load.fit import shooting_window
 
@@ -164,26 +164,36 @@ class _Now:
         return eiv_cov(jtj, L, self.sigma_y2)
 
 
-def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: float | None, window: float | None
-         ) -> tuple[_Now, float, int, int]:
-    """(the set's information, levels' pulls and white noise level; its RSS; its residual count; its unknowns, free
-    initial speeds included) over fit-load's shots of ``fitted`` (whole experiments, or windows of ``window`` s)."""
+def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: float | None, window: float | None,
+         sigmas: dict[str, float] | None = None) -> tuple[_Now, float, int, int]:
+    """(the information, errors-in-variables pulls and white noise level of ``fitted``; its RSS; its residual count;
+    its unknowns, free initial speeds included) over fit-load's shots (whole experiments, or windows of ``window``
+    s). The pulls are fit-load's (steerid/load/levels.py): the restored levels, the shots' rounded starts, an effort
+    log's input noise (at ``sigmas``, default each log's own)."""
     # one experiment at a time: its free initial speeds are its own, so the information (their Schur
-    # complements), the RSS and the restored levels' pulls (each with its own voltage noise) add
+    # complements), the RSS and the pulls (the levels each with its own voltage noise, the starts) add
     rss, n, p = 0.0, 0, len(NAMES)
     jtj = np.zeros((len(NAMES), len(NAMES)))
-    pulls, left = [], 0.0
+    pulls, left, parts = [], 0.0, []
     for d in fitted:
         r_d, Jx_d, Jz_d = jacobians(plant, x, (d,), q, window)
         rss += float(r_d @ r_d)
         n += r_d.size
         p += Jz_d.shape[1]
         jtj += schur(Jx_d.T @ Jx_d, Jx_d.T @ Jz_d, Jz_d.T @ Jz_d)
-        L_d, left_d = level_terms(plant, x, d, q, d.u_sigma, Jx_d, Jz_d)
-        pulls.append(L_d)
-        left += left_d
+        for L_d, left_d in (level_terms(plant, x, d, q, d.u_sigma, Jx_d, Jz_d), start_terms(d, q, window, Jx_d, Jz_d)):
+            pulls.append(L_d)
+            left += left_d
+        parts.append((Jx_d, Jz_d))
+    if sigmas is None:
+        sigmas = {d.id: noise_of(d.u) for d in fitted if d.effort}
+    if sigmas and parts:
+        white = np.diag(np.linalg.pinv(jtj)) * rss / max(n - p, 1)
+        L_n, left_n = noise_terms(plant, x, fitted, q, window, sigmas, parts, white)
+        pulls.append(L_n)
+        left += left_n
     L = np.hstack(pulls) if pulls else np.zeros((len(NAMES), 0))
-    v_in = max(left - float(np.sum(L * (np.linalg.pinv(jtj) @ L))), 0.0)   # the levels' residual the parameters leave
+    v_in = max(left - float(np.sum(L * (np.linalg.pinv(jtj) @ L))), 0.0)   # what the pulls leave beyond the parameters
     floor = (q * q / 12.0) if q else 0.0
     return _Now(jtj, L, max((rss - v_in) / max(n - p, 1), floor, 1e-30)), rss, n, p
 
@@ -213,16 +223,7 @@ def _rewindowed(plant, x, data: LoadData, base: Model, q, window: float, chosen,
     if abs(after - window) > 0.02 * window:
         notes.append(f"fit-load's shooting windows move from {window:.3g} s to {after:.3g} s with the new logs (its "
                      "IDIM-LS start moves): the prediction is made with the new windows")
-    now, rss, n, p = _now(plant, x, data.fitted, q, after)
-    jtj = now.jtj.copy()
-    for d in logged:
-        r, Jx, Jz = jacobians(plant, x, (d,), q, after)
-        jtj += schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
-        rss += float(r @ r)
-        n += r.size
-        p += Jz.shape[1]
-    floor = (q * q / 12.0) if q else 0.0
-    return _Now(jtj, now.levels, max(rss / max(n - p, 1), floor, 1e-30)).cov(())
+    return _now(plant, x, data.fitted + logged, q, after)[0].cov(())
 
 
 def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str, effort: bool = False
@@ -263,7 +264,10 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
             d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}{'E' if effort else 'V'}-{hold:g}s", effort)
             _, Jx, Jz = jacobians(plant, x, (d,), quantum, window)
             jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
-            L, _ = level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)
+            L = np.hstack([level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)[0],
+                           start_terms(d, quantum, window, Jx, Jz)[0]] +
+                          ([noise_terms(plant, x, (d,), quantum, window, {d.id: sigma_u}, [(Jx, Jz)], None)[0]]
+                           if effort else []))
             out.append(Candidate(v, hold, start, seq, jtj, L, span, d, kind="effort-log" if effort else
                                  "open-loop-step"))
     return out
@@ -322,6 +326,8 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                             "matrix is singular): fit-load could not have fitted them")
     sig_u = [d.u_sigma for d in data.fitted if d.u_cuts is not None and d.u_sigma > 0]
     sigma_u = float(np.median(sig_u)) if sig_u else 0.0
+    if effort:                     # (an effort log's noise: the set's, the new logs will carry it)
+        sigma_u = float(np.median([noise_of(d.u) for d in data.fitted]))
     cov_now = now.cov(())
     ys = np.concatenate([d.y for d in data.fitted])
     travel = (float(np.min(ys)), float(np.max(ys)))

@@ -289,9 +289,11 @@ def _effort_log(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperi
     start = _get(exp, "start_rad", where, 0.0)
     starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
     t = facts.times(starts[-1], rate)
+    # each level from the sample its start rounds to (a cumulative sum's last digit must not move it by one)
+    seg_t = t[np.minimum(np.searchsorted(t, starts[:-1] - 1e-9 / rate), len(t) - 1)]
     seg_u = np.array([v for v, _ in seq])
-    th, _ = simulate_model(facts.model, True, starts[:-1], seg_u, t, start)
-    applied = seg_u[np.searchsorted(starts[:-1], t, side="right") - 1]
+    th, _ = simulate_model(facts.model, True, seg_t, seg_u, t, start)
+    applied = seg_u[np.searchsorted(seg_t, t, side="right") - 1]
     logged = applied + facts.rng.normal(0.0, float(facts.noise["effort"]), t.shape)
     if facts.model.axis == "linear":
         cols = {"time_s": t, "position_m": th, "force_N": logged}
