@@ -18,23 +18,10 @@ from support import CONFIGS, EXAMPLE
 from support.reference_effects import ref_params, ref_simulate
 from support.reference_sets import CPR, N, draw_plant
 from support.commands import run
+from support.open_loop import RATE, step as _step
 
 WEAK = {"ol-a": [[0, 0.2], [5, 0.3], [0, 0.4], [-5, 0.3], [0, 0.4]],
         "ol-b": [[0, 0.2], [7, 0.25], [0, 0.4], [-7, 0.25], [0, 0.4]]}
-RATE = 200.0
-
-
-def _step(plant: dict, eid: str, seq, theta0: float, rng) -> SimExperiment:
-    """One open-loop step on the reference plant: voltage with 20 mV of noise, the encoder floored."""
-    starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
-    t = np.arange(int(round(starts[-1] * RATE)) + 1) / RATE
-    breaks = t[np.minimum(np.searchsorted(t, starts[:-1] - 1e-12), len(t) - 1)]
-    vals = np.array([float(v) for v, _ in seq])
-    th = ref_simulate(t, breaks, vals, ref_params(**plant["params"]), plant["delay"], plant["h"], theta0)
-    logged = vals[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 0.02, t.shape)
-    return SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
-                         {"time_s": t, "voltage_V": logged, "position_counts": np.floor(th * CPR / (2 * math.pi))
-                          .astype(np.int64)})
 
 
 def _fit(tmp, name, plant, exps):

@@ -33,6 +33,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import effects
 from ..core.idim import states
 from ..core.load_data import ExpData, LoadData, noise_of, select
 from ..core.plant import LOAD, FreeParameters, context, simulate_model
@@ -172,8 +173,9 @@ def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: f
     log's input noise (at ``sigmas``, default each log's own)."""
     # one experiment at a time: its free initial speeds are its own, so the information (their Schur
     # complements), the RSS and the pulls (the levels each with its own voltage noise, the starts) add
-    rss, n, p = 0.0, 0, len(NAMES)
-    jtj = np.zeros((len(NAMES), len(NAMES)))
+    k = plant.n_free if hasattr(plant, "n_free") else len(plant.names)
+    rss, n, p = 0.0, 0, k
+    jtj = np.zeros((k, k))
     pulls, left, parts = [], 0.0, []
     for d in fitted:
         r_d, Jx_d, Jz_d = jacobians(plant, x, (d,), q, window)
@@ -192,7 +194,7 @@ def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: f
         L_n, left_n = noise_terms(plant, x, fitted, q, window, sigmas, parts, white)
         pulls.append(L_n)
         left += left_n
-    L = np.hstack(pulls) if pulls else np.zeros((len(NAMES), 0))
+    L = np.hstack(pulls) if pulls else np.zeros((k, 0))
     v_in = max(left - float(np.sum(L * (np.linalg.pinv(jtj) @ L))), 0.0)   # what the pulls leave beyond the parameters
     floor = (q * q / 12.0) if q else 0.0
     return _Now(jtj, L, max((rss - v_in) / max(n - p, 1), floor, 1e-30)), rss, n, p
@@ -313,15 +315,20 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                          "experiments are voltage-driven: give the model fit-load made of this set")
     q = rset.rig.position_quantum if not rset.rig.linear else None
     base = replace(model, gear_ratio=data.gear_ratio)
-    plant = FreeParameters(base, effort, [(LOAD, k) for k in NAMES], context(base, effort))
+    # an effect that takes over the viscous or the Coulomb friction (asymmetric-viscous, stribeck, ...) leaves that
+    # load term at zero: its std is the effect's, not planned here
+    taken = {k for e in base.extensions for k, flag in (("b", effects.get(e.name).replaces_b),
+                                                        ("Tc", effects.get(e.name).replaces_tc)) if flag}
+    names = tuple(k for k in NAMES if k not in taken)
+    plant = FreeParameters(base, effort, [(LOAD, k) for k in names], context(base, effort))
     x = plant.x_of(base)
     # fit-load fits effort logs in shooting windows first (docs/fit-load.md): the very same shots here
     window = shooting_window(data, replace(base, load=None), q) if effort else None
     if np.any(x <= 0):
-        raise NoAnswerError(f"the model's load has a zero parameter ({', '.join(f'{k} {v:g}' for k, v in zip(NAMES, x))}): "
+        raise NoAnswerError(f"the model's load has a zero parameter ({', '.join(f'{k} {v:g}' for k, v in zip(names, x))}): "
                             "its relative standard error is not defined")
     now, rss, n, _ = _now(plant, x, data.fitted, q, window)
-    if np.linalg.matrix_rank(now.jtj) < len(NAMES):
+    if np.linalg.matrix_rank(now.jtj) < len(names):
         raise NoAnswerError("the set's loaded experiments do not determine J, b and Tc together (the information "
                             "matrix is singular): fit-load could not have fitted them")
     sig_u = [d.u_sigma for d in data.fitted if d.u_cuts is not None and d.u_sigma > 0]
@@ -369,6 +376,6 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                              ("motor_resistance_ohm", rset.rig.motor_resistance_ohm)) if v is not None}
     if rset.rig.linear:
         rig["axis"] = "linear"
-    return NextPlan(NAMES, x, np.sqrt(np.diag(cov_now)), np.sqrt(np.maximum(np.diag(cov_after), 0.0)), tuple(chosen),
+    return NextPlan(names, x, np.sqrt(np.diag(cov_now)), np.sqrt(np.maximum(np.diag(cov_after), 0.0)), tuple(chosen),
                     _worst(cov_now, x), _worst(cov_after, x), float(budget_s), used, math.sqrt(now.sigma_y2), sigma_u,
                     rate, travel, rig, found, floor, tuple(notes), effort)

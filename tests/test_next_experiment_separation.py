@@ -1,0 +1,93 @@
+"""next-experiment's separations, checked, not promised: for a cause hidden in a reference plant and a rival the
+data of a short set hardly tell apart, the open-loop step next-experiment proposes to separate them is run on the
+reference plant (tests/support/reference_effects.py, no steerid code), and the separation the recording shows is
+compared with the one predicted (in noise floors, docs/next-experiment.md)."""
+
+import math
+import warnings
+
+import numpy as np
+import pytest
+
+import steerid
+from steerid.core.load_data import select
+from steerid.core.plant import simulate_model
+from steerid.core.simexp import SimSet
+from steerid.io.writeset import write_set
+from steerid.models.params import LoadParams, Model, MotorParams
+from steerid.nextexp.discriminate import _rival
+from steerid.nextexp.search import next_experiment
+from support.reference_sets import CPR, N, draw_plant
+from support.open_loop import step as _step
+
+# a short set that hardly tells the pairs apart: pulses of one level both ways from one place in the steering
+# range (a spring's, gravity's and a constant load's torque alike over a short travel; Coulomb and viscous
+# friction per direction alike at one speed)
+SET = {"ol-a": [[0, 0.2], [8, 0.25], [0, 0.4], [-8, 0.25], [0, 0.4]],
+       "ol-b": [[0, 0.2], [-8, 0.25], [0, 0.4], [8, 0.25], [0, 0.4]]}
+# (the cause hidden in the plant, its rival, the rival's start values)
+CASES = [("constant-load", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 2),
+         ("constant-load", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 7),
+         ("gravity", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 5),
+         ("dead-time", "inductance", {"inductance": 2e-3}, 10),
+         ("dead-time", "inductance", {"inductance": 2e-3}, 12)]
+
+
+def _case(tmp, cause, rival, start, seed):
+    plant = draw_plant(cause, seed)
+    rng = np.random.default_rng(300 + seed)
+    exps = [_step(plant, eid, seq, 30.0, rng) for eid, seq in SET.items()]
+    m = plant["motor"]
+    rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
+    rs = steerid.read_set(write_set(SimSet(f"sep-{seed}", rig, tuple(exps)), tmp / f"sep-{seed}"))
+    motor = MotorParams(kt=m["kt"], kg=m["kg"], R=m["R"], Jm=m["Jm"], b=m["b"], Tcf=m["Tcf"])
+    J, b, Tc = plant["load"]
+    base = Model(motor, N, LoadParams(J, b, Tc))
+    data = select(rs, base).fitted
+    q = rs.rig.position_quantum
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        diagnosed = _rival(base, "-", cause, dict(plant["truth"]), data, q)    # the cause fitted to the set
+        plan = next_experiment(rs, diagnosed, 20.0, (cause, {rival: start}))
+    pair = plan.pairs[0]
+    out = {"pair": pair, "plan": plan, "measured": None}
+    if pair.separable:
+        c = next(c for c in plan.chosen if c.purpose.startswith("separates"))
+        exp = _step(plant, "new", [list(s) for s in c.sequence], c.start_rad, rng)
+        t = exp.columns["time_s"]
+        y = exp.columns["position_counts"] * 2 * math.pi / CPR
+        starts = np.concatenate([[0.0], np.cumsum([d for _, d in c.sequence])])[:-1]
+        u = np.array([v for v, _ in c.sequence])
+        rp = dict(pair.rival_parameters)
+        other = _rival(diagnosed, cause, rival, {k: rp[k] for k in start}, data, q)
+        th_r, _ = simulate_model(other, False, starts, u, t, float(y[0]))
+        th_c, _ = simulate_model(diagnosed, False, starts, u, t, float(y[0]))
+        out["measured"] = math.sqrt(max(float(np.mean((y - th_r) ** 2) - np.mean((y - th_c) ** 2)), 0.0)) / plan.floor_rad
+    return out
+
+
+@pytest.fixture(scope="module")
+def cases(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("sep")
+    return [(c, _case(tmp, *c)) for c in CASES]
+
+
+def test_the_step_proposed_for_a_near_tie_separates_the_pair_on_the_rig(cases):
+    """Five near-ties (the set separates the pair by less than 3 noise floors): each gets a step predicted to
+    separate it, and the recording of that step on the reference plant leaves the rival more than one noise
+    floor further from the data than the diagnosed model, sqrt(RMS(y - rival)^2 - RMS(y - cause)^2) / s.
+    Measured (session 17): now 0.34-2.7; predicted 6.3, 17.2, 7.8, 32.9, 1080; measured 8.5, 9.7, 2.5, 24.4,
+    1096 noise floors: within 30 % of the prediction on 2 of 5 (ratios 0.32-1.35). The prediction is the
+    difference of the two fitted models on the step; where the set could not separate them it also hardly
+    determined the diagnosed model's own parameters (gravity's zero angle from a short travel), whose error on
+    the new, longer move the prediction does not count: it is optimistic on 3 of 5 (docs/next-experiment.md).
+    Held here: separable, more than one noise floor measured, within a factor 4 of the prediction."""
+    rows = []
+    for (cause, rival, _, _), r in cases:
+        pr = r["pair"]
+        rows.append((cause, rival, pr.separable, pr.separation_now, pr.separation_after, r["measured"]))
+    assert all(row[3] < 3.0 for row in rows), rows            # near-ties: the set itself does not separate them
+    assert all(row[2] for row in rows), rows
+    ratios = np.array([row[5] / row[4] for row in rows])
+    assert all(row[5] > 1.0 for row in rows), rows
+    assert np.all((ratios > 0.25) & (ratios < 4.0)), rows
