@@ -11,8 +11,11 @@ from support.effort_logs import effort_logs
 
 @pytest.mark.slow
 def test_a_screened_search_names_what_the_full_search_names(tmp_path, monkeypatch):
-    # 24 logs of three 1 s torque steps
-    rset = read_set(effort_logs(tmp_path / "logs", search.SCREEN_MIN_EXPS, seed=3, steps=3, step_s=1.0))
+    # the screen from 12 logs on, of every second one (its rules as from 24, every k-th: the same path at half the
+    # suite's time); 12 logs of three 1 s torque steps
+    monkeypatch.setattr(search, "SCREEN_MIN_EXPS", 12)
+    monkeypatch.setattr(search, "SCREEN_EXPS", 6)
+    rset = read_set(effort_logs(tmp_path / "logs", 12, seed=3, steps=3, step_s=1.0))
     model = fit_load(rset).model
     lines = []
     screened = search.diagnose(rset, model, max_effects=1, progress=lines.append)

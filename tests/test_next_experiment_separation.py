@@ -72,22 +72,25 @@ def cases(tmp_path_factory):
     return [(c, _case(tmp, *c)) for c in CASES]
 
 
-def test_the_step_proposed_for_a_near_tie_separates_the_pair_on_the_rig(cases):
+def test_the_step_proposed_for_a_near_tie_separates_the_pair_as_predicted(cases):
     """Five near-ties (the set separates the pair by less than 3 noise floors): each gets a step predicted to
     separate it, and the recording of that step on the reference plant leaves the rival more than one noise
     floor further from the data than the diagnosed model, sqrt(RMS(y - rival)^2 - RMS(y - cause)^2) / s.
     Measured (session 17): now 0.34-2.7; predicted 6.3, 17.2, 7.8, 32.9, 1080; measured 8.5, 9.7, 2.5, 24.4,
-    1096 noise floors: within 30 % of the prediction on 2 of 5 (ratios 0.32-1.35). The prediction is the
-    difference of the two fitted models on the step; where the set could not separate them it also hardly
-    determined the diagnosed model's own parameters (gravity's zero angle from a short travel), whose error on
-    the new, longer move the prediction does not count: it is optimistic on 3 of 5 (docs/next-experiment.md).
-    Held here: separable, more than one noise floor measured, within a factor 4 of the prediction."""
+    1096 noise floors. The point prediction is within 30 % on 2 of 5 (ratios 0.32-1.35): it is the difference of
+    the two fitted models, and a set that could not separate them hardly determined the diagnosed model's own
+    parameters, whose error on the new step moves the measured figure. separation_range counts that error
+    (the diagnosed model's covariance on the set, levels and starts included, propagated to the step): every
+    measured separation lies within it (5 of 5), where the white-noise covariance alone covered 2 of 5."""
     rows = []
     for (cause, rival, _, _), r in cases:
         pr = r["pair"]
-        rows.append((cause, rival, pr.separable, pr.separation_now, pr.separation_after, r["measured"]))
+        rows.append((cause, rival, pr.separable, pr.separation_now, pr.separation_after, r["measured"],
+                     pr.separation_range))
     assert all(row[3] < 3.0 for row in rows), rows            # near-ties: the set itself does not separate them
     assert all(row[2] for row in rows), rows
-    ratios = np.array([row[5] / row[4] for row in rows])
     assert all(row[5] > 1.0 for row in rows), rows
+    inside = [row[6][0] <= row[5] <= row[6][1] for row in rows]
+    assert np.mean(inside) >= 0.8, rows
+    ratios = np.array([row[5] / row[4] for row in rows])
     assert np.all((ratios > 0.25) & (ratios < 4.0)), rows

@@ -21,6 +21,7 @@ from ..core.load_data import ExpData, make_shots
 from ..core.oe import fit_oe
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.shots import pack
+from .fisher import eiv_cov, jacobians, level_terms, schur, start_terms
 from .. import effects
 from ..models.params import Extension, LoadParams, Model
 
@@ -48,6 +49,10 @@ class Pair:
     reason : str
     rival_parameters : dict
         The rival's refitted parameters (its effect's and the load's).
+    separation_range : tuple of float
+        Where the separation a recording shows is expected (two standard deviations): the diagnosed model's
+        own parameters, fitted to a set that could not tell the pair apart, are uncertain, and their error on
+        the new step moves the measured separation (:func:`_spread`).
     """
 
     causes: tuple[str, str]
@@ -57,6 +62,7 @@ class Pair:
     best: int | None
     reason: str
     rival_parameters: dict
+    separation_range: tuple[float, float] = (0.0, 0.0)
 
 
 def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpData, ...],
@@ -80,6 +86,42 @@ def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpDa
     return plant.model(oe.result.x)
 
 
+def _cause_plant(model: Model, cause: str) -> FreeParameters:
+    """The diagnosed model's load terms (those its cause leaves) and its cause's parameters, free."""
+    eff = effects.get(cause) if cause in effects.registry() else None
+    ext = model.extension(cause) if eff is not None else None
+    load = [k for k in ("J", "b", "Tc") if not (eff and k == "Tc" and eff.replaces_tc) and
+            not (eff and k == "b" and eff.replaces_b)]
+    names = [(LOAD, k) for k in load] + ([(cause, k) for k in ext.parameters] if ext is not None else [])
+    return FreeParameters(model, False, names, context(model, False))
+
+
+def _covariance(plant: FreeParameters, data: tuple[ExpData, ...], quantum: float | None, floor: float) -> np.ndarray:
+    """The covariance of the diagnosed model's free parameters on the set, as fit-load counts it: white noise at
+    ``floor`` plus the restored levels and the rounded starts as errors in variables (:func:`~.fisher.eiv_cov`)."""
+    x = plant.x_of(plant.base)
+    S, pulls = 0.0, []
+    for d in data:
+        _, Jx, Jz = jacobians(plant, x, (d,), quantum)
+        S = S + schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
+        pulls += [level_terms(plant, x, d, quantum, d.u_sigma, Jx, Jz)[0], start_terms(d, quantum, None, Jx, Jz)[0]]
+    return eiv_cov(S, np.hstack(pulls), floor * floor)
+
+
+def _spread(plant: FreeParameters, cov: np.ndarray, c: ExpData, diff: np.ndarray, quantum: float | None,
+            floor: float) -> float:
+    """The standard deviation of the measured separation's square (noise floors^2) on the candidate ``c``.
+
+    A recording y = m* + noise, m* the truth; the diagnosed model c = m* + J d (d its parameters' error, covariance
+    ``cov``), the rival r. The measured square, mean((y - r)^2) - mean((y - c)^2), is mean((c - r)^2) (the
+    prediction) plus 2 mean((c - r) (m* - c)), whose standard deviation is 2 sqrt(diff' J cov J' diff) / n, over
+    floor^2."""
+    x = plant.x_of(plant.base)
+    _, Jx, _ = jacobians(plant, x, (c,), quantum)
+    v = Jx.T @ diff
+    return 2.0 * float(np.sqrt(max(v @ cov @ v, 0.0))) / (diff.size * floor * floor)
+
+
 def _positions(model: Model, data: tuple[ExpData, ...], quantum: float | None) -> np.ndarray:
     packed = pack(make_shots(data, None, quantum))
     plant = FreeParameters(model, False, [(LOAD, "J")], context(model, False))
@@ -97,12 +139,23 @@ def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, 
     for rival, params in ties.items():
         other = _rival(model, cause, rival, params, data, quantum)
         now = _rms(_positions(model, data, quantum) - _positions(other, data, quantum)) / floor
-        seps = [_rms(_positions(model, (c,), quantum) - _positions(other, (c,), quantum)) / floor for c in candidates]
+        diffs = [_positions(model, (c,), quantum) - _positions(other, (c,), quantum) for c in candidates]
+        seps = [_rms(d) / floor for d in diffs]
         k = int(np.argmax(seps)) if seps else None
         best = seps[k] if seps else 0.0
         ok = best >= SEPARABLE
+        rng = (best, best)
+        if seps:
+            cp = _cause_plant(model, cause)
+            sd = _spread(cp, _covariance(cp, data, quantum, floor), candidates[k], diffs[k], quantum, floor)
+            rng = (float(np.sqrt(max(best * best - 2 * sd, 0.0))), float(np.sqrt(best * best + 2 * sd)))
+
         if ok:
             reason = f"the best open-loop step makes the two differ by {best:.3g} noise floors"
+            if rng[0] < SEPARABLE:
+                reason += (f" (a recording is expected to show {rng[0]:.2g}-{rng[1]:.3g}: the set determines the "
+                           f"diagnosed model's own parameters poorly, and their error on the new step may hide the "
+                           f"difference)")
         else:
             reason = (f"no open-loop step within the drive's limit and the set's travel makes them differ by one "
                       f"noise floor (at most {best:.2g})")
@@ -113,5 +166,5 @@ def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, 
         rp = {**{k: float(v) for k, v in vars(other.load).items()
                  if not (k == "Tc" and eff.replaces_tc) and not (k == "b" and eff.replaces_b)},
               **{k: float(v) for k, v in other.extension(rival).parameters.items()}}
-        out.append(Pair((cause, rival), now, best, ok, k if ok else None, reason, rp))
+        out.append(Pair((cause, rival), now, best, ok, k if ok else None, reason, rp, rng))
     return out

@@ -51,7 +51,9 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
             "noise_V": p.noise_V,
             "travel_rad": [float(p.travel_rad[0]), float(p.travel_rad[1])],
             "causes": [{"causes": list(pr.causes), "separation_now": pr.separation_now,
-                        "separation_after": pr.separation_after, "separable": pr.separable, "reason": pr.reason,
+                        "separation_after": pr.separation_after,
+                        "separation_range": [float(pr.separation_range[0]), float(pr.separation_range[1])],
+                        "separable": pr.separable, "reason": pr.reason,
                         "rival_parameters": pr.rival_parameters,
                         **({"experiment": next(f"next-{i + 1:02d}" for i, c in enumerate(p.chosen)
                                                if c.purpose.startswith("separates") and pr.causes[1] in c.purpose)}
@@ -60,6 +62,9 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
             "noise_floor_rad": p.floor_rad,
             "separation_unit": "RMS difference of the two models' positions over the experiment, in the residual "
                                "RMS the model leaves on the set",
+            "separation_range_definition": "two standard deviations of what a recording is expected to show: the "
+                                           "diagnosed model's parameters' covariance on the set (white noise, the "
+                                           "restored levels and rounded starts) propagated to the step",
         },
         "notes": list(p.notes),
     }
@@ -80,7 +85,8 @@ def plan_lines(p: NextPlan) -> list[str]:
         lines.append(f"  record {n} x: {v:g} {u} for {h:g} s, then {-v:g} {u} for {h:g} s (rests between)")
     for pr in p.pairs:
         lines.append(f"  {pr.causes[0]} vs {pr.causes[1]}: " + (
-            f"separation {pr.separation_now:.2g} -> {pr.separation_after:.3g} noise floors" if pr.separable else
+            f"separation {pr.separation_now:.2g} -> {pr.separation_after:.3g} noise floors (a recording: "
+            f"{pr.separation_range[0]:.2g}-{pr.separation_range[1]:.3g})" if pr.separable else
             f"not separable: {pr.reason}"))
     return lines
 
