@@ -52,3 +52,50 @@ def test_calibrate_bench_on_a_frame_that_moves(name):
         assert abs(mo.delay - delay_bf) <= 2.5 * mo.delay_std, (mo.delay, mo.delay_std, delay_bf)
     else:
         assert mo.withheld
+
+
+def _feedback_set(b: dict, amp: float, off: float, thr: float):
+    """A set of one uncompensated guidance sweep and one feedback sweep (PVC off, logged at 1 kHz, 2 N of noise) of
+    the time-domain bench ``b``."""
+    import pandas as pd
+
+    import steerid
+    st = int(round(1.0 / (1000.0 * td_bench.DT)))
+    t, ref, meas = td_bench.feedback_sweep(b, amp, off, 40.0, False, thr)
+    meas_l = meas[::st] + np.random.default_rng(3).normal(0.0, 2.0, meas[::st].shape)
+    tg, xe, frg, fm, delta = td_bench.logged(b, K, 0.0, 0.0, 5)
+    frames = {"fb": pd.DataFrame({"time_s": t[::st], "force_ref_N": ref[::st], "force_meas_N": meas_l}),
+              "g00": pd.DataFrame({"time_s": tg, "steering_angle_deg": np.degrees(delta), "rack_position_mm": 1e3 * xe,
+                                   "force_ref_N": frg, "force_meas_N": fm})}
+    exps = [{"id": "fb", "kind": "feedback-sweep", "amplitude_N": amp, "offset_N": off},
+            {"id": "g00", "kind": "guidance-sweep", "virtual_stiffness_N_per_mm": K / 1e3,
+             "compensation": {"inertia_mass_kg": 0.0, "delay_ms": 0.0}}]
+    return steerid.recording_set(frames, rig={}, experiments=exps, name="time-domain feedback"), meas_l
+
+
+@pytest.mark.parametrize("f_steer, zeta", [(2.9, 0.35), (3.5, 0.25)])
+def test_pvc_on_the_time_domain_bench(f_steer, zeta):
+    """A feedback sweep (400 N about 150 N, 0.5-5 Hz over 40 s) on the time-domain bench with the steering as a
+    spring-damper resonating in the band. calibrate-bench, from the sweep recorded without PVC: the measured
+    deviation as the reference's own peak detector finds it (written from bench-calibration.md: within 0.5
+    points), its simulation on the fitted bench without PVC against the recording, and with PVC against the
+    reference bench running peak value control itself (the brute force: the controller on the true bench).
+    Measured: 30.7 / 30.8 % measured, 32.2 % simulated; with PVC 1.34 % simulated, 1.63 % on the reference
+    bench (2.9 Hz, zeta 0.35); 51.5 / 51.5, 55.7; 1.43 against 1.76 % (3.5 Hz, zeta 0.25)."""
+    import math
+    m = 200.0
+    ks = m * (2 * math.pi * f_steer) ** 2
+    b = dict(WEAK, m=m, ks=ks, cs=2 * zeta * math.sqrt(ks * m))
+    amp, off, thr = 400.0, 150.0, 20.0
+    rs, meas = _feedback_set(b, amp, off, thr)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fb = calibrate(rs, pvc_threshold=thr / amp).feedback[0]
+    mine = td_bench.peak_deviation(meas, off, amp, thr)
+    assert fb.deviation[0] == pytest.approx(mine[0], abs=0.5) and abs(fb.deviation[2] - mine[2]) <= 2
+    assert fb.deviation_without[0] == pytest.approx(fb.deviation[0], rel=0.15)
+    st = int(round(1.0 / (1000.0 * td_bench.DT)))
+    _, _, on = td_bench.feedback_sweep(b, amp, off, 40.0, True, thr)
+    ref_on = td_bench.peak_deviation(on[::st], off, amp, thr, skip=500)    # (the first half second: the offset's step)
+    assert ref_on[0] < 0.1 * fb.deviation[0]                                # PVC works on the true bench
+    assert fb.deviation_with[0] == pytest.approx(ref_on[0], abs=1.0)

@@ -214,3 +214,113 @@ def bench_set(bench: dict, k: float, masses, delays_ms, seed: int, **effects):
         exps.append({"id": eid, "kind": "guidance-sweep", "virtual_stiffness_N_per_mm": k / 1e3,
                      "compensation": {"inertia_mass_kg": float(mc), "delay_ms": float(tdc * 1e3)}})
     return steerid.recording_set(frames, rig={}, experiments=exps, name="time-domain reference bench")
+
+
+# --- feedback sweeps and peak value control -----------------------------------------------------------------
+
+@njit(cache=True)
+def _feedback(h, offset, kff, kp, ki, tau_steps, lag, m, ks, cs, pvc, thr):
+    """The rack held by the steering (m x'' = -k_s x - c_s x' - F; the load cell reads f_meas = -(k_s x + c_s x'),
+    which is F + m x''), the force loop as in _run, the reference offset + lambda h held for the controller period.
+
+    Peak value control, from bench-calibration.md alone: a high point of a signal (offset removed) is its largest
+    value since it was last below zero, confirmed once it has fallen ``thr`` below it (low points likewise);
+    at a measured high point confirmed, lambda_hi <- lambda_hi HP_target / HP_meas, HP_target the high point of
+    the nominal target h of the same half-wave (low points: lambda_lo). A half-wave of h is scaled by the lambda
+    latched when it began (positive half-waves lambda_hi, negative lambda_lo)."""
+    n = h.shape[0]
+    F, integ, u, fref = 0.0, 0.0, 0.0, offset
+    x, xd = 0.0, 0.0
+    buf = np.zeros(tau_steps + 1)
+    head = 0
+    el = math.exp(-DT / lag) if lag > 0 else 0.0
+    ref = np.empty(n)
+    meas = np.empty(n)
+    lam_hi, lam_lo, lam = 1.0, 1.0, 1.0
+    t_hi, t_lo = 0.0, 0.0                      # the target's extreme of the current half-wave
+    m_hi, m_lo, armed_hi, armed_lo = 0.0, 0.0, False, False
+    seek_hi, seek_lo = True, True              # a high point is sought again only after the signal went below zero
+    last_t_hi, last_t_lo = 0.0, 0.0
+    for i in range(n):
+        fm = -(ks * x + cs * xd)
+        meas[i] = fm
+        if i % CTRL_STEPS == 0:
+            hv = h[i]
+            if i > 0 and (hv >= 0.0) != (h[i - CTRL_STEPS] >= 0.0):      # a half-wave of the target begins
+                if hv >= 0.0:
+                    last_t_lo, t_hi = t_lo, 0.0
+                    lam = lam_hi
+                else:
+                    last_t_hi, t_lo = t_hi, 0.0
+                    lam = lam_lo
+            t_hi = max(t_hi, hv)
+            t_lo = min(t_lo, hv)
+            if pvc:
+                y = fm - offset
+                if y < 0.0:
+                    seek_hi = True
+                if y > 0.0:
+                    seek_lo = True
+                if seek_hi and y > m_hi:
+                    m_hi, armed_hi = y, True
+                if armed_hi and y < m_hi - thr and m_hi > thr:
+                    ref_hp = max(t_hi, last_t_hi) if hv >= 0.0 else last_t_hi
+                    if ref_hp > 0.0:
+                        lam_hi = lam_hi * ref_hp / m_hi
+                    armed_hi, m_hi, seek_hi = False, 0.0, False
+                if seek_lo and y < m_lo:
+                    m_lo, armed_lo = y, True
+                if armed_lo and y > m_lo + thr and m_lo < -thr:
+                    ref_lp = min(t_lo, last_t_lo) if hv < 0.0 else last_t_lo
+                    if ref_lp < 0.0:
+                        lam_lo = lam_lo * ref_lp / m_lo
+                    armed_lo, m_lo, seek_lo = False, 0.0, False
+            fref = offset + (lam if pvc else 1.0) * hv
+            e = fref - F
+            integ += ki * e * DT * CTRL_STEPS
+            u = kff * fref + kp * e + integ
+        ref[i] = fref
+        buf[head] = u
+        head = (head + 1) % (tau_steps + 1)
+        ud = buf[head]
+        F = ud + (F - ud) * el if lag > 0 else ud
+        # the rack: semi-implicit step (a 3 Hz mode at 25 us)
+        xdd = (-ks * x - cs * xd - F) / m
+        xd += xdd * DT
+        x += xd * DT
+    return ref, meas
+
+
+def feedback_sweep(bench: dict, amplitude: float, offset: float, duration: float, pvc: bool, thr: float,
+                   f0: float = 0.5, f1: float = 5.0):
+    """(t, reference, measured) at the integrator's steps of a feedback sweep: the target offset + amplitude
+    sin(chirp) from f0 to f1 Hz, with or without peak value control."""
+    t = np.arange(int(round(duration / DT))) * DT
+    ph = 2 * math.pi * (f0 * t + 0.5 * (f1 - f0) / duration * t ** 2)
+    h = amplitude * np.sin(ph)
+    ref, meas = _feedback(h, offset, bench["kff"], bench["kp"], bench["ki"], int(round(bench["tau"] / DT)),
+                          bench["lag"], bench["m"], bench["ks"], bench["cs"], pvc, thr)
+    return t, ref, meas
+
+
+def peak_deviation(y: np.ndarray, offset: float, amplitude: float, thr: float, skip: float = 0.0):
+    """(mean %, max %, peaks): the deviation of the measured high and low points (offset removed; the detector
+    above, confirmed ``thr`` past the extreme) from the nominal amplitude, peaks after ``skip`` samples."""
+    out = []
+    m_hi, m_lo, armed_hi, armed_lo, seek_hi, seek_lo = 0.0, 0.0, False, False, True, True
+    for i, v in enumerate(np.asarray(y, float) - offset):
+        seek_hi, seek_lo = seek_hi or v < 0.0, seek_lo or v > 0.0
+        if seek_hi and v > m_hi:
+            m_hi, armed_hi = v, True
+        if armed_hi and v < m_hi - thr and m_hi > thr:
+            if i >= skip:
+                out.append(m_hi)
+            armed_hi, m_hi, seek_hi = False, 0.0, False
+        if seek_lo and v < m_lo:
+            m_lo, armed_lo = v, True
+        if armed_lo and v > m_lo + thr and m_lo < -thr:
+            if i >= skip:
+                out.append(-m_lo)
+            armed_lo, m_lo, seek_lo = False, 0.0, False
+    d = 100.0 * np.abs(np.array(out) - amplitude) / amplitude
+    return float(np.mean(d)), float(np.max(d)), len(out)
