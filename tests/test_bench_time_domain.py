@@ -99,3 +99,41 @@ def test_pvc_on_the_time_domain_bench(f_steer, zeta):
     ref_on = td_bench.peak_deviation(on[::st], off, amp, thr, skip=500)    # (the first half second: the offset's step)
     assert ref_on[0] < 0.1 * fb.deviation[0]                                # PVC works on the true bench
     assert fb.deviation_with[0] == pytest.approx(ref_on[0], abs=1.0)
+
+
+@pytest.mark.slow
+def test_the_dcvar_table_and_a_drifting_cell_on_a_frame_that_moves():
+    """The frequency-dependent delay table (breakpoints 0.5-4.5 Hz, bins within +-0.25 Hz) from delay sweeps at
+    0-28 ms on the 25 Hz frame bench, against the brute force per breakpoint on the bench itself at the same
+    inertia-compensation mass (golden section on its simulated sweeps): within 0.2 ms from 1.5 Hz on where the
+    grid brackets the optimum (below, the bins carry little phase, as on the closed-form benches). And the 40 Hz
+    frame bench with a load cell that drifts 40 N over the record and reads 1 % high: the sweeps' mass within
+    0.5 % of the brute force of the bench as its cell reads it."""
+    b = BENCHES["ff-pi, frame 25 Hz"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = calibrate(td_bench.bench_set(b, K, [150, 175, 200, 225, 250], [0, 4, 8, 12, 16, 20, 24, 28], 7))
+    mc = res.delay_grid.held
+    f, _ = td_bench.g_ff(b, K, mc, 0.0)
+
+    def brute(fb):
+        sel = np.abs(f - fb) <= 0.25 + 1e-12
+        return td_bench._golden(lambda td: float(np.sum(np.angle(td_bench.g_ff(b, K, mc, td)[1][sel]) ** 2)),
+                                0.0, 0.04, 2e-6)
+
+    edge = res.delay_grid.settings[-1]
+    checked = 0
+    for fb, d in res.table_grid:
+        if fb >= 1.5:
+            bf = brute(fb)
+            if bf < edge - 1e-9:
+                assert d == pytest.approx(bf, abs=0.2e-3), (fb, d, bf)
+                checked += 1
+    assert checked >= 5
+    b40 = BENCHES["ff-pi weak, frame 40 Hz"]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = calibrate(td_bench.bench_set(b40, K, [200, 225, 250, 275, 300], [0, 4, 8, 12], 7, drift_N=40.0,
+                                           gain=1.01))
+    mass_bf, _ = td_bench.brute_force(b40, K, gain=1.01)
+    assert res.mass[0] == pytest.approx(mass_bf, abs=max(1.0, 0.005 * mass_bf)), (res.mass, mass_bf)
