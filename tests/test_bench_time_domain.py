@@ -77,8 +77,9 @@ def _feedback_set(b: dict, amp: float, off: float, thr: float):
 def test_pvc_on_the_time_domain_bench(f_steer, zeta):
     """A feedback sweep (400 N about 150 N, 0.5-5 Hz over 40 s) on the time-domain bench with the steering as a
     spring-damper resonating in the band. calibrate-bench, from the sweep recorded without PVC: the measured
-    deviation as the reference's own peak detector finds it (written from bench-calibration.md: within 0.5
-    points), its simulation on the fitted bench without PVC against the recording, and with PVC against the
+    deviation as the reference's own peak detector finds it (written from the definition in
+    docs/calibrate-bench.md: within 0.5 points), its simulation on the fitted bench without PVC against the
+    recording, and with PVC against the
     reference bench running peak value control itself (the brute force: the controller on the true bench).
     Measured: 30.7 / 30.8 % measured, 32.2 % simulated; with PVC 1.34 % simulated, 1.63 % on the reference
     bench (2.9 Hz, zeta 0.35); 51.5 / 51.5, 55.7; 1.43 against 1.76 % (3.5 Hz, zeta 0.25)."""

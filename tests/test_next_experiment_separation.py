@@ -62,7 +62,8 @@ def _case(tmp, cause, rival, start, seed):
         other = _rival(diagnosed, cause, rival, {k: rp[k] for k in start}, data, q)
         th_r, _ = simulate_model(other, False, starts, u, t, float(y[0]))
         th_c, _ = simulate_model(diagnosed, False, starts, u, t, float(y[0]))
-        out["measured"] = math.sqrt(max(float(np.mean((y - th_r) ** 2) - np.mean((y - th_c) ** 2)), 0.0)) / plan.floor_rad
+        extra = float(np.mean((y - th_r) ** 2) - np.mean((y - th_c) ** 2))
+        out["measured"] = math.sqrt(max(extra, 0.0)) / plan.floor_rad
     return out
 
 

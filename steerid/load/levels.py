@@ -26,7 +26,8 @@ sample-to-sample differences): that noise, integrated by the axis over a window,
 over the window too. Its share is estimated by INPUT_DRAWS seeded draws of the noise, each simulated
 (a difference at the noise's own size: Y = theta(u + e) - theta(u)), added as
 (1/K) sum dz dz' with dz = (J'J)^-1 J' Y (K = 4 where that share is below 4 % of every parameter's white-noise
-variance, a 2 % change of its std, else 16; a Monte Carlo estimate: that share's variance to about 1/sqrt(K / 2) of itself, 35 %, its std to 18 %).
+variance, a 2 % change of its std, else 16; a Monte Carlo estimate: that share's variance to about
+1/sqrt(K / 2) of itself, 35 %, its std to 18 %).
 With starts and effort noise counted the errors over the std on six weak effort rigs have an RMS of 0.7-1.3.
 """
 

@@ -76,7 +76,8 @@ def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpDa
     if eff.replaces_b:
         load["b"] = 0.0
     base = replace(model, extensions=ext, load=LoadParams(**load))
-    free_load = [k for k in ("J", "b", "Tc") if not (k == "Tc" and eff.replaces_tc) and not (k == "b" and eff.replaces_b)]
+    free_load = [k for k in ("J", "b", "Tc")
+                 if not (k == "Tc" and eff.replaces_tc) and not (k == "b" and eff.replaces_b)]
     names = [(LOAD, k) for k in free_load] + [(rival, k) for k in params]
     plant = FreeParameters(base, False, names, context(base, False))
     x0 = plant.x_of(base)

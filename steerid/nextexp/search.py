@@ -325,7 +325,8 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     # fit-load fits effort logs in shooting windows first (docs/fit-load.md): the very same shots here
     window = shooting_window(data, replace(base, load=None), q) if effort else None
     if np.any(x <= 0):
-        raise NoAnswerError(f"the model's load has a zero parameter ({', '.join(f'{k} {v:g}' for k, v in zip(names, x))}): "
+        zeros = ', '.join(f'{k} {v:g}' for k, v in zip(names, x))
+        raise NoAnswerError(f"the model's load has a zero parameter ({zeros}): "
                             "its relative standard error is not defined")
     now, rss, n, _ = _now(plant, x, data.fitted, q, window)
     if np.linalg.matrix_rank(now.jtj) < len(names):

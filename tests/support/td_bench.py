@@ -12,7 +12,7 @@ closed-form references, tests/support/bench_benches.py), a drift and noise. Inte
 the lag exactly over a step (the force held), the acceleration filter exactly with the speed linear over it.
 
 The brute force simulates the bench itself, noise- and drift-free, at trial compensations and minimises
-bench-calibration.md's criteria on its own G_FF (mass by golden section; then the delay with that mass).
+the criteria of docs/calibrate-bench.md on its own G_FF (mass by golden section; then the delay with that mass).
 """
 
 from __future__ import annotations
@@ -42,7 +42,8 @@ def rack(t: np.ndarray, duration: float, amplitude_m: float = 0.01, f0: float = 
     tp, dtp, ddtp = np.sin(w * t) ** 2, w * np.sin(2 * w * t), 2 * w * w * np.cos(2 * w * t)
     x = amplitude_m * tp * np.sin(ph)
     v = amplitude_m * (dtp * np.sin(ph) + tp * np.cos(ph) * dph)
-    a = amplitude_m * (ddtp * np.sin(ph) + 2 * dtp * np.cos(ph) * dph + tp * (-np.sin(ph) * dph ** 2 + np.cos(ph) * ddph))
+    a = amplitude_m * (ddtp * np.sin(ph) + 2 * dtp * np.cos(ph) * dph
+                       + tp * (-np.sin(ph) * dph ** 2 + np.cos(ph) * ddph))
     return x, v, a
 
 
@@ -223,8 +224,9 @@ def _feedback(h, offset, kff, kp, ki, tau_steps, lag, m, ks, cs, pvc, thr):
     """The rack held by the steering (m x'' = -k_s x - c_s x' - F; the load cell reads f_meas = -(k_s x + c_s x'),
     which is F + m x''), the force loop as in _run, the reference offset + lambda h held for the controller period.
 
-    Peak value control, from bench-calibration.md alone: a high point of a signal (offset removed) is its largest
-    value since it was last below zero, confirmed once it has fallen ``thr`` below it (low points likewise);
+    Peak value control, from docs/calibrate-bench.md's definition alone: a high point of a signal (offset
+    removed) is its largest value since it was last below zero, confirmed once it has fallen ``thr`` below it (low
+    points likewise);
     at a measured high point confirmed, lambda_hi <- lambda_hi HP_target / HP_meas, HP_target the high point of
     the nominal target h of the same half-wave (low points: lambda_lo). A half-wave of h is scaled by the lambda
     latched when it began (positive half-waves lambda_hi, negative lambda_lo)."""
