@@ -169,9 +169,9 @@ def noise_terms(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...],
         dz = Si @ b
         return dz * dz, left, b
 
-    never = (lambda rs: False) if white is None else \
+    negligible = (lambda rs: False) if white is None else \
         (lambda rs: np.sum([r[0] for r in rs], axis=0) / len(rs) <= NEGLIGIBLE * white)
-    got = input_noise_draws(packed, sigmas, respond, never)
+    got = input_noise_draws(packed, sigmas, respond, negligible)
     B = np.column_stack([r[2] for r in got]) / math.sqrt(len(got))
     return B, sum(r[1] for r in got) / len(got)
 

@@ -16,6 +16,10 @@ and stated: each step adds the candidate that most lowers the worst relative sta
 (std / |value|) of J, b and Tc per second of rig time, until the budget is spent or a step would
 lower it by less than 1 %.
 
+An effort-driven rig (effort-log experiments, no motor block) gets effort pulses instead, up to the largest effort
+its logs applied, predicted with fit-load's shooting windows and its errors in variables (the shots' rounded starts,
+the logged effort's noise): docs/next-experiment.md.
+
 Examples
 --------
 >>> from steerid.io.models import read_model
@@ -173,7 +177,7 @@ def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: f
     log's input noise (at ``sigmas``, default each log's own)."""
     # one experiment at a time: its free initial speeds are its own, so the information (their Schur
     # complements), the RSS and the pulls (the levels each with its own voltage noise, the starts) add
-    k = plant.n_free if hasattr(plant, "n_free") else len(plant.names)
+    k = len(plant.names)
     rss, n, p = 0.0, 0, k
     jtj = np.zeros((k, k))
     pulls, left, parts = [], 0.0, []
@@ -232,7 +236,10 @@ def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str, effort:
                ) -> tuple[ExpData, np.ndarray]:
     """The candidate as the fit would see it: the model's noise-free response, logged at ``t``, its command
     restored to the held levels (an effort log's effort is the fit's input as logged: no levels)."""
-    starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])[:-1]
+    # each level from the sample its start rounds to, as simulate runs the plan (a cumulative sum's last digit
+    # must not move a level's start past a sample)
+    starts = t[np.minimum(np.searchsorted(t, np.concatenate([[0.0], np.cumsum([d for _, d in seq])])[:-1] - 1e-12),
+                          t.size - 1)]
     seg_u = np.array([v for v, _ in seq], float)
     th, _ = simulate_model(model, effort, starts, seg_u, t, start)
     u = seg_u[np.searchsorted(starts, t, side="right") - 1]
