@@ -7,6 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from ..io.figures import new_figure, save
+from .document import level_unit
 from .search import NextPlan
 
 
@@ -18,7 +19,7 @@ def _bars(a, p) -> None:
     a.set_xticks(k, p.names)
     a.set_ylabel("standard error (% of the value)")
     a.set_title(f"predicted: worst {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %")
-    a.legend(fontsize=8)
+    a.legend(fontsize=8, loc="upper left", bbox_to_anchor=(0.0, -0.08), ncol=2, frameon=False)
 
 
 def motor_plan_report(p, folder: str | Path) -> list[Path]:
@@ -41,6 +42,8 @@ def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
         b.step(ts, vs + [vs[-1]], where="post", color=f"C{i % 10}", lw=1.0)
         t0 = ts[-1]
     b.set_xlabel("rig time (s), experiments end to end")
-    b.set_ylabel("voltage (V)")
-    b.set_title(f"{len(p.chosen)} open-loop steps, {p.used_s:.3g} s of {p.budget_s:g} s")
+    unit = level_unit(p)
+    b.set_ylabel(f"{'effort' if p.effort else 'voltage'} ({unit})")
+    b.set_title(f"{len(p.chosen)} {'effort pulses' if p.effort else 'open-loop steps'}, {p.used_s:.3g} s of "
+                f"{p.budget_s:g} s")
     return [save(fig, folder, "next-experiment")]
