@@ -160,6 +160,7 @@ class _Search:
         self.window = window
         self.idim_x: dict = {}        # the load terms' IDIM-LS start, where it differs from the model's
         self.first_fits: dict = {}    # the first round's candidate fits by name (pairs are made of them)
+        self.cost: dict = {}          # each candidate's last fit, seconds (a later round starts the slowest first)
         self.remote = None            # an executor on a Dask cluster for the candidate fits (None: this machine)
         self.idim_data: tuple = data  # the experiments with the inverse-dynamics starts' states
         self.shots = make_shots(data, window, quantum)
@@ -343,7 +344,8 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
     params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
     stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
-    search.progress(f"  {name}: fitted in {time.perf_counter() - t0:.1f} s ({f.nfev} simulations"
+    search.cost[name] = time.perf_counter() - t0
+    search.progress(f"  {name}: fitted in {search.cost[name]:.1f} s ({f.nfev} simulations"
                     + (f" of all the data, {nfev} of the screen's experiments)" if search.screen is not None else ")"))
     return (Candidate(name, "fitted", params, stds, f.result.rms,
                       _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
@@ -410,7 +412,11 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     if search.remote is None:
         score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, base_fit.w0, n, ratio,
                                   bic_base)
-        done = tasks().map(score, todo)
+        # the slowest first (the last round's times; the two-body effects before any is known), so that the two
+        # threads finish together; the candidates are listed in the order above whatever order they ran in
+        order = sorted(todo, key=lambda nm: -search.cost.get(nm, 0.0))
+        got = dict(zip(order, tasks().map(score, order)))
+        done = [got[nm] for nm in todo]
     else:
         # the search as the workers get it: no progress lines, no cluster of its own (the results come back in order)
         far = copy.copy(search)
