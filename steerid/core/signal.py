@@ -86,6 +86,19 @@ def sg_smooth(t: np.ndarray, y: np.ndarray, window_s: float = 0.05, order: int =
     return savgol(y, n, order)
 
 
+def level_starts(t: np.ndarray, durations) -> np.ndarray:
+    """The logged sample each of a held sequence's levels starts on (``durations`` s each, from ``t[0]``): the
+    first sample at or after its start, so that a cumulative sum's last digit cannot move a start past a sample.
+
+    Examples
+    --------
+    >>> level_starts(np.arange(13) / 10.0, [0.3, 0.9]).tolist()
+    [0.0, 0.3]
+    """
+    starts = t[0] + np.concatenate([[0.0], np.cumsum(np.asarray(durations, float))])[:-1]
+    return t[np.minimum(np.searchsorted(t, starts - 1e-12), t.size - 1)]
+
+
 def fit_percent(y: np.ndarray, yhat: np.ndarray) -> float:
     """Normalised RMSE fit as MATLAB's ``compare`` reports it: 100 (1 - |y - yhat| / |y - mean(y)|)."""
     y = np.asarray(y, float)

@@ -85,11 +85,7 @@ class _Structure:
 
     def __init__(self, base: Model, effort: bool, ctx: effects.Context, effect_names: tuple[str, ...]):
         effs = [effects.get(n) for n in effect_names]
-        names = [(LOAD, "J")]
-        if not any(e.replaces_b for e in effs):
-            names.append((LOAD, "b"))
-        if not any(e.replaces_tc for e in effs):
-            names.append((LOAD, "Tc"))
+        names = [(LOAD, k) for k in effects.load_terms(effect_names)]
         for e in effs:
             names += [(e.name, p) for p in e.fitted_params(ctx)]
         self.effects = effs

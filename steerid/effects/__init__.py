@@ -36,4 +36,18 @@ def get(name: str) -> Effect:
     return reg[name]
 
 
-__all__ = ["Context", "Effect", "INERTIA_SHARE", "TC_SCALE", "registry", "get", "scale_key"]
+def load_terms(names) -> tuple[str, ...]:
+    """The load terms (J, b, Tc) left free beside the effects ``names``: b and Tc unless one of them takes that
+    friction over (``replaces_b``, ``replaces_tc``).
+
+    Examples
+    --------
+    >>> load_terms(["asymmetric-viscous"]), load_terms([])
+    (('J', 'Tc'), ('J', 'b', 'Tc'))
+    """
+    effs = [get(n) for n in names]
+    return tuple(k for k, taken in (("J", False), ("b", any(e.replaces_b for e in effs)),
+                                    ("Tc", any(e.replaces_tc for e in effs))) if not taken)
+
+
+__all__ = ["Context", "Effect", "INERTIA_SHARE", "TC_SCALE", "registry", "get", "load_terms", "scale_key"]

@@ -96,7 +96,8 @@ def level_covariance(plant: FreeParameters, data: tuple[ExpData, ...], oe: OEFit
     if quantum:                                    # every shot's start, rounded by the encoder (q^2/12 each)
         var = quantum * quantum / 12.0
         G = start_indicator(packed)
-        JG = np.asarray((sparse.csr_matrix(J).T @ G).todense()) if sparse.issparse(J) else np.asarray(J).T @ G
+        JG = J.T @ G
+        JG = JG.toarray() if sparse.issparse(JG) else np.asarray(JG)
         DZ = C @ JG
         cov += var * DZ[:n] @ DZ[:n].T
         gg = np.asarray(G.sum(axis=0)).ravel()

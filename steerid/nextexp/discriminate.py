@@ -21,7 +21,7 @@ from ..core.load_data import ExpData, make_shots
 from ..core.oe import fit_oe
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.shots import pack
-from .fisher import eiv_cov, jacobians, level_terms, schur, start_terms
+from .fisher import eiv_cov, jacobians, set_terms
 from .. import effects
 from ..models.params import Extension, LoadParams, Model
 
@@ -76,8 +76,7 @@ def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpDa
     if eff.replaces_b:
         load["b"] = 0.0
     base = replace(model, extensions=ext, load=LoadParams(**load))
-    free_load = [k for k in ("J", "b", "Tc")
-                 if not (k == "Tc" and eff.replaces_tc) and not (k == "b" and eff.replaces_b)]
+    free_load = effects.load_terms([rival])
     names = [(LOAD, k) for k in free_load] + [(rival, k) for k in params]
     plant = FreeParameters(base, False, names, context(base, False))
     x0 = plant.x_of(base)
@@ -89,24 +88,18 @@ def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpDa
 
 def _cause_plant(model: Model, cause: str) -> FreeParameters:
     """The diagnosed model's load terms (those its cause leaves) and its cause's parameters, free."""
-    eff = effects.get(cause) if cause in effects.registry() else None
-    ext = model.extension(cause) if eff is not None else None
-    load = [k for k in ("J", "b", "Tc") if not (eff and k == "Tc" and eff.replaces_tc) and
-            not (eff and k == "b" and eff.replaces_b)]
-    names = [(LOAD, k) for k in load] + ([(cause, k) for k in ext.parameters] if ext is not None else [])
+    known = cause in effects.registry()
+    ext = model.extension(cause) if known else None
+    names = [(LOAD, k) for k in effects.load_terms([cause] if known else [])] + \
+        ([(cause, k) for k in ext.parameters] if ext is not None else [])
     return FreeParameters(model, False, names, context(model, False))
 
 
 def _covariance(plant: FreeParameters, data: tuple[ExpData, ...], quantum: float | None, floor: float) -> np.ndarray:
     """The covariance of the diagnosed model's free parameters on the set, as fit-load counts it: white noise at
     ``floor`` plus the restored levels and the rounded starts as errors in variables (:func:`~.fisher.eiv_cov`)."""
-    x = plant.x_of(plant.base)
-    S, pulls = 0.0, []
-    for d in data:
-        _, Jx, Jz = jacobians(plant, x, (d,), quantum)
-        S = S + schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
-        pulls += [level_terms(plant, x, d, quantum, d.u_sigma, Jx, Jz)[0], start_terms(d, quantum, None, Jx, Jz)[0]]
-    return eiv_cov(S, np.hstack(pulls), floor * floor)
+    st = set_terms(plant, plant.x_of(plant.base), data, quantum)
+    return eiv_cov(st.jtj, st.pulls, floor * floor)
 
 
 def _spread(plant: FreeParameters, cov: np.ndarray, c: ExpData, diff: np.ndarray, quantum: float | None,
@@ -163,9 +156,8 @@ def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, 
             known = SAME_TORQUE.get(frozenset((cause, rival)))
             if known:
                 reason += f": {known}"
-        eff = effects.get(rival)
-        rp = {**{k: float(v) for k, v in vars(other.load).items()
-                 if not (k == "Tc" and eff.replaces_tc) and not (k == "b" and eff.replaces_b)},
+        free = effects.load_terms([rival])
+        rp = {**{k: float(v) for k, v in vars(other.load).items() if k in free},
               **{k: float(v) for k, v in other.extension(rival).parameters.items()}}
         out.append(Pair((cause, rival), now, best, ok, k if ok else None, reason, rp, rng))
     return out

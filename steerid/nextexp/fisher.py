@@ -30,7 +30,7 @@ Examples
 from __future__ import annotations
 
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -84,11 +84,53 @@ def jacobians(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], q
     return base - packed.y[fit], Jx, Jz
 
 
-def information(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None,
-                s2: float) -> np.ndarray:
-    """J'J / s^2 of the physical parameters over ``data`` (nuisance initial speeds taken out)."""
-    _, Jx, Jz = jacobians(plant, x, data, quantum)
-    return schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz) / s2
+@dataclass(frozen=True, eq=False)
+class SetTerms:
+    """What a set of experiments tells about the physical parameters, one experiment at a time (each one's free
+    initial speeds are its own, so these add over experiments).
+
+    Attributes
+    ----------
+    jtj : ndarray
+        J'J of the physical parameters, the nuisance initial speeds taken out (Schur complements).
+    pulls : ndarray
+        The errors in variables' pulls (columns): the restored levels and the shots' rounded starts.
+    left : float
+        The residual those errors leave beyond the nuisance's share.
+    rss : float
+        The residual sum of squares at ``x``.
+    n, p : int
+        The residuals, and the unknowns (physical parameters and free initial speeds).
+    parts : list of (ndarray, ndarray)
+        Each experiment's (dtheta/dx, dtheta/dz).
+    """
+
+    jtj: np.ndarray
+    pulls: np.ndarray
+    left: float
+    rss: float
+    n: int
+    p: int
+    parts: list
+
+
+def set_terms(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None,
+              window: float | None = None) -> SetTerms:
+    """The :class:`SetTerms` of ``data`` over fit-load's shots (whole experiments, or windows of ``window`` s)."""
+    k = len(plant.names)
+    jtj, pulls, left, rss, n, p, parts = np.zeros((k, k)), [], 0.0, 0.0, 0, k, []
+    for d in data:
+        r_d, Jx, Jz = jacobians(plant, x, (d,), quantum, window)
+        rss += float(r_d @ r_d)
+        n += r_d.size
+        p += Jz.shape[1]
+        jtj += schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
+        for L_d, left_d in (level_terms(plant, x, d, quantum, d.u_sigma, Jx, Jz),
+                            start_terms(d, quantum, window, Jx, Jz)):
+            pulls.append(L_d)
+            left += left_d
+        parts.append((Jx, Jz))
+    return SetTerms(jtj, np.hstack(pulls) if pulls else np.zeros((k, 0)), left, rss, n, p, parts)
 
 
 def level_terms(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, sigma_u: float,

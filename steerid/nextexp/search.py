@@ -42,10 +42,11 @@ from ..core.idim import states
 from ..core.load_data import ExpData, LoadData, noise_of, select
 from ..core.plant import LOAD, FreeParameters, context, simulate_model
 from ..core.recording import Recording, RecordingSet
+from ..core.signal import level_starts
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from .discriminate import pairs
-from .fisher import eiv_cov, jacobians, level_terms, noise_terms, schur, start_terms
+from .fisher import eiv_cov, jacobians, level_terms, noise_terms, schur, set_terms, start_terms
 from .greedy import PlanBase, check_budget, greedy
 from ..load.fit import shooting_window
 
@@ -175,33 +176,20 @@ def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: f
     its unknowns, free initial speeds included) over fit-load's shots (whole experiments, or windows of ``window``
     s). The pulls are fit-load's (steerid/load/levels.py): the restored levels, the shots' rounded starts, an effort
     log's input noise (at ``sigmas``, default each log's own)."""
-    # one experiment at a time: its free initial speeds are its own, so the information (their Schur
-    # complements), the RSS and the pulls (the levels each with its own voltage noise, the starts) add
-    k = len(plant.names)
-    rss, n, p = 0.0, 0, k
-    jtj = np.zeros((k, k))
-    pulls, left, parts = [], 0.0, []
-    for d in fitted:
-        r_d, Jx_d, Jz_d = jacobians(plant, x, (d,), q, window)
-        rss += float(r_d @ r_d)
-        n += r_d.size
-        p += Jz_d.shape[1]
-        jtj += schur(Jx_d.T @ Jx_d, Jx_d.T @ Jz_d, Jz_d.T @ Jz_d)
-        for L_d, left_d in (level_terms(plant, x, d, q, d.u_sigma, Jx_d, Jz_d), start_terms(d, q, window, Jx_d, Jz_d)):
-            pulls.append(L_d)
-            left += left_d
-        parts.append((Jx_d, Jz_d))
+    st = set_terms(plant, x, fitted, q, window)
+    pulls, left = [st.pulls], st.left
+    Si = np.linalg.pinv(st.jtj)
     if sigmas is None:
         sigmas = {d.id: noise_of(d.u) for d in fitted if d.effort}
-    if sigmas and parts:
-        white = np.diag(np.linalg.pinv(jtj)) * rss / max(n - p, 1)
-        L_n, left_n = noise_terms(plant, x, fitted, q, window, sigmas, parts, white)
+    if sigmas and st.parts:
+        white = np.diag(Si) * st.rss / max(st.n - st.p, 1)
+        L_n, left_n = noise_terms(plant, x, fitted, q, window, sigmas, st.parts, white)
         pulls.append(L_n)
         left += left_n
-    L = np.hstack(pulls) if pulls else np.zeros((k, 0))
-    v_in = max(left - float(np.sum(L * (np.linalg.pinv(jtj) @ L))), 0.0)   # what the pulls leave beyond the parameters
+    L = np.hstack(pulls)
+    v_in = max(left - float(np.sum(L * (Si @ L))), 0.0)   # what the pulls leave beyond the parameters
     floor = (q * q / 12.0) if q else 0.0
-    return _Now(jtj, L, max((rss - v_in) / max(n - p, 1), floor, 1e-30)), rss, n, p
+    return _Now(st.jtj, L, max((st.rss - v_in) / max(st.n - st.p, 1), floor, 1e-30)), st.rss, st.n, st.p
 
 
 def _as_logged(chosen, fitted: tuple[ExpData, ...], q: float | None) -> tuple[ExpData, ...]:
@@ -236,10 +224,7 @@ def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str, effort:
                ) -> tuple[ExpData, np.ndarray]:
     """The candidate as the fit would see it: the model's noise-free response, logged at ``t``, its command
     restored to the held levels (an effort log's effort is the fit's input as logged: no levels)."""
-    # each level from the sample its start rounds to, as simulate runs the plan (a cumulative sum's last digit
-    # must not move a level's start past a sample)
-    starts = t[np.minimum(np.searchsorted(t, np.concatenate([[0.0], np.cumsum([d for _, d in seq])])[:-1] - 1e-12),
-                          t.size - 1)]
+    starts = level_starts(t, [d for _, d in seq])            # (as simulate runs the plan)
     seg_u = np.array([v for v, _ in seq], float)
     th, _ = simulate_model(model, effort, starts, seg_u, t, start)
     u = seg_u[np.searchsorted(starts, t, side="right") - 1]
@@ -324,9 +309,7 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     base = replace(model, gear_ratio=data.gear_ratio)
     # an effect that takes over the viscous or the Coulomb friction (asymmetric-viscous, stribeck, ...) leaves that
     # load term at zero: its std is the effect's, not planned here
-    taken = {k for e in base.extensions for k, flag in (("b", effects.get(e.name).replaces_b),
-                                                        ("Tc", effects.get(e.name).replaces_tc)) if flag}
-    names = tuple(k for k in NAMES if k not in taken)
+    names = effects.load_terms([e.name for e in base.extensions])
     plant = FreeParameters(base, effort, [(LOAD, k) for k in names], context(base, effort))
     x = plant.x_of(base)
     # fit-load fits effort logs in shooting windows first (docs/fit-load.md): the very same shots here

@@ -30,6 +30,7 @@ from ..models.params import Model
 from ..core.pid import simulate_closed_loop
 from ..core.plant import ext_params, simulate_model
 from ..core.recording import KINDS
+from ..core.signal import level_starts
 from ..io.recordings import read_controller, read_rig
 from ..core.simexp import SimExperiment, SimSet, get_key as _get, number_pairs
 
@@ -213,11 +214,11 @@ def _motor_steps(facts: _PlanFacts, exp: dict, eid: str, where: str) -> list[Sim
     return out
 
 
-def _sequence(exp: dict, where: str) -> list[tuple[float, float]]:
-    out = number_pairs(exp.get("sequence"), f"{where}: key 'sequence'", "[voltage_V, duration_s]")
+def _sequence(exp: dict, where: str, level: str = "voltage_V") -> list[tuple[float, float]]:
+    out = number_pairs(exp.get("sequence"), f"{where}: key 'sequence'", f"[{level}, duration_s]")
     for j, (_, dur) in enumerate(out):
         if dur <= 0:
-            raise InputError(f"{where}: key 'sequence[{j}]': [voltage_V, duration_s > 0] expected, not "
+            raise InputError(f"{where}: key 'sequence[{j}]': [{level}, duration_s > 0] expected, not "
                              f"{exp['sequence'][j]!r}")
     return out
 
@@ -228,10 +229,8 @@ def _open_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperim
     _check_volts(facts, [v for v, _ in seq], where)
     rate = _get(exp, "rate_hz", where, 200.0)
     start = _get(exp, "start_rad", where, 0.0)
-    starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
-    t = facts.times(starts[-1], rate)
-    ks = np.searchsorted(t, starts[:-1] - 1e-12)
-    seg_t = t[np.minimum(ks, len(t) - 1)]
+    t = facts.times(sum(d for _, d in seq), rate)
+    seg_t = level_starts(t, [d for _, d in seq])
     seg_u = np.array([v for v, _ in seq])
     th, _ = _run_voltage(facts.model, t, seg_t, seg_u, start)
     logged = seg_u[np.searchsorted(seg_t, t, side="right") - 1]
@@ -280,17 +279,11 @@ def _effort_log(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperi
     """A current-controlled drive applying the ``sequence`` of [effort, duration_s] (N m, or N on a linear axis)."""
     if facts.model is None:
         raise InputError(f"{where}: needs a model (--model): only bench kinds are simulated without one")
-    seq = number_pairs(exp.get("sequence"), f"{where}: key 'sequence'", "[effort, duration_s]")
-    for j, (_, dur) in enumerate(seq):
-        if dur <= 0:
-            raise InputError(f"{where}: key 'sequence[{j}]': [effort, duration_s > 0] expected, not "
-                             f"{exp['sequence'][j]!r}")
+    seq = _sequence(exp, where, "effort")
     rate = _get(exp, "rate_hz", where, 1000.0)
     start = _get(exp, "start_rad", where, 0.0)
-    starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
-    t = facts.times(starts[-1], rate)
-    # each level from the sample its start rounds to (a cumulative sum's last digit must not move it by one)
-    seg_t = t[np.minimum(np.searchsorted(t, starts[:-1] - 1e-9 / rate), len(t) - 1)]
+    t = facts.times(sum(d for _, d in seq), rate)
+    seg_t = level_starts(t, [d for _, d in seq])
     seg_u = np.array([v for v, _ in seq])
     th, _ = simulate_model(facts.model, True, seg_t, seg_u, t, start)
     applied = seg_u[np.searchsorted(seg_t, t, side="right") - 1]
