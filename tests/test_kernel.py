@@ -40,6 +40,43 @@ def test_linear_regime_closed_form():
         assert np.max(np.abs(th - wss * (t - tau * (1 - np.exp(-t / tau))))) < 1e-9 * wss * t[-1]
 
 
+@pytest.mark.parametrize("delay", [0.0, 3.1e-4])
+def test_a_jittered_clock_keeps_the_closed_form(delay):
+    """A logger's clock jitters (EMPS: 1 ms +- 30 ns), so no two intervals are equal: the kernel then steps its
+    cached coefficients by the exact identities for the tiny difference (kernel._cached), and with a dead time
+    every sample splits into two intervals that alternate (two cache slots). Per interval, written out with
+    math.exp alone: w1 = w0 e + A/B (1 - e), theta1 = theta0 + w0 (1 - e)/B + A/B (h - (1 - e)/B), moving
+    forward all the way (Coulomb constant)."""
+    rng = np.random.default_rng(7)
+    t = np.arange(0, 2.0, 1e-3)
+    t[1:] += rng.normal(0, 3e-8, t.size - 1)
+    u = 8.0 + 2.0 * np.sin(7.0 * t) + rng.normal(0, 0.5, t.size)        # a new input every sample
+    J, b, Tc = 2e-3, 4e-3, 1e-2
+    p = kernel_params(J, b, Tc, 0.05, 0.0)                               # effort-like: torque a u
+    E = ext_array(JL=J, BL=b, TCP=Tc, TCN=Tc, A=0.05, C=0.0)
+    th, w = simulate_ext(t + delay, u, t.copy(), 0.0, 0.3, E, 0.0)
+    if delay == 0.0:
+        th_z, w_z = simulate_zoh(t, u, 0.0, 0.3, p)
+        assert np.max(np.abs(th - th_z)) <= 1e-13 * np.ptp(th) and np.max(np.abs(w - w_z)) <= 1e-13 * np.ptp(w)
+    # the reference: breakpoints of the delayed input merged with the output times
+    edges = np.union1d(t, (t + delay)[(t + delay) < t[-1]])
+    B = b / J
+    x, v, ref_th, ref_w = 0.0, 0.3, [0.0], [0.3]
+    for a_, b_ in zip(edges[:-1], edges[1:]):
+        j = max(np.searchsorted(t + delay, a_, side="right") - 1, 0)
+        A = (0.05 * u[j] - Tc) / J
+        h = b_ - a_
+        e = math.exp(-B * h)
+        x += v * (1 - e) / B + A / B * (h - (1 - e) / B)
+        v = v * e + A / B * (1 - e)
+        if np.any(t == b_):
+            ref_th.append(x)
+            ref_w.append(v)
+    assert min(ref_w) > 0                                                 # the regime never changed
+    assert np.max(np.abs(th - np.array(ref_th))) <= 1e-9 * np.ptp(th)
+    assert np.max(np.abs(w - np.array(ref_w))) <= 1e-9 * np.ptp(w)
+
+
 def test_stuck_below_friction_exactly():
     for case in CASES:
         c = CASES[case]

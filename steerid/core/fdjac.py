@@ -57,7 +57,8 @@ class Differences:
         self.rows = np.repeat(np.arange(self.shape[0]), np.diff(self.indptr))
         self.groups = np.atleast_1d(group_columns(structure.tocsc()))
         self.n_groups = int(self.groups.max()) + 1 if self.groups.size else 0
-        self.group_of_entry = self.groups[self.indices]
+        # each stored entry's place in the (groups x rows) array of residual changes, flattened (one gather)
+        self.flat_entry = self.groups[self.indices].astype(np.intp) * self.shape[0] + self.rows
         self._last: tuple | None = None
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
@@ -81,7 +82,7 @@ class Differences:
         for g in range(self.n_groups):
             cols = self.groups == g
             dx[cols] = points[g][cols] - x[cols]
-        data = df[self.group_of_entry, self.rows] / dx[self.indices]
+        data = np.take(df.ravel(), self.flat_entry) / np.take(dx, self.indices)
         if self.dense:
             J = np.zeros(self.shape)
             J[self.rows, self.indices] = data

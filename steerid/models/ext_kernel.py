@@ -33,7 +33,7 @@ import numpy as np
 from numba import njit
 
 from .bodies import body_step, drive_torque
-from .kernel import N_CACHE, N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
+from .kernel import C_BOTH, C_MOTOR, C_STEER, N_CACHE, N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
 from .layout import (MODE_BACKLASH, MODE_COMPLIANCE, MODE_RIGID, N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_COG, X_DBN, X_DC,
                      X_GAP, X_GRAV, X_H, X_HL, X_JL, X_JM, X_K, X_KC, X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP,
                      X_TLIM, X_TSX, X_WS, X_X0, angle_dependent, angle_torques)
@@ -61,6 +61,26 @@ def _exact_params(E):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _rigid_steps(th, w, u, h_total, E, cc):
+    """One rigid body without a lag, advanced by ``h_total`` in sub-steps (Stribeck, a spring, gravity,
+    cogging): :func:`_advance_p`'s rigid branch, the state in locals."""
+    n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
+    if n < 1:
+        n = 1
+    h = h_total / n
+    Jm, Bm, Tcm, Jl, Bl = E[X_JM], E[X_BM], E[X_TCM], E[X_JL], E[X_BL]
+    tcp, tcn, tsx, ws = E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS]
+    load, k, x0, dbn = E[X_LOAD], E[X_K], E[X_X0], E[X_DBN]
+    for _ in range(n):
+        F, Bd = drive_torque(u, w, 0.0, E)
+        cog, grav = angle_torques(th, th, E)
+        F -= cog
+        Fl = F - load - k * (th - x0) - grav
+        th, w = body_step(th, w, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn, cc, C_BOTH)
+    return th, w
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def _advance_p(st, u, h_total, E, p, rigid, cc):
     """Advance state st = [th_m, w_m, th_l, w_l, T, engaged] by h_total with input u; ``p`` the exact
     kernel's parameters (:func:`_exact_params`), ``rigid`` whether it applies (:func:`_rigid_exact`) and ``cc``
@@ -69,7 +89,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
         th, w = advance(st[0], st[1], u, h_total, p, cc)
         st[0], st[1], st[2], st[3] = th, w, th, w
         return
-    if E[X_MODE] == MODE_BACKLASH and not angle_dependent(E) and slack_exact(st, u, h_total, E):
+    if E[X_MODE] == MODE_BACKLASH and not angle_dependent(E) and slack_exact(st, u, h_total, E, cc):
         return
     n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
     if n < 1:
@@ -90,7 +110,8 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
         F -= cog                                        # cogging acts on the motor, gravity on the steering
         if mode == MODE_RIGID:
             Fl = F - load - k * (thm - x0) - grav
-            thm, wm = body_step(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
+            thm, wm = body_step(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn, cc,
+                                 C_BOTH)
             thl, wl = thm, wm
         elif mode == MODE_COMPLIANCE:
             if angular or not link_exact(st, F, Bd, h, E):
@@ -99,10 +120,10 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                 hf = h / nf
                 for _f in range(nf):
                     link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
-                    thm1, wm1 = body_step(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, hf)
+                    thm1, wm1 = body_step(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, hf, 0.0, cc, C_MOTOR)
                     grav = angle_torques(thm, thl, E)[1] if angular else 0.0
                     thl, wl = body_step(thl, wl, link - load - k * (thl - x0) - grav, Bl, Jl, tcp, tcn, tsx, ws, hf,
-                                        dbn)
+                                        dbn, cc, C_STEER)
                     thm, wm = thm1, wm1
             else:
                 thm, wm, thl, wl = st[0], st[1], st[2], st[3]
@@ -115,12 +136,13 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                 if contact_opens(eng, F, Bd, wm, Fl_ext, E):
                     eng = 0.0
                 else:
-                    thm, wm = body_step(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn)
+                    thm, wm = body_step(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn,
+                                         cc, C_BOTH)
                     thl, wl = thm - eng * half, wm
             if eng == 0.0:
                 d0 = thm - thl
-                thm1, wm1 = body_step(thm, wm, F, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h)
-                thl1, wl1 = body_step(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h, dbn)
+                thm1, wm1 = body_step(thm, wm, F, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, h, 0.0, cc, C_MOTOR)
+                thl1, wl1 = body_step(thl, wl, Fl_ext, Bl, Jl, tcp, tcn, tsx, ws, h, dbn, cc, C_STEER)
                 d1 = thm1 - thl1
                 if d1 >= half or d1 <= -half:
                     # contact within the sub-step: at the fraction f where the gap closed (linear in
@@ -134,7 +156,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                     rest = (1.0 - f) * h
                     if rest > 0.0:
                         thm, wc = body_step(thm, wc, F + Fl_ext, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx,
-                                        ws, rest, dbn)
+                                        ws, rest, dbn, cc, -1)
                     wm, wl = wc, wc
                     thl = thm - eng * half
                 else:
@@ -183,6 +205,39 @@ def run_from(seg_t, seg_u, t_out, st, E):
     t_now = t_out[0]
     p, rigid = _exact_params(E), _rigid_exact(E)
     cc = np.full(N_CACHE, np.nan)
+    if rigid:
+        # the exact kernel alone, its state in locals (the general loop's state array, written at every input
+        # change, made this path 1.7x slower)
+        x, w = st[0], st[1]
+        for k in range(1, n):
+            t_end = t_out[k]
+            while j + 1 < m and seg_t[j + 1] < t_end:
+                tb = seg_t[j + 1]
+                if tb > t_now:
+                    x, w = advance(x, w, seg_u[j], tb - t_now, p, cc)
+                    t_now = tb
+                j += 1
+            x, w = advance(x, w, seg_u[j], t_end - t_now, p, cc)
+            t_now = t_end
+            th[k], om[k] = x, w
+        st[0], st[1], st[2], st[3] = x, w, x, w
+        return th, om
+    if E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0:
+        # one body in sub-steps, its state in locals as above (Stribeck 1.6x faster than the general loop)
+        x, w = st[0], st[1]
+        for k in range(1, n):
+            t_end = t_out[k]
+            while j + 1 < m and seg_t[j + 1] < t_end:
+                tb = seg_t[j + 1]
+                if tb > t_now:
+                    x, w = _rigid_steps(x, w, seg_u[j], tb - t_now, E, cc)
+                    t_now = tb
+                j += 1
+            x, w = _rigid_steps(x, w, seg_u[j], t_end - t_now, E, cc)
+            t_now = t_end
+            th[k], om[k] = x, w
+        st[0], st[1], st[2], st[3] = x, w, x, w
+        return th, om
     for k in range(1, n):
         t_end = t_out[k]
         while j + 1 < m and seg_t[j + 1] < t_end:

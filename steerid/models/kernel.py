@@ -27,7 +27,10 @@ from numba import njit
 
 P_J, P_B, P_TC, P_A, P_C, P_TLIM, P_TCN, P_LOAD, P_BN = range(9)
 N_P = 9
-N_CACHE = 5             # advance's coefficient cache: one per simulation (threads must not share one)
+N_CACHE = 25            # coefficient caches (:func:`_coeffs`), one per simulation (threads must not share one): slots
+#                         C_EXACT (two) advance's, C_BOTH, C_MOTOR and C_STEER the fine-step kernel's body steps (the
+#                         pair moving as one, the motor body, the steering body)
+C_EXACT, C_BOTH, C_MOTOR, C_STEER = 0, 10, 15, 20
 _MAX_EVENTS = 64
 
 
@@ -89,14 +92,43 @@ def _regime(u, w, s, p):
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def _coeffs(B, h, cc):
-    """(exp(-B h), _phi(B, h), _psi(B, h)): from the cache ``cc`` = [h, B, the three] when it holds this B and h,
-    else computed and cached. A log's samples mostly share one interval and one regime: the three
-    transcendental functions are then computed once, not per sample (the rigid kernel 3-4x faster)."""
-    if cc[0] == h and cc[1] == B:
-        return cc[2], cc[3], cc[4]
+def _cached(B, h, cc, o):
+    """(hit, exp(-B h), _phi(B, h), _psi(B, h)) from the cache slot ``cc[o:o + 5]`` = [h0, B, the three at h0]: a hit
+    when it holds this B and h0 is h or within a hair of it (|B (h - h0)| < 1e-7: a logger's clock jitters, EMPS's
+    by 30 ns in 1 ms), stepped from h0 by the exact identities exp(-B h) = e0 exp(-B dh),
+    phi(h) = phi(h0) + e0 phi(dh) and psi(h) = psi(h0) + phi(h0) dh + e0 psi(dh) with the short interval's
+    series (their error below 1e-21)."""
+    if cc[o + 1] == B:
+        h0 = cc[o]
+        if h0 == h:
+            return True, cc[o + 2], cc[o + 3], cc[o + 4]
+        dh = h - h0
+        x = B * dh
+        if abs(x) < 1e-7 and abs(dh) < 1e-3 * h0:
+            e0, f0 = cc[o + 2], cc[o + 3]
+            return (True, e0 * (1.0 - x + 0.5 * x * x), f0 + e0 * dh * (1.0 - 0.5 * x + x * x / 6.0),
+                    cc[o + 4] + f0 * dh + e0 * dh * dh * (0.5 - x / 6.0))
+    return False, 0.0, 0.0, 0.0
+
+
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def _coeffs(B, h, cc, o, ways):
+    """(exp(-B h), _phi(B, h), _psi(B, h)): from the cache's ``ways`` slots from ``cc[o]`` (1 or 2, five floats
+    each: :func:`_cached`) when one holds them, else computed and cached in the first slot (its old entry moved
+    to the second). A log's samples mostly share one interval and one regime: the three transcendental
+    functions are then computed once, not per sample (the rigid kernel 3-4x faster); a dead time splits
+    every sample into two intervals that alternate, hence two slots."""
+    hit, e, f, g = _cached(B, h, cc, o)
+    if hit:
+        return e, f, g
+    if ways == 2:
+        hit, e, f, g = _cached(B, h, cc, o + 5)
+        if hit:
+            return e, f, g
+        for i in range(5):
+            cc[o + 5 + i] = cc[o + i]
     e, f, g = math.exp(-B * h), _phi(B, h), _psi(B, h)
-    cc[0], cc[1], cc[2], cc[3], cc[4] = h, B, e, f, g
+    cc[o], cc[o + 1], cc[o + 2], cc[o + 3], cc[o + 4] = h, B, e, f, g
     return e, f, g
 
 
@@ -134,7 +166,7 @@ def advance(theta, w, u, h, p, cc):
         else:
             A = (reg * Tlim - s * Tc - load) / J
             B = b / J
-        e, f, g = _coeffs(B, remaining, cc)
+        e, f, g = _coeffs(B, remaining, cc, C_EXACT, 2)
         w_end = w * e + A * f                 # the speed at the interval's end if no event comes first
         t_ev = remaining
         event = 0

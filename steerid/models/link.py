@@ -16,11 +16,10 @@ a truncation below 1e-16 relative), checked against scipy.linalg.expm in tests/t
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 from numba import njit
 
+from .bodies import stribeck_excess
 from .layout import (DT_SLACK, S_A, S_GAM, S_KEY, S_PHI, X_BL, X_BM, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_LOAD,
                      X_TCM, X_TCN, X_TCP, X_TSX, X_WS, X_X0)
 
@@ -172,7 +171,7 @@ def link_exact(st, F, Bd, h, E) -> bool:
                 st[S_A + 4 * i + j] = A[i, j]
         st[S_KEY], st[S_KEY + 1], st[S_KEY + 2], st[S_KEY + 3] = h, Bd, Bls, max(row_norm(A), 1e-300)
         delta = 0.0
-    frl = (tcp if sl > 0.0 else tcn) + (tsx * math.exp(-(wl / ws) ** 2) if ws > 0.0 else 0.0)
+    frl = (tcp if sl > 0.0 else tcn) + stribeck_excess(wl, tsx, ws)
     # positions relative to the motor's (the link and the friction do not care where the pair is)
     r = thm
     z0, z1, z2, z3 = 0.0, wm, thl - r, wl

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
-
 from numba import njit
 
-from .bodies import body_step, drive_torque
+from .bodies import body_step, drive_torque, stribeck_excess
+from .kernel import C_BOTH, C_MOTOR, C_STEER
 from .layout import X_BL, X_BM, X_DBN, X_GAP, X_JL, X_JM, X_K, X_LOAD, X_TAUE, X_TCM, X_TCN, X_TCP, X_TSX, X_WS
 
 
@@ -19,7 +18,7 @@ def contact_opens(eng, F, Bd, wm, Fl_ext, E) -> bool:
         return eng * F < -Tcm                       # the motor breaks away backwards on its own
     tcp, tcn, tsx, ws, Bl = E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS], E[X_BL]
     s = 1.0 if wm > 0.0 else -1.0
-    frl = (tcp if s > 0.0 else tcn) + (tsx * math.exp(-(wm / ws) ** 2) if ws > 0.0 else 0.0)
+    frl = (tcp if s > 0.0 else tcn) + stribeck_excess(wm, tsx, ws)
     bl_s = Bl if s > 0.0 else Bl + E[X_DBN]
     alpha = (F + Fl_ext - s * (Tcm + frl) - (E[X_BM] + bl_s + Bd) * wm) / (E[X_JM] + E[X_JL])
     link = F - s * Tcm - (E[X_BM] + Bd) * wm - E[X_JM] * alpha
@@ -27,7 +26,7 @@ def contact_opens(eng, F, Bd, wm, Fl_ext, E) -> bool:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def slack_exact(st, u, h, E) -> bool:
+def slack_exact(st, u, h, E, cc) -> bool:
     """Backlash through all of ``h`` in one exact step (st advanced in place, True) when the contact
     neither closes nor opens within it; else st untouched and False (the sub-steps resolve the event).
 
@@ -49,7 +48,7 @@ def slack_exact(st, u, h, E) -> bool:
         if contact_opens(eng, F, Bd, wm, Fl_ext, E):
             return False
         thm1, wm1 = body_step(thm, wm, F + Fl_ext, E[X_BM] + E[X_BL] + Bd, E[X_JM] + E[X_JL], E[X_TCM] + E[X_TCP],
-                          E[X_TCM] + E[X_TCN], E[X_TSX], E[X_WS], h, E[X_DBN])
+                          E[X_TCM] + E[X_TCN], E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_BOTH)
         if wm * wm1 < 0.0 or (wm == 0.0 and wm1 != 0.0):
             return False                             # turned or broke away
         F1, Bd1 = drive_torque(u, wm1, st[4], E)
@@ -58,11 +57,12 @@ def slack_exact(st, u, h, E) -> bool:
         st[0], st[1] = thm1, wm1
         st[2], st[3] = thm1 - eng * half, wm1
         return True
-    thm1, wm1 = body_step(thm, wm, F, E[X_BM] + Bd, E[X_JM], E[X_TCM], E[X_TCM], 0.0, 0.0, h)
+    thm1, wm1 = body_step(thm, wm, F, E[X_BM] + Bd, E[X_JM], E[X_TCM], E[X_TCM], 0.0, 0.0, h, 0.0, cc, C_MOTOR)
     F1, Bd1 = drive_torque(u, wm1, st[4], E)
     if F1 != F or Bd1 != Bd:
         return False
-    thl1, wl1 = body_step(thl, wl, Fl_ext, E[X_BL], E[X_JL], E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS], h, E[X_DBN])
+    thl1, wl1 = body_step(thl, wl, Fl_ext, E[X_BL], E[X_JL], E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS], h, E[X_DBN], cc,
+                       C_STEER)
     reach = h * (max(abs(wm), abs(wm1)) + max(abs(wl), abs(wl1)))
     if half - abs(thm - thl) <= reach:
         return False

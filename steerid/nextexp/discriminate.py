@@ -45,7 +45,8 @@ class Pair:
         candidate, in noise floors.
     separable : bool
     best : int or None
-        Index of the best candidate (in the list :func:`pairs` was given), None where not separable.
+        Index of the candidate chosen (in the list :func:`pairs` was given): the one whose separation_range
+        starts highest; None where not separable.
     reason : str
     rival_parameters : dict
         The rival's refitted parameters (its effect's and the load's).
@@ -135,14 +136,22 @@ def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, 
         now = _rms(_positions(model, data, quantum) - _positions(other, data, quantum)) / floor
         diffs = [_positions(model, (c,), quantum) - _positions(other, (c,), quantum) for c in candidates]
         seps = [_rms(d) / floor for d in diffs]
-        k = int(np.argmax(seps)) if seps else None
-        best = seps[k] if seps else 0.0
-        ok = best >= SEPARABLE
-        rng = (best, best)
+        k, best, rng = None, 0.0, (0.0, 0.0)
         if seps:
+            # each candidate's range (the diagnosed model's own error on it, :func:`_spread`); the step chosen is
+            # the one whose range's lower end is highest (the separation a recording shows for sure), the largest
+            # predicted where no lower end clears zero
             cp = _cause_plant(model, cause)
-            sd = _spread(cp, _covariance(cp, data, quantum, floor), candidates[k], diffs[k], quantum, floor)
-            rng = (float(np.sqrt(max(best * best - 2 * sd, 0.0))), float(np.sqrt(best * best + 2 * sd)))
+            cov = _covariance(cp, data, quantum, floor)
+            rngs = []
+            for c, d, sep in zip(candidates, diffs, seps):
+                sd = _spread(cp, cov, c, d, quantum, floor) if sep > 0 else 0.0
+                rngs.append((float(np.sqrt(max(sep * sep - 2 * sd, 0.0))), float(np.sqrt(sep * sep + 2 * sd))))
+            # among the candidates predicted to separate the pair (all, where none is)
+            pool = [i for i, sep in enumerate(seps) if sep >= SEPARABLE] or list(range(len(seps)))
+            k = max(pool, key=lambda i: (rngs[i][0], seps[i]))
+            best, rng = seps[k], rngs[k]
+        ok = best >= SEPARABLE
 
         if ok:
             reason = f"the best open-loop step makes the two differ by {best:.3g} noise floors"
