@@ -268,6 +268,53 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     assert sum(fell) >= len(fell) - 1          # the 1.76 rig: its fast readings noisier than the sweep showed
 
 
+def _generator_run(plant, eid, duration, peak, rng, noise_v):
+    """The reference motor turned by hand for ``duration`` s up to ``peak`` rad/s (the reference sets' kind of
+    profile, its frequencies and phases drawn), the open terminals' voltage read with ``noise_v`` volts of noise."""
+    t = np.arange(0, duration, 1e-3)
+    f, ph = rng.uniform(0.2, 1.2, 2), rng.uniform(0, 2 * math.pi, 2)
+    prof = np.sin(math.pi * t / duration) ** 2 * (np.sin(2 * math.pi * f[0] * t + ph[0])
+                                                  + 0.6 * np.sin(2 * math.pi * f[1] * t + ph[1]))
+    w = peak * prof / np.max(np.abs(prof))
+    th = np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * 1e-3)])
+    return SimExperiment(eid, "generator", f"motor/{eid}.csv",
+                         {"time_s": t, "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64),
+                          "voltage_V": plant["motor"]["kg"] * w + rng.normal(0, noise_v, t.shape)})
+
+
+def test_a_short_noisy_generator_run_gets_more_runs_and_kgs_std_falls_as_predicted(tmp_path):
+    """Eight reference motors whose generator run is short, slow and read with a noisy voltmeter (2 s, 8 rad/s,
+    0.3 V): kg's std (4-5 %) is then the worst, and b's through it. The plan proposes more runs like the set's
+    one (not speed points: they cannot lower kg's); the runs, turned by a hand the test draws anew, are
+    added, fit-motor again: kg's std within 30 % of the prediction on at least 80 % of the rigs, lower than before
+    on all. Measured: 8 of 8 plans of two runs (44 s of the 60); ratios 0.84-1.15."""
+    from support.reference_sets import whole_set
+    from steerid.motor.fit import fit_motor
+    kinds = ("speed-vs-voltage", "torque-arm", "breakaway", "motor-step")
+    ratios, fell = [], []
+    for seed in range(1, 9):
+        sim, plant = whole_set(None, seed)
+        rng = np.random.default_rng(50 + seed)
+        exps = tuple(e for e in sim.experiments if e.kind in kinds) + (
+            _generator_run(plant, "generator", 2.0, 8.0, rng, 0.3),)
+        rs = steerid.read_set(write_set(SimSet(sim.name, sim.rig, exps), tmp_path / f"g{seed}"))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            motor = steerid.fit_motor(rs)
+            plan = steerid.next_experiment(rs, motor, budget_s=60).to_dict()
+        runs = [e for e in plan["experiments"] if e["kind"] == "generator"]
+        assert runs, plan["experiments"]
+        pred = plan["prediction"]["parameters"]["kg"]
+        assert pred["std_now"] == pytest.approx(motor.value.std["kg"], rel=1e-6)
+        new = [_generator_run(plant, e["id"], e["duration_s"], e["peak_speed_rad_per_s"], rng, 0.3) for e in runs]
+        more = SimSet(sim.name, sim.rig, exps + tuple(new))
+        after = fit_motor(steerid.read_set(write_set(more, tmp_path / f"g{seed}-more")))
+        ratios.append(after.std["kg"] / pred["std_after"])
+        fell.append(after.std["kg"] < pred["std_now"])
+    assert sum(0.7 <= r <= 1.3 for r in ratios) >= 0.8 * len(ratios), [f"{r:.2f}" for r in ratios]
+    assert all(fell), [f"{r:.2f}" for r in ratios]
+
+
 def test_a_motor_files_plan_on_the_command_line(tmp_path):
     from support import ROOT
     out = tmp_path / "next-plan.yaml"

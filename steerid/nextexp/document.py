@@ -107,6 +107,11 @@ def motor_plan_doc(p, set_name: str) -> dict:
         exps.append({"kind": "torque-arm", "id": "next-arm", "arm_length_m": p.arm_length_m,
                      "masses_kg": [float(v) for v in masses],
                      "notes": f"{len(masses)} more readings with the heaviest weight of the set's arm"})
+    for i, c in enumerate(c for c in p.chosen if c.kind == "generator"):
+        exps.append({"kind": "generator", "id": f"next-generator-{i + 1}", "duration_s": float(c.values[0]),
+                     "peak_speed_rad_per_s": float(c.values[1]),
+                     "notes": "the shaft turned by hand as in the set's most informative generator run, terminals "
+                              "open: both ways, up to the peak speed"})
     params = {k: {"value": float(v), "unit": MOTOR_UNITS[k], "std_now": float(a), "std_after": float(b),
                   "reduction_pct": float(100.0 * (1.0 - b / a)) if a > 0 else 0.0}
               for k, v, a, b in zip(p.names, p.values, p.std_now, p.std_after)}
@@ -116,9 +121,11 @@ def motor_plan_doc(p, set_name: str) -> dict:
                            "criterion": "the worst relative standard error of the motor's K, kt, kg and b, "
                                         "lowered greedily per second of rig time",
                            "criterion_now": p.criterion_now, "criterion_after": p.criterion_after,
-                           "definition": "fit-motor's line fits (speed vs voltage for K, torque arm for kt): their "
-                                         "information plus x x' / s^2 of each new point, s^2 the line's residual "
-                                         "variance; b = kt (1/K - kg)/R propagated as fit-motor does",
+                           "definition": "fit-motor's line fits (speed vs voltage for K, torque arm for kt, generator "
+                                         "for kg): their information plus x x' / s^2 of each new point, s^2 the "
+                                         "line's residual variance (a generator run: the set's most informative "
+                                         "run's filtered samples over the samples per filter window); "
+                                         "b = kt (1/K - kg)/R propagated as fit-motor does",
                            "causes": []},
             "notes": list(p.notes)}
 
@@ -135,4 +142,6 @@ def motor_plan_lines(p) -> list[str]:
     n = sum(len(c.values) for c in p.chosen if c.kind == "torque-arm")
     if n:
         lines.append(f"  record {n} more torque-arm readings at the heaviest weight")
+    for c in (c for c in p.chosen if c.kind == "generator"):
+        lines.append(f"  record a generator run of {c.values[0]:g} s, turned up to {c.values[1]:g} rad/s")
     return lines

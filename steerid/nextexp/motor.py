@@ -22,11 +22,12 @@ import numpy as np
 
 from ..core.recording import RecordingSet
 from ..errors import NoAnswerError
-from ..motor.fit import G, MotorFit, fit_motor
+from ..motor.fit import G, MotorFit, fit_generator, fit_motor
 from .greedy import PlanBase, check_budget, greedy
 
 SPEED_POINT_S = 3.0
 ARM_WEIGHT_S = 10.0
+GENERATOR_EXTRA_S = 20.0      # a generator run's rig time beyond its own length: terminals opened, logger set up
 FRACTIONS = (0.5, 0.7, 0.9, 1.0)
 MAX_STEPS = 40
 MIN_GAIN = 0.01
@@ -34,7 +35,8 @@ MIN_GAIN = 0.01
 
 @dataclass(frozen=True, eq=False)
 class MotorCandidate:
-    """Points to add: ``kind`` "speed-vs-voltage" (``values`` volts) or "torque-arm" (``values`` kg)."""
+    """Points to add: ``kind`` "speed-vs-voltage" (``values`` volts), "torque-arm" (``values`` kg) or "generator"
+    (``values`` (duration s, peak speed rad/s) of one more hand-turned run)."""
 
     kind: str
     values: tuple[float, ...]
@@ -96,20 +98,50 @@ def _line(lf) -> _Line:
     return _Line(xtwx, rss, float(np.sum(w)), c)
 
 
-def _stds(fit: MotorFit, cov_sv, cov_arm) -> np.ndarray:
-    """std of K, kt, kg, b for the given covariances of the two lines (None: that line is not fitted)."""
+def _stds(fit: MotorFit, cov_sv, cov_arm, cov_gen=None) -> np.ndarray:
+    """std of K, kt, kg, b for the given covariances of the three lines (None: that line is not fitted; without
+    a torque arm kt is kg, without a generator kg is kt, as fit-motor takes them)."""
     m, R = fit.motor, fit.motor.R
     K = float(fit.speed.result.x[0])
     s_K = math.sqrt(cov_sv[0, 0]) if cov_sv is not None else fit.std["K"]
-    if cov_arm is not None:
-        a = 1.0 / m.kt
-        s_kt = math.sqrt(cov_arm[0, 0]) / a**2
-    else:
-        s_kt = fit.std["kt"]
-    s_kg = fit.std["kg"]
+    s_kg = math.sqrt(cov_gen[0, 0]) if cov_gen is not None else fit.std["kg"]
+    s_kt = math.sqrt(cov_arm[0, 0]) * m.kt**2 if cov_arm is not None else s_kg       # (the arm's slope is 1/kt)
+    if cov_gen is None and cov_arm is not None:
+        s_kg = s_kt
     kt, kg = m.kt, m.kg
     s_b = math.sqrt(((1.0 / K - kg) / R * s_kt) ** 2 + (kt / (R * K * K) * s_K) ** 2 + (kt / R * s_kg) ** 2)
     return np.array([s_K, s_kt, s_kg, s_b])
+
+
+@dataclass(frozen=True, eq=False)
+class _Generator:
+    """fit-motor's generator line as the prediction needs it: its information now (the inverse of its covariance,
+    effective samples counted as fit-motor counts them) and one run's: the set's most informative run per second
+    (sum of its filtered [w, 1][w, 1]' over the line's residual variance and the samples per filter window)."""
+
+    info: np.ndarray
+    run_info: np.ndarray
+    duration_s: float
+    peak: float
+
+
+def _generator(fit: MotorFit, rset: RecordingSet) -> _Generator | None:
+    if fit.generator is None:
+        return None
+    res = fit.generator.result
+    w = res.weights if res.weights is not None else np.ones(res.residuals.size)
+    s2 = float(np.sum(w * res.residuals**2) / max(np.sum(w) - 2.0, 1.0))
+    best = None
+    for rec in rset.of_kind("generator"):
+        line, _ = fit_generator([rec])
+        ws = line.x
+        dur = float(rec.t[-1] - rec.t[0])
+        win = max(int(round(0.05 * (ws.size - 1) / max(dur, 1e-12))), 1)     # fit_generator's window
+        X = np.column_stack([ws, np.ones_like(ws)])
+        info = X.T @ X / (s2 * win)
+        if best is None or info[0, 0] / dur > best.run_info[0, 0] / best.duration_s:
+            best = _Generator(np.linalg.inv(res.cov), info, dur, float(np.max(np.abs(ws))))
+    return best
 
 
 def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
@@ -133,17 +165,24 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
              for f in FRACTIONS]
     if arms:
         cands.append(MotorCandidate("torque-arm", (heaviest,), ARM_WEIGHT_S))
+    gen = _generator(fit, rset)
+    if gen is not None:               # one more run as the set's most informative one (its length, its speeds)
+        cands.append(MotorCandidate("generator", (round(gen.duration_s, 3), round(gen.peak, 1)),
+                                    gen.duration_s + GENERATOR_EXTRA_S))
 
     def infos(chosen):
-        rows_sv, rows_arm = [], []
+        rows_sv, rows_arm, runs = [], [], 0
         for c in chosen:
             if c.kind == "speed-vs-voltage":
                 rows_sv += [(np.array([v, -math.copysign(1.0, v)]), K * (v - math.copysign(V0, v)))
                             for v in c.values]
+            elif c.kind == "generator":
+                runs += 1
             else:
                 rows_arm += [(np.array([mass * G * arm_len, 1.0]), float(fit.arm.result.x @ [mass * G * arm_len, 1.0]))
                              for mass in c.values]
-        return sv.cov(rows_sv), (arm.cov(rows_arm) if arm is not None else None)
+        cov_gen = np.linalg.inv(gen.info + runs * gen.run_info) if gen is not None else None
+        return sv.cov(rows_sv), (arm.cov(rows_arm) if arm is not None else None), cov_gen
 
     def worst(chosen):
         return float(np.max(_stds(fit, *infos(chosen)) / np.abs(values)))
