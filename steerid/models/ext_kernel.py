@@ -80,6 +80,14 @@ def _rigid_steps(th, w, u, h_total, E, cc):
     return th, w
 
 
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def _one_body(th, w, u, h, E, p, rigid, cc):
+    """One rigid body without a lag advanced by ``h``: exactly (``rigid``, :func:`_rigid_exact`) or in sub-steps."""
+    if rigid:
+        return advance(th, w, u, h, p, cc)
+    return _rigid_steps(th, w, u, h, E, cc)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def _advance_p(st, u, h_total, E, p, rigid, cc):
     """Advance state st = [th_m, w_m, th_l, w_l, T, engaged] by h_total with input u; ``p`` the exact
@@ -103,6 +111,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
     taue = E[X_TAUE]
     dbn = E[X_DBN]
     angular = E[X_GRAV] != 0.0 or E[X_COG] != 0.0     # the compliant pair's exact step holds no angle torques
+    g = math.exp(-h / taue) if taue > 0.0 else 0.0     # the lag's decay over one sub-step (all are h long)
     for _ in range(n):
         thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]
         F, Bd = drive_torque(u, wm, T, E)
@@ -163,7 +172,6 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                     thm, wm, thl, wl = thm1, wm1, thl1, wl1
         if taue > 0.0:
             target = E[X_A] * u - E[X_C] * wm
-            g = math.exp(-h / taue)
             T = T * g + target * (1.0 - g)
             Tlim = E[X_TLIM]
             if T > Tlim:
@@ -205,35 +213,19 @@ def run_from(seg_t, seg_u, t_out, st, E):
     t_now = t_out[0]
     p, rigid = _exact_params(E), _rigid_exact(E)
     cc = np.full(N_CACHE, np.nan)
-    if rigid:
-        # the exact kernel alone, its state in locals (the general loop's state array, written at every input
-        # change, made this path 1.7x slower)
+    if rigid or (E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0):
+        # one body, its state in locals: the exact kernel alone, or sub-steps (Stribeck, a spring, gravity,
+        # cogging); the general loop's state array, written at every input change, made these 1.7x slower
         x, w = st[0], st[1]
         for k in range(1, n):
             t_end = t_out[k]
             while j + 1 < m and seg_t[j + 1] < t_end:
                 tb = seg_t[j + 1]
                 if tb > t_now:
-                    x, w = advance(x, w, seg_u[j], tb - t_now, p, cc)
+                    x, w = _one_body(x, w, seg_u[j], tb - t_now, E, p, rigid, cc)
                     t_now = tb
                 j += 1
-            x, w = advance(x, w, seg_u[j], t_end - t_now, p, cc)
-            t_now = t_end
-            th[k], om[k] = x, w
-        st[0], st[1], st[2], st[3] = x, w, x, w
-        return th, om
-    if E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0:
-        # one body in sub-steps, its state in locals as above (Stribeck 1.6x faster than the general loop)
-        x, w = st[0], st[1]
-        for k in range(1, n):
-            t_end = t_out[k]
-            while j + 1 < m and seg_t[j + 1] < t_end:
-                tb = seg_t[j + 1]
-                if tb > t_now:
-                    x, w = _rigid_steps(x, w, seg_u[j], tb - t_now, E, cc)
-                    t_now = tb
-                j += 1
-            x, w = _rigid_steps(x, w, seg_u[j], t_end - t_now, E, cc)
+            x, w = _one_body(x, w, seg_u[j], t_end - t_now, E, p, rigid, cc)
             t_now = t_end
             th[k], om[k] = x, w
         st[0], st[1], st[2], st[3] = x, w, x, w
