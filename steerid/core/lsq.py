@@ -14,8 +14,11 @@ from ..errors import NoAnswerError
 from .fdjac import Differences
 
 # a sparse-structured Jacobian is solved dense (the exact trust-region step, one SVD per iteration) while that SVD
-# costs less than LSMR's iterations: rows x columns^2 up to this (7040 x 61: 28 ms; 49680 x 75 would take 0.4 s)
-DENSE_MAX = 50_000_000
+# costs less than LSMR's iterations: rows x columns^2 up to this. Session 18 lowered it from 5e7: with a fitted
+# state per shot (backlash's place in the slack, the windows' speeds) the columns grow with the shots while each
+# row keeps a few nonzeros, and the SVDs (9 ms each, 737 of them) were half of a backlash set's diagnose: 15.1 ->
+# 3.8 s with LSMR, the gap 0.134667 -> 0.134672 rad; EMPS 13.9 -> 12.0 s, its answer the same to six digits
+DENSE_MAX = 5_000_000
 # ... and while it has at most this many rows: the SVD's cost per row (forming U, rows x columns, at 20-30 ns a
 # row and column on one core) grows with the rows where LSMR's grows with the nonzeros only; twelve whole 10k-sample
 # effort logs (120,000 x 15, four nonzeros a row) took 80 ms an SVD, 1.83 s a fit, 0.78 s with LSMR for the same

@@ -112,8 +112,8 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
     dbn = E[X_DBN]
     angular = E[X_GRAV] != 0.0 or E[X_COG] != 0.0     # the compliant pair's exact step holds no angle torques
     g = math.exp(-h / taue) if taue > 0.0 else 0.0     # the lag's decay over one sub-step (all are h long)
+    thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]     # (in locals over the sub-steps)
     for _ in range(n):
-        thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]
         F, Bd = drive_torque(u, wm, T, E)
         cog, grav = angle_torques(thm, thl, E)
         F -= cog                                        # cogging acts on the motor, gravity on the steering
@@ -123,6 +123,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                                  C_BOTH)
             thl, wl = thm, wm
         elif mode == MODE_COMPLIANCE:
+            st[0], st[1], st[2], st[3] = thm, wm, thl, wl      # the link's exact step advances the array
             if angular or not link_exact(st, F, Bd, h, E):
                 # a body at rest or turning within the sub-step: explicit sub-steps (link torque held)
                 nf = max(1, int(math.ceil(h / E[X_HL] - 1e-9))) if E[X_HL] > 0.0 else 1
@@ -178,7 +179,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                 T = Tlim
             elif T < -Tlim:
                 T = -Tlim
-        st[0], st[1], st[2], st[3], st[4], st[5] = thm, wm, thl, wl, T, eng
+    st[0], st[1], st[2], st[3], st[4], st[5] = thm, wm, thl, wl, T, eng
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
