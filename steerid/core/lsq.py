@@ -14,11 +14,14 @@ from ..errors import NoAnswerError
 from .fdjac import Differences
 
 # a sparse-structured Jacobian is solved dense (the exact trust-region step, one SVD per iteration) while that SVD
-# costs less than LSMR's iterations: rows x columns^2 up to this. Session 18 lowered it from 5e7: with a fitted
-# state per shot (backlash's place in the slack, the windows' speeds) the columns grow with the shots while each
-# row keeps a few nonzeros, and the SVDs (9 ms each, 737 of them) were half of a backlash set's diagnose: 15.1 ->
-# 3.8 s with LSMR, the gap 0.134667 -> 0.134672 rad; EMPS 13.9 -> 12.0 s, its answer the same to six digits
-DENSE_MAX = 5_000_000
+# costs less than LSMR's iterations: rows x columns^2 up to this (fit-motor's shared step fits, 7040 x 61: 28 ms
+# an SVD, 29 + 24 evaluations against 202 + 79 with LSMR's inexact steps)
+DENSE_MAX = 50_000_000
+# ... the output-error fits of shots (fit-load, diagnose) take LSMR sooner: a state fitted per shot (backlash's
+# place in the slack, the windows' speeds) makes the columns grow with the shots while each row keeps a few
+# nonzeros, and LSMR's steps serve them as well as the SVD's: the SVDs (9 ms each, 737) were half of a backlash
+# set's diagnose, 15.1 -> 3.8 s with LSMR, the gap 0.134667 -> 0.134672 rad; EMPS 13.9 -> 12.0 s, the same answer
+SHOTS_DENSE_MAX = 5_000_000
 # ... and while it has at most this many rows: the SVD's cost per row (forming U, rows x columns, at 20-30 ns a
 # row and column on one core) grows with the rows where LSMR's grows with the nonzeros only; twelve whole 10k-sample
 # effort logs (120,000 x 15, four nonzeros a row) took 80 ms an SVD, 1.83 s a fit, 0.78 s with LSMR for the same
@@ -144,12 +147,13 @@ def robust_linear(X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: fl
 
 
 def sparse_jacobian(fun: Callable[[np.ndarray], np.ndarray], sparsity, bounds, diff_step: float | None = None,
-                    workers=None) -> tuple[Differences, dict]:
+                    workers=None, dense_max: float = DENSE_MAX) -> tuple[Differences, dict]:
     """(``fun`` remembering its last value, least_squares' ``jac`` and ``tr_solver`` options): the Jacobian scipy
     would form from ``sparsity``, its structure indexed once (core.fdjac); dense, with the exact trust-region step,
-    while that SVD costs less than LSMR's iterations (rows x columns^2 up to DENSE_MAX, rows up to DENSE_ROWS)."""
+    while that SVD costs less than LSMR's iterations (rows x columns^2 up to ``dense_max``, rows up to
+    DENSE_ROWS)."""
     m, n = sparsity.shape
-    dense = m * n * n <= DENSE_MAX and m <= DENSE_ROWS
+    dense = m * n * n <= dense_max and m <= DENSE_ROWS
     d = Differences(fun, sparsity, bounds, diff_step, workers, dense)
     return d, {"jac": d.jac, "tr_solver": "exact" if dense else "lsmr"}
 
@@ -160,7 +164,8 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
 
     The covariance is s^2 (J'J)^-1 at the solution with s^2 = SSE / (n - p). Options go to
     scipy.optimize.least_squares (``x_scale='jac'`` unless given); ``workers`` (a map, as scipy's) evaluates
-    the finite-difference columns, so ``fun`` must then be safe to call from several threads at once.
+    the finite-difference columns, so ``fun`` must then be safe to call from several threads at once;
+    ``dense_max`` (with ``jac_sparsity``) the size up to which the Jacobian is solved dense (DENSE_MAX).
     """
     x0 = np.asarray(x0, float)
     lb, ub = (np.full(x0.size, -np.inf), np.full(x0.size, np.inf)) if bounds is None else bounds
@@ -174,8 +179,10 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     x0 = np.clip(x0, lb, ub)
     options.setdefault("x_scale", "jac")
     sp = options.pop("jac_sparsity", None)
+    dense_max = options.pop("dense_max", DENSE_MAX)
     if sp is not None and "jac" not in options:
-        fun, jac_opts = sparse_jacobian(fun, sp, (lb, ub), options.get("diff_step"), options.pop("workers", None))
+        fun, jac_opts = sparse_jacobian(fun, sp, (lb, ub), options.get("diff_step"), options.pop("workers", None),
+                                        dense_max)
         options["jac"] = jac_opts["jac"]
         options.setdefault("tr_solver", jac_opts["tr_solver"])
     elif sp is not None:

@@ -23,7 +23,7 @@ from scipy.optimize import least_squares
 from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
-from .lsq import FitResult, fit, sparse_jacobian
+from .lsq import SHOTS_DENSE_MAX, FitResult, fit, sparse_jacobian
 from .threads import columns
 from .shots import Packed
 
@@ -219,7 +219,8 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     z0 = np.concatenate([np.asarray(x0, float), packed.w0[packed.free], np.zeros(ns)])
     lo = np.concatenate([np.asarray(lb, float), np.full(nf, -np.inf), np.full(ns, -1.0)])
     hi = np.concatenate([np.asarray(ub, float), np.full(nf, np.inf), np.full(ns, 1.0)])
-    opts = {"jac_sparsity": _sparsity(packed, n_phys, ns)} if nf + ns else {"method": "trf"}
+    opts = {"jac_sparsity": _sparsity(packed, n_phys, ns), "dense_max": SHOTS_DENSE_MAX} if nf + ns else \
+        {"method": "trf"}
     if max_nfev is not None:
         opts["max_nfev"] = max_nfev
     if diff_step is not None:
@@ -276,7 +277,7 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray, tol: float = 1e-8):
         # (scipy's sparse trust-region step fails for a single unknown: dense then)
         fun, opts = resid, {"workers": columns()}
         if nf + ns > 1:
-            fun, opts = sparse_jacobian(resid, _sparsity(packed, 0, ns), bounds, None, columns())
+            fun, opts = sparse_jacobian(resid, _sparsity(packed, 0, ns), bounds, None, columns(), SHOTS_DENSE_MAX)
         sol = least_squares(fun, z0, x_scale="jac", bounds=bounds, ftol=tol, xtol=tol, **opts)
         _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, slack)
     th, om = sim(x, packed, w0, s0)
