@@ -1,5 +1,5 @@
-"""next-experiment for a motor file: the speed-vs-voltage points and torque-arm weights that most lower the
-motor constants' worst relative standard error, b's above all.
+"""next-experiment for a motor file: the speed-vs-voltage points, torque-arm weights and generator runs that most
+lower the motor constants' worst relative standard error, b's above all.
 
 fit-motor takes K from one line through every speed-vs-voltage point (w = K (V - sgn(V) V0), robust
 regression) and kt from one line through every torque-arm weight (i = torque / kt + Tcf / kt); b =
@@ -9,7 +9,8 @@ will report is s^2 (X'WX)^-1 with s^2 the pooled residual level, predicted with 
 variance from the line's own residuals (sd = c0 + c1 |y|: a reading error partly relative, as a
 tachometer's, so a fast point is noisier; with a constant s^2 the prediction was 1.3-2x optimistic). The candidates are pairs
 of speed points at +-V (V a half, 0.7, 0.9 and all of the drive's limit; 3 s of rig time each: spin up,
-settle, read) and one more weight on the set's arm at its heaviest (10 s). The choice is greedy per
+settle, read), one more weight on the set's arm at its heaviest (10 s) and one more generator run like the set's
+most informative one (kg's line: the run's own filtered samples, its length plus 20 s). The choice is greedy per
 second of rig time on the worst relative std of K, kt, kg and b, as for the load (:mod:`.search`).
 """
 
@@ -145,7 +146,8 @@ def _generator(fit: MotorFit, rset: RecordingSet) -> _Generator | None:
 
 
 def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
-    """Propose speed-vs-voltage points and torque-arm weights for ``rset``'s motor (fit-motor refitted)."""
+    """Propose speed-vs-voltage points, torque-arm weights and generator runs for ``rset``'s motor (fit-motor
+    refitted)."""
     budget_s = check_budget(budget_s)
     fit = fit_motor(rset)
     if fit.speed is None:
