@@ -446,6 +446,7 @@ def _competing(model) -> tuple[str, dict] | None:
     return (cause, ties) if ties and cause in cands else None
 
 
+@_warns
 def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     """The experiments to record next and the standard errors they are predicted to bring
     (``steerid next-experiment``).
@@ -474,8 +475,7 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     from .nextexp.command import run
     rs = _set(rset)
     m, _ = _model(model)
-    with one_blas_thread():
-        return run(rs, m, budget_s, None if (m.load is None and m.motor is not None) else _competing(model), _name(model))
+    return run(rs, m, budget_s, None if (m.load is None and m.motor is not None) else _competing(model), _name(model))
 
 
 def import_set(import_map, out) -> RecordingSet:
