@@ -60,23 +60,28 @@ def _exact_params(E):
     return p
 
 
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def _rigid_substep(th, w, F, Bd, grav, h, E, cc):
+    """One sub-step of the one rigid body: ``F`` the drive's torque less cogging, ``grav`` gravity's torque; the
+    constant load and the spring from the angle (the rigid branch of both :func:`_rigid_steps` and
+    :func:`_advance_p`)."""
+    Fl = F - E[X_LOAD] - E[X_K] * (th - E[X_X0]) - grav
+    return body_step(th, w, Fl, E[X_BM] + E[X_BL] + Bd, E[X_JM] + E[X_JL], E[X_TCM] + E[X_TCP], E[X_TCM] + E[X_TCN],
+                     E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_BOTH)
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def _rigid_steps(th, w, u, h_total, E, cc):
     """One rigid body without a lag, advanced by ``h_total`` in sub-steps (Stribeck, a spring, gravity,
-    cogging): :func:`_advance_p`'s rigid branch, the state in locals."""
+    cogging), the state in locals."""
     n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
     if n < 1:
         n = 1
     h = h_total / n
-    Jm, Bm, Tcm, Jl, Bl = E[X_JM], E[X_BM], E[X_TCM], E[X_JL], E[X_BL]
-    tcp, tcn, tsx, ws = E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS]
-    load, k, x0, dbn = E[X_LOAD], E[X_K], E[X_X0], E[X_DBN]
     for _ in range(n):
         F, Bd = drive_torque(u, w, 0.0, E)
         cog, grav = angle_torques(th, th, E)
-        F -= cog
-        Fl = F - load - k * (th - x0) - grav
-        th, w = body_step(th, w, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn, cc, C_BOTH)
+        th, w = _rigid_substep(th, w, F - cog, Bd, grav, h, E, cc)
     return th, w
 
 
@@ -118,9 +123,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
         cog, grav = angle_torques(thm, thl, E)
         F -= cog                                        # cogging acts on the motor, gravity on the steering
         if mode == MODE_RIGID:
-            Fl = F - load - k * (thm - x0) - grav
-            thm, wm = body_step(thm, wm, Fl, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn, cc,
-                                 C_BOTH)
+            thm, wm = _rigid_substep(thm, wm, F, Bd, grav, h, E, cc)
             thl, wl = thm, wm
         elif mode == MODE_COMPLIANCE:
             st[0], st[1], st[2], st[3] = thm, wm, thl, wl      # the link's exact step advances the array
