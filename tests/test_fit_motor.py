@@ -91,3 +91,31 @@ def test_every_speed_sweep_counts(tmp_path):
     assert any("speed-sweep, speed-sweep-2" in note for note in r2.notes)
     assert r2.std["K"] == pytest.approx(r1.std["K"] / np.sqrt(2), rel=0.35)
     assert abs(r2.motor.K - model.motor.K) < 4 * r2.std["K"]
+
+
+@pytest.mark.parametrize("tau, taue", [(0.05, 0.002),      # real eigenvalues, far apart
+                                       (0.02, 0.02),       # complex pair (an underdamped current-speed loop)
+                                       (0.05, 0.05 / (1.75 + 3 ** 0.5))])  # a repeated root (the nudge)
+def test_the_electrical_lag_step_is_the_ode_solution(tau, taue):
+    """step_position_lag's closed form (eigenvalues in closed form) against solve_ivp of the same two ODEs,
+    from rest: the current rises alone (the shaft held by friction) until K j = K V - w_ss, then both move."""
+    from scipy.integrate import solve_ivp
+    from steerid.motor.step_response import step_position_lag
+
+    K, kg, V, td = 25.0, 0.03, -6.0, 0.004
+    wss = 0.8 * K * abs(V)
+    t = np.linspace(0.0, 0.4, 801)
+
+    def rhs(_, y):                   # y = (theta, w, j), for V > 0; the sign applied at the end
+        th, w, j = y
+        moving = K * j > K * abs(V) - wss or w > 0
+        dw = (K * j - (1 - K * kg) * w - (K * abs(V) - wss)) / tau if moving else 0.0
+        return [w, dw, (abs(V) - j - kg * w) / taue]
+
+    ref = solve_ivp(rhs, (td, t[-1]), [0.0, 0.0, 0.0], t_eval=t[t >= td], method="LSODA", rtol=1e-10,
+                    atol=1e-12, max_step=1e-4)
+    theta, w = step_position_lag(t, V, tau, wss, td, K, kg, taue)
+    moved = t >= td
+    assert np.all(theta[~moved] == 0.0)
+    np.testing.assert_allclose(theta[moved], -ref.y[0], atol=1e-6 * np.ptp(ref.y[0]))
+    np.testing.assert_allclose(w[moved], -ref.y[1], atol=1e-5 * np.ptp(ref.y[1]))

@@ -14,8 +14,10 @@ from ..errors import NoAnswerError
 from .fdjac import Differences
 
 # a sparse-structured Jacobian is solved dense (the exact trust-region step, one SVD per iteration) while that SVD
-# costs less than LSMR's iterations: rows x columns^2 up to this (fit-motor's shared step fits, 7040 x 61: 28 ms
-# an SVD, 29 + 24 evaluations against 202 + 79 with LSMR's inexact steps)
+# costs less than LSMR's iterations: rows x columns^2 up to this (fit-motor's shared step fits, 7101 x 61: 20-28 ms
+# an SVD, 29 + 24 evaluations against 202 + 79 with LSMR's inexact steps; 2 SVDs since the joint fit starts
+# from every step refitted alone under the shared value, and the lag's joint fit is skipped where no step's own
+# lag could beat the limit: motor/step_response.py)
 DENSE_MAX = 50_000_000
 # ... the output-error fits of shots (fit-load, diagnose) take LSMR sooner: a state fitted per shot (backlash's
 # place in the slack, the windows' speeds) makes the columns grow with the shots while each row keeps a few

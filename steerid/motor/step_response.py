@@ -14,6 +14,7 @@ The fit is on the *position* (encoder), never on a differentiated speed.
 
 from __future__ import annotations
 
+import cmath
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,6 +39,13 @@ def _psi(B: float, h: np.ndarray) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         big = (x + np.expm1(-x)) / (B * B) if B != 0 else h * h / 2
     return np.where(small, h * h * (0.5 - x / 6 + x * x / 24), big)
+
+
+def _eig2(a: float, b: float, c: float, d: float) -> tuple[complex, complex]:
+    """The eigenvalues of [[a, b], [c, d]] (complex ones included)."""
+    half = 0.5 * (a + d)
+    root = cmath.sqrt(half * half - (a * d - b * c))
+    return complex(half + root), complex(half - root)
 
 
 def step_position(t: np.ndarray, V: float, tau: float, wss: float, td: float, K: float, kg: float,
@@ -100,20 +108,76 @@ def step_position_lag(t: np.ndarray, V: float, tau: float, wss: float, td: float
     if wss <= 0 or K * V <= wss or taue <= 0:
         return theta, w
     tb = taue * np.log(K * V / wss)
-    A = np.array([[-(1.0 - K * kg) / tau, K / tau], [-kg / taue, -1.0 / taue]])
-    lam, P = np.linalg.eig(A.astype(complex))
-    if abs(lam[0] - lam[1]) < 1e-9 * max(abs(lam[0]), 1.0):       # repeated root: nudge (error ~1e-9)
-        A[0, 0] *= 1 + 1e-6
-        lam, P = np.linalg.eig(A.astype(complex))
-    y0 = np.array([0.0 - wss, (V - wss / K) - (V - kg * wss)], complex)    # deviation from equilibrium
-    c = np.linalg.solve(P, y0)
+    # A = [[a, b], [c, d]]: eigenvalues in closed form, eigenvectors (b, lam - a) (b = K / tau > 0)
+    a, b, c, d = -(1.0 - K * kg) / tau, K / tau, -kg / taue, -1.0 / taue
+    lam1, lam2 = _eig2(a, b, c, d)
+    if abs(lam1 - lam2) < 1e-9 * max(abs(lam1), 1.0):       # repeated root: nudge (error ~1e-9)
+        a *= 1 + 1e-6
+        lam1, lam2 = _eig2(a, b, c, d)
+    y0, y1 = -wss, (V - wss / K) - (V - kg * wss)                 # deviation from equilibrium
+    # (b, b; lam1 - a, lam2 - a) (c1, c2)' = (y0, y1)'
+    det = b * (lam2 - lam1)
+    c1 = (y0 * (lam2 - a) - b * y1) / det
+    c2 = (b * y1 - y0 * (lam1 - a)) / det
     moving = h > tb
     r = h[moving] - tb
-    e = np.exp(np.outer(r, lam))                                   # (n, 2)
-    integ = (e - 1.0) / lam
-    w[moving] = wss + np.real((e * c) @ P[0])
-    theta[moving] = wss * r + np.real((integ * c) @ P[0])
+    e1, e2 = np.exp(lam1 * r), np.exp(lam2 * r)
+    w[moving] = wss + np.real(b * c1 * e1 + b * c2 * e2)
+    theta[moving] = wss * r + np.real(b * c1 * (e1 - 1.0) / lam1 + b * c2 * (e2 - 1.0) / lam2)
     return s * theta, s * w
+
+
+SKIP_SHARE = 0.99     # a shared effect is not fitted where every step with its own value keeps this share of the SSE
+
+
+def _own_sse(steps, fn, x_start, lb, ub, lo, hi, own) -> float:
+    """The steps' summed squared error with every step fitted alone, its shared parameter its own (started at
+    ``own(step)``): a lower bound of any joint fit's, which shares one value."""
+    total = 0.0
+    for i, si in enumerate(steps):
+        sli = slice(3 * i, 3 * i + 3)
+        one = fit(lambda x, si=si: fn(si, x[:3], x[3]) - si.theta, list(x_start[sli]) + [min(max(own(si), lo), hi)],
+                  bounds=(lb[sli] + [lo], ub[sli] + [hi]), method="trf")
+        total += one.sse
+    return total
+
+
+PROFILED = 2          # shared values whose profile (every step refitted under it) is computed
+
+
+def _profile_start(steps, fn, x_start, lb, ub, top, best, shared):
+    """(start of every step's unknowns, the shared value) for a joint fit. The top step's own answer ``best``
+    and the other candidate ``shared`` values ranked by the whole set's squared error at ``x_start`` (the top
+    step at ``best``): under it and the PROFILED - 1 best of them, every step is refitted alone, and the value
+    whose summed squared error is then lowest wins. Each step starts near its answer, so the joint fit of all steps needs a few SVDs of its
+    whole Jacobian instead of twenty-five, and a value the top step alone does not determine (a short
+    level's current limit) cannot mislead it."""
+    cands = []
+    for v in shared:
+        if all(abs(v - c) > 1e-3 * max(abs(c), 1e-12) for c in cands):
+            cands.append(v)
+    x_top = np.array(x_start, float)
+    x_top[3 * top:3 * top + 3] = best.x[:3]
+
+    def sse_at(v):
+        return sum(float(np.sum((fn(si, x_top[3 * i:3 * i + 3], v) - si.theta) ** 2)) for i, si in enumerate(steps))
+
+    first = float(best.x[3])               # the top step's own answer, and the others by the ranking
+    others = [v for v in cands if abs(v - first) > 1e-3 * max(abs(first), 1e-12)]
+    ranked = [first] + sorted(others, key=lambda v: (not np.isfinite(e := sse_at(v)), e))[:PROFILED - 1]
+    out = None
+    for v in ranked:
+        x0, sse = x_top.copy(), 0.0
+        for i, si in enumerate(steps):
+            sli = slice(3 * i, 3 * i + 3)
+            one = fit(lambda x, si=si: fn(si, x, v) - si.theta, x0[sli], bounds=(lb[sli], ub[sli]), method="trf")
+            x0[sli] = one.x
+            sse += one.sse
+            if out is not None and sse >= out[2]:
+                break                       # (already worse than the best candidate)
+        else:
+            out = (x0, v, sse) if out is None or sse < out[2] else out
+    return out[0], out[1]
 
 
 @dataclass(frozen=True, eq=False)
@@ -262,16 +326,22 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
     med = float(np.median(taus))
     x_start[0:3 * n:3] = np.clip(np.where(np.abs(taus / med - 1.0) > 0.5, med, taus), lb[0:3 * n:3], ub[0:3 * n:3])
 
-    def shared_fit(fn, name, fracs, scale, lo, hi, x_start=x_start, ub=ub):
-        """Joint fit with one shared parameter, started from the best of ``fracs * scale`` on the top step."""
+    def shared_fit(fn, name, fracs, scale, lo, hi, x_start=x_start, ub=ub, own=None, bar=np.inf):
+        """Joint fit with one shared parameter, started where the profile of the whole set's squared error is
+        lowest among the top step's answers from ``fracs * scale`` and those values themselves; (None, 0) without
+        fitting where every step given its own value (started at ``own(step)``) gains less than 1 - SKIP_SHARE of
+        the first-order steps' squared error, or stays above ``bar`` (the squared error of a rival effect): one
+        shared value cannot do better, so the effect could neither pass nor win."""
         top = int(np.argmax([abs(s.V) for s in steps]))
         st, sl = steps[top], slice(3 * top, 3 * top + 3)
+        if own is not None and _own_sse(steps, fn, x_start, lb, ub, lo, hi, own) > min(SKIP_SHARE * free.sse, bar):
+            return None, 0.0
         starts = [fit(lambda x: fn(st, x[:3], x[3]) - st.theta, list(x_start[sl]) + [f * scale],
                       bounds=(lb[sl] + [lo], ub[sl] + [hi]), method="trf") for f in fracs]
         best = min(starts, key=lambda r: r.sse)
-        x0 = x_start.copy()
-        x0[sl] = best.x[:3]
-        res = fit(lambda x: resid(x[:-1], fn, x[-1]), list(x0) + [float(best.x[3])], names + [name],
+        x0, shared0 = _profile_start(steps, fn, x_start, lb, ub, top, best,
+                                     [float(r.x[3]) for r in starts] + [f * scale for f in fracs])
+        res = fit(lambda x: resid(x[:-1], fn, x[-1]), list(x0) + [shared0], names + [name],
                   (lb + [lo], list(ub) + [hi]), jac_sparsity=sparsity, method="trf")
         F = (free.sse - res.sse) / max(res.sse / max(N - len(res.x), 1), 1e-300)
         return res, float(F)
@@ -279,9 +349,10 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
     vmax = max(abs(s.V) for s in steps)
     ilim, ilim_std, F, detected, lim = np.inf, np.nan, 0.0, False, None
     if model_limit:
+        # (no lower bound first: a step's own limit is flat above its V/R, and those fits cost more than the joint)
         lim, F = shared_fit(first, "current_limit", (0.2, 0.4, 0.6, 0.8), vmax / R, 1e-6, 10 * vmax / R)
-        acts = lim.x[-1] < vmax / R * 0.98
-        detected = bool(acts and F > F_MIN and lim.sse < SSE_GAIN * free.sse)
+        detected = bool(lim is not None and lim.x[-1] < vmax / R * 0.98 and F > F_MIN
+                        and lim.sse < SSE_GAIN * free.sse)
     taue, taue_std, F_lag, lag_ok, lag = 0.0, np.nan, 0.0, False, None
     if model_lag:
         dt = min(s.dt for s in steps)
@@ -297,8 +368,9 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
             top_w = (1.0 - 1e-6) * K * abs(st.V)
             ub_lag[3 * i + 1] = min(ub[3 * i + 1], top_w)
             x_nodelay[3 * i + 1] = min(x_nodelay[3 * i + 1], 0.97 * top_w)
-        lag, F_lag = shared_fit(lagged, "taue", (0.3, 0.7, 1.2), d_free, 0.1 * dt, 0.5 * t_end, x_nodelay, ub_lag)
-        lag_ok = bool(lag.x[-1] > 0.5 * dt and F_lag > F_MIN and lag.sse < SSE_GAIN * free.sse)
+        lag, F_lag = shared_fit(lagged, "taue", (0.3, 0.7, 1.2), d_free, 0.1 * dt, 0.5 * t_end, x_nodelay, ub_lag,
+                                own=lambda st: d_free, bar=lim.sse if detected else np.inf)
+        lag_ok = bool(lag is not None and lag.x[-1] > 0.5 * dt and F_lag > F_MIN and lag.sse < SSE_GAIN * free.sse)
     best = free
     if detected and lag_ok:             # both explain something: keep the one that fits better
         if lag.sse < lim.sse:
