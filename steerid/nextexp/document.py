@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from ..io.models import MOTOR_UNITS
 from .search import NextPlan
 
 UNITS = {"J": "kg_m2", "b": "N_m_s_per_rad", "Tc": "N_m"}
@@ -91,7 +92,6 @@ def plan_lines(p: NextPlan) -> list[str]:
     return lines
 
 
-MOTOR_UNITS = {"K": "rad_per_s_per_V", "kt": "N_m_per_A", "kg": "V_s_per_rad", "b": "N_m_s_per_rad"}
 
 
 def motor_plan_doc(p, set_name: str) -> dict:

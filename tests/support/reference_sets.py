@@ -101,18 +101,22 @@ def _motor_experiments(plant: dict, rng) -> list[SimExperiment]:
                                  {"time_s": t, "current_A": i + rng.normal(0, NOISE_I, t.shape),
                                   "position_counts": _counts(th)}))
     # voltage steps: the drive's dead time, current limit and lag act; levels from 2.5 tau
-    p = _bare(plant)
     for v in (3.0, 6.0, 10.0, 14.0, 18.0):
         dur = float(rng.uniform(2.5, 4.0)) * m["tau"] + 0.05
-        t = np.arange(0, dur, 1e-3)
-        ks = int(np.searchsorted(t, 0.05))
-        t_cmd = t[ks] - float(rng.uniform(0, 1)) * 1e-3
-        th = ref_simulate(t, np.array([0.0, t_cmd]), np.array([0.0, v]), p, plant["delay"], 2e-6, 0.0)
-        logged = np.where(np.arange(len(t)) >= ks, v, 0.0) + rng.normal(0, NOISE_V, t.shape)
-        sid = f"step-{v:04.1f}V".replace(".", "p")
-        out.append(SimExperiment(sid, "motor-step", f"motor/{sid}.csv",
-                                 {"time_s": t, "voltage_V": logged, "position_counts": _counts(th)}))
+        out.append(motor_step(plant, v, dur, f"step-{v:04.1f}V".replace(".", "p"), rng))
     return out
+
+
+def motor_step(plant: dict, v: float, dur: float, sid: str, rng, rate: float = 1000.0) -> SimExperiment:
+    """A voltage step of ``v`` at 0.05 s on the bare motor, logged for ``dur`` s (the command reaches the drive
+    between two logger samples; the logged voltage noisy, the encoder floored)."""
+    t = np.arange(0, dur, 1.0 / rate)
+    ks = int(np.searchsorted(t, 0.05))
+    t_cmd = t[ks] - float(rng.uniform(0, 1)) / rate
+    th = ref_simulate(t, np.array([0.0, t_cmd]), np.array([0.0, v]), _bare(plant), plant["delay"], 2e-6, 0.0)
+    logged = np.where(np.arange(len(t)) >= ks, v, 0.0) + rng.normal(0, NOISE_V, t.shape)
+    return SimExperiment(sid, "motor-step", f"motor/{sid}.csv",
+                         {"time_s": t, "voltage_V": logged, "position_counts": _counts(th)})
 
 
 def _loaded_experiments(plant: dict, rng, rate: float = 200.0) -> list[SimExperiment]:
