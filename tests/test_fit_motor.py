@@ -119,3 +119,29 @@ def test_the_electrical_lag_step_is_the_ode_solution(tau, taue):
     assert np.all(theta[~moved] == 0.0)
     np.testing.assert_allclose(theta[moved], -ref.y[0], atol=1e-6 * np.ptp(ref.y[0]))
     np.testing.assert_allclose(w[moved], -ref.y[1], atol=1e-5 * np.ptp(ref.y[1]))
+
+
+@pytest.mark.parametrize("cpr, volts, level_tau", [(256, 4.0, 1.5),      # a coarse encoder
+                                                   (4096, 2.0, 1.5)])    # a fine one, a slow short step
+def test_a_floored_encoders_steps_give_tau_without_bias_and_an_honest_std(tmp_path, cpr, volts, level_tau):
+    """Forty steps of the reference motor (its own simulator), each from rest at a random place inside a
+    count, the encoder floored: tau's mean within 0.4 % of the truth and each step's std as large as the
+    steps' scatter (0.75-1.35 of it). The plain position fit (the counts taken for the position, before the
+    count refit) read tau 0.75 % low at 256 counts with 2.3 times the scatter, and at 4096 counts its own std
+    was 0.29 of the scatter."""
+    from steerid.core.simexp import SimSet
+    from support.reference_sets import motor_step, whole_set
+    sim, plant = whole_set(None, 3)
+    tau = plant["motor"]["tau"]
+    rng = np.random.default_rng(5)
+    q = 2 * np.pi / cpr
+    steps = tuple(motor_step(plant, volts, level_tau * tau + 0.05, f"s{i}", rng, cpr=cpr,
+                             theta0=float(rng.uniform(0, q))) for i in range(40))
+    keep = tuple(e for e in sim.experiments if e.kind in ("speed-vs-voltage", "torque-arm"))
+    rset = read_set(write_set(SimSet(sim.name, dict(sim.rig, encoder_counts_per_rev=cpr), keep + steps), tmp_path))
+    res = fit_motor(rset)
+    taus = res.steps.tau
+    scatter = np.std(taus, ddof=1)
+    assert abs(np.mean(taus) / tau - 1) < 0.004
+    assert 0.75 < np.sqrt(np.mean(res.steps.tau_std**2)) / scatter < 1.35
+    assert res.motor.tau == pytest.approx(tau, rel=0.004)

@@ -408,7 +408,7 @@ def _time_constant(rset, steps, K: float, kg: float, R: float, model_limit: bool
         if rset.of_kind("motor-step"):
             raise NoAnswerError(f"{rset.manifest}: no motor-step experiment moved the shaft; tau cannot be found")
         raise NoAnswerError(f"{rset.manifest}: no motor-step experiment; tau and Jm cannot be found")
-    step_fits = fit_steps(steps, K, kg, R, model_limit=model_limit)
+    step_fits = fit_steps(steps, K, kg, R, model_limit=model_limit, quantum=rset.rig.position_quantum)
     rel = step_fits.tau_std / np.maximum(step_fits.tau, 1e-300)
     good = np.isfinite(rel) & (rel <= TAU_REL_MAX)
     if not good.any():

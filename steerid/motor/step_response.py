@@ -275,11 +275,40 @@ F_MIN = 30.0          # a shared drive effect needs an F statistic this large ..
 SSE_GAIN = 0.95       # ... and at most this share of the first-order steps' squared error
 
 
+def on_counts(st: StepData, q: float | None) -> bool:
+    """The step's positions are whole encoder counts ``q`` from its rest (a floored encoder, as logged)."""
+    if not q or not np.isfinite(q) or q <= 0:
+        return False
+    k = st.theta / q
+    return bool(np.all(np.abs(k - np.round(k)) < 1e-6))
+
+
+def count_refit(st: StepData, fn, x: np.ndarray, lb, ub, q: float) -> FitResult:
+    """(tau, w_ss, delay, c) of one step refitted to what a floored encoder says (the shared effect held in
+    ``fn``). A logged count n means the shaft is in [n q, (n + 1) q), so its position is best read as the
+    count's middle, and the rest count holds the shaft at an unknown place phi q inside it: the move from
+    rest is then the logged move plus c = (1/2 - phi) q, the same c for every sample after the step (for
+    those still in the rest count too, whose move lies in [-phi q, (1 - phi) q)). c, in [-q/2, q/2] (bounded
+    by [-q, q], so that a rest on a count's edge is not clipped), is fitted with the step; its std enters
+    tau's.
+
+    Fitting the logged counts as if they were the position is biased where the first counts matter (a
+    short, slow step: every moving count lags the shaft by half a count, the rest count by phi: tau 1.6-3 %
+    low at 2-3 V over 1.5-2 tau) and scatters with phi; the refit removes the bias
+    (tests/test_fit_motor.py)."""
+    after = (st.t >= 0).astype(float)
+    return fit(lambda z: fn(st, z[:3]) - st.theta - z[3] * after, np.concatenate([x, [0.0]]),
+               bounds=(list(lb) + [-q], list(ub) + [q]), method="trf")
+
+
 def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit: bool = True,
-              model_lag: bool = True) -> StepFit:
+              model_lag: bool = True, quantum: float | None = None) -> StepFit:
     """Fit every step (tau, w_ss, delay each); then, sharing one parameter over all steps, a drive
     current limit and an electrical lag (L/R). The drive effect that the data show (F statistic
-    above F_MIN and a clear drop in squared error) and that fits best is kept."""
+    above F_MIN and a clear drop in squared error) and that fits best is kept. With the encoder's count
+    ``quantum`` (rad) and positions on whole counts, every step is then refitted with its rest's place inside
+    its count (:func:`count_refit`, the shared effect held): its tau, speed and delay and their stds are that
+    refit's."""
     n = len(steps)
     lens = [len(s.t) for s in steps]
     offs = np.concatenate([[0], np.cumsum(lens)])
@@ -381,9 +410,19 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
         best, ilim, ilim_std = lim, float(lim.x[-1]), float(lim.std[-1])
     elif lag_ok:
         best, taue, taue_std = lag, float(lag.x[-1]), float(lag.std[-1])
-    x, sd = best.x, best.std
+    x, sd = best.x.copy(), best.std.copy()
+    model = (lambda st, z: lagged(st, z, taue)) if lag_ok else (lambda st, z: first(st, z, ilim))
+    offset = np.zeros(n)
+    if quantum is not None:
+        for i, st in enumerate(steps):
+            if on_counts(st, quantum):
+                sl = slice(3 * i, 3 * i + 3)
+                one = count_refit(st, model, x[sl], lb[sl], (ub_lag if lag_ok else ub)[sl], quantum)
+                if one.success and np.all(np.isfinite(one.std)):
+                    x[sl], sd[sl], offset[i] = one.x[:3], one.std[:3], one.x[3]
     tau, wss, td = x[0:3 * n:3], x[1:3 * n:3], x[2:3 * n:3]
-    rms = np.array([np.sqrt(np.mean(best.residuals[offs[i]:offs[i + 1]] ** 2)) for i in range(n)])
+    rms = np.array([np.sqrt(np.mean((model(st, x[3 * i:3 * i + 3]) - st.theta - offset[i] * (st.t >= 0)) ** 2))
+                    for i, st in enumerate(steps)])
     limited = np.array([np.isfinite(ilim) and abs(s.V) / R > ilim for s in steps])
     return StepFit(tuple(steps), tau, sd[0:3 * n:3], wss, sd[1:3 * n:3], td, sd[2:3 * n:3], rms, ilim, ilim_std,
                    limited, free.sse, lim.sse if detected else free.sse, detected, float(F), best, K, kg, R,

@@ -15,16 +15,16 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -3280.01
+      delta_bic: -3278.68
       win_share: null
-      rms_in_sample: 0.00308782
+      rms_in_sample: 0.00308843
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      backlash: 0.00148817
+      backlash: 0.00148834
     std:
-      backlash: 0.000146772
+      backlash: 0.000146802
   - name: gravity
     status: fitted
     score:
@@ -71,24 +71,9 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      delay: 4.85063e-05
+      delay: 4.85065e-05
     std:
       delay: 8.37104e-06
-  - name: constant-load
-    status: fitted
-    score:
-      heldout_rms: null
-      improvement_pct: null
-      delta_bic: -1.74803
-      win_share: null
-      rms_in_sample: 0.00521292
-      explained_share: null
-    qualifies: false
-    negligible: true
-    parameters:
-      load: 1.81681e-06
-    std:
-      load: 3.58399e-07
   - name: asymmetric-friction
     status: fitted
     score:
@@ -106,6 +91,21 @@ diagnosis:
     std:
       coulomb_pos: 7.57589e-07
       coulomb_neg: 1.03705e-06
+  - name: constant-load
+    status: fitted
+    score:
+      heldout_rms: null
+      improvement_pct: null
+      delta_bic: -1.74803
+      win_share: null
+      rms_in_sample: 0.00521292
+      explained_share: null
+    qualifies: false
+    negligible: true
+    parameters:
+      load: 1.81681e-06
+    std:
+      load: 3.58399e-07
   - name: centering-spring
     status: fitted
     score:
@@ -118,11 +118,11 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 5.47016e-10
+      stiffness: 5.47015e-10
       center: -32.6413
     std:
-      stiffness: 4.56364e-08
-      center: 2576.78
+      stiffness: 4.56353e-08
+      center: 2576.73
   - name: inductance
     status: fitted
     score:
@@ -135,34 +135,34 @@ diagnosis:
     qualifies: false
     negligible: true
     parameters:
-      inductance: 1.36854e-08
+      inductance: 3.19397e-09
     std:
-      inductance: 9.43758e-18
+      inductance: 7.37821e-18
   - name: compliance
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 6568.66
+      delta_bic: 6568.89
       win_share: null
-      rms_in_sample: 0.013894
+      rms_in_sample: 0.0138945
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      stiffness: 14.744
-      damping: 0.0360157
+      stiffness: 14.7432
+      damping: 0.0360133
     std:
-      stiffness: 0.20014
-      damping: 0.00074216
+      stiffness: 0.200134
+      damping: 0.00074212
   - name: stribeck
     status: fitted
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 22675.1
+      delta_bic: 22659.2
       win_share: null
-      rms_in_sample: 0.154091
+      rms_in_sample: 0.153725
       explained_share: null
     qualifies: false
     negligible: true
@@ -170,11 +170,12 @@ diagnosis:
       static_friction: 0.0789501
       stribeck_speed: 13.8739
     std:
-      static_friction: 4.20716e-15
-      stribeck_speed: 2.95891e-15
+      static_friction: 1.0961e-14
+      stribeck_speed: 6.40066e-15
   - name: cogging
     status: 'not tried: no periodic structure in the base model''s residual (the speed residual by the
-      angle modulo 2 pi / n, n = 1-36 per revolution)'
+      angle modulo 2 pi / n, n = 1-36 per revolution); tried at the period its ripple hints at when nothing
+      else explains the data'
   combinations: []
   verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains (held-out
     RMS 0.00846, noise floor 0.0081); free run from each start (MATLAB compare) 99.9 %'
@@ -194,8 +195,8 @@ diagnosis:
     before: 0.00252546
     after: 0.00252546
   - id: loaded-breakaway
-    before: 0.000763065
-    after: 0.000763065
+    before: 0.000763064
+    after: 0.000763064
   - id: ol-06V
     before: 0.0135865
     after: 0.0135865
@@ -225,16 +226,16 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -3280.01
+        delta_bic: -3278.68
         win_share: null
-        rms_in_sample: 0.00308782
+        rms_in_sample: 0.00308843
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        backlash: 0.00148817
+        backlash: 0.00148834
       std:
-        backlash: 0.000146772
+        backlash: 0.000146802
     - name: gravity
       status: fitted
       score:
@@ -281,24 +282,9 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        delay: 4.85063e-05
+        delay: 4.85065e-05
       std:
         delay: 8.37104e-06
-    - name: constant-load
-      status: fitted
-      score:
-        heldout_rms: null
-        improvement_pct: null
-        delta_bic: -1.74803
-        win_share: null
-        rms_in_sample: 0.00521292
-        explained_share: null
-      qualifies: false
-      negligible: true
-      parameters:
-        load: 1.81681e-06
-      std:
-        load: 3.58399e-07
     - name: asymmetric-friction
       status: fitted
       score:
@@ -316,6 +302,21 @@ diagnosis:
       std:
         coulomb_pos: 7.57589e-07
         coulomb_neg: 1.03705e-06
+    - name: constant-load
+      status: fitted
+      score:
+        heldout_rms: null
+        improvement_pct: null
+        delta_bic: -1.74803
+        win_share: null
+        rms_in_sample: 0.00521292
+        explained_share: null
+      qualifies: false
+      negligible: true
+      parameters:
+        load: 1.81681e-06
+      std:
+        load: 3.58399e-07
     - name: centering-spring
       status: fitted
       score:
@@ -328,11 +329,11 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 5.47016e-10
+        stiffness: 5.47015e-10
         center: -32.6413
       std:
-        stiffness: 4.56364e-08
-        center: 2576.78
+        stiffness: 4.56353e-08
+        center: 2576.73
     - name: inductance
       status: fitted
       score:
@@ -345,34 +346,34 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        inductance: 1.36854e-08
+        inductance: 3.19397e-09
       std:
-        inductance: 9.43758e-18
+        inductance: 7.37821e-18
     - name: compliance
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 6568.66
+        delta_bic: 6568.89
         win_share: null
-        rms_in_sample: 0.013894
+        rms_in_sample: 0.0138945
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        stiffness: 14.744
-        damping: 0.0360157
+        stiffness: 14.7432
+        damping: 0.0360133
       std:
-        stiffness: 0.20014
-        damping: 0.00074216
+        stiffness: 0.200134
+        damping: 0.00074212
     - name: stribeck
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 22675.1
+        delta_bic: 22659.2
         win_share: null
-        rms_in_sample: 0.154091
+        rms_in_sample: 0.153725
         explained_share: null
       qualifies: false
       negligible: true
@@ -380,11 +381,12 @@ diagnosis:
         static_friction: 0.0789501
         stribeck_speed: 13.8739
       std:
-        static_friction: 4.20716e-15
-        stribeck_speed: 2.95891e-15
+        static_friction: 1.0961e-14
+        stribeck_speed: 6.40066e-15
     - name: cogging
       status: 'not tried: no periodic structure in the base model''s residual (the speed residual by the
-        angle modulo 2 pi / n, n = 1-36 per revolution)'
+        angle modulo 2 pi / n, n = 1-36 per revolution); tried at the period its ripple hints at when
+        nothing else explains the data'
   residuals:
     before:
       rms_position: 0.00653376
@@ -410,7 +412,7 @@ diagnosis:
           mean_speed_residual: -6.31813e-05
           samples: 822
         - label: high |input|
-          mean_speed_residual: -7.60208e-05
+          mean_speed_residual: -7.60209e-05
           samples: 474
       - name: direction
         structured: false
@@ -421,7 +423,7 @@ diagnosis:
           mean_speed_residual: 0.000859961
           samples: 1807
         - label: positive
-          mean_speed_residual: 3.49769e-05
+          mean_speed_residual: 3.49771e-05
           samples: 1969
       - name: direction reversal
         structured: false
@@ -460,7 +462,7 @@ diagnosis:
           mean_speed_residual: -0.00157009
           samples: 784
         - label: position 2/5
-          mean_speed_residual: -1.82595e-06
+          mean_speed_residual: -1.82599e-06
           samples: 1385
         - label: position 3/5
           mean_speed_residual: 0.00184696
@@ -469,7 +471,7 @@ diagnosis:
           mean_speed_residual: 0.00231749
           samples: 455
         - label: position 5/5
-          mean_speed_residual: 0.000280359
+          mean_speed_residual: 0.000280358
           samples: 208
       - name: time since a step
         structured: false
@@ -635,7 +637,7 @@ diagnosis:
       kind: open-loop-step
       before:
         position_fit_pct: 99.85
-        speed_fit_pct: 99.81
+        speed_fit_pct: 99.8101
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -645,7 +647,7 @@ diagnosis:
           predicted: 0.0
       after:
         position_fit_pct: 99.85
-        speed_fit_pct: 99.81
+        speed_fit_pct: 99.8101
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -781,10 +783,10 @@ model:
       value: 0.0199806
       unit: N_m
     tau:
-      value: 0.0300014
+      value: 0.0299998
       unit: s
     Jm:
-      value: 6.01094e-05
+      value: 6.01061e-05
       unit: kg_m2
     R:
       value: 2.0

@@ -21,35 +21,35 @@ motor:
     unit: N_m
     std: 4.67701e-05
   tau:
-    value: 0.0300014
+    value: 0.0299998
     unit: s
-    std: 2.06723e-06
+    std: 1.47109e-06
   Jm:
-    value: 6.01094e-05
+    value: 6.01061e-05
     unit: kg_m2
-    std: 1.04268e-07
+    std: 1.04221e-07
   R:
     value: 2.0
     unit: ohm
 gear_ratio: 5.0
 load:
   J:
-    value: 0.0499702
+    value: 0.0499703
     unit: kg_m2
-    std: 6.55171e-05
-    std_data: 1.04405e-05
+    std: 6.55194e-05
+    std_data: 1.04556e-05
     std_jackknife: 1.2066e-05
   b:
     value: 0.0498805
     unit: N_m_s_per_rad
-    std: 0.000105821
-    std_data: 5.29903e-05
+    std: 0.000105849
+    std_data: 5.30451e-05
     std_jackknife: 6.86971e-05
   Tc:
     value: 0.400569
     unit: N_m
-    std: 0.000697554
-    std_data: 0.000192481
+    std: 0.0006976
+    std_data: 0.00019265
     std_jackknife: 0.000231823
   side: steering column
 extensions:
@@ -71,7 +71,7 @@ fit:
     simulated whole from its logged start'
   start:
     J:
-      value: 0.0508494
+      value: 0.0508495
       unit: kg_m2
       std: 6.67998e-05
     b:
@@ -85,9 +85,9 @@ fit:
   start_method: IDIM-LS (inverse dynamics, zero-phase filtered states)
   tc_start_from: loaded-breakaway
   correlations:
-    J-b: 0.639657
-    J-Tc: 0.873106
-    b-Tc: 0.472657
+    J-b: 0.639525
+    J-Tc: 0.872987
+    b-Tc: 0.472287
   experiments:
   - id: ol-04V
     kind: open-loop-step
@@ -183,7 +183,7 @@ fit:
     role: fit
     samples: 521
     fit_pct: 99.9784
-    rms_position: 0.00231763
+    rms_position: 0.00231764
     speed_fit_pct: 99.8014
     free_run:
       position_fit_pct: 99.9785
@@ -287,7 +287,7 @@ fit:
     answers:
     - name: output error
       parameters:
-        J: 0.0499702
+        J: 0.0499703
         b: 0.0498805
         Tc: 0.400569
       heldout_free_run_pct: 99.8704
@@ -296,7 +296,7 @@ fit:
       kept: true
     - name: IDIM-LS start
       parameters:
-        J: 0.0508494
+        J: 0.0508495
         b: 0.049315
         Tc: 0.402047
       heldout_free_run_pct: 98.5869
@@ -313,7 +313,7 @@ breakaway:
   fitted_Tc:
     value: 0.400569
     unit: N_m
-    std: 0.000697554
+    std: 0.0006976
 warnings: []
 notes: []
 source:

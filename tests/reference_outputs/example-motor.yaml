@@ -21,28 +21,28 @@ motor:
     unit: N_m
     std: 4.67701e-05
   tau:
-    value: 0.0300014
+    value: 0.0299998
     unit: s
-    std: 2.06723e-06
-    spread: 9.24492e-06
+    std: 1.47109e-06
+    spread: 6.57893e-06
     trials: 20
   Jm:
-    value: 6.01094e-05
+    value: 6.01061e-05
     unit: kg_m2
-    std: 1.04268e-07
+    std: 1.04221e-07
   R:
     value: 2.0
     unit: ohm
 drive:
   delay:
-    value: 7.13494e-06
+    value: 8.41101e-06
     unit: s
-    std: 7.27648e-05
+    std: 7.21051e-05
   delay_modelled: false
   current_limit:
     value: 4.99634
     unit: A
-    std: 0.00030783
+    std: 0.000307829
 extensions:
 - name: current-limit
   parameters:
@@ -50,184 +50,184 @@ extensions:
 steps:
 - id: step-02p0V-1
   voltage_V: 2.00015
-  tau_s: 0.0300175
-  tau_std_s: 1.33167e-05
-  steady_speed_rad_per_s: 20.0001
-  delay_s: -5.54473e-06
+  tau_s: 0.0300218
+  tau_std_s: 1.74465e-05
+  steady_speed_rad_per_s: 20.0002
+  delay_s: -1.23815e-05
   determines_tau: true
   current_limited: false
-  rms_position_error_rad: 0.000428498
+  rms_position_error_rad: 0.000428417
 - id: step-02p0V-2
   voltage_V: 1.99889
-  tau_s: 0.0299741
-  tau_std_s: 1.33252e-05
-  steady_speed_rad_per_s: 19.9995
-  delay_s: 0.000434428
+  tau_s: 0.0299878
+  tau_std_s: 1.67237e-05
+  steady_speed_rad_per_s: 19.9996
+  delay_s: 0.000412841
   determines_tau: true
   current_limited: false
-  rms_position_error_rad: 0.000417443
+  rms_position_error_rad: 0.000416551
 - id: step-04p0V-1
   voltage_V: 3.99769
-  tau_s: 0.030009
-  tau_std_s: 5.32375e-06
-  steady_speed_rad_per_s: 49.9999
-  delay_s: -0.000322201
+  tau_s: 0.0299909
+  tau_std_s: 7.4033e-06
+  steady_speed_rad_per_s: 49.9994
+  delay_s: -0.000293601
   determines_tau: true
   current_limited: false
-  rms_position_error_rad: 0.000458312
+  rms_position_error_rad: 0.000450269
 - id: step-04p0V-2
   voltage_V: 3.99986
-  tau_s: 0.0300141
-  tau_std_s: 5.32266e-06
-  steady_speed_rad_per_s: 50.0009
-  delay_s: -0.000442322
+  tau_s: 0.0300002
+  tau_std_s: 7.41477e-06
+  steady_speed_rad_per_s: 50.0005
+  delay_s: -0.000420265
   determines_tau: true
   current_limited: false
-  rms_position_error_rad: 0.000453799
+  rms_position_error_rad: 0.000449068
 - id: step-06p0V-1
   voltage_V: 5.99959
-  tau_s: 0.0299916
-  tau_std_s: 3.32745e-06
-  steady_speed_rad_per_s: 79.9994
-  delay_s: -0.000276266
+  tau_s: 0.0299985
+  tau_std_s: 4.65402e-06
+  steady_speed_rad_per_s: 79.9996
+  delay_s: -0.00028726
   determines_tau: true
   current_limited: false
-  rms_position_error_rad: 0.00045604
+  rms_position_error_rad: 0.000452984
 - id: step-06p0V-2
   voltage_V: 6.00093
-  tau_s: 0.0300064
-  tau_std_s: 3.33134e-06
-  steady_speed_rad_per_s: 80.0
-  delay_s: 0.000396835
+  tau_s: 0.0300025
+  tau_std_s: 4.34263e-06
+  steady_speed_rad_per_s: 79.9999
+  delay_s: 0.000403078
   determines_tau: true
   current_limited: false
-  rms_position_error_rad: 0.000433657
+  rms_position_error_rad: 0.000432512
 - id: step-08p0V-1
   voltage_V: 8.0008
-  tau_s: 0.0300057
-  tau_std_s: 2.42313e-06
+  tau_s: 0.0299994
+  tau_std_s: 3.24097e-06
   steady_speed_rad_per_s: 110.0
-  delay_s: 0.000483
+  delay_s: 0.000492956
   determines_tau: true
   current_limited: false
-  rms_position_error_rad: 0.000450565
+  rms_position_error_rad: 0.000445173
 - id: step-08p0V-2
   voltage_V: 8.00026
-  tau_s: 0.0300104
-  tau_std_s: 2.41991e-06
-  steady_speed_rad_per_s: 110.001
-  delay_s: -0.000313458
+  tau_s: 0.0300062
+  tau_std_s: 3.3191e-06
+  steady_speed_rad_per_s: 110.0
+  delay_s: -0.000306811
   determines_tau: true
   current_limited: false
-  rms_position_error_rad: 0.000446055
+  rms_position_error_rad: 0.000443907
 - id: step-10p0V-1
   voltage_V: 10.0016
-  tau_s: 0.030004
-  tau_std_s: 1.90309e-06
+  tau_s: 0.0300034
+  tau_std_s: 2.54819e-06
   steady_speed_rad_per_s: 140.001
-  delay_s: 0.000236949
+  delay_s: 0.000238011
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000441798
+  rms_position_error_rad: 0.000441701
 - id: step-10p0V-2
   voltage_V: 9.99827
-  tau_s: 0.030003
-  tau_std_s: 1.90104e-06
-  steady_speed_rad_per_s: 140.0
-  delay_s: -0.000405617
+  tau_s: 0.0299967
+  tau_std_s: 2.63015e-06
+  steady_speed_rad_per_s: 139.999
+  delay_s: -0.000395756
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000453846
+  rms_position_error_rad: 0.00044638
 - id: step-12p0V-1
   voltage_V: 12.0
-  tau_s: 0.0300042
-  tau_std_s: 1.56552e-06
+  tau_s: 0.0300002
+  tau_std_s: 2.07268e-06
   steady_speed_rad_per_s: 170.0
-  delay_s: -0.000225968
+  delay_s: -0.000219561
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000440916
+  rms_position_error_rad: 0.000435819
 - id: step-12p0V-2
   voltage_V: 11.9998
-  tau_s: 0.0300006
-  tau_std_s: 1.56655e-06
+  tau_s: 0.0300022
+  tau_std_s: 2.03973e-06
   steady_speed_rad_per_s: 170.0
-  delay_s: 0.000170483
+  delay_s: 0.000167809
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.00043486
+  rms_position_error_rad: 0.000433914
 - id: step-14p0V-1
   voltage_V: 13.9997
-  tau_s: 0.0300013
-  tau_std_s: 1.33581e-06
+  tau_s: 0.0299987
+  tau_std_s: 1.7126e-06
   steady_speed_rad_per_s: 200.0
-  delay_s: 6.85999e-05
+  delay_s: 7.27833e-05
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000439167
+  rms_position_error_rad: 0.000435949
 - id: step-14p0V-2
   voltage_V: 13.9986
-  tau_s: 0.0300045
-  tau_std_s: 1.33593e-06
-  steady_speed_rad_per_s: 200.001
-  delay_s: 0.000118992
+  tau_s: 0.0299992
+  tau_std_s: 1.71811e-06
+  steady_speed_rad_per_s: 200.0
+  delay_s: 0.000127612
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000451501
+  rms_position_error_rad: 0.00043797
 - id: step-16p0V-1
   voltage_V: 15.9979
-  tau_s: 0.029997
-  tau_std_s: 1.2031e-06
+  tau_s: 0.0300014
+  tau_std_s: 1.47221e-06
   steady_speed_rad_per_s: 230.0
-  delay_s: 0.000386767
+  delay_s: 0.000379516
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000456837
+  rms_position_error_rad: 0.000444113
 - id: step-16p0V-2
   voltage_V: 15.9997
-  tau_s: 0.0299945
-  tau_std_s: 1.20216e-06
-  steady_speed_rad_per_s: 229.999
-  delay_s: -0.00013171
+  tau_s: 0.0299985
+  tau_std_s: 1.50187e-06
+  steady_speed_rad_per_s: 230.0
+  delay_s: -0.000138338
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000457555
+  rms_position_error_rad: 0.000447575
 - id: step-18p0V-1
   voltage_V: 17.9977
-  tau_s: 0.029995
-  tau_std_s: 1.17465e-06
+  tau_s: 0.0299977
+  tau_std_s: 1.22639e-06
   steady_speed_rad_per_s: 259.999
-  delay_s: -0.000468768
+  delay_s: -0.000473296
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.00042837
+  rms_position_error_rad: 0.000422436
 - id: step-18p0V-2
   voltage_V: 17.9998
-  tau_s: 0.0299949
-  tau_std_s: 1.17496e-06
+  tau_s: 0.0299976
+  tau_std_s: 1.31229e-06
   steady_speed_rad_per_s: 260.0
-  delay_s: -0.000470052
+  delay_s: -0.000474756
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000458026
+  rms_position_error_rad: 0.00045204
 - id: step-20p0V-1
   voltage_V: 19.9991
-  tau_s: 0.0299994
-  tau_std_s: 1.24457e-06
-  steady_speed_rad_per_s: 290.001
-  delay_s: 0.000212127
+  tau_s: 0.0299967
+  tau_std_s: 1.10391e-06
+  steady_speed_rad_per_s: 290.0
+  delay_s: 0.000216945
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000455358
+  rms_position_error_rad: 0.000447205
 - id: step-20p0V-2
   voltage_V: 19.999
-  tau_s: 0.0300015
-  tau_std_s: 1.24429e-06
-  steady_speed_rad_per_s: 290.001
-  delay_s: 1.98146e-05
+  tau_s: 0.0299963
+  tau_std_s: 1.15551e-06
+  steady_speed_rad_per_s: 290.0
+  delay_s: 2.92035e-05
   determines_tau: true
   current_limited: true
-  rms_position_error_rad: 0.000494778
+  rms_position_error_rad: 0.00046624
 evidence:
   speed_line_V0:
     value: 0.645143

@@ -1,8 +1,8 @@
 # steerid 0.1.0 tune-pid --model tests/reference_outputs/example-diagnosis.yaml
 pid:
-  kp: 3.49574
-  ki: 1.51537
-  kd: 0.707998
+  kp: 3.49241
+  ki: 1.51622
+  kd: 0.707237
   rate_hz: 20.0
   derivative_filter_s: 0.0
   anti_windup: conditional
@@ -12,15 +12,15 @@ pid:
   deadband_rad: 0.0
   form: textbook PID (docs/recordings.md)
 metrics:
-  rise_time_s: 0.958627
-  overshoot_pct: 0.818096
+  rise_time_s: 0.958606
+  overshoot_pct: 0.820027
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 1061.37
-  steady_state_error_rad: 0.243965
-  index: 4045.98
+  peak_demand_V: 1060.27
+  steady_state_error_rad: 0.245499
+  index: 4046.12
   saturated_s: 2.7
-  steady_state_error_counts: 159.041
+  steady_state_error_counts: 160.041
   within_tolerance: false
   steady_state_tolerance_rad: 0.00460194
   definition: 'MATLAB stepinfo per move of the scenario (rise 10-90 %, settling to 2 % of the peak error,
@@ -28,33 +28,33 @@ metrics:
     over the last 0.25 s of each hold, worst move; within_tolerance: on the model and every perturbed
     plant'
   steps:
-  - rise_time_s: 0.666409
-    overshoot_pct: 0.818096
-    settling_time_s: 1.16289
-    steady_state_error_rad: 0.245423
-  - rise_time_s: 0.958627
+  - rise_time_s: 0.66631
+    overshoot_pct: 0.820027
+    settling_time_s: 1.16239
+    steady_state_error_rad: 0.246002
+  - rise_time_s: 0.958606
     overshoot_pct: 0.0
-    settling_time_s: 1.63566
-    steady_state_error_rad: 0.00594409
-  - rise_time_s: 0.783114
+    settling_time_s: 1.63511
+    steady_state_error_rad: 0.00489798
+  - rise_time_s: 0.783075
     overshoot_pct: 0.0
-    settling_time_s: 1.44821
-    steady_state_error_rad: 0.0762819
-  - rise_time_s: 0.694828
+    settling_time_s: 1.44831
+    steady_state_error_rad: 0.0763043
+  - rise_time_s: 0.694981
     overshoot_pct: 0.0
     settling_time_s: null
-    steady_state_error_rad: 0.201633
+    steady_state_error_rad: 0.201767
 saturation:
   voltage_limit_V: 24.0
-  peak_demand_V: 1061.37
+  peak_demand_V: 1060.27
   saturated_s: 2.7
   saturates: true
   note: the drive clamps the demand; every metric is the clamped loop's, as simulated
 margins:
-  gain_margin_dB: 10.273
-  phase_margin_deg: 45.1961
-  peak_sensitivity: 1.7482
-  crossover_rad_per_s: 11.7238
+  gain_margin_dB: 10.2821
+  phase_margin_deg: 45.2137
+  peak_sensitivity: 1.74722
+  crossover_rad_per_s: 11.7129
   stable: true
   definition: 'the loop linearised about the sliding regime: discrete PID, held output, exact dead time;
     MATLAB margin conventions, Ms = max |1/(1+L)|'
@@ -75,9 +75,9 @@ reference_design:
   tau_c_s: 0.0746496
   theta_s: 0.025
   meets_margins: true
-  kp: 3.06532
+  kp: 3.06531
   ki: 3.35525
-  kd: 0.688746
+  kd: 0.688745
   margins:
     gain_margin_dB: 10.6804
     phase_margin_deg: 47.1876
@@ -85,15 +85,15 @@ reference_design:
     crossover_rad_per_s: 11.1023
     stable: true
   metrics:
-    rise_time_s: 0.939318
-    overshoot_pct: 13.304
+    rise_time_s: 0.939298
+    overshoot_pct: 13.2931
     settling_time_s: null
     peak_voltage_V: 24.0
-    peak_demand_V: 1023.82
-    steady_state_error_rad: 0.8008
-    index: 4071.49
+    peak_demand_V: 1023.81
+    steady_state_error_rad: 0.802334
+    index: 4071.31
     saturated_s: 2.7
-    steady_state_error_counts: 522.041
+    steady_state_error_counts: 523.041
     within_tolerance: false
 weights:
   Q: 1.0
@@ -119,19 +119,19 @@ optimiser:
   method: Nelder-Mead, fminsearch defaults (5 % simplex, TolX = TolFun = 1e-4, 200 n iterations and evaluations),
     constraints as a penalty above any index
   start: scan around the SIMC design
-  evaluations: 331
-  iterations: 121
+  evaluations: 305
+  iterations: 106
   message: Optimization terminated successfully.
 baseline:
-  rise_time_s: 0.926913
-  overshoot_pct: 44.4039
+  rise_time_s: 0.926908
+  overshoot_pct: 44.4041
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 216.359
-  steady_state_error_rad: 1.11369
-  index: 4219.0
+  peak_demand_V: 216.353
+  steady_state_error_rad: 1.11216
+  index: 4218.87
   saturated_s: 2.55
-  steady_state_error_counts: 726.014
+  steady_state_error_counts: 725.014
   within_tolerance: false
   kp: 1.5
   ki: 1.0
@@ -140,56 +140,56 @@ baseline:
   margins:
     gain_margin_dB: 22.9835
     phase_margin_deg: 24.9069
-    peak_sensitivity: 2.39483
+    peak_sensitivity: 2.39482
     crossover_rad_per_s: 4.62674
     stable: true
   improvement_pct:
-    rise_time_s: -3.42138
-    overshoot_pct: 98.1576
-    steady_state_error_rad: 78.094
-    index: 4.10083
+    rise_time_s: -3.41979
+    overshoot_pct: 98.1533
+    steady_state_error_rad: 77.9258
+    index: 4.09457
   model_vs_recorded:
     experiment: closed-loop
-    fit_pct: 99.9863
-    rms_rad: 0.00295115
+    fit_pct: 99.9865
+    rms_rad: 0.00291268
 robustness:
 - plant: model
   stable: true
   margins_met: true
   meets_constraints: false
   margins:
-    gain_margin_dB: 10.273
-    phase_margin_deg: 45.1961
-    peak_sensitivity: 1.7482
-    crossover_rad_per_s: 11.7238
+    gain_margin_dB: 10.2821
+    phase_margin_deg: 45.2137
+    peak_sensitivity: 1.74722
+    crossover_rad_per_s: 11.7129
     stable: true
-  rise_time_s: 0.958627
-  overshoot_pct: 0.818096
+  rise_time_s: 0.958606
+  overshoot_pct: 0.820027
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 1061.37
-  steady_state_error_rad: 0.243965
-  index: 4045.98
+  peak_demand_V: 1060.27
+  steady_state_error_rad: 0.245499
+  index: 4046.12
   saturated_s: 2.7
-  steady_state_error_counts: 159.041
+  steady_state_error_counts: 160.041
   within_tolerance: false
 - plant: inertia 80%, friction 80%
   stable: true
   margins_met: false
   meets_constraints: false
   margins:
-    gain_margin_dB: 8.47573
-    phase_margin_deg: 41.1921
-    peak_sensitivity: 1.98473
-    crossover_rad_per_s: 14.1365
+    gain_margin_dB: 8.48476
+    phase_margin_deg: 41.2186
+    peak_sensitivity: 1.98324
+    crossover_rad_per_s: 14.1234
     stable: true
-  rise_time_s: 0.822567
-  overshoot_pct: 1.19552
-  settling_time_s: 3.10441
+  rise_time_s: 0.822586
+  overshoot_pct: 1.19464
+  settling_time_s: 3.10113
   peak_voltage_V: 24.0
-  peak_demand_V: 1062.32
+  peak_demand_V: 1061.21
   steady_state_error_rad: 0.35748
-  index: 3495.91
+  index: 3495.95
   saturated_s: 2.25
   steady_state_error_counts: 233.041
   within_tolerance: false
@@ -198,38 +198,38 @@ robustness:
   margins_met: false
   meets_constraints: false
   margins:
-    gain_margin_dB: 8.63887
-    phase_margin_deg: 43.2536
-    peak_sensitivity: 1.94064
-    crossover_rad_per_s: 14.0662
+    gain_margin_dB: 8.64791
+    phase_margin_deg: 43.2818
+    peak_sensitivity: 1.93921
+    crossover_rad_per_s: 14.053
     stable: true
-  rise_time_s: 1.01575
-  overshoot_pct: 0.501071
+  rise_time_s: 1.01574
+  overshoot_pct: 0.504144
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 1060.46
-  steady_state_error_rad: 0.314466
-  index: 3974.83
+  peak_demand_V: 1059.36
+  steady_state_error_rad: 0.312932
+  index: 3974.96
   saturated_s: 2.75
-  steady_state_error_counts: 205.0
+  steady_state_error_counts: 204.0
   within_tolerance: false
 - plant: inertia 120%, friction 80%
   stable: true
   margins_met: true
   meets_constraints: false
   margins:
-    gain_margin_dB: 11.6492
-    phase_margin_deg: 45.4383
-    peak_sensitivity: 1.63655
-    crossover_rad_per_s: 10.1059
+    gain_margin_dB: 11.6582
+    phase_margin_deg: 45.4477
+    peak_sensitivity: 1.63583
+    crossover_rad_per_s: 10.0967
     stable: true
-  rise_time_s: 0.923665
-  overshoot_pct: 1.20473
-  settling_time_s: 2.76087
+  rise_time_s: 0.923657
+  overshoot_pct: 1.20646
+  settling_time_s: 2.76499
   peak_voltage_V: 24.0
-  peak_demand_V: 1062.47
+  peak_demand_V: 1061.36
   steady_state_error_rad: 0.360548
-  index: 4112.37
+  index: 4112.58
   saturated_s: 2.7
   steady_state_error_counts: 235.041
   within_tolerance: false
@@ -238,18 +238,18 @@ robustness:
   margins_met: true
   meets_constraints: false
   margins:
-    gain_margin_dB: 11.7616
-    phase_margin_deg: 47.3018
-    peak_sensitivity: 1.61257
-    crossover_rad_per_s: 10.0619
+    gain_margin_dB: 11.7706
+    phase_margin_deg: 47.3126
+    peak_sensitivity: 1.61186
+    crossover_rad_per_s: 10.0526
     stable: true
   rise_time_s: 1.11336
-  overshoot_pct: 0.595422
+  overshoot_pct: 0.594704
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 1060.62
+  peak_demand_V: 1059.51
   steady_state_error_rad: 0.266913
-  index: 4644.69
+  index: 4644.63
   saturated_s: 3.15
   steady_state_error_counts: 174.0
   within_tolerance: false
@@ -258,50 +258,50 @@ robustness:
   margins_met: true
   meets_constraints: false
   margins:
-    gain_margin_dB: 10.273
-    phase_margin_deg: 45.1961
-    peak_sensitivity: 1.7482
-    crossover_rad_per_s: 11.7238
+    gain_margin_dB: 10.2821
+    phase_margin_deg: 45.2137
+    peak_sensitivity: 1.74722
+    crossover_rad_per_s: 11.7129
     stable: true
-  rise_time_s: 0.844428
-  overshoot_pct: 1.83992
+  rise_time_s: 0.845171
+  overshoot_pct: 1.84337
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 1062.78
-  steady_state_error_rad: 0.550761
-  index: 2422.95
+  peak_demand_V: 1061.68
+  steady_state_error_rad: 0.552295
+  index: 2423.06
   saturated_s: 1.4
-  steady_state_error_counts: 359.041
+  steady_state_error_counts: 360.041
   within_tolerance: false
 - plant: 1 more sample of dead time
   stable: true
   margins_met: false
   meets_constraints: false
   margins:
-    gain_margin_dB: 1.82577
-    phase_margin_deg: 11.61
-    peak_sensitivity: 7.02907
-    crossover_rad_per_s: 11.7238
+    gain_margin_dB: 1.83462
+    phase_margin_deg: 11.6588
+    peak_sensitivity: 6.99758
+    crossover_rad_per_s: 11.7129
     stable: true
-  rise_time_s: 0.930783
-  overshoot_pct: 0.642902
+  rise_time_s: 0.930791
+  overshoot_pct: 0.646356
   settling_time_s: null
   peak_voltage_V: 24.0
-  peak_demand_V: 1061.58
+  peak_demand_V: 1060.48
   steady_state_error_rad: 0.273049
-  index: 4354.57
+  index: 4354.8
   saturated_s: 2.9
   steady_state_error_counts: 178.0
   within_tolerance: false
 notes:
 - 'no gains of the textbook PID reach the steady-state tolerance 0.0046 rad (3 counts): Coulomb friction
-  of 3.33 V break-away (the model''s) stops the axis short, leaving up to 0.551 rad (359 counts) on the
+  of 3.33 V break-away (the model''s) stops the axis short, leaving up to 0.552 rad (360 counts) on the
   plant with base model (no extensions) at the end of a hold; the best gains are written with within_tolerance:
   false; consider a longer hold, a friction compensation or a form with the integral finishing faster
   (tune.yaml controller: friction_compensation_V: auto)'
 - 'the controller saturates the drive: it asks for up to 1.06e+03 V for a 24 V limit, clamped for 2.7
   s of the 16 s scenario (simulated: the metrics are what the clamped drive gives)'
 - stable but short of the margins on inertia 80%, friction 80% (8.48 dB, 41.2 deg, Ms 1.98); inertia 80%,
-  friction 120% (8.64 dB, 43.3 deg, Ms 1.94); 1 more sample of dead time (1.83 dB, 11.6 deg, Ms 7.03)
+  friction 120% (8.65 dB, 43.3 deg, Ms 1.94); 1 more sample of dead time (1.83 dB, 11.7 deg, Ms 7)
 - 'the original controller misses the margins on the model: gain margin 23 dB, phase margin 24.9 deg,
   Ms 2.39'
