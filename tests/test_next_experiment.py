@@ -328,3 +328,52 @@ def test_a_motor_files_plan_on_the_command_line(tmp_path):
     assert (tmp_path / "fig" / "next-experiment.png").is_file() and "b: std" in p.stdout
     sim = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", out, "--out", tmp_path / "sim", "-q")
     assert sim.returncode == 0, sim.stderr
+
+
+def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_as_predicted(tmp_path):
+    """Sixteen reference motors whose voltage steps are two short ones at low voltage on a coarse encoder (3 and
+    5 V held 1.5 tau (at least 60 ms), 256 counts a turn, each from rest at a random place in a count), tau's std then the
+    worst on some of them: where the plan proposes steps, they are run on the reference motor (its own
+    simulator, new rest places), added, fit-motor again: tau's std within 30 % of the prediction on at least
+    80 % of those rigs, and lower than before on all of them; tau's error against the truth, summed over them,
+    at most half what it was. Measured: 9 rigs with steps (one to eight at 24 V), measured / predicted 1.00,
+    0.99, 1.00, 1.00, 1.32, 0.93, 1.00, 0.95, 0.92 (8 of 9 within 30 %; where one step is added the std is the
+    steps' own, which the new step's Fisher information predicts to 5 %)."""
+    from support.reference_sets import motor_step, whole_set
+    from steerid.motor.fit import fit_motor
+    kinds = ("speed-vs-voltage", "torque-arm")
+    cpr = 256
+    q = 2 * math.pi / cpr
+    ratios, fell, err = [], [], []
+    for seed in range(1, 17):
+        sim, plant = whole_set(None, seed)
+        rig = dict(sim.rig, encoder_counts_per_rev=cpr)
+        rng = np.random.default_rng(70 + seed)
+        level = max(1.5 * plant["motor"]["tau"], 0.06) + 0.05
+        weak = tuple(motor_step(plant, v, level, f"step-{v:g}V", rng, cpr=cpr, theta0=float(rng.uniform(0, q)))
+                     for v in (3.0, 5.0))
+        exps = tuple(e for e in sim.experiments if e.kind in kinds) + weak
+        rs = steerid.read_set(write_set(SimSet(sim.name, rig, exps), tmp_path / f"s{seed}"))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            motor = steerid.fit_motor(rs)
+            plan = steerid.next_experiment(rs, motor, budget_s=60).to_dict()
+        pred = plan["prediction"]["parameters"]["tau"]
+        assert pred["std_now"] == pytest.approx(motor.value.std["tau"], rel=1e-6)
+        steps = [e for e in plan["experiments"] if e["kind"] == "motor-step"]
+        if not steps:
+            continue
+        new = tuple(motor_step(plant, v, e["duration_s"], f"{e['id']}-{k + 1}", rng, cpr=cpr,
+                               theta0=float(rng.uniform(0, q)))
+                    for e in steps for v in e["voltages_V"] for k in range(e["trials"]))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            after = fit_motor(steerid.read_set(write_set(SimSet(sim.name, rig, exps + new), tmp_path / f"s{seed}+")))
+        ratios.append(after.std["tau"] / pred["std_after"])
+        fell.append(after.std["tau"] < pred["std_now"])
+        truth = plant["motor"]["tau"]
+        err.append((abs(motor.value.motor.tau / truth - 1), abs(after.motor.tau / truth - 1)))
+    assert len(ratios) >= 5, [f"{r:.2f}" for r in ratios]
+    assert sum(0.7 <= r <= 1.3 for r in ratios) >= 0.8 * len(ratios), [f"{r:.2f}" for r in ratios]
+    assert all(fell), [f"{r:.2f}" for r in ratios]
+    assert sum(a for _, a in err) < 0.5 * sum(b for b, _ in err), err        # tau's error against the truth shrinks

@@ -422,8 +422,10 @@ def _time_constant(rset, steps, K: float, kg: float, R: float, model_limit: bool
         warnings.append(f"experiment '{s.id}' (motor-step): tau = {step_fits.tau[i]:.3g} s is not determined by a "
                         f"{s.t_end:.3g} s level (relative standard error {rel[i] * 100:.3g} %); not used for tau")
     tau, tau_spread, std["tau"] = _mean_spread(step_fits.tau[good])
-    if good.sum() == 1:
-        std["tau"] = float(step_fits.tau_std[good][0])
+    # the mean's std from the steps' spread, or from their own stds where those say more: two or three steps
+    # can agree by chance far better than their noise allows (two steps of 1.6 % and 0.8 %: 0.036 % apart)
+    own = float(np.sqrt(np.sum(step_fits.tau_std[good] ** 2)) / good.sum())
+    std["tau"] = own if good.sum() == 1 or not own <= std["tau"] else std["tau"]
     if step_fits.detected:
         n_aff = int(step_fits.limited.sum())
         warnings.append(f"drive current limit detected at {step_fits.ilim:.3g} A (+- {step_fits.ilim_std:.2g}): "

@@ -112,20 +112,33 @@ def motor_plan_doc(p, set_name: str) -> dict:
                      "peak_speed_rad_per_s": float(c.values[1]),
                      "notes": "the shaft turned by hand as in the set's most informative generator run, terminals "
                               "open: both ways, up to the peak speed"})
+    counts: dict[float, int] = {}
+    for c in p.chosen:
+        if c.kind == "motor-step":
+            counts[c.values[0]] = counts.get(c.values[0], 0) + 1
+    for V, n in sorted(counts.items()):
+        exps.append({"kind": "motor-step", "id": f"next-step-{V:g}V".replace(".", "p"), "voltages_V": [float(V)],
+                     "trials": n, "step_at_s": 0.05, "duration_s": float(round(p.step_level_s + 0.05, 3)),
+                     "rate_hz": float(p.step_rate_hz),
+                     "notes": f"{n} voltage step(s) of {V:g} V from rest, each held {p.step_level_s:g} s as the "
+                              "set's steps are"})
     params = {k: {"value": float(v), "unit": MOTOR_UNITS[k], "std_now": float(a), "std_after": float(b),
                   "reduction_pct": float(100.0 * (1.0 - b / a)) if a > 0 else 0.0}
               for k, v, a, b in zip(p.names, p.values, p.std_now, p.std_after)}
     return {"name": f"{set_name}-next", "seed": 1, "rig": dict(p.rig), "experiments": exps,
             "budget_s": p.budget_s, "used_s": p.used_s,
             "prediction": {"parameters": params,
-                           "criterion": "the worst relative standard error of the motor's K, kt, kg and b, "
+                           "criterion": f"the worst relative standard error of the motor's {', '.join(p.names)}, "
                                         "lowered greedily per second of rig time",
                            "criterion_now": p.criterion_now, "criterion_after": p.criterion_after,
                            "definition": "fit-motor's line fits (speed vs voltage for K, torque arm for kt, generator "
                                          "for kg): their information plus x x' / s^2 of each new point, s^2 the "
                                          "line's residual variance (a generator run: the set's most informative "
                                          "run's filtered samples over the samples per filter window); "
-                                         "b = kt (1/K - kg)/R propagated as fit-motor does",
+                                         "b = kt (1/K - kg)/R propagated as fit-motor does; tau: the spread "
+                                         "expected over the steps (the part the steps' own stds do not explain, "
+                                         "plus their mean variance, a new step's from its Fisher information in "
+                                         "the closed-form step model) over sqrt(steps); Jm = tau kt/(R K)",
                            "causes": []},
             "notes": list(p.notes)}
 
@@ -144,4 +157,8 @@ def motor_plan_lines(p) -> list[str]:
         lines.append(f"  record {n} more torque-arm readings at the heaviest weight")
     for c in (c for c in p.chosen if c.kind == "generator"):
         lines.append(f"  record a generator run of {c.values[0]:g} s, turned up to {c.values[1]:g} rad/s")
+    steps = [c.values[0] for c in p.chosen if c.kind == "motor-step"]
+    if steps:
+        lines.append(f"  record voltage steps of {', '.join(f'{v:g}' for v in sorted(steps))} V, each held "
+                     f"{p.step_level_s:g} s")
     return lines

@@ -39,11 +39,13 @@ def check_budget(budget_s) -> float:
 
 
 def greedy(cands: Sequence[C], criterion: Callable[[list], float], seconds: Callable[[C], float], budget_s: float,
-           chosen: Sequence[C] = (), used: float = 0.0, max_steps: int = 12, min_gain: float = 0.01
-           ) -> tuple[list[C], float, float]:
+           chosen: Sequence[C] = (), used: float = 0.0, max_steps: int = 12, min_gain: float = 0.01,
+           tiebreak: Callable[[list], float] | None = None) -> tuple[list[C], float, float]:
     """Add candidates to ``chosen`` one at a time, each the one whose criterion drop per second is largest,
     while the budget allows and a step lowers the criterion by at least ``min_gain`` of it; a candidate may
-    be taken again (replicates). Returns (chosen, seconds used, criterion after).
+    be taken again (replicates). Between candidates whose drop per second is the same (to 1e-9 of the
+    criterion: each lowers another parameter below the worst, which is then the same for all), the one with
+    the lowest ``tiebreak`` of the plan. Returns (chosen, seconds used, criterion after).
 
     Examples
     --------
@@ -59,7 +61,11 @@ def greedy(cands: Sequence[C], criterion: Callable[[list], float], seconds: Call
                 continue
             new = criterion(chosen + [c])
             gain = (crit - new) / seconds(c)
-            if best is None or gain > best[0]:
+            tie = 1e-9 * crit if tiebreak is not None else 0.0
+            if best is None or gain > best[0] + tie:
+                best = (gain, c, new)
+            elif tiebreak is not None and gain >= best[0] - 1e-9 * crit and \
+                    tiebreak(chosen + [c]) < tiebreak(chosen + [best[1]]):
                 best = (gain, c, new)
         if best is None or crit - best[2] < min_gain * crit:
             break

@@ -10,8 +10,14 @@ variance from the line's own residuals (sd = c0 + c1 |y|: a reading error partly
 tachometer's, so a fast point is noisier; with a constant s^2 the prediction was 1.3-2x optimistic). The candidates are pairs
 of speed points at +-V (V a half, 0.7, 0.9 and all of the drive's limit; 3 s of rig time each: spin up,
 settle, read), one more weight on the set's arm at its heaviest (10 s) and one more generator run like the set's
-most informative one (kg's line: the run's own filtered samples, its length plus 20 s). The choice is greedy per
-second of rig time on the worst relative std of K, kt, kg and b, as for the load (:mod:`.search`).
+most informative one (kg's line: the run's own filtered samples, its length plus 20 s), and motor steps at a
+quarter, a half, three quarters and all of the drive's limit, each held as long as the set's steps (tau and Jm:
+fit-motor's tau is the mean over the steps with the standard error of their spread (at least of their own
+stds), so the std after k more
+steps is the sum of squares expected about the mean of all of them, given the values the set's steps gave and new
+values scattered by their own stds, each new step's from its Fisher information in the closed-form step model as
+fit-motor fits it). The choice is greedy per second of rig time on the worst relative std of K, kt, kg, b, tau
+and Jm, as for the load (:mod:`.search`).
 """
 
 from __future__ import annotations
@@ -23,21 +29,25 @@ import numpy as np
 
 from ..core.recording import RecordingSet
 from ..errors import NoAnswerError
-from ..motor.fit import G, MotorFit, fit_generator, fit_motor
+from ..motor.fit import G, TAU_REL_MAX, MotorFit, fit_generator, fit_motor
+from ..motor.step_response import on_counts, step_position, step_position_lag
 from .greedy import PlanBase, check_budget, greedy
 
 SPEED_POINT_S = 3.0
 ARM_WEIGHT_S = 10.0
 GENERATOR_EXTRA_S = 20.0      # a generator run's rig time beyond its own length: terminals opened, logger set up
 FRACTIONS = (0.5, 0.7, 0.9, 1.0)
+STEP_FRACTIONS = (0.25, 0.5, 0.75, 1.0)
+STEP_AT_S = 0.05              # the rest logged before a step (simulate's step_at_s)
+STEP_SETUP_S = 3.0            # a motor step's rig time beyond its own log: the shaft stopped, the drive re-armed
 MAX_STEPS = 40
 MIN_GAIN = 0.01
 
 
 @dataclass(frozen=True, eq=False)
 class MotorCandidate:
-    """Points to add: ``kind`` "speed-vs-voltage" (``values`` volts), "torque-arm" (``values`` kg) or "generator"
-    (``values`` (duration s, peak speed rad/s) of one more hand-turned run)."""
+    """Points to add: ``kind`` "speed-vs-voltage" (``values`` volts), "torque-arm" (``values`` kg), "generator"
+    (``values`` (duration s, peak speed rad/s) of one more hand-turned run) or "motor-step" (``values`` (volts,))."""
 
     kind: str
     values: tuple[float, ...]
@@ -46,12 +56,15 @@ class MotorCandidate:
 
 @dataclass(frozen=True, eq=False)
 class MotorPlan(PlanBase):
-    """What :func:`motor_plan` proposes (:class:`~steerid.nextexp.greedy.PlanBase`, the K, kt, kg, b of the
-    motor; ``chosen`` holds :class:`MotorCandidate`), and the arm length the weights hang on."""
+    """What :func:`motor_plan` proposes (:class:`~steerid.nextexp.greedy.PlanBase`, the K, kt, kg, b, tau and Jm
+    of the motor; ``chosen`` holds :class:`MotorCandidate`), the arm length the weights hang on and a new motor
+    step's level and rate."""
 
     arm_length_m: float | None
     rig: dict
     notes: tuple[str, ...] = ()
+    step_level_s: float | None = None     # a proposed motor step's level and logging rate (the set's steps')
+    step_rate_hz: float | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -99,9 +112,98 @@ def _line(lf) -> _Line:
     return _Line(xtwx, rss, float(np.sum(w)), c)
 
 
-def _stds(fit: MotorFit, cov_sv, cov_arm, cov_gen=None) -> np.ndarray:
-    """std of K, kt, kg, b for the given covariances of the three lines (None: that line is not fitted; without
-    a torque arm kt is kg, without a generator kg is kt, as fit-motor takes them)."""
+@dataclass(frozen=True, eq=False)
+class _Steps:
+    """fit-motor's tau as the prediction needs it: the value and fitted std of every step that determines it and
+    the std fit-motor reports now; and what a new step is: its level's length
+    (the median of those steps'), the logger's interval, the step model at the fitted constants and the
+    position noise of the step fits (their pooled residual)."""
+
+    taus: np.ndarray
+    sigma: np.ndarray
+    std_now: float
+    level_s: float
+    dt: float
+    noise: float
+    fit: object           # the StepFit (its model: tau, the drive's limit or lag, K, kg, R)
+    tau: float
+    wss_per_V: float      # steady speed per volt above V0
+    V0: float
+    delay: float
+    counts: bool          # the steps were fitted with their rest inside a count (a floored encoder)
+
+    def sigma_at(self, V: float) -> float:
+        """A new step's tau std at ``V``, held as the set's steps are: noise^2 (J'J)^-1 of the closed-form step
+        as fit-motor fits it (tau, steady speed, delay and, on a floored encoder, the rest's place inside its
+        count: a constant after the step), J by central differences on its samples."""
+        f = self.fit
+        t = np.arange(-0.5 * self.dt, self.level_s, self.dt)
+        x = np.array([self.tau, max(self.wss_per_V * (abs(V) - self.V0), 1e-9), self.delay])
+
+        def pos(xx):
+            if f.lag_detected:
+                return step_position_lag(t, V, xx[0], xx[1], xx[2], f.K, f.kg, f.taue)[0]
+            return step_position(t, V, xx[0], xx[1], xx[2], f.K, f.kg, f.R, f.ilim)[0]
+
+        cols = []
+        for j in range(3):
+            h = 1e-5 * max(abs(x[j]), self.dt)
+            up, dn = x.copy(), x.copy()
+            up[j] += h
+            dn[j] -= h
+            cols.append((pos(up) - pos(dn)) / (2 * h))
+        if self.counts:
+            cols.append((t >= 0).astype(float))
+        A = np.column_stack(cols)
+        try:
+            return float(self.noise * math.sqrt(np.linalg.inv(A.T @ A)[0, 0]))
+        except (np.linalg.LinAlgError, ValueError):
+            return math.inf
+
+    def std(self, new_sigma: list[float]) -> float:
+        """tau's std as fit-motor will report it (the steps' sample spread over sqrt(N), at least their own stds'
+        root sum of squares over N) after steps of the given own stds: the expected sum of squares about the
+        mean of all N, given the values the set's steps gave and new values scattered by their stds about the
+        true tau, itself known to the precision-weighted mean of those (with none: exactly the std now)."""
+        if not new_sigma:
+            return self.std_now
+        o = self.taus
+        w = 1.0 / np.maximum(self.sigma, 1e-300) ** 2
+        mu = float(np.sum(w * o) / np.sum(w))
+        s2 = np.asarray(new_sigma, float) ** 2
+        n, k = o.size, s2.size
+        N = n + k
+        # (the new values scatter about the true tau, which is known to 1/sum(w) about mu: a shift they share)
+        ss = float(np.sum(o**2) + k * mu * mu + np.sum(s2) - (np.sum(o) + k * mu) ** 2 / N - np.sum(s2) / N
+                   + k * n / N / np.sum(w))
+        own = math.sqrt(float(np.sum(self.sigma**2) + np.sum(s2))) / N        # (fit-motor's floor: the steps' stds)
+        return max(math.sqrt(max(ss, 0.0) / (N - 1) / N), own)
+
+
+def _steps(fit: MotorFit, q: float | None) -> _Steps | None:
+    sf = fit.steps
+    if sf is None or not fit.tau_steps:
+        return None
+    good = np.array([s.id in fit.tau_steps for s in sf.steps])
+    kept = [s for s, g in zip(sf.steps, good) if g]
+    counts = bool(q) and all(on_counts(s, q) for s in kept)
+    npar = 4 if counts else 3
+    nsamp = sum(len(s.t) for s in kept)
+    # the position noise of the step fits (their residual, with the unknowns of each step taken out)
+    noise = math.sqrt(float(np.sum(sf.rms[good] ** 2 * [len(s.t) for s in kept])) / max(nsamp - npar * len(kept), 1))
+    Vs = np.array([abs(s.V) for s in kept])
+    V0 = fit.V0 if fit.V0 is not None else 0.0
+    k = float(np.median(sf.wss[good] / np.maximum(Vs - V0, 1e-9)))
+    return _Steps(sf.tau[good], sf.tau_std[good], float(fit.std["tau"]),
+                  float(np.median([s.t_end for s in kept])), float(np.median([s.dt for s in sf.steps])), noise, sf,
+                  float(fit.motor.tau), k, V0, float(np.median(sf.delay[good])), counts)
+
+
+def _stds(fit: MotorFit, cov_sv, cov_arm, cov_gen=None, steps: _Steps | None = None,
+          new_sigma: tuple = ()) -> np.ndarray:
+    """std of K, kt, kg, b (and tau and Jm with ``steps``) for the given covariances of the three lines (None:
+    that line is not fitted; without a torque arm kt is kg, without a generator kg is kt, as fit-motor takes
+    them) and the own stds ``new_sigma`` of new motor steps."""
     m, R = fit.motor, fit.motor.R
     K = float(fit.speed.result.x[0])
     s_K = math.sqrt(cov_sv[0, 0]) if cov_sv is not None else fit.std["K"]
@@ -111,7 +213,11 @@ def _stds(fit: MotorFit, cov_sv, cov_arm, cov_gen=None) -> np.ndarray:
         s_kg = s_kt
     kt, kg = m.kt, m.kg
     s_b = math.sqrt(((1.0 / K - kg) / R * s_kt) ** 2 + (kt / (R * K * K) * s_K) ** 2 + (kt / R * s_kg) ** 2)
-    return np.array([s_K, s_kt, s_kg, s_b])
+    if steps is None:
+        return np.array([s_K, s_kt, s_kg, s_b])
+    s_tau = steps.std(list(new_sigma))
+    s_Jm = m.Jm * math.sqrt((s_tau / m.tau) ** 2 + (s_kt / kt) ** 2 + (s_K / K) ** 2)     # Jm = tau kt / (R K)
+    return np.array([s_K, s_kt, s_kg, s_b, s_tau, s_Jm])
 
 
 @dataclass(frozen=True, eq=False)
@@ -155,7 +261,9 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
                             "whose information next-experiment does not predict yet; record a speed sweep")
     m = fit.motor
     K = float(fit.speed.result.x[0])
-    values = np.array([K, m.kt, m.kg, m.b if m.b > 0 else fit.std["b"]])
+    steps = _steps(fit, rset.rig.position_quantum or 0.0)
+    names = ("K", "kt", "kg", "b") + (("tau", "Jm") if steps is not None else ())
+    values = np.array([K, m.kt, m.kg, m.b if m.b > 0 else fit.std["b"]] + ([m.tau, m.Jm] if steps else []))
     sv = _line(fit.speed)
     arm = _line(fit.arm) if fit.arm is not None else None
     V0 = float(fit.speed.result.x[1]) / K
@@ -172,10 +280,21 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
         cands.append(MotorCandidate("generator", (round(gen.duration_s, 3), round(gen.peak, 1)),
                                     gen.duration_s + GENERATOR_EXTRA_S))
 
+    sigma_at = {}
+    if steps is not None:             # more steps like the set's, at a quarter to all of the drive's limit
+        for f in STEP_FRACTIONS:
+            V = round(f * vmax, 2)
+            sig = steps.sigma_at(V)
+            if math.isfinite(sig) and sig / steps.tau <= TAU_REL_MAX:
+                sigma_at[V] = sig
+                cands.append(MotorCandidate("motor-step", (V,), round(steps.level_s + STEP_AT_S, 3) + STEP_SETUP_S))
+
     def infos(chosen):
-        rows_sv, rows_arm, runs = [], [], 0
+        rows_sv, rows_arm, runs, new_sigma = [], [], 0, []
         for c in chosen:
-            if c.kind == "speed-vs-voltage":
+            if c.kind == "motor-step":
+                new_sigma.append(sigma_at[c.values[0]])
+            elif c.kind == "speed-vs-voltage":
                 rows_sv += [(np.array([v, -math.copysign(1.0, v)]), K * (v - math.copysign(V0, v)))
                             for v in c.values]
             elif c.kind == "generator":
@@ -184,13 +303,17 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
                 rows_arm += [(np.array([mass * G * arm_len, 1.0]), float(fit.arm.result.x @ [mass * G * arm_len, 1.0]))
                              for mass in c.values]
         cov_gen = np.linalg.inv(gen.info + runs * gen.run_info) if gen is not None else None
-        return sv.cov(rows_sv), (arm.cov(rows_arm) if arm is not None else None), cov_gen
+        return sv.cov(rows_sv), (arm.cov(rows_arm) if arm is not None else None), cov_gen, steps, tuple(new_sigma)
 
     def worst(chosen):
         return float(np.max(_stds(fit, *infos(chosen)) / np.abs(values)))
 
     crit0 = worst([])
-    chosen, used, crit = greedy(cands, worst, lambda c: c.seconds, budget_s, max_steps=MAX_STEPS, min_gain=MIN_GAIN)
+    def total(chosen):                # (between plans with the same worst: the lower sum of relative variances)
+        return float(np.sum((_stds(fit, *infos(chosen)) / np.abs(values)) ** 2))
+
+    chosen, used, crit = greedy(cands, worst, lambda c: c.seconds, budget_s, max_steps=MAX_STEPS, min_gain=MIN_GAIN,
+                                tiebreak=total)
     notes = []
     if fit.b_upper is not None:
         notes.append(f"b is not positive beyond its standard error now (below {fit.b_upper:.3g} N m s/rad): the "
@@ -198,6 +321,7 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
     rig = {k: v for k, v in (("encoder_counts_per_rev", rset.rig.encoder_counts_per_rev),
                              ("voltage_limit_V", rset.rig.voltage_limit_V),
                              ("motor_resistance_ohm", rset.rig.motor_resistance_ohm)) if v is not None}
-    return MotorPlan(("K", "kt", "kg", "b"), values, _stds(fit, *infos([])),
+    return MotorPlan(names, values, _stds(fit, *infos([])),
                      _stds(fit, *infos(chosen)), tuple(chosen), crit0, crit, float(budget_s), used, arm_len, rig,
-                     tuple(notes))
+                     tuple(notes), round(steps.level_s, 3) if steps else None,
+                     round(1.0 / steps.dt, 3) if steps else None)
