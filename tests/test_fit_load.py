@@ -176,3 +176,15 @@ def test_a_loaded_breakaway_that_never_turned_is_left_out_with_a_warning(tmp_pat
     assert res.breakaways == () and res.tc_start == "IDIM-LS"
     truth = read_model(CONFIGS / "example-model.yaml").load
     assert res.model.load.J == pytest.approx(truth.J, rel=0.15)
+
+
+def test_a_base_model_that_lacks_an_effect_shows_the_jackknife_beside_its_std(example_fit, tmp_path):
+    """Twelve effort logs of a rig with friction per direction, fitted with the base model (one Coulomb
+    friction): the data's std says J to 0.1 %, the experiments left out one at a time move it 16x further; the
+    summary shows that spread beside the std and says what it means. The example (the right model) does not."""
+    from support.effort_logs import effort_logs
+    res = fit_load(read_set(effort_logs(tmp_path / "logs", 12, seed=12, steps=5, step_s=2.0)))
+    assert np.all(res.jackknife_std > 3 * res.data.std)
+    text = res.summary()
+    assert text.count("jackknife") >= 3 and "disagree beyond their noise" in text
+    assert "jackknife" not in example_fit.summary()

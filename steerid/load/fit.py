@@ -159,8 +159,19 @@ class LoadFit:
         u = ("kg", "N s/m", "N") if self.model.axis == "linear" else ("kg m^2", "N m s/rad", "N m")
         side = "totals" if self.effort else "column side"
         lines = [f"load ({side}):"]
+        loose = []
         for i, k in enumerate(NAMES):
-            lines.append(f"  {k:3s} = {self.result.x[i]:.5g} {u[i]}  (std {self.result.std[i]:.2g})")
+            jk = self.jackknife_std[i] if self.jackknife_std is not None else math.nan
+            over = jk > JACKKNIFE_OVER * self.data.std[i] and jk > self.result.std[i]
+            lines.append(f"  {k:3s} = {self.result.x[i]:.5g} {u[i]}  (std {self.result.std[i]:.2g}"
+                         + (f", jackknife {jk:.2g})" if over else ")"))
+            if over:
+                loose.append(k)
+        if loose:
+            lines.append(f"  {', '.join(loose)}: the experiments left out one at a time move the answer "
+                         f"more than {JACKKNIFE_OVER:g}x the data's std: they disagree beyond their noise (the "
+                         "model lacks an effect or the rig changed between them); the jackknife is the honest "
+                         "spread, and steerid diagnose names what is missing")
         runs = {r.id: r for r in self.free_runs}
         for q in self.quality:
             ho = f", held out {q.heldout_fit_pct:.1f} %" if q.heldout_fit_pct is not None else ""
@@ -180,6 +191,9 @@ class LoadFit:
             lines.append(f"  {', '.join(wide)}: std above {WIDE_STD:.0%} of the value; steerid next-experiment "
                          "proposes the open-loop steps that lower it, with the std predicted")
         return "\n".join(lines)
+
+
+JACKKNIFE_OVER = 3.0    # a leave-one-out spread this many times the data's std is shown beside the std
 
 
 # --- the model as a function of the load parameters -------------------------------------
