@@ -149,9 +149,9 @@ def _profile_start(steps, fn, x_start, lb, ub, top, best, shared):
     """(start of every step's unknowns, the shared value) for a joint fit. The top step's own answer ``best``
     and the other candidate ``shared`` values ranked by the whole set's squared error at ``x_start`` (the top
     step at ``best``): under it and the PROFILED - 1 best of them, every step is refitted alone, and the value
-    whose summed squared error is then lowest wins. Each step starts near its answer, so the joint fit of all steps needs a few SVDs of its
-    whole Jacobian instead of twenty-five, and a value the top step alone does not determine (a short
-    level's current limit) cannot mislead it."""
+    whose summed squared error is then lowest wins. Each step starts near its answer, so the joint fit of all
+    steps needs a few SVDs of its whole Jacobian instead of twenty-five, and a value the top step alone does
+    not determine (a short level's current limit) cannot mislead it."""
     cands = []
     for v in shared:
         if all(abs(v - c) > 1e-3 * max(abs(c), 1e-12) for c in cands):
@@ -212,7 +212,7 @@ class StepFit:
     sse_limited: float            # SSE with the fitted limit
     detected: bool                # the current limit is detected and modelled
     F: float                      # F statistic of the limit
-    result: FitResult
+    result: FitResult             # the joint least-squares fit (before the count refits)
     K: float
     kg: float
     R: float
@@ -221,14 +221,20 @@ class StepFit:
     lag_detected: bool = False
     F_lag: float = 0.0
     sse_lag: float = float("nan")
+    offset: np.ndarray | None = None   # per step: c of the count refit (rad; None or 0: none)
 
     def position(self, i: int, t: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
-        """Fitted position and speed of step ``i`` (at its sample times, or at ``t``)."""
+        """Fitted position (as the encoder logs it: minus the count refit's c after the step) and speed of step
+        ``i`` (at its sample times, or at ``t``)."""
         s = self.steps[i]
         t = s.t if t is None else t
         if self.lag_detected:
-            return step_position_lag(t, s.V, self.tau[i], self.wss[i], self.delay[i], self.K, self.kg, self.taue)
-        return step_position(t, s.V, self.tau[i], self.wss[i], self.delay[i], self.K, self.kg, self.R, self.ilim)
+            th, w = step_position_lag(t, s.V, self.tau[i], self.wss[i], self.delay[i], self.K, self.kg, self.taue)
+        else:
+            th, w = step_position(t, s.V, self.tau[i], self.wss[i], self.delay[i], self.K, self.kg, self.R, self.ilim)
+        if self.offset is not None:
+            th = th - self.offset[i] * (np.asarray(t) >= 0)
+        return th, w
 
 
 def cut_step(rec: Recording, quantum: float) -> StepData | None:
@@ -426,4 +432,4 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
     limited = np.array([np.isfinite(ilim) and abs(s.V) / R > ilim for s in steps])
     return StepFit(tuple(steps), tau, sd[0:3 * n:3], wss, sd[1:3 * n:3], td, sd[2:3 * n:3], rms, ilim, ilim_std,
                    limited, free.sse, lim.sse if detected else free.sse, detected, float(F), best, K, kg, R,
-                   taue, taue_std, lag_ok, float(F_lag), lag.sse if lag is not None else float("nan"))
+                   taue, taue_std, lag_ok, float(F_lag), lag.sse if lag is not None else float("nan"), offset)
