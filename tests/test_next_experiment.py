@@ -230,10 +230,11 @@ def _arm_readings(plant, masses, arm, rng) -> SimExperiment:
 def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     """Eight reference motors (tests/support/reference_sets.py's bare-motor experiments): the plan for 60 s, its speed
     points read on the reference motor, fit-motor again: b's std (the worst relative one) within 30 % of the
-    prediction on at least 80 % of the rigs with a plan, and lower than before on all but one. Measured: 7
-    plans (one rig where nothing gains 1 %), ratios 0.94, 0.90, 1.76, 0.94, 1.06, 1.02, 0.81: 6 of 7 within
-    30 %; on the 1.76 rig the std rose (its sweep showed no relative reading error; the new fast readings
-    carried one)."""
+    prediction on at least 80 % of the rigs with a plan, and lower than before on all but one. Measured: 8
+    plans, ratios 0.94, 0.90, 1.76, 0.73, 0.94, 1.06, 1.02, 0.81: 7 of 8 within 30 % (the 0.73 rig's plan is
+    the two-candidate lookahead's, two sets of speed points: b and tau nearly tied, no single addition lowered
+    the worst by 1 %); on the 1.76 rig the std rose (its sweep showed no relative reading error; the new fast
+    readings carried one)."""
     from support.reference_sets import whole_set
     from steerid.motor.fit import fit_motor
     kinds = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
@@ -252,8 +253,9 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
         for e in plan["experiments"]:
             if e["kind"] == "speed-vs-voltage":
                 new.append(_speed_points(plant, e["voltages_V"], rng))
-            else:
+            elif e["kind"] == "torque-arm":
                 new.append(_arm_readings(plant, e["masses_kg"], e["arm_length_m"], rng))
+            # (a motor step informs tau, not b: its scorecard is below)
         if not new:                       # nothing lowers the worst relative std by 1 %: a plan of nothing
             assert plan["prediction"]["criterion_after"] == plan["prediction"]["criterion_now"]
             empty += 1
@@ -336,9 +338,9 @@ def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_a
     worst on some of them: where the plan proposes steps, they are run on the reference motor (its own
     simulator, new rest places), added, fit-motor again: tau's std within 30 % of the prediction on at least
     80 % of those rigs, and lower than before on all of them; tau's error against the truth, summed over them,
-    at most half what it was. Measured: 9 rigs with steps (one to eight at 24 V), measured / predicted 1.00,
-    0.99, 1.00, 1.00, 1.32, 0.93, 1.00, 0.95, 0.92 (8 of 9 within 30 %; where one step is added the std is the
-    steps' own, which the new step's Fisher information predicts to 5 %)."""
+    at most half what it was. Measured: 9 rigs with steps (one to nine at 24 V), measured / predicted 1.00,
+    1.00, 1.00, 1.00, 1.31, 0.92, 1.00, 0.94, 0.92 (8 of 9 within 30 %; where one or two steps are added the std
+    is the steps' own, which the new steps' Fisher information predicts to 5 %); the error 0.22 -> 0.09."""
     from support.reference_sets import motor_step, whole_set
     from steerid.motor.fit import fit_motor
     kinds = ("speed-vs-voltage", "torque-arm")

@@ -40,12 +40,14 @@ def check_budget(budget_s) -> float:
 
 def greedy(cands: Sequence[C], criterion: Callable[[list], float], seconds: Callable[[C], float], budget_s: float,
            chosen: Sequence[C] = (), used: float = 0.0, max_steps: int = 12, min_gain: float = 0.01,
-           tiebreak: Callable[[list], float] | None = None) -> tuple[list[C], float, float]:
+           tiebreak: Callable[[list], float] | None = None, pairs: bool = False) -> tuple[list[C], float, float]:
     """Add candidates to ``chosen`` one at a time, each the one whose criterion drop per second is largest,
     while the budget allows and a step lowers the criterion by at least ``min_gain`` of it; a candidate may
     be taken again (replicates). Between candidates whose drop per second is the same (to 1e-9 of the
     criterion: each lowers another parameter below the worst, which is then the same for all), the one with
-    the lowest ``tiebreak`` of the plan. Returns (chosen, seconds used, criterion after).
+    the lowest ``tiebreak`` of the plan. With ``pairs``, where no single candidate gains enough, the best pair
+    (by drop per second) is taken if it does: two parameters nearly tied for the worst need two different
+    experiments before the worst falls. Returns (chosen, seconds used, criterion after).
 
     Examples
     --------
@@ -68,8 +70,34 @@ def greedy(cands: Sequence[C], criterion: Callable[[list], float], seconds: Call
                     tiebreak(chosen + [c]) < tiebreak(chosen + [best[1]]):
                 best = (gain, c, new)
         if best is None or crit - best[2] < min_gain * crit:
-            break
+            pair = _best_pair(cands, criterion, seconds, budget_s - used, chosen, crit, tiebreak) if pairs else None
+            if pair is None or crit - pair[2] < min_gain * crit:
+                break
+            _, (c1, c2), crit = pair
+            chosen += [c1, c2]
+            used += seconds(c1) + seconds(c2)
+            continue
         _, c, crit = best
         chosen.append(c)
         used += seconds(c)
     return chosen, used, crit
+
+
+def _best_pair(cands, criterion, seconds, left: float, chosen: list, crit: float, tiebreak=None):
+    """(drop per second, (c1, c2), criterion after) of the pair of candidates that lowers ``criterion`` most per
+    second within ``left`` seconds (equal drops: the lower ``tiebreak``), or None."""
+    best = None
+    tie = 1e-9 * crit if tiebreak is not None else 0.0
+    for i, c1 in enumerate(cands):
+        for c2 in cands[i:]:
+            sec = seconds(c1) + seconds(c2)
+            if sec > left + 1e-9:
+                continue
+            new = criterion(chosen + [c1, c2])
+            gain = (crit - new) / sec
+            if best is None or gain > best[0] + tie:
+                best = (gain, (c1, c2), new)
+            elif tiebreak is not None and gain >= best[0] - tie and \
+                    tiebreak(chosen + [c1, c2]) < tiebreak(chosen + list(best[1])):
+                best = (gain, (c1, c2), new)
+    return best

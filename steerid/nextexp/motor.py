@@ -313,7 +313,7 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
         return float(np.sum((_stds(fit, *infos(chosen)) / np.abs(values)) ** 2))
 
     chosen, used, crit = greedy(cands, worst, lambda c: c.seconds, budget_s, max_steps=MAX_STEPS, min_gain=MIN_GAIN,
-                                tiebreak=total)
+                                tiebreak=total, pairs=True)
     notes = []
     if fit.b_upper is not None:
         notes.append(f"b is not positive beyond its standard error now (below {fit.b_upper:.3g} N m s/rad): the "
