@@ -56,48 +56,35 @@ def greedy(cands: Sequence[C], criterion: Callable[[list], float], seconds: Call
     """
     chosen = list(chosen)
     crit = criterion(chosen)
+    singles = [(c,) for c in cands]
+    doubles = [(c1, c2) for i, c1 in enumerate(cands) for c2 in cands[i:]] if pairs else []
     for _ in range(max_steps):
-        best = None
-        for c in cands:
-            if used + seconds(c) > budget_s + 1e-9:
-                continue
-            new = criterion(chosen + [c])
-            gain = (crit - new) / seconds(c)
-            tie = 1e-9 * crit if tiebreak is not None else 0.0
-            if best is None or gain > best[0] + tie:
-                best = (gain, c, new)
-            elif tiebreak is not None and gain >= best[0] - 1e-9 * crit and \
-                    tiebreak(chosen + [c]) < tiebreak(chosen + [best[1]]):
-                best = (gain, c, new)
+        best = _best(singles, criterion, seconds, budget_s - used, chosen, crit, tiebreak)
+        if (best is None or crit - best[2] < min_gain * crit) and doubles:
+            best = _best(doubles, criterion, seconds, budget_s - used, chosen, crit, tiebreak)
         if best is None or crit - best[2] < min_gain * crit:
-            pair = _best_pair(cands, criterion, seconds, budget_s - used, chosen, crit, tiebreak) if pairs else None
-            if pair is None or crit - pair[2] < min_gain * crit:
-                break
-            _, (c1, c2), crit = pair
-            chosen += [c1, c2]
-            used += seconds(c1) + seconds(c2)
-            continue
-        _, c, crit = best
-        chosen.append(c)
-        used += seconds(c)
+            break
+        _, add, crit = best
+        chosen += add
+        used += sum(seconds(c) for c in add)
     return chosen, used, crit
 
 
-def _best_pair(cands, criterion, seconds, left: float, chosen: list, crit: float, tiebreak=None):
-    """(drop per second, (c1, c2), criterion after) of the pair of candidates that lowers ``criterion`` most per
-    second within ``left`` seconds (equal drops: the lower ``tiebreak``), or None."""
+def _best(options, criterion, seconds, left: float, chosen: list, crit: float, tiebreak=None):
+    """(drop per second, the option, criterion after) of the option (a tuple of candidates) that lowers
+    ``criterion`` most per second within ``left`` seconds (equal drops, to 1e-9 of the criterion: the lower
+    ``tiebreak``), or None."""
     best = None
     tie = 1e-9 * crit if tiebreak is not None else 0.0
-    for i, c1 in enumerate(cands):
-        for c2 in cands[i:]:
-            sec = seconds(c1) + seconds(c2)
-            if sec > left + 1e-9:
-                continue
-            new = criterion(chosen + [c1, c2])
-            gain = (crit - new) / sec
-            if best is None or gain > best[0] + tie:
-                best = (gain, (c1, c2), new)
-            elif tiebreak is not None and gain >= best[0] - tie and \
-                    tiebreak(chosen + [c1, c2]) < tiebreak(chosen + list(best[1])):
-                best = (gain, (c1, c2), new)
+    for opt in options:
+        sec = sum(seconds(c) for c in opt)
+        if sec > left + 1e-9:
+            continue
+        new = criterion(chosen + list(opt))
+        gain = (crit - new) / sec
+        if best is None or gain > best[0] + tie:
+            best = (gain, opt, new)
+        elif tiebreak is not None and gain >= best[0] - tie and \
+                tiebreak(chosen + list(opt)) < tiebreak(chosen + list(best[1])):
+            best = (gain, opt, new)
     return best
