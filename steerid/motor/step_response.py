@@ -223,15 +223,18 @@ class StepFit:
     sse_lag: float = float("nan")
     offset: np.ndarray | None = None   # per step: c of the count refit (rad; None or 0: none)
 
+    def curve(self, t: np.ndarray, V: float, tau: float, wss: float, delay: float) -> tuple[np.ndarray, np.ndarray]:
+        """Position and speed of a step of ``V`` from rest under the drive effect fitted (the lag or the limit)."""
+        if self.lag_detected:
+            return step_position_lag(t, V, tau, wss, delay, self.K, self.kg, self.taue)
+        return step_position(t, V, tau, wss, delay, self.K, self.kg, self.R, self.ilim)
+
     def position(self, i: int, t: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
         """Fitted position (as the encoder logs it: minus the count refit's c after the step) and speed of step
         ``i`` (at its sample times, or at ``t``)."""
         s = self.steps[i]
         t = s.t if t is None else t
-        if self.lag_detected:
-            th, w = step_position_lag(t, s.V, self.tau[i], self.wss[i], self.delay[i], self.K, self.kg, self.taue)
-        else:
-            th, w = step_position(t, s.V, self.tau[i], self.wss[i], self.delay[i], self.K, self.kg, self.R, self.ilim)
+        th, w = self.curve(t, s.V, self.tau[i], self.wss[i], self.delay[i])
         if self.offset is not None:
             th = th - self.offset[i] * (np.asarray(t) >= 0)
         return th, w

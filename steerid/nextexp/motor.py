@@ -13,10 +13,9 @@ settle, read), one more weight on the set's arm at its heaviest (10 s) and one m
 most informative one (kg's line: the run's own filtered samples, its length plus 20 s), and motor steps at a
 quarter, a half, three quarters and all of the drive's limit, each held as long as the set's steps (tau and Jm:
 fit-motor's tau is the mean over the steps with the standard error of their spread (at least of their own
-stds), so the std after k more
-steps is the sum of squares expected about the mean of all of them, given the values the set's steps gave and new
-values scattered by their own stds, each new step's from its Fisher information in the closed-form step model as
-fit-motor fits it). The choice is greedy per second of rig time on the worst relative std of K, kt, kg, b, tau
+stds), so the std after k more steps is the sum of squares expected about the mean of all of them, given the
+values the set's steps gave and new values scattered by their own stds, each new step's from its Fisher
+information in the closed-form step model as fit-motor fits it). The choice is greedy per second of rig time on the worst relative std of K, kt, kg, b, tau
 and Jm, as for the load (:mod:`.search`).
 """
 
@@ -30,7 +29,7 @@ import numpy as np
 from ..core.recording import RecordingSet
 from ..errors import NoAnswerError
 from ..motor.fit import G, TAU_REL_MAX, MotorFit, fit_generator, fit_motor
-from ..motor.step_response import on_counts, step_position, step_position_lag
+from ..motor.step_response import StepFit, on_counts
 from .greedy import PlanBase, check_budget, greedy
 
 SPEED_POINT_S = 3.0
@@ -115,9 +114,9 @@ def _line(lf) -> _Line:
 @dataclass(frozen=True, eq=False)
 class _Steps:
     """fit-motor's tau as the prediction needs it: the value and fitted std of every step that determines it and
-    the std fit-motor reports now; and what a new step is: its level's length
-    (the median of those steps'), the logger's interval, the step model at the fitted constants and the
-    position noise of the step fits (their pooled residual)."""
+    the std fit-motor reports now; and what a new step is: its level's length (the median of those steps'), the
+    logger's interval, the step model at the fitted constants and the position noise of the step fits (their
+    pooled residual)."""
 
     taus: np.ndarray
     sigma: np.ndarray
@@ -125,7 +124,7 @@ class _Steps:
     level_s: float
     dt: float
     noise: float
-    fit: object           # the StepFit (its model: tau, the drive's limit or lag, K, kg, R)
+    fit: StepFit          # (its model: the drive's limit or lag, K, kg, R)
     tau: float
     wss_per_V: float      # steady speed per volt above V0
     V0: float
@@ -136,22 +135,15 @@ class _Steps:
         """A new step's tau std at ``V``, held as the set's steps are: noise^2 (J'J)^-1 of the closed-form step
         as fit-motor fits it (tau, steady speed, delay and, on a floored encoder, the rest's place inside its
         count: a constant after the step), J by central differences on its samples."""
-        f = self.fit
         t = np.arange(-0.5 * self.dt, self.level_s, self.dt)
         x = np.array([self.tau, max(self.wss_per_V * (abs(V) - self.V0), 1e-9), self.delay])
-
-        def pos(xx):
-            if f.lag_detected:
-                return step_position_lag(t, V, xx[0], xx[1], xx[2], f.K, f.kg, f.taue)[0]
-            return step_position(t, V, xx[0], xx[1], xx[2], f.K, f.kg, f.R, f.ilim)[0]
-
         cols = []
         for j in range(3):
             h = 1e-5 * max(abs(x[j]), self.dt)
             up, dn = x.copy(), x.copy()
             up[j] += h
             dn[j] -= h
-            cols.append((pos(up) - pos(dn)) / (2 * h))
+            cols.append((self.fit.curve(t, V, *up)[0] - self.fit.curve(t, V, *dn)[0]) / (2 * h))
         if self.counts:
             cols.append((t >= 0).astype(float))
         A = np.column_stack(cols)
@@ -252,8 +244,8 @@ def _generator(fit: MotorFit, rset: RecordingSet) -> _Generator | None:
 
 
 def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
-    """Propose speed-vs-voltage points, torque-arm weights and generator runs for ``rset``'s motor (fit-motor
-    refitted)."""
+    """Propose speed-vs-voltage points, torque-arm weights, generator runs and motor steps for ``rset``'s motor
+    (fit-motor refitted)."""
     budget_s = check_budget(budget_s)
     fit = fit_motor(rset)
     if fit.speed is None:
@@ -305,12 +297,16 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
         cov_gen = np.linalg.inv(gen.info + runs * gen.run_info) if gen is not None else None
         return sv.cov(rows_sv), (arm.cov(rows_arm) if arm is not None else None), cov_gen, steps, tuple(new_sigma)
 
+    def rel(chosen):
+        return _stds(fit, *infos(chosen)) / np.abs(values)
+
     def worst(chosen):
-        return float(np.max(_stds(fit, *infos(chosen)) / np.abs(values)))
+        return float(np.max(rel(chosen)))
+
+    def total(chosen):                # (between plans with the same worst: the lower sum of relative variances)
+        return float(np.sum(rel(chosen) ** 2))
 
     crit0 = worst([])
-    def total(chosen):                # (between plans with the same worst: the lower sum of relative variances)
-        return float(np.sum((_stds(fit, *infos(chosen)) / np.abs(values)) ** 2))
 
     chosen, used, crit = greedy(cands, worst, lambda c: c.seconds, budget_s, max_steps=MAX_STEPS, min_gain=MIN_GAIN,
                                 tiebreak=total, pairs=True)
