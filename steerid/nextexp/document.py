@@ -96,7 +96,9 @@ def plan_lines(p: NextPlan) -> list[str]:
 
 def motor_plan_doc(p, set_name: str) -> dict:
     """next-plan.yaml of a motor plan (:mod:`.motor`): one speed-vs-voltage experiment with every point
-    chosen, one torque-arm experiment with every weight chosen."""
+    chosen, one torque-arm experiment with every weight chosen, one generator entry per run and one motor-step
+    entry per voltage (its steps as trials)."""
+    from .motor import STEP_AT_S       # (the load's plans do not import the motor's fits)
     volts = [v for c in p.chosen if c.kind == "speed-vs-voltage" for v in c.values]
     masses = [v for c in p.chosen if c.kind == "torque-arm" for v in c.values]
     exps = []
@@ -118,7 +120,7 @@ def motor_plan_doc(p, set_name: str) -> dict:
             counts[c.values[0]] = counts.get(c.values[0], 0) + 1
     for V, n in sorted(counts.items()):
         exps.append({"kind": "motor-step", "id": f"next-step-{V:g}V".replace(".", "p"), "voltages_V": [float(V)],
-                     "trials": n, "step_at_s": 0.05, "duration_s": float(round(p.step_level_s + 0.05, 3)),
+                     "trials": n, "step_at_s": STEP_AT_S, "duration_s": float(round(p.step_level_s + STEP_AT_S, 3)),
                      "rate_hz": float(p.step_rate_hz),
                      "notes": f"{n} voltage step(s) of {V:g} V from rest, each held {p.step_level_s:g} s as the "
                               "set's steps are"})
@@ -135,10 +137,12 @@ def motor_plan_doc(p, set_name: str) -> dict:
                                          "for kg): their information plus x x' / s^2 of each new point, s^2 the "
                                          "line's residual variance (a generator run: the set's most informative "
                                          "run's filtered samples over the samples per filter window); "
-                                         "b = kt (1/K - kg)/R propagated as fit-motor does; tau: the spread "
-                                         "expected over the steps (the part the steps' own stds do not explain, "
-                                         "plus their mean variance, a new step's from its Fisher information in "
-                                         "the closed-form step model) over sqrt(steps); Jm = tau kt/(R K)",
+                                         "b = kt (1/K - kg)/R propagated as fit-motor does; tau: the steps' "
+                                         "sum of squares about their mean expected with the new steps (the set's "
+                                         "tau values as they are, a new step's std from its Fisher information in "
+                                         "the closed-form step model), over sqrt(steps (steps - 1)), at least the "
+                                         "steps' own stds' root sum of squares over their number; "
+                                         "Jm = tau kt/(R K)",
                            "causes": []},
             "notes": list(p.notes)}
 
