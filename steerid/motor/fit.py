@@ -425,7 +425,8 @@ def _time_constant(rset, steps, K: float, kg: float, R: float, model_limit: bool
     # the mean's std from the steps' spread, or from their own stds where those say more: two or three steps
     # can agree by chance far better than their noise allows (two steps of 1.6 % and 0.8 %: 0.036 % apart)
     own = float(np.sqrt(np.sum(step_fits.tau_std[good] ** 2)) / good.sum())
-    std["tau"] = own if good.sum() == 1 or not own <= std["tau"] else std["tau"]
+    if not own <= std["tau"]:                # (one step: no spread, the std of the mean is nan)
+        std["tau"] = own
     if step_fits.detected:
         n_aff = int(step_fits.limited.sum())
         warnings.append(f"drive current limit detected at {step_fits.ilim:.3g} A (+- {step_fits.ilim_std:.2g}): "
