@@ -56,8 +56,8 @@ def draw_plant(effect: str | None, seed: int, also: str | None = None) -> dict:
     return plant
 
 
-def _counts(th):
-    return np.floor(th * CPR / (2 * math.pi)).astype(np.int64)
+def _counts(th, cpr: int = CPR):
+    return np.floor(th * cpr / (2 * math.pi)).astype(np.int64)
 
 
 def _bare(plant: dict, effort: bool = False) -> np.ndarray:
@@ -111,18 +111,16 @@ def motor_step(plant: dict, v: float, dur: float, sid: str, rng, rate: float = 1
                cpr: int = CPR) -> SimExperiment:
     """A voltage step of ``v`` at 0.05 s on the bare motor from rest at ``theta0`` rad, logged for ``dur`` s (the
     command reaches the drive between two logger samples; the logged voltage noisy, the encoder of ``cpr``
-    counts a turn floored). (The
-    sets' steps start at 0, on a count's edge: every one's floored position then lags the truth by half a count
-    on average, which biases a short, slow step's tau low, -1.6 % at 2 V over 1.5 tau; a rig at rest sits
-    anywhere in a count.)"""
+    counts a turn floored). (The sets' steps start at 0, on a count's edge, where a rig at rest sits anywhere
+    in a count: fit-motor's count refit leaves a short, slow step's tau -1.1 % there at 2 V over 1.5 tau, -2.9 %
+    before it.)"""
     t = np.arange(0, dur, 1.0 / rate)
     ks = int(np.searchsorted(t, 0.05))
     t_cmd = t[ks] - float(rng.uniform(0, 1)) / rate
     th = ref_simulate(t, np.array([0.0, t_cmd]), np.array([0.0, v]), _bare(plant), plant["delay"], 2e-6, theta0)
     logged = np.where(np.arange(len(t)) >= ks, v, 0.0) + rng.normal(0, NOISE_V, t.shape)
     return SimExperiment(sid, "motor-step", f"motor/{sid}.csv",
-                         {"time_s": t, "voltage_V": logged,
-                          "position_counts": np.floor(th * cpr / (2 * math.pi)).astype(np.int64)})
+                         {"time_s": t, "voltage_V": logged, "position_counts": _counts(th, cpr)})
 
 
 def _loaded_experiments(plant: dict, rng, rate: float = 200.0) -> list[SimExperiment]:
