@@ -32,3 +32,22 @@ def test_a_screened_search_names_what_the_full_search_names(tmp_path, monkeypatc
             for k, v in f_c.parameters.items():
                 assert abs(s_c.parameters[k] - v) <= 1e-3 * abs(v) + 3 * f_c.std[k], (s_c.name, k)
     assert abs(screened.after - full.after) <= 0.02 * full.after
+
+
+@pytest.mark.slow
+def test_a_screened_search_reports_its_winner_converged_on_all_the_data(tmp_path, monkeypatch):
+    # backlash (0.02 rad, a third of the inertia before it) on 12 logs of the same torque steps: the candidates'
+    # polish stops at POLISH_NFEV short of backlash's optimum on all the data (0.0208 against 0.0210 here), and the
+    # winner is then carried to it: its parameters are the unscreened search's
+    monkeypatch.setattr(search, "SCREEN_MIN_EXPS", 12)
+    monkeypatch.setattr(search, "SCREEN_EXPS", 6)
+    truth = {"Tcl_neg": 0.03, "gap": 0.02, "bodies": 2, "Jm": 1e-3}
+    rset = read_set(effort_logs(tmp_path / "logs", 12, seed=3, steps=3, step_s=1.0, truth=truth))
+    model = fit_load(rset).model
+    screened = search.diagnose(rset, model, max_effects=1)
+    monkeypatch.setattr(search, "SCREEN_MIN_EXPS", 10**6)
+    full = search.diagnose(rset, model, max_effects=1)
+    assert screened.cause == full.cause == "backlash"
+    for k, v in full.parameters.items():
+        assert abs(screened.parameters[k] - v) <= 1e-3 * abs(v), (k, screened.parameters[k], v)
+    assert abs(screened.parameters["backlash"] - 0.02) <= 0.1 * 0.02

@@ -74,7 +74,10 @@ CV_STATE_TOL = 1e-4
 # start beside it, for a tenth of the simulations of the whole set
 SCREEN_MIN_EXPS = 24
 SCREEN_EXPS = 12
-POLISH_NFEV = 15             # solver evaluations of that polish (a start beside the optimum needs a few)
+# solver evaluations of that polish (a start beside the optimum needs a few; a wrong candidate, whose screen answer
+# does not carry to the other experiments, would take many more to converge: 10 rank it as 15 did on the 120 logs and
+# on 12-log screens of gravity and backlash truths, in two thirds of the simulations; the winner is then converged)
+POLISH_NFEV = 10
 MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
 
 
@@ -337,9 +340,7 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     except NoAnswerError as exc:       # the fit ended where the simulation breaks down: no candidate
         search.progress(f"  {name}: {exc}")
         return Candidate(name, f"failed: {exc}", {}, {}), None
-    k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
-    params = {st.plant.names[i][1]: float(f.result.x[i]) for i in k}
-    stds = {st.plant.names[i][1]: float(f.result.std[i]) for i in k}
+    params, stds = _own(st, f, name)
     search.cost[name] = time.perf_counter() - t0
     search.progress(f"  {name}: fitted in {search.cost[name]:.1f} s ({f.nfev} simulations"
                     + (f" of all the data, {nfev} of the screen's experiments)" if search.screen is not None else ")"))
@@ -461,9 +462,10 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     ties = tuple(c.name for c in qual[1:] if c.heldout_rms <= winner.heldout_rms * (1 + TIE_PCT / 100))
     after_an = None
     if winner is not None:
-        st, f = fits[winner.name]
+        at = cands.index(winner)
+        fits[winner.name] = st, f = _converged(search, *fits[winner.name])
         after_an = analyse(search.series(f.theta, f.speed))
-        cands[cands.index(winner)] = winner = replace(winner, removes=_removes(base_an, after_an))
+        cands[at] = winner = replace(_refreshed(winner, st, f), removes=_removes(base_an, after_an))
     _rank(cands, {c.name: i for i, c in enumerate(qual)})
     label = "base model" if not found else "base + " + " + ".join(found)
     rnd = Round(label, base_cv.rms, tuple(cands), winner.name if winner else None, ties, base_an, after_an)
@@ -471,6 +473,28 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     if not search.first_fits:
         search.first_fits = fits
     return rnd, win_info, (base_st, base_fit, base_cv), ratio
+
+
+def _converged(search: _Search, st: _Structure, f: OEFit) -> tuple[_Structure, OEFit]:
+    """The winner's fit carried to convergence on all the data where its polish stopped at POLISH_NFEV (a screened
+    search): the candidates are ranked from a few evaluations beside the screen's answer, the answer reported is
+    the optimum."""
+    if search.screen is None or f.result.status != 0:
+        return st, f
+    return st, st._fit(replace(search.packed, w0=f.w0), np.clip(f.result.x, st.lb, st.ub), MAX_NFEV, st.lb, st.ub)
+
+
+def _own(st: _Structure, f: OEFit, name: str) -> tuple[dict, dict]:
+    """Effect ``name``'s parameters and their stds in fit ``f`` of structure ``st``."""
+    k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
+    return ({st.plant.names[i][1]: float(f.result.x[i]) for i in k},
+            {st.plant.names[i][1]: float(f.result.std[i]) for i in k})
+
+
+def _refreshed(c: Candidate, st: _Structure, f: OEFit) -> Candidate:
+    """Candidate ``c``'s parameters, stds and in-sample RMS from its fit ``f``."""
+    params, stds = _own(st, f, c.name)
+    return replace(c, parameters=params, std=stds, rms=f.result.rms)
 
 
 def _by_heldout(qual: list) -> list:

@@ -14,12 +14,12 @@ from steerid.io.writeset import write_set
 from .reference_effects import ref_params, ref_simulate
 
 
-def effort_logs(folder: Path, n: int, seed: int, steps: int, step_s: float) -> Path:
+def effort_logs(folder: Path, n: int, seed: int, steps: int, step_s: float, truth: dict | None = None) -> Path:
     """``n`` logs of ``steps`` torque levels held ``step_s`` each (0.04-0.15 N m, random signs; 5e-4 N m of torque
     noise, a 4096-count encoder) written as a recording set at ``folder``; the first logs are the same whatever
-    ``n``."""
+    ``n``. ``truth`` overrides the reference plant's parameters (reference_effects.NAMES)."""
     rng = np.random.default_rng(seed)
-    p = ref_params(Jl=2e-3, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.003, effort=1.0)
+    p = ref_params(**{"Jl": 2e-3, "bl": 1.5e-3, "Tcl_pos": 0.03, "Tcl_neg": 0.003, "effort": 1.0, **(truth or {})})
     exps = []
     for k in range(n):
         t = np.arange(int(round(steps * step_s * 1000))) / 1000.0
