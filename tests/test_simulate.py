@@ -78,3 +78,27 @@ def test_simulate_report(tmp_path):
                         "--report", str(tmp_path / "fig"), "-q"], capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert {f.name for f in (tmp_path / "fig").iterdir()} >= {"motor-step.png", "closed-loop.png", "generator.png"}
+
+
+def test_a_loaded_breakaway_ramp_runs_either_way_and_a_zero_rate_is_an_input_error():
+    # (next-experiment proposes ramps both ways from places in the travel; a rate of 0 never breaks away)
+    from steerid.errors import InputError
+    from steerid.simulation.plan import simulate_plan
+    model = read_model(CONFIGS / "example-model.yaml")
+    m = model.motor
+    v_slide = model.shaft()[2] * m.R / m.kt
+    plan = {"name": "ramps", "seed": 1, "rig": {"encoder_counts_per_rev": 4096, "voltage_limit_V": 24.0,
+                                                "gear_ratio": 5.0},
+            "experiments": [{"kind": "loaded-breakaway", "id": "up", "ramp_V_per_s": 2.0, "start_rad": 3.0},
+                            {"kind": "loaded-breakaway", "id": "down", "ramp_V_per_s": -2.0, "start_rad": 3.0}]}
+    up, down = simulate_plan(model, plan).experiments
+    for e, sign in ((up, 1.0), (down, -1.0)):
+        v, th = e.columns["voltage_V"], e.columns["position_counts"] * 2 * math.pi / 4096
+        assert sign * v[-1] > v_slide                                     # past the model's sliding friction
+        moved = np.abs(th - th[0]) > 2 * 2 * math.pi / 4096
+        assert moved.any() and sign * (th[-1] - th[0]) > 0                # broke away, in the ramp's direction
+        k = int(np.argmax(moved))
+        assert sign * v[k] >= 0.95 * v_slide                              # ... not before the friction gave way
+    plan["experiments"] = [{"kind": "loaded-breakaway", "ramp_V_per_s": 0}]
+    with pytest.raises(InputError, match="ramp_V_per_s"):
+        simulate_plan(model, plan)

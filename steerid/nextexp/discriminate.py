@@ -1,9 +1,10 @@
-"""Two causes the diagnosis could not tell apart: the open-loop step that makes their predictions differ most.
+"""Two causes the diagnosis could not tell apart: the experiment that makes their predictions differ most.
 
 The diagnosis names a cause and, among its ties, the effects that explained the held-out data about as
 well. For each tie, the rival model (the diagnosis's model with the cause replaced by the rival, its
 parameters and the load's J, b, Tc refitted to the set by the same output-error fit) and the diagnosed
-model are simulated on every candidate step (:mod:`.search`); their difference, RMS over the
+model are simulated on every candidate (:mod:`.search`: open-loop steps or effort pulses, and on a voltage-driven
+rig slow ramps through zero speed, :mod:`.ramps`); their difference, RMS over the
 experiment's samples, in units of the residual the diagnosed model leaves on the set, is the
 separation a recording of that step would show. ``separation_now`` is the same on the set's own
 experiments (both models were fitted there, so it is small). Where no candidate reaches one noise
@@ -27,6 +28,8 @@ from ..models.params import Extension, LoadParams, Model
 
 SEPARABLE = 1.0           # noise floors: below this no recording of the candidate tells the pair apart
 FIT_NFEV = 200
+NOUN = {"open-loop-step": "open-loop step", "effort-log": "effort pulse",
+        "loaded-breakaway": "slow ramp through zero speed"}
 SAME_TORQUE = {frozenset(("constant-load", "asymmetric-friction")):
                "a constant load L and friction per direction Tc +- L are the same torque in a rigid model, moving "
                "and at rest (while L stays below the friction), so no input separates them"}
@@ -154,13 +157,15 @@ def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, 
         ok = best >= SEPARABLE
 
         if ok:
-            reason = f"the best open-loop step makes the two differ by {best:.3g} noise floors"
+            reason = f"the best candidate ({NOUN.get(candidates[k].kind, candidates[k].kind)}) makes the two differ " \
+                     f"by {best:.3g} noise floors"
             if rng[0] < SEPARABLE:
                 reason += (f" (a recording is expected to show {rng[0]:.2g}-{rng[1]:.3g}: the set determines the "
-                           f"diagnosed model's own parameters poorly, and their error on the new step may hide the "
-                           f"difference)")
+                           f"diagnosed model's own parameters poorly, and their error on the new experiment may hide "
+                           f"the difference)")
         else:
-            reason = (f"no open-loop step within the drive's limit and the set's travel makes them differ by one "
+            kinds = " or ".join(dict.fromkeys(NOUN.get(c.kind, c.kind) for c in candidates)) or "experiment"
+            reason = (f"no {kinds} within the drive's limit and the set's travel makes them differ by one "
                       f"noise floor (at most {best:.2g})")
             known = SAME_TORQUE.get(frozenset((cause, rival)))
             if known:

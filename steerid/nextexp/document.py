@@ -15,16 +15,25 @@ def level_unit(p: NextPlan) -> str:
     return "N" if p.rig.get("axis") == "linear" else "N m"
 
 
+def _entry(p: NextPlan, c, eid: str) -> dict:
+    """Candidate ``c`` as an entry of simulate's plan: an open-loop step or effort pulse's ``sequence``, a slow
+    ramp's ``ramp_V_per_s`` and ``duration_s`` (a loaded-breakaway)."""
+    if c.kind == "loaded-breakaway":
+        return {"kind": c.kind, "id": eid, "start_rad": float(c.start_rad), "rate_hz": float(p.rate_hz),
+                "ramp_V_per_s": float(c.ramp_V_per_s), "duration_s": float(c.duration_s),
+                "notes": f"from rest at {c.start_rad:.4g} rad (motor shaft), the voltage raised at {c.ramp_V_per_s:g} "
+                         f"V/s to {c.voltage_V:.3g} V, past the break-away; {c.purpose}"}
+    u = level_unit(p)
+    what = f"{c.voltage_V:g} {u} pulses of {c.hold_s:g} s both ways; "
+    return {"kind": c.kind, "id": eid, "start_rad": float(c.start_rad), "rate_hz": float(p.rate_hz),
+            "sequence": [[float(v), float(d)] for v, d in c.sequence],
+            "notes": what + (f"moves the motor shaft {c.span_rad:.3g} rad peak to peak on the model; for the "
+                             f"{c.purpose}" if c.purpose == "parameters" else c.purpose)}
+
+
 def plan_doc(p: NextPlan, set_name: str) -> dict:
     """The document: ``name``, ``seed``, ``rig``, ``experiments`` (simulate's plan format) and ``prediction``."""
-    u = level_unit(p)
-    exps = [{"kind": c.kind, "id": f"next-{i + 1:02d}", "start_rad": float(c.start_rad),
-             "rate_hz": float(p.rate_hz), "sequence": [[float(v), float(d)] for v, d in c.sequence],
-             "notes": f"{c.voltage_V:g} {u} pulses of {c.hold_s:g} s both ways; moves the motor shaft "
-                      f"{c.span_rad:.3g} rad peak to peak on the model; for the {c.purpose}"
-                      if c.purpose == "parameters" else
-                      f"{c.voltage_V:g} {u} pulses of {c.hold_s:g} s both ways; {c.purpose}"}
-            for i, c in enumerate(p.chosen)]
+    exps = [_entry(p, c, f"next-{i + 1:02d}") for i, c in enumerate(p.chosen)]
     params = {}
     for k, v, a, b in zip(p.names, p.values, p.std_now, p.std_after):
         params[k] = {"value": float(v), "unit": UNITS.get(k, ""), "std_now": float(a), "std_after": float(b),
@@ -73,7 +82,7 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
 
 def plan_lines(p: NextPlan) -> list[str]:
     """The lines ``steerid next-experiment`` prints for a load plan."""
-    what, u = ("effort pulse(s)" if p.effort else "open-loop step(s)"), level_unit(p)
+    what, u = ("effort pulse(s)" if p.effort else "experiment(s)"), level_unit(p)
     lines = [f"next-experiment: {len(p.chosen)} {what}, {p.used_s:.3g} s of the {p.budget_s:g} s budget; "
              f"worst relative std {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %"]
     for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):
@@ -81,7 +90,11 @@ def plan_lines(p: NextPlan) -> list[str]:
                      f"{v:.4g})")
     kinds = {}
     for c in p.chosen:
-        kinds[(c.voltage_V, c.hold_s)] = kinds.get((c.voltage_V, c.hold_s), 0) + 1
+        if c.kind == "loaded-breakaway":
+            lines.append(f"  record a slow ramp from rest at {c.start_rad:.4g} rad: {c.ramp_V_per_s:g} V/s for "
+                         f"{c.duration_s:g} s ({c.purpose})")
+        else:
+            kinds[(c.voltage_V, c.hold_s)] = kinds.get((c.voltage_V, c.hold_s), 0) + 1
     for (v, h), n in kinds.items():
         lines.append(f"  record {n} x: {v:g} {u} for {h:g} s, then {-v:g} {u} for {h:g} s (rests between)")
     for pr in p.pairs:

@@ -37,6 +37,10 @@ def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
     _bars(a, p)
     t0 = 0.0
     for i, c in enumerate(p.chosen):
+        if c.kind == "loaded-breakaway":          # a slow ramp: from zero at its rate, clamped at its last level
+            b.plot(c.data.t + t0, c.data.u, color=f"C{i % 10}", lw=1.0)
+            t0 += c.duration_s
+            continue
         ts = np.concatenate([[0.0], np.cumsum([d for _, d in c.sequence])]) + t0
         vs = [v for v, _ in c.sequence]
         b.step(ts, vs + [vs[-1]], where="post", color=f"C{i % 10}", lw=1.0)
@@ -44,6 +48,6 @@ def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
     b.set_xlabel("rig time (s), experiments end to end")
     unit = level_unit(p)
     b.set_ylabel(f"{'effort' if p.effort else 'voltage'} ({unit})")
-    b.set_title(f"{len(p.chosen)} {'effort pulses' if p.effort else 'open-loop steps'}, {p.used_s:.3g} s of "
+    b.set_title(f"{len(p.chosen)} {'effort pulses' if p.effort else 'experiments'}, {p.used_s:.3g} s of "
                 f"{p.budget_s:g} s")
     return [save(fig, folder, "next-experiment")]

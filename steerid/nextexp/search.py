@@ -16,6 +16,10 @@ and stated: each step adds the candidate that most lowers the worst relative sta
 (std / |value|) of J, b and Tc per second of rig time, until the budget is spent or a step would
 lower it by less than 1 %.
 
+For the pairs of causes a diagnosis could not tell apart, slow ramps through zero speed (``loaded-breakaway``,
+:mod:`.ramps`) join the steps as candidates on a voltage-driven rig (a ramp adds no information on J, b, Tc:
+fit-load does not fit it).
+
 An effort-driven rig (effort-log experiments, no motor block) gets effort pulses instead, up to the largest effort
 its logs applied, predicted with fit-load's shooting windows and its errors in variables (the shots' rounded starts,
 the logged effort's noise): docs/next-experiment.md.
@@ -48,6 +52,7 @@ from ..models.params import Model
 from .discriminate import pairs
 from .fisher import eiv_cov, jacobians, level_terms, noise_terms, schur, set_terms, start_terms
 from .greedy import PlanBase, check_budget, greedy
+from .ramps import ramps
 from ..load.fit import shooting_window
 
 NAMES = ("J", "b", "Tc")
@@ -94,6 +99,7 @@ class Candidate:
     data: ExpData | None = None
     purpose: str = "parameters"
     kind: str = "open-loop-step"
+    ramp_V_per_s: float = 0.0        # a loaded-breakaway ramp's rate (its sequence: the voltage it ends at, its length)
 
     @property
     def duration_s(self) -> float:
@@ -267,6 +273,18 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
     return out
 
 
+def _ramp_candidates(model: Model, rate: float, vmax: float, travel: tuple[float, float], quantum: float | None,
+                     n_params: int) -> list[Candidate]:
+    """The slow ramps of :func:`.ramps.ramps` as candidates (zero information on the load parameters)."""
+    out = []
+    for r, start, dur, d in ramps(model, rate, vmax, travel, TRAVEL_MARGIN, quantum):
+        v_end = float(np.clip(r * dur, -vmax, vmax))
+        out.append(Candidate(v_end, dur, start, ((v_end, dur),), np.zeros((n_params, n_params)),
+                             np.zeros((n_params, 0)), float(np.ptp(d.y)), d, kind="loaded-breakaway",
+                             ramp_V_per_s=r))
+    return out
+
+
 def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_BUDGET_S,
                     competing: tuple[str, dict[str, dict]] | None = None) -> NextPlan:
     """Propose the open-loop steps to record next on ``rset``'s rig for ``model``'s load parameters.
@@ -347,11 +365,14 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     found = ()
     floor = math.sqrt(rss / max(n, 1))
     if competing is not None and competing[1]:
-        found = tuple(pairs(base, competing[0], competing[1], data.fitted, [c.data for c in cands], q, floor))
+        # the pairs' pool: the steps and, on a voltage-driven rig, slow ramps through zero speed at places in the
+        # travel (the static torque there; no information for fit-load's parameters, :mod:`.ramps`)
+        pool = cands + ([] if effort else _ramp_candidates(base, rate, vmax, travel, q, len(names)))
+        found = tuple(pairs(base, competing[0], competing[1], data.fitted, [c.data for c in pool], q, floor))
         for pr in found:
-            if pr.separable and used + cands[pr.best].duration_s <= budget_s + 1e-9:
-                chosen.append(replace(cands[pr.best], purpose=f"separates {pr.causes[0]} from {pr.causes[1]}"))
-                used += cands[pr.best].duration_s
+            if pr.separable and used + pool[pr.best].duration_s <= budget_s + 1e-9:
+                chosen.append(replace(pool[pr.best], purpose=f"separates {pr.causes[0]} from {pr.causes[1]}"))
+                used += pool[pr.best].duration_s
             elif pr.separable:
                 notes.append(f"the step that separates {pr.causes[0]} from {pr.causes[1]} does not fit the budget")
     chosen, used, _ = greedy(cands, lambda ch: _worst(now.cov(ch), x), lambda c: c.duration_s, budget_s, chosen,

@@ -240,15 +240,17 @@ def _open_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperim
 
 def _loaded_breakaway(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
     _need_motor(facts, where)
-    ramp = _get(exp, "ramp_V_per_s", where, 1.0)
+    ramp = _get(exp, "ramp_V_per_s", where, 1.0)          # either sign: a negative ramp breaks away backwards
+    if ramp == 0.0:
+        raise InputError(f"{where}: key 'ramp_V_per_s': a rate other than 0 expected (V/s, either sign)")
     rate = _get(exp, "rate_hz", where, 200.0)
     start = _get(exp, "start_rad", where, 0.0)
     m = facts.model.motor
     _, _, Tc = facts.model.shaft()
     v_break = Tc * m.R / m.kt
-    dur = _get(exp, "duration_s", where, min(1.3 * v_break / ramp + 0.3, facts.vmax / ramp))
+    dur = _get(exp, "duration_s", where, min(1.3 * v_break / abs(ramp) + 0.3, facts.vmax / abs(ramp)))
     t = facts.times(dur, rate)
-    v = np.minimum(ramp * t, facts.vmax)
+    v = np.clip(ramp * t, -facts.vmax, facts.vmax)
     th, _ = _run_voltage(facts.model, t, t, v, start)
     return SimExperiment(eid, "loaded-breakaway", f"loaded/{eid}.csv",
                          {"time_s": t, "voltage_V": facts.volts_logged(v), "position_counts": facts.counts(th)})

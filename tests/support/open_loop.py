@@ -1,6 +1,6 @@
-"""An open-loop step on a reference plant (tests/support/reference_sets.py's draw_plant), from the independent
-reference simulator: the voltage logged with 20 mV of noise, the encoder floored. Shared by the next-experiment
-tests."""
+"""An open-loop step and a loaded break-away ramp on a reference plant (tests/support/reference_sets.py's
+draw_plant), from the independent reference simulator: the voltage logged with 20 mV of noise, the encoder floored.
+Shared by the next-experiment tests."""
 
 import math
 
@@ -24,3 +24,15 @@ def step(plant: dict, eid: str, seq, theta0: float, rng) -> SimExperiment:
     return SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
                          {"time_s": t, "voltage_V": logged, "position_counts": np.floor(th * CPR / (2 * math.pi))
                           .astype(np.int64)})
+
+
+def ramp(plant: dict, eid: str, rate_v: float, duration: float, theta0: float, rng, vmax: float = 24.0
+         ) -> SimExperiment:
+    """A loaded break-away ramp on the reference plant: from rest at ``theta0`` the voltage ``rate_v`` t (either
+    sign, clamped at ``vmax``) for ``duration`` s, logged with 20 mV of noise, the encoder floored."""
+    t = np.arange(int(round(duration * RATE)) + 1) / RATE
+    v = np.clip(rate_v * t, -vmax, vmax)
+    th = ref_simulate(t, t, v, ref_params(**plant["params"]), plant["delay"], plant["h"], theta0)
+    return SimExperiment(eid, "loaded-breakaway", f"loaded/{eid}.csv",
+                         {"time_s": t, "voltage_V": v + rng.normal(0, 0.02, t.shape),
+                          "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64)})
