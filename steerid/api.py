@@ -428,8 +428,8 @@ def compare(model, rset) -> Result:
     return run(rs, _model(model)[0], _name(model))
 
 
-def _competing(model) -> tuple[str, dict] | None:
-    """A diagnosis's cause and its ties with their fitted parameters (None for a model without a diagnosis)."""
+def _diagnosis_doc(model) -> dict | None:
+    """The diagnosis block of a diagnose Result or diagnosis.yaml (None for a model without one)."""
     doc = None
     if isinstance(model, Result) and model.step == "diagnose":
         doc = model.as_read()
@@ -437,9 +437,21 @@ def _competing(model) -> tuple[str, dict] | None:
         from .io.recordings import load_yaml
         raw = load_yaml(Path(model), "model")
         doc = raw if isinstance(raw, dict) and "diagnosis" in raw else None
-    if doc is None:
+    return doc["diagnosis"] if doc is not None and isinstance(doc.get("diagnosis"), dict) else None
+
+
+def _found(model) -> tuple[str, ...]:
+    """The effects a diagnosis found (``diagnosis.effects``; none for a model without a diagnosis)."""
+    d = _diagnosis_doc(model)
+    got = d.get("effects", []) if d is not None else []
+    return tuple(e for e in got if isinstance(e, str)) if isinstance(got, list) else ()
+
+
+def _competing(model) -> tuple[str, dict] | None:
+    """A diagnosis's cause and its ties with their fitted parameters (None for a model without a diagnosis)."""
+    d = _diagnosis_doc(model)
+    if d is None:
         return None
-    d = doc["diagnosis"]
     cands = {c["name"]: c.get("parameters", {}) for c in d.get("candidates", []) if c.get("status") == "fitted"}
     ties = {t: cands[t] for t in d.get("ties", []) if t in cands and cands[t]}
     cause = d.get("cause")
@@ -456,7 +468,8 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     rset : RecordingSet or path
         The set the model was fitted to.
     model : Result of :func:`fit_load` or :func:`diagnose`, Model or path
-        Its load's J, b and Tc are what the plan is for (a diagnosis's effects are held at their values).
+        Its load's J, b and Tc are what the plan is for, and a diagnosis's found effects' parameters (with the
+        std diagnose reports); the effects a model.yaml carries are held at their values.
     budget_s : float
         Rig time for the new experiments (s).
 
@@ -475,7 +488,9 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     from .nextexp.command import run
     rs = _set(rset)
     m, _ = _model(model)
-    return run(rs, m, budget_s, None if (m.load is None and m.motor is not None) else _competing(model), _name(model))
+    motor_only = m.load is None and m.motor is not None
+    return run(rs, m, budget_s, None if motor_only else _competing(model), _name(model),
+               () if motor_only else _found(model))
 
 
 def import_set(import_map, out) -> RecordingSet:

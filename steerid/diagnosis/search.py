@@ -39,6 +39,7 @@ from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from ..core.load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
 from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU, idim_fit
+from ..load.levels import level_covariance, with_levels
 from ..core.oe import OEFit, finite_residual, fit_oe, predict
 from ..core.freerun import free_run
 from ..core.plant import LOAD, FreeParameters, context
@@ -162,6 +163,7 @@ class _Search:
         self.cost: dict = {}          # each candidate's last fit, seconds (a later round starts the slowest first)
         self.remote = None            # an executor on a Dask cluster for the candidate fits (None: this machine)
         self.idim_data: tuple = data  # the experiments with the inverse-dynamics starts' states
+        self.quantum = quantum
         self.shots = make_shots(data, window, quantum)
         self.packed = pack(self.shots)
         self.screen, self.screen_idx = _screen(data, self.shots)
@@ -463,7 +465,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     after_an = None
     if winner is not None:
         at = cands.index(winner)
-        fits[winner.name] = st, f = _converged(search, *fits[winner.name])
+        fits[winner.name] = st, f = _with_eiv(search, *_converged(search, *fits[winner.name]))
         after_an = analyse(search.series(f.theta, f.speed))
         cands[at] = winner = replace(_refreshed(winner, st, f), removes=_removes(base_an, after_an))
     _rank(cands, {c.name: i for i, c in enumerate(qual)})
@@ -482,6 +484,15 @@ def _converged(search: _Search, st: _Structure, f: OEFit) -> tuple[_Structure, O
     if search.screen is None or f.result.status != 0:
         return st, f
     return st, st._fit(replace(search.packed, w0=f.w0), np.clip(f.result.x, st.lb, st.ub), MAX_NFEV, st.lb, st.ub)
+
+
+def _with_eiv(search: _Search, st: _Structure, f: OEFit) -> tuple[_Structure, OEFit]:
+    """A found effect's fit with its standard errors as fit-load's (docs/fit-load.md): the white noise's
+    s^2 (J'J)^-1, its s^2 reduced to what the errors in variables leave, plus their covariance (the restored step
+    levels, the shots' rounded starts, an effort log's input noise). The white part alone was 5 to 40 times smaller
+    than the found effect's error against the truth on short sets of restored steps (tests/test_next_experiment_effects.py)."""
+    eiv = level_covariance(st.plant, search.data, f, search.quantum)
+    return st, replace(f, result=with_levels(f.result, eiv, search.quantum))
 
 
 def _own(st: _Structure, f: OEFit, name: str) -> tuple[dict, dict]:
@@ -565,9 +576,9 @@ def _late_cogging(search: _Search, first: Round, base_info, ratio: float, carrie
     _rank(cands)
     if not cand.qualifies:
         return replace(first, candidates=tuple(cands)), None
-    st, f = fit
+    st, f = fit = _with_eiv(search, *fit)
     after = analyse(search.series(f.theta, f.speed))
-    cands[cands.index(cand)] = replace(cand, removes=_removes(first.analysis_before, after))
+    cands[cands.index(cand)] = replace(_refreshed(cand, st, f), removes=_removes(first.analysis_before, after))
     return replace(first, candidates=tuple(cands), winner="cogging", ties=(), analysis_after=after), (fit, cv)
 
 
@@ -652,6 +663,9 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     if not qual:
         return tuple(cands), None, None
     w = qual[0]
+    st, f = pfits[w.name] = _with_eiv(search, *pfits[w.name])
+    cands[cands.index(w)] = replace(w, std={f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.std)
+                                            if nm[0] in w.name.split(" + ")})
     return tuple(cands), pfits[w.name], cvs[w.name]
 
 

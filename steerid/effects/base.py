@@ -106,6 +106,7 @@ class Effect:
     step_s: float = math.inf        # largest sub-step the fine-step kernel may take with it
     evidence: tuple[str, ...] = ()  # residual structures (residuals.CONDITIONS) it explains
     signed: tuple[str, ...] = ()    # parameters that may be negative (a load's direction, a centre)
+    positional: bool = False        # its torque depends on where in the steering range the axis is
 
     def check(self, p: Mapping[str, float]) -> str | None:
         """None when ``p`` can be this effect's parameters (from a file), else what is wrong: every

@@ -16,6 +16,7 @@ class CenteringSpring(Effect):
     description = "the steering pulls back toward a centre (tyre and geometry)"
     step_s = 1e-3
     evidence = ("position in the range",)
+    positional = True
 
     def _half(self, ctx: Context) -> float:
         return max(0.5 * (ctx.pos_max - ctx.pos_min), 1e-9)

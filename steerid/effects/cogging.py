@@ -25,6 +25,7 @@ class Cogging(Effect):
     description = "a permanent-magnet motor's detent torque, periodic in the motor angle"
     step_s = 2e-4
     evidence = ("position, periodic", "speed near zero")
+    positional = True
 
     def usable(self, ctx: Context):
         if ctx.linear:

@@ -19,6 +19,7 @@ class Gravity(Effect):
     applies = ("voltage", "effort")
     step_s = 1e-3
     evidence = ("position in the range", "position, periodic")
+    positional = True
 
     def usable(self, ctx: Context):
         if ctx.linear:

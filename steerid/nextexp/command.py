@@ -14,9 +14,10 @@ SPEC = StepSpec(
     batch=False)
 
 
-def run(rs, model, budget_s: float = 120.0, competing=None, model_name: str = "<model>") -> Result:
+def run(rs, model, budget_s: float = 120.0, competing=None, model_name: str = "<model>", planned=()) -> Result:
     """The plan for ``model`` (a motor file: the motor constants'; else the load's) on ``rs`` within
-    ``budget_s``; ``competing`` is a diagnosis's cause and ties (model discrimination)."""
+    ``budget_s``; ``competing`` is a diagnosis's cause and ties (model discrimination), ``planned`` the effects
+    it found (their parameters planned with the load's)."""
     head = f"steerid {__version__} next-experiment {rs.manifest} --model {model_name} --budget-s {budget_s:g}"
     if model.load is None and model.motor is not None:
         from .document import motor_plan_doc, motor_plan_lines
@@ -28,5 +29,5 @@ def run(rs, model, budget_s: float = 120.0, competing=None, model_name: str = "<
     from .document import plan_doc, plan_lines
     from .search import next_experiment
     plan_report = lazy("steerid.nextexp.figures", "plan_report")
-    res = next_experiment(rs, model, budget_s, competing)
+    res = next_experiment(rs, model, budget_s, competing, tuple(planned))
     return SPEC.result(res, plan_doc(res, rs.name), plan_lines(res), res.notes, head, lambda f: plan_report(res, f))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from .. import effects
 from ..io.models import MOTOR_UNITS
 from .search import NextPlan
 
@@ -38,6 +39,14 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
     for k, v, a, b in zip(p.names, p.values, p.std_now, p.std_after):
         params[k] = {"value": float(v), "unit": UNITS.get(k, ""), "std_now": float(a), "std_after": float(b),
                      "reduction_pct": float(100.0 * (1.0 - b / a)) if a > 0 else 0.0}
+    for k, v, a, b in zip(p.effect_names, p.effect_values, p.effect_std_now, p.effect_std_after):
+        eff, par = k.split(".", 1)
+        e = effects.get(eff)
+        params[k] = {"value": float(v), "unit": e.units[e.params.index(par)] if par in e.params else "",
+                     "std_now": float(a), "std_after": float(b),
+                     "reduction_pct": float(100.0 * (1.0 - b / a)) if a > 0 else 0.0,
+                     "fit": "diagnose (the effect and the load terms together, white noise s^2 (J'J)^-1)",
+                     "in_criterion": par not in e.signed}
     return {
         "name": f"{set_name}-next",
         "seed": 1,
@@ -47,8 +56,9 @@ def plan_doc(p: NextPlan, set_name: str) -> dict:
         "used_s": p.used_s,
         "prediction": {
             "parameters": params,
-            "criterion": "the worst relative standard error (std / |value|) of the load's J, b and Tc, "
-                         "lowered greedily per second of rig time",
+            "criterion": "the worst relative standard error (std / |value|) of the load's J, b and Tc"
+                         + (" and of the found effects' parameters that cannot be negative" if p.effect_names else "")
+                         + ", lowered greedily per second of rig time",
             "criterion_now": p.criterion_now,
             "criterion_after": p.criterion_after,
             "definition": "standard errors of the output-error fit fit-load solves (the data part, std_data): "
@@ -88,6 +98,9 @@ def plan_lines(p: NextPlan) -> list[str]:
     for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):
         lines.append(f"  {k}: std {a:.3g} -> {b:.3g} ({100 * a / abs(v):.3g} % -> {100 * b / abs(v):.3g} % of "
                      f"{v:.4g})")
+    for k, a, b, v in zip(p.effect_names, p.effect_std_now, p.effect_std_after, p.effect_values):
+        rel = f" ({100 * a / abs(v):.3g} % -> {100 * b / abs(v):.3g} % of {v:.4g})" if v else ""
+        lines.append(f"  {k}: std {a:.3g} -> {b:.3g}{rel} (as diagnose fits it)")
     kinds = {}
     for c in p.chosen:
         if c.kind == "loaded-breakaway":

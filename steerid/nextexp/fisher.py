@@ -56,7 +56,7 @@ def jacobians(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], q
     shooting windows of ``window`` s for long logs, as fit-load cuts them); z the free initial speeds."""
     packed = pack(make_shots(data, window, quantum))
     w0 = packed.w0.copy()
-    if window is not None and packed.n_free:       # windows' speeds as the fit ends with them, not as logged
+    if packed.n_free:       # free initial speeds (windows', a step not from rest) as the fit ends with them
         w0 = np.array(predict(plant, packed, x)[2], float)
     fit = packed.fitted
 

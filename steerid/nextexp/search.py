@@ -20,6 +20,10 @@ For the pairs of causes a diagnosis could not tell apart, slow ramps through zer
 :mod:`.ramps`) join the steps as candidates on a voltage-driven rig (a ramp adds no information on J, b, Tc:
 fit-load does not fit it).
 
+A diagnosis's found effects (``planned``) join the criterion with the std diagnose reports for them
+(:mod:`.effect_plan`; the ramps are then candidates for them too), and where a torque depends on the position
+(a spring, gravity, cogging) each step is also placed at the middle and the high end of the travel.
+
 An effort-driven rig (effort-log experiments, no motor block) gets effort pulses instead, up to the largest effort
 its logs applied, predicted with fit-load's shooting windows and its errors in variables (the shots' rounded starts,
 the logged effort's noise): docs/next-experiment.md.
@@ -36,14 +40,14 @@ True
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
 
 from .. import effects
 from ..core.idim import states
-from ..core.load_data import ExpData, LoadData, noise_of, select
+from ..core.load_data import ExpData, LoadData, breakaway_data, noise_of, select
 from ..core.plant import LOAD, FreeParameters, context, simulate_model
 from ..core.recording import Recording, RecordingSet
 from ..core.signal import level_starts
@@ -52,6 +56,7 @@ from ..models.params import Model
 from .discriminate import pairs
 from .fisher import eiv_cov, jacobians, level_terms, noise_terms, schur, set_terms, start_terms
 from .greedy import PlanBase, check_budget, greedy
+from .effect_plan import effect_terms
 from .ramps import ramps
 from ..load.fit import shooting_window
 
@@ -64,6 +69,7 @@ MIN_COUNTS = 20                                  # a candidate must move the axi
 TRAVEL_MARGIN = 0.05
 MIN_GAIN = 0.01                                  # a step that lowers the criterion by less is not taken
 MAX_STEPS = 12
+PLACES = (0.0, 0.5, 1.0)                         # where in the travel a step runs, for a position-dependent torque
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,6 +106,7 @@ class Candidate:
     purpose: str = "parameters"
     kind: str = "open-loop-step"
     ramp_V_per_s: float = 0.0        # a loaded-breakaway ramp's rate (its sequence: the voltage it ends at, its length)
+    effect_info: object = None       # what it tells of the load and a diagnosis's effects (.effect_plan.Info)
 
     @property
     def duration_s(self) -> float:
@@ -144,6 +151,9 @@ class NextPlan(PlanBase):
     notes : tuple of str
     effort : bool
         Whether the rig is effort-driven (the candidates are effort-log pulses, their levels in N m or N).
+    effect_names, effect_values, effect_std_now, effect_std_after
+        A diagnosis's found effects' parameters (``effect.parameter``), their values and their stds as diagnose
+        reports them, now and predicted after (:mod:`.effect_plan`); empty for a model.yaml.
     """
 
     noise_rad: float
@@ -155,6 +165,10 @@ class NextPlan(PlanBase):
     floor_rad: float = 0.0
     notes: tuple[str, ...] = ()
     effort: bool = False
+    effect_names: tuple[str, ...] = ()
+    effect_values: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    effect_std_now: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    effect_std_after: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
 
 def _worst(cov: np.ndarray, values: np.ndarray) -> float:
@@ -244,8 +258,11 @@ def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str, effort:
 
 
 def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float, vmax: float,
-                travel: tuple[float, float], quantum: float | None, sigma_u: float, window: float | None = None
-                ) -> list[Candidate]:
+                travel: tuple[float, float], quantum: float | None, sigma_u: float, window: float | None = None,
+                places: tuple[float, ...] = (0.0,)) -> list[Candidate]:
+    """The open-loop steps (effort pulses) the rig can run: each level and hold of LEVELS and HOLDS_S, placed at
+    each of ``places`` (0: its move's lowest point at the travel's lower margin, 1: its highest at the upper one),
+    kept where it moves the axis MIN_COUNTS and stays inside the travel the set covered."""
     lo, hi = travel
     room = (hi - lo) * (1 - 2 * TRAVEL_MARGIN)
     effort = plant.effort
@@ -260,17 +277,36 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
             span = float(np.ptp(th))
             if not np.all(np.isfinite(th)) or span > room or (quantum and span < MIN_COUNTS * quantum):
                 continue
-            start = lo + TRAVEL_MARGIN * (hi - lo) - float(np.min(th))
-            d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}{'E' if effort else 'V'}-{hold:g}s", effort)
-            _, Jx, Jz = jacobians(plant, x, (d,), quantum, window)
-            jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
-            L = np.hstack([level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)[0],
-                           start_terms(d, quantum, window, Jx, Jz)[0]] +
-                          ([noise_terms(plant, x, (d,), quantum, window, {d.id: sigma_u}, [(Jx, Jz)], None)[0]]
-                           if effort else []))
-            out.append(Candidate(v, hold, start, seq, jtj, L, span, d, kind="effort-log" if effort else
-                                 "open-loop-step"))
+            first = lo + TRAVEL_MARGIN * (hi - lo) - float(np.min(th))
+            last = hi - TRAVEL_MARGIN * (hi - lo) - float(np.max(th))
+            # (one place where the room left is a tenth of the travel or less: the places would hardly differ)
+            starts = sorted({first + f * (last - first) for f in places} if last - first > 0.1 * (hi - lo) else
+                            {first})
+            for start in starts:
+                c = _candidate(plant, x, model, seq, t, start, v, hold, quantum, sigma_u, window, travel)
+                if c is not None:
+                    out.append(c)
     return out
+
+
+def _candidate(plant: FreeParameters, x: np.ndarray, model: Model, seq, t: np.ndarray, start: float, v: float,
+               hold: float, quantum: float | None, sigma_u: float, window: float | None,
+               travel: tuple[float, float]) -> Candidate | None:
+    """One step (effort pulse) from ``start``, with its information and pulls; None where the model's move from
+    there leaves the travel (a position-dependent torque moves it otherwise than from the probe's place)."""
+    effort = plant.effort
+    d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}{'E' if effort else 'V'}-{hold:g}s-at-{start:.4g}",
+                      effort)
+    if not (np.all(np.isfinite(d.y)) and travel[0] <= d.y.min() and d.y.max() <= travel[1]):
+        return None
+    _, Jx, Jz = jacobians(plant, x, (d,), quantum, window)
+    jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
+    L = np.hstack([level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)[0],
+                   start_terms(d, quantum, window, Jx, Jz)[0]] +
+                  ([noise_terms(plant, x, (d,), quantum, window, {d.id: sigma_u}, [(Jx, Jz)], None)[0]]
+                   if effort else []))
+    return Candidate(v, hold, start, seq, jtj, L, float(np.ptp(d.y)), d,
+                     kind="effort-log" if effort else "open-loop-step")
 
 
 def _ramp_candidates(model: Model, rate: float, vmax: float, travel: tuple[float, float], quantum: float | None,
@@ -286,7 +322,8 @@ def _ramp_candidates(model: Model, rate: float, vmax: float, travel: tuple[float
 
 
 def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_BUDGET_S,
-                    competing: tuple[str, dict[str, dict]] | None = None) -> NextPlan:
+                    competing: tuple[str, dict[str, dict]] | None = None, planned: tuple[str, ...] = ()
+                    ) -> NextPlan:
     """Propose the open-loop steps to record next on ``rset``'s rig for ``model``'s load parameters.
 
     Parameters
@@ -302,6 +339,10 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     competing : (str, dict), optional
         A diagnosis's cause and its ties (name -> fitted effect parameters): the step that separates each
         pair best is proposed first, or the pair is said not separable.
+    planned : tuple of str, optional
+        The effects a diagnosis found (``diagnosis.effects``), carried by ``model``: their parameters join the
+        criterion with the std diagnose reports (:mod:`.effect_plan`; on a voltage-driven rig, with slow ramps
+        among the candidates).
 
     Returns
     -------
@@ -355,7 +396,12 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                      "recording has shown the drive gives")
     else:
         vmax = rset.rig.voltage_limit_V or float(np.max(np.abs(np.concatenate([d.u for d in data.fitted]))))
-    cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u, window)
+    # where in the travel a step runs matters only where a torque depends on the position (a spring, gravity,
+    # cogging: the model's, or a rival cause's): there the steps are placed at its low end, middle and high end
+    rivals = (competing[0], *competing[1]) if competing is not None else ()
+    positional = any(effects.get(n).positional for n in (*(e.name for e in base.extensions), *rivals)
+                     if n in effects.registry())
+    cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u, window, PLACES if positional else (0.0,))
     if not cands:
         what = "effort pulse" if effort else "open-loop step"
         raise NoAnswerError(f"no {what} fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "
@@ -364,10 +410,18 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     used = 0.0
     found = ()
     floor = math.sqrt(rss / max(n, 1))
+    # a diagnosis's found effects: their parameters as diagnose fits them (the steps and the break-away ramps)
+    et = effect_terms(base, planned, data.fitted + breakaway_data(rset, data), q, sigma_u) if planned and not effort \
+        else None
+    ramps_ = [] if effort or (et is None and not (competing is not None and competing[1])) else \
+        _ramp_candidates(base, rate, vmax, travel, q, len(names))
+    if et is not None:
+        cands = [replace(c, effect_info=et.of(c.data, q)) for c in cands + ramps_]
+        ramps_ = []
     if competing is not None and competing[1]:
         # the pairs' pool: the steps and, on a voltage-driven rig, slow ramps through zero speed at places in the
         # travel (the static torque there; no information for fit-load's parameters, :mod:`.ramps`)
-        pool = cands + ([] if effort else _ramp_candidates(base, rate, vmax, travel, q, len(names)))
+        pool = cands + ramps_
         found = tuple(pairs(base, competing[0], competing[1], data.fitted, [c.data for c in pool], q, floor))
         for pr in found:
             if pr.separable and used + pool[pr.best].duration_s <= budget_s + 1e-9:
@@ -375,8 +429,13 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                 used += pool[pr.best].duration_s
             elif pr.separable:
                 notes.append(f"the step that separates {pr.causes[0]} from {pr.causes[1]} does not fit the budget")
-    chosen, used, _ = greedy(cands, lambda ch: _worst(now.cov(ch), x), lambda c: c.duration_s, budget_s, chosen,
-                             used, MAX_STEPS, MIN_GAIN)
+    def criterion(ch) -> float:
+        load = _worst(now.cov(ch), x)
+        if et is None:
+            return load
+        return max(load, et.worst(_effect_info(et, ch, q)))
+
+    chosen, used, _ = greedy(cands, criterion, lambda c: c.duration_s, budget_s, chosen, used, MAX_STEPS, MIN_GAIN)
     if not chosen:
         notes.append("no candidate within the budget lowers the worst relative standard error by 1 % or more")
     cov_after = now.cov(chosen)
@@ -388,6 +447,19 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                              ("motor_resistance_ohm", rset.rig.motor_resistance_ohm)) if v is not None}
     if rset.rig.linear:
         rig["axis"] = "linear"
+    crit_now, crit_after = _worst(cov_now, x), _worst(cov_after, x)
+    eff = {}
+    if et is not None:
+        extra = _effect_info(et, chosen, q)
+        crit_now, crit_after = max(crit_now, et.worst()), max(crit_after, et.worst(extra))
+        eff = {"effect_names": tuple(et.names), "effect_values": et.x[et.rows], "effect_std_now": et.std(),
+               "effect_std_after": et.std(extra)}
     return NextPlan(names, x, np.sqrt(np.diag(cov_now)), np.sqrt(np.maximum(np.diag(cov_after), 0.0)), tuple(chosen),
-                    _worst(cov_now, x), _worst(cov_after, x), float(budget_s), used, math.sqrt(now.sigma_y2), sigma_u,
-                    rate, travel, rig, found, floor, tuple(notes), effort)
+                    crit_now, crit_after, float(budget_s), used, math.sqrt(now.sigma_y2), sigma_u,
+                    rate, travel, rig, found, floor, tuple(notes), effort, **eff)
+
+
+def _effect_info(et, chosen, q) -> list:
+    """What the ``chosen`` candidates add on the load and the found effects (:class:`.effect_plan.Info` each; a step
+    chosen to separate a pair before the effects' candidates were formed gets its own)."""
+    return [c.effect_info if c.effect_info is not None else et.of(c.data, q) for c in chosen]
