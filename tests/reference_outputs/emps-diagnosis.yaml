@@ -7,37 +7,37 @@ diagnosis:
     viscous_pos: 158.884
     viscous_neg: 239.544
   gain:
-    before: 0.000693203
-    after: 0.000209768
-    improvement_pct: 69.7393
+    before: 0.000693901
+    after: 0.00020977
+    improvement_pct: 69.7695
     unit: m
     measure: held-out position RMS (2-fold leave-experiments-out)
   candidates:
   - name: asymmetric-viscous
     status: fitted
     score:
-      heldout_rms: 0.000209768
-      improvement_pct: 69.7393
+      heldout_rms: 0.00020977
+      improvement_pct: 69.7695
       delta_bic: -2349.25
       win_share: 0.873188
       rms_in_sample: 0.000130859
-      explained_share: 0.908429
+      explained_share: 0.908612
     qualifies: true
     parameters:
       viscous_pos: 158.884
       viscous_neg: 239.544
     std:
-      viscous_pos: 0.114725
-      viscous_neg: 0.115339
+      viscous_pos: 0.129156
+      viscous_neg: 0.139281
   - name: asymmetric-friction
     status: fitted
     score:
-      heldout_rms: 0.000321764
-      improvement_pct: 53.583
+      heldout_rms: 0.000321765
+      improvement_pct: 53.6295
       delta_bic: -1292.93
       win_share: 0.789855
       rms_in_sample: 0.000273154
-      explained_share: 0.784546
+      explained_share: 0.784978
     qualifies: true
     parameters:
       coulomb_pos: 18.0908
@@ -48,15 +48,15 @@ diagnosis:
   - name: constant-load
     status: fitted
     score:
-      heldout_rms: 0.000321765
-      improvement_pct: 53.5828
+      heldout_rms: 0.000321766
+      improvement_pct: 53.6294
       delta_bic: -1292.93
       win_share: 0.789855
       rms_in_sample: 0.000273154
-      explained_share: 0.784544
+      explained_share: 0.784976
     qualifies: true
     parameters:
-      load: -3.43079
+      load: -3.43078
     std:
       load: 0.0066242
   - name: centering-spring
@@ -80,19 +80,19 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: 3.59677
+      delta_bic: 3.60376
       win_share: null
-      rms_in_sample: 0.000667895
+      rms_in_sample: 0.000667898
       explained_share: null
     qualifies: false
     parameters:
-      stiffness: 1447910.0
-      damping: 225.116
-      inertia_share: 0.420394
+      stiffness: 1447740.0
+      damping: 225.045
+      inertia_share: 0.420339
     std:
-      stiffness: 17605.4
-      damping: 31.2167
-      inertia_share: 0.0194712
+      stiffness: 17526.6
+      damping: 31.0915
+      inertia_share: 0.0193827
   - name: dead-time
     status: fitted
     score:
@@ -104,7 +104,7 @@ diagnosis:
       explained_share: null
     qualifies: false
     parameters:
-      delay: 0.00013001
+      delay: 0.000130009
     std:
       delay: 0.000139772
   - name: backlash
@@ -138,7 +138,7 @@ diagnosis:
       stribeck_speed: 0.00069105
     std:
       static_friction: 12.2516
-      stribeck_speed: 0.00336741
+      stribeck_speed: 0.00336742
   - name: cogging
     status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
       through the screw pitch, which the rig file does not give'
@@ -149,7 +149,7 @@ diagnosis:
   - name: inductance
     status: 'not tried: does not apply to a effort-driven rig'
   combinations: []
-  verdict: 'cause: asymmetric-viscous; held-out RMS 0.000693 -> 0.00021 (69.7 % better); left unexplained:
+  verdict: 'cause: asymmetric-viscous; held-out RMS 0.000694 -> 0.00021 (69.8 % better); left unexplained:
     6931 noise floors; free run from each start (MATLAB compare) -101.9 % -> 96.5 %'
   ties: []
   found:
@@ -161,7 +161,7 @@ diagnosis:
   floor:
     value: 3.02634e-08
     judged_against: noise floor
-  heldout_in_noise_floors: 6931.41
+  heldout_in_noise_floors: 6931.45
   unexplained_structure:
   - condition: position, periodic
     eta2: 0.102745
@@ -169,42 +169,42 @@ diagnosis:
     eta2: 0.0709418
   heldout:
   - id: estimation
-    before: 0.000687005
+    before: 0.000687011
     after: 0.000205858
   - id: validation-pulses
-    before: 0.000699345
-    after: 0.000213607
+    before: 0.000700723
+    after: 0.000213609
   rounds:
   - base: base model
-    heldout_before: 0.000693203
+    heldout_before: 0.000693901
     winner: asymmetric-viscous
     ties: []
     candidates:
     - name: asymmetric-viscous
       status: fitted
       score:
-        heldout_rms: 0.000209768
-        improvement_pct: 69.7393
+        heldout_rms: 0.00020977
+        improvement_pct: 69.7695
         delta_bic: -2349.25
         win_share: 0.873188
         rms_in_sample: 0.000130859
-        explained_share: 0.908429
+        explained_share: 0.908612
       qualifies: true
       parameters:
         viscous_pos: 158.884
         viscous_neg: 239.544
       std:
-        viscous_pos: 0.114725
-        viscous_neg: 0.115339
+        viscous_pos: 0.129156
+        viscous_neg: 0.139281
     - name: asymmetric-friction
       status: fitted
       score:
-        heldout_rms: 0.000321764
-        improvement_pct: 53.583
+        heldout_rms: 0.000321765
+        improvement_pct: 53.6295
         delta_bic: -1292.93
         win_share: 0.789855
         rms_in_sample: 0.000273154
-        explained_share: 0.784546
+        explained_share: 0.784978
       qualifies: true
       parameters:
         coulomb_pos: 18.0908
@@ -215,15 +215,15 @@ diagnosis:
     - name: constant-load
       status: fitted
       score:
-        heldout_rms: 0.000321765
-        improvement_pct: 53.5828
+        heldout_rms: 0.000321766
+        improvement_pct: 53.6294
         delta_bic: -1292.93
         win_share: 0.789855
         rms_in_sample: 0.000273154
-        explained_share: 0.784544
+        explained_share: 0.784976
       qualifies: true
       parameters:
-        load: -3.43079
+        load: -3.43078
       std:
         load: 0.0066242
     - name: centering-spring
@@ -247,19 +247,19 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 3.59677
+        delta_bic: 3.60376
         win_share: null
-        rms_in_sample: 0.000667895
+        rms_in_sample: 0.000667898
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 1447910.0
-        damping: 225.116
-        inertia_share: 0.420394
+        stiffness: 1447740.0
+        damping: 225.045
+        inertia_share: 0.420339
       std:
-        stiffness: 17605.4
-        damping: 31.2167
-        inertia_share: 0.0194712
+        stiffness: 17526.6
+        damping: 31.0915
+        inertia_share: 0.0193827
     - name: dead-time
       status: fitted
       score:
@@ -271,7 +271,7 @@ diagnosis:
         explained_share: null
       qualifies: false
       parameters:
-        delay: 0.00013001
+        delay: 0.000130009
       std:
         delay: 0.000139772
     - name: backlash
@@ -305,7 +305,7 @@ diagnosis:
         stribeck_speed: 0.00069105
       std:
         static_friction: 12.2516
-        stribeck_speed: 0.00336741
+        stribeck_speed: 0.00336742
     - name: cogging
       status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
         through the screw pitch, which the rig file does not give'
@@ -316,35 +316,35 @@ diagnosis:
     - name: inductance
       status: 'not tried: does not apply to a effort-driven rig'
   - base: base + asymmetric-viscous
-    heldout_before: 0.000209616
+    heldout_before: 0.000209617
     winner: null
     ties: []
     candidates:
     - name: centering-spring
       status: fitted
       score:
-        heldout_rms: 0.000205854
-        improvement_pct: 1.79476
+        heldout_rms: 0.000205855
+        improvement_pct: 1.79498
         delta_bic: -45.4551
-        win_share: 0.557971
+        win_share: 0.561594
         rms_in_sample: 0.000125852
-        explained_share: 0.0355731
+        explained_share: 0.0355774
       qualifies: false
       parameters:
-        stiffness: 2.90868
-        center: 0.185683
+        stiffness: 2.90869
+        center: 0.185681
       std:
         stiffness: 0.0442403
-        center: 0.00312253
+        center: 0.00312251
     - name: asymmetric-friction
       status: fitted
       score:
-        heldout_rms: 0.000209253
-        improvement_pct: 0.173244
-        delta_bic: -0.959477
+        heldout_rms: 0.000209254
+        improvement_pct: 0.173402
+        delta_bic: -0.959476
         win_share: 0.528986
         rms_in_sample: 0.000130411
-        explained_share: 0.00346187
+        explained_share: 0.00346503
       qualifies: false
       parameters:
         coulomb_pos: 21.3331
@@ -357,16 +357,16 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -0.959272
+        delta_bic: -0.95927
         win_share: null
         rms_in_sample: 0.000130411
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        load: -0.202349
+        load: -0.202348
       std:
-        load: 0.00886744
+        load: 0.00886749
     - name: dead-time
       status: fitted
       score:
@@ -379,7 +379,7 @@ diagnosis:
       qualifies: false
       negligible: true
       parameters:
-        delay: 8.52062e-10
+        delay: 8.5199e-10
       std:
         delay: 3.05959e-05
     - name: stribeck
@@ -393,29 +393,29 @@ diagnosis:
         explained_share: null
       qualifies: false
       parameters:
-        static_friction: 32.4337
-        stribeck_speed: 0.000735512
+        static_friction: 32.4335
+        stribeck_speed: 0.000735527
       std:
-        static_friction: 1.31013
-        stribeck_speed: 0.000145252
+        static_friction: 1.31014
+        stribeck_speed: 0.000145256
     - name: compliance
       status: fitted
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: 19.1444
+        delta_bic: 19.1467
         win_share: null
         rms_in_sample: 0.000131044
         explained_share: null
       qualifies: false
       parameters:
-        stiffness: 84188300.0
-        damping: 12068.2
-        inertia_share: 0.128848
+        stiffness: 84238400.0
+        damping: 12067.9
+        inertia_share: 0.128859
       std:
-        stiffness: 64983000.0
-        damping: 46565.7
-        inertia_share: 0.00486063
+        stiffness: 77079700.0
+        damping: 60030.2
+        inertia_share: 0.158802
     - name: backlash
       status: fitted
       score:
@@ -452,7 +452,7 @@ diagnosis:
         share_of_lags_outside: 1.0
       input_cross_correlation:
         correlated: true
-        max_abs: 0.0689495
+        max_abs: 0.0689494
       conditions:
       - name: input level
         structured: false
@@ -470,8 +470,8 @@ diagnosis:
           samples: 56
       - name: direction
         structured: false
-        eta2: 0.00338538
-        p: 0.123985
+        eta2: 0.00338537
+        p: 0.123986
         bins:
         - label: negative
           mean_speed_residual: 0.0026799
@@ -529,7 +529,7 @@ diagnosis:
           samples: 12900
       - name: time since a step
         structured: false
-        eta2: 7.56625e-05
+        eta2: 7.56623e-05
         p: 0.996697
         bins:
         - label: < 20 ms
@@ -547,7 +547,7 @@ diagnosis:
       - name: position, periodic
         structured: true
         eta2: 0.0338627
-        p: 0.000181083
+        p: 0.000181082
         bins:
         - label: 24/rev phase 1/6
           mean_speed_residual: 0.00376288
@@ -588,7 +588,7 @@ diagnosis:
         p: 0.190879
         bins:
         - label: low |input|
-          mean_speed_residual: 6.65426e-05
+          mean_speed_residual: 6.65427e-05
           samples: 43880
         - label: mid |input|
           mean_speed_residual: 0.000441477
@@ -598,11 +598,11 @@ diagnosis:
           samples: 56
       - name: direction
         structured: false
-        eta2: 0.000157499
+        eta2: 0.0001575
         p: 0.743372
         bins:
         - label: negative
-          mean_speed_residual: 7.95279e-05
+          mean_speed_residual: 7.9528e-05
           samples: 24059
         - label: positive
           mean_speed_residual: 0.000113557
@@ -622,7 +622,7 @@ diagnosis:
           mean_speed_residual: 0.000105006
           samples: 40528
         - label: no reversal yet
-          mean_speed_residual: 3.04078e-05
+          mean_speed_residual: 3.04079e-05
           samples: 6227
       - name: speed near zero
         structured: false
@@ -633,7 +633,7 @@ diagnosis:
           mean_speed_residual: -0.000129864
           samples: 1228
         - label: moving
-          mean_speed_residual: 9.66199e-05
+          mean_speed_residual: 9.662e-05
           samples: 48338
       - name: position in the range
         structured: true
@@ -647,7 +647,7 @@ diagnosis:
           mean_speed_residual: -0.000385059
           samples: 8208
         - label: position 3/5
-          mean_speed_residual: -8.69887e-05
+          mean_speed_residual: -8.69885e-05
           samples: 6322
         - label: position 4/5
           mean_speed_residual: 0.000151654
@@ -661,21 +661,21 @@ diagnosis:
         p: 0.657768
         bins:
         - label: < 20 ms
-          mean_speed_residual: 5.99177e-05
+          mean_speed_residual: 5.99178e-05
           samples: 1548
         - label: 20-100 ms
           mean_speed_residual: 0.000245532
           samples: 3907
         - label: 0.1-0.5 s
-          mean_speed_residual: 0.000135694
+          mean_speed_residual: 0.000135695
           samples: 18982
         - label: '> 0.5 s'
-          mean_speed_residual: 3.51444e-05
+          mean_speed_residual: 3.51445e-05
           samples: 25129
       - name: position, periodic
         structured: true
-        eta2: 0.0953691
-        p: 1.4722e-13
+        eta2: 0.095369
+        p: 1.47222e-13
         bins:
         - label: 24/rev phase 1/6
           mean_speed_residual: 0.000635745
@@ -690,7 +690,7 @@ diagnosis:
           mean_speed_residual: 0.00050757
           samples: 6806
         - label: 24/rev phase 5/6
-          mean_speed_residual: -0.000180977
+          mean_speed_residual: -0.000180976
           samples: 7032
         - label: 24/rev phase 6/6
           mean_speed_residual: -2.70414e-05
