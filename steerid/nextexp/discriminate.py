@@ -29,7 +29,7 @@ from ..models.params import Extension, LoadParams, Model
 SEPARABLE = 1.0           # noise floors: below this no recording of the candidate tells the pair apart
 FIT_NFEV = 200
 NOUN = {"open-loop-step": "open-loop step", "effort-log": "effort pulse",
-        "loaded-breakaway": "slow ramp through zero speed"}
+        "loaded-breakaway": "slow ramp through zero speed", "closed-loop": "closed-loop move"}
 SAME_TORQUE = {frozenset(("constant-load", "asymmetric-friction")):
                "a constant load L and friction per direction Tc +- L are the same torque in a rigid model, moving "
                "and at rest (while L stays below the friction), so no input separates them"}
@@ -70,7 +70,7 @@ class Pair:
 
 
 def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpData, ...],
-           quantum: float | None) -> Model:
+           quantum: float | None, window: float | None = None) -> Model:
     """The diagnosed model with ``cause`` replaced by ``rival``, its effect and the load refitted."""
     ext = tuple(e for e in model.extensions if e.name != cause) + (Extension(rival, dict(params)),)
     eff = effects.get(rival)
@@ -86,7 +86,7 @@ def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpDa
     x0 = plant.x_of(base)
     lb = [0.0] * len(free_load) + [-np.inf if k in eff.signed else 0.0 for k in params]
     ub = [np.inf] * len(names)
-    oe = fit_oe(plant, pack(make_shots(data, None, quantum)), x0, lb, ub, plant.labels, max_nfev=FIT_NFEV)
+    oe = fit_oe(plant, pack(make_shots(data, window, quantum)), x0, lb, ub, plant.labels, max_nfev=FIT_NFEV)
     return plant.model(oe.result.x)
 
 
@@ -99,15 +99,16 @@ def _cause_plant(model: Model, cause: str) -> FreeParameters:
     return FreeParameters(model, False, names, context(model, False))
 
 
-def _covariance(plant: FreeParameters, data: tuple[ExpData, ...], quantum: float | None, floor: float) -> np.ndarray:
+def _covariance(plant: FreeParameters, data: tuple[ExpData, ...], quantum: float | None, floor: float,
+                window: float | None = None) -> np.ndarray:
     """The covariance of the diagnosed model's free parameters on the set, as fit-load counts it: white noise at
     ``floor`` plus the restored levels and the rounded starts as errors in variables (:func:`~.fisher.eiv_cov`)."""
-    st = set_terms(plant, plant.x_of(plant.base), data, quantum)
+    st = set_terms(plant, plant.x_of(plant.base), data, quantum, window)
     return eiv_cov(st.jtj, st.pulls, floor * floor)
 
 
 def _spread(plant: FreeParameters, cov: np.ndarray, c: ExpData, diff: np.ndarray, quantum: float | None,
-            floor: float) -> float:
+            floor: float, window: float | None = None) -> float:
     """The standard deviation of the measured separation's square (noise floors^2) on the candidate ``c``.
 
     A recording y = m* + noise, m* the truth; the diagnosed model c = m* + J d (d its parameters' error, covariance
@@ -115,13 +116,14 @@ def _spread(plant: FreeParameters, cov: np.ndarray, c: ExpData, diff: np.ndarray
     prediction) plus 2 mean((c - r) (m* - c)), whose standard deviation is 2 sqrt(diff' J cov J' diff) / n, over
     floor^2."""
     x = plant.x_of(plant.base)
-    _, Jx, _ = jacobians(plant, x, (c,), quantum)
+    _, Jx, _ = jacobians(plant, x, (c,), quantum, window)
     v = Jx.T @ diff
     return 2.0 * float(np.sqrt(max(v @ cov @ v, 0.0))) / (diff.size * floor * floor)
 
 
-def _positions(model: Model, data: tuple[ExpData, ...], quantum: float | None) -> np.ndarray:
-    packed = pack(make_shots(data, None, quantum))
+def _positions(model: Model, data: tuple[ExpData, ...], quantum: float | None, window: float | None = None
+               ) -> np.ndarray:
+    packed = pack(make_shots(data, window, quantum))
     plant = FreeParameters(model, False, [(LOAD, "J")], context(model, False))
     return plant(plant.x_of(model), packed, packed.w0)[0][packed.fitted]
 
@@ -131,13 +133,15 @@ def _rms(a: np.ndarray) -> float:
 
 
 def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, ...], candidates: list[ExpData],
-          quantum: float | None, floor: float) -> list[Pair]:
-    """A :class:`Pair` for each tie (name -> its fitted effect parameters) of ``cause``."""
+          quantum: float | None, floor: float, window: float | None = None) -> list[Pair]:
+    """A :class:`Pair` for each tie (name -> its fitted effect parameters) of ``cause``; the closed-loop logs and
+    moves in diagnose's shooting windows of ``window`` s (None: every shot whole)."""
     out = []
     for rival, params in ties.items():
-        other = _rival(model, cause, rival, params, data, quantum)
-        now = _rms(_positions(model, data, quantum) - _positions(other, data, quantum)) / floor
-        diffs = [_positions(model, (c,), quantum) - _positions(other, (c,), quantum) for c in candidates]
+        other = _rival(model, cause, rival, params, data, quantum, window)
+        now = _rms(_positions(model, data, quantum, window) - _positions(other, data, quantum, window)) / floor
+        diffs = [_positions(model, (c,), quantum, window) - _positions(other, (c,), quantum, window)
+                 for c in candidates]
         seps = [_rms(d) / floor for d in diffs]
         k, best, rng = None, 0.0, (0.0, 0.0)
         if seps:
@@ -145,10 +149,10 @@ def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, 
             # the one whose range's lower end is highest (the separation a recording shows for sure), the largest
             # predicted where no lower end clears zero
             cp = _cause_plant(model, cause)
-            cov = _covariance(cp, data, quantum, floor)
+            cov = _covariance(cp, data, quantum, floor, window)
             rngs = []
             for c, d, sep in zip(candidates, diffs, seps):
-                sd = _spread(cp, cov, c, d, quantum, floor) if sep > 0 else 0.0
+                sd = _spread(cp, cov, c, d, quantum, floor, window) if sep > 0 else 0.0
                 rngs.append((float(np.sqrt(max(sep * sep - 2 * sd, 0.0))), float(np.sqrt(sep * sep + 2 * sd))))
             # among the candidates predicted to separate the pair (all, where none is)
             pool = [i for i, sep in enumerate(seps) if sep >= SEPARABLE] or list(range(len(seps)))

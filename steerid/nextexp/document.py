@@ -24,6 +24,13 @@ def _entry(p: NextPlan, c, eid: str) -> dict:
                 "ramp_V_per_s": float(c.ramp_V_per_s), "duration_s": float(c.duration_s),
                 "notes": f"from rest at {c.start_rad:.4g} rad (motor shaft), the voltage raised at {c.ramp_V_per_s:g} "
                          f"V/s to {c.voltage_V:.3g} V, past the break-away; {c.purpose}"}
+    if c.kind == "closed-loop":
+        return {"kind": c.kind, "id": eid, "start_rad": float(c.start_rad), "rate_hz": float(p.rate_hz),
+                "duration_s": float(c.duration_s), "controller": dict(c.controller or {}),
+                "targets": [[float(a), float(b)] for a, b in c.targets],
+                "notes": f"the position loop closed with the set's controller: a move of {c.voltage_V:g} rad (motor "
+                         f"shaft) out from {c.start_rad:.4g} rad and back, both ways, each held {c.hold_s:g} s; "
+                         f"for the {c.purpose}" if c.purpose == "parameters" else c.purpose}
     u = level_unit(p)
     what = f"{c.voltage_V:g} {u} pulses of {c.hold_s:g} s both ways; "
     return {"kind": c.kind, "id": eid, "start_rad": float(c.start_rad), "rate_hz": float(p.rate_hz),
@@ -106,6 +113,9 @@ def plan_lines(p: NextPlan) -> list[str]:
         if c.kind == "loaded-breakaway":
             lines.append(f"  record a slow ramp from rest at {c.start_rad:.4g} rad: {c.ramp_V_per_s:g} V/s for "
                          f"{c.duration_s:g} s ({c.purpose})")
+        elif c.kind == "closed-loop":
+            lines.append(f"  record a closed-loop move of +-{c.voltage_V:g} rad about {c.start_rad:.4g} rad, each "
+                         f"held {c.hold_s:g} s (the set's controller; {c.purpose})")
         else:
             kinds[(c.voltage_V, c.hold_s)] = kinds.get((c.voltage_V, c.hold_s), 0) + 1
     for (v, h), n in kinds.items():

@@ -62,6 +62,8 @@ class EffectTerms:
         The effects' parameters among the plant's names.
     judged : list of int
         Those counted in the criterion (not signed).
+    window : float or None
+        diagnose's shooting windows of a closed-loop log (s; None: the set has none, every shot whole).
     """
 
     plant: FreeParameters
@@ -71,6 +73,7 @@ class EffectTerms:
     sigma_u: float
     rows: list
     judged: list
+    window: float | None = None
 
     @property
     def names(self) -> list[str]:
@@ -95,18 +98,20 @@ class EffectTerms:
         return float(np.max(sd[k] / np.maximum(np.abs(self.x[self.judged]), 1e-300)))
 
     def of(self, d: ExpData, quantum: float | None) -> Info:
-        """One candidate's :class:`Info` (as the set's: whole shots, the free initial speeds taken out)."""
-        _, Jx, Jz = jacobians(self.plant, self.x, (d,), quantum)
-        terms = [level_terms(self.plant, self.x, d, quantum, self.sigma_u, Jx, Jz), start_terms(d, quantum, None, Jx, Jz)]
+        """One candidate's :class:`Info` (as the set's: whole shots, a closed-loop log's windows, the free initial
+        speeds taken out)."""
+        _, Jx, Jz = jacobians(self.plant, self.x, (d,), quantum, self.window)
+        terms = [level_terms(self.plant, self.x, d, quantum, self.sigma_u, Jx, Jz),
+                 start_terms(d, quantum, self.window, Jx, Jz)]
         return Info(schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz), Jx.shape[0], Jz.shape[1],
                     np.hstack([L for L, _ in terms]), sum(v for _, v in terms))
 
 
 def effect_terms(model: Model, planned: tuple[str, ...], data: tuple[ExpData, ...], quantum: float | None,
-                 sigma_u: float) -> EffectTerms | None:
+                 sigma_u: float, window: float | None = None) -> EffectTerms | None:
     """The :class:`EffectTerms` of the effects ``planned`` (found by a diagnosis, carried by ``model``) on ``data``
-    (the set's open-loop steps and loaded break-away ramps); None where the model carries none of them or the set
-    does not determine them."""
+    (the set's open-loop steps and loaded break-away ramps, or its closed-loop logs in diagnose's windows of
+    ``window`` s); None where the model carries none of them or the set does not determine them."""
     exts = [model.extension(n) for n in planned if n in effects.registry() and model.extension(n) is not None]
     if not exts or model.motor is None:
         return None
@@ -116,7 +121,7 @@ def effect_terms(model: Model, planned: tuple[str, ...], data: tuple[ExpData, ..
         names += [(e.name, p) for p in e.parameters]
     plant = FreeParameters(model, False, names, context(model, False))
     x = plant.x_of(model)
-    st = set_terms(plant, x, data, quantum)
+    st = set_terms(plant, x, data, quantum, window)
     if st.n <= st.p or np.linalg.matrix_rank(st.jtj) < len(names):
         return None
     pulls, left = st.pulls, st.left
@@ -127,7 +132,7 @@ def effect_terms(model: Model, planned: tuple[str, ...], data: tuple[ExpData, ..
                    1e-300)
     rows = list(range(n_load, len(names)))
     judged = [i for i in rows if names[i][1] not in effects.get(names[i][0]).signed and x[i] != 0]
-    return EffectTerms(plant, x, Info(st.jtj, st.n, st.p, pulls, left), sigma_y2, sigma_u, rows, judged)
+    return EffectTerms(plant, x, Info(st.jtj, st.n, st.p, pulls, left), sigma_y2, sigma_u, rows, judged, window)
 
 
 def _inv(S: np.ndarray) -> np.ndarray:

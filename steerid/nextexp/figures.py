@@ -37,7 +37,8 @@ def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
     _bars(a, p)
     t0 = 0.0
     for i, c in enumerate(p.chosen):
-        if c.kind == "loaded-breakaway":          # a slow ramp: from zero at its rate, clamped at its last level
+        if c.kind in ("loaded-breakaway", "closed-loop"):  # a slow ramp (from zero at its rate, clamped at its last
+            # level), a closed-loop move (the controller's voltage on the model)
             b.plot(c.data.t + t0, c.data.u, color=f"C{i % 10}", lw=1.0)
             t0 += c.duration_s
             continue

@@ -47,7 +47,7 @@ import numpy as np
 
 from .. import effects
 from ..core.idim import states
-from ..core.load_data import ExpData, LoadData, breakaway_data, noise_of, select
+from ..core.load_data import SINGLE_SHOT, ExpData, LoadData, breakaway_data, noise_of, select
 from ..core.plant import LOAD, FreeParameters, context, simulate_model
 from ..core.recording import Recording, RecordingSet
 from ..core.signal import level_starts
@@ -57,8 +57,9 @@ from .discriminate import pairs
 from .fisher import eiv_cov, jacobians, level_terms, noise_terms, schur, set_terms, start_terms
 from .greedy import PlanBase, check_budget, greedy
 from .effect_plan import effect_terms
+from .moves import moves
 from .ramps import ramps
-from ..load.fit import shooting_window
+from ..load.fit import WINDOW_MAX_S, WINDOW_TAU, shooting_window
 
 NAMES = ("J", "b", "Tc")
 DEFAULT_BUDGET_S = 120.0
@@ -93,6 +94,17 @@ class Candidate:
         The candidate as the fit would see it (the model's response).
     purpose : str
         "parameters", or which two causes it separates.
+    kind : str
+        Its kind in simulate's plan: open-loop-step, effort-log, loaded-breakaway or closed-loop.
+    ramp_V_per_s : float
+        A loaded-breakaway ramp's rate (its sequence: the voltage it ends at, its length).
+    effect_info : Info or None
+        What it tells of the load and a diagnosis's found effects (:class:`.effect_plan.Info`).
+    targets : tuple of (float, float)
+        A closed-loop move's reference, [time_s, position_rad] pairs (its sequence: the amplitude, its length;
+        ``voltage_V`` the amplitude in rad, ``hold_s`` each hold).
+    controller : dict or None
+        ... and the set's controller block it runs with.
     """
 
     voltage_V: float
@@ -105,8 +117,10 @@ class Candidate:
     data: ExpData | None = None
     purpose: str = "parameters"
     kind: str = "open-loop-step"
-    ramp_V_per_s: float = 0.0        # a loaded-breakaway ramp's rate (its sequence: the voltage it ends at, its length)
-    effect_info: object = None       # what it tells of the load and a diagnosis's effects (.effect_plan.Info)
+    ramp_V_per_s: float = 0.0
+    effect_info: object = None
+    targets: tuple = ()
+    controller: dict | None = None
 
     @property
     def duration_s(self) -> float:
@@ -151,7 +165,7 @@ class NextPlan(PlanBase):
     notes : tuple of str
     effort : bool
         Whether the rig is effort-driven (the candidates are effort-log pulses, their levels in N m or N).
-    effect_names, effect_values, effect_std_now, effect_std_after
+    effect_names, effect_values, effect_std_now, effect_std_after : tuple of str, ndarray
         A diagnosis's found effects' parameters (``effect.parameter``), their values and their stds as diagnose
         reports them, now and predicted after (:mod:`.effect_plan`); empty for a model.yaml.
     """
@@ -299,14 +313,38 @@ def _candidate(plant: FreeParameters, x: np.ndarray, model: Model, seq, t: np.nd
                       effort)
     if not (np.all(np.isfinite(d.y)) and travel[0] <= d.y.min() and d.y.max() <= travel[1]):
         return None
+    jtj, L = _information(plant, x, d, quantum, sigma_u, window)
+    return Candidate(v, hold, start, seq, jtj, L, float(np.ptp(d.y)), d,
+                     kind="effort-log" if effort else "open-loop-step")
+
+
+def _information(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, sigma_u: float,
+                 window: float | None) -> tuple[np.ndarray, np.ndarray]:
+    """(J'J with the free initial speeds taken out, the errors in variables' pulls) of one candidate as fit-load
+    fits it: its restored levels, its shots' rounded starts and, for an effort log, its logged effort's noise."""
     _, Jx, Jz = jacobians(plant, x, (d,), quantum, window)
     jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
     L = np.hstack([level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)[0],
                    start_terms(d, quantum, window, Jx, Jz)[0]] +
                   ([noise_terms(plant, x, (d,), quantum, window, {d.id: sigma_u}, [(Jx, Jz)], None)[0]]
-                   if effort else []))
-    return Candidate(v, hold, start, seq, jtj, L, float(np.ptp(d.y)), d,
-                     kind="effort-log" if effort else "open-loop-step")
+                   if plant.effort else []))
+    return jtj, L
+
+
+def _move_candidates(plant: FreeParameters, x: np.ndarray, model: Model, ctrl: Recording, rate: float, vmax: float,
+                     travel: tuple[float, float], quantum: float | None, window: float | None,
+                     informative: bool = True) -> list[Candidate]:
+    """The closed-loop moves of :func:`.moves.moves` with the set's controller (``ctrl``: a closed-loop log of the
+    set), each with its information in fit-load's windows (``informative``: fit-load fits the closed-loop logs;
+    else none, as for a ramp: fit-load fits the set's open-loop steps and keeps the logs for validation)."""
+    out = []
+    k = len(plant.names)
+    for amp, hold, start, tg, d in moves(model, ctrl.controller, rate, vmax, travel, TRAVEL_MARGIN, quantum):
+        jtj, L = _information(plant, x, d, quantum, 0.0, window) if informative else (np.zeros((k, k)),
+                                                                                     np.zeros((k, 0)))
+        out.append(Candidate(amp, hold, start, ((amp, float(d.t[-1])),), jtj, L, float(np.ptp(d.y)), d,
+                             kind="closed-loop", targets=tg, controller=dict(ctrl.keys.get("controller", {}))))
+    return out
 
 
 def _ramp_candidates(model: Model, rate: float, vmax: float, travel: tuple[float, float], quantum: float | None,
@@ -371,8 +409,9 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     names = effects.load_terms([e.name for e in base.extensions])
     plant = FreeParameters(base, effort, [(LOAD, k) for k in names], context(base, effort))
     x = plant.x_of(base)
-    # fit-load fits effort logs in shooting windows first (docs/fit-load.md): the very same shots here
-    window = shooting_window(data, replace(base, load=None), q) if effort else None
+    # fit-load fits effort logs and closed-loop logs in shooting windows (docs/fit-load.md): the very same shots here
+    windowed = any(d.kind not in SINGLE_SHOT for d in data.fitted)
+    window = shooting_window(data, replace(base, load=None), q) if windowed else None
     if np.any(x <= 0):
         zeros = ', '.join(f'{k} {v:g}' for k, v in zip(names, x))
         raise NoAnswerError(f"the model's load has a zero parameter ({zeros}): "
@@ -401,28 +440,46 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     rivals = (competing[0], *competing[1]) if competing is not None else ()
     positional = any(effects.get(n).positional for n in (*(e.name for e in base.extensions), *rivals)
                      if n in effects.registry())
-    cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u, window, PLACES if positional else (0.0,))
+    # a rig whose loaded experiments are closed-loop logs runs closed-loop moves (an open-loop step in the set would
+    # make fit-load fit it instead of the logs: :mod:`.moves`)
+    closed = not effort and all(d.kind == "closed-loop" for d in data.fitted)
+    if closed:
+        cands = _move_candidates(plant, x, base, data.fitted[0].rec, rate, vmax, travel, q, window)
+        notes.append("the set's loaded experiments are closed-loop logs: closed-loop moves with the set's controller "
+                     f"({data.fitted[0].id}'s) are proposed, fitted as fit-load fits the logs (their logged voltage, "
+                     "in its shooting windows); an open-loop step would make fit-load fit the steps instead")
+    else:
+        cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u, window, PLACES if positional else (0.0,))
     if not cands:
-        what = "effort pulse" if effort else "open-loop step"
+        what = "effort pulse" if effort else ("closed-loop move" if closed else "open-loop step")
         raise NoAnswerError(f"no {what} fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "
                             "at the motor) and moves the axis: record the set's own experiments again")
     chosen: list[Candidate] = []
     used = 0.0
     found = ()
     floor = math.sqrt(rss / max(n, 1))
-    # a diagnosis's found effects: their parameters as diagnose fits them (the steps and the break-away ramps)
-    et = effect_terms(base, planned, data.fitted + breakaway_data(rset, data), q, sigma_u) if planned and not effort \
-        else None
-    ramps_ = [] if effort or (et is None and not (competing is not None and competing[1])) else \
-        _ramp_candidates(base, rate, vmax, travel, q, len(names))
+    # a diagnosis's found effects: their parameters as diagnose fits them (the steps, the break-away ramps and the
+    # closed-loop logs, these in diagnose's windows: WINDOW_TAU time constants of the model, at most WINDOW_MAX_S)
+    dwin = None if effort else min(WINDOW_TAU * plant.tau(x), WINDOW_MAX_S)
+    seen = data.fitted + data.validation
+    et = effect_terms(base, planned, seen + breakaway_data(rset, data), q, sigma_u, dwin) \
+        if planned and not effort else None
+    tied = competing is not None and bool(competing[1])
+    extra = []            # what diagnose fits and fit-load does not: slow ramps, closed-loop moves beside steps
+    if not effort and not closed and (et is not None or tied):     # (a closed-loop rig: its moves are the steps)
+        extra = _ramp_candidates(base, rate, vmax, travel, q, len(names))
+        ctrl = next((d.rec for d in data.validation if d.rec.controller is not None), None)
+        if ctrl is not None:
+            extra += _move_candidates(plant, x, base, ctrl, rate, vmax, travel, q, None, informative=False)
     if et is not None:
-        cands = [replace(c, effect_info=et.of(c.data, q)) for c in cands + ramps_]
-        ramps_ = []
-    if competing is not None and competing[1]:
+        cands = [replace(c, effect_info=et.of(c.data, q)) for c in cands + extra]
+        extra = []
+    if tied:
         # the pairs' pool: the steps and, on a voltage-driven rig, slow ramps through zero speed at places in the
-        # travel (the static torque there; no information for fit-load's parameters, :mod:`.ramps`)
-        pool = cands + ramps_
-        found = tuple(pairs(base, competing[0], competing[1], data.fitted, [c.data for c in pool], q, floor))
+        # travel (the static torque there, :mod:`.ramps`) and, with a closed-loop log's controller, closed-loop
+        # moves and holds (:mod:`.moves`): no information for fit-load's parameters where it fits the steps
+        pool = cands + extra
+        found = tuple(pairs(base, competing[0], competing[1], seen, [c.data for c in pool], q, floor, dwin))
         for pr in found:
             if pr.separable and used + pool[pr.best].duration_s <= budget_s + 1e-9:
                 chosen.append(replace(pool[pr.best], purpose=f"separates {pr.causes[0]} from {pr.causes[1]}"))
