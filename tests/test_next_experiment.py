@@ -66,8 +66,8 @@ def test_the_plan_run_on_the_reference_plant_gives_the_predicted_standard_errors
     """The scorecard over ten rigs: the std the refit reports against the predicted std_after, within 30 % on
     at least 80 % of the 30 cases. Both are fit-load's errors-in-variables covariance (the restored levels'
     pulls and the white encoder noise, steerid/load/levels.py), so the refit's figure does not hang on the
-    residual its voltage noise happens to leave. Measured: 30 of 30 within 30 % (ratios 0.98-1.16, median
-    1.01). Every plan within its budget and lowering the worst relative std."""
+    residual its voltage noise happens to leave. Measured: 30 of 30 within 30 % (ratios 0.97-1.15, median 1.01;
+    square sweeps in 3 of the plans). Every plan within its budget and lowering the worst relative std."""
     ratios = []
     for _, before, doc, after in cases:
         assert doc["used_s"] <= doc["budget_s"] and doc["experiments"]
@@ -379,3 +379,29 @@ def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_a
     assert sum(0.7 <= r <= 1.3 for r in ratios) >= 0.8 * len(ratios), [f"{r:.2f}" for r in ratios]
     assert all(fell), [f"{r:.2f}" for r in ratios]
     assert sum(a for _, a in err) < 0.5 * sum(b for b, _ in err), err        # tau's error against the truth shrinks
+
+
+def test_a_square_sweep_runs_in_simulate_and_fit_load_restores_every_half_wave(tmp_path):
+    """A square sweep is an open-loop-step entry of +-V half-waves (as short as 4 log samples at 25 Hz and 200 Hz):
+    simulate runs it as written, and the fit restores each half-wave as one held level, which is how its
+    prediction counts the levels' errors (a sweep whose short levels the restoration merged would be predicted
+    with information the fit does not have)."""
+    from steerid.core.load_data import select
+    from steerid.io.models import read_model
+    from steerid.nextexp.search import square_sweeps
+    sweeps = square_sweeps(24.0, RATE)
+    assert {band for _, _, band, _ in sweeps} == {(1.0, 10.0), (2.0, 25.0)}
+    v, length, band, seq = next(s for s in sweeps if s[2] == (2.0, 25.0) and s[1] == 4.0 and s[0] == 6.0)
+    halves = seq[1:-1]
+    assert len(halves) % 2 == 0 and all(abs(abs(u) - v) < 1e-12 for u, _ in halves)
+    assert min(d for _, d in halves) * RATE == pytest.approx(4.0) and sum(d for _, d in halves) >= length
+    plan = {"name": "sweep", "seed": 1, "rig": {"encoder_counts_per_rev": 4096, "voltage_limit_V": 24.0,
+                                               "gear_ratio": 5.0, "motor_resistance_ohm": 2.0},
+            "experiments": [{"kind": "open-loop-step", "id": "sweep", "start_rad": 0.0, "rate_hz": RATE,
+                             "sequence": [list(s) for s in seq]}]}
+    (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
+    sim = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", tmp_path / "plan.yaml", "--out",
+              tmp_path / "set", "-q")
+    assert sim.returncode == 0, sim.stderr
+    d = select(steerid.read_set(tmp_path / "set"), read_model(CONFIGS / "example-model.yaml")).fitted[0]
+    assert d.u_cuts is not None and len(d.u_cuts) - 1 == len(seq)

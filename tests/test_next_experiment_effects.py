@@ -88,10 +88,12 @@ def test_a_found_effects_parameters_get_their_std_predicted_as_the_refit_reports
     prediction. After (session 20), measured / predicted per parameter: gravity 1.01/1.00, 1.00/1.05, 1.00/1.00,
     1.04/1.07, 0.94/0.98, 1.01/1.05, 1.00/0.99, 1.00/1.00 (torque/zero angle), the spring 0.97/0.97, 1.04/1.04,
     0.99/0.98, 1.05/1.05, 0.98/0.96, 1.05/1.05, 1.26/1.35 (stiffness/centre): 29 of 30 within 30 %. A slow ramp
-    from an end of the travel is in every plan for the spring.
+    from an end of the travel was in every plan for the spring; since square sweeps are candidates too (session 21)
+    spring 2's plan takes four 2-25 Hz sweeps and five short steps instead (measured / predicted 1.13/1.13, its
+    centre's error 0.26 -> 0.22 rad): a ramp in at least 5 of the 7.
     With the white noise's s^2 (J'J)^-1 alone (what diagnose reported before) 22 of 30 were within 30 % (0.62-1.81)
     and the stds were 5 to 40 times smaller than the errors."""
-    ratios, now = [], []
+    ratios, now, ramped = [], [], []
     for (cause, seed), r in cases:
         p = r["plan"]
         assert p.effect_names and all(n.startswith(cause + ".") for n in p.effect_names)
@@ -101,7 +103,8 @@ def test_a_found_effects_parameters_get_their_std_predicted_as_the_refit_reports
             if p.chosen:
                 ratios.append(r["std_after"][k] / b)
         if cause == "centering-spring":
-            assert any(c.kind == "loaded-breakaway" for c in p.chosen), seed
+            ramped.append(any(c.kind == "loaded-breakaway" for c in p.chosen))
+    assert sum(ramped) >= 5, ramped
     now, ratios = np.array(now), np.array(ratios)
     assert np.all(np.abs(now - 1.0) < 0.1), now.round(3)                 # the set's own std, reproduced
     assert np.mean(np.abs(ratios - 1.0) <= 0.3) >= 0.8, ratios.round(2)
@@ -113,7 +116,8 @@ def test_a_found_effects_std_is_honest_and_its_error_shrinks_with_the_plan(cases
     """The found effect's magnitude (gravity_torque, the spring's stiffness) against the plant's. Its error over the
     std the fit reports: RMS 1.2 on the set, 1.4 after the plan (session 20; the white noise's std alone left errors
     of 5 to 43 of it). Its error summed over the 15 plans: 9.52 % -> 4.76 % of the truth (larger on 3 of 15, each
-    within 1.9 of its std after; the largest error over std after, 4.4, is spring 1's, whose error fell)."""
+    within 1.9 of its std after; the largest error over std after, 4.4, is spring 1's, whose error fell). With square
+    sweeps among the candidates (session 21, spring 2's and 6's plans take them): RMS 1.2 and 1.5, 9.52 % -> 4.83 %."""
     before = after = 0.0
     z_now, z_after = [], []
     for (cause, _), r in cases:

@@ -91,6 +91,8 @@ def test_the_step_proposed_for_a_near_tie_separates_the_pair_as_predicted(cases)
     18.8 (the constant load against the spring: a slow ramp from one end of the travel, where the spring's pull
     differs most from the constant load), 7.8, 32.9, 1080 (open-loop steps); measured 30.1, 12.2, 2.5, 24.4, 1096
     noise floors (the steps proposed before for the first two: predicted 6.3 and 17.2, measured 8.5 and 9.7).
+    Session 21, square sweeps among the candidates: the first dead time against the inductance takes a 2-25 Hz
+    sweep, predicted 89.8 (range 43.5-119), measured 66.0 where the step's was 24.4; the others unchanged.
     The point prediction is within 30 % on 2 of 5 (ratios 0.32-1.13): it is the difference of the two fitted
     models, and a set that could not separate them hardly determined the diagnosed model's own parameters, whose
     error on the new experiment moves the measured figure. separation_range counts that error (the diagnosed

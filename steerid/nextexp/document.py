@@ -33,6 +33,9 @@ def _entry(p: NextPlan, c, eid: str) -> dict:
                          f"for the {c.purpose}" if c.purpose == "parameters" else c.purpose}
     u = level_unit(p)
     what = f"{c.voltage_V:g} {u} pulses of {c.hold_s:g} s both ways; "
+    if c.sweep is not None:
+        what = (f"a square sweep of +-{c.voltage_V:g} {u} half-waves from {c.sweep[0]:g} to {c.sweep[1]:g} Hz over "
+                f"{c.hold_s:g} s; ")
     return {"kind": c.kind, "id": eid, "start_rad": float(c.start_rad), "rate_hz": float(p.rate_hz),
             "sequence": [[float(v), float(d)] for v, d in c.sequence],
             "notes": what + (f"moves the motor shaft {c.span_rad:.3g} rad peak to peak on the model; for the "
@@ -113,6 +116,9 @@ def plan_lines(p: NextPlan) -> list[str]:
         if c.kind == "loaded-breakaway":
             lines.append(f"  record a slow ramp from rest at {c.start_rad:.4g} rad: {c.ramp_V_per_s:g} V/s for "
                          f"{c.duration_s:g} s ({c.purpose})")
+        elif c.sweep is not None:
+            lines.append(f"  record a square sweep of +-{c.voltage_V:g} {u}, {c.sweep[0]:g} to {c.sweep[1]:g} Hz over "
+                         f"{c.hold_s:g} s, from {c.start_rad:.4g} rad ({c.purpose})")
         elif c.kind == "closed-loop":
             lines.append(f"  record a closed-loop move of +-{c.voltage_V:g} rad about {c.start_rad:.4g} rad, each "
                          f"held {c.hold_s:g} s (the set's controller; {c.purpose})")

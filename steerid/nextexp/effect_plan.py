@@ -7,9 +7,8 @@ variables (the restored step levels, the shots' rounded starts; :func:`steerid.l
 prediction is S^-1 (s_y^2 S + L L') S^-1 from the model's sensitivities (:mod:`.fisher`'s central differences, the
 free initial speeds taken out by the Schur complement), S and the pulls L adding over experiments: a recording
 where the effect's torque changes most with its parameters (a spring's or gravity's at the ends of the travel,
-Stribeck's at the break-away) lowers their std most. The closed-loop logs are not counted (their windows'
-information would lower the std now: the prediction errs on the safe side there; a set of open-loop steps and
-ramps is predicted as diagnose fits it).
+Stribeck's at the break-away) lowers their std most. The set's closed-loop logs count as diagnose fits them: their
+logged voltage in diagnose's shooting windows (``window``), and so do closed-loop moves among the candidates.
 
 A parameter that may be negative (a centre, a zero angle, a constant load's direction) has no relative standard
 error: its std is predicted and reported, but the criterion (the worst relative std) counts only the others.

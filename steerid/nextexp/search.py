@@ -6,7 +6,14 @@ Candidates are what a steering rig runs without its position loop (docs/recordin
 set's log rate, for V from a sixth of the drive's limit to the limit and d from 0.25 to 2 s. A
 candidate is kept only where the model says it moves the axis (more than 20 encoder counts) and
 stays within the travel the set's own loaded experiments covered (a steering column has end
-stops: the start is placed so that the whole move lies inside that span, 5 % from its ends).
+stops: the start is placed so that the whole move lies inside that span, 5 % from its ends). Square sweeps
+(:func:`square_sweeps`: +-V half-waves rising from 1-2 Hz to 10-25 Hz over 2 or 4 s, an open-loop-step log the
+fit restores level by level) join them on a voltage-driven rig, for compliance and a two-body resonance; the
+travel cuts their low frequencies, and the criterion decides.
+
+A rig whose loaded experiments are closed-loop logs gets closed-loop moves with its own controller instead
+(:mod:`.moves`), and where a set with open-loop steps has a closed-loop log, its controller's moves and holds
+join the slow ramps as candidates for a diagnosis's effects and ties (diagnose fits the logs; fit-load does not).
 
 The prediction (:mod:`.fisher`): the covariance fit-load will report, s^2 (J'J)^-1, from the model's
 sensitivities on the set's experiments and the chosen ones, with s^2 the residual level predicted
@@ -70,6 +77,9 @@ MIN_COUNTS = 20                                  # a candidate must move the axi
 TRAVEL_MARGIN = 0.05
 MIN_GAIN = 0.01                                  # a step that lowers the criterion by less is not taken
 MAX_STEPS = 12
+SWEEP_LEVELS = (0.25, 0.5, 1.0)                  # square sweeps: of the drive's voltage limit
+SWEEP_BANDS = ((1.0, 10.0), (2.0, 25.0))         # Hz, rising
+SWEEP_S = (2.0, 4.0)
 PLACES = (0.0, 0.5, 1.0)                         # where in the travel a step runs, for a position-dependent torque
 
 
@@ -105,6 +115,8 @@ class Candidate:
         ``voltage_V`` the amplitude in rad, ``hold_s`` each hold).
     controller : dict or None
         ... and the set's controller block it runs with.
+    sweep : (float, float) or None
+        A square sweep's band (Hz, rising; ``hold_s`` its length): an open-loop-step log of +-V half-waves.
     """
 
     voltage_V: float
@@ -121,6 +133,7 @@ class Candidate:
     effect_info: object = None
     targets: tuple = ()
     controller: dict | None = None
+    sweep: tuple | None = None
 
     @property
     def duration_s(self) -> float:
@@ -280,26 +293,57 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
     lo, hi = travel
     room = (hi - lo) * (1 - 2 * TRAVEL_MARGIN)
     effort = plant.effort
-    out = []
+    inputs = []
     for frac in LEVELS:
         for hold in HOLDS_S:
             v = float(f"{frac * vmax:.3g}") if effort else round(frac * vmax, 2)
-            seq = ((0.0, REST_S[0]), (v, hold), (0.0, REST_S[1]), (-v, hold), (0.0, REST_S[2]))
-            dur = sum(d for _, d in seq)
-            t = np.arange(int(round(dur * rate)) + 1) / rate
-            _, th = _synthetic(model, seq, t, 0.0, "probe", effort)
-            span = float(np.ptp(th))
-            if not np.all(np.isfinite(th)) or span > room or (quantum and span < MIN_COUNTS * quantum):
-                continue
-            first = lo + TRAVEL_MARGIN * (hi - lo) - float(np.min(th))
-            last = hi - TRAVEL_MARGIN * (hi - lo) - float(np.max(th))
-            # (one place where the room left is a tenth of the travel or less: the places would hardly differ)
-            starts = sorted({first + f * (last - first) for f in places} if last - first > 0.1 * (hi - lo) else
-                            {first})
-            for start in starts:
-                c = _candidate(plant, x, model, seq, t, start, v, hold, quantum, sigma_u, window, travel)
-                if c is not None:
-                    out.append(c)
+            inputs.append((v, hold, ((0.0, REST_S[0]), (v, hold), (0.0, REST_S[1]), (-v, hold), (0.0, REST_S[2])),
+                           None))
+    if not effort:                               # square sweeps (compliance, a two-body resonance)
+        inputs += [(v, d, seq, band) for v, d, band, seq in square_sweeps(vmax, rate)]
+    out = []
+    for v, hold, seq, band in inputs:
+        dur = sum(d for _, d in seq)
+        t = np.arange(int(round(dur * rate)) + 1) / rate
+        _, th = _synthetic(model, seq, t, 0.0, "probe", effort)
+        span = float(np.ptp(th))
+        if not np.all(np.isfinite(th)) or span > room or (quantum and span < MIN_COUNTS * quantum):
+            continue
+        first = lo + TRAVEL_MARGIN * (hi - lo) - float(np.min(th))
+        last = hi - TRAVEL_MARGIN * (hi - lo) - float(np.max(th))
+        # (one place where the room left is a tenth of the travel or less: the places would hardly differ)
+        starts = sorted({first + f * (last - first) for f in places} if last - first > 0.1 * (hi - lo) else
+                        {first})
+        for start in starts:
+            c = _candidate(plant, x, model, seq, t, start, v, hold, quantum, sigma_u, window, travel)
+            if c is not None:
+                out.append(replace(c, sweep=band) if band is not None else c)
+    return out
+
+
+def square_sweeps(vmax: float, rate: float) -> list[tuple[float, float, tuple[float, float], tuple]]:
+    """Square sweeps an open-loop rig runs as an open-loop-step log: (level V, length s, (f_lo, f_hi) Hz, the
+    sequence), +-V half-waves whose frequency rises geometrically from f_lo to f_hi over the length, an even count
+    (as far one way as the other), each a whole number of log samples, between rests.
+
+    Examples
+    --------
+    >>> v, d, band, seq = square_sweeps(24.0, 200.0)[0]
+    >>> v, d, band, seq[0], seq[1], seq[-1]
+    (6.0, 2.0, (1.0, 10.0), (0.0, 0.2), (6.0, 0.5), (0.0, 0.5))
+    """
+    out = []
+    for frac in SWEEP_LEVELS:
+        v = round(frac * vmax, 2)
+        for f_lo, f_hi in SWEEP_BANDS:
+            for length in SWEEP_S:
+                halves, t, sign = [], 0.0, 1.0
+                while t < length or len(halves) % 2:
+                    f = f_lo * (f_hi / f_lo) ** min(t / length, 1.0)
+                    h = max(round(rate / (2 * f)), 1) / rate
+                    halves.append((sign * v, h))
+                    sign, t = -sign, t + h
+                out.append((v, length, (f_lo, f_hi), ((0.0, REST_S[0]), *halves, (0.0, REST_S[2]))))
     return out
 
 
