@@ -13,10 +13,8 @@ import yaml
 import steerid
 from steerid.core.simexp import SimExperiment, SimSet
 from steerid.io.writeset import write_set
-from steerid.models.params import Model, MotorParams
 from support import CONFIGS, EXAMPLE
-from support.reference_effects import ref_params, ref_simulate
-from support.reference_sets import CPR, N, draw_plant
+from support.reference_sets import CPR, draw_plant, fit_written
 from support.commands import run
 from support.open_loop import RATE, step as _step
 
@@ -25,14 +23,8 @@ WEAK = {"ol-a": [[0, 0.2], [5, 0.3], [0, 0.4], [-5, 0.3], [0, 0.4]],
 
 
 def _fit(tmp, name, plant, exps):
-    m = plant["motor"]
-    rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
-    folder = write_set(SimSet(name, rig, tuple(exps)), tmp / name)
-    motor = Model(MotorParams(kt=m["kt"], kg=m["kg"], R=m["R"], Jm=m["Jm"], b=m["b"], Tcf=m["Tcf"]), N)
-    rs = steerid.read_set(folder)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        return rs, steerid.fit_load(rs, motor)
+    rs, _, fit = fit_written(tmp, name, plant, exps)
+    return rs, fit
 
 
 def _case(tmp, seed):

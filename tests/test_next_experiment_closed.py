@@ -15,14 +15,14 @@ from steerid.core.load_data import make_shots, select
 from steerid.core.oe import fit_oe
 from steerid.core.plant import LOAD, FreeParameters, context
 from steerid.core.shots import pack
-from steerid.core.simexp import SimExperiment, SimSet
-from steerid.io.writeset import write_set
+from steerid.core.simexp import SimExperiment
 from steerid.load.fit import WINDOW_MAX_S, WINDOW_TAU
 from steerid.load.levels import level_covariance, with_levels
-from steerid.models.params import Extension, LoadParams, Model, MotorParams
+from steerid.models.params import Extension, LoadParams, Model
 from steerid.nextexp.search import next_experiment
 from support.commands import run
-from support.reference_sets import CPR, LOOP_RATE, N, ORIGINAL, PROFILE, _counts, draw_plant, run_loop
+from support.reference_sets import (LOOP_RATE, N, ORIGINAL, PROFILE, _counts, draw_plant, fit_written, motor_of,
+                                    read_written, run_loop)
 
 CTRL = {"kp": ORIGINAL[0], "ki": ORIGINAL[1], "kd": ORIGINAL[2], "rate_hz": LOOP_RATE,
         "profile": {"max_speed_rad_per_s": PROFILE[0], "max_accel_rad_per_s2": PROFILE[1]}}
@@ -36,30 +36,19 @@ def _log(plant, eid, targets, duration, theta0, rate=200.0) -> SimExperiment:
                          {"controller": CTRL})
 
 
-def _fit(tmp, name, plant, exps):
-    m = plant["motor"]
-    rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
-    folder = write_set(SimSet(name, rig, tuple(exps)), tmp / name)
-    motor = Model(MotorParams(kt=m["kt"], kg=m["kg"], R=m["R"], Jm=m["Jm"], b=m["b"], Tcf=m["Tcf"]), N)
-    rs = steerid.read_set(folder)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        return rs, folder, steerid.fit_load(rs, motor)
-
-
 def _case(tmp, seed):
     """One closed-loop log of a single +-20 rad move (6 s); the plan of 20 s; the plan's moves run on the plant."""
     plant = draw_plant(None, seed)
     rng = np.random.default_rng(700 + seed)
     th0 = float(rng.uniform(-10, 10))
     exps = [_log(plant, "cl-a", [(0.0, th0), (0.3, th0 + 20.0), (2.3, th0 - 20.0), (4.3, th0)], 6.0, th0)]
-    rs, folder, before = _fit(tmp, f"cl-{seed}", plant, exps)
+    rs, folder, before = fit_written(tmp, f"cl-{seed}", plant, exps)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         doc = steerid.next_experiment(rs, before, budget_s=20.0).to_dict()
     new = [_log(plant, e["id"], [tuple(p) for p in e["targets"]], e["duration_s"], e["start_rad"])
            for e in doc["experiments"]]
-    _, _, after = _fit(tmp, f"cl-{seed}-more", plant, exps + new)
+    _, _, after = fit_written(tmp, f"cl-{seed}-more", plant, exps + new)
     return plant, before, doc, after, folder
 
 
@@ -168,19 +157,17 @@ def test_a_found_effects_std_falls_as_predicted_with_closed_loop_moves(tmp_path,
     plan keeps the loop closed."""
     for seed in seeds:
         plant = draw_plant(cause, seed)
-        m = plant["motor"]
-        rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
         exps = [_log(plant, "cl-a", [(0.0, 0.0), (0.3, 10.0), (2.3, -10.0), (4.3, 0.0)], 6.0, 0.0)]
-        rs = steerid.read_set(write_set(SimSet(f"c{seed}", rig, tuple(exps)), tmp_path / f"{cause}-{seed}"))
-        motor = MotorParams(kt=m["kt"], kg=m["kg"], R=m["R"], Jm=m["Jm"], b=m["b"], Tcf=m["Tcf"])
-        truth = Model(motor, N, LoadParams(*plant["load"]), extensions=(Extension(cause, dict(plant["truth"])),))
+        rs, _ = read_written(f"c{seed}", plant, exps, tmp_path / f"{cause}-{seed}")
+        truth = Model(motor_of(plant), N, LoadParams(*plant["load"]),
+                      extensions=(Extension(cause, dict(plant["truth"])),))
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             found, std_now = _joint_fit(truth, cause, rs)
             plan = next_experiment(rs, found, 20.0, None, (cause,))
         assert plan.chosen and all(c.kind == "closed-loop" for c in plan.chosen)
         new = [_log(plant, f"new-{i}", c.targets, c.duration_s, c.start_rad) for i, c in enumerate(plan.chosen)]
-        rs2 = steerid.read_set(write_set(SimSet(f"c{seed}b", rig, tuple(exps + new)), tmp_path / f"{cause}-{seed}b"))
+        rs2, _ = read_written(f"c{seed}b", plant, exps + new, tmp_path / f"{cause}-{seed}b")
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             _, std_after = _joint_fit(found, cause, rs2)

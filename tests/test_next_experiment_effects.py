@@ -10,21 +10,18 @@ import warnings
 import numpy as np
 import pytest
 
-import steerid
 from steerid import effects
 from steerid.core.load_data import breakaway_data, make_shots, select
 from steerid.core.oe import fit_oe
 from steerid.core.plant import LOAD, FreeParameters, context
 from steerid.core.shots import pack
-from steerid.core.simexp import SimSet
-from steerid.io.writeset import write_set
 from steerid.load.levels import level_covariance, with_levels
-from steerid.models.params import Extension, LoadParams, Model, MotorParams
+from steerid.models.params import Extension, LoadParams, Model
 from steerid.nextexp.document import plan_doc
 from steerid.nextexp.search import next_experiment
 from steerid.simulation.plan import simulate_plan
 from support.open_loop import ramp as _ramp, step as _step
-from support.reference_sets import CPR, N, draw_plant
+from support.reference_sets import N, draw_plant, motor_of, read_written
 
 # a short set: pulses of one level both ways from one place in the steering range
 SET = {"ol-a": [[0, 0.2], [8, 0.25], [0, 0.4], [-8, 0.25], [0, 0.4]],
@@ -53,10 +50,8 @@ def _case(tmp, cause, seed):
     plant = draw_plant(cause, seed)
     rng = np.random.default_rng(300 + seed)
     exps = [_step(plant, eid, seq, 30.0, rng) for eid, seq in SET.items()]
-    m = plant["motor"]
-    rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
-    rs = steerid.read_set(write_set(SimSet(f"eff-{seed}", rig, tuple(exps)), tmp / f"{cause}-{seed}"))
-    motor = MotorParams(kt=m["kt"], kg=m["kg"], R=m["R"], Jm=m["Jm"], b=m["b"], Tcf=m["Tcf"])
+    rs, _ = read_written(f"eff-{seed}", plant, exps, tmp / f"{cause}-{seed}")
+    motor = motor_of(plant)
     truth = Model(motor, N, LoadParams(*plant["load"]), extensions=(Extension(cause, dict(plant["truth"])),))
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -65,7 +60,7 @@ def _case(tmp, cause, seed):
     new = [_ramp(plant, f"new-{i}", c.ramp_V_per_s, c.duration_s, c.start_rad, rng) if c.kind == "loaded-breakaway"
            else _step(plant, f"new-{i}", [list(s) for s in c.sequence], c.start_rad, rng)
            for i, c in enumerate(plan.chosen)]
-    rs2 = steerid.read_set(write_set(SimSet(f"eff2-{seed}", rig, tuple(exps + new)), tmp / f"{cause}-{seed}-after"))
+    rs2, _ = read_written(f"eff2-{seed}", plant, exps + new, tmp / f"{cause}-{seed}-after")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         _, std_after, x_after = _joint_fit(diagnosed, cause, rs2)

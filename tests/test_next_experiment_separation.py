@@ -9,17 +9,14 @@ import warnings
 import numpy as np
 import pytest
 
-import steerid
 from steerid.core.load_data import select
 from steerid.core.plant import simulate_model
-from steerid.core.simexp import SimSet
-from steerid.io.writeset import write_set
-from steerid.models.params import LoadParams, Model, MotorParams
+from steerid.models.params import LoadParams, Model
 from steerid.nextexp.discriminate import _rival
 from steerid.nextexp.document import plan_doc
 from steerid.nextexp.search import next_experiment
 from steerid.simulation.plan import simulate_plan
-from support.reference_sets import CPR, N, draw_plant
+from support.reference_sets import CPR, N, draw_plant, motor_of, read_written
 from support.open_loop import ramp as _ramp, step as _step
 
 # a short set that hardly tells the pairs apart: pulses of one level both ways from one place in the steering
@@ -39,10 +36,8 @@ def _case(tmp, cause, rival, start, seed):
     plant = draw_plant(cause, seed)
     rng = np.random.default_rng(300 + seed)
     exps = [_step(plant, eid, seq, 30.0, rng) for eid, seq in SET.items()]
-    m = plant["motor"]
-    rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
-    rs = steerid.read_set(write_set(SimSet(f"sep-{seed}", rig, tuple(exps)), tmp / f"sep-{seed}"))
-    motor = MotorParams(kt=m["kt"], kg=m["kg"], R=m["R"], Jm=m["Jm"], b=m["b"], Tcf=m["Tcf"])
+    rs, _ = read_written(f"sep-{seed}", plant, exps, tmp / f"sep-{seed}")
+    motor = motor_of(plant)
     J, b, Tc = plant["load"]
     base = Model(motor, N, LoadParams(J, b, Tc))
     data = select(rs, base).fitted

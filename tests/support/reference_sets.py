@@ -56,6 +56,27 @@ def draw_plant(effect: str | None, seed: int, also: str | None = None) -> dict:
     return plant
 
 
+def rig_of(plant: dict) -> dict:
+    """The rig facts of a set recorded on ``plant`` (its gear, encoder, drive limit and motor resistance)."""
+    return {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0,
+            "motor_resistance_ohm": plant["motor"]["R"]}
+
+
+def motor_of(plant: dict):
+    """The plant's true motor constants as steerid's MotorParams (what a perfect fit-motor would give)."""
+    from steerid.models.params import MotorParams
+    m = plant["motor"]
+    return MotorParams(kt=m["kt"], kg=m["kg"], R=m["R"], Jm=m["Jm"], b=m["b"], Tcf=m["Tcf"])
+
+
+def read_written(name: str, plant: dict, exps, folder):
+    """(the set of ``exps`` on ``plant``'s rig written to ``folder`` as a bench would, read back; the folder)."""
+    import steerid
+    from steerid.io.writeset import write_set
+    out = write_set(SimSet(name, rig_of(plant), tuple(exps)), folder)
+    return steerid.read_set(out), out
+
+
 def _counts(th, cpr: int = CPR):
     return np.floor(th * cpr / (2 * math.pi)).astype(np.int64)
 
@@ -182,10 +203,8 @@ def whole_set(effect: str | None, seed: int, also: str | None = None, motor_b: f
         m["tau"] = m["Jm"] * m["R"] / (m["R"] * motor_b + m["kt"] * m["kg"])
     rng = np.random.default_rng(2000 + seed)
     exps = _motor_experiments(plant, rng) + _loaded_experiments(plant, rng)
-    m = plant["motor"]
-    rig = {"gear_ratio": N, "encoder_counts_per_rev": CPR, "voltage_limit_V": 24.0, "motor_resistance_ohm": m["R"]}
     name = f"whole-{effect or 'clean'}-{seed}"
-    return SimSet(name, rig, tuple(exps)), plant
+    return SimSet(name, rig_of(plant), tuple(exps)), plant
 
 
 def effort_set(effect: str | None, seed: int, duration: float = 4.0) -> tuple[SimSet, dict]:
@@ -225,3 +244,15 @@ def effort_set(effect: str | None, seed: int, duration: float = 4.0) -> tuple[Si
     rig = {"gear_ratio": 1.0, "encoder_counts_per_rev": CPR}
     plant = {"load": (J, b, Tc), "truth": truth, "effects": [effect] if effect else []}
     return SimSet(f"effort-{effect or 'clean'}-{seed}", rig, tuple(exps)), plant
+
+
+def fit_written(tmp, name: str, plant: dict, exps):
+    """(the set, its folder, fit-load on it with the plant's true motor constants) of ``exps`` written under ``tmp``
+    (warnings silenced: a weak set's fit says what it lacks)."""
+    import warnings
+    import steerid
+    from steerid.models.params import Model
+    rs, folder = read_written(name, plant, exps, tmp / name)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        return rs, folder, steerid.fit_load(rs, Model(motor_of(plant), N))
