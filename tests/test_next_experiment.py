@@ -143,6 +143,10 @@ def test_a_constant_load_and_friction_per_direction_are_said_not_separable(const
     d = res["diagnose"]["diagnosis"]
     assert d["cause"] == "constant-load" and "asymmetric-friction" in d["ties"]
     assert "steerid next-experiment --model diagnosis.yaml proposes the step" in d["verdict"]   # the tie names it
+    # the cause's and its tie's stds count the errors in variables; the other candidates' say they do not
+    basis = {c["name"]: c["std_basis"] for c in d["candidates"] if c["status"] == "fitted"}
+    assert basis["constant-load"] == basis["asymmetric-friction"] == "errors in variables", basis
+    assert {b for n, b in basis.items() if n not in ("constant-load", "asymmetric-friction")} <= {"white noise"}
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         plan = steerid.next_experiment(res["set"], tmp / "diagnosis.yaml", budget_s=20).to_dict()

@@ -44,6 +44,7 @@ class OEFit:
     s0: np.ndarray | None = None  # every shot's start in the slack (backlash), else None
     full: FitResult | None = None  # every unknown (parameters, then initial states), with the Jacobian
     bounds: tuple[np.ndarray, np.ndarray] | None = None   # of every unknown
+    eiv: bool = False            # result's std counts the errors in variables (steerid.load.levels), not white only
 
     def without(self, shots_out, clip: bool = False) -> np.ndarray | None:
         """The physical parameters refitted without ``shots_out`` (shots of ``packed``), by one

@@ -20,6 +20,7 @@ def _candidate(c: Candidate) -> dict:
             out["negligible"] = True        # the fitted parameters leave the effect off
         out["parameters"] = {k: float(v) for k, v in c.parameters.items()}
         out["std"] = {k: float(v) for k, v in c.std.items()}
+        out["std_basis"] = c.std_basis
         if c.removes:
             out["removes"] = list(c.removes)
     return out

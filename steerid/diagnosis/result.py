@@ -64,6 +64,10 @@ class Candidate:
         Its parameters leave the effect off: any gain is the load terms'.
     explained : float | None
         Share of the base's held-out squared error above noise it removes.
+    std_basis : str
+        What ``std`` counts: "errors in variables" (the white noise's share plus the restored levels', the
+        rounded starts' and an effort log's input noise, as fit-load's; the cause, its ties, a found pair) or
+        "white noise" (s^2 (J'J)^-1 alone, smaller: the other candidates).
     """
     name: str
     status: str                      # "fitted" or why it was not tried
@@ -78,6 +82,7 @@ class Candidate:
     removes: tuple[str, ...] = ()    # residual structures it removes
     negligible: bool = False         # its parameters leave the effect off: any gain is the load terms'
     explained: float | None = None   # share of the base's held-out squared error above noise it removes
+    std_basis: str = "white noise"
 
 
 @dataclass(frozen=True, eq=False)

@@ -468,6 +468,10 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         fits[winner.name] = st, f = _with_eiv(search, *_converged(search, *fits[winner.name]))
         after_an = analyse(search.series(f.theta, f.speed))
         cands[at] = winner = replace(_refreshed(winner, st, f), removes=_removes(base_an, after_an))
+    for name in ties:             # (what next-experiment weighs against the cause: their stds counted as the cause's)
+        k = next(i for i, c in enumerate(cands) if c.name == name)
+        fits[name] = st_t, f_t = _with_eiv(search, *fits[name])
+        cands[k] = _refreshed(cands[k], st_t, f_t)
     _rank(cands, {c.name: i for i, c in enumerate(qual)})
     label = "base model" if not found else "base + " + " + ".join(found)
     rnd = Round(label, base_cv.rms, tuple(cands), winner.name if winner else None, ties, base_an, after_an)
@@ -492,7 +496,12 @@ def _with_eiv(search: _Search, st: _Structure, f: OEFit) -> tuple[_Structure, OE
     levels, the shots' rounded starts, an effort log's input noise). The white part alone was 5 to 40 times smaller
     than the found effect's error against the truth on short sets of restored steps (tests/test_next_experiment_effects.py)."""
     eiv = level_covariance(st.plant, search.data, f, search.quantum)
-    return st, replace(f, result=with_levels(f.result, eiv, search.quantum))
+    return st, replace(f, result=with_levels(f.result, eiv, search.quantum), eiv=eiv is not None)
+
+
+def _basis(f: OEFit) -> str:
+    """What a fit's standard errors count (:attr:`Candidate.std_basis`)."""
+    return "errors in variables" if f.eiv else "white noise"
 
 
 def _own(st: _Structure, f: OEFit, name: str) -> tuple[dict, dict]:
@@ -503,9 +512,9 @@ def _own(st: _Structure, f: OEFit, name: str) -> tuple[dict, dict]:
 
 
 def _refreshed(c: Candidate, st: _Structure, f: OEFit) -> Candidate:
-    """Candidate ``c``'s parameters, stds and in-sample RMS from its fit ``f``."""
+    """Candidate ``c``'s parameters, stds (and what they count) and in-sample RMS from its fit ``f``."""
     params, stds = _own(st, f, c.name)
-    return replace(c, parameters=params, std=stds, rms=f.result.rms)
+    return replace(c, parameters=params, std=stds, rms=f.result.rms, std_basis=_basis(f))
 
 
 def _by_heldout(qual: list) -> list:
@@ -665,7 +674,7 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     w = qual[0]
     st, f = pfits[w.name] = _with_eiv(search, *pfits[w.name])
     cands[cands.index(w)] = replace(w, std={f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.std)
-                                            if nm[0] in w.name.split(" + ")})
+                                            if nm[0] in w.name.split(" + ")}, std_basis=_basis(f))
     return tuple(cands), pfits[w.name], cvs[w.name]
 
 
