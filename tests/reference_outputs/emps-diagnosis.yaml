@@ -29,6 +29,7 @@ diagnosis:
     std:
       viscous_pos: 0.129156
       viscous_neg: 0.139281
+    std_basis: errors in variables
   - name: asymmetric-friction
     status: fitted
     score:
@@ -45,6 +46,7 @@ diagnosis:
     std:
       coulomb_pos: 0.0207982
       coulomb_neg: 0.0225137
+    std_basis: white noise
   - name: constant-load
     status: fitted
     score:
@@ -59,6 +61,7 @@ diagnosis:
       load: -3.43078
     std:
       load: 0.0066242
+    std_basis: white noise
   - name: centering-spring
     status: fitted
     score:
@@ -75,6 +78,7 @@ diagnosis:
     std:
       stiffness: 0.129402
       center: 0.0016025
+    std_basis: white noise
   - name: compliance
     status: fitted
     score:
@@ -93,6 +97,7 @@ diagnosis:
       stiffness: 17526.6
       damping: 31.0915
       inertia_share: 0.0193827
+    std_basis: white noise
   - name: dead-time
     status: fitted
     score:
@@ -107,6 +112,7 @@ diagnosis:
       delay: 0.000130009
     std:
       delay: 0.000139772
+    std_basis: white noise
   - name: backlash
     status: fitted
     score:
@@ -123,6 +129,7 @@ diagnosis:
     std:
       backlash: 1.40235e-05
       inertia_share: 0.0122711
+    std_basis: white noise
   - name: stribeck
     status: fitted
     score:
@@ -139,6 +146,7 @@ diagnosis:
     std:
       static_friction: 12.2516
       stribeck_speed: 0.00336742
+    std_basis: white noise
   - name: cogging
     status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
       through the screw pitch, which the rig file does not give'
@@ -196,6 +204,7 @@ diagnosis:
       std:
         viscous_pos: 0.129156
         viscous_neg: 0.139281
+      std_basis: errors in variables
     - name: asymmetric-friction
       status: fitted
       score:
@@ -212,6 +221,7 @@ diagnosis:
       std:
         coulomb_pos: 0.0207982
         coulomb_neg: 0.0225137
+      std_basis: white noise
     - name: constant-load
       status: fitted
       score:
@@ -226,6 +236,7 @@ diagnosis:
         load: -3.43078
       std:
         load: 0.0066242
+      std_basis: white noise
     - name: centering-spring
       status: fitted
       score:
@@ -242,6 +253,7 @@ diagnosis:
       std:
         stiffness: 0.129402
         center: 0.0016025
+      std_basis: white noise
     - name: compliance
       status: fitted
       score:
@@ -260,6 +272,7 @@ diagnosis:
         stiffness: 17526.6
         damping: 31.0915
         inertia_share: 0.0193827
+      std_basis: white noise
     - name: dead-time
       status: fitted
       score:
@@ -274,6 +287,7 @@ diagnosis:
         delay: 0.000130009
       std:
         delay: 0.000139772
+      std_basis: white noise
     - name: backlash
       status: fitted
       score:
@@ -290,6 +304,7 @@ diagnosis:
       std:
         backlash: 1.40235e-05
         inertia_share: 0.0122711
+      std_basis: white noise
     - name: stribeck
       status: fitted
       score:
@@ -306,6 +321,7 @@ diagnosis:
       std:
         static_friction: 12.2516
         stribeck_speed: 0.00336742
+      std_basis: white noise
     - name: cogging
       status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
         through the screw pitch, which the rig file does not give'
@@ -336,6 +352,7 @@ diagnosis:
       std:
         stiffness: 0.0442403
         center: 0.00312251
+      std_basis: white noise
     - name: asymmetric-friction
       status: fitted
       score:
@@ -352,6 +369,7 @@ diagnosis:
       std:
         coulomb_pos: 0.0135956
         coulomb_neg: 0.014031
+      std_basis: white noise
     - name: constant-load
       status: fitted
       score:
@@ -367,6 +385,7 @@ diagnosis:
         load: -0.202348
       std:
         load: 0.00886749
+      std_basis: white noise
     - name: dead-time
       status: fitted
       score:
@@ -382,6 +401,7 @@ diagnosis:
         delay: 8.5199e-10
       std:
         delay: 3.05959e-05
+      std_basis: white noise
     - name: stribeck
       status: fitted
       score:
@@ -398,6 +418,7 @@ diagnosis:
       std:
         static_friction: 1.31014
         stribeck_speed: 0.000145256
+      std_basis: white noise
     - name: compliance
       status: fitted
       score:
@@ -416,6 +437,7 @@ diagnosis:
         stiffness: 77079700.0
         damping: 60030.2
         inertia_share: 0.158802
+      std_basis: white noise
     - name: backlash
       status: fitted
       score:
@@ -432,6 +454,7 @@ diagnosis:
       std:
         backlash: 1.70488e-06
         inertia_share: 0.00959209
+      std_basis: white noise
     - name: cogging
       status: 'not tried: a linear axis logs metres: its detents'' period is the motor''s per revolution
         through the screw pitch, which the rig file does not give'

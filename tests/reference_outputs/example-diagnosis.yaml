@@ -25,6 +25,7 @@ diagnosis:
       backlash: 0.00148834
     std:
       backlash: 0.000146802
+    std_basis: white noise
   - name: gravity
     status: fitted
     score:
@@ -42,6 +43,7 @@ diagnosis:
     std:
       gravity_torque: 5.70832e-07
       zero_angle: 0.0507822
+    std_basis: white noise
   - name: asymmetric-viscous
     status: fitted
     score:
@@ -59,6 +61,7 @@ diagnosis:
     std:
       viscous_pos: 7.05062e-08
       viscous_neg: 1.22182e-07
+    std_basis: white noise
   - name: dead-time
     status: fitted
     score:
@@ -74,6 +77,7 @@ diagnosis:
       delay: 4.85065e-05
     std:
       delay: 8.37104e-06
+    std_basis: white noise
   - name: asymmetric-friction
     status: fitted
     score:
@@ -91,6 +95,7 @@ diagnosis:
     std:
       coulomb_pos: 7.57589e-07
       coulomb_neg: 1.03705e-06
+    std_basis: white noise
   - name: constant-load
     status: fitted
     score:
@@ -106,6 +111,7 @@ diagnosis:
       load: 1.81681e-06
     std:
       load: 3.58399e-07
+    std_basis: white noise
   - name: centering-spring
     status: fitted
     score:
@@ -123,6 +129,7 @@ diagnosis:
     std:
       stiffness: 4.56353e-08
       center: 2576.73
+    std_basis: white noise
   - name: inductance
     status: fitted
     score:
@@ -138,6 +145,7 @@ diagnosis:
       inductance: 3.19397e-09
     std:
       inductance: 7.37821e-18
+    std_basis: white noise
   - name: compliance
     status: fitted
     score:
@@ -155,6 +163,7 @@ diagnosis:
     std:
       stiffness: 0.200134
       damping: 0.00074212
+    std_basis: white noise
   - name: stribeck
     status: fitted
     score:
@@ -172,6 +181,7 @@ diagnosis:
     std:
       static_friction: 1.0961e-14
       stribeck_speed: 6.40066e-15
+    std_basis: white noise
   - name: cogging
     status: 'not tried: no periodic structure in the base model''s residual (the speed residual by the
       angle modulo 2 pi / n, n = 1-36 per revolution); tried at the period its ripple hints at when nothing
@@ -236,6 +246,7 @@ diagnosis:
         backlash: 0.00148834
       std:
         backlash: 0.000146802
+      std_basis: white noise
     - name: gravity
       status: fitted
       score:
@@ -253,6 +264,7 @@ diagnosis:
       std:
         gravity_torque: 5.70832e-07
         zero_angle: 0.0507822
+      std_basis: white noise
     - name: asymmetric-viscous
       status: fitted
       score:
@@ -270,6 +282,7 @@ diagnosis:
       std:
         viscous_pos: 7.05062e-08
         viscous_neg: 1.22182e-07
+      std_basis: white noise
     - name: dead-time
       status: fitted
       score:
@@ -285,6 +298,7 @@ diagnosis:
         delay: 4.85065e-05
       std:
         delay: 8.37104e-06
+      std_basis: white noise
     - name: asymmetric-friction
       status: fitted
       score:
@@ -302,6 +316,7 @@ diagnosis:
       std:
         coulomb_pos: 7.57589e-07
         coulomb_neg: 1.03705e-06
+      std_basis: white noise
     - name: constant-load
       status: fitted
       score:
@@ -317,6 +332,7 @@ diagnosis:
         load: 1.81681e-06
       std:
         load: 3.58399e-07
+      std_basis: white noise
     - name: centering-spring
       status: fitted
       score:
@@ -334,6 +350,7 @@ diagnosis:
       std:
         stiffness: 4.56353e-08
         center: 2576.73
+      std_basis: white noise
     - name: inductance
       status: fitted
       score:
@@ -349,6 +366,7 @@ diagnosis:
         inductance: 3.19397e-09
       std:
         inductance: 7.37821e-18
+      std_basis: white noise
     - name: compliance
       status: fitted
       score:
@@ -366,6 +384,7 @@ diagnosis:
       std:
         stiffness: 0.200134
         damping: 0.00074212
+      std_basis: white noise
     - name: stribeck
       status: fitted
       score:
@@ -383,6 +402,7 @@ diagnosis:
       std:
         static_friction: 1.0961e-14
         stribeck_speed: 6.40066e-15
+      std_basis: white noise
     - name: cogging
       status: 'not tried: no periodic structure in the base model''s residual (the speed residual by the
         angle modulo 2 pi / n, n = 1-36 per revolution); tried at the period its ripple hints at when
