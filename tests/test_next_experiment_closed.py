@@ -174,3 +174,19 @@ def test_a_found_effects_std_falls_as_predicted_with_closed_loop_moves(tmp_path,
         for k, a, b in zip(plan.effect_names, plan.effect_std_now, plan.effect_std_after):
             assert a == pytest.approx(std_now[k], rel=0.02), (seed, k)
             assert 0.7 <= std_after[k] / b <= 1.3, (seed, k, std_after[k], b)
+
+
+def test_a_move_chosen_to_separate_two_causes_keeps_its_description(cases):
+    """A plan entry's notes say what the operator runs and why: for a move chosen to separate a pair, both (the
+    purpose once replaced the whole note)."""
+    from dataclasses import replace
+    from steerid.nextexp.document import plan_doc, plan_lines
+    _, before, _, _, folder = cases[0]
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        plan = next_experiment(steerid.read_set(folder), before.model, 10.0)
+    why = "separates constant-load from centering-spring"
+    plan = replace(plan, chosen=(replace(plan.chosen[0], purpose=why),))
+    note = plan_doc(plan, "cl")["experiments"][0]["notes"]
+    assert note.startswith("the position loop closed with the set's controller: a move of") and note.endswith(why)
+    assert any(why in line and "closed-loop move" in line for line in plan_lines(plan))

@@ -16,6 +16,11 @@ def level_unit(p: NextPlan) -> str:
     return "N" if p.rig.get("axis") == "linear" else "N m"
 
 
+def _pos(p: NextPlan) -> str:
+    """The unit of a position in the plan: m on a linear axis, else rad at the motor shaft."""
+    return "m" if p.rig.get("axis") == "linear" else "rad (motor shaft)"
+
+
 def _entry(p: NextPlan, c, eid: str) -> dict:
     """Candidate ``c`` as an entry of simulate's plan: an open-loop step or effort pulse's ``sequence``, a slow
     ramp's ``ramp_V_per_s`` and ``duration_s`` (a loaded-breakaway)."""
@@ -28,9 +33,9 @@ def _entry(p: NextPlan, c, eid: str) -> dict:
         return {"kind": c.kind, "id": eid, "start_rad": float(c.start_rad), "rate_hz": float(p.rate_hz),
                 "duration_s": float(c.duration_s), "controller": dict(c.controller or {}),
                 "targets": [[float(a), float(b)] for a, b in c.targets],
-                "notes": f"the position loop closed with the set's controller: a move of {c.voltage_V:g} rad (motor "
-                         f"shaft) out from {c.start_rad:.4g} rad and back, both ways, each held {c.hold_s:g} s; "
-                         f"for the {c.purpose}" if c.purpose == "parameters" else c.purpose}
+                "notes": f"the position loop closed with the set's controller: a move of {c.voltage_V:g} out from "
+                         f"{c.start_rad:.4g} {_pos(p)} and back, both ways, each held {c.hold_s:g} s; "
+                         + (f"for the {c.purpose}" if c.purpose == "parameters" else c.purpose)}
     u = level_unit(p)
     what = f"{c.voltage_V:g} {u} pulses of {c.hold_s:g} s both ways; "
     if c.sweep is not None:
@@ -120,7 +125,7 @@ def plan_lines(p: NextPlan) -> list[str]:
             lines.append(f"  record a square sweep of +-{c.voltage_V:g} {u}, {c.sweep[0]:g} to {c.sweep[1]:g} Hz over "
                          f"{c.hold_s:g} s, from {c.start_rad:.4g} rad ({c.purpose})")
         elif c.kind == "closed-loop":
-            lines.append(f"  record a closed-loop move of +-{c.voltage_V:g} rad about {c.start_rad:.4g} rad, each "
+            lines.append(f"  record a closed-loop move of +-{c.voltage_V:g} about {c.start_rad:.4g} {_pos(p)}, each "
                          f"held {c.hold_s:g} s (the set's controller; {c.purpose})")
         else:
             kinds[(c.voltage_V, c.hold_s)] = kinds.get((c.voltage_V, c.hold_s), 0) + 1
