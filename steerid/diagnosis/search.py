@@ -227,10 +227,12 @@ class _Search:
 
     def series(self, th: np.ndarray, om: np.ndarray) -> list[Series]:
         """The residual analysis' series: every experiment but the closed-loop logs, whose input is made
-        from the error itself (feedback confounds every input-conditioned bin and cross-correlation)."""
+        from the error itself (feedback confounds every input-conditioned bin and cross-correlation), unless the
+        set has nothing else (a closed-loop rig: its logs are all the evidence there is)."""
+        only_closed = all(d.kind == "closed-loop" for d in self.data)
         out = []
         for d in self.data:
-            if d.kind == "closed-loop":
+            if d.kind == "closed-loop" and not only_closed:
                 continue
             T, W = per_experiment(self.packed, d, th, om)
             out.append(Series(d.t, d.u, d.y, d.st.speed, T, W))
