@@ -44,3 +44,24 @@ def test_a_clean_closed_loop_rig_is_adequate_from_the_files(tmp_path):
     assert p.returncode == 0, p.stderr
     d = yaml.safe_load((tmp_path / "diagnosis.yaml").read_text())["diagnosis"]
     assert d["cause"] == "none" and d["effects"] == []
+
+
+def test_the_examples_closed_loop_log_beside_its_ramp_is_adequate(tmp_path):
+    """The shipped example without its open-loop steps: one closed-loop log and the loaded break-away ramp. Held
+    out whole, the log was predicted by a fit of the ramp alone and the verdict was `unexplained` (9 noise floors,
+    no structure); its windows are now split as a single long log's, the ramp always in the fit: `none` (held-out
+    RMS 0.00063 rad, noise floor 0.001)."""
+    import shutil
+    from support import EXAMPLE, ROOT
+    folder = tmp_path / "closed-only"
+    shutil.copytree(EXAMPLE, folder)
+    man = yaml.safe_load((folder / "manifest.yaml").read_text())
+    man["experiments"] = [e for e in man["experiments"] if e["kind"] != "open-loop-step"]
+    (folder / "manifest.yaml").write_text(yaml.safe_dump(man, sort_keys=False))
+    rs = steerid.read_set(folder)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        fit = steerid.fit_load(rs, ROOT / "tests" / "reference_outputs" / "example-motor.yaml")
+        d = steerid.diagnose(rs, fit).to_dict()["diagnosis"]
+    assert d["cause"] == "none", d["verdict"]
+    assert "beside break-away ramps" in d["gain"]["measure"]

@@ -171,9 +171,19 @@ class _Search:
         # one unit too), else the windows of the long logs
         self.by_exp = any(d.kind in SINGLE_SHOT for d in data)
         ids = [d.id for d in data]
+        # one long log beside loaded break-away ramps only: held out whole, it would be predicted by a fit of the
+        # ramps alone (rest to a break-away: no inertia, little viscous friction), so its windows are split as a
+        # single long log's, the ramps always in the fit
+        main = [d for d in data if d.kind != "loaded-breakaway"]
+        self.kept = tuple(s for s in self.shots if s.exp not in {d.id for d in main}) \
+            if len(main) == 1 and main[0].kind not in SINGLE_SHOT and len(main) < len(data) else None
         if holdout:
             self.folds = [tuple(h for h in holdout)]
             self.fold_text = f"held out: {', '.join(holdout)}"
+        elif self.kept is not None:
+            self.folds, self.by_exp = [], False
+            self.fold_text = (f"one long log ({main[0].id}) beside break-away ramps: fit on half of its windows and "
+                              "the ramps, predict the other half")
         elif len(ids) >= 2:
             k = min(len(ids), MAX_FOLDS)
             self.folds = [tuple(ids[i::k]) for i in range(k)]
@@ -198,9 +208,11 @@ class _Search:
                 if train and test:
                     yield train, test
         else:
-            h = len(self.shots) // 2
-            yield self.shots[h:], self.shots[:h]
-            yield self.shots[:h], self.shots[h:]
+            kept = self.kept or ()
+            own = [s for s in self.shots if s not in kept] if kept else list(self.shots)
+            h = len(own) // 2
+            yield [*kept, *own[h:]], own[:h]
+            yield [*kept, *own[:h]], own[h:]
 
     def cv(self, st: _Structure, full: OEFit) -> _CV:
         """Held-out errors of structure ``st``: each fold refit by one Gauss-Newton step from the fit on
