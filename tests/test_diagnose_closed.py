@@ -10,14 +10,13 @@ import yaml
 
 import steerid
 from support.commands import run
-from support.reference_sets import draw_plant, fit_written
-from test_next_experiment_closed import _log
+from support.reference_sets import closed_loop_move, draw_plant, fit_written
 
 
 def _set(tmp, cause, seed):
     plant = draw_plant(cause, seed)
-    exps = [_log(plant, "cl-a", [(0.0, 0.0), (0.3, 20.0), (4.3, -20.0), (8.3, 0.0)], 12.0, 0.0),
-            _log(plant, "cl-b", [(0.0, 5.0), (0.3, 30.0), (4.3, -10.0), (8.3, 5.0)], 12.0, 5.0)]
+    exps = [closed_loop_move(plant, "cl-a", [(0.0, 0.0), (0.3, 20.0), (4.3, -20.0), (8.3, 0.0)], 12.0, 0.0),
+            closed_loop_move(plant, "cl-b", [(0.0, 5.0), (0.3, 30.0), (4.3, -10.0), (8.3, 5.0)], 12.0, 5.0)]
     rs, folder, fit = fit_written(tmp, f"{cause or 'clean'}-{seed}", plant, exps)
     return plant, rs, folder, fit
 

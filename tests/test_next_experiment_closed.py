@@ -15,25 +15,14 @@ from steerid.core.load_data import make_shots, select
 from steerid.core.oe import fit_oe
 from steerid.core.plant import LOAD, FreeParameters, context
 from steerid.core.shots import pack
-from steerid.core.simexp import SimExperiment
 from steerid.load.fit import WINDOW_MAX_S, WINDOW_TAU
 from steerid.load.levels import level_covariance, with_levels
 from steerid.models.params import Extension, LoadParams, Model
 from steerid.nextexp.search import next_experiment
 from support.commands import run
-from support.reference_sets import (LOOP_RATE, N, ORIGINAL, PROFILE, _counts, draw_plant, fit_written, motor_of,
-                                    read_written, run_loop)
+from support.reference_sets import (CONTROLLER as CTRL, N, closed_loop_move, draw_plant, fit_written, motor_of,
+                                    read_written)
 
-CTRL = {"kp": ORIGINAL[0], "ki": ORIGINAL[1], "kd": ORIGINAL[2], "rate_hz": LOOP_RATE,
-        "profile": {"max_speed_rad_per_s": PROFILE[0], "max_accel_rad_per_s2": PROFILE[1]}}
-
-
-def _log(plant, eid, targets, duration, theta0, rate=200.0) -> SimExperiment:
-    """The rig's position loop (its original controller, 20 Hz, trapezoidal profile) on the reference plant."""
-    t, r, y, u = run_loop(plant, ORIGINAL, targets, duration, 1.0 / rate, theta0=theta0)
-    return SimExperiment(eid, "closed-loop", f"loaded/{eid}.csv",
-                         {"time_s": t, "reference_rad": r, "position_counts": _counts(y), "voltage_V": u},
-                         {"controller": CTRL})
 
 
 def _case(tmp, seed):
@@ -41,12 +30,12 @@ def _case(tmp, seed):
     plant = draw_plant(None, seed)
     rng = np.random.default_rng(700 + seed)
     th0 = float(rng.uniform(-10, 10))
-    exps = [_log(plant, "cl-a", [(0.0, th0), (0.3, th0 + 20.0), (2.3, th0 - 20.0), (4.3, th0)], 6.0, th0)]
+    exps = [closed_loop_move(plant, "cl-a", [(0.0, th0), (0.3, th0 + 20.0), (2.3, th0 - 20.0), (4.3, th0)], 6.0, th0)]
     rs, folder, before = fit_written(tmp, f"cl-{seed}", plant, exps)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         doc = steerid.next_experiment(rs, before, budget_s=20.0).to_dict()
-    new = [_log(plant, e["id"], [tuple(p) for p in e["targets"]], e["duration_s"], e["start_rad"])
+    new = [closed_loop_move(plant, e["id"], [tuple(p) for p in e["targets"]], e["duration_s"], e["start_rad"])
            for e in doc["experiments"]]
     _, _, after = fit_written(tmp, f"cl-{seed}-more", plant, exps + new)
     return plant, before, doc, after, folder
@@ -157,7 +146,7 @@ def test_a_found_effects_std_falls_as_predicted_with_closed_loop_moves(tmp_path,
     plan keeps the loop closed."""
     for seed in seeds:
         plant = draw_plant(cause, seed)
-        exps = [_log(plant, "cl-a", [(0.0, 0.0), (0.3, 10.0), (2.3, -10.0), (4.3, 0.0)], 6.0, 0.0)]
+        exps = [closed_loop_move(plant, "cl-a", [(0.0, 0.0), (0.3, 10.0), (2.3, -10.0), (4.3, 0.0)], 6.0, 0.0)]
         rs, _ = read_written(f"c{seed}", plant, exps, tmp_path / f"{cause}-{seed}")
         truth = Model(motor_of(plant), N, LoadParams(*plant["load"]),
                       extensions=(Extension(cause, dict(plant["truth"])),))
@@ -166,7 +155,8 @@ def test_a_found_effects_std_falls_as_predicted_with_closed_loop_moves(tmp_path,
             found, std_now = _joint_fit(truth, cause, rs)
             plan = next_experiment(rs, found, 20.0, None, (cause,))
         assert plan.chosen and all(c.kind == "closed-loop" for c in plan.chosen)
-        new = [_log(plant, f"new-{i}", c.targets, c.duration_s, c.start_rad) for i, c in enumerate(plan.chosen)]
+        new = [closed_loop_move(plant, f"new-{i}", c.targets, c.duration_s, c.start_rad)
+               for i, c in enumerate(plan.chosen)]
         rs2, _ = read_written(f"c{seed}b", plant, exps + new, tmp_path / f"{cause}-{seed}b")
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")

@@ -5,9 +5,10 @@ shooting windows (docs/fit-load.md), and the rig is one whose position loop the 
 autonomous car's steering column). The candidates there are what that rig runs: moves of the position reference
 with the set's own controller (its gains, rate, profile), out and back both ways about the middle of the travel
 the set covered: a rest, +A held for h seconds, back, -A for h, back, for A from a tenth of the room to all of it
-and h of 0.5, 1, 2 and 4 s (a hold at the ends of the travel, where a spring or gravity pulls most, is the longest). Each is simulated in closed loop on the model (the PID, its encoder, the drive's limit:
-:func:`steerid.core.pid.simulate_closed_loop`, what ``simulate`` runs for the plan entry), and the fit sees its
-logged voltage as the input, in the same windows as the set's logs.
+and h of 0.5, 1, 2 and 4 s (the longest holds the ends of the travel, where a spring or gravity pulls most,
+while the integral action settles). Each is simulated in closed loop on the model (the PID, its encoder, the
+drive's limit: :func:`steerid.core.pid.simulate_closed_loop`, what ``simulate`` runs for the plan entry), and the
+fit sees its logged voltage as the input, in the same windows as the set's logs.
 
 An open-loop step is not proposed on such a rig: with one in the set, fit-load would fit the open-loop steps and
 keep the closed-loop logs for validation only, so the information now would not add to it.

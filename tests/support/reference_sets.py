@@ -256,3 +256,17 @@ def fit_written(tmp, name: str, plant: dict, exps):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         return rs, folder, steerid.fit_load(rs, Model(motor_of(plant), N))
+
+
+CONTROLLER = {"kp": ORIGINAL[0], "ki": ORIGINAL[1], "kd": ORIGINAL[2], "rate_hz": LOOP_RATE,
+              "profile": {"max_speed_rad_per_s": PROFILE[0], "max_accel_rad_per_s2": PROFILE[1]}}
+
+
+def closed_loop_move(plant: dict, eid: str, targets, duration: float, theta0: float, rate: float = 200.0
+                     ) -> SimExperiment:
+    """A closed-loop log of ``targets`` ([time_s, position_rad] pairs) for ``duration`` s from ``theta0``: the rig's
+    position loop (its original controller, 20 Hz, trapezoidal profile) on the reference plant."""
+    t, r, y, u = run_loop(plant, ORIGINAL, targets, duration, 1.0 / rate, theta0=theta0)
+    return SimExperiment(eid, "closed-loop", f"loaded/{eid}.csv",
+                         {"time_s": t, "reference_rad": r, "position_counts": _counts(y), "voltage_V": u},
+                         {"controller": CONTROLLER})
