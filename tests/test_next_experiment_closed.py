@@ -10,16 +10,11 @@ import pytest
 import yaml
 
 import steerid
-from steerid import effects
-from steerid.core.load_data import make_shots, select
-from steerid.core.oe import fit_oe
-from steerid.core.plant import LOAD, FreeParameters, context
-from steerid.core.shots import pack
-from steerid.load.fit import WINDOW_MAX_S, WINDOW_TAU
-from steerid.load.levels import level_covariance, with_levels
+from steerid.core.load_data import select
 from steerid.models.params import Extension, LoadParams, Model
 from steerid.nextexp.search import next_experiment
 from support.commands import run
+from support.found_effect import found_effect_fit
 from support.reference_sets import (CONTROLLER as CTRL, N, closed_loop_move, draw_plant, fit_written, motor_of,
                                     read_written)
 
@@ -122,20 +117,11 @@ def test_the_command_writes_a_closed_loop_plan_simulate_runs(cases, tmp_path):
 
 def _joint_fit(model, cause, rs):
     """The effect with the load terms free, as diagnose's final fit on a closed-loop log: its logged voltage in
-    diagnose's windows (WINDOW_TAU time constants, at most WINDOW_MAX_S), the std with the errors in variables."""
+    diagnose's windows, the std with the errors in variables: (the model, std by 'effect.parameter')."""
     loaded = select(rs, model)
-    data = loaded.fitted + loaded.validation
-    q = rs.rig.position_quantum
-    names = [(LOAD, k) for k in effects.load_terms([cause])] + [(cause, k) for k in model.extension(cause).parameters]
-    plant = FreeParameters(model, False, names, context(model, False))
-    x0 = plant.x_of(model)
-    signed = effects.get(cause).signed
-    lb = [-np.inf if nm[0] == cause and nm[1] in signed else 0.0 for nm in names]
-    oe = fit_oe(plant, pack(make_shots(data, min(WINDOW_TAU * plant.tau(x0), WINDOW_MAX_S), q)), x0, lb,
-                [np.inf] * len(names), plant.labels, max_nfev=200)
-    res = with_levels(oe.result, level_covariance(plant, data, oe, q), q)
-    keys = [f"{a}.{b}" for a, b in names]
-    return plant.model(res.x), dict(zip(keys, res.std))
+    found, std, _ = found_effect_fit(model, cause, loaded.fitted + loaded.validation, rs.rig.position_quantum,
+                                     windowed=True)
+    return found, std
 
 
 @pytest.mark.parametrize("cause,seeds", [("centering-spring", range(1, 6)), ("gravity", range(1, 5))])

@@ -11,15 +11,12 @@ import numpy as np
 import pytest
 
 from steerid import effects
-from steerid.core.load_data import breakaway_data, make_shots, select
-from steerid.core.oe import fit_oe
-from steerid.core.plant import LOAD, FreeParameters, context
-from steerid.core.shots import pack
-from steerid.load.levels import level_covariance, with_levels
+from steerid.core.load_data import breakaway_data, select
 from steerid.models.params import Extension, LoadParams, Model
 from steerid.nextexp.document import plan_doc
 from steerid.nextexp.search import next_experiment
 from steerid.simulation.plan import simulate_plan
+from support.found_effect import found_effect_fit
 from support.open_loop import ramp as _ramp, step as _step
 from support.reference_sets import N, draw_plant, motor_of, read_written
 
@@ -33,17 +30,7 @@ def _joint_fit(model: Model, cause: str, rs):
     """The effect's parameters and the load terms fitted together on the set's steps and break-away ramps (the
     structure of diagnose's final fit): (the model, std by 'effect.parameter', values by the same)."""
     ld = select(rs, model)
-    data = ld.fitted + breakaway_data(rs, ld)
-    q = rs.rig.position_quantum
-    names = [(LOAD, k) for k in effects.load_terms([cause])] + [(cause, k) for k in model.extension(cause).parameters]
-    plant = FreeParameters(model, False, names, context(model, False))
-    signed = effects.get(cause).signed
-    lb = [-np.inf if nm[0] == cause and nm[1] in signed else 0.0 for nm in names]
-    oe = fit_oe(plant, pack(make_shots(data, None, q)), plant.x_of(model), lb, [np.inf] * len(names), plant.labels,
-                max_nfev=200)
-    res = with_levels(oe.result, level_covariance(plant, data, oe, q), q)      # as diagnose reports a found effect
-    keys = [f"{a}.{b}" for a, b in names]
-    return plant.model(res.x), dict(zip(keys, res.std)), dict(zip(keys, res.x))
+    return found_effect_fit(model, cause, ld.fitted + breakaway_data(rs, ld), rs.rig.position_quantum)
 
 
 def _case(tmp, cause, seed):

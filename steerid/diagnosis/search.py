@@ -175,7 +175,7 @@ class _Search:
         # ramps alone (rest to a break-away: no inertia, little viscous friction), so its windows are split as a
         # single long log's, the ramps always in the fit
         main = [d for d in data if d.kind != "loaded-breakaway"]
-        self.kept = tuple(s for s in self.shots if s.exp not in {d.id for d in main}) \
+        self.kept = tuple(s for s in self.shots if s.exp != main[0].id) \
             if len(main) == 1 and main[0].kind not in SINGLE_SHOT and len(main) < len(data) else None
         if holdout:
             self.folds = [tuple(h for h in holdout)]

@@ -515,7 +515,7 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
         ctrl = next((d.rec for d in data.validation if d.rec.controller is not None), None)
         if ctrl is not None:
             extra += _move_candidates(plant, x, base, ctrl, rate, vmax, travel, q, None, informative=False)
-    if et is not None:
+    if et is not None:          # (every candidate, and so every one chosen, then carries what it tells of them)
         cands = [replace(c, effect_info=et.of(c.data, q)) for c in cands + extra]
         extra = []
     if tied:
@@ -534,7 +534,7 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
         load = _worst(now.cov(ch), x)
         if et is None:
             return load
-        return max(load, et.worst(_effect_info(et, ch, q)))
+        return max(load, et.worst([c.effect_info for c in ch]))
 
     chosen, used, _ = greedy(cands, criterion, lambda c: c.duration_s, budget_s, chosen, used, MAX_STEPS, MIN_GAIN)
     if not chosen:
@@ -551,16 +551,10 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     crit_now, crit_after = _worst(cov_now, x), _worst(cov_after, x)
     eff = {}
     if et is not None:
-        extra = _effect_info(et, chosen, q)
-        crit_now, crit_after = max(crit_now, et.worst()), max(crit_after, et.worst(extra))
+        added = [c.effect_info for c in chosen]
+        crit_now, crit_after = max(crit_now, et.worst()), max(crit_after, et.worst(added))
         eff = {"effect_names": tuple(et.names), "effect_values": et.x[et.rows], "effect_std_now": et.std(),
-               "effect_std_after": et.std(extra)}
+               "effect_std_after": et.std(added)}
     return NextPlan(names, x, np.sqrt(np.diag(cov_now)), np.sqrt(np.maximum(np.diag(cov_after), 0.0)), tuple(chosen),
                     crit_now, crit_after, float(budget_s), used, math.sqrt(now.sigma_y2), sigma_u,
                     rate, travel, rig, found, floor, tuple(notes), effort, **eff)
-
-
-def _effect_info(et, chosen, q) -> list:
-    """What the ``chosen`` candidates add on the load and the found effects (:class:`.effect_plan.Info` each; a step
-    chosen to separate a pair before the effects' candidates were formed gets its own)."""
-    return [c.effect_info if c.effect_info is not None else et.of(c.data, q) for c in chosen]
