@@ -25,5 +25,7 @@ sets:
       fit-load:
         reference: emps-published.yaml
         within_pct: {load.J: 3, load.b: 5, load.Tc: 5}
+        accept_no_answer: true   # the base model's free run is below 0 % on both logs: the known answer
       diagnose:
         allowed_causes: [asymmetric-viscous, constant-load, asymmetric-friction]   # friction per direction (the authors)
+        accept_no_answer: true   # a real rig: partly explained, what remains is beyond the encoder's floor

@@ -8,7 +8,7 @@ use so that the command line starts fast:
 ('steerid.api', ['Result', '__version__', 'calibrate_bench'])
 """
 
-from . import jitcache
+from . import errors, jitcache  # noqa: F401  (steerid.errors.SteeridWarning, to filter, after `import steerid`)
 from .version import __version__
 
 jitcache.check()         # numba's caches of kernels whose sources changed are dropped (see jitcache)

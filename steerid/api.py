@@ -76,7 +76,10 @@ def read_set(path: str | Path) -> RecordingSet:
     >>> len(rset.recordings), sorted(rset.kinds())[:3]
     (35, ['breakaway', 'closed-loop', 'generator'])
     """
-    return _read(path)
+    rs = _read(path)
+    for w in rs.warnings:
+        warnings.warn(f"steerid read_set: {w}", SteeridWarning, stacklevel=2)
+    return rs
 
 
 def load_model(path: str | Path) -> Model:
@@ -211,10 +214,10 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
     """
     from .diagnosis.command import run
     rs = _set(rset)
-    m, _ = _model(model)
+    m, std = _model(model)
     if not 1 <= int(max_effects) <= 4:
         raise InputError(f"max_effects: 1 to 4, not {max_effects!r}")
-    return run(rs, m, tuple(holdout), int(max_effects), progress, scheduler, _name(model))
+    return run(rs, m, tuple(holdout), int(max_effects), progress, scheduler, _name(model), std)
 
 
 @_warns
@@ -398,34 +401,51 @@ def to_control(model, pade_order: int = 3):
 
 
 @_warns
-def compare(model, rset) -> Result:
+def compare(rset, model, horizon_s: float | None = None) -> Result:
     """The model's free run on the set's loaded experiments, nothing refitted (``steerid compare``).
 
     Each experiment is simulated from its start with only the initial speed estimated and never
     restarted (MATLAB ``compare``): the position and speed fit % and the steady speed of every held
-    segment, measured and predicted.
+    segment, measured and predicted. With ``horizon_s`` also the k-step prediction (MATLAB ``compare``
+    with a prediction horizon): restarted from the measured state every ``horizon_s`` seconds. The model
+    is judged by the one adequacy rule (``adequate``, ``remaining``, ``judged_on``; docs/cli.md).
 
     Parameters
     ----------
-    model : Result of :func:`fit_load` or :func:`diagnose`, Model or path
-        The model to judge (model.yaml or diagnosis.yaml: its extended model).
     rset : RecordingSet or path
         The set whose loaded experiments it runs on (any set of the same rig, fitted or not).
+    model : Result of :func:`fit_load` or :func:`diagnose`, Model or path
+        The model to judge (model.yaml or diagnosis.yaml: its extended model).
+    horizon_s : float, optional
+        The k-step prediction's horizon (s).
 
     Returns
     -------
     Result
-        The document is compare.yaml's (``experiments[].free_run``).
+        The document is compare.yaml's (``experiments[].free_run``, ``experiments[].kstep``).
 
     Examples
     --------
-    >>> c = compare("configs/example-model.yaml", "recordings/example")
-    >>> c.to_dict()["experiments"][0]["free_run"]["position_fit_pct"] > 99
-    True
+    >>> c = compare("recordings/example", "configs/example-model.yaml", horizon_s=0.5)
+    >>> e = c.to_dict()["experiments"][0]
+    >>> e["free_run"]["position_fit_pct"] > 99, e["kstep"]["horizon_s"], c.to_dict()["adequate"]
+    (True, 0.5, True)
     """
     from .compare.command import run
     rs = _set(rset)
-    return run(rs, _model(model)[0], _name(model))
+    return run(rs, _model(model)[0], _name(model), horizon_s, _load_std(model))
+
+
+def _load_std(model) -> dict:
+    """The load terms' standard errors a model file (or a step's document) gives."""
+    from .io.models import load_std
+    if isinstance(model, Result):
+        doc = model.as_read()
+        return load_std(doc if model.step != "diagnose" else doc["model"])
+    if isinstance(model, (str, Path)):
+        from .io.recordings import load_yaml
+        return load_std(load_yaml(Path(model), "model"))
+    return {}
 
 
 def _diagnosis_doc(model) -> dict | None:

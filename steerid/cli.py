@@ -248,8 +248,11 @@ def compare_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
     model: Path = typer.Option(..., "--model", help="The model to judge: model.yaml (fit-load) or diagnosis.yaml "
                                "(its extended model)."),
-    out: Path = typer.Option(Path(STEPS["compare"].output), "-o", "--out", help="Where to write the free-run "
-                             "figures."),
+    out: Path = typer.Option(Path(STEPS["compare"].output), "-o", "--out", help="Where to write compare.yaml "
+                             "(the free-run figures per experiment)."),
+    horizon_s: Optional[float] = typer.Option(None, "--horizon-s", help="Also the k-step prediction: the model "
+                                              "restarted from the measured state every H seconds (MATLAB compare "
+                                              "with a prediction horizon)."),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -258,12 +261,14 @@ def compare_cmd(
     Each experiment is simulated from its start with only the initial speed estimated and
     never restarted in windows: the position and speed fit % (a position that ramps over
     many revolutions is judged on speed) and, for every segment where the input is held long
-    enough to settle, the steady speed the rig ran and the one the model predicts.
+    enough to settle, the steady speed the rig ran and the one the model predicts. With
+    --horizon-s also the k-step prediction. The model is judged adequate or not by the one
+    rule fit-load and diagnose use (docs/cli.md).
 
     Example:  steerid compare recordings/example --model model.yaml -o compare.yaml --report figures/
     """
     from .steps import compare_step
-    _echo_run(compare_step(set_path, model, out, report), quiet)
+    _echo_run(compare_step(set_path, model, out, report, horizon_s), quiet)
 
 
 @app.command("next-experiment")
@@ -359,7 +364,7 @@ def simulate_cmd(
 ) -> None:
     """Write a recording set (format steerid/1) simulated from a model and a plan.
 
-    The simulation is the exact stick-slip base model plus any of the ten effects the model
+    The simulation is the exact stick-slip base model plus any of the twelve effects the model
     lists under extensions (docs/model.md); encoder counts are quantised and voltages and currents carry noise drawn
     from the plan's seed, so the same inputs give the same files. Bench kinds (ratio-, guidance- and
     feedback-sweep) run on the test-bench model of the plan's bench block (docs/calibrate-bench.md).

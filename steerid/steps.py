@@ -35,20 +35,29 @@ def _claim(out: Path, report: Path | None, *inputs, folder: bool = False) -> Non
         mark(claim_dir(report, inputs, option="--report"))
 
 
-def _written(r, out: Path, report: Path | None) -> StepRun:
-    """Write a step's result where the command writes it: the YAML, then the figures."""
+def _written(r, out: Path, report: Path | None, rset=None) -> StepRun:
+    """Write a step's result where the command writes it: the YAML, then the figures; the reader's warnings on
+    ``rset`` (unknown keys) before the step's own."""
     r.to_yaml(out)
-    run = StepRun(Path(out), warnings=list(r.warnings), lines=list(r.lines))
+    run = StepRun(Path(out), warnings=list(rset.warnings if rset is not None else ()) + list(r.warnings),
+                  lines=list(r.lines))
     if report is not None:
         run.figures = r.save(report)
     return run
+
+
+def _read(set_path: Path):
+    """The set at ``set_path`` (its warnings go into the step's, not as Python warnings)."""
+    from .io.recordings import read_set
+    return read_set(set_path)
 
 
 def fit_motor_step(set_path: Path, out: Path, report: Path | None = None) -> StepRun:
     """``steerid fit-motor``: claim the outputs, fit, write motor.yaml (and figures)."""
     from . import api
     _claim(out, report, set_path)
-    return _written(api.fit_motor(api.read_set(set_path)), out, report)
+    rset = _read(set_path)
+    return _written(api.fit_motor(rset), out, report, rset)
 
 
 def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[str, ...] = (),
@@ -57,7 +66,14 @@ def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[
     from . import api
     motor = Path(motor) if motor is not None else None
     _claim(out, report, set_path, motor)
-    return _written(api.fit_load(api.read_set(set_path), motor, holdout), out, report)
+    rset = _read(set_path)
+    r = api.fit_load(rset, motor, holdout)
+    run = _written(r, out, report, rset)
+    if r.exit_code:
+        run.exit_code = 1
+        run.error = (f"{rset.manifest}: the load fit is no answer: {'; '.join(r.value.no_answer)}; see {out} "
+                     "(steerid diagnose may name what the model lacks)")
+    return run
 
 
 def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ...] = (), max_effects: int = 2,
@@ -66,13 +82,16 @@ def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ..
     """``steerid diagnose``: claim the outputs, diagnose, write diagnosis.yaml (and figures); exit 1 for unexplained."""
     from . import api
     _claim(out, report, set_path, model)
-    rset = api.read_set(set_path)
+    rset = _read(set_path)
     r = api.diagnose(rset, Path(model), holdout, max_effects, progress, scheduler)
-    run = _written(r, out, report)
+    run = _written(r, out, report, rset)
     if r.exit_code:
+        d = r.value
         run.exit_code = 1
-        run.error = (f"{rset.manifest}: no known effect explains what the base model gets wrong "
-                     f"(held-out error {r.value.noise_ratio:.0f} times the noise floor); see {out}")
+        what = (f"partly explained by {' + '.join(d.effects)} ({d.improvement_pct:.1f} % of the held-out error "
+                "removed)" if d.explained == "partly" else "no known effect explains what the base model gets wrong")
+        left = d.adequacy.text() if d.adequacy is not None else ""
+        run.error = f"{rset.manifest}: the model is not adequate: {what}; what remains: {left}; see {out}"
     return run
 
 
@@ -89,14 +108,18 @@ def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05,
     """``steerid calibrate-bench``: claim the outputs, calibrate, write bench.yaml (and figures)."""
     from . import api
     _claim(out, report, set_path)
-    return _written(api.calibrate_bench(api.read_set(set_path), pvc_threshold), out, report)
+    rset = _read(set_path)
+    return _written(api.calibrate_bench(rset, pvc_threshold), out, report, rset)
 
 
-def compare_step(set_path: Path, model: Path, out: Path, report: Path | None = None) -> StepRun:
-    """``steerid compare``: claim the outputs, run the free run, write compare.yaml (and figures)."""
+def compare_step(set_path: Path, model: Path, out: Path, report: Path | None = None,
+                 horizon_s: float | None = None) -> StepRun:
+    """``steerid compare``: claim the outputs, run the free run (and the k-step prediction), write compare.yaml
+    (and figures)."""
     from . import api
     _claim(out, report, set_path, model)
-    return _written(api.compare(Path(model), api.read_set(set_path)), out, report)
+    rset = _read(set_path)
+    return _written(api.compare(rset, Path(model), horizon_s), out, report, rset)
 
 
 def next_experiment_step(set_path: Path, model: Path, out: Path, budget_s: float = 120.0,
@@ -104,7 +127,8 @@ def next_experiment_step(set_path: Path, model: Path, out: Path, budget_s: float
     """``steerid next-experiment``: claim the outputs, plan, write next-plan.yaml (and figures)."""
     from . import api
     _claim(out, report, set_path, model)
-    return _written(api.next_experiment(api.read_set(set_path), Path(model), budget_s), out, report)
+    rset = _read(set_path)
+    return _written(api.next_experiment(rset, Path(model), budget_s), out, report, rset)
 
 
 def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None = None) -> StepRun:
@@ -128,7 +152,7 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
         write_set(sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan],
                   lock=False)
     written = read_set(out)           # what was written must read back through the reader
-    done = StepRun(Path(out), wrote=f"{len(sim.experiments)} experiments to {out}")
+    done = StepRun(Path(out), wrote=f"{_experiments(len(sim.experiments))} to {out}")
     if report is not None:
         from .simulation.figures import sim_report
         done.figures = sim_report(written, report)
@@ -139,7 +163,12 @@ def import_step(import_map: Path, out: Path) -> StepRun:
     """``steerid import``: the set the map describes, written into ``out`` (claimed by the import itself)."""
     from .ingest.command import run
     path, sim = run(import_map, out)
-    return StepRun(Path(path).parent, wrote=f"{len(sim.experiments)} experiments to {Path(path).parent}")
+    folder = Path(path) if Path(path).is_dir() else Path(path).parent
+    return StepRun(folder, wrote=f"{_experiments(len(sim.experiments))} to {folder}")
+
+
+def _experiments(n: int) -> str:
+    return f"{n} experiment{'' if n == 1 else 's'}"
 
 
 @dataclass(frozen=True)

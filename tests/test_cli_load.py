@@ -45,10 +45,14 @@ def test_fit_load_writes_contract_keys_and_figures(tmp_path, motor_yaml):
 
 
 def test_effort_log_needs_no_motor_file(tmp_path):
+    """EMPS's effort logs need no motor file. Its base model (viscous friction the same both ways, where the rig's
+    differs) runs free below 0 % on both logs: fit-load writes the model and exits 1, no answer, naming them."""
     out = tmp_path / "model.yaml"
     p = run("fit-load", EMPS, "-o", out, "--holdout", "validation-pulses", "-q")
-    assert p.returncode == 0, p.stderr
+    assert p.returncode == 1, p.stderr
+    assert "no answer" in p.stderr and "estimation" in p.stderr and "validation-pulses" in p.stderr
     doc = yaml.safe_load(out.read_text())
+    assert doc["fit"]["adequacy"]["adequate"] is False and doc["fit"]["no_answer"]
     assert "motor" not in doc and doc["axis"] == "linear"
     assert doc["load"]["J"]["unit"] == "kg" and doc["load"]["b"]["unit"] == "N_s_per_m" and doc["load"]["Tc"]["unit"] == "N"
     assert doc["fit"]["window_s"] > 0

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from steerid import effects
-from steerid.diagnosis.search import diagnose
+from steerid.diagnosis.run import diagnose
 from steerid.load.fit import fit_load
 from steerid.core.plant import context, simulate_model
 from steerid.io.models import read_model

@@ -4,6 +4,7 @@ experiment, polished on all the data, give the answer the unscreened search give
 import pytest
 
 from steerid.diagnosis import search
+from steerid.diagnosis.run import diagnose
 from steerid.io.recordings import read_set
 from steerid.load.fit import fit_load
 from support.effort_logs import effort_logs
@@ -18,10 +19,10 @@ def test_a_screened_search_names_what_the_full_search_names(tmp_path, monkeypatc
     rset = read_set(effort_logs(tmp_path / "logs", 12, seed=3, steps=3, step_s=1.0))
     model = fit_load(rset).model
     lines = []
-    screened = search.diagnose(rset, model, max_effects=1, progress=lines.append)
+    screened = diagnose(rset, model, max_effects=1, progress=lines.append)
     assert any("of the screen's experiments" in ln for ln in lines)          # (the screened path was taken)
     monkeypatch.setattr(search, "SCREEN_MIN_EXPS", 10**6)
-    full = search.diagnose(rset, model, max_effects=1)
+    full = diagnose(rset, model, max_effects=1)
     # a constant load and friction per direction are the same torque here: either, the other tied
     named = {screened.cause, *screened.rounds[0].ties}
     assert screened.cause in ("asymmetric-friction", "constant-load") and named == {full.cause, *full.rounds[0].ties}
@@ -44,9 +45,9 @@ def test_a_screened_search_reports_its_winner_converged_on_all_the_data(tmp_path
     truth = {"Tcl_neg": 0.03, "gap": 0.02, "bodies": 2, "Jm": 1e-3}
     rset = read_set(effort_logs(tmp_path / "logs", 12, seed=3, steps=3, step_s=1.0, truth=truth))
     model = fit_load(rset).model
-    screened = search.diagnose(rset, model, max_effects=1)
+    screened = diagnose(rset, model, max_effects=1)
     monkeypatch.setattr(search, "SCREEN_MIN_EXPS", 10**6)
-    full = search.diagnose(rset, model, max_effects=1)
+    full = diagnose(rset, model, max_effects=1)
     assert screened.cause == full.cause == "backlash"
     for k, v in full.parameters.items():
         assert abs(screened.parameters[k] - v) <= 1e-3 * abs(v), (k, screened.parameters[k], v)

@@ -70,8 +70,8 @@ def results():
         emps = steerid.read_set(ROOT / "recordings" / "emps")         # a linear axis
         emps_load = steerid.fit_load(emps, holdout=("validation-pulses",))
         return [motor, load, diag, steerid.tune_pid(diag, baseline=rset),
-                steerid.calibrate_bench(ROOT / "recordings" / "bench-example"), steerid.compare(load, rset),
-                steerid.diagnose(rset, plain), emps_load, steerid.compare(emps_load, emps)]
+                steerid.calibrate_bench(ROOT / "recordings" / "bench-example"), steerid.compare(rset, load),
+                steerid.diagnose(rset, plain), emps_load, steerid.compare(emps, emps_load)]
 
 
 def test_no_figure_draws_text_over_text(results):

@@ -115,7 +115,7 @@ def test_fit_load_reports_the_free_run_beside_the_windowed_figure(tmp_path):
 
 def test_diagnose_reports_the_free_run_before_and_after_and_every_effect_named():
     from steerid.diagnosis.document import diagnosis_doc
-    from steerid.diagnosis.search import diagnose
+    from steerid.diagnosis.run import diagnose
     from steerid.io.models import read_model
     from steerid.io.recordings import read_set
     rs = read_set(EXAMPLE)
@@ -123,6 +123,7 @@ def test_diagnose_reports_the_free_run_before_and_after_and_every_effect_named()
     doc = diagnosis_doc(d, rs)["diagnosis"]
     assert doc["cause"] == "none" and doc["effects"] == []
     fr = doc["free_run"]
-    assert fr["before"]["median_fit_pct"] > 99 and fr["after"] == fr["before"]
+    # (after: the base refitted on the set, which is the final model when nothing is found)
+    assert fr["before"]["median_fit_pct"] > 99 and abs(fr["after"]["median_fit_pct"] - fr["before"]["median_fit_pct"]) < 0.1
     assert {e["id"] for e in fr["experiments"]} >= {"ol-06V", "closed-loop"}
     assert "free run from each start (MATLAB compare)" in doc["verdict"]

@@ -71,6 +71,6 @@ def test_compare_stays_the_function_beside_its_subpackage():
     on the package once imported: a second call, or an import of the subpackage, must not turn it into it."""
     rset = steerid.read_set(EXAMPLE)
     model = steerid.load_model(CONFIGS / "example-model.yaml")
-    first = steerid.compare(model, rset)
+    first = steerid.compare(rset, model)
     importlib.import_module("steerid.compare.run")
-    assert callable(steerid.compare) and steerid.compare(model, rset).step == first.step == "compare"
+    assert callable(steerid.compare) and steerid.compare(rset, model).step == first.step == "compare"

@@ -21,18 +21,20 @@ def test_pipeline_names_the_cause_and_measures_it(tmp_path_factory, effect, seed
 
 
 @pytest.mark.slow
-def test_an_effect_outside_the_registry_is_unexplained_not_adequate(tmp_path):
-    """Friction drifting down by 30-45 % with the travel (seed 2): every known effect removes part of it (the
-    friction per direction most, 74 % of the error above noise) and none qualifies; the verdict says what it saw."""
+def test_an_effect_outside_the_registry_is_partly_explained_not_adequate(tmp_path):
+    """Friction drifting down by 30-45 % with the travel (seed 2): every known effect removes part of it, friction
+    per direction in its viscous part most (half the held-out error), and no pair more; the verdict is partly
+    explained by it, not adequate, with what remains in rad, as a share of the range and in floors, and the
+    experiments whose free runs are below what the rig allows (exit 1)."""
     res = run_pipeline(tmp_path, "drift", 2)
     d = res["diagnose"]["diagnosis"]
-    assert d["cause"] == "unexplained", d["verdict"]
+    assert d["explained"] == "partly" and d["adequate"] is False, d["verdict"]
+    assert d["cause"] == "asymmetric-viscous"                   # the best explanation found, not the answer
     assert res["exit"][:2] == ("diagnose", 1)
-    assert d["heldout_in_noise_floors"] > 3
-    assert "unexplained" in d["verdict"] and "noise floors" in d["verdict"]
-    assert "best partial explanations: asymmetric-viscous" in d["verdict"]     # the partial explanation, its share
-    assert "to tell more, record" in d["verdict"]
-    assert d["combinations"], "pairs were tried before giving up"
+    assert d["remaining"]["floors"] > 3 and d["remaining"]["unit"] == "rad" and 0 < d["remaining"]["share_of_range"]
+    assert "partly explained by asymmetric-viscous" in d["verdict"] and "what remains: position" in d["verdict"]
+    assert "below what the rig allows" in d["verdict"]
+    assert d["combinations"], "pairs were tried before settling on a partial explanation"
 
 
 @pytest.mark.slow

@@ -20,7 +20,7 @@ def test_a_spiky_pendulum_is_diagnosed_as_gravity_with_its_published_inertia(tmp
     run = steps.fit_load_step(folder, None, tmp_path / "model.yaml")
     assert run.exit_code == 0
     model = yaml.safe_load((tmp_path / "model.yaml").read_text())
-    assert any("single-sample spike" in n for n in model["notes"])          # said, not silently repaired
+    assert any("input outlier" in n for n in model["notes"])          # said, not silently repaired
     assert any("free-run position fit only" in w for w in model["warnings"])  # the base model is wrong: it says so
     run = steps.diagnose_step(folder, tmp_path / "model.yaml", tmp_path / "diagnosis.yaml")
     assert run.exit_code == 0, run
@@ -64,8 +64,10 @@ def test_torque_steps_with_friction_per_direction_in_both_parts(tmp_path):
     sim, pl = torque_step_set(0, replicates=1, rate=500.0, duration=12.0)
     folder = tmp_path / sim.name
     write_set(sim, folder)
-    assert steps.fit_load_step(folder, None, tmp_path / "model.yaml").exit_code == 0
+    fit = steps.fit_load_step(folder, None, tmp_path / "model.yaml")
     model = yaml.safe_load((tmp_path / "model.yaml").read_text())
+    # (the base model's Coulomb friction ends at its bound 0: no answer, exit 1, and diagnose names what it lacks)
+    assert fit.exit_code == 1 and "bound" in fit.error and model["fit"]["no_answer"]
     assert any("the model settles at" in w for w in model["warnings"])      # the base model's steady speeds are off
     run = steps.diagnose_step(folder, tmp_path / "model.yaml", tmp_path / "diagnosis.yaml")
     assert run.exit_code == 0
@@ -89,7 +91,7 @@ def test_same_input_with_its_cheap_refusal_is_the_plain_definition():
     (the 0.999 quantile of |a - b| within 1 % of the span plus six times the two logs' noise) on random pairs,
     spikes included."""
     import numpy as np
-    from steerid.diagnosis import repeat as R
+    from steerid.core import repeat as R
     rng = np.random.default_rng(1)
     same = 0
     for _ in range(3000):

@@ -94,14 +94,25 @@ def _step_checks(step: str, c: dict, doc: Any, figs: list[str]) -> list[dict]:
 
 
 def evaluate(result: dict, checks: dict, out_dir: Path) -> list[dict]:
-    """Every check of every step that ran; a check on a step that failed or was skipped fails too."""
+    """Every check of every step that ran; a check on a step that failed or was skipped fails too. A step that
+    wrote its output but answered "no answer" (fit-load's bound or free runs below 0 %, a diagnosis that is not
+    adequate) fails the set unless its checks accept it (``accept_no_answer: true``: the answer expected of a rig
+    the model is known not to explain); its other checks are still evaluated on what it wrote."""
     out = []
     steps = {s["step"]: s for s in result.get("steps", [])}
-    for step, c in checks.items():
+    for step in sorted(set(checks) | {n for n, s in steps.items() if s["status"] == "no answer"},
+                       key=list(OUTPUT).index):
+        c = checks.get(step, {})
         s = steps.get(step)
         if s is None or s["status"] == "not-applicable":
             continue            # the set has no experiments for this step, or no use for it
-        if s["status"] != "ok":
+        if s["status"] == "no answer":
+            accepted = bool(c.get("accept_no_answer"))
+            out.append({"step": step, "name": f"{step} answer", "passed": accepted, "value": None, "limit": None,
+                        "key": None, "message": f"{step}: {s.get('error')}" + (" (accepted: accept_no_answer)"
+                                                                               if accepted else ""),
+                        "figure": figure_for(step, "", s.get("figures", []))})
+        elif s["status"] != "ok":
             out.append({"step": step, "name": f"{step} ran", "passed": False,
                         "message": f"{step} {s['status']}: {s.get('error') or s.get('reason')}", "figure": None})
             continue

@@ -15,6 +15,7 @@
         within_pct: {motor.K: 3, motor.kt: 3}   # |value / reference - 1| <= pct
       diagnose:
         allowed_causes: [none]                  # "finds no new effect"
+        accept_no_answer: false                 # true: a diagnosis not adequate (exit 1) is the expected answer
       tune-pid:
         max: {metrics.rise_time_s: 0.5}
         min: {...}
@@ -39,7 +40,7 @@ from ..errors import InputError
 STEPS = tuple(name for name, step in ALL_STEPS.items() if step.spec.batch)   # in pipeline order
 OPTIONS = {"fit-motor": set(), "fit-load": {"motor", "holdout"}, "diagnose": {"max_effects", "holdout"},
            "tune-pid": {"config"}, "calibrate-bench": {"pvc_threshold"}}
-CHECK_KEYS = {"reference", "within_pct", "min", "max", "allowed_causes"}
+CHECK_KEYS = {"reference", "within_pct", "min", "max", "allowed_causes", "accept_no_answer"}
 PATH_OPTIONS = {("fit-load", "motor"), ("tune-pid", "config")}
 
 
@@ -175,6 +176,10 @@ def _checks(v: Any, f: str, path: tuple, root: Path) -> dict:
             if step != "diagnose":
                 raise InputError(f"{_at(f, *w, 'allowed_causes')}: a check of diagnose only")
             cc["allowed_causes"] = list(a)
+        if "accept_no_answer" in c:
+            if not isinstance(c["accept_no_answer"], bool):
+                raise InputError(f"{_at(f, *w, 'accept_no_answer')}: true or false expected")
+            cc["accept_no_answer"] = c["accept_no_answer"]
         out[step] = cc
     return out
 

@@ -35,9 +35,9 @@ def _run_step(step: str, fn, record: list, out_dir: Path) -> bool:
         entry.update(status="ok", summary=run.lines, warnings=run.warnings,
                      figures=[Path(f).relative_to(out_dir).as_posix() for f in run.figures])
         ok = True
-        if run.exit_code:       # written, but no answer (diagnose: unexplained): later steps must not build on it
-            entry.update(status="failed", error=run.error, exit_code=run.exit_code)
-            ok = False
+        if run.exit_code:       # written, but no answer (fit-load's, or a diagnosis not adequate): batch's checks
+            entry.update(status="no answer", error=run.error, exit_code=run.exit_code)    # decide whether it is
+            ok = False                                                                    # the expected one
     except SteeridError as exc:
         entry.update(status="failed", error=str(exc), exit_code=exc.exit_code)
         ok = False
@@ -102,8 +102,8 @@ def run_set(job: dict) -> dict:
         else:
             hold = tuple(opts.get("fit-load", {}).get("holdout", ()))
             if _run_step("fit-load", lambda: S.fit_load_step(folder, motor, out("fit-load"), hold, fig("fit-load")),
-                         rec, out_dir):
-                model = out("fit-load")
+                         rec, out_dir) or rec[-1]["status"] == "no answer":
+                model = out("fit-load")     # (no answer: diagnose is what names what the base model lacks)
             if "diagnose" in want:
                 if model is None:
                     _skip("diagnose", "fit-load failed", rec)
@@ -112,8 +112,10 @@ def run_set(job: dict) -> dict:
                     ok = _run_step("diagnose", lambda: S.diagnose_step(
                         folder, model, out("diagnose"), tuple(d.get("holdout", ())), int(d.get("max_effects", 2)),
                         fig("diagnose")), rec, out_dir)
-                    model = out("diagnose") if ok else None
+                    model = out("diagnose") if ok else None     # (later steps never build on a model not adequate)
     if "tune-pid" in want and _applies("tune-pid", groups):
+        if model is not None and rec and rec[-1]["step"] == "fit-load" and rec[-1]["status"] == "no answer":
+            model = None
         if model is None:
             _skip("tune-pid", "no model: an earlier step failed or was skipped", rec)
         elif rset.rig.linear or ("effort-log" in kinds and motor is None):

@@ -24,9 +24,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import minimize_scalar
 
+from ..models.ext_kernel import simulate_ext_packed
 from ..models.params import Model
-from .load_data import ExpData, step_command
-from .plant import simulate_model
+from .load_data import ExpData, at_rest, per_experiment, step_command
+from .plant import ext_params, simulate_model
+from .shots import cut, pack
 from .signal import fit_percent
 
 RAMP_REVOLUTIONS = 10.0   # a rotary position that ends more than this from its start is judged on speed
@@ -64,11 +66,16 @@ class FreeRun:
     judged_on : str
         ``speed`` for a position that ramps over many revolutions, else ``position``.
     w0 : float
-        The estimated initial speed.
+        The estimated initial speed (a k-step prediction: the measured one).
     steady_speeds : tuple of SteadySpeed
         Every held segment whose measured speed settled.
     t, y, theta, speed, speed_sim : ndarray
         The traces (time, measured and simulated position, measured and simulated speed).
+    horizon_s : float or None
+        None for the free run; for a k-step prediction (:func:`kstep`) the horizon: the simulation restarted
+        from the measured state every ``horizon_s`` seconds.
+    s0 : float
+        With backlash, where in the slack the run starts (estimated, as the initial speed is; -1 to 1 half-gaps).
     """
 
     id: str
@@ -83,6 +90,13 @@ class FreeRun:
     theta: np.ndarray
     speed: np.ndarray
     speed_sim: np.ndarray
+    horizon_s: float | None = None
+    s0: float = 0.0
+
+    @property
+    def method(self) -> str:
+        """``free run`` or ``k-step`` (MATLAB compare with a prediction horizon)."""
+        return "free run" if self.horizon_s is None else "k-step"
 
     @property
     def figure(self) -> float:
@@ -91,9 +105,13 @@ class FreeRun:
 
     def as_dict(self) -> dict:
         """The YAML mapping (docs/cli.md: ``free_run``)."""
-        return {"position_fit_pct": self.position_fit_pct, "speed_fit_pct": self.speed_fit_pct,
-                "judged_on": self.judged_on, "initial_speed": self.w0,
-                "steady_speeds": [{"t_from": s.t_from, "t_to": s.t_to, "measured": s.measured,
+        out = {"position_fit_pct": self.position_fit_pct, "speed_fit_pct": self.speed_fit_pct,
+               "judged_on": self.judged_on}
+        if self.horizon_s is not None:
+            out["horizon_s"] = self.horizon_s
+        else:
+            out["initial_speed"] = self.w0
+        return {**out, "steady_speeds": [{"t_from": s.t_from, "t_to": s.t_to, "measured": s.measured,
                                    "predicted": s.predicted} for s in self.steady_speeds]}
 
 
@@ -102,7 +120,7 @@ def _initial_speed(model: Model, d: ExpData, effort: bool, quantum: float | None
     w = d.st.speed
     dt = float(d.t[1] - d.t[0])
     k = int(min(len(d.t), max(MIN_SEGMENT, START_S / dt)))
-    rest = (2.0 * quantum / 0.05) if quantum else 1e-3 * float(np.max(np.abs(w)))   # as the fit's shots judge it
+    rest = at_rest(d, quantum)                 # as the fit's shots judge it
     if abs(w[0]) <= rest:
         return 0.0
     t, u, y = d.t[:k], d.u[:k], d.y[:k]
@@ -166,10 +184,69 @@ def free_run(model: Model, d: ExpData, effort: bool, quantum: float | None = Non
         One encoder count in the position's units (rad), for what counts as settled.
     """
     w0 = _initial_speed(model, d, effort, quantum)
-    theta, w = simulate_model(model, effort, d.t, d.u, d.t, float(d.y[0]), w0)
-    ramp = model.axis != "linear" and abs(float(d.y[-1] - d.y[0])) > RAMP_REVOLUTIONS * 2.0 * math.pi
-    return FreeRun(d.id, d.kind, fit_pct(d.y, theta), fit_pct(d.st.speed, w), "speed" if ramp else "position",
-                   w0, steady_speeds(d, w, quantum), d.t, d.y, theta, d.st.speed, w)
+    s0 = _initial_slack(model, d, effort, w0)
+    theta, w = simulate_model(model, effort, d.t, d.u, d.t, float(d.y[0]), w0, s0)
+    return _run(d, model, theta, w, w0, quantum, s0=s0)
+
+
+SLACK_SHARE = 0.25        # the share of a log (at least START_S) its start in the slack is estimated on
+
+
+def _initial_slack(model: Model, d: ExpData, effort: bool, w0: float) -> float:
+    """With backlash, where in the slack the log starts (part of its initial state, as a shot's is in the fits:
+    -1 to 1 half-gaps), the one that best fits the first SLACK_SHARE of the position; 0 without backlash."""
+    if model.extension("backlash") is None:
+        return 0.0
+    dt = float(d.t[1] - d.t[0])
+    k = int(min(len(d.t), max(MIN_SEGMENT, START_S / dt, SLACK_SHARE * len(d.t))))
+    t, u, y = d.t[:k], d.u[:k], d.y[:k]
+
+    def sse(s0: float) -> float:
+        th = simulate_model(model, effort, t, u, t, float(y[0]), w0, s0)[0]
+        return float(np.sum((th - y) ** 2))
+
+    res = minimize_scalar(sse, bounds=(-1.0, 1.0), method="bounded", options={"xatol": 1e-3})
+    return float(res.x) if res.success and sse(res.x) <= sse(0.0) else 0.0
+
+
+def _run(d: ExpData, model: Model, theta: np.ndarray, w: np.ndarray, w0: float, quantum: float | None,
+         horizon_s: float | None = None, s0: float = 0.0) -> FreeRun:
+    return FreeRun(d.id, d.kind, fit_pct(d.y, theta), fit_pct(d.st.speed, w),
+                   judged_signal(d, model.axis == "linear"), w0, steady_speeds(d, w, quantum), d.t, d.y, theta,
+                   d.st.speed, w, horizon_s, s0)
+
+
+def judged_signal(d: ExpData, linear: bool) -> str:
+    """``speed`` for a rotary position that ramps over more than RAMP_REVOLUTIONS (a torque or voltage step held:
+    any model that roughly follows the ramp fits its position to 100 %), else ``position``."""
+    return "speed" if not linear and abs(float(d.y[-1] - d.y[0])) > RAMP_REVOLUTIONS * 2.0 * math.pi else "position"
+
+
+def kstep(model: Model, d: ExpData, effort: bool, quantum: float | None, horizon_s: float) -> FreeRun:
+    """The k-step prediction of ``model`` on ``d`` (MATLAB ``compare`` with a prediction horizon): the simulation
+    restarted every ``horizon_s`` seconds from the measured state (the logged position and the encoder's speed;
+    a drive's lagged current, a wind-up or the place in the slack run on from the stretch before), where the
+    free run is no judge (an unstable equilibrium: noise alone decides where a free run goes).
+
+    Examples
+    --------
+    >>> from steerid.io.recordings import read_set
+    >>> from steerid.io.models import read_model
+    >>> from steerid.core.load_data import select
+    >>> m = read_model("configs/example-model.yaml")
+    >>> d = select(read_set("recordings/example"), m).fitted[0]
+    >>> r = kstep(m, d, False, 2 * math.pi / 4096, 0.5)
+    >>> r.method, r.horizon_s, r.position_fit_pct > 99
+    ('k-step', 0.5, True)
+    """
+    dt = float(d.t[1] - d.t[0])
+    shots = cut(d.id, d.t, d.y, d.u, d.st.speed, max(float(horizon_s), 3.0 * dt), at_rest(d, quantum), 1)
+    p = pack(shots)
+    E, delay = ext_params(model, effort)
+    th, om = simulate_ext_packed(p.t_out, p.o_out, p.t_in, p.u_in, p.o_in, p.theta0, p.w0, E, delay,
+                                 np.zeros(len(p.shots)), p.chain)
+    theta, w = per_experiment(p, d, th, om)
+    return _run(d, model, theta, w, float(p.w0[0]), quantum, float(horizon_s))
 
 
 def warnings_of(runs) -> list[str]:

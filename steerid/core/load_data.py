@@ -61,7 +61,7 @@ class ExpData:
     resampled: bool
     u_sigma: float = 0.0                 # noise of the logged voltage (0 for an applied effort)
     u_cuts: np.ndarray | None = None     # step boundaries when the log was restored to its command
-    spikes: tuple[int, float] = (0, 0.0)  # single-sample spikes of the effort replaced (how many, the largest)
+    outliers: "Outliers | None" = None   # the logged input's spikes, repaired (input_outliers)
 
     @property
     def id(self) -> str:
@@ -119,47 +119,124 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
                             "sample: the drive was saturated throughout and the response carries no information")
     if q is not None and not rset.rig.linear:
         y = y + 0.5 * q            # the encoder floors: the shaft lies on average half a count above
+    limit = (rset.rig.effort_limit if effort else rset.rig.voltage_limit_V)
+    # (a closed loop's voltage is its controller's output as computed: a one-sample derivative kick was applied)
+    u, outliers = input_outliers(u, limit, singles=rec.kind != "closed-loop")
     u_sigma, cuts = 0.0, None
-    spikes: tuple[int, float] = (0, 0.0)
     if not effort:
         u, u_sigma, cuts = step_command(u) if rec.kind == "open-loop-step" else (u, noise_of(u), None)
-    else:
-        u, spikes = despike(u)
-    return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts, spikes)
+    return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts, outliers)
 
 
 SPIKE_SIGMAS = 8.0        # a sample this many robust sigmas off the median of its neighbours ...
 SPIKE_SHARE = 0.05        # ... and by more than this share of the signal's range is a spike
+LIMIT_MARGIN = 0.02       # a sample more than this share (and four noise sigmas) beyond the rig's limit is beyond it
+SPIKE_RUN = 3             # samples beyond the limit in runs at most this long are spikes (longer: io.recordings refuses)
 
 
-def despike(u: np.ndarray) -> tuple[np.ndarray, tuple[int, float]]:
-    """``u`` with its single-sample spikes (a torque estimated from a drive's current: one sample ten times the
-    rest) replaced by the median of the five samples around them; (how many, the largest jump). A step keeps
-    its edge (a running median follows a step exactly); two or more samples in a row are motion, not a spike.
+@dataclass(frozen=True)
+class Outliers:
+    """The input outliers of one experiment, found and repaired (:func:`input_outliers`).
+
+    Attributes
+    ----------
+    count : int
+        Samples repaired.
+    beyond_limit : int
+        Of them, samples beyond the rig's stated limit (``rig.effort_limit`` or ``rig.voltage_limit_V``).
+    largest : float
+        The largest distance of a repaired sample from what replaced it.
+    """
+
+    count: int
+    beyond_limit: int
+    largest: float
+
+    def as_dict(self) -> dict:
+        """``fit.experiments[].input_outliers`` (docs/cli.md)."""
+        return {"count": self.count, "beyond_limit": self.beyond_limit, "largest": self.largest,
+                "repair": "replaced by the line between the nearest good samples"}
+
+
+def input_outliers(u: np.ndarray, limit: float | None = None, singles: bool = True
+                   ) -> tuple[np.ndarray, Outliers | None]:
+    """``u`` with its outliers repaired: samples beyond the rig's ``limit`` (by LIMIT_MARGIN) in runs of at most
+    SPIKE_RUN, and single samples far off the median of the five around them (SPIKE_SIGMAS robust sigmas and
+    SPIKE_SHARE of the signal's range: a torque estimated from a drive's current, one sample ten times the rest),
+    each replaced by the line between the nearest good samples; (the repaired input, what was found, or None).
+    A step keeps its edge (a running median follows a step exactly); two or more samples in a row within the
+    limit are motion, not a spike. ``singles`` False: only the samples beyond the limit.
 
     Examples
     --------
-    >>> u = np.zeros(50); u[20] = 10.0; u[30:] = 1.0
-    >>> clean, (n, big) = despike(u)
-    >>> n, float(clean[20]), float(clean[35])
-    (1, 0.0, 1.0)
+    >>> u = np.zeros(50); u[20] = 10.0; u[30:] = 1.0; u[40:42] = 30.0
+    >>> clean, found = input_outliers(u, limit=12.0)
+    >>> found.count, found.beyond_limit, float(clean[20]), float(clean[35]), float(clean[41])
+    (3, 2, 0.0, 1.0, 1.0)
     """
     if u.size < 5:
-        return u, (0, 0.0)
+        return u, None
+    bad = np.zeros(u.size, bool)
+    if limit:
+        # (beyond the limit by more than the margin and the log's own noise: a drive at its limit logs its noise too)
+        over = np.abs(u) > max(limit * (1.0 + LIMIT_MARGIN), limit + 4.0 * noise_of(u))
+        edges = np.diff(np.concatenate([[0], over.astype(np.int8), [0]]))
+        for a, b in zip(np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)):
+            if b - a <= SPIKE_RUN:
+                bad[a:b] = True
+    n_beyond = int(bad.sum())
+    if not singles:
+        return (u, None) if not n_beyond else (_bridge(u, bad), Outliers(n_beyond, n_beyond, float(np.max(np.abs(
+            u[bad] - _bridge(u, bad)[bad])))))
     from scipy.ndimage import median_filter
-    med = median_filter(u, size=5, mode="nearest")
-    r = u - med
+    base = _bridge(u, bad) if n_beyond else u
+    med = median_filter(base, size=5, mode="nearest")
+    r = base - med
     sigma = 1.4826 * float(np.median(np.abs(r - np.median(r))))
     lim = max(SPIKE_SIGMAS * sigma, SPIKE_SHARE * float(np.ptp(med)))
-    bad = np.abs(r) > lim
-    if lim <= 0 or not bad.any():
-        return u, (0, 0.0)
-    single = bad & ~np.roll(bad, 1) & ~np.roll(bad, -1)
-    if not single.any():
-        return u, (0, 0.0)
+    far = np.abs(r) > lim if lim > 0 else np.zeros(u.size, bool)
+    single = far & ~np.roll(far, 1) & ~np.roll(far, -1)
+    bad |= single
+    if not bad.any():
+        return u, None
+    out = _bridge(u, bad)
+    return out, Outliers(int(bad.sum()), n_beyond, float(np.max(np.abs(u[bad] - out[bad]))))
+
+
+def _bridge(u: np.ndarray, bad: np.ndarray) -> np.ndarray:
+    """``u`` with the samples ``bad`` replaced by the line between the nearest good ones."""
+    idx = np.arange(u.size)
+    good = ~bad
     out = u.copy()
-    out[single] = med[single]
-    return out, (int(single.sum()), float(np.max(np.abs(r[single]))))
+    out[bad] = np.interp(idx[bad], idx[good], u[good])
+    return out
+
+
+SPEED_MARGIN = 3.0        # a voltage-driven shaft never runs faster than this times its no-load speed at the input
+
+
+def _check_speeds(data: tuple[ExpData, ...], motor: Model, rset: RecordingSet) -> None:
+    """A voltage-driven position whose speed is far beyond the motor's no-load speed at the largest voltage logged
+    (V / kg): the position is in other units than its column says; an InputError naming the column and the
+    likely unit (the ratio of degrees to radians, of counts to radians)."""
+    m = motor.motor
+    for d in data:
+        v = float(np.max(np.abs(d.u)))
+        if v <= 0 or m.kg <= 0:
+            continue
+        top = v / m.kg
+        w = float(np.max(np.abs(d.st.speed)))
+        if w <= SPEED_MARGIN * top:
+            continue
+        ratio = w / top
+        q = rset.rig.encoder_counts_per_rev
+        likely = ("degrees (180/pi = 57.3 times radians)" if 20 < ratio < 150 else
+                  f"encoder counts ({q:g}/(2 pi) = {q / (2 * math.pi):.4g} times radians)" if q and
+                  0.3 * q / (2 * math.pi) < ratio < 3 * q / (2 * math.pi) else "another unit")
+        col = d.rec.columns.get("position", "position")
+        raise InputError(f"{rset.manifest}: experiment '{d.id}' ({d.rec.file.name}): column '{col}': the shaft would "
+                         f"run at {w:.4g} rad/s, {ratio:.3g} times the motor's no-load speed at {v:.3g} V "
+                         f"({top:.4g} rad/s from kg = {m.kg:.4g} V s/rad): the position is likely logged in {likely}")
 
 
 def _still(rset: RecordingSet) -> float:
@@ -214,6 +291,8 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
                          "per million, diagnose minutes): cut the logs to the stretches that excite the steering, "
                          "or log at a lower rate")
     fitted = tuple(_prepare(r, rset, effort) for r in fit_recs)
+    if not effort:
+        _check_speeds(fitted, motor, rset)
     still = [d.id for d in fitted if float(np.ptp(d.y)) <= _still(rset)]
     if len(still) == len(fitted):
         raise NoAnswerError(f"{rset.manifest}: no motion in any loaded experiment ({', '.join(still)}): the steering "
@@ -222,11 +301,14 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
         notes.append(f"experiments {', '.join(still)}: the steering never broke away (friction held it); "
                      "fitted as evidence of the friction")
     validation = tuple(_prepare(r, rset, False) for r in val_recs)
-    for d in fitted:
-        if d.spikes[0]:
-            notes.append(f"{d.id}: {d.spikes[0]} single-sample spike(s) in the {'force' if rset.rig.linear else 'torque'}"
-                         f" (up to {d.spikes[1]:.3g} off its neighbours) replaced by the median of the five samples "
-                         "around them")
+    for d in fitted + validation:
+        o = d.outliers
+        if o is not None:
+            col = ("force" if rset.rig.linear else "torque") if d.effort else "voltage"
+            lim = f", {o.beyond_limit} beyond the rig's limit" if o.beyond_limit else ""
+            notes.append(f"{d.id}: {o.count} input outlier(s) in the {col} (isolated spikes{lim}; up to {o.largest:.3g} "
+                         "off) replaced by the line between the nearest good samples: the fits use the repaired "
+                         "input")
     for d in fitted + validation:
         if d.resampled:
             notes.append(f"{d.id}: time not uniform; resampled to {1 / (d.t[1] - d.t[0]):.4g} Hz")
@@ -245,17 +327,31 @@ def breakaway_data(rset: RecordingSet, loaded_data: LoadData) -> tuple[ExpData, 
     return tuple(_prepare(r, rset, False) for r in loaded_data.breakaways)
 
 
-def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float | None) -> list[Shot]:
-    """Shots of the experiments: one per open-loop experiment, windows of ``window`` s for long logs."""
+def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float | None,
+               chain: int = CHAIN_WINDOWS) -> list[Shot]:
+    """Shots of the experiments: one per open-loop experiment, windows of ``window`` s for long logs whose states
+    run on over stretches of ``chain`` windows."""
     shots: list[Shot] = []
     for d in data:
         dt = float(d.t[1] - d.t[0])
-        rest = (2.0 * quantum / 0.05) if quantum else 1e-3 * float(np.max(np.abs(d.st.speed)))
+        rest = at_rest(d, quantum)
         win = None if d.kind in SINGLE_SHOT else window
         if win is not None:
             win = max(win, 20 * dt)
-        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest, CHAIN_WINDOWS)
+        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest, chain)
     return shots
+
+
+def at_rest(d: ExpData, quantum: float | None) -> float:
+    """The speed below which a shot of ``d`` starts at rest (two counts in 50 ms; without a count, a thousandth of
+    the top speed)."""
+    return (2.0 * quantum / 0.05) if quantum else 1e-3 * float(np.max(np.abs(d.st.speed)))
+
+
+def measured_speed(packed: Packed, data) -> np.ndarray:
+    """The encoder's (filtered) speed at ``packed``'s samples, packed as its positions are."""
+    by_id = {d.id: d for d in data}
+    return np.concatenate([by_id[s.exp].st.speed[s.start:s.start + len(s.t)] for s in packed.shots])
 
 
 def per_experiment(packed: Packed, d: ExpData, th: np.ndarray, om: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

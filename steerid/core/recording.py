@@ -52,6 +52,7 @@ class Rig:
     encoder_counts_per_rev: float | None = None
     motor_resistance_ohm: float | None = None
     voltage_limit_V: float | None = None
+    effort_limit: float | None = None      # the largest torque (N m) or force (N) the actuator can apply
     axis: str = "rotary"
     extra: Mapping[str, Any] = field(default_factory=dict)
 
@@ -135,6 +136,7 @@ class RecordingSet:
     manifest: Path
     rig: Rig
     recordings: tuple[Recording, ...]
+    warnings: tuple[str, ...] = ()      # what the reader noticed (unknown keys, with the nearest known one)
 
     def __repr__(self) -> str:
         kinds = sorted(self.kinds())

@@ -14,14 +14,14 @@ SPEC = StepSpec(
 
 
 def run(rs, model, holdout: tuple[str, ...] = (), max_effects: int = 2, progress=None, scheduler=None,
-        model_name: str = "<model>") -> Result:
+        model_name: str = "<model>", motor_std: dict | None = None) -> Result:
     """diagnose the model ``model`` on the set ``rs``: the :class:`~steerid.diagnosis.result.Diagnosis`,
-    diagnosis.yaml's document, the figures; exit code 1 for ``unexplained``."""
+    diagnosis.yaml's document, the figures; exit code 1 unless the final model is adequate."""
     from .document import diagnosis_doc
-    from .search import diagnose
+    from .run import diagnose
     diagnose_report = lazy("steerid.diagnosis.figures", "diagnose_report")
     res = diagnose(rs, model, holdout=tuple(holdout), max_effects=int(max_effects), progress=progress,
-                   scheduler=scheduler)
+                   scheduler=scheduler, motor_std=motor_std)
     return SPEC.result(res, diagnosis_doc(res, rs), (res.verdict(),), (),
                        f"steerid {__version__} diagnose {rs.manifest} --model {model_name}",
-                       lambda f: diagnose_report(res, f, rs.rig.linear), 1 if res.cause == "unexplained" else 0)
+                       lambda f: diagnose_report(res, f, rs.rig.linear), 0 if res.adequate else 1)

@@ -7,6 +7,7 @@ from ..core.recording import RecordingSet
 from .residuals import Analysis
 from ..core.freerun import summary_figures
 from ..io.models import model_doc
+from ..core.adequacy import unit_of
 
 
 def _candidate(c: Candidate) -> dict:
@@ -50,11 +51,15 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
         "effects": list(d.effects),
         "parameters": {k: float(v) for k, v in d.parameters.items()},
         "gain": {"before": d.before, "after": d.after, "improvement_pct": d.improvement_pct,
-                 "unit": "m" if d.model.axis == "linear" else "rad",
-                 "measure": f"held-out position RMS ({d.folds})"},
+                 "unit": unit_of(d.signal, d.model.axis == "linear"),
+                 "measure": f"held-out {d.signal} RMS ({d.folds})"},
         "candidates": [_candidate(c) for c in first.candidates],
         "combinations": [_candidate(c) for c in d.pairs],
         "verdict": d.verdict(),
+        "adequate": d.adequate,
+        "explained": d.explained,
+        **({k: v for k, v in d.adequacy.as_dict().items() if k != "adequate"} if d.adequacy is not None else {}),
+        "dropped": [x.as_dict() for x in d.dropped],
         "ties": list(d.ties),
         "found": [{"name": n, "parameters": {k: float(v) for k, v in p.items()}} for n, p in d.found],
         "noise_floor": d.sensor_noise,

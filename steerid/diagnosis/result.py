@@ -9,12 +9,11 @@ from typing import NamedTuple
 
 import numpy as np
 
+from ..core.adequacy import UNEXPLAINED_NOISE, Adequacy
 from ..core.freerun import FreeRun, summary_figures
 from ..models.params import Model
-from .repeat import Repeatability
+from ..core.repeat import Repeatability
 from .residuals import PERIODIC, Analysis
-
-UNEXPLAINED_NOISE = 3.0      # base held-out error above this many noise floors is not noise
 
 
 class Found(NamedTuple):
@@ -155,7 +154,8 @@ class Diagnosis:
     Attributes
     ----------
     cause : str
-        An effect name, "none" (adequate) or "unexplained".
+        An effect name (the best explanation found; partly explained where :attr:`explained` says so), "none"
+        (adequate as it was) or "unexplained".
     parameters : dict
         The cause's parameters (docs/model.md names).
     found : tuple[Found, ...]
@@ -188,6 +188,14 @@ class Diagnosis:
         The position error sensor noise alone explains.
     repeat : Repeatability | None
         The replicate experiments' floor (None without replicates).
+    adequacy : Adequacy | None
+        The final model judged by the one adequacy rule (:mod:`steerid.core.adequacy`).
+    explained : str
+        ``fully`` (adequate), ``partly`` (what was found helps, the remainder is beyond the floor) or ``no``.
+    dropped : tuple
+        The inherited extensions the data reject (:class:`steerid.diagnosis.inherited.Dropped`).
+    pinned : tuple[str, ...]
+        The final model's load terms at their bounds (no answer for them).
     """
     cause: str                       # an effect name, "none" (adequate) or "unexplained"
     parameters: dict
@@ -206,6 +214,15 @@ class Diagnosis:
     pairs: tuple[Candidate, ...] = ()         # effects fitted two at once, when no single one qualified
     sensor_noise: float = math.nan            # the position error noise alone explains
     repeat: Repeatability | None = None       # the replicate experiments' floor
+    adequacy: Adequacy | None = None
+    explained: str = "no"
+    dropped: tuple = ()
+    pinned: tuple[str, ...] = ()
+
+    @property
+    def adequate(self) -> bool:
+        """Whether the final model is adequate (diagnose exits 0 only then)."""
+        return self.adequacy is not None and self.adequacy.adequate
 
     @property
     def effects(self) -> tuple[str, ...]:
@@ -234,16 +251,21 @@ class Diagnosis:
         return sorted(((c.name, c.eta2) for c in an.conditions if c.structured), key=lambda x: -x[1])
 
     def verdict(self) -> str:
-        """The one-paragraph answer, with the free-run figure of the model before and after."""
-        return self._verdict() + self._free_text()
+        """The one-paragraph answer: the verdict, what remains and where, the free-run figure before and after."""
+        return self._verdict() + self._dropped_text() + self._free_text()
 
     def _free_text(self) -> str:
         if not self.free_before:
             return ""
+        how = {r.method for r in self.free_after}
+        what = "free run from each start (MATLAB compare)" if how == {"free run"} else \
+            "free run from each start, k-step prediction where the free run is no judge (MATLAB compare)"
         b = summary_figures(list(self.free_before))["median_fit_pct"]
         a = summary_figures(list(self.free_after))["median_fit_pct"]
-        return (f"; free run from each start (MATLAB compare) {b:.1f} %" +
-                (f" -> {a:.1f} %" if self.found else ""))
+        return f"; {what} {b:.1f} %" + (f" -> {a:.1f} %" if self.found or self.dropped else "")
+
+    def _dropped_text(self) -> str:
+        return "".join(f"; dropped the inherited {d.name} ({d.why})" for d in self.dropped)
 
     @property
     def floor_name(self) -> str:
@@ -251,17 +273,40 @@ class Diagnosis:
         return "repeatability floors" if self.repeat is not None and self.repeat.floor > self.sensor_noise \
             else "noise floors"
 
+    @property
+    def signal(self) -> str:
+        """The signal the held-out errors and the floors are on (``position``, or ``speed`` where positions ramp)."""
+        return self.adequacy.signal if self.adequacy is not None else "position"
+
     def _floor_text(self) -> str:
         if self.repeat is None or not self.repeat.groups:
             return ""
         n = sum(len(g) for g in self.repeat.groups)
         rel = self.repeat.floor / self.sensor_noise if self.sensor_noise > 0 else math.inf
-        return (f"; {n} replicate runs in {len(self.repeat.groups)} groups repeat to {self.repeat.floor:.2g} "
-                f"({rel:.0f}x the sensor noise {self.sensor_noise:.2g}): " +
+        return (f"; {n} replicate runs in {len(self.repeat.groups)} groups repeat to {self.repeat.floor:.2g} in "
+                f"{self.signal} ({rel:.0f}x the sensor noise {self.sensor_noise:.2g}): " +
                 ("the verdict is judged against the rig's repeatability" if self.floor_name.startswith("repeat")
                  else "within the sensor noise"))
 
+    def _left(self) -> str:
+        """What remains: in the signal's units, its share of the range, in floors; the experiments below reach."""
+        a = self.adequacy
+        if a is None:
+            return ""
+        out = f"; what remains: {a.text()}" if a.heldout is not None else ""
+        out += a.failing_text()
+        return out + self._pinned_text()
+
+    def _pinned_text(self) -> str:
+        return "".join(f"; {p} (the data do not determine it: no answer for it)" for p in self.pinned)
+
+    def _where(self) -> str:
+        st = self.structure()
+        return ("; the residual carries structure in " + ", ".join(f"{n} (eta2 {e:.2f})" for n, e in st)
+                if st else "; no residual condition carries structure")
+
     def _verdict(self) -> str:
+        sig = f" {self.signal}" if self.signal != "position" else " position"
         if self.cause == "unexplained":
             r = self.rounds[0]
             tried = sorted([c for c in list(r.candidates) + list(self.pairs) if c.improvement_pct is not None],
@@ -269,33 +314,40 @@ class Diagnosis:
             best = "; best partial explanations: " + ", ".join(
                 f"{c.name} (held-out error {-c.improvement_pct:+.1f} %, {100 * max(c.explained or 0.0, 0.0):.0f} % "
                 "of the error above the floor)" for c in tried) if tried else ""
-            st = self.structure()
-            where = ("; the residual carries structure in " + ", ".join(f"{n} (eta2 {e:.2f})" for n, e in st)
-                     if st else "; no residual condition carries structure")
-            return (f"unexplained: the base model's held-out RMS {self.before:.3g} is {self.noise_ratio:.0f} "
-                    f"{self.floor_name} ({self.noise:.2g}) and no known effect, alone"
+            base = (f"the base model's held-out{sig} RMS {self.before:.3g} is {self.noise_ratio:.0f} "
+                    f"{self.floor_name} ({self.noise:.2g})" if self.noise_ratio > UNEXPLAINED_NOISE else
+                    f"the base model's held-out{sig} RMS {self.before:.3g} is within {UNEXPLAINED_NOISE:g} "
+                    f"{self.floor_name} ({self.noise:.2g}) but its free runs are not")
+            return (f"unexplained: {base} and no known effect, alone"
                     f"{' or two together' if self.pairs else ''}, explains it"
-                    f"{where}{best}{self._floor_text()}; to tell more, record {next_experiment(st, self.repeat)}")
+                    f"{self._where()}{best}{self._left()}{self._floor_text()}; to tell more, record "
+                    f"{next_experiment(self.structure(), self.repeat)}")
         if self.cause == "none":
             r = self.rounds[0]
             tried = [c for c in r.candidates if c.improvement_pct is not None]
             best = max(tried, key=lambda c: c.improvement_pct) if tried else None
             extra = f"; the best candidate, {best.name}, changes held-out error by {-best.improvement_pct:+.1f} %" \
                 if best is not None else ""
-            return (f"the model is adequate: no extension beats it on held-out data beyond what noise explains "
-                    f"(held-out RMS {self.before:.3g}, {self.floor_name[:-1]} {self.noise:.2g}{extra})"
-                    f"{self._floor_text()}")
-        together = any(c.qualifies for c in self.pairs)
+            a = self.adequacy
+            judge = f"{a.text()}, {a.runs_text()}" if a is not None else \
+                f"held-out{sig} RMS {self.before:.3g}, {self.floor_name[:-1]} {self.noise:.2g}"
+            return (f"the model is adequate: no extension beats it on held-out data beyond what noise explains; "
+                    f"{judge}{extra}{self._pinned_text()}{self._floor_text()}")
+        together = len(self.found) > 1 and any(c.qualifies and c.name == " + ".join(sorted(self.effects))
+                                               or set(c.name.split(" + ")) == set(self.effects) for c in self.pairs)
         names = (" + ".join if together else " then ".join)(n for n, _ in self.found)
         if together:
             names += " (fitted together: neither alone explains the data)"
         tie = (f" ({', '.join(self.ties)} {'explains' if len(self.ties) == 1 else 'explain'} the data about equally; "
                "steerid next-experiment --model diagnosis.yaml proposes the step that tells them apart, or says "
                "none can)" if self.ties else "")
-        left = (f"; left unexplained: {self.noise_ratio:.0f} {self.floor_name}"
-                if self.noise_ratio > UNEXPLAINED_NOISE else "") + self._floor_text()
-        return (f"cause: {names}{tie}; held-out RMS {self.before:.3g} -> {self.after:.3g} "
-                f"({self.improvement_pct:.1f} % better){left}")
+        gain = (f"held-out{sig} RMS {self.before:.3g} -> {self.after:.3g} ({self.improvement_pct:.1f} % better)")
+        if self.explained == "fully":
+            a = self.adequacy
+            left = f"; adequate: {a.text()}, {a.runs_text()}" if a is not None else ""
+            return f"cause: {names}{tie}; {gain}{left}{self._pinned_text()}{self._floor_text()}"
+        return (f"partly explained by {names}{tie}: {gain}, but the model is not adequate{self._left()}"
+                f"{self._where()}{self._floor_text()}")
 
 
 NEXT = {   # the residual condition that carries the structure -> what to record to tell the causes apart

@@ -1,4 +1,4 @@
-"""``diagnose``: what the simulation gets wrong, the physical cause, the extended model, the gain.
+"""diagnose's search: the structures, the candidates, the rounds, the pairs (the flow: :mod:`.run`).
 
 For each round (at most ``max_effects``):
 
@@ -8,19 +8,18 @@ For each round (at most ``max_effects``):
 2. every effect of the registry that applies to the rig is fitted together with the load
    terms, from the best of its data-driven starting values; the fits are ranked by BIC
    (with the effective number of independent samples);
-3. the best candidates by BIC (whose parameters do not leave the effect off) and the base are refitted on folds of experiments and
-   predict the experiments they did not see (leave-experiments-out);
+3. the best candidates by BIC (whose parameters do not leave the effect off) and the base are refitted on folds
+   of experiments and predict the experiments they did not see (leave-experiments-out), on the signal the
+   verdict judges (:attr:`_Search.signal`: speed where the steps' positions ramp, position otherwise);
 4. a candidate is the cause when its held-out error is at least MIN_IMPROVEMENT_PCT below
    the base's, the error it removes (sqrt(before^2 - after^2)) is at least MIN_REMOVED_NOISE
-   noise floors, it improves a clear majority of the held-out units (experiments, or windows
+   floors, it improves a clear majority of the held-out units (experiments, or windows
    of a long log), and its BIC is lower: what noise and the extra parameters cannot explain.
    Candidates within TIE_PCT of the winner's held-out error are reported as explaining the
    data about equally.
 
-No candidate passing means the model is adequate (cause ``none``) only when the base model's
-held-out error is within what noise explains (at most UNEXPLAINED_NOISE noise floors);
-above that the cause is ``unexplained``, with the residual structure as evidence: a confident
-"adequate" far above the noise would be a wrong answer.
+Whether what was found makes the model adequate is the verdict's (:func:`steerid.diagnosis.run._verdict`, by
+the one rule of :mod:`steerid.core.adequacy`).
 """
 
 from __future__ import annotations
@@ -35,22 +34,16 @@ from typing import Callable
 import numpy as np
 
 from .. import effects
-from ..errors import InputError, NoAnswerError
+from ..errors import NoAnswerError
 from ..models.params import Model
-from ..core.load_data import SINGLE_SHOT, ExpData, breakaway_data, make_shots, per_experiment, select
-from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU, idim_fit
+from ..core.load_data import CHAIN_WINDOWS, SINGLE_SHOT, ExpData, make_shots, measured_speed, per_experiment
 from ..load.levels import level_covariance, with_levels
 from ..core.oe import OEFit, finite_residual, fit_oe, predict
-from ..core.freerun import free_run
-from ..core.plant import LOAD, FreeParameters, context
-from ..core.recording import RecordingSet
-from .linear_start import structure_start, widened
-from .repeat import repeatability
+from ..core.plant import LOAD, FreeParameters
+from .linear_start import structure_start
 from .residuals import PERIODIC, Analysis, Series, analyse
-from .result import (UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Found, HeldOut,  # noqa: F401
-                     Round)
+from .result import Candidate, Round
 from ..core.shots import Packed, pack
-from ..core.cluster import dask_executor
 from ..core.threads import tasks
 
 MIN_IMPROVEMENT_PCT = 10.0
@@ -133,12 +126,13 @@ def _sse(plant: FreeParameters, x, packed: Packed) -> float:
     return float(r @ r)
 
 
-def _unit_sse(packed: Packed, th: np.ndarray, by_exp: bool) -> dict[str, float]:
-    """SSE per held-out unit: an experiment, or one window of a long log."""
+def _unit_sse(packed: Packed, sim: np.ndarray, meas: np.ndarray, by_exp: bool) -> dict[str, float]:
+    """SSE per held-out unit (an experiment, or one window of a long log) of the simulated ``sim`` against the
+    measured ``meas`` (positions or speeds, packed)."""
     out: dict[str, float] = {}
     for i, s in enumerate(packed.shots):
         a, b = packed.o_out[i] + 1, packed.o_out[i + 1]
-        r = finite_residual(th[a:b] - packed.y[a:b], packed.y)
+        r = finite_residual(sim[a:b] - meas[a:b], meas)
         key = s.exp if by_exp else f"{s.exp}#{s.start}"
         out[key] = out.get(key, 0.0) + float(r @ r)
     return out
@@ -146,6 +140,8 @@ def _unit_sse(packed: Packed, th: np.ndarray, by_exp: bool) -> dict[str, float]:
 
 @dataclass(frozen=True, eq=False)
 class _CV:
+    """Held-out errors of one structure, on the signal the verdict judges (:attr:`_Search.signal`)."""
+
     rms: float
     units: dict[str, float]          # SSE per unit
     per_exp: dict[str, float]        # RMS per experiment
@@ -155,16 +151,20 @@ class _CV:
 class _Search:
     def __init__(self, data: tuple[ExpData, ...], base: Model, effort: bool, ctx: effects.Context,
                  window: float | None, quantum: float | None, holdout: tuple[str, ...],
-                 progress: Callable[[str], None]):
+                 progress: Callable[[str], None], signal: str = "position", chain: int = CHAIN_WINDOWS):
         self.data, self.effort, self.ctx, self.progress = data, effort, ctx, progress
+        self.signal = signal          # the held-out errors' signal: position, or speed where the positions ramp
+        self.chain = chain            # windows whose states run on before a window's speed is fitted again
         self.window = window
         self.idim_x: dict = {}        # the load terms' IDIM-LS start, where it differs from the model's
         self.first_fits: dict = {}    # the first round's candidate fits by name (pairs are made of them)
+        self.linear_starts: dict = {}  # each candidate's inverse-dynamics start by name: (structure, x)
+        self.after_fits = None        # called with the first round's candidates and fits (may raise Restart)
         self.cost: dict = {}          # each candidate's last fit, seconds (a later round starts the slowest first)
         self.remote = None            # an executor on a Dask cluster for the candidate fits (None: this machine)
         self.idim_data: tuple = data  # the experiments with the inverse-dynamics starts' states
         self.quantum = quantum
-        self.shots = make_shots(data, window, quantum)
+        self.shots = make_shots(data, window, quantum, chain)
         self.packed = pack(self.shots)
         self.screen, self.screen_idx = _screen(data, self.shots)
         # held-out units: whole experiments where there are runs from rest to rest (a long log among them is
@@ -227,13 +227,14 @@ class _Search:
             if x is None:
                 x = st.fit(pack(train), full.result.x).result.x
             tp = pack(test)
-            th = predict(st.plant, tp, x, tol=CV_STATE_TOL)[0]
-            units.update(_unit_sse(tp, th, self.by_exp))
-            r = (th - tp.y)[tp.fitted]
+            th, om = predict(st.plant, tp, x, tol=CV_STATE_TOL)[:2]
+            sim, meas = (om, measured_speed(tp, self.data)) if self.signal == "speed" else (th, tp.y)
+            units.update(_unit_sse(tp, sim, meas, self.by_exp))
+            r = (sim - meas)[tp.fitted]
             n += r.size
             for i, s in enumerate(tp.shots):
                 a, b = tp.o_out[i] + 1, tp.o_out[i + 1]
-                sq.setdefault(s.exp, []).extend(((th[a:b] - tp.y[a:b]) ** 2).tolist())
+                sq.setdefault(s.exp, []).extend(((sim[a:b] - meas[a:b]) ** 2).tolist())
         total = sum(units.values())
         return _CV(math.sqrt(total / max(n, 1)), units, {k: math.sqrt(float(np.mean(v))) for k, v in sq.items()}, n)
 
@@ -274,32 +275,12 @@ def _bic(sse: float, n: int, p: int, ratio: float) -> float:
     return ne * math.log(max(sse, 1e-300) / n) + p * math.log(ne)
 
 
-def _noise_floor(search: "_Search", st: "_Structure", x: np.ndarray, quantum: float | None) -> float:
-    """Position error no model can remove: the encoder's, and what the logged input's own
-    uncertainty does to a simulation (three seeded perturbations of the input as measured:
-    each restored step level by its standard error, a raw log by its sample noise)."""
-    q = quantum / math.sqrt(12.0) if quantum else 0.0
-    d2 = np.concatenate([np.diff(d.y, 2) for d in search.data])
-    floor = max(q, 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0))
-    if not any(d.u_sigma > 0 for d in search.data):
-        return floor
-    rng = np.random.Generator(np.random.PCG64(20261213))
-    th0, _ = st.plant(x, search.packed, search.packed.w0)
-    sq = []
-    for _ in range(3):
-        pert = []
-        for d in search.data:
-            if d.u_cuts is not None:
-                e = np.empty_like(d.u)
-                for a, b in zip(d.u_cuts[:-1], d.u_cuts[1:]):
-                    e[a:b] = rng.normal(0.0, d.u_sigma / math.sqrt(b - a))
-            else:
-                e = rng.normal(0.0, d.u_sigma, d.u.shape)
-            pert.append(replace(d, u=d.u + e))
-        pk = pack(make_shots(tuple(pert), search.window, quantum))
-        th, _ = st.plant(x, pk, search.packed.w0)
-        sq.append(float(np.mean(((th - th0)[search.packed.fitted]) ** 2)))
-    return math.sqrt(floor**2 + float(np.mean(sq)))
+class Restart(Exception):
+    """The search must start again (raised from :attr:`_Search.after_fits`), with what it says in ``args``."""
+
+
+def _quiet(msg: str) -> None:
+    """No progress lines (a candidate fit on a cluster's worker)."""
 
 
 def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], fitted_x: dict, base_w0: np.ndarray,
@@ -332,6 +313,8 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
             # the structure's own inverse-dynamics start, where every effect in it is linear in its parameters
             x = structure_start(st.plant, search.idim_data)
             if x is not None:
+                # (kept: a structure's inverse-dynamics answer does not diverge where its simulation does)
+                search.linear_starts[name] = (st, np.clip(x, st.lb, st.ub))
                 own = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
                 for v in eff.idim_variants({st.plant.names[i][1]: float(x[i]) for i in own}, ctx):
                     xv = np.array(x, float)
@@ -353,6 +336,7 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
             best_x, nfev = np.clip(first.result.x, st.lb, st.ub), first.nfev
         f = st.fit(packed if linear else replace(packed, w0=base_w0), best_x,
                    MAX_NFEV if search.screen is None else POLISH_NFEV)
+        st, f = _widened(st, f, eff, ctx, packed)
     except NoAnswerError as exc:       # the fit ended where the simulation breaks down: no candidate
         search.progress(f"  {name}: {exc}")
         return Candidate(name, f"failed: {exc}", {}, {}), None
@@ -363,6 +347,21 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     return (Candidate(name, "fitted", params, stds, f.result.rms,
                       _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
                       negligible=eff.negligible(params, ctx)), (st, f))
+
+
+def _widened(st: _Structure, f: OEFit, eff, ctx: effects.Context, packed: Packed) -> tuple[_Structure, OEFit]:
+    """The fit carried on to the effect's wider bounds where its answer ends at an upper bound that has one
+    (:meth:`steerid.effects.base.Effect.wider_bounds`: gravity swung up at resonance); else as it is."""
+    wide = eff.wider_bounds(ctx)
+    at = [i for i, nm in enumerate(st.plant.names) if nm[0] == eff.name and nm[1] in wide
+          and f.result.x[i] >= st.ub[i] * (1 - 1e-6)]
+    if not at:
+        return st, f
+    st = copy.copy(st)
+    st.lb, st.ub = st.lb.copy(), st.ub.copy()
+    for i in at:
+        st.lb[i], st.ub[i] = wide[st.plant.names[i][1]]
+    return st, st._fit(replace(packed, w0=f.w0), np.clip(f.result.x, st.lb, st.ub), MAX_NFEV, st.lb, st.ub)
 
 
 def _cv_top(cands: list) -> list:
@@ -425,15 +424,15 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     if search.remote is None:
         score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, base_fit.w0, n, ratio,
                                   bic_base)
-        # the slowest first (the last round's times; the two-body effects before any is known), so that the two
+        # the slowest first (the last round's times; before any is known, the effects' own hints), so that the two
         # threads finish together; the candidates are listed in the order above whatever order they ran in
-        order = sorted(todo, key=lambda nm: -search.cost.get(nm, 0.0))
+        order = sorted(todo, key=lambda nm: -search.cost.get(nm, effects.get(nm).cost_hint))
         got = dict(zip(order, tasks().map(score, order)))
         done = [got[nm] for nm in todo]
     else:
         # the search as the workers get it: no progress lines, no cluster of its own (the results come back in order)
         far = copy.copy(search)
-        far.progress, far.remote = _quiet, None
+        far.progress, far.remote, far.after_fits = _quiet, None, None
         score = functools.partial(_fit_candidate, far, base_model, found, fitted_x, base_fit.w0, n, ratio, bic_base)
         done = search.remote.map(score, todo)
     for cand, fit in done:
@@ -441,6 +440,8 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
             search.progress(f"  {cand.name}: {cand.status} (on the cluster)")
         cands.append(cand)
         fits[cand.name] = fit
+    if search.after_fits is not None and not search.first_fits:
+        search.after_fits(cands, fits, (base_st, base_fit))      # (may stop the search: Restart)
     # multi-start for the base: the load terms the best candidates ended at may be a better basin for the
     # base model too (a candidate must not win by having found a better load alone). The held-out
     # predictions of the base and the best candidates run beside those restarts; the base's is redone
@@ -690,172 +691,6 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     cands[cands.index(w)] = replace(w, std={f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.std)
                                             if nm[0] in w.name.split(" + ")}, std_basis=_basis(f))
     return tuple(cands), pfits[w.name], cvs[w.name]
-
-
-def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), max_effects: int = 2,
-             progress: Callable[[str], None] | None = None, scheduler: str | None = None) -> Diagnosis:
-    """Diagnose ``model`` on the loaded experiments of ``rset``; with ``scheduler`` (a Dask scheduler's
-    address) the candidate fits run on that cluster."""
-    if scheduler:
-        ex, close, where = dask_executor(scheduler)
-        (progress or _quiet)(f"candidate fits on the {where}")
-        try:
-            return _diagnose(rset, model, holdout, max_effects, progress, ex)
-        finally:
-            close()
-    return _diagnose(rset, model, holdout, max_effects, progress, None)
-
-
-def _quiet(msg: str) -> None:
-    """No progress lines (a candidate fit on a cluster's worker)."""
-
-
-def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_effects: int,
-              progress: Callable[[str], None] | None, remote) -> Diagnosis:
-    progress = progress or _quiet
-    if model.load is None:
-        raise InputError("the model has no load block: run fit-load first (diagnose needs model.yaml)")
-    loaded_data = select(rset, model if model.motor is not None else None)
-    known = [d.id for d in loaded_data.fitted + loaded_data.validation] + [r.id for r in loaded_data.breakaways]
-    for h in holdout:
-        if h not in known:
-            raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the loaded experiments "
-                             f"({', '.join(known)})")
-    if loaded_data.effort and model.motor is not None:
-        model = replace(model, motor=None)      # an effort rig's load terms are the totals
-    model = replace(model, gear_ratio=loaded_data.gear_ratio, axis=rset.rig.axis)
-    # every experiment is evidence: the loaded break-away ramps show static friction that steps hide, the
-    # closed-loop logs (their logged voltage, in windows) the small moves and reversals around a target
-    data = loaded_data.fitted + loaded_data.validation + breakaway_data(rset, loaded_data)
-    u_max = max(float(np.max(np.abs(d.u))) for d in data)
-    w_max = max(float(np.max(np.abs(d.st.speed))) for d in data)
-    ctx = context(model, loaded_data.effort, u_max=u_max, w_max=w_max, pos_min=min(float(d.y.min()) for d in data),
-                  pos_max=max(float(d.y.max()) for d in data), dt=float(data[0].t[1] - data[0].t[0]))
-    q = rset.rig.position_quantum if not rset.rig.linear else None
-    base_plant = FreeParameters(model, loaded_data.effort, [(LOAD, k) for k in NAMES], ctx)
-    window = min(WINDOW_TAU * base_plant.tau(base_plant.x_of(model)), WINDOW_MAX_S)
-    search = _Search(data, model, loaded_data.effort, ctx, window, q, holdout, progress)
-    search.remote = remote
-    search.idim_x = _idim_start(base_plant, loaded_data.fitted, model)
-    search.idim_data = widened(data)       # the states every structure's inverse-dynamics start uses
-    st0 = _Structure(model, loaded_data.effort, ctx, ())
-    sensor = _noise_floor(search, st0, st0.plant.x_of(model), q)
-    rep = repeatability(data, search.shots)
-    # the rules judge against the larger of the sensor noise and the rig's repeatability
-    noise = search.noise = max(sensor, rep.floor)
-    notes = list(loaded_data.notes)
-    rounds: list[Round] = []
-    found: list[Found] = []
-    current = model
-    first_base = None
-    last_cv = None
-    ratio = None
-    # the drive effects the model carries (fit-motor's, from the bare motor) are refined on the loaded logs with
-    # the load terms: measured with K, kg, R held, a limit off by 0.3 % biases minutes of limited acceleration
-    carried = tuple(e.name for e in model.extensions)
-    for _ in range(max_effects):
-        rnd, win, base_info, ratio = _round(search, current, carried + tuple(n for n, _ in found), ratio)
-        rounds.append(rnd)
-        if first_base is None:
-            first_base = base_info
-            last_cv = base_info[2]
-            if base_info[2].rms <= 1.5 * noise:
-                notes.append(f"the base model's held-out error ({base_info[2].rms:.3g}) is at the noise floor "
-                             f"({noise:.3g})")
-        if win is None:
-            break
-        (st, f), cv = win
-        current = st.plant.model(f.result.x)
-        found.append(Found(rnd.winner, dict(current.extension(rnd.winner).parameters)))
-        last_cv = cv
-        if len(found) < max_effects and cv.rms < 0.9 * MIN_REMOVED_NOISE * noise:
-            # no further effect can qualify: it would have to remove at least MIN_REMOVED_NOISE noise floors
-            notes.append(f"no further round: the held-out error left ({cv.rms:.3g}) is below "
-                         f"{MIN_REMOVED_NOISE:g} noise floors ({noise:.3g}), less than any further cause must remove")
-            break
-    base_st, base_fit, base_cv = first_base
-    def story(found, current, last_cv):
-        """Part of the story is not a cause: effects that remove some of an unknown one's error are not named."""
-        if not found:
-            return found, current, last_cv
-        share = _explained(base_cv.rms, last_cv.rms, noise)
-        if share < MIN_EXPLAINED_ALL and last_cv.rms > UNEXPLAINED_NOISE * noise:
-            names = " + ".join(n for n, _ in found)
-            notes.append(f"{names} would remove {100 * share:.0f} % of the held-out squared error above noise and "
-                         f"leave {last_cv.rms / noise:.0f} noise floors; a cause must explain at least "
-                         f"{100 * MIN_EXPLAINED_ALL:.0f} % (or leave only noise): not named")
-            return [], model, base_cv
-        return found, current, last_cv
-
-    found, current, last_cv = story(found, current, last_cv)
-    if not found and base_cv.rms > UNEXPLAINED_NOISE * noise:
-        # nothing explains it: the effect whose residual structure a log can hide is tried at its hinted period
-        rounds[0], late = _late_cogging(search, rounds[0], first_base, ratio, carried)
-        if late is not None:
-            (st, f), cv = late
-            current = st.plant.model(f.result.x)
-            found, current, last_cv = story([Found("cogging", dict(current.extension("cogging").parameters))], current,
-                                            cv)
-    pair_cands: tuple[Candidate, ...] = ()
-    if not found and max_effects >= 2 and base_cv.rms > UNEXPLAINED_NOISE * noise:
-        # no single effect explains it: two at once may (friction per direction in both its parts)
-        first = rounds[0]
-        pair_cands, pfit, pcv = _pairs(search, first, search.first_fits, first_base, ratio, carried)
-        if pfit is not None:
-            st, f = pfit
-            pair_model = st.plant.model(f.result.x)
-            single = {c.name: c for c in first.candidates}
-            names = sorted([e.name for e in st.effects if e.name not in carried],
-                           key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
-            found, current, last_cv = story([Found(e, dict(pair_model.extension(e).parameters)) for e in names],
-                                            pair_model, pcv)
-    # the final model: the base when nothing was found, else the last winner's full fit
-    if not found:
-        final = base_st.plant.model(base_fit.result.x)
-        th_after, om_after = base_fit.theta, base_fit.speed
-    else:
-        final = current
-        st = _Structure(model, loaded_data.effort, ctx, carried + tuple(n for n, _ in found))
-        th_after, om_after = st.plant(st.plant.x_of(final), search.packed, *_states(search, st, final))
-    traces = []
-    for d in data:
-        T0, W0 = per_experiment(search.packed, d, base_fit.theta, base_fit.speed)
-        T1, W1 = per_experiment(search.packed, d, th_after, om_after)
-        traces.append(BeforeAfterTrace(d.id, d.t, d.y, T0, T1, d.st.speed, W0, W1))
-    per = tuple(HeldOut(k, base_cv.per_exp[k], last_cv.per_exp.get(k, math.nan)) for k in base_cv.per_exp)
-    if found:
-        cause = found[0].name
-    else:
-        cause = "unexplained" if base_cv.rms > UNEXPLAINED_NOISE * noise else "none"
-    params = found[0].parameters if found else {}
-    # the free run (from each experiment's start, never restarted) of the model as given and of the final one;
-    # the break-away ramps are evidence for the fits, not experiments a free run judges
-    judged = loaded_data.fitted + loaded_data.validation
-    free_before = tuple(free_run(model, d, loaded_data.effort, q) for d in judged)
-    free_after = tuple(free_run(final, d, loaded_data.effort, q) for d in judged) if found else free_before
-    return Diagnosis(cause, params, tuple(found), base_cv.rms, last_cv.rms, final, tuple(rounds), noise, per,
-                     tuple(traces), search.fold_text, tuple(notes), free_before, free_after, pair_cands, sensor, rep)
-
-
-def _idim_start(plant: FreeParameters, data: tuple[ExpData, ...], model: Model) -> dict:
-    """The load terms' IDIM-LS start on these experiments (by structure name), where it is physical and differs
-    from the model's; else empty."""
-    try:
-        x = idim_fit(plant, data).x
-    except (NoAnswerError, ValueError, np.linalg.LinAlgError):
-        return {}
-    cur = plant.x_of(model)
-    if np.any(x <= 0) or np.allclose(x, cur, rtol=0.05):
-        return {}
-    return {(LOAD, k): float(v) for k, v in zip(NAMES, x)}
-
-
-def _states(search: _Search, st: _Structure, model: Model) -> tuple[np.ndarray, np.ndarray | None]:
-    """Initial states of the final model's simulation (speeds of windows, starts in the slack; fitted as
-    in a prediction)."""
-    if not search.packed.n_free and not st.plant.slack:
-        return search.packed.w0, None
-    return predict(st.plant, search.packed, st.plant.x_of(model))[2:]
 
 
 def _n_params(plant: FreeParameters, packed: Packed) -> int:

@@ -9,6 +9,7 @@ from .base import Context, Effect
 class Backlash(Effect):
     """A gap of width ``backlash`` (motor-shaft angle) between motor and steering."""
     name = "backlash"
+    cost_hint = 5.0
     params = ("backlash",)
     units = ("rad",)
     linear_units = ("m",)

@@ -107,6 +107,8 @@ class Effect:
     evidence: tuple[str, ...] = ()  # residual structures (residuals.CONDITIONS) it explains
     signed: tuple[str, ...] = ()    # parameters that may be negative (a load's direction, a centre)
     positional: bool = False        # its torque depends on where in the steering range the axis is
+    cost_hint: float = 1.0          # a candidate fit's time relative to a constant load's (the search starts the
+    #                                 slowest first, so that two threads finish together)
 
     def check(self, p: Mapping[str, float]) -> str | None:
         """None when ``p`` can be this effect's parameters (from a file), else what is wrong: every
@@ -169,6 +171,11 @@ class Effect:
     def bounds(self, ctx: Context) -> Mapping[str, tuple[float, float]]:
         """Each parameter's (lower, upper) bound for a fit on this rig."""
         raise NotImplementedError
+
+    def wider_bounds(self, ctx: Context) -> Mapping[str, tuple[float, float]]:
+        """Bounds a fit is carried on to where its first answer ends at an upper bound of :meth:`bounds` (a
+        physically possible value beyond the usual range; none by default)."""
+        return {}
 
     def starts(self, ctx: Context) -> list[dict[str, float]]:
         """Candidate starting values from the data's scales; the fitter keeps the best. A start may

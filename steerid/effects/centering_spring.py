@@ -9,6 +9,7 @@ from .base import Context, Effect
 class CenteringSpring(Effect):
     """A spring of ``stiffness`` pulling the steering toward ``center``."""
     name = "centering-spring"
+    cost_hint = 2.0
     params = ("stiffness", "center")
     signed = ("center",)
     units = ("N_m_per_rad", "rad")

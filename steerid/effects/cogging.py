@@ -18,6 +18,7 @@ PHASES = tuple(k * math.pi / 4 for k in range(-3, 5))   # the detents' phase sta
 class Cogging(Effect):
     """A detent torque ``cogging_torque`` sin(2 pi theta / ``cogging_period`` + ``cogging_phase``) on the motor."""
     name = "cogging"
+    cost_hint = 4.0
     params = ("cogging_torque", "cogging_period", "cogging_phase")
     signed = ("cogging_phase",)
     units = ("N_m", "rad", "rad")

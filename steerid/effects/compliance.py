@@ -13,6 +13,7 @@ H_TURN = 1e-4         # the largest: a stop or reversal is resolved to this
 class Compliance(Effect):
     """Motor and steering joined by a spring-damper (``stiffness``, ``damping``)."""
     name = "compliance"
+    cost_hint = 4.0
     params = ("stiffness", "damping")
     units = ("N_m_per_rad", "N_m_s_per_rad")
     linear_units = ("N_per_m", "N_s_per_m")

@@ -6,6 +6,7 @@ from .base import Context, Effect
 class DeadTime(Effect):
     """The input applied ``delay`` seconds late."""
     name = "dead-time"
+    cost_hint = 2.0
     params = ("delay",)
     units = ("s",)
     description = "the drive applies the logged voltage (or effort) late"

@@ -12,6 +12,7 @@ from .base import Context, Effect
 class Gravity(Effect):
     """A pendulum torque -``gravity_torque`` sin(theta / N - ``zero_angle``) on the steering."""
     name = "gravity"
+    cost_hint = 12.0
     params = ("gravity_torque", "zero_angle")
     signed = ("zero_angle",)
     units = ("N_m", "rad")
@@ -32,6 +33,10 @@ class Gravity(Effect):
 
     def bounds(self, ctx: Context):
         return {"gravity_torque": (0.0, 2.0 * self._scale(ctx)), "zero_angle": (-2.0 * math.pi, 2.0 * math.pi)}
+
+    def wider_bounds(self, ctx: Context):
+        # a swing pumped up at resonance carries a gravity torque several times the largest the drive applied
+        return {"gravity_torque": (0.0, 20.0 * self._scale(ctx))}
 
     def starts(self, ctx: Context):
         mags = sorted({0.5 * ctx.friction_scale, 0.3 * self._scale(ctx), 0.8 * self._scale(ctx)})

@@ -7,6 +7,7 @@ from .base import Context, Effect
 class Inductance(Effect):
     """The motor current lagging the voltage with L/R (``inductance``)."""
     name = "inductance"
+    cost_hint = 2.0
     params = ("inductance",)
     units = ("H",)
     description = "the motor current lags the voltage with L/R"

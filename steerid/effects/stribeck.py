@@ -7,6 +7,7 @@ from .base import TC_SCALE, Context, Effect
 class Stribeck(Effect):
     """Break-away friction ``static_friction`` fading to Coulomb with ``stribeck_speed``."""
     name = "stribeck"
+    cost_hint = 6.0
     params = ("static_friction", "stribeck_speed")
     units = ("N_m", "rad_per_s")
     linear_units = ("N", "m_per_s")

@@ -9,6 +9,6 @@ SPEC = StepSpec(name="import", output="imported", help="A recording set from ben
 
 
 def run(import_map, out):
-    """Write the set the map ``import_map`` describes into ``out``: (its manifest's path, the SimSet written)."""
+    """Write the set the map ``import_map`` describes into ``out``: (the set's folder, the SimSet written)."""
     from .build import import_set
     return import_set(import_map, out)

@@ -115,6 +115,15 @@ def motor_std(doc: Any) -> dict[str, float]:
     return out
 
 
+def load_std(doc: Any) -> dict[str, float]:
+    """Standard errors the file gives for the load terms (``load.<key>.std``)."""
+    if isinstance(doc, dict) and "load" not in doc and isinstance(doc.get("model"), dict):
+        doc = doc["model"]
+    lb = doc.get("load") if isinstance(doc, dict) else None
+    return {str(k): float(v["std"]) for k, v in (lb or {}).items()
+            if isinstance(v, dict) and isinstance(v.get("std"), (int, float)) and math.isfinite(v["std"])}
+
+
 def read_model(path: str | Path, with_std: bool = False):
     """The model in ``path``; with ``with_std`` also the motor constants' standard errors (a dict)."""
     path = Path(path)

@@ -19,13 +19,21 @@ from .yamlio import parse
 if TYPE_CHECKING:
     import pandas as pd
 
-_RIG_NUMBERS = ("gear_ratio", "encoder_counts_per_rev", "motor_resistance_ohm", "voltage_limit_V")
+_RIG_NUMBERS = ("gear_ratio", "encoder_counts_per_rev", "motor_resistance_ohm", "voltage_limit_V", "effort_limit")
+# rig facts steerid reads beside the format's own (docs/recordings.md)
+RIG_EXTRA = ("current_limit_A", "encoder_max_count_rate_Hz")
+TOP_KEYS = ("format", "name", "rig", "experiments")
+# keys any experiment may carry: the format's optional ones and steerid's own (an import's provenance, a simulated
+# feedback sweep's peak value control)
+EXPERIMENT_KEYS = ("file", "kind", "id", "started_at", "notes", "vehicle_speed_kmh", "provenance", "pvc")
 # the largest value of a rig fact or key that any rig could have (a value above is a typo or a mutation)
 PLAUSIBLE = {"gear_ratio": 1e4, "encoder_counts_per_rev": 1e9, "motor_resistance_ohm": 1e4, "voltage_limit_V": 1e5,
+             "effort_limit": 1e7,
              "arm_length_m": 100.0, "virtual_stiffness_N_per_mm": 1e6, "amplitude_N": 1e7, "offset_N": 1e7,
              "inertia_mass_kg": 1e5, "delay_ms": 1e4,
              "gain": 1e6, "rate_hz": 1e6, "speed": 1e7, "accel": 1e9}     # a controller's
-SMALLEST = {"gear_ratio": 1e-3, "encoder_counts_per_rev": 1.0, "motor_resistance_ohm": 1e-4, "voltage_limit_V": 1e-2}
+SMALLEST = {"gear_ratio": 1e-3, "encoder_counts_per_rev": 1.0, "motor_resistance_ohm": 1e-4, "voltage_limit_V": 1e-2,
+            "effort_limit": 1e-9}
 MAX_FILE_BYTES = 2**30        # the largest data file read (1 GiB)
 PLAIN_MAX_BYTES = 8 << 20    # plain files up to this size are read by numpy alone (larger: pandas' faster parser)
 NUMERIC_FIRST_BYTES = 0       # files above this are parsed to numbers first: every file (10x faster than text, bounded memory)
@@ -170,7 +178,36 @@ def _parse_set(doc: Any, mpath: Path, load, needs_file: bool) -> RecordingSet:
     recs = []
     for i, exp in enumerate(exps):
         recs.append(_read_experiment(mpath, rig, exp, i, seen, load))
-    return RecordingSet(name=name, manifest=mpath, rig=rig, recordings=tuple(recs))
+    notes = unknown_keys(mpath, doc, tuple(recs))
+    return RecordingSet(name=name, manifest=mpath, rig=rig, recordings=tuple(recs), warnings=tuple(notes))
+
+
+def unknown_keys(mpath: Path, doc: dict, recs: tuple[Recording, ...]) -> list[str]:
+    """A warning for every key of the manifest the format does not know, naming the nearest known one: a misspelt
+    rig fact (``voltage_limt_V``) silently disables the checks that read it."""
+    out = []
+    rig_known = _RIG_NUMBERS + ("axis",) + RIG_EXTRA
+    for k in doc:
+        if k not in TOP_KEYS:
+            out.append(_unknown(where(mpath, key=str(k)), str(k), TOP_KEYS))
+    for k in (doc.get("rig") or {}):
+        if k not in rig_known:
+            out.append(_unknown(where(mpath, key=f"rig.{k}"), str(k), rig_known))
+    for rec in recs:
+        spec = KINDS[rec.kind]
+        known = EXPERIMENT_KEYS + spec.keys
+        for k in rec.keys:
+            if k not in known:
+                out.append(_unknown(where(mpath, experiment=rec.id, key=str(k)), str(k), known,
+                                    f"not a key of kind {rec.kind}"))
+    return out
+
+
+def _unknown(at: str, key: str, known: tuple[str, ...], what: str = "unknown key") -> str:
+    import difflib
+    near = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
+    hint = f": did you mean '{near[0]}'?" if near else f" (known: {', '.join(known)})"
+    return f"{at}: {what}, kept and not read{hint}"
 
 
 def read_rig(mpath: Path | str, raw: Any) -> Rig:
@@ -186,6 +223,9 @@ def read_rig(mpath: Path | str, raw: Any) -> Rig:
     if axis not in ("rotary", "linear"):
         raise InputError(f"{where(mpath, key='rig.axis')}: must be 'rotary' or 'linear', not {axis!r}")
     extra = {k: v for k, v in raw.items() if k not in _RIG_NUMBERS and k != "axis"}
+    for key in RIG_EXTRA:
+        if key in extra and extra[key] is not None:
+            _positive(extra[key], f"{where(mpath, key='rig.' + key)}")
     return Rig(axis=axis, extra=extra, **vals)
 
 
@@ -237,7 +277,11 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
             raise InputError(f"{where(mpath, experiment=rid, key=key)}: missing required key of kind {kind}")
     for fact in spec.rig:
         if getattr(rig, fact) is None:
-            raise InputError(f"{where(mpath, experiment=rid, key='rig.' + fact)}: kind {kind} needs this rig fact")
+            import difflib
+            near = difflib.get_close_matches(fact, [str(k) for k in rig.extra], n=1, cutoff=0.6)
+            hint = f" (the rig block has '{near[0]}': misspelt?)" if near else ""
+            raise InputError(f"{where(mpath, experiment=rid, key='rig.' + fact)}: kind {kind} needs this rig fact"
+                             f"{hint}")
     fpath, file_at, data, headers = load(exp, rid, rig)
     _check_columns(file_at, kind, rig, data)
     check_plausible(file_at, kind, rig, data, headers)
@@ -478,19 +522,47 @@ def _peak(values: np.ndarray) -> tuple[int, float]:
     return row, float(values[row])
 
 
+SPIKE_RUN = 3                  # samples beyond a rig's limit in runs this short are input spikes (counted, repaired)
+SPIKE_SHARE_MAX = 0.1          # ... as long as they are at most this share of the log
+
+
+def spikes_only(beyond: np.ndarray) -> bool:
+    """Whether the samples marked ``beyond`` are isolated spikes: runs of at most SPIKE_RUN samples, at most
+    SPIKE_SHARE_MAX of the log (an input outlier the fits repair and count, not a wrong unit or rig fact)."""
+    if not beyond.any():
+        return True
+    if beyond.mean() > SPIKE_SHARE_MAX:
+        return False
+    edges = np.diff(np.concatenate([[0], beyond.astype(np.int8), [0]]))
+    return int(np.max(np.flatnonzero(edges == -1) - np.flatnonzero(edges == 1))) <= SPIKE_RUN
+
+
 def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> None:
     """Signals the rig cannot have produced, by its stated facts: a voltage beyond voltage_limit_V (10 %
     margin; not a generator's, which the motor makes), a current beyond the stated drive limit
-    (``rig.current_limit_A``) or twice the stall current voltage_limit_V / motor_resistance_ohm, a speed the
-    encoder cannot count. An InputError naming the column, the peak and its row, and the likely cause."""
+    (``rig.current_limit_A``) or twice the stall current voltage_limit_V / motor_resistance_ohm, an effort beyond
+    ``rig.effort_limit``, a speed the encoder cannot count, a position stepping in another unit's counts. An
+    InputError naming the column, the peak and its row, and the likely cause. Isolated spikes beyond a limit in a
+    log (:func:`spikes_only`) are not an error: the fits count and repair them (input outliers)."""
     def fail(q: str, row: int, value: float, limit: str, cause: str) -> None:
         raise InputError(f"{at}: column '{headers[q]}': row {row + 1} (line {row + 2}): {value:.6g} {limit}; "
                          f"{cause}")
 
+    logged = "time" in data
+
+    def beyond(q: str, lim: float) -> int | None:
+        """The row of the worst sample beyond ``lim`` that is not an isolated spike, else None."""
+        x = np.abs(data[q])
+        over = x > lim
+        if not over.any() or (logged and spikes_only(over)):
+            return None
+        return int(np.argmax(x))
+
     vmax = rig.voltage_limit_V
     if "voltage" in data and vmax and kind != "generator":
-        row, v = _peak(data["voltage"])
-        if abs(v) > 1.1 * vmax:
+        row = beyond("voltage", 1.1 * vmax)
+        if row is not None:
+            v = float(data["voltage"][row])
             cause = ("logged in mV? (steerid import: give the channel scale 0.001)" if abs(v) / 1000 <= 1.1 * vmax
                      else "a voltage in other units, or a wrong rig.voltage_limit_V?")
             fail("voltage", row, v, f"V is beyond the rig's voltage_limit_V {vmax:g} V (+10 %)", cause)
@@ -498,14 +570,21 @@ def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> 
         stated = _rig_number(rig, "current_limit_A")
         limit = stated * 1.1 if stated else (CURRENT_MARGIN * vmax / rig.motor_resistance_ohm
                                              if vmax and rig.motor_resistance_ohm else None)
-        row, i = _peak(data["current"])
-        if limit and abs(i) > limit:
+        row = beyond("current", limit) if limit else None
+        if row is not None:
+            i = float(data["current"][row])
             what = (f"A is beyond the rig's current_limit_A {stated:g} A (+10 %)" if stated else
                     f"A is beyond {CURRENT_MARGIN:g} x the stall current voltage_limit_V / motor_resistance_ohm "
                     f"({vmax / rig.motor_resistance_ohm:.4g} A)")
             cause = ("logged in mA? (steerid import: give the channel scale 0.001)" if abs(i) / 1000 <= limit
                      else "a current in other units, or a wrong rig fact?")
             fail("current", row, i, what, cause)
+    if rig.effort_limit:
+        for q in ("torque", "force"):
+            row = beyond(q, 1.1 * rig.effort_limit) if q in data else None
+            if row is not None:
+                fail(q, row, float(data[q][row]), f"is beyond the rig's effort_limit {rig.effort_limit:g} (+10 %) in "
+                     "more than isolated spikes", "an effort in other units (N mm, kN), or a wrong rig.effort_limit?")
     if "position" in data and "time" in data and len(data["time"]) > 1:
         w = _step_speeds(data["time"], data["position"])
         if rig.linear:
@@ -521,6 +600,58 @@ def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> 
             row = int(np.argmax(w)) + 1
             fail("position", row, float(w[row - 1]), what,
                  "the position in other units than its column says (counts as rad? mm as m?)")
+        if not rig.linear and rig.encoder_counts_per_rev:
+            _check_count_steps(at, rig, data["position"], headers["position"])
+
+
+# the units a rotary position may have been logged in, as (name, its size in rad): what one encoder count reads as
+ROTARY_UNITS = (("rad", 1.0), ("deg", math.pi / 180.0), ("rev", 2.0 * math.pi), ("counts", None))
+COUNT_TOL = 0.02               # a position's steps are whole counts of a unit when they miss by at most this share
+
+
+def _count_unit(diffs: np.ndarray, cpr: float) -> str | None:
+    """The unit (of ROTARY_UNITS) in which a position's sample-to-sample steps are whole encoder counts, where one
+    is (an encoder's position changes by whole counts, whatever unit the logger wrote them in); None when the
+    steps are not whole counts of any (a filtered or interpolated position)."""
+    q = 2.0 * math.pi / cpr                   # one count in rad
+    # one count as the column's numbers would read it in each unit, the largest first (whole multiples of a larger
+    # step are whole multiples of a step that divides it too: counts of 1 are 4096 counts of 1/4096 rev)
+    steps = sorted(((name, 1.0 if size is None else q / size) for name, size in ROTARY_UNITS), key=lambda x: -x[1])
+    for name, step in steps:
+        k = diffs / step
+        small = np.abs(k) <= 1e4
+        if small.sum() < 20 or np.median(np.abs(k[small])) < 0.5:
+            continue
+        if float(np.median(np.abs(k[small] - np.round(k[small])))) <= COUNT_TOL:
+            return name
+    return None
+
+
+def _check_count_steps(at: str, rig: Rig, pos: np.ndarray, header: str) -> None:
+    """A rotary position (``pos`` in rad, as read) whose steps are whole encoder counts of another unit than its
+    column's (degrees or counts logged as rad): an InputError naming the column and the likely unit."""
+    from ..core.units import parse_column
+    col = parse_column(header)
+    unit = col.unit if col is not None else "rad"
+    size = dict(ROTARY_UNITS)
+    if unit not in size:
+        return
+    d = np.diff(np.asarray(pos, float))
+    d = d[d != 0]
+    if d.size < 20:
+        return
+    q = 2.0 * math.pi / rig.encoder_counts_per_rev
+    raw = d / (size[unit] or q)                  # the steps in the column's own numbers
+    found = _count_unit(raw, rig.encoder_counts_per_rev)
+    if found is None or found == unit:
+        return
+    step = 1.0 if size[found] is None else q / size[found]
+    own = 1.0 if size[unit] is None else q / size[unit]
+    if abs(step / own - 1.0) < 0.05:           # (one count/rev: a count is a revolution; the same steps)
+        return
+    raise InputError(f"{at}: column '{header}': the position steps in whole multiples of {step:.6g}, one encoder "
+                     f"count ({rig.encoder_counts_per_rev:g} counts/rev) in {found}, not in {unit}: the position is "
+                     f"logged in {found}; name the column position_{found}")
 
 
 def _step_speeds(t: np.ndarray, pos: np.ndarray, chunk: int = 1 << 20) -> np.ndarray:

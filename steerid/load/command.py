@@ -25,4 +25,4 @@ def run(rs, motor=None, motor_std: dict | None = None, holdout: tuple[str, ...] 
     res = fit_load(rs, motor, motor_std, holdout=tuple(holdout))
     head = f"steerid {__version__} fit-load {rs.manifest}" + (f" --motor {motor_name}" if motor_name else "")
     return SPEC.result(res, load_yaml_doc(res, rs, motor_std), (res.summary(),), res.warnings, head,
-                       lambda f: load_report(res, f, rs.rig.linear))
+                       lambda f: load_report(res, f, rs.rig.linear), 1 if res.no_answer else 0)

@@ -45,6 +45,10 @@ def load_yaml_doc(res: LoadFit, rset: RecordingSet, motor_std: dict | None = Non
                       "never restarted (MATLAB compare); fit_pct: the fit's own "
                       + ("windowed (multiple shooting) " if res.window_s else "") + "position fit")
     fit["free_run"] = summary_figures(list(res.free_runs))
+    if res.adequacy is not None:
+        fit["adequacy"] = res.adequacy.as_dict()
+    if res.no_answer:
+        fit["no_answer"] = list(res.no_answer)
     if res.refinement:
         fit["refinement"] = {
             "rule": "the answer best on the free run of held-out experiments that also settles closer to the "
@@ -74,4 +78,5 @@ def _quality(q, run=None) -> dict:
     if q.heldout_fit_pct is not None:
         out["heldout_fit_pct"] = q.heldout_fit_pct
         out["heldout_rms_position"] = q.heldout_rms
+    out["input_outliers"] = q.outliers.as_dict() if q.outliers is not None else {"count": 0}
     return out

@@ -23,7 +23,7 @@ import numpy as np
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
 from ..core.idim import moving_mask, regress
-from ..core.load_data import SINGLE_SHOT, ExpData, LoadData, make_shots, per_experiment, select
+from ..core.load_data import SINGLE_SHOT, ExpData, LoadData, make_shots, measured_speed, per_experiment, select
 from ..core.lsq import FitResult
 from ..motor.fit import NoMotion, fit_breakaway
 from ..core.oe import OEFit, fit_oe, predict
@@ -33,7 +33,11 @@ from ..core.recording import RecordingSet
 from ..core.shots import Packed, Shot, pack
 from ..core.signal import fit_percent
 from ..core.threads import tasks
-from ..core.freerun import FreeRun, free_run, warnings_of
+from ..core.adequacy import (Adequacy, Fitted, assess, held_motor_models, judged_runs, motor_sensitivity,
+                             set_signal)
+from ..core.floors import shot_floor
+from ..core.freerun import FreeRun, free_run, judged_signal, warnings_of
+from ..core.repeat import groups, reaches, repeatability
 from . import refine
 from .levels import level_covariance, with_levels
 
@@ -61,6 +65,7 @@ class Quality:
     speed_fit_pct: float           # speed against the smoothed derivative (plots only)
     heldout_fit_pct: float | None = None
     heldout_rms: float | None = None
+    outliers: object = None        # the logged input's spikes, repaired (core.load_data.Outliers)
 
 
 @dataclass(frozen=True, eq=False)
@@ -133,9 +138,14 @@ class LoadFit:
     notes : tuple[str, ...]
         What the fit noticed.
     free_runs : tuple[FreeRun, ...]
-        The free-run figure (MATLAB compare) of every experiment.
+        The free-run figure (MATLAB compare) of every experiment: a k-step prediction where the free run is no
+        judge (:mod:`steerid.core.adequacy`).
     refinement : tuple[refine.Scored, ...]
         The answers weighed (load/refine.py), the kept one marked.
+    adequacy : Adequacy or None
+        Whether the model is adequate by the one rule (:mod:`steerid.core.adequacy`).
+    no_answer : tuple[str, ...]
+        Why the fit is no answer (a parameter at its bound, every free run below 0 %): fit-load exits 1.
     """
     model: Model
     result: FitResult             # J, b, Tc; covariance from the Jacobian plus the motor constants' share
@@ -153,6 +163,8 @@ class LoadFit:
     notes: tuple[str, ...]
     free_runs: tuple[FreeRun, ...] = ()   # the free-run figure (MATLAB compare) of every experiment
     refinement: tuple[refine.Scored, ...] = ()   # the answers weighed (load/refine.py), the kept one marked
+    adequacy: Adequacy | None = None
+    no_answer: tuple[str, ...] = ()
 
     def summary(self) -> str:
         """The lines ``steerid fit-load`` prints."""
@@ -176,8 +188,17 @@ class LoadFit:
         for q in self.quality:
             ho = f", held out {q.heldout_fit_pct:.1f} %" if q.heldout_fit_pct is not None else ""
             fr = runs.get(q.id)
-            free = (f"free run {fr.figure:6.2f} % ({fr.judged_on})  " if fr is not None else "")
+            how = "free run" if fr is None or fr.horizon_s is None else f"{fr.horizon_s:g} s k-step"
+            free = (f"{how} {fr.figure:6.2f} % ({fr.judged_on})  " if fr is not None else "")
             lines.append(f"  {q.id:18s} {q.role:10s} {free}windowed fit {q.fit_pct:6.2f} %{ho}")
+        if self.adequacy is not None:
+            lines.append(f"  {self.adequacy.line()}")
+            if not self.adequacy.adequate and self.model.extensions:
+                lines.append("  (fit-load holds the drive effects the motor file measured: "
+                             + ", ".join(e.name for e in self.model.extensions) + "; steerid diagnose refits them "
+                             "with the load, tries each away, and names what the model lacks)")
+        for why in self.no_answer:
+            lines.append(f"  no answer: {why}")
         kept = [a for a in self.refinement if a.kept]
         if kept and kept[0] is not self.refinement[0]:
             lines.append(f"  kept: {kept[0].name} (held-out free run {kept[0].heldout_free_run_pct:.1f} % against "
@@ -270,7 +291,8 @@ def _breakaways(loaded_data: LoadData, base: Model, quantum: float, warnings: li
 
 def _quality(d: ExpData, th: np.ndarray, om: np.ndarray, role: str) -> Quality:
     return Quality(d.id, d.kind, role, len(d.t), fit_percent(d.y[1:], th[1:]),
-                   float(np.sqrt(np.mean((d.y[1:] - th[1:]) ** 2))), fit_percent(d.st.speed, om))
+                   float(np.sqrt(np.mean((d.y[1:] - th[1:]) ** 2))), fit_percent(d.st.speed, om),
+                   outliers=d.outliers)
 
 
 def _replay(plant: FreeParameters, x, d: ExpData, v_limit: float, quantum: float | None):
@@ -279,32 +301,6 @@ def _replay(plant: FreeParameters, x, d: ExpData, v_limit: float, quantum: float
     res = simulate_closed_loop(E, rec.controller, d.t, d.t, np.interp(d.t, rec.t, rec["reference"]), v_limit,
                                theta0=float(d.y[0]), quantum=quantum or 0.0, delay=delay)
     return res.position, res.speed
-
-
-def _motor_cov(plant: FreeParameters, packed: Packed, oe: OEFit, motor_std: dict[str, float]) -> np.ndarray:
-    """Covariance the motor constants' uncertainty adds to the load: S diag(std^2) S', S = -J_x^+ J_motor."""
-    m = plant.base.motor
-    x = oe.result.x
-
-    def resid(pl: FreeParameters, xx) -> np.ndarray:
-        return pl(xx, packed, oe.w0)[0][packed.fitted]
-
-    r0 = resid(plant, x)
-    hx = np.maximum(np.abs(x), 1e-12) * 1e-6
-    Jx = np.column_stack([(resid(plant, x + hx[i] * np.eye(3)[i]) - r0) / hx[i] for i in range(3)])
-    cols, var = [], []
-    for k in ("kt", "kg", "Jm", "b", "Tcf"):
-        sd = motor_std.get(k)
-        if not sd or not math.isfinite(sd):
-            continue
-        h = max(abs(getattr(m, k)), 1e-12) * 1e-6
-        pl = _plant(replace(plant.base, motor=replace(m, **{k: getattr(m, k) + h})), plant.effort)
-        cols.append((resid(pl, x) - r0) / h)
-        var.append(sd * sd)
-    if not cols:
-        return np.zeros((3, 3))
-    S = -np.linalg.lstsq(Jx, np.column_stack(cols), rcond=None)[0]
-    return (S * np.array(var)) @ S.T
 
 
 def _start(plant, loaded_data, base: Model, q, notes: list, warnings: list):
@@ -463,9 +459,12 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     if kept != idim:                       # the restored step levels' errors (errors in variables)
         res = with_levels(res, level_covariance(plant, loaded_data.fitted, oe, q), q)
     data_res = res
+    held_motor: tuple = ()
     if motor_std and base.motor is not None:
-        cov = res.cov + _motor_cov(plant, packed, oe, motor_std)
+        keys, S, var = motor_sensitivity(plant, packed, oe.result.x, oe.w0, motor_std)
+        cov = res.cov + (S * var) @ S.T
         res = replace(res, cov=cov, std=np.sqrt(np.diag(cov)))
+        held_motor = held_motor_models(plant, res.x, keys, S, var)
 
     # --- quality, hold-out, validation ---
     ho, jk, holdout = _holdout(plant, loaded_data.fitted, shots, oe, lb, refit)
@@ -475,10 +474,48 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     # (the fitted experiments' free runs at the kept answer were run when it was chosen)
     runs = refinement[kept].runs + tuple(free_run(model, d, loaded_data.effort, q)
                                          for d in held + loaded_data.validation)
-    warnings += _review(res, data_res, lb, x0, brk, quality, runs)
+    fitted_as = Fitted(plant.model, res.x, data_res.cov, held_motor)
+    adequacy, judged = _adequacy(plant, loaded_data, held, packed, oe, fitted_as, ho, window, q, runs,
+                                 rset.rig.linear)
+    warnings += _review(res, data_res, lb, x0, brk, quality, judged)
     return LoadFit(model, res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
                    window if long_logs else None, holdout, jk, loaded_data.effort, tuple(warnings), tuple(notes),
-                   runs, refinement)
+                   judged, refinement, adequacy, _no_answer(res, lb, x0, judged))
+
+
+def _adequacy(plant: FreeParameters, loaded_data: LoadData, held: tuple[ExpData, ...], packed: Packed, oe: OEFit,
+              fitted_as: Fitted, ho: dict, window: float, q: float | None, runs, linear: bool):
+    """(the fitted model's adequacy by the one rule (:mod:`steerid.core.adequacy`), every experiment's judging
+    run): its held-out error against the floors on the signal the set is judged on, each experiment's free run
+    (or k-step prediction) against what the rig allows it."""
+    data = loaded_data.fitted
+    signal = set_signal(runs)
+    floor = shot_floor(plant, oe.result.x, data, packed, window, q, effort_noise=True, speed=signal == "speed")
+    reps = groups(data + held)
+    rep = repeatability(data, list(packed.shots), signal, [g for g in reps if all(d in data for d in g)],
+                        plant.tau(oe.result.x))
+    heldout = None
+    if ho:
+        k = 2 if signal == "speed" else 1
+        n = sum(v[3] for v in ho.values())
+        heldout = math.sqrt(sum(v[k] ** 2 * v[3] for v in ho.values()) / n)
+    judged_data = data + held + loaded_data.validation
+    judged, floors = judged_runs(fitted_as.model_of(fitted_as.x),
+                                 judged_data, loaded_data.effort, q, runs=runs, fitted=fitted_as)
+    reach = reaches(reps, lambda d: judged_signal(d, linear))
+    return assess(judged, floors, signal, linear, floor.of(signal), rep.floor, heldout, reach), judged
+
+
+def _no_answer(res: FitResult, lb, x0, judged) -> tuple[str, ...]:
+    """Why the fit is no answer (docs/cli.md: fit-load exits 1): a parameter at its bound, or every experiment's
+    free-run (or k-step) fit below 0 % (the mean of the data would predict it better)."""
+    why = [f"load {k} = {res.x[i]:.3g} ended at its bound {lb[i]:g}" for i, k in enumerate(NAMES)
+           if res.x[i] <= lb[i] + 1e-6 * max(abs(x0[i]), abs(lb[i]))]
+    if judged and all(r.figure < 0 for r in judged):
+        why.append("every experiment's " + ("free-run" if all(r.horizon_s is None for r in judged) else "judging")
+                   + " fit is below 0 % (" + ", ".join(f"{r.id} {r.figure:.1f} %" for r in judged[:4])
+                   + (", ..." if len(judged) > 4 else "") + ")")
+    return tuple(why)
 
 
 def _ids(items) -> frozenset:
@@ -528,21 +565,24 @@ def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot]
         if x is None:              # the one-step refit crosses a bound: refit for real
             x = fit_oe(plant, pack(train), oe.result.x, lb, [np.inf] * 3, NAMES, max_nfev=REFIT_NFEV).result.x
         tp = pack(test)
-        th = predict(plant, tp, x)[0]
-        return eid, x, tp.y[tp.fitted], th[tp.fitted]
+        th, om = predict(plant, tp, x)[:2]
+        return eid, x, tp.y[tp.fitted], th[tp.fitted], measured_speed(tp, data)[tp.fitted], om[tp.fitted]
 
     out: dict[str, list] = {}
     xs = []
     if refit is None:
         oe.without([])             # (the normal equations of all the data, once, before the threads need them)
-    for eid, x, y, yh in tasks().map(one, groups):      # (the leave-outs side by side, in their order)
+    for eid, x, y, yh, w, wh in tasks().map(one, groups):      # (the leave-outs side by side, in their order)
         xs.append(x)
-        out.setdefault(eid, []).append((y, yh))
+        out.setdefault(eid, []).append((y, yh, w, wh))
     ho = {}
     for eid, parts in out.items():
         y = np.concatenate([p[0] for p in parts])
         yh = np.concatenate([p[1] for p in parts])
-        ho[eid] = (fit_percent(y, yh), float(np.sqrt(np.mean((y - yh) ** 2))))
+        w = np.concatenate([p[2] for p in parts])
+        wh = np.concatenate([p[3] for p in parts])
+        ho[eid] = (fit_percent(y, yh), float(np.sqrt(np.mean((y - yh) ** 2))),
+                   float(np.sqrt(np.mean((w - wh) ** 2))), y.size)
     jk = None
     if len(data) >= 3:
         X = np.array(xs)

@@ -62,9 +62,9 @@ def _exact_params(E):
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def _rigid_substep(th, w, F, Bd, grav, h, E, cc):
-    """One sub-step of the one rigid body: ``F`` the drive's torque less cogging, ``grav`` gravity's torque; the
-    constant load and the spring from the angle (the rigid branch of both :func:`_rigid_steps` and
-    :func:`_advance_p`)."""
+    """One sub-step of the one rigid body: ``F`` the drive's torque less cogging, ``grav`` gravity's torque (at the
+    sub-step's midpoint angle); the constant load and the spring from the angle (the rigid branch of both
+    :func:`_rigid_steps` and :func:`_advance_p`)."""
     Fl = F - E[X_LOAD] - E[X_K] * (th - E[X_X0]) - grav
     return body_step(th, w, Fl, E[X_BM] + E[X_BL] + Bd, E[X_JM] + E[X_JL], E[X_TCM] + E[X_TCP], E[X_TCM] + E[X_TCN],
                      E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_BOTH)
@@ -80,7 +80,10 @@ def _rigid_steps(th, w, u, h_total, E, cc):
     h = h_total / n
     for _ in range(n):
         F, Bd = drive_torque(u, w, 0.0, E)
-        cog, grav = angle_torques(th, th, E)
+        # gravity held at the sub-step's midpoint angle: O(h^2), not O(h) (a pendulum's free run); the detents and a
+        # spring at its start (their fits' starts and the scorecards were found on that)
+        cog = angle_torques(th, th, E)[0]
+        grav = angle_torques(th + 0.5 * h * w, th + 0.5 * h * w, E)[1]
         th, w = _rigid_substep(th, w, F - cog, Bd, grav, h, E, cc)
     return th, w
 
@@ -120,7 +123,11 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
     thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]     # (in locals over the sub-steps)
     for _ in range(n):
         F, Bd = drive_torque(u, wm, T, E)
-        cog, grav = angle_torques(thm, thl, E)
+        if mode == MODE_RIGID:          # (gravity held at the sub-step's midpoint angle, as in _rigid_steps)
+            cog = angle_torques(thm, thm, E)[0]
+            grav = angle_torques(thm + 0.5 * h * wm, thm + 0.5 * h * wm, E)[1]
+        else:
+            cog, grav = angle_torques(thm, thl, E)
         F -= cog                                        # cogging acts on the motor, gravity on the steering
         if mode == MODE_RIGID:
             thm, wm = _rigid_substep(thm, wm, F, Bd, grav, h, E, cc)

@@ -21,7 +21,7 @@ diagnosis:
       delta_bic: -2349.25
       win_share: 0.873188
       rms_in_sample: 0.000130859
-      explained_share: 0.908612
+      explained_share: 0.908616
     qualifies: true
     parameters:
       viscous_pos: 158.884
@@ -38,7 +38,7 @@ diagnosis:
       delta_bic: -1292.93
       win_share: 0.789855
       rms_in_sample: 0.000273154
-      explained_share: 0.784978
+      explained_share: 0.784982
     qualifies: true
     parameters:
       coulomb_pos: 18.0908
@@ -55,7 +55,7 @@ diagnosis:
       delta_bic: -1292.93
       win_share: 0.789855
       rms_in_sample: 0.000273154
-      explained_share: 0.784976
+      explained_share: 0.78498
     qualifies: true
     parameters:
       load: -3.43078
@@ -157,19 +157,57 @@ diagnosis:
   - name: inductance
     status: 'not tried: does not apply to a effort-driven rig'
   combinations: []
-  verdict: 'cause: asymmetric-viscous; held-out RMS 0.000694 -> 0.00021 (69.8 % better); left unexplained:
-    6931 noise floors; free run from each start (MATLAB compare) -101.9 % -> 96.5 %'
+  verdict: 'partly explained by asymmetric-viscous: held-out position RMS 0.000694 -> 0.00021 (69.8 %
+    better), but the model is not adequate; what remains: position 0.00021 m held out (0.085 % of its
+    range, 136 sensor noise floors of 1.5e-06); below what the rig allows: validation-pulses free run
+    position 96.1 % (reach 99.1 %, noise floor), estimation free run position 97.0 % (reach 99.4 %, noise
+    floor); the residual carries structure in position, periodic (eta2 0.10), position in the range (eta2
+    0.07); free run from each start (MATLAB compare) -101.9 % -> 96.5 %'
+  adequate: false
+  explained: partly
+  remaining:
+    value: 0.00020977
+    unit: m
+    share_of_range: 0.00085089
+    floors: 135.836
+    signal: position
+    measure: held-out position RMS
+  judged_on:
+    signal: position
+    floor: sensor noise
+    floor_value: 1.54429e-06
+    sensor_floor: 1.54429e-06
+    repeatability_floor: 0.0
+    method: free run
+    rule: held-out error within 3 floors and every experiment's free-run (or k-step) fit at least what
+      its replicates reach, or what its floor leaves
+    experiments:
+    - id: estimation
+      method: free run
+      signal: position
+      fit_pct: 97.0056
+      reach_pct: 99.4429
+      reach_from: noise floor
+      ok: false
+    - id: validation-pulses
+      method: free run
+      signal: position
+      fit_pct: 96.0518
+      reach_pct: 99.1114
+      reach_from: noise floor
+      ok: false
+  dropped: []
   ties: []
   found:
   - name: asymmetric-viscous
     parameters:
       viscous_pos: 158.884
       viscous_neg: 239.544
-  noise_floor: 3.02634e-08
+  noise_floor: 1.54429e-06
   floor:
-    value: 3.02634e-08
+    value: 1.51498e-06
     judged_against: noise floor
-  heldout_in_noise_floors: 6931.45
+  heldout_in_noise_floors: 138.464
   unexplained_structure:
   - condition: position, periodic
     eta2: 0.102745
@@ -196,7 +234,7 @@ diagnosis:
         delta_bic: -2349.25
         win_share: 0.873188
         rms_in_sample: 0.000130859
-        explained_share: 0.908612
+        explained_share: 0.908616
       qualifies: true
       parameters:
         viscous_pos: 158.884
@@ -213,7 +251,7 @@ diagnosis:
         delta_bic: -1292.93
         win_share: 0.789855
         rms_in_sample: 0.000273154
-        explained_share: 0.784978
+        explained_share: 0.784982
       qualifies: true
       parameters:
         coulomb_pos: 18.0908
@@ -230,7 +268,7 @@ diagnosis:
         delta_bic: -1292.93
         win_share: 0.789855
         rms_in_sample: 0.000273154
-        explained_share: 0.784976
+        explained_share: 0.78498
       qualifies: true
       parameters:
         load: -3.43078
@@ -344,7 +382,7 @@ diagnosis:
         delta_bic: -45.4551
         win_share: 0.561594
         rms_in_sample: 0.000125852
-        explained_share: 0.0355774
+        explained_share: 0.0355793
       qualifies: false
       parameters:
         stiffness: 2.90869
@@ -361,7 +399,7 @@ diagnosis:
         delta_bic: -0.959476
         win_share: 0.528986
         rms_in_sample: 0.000130411
-        explained_share: 0.00346503
+        explained_share: 0.00346521
       qualifies: false
       parameters:
         coulomb_pos: 21.3331

@@ -5,18 +5,18 @@ load:
   J:
     value: 95.1539
     unit: kg
-    std: 0.115384
-    std_data: 0.115384
+    std: 0.115489
+    std_data: 0.115489
   b:
     value: 211.831
     unit: N_s_per_m
-    std: 0.564158
-    std_data: 0.564158
+    std: 0.56826
+    std_data: 0.56826
   Tc:
     value: 20.6464
     unit: N
-    std: 0.0527451
-    std_data: 0.0527451
+    std: 0.0531191
+    std_data: 0.0531191
   side: totals seen by the effort
 extensions: []
 fit:
@@ -37,9 +37,9 @@ fit:
   start_method: IDIM-LS (inverse dynamics, zero-phase filtered states)
   tc_start_from: IDIM-LS
   correlations:
-    J-b: 0.215252
-    J-Tc: -0.278569
-    b-Tc: -0.942926
+    J-b: 0.216348
+    J-Tc: -0.278981
+    b-Tc: -0.943209
   experiments:
   - id: estimation
     kind: effort-log
@@ -56,6 +56,8 @@ fit:
       steady_speeds: []
     heldout_fit_pct: 99.095
     heldout_rms_position: 0.000748092
+    input_outliers:
+      count: 0
   - id: validation-pulses
     kind: effort-log
     role: fit
@@ -71,6 +73,8 @@ fit:
       steady_speeds: []
     heldout_fit_pct: 99.0873
     heldout_rms_position: 0.000754439
+    input_outliers:
+      count: 0
   holdout:
     method: leave-one-experiment-out
     median_fit_pct: 99.0911
@@ -81,6 +85,41 @@ fit:
     median_fit_pct: -101.904
     median_position_fit_pct: -101.904
     median_speed_fit_pct: 84.4846
+  adequacy:
+    adequate: false
+    remaining:
+      value: 0.000751272
+      unit: m
+      share_of_range: 0.00304739
+      floors: 505.76
+      signal: position
+      measure: held-out position RMS
+    judged_on:
+      signal: position
+      floor: sensor noise
+      floor_value: 1.48543e-06
+      sensor_floor: 1.48543e-06
+      repeatability_floor: 0.0
+      method: free run
+      rule: held-out error within 3 floors and every experiment's free-run (or k-step) fit at least what
+        its replicates reach, or what its floor leaves
+      experiments:
+      - id: estimation
+        method: free run
+        signal: position
+        fit_pct: -93.0818
+        reach_pct: 99.168
+        reach_from: noise floor
+        ok: false
+      - id: validation-pulses
+        method: free run
+        signal: position
+        fit_pct: -110.726
+        reach_pct: 98.9571
+        reach_from: noise floor
+        ok: false
+  no_answer:
+  - every experiment's free-run fit is below 0 % (estimation -93.1 %, validation-pulses -110.7 %)
   refinement:
     rule: the answer best on the free run of held-out experiments that also settles closer to the rig's
       steady speeds; the first unless another beats it on both
@@ -97,9 +136,9 @@ fit:
       kept: true
     - name: output error, each experiment whole
       parameters:
-        J: 196.371
+        J: 196.37
         b: 598.201
-        Tc: 7.37454e-36
+        Tc: 8.94184e-36
       heldout_free_run_pct: -19.0407
       free_run_pct: -19.0459
       steady_speed_error_pct: null

@@ -31,18 +31,18 @@ diagnosis:
     score:
       heldout_rms: null
       improvement_pct: null
-      delta_bic: -791.253
+      delta_bic: -791.224
       win_share: null
-      rms_in_sample: 0.00462736
+      rms_in_sample: 0.00462738
       explained_share: null
     qualifies: false
     negligible: true
     parameters:
-      gravity_torque: 2.36445e-05
-      zero_angle: -2.50492
+      gravity_torque: 2.36357e-05
+      zero_angle: -2.50598
     std:
-      gravity_torque: 5.70832e-07
-      zero_angle: 0.0507822
+      gravity_torque: 5.7e-07
+      zero_angle: 0.0507926
     std_basis: white noise
   - name: asymmetric-viscous
     status: fitted
@@ -187,11 +187,88 @@ diagnosis:
       angle modulo 2 pi / n, n = 1-36 per revolution); tried at the period its ripple hints at when nothing
       else explains the data'
   combinations: []
-  verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains (held-out
-    RMS 0.00846, noise floor 0.0081); free run from each start (MATLAB compare) 99.9 %'
+  verdict: 'the model is adequate: no extension beats it on held-out data beyond what noise explains;
+    position 0.00846 rad held out (0.011 % of its range, 1.05 sensor noise floors of 0.0081), every experiment''s
+    free run at what the rig allows; free run from each start (MATLAB compare) 99.9 %'
+  adequate: true
+  explained: fully
+  remaining:
+    value: 0.00845979
+    unit: rad
+    share_of_range: 0.000113907
+    floors: 1.04721
+    signal: position
+    measure: held-out position RMS
+  judged_on:
+    signal: position
+    floor: sensor noise
+    floor_value: 0.00807839
+    sensor_floor: 0.00807839
+    repeatability_floor: 0.0
+    method: free run
+    rule: held-out error within 3 floors and every experiment's free-run (or k-step) fit at least what
+      its replicates reach, or what its floor leaves
+    experiments:
+    - id: ol-04V
+      method: free run
+      signal: position
+      fit_pct: 99.7596
+      reach_pct: 98.9855
+      reach_from: noise floor
+      ok: true
+    - id: ol-06V
+      method: free run
+      signal: position
+      fit_pct: 99.8825
+      reach_pct: 99.7166
+      reach_from: noise floor
+      ok: true
+    - id: ol-09V
+      method: free run
+      signal: position
+      fit_pct: 99.8885
+      reach_pct: 99.7774
+      reach_from: noise floor
+      ok: true
+    - id: ol-12V
+      method: free run
+      signal: position
+      fit_pct: 99.976
+      reach_pct: 99.8406
+      reach_from: noise floor
+      ok: true
+    - id: ol-16V
+      method: free run
+      signal: position
+      fit_pct: 99.9795
+      reach_pct: 99.9181
+      reach_from: noise floor
+      ok: true
+    - id: ol-20V
+      method: free run
+      signal: position
+      fit_pct: 99.9471
+      reach_pct: 99.872
+      reach_from: noise floor
+      ok: true
+    - id: ol-mixed
+      method: free run
+      signal: position
+      fit_pct: 99.9317
+      reach_pct: 99.6407
+      reach_from: noise floor
+      ok: true
+    - id: closed-loop
+      method: free run
+      signal: position
+      fit_pct: 99.9334
+      reach_pct: 99.8264
+      reach_from: noise floor
+      ok: true
+  dropped: []
   ties: []
   found: []
-  noise_floor: 0.00808045
+  noise_floor: 0.00807839
   floor:
     value: 0.00808045
     judged_against: noise floor
@@ -252,18 +329,18 @@ diagnosis:
       score:
         heldout_rms: null
         improvement_pct: null
-        delta_bic: -791.253
+        delta_bic: -791.224
         win_share: null
-        rms_in_sample: 0.00462736
+        rms_in_sample: 0.00462738
         explained_share: null
       qualifies: false
       negligible: true
       parameters:
-        gravity_torque: 2.36445e-05
-        zero_angle: -2.50492
+        gravity_torque: 2.36357e-05
+        zero_angle: -2.50598
       std:
-        gravity_torque: 5.70832e-07
-        zero_angle: 0.0507822
+        gravity_torque: 5.7e-07
+        zero_angle: 0.0507926
       std_basis: white noise
     - name: asymmetric-viscous
       status: fitted
@@ -541,9 +618,9 @@ diagnosis:
       median_position_fit_pct: 99.8996
       median_speed_fit_pct: 99.7846
     after:
-      median_fit_pct: 99.8996
-      median_position_fit_pct: 99.8996
-      median_speed_fit_pct: 99.7846
+      median_fit_pct: 99.9326
+      median_position_fit_pct: 99.9326
+      median_speed_fit_pct: 99.7896
     experiments:
     - id: ol-04V
       kind: open-loop-step
@@ -574,8 +651,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.771
-        speed_fit_pct: 99.5196
+        position_fit_pct: 99.7596
+        speed_fit_pct: 99.5232
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -586,7 +663,7 @@ diagnosis:
         - t_from: 1.535
           t_to: 2.195
           measured: 4.78788
-          predicted: 4.78859
+          predicted: 4.78949
         - t_from: 2.535
           t_to: 2.695
           measured: 0.0
@@ -594,7 +671,7 @@ diagnosis:
         - t_from: 4.035
           t_to: 4.695
           measured: -4.7902
-          predicted: -4.77973
+          predicted: -4.78064
         - t_from: 5.04
           t_to: 5.2
           measured: 0.0
@@ -628,8 +705,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.8996
-        speed_fit_pct: 99.8191
+        position_fit_pct: 99.8825
+        speed_fit_pct: 99.8199
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -640,7 +717,7 @@ diagnosis:
         - t_from: 1.2
           t_to: 1.695
           measured: 18.1568
-          predicted: 18.1517
+          predicted: 18.1484
         - t_from: 2.035
           t_to: 2.195
           measured: 0.0
@@ -648,7 +725,7 @@ diagnosis:
         - t_from: 3.2
           t_to: 3.695
           measured: -18.1568
-          predicted: -18.1612
+          predicted: -18.1579
         - t_from: 4.04
           t_to: 4.2
           measured: 0.0
@@ -666,8 +743,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.85
-        speed_fit_pct: 99.8101
+        position_fit_pct: 99.8885
+        speed_fit_pct: 99.8207
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -688,8 +765,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.9785
-        speed_fit_pct: 99.8014
+        position_fit_pct: 99.976
+        speed_fit_pct: 99.8026
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -710,8 +787,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.8996
-        speed_fit_pct: 99.7678
+        position_fit_pct: 99.9795
+        speed_fit_pct: 99.7765
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -732,8 +809,8 @@ diagnosis:
           measured: 0.0
           predicted: 0.0
       after:
-        position_fit_pct: 99.8664
-        speed_fit_pct: 99.6997
+        position_fit_pct: 99.9471
+        speed_fit_pct: 99.7079
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -758,8 +835,8 @@ diagnosis:
           measured: -3.5494
           predicted: -3.5576
       after:
-        position_fit_pct: 99.9493
-        speed_fit_pct: 99.6554
+        position_fit_pct: 99.9317
+        speed_fit_pct: 99.6599
         judged_on: position
         initial_speed: 0.0
         steady_speeds:
@@ -770,7 +847,7 @@ diagnosis:
         - t_from: 1.47
           t_to: 1.795
           measured: -3.5494
-          predicted: -3.5576
+          predicted: -3.55791
     - id: closed-loop
       kind: closed-loop
       before:
@@ -780,8 +857,8 @@ diagnosis:
         initial_speed: 0.0
         steady_speeds: []
       after:
-        position_fit_pct: 99.9085
-        speed_fit_pct: 99.8735
+        position_fit_pct: 99.9334
+        speed_fit_pct: 99.8823
         judged_on: position
         initial_speed: 0.0
         steady_speeds: []
@@ -827,7 +904,7 @@ model:
     parameters:
       current_limit: 4.99872
 notes:
-- the base model's held-out error (0.00846) is at the noise floor (0.00808)
+- the base model's held-out error (0.00846) is at the floor (0.00808)
 source:
   set: steerid-example-gcart-like
   manifest: recordings/example/manifest.yaml

@@ -124,6 +124,8 @@ fit:
         predicted: 0.0
     heldout_fit_pct: 99.5219
     heldout_rms_position: 0.0134777
+    input_outliers:
+      count: 0
   - id: ol-06V
     kind: open-loop-step
     role: fit
@@ -159,6 +161,8 @@ fit:
         predicted: 0.0
     heldout_fit_pct: 99.8764
     heldout_rms_position: 0.0103467
+    input_outliers:
+      count: 0
   - id: ol-09V
     kind: open-loop-step
     role: fit
@@ -178,6 +182,8 @@ fit:
         predicted: 0.0
     heldout_fit_pct: 99.8086
     heldout_rms_position: 0.0192528
+    input_outliers:
+      count: 0
   - id: ol-12V
     kind: open-loop-step
     role: fit
@@ -197,6 +203,8 @@ fit:
         predicted: 0.0
     heldout_fit_pct: 99.9711
     heldout_rms_position: 0.00310514
+    input_outliers:
+      count: 0
   - id: ol-16V
     kind: open-loop-step
     role: fit
@@ -216,6 +224,8 @@ fit:
         predicted: 0.0
     heldout_fit_pct: 99.8837
     heldout_rms_position: 0.009094
+    input_outliers:
+      count: 0
   - id: ol-20V
     kind: open-loop-step
     role: fit
@@ -235,6 +245,8 @@ fit:
         predicted: 0.0
     heldout_fit_pct: 99.8578
     heldout_rms_position: 0.00830852
+    input_outliers:
+      count: 0
   - id: ol-mixed
     kind: open-loop-step
     role: fit
@@ -258,6 +270,8 @@ fit:
         predicted: -3.5576
     heldout_fit_pct: 99.9473
     heldout_rms_position: 0.00341807
+    input_outliers:
+      count: 0
   - id: closed-loop
     kind: closed-loop
     role: validation
@@ -271,6 +285,8 @@ fit:
       judged_on: position
       initial_speed: 0.0
       steady_speeds: []
+    input_outliers:
+      count: 0
   holdout:
     method: leave-one-experiment-out
     median_fit_pct: 99.8764
@@ -280,6 +296,81 @@ fit:
     median_fit_pct: 99.8995
     median_position_fit_pct: 99.8995
     median_speed_fit_pct: 99.7846
+  adequacy:
+    adequate: false
+    remaining:
+      value: 0.0112453
+      unit: rad
+      share_of_range: 0.000151413
+      floors: 1.20845
+      signal: position
+      measure: held-out position RMS
+    judged_on:
+      signal: position
+      floor: sensor noise
+      floor_value: 0.0093056
+      sensor_floor: 0.0093056
+      repeatability_floor: 0.0
+      method: free run
+      rule: held-out error within 3 floors and every experiment's free-run (or k-step) fit at least what
+        its replicates reach, or what its floor leaves
+      experiments:
+      - id: ol-04V
+        method: free run
+        signal: position
+        fit_pct: 99.771
+        reach_pct: 98.953
+        reach_from: noise floor
+        ok: true
+      - id: ol-06V
+        method: free run
+        signal: position
+        fit_pct: 99.8995
+        reach_pct: 99.7252
+        reach_from: noise floor
+        ok: true
+      - id: ol-09V
+        method: free run
+        signal: position
+        fit_pct: 99.85
+        reach_pct: 99.7969
+        reach_from: noise floor
+        ok: true
+      - id: ol-12V
+        method: free run
+        signal: position
+        fit_pct: 99.9785
+        reach_pct: 99.8249
+        reach_from: noise floor
+        ok: true
+      - id: ol-16V
+        method: free run
+        signal: position
+        fit_pct: 99.8995
+        reach_pct: 99.9068
+        reach_from: noise floor
+        ok: false
+      - id: ol-20V
+        method: free run
+        signal: position
+        fit_pct: 99.8664
+        reach_pct: 99.8729
+        reach_from: noise floor
+        ok: false
+      - id: ol-mixed
+        method: free run
+        signal: position
+        fit_pct: 99.9493
+        reach_pct: 99.6799
+        reach_from: noise floor
+        ok: true
+      - id: closed-loop
+        method: free run
+        signal: position
+        fit_pct: 99.9084
+        reach_pct: 99.8093
+        reach_from: noise floor
+        ok: true
   refinement:
     rule: the answer best on the free run of held-out experiments that also settles closer to the rig's
       steady speeds; the first unless another beats it on both

@@ -7,9 +7,11 @@ changes) on the same time grid. A model
 that is the same on every run can at best predict a
 replicate as the others ran, so the rig's run-to-run differences (friction that changes with
 temperature, a load that moves) are an error no model of the kind diagnose fits can remove. The
-floor is measured as the held-out error is (:mod:`.search`): the position error over the same
-shots (windows of a long log restart at the logged position), each replicate against the mean
-of the other replicates of its group, leave-one-out.
+floor is measured as the held-out error is (:mod:`steerid.diagnosis.search`), on the signal the
+verdict judges: the position error over the same shots (windows of a long log restart at the logged
+position) or the speed error over them, each replicate against the mean of the other replicates of its
+group, leave-one-out. :func:`reaches` gives the same comparison over each whole experiment as a fit %
+(MATLAB ``compare``'s figure): what a model's free run of a replicate cannot be expected to beat.
 
 Examples
 --------
@@ -25,8 +27,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..core.load_data import ExpData
-from ..core.shots import Shot
+from .load_data import ExpData
+from .shots import Shot
+from .signal import fit_percent
 
 SAME_INPUT = 0.01
 
@@ -38,21 +41,25 @@ class Repeatability:
     Attributes
     ----------
     floor : float
-        The held-out position RMS the replicates allow (rad or m); 0 without replicates.
+        The held-out RMS the replicates allow on ``signal`` (rad or m, rad/s or m/s); 0 without replicates.
     groups : tuple of tuple of str
         The experiment ids of every group of two or more replicates.
     samples : int
         The samples the floor is measured on.
+    signal : str
+        ``position`` or ``speed``.
     """
 
     floor: float
     groups: tuple[tuple[str, ...], ...]
     samples: int
+    signal: str = "position"
 
     def as_dict(self) -> dict:
         """The repeatability floor as diagnosis.yaml writes it."""
         return {"value": self.floor, "groups": [list(g) for g in self.groups], "samples": self.samples,
-                "measure": "held-out position RMS of each replicate against the mean of its group's others, "
+                "signal": self.signal,
+                "measure": f"held-out {self.signal} RMS of each replicate against the mean of its group's others, "
                            "over the diagnosis' shots"}
 
 
@@ -109,24 +116,58 @@ def groups(data: tuple[ExpData, ...]) -> list[list[ExpData]]:
     return [g for g in out if len(g) >= 2]
 
 
-def repeatability(data: tuple[ExpData, ...], shots: list[Shot]) -> Repeatability:
-    """The repeatability floor of ``data`` over ``shots`` (:func:`steerid.core.load_data.make_shots` of it)."""
-    reps = groups(data)
+def repeatability(data: tuple[ExpData, ...], shots: list[Shot], signal: str = "position",
+                  reps: list[list[ExpData]] | None = None, tau: float = 0.0) -> Repeatability:
+    """The repeatability floor of ``data`` over ``shots`` (:func:`steerid.core.load_data.make_shots` of it) on
+    ``signal``; ``reps``: the replicate groups where they are known already (:func:`groups`). On speed, a held-out
+    stretch starts at the replicate's own speed and relaxes, with the model's time constant ``tau``, toward what
+    the others run: the difference of the replicate to the mean of the others, less its value at the stretch's
+    start decaying with ``tau``."""
+    reps = groups(data) if reps is None else reps
     if not reps:
-        return Repeatability(0.0, (), 0)
+        return Repeatability(0.0, (), 0, signal)
     sq, n = 0.0, 0
     for g in reps:
         ids = [d.id for d in g]
-        # every replicate's displacement from each of its shots' start (the shots of replicates coincide)
-        starts = sorted({(s.start, len(s.t)) for s in shots if s.exp == ids[0]})
-        for a, m in starts:
-            disp = np.array([d.y[a:a + m] - d.y[a] for d in g])[:, 1:]
+        # every replicate's displacement from each of its shots' start, or its speed (the shots of replicates
+        # coincide)
+        own = sorted((s for s in shots if s.exp == ids[0]), key=lambda s: s.start)
+        anchor = 0
+        for s in own:
+            a, m = s.start, len(s.t)
+            if not s.link or s.start == 0:
+                anchor = a                # a stretch starts: its speed is fitted, the chained windows run on
+            if signal == "speed":
+                w = np.array([d.st.speed[a:a + m] for d in g])
+                w0 = np.array([d.st.speed[anchor] for d in g])
+                decay = np.exp(-(g[0].t[a:a + m] - g[0].t[anchor]) / tau) if tau > 0 else np.zeros(m)
+            else:
+                disp = np.array([d.y[a:a + m] - d.y[a] for d in g])[:, 1:]
             k = len(g)
-            total = disp.sum(axis=0)
+            total = disp.sum(axis=0) if signal != "speed" else None
             for i in range(k):
-                other = (total - disp[i]) / (k - 1)
-                r = disp[i] - other
+                if signal == "speed":
+                    others = (w.sum(axis=0) - w[i]) / (k - 1)
+                    start = w0[i] - (w0.sum() - w0[i]) / (k - 1)
+                    r = ((w[i] - others) - start * decay)[1:]
+                else:
+                    other = (total - disp[i]) / (k - 1)
+                    r = disp[i] - other
                 sq += float(r @ r)
                 n += r.size
     floor = math.sqrt(sq / n) if n else 0.0
-    return Repeatability(floor, tuple(tuple(d.id for d in g) for g in reps), n)
+    return Repeatability(floor, tuple(tuple(d.id for d in g) for g in reps), n, signal)
+
+
+def reaches(reps: list[list[ExpData]], signal_of) -> dict[str, float]:
+    """The fit % each replicate's group reaches: per experiment id, the lowest over its group of each replicate's
+    fit % (MATLAB ``compare``'s NRMSE figure) against the mean of the group's others, over the whole
+    experiment, on the signal ``signal_of(d)`` names (``position``: the displacement from its start)."""
+    out: dict[str, float] = {}
+    for g in reps:
+        sig = [d.st.speed if signal_of(d) == "speed" else d.y - d.y[0] for d in g]
+        k = len(g)
+        total = np.sum(sig, axis=0)
+        worst = min(float(fit_percent(sig[i], (total - sig[i]) / (k - 1))) for i in range(k))
+        out.update({d.id: worst for d in g})
+    return out
