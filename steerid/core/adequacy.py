@@ -8,7 +8,7 @@ A model is **adequate** on a set when
 2. no experiment's free-run figure (MATLAB ``compare``: simulated from its start, never restarted) is below
    what the rig allows it: what its replicates reach against one another (their error, 100 - fit %, taken as a
    floor: UNEXPLAINED_NOISE of it, as for the held-out error), or, without replicates, the fit % its own floor
-   leaves (UNEXPLAINED_NOISE floors of its signal's spread; the floor: sensor, logged input, and the fitted and
+   leaves (FREE_RUN_FLOORS floors of its signal's spread; the floor: sensor, logged input, and the fitted and
    measured parameters' uncertainty through the run). Where noise alone decides
    where a free run goes (an unstable equilibrium, :func:`.floors.free_run_judges`), the experiment is judged
    on a k-step prediction instead (:func:`.freerun.kstep`), its horizon the longest of a ladder over which the
@@ -34,6 +34,10 @@ from .plant import FreeParameters, simulate_model
 from .shots import Packed
 
 UNEXPLAINED_NOISE = 3.0      # an error above this many floors is not noise
+# an experiment's free run against its own floor: four of them (a whole log compounds its parameters' 1-sigma
+# errors, and a set judges every one of its experiments: three left the example's own closed-loop log 0.0006
+# points of fit % short with a right model)
+FREE_RUN_FLOORS = 4.0
 KSTEP_SHARE = NO_JUDGE_SHARE / 10  # a k-step horizon is kept where the input's noise moves it by less than this share
 KSTEP_LADDER_S = (1.0, 0.5, 0.25, 0.1, 0.05)   # the horizons tried, longest first (and 20 samples at the end)
 
@@ -413,7 +417,7 @@ def assess(runs: tuple[FreeRun, ...], floors: tuple[RunFloor, ...], signal: str,
     for r, fl in zip(runs, floors):
         y = r.speed if r.judged_on == "speed" else r.y
         spread = float(np.sqrt(np.mean((y - np.mean(y)) ** 2)))
-        noise = 100.0 * (1.0 - UNEXPLAINED_NOISE * fl.of(r.judged_on) / spread) if spread > 0 else -math.inf
+        noise = 100.0 * (1.0 - FREE_RUN_FLOORS * fl.of(r.judged_on) / spread) if spread > 0 else -math.inf
         rep = (replicate_reach or {}).get(r.id)
         if rep is not None:         # what the replicates leave of the signal, as a floor: UNEXPLAINED_NOISE of it
             rep = 100.0 - UNEXPLAINED_NOISE * (100.0 - rep)

@@ -10,7 +10,9 @@ SPEC = StepSpec(
     name="diagnose", output="diagnosis.yaml", help="What the model gets wrong, its physical cause and the gain.",
     needs="loaded", kinds=kinds_of("loaded"), follows=("fit-load",),
     figures=(("", "diagnose-candidates.png"),),
-    columns=(("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f")))
+    columns=(("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f"),
+             ("adequate", "diagnosis.adequate", "s"), ("explained", "diagnosis.explained", "s"),
+             ("floors left", "diagnosis.remaining.floors", ".3g")))
 
 
 def run(rs, model, holdout: tuple[str, ...] = (), max_effects: int = 2, progress=None, scheduler=None,

@@ -13,7 +13,7 @@ SPEC = StepSpec(
     figures=(("", "load-summary.png"),),
     columns=(("J", "load.J", ".4g"), ("b", "load.b", ".4g"), ("Tc", "load.Tc", ".4g"),
              ("held-out fit %", "fit.holdout.median_fit_pct", ".2f"),
-             ("free-run fit %", "fit.free_run.median_fit_pct", ".2f")))
+             ("free-run fit %", "fit.free_run.median_fit_pct", ".2f"), ("adequate", "fit.adequacy.adequate", "s")))
 
 
 def run(rs, motor=None, motor_std: dict | None = None, holdout: tuple[str, ...] = (), motor_name: str = "") -> Result:

@@ -160,7 +160,7 @@ diagnosis:
   verdict: 'partly explained by asymmetric-viscous: held-out position RMS 0.000694 -> 0.00021 (69.8 %
     better), but the model is not adequate; what remains: position 0.00021 m held out (0.085 % of its
     range, 136 sensor noise floors of 1.5e-06); below what the rig allows: validation-pulses free run
-    position 96.1 % (reach 99.1 %, noise floor), estimation free run position 97.0 % (reach 99.4 %, noise
+    position 96.1 % (reach 98.8 %, noise floor), estimation free run position 97.0 % (reach 99.3 %, noise
     floor); the residual carries structure in position, periodic (eta2 0.10), position in the range (eta2
     0.07); free run from each start (MATLAB compare) -101.9 % -> 96.5 %'
   adequate: false
@@ -186,14 +186,14 @@ diagnosis:
       method: free run
       signal: position
       fit_pct: 97.0056
-      reach_pct: 99.4429
+      reach_pct: 99.2572
       reach_from: noise floor
       ok: false
     - id: validation-pulses
       method: free run
       signal: position
       fit_pct: 96.0518
-      reach_pct: 99.1114
+      reach_pct: 98.8152
       reach_from: noise floor
       ok: false
   dropped: []

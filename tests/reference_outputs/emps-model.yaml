@@ -108,14 +108,14 @@ fit:
         method: free run
         signal: position
         fit_pct: -93.0818
-        reach_pct: 99.168
+        reach_pct: 98.8907
         reach_from: noise floor
         ok: false
       - id: validation-pulses
         method: free run
         signal: position
         fit_pct: -110.726
-        reach_pct: 98.9571
+        reach_pct: 98.6094
         reach_from: noise floor
         ok: false
   no_answer:

@@ -213,56 +213,56 @@ diagnosis:
       method: free run
       signal: position
       fit_pct: 99.7596
-      reach_pct: 98.9855
+      reach_pct: 98.6473
       reach_from: noise floor
       ok: true
     - id: ol-06V
       method: free run
       signal: position
       fit_pct: 99.8825
-      reach_pct: 99.7166
+      reach_pct: 99.6222
       reach_from: noise floor
       ok: true
     - id: ol-09V
       method: free run
       signal: position
       fit_pct: 99.8885
-      reach_pct: 99.7774
+      reach_pct: 99.7032
       reach_from: noise floor
       ok: true
     - id: ol-12V
       method: free run
       signal: position
       fit_pct: 99.976
-      reach_pct: 99.8406
+      reach_pct: 99.7874
       reach_from: noise floor
       ok: true
     - id: ol-16V
       method: free run
       signal: position
       fit_pct: 99.9795
-      reach_pct: 99.9181
+      reach_pct: 99.8908
       reach_from: noise floor
       ok: true
     - id: ol-20V
       method: free run
       signal: position
       fit_pct: 99.9471
-      reach_pct: 99.872
+      reach_pct: 99.8294
       reach_from: noise floor
       ok: true
     - id: ol-mixed
       method: free run
       signal: position
       fit_pct: 99.9317
-      reach_pct: 99.6407
+      reach_pct: 99.521
       reach_from: noise floor
       ok: true
     - id: closed-loop
       method: free run
       signal: position
       fit_pct: 99.9334
-      reach_pct: 99.8264
+      reach_pct: 99.7685
       reach_from: noise floor
       ok: true
   dropped: []
