@@ -66,13 +66,18 @@ def perturbed(d: ExpData, rng: np.random.Generator, sigma: float | None = None) 
     s = _sigma(d) if sigma is None else sigma
     if s <= 0:
         return d.u
+    return d.u + _draw(d, rng, s)
+
+
+def _draw(d: ExpData, rng: np.random.Generator, s: float) -> np.ndarray:
+    """One draw of an input error of ``s`` on ``d``: per restored level its standard error (s over the root of
+    its length), else per sample (drawn whatever ``s``, so that the stream is the same whatever is noisy)."""
     if d.u_cuts is not None:
         e = np.empty_like(d.u)
         for a, b in zip(d.u_cuts[:-1], d.u_cuts[1:]):
             e[a:b] = rng.normal(0.0, s / math.sqrt(b - a))
-    else:
-        e = rng.normal(0.0, s, d.u.shape)
-    return d.u + e
+        return e
+    return rng.normal(0.0, s, d.u.shape)
 
 
 def sensor(t: np.ndarray, theta: np.ndarray, w: np.ndarray, quantum: float | None, noise: float = 0.0
@@ -228,14 +233,7 @@ def shot_floor(sim, x: np.ndarray, data: tuple[ExpData, ...], packed: Packed, wi
     for _ in range(SHOT_DRAWS):
         pert = []
         for d in data:          # (every experiment draws, a noiseless one zeros: the same stream whatever is noisy)
-            sg = sigmas[d.id]
-            if d.u_cuts is not None:
-                e = np.empty_like(d.u)
-                for a, b in zip(d.u_cuts[:-1], d.u_cuts[1:]):
-                    e[a:b] = rng.normal(0.0, sg / math.sqrt(b - a))
-            else:
-                e = rng.normal(0.0, sg, d.u.shape)
-            pert.append(replace(d, u=d.u + e))
+            pert.append(replace(d, u=d.u + _draw(d, rng, sigmas[d.id])))
         pk = pack(make_shots(tuple(pert), window, quantum, chain))
         if chain == 1:
             th, om = predict(sim, replace(pk, w0=packed.w0), x, tol=1e-4)[:2]
