@@ -320,3 +320,22 @@ def test_the_batch_index_links_every_set_to_its_step_pages(fleet):
         step_page = (out / link).read_text()
         for src in re.findall(r'<img src="([^"]+)"', step_page):
             assert (out / link).parent.joinpath(src).is_file(), (link, src)
+
+
+def test_a_step_skipped_after_an_accepted_no_answer_passes_and_after_an_unaccepted_one_fails(tmp_path):
+    """EMPS in configs/batch.yaml: fit-load and diagnose answer "no answer" (accepted: a real rig the model is
+    known not to explain), so tune-pid has no model and is skipped; the global tune-pid checks must not fail the
+    set for that (make demo's batch did). The same skip after a no answer nobody accepted fails it."""
+    from steerid.batch.checks import evaluate
+    (tmp_path / "model.yaml").write_text("load: {}\n")
+    (tmp_path / "diagnosis.yaml").write_text("diagnosis: {}\n")
+    result = {"steps": [{"step": "fit-load", "status": "no answer", "error": "free runs below 0 %", "figures": []},
+                        {"step": "diagnose", "status": "no answer", "error": "partly explained", "figures": []},
+                        {"step": "tune-pid", "status": "skipped", "reason": "no model"}]}
+    checks = {"fit-load": {"accept_no_answer": True}, "diagnose": {"accept_no_answer": True},
+              "tune-pid": {"min": {"margins.phase_margin_deg": 45}}}
+    got = {c["name"]: c["passed"] for c in evaluate(result, checks, tmp_path)}
+    assert got == {"fit-load answer": True, "diagnose answer": True, "tune-pid ran": True}
+    checks["diagnose"] = {}
+    got = {c["name"]: c["passed"] for c in evaluate(result, checks, tmp_path)}
+    assert got["diagnose answer"] is False and got["tune-pid ran"] is False

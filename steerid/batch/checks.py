@@ -93,6 +93,15 @@ def _step_checks(step: str, c: dict, doc: Any, figs: list[str]) -> list[dict]:
     return out
 
 
+def _after_accepted(step: str, steps: dict, checks: dict) -> bool:
+    """Did the steps before ``step`` end ok, or in a no answer their checks accept, with at least one such no
+    answer? (Then a step skipped for want of a model is what the accepted answer implies, not a failure.)"""
+    before = [steps[n] for n in list(OUTPUT)[:list(OUTPUT).index(step)] if n in steps]
+    accepted = [s for s in before if s["status"] == "no answer"
+                and checks.get(s["step"], {}).get("accept_no_answer")]
+    return bool(accepted) and all(s["status"] in ("ok", "not-applicable") or s in accepted for s in before)
+
+
 def evaluate(result: dict, checks: dict, out_dir: Path) -> list[dict]:
     """Every check of every step that ran; a check on a step that failed or was skipped fails too. A step that
     wrote its output but answered "no answer" (fit-load's bound or free runs below 0 %, a diagnosis that is not
@@ -112,6 +121,12 @@ def evaluate(result: dict, checks: dict, out_dir: Path) -> list[dict]:
                         "key": None, "message": f"{step}: {s.get('error')}" + (" (accepted: accept_no_answer)"
                                                                                if accepted else ""),
                         "figure": figure_for(step, "", s.get("figures", []))})
+        elif s["status"] == "skipped" and _after_accepted(step, steps, checks):
+            # (the step had no model to run on because an earlier step's no answer, accepted, gave it none)
+            out.append({"step": step, "name": f"{step} ran", "passed": True, "value": None, "limit": None, "key": None,
+                        "message": f"{step} skipped: {s.get('reason')} (an earlier step's no answer, accepted)",
+                        "figure": None})
+            continue
         elif s["status"] != "ok":
             out.append({"step": step, "name": f"{step} ran", "passed": False,
                         "message": f"{step} {s['status']}: {s.get('error') or s.get('reason')}", "figure": None})
