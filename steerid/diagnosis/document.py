@@ -6,7 +6,8 @@ from .result import Candidate, Diagnosis
 from ..core.recording import RecordingSet
 from .residuals import Analysis
 from ..core.freerun import summary_figures
-from ..io.models import model_doc
+from ..io.models import extension_doc, model_doc
+from ..models.params import Extension
 from ..core.adequacy import unit_of
 
 
@@ -61,7 +62,8 @@ def diagnosis_doc(d: Diagnosis, rset: RecordingSet) -> dict:
         **({k: v for k, v in d.adequacy.as_dict().items() if k != "adequate"} if d.adequacy is not None else {}),
         "dropped": [x.as_dict() for x in d.dropped],
         "ties": list(d.ties),
-        "found": [{"name": n, "parameters": {k: float(v) for k, v in p.items()}} for n, p in d.found],
+        "found": [extension_doc(Extension(n, {k: float(v) for k, v in p.items()}), d.model.axis == "linear")
+                  for n, p in d.found],
         "noise_floor": d.sensor_noise,
         "floor": {"value": d.noise, "judged_against": d.floor_name[:-1]},
         "heldout_in_noise_floors": d.noise_ratio,

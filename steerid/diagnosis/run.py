@@ -37,12 +37,14 @@ from ..core.recording import RecordingSet
 from ..core.repeat import groups, reaches, repeatability
 from ..errors import InputError, NoAnswerError
 from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU, idim_fit
-from ..models.params import Model
+from ..effects.discovered import equation
+from ..models.params import Extension, Model
 from .inherited import drop_inherited
+from .library import POWERS, Shaped, select as select_terms
 from .linear_start import widened
 from .result import UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Found, HeldOut, Round
-from .search import (MIN_EXPLAINED_ALL, MIN_IMPROVEMENT_PCT, MIN_REMOVED_NOISE, Restart, _explained, _late_cogging,
-                     _pairs, _quiet, _round, _Search, _Structure, _with_eiv)
+from .search import (MAX_NFEV, MIN_EXPLAINED_ALL, MIN_IMPROVEMENT_PCT, MIN_REMOVED_NOISE, Restart, _bic, _explained,
+                     _late_cogging, _n_params, _own, _pairs, _quiet, _round, _Search, _Structure, _with_eiv)
 
 
 def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), max_effects: int = 2,
@@ -203,6 +205,9 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
                            key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
             stage = story(_Stage([Found(e, dict(pair_model.extension(e).parameters)) for e in names], pair_model,
                                  pcv, (st, f)))
+    if base_fails and not (stage.found and judge(stage).adequacy.adequate):
+        # no registry effect, alone or paired, is adequate: a term beyond the registry, found in the data, may be
+        stage = _beyond(search, stage, partial, first_base, rounds, pair_cands, ratio, carried, notes, story)
     if partial and not (stage.found and judge(stage).adequacy.adequate):
         # (a later answer, adequate or not, replaces an earlier partial one only where it beats it by a cause's rules)
         stage = _best_partial(partial + ([stage] if stage.found else []), noise)
@@ -210,6 +215,89 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
             notes.append(f"{' + '.join(n for n, _ in stage.found)}: the best partial explanation found")
     return _verdict(search, rset, given, model, stage, first_base, rounds, pair_cands, judged, notes, rep, dropped,
                     judge(stage))
+
+
+def _shaped(stage: _Stage):
+    """The discovered extension's shape a stage's structure fitted (None without one)."""
+    return next((e for e in stage.fit[0].effects if isinstance(e, Shaped)), None) if stage.fit else None
+
+
+def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]):
+    """The library search over the base model (diagnosis/library.py): (its candidate, stage) or None, with the
+    notes' line of what it found."""
+    base_st, base_fit, base_cv = first_base
+    if any(effects.get(n).needs_two_body for n in carried):
+        return None, "no library term beside a two-body effect (a discovered term is simulated on a rigid chain)"
+    sel = select_terms(base_st.plant, search.idim_data)
+    if sel is None:
+        return None, "the library of terms beyond the registry: none lowers the held-out residual torque by 10 %"
+    search.progress(f"a term beyond the registry: {', '.join(sel.labels)} (held-out residual torque "
+                    f"{sel.before:.3g} -> {sel.after:.3g}); refined by output error")
+    base_model = base_st.plant.model(base_fit.result.x)
+    packed = replace(search.packed, w0=base_fit.w0)
+    sels = [sel]
+    if "drag_power" in sel.parameters:      # (a drag's power is chosen by output error: each the library holds)
+        sels = [s for s in (select_terms(base_st.plant, search.idim_data, (p,)) for p in POWERS)
+                if s is not None and "drag_power" in s.parameters] or [sel]
+    best = None
+    for s in sels:
+        start = replace(base_model, extensions=base_model.extensions + (Extension("discovered", s.parameters),))
+        st = _Structure(start, search.effort, search.ctx, carried + ("discovered",), Shaped(s.parameters, search.ctx))
+        try:
+            f = st.fit(packed, st.plant.x_of(start), MAX_NFEV)
+        except NoAnswerError as exc:
+            search.progress(f"  the library's term {', '.join(s.labels)} cannot be simulated: {exc}")
+            continue
+        if best is None or f.result.sse < best[1].result.sse:
+            best = (st, f)
+    if best is None:
+        return None, f"the library's term {', '.join(sel.labels)} cannot be simulated"
+    st, f = best
+    cv = search.cv(st, f)
+    n = int(search.packed.fitted.sum())
+    bic_base = _bic(float(base_fit.result.sse), n, _n_params(base_st.plant, search.packed), ratio)
+    m = st.plant.model(f.result.x)
+    params = dict(m.extension("discovered").parameters)
+    _, stds = _own(st, f, "discovered")
+    cand = Candidate("discovered", "fitted", params, stds, f.result.rms,
+                     _bic(float(f.result.sse), n, _n_params(st.plant, search.packed), ratio) - bic_base,
+                     heldout_rms=cv.rms, improvement_pct=100.0 * (base_cv.rms - cv.rms) / base_cv.rms,
+                     explained=_explained(base_cv.rms, cv.rms, search.noise))
+    return (cand, _Stage([Found("discovered", params)], m, cv, (st, f))), (
+        f"a term beyond the registry ({equation(params, search.ctx.linear)}): held-out "
+        f"{base_cv.rms:.3g} -> {cv.rms:.3g}")
+
+
+def _beyond(search: _Search, stage: _Stage, partial: list, first_base, rounds: list, pair_cands, ratio: float,
+            carried: tuple[str, ...], notes: list, story) -> _Stage:
+    """The library search's term as the stage, where it beats every registry candidate (single and paired) by BIC
+    and the best registry explanation's held-out error by a cause's rules (MIN_IMPROVEMENT_PCT lower, and
+    MIN_REMOVED_NOISE floors removed); it is listed among the first round's candidates either way."""
+    lib, line = _library(search, first_base, ratio, carried)
+    notes.append(line)
+    if lib is None:
+        return stage
+    cand, lstage = lib
+    base_cv = first_base[2]
+    registry = [c for c in tuple(rounds[0].candidates) + tuple(pair_cands) if c.status == "fitted"]
+    rivals = partial + ([stage] if stage.found else [])
+    best = min(rivals, key=lambda s: s.cv.rms) if rivals else None
+    best_rms = best.cv.rms if best is not None else base_cv.rms
+    removed = math.sqrt(max(best_rms ** 2 - cand.heldout_rms ** 2, 0.0))
+    bic_ok = cand.delta_bic < min([c.delta_bic for c in registry] + [0.0])
+    beats = (bic_ok and not effects.get("discovered").negligible(cand.parameters, search.ctx)
+             and cand.heldout_rms <= best_rms * (1 - MIN_IMPROVEMENT_PCT / 100)
+             and removed >= MIN_REMOVED_NOISE * search.noise)
+    rounds[0] = replace(rounds[0], candidates=tuple(rounds[0].candidates) + (replace(cand, qualifies=beats),))
+    rival = " + ".join(n for n, _ in best.found) if best is not None else "the base model"
+    pct = 100.0 * (best_rms - cand.heldout_rms) / best_rms if best_rms > 0 else 0.0
+    if not beats:
+        notes.append(f"the discovered term does not beat {rival} (held-out {cand.heldout_rms:.3g} against "
+                     f"{best_rms:.3g}, dBIC {cand.delta_bic:.4g}{'' if bic_ok else ', not the best by BIC'}): not kept")
+        return stage
+    notes.append(f"the discovered term beats {rival}: held-out {cand.heldout_rms:.3g} against {best_rms:.3g} "
+                 f"({pct:.0f} % lower), dBIC {cand.delta_bic:.4g}")
+    return story(lstage)
 
 
 UNSTABLE_TOP = 4        # the candidates (best by BIC) whose free runs are checked for an unstable equilibrium
@@ -355,7 +443,7 @@ def _verdict(search: _Search, rset: RecordingSet, given: Model, model: Model, st
     else:
         final = stage.model
         st = _Structure(model, search.effort, search.ctx, tuple(e.name for e in model.extensions)
-                        + tuple(n for n, _ in found))
+                        + tuple(n for n, _ in found), _shaped(stage))
         th_after, om_after = st.plant(st.plant.x_of(final), search.packed, *_states(search, st, final))
     traces = []
     for d in search.data:

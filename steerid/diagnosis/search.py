@@ -35,7 +35,7 @@ import numpy as np
 
 from .. import effects
 from ..errors import NoAnswerError
-from ..models.params import Model
+from ..models.params import Extension, Model
 from ..core.load_data import CHAIN_WINDOWS, SINGLE_SHOT, ExpData, make_shots, measured_speed, per_experiment
 from ..load.levels import level_covariance, with_levels
 from ..core.oe import OEFit, finite_residual, fit_oe, predict
@@ -80,15 +80,20 @@ MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parame
 class _Structure:
     """Load terms plus the parameters of ``effect_names`` free over ``base``."""
 
-    def __init__(self, base: Model, effort: bool, ctx: effects.Context, effect_names: tuple[str, ...]):
-        effs = [effects.get(n) for n in effect_names]
+    def __init__(self, base: Model, effort: bool, ctx: effects.Context, effect_names: tuple[str, ...],
+                 shaped: effects.Effect | None = None):
+        # (``shaped``: the discovered extension of one library selection, its own parameters and bounds)
+        effs = [shaped if shaped is not None and n == shaped.name else effects.get(n) for n in effect_names]
+        if shaped is not None and base.extension(shaped.name) is None:     # (its held parameters live in the base)
+            base = replace(base, extensions=base.extensions + (Extension(shaped.name, dict(shaped.p)),))
         names = [(LOAD, k) for k in effects.load_terms(effect_names)]
         for e in effs:
             names += [(e.name, p) for p in e.fitted_params(ctx)]
         self.effects = effs
         self.plant = FreeParameters(base, effort, names, ctx)
         # the parameters held for a first fit (Effect.held)
-        self.held = [i for i, nm in enumerate(names) if nm[0] != LOAD and nm[1] in effects.get(nm[0]).held(ctx)]
+        by_name = {e.name: e for e in effs}
+        self.held = [i for i, nm in enumerate(names) if nm[0] != LOAD and nm[1] in by_name[nm[0]].held(ctx)]
         j_lo = 0.0 if base.motor is not None else 1e-9 * max(ctx.J, 1e-12)
         lb = [j_lo] + [0.0] * (sum(o == LOAD for o, _ in names) - 1)
         ub = [np.inf] * len(lb)

@@ -13,10 +13,12 @@ import pkgutil
 from .base import INERTIA_SHARE, TC_SCALE, Context, Effect, scale_key
 
 _REGISTRY: dict[str, Effect] = {}
+_BEYOND: dict[str, Effect] = {}       # extensions that are not registry candidates (``discovered``)
 
 
 def registry() -> dict[str, Effect]:
-    """Every effect by name, in a stable order (the modules' names)."""
+    """Every effect of the registry (the candidates diagnose tries) by name, in a stable order (the modules'
+    names); a module whose effect is ``beyond_registry`` (a discovered term) is known to :func:`get` only."""
     if not _REGISTRY:
         for info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
             if info.name == "base":
@@ -24,13 +26,18 @@ def registry() -> dict[str, Effect]:
             mod = importlib.import_module(f"{__name__}.{info.name}")
             eff = getattr(mod, "EFFECT", None)
             if isinstance(eff, Effect):
-                _REGISTRY[eff.name] = eff
+                (_BEYOND if eff.beyond_registry else _REGISTRY)[eff.name] = eff
     return _REGISTRY
 
 
+def known() -> dict[str, Effect]:
+    """Every extension a model may carry: the registry's effects and a discovered term."""
+    return {**registry(), **_BEYOND}
+
+
 def get(name: str) -> Effect:
-    """The registered effect ``name`` (KeyError naming the known ones)."""
-    reg = registry()
+    """The effect or extension ``name`` (KeyError naming the known ones)."""
+    reg = known()
     if name not in reg:
         raise KeyError(f"unknown effect {name!r}; known: {', '.join(reg)}")
     return reg[name]
@@ -50,4 +57,4 @@ def load_terms(names) -> tuple[str, ...]:
                                     ("Tc", any(e.replaces_tc for e in effs))) if not taken)
 
 
-__all__ = ["Context", "Effect", "INERTIA_SHARE", "TC_SCALE", "registry", "get", "load_terms", "scale_key"]
+__all__ = ["Context", "Effect", "INERTIA_SHARE", "TC_SCALE", "registry", "known", "get", "load_terms", "scale_key"]

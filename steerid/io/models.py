@@ -7,6 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from .. import effects
+from ..effects import discovered
 from ..errors import InputError
 from ..models.params import Extension, LoadParams, Model, MotorParams
 from .recordings import load_yaml
@@ -90,10 +91,15 @@ def model_from_doc(doc: Any, path: Path) -> Model:
                 raise InputError(f"{path}: key 'extensions[{i}].parameters.{k}': must be a number, not {v!r}")
             clean[str(k)] = float(v)
         name = e["name"]
-        eff = effects.registry().get(name) if isinstance(name, str) else None
+        eff = effects.known().get(name) if isinstance(name, str) else None
         if eff is None:
             raise InputError(f"{path}: key 'extensions[{i}].name': {name!r} is not an effect steerid knows "
-                             f"(known: {', '.join(effects.registry())})")
+                             f"(known: {', '.join(effects.known())})")
+        if name == "discovered" and not clean and e.get("terms"):
+            try:                   # (the terms as a person writes them: the flat parameters are derived)
+                clean = discovered.from_terms(e["terms"])
+            except (KeyError, TypeError, ValueError) as exc:
+                raise InputError(f"{path}: key 'extensions[{i}].terms': {exc}") from None
         why = eff.check(clean)
         if why:
             raise InputError(f"{path}: key 'extensions[{i}].parameters' ({name}): {why}")
@@ -153,5 +159,15 @@ def model_doc(model: Model, motor_std: dict | None = None, load_std: dict | None
         units = LINEAR_LOAD_UNITS if model.axis == "linear" else ROTARY_LOAD_UNITS
         load_std = load_std or {}
         doc["load"] = {k: figure(getattr(model.load, k), u, load_std.get(k)) for k, u in units.items()}
-    doc["extensions"] = [{"name": e.name, "parameters": dict(e.parameters)} for e in model.extensions]
+    doc["extensions"] = [extension_doc(e, model.axis == "linear") for e in model.extensions]
+    return doc
+
+
+def extension_doc(e: Extension, linear: bool = False) -> dict:
+    """One extension as model.yaml holds it: ``{name, parameters}``, a discovered term with its ``terms`` and its
+    ``equation`` beside (docs/model.md)."""
+    doc: dict[str, Any] = {"name": e.name, "parameters": dict(e.parameters)}
+    if e.name == "discovered":
+        doc["terms"] = discovered.terms(e.parameters)
+        doc["equation"] = discovered.equation(e.parameters, linear)
     return doc

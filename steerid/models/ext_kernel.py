@@ -36,7 +36,7 @@ from .bodies import body_step, drive_torque
 from .kernel import C_BOTH, C_MOTOR, C_STEER, N_CACHE, N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
 from .layout import (MODE_BACKLASH, MODE_COMPLIANCE, MODE_RIGID, N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_COG, X_DBN, X_DC,
                      X_GAP, X_GRAV, X_H, X_HL, X_JL, X_JM, X_K, X_KC, X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP,
-                     X_TLIM, X_TSX, X_WS, X_X0, angle_dependent, angle_torques)
+                     X_TLIM, X_TSX, X_WS, X_X0, angle_dependent, angle_torques, discovered_on, discovered_terms)
 from .link import link_exact
 from .slack import contact_opens, slack_exact
 
@@ -44,7 +44,8 @@ from .slack import contact_opens, slack_exact
 @njit(cache=True, nogil=True, error_model="numpy")
 def _rigid_exact(E) -> bool:
     """One rigid body without lag, Stribeck or spring: the exact kernel solves it at any step."""
-    return E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0) and not angle_dependent(E)
+    return (E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0)
+            and not angle_dependent(E) and not discovered_on(E))
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -64,10 +65,15 @@ def _exact_params(E):
 def _rigid_substep(th, w, F, Bd, grav, h, E, cc):
     """One sub-step of the one rigid body: ``F`` the drive's torque less cogging, ``grav`` gravity's torque (at the
     sub-step's midpoint angle); the constant load and the spring from the angle (the rigid branch of both
-    :func:`_rigid_steps` and :func:`_advance_p`)."""
+    :func:`_rigid_steps` and :func:`_advance_p`); a discovered term's friction bumps and torque (its drag too)
+    at the sub-step's start."""
     Fl = F - E[X_LOAD] - E[X_K] * (th - E[X_X0]) - grav
-    return body_step(th, w, Fl, E[X_BM] + E[X_BL] + Bd, E[X_JM] + E[X_JL], E[X_TCM] + E[X_TCP], E[X_TCM] + E[X_TCN],
-                     E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_BOTH)
+    bump = 0.0
+    if discovered_on(E):
+        bump, tq = discovered_terms(th, w, E)
+        Fl -= tq
+    return body_step(th, w, Fl, E[X_BM] + E[X_BL] + Bd, E[X_JM] + E[X_JL], E[X_TCM] + E[X_TCP] + bump,
+                     E[X_TCM] + E[X_TCN] + bump, E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_BOTH)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")

@@ -14,11 +14,20 @@ from numba import njit
 # parameter array layout (all on the motor shaft, SI)
 (X_JM, X_BM, X_TCM, X_JL, X_BL, X_TCP, X_TCN, X_TSX, X_WS, X_LOAD, X_K, X_X0,
  X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H, X_DBN, X_HL,
- X_GRAV, X_GN, X_GZ, X_COG, X_CK, X_CPH) = range(29)
-N_X = 29                  # X_DBN: extra viscous friction of the steering body while it moves backwards;
+ X_GRAV, X_GN, X_GZ, X_COG, X_CK, X_CPH, X_DRP, X_DRN, X_DRE, X_NBUMP, X_NKNOT) = range(34)
+# a discovered term's tables (steerid.effects.discovered), after the scalars: MAX_BUMPS bumps of Coulomb friction
+# (height, centre, width each) and a torque tabulated on MAX_KNOTS knots (their angles, then their torques)
+MAX_BUMPS = 3
+MAX_KNOTS = 12
+X_BUMP = 34
+X_KNOT = X_BUMP + 3 * MAX_BUMPS
+X_KTQ = X_KNOT + MAX_KNOTS
+N_X = X_KTQ + MAX_KNOTS   # X_DBN: extra viscous friction of the steering body while it moves backwards;
 #                           X_HL: the compliant link's explicit sub-step, where its exact step does not apply;
 #                           gravity on the steering: X_GRAV sin(X_GN theta - X_GZ) (X_GN = 1/N);
-#                           cogging on the motor: X_COG sin(X_CK theta + X_CPH) (X_CK = 2 pi / period)
+#                           cogging on the motor: X_COG sin(X_CK theta + X_CPH) (X_CK = 2 pi / period);
+#                           a discovered drag X_DRP |w|^X_DRE forwards, X_DRN |w|^X_DRE backwards (opposing);
+#                           X_NBUMP bumps and X_NKNOT knots in use (rigid layout only)
 
 # E[X_MODE]: how the motor and the steering are joined
 MODE_RIGID = 0.0          # one body
@@ -37,7 +46,7 @@ def ext_array(**values: float) -> np.ndarray:
     """A parameter array with ``values`` by name (J_m=..., see the X_* constants) and defaults."""
     names = ["JM", "BM", "TCM", "JL", "BL", "TCP", "TCN", "TSX", "WS", "LOAD", "K", "X0",
              "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H", "DBN", "HL",
-             "GRAV", "GN", "GZ", "COG", "CK", "CPH"]
+             "GRAV", "GN", "GZ", "COG", "CK", "CPH", "DRP", "DRN", "DRE", "NBUMP", "NKNOT"]
     E = np.zeros(N_X)
     E[X_TLIM] = math.inf
     E[X_H] = 2e-4
@@ -57,8 +66,47 @@ def angle_torques(thm, thl, E):
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def angle_dependent(E) -> bool:
-    """Does a torque depend on the angle (a spring, gravity, cogging)? Then no exact step over a long interval."""
-    return E[X_K] != 0.0 or E[X_GRAV] != 0.0 or E[X_COG] != 0.0
+    """Does a torque depend on the angle (a spring, gravity, cogging, a discovered term of the angle)? Then no
+    exact step over a long interval."""
+    return E[X_K] != 0.0 or E[X_GRAV] != 0.0 or E[X_COG] != 0.0 or E[X_NBUMP] > 0.0 or E[X_NKNOT] > 0.0
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def discovered_on(E) -> bool:
+    """Does the model carry a discovered term (steerid.effects.discovered)?"""
+    return E[X_NBUMP] > 0.0 or E[X_NKNOT] > 0.0 or E[X_DRP] != 0.0 or E[X_DRN] != 0.0
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def discovered_terms(th, w, E):
+    """(extra Coulomb friction, extra opposing torque) of the discovered terms at angle ``th`` and speed ``w``:
+    the friction bumps sum height exp(-((th - centre)/width)^2); the tabulated torque linear between its knots
+    (held beyond the first and the last) plus the drag, opposing the motion."""
+    bump = 0.0
+    for i in range(int(E[X_NBUMP])):
+        h, c, wd = E[X_BUMP + 3 * i], E[X_BUMP + 3 * i + 1], E[X_BUMP + 3 * i + 2]
+        z = (th - c) / wd
+        if z * z < 700.0:
+            bump += h * math.exp(-z * z)
+    tq = 0.0
+    nk = int(E[X_NKNOT])
+    if nk > 0:
+        if th <= E[X_KNOT]:
+            tq = E[X_KTQ]
+        elif th >= E[X_KNOT + nk - 1]:
+            tq = E[X_KTQ + nk - 1]
+        else:
+            for i in range(nk - 1):
+                a, b = E[X_KNOT + i], E[X_KNOT + i + 1]
+                if th <= b:
+                    f = (th - a) / (b - a) if b > a else 0.0
+                    tq = E[X_KTQ + i] + f * (E[X_KTQ + i + 1] - E[X_KTQ + i])
+                    break
+    if w > 0.0:
+        tq += E[X_DRP] * w ** E[X_DRE]
+    elif w < 0.0:
+        tq -= E[X_DRN] * (-w) ** E[X_DRE]
+    return bump, tq
 
 
 def kernel_array(a) -> np.ndarray:

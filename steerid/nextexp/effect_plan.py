@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .. import effects
+from ..effects import discovered
 from ..core.load_data import ExpData
 from ..core.plant import LOAD, FreeParameters, context
 from ..models.params import Model
@@ -111,13 +112,13 @@ def effect_terms(model: Model, planned: tuple[str, ...], data: tuple[ExpData, ..
     """The :class:`EffectTerms` of the effects ``planned`` (found by a diagnosis, carried by ``model``) on ``data``
     (the set's open-loop steps and loaded break-away ramps, or its closed-loop logs in diagnose's windows of
     ``window`` s); None where the model carries none of them or the set does not determine them."""
-    exts = [model.extension(n) for n in planned if n in effects.registry() and model.extension(n) is not None]
+    exts = [model.extension(n) for n in planned if n in effects.known() and model.extension(n) is not None]
     if not exts or model.motor is None:
         return None
     names = [(LOAD, k) for k in effects.load_terms([e.name for e in model.extensions])]
     n_load = len(names)
-    for e in exts:
-        names += [(e.name, p) for p in e.parameters]
+    for e in exts:         # (a discovered term's library choices, its drag's power and knots' angles, stay put)
+        names += [(e.name, p) for p in (discovered.fitted(e.parameters) if e.name == "discovered" else e.parameters)]
     plant = FreeParameters(model, False, names, context(model, False))
     x = plant.x_of(model)
     st = set_terms(plant, x, data, quantum, window)

@@ -483,7 +483,7 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     # cogging: the model's, or a rival cause's): there the steps are placed at its low end, middle and high end
     rivals = (competing[0], *competing[1]) if competing is not None else ()
     positional = any(effects.get(n).positional for n in (*(e.name for e in base.extensions), *rivals)
-                     if n in effects.registry())
+                     if n in effects.known())
     # a rig whose loaded experiments are closed-loop logs runs closed-loop moves (an open-loop step in the set would
     # make fit-load fit it instead of the logs: :mod:`.moves`)
     closed = not effort and all(d.kind == "closed-loop" for d in data.fitted)

@@ -316,7 +316,7 @@ def simulate_plan(model: Model | None, plan: dict, plan_name: str = "plan") -> S
     bench is the plan's ``bench`` block); deterministic for a given seed."""
     if not isinstance(plan, dict) or not isinstance(plan.get("experiments"), list) or not plan["experiments"]:
         raise InputError(f"{plan_name}: key 'experiments': a plan needs a non-empty list of experiments")
-    known = effects.registry()
+    known = effects.known()
     for ext in (model.extensions if model is not None else ()):
         if ext.name not in known:
             raise InputError(f"model extension '{ext.name}' is not an effect steerid knows "

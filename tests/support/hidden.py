@@ -86,6 +86,19 @@ def hide(names: list[str], rng, p: dict, ranges: dict, gear: float = 5.0) -> tup
         elif effect == "gravity":
             p["grav"], p["gn"], p["gz"] = float(rng.uniform(0.5, 1.0)) * Tc_tot, 1.0 / gear, float(rng.uniform(-1, 1))
             truth["gravity_torque"], truth["zero_angle"] = p["grav"], p["gz"]
+        elif effect == "tight-spot":        # beyond the registry: a tight spot of extra Coulomb friction
+            p["spot_h"] = float(rng.uniform(0.6, 1.2)) * Tc_tot
+            p["spot_w"] = float(rng.uniform(3.0, 8.0)) / 2.0        # (3-8 rad of travel: about two widths)
+            p["spot_c"] = float(rng.uniform(*ranges["center"])) * 0.5
+            truth["height"], truth["center"], truth["width"] = p["spot_h"], p["spot_c"], p["spot_w"]
+        elif effect == "quadratic-drag":    # beyond the registry: drag c w|w|, c w_top^2 = 1-2x the viscous torque
+            b_tot = p["bm"] + p["bl"]
+            w_top = 20.0 * p["kt"] / p["R"] / (b_tot + p["kt"] * p["kg"] / p["R"])    # 20 V steady, no drag
+            p["drag2"] = truth["coefficient"] = float(rng.uniform(1.0, 2.0)) * b_tot / w_top
+        elif effect == "position-torque":   # beyond the registry: a * tanh((theta - c) / w), no registry shape
+            p["ptq_a"] = truth["amplitude"] = float(rng.uniform(0.3, 0.6)) * Tc_tot
+            p["ptq_c"] = truth["center"] = float(rng.uniform(*ranges["center"])) * 0.5
+            p["ptq_w"] = truth["width"] = float(rng.uniform(3.0, 6.0))
         elif effect == "drift":             # not in the registry: diagnose must not name a cause for it
             p["drift"] = float(rng.uniform(0.3, 0.45))
         elif effect == "compliance":

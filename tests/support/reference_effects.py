@@ -14,7 +14,8 @@ from numba import njit
 # parameter vector of the reference (motor shaft, SI)
 NAMES = ("Jm", "bm", "Tcm", "Jl", "bl", "Tcl_pos", "Tcl_neg", "Ts_extra", "ws", "load", "k", "x0",
          "kt", "kg", "R", "L", "ilim", "bodies", "kc", "dc", "gap", "effort", "bl_neg", "slack0", "cog", "ncog",
-         "grav", "gn", "gz", "drift")
+         "grav", "gn", "gz", "drift", "spot_h", "spot_c", "spot_w", "drag2",
+         "ptq_a", "ptq_c", "ptq_w")
 
 
 def ref_params(**kw):
@@ -75,8 +76,15 @@ def _step(s, u, dt, p, k_ct, d_ct):
         T = kt * cur
     if cog != 0.0:
         T -= cog * math.sin(ncog * thm)
+    spot_h, spot_c, spot_w, drag2 = p[30], p[31], p[32], p[33]   # beyond the registry: a tight spot (extra Coulomb
+    #                                 friction over a few radians of travel) and drag growing with the speed squared
     if bodies == 0:
-        F = T - load - k * (thm - x0) - grav * math.sin(gn * thm - gz)
+        if spot_h != 0.0:
+            extra = spot_h * math.exp(-((thm - spot_c) / spot_w) ** 2)
+            tcp, tcn = tcp + extra, tcn + extra
+        F = T - load - k * (thm - x0) - grav * math.sin(gn * thm - gz) - drag2 * wm * abs(wm)
+        if p[34] != 0.0:              # beyond the registry: a torque of the angle in no textbook shape (a step-like
+            F -= p[34] * math.tanh((thm - p[35]) / p[36])     # pull across a detent of the rack)
         bv = bm + (bl if wm >= 0 else bl_neg)
         fr, stuck = _friction(wm, F - bv * wm, Tcm + tcp, Tcm + tcn, tsx, ws)
         if stuck:

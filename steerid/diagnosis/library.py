@@ -1,0 +1,272 @@
+"""Beyond the registry: a term the data carry that no effect of the registry names (docs/model.md, ``discovered``).
+
+Where neither one effect nor a pair brings the held-out error within the floor, the missing torque is looked for
+in a library of candidate terms, as sparse regression does (PySINDy's sequentially thresholded least squares over
+a library of functions), but on the grey-box model's own inverse dynamics and with the selection judged on held-out
+data:
+
+1. **Residual torque** (:func:`_rows`): the driving torque less J a, b w and Tc sgn w on the zero-phase filtered
+   states of every moving sample (the IDIM start's states, :mod:`.linear_start`), the base's terms refitted with
+   each candidate's columns.
+2. **Library** (:func:`library`): drag |w|^p sgn w per direction (p 1.5, 2, 3), a Coulomb friction bump
+   exp(-((theta - c)/width)^2) sgn w on a grid of centres and widths across the travel, a torque tabulated on knots
+   across the travel (hat functions).
+3. **Selection** (:func:`select`): forward, one term at a time (at most MAX_TERMS), each kept only where it lowers
+   the held-out inverse-dynamics error (experiments as folds) by at least MIN_GAIN; a term's sign where physics
+   gives one (a drag that pushes, a negative friction) is refused.
+4. **Refinement**: the selected terms as a ``discovered`` extension (:mod:`steerid.effects.discovered`), refined
+   by output error in the fine-step kernel like any candidate; :func:`structure` gives the fit its bounds.
+
+scikit-learn's lasso path was considered and not used: the library is a handful of groups whose columns are not
+comparable in scale (a power of speed beside a bump of the angle), and a group chosen by its held-out gain is what
+the verdict rules need (a term kept only where held-out data want it), not a path of penalties.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+
+from .. import effects
+from ..core.idim import moving_mask
+from ..core.load_data import ExpData
+from ..core.plant import FreeParameters
+from ..effects.discovered import Discovered, bump_names, fitted, knot_names
+from ..load.fit import MOVING_FRACTION, drive_torque
+from ..models.layout import MAX_KNOTS
+
+POWERS = (1.5, 2.0, 3.0)     # the drag's powers tried
+N_CENTRES = 24               # a bump's centres across the travel
+WIDTHS = (1 / 16, 1 / 8, 1 / 4)   # a bump's widths, shares of the travel
+N_KNOTS = (6, 9, 12)         # a tabulated torque's knots across the travel (each count a term of its own)
+MIN_GAIN = 0.10              # a term lowers the held-out inverse-dynamics error by at least this share
+MAX_TERMS = 2
+FOLDS = 4
+assert max(N_KNOTS) <= MAX_KNOTS
+
+
+@dataclass(frozen=True)
+class Term:
+    """One library term: its kind, its columns' maker and how its coefficients become parameters."""
+
+    kind: str
+    label: str
+    columns: Callable[[np.ndarray, np.ndarray], list[np.ndarray]]
+    params: Callable[[np.ndarray], dict[str, float] | None]
+
+
+def _drag(p: float) -> Term:
+    def cols(w, th):
+        a = np.abs(w) ** p
+        return [np.where(w > 0, a, 0.0), np.where(w < 0, -a, 0.0)]
+
+    def params(c):
+        if c[0] < 0 or c[1] < 0:        # a drag that pushes is no drag
+            return None
+        return {"drag_pos": float(c[0]), "drag_neg": float(c[1]), "drag_power": p}
+    return Term("speed-power", f"drag |w|^{p:g}", cols, params)
+
+
+def _bump(c0: float, wd: float) -> Term:
+    def cols(w, th):
+        return [np.exp(-((th - c0) / wd) ** 2) * np.sign(w)]
+
+    def params(c):
+        return {"height": float(c[0]), "center": c0, "width": wd}
+    return Term("position-friction", f"bump at {c0:.3g} width {wd:.3g}", cols, params)
+
+
+def _knots(knots: np.ndarray) -> Term:
+    knots = np.asarray(knots, float)
+
+    def cols(w, th):
+        out = []
+        for i, k in enumerate(knots):
+            e = np.zeros(len(knots))
+            e[i] = 1.0
+            out.append(np.interp(th, knots, e))
+        return out
+
+    def params(c):
+        return {"knots": knots.tolist(), "torques": [float(v) for v in c]}
+    return Term("position-torque", f"torque on {len(knots)} knots", cols, params)
+
+
+def library(theta: np.ndarray, powers: tuple[float, ...] = POWERS) -> list[Term]:
+    """The candidate terms over the travel the angles ``theta`` visit (motor shaft), the drag's ``powers``: bumps on
+    a grid across it, a tabulated torque on N_KNOTS knots at the angles' quantiles (as dense as the data are)."""
+    lo, hi = float(np.min(theta)), float(np.max(theta))
+    span = hi - lo
+    terms = [_drag(p) for p in powers]
+    if span > 0:
+        terms += [_bump(c, f * span) for f in WIDTHS for c in np.linspace(lo, hi, N_CENTRES)]
+        for n in N_KNOTS:
+            knots = np.unique(np.quantile(theta, np.linspace(0.0, 1.0, n)))
+            if len(knots) >= 3:
+                terms.append(_knots(knots))
+    return terms
+
+
+def _rows(plant: FreeParameters, data: tuple[ExpData, ...]):
+    """Per experiment: (base columns J a, b w, Tc sgn w; w; theta; driving torque less the motor's J a), moving
+    samples only."""
+    m = plant.base.motor
+    Jm = m.Jm if m is not None else 0.0
+    top = max(float(np.percentile(np.abs(d.st.speed), 99)) for d in data)
+    out = []
+    for d in data:
+        mask = moving_mask(d.st, MOVING_FRACTION * top)
+        w, a, th = d.st.speed[mask], d.st.accel[mask], d.st.theta[mask]
+        out.append((np.column_stack([a, w, np.sign(w)]), w, th, (drive_torque(plant, d) - Jm * d.st.accel)[mask]))
+    return out
+
+
+def _folds(rows) -> list[np.ndarray]:
+    """Which fold each sample is held out in: by experiment where there are several, else four stretches of time."""
+    if len(rows) >= 2:
+        k = min(FOLDS, len(rows))
+        return [np.full(len(r[3]), i % k) for i, r in enumerate(rows)]
+    n = len(rows[0][3])
+    return [np.minimum((np.arange(n) * FOLDS) // max(n, 1), FOLDS - 1)]
+
+
+def _heldout(X: np.ndarray, y: np.ndarray, fold: np.ndarray) -> float:
+    """The held-out RMS of least squares of ``y`` on ``X`` over the folds."""
+    sse, n = 0.0, 0
+    for k in np.unique(fold):
+        tr, te = fold != k, fold == k
+        if te.sum() == 0 or tr.sum() <= 2 * X.shape[1]:
+            continue
+        sc = np.linalg.norm(X[tr], axis=0)
+        sc[sc == 0] = 1.0
+        beta = np.linalg.lstsq(X[tr] / sc, y[tr], rcond=None)[0] / sc
+        r = y[te] - X[te] @ beta
+        sse += float(r @ r)
+        n += int(te.sum())
+    return math.sqrt(sse / n) if n else math.inf
+
+
+@dataclass(frozen=True)
+class Selection:
+    """The library search's answer: the discovered parameters (flat, :mod:`steerid.effects.discovered`), the
+    terms' labels in the order chosen, and the held-out inverse-dynamics RMS before and after."""
+
+    parameters: dict
+    labels: tuple[str, ...]
+    before: float
+    after: float
+
+
+def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...] = POWERS) -> Selection | None:
+    """The library terms the residual torque of ``data`` carries (see the module's docstring), or None; ``powers``:
+    the drag's powers in the library."""
+    if not data:
+        return None
+    rows = _rows(plant, data)
+    if sum(len(r[3]) for r in rows) < 50:
+        return None
+    fold = np.concatenate(_folds(rows))
+    base = np.concatenate([r[0] for r in rows])
+    y = np.concatenate([r[3] for r in rows])
+    w = np.concatenate([r[1] for r in rows])
+    th = np.concatenate([r[2] for r in rows])
+    terms = library(th, powers)
+    cols = {t.label: np.column_stack(t.columns(w, th)) for t in terms}
+    chosen: list[Term] = []
+    X = base
+    before = now = _heldout(X, y, fold)
+    for _ in range(MAX_TERMS):
+        best, best_t = now, None
+        for t in terms:
+            if t in chosen or any(c.kind == t.kind and t.kind != "position-friction" for c in chosen):
+                continue
+            if sum(c.kind == "position-friction" for c in chosen) and t.kind == "position-friction" and \
+                    any(abs(_centre(c) - _centre(t)) < 2 * _width(c) for c in chosen if c.kind == t.kind):
+                continue
+            e = _heldout(np.column_stack([X, cols[t.label]]), y, fold)
+            if e < best:
+                best, best_t = e, t
+        if best_t is None or best > now * (1 - MIN_GAIN):
+            break
+        chosen.append(best_t)
+        X = np.column_stack([X, cols[best_t.label]])
+        now = best
+    if not chosen:
+        return None
+    X = np.column_stack([base] + [cols[c.label] for c in chosen])
+    sc = np.linalg.norm(X, axis=0)
+    sc[sc == 0] = 1.0
+    beta = np.linalg.lstsq(X / sc, y, rcond=None)[0] / sc
+    p: dict[str, float] = {}
+    at = 3
+    nb = 0
+    for t in chosen:
+        k = cols[t.label].shape[1]
+        got = t.params(beta[at:at + k])
+        at += k
+        if got is None:
+            return None
+        if t.kind == "speed-power":
+            p.update(got)
+        elif t.kind == "position-friction":
+            nb += 1
+            for nm, key in zip(bump_names(nb), ("height", "center", "width")):
+                p[nm] = got[key]
+        else:
+            for i, (a, v) in enumerate(zip(got["knots"], got["torques"]), 1):
+                p[knot_names(i)[0]], p[knot_names(i)[1]] = float(a), float(v)
+    return Selection(p, tuple(t.label for t in chosen), before, now)
+
+
+def _centre(t: Term) -> float:
+    return float(t.params(np.array([1.0]))["center"])
+
+
+def _width(t: Term) -> float:
+    return float(t.params(np.array([1.0]))["width"])
+
+
+class Shaped(Discovered):
+    """The discovered extension of one selection, as a structure fits it: its parameters, their bounds (a knot's
+    angle and a drag's power held where the library put them)."""
+
+    def __init__(self, p: dict, ctx: effects.Context):
+        self.p = dict(p)
+        # (a drag's power stays the library's: it and the coefficient trade off along one valley; a knot's angle too)
+        self.params = fitted(p)
+        self.units = ("",) * len(self.params)
+        self._ctx = ctx
+
+    def bounds(self, ctx):
+        scale = max(ctx.friction_scale, ctx.torque_max if math.isfinite(ctx.torque_max) else 0.0, 1e-12)
+        lo, hi = (ctx.pos_min, ctx.pos_max) if math.isfinite(ctx.pos_min) else (-math.inf, math.inf)
+        span = hi - lo if math.isfinite(hi - lo) and hi > lo else 1.0
+        w = ctx.w_max if math.isfinite(ctx.w_max) and ctx.w_max > 0 else 1.0
+        out = {}
+        for k in self.params:
+            if k in ("drag_pos", "drag_neg"):
+                out[k] = (0.0, 10.0 * scale / w ** self.p["drag_power"])
+            elif k == "drag_power":
+                out[k] = (1.0, 4.0)
+            elif k.endswith("_height"):
+                out[k] = (-ctx.Tc, 5.0 * scale)
+            elif k.endswith("_center"):
+                out[k] = (lo - 0.25 * span, hi + 0.25 * span)
+            elif k.endswith("_width"):
+                out[k] = (span / 100, 2.0 * span)
+            else:
+                out[k] = (-5.0 * scale, 5.0 * scale)
+        for k, (a, b) in out.items():         # (a start outside its bounds widens them: the start is the data's)
+            v = self.p[k]
+            out[k] = (min(a, v), max(b, v))
+        return out
+
+    def fitted_params(self, ctx):
+        return self.params
+
+    def held(self, ctx):
+        return ()
+
