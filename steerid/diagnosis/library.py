@@ -133,20 +133,34 @@ def _folds(rows) -> list[np.ndarray]:
     return [np.minimum((np.arange(n) * FOLDS) // max(n, 1), FOLDS - 1)]
 
 
-def _heldout(X: np.ndarray, y: np.ndarray, fold: np.ndarray) -> float:
-    """The held-out RMS of least squares of ``y`` on ``X`` over the folds."""
-    sse, n = 0.0, 0
-    for k in np.unique(fold):
-        tr, te = fold != k, fold == k
-        if te.sum() == 0 or tr.sum() <= 2 * X.shape[1]:
-            continue
-        sc = np.linalg.norm(X[tr], axis=0)
+class _Grams:
+    """Each fold's normal equations of every column of the library beside the base's (columns scaled to unit norm):
+    a held-out error of any subset of columns is then a few small solves, not a pass over the samples."""
+
+    def __init__(self, A: np.ndarray, y: np.ndarray, fold: np.ndarray):
+        sc = np.linalg.norm(A, axis=0)
         sc[sc == 0] = 1.0
-        beta = np.linalg.lstsq(X[tr] / sc, y[tr], rcond=None)[0] / sc
-        r = y[te] - X[te] @ beta
-        sse += float(r @ r)
-        n += int(te.sum())
-    return math.sqrt(sse / n) if n else math.inf
+        A = A / sc
+        self.keys = np.unique(fold)
+        self.n = {k: int(np.sum(fold == k)) for k in self.keys}
+        self.G = {k: A[fold == k].T @ A[fold == k] for k in self.keys}
+        self.h = {k: A[fold == k].T @ y[fold == k] for k in self.keys}
+        self.s = {k: float(y[fold == k] @ y[fold == k]) for k in self.keys}
+        self.Gt, self.ht, self.nt = sum(self.G.values()), sum(self.h.values()), sum(self.n.values())
+
+    def heldout(self, idx) -> float:
+        """The held-out RMS of least squares on the columns ``idx`` over the folds."""
+        idx = np.asarray(idx)
+        sse, n = 0.0, 0
+        for k in self.keys:
+            if self.n[k] == 0 or self.nt - self.n[k] <= 2 * len(idx):
+                continue
+            Gk, hk = self.G[k][np.ix_(idx, idx)], self.h[k][idx]
+            Gtr, htr = self.Gt[np.ix_(idx, idx)] - Gk, self.ht[idx] - hk
+            beta = np.linalg.lstsq(Gtr, htr, rcond=None)[0]
+            sse += max(self.s[k] - 2.0 * float(beta @ hk) + float(beta @ Gk @ beta), 0.0)
+            n += self.n[k]
+        return math.sqrt(sse / n) if n else math.inf
 
 
 @dataclass(frozen=True)
@@ -175,9 +189,14 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
     th = np.concatenate([r[2] for r in rows])
     terms = library(th, powers)
     cols = {t.label: np.column_stack(t.columns(w, th)) for t in terms}
+    at, where = base.shape[1], {}
+    for t in terms:
+        where[t.label] = list(range(at, at + cols[t.label].shape[1]))
+        at += cols[t.label].shape[1]
+    grams = _Grams(np.column_stack([base] + [cols[t.label] for t in terms]), y, fold)
     chosen: list[Term] = []
-    X = base
-    before = now = _heldout(X, y, fold)
+    idx = list(range(base.shape[1]))
+    before = now = grams.heldout(idx)
     for _ in range(MAX_TERMS):
         best, best_t = now, None
         for t in terms:
@@ -186,13 +205,13 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
             if sum(c.kind == "position-friction" for c in chosen) and t.kind == "position-friction" and \
                     any(abs(_centre(c) - _centre(t)) < 2 * _width(c) for c in chosen if c.kind == t.kind):
                 continue
-            e = _heldout(np.column_stack([X, cols[t.label]]), y, fold)
+            e = grams.heldout(idx + where[t.label])
             if e < best:
                 best, best_t = e, t
         if best_t is None or best > now * (1 - MIN_GAIN):
             break
         chosen.append(best_t)
-        X = np.column_stack([X, cols[best_t.label]])
+        idx += where[best_t.label]
         now = best
     if not chosen:
         return None
