@@ -30,7 +30,6 @@ from typing import Callable
 
 import numpy as np
 
-from .. import effects
 from ..core.idim import moving_mask
 from ..core.load_data import ExpData
 from ..core.plant import FreeParameters
@@ -252,12 +251,11 @@ class Shaped(Discovered):
     """The discovered extension of one selection, as a structure fits it: its parameters, their bounds (a knot's
     angle and a drag's power held where the library put them)."""
 
-    def __init__(self, p: dict, ctx: effects.Context):
+    def __init__(self, p: dict):
         self.p = dict(p)
         # (a drag's power stays the library's: it and the coefficient trade off along one valley; a knot's angle too)
         self.params = fitted(p)
         self.units = ("",) * len(self.params)
-        self._ctx = ctx
 
     def bounds(self, ctx):
         scale = max(ctx.friction_scale, ctx.torque_max if math.isfinite(ctx.torque_max) else 0.0, 1e-12)

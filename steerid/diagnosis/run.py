@@ -242,7 +242,7 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     best = None
     for s in sels:
         start = replace(base_model, extensions=base_model.extensions + (Extension("discovered", s.parameters),))
-        st = _Structure(start, search.effort, search.ctx, carried + ("discovered",), Shaped(s.parameters, search.ctx))
+        st = _Structure(start, search.effort, search.ctx, carried + ("discovered",), Shaped(s.parameters))
         try:
             f = st.fit(packed, st.plant.x_of(start), MAX_NFEV)
         except NoAnswerError as exc:
