@@ -181,7 +181,7 @@ def test_packed_shots_equal_separate_runs():
     assert P.chain.tolist() == [0] + [1] * 7 and P.free.tolist() == [0]
     for delay in (0.0, 0.012):
         th, om = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay,
-                                     np.zeros(len(P.shots)), P.chain)
+                                     np.zeros(len(P.shots)), P.chain, P.session_s)
         ref_w = None
         for i, s in enumerate(shots):
             a, b = P.o_out[i], P.o_out[i + 1]

@@ -327,7 +327,7 @@ def _judge(model: Model, d: ExpData, effort: bool, quantum: float | None, h: flo
         run = run if run is not None else free_run(model, d, effort, quantum)
 
         def simulate(m, u, draw):
-            return simulate_model(m or model, effort, d.t, u, d.t, float(d.y[0]), run.w0, run.s0)
+            return simulate_model(m or model, effort, d.t, u, d.t, float(d.y[0]), run.w0, run.s0, d.session_s)
     else:
         run = kstep(model, d, effort, quantum, h)
 

@@ -126,7 +126,7 @@ def _initial_speed(model: Model, d: ExpData, effort: bool, quantum: float | None
     t, u, y = d.t[:k], d.u[:k], d.y[:k]
 
     def sse(w0: float) -> float:
-        th = simulate_model(model, effort, t, u, t, float(y[0]), float(w0))[0]
+        th = simulate_model(model, effort, t, u, t, float(y[0]), float(w0), session_s=d.session_s)[0]
         return float(np.sum((th - y) ** 2))
 
     span = max(abs(w[0]), rest)
@@ -185,7 +185,7 @@ def free_run(model: Model, d: ExpData, effort: bool, quantum: float | None = Non
     """
     w0 = _initial_speed(model, d, effort, quantum)
     s0 = _initial_slack(model, d, effort, w0)
-    theta, w = simulate_model(model, effort, d.t, d.u, d.t, float(d.y[0]), w0, s0)
+    theta, w = simulate_model(model, effort, d.t, d.u, d.t, float(d.y[0]), w0, s0, d.session_s)
     return _run(d, model, theta, w, w0, quantum, s0=s0)
 
 
@@ -202,7 +202,7 @@ def _initial_slack(model: Model, d: ExpData, effort: bool, w0: float) -> float:
     t, u, y = d.t[:k], d.u[:k], d.y[:k]
 
     def sse(s0: float) -> float:
-        th = simulate_model(model, effort, t, u, t, float(y[0]), w0, s0)[0]
+        th = simulate_model(model, effort, t, u, t, float(y[0]), w0, s0, d.session_s)[0]
         return float(np.sum((th - y) ** 2))
 
     res = minimize_scalar(sse, bounds=(-1.0, 1.0), method="bounded", options={"xatol": 1e-3})
@@ -240,11 +240,11 @@ def kstep(model: Model, d: ExpData, effort: bool, quantum: float | None, horizon
     ('k-step', 0.5, True)
     """
     dt = float(d.t[1] - d.t[0])
-    shots = cut(d.id, d.t, d.y, d.u, d.st.speed, max(float(horizon_s), 3.0 * dt), at_rest(d, quantum), 1)
+    shots = cut(d.id, d.t, d.y, d.u, d.st.speed, max(float(horizon_s), 3.0 * dt), at_rest(d, quantum), 1, d.session_s)
     p = pack(shots)
     E, delay = ext_params(model, effort)
     th, om = simulate_ext_packed(p.t_out, p.o_out, p.t_in, p.u_in, p.o_in, p.theta0, p.w0, E, delay,
-                                 np.zeros(len(p.shots)), p.chain)
+                                 np.zeros(len(p.shots)), p.chain, p.session_s)
     theta, w = per_experiment(p, d, th, om)
     return _run(d, model, theta, w, float(p.w0[0]), quantum, float(horizon_s))
 

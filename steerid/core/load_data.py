@@ -62,6 +62,7 @@ class ExpData:
     u_sigma: float = 0.0                 # noise of the logged voltage (0 for an applied effort)
     u_cuts: np.ndarray | None = None     # step boundaries when the log was restored to its command
     outliers: "Outliers | None" = None   # the logged input's spikes, repaired (input_outliers)
+    session_s: float = 0.0               # the session time of t = 0 (s since the set's first experiment began)
 
     @property
     def id(self) -> str:
@@ -125,7 +126,8 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
     u_sigma, cuts = 0.0, None
     if not effort:
         u, u_sigma, cuts = step_command(u) if rec.kind == "open-loop-step" else (u, noise_of(u), None)
-    return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts, outliers)
+    session_s = rset.session_times().get(rec.id, 0.0) - float(rec.t[0])
+    return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts, outliers, session_s)
 
 
 SPIKE_SIGMAS = 8.0        # a sample this many robust sigmas off the median of its neighbours ...
@@ -338,7 +340,7 @@ def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float |
         win = None if d.kind in SINGLE_SHOT else window
         if win is not None:
             win = max(win, 20 * dt)
-        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest, chain)
+        shots += cut(d.id, d.t, d.y, d.u, d.st.speed, win, rest, chain, d.session_s)
     return shots
 
 

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..models.closed_loop import closed_loop, trapezoid_distance
-from ..models.layout import kernel_array
+from ..models.layout import X_DRIFT, X_TSESS, kernel_array
 from .recording import Controller, Profile
 
 
@@ -42,14 +42,18 @@ class ClosedLoopResult:
 
 def simulate_closed_loop(E: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_ref: np.ndarray,
                          ref: np.ndarray, v_limit: float, theta0: float = 0.0, quantum: float = 0.0,
-                         delay: float = 0.0) -> ClosedLoopResult:
+                         delay: float = 0.0, session_s: float = 0.0) -> ClosedLoopResult:
     """Run the PID of ``ctrl`` on the plant ``E`` (fine-step kernel parameters, any extended
     model: :func:`steerid.core.plant.ext_params`) and sample at ``t_log``.
 
     ``ref`` holds the targets as commanded at times ``t_ref``; the encoder reading is the
-    shaft angle floored to ``quantum`` (0: exact); ``delay`` delays the applied voltage.
+    shaft angle floored to ``quantum`` (0: exact); ``delay`` delays the applied voltage; ``session_s`` the session
+    time of time 0 (a drifting friction's clock).
     """
     prof = ctrl.profile
+    if E[X_DRIFT] != 0.0:
+        E = np.array(E, float)
+        E[X_TSESS] = session_s
     t_log = kernel_array(t_log)
     # (every argument of one type, arrays writeable and contiguous: one compiled signature, the one make install
     # caches; numba compiles a read-only array, as a recording's are, anew)

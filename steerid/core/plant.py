@@ -64,14 +64,16 @@ def ext_params(model: Model, effort: bool, ctx: effects.Context | None = None) -
 
 
 def simulate_model(model: Model, effort: bool, seg_t: np.ndarray, seg_u: np.ndarray, t_out: np.ndarray,
-                   theta0: float = 0.0, w0: float = 0.0, s0: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+                   theta0: float = 0.0, w0: float = 0.0, s0: float = 0.0,
+                   session_s: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
     """Motor-shaft position and speed of ``model`` at ``t_out``; input seg_u[j] from seg_t[j]; ``s0``: with
-    backlash, where in the slack it starts (the motor's lead over the steering in half-gaps, -1 to 1)."""
+    backlash, where in the slack it starts (the motor's lead over the steering in half-gaps, -1 to 1);
+    ``session_s``: the session time of time 0 (s since the set's first experiment: a drifting friction's clock)."""
     E, delay = ext_params(model, effort)
     # (writeable contiguous arrays and every argument given: the one signature make install compiles; a
     # recording's arrays are read-only, and numba compiles read-only arrays anew)
     return simulate_ext(np.asarray(seg_t, float) + delay, kernel_array(seg_u), kernel_array(t_out), float(theta0),
-                        float(w0), E, float(s0))
+                        float(w0), E, float(s0), float(session_s))
 
 
 class FreeParameters:
@@ -116,12 +118,14 @@ class FreeParameters:
         E, delay = ext_params(self.model(x), self.effort, self.ctx)
         s0 = np.zeros(len(packed.shots)) if s0 is None else np.asarray(s0, float)
         return simulate_ext_packed(packed.t_out, packed.o_out, packed.t_in, packed.u_in, packed.o_in,
-                                   packed.theta0, w0, E, delay, s0, packed.chain)
+                                   packed.theta0, w0, E, delay, s0, packed.chain,
+                                   packed.session_s)
 
     def free_run(self, x, d) -> tuple[np.ndarray, np.ndarray]:
         """The model at ``x`` simulated on experiment ``d`` (an ExpData) from its start at its logged position,
         at rest or at its measured initial speed, never restarted: (position, speed)."""
-        return simulate_model(self.model(x), self.effort, d.t, d.u, d.t, float(d.y[0]), float(d.st.speed[0]))
+        return simulate_model(self.model(x), self.effort, d.t, d.u, d.t, float(d.y[0]), float(d.st.speed[0]),
+                              session_s=d.session_s)
 
     def tau(self, x) -> float:
         """The mechanical time constant (s) of the model at ``x``: inertia over viscous plus back-EMF damping."""

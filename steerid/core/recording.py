@@ -128,6 +128,32 @@ class Recording:
         return f"<Recording '{self.id}' ({self.kind}): {self._span()}; {', '.join(self.data)}>"
 
 
+def started_at_s(value: Any) -> float:
+    """An experiment's ``started_at`` (ISO 8601, as YAML reads it or as text) in seconds since 1970 (UTC; a time
+    without a zone is taken as UTC); ValueError saying what is wrong.
+
+    Examples
+    --------
+    >>> started_at_s("2026-03-10T09:14:05Z") - started_at_s("2026-03-10T09:14:00+00:00")
+    5.0
+    """
+    import datetime as dt
+    if isinstance(value, dt.datetime):
+        stamp = value
+    elif isinstance(value, dt.date):
+        stamp = dt.datetime(value.year, value.month, value.day)
+    elif isinstance(value, str):
+        try:
+            stamp = dt.datetime.fromisoformat(value.strip().replace("Z", "+00:00"))
+        except ValueError:
+            raise ValueError(f"{value!r} is not an ISO 8601 time (such as 2026-03-10T09:14:05Z)") from None
+    else:
+        raise ValueError(f"{value!r} is not an ISO 8601 time (such as 2026-03-10T09:14:05Z)")
+    if stamp.tzinfo is None:
+        stamp = stamp.replace(tzinfo=dt.timezone.utc)
+    return stamp.timestamp()
+
+
 @dataclass(frozen=True, eq=False)
 class RecordingSet:
     """A manifest and its experiments."""
@@ -152,6 +178,30 @@ class RecordingSet:
         return (f"<div><b>{html.escape(self.name)}</b>: {len(self.recordings)} experiments "
                 f"({html.escape(str(self.manifest))})<table><tr><th>id</th><th>kind</th><th>samples</th>"
                 f"<th>quantities (SI)</th></tr>{rows}</table></div>")
+
+    def session_times(self) -> dict[str, float]:
+        """Each experiment's session time (s since the set's first experiment began) by id: from ``started_at``
+        where every experiment has one; else manifest order is recording order and each experiment begins where
+        the one before it ended (its time column's span), as recordings-format says a drift is read.
+
+        Examples
+        --------
+        >>> from steerid.io.recordings import read_set
+        >>> times = read_set("recordings/example").session_times()
+        >>> min(times.values())
+        0.0
+        """
+        stamps = [r.keys.get("started_at") for r in self.recordings]
+        if self.recordings and all(s is not None for s in stamps):
+            secs = [started_at_s(s) for s in stamps]
+            return {r.id: s - min(secs) for r, s in zip(self.recordings, secs)}
+        out, now = {}, 0.0
+        for r in self.recordings:
+            out[r.id] = now
+            t = r.data.get("time")
+            if t is not None and len(t) > 1:
+                now += float(t[-1] - t[0])
+        return out
 
     def of_kind(self, *kinds: str) -> list[Recording]:
         """The experiments of any of ``kinds``, in manifest order."""

@@ -35,6 +35,7 @@ class Shot:
     w0: float                # initial speed: fixed, or the start value when free
     free: bool               # the initial speed is unknown (not at rest): fitted, or the previous window's end
     link: bool = True        # it may continue the previous window's speed (False: a chained stretch starts)
+    session_s: float = 0.0   # the session time of its experiment's time 0 (s since the set's first experiment)
 
 
 @dataclass(frozen=True, eq=False)
@@ -54,6 +55,7 @@ class Packed:
     fitted: np.ndarray       # mask of the packed samples that enter a residual (not start states)
     chain: np.ndarray        # per shot: 1 it continues the previous packed shot's state; 2 the same with its own
                              # (fitted) speed; 0 it starts afresh
+    session_s: np.ndarray    # per shot: the session time of its experiment's time 0 (Shot.session_s)
 
     @property
     def n_free(self) -> int:
@@ -89,7 +91,8 @@ def pack(shots: list[Shot] | tuple[Shot, ...]) -> Packed:
                   np.concatenate([s.t_in for s in shots]), np.concatenate([s.u_in for s in shots]), o_in,
                   np.array([s.y[0] for s in shots]), np.array([s.w0 for s in shots], float),
                   np.array([i for i, s in enumerate(shots) if s.free and chain[i] != 1], np.int64),
-                  np.concatenate([s.y for s in shots]), fitted, chain)
+                  np.concatenate([s.y for s in shots]), fitted, chain,
+                  np.array([s.session_s for s in shots], float))
 
 
 def follows(a: Shot, b: Shot) -> bool:
@@ -98,14 +101,14 @@ def follows(a: Shot, b: Shot) -> bool:
 
 
 def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray, window: float | None,
-        at_rest: float, per_stretch: int | None = None) -> list[Shot]:
+        at_rest: float, per_stretch: int | None = None, session_s: float = 0.0) -> list[Shot]:
     """Shots of one experiment on a uniform grid.
 
     ``window`` None: one shot; otherwise windows of about ``window`` seconds, whose states run on
     from one window to the next over stretches of ``per_stretch`` windows (then a window's initial
     speed is fitted again; None: the whole log is one stretch). ``speed`` is a smoothed speed estimate (start values); a shot
     starting with ``|speed| <= at_rest`` and no count change over its first samples starts at
-    rest with its speed fixed at zero.
+    rest with its speed fixed at zero. ``session_s``: the session time of the experiment's time 0.
     """
     n = len(t)
     dt = float(t[1] - t[0])
@@ -123,7 +126,7 @@ def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray
         rest = abs(speed[s]) <= at_rest and np.ptp(probe) == 0.0
         a = max(s - lead, 0)
         shots.append(Shot(exp, s, t[s:e], y[s:e], t[a:e], u[a:e], 0.0 if rest else float(speed[s]), not rest,
-                          k % per_chain != 0))
+                          k % per_chain != 0, float(session_s)))
         if e == n:
             break
     return shots

@@ -10,9 +10,11 @@ data:
    each candidate's columns.
 2. **Library** (:func:`library`): drag |w|^p sgn w per direction (p 1.5, 2, 3), a Coulomb friction bump
    exp(-((theta - c)/width)^2) sgn w on a grid of centres and widths across the travel, a torque tabulated on knots
-   across the travel (hat functions).
+   across the travel (hat functions), a Coulomb friction drifting with the session time (t sgn w, t the time since
+   the set's first experiment began).
 3. **Selection** (:func:`select`): forward, one term at a time (at most MAX_TERMS), each kept only where it lowers
-   the held-out inverse-dynamics error (experiments as folds) by at least MIN_GAIN; a term's sign where physics
+   the held-out inverse-dynamics error (experiments as folds) by at least MIN_GAIN (a second term by
+   MIN_GAIN_NEXT); a term's sign where physics
    gives one (a drag that pushes, a negative friction) is refused.
 4. **Refinement**: the selected terms as a ``discovered`` extension (:mod:`steerid.effects.discovered`), refined
    by output error in the fine-step kernel like any candidate; :func:`structure` gives the fit its bounds.
@@ -38,10 +40,16 @@ from ..load.fit import MOVING_FRACTION, drive_torque
 from ..models.layout import MAX_KNOTS
 
 POWERS = (1.5, 2.0, 3.0)     # the drag's powers tried
-N_CENTRES = 24               # a bump's centres across the travel
-WIDTHS = (1 / 16, 1 / 8, 1 / 4)   # a bump's widths, shares of the travel
+N_CENTRES = 24               # a bump's centres across the travel (at least; a narrow bump's a width apart)
+WIDTHS = (1 / 64, 1 / 32, 1 / 16, 1 / 8, 1 / 4)   # a bump's widths, shares of the travel (a tight spot of 3 rad
+#                                                    in 100 rad of travel is a 1/64 one)
 N_KNOTS = (6, 9, 12)         # a tabulated torque's knots across the travel (each count a term of its own)
-MIN_GAIN = 0.10              # a term lowers the held-out inverse-dynamics error by at least this share
+# the first term lowers the held-out inverse-dynamics error by at least MIN_GAIN, a second by MIN_GAIN_NEXT: the
+# residual torque carries the differentiated encoder's noise, so a drag equal to the viscous torque at top speed
+# lowers it by 5-7 % and a tight spot of 3 rad in 100 of travel by 0.7 %; the term is then judged by output error
+# on held-out data against every registry candidate (diagnosis/run.py), the guard against a term of noise
+MIN_GAIN = 0.005
+MIN_GAIN_NEXT = 0.10
 MAX_TERMS = 2
 FOLDS = 4
 assert max(N_KNOTS) <= MAX_KNOTS
@@ -53,12 +61,12 @@ class Term:
 
     kind: str
     label: str
-    columns: Callable[[np.ndarray, np.ndarray], list[np.ndarray]]
+    columns: Callable[[np.ndarray, np.ndarray, np.ndarray], list[np.ndarray]]   # of (w, theta, session time)
     params: Callable[[np.ndarray], dict[str, float] | None]
 
 
 def _drag(p: float) -> Term:
-    def cols(w, th):
+    def cols(w, th, ts):
         a = np.abs(w) ** p
         return [np.where(w > 0, a, 0.0), np.where(w < 0, -a, 0.0)]
 
@@ -70,7 +78,7 @@ def _drag(p: float) -> Term:
 
 
 def _bump(c0: float, wd: float) -> Term:
-    def cols(w, th):
+    def cols(w, th, ts):
         return [np.exp(-((th - c0) / wd) ** 2) * np.sign(w)]
 
     def params(c):
@@ -81,7 +89,7 @@ def _bump(c0: float, wd: float) -> Term:
 def _knots(knots: np.ndarray) -> Term:
     knots = np.asarray(knots, float)
 
-    def cols(w, th):
+    def cols(w, th, ts):
         out = []
         for i, k in enumerate(knots):
             e = np.zeros(len(knots))
@@ -94,14 +102,26 @@ def _knots(knots: np.ndarray) -> Term:
     return Term("position-torque", f"torque on {len(knots)} knots", cols, params)
 
 
-def library(theta: np.ndarray, powers: tuple[float, ...] = POWERS) -> list[Term]:
+def _drift() -> Term:
+    def cols(w, th, ts):
+        return [ts * np.sign(w)]
+
+    def params(c):
+        return {"drift_rate": float(c[0])}
+    return Term("drift", "friction drifting with the session time", cols, params)
+
+
+def library(theta: np.ndarray, powers: tuple[float, ...] = POWERS, session: np.ndarray | None = None) -> list[Term]:
     """The candidate terms over the travel the angles ``theta`` visit (motor shaft), the drag's ``powers``: bumps on
-    a grid across it, a tabulated torque on N_KNOTS knots at the angles' quantiles (as dense as the data are)."""
+    a grid across it, a tabulated torque on N_KNOTS knots at the angles' quantiles (as dense as the data are), and
+    a drift where the session times ``session`` span more than one experiment's."""
     lo, hi = float(np.min(theta)), float(np.max(theta))
     span = hi - lo
     terms = [_drag(p) for p in powers]
+    if session is not None and np.ptp(session) > 0:
+        terms.append(_drift())
     if span > 0:
-        terms += [_bump(c, f * span) for f in WIDTHS for c in np.linspace(lo, hi, N_CENTRES)]
+        terms += [_bump(c, f * span) for f in WIDTHS for c in np.linspace(lo, hi, max(N_CENTRES, round(1 / f) + 1))]
         for n in N_KNOTS:
             knots = np.unique(np.quantile(theta, np.linspace(0.0, 1.0, n)))
             if len(knots) >= 3:
@@ -110,8 +130,8 @@ def library(theta: np.ndarray, powers: tuple[float, ...] = POWERS) -> list[Term]
 
 
 def _rows(plant: FreeParameters, data: tuple[ExpData, ...]):
-    """Per experiment: (base columns J a, b w, Tc sgn w; w; theta; driving torque less the motor's J a), moving
-    samples only."""
+    """Per experiment: (base columns J a, b w, Tc sgn w; w; theta; driving torque less the motor's J a; session
+    time), moving samples only."""
     m = plant.base.motor
     Jm = m.Jm if m is not None else 0.0
     top = max(float(np.percentile(np.abs(d.st.speed), 99)) for d in data)
@@ -119,7 +139,8 @@ def _rows(plant: FreeParameters, data: tuple[ExpData, ...]):
     for d in data:
         mask = moving_mask(d.st, MOVING_FRACTION * top)
         w, a, th = d.st.speed[mask], d.st.accel[mask], d.st.theta[mask]
-        out.append((np.column_stack([a, w, np.sign(w)]), w, th, (drive_torque(plant, d) - Jm * d.st.accel)[mask]))
+        out.append((np.column_stack([a, w, np.sign(w)]), w, th, (drive_torque(plant, d) - Jm * d.st.accel)[mask],
+                    d.session_s + d.t[mask]))
     return out
 
 
@@ -165,12 +186,15 @@ class _Grams:
 @dataclass(frozen=True)
 class Selection:
     """The library search's answer: the discovered parameters (flat, :mod:`steerid.effects.discovered`), the
-    terms' labels in the order chosen, and the held-out inverse-dynamics RMS before and after."""
+    terms' labels in the order chosen, the held-out inverse-dynamics RMS before and after, and how the base's
+    inertia, viscous and Coulomb friction (motor shaft) move when refitted beside the terms (a drift's friction
+    is the base's at the session's start, not its mean)."""
 
     parameters: dict
     labels: tuple[str, ...]
     before: float
     after: float
+    base_shift: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...] = POWERS) -> Selection | None:
@@ -186,8 +210,9 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
     y = np.concatenate([r[3] for r in rows])
     w = np.concatenate([r[1] for r in rows])
     th = np.concatenate([r[2] for r in rows])
-    terms = library(th, powers)
-    cols = {t.label: np.column_stack(t.columns(w, th)) for t in terms}
+    ts = np.concatenate([r[4] for r in rows])
+    terms = library(th, powers, ts if len(rows) > 1 else None)
+    cols = {t.label: np.column_stack(t.columns(w, th, ts)) for t in terms}
     at, where = base.shape[1], {}
     for t in terms:
         where[t.label] = list(range(at, at + cols[t.label].shape[1]))
@@ -207,7 +232,7 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
             e = grams.heldout(idx + where[t.label])
             if e < best:
                 best, best_t = e, t
-        if best_t is None or best > now * (1 - MIN_GAIN):
+        if best_t is None or best > now * (1 - (MIN_GAIN_NEXT if chosen else MIN_GAIN)):
             break
         chosen.append(best_t)
         idx += where[best_t.label]
@@ -215,9 +240,8 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
     if not chosen:
         return None
     X = np.column_stack([base] + [cols[c.label] for c in chosen])
-    sc = np.linalg.norm(X, axis=0)
-    sc[sc == 0] = 1.0
-    beta = np.linalg.lstsq(X / sc, y, rcond=None)[0] / sc
+    beta = _lstsq(X, y)
+    beta0 = _lstsq(base, y)
     p: dict[str, float] = {}
     at = 3
     nb = 0
@@ -227,7 +251,7 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
         at += k
         if got is None:
             return None
-        if t.kind == "speed-power":
+        if t.kind in ("speed-power", "drift"):
             p.update(got)
         elif t.kind == "position-friction":
             nb += 1
@@ -236,7 +260,14 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
         else:
             for i, (a, v) in enumerate(zip(got["knots"], got["torques"]), 1):
                 p[knot_names(i)[0]], p[knot_names(i)[1]] = float(a), float(v)
-    return Selection(p, tuple(t.label for t in chosen), before, now)
+    return Selection(p, tuple(t.label for t in chosen), before, now, tuple(float(v) for v in beta[:3] - beta0[:3]))
+
+
+def _lstsq(X: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """Least squares on columns scaled to unit norm."""
+    sc = np.linalg.norm(X, axis=0)
+    sc[sc == 0] = 1.0
+    return np.linalg.lstsq(X / sc, y, rcond=None)[0] / sc
 
 
 def _centre(t: Term) -> float:
@@ -268,6 +299,9 @@ class Shaped(Discovered):
                 out[k] = (0.0, 10.0 * scale / w ** self.p["drag_power"])
             elif k == "drag_power":
                 out[k] = (1.0, 4.0)
+            elif k == "drift_rate":
+                t_end = ctx.session_s if math.isfinite(ctx.session_s) and ctx.session_s > 0 else 1.0
+                out[k] = (-ctx.Tc / t_end, 5.0 * scale / t_end)
             elif k.endswith("_height"):
                 out[k] = (-ctx.Tc, 5.0 * scale)
             elif k.endswith("_center"):

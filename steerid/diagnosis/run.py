@@ -40,7 +40,7 @@ from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU, idim_fit
 from ..effects.discovered import equation
 from ..models.params import Extension, Model
 from .inherited import drop_inherited
-from .library import POWERS, Shaped, select as select_terms
+from .library import MIN_GAIN, POWERS, Shaped, select as select_terms
 from .linear_start import widened
 from .result import UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Found, HeldOut, Round
 from .search import (MAX_NFEV, MIN_EXPLAINED_ALL, MIN_IMPROVEMENT_PCT, MIN_REMOVED_NOISE, Restart, _bic, _explained,
@@ -96,7 +96,8 @@ def _setup(rset: RecordingSet, model: Model, holdout: tuple[str, ...], progress,
     u_max = max(float(np.max(np.abs(d.u))) for d in data)
     w_max = max(float(np.max(np.abs(d.st.speed))) for d in data)
     ctx = context(model, loaded_data.effort, u_max=u_max, w_max=w_max, pos_min=min(float(d.y.min()) for d in data),
-                  pos_max=max(float(d.y.max()) for d in data), dt=float(data[0].t[1] - data[0].t[0]))
+                  pos_max=max(float(d.y.max()) for d in data), dt=float(data[0].t[1] - data[0].t[0]),
+                  session_s=max(d.session_s + float(d.t[-1]) for d in data))
     q = rset.rig.position_quantum if not rset.rig.linear else None
     base_plant = FreeParameters(model, loaded_data.effort, [(LOAD, k) for k in NAMES], ctx)
     if window is None:
@@ -230,7 +231,8 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
         return None, "no library term beside a two-body effect (a discovered term is simulated on a rigid chain)"
     sel = select_terms(base_st.plant, search.idim_data)
     if sel is None:
-        return None, "the library of terms beyond the registry: none lowers the held-out residual torque by 10 %"
+        return None, ("the library of terms beyond the registry: none lowers the held-out residual torque by "
+                      f"{100 * MIN_GAIN:g} %")
     search.progress(f"a term beyond the registry: {', '.join(sel.labels)} (held-out residual torque "
                     f"{sel.before:.3g} -> {sel.after:.3g}); refined by output error")
     base_model = base_st.plant.model(base_fit.result.x)
@@ -240,8 +242,7 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
         sels = [s for s in (select_terms(base_st.plant, search.idim_data, (p,)) for p in POWERS)
                 if s is not None and "drag_power" in s.parameters] or [sel]
     best = None
-    for s in sels:
-        start = replace(base_model, extensions=base_model.extensions + (Extension("discovered", s.parameters),))
+    for s, start in ((s, m) for s in sels for m in _term_starts(base_model, s)):
         st = _Structure(start, search.effort, search.ctx, carried + ("discovered",), Shaped(s.parameters))
         try:
             f = st.fit(packed, st.plant.x_of(start), MAX_NFEV)
@@ -266,6 +267,24 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     return (cand, _Stage([Found("discovered", params)], m, cv, (st, f))), (
         f"a term beyond the registry ({equation(params, search.ctx.linear)}): held-out "
         f"{base_cv.rms:.3g} -> {cv.rms:.3g}")
+
+
+def _term_starts(base_model, sel) -> list:
+    """The base model with the selection's term, its load terms as the base fit left them and, where the library's
+    refit beside the term moves them by more than 5 %, as it moved them too (a drifting friction's value at the
+    session's start lies far from the base's mean)."""
+    ext = base_model.extensions + (Extension("discovered", sel.parameters),)
+    out = [replace(base_model, extensions=ext)]
+    load = base_model.load
+    if load is None:
+        return out
+    N = base_model.gear_ratio if base_model.motor is not None else 1.0
+    dJ, db, dTc = sel.base_shift
+    moved = replace(load, J=max(load.J + dJ * N * N, 0.0), b=max(load.b + db * N * N, 0.0),
+                    Tc=max(load.Tc + dTc * N, 0.0))
+    if any(abs(getattr(moved, k) - getattr(load, k)) > 0.05 * abs(getattr(load, k)) for k in ("J", "b", "Tc")):
+        out.append(replace(base_model, load=moved, extensions=ext))
+    return out
 
 
 def _beyond(search: _Search, stage: _Stage, partial: list, first_base, rounds: list, pair_cands, ratio: float,

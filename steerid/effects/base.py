@@ -40,6 +40,7 @@ class Context:
     dt: float = math.nan          # logging step
     gear_ratio: float = 1.0       # N: the steering turns theta / N for the motor's theta
     per_rev: int = 0              # the period per revolution that structures the base's residual most (0: unknown)
+    session_s: float = math.nan   # the session's length the data span (s from the first experiment's start)
 
     @property
     def friction_scale(self) -> float:

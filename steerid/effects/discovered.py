@@ -9,7 +9,9 @@ motor shaft, theta the encoder's angle and w its speed:
 - ``position-friction``: Coulomb friction that depends on where the axis is, Tc(theta) = Tc + sum of
   height exp(-((theta - center)/width)^2), breakaway too (``bump1_height``, ``bump1_center``, ``bump1_width``, ...);
 - ``position-torque``: a torque tabulated on the angle, linear between knots and held beyond them (``knot1_rad``,
-  ``knot1_torque``, ...).
+  ``knot1_torque``, ...);
+- ``drift``: the Coulomb friction changing with the session time (s since the set's first experiment began,
+  :meth:`steerid.core.recording.RecordingSet.session_times`), Tc(t) = Tc + ``drift_rate`` t, N m/s (a rig warming).
 
 The parameters are one flat mapping of floats (as every extension's); :func:`terms` gives the contract's
 ``terms`` list and :func:`equation` the line a person reads.
@@ -21,13 +23,13 @@ import math
 import re
 from typing import Mapping
 
-from ..models.layout import (MAX_BUMPS, MAX_KNOTS, MODE_RIGID, X_BUMP, X_DRE, X_DRN, X_DRP, X_KNOT, X_KTQ, X_MODE,
-                             X_NBUMP, X_NKNOT)
+from ..models.layout import (MAX_BUMPS, MAX_KNOTS, MODE_RIGID, X_BUMP, X_DRE, X_DRIFT, X_DRN, X_DRP, X_KNOT, X_KTQ,
+                             X_MODE, X_NBUMP, X_NKNOT)
 from .base import Context, Effect
 
 DRAG = ("drag_pos", "drag_neg", "drag_power")
 BUMP = ("height", "center", "width")
-_NAME = re.compile(r"^(?:drag_(?:pos|neg|power)|bump([1-9][0-9]*)_(?:height|center|width)|"
+_NAME = re.compile(r"^(?:drag_(?:pos|neg|power)|drift_rate|bump([1-9][0-9]*)_(?:height|center|width)|"
                    r"knot([1-9][0-9]*)_(?:rad|torque))$")
 
 
@@ -69,10 +71,11 @@ class Discovered(Effect):
 
     def check(self, p: Mapping[str, float]) -> str | None:
         if not p:
-            return "no terms (a discovered extension holds drag_*, bump*_* or knot*_* parameters)"
+            return "no terms (a discovered extension holds drag_*, drift_rate, bump*_* or knot*_* parameters)"
         for k, v in p.items():
             if not _NAME.match(k):
-                return f"parameter {k}: not a term of a discovered extension (drag_pos, bump1_height, knot1_rad, ...)"
+                return (f"parameter {k}: not a term of a discovered extension (drag_pos, drift_rate, bump1_height, "
+                        "knot1_rad, ...)")
             if not math.isfinite(v) or abs(v) > 1e9:
                 return f"parameter {k}: {v!r} is not a finite number of at most 1e9"
         drag, nb, nk = layout(p)
@@ -116,6 +119,7 @@ class Discovered(Effect):
         drag, nb, nk = layout(p)
         if drag:
             E[X_DRP], E[X_DRN], E[X_DRE] = float(p["drag_pos"]), float(p["drag_neg"]), float(p["drag_power"])
+        E[X_DRIFT] = float(p.get("drift_rate", 0.0))
         E[X_NBUMP] = nb
         for i in range(nb):
             for j, nm in enumerate(bump_names(i + 1)):
@@ -130,7 +134,8 @@ class Discovered(Effect):
         scale = max(ctx.friction_scale, 1e-12)
         w = ctx.w_max if math.isfinite(ctx.w_max) else 1.0
         size = max([p["drag_pos"] * w ** p["drag_power"], p["drag_neg"] * w ** p["drag_power"]] if drag else [0.0])
-        size = max([size] + [abs(p[f"bump{i}_height"]) for i in range(1, nb + 1)]
+        span = ctx.session_s if math.isfinite(ctx.session_s) else 0.0
+        size = max([size, abs(p.get("drift_rate", 0.0)) * span] + [abs(p[f"bump{i}_height"]) for i in range(1, nb + 1)]
                    + [abs(p[f"knot{i}_torque"]) for i in range(1, nk + 1)])
         return size < 0.01 * scale
 
@@ -143,8 +148,9 @@ def fitted(p: Mapping[str, float]) -> tuple[str, ...]:
     return tuple(k for k in p if k != "drag_power" and not (k.startswith("knot") and k.endswith("_rad")))
 
 
-def terms(p: Mapping[str, float]) -> list[dict]:
-    """The contract's ``terms`` list of a discovered extension's parameters ``p``."""
+def terms(p: Mapping[str, float], friction_at_start: float = math.nan) -> list[dict]:
+    """The contract's ``terms`` list of a discovered extension's parameters ``p``; ``friction_at_start`` the model's
+    Coulomb friction on the motor shaft (a drift's ``value_at_start``)."""
     drag, nb, nk = layout(p)
     out: list[dict] = []
     if nb:
@@ -153,6 +159,11 @@ def terms(p: Mapping[str, float]) -> list[dict]:
     if nk:
         out.append({"kind": "position-torque", "knots_rad": [float(p[f"knot{i}_rad"]) for i in range(1, nk + 1)],
                     "torque_N_m": [float(p[f"knot{i}_torque"]) for i in range(1, nk + 1)]})
+    if "drift_rate" in p:
+        term = {"kind": "drift", "parameter": "Tc", "rate_per_s": float(p["drift_rate"])}
+        if math.isfinite(friction_at_start):
+            term["value_at_start"] = float(friction_at_start)
+        out.append(term)
     if drag:
         term = {"kind": "speed-power", "coefficient": float(p["drag_pos"]), "power": float(p["drag_power"])}
         if p["drag_neg"] != p["drag_pos"]:
@@ -177,12 +188,16 @@ def from_terms(items) -> dict[str, float]:
                 raise ValueError("a position-torque term needs as many torque_N_m as knots_rad")
             for i, (a, v) in enumerate(zip(knots, tq), 1):
                 p[f"knot{i}_rad"], p[f"knot{i}_torque"] = float(a), float(v)
+        elif kind == "drift":
+            if t.get("parameter", "Tc") != "Tc":
+                raise ValueError(f"a drift of {t.get('parameter')!r}: only the Coulomb friction's (Tc) is simulated")
+            p["drift_rate"] = float(t["rate_per_s"])
         elif kind == "speed-power":
             p["drag_pos"] = float(t["coefficient"])
             p["drag_neg"] = float(t.get("coefficient_neg", t["coefficient"]))
             p["drag_power"] = float(t["power"])
         else:
-            raise ValueError(f"unknown term kind {kind!r} (position-friction, position-torque, speed-power)")
+            raise ValueError(f"unknown term kind {kind!r} (position-friction, position-torque, speed-power, drift)")
     return p
 
 
@@ -198,6 +213,9 @@ def equation(p: Mapping[str, float], linear: bool = False) -> str:
     if nk:
         pts = ", ".join(f"{p[f'knot{i}_rad']:.3g}: {p[f'knot{i}_torque']:.3g}" for i in range(1, nk + 1))
         parts.append(f"torque -T({th}), T tabulated on {nk} knots ({ang}: {tq}) {{{pts}}}")
+    if "drift_rate" in p:
+        parts.append(f"friction drifting {p['drift_rate']:.3g} {tq}/s * t (t the time since the set's first "
+                     "experiment began)")
     if drag:
         c, cn, e = p["drag_pos"], p["drag_neg"], p["drag_power"]
         coef = f"{c:.3g}" if c == cn else f"({c:.3g} forwards, {cn:.3g} backwards)"

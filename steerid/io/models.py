@@ -159,15 +159,24 @@ def model_doc(model: Model, motor_std: dict | None = None, load_std: dict | None
         units = LINEAR_LOAD_UNITS if model.axis == "linear" else ROTARY_LOAD_UNITS
         load_std = load_std or {}
         doc["load"] = {k: figure(getattr(model.load, k), u, load_std.get(k)) for k, u in units.items()}
-    doc["extensions"] = [extension_doc(e, model.axis == "linear") for e in model.extensions]
+    doc["extensions"] = [extension_doc(e, model.axis == "linear", _shaft_tc(model)) for e in model.extensions]
     return doc
 
 
-def extension_doc(e: Extension, linear: bool = False) -> dict:
+def _shaft_tc(model: Model) -> float:
+    """The model's Coulomb friction on the motor shaft (a drift's value at the start), NaN without a load."""
+    try:
+        return float(model.shaft()[2])
+    except (AttributeError, TypeError):
+        return math.nan
+
+
+def extension_doc(e: Extension, linear: bool = False, friction: float = math.nan) -> dict:
     """One extension as model.yaml holds it: ``{name, parameters}``, a discovered term with its ``terms`` and its
-    ``equation`` beside (docs/model.md)."""
+    ``equation`` beside (docs/model.md); ``friction`` the model's Coulomb friction on the motor shaft (a drift's
+    value at the start)."""
     doc: dict[str, Any] = {"name": e.name, "parameters": dict(e.parameters)}
     if e.name == "discovered":
-        doc["terms"] = discovered.terms(e.parameters)
+        doc["terms"] = discovered.terms(e.parameters, friction)
         doc["equation"] = discovered.equation(e.parameters, linear)
     return doc

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import yaml
 
-from ..core.recording import FORMAT, KINDS, Controller, Profile, Recording, RecordingSet, Rig
+from ..core.recording import FORMAT, KINDS, Controller, Profile, Recording, RecordingSet, Rig, started_at_s
 from ..core.units import explain_bad_column, parse_column, si_factor
 from ..errors import InputError, where
 from .yamlio import parse
@@ -294,6 +294,11 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
 
 
 def _check_keys(at: str, kind: str, keys: dict) -> None:
+    if keys.get("started_at") is not None:
+        try:
+            started_at_s(keys["started_at"])
+        except ValueError as exc:
+            raise InputError(f"{at}: key 'started_at': {exc}") from None
     if kind == "torque-arm":
         keys["arm_length_m"] = _positive(keys["arm_length_m"], f"{at}: key 'arm_length_m'",
                                          limit=PLAUSIBLE["arm_length_m"])

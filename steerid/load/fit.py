@@ -299,7 +299,7 @@ def _replay(plant: FreeParameters, x, d: ExpData, v_limit: float, quantum: float
     rec = d.rec
     E, delay = ext_params(plant.model(x), plant.effort, plant.ctx)
     res = simulate_closed_loop(E, rec.controller, d.t, d.t, np.interp(d.t, rec.t, rec["reference"]), v_limit,
-                               theta0=float(d.y[0]), quantum=quantum or 0.0, delay=delay)
+                               theta0=float(d.y[0]), quantum=quantum or 0.0, delay=delay, session_s=d.session_s)
     return res.position, res.speed
 
 

@@ -22,7 +22,7 @@ from numba import njit
 
 from .ext_kernel import _advance_p, _exact_params, _rigid_exact
 from .kernel import N_CACHE
-from .layout import N_S, S_KEY
+from .layout import N_S, S_KEY, X_DRIFT, X_TNOW, X_TSESS
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -119,6 +119,8 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, ra
         if head != tail and pend_t[head % m] <= t_ev:
             t_ev, kind = pend_t[head % m], 0
         if t_ev > t_now:
+            if E[X_DRIFT] != 0.0:        # (the caller's private copy: a drifting friction's session time)
+                E[X_TNOW] = E[X_TSESS] + t_now
             _advance_p(st, applied, t_ev - t_now, E, p_exact, rigid, cc)
             t_now = t_ev
         if kind == 0:

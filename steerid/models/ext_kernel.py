@@ -36,7 +36,8 @@ from .bodies import body_step, drive_torque
 from .kernel import C_BOTH, C_MOTOR, C_STEER, N_CACHE, N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
 from .layout import (MODE_BACKLASH, MODE_COMPLIANCE, MODE_RIGID, N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_COG, X_DBN, X_DC,
                      X_GAP, X_GRAV, X_H, X_HL, X_JL, X_JM, X_K, X_KC, X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP,
-                     X_TLIM, X_TSX, X_WS, X_X0, angle_dependent, angle_torques, discovered_on, discovered_terms)
+                     X_TLIM, X_TNOW, X_TSESS, X_TSX, X_WS, X_X0, X_DRIFT, angle_dependent, cogging_torque, discovered_on, discovered_terms,
+                     gravity_torque)
 from .link import link_exact
 from .slack import contact_opens, slack_exact
 
@@ -62,18 +63,24 @@ def _exact_params(E):
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
-def _rigid_substep(th, w, F, Bd, grav, h, E, cc):
-    """One sub-step of the one rigid body: ``F`` the drive's torque less cogging, ``grav`` gravity's torque (at the
-    sub-step's midpoint angle); the constant load and the spring from the angle (the rigid branch of both
-    :func:`_rigid_steps` and :func:`_advance_p`); a discovered term's friction bumps and torque (its drag too)
-    at the sub-step's start."""
+def _rigid_substep(th, w, F, Bd, grav, h, E, cc, bump=0.0):
+    """One sub-step of the one rigid body: ``F`` the drive's torque less cogging (and less a discovered term's
+    torque), ``grav`` gravity's torque (at the sub-step's midpoint angle), ``bump`` a discovered term's extra
+    Coulomb friction; the constant load and the spring from the angle (the rigid branch of both
+    :func:`_rigid_steps` and :func:`_advance_p`)."""
     Fl = F - E[X_LOAD] - E[X_K] * (th - E[X_X0]) - grav
-    bump = 0.0
-    if discovered_on(E):
-        bump, tq = discovered_terms(th, w, E)
-        Fl -= tq
     return body_step(th, w, Fl, E[X_BM] + E[X_BL] + Bd, E[X_JM] + E[X_JL], E[X_TCM] + E[X_TCP] + bump,
                      E[X_TCM] + E[X_TCN] + bump, E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_BOTH)
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
+def _rigid_substep_discovered(th, w, F, Bd, grav, h, E, cc):
+    """:func:`_rigid_substep` with a discovered term's friction bumps and torque (its drag too) at the sub-step's
+    start (a function of its own: the branch inside the common sub-step cost the models without one 30 %)."""
+    bump, tq = discovered_terms(th, w, E)
+    # (a friction drifting down never below none)
+    bump = max(bump, -(E[X_TCM] + min(E[X_TCP], E[X_TCN])))
+    return _rigid_substep(th, w, F - tq, Bd, grav, h, E, cc, bump)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -84,13 +91,16 @@ def _rigid_steps(th, w, u, h_total, E, cc):
     if n < 1:
         n = 1
     h = h_total / n
+    disc = discovered_on(E)
     for _ in range(n):
         F, Bd = drive_torque(u, w, 0.0, E)
         # gravity held at the sub-step's midpoint angle: O(h^2), not O(h) (a pendulum's free run); the detents and a
         # spring at its start (their fits' starts and the scorecards were found on that)
-        cog = angle_torques(th, th, E)[0]
-        grav = angle_torques(th + 0.5 * h * w, th + 0.5 * h * w, E)[1]
-        th, w = _rigid_substep(th, w, F - cog, Bd, grav, h, E, cc)
+        grav = gravity_torque(th + 0.5 * h * w, E)
+        if disc:
+            th, w = _rigid_substep_discovered(th, w, F - cogging_torque(th, E), Bd, grav, h, E, cc)
+        else:
+            th, w = _rigid_substep(th, w, F - cogging_torque(th, E), Bd, grav, h, E, cc)
     return th, w
 
 
@@ -125,18 +135,20 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
     taue = E[X_TAUE]
     dbn = E[X_DBN]
     angular = E[X_GRAV] != 0.0 or E[X_COG] != 0.0     # the compliant pair's exact step holds no angle torques
+    disc = discovered_on(E)
     g = math.exp(-h / taue) if taue > 0.0 else 0.0     # the lag's decay over one sub-step (all are h long)
     thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]     # (in locals over the sub-steps)
     for _ in range(n):
         F, Bd = drive_torque(u, wm, T, E)
-        if mode == MODE_RIGID:          # (gravity held at the sub-step's midpoint angle, as in _rigid_steps)
-            cog = angle_torques(thm, thm, E)[0]
-            grav = angle_torques(thm + 0.5 * h * wm, thm + 0.5 * h * wm, E)[1]
-        else:
-            cog, grav = angle_torques(thm, thl, E)
-        F -= cog                                        # cogging acts on the motor, gravity on the steering
+        # cogging acts on the motor, gravity on the steering (held at the sub-step's midpoint angle in the rigid
+        # mode, as in _rigid_steps)
+        grav = gravity_torque(thm + 0.5 * h * wm if mode == MODE_RIGID else thl, E)
+        F -= cogging_torque(thm, E)
         if mode == MODE_RIGID:
-            thm, wm = _rigid_substep(thm, wm, F, Bd, grav, h, E, cc)
+            if disc:
+                thm, wm = _rigid_substep_discovered(thm, wm, F, Bd, grav, h, E, cc)
+            else:
+                thm, wm = _rigid_substep(thm, wm, F, Bd, grav, h, E, cc)
             thl, wl = thm, wm
         elif mode == MODE_COMPLIANCE:
             st[0], st[1], st[2], st[3] = thm, wm, thl, wl      # the link's exact step advances the array
@@ -147,7 +159,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                 for _f in range(nf):
                     link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
                     thm1, wm1 = body_step(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, hf, 0.0, cc, C_MOTOR)
-                    grav = angle_torques(thm, thl, E)[1] if angular else 0.0
+                    grav = gravity_torque(thl, E) if angular else 0.0
                     thl, wl = body_step(thl, wl, link - load - k * (thl - x0) - grav, Bl, Jl, tcp, tcn, tsx, ws, hf,
                                         dbn, cc, C_STEER)
                     thm, wm = thm1, wm1
@@ -229,6 +241,7 @@ def run_from(seg_t, seg_u, t_out, st, E):
     th[0], om[0] = st[0], st[1]
     t_now = t_out[0]
     p, rigid = _exact_params(E), _rigid_exact(E)
+    drift = E[X_DRIFT] != 0.0       # (E is then the caller's private copy: the session time is written in it)
     cc = np.full(N_CACHE, np.nan)
     if rigid or (E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0):
         # one body, its state in locals: the exact kernel alone, or sub-steps (Stribeck, a spring, gravity,
@@ -236,6 +249,8 @@ def run_from(seg_t, seg_u, t_out, st, E):
         x, w = st[0], st[1]
         for k in range(1, n):
             t_end = t_out[k]
+            if drift:
+                E[X_TNOW] = E[X_TSESS] + t_now
             while j + 1 < m and seg_t[j + 1] < t_end:
                 tb = seg_t[j + 1]
                 if tb > t_now:
@@ -249,6 +264,8 @@ def run_from(seg_t, seg_u, t_out, st, E):
         return th, om
     for k in range(1, n):
         t_end = t_out[k]
+        if drift:
+            E[X_TNOW] = E[X_TSESS] + t_now
         while j + 1 < m and seg_t[j + 1] < t_end:
             tb = seg_t[j + 1]
             if tb > t_now:
@@ -262,17 +279,21 @@ def run_from(seg_t, seg_u, t_out, st, E):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0):
+def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0, t_session=0.0):
     """Motor-shaft position and speed at ``t_out``; input seg_u[j] from seg_t[j] (seg_u[0] before).
 
     ``s0``: with backlash, where in the gap the shot starts (motor ahead of the steering by
-    s0 half-gaps); 0 centred."""
+    s0 half-gaps); 0 centred. ``t_session``: the session time (s since the set's first experiment) at which
+    ``t_out``'s time 0 lies (a drifting friction's clock)."""
+    if E[X_DRIFT] != 0.0:
+        E = E.copy()
+        E[X_TSESS] = t_session
     st = start_state(seg_t, seg_u, t_out[0], theta0, w0, E, s0)
     return run_from(seg_t, seg_u, t_out, st, E)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0, chain):
+def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0, chain, t_session):
     """:func:`simulate_ext` over many shots in one call, their arrays packed end to end.
 
     Shot ``s`` has output times ``t_out[o_out[s]:o_out[s+1]]`` (the first is its start state
@@ -280,9 +301,11 @@ def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0
     ``o_in[s]:o_in[s+1]``. A shot with ``chain[s]`` 1 starts in the state the shot before it ended
     in (speeds, the drive's lagged torque, the wind-up or the place in the slack), moved to its
     logged position ``theta0[s]``; ``w0[s]`` and ``s0[s]`` are then ignored. With ``chain[s]`` 2
-    the same, but both bodies' speeds shifted so that the motor starts at ``w0[s]``. Returns
-    packed positions and speeds.
+    the same, but both bodies' speeds shifted so that the motor starts at ``w0[s]``. ``t_session[s]``: the session
+    time at which shot ``s``'s time 0 lies (:func:`simulate_ext`). Returns packed positions and speeds.
     """
+    if E[X_DRIFT] != 0.0:
+        E = E.copy()
     th = np.empty(t_out.shape[0])
     om = np.empty(t_out.shape[0])
     st = np.zeros(N_S)
@@ -290,6 +313,8 @@ def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0
         a, b = o_out[s], o_out[s + 1]
         c, d = o_in[s], o_in[s + 1]
         seg_t = t_in[c:d] + delay
+        if E[X_DRIFT] != 0.0:
+            E[X_TSESS] = t_session[s]
         if chain[s] != 0 and s > 0:
             shift = theta0[s] - st[0]          # the encoder says where the motor is; the rest runs on
             st[0] += shift

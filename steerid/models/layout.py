@@ -22,7 +22,12 @@ MAX_KNOTS = 12
 X_BUMP = 34
 X_KNOT = X_BUMP + 3 * MAX_BUMPS
 X_KTQ = X_KNOT + MAX_KNOTS
-N_X = X_KTQ + MAX_KNOTS   # X_DBN: extra viscous friction of the steering body while it moves backwards;
+# a discovered drift of the Coulomb friction with the time since the set's first experiment (N m/s); the session
+# time a shot starts at and the one now (the kernel's, written in its private copy of E)
+X_DRIFT = X_KTQ + MAX_KNOTS
+X_TSESS = X_DRIFT + 1
+X_TNOW = X_DRIFT + 2
+N_X = X_DRIFT + 3         # X_DBN: extra viscous friction of the steering body while it moves backwards;
 #                           X_HL: the compliant link's explicit sub-step, where its exact step does not apply;
 #                           gravity on the steering: X_GRAV sin(X_GN theta - X_GZ) (X_GN = 1/N);
 #                           cogging on the motor: X_COG sin(X_CK theta + X_CPH) (X_CK = 2 pi / period);
@@ -55,13 +60,24 @@ def ext_array(**values: float) -> np.ndarray:
     return E
 
 
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def cogging_torque(thm, E):
+    """The cogging torque on the motor body at its angle ``thm`` (opposing, as the friction: subtract it from
+    the driving torque)."""
+    return E[X_COG] * math.sin(E[X_CK] * thm + E[X_CPH]) if E[X_COG] != 0.0 else 0.0
+
+
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
+def gravity_torque(thl, E):
+    """Gravity's torque on the steering body at its angle ``thl`` (opposing: subtract it)."""
+    return E[X_GRAV] * math.sin(E[X_GN] * thl - E[X_GZ]) if E[X_GRAV] != 0.0 else 0.0
+
+
 @njit(cache=True, nogil=True, error_model="numpy")
 def angle_torques(thm, thl, E):
     """(cogging torque on the motor body, gravity torque on the steering body) at these angles (opposing,
     as the friction: subtract them from the driving torque)."""
-    cog = E[X_COG] * math.sin(E[X_CK] * thm + E[X_CPH]) if E[X_COG] != 0.0 else 0.0
-    grav = E[X_GRAV] * math.sin(E[X_GN] * thl - E[X_GZ]) if E[X_GRAV] != 0.0 else 0.0
-    return cog, grav
+    return cogging_torque(thm, E), gravity_torque(thl, E)
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -71,18 +87,19 @@ def angle_dependent(E) -> bool:
     return E[X_K] != 0.0 or E[X_GRAV] != 0.0 or E[X_COG] != 0.0 or E[X_NBUMP] > 0.0 or E[X_NKNOT] > 0.0
 
 
-@njit(cache=True, nogil=True, error_model="numpy")
+@njit(cache=True, nogil=True, inline="always", error_model="numpy")
 def discovered_on(E) -> bool:
     """Does the model carry a discovered term (steerid.effects.discovered)?"""
-    return E[X_NBUMP] > 0.0 or E[X_NKNOT] > 0.0 or E[X_DRP] != 0.0 or E[X_DRN] != 0.0
+    return E[X_NBUMP] > 0.0 or E[X_NKNOT] > 0.0 or E[X_DRP] != 0.0 or E[X_DRN] != 0.0 or E[X_DRIFT] != 0.0
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def discovered_terms(th, w, E):
     """(extra Coulomb friction, extra opposing torque) of the discovered terms at angle ``th`` and speed ``w``:
     the friction bumps sum height exp(-((th - centre)/width)^2); the tabulated torque linear between its knots
-    (held beyond the first and the last) plus the drag, opposing the motion."""
-    bump = 0.0
+    (held beyond the first and the last) plus the drag, opposing the motion; a drift of the friction at the session
+    time ``E[X_TNOW]``."""
+    bump = E[X_DRIFT] * E[X_TNOW]
     for i in range(int(E[X_NBUMP])):
         h, c, wd = E[X_BUMP + 3 * i], E[X_BUMP + 3 * i + 1], E[X_BUMP + 3 * i + 2]
         z = (th - c) / wd

@@ -45,6 +45,46 @@ WHOLE_RANGES = {"delay": (0.006, 0.024), "L_over_R": (0.002, 0.025), "backlash":
                 "ts_ratio": (1.3, 2.5), "ws": (0.5, 5.0), "load": (0.2, 0.6), "center": (-30, 30)}
 
 
+SESSION_S = 240.0          # a whole set's session, GAP_S between its experiments (tests/support/reference_sets.py)
+GAP_S = 10.0               # between two experiments of a session whose friction drifts
+
+
+def tones(kw: dict, eid: str) -> dict:
+    """A disturbance's three tones for log ``eid`` (0.3-3 Hz, random phases), drawn from the log's id and the
+    plant's amplitude: a new torque in every log, never repeating; {} without a disturbance."""
+    import zlib
+    a = float(kw.get("dist_a", 0.0))
+    if a == 0.0:
+        return {}
+    rng = np.random.default_rng([zlib.crc32(eid.encode()), int(a * 1e9)])
+    out = {}
+    for i in (1, 2, 3):
+        out[f"dist_f{i}"] = 2 * math.pi * float(rng.uniform(0.3, 3.0))
+        out[f"dist_p{i}"] = float(rng.uniform(0, 2 * math.pi))
+    return out
+
+
+class Clock:
+    """A session's clock: each experiment starts GAP_S after the one before it ended (``at``: id -> start, s)."""
+
+    def __init__(self):
+        self.t, self.at = 0.0, {}
+
+    def start(self, eid: str, duration: float) -> float:
+        """The session time experiment ``eid`` of ``duration`` seconds starts at (the clock then moves on)."""
+        t = self.at[eid] = self.t
+        self.t += duration + GAP_S
+        return t
+
+    def stamped(self, exps) -> tuple:
+        """The experiments with their ``started_at`` (ISO 8601, from 2026-03-10T09:00:00Z)."""
+        import datetime as dt
+        from dataclasses import replace
+        t0 = dt.datetime(2026, 3, 10, 9, 0, 0, tzinfo=dt.timezone.utc)
+        return tuple(replace(e, keys={**e.keys, "started_at": (t0 + dt.timedelta(seconds=self.at[e.id]))
+                                      .isoformat().replace("+00:00", "Z")}) for e in exps)
+
+
 def hide(names: list[str], rng, p: dict, ranges: dict, gear: float = 5.0) -> tuple[dict, float, float]:
     """Put the effects ``names`` into the reference parameters ``p`` (ref_params names, changed in place)
     with magnitudes drawn from ``ranges``; returns (their true parameters, dead time, reference step)."""
@@ -99,6 +139,11 @@ def hide(names: list[str], rng, p: dict, ranges: dict, gear: float = 5.0) -> tup
             p["ptq_a"] = truth["amplitude"] = float(rng.uniform(0.3, 0.6)) * Tc_tot
             p["ptq_c"] = truth["center"] = float(rng.uniform(*ranges["center"])) * 0.5
             p["ptq_w"] = truth["width"] = float(rng.uniform(3.0, 6.0))
+        elif effect == "session-drift":     # beyond the registry: the column's friction drifting 20-50 % (either way)
+            share = float(rng.choice([-1, 1]) * rng.uniform(0.2, 0.5))       # over the whole session
+            p["sdrift"] = truth["drift_rate"] = share * Tc_tot / SESSION_S
+        elif effect == "disturbance":       # outside the registry and the library: a random torque, new in every log
+            p["dist_a"] = truth["amplitude"] = float(rng.uniform(0.4, 0.6)) * Tc_tot
         elif effect == "drift":             # not in the registry: diagnose must not name a cause for it
             p["drift"] = float(rng.uniform(0.3, 0.45))
         elif effect == "compliance":
@@ -131,9 +176,10 @@ def hidden_set(effect: str | None, seed: int, rate: float = 200.0, also: str | N
 
 
 def open_loop_logs(kw: dict, delay: float, h: float, rng, rate: float = 200.0,
-                   gap: float | None = None) -> list[SimExperiment]:
+                   gap: float | None = None, clock: Clock | None = None) -> list[SimExperiment]:
     """The SEQUENCES as open-loop-step logs of the reference plant ``kw`` (ref_params names), each from a
-    random place in the travel; with ``gap``, each also from a random place in the slack."""
+    random place in the travel; with ``gap``, each also from a random place in the slack; with ``clock``, each at
+    its session time (a drifting friction's)."""
     exps = []
     for eid, seq in SEQUENCES.items():
         starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
@@ -143,7 +189,8 @@ def open_loop_logs(kw: dict, delay: float, h: float, rng, rate: float = 200.0,
         vals = np.array([float(v) for v, _ in seq])
         slack = {} if gap is None else {"slack0": float(rng.uniform(-0.5, 0.5)) * gap}
         theta0 = float(rng.uniform(-30, 30))
-        th = ref_simulate(t, breaks, vals, ref_params(**kw, **slack), delay, h, theta0)
+        at = {} if clock is None else {"t0": clock.start(eid, float(t[-1]))}
+        th = ref_simulate(t, breaks, vals, ref_params(**kw, **slack, **at, **tones(kw, eid)), delay, h, theta0)
         logged = vals[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 0.02, t.shape)
         counts = np.floor(th * CPR / (2 * math.pi)).astype(np.int64)
         exps.append(SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",

@@ -96,7 +96,7 @@ def _swing_up(p, h, rate, duration, gain, top, limit, quantum, theta0, seed_nois
     t = np.arange(n) / rate
     th = np.empty(n)
     u = np.empty(n)
-    s = np.array([theta0, 0.0, theta0, 0.0, 0.0, 0.0])
+    s = np.array([theta0, 0.0, theta0, 0.0, 0.0, 0.0, 0.0])
     k_ct, d_ct = _contact(p)
     J, G = p[0], p[26]
     prev = math.floor(theta0 / quantum) * quantum

@@ -15,7 +15,8 @@ from numba import njit
 NAMES = ("Jm", "bm", "Tcm", "Jl", "bl", "Tcl_pos", "Tcl_neg", "Ts_extra", "ws", "load", "k", "x0",
          "kt", "kg", "R", "L", "ilim", "bodies", "kc", "dc", "gap", "effort", "bl_neg", "slack0", "cog", "ncog",
          "grav", "gn", "gz", "drift", "spot_h", "spot_c", "spot_w", "drag2",
-         "ptq_a", "ptq_c", "ptq_w")
+         "ptq_a", "ptq_c", "ptq_w", "sdrift", "t0",
+         "dist_a", "dist_f1", "dist_p1", "dist_f2", "dist_p2", "dist_f3", "dist_p3")
 
 
 def ref_params(**kw):
@@ -61,6 +62,14 @@ def _step(s, u, dt, p, k_ct, d_ct):
     if drift != 0.0:                  # by up to drift, with its travel since the log began (s[5], rad)
         f = 1.0 - drift * (1.0 - math.exp(-s[5] / DRIFT_TRAVEL))
         tcp, tcn, bl, bl_neg = f * tcp, f * tcn, f * bl, f * bl_neg
+    if p[37] != 0.0:                  # beyond the registry: the column's Coulomb friction drifting with the session time
+        extra = p[37] * (p[38] + s[6])   # (p[38] the session time the log began at, s[6] the time since)
+        tcp, tcn = max(tcp + extra, 0.0), max(tcn + extra, 0.0)
+    dist = 0.0                        # outside the registry and the library: a random torque that never repeats (its
+    if p[39] != 0.0:                  # three tones drawn anew for every log), the unknown diagnose must not explain
+        dist = p[39] * (math.sin(p[40] * s[6] + p[41]) + math.sin(p[42] * s[6] + p[43])
+                        + math.sin(p[44] * s[6] + p[45])) / 3.0
+    s[6] += dt
     thm, wm, thl, wl, cur = s[0], s[1], s[2], s[3], s[4]
     if effort > 0:
         T = u
@@ -76,6 +85,7 @@ def _step(s, u, dt, p, k_ct, d_ct):
         T = kt * cur
     if cog != 0.0:
         T -= cog * math.sin(ncog * thm)
+    T -= dist
     spot_h, spot_c, spot_w, drag2 = p[30], p[31], p[32], p[33]   # beyond the registry: a tight spot (extra Coulomb
     #                                 friction over a few radians of travel) and drag growing with the speed squared
     if bodies == 0:
@@ -136,7 +146,7 @@ def _contact(p):
 def ref_simulate(t_out, breaks, values, p, delay, h, theta0):
     n = t_out.shape[0]
     out = np.empty(n)
-    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0, 0.0])      # slack0: where in the gap the steering starts
+    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0, 0.0, 0.0])      # slack0: where in the gap the steering starts
     t = t_out[0]
     j = 0
     sh = breaks + delay
@@ -196,7 +206,7 @@ def ref_closed_loop(p, delay, h, kp, ki, kd, rate, t_ref, ref, vmax, quantum, vp
     y_log = np.empty(n_log)
     r_log = np.empty(n_log)
     u_log = np.empty(n_log)
-    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0, 0.0])
+    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0, 0.0, 0.0])
     k_ct, d_ct = _contact(p)
     T = 1.0 / rate
     n_tick = int(math.floor(t_end / T + 1e-9)) + 1

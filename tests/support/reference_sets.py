@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from steerid.core.simexp import SimExperiment, SimSet
-from support.hidden import WHOLE_RANGES, hide, open_loop_logs
+from support.hidden import WHOLE_RANGES, Clock, hide, open_loop_logs, tones
 from support.reference_effects import ref_closed_loop, ref_params, ref_simulate
 
 G = 9.80665
@@ -144,10 +144,10 @@ def motor_step(plant: dict, v: float, dur: float, sid: str, rng, rate: float = 1
                          {"time_s": t, "voltage_V": logged, "position_counts": _counts(th, cpr)})
 
 
-def _loaded_experiments(plant: dict, rng, rate: float = 200.0) -> list[SimExperiment]:
+def _loaded_experiments(plant: dict, rng, rate: float = 200.0, clock: Clock | None = None) -> list[SimExperiment]:
     p0 = plant["params"]
     gap = p0.get("gap", 0.0)
-    out = open_loop_logs(p0, plant["delay"], plant["h"], rng, rate, gap)
+    out = open_loop_logs(p0, plant["delay"], plant["h"], rng, rate, gap, clock)
     # loaded break-away: the voltage raised slowly from rest until the steering moves
     m = plant["motor"]
     Ts = plant["truth"].get("static_friction", m["Tcf"] + plant["load"][2] / N)
@@ -155,24 +155,25 @@ def _loaded_experiments(plant: dict, rng, rate: float = 200.0) -> list[SimExperi
     ramp = 2.0
     t = np.arange(int((1.3 * v_break / ramp + 0.5) * rate)) / rate
     v = ramp * t
-    p = ref_params(**p0, slack0=float(rng.uniform(-0.5, 0.5)) * gap)
+    at = {} if clock is None else {"t0": clock.start("loaded-breakaway", float(t[-1]))}
+    p = ref_params(**p0, slack0=float(rng.uniform(-0.5, 0.5)) * gap, **at, **tones(p0, "loaded-breakaway"))
     th = ref_simulate(t, t, v, p, plant["delay"], plant["h"], float(rng.uniform(-30, 30)))
     out.append(SimExperiment("loaded-breakaway", "loaded-breakaway", "loaded/breakaway.csv",
                              {"time_s": t, "voltage_V": v + rng.normal(0, NOISE_V, t.shape),
                               "position_counts": _counts(th)}))
-    out.append(closed_loop_log(plant, rng, rate))
+    out.append(closed_loop_log(plant, rng, rate, t0=None if clock is None else clock.start("closed-loop", 16.0)))
     return out
 
 
 def closed_loop_log(plant: dict, rng, rate: float = 200.0, gains=ORIGINAL, targets=None,
-                    theta0: float | None = None) -> SimExperiment:
+                    theta0: float | None = None, t0: float | None = None) -> SimExperiment:
     """The rig's position loop with its original controller (20 Hz, trapezoidal profile) on the
     plant: moves of 30, 60, 40 and 10 rad at the motor, both ways, held 4 s each."""
     th0 = float(rng.uniform(-20, 20)) if theta0 is None else theta0
     slack0 = float(rng.uniform(-0.5, 0.5)) * plant["params"].get("gap", 0.0)
     if targets is None:
         targets = [(0.0, th0), (0.5, th0 + 30.0), (4.5, th0 - 30.0), (8.5, th0 + 10.0), (12.5, th0)]
-    t, r, y, u = run_loop(plant, gains, targets, 16.0, 1.0 / rate, theta0=th0, slack0=slack0)
+    t, r, y, u = run_loop(plant, gains, targets, 16.0, 1.0 / rate, theta0=th0, slack0=slack0, t0=t0)
     ctrl = {"kp": gains[0], "ki": gains[1], "kd": gains[2], "rate_hz": LOOP_RATE,
             "profile": {"max_speed_rad_per_s": PROFILE[0], "max_accel_rad_per_s2": PROFILE[1]}}
     return SimExperiment("closed-loop", "closed-loop", "loaded/closed-loop.csv",
@@ -181,9 +182,12 @@ def closed_loop_log(plant: dict, rng, rate: float = 200.0, gains=ORIGINAL, targe
 
 
 def run_loop(plant: dict, gains, targets, duration: float, log_dt: float, theta0: float = 0.0,
-             slack0: float = 0.0, rate: float = LOOP_RATE, profile=PROFILE, v_limit: float = 24.0):
-    """(t, commanded target, shaft angle, controller output) of the loop on the reference plant."""
-    p = ref_params(**plant["params"], slack0=slack0)
+             slack0: float = 0.0, rate: float = LOOP_RATE, profile=PROFILE, v_limit: float = 24.0,
+             t0: float | None = None):
+    """(t, commanded target, shaft angle, controller output) of the loop on the reference plant; ``t0`` the
+    session time it starts at (a drifting friction's)."""
+    p = ref_params(**plant["params"], slack0=slack0, **({} if t0 is None else {"t0": t0}),
+                   **tones(plant["params"], "closed-loop"))
     tr = np.array([a for a, _ in targets], float)
     rv = np.array([b for _, b in targets], float)
     return ref_closed_loop(p, plant["delay"], plant["h"], float(gains[0]), float(gains[1]), float(gains[2]),
@@ -202,7 +206,15 @@ def whole_set(effect: str | None, seed: int, also: str | None = None, motor_b: f
         m["K"] = m["kt"] / (m["R"] * motor_b + m["kt"] * m["kg"])
         m["tau"] = m["Jm"] * m["R"] / (m["R"] * motor_b + m["kt"] * m["kg"])
     rng = np.random.default_rng(2000 + seed)
-    exps = _motor_experiments(plant, rng) + _loaded_experiments(plant, rng)
+    if "session-drift" in plant["effects"]:   # a session on a clock: every experiment with its started_at
+        clock = Clock()
+        motor = _motor_experiments(plant, rng)
+        for e in motor:
+            t = next((v for k, v in e.columns.items() if k.startswith("time_")), None)
+            clock.start(e.id, float(t[-1] - t[0]) if t is not None else 0.0)
+        exps = list(clock.stamped(motor + _loaded_experiments(plant, rng, clock=clock)))
+    else:
+        exps = _motor_experiments(plant, rng) + _loaded_experiments(plant, rng)
     name = f"whole-{effect or 'clean'}-{seed}"
     return SimSet(name, rig_of(plant), tuple(exps)), plant
 
