@@ -35,7 +35,7 @@ import numpy as np
 from ..core.idim import moving_mask
 from ..core.load_data import ExpData
 from ..core.plant import FreeParameters
-from ..effects.discovered import Discovered, bump_names, fitted, knot_names
+from ..effects.discovered import Discovered, bump_names, fitted, knot_names, param_unit
 from ..load.fit import MOVING_FRACTION, drive_torque
 from ..models.layout import MAX_KNOTS
 
@@ -286,7 +286,7 @@ class Shaped(Discovered):
         self.p = dict(p)
         # (a drag's power stays the library's: it and the coefficient trade off along one valley; a knot's angle too)
         self.params = fitted(p)
-        self.units = ("",) * len(self.params)
+        self.units = tuple(param_unit(k) for k in self.params)
 
     def bounds(self, ctx):
         scale = max(ctx.friction_scale, ctx.torque_max if math.isfinite(ctx.torque_max) else 0.0, 1e-12)

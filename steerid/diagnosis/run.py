@@ -44,7 +44,7 @@ from .library import MIN_GAIN, POWERS, Shaped, select as select_terms
 from .linear_start import widened
 from .result import UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Found, HeldOut, Round
 from .search import (MAX_NFEV, MIN_EXPLAINED_ALL, MIN_IMPROVEMENT_PCT, MIN_REMOVED_NOISE, Restart, _bic, _explained,
-                     _late_cogging, _n_params, _own, _pairs, _quiet, _round, _Search, _Structure, _with_eiv)
+                     _late_cogging, _n_params, _own, _pairs, _quiet, _round, _Search, _sse, _Structure, _with_eiv)
 
 
 def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), max_effects: int = 2,
@@ -242,8 +242,12 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
         sels = [s for s in (select_terms(base_st.plant, search.idim_data, (p,)) for p in POWERS)
                 if s is not None and "drag_power" in s.parameters] or [sel]
     best = None
-    for s, start in ((s, m) for s in sels for m in _term_starts(base_model, s)):
-        st = _Structure(start, search.effort, search.ctx, carried + ("discovered",), Shaped(s.parameters))
+    for s in sels:
+        # (of the starts, the one closer to the data: one simulation each, one output-error fit)
+        shape = Shaped(s.parameters)
+        starts = [(_Structure(m, search.effort, search.ctx, carried + ("discovered",), shape), m)
+                  for m in _term_starts(base_model, s)]
+        st, start = min(starts, key=lambda sm: _start_sse(sm[0], sm[1], packed))
         try:
             f = st.fit(packed, st.plant.x_of(start), MAX_NFEV)
         except NoAnswerError as exc:
@@ -267,6 +271,14 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     return (cand, _Stage([Found("discovered", params)], m, cv, (st, f))), (
         f"a term beyond the registry ({equation(params, search.ctx.linear)}): held-out "
         f"{base_cv.rms:.3g} -> {cv.rms:.3g}")
+
+
+def _start_sse(st: _Structure, start, packed) -> float:
+    """The squared error of a structure at ``start`` (a model), inf where it cannot be simulated."""
+    try:
+        return _sse(st.plant, np.clip(st.plant.x_of(start), st.lb, st.ub), packed)
+    except (NoAnswerError, FloatingPointError, ValueError):
+        return math.inf
 
 
 def _term_starts(base_model, sel) -> list:

@@ -143,6 +143,19 @@ class Discovered(Effect):
 EFFECT = Discovered()
 
 
+def param_unit(name: str) -> str:
+    """The unit of a discovered parameter (rotary axis, motor shaft; recordings-format's spelling)."""
+    if name.endswith(("_height", "_torque")):
+        return "N_m"
+    if name.endswith(("_center", "_width", "_rad")):
+        return "rad"
+    if name == "drift_rate":
+        return "N_m_per_s"
+    if name.startswith("drag_") and name != "drag_power":
+        return "N_m_per_(rad_per_s)^power"
+    return ""
+
+
 def fitted(p: Mapping[str, float]) -> tuple[str, ...]:
     """The parameters of ``p`` a fit frees: all but a drag's power and the knots' angles (the library's choices)."""
     return tuple(k for k in p if k != "drag_power" and not (k.startswith("knot") and k.endswith("_rad")))
