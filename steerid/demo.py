@@ -14,6 +14,7 @@ from pathlib import Path
 
 from .errors import SteeridError
 from .io.outputs import claim_dir, mark
+from .io.report import write_run_index
 from .io.setdiff import set_differences
 from .io.yamlio import dump, parse
 
@@ -58,6 +59,13 @@ def _versus(values: dict[str, str], numbers: dict[str, float], truth) -> str:
         ref = getattr(truth, k) if truth is not None else None
         parts.append(f"{k} {text}" + (f" ({(numbers[k] - ref) / ref * 100:+.2f} %)" if ref else ""))
     return ", ".join(parts) + ("  [vs generating model]" if truth is not None else "")
+
+
+# the run's pages in pipeline order (motor -> load -> diagnosis -> next experiment -> tuning -> bench -> batch)
+RUN_PAGES = [("fit-motor and fit-load", "figures/index.html"), ("diagnose", "figures/diagnose/index.html"),
+             ("diagnose without the current limit", "figures/diagnose-without-limit/index.html"),
+             ("next-experiment", "figures/next/index.html"), ("tune-pid", "figures/tune/index.html"),
+             ("calibrate-bench", "figures/bench/index.html"), ("batch", "batch/index.html")]
 
 
 def main(argv: list[str]) -> int:
@@ -185,6 +193,8 @@ def main(argv: list[str]) -> int:
     failures += _next(set_dir, out)
     failures += _bench(out)
     failures += _batch(out)
+    index = write_run_index(out, RUN_PAGES)
+    print(f"[index]     the run's design review, every step's page linked: {index}")
     return 1 if failures else 0
 
 

@@ -28,6 +28,7 @@ if TYPE_CHECKING:
 
 
 REPR_LINES = 8          # summary lines a result's repr shows
+REPR_FIGURES = 40      # a notebook's table of figures shows at most these
 
 
 def kinds_of(group: str) -> tuple[str, ...]:
@@ -180,14 +181,37 @@ class Result:
             warn.append(f"... {len(self.warnings) - 2} more warnings: .warnings")
         return "\n".join([head] + [f"  {ln}" for ln in body + warn])
 
+    def figures(self) -> list[tuple[str, float, float | None, str]]:
+        """The document's physical figures ``(key, value, std or None, unit)``, every ``{value, unit}`` mapping
+        outside the per-experiment lists, by its dotted key (``load.J``, ``pid.kp``), in document order."""
+        out: list[tuple[str, float, float | None, str]] = []
+
+        def walk(node, path):
+            if isinstance(node, dict):
+                if "value" in node and "unit" in node and isinstance(node["value"], (int, float)):
+                    std = node.get("std")
+                    out.append((path, float(node["value"]), float(std) if isinstance(std, (int, float)) else None,
+                                str(node["unit"])))
+                    return
+                for k, v in node.items():
+                    walk(v, f"{path}.{k}" if path else str(k))
+        walk(self.document, "")
+        return out
+
     def _repr_html_(self) -> str:
-        """The summary and warnings as a notebook shows a result."""
-        rows = "".join(f"<tr><td style='text-align:left'>{html.escape(ln)}</td></tr>"
-                       for part in self.lines for ln in str(part).splitlines())
+        """A notebook's view of a result: its figures as a value / std / unit table, the summary as printed (its
+        alignment kept) and the warnings."""
+        figs = self.figures()[:REPR_FIGURES]
+        rows = "".join(f"<tr><td style='text-align:left'>{html.escape(k)}</td><td>{v:.6g}</td>"
+                       f"<td>{'' if s is None else f'{s:.3g}'}</td><td style='text-align:left'>{html.escape(u)}</td>"
+                       "</tr>" for k, v, s, u in figs)
+        table = ("<table><tr><th>figure</th><th>value</th><th>std</th><th>unit</th></tr>" + rows + "</table>"
+                 if figs else "")
+        text = html.escape("\n".join(ln for part in self.lines for ln in str(part).splitlines()))
         warn = "".join(f"<li>{html.escape(w)}</li>" for w in self.warnings)
         return (f"<div><b>steerid {html.escape(self.step)}</b>"
                 + (f" (exit {self.exit_code})" if self.exit_code else "")
-                + f"<table>{rows}</table>" + (f"<p>Warnings:</p><ul>{warn}</ul>" if warn else "") + "</div>")
+                + table + f"<pre>{text}</pre>" + (f"<p>Warnings:</p><ul>{warn}</ul>" if warn else "") + "</div>")
 
     @property
     def model(self) -> Model:

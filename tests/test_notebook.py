@@ -55,7 +55,12 @@ def test_reprs_are_a_few_lines(motor):
     r = repr(motor)
     assert len(r.splitlines()) <= 12 and len(r) < 1500, r
     assert "K    =" in r and "warning: drive current limit detected" in r
-    assert "fit-motor" in motor._repr_html_()
+    page = motor._repr_html_()
+    assert "fit-motor" in page and "<th>value</th><th>std</th><th>unit</th>" in page
+    figs = {k: (v, s, u) for k, v, s, u in motor.figures()}
+    assert figs["motor.K"][2] == "rad_per_s_per_V" and figs["motor.K"][1] > 0
+    assert "<td style='text-align:left'>motor.K</td>" in page and "<pre>" in page     # (the summary's alignment kept)
+    assert len(repr(motor.value)) < 2000, len(repr(motor.value))
 
 
 def test_warnings_reach_python_and_the_terminal_once(fitted, tmp_path):

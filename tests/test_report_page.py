@@ -9,7 +9,7 @@ from html.parser import HTMLParser
 import numpy as np
 import pytest
 
-from support import CONFIGS, EXAMPLE
+from support import BENCH_EXAMPLE, CONFIGS, EXAMPLE
 from support.commands import run
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser") or shutil.which("google-chrome")
@@ -93,3 +93,39 @@ def test_the_console_check_sees_a_script_error(tmp_path):
     page.write_text("<html><body><script>undefinedFunction();</script></body></html>")
     _, console = _load(page)
     assert any("Uncaught ReferenceError" in ln for ln in console), console
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+def test_the_bench_page_shows_its_tables_as_tables_and_loads_every_figure(tmp_path):
+    """calibrate-bench's page: its tables (bench-tables.md) an HTML table and a link, never an image (the browser
+    said "1 of 8 figures did not load"); every figure it embeds loads."""
+    fig = tmp_path / "bench"
+    p = run("calibrate-bench", BENCH_EXAMPLE, "-o", tmp_path / "bench.yaml", "--report", fig, "-q")
+    assert p.returncode == 0, p.stderr
+    page = (fig / "index.html").read_text()
+    parsed = _Images()
+    parsed.feed(page)
+    assert parsed.src and all(s.endswith(".png") for s in parsed.src), parsed.src
+    assert "<table>" in page and 'href="bench-tables.md"' in page
+    dom, console = _load(fig / "index.html")
+    assert console == [], console
+    m = re.search(r'data-figures-loaded="(\d+)" data-figures="(\d+)"', dom)
+    assert m and m.group(1) == m.group(2) == str(len(parsed.src)), dom[:300]
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+def test_one_index_links_every_steps_page_with_its_headline_figures(report, tmp_path):
+    """make demo's one index (io.report.write_run_index): every step's page linked in pipeline order with its first
+    figures, which load from the index's folder; a page that was not written is named as such."""
+    from steerid.io.report import write_run_index
+    out = tmp_path / "run"
+    shutil.copytree(report, out / "figures")
+    index = write_run_index(out, [("fit-motor and tune-pid", "figures/index.html"), ("bench", "figures/bench/index.html")])
+    page = index.read_text()
+    assert 'href="figures/index.html"' in page and "not written (figures/bench/index.html)" in page
+    parsed = _Images()
+    parsed.feed(page)
+    assert len(parsed.src) == 2 and all(s.startswith("figures/") for s in parsed.src)
+    dom, console = _load(index)
+    assert console == [], console
+    assert 'data-figures-loaded="2" data-figures="2"' in dom

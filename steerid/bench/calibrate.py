@@ -32,6 +32,7 @@ from .model import BenchModel, g_ff_model
 from .sim import feedback_run
 from ..core.signal import uniform
 from .tf import Bode, h1, sweep_table
+from ..models.reprs import short_repr
 
 BENCH_KINDS = ("ratio-sweep", "guidance-sweep", "feedback-sweep")
 BOOTSTRAP = 30
@@ -218,6 +219,8 @@ class BenchResult:
     notes : tuple[str, ...]
         What the calibration noticed.
     """
+
+    __repr__ = short_repr      # (a field by its shape or length, not every sample)
     ratio: list                              # (steering angle rad, ratio m/rad)
     ratio_id: str | None
     guidance: tuple[Guidance, ...]

@@ -24,6 +24,7 @@ from ..core.recording import RecordingSet
 from ..core.repeat import groups, reaches
 from ..errors import InputError
 from ..models.params import LoadParams, Model
+from ..models.reprs import short_repr
 
 
 @dataclass(frozen=True, eq=False)
@@ -45,6 +46,8 @@ class Comparison:
     adequacy : Adequacy or None
         The model judged by the one adequacy rule, nothing held out (:mod:`steerid.core.adequacy`).
     """
+
+    __repr__ = short_repr      # (a field by its shape or length, not every sample)
 
     model: Model
     runs: tuple[FreeRun, ...]

@@ -78,8 +78,12 @@ def _candidates(d: Diagnosis, folder: Path) -> Path:
     if not np.any(np.isfinite(imp)):
         # (no candidate beat the base by BIC: none was cross-validated, an empty chart says nothing)
         b.set_xlim(-10.0, 100.0)
-        b.text(0.5, 0.5, "no candidate was cross-validated: none beat the\nbase model by BIC with its effect on",
-               ha="center", va="center", transform=b.transAxes, fontsize=9, color="C7")
+        small = [c.name for c in fitted if c.delta_bic == c.delta_bic and c.delta_bic < 0 and c.negligible]
+        why = ("no candidate was cross-validated: those that beat the base model by BIC are negligible "
+               f"({', '.join(small)}: their effect under 1 % of the friction)" if small else
+               "no candidate was cross-validated: none beat the base model by BIC")
+        why = "\n".join(textwrap.wrap(why, 34))
+        b.text(0.55, 0.5, why, ha="center", va="center", transform=b.transAxes, fontsize=8, color="C7")
     b.set_xlabel("held-out error improvement over the base model (%); grey: not better / not cross-validated")
     b.set_title(f"candidates, round 1 ({d.folds})")
     b.legend(loc="lower right")
@@ -87,9 +91,11 @@ def _candidates(d: Diagnosis, folder: Path) -> Path:
     rows = []
     for c in r.candidates:
         par = ", ".join(f"{k}={v:.3g}" for k, v in c.parameters.items()) if c.parameters else c.status
+        if c.negligible:
+            par = "negligible: " + par
         score = f"{c.improvement_pct:+.1f} %" if c.improvement_pct is not None else "-"
         bic = f"{c.delta_bic:+.0f}" if c.delta_bic == c.delta_bic else "-"
-        rows.append([c.name, score, bic, par[:48]])
+        rows.append([c.name, score, bic, textwrap.shorten(par, 60, placeholder=" ...")])
     table(t, rows, ["effect", "held-out", "dBIC", "parameters / status"], fontsize=7, cell_loc="left")
     t.set_title(textwrap.fill(d.verdict(), 90), fontsize=8)
     return save(fig, folder, "diagnose-candidates")

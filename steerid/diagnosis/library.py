@@ -57,12 +57,15 @@ assert max(N_KNOTS) <= MAX_KNOTS
 
 @dataclass(frozen=True)
 class Term:
-    """One library term: its kind, its columns' maker and how its coefficients become parameters."""
+    """One library term: its kind, its columns' maker and how its coefficients become parameters (a bump's
+    centre and width beside, for the selection's rule that two bumps stand apart)."""
 
     kind: str
     label: str
     columns: Callable[[np.ndarray, np.ndarray, np.ndarray], list[np.ndarray]]   # of (w, theta, session time)
     params: Callable[[np.ndarray], dict[str, float] | None]
+    center: float = math.nan
+    width: float = math.nan
 
 
 def _drag(p: float) -> Term:
@@ -83,7 +86,7 @@ def _bump(c0: float, wd: float) -> Term:
 
     def params(c):
         return {"height": float(c[0]), "center": c0, "width": wd}
-    return Term("position-friction", f"bump at {c0:.3g} width {wd:.3g}", cols, params)
+    return Term("position-friction", f"bump at {c0:.3g} width {wd:.3g}", cols, params, float(c0), float(wd))
 
 
 def _knots(knots: np.ndarray) -> Term:
@@ -227,7 +230,7 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
             if t in chosen or any(c.kind == t.kind and t.kind != "position-friction" for c in chosen):
                 continue
             if sum(c.kind == "position-friction" for c in chosen) and t.kind == "position-friction" and \
-                    any(abs(_centre(c) - _centre(t)) < 2 * _width(c) for c in chosen if c.kind == t.kind):
+                    any(abs(c.center - t.center) < 2 * c.width for c in chosen if c.kind == t.kind):
                 continue
             e = grams.heldout(idx + where[t.label])
             if e < best:
@@ -268,14 +271,6 @@ def _lstsq(X: np.ndarray, y: np.ndarray) -> np.ndarray:
     sc = np.linalg.norm(X, axis=0)
     sc[sc == 0] = 1.0
     return np.linalg.lstsq(X / sc, y, rcond=None)[0] / sc
-
-
-def _centre(t: Term) -> float:
-    return float(t.params(np.array([1.0]))["center"])
-
-
-def _width(t: Term) -> float:
-    return float(t.params(np.array([1.0]))["width"])
 
 
 class Shaped(Discovered):

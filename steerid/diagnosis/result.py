@@ -12,6 +12,7 @@ import numpy as np
 from ..core.adequacy import UNEXPLAINED_NOISE, Adequacy
 from ..core.freerun import FreeRun, summary_figures
 from ..models.params import Model
+from ..models.reprs import short_repr
 from ..core.repeat import Repeatability
 from .residuals import PERIODIC, Analysis
 
@@ -197,6 +198,8 @@ class Diagnosis:
     pinned : tuple[str, ...]
         The final model's load terms at their bounds (no answer for them).
     """
+
+    __repr__ = short_repr      # (a field by its shape or length, not every sample)
     cause: str                       # an effect name, "none" (adequate) or "unexplained"
     parameters: dict
     found: tuple[Found, ...]         # every effect found, in order

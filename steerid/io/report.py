@@ -23,6 +23,7 @@ STYLE = """body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#2
 h1{font-size:1.5em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em}
 pre{background:#f6f6f6;padding:.8em;overflow-x:auto;font-size:.85em}
 .cmd{font-family:monospace;color:#555}.warn{color:#8a3b00}
+table{border-collapse:collapse;font-size:.85em;margin:.5em 0}td,th{border:1px solid #ccc;padding:.2em .5em}
 figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.8em;color:#666}
 #broken{display:none;background:#f4c7c3;padding:.5em}"""
 
@@ -44,8 +45,51 @@ def _section(step: str, header: str, lines, warnings, figures) -> str:
         out.append('<ul class="warn">' + "".join(f"<li>warning: {html.escape(w)}</li>" for w in warnings) + "</ul>")
     for f in figures:
         name = html.escape(Path(f).name)
-        out.append(f'<figure><img src="{name}" alt="{name}"><figcaption>{name}</figcaption></figure>')
+        if Path(f).suffix.lower() in IMAGES:
+            out.append(f'<figure><img src="{name}" alt="{name}"><figcaption>{name}</figcaption></figure>')
+        elif Path(f).suffix.lower() == ".md" and Path(f).is_file():      # (a table is a table, never an image)
+            out.append(f'<div class="tables">{markdown_tables_html(Path(f).read_text(encoding="utf-8"))}'
+                       f'<p><a href="{name}">{name}</a></p></div>')
+        else:
+            out.append(f'<p><a href="{name}">{name}</a></p>')
     out += ["</section>", "<!-- /section -->"]
+    return "\n".join(out)
+
+
+IMAGES = (".png", ".svg", ".jpg", ".jpeg", ".gif")
+
+
+def markdown_tables_html(text: str) -> str:
+    """Markdown's tables (``| a | b |`` rows, a ``|---|`` rule under the header) as HTML tables, its ``#``
+    headings as headings and the other lines as paragraphs: the few constructs steerid's .md outputs use.
+
+    Examples
+    --------
+    >>> markdown_tables_html("# T\n| a | b |\n|---|---|\n| 1 | 2 |")
+    '<h3>T</h3>\n<table><tr><th>a</th><th>b</th></tr><tr><td>1</td><td>2</td></tr></table>'
+    """
+    out, rows = [], []
+
+    def flush():
+        if rows:
+            head, *body = rows
+            cells = "".join(f"<th>{html.escape(c)}</th>" for c in head)
+            body_html = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in body)
+            out.append(f"<table><tr>{cells}</tr>{body_html}</table>")
+            rows.clear()
+    for line in text.splitlines():
+        s = line.strip()
+        if s.startswith("|"):
+            cells = [c.strip() for c in s.strip("|").split("|")]
+            if not all(set(c) <= set("-: ") for c in cells):
+                rows.append(cells)
+            continue
+        flush()
+        if s.startswith("#"):
+            out.append(f"<h3>{html.escape(s.lstrip('#').strip())}</h3>")
+        elif s:
+            out.append(f"<p>{html.escape(s)}</p>")
+    flush()
     return "\n".join(out)
 
 
@@ -74,6 +118,30 @@ def write_report_page(folder: str | Path, step: str, header: str, lines, warning
     order = sorted(found, key=lambda s: (ORDER.index(s) if s in ORDER else len(ORDER), s))
     index = folder / "index.html"
     _write(index, _page("steerid design review: " + ", ".join(order), [found[s] for s in order]))
+    return index
+
+
+def write_run_index(out: str | Path, pages: list[tuple[str, str]], headline: int = 2) -> Path:
+    """One index for one run (``make demo``): ``out/index.html`` linking every step's page ``(title, path of its
+    index.html relative to out)`` in the order given, each with its first ``headline`` figures; pages that were
+    not written are listed as such. The index's path."""
+    out = Path(out)
+    secs = []
+    for title, rel in pages:
+        page = out / rel
+        sid = html.escape(re.sub(r"[^a-z0-9]+", "-", title.lower()).strip("-"))
+        if not page.is_file():
+            secs.append(f'<section id="{sid}"><h2>{html.escape(title)}</h2><p>not written ({html.escape(rel)})</p>'
+                        "</section>")
+            continue
+        imgs = re.findall(r'<img src="([^"]+)"', page.read_text(encoding="utf-8"))[:headline]
+        base = Path(rel).parent
+        figs = "".join(f'<figure><img src="{html.escape((base / s).as_posix())}" alt="{html.escape(s)}">'
+                       f"<figcaption>{html.escape(s)}</figcaption></figure>" for s in imgs)
+        secs.append(f'<section id="{sid}"><h2><a href="{html.escape(Path(rel).as_posix())}">{html.escape(title)}</a>'
+                    f"</h2>{figs}</section>")
+    index = out / "index.html"
+    _write(index, _page("steerid run: " + ", ".join(t for t, _ in pages), secs))
     return index
 
 

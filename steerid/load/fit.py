@@ -22,6 +22,7 @@ import numpy as np
 
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
+from ..models.reprs import short_repr
 from ..core.idim import moving_mask, regress
 from ..core.load_data import SINGLE_SHOT, ExpData, LoadData, make_shots, measured_speed, per_experiment, select
 from ..core.lsq import FitResult
@@ -147,6 +148,8 @@ class LoadFit:
     no_answer : tuple[str, ...]
         Why the fit is no answer (a parameter at its bound, every free run below 0 %): fit-load exits 1.
     """
+
+    __repr__ = short_repr      # (a field by its shape or length, not every sample)
     model: Model
     result: FitResult             # J, b, Tc; covariance from the Jacobian plus the motor constants' share
     data: FitResult               # the same from the data alone (the Jacobian)

@@ -26,6 +26,7 @@ import numpy as np
 
 from ..errors import InputError, NoAnswerError
 from ..models.params import MotorParams
+from ..models.reprs import short_repr
 from ..core.lsq import FitResult, fit, robust_linear
 from .step_response import StepData, StepFit, cut_step, fit_steps
 from ..core.recording import Recording, RecordingSet
@@ -163,6 +164,8 @@ class MotorFit:
     notes : tuple[str, ...]
         What the fit noticed.
     """
+
+    __repr__ = short_repr      # (a field by its shape or length, not every sample)
     motor: MotorParams
     std: dict
     tau_spread: float

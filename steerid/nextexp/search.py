@@ -60,6 +60,7 @@ from ..core.recording import Recording, RecordingSet
 from ..core.signal import level_starts
 from ..errors import InputError, NoAnswerError
 from ..models.params import Model
+from ..models.reprs import short_repr
 from .discriminate import pairs
 from .fisher import eiv_cov, jacobians, level_terms, noise_terms, schur, set_terms, start_terms
 from .greedy import PlanBase, check_budget, greedy
@@ -182,6 +183,8 @@ class NextPlan(PlanBase):
         A diagnosis's found effects' parameters (``effect.parameter``), their values and their stds as diagnose
         reports them, now and predicted after (:mod:`.effect_plan`); empty for a model.yaml.
     """
+
+    __repr__ = short_repr      # (a field by its shape or length, not every sample)
 
     noise_rad: float
     noise_V: float

@@ -46,6 +46,7 @@ from ..core.recording import Controller
 from ..errors import InputError, NoAnswerError
 from ..models.layout import X_A, X_TCM, X_TCN, X_TCP, X_TSX
 from ..models.params import Extension, LoadParams, Model
+from ..models.reprs import short_repr
 from .design import Design, simc
 from .linear import LinearPlant, LoopMargins, analyse, are_stable, linear_plant
 from .scenario import (Form, Metrics, Pid, Response, Scenario, kernel_plant, metrics, move_sizes, run, run_plants,
@@ -202,6 +203,8 @@ class Tuning:
     notes : tuple of str
         Warnings: tolerance missed, saturation, perturbed plants that miss the margins, ...
     """
+
+    __repr__ = short_repr      # (a field by its shape or length, not every sample)
 
     pid: Pid
     form: Form
