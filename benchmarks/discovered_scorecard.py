@@ -1,9 +1,10 @@
 """The scorecard of terms beyond the registry (docs/diagnose.md, "Beyond the registry"): whole sets of the
-independent reference plant, end to end from the files (fit-motor -> fit-load -> diagnose), ten seeds of each
-kind, judged by the tolerances of docs/diagnose.md. Too long for the test suite (about 25 min of one core for the
+independent reference plant, end to end from the files (fit-motor -> fit-load -> diagnose, and with
+``--downstream`` compare and tune-pid on the diagnosis), ten seeds of each kind, judged by the tolerances of
+docs/diagnose.md. Too long for the test suite (about 25 min of one core for the
 fifty sets); the suite runs one seed of each kind (tests/test_discovered.py).
 
-    .venv/bin/python benchmarks/discovered_scorecard.py [KIND ...] [--seeds 0-9] [--out DIR]
+    .venv/bin/python benchmarks/discovered_scorecard.py [KIND ...] [--seeds 0-9] [--out DIR] [--downstream]
 
 Kinds: tight-spot, quadratic-drag, session-drift, position-torque, clean, disturbance (the unknown). Prints one
 line a set and each kind's count; exits 1 when a kind misses its target (8 of 10 found, clean 10 of 10 none, the
@@ -58,7 +59,7 @@ def judge(kind: str, truth: dict, d: dict) -> tuple[bool, str]:
     return ok, f"{n} knots, levels {lo:.3g} / {hi:.3g} N m"
 
 
-def run_one(kind: str, seed: int, folder: Path) -> tuple[bool, str]:
+def run_one(kind: str, seed: int, folder: Path, downstream: bool = False) -> tuple[bool, str]:
     sim, plant = whole_set(None if kind == "clean" else kind, seed)
     shutil.rmtree(folder, ignore_errors=True)
     write_set(sim, folder / "set")
@@ -68,8 +69,18 @@ def run_one(kind: str, seed: int, folder: Path) -> tuple[bool, str]:
     d = yaml.safe_load((folder / "diagnosis.yaml").read_text())["diagnosis"]
     ok, what = judge(kind, plant["truth"], d)
     floors = (d.get("remaining") or {}).get("floors")
-    return ok, (f"{what}; {d['explained']} explained, exit {run.exit_code}, "
-                f"{floors:.3g} floors left" if floors is not None else what)
+    what = (f"{what}; {d['explained']} explained, exit {run.exit_code}, "
+            f"{floors:.3g} floors left" if floors is not None else what)
+    if downstream:                    # the diagnosis's model simulated and tuned on, as a user goes on
+        cmp = steps.compare_step(folder / "set", folder / "diagnosis.yaml", folder / "compare.yaml")
+        fits = [e["free_run"]["position_fit_pct"]
+                for e in yaml.safe_load((folder / "compare.yaml").read_text())["experiments"]]
+        pid = steps.tune_pid_step(folder / "diagnosis.yaml", folder / "pid.yaml")
+        m = yaml.safe_load((folder / "pid.yaml").read_text())["metrics"]
+        ok = ok and cmp.exit_code in (0, 1) and pid.exit_code in (0, 1)      # (1: an answer short of adequate)
+        what += (f"; compare exit {cmp.exit_code}, free runs {min(fits):.1f}-{max(fits):.1f} %; tune-pid exit "
+                 f"{pid.exit_code}, rise {m['rise_time_s']:.3g} s, overshoot {m['overshoot_pct']:.3g} %")
+    return ok, what
 
 
 def main(argv=None) -> int:
@@ -77,6 +88,7 @@ def main(argv=None) -> int:
     ap.add_argument("kinds", nargs="*", default=list(KINDS))
     ap.add_argument("--seeds", default="0-9")
     ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--downstream", action="store_true", help="compare and tune-pid on each diagnosis too")
     a = ap.parse_args(argv)
     lo, _, hi = a.seeds.partition("-")
     seeds = range(int(lo), int(hi or lo) + 1)
@@ -85,7 +97,7 @@ def main(argv=None) -> int:
     for kind in a.kinds:
         found = 0
         for seed in seeds:
-            ok, what = run_one(kind, seed, out / f"{kind}-{seed}")
+            ok, what = run_one(kind, seed, out / f"{kind}-{seed}", a.downstream)
             found += ok
             print(f"{kind:16s} seed {seed}: {'found' if ok else 'MISSED'}  {what}", flush=True)
         need = len(seeds) if kind in ("clean", "disturbance") else 0.8 * len(seeds)

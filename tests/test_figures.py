@@ -86,6 +86,18 @@ def test_no_figure_draws_text_over_text(results):
     assert not problems, "\n".join(problems)
 
 
+def test_figures_are_written_at_150_dpi_for_slides(tmp_path):
+    """A saved figure holds 150 pixels per inch (a 9 in wide figure, its white margin cropped, is 1120 px wide; at
+    the 110 dpi it was written at, 820)."""
+    import matplotlib.image as mpimg
+    from steerid.io.figures import new_figure, save
+    fig, ax = new_figure(1, 1, (9, 4))
+    ax[0, 0].plot([0, 1], [0, 1])
+    ax[0, 0].set_xlabel("time (s)")
+    img = mpimg.imread(save(fig, tmp_path, "probe"))
+    assert img.shape[1] >= 0.75 * 9 * 150, img.shape
+
+
 def test_the_checker_sees_an_overlap_and_a_cut_cell():
     """The check itself: two labels at one place, and a table whose cell is narrower than its text."""
     import matplotlib.pyplot as plt

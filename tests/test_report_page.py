@@ -120,7 +120,8 @@ def test_one_index_links_every_steps_page_with_its_headline_figures(report, tmp_
     from steerid.io.report import write_run_index
     out = tmp_path / "run"
     shutil.copytree(report, out / "figures")
-    index = write_run_index(out, [("fit-motor and tune-pid", "figures/index.html"), ("bench", "figures/bench/index.html")])
+    index = write_run_index(out, [("fit-motor and tune-pid", "figures/index.html"),
+                                  ("bench", "figures/bench/index.html")])
     page = index.read_text()
     assert 'href="figures/index.html"' in page and "not written (figures/bench/index.html)" in page
     parsed = _Images()

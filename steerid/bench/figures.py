@@ -1,4 +1,5 @@
-"""calibrate-bench figures (like Haas et al. figs. 7, 14b, 15b) and tables 3, 5 and 6 as Markdown."""
+"""calibrate-bench figures (like figs. 7, 14b and 15b of Haas et al., "Improvements on the Dynamical Behavior of a
+HiL-Steering System Test Bench", Actuators 2023) and its tables 3, 5 and 6 as Markdown."""
 
 from __future__ import annotations
 
@@ -11,6 +12,8 @@ from .calibrate import BenchResult, Guidance
 from .model import g_fb_model, g_ff_model
 from ..io.figures import collecting_figures, new_figure, save
 from ..io.yamlio import atomic_write_text
+
+PAPER = "Haas et al. 2023"      # the paper whose figures these follow (docs/calibrate-bench.md)
 
 
 def _bode(ax_mag, ax_ph, gs: list[Guidance], label, title: str) -> None:
@@ -28,7 +31,8 @@ def _bode(ax_mag, ax_ph, gs: list[Guidance], label, title: str) -> None:
     ax_ph.set_ylabel("arg G_FF (deg)")
     ax_ph.set_xlabel("frequency (Hz); lines H1 (bin-averaged), dots the FFT bins of the criteria (grey band)")
     ax_mag.set_title(title)
-    ax_mag.legend(ncol=2)
+    # (outside the axes: inside, the legend covered a curve above 4.5 Hz)
+    ax_mag.legend(ncol=1, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
 
 
 def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
@@ -52,36 +56,42 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
             ax[0, 0].plot(f, np.abs(Gp) / k, color="k", ls="--", lw=1.0,
                           label=f"model prediction, m_c {mo.mass:.1f} kg, t_dc {mo.delay * 1e3:.2f} ms")
             ax[1, 0].plot(f, np.degrees(np.angle(Gp)), color="k", ls="--", lw=1.0)
-            ax[0, 0].legend(ncol=2)
+            ax[0, 0].legend(ncol=1, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
         out.append(save(fig, folder, "bench-gff"))
     if res.mass_grid is not None:
         group = [g for g in gs if g.id in res.mass_grid.ids]
         fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
         _bode(ax[0, 0], ax[1, 0], sorted(group, key=lambda g: g.mass_c), lambda g: f"m_c {g.mass_c:g} kg",
-              f"inertia compensation (fig. 14b): optimum {res.mass_grid.value:.1f} kg between the grid points")
+              f"inertia compensation ({PAPER}, fig. 14b): optimum {res.mass_grid.value:.1f} kg between the "
+              "grid points")
         out.append(save(fig, folder, "bench-inertia-compensation"))
     if res.delay_grid is not None:
         group = [g for g in gs if g.id in res.delay_grid.ids]
         fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
         _bode(ax[0, 0], ax[1, 0], sorted(group, key=lambda g: g.t_dc), lambda g: f"t_dc {g.t_dc * 1e3:g} ms",
-              f"delay compensation at m_c {res.delay_grid.held:g} kg (fig. 15b): optimum "
+              f"delay compensation at m_c {res.delay_grid.held:g} kg ({PAPER}, fig. 15b): optimum "
               f"{res.delay_grid.value * 1e3:.2f} ms")
         out.append(save(fig, folder, "bench-delay-compensation"))
     if res.mass_grid is not None or res.delay_grid is not None or res.model is not None:
         fig, ax = new_figure(1, 3, (13, 4))
+        usable = res.model is not None and res.model.usable
         for a, grid, scale, unit, what, mval in (
-                (ax[0, 0], res.mass_grid, 1.0, "kg", "stiffness error", res.model.mass if res.model and res.model.usable else None),
-                (ax[0, 1], res.delay_grid, 1e-3, "ms", "phase error", res.model.delay if res.model and res.model.usable else None)):
+                (ax[0, 0], res.mass_grid, 1.0, "kg", ("stiffness error (-)", "sum over the bins of (|G_FF|/k_virt - 1)^2"),
+                 res.model.mass if usable else None),
+                (ax[0, 1], res.delay_grid, 1e-3, "ms", ("phase error (rad^2)", "sum over the bins of (arg G_FF)^2"),
+                 res.model.delay if usable else None)):
             if grid is not None:
                 s = np.array(grid.settings) / scale
                 a.plot(s, grid.errors, "o-", color="C0", label="sweeps")
-                a.axvline(grid.value / scale, color="C0", ls="--", lw=1, label=f"between grid points {grid.value / scale:.2f}")
+                a.axvline(grid.value / scale, color="C0", ls="--", lw=1,
+                          label=f"between grid points {grid.value / scale:.2f} {unit}")
             if mval is not None:
-                a.axvline(mval / scale, color="C3", ls=":", lw=1.5, label=f"bench model {mval / scale:.2f}")
-            a.set_xlabel(f"compensation setting ({unit})")
-            a.set_ylabel(what)
+                a.axvline(mval / scale, color="C3", ls=":", lw=1.5, label=f"bench model {mval / scale:.2f} {unit}")
+            a.set_xlabel(f"{'inertia compensation mass' if unit == 'kg' else 'delay compensation time'} ({unit})")
+            a.set_ylabel(what[0])
+            a.set_title(what[1], fontsize=8)
             a.set_yscale("log")
-            a.legend()
+            a.legend(fontsize=7, loc="upper right")      # (the sweeps fall from the left: the corner is free)
         a = ax[0, 2]
         if res.table is not None:
             rows, how = res.table

@@ -87,19 +87,36 @@ def _steps(res: MotorFit, folder) -> Path:
     fig, ax = new_figure(3, 1, (8, 9), heights=[3, 1.3, 1.8])
     a, r, tt = ax[0, 0], ax[1, 0], ax[2, 0]
     ilim = step_fits.ilim
+    # one colour a step voltage (its colour bar), the measured speed solid and its fit dashed in the same colour;
+    # the residuals of at most six steps (the extremes and between), not twenty overlaid
+    import matplotlib as mpl
+    from matplotlib.lines import Line2D
+    volts = np.array([s.V for s in step_fits.steps])
+    lo, hi = (float(np.min(volts)), float(np.max(volts))) if len(volts) else (0.0, 1.0)
+    both = lo < 0 < hi                  # (steps both ways: a diverging map about 0 V; one way: a sequential one)
+    vmax = max(abs(lo), abs(hi), 1e-9)
+    norm = mpl.colors.Normalize(-vmax, vmax) if both else mpl.colors.Normalize(lo, hi if hi > lo else lo + 1)
+    cmap = mpl.colormaps["coolwarm" if both else "viridis"]
+    order = np.argsort(volts)
+    shown = set(order[np.unique(np.linspace(0, len(order) - 1, min(6, len(order))).round().astype(int))].tolist())
     for i, s in enumerate(step_fits.steps):
-        c = f"C{i % 10}"
+        c = cmap(norm(s.V))
         tu, (th,), _ = uniform(s.t, s.theta)
         w_meas = sg_derivative(tu, th, window_s=max(0.01, 5 * s.dt))
         th_fit, w_fit = step_fits.position(i)
-        a.plot(tu, w_meas, "-", color=c, lw=1, alpha=0.6)
-        a.plot(s.t, w_fit, "--", color=c, lw=1, label=f"{s.V:.3g} V" if i % 2 == 0 else None)
-        r.plot(s.t, s.theta - th_fit, "-", color=c, lw=0.7)
+        a.plot(tu, w_meas, "-", color=c, lw=1.2)
+        a.plot(s.t, w_fit, "--", color="k", lw=0.7)
+        if i in shown:
+            r.plot(s.t, s.theta - th_fit, "-", color=c, lw=0.8, label=f"{s.V:.3g} V")
+    fig.colorbar(mpl.cm.ScalarMappable(norm=norm, cmap=cmap), ax=a, label="step voltage (V)", pad=0.01)
+    a.legend([Line2D([], [], color="grey", lw=1.2), Line2D([], [], color="k", ls="--", lw=0.7)],
+             ["measured (S-G speed), colour: step voltage", "fitted"], fontsize=7, loc="lower right")
+    r.legend(fontsize=7, title=f"{len(shown)} of {len(volts)}\nsteps", title_fontsize=7, loc="upper left",
+             bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     a.set_ylabel("speed (rad/s)")
     lim = (f"current limit {ilim:.3g} A modelled" if np.isfinite(ilim) else
            f"electrical lag L/R {step_fits.taue * 1e3:.3g} ms modelled" if step_fits.lag_detected else "no drive effect seen")
     a.set_title(f"voltage steps: measured (solid, S-G speed) and fitted (dashed); {lim}")
-    a.legend(ncol=5, fontsize=7)
     r.axhline(0, color="k", lw=0.8)
     r.set_xlabel("time from step (s)")
     r.set_ylabel("position residual (rad)")

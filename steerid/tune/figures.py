@@ -90,6 +90,10 @@ def _loop(tu: Tuning, folder: Path) -> Path:
     nyq.set_ylim(-2.5, 2.0)
     nyq.set_aspect("equal")
     nyq.set_title("Nyquist")
+    # (the shared column hid its tick labels: the Nyquist plane's own axes, labelled)
+    nyq.tick_params(labelbottom=True, labelleft=True)
+    nyq.set_xlabel("Re L(jw)")
+    nyq.set_ylabel("Im L(jw)")
     nyq.legend(fontsize=7, loc="lower right")
     return save(fig, folder, "tune-loop")
 
