@@ -106,8 +106,10 @@ def test_batch_says_exactly_which_sets_fail(fleet):
     steps = [x["step"] for x in sets["vehicle/example"]["result"]["steps"]]
     assert steps == ["fit-motor", "fit-load", "diagnose", "tune-pid"]
     assert all(c["passed"] for c in sets["vehicle/example"]["checks"])
-    assert {c["key"] for c in sets["vehicle/example"]["checks"]} == {"motor.tau", "diagnosis.cause",
-                                                                    "metrics.rise_time_s", "metrics.overshoot_pct"}
+    pages = [c for c in sets["vehicle/example"]["checks"] if c["name"].endswith(" page")]
+    assert {c["step"] for c in pages} == set(steps)                 # every step's page: its figures all there
+    assert {c["key"] for c in sets["vehicle/example"]["checks"] if c not in pages} == {
+        "motor.tau", "diagnosis.cause", "metrics.rise_time_s", "metrics.overshoot_pct"}
     for f in ("motor.yaml", "model.yaml", "diagnosis.yaml", "pid.yaml", "figures/tune-pid/tune-scenario.png"):
         assert (out / "vehicle/example" / f).is_file(), f
     assert (out / "hil/bench-1/bench.yaml").is_file()
@@ -339,3 +341,21 @@ def test_a_step_skipped_after_an_accepted_no_answer_passes_and_after_an_unaccept
     checks["diagnose"] = {}
     got = {c["name"]: c["passed"] for c in evaluate(result, checks, tmp_path)}
     assert got["diagnose answer"] is False and got["tune-pid ran"] is False
+
+
+def test_a_set_whose_page_misses_a_figure_fails(tmp_path):
+    """A step page a browser would show with a broken image (an <img> whose file is not there) fails the set,
+    naming the page and the figure."""
+    from steerid.batch.checks import evaluate
+    (tmp_path / "model.yaml").write_text("load: {}\n")
+    page = tmp_path / "figures" / "fit-load" / "index.html"
+    page.parent.mkdir(parents=True)
+    page.write_text('<img src="load-fit.png"><img src="load-free-run.png">')
+    (page.parent / "load-fit.png").write_bytes(b"\x89PNG")
+    result = {"steps": [{"step": "fit-load", "status": "no answer", "error": "free runs below 0 %", "figures": []}]}
+    got = {c["name"]: c for c in evaluate(result, {"fit-load": {"accept_no_answer": True}}, tmp_path)}
+    assert got["fit-load answer"]["passed"] and not got["fit-load page"]["passed"]
+    assert "figures/fit-load/index.html" in got["fit-load page"]["message"]
+    assert "load-free-run.png" in got["fit-load page"]["message"]
+    (page.parent / "load-free-run.png").write_bytes(b"\x89PNG")
+    assert all(c["passed"] for c in evaluate(result, {"fit-load": {"accept_no_answer": True}}, tmp_path))

@@ -130,3 +130,25 @@ def test_one_index_links_every_steps_page_with_its_headline_figures(report, tmp_
     dom, console = _load(index)
     assert console == [], console
     assert 'data-figures-loaded="2" data-figures="2"' in dom
+
+
+@pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+def test_every_commands_page_loads_every_figure(tmp_path):
+    """fit-load, diagnose, compare and next-experiment with --report on the example: each page loads in the browser
+    with every figure it embeds, no console message."""
+    runs = {"fit-load": ["fit-load", EXAMPLE, "--motor", CONFIGS / "example-model.yaml", "-o", tmp_path / "m.yaml"],
+            "diagnose": ["diagnose", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "d.yaml"],
+            "compare": ["compare", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "c.yaml"],
+            "next-experiment": ["next-experiment", EXAMPLE, "--model", CONFIGS / "example-model.yaml",
+                                "--budget-s", "20", "-o", tmp_path / "n.yaml"]}
+    for step, args in runs.items():
+        fig = tmp_path / step
+        p = run(*args, "--report", fig, "-q")
+        assert p.returncode == 0, (step, p.stderr)
+        parsed = _Images()
+        parsed.feed((fig / "index.html").read_text())
+        assert parsed.src and parsed.sections == [step], (step, parsed.sections)
+        dom, console = _load(fig / "index.html")
+        assert console == [], (step, console)
+        m = re.search(r'data-figures-loaded="(\d+)" data-figures="(\d+)"', dom)
+        assert m and m.group(1) == m.group(2) == str(len(parsed.src)), (step, dom[:300])

@@ -133,4 +133,23 @@ def evaluate(result: dict, checks: dict, out_dir: Path) -> list[dict]:
             continue
         doc = parse((out_dir / OUTPUT[step]).read_text())
         out.extend(_step_checks(step, c, doc, s.get("figures", [])))
+    out.extend(_page_checks(result, out_dir))
+    return out
+
+
+def _page_checks(result: dict, out_dir: Path) -> list[dict]:
+    """A check per step page the set's report holds (``figures/<step>/index.html``): every figure it embeds is
+    there (a page a browser shows with a broken image fails the set)."""
+    from ..io.report import missing_figures
+    out = []
+    for s in result.get("steps", []):
+        page = out_dir / "figures" / s["step"] / "index.html"
+        if s["status"] not in ("ok", "no answer") or not page.is_file():
+            continue
+        gone = missing_figures(page)
+        out.append({"step": s["step"], "name": f"{s['step']} page", "passed": not gone, "value": len(gone),
+                    "limit": 0, "key": None, "figure": None,
+                    "message": (f"{s['step']}: its page {page.relative_to(out_dir).as_posix()} embeds "
+                                f"{len(gone)} figure(s) that are not there: {', '.join(gone)}") if gone else
+                    f"{s['step']}: every figure of its page is there"})
     return out

@@ -121,6 +121,28 @@ def write_report_page(folder: str | Path, step: str, header: str, lines, warning
     return index
 
 
+def missing_figures(page: str | Path) -> list[str]:
+    """The images a page embeds (``<img src>``, relative to it) that are not there or are empty: what a browser
+    would show as broken.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> d = pathlib.Path(tempfile.mkdtemp())
+    >>> _ = (d / "index.html").write_text('<img src="a.png"><img src="b.png">')
+    >>> _ = (d / "a.png").write_bytes(b"png")
+    >>> missing_figures(d / "index.html")
+    ['b.png']
+    """
+    page = Path(page)
+    out = []
+    for src in re.findall(r'<img src="([^"]+)"', page.read_text(encoding="utf-8")):
+        f = page.parent / html.unescape(src)
+        if not f.is_file() or f.stat().st_size == 0:
+            out.append(src)
+    return out
+
+
 def write_run_index(out: str | Path, pages: list[tuple[str, str]], headline: int = 2) -> Path:
     """One index for one run (``make demo``): ``out/index.html`` linking every step's page ``(title, path of its
     index.html relative to out)`` in the order given, each with its first ``headline`` figures; pages that were
