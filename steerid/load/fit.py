@@ -178,7 +178,11 @@ class LoadFit:
         for i, k in enumerate(NAMES):
             jk = self.jackknife_std[i] if self.jackknife_std is not None else math.nan
             over = jk > JACKKNIFE_OVER * self.data.std[i] and jk > self.result.std[i]
-            lines.append(f"  {k:3s} = {self.result.x[i]:.5g} {u[i]}  (std {self.result.std[i]:.2g}"
+            # (the std the data alone give beside it where the motor constants' own errors add to it: next-experiment
+            # predicts the data's part, the one more experiments lower)
+            dstd = self.data.std[i]
+            part = f": data {dstd:.2g}, the rest the motor constants'" if self.result.std[i] > 1.1 * dstd else ""
+            lines.append(f"  {k:3s} = {self.result.x[i]:.5g} {u[i]}  (std {self.result.std[i]:.2g}{part}"
                          + (f", jackknife {jk:.2g})" if over else ")"))
             if over:
                 loose.append(k)

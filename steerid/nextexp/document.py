@@ -109,7 +109,8 @@ def plan_lines(p: NextPlan) -> list[str]:
     """The lines ``steerid next-experiment`` prints for a load plan."""
     what, u = ("effort pulse(s)" if p.effort else "experiment(s)"), level_unit(p)
     lines = [f"next-experiment: {len(p.chosen)} {what}, {p.used_s:.3g} s of the {p.budget_s:g} s budget; "
-             f"worst relative std {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} %"]
+             f"worst relative std {100 * p.criterion_now:.3g} % -> {100 * p.criterion_after:.3g} % (the stds the "
+             "data give, fit-load's 'data' std: the motor constants' share is not lowered by more load experiments)"]
     for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):
         lines.append(f"  {k}: std {a:.3g} -> {b:.3g} ({100 * a / abs(v):.3g} % -> {100 * b / abs(v):.3g} % of "
                      f"{v:.4g})")
