@@ -1,5 +1,5 @@
-"""Every figure the commands draw on the shipped sets (the example, its bench, EMPS): no text over other text,
-no text cut by its table cell.
+"""Every figure the commands draw on the shipped sets (the example, its bench, EMPS; next-experiment's plan too): no
+text over other text, no text cut by its table cell.
 
 The figures are written with ``bbox_inches="tight"`` (the file, and a notebook's inline view, grow to hold
 every text), so the figure's edge cuts nothing; what can still go wrong is text drawn over text (tick labels,
@@ -71,7 +71,8 @@ def results():
         emps_load = steerid.fit_load(emps, holdout=("validation-pulses",))
         return [motor, load, diag, steerid.tune_pid(diag, baseline=rset),
                 steerid.calibrate_bench(ROOT / "recordings" / "bench-example"), steerid.compare(rset, load),
-                steerid.diagnose(rset, plain), emps_load, steerid.compare(emps, emps_load)]
+                steerid.diagnose(rset, plain), emps_load, steerid.compare(emps, emps_load),
+                steerid.next_experiment(rset, load, budget_s=20.0)]
 
 
 def test_no_figure_draws_text_over_text(results):
