@@ -24,6 +24,7 @@ h1{font-size:1.5em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em}
 pre{background:#f6f6f6;padding:.8em;overflow-x:auto;font-size:.85em}
 .cmd{font-family:monospace;color:#555}.warn{color:#8a3b00}
 table{border-collapse:collapse;font-size:.85em;margin:.5em 0}td,th{border:1px solid #ccc;padding:.2em .5em}
+.headline figure{display:inline-block;width:48%;vertical-align:top;margin:.5em 1% .5em 0}
 figure{margin:1em 0}img{max-width:100%;border:1px solid #ddd}figcaption{font-size:.8em;color:#666}
 #broken{display:none;background:#f4c7c3;padding:.5em}"""
 
@@ -161,7 +162,7 @@ def write_run_index(out: str | Path, pages: list[tuple[str, str]], headline: int
         figs = "".join(f'<figure><img src="{html.escape((base / s).as_posix())}" alt="{html.escape(s)}">'
                        f"<figcaption>{html.escape(s)}</figcaption></figure>" for s in imgs)
         secs.append(f'<section id="{sid}"><h2><a href="{html.escape(Path(rel).as_posix())}">{html.escape(title)}</a>'
-                    f"</h2>{figs}</section>")
+                    f'</h2><div class="headline">{figs}</div></section>')
     index = out / "index.html"
     _write(index, _page("steerid run: " + ", ".join(t for t, _ in pages), secs))
     return index
