@@ -154,8 +154,13 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
     written = read_set(out)           # what was written must read back through the reader
     done = StepRun(Path(out), wrote=f"{_experiments(len(sim.experiments))} to {out}")
     if report is not None:
+        from .io.report import write_report_page
         from .simulation.figures import sim_report
         done.figures = sim_report(written, report)
+        # (its design-review page, as every other command's: the set's experiments and their figures)
+        write_report_page(report, "simulate", f"steerid simulate --plan {plan.name}" +
+                          (f" --model {model.name}" if model is not None else ""),
+                          [done.wrote] + [f"  {e.id} ({e.kind})" for e in written.recordings], [], done.figures)
     return done
 
 

@@ -322,6 +322,16 @@ def test_the_batch_index_links_every_set_to_its_step_pages(fleet):
         step_page = (out / link).read_text()
         for src in re.findall(r'<img src="([^"]+)"', step_page):
             assert (out / link).parent.joinpath(src).is_file(), (link, src)
+    import shutil
+    import subprocess
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium:            # (the real browser where it is installed, as .ci/run installs it: every step page loads)
+        for link in links:
+            dom = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=8000",
+                                  "--dump-dom", (out / link).as_uri()], capture_output=True, text=True,
+                                 timeout=120).stdout
+            m = re.search(r'data-figures-loaded="(\d+)" data-figures="(\d+)"', dom)
+            assert m and m.group(1) == m.group(2), (link, dom[:200])
 
 
 def test_a_step_skipped_after_an_accepted_no_answer_passes_and_after_an_unaccepted_one_fails(tmp_path):

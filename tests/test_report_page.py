@@ -134,13 +134,15 @@ def test_one_index_links_every_steps_page_with_its_headline_figures(report, tmp_
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
 def test_every_commands_page_loads_every_figure(tmp_path):
-    """fit-load, diagnose, compare and next-experiment with --report on the example: each page loads in the browser
-    with every figure it embeds, no console message."""
+    """fit-load, diagnose, compare, next-experiment and simulate with --report on the example: each page loads in
+    the browser with every figure it embeds, no console message."""
     runs = {"fit-load": ["fit-load", EXAMPLE, "--motor", CONFIGS / "example-model.yaml", "-o", tmp_path / "m.yaml"],
             "diagnose": ["diagnose", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "d.yaml"],
             "compare": ["compare", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "c.yaml"],
             "next-experiment": ["next-experiment", EXAMPLE, "--model", CONFIGS / "example-model.yaml",
-                                "--budget-s", "20", "-o", tmp_path / "n.yaml"]}
+                                "--budget-s", "20", "-o", tmp_path / "n.yaml"],
+            "simulate": ["simulate", "--model", CONFIGS / "example-model.yaml", "--plan", CONFIGS / "example-plan.yaml",
+                         "--out", tmp_path / "sim"]}
     for step, args in runs.items():
         fig = tmp_path / step
         p = run(*args, "--report", fig, "-q")
