@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..models.closed_loop import closed_loop, trapezoid_distance
-from ..models.layout import X_DRIFT, X_TSESS, kernel_array
+from ..models.layout import at_session, kernel_array
 from .recording import Controller, Profile
 
 
@@ -51,9 +51,7 @@ def simulate_closed_loop(E: np.ndarray, ctrl: Controller, t_log: np.ndarray, t_r
     time of time 0 (a drifting friction's clock).
     """
     prof = ctrl.profile
-    if E[X_DRIFT] != 0.0:
-        E = np.array(E, float)
-        E[X_TSESS] = session_s
+    E = at_session(kernel_array(E), float(session_s))
     t_log = kernel_array(t_log)
     # (every argument of one type, arrays writeable and contiguous: one compiled signature, the one make install
     # caches; numba compiles a read-only array, as a recording's are, anew)

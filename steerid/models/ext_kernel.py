@@ -36,8 +36,8 @@ from .bodies import body_step, drive_torque
 from .kernel import C_BOTH, C_MOTOR, C_STEER, N_CACHE, N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
 from .layout import (MODE_BACKLASH, MODE_COMPLIANCE, MODE_RIGID, N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_COG, X_DBN, X_DC,
                      X_GAP, X_GRAV, X_H, X_HL, X_JL, X_JM, X_K, X_KC, X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP,
-                     X_TLIM, X_TNOW, X_TSESS, X_TSX, X_WS, X_X0, X_DRIFT, angle_dependent, cogging_torque, discovered_on, discovered_terms,
-                     gravity_torque)
+                     X_TLIM, X_TNOW, X_TSESS, X_TSX, X_WS, X_X0, X_DRIFT, angle_dependent, at_session, cogging_torque,
+                     discovered_on, discovered_terms, gravity_torque)
 from .link import link_exact
 from .slack import contact_opens, slack_exact
 
@@ -285,9 +285,7 @@ def simulate_ext(seg_t, seg_u, t_out, theta0, w0, E, s0=0.0, t_session=0.0):
     ``s0``: with backlash, where in the gap the shot starts (motor ahead of the steering by
     s0 half-gaps); 0 centred. ``t_session``: the session time (s since the set's first experiment) at which
     ``t_out``'s time 0 lies (a drifting friction's clock)."""
-    if E[X_DRIFT] != 0.0:
-        E = E.copy()
-        E[X_TSESS] = t_session
+    E = at_session(E, t_session)
     st = start_state(seg_t, seg_u, t_out[0], theta0, w0, E, s0)
     return run_from(seg_t, seg_u, t_out, st, E)
 
@@ -304,8 +302,7 @@ def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0
     the same, but both bodies' speeds shifted so that the motor starts at ``w0[s]``. ``t_session[s]``: the session
     time at which shot ``s``'s time 0 lies (:func:`simulate_ext`). Returns packed positions and speeds.
     """
-    if E[X_DRIFT] != 0.0:
-        E = E.copy()
+    E = at_session(E, 0.0)          # (each shot's session time written below)
     th = np.empty(t_out.shape[0])
     om = np.empty(t_out.shape[0])
     st = np.zeros(N_S)

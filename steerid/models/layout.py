@@ -94,6 +94,17 @@ def discovered_on(E) -> bool:
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def at_session(E, t_session):
+    """``E`` for a shot whose time 0 lies at session time ``t_session``: a private copy with it written where the
+    model's friction drifts (the kernels then write the time now into that copy), ``E`` itself otherwise."""
+    if E[X_DRIFT] == 0.0:
+        return E
+    out = E.copy()
+    out[X_TSESS] = t_session
+    return out
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def discovered_terms(th, w, E):
     """(extra Coulomb friction, extra opposing torque) of the discovered terms at angle ``th`` and speed ``w``:
     the friction bumps sum height exp(-((th - centre)/width)^2); the tabulated torque linear between its knots
