@@ -384,13 +384,14 @@ def import_cmd(
                                        "(replaced whole)."),
     list_: bool = typer.Option(False, "--list", help="Print what the source file holds (channels as a map names "
                                "them, unit, samples, rate, time base, first and last time) and exit."),
+    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but errors."),
 ) -> None:
     """Turn the files a bench wrote (CSV dialects, LVM, MAT v5/v7.3, TDMS, MDF 3/4, Parquet) into a
     recording set, as an import map says (docs/recordings.md).
 
     Examples:  steerid import --list raw/run3.tdms
-               steerid import map.yaml -o recordings/gcart-2026-03-10
+               steerid import map.yaml -o recordings/gcart-2026-03-10 --report figures/import
     """
     if list_:
         from .ingest.listing import list_file
@@ -400,7 +401,7 @@ def import_cmd(
     if out is None:
         raise SteeridError("import: -o/--out SET_DIR is needed (or --list FILE to see what a file holds)")
     from .steps import import_step
-    _echo_run(import_step(target, out), quiet)
+    _echo_run(import_step(target, out, report), quiet)
 
 
 def main() -> None:

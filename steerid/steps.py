@@ -29,10 +29,16 @@ class StepRun:
 def _claim(out: Path, report: Path | None, *inputs, folder: bool = False) -> None:
     """Refuse, before any computation, outputs that would overwrite an input or someone else's files
     (``folder``: ``out`` is a set's folder, not a file)."""
-    from .io.outputs import claim_dir, claim_file, mark
+    from .io.outputs import claim_dir, claim_file
     (claim_dir if folder else claim_file)(out, inputs)
     if report is not None:
-        mark(claim_dir(report, inputs, option="--report"))
+        _claim_report(report, *inputs)
+
+
+def _claim_report(report: Path, *inputs) -> None:
+    """Claim and mark the ``--report`` folder against ``inputs``."""
+    from .io.outputs import claim_dir, mark
+    mark(claim_dir(report, inputs, option="--report"))
 
 
 def _written(r, out: Path, report: Path | None, rset=None) -> StepRun:
@@ -155,8 +161,8 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
     done = StepRun(Path(out), wrote=f"{_experiments(len(sim.experiments))} to {out}")
     if report is not None:
         from .io.report import write_report_page
-        from .simulation.figures import sim_report
-        done.figures = sim_report(written, report)
+        from .io.setfigures import signal_figures
+        done.figures = signal_figures(written, report, "simulated")
         # (its design-review page, as every other command's: the set's experiments and their figures)
         write_report_page(report, "simulate", f"steerid simulate --plan {plan.name}" +
                           (f" --model {model.name}" if model is not None else ""),
@@ -164,12 +170,47 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
     return done
 
 
-def import_step(import_map: Path, out: Path) -> StepRun:
-    """``steerid import``: the set the map describes, written into ``out`` (claimed by the import itself)."""
+def import_step(import_map: Path, out: Path, report: Path | None = None) -> StepRun:
+    """``steerid import``: the set the map describes, written into ``out`` (claimed by the import itself, the
+    report's folder here against the same inputs), and with ``report`` its page: each experiment's channels
+    as mapped, and its signals as read back."""
+    from .errors import InputError
     from .ingest.command import run
+    from .ingest.mapping import read_map
+    from .io.outputs import claim_dir
+    from .io.recordings import read_set
+    if report is not None:
+        inputs = (import_map, *(e.source for e in read_map(import_map).experiments))
+        claim_dir(out, inputs, option="-o/--out")
+        if Path(out).resolve() in (Path(report).resolve(), *Path(report).resolve().parents):
+            raise InputError(f"--report {report}: is inside the set's folder -o {out}, which the import replaces "
+                             "whole; give a folder beside it")
+        _claim_report(report, *inputs)
     path, sim = run(import_map, out)
     folder = Path(path) if Path(path).is_dir() else Path(path).parent
-    return StepRun(folder, wrote=f"{_experiments(len(sim.experiments))} to {folder}")
+    done = StepRun(folder, wrote=f"{_experiments(len(sim.experiments))} to {folder}")
+    if report is not None:
+        from .io.report import write_report_page
+        from .io.setfigures import signal_figures
+        done.figures = signal_figures(read_set(folder), report, "imported")
+        write_report_page(report, "import", f"steerid import {Path(import_map).name}",
+                          [done.wrote] + [line for e in sim.experiments for line in _provenance_lines(e)], [],
+                          done.figures)
+    return done
+
+
+def _provenance_lines(e) -> list[str]:
+    """What one imported experiment was made of: its source file, and each column's channel and conversion."""
+    prov = e.keys.get("provenance", {})
+    lines = [f"  {e.id} ({e.kind}) from {prov.get('source', '?')} ({prov.get('format', '?')})"]
+    t = prov.get("time")
+    if isinstance(t, dict):
+        lines.append(f"    time <- '{t['channel']}' x {t['scale']:g} + {t['offset']:g}")
+    for target, c in prov.get("channels", {}).items():
+        conv = "" if (c["scale"], c["offset"]) == (1.0, 0.0) else f" x {c['scale']:g} + {c['offset']:g}"
+        unit = f" [{c['unit']}]" if c.get("unit") else ""
+        lines.append(f"    {target} <- '{c['channel']}'{unit}{conv}")
+    return lines
 
 
 def _experiments(n: int) -> str:

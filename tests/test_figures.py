@@ -87,6 +87,25 @@ def test_no_figure_draws_text_over_text(results):
     assert not problems, "\n".join(problems)
 
 
+def test_a_sets_signal_figures_draw_no_text_over_text(tmp_path):
+    """simulate's and import's figures (io.setfigures): every kind of the example, the bench example and EMPS (a
+    linear axis, its positions in m)."""
+    import matplotlib.pyplot as plt
+    from steerid.io.figures import collecting
+    from steerid.io.setfigures import signal_figures
+    problems, labels = [], []
+    with warnings.catch_warnings(), collecting() as figs:
+        warnings.simplefilter("ignore", SteeridWarning)
+        for name in ("example", "bench-example", "emps"):
+            signal_figures(steerid.read_set(ROOT / "recordings" / name), tmp_path, "recorded")
+    for name, fig in figs:
+        problems += text_problems(fig, name)
+        labels += [ax.get_ylabel() for ax in fig.axes]
+        plt.close(fig)
+    assert len(figs) >= 11 and not problems, "\n".join(problems)
+    assert "position (m)" in labels and "position (rad)" in labels and "force (N)" in labels, labels
+
+
 def test_figures_are_written_at_150_dpi_for_slides(tmp_path):
     """A saved figure holds 150 pixels per inch (a 9 in wide figure, its white margin cropped, is 1120 px wide; at
     the 110 dpi it was written at, 820)."""

@@ -247,3 +247,21 @@ def test_the_python_api_imports_a_set_as_the_command_does(tmp_path, exported):
     assert sorted(r.id for r in rs.recordings) == sorted(r.id for r in steerid.read_set(tmp_path / "cli").recordings)
     for f in (tmp_path / "cli").rglob("*.csv"):
         assert (tmp_path / "api" / f.relative_to(tmp_path / "cli")).read_bytes() == f.read_bytes()
+
+
+def test_import_report_shows_each_channel_as_mapped_and_the_signals_read_back(tmp_path, exported):
+    """--report: the page names each experiment's source and every column's channel (with its stated unit and
+    the map's conversion), one figure per kind; a report folder inside the set it replaces is refused first."""
+    path, m = exported["csv-units-row"]
+    p = run("import", path, "-o", tmp_path / "set", "--report", tmp_path / "set" / "fig")
+    assert p.returncode == 2 and "inside the set's folder" in p.stderr and not (tmp_path / "set").exists(), p.stderr
+    p = run("import", path, "-o", tmp_path / "set", "--report", tmp_path / "fig")
+    assert p.returncode == 0, p.stderr
+    page = (tmp_path / "fig" / "index.html").read_text()
+    e = m["experiments"][0]
+    assert f"{e['id']} ({e['kind']}) from" in page
+    for target, spec in e["columns"].items():
+        channel = spec if isinstance(spec, str) else spec["channel"]
+        assert f"{target} &lt;- &#x27;{channel}&#x27;" in page or f"{target} <- '{channel}'" in page, target
+    kinds = {x["kind"] for x in m["experiments"]}
+    assert sorted(f.stem for f in (tmp_path / "fig").glob("*.png")) == sorted(kinds)

@@ -134,9 +134,15 @@ def test_one_index_links_every_steps_page_with_its_headline_figures(report, tmp_
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
 def test_every_commands_page_loads_every_figure(tmp_path):
-    """fit-load, diagnose, compare, next-experiment and simulate with --report on the example: each page loads in
-    the browser with every figure it embeds, no console message."""
-    runs = {"fit-load": ["fit-load", EXAMPLE, "--motor", CONFIGS / "example-model.yaml", "-o", tmp_path / "m.yaml"],
+    """fit-load, diagnose, compare, next-experiment, simulate and import with --report on the example: each page
+    loads in the browser with every figure it embeds, no console message."""
+    import yaml
+    from support.exporters import FORMATS, example_experiments
+    (tmp_path / "csv").mkdir()
+    imap = FORMATS["csv-units-row"](tmp_path / "csv", *example_experiments(EXAMPLE))
+    (tmp_path / "csv" / "map.yaml").write_text(yaml.safe_dump(imap, sort_keys=False, allow_unicode=True))
+    runs = {"import": ["import", tmp_path / "csv" / "map.yaml", "-o", tmp_path / "imported"],
+            "fit-load": ["fit-load", EXAMPLE, "--motor", CONFIGS / "example-model.yaml", "-o", tmp_path / "m.yaml"],
             "diagnose": ["diagnose", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "d.yaml"],
             "compare": ["compare", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "c.yaml"],
             "next-experiment": ["next-experiment", EXAMPLE, "--model", CONFIGS / "example-model.yaml",

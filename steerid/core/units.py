@@ -26,6 +26,26 @@ UNITS: dict[str, dict[str, float | None]] = {
     "torsion_torque": {"N_m": 1.0},
 }
 
+# the SI unit each quantity is held in after reading, as figures and pages label it
+_SI_LABEL = {"time": "s", "voltage": "V", "current": "A", "speed": "rad/s", "mass": "kg", "torque": "N m",
+             "force": "N", "steering_angle": "rad", "rack_position": "m", "force_ref": "N", "force_meas": "N",
+             "torsion_torque": "N m"}
+
+
+def si_label(quantity: str, linear: bool = False) -> str:
+    """The SI unit ``quantity`` is held in once read, for an axis label: positions in rad, or m on a
+    ``linear`` axis.
+
+    Examples
+    --------
+    >>> si_label("position"), si_label("position", linear=True), si_label("speed")
+    ('rad', 'm', 'rad/s')
+    """
+    if quantity in _AXIS_QUANTITIES:
+        return "m" if linear else "rad"
+    return _SI_LABEL.get(quantity, "SI")
+
+
 # longest first so that ``force_ref_N`` is not read as quantity ``force``
 _QUANTITIES = sorted(UNITS, key=len, reverse=True)
 _AXIS_QUANTITIES = ("position", "reference")
