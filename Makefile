@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= demo-out
 
-.PHONY: install demo test check fuzz bench example reference clean
+.PHONY: install demo test check lint fuzz bench example reference clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -28,6 +28,11 @@ test: $(STAMP)
 ## check: the fast inner loop: every module, one seed per scorecard (tests not marked slow), about 2 min
 check: $(STAMP)
 	STEERID_THREADS=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slow" -n 2
+
+## lint: ruff's lint (pyflakes, pycodestyle at 120 columns) and its formatter's check, as CI runs them
+lint: $(STAMP)
+	$(BIN)/ruff check steerid tests benchmarks
+	$(BIN)/ruff format --check steerid tests benchmarks
 
 ## fuzz: the long hostile-input campaign: 20,000 mutated sets and YAML inputs (make test runs 1,000)
 fuzz: $(STAMP)

@@ -72,8 +72,7 @@ _MEASURE = textwrap.dedent("""
 
 
 def measure(folder: Path, what: str) -> dict:
-    p = subprocess.run([sys.executable, "-c", _MEASURE, str(folder), what], capture_output=True, text=True,
-                       cwd=ROOT)
+    p = subprocess.run([sys.executable, "-c", _MEASURE, str(folder), what], capture_output=True, text=True, cwd=ROOT)
     if p.returncode:
         raise RuntimeError(p.stderr)
     return json.loads(p.stdout.strip().splitlines()[-1])
@@ -88,9 +87,11 @@ def main(rows: int = 10_000_000) -> list[str]:
         for what, label in (("csv", "read_set, CSV"), ("parquet", "import reader, Parquet")):
             m = measure(folder, what)
             ratio = m["peak_added"] / size
-            lines.append(f"big input ({label}, {m['rows']:,} rows x {len(COLUMNS)}): {m['seconds']:6.1f} s, peak "
-                         f"+{m['peak_added'] / 2**20:,.0f} MiB = {ratio:.2f} x its float64 size "
-                         f"({size / 2**20:,.0f} MiB; target < 3 x: {'met' if ratio < 3 else 'MISSED'})")
+            lines.append(
+                f"big input ({label}, {m['rows']:,} rows x {len(COLUMNS)}): {m['seconds']:6.1f} s, peak "
+                f"+{m['peak_added'] / 2**20:,.0f} MiB = {ratio:.2f} x its float64 size "
+                f"({size / 2**20:,.0f} MiB; target < 3 x: {'met' if ratio < 3 else 'MISSED'})"
+            )
     return lines
 
 

@@ -50,9 +50,12 @@ def main(seeds):
                 right += ok
                 gains.append(d.improvement_pct)
                 tie = f" (tie: {', '.join(d.ties)})" if d.ties else ""
-                print(f"{effect:20s} seed {seed}: {d.cause:20s}{tie:28s} {'right' if ok else 'WRONG'}  "
-                      + " ".join(f"{k} {e:+.1f} %" for k, e in errs.items())
-                      + f"  gain {d.improvement_pct:.1f} %  {dt:.1f} s", flush=True)
+                print(
+                    f"{effect:20s} seed {seed}: {d.cause:20s}{tie:28s} {'right' if ok else 'WRONG'}  "
+                    + " ".join(f"{k} {e:+.1f} %" for k, e in errs.items())
+                    + f"  gain {d.improvement_pct:.1f} %  {dt:.1f} s",
+                    flush=True,
+                )
         for seed in (11, 12, 13):
             d, _, dt = run(None, seed, tmp)
             clean += 1
@@ -62,10 +65,14 @@ def main(seeds):
     d = diagnose(emps, fit_load(emps, holdout=("validation-pulses",)).model)
     per = {k: (b, a) for k, b, a in d.heldout}
     b, a = per["validation-pulses"]
-    print(f"EMPS: {d.cause} {d.parameters} (ties {', '.join(d.ties)}); pulses file held out: "
-          f"{b * 1e6:.1f} -> {a * 1e6:.1f} um ({100 * (b - a) / b:.1f} %)")
-    print(f"\ncauses named right: {right}/{total}; false alarms on clean sets: {false_alarms}/{clean}; "
-          f"median held-out improvement {np.median(gains):.1f} %; largest parameter error {worst:.1f} %")
+    print(
+        f"EMPS: {d.cause} {d.parameters} (ties {', '.join(d.ties)}); pulses file held out: "
+        f"{b * 1e6:.1f} -> {a * 1e6:.1f} um ({100 * (b - a) / b:.1f} %)"
+    )
+    print(
+        f"\ncauses named right: {right}/{total}; false alarms on clean sets: {false_alarms}/{clean}; "
+        f"median held-out improvement {np.median(gains):.1f} %; largest parameter error {worst:.1f} %"
+    )
 
 
 if __name__ == "__main__":

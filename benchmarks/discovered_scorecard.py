@@ -22,7 +22,7 @@ from pathlib import Path
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path[:0] = [str(ROOT), str(ROOT / "tests")]     # the tests' independent reference simulator
+sys.path[:0] = [str(ROOT), str(ROOT / "tests")]  # the tests' independent reference simulator
 
 from steerid import steps  # noqa: E402
 from steerid.io.writeset import write_set  # noqa: E402
@@ -37,21 +37,25 @@ def judge(kind: str, truth: dict, d: dict) -> tuple[bool, str]:
     if kind == "clean":
         return cause == "none" and d["adequate"], cause
     if kind == "disturbance":
-        return not d["adequate"] and cause not in ("discovered", "none"), cause      # never a term for it
+        return not d["adequate"] and cause not in ("discovered", "none"), cause  # never a term for it
     if cause != "discovered":
         return False, cause
     if kind == "tight-spot":
-        ok = ("bump1_center" in p and abs(p["bump1_center"] - truth["center"]) <= 0.2 * truth["width"]
-              and abs(p["bump1_height"] / truth["height"] - 1) <= 0.25)
+        ok = (
+            "bump1_center" in p
+            and abs(p["bump1_center"] - truth["center"]) <= 0.2 * truth["width"]
+            and abs(p["bump1_height"] / truth["height"] - 1) <= 0.25
+        )
         return ok, f"bump {p.get('bump1_height', 0):.3g} N m at {p.get('bump1_center', 0):.3g} rad"
     if kind == "quadratic-drag":
-        ok = p.get("drag_power") == 2.0 and all(abs(p[k] / truth["coefficient"] - 1) <= 0.25
-                                                 for k in ("drag_pos", "drag_neg"))
+        ok = p.get("drag_power") == 2.0 and all(
+            abs(p[k] / truth["coefficient"] - 1) <= 0.25 for k in ("drag_pos", "drag_neg")
+        )
         return ok, f"drag {p.get('drag_pos', 0):.3g} |w|^{p.get('drag_power', 0):g}"
     if kind == "session-drift":
         ok = "drift_rate" in p and abs(p["drift_rate"] / truth["drift_rate"] - 1) <= 0.25
         return ok, f"drift {p.get('drift_rate', 0):.3g} N m/s"
-    n = sum(k.endswith("_rad") for k in p)            # position-torque: its two levels within 25 %
+    n = sum(k.endswith("_rad") for k in p)  # position-torque: its two levels within 25 %
     if n < 2:
         return False, "no tabulated torque"
     lo, hi = p["knot1_torque"], p[f"knot{n}_torque"]
@@ -69,17 +73,24 @@ def run_one(kind: str, seed: int, folder: Path, downstream: bool = False) -> tup
     d = yaml.safe_load((folder / "diagnosis.yaml").read_text())["diagnosis"]
     ok, what = judge(kind, plant["truth"], d)
     floors = (d.get("remaining") or {}).get("floors")
-    what = (f"{what}; {d['explained']} explained, exit {run.exit_code}, "
-            f"{floors:.3g} floors left" if floors is not None else what)
-    if downstream:                    # the diagnosis's model simulated and tuned on, as a user goes on
+    what = (
+        f"{what}; {d['explained']} explained, exit {run.exit_code}, {floors:.3g} floors left"
+        if floors is not None
+        else what
+    )
+    if downstream:  # the diagnosis's model simulated and tuned on, as a user goes on
         cmp = steps.compare_step(folder / "set", folder / "diagnosis.yaml", folder / "compare.yaml")
-        fits = [e["free_run"]["position_fit_pct"]
-                for e in yaml.safe_load((folder / "compare.yaml").read_text())["experiments"]]
+        fits = [
+            e["free_run"]["position_fit_pct"]
+            for e in yaml.safe_load((folder / "compare.yaml").read_text())["experiments"]
+        ]
         pid = steps.tune_pid_step(folder / "diagnosis.yaml", folder / "pid.yaml")
         m = yaml.safe_load((folder / "pid.yaml").read_text())["metrics"]
-        ok = ok and cmp.exit_code in (0, 1) and pid.exit_code in (0, 1)      # (1: an answer short of adequate)
-        what += (f"; compare exit {cmp.exit_code}, free runs {min(fits):.1f}-{max(fits):.1f} %; tune-pid exit "
-                 f"{pid.exit_code}, rise {m['rise_time_s']:.3g} s, overshoot {m['overshoot_pct']:.3g} %")
+        ok = ok and cmp.exit_code in (0, 1) and pid.exit_code in (0, 1)  # (1: an answer short of adequate)
+        what += (
+            f"; compare exit {cmp.exit_code}, free runs {min(fits):.1f}-{max(fits):.1f} %; tune-pid exit "
+            f"{pid.exit_code}, rise {m['rise_time_s']:.3g} s, overshoot {m['overshoot_pct']:.3g} %"
+        )
     return ok, what
 
 

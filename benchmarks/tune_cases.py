@@ -24,8 +24,10 @@ from steerid.errors import NoAnswerError  # noqa: E402
 
 
 def main(seeds):
-    print("| plant | gains kp, ki, kd | margins on the model | on the truth | final error tuned / original (rad) "
-          "| within tolerance (pid.yaml / truth) | overshoot tuned / original | criteria |")
+    print(
+        "| plant | gains kp, ki, kd | margins on the model | on the truth | final error tuned / original (rad) "
+        "| within tolerance (pid.yaml / truth) | overshoot tuned / original | criteria |"
+    )
     print("|---|---|---|---|---|---|---|---|")
     passed = total = 0
     for effect in WHOLE_EFFECTS + (None,):
@@ -49,16 +51,18 @@ def main(seeds):
                 ok = all(o for o, _ in v.values())
                 passed += ok
                 m = pid["margins"]
-                gm = math.inf if m["gain_margin_dB"] is None else m["gain_margin_dB"]      # null: infinite
+                gm = math.inf if m["gain_margin_dB"] is None else m["gain_margin_dB"]  # null: infinite
                 tol = pid["metrics"]["steady_state_tolerance_rad"]
                 claim = "yes" if pid["metrics"]["within_tolerance"] else "no"
-                print(f"| {tag} | {pid['pid']['kp']:.3g}, {pid['pid']['ki']:.3g}, {pid['pid']['kd']:.3g} | "
-                      f"{gm:.3g} dB, {m['phase_margin_deg']:.3g} deg, Ms {m['peak_sensitivity']:.3g} | "
-                      f"{mt['gm']:.3g} dB, {mt['pm']:.3g} deg, Ms {mt['ms']:.3g} | "
-                      f"{tr['finals'].max():.3g} / {og['finals'].max():.3g} | "
-                      f"{claim} / {'yes' if tr['finals'].max() <= tol else 'no'} | "
-                      f"{tr['overshoot']:.1f} % / {og['overshoot']:.1f} % | "
-                      f"{'all met' if ok else ', '.join(k for k, (o, _) in v.items() if not o)} |")
+                print(
+                    f"| {tag} | {pid['pid']['kp']:.3g}, {pid['pid']['ki']:.3g}, {pid['pid']['kd']:.3g} | "
+                    f"{gm:.3g} dB, {m['phase_margin_deg']:.3g} deg, Ms {m['peak_sensitivity']:.3g} | "
+                    f"{mt['gm']:.3g} dB, {mt['pm']:.3g} deg, Ms {mt['ms']:.3g} | "
+                    f"{tr['finals'].max():.3g} / {og['finals'].max():.3g} | "
+                    f"{claim} / {'yes' if tr['finals'].max() <= tol else 'no'} | "
+                    f"{tr['overshoot']:.1f} % / {og['overshoot']:.1f} % | "
+                    f"{'all met' if ok else ', '.join(k for k, (o, _) in v.items() if not o)} |"
+                )
     print(f"\n{passed}/{total} tuned loops meet every criterion on the truth")
 
 

@@ -11,17 +11,32 @@ use so that the command line starts fast:
 from . import errors, jitcache  # noqa: F401  (steerid.errors.SteeridWarning, to filter, after `import steerid`)
 from .version import __version__
 
-jitcache.check()         # numba's caches of kernels whose sources changed are dropped (see jitcache)
+jitcache.check()  # numba's caches of kernels whose sources changed are dropped (see jitcache)
 
-__all__ = ["__version__", "Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose",
-           "tune_pid", "calibrate_bench", "simulate", "compare", "to_control", "next_experiment",
-           "import_set"]
+__all__ = [
+    "__version__",
+    "Result",
+    "read_set",
+    "recording_set",
+    "load_model",
+    "fit_motor",
+    "fit_load",
+    "diagnose",
+    "tune_pid",
+    "calibrate_bench",
+    "simulate",
+    "compare",
+    "to_control",
+    "next_experiment",
+    "import_set",
+]
 
 
 def __getattr__(name: str):
     if name in __all__:
         import importlib
         from . import api
+
         # the subpackage steerid.compare would bind its module to the name compare once imported (the compare
         # step imports it): import it first, then bind the functions, which nothing rebinds later
         importlib.import_module(".compare", __name__)

@@ -24,7 +24,7 @@ import functools
 import math
 import warnings
 from pathlib import Path
-from typing import Callable, Mapping
+from typing import TYPE_CHECKING, Callable, Mapping
 
 from .core.recording import RecordingSet
 from .errors import InputError, SteeridWarning
@@ -32,16 +32,25 @@ from .io.models import motor_std, read_model
 from .io.recordings import read_set as _read
 from .io.recordings import recording_set
 from .result import Result
-from .lazy import lazy
 from .core.threads import one_blas_thread
 from .models.params import Model
-from .version import __version__
+
+if TYPE_CHECKING:  # (the steps' own result classes, for the annotations only: they load on a step's first call)
+    from .bench.calibrate import BenchResult
+    from .compare.run import Comparison
+    from .diagnosis.result import Diagnosis
+    from .load.fit import LoadFit
+    from .motor.fit import MotorFit
+    from .nextexp.motor import MotorPlan
+    from .nextexp.search import NextPlan
+    from .tune.search import Tuning
 
 
 def _warns(step):
     """The step on one BLAS thread (:func:`~steerid.core.threads.one_blas_thread`), its warnings also issued as
     :class:`~steerid.errors.SteeridWarning` (a notebook shows them; the command line prints them as its
     "steerid: warning:" lines instead)."""
+
     @functools.wraps(step)
     def run(*args, **kwargs):
         with one_blas_thread():
@@ -49,6 +58,7 @@ def _warns(step):
         for w in res.warnings:
             warnings.warn(f"steerid {res.step}: {w}", SteeridWarning, stacklevel=2)
         return res
+
     return run
 
 
@@ -128,7 +138,7 @@ def _model(model, what: str = "model") -> tuple[Model, dict | None]:
 
 
 @_warns
-def fit_motor(rset) -> Result:
+def fit_motor(rset) -> Result[MotorFit]:
     """The motor constants from the bare-motor experiments (``steerid fit-motor``).
 
     Parameters
@@ -150,11 +160,12 @@ def fit_motor(rset) -> Result:
     ['current-limit']
     """
     from .motor.command import run
+
     return run(_set(rset))
 
 
 @_warns
-def fit_load(rset, motor=None, holdout=()) -> Result:
+def fit_load(rset, motor=None, holdout=()) -> Result[LoadFit]:
     """The steering-column load from the loaded experiments (``steerid fit-load``).
 
     Parameters
@@ -177,14 +188,21 @@ def fit_load(rset, motor=None, holdout=()) -> Result:
     {'J': 0.05, 'b': 0.05, 'Tc': 0.4}
     """
     from .load.command import run
+
     rs = _set(rset)
     m, std = _model(motor, "motor") if motor is not None else (None, None)
     return run(rs, m, std, tuple(holdout), str(motor) if isinstance(motor, (str, Path)) else "")
 
 
 @_warns
-def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[str], None] | None = None,
-             scheduler: str | None = None) -> Result:
+def diagnose(
+    rset,
+    model,
+    holdout=(),
+    max_effects: int = 2,
+    progress: Callable[[str], None] | None = None,
+    scheduler: str | None = None,
+) -> Result[Diagnosis]:
     """What the model gets wrong, its cause, the extended model and the gain (``steerid diagnose``).
 
     Parameters
@@ -213,6 +231,7 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
     ('none', 0)
     """
     from .diagnosis.command import run
+
     rs = _set(rset)
     m, std = _model(model)
     if not 1 <= int(max_effects) <= 4:
@@ -221,7 +240,7 @@ def diagnose(rset, model, holdout=(), max_effects: int = 2, progress: Callable[[
 
 
 @_warns
-def tune_pid(model, baseline=None, config: str | Path | Mapping | None = None) -> Result:
+def tune_pid(model, baseline=None, config: str | Path | Mapping | None = None) -> Result[Tuning]:
     """PID gains under the robustness constraints (``steerid tune-pid``).
 
     Parameters
@@ -252,12 +271,13 @@ def tune_pid(model, baseline=None, config: str | Path | Mapping | None = None) -
     (True, True, True)
     """
     from .tune.run import tune_result
+
     base = None if baseline is None else _set(baseline)
     return tune_result(_model(model)[0], model, base, config)
 
 
 @_warns
-def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
+def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result[BenchResult]:
     """The test bench's compensation settings from its sweeps (``steerid calibrate-bench``).
 
     Parameters
@@ -278,6 +298,7 @@ def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result:
     (203, 7.3)
     """
     from .bench.command import run
+
     return run(_set(rset), pvc_threshold)
 
 
@@ -329,6 +350,7 @@ def simulate(model, plan, u=None, theta0: float = 0.0, w0: float = 0.0):
         return _simulate_arrays(model, plan, u, theta0, w0)
     from .simulation.command import run
     from .io.recordings import load_yaml
+
     m = None if model is None else _model(model)[0]
     name = "plan"
     if isinstance(plan, (str, Path)):
@@ -344,6 +366,7 @@ def _simulate_arrays(model, t, u, theta0: float, w0: float):
     import numpy as np
     import pandas as pd
     from .core.plant import simulate_model
+
     if model is None:
         raise InputError("simulate: model: arrays need a model (a model.yaml, motor.yaml or diagnosis)")
     if u is None:
@@ -397,11 +420,12 @@ def to_control(model, pade_order: int = 3):
     (2, 1, 1)
     """
     from .tune.linear import to_control as linearised
+
     return linearised(_model(model)[0], pade_order)
 
 
 @_warns
-def compare(rset, model, horizon_s: float | None = None) -> Result:
+def compare(rset, model, horizon_s: float | None = None) -> Result[Comparison]:
     """The model's free run on the set's loaded experiments, nothing refitted (``steerid compare``).
 
     Each experiment is simulated from its start with only the initial speed estimated and never
@@ -432,6 +456,7 @@ def compare(rset, model, horizon_s: float | None = None) -> Result:
     (True, 0.5, True)
     """
     from .compare.command import run
+
     rs = _set(rset)
     return run(rs, _model(model)[0], _name(model), horizon_s, _load_std(model))
 
@@ -439,11 +464,13 @@ def compare(rset, model, horizon_s: float | None = None) -> Result:
 def _load_std(model) -> dict:
     """The load terms' standard errors a model file (or a step's document) gives."""
     from .io.models import load_std
+
     if isinstance(model, Result):
         doc = model.as_read()
         return load_std(doc if model.step != "diagnose" else doc["model"])
     if isinstance(model, (str, Path)):
         from .io.recordings import load_yaml
+
         return load_std(load_yaml(Path(model), "model"))
     return {}
 
@@ -455,6 +482,7 @@ def _diagnosis_doc(model) -> dict | None:
         doc = model.as_read()
     elif isinstance(model, (str, Path)):
         from .io.recordings import load_yaml
+
         raw = load_yaml(Path(model), "model")
         doc = raw if isinstance(raw, dict) and "diagnosis" in raw else None
     return doc["diagnosis"] if doc is not None and isinstance(doc.get("diagnosis"), dict) else None
@@ -479,7 +507,7 @@ def _competing(model) -> tuple[str, dict] | None:
 
 
 @_warns
-def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
+def next_experiment(rset, model, budget_s: float = 120.0) -> Result[NextPlan | MotorPlan]:
     """The experiments to record next and the standard errors they are predicted to bring
     (``steerid next-experiment``).
 
@@ -506,11 +534,13 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result:
     'open-loop-step'
     """
     from .nextexp.command import run
+
     rs = _set(rset)
     m, _ = _model(model)
     motor_only = m.load is None and m.motor is not None
-    return run(rs, m, budget_s, None if motor_only else _competing(model), _name(model),
-               () if motor_only else _found(model))
+    return run(
+        rs, m, budget_s, None if motor_only else _competing(model), _name(model), () if motor_only else _found(model)
+    )
 
 
 def import_set(import_map, out) -> RecordingSet:
@@ -549,9 +579,23 @@ def import_set(import_map, out) -> RecordingSet:
     [0.0, 0.0, 0.0184, 0.0614]
     """
     from .ingest.command import run
+
     path, _ = run(Path(import_map), Path(out))
     return _read(path)
 
 
-__all__ = ["Result", "read_set", "recording_set", "load_model", "fit_motor", "fit_load", "diagnose", "tune_pid",
-           "calibrate_bench", "simulate", "compare", "next_experiment", "import_set"]
+__all__ = [
+    "Result",
+    "read_set",
+    "recording_set",
+    "load_model",
+    "fit_motor",
+    "fit_load",
+    "diagnose",
+    "tune_pid",
+    "calibrate_bench",
+    "simulate",
+    "compare",
+    "next_experiment",
+    "import_set",
+]

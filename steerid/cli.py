@@ -13,7 +13,7 @@ import sys
 # The commands' linear algebra is on small matrices, where one BLAS thread is faster than several (the SVD
 # of a 7040 x 61 Jacobian: 28 ms on one thread, 48 ms on two) and leaves the other cores to batch's
 # workers. Set before numpy loads; a user's own setting of these variables wins.
-from .core.threads import BLAS_VARS     # (no numpy behind it)
+from .core.threads import BLAS_VARS  # (no numpy behind it)
 
 for _var in BLAS_VARS:
     os.environ.setdefault(_var, "1")
@@ -28,10 +28,12 @@ from .steps import STEPS
 
 app = typer.Typer(
     name="steerid",
-    help=("Models and controller settings from recorded bench tests of a steering actuator.\n\n"
-          "Exit status: 0 done, 1 the data do not allow an answer, 2 bad usage or input, 3 a defect of "
-          "steerid (add --debug anywhere for its traceback).\n\n"
-          "Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/"),
+    help=(
+        "Models and controller settings from recorded bench tests of a steering actuator.\n\n"
+        "Exit status: 0 done, 1 the data do not allow an answer, 2 bad usage or input, 3 a defect of "
+        "steerid (add --debug anywhere for its traceback).\n\n"
+        "Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/"
+    ),
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
@@ -71,11 +73,15 @@ def _version(value: bool) -> None:
 
 
 @app.callback()
-def _main(version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
-                                       help="Print the version and exit.")) -> None:
+def _main(
+    version: bool = typer.Option(
+        False, "--version", callback=_version, is_eager=True, help="Print the version and exit."
+    ),
+) -> None:
     # a command prints its warnings as "steerid: warning:" lines: the API's SteeridWarning would say them twice
     import warnings
     from .errors import SteeridWarning
+
     warnings.filterwarnings("ignore", category=SteeridWarning)
 
 
@@ -101,6 +107,8 @@ def _echo_run(run, quiet: bool) -> None:
 def _id_list(text: Optional[str]) -> tuple[str, ...]:
     """Experiment ids from a comma-separated option value."""
     return tuple(h.strip() for h in text.split(",") if h.strip()) if text else ()
+
+
 REPORT_HELP = "Folder for PNG figures (none are written without it)."
 
 
@@ -108,7 +116,9 @@ REPORT_HELP = "Folder for PNG figures (none are written without it)."
 @command
 def fit_motor_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    out: Path = typer.Option(Path(STEPS["fit-motor"].output), "-o", "--out", help="Where to write the motor constants."),
+    out: Path = typer.Option(
+        Path(STEPS["fit-motor"].output), "-o", "--out", help="Where to write the motor constants."
+    ),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -130,11 +140,13 @@ def fit_motor_cmd(
 @command
 def fit_load_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    motor: Optional[Path] = typer.Option(None, "--motor", help="motor.yaml from fit-motor (needed for "
-                                         "voltage-driven experiments, not for effort-log)."),
+    motor: Optional[Path] = typer.Option(
+        None, "--motor", help="motor.yaml from fit-motor (needed for voltage-driven experiments, not for effort-log)."
+    ),
     out: Path = typer.Option(Path(STEPS["fit-load"].output), "-o", "--out", help="Where to write the model."),
-    holdout: Optional[str] = typer.Option(None, "--holdout", help="Comma-separated experiment ids to leave "
-                                          "out of the fit and only predict."),
+    holdout: Optional[str] = typer.Option(
+        None, "--holdout", help="Comma-separated experiment ids to leave out of the fit and only predict."
+    ),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -160,14 +172,18 @@ def diagnose_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
     model: Path = typer.Option(..., "--model", help="model.yaml from fit-load (or a diagnosis.yaml)."),
     out: Path = typer.Option(Path(STEPS["diagnose"].output), "-o", "--out", help="Where to write the diagnosis."),
-    holdout: Optional[str] = typer.Option(None, "--holdout", help="Comma-separated experiment ids to hold out "
-                                          "(default: folds of experiments)."),
-    max_effects: int = typer.Option(2, "--max-effects", min=1, max=4, help="Effects to look for, one after "
-                                    "the other."),
+    holdout: Optional[str] = typer.Option(
+        None, "--holdout", help="Comma-separated experiment ids to hold out (default: folds of experiments)."
+    ),
+    max_effects: int = typer.Option(2, "--max-effects", min=1, max=4, help="Effects to look for, one after the other."),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="Address of a Dask distributed scheduler "
-                                            "(tcp://host:8786): the candidate fits run on its workers (pip install "
-                                            "'steerid[dask]'; steerid on every worker)."),
+    scheduler: Optional[str] = typer.Option(
+        None,
+        "--scheduler",
+        help="Address of a Dask distributed scheduler "
+        "(tcp://host:8786): the candidate fits run on its workers (pip install "
+        "'steerid[dask]'; steerid on every worker).",
+    ),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
     """Show what the model gets wrong on SET, name the physical cause, extend the model, measure the gain.
@@ -184,19 +200,25 @@ def diagnose_cmd(
     from .steps import diagnose_step
 
     progress = None if quiet else (lambda msg: typer.echo(f"steerid: diagnose: {msg}", err=True))
-    _echo_run(diagnose_step(set_path, model, out, _id_list(holdout), max_effects, report, progress, scheduler),
-              quiet)
+    _echo_run(diagnose_step(set_path, model, out, _id_list(holdout), max_effects, report, progress, scheduler), quiet)
 
 
 @app.command("tune-pid")
 @command
 def tune_pid_cmd(
     model: Path = typer.Option(..., "--model", help="model.yaml from fit-load, or diagnosis.yaml (extended model)."),
-    config: Optional[Path] = typer.Option(None, "--config", help="tune.yaml: scenario, controller rate and "
-                                          "profile, weights Q and R (or auto), initial gains, voltage limit."),
-    baseline: Optional[Path] = typer.Option(None, "--baseline", help="Recording set whose closed-loop "
-                                            "experiment holds the original controller."),
-    out: Path = typer.Option(Path(STEPS["tune-pid"].output), "-o", "--out", help="Where to write the gains and metrics."),
+    config: Optional[Path] = typer.Option(
+        None,
+        "--config",
+        help="tune.yaml: scenario, controller rate and "
+        "profile, weights Q and R (or auto), initial gains, voltage limit.",
+    ),
+    baseline: Optional[Path] = typer.Option(
+        None, "--baseline", help="Recording set whose closed-loop experiment holds the original controller."
+    ),
+    out: Path = typer.Option(
+        Path(STEPS["tune-pid"].output), "-o", "--out", help="Where to write the gains and metrics."
+    ),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -219,10 +241,16 @@ def tune_pid_cmd(
 @command
 def calibrate_bench_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    out: Path = typer.Option(Path(STEPS["calibrate-bench"].output), "-o", "--out", help="Where to write the calibration."),
-    pvc_threshold: float = typer.Option(0.05, "--pvc-threshold", min=0.001, max=0.9,
-                                        help="Peak detector threshold of peak value control, as a fraction of "
-                                        "a feedback sweep's amplitude."),
+    out: Path = typer.Option(
+        Path(STEPS["calibrate-bench"].output), "-o", "--out", help="Where to write the calibration."
+    ),
+    pvc_threshold: float = typer.Option(
+        0.05,
+        "--pvc-threshold",
+        min=0.001,
+        max=0.9,
+        help="Peak detector threshold of peak value control, as a fraction of a feedback sweep's amplitude.",
+    ),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -246,13 +274,22 @@ def calibrate_bench_cmd(
 @command
 def compare_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    model: Path = typer.Option(..., "--model", help="The model to judge: model.yaml (fit-load) or diagnosis.yaml "
-                               "(its extended model)."),
-    out: Path = typer.Option(Path(STEPS["compare"].output), "-o", "--out", help="Where to write compare.yaml "
-                             "(the free-run figures per experiment)."),
-    horizon_s: Optional[float] = typer.Option(None, "--horizon-s", help="Also the k-step prediction: the model "
-                                              "restarted from the measured state every H seconds (MATLAB compare "
-                                              "with a prediction horizon)."),
+    model: Path = typer.Option(
+        ..., "--model", help="The model to judge: model.yaml (fit-load) or diagnosis.yaml (its extended model)."
+    ),
+    out: Path = typer.Option(
+        Path(STEPS["compare"].output),
+        "-o",
+        "--out",
+        help="Where to write compare.yaml (the free-run figures per experiment).",
+    ),
+    horizon_s: Optional[float] = typer.Option(
+        None,
+        "--horizon-s",
+        help="Also the k-step prediction: the model "
+        "restarted from the measured state every H seconds (MATLAB compare "
+        "with a prediction horizon).",
+    ),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -268,6 +305,7 @@ def compare_cmd(
     Example:  steerid compare recordings/example --model model.yaml -o compare.yaml --report figures/
     """
     from .steps import compare_step
+
     _echo_run(compare_step(set_path, model, out, report, horizon_s), quiet)
 
 
@@ -275,11 +313,18 @@ def compare_cmd(
 @command
 def next_experiment_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    model: Path = typer.Option(..., "--model", help="The fitted model: model.yaml (fit-load) or diagnosis.yaml "
-                               "(its effects held at their values)."),
+    model: Path = typer.Option(
+        ...,
+        "--model",
+        help="The fitted model: model.yaml (fit-load) or diagnosis.yaml (its effects held at their values).",
+    ),
     budget_s: float = typer.Option(120.0, "--budget-s", help="Rig time for the new experiments, seconds."),
-    out: Path = typer.Option(Path(STEPS["next-experiment"].output), "-o", "--out",
-                             help="Where to write the plan (simulate's plan format, with its predictions)."),
+    out: Path = typer.Option(
+        Path(STEPS["next-experiment"].output),
+        "-o",
+        "--out",
+        help="Where to write the plan (simulate's plan format, with its predictions).",
+    ),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -293,24 +338,42 @@ def next_experiment_cmd(
     Example:  steerid next-experiment recordings/example --model model.yaml --budget-s 60 -o next-plan.yaml
     """
     from .steps import next_experiment_step
+
     _echo_run(next_experiment_step(set_path, model, out, budget_s, report), quiet)
 
 
 @app.command("batch")
 @command
 def batch_cmd(
-    root: Path = typer.Argument(..., metavar="DIR", help="Folder whose recording sets (every manifest.yaml below "
-                                "it) are run."),
-    config: Optional[Path] = typer.Option(None, "--config", help="batch.yaml: steps, their options, checks "
-                                          "against tolerances and reference files, per-set overrides."),
-    out: Path = typer.Option(Path("batch-out"), "-o", "--out", help="Folder of results: one sub-folder per set, "
-                             "summary.md, summary.json, junit.xml."),
-    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1, help="Sets run in parallel on this "
-                                          "machine (default: its cores, or the config's workers)."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", help="Address of a Dask distributed scheduler "
-                                            "(e.g. tcp://10.0.0.5:8786) to run the sets on its workers."),
-    force: bool = typer.Option(False, "--force", help="Rerun every set, even those whose inputs and steerid "
-                               "version did not change."),
+    root: Path = typer.Argument(
+        ..., metavar="DIR", help="Folder whose recording sets (every manifest.yaml below it) are run."
+    ),
+    config: Optional[Path] = typer.Option(
+        None,
+        "--config",
+        help="batch.yaml: steps, their options, checks against tolerances and reference files, per-set overrides.",
+    ),
+    out: Path = typer.Option(
+        Path("batch-out"),
+        "-o",
+        "--out",
+        help="Folder of results: one sub-folder per set, summary.md, summary.json, junit.xml.",
+    ),
+    workers: Optional[int] = typer.Option(
+        None,
+        "--workers",
+        "-j",
+        min=1,
+        help="Sets run in parallel on this machine (default: its cores, or the config's workers).",
+    ),
+    scheduler: Optional[str] = typer.Option(
+        None,
+        "--scheduler",
+        help="Address of a Dask distributed scheduler (e.g. tcp://10.0.0.5:8786) to run the sets on its workers.",
+    ),
+    force: bool = typer.Option(
+        False, "--force", help="Rerun every set, even those whose inputs and steerid version did not change."
+    ),
     no_figures: bool = typer.Option(False, "--no-figures", help="Write no PNG figures (batch writes them by default)."),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but problems and errors."),
 ) -> None:
@@ -336,15 +399,26 @@ def batch_cmd(
         raise SteeridError(f"{config}: batch config file does not exist")
     cfg = parse_batch_config(load_yaml(config, "batch config") if config else None, config)
     with BatchProgress(quiet) as prog:
-        summary = run_batch(root, out, cfg, workers=workers, scheduler=scheduler, force=force,
-                            report=not no_figures, progress=prog.update, started=prog.start)
+        summary = run_batch(
+            root,
+            out,
+            cfg,
+            workers=workers,
+            scheduler=scheduler,
+            force=force,
+            report=not no_figures,
+            progress=prog.update,
+            started=prog.start,
+        )
     paths = write_summaries(summary, out)
     for p in problems(summary):
         _err(p)
     c = summary["counts"]
     if not quiet:
-        typer.echo(f"{c['pass']} passed, {c['fail']} failed, {c['broken']} broken "
-                   f"({summary['cached']} unchanged, not rerun); {summary['engine']}")
+        typer.echo(
+            f"{c['pass']} passed, {c['fail']} failed, {c['broken']} broken "
+            f"({summary['cached']} unchanged, not rerun); {summary['engine']}"
+        )
         for p in paths:
             typer.echo(f"wrote {p}")
     if c["fail"] or c["broken"]:
@@ -354,10 +428,16 @@ def batch_cmd(
 @app.command("simulate")
 @command
 def simulate_cmd(
-    model: Optional[Path] = typer.Option(None, "--model", help="Model file (model.yaml schema; motor.yaml works "
-                                         "too); not needed for a plan of bench kinds only."),
-    plan: Path = typer.Option(..., "--plan", help="Plan: experiments, voltages, durations, rates, noise, seed; "
-                              "a bench block for the bench kinds."),
+    model: Optional[Path] = typer.Option(
+        None,
+        "--model",
+        help="Model file (model.yaml schema; motor.yaml works too); not needed for a plan of bench kinds only.",
+    ),
+    plan: Path = typer.Option(
+        ...,
+        "--plan",
+        help="Plan: experiments, voltages, durations, rates, noise, seed; a bench block for the bench kinds.",
+    ),
     out: Path = typer.Option(..., "-o", "--out", help="Folder to write the recording set into (replaced)."),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but errors."),
@@ -369,21 +449,28 @@ def simulate_cmd(
     from the plan's seed, so the same inputs give the same files. Bench kinds (ratio-, guidance- and
     feedback-sweep) run on the test-bench model of the plan's bench block (docs/calibrate-bench.md).
 
-    Example:  steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out recordings/example
+    Example:  steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out sim
     """
     from .steps import simulate_step
+
     _echo_run(simulate_step(model, plan, out, report), quiet)
 
 
 @app.command("import")
 @command
 def import_cmd(
-    target: Path = typer.Argument(..., metavar="MAP_OR_FILE", help="The import map (MAP.yaml), or with --list a "
-                                  "source file."),
-    out: Optional[Path] = typer.Option(None, "-o", "--out", help="Folder to write the recording set into "
-                                       "(replaced whole)."),
-    list_: bool = typer.Option(False, "--list", help="Print what the source file holds (channels as a map names "
-                               "them, unit, samples, rate, time base, first and last time) and exit."),
+    target: Path = typer.Argument(
+        ..., metavar="MAP_OR_FILE", help="The import map (MAP.yaml), or with --list a source file."
+    ),
+    out: Optional[Path] = typer.Option(
+        None, "-o", "--out", help="Folder to write the recording set into (replaced whole)."
+    ),
+    list_: bool = typer.Option(
+        False,
+        "--list",
+        help="Print what the source file holds (channels as a map names "
+        "them, unit, samples, rate, time base, first and last time) and exit.",
+    ),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but errors."),
 ) -> None:
@@ -395,12 +482,14 @@ def import_cmd(
     """
     if list_:
         from .ingest.listing import list_file
+
         for line in list_file(target):
             typer.echo(line)
         return
     if out is None:
         raise SteeridError("import: -o/--out SET_DIR is needed (or --list FILE to see what a file holds)")
     from .steps import import_step
+
     _echo_run(import_step(target, out, report), quiet)
 
 
@@ -408,6 +497,7 @@ def main() -> None:
     """The console entry point: exit 3 on a defect of steerid (docs/cli.md), with the traceback
     only under ``--debug`` (accepted anywhere on the command line)."""
     import gc
+
     # a command allocates few reference cycles and many objects (imports, numba's typing): the collector's
     # youngest generation at 50,000 objects instead of 700 (0.12 -> 0.05 s a fit-load of twelve logs)
     gc.set_threshold(50_000, 20, 20)
@@ -422,6 +512,7 @@ def main() -> None:
         # steerid's own warnings (SteeridWarning, which the Python API issues) are printed as the commands'
         # "steerid: warning:" lines
         import warnings
+
         warnings.filterwarnings("ignore")
     try:
         app()
@@ -430,10 +521,13 @@ def main() -> None:
     except Exception as exc:  # the last line of defence
         if debug:
             import traceback
+
             traceback.print_exc()
         cmd = " ".join(a for a in sys.argv[1:])
-        _err(f"internal error in 'steerid {cmd}' ({type(exc).__name__}: {exc}); please report it"
-             f"{'' if debug else ' (rerun with --debug for the traceback)'}")
+        _err(
+            f"internal error in 'steerid {cmd}' ({type(exc).__name__}: {exc}); please report it"
+            f"{'' if debug else ' (rerun with --debug for the traceback)'}"
+        )
         sys.exit(3)
     finally:
         # what the run leaves alive (numba's typing registries, the data) is freed with the process: kept out of

@@ -28,6 +28,7 @@ BATCH_CONFIG = "configs/batch.yaml"
 def _outputs() -> dict[str, str]:
     """Each step's output file, from the one table of steps (steerid/steps.py) the CLI and batch use."""
     from .steps import STEPS
+
     return {name: step.output for name, step in STEPS.items()}
 
 
@@ -62,10 +63,15 @@ def _versus(values: dict[str, str], numbers: dict[str, float], truth) -> str:
 
 
 # the run's pages in pipeline order (motor -> load -> diagnosis -> next experiment -> tuning -> bench -> batch)
-RUN_PAGES = [("fit-motor and fit-load", "figures/index.html"), ("diagnose", "figures/diagnose/index.html"),
-             ("diagnose without the current limit", "figures/diagnose-without-limit/index.html"),
-             ("next-experiment", "figures/next/index.html"), ("tune-pid", "figures/tune/index.html"),
-             ("calibrate-bench", "figures/bench/index.html"), ("batch", "batch/index.html")]
+RUN_PAGES = [
+    ("fit-motor and fit-load", "figures/index.html"),
+    ("diagnose", "figures/diagnose/index.html"),
+    ("diagnose without the current limit", "figures/diagnose-without-limit/index.html"),
+    ("next-experiment", "figures/next/index.html"),
+    ("tune-pid", "figures/tune/index.html"),
+    ("calibrate-bench", "figures/bench/index.html"),
+    ("batch", "batch/index.html"),
+]
 
 
 def main(argv: list[str]) -> int:
@@ -84,68 +90,112 @@ def main(argv: list[str]) -> int:
     truth = None
     if Path(EXAMPLE_MODEL).exists():
         from .io.models import read_model
+
         truth = read_model(EXAMPLE_MODEL)
 
     # 1. simulate: the shipped set is exactly what its documented model and plan give
     if Path(EXAMPLE_MODEL).exists() and Path(EXAMPLE_PLAN).exists():
-        rc, dt = _run(["simulate", "--model", EXAMPLE_MODEL, "--plan", EXAMPLE_PLAN,
-                             "--out", str(out / "regenerated"), "-q"])
+        rc, dt = _run(
+            ["simulate", "--model", EXAMPLE_MODEL, "--plan", EXAMPLE_PLAN, "--out", str(out / "regenerated"), "-q"]
+        )
         same = rc == 0 and _same_tree(set_dir, out / "regenerated")
         diff = set_differences(set_dir, out / "regenerated") if rc == 0 and not same else []
         failures += rc != 0
-        print(f"[simulate]  {dt:5.1f} s  regenerated the example from {EXAMPLE_MODEL}: "
-              + ("byte-identical to the shipped set" if same else
-                 "the shipped set within this CPU's rounding (one count, 1e-6)" if rc == 0 and not diff else
-                 "DIFFERS from the shipped set" + (f" ({diff[0]})" if diff else "")))
+        print(
+            f"[simulate]  {dt:5.1f} s  regenerated the example from {EXAMPLE_MODEL}: "
+            + (
+                "byte-identical to the shipped set"
+                if same
+                else "the shipped set within this CPU's rounding (one count, 1e-6)"
+                if rc == 0 and not diff
+                else "DIFFERS from the shipped set" + (f" ({diff[0]})" if diff else "")
+            )
+        )
 
     # 2. fit-motor
-    rc, dt = _run(["fit-motor", str(set_dir), "-o", str(out / OUT["fit-motor"]), "--report", str(out / "figures"),
-                         "-q"])
+    rc, dt = _run(
+        ["fit-motor", str(set_dir), "-o", str(out / OUT["fit-motor"]), "--report", str(out / "figures"), "-q"]
+    )
     failures += rc != 0
     if rc == 0:
         doc = parse((out / OUT["fit-motor"]).read_text())
         m = {k: doc["motor"][k]["value"] for k in ("K", "kg", "kt", "b", "Tcf", "tau", "Jm")}
-        print(f"[fit-motor] {dt:5.1f} s  "
-              + _versus({k: f"{v:.4g}" for k, v in m.items()}, m, truth.motor if truth else None))
+        print(
+            f"[fit-motor] {dt:5.1f} s  "
+            + _versus({k: f"{v:.4g}" for k, v in m.items()}, m, truth.motor if truth else None)
+        )
         lim = doc.get("drive", {}).get("current_limit")
         if lim:
             print(f"            drive current limit found: {lim['value']:.3g} A")
         failed = [c["name"] for c in doc.get("checks", []) if not c["passed"]]
-        print(f"            checks: {len(doc['checks']) - len(failed)}/{len(doc['checks'])} passed"
-              + (f" (failed: {', '.join(failed)})" if failed else ""))
+        print(
+            f"            checks: {len(doc['checks']) - len(failed)}/{len(doc['checks'])} passed"
+            + (f" (failed: {', '.join(failed)})" if failed else "")
+        )
         print(f"            figures in {out / 'figures'}/")
     else:
         print(f"[fit-motor] FAILED (exit {rc})")
         return 1
 
     # 3. fit-load with the motor constants just found
-    rc, dt = _run(["fit-load", str(set_dir), "--motor", str(out / OUT["fit-motor"]), "-o", str(out / OUT["fit-load"]),
-                   "--report", str(out / "figures"), "-q"])
+    rc, dt = _run(
+        [
+            "fit-load",
+            str(set_dir),
+            "--motor",
+            str(out / OUT["fit-motor"]),
+            "-o",
+            str(out / OUT["fit-load"]),
+            "--report",
+            str(out / "figures"),
+            "-q",
+        ]
+    )
     failures += rc != 0
     if rc == 0:
         doc = parse((out / OUT["fit-load"]).read_text())
         load = doc["load"]
         vals = {k: load[k]["value"] for k in ("J", "b", "Tc")}
-        print(f"[fit-load]  {dt:5.1f} s  column side: "
-              + _versus({k: f"{v:.4g} +- {load[k]['std']:.2g}" for k, v in vals.items()}, vals,
-                        truth.load if truth else None))
+        print(
+            f"[fit-load]  {dt:5.1f} s  column side: "
+            + _versus(
+                {k: f"{v:.4g} +- {load[k]['std']:.2g}" for k, v in vals.items()}, vals, truth.load if truth else None
+            )
+        )
         exps = doc["fit"]["experiments"]
         fitted = [e for e in exps if e["role"] == "fit"]
-        print(f"            fit % (MATLAB compare) on {len(fitted)} fitted experiments: "
-              f"{min(e['fit_pct'] for e in fitted):.2f} .. {max(e['fit_pct'] for e in fitted):.2f}; "
-              f"held out ({doc['fit']['holdout']['method']}): median {doc['fit']['holdout'].get('median_fit_pct', float('nan')):.2f}")
+        print(
+            f"            fit % (MATLAB compare) on {len(fitted)} fitted experiments: "
+            f"{min(e['fit_pct'] for e in fitted):.2f} .. {max(e['fit_pct'] for e in fitted):.2f}; "
+            f"held out ({doc['fit']['holdout']['method']}): "
+            f"median {doc['fit']['holdout'].get('median_fit_pct', float('nan')):.2f}"
+        )
         for e in exps:
             if e["role"] == "validation":
                 print(f"            {e['id']}: controller replayed, fit {e['fit_pct']:.2f} %")
         for b in doc.get("breakaway", []):
-            print(f"            loaded break-away {b['id']}: Tc {b['Tc']['value']:.4g} N m (fitted {load['Tc']['value']:.4g})")
+            print(
+                f"            loaded break-away {b['id']}: Tc {b['Tc']['value']:.4g} N m "
+                f"(fitted {load['Tc']['value']:.4g})"
+            )
     else:
         print(f"[fit-load]  FAILED (exit {rc})")
         return 1
 
     # 4. diagnose the fitted model, then the G-CART story: a motor file that does not know the drive's limit
-    rc, dt = _run(["diagnose", str(set_dir), "--model", str(out / OUT["fit-load"]), "-o", str(out / OUT["diagnose"]),
-                   "--report", str(out / "figures" / "diagnose"), "-q"])
+    rc, dt = _run(
+        [
+            "diagnose",
+            str(set_dir),
+            "--model",
+            str(out / OUT["fit-load"]),
+            "-o",
+            str(out / OUT["diagnose"]),
+            "--report",
+            str(out / "figures" / "diagnose"),
+            "-q",
+        ]
+    )
     failures += rc != 0
     if rc == 0:
         diag = parse((out / OUT["diagnose"]).read_text())["diagnosis"]
@@ -154,11 +204,30 @@ def main(argv: list[str]) -> int:
     if plain.get("extensions"):
         plain["extensions"] = []
         (out / "motor-without-limit.yaml").write_text(dump(plain))
-        rc1, dt1 = _run(["fit-load", str(set_dir), "--motor", str(out / "motor-without-limit.yaml"),
-                         "-o", str(out / "model-without-limit.yaml"), "-q"])
-        rc2, dt2 = _run(["diagnose", str(set_dir), "--model", str(out / "model-without-limit.yaml"),
-                         "-o", str(out / "diagnosis-without-limit.yaml"),
-                         "--report", str(out / "figures" / "diagnose-without-limit"), "-q"])
+        rc1, dt1 = _run(
+            [
+                "fit-load",
+                str(set_dir),
+                "--motor",
+                str(out / "motor-without-limit.yaml"),
+                "-o",
+                str(out / "model-without-limit.yaml"),
+                "-q",
+            ]
+        )
+        rc2, dt2 = _run(
+            [
+                "diagnose",
+                str(set_dir),
+                "--model",
+                str(out / "model-without-limit.yaml"),
+                "-o",
+                str(out / "diagnosis-without-limit.yaml"),
+                "--report",
+                str(out / "figures" / "diagnose-without-limit"),
+                "-q",
+            ]
+        )
         failures += (rc1 != 0) + (rc2 != 0)
         if rc1 == 0 and rc2 == 0:
             doc = parse((out / "diagnosis-without-limit.yaml").read_text())["diagnosis"]
@@ -167,27 +236,48 @@ def main(argv: list[str]) -> int:
             print(f"            {doc['verdict']}")
             print(f"            {doc['cause']}: {par}  (figures in {out / 'figures' / 'diagnose-without-limit'}/)")
     # 5. tune-pid on the diagnosed model, against the original controller of the closed-loop log
-    rc, dt = _run(["tune-pid", "--model", str(out / OUT["diagnose"]), "--baseline", str(set_dir),
-                   "-o", str(out / OUT["tune-pid"]), "--report", str(out / "figures" / "tune"), "-q"])
+    rc, dt = _run(
+        [
+            "tune-pid",
+            "--model",
+            str(out / OUT["diagnose"]),
+            "--baseline",
+            str(set_dir),
+            "-o",
+            str(out / OUT["tune-pid"]),
+            "--report",
+            str(out / "figures" / "tune"),
+            "-q",
+        ]
+    )
     failures += rc != 0
     if rc == 0:
         doc = parse((out / OUT["tune-pid"]).read_text())
         p, m, b = doc["pid"], doc["metrics"], doc.get("baseline", {})
-        print(f"[tune-pid]  {dt:5.1f} s  kp {p['kp']:.3g}, ki {p['ki']:.3g}, kd {p['kd']:.3g} at {p['rate_hz']:g} Hz "
-              f"(R = {doc['weights']['R']:.3g}) on the recorded moves")
+        print(
+            f"[tune-pid]  {dt:5.1f} s  kp {p['kp']:.3g}, ki {p['ki']:.3g}, kd {p['kd']:.3g} at {p['rate_hz']:g} Hz "
+            f"(R = {doc['weights']['R']:.3g}) on the recorded moves"
+        )
         mg, bm = doc["margins"], b.get("margins", {})
-        print(f"            margins {mg['gain_margin_dB']:.3g} dB, {mg['phase_margin_deg']:.3g} deg, Ms "
-              f"{mg['peak_sensitivity']:.3g} (original {bm.get('gain_margin_dB', float('nan')):.3g} dB, "
-              f"{bm.get('phase_margin_deg', float('nan')):.3g} deg, Ms {bm.get('peak_sensitivity', float('nan')):.3g})")
-        print(f"            overshoot {m['overshoot_pct']:.3g} % (original {b.get('overshoot_pct', float('nan')):.3g} %), "
-              f"final error {m['steady_state_error_rad']:.3g} rad (original "
-              f"{b.get('steady_state_error_rad', float('nan')):.3g} rad; "
-              f"{'within' if m['within_tolerance'] else 'NOT within'} the {m['steady_state_tolerance_rad']:.2g} rad "
-              f"tolerance), peak {m['peak_voltage_V']:.3g} V (demand {m['peak_demand_V']:.3g} V)")
+        print(
+            f"            margins {mg['gain_margin_dB']:.3g} dB, {mg['phase_margin_deg']:.3g} deg, Ms "
+            f"{mg['peak_sensitivity']:.3g} (original {bm.get('gain_margin_dB', float('nan')):.3g} dB, "
+            f"{bm.get('phase_margin_deg', float('nan')):.3g} deg, Ms {bm.get('peak_sensitivity', float('nan')):.3g})"
+        )
+        print(
+            f"            overshoot {m['overshoot_pct']:.3g} % "
+            f"(original {b.get('overshoot_pct', float('nan')):.3g} %), "
+            f"final error {m['steady_state_error_rad']:.3g} rad (original "
+            f"{b.get('steady_state_error_rad', float('nan')):.3g} rad; "
+            f"{'within' if m['within_tolerance'] else 'NOT within'} the {m['steady_state_tolerance_rad']:.2g} rad "
+            f"tolerance), peak {m['peak_voltage_V']:.3g} V (demand {m['peak_demand_V']:.3g} V)"
+        )
         rob = doc["robustness"]
-        print(f"            stable on {sum(r['stable'] for r in rob)}/{len(rob)} plants, meets the constraints on "
-              f"{sum(r['meets_constraints'] for r in rob)}/{len(rob)}; the model replays the original "
-              f"loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %")
+        print(
+            f"            stable on {sum(r['stable'] for r in rob)}/{len(rob)} plants, meets the constraints on "
+            f"{sum(r['meets_constraints'] for r in rob)}/{len(rob)}; the model replays the original "
+            f"loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %"
+        )
     else:
         print(f"[tune-pid]  FAILED (exit {rc})")
     failures += _next(set_dir, out)
@@ -209,29 +299,48 @@ def _batch(out: Path) -> int:
         print(f"[batch]     FAILED (exit {rc}, no summary)")
         return 1
     c = doc["counts"]
-    print(f"[batch]     {dt:5.1f} s  every set below recordings/ against {BATCH_CONFIG}: {c['pass']} passed, "
-          f"{c['fail']} failed, {c['broken']} broken ({doc['engine']})")
+    print(
+        f"[batch]     {dt:5.1f} s  every set below recordings/ against {BATCH_CONFIG}: {c['pass']} passed, "
+        f"{c['fail']} failed, {c['broken']} broken ({doc['engine']})"
+    )
     for s in doc["sets"]:
         steps = ", ".join(f"{st['step']} {st['status']}" for st in s["result"].get("steps", []))
         ok = sum(x["passed"] for x in s["checks"])
         print(f"            {s['name']}: {s['status']} ({steps}; checks {ok}/{len(s['checks'])})")
-    print(f"            summaries: {out / 'batch' / 'summary.md'}, summary.json, junit.xml, index.html (the design "
-          "review over the sets)")
+    print(
+        f"            summaries: {out / 'batch' / 'summary.md'}, summary.json, junit.xml, index.html (the design "
+        "review over the sets)"
+    )
     return 0 if rc == 0 else 1
 
 
 def _next(set_dir: Path, out: Path) -> int:
     """next-experiment on the fitted load: the open-loop steps to record next and the std they would bring."""
-    rc, dt = _run(["next-experiment", str(set_dir), "--model", str(out / OUT["fit-load"]), "--budget-s", "60",
-                   "-o", str(out / OUT["next-experiment"]), "--report", str(out / "figures" / "next"), "-q"])
+    rc, dt = _run(
+        [
+            "next-experiment",
+            str(set_dir),
+            "--model",
+            str(out / OUT["fit-load"]),
+            "--budget-s",
+            "60",
+            "-o",
+            str(out / OUT["next-experiment"]),
+            "--report",
+            str(out / "figures" / "next"),
+            "-q",
+        ]
+    )
     if rc != 0:
         print(f"[next-experiment]  FAILED (exit {rc})")
         return 1
     doc = parse((out / OUT["next-experiment"]).read_text())
     pred = doc["prediction"]["parameters"]
-    print(f"[next-exp]  {dt:5.1f} s  {len(doc['experiments'])} open-loop steps, {doc['used_s']:.3g} of "
-          f"{doc['budget_s']:g} s: " + ", ".join(f"{k} std {v['std_now']:.3g} -> {v['std_after']:.3g}"
-                                               for k, v in pred.items()))
+    print(
+        f"[next-exp]  {dt:5.1f} s  {len(doc['experiments'])} open-loop steps, {doc['used_s']:.3g} of "
+        f"{doc['budget_s']:g} s: "
+        + ", ".join(f"{k} std {v['std_now']:.3g} -> {v['std_after']:.3g}" for k, v in pred.items())
+    )
     return 0
 
 
@@ -245,10 +354,21 @@ def _bench(out: Path) -> int:
         rc, dt = _run(["simulate", "--plan", BENCH_PLAN, "--out", str(out / "bench-regenerated"), "-q"])
         same = rc == 0 and _same_tree(bench_set, out / "bench-regenerated")
         failures += rc != 0
-        print(f"[simulate]  {dt:5.1f} s  regenerated the bench example from {BENCH_PLAN}: "
-              f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}")
-    rc, dt = _run(["calibrate-bench", str(bench_set), "-o", str(out / OUT["calibrate-bench"]),
-                   "--report", str(out / "figures" / "bench"), "-q"])
+        print(
+            f"[simulate]  {dt:5.1f} s  regenerated the bench example from {BENCH_PLAN}: "
+            f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}"
+        )
+    rc, dt = _run(
+        [
+            "calibrate-bench",
+            str(bench_set),
+            "-o",
+            str(out / OUT["calibrate-bench"]),
+            "--report",
+            str(out / "figures" / "bench"),
+            "-q",
+        ]
+    )
     failures += rc != 0
     if rc != 0:
         print(f"[calibrate-bench] FAILED (exit {rc})")
@@ -256,17 +376,26 @@ def _bench(out: Path) -> int:
     doc = parse((out / OUT["calibrate-bench"]).read_text())
     ic, dc = doc["inertia_compensation"], doc["delay_compensation"]
     im, dm = ic["from_model"], dc["from_model"]
-    print(f"[calibrate-bench] {dt:5.1f} s  on {bench_set}: inertia compensation {ic['mass_kg']:.1f} kg "
-          f"(between the sweeps' grid points; bench model from one uncompensated sweep "
-          f"{im['mass_kg']:.1f} +- {im['std_kg']:.1f} kg)")
-    print(f"            delay compensation {dc['delay_ms']:.2f} ms (model {dm['delay_ms']:.2f} +- {dm['std_ms']:.2f} ms); "
-          f"DCvar {dc['table'][0]['delay_ms']:.2f} ms at 0.5 Hz .. {dc['table'][-1]['delay_ms']:.2f} ms at 4.5 Hz")
-    print(f"            IC cuts the stiffness error by {im['reduction_pct']:.1f} %, IC + DC the phase error by "
-          f"{dm['reduction_pct']:.1f} % (bench model)")
+    print(
+        f"[calibrate-bench] {dt:5.1f} s  on {bench_set}: inertia compensation {ic['mass_kg']:.1f} kg "
+        f"(between the sweeps' grid points; bench model from one uncompensated sweep "
+        f"{im['mass_kg']:.1f} +- {im['std_kg']:.1f} kg)"
+    )
+    print(
+        f"            delay compensation {dc['delay_ms']:.2f} ms "
+        f"(model {dm['delay_ms']:.2f} +- {dm['std_ms']:.2f} ms); "
+        f"DCvar {dc['table'][0]['delay_ms']:.2f} ms at 0.5 Hz .. {dc['table'][-1]['delay_ms']:.2f} ms at 4.5 Hz"
+    )
+    print(
+        f"            IC cuts the stiffness error by {im['reduction_pct']:.1f} %, IC + DC the phase error by "
+        f"{dm['reduction_pct']:.1f} % (bench model)"
+    )
     for fb in doc["feedback_sweeps"]:
-        print(f"            {fb['id']}: amplitude deviation {fb['measured']['mean_pct']:.1f} % measured, "
-              f"{fb['simulated_with_pvc']['mean_pct']:.1f} % (max {fb['simulated_with_pvc']['max_pct']:.1f} %) "
-              f"with peak value control on the fitted bench")
+        print(
+            f"            {fb['id']}: amplitude deviation {fb['measured']['mean_pct']:.1f} % measured, "
+            f"{fb['simulated_with_pvc']['mean_pct']:.1f} % (max {fb['simulated_with_pvc']['max_pct']:.1f} %) "
+            f"with peak value control on the fitted bench"
+        )
     print(f"            tables in {out / 'figures' / 'bench' / 'bench-tables.md'}")
     return failures
 

@@ -14,7 +14,9 @@ def lazy(module: str, name: str) -> Callable:
     >>> f(3.0, 4.0)
     5.0
     """
+
     def call(*args, **kwargs):
         return getattr(import_module(module), name)(*args, **kwargs)
+
     call.__name__ = call.__qualname__ = name
     return call

@@ -17,7 +17,7 @@ import math
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any, Callable, Generic, TypeVar
 
 from .errors import InputError, NoAnswerError
 from .core.recording import KINDS
@@ -27,8 +27,8 @@ if TYPE_CHECKING:
     from .models.params import Model
 
 
-REPR_LINES = 8          # summary lines a result's repr shows
-REPR_FIGURES = 40      # a notebook's table of figures shows at most these
+REPR_LINES = 8  # summary lines a result's repr shows
+REPR_FIGURES = 40  # a notebook's table of figures shows at most these
 
 
 def kinds_of(group: str) -> tuple[str, ...]:
@@ -76,16 +76,28 @@ class StepSpec:
     columns: tuple[tuple[str, str, str], ...] = ()
     batch: bool = True
 
-    def result(self, value: Any, document: dict, lines, warnings=(), header: str = "",
-               draw: Callable[[Path], list] | None = None, exit_code: int = 0) -> "Result":
+    def result(
+        self,
+        value: Any,
+        document: dict,
+        lines,
+        warnings=(),
+        header: str = "",
+        draw: Callable[[Path], list] | None = None,
+        exit_code: int = 0,
+    ) -> "Result":
         """This step's :class:`Result` (its answer keys checked)."""
-        return Result(self.name, value, document, tuple(lines), tuple(warnings), header, draw, exit_code,
-                      self.answer_keys)
+        return Result(
+            self.name, value, document, tuple(lines), tuple(warnings), header, draw, exit_code, self.answer_keys
+        )
+
+
+T = TypeVar("T")  # the step's own result class (MotorFit, LoadFit, Diagnosis, Tuning, ...)
 
 
 @dataclass(frozen=True, eq=False)
-class Result:
-    """What one step computed.
+class Result(Generic[T]):
+    """What one step computed: ``Result[LoadFit]`` is fit-load's, its ``value`` a :class:`~steerid.load.fit.LoadFit`.
 
     Attributes
     ----------
@@ -110,14 +122,14 @@ class Result:
     """
 
     step: str
-    value: Any
+    value: T
     document: dict
     lines: tuple[str, ...]
     warnings: tuple[str, ...] = ()
     header: str = ""
     draw: Callable[[Path], list] | None = None
-    exit_code: int = 0                      # 1: written, but the data allow no answer (diagnose: unexplained)
-    answer_keys: tuple[str, ...] = field(default=(), repr=False)   # the step's (StepSpec.answer_keys)
+    exit_code: int = 0  # 1: written, but the data allow no answer (diagnose: unexplained)
+    answer_keys: tuple[str, ...] = field(default=(), repr=False)  # the step's (StepSpec.answer_keys)
 
     def __post_init__(self):
         # the keys scripts read (docs/cli.md) are never written as null for a number that is not finite
@@ -128,8 +140,9 @@ class Result:
             if isinstance(node, dict) and "value" in node:
                 node = node["value"]
             if node is not None and not (isinstance(node, (int, float)) and math.isfinite(node)):
-                raise NoAnswerError(f"{self.step}: {path} came out as {node!r}, not a finite number: the data "
-                                    "do not determine it")
+                raise NoAnswerError(
+                    f"{self.step}: {path} came out as {node!r}, not a finite number: the data do not determine it"
+                )
 
     def summary(self) -> str:
         """The lines the command prints."""
@@ -151,12 +164,16 @@ class Result:
         ``plot(folder)``, the old spelling of ``save(folder)``, still writes them (with a DeprecationWarning).
         """
         if folder is not None:
-            warnings.warn("Result.plot(folder) writes the figures: call Result.save(folder); plot() returns them",
-                          DeprecationWarning, stacklevel=2)
+            warnings.warn(
+                "Result.plot(folder) writes the figures: call Result.save(folder); plot() returns them",
+                DeprecationWarning,
+                stacklevel=2,
+            )
             return self.save(folder)
         if self.draw is None:
             raise InputError(f"{self.step}: draws no figures")
         from .io.figures import collecting
+
         with collecting() as figs:
             self.draw(Path(f"<{self.step} figures>"))
         return [fig for _, fig in figs]
@@ -168,14 +185,16 @@ class Result:
             raise InputError(f"{self.step}: draws no figures")
         paths = list(self.draw(Path(folder)))
         from .io.report import write_report_page
+
         write_report_page(folder, self.step, self.header, self.lines, self.warnings, paths)
         return paths
 
     def __repr__(self) -> str:
         head = f"<steerid {self.step} result" + (f", exit {self.exit_code}" if self.exit_code else "") + ">"
         lines = [ln for part in self.lines for ln in str(part).splitlines()]
-        body = lines[:REPR_LINES] + ([f"... ({len(lines) - REPR_LINES} more lines: .summary())"]
-                                     if len(lines) > REPR_LINES else [])
+        body = lines[:REPR_LINES] + (
+            [f"... ({len(lines) - REPR_LINES} more lines: .summary())"] if len(lines) > REPR_LINES else []
+        )
         warn = [f"warning: {w}" for w in self.warnings[:2]]
         if len(self.warnings) > 2:
             warn.append(f"... {len(self.warnings) - 2} more warnings: .warnings")
@@ -190,11 +209,18 @@ class Result:
             if isinstance(node, dict):
                 if "value" in node and "unit" in node and isinstance(node["value"], (int, float)):
                     std = node.get("std")
-                    out.append((path, float(node["value"]), float(std) if isinstance(std, (int, float)) else None,
-                                str(node["unit"])))
+                    out.append(
+                        (
+                            path,
+                            float(node["value"]),
+                            float(std) if isinstance(std, (int, float)) else None,
+                            str(node["unit"]),
+                        )
+                    )
                     return
                 for k, v in node.items():
                     walk(v, f"{path}.{k}" if path else str(k))
+
         walk(self.document, "")
         return out
 
@@ -202,16 +228,25 @@ class Result:
         """A notebook's view of a result: its figures as a value / std / unit table, the summary as printed (its
         alignment kept) and the warnings."""
         figs = self.figures()[:REPR_FIGURES]
-        rows = "".join(f"<tr><td style='text-align:left'>{html.escape(k)}</td><td>{v:.6g}</td>"
-                       f"<td>{'' if s is None else f'{s:.3g}'}</td><td style='text-align:left'>{html.escape(u)}</td>"
-                       "</tr>" for k, v, s, u in figs)
-        table = ("<table><tr><th>figure</th><th>value</th><th>std</th><th>unit</th></tr>" + rows + "</table>"
-                 if figs else "")
+        rows = "".join(
+            f"<tr><td style='text-align:left'>{html.escape(k)}</td><td>{v:.6g}</td>"
+            f"<td>{'' if s is None else f'{s:.3g}'}</td><td style='text-align:left'>{html.escape(u)}</td>"
+            "</tr>"
+            for k, v, s, u in figs
+        )
+        table = (
+            "<table><tr><th>figure</th><th>value</th><th>std</th><th>unit</th></tr>" + rows + "</table>" if figs else ""
+        )
         text = html.escape("\n".join(ln for part in self.lines for ln in str(part).splitlines()))
         warn = "".join(f"<li>{html.escape(w)}</li>" for w in self.warnings)
-        return (f"<div><b>steerid {html.escape(self.step)}</b>"
-                + (f" (exit {self.exit_code})" if self.exit_code else "")
-                + table + f"<pre>{text}</pre>" + (f"<p>Warnings:</p><ul>{warn}</ul>" if warn else "") + "</div>")
+        return (
+            f"<div><b>steerid {html.escape(self.step)}</b>"
+            + (f" (exit {self.exit_code})" if self.exit_code else "")
+            + table
+            + f"<pre>{text}</pre>"
+            + (f"<p>Warnings:</p><ul>{warn}</ul>" if warn else "")
+            + "</div>"
+        )
 
     @property
     def model(self) -> Model:
@@ -220,6 +255,7 @@ class Result:
         if self.step == "diagnose":
             doc = doc["model"]
         from .io.models import model_from_doc
+
         return model_from_doc(doc, Path(f"<{self.step} result>"))
 
     def as_read(self) -> dict:

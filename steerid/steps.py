@@ -21,15 +21,16 @@ class StepRun:
     figures: list[Path] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     lines: list[str] = field(default_factory=list)
-    exit_code: int = 0          # 1: the output is written but says the data allow no answer
-    error: str = ""             # why, when exit_code is not 0
-    wrote: str = ""             # what the "wrote ..." line says, when more than ``out``
+    exit_code: int = 0  # 1: the output is written but says the data allow no answer
+    error: str = ""  # why, when exit_code is not 0
+    wrote: str = ""  # what the "wrote ..." line says, when more than ``out``
 
 
 def _claim(out: Path, report: Path | None, *inputs, folder: bool = False) -> None:
     """Refuse, before any computation, outputs that would overwrite an input or someone else's files
     (``folder``: ``out`` is a set's folder, not a file)."""
     from .io.outputs import claim_dir, claim_file
+
     (claim_dir if folder else claim_file)(out, inputs)
     if report is not None:
         _claim_report(report, *inputs)
@@ -38,6 +39,7 @@ def _claim(out: Path, report: Path | None, *inputs, folder: bool = False) -> Non
 def _claim_report(report: Path, *inputs) -> None:
     """Claim and mark the ``--report`` folder against ``inputs``."""
     from .io.outputs import claim_dir, mark
+
     mark(claim_dir(report, inputs, option="--report"))
 
 
@@ -45,8 +47,9 @@ def _written(r, out: Path, report: Path | None, rset=None) -> StepRun:
     """Write a step's result where the command writes it: the YAML, then the figures; the reader's warnings on
     ``rset`` (unknown keys) before the step's own."""
     r.to_yaml(out)
-    run = StepRun(Path(out), warnings=list(rset.warnings if rset is not None else ()) + list(r.warnings),
-                  lines=list(r.lines))
+    run = StepRun(
+        Path(out), warnings=list(rset.warnings if rset is not None else ()) + list(r.warnings), lines=list(r.lines)
+    )
     if report is not None:
         run.figures = r.save(report)
     return run
@@ -55,21 +58,25 @@ def _written(r, out: Path, report: Path | None, rset=None) -> StepRun:
 def _read(set_path: Path):
     """The set at ``set_path`` (its warnings go into the step's, not as Python warnings)."""
     from .io.recordings import read_set
+
     return read_set(set_path)
 
 
 def fit_motor_step(set_path: Path, out: Path, report: Path | None = None) -> StepRun:
     """``steerid fit-motor``: claim the outputs, fit, write motor.yaml (and figures)."""
     from . import api
+
     _claim(out, report, set_path)
     rset = _read(set_path)
     return _written(api.fit_motor(rset), out, report, rset)
 
 
-def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[str, ...] = (),
-                  report: Path | None = None) -> StepRun:
+def fit_load_step(
+    set_path: Path, motor: Path | None, out: Path, holdout: tuple[str, ...] = (), report: Path | None = None
+) -> StepRun:
     """``steerid fit-load``: claim the outputs, fit, write model.yaml (and figures)."""
     from . import api
+
     motor = Path(motor) if motor is not None else None
     _claim(out, report, set_path, motor)
     rset = _read(set_path)
@@ -77,16 +84,26 @@ def fit_load_step(set_path: Path, motor: Path | None, out: Path, holdout: tuple[
     run = _written(r, out, report, rset)
     if r.exit_code:
         run.exit_code = 1
-        run.error = (f"{rset.manifest}: the load fit is no answer: {'; '.join(r.value.no_answer)}; see {out} "
-                     "(steerid diagnose may name what the model lacks)")
+        run.error = (
+            f"{rset.manifest}: the load fit is no answer: {'; '.join(r.value.no_answer)}; see {out} "
+            "(steerid diagnose may name what the model lacks)"
+        )
     return run
 
 
-def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ...] = (), max_effects: int = 2,
-                  report: Path | None = None, progress: Callable[[str], None] | None = None,
-                  scheduler: str | None = None) -> StepRun:
+def diagnose_step(
+    set_path: Path,
+    model: Path,
+    out: Path,
+    holdout: tuple[str, ...] = (),
+    max_effects: int = 2,
+    report: Path | None = None,
+    progress: Callable[[str], None] | None = None,
+    scheduler: str | None = None,
+) -> StepRun:
     """``steerid diagnose``: claim the outputs, diagnose, write diagnosis.yaml (and figures); exit 1 for unexplained."""
     from . import api
+
     _claim(out, report, set_path, model)
     rset = _read(set_path)
     r = api.diagnose(rset, Path(model), holdout, max_effects, progress, scheduler)
@@ -94,44 +111,53 @@ def diagnose_step(set_path: Path, model: Path, out: Path, holdout: tuple[str, ..
     if r.exit_code:
         d = r.value
         run.exit_code = 1
-        what = (f"partly explained by {' + '.join(d.effects)} ({d.improvement_pct:.1f} % of the held-out error "
-                "removed)" if d.explained == "partly" else "no known effect explains what the base model gets wrong")
+        what = (
+            f"partly explained by {' + '.join(d.effects)} ({d.improvement_pct:.1f} % of the held-out error removed)"
+            if d.explained == "partly"
+            else "no known effect explains what the base model gets wrong"
+        )
         left = d.adequacy.text() if d.adequacy is not None else ""
         run.error = f"{rset.manifest}: the model is not adequate: {what}; what remains: {left}; see {out}"
     return run
 
 
-def tune_pid_step(model: Path, out: Path, config: Path | None = None, baseline: Path | None = None,
-                  report: Path | None = None) -> StepRun:
+def tune_pid_step(
+    model: Path, out: Path, config: Path | None = None, baseline: Path | None = None, report: Path | None = None
+) -> StepRun:
     """``steerid tune-pid``: claim the outputs, tune, write pid.yaml (and figures)."""
     from . import api
+
     _claim(out, report, model, config, baseline)
     return _written(api.tune_pid(Path(model), Path(baseline) if baseline is not None else None, config), out, report)
 
 
-def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05,
-                         report: Path | None = None) -> StepRun:
+def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05, report: Path | None = None) -> StepRun:
     """``steerid calibrate-bench``: claim the outputs, calibrate, write bench.yaml (and figures)."""
     from . import api
+
     _claim(out, report, set_path)
     rset = _read(set_path)
     return _written(api.calibrate_bench(rset, pvc_threshold), out, report, rset)
 
 
-def compare_step(set_path: Path, model: Path, out: Path, report: Path | None = None,
-                 horizon_s: float | None = None) -> StepRun:
+def compare_step(
+    set_path: Path, model: Path, out: Path, report: Path | None = None, horizon_s: float | None = None
+) -> StepRun:
     """``steerid compare``: claim the outputs, run the free run (and the k-step prediction), write compare.yaml
     (and figures)."""
     from . import api
+
     _claim(out, report, set_path, model)
     rset = _read(set_path)
     return _written(api.compare(rset, Path(model), horizon_s), out, report, rset)
 
 
-def next_experiment_step(set_path: Path, model: Path, out: Path, budget_s: float = 120.0,
-                         report: Path | None = None) -> StepRun:
+def next_experiment_step(
+    set_path: Path, model: Path, out: Path, budget_s: float = 120.0, report: Path | None = None
+) -> StepRun:
     """``steerid next-experiment``: claim the outputs, plan, write next-plan.yaml (and figures)."""
     from . import api
+
     _claim(out, report, set_path, model)
     rset = _read(set_path)
     return _written(api.next_experiment(rset, Path(model), budget_s), out, report, rset)
@@ -147,26 +173,34 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
     from .io.writeset import write_set
     from .simulation.command import run
     from .version import __version__
+
     _claim(out, report, model, plan, folder=True)
     m = read_model(model) if model is not None else None
     doc = load_yaml(plan, "plan") if plan.is_file() else None
     if doc is None:
         raise SteeridError(f"{plan}: plan file does not exist or is empty")
-    with exclusive(out.parent, out):     # a second writer of the same folder is refused while this one runs
+    with exclusive(out.parent, out):  # a second writer of the same folder is refused while this one runs
         sim = run(m, doc, str(plan))
         source = f"{model.name} and {plan.name}" if model is not None else plan.name
-        write_set(sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan],
-                  lock=False)
-    written = read_set(out)           # what was written must read back through the reader
+        write_set(
+            sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan], lock=False
+        )
+    written = read_set(out)  # what was written must read back through the reader
     done = StepRun(Path(out), wrote=f"{_experiments(len(sim.experiments))} to {out}")
     if report is not None:
         from .io.report import write_report_page
         from .io.setfigures import signal_figures
+
         done.figures = signal_figures(written, report, "simulated")
         # (its design-review page, as every other command's: the set's experiments and their figures)
-        write_report_page(report, "simulate", f"steerid simulate --plan {plan.name}" +
-                          (f" --model {model.name}" if model is not None else ""),
-                          [done.wrote] + [f"  {e.id} ({e.kind})" for e in written.recordings], [], done.figures)
+        write_report_page(
+            report,
+            "simulate",
+            f"steerid simulate --plan {plan.name}" + (f" --model {model.name}" if model is not None else ""),
+            [done.wrote] + [f"  {e.id} ({e.kind})" for e in written.recordings],
+            [],
+            done.figures,
+        )
     return done
 
 
@@ -179,12 +213,15 @@ def import_step(import_map: Path, out: Path, report: Path | None = None) -> Step
     from .ingest.mapping import read_map
     from .io.outputs import claim_dir
     from .io.recordings import read_set
+
     if report is not None:
         inputs = (import_map, *(e.source for e in read_map(import_map).experiments))
         claim_dir(out, inputs, option="-o/--out")
         if Path(out).resolve() in (Path(report).resolve(), *Path(report).resolve().parents):
-            raise InputError(f"--report {report}: is inside the set's folder -o {out}, which the import replaces "
-                             "whole; give a folder beside it")
+            raise InputError(
+                f"--report {report}: is inside the set's folder -o {out}, which the import replaces "
+                "whole; give a folder beside it"
+            )
         _claim_report(report, *inputs)
     path, sim = run(import_map, out)
     folder = Path(path) if Path(path).is_dir() else Path(path).parent
@@ -192,10 +229,16 @@ def import_step(import_map: Path, out: Path, report: Path | None = None) -> Step
     if report is not None:
         from .io.report import write_report_page
         from .io.setfigures import signal_figures
+
         done.figures = signal_figures(read_set(folder), report, "imported")
-        write_report_page(report, "import", f"steerid import {Path(import_map).name}",
-                          [done.wrote] + [line for e in sim.experiments for line in _provenance_lines(e)], [],
-                          done.figures)
+        write_report_page(
+            report,
+            "import",
+            f"steerid import {Path(import_map).name}",
+            [done.wrote] + [line for e in sim.experiments for line in _provenance_lines(e)],
+            [],
+            done.figures,
+        )
     return done
 
 
@@ -256,10 +299,21 @@ def _steps() -> dict[str, Step]:
     from .nextexp.command import SPEC as nextexp
     from .simulation.command import SPEC as simulate
     from .tune.command import SPEC as tune
-    return {s.name: s for s in (
-        Step(motor, fit_motor_step), Step(load, fit_load_step), Step(diagnose, diagnose_step),
-        Step(tune, tune_pid_step), Step(bench, calibrate_bench_step), Step(compare, compare_step),
-        Step(nextexp, next_experiment_step), Step(simulate, simulate_step), Step(imp, import_step))}
+
+    return {
+        s.name: s
+        for s in (
+            Step(motor, fit_motor_step),
+            Step(load, fit_load_step),
+            Step(diagnose, diagnose_step),
+            Step(tune, tune_pid_step),
+            Step(bench, calibrate_bench_step),
+            Step(compare, compare_step),
+            Step(nextexp, next_experiment_step),
+            Step(simulate, simulate_step),
+            Step(imp, import_step),
+        )
+    }
 
 
 STEPS: dict[str, Step] = _steps()

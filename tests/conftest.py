@@ -25,6 +25,7 @@ def example_motor_fit():
     """fit_motor on the shipped example, once per session."""
     from steerid.motor.fit import fit_motor
     from steerid.io.recordings import read_set
+
     return fit_motor(read_set(EXAMPLE))
 
 
@@ -32,6 +33,7 @@ def example_motor_fit():
 def motor_yaml(tmp_path_factory):
     """fit-motor run on the shipped example (by the command), once per module that asks."""
     from support.commands import run
+
     out = tmp_path_factory.mktemp("motor") / "motor.yaml"
     p = run("fit-motor", EXAMPLE, "-o", out, "-q")
     assert p.returncode == 0, p.stderr

@@ -24,10 +24,23 @@ def commands(out: str) -> list[list[str]]:
     return [
         ["fit-motor", "recordings/example", "-o", f"{out}/example-motor.yaml"],
         ["fit-load", "recordings/example", "--motor", f"{out}/example-motor.yaml", "-o", f"{out}/example-model.yaml"],
-        ["diagnose", "recordings/example", "--model", f"{out}/example-model.yaml", "-o",
-         f"{out}/example-diagnosis.yaml"],
-        ["tune-pid", "--model", f"{out}/example-diagnosis.yaml", "--baseline", "recordings/example", "-o",
-         f"{out}/example-pid.yaml"],
+        [
+            "diagnose",
+            "recordings/example",
+            "--model",
+            f"{out}/example-model.yaml",
+            "-o",
+            f"{out}/example-diagnosis.yaml",
+        ],
+        [
+            "tune-pid",
+            "--model",
+            f"{out}/example-diagnosis.yaml",
+            "--baseline",
+            "recordings/example",
+            "-o",
+            f"{out}/example-pid.yaml",
+        ],
         ["calibrate-bench", "recordings/bench-example", "-o", f"{out}/bench-example-bench.yaml"],
         ["fit-load", "recordings/emps", "-o", f"{out}/emps-model.yaml"],
         ["diagnose", "recordings/emps", "--model", f"{out}/emps-model.yaml", "-o", f"{out}/emps-diagnosis.yaml"],
@@ -38,6 +51,7 @@ def environment() -> str:
     import numpy
     import scipy
     import numba
+
     cpu = platform.processor() or ""
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
@@ -49,17 +63,25 @@ def environment() -> str:
     blas = []
     try:
         from threadpoolctl import threadpool_info
-        blas = [f"{i.get('internal_api')} {i.get('version')} ({i.get('architecture')}, {i.get('num_threads')} threads)"
-                for i in threadpool_info() if i.get("user_api") == "blas"]
+
+        blas = [
+            f"{i.get('internal_api')} {i.get('version')} ({i.get('architecture')}, {i.get('num_threads')} threads)"
+            for i in threadpool_info()
+            if i.get("user_api") == "blas"
+        ]
     except ImportError:
         pass
     env = {k: os.environ[k] for k in ("OPENBLAS_CORETYPE", "OPENBLAS_NUM_THREADS", "NUMBA_CPU_NAME") if k in os.environ}
-    lines = ["# The environment tests/reference_outputs were written in", "",
-             f"- CPU: {cpu} ({platform.machine()}, {os.cpu_count()} cores)",
-             f"- Python {platform.python_version()}, numpy {numpy.__version__}, scipy {scipy.__version__}, "
-             f"numba {numba.__version__}",
-             f"- BLAS: {'; '.join(blas) or 'unknown'}",
-             f"- environment: {env or 'no BLAS or numba variables set'}", ""]
+    lines = [
+        "# The environment tests/reference_outputs were written in",
+        "",
+        f"- CPU: {cpu} ({platform.machine()}, {os.cpu_count()} cores)",
+        f"- Python {platform.python_version()}, numpy {numpy.__version__}, scipy {scipy.__version__}, "
+        f"numba {numba.__version__}",
+        f"- BLAS: {'; '.join(blas) or 'unknown'}",
+        f"- environment: {env or 'no BLAS or numba variables set'}",
+        "",
+    ]
     return "\n".join(lines)
 
 

@@ -30,8 +30,12 @@ def _diagnosed(tmp_path, sim, name="d"):
     write_set(sim, folder)
     fit = steps.fit_load_step(folder, None, tmp_path / f"{name}-model.yaml")
     diag = steps.diagnose_step(folder, tmp_path / f"{name}-model.yaml", tmp_path / f"{name}-diagnosis.yaml")
-    return (fit, yaml.safe_load((tmp_path / f"{name}-model.yaml").read_text()), diag,
-            yaml.safe_load((tmp_path / f"{name}-diagnosis.yaml").read_text()))
+    return (
+        fit,
+        yaml.safe_load((tmp_path / f"{name}-model.yaml").read_text()),
+        diag,
+        yaml.safe_load((tmp_path / f"{name}-diagnosis.yaml").read_text()),
+    )
 
 
 @pytest.mark.slow
@@ -41,23 +45,33 @@ def test_replicate_torque_steps_judge_a_wrong_base_not_adequate_and_a_right_one_
     Coulomb 0.037 and backward 0.003 N m (the measured motor): the base model is not adequate (free runs far
     below what the replicates reach) and diagnose names friction per direction; the same rig with friction the
     same both ways: adequate, nothing named."""
-    wrong, _ = torque_step_set(3, replicates=3, rate=500.0, duration=12.0, run_to_run=0.03,
-                               levels=((0.05, 1.3), (-0.02, 1.4)), name="wrong")
+    wrong, _ = torque_step_set(
+        3, replicates=3, rate=500.0, duration=12.0, run_to_run=0.03, levels=((0.05, 1.3), (-0.02, 1.4)), name="wrong"
+    )
     fit, model, diag, d = _diagnosed(tmp_path, wrong, "wrong")
     ade = model["fit"]["adequacy"]
     assert ade["adequate"] is False and ade["judged_on"]["signal"] == "speed"
     assert ade["judged_on"]["floor"] == "repeatability"
     assert any(not e["ok"] and e["reach_from"] == "replicates" for e in ade["judged_on"]["experiments"])
-    assert fit.exit_code == 1 and "bound" in fit.error            # the base's Coulomb friction ends at 0: no answer
+    assert fit.exit_code == 1 and "bound" in fit.error  # the base's Coulomb friction ends at 0: no answer
     dd = d["diagnosis"]
-    assert set(dd["effects"]) in ({"asymmetric-friction", "asymmetric-viscous"},
-                                  {"constant-load", "asymmetric-viscous"}), dd["verdict"]
+    assert set(dd["effects"]) in (
+        {"asymmetric-friction", "asymmetric-viscous"},
+        {"constant-load", "asymmetric-viscous"},
+    ), dd["verdict"]
     assert dd["adequate"] is True and dd["explained"] == "fully" and diag.exit_code == 0
     assert dd["judged_on"]["signal"] == "speed" and dd["gain"]["unit"] == "rad/s"
 
-    right, _ = torque_step_set(3, replicates=3, rate=500.0, duration=12.0, run_to_run=0.03,
-                               plant=dict(tc_neg=0.012, b_neg=9.5e-5, tc_pos=0.012),
-                               levels=((0.03, 1.3), (-0.03, 1.4)), name="right")
+    right, _ = torque_step_set(
+        3,
+        replicates=3,
+        rate=500.0,
+        duration=12.0,
+        run_to_run=0.03,
+        plant=dict(tc_neg=0.012, b_neg=9.5e-5, tc_pos=0.012),
+        levels=((0.03, 1.3), (-0.03, 1.4)),
+        name="right",
+    )
     fit, model, diag, d = _diagnosed(tmp_path, right, "right")
     dd = d["diagnosis"]
     assert dd["cause"] == "none" and dd["adequate"] is True and diag.exit_code == 0, dd["verdict"]
@@ -80,7 +94,7 @@ def test_a_motor_files_current_limit_the_rig_lacks_is_dropped_and_the_load_is_ri
     assert steps.fit_load_step(folder, tmp_path / "motor-5A.yaml", tmp_path / "model.yaml").exit_code == 0
     model = yaml.safe_load((tmp_path / "model.yaml").read_text())
     assert model["fit"]["adequacy"]["adequate"] is False
-    assert abs(model["load"]["J"]["value"] / plant["load"][0] - 1) > 0.1          # (the limit biases it)
+    assert abs(model["load"]["J"]["value"] / plant["load"][0] - 1) > 0.1  # (the limit biases it)
     diag = steps.diagnose_step(folder, tmp_path / "model.yaml", tmp_path / "diagnosis.yaml")
     doc = yaml.safe_load((tmp_path / "diagnosis.yaml").read_text())
     d = doc["diagnosis"]
@@ -145,6 +159,7 @@ def test_a_misspelt_rig_key_warns_with_the_nearest_known_one(tmp_path):
     needs, the error that it is missing names the misspelling."""
     import steerid
     from support import EMPS
+
     folder = tmp_path / "emps"
     shutil.copytree(EMPS, folder)
     man = yaml.safe_load((folder / "manifest.yaml").read_text())
@@ -167,6 +182,7 @@ def test_a_misspelt_rig_key_warns_with_the_nearest_known_one(tmp_path):
 
 def test_compare_with_a_horizon_gives_the_k_step_prediction_beside_the_free_run(tmp_path):
     from support import CONFIGS
+
     out = tmp_path / "compare.yaml"
     p = run("compare", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "--horizon-s", "0.5", "-o", out)
     assert p.returncode == 0, p.stderr
@@ -183,13 +199,14 @@ def test_compare_with_a_horizon_gives_the_k_step_prediction_beside_the_free_run(
 
 def test_input_outliers_beyond_the_limit_are_repaired_and_counted():
     from steerid.core.load_data import input_outliers
+
     rng = np.random.default_rng(0)
     u = np.repeat(rng.uniform(-8, 8, 20), 50) + rng.normal(0, 0.05, 1000)
     spiky = u.copy()
-    hit = np.array([k for k in range(7, 1000, 37) if 2 < k % 50 < 48])       # (a spike on a step's edge hides it)
+    hit = np.array([k for k in range(7, 1000, 37) if 2 < k % 50 < 48])  # (a spike on a step's edge hides it)
     spiky[hit] = 17.0 * np.sign(rng.normal(size=hit.size))
-    spiky[520:522] = 30.0                                                  # two in a row, beyond the limit
+    spiky[520:522] = 30.0  # two in a row, beyond the limit
     clean, found = input_outliers(spiky, limit=12.0)
     assert found.beyond_limit == hit.size + 2 - np.isin([520, 521], hit).sum()
-    assert float(np.max(np.abs(clean - u))) < 1.0                          # each replaced by its neighbours
-    assert input_outliers(u, limit=12.0)[1] is None                        # nothing found on the clean input
+    assert float(np.max(np.abs(clean - u))) < 1.0  # each replaced by its neighbours
+    assert input_outliers(u, limit=12.0)[1] is None  # nothing found on the clean input

@@ -35,6 +35,7 @@ def walk(tmp_path_factory):
     out = tmp_path_factory.mktemp("api")
     ns: dict = {}
     import os
+
     here = os.getcwd()
     os.chdir(ROOT)
     try:
@@ -51,21 +52,28 @@ def _ref(name):
 
 def test_the_walk_gives_what_the_commands_wrote(walk):
     ns, out = walk
-    for var, ref in (("motor", "example-motor.yaml"), ("load", "example-model.yaml"),
-                     ("diagnosis", "example-diagnosis.yaml"), ("bench", "bench-example-bench.yaml")):
-        diff = same(yaml.safe_load(dump(ns[var].to_dict())), _ref(ref))      # per key, with tolerances
+    for var, ref in (
+        ("motor", "example-motor.yaml"),
+        ("load", "example-model.yaml"),
+        ("diagnosis", "example-diagnosis.yaml"),
+        ("bench", "bench-example-bench.yaml"),
+    ):
+        diff = same(yaml.safe_load(dump(ns[var].to_dict())), _ref(ref))  # per key, with tolerances
         assert not diff, f"{var}: " + "; ".join(diff[:10])
+    doc_J = ns["load"].to_dict()["load"]["J"]  # the typed value is the document's figure
+    assert ns["J"] == pytest.approx(doc_J["value"], rel=1e-5) and ns["J_std"] == pytest.approx(doc_J["std"], rel=1e-5)
     pid = yaml.safe_load(dump(ns["pid"].to_dict()))
     assert tuning_differences(pid, _ref("example-pid.yaml")) == []
     assert {p.name for p in ns["paths"]} >= {"tune-scenario.png", "tune-loop.png"}
-    assert [f.get_label() for f in ns["figures"]] == [p.stem for p in ns["paths"]]     # plot() is what save() writes
-    assert yaml.safe_load((out / "api-figures" / "pid.yaml").read_text()) == pid     # what the API wrote
+    assert [f.get_label() for f in ns["figures"]] == [p.stem for p in ns["paths"]]  # plot() is what save() writes
+    assert yaml.safe_load((out / "api-figures" / "pid.yaml").read_text()) == pid  # what the API wrote
     assert ns["diagnosis"].exit_code == 0 and "adequate" in ns["diagnosis"].summary()
 
 
 def test_a_result_hands_on_the_model_the_file_would(walk, tmp_path):
     ns, _ = walk
     from steerid.io.models import read_model
+
     path = ns["load"].to_yaml(tmp_path / "model.yaml")
     assert read_model(path) == ns["load"].model
     assert ns["motor"].model.motor == read_model(ns["motor"].to_yaml(tmp_path / "motor.yaml")).motor
@@ -81,6 +89,7 @@ def test_recording_set_from_frames_fits_as_read_set():
     a = steerid.fit_motor(steerid.recording_set(frames, rig=man["rig"], experiments=meta, name=man["name"]))
     files = {**man, "experiments": exps}
     import tempfile
+
     with tempfile.TemporaryDirectory() as td:
         (Path(td) / "manifest.yaml").write_text(yaml.safe_dump(files))
         for e in exps:
@@ -92,6 +101,7 @@ def test_recording_set_from_frames_fits_as_read_set():
 
 def test_recording_set_checks_as_the_reader_does():
     from steerid.errors import InputError
+
     frames = {"sv": pd.DataFrame({"voltage_V": [1.0, 2.0], "speed_furlongs": [1.0, 2.0]})}
     with pytest.raises(InputError, match=r"<notebook>: experiment 'sv': column 'speed_furlongs'"):
         steerid.recording_set(frames, experiments=[{"id": "sv", "kind": "speed-vs-voltage"}])
@@ -111,20 +121,52 @@ def test_doctests(module, monkeypatch):
 
 # --- the import structure --------------------------------------------------------------------------
 # layers from the bottom; a module may import its own layer's packages only as listed in ORDER
-LAYERS = [{"errors", "version", "lazy", "jitcache", "models"}, {"effects"}, {"core"}, {"io"}, {"result"},
-          {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest", "compare", "nextexp"}, {"api"},
-          {"steps"},
-          {"batch"}, {"cli", "demo", "__main__", ""}]
-ORDER = {"load": {"motor"}, "diagnosis": {"load"}, "simulation": {"bench"}, "nextexp": {"motor", "load"}, "__main__": {"cli"},
-         "": {"api", "version", "jitcache"}}
+LAYERS = [
+    {"errors", "version", "lazy", "jitcache", "models"},
+    {"effects"},
+    {"core"},
+    {"io"},
+    {"result"},
+    {"motor", "load", "diagnosis", "tune", "bench", "simulation", "ingest", "compare", "nextexp"},
+    {"api"},
+    {"steps"},
+    {"batch"},
+    {"cli", "demo", "__main__", ""},
+]
+ORDER = {
+    "load": {"motor"},
+    "diagnosis": {"load"},
+    "simulation": {"bench"},
+    "nextexp": {"motor", "load"},
+    "__main__": {"cli"},
+    "": {"api", "version", "jitcache"},
+}
+
+
+def test_the_layout_document_names_every_layer_and_module():
+    """docs/layout.md's table: each row's packages are that layer's (LAYERS), and every module of the shared
+    packages (models, core, io) is named in its package's row."""
+    table = {}
+    for row in re.findall(r"^\| (\d+) \| (.*?) \| (.*) \|$", (ROOT / "docs" / "layout.md").read_text(), re.M):
+        table[int(row[0])] = (set(re.findall(r"`([^`]+)`", row[1])), set(re.findall(r"`([^`]+)`", row[2])))
+    assert sorted(table) == list(range(len(LAYERS)))
+    for i, names in enumerate(LAYERS):
+        assert table[i][0] == names - {""}, (i, table[i][0] ^ (names - {""}))
+    for pkg in ("models", "core", "io"):
+        row = next(i for i, names in enumerate(LAYERS) if pkg in names)
+        modules = {p.stem for p in (ROOT / "steerid" / pkg).glob("*.py") if p.stem != "__init__"}
+        missing = modules - table[row][1]
+        assert not missing, f"docs/layout.md's row of {pkg} does not name {sorted(missing)}"
 
 
 def _graph():
     """(module, imported module, name) of every import inside steerid, relative imports resolved; a name
     that is a module of its own (``from .. import effects``) is that module."""
     pkg = ROOT / "steerid"
-    mods = {".".join(p.relative_to(pkg).with_suffix("").parts).removesuffix(".__init__").removesuffix("__init__")
-            for p in pkg.rglob("*.py")}
+    mods = {
+        ".".join(p.relative_to(pkg).with_suffix("").parts).removesuffix(".__init__").removesuffix("__init__")
+        for p in pkg.rglob("*.py")
+    }
     edges = []
     for p in pkg.rglob("*.py"):
         parts = list(p.relative_to(pkg).with_suffix("").parts)
@@ -133,14 +175,14 @@ def _graph():
         for node in ast.walk(ast.parse(p.read_text())):
             if isinstance(node, ast.ImportFrom) and node.level:
                 base = mod if is_init else mod[:-1]
-                base = base[:len(base) - (node.level - 1)]
+                base = base[: len(base) - (node.level - 1)]
                 target = base + (node.module.split(".") if node.module else [])
                 for a in node.names:
                     sub = ".".join(target + [a.name])
                     edges.append((".".join(mod), sub if sub in mods else ".".join(target), a.name))
             elif isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("steerid"):
                 for a in node.names:
-                    edges.append((".".join(mod), node.module[len("steerid."):] if "." in node.module else "", a.name))
+                    edges.append((".".join(mod), node.module[len("steerid.") :] if "." in node.module else "", a.name))
     return edges
 
 
@@ -157,15 +199,18 @@ def test_no_upward_imports_no_private_names_across_packages_no_cycles():
         if a == b:
             continue
         pk_edges.add((a, b))
-        if (layer[b] > layer[a] and b not in ORDER.get(a, set())) or \
-                (layer[b] == layer[a] and b not in ORDER.get(a, set())):
+        if (layer[b] > layer[a] and b not in ORDER.get(a, set())) or (
+            layer[b] == layer[a] and b not in ORDER.get(a, set())
+        ):
             bad.append(f"steerid.{src} imports steerid.{dst} (layer {layer[b]} from {layer[a]})")
         if name.startswith("_") and not name.startswith("__"):
             bad.append(f"steerid.{src} imports the private {name} of steerid.{dst}")
     assert not bad, "\n".join(bad)
     # and no cycle between modules (relative imports resolved to modules)
-    mods = {".".join(p.relative_to(ROOT / "steerid").with_suffix("").parts).removesuffix(".__init__")
-            for p in (ROOT / "steerid").rglob("*.py")}
+    mods = {
+        ".".join(p.relative_to(ROOT / "steerid").with_suffix("").parts).removesuffix(".__init__")
+        for p in (ROOT / "steerid").rglob("*.py")
+    }
     g: dict = {}
     for src, dst, name in _graph():
         t = f"{dst}.{name}" if f"{dst}.{name}" in mods else dst
@@ -181,6 +226,7 @@ def test_no_upward_imports_no_private_names_across_packages_no_cycles():
             if n not in state:
                 visit(n, stack + [m])
         state[m] = 2
+
     for m in sorted(g):
         if m not in state:
             visit(m, [])
@@ -193,29 +239,41 @@ def test_the_python_api_runs_blas_on_one_thread_unless_the_user_chose():
     import os
     import subprocess
     import sys
-    code = ("from threadpoolctl import threadpool_info\n"
-            "from steerid import api\n"
-            "def blas():\n"
-            "    return max([i['num_threads'] for i in threadpool_info() if i['user_api'] == 'blas'] or [0])\n"
-            "seen = []\n"
-            "@api._warns\n"
-            "def step():\n"
-            "    seen.append(blas())\n"
-            "    class R:\n"
-            "        warnings = ()\n"
-            "    return R()\n"
-            "step()\n"
-            "print(seen[0], blas())\n")
-    env = {k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS",
-                                                             "MKL_NUM_THREADS")}
-    inside, outside = map(int, subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                                              check=True, cwd=ROOT).stdout.split())
+
+    code = (
+        "from threadpoolctl import threadpool_info\n"
+        "from steerid import api\n"
+        "def blas():\n"
+        "    return max([i['num_threads'] for i in threadpool_info() if i['user_api'] == 'blas'] or [0])\n"
+        "seen = []\n"
+        "@api._warns\n"
+        "def step():\n"
+        "    seen.append(blas())\n"
+        "    class R:\n"
+        "        warnings = ()\n"
+        "    return R()\n"
+        "step()\n"
+        "print(seen[0], blas())\n"
+    )
+    env = {
+        k: v for k, v in os.environ.items() if k not in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+    }
+    inside, outside = map(
+        int,
+        subprocess.run(
+            [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True, cwd=ROOT
+        ).stdout.split(),
+    )
     assert inside == 1
     if (os.cpu_count() or 1) > 1:
-        assert outside > 1                          # (the test would pass on a machine that never had more)
+        assert outside > 1  # (the test would pass on a machine that never had more)
     env["OPENBLAS_NUM_THREADS"] = "2"
-    inside, _ = map(int, subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True,
-                                        check=True, cwd=ROOT).stdout.split())
+    inside, _ = map(
+        int,
+        subprocess.run(
+            [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True, cwd=ROOT
+        ).stdout.split(),
+    )
     assert inside == 2 or (os.cpu_count() or 1) == 1
     for name in ("fit_motor", "fit_load", "diagnose", "tune_pid", "calibrate_bench", "compare"):
         assert hasattr(getattr(steerid, name), "__wrapped__"), name

@@ -26,36 +26,77 @@ QUIET = {"angle_rad": 0.0, "rack_m": 0.0, "force_N": 0.0}
 
 # two benches unlike the paper's (200 kg, ~6 ms, 400 N/mm)
 BENCHES = {
-    "light-fast": dict(yaml={"moving_mass_kg": 170.0, "loop_frequency_Hz": 70.0, "loop_damping": 0.6,
-                             "delay_ms": 4.0, "ratio_mm_per_rad": 7.5, "gimbal_error": 0.04},
-                       k=300.0, masses=[130, 150, 170, 190, 210], delays=[6.0, 7.5, 9.0, 10.5, 12.0]),
-    "heavy-slow": dict(yaml={"moving_mass_kg": 240.0, "loop_frequency_Hz": 45.0, "loop_damping": 0.8,
-                             "delay_ms": 2.5, "ratio_mm_per_rad": 9.0, "gimbal_error": 0.02},
-                       k=250.0, masses=[190, 215, 240, 265, 290], delays=[8.0, 10.0, 12.0, 14.0, 16.0]),
+    "light-fast": dict(
+        yaml={
+            "moving_mass_kg": 170.0,
+            "loop_frequency_Hz": 70.0,
+            "loop_damping": 0.6,
+            "delay_ms": 4.0,
+            "ratio_mm_per_rad": 7.5,
+            "gimbal_error": 0.04,
+        },
+        k=300.0,
+        masses=[130, 150, 170, 190, 210],
+        delays=[6.0, 7.5, 9.0, 10.5, 12.0],
+    ),
+    "heavy-slow": dict(
+        yaml={
+            "moving_mass_kg": 240.0,
+            "loop_frequency_Hz": 45.0,
+            "loop_damping": 0.8,
+            "delay_ms": 2.5,
+            "ratio_mm_per_rad": 9.0,
+            "gimbal_error": 0.02,
+        },
+        k=250.0,
+        masses=[190, 215, 240, 265, 290],
+        delays=[8.0, 10.0, 12.0, 14.0, 16.0],
+    ),
 }
 SWEEP = dict(duration_s=30.0, rate_hz=500.0, amplitude_deg=20.0)
 
 
 @pytest.mark.slow
 def test_guidance_simulation_matches_an_independent_ode_reference():
-    m = BenchModel(moving_mass=170, loop_frequency=70, loop_damping=0.6, delay=4e-3, ratio=8e-3,
-                   gimbal_error=0.03, gimbal_phase=0.2)
+    m = BenchModel(
+        moving_mass=170,
+        loop_frequency=70,
+        loop_damping=0.6,
+        delay=4e-3,
+        ratio=8e-3,
+        gimbal_error=0.03,
+        gimbal_phase=0.2,
+    )
     sw = Sweep(2.0, 1.0, 5.0, math.radians(20))
     d = guidance(m, sw, 300e3, 165.0, 0.008, 1000, np.random.default_rng(0), QUIET)
-    ref = guidance_reference(d["time"], mass=170, loop_hz=70, zeta=0.6, delay=4e-3, k=300e3, mass_c=165,
-                             t_dc=0.008, A=math.radians(20), f0=1.0, f1=5.0, T=2.0, i0=8e-3, e=0.03, ph=0.2,
-                             hold=0.5 * m.period)
+    ref = guidance_reference(
+        d["time"],
+        mass=170,
+        loop_hz=70,
+        zeta=0.6,
+        delay=4e-3,
+        k=300e3,
+        mass_c=165,
+        t_dc=0.008,
+        A=math.radians(20),
+        f0=1.0,
+        f1=5.0,
+        T=2.0,
+        i0=8e-3,
+        e=0.03,
+        ph=0.2,
+        hold=0.5 * m.period,
+    )
     assert np.max(np.abs(d["force_meas"] - ref)) < 1e-4 * np.max(np.abs(ref))
 
 
 @pytest.mark.parametrize("mass_c, t_dc", [(0.0, 0.0), (180.0, 0.0), (180.0, 0.009)])
 def test_guidance_fft_ratio_is_the_closed_form_response(mass_c, t_dc):
     m = BenchModel(moving_mass=200, loop_frequency=50, loop_damping=0.7, delay=5e-3)
-    d = guidance(m, Sweep(50.0, 0.1, 5.0, math.radians(20)), 400e3, mass_c, t_dc, 1000,
-                 np.random.default_rng(0), QUIET)
+    d = guidance(m, Sweep(50.0, 0.1, 5.0, math.radians(20)), 400e3, mass_c, t_dc, 1000, np.random.default_rng(0), QUIET)
     f, G = g_ff(d["time"], d["rack_position"], d["force_meas"])
     Gm = g_ff_model(m, f, 400e3, mass_c, t_dc)
-    # the whole-record FFT ratio of a sweep that stops at 5 Hz leaks about 1 % (the contract's estimator)
+    # the whole-record FFT ratio of a sweep that stops at 5 Hz leaks about 1 % (docs/calibrate-bench.md's estimator)
     assert np.median(np.abs(G - Gm)) / 400e3 < 0.015
     assert stiffness_error(G, 400e3) == pytest.approx(stiffness_error(Gm, 400e3), rel=0.1, abs=0.01)
 
@@ -74,17 +115,17 @@ def test_h1_agrees_with_scipy_welch_and_tolerates_output_noise():
     x = rng.normal(0, 1, 200_000)
     b, a = signal.butter(2, 30.0, fs=fs)
     y = signal.lfilter(b, a, x)
-    yn = y + rng.normal(0, 1.0, x.size)                # noise as large as the output
+    yn = y + rng.normal(0, 1.0, x.size)  # noise as large as the output
     est = h1(np.arange(x.size) / fs, x, yn, resolution_hz=2.0, band=(2.0, 20.0))
     _, H = signal.freqz(b, a, worN=est.f, fs=fs)
     rel = (est.H - H) / H
-    assert np.median(np.abs(rel)) < 0.07              # its standard error is about 0.035 per component
-    assert abs(np.mean(rel.real)) < 0.01 and abs(np.mean(rel.imag)) < 0.01    # and no bias from the noise
+    assert np.median(np.abs(rel)) < 0.07  # its standard error is about 0.035 per component
+    assert abs(np.mean(rel.real)) < 0.01 and abs(np.mean(rel.imag)) < 0.01  # and no bias from the noise
     f, pxy = signal.csd(x, yn, fs=fs, nperseg=2048)
     _, pxx = signal.welch(x, fs=fs, nperseg=2048)
     ref = np.interp(est.f, f, (pxy / pxx).real)
     assert np.median(np.abs(est.H.real - ref)) < 0.05
-    assert 0.3 < np.median(est.coherence) < 0.7       # |H|^2 / (|H|^2 + 1) about 0.5 at these frequencies
+    assert 0.3 < np.median(est.coherence) < 0.7  # |H|^2 / (|H|^2 + 1) about 0.5 at these frequencies
 
 
 def test_harmonic_phase_is_unchanged_by_scaled_half_waves():
@@ -98,12 +139,35 @@ def test_harmonic_phase_is_unchanged_by_scaled_half_waves():
 
 
 def _plan(bench: dict, k: float, masses, delays, delay_mass: float, seed: int) -> dict:
-    exps = [{"kind": "guidance-sweep", "id": "plain", "virtual_stiffness_N_per_mm": k,
-             "compensation": {"inertia_mass_kg": 0, "delay_ms": 0}, **SWEEP}]
-    exps += [{"kind": "guidance-sweep", "id": f"ic-{mc:g}", "virtual_stiffness_N_per_mm": k,
-              "compensation": {"inertia_mass_kg": mc, "delay_ms": 0}, **SWEEP} for mc in masses]
-    exps += [{"kind": "guidance-sweep", "id": f"dc-{td:g}", "virtual_stiffness_N_per_mm": k,
-              "compensation": {"inertia_mass_kg": delay_mass, "delay_ms": td}, **SWEEP} for td in delays]
+    exps = [
+        {
+            "kind": "guidance-sweep",
+            "id": "plain",
+            "virtual_stiffness_N_per_mm": k,
+            "compensation": {"inertia_mass_kg": 0, "delay_ms": 0},
+            **SWEEP,
+        }
+    ]
+    exps += [
+        {
+            "kind": "guidance-sweep",
+            "id": f"ic-{mc:g}",
+            "virtual_stiffness_N_per_mm": k,
+            "compensation": {"inertia_mass_kg": mc, "delay_ms": 0},
+            **SWEEP,
+        }
+        for mc in masses
+    ]
+    exps += [
+        {
+            "kind": "guidance-sweep",
+            "id": f"dc-{td:g}",
+            "virtual_stiffness_N_per_mm": k,
+            "compensation": {"inertia_mass_kg": delay_mass, "delay_ms": td},
+            **SWEEP,
+        }
+        for td in delays
+    ]
     exps += [{"kind": "ratio-sweep", "id": "ratio", "lock_deg": 500, "duration_s": 60, "rate_hz": 50}]
     return {"name": "bench-test", "seed": seed, "bench": bench, "experiments": exps}
 
@@ -165,7 +229,7 @@ def test_calibration_finds_the_brute_force_optimum(tmp_path, name):
     ratios = np.array([r for _, r in res.ratio])
     assert np.ptp(angles) > math.radians(800)
     assert np.max(np.abs(ratios / m.ratio_at(angles) - 1)) < 0.005
-    assert np.ptp(ratios) / m.ratio > 1.5 * m.gimbal_error      # the gimbal error is in the table
+    assert np.ptp(ratios) / m.ratio > 1.5 * m.gimbal_error  # the gimbal error is in the table
 
 
 def test_calibration_from_one_uncompensated_sweep_alone(tmp_path):
@@ -178,14 +242,21 @@ def test_calibration_from_one_uncompensated_sweep_alone(tmp_path):
     m = bench_from_yaml(spec["yaml"], "test")
     f = res.guidance[0].f
     from steerid.bench.fit import optimum_delay, optimum_mass
+
     true_mass = optimum_mass(m, f, spec["k"] * 1e3)
     assert res.mass[0] == pytest.approx(true_mass, abs=3.0)
     assert res.delay[0] == pytest.approx(optimum_delay(m, f, spec["k"] * 1e3, true_mass), abs=0.3e-3)
     assert res.model.stiffness_error[1] < 0.2 * res.model.stiffness_error[0]
 
 
-RESONANT = {"moving_mass": 210.0, "loop_frequency": 80.0, "loop_damping": 0.7, "delay": 3e-3,
-            "steering_stiffness": 90e3, "steering_damping": 4000.0}
+RESONANT = {
+    "moving_mass": 210.0,
+    "loop_frequency": 80.0,
+    "loop_damping": 0.7,
+    "delay": 3e-3,
+    "steering_stiffness": 90e3,
+    "steering_damping": 4000.0,
+}
 
 
 def test_pvc_keeps_a_resonant_feedback_sweep_within_10_percent():
@@ -197,23 +268,40 @@ def test_pvc_keeps_a_resonant_feedback_sweep_within_10_percent():
     dev_off = amplitude_deviation_nominal(off["force_meas"], 20.0, 150.0, 400.0)
     dev_on = amplitude_deviation_nominal(on["force_meas"], 20.0, 150.0, 400.0)
     assert dev_off[0] > 25.0
-    assert dev_on[1] < 10.0 and dev_on[2] == dev_off[2]          # every peak within +-10 %
+    assert dev_on[1] < 10.0 and dev_on[2] == dev_off[2]  # every peak within +-10 %
     # the offset is not scaled: the measured mean stays at the offset
     assert np.mean(on["force_meas"]) == pytest.approx(150.0, abs=10.0)
 
 
 def test_calibrate_predicts_pvc_from_a_recorded_feedback_sweep(tmp_path):
-    bench = {"moving_mass_kg": 210.0, "loop_frequency_Hz": 80.0, "loop_damping": 0.7, "delay_ms": 3.0,
-             "steering_stiffness_N_per_mm": 90.0, "steering_damping_N_s_per_mm": 4.0}
+    bench = {
+        "moving_mass_kg": 210.0,
+        "loop_frequency_Hz": 80.0,
+        "loop_damping": 0.7,
+        "delay_ms": 3.0,
+        "steering_stiffness_N_per_mm": 90.0,
+        "steering_damping_N_s_per_mm": 4.0,
+    }
     fb = {"kind": "feedback-sweep", "amplitude_N": 400, "offset_N": 150, "duration_s": 40, "rate_hz": 1000}
-    plan = {"seed": 5, "bench": bench, "experiments": [
-        {**fb, "id": "off"}, {**fb, "id": "on", "pvc": True},
-        {"kind": "guidance-sweep", "id": "plain", "virtual_stiffness_N_per_mm": 400,
-         "compensation": {"inertia_mass_kg": 0, "delay_ms": 0}, **SWEEP}]}
+    plan = {
+        "seed": 5,
+        "bench": bench,
+        "experiments": [
+            {**fb, "id": "off"},
+            {**fb, "id": "on", "pvc": True},
+            {
+                "kind": "guidance-sweep",
+                "id": "plain",
+                "virtual_stiffness_N_per_mm": 400,
+                "compensation": {"inertia_mass_kg": 0, "delay_ms": 0},
+                **SWEEP,
+            },
+        ],
+    }
     res = calibrate(read_set(write_set(simulate_plan(None, plan), tmp_path / "fb")))
     off, on = res.feedback
-    assert off.deviation[0] > 25.0 and on.deviation[1] < 10.0            # measured, as recorded
-    assert off.deviation_without[0] == pytest.approx(off.deviation[0], abs=3.0)   # the fitted bench replays it
+    assert off.deviation[0] > 25.0 and on.deviation[1] < 10.0  # measured, as recorded
+    assert off.deviation_without[0] == pytest.approx(off.deviation[0], abs=3.0)  # the fitted bench replays it
     assert off.deviation_with[1] < 10.0 and on.deviation_with[1] < 10.0
 
 
@@ -233,6 +321,7 @@ def test_the_guidance_jacobian_is_the_derivative_of_the_model():
     from scipy.optimize._numdiff import approx_derivative
     from dataclasses import replace
     from steerid.bench.model import g_ff_jacobian
+
     f = np.linspace(0.5, 30.0, 60)
     base = BenchModel(moving_mass=180.0, loop_frequency=42.0, loop_damping=0.6, delay=4e-3)
     x0 = np.array([base.moving_mass, base.loop_frequency, base.loop_damping, base.delay])

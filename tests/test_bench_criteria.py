@@ -5,8 +5,17 @@ import math
 import numpy as np
 import pytest
 
-from steerid.bench.criteria import (amplitude_deviation, delay_table, g_ff, optimum_between, peaks, phase_error,
-                                    pvc_reference, pvc_update, stiffness_error)
+from steerid.bench.criteria import (
+    amplitude_deviation,
+    delay_table,
+    g_ff,
+    optimum_between,
+    peaks,
+    phase_error,
+    pvc_reference,
+    pvc_update,
+    stiffness_error,
+)
 
 
 def _sweep(fs=1000.0, T=50.0, f0=0.1, f1=5.0):
@@ -18,7 +27,7 @@ def _sweep(fs=1000.0, T=50.0, f0=0.1, f1=5.0):
 def test_g_ff_of_a_delayed_spring_is_its_stiffness_and_phase_lag():
     t, x, phase = _sweep()
     k, tau = 400.0, 0.006
-    F = k * np.interp(t - tau, t, x)                # F(t) = k x(t - tau)
+    F = k * np.interp(t - tau, t, x)  # F(t) = k x(t - tau)
     f, G = g_ff(t, x, F)
     assert f.min() >= 0.5 and f.max() <= 4.5
     assert np.median(np.abs(np.abs(G) / k - 1)) < 0.01
@@ -31,12 +40,12 @@ def test_optimum_between_grid_points_is_the_parabola_vertex():
     m = np.array([150.0, 175.0, 200.0, 225.0, 250.0])
     err = 3.0 * (m - 211.3) ** 2 + 7.0
     assert optimum_between(m, err) == pytest.approx(211.3, abs=1e-9)
-    assert optimum_between(m[::-1], err[::-1]) == pytest.approx(211.3, abs=1e-9)   # any order
+    assert optimum_between(m[::-1], err[::-1]) == pytest.approx(211.3, abs=1e-9)  # any order
 
 
 def test_delay_table_finds_a_frequency_dependent_delay():
     f = np.linspace(0.5, 4.5, 81)
-    true = 0.0056 + (f - 0.5) * (0.0062 - 0.0056) / 4.0      # like the paper: 5.6 ms -> 6.2 ms
+    true = 0.0056 + (f - 0.5) * (0.0062 - 0.0056) / 4.0  # like the paper: 5.6 ms -> 6.2 ms
     G = {d: np.exp(-1j * 2 * math.pi * f * (true - d)) for d in (0.004, 0.005, 0.006, 0.007, 0.008)}
     table = delay_table(f, G)
     assert [fb for fb, _ in table] == [0.5 * k for k in range(1, 10)]
@@ -80,8 +89,9 @@ def test_pvc_restores_the_amplitude_of_a_loop_that_loses_gain():
 def test_ratio_table_keeps_the_gimbal_error():
     """rack = r0 (phi + e sin 2 phi): the ratio r0 (1 + 2 e cos 2 phi) varies twice per revolution."""
     from steerid.bench.criteria import ratio_table
-    r0, e = 8.0, 0.03                                    # mm per rad, gimbal error amplitude
-    phi = np.linspace(-8.0, 8.0, 20001)                  # lock to lock, about +-460 degrees
+
+    r0, e = 8.0, 0.03  # mm per rad, gimbal error amplitude
+    phi = np.linspace(-8.0, 8.0, 20001)  # lock to lock, about +-460 degrees
     rng = np.random.default_rng(5)
     rack = r0 * (phi + e * np.sin(2 * phi)) + rng.normal(0, 0.002, phi.size)
     table = ratio_table(phi, rack)

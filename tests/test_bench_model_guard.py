@@ -12,7 +12,7 @@ from steerid.bench.criteria import stiffness_error
 from steerid.io.recordings import read_set
 from support import ROOT
 
-K = 1e5          # N/m: a 100 N/mm virtual spring
+K = 1e5  # N/m: a 100 N/mm virtual spring
 
 
 def _g_ff(f, m, kff, kp, ki, tau, lag, mc=0.0, frame=None):
@@ -33,11 +33,16 @@ def sweep():
     return calibrate(read_set(ROOT / "recordings" / "bench-example")).guidance[0]
 
 
-BENCHES = [(200, 1.0, 0.3, 20, 6e-3, 1.5e-3), (175, 1.0, 0.2, 10, 8e-3, 2e-3), (216, 0.9, 0.5, 30, 4e-3, 1e-3),
-           (190, 1.0, 0.1, 5, 5e-3, 1e-3),
-           # a weak PI, and a feed-forward gain of 0.9 (a structure without a free static gain fits it 4.5 % off
-           # and its mass 228 kg against the brute force's 248)
-           (200, 1.0, 0.05, 2, 6e-3, 1.5e-3), (216, 0.9, 0.1, 3, 4e-3, 1e-3)]
+BENCHES = [
+    (200, 1.0, 0.3, 20, 6e-3, 1.5e-3),
+    (175, 1.0, 0.2, 10, 8e-3, 2e-3),
+    (216, 0.9, 0.5, 30, 4e-3, 1e-3),
+    (190, 1.0, 0.1, 5, 5e-3, 1e-3),
+    # a weak PI, and a feed-forward gain of 0.9 (a structure without a free static gain fits it 4.5 % off
+    # and its mass 228 kg against the brute force's 248)
+    (200, 1.0, 0.05, 2, 6e-3, 1.5e-3),
+    (216, 0.9, 0.1, 3, 4e-3, 1e-3),
+]
 
 
 @pytest.mark.parametrize("bench", BENCHES)
@@ -63,8 +68,9 @@ def test_the_example_bench_keeps_its_structure_and_answer(sweep):
     """The shipped bench (a second-order loop): that structure chosen, the mass 202.8 kg as before; its std now
     carries the other structures that explain the sweep (feed-forward + PI puts 185.7 kg): 8.6 kg, where the
     bootstrap alone said 2.8 and the band jackknife 0.6."""
-    plain = next(g for g in calibrate(read_set(ROOT / "recordings" / "bench-example")).guidance
-                 if g.mass_c == 0 and g.t_dc == 0)
+    plain = next(
+        g for g in calibrate(read_set(ROOT / "recordings" / "bench-example")).guidance if g.mass_c == 0 and g.t_dc == 0
+    )
     mo = _model(plain, np.random.default_rng(0))
     assert mo.structure == "second-order" and mo.usable
     assert mo.mass == pytest.approx(202.8, abs=1.0) and 4.0 < mo.mass_std < 15.0
@@ -84,8 +90,10 @@ def test_an_unknown_structure_frame_and_gain_error_stay_within_the_stated_std(sw
     for bench in ((200, 1.0, 0.3, 20, 6e-3, 1.5e-3), (216, 0.9, 0.1, 3, 4e-3, 1e-3), (175, 1.0, 0.2, 10, 8e-3, 2e-3)):
         for gain in (1.0, 0.99):
             for frame in (None, (25.0, 0.05)):
+
                 def g(mc):
                     return gain * _g_ff(f, *bench, mc=mc, frame=frame)
+
                 best = grid[int(np.argmin([stiffness_error(g(mc), K) for mc in grid]))]
                 rng = np.random.default_rng(0)
                 G = g(0.0) + rng.normal(0, 300, f.shape) + 1j * rng.normal(0, 300, f.shape)
@@ -105,10 +113,10 @@ def test_a_frame_mode_in_the_band_withholds_the_model_answer(sweep):
 
 
 def test_a_collapsed_fit_is_withheld_not_answered():
-    """The independent benches of the issue: 0.000596 +- 5e-5 kg where the omega^2 term says 200 kg."""
+    """The independent benches users reported: 0.000596 +- 5e-5 kg where the omega^2 term says 200 kg."""
     why = _withheld(0.01, 0.000596, 5e-5, 6e-3, 5e-5, 200.0)
     assert why and "collapsed" in why
-    assert _withheld(0.01, 202.8, 2.7, 7.24e-3, 1e-4, 210.1) is None          # the shipped bench's figures
+    assert _withheld(0.01, 202.8, 2.7, 7.24e-3, 1e-4, 210.1) is None  # the shipped bench's figures
     assert "not determined" in _withheld(0.01, 20.0, 25.0, 7e-3, 1e-4, 25.0)
 
 

@@ -12,9 +12,11 @@ from steerid.bench.calibrate import calibrate
 from support.bench_benches import bench_set, brute_force
 
 K = 1e5
-BENCHES = {"ff-pi": dict(loop="ff-pi", m=200, kff=1.0, kp=0.3, ki=20, tau=6e-3, lag=1.5e-3),
-           "ff-pi weak": dict(loop="ff-pi", m=216, kff=0.9, kp=0.1, ki=3, tau=4e-3, lag=1e-3),
-           "second-order": dict(loop="second", m=190, fl=35.0, zeta=0.7, tau=6e-3, lag=0.0)}
+BENCHES = {
+    "ff-pi": dict(loop="ff-pi", m=200, kff=1.0, kp=0.3, ki=20, tau=6e-3, lag=1.5e-3),
+    "ff-pi weak": dict(loop="ff-pi", m=216, kff=0.9, kp=0.1, ki=3, tau=4e-3, lag=1e-3),
+    "second-order": dict(loop="second", m=190, fl=35.0, zeta=0.7, tau=6e-3, lag=0.0),
+}
 EFFECTS = {"clean": {}, "drift 40 N": {"drift_N": 40.0}, "gain 1.01": {"gain": 1.01}, "frame 40 Hz": {}}
 
 
@@ -34,12 +36,17 @@ def test_calibrate_bench_against_the_brute_force(bench):
             res = calibrate(bench_set(b, K, [150, 175, 200, 225, 250], [0, 4, 8, 12], 7, **eff))
         mass_bf, delay_bf = brute_force(b, K, res.guidance[0].f, eff.get("gain", 1.0))
         from support.bench_benches import g_ff
-        for g in res.guidance:                  # G_FF as estimated, against the bench's as its load cell reads it
+
+        for g in res.guidance:  # G_FF as estimated, against the bench's as its load cell reads it
             truth = eff.get("gain", 1.0) * g_ff(g.f, b, K, g.mass_c, g.t_dc)
-            err = np.abs(g.G - truth) / K       # (a drifting cell leaks into the lowest bins: up to 5 % of k)
-            rms = float(np.sqrt(np.mean(err ** 2)))
-            assert rms < (0.02 if "drift" in name else 0.01) and np.max(err) < (0.06 if "drift" in name else 0.03), \
-                (name, g.id, rms, float(np.max(err)))
+            err = np.abs(g.G - truth) / K  # (a drifting cell leaks into the lowest bins: up to 5 % of k)
+            rms = float(np.sqrt(np.mean(err**2)))
+            assert rms < (0.02 if "drift" in name else 0.01) and np.max(err) < (0.06 if "drift" in name else 0.03), (
+                name,
+                g.id,
+                rms,
+                float(np.max(err)),
+            )
         assert res.mass[1] == "sweeps" and res.mass[0] == pytest.approx(mass_bf, abs=max(1.0, 0.005 * mass_bf)), name
         mo = res.model
         if mo.usable:
@@ -58,6 +65,7 @@ def test_the_dcvar_table_against_the_brute_force():
     table stops at its edge and a note says so. The model's table on the second-order loop: within 0.03 ms;
     on a feed-forward + PI loop within 2.5 of its stated std per breakpoint."""
     from support.bench_benches import g_ff
+
     tds = np.arange(0.0, 0.04, 1e-5)
     for name in ("ff-pi", "second-order"):
         b = BENCHES[name]
@@ -77,6 +85,6 @@ def test_the_dcvar_table_against_the_brute_force():
                 assert d == pytest.approx(bf, abs=0.2e-3), (name, fb, d, bf)
             elif bf >= edge:
                 assert d == pytest.approx(edge) and any("edge of the sweeps' grid" in n for n in res.notes)
-        for (fb, d), sd in zip(res.model.table, res.model.table_std):   # the model's, at its own mass
+        for (fb, d), sd in zip(res.model.table, res.model.table_std):  # the model's, at its own mass
             tol = 0.1e-3 if name == "second-order" else max(2.5 * sd, 0.1e-3)
             assert d == pytest.approx(brute(fb, res.model.mass), abs=tol), (name, fb, d, sd)

@@ -14,9 +14,11 @@ from support import bench_benches, td_bench
 K = 1e5
 FF_PI = dict(loop="ff-pi", m=200, kff=1.0, kp=0.3, ki=20, tau=6e-3, lag=1.5e-3)
 WEAK = dict(loop="ff-pi", m=216, kff=0.9, kp=0.1, ki=3, tau=4e-3, lag=1e-3)
-BENCHES = {"ff-pi, frame 25 Hz": dict(FF_PI, frame=(25.0, 0.05), frame_mass=100.0),
-           "ff-pi, frame 70 Hz": dict(FF_PI, frame=(70.0, 0.05), frame_mass=100.0),
-           "ff-pi weak, frame 40 Hz": dict(WEAK, frame=(40.0, 0.05), frame_mass=100.0)}
+BENCHES = {
+    "ff-pi, frame 25 Hz": dict(FF_PI, frame=(25.0, 0.05), frame_mass=100.0),
+    "ff-pi, frame 70 Hz": dict(FF_PI, frame=(70.0, 0.05), frame_mass=100.0),
+    "ff-pi weak, frame 40 Hz": dict(WEAK, frame=(40.0, 0.05), frame_mass=100.0),
+}
 
 
 def test_the_time_domain_bench_is_its_closed_form():
@@ -26,8 +28,11 @@ def test_the_time_domain_bench_is_its_closed_form():
     at 4.5 Hz: the speed is taken linear over a step.)"""
     for b in (FF_PI, WEAK, *BENCHES.values()):
         f, G = td_bench.g_ff(b, K, 150.0, 0.004)
-        ref = bench_benches.g_ff(f, b, K, 150.0, 0.004) if "frame" not in b else td_bench.closed_form(f, b, K, 150.0,
-                                                                                                         0.004)
+        ref = (
+            bench_benches.g_ff(f, b, K, 150.0, 0.004)
+            if "frame" not in b
+            else td_bench.closed_form(f, b, K, 150.0, 0.004)
+        )
         assert np.max(np.abs(G - ref)) / K < 3e-3
 
 
@@ -60,16 +65,32 @@ def _feedback_set(b: dict, amp: float, off: float, thr: float):
     import pandas as pd
 
     import steerid
+
     st = int(round(1.0 / (1000.0 * td_bench.DT)))
     t, ref, meas = td_bench.feedback_sweep(b, amp, off, 40.0, False, thr)
     meas_l = meas[::st] + np.random.default_rng(3).normal(0.0, 2.0, meas[::st].shape)
     tg, xe, frg, fm, delta = td_bench.logged(b, K, 0.0, 0.0, 5)
-    frames = {"fb": pd.DataFrame({"time_s": t[::st], "force_ref_N": ref[::st], "force_meas_N": meas_l}),
-              "g00": pd.DataFrame({"time_s": tg, "steering_angle_deg": np.degrees(delta), "rack_position_mm": 1e3 * xe,
-                                   "force_ref_N": frg, "force_meas_N": fm})}
-    exps = [{"id": "fb", "kind": "feedback-sweep", "amplitude_N": amp, "offset_N": off},
-            {"id": "g00", "kind": "guidance-sweep", "virtual_stiffness_N_per_mm": K / 1e3,
-             "compensation": {"inertia_mass_kg": 0.0, "delay_ms": 0.0}}]
+    frames = {
+        "fb": pd.DataFrame({"time_s": t[::st], "force_ref_N": ref[::st], "force_meas_N": meas_l}),
+        "g00": pd.DataFrame(
+            {
+                "time_s": tg,
+                "steering_angle_deg": np.degrees(delta),
+                "rack_position_mm": 1e3 * xe,
+                "force_ref_N": frg,
+                "force_meas_N": fm,
+            }
+        ),
+    }
+    exps = [
+        {"id": "fb", "kind": "feedback-sweep", "amplitude_N": amp, "offset_N": off},
+        {
+            "id": "g00",
+            "kind": "guidance-sweep",
+            "virtual_stiffness_N_per_mm": K / 1e3,
+            "compensation": {"inertia_mass_kg": 0.0, "delay_ms": 0.0},
+        },
+    ]
     return steerid.recording_set(frames, rig={}, experiments=exps, name="time-domain feedback"), meas_l
 
 
@@ -84,6 +105,7 @@ def test_pvc_on_the_time_domain_bench(f_steer, zeta):
     Measured: 30.7 / 30.8 % measured, 32.2 % simulated; with PVC 1.34 % simulated, 1.63 % on the reference
     bench (2.9 Hz, zeta 0.35); 51.5 / 51.5, 55.7; 1.43 against 1.76 % (3.5 Hz, zeta 0.25)."""
     import math
+
     m = 200.0
     ks = m * (2 * math.pi * f_steer) ** 2
     b = dict(WEAK, m=m, ks=ks, cs=2 * zeta * math.sqrt(ks * m))
@@ -97,8 +119,8 @@ def test_pvc_on_the_time_domain_bench(f_steer, zeta):
     assert fb.deviation_without[0] == pytest.approx(fb.deviation[0], rel=0.15)
     st = int(round(1.0 / (1000.0 * td_bench.DT)))
     _, _, on = td_bench.feedback_sweep(b, amp, off, 40.0, True, thr)
-    ref_on = td_bench.peak_deviation(on[::st], off, amp, thr, skip=500)    # (the first half second: the offset's step)
-    assert ref_on[0] < 0.1 * fb.deviation[0]                                # PVC works on the true bench
+    ref_on = td_bench.peak_deviation(on[::st], off, amp, thr, skip=500)  # (the first half second: the offset's step)
+    assert ref_on[0] < 0.1 * fb.deviation[0]  # PVC works on the true bench
     assert fb.deviation_with[0] == pytest.approx(ref_on[0], abs=1.0)
 
 
@@ -119,8 +141,9 @@ def test_the_dcvar_table_and_a_drifting_cell_on_a_frame_that_moves():
 
     def brute(fb):
         sel = np.abs(f - fb) <= 0.25 + 1e-12
-        return td_bench._golden(lambda td: float(np.sum(np.angle(td_bench.g_ff(b, K, mc, td)[1][sel]) ** 2)),
-                                0.0, 0.04, 2e-6)
+        return td_bench._golden(
+            lambda td: float(np.sum(np.angle(td_bench.g_ff(b, K, mc, td)[1][sel]) ** 2)), 0.0, 0.04, 2e-6
+        )
 
     edge = res.delay_grid.settings[-1]
     checked = 0
@@ -134,7 +157,8 @@ def test_the_dcvar_table_and_a_drifting_cell_on_a_frame_that_moves():
     b40 = BENCHES["ff-pi weak, frame 40 Hz"]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        res = calibrate(td_bench.bench_set(b40, K, [200, 225, 250, 275, 300], [0, 4, 8, 12], 7, drift_N=40.0,
-                                           gain=1.01))
+        res = calibrate(
+            td_bench.bench_set(b40, K, [200, 225, 250, 275, 300], [0, 4, 8, 12], 7, drift_N=40.0, gain=1.01)
+        )
     mass_bf, _ = td_bench.brute_force(b40, K, gain=1.01)
     assert res.mass[0] == pytest.approx(mass_bf, abs=max(1.0, 0.005 * mass_bf)), (res.mass, mass_bf)

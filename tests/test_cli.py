@@ -43,8 +43,16 @@ def test_fit_motor_writes_contract_keys_and_figures(tmp_path):
     p = run("fit-motor", EXAMPLE, "-o", out, "--report", tmp_path / "fig")
     assert p.returncode == 0, p.stderr
     doc = yaml.safe_load(out.read_text())
-    units = {"K": "rad_per_s_per_V", "kg": "V_s_per_rad", "kt": "N_m_per_A", "b": "N_m_s_per_rad",
-             "Tcf": "N_m", "tau": "s", "Jm": "kg_m2", "R": "ohm"}
+    units = {
+        "K": "rad_per_s_per_V",
+        "kg": "V_s_per_rad",
+        "kt": "N_m_per_A",
+        "b": "N_m_s_per_rad",
+        "Tcf": "N_m",
+        "tau": "s",
+        "Jm": "kg_m2",
+        "R": "ohm",
+    }
     for k, u in units.items():
         assert isinstance(doc["motor"][k]["value"], float) and doc["motor"][k]["unit"] == u
         if k != "R":
@@ -64,13 +72,20 @@ def test_no_figures_without_report(tmp_path, monkeypatch):
     assert sorted(f.name for f in tmp_path.iterdir()) == ["in", "m.yaml"]
 
 
-@pytest.mark.parametrize("change,fragments", [
-    ({"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [3, 6]}, ["experiment 'sv'", "at least 3"]),
-    ({"kind": "breakaway", "id": "brk", "ramp_A_per_s": 0.01, "duration_s": 1.0},
-     ["experiment 'brk'", "no motion"]),
-    ({"kind": "motor-step", "id": "step", "voltages_V": [4, 8], "duration_s": 0.058, "step_at_s": 0.05},
-     ["experiment 'step-", "(motor-step): no step determines tau", "relative standard error"]),
-])
+@pytest.mark.parametrize(
+    "change,fragments",
+    [
+        ({"kind": "speed-vs-voltage", "id": "sv", "voltages_V": [3, 6]}, ["experiment 'sv'", "at least 3"]),
+        (
+            {"kind": "breakaway", "id": "brk", "ramp_A_per_s": 0.01, "duration_s": 1.0},
+            ["experiment 'brk'", "no motion"],
+        ),
+        (
+            {"kind": "motor-step", "id": "step", "voltages_V": [4, 8], "duration_s": 0.058, "step_at_s": 0.05},
+            ["experiment 'step-", "(motor-step): no step determines tau", "relative standard error"],
+        ),
+    ],
+)
 def test_data_without_an_answer_exits_1(tmp_path, change, fragments):
     exps = [change if e["kind"] == change["kind"] else e for e in GOOD]
     s = small_set(tmp_path, exps)
@@ -80,7 +95,7 @@ def test_data_without_an_answer_exits_1(tmp_path, change, fragments):
     for f in fragments:
         assert f in p.stderr
     assert "Traceback" not in p.stderr
-    assert not out.exists()                        # nothing half-written
+    assert not out.exists()  # nothing half-written
 
 
 def test_good_small_set_fits(tmp_path):
@@ -131,8 +146,10 @@ def test_simulate_bad_plan_names_the_key(tmp_path):
 def test_a_null_rig_fact_in_a_plan_reads_as_absent(tmp_path):
     """Found by the property tests in CI: `encoder_counts_per_rev: null` was a TypeError (exit 3)."""
     plan = tmp_path / "plan.yaml"
-    plan.write_text("rig: {encoder_counts_per_rev: null, voltage_limit_V: null}\n"
-                    "experiments:\n  - kind: motor-step\n    voltages_V: [6]\n    duration_s: 1\n")
+    plan.write_text(
+        "rig: {encoder_counts_per_rev: null, voltage_limit_V: null}\n"
+        "experiments:\n  - kind: motor-step\n    voltages_V: [6]\n    duration_s: 1\n"
+    )
     p = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", plan, "--out", tmp_path / "o")
     assert p.returncode == 0, p.stderr
     man = yaml.safe_load((tmp_path / "o" / "manifest.yaml").read_text())
@@ -147,6 +164,7 @@ def test_a_defect_is_exit_3_one_line_and_the_traceback_only_with_debug(monkeypat
 
     def broken(*a, **k):
         raise ZeroDivisionError("a defect")
+
     monkeypatch.setattr(steps, "fit_motor_step", broken)
     for extra, traceback in (([], False), (["--debug"], True)):
         monkeypatch.setattr(sys, "argv", ["steerid", "fit-motor", str(EXAMPLE), "-o", str(tmp_path / "m.yaml")] + extra)

@@ -23,14 +23,23 @@ def test_calibrate_bench_writes_the_contract_keys_and_figures(tmp_path):
     assert all(isinstance(r["delay_ms"], float) for r in dc["table"])
     rows = doc["ratio"]["table"]
     assert len(rows) > 50 and all(set(r) == {"steering_angle_deg", "ratio_mm_per_rad"} for r in rows)
-    assert all(8.0 < r["ratio_mm_per_rad"] < 8.7 for r in rows)         # 8.3 mm/rad +- 3.5 %
+    assert all(8.0 < r["ratio_mm_per_rad"] < 8.7 for r in rows)  # 8.3 mm/rad +- 3.5 %
     fb = {f["id"]: f for f in doc["feedback_sweeps"]}
     assert fb["feedback"]["measured"]["mean_pct"] > 25 and fb["feedback"]["simulated_with_pvc"]["max_pct"] < 10
     assert fb["feedback-pvc"]["measured"]["max_pct"] < 10
     names = sorted(f.name for f in (tmp_path / "fig").glob("[!.]*"))
-    assert names == ["bench-delay-compensation.png", "bench-feedback-feedback-pvc.png", "bench-feedback-feedback.png",
-                     "bench-gff.png", "bench-inertia-compensation.png", "bench-optimum.png", "bench-ratio.png",
-                     "bench-tables.md", "index.html", "report-calibrate-bench.html"]
+    assert names == [
+        "bench-delay-compensation.png",
+        "bench-feedback-feedback-pvc.png",
+        "bench-feedback-feedback.png",
+        "bench-gff.png",
+        "bench-inertia-compensation.png",
+        "bench-optimum.png",
+        "bench-ratio.png",
+        "bench-tables.md",
+        "index.html",
+        "report-calibrate-bench.html",
+    ]
     assert "table 3" in (tmp_path / "fig" / "bench-tables.md").read_text()
 
 
@@ -55,4 +64,4 @@ def test_calibrate_bench_bad_manifest_names_experiment_and_key(tmp_path):
 def test_shipped_bench_example_is_what_its_plan_gives(tmp_path):
     p = run("simulate", "--plan", CONFIGS / "bench-plan.yaml", "--out", tmp_path / "b")
     assert p.returncode == 0, p.stderr
-    assert set_differences(BENCH_EXAMPLE, tmp_path / "b") == []      # within another CPU's rounding
+    assert set_differences(BENCH_EXAMPLE, tmp_path / "b") == []  # within another CPU's rounding

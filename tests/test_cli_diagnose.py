@@ -1,4 +1,5 @@
-"""steerid diagnose on the command line: contract keys, figures, exit statuses; the G-CART story."""
+"""steerid diagnose on the command line: the keys scripts read (docs/cli.md), figures, exit statuses; the G-CART
+story."""
 
 import pytest
 import yaml
@@ -24,16 +25,34 @@ def test_diagnose_names_the_current_limit_a_motor_file_did_not_know(tmp_path, mo
     assert abs(diag["parameters"]["current_limit"] - 5.0) < 0.25
     assert isinstance(diag["parameters"]["current_limit"], float)
     g = diag["gain"]
-    assert g["after"] < g["before"] and abs(g["improvement_pct"] - 100 * (g["before"] - g["after"]) / g["before"]) < 1e-3   # figures carry 6 digits
+    assert (
+        g["after"] < g["before"] and abs(g["improvement_pct"] - 100 * (g["before"] - g["after"]) / g["before"]) < 1e-3
+    )  # figures carry 6 digits
     names = {c["name"] for c in diag["candidates"]}
-    assert names == {"dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
-                     "asymmetric-viscous", "constant-load", "centering-spring", "compliance", "gravity", "cogging"}
+    assert names == {
+        "dead-time",
+        "current-limit",
+        "inductance",
+        "backlash",
+        "stribeck",
+        "asymmetric-friction",
+        "asymmetric-viscous",
+        "constant-load",
+        "centering-spring",
+        "compliance",
+        "gravity",
+        "cogging",
+    }
     # the extended model is a model: it holds the extension, and simulate and fit-load's readers take it
     assert d["model"]["extensions"][0]["name"] == "current-limit"
     assert {"J", "b", "Tc"} <= set(d["model"]["load"])
     figs = {f.name for f in (tmp_path / "fig").glob("*.png")}
-    assert {"diagnose-residuals-before.png", "diagnose-residuals-after.png", "diagnose-candidates.png",
-            "diagnose-gain.png"} <= figs
+    assert {
+        "diagnose-residuals-before.png",
+        "diagnose-residuals-after.png",
+        "diagnose-candidates.png",
+        "diagnose-gain.png",
+    } <= figs
     assert any(f.startswith("diagnose-overlay-") for f in figs)
     plan = tmp_path / "plan.yaml"
     plan.write_text(yaml.safe_dump({"experiments": [{"kind": "open-loop-step", "sequence": [[0, 0.1], [20, 0.4]]}]}))
@@ -50,14 +69,14 @@ def test_diagnose_the_example_model_is_adequate(tmp_path, motor_yaml):  # noqa: 
     assert diag["cause"] == "none" and diag["parameters"] == {}
     assert diag["gain"]["improvement_pct"] == 0.0
     assert "adequate" in p.stdout
-    assert "fitting" in p.stderr                  # progress goes to stderr
+    assert "fitting" in p.stderr  # progress goes to stderr
 
 
 def test_diagnose_bad_input_exits_2(tmp_path, motor_yaml):  # noqa: F811
     p = run("diagnose", EXAMPLE, "--model", tmp_path / "missing.yaml", "-o", tmp_path / "d.yaml")
     assert p.returncode == 2 and "missing.yaml" in p.stderr
     p = run("diagnose", EXAMPLE, "--model", motor_yaml, "-o", tmp_path / "d.yaml")
-    assert p.returncode == 2 and "fit-load" in p.stderr          # a motor file has no load block
+    assert p.returncode == 2 and "fit-load" in p.stderr  # a motor file has no load block
     p = run("diagnose", EMPS, "--model", motor_yaml, "--holdout", "nope", "-o", tmp_path / "d.yaml")
     assert p.returncode == 2
     assert not (tmp_path / "d.yaml").exists()

@@ -1,4 +1,4 @@
-"""steerid fit-load on the command line: contract keys, figures, exit statuses and messages."""
+"""steerid fit-load on the command line: the keys scripts read (docs/cli.md), figures, exit statuses and messages."""
 
 import pytest
 import yaml
@@ -9,8 +9,10 @@ from steerid.io.writeset import write_set
 from support import CONFIGS, EMPS, EXAMPLE
 from support.commands import run
 
-STEPS = [{"kind": "open-loop-step", "id": "ol-a", "sequence": [[0, 0.2], [8, 1.0], [0, 0.5], [-8, 1.0], [0, 0.5]]},
-         {"kind": "open-loop-step", "id": "ol-b", "sequence": [[0, 0.2], [14, 0.6], [0, 0.5], [-6, 1.0], [0, 0.5]]}]
+STEPS = [
+    {"kind": "open-loop-step", "id": "ol-a", "sequence": [[0, 0.2], [8, 1.0], [0, 0.5], [-8, 1.0], [0, 0.5]]},
+    {"kind": "open-loop-step", "id": "ol-b", "sequence": [[0, 0.2], [14, 0.6], [0, 0.5], [-6, 1.0], [0, 0.5]]},
+]
 
 
 def loaded_set(tmp_path, experiments, name="set"):
@@ -54,7 +56,11 @@ def test_effort_log_needs_no_motor_file(tmp_path):
     doc = yaml.safe_load(out.read_text())
     assert doc["fit"]["adequacy"]["adequate"] is False and doc["fit"]["no_answer"]
     assert "motor" not in doc and doc["axis"] == "linear"
-    assert doc["load"]["J"]["unit"] == "kg" and doc["load"]["b"]["unit"] == "N_s_per_m" and doc["load"]["Tc"]["unit"] == "N"
+    assert (
+        doc["load"]["J"]["unit"] == "kg"
+        and doc["load"]["b"]["unit"] == "N_s_per_m"
+        and doc["load"]["Tc"]["unit"] == "N"
+    )
     assert doc["fit"]["window_s"] > 0
 
 
@@ -68,11 +74,16 @@ def test_voltage_driven_set_without_motor_exits_2(tmp_path):
 WEAK = {"kind": "open-loop-step", "id": "ol-weak", "sequence": [[0, 0.2], [1.0, 1.0], [0, 0.5]]}
 
 
-@pytest.mark.parametrize("exps,fragments", [
-    ([WEAK], ["no motion in any loaded experiment", "ol-weak", "never broke away"]),
-    (STEPS + [{"kind": "open-loop-step", "id": "ol-sat", "sequence": [[24, 0.8]]}],
-     ["experiment 'ol-sat'", "saturated", "column 'voltage'"]),
-])
+@pytest.mark.parametrize(
+    "exps,fragments",
+    [
+        ([WEAK], ["no motion in any loaded experiment", "ol-weak", "never broke away"]),
+        (
+            STEPS + [{"kind": "open-loop-step", "id": "ol-sat", "sequence": [[24, 0.8]]}],
+            ["experiment 'ol-sat'", "saturated", "column 'voltage'"],
+        ),
+    ],
+)
 def test_unfittable_experiment_exits_1(tmp_path, motor_yaml, exps, fragments):
     s = loaded_set(tmp_path, exps)
     out = tmp_path / "model.yaml"

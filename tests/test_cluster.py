@@ -40,12 +40,13 @@ def test_candidate_fits_on_a_cluster_give_the_same_diagnosis():
     candidate fits on two worker processes of a local cluster: the same cause, parameters and scores."""
     distributed = pytest.importorskip("distributed")
     rset = steerid.read_set(EXAMPLE)
-    plain = Model(steerid.fit_motor(rset).value.motor)           # without the limit fit-motor found
+    plain = Model(steerid.fit_motor(rset).value.motor)  # without the limit fit-motor found
     model = steerid.fit_load(rset, plain).value.model
     lines = []
     here = steerid.diagnose(rset, model)
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1",
-                                  dashboard_address=None) as cluster:
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    ) as cluster:
         there = steerid.diagnose(rset, model, progress=lines.append, scheduler=cluster.scheduler_address)
     assert here.to_dict()["diagnosis"]["cause"] == "current-limit"
     _same(_strip(there.to_dict()), _strip(here.to_dict()), "diagnosis.yaml")

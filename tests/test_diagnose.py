@@ -1,4 +1,4 @@
-"""diagnose: the registry contract, the effects against the independent reference, hidden effects
+"""diagnose: the effect registry (docs/model.md), the effects against the independent reference, hidden effects
 found (and named right, parameters within 25 %), clean sets answered 'none', and EMPS."""
 
 from dataclasses import replace
@@ -20,13 +20,19 @@ from support import CONFIGS, EMPS
 from support.hidden import EFFECT_NAMES, hidden_set, motor
 from support.reference_effects import ref_params, ref_simulate
 
-CONTRACT_PARAMS = {      # docs/model.md
-    "dead-time": ("delay",), "current-limit": ("current_limit",), "inductance": ("inductance",),
-    "backlash": ("backlash",), "stribeck": ("static_friction", "stribeck_speed"),
-    "asymmetric-friction": ("coulomb_pos", "coulomb_neg"), "asymmetric-viscous": ("viscous_pos", "viscous_neg"),
+CONTRACT_PARAMS = {  # docs/model.md
+    "dead-time": ("delay",),
+    "current-limit": ("current_limit",),
+    "inductance": ("inductance",),
+    "backlash": ("backlash",),
+    "stribeck": ("static_friction", "stribeck_speed"),
+    "asymmetric-friction": ("coulomb_pos", "coulomb_neg"),
+    "asymmetric-viscous": ("viscous_pos", "viscous_neg"),
     "constant-load": ("load",),
-    "centering-spring": ("stiffness", "center"), "compliance": ("stiffness", "damping"),
-    "gravity": ("gravity_torque", "zero_angle"), "cogging": ("cogging_torque", "cogging_period", "cogging_phase"),
+    "centering-spring": ("stiffness", "center"),
+    "compliance": ("stiffness", "damping"),
+    "gravity": ("gravity_torque", "zero_angle"),
+    "cogging": ("cogging_torque", "cogging_period", "cogging_phase"),
 }
 
 
@@ -36,7 +42,9 @@ def _example_model():
 
 
 def _ctx(model):
-    return context(model, False, u_max=20.0, w_max=300.0, pos_min=-40.0, pos_max=40.0, dt=0.005, per_rev=6)     # (a periodic residual: cogging is tried)
+    return context(
+        model, False, u_max=20.0, w_max=300.0, pos_min=-40.0, pos_max=40.0, dt=0.005, per_rev=6
+    )  # (a periodic residual: cogging is tried)
 
 
 def test_registry_holds_the_twelve_effects_of_the_contract():
@@ -71,7 +79,7 @@ def test_registry_contract(name):
     base, _ = simulate_model(model, False, breaks, vals, t, 2.0)
     changes = []
     for s in starts:
-        s = {k: v for k, v in s.items() if not k.startswith("load.")}     # a start may rescale the base's terms
+        s = {k: v for k, v in s.items() if not k.startswith("load.")}  # a start may rescale the base's terms
         assert set(s) == set(eff.params)
         for p, v in s.items():
             assert bounds[p][0] <= v <= bounds[p][1], (name, p, v)
@@ -84,15 +92,18 @@ def test_registry_contract(name):
 
 def test_compliance_starts_an_octave_apart_then_the_half_octaves_next_to_the_best():
     eff = effects.get("compliance")
-    ctx = _ctx(_example_model())                        # 200 Hz: 5, 10, 20, 40 Hz (below 0.4 x the rate)
+    ctx = _ctx(_example_model())  # 200 Hz: 5, 10, 20, 40 Hz (below 0.4 x the rate)
     jred = ctx.Jm * ctx.J_load / ctx.J
 
     def hz(s):
         return math.sqrt(s["stiffness"] / jred) / (2 * math.pi)
+
     assert [round(hz(s), 6) for s in eff.starts(ctx)] == [5.0, 10.0, 20.0, 40.0]
     best = eff.starts(ctx)[3]
-    assert [round(hz(s), 4) for s in eff.refine_starts(ctx, best)] == [round(40 / math.sqrt(2), 4),
-                                                                       round(40 * math.sqrt(2), 4)]
+    assert [round(hz(s), 4) for s in eff.refine_starts(ctx, best)] == [
+        round(40 / math.sqrt(2), 4),
+        round(40 * math.sqrt(2), 4),
+    ]
     assert [round(hz(s), 4) for s in eff.refine_starts(ctx, eff.starts(ctx)[0])] == [round(5 * math.sqrt(2), 4)]
     # a log too slow for any resonance the grid holds: no start (diagnose then lists it as not tried)
     assert eff.starts(replace(ctx, dt=0.1)) == []
@@ -102,17 +113,27 @@ def test_an_effort_rig_tries_two_body_effects_with_the_inertia_split_fitted():
     """No motor constants: the voltage-drive effects cannot apply; backlash and compliance fit the driven
     body's share of the inertia beside their own parameters."""
     from steerid.models.params import Model
+
     m = Model(None, load=LoadParams(95.0, 200.0, 20.0), axis="linear")
     ctx = context(m, True, u_max=100, w_max=0.2, pos_min=0, pos_max=0.25, dt=0.001)
     usable = {n for n, e in effects.registry().items() if e.usable(ctx) is None}
-    assert usable == {"dead-time", "stribeck", "asymmetric-friction", "asymmetric-viscous", "constant-load",
-                      "centering-spring", "backlash", "compliance"}
+    assert usable == {
+        "dead-time",
+        "stribeck",
+        "asymmetric-friction",
+        "asymmetric-viscous",
+        "constant-load",
+        "centering-spring",
+        "backlash",
+        "compliance",
+    }
     for name in ("backlash", "compliance"):
         eff = effects.get(name)
         assert eff.fitted_params(ctx) == eff.params + (effects.INERTIA_SHARE,)
         assert set(eff.bounds(ctx)) == set(eff.fitted_params(ctx))
-        assert all(set(k for k in s if not k.startswith("load.")) == set(eff.fitted_params(ctx))
-                   for s in eff.starts(ctx))
+        assert all(
+            set(k for k in s if not k.startswith("load.")) == set(eff.fitted_params(ctx)) for s in eff.starts(ctx)
+        )
 
 
 REF_CASES = {
@@ -122,8 +143,11 @@ REF_CASES = {
     "backlash": ({"bodies": 2, "gap": 0.15}, {"backlash": 0.15}, 0.0),
     "stribeck": ({"Ts_extra": 0.05, "ws": 2.0}, {"static_friction": 0.15, "stribeck_speed": 2.0}, 0.0),
     "asymmetric-friction": ({"Tcl_pos": 0.1, "Tcl_neg": 0.06}, {"coulomb_pos": 0.12, "coulomb_neg": 0.08}, 0.0),
-    "asymmetric-viscous": ({"bl": 0.003, "bl_neg": 0.0012}, {"viscous_pos": 0.003 + 2.0e-4,
-                                                           "viscous_neg": 0.0012 + 2.0e-4}, 0.0),
+    "asymmetric-viscous": (
+        {"bl": 0.003, "bl_neg": 0.0012},
+        {"viscous_pos": 0.003 + 2.0e-4, "viscous_neg": 0.0012 + 2.0e-4},
+        0.0,
+    ),
     "constant-load": ({"load": 0.03}, {"load": 0.03}, 0.0),
     "centering-spring": ({"k": 0.004, "x0": -5.0}, {"stiffness": 0.004, "center": -5.0}, 0.0),
     "compliance": ({"bodies": 1, "kc": 0.8, "dc": 0.001}, {"stiffness": 0.8, "damping": 0.001}, 0.0),
@@ -136,8 +160,9 @@ def test_simulate_runs_every_effect_as_the_independent_reference(name):
     model = _example_model()
     m = model.motor
     rp, params, delay = REF_CASES[name]
-    base = dict(Jm=m.Jm, bm=m.b, Tcm=m.Tcf, Jl=0.05 / 25, bl=0.05 / 25, Tcl_pos=0.08, Tcl_neg=0.08,
-                kt=m.kt, kg=m.kg, R=m.R)
+    base = dict(
+        Jm=m.Jm, bm=m.b, Tcm=m.Tcf, Jl=0.05 / 25, bl=0.05 / 25, Tcl_pos=0.08, Tcl_neg=0.08, kt=m.kt, kg=m.kg, R=m.R
+    )
     t = np.arange(0, 4.0, 0.005)
     breaks, vals = np.array([0, 0.2, 1.0, 1.5, 2.3, 3.0]), np.array([0, 12.0, 0, -8.0, 4.0, 0])
     h = 2e-6 if name in ("backlash", "compliance") else 4e-6
@@ -154,7 +179,7 @@ def _diagnosed(tmp_path, effect, seed):
     sim, truth, _ = hidden_set(effect, seed)
     write_set(sim, tmp_path / "set")
     rset = read_set(tmp_path / "set")
-    model = fit_load(rset, motor()).model             # the base model as fit-load hands it on
+    model = fit_load(rset, motor()).model  # the base model as fit-load hands it on
     return diagnose(rset, model), truth
 
 
@@ -165,9 +190,10 @@ def _named(d, effect):
     return d.cause == effect or (effect in first.ties and first.winner is not None)
 
 
-@pytest.mark.parametrize("seed", [1])         # more seeds, on whole sets through the pipeline: test_pipeline.py
-@pytest.mark.parametrize("effect", [e if e == "dead-time" else pytest.param(e, marks=pytest.mark.slow)
-                                    for e in EFFECT_NAMES])     # make check: one effect
+@pytest.mark.parametrize("seed", [1])  # more seeds, on whole sets through the pipeline: test_pipeline.py
+@pytest.mark.parametrize(
+    "effect", [e if e == "dead-time" else pytest.param(e, marks=pytest.mark.slow) for e in EFFECT_NAMES]
+)  # make check: one effect
 def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
     d, truth = _diagnosed(tmp_path, effect, seed)
     assert _named(d, effect), f"{effect} seed {seed}: diagnosed {d.cause} (ties {d.ties})"
@@ -175,7 +201,7 @@ def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
     for k, v in truth.items():
         assert abs(cand.parameters[k] - v) <= 0.25 * abs(v), f"{effect}.{k}: {cand.parameters[k]:.4g} vs {v:.4g}"
     assert d.improvement_pct > 50
-    assert [n for n, _ in d.found] == [d.cause]          # no second effect invented
+    assert [n for n, _ in d.found] == [d.cause]  # no second effect invented
     assert d.model.extension(d.cause) is not None
 
 
@@ -187,7 +213,7 @@ def test_cogging_at_200_hz_is_found_though_its_ripple_is_not_significant(tmp_pat
     hints at (6) is tried last, its period held for a first fit: cogging named, within 25 % and its period
     within 0.5 %."""
     d, truth = _diagnosed(tmp_path, "cogging", seed)
-    assert not d.rounds[0].analysis_before.condition("position, periodic").structured     # (what made it hard)
+    assert not d.rounds[0].analysis_before.condition("position, periodic").structured  # (what made it hard)
     assert d.rounds[0].analysis_before.hint[0] == 6
     assert d.cause == "cogging" and [n for n, _ in d.found] == ["cogging"], d.verdict()
     p = d.parameters
@@ -197,7 +223,9 @@ def test_cogging_at_200_hz_is_found_though_its_ripple_is_not_significant(tmp_pat
     assert d.improvement_pct > 80
 
 
-@pytest.mark.parametrize("seed", [11, pytest.param(12, marks=pytest.mark.slow), pytest.param(13, marks=pytest.mark.slow)])
+@pytest.mark.parametrize(
+    "seed", [11, pytest.param(12, marks=pytest.mark.slow), pytest.param(13, marks=pytest.mark.slow)]
+)
 def test_clean_sets_are_adequate(tmp_path, seed):
     d, _ = _diagnosed(tmp_path, None, seed)
     assert d.cause == "none" and not d.found, d.verdict()
@@ -210,7 +238,7 @@ def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
     Fv+ 166.71 and Fv- 240.42 N s/m; diagnose arrives at their model and gains on the pulses file."""
     rset = read_set(EMPS)
     model = fit_load(rset, holdout=("validation-pulses",)).model
-    d = diagnose(rset, model, max_effects=1)         # the first round is the claim (the demo runs both)
+    d = diagnose(rset, model, max_effects=1)  # the first round is the claim (the demo runs both)
     assert d.cause == "asymmetric-viscous", d.verdict()
     assert d.parameters["viscous_pos"] == pytest.approx(166.71, rel=0.10)
     assert d.parameters["viscous_neg"] == pytest.approx(240.42, rel=0.10)

@@ -15,8 +15,10 @@ from support.reference_sets import closed_loop_move, draw_plant, fit_written
 
 def _set(tmp, cause, seed):
     plant = draw_plant(cause, seed)
-    exps = [closed_loop_move(plant, "cl-a", [(0.0, 0.0), (0.3, 20.0), (4.3, -20.0), (8.3, 0.0)], 12.0, 0.0),
-            closed_loop_move(plant, "cl-b", [(0.0, 5.0), (0.3, 30.0), (4.3, -10.0), (8.3, 5.0)], 12.0, 5.0)]
+    exps = [
+        closed_loop_move(plant, "cl-a", [(0.0, 0.0), (0.3, 20.0), (4.3, -20.0), (8.3, 0.0)], 12.0, 0.0),
+        closed_loop_move(plant, "cl-b", [(0.0, 5.0), (0.3, 30.0), (4.3, -10.0), (8.3, 5.0)], 12.0, 5.0),
+    ]
     rs, folder, fit = fit_written(tmp, f"{cause or 'clean'}-{seed}", plant, exps)
     return plant, rs, folder, fit
 
@@ -52,6 +54,7 @@ def test_the_examples_closed_loop_log_beside_its_ramp_is_adequate(tmp_path):
     RMS 0.00063 rad, noise floor 0.001)."""
     import shutil
     from support import EXAMPLE, ROOT
+
     folder = tmp_path / "closed-only"
     shutil.copytree(EXAMPLE, folder)
     man = yaml.safe_load((folder / "manifest.yaml").read_text())

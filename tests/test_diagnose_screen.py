@@ -20,14 +20,16 @@ def test_a_screened_search_names_what_the_full_search_names(tmp_path, monkeypatc
     model = fit_load(rset).model
     lines = []
     screened = diagnose(rset, model, max_effects=1, progress=lines.append)
-    assert any("of the screen's experiments" in ln for ln in lines)          # (the screened path was taken)
+    assert any("of the screen's experiments" in ln for ln in lines)  # (the screened path was taken)
     monkeypatch.setattr(search, "SCREEN_MIN_EXPS", 10**6)
     full = diagnose(rset, model, max_effects=1)
     # a constant load and friction per direction are the same torque here: either, the other tied
     named = {screened.cause, *screened.rounds[0].ties}
     assert screened.cause in ("asymmetric-friction", "constant-load") and named == {full.cause, *full.rounds[0].ties}
-    for s_c, f_c in zip(sorted(screened.rounds[0].candidates, key=lambda c: c.name),
-                        sorted(full.rounds[0].candidates, key=lambda c: c.name)):
+    for s_c, f_c in zip(
+        sorted(screened.rounds[0].candidates, key=lambda c: c.name),
+        sorted(full.rounds[0].candidates, key=lambda c: c.name),
+    ):
         assert s_c.name == f_c.name and s_c.status == f_c.status
         if s_c.name in named:
             for k, v in f_c.parameters.items():

@@ -29,14 +29,20 @@ def test_the_kernels_discovered_terms_match_the_reference_simulator():
     breaks, vals = np.array([0.0, 0.5, 2.5, 3.0, 5.0]), np.array([0.0, 0.4, 0.0, -0.4, 0.0])
     ref = ref_params(Jm=J, bm=b, Tcm=Tc, effort=1.0, spot_h=0.06, spot_c=20.0, spot_w=4.0, drag2=2e-5)
     th_ref = ref_simulate(t, breaks, vals, ref, 0.0, 5e-6, 0.0)
-    p = {"bump1_height": 0.06, "bump1_center": 20.0, "bump1_width": 4.0,
-         "drag_pos": 2e-5, "drag_neg": 2e-5, "drag_power": 2.0}
+    p = {
+        "bump1_height": 0.06,
+        "bump1_center": 20.0,
+        "bump1_width": 4.0,
+        "drag_pos": 2e-5,
+        "drag_neg": 2e-5,
+        "drag_power": 2.0,
+    }
     m = Model(motor=None, load=LoadParams(J, b, Tc), extensions=(Extension("discovered", p),))
     th, _ = simulate_model(m, True, breaks, vals, t)
     plain, _ = simulate_model(Model(motor=None, load=LoadParams(J, b, Tc)), True, breaks, vals, t)
     span = np.ptp(th_ref)
     assert np.max(np.abs(th - th_ref)) < 0.005 * span
-    assert np.max(np.abs(plain - th_ref)) > 0.05 * span          # (the terms matter on this log)
+    assert np.max(np.abs(plain - th_ref)) > 0.05 * span  # (the terms matter on this log)
 
 
 def test_a_drifting_friction_matches_the_reference_at_its_session_time():
@@ -45,7 +51,8 @@ def test_a_drifting_friction_matches_the_reference_at_its_session_time():
     from steerid.core.plant import ext_params
     from steerid.core.shots import Shot, pack
     from steerid.models.ext_kernel import simulate_ext_packed
-    J, b, Tc, rate = 0.01, 0.002, 0.12, -3e-4        # the friction falls to half over 200 s
+
+    J, b, Tc, rate = 0.01, 0.002, 0.12, -3e-4  # the friction falls to half over 200 s
     t = np.arange(0, 6.0, 0.002)
     breaks, vals = np.array([0.0, 0.5, 2.5, 3.0, 5.0]), np.array([0.0, 0.4, 0.0, -0.4, 0.0])
     ref = ref_params(Jm=J, bm=b, Tcm=0.0, Tcl_pos=Tc, Tcl_neg=Tc, effort=1.0, sdrift=rate, t0=200.0)
@@ -55,17 +62,20 @@ def test_a_drifting_friction_matches_the_reference_at_its_session_time():
     early, _ = simulate_model(m, True, breaks, vals, t, session_s=0.0)
     span = np.ptp(th_ref)
     assert np.max(np.abs(th - th_ref)) < 0.005 * span
-    assert np.max(np.abs(early - th_ref)) > 0.05 * span          # (the session time matters on this log)
+    assert np.max(np.abs(early - th_ref)) > 0.05 * span  # (the session time matters on this log)
     u = vals[np.searchsorted(breaks, t, side="right") - 1]
-    shots = [Shot("a", 0, t, th_ref, t, u, 0.0, False, session_s=0.0),
-             Shot("b", 0, t, th_ref, t, u, 0.0, False, session_s=200.0)]
+    shots = [
+        Shot("a", 0, t, th_ref, t, u, 0.0, False, session_s=0.0),
+        Shot("b", 0, t, th_ref, t, u, 0.0, False, session_s=200.0),
+    ]
     P = pack(shots)
     E, delay = ext_params(m, True)
-    both, _ = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay,
-                                  np.zeros(2), P.chain, P.session_s)
+    both, _ = simulate_ext_packed(
+        P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay, np.zeros(2), P.chain, P.session_s
+    )
     n = len(t)
     assert np.max(np.abs(both[n:] - th_ref)) < 0.005 * span and np.max(np.abs(both[:n] - early)) < 1e-9 * span
-    assert E[np.flatnonzero(E == rate)].size == 1            # (the caller's parameters untouched by the kernel)
+    assert E[np.flatnonzero(E == rate)].size == 1  # (the caller's parameters untouched by the kernel)
 
 
 def test_session_times_come_from_started_at_or_the_manifests_order(tmp_path):
@@ -73,29 +83,48 @@ def test_session_times_come_from_started_at_or_the_manifests_order(tmp_path):
     a started_at that is no time is an input error naming the experiment and the key."""
     from steerid.errors import InputError
     from steerid.io.recordings import read_set
+
     folder = tmp_path / "set"
     folder.mkdir()
     t = np.arange(0, 2.0, 0.01)
     for k in range(3):
-        np.savetxt(folder / f"e{k}.csv", np.column_stack([t, np.full_like(t, 1.0), t * 0.0]), delimiter=",",
-                   header="time_s,torque_N_m,position_rad", comments="")
+        np.savetxt(
+            folder / f"e{k}.csv",
+            np.column_stack([t, np.full_like(t, 1.0), t * 0.0]),
+            delimiter=",",
+            header="time_s,torque_N_m,position_rad",
+            comments="",
+        )
 
     def manifest(stamps):
-        exps = "".join(f"  - {{file: e{k}.csv, kind: effort-log" + (f", started_at: {s}" if s else "") + "}\n"
-                       for k, s in enumerate(stamps))
+        exps = "".join(
+            f"  - {{file: e{k}.csv, kind: effort-log" + (f", started_at: {s}" if s else "") + "}\n"
+            for k, s in enumerate(stamps)
+        )
         (folder / "manifest.yaml").write_text(f"format: steerid/1\nname: s\nrig: {{}}\nexperiments:\n{exps}")
         return read_set(folder)
+
     times = manifest(["2026-03-10T09:00:00Z", "'2026-03-10T09:01:30+00:00'", "2026-03-10T09:00:30Z"]).session_times()
     assert times == {"e0": 0.0, "e1": 90.0, "e2": 30.0}
-    times = manifest(["2026-03-10T09:00:00Z", None, None]).session_times()      # (not every experiment has one)
+    times = manifest(["2026-03-10T09:00:00Z", None, None]).session_times()  # (not every experiment has one)
     assert times == pytest.approx({"e0": 0.0, "e1": float(t[-1]), "e2": 2 * float(t[-1])})
     with pytest.raises(InputError, match=r"e1.*started_at.*not an ISO 8601 time"):
         manifest([None, "yesterday", None])
 
 
 def test_a_discovered_extension_reads_back_from_its_terms():
-    p = {"bump1_height": 0.1, "bump1_center": 9.0, "bump1_width": 3.5, "drag_pos": 2e-5, "drag_neg": 3e-5,
-         "drag_power": 2.0, "knot1_rad": -1.0, "knot1_torque": 0.1, "knot2_rad": 1.0, "knot2_torque": -0.1}
+    p = {
+        "bump1_height": 0.1,
+        "bump1_center": 9.0,
+        "bump1_width": 3.5,
+        "drag_pos": 2e-5,
+        "drag_neg": 3e-5,
+        "drag_power": 2.0,
+        "knot1_rad": -1.0,
+        "knot1_torque": 0.1,
+        "knot2_rad": 1.0,
+        "knot2_torque": -0.1,
+    }
     assert from_terms(terms(p)) == p and EFFECT.check(p) is None
     assert "exp(-((theta - 9 rad) / 3.5 rad)^2)" in equation(p) and "|w / 1 rad/s|^2" in equation(p)
     assert EFFECT.check({"knot1_rad": 1.0, "knot1_torque": 0.0, "knot2_rad": 0.0, "knot2_torque": 0.0})
@@ -176,7 +205,9 @@ def test_a_torque_of_the_angle_in_no_registry_shape_is_tabulated(tmp_path):
     n = sum(k.endswith("_rad") for k in p)
     knots = np.array([p[f"knot{i}_rad"] for i in range(1, n + 1)])
     tq = np.array([p[f"knot{i}_torque"] for i in range(1, n + 1)])
-    assert tq[0] == pytest.approx(-truth["amplitude"], rel=0.25) and tq[-1] == pytest.approx(truth["amplitude"], rel=0.25)
+    assert tq[0] == pytest.approx(-truth["amplitude"], rel=0.25) and tq[-1] == pytest.approx(
+        truth["amplitude"], rel=0.25
+    )
     j = int(np.argmax(np.diff(np.sign(tq)) != 0))
     zero = knots[j] - tq[j] * (knots[j + 1] - knots[j]) / (tq[j + 1] - tq[j])
     assert abs(zero - truth["center"]) < truth["width"]

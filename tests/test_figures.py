@@ -16,7 +16,7 @@ from support import EXAMPLE, ROOT
 from steerid.errors import SteeridWarning
 from steerid.models.params import Model
 
-OVERLAP_PX = 1.5        # two boxes that share more than this in both directions overlap
+OVERLAP_PX = 1.5  # two boxes that share more than this in both directions overlap
 
 
 def _texts(fig):
@@ -29,7 +29,7 @@ def _texts(fig):
         if ax.axison:
             for axis in (ax.xaxis, ax.yaxis):
                 out += [(ax, axis.label), (ax, axis.offsetText)]
-                for tick in axis._update_ticks():         # the ticks drawn (within the view)
+                for tick in axis._update_ticks():  # the ticks drawn (within the view)
                     out += [(ax, tick.label1), (ax, tick.label2)]
         leg = ax.get_legend()
         if leg is not None:
@@ -51,7 +51,7 @@ def text_problems(fig, name: str) -> list[str]:
                 if cell.get_text().get_text().strip() and (tb.width > cb.width + 1 or tb.height > cb.height + 1):
                     out.append(f"{name}: a table cell cuts {cell.get_text().get_text()[:40]!r}")
     for i, (ta, a) in enumerate(boxes):
-        for tb, b in boxes[i + 1:]:
+        for tb, b in boxes[i + 1 :]:
             if min(a.x1, b.x1) - max(a.x0, b.x0) > OVERLAP_PX and min(a.y1, b.y1) - max(a.y0, b.y0) > OVERLAP_PX:
                 out.append(f"{name}: {ta.get_text()[:40]!r} over {tb.get_text()[:40]!r}")
     return out
@@ -67,23 +67,32 @@ def results():
         diag = steerid.diagnose(rset, load)
         # an effect found (the residuals after, the overlays): the example without the drive's current limit
         plain = steerid.fit_load(rset, Model(motor.value.motor))
-        emps = steerid.read_set(ROOT / "recordings" / "emps")         # a linear axis
+        emps = steerid.read_set(ROOT / "recordings" / "emps")  # a linear axis
         emps_load = steerid.fit_load(emps, holdout=("validation-pulses",))
-        return [motor, load, diag, steerid.tune_pid(diag, baseline=rset),
-                steerid.calibrate_bench(ROOT / "recordings" / "bench-example"), steerid.compare(rset, load),
-                steerid.diagnose(rset, plain), emps_load, steerid.compare(emps, emps_load),
-                steerid.next_experiment(rset, load, budget_s=20.0)]
+        return [
+            motor,
+            load,
+            diag,
+            steerid.tune_pid(diag, baseline=rset),
+            steerid.calibrate_bench(ROOT / "recordings" / "bench-example"),
+            steerid.compare(rset, load),
+            steerid.diagnose(rset, plain),
+            emps_load,
+            steerid.compare(emps, emps_load),
+            steerid.next_experiment(rset, load, budget_s=20.0),
+        ]
 
 
 def test_no_figure_draws_text_over_text(results):
     import matplotlib.pyplot as plt
+
     problems, n = [], 0
     for res in results:
         for fig in res.plot():
             n += 1
             problems += text_problems(fig, f"{res.step}/{fig.get_label()}")
             plt.close(fig)
-    assert n >= 50, n             # every command's figures on the example (39), its story (8) and EMPS (6)
+    assert n >= 50, n  # every command's figures on the example (39), its story (8) and EMPS (6)
     assert not problems, "\n".join(problems)
 
 
@@ -93,6 +102,7 @@ def test_a_sets_signal_figures_draw_no_text_over_text(tmp_path):
     import matplotlib.pyplot as plt
     from steerid.io.figures import collecting
     from steerid.io.setfigures import signal_figures
+
     problems, labels = [], []
     with warnings.catch_warnings(), collecting() as figs:
         warnings.simplefilter("ignore", SteeridWarning)
@@ -111,6 +121,7 @@ def test_figures_are_written_at_150_dpi_for_slides(tmp_path):
     the 110 dpi it was written at, 820)."""
     import matplotlib.image as mpimg
     from steerid.io.figures import new_figure, save
+
     fig, ax = new_figure(1, 1, (9, 4))
     ax[0, 0].plot([0, 1], [0, 1])
     ax[0, 0].set_xlabel("time (s)")
@@ -121,12 +132,13 @@ def test_figures_are_written_at_150_dpi_for_slides(tmp_path):
 def test_the_checker_sees_an_overlap_and_a_cut_cell():
     """The check itself: two labels at one place, and a table whose cell is narrower than its text."""
     import matplotlib.pyplot as plt
+
     fig, (a, b) = plt.subplots(1, 2)
     a.text(0.5, 0.5, "one label here", transform=a.transAxes)
     a.text(0.52, 0.5, "and another", transform=a.transAxes)
     b.axis("off")
     tab = b.table(cellText=[["a cell text far too long for its width"]], colWidths=[0.1])
-    tab.auto_set_font_size(False)                       # (as steerid's tables: no shrinking to fit)
+    tab.auto_set_font_size(False)  # (as steerid's tables: no shrinking to fit)
     tab.set_fontsize(10)
     found = text_problems(fig, "probe")
     plt.close(fig)
@@ -136,6 +148,7 @@ def test_the_checker_sees_an_overlap_and_a_cut_cell():
 def test_an_adequate_verdict_says_on_its_residual_figure_why_the_structure_is_no_cause(results):
     """The example's diagnosis is adequate while its position residual is not white: the figure says why."""
     import matplotlib.pyplot as plt
+
     diag = results[2]
     assert diag.value.cause == "none"
     fig = next(f for f in diag.plot() if f.get_label() == "diagnose-residuals-before")

@@ -16,7 +16,7 @@ from support import CONFIGS, EMPS, EXAMPLE
 from support.motors import random_motor
 from support.rigs import effort_axis, random_rig, rig_set
 
-TOL = np.array([0.10, 0.25, 0.10])          # J, b, Tc
+TOL = np.array([0.10, 0.25, 0.10])  # J, b, Tc
 
 
 def _errors(res, truth):
@@ -26,6 +26,7 @@ def _errors(res, truth):
 def _motor_from_fit(mf):
     """The model fit-motor hands on (its constants, its detected drive limit) and the std."""
     from steerid.models.params import Extension, Model
+
     exts = (Extension("current-limit", {"current_limit": mf.current_limit}),) if mf.current_limit else ()
     return Model(mf.motor, extensions=exts), dict(mf.std)
 
@@ -43,7 +44,7 @@ def test_example_recovers_the_generating_load(example_fit):
     tr = np.array([truth.load.J, truth.load.b, truth.load.Tc])
     err = _errors(example_fit, tr)
     assert np.all(np.abs(err) < TOL), err
-    assert np.all(np.abs(err) < 0.01), err        # what it actually achieves: within 1 %
+    assert np.all(np.abs(err) < 0.01), err  # what it actually achieves: within 1 %
     # honest standard errors: they carry the motor constants' uncertainty, so the truth is inside 4 sigma
     assert np.all(np.abs(example_fit.result.x - tr) < 4 * example_fit.result.std)
     # the data's own share (the restored voltage levels counted as errors in variables) is a real part of it,
@@ -60,7 +61,7 @@ def test_example_quality_holdout_and_validation(example_fit):
     assert len(fitted) == 7 and example_fit.holdout == "leave-one-experiment-out"
     for x in fitted:
         assert x.fit_pct > 99.0 and x.heldout_fit_pct is not None and x.heldout_fit_pct > 99.0
-        assert x.heldout_rms >= 0.9 * x.rms          # held-out error is not better than in-sample
+        assert x.heldout_rms >= 0.9 * x.rms  # held-out error is not better than in-sample
     # the closed-loop log is replayed with its own controller, not fitted
     assert q["closed-loop"].role == "validation" and q["closed-loop"].fit_pct > 99.0
     assert example_fit.jackknife_std is not None
@@ -87,8 +88,9 @@ def test_random_rigs_through_fit_motor(tmp_path, seed):
     tr = np.array([model.load.J, model.load.b, model.load.Tc])
     err = _errors(res, tr)
     assert np.all(np.abs(err) < TOL), f"seed {seed}: errors {np.round(err * 100, 2)} %"
-    assert np.all(np.abs(res.result.x - tr) < 5 * res.result.std + 0.002 * tr), \
+    assert np.all(np.abs(res.result.x - tr) < 5 * res.result.std + 0.002 * tr), (
         f"seed {seed}: std {res.result.std} does not cover the error {res.result.x - tr}"
+    )
 
 
 @pytest.mark.parametrize("seed", [1, pytest.param(2, marks=pytest.mark.slow), pytest.param(4, marks=pytest.mark.slow)])
@@ -135,6 +137,7 @@ def test_one_step_leave_out_refits_agree_with_real_refits(which, monkeypatch):
     import steerid.load.fit as lf
     from steerid.core.oe import fit_oe, predict
     from steerid.core.shots import pack
+
     seen = {}
 
     def spy(plant, data, shots, oe, lb, refit=None):
@@ -152,8 +155,9 @@ def test_one_step_leave_out_refits_agree_with_real_refits(which, monkeypatch):
         test = [s for s in shots if s.exp == d.id]
         one = oe.without(test)
         assert one is not None, d.id
-        real = fit_oe(plant, pack([s for s in shots if s.exp != d.id]), oe.result.x, seen["lb"],
-                      [np.inf] * 3, lf.NAMES).result.x
+        real = fit_oe(
+            plant, pack([s for s in shots if s.exp != d.id]), oe.result.x, seen["lb"], [np.inf] * 3, lf.NAMES
+        ).result.x
         np.testing.assert_allclose(one, real, rtol=0.02, err_msg=d.id)
         tp = pack(test)
         rms = [float(np.sqrt(np.mean((predict(plant, tp, x)[0] - tp.y)[tp.fitted] ** 2))) for x in (one, real)]
@@ -166,6 +170,7 @@ def test_a_loaded_breakaway_that_never_turned_is_left_out_with_a_warning(tmp_pat
     where it used to exit 1."""
     import pandas as pd
     from support import subset
+
     rs_dir = subset(EXAMPLE, tmp_path / "set", ("ol-04V", "ol-12V", "ol-20V", "loaded-breakaway"))
     f = rs_dir / "loaded" / "loaded-breakaway.csv"
     df = pd.read_csv(f)
@@ -183,6 +188,7 @@ def test_a_base_model_that_lacks_an_effect_shows_the_jackknife_beside_its_std(ex
     friction): the data's std says J to 0.1 %, the experiments left out one at a time move it 16x further; the
     summary shows that spread beside the std and says what it means. The example (the right model) does not."""
     from support.effort_logs import effort_logs
+
     res = fit_load(read_set(effort_logs(tmp_path / "logs", 12, seed=12, steps=5, step_s=2.0)))
     assert np.all(res.jackknife_std > 3 * res.data.std)
     text = res.summary()

@@ -1,6 +1,5 @@
 """fit-motor recovers the generating model: on the shipped example and on random motors."""
 
-
 import numpy as np
 import pytest
 
@@ -12,8 +11,8 @@ from steerid.io.writeset import write_set
 from support import CONFIGS, EXAMPLE
 from support.motors import random_motor
 
-TIGHT = ("K", "kg", "kt", "tau", "Jm")      # within 5 %
-LOOSE = ("b", "Tcf")                        # within 20 %
+TIGHT = ("K", "kg", "kt", "tau", "Jm")  # within 5 %
+LOOSE = ("b", "Tcf")  # within 20 %
 
 
 def _compare(fitted, truth):
@@ -49,8 +48,10 @@ def test_random_motors(tmp_path, seed):
     res = fit_motor(read_set(tmp_path / "set"))
     _assert_recovered(res, model.motor, f"seed {seed}")
     lim = model.extension("current-limit")
-    affected = lim is not None and max(plan["experiments"][-1]["voltages_V"]) / model.motor.R > \
-        1.15 * lim.parameters["current_limit"]
+    affected = (
+        lim is not None
+        and max(plan["experiments"][-1]["voltages_V"]) / model.motor.R > 1.15 * lim.parameters["current_limit"]
+    )
     if affected:
         assert res.current_limit == pytest.approx(lim.parameters["current_limit"], rel=0.1)
     if lim is None:
@@ -66,9 +67,9 @@ def test_without_current_limit_modelling_the_high_steps_bias_tau():
     good = fit_motor(rset)
     Vs = np.array([s.V for s in naive.steps.steps])
     top = Vs > 19
-    assert np.all(naive.steps.tau[top] > 1.1 * truth.tau)             # +12 %: the ramp reads as lag
+    assert np.all(naive.steps.tau[top] > 1.1 * truth.tau)  # +12 %: the ramp reads as lag
     assert np.all(np.abs(good.steps.tau[top] / truth.tau - 1) < 0.01)
-    assert np.all(naive.steps.rms[top] > 3 * good.steps.rms[top])     # and the fit is visibly wrong
+    assert np.all(naive.steps.rms[top] > 3 * good.steps.rms[top])  # and the fit is visibly wrong
 
 
 def test_every_speed_sweep_counts(tmp_path):
@@ -76,10 +77,14 @@ def test_every_speed_sweep_counts(tmp_path):
     second was silently dropped before), so K is known about sqrt(2) better than from either alone and the
     figure shows every point; the note names both."""
     import yaml
+
     model = read_model(CONFIGS / "example-model.yaml")
     plan = yaml.safe_load((CONFIGS / "example-plan.yaml").read_text())
-    motor_kinds = [e for e in plan["experiments"] if e["kind"] in ("speed-vs-voltage", "generator", "torque-arm",
-                                                                    "breakaway", "motor-step")]
+    motor_kinds = [
+        e
+        for e in plan["experiments"]
+        if e["kind"] in ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
+    ]
     sweep2 = dict(motor_kinds[0], id="speed-sweep-2")
     one = dict(plan, experiments=motor_kinds)
     two = dict(plan, experiments=motor_kinds + [sweep2])
@@ -93,9 +98,14 @@ def test_every_speed_sweep_counts(tmp_path):
     assert abs(r2.motor.K - model.motor.K) < 4 * r2.std["K"]
 
 
-@pytest.mark.parametrize("tau, taue", [(0.05, 0.002),      # real eigenvalues, far apart
-                                       (0.02, 0.02),       # complex pair (an underdamped current-speed loop)
-                                       (0.05, 0.05 / (1.75 + 3 ** 0.5))])  # a repeated root (the nudge)
+@pytest.mark.parametrize(
+    "tau, taue",
+    [
+        (0.05, 0.002),  # real eigenvalues, far apart
+        (0.02, 0.02),  # complex pair (an underdamped current-speed loop)
+        (0.05, 0.05 / (1.75 + 3**0.5)),
+    ],
+)  # a repeated root (the nudge)
 def test_the_electrical_lag_step_is_the_ode_solution(tau, taue):
     """step_position_lag's closed form (eigenvalues in closed form) against solve_ivp of the same two ODEs,
     from rest: the current rises alone (the shaft held by friction) until K j = K V - w_ss, then both move."""
@@ -106,14 +116,15 @@ def test_the_electrical_lag_step_is_the_ode_solution(tau, taue):
     wss = 0.8 * K * abs(V)
     t = np.linspace(0.0, 0.4, 801)
 
-    def rhs(_, y):                   # y = (theta, w, j), for V > 0; the sign applied at the end
+    def rhs(_, y):  # y = (theta, w, j), for V > 0; the sign applied at the end
         th, w, j = y
         moving = K * j > K * abs(V) - wss or w > 0
         dw = (K * j - (1 - K * kg) * w - (K * abs(V) - wss)) / tau if moving else 0.0
         return [w, dw, (abs(V) - j - kg * w) / taue]
 
-    ref = solve_ivp(rhs, (td, t[-1]), [0.0, 0.0, 0.0], t_eval=t[t >= td], method="LSODA", rtol=1e-10,
-                    atol=1e-12, max_step=1e-4)
+    ref = solve_ivp(
+        rhs, (td, t[-1]), [0.0, 0.0, 0.0], t_eval=t[t >= td], method="LSODA", rtol=1e-10, atol=1e-12, max_step=1e-4
+    )
     theta, w = step_position_lag(t, V, tau, wss, td, K, kg, taue)
     moved = t >= td
     assert np.all(theta[~moved] == 0.0)
@@ -121,8 +132,13 @@ def test_the_electrical_lag_step_is_the_ode_solution(tau, taue):
     np.testing.assert_allclose(w[moved], -ref.y[1], atol=1e-5 * np.ptp(ref.y[1]))
 
 
-@pytest.mark.parametrize("cpr, volts, level_tau", [(256, 4.0, 1.5),      # a coarse encoder
-                                                   (4096, 2.0, 1.5)])    # a fine one, a slow short step
+@pytest.mark.parametrize(
+    "cpr, volts, level_tau",
+    [
+        (256, 4.0, 1.5),  # a coarse encoder
+        (4096, 2.0, 1.5),
+    ],
+)  # a fine one, a slow short step
 def test_a_floored_encoders_steps_give_tau_without_bias_and_an_honest_std(tmp_path, cpr, volts, level_tau):
     """Forty steps of the reference motor (its own simulator), each from rest at a random place inside a
     count, the encoder floored: tau's mean within 0.4 % of the truth and each step's std as large as the
@@ -131,12 +147,15 @@ def test_a_floored_encoders_steps_give_tau_without_bias_and_an_honest_std(tmp_pa
     was 0.29 of the scatter."""
     from steerid.core.simexp import SimSet
     from support.reference_sets import motor_step, whole_set
+
     sim, plant = whole_set(None, 3)
     tau = plant["motor"]["tau"]
     rng = np.random.default_rng(5)
     q = 2 * np.pi / cpr
-    steps = tuple(motor_step(plant, volts, level_tau * tau + 0.05, f"s{i}", rng, cpr=cpr,
-                             theta0=float(rng.uniform(0, q))) for i in range(40))
+    steps = tuple(
+        motor_step(plant, volts, level_tau * tau + 0.05, f"s{i}", rng, cpr=cpr, theta0=float(rng.uniform(0, q)))
+        for i in range(40)
+    )
     keep = tuple(e for e in sim.experiments if e.kind in ("speed-vs-voltage", "torque-arm"))
     rset = read_set(write_set(SimSet(sim.name, dict(sim.rig, encoder_counts_per_rev=cpr), keep + steps), tmp_path))
     res = fit_motor(rset)

@@ -23,8 +23,12 @@ EXPS = [
 
 def make(tmp_path, model=None, noise=None, exps=EXPS):
     model = model or read_model(CONFIGS / "example-model.yaml").without_load()
-    plan = {"seed": 11, "rig": {"encoder_counts_per_rev": 4096, "voltage_limit_V": 24},
-            "noise": noise or {}, "experiments": exps}
+    plan = {
+        "seed": 11,
+        "rig": {"encoder_counts_per_rev": 4096, "voltage_limit_V": 24},
+        "noise": noise or {},
+        "experiments": exps,
+    }
     return model, write_set(simulate_plan(model, plan), tmp_path / "set")
 
 
@@ -32,10 +36,10 @@ def test_gross_outliers_do_not_move_the_robust_lines(tmp_path):
     model, s = make(tmp_path)
     clean = fit_motor(read_set(s)).motor
     sv = pd.read_csv(s / "motor" / "sv.csv")
-    sv.loc[3, "speed_rpm"] *= 1.5                    # a misread tachometer
+    sv.loc[3, "speed_rpm"] *= 1.5  # a misread tachometer
     sv.to_csv(s / "motor" / "sv.csv", index=False)
     arm = pd.read_csv(s / "motor" / "arm.csv")
-    arm.loc[5, "current_A"] += 1.0                   # a weight caught on the bench
+    arm.loc[5, "current_A"] += 1.0  # a weight caught on the bench
     arm.to_csv(s / "motor" / "arm.csv", index=False)
     dirty = fit_motor(read_set(s)).motor
     assert dirty.K == pytest.approx(clean.K, rel=0.005)
@@ -53,7 +57,7 @@ def test_jittered_logger_time_is_resampled_and_still_accurate(tmp_path):
 
 def test_kt_kg_disagreement_is_a_warning_with_figures(tmp_path):
     base = read_model(CONFIGS / "example-model.yaml").without_load()
-    odd = dataclasses.replace(base, motor=dataclasses.replace(base.motor, kt=0.066))   # 10 % off kg
+    odd = dataclasses.replace(base, motor=dataclasses.replace(base.motor, kt=0.066))  # 10 % off kg
     _, s = make(tmp_path, model=odd)
     res = fit_motor(read_set(s))
     check = next(c for c in res.checks if c.name == "kt_equals_kg")
@@ -80,8 +84,9 @@ def test_step_below_breakaway_is_excluded_with_a_warning(tmp_path):
 def test_dead_time_in_the_drive_is_measured(tmp_path):
     base = read_model(CONFIGS / "example-model.yaml").without_load()
     from steerid.models.params import Extension
+
     model = dataclasses.replace(base, extensions=base.extensions + (Extension("dead-time", {"delay": 0.004}),))
     _, s = make(tmp_path, model=model)
     res = fit_motor(read_set(s))
-    assert res.delay == pytest.approx(0.004, abs=0.0006)        # within about half a 1 kHz sample
+    assert res.delay == pytest.approx(0.004, abs=0.0006)  # within about half a 1 kHz sample
     assert res.motor.tau == pytest.approx(base.motor.tau, rel=0.02)

@@ -16,7 +16,7 @@ from steerid.models.params import LoadParams, Model
 from support import CONFIGS, EXAMPLE
 from support.commands import cli as run
 
-J, B = 1.2e-4, 1.35e-4            # a torque-driven motor: tau = J/b = 0.89 s
+J, B = 1.2e-4, 1.35e-4  # a torque-driven motor: tau = J/b = 0.89 s
 RATE = 1000.0
 
 
@@ -26,7 +26,7 @@ def _torque_steps(levels, hold=8.0):
     T = np.repeat(levels, int(hold * RATE))[: len(t)]
     theta, w = np.zeros_like(t), np.zeros_like(t)
     a = math.exp(-B / (J * RATE))
-    for k in range(1, len(t)):          # exact discretisation of the first-order speed, torque held per sample
+    for k in range(1, len(t)):  # exact discretisation of the first-order speed, torque held per sample
         ws = T[k - 1] / B
         w[k] = ws + (w[k - 1] - ws) * a
         theta[k] = theta[k - 1] + ws / RATE + (w[k - 1] - ws) * (1 - a) * J / B
@@ -63,19 +63,19 @@ def test_a_wrong_inertia_or_friction_shows_in_the_free_run():
     assert heavy.speed_fit_pct < right.speed_fit_pct - 20, (heavy.speed_fit_pct, right.speed_fit_pct)
     assert slippery.speed_fit_pct < right.speed_fit_pct - 50 and slippery.position_fit_pct < 50
     for s in slippery.steady_speeds:
-        assert s.predicted == pytest.approx(2 * s.measured, rel=0.1)     # 4.5 of its own time constants
+        assert s.predicted == pytest.approx(2 * s.measured, rel=0.1)  # 4.5 of its own time constants
 
 
 def test_a_position_that_ramps_over_many_revolutions_is_judged_on_speed():
-    rs = _set([0.02, 0.03])                  # 150-220 rad/s for 16 s: hundreds of revolutions
+    rs = _set([0.02, 0.03])  # 150-220 rad/s for 16 s: hundreds of revolutions
     r = _run(Model(motor=None, load=LoadParams(2 * J, B, 0.0)), rs)
     assert r.judged_on == "speed" and r.figure == r.speed_fit_pct
-    assert r.speed_fit_pct < r.position_fit_pct - 10          # the position figure flatters the wrong inertia
+    assert r.speed_fit_pct < r.position_fit_pct - 10  # the position figure flatters the wrong inertia
 
 
 def test_a_moving_start_has_its_speed_estimated():
     t, theta, T = _torque_steps([0.02, 0.01])
-    k = int(2.5 * RATE)                        # start the log in the middle of the first acceleration
+    k = int(2.5 * RATE)  # start the log in the middle of the first acceleration
     frame = pd.DataFrame({"time_s": t[k:] - t[k], "position_rad": theta[k:], "torque_N_m": T[k:]})
     rs = recording_set({"log": frame}, rig={}, experiments=[{"id": "log", "kind": "effort-log"}])
     r = _run(Model(motor=None, load=LoadParams(J, B, 0.0)), rs)
@@ -84,8 +84,16 @@ def test_a_moving_start_has_its_speed_estimated():
 
 
 def test_compare_writes_the_free_run_keys(tmp_path):
-    p = run("compare", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "compare.yaml",
-            "--report", tmp_path / "fig")
+    p = run(
+        "compare",
+        EXAMPLE,
+        "--model",
+        CONFIGS / "example-model.yaml",
+        "-o",
+        tmp_path / "compare.yaml",
+        "--report",
+        tmp_path / "fig",
+    )
     assert p.returncode == 0, p.stderr
     doc = yaml.safe_load((tmp_path / "compare.yaml").read_text())
     exps = {e["id"]: e for e in doc["experiments"]}
@@ -104,6 +112,7 @@ def test_fit_load_reports_the_free_run_beside_the_windowed_figure(tmp_path):
     from steerid.load.document import load_yaml_doc
     from steerid.io.models import read_model
     from steerid.io.recordings import read_set
+
     rs = read_set(EXAMPLE)
     res = fit_load(rs, read_model(CONFIGS / "example-model.yaml"))
     doc = load_yaml_doc(res, rs)
@@ -118,12 +127,16 @@ def test_diagnose_reports_the_free_run_before_and_after_and_every_effect_named()
     from steerid.diagnosis.run import diagnose
     from steerid.io.models import read_model
     from steerid.io.recordings import read_set
+
     rs = read_set(EXAMPLE)
     d = diagnose(rs, read_model(CONFIGS / "example-model.yaml"), max_effects=1)
     doc = diagnosis_doc(d, rs)["diagnosis"]
     assert doc["cause"] == "none" and doc["effects"] == []
     fr = doc["free_run"]
     # (after: the base refitted on the set, which is the final model when nothing is found)
-    assert fr["before"]["median_fit_pct"] > 99 and abs(fr["after"]["median_fit_pct"] - fr["before"]["median_fit_pct"]) < 0.1
+    assert (
+        fr["before"]["median_fit_pct"] > 99
+        and abs(fr["after"]["median_fit_pct"] - fr["before"]["median_fit_pct"]) < 0.1
+    )
     assert {e["id"] for e in fr["experiments"]} >= {"ol-06V", "closed-loop"}
     assert "free run from each start (MATLAB compare)" in doc["verdict"]

@@ -21,7 +21,7 @@ from steerid.io.yamlio import parse
 
 CASES = int(os.environ.get("STEERID_FUZZ_CASES", "1000"))
 FIRST = int(os.environ.get("STEERID_FUZZ_FIRST", "1"))
-SCALE = int(os.environ.get("STEERID_FUZZ_EXAMPLES", "1"))   # `make fuzz`: ten times the property examples
+SCALE = int(os.environ.get("STEERID_FUZZ_EXAMPLES", "1"))  # `make fuzz`: ten times the property examples
 
 
 @pytest.mark.slow
@@ -44,12 +44,26 @@ def test_every_rejection_names_where(tmp_path):
         c = fuzz.run_case(base, seed, tmp_path / "s")
         if c.outcome == "rejected":
             assert str(tmp_path) in c.message, (c.mutations, c.message)
-            assert any(w in c.message for w in ("key '", "column '", "line ", "experiment", "manifest", "YAML",
-                                                "UTF-8", "empty file", "folder", "does not exist", "CSV")), \
-                (c.mutations, c.message)
+            assert any(
+                w in c.message
+                for w in (
+                    "key '",
+                    "column '",
+                    "line ",
+                    "experiment",
+                    "manifest",
+                    "YAML",
+                    "UTF-8",
+                    "empty file",
+                    "folder",
+                    "does not exist",
+                    "CSV",
+                )
+            ), (c.mutations, c.message)
 
 
 # --- property-based: the reader ---------------------------------------------------------------------
+
 
 def _write_set(folder, columns: dict[str, list], kind="motor-step", rig=None):
     folder.mkdir(parents=True, exist_ok=True)
@@ -59,30 +73,55 @@ def _write_set(folder, columns: dict[str, list], kind="motor-step", rig=None):
     for i in range(n):
         lines.append(",".join(columns[k][i] if i < len(columns[k]) else "" for k in names))
     (folder / "d.csv").write_text("\n".join(lines) + "\n", encoding="utf-8", errors="surrogatepass")
-    man = {"format": "steerid/1", "name": "h", "rig": rig or {"encoder_counts_per_rev": 4096},
-           "experiments": [{"file": "d.csv", "kind": kind, "id": "e"}]}
+    man = {
+        "format": "steerid/1",
+        "name": "h",
+        "rig": rig or {"encoder_counts_per_rev": 4096},
+        "experiments": [{"file": "d.csv", "kind": kind, "id": "e"}],
+    }
     (folder / "manifest.yaml").write_text(fuzz.yaml_text(man))
 
 
 NUMBER_TEXT = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True).map(repr),
-    st.integers(min_value=-10**30, max_value=10**30).map(str),
+    st.integers(min_value=-(10**30), max_value=10**30).map(str),
     st.sampled_from(["nan", "inf", "-inf", "1e308", "1e-320", "", " ", "abc", "1,5", "0x1p3", "1e999", "+1", "-0"]),
 )
-HEADERS = st.sampled_from(["time_s", "time_ms", "voltage_V", "position_counts", "position_rad", "position_deg",
-                           "speed_rpm", "position", "voltage_mV", "x_y", "time_h", "Time_s", " voltage_V"])
+HEADERS = st.sampled_from(
+    [
+        "time_s",
+        "time_ms",
+        "voltage_V",
+        "position_counts",
+        "position_rad",
+        "position_deg",
+        "speed_rpm",
+        "position",
+        "voltage_mV",
+        "x_y",
+        "time_h",
+        "Time_s",
+        " voltage_V",
+    ]
+)
 
 
 @settings(max_examples=150 * SCALE, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
-@given(n=st.integers(2, 40), volts=st.floats(-30, 30, allow_nan=False), cpr=st.sampled_from([1, 500, 4096, 10**6]),
-       bad=st.lists(st.tuples(st.integers(0, 40), st.integers(0, 2), NUMBER_TEXT), max_size=3),
-       header=st.one_of(st.none(), st.tuples(st.integers(0, 2), HEADERS)))
+@given(
+    n=st.integers(2, 40),
+    volts=st.floats(-30, 30, allow_nan=False),
+    cpr=st.sampled_from([1, 500, 4096, 10**6]),
+    bad=st.lists(st.tuples(st.integers(0, 40), st.integers(0, 2), NUMBER_TEXT), max_size=3),
+    header=st.one_of(st.none(), st.tuples(st.integers(0, 2), HEADERS)),
+)
 def test_reader_takes_a_valid_file_and_nothing_it_cannot_stand_behind(tmp_path_factory, n, volts, cpr, bad, header):
     """A valid motor step always reads, as written; a corrupted one either reads to finite numbers with time
     increasing or gives steerid's error."""
-    cols = {"time_s": [f"{i * 0.001:.6f}" for i in range(n)],
-            "voltage_V": [repr(0.0 if i == 0 else volts) for i in range(n)],
-            "position_counts": [str(i * i) for i in range(n)]}
+    cols = {
+        "time_s": [f"{i * 0.001:.6f}" for i in range(n)],
+        "voltage_V": [repr(0.0 if i == 0 else volts) for i in range(n)],
+        "position_counts": [str(i * i) for i in range(n)],
+    }
     names = list(cols)
     for row, col, text in bad:
         if row < n:
@@ -110,10 +149,16 @@ def test_reader_takes_a_valid_file_and_nothing_it_cannot_stand_behind(tmp_path_f
 
 
 YAML_VALUES = st.recursive(
-    st.one_of(st.none(), st.booleans(), st.integers(min_value=-10**20, max_value=10**20),
-              st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8)),
+    st.one_of(
+        st.none(),
+        st.booleans(),
+        st.integers(min_value=-(10**20), max_value=10**20),
+        st.floats(allow_nan=True, allow_infinity=True),
+        st.text(max_size=8),
+    ),
     lambda inner: st.one_of(st.lists(inner, max_size=3), st.dictionaries(st.text(max_size=6), inner, max_size=3)),
-    max_leaves=6)
+    max_leaves=6,
+)
 
 
 def _paths(doc):
@@ -159,8 +204,10 @@ def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factor
 
 
 @settings(max_examples=100 * SCALE, deadline=None)
-@given(value=st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**40, 10**40)),
-       key=st.sampled_from(["K", "kg", "kt", "b", "Tcf", "tau", "Jm", "R"]))
+@given(
+    value=st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-(10**40), 10**40)),
+    key=st.sampled_from(["K", "kg", "kt", "b", "Tcf", "tau", "Jm", "R"]),
+)
 def test_a_model_file_holds_only_physical_numbers(tmp_path_factory, value, key):
     """A motor constant read from a file is finite, in range and of the right sign, or the reader says which key."""
     doc = parse((fuzz.ROOT / "tests" / "reference_outputs" / "example-model.yaml").read_text())
@@ -200,6 +247,7 @@ def test_a_kind_changed_under_an_entry_gives_steerids_error_or_an_answer(tmp_pat
     library warning but numpy's floating-point notes (which the CLI silences) is raised."""
     import warnings
     from steerid.core.recording import KINDS
+
     base = fuzz.base_set()
     doc = parse(base["manifest.yaml"])
     for kind in KINDS:
@@ -224,6 +272,7 @@ def test_a_kind_changed_under_an_entry_gives_steerids_error_or_an_answer(tmp_pat
 def test_bounds_that_cross_are_steerids_no_answer():
     from steerid.core.lsq import fit
     from steerid.errors import NoAnswerError
+
     with pytest.raises(NoAnswerError, match=r"no range for tau\[step-1\]"):
         fit(lambda x: x - 1.0, [0.5, 0.5], ["w", "tau[step-1]"], ([0.0, 2.0], [1.0, 1.0]))
     with pytest.raises(NoAnswerError, match="no range for w"):
@@ -237,6 +286,7 @@ def test_the_cli_silences_library_warnings_and_the_apis(monkeypatch):
     import warnings
     import steerid.cli as cli
     from steerid.errors import SteeridWarning
+
     seen = {}
 
     def fake_app():

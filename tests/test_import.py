@@ -64,30 +64,37 @@ def test_every_format_round_trips_to_identical_csvs(tmp_path, example, exported,
 def test_fit_motor_on_an_imported_set_gives_the_same_motor_constants(tmp_path, exported, example_motor_fit):
     from steerid.motor.fit import fit_motor
     from steerid.io.recordings import read_set
+
     path, _ = exported["tdms"]
     p = run("import", path, "-o", tmp_path / "set")
     assert p.returncode == 0, p.stderr
     assert "wrote 35 experiments" in p.stdout
     res = fit_motor(read_set(tmp_path / "set"))
     from dataclasses import asdict
-    np.testing.assert_equal(asdict(res.motor), asdict(example_motor_fit.motor))     # nan where both are nan
+
+    np.testing.assert_equal(asdict(res.motor), asdict(example_motor_fit.motor))  # nan where both are nan
     np.testing.assert_equal(res.std, example_motor_fit.std)
 
 
-@pytest.mark.parametrize("fmt,expect", [
-    ("tdms", ["exp6/Voltage", "V", "1000 Hz", "waveform"]),
-    ("mf4", ["Voltage@6", "Position@6", "counts", "group 6"]),
-    ("mdf3", ["Voltage@6", "counts"]),
-    ("mat-v5-plain", ["variables:", "e6  struct", "e6.voltage", "[401]"]),
-    ("mat-v5-structures", ["Simulink structure with time", "dSPACE structure with time", "S6.Voltage",
-                           "D7.Y.Voltage", "S6.time"]),
-    ("mat-v7.3", ["mat (v7.3)", "e6.position"]),
-    ("parquet", ["Voltage", "V", "no time of its own"]),
-    ("lvm", ["lvm", "Voltage", "X_Value column", "1000 Hz"]),
-    ("csv-units-row", ["Time", "Voltage", "V", "counts"]),
-    ("csv-semicolon", ["voltage_V", "position_counts"]),
-    ("csv-tab", ["Voltage", "V"]),
-])
+@pytest.mark.parametrize(
+    "fmt,expect",
+    [
+        ("tdms", ["exp6/Voltage", "V", "1000 Hz", "waveform"]),
+        ("mf4", ["Voltage@6", "Position@6", "counts", "group 6"]),
+        ("mdf3", ["Voltage@6", "counts"]),
+        ("mat-v5-plain", ["variables:", "e6  struct", "e6.voltage", "[401]"]),
+        (
+            "mat-v5-structures",
+            ["Simulink structure with time", "dSPACE structure with time", "S6.Voltage", "D7.Y.Voltage", "S6.time"],
+        ),
+        ("mat-v7.3", ["mat (v7.3)", "e6.position"]),
+        ("parquet", ["Voltage", "V", "no time of its own"]),
+        ("lvm", ["lvm", "Voltage", "X_Value column", "1000 Hz"]),
+        ("csv-units-row", ["Time", "Voltage", "V", "counts"]),
+        ("csv-semicolon", ["voltage_V", "position_counts"]),
+        ("csv-tab", ["Voltage", "V"]),
+    ],
+)
 def test_list_shows_what_a_map_must_write(exported, fmt, expect):
     path, m = exported[fmt]
     src = path.parent / m["experiments"][6]["source"]
@@ -110,36 +117,51 @@ def _one(tmp_path, exported, fmt, k=6, **change):
 def test_a_long_run_is_cut_by_window_and_two_time_bases_need_resample(tmp_path):
     """One TDMS run at 1 kHz with two steps, the encoder logged at 500 Hz in another group."""
     from nptdms import ChannelObject, TdmsWriter
+
     t = np.arange(0, 10, 1e-3)
     v = np.where((t >= 2) & (t < 5), 6.0, 0.0) + np.where(t >= 7, -6.0, 0.0)
     pos = np.cumsum(v) * 1e-3 * 100
     src = tmp_path / "run.tdms"
     with TdmsWriter(src) as w:
-        w.write_segment([ChannelObject("Drive", "Voltage", v, properties={"wf_increment": 1e-3,
-                                                                           "wf_start_offset": 0.0,
-                                                                           "unit_string": "V"}),
-                         ChannelObject("Encoder", "Count", np.floor(pos[::2]),
-                                       properties={"wf_increment": 2e-3, "wf_start_offset": 0.0,
-                                                   "unit_string": "counts"})])
-    exp = {"kind": "motor-step", "source": "run.tdms",
-           "columns": {"voltage_V": {"channel": "Drive/Voltage"}, "position_counts": {"channel": "Encoder/Count"}}}
-    doc = {"format": "steerid-import/1", "name": "long run", "rig": {"encoder_counts_per_rev": 4096},
-           "experiments": [{"id": "step-a", **exp, "window_s": [1.5, 4.5]}]}
+        w.write_segment(
+            [
+                ChannelObject(
+                    "Drive", "Voltage", v, properties={"wf_increment": 1e-3, "wf_start_offset": 0.0, "unit_string": "V"}
+                ),
+                ChannelObject(
+                    "Encoder",
+                    "Count",
+                    np.floor(pos[::2]),
+                    properties={"wf_increment": 2e-3, "wf_start_offset": 0.0, "unit_string": "counts"},
+                ),
+            ]
+        )
+    exp = {
+        "kind": "motor-step",
+        "source": "run.tdms",
+        "columns": {"voltage_V": {"channel": "Drive/Voltage"}, "position_counts": {"channel": "Encoder/Count"}},
+    }
+    doc = {
+        "format": "steerid-import/1",
+        "name": "long run",
+        "rig": {"encoder_counts_per_rev": 4096},
+        "experiments": [{"id": "step-a", **exp, "window_s": [1.5, 4.5]}],
+    }
     mp = tmp_path / "map.yaml"
     mp.write_text(yaml.safe_dump(doc, sort_keys=False))
     with pytest.raises(InputError, match=r"'Drive/Voltage' .*and 'Encoder/Count' .* different time bases.*resample"):
         import_set(mp, tmp_path / "set")
     assert not (tmp_path / "set").exists()
-    doc["experiments"] = [{"id": "step-a", **exp, "window_s": [1.5, 4.5],
-                           "resample": {"to": "Encoder/Count", "method": "previous"}},
-                          {"id": "step-b", **exp, "window_s": [6.5, 9.5],
-                           "resample": {"to": "Encoder/Count", "method": "previous"}}]
+    doc["experiments"] = [
+        {"id": "step-a", **exp, "window_s": [1.5, 4.5], "resample": {"to": "Encoder/Count", "method": "previous"}},
+        {"id": "step-b", **exp, "window_s": [6.5, 9.5], "resample": {"to": "Encoder/Count", "method": "previous"}},
+    ]
     mp.write_text(yaml.safe_dump(doc, sort_keys=False))
     out, sim = import_set(mp, tmp_path / "set")
     a = sim.experiments[0].columns
     assert a["time_s"][0] == 0.0 and a["time_s"][-1] == pytest.approx(3.0)
-    assert np.all(np.diff(a["time_s"]) == pytest.approx(2e-3))          # onto the encoder's 500 Hz
-    k = np.searchsorted(a["time_s"], 0.5)                               # the step at 2.0 s = 0.5 s re-based
+    assert np.all(np.diff(a["time_s"]) == pytest.approx(2e-3))  # onto the encoder's 500 Hz
+    k = np.searchsorted(a["time_s"], 0.5)  # the step at 2.0 s = 0.5 s re-based
     assert a["voltage_V"][k - 1] == 0.0 and a["voltage_V"][k] == 6.0
     assert sim.experiments[1].columns["voltage_V"][-1] == -6.0
     man = yaml.safe_load((out / "manifest.yaml").read_text())
@@ -165,7 +187,7 @@ def test_a_unit_that_disagrees_is_an_error_unless_scale_is_given(tmp_path, expor
     assert p.returncode == 2
     assert "channel 'Voltage' states unit 'mV', the target column 'voltage_V' is in 'V'" in p.stderr
     assert "experiment 'step-02p0V-1'" in p.stderr and str(path) in p.stderr
-    m["experiments"][0]["columns"]["voltage_V"]["scale"] = 1.0       # the user says so
+    m["experiments"][0]["columns"]["voltage_V"]["scale"] = 1.0  # the user says so
     path.write_text(yaml.safe_dump(m))
     assert run("import", path, "-o", tmp_path / "set").returncode == 0
 
@@ -184,7 +206,7 @@ def test_a_missing_channel_names_map_experiment_and_channel(tmp_path, exported):
 def test_a_missing_reader_names_the_extra(tmp_path, exported, monkeypatch):
     path, _ = exported["tdms"]
     path73, _ = exported["mat-v7.3"]
-    monkeypatch.setitem(sys.modules, "nptdms", None)               # as if npTDMS were not installed
+    monkeypatch.setitem(sys.modules, "nptdms", None)  # as if npTDMS were not installed
     with pytest.raises(InputError, match=r"pip install 'steerid\[tdms\]'"):
         import_set(path, tmp_path / "set")
     monkeypatch.setitem(sys.modules, "h5py", None)
@@ -193,10 +215,13 @@ def test_a_missing_reader_names_the_extra(tmp_path, exported, monkeypatch):
         import_set(path, tmp_path / "set2")
 
 
-@pytest.mark.parametrize("change,message", [
-    ({"format": "steerid-import/2"}, "key 'format': must be 'steerid-import/1'"),
-    ({"experiments": []}, "key 'experiments': a non-empty list"),
-])
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        ({"format": "steerid-import/2"}, "key 'format': must be 'steerid-import/1'"),
+        ({"experiments": []}, "key 'experiments': a non-empty list"),
+    ],
+)
 def test_map_errors_name_the_key(tmp_path, exported, change, message):
     path, m = _export(tmp_path, exported, "csv-semicolon")
     m.update(change)
@@ -205,13 +230,16 @@ def test_map_errors_name_the_key(tmp_path, exported, change, message):
     assert p.returncode == 2 and message in p.stderr, p.stderr
 
 
-@pytest.mark.parametrize("change,message", [
-    ({"kind": "motor-stepp"}, "key 'kind': 'motor-stepp' is not a kind"),
-    ({"columns": {"voltage_volt": {"channel": "Voltage"}}}, "key 'columns.voltage_volt': unknown unit 'volt'"),
-    ({"window_s": [3, 1]}, "key 'window_s': the start 3 s must be before the end 1 s"),
-    ({"source": "nowhere.csv"}, "source file"),
-    ({"resample": {"to": "Time", "method": "cubic"}}, "key 'resample'"),
-])
+@pytest.mark.parametrize(
+    "change,message",
+    [
+        ({"kind": "motor-stepp"}, "key 'kind': 'motor-stepp' is not a kind"),
+        ({"columns": {"voltage_volt": {"channel": "Voltage"}}}, "key 'columns.voltage_volt': unknown unit 'volt'"),
+        ({"window_s": [3, 1]}, "key 'window_s': the start 3 s must be before the end 1 s"),
+        ({"source": "nowhere.csv"}, "source file"),
+        ({"resample": {"to": "Time", "method": "cubic"}}, "key 'resample'"),
+    ],
+)
 def test_experiment_errors_name_experiment_and_key(tmp_path, exported, change, message):
     path, e = _one(tmp_path, exported, "csv-units-row", **change)
     p = run("import", path, "-o", tmp_path / "set")
@@ -224,14 +252,14 @@ def test_import_replaces_a_set_whole_and_needs_an_output(tmp_path, exported):
     out = tmp_path / "set"
     out.mkdir()
     (out / "stale.csv").write_text("old")
-    p = run("import", path, "-o", out, "-q")          # a folder steerid did not write: refused, untouched
+    p = run("import", path, "-o", out, "-q")  # a folder steerid did not write: refused, untouched
     assert p.returncode == 2 and "did not write (stale.csv)" in p.stderr and (out / "stale.csv").read_text() == "old"
     (out / "stale.csv").unlink()
-    assert run("import", path, "-o", out, "-q").returncode == 0        # empty: written, marked
-    (out / "stale.csv").write_text("old")                                # beside steerid's own files
-    assert run("import", path, "-o", out, "-q").returncode == 0        # marked: replaced whole
+    assert run("import", path, "-o", out, "-q").returncode == 0  # empty: written, marked
+    (out / "stale.csv").write_text("old")  # beside steerid's own files
+    assert run("import", path, "-o", out, "-q").returncode == 0  # marked: replaced whole
     assert not (out / "stale.csv").exists() and (out / "manifest.yaml").is_file() and (out / ".steerid").is_file()
-    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".set")]      # no staging left behind
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".set")]  # no staging left behind
     p = run("import", path)
     assert p.returncode == 2 and "-o/--out" in p.stderr
     shutil.rmtree(out)
@@ -240,6 +268,7 @@ def test_import_replaces_a_set_whole_and_needs_an_output(tmp_path, exported):
 def test_the_python_api_imports_a_set_as_the_command_does(tmp_path, exported):
     """steerid.import_set: the set written and read back, the same files as `steerid import`."""
     import steerid
+
     path, _ = exported[next(iter(FORMATS))]
     rs = steerid.import_set(path, tmp_path / "api")
     p = run("import", path, "-o", tmp_path / "cli", "-q")

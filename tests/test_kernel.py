@@ -50,9 +50,9 @@ def test_a_jittered_clock_keeps_the_closed_form(delay):
     rng = np.random.default_rng(7)
     t = np.arange(0, 2.0, 1e-3)
     t[1:] += rng.normal(0, 3e-8, t.size - 1)
-    u = 8.0 + 2.0 * np.sin(7.0 * t) + rng.normal(0, 0.5, t.size)        # a new input every sample
+    u = 8.0 + 2.0 * np.sin(7.0 * t) + rng.normal(0, 0.5, t.size)  # a new input every sample
     J, b, Tc = 2e-3, 4e-3, 1e-2
-    p = kernel_params(J, b, Tc, 0.05, 0.0)                               # effort-like: torque a u
+    p = kernel_params(J, b, Tc, 0.05, 0.0)  # effort-like: torque a u
     E = ext_array(JL=J, BL=b, TCP=Tc, TCN=Tc, A=0.05, C=0.0)
     th, w = simulate_ext(t + delay, u, t.copy(), 0.0, 0.3, E, 0.0)
     if delay == 0.0:
@@ -72,7 +72,7 @@ def test_a_jittered_clock_keeps_the_closed_form(delay):
         if np.any(t == b_):
             ref_th.append(x)
             ref_w.append(v)
-    assert min(ref_w) > 0                                                 # the regime never changed
+    assert min(ref_w) > 0  # the regime never changed
     assert np.max(np.abs(th - np.array(ref_th))) <= 1e-9 * np.ptp(th)
     assert np.max(np.abs(w - np.array(ref_w))) <= 1e-9 * np.ptp(w)
 
@@ -98,12 +98,12 @@ def test_no_chattering_after_stop():
     first = stopped[stopped > 200][0]
     assert np.all(w[first:] == 0.0)
     assert np.all(th[first:] == th[first])
-    assert np.all(np.diff(th[200:first + 1]) >= 0)      # never moves backwards
+    assert np.all(np.diff(th[200 : first + 1]) >= 0)  # never moves backwards
 
 
 def _random_input(rng, n_seg, vmax):
     levels = rng.choice([-1.0, 1.0], n_seg) * rng.uniform(0.0, vmax, n_seg)
-    levels[rng.random(n_seg) < 0.25] = 0.0               # stops
+    levels[rng.random(n_seg) < 0.25] = 0.0  # stops
     return levels
 
 
@@ -119,13 +119,13 @@ def test_against_fine_step_reference(case, ilim, seed):
     th, w = simulate_zoh(t, seg, 0.0, 0.0, params(case, ilim))
     ref_th, ref_w = reference_zoh(t, seg, c["J"], c["b"], c["Tc"], KT / R, KT * KG / R, KT * ilim)
     travel = np.ptp(ref_th)
-    if KT * ilim <= c["Tc"]:          # the limited torque never beats friction: both stay put
+    if KT * ilim <= c["Tc"]:  # the limited torque never beats friction: both stay put
         assert travel == 0.0 and np.all(th == 0.0)
         return
     assert travel > 1.0
     err = np.max(np.abs(th - ref_th))
     assert err < 0.005 * travel, f"kernel differs from the reference by {err / travel * 100:.3g} % of travel"
-    assert err < 1e-6 * travel        # in fact it is exact to the reference's tolerance
+    assert err < 1e-6 * travel  # in fact it is exact to the reference's tolerance
     assert np.all((ref_w == 0) <= (np.abs(w) < 1e-6))
 
 
@@ -174,20 +174,32 @@ def test_packed_shots_equal_separate_runs():
     speed = rng.normal(0, 5.0, len(t))
     shots = cut("e", t, y, u, speed, 0.4, 0.0)
     P = pack(shots)
-    assert len(shots) == 8 and P.fitted.sum() == len(t) - 1          # windows tile the log once
+    assert len(shots) == 8 and P.fitted.sum() == len(t) - 1  # windows tile the log once
     p = params("loaded", 5.0)
     E = _ext("loaded", 5.0)
     # the windows after the first continue its speed; only the first one's initial speed is an unknown
     assert P.chain.tolist() == [0] + [1] * 7 and P.free.tolist() == [0]
     for delay in (0.0, 0.012):
-        th, om = simulate_ext_packed(P.t_out, P.o_out, P.t_in, P.u_in, P.o_in, P.theta0, P.w0, E, delay,
-                                     np.zeros(len(P.shots)), P.chain, P.session_s)
+        th, om = simulate_ext_packed(
+            P.t_out,
+            P.o_out,
+            P.t_in,
+            P.u_in,
+            P.o_in,
+            P.theta0,
+            P.w0,
+            E,
+            delay,
+            np.zeros(len(P.shots)),
+            P.chain,
+            P.session_s,
+        )
         ref_w = None
         for i, s in enumerate(shots):
             a, b = P.o_out[i], P.o_out[i + 1]
             w_start = ref_w[-1] if P.chain[i] else s.w0
-            if delay == 0.0:        # against the exact kernel: the input of sample k held to sample k+1
-                ref, ref_w = simulate_zoh(s.t, s.u_in[len(s.u_in) - len(s.t):], s.y[0], w_start, p)
+            if delay == 0.0:  # against the exact kernel: the input of sample k held to sample k+1
+                ref, ref_w = simulate_zoh(s.t, s.u_in[len(s.u_in) - len(s.t) :], s.y[0], w_start, p)
             else:
                 ref, ref_w = simulate_ext(s.t_in + delay, s.u_in, s.t, s.y[0], w_start, E)
             assert np.allclose(th[a:b], ref, rtol=0, atol=1e-12) and np.allclose(om[a:b], ref_w, rtol=0, atol=1e-10)
@@ -209,11 +221,13 @@ def test_piecewise_reference_agrees_with_the_kernel_and_the_per_sample_reference
 
 # --- the two-body layouts' exact steps (models/link.py, models/slack.py) ------------------------------
 
+
 def test_expm_pair_equals_scipy():
     """Phi = expm(A h) and Gam = int_0^h expm(A s) ds (from the block exponential of [[A, I], [0, 0]] h),
     for link matrices from soft to stiff and strongly damped, and for random matrices."""
     from scipy.linalg import expm
     from steerid.models.link import expm_pair, link_matrix
+
     rng = np.random.default_rng(4)
     mats = []
     for Jm, kc, dc in ((6e-5, 0.8, 1e-3), (1.6e-4, 4689.0, 8.66), (43.0, 1e6, 83.0), (6e-5, 20.0, 0.5)):
@@ -243,8 +257,10 @@ def test_a_cached_link_step_corrected_for_clock_jitter_equals_a_fresh_one(kc):
     at EMPS's jitter, the fresh exponential's own squaring rounds at 1e-12)."""
     from steerid.models.layout import DT_SLACK, N_S, S_KEY
     from steerid.models.link import link_exact
+
     E = ext_array(JM=14.3, JL=81.0, BL=215.0, TCP=20.3, TCN=20.3, A=1.0)
     from steerid.effects.compliance import EFFECT
+
     EFFECT.apply(E, {"stiffness": kc, "damping": 1.6e4}, None)
     h0 = 1e-3
     for jitter in (2e-8, -4e-8, 3e-7):
@@ -252,20 +268,21 @@ def test_a_cached_link_step_corrected_for_clock_jitter_equals_a_fresh_one(kc):
         st[S_KEY + 3] = math.inf
         st[:4] = (0.1, 0.05, 0.1 - 2e-7, 0.05)
         warm = st.copy()
-        assert link_exact(warm, 120.0, 0.0, h0, E)              # the cache now holds the step h0
+        assert link_exact(warm, 120.0, 0.0, h0, E)  # the cache now holds the step h0
         cached, fresh = warm.copy(), warm.copy()
         fresh[S_KEY + 3] = math.inf
         assert link_exact(cached, 120.0, 0.0, h0 + jitter, E) and link_exact(fresh, 120.0, 0.0, h0 + jitter, E)
         reused = abs(jitter) * warm[S_KEY + 3] <= DT_SLACK
-        assert reused == (cached[S_KEY] == h0)                   # reused where it is within DT_SLACK
+        assert reused == (cached[S_KEY] == h0)  # reused where it is within DT_SLACK
         scale = np.abs(fresh[:4]) + np.abs(fresh[:4] - warm[:4])
         assert np.all(np.abs(cached[:4] - fresh[:4]) <= 1e-10 * scale + 1e-18), (kc, jitter)
     if kc <= 8e7:
-        assert abs(2e-8) * warm[S_KEY + 3] <= DT_SLACK             # EMPS's link and jitter: a reuse
+        assert abs(2e-8) * warm[S_KEY + 3] <= DT_SLACK  # EMPS's link and jitter: a reuse
+
 
 def _jittered(t_end, rate, seed):
     t = np.arange(0, t_end, 1.0 / rate)
-    t[1:] += np.random.default_rng(seed).normal(0, 2e-5 / rate, t.size - 1)    # a logger's clock
+    t[1:] += np.random.default_rng(seed).normal(0, 2e-5 / rate, t.size - 1)  # a logger's clock
     return t
 
 
@@ -284,6 +301,7 @@ def test_exact_two_body_steps_against_the_reference(case):
     on an effort rig) with torque steps, pauses and reversals on a jittered 1 kHz clock: the kernel's
     exact steps against the independent reference at 1 us Euler steps."""
     from support.reference_effects import ref_params, ref_simulate
+
     kw = TWO_BODY[case]
     Jm, Jl = 1.6e-4, 1.84e-3
     p = ref_params(Jm=Jm, Jl=Jl, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.003, effort=1.0, **kw)
@@ -294,6 +312,7 @@ def test_exact_two_body_steps_against_the_reference(case):
     E = ext_array(JM=Jm, JL=Jl, BL=1.5e-3, TCP=0.03, TCN=0.003, A=1.0, H=1e-3 if kw["bodies"] == 1 else 2.5e-4)
     if kw["bodies"] == 1:
         from steerid.effects.compliance import EFFECT
+
         EFFECT.apply(E, {"stiffness": kw["kc"], "damping": kw["dc"]}, None)
     else:
         E[X_MODE], E[X_GAP] = 2.0, kw["gap"]
@@ -306,16 +325,24 @@ def test_exact_two_body_steps_against_the_reference(case):
 ANGLE = {
     # a pendulum on a 5:1 gear (zero angle off centre) and a motor's detents (6 per revolution), alone and
     # behind a compliant chain
-    "gravity, rigid": (dict(grav=0.05, gn=0.2, gz=0.4), dict(), {"gravity": {"gravity_torque": 0.05, "zero_angle": 0.4}}),
-    "cogging, rigid": (dict(cog=0.02, ncog=6.0), dict(), {"cogging": {"cogging_torque": 0.02,
-                                                                      "cogging_period": 2 * math.pi / 6,
-                                                                      "cogging_phase": 0.0}}),
-    "gravity and cogging, compliant": (dict(grav=0.04, gn=0.2, gz=-0.3, cog=0.015, ncog=6.0, bodies=1, kc=40.0,
-                                            dc=0.05),
-                                       dict(stiffness=40.0, damping=0.05),
-                                       {"gravity": {"gravity_torque": 0.04, "zero_angle": -0.3},
-                                        "cogging": {"cogging_torque": 0.015, "cogging_period": 2 * math.pi / 6,
-                                                    "cogging_phase": 0.0}}),
+    "gravity, rigid": (
+        dict(grav=0.05, gn=0.2, gz=0.4),
+        dict(),
+        {"gravity": {"gravity_torque": 0.05, "zero_angle": 0.4}},
+    ),
+    "cogging, rigid": (
+        dict(cog=0.02, ncog=6.0),
+        dict(),
+        {"cogging": {"cogging_torque": 0.02, "cogging_period": 2 * math.pi / 6, "cogging_phase": 0.0}},
+    ),
+    "gravity and cogging, compliant": (
+        dict(grav=0.04, gn=0.2, gz=-0.3, cog=0.015, ncog=6.0, bodies=1, kc=40.0, dc=0.05),
+        dict(stiffness=40.0, damping=0.05),
+        {
+            "gravity": {"gravity_torque": 0.04, "zero_angle": -0.3},
+            "cogging": {"cogging_torque": 0.015, "cogging_period": 2 * math.pi / 6, "cogging_phase": 0.0},
+        },
+    ),
 }
 
 
@@ -326,6 +353,7 @@ def test_angle_torques_against_the_reference(case):
     torque steps, stops and reversals on a jittered clock."""
     from support.reference_effects import ref_params, ref_simulate
     from steerid import effects
+
     ref_kw, link, effs = ANGLE[case]
     Jm, Jl = 1.6e-4, 1.84e-3
     p = ref_params(Jm=Jm, Jl=Jl, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.02, effort=1.0, **ref_kw)
@@ -333,8 +361,20 @@ def test_angle_torques_against_the_reference(case):
     breaks = np.array([0.0, 0.1, 0.7, 1.0, 1.6, 1.9, 2.5])
     vals = np.array([0.0, 0.12, 0.0, -0.09, 0.05, 0.0, -0.15])
     ref = ref_simulate(t, breaks, vals, p, 0.0, 1e-6, 0.0)
-    ctx = effects.Context(effort=True, linear=False, R=None, kt=None, Jm=Jm, Tcm=0.0, J=Jm + Jl, b=1.5e-3, Tc=0.03,
-                          u_max=0.15, w_max=60.0, gear_ratio=5.0)
+    ctx = effects.Context(
+        effort=True,
+        linear=False,
+        R=None,
+        kt=None,
+        Jm=Jm,
+        Tcm=0.0,
+        J=Jm + Jl,
+        b=1.5e-3,
+        Tc=0.03,
+        u_max=0.15,
+        w_max=60.0,
+        gear_ratio=5.0,
+    )
     E = ext_array(JM=Jm if link else 0.0, JL=Jl if link else Jm + Jl, BL=1.5e-3, TCP=0.03, TCN=0.02, A=1.0, H=1e-3)
     if link:
         effects.get("compliance").apply(E, link, ctx)
@@ -346,9 +386,23 @@ def test_angle_torques_against_the_reference(case):
     err = np.max(np.abs(th - ref))
     assert err < 3e-3 * travel, f"{case}: {err / travel * 100:.3f} % of travel"
     # and the effects change the motion (the test would pass on a kernel that ignored them otherwise)
-    plain = ref_simulate(t, breaks, vals, ref_params(Jm=Jm, Jl=Jl, bl=1.5e-3, Tcl_pos=0.03, Tcl_neg=0.02, effort=1.0,
-                                                     **{k: v for k, v in ref_kw.items() if k in ("bodies", "kc", "dc")}),
-                         0.0, 1e-6, 0.0)
+    plain = ref_simulate(
+        t,
+        breaks,
+        vals,
+        ref_params(
+            Jm=Jm,
+            Jl=Jl,
+            bl=1.5e-3,
+            Tcl_pos=0.03,
+            Tcl_neg=0.02,
+            effort=1.0,
+            **{k: v for k, v in ref_kw.items() if k in ("bodies", "kc", "dc")},
+        ),
+        0.0,
+        1e-6,
+        0.0,
+    )
     assert np.max(np.abs(plain - ref)) > 30 * err
 
 
@@ -358,16 +412,20 @@ def test_the_commands_call_each_kernel_with_the_one_signature_make_install_compi
     after install pays no compilation (it paid 6 s)."""
     import subprocess
     import sys
-    code = ("import steerid\n"
-            "from steerid.models import warm, ext_kernel, closed_loop, kernel\n"
-            "warm.warm()\n"
-            "fs = (ext_kernel.simulate_ext, ext_kernel.simulate_ext_packed, closed_loop.closed_loop, kernel.simulate_zoh)\n"
-            "before = [len(f.signatures) for f in fs]\n"
-            "steerid.fit_load('recordings/example', motor='configs/example-model.yaml')\n"
-            "steerid.diagnose('recordings/example', 'configs/example-model.yaml')\n"
-            "steerid.tune_pid('configs/example-model.yaml', baseline='recordings/example')\n"
-            "print(*before)\nprint(*[len(f.signatures) for f in fs])\n")
+
+    code = (
+        "import steerid\n"
+        "from steerid.models import warm, ext_kernel, closed_loop, kernel\n"
+        "warm.warm()\n"
+        "fs = (ext_kernel.simulate_ext, ext_kernel.simulate_ext_packed, closed_loop.closed_loop, kernel.simulate_zoh)\n"
+        "before = [len(f.signatures) for f in fs]\n"
+        "steerid.fit_load('recordings/example', motor='configs/example-model.yaml')\n"
+        "steerid.diagnose('recordings/example', 'configs/example-model.yaml')\n"
+        "steerid.tune_pid('configs/example-model.yaml', baseline='recordings/example')\n"
+        "print(*before)\nprint(*[len(f.signatures) for f in fs])\n"
+    )
     from support import ROOT
+
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT)
     assert p.returncode == 0, p.stderr
     before, after = p.stdout.split("\n")[-3:-1]

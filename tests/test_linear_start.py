@@ -1,7 +1,6 @@
 """The inverse-dynamics start of a structure (diagnosis/linear_start.py) on data from the independent reference:
 friction per direction in both parts on torque steps, a pendulum under gravity. A start, not a fit: within 10 %."""
 
-
 import numpy as np
 import pytest
 
@@ -21,8 +20,10 @@ def _plant(rset, names):
     base = Model(motor=None, axis="rotary")
     ctx = context(base, True, u_max=1.0, w_max=100.0, pos_min=float(y.min()), pos_max=float(y.max()))
     from steerid import effects
-    pn = [(LOAD, "J")] + [(LOAD, k) for k in ("b", "Tc")
-                          if not any(getattr(effects.get(e), f"replaces_{k.lower()}") for e in names)]
+
+    pn = [(LOAD, "J")] + [
+        (LOAD, k) for k in ("b", "Tc") if not any(getattr(effects.get(e), f"replaces_{k.lower()}") for e in names)
+    ]
     for e in names:
         pn += [(e, p) for p in effects.get(e).params]
     return data.fitted, FreeParameters(base, True, pn, ctx)
@@ -37,7 +38,7 @@ def test_friction_per_direction_in_both_parts(tmp_path):
     assert x["coulomb_pos"] == pytest.approx(pl["tc_pos"], rel=0.1)
     assert x["viscous_pos"] == pytest.approx(pl["b_pos"], rel=0.1)
     assert x["viscous_neg"] == pytest.approx(pl["b_neg"], rel=0.1)
-    assert x["coulomb_neg"] == pytest.approx(pl["tc_neg"], abs=0.1 * pl["tc_pos"])   # 3 mN m: within 10 % of Tc+
+    assert x["coulomb_neg"] == pytest.approx(pl["tc_neg"], abs=0.1 * pl["tc_pos"])  # 3 mN m: within 10 % of Tc+
 
 
 def test_a_pendulum_with_spiky_torque(tmp_path):

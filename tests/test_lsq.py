@@ -35,17 +35,18 @@ def test_differences_are_scipys(rel_step, dense):
     fun, S, rng = _problem(1)
     x = rng.normal(size=S.shape[1])
     lb, ub = np.full(x.size, -np.inf), np.full(x.size, np.inf)
-    lb[0], ub[4] = x[0], x[4]           # two unknowns at a bound: their steps go the other way (scipy's 1-sided rule)
-    lb[6] = x[6] - 1e-12                # and one whose forward step is cut to the distance left
+    lb[0], ub[4] = x[0], x[4]  # two unknowns at a bound: their steps go the other way (scipy's 1-sided rule)
+    lb[6] = x[6] - 1e-12  # and one whose forward step is cut to the distance left
     ub[6] = x[6] + 1e-12
-    ref = approx_derivative(fun, x, method="2-point", rel_step=rel_step, bounds=(lb, ub),
-                            sparsity=sparse.csr_matrix(S)).toarray()
+    ref = approx_derivative(
+        fun, x, method="2-point", rel_step=rel_step, bounds=(lb, ub), sparsity=sparse.csr_matrix(S)
+    ).toarray()
     d = Differences(fun, sparse.csr_matrix(S), (lb, ub), rel_step, dense=dense)
-    d(x)                                # remembered as the Jacobian's f0
+    d(x)  # remembered as the Jacobian's f0
     J = d.jac(x)
     J = J if dense else J.toarray()
     np.testing.assert_allclose(J, ref, rtol=1e-12, atol=1e-14)
-    assert np.count_nonzero(J[:, 3:]) == S.shape[0]          # the structure kept: one per-block entry a row
+    assert np.count_nonzero(J[:, 3:]) == S.shape[0]  # the structure kept: one per-block entry a row
 
 
 def test_differences_on_threads_are_the_same():
@@ -88,20 +89,22 @@ def test_the_schur_step_is_the_least_squares_step():
     """gauss_newton_step through the Schur complement of the initial states' diagonal block: the step lstsq
     takes, as the whole-matrix route gives it; and both refuse a problem that does not determine its step."""
     from steerid.core.oe import gauss_newton_step
+
     rng = np.random.default_rng(3)
     m, p, k = 400, 3, 30
     rows = np.arange(m)
     J = np.zeros((m, p + k))
-    J[:, :p] = rng.normal(size=(m, p)) * [1.0, 1e3, 1e-3]          # badly scaled parameters
+    J[:, :p] = rng.normal(size=(m, p)) * [1.0, 1e3, 1e-3]  # badly scaled parameters
     J[rows, p + rows % k] = rng.normal(size=m)
     r = rng.normal(size=m)
     z = rng.normal(size=p + k)
     N, g = J.T @ J, J.T @ r
     ref = -np.linalg.lstsq(J, r, rcond=None)[0]
     for n_dense in (p, None):
-        np.testing.assert_allclose(gauss_newton_step(N, g, z, None, None, n_dense=n_dense), ref,
-                                   rtol=1e-9, atol=1e-12 * np.abs(ref).max())
-    J[:, 1] = 2.0 * J[:, 0]                                           # two parameters the data cannot tell apart
+        np.testing.assert_allclose(
+            gauss_newton_step(N, g, z, None, None, n_dense=n_dense), ref, rtol=1e-9, atol=1e-12 * np.abs(ref).max()
+        )
+    J[:, 1] = 2.0 * J[:, 0]  # two parameters the data cannot tell apart
     N, g = J.T @ J, J.T @ r
     assert gauss_newton_step(N, g, z, None, None, n_dense=p) is None
     assert gauss_newton_step(N, g, z, None, None) is None

@@ -18,8 +18,10 @@ from support.reference_sets import CPR, draw_plant, fit_written
 from support.commands import run
 from support.open_loop import RATE, step as _step
 
-WEAK = {"ol-a": [[0, 0.2], [5, 0.3], [0, 0.4], [-5, 0.3], [0, 0.4]],
-        "ol-b": [[0, 0.2], [7, 0.25], [0, 0.4], [-7, 0.25], [0, 0.4]]}
+WEAK = {
+    "ol-a": [[0, 0.2], [5, 0.3], [0, 0.4], [-5, 0.3], [0, 0.4]],
+    "ol-b": [[0, 0.2], [7, 0.25], [0, 0.4], [-7, 0.25], [0, 0.4]],
+}
 
 
 def _fit(tmp, name, plant, exps):
@@ -78,7 +80,7 @@ def test_the_standard_errors_are_honest_against_the_truth(cases):
     restored voltage levels as exact gave 7-15, its std 10-100 times too small)."""
     for which in (1, 3):
         z = np.array([(c[which].result.x - np.array(c[0]["load"])) / c[which].data.std for c in cases])
-        rms = np.sqrt(np.mean(z ** 2, axis=0))
+        rms = np.sqrt(np.mean(z**2, axis=0))
         assert np.all((rms > 0.5) & (rms < 2.0)), (which, rms)
 
 
@@ -99,8 +101,18 @@ def test_the_worst_determined_parameter_gets_closer_to_the_truth(cases):
 
 def test_the_command_writes_a_plan_simulate_runs(tmp_path):
     out = tmp_path / "next-plan.yaml"
-    p = run("next-experiment", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "--budget-s", "20", "-o", out,
-            "--report", tmp_path / "fig")
+    p = run(
+        "next-experiment",
+        EXAMPLE,
+        "--model",
+        CONFIGS / "example-model.yaml",
+        "--budget-s",
+        "20",
+        "-o",
+        out,
+        "--report",
+        tmp_path / "fig",
+    )
     assert p.returncode == 0, p.stderr
     doc = yaml.safe_load(out.read_text())
     assert doc["experiments"] and all(e["kind"] == "open-loop-step" for e in doc["experiments"])
@@ -114,16 +126,25 @@ def test_the_command_writes_a_plan_simulate_runs(tmp_path):
 
 
 def test_a_bad_budget_is_a_clear_error(tmp_path):
-    p = run("next-experiment", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "--budget-s", "-5", "-o",
-            tmp_path / "p.yaml")
+    p = run(
+        "next-experiment",
+        EXAMPLE,
+        "--model",
+        CONFIGS / "example-model.yaml",
+        "--budget-s",
+        "-5",
+        "-o",
+        tmp_path / "p.yaml",
+    )
     assert p.returncode == 2 and "budget_s" in p.stderr and not (tmp_path / "p.yaml").exists()
 
 
 def test_fit_load_names_the_command_where_a_std_is_wide(cases):
     """A load parameter whose std is above 10 % of its value: fit-load's summary says next-experiment helps."""
     from dataclasses import replace
+
     _, before, _, _ = cases[0]
-    assert "next-experiment" not in before.summary()           # 0.14 % at most here
+    assert "next-experiment" not in before.summary()  # 0.14 % at most here
     wide = replace(before, result=replace(before.result, std=before.result.std * 0 + 0.2 * before.result.x))
     assert "J, b, Tc: std above 10% of the value; steerid next-experiment" in wide.summary()
 
@@ -133,6 +154,7 @@ def constant_load(tmp_path_factory):
     """The whole reference set with a constant load (the pipeline tests' run, shared): its diagnosis names
     constant-load with asymmetric-friction as a tie."""
     from support.pipeline import pipeline_once
+
     tmp, res = pipeline_once(tmp_path_factory, "constant-load", 1)
     assert not res["errors"], res["errors"]
     return tmp, res
@@ -142,7 +164,7 @@ def test_a_constant_load_and_friction_per_direction_are_said_not_separable(const
     tmp, res = constant_load
     d = res["diagnose"]["diagnosis"]
     assert d["cause"] == "constant-load" and "asymmetric-friction" in d["ties"]
-    assert "steerid next-experiment --model diagnosis.yaml proposes the step" in d["verdict"]   # the tie names it
+    assert "steerid next-experiment --model diagnosis.yaml proposes the step" in d["verdict"]  # the tie names it
     # the cause's and its tie's stds count the errors in variables; the other candidates' say they do not
     basis = {c["name"]: c["std_basis"] for c in d["candidates"] if c["status"] == "fitted"}
     assert basis["constant-load"] == basis["asymmetric-friction"] == "errors in variables", basis
@@ -164,6 +186,7 @@ def test_a_separable_pair_gets_the_step_that_separates_it_and_the_rig_shows_it(c
     / s: more than one noise floor, within a factor 2 of the prediction."""
     from steerid.core.plant import simulate_model
     from steerid.models.params import Extension, LoadParams
+
     tmp, res = constant_load
     doc = yaml.safe_load((tmp / "diagnosis.yaml").read_text())
     doc["diagnosis"]["ties"] = ["centering-spring"]
@@ -181,12 +204,17 @@ def test_a_separable_pair_gets_the_step_that_separates_it_and_the_rig_shows_it(c
     t, counts = rec.columns["time_s"], rec.columns["position_counts"]
     y = (counts + 0.5) * 2 * math.pi / CPR
     from steerid.io.models import read_model
+
     model = read_model(path)
     rp = dict(pair["rival_parameters"])
     load = LoadParams(rp.pop("J"), rp.pop("b"), rp.pop("Tc"))
-    rival = type(model)(model.motor, model.gear_ratio, load,
-                        tuple(e for e in model.extensions if e.name != "constant-load") +
-                        (Extension("centering-spring", rp),), model.axis)
+    rival = type(model)(
+        model.motor,
+        model.gear_ratio,
+        load,
+        tuple(e for e in model.extensions if e.name != "constant-load") + (Extension("centering-spring", rp),),
+        model.axis,
+    )
     starts = np.concatenate([[0.0], np.cumsum([d for _, d in exp["sequence"]])])[:-1]
     u = np.array([v for v, _ in exp["sequence"]])
     th_rival, _ = simulate_model(rival, False, starts, u, t, float(y[0]))
@@ -196,11 +224,12 @@ def test_a_separable_pair_gets_the_step_that_separates_it_and_the_rig_shows_it(c
     measured = math.sqrt(max(float(np.mean((y - th_rival) ** 2) - np.mean((y - th_cause) ** 2)), 0.0)) / s
     # measured 2.0 against 1.41 predicted: the recording separates the pair (> 1 noise floor) by more than
     # predicted, because the diagnosed model's own error on the new step lies partly along the rival's
-    # difference; within a factor 2 (the issue's 30 % is for a scorecard this one case is not)
+    # difference; within a factor 2 (the 30 % criterion is for a scorecard this one case is not)
     assert measured >= 1.0 and 0.5 * pair["separation_after"] <= measured <= 2.0 * pair["separation_after"]
 
 
 # --- the motor constants: a motor file's plan --------------------------------------------------------------
+
 
 def _speed_points(plant, volts, rng) -> SimExperiment:
     """Steady speeds of the reference motor at ``volts`` (the same physics and reading noise as the reference
@@ -210,8 +239,12 @@ def _speed_points(plant, volts, rng) -> SimExperiment:
     v = np.asarray(volts, float)
     w = np.where(kt * np.abs(v) / R > Tcm, np.sign(v) * (kt * np.abs(v) / R - Tcm) / (bm + kt * kg / R), 0.0)
     w = np.where(w != 0, w * (1 + rng.normal(0, 0.003, w.shape)) + rng.normal(0, 2 * math.pi / 60, w.shape), 0.0)
-    return SimExperiment("next-speed", "speed-vs-voltage", "motor/next-speed.csv",
-                         {"voltage_V": v + rng.normal(0, 0.02, v.shape), "speed_rpm": w * 60 / (2 * math.pi)})
+    return SimExperiment(
+        "next-speed",
+        "speed-vs-voltage",
+        "motor/next-speed.csv",
+        {"voltage_V": v + rng.normal(0, 0.02, v.shape), "speed_rpm": w * 60 / (2 * math.pi)},
+    )
 
 
 def _arm_readings(plant, masses, arm, rng) -> SimExperiment:
@@ -219,8 +252,9 @@ def _arm_readings(plant, masses, arm, rng) -> SimExperiment:
     m = plant["motor"]
     mass = np.asarray(masses, float)
     cur = (mass * 9.80665 * arm + m["Tcf"]) / m["kt"] + rng.normal(0, 0.005, mass.shape)
-    return SimExperiment("next-arm", "torque-arm", "motor/next-arm.csv", {"mass_kg": mass, "current_A": cur},
-                         {"arm_length_m": arm})
+    return SimExperiment(
+        "next-arm", "torque-arm", "motor/next-arm.csv", {"mass_kg": mass, "current_A": cur}, {"arm_length_m": arm}
+    )
 
 
 def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
@@ -233,6 +267,7 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     readings carried one)."""
     from support.reference_sets import whole_set
     from steerid.motor.fit import fit_motor
+
     kinds = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
     ratios, fell, empty = [], [], 0
     for seed in range(1, 9):
@@ -252,7 +287,7 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
             elif e["kind"] == "torque-arm":
                 new.append(_arm_readings(plant, e["masses_kg"], e["arm_length_m"], rng))
             # (a motor step informs tau, not b: its scorecard is below)
-        if not new:                       # nothing lowers the worst relative std by 1 %: a plan of nothing
+        if not new:  # nothing lowers the worst relative std by 1 %: a plan of nothing
             assert plan["prediction"]["criterion_after"] == plan["prediction"]["criterion_now"]
             empty += 1
             continue
@@ -263,7 +298,7 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
         assert pred["std_now"] == pytest.approx(motor.value.std["b"], rel=1e-6)
     assert len(ratios) >= 6
     assert sum(0.7 <= r <= 1.3 for r in ratios) >= 0.8 * len(ratios), [f"{r:.2f}" for r in ratios]
-    assert sum(fell) >= len(fell) - 1          # the 1.76 rig: its fast readings noisier than the sweep showed
+    assert sum(fell) >= len(fell) - 1  # the 1.76 rig: its fast readings noisier than the sweep showed
 
 
 def _generator_run(plant, eid, duration, peak, rng, noise_v):
@@ -271,13 +306,21 @@ def _generator_run(plant, eid, duration, peak, rng, noise_v):
     profile, its frequencies and phases drawn), the open terminals' voltage read with ``noise_v`` volts of noise."""
     t = np.arange(0, duration, 1e-3)
     f, ph = rng.uniform(0.2, 1.2, 2), rng.uniform(0, 2 * math.pi, 2)
-    prof = np.sin(math.pi * t / duration) ** 2 * (np.sin(2 * math.pi * f[0] * t + ph[0])
-                                                  + 0.6 * np.sin(2 * math.pi * f[1] * t + ph[1]))
+    prof = np.sin(math.pi * t / duration) ** 2 * (
+        np.sin(2 * math.pi * f[0] * t + ph[0]) + 0.6 * np.sin(2 * math.pi * f[1] * t + ph[1])
+    )
     w = peak * prof / np.max(np.abs(prof))
     th = np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * 1e-3)])
-    return SimExperiment(eid, "generator", f"motor/{eid}.csv",
-                         {"time_s": t, "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64),
-                          "voltage_V": plant["motor"]["kg"] * w + rng.normal(0, noise_v, t.shape)})
+    return SimExperiment(
+        eid,
+        "generator",
+        f"motor/{eid}.csv",
+        {
+            "time_s": t,
+            "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64),
+            "voltage_V": plant["motor"]["kg"] * w + rng.normal(0, noise_v, t.shape),
+        },
+    )
 
 
 def test_a_short_noisy_generator_run_gets_more_runs_and_kgs_std_falls_as_predicted(tmp_path):
@@ -288,13 +331,15 @@ def test_a_short_noisy_generator_run_gets_more_runs_and_kgs_std_falls_as_predict
     on all. Measured: 8 of 8 plans of two runs (44 s of the 60); ratios 0.84-1.15."""
     from support.reference_sets import whole_set
     from steerid.motor.fit import fit_motor
+
     kinds = ("speed-vs-voltage", "torque-arm", "breakaway", "motor-step")
     ratios, fell = [], []
     for seed in range(1, 9):
         sim, plant = whole_set(None, seed)
         rng = np.random.default_rng(50 + seed)
         exps = tuple(e for e in sim.experiments if e.kind in kinds) + (
-            _generator_run(plant, "generator", 2.0, 8.0, rng, 0.3),)
+            _generator_run(plant, "generator", 2.0, 8.0, rng, 0.3),
+        )
         rs = steerid.read_set(write_set(SimSet(sim.name, sim.rig, exps), tmp_path / f"g{seed}"))
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -315,14 +360,25 @@ def test_a_short_noisy_generator_run_gets_more_runs_and_kgs_std_falls_as_predict
 
 def test_a_motor_files_plan_on_the_command_line(tmp_path):
     from support import ROOT
+
     out = tmp_path / "next-plan.yaml"
-    p = run("next-experiment", EXAMPLE, "--model", ROOT / "tests" / "reference_outputs" / "example-motor.yaml",
-            "--budget-s", "30", "-o", out, "--report", tmp_path / "fig")
+    p = run(
+        "next-experiment",
+        EXAMPLE,
+        "--model",
+        ROOT / "tests" / "reference_outputs" / "example-motor.yaml",
+        "--budget-s",
+        "30",
+        "-o",
+        out,
+        "--report",
+        tmp_path / "fig",
+    )
     assert p.returncode == 0, p.stderr
     doc = yaml.safe_load(out.read_text())
     assert [e["kind"] for e in doc["experiments"]] == ["speed-vs-voltage"]
     b = doc["prediction"]["parameters"]["b"]
-    assert b["std_after"] < 0.9 * b["std_now"] and doc["used_s"] <= 30         # 2.41e-6 -> 2.05e-6 in 30 s
+    assert b["std_after"] < 0.9 * b["std_now"] and doc["used_s"] <= 30  # 2.41e-6 -> 2.05e-6 in 30 s
     assert (tmp_path / "fig" / "next-experiment.png").is_file() and "b: std" in p.stdout
     sim = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", out, "--out", tmp_path / "sim", "-q")
     assert sim.returncode == 0, sim.stderr
@@ -330,7 +386,8 @@ def test_a_motor_files_plan_on_the_command_line(tmp_path):
 
 def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_as_predicted(tmp_path):
     """Sixteen reference motors whose voltage steps are two short ones at low voltage on a coarse encoder (3 and
-    5 V held 1.5 tau (at least 60 ms), 256 counts a turn, each from rest at a random place in a count), tau's std then the
+    5 V held 1.5 tau (at least 60 ms), 256 counts a turn, each from rest at a random place in a count), tau's std then
+    the
     worst on some of them: where the plan proposes steps, they are run on the reference motor (its own
     simulator, new rest places), added, fit-motor again: tau's std within 30 % of the prediction on at least
     80 % of those rigs, and lower than before on all of them; tau's error against the truth, summed over them,
@@ -339,6 +396,7 @@ def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_a
     is the steps' own, which the new steps' Fisher information predicts to 5 %); the error 0.22 -> 0.09."""
     from support.reference_sets import motor_step, whole_set
     from steerid.motor.fit import fit_motor
+
     kinds = ("speed-vs-voltage", "torque-arm")
     cpr = 256
     q = 2 * math.pi / cpr
@@ -348,8 +406,10 @@ def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_a
         rig = dict(sim.rig, encoder_counts_per_rev=cpr)
         rng = np.random.default_rng(70 + seed)
         level = max(1.5 * plant["motor"]["tau"], 0.06) + 0.05
-        weak = tuple(motor_step(plant, v, level, f"step-{v:g}V", rng, cpr=cpr, theta0=float(rng.uniform(0, q)))
-                     for v in (3.0, 5.0))
+        weak = tuple(
+            motor_step(plant, v, level, f"step-{v:g}V", rng, cpr=cpr, theta0=float(rng.uniform(0, q)))
+            for v in (3.0, 5.0)
+        )
         exps = tuple(e for e in sim.experiments if e.kind in kinds) + weak
         rs = steerid.read_set(write_set(SimSet(sim.name, rig, exps), tmp_path / f"s{seed}"))
         with warnings.catch_warnings():
@@ -361,9 +421,12 @@ def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_a
         steps = [e for e in plan["experiments"] if e["kind"] == "motor-step"]
         if not steps:
             continue
-        new = tuple(motor_step(plant, v, e["duration_s"], f"{e['id']}-{k + 1}", rng, cpr=cpr,
-                               theta0=float(rng.uniform(0, q)))
-                    for e in steps for v in e["voltages_V"] for k in range(e["trials"]))
+        new = tuple(
+            motor_step(plant, v, e["duration_s"], f"{e['id']}-{k + 1}", rng, cpr=cpr, theta0=float(rng.uniform(0, q)))
+            for e in steps
+            for v in e["voltages_V"]
+            for k in range(e["trials"])
+        )
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             after = fit_motor(steerid.read_set(write_set(SimSet(sim.name, rig, exps + new), tmp_path / f"s{seed}+")))
@@ -374,7 +437,7 @@ def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_a
     assert len(ratios) >= 5, [f"{r:.2f}" for r in ratios]
     assert sum(0.7 <= r <= 1.3 for r in ratios) >= 0.8 * len(ratios), [f"{r:.2f}" for r in ratios]
     assert all(fell), [f"{r:.2f}" for r in ratios]
-    assert sum(a for _, a in err) < 0.5 * sum(b for b, _ in err), err        # tau's error against the truth shrinks
+    assert sum(a for _, a in err) < 0.5 * sum(b for b, _ in err), err  # tau's error against the truth shrinks
 
 
 def test_a_square_sweep_runs_in_simulate_and_fit_load_restores_every_half_wave(tmp_path):
@@ -385,19 +448,43 @@ def test_a_square_sweep_runs_in_simulate_and_fit_load_restores_every_half_wave(t
     from steerid.core.load_data import select
     from steerid.io.models import read_model
     from steerid.nextexp.search import square_sweeps
+
     sweeps = square_sweeps(24.0, RATE)
     assert {band for _, _, band, _ in sweeps} == {(1.0, 10.0), (2.0, 25.0)}
     v, length, band, seq = next(s for s in sweeps if s[2] == (2.0, 25.0) and s[1] == 4.0 and s[0] == 6.0)
     halves = seq[1:-1]
     assert len(halves) % 2 == 0 and all(abs(abs(u) - v) < 1e-12 for u, _ in halves)
     assert min(d for _, d in halves) * RATE == pytest.approx(4.0) and sum(d for _, d in halves) >= length
-    plan = {"name": "sweep", "seed": 1, "rig": {"encoder_counts_per_rev": 4096, "voltage_limit_V": 24.0,
-                                               "gear_ratio": 5.0, "motor_resistance_ohm": 2.0},
-            "experiments": [{"kind": "open-loop-step", "id": "sweep", "start_rad": 0.0, "rate_hz": RATE,
-                             "sequence": [list(s) for s in seq]}]}
+    plan = {
+        "name": "sweep",
+        "seed": 1,
+        "rig": {
+            "encoder_counts_per_rev": 4096,
+            "voltage_limit_V": 24.0,
+            "gear_ratio": 5.0,
+            "motor_resistance_ohm": 2.0,
+        },
+        "experiments": [
+            {
+                "kind": "open-loop-step",
+                "id": "sweep",
+                "start_rad": 0.0,
+                "rate_hz": RATE,
+                "sequence": [list(s) for s in seq],
+            }
+        ],
+    }
     (tmp_path / "plan.yaml").write_text(yaml.safe_dump(plan))
-    sim = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", tmp_path / "plan.yaml", "--out",
-              tmp_path / "set", "-q")
+    sim = run(
+        "simulate",
+        "--model",
+        CONFIGS / "example-model.yaml",
+        "--plan",
+        tmp_path / "plan.yaml",
+        "--out",
+        tmp_path / "set",
+        "-q",
+    )
     assert sim.returncode == 0, sim.stderr
     d = select(steerid.read_set(tmp_path / "set"), read_model(CONFIGS / "example-model.yaml")).fitted[0]
     assert d.u_cuts is not None and len(d.u_cuts) - 1 == len(seq)

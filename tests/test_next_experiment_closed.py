@@ -15,9 +15,15 @@ from steerid.models.params import Extension, LoadParams, Model
 from steerid.nextexp.search import next_experiment
 from support.commands import run
 from support.found_effect import found_effect_fit
-from support.reference_sets import (CONTROLLER as CTRL, N, closed_loop_move, draw_plant, fit_written, motor_of,
-                                    read_written)
-
+from support.reference_sets import (
+    CONTROLLER as CTRL,
+    N,
+    closed_loop_move,
+    draw_plant,
+    fit_written,
+    motor_of,
+    read_written,
+)
 
 
 def _case(tmp, seed):
@@ -30,8 +36,10 @@ def _case(tmp, seed):
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         doc = steerid.next_experiment(rs, before, budget_s=20.0).to_dict()
-    new = [closed_loop_move(plant, e["id"], [tuple(p) for p in e["targets"]], e["duration_s"], e["start_rad"])
-           for e in doc["experiments"]]
+    new = [
+        closed_loop_move(plant, e["id"], [tuple(p) for p in e["targets"]], e["duration_s"], e["start_rad"])
+        for e in doc["experiments"]
+    ]
     _, _, after = fit_written(tmp, f"cl-{seed}-more", plant, exps + new)
     return plant, before, doc, after, folder
 
@@ -56,7 +64,7 @@ def test_the_candidates_are_closed_loop_moves_with_the_sets_controller(cases):
 
 def test_the_prediction_now_is_fit_loads_own_standard_error(cases):
     """The set's closed-loop log in fit-load's shooting windows: std_now is fit-load's std_data (whole-log shots,
-    as before session 21, gave b's std 2.8 times too small and Tc's 4.3 times on the example's log)."""
+    as before 2026-12-22, gave b's std 2.8 times too small and Tc's 4.3 times on the example's log)."""
     for _, before, doc, _, _ in cases:
         pred = doc["prediction"]["parameters"]
         for k, std in zip(("J", "b", "Tc"), before.value.data.std):
@@ -81,7 +89,7 @@ def test_the_standard_errors_are_honest_against_the_truth(cases):
     order one (RMS below 3 on each parameter over the ten rigs; measured 0.90-0.97 before, 1.1-1.7 after)."""
     for which in (1, 3):
         z = np.array([(c[which].value.result.x - np.array(c[0]["load"])) / c[which].value.data.std for c in cases])
-        rms = np.sqrt(np.mean(z ** 2, axis=0))
+        rms = np.sqrt(np.mean(z**2, axis=0))
         assert np.all(rms < 3.0), (which, rms)
 
 
@@ -119,8 +127,9 @@ def _joint_fit(model, cause, rs):
     """The effect with the load terms free, as diagnose's final fit on a closed-loop log: its logged voltage in
     diagnose's windows, the std with the errors in variables: (the model, std by 'effect.parameter')."""
     loaded = select(rs, model)
-    found, std, _ = found_effect_fit(model, cause, loaded.fitted + loaded.validation, rs.rig.position_quantum,
-                                     windowed=True)
+    found, std, _ = found_effect_fit(
+        model, cause, loaded.fitted + loaded.validation, rs.rig.position_quantum, windowed=True
+    )
     return found, std
 
 
@@ -134,15 +143,17 @@ def test_a_found_effects_std_falls_as_predicted_with_closed_loop_moves(tmp_path,
         plant = draw_plant(cause, seed)
         exps = [closed_loop_move(plant, "cl-a", [(0.0, 0.0), (0.3, 10.0), (2.3, -10.0), (4.3, 0.0)], 6.0, 0.0)]
         rs, _ = read_written(f"c{seed}", plant, exps, tmp_path / f"{cause}-{seed}")
-        truth = Model(motor_of(plant), N, LoadParams(*plant["load"]),
-                      extensions=(Extension(cause, dict(plant["truth"])),))
+        truth = Model(
+            motor_of(plant), N, LoadParams(*plant["load"]), extensions=(Extension(cause, dict(plant["truth"])),)
+        )
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
             found, std_now = _joint_fit(truth, cause, rs)
             plan = next_experiment(rs, found, 20.0, None, (cause,))
         assert plan.chosen and all(c.kind == "closed-loop" for c in plan.chosen)
-        new = [closed_loop_move(plant, f"new-{i}", c.targets, c.duration_s, c.start_rad)
-               for i, c in enumerate(plan.chosen)]
+        new = [
+            closed_loop_move(plant, f"new-{i}", c.targets, c.duration_s, c.start_rad) for i, c in enumerate(plan.chosen)
+        ]
         rs2, _ = read_written(f"c{seed}b", plant, exps + new, tmp_path / f"{cause}-{seed}b")
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
@@ -157,6 +168,7 @@ def test_a_move_chosen_to_separate_two_causes_keeps_its_description(cases):
     purpose once replaced the whole note)."""
     from dataclasses import replace
     from steerid.nextexp.document import plan_doc, plan_lines
+
     _, before, _, _, folder = cases[0]
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")

@@ -18,28 +18,36 @@ from support.reference_effects import ref_params, ref_simulate
 
 CPR = 4096
 RATE = 1000.0
-NOISE = 5e-4                     # N m of logged torque noise (a drive's current estimate)
-WEAK = {"tq-a": [[0, 0.1], [0.05, 0.4], [0, 0.3], [-0.05, 0.4], [0, 0.3]],
-        "tq-b": [[0, 0.1], [0.08, 0.3], [0, 0.3], [-0.08, 0.3], [0, 0.3]]}
+NOISE = 5e-4  # N m of logged torque noise (a drive's current estimate)
+WEAK = {
+    "tq-a": [[0, 0.1], [0.05, 0.4], [0, 0.3], [-0.05, 0.4], [0, 0.3]],
+    "tq-b": [[0, 0.1], [0.08, 0.3], [0, 0.3], [-0.08, 0.3], [0, 0.3]],
+}
 
 
 def _plant(seed: int) -> dict:
     rng = np.random.default_rng(900 + seed)
-    return {"J": float(rng.uniform(1e-3, 4e-3)), "b": float(rng.uniform(5e-4, 3e-3)),
-            "Tc": float(rng.uniform(0.01, 0.03))}
+    return {
+        "J": float(rng.uniform(1e-3, 4e-3)),
+        "b": float(rng.uniform(5e-4, 3e-3)),
+        "Tc": float(rng.uniform(0.01, 0.03)),
+    }
 
 
 def _log(plant: dict, eid: str, seq, theta0: float, rng) -> SimExperiment:
     starts = np.concatenate([[0.0], np.cumsum([d for _, d in seq])])
     t = np.arange(int(round(starts[-1] * RATE)) + 1) / RATE
-    breaks = t[np.minimum(np.searchsorted(t, starts[:-1] - 1e-12), len(t) - 1)]     # (levels start on a sample)
+    breaks = t[np.minimum(np.searchsorted(t, starts[:-1] - 1e-12), len(t) - 1)]  # (levels start on a sample)
     vals = np.array([float(v) for v, _ in seq])
     p = ref_params(Jl=plant["J"], bl=plant["b"], Tcl_pos=plant["Tc"], Tcl_neg=plant["Tc"], effort=1.0)
     th = ref_simulate(t, breaks, vals, p, 0.0, 2e-5, theta0)
     tq = vals[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, NOISE, t.shape)
-    return SimExperiment(eid, "effort-log", f"logs/{eid}.csv",
-                         {"time_s": t, "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64),
-                          "torque_N_m": tq})
+    return SimExperiment(
+        eid,
+        "effort-log",
+        f"logs/{eid}.csv",
+        {"time_s": t, "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64), "torque_N_m": tq},
+    )
 
 
 def _fit(tmp, name, exps):
@@ -104,9 +112,10 @@ def test_an_effort_fits_std_is_honest_against_the_truth(cases):
     starts and the logged effort's noise were counted as errors in variables (steerid/load/levels.py) it was 9-31:
     the white-residual std of a windowed fit 10-30 times too small."""
     for which in (1, 3):
-        z = np.array([(c[which].result.x - np.array([c[0]["J"], c[0]["b"], c[0]["Tc"]])) / c[which].data.std
-                      for c in cases])
-        rms = np.sqrt(np.mean(z ** 2, axis=0))
+        z = np.array(
+            [(c[which].result.x - np.array([c[0]["J"], c[0]["b"], c[0]["Tc"]])) / c[which].data.std for c in cases]
+        )
+        rms = np.sqrt(np.mean(z**2, axis=0))
         assert np.all((rms > 0.4) & (rms < 2.2)), (which, rms)
 
 
@@ -115,6 +124,7 @@ def test_the_command_plans_an_effort_rig_and_simulate_runs_the_plan(cases, tmp_p
     simulate running that plan on the fitted model (its effort logs read back as the set's kind); EMPS (real,
     a linear axis driven by force) gets a plan of force pulses whose std_now is its fit's."""
     from support import ROOT
+
     _, _, _, _, folder = cases[0]
     model = tmp_path / "model.yaml"
     assert run("fit-load", folder, "-o", model, "-q").returncode == 0
@@ -128,8 +138,16 @@ def test_the_command_plans_an_effort_rig_and_simulate_runs_the_plan(cases, tmp_p
     rs = steerid.read_set(tmp_path / "sim")
     assert [e.kind for e in rs.recordings] == ["effort-log"] * len(doc["experiments"])
     emps = tmp_path / "emps.yaml"
-    p = run("next-experiment", ROOT / "recordings" / "emps", "--model", ROOT / "tests" / "reference_outputs" /
-            "emps-model.yaml", "--budget-s", "30", "-o", emps)
+    p = run(
+        "next-experiment",
+        ROOT / "recordings" / "emps",
+        "--model",
+        ROOT / "tests" / "reference_outputs" / "emps-model.yaml",
+        "--budget-s",
+        "30",
+        "-o",
+        emps,
+    )
     assert p.returncode == 0, p.stderr
     e = yaml.safe_load(emps.read_text())
     ref = yaml.safe_load((ROOT / "tests" / "reference_outputs" / "emps-model.yaml").read_text())["load"]

@@ -22,14 +22,18 @@ from support.open_loop import ramp as _ramp, step as _step
 # a short set that hardly tells the pairs apart: pulses of one level both ways from one place in the steering
 # range (a spring's, gravity's and a constant load's torque alike over a short travel; Coulomb and viscous
 # friction per direction alike at one speed)
-SET = {"ol-a": [[0, 0.2], [8, 0.25], [0, 0.4], [-8, 0.25], [0, 0.4]],
-       "ol-b": [[0, 0.2], [-8, 0.25], [0, 0.4], [8, 0.25], [0, 0.4]]}
+SET = {
+    "ol-a": [[0, 0.2], [8, 0.25], [0, 0.4], [-8, 0.25], [0, 0.4]],
+    "ol-b": [[0, 0.2], [-8, 0.25], [0, 0.4], [8, 0.25], [0, 0.4]],
+}
 # (the cause hidden in the plant, its rival, the rival's start values)
-CASES = [("constant-load", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 2),
-         ("constant-load", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 7),
-         ("gravity", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 5),
-         ("dead-time", "inductance", {"inductance": 2e-3}, 10),
-         ("dead-time", "inductance", {"inductance": 2e-3}, 12)]
+CASES = [
+    ("constant-load", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 2),
+    ("constant-load", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 7),
+    ("gravity", "centering-spring", {"stiffness": 1e-4, "center": 0.0}, 5),
+    ("dead-time", "inductance", {"inductance": 2e-3}, 10),
+    ("dead-time", "inductance", {"inductance": 2e-3}, 12),
+]
 
 
 def _case(tmp, cause, rival, start, seed):
@@ -44,7 +48,7 @@ def _case(tmp, cause, rival, start, seed):
     q = rs.rig.position_quantum
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
-        diagnosed = _rival(base, "-", cause, dict(plant["truth"]), data, q)    # the cause fitted to the set
+        diagnosed = _rival(base, "-", cause, dict(plant["truth"]), data, q)  # the cause fitted to the set
         plan = next_experiment(rs, diagnosed, 20.0, (cause, {rival: start}))
     pair = plan.pairs[0]
     # the plan as written runs in simulate as it is (a slow ramp's entry among them)
@@ -53,7 +57,7 @@ def _case(tmp, cause, rival, start, seed):
     if pair.separable:
         c = next(c for c in plan.chosen if c.purpose.startswith("separates"))
         out["kind"] = c.kind
-        if c.kind == "loaded-breakaway":      # a slow ramp: the models run on the voltage as logged
+        if c.kind == "loaded-breakaway":  # a slow ramp: the models run on the voltage as logged
             exp = _ramp(plant, "new", c.ramp_V_per_s, c.duration_s, c.start_rad, rng)
             t = exp.columns["time_s"]
             starts, u = t, exp.columns["voltage_V"]
@@ -82,11 +86,11 @@ def test_the_step_proposed_for_a_near_tie_separates_the_pair_as_predicted(cases)
     """Five near-ties (the set separates the pair by less than 3 noise floors): each gets an experiment predicted
     to separate it, and the recording of that experiment on the reference plant leaves the rival more than one noise
     floor further from the data than the diagnosed model, sqrt(RMS(y - rival)^2 - RMS(y - cause)^2) / s.
-    Measured (session 20, slow ramps through zero speed among the candidates): now 0.34-2.7; predicted 26.6 and
+    Measured (2026-12-22, slow ramps through zero speed among the candidates): now 0.34-2.7; predicted 26.6 and
     18.8 (the constant load against the spring: a slow ramp from one end of the travel, where the spring's pull
     differs most from the constant load), 7.8, 32.9, 1080 (open-loop steps); measured 30.1, 12.2, 2.5, 24.4, 1096
     noise floors (the steps proposed before for the first two: predicted 6.3 and 17.2, measured 8.5 and 9.7).
-    Session 21, square sweeps among the candidates: the first dead time against the inductance takes a 2-25 Hz
+    2026-12-22, square sweeps among the candidates: the first dead time against the inductance takes a 2-25 Hz
     sweep, predicted 89.8 (range 43.5-119), measured 66.0 where the step's was 24.4; the others unchanged.
     The point prediction is within 30 % on 2 of 5 (ratios 0.32-1.13): it is the difference of the two fitted
     models, and a set that could not separate them hardly determined the diagnosed model's own parameters, whose
@@ -96,9 +100,10 @@ def test_the_step_proposed_for_a_near_tie_separates_the_pair_as_predicted(cases)
     rows = []
     for (cause, rival, _, _), r in cases:
         pr = r["pair"]
-        rows.append((cause, rival, pr.separable, pr.separation_now, pr.separation_after, r["measured"],
-                     pr.separation_range))
-    assert all(row[3] < 3.0 for row in rows), rows            # near-ties: the set itself does not separate them
+        rows.append(
+            (cause, rival, pr.separable, pr.separation_now, pr.separation_after, r["measured"], pr.separation_range)
+        )
+    assert all(row[3] < 3.0 for row in rows), rows  # near-ties: the set itself does not separate them
     assert all(row[2] for row in rows), rows
     assert all(row[5] > 1.0 for row in rows), rows
     inside = [row[6][0] <= row[5] <= row[6][1] for row in rows]

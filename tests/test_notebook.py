@@ -32,7 +32,7 @@ def test_plot_returns_open_figures_and_writes_nothing(motor, tmp_path, monkeypat
     try:
         assert figs and all(isinstance(f, plt.Figure) and plt.fignum_exists(f.number) for f in figs)
         assert [f.get_label() for f in figs][:2] == ["speed-vs-voltage", "generator"]
-        assert list(tmp_path.iterdir()) == []             # nothing written, not even a folder
+        assert list(tmp_path.iterdir()) == []  # nothing written, not even a folder
     finally:
         for f in figs:
             plt.close(f)
@@ -43,7 +43,7 @@ def test_save_writes_the_figures_plot_returns(motor, tmp_path):
     assert [p.stem for p in paths][:2] == ["speed-vs-voltage", "generator"]
     assert all(p.is_file() and p.stat().st_size > 1000 for p in paths)
     with pytest.warns(DeprecationWarning, match="save"):
-        assert motor.plot(tmp_path / "fig") == paths      # the old spelling still writes
+        assert motor.plot(tmp_path / "fig") == paths  # the old spelling still writes
 
 
 def test_reprs_are_a_few_lines(motor):
@@ -59,14 +59,14 @@ def test_reprs_are_a_few_lines(motor):
     assert "fit-motor" in page and "<th>value</th><th>std</th><th>unit</th>" in page
     figs = {k: (v, s, u) for k, v, s, u in motor.figures()}
     assert figs["motor.K"][2] == "rad_per_s_per_V" and figs["motor.K"][1] > 0
-    assert "<td style='text-align:left'>motor.K</td>" in page and "<pre>" in page     # (the summary's alignment kept)
+    assert "<td style='text-align:left'>motor.K</td>" in page and "<pre>" in page  # (the summary's alignment kept)
     assert len(repr(motor.value)) < 2000, len(repr(motor.value))
 
 
 def test_warnings_reach_python_and_the_terminal_once(fitted, tmp_path):
     res, seen = fitted
     assert any("drive current limit detected" in str(w.message) for w in seen)
-    assert len(seen) == len(res.warnings) and any("current limit" in w for w in res.warnings)    # and kept
+    assert len(seen) == len(res.warnings) and any("current limit" in w for w in res.warnings)  # and kept
     p = cli("fit-motor", str(EXAMPLE), "-o", str(tmp_path / "motor.yaml"))
     assert p.returncode == 0 and p.stderr.count("current limit detected") == 1, p.stderr
 

@@ -39,8 +39,17 @@ def _commands(out):
     """Every command with ``out`` as its output folder (set, batch results or report)."""
     return {
         "simulate --out": ("simulate", "--model", MODEL, "--plan", PLAN, "--out", out),
-        "simulate --report": ("simulate", "--model", MODEL, "--plan", PLAN, "--out", out.parent / "fresh-set",
-                              "--report", out),
+        "simulate --report": (
+            "simulate",
+            "--model",
+            MODEL,
+            "--plan",
+            PLAN,
+            "--out",
+            out.parent / "fresh-set",
+            "--report",
+            out,
+        ),
         "fit-motor --report": ("fit-motor", EXAMPLE, "-o", out.parent / "m.yaml", "--report", out),
         "fit-load --report": ("fit-load", EXAMPLE, "--motor", MODEL, "-o", out.parent / "l.yaml", "--report", out),
         "diagnose --report": ("diagnose", EXAMPLE, "--model", MODEL, "-o", out.parent / "d.yaml", "--report", out),
@@ -65,9 +74,19 @@ def test_import_onto_the_maps_own_folder_is_refused(tmp_path):
     trap = tmp_path / "trap"
     trap.mkdir()
     (trap / "sv.csv").write_text("u,n\n1,100\n2,200\n3,300\n")
-    m = {"format": "steerid-import/1", "name": "trap", "rig": {"voltage_limit_V": 24},
-         "experiments": [{"id": "sv", "kind": "speed-vs-voltage", "source": "sv.csv",
-                          "columns": {"voltage_V": {"channel": "u"}, "speed_rpm": {"channel": "n"}}}]}
+    m = {
+        "format": "steerid-import/1",
+        "name": "trap",
+        "rig": {"voltage_limit_V": 24},
+        "experiments": [
+            {
+                "id": "sv",
+                "kind": "speed-vs-voltage",
+                "source": "sv.csv",
+                "columns": {"voltage_V": {"channel": "u"}, "speed_rpm": {"channel": "n"}},
+            }
+        ],
+    }
     (trap / "map.yaml").write_text(yaml.safe_dump(m))
     before = _tree(trap)
     p = run("import", trap / "map.yaml", "-o", trap)
@@ -100,14 +119,16 @@ def test_the_shipped_recordings_folder_is_refused(tmp_path):
     recs = tmp_path / "recordings"
     shutil.copytree(ROOT / "recordings", recs)
     before = _tree(recs)
-    for args in (("simulate", "--model", MODEL, "--plan", PLAN, "--out", recs),
-                 ("batch", recs / "example", "-o", recs, "--workers", "1")):
+    for args in (
+        ("simulate", "--model", MODEL, "--plan", PLAN, "--out", recs),
+        ("batch", recs / "example", "-o", recs, "--workers", "1"),
+    ):
         p = run(*args)
         assert p.returncode == 2, p.stderr
     assert _tree(recs) == before
     # a shipped set that steerid wrote carries the marker: regenerating it in place is allowed
     assert (ROOT / "recordings" / "example" / ".steerid").is_file()
-    assert not (ROOT / "recordings" / "emps" / ".steerid").exists()     # imported by hand: never replaced
+    assert not (ROOT / "recordings" / "emps" / ".steerid").exists()  # imported by hand: never replaced
 
 
 def test_batch_output_holding_its_input_is_refused(tmp_path):
@@ -148,8 +169,9 @@ def _held(folder) -> bool:
         lines = open("/proc/locks").read().splitlines()
     except OSError:
         pytest.skip("no /proc/locks")
-    return any(ln.split()[1] == "FLOCK" and ln.split()[5].rsplit(":", 1)[-1] == str(ino) for ln in lines
-               if len(ln.split()) > 5)
+    return any(
+        ln.split()[1] == "FLOCK" and ln.split()[5].rsplit(":", 1)[-1] == str(ino) for ln in lines if len(ln.split()) > 5
+    )
 
 
 def test_two_writers_of_one_set_one_whole_the_other_an_error(tmp_path):
@@ -160,7 +182,7 @@ def test_two_writers_of_one_set_one_whole_the_other_an_error(tmp_path):
     while not _held(tmp_path):
         assert first.poll() is None and time.monotonic() < deadline, "the first writer never took the lock"
         time.sleep(0.02)
-    os.kill(first.pid, signal.SIGSTOP)          # the first writer paused while it holds the folder
+    os.kill(first.pid, signal.SIGSTOP)  # the first writer paused while it holds the folder
     try:
         second = subprocess.run(cmd, capture_output=True, text=True, cwd=tmp_path, timeout=120)
     finally:
@@ -193,6 +215,7 @@ def test_a_folder_of_steerids_own_yaml_takes_its_figures(tmp_path):
     """`-o results/motor.yaml --report results`: a file with steerid's header is steerid's."""
     from steerid.errors import InputError
     from steerid.io.outputs import claim_dir
+
     r = tmp_path / "results"
     r.mkdir()
     (r / "motor.yaml").write_text("# steerid 0.1.0 fit-motor recordings/example/manifest.yaml\nmotor: {}\n")

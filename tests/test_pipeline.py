@@ -3,7 +3,8 @@
 fit-motor -> fit-load -> diagnose through the commands' step functions, on sets where every
 effect acts wherever it physically acts (tests/support/reference_sets.py): one seed per effect, two
 clean sets, and friction that falls as the steering warms up (`drift`, no effect of the registry:
-the answer must be `unexplained` with exit status 1, never "adequate"). The criteria are the scorecard's (tests/support/pipeline.py).
+the answer must be `unexplained` with exit status 1, never "adequate"). The criteria are the scorecard's
+(tests/support/pipeline.py).
 """
 
 import pytest
@@ -29,7 +30,7 @@ def test_an_effect_outside_the_registry_is_partly_explained_not_adequate(tmp_pat
     res = run_pipeline(tmp_path, "drift", 2)
     d = res["diagnose"]["diagnosis"]
     assert d["explained"] == "partly" and d["adequate"] is False, d["verdict"]
-    assert d["cause"] == "asymmetric-viscous"                   # the best explanation found, not the answer
+    assert d["cause"] == "asymmetric-viscous"  # the best explanation found, not the answer
     assert res["exit"][:2] == ("diagnose", 1)
     assert d["remaining"]["floors"] > 3 and d["remaining"]["unit"] == "rad" and 0 < d["remaining"]["share_of_range"]
     assert "partly explained by asymmetric-viscous" in d["verdict"] and "what remains: position" in d["verdict"]
@@ -43,6 +44,7 @@ def test_a_resonance_between_the_starts_is_found():
     and confident: 1 % standard error); the half-octave grid of starts finds it."""
     import tempfile
     from pathlib import Path
+
     with tempfile.TemporaryDirectory() as td:
         res = run_pipeline(Path(td), "compliance", 3)
     verdict = judge(res)
@@ -56,6 +58,7 @@ def test_a_current_driven_axis_without_motor_constants(tmp_path, effect):
     fails the fast ones; diagnose tries compliance with the split of the inertia fitted and names it (or
     finds the rigid model adequate when the belt is stiff)."""
     from support.pipeline import run_effort_pipeline
+
     res = run_effort_pipeline(tmp_path, effect, 1)
     d = res["diagnose"]["diagnosis"]
     if effect is None:
@@ -66,7 +69,7 @@ def test_a_current_driven_axis_without_motor_constants(tmp_path, effect):
         assert d["parameters"][k] == pytest.approx(v, rel=0.25), k
     assert d["gain"]["improvement_pct"] > 80
     fits = {e["id"]: e["fit_pct"] for e in res["fit-load"]["fit"]["experiments"]}
-    assert fits["sine-0p5Hz"] > 95 > fits["sine-20Hz"]        # the symptom: rigid at low, not at high frequency
+    assert fits["sine-0p5Hz"] > 95 > fits["sine-20Hz"]  # the symptom: rigid at low, not at high frequency
 
 
 @pytest.mark.slow

@@ -56,16 +56,17 @@ def test_a_current_in_milliamps_and_a_stated_drive_limit():
     with pytest.raises(InputError, match="logged in mA"):
         recording_set({"brk": frame}, rig=RIG, experiments=[{"id": "brk", "kind": "breakaway"}])
     frame["current_A"] = np.linspace(0, 8.0, 200)
-    recording_set({"brk": frame}, rig=RIG, experiments=[{"id": "brk", "kind": "breakaway"}])     # 8 A < 2.2 x 24 A
+    recording_set({"brk": frame}, rig=RIG, experiments=[{"id": "brk", "kind": "breakaway"}])  # 8 A < 2.2 x 24 A
     with pytest.raises(InputError, match="current_limit_A 5 A"):
-        recording_set({"brk": frame}, rig={**RIG, "current_limit_A": 5.0},
-                      experiments=[{"id": "brk", "kind": "breakaway"}])
+        recording_set(
+            {"brk": frame}, rig={**RIG, "current_limit_A": 5.0}, experiments=[{"id": "brk", "kind": "breakaway"}]
+        )
 
 
 def test_a_position_the_encoder_cannot_count():
     frame = _step()
     frame = frame.rename(columns={"position_counts": "position_rad"})
-    frame["position_rad"] *= 400.0                    # counts x 400 logged as rad: 800,000 rad/s
+    frame["position_rad"] *= 400.0  # counts x 400 logged as rad: 800,000 rad/s
     with pytest.raises(InputError, match="beyond what the encoder can count"):
         recording_set({"step": frame}, rig=RIG, experiments=[{"id": "step", "kind": "motor-step"}])
 
@@ -83,11 +84,25 @@ def test_import_of_millivolts_names_the_map_and_the_scale(tmp_path):
     frame = _step()
     frame["voltage_V"] *= 1000.0
     frame.rename(columns={"time_s": "t", "voltage_V": "u", "position_counts": "enc"}).to_csv(
-        tmp_path / "run.csv", index=False)
-    m = {"format": "steerid-import/1", "name": "mv", "rig": RIG,
-         "experiments": [{"id": "step", "kind": "motor-step", "source": "run.csv",
-                          "columns": {"time_s": {"channel": "t"}, "voltage_V": {"channel": "u"},
-                                      "position_counts": {"channel": "enc"}}}]}
+        tmp_path / "run.csv", index=False
+    )
+    m = {
+        "format": "steerid-import/1",
+        "name": "mv",
+        "rig": RIG,
+        "experiments": [
+            {
+                "id": "step",
+                "kind": "motor-step",
+                "source": "run.csv",
+                "columns": {
+                    "time_s": {"channel": "t"},
+                    "voltage_V": {"channel": "u"},
+                    "position_counts": {"channel": "enc"},
+                },
+            }
+        ],
+    }
     (tmp_path / "map.yaml").write_text(yaml.safe_dump(m))
     p = run("import", tmp_path / "map.yaml", "-o", tmp_path / "set")
     assert p.returncode == 2 and "logged in mV? (steerid import: give the channel scale 0.001)" in p.stderr, p.stderr
@@ -100,9 +115,19 @@ def test_import_of_millivolts_names_the_map_and_the_scale(tmp_path):
 
 def test_import_errors_name_the_map_not_the_staging_folder(tmp_path):
     (tmp_path / "arm.csv").write_text("m;i\n0,1;0,5\n0,2;1,0\n")
-    m = {"format": "steerid-import/1", "name": "arm", "rig": RIG,
-         "experiments": [{"id": "arm", "kind": "torque-arm", "source": "arm.csv",
-                          "columns": {"mass_kg": {"channel": "m"}, "current_A": {"channel": "i"}}}]}
+    m = {
+        "format": "steerid-import/1",
+        "name": "arm",
+        "rig": RIG,
+        "experiments": [
+            {
+                "id": "arm",
+                "kind": "torque-arm",
+                "source": "arm.csv",
+                "columns": {"mass_kg": {"channel": "m"}, "current_A": {"channel": "i"}},
+            }
+        ],
+    }
     (tmp_path / "map.yaml").write_text(yaml.safe_dump(m))
     p = run("import", tmp_path / "map.yaml", "-o", tmp_path / "set")
     assert p.returncode == 2 and ".steerid-" not in p.stderr and "/set/manifest.yaml" not in p.stderr, p.stderr
@@ -114,6 +139,7 @@ def test_a_source_beyond_the_import_limits_is_refused_before_it_is_read(tmp_path
     pytest.importorskip("pyarrow")
     from steerid.ingest import binsrc, textsrc
     from steerid.ingest.sources import open_source
+
     pd.DataFrame({"a": np.arange(1000.0), "b": np.arange(1000.0)}).to_parquet(tmp_path / "big.parquet")
     (tmp_path / "big.csv").write_text("a,b\n" + "1,2\n" * 1000)
     monkeypatch.setattr(binsrc, "MAX_VALUES", 1999)

@@ -1,6 +1,6 @@
-"""Rigs shaped like the measured ones users reported (tests/support/real_like.py), end to end through the commands' steps:
-a pendulum whose torque estimate carries single-sample spikes (diagnose used to stop with exit 3 in the kernel;
-fit-load, without gravity, answered an inertia 3.5x the published one), and replicate torque-step runs whose
+"""Rigs shaped like the measured ones users reported (tests/support/real_like.py), end to end through the
+commands' steps: a pendulum whose torque estimate carries single-sample spikes (diagnose used to stop with exit 3 in
+the kernel; fit-load, without gravity, answered an inertia 3.5x the published one), and replicate torque-step runs whose
 friction differs run to run (the rig's repeatability, not its sensor noise, is the floor)."""
 
 import yaml
@@ -20,7 +20,7 @@ def test_a_spiky_pendulum_is_diagnosed_as_gravity_with_its_published_inertia(tmp
     run = steps.fit_load_step(folder, None, tmp_path / "model.yaml")
     assert run.exit_code == 0
     model = yaml.safe_load((tmp_path / "model.yaml").read_text())
-    assert any("input outlier" in n for n in model["notes"])          # said, not silently repaired
+    assert any("input outlier" in n for n in model["notes"])  # said, not silently repaired
     assert any("free-run position fit only" in w for w in model["warnings"])  # the base model is wrong: it says so
     run = steps.diagnose_step(folder, tmp_path / "model.yaml", tmp_path / "diagnosis.yaml")
     assert run.exit_code == 0, run
@@ -39,8 +39,15 @@ def test_replicates_whose_friction_differs_run_to_run_set_the_floor(tmp_path):
     """Three runs of each of two torque-step sequences, the friction drawn +-10 % per run: the replicates repeat
     to far more than the encoder's noise, the verdict is judged against that, and the base model (right in
     structure) is adequate at the rig's repeatability rather than 'unexplained, thousands of noise floors'."""
-    sim, _ = torque_step_set(3, replicates=3, rate=500.0, duration=12.0, run_to_run=0.1,
-                             plant=dict(tc_neg=0.012, b_neg=9.5e-5, tc_pos=0.012), levels=((0.03, 1.3), (-0.03, 1.4)))
+    sim, _ = torque_step_set(
+        3,
+        replicates=3,
+        rate=500.0,
+        duration=12.0,
+        run_to_run=0.1,
+        plant=dict(tc_neg=0.012, b_neg=9.5e-5, tc_pos=0.012),
+        levels=((0.03, 1.3), (-0.03, 1.4)),
+    )
     folder = tmp_path / sim.name
     write_set(sim, folder)
     assert steps.fit_load_step(folder, None, tmp_path / "model.yaml").exit_code == 0
@@ -68,13 +75,15 @@ def test_torque_steps_with_friction_per_direction_in_both_parts(tmp_path):
     model = yaml.safe_load((tmp_path / "model.yaml").read_text())
     # (the base model's Coulomb friction ends at its bound 0: no answer, exit 1, and diagnose names what it lacks)
     assert fit.exit_code == 1 and "bound" in fit.error and model["fit"]["no_answer"]
-    assert any("the model settles at" in w for w in model["warnings"])      # the base model's steady speeds are off
+    assert any("the model settles at" in w for w in model["warnings"])  # the base model's steady speeds are off
     run = steps.diagnose_step(folder, tmp_path / "model.yaml", tmp_path / "diagnosis.yaml")
     assert run.exit_code == 0
     doc = yaml.safe_load((tmp_path / "diagnosis.yaml").read_text())
     d = doc["diagnosis"]
-    assert set(d["effects"]) in ({"asymmetric-friction", "asymmetric-viscous"},
-                                 {"constant-load", "asymmetric-viscous"}), d["verdict"]   # (the same model)
+    assert set(d["effects"]) in (
+        {"asymmetric-friction", "asymmetric-viscous"},
+        {"constant-load", "asymmetric-viscous"},
+    ), d["verdict"]  # (the same model)
     ext = {e["name"]: e["parameters"] for e in doc["model"]["extensions"]}
     assert ext["asymmetric-viscous"]["viscous_pos"] == pytest.approx(pl["b_pos"], rel=0.03)
     assert ext["asymmetric-viscous"]["viscous_neg"] == pytest.approx(pl["b_neg"], rel=0.03)
@@ -92,6 +101,7 @@ def test_same_input_with_its_cheap_refusal_is_the_plain_definition():
     spikes included."""
     import numpy as np
     from steerid.core import repeat as R
+
     rng = np.random.default_rng(1)
     same = 0
     for _ in range(3000):
@@ -106,4 +116,4 @@ def test_same_input_with_its_cheap_refusal_is_the_plain_definition():
         want = bool(np.quantile(np.abs(a - b), 0.999) <= tol)
         assert R.same_input(a, b) == want
         same += want
-    assert 300 < same < 2700            # both answers drawn often
+    assert 300 < same < 2700  # both answers drawn often

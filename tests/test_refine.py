@@ -36,14 +36,16 @@ def _plant(rset):
 
 
 def test_a_refinement_the_rig_refutes_is_not_kept(steps):
-    """An answer 8x off in J with b and Tc that miss the steady speeds (the issue's 99.8 % fit) loses to one
+    """An answer 8x off in J with b and Tc that miss the steady speeds (the reported 99.8 % fit) loses to one
     near the truth, whatever order they come in: the rule needs both the free run and the steady speeds."""
     rset, pl = steps
     data, plant = _plant(rset)
     truth = np.array([pl["J"], pl["b_pos"], pl["tc_pos"]])
     wrong = np.array([8 * pl["J"], 2.1 * pl["b_pos"], 1e-12])
-    answers = [refine.Answer("wrong", wrong, lambda held: wrong),
-               refine.Answer("near", truth * [1.05, 1, 1], lambda held: truth * [1.05, 1, 1])]
+    answers = [
+        refine.Answer("wrong", wrong, lambda held: wrong),
+        refine.Answer("near", truth * [1.05, 1, 1], lambda held: truth * [1.05, 1, 1]),
+    ]
     kept, scored = refine.choose(answers, plant.model, data.fitted, True, rset.rig.position_quantum)
     assert kept == 1 and scored[1].kept and not scored[0].kept
     assert scored[1].steady_speed_error < 0.03 < scored[0].steady_speed_error
@@ -81,5 +83,4 @@ def test_fit_load_on_torque_steps_is_right_and_says_what_it_weighed(steps):
     assert sum(a.kept for a in res.refinement) == 1
     for r in res.free_runs:
         assert r.judged_on == "speed" and r.figure > 95
-        assert r.steady_speeds and all(abs(s.predicted - s.measured) < 0.03 * abs(s.measured)
-                                       for s in r.steady_speeds)
+        assert r.steady_speeds and all(abs(s.predicted - s.measured) < 0.03 * abs(s.measured) for s in r.steady_speeds)

@@ -32,8 +32,10 @@ class _Images(HTMLParser):
 def report(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("page")
     fig = tmp / "review"
-    for args in (["tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "-o", tmp / "pid.yaml"],
-                 ["fit-motor", EXAMPLE, "-o", tmp / "motor.yaml"]):
+    for args in (
+        ["tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "-o", tmp / "pid.yaml"],
+        ["fit-motor", EXAMPLE, "-o", tmp / "motor.yaml"],
+    ):
         p = run(*args, "--report", fig, "-q")
         assert p.returncode == 0, p.stderr
     return fig
@@ -43,7 +45,7 @@ def test_one_page_holds_every_step_in_pipeline_order_with_its_figures_and_warnin
     page = (report / "index.html").read_text()
     parsed = _Images()
     parsed.feed(page)
-    assert parsed.sections == ["fit-motor", "tune-pid"]             # pipeline order, not the order they ran
+    assert parsed.sections == ["fit-motor", "tune-pid"]  # pipeline order, not the order they ran
     pngs = {p.name for p in report.glob("*.png")}
     assert set(parsed.src) == pngs and len(pngs) == 9
     assert "warning: drive current limit detected" in page and "steady-state tolerance" in page
@@ -52,9 +54,22 @@ def test_one_page_holds_every_step_in_pipeline_order_with_its_figures_and_warnin
 
 def _load(page):
     """(the DOM after the page's scripts ran, its console messages: console.log/error and uncaught errors)."""
-    out = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--virtual-time-budget=10000",
-                          "--enable-logging=stderr", "--v=0", "--dump-dom", page.as_uri()],
-                         capture_output=True, text=True, timeout=120)
+    out = subprocess.run(
+        [
+            CHROMIUM,
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--virtual-time-budget=10000",
+            "--enable-logging=stderr",
+            "--v=0",
+            "--dump-dom",
+            page.as_uri(),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     return out.stdout, [ln for ln in out.stderr.splitlines() if ":CONSOLE" in ln]
 
 
@@ -65,16 +80,29 @@ def _dom(page):
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
 def test_chromium_loads_every_figure_and_draws_the_page(report, tmp_path):
     dom, console = _load(report / "index.html")
-    assert console == [], console                                   # no console message, no script error
+    assert console == [], console  # no console message, no script error
     m = re.search(r'data-figures-loaded="(\d+)" data-figures="(\d+)"', dom)
     assert m and m.group(1) == m.group(2) == "9", dom[:300]
     shot = tmp_path / "page.png"
-    subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-                    "--window-size=1300,1800", f"--screenshot={shot}", (report / "index.html").as_uri()],
-                   capture_output=True, timeout=120, cwd=tmp_path)
+    subprocess.run(
+        [
+            CHROMIUM,
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--hide-scrollbars",
+            "--window-size=1300,1800",
+            f"--screenshot={shot}",
+            (report / "index.html").as_uri(),
+        ],
+        capture_output=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
     import matplotlib.image as mpimg
+
     img = mpimg.imread(shot)
-    assert img.shape[0] == 1800 and float(np.std(img[..., :3])) > 0.05       # not a blank page
+    assert img.shape[0] == 1800 and float(np.std(img[..., :3])) > 0.05  # not a blank page
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
@@ -118,10 +146,12 @@ def test_one_index_links_every_steps_page_with_its_headline_figures(report, tmp_
     """make demo's one index (io.report.write_run_index): every step's page linked in pipeline order with its first
     figures, which load from the index's folder; a page that was not written is named as such."""
     from steerid.io.report import write_run_index
+
     out = tmp_path / "run"
     shutil.copytree(report, out / "figures")
-    index = write_run_index(out, [("fit-motor and tune-pid", "figures/index.html"),
-                                  ("bench", "figures/bench/index.html")])
+    index = write_run_index(
+        out, [("fit-motor and tune-pid", "figures/index.html"), ("bench", "figures/bench/index.html")]
+    )
     page = index.read_text()
     assert 'href="figures/index.html"' in page and "not written (figures/bench/index.html)" in page
     parsed = _Images()
@@ -138,17 +168,35 @@ def test_every_commands_page_loads_every_figure(tmp_path):
     loads in the browser with every figure it embeds, no console message."""
     import yaml
     from support.exporters import FORMATS, example_experiments
+
     (tmp_path / "csv").mkdir()
     imap = FORMATS["csv-units-row"](tmp_path / "csv", *example_experiments(EXAMPLE))
     (tmp_path / "csv" / "map.yaml").write_text(yaml.safe_dump(imap, sort_keys=False, allow_unicode=True))
-    runs = {"import": ["import", tmp_path / "csv" / "map.yaml", "-o", tmp_path / "imported"],
-            "fit-load": ["fit-load", EXAMPLE, "--motor", CONFIGS / "example-model.yaml", "-o", tmp_path / "m.yaml"],
-            "diagnose": ["diagnose", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "d.yaml"],
-            "compare": ["compare", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "c.yaml"],
-            "next-experiment": ["next-experiment", EXAMPLE, "--model", CONFIGS / "example-model.yaml",
-                                "--budget-s", "20", "-o", tmp_path / "n.yaml"],
-            "simulate": ["simulate", "--model", CONFIGS / "example-model.yaml", "--plan", CONFIGS / "example-plan.yaml",
-                         "--out", tmp_path / "sim"]}
+    runs = {
+        "import": ["import", tmp_path / "csv" / "map.yaml", "-o", tmp_path / "imported"],
+        "fit-load": ["fit-load", EXAMPLE, "--motor", CONFIGS / "example-model.yaml", "-o", tmp_path / "m.yaml"],
+        "diagnose": ["diagnose", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "d.yaml"],
+        "compare": ["compare", EXAMPLE, "--model", CONFIGS / "example-model.yaml", "-o", tmp_path / "c.yaml"],
+        "next-experiment": [
+            "next-experiment",
+            EXAMPLE,
+            "--model",
+            CONFIGS / "example-model.yaml",
+            "--budget-s",
+            "20",
+            "-o",
+            tmp_path / "n.yaml",
+        ],
+        "simulate": [
+            "simulate",
+            "--model",
+            CONFIGS / "example-model.yaml",
+            "--plan",
+            CONFIGS / "example-plan.yaml",
+            "--out",
+            tmp_path / "sim",
+        ],
+    }
     for step, args in runs.items():
         fig = tmp_path / step
         p = run(*args, "--report", fig, "-q")

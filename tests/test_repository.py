@@ -27,8 +27,11 @@ def _public_objects():
                 for an, a in vars(obj).items():
                     f = a.fget if isinstance(a, property) else getattr(a, "__func__", a)
                     if not an.startswith("_") and inspect.isfunction(f):
-                        yield f"{m.name}.{name}.{an}", f, inspect.getdoc(a if isinstance(a, property) else
-                                                                           getattr(obj, an))
+                        yield (
+                            f"{m.name}.{name}.{an}",
+                            f,
+                            inspect.getdoc(a if isinstance(a, property) else getattr(obj, an)),
+                        )
 
 
 def test_every_public_function_class_and_method_has_a_docstring():
@@ -38,6 +41,7 @@ def test_every_public_function_class_and_method_has_a_docstring():
 
 def test_the_api_functions_have_numpydoc_sections():
     import steerid.api as api
+
     for name in steerid.__all__ if hasattr(steerid, "__all__") else dir(api):
         f = getattr(api, name, None)
         if not inspect.isfunction(f) or f.__module__ != "steerid.api" or name.startswith("_"):
@@ -52,27 +56,39 @@ def _tracked(*patterns):
     return [ROOT / p for p in out if (ROOT / p).is_file()]
 
 
-def test_nothing_refers_to_files_outside_the_repository_or_to_issue_numbers():
-    outside = re.compile(r"\.\./shared|cli-contract\.md|recordings-format\.md|model-effects\.md|"
-                         r"bench-calibration\.md|import-mapping\.md|\bissue #?\d+|\bissues \d+", re.I)
+def test_nothing_refers_to_files_outside_the_repository_or_to_the_projects_history():
+    """No file names what a user of the repository cannot open (another folder's documents, an issue number) or
+    speaks of how the project was worked on rather than of the project: a numbered work period ("session 12"),
+    "the issue", "the brief", an undefined "contract". Dates say when a figure was measured."""
+    outside = re.compile(
+        r"\.\./shared|cli-contract\.md|recordings-format\.md|model-effects\.md|"
+        r"bench-calibration\.md|import-mapping\.md|\bissue #?\d+|\bissues \d+|"
+        r"\bsession \d+|\bthe issue\b|\bthe brief\b|\bcontracts?\b",
+        re.I,
+    )
+    lines, first = inspect.getsourcelines(
+        test_nothing_refers_to_files_outside_the_repository_or_to_the_projects_history
+    )
+    own = range(first, first + len(lines))  # (this test's own words and pattern)
     hits = []
     for f in _tracked("*.py", "*.md", "*.yaml", "*.toml", "Makefile", ".ci/run"):
         if "reference_outputs" in f.parts:
             continue
+        mine = f.name == "test_repository.py"
         for i, line in enumerate(f.read_text(errors="replace").splitlines(), 1):
-            if outside.search(line) and "outside = re.compile" not in line and 'r"bench-calibration' not in line:
+            if outside.search(line) and not (mine and i in own):
                 hits.append(f"{f.relative_to(ROOT)}:{i}: {line.strip()[:80]}")
     assert not hits, "\n".join(hits[:20])
 
 
 def test_the_readme_layout_table_names_every_package_and_only_what_exists():
     text = (ROOT / "README.md").read_text()
-    table = text[text.index("## Layout"):text.index("## Documentation")]
+    table = text[text.index("## Layout") : text.index("## Documentation")]
     named: set[str] = set()
     for row in re.findall(r"^\| (.*?) \|", table, re.M):
         base = ""
         for item in re.findall(r"`([^`]+)`", row):
-            if "/" in item.rstrip("/"):          # a path from the root; the items after it are its siblings
+            if "/" in item.rstrip("/"):  # a path from the root; the items after it are its siblings
                 path = item
                 base = posixpath.dirname(item.rstrip("/")) + "/"
             else:
@@ -90,8 +106,13 @@ def test_test_modules_import_helpers_not_other_test_modules():
     bad = []
     for f in sorted((ROOT / "tests").glob("test_*.py")):
         for node in ast.walk(ast.parse(f.read_text())):
-            names = [a.name for a in node.names] if isinstance(node, ast.Import) else \
-                [node.module or ""] if isinstance(node, ast.ImportFrom) else []
+            names = (
+                [a.name for a in node.names]
+                if isinstance(node, ast.Import)
+                else [node.module or ""]
+                if isinstance(node, ast.ImportFrom)
+                else []
+            )
             bad += [f"{f.name} imports {n}" for n in names if n.split(".")[0].startswith(("test_", "conftest"))]
     assert not bad, bad
 
@@ -101,10 +122,11 @@ def test_a_step_is_declared_once_in_its_package_and_read_from_there():
     very objects; every CLI command but batch is a step; a Result carries its step's answer keys."""
     from typer.main import get_command
 
-    from steerid.batch.config import STEPS as BATCH_STEPS
+    from steerid.batch.config import BATCH_STEPS
     from steerid.cli import app
     from steerid.result import StepSpec
     from steerid.steps import STEPS
+
     declared = {}
     for f in sorted((ROOT / "steerid").glob("*/command.py")):
         mod = importlib.import_module(f"steerid.{f.parent.name}.command")
@@ -124,6 +146,7 @@ def test_every_public_class_has_its_own_docstring_and_the_results_an_attributes_
     step's result (the ``value`` of its Result) lists every field in an Attributes section, as scipy's
     OptimizeResult does."""
     import dataclasses
+
     bare = []
     for f in sorted((ROOT / "steerid").rglob("*.py")):
         for node in ast.parse(f.read_text()).body:
@@ -137,12 +160,14 @@ def test_every_public_class_has_its_own_docstring_and_the_results_an_attributes_
     from steerid.motor.fit import MotorFit
     from steerid.nextexp.search import NextPlan
     from steerid.tune.search import Tuning
+
     for cls in (MotorFit, LoadFit, Diagnosis, Tuning, BenchResult, Comparison, NextPlan):
         doc = inspect.getdoc(cls)
         assert re.search(r"^Attributes\n-+$", doc, re.M), cls.__name__
-        section = doc[doc.index("Attributes"):]
+        section = doc[doc.index("Attributes") :]
         listed = set(re.findall(r"^(\w+)(?:, \w+)*\s*:", section, re.M)) | {
-            n.strip() for line in re.findall(r"^([\w, ]+) :", section, re.M) for n in line.split(",")}
+            n.strip() for line in re.findall(r"^([\w, ]+) :", section, re.M) for n in line.split(",")
+        }
         missing = [f.name for f in dataclasses.fields(cls) if f.name not in listed]
         assert not missing, (cls.__name__, missing)
 
@@ -152,12 +177,17 @@ def test_every_file_with_numba_kernels_is_watched_by_the_cache_guard(tmp_path):
     (steerid/jitcache.py): every file that imports numba is among the guard's sources, and an edit of one
     empties the caches and rewrites the stamp."""
     from steerid import jitcache
+
     watched = set(jitcache.sources())
-    with_numba = {p.resolve() for p in (ROOT / "steerid").rglob("*.py") if "from numba import" in p.read_text()
-                  or "import numba" in p.read_text()}
+    with_numba = {
+        p.resolve()
+        for p in (ROOT / "steerid").rglob("*.py")
+        if "from numba import" in p.read_text() or "import numba" in p.read_text()
+    }
     assert with_numba and with_numba <= watched, sorted(str(p) for p in with_numba - watched)
     # the guard on a copy of the package's layout: an edited source drops the caches beside it
     import shutil
+
     root = tmp_path / "pkg"
     shutil.copytree(ROOT / "steerid" / "models", root / "models", ignore=shutil.ignore_patterns("__pycache__"))
     cache = root / "models" / "__pycache__"
@@ -167,11 +197,11 @@ def test_every_file_with_numba_kernels_is_watched_by_the_cache_guard(tmp_path):
     old_root, old_stamp = jitcache.ROOT, jitcache.STAMP
     try:
         jitcache.ROOT, jitcache.STAMP = root, root / "__pycache__" / "numba-sources.stamp"
-        assert jitcache.check() and not list(cache.glob("*.nb*"))       # no stamp yet: dropped, stamp written
+        assert jitcache.check() and not list(cache.glob("*.nb*"))  # no stamp yet: dropped, stamp written
         (cache / "kernel.advance-1.py311.nbi").write_text("")
-        assert not jitcache.check() and list(cache.glob("*.nbi"))        # nothing changed: kept
+        assert not jitcache.check() and list(cache.glob("*.nbi"))  # nothing changed: kept
         src = root / "models" / "link.py"
         src.write_text(src.read_text() + "\n# edited\n")
-        assert jitcache.check() and not list(cache.glob("*.nb*"))       # an edit: dropped
+        assert jitcache.check() and not list(cache.glob("*.nb*"))  # an edit: dropped
     finally:
         jitcache.ROOT, jitcache.STAMP = old_root, old_stamp

@@ -25,7 +25,7 @@ def _series(n_detents: int | None, amp: float, seed: int) -> list[Series]:
 
 @pytest.mark.parametrize("n", [4, 6, 12])
 def test_the_hint_finds_the_detent_count_of_a_ripple_below_the_noise(n):
-    an = analyse(_series(n, 0.5, seed=n))      # ripple 0.0125-0.05 rad/s against noise 0.12 rad/s
+    an = analyse(_series(n, 0.5, seed=n))  # ripple 0.0125-0.05 rad/s against noise 0.12 rad/s
     assert an.hint[0] == n and an.hint[1] < 0.01
 
 

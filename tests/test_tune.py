@@ -32,9 +32,9 @@ def test_nelder_mead_is_set_up_as_fminsearch():
 
 
 def test_banana_as_published_by_mathworks():
-    r = fminsearch(banana, [-1.9, 2.0])        # "Banana Function Minimization": 210 function evaluations
+    r = fminsearch(banana, [-1.9, 2.0])  # "Banana Function Minimization": 210 function evaluations
     assert r.nfev == 210 and r.nit == 114
-    r = fminsearch(banana, [-1.2, 1.0])        # fminsearch reference page: fval = 8.1777e-10
+    r = fminsearch(banana, [-1.2, 1.0])  # fminsearch reference page: fval = 8.1777e-10
     assert r.fun == pytest.approx(8.17766e-10, rel=1e-4)
     assert np.allclose(r.x, [1.0, 1.0], atol=1e-4)
 
@@ -59,7 +59,7 @@ def test_stepinfo_second_order_against_closed_form_and_python_control(zeta):
     assert s.overshoot_pct == pytest.approx(100 * math.exp(-math.pi * zeta / math.sqrt(1 - zeta**2)), rel=1e-3)
     ref = control.step_info(y, tt, yfinal=1.0)
     dt = tt[1] - tt[0]
-    assert abs(s.rise_time - ref["RiseTime"]) <= 2 * dt            # python-control does not interpolate
+    assert abs(s.rise_time - ref["RiseTime"]) <= 2 * dt  # python-control does not interpolate
     assert abs(s.settling_time - ref["SettlingTime"]) <= 2 * dt
     assert s.overshoot_pct == pytest.approx(ref["Overshoot"], rel=1e-3)
 
@@ -69,6 +69,7 @@ def _frictionless(T: float = 0.05):
     from dataclasses import replace
     from scipy.linalg import expm
     from steerid.models.params import LoadParams
+
     model = replace(read_model(CONFIGS / "example-model.yaml"), extensions=())
     model = replace(model, motor=replace(model.motor, Tcf=0.0), load=LoadParams(0.05, 0.05, 0.0))
     J, b, _ = model.shaft()
@@ -102,6 +103,7 @@ def test_the_forms_setpoint_weight_measured_derivative_and_friction_compensation
     """The tuning loop's other forms against the same hand recursion: u = kp (b r - y) + ki sum(e T)
     - kd (y - y_prev) / T + uf sign(e) while |e| > deadband."""
     from steerid.tune.scenario import Form, Pid, run
+
     T = 0.05
     model, Ad, Bd = _frictionless(T)
     kp, ki, kd, bw, uf, band, r = 1.2, 0.4, 0.08, 0.6, 0.3, 0.05, 3.0
@@ -119,12 +121,13 @@ def test_the_forms_setpoint_weight_measured_derivative_and_friction_compensation
     o = run(model, Pid(kp, ki, kd, bw, uf), sc, log_per_tick=1)
     assert np.max(np.abs(o.y - np.array(ys))) < 1e-9 * r
     assert form.free == ("setpoint_weight", "friction_compensation_V")
-    assert form.settings((kp, ki, kd, 1.7, -uf)) == Pid(kp, ki, kd, 1.0, uf)       # b clipped to 1, |uf|
+    assert form.settings((kp, ki, kd, 1.7, -uf)) == Pid(kp, ki, kd, 1.0, uf)  # b clipped to 1, |uf|
 
 
 def test_diverging_gains_get_a_finite_penalty():
     from dataclasses import replace
-    model = replace(read_model(CONFIGS / "example-model.yaml"), extensions=())     # no current limit: truly unstable
+
+    model = replace(read_model(CONFIGS / "example-model.yaml"), extensions=())  # no current limit: truly unstable
     r = simulate(model, (500.0, 500.0, 50.0), Scenario(v_limit=1e6))
     assert math.isfinite(r.index) and r.index >= 1e12 and not r.stable
 
@@ -132,6 +135,7 @@ def test_diverging_gains_get_a_finite_penalty():
 @pytest.fixture(scope="module")
 def example_tuning():
     from steerid.io.recordings import read_set
+
     model = read_model(CONFIGS / "example-model.yaml")
     rs = read_set(EXAMPLE)
     rec = rs.of_kind("closed-loop")[0]
@@ -143,16 +147,16 @@ def test_tuned_gains_meet_the_constraints_and_beat_the_original(example_tuning):
     tu, sc = example_tuning
     c = tu.constraints
     base, base_margins = tu.baseline.metrics, tu.baseline.margins
-    assert sc.targets[1:] == ((0.5, 30.0), (4.5, -30.0), (8.5, 10.0), (12.5, 0.0))    # the recorded moves
+    assert sc.targets[1:] == ((0.5, 30.0), (4.5, -30.0), (8.5, 10.0), (12.5, 0.0))  # the recorded moves
     m = tu.margins
     assert m.stable and m.gain_margin_dB >= c.gain_margin_dB and m.phase_margin_deg >= c.phase_margin_deg
     assert m.peak_sensitivity <= c.peak_sensitivity
-    assert base_margins.phase_margin_deg < c.phase_margin_deg       # the original misses them (24.9 deg) ...
+    assert base_margins.phase_margin_deg < c.phase_margin_deg  # the original misses them (24.9 deg) ...
     assert any("original controller misses the margins" in n for n in tu.notes)
-    assert tu.metrics.overshoot_pct <= c.max_overshoot_pct < base.overshoot_pct          # ... and overshoots 44 %
+    assert tu.metrics.overshoot_pct <= c.max_overshoot_pct < base.overshoot_pct  # ... and overshoots 44 %
     assert tu.metrics.steady_state_error < base.steady_state_error
     assert tu.metrics.peak_voltage_V <= 24.0
-    assert all(q.stable for q in tu.plants) and len(tu.plants) == 7     # model, 4 perturbed, base model, +1 sample
+    assert all(q.stable for q in tu.plants) and len(tu.plants) == 7  # model, 4 perturbed, base model, +1 sample
     assert tu.design.meets and tu.design.margins.phase_margin_deg >= c.phase_margin_deg
     # a textbook PID cannot finish the recorded moves against 3.3 V of Coulomb friction within their holds
     # (0.24 rad left on the model, 0.52 rad on a plant without the current limit; the tolerance is 3 counts):
@@ -160,14 +164,23 @@ def test_tuned_gains_meet_the_constraints_and_beat_the_original(example_tuning):
     assert not tu.within_tolerance and tu.metrics.steady_state_error > tu.tolerance_rad
     note = next(n for n in tu.notes if "steady-state tolerance" in n)
     assert "Coulomb friction of 3.33 V" in note and "counts" in note and "within_tolerance: false" in note
-    assert any("saturates the drive" in n for n in tu.notes)          # 60 rad steps: the clamp is named
+    assert any("saturates the drive" in n for n in tu.notes)  # 60 rad steps: the clamp is named
     assert tu.metrics.saturated_s > 0 and tu.metrics.peak_demand_V > 24.0
 
 
 def test_tune_pid_command_writes_the_contract_keys(tmp_path):
     out = tmp_path / "pid.yaml"
-    p = run("tune-pid", "--model", CONFIGS / "example-model.yaml", "--baseline", EXAMPLE, "-o", out,
-            "--report", tmp_path / "fig")
+    p = run(
+        "tune-pid",
+        "--model",
+        CONFIGS / "example-model.yaml",
+        "--baseline",
+        EXAMPLE,
+        "-o",
+        out,
+        "--report",
+        tmp_path / "fig",
+    )
     assert p.returncode == 0, p.stderr
     d = yaml.safe_load(out.read_text())
     for k in ("kp", "ki", "kd", "rate_hz"):
@@ -191,8 +204,12 @@ def test_tune_pid_command_writes_the_contract_keys(tmp_path):
     assert "stable on 7/7 plants, meets the constraints" in p.stdout
     assert "steady-state tolerance" in p.stderr and "saturates the drive" in p.stderr
     assert d["baseline"]["model_vs_recorded"]["fit_pct"] > 99
-    assert {f.name for f in (tmp_path / "fig").glob("*.png")} == {"tune-scenario.png", "tune-baseline-replay.png",
-                                                             "tune-robustness.png", "tune-loop.png"}
+    assert {f.name for f in (tmp_path / "fig").glob("*.png")} == {
+        "tune-scenario.png",
+        "tune-baseline-replay.png",
+        "tune-robustness.png",
+        "tune-loop.png",
+    }
 
 
 def test_no_gains_meet_the_constraints_exit_1_naming_the_binding_one(tmp_path):
@@ -239,7 +256,7 @@ def test_a_rig_that_allows_it_gets_friction_compensation_and_no_derivative_kick(
     assert p.returncode == 0, p.stderr
     d = yaml.safe_load(out.read_text())
     pid, mt = d["pid"], d["metrics"]
-    assert pid["derivative"] == "measurement" and 1.0 < pid["friction_compensation_V"] < 3.33     # below break-away
+    assert pid["derivative"] == "measurement" and 1.0 < pid["friction_compensation_V"] < 3.33  # below break-away
     assert pid["deadband_rad"] == pytest.approx(mt["steady_state_tolerance_rad"])
     assert mt["steady_state_error_rad"] <= 3.0 * mt["steady_state_tolerance_rad"]
     assert mt["steady_state_error_rad"] < 0.05 * plain.metrics.steady_state_error
@@ -255,18 +272,22 @@ def test_a_current_limited_rigid_plant_at_20_hz_is_tuned_not_refused(seed):
     diverging loop; plants with current limits of 3.3-4.9 A are now tuned, with the margins met."""
     from support.reference_sets import draw_plant
     from steerid.models.params import Extension, LoadParams, Model, MotorParams
+
     plant = draw_plant("current-limit", seed)
     mt = plant["motor"]
-    model = Model(MotorParams(kt=mt["kt"], kg=mt["kg"], R=mt["R"], Jm=mt["Jm"], b=mt["b"], Tcf=mt["Tcf"]), 5.0,
-                  LoadParams(*plant["load"]),
-                  (Extension("current-limit", {"current_limit": plant["truth"]["current_limit"]}),))
+    model = Model(
+        MotorParams(kt=mt["kt"], kg=mt["kg"], R=mt["R"], Jm=mt["Jm"], b=mt["b"], Tcf=mt["Tcf"]),
+        5.0,
+        LoadParams(*plant["load"]),
+        (Extension("current-limit", {"current_limit": plant["truth"]["current_limit"]}),),
+    )
     assert 3.0 <= plant["truth"]["current_limit"] <= 6.0
     tu = tune(model, Scenario())
     c = tu.constraints
     assert tu.margins.stable and tu.margins.phase_margin_deg >= c.phase_margin_deg * (1 - 5e-3)
     assert tu.margins.gain_margin_dB >= c.gain_margin_dB and tu.margins.peak_sensitivity <= c.peak_sensitivity
     assert tu.metrics.overshoot_pct <= c.max_overshoot_pct * (1 + 5e-3) and tu.response.stable
-    if tu.metrics.overshoot_pct > c.max_overshoot_pct:        # on the boundary: said so
+    if tu.metrics.overshoot_pct > c.max_overshoot_pct:  # on the boundary: said so
         assert any("within 0.5 %: accepted" in n for n in tu.notes)
 
 
@@ -276,16 +297,25 @@ def test_plants_with_a_feasible_simc_design_are_never_refused():
     from dataclasses import replace as dc_replace
     from steerid.models.params import Extension, LoadParams
     from steerid.tune.search import Constraints, Problem, auto_R
+
     base = dc_replace(read_model(CONFIGS / "example-model.yaml"), extensions=())
     known = 0
-    for J, b, Tc, delay in ((0.02, 0.02, 0.1, 0.0), (0.05, 0.05, 0.4, 0.0), (0.1, 0.02, 0.2, 0.01),
-                            (0.05, 0.1, 0.0, 0.02), (0.2, 0.05, 0.3, 0.0), (0.03, 0.01, 0.05, 0.03)):
-        model = dc_replace(base, load=LoadParams(J, b, Tc),
-                           extensions=(Extension("dead-time", {"delay": delay}),) if delay else ())
+    for J, b, Tc, delay in (
+        (0.02, 0.02, 0.1, 0.0),
+        (0.05, 0.05, 0.4, 0.0),
+        (0.1, 0.02, 0.2, 0.01),
+        (0.05, 0.1, 0.0, 0.02),
+        (0.2, 0.05, 0.3, 0.0),
+        (0.03, 0.01, 0.05, 0.03),
+    ):
+        model = dc_replace(
+            base, load=LoadParams(J, b, Tc), extensions=(Extension("dead-time", {"delay": delay}),) if delay else ()
+        )
         sc = dc_replace(Scenario(), R=auto_R(Scenario()))
         prob = Problem(model, sc, Constraints())
-        tu = tune(model, Scenario())                                   # never NoAnswerError
+        tu = tune(model, Scenario())  # never NoAnswerError
         from steerid.tune.design import simc
+
         d = simc(model, prob.cases[0].linear, 0.0, (6.0, 45.0, 2.0))
         if prob.check(d.gains, full=True).hard == 0:
             known += 1
@@ -301,6 +331,7 @@ def test_linearised_margins_match_python_control(tmp_path):
     from support.reference_sets import draw_plant
     from steerid.models.params import Extension, LoadParams, Model, MotorParams
     from steerid.tune.linear import analyse, linear_plant
+
     for effect, seed in (("dead-time", 1), ("inductance", 2), (None, 3)):
         plant = draw_plant(effect, seed)
         mt = plant["motor"]
@@ -309,8 +340,12 @@ def test_linearised_margins_match_python_control(tmp_path):
             ext = (Extension("dead-time", {"delay": plant["delay"]}),)
         if "inductance" in plant["truth"]:
             ext = (Extension("inductance", {"inductance": plant["truth"]["inductance"]}),)
-        model = Model(MotorParams(kt=mt["kt"], kg=mt["kg"], R=mt["R"], Jm=mt["Jm"], b=mt["b"], Tcf=mt["Tcf"]), 5.0,
-                      LoadParams(*plant["load"]), ext)
+        model = Model(
+            MotorParams(kt=mt["kt"], kg=mt["kg"], R=mt["R"], Jm=mt["Jm"], b=mt["b"], Tcf=mt["Tcf"]),
+            5.0,
+            LoadParams(*plant["load"]),
+            ext,
+        )
         for gains in ((1.5, 1.0, 0.1), (3.0, 4.0, 0.5)):
             mine = analyse(linear_plant(model, 0.05), gains)
             ref = truth_margins(plant, gains, 0.05)
@@ -326,15 +361,28 @@ def test_the_reference_loop_and_steerids_loop_agree():
     from support.reference_sets import CPR, ORIGINAL, PROFILE, draw_plant, run_loop
     from steerid.core.recording import Profile
     from steerid.models.params import Extension, LoadParams, Model, MotorParams
+
     plant = draw_plant("dead-time", 1)
     mt = plant["motor"]
-    model = Model(MotorParams(kt=mt["kt"], kg=mt["kg"], R=mt["R"], Jm=mt["Jm"], b=mt["b"], Tcf=mt["Tcf"]), 5.0,
-                  LoadParams(*plant["load"]), (Extension("dead-time", {"delay": plant["delay"]}),))
+    model = Model(
+        MotorParams(kt=mt["kt"], kg=mt["kg"], R=mt["R"], Jm=mt["Jm"], b=mt["b"], Tcf=mt["Tcf"]),
+        5.0,
+        LoadParams(*plant["load"]),
+        (Extension("dead-time", {"delay": plant["delay"]}),),
+    )
     targets = [(0.0, 0.0), (0.5, 30.0), (4.5, -30.0), (8.5, 10.0), (12.5, 0.0)]
     t, _, y, u = run_loop(plant, ORIGINAL, targets, 16.0, 0.005)
     E, delay = ext_params(model, False)
-    res = simulate_closed_loop(E, Controller(*ORIGINAL, 20.0, Profile(*PROFILE)), t, np.array([a for a, _ in targets]),
-                               np.array([b for _, b in targets]), 24.0, quantum=2 * np.pi / CPR, delay=delay)
+    res = simulate_closed_loop(
+        E,
+        Controller(*ORIGINAL, 20.0, Profile(*PROFILE)),
+        t,
+        np.array([a for a, _ in targets]),
+        np.array([b for _, b in targets]),
+        24.0,
+        quantum=2 * np.pi / CPR,
+        delay=delay,
+    )
     assert np.max(np.abs(res.position - y)) < 2 * np.pi / CPR
     assert np.max(np.abs(res.voltage - u)) < 0.05
 
@@ -350,8 +398,18 @@ def test_tune_pid_bad_input_exits_2(tmp_path):
 
 # one plant per kind of effect and a clean one (the compliant chain below gets no controller); more seeds in
 # benchmarks/tune_cases.py (docs/tune-pid.md)
-TRUTH_CASES = ["dead-time", "current-limit", "inductance", "backlash", "stribeck", "asymmetric-friction",
-               "asymmetric-viscous", "constant-load", "centering-spring", None]
+TRUTH_CASES = [
+    "dead-time",
+    "current-limit",
+    "inductance",
+    "backlash",
+    "stribeck",
+    "asymmetric-friction",
+    "asymmetric-viscous",
+    "constant-load",
+    "centering-spring",
+    None,
+]
 
 
 @pytest.mark.slow
@@ -361,12 +419,14 @@ def test_tuned_on_the_fitted_model_judged_on_the_truth(tmp_path_factory, effect)
     effect), the tuned and the original controllers then run on the truth plant's own loop (the reference
     simulator, never the fitted model) on the recorded moves: the tuning criteria (tests/support/pipeline.py)."""
     from support.pipeline import judge_tune, pipeline_once, run_tune
+
     tmp, res = pipeline_once(tmp_path_factory, effect, 1)
     assert not res["errors"], res["errors"]
     tuned = run_tune(tmp, res)
     verdict = judge_tune(res, tuned)
-    assert all(ok for ok, _ in verdict.values()), "; ".join(f"{k} {'ok' if ok else 'FAIL'} ({m})"
-                                                           for k, (ok, m) in verdict.items())
+    assert all(ok for ok, _ in verdict.values()), "; ".join(
+        f"{k} {'ok' if ok else 'FAIL'} ({m})" for k, (ok, m) in verdict.items()
+    )
 
 
 @pytest.mark.slow
@@ -377,6 +437,7 @@ def test_a_compliant_chain_at_20_hz_gets_the_best_slow_loop_with_its_shortfall_n
     loop is stable with its margins on the truth's own linearisation, and it leaves errors of the size
     pid.yaml says for the model (within a factor 2), outside the tolerance."""
     from support.pipeline import pipeline_once, run_tune, truth_runs
+
     tmp, res = pipeline_once(tmp_path_factory, "compliance", 1)
     tuned = run_tune(tmp, res)
     pid = tuned["pid"]

@@ -10,7 +10,7 @@ import pytest
 from support.pipeline import check_two_effects
 
 PAIRS = [
-    ("asymmetric-friction", "asymmetric-viscous", 1),     # friction per direction in both its parts (EMPS's kind)
+    ("asymmetric-friction", "asymmetric-viscous", 1),  # friction per direction in both its parts (EMPS's kind)
     ("stribeck", "asymmetric-viscous", 1),
     ("inductance", "asymmetric-friction", 1),
     ("backlash", "constant-load", 1),

@@ -11,7 +11,7 @@ from support.pipeline import check_two_effects
 
 PAIRS = [
     ("gravity", "asymmetric-viscous", 2),
-    ("gravity", "constant-load", 4),                      # named by the pair search: neither alone qualifies
+    ("gravity", "constant-load", 4),  # named by the pair search: neither alone qualifies
     ("dead-time", "centering-spring", 1),
 ]
 

@@ -34,12 +34,17 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from ..steps import STEPS as ALL_STEPS
+from ..steps import STEPS
 from ..errors import InputError
 
-STEPS = tuple(name for name, step in ALL_STEPS.items() if step.spec.batch)   # in pipeline order
-OPTIONS = {"fit-motor": set(), "fit-load": {"motor", "holdout"}, "diagnose": {"max_effects", "holdout"},
-           "tune-pid": {"config"}, "calibrate-bench": {"pvc_threshold"}}
+BATCH_STEPS = tuple(name for name, step in STEPS.items() if step.spec.batch)  # in pipeline order
+OPTIONS = {
+    "fit-motor": set(),
+    "fit-load": {"motor", "holdout"},
+    "diagnose": {"max_effects", "holdout"},
+    "tune-pid": {"config"},
+    "calibrate-bench": {"pvc_threshold"},
+}
 CHECK_KEYS = {"reference", "within_pct", "min", "max", "allowed_causes", "accept_no_answer"}
 PATH_OPTIONS = {("fit-load", "motor"), ("tune-pid", "config")}
 
@@ -48,7 +53,7 @@ PATH_OPTIONS = {("fit-load", "motor"), ("tune-pid", "config")}
 class SetConfig:
     """The configuration one set runs with (paths resolved)."""
 
-    steps: tuple[str, ...] = STEPS
+    steps: tuple[str, ...] = BATCH_STEPS
     options: dict[str, dict[str, Any]] = field(default_factory=dict)
     checks: dict[str, dict[str, Any]] = field(default_factory=dict)
 
@@ -68,6 +73,7 @@ class BatchConfig:
     sets : tuple[tuple[str, dict], ...]
         (name pattern, overrides) in the file's order; :meth:`for_set` applies them.
     """
+
     path: Path | None = None
     workers: int | None = None
     base: SetConfig = field(default_factory=SetConfig)
@@ -93,10 +99,10 @@ def _at(f: str, *path: str) -> str:
 
 def _steps(v: Any, where: str) -> tuple[str, ...]:
     if not isinstance(v, list) or not all(isinstance(s, str) for s in v):
-        raise InputError(f"{where}: a list of step names expected ({', '.join(STEPS)})")
-    bad = [s for s in v if s not in STEPS]
+        raise InputError(f"{where}: a list of step names expected ({', '.join(BATCH_STEPS)})")
+    bad = [s for s in v if s not in BATCH_STEPS]
     if bad:
-        raise InputError(f"{where}: unknown step '{bad[0]}' (steps: {', '.join(STEPS)})")
+        raise InputError(f"{where}: unknown step '{bad[0]}' (steps: {', '.join(BATCH_STEPS)})")
     return tuple(v)
 
 
@@ -105,8 +111,8 @@ def _options(v: Any, f: str, path: tuple, root: Path) -> dict:
         raise InputError(f"{_at(f, *path)}: a mapping of step -> options expected")
     out = {}
     for step, opts in v.items():
-        if step not in STEPS:
-            raise InputError(f"{_at(f, *path, step)}: unknown step (steps: {', '.join(STEPS)})")
+        if step not in BATCH_STEPS:
+            raise InputError(f"{_at(f, *path, step)}: unknown step (steps: {', '.join(BATCH_STEPS)})")
         if not isinstance(opts, dict):
             raise InputError(f"{_at(f, *path, step)}: a mapping expected")
         for k in opts:
@@ -124,8 +130,10 @@ def _options(v: Any, f: str, path: tuple, root: Path) -> dict:
             h = o["holdout"]
             h = [h] if isinstance(h, str) else h
             if not isinstance(h, list) or not all(isinstance(x, str) and x for x in h):
-                raise InputError(f"{_at(f, *path, step, 'holdout')}: an experiment id or a list of them expected, "
-                                 f"not {o['holdout']!r}")
+                raise InputError(
+                    f"{_at(f, *path, step, 'holdout')}: an experiment id or a list of them expected, "
+                    f"not {o['holdout']!r}"
+                )
             o["holdout"] = list(h)
         if "max_effects" in o and (isinstance(o["max_effects"], bool) or o["max_effects"] not in (1, 2, 3, 4)):
             raise InputError(f"{_at(f, *path, step, 'max_effects')}: 1 to 4, not {o['max_effects']!r}")
@@ -149,8 +157,8 @@ def _checks(v: Any, f: str, path: tuple, root: Path) -> dict:
     out = {}
     for step, c in v.items():
         w = (*path, step)
-        if step not in STEPS:
-            raise InputError(f"{_at(f, *w)}: unknown step (steps: {', '.join(STEPS)})")
+        if step not in BATCH_STEPS:
+            raise InputError(f"{_at(f, *w)}: unknown step (steps: {', '.join(BATCH_STEPS)})")
         if not isinstance(c, dict):
             raise InputError(f"{_at(f, *w)}: a mapping expected")
         bad = sorted(set(c) - CHECK_KEYS)
@@ -210,7 +218,7 @@ def parse_batch_config(doc: Any, path: Path | None) -> BatchConfig:
         raise InputError(f"{where}: key '{bad[0]}': unknown (keys: {', '.join(sorted(TOP))})")
     root = path.parent if path else Path.cwd()
     b = _block(doc, where, (), root)
-    base = SetConfig(b.get("steps", STEPS), b.get("options", {}), b.get("checks", {}))
+    base = SetConfig(b.get("steps", BATCH_STEPS), b.get("options", {}), b.get("checks", {}))
     workers = doc.get("workers")
     if workers is not None and (not isinstance(workers, int) or isinstance(workers, bool) or workers < 1):
         raise InputError(f"{where}: key 'workers': a positive whole number expected, not {workers!r}")

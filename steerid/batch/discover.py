@@ -29,7 +29,8 @@ class FoundSet:
     manifest : Path
         Its manifest.yaml.
     """
-    name: str          # path relative to the root, '/'-separated ('.' becomes the root's name)
+
+    name: str  # path relative to the root, '/'-separated ('.' becomes the root's name)
     folder: Path
     manifest: Path
 
@@ -61,7 +62,7 @@ def _files(manifest: Path) -> list[Path]:
     files = []
     for e in exps if isinstance(exps, list) else []:
         if isinstance(e, dict) and isinstance(e.get("file"), str):
-            try:                     # only files inside the set (read_set refuses the others, naming them)
+            try:  # only files inside the set (read_set refuses the others, naming them)
                 files.append(inside_set(manifest, e["file"], str(manifest)))
             except InputError:
                 continue
@@ -86,8 +87,12 @@ def content_hash(s: FoundSet, settings: dict) -> str:
     h = hashlib.sha256()
     h.update(f"steerid {code_fingerprint()}\n".encode())
     h.update(json.dumps(settings, sort_keys=True, default=str).encode())
-    named = [Path(v) for opts in settings.get("options", {}).values() for k, v in opts.items()
-             if isinstance(v, str) and k in ("motor", "config")]
+    named = [
+        Path(v)
+        for opts in settings.get("options", {}).values()
+        for k, v in opts.items()
+        if isinstance(v, str) and k in ("motor", "config")
+    ]
     for p in [s.manifest, *_files(s.manifest), *named]:
         h.update(f"\n{p.name}\n".encode())
         try:

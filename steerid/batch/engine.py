@@ -50,8 +50,12 @@ def make_executor(workers: int, scheduler: str | None) -> tuple[Executor, Callab
     # spawn: a fresh interpreter per worker, never a fork of a process that runs a progress thread
     # (each with its share of the cores for its own threads: core/threads.py)
     share = str(max(1, (os.cpu_count() or 1) // workers))
-    pool = ProcessPoolExecutor(max_workers=workers, mp_context=multiprocessing.get_context("spawn"),
-                               initializer=_threads_each, initargs=(share,))
+    pool = ProcessPoolExecutor(
+        max_workers=workers,
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=_threads_each,
+        initargs=(share,),
+    )
     return pool, pool.shutdown, f"{workers} local worker processes"
 
 
@@ -62,10 +66,17 @@ def _threads_each(share: str) -> None:
     warnings.filterwarnings("ignore")
 
 
-def run_batch(root: Path, out: Path, config: BatchConfig, workers: int | None = None, scheduler: str | None = None,
-              force: bool = False, report: bool = True,
-              progress: Callable[[str, dict, int, int], None] | None = None,
-              started: Callable[[int, int, str], None] | None = None) -> dict:
+def run_batch(
+    root: Path,
+    out: Path,
+    config: BatchConfig,
+    workers: int | None = None,
+    scheduler: str | None = None,
+    force: bool = False,
+    report: bool = True,
+    progress: Callable[[str, dict, int, int], None] | None = None,
+    started: Callable[[int, int, str], None] | None = None,
+) -> dict:
     """Run every set below ``root``; returns the summary (also what summary.json holds)."""
     given = Path(out)
     root, out = Path(root).resolve(), Path(out).resolve()
@@ -97,8 +108,17 @@ def _run(root: Path, out: Path, config: BatchConfig, workers, scheduler, force, 
         # the set runs in a staging folder beside its result folder, swapped in when it has finished: a run
         # killed half-way leaves the last finished result (or nothing) and a staging folder the next run sweeps
         stage = staged_dir(out / s.name)
-        jobs[s.name] = ({"name": s.name, "folder": str(s.folder), "out": str(stage), "steps": list(cfg.steps),
-                         "options": cfg.options, "report": report}, h)
+        jobs[s.name] = (
+            {
+                "name": s.name,
+                "folder": str(s.folder),
+                "out": str(stage),
+                "steps": list(cfg.steps),
+                "options": cfg.options,
+                "report": report,
+            },
+            h,
+        )
     done = len(cached)
     engine = "nothing to run (every set unchanged)"
     if jobs:
@@ -110,14 +130,22 @@ def _run(root: Path, out: Path, config: BatchConfig, workers, scheduler, force, 
             nonlocal done
             try:
                 r = f.result()
-            except Exception as exc:       # a worker died or the cluster lost it
-                r = {"name": name, "status": "broken", "steps": [], "seconds": 0.0, "exit_code": 3,
-                     "error": f"the worker running this set failed ({type(exc).__name__}: {exc})"}
+            except Exception as exc:  # a worker died or the cluster lost it
+                r = {
+                    "name": name,
+                    "status": "broken",
+                    "steps": [],
+                    "seconds": 0.0,
+                    "exit_code": 3,
+                    "error": f"the worker running this set failed ({type(exc).__name__}: {exc})",
+                }
             results[name] = r
             stage = Path(jobs[name][0]["out"])
             stage.mkdir(parents=True, exist_ok=True)
-            atomic_write_text(stage / STATE, json.dumps({"hash": h, "steerid": code_fingerprint(), "result": r},
-                                                         indent=1, sort_keys=True))
+            atomic_write_text(
+                stage / STATE,
+                json.dumps({"hash": h, "steerid": code_fingerprint(), "result": r}, indent=1, sort_keys=True),
+            )
             _rebase_headers(stage, out / name)
             replace_dir(stage, out / name)
             done += 1
@@ -125,7 +153,7 @@ def _run(root: Path, out: Path, config: BatchConfig, workers, scheduler, force, 
                 progress(name, r, done, len(sets))
 
         try:
-            if isinstance(ex, _Inline):       # one set after the other, each one committed when it is done
+            if isinstance(ex, _Inline):  # one set after the other, each one committed when it is done
                 for name, (job, h) in jobs.items():
                     finish(name, h, ex.submit(run_set, job))
             else:
@@ -134,7 +162,7 @@ def _run(root: Path, out: Path, config: BatchConfig, workers, scheduler, force, 
                     finish(*futs[f], f)
         finally:
             close()
-            for job, _ in jobs.values():          # sets that never finished (an exception stopped the run)
+            for job, _ in jobs.values():  # sets that never finished (an exception stopped the run)
                 shutil.rmtree(job["out"], ignore_errors=True)
     elif started:
         started(len(sets), done, engine)
@@ -149,12 +177,28 @@ def _run(root: Path, out: Path, config: BatchConfig, workers, scheduler, force, 
             status = "fail"
         else:
             status = "pass"
-        summary_sets.append({"name": s.name, "folder": str(s.folder), "status": status, "cached": s.name in cached,
-                             "result": r, "checks": checks})
+        summary_sets.append(
+            {
+                "name": s.name,
+                "folder": str(s.folder),
+                "status": status,
+                "cached": s.name in cached,
+                "result": r,
+                "checks": checks,
+            }
+        )
     counts = {k: sum(x["status"] == k for x in summary_sets) for k in ("pass", "fail", "broken")}
-    return {"steerid": __version__, "root": str(root), "out": str(out), "engine": engine,
-            "config": str(config.path) if config.path else None, "sets": summary_sets, "counts": counts,
-            "cached": len(cached), "order": names}
+    return {
+        "steerid": __version__,
+        "root": str(root),
+        "out": str(out),
+        "engine": engine,
+        "config": str(config.path) if config.path else None,
+        "sets": summary_sets,
+        "counts": counts,
+        "cached": len(cached),
+        "order": names,
+    }
 
 
 def _rebase_headers(stage: Path, final: Path) -> None:
@@ -174,4 +218,3 @@ def _read_state(path: Path) -> dict | None:
     except (OSError, ValueError):
         return None
     return doc if isinstance(doc, dict) and "result" in doc and "hash" in doc else None
-

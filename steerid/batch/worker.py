@@ -32,18 +32,26 @@ def _run_step(step: str, fn, record: list, out_dir: Path) -> bool:
     entry = {"step": step, "output": OUTPUT[step], "figures": [], "warnings": []}
     try:
         run = fn()
-        entry.update(status="ok", summary=run.lines, warnings=run.warnings,
-                     figures=[Path(f).relative_to(out_dir).as_posix() for f in run.figures])
+        entry.update(
+            status="ok",
+            summary=run.lines,
+            warnings=run.warnings,
+            figures=[Path(f).relative_to(out_dir).as_posix() for f in run.figures],
+        )
         ok = True
-        if run.exit_code:       # written, but no answer (fit-load's, or a diagnosis not adequate): batch's checks
-            entry.update(status="no answer", error=run.error, exit_code=run.exit_code)    # decide whether it is
-            ok = False                                                                    # the expected one
+        if run.exit_code:  # written, but no answer (fit-load's, or a diagnosis not adequate): batch's checks
+            entry.update(status="no answer", error=run.error, exit_code=run.exit_code)  # decide whether it is
+            ok = False  # the expected one
     except SteeridError as exc:
         entry.update(status="failed", error=str(exc), exit_code=exc.exit_code)
         ok = False
     except Exception as exc:  # a bug must not stop the other sets; keep what a report needs
-        entry.update(status="failed", error=f"internal error ({type(exc).__name__}: {exc})", exit_code=3,
-                     traceback=traceback.format_exc(limit=5))
+        entry.update(
+            status="failed",
+            error=f"internal error ({type(exc).__name__}: {exc})",
+            exit_code=3,
+            traceback=traceback.format_exc(limit=5),
+        )
         ok = False
     entry["seconds"] = round(time.perf_counter() - t0, 3)
     record.append(entry)
@@ -90,29 +98,49 @@ def run_set(job: dict) -> dict:
         if _run_step("fit-motor", lambda: S.fit_motor_step(folder, out("fit-motor"), fig("fit-motor")), rec, out_dir):
             motor = out("fit-motor")
     loaded = _applies("fit-load", groups)
-    model = None            # the model the next step builds on: fit-load's, then diagnose's
+    model = None  # the model the next step builds on: fit-load's, then diagnose's
     if "fit-load" in want and loaded:
         effort_only = not kinds & {"open-loop-step", "loaded-breakaway", "closed-loop"}
         if motor is None and opts.get("fit-load", {}).get("motor"):
             motor = Path(opts["fit-load"]["motor"])
         if motor is None and not effort_only:
-            why = ("fit-motor failed" if any(s["step"] == "fit-motor" for s in rec)
-                   else "no motor constants: no motor experiments and no options.fit-load.motor")
+            why = (
+                "fit-motor failed"
+                if any(s["step"] == "fit-motor" for s in rec)
+                else "no motor constants: no motor experiments and no options.fit-load.motor"
+            )
             _skip("fit-load", why, rec)
         else:
             hold = tuple(opts.get("fit-load", {}).get("holdout", ()))
-            if _run_step("fit-load", lambda: S.fit_load_step(folder, motor, out("fit-load"), hold, fig("fit-load")),
-                         rec, out_dir) or rec[-1]["status"] == "no answer":
-                model = out("fit-load")     # (no answer: diagnose is what names what the base model lacks)
+            if (
+                _run_step(
+                    "fit-load",
+                    lambda: S.fit_load_step(folder, motor, out("fit-load"), hold, fig("fit-load")),
+                    rec,
+                    out_dir,
+                )
+                or rec[-1]["status"] == "no answer"
+            ):
+                model = out("fit-load")  # (no answer: diagnose is what names what the base model lacks)
             if "diagnose" in want:
                 if model is None:
                     _skip("diagnose", "fit-load failed", rec)
                 else:
                     d = opts.get("diagnose", {})
-                    ok = _run_step("diagnose", lambda: S.diagnose_step(
-                        folder, model, out("diagnose"), tuple(d.get("holdout", ())), int(d.get("max_effects", 2)),
-                        fig("diagnose")), rec, out_dir)
-                    model = out("diagnose") if ok else None     # (later steps never build on a model not adequate)
+                    ok = _run_step(
+                        "diagnose",
+                        lambda: S.diagnose_step(
+                            folder,
+                            model,
+                            out("diagnose"),
+                            tuple(d.get("holdout", ())),
+                            int(d.get("max_effects", 2)),
+                            fig("diagnose"),
+                        ),
+                        rec,
+                        out_dir,
+                    )
+                    model = out("diagnose") if ok else None  # (later steps never build on a model not adequate)
     if "tune-pid" in want and _applies("tune-pid", groups):
         if model is not None and rec and rec[-1]["step"] == "fit-load" and rec[-1]["status"] == "no answer":
             model = None
@@ -123,15 +151,27 @@ def run_set(job: dict) -> dict:
         else:
             base = folder if "closed-loop" in kinds else None
             cfg = opts.get("tune-pid", {}).get("config")
-            _run_step("tune-pid", lambda: S.tune_pid_step(model, out("tune-pid"), Path(cfg) if cfg else None, base,
-                                                          fig("tune-pid")), rec, out_dir)
+            _run_step(
+                "tune-pid",
+                lambda: S.tune_pid_step(model, out("tune-pid"), Path(cfg) if cfg else None, base, fig("tune-pid")),
+                rec,
+                out_dir,
+            )
     if "calibrate-bench" in want and _applies("calibrate-bench", groups):
         thr = float(opts.get("calibrate-bench", {}).get("pvc_threshold", 0.05))
-        _run_step("calibrate-bench", lambda: S.calibrate_bench_step(folder, out("calibrate-bench"), thr,
-                                                                    fig("calibrate-bench")), rec, out_dir)
+        _run_step(
+            "calibrate-bench",
+            lambda: S.calibrate_bench_step(folder, out("calibrate-bench"), thr, fig("calibrate-bench")),
+            rec,
+            out_dir,
+        )
     if not rec:
-        res.update(status="broken", error=f"{rset.manifest}: no experiment kind any configured step uses "
-                   f"(kinds {', '.join(sorted(kinds))}; steps {', '.join(want)})", exit_code=1)
+        res.update(
+            status="broken",
+            error=f"{rset.manifest}: no experiment kind any configured step uses "
+            f"(kinds {', '.join(sorted(kinds))}; steps {', '.join(want)})",
+            exit_code=1,
+        )
     else:
         res["status"] = "failed" if any(s["status"] == "failed" for s in rec) else "ok"
     res["seconds"] = round(time.perf_counter() - t0, 3)

@@ -23,12 +23,20 @@ import numpy as np
 
 from ..core.recording import Recording, RecordingSet
 from ..errors import NoAnswerError
-from .criteria import (amplitude_deviation_nominal, delay_table, g_ff, harmonic_phase, optimum_between,
-                       phase_error, ratio_table, stiffness_error)
+from .criteria import (
+    amplitude_deviation_nominal,
+    delay_table,
+    g_ff,
+    harmonic_phase,
+    optimum_between,
+    phase_error,
+    ratio_table,
+    stiffness_error,
+)
 from .fit import BenchFit, fit_feedback, fit_guidance
 from .structures import STRUCTURES, choose, fit_all, fit_structure, optimum, optimum_std
 from .structures import delay_table as structure_delay_table
-from .model import BenchModel, g_ff_model
+from .model import BenchModel
 from .sim import feedback_run
 from ..core.signal import uniform
 from .tf import Bode, h1, sweep_table
@@ -40,12 +48,13 @@ BOOTSTRAP = 30
 
 @dataclass(frozen=True, eq=False)
 class Guidance:
-    """One guidance sweep: its settings, the G_FF bins of docs/calibrate-bench.md, an H1 Bode estimate, its table row."""
+    """One guidance sweep: its settings, the G_FF bins of docs/calibrate-bench.md, an H1 Bode estimate, its table
+    row."""
 
     id: str
-    k_virt: float            # N/m
-    mass_c: float            # kg
-    t_dc: float              # s
+    k_virt: float  # N/m
+    mass_c: float  # kg
+    t_dc: float  # s
     f: np.ndarray
     G: np.ndarray
     bode: Bode
@@ -64,13 +73,13 @@ class Feedback:
     offset: float
     threshold: float
     bode: Bode
-    deviation: tuple[float, float, int]           # measured: mean %, max %, peaks
+    deviation: tuple[float, float, int]  # measured: mean %, max %, peaks
     fit: BenchFit
     sim_t: np.ndarray
     sim_target: np.ndarray
     sim_without: np.ndarray
     sim_with: np.ndarray
-    deviation_without: tuple[float, float, int]   # simulated on the fitted bench
+    deviation_without: tuple[float, float, int]  # simulated on the fitted bench
     deviation_with: tuple[float, float, int]
 
 
@@ -83,7 +92,7 @@ class GridOptimum:
     errors: tuple[float, ...]
     ids: tuple[str, ...]
     at_edge: bool
-    held: float = math.nan     # the other setting, held fixed across the group
+    held: float = math.nan  # the other setting, held fixed across the group
 
 
 @dataclass(frozen=True)
@@ -165,6 +174,7 @@ class ModelOptimum:
         Per breakpoint of ``table``, its std (s): the larger of the band jackknife and the plausible
         structures' spread.
     """
+
     id: str
     fit: BenchFit
     mass: float
@@ -172,10 +182,10 @@ class ModelOptimum:
     delay: float
     delay_std: float
     table: list
-    stiffness_error: tuple[float, float]     # uncompensated, with the mass
-    phase_error: tuple[float, float]         # uncompensated, with mass and delay
-    mass_direct: float = math.nan            # the omega^2 term of G_FF by least squares: the cross-check
-    withheld: str | None = None              # why the model's figures are not answers (None: they are)
+    stiffness_error: tuple[float, float]  # uncompensated, with the mass
+    phase_error: tuple[float, float]  # uncompensated, with mass and delay
+    mass_direct: float = math.nan  # the omega^2 term of G_FF by least squares: the cross-check
+    withheld: str | None = None  # why the model's figures are not answers (None: they are)
     structure: str = "second-order"
     structures: tuple = ()
     mass_std_jackknife: float = math.nan
@@ -220,8 +230,8 @@ class BenchResult:
         What the calibration noticed.
     """
 
-    __repr__ = short_repr      # (a field by its shape or length, not every sample)
-    ratio: list                              # (steering angle rad, ratio m/rad)
+    __repr__ = short_repr  # (a field by its shape or length, not every sample)
+    ratio: list  # (steering angle rad, ratio m/rad)
     ratio_id: str | None
     guidance: tuple[Guidance, ...]
     feedback: tuple[Feedback, ...]
@@ -261,10 +271,23 @@ def _guidance(r: Recording, notes: list) -> Guidance:
         notes.append(f"{r.id}: time not uniform, resampled at the median step for the FFT")
     f, G = g_ff(t, x, fm)
     if f.size < 5:
-        raise NoAnswerError(f"experiment '{r.id}': fewer than 5 FFT bins between 0.5 and 4.5 Hz "
-                            f"(the record is {t[-1] - t[0]:.3g} s long)")
-    return Guidance(r.id, k, float(comp["inertia_mass_kg"]), float(comp["delay_ms"]) * 1e-3, f, G,
-                    h1(t, x, fm), sweep_table(f, G, k), stiffness_error(G, k), phase_error(G), res)
+        raise NoAnswerError(
+            f"experiment '{r.id}': fewer than 5 FFT bins between 0.5 and 4.5 Hz "
+            f"(the record is {t[-1] - t[0]:.3g} s long)"
+        )
+    return Guidance(
+        r.id,
+        k,
+        float(comp["inertia_mass_kg"]),
+        float(comp["delay_ms"]) * 1e-3,
+        f,
+        G,
+        h1(t, x, fm),
+        sweep_table(f, G, k),
+        stiffness_error(G, k),
+        phase_error(G),
+        res,
+    )
 
 
 def _on(f0: np.ndarray, f: np.ndarray, G: np.ndarray) -> np.ndarray:
@@ -278,13 +301,19 @@ def _grid(group: list[Guidance], setting: str, error: str, held: float) -> GridO
     if len(vals) < 3:
         return None
     best = {}
-    for g in group:                      # repeated settings: the mean error
+    for g in group:  # repeated settings: the mean error
         best.setdefault(getattr(g, setting), []).append(g)
     s = np.array(vals)
     e = np.array([np.mean([getattr(g, error) for g in best[v]]) for v in vals])
     k = int(np.argmin(e))
-    return GridOptimum(optimum_between(s, e), tuple(map(float, s)), tuple(map(float, e)),
-                       tuple(g.id for g in group), k in (0, len(s) - 1), held)
+    return GridOptimum(
+        optimum_between(s, e),
+        tuple(map(float, s)),
+        tuple(map(float, e)),
+        tuple(g.id for g in group),
+        k in (0, len(s) - 1),
+        held,
+    )
 
 
 def _mass_group(gs: list[Guidance]) -> list[Guidance]:
@@ -311,24 +340,30 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
     st, x = ch.structure, ch.x
     mass, delay = optimum(st, x, f, k)
     boot, jk = optimum_std(ch, f, g.G, k, g.mass_c, g.t_dc, rng, BOOTSTRAP)
-    rows = tuple(StructureRow(sf.structure.name, sf.misfit, sf.heldout, *optimum(sf.structure, sf.x, f, k))
-                 for sf in fits)
+    rows = tuple(
+        StructureRow(sf.structure.name, sf.misfit, sf.heldout, *optimum(sf.structure, sf.x, f, k)) for sf in fits
+    )
     # every structure that explains the sweep (held-out misfit within MAX_MISFIT): an uncompensated sweep fixes
     # G_L k - m w^2, not how it splits into the loop and the mass, and each split puts the optimum elsewhere; a
     # structure that fits at the noise can still split it wrongly (a frame mode above the band read as loop
     # dynamics: 4-16 of its bootstrap stds off), so their spread is part of the answer's uncertainty
     plausible = [r for r in rows if r.heldout <= MAX_MISFIT]
     plausible = plausible or [next(r for r in rows if r.name == st.name)]
-    spread = (0.5 * (max(r.mass for r in plausible) - min(r.mass for r in plausible)),
-              0.5 * (max(r.delay for r in plausible) - min(r.delay for r in plausible)))
+    spread = (
+        0.5 * (max(r.mass for r in plausible) - min(r.mass for r in plausible)),
+        0.5 * (max(r.delay for r in plausible) - min(r.delay for r in plausible)),
+    )
     mass_std, delay_std = float(max(boot[0], jk[0], spread[0])), float(max(boot[1], jk[1], spread[1]))
     direct = direct_mass(g)
     table = structure_delay_table(st, x, f, k, mass)
     # per breakpoint: the band jackknife of the chosen structure and the plausible structures' spread (each at
     # its own optimum mass), the larger
     mass_of = {r.name: r.mass for r in plausible}
-    others = [structure_delay_table(sf.structure, sf.x, f, k, mass_of[sf.structure.name])
-              for sf in fits if sf.structure.name in mass_of]
+    others = [
+        structure_delay_table(sf.structure, sf.x, f, k, mass_of[sf.structure.name])
+        for sf in fits
+        if sf.structure.name in mass_of
+    ]
     bands = [structure_delay_table(st, xb, f, k, mass) for xb in ch.band_x]
     table_std = []
     for i, _ in enumerate(table):
@@ -337,12 +372,27 @@ def _model(g: Guidance, rng: np.random.Generator) -> ModelOptimum:
         half = 0.5 * float(np.ptp(vals)) if vals.size else 0.0
         jstd = float(np.sqrt((jv.size - 1) / jv.size * np.sum((jv - jv.mean()) ** 2))) if jv.size > 1 else 0.0
         table_std.append(max(half, jstd))
-    return ModelOptimum(g.id, bf, mass, mass_std, delay, delay_std, table,
-                        (stiffness_error(st.g_ff(x, f, k), k), stiffness_error(st.g_ff(x, f, k, mass), k)),
-                        (phase_error(st.g_ff(x, f, k)), phase_error(st.g_ff(x, f, k, mass, delay))),
-                        direct, _withheld(ch.misfit, mass, mass_std, delay, delay_std, direct), st.name, rows,
-                        float(jk[0]), float(jk[1]), float(spread[0]), float(spread[1]),
-                        tuple(r.name for r in plausible), table_std=tuple(table_std))
+    return ModelOptimum(
+        g.id,
+        bf,
+        mass,
+        mass_std,
+        delay,
+        delay_std,
+        table,
+        (stiffness_error(st.g_ff(x, f, k), k), stiffness_error(st.g_ff(x, f, k, mass), k)),
+        (phase_error(st.g_ff(x, f, k)), phase_error(st.g_ff(x, f, k, mass, delay))),
+        direct,
+        _withheld(ch.misfit, mass, mass_std, delay, delay_std, direct),
+        st.name,
+        rows,
+        float(jk[0]),
+        float(jk[1]),
+        float(spread[0]),
+        float(spread[1]),
+        tuple(r.name for r in plausible),
+        table_std=tuple(table_std),
+    )
 
 
 def _over_repeats(mo: ModelOptimum, first: Guidance, others: list[Guidance]) -> ModelOptimum:
@@ -360,15 +410,21 @@ def _over_repeats(mo: ModelOptimum, first: Guidance, others: list[Guidance]) -> 
     mass_std, delay_std = max(mo.mass_std, float(sd[0])), max(mo.delay_std, float(sd[1]))
     misfit = next(r.misfit for r in mo.structures if r.name == mo.structure)
     withheld = mo.withheld or _withheld(misfit, mo.mass, mass_std, mo.delay, delay_std, mo.mass_direct)
-    return replace(mo, mass_std=mass_std, delay_std=delay_std, mass_std_sweeps=float(sd[0]),
-                   delay_std_sweeps=float(sd[1]), sweeps=(first.id,) + tuple(g.id for g in others),
-                   withheld=withheld)
+    return replace(
+        mo,
+        mass_std=mass_std,
+        delay_std=delay_std,
+        mass_std_sweeps=float(sd[0]),
+        delay_std_sweeps=float(sd[1]),
+        sweeps=(first.id,) + tuple(g.id for g in others),
+        withheld=withheld,
+    )
 
 
-MAX_MISFIT = 0.10        # RMS |G_model - G| / k_virt above which the bench model does not explain the sweep
-AGREE = 2.0              # the model's mass within this factor of the omega^2 term of G_FF (the loop's own
-                         # omega^2 terms move the optimum 10-20 % from it on a feed-forward + PI bench; a
-                         # collapsed fit is orders of magnitude away)
+MAX_MISFIT = 0.10  # RMS |G_model - G| / k_virt above which the bench model does not explain the sweep
+AGREE = 2.0  # the model's mass within this factor of the omega^2 term of G_FF (the loop's own
+# omega^2 terms move the optimum 10-20 % from it on a feed-forward + PI bench; a
+# collapsed fit is orders of magnitude away)
 
 
 def direct_mass(g: Guidance) -> float:
@@ -381,17 +437,20 @@ def direct_mass(g: Guidance) -> float:
     return float(-(c[1] - g.mass_c * c[0] / g.k_virt))
 
 
-def _withheld(misfit: float, mass: float, mass_std: float, delay: float, delay_std: float, direct: float
-              ) -> str | None:
+def _withheld(misfit: float, mass: float, mass_std: float, delay: float, delay_std: float, direct: float) -> str | None:
     """Why the model's figures are no answer, or None."""
     if not misfit <= MAX_MISFIT:
-        return (f"the bench model explains the sweep poorly (RMS misfit {100 * misfit:.3g} % of the virtual "
-                f"stiffness, at most {100 * MAX_MISFIT:g} %): its structure is not this bench's")
+        return (
+            f"the bench model explains the sweep poorly (RMS misfit {100 * misfit:.3g} % of the virtual "
+            f"stiffness, at most {100 * MAX_MISFIT:g} %): its structure is not this bench's"
+        )
     if not (mass > 0 and mass_std < abs(mass)):
         return f"its inertia-compensation mass {mass:.4g} +- {mass_std:.2g} kg is not determined"
     if not (direct > 0 and direct / AGREE <= mass <= direct * AGREE):
-        return (f"its inertia-compensation mass {mass:.4g} kg is not of the order of the omega^2 term of the "
-                f"measured G_FF ({direct:.4g} kg; more than a factor {AGREE:g} apart): the fit has collapsed")
+        return (
+            f"its inertia-compensation mass {mass:.4g} kg is not of the order of the omega^2 term of the "
+            f"measured G_FF ({direct:.4g} kg; more than a factor {AGREE:g} apart): the fit has collapsed"
+        )
     if not (delay_std < abs(delay)):
         return f"its delay-compensation time {delay * 1e3:.3g} +- {delay_std * 1e3:.2g} ms is not determined"
     return None
@@ -417,10 +476,21 @@ def _feedback(r: Recording, base: BenchModel | None, threshold_rel: float, notes
     _, with_pvc = feedback_run(m, h, off, zero, True, thr)
     every = max(1, int(round(float(np.median(np.diff(t))) / m.period)))
     sl = slice(0, None, every)
-    return Feedback(r.id, amp, off, thr, bode, amplitude_deviation_nominal(meas, thr, off, amp), fb,
-                    tg[sl], off + h[sl], without[sl], with_pvc[sl],
-                    amplitude_deviation_nominal(without, thr, off, amp),
-                    amplitude_deviation_nominal(with_pvc, thr, off, amp))
+    return Feedback(
+        r.id,
+        amp,
+        off,
+        thr,
+        bode,
+        amplitude_deviation_nominal(meas, thr, off, amp),
+        fb,
+        tg[sl],
+        off + h[sl],
+        without[sl],
+        with_pvc[sl],
+        amplitude_deviation_nominal(without, thr, off, amp),
+        amplitude_deviation_nominal(with_pvc, thr, off, amp),
+    )
 
 
 def calibrate(rs: RecordingSet, pvc_threshold: float = 0.05, seed: int = 0) -> BenchResult:
@@ -435,8 +505,10 @@ def calibrate(rs: RecordingSet, pvc_threshold: float = 0.05, seed: int = 0) -> B
     if not 0 < pvc_threshold < 1:
         raise ValueError("pvc_threshold must be a fraction of the amplitude between 0 and 1")
     if not rs.of_kind(*BENCH_KINDS):
-        raise NoAnswerError(f"{rs.manifest}: no bench experiments (kinds {', '.join(BENCH_KINDS)}); "
-                            f"this set has {', '.join(sorted(rs.kinds()))}")
+        raise NoAnswerError(
+            f"{rs.manifest}: no bench experiments (kinds {', '.join(BENCH_KINDS)}); "
+            f"this set has {', '.join(sorted(rs.kinds()))}"
+        )
     notes: list[str] = []
     rng = np.random.Generator(np.random.PCG64(seed))
     ratio, ratio_id = [], None
@@ -449,8 +521,7 @@ def calibrate(rs: RecordingSet, pvc_threshold: float = 0.05, seed: int = 0) -> B
             raise NoAnswerError(f"experiment '{r.id}': {exc}") from None
         ratio_id = r.id
         if len(sweeps) > 1:
-            notes.append(f"ratio table from {r.id}; other ratio sweeps ignored: "
-                         + ", ".join(s.id for s in sweeps[1:]))
+            notes.append(f"ratio table from {r.id}; other ratio sweeps ignored: " + ", ".join(s.id for s in sweeps[1:]))
     gs = [_guidance(r, notes) for r in rs.of_kind("guidance-sweep")]
     mass_grid = _grid(_mass_group(gs), "mass_c", "stiffness_error", 0.0)
     dgroup, dmass = _delay_group(gs)
@@ -466,12 +537,16 @@ def calibrate(rs: RecordingSet, pvc_threshold: float = 0.05, seed: int = 0) -> B
         lo, hi = delay_grid.settings[0], delay_grid.settings[-1]
         edge = [f"{fb:g}" for fb, d in table_grid if d <= lo + 1e-12 or d >= hi - 1e-12]
         if edge:
-            notes.append(f"delay table: at {', '.join(edge)} Hz the best delay is at the edge of the sweeps' grid "
-                         f"({lo * 1e3:g}..{hi * 1e3:g} ms)")
+            notes.append(
+                f"delay table: at {', '.join(edge)} Hz the best delay is at the edge of the sweeps' grid "
+                f"({lo * 1e3:g}..{hi * 1e3:g} ms)"
+            )
     for grid, what in ((mass_grid, "inertia-compensation mass"), (delay_grid, "delay-compensation time")):
         if grid is not None and grid.at_edge:
-            notes.append(f"the best {what} of the sweeps is at the edge of their grid "
-                         f"({grid.settings[0]:g}..{grid.settings[-1]:g}); extend the grid to bracket it")
+            notes.append(
+                f"the best {what} of the sweeps is at the edge of their grid "
+                f"({grid.settings[0]:g}..{grid.settings[-1]:g}); extend the grid to bracket it"
+            )
     model = None
     if gs:
         plain = [g for g in gs if g.mass_c == 0.0 and g.t_dc == 0.0]
@@ -480,8 +555,9 @@ def calibrate(rs: RecordingSet, pvc_threshold: float = 0.05, seed: int = 0) -> B
         if same:
             model = _over_repeats(model, plain[0], same)
         if not plain:
-            notes.append(f"no uncompensated guidance sweep; the bench model is fitted to {gs[0].id} "
-                         f"with its compensation")
+            notes.append(
+                f"no uncompensated guidance sweep; the bench model is fitted to {gs[0].id} with its compensation"
+            )
     if model is not None and not model.usable:
         notes.append(f"the model-based mass and delay (sweep {model.id}) are withheld: {model.withheld}")
     base = model.fit.model if model else None

@@ -7,14 +7,24 @@ from ..result import Result, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
-    name="calibrate-bench", output="bench.yaml",
+    name="calibrate-bench",
+    output="bench.yaml",
     help="The HIL bench's transfer functions, inertia and delay compensation, peak-value control.",
-    needs="bench", kinds=kinds_of("bench"),
+    needs="bench",
+    kinds=kinds_of("bench"),
     answer_keys=("inertia_compensation.mass_kg", "delay_compensation.delay_ms"),
-    figures=(("delay", "bench-delay-compensation.png"), ("inertia", "bench-inertia-compensation.png"),
-             ("ratio", "bench-ratio.png"), ("", "bench-optimum.png")),
-    columns=(("IC mass (kg)", "inertia_compensation.mass_kg", ".1f"),
-             ("DC delay (ms)", "delay_compensation.delay_ms", ".2f"), ("method", "inertia_compensation.method", "s")))
+    figures=(
+        ("delay", "bench-delay-compensation.png"),
+        ("inertia", "bench-inertia-compensation.png"),
+        ("ratio", "bench-ratio.png"),
+        ("", "bench-optimum.png"),
+    ),
+    columns=(
+        ("IC mass (kg)", "inertia_compensation.mass_kg", ".1f"),
+        ("DC delay (ms)", "delay_compensation.delay_ms", ".2f"),
+        ("method", "inertia_compensation.method", "s"),
+    ),
+)
 
 
 def run(rs, pvc_threshold: float = 0.05) -> Result:
@@ -22,7 +32,14 @@ def run(rs, pvc_threshold: float = 0.05) -> Result:
     document, the figures."""
     from .calibrate import calibrate
     from .document import bench_doc, bench_lines
+
     bench_report = lazy("steerid.bench.figures", "bench_report")
     res = calibrate(rs, pvc_threshold=pvc_threshold)
-    return SPEC.result(res, bench_doc(res), bench_lines(res), res.notes,
-                       f"steerid {__version__} calibrate-bench {rs.manifest}", lambda f: bench_report(res, f))
+    return SPEC.result(
+        res,
+        bench_doc(res),
+        bench_lines(res),
+        res.notes,
+        f"steerid {__version__} calibrate-bench {rs.manifest}",
+        lambda f: bench_report(res, f),
+    )

@@ -15,7 +15,7 @@ import numpy as np
 from .peaks import find_peaks
 
 BAND = (0.5, 4.5)
-BREAKPOINTS = tuple(0.5 * k for k in range(1, 10))     # 0.5, 1.0, ..., 4.5 Hz
+BREAKPOINTS = tuple(0.5 * k for k in range(1, 10))  # 0.5, 1.0, ..., 4.5 Hz
 HALF_WIDTH = 0.25
 
 
@@ -54,14 +54,15 @@ def optimum_between(settings, errors) -> float:
         raise ValueError("optimum_between needs at least three settings")
     k = int(np.argmin(e))
     k = min(max(k, 1), len(s) - 2)
-    a, b, c = np.polyfit(s[k - 1:k + 2], e[k - 1:k + 2], 2)
+    a, b, c = np.polyfit(s[k - 1 : k + 2], e[k - 1 : k + 2], 2)
     if a <= 0:
         return float(s[int(np.argmin(e))])
     return float(min(max(-b / (2 * a), s[0]), s[-1]))
 
 
-def delay_table(f: np.ndarray, G_by_delay: dict[float, np.ndarray], breakpoints=BREAKPOINTS,
-                half_width: float = HALF_WIDTH) -> list[tuple[float, float]]:
+def delay_table(
+    f: np.ndarray, G_by_delay: dict[float, np.ndarray], breakpoints=BREAKPOINTS, half_width: float = HALF_WIDTH
+) -> list[tuple[float, float]]:
     """DCvar: per breakpoint the delay minimising the phase error over bins within +-half_width."""
     delays = sorted(G_by_delay)
     out = []
@@ -81,8 +82,9 @@ def peaks(y: np.ndarray, threshold: float) -> tuple[np.ndarray, np.ndarray]:
     return find_peaks(np.ascontiguousarray(y, dtype=float), float(threshold))
 
 
-def pvc_update(lam_hi: float, lam_lo: float, hp_ref: float, hp_meas: float, lp_ref: float, lp_meas: float,
-               offset: float) -> tuple[float, float]:
+def pvc_update(
+    lam_hi: float, lam_lo: float, hp_ref: float, hp_meas: float, lp_ref: float, lp_meas: float, offset: float
+) -> tuple[float, float]:
     """lambda(i+1) = lambda(i) HP_ref / HP_meas (LP likewise), peaks taken with the offset removed."""
     hr, hm = hp_ref - offset, hp_meas - offset
     lr, lm = lp_ref - offset, lp_meas - offset
@@ -112,8 +114,9 @@ def amplitude_deviation(ref: np.ndarray, meas: np.ndarray, threshold: float, off
     return 100.0 * float(np.mean(devs)) if devs else math.nan
 
 
-def ratio_table(angle: np.ndarray, rack: np.ndarray, step: float = math.radians(10.0),
-                window: float = math.radians(20.0)) -> list[tuple[float, float]]:
+def ratio_table(
+    angle: np.ndarray, rack: np.ndarray, step: float = math.radians(10.0), window: float = math.radians(20.0)
+) -> list[tuple[float, float]]:
     """Rack travel per steering-wheel radian against the steering angle, from a slow lock-to-lock
     sweep: at every ``step`` of angle, the slope of a quadratic fitted to the samples within
     +-``window``/2 of it (so the universal joints' twice-per-revolution error stays in).
@@ -135,8 +138,9 @@ def ratio_table(angle: np.ndarray, rack: np.ndarray, step: float = math.radians(
     return out
 
 
-def amplitude_deviation_nominal(meas: np.ndarray, threshold: float, offset: float,
-                                amplitude: float) -> tuple[float, float, int]:
+def amplitude_deviation_nominal(
+    meas: np.ndarray, threshold: float, offset: float, amplitude: float
+) -> tuple[float, float, int]:
     """(mean %, max %, number of peaks): deviation of the measured peaks (offset removed) from the
     nominal amplitude of a harmonic reference, high and low points alike."""
     hi, lo = peaks(np.asarray(meas, float) - offset, threshold)

@@ -13,7 +13,7 @@ from .model import g_fb_model, g_ff_model
 from ..io.figures import collecting_figures, new_figure, save
 from ..io.yamlio import atomic_write_text
 
-PAPER = "Haas et al. 2023"      # the paper whose figures these follow (docs/calibrate-bench.md)
+PAPER = "Haas et al. 2023"  # the paper whose figures these follow (docs/calibrate-bench.md)
 
 
 def _bode(ax_mag, ax_ph, gs: list[Guidance], label, title: str) -> None:
@@ -46,59 +46,102 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
         fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
         best = sorted(gs, key=lambda g: g.stiffness_error + g.phase_error)[:1]
         sel = plain[:1] + [g for g in best if g not in plain[:1]]
-        _bode(ax[0, 0], ax[1, 0], sel, lambda g: f"{g.id}: m_c {g.mass_c:g} kg, t_dc {g.t_dc * 1e3:g} ms",
-              "G_FF, rack position to load-cell force: uncompensated and the best recorded setting")
+        _bode(
+            ax[0, 0],
+            ax[1, 0],
+            sel,
+            lambda g: f"{g.id}: m_c {g.mass_c:g} kg, t_dc {g.t_dc * 1e3:g} ms",
+            "G_FF, rack position to load-cell force: uncompensated and the best recorded setting",
+        )
         if res.model is not None and res.model.usable:
             mo, g0 = res.model, res.model.fit.model
             f = np.linspace(0.1, 6.0, 300)
             k = gs[0].k_virt
             Gp = g_ff_model(g0, f, k, mo.mass, mo.delay)
-            ax[0, 0].plot(f, np.abs(Gp) / k, color="k", ls="--", lw=1.0,
-                          label=f"model prediction, m_c {mo.mass:.1f} kg, t_dc {mo.delay * 1e3:.2f} ms")
+            ax[0, 0].plot(
+                f,
+                np.abs(Gp) / k,
+                color="k",
+                ls="--",
+                lw=1.0,
+                label=f"model prediction, m_c {mo.mass:.1f} kg, t_dc {mo.delay * 1e3:.2f} ms",
+            )
             ax[1, 0].plot(f, np.degrees(np.angle(Gp)), color="k", ls="--", lw=1.0)
             ax[0, 0].legend(ncol=1, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
         out.append(save(fig, folder, "bench-gff"))
     if res.mass_grid is not None:
         group = [g for g in gs if g.id in res.mass_grid.ids]
         fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
-        _bode(ax[0, 0], ax[1, 0], sorted(group, key=lambda g: g.mass_c), lambda g: f"m_c {g.mass_c:g} kg",
-              f"inertia compensation ({PAPER}, fig. 14b): optimum {res.mass_grid.value:.1f} kg between the "
-              "grid points")
+        _bode(
+            ax[0, 0],
+            ax[1, 0],
+            sorted(group, key=lambda g: g.mass_c),
+            lambda g: f"m_c {g.mass_c:g} kg",
+            f"inertia compensation ({PAPER}, fig. 14b): optimum {res.mass_grid.value:.1f} kg between the grid points",
+        )
         out.append(save(fig, folder, "bench-inertia-compensation"))
     if res.delay_grid is not None:
         group = [g for g in gs if g.id in res.delay_grid.ids]
         fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
-        _bode(ax[0, 0], ax[1, 0], sorted(group, key=lambda g: g.t_dc), lambda g: f"t_dc {g.t_dc * 1e3:g} ms",
-              f"delay compensation at m_c {res.delay_grid.held:g} kg ({PAPER}, fig. 15b): optimum "
-              f"{res.delay_grid.value * 1e3:.2f} ms")
+        _bode(
+            ax[0, 0],
+            ax[1, 0],
+            sorted(group, key=lambda g: g.t_dc),
+            lambda g: f"t_dc {g.t_dc * 1e3:g} ms",
+            f"delay compensation at m_c {res.delay_grid.held:g} kg ({PAPER}, fig. 15b): optimum "
+            f"{res.delay_grid.value * 1e3:.2f} ms",
+        )
         out.append(save(fig, folder, "bench-delay-compensation"))
     if res.mass_grid is not None or res.delay_grid is not None or res.model is not None:
         fig, ax = new_figure(1, 3, (13, 4))
         usable = res.model is not None and res.model.usable
         for a, grid, scale, unit, what, mval in (
-                (ax[0, 0], res.mass_grid, 1.0, "kg", ("stiffness error (-)", "sum over the bins of (|G_FF|/k_virt - 1)^2"),
-                 res.model.mass if usable else None),
-                (ax[0, 1], res.delay_grid, 1e-3, "ms", ("phase error (rad^2)", "sum over the bins of (arg G_FF)^2"),
-                 res.model.delay if usable else None)):
+            (
+                ax[0, 0],
+                res.mass_grid,
+                1.0,
+                "kg",
+                ("stiffness error (-)", "sum over the bins of (|G_FF|/k_virt - 1)^2"),
+                res.model.mass if usable else None,
+            ),
+            (
+                ax[0, 1],
+                res.delay_grid,
+                1e-3,
+                "ms",
+                ("phase error (rad^2)", "sum over the bins of (arg G_FF)^2"),
+                res.model.delay if usable else None,
+            ),
+        ):
             if grid is not None:
                 s = np.array(grid.settings) / scale
                 a.plot(s, grid.errors, "o-", color="C0", label="sweeps")
-                a.axvline(grid.value / scale, color="C0", ls="--", lw=1,
-                          label=f"between grid points {grid.value / scale:.2f} {unit}")
+                a.axvline(
+                    grid.value / scale,
+                    color="C0",
+                    ls="--",
+                    lw=1,
+                    label=f"between grid points {grid.value / scale:.2f} {unit}",
+                )
             if mval is not None:
                 a.axvline(mval / scale, color="C3", ls=":", lw=1.5, label=f"bench model {mval / scale:.2f} {unit}")
             a.set_xlabel(f"{'inertia compensation mass' if unit == 'kg' else 'delay compensation time'} ({unit})")
             a.set_ylabel(what[0])
             a.set_title(what[1], fontsize=8)
             a.set_yscale("log")
-            a.legend(fontsize=7, loc="upper right")      # (the sweeps fall from the left: the corner is free)
+            a.legend(fontsize=7, loc="upper right")  # (the sweeps fall from the left: the corner is free)
         a = ax[0, 2]
         if res.table is not None:
             rows, how = res.table
             a.plot([f for f, _ in rows], [d * 1e3 for _, d in rows], "o-", color="C0", label=f"DCvar ({how})")
         if res.model is not None and res.model.usable and res.table is not None and res.table[1] != "model":
-            a.plot([f for f, _ in res.model.table], [d * 1e3 for _, d in res.model.table], "s--", color="C3",
-                   label="DCvar (bench model)")
+            a.plot(
+                [f for f, _ in res.model.table],
+                [d * 1e3 for _, d in res.model.table],
+                "s--",
+                color="C3",
+                label="DCvar (bench model)",
+            )
         a.set_xlabel("frequency (Hz)")
         a.set_ylabel("delay compensation (ms)")
         a.legend()
@@ -135,7 +178,7 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
         a.set_ylabel("ratio (mm/rad)")
         a.set_title(f"{res.ratio_id}: rack travel per steering-wheel radian (universal-joint error included)")
         out.append(save(fig, folder, "bench-ratio"))
-    if not collecting_figures():         # (Result.plot: the figures only, nothing written)
+    if not collecting_figures():  # (Result.plot: the figures only, nothing written)
         folder.mkdir(parents=True, exist_ok=True)
         out.append(atomic_write_text(folder / "bench-tables.md", tables_md(res)))
     return out
@@ -143,29 +186,45 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
 
 def tables_md(res: BenchResult) -> str:
     """The calibration's tables (guidance and feedback sweeps, the optimum) as Markdown."""
-    lines = ["# calibrate-bench tables", "",
-             "## Guidance sweeps (tables 5 and 6): stiffness deviation and phase delay over 0.5-4.5 Hz", "",
-             "| experiment | m_c (kg) | t_dc (ms) | max dev (%) | mean dev (%) | max phase (deg) | mean phase (deg) "
-             "| stiffness error | phase error |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = [
+        "# calibrate-bench tables",
+        "",
+        "## Guidance sweeps (tables 5 and 6): stiffness deviation and phase delay over 0.5-4.5 Hz",
+        "",
+        "| experiment | m_c (kg) | t_dc (ms) | max dev (%) | mean dev (%) | max phase (deg) | mean phase (deg) "
+        "| stiffness error | phase error |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
     for g in res.guidance:
         t = g.table
-        lines.append(f"| {g.id} | {g.mass_c:g} | {g.t_dc * 1e3:g} | {t['stiffness_deviation_max_pct']:.1f} | "
-                     f"{t['stiffness_deviation_mean_pct']:.1f} | {t['phase_delay_max_deg']:.1f} | "
-                     f"{t['phase_delay_mean_deg']:.1f} | {g.stiffness_error:.4g} | {g.phase_error:.4g} |")
+        lines.append(
+            f"| {g.id} | {g.mass_c:g} | {g.t_dc * 1e3:g} | {t['stiffness_deviation_max_pct']:.1f} | "
+            f"{t['stiffness_deviation_mean_pct']:.1f} | {t['phase_delay_max_deg']:.1f} | "
+            f"{t['phase_delay_mean_deg']:.1f} | {g.stiffness_error:.4g} | {g.phase_error:.4g} |"
+        )
     lines += ["", "## Compensation", "", "| | sweeps | bench model |", "|---|---|---|"]
     mg, dg, mo = res.mass_grid, res.delay_grid, res.model
     withheld = f"withheld ({mo.withheld})" if mo is not None and not mo.usable else None
     mo = mo if mo is not None and mo.usable else None
-    lines.append(f"| inertia compensation mass (kg) | {f'{mg.value:.1f}' if mg else '-'} | "
-                 f"{f'{mo.mass:.1f} +- {mo.mass_std:.1f}' if mo else withheld or '-'} |")
-    lines.append(f"| delay compensation (ms) | {f'{dg.value * 1e3:.2f}' if dg else '-'} | "
-                 f"{f'{mo.delay * 1e3:.2f} +- {mo.delay_std * 1e3:.2f}' if mo else withheld or '-'} |")
+    lines.append(
+        f"| inertia compensation mass (kg) | {f'{mg.value:.1f}' if mg else '-'} | "
+        f"{f'{mo.mass:.1f} +- {mo.mass_std:.1f}' if mo else withheld or '-'} |"
+    )
+    lines.append(
+        f"| delay compensation (ms) | {f'{dg.value * 1e3:.2f}' if dg else '-'} | "
+        f"{f'{mo.delay * 1e3:.2f} +- {mo.delay_std * 1e3:.2f}' if mo else withheld or '-'} |"
+    )
     if res.feedback:
-        lines += ["", "## Feedback sweeps (table 3): amplitude deviation", "",
-                  "| experiment | measured (%) | simulated without PVC (%) | simulated with PVC (%) | max with PVC (%) |",
-                  "|---|---|---|---|---|"]
+        lines += [
+            "",
+            "## Feedback sweeps (table 3): amplitude deviation",
+            "",
+            "| experiment | measured (%) | simulated without PVC (%) | simulated with PVC (%) | max with PVC (%) |",
+            "|---|---|---|---|---|",
+        ]
         for fb in res.feedback:
-            lines.append(f"| {fb.id} | {fb.deviation[0]:.1f} | {fb.deviation_without[0]:.1f} | "
-                         f"{fb.deviation_with[0]:.1f} | {fb.deviation_with[1]:.1f} |")
+            lines.append(
+                f"| {fb.id} | {fb.deviation[0]:.1f} | {fb.deviation_without[0]:.1f} | "
+                f"{fb.deviation_with[0]:.1f} | {fb.deviation_with[1]:.1f} |"
+            )
     return "\n".join(lines) + "\n"

@@ -31,7 +31,7 @@ class BenchFit:
 
     model: BenchModel
     result: FitResult
-    misfit: float            # RMS |G_model - G| / scale over the bins
+    misfit: float  # RMS |G_model - G| / scale over the bins
 
 
 def _fit_params(base: BenchModel, names, f, G, model_fn, scale, weights, x0s, lb, ub, jac_fn=None) -> BenchFit:
@@ -46,9 +46,11 @@ def _fit_params(base: BenchModel, names, f, G, model_fn, scale, weights, x0s, lb
 
     options = {}
     if jac_fn is not None:
+
         def jac(p):
             d = jac_fn(replace(base, **dict(zip(names, p))), f) / scale * w[:, None]
             return np.concatenate([d.real, d.imag])
+
         options["jac"] = jac
 
     best = None
@@ -61,8 +63,15 @@ def _fit_params(base: BenchModel, names, f, G, model_fn, scale, weights, x0s, lb
     return BenchFit(m, best, mis)
 
 
-def fit_guidance(f: np.ndarray, G: np.ndarray, k_virt: float, mass_c: float = 0.0, t_dc: float = 0.0,
-                 base: BenchModel | None = None, starts=None) -> BenchFit:
+def fit_guidance(
+    f: np.ndarray,
+    G: np.ndarray,
+    k_virt: float,
+    mass_c: float = 0.0,
+    t_dc: float = 0.0,
+    base: BenchModel | None = None,
+    starts=None,
+) -> BenchFit:
     """Moving mass, force loop (frequency, damping) and delay from one guidance sweep's G_FF bins
     (``starts``: the starting points, by default four loop frequencies from a linear start)."""
     base = base or BenchModel()
@@ -70,16 +79,32 @@ def fit_guidance(f: np.ndarray, G: np.ndarray, k_virt: float, mass_c: float = 0.
     def model_fn(m, ff):
         return g_ff_model(m, ff, k_virt, mass_c, t_dc)
 
-    if starts is None:          # the second-order structure's: mass from the omega^2 term, the phase's lag
+    if starts is None:  # the second-order structure's: mass from the omega^2 term, the phase's lag
         starts = starts_for(SECOND_ORDER, *start_values(f, G, k_virt, mass_c))
     lb = [0.0, 2.0, 0.05, 0.0]
     ub = [1e4, 2000.0, 5.0, 0.1]
-    return _fit_params(base, GUIDANCE_PARAMS, f, G, model_fn, k_virt, None, starts, lb, ub,
-                       lambda m, ff: g_ff_jacobian(m, ff, k_virt, mass_c, t_dc))
+    return _fit_params(
+        base,
+        GUIDANCE_PARAMS,
+        f,
+        G,
+        model_fn,
+        k_virt,
+        None,
+        starts,
+        lb,
+        ub,
+        lambda m, ff: g_ff_jacobian(m, ff, k_virt, mass_c, t_dc),
+    )
 
 
-def fit_feedback(f: np.ndarray, G: np.ndarray, coherence: np.ndarray | None = None,
-                 base: BenchModel | None = None, fixed_guidance: bool = False) -> BenchFit:
+def fit_feedback(
+    f: np.ndarray,
+    G: np.ndarray,
+    coherence: np.ndarray | None = None,
+    base: BenchModel | None = None,
+    fixed_guidance: bool = False,
+) -> BenchFit:
     """The steering's stiffness and damping (and, unless ``fixed_guidance``, mass, loop and delay)
     from a feedback sweep's G_FB, weighted by the coherence."""
     base = base or BenchModel()
@@ -100,13 +125,21 @@ def fit_feedback(f: np.ndarray, G: np.ndarray, coherence: np.ndarray | None = No
 
 def optimum_mass(m: BenchModel, f: np.ndarray, k_virt: float, t_dc: float = 0.0) -> float:
     """The inertia-compensation mass that minimises the stiffness error of the model on bins ``f``."""
-    r = minimize_scalar(lambda mc: stiffness_error(g_ff_model(m, f, k_virt, mc, t_dc), k_virt),
-                        bounds=(0.0, 4.0 * m.moving_mass + 100.0), method="bounded", options={"xatol": 1e-3})
+    r = minimize_scalar(
+        lambda mc: stiffness_error(g_ff_model(m, f, k_virt, mc, t_dc), k_virt),
+        bounds=(0.0, 4.0 * m.moving_mass + 100.0),
+        method="bounded",
+        options={"xatol": 1e-3},
+    )
     return float(r.x)
 
 
 def optimum_delay(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float) -> float:
     """The delay-compensation time that minimises the phase error of the model with IC ``mass_c``."""
-    r = minimize_scalar(lambda td: phase_error(g_ff_model(m, f, k_virt, mass_c, td)),
-                        bounds=(0.0, 0.1), method="bounded", options={"xatol": 1e-7})
+    r = minimize_scalar(
+        lambda td: phase_error(g_ff_model(m, f, k_virt, mass_c, td)),
+        bounds=(0.0, 0.1),
+        method="bounded",
+        options={"xatol": 1e-7},
+    )
     return float(r.x)

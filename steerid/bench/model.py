@@ -38,26 +38,25 @@ K_D = 1.0
 class BenchModel:
     """A steering test bench (SI units)."""
 
-    moving_mass: float = 200.0             # kg
-    loop_frequency: float = 35.0           # Hz, natural frequency of the force loop
+    moving_mass: float = 200.0  # kg
+    loop_frequency: float = 35.0  # Hz, natural frequency of the force loop
     loop_damping: float = 0.7
-    delay: float = 6e-3                    # s, the force loop's transport delay
-    steering_stiffness: float = 100e3      # N/m, rack held by the steering (feedback sweeps)
-    steering_damping: float = 1500.0       # N s/m
-    ratio: float = 8e-3                    # m per steering-wheel rad (i0)
-    gimbal_error: float = 0.03             # relative amplitude of the twice-per-revolution error
-    gimbal_phase: float = 0.0              # rad
-    progressive: float = 0.0               # m/rad^3 (p)
-    period: float = CONTROLLER_PERIOD      # s, the real-time controller's sample time
-    T_D: float = T_D                       # s, acceleration-estimate filter
+    delay: float = 6e-3  # s, the force loop's transport delay
+    steering_stiffness: float = 100e3  # N/m, rack held by the steering (feedback sweeps)
+    steering_damping: float = 1500.0  # N s/m
+    ratio: float = 8e-3  # m per steering-wheel rad (i0)
+    gimbal_error: float = 0.03  # relative amplitude of the twice-per-revolution error
+    gimbal_phase: float = 0.0  # rad
+    progressive: float = 0.0  # m/rad^3 (p)
+    period: float = CONTROLLER_PERIOD  # s, the real-time controller's sample time
+    T_D: float = T_D  # s, acceleration-estimate filter
     K_D: float = K_D
 
     def rack(self, delta: np.ndarray) -> np.ndarray:
         """Rack position (m) at steering angle ``delta`` (rad), zero at delta = 0."""
         d = np.asarray(delta, float)
         e, ph = self.gimbal_error, self.gimbal_phase
-        return (self.ratio * (d + 0.5 * e * (np.sin(2 * (d - ph)) + math.sin(2 * ph)))
-                + self.progressive * d**3)
+        return self.ratio * (d + 0.5 * e * (np.sin(2 * (d - ph)) + math.sin(2 * ph))) + self.progressive * d**3
 
     def ratio_at(self, delta: np.ndarray) -> np.ndarray:
         """dx/d(delta) (m/rad)."""
@@ -144,8 +143,7 @@ def g_ff_model(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float = 0.0,
     return loop(m, f) * ref - m.moving_mass * w**2
 
 
-def g_ff_jacobian(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float = 0.0,
-                  t_dc: float = 0.0) -> np.ndarray:
+def g_ff_jacobian(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float = 0.0, t_dc: float = 0.0) -> np.ndarray:
     """d G_FF / d (moving_mass, loop_frequency, loop_damping, delay) at frequencies ``f``: one column per
     parameter (SI, loop_frequency in Hz), the exact derivative of :func:`g_ff_model`."""
     f = np.asarray(f, float)
@@ -155,7 +153,7 @@ def g_ff_jacobian(m: BenchModel, f: np.ndarray, k_virt: float, mass_c: float = 0
     den = s**2 + 2 * z * wl * s + wl**2
     lr = loop(m, f) * (k_virt * (1 + 1j * w * t_dc) + mass_c * w**2 * accel_filter(m, f))
     d_wl = lr * (2 / wl - (2 * z * s + 2 * wl) / den)
-    return np.column_stack([-w**2 + 0j, 2 * math.pi * d_wl, -lr * 2 * wl * s / den, -s * lr])
+    return np.column_stack([-(w**2) + 0j, 2 * math.pi * d_wl, -lr * 2 * wl * s / den, -s * lr])
 
 
 def g_fb_model(m: BenchModel, f: np.ndarray) -> np.ndarray:

@@ -11,50 +11,52 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-# state: [looking (+1 high, -1 low, 0 undecided), y_max, i_max, y_min, i_min, peak value, peak index]
+# state: what it looks for (+1 a high point, -1 a low one, 0 undecided), the highest value since and its index,
+# the lowest and its index, the last confirmed peak's value and index
+P_LOOKING, P_MAX, P_IMAX, P_MIN, P_IMIN, P_PEAK, P_IPEAK = 0, 1, 2, 3, 4, 5, 6
 STATE_SIZE = 7
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def new_state(y0: float) -> np.ndarray:
     st = np.zeros(STATE_SIZE)
-    st[1] = y0
-    st[3] = y0
+    st[P_MAX] = y0
+    st[P_MIN] = y0
     return st
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
 def peak_step(st: np.ndarray, i: int, y: float, threshold: float) -> int:
     """Feed sample ``i`` with value ``y``; +1 when a high point is confirmed, -1 a low point, else 0
-    (the confirmed peak's value and index are left in st[5], st[6])."""
-    if y > st[1]:
-        st[1] = y
-        st[2] = i
-    if y < st[3]:
-        st[3] = y
-        st[4] = i
-    if st[0] == 0:
-        if y - st[3] > threshold:
-            st[0] = 1
-            st[1] = y
-            st[2] = i
-        elif st[1] - y > threshold:
-            st[0] = -1
-            st[3] = y
-            st[4] = i
-    elif st[0] > 0 and st[1] - y > threshold:
-        st[5] = st[1]
-        st[6] = st[2]
-        st[0] = -1
-        st[3] = y
-        st[4] = i
+    (the confirmed peak's value and index are left in st[P_PEAK], st[P_IPEAK])."""
+    if y > st[P_MAX]:
+        st[P_MAX] = y
+        st[P_IMAX] = i
+    if y < st[P_MIN]:
+        st[P_MIN] = y
+        st[P_IMIN] = i
+    if st[P_LOOKING] == 0:
+        if y - st[P_MIN] > threshold:
+            st[P_LOOKING] = 1
+            st[P_MAX] = y
+            st[P_IMAX] = i
+        elif st[P_MAX] - y > threshold:
+            st[P_LOOKING] = -1
+            st[P_MIN] = y
+            st[P_IMIN] = i
+    elif st[P_LOOKING] > 0 and st[P_MAX] - y > threshold:
+        st[P_PEAK] = st[P_MAX]
+        st[P_IPEAK] = st[P_IMAX]
+        st[P_LOOKING] = -1
+        st[P_MIN] = y
+        st[P_IMIN] = i
         return 1
-    elif st[0] < 0 and y - st[3] > threshold:
-        st[5] = st[3]
-        st[6] = st[4]
-        st[0] = 1
-        st[1] = y
-        st[2] = i
+    elif st[P_LOOKING] < 0 and y - st[P_MIN] > threshold:
+        st[P_PEAK] = st[P_MIN]
+        st[P_IPEAK] = st[P_IMIN]
+        st[P_LOOKING] = 1
+        st[P_MAX] = y
+        st[P_IMAX] = i
         return -1
     return 0
 
@@ -71,9 +73,9 @@ def find_peaks(y: np.ndarray, threshold: float):
     for i in range(1, len(y)):
         ev = peak_step(st, i, y[i], threshold)
         if ev > 0:
-            hi[nh] = int(st[6])
+            hi[nh] = int(st[P_IPEAK])
             nh += 1
         elif ev < 0:
-            lo[nl] = int(st[6])
+            lo[nl] = int(st[P_IPEAK])
             nl += 1
     return hi[:nh], lo[:nl]

@@ -21,8 +21,11 @@ from .sim import Sweep, feedback, grid, guidance, ratio_sweep
 
 def _noise(facts) -> dict:
     n = facts.noise
-    return {"angle_rad": math.radians(float(n["angle_deg"])), "rack_m": float(n["rack_mm"]) * 1e-3,
-            "force_N": float(n["force_N"])}
+    return {
+        "angle_rad": math.radians(float(n["angle_deg"])),
+        "rack_m": float(n["rack_mm"]) * 1e-3,
+        "force_N": float(n["force_N"]),
+    }
 
 
 def _sweep(exp, where, amplitude, offset, unit_scale=1.0) -> tuple[Sweep, float]:
@@ -31,8 +34,7 @@ def _sweep(exp, where, amplitude, offset, unit_scale=1.0) -> tuple[Sweep, float]
     f1 = get(exp, "f1_Hz", where, 5.0)
     rate = get(exp, "rate_hz", where, 1000.0)
     if not (dur > 0 and 0 < f0 < f1 and rate > 0):
-        raise InputError(f"{where}: keys 'duration_s', 'f0_Hz', 'f1_Hz', 'rate_hz': need duration > 0 "
-                         f"and 0 < f0 < f1")
+        raise InputError(f"{where}: keys 'duration_s', 'f0_Hz', 'f1_Hz', 'rate_hz': need duration > 0 and 0 < f0 < f1")
     return Sweep(dur, f0, f1, amplitude * unit_scale, offset * unit_scale), rate
 
 
@@ -49,9 +51,16 @@ def ratio(facts, exp, eid, where):
     dur = get(exp, "duration_s", where, 60.0)
     rate = get(exp, "rate_hz", where, 100.0)
     d = ratio_sweep(facts.bench, math.radians(lock), dur, rate, facts.rng, _noise(facts))
-    return SimExperiment(eid, "ratio-sweep", f"bench/{eid}.csv",
-                         {"time_s": d["time"], "steering_angle_deg": np.round(np.degrees(d["steering_angle"]), 4),
-                          "rack_position_mm": np.round(d["rack_position"] * 1e3, 5)})
+    return SimExperiment(
+        eid,
+        "ratio-sweep",
+        f"bench/{eid}.csv",
+        {
+            "time_s": d["time"],
+            "steering_angle_deg": np.round(np.degrees(d["steering_angle"]), 4),
+            "rack_position_mm": np.round(d["rack_position"] * 1e3, 5),
+        },
+    )
 
 
 def guidance_sweep(facts, exp, eid, where):
@@ -62,16 +71,24 @@ def guidance_sweep(facts, exp, eid, where):
         raise InputError(f"{where}: key 'compensation': a mapping with inertia_mass_kg and delay_ms expected")
     mc = get(comp, "inertia_mass_kg", f"{where}: compensation", 0.0)
     td = get(comp, "delay_ms", f"{where}: compensation", 0.0)
-    sweep, rate = _sweep(exp, where, get(exp, "amplitude_deg", where, 20.0),
-                         get(exp, "center_deg", where, 0.0), math.pi / 180)
+    sweep, rate = _sweep(
+        exp, where, get(exp, "amplitude_deg", where, 20.0), get(exp, "center_deg", where, 0.0), math.pi / 180
+    )
     _check_rate(facts, rate, where)
     d = guidance(facts.bench, sweep, k * 1e3, mc, td * 1e-3, rate, facts.rng, _noise(facts))
-    return SimExperiment(eid, "guidance-sweep", f"bench/{eid}.csv",
-                         {"time_s": d["time"], "steering_angle_deg": np.round(np.degrees(d["steering_angle"]), 4),
-                          "rack_position_mm": np.round(d["rack_position"] * 1e3, 5),
-                          "force_ref_N": np.round(d["force_ref"], 2), "force_meas_N": np.round(d["force_meas"], 2)},
-                         {"virtual_stiffness_N_per_mm": k,
-                          "compensation": {"inertia_mass_kg": mc, "delay_ms": td}})
+    return SimExperiment(
+        eid,
+        "guidance-sweep",
+        f"bench/{eid}.csv",
+        {
+            "time_s": d["time"],
+            "steering_angle_deg": np.round(np.degrees(d["steering_angle"]), 4),
+            "rack_position_mm": np.round(d["rack_position"] * 1e3, 5),
+            "force_ref_N": np.round(d["force_ref"], 2),
+            "force_meas_N": np.round(d["force_meas"], 2),
+        },
+        {"virtual_stiffness_N_per_mm": k, "compensation": {"inertia_mass_kg": mc, "delay_ms": td}},
+    )
 
 
 def feedback_sweep(facts, exp, eid, where):
@@ -88,9 +105,13 @@ def feedback_sweep(facts, exp, eid, where):
     keys = {"amplitude_N": amp, "offset_N": off}
     if pvc:
         keys["pvc"] = {"on": True, "threshold_N": thr}
-    return SimExperiment(eid, "feedback-sweep", f"bench/{eid}.csv",
-                         {"time_s": d["time"], "force_ref_N": np.round(d["force_ref"], 2),
-                          "force_meas_N": np.round(d["force_meas"], 2)}, keys)
+    return SimExperiment(
+        eid,
+        "feedback-sweep",
+        f"bench/{eid}.csv",
+        {"time_s": d["time"], "force_ref_N": np.round(d["force_ref"], 2), "force_meas_N": np.round(d["force_meas"], 2)},
+        keys,
+    )
 
 
 GENERATORS = {"ratio-sweep": ratio, "guidance-sweep": guidance_sweep, "feedback-sweep": feedback_sweep}

@@ -19,16 +19,16 @@ from numba import njit
 from scipy.linalg import expm
 
 from .model import BenchModel
-from .peaks import new_state, peak_step
+from .peaks import P_PEAK, new_state, peak_step
 
 
 @dataclass(frozen=True)
 class Sweep:
     """A sine of linearly rising frequency: ``offset + amplitude sin(phase(t))``."""
 
-    duration: float = 50.0          # s
-    f0: float = 0.1                 # Hz
-    f1: float = 5.0                 # Hz
+    duration: float = 50.0  # s
+    f0: float = 0.1  # Hz
+    f1: float = 5.0  # Hz
     amplitude: float = 1.0
     offset: float = 0.0
 
@@ -64,7 +64,8 @@ def _delayed(u: np.ndarray, delay: float, period: float) -> np.ndarray:
 
 
 def _zoh(num, den, period: float) -> tuple[np.ndarray, np.ndarray]:
-    from scipy import signal     # a second of start-up: only simulate's guidance sweeps need it
+    from scipy import signal  # a second of start-up: only simulate's guidance sweeps need it
+
     b, a, _ = signal.cont2discrete((num, den), period, method="zoh")
     return np.ravel(b), np.ravel(a)
 
@@ -72,6 +73,7 @@ def _zoh(num, den, period: float) -> tuple[np.ndarray, np.ndarray]:
 def _filter_from_rest(b, a, u: np.ndarray) -> np.ndarray:
     """lfilter started in the steady state of a constant input u[0]."""
     from scipy import signal
+
     zi = signal.lfilter_zi(b, a) * u[0]
     return signal.lfilter(b, a, u, zi=zi)[0]
 
@@ -85,12 +87,21 @@ def loop_tf(m: BenchModel) -> tuple[list, list]:
 def accel_estimate(m: BenchModel, v: np.ndarray) -> np.ndarray:
     """a_est from the velocity estimate through s K_D / (1 + s T_D), Tustin at the controller period."""
     from scipy import signal
+
     b, a = signal.bilinear([m.K_D, 0.0], [m.T_D, 1.0], fs=1.0 / m.period)
     return _filter_from_rest(b, a, v)
 
 
-def guidance(m: BenchModel, sweep: Sweep, k_virt: float, mass_c: float, t_dc: float, rate_hz: float,
-             rng: np.random.Generator, noise: dict) -> dict[str, np.ndarray]:
+def guidance(
+    m: BenchModel,
+    sweep: Sweep,
+    k_virt: float,
+    mass_c: float,
+    t_dc: float,
+    rate_hz: float,
+    rng: np.random.Generator,
+    noise: dict,
+) -> dict[str, np.ndarray]:
     """A guidance sweep: steering angle sweep (rad) imposed, the actuator plays the spring k_virt (N/m)."""
     t, every = grid(sweep.duration, rate_hz, m.period)
     ph, dph, ddph = sweep.phase(t)
@@ -111,8 +122,13 @@ def guidance(m: BenchModel, sweep: Sweep, k_virt: float, mass_c: float, t_dc: fl
     f_mot = _filter_from_rest(b, a, _delayed(f_ref, m.delay, m.period))
     f_meas = f_mot + m.moving_mass * xdd + rng.normal(0.0, noise["force_N"], t.shape)
     sl = slice(0, None, every)
-    return {"time": t[sl], "steering_angle": delta_meas[sl], "rack_position": x_meas[sl],
-            "force_ref": f_ref[sl], "force_meas": f_meas[sl]}
+    return {
+        "time": t[sl],
+        "steering_angle": delta_meas[sl],
+        "rack_position": x_meas[sl],
+        "force_ref": f_ref[sl],
+        "force_meas": f_meas[sl],
+    }
 
 
 def feedback_ss(m: BenchModel):
@@ -124,7 +140,7 @@ def feedback_ss(m: BenchModel):
     n = len(A)
     M = np.zeros((n + 1, n + 1))
     M[:n, :n], M[:n, n] = A, B
-    E = expm(M * m.period)                 # zero-order hold: [[Ad, Bd], [0, 1]] = expm([[A, B], [0, 0]] T)
+    E = expm(M * m.period)  # zero-order hold: [[Ad, Bd], [0, 1]] = expm([[A, B], [0, 0]] T)
     return np.ascontiguousarray(E[:n, :n]), np.ascontiguousarray(E[:n, n]), np.ascontiguousarray(C), D
 
 
@@ -175,32 +191,51 @@ def _feedback_loop(h, offset, Ad, Bd, Cd, Dd, x0, n_del, frac, noise, threshold,
         meas[k] = offset + y + noise[k]
         ev = peak_step(st_ref, k, h[k], threshold)
         if ev > 0:
-            last_hi = st_ref[5]
+            last_hi = st_ref[P_PEAK]
         elif ev < 0:
-            last_lo = st_ref[5]
+            last_lo = st_ref[P_PEAK]
         ev = peak_step(st_meas, k, meas[k] - offset, threshold)
         if pvc:
-            if ev > 0 and not math.isnan(last_hi) and st_meas[5] > 0.0 and last_hi > 0.0:
-                lam_hi = lam_hi * last_hi / st_meas[5]
-            elif ev < 0 and not math.isnan(last_lo) and st_meas[5] < 0.0 and last_lo < 0.0:
-                lam_lo = lam_lo * last_lo / st_meas[5]
+            if ev > 0 and not math.isnan(last_hi) and st_meas[P_PEAK] > 0.0 and last_hi > 0.0:
+                lam_hi = lam_hi * last_hi / st_meas[P_PEAK]
+            elif ev < 0 and not math.isnan(last_lo) and st_meas[P_PEAK] < 0.0 and last_lo < 0.0:
+                lam_lo = lam_lo * last_lo / st_meas[P_PEAK]
     return ref, meas
 
 
-def feedback_run(m: BenchModel, h: np.ndarray, offset: float, noise: np.ndarray, pvc: bool,
-                 threshold: float) -> tuple[np.ndarray, np.ndarray]:
+def feedback_run(
+    m: BenchModel, h: np.ndarray, offset: float, noise: np.ndarray, pvc: bool, threshold: float
+) -> tuple[np.ndarray, np.ndarray]:
     """(reference, measured force) on the controller grid for the harmonic target ``h`` (N) about
     ``offset``, with or without peak value control."""
     Ad, Bd, Cd, Dd = feedback_ss(m)
     d = m.delay / m.period
     n_del = int(math.floor(d))
-    return _feedback_loop(np.ascontiguousarray(h, dtype=float), float(offset), Ad, Bd, Cd, Dd,
-                          np.zeros(len(Bd)), n_del, d - n_del, np.ascontiguousarray(noise, dtype=float),
-                          float(threshold), bool(pvc))
+    return _feedback_loop(
+        np.ascontiguousarray(h, dtype=float),
+        float(offset),
+        Ad,
+        Bd,
+        Cd,
+        Dd,
+        np.zeros(len(Bd)),
+        n_del,
+        d - n_del,
+        np.ascontiguousarray(noise, dtype=float),
+        float(threshold),
+        bool(pvc),
+    )
 
 
-def feedback(m: BenchModel, sweep: Sweep, rate_hz: float, rng: np.random.Generator, noise: dict,
-             pvc: bool = False, threshold: float | None = None) -> dict[str, np.ndarray]:
+def feedback(
+    m: BenchModel,
+    sweep: Sweep,
+    rate_hz: float,
+    rng: np.random.Generator,
+    noise: dict,
+    pvc: bool = False,
+    threshold: float | None = None,
+) -> dict[str, np.ndarray]:
     """A feedback sweep: the force ``sweep`` (N) fed into the rack, with or without peak value control."""
     t, every = grid(sweep.duration, rate_hz, m.period)
     h = sweep.value(t) - sweep.offset
@@ -210,13 +245,17 @@ def feedback(m: BenchModel, sweep: Sweep, rate_hz: float, rng: np.random.Generat
     return {"time": t[sl], "force_ref": ref[sl], "force_meas": meas[sl]}
 
 
-def ratio_sweep(m: BenchModel, lock: float, duration: float, rate_hz: float, rng: np.random.Generator,
-                noise: dict) -> dict[str, np.ndarray]:
+def ratio_sweep(
+    m: BenchModel, lock: float, duration: float, rate_hz: float, rng: np.random.Generator, noise: dict
+) -> dict[str, np.ndarray]:
     """The steering wheel driven slowly from -lock to +lock (rad), rack position logged."""
     t = np.arange(int(round(duration * rate_hz)) + 1) / rate_hz
     delta = -lock * np.cos(math.pi * t / duration)
-    return {"time": t, "steering_angle": delta + rng.normal(0.0, noise["angle_rad"], t.shape),
-            "rack_position": m.rack(delta) + rng.normal(0.0, noise["rack_m"], t.shape)}
+    return {
+        "time": t,
+        "steering_angle": delta + rng.normal(0.0, noise["angle_rad"], t.shape),
+        "rack_position": m.rack(delta) + rng.normal(0.0, noise["rack_m"], t.shape),
+    }
 
 
 def warm() -> None:

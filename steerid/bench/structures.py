@@ -34,8 +34,8 @@ from ..core.lsq import fit
 from .criteria import BREAKPOINTS, HALF_WIDTH, phase_error, stiffness_error
 from .model import CONTROLLER_PERIOD, K_D, T_D
 
-BANDS = 4                  # held-out frequency bands
-PARSIMONY = 1.10           # a simpler structure within this factor of the best held-out misfit is chosen
+BANDS = 4  # held-out frequency bands
+PARSIMONY = 1.10  # a simpler structure within this factor of the best held-out misfit is chosen
 
 
 @dataclass(frozen=True)
@@ -55,9 +55,9 @@ class Structure:
         f = np.asarray(f, float)
         w = 2 * math.pi * f
         s = 1j * w
-        n = len(self.params) - 1 - (2 if self.frame else 0)      # the loop's parameters
+        n = len(self.params) - 1 - (2 if self.frame else 0)  # the loop's parameters
         ref = k * (1 + s * t_dc) + mass_c * w**2 * K_D / (1 + s * T_D)
-        G = self.loop(p[1:1 + n], s) * np.exp(-s * 0.5 * CONTROLLER_PERIOD) * ref - p[0] * w**2
+        G = self.loop(p[1 : 1 + n], s) * np.exp(-s * 0.5 * CONTROLLER_PERIOD) * ref - p[0] * w**2
         if self.frame:
             fr, zr = p[1 + n], p[2 + n]
             G = G / (1 - (f / fr) ** 2 + 2j * zr * f / fr)
@@ -91,19 +91,34 @@ _FRAME = (("frame_frequency_Hz", 0.5, 500.0), ("frame_damping", 0.005, 2.0))
 
 def _make(name, spec, loop, frame=False) -> Structure:
     spec = tuple(spec) + (_FRAME if frame else ())
-    return Structure(name, ("moving_mass_kg",) + tuple(n for n, _, _ in spec), (0.0,) + tuple(lo for _, lo, _ in spec),
-                     (1e4,) + tuple(hi for _, _, hi in spec), loop, frame)
+    return Structure(
+        name,
+        ("moving_mass_kg",) + tuple(n for n, _, _ in spec),
+        (0.0,) + tuple(lo for _, lo, _ in spec),
+        (1e4,) + tuple(hi for _, _, hi in spec),
+        loop,
+        frame,
+    )
 
 
 STRUCTURES = (
     _make("second-order", _LOOP2, _second),
     _make("delay and lag", _GAIN + (("lag_s", 0.0, 0.05), ("delay_s", 0.0, 0.1)), _delay_lag),
     _make("second-order, gain", _GAIN + _LOOP2, _second_gain),
-    _make("feed-forward + PI", (("feed_forward_gain", 0.0, 5.0), ("kp", 0.0, 50.0), ("ki_per_s", 0.0, 5000.0),
-                                ("lag_s", 0.0, 0.05), ("delay_s", 0.0, 0.1)), _ff_pi),
+    _make(
+        "feed-forward + PI",
+        (
+            ("feed_forward_gain", 0.0, 5.0),
+            ("kp", 0.0, 50.0),
+            ("ki_per_s", 0.0, 5000.0),
+            ("lag_s", 0.0, 0.05),
+            ("delay_s", 0.0, 0.1),
+        ),
+        _ff_pi,
+    ),
     _make("second-order, gain + frame", _GAIN + _LOOP2, _second_gain, frame=True),
 )
-SECOND_ORDER = STRUCTURES[0]          # the bench model's own loop (bench/model.py)
+SECOND_ORDER = STRUCTURES[0]  # the bench model's own loop (bench/model.py)
 
 
 def starts_for(st: Structure, m0: float, lag: float) -> list[list[float]]:
@@ -158,7 +173,7 @@ def _fit_one(st: Structure, f, G, k, mc, tdc, starts):
         x0 = np.clip(np.asarray(x0, float), st.lb, st.ub)
         try:
             r = fit(resid, x0, st.params, (list(st.lb), list(st.ub)), max_nfev=300)
-        except Exception:       # a start the solver cannot leave (a bound crossed): the others remain
+        except Exception:  # a start the solver cannot leave (a bound crossed): the others remain
             continue
         if best is None or r.sse < best.sse:
             best = r
@@ -191,8 +206,7 @@ def fit_structure(st: Structure, f, G, k, mc=0.0, tdc=0.0, starts=None) -> Struc
         band_x.append(x)
         held.append(np.abs((st.g_ff(x, f[b], k, mc, tdc) - G[b]) / k) ** 2)
     misfit = float(np.sqrt(np.mean(np.abs((st.g_ff(full.x, f, k, mc, tdc) - G) / k) ** 2)))
-    return StructureFit(st, full.x, full.cov, misfit, float(np.sqrt(np.mean(np.concatenate(held)))),
-                        tuple(band_x))
+    return StructureFit(st, full.x, full.cov, misfit, float(np.sqrt(np.mean(np.concatenate(held)))), tuple(band_x))
 
 
 def fit_all(f, G, k, mc=0.0, tdc=0.0) -> list[StructureFit]:
@@ -220,11 +234,16 @@ def choose(fits: list[StructureFit]) -> StructureFit:
 def optimum(st: Structure, x: np.ndarray, f: np.ndarray, k: float) -> tuple[float, float]:
     """(mass, delay): the inertia compensation minimising the stiffness error of ``st`` at ``x`` on ``f``, then
     the delay compensation minimising the phase error with it."""
-    r = minimize_scalar(lambda mc: stiffness_error(st.g_ff(x, f, k, mc), k), bounds=(0.0, 4.0 * x[0] + 100.0),
-                        method="bounded", options={"xatol": 1e-3})
+    r = minimize_scalar(
+        lambda mc: stiffness_error(st.g_ff(x, f, k, mc), k),
+        bounds=(0.0, 4.0 * x[0] + 100.0),
+        method="bounded",
+        options={"xatol": 1e-3},
+    )
     mass = float(r.x)
-    r = minimize_scalar(lambda td: phase_error(st.g_ff(x, f, k, mass, td)), bounds=(0.0, 0.1), method="bounded",
-                        options={"xatol": 1e-7})
+    r = minimize_scalar(
+        lambda td: phase_error(st.g_ff(x, f, k, mass, td)), bounds=(0.0, 0.1), method="bounded", options={"xatol": 1e-7}
+    )
     return mass, float(r.x)
 
 
@@ -234,14 +253,26 @@ def delay_table(st: Structure, x: np.ndarray, f: np.ndarray, k: float, mass: flo
     for fb in BREAKPOINTS:
         sel = f[np.abs(f - fb) <= HALF_WIDTH + 1e-12]
         if sel.size:
-            r = minimize_scalar(lambda td: phase_error(st.g_ff(x, sel, k, mass, td)), bounds=(0.0, 0.1),
-                                method="bounded", options={"xatol": 1e-7})
+            r = minimize_scalar(
+                lambda td: phase_error(st.g_ff(x, sel, k, mass, td)),
+                bounds=(0.0, 0.1),
+                method="bounded",
+                options={"xatol": 1e-7},
+            )
             out.append((fb, float(r.x)))
     return out
 
 
-def optimum_std(sf: StructureFit, f: np.ndarray, G: np.ndarray, k: float, mc: float, tdc: float,
-                rng: np.random.Generator, n: int = 30) -> tuple[np.ndarray, np.ndarray]:
+def optimum_std(
+    sf: StructureFit,
+    f: np.ndarray,
+    G: np.ndarray,
+    k: float,
+    mc: float,
+    tdc: float,
+    rng: np.random.Generator,
+    n: int = 30,
+) -> tuple[np.ndarray, np.ndarray]:
     """((mass, delay) std from the fit: a parametric bootstrap, the bins perturbed by the fit's residual noise
     and refitted; the same from the jackknife over the bands). The loop's parameters are not all determined
     by 0.5-4.5 Hz (a linearised propagation of their covariance is meaningless), the optimum they predict

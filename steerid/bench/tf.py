@@ -15,7 +15,6 @@ import numpy as np
 from scipy.ndimage import uniform_filter1d
 
 
-
 @dataclass(frozen=True, eq=False)
 class Bode:
     """A frequency response estimate: frequencies (Hz), complex response and coherence (0..1)."""
@@ -49,9 +48,10 @@ def sweep_table(f: np.ndarray, G: np.ndarray, k_virt: float) -> dict[str, float]
     dev = 100.0 * (np.abs(G) / k_virt - 1.0)
     ph = -np.degrees(np.angle(G))
     w = 2 * math.pi * f
-    return {"stiffness_deviation_max_pct": float(np.max(np.abs(dev))),
-            "stiffness_deviation_mean_pct": float(np.mean(np.abs(dev))),
-            "phase_delay_max_deg": float(ph[int(np.argmax(np.abs(ph)))]),
-            "phase_delay_mean_deg": float(np.mean(ph)),
-            "time_delay_mean_ms": float(1e3 * np.mean(np.radians(ph) / w))}
-
+    return {
+        "stiffness_deviation_max_pct": float(np.max(np.abs(dev))),
+        "stiffness_deviation_mean_pct": float(np.mean(np.abs(dev))),
+        "phase_delay_max_deg": float(ph[int(np.argmax(np.abs(ph)))]),
+        "phase_delay_mean_deg": float(np.mean(ph)),
+        "time_delay_mean_ms": float(1e3 * np.mean(np.radians(ph) / w)),
+    }

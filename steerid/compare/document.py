@@ -13,11 +13,17 @@ def compare_doc(c: Comparison, rset: RecordingSet) -> dict:
     kstep = {r.id: r for r in c.ksteps}
     doc = {
         "method": "free run (MATLAB compare): the model simulated from each experiment's start, only the "
-                  "initial speed estimated, never restarted in windows; nothing refitted"
-                  + (f"; k-step: restarted from the measured state every {c.ksteps[0].horizon_s:g} s" if c.ksteps
-                     else ""),
-        "experiments": [{"id": r.id, "kind": r.kind, "free_run": r.as_dict(),
-                         **({"kstep": kstep[r.id].as_dict()} if r.id in kstep else {})} for r in c.runs],
+        "initial speed estimated, never restarted in windows; nothing refitted"
+        + (f"; k-step: restarted from the measured state every {c.ksteps[0].horizon_s:g} s" if c.ksteps else ""),
+        "experiments": [
+            {
+                "id": r.id,
+                "kind": r.kind,
+                "free_run": r.as_dict(),
+                **({"kstep": kstep[r.id].as_dict()} if r.id in kstep else {}),
+            }
+            for r in c.runs
+        ],
         "free_run": summary_figures(list(c.runs)),
         "model": model_doc(c.model),
         "warnings": list(c.warnings),

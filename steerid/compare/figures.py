@@ -21,10 +21,21 @@ def compare_report(c: Comparison, folder: str | Path, linear: bool = False) -> l
         ax[1, 0].plot(r.t, r.speed, lw=1.0, label="measured (encoder)")
         ax[1, 0].plot(r.t, r.speed_sim, lw=1.0, ls="--", label=f"free run ({r.speed_fit_pct:.1f} %)")
         for k, s in enumerate(r.steady_speeds):
-            ax[1, 0].plot([s.t_from, s.t_to], [s.predicted] * 2, color="C3", lw=2.0,
-                          label="model's steady speed (held input)" if k == 0 else None)
-            ax[1, 0].plot([s.t_from, s.t_to], [s.measured] * 2, color="k", lw=1.0, ls=":",
-                          label="rig's steady speed" if k == 0 else None)
+            ax[1, 0].plot(
+                [s.t_from, s.t_to],
+                [s.predicted] * 2,
+                color="C3",
+                lw=2.0,
+                label="model's steady speed (held input)" if k == 0 else None,
+            )
+            ax[1, 0].plot(
+                [s.t_from, s.t_to],
+                [s.measured] * 2,
+                color="k",
+                lw=1.0,
+                ls=":",
+                label="rig's steady speed" if k == 0 else None,
+            )
         ax[1, 0].set_ylabel(f"speed ({unit}/s)")
         ax[1, 0].set_xlabel("time (s)")
         ax[1, 0].legend(loc="best")

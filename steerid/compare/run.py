@@ -47,7 +47,7 @@ class Comparison:
         The model judged by the one adequacy rule, nothing held out (:mod:`steerid.core.adequacy`).
     """
 
-    __repr__ = short_repr      # (a field by its shape or length, not every sample)
+    __repr__ = short_repr  # (a field by its shape or length, not every sample)
 
     model: Model
     runs: tuple[FreeRun, ...]
@@ -62,29 +62,38 @@ class Comparison:
         for r in self.runs:
             moving = [abs(s.predicted - s.measured) / abs(s.measured) for s in r.steady_speeds if abs(s.measured) > 0]
             ss = f", {len(r.steady_speeds)} steady speeds, worst {100 * max(moving):.1f} % off" if moving else ""
-            lines.append(f"  {r.id:18s} position {r.position_fit_pct:7.2f} %  speed {r.speed_fit_pct:7.2f} %  "
-                         f"(judged on {r.judged_on}){ss}")
+            lines.append(
+                f"  {r.id:18s} position {r.position_fit_pct:7.2f} %  speed {r.speed_fit_pct:7.2f} %  "
+                f"(judged on {r.judged_on}){ss}"
+            )
         med = summary_figures(list(self.runs))
-        lines.append(f"  median fit {med['median_fit_pct']:.2f} % (position {med['median_position_fit_pct']:.2f} %, "
-                     f"speed {med['median_speed_fit_pct']:.2f} %)")
+        lines.append(
+            f"  median fit {med['median_fit_pct']:.2f} % (position {med['median_position_fit_pct']:.2f} %, "
+            f"speed {med['median_speed_fit_pct']:.2f} %)"
+        )
         if self.ksteps:
             lines.append(f"k-step prediction (restarted from the measured state every {self.ksteps[0].horizon_s:g} s):")
             for r in self.ksteps:
-                lines.append(f"  {r.id:18s} position {r.position_fit_pct:7.2f} %  speed {r.speed_fit_pct:7.2f} %  "
-                             f"(judged on {r.judged_on})")
+                lines.append(
+                    f"  {r.id:18s} position {r.position_fit_pct:7.2f} %  speed {r.speed_fit_pct:7.2f} %  "
+                    f"(judged on {r.judged_on})"
+                )
         if self.adequacy is not None:
             lines.append(f"  {self.adequacy.line()}")
         return "\n".join(lines)
 
 
-def compare_model(rset: RecordingSet, model: Model, horizon_s: float | None = None,
-                  load_std: dict | None = None) -> Comparison:
+def compare_model(
+    rset: RecordingSet, model: Model, horizon_s: float | None = None, load_std: dict | None = None
+) -> Comparison:
     """The free run of ``model`` on every loaded experiment of ``rset`` (module docstring); with ``horizon_s`` also
     the k-step prediction of that horizon. ``load_std``: the load terms' standard errors (the model file's), whose
     share the adequacy's floors include."""
     if model.load is None:
-        raise InputError(f"{rset.manifest}: the model has no load block: compare needs a fitted model "
-                         f"(model.yaml of fit-load or diagnosis.yaml)")
+        raise InputError(
+            f"{rset.manifest}: the model has no load block: compare needs a fitted model "
+            f"(model.yaml of fit-load or diagnosis.yaml)"
+        )
     if horizon_s is not None and not (horizon_s > 0 and np.isfinite(horizon_s)):
         raise InputError(f"--horizon-s {horizon_s!r}: a positive number of seconds")
     data = select(rset, model if model.motor is not None else None)
@@ -94,8 +103,16 @@ def compare_model(rset: RecordingSet, model: Model, horizon_s: float | None = No
     ksteps = tuple(kstep(model, d, data.effort, q, horizon_s) for d in exps) if horizon_s is not None else ()
     judged, floors = judged_runs(model, exps, data.effort, q, horizon_s, runs=runs, fitted=_fitted(model, load_std))
     linear = rset.rig.linear
-    adequacy = assess(judged, floors, set_signal(judged), linear, 0.0, 0.0, None,
-                      reaches(groups(exps), lambda d: judged_signal(d, linear)))
+    adequacy = assess(
+        judged,
+        floors,
+        set_signal(judged),
+        linear,
+        0.0,
+        0.0,
+        None,
+        reaches(groups(exps), lambda d: judged_signal(d, linear)),
+    )
     return Comparison(model, runs, data.effort, tuple(warnings_of(runs)), ksteps, adequacy)
 
 
@@ -107,5 +124,7 @@ def _fitted(model: Model, load_std: dict | None) -> Fitted | None:
 
     def model_of(x):
         return replace(model, load=LoadParams(**{**vars(model.load), **dict(zip(names, map(float, x)))}))
-    return Fitted(model_of, np.array([getattr(model.load, k) for k in names]),
-                  np.diag([float(load_std[k]) ** 2 for k in names]))
+
+    return Fitted(
+        model_of, np.array([getattr(model.load, k) for k in names]), np.diag([float(load_std[k]) ** 2 for k in names])
+    )

@@ -33,13 +33,13 @@ from .load_data import ExpData
 from .plant import FreeParameters, simulate_model
 from .shots import Packed
 
-UNEXPLAINED_NOISE = 3.0      # an error above this many floors is not noise
+UNEXPLAINED_NOISE = 3.0  # an error above this many floors is not noise
 # an experiment's free run against its own floor: four of them (a whole log compounds its parameters' 1-sigma
 # errors, and a set judges every one of its experiments: three left the example's own closed-loop log 0.0006
 # points of fit % short with a right model)
 FREE_RUN_FLOORS = 4.0
 KSTEP_SHARE = NO_JUDGE_SHARE / 10  # a k-step horizon is kept where the input's noise moves it by less than this share
-KSTEP_LADDER_S = (1.0, 0.5, 0.25, 0.1, 0.05)   # the horizons tried, longest first (and 20 samples at the end)
+KSTEP_LADDER_S = (1.0, 0.5, 0.25, 0.1, 0.05)  # the horizons tried, longest first (and 20 samples at the end)
 
 
 @dataclass(frozen=True)
@@ -79,8 +79,15 @@ class Reach:
 
     def as_dict(self) -> dict:
         """The YAML mapping."""
-        out = {"id": self.id, "method": self.method, "signal": self.signal, "fit_pct": self.figure,
-               "reach_pct": self.reach, "reach_from": self.basis, "ok": self.ok}
+        out = {
+            "id": self.id,
+            "method": self.method,
+            "signal": self.signal,
+            "fit_pct": self.figure,
+            "reach_pct": self.reach,
+            "reach_from": self.basis,
+            "ok": self.ok,
+        }
         if self.horizon_s is not None:
             out["horizon_s"] = self.horizon_s
         return out
@@ -156,45 +163,65 @@ class Adequacy:
         horizons = sorted({r.horizon_s for r in self.reaches if r.horizon_s is not None})
         return {
             "adequate": self.adequate,
-            "remaining": {"value": self.remaining, "unit": self.unit, "share_of_range": self.share,
-                          "floors": self.floors, "signal": self.signal,
-                          "measure": f"held-out {self.signal} RMS" if self.heldout is not None
-                          else "not held out"},
-            "judged_on": {"signal": self.signal, "floor": self.floor_kind, "floor_value": self.floor,
-                          "sensor_floor": self.sensor_floor, "repeatability_floor": self.repeatability_floor,
-                          "method": self.method, **({"horizon_s": horizons} if horizons else {}),
-                          "rule": f"held-out error within {UNEXPLAINED_NOISE:g} floors and every experiment's "
-                                  "free-run (or k-step) fit at least what its replicates reach, or what its floor "
-                                  "leaves",
-                          "experiments": [r.as_dict() for r in self.reaches]},
+            "remaining": {
+                "value": self.remaining,
+                "unit": self.unit,
+                "share_of_range": self.share,
+                "floors": self.floors,
+                "signal": self.signal,
+                "measure": f"held-out {self.signal} RMS" if self.heldout is not None else "not held out",
+            },
+            "judged_on": {
+                "signal": self.signal,
+                "floor": self.floor_kind,
+                "floor_value": self.floor,
+                "sensor_floor": self.sensor_floor,
+                "repeatability_floor": self.repeatability_floor,
+                "method": self.method,
+                **({"horizon_s": horizons} if horizons else {}),
+                "rule": f"held-out error within {UNEXPLAINED_NOISE:g} floors and every experiment's "
+                "free-run (or k-step) fit at least what its replicates reach, or what its floor "
+                "leaves",
+                "experiments": [r.as_dict() for r in self.reaches],
+            },
         }
 
     def text(self) -> str:
         """The remainder in words: in the signal's units, as a share of its range and in floors."""
         if self.heldout is None:
             return ""
-        return (f"{self.signal} {self.remaining:.3g} {self.unit} held out ({100 * self.share:.2g} % of its "
-                f"range, {self.floors:.3g} {self.floor_kind} floors of {self.floor:.2g})")
+        return (
+            f"{self.signal} {self.remaining:.3g} {self.unit} held out ({100 * self.share:.2g} % of its "
+            f"range, {self.floors:.3g} {self.floor_kind} floors of {self.floor:.2g})"
+        )
 
     def line(self) -> str:
         """One line: adequate or not, against which floor, on which signal, judged how."""
-        held = self.text() if self.heldout is not None else f"nothing held out ({self.floor_kind} floor " \
-            f"{self.floor:.2g} {self.unit})"
+        held = (
+            self.text()
+            if self.heldout is not None
+            else f"nothing held out ({self.floor_kind} floor {self.floor:.2g} {self.unit})"
+        )
         return f"{'adequate' if self.adequate else 'not adequate'}: {held}; {self.runs_text()}"
 
     def runs_text(self) -> str:
         """Every experiment at its reach, or the ones below it."""
-        return (f"every experiment's {self.method} at what the rig allows" if not self.failing
-                else self.failing_text()[2:])
+        return (
+            f"every experiment's {self.method} at what the rig allows" if not self.failing else self.failing_text()[2:]
+        )
 
     def failing_text(self, top: int = 3) -> str:
         """The experiments below their reach, the worst first."""
         bad = sorted(self.failing, key=lambda r: r.figure - r.reach)
         if not bad:
             return ""
-        return "; below what the rig allows: " + ", ".join(
-            f"{r.id} {r.method} {r.signal} {r.figure:.1f} % (reach {r.reach:.1f} %, {r.basis})" for r in bad[:top]) \
+        return (
+            "; below what the rig allows: "
+            + ", ".join(
+                f"{r.id} {r.method} {r.signal} {r.figure:.1f} % (reach {r.reach:.1f} %, {r.basis})" for r in bad[:top]
+            )
             + (f" and {len(bad) - top} more" if len(bad) > top else "")
+        )
 
 
 def unit_of(signal: str, linear: bool) -> str:
@@ -215,13 +242,15 @@ def signal_of(data: tuple[ExpData, ...], linear: bool) -> str:
     return "speed" if n_speed > sum(len(d.t) for d in data) / 2 else "position"
 
 
-def runs_like(model: Model, data: tuple[ExpData, ...], effort: bool, quantum: float | None,
-              like: tuple[FreeRun, ...]) -> tuple[FreeRun, ...]:
+def runs_like(
+    model: Model, data: tuple[ExpData, ...], effort: bool, quantum: float | None, like: tuple[FreeRun, ...]
+) -> tuple[FreeRun, ...]:
     """``model``'s run on each experiment as ``like`` judged it: the free run, or the k-step prediction of the same
     horizon (a model before beside the model after)."""
-    return tuple(free_run(model, d, effort, quantum) if r.horizon_s is None else kstep(model, d, effort, quantum,
-                                                                                       r.horizon_s)
-                 for d, r in zip(data, like))
+    return tuple(
+        free_run(model, d, effort, quantum) if r.horizon_s is None else kstep(model, d, effort, quantum, r.horizon_s)
+        for d, r in zip(data, like)
+    )
 
 
 @dataclass(frozen=True)
@@ -264,18 +293,20 @@ class Fitted:
         """The covariance of the parameters :meth:`shifted` moves, in its order."""
         k = self._free()
         c = np.zeros((len(k) + len(self.held),) * 2)
-        c[:len(k), :len(k)] = np.asarray(self.cov, float)[np.ix_(k, k)]
+        c[: len(k), : len(k)] = np.asarray(self.cov, float)[np.ix_(k, k)]
         for i, (_, sd) in enumerate(self.held):
             c[len(k) + i, len(k) + i] = sd * sd
         return c
 
 
-def motor_sensitivity(plant: FreeParameters, packed: Packed, x: np.ndarray, w0: np.ndarray, motor_std: dict
-                      ) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
+def motor_sensitivity(
+    plant: FreeParameters, packed: Packed, x: np.ndarray, w0: np.ndarray, motor_std: dict
+) -> tuple[tuple[str, ...], np.ndarray, np.ndarray]:
     """(the motor constants with a standard error in ``motor_std``, S = -J_x^+ J_motor: how the fit of ``plant``'s
     free parameters at ``x`` follows each of them, their variances): the covariance they add to the fitted ones is
     S diag(var) S'."""
     from dataclasses import replace
+
     m = plant.base.motor
     if m is None or not motor_std:
         return (), np.zeros((len(x), 0)), np.zeros(0)
@@ -295,8 +326,12 @@ def motor_sensitivity(plant: FreeParameters, packed: Packed, x: np.ndarray, w0: 
         h = max(abs(getattr(m, k)), 1e-12) * 1e-6
         m2 = replace(m, **{k: getattr(m, k) + h})
         # (the context follows the motor: a current limit's torque is kt times the limit)
-        pl = FreeParameters(replace(plant.base, motor=m2), plant.effort, plant.names,
-                            replace(plant.ctx, kt=m2.kt, R=m2.R, Jm=m2.Jm, Tcm=m2.Tcf))
+        pl = FreeParameters(
+            replace(plant.base, motor=m2),
+            plant.effort,
+            plant.names,
+            replace(plant.ctx, kt=m2.kt, R=m2.R, Jm=m2.Jm, Tcm=m2.Tcf),
+        )
         cols.append((resid(pl, x) - r0) / h)
         var.append(sd * sd)
         keys.append(k)
@@ -306,11 +341,13 @@ def motor_sensitivity(plant: FreeParameters, packed: Packed, x: np.ndarray, w0: 
     return tuple(keys), S, np.array(var)
 
 
-def held_motor_models(plant: FreeParameters, x: np.ndarray, keys, S: np.ndarray, var: np.ndarray
-                      ) -> tuple[tuple[Model, float], ...]:
+def held_motor_models(
+    plant: FreeParameters, x: np.ndarray, keys, S: np.ndarray, var: np.ndarray
+) -> tuple[tuple[Model, float], ...]:
     """Each motor constant moved by its standard error with the fitted parameters moved as the fit follows it (S):
     the free runs' share of the motor's uncertainty (:attr:`Fitted.held`)."""
     from dataclasses import replace
+
     out = []
     m = plant.base.motor
     for i, k in enumerate(keys):
@@ -319,10 +356,20 @@ def held_motor_models(plant: FreeParameters, x: np.ndarray, keys, S: np.ndarray,
     return tuple(out)
 
 
-def _judge(model: Model, d: ExpData, effort: bool, quantum: float | None, h: float | None, run: FreeRun | None,
-           fitted: Fitted | None, shifted, draws: int = DRAWS) -> tuple[FreeRun, RunFloor]:
+def _judge(
+    model: Model,
+    d: ExpData,
+    effort: bool,
+    quantum: float | None,
+    h: float | None,
+    run: FreeRun | None,
+    fitted: Fitted | None,
+    shifted,
+    draws: int = DRAWS,
+) -> tuple[FreeRun, RunFloor]:
     """One experiment's run (the free run from its start, or the k-step prediction of horizon ``h``) and floor."""
     from dataclasses import replace
+
     if h is None:
         run = run if run is not None else free_run(model, d, effort, quantum)
 
@@ -334,18 +381,19 @@ def _judge(model: Model, d: ExpData, effort: bool, quantum: float | None, h: flo
         def simulate(m, u, draw):
             r = kstep(m or model, replace(d, u=u) if u is not d.u else d, effort, quantum, h)
             return r.theta, r.speed_sim
+
     cov = fitted.cov_of() if fitted is not None else None
     fl = run_floor(d, quantum, run.theta, run.speed_sim, simulate, shifted, cov, draws)
     return run, fl if h is None else _with_restarts(fl, model, d, effort, quantum, h)
 
 
-def _with_restarts(fl: RunFloor, model: Model, d: ExpData, effort: bool, quantum: float | None, h: float
-                   ) -> RunFloor:
+def _with_restarts(fl: RunFloor, model: Model, d: ExpData, effort: bool, quantum: float | None, h: float) -> RunFloor:
     """``fl`` with a k-step prediction's restart share: in the model's own free run, the k-step restarted from what
     the sensor would read (the counts, the filtered speed: its bias at every transition) against the k-step
     restarted from the true state."""
     from dataclasses import replace
     from .idim import states
+
     free = free_run(model, d, effort, quantum)
     if quantum:
         meas = np.floor(free.theta / quantum) * quantum + 0.5 * quantum
@@ -373,8 +421,9 @@ def _horizon(model: Model, d: ExpData, effort: bool, quantum: float | None, sign
     return _judge(model, d, effort, quantum, best[0].horizon_s, None, fitted, shifted) if fitted else best
 
 
-def unstable_horizon(model: Model, data: tuple[ExpData, ...], effort: bool, quantum: float | None,
-                     draws: int = DRAWS) -> float | None:
+def unstable_horizon(
+    model: Model, data: tuple[ExpData, ...], effort: bool, quantum: float | None, draws: int = DRAWS
+) -> float | None:
     """The k-step horizon of ``model`` where its free run is no judge on an experiment of ``data`` (noise alone
     decides where it goes: an unstable equilibrium); the shortest of them. None where the free run judges all.
     ``draws``: of the input's noise, for the free run's floor."""
@@ -386,10 +435,16 @@ def unstable_horizon(model: Model, data: tuple[ExpData, ...], effort: bool, quan
     return min(hs) if hs else None
 
 
-def judged_runs(model: Model, data: tuple[ExpData, ...], effort: bool, quantum: float | None,
-                horizon_s: float | None = None, runs: tuple[FreeRun, ...] | None = None,
-                like: tuple[FreeRun, ...] | None = None, fitted: Fitted | None = None
-                ) -> tuple[tuple[FreeRun, ...], tuple[RunFloor, ...]]:
+def judged_runs(
+    model: Model,
+    data: tuple[ExpData, ...],
+    effort: bool,
+    quantum: float | None,
+    horizon_s: float | None = None,
+    runs: tuple[FreeRun, ...] | None = None,
+    like: tuple[FreeRun, ...] | None = None,
+    fitted: Fitted | None = None,
+) -> tuple[tuple[FreeRun, ...], tuple[RunFloor, ...]]:
     """Each experiment's judging run of ``model`` and its floor: the free run (``runs`` where they are computed
     already), or a k-step prediction where ``horizon_s`` asks for one or the free run is no judge; ``like``: judge
     each experiment as these runs were (the same method and horizon: a model before beside the model after);
@@ -398,8 +453,9 @@ def judged_runs(model: Model, data: tuple[ExpData, ...], effort: bool, quantum: 
     out, floors = [], []
     for i, d in enumerate(data):
         h = horizon_s if like is None else like[i].horizon_s
-        run, fl = _judge(model, d, effort, quantum, h, runs[i] if runs is not None and h is None else None,
-                         fitted, shifted)
+        run, fl = _judge(
+            model, d, effort, quantum, h, runs[i] if runs is not None and h is None else None, fitted, shifted
+        )
         if like is None and horizon_s is None and not free_run_judges(fl, d, run.judged_on):
             run, fl = _horizon(model, d, effort, quantum, run.judged_on, fitted, shifted)
         out.append(run)
@@ -407,9 +463,16 @@ def judged_runs(model: Model, data: tuple[ExpData, ...], effort: bool, quantum: 
     return tuple(out), tuple(floors)
 
 
-def assess(runs: tuple[FreeRun, ...], floors: tuple[RunFloor, ...], signal: str, linear: bool,
-           sensor_floor: float, repeatability_floor: float = 0.0, heldout: float | None = None,
-           replicate_reach: dict[str, float] | None = None) -> Adequacy:
+def assess(
+    runs: tuple[FreeRun, ...],
+    floors: tuple[RunFloor, ...],
+    signal: str,
+    linear: bool,
+    sensor_floor: float,
+    repeatability_floor: float = 0.0,
+    heldout: float | None = None,
+    replicate_reach: dict[str, float] | None = None,
+) -> Adequacy:
     """The adequacy of a model from its judging runs and their floors (:func:`judged_runs`), the set's floors on
     ``signal`` and its held-out error there (None: nothing held out); ``replicate_reach``: per experiment the fit %
     its replicates reach (:func:`steerid.core.repeat.reaches`)."""
@@ -419,7 +482,7 @@ def assess(runs: tuple[FreeRun, ...], floors: tuple[RunFloor, ...], signal: str,
         spread = float(np.sqrt(np.mean((y - np.mean(y)) ** 2)))
         noise = 100.0 * (1.0 - FREE_RUN_FLOORS * fl.of(r.judged_on) / spread) if spread > 0 else -math.inf
         rep = (replicate_reach or {}).get(r.id)
-        if rep is not None:         # what the replicates leave of the signal, as a floor: UNEXPLAINED_NOISE of it
+        if rep is not None:  # what the replicates leave of the signal, as a floor: UNEXPLAINED_NOISE of it
             rep = 100.0 - UNEXPLAINED_NOISE * (100.0 - rep)
         reach, basis = (rep, "replicates") if rep is not None and rep < noise else (noise, "noise floor")
         reaches.append(Reach(r.id, r.method, r.judged_on, float(r.figure), float(reach), basis, r.horizon_s))
@@ -427,5 +490,15 @@ def assess(runs: tuple[FreeRun, ...], floors: tuple[RunFloor, ...], signal: str,
     kind = "repeatability" if repeatability_floor > sensor_floor else "sensor noise"
     sig = np.concatenate([r.speed if signal == "speed" else r.y for r in runs]) if runs else np.zeros(1)
     within = heldout is None or heldout <= UNEXPLAINED_NOISE * floor
-    return Adequacy(bool(within and all(x.ok for x in reaches)), signal, unit_of(signal, linear), floor, kind,
-                    sensor_floor, repeatability_floor, heldout, float(np.ptp(sig)), tuple(reaches))
+    return Adequacy(
+        bool(within and all(x.ok for x in reaches)),
+        signal,
+        unit_of(signal, linear),
+        floor,
+        kind,
+        sensor_floor,
+        repeatability_floor,
+        heldout,
+        float(np.ptp(sig)),
+        tuple(reaches),
+    )

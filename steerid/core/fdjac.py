@@ -45,8 +45,15 @@ class Differences:
            [0., 3.]])
     """
 
-    def __init__(self, fun: Callable[[np.ndarray], np.ndarray], sparsity, bounds, rel_step: float | None = None,
-                 workers=None, dense: bool = False):
+    def __init__(
+        self,
+        fun: Callable[[np.ndarray], np.ndarray],
+        sparsity,
+        bounds,
+        rel_step: float | None = None,
+        workers=None,
+        dense: bool = False,
+    ):
         self.fun, self.rel_step, self.workers, self.dense = fun, rel_step, workers or map, dense
         self.lb, self.ub = (np.asarray(b, float) for b in bounds)
         structure = sparse.csr_matrix(sparsity, dtype=float)

@@ -34,10 +34,10 @@ from .load_data import CHAIN_WINDOWS, ExpData, make_shots
 from .shots import Packed, pack
 
 SEED = 20261213
-DRAWS = 4                # seeded input perturbations per experiment for its free-run floor
-SHOT_DRAWS = 3           # ... over a fit's shots (the set's floor; more shots, fewer draws needed)
-NO_JUDGE_SHARE = 0.3     # a free run whose input noise alone moves it by this share of the signal's spread is no judge
-MAX_ORDER = 4            # input_noise: differences up to this order
+DRAWS = 4  # seeded input perturbations per experiment for its free-run floor
+SHOT_DRAWS = 3  # ... over a fit's shots (the set's floor; more shots, fewer draws needed)
+NO_JUDGE_SHARE = 0.3  # a free run whose input noise alone moves it by this share of the signal's spread is no judge
+MAX_ORDER = 4  # input_noise: differences up to this order
 
 
 def input_noise(u: np.ndarray) -> float:
@@ -80,8 +80,9 @@ def _draw(d: ExpData, rng: np.random.Generator, s: float) -> np.ndarray:
     return rng.normal(0.0, s, d.u.shape)
 
 
-def sensor(t: np.ndarray, theta: np.ndarray, w: np.ndarray, quantum: float | None, noise: float = 0.0
-           ) -> tuple[float, float]:
+def sensor(
+    t: np.ndarray, theta: np.ndarray, w: np.ndarray, quantum: float | None, noise: float = 0.0
+) -> tuple[float, float]:
     """(position, speed) RMS that the sensor alone leaves on a motion ``theta``, ``w``: the encoder's counts
     (floored, read at their centre) or a white noise ``noise``, and the filtered speed derived from them against
     the true speed."""
@@ -137,8 +138,16 @@ class RunFloor:
         return self.input_speed if signal == "speed" else self.input_position
 
 
-def run_floor(d: ExpData, quantum: float | None, theta: np.ndarray, w: np.ndarray, simulate,
-              shifted: tuple = (), cov: np.ndarray | None = None, draws: int = DRAWS) -> RunFloor:
+def run_floor(
+    d: ExpData,
+    quantum: float | None,
+    theta: np.ndarray,
+    w: np.ndarray,
+    simulate,
+    shifted: tuple = (),
+    cov: np.ndarray | None = None,
+    draws: int = DRAWS,
+) -> RunFloor:
     """The floor of experiment ``d`` for a model's run ``theta``, ``w`` (its free run or k-step prediction), where
     ``simulate(model, u, draw)`` runs it again (``model`` None: the same model) on the input ``u`` (``draw``: a draw
     of the input's noise). ``shifted``: (model, step) pairs, the model with one fitted parameter moved by ``step``,
@@ -200,17 +209,26 @@ class ShotFloor:
         return self.speed if signal == "speed" else self.position
 
 
-def shot_floor(sim, x: np.ndarray, data: tuple[ExpData, ...], packed: Packed, window: float | None,
-               quantum: float | None, effort_noise: bool = False, chain: int = CHAIN_WINDOWS, speed: bool = True
-               ) -> ShotFloor:
+def shot_floor(
+    sim,
+    x: np.ndarray,
+    data: tuple[ExpData, ...],
+    packed: Packed,
+    window: float | None,
+    quantum: float | None,
+    effort_noise: bool = False,
+    chain: int = CHAIN_WINDOWS,
+    speed: bool = True,
+) -> ShotFloor:
     """The floor over ``packed`` (the shots of ``data`` cut with ``window``) of the structure ``sim`` at ``x``:
     the encoder's (or the position noise's) share, and what the logged input's own uncertainty does to a
     simulation (SHOT_DRAWS seeded perturbations of the input as measured). ``effort_noise``: an effort log's
     sample noise counts too (else only a voltage's). With ``chain`` 1 (every window from its own speed) each
     perturbed prediction's speeds are fitted, as a held-out prediction's are. ``speed`` False: the speed's sensor
     share is not computed (nan; a set judged on position)."""
-    if chain == 1:          # every window's speed fitted, as a held-out prediction fits it (a k-step's restart)
+    if chain == 1:  # every window's speed fitted, as a held-out prediction fits it (a k-step's restart)
         from .oe import predict
+
         th0, om0 = predict(sim, packed, x, tol=1e-4)[:2]
     else:
         th0, om0 = sim(x, packed, packed.w0)
@@ -218,7 +236,7 @@ def shot_floor(sim, x: np.ndarray, data: tuple[ExpData, ...], packed: Packed, wi
     d2 = np.concatenate([np.diff(d.y, 2) for d in data])
     pos = max(q, 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0))
     spd = []
-    for d in (data if speed else ()):
+    for d in data if speed else ():
         # (the sensor's share on speed from each experiment's free run: a smooth motion of the model, one filter pass
         # per experiment rather than per window)
         th, om = sim.free_run(x, d)
@@ -232,7 +250,7 @@ def shot_floor(sim, x: np.ndarray, data: tuple[ExpData, ...], packed: Packed, wi
     sq_p, sq_w = [], []
     for _ in range(SHOT_DRAWS):
         pert = []
-        for d in data:          # (every experiment draws, a noiseless one zeros: the same stream whatever is noisy)
+        for d in data:  # (every experiment draws, a noiseless one zeros: the same stream whatever is noisy)
             pert.append(replace(d, u=d.u + _draw(d, rng, sigmas[d.id])))
         pk = pack(make_shots(tuple(pert), window, quantum, chain))
         if chain == 1:
@@ -241,5 +259,4 @@ def shot_floor(sim, x: np.ndarray, data: tuple[ExpData, ...], packed: Packed, wi
             th, om = sim(x, pk, packed.w0)
         sq_p.append(float(np.mean(((th - th0)[packed.fitted]) ** 2)))
         sq_w.append(float(np.mean(((om - om0)[packed.fitted]) ** 2)))
-    return ShotFloor(math.sqrt(pos**2 + float(np.mean(sq_p))), math.sqrt(speed**2 + float(np.mean(sq_w))), pos,
-                     speed)
+    return ShotFloor(math.sqrt(pos**2 + float(np.mean(sq_p))), math.sqrt(speed**2 + float(np.mean(sq_w))), pos, speed)

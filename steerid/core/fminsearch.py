@@ -32,8 +32,14 @@ def initial_simplex(x0) -> np.ndarray:
 def options(x0, tol_x: float = 1e-4, tol_fun: float = 1e-4) -> dict:
     """scipy.optimize.minimize(method='Nelder-Mead') options that mean fminsearch's defaults."""
     n = np.asarray(x0).size
-    return {"initial_simplex": initial_simplex(x0), "xatol": tol_x, "fatol": tol_fun,
-            "maxiter": 200 * n, "maxfev": 200 * n, "adaptive": False}
+    return {
+        "initial_simplex": initial_simplex(x0),
+        "xatol": tol_x,
+        "fatol": tol_fun,
+        "maxiter": 200 * n,
+        "maxfev": 200 * n,
+        "adaptive": False,
+    }
 
 
 def fminsearch(fun: Callable[[np.ndarray], float], x0, tol_x: float = 1e-4, tol_fun: float = 1e-4) -> OptimizeResult:

@@ -31,11 +31,11 @@ from .plant import ext_params, simulate_model
 from .shots import cut, pack
 from .signal import fit_percent
 
-RAMP_REVOLUTIONS = 10.0   # a rotary position that ends more than this from its start is judged on speed
-SETTLED_SHARE = 1 / 3     # the measured speed is read over this last share of a held segment
-SETTLED_DRIFT = 0.03      # ... and counts as settled when its two halves differ by less than this share
-START_S = 0.5             # the stretch the initial speed is estimated on
-MIN_SEGMENT = 20          # samples of a held segment
+RAMP_REVOLUTIONS = 10.0  # a rotary position that ends more than this from its start is judged on speed
+SETTLED_SHARE = 1 / 3  # the measured speed is read over this last share of a held segment
+SETTLED_DRIFT = 0.03  # ... and counts as settled when its two halves differ by less than this share
+START_S = 0.5  # the stretch the initial speed is estimated on
+MIN_SEGMENT = 20  # samples of a held segment
 
 
 def fit_pct(y: np.ndarray, yhat: np.ndarray) -> float:
@@ -105,14 +105,22 @@ class FreeRun:
 
     def as_dict(self) -> dict:
         """The YAML mapping (docs/cli.md: ``free_run``)."""
-        out = {"position_fit_pct": self.position_fit_pct, "speed_fit_pct": self.speed_fit_pct,
-               "judged_on": self.judged_on}
+        out = {
+            "position_fit_pct": self.position_fit_pct,
+            "speed_fit_pct": self.speed_fit_pct,
+            "judged_on": self.judged_on,
+        }
         if self.horizon_s is not None:
             out["horizon_s"] = self.horizon_s
         else:
             out["initial_speed"] = self.w0
-        return {**out, "steady_speeds": [{"t_from": s.t_from, "t_to": s.t_to, "measured": s.measured,
-                                   "predicted": s.predicted} for s in self.steady_speeds]}
+        return {
+            **out,
+            "steady_speeds": [
+                {"t_from": s.t_from, "t_to": s.t_to, "measured": s.measured, "predicted": s.predicted}
+                for s in self.steady_speeds
+            ],
+        }
 
 
 def _initial_speed(model: Model, d: ExpData, effort: bool, quantum: float | None) -> float:
@@ -120,7 +128,7 @@ def _initial_speed(model: Model, d: ExpData, effort: bool, quantum: float | None
     w = d.st.speed
     dt = float(d.t[1] - d.t[0])
     k = int(min(len(d.t), max(MIN_SEGMENT, START_S / dt)))
-    rest = at_rest(d, quantum)                 # as the fit's shots judge it
+    rest = at_rest(d, quantum)  # as the fit's shots judge it
     if abs(w[0]) <= rest:
         return 0.0
     t, u, y = d.t[:k], d.u[:k], d.y[:k]
@@ -130,8 +138,9 @@ def _initial_speed(model: Model, d: ExpData, effort: bool, quantum: float | None
         return float(np.sum((th - y) ** 2))
 
     span = max(abs(w[0]), rest)
-    res = minimize_scalar(sse, bounds=(w[0] - span, w[0] + span), method="bounded",
-                          options={"xatol": 1e-6 * span + 1e-12})
+    res = minimize_scalar(
+        sse, bounds=(w[0] - span, w[0] + span), method="bounded", options={"xatol": 1e-6 * span + 1e-12}
+    )
     return float(res.x) if res.success and sse(res.x) <= sse(w[0]) else float(w[0])
 
 
@@ -161,7 +170,7 @@ def steady_speeds(d: ExpData, w_sim: np.ndarray, quantum: float | None) -> tuple
         m1, m2 = float(np.mean(w[:half])), float(np.mean(w[half:]))
         mean = float(np.mean(w))
         if abs(m1 - m2) > SETTLED_DRIFT * abs(mean) + 2.0 * floor:
-            continue                                  # still accelerating: not a steady state
+            continue  # still accelerating: not a steady state
         # the measured speed from the position over the tail: the encoder's own average
         measured = float((d.y[b - 1] - d.y[b - n]) / (d.t[b - 1] - d.t[b - n]))
         predicted = float(np.mean(w_sim[tail]))
@@ -189,7 +198,7 @@ def free_run(model: Model, d: ExpData, effort: bool, quantum: float | None = Non
     return _run(d, model, theta, w, w0, quantum, s0=s0)
 
 
-SLACK_SHARE = 0.25        # the share of a log (at least START_S) its start in the slack is estimated on
+SLACK_SHARE = 0.25  # the share of a log (at least START_S) its start in the slack is estimated on
 
 
 def _initial_slack(model: Model, d: ExpData, effort: bool, w0: float) -> float:
@@ -209,11 +218,32 @@ def _initial_slack(model: Model, d: ExpData, effort: bool, w0: float) -> float:
     return float(res.x) if res.success and sse(res.x) <= sse(0.0) else 0.0
 
 
-def _run(d: ExpData, model: Model, theta: np.ndarray, w: np.ndarray, w0: float, quantum: float | None,
-         horizon_s: float | None = None, s0: float = 0.0) -> FreeRun:
-    return FreeRun(d.id, d.kind, fit_pct(d.y, theta), fit_pct(d.st.speed, w),
-                   judged_signal(d, model.axis == "linear"), w0, steady_speeds(d, w, quantum), d.t, d.y, theta,
-                   d.st.speed, w, horizon_s, s0)
+def _run(
+    d: ExpData,
+    model: Model,
+    theta: np.ndarray,
+    w: np.ndarray,
+    w0: float,
+    quantum: float | None,
+    horizon_s: float | None = None,
+    s0: float = 0.0,
+) -> FreeRun:
+    return FreeRun(
+        d.id,
+        d.kind,
+        fit_pct(d.y, theta),
+        fit_pct(d.st.speed, w),
+        judged_signal(d, model.axis == "linear"),
+        w0,
+        steady_speeds(d, w, quantum),
+        d.t,
+        d.y,
+        theta,
+        d.st.speed,
+        w,
+        horizon_s,
+        s0,
+    )
 
 
 def judged_signal(d: ExpData, linear: bool) -> str:
@@ -243,8 +273,9 @@ def kstep(model: Model, d: ExpData, effort: bool, quantum: float | None, horizon
     shots = cut(d.id, d.t, d.y, d.u, d.st.speed, max(float(horizon_s), 3.0 * dt), at_rest(d, quantum), 1, d.session_s)
     p = pack(shots)
     E, delay = ext_params(model, effort)
-    th, om = simulate_ext_packed(p.t_out, p.o_out, p.t_in, p.u_in, p.o_in, p.theta0, p.w0, E, delay,
-                                 np.zeros(len(p.shots)), p.chain, p.session_s)
+    th, om = simulate_ext_packed(
+        p.t_out, p.o_out, p.t_in, p.u_in, p.o_in, p.theta0, p.w0, E, delay, np.zeros(len(p.shots)), p.chain, p.session_s
+    )
     theta, w = per_experiment(p, d, th, om)
     return _run(d, model, theta, w, float(p.w0[0]), quantum, float(horizon_s))
 
@@ -255,15 +286,20 @@ def warnings_of(runs) -> list[str]:
     out = []
     for r in runs:
         if r.figure < 80:
-            out.append(f"experiment '{r.id}': free-run {r.judged_on} fit only {r.figure:.1f} % (simulated from its "
-                       f"start, never restarted); run steerid diagnose")
-        off = [s for s in r.steady_speeds if abs(s.measured) > 0 and
-               abs(s.predicted - s.measured) > 0.1 * abs(s.measured)]
+            out.append(
+                f"experiment '{r.id}': free-run {r.judged_on} fit only {r.figure:.1f} % (simulated from its "
+                f"start, never restarted); run steerid diagnose"
+            )
+        off = [
+            s for s in r.steady_speeds if abs(s.measured) > 0 and abs(s.predicted - s.measured) > 0.1 * abs(s.measured)
+        ]
         if off:
             s = max(off, key=lambda s: abs(s.predicted - s.measured) / abs(s.measured))
-            out.append(f"experiment '{r.id}': the model settles at {s.predicted:.4g} where the rig ran "
-                       f"{s.measured:.4g} ({s.t_from:.3g}-{s.t_to:.3g} s; {len(off)} of {len(r.steady_speeds)} "
-                       f"held segments off by more than 10 %)")
+            out.append(
+                f"experiment '{r.id}': the model settles at {s.predicted:.4g} where the rig ran "
+                f"{s.measured:.4g} ({s.t_from:.3g}-{s.t_to:.3g} s; {len(off)} of {len(r.steady_speeds)} "
+                f"held segments off by more than 10 %)"
+            )
     return out
 
 
@@ -271,6 +307,8 @@ def summary_figures(runs: list[FreeRun]) -> dict:
     """The medians over experiments (the figure each is judged on, and position and speed)."""
     if not runs:
         return {}
-    return {"median_fit_pct": float(np.median([r.figure for r in runs])),
-            "median_position_fit_pct": float(np.median([r.position_fit_pct for r in runs])),
-            "median_speed_fit_pct": float(np.median([r.speed_fit_pct for r in runs]))}
+    return {
+        "median_fit_pct": float(np.median([r.figure for r in runs])),
+        "median_position_fit_pct": float(np.median([r.position_fit_pct for r in runs])),
+        "median_speed_fit_pct": float(np.median([r.speed_fit_pct for r in runs])),
+    }

@@ -19,7 +19,7 @@ import numpy as np
 from .lsq import FitResult, covariance
 from .signal import savgol
 
-WINDOW = 15          # samples; a cubic Savitzky-Golay filter of 15 samples passes up to about fs/25
+WINDOW = 15  # samples; a cubic Savitzky-Golay filter of 15 samples passes up to about fs/25
 ORDER = 3
 
 

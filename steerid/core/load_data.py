@@ -21,7 +21,7 @@ from .shots import Packed, Shot, cut
 from .signal import uniform
 
 MIN_SAMPLES = 20
-MAX_FIT_SAMPLES = 2_000_000     # loaded samples fit-load and diagnose take (12 x 10k: 4 s and 30 s)
+MAX_FIT_SAMPLES = 2_000_000  # loaded samples fit-load and diagnose take (12 x 10k: 4 s and 30 s)
 
 
 def step_command(u: np.ndarray) -> tuple[np.ndarray, float, np.ndarray | None]:
@@ -55,14 +55,14 @@ class ExpData:
     rec: Recording
     t: np.ndarray
     y: np.ndarray
-    u: np.ndarray            # drive input: voltage (V) or effort (N m or N)
+    u: np.ndarray  # drive input: voltage (V) or effort (N m or N)
     effort: bool
     st: States
     resampled: bool
-    u_sigma: float = 0.0                 # noise of the logged voltage (0 for an applied effort)
-    u_cuts: np.ndarray | None = None     # step boundaries when the log was restored to its command
-    outliers: "Outliers | None" = None   # the logged input's spikes, repaired (input_outliers)
-    session_s: float = 0.0               # the session time of t = 0 (s since the set's first experiment began)
+    u_sigma: float = 0.0  # noise of the logged voltage (0 for an applied effort)
+    u_cuts: np.ndarray | None = None  # step boundaries when the log was restored to its command
+    outliers: "Outliers | None" = None  # the logged input's spikes, repaired (input_outliers)
+    session_s: float = 0.0  # the session time of t = 0 (s since the set's first experiment began)
 
     @property
     def id(self) -> str:
@@ -94,8 +94,9 @@ class LoadData:
     notes : tuple[str, ...]
         What the selection noticed.
     """
+
     fitted: tuple[ExpData, ...]
-    validation: tuple[ExpData, ...]      # closed-loop experiments replayed with their controller
+    validation: tuple[ExpData, ...]  # closed-loop experiments replayed with their controller
     breakaways: tuple[Recording, ...]
     effort: bool
     gear_ratio: float
@@ -112,15 +113,19 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
     span = float(np.ptp(y))
     # a log that never breaks away is evidence too (friction held the driven steering), unless nothing drove it
     if span <= _still(rset) and not np.ptp(u) > 0:
-        raise NoAnswerError(f"{where}: no motion: column 'position' spans only {span:.3g} "
-                            f"{'m' if rset.rig.linear else 'rad'} and column '{col}' is constant; nothing to fit")
+        raise NoAnswerError(
+            f"{where}: no motion: column 'position' spans only {span:.3g} "
+            f"{'m' if rset.rig.linear else 'rad'} and column '{col}' is constant; nothing to fit"
+        )
     vmax = rset.rig.voltage_limit_V
     if not effort and vmax is not None and np.all(np.abs(u) >= 0.98 * vmax):
-        raise NoAnswerError(f"{where}: column 'voltage' is at the rig's voltage limit ({vmax:g} V) in every "
-                            "sample: the drive was saturated throughout and the response carries no information")
+        raise NoAnswerError(
+            f"{where}: column 'voltage' is at the rig's voltage limit ({vmax:g} V) in every "
+            "sample: the drive was saturated throughout and the response carries no information"
+        )
     if q is not None and not rset.rig.linear:
-        y = y + 0.5 * q            # the encoder floors: the shaft lies on average half a count above
-    limit = (rset.rig.effort_limit if effort else rset.rig.voltage_limit_V)
+        y = y + 0.5 * q  # the encoder floors: the shaft lies on average half a count above
+    limit = rset.rig.effort_limit if effort else rset.rig.voltage_limit_V
     # (a closed loop's voltage is its controller's output as computed: a one-sample derivative kick was applied)
     u, outliers = input_outliers(u, limit, singles=rec.kind != "closed-loop")
     u_sigma, cuts = 0.0, None
@@ -130,10 +135,10 @@ def _prepare(rec: Recording, rset: RecordingSet, effort: bool) -> ExpData:
     return ExpData(rec, t, y, u, effort, states(t, y), resampled, u_sigma, cuts, outliers, session_s)
 
 
-SPIKE_SIGMAS = 8.0        # a sample this many robust sigmas off the median of its neighbours ...
-SPIKE_SHARE = 0.05        # ... and by more than this share of the signal's range is a spike
-LIMIT_MARGIN = 0.02       # a sample more than this share (and four noise sigmas) beyond the rig's limit is beyond it
-SPIKE_RUN = 3             # samples beyond the limit in runs at most this long are spikes (longer: io.recordings refuses)
+SPIKE_SIGMAS = 8.0  # a sample this many robust sigmas off the median of its neighbours ...
+SPIKE_SHARE = 0.05  # ... and by more than this share of the signal's range is a spike
+LIMIT_MARGIN = 0.02  # a sample more than this share (and four noise sigmas) beyond the rig's limit is beyond it
+SPIKE_RUN = 3  # samples beyond the limit in runs at most this long are spikes (longer: io.recordings refuses)
 
 
 @dataclass(frozen=True)
@@ -156,12 +161,17 @@ class Outliers:
 
     def as_dict(self) -> dict:
         """``fit.experiments[].input_outliers`` (docs/cli.md)."""
-        return {"count": self.count, "beyond_limit": self.beyond_limit, "largest": self.largest,
-                "repair": "replaced by the line between the nearest good samples"}
+        return {
+            "count": self.count,
+            "beyond_limit": self.beyond_limit,
+            "largest": self.largest,
+            "repair": "replaced by the line between the nearest good samples",
+        }
 
 
-def input_outliers(u: np.ndarray, limit: float | None = None, singles: bool = True
-                   ) -> tuple[np.ndarray, Outliers | None]:
+def input_outliers(
+    u: np.ndarray, limit: float | None = None, singles: bool = True
+) -> tuple[np.ndarray, Outliers | None]:
     """``u`` with its outliers repaired: samples beyond the rig's ``limit`` (by LIMIT_MARGIN) in runs of at most
     SPIKE_RUN, and single samples far off the median of the five around them (SPIKE_SIGMAS robust sigmas and
     SPIKE_SHARE of the signal's range: a torque estimated from a drive's current, one sample ten times the rest),
@@ -188,9 +198,13 @@ def input_outliers(u: np.ndarray, limit: float | None = None, singles: bool = Tr
                 bad[a:b] = True
     n_beyond = int(bad.sum())
     if not singles:
-        return (u, None) if not n_beyond else (_bridge(u, bad), Outliers(n_beyond, n_beyond, float(np.max(np.abs(
-            u[bad] - _bridge(u, bad)[bad])))))
+        return (
+            (u, None)
+            if not n_beyond
+            else (_bridge(u, bad), Outliers(n_beyond, n_beyond, float(np.max(np.abs(u[bad] - _bridge(u, bad)[bad])))))
+        )
     from scipy.ndimage import median_filter
+
     base = _bridge(u, bad) if n_beyond else u
     med = median_filter(base, size=5, mode="nearest")
     r = base - med
@@ -214,7 +228,7 @@ def _bridge(u: np.ndarray, bad: np.ndarray) -> np.ndarray:
     return out
 
 
-SPEED_MARGIN = 3.0        # a voltage-driven shaft never runs faster than this times its no-load speed at the input
+SPEED_MARGIN = 3.0  # a voltage-driven shaft never runs faster than this times its no-load speed at the input
 
 
 def _check_speeds(data: tuple[ExpData, ...], motor: Model, rset: RecordingSet) -> None:
@@ -232,13 +246,19 @@ def _check_speeds(data: tuple[ExpData, ...], motor: Model, rset: RecordingSet) -
             continue
         ratio = w / top
         q = rset.rig.encoder_counts_per_rev
-        likely = ("degrees (180/pi = 57.3 times radians)" if 20 < ratio < 150 else
-                  f"encoder counts ({q:g}/(2 pi) = {q / (2 * math.pi):.4g} times radians)" if q and
-                  0.3 * q / (2 * math.pi) < ratio < 3 * q / (2 * math.pi) else "another unit")
+        likely = (
+            "degrees (180/pi = 57.3 times radians)"
+            if 20 < ratio < 150
+            else f"encoder counts ({q:g}/(2 pi) = {q / (2 * math.pi):.4g} times radians)"
+            if q and 0.3 * q / (2 * math.pi) < ratio < 3 * q / (2 * math.pi)
+            else "another unit"
+        )
         col = d.rec.columns.get("position", "position")
-        raise InputError(f"{rset.manifest}: experiment '{d.id}' ({d.rec.file.name}): column '{col}': the shaft would "
-                         f"run at {w:.4g} rad/s, {ratio:.3g} times the motor's no-load speed at {v:.3g} V "
-                         f"({top:.4g} rad/s from kg = {m.kg:.4g} V s/rad): the position is likely logged in {likely}")
+        raise InputError(
+            f"{rset.manifest}: experiment '{d.id}' ({d.rec.file.name}): column '{col}': the shaft would "
+            f"run at {w:.4g} rad/s, {ratio:.3g} times the motor's no-load speed at {v:.3g} V "
+            f"({top:.4g} rad/s from kg = {m.kg:.4g} V s/rad): the position is likely logged in {likely}"
+        )
 
 
 def _still(rset: RecordingSet) -> float:
@@ -262,55 +282,70 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
     if ol or (cl and not eff):
         effort, fit_recs, val_recs = False, (ol or cl), (cl if ol else [])
         if not ol:
-            notes.append("no open-loop-step experiments: fitting the logged voltage of the closed-loop experiments "
-                         "(multiple shooting)")
+            notes.append(
+                "no open-loop-step experiments: fitting the logged voltage of the closed-loop experiments "
+                "(multiple shooting)"
+            )
         if eff:
             notes.append(f"{len(eff)} effort-log experiment(s) not used: the voltage-driven experiments are fitted")
         if motor is None or motor.motor is None:
             ids = ", ".join(r.id for r in fit_recs)
-            raise InputError(f"{rset.manifest}: experiments {ids} are voltage driven: fit-load needs the motor "
-                             "constants (--motor motor.yaml from fit-motor)")
+            raise InputError(
+                f"{rset.manifest}: experiments {ids} are voltage driven: fit-load needs the motor "
+                "constants (--motor motor.yaml from fit-motor)"
+            )
         N = rset.rig.gear_ratio
         if N is None:
             raise InputError(f"{rset.manifest}: key 'rig.gear_ratio': needed to reflect the load to the motor shaft")
         R = rset.rig.motor_resistance_ohm
         if R is not None and not math.isclose(R, motor.motor.R, rel_tol=0.02):
-            notes.append(f"rig.motor_resistance_ohm = {R:g} ohm but the motor file has R = {motor.motor.R:g} ohm; "
-                         "using the motor file")
+            notes.append(
+                f"rig.motor_resistance_ohm = {R:g} ohm but the motor file has R = {motor.motor.R:g} ohm; "
+                "using the motor file"
+            )
     elif eff:
         effort, fit_recs, val_recs = True, eff, []
         N = rset.rig.gear_ratio or 1.0
         if cl:
             notes.append(f"{len(cl)} closed-loop experiment(s) not used: the effort-log experiments are fitted")
     else:
-        raise NoAnswerError(f"{rset.manifest}: no loaded experiments to fit (kinds open-loop-step, effort-log, "
-                            "closed-loop)")
+        raise NoAnswerError(
+            f"{rset.manifest}: no loaded experiments to fit (kinds open-loop-step, effort-log, closed-loop)"
+        )
     total = sum(len(r.t) for r in fit_recs)
     if total > MAX_FIT_SAMPLES:
         big = max(fit_recs, key=lambda r: len(r.t))
-        raise InputError(f"{rset.manifest}: the loaded experiments hold {total:,} samples ({big.id}: {len(big.t):,}); "
-                         f"fit-load and diagnose fit at most {MAX_FIT_SAMPLES:,} (fit-load takes about half a minute "
-                         "per million, diagnose minutes): cut the logs to the stretches that excite the steering, "
-                         "or log at a lower rate")
+        raise InputError(
+            f"{rset.manifest}: the loaded experiments hold {total:,} samples ({big.id}: {len(big.t):,}); "
+            f"fit-load and diagnose fit at most {MAX_FIT_SAMPLES:,} (fit-load takes about half a minute "
+            "per million, diagnose minutes): cut the logs to the stretches that excite the steering, "
+            "or log at a lower rate"
+        )
     fitted = tuple(_prepare(r, rset, effort) for r in fit_recs)
     if not effort:
         _check_speeds(fitted, motor, rset)
     still = [d.id for d in fitted if float(np.ptp(d.y)) <= _still(rset)]
     if len(still) == len(fitted):
-        raise NoAnswerError(f"{rset.manifest}: no motion in any loaded experiment ({', '.join(still)}): the steering "
-                            "never broke away; nothing to fit")
+        raise NoAnswerError(
+            f"{rset.manifest}: no motion in any loaded experiment ({', '.join(still)}): the steering "
+            "never broke away; nothing to fit"
+        )
     if still:
-        notes.append(f"experiments {', '.join(still)}: the steering never broke away (friction held it); "
-                     "fitted as evidence of the friction")
+        notes.append(
+            f"experiments {', '.join(still)}: the steering never broke away (friction held it); "
+            "fitted as evidence of the friction"
+        )
     validation = tuple(_prepare(r, rset, False) for r in val_recs)
     for d in fitted + validation:
         o = d.outliers
         if o is not None:
             col = ("force" if rset.rig.linear else "torque") if d.effort else "voltage"
             lim = f", {o.beyond_limit} beyond the rig's limit" if o.beyond_limit else ""
-            notes.append(f"{d.id}: {o.count} input outlier(s) in the {col} (isolated spikes{lim}; up to {o.largest:.3g} "
-                         "off) replaced by the line between the nearest good samples: the fits use the repaired "
-                         "input")
+            notes.append(
+                f"{d.id}: {o.count} input outlier(s) in the {col} (isolated spikes{lim}; up to {o.largest:.3g} "
+                "off) replaced by the line between the nearest good samples: the fits use the repaired "
+                "input"
+            )
     for d in fitted + validation:
         if d.resampled:
             notes.append(f"{d.id}: time not uniform; resampled to {1 / (d.t[1] - d.t[0]):.4g} Hz")
@@ -318,7 +353,7 @@ def select(rset: RecordingSet, motor: Model | None) -> LoadData:
     return LoadData(fitted, validation, brk, effort, float(N), tuple(notes))
 
 
-SINGLE_SHOT = ("open-loop-step", "loaded-breakaway")      # from rest back to rest: simulated whole
+SINGLE_SHOT = ("open-loop-step", "loaded-breakaway")  # from rest back to rest: simulated whole
 # windows whose speeds run on from one to the next: 4 windows of 0.4 tau = 1.6 tau, long enough for a step to
 # show its steady speed (80 % of the way), short enough that a misfit does not build up over the whole log
 CHAIN_WINDOWS = 4
@@ -329,8 +364,9 @@ def breakaway_data(rset: RecordingSet, loaded_data: LoadData) -> tuple[ExpData, 
     return tuple(_prepare(r, rset, False) for r in loaded_data.breakaways)
 
 
-def make_shots(data: tuple[ExpData, ...], window: float | None, quantum: float | None,
-               chain: int = CHAIN_WINDOWS) -> list[Shot]:
+def make_shots(
+    data: tuple[ExpData, ...], window: float | None, quantum: float | None, chain: int = CHAIN_WINDOWS
+) -> list[Shot]:
     """Shots of the experiments: one per open-loop experiment, windows of ``window`` s for long logs whose states
     run on over stretches of ``chain`` windows."""
     shots: list[Shot] = []
@@ -353,7 +389,7 @@ def at_rest(d: ExpData, quantum: float | None) -> float:
 def measured_speed(packed: Packed, data) -> np.ndarray:
     """The encoder's (filtered) speed at ``packed``'s samples, packed as its positions are."""
     by_id = {d.id: d for d in data}
-    return np.concatenate([by_id[s.exp].st.speed[s.start:s.start + len(s.t)] for s in packed.shots])
+    return np.concatenate([by_id[s.exp].st.speed[s.start : s.start + len(s.t)] for s in packed.shots])
 
 
 def per_experiment(packed: Packed, d: ExpData, th: np.ndarray, om: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -363,8 +399,8 @@ def per_experiment(packed: Packed, d: ExpData, th: np.ndarray, om: np.ndarray) -
         if s.exp != d.id:
             continue
         a, b = packed.o_out[i], packed.o_out[i + 1]
-        T[s.start + 1:s.start + (b - a)] = th[a + 1:b]
-        W[s.start + 1:s.start + (b - a)] = om[a + 1:b]
+        T[s.start + 1 : s.start + (b - a)] = th[a + 1 : b]
+        W[s.start + 1 : s.start + (b - a)] = om[a + 1 : b]
         if s.start == 0:
             T[0], W[0] = th[a], om[a]
     return T, W

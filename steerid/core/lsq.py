@@ -29,7 +29,7 @@ SHOTS_DENSE_MAX = 5_000_000
 # effort logs (120,000 x 15, four nonzeros a row) took 80 ms an SVD, 1.83 s a fit, 0.78 s with LSMR for the same
 # answer within 0.1 of its std
 DENSE_ROWS = 60_000
-DENSE_COV_MAX = 20_000_000    # entries of a sparse Jacobian that may be made dense for its covariance (160 MB)
+DENSE_COV_MAX = 20_000_000  # entries of a sparse Jacobian that may be made dense for its covariance (160 MB)
 
 
 @dataclass(frozen=True, eq=False)
@@ -42,11 +42,11 @@ class FitResult:
     residuals: np.ndarray
     dof: int
     names: tuple[str, ...] = ()
-    weights: np.ndarray | None = None     # robust weights (1 = full inlier)
+    weights: np.ndarray | None = None  # robust weights (1 = full inlier)
     success: bool = True
     message: str = ""
-    jac: object = None                    # Jacobian at the solution (a nonlinear fit's; sparse or dense)
-    status: int = 1                       # scipy's: 0 stopped at max_nfev, < 0 failed, > 0 converged
+    jac: object = None  # Jacobian at the solution (a nonlinear fit's; sparse or dense)
+    status: int = 1  # scipy's: 0 stopped at max_nfev, < 0 failed, > 0 converged
 
     @property
     def corr(self) -> np.ndarray:
@@ -114,8 +114,9 @@ def covariance(J, s2: float) -> np.ndarray:
     return (vt.T * inv) @ vt * s2
 
 
-def robust_linear(X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: float = 1.345,
-                  iters: int = 50) -> FitResult:
+def robust_linear(
+    X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: float = 1.345, iters: int = 50
+) -> FitResult:
     """Huber M-estimate of y = X beta by iteratively reweighted least squares.
 
     The scale is the MAD of the residuals (1.4826 MAD, re-estimated each iteration); the
@@ -148,8 +149,14 @@ def robust_linear(X: np.ndarray, y: np.ndarray, names: Sequence[str] = (), c: fl
     return FitResult(beta, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), w)
 
 
-def sparse_jacobian(fun: Callable[[np.ndarray], np.ndarray], sparsity, bounds, diff_step: float | None = None,
-                    workers=None, dense_max: float = DENSE_MAX) -> tuple[Differences, dict]:
+def sparse_jacobian(
+    fun: Callable[[np.ndarray], np.ndarray],
+    sparsity,
+    bounds,
+    diff_step: float | None = None,
+    workers=None,
+    dense_max: float = DENSE_MAX,
+) -> tuple[Differences, dict]:
     """(``fun`` remembering its last value, least_squares' ``jac`` and ``tr_solver`` options): the Jacobian scipy
     would form from ``sparsity``, its structure indexed once (core.fdjac); dense, with the exact trust-region step,
     while that SVD costs less than LSMR's iterations (rows x columns^2 up to ``dense_max``, rows up to
@@ -160,8 +167,13 @@ def sparse_jacobian(fun: Callable[[np.ndarray], np.ndarray], sparsity, bounds, d
     return d, {"jac": d.jac, "tr_solver": "exact" if dense else "lsmr"}
 
 
-def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Sequence[str] = (),
-        bounds: tuple[Sequence[float], Sequence[float]] | None = None, **options) -> FitResult:
+def fit(
+    fun: Callable[[np.ndarray], np.ndarray],
+    x0: Sequence[float],
+    names: Sequence[str] = (),
+    bounds: tuple[Sequence[float], Sequence[float]] | None = None,
+    **options,
+) -> FitResult:
     """Bounded nonlinear least squares of the residual vector ``fun(x)``.
 
     The covariance is s^2 (J'J)^-1 at the solution with s^2 = SSE / (n - p). Options go to
@@ -172,19 +184,22 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     x0 = np.asarray(x0, float)
     lb, ub = (np.full(x0.size, -np.inf), np.full(x0.size, np.inf)) if bounds is None else bounds
     lb, ub = np.asarray(lb, float), np.asarray(ub, float)
-    crossed = np.flatnonzero(~(lb < ub))       # NaN bounds count as crossed
+    crossed = np.flatnonzero(~(lb < ub))  # NaN bounds count as crossed
     if crossed.size:
         i = int(crossed[0])
         name = names[i] if i < len(names) else f"parameter {i + 1}"
-        raise NoAnswerError(f"the data leave no range for {name} (from {lb[i]:g} to {ub[i]:g}): the experiment "
-                            f"is too short or its time column is not what its kind needs")
+        raise NoAnswerError(
+            f"the data leave no range for {name} (from {lb[i]:g} to {ub[i]:g}): the experiment "
+            f"is too short or its time column is not what its kind needs"
+        )
     x0 = np.clip(x0, lb, ub)
     options.setdefault("x_scale", "jac")
     sp = options.pop("jac_sparsity", None)
     dense_max = options.pop("dense_max", DENSE_MAX)
     if sp is not None and "jac" not in options:
-        fun, jac_opts = sparse_jacobian(fun, sp, (lb, ub), options.get("diff_step"), options.pop("workers", None),
-                                        dense_max)
+        fun, jac_opts = sparse_jacobian(
+            fun, sp, (lb, ub), options.get("diff_step"), options.pop("workers", None), dense_max
+        )
         options["jac"] = jac_opts["jac"]
         options.setdefault("tr_solver", jac_opts["tr_solver"])
     elif sp is not None:
@@ -195,5 +210,16 @@ def fit(fun: Callable[[np.ndarray], np.ndarray], x0: Sequence[float], names: Seq
     s2 = float(np.sum(r**2) / max(n - p, 1))
     J = res.jac.tocsr() if sparse.issparse(res.jac) else np.asarray(res.jac)
     cov = covariance(J, s2)
-    return FitResult(res.x, np.sqrt(np.diag(cov)), cov, r, n - p, tuple(names), None,
-                     bool(res.success), str(res.message), J, int(res.status))
+    return FitResult(
+        res.x,
+        np.sqrt(np.diag(cov)),
+        cov,
+        r,
+        n - p,
+        tuple(names),
+        None,
+        bool(res.success),
+        str(res.message),
+        J,
+        int(res.status),
+    )

@@ -35,16 +35,16 @@ Simulator = Callable[..., tuple[np.ndarray, np.ndarray]]
 class OEFit:
     """A fitted output-error problem: the physical parameters and the simulation at them."""
 
-    result: FitResult            # physical parameters (names, x, std, cov, corr)
-    w0: np.ndarray               # every shot's initial speed
-    theta: np.ndarray            # simulated positions, packed
-    speed: np.ndarray            # simulated speeds, packed
+    result: FitResult  # physical parameters (names, x, std, cov, corr)
+    w0: np.ndarray  # every shot's initial speed
+    theta: np.ndarray  # simulated positions, packed
+    speed: np.ndarray  # simulated speeds, packed
     packed: Packed
-    nfev: int = 0                # simulations the solver needed
+    nfev: int = 0  # simulations the solver needed
     s0: np.ndarray | None = None  # every shot's start in the slack (backlash), else None
     full: FitResult | None = None  # every unknown (parameters, then initial states), with the Jacobian
-    bounds: tuple[np.ndarray, np.ndarray] | None = None   # of every unknown
-    eiv: bool = False            # result's std counts the errors in variables (steerid.load.levels), not white only
+    bounds: tuple[np.ndarray, np.ndarray] | None = None  # of every unknown
+    eiv: bool = False  # result's std counts the errors in variables (steerid.load.levels), not white only
 
     def without(self, shots_out, clip: bool = False) -> np.ndarray | None:
         """The physical parameters refitted without ``shots_out`` (shots of ``packed``), by one
@@ -94,9 +94,15 @@ def normal_equations(jac, resid: np.ndarray, rows: np.ndarray | None) -> tuple[n
     return (N.toarray() if sparse.issparse(N) else np.asarray(N)), np.asarray(jac.T @ resid).ravel()
 
 
-def gauss_newton_step(N: np.ndarray, g: np.ndarray, z: np.ndarray, bounds: tuple[np.ndarray, np.ndarray] | None,
-                      scale: np.ndarray | None = None, n_dense: int | None = None,
-                      clip: bool = False) -> np.ndarray | None:
+def gauss_newton_step(
+    N: np.ndarray,
+    g: np.ndarray,
+    z: np.ndarray,
+    bounds: tuple[np.ndarray, np.ndarray] | None,
+    scale: np.ndarray | None = None,
+    n_dense: int | None = None,
+    clip: bool = False,
+) -> np.ndarray | None:
     """The Gauss-Newton step from ``z`` of the least-squares problem with normal equations N = J'J, g = J'r:
     unknowns the rows do not depend on, and unknowns at a bound, do not move. None when the step leaves the
     bounds or the problem does not determine it (the normal matrix, scaled to a unit diagonal, has an eigenvalue
@@ -160,7 +166,7 @@ def _sparsity(packed: Packed, n_phys: int, n_slack: int = 0):
     rows = np.flatnonzero(packed.fitted)
     shot_of_row = np.searchsorted(packed.o_out, rows, side="right") - 1
     n_shots = len(packed.shots)
-    head = np.arange(n_shots)                 # the first shot of each chain of continued windows
+    head = np.arange(n_shots)  # the first shot of each chain of continued windows
     for i in range(1, n_shots):
         if packed.chain[i] == 1:
             head[i] = head[i - 1]
@@ -168,10 +174,11 @@ def _sparsity(packed: Packed, n_phys: int, n_slack: int = 0):
     col_of_shot[packed.free] = np.arange(packed.n_free)
     cols = col_of_shot[head[shot_of_row]]
     keep = cols >= 0
-    parts = [csr_matrix(np.ones((rows.size, n_phys))),
-             csr_matrix((np.ones(int(keep.sum())), (np.flatnonzero(keep), cols[keep])),
-                        shape=(rows.size, packed.n_free))]
-    if n_slack:                               # a fresh shot's start in the slack moves every shot that runs on
+    parts = [
+        csr_matrix(np.ones((rows.size, n_phys))),
+        csr_matrix((np.ones(int(keep.sum())), (np.flatnonzero(keep), cols[keep])), shape=(rows.size, packed.n_free)),
+    ]
+    if n_slack:  # a fresh shot's start in the slack moves every shot that runs on
         fresh = np.arange(n_shots)
         for i in range(1, n_shots):
             if packed.chain[i] != 0:
@@ -186,17 +193,25 @@ def _sparsity(packed: Packed, n_phys: int, n_slack: int = 0):
 def _split(z: np.ndarray, n_phys: int, packed: Packed, slack: np.ndarray):
     """(physical parameters, every shot's w0, every shot's s0 or None) of an unknown vector."""
     nf = packed.n_free
-    w0 = packed.w0_with(z[n_phys:n_phys + nf])
+    w0 = packed.w0_with(z[n_phys : n_phys + nf])
     if not slack.size:
         return z[:n_phys], w0, None
     s0 = np.zeros(len(packed.shots))
-    s0[slack] = z[n_phys + nf:]
+    s0[slack] = z[n_phys + nf :]
     return z[:n_phys], w0, s0
 
 
-def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[float], ub: Sequence[float],
-           names: Sequence[str], max_nfev: int | None = None, diff_step: float | None = None,
-           ftol: float | None = None) -> OEFit:
+def fit_oe(
+    sim: Simulator,
+    packed: Packed,
+    x0: Sequence[float],
+    lb: Sequence[float],
+    ub: Sequence[float],
+    names: Sequence[str],
+    max_nfev: int | None = None,
+    diff_step: float | None = None,
+    ftol: float | None = None,
+) -> OEFit:
     """Fit the physical parameters (and free initial states) to the packed positions.
 
     ``max_nfev`` caps the solver's function evaluations (scipy's default: 100 per unknown);
@@ -209,7 +224,7 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     slack = _slack_shots(sim, packed)
     nf, ns = packed.n_free, slack.size
     y = packed.y[packed.fitted]
-    calls = itertools.count()        # (thread-safe: the Jacobian's columns run on several threads)
+    calls = itertools.count()  # (thread-safe: the Jacobian's columns run on several threads)
 
     def resid(z):
         next(calls)
@@ -220,8 +235,9 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     z0 = np.concatenate([np.asarray(x0, float), packed.w0[packed.free], np.zeros(ns)])
     lo = np.concatenate([np.asarray(lb, float), np.full(nf, -np.inf), np.full(ns, -1.0)])
     hi = np.concatenate([np.asarray(ub, float), np.full(nf, np.inf), np.full(ns, 1.0)])
-    opts = {"jac_sparsity": _sparsity(packed, n_phys, ns), "dense_max": SHOTS_DENSE_MAX} if nf + ns else \
-        {"method": "trf"}
+    opts = (
+        {"jac_sparsity": _sparsity(packed, n_phys, ns), "dense_max": SHOTS_DENSE_MAX} if nf + ns else {"method": "trf"}
+    )
     if max_nfev is not None:
         opts["max_nfev"] = max_nfev
     if diff_step is not None:
@@ -232,18 +248,30 @@ def fit_oe(sim: Simulator, packed: Packed, x0: Sequence[float], lb: Sequence[flo
     labels = tuple(names) + tuple(f"w0[{i}]" for i in packed.free) + tuple(f"s0[{i}]" for i in slack)
     full = fit(resid, z0, labels, (lo, hi), **opts)
     sub = slice(0, n_phys)
-    res = FitResult(full.x[sub], full.std[sub], full.cov[sub, sub], full.residuals, full.dof, tuple(names),
-                    None, full.success, full.message, status=full.status)
+    res = FitResult(
+        full.x[sub],
+        full.std[sub],
+        full.cov[sub, sub],
+        full.residuals,
+        full.dof,
+        tuple(names),
+        None,
+        full.success,
+        full.message,
+        status=full.status,
+    )
     _, w0, s0 = _split(full.x, n_phys, packed, slack)
     th, om = sim(res.x, packed, w0, s0)
     if not np.all(np.isfinite(th[packed.fitted])):
-        raise NoAnswerError(f"the model cannot be simulated at the parameters the fit ended at "
-                            f"({', '.join(f'{k} {v:.4g}' for k, v in zip(names, res.x))}): its positions are not "
-                            f"finite (a vanishing inertia or a degenerate stiffness)")
+        raise NoAnswerError(
+            f"the model cannot be simulated at the parameters the fit ended at "
+            f"({', '.join(f'{k} {v:.4g}' for k, v in zip(names, res.x))}): its positions are not "
+            f"finite (a vanishing inertia or a degenerate stiffness)"
+        )
     return OEFit(res, w0, th, om, packed, next(calls), s0, full, (lo, hi))
 
 
-PENALTY = 1e3           # a sample the model cannot simulate counts as this many times the data's span
+PENALTY = 1e3  # a sample the model cannot simulate counts as this many times the data's span
 
 
 def finite_residual(r: np.ndarray, y: np.ndarray) -> np.ndarray:
@@ -251,7 +279,7 @@ def finite_residual(r: np.ndarray, y: np.ndarray) -> np.ndarray:
     vanishing inertia, a stiffness at a degenerate bound), and every one beyond PENALTY times the data's
     span, replaced by that much, so the solver turns away from it instead of stopping."""
     cap = PENALTY * (float(np.ptp(y)) + 1e-12)
-    bad = ~(np.abs(r) <= cap)       # (and a finite value beyond it: its square would overflow the cost)
+    bad = ~(np.abs(r) <= cap)  # (and a finite value beyond it: its square would overflow the cost)
     if bad.any():
         r = np.where(bad, np.where(r < 0, -cap, cap), r)
     return r
@@ -269,12 +297,15 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray, tol: float = 1e-8):
         y = packed.y[packed.fitted]
 
         def resid(z):
-            return finite_residual(sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])[0]
-                                   [packed.fitted] - y, y)
+            return finite_residual(
+                sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])[0][packed.fitted] - y, y
+            )
 
         z0 = np.concatenate([packed.w0[packed.free], np.zeros(ns)])
-        bounds = (np.concatenate([np.full(nf, -np.inf), np.full(ns, -1.0)]),
-                  np.concatenate([np.full(nf, np.inf), np.full(ns, 1.0)]))
+        bounds = (
+            np.concatenate([np.full(nf, -np.inf), np.full(ns, -1.0)]),
+            np.concatenate([np.full(nf, np.inf), np.full(ns, 1.0)]),
+        )
         # (scipy's sparse trust-region step fails for a single unknown: dense then)
         fun, opts = resid, {"workers": columns()}
         if nf + ns > 1:

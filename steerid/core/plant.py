@@ -16,22 +16,31 @@ import numpy as np
 
 from .. import effects
 from ..models.ext_kernel import simulate_ext, simulate_ext_packed
-from ..models.layout import (X_A, X_BL, X_BM, X_C, X_H, X_JL, X_JM, X_TCM, X_TCN, X_TCP, X_TLIM, ext_array,
-                             kernel_array)
+from ..models.layout import X_A, X_BL, X_BM, X_C, X_H, X_JL, X_JM, X_TCM, X_TCN, X_TCP, X_TLIM, ext_array, kernel_array
 from ..models.params import Extension, LoadParams, Model
 from .shots import Packed
 
 LOAD = "load"
-BASE_STEP_S = 1e-3        # sub-step when an effect needs the fine-step path (the rigid base is exact anyway)
+BASE_STEP_S = 1e-3  # sub-step when an effect needs the fine-step path (the rigid base is exact anyway)
 
 
 def context(model: Model, effort: bool, **data: float) -> effects.Context:
     """The effect context of ``model`` (data scales from ``data``: u_max, w_max, pos_min, pos_max, dt)."""
     J, b, Tc = model.shaft() if (model.motor or model.load) else (0.0, 0.0, 0.0)
     m = model.motor
-    return effects.Context(effort=effort, linear=model.axis == "linear", R=m.R if m else None,
-                           kt=m.kt if m else None, Jm=m.Jm if m else 0.0, Tcm=m.Tcf if m else 0.0,
-                           J=J, b=b, Tc=Tc, gear_ratio=float(model.gear_ratio or 1.0), **data)
+    return effects.Context(
+        effort=effort,
+        linear=model.axis == "linear",
+        R=m.R if m else None,
+        kt=m.kt if m else None,
+        Jm=m.Jm if m else 0.0,
+        Tcm=m.Tcf if m else 0.0,
+        J=J,
+        b=b,
+        Tc=Tc,
+        gear_ratio=float(model.gear_ratio or 1.0),
+        **data,
+    )
 
 
 def ext_params(model: Model, effort: bool, ctx: effects.Context | None = None) -> tuple[np.ndarray, float]:
@@ -63,17 +72,33 @@ def ext_params(model: Model, effort: bool, ctx: effects.Context | None = None) -
     return E, delay
 
 
-def simulate_model(model: Model, effort: bool, seg_t: np.ndarray, seg_u: np.ndarray, t_out: np.ndarray,
-                   theta0: float = 0.0, w0: float = 0.0, s0: float = 0.0,
-                   session_s: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def simulate_model(
+    model: Model,
+    effort: bool,
+    seg_t: np.ndarray,
+    seg_u: np.ndarray,
+    t_out: np.ndarray,
+    theta0: float = 0.0,
+    w0: float = 0.0,
+    s0: float = 0.0,
+    session_s: float = 0.0,
+) -> tuple[np.ndarray, np.ndarray]:
     """Motor-shaft position and speed of ``model`` at ``t_out``; input seg_u[j] from seg_t[j]; ``s0``: with
     backlash, where in the slack it starts (the motor's lead over the steering in half-gaps, -1 to 1);
     ``session_s``: the session time of time 0 (s since the set's first experiment: a drifting friction's clock)."""
     E, delay = ext_params(model, effort)
     # (writeable contiguous arrays and every argument given: the one signature make install compiles; a
     # recording's arrays are read-only, and numba compiles read-only arrays anew)
-    return simulate_ext(np.asarray(seg_t, float) + delay, kernel_array(seg_u), kernel_array(t_out), float(theta0),
-                        float(w0), E, float(s0), float(session_s))
+    return simulate_ext(
+        np.asarray(seg_t, float) + delay,
+        kernel_array(seg_u),
+        kernel_array(t_out),
+        float(theta0),
+        float(w0),
+        E,
+        float(s0),
+        float(session_s),
+    )
 
 
 class FreeParameters:
@@ -99,10 +124,10 @@ class FreeParameters:
                 load[name] = float(v)
             else:
                 ext.setdefault(owner, {})[name] = float(v)
-        order = [e.name for e in self.base.extensions] + [o for o in ext if o not in
-                                                          {e.name for e in self.base.extensions}]
-        return replace(self.base, load=LoadParams(**load),
-                       extensions=tuple(Extension(n, ext[n]) for n in order))
+        order = [e.name for e in self.base.extensions] + [
+            o for o in ext if o not in {e.name for e in self.base.extensions}
+        ]
+        return replace(self.base, load=LoadParams(**load), extensions=tuple(Extension(n, ext[n]) for n in order))
 
     def x_of(self, model: Model) -> np.ndarray:
         """The free parameters' values in ``model``."""
@@ -117,15 +142,27 @@ class FreeParameters:
     def __call__(self, x, packed: Packed, w0: np.ndarray, s0: np.ndarray | None = None):
         E, delay = ext_params(self.model(x), self.effort, self.ctx)
         s0 = np.zeros(len(packed.shots)) if s0 is None else np.asarray(s0, float)
-        return simulate_ext_packed(packed.t_out, packed.o_out, packed.t_in, packed.u_in, packed.o_in,
-                                   packed.theta0, w0, E, delay, s0, packed.chain,
-                                   packed.session_s)
+        return simulate_ext_packed(
+            packed.t_out,
+            packed.o_out,
+            packed.t_in,
+            packed.u_in,
+            packed.o_in,
+            packed.theta0,
+            w0,
+            E,
+            delay,
+            s0,
+            packed.chain,
+            packed.session_s,
+        )
 
     def free_run(self, x, d) -> tuple[np.ndarray, np.ndarray]:
         """The model at ``x`` simulated on experiment ``d`` (an ExpData) from its start at its logged position,
         at rest or at its measured initial speed, never restarted: (position, speed)."""
-        return simulate_model(self.model(x), self.effort, d.t, d.u, d.t, float(d.y[0]), float(d.st.speed[0]),
-                              session_s=d.session_s)
+        return simulate_model(
+            self.model(x), self.effort, d.t, d.u, d.t, float(d.y[0]), float(d.st.speed[0]), session_s=d.session_s
+        )
 
     def tau(self, x) -> float:
         """The mechanical time constant (s) of the model at ``x``: inertia over viscous plus back-EMF damping."""

@@ -19,29 +19,45 @@ class KindSpec:
     columns: tuple[str, ...]
     keys: tuple[str, ...] = ()
     optional: tuple[str, ...] = ()
-    rig: tuple[str, ...] = ()          # rig facts the kind needs
-    group: str = "motor"               # motor | loaded | bench
+    rig: tuple[str, ...] = ()  # rig facts the kind needs
+    group: str = "motor"  # motor | loaded | bench
 
 
-KINDS: dict[str, KindSpec] = {k.name: k for k in (
-    KindSpec("speed-vs-voltage", ("voltage", "speed")),
-    KindSpec("generator", ("time", "position", "voltage")),
-    KindSpec("torque-arm", ("mass", "current"), keys=("arm_length_m",)),
-    KindSpec("breakaway", ("time", "current", "position")),
-    KindSpec("motor-step", ("time", "voltage", "position")),
-    KindSpec("open-loop-step", ("time", "voltage", "position"), group="loaded"),
-    KindSpec("loaded-breakaway", ("time", "voltage", "position"), rig=("motor_resistance_ohm",),
-             group="loaded"),
-    KindSpec("closed-loop", ("time", "reference", "position", "voltage"), keys=("controller",),
-             rig=("voltage_limit_V",), group="loaded"),
-    # torque or force: checked by the reader against the rig's axis
-    KindSpec("effort-log", ("time", "position"), optional=("reference",), group="loaded"),
-    KindSpec("ratio-sweep", ("time", "steering_angle", "rack_position"), group="bench"),
-    KindSpec("guidance-sweep", ("time", "steering_angle", "rack_position", "force_ref", "force_meas"),
-             keys=("virtual_stiffness_N_per_mm", "compensation"), group="bench"),
-    KindSpec("feedback-sweep", ("time", "force_ref", "force_meas"), keys=("amplitude_N", "offset_N"),
-             optional=("torsion_torque",), group="bench"),
-)}
+KINDS: dict[str, KindSpec] = {
+    k.name: k
+    for k in (
+        KindSpec("speed-vs-voltage", ("voltage", "speed")),
+        KindSpec("generator", ("time", "position", "voltage")),
+        KindSpec("torque-arm", ("mass", "current"), keys=("arm_length_m",)),
+        KindSpec("breakaway", ("time", "current", "position")),
+        KindSpec("motor-step", ("time", "voltage", "position")),
+        KindSpec("open-loop-step", ("time", "voltage", "position"), group="loaded"),
+        KindSpec("loaded-breakaway", ("time", "voltage", "position"), rig=("motor_resistance_ohm",), group="loaded"),
+        KindSpec(
+            "closed-loop",
+            ("time", "reference", "position", "voltage"),
+            keys=("controller",),
+            rig=("voltage_limit_V",),
+            group="loaded",
+        ),
+        # torque or force: checked by the reader against the rig's axis
+        KindSpec("effort-log", ("time", "position"), optional=("reference",), group="loaded"),
+        KindSpec("ratio-sweep", ("time", "steering_angle", "rack_position"), group="bench"),
+        KindSpec(
+            "guidance-sweep",
+            ("time", "steering_angle", "rack_position", "force_ref", "force_meas"),
+            keys=("virtual_stiffness_N_per_mm", "compensation"),
+            group="bench",
+        ),
+        KindSpec(
+            "feedback-sweep",
+            ("time", "force_ref", "force_meas"),
+            keys=("amplitude_N", "offset_N"),
+            optional=("torsion_torque",),
+            group="bench",
+        ),
+    )
+}
 
 
 @dataclass(frozen=True)
@@ -52,7 +68,7 @@ class Rig:
     encoder_counts_per_rev: float | None = None
     motor_resistance_ohm: float | None = None
     voltage_limit_V: float | None = None
-    effort_limit: float | None = None      # the largest torque (N m) or force (N) the actuator can apply
+    effort_limit: float | None = None  # the largest torque (N m) or force (N) the actuator can apply
     axis: str = "rotary"
     extra: Mapping[str, Any] = field(default_factory=dict)
 
@@ -73,8 +89,8 @@ class Rig:
 class Profile:
     """Trapezoidal move profile a controller applies to each new target."""
 
-    max_speed: float        # rad/s (m/s on a linear axis)
-    max_accel: float        # rad/s^2
+    max_speed: float  # rad/s (m/s on a linear axis)
+    max_accel: float  # rad/s^2
 
 
 @dataclass(frozen=True)
@@ -86,8 +102,8 @@ class Controller:
     kd: float
     rate_hz: float
     profile: Profile | None = None
-    derivative: str = "error"            # error | measurement
-    anti_windup: str = "conditional"     # conditional | none
+    derivative: str = "error"  # error | measurement
+    anti_windup: str = "conditional"  # conditional | none
 
 
 @dataclass(frozen=True, eq=False)
@@ -100,7 +116,7 @@ class Recording:
     data: Mapping[str, np.ndarray]
     keys: Mapping[str, Any] = field(default_factory=dict)
     controller: Controller | None = None
-    columns: Mapping[str, str] = field(default_factory=dict)   # quantity -> original header
+    columns: Mapping[str, str] = field(default_factory=dict)  # quantity -> original header
 
     def __getitem__(self, quantity: str) -> np.ndarray:
         return self.data[quantity]
@@ -138,6 +154,7 @@ def started_at_s(value: Any) -> float:
     5.0
     """
     import datetime as dt
+
     if isinstance(value, dt.datetime):
         stamp = value
     elif isinstance(value, dt.date):
@@ -162,22 +179,27 @@ class RecordingSet:
     manifest: Path
     rig: Rig
     recordings: tuple[Recording, ...]
-    warnings: tuple[str, ...] = ()      # what the reader noticed (unknown keys, with the nearest known one)
+    warnings: tuple[str, ...] = ()  # what the reader noticed (unknown keys, with the nearest known one)
 
     def __repr__(self) -> str:
         kinds = sorted(self.kinds())
         counts = ", ".join(f"{k} {len(self.of_kind(k))}" for k in kinds)
-        return (f"<RecordingSet '{self.name}': {len(self.recordings)} experiments ({counts}); "
-                f"{self.manifest}>")
+        return f"<RecordingSet '{self.name}': {len(self.recordings)} experiments ({counts}); {self.manifest}>"
 
     def _repr_html_(self) -> str:
         """The experiments as a table (a notebook's view of a set)."""
         import html
-        rows = "".join(f"<tr><td>{html.escape(r.id)}</td><td>{html.escape(r.kind)}</td><td>{html.escape(r._span())}"
-                       f"</td><td>{html.escape(', '.join(r.data))}</td></tr>" for r in self.recordings)
-        return (f"<div><b>{html.escape(self.name)}</b>: {len(self.recordings)} experiments "
-                f"({html.escape(str(self.manifest))})<table><tr><th>id</th><th>kind</th><th>samples</th>"
-                f"<th>quantities (SI)</th></tr>{rows}</table></div>")
+
+        rows = "".join(
+            f"<tr><td>{html.escape(r.id)}</td><td>{html.escape(r.kind)}</td><td>{html.escape(r._span())}"
+            f"</td><td>{html.escape(', '.join(r.data))}</td></tr>"
+            for r in self.recordings
+        )
+        return (
+            f"<div><b>{html.escape(self.name)}</b>: {len(self.recordings)} experiments "
+            f"({html.escape(str(self.manifest))})<table><tr><th>id</th><th>kind</th><th>samples</th>"
+            f"<th>quantities (SI)</th></tr>{rows}</table></div>"
+        )
 
     def session_times(self) -> dict[str, float]:
         """Each experiment's session time (s since the set's first experiment began) by id: from ``started_at``

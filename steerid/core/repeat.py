@@ -57,10 +57,14 @@ class Repeatability:
 
     def as_dict(self) -> dict:
         """The repeatability floor as diagnosis.yaml writes it."""
-        return {"value": self.floor, "groups": [list(g) for g in self.groups], "samples": self.samples,
-                "signal": self.signal,
-                "measure": f"held-out {self.signal} RMS of each replicate against the mean of its group's others, "
-                           "over the diagnosis' shots"}
+        return {
+            "value": self.floor,
+            "groups": [list(g) for g in self.groups],
+            "samples": self.samples,
+            "signal": self.signal,
+            "measure": f"held-out {self.signal} RMS of each replicate against the mean of its group's others, "
+            "over the diagnosis' shots",
+        }
 
 
 def same_input(a: np.ndarray, b: np.ndarray, noise_a: float | None = None, noise_b: float | None = None) -> bool:
@@ -106,9 +110,12 @@ def groups(data: tuple[ExpData, ...]) -> list[list[ExpData]]:
     for d in data:
         for g in out:
             r = g[0]
-            if (r.kind == d.kind and len(r.t) == len(d.t) and np.allclose(r.t - r.t[0], d.t - d.t[0],
-                                                                          atol=1e-6 * float(r.t[-1] - r.t[0]))
-                    and same_input(r.u, d.u, noise_of(r), noise_of(d))):
+            if (
+                r.kind == d.kind
+                and len(r.t) == len(d.t)
+                and np.allclose(r.t - r.t[0], d.t - d.t[0], atol=1e-6 * float(r.t[-1] - r.t[0]))
+                and same_input(r.u, d.u, noise_of(r), noise_of(d))
+            ):
                 g.append(d)
                 break
         else:
@@ -116,8 +123,13 @@ def groups(data: tuple[ExpData, ...]) -> list[list[ExpData]]:
     return [g for g in out if len(g) >= 2]
 
 
-def repeatability(data: tuple[ExpData, ...], shots: list[Shot], signal: str = "position",
-                  reps: list[list[ExpData]] | None = None, tau: float = 0.0) -> Repeatability:
+def repeatability(
+    data: tuple[ExpData, ...],
+    shots: list[Shot],
+    signal: str = "position",
+    reps: list[list[ExpData]] | None = None,
+    tau: float = 0.0,
+) -> Repeatability:
     """The repeatability floor of ``data`` over ``shots`` (:func:`steerid.core.load_data.make_shots` of it) on
     ``signal``; ``reps``: the replicate groups where they are known already (:func:`groups`). On speed, a held-out
     stretch starts at the replicate's own speed and relaxes, with the model's time constant ``tau``, toward what
@@ -136,13 +148,13 @@ def repeatability(data: tuple[ExpData, ...], shots: list[Shot], signal: str = "p
         for s in own:
             a, m = s.start, len(s.t)
             if not s.link or s.start == 0:
-                anchor = a                # a stretch starts: its speed is fitted, the chained windows run on
+                anchor = a  # a stretch starts: its speed is fitted, the chained windows run on
             if signal == "speed":
-                w = np.array([d.st.speed[a:a + m] for d in g])
+                w = np.array([d.st.speed[a : a + m] for d in g])
                 w0 = np.array([d.st.speed[anchor] for d in g])
-                decay = np.exp(-(g[0].t[a:a + m] - g[0].t[anchor]) / tau) if tau > 0 else np.zeros(m)
+                decay = np.exp(-(g[0].t[a : a + m] - g[0].t[anchor]) / tau) if tau > 0 else np.zeros(m)
             else:
-                disp = np.array([d.y[a:a + m] - d.y[a] for d in g])[:, 1:]
+                disp = np.array([d.y[a : a + m] - d.y[a] for d in g])[:, 1:]
             k = len(g)
             total = disp.sum(axis=0) if signal != "speed" else None
             for i in range(k):

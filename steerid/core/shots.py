@@ -19,23 +19,23 @@ from dataclasses import dataclass
 
 import numpy as np
 
-LEAD_S = 0.25          # input kept before a window's start, for a model with a dead time
+LEAD_S = 0.25  # input kept before a window's start, for a model with a dead time
 
 
 @dataclass(frozen=True, eq=False)
 class Shot:
     """One stretch of one experiment, simulated from (``y[0]``, ``w0``)."""
 
-    exp: str                 # experiment id
-    start: int               # index of t[0] in the experiment's (uniform) samples
-    t: np.ndarray            # output times; t[0] is the start state
-    y: np.ndarray            # measured position at t (centred in the encoder count)
-    t_in: np.ndarray         # input breakpoints, from up to LEAD_S before t[0]
-    u_in: np.ndarray         # input held from t_in[j]
-    w0: float                # initial speed: fixed, or the start value when free
-    free: bool               # the initial speed is unknown (not at rest): fitted, or the previous window's end
-    link: bool = True        # it may continue the previous window's speed (False: a chained stretch starts)
-    session_s: float = 0.0   # the session time of its experiment's time 0 (s since the set's first experiment)
+    exp: str  # experiment id
+    start: int  # index of t[0] in the experiment's (uniform) samples
+    t: np.ndarray  # output times; t[0] is the start state
+    y: np.ndarray  # measured position at t (centred in the encoder count)
+    t_in: np.ndarray  # input breakpoints, from up to LEAD_S before t[0]
+    u_in: np.ndarray  # input held from t_in[j]
+    w0: float  # initial speed: fixed, or the start value when free
+    free: bool  # the initial speed is unknown (not at rest): fitted, or the previous window's end
+    link: bool = True  # it may continue the previous window's speed (False: a chained stretch starts)
+    session_s: float = 0.0  # the session time of its experiment's time 0 (s since the set's first experiment)
 
 
 @dataclass(frozen=True, eq=False)
@@ -50,12 +50,12 @@ class Packed:
     o_in: np.ndarray
     theta0: np.ndarray
     w0: np.ndarray
-    free: np.ndarray         # shot indices whose w0 is fitted
-    y: np.ndarray            # measured positions, packed like t_out
-    fitted: np.ndarray       # mask of the packed samples that enter a residual (not start states)
-    chain: np.ndarray        # per shot: 1 it continues the previous packed shot's state; 2 the same with its own
-                             # (fitted) speed; 0 it starts afresh
-    session_s: np.ndarray    # per shot: the session time of its experiment's time 0 (Shot.session_s)
+    free: np.ndarray  # shot indices whose w0 is fitted
+    y: np.ndarray  # measured positions, packed like t_out
+    fitted: np.ndarray  # mask of the packed samples that enter a residual (not start states)
+    chain: np.ndarray  # per shot: 1 it continues the previous packed shot's state; 2 the same with its own
+    # (fitted) speed; 0 it starts afresh
+    session_s: np.ndarray  # per shot: the session time of its experiment's time 0 (Shot.session_s)
 
     @property
     def n_free(self) -> int:
@@ -85,14 +85,25 @@ def pack(shots: list[Shot] | tuple[Shot, ...]) -> Packed:
     fitted[o_out[:-1]] = False
     # a window continues the previous packed shot when that is the window before it in the same log: all of
     # its state (1), or all but the speed, which a new stretch fits (2)
-    chain = np.array([0 if not (i > 0 and s.free and follows(shots[i - 1], s)) else 1 if s.link else 2
-                      for i, s in enumerate(shots)], np.int64)
-    return Packed(shots, np.concatenate([s.t for s in shots]), o_out,
-                  np.concatenate([s.t_in for s in shots]), np.concatenate([s.u_in for s in shots]), o_in,
-                  np.array([s.y[0] for s in shots]), np.array([s.w0 for s in shots], float),
-                  np.array([i for i, s in enumerate(shots) if s.free and chain[i] != 1], np.int64),
-                  np.concatenate([s.y for s in shots]), fitted, chain,
-                  np.array([s.session_s for s in shots], float))
+    chain = np.array(
+        [0 if not (i > 0 and s.free and follows(shots[i - 1], s)) else 1 if s.link else 2 for i, s in enumerate(shots)],
+        np.int64,
+    )
+    return Packed(
+        shots,
+        np.concatenate([s.t for s in shots]),
+        o_out,
+        np.concatenate([s.t_in for s in shots]),
+        np.concatenate([s.u_in for s in shots]),
+        o_in,
+        np.array([s.y[0] for s in shots]),
+        np.array([s.w0 for s in shots], float),
+        np.array([i for i, s in enumerate(shots) if s.free and chain[i] != 1], np.int64),
+        np.concatenate([s.y for s in shots]),
+        fitted,
+        chain,
+        np.array([s.session_s for s in shots], float),
+    )
 
 
 def follows(a: Shot, b: Shot) -> bool:
@@ -100,14 +111,23 @@ def follows(a: Shot, b: Shot) -> bool:
     return a.exp == b.exp and a.start + len(a.t) - 1 == b.start
 
 
-def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray, window: float | None,
-        at_rest: float, per_stretch: int | None = None, session_s: float = 0.0) -> list[Shot]:
+def cut(
+    exp: str,
+    t: np.ndarray,
+    y: np.ndarray,
+    u: np.ndarray,
+    speed: np.ndarray,
+    window: float | None,
+    at_rest: float,
+    per_stretch: int | None = None,
+    session_s: float = 0.0,
+) -> list[Shot]:
     """Shots of one experiment on a uniform grid.
 
     ``window`` None: one shot; otherwise windows of about ``window`` seconds, whose states run on
     from one window to the next over stretches of ``per_stretch`` windows (then a window's initial
-    speed is fitted again; None: the whole log is one stretch). ``speed`` is a smoothed speed estimate (start values); a shot
-    starting with ``|speed| <= at_rest`` and no count change over its first samples starts at
+    speed is fitted again; None: the whole log is one stretch). ``speed`` is a smoothed speed estimate (start values);
+    a shot starting with ``|speed| <= at_rest`` and no count change over its first samples starts at
     rest with its speed fixed at zero. ``session_s``: the session time of the experiment's time 0.
     """
     n = len(t)
@@ -120,13 +140,25 @@ def cut(exp: str, t: np.ndarray, y: np.ndarray, u: np.ndarray, speed: np.ndarray
         e = min(s + step + 1, n)
         if e - s < 3:
             break
-        if n - e < max(step // 3, 2):         # fold a short tail into the last window
+        if n - e < max(step // 3, 2):  # fold a short tail into the last window
             e = n
-        probe = y[s:min(s + max(5, int(round(0.05 / dt))), e)]
+        probe = y[s : min(s + max(5, int(round(0.05 / dt))), e)]
         rest = abs(speed[s]) <= at_rest and np.ptp(probe) == 0.0
         a = max(s - lead, 0)
-        shots.append(Shot(exp, s, t[s:e], y[s:e], t[a:e], u[a:e], 0.0 if rest else float(speed[s]), not rest,
-                          k % per_chain != 0, float(session_s)))
+        shots.append(
+            Shot(
+                exp,
+                s,
+                t[s:e],
+                y[s:e],
+                t[a:e],
+                u[a:e],
+                0.0 if rest else float(speed[s]),
+                not rest,
+                k % per_chain != 0,
+                float(session_s),
+            )
+        )
         if e == n:
             break
     return shots

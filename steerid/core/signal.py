@@ -22,20 +22,20 @@ def savgol(y: np.ndarray, window: int, order: int, deriv: int = 0, delta: float 
         raise ValueError(f"window must be odd, above order {order} and at most {n}, not {window}")
     half = window // 2
     x = np.arange(-half, half + 1, dtype=float)
-    V = np.vander(x, order + 1, increasing=True)           # columns x^0 .. x^order
-    pinv = np.linalg.pinv(V)                                # coefficients c = pinv @ y_window
+    V = np.vander(x, order + 1, increasing=True)  # columns x^0 .. x^order
+    pinv = np.linalg.pinv(V)  # coefficients c = pinv @ y_window
     coef = pinv[deriv] * math.factorial(deriv) / delta**deriv
     out = np.convolve(y, coef[::-1], mode="same") if n >= window else np.empty(n)
     # edges: derivative of the fitted polynomial of the first / last window, at each edge point
     powers = np.arange(order + 1)
-    for sl, xs in ((slice(0, window), x[:half]), (slice(n - window, n), x[half + 1:])):
+    for sl, xs in ((slice(0, window), x[:half]), (slice(n - window, n), x[half + 1 :])):
         c = pinv @ y[sl]
         dc = c[deriv:] * np.array([math.factorial(k) / math.factorial(k - deriv) for k in powers[deriv:]])
         vals = np.vander(xs, order + 1 - deriv, increasing=True) @ dc / delta**deriv
         if sl.start == 0:
             out[:half] = vals
         else:
-            out[n - half:] = vals
+            out[n - half :] = vals
     return out
 
 

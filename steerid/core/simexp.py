@@ -35,13 +35,14 @@ class SimSet:
     experiments : tuple[SimExperiment, ...]
         The experiments with their columns and keys.
     """
+
     name: str
     rig: dict[str, Any]
     experiments: tuple[SimExperiment, ...]
 
 
-MAX_PLAN_VALUE = 1e9        # no plan key (durations, rates, voltages, masses in SI) is larger in any rig
-MAX_PLAN_COUNT = 10_000     # items of a list, trials of a step
+MAX_PLAN_VALUE = 1e9  # no plan key (durations, rates, voltages, masses in SI) is larger in any rig
+MAX_PLAN_COUNT = 10_000  # items of a list, trials of a step
 
 
 def get_key(exp: dict, key: str, where: str, default: Any = None, kind: type = float) -> Any:
@@ -68,18 +69,29 @@ def get_key(exp: dict, key: str, where: str, default: Any = None, kind: type = f
             raise TypeError
         return out
     except (TypeError, ValueError, OverflowError):
-        raise InputError(f"{where}: key '{key}': {what} expected (at most {MAX_PLAN_VALUE:g} in magnitude), "
-                         f"not {v!r}") from None
+        raise InputError(
+            f"{where}: key '{key}': {what} expected (at most {MAX_PLAN_VALUE:g} in magnitude), not {v!r}"
+        ) from None
 
 
-def number_pairs(v: Any, at: str, pair: str, limit: float = MAX_PLAN_VALUE, max_items: int = MAX_PLAN_COUNT
-                 ) -> list[tuple[float, float]]:
+def number_pairs(
+    v: Any, at: str, pair: str, limit: float = MAX_PLAN_VALUE, max_items: int = MAX_PLAN_COUNT
+) -> list[tuple[float, float]]:
     """A non-empty list (of at most ``max_items``) of ``[a, b]`` pairs of finite numbers of at most
     ``limit`` in magnitude, as floats; else an error ``{at}: a list of {pair} pairs expected``."""
-    ok = isinstance(v, list) and 0 < len(v) <= max_items and all(
-        isinstance(p, list) and len(p) == 2 and all(isinstance(x, (int, float)) and not isinstance(x, bool)
-                                                    and math.isfinite(x) and abs(x) <= limit for x in p)
-        for p in v)
+    ok = (
+        isinstance(v, list)
+        and 0 < len(v) <= max_items
+        and all(
+            isinstance(p, list)
+            and len(p) == 2
+            and all(
+                isinstance(x, (int, float)) and not isinstance(x, bool) and math.isfinite(x) and abs(x) <= limit
+                for x in p
+            )
+            for p in v
+        )
+    )
     if not ok:
         raise InputError(f"{at}: a list of {pair} pairs expected (finite, at most {limit:g}), not {v!r}")
     return [(float(a), float(b)) for a, b in v]

@@ -34,6 +34,7 @@ class StepInfo:
     steady_state_error : float
         Final value's distance from the target.
     """
+
     rise_time: float
     settling_time: float
     overshoot_pct: float
@@ -55,8 +56,15 @@ def _first_crossing(t: np.ndarray, z: np.ndarray, level: float) -> float:
     return float(t[k - 1] + (level - z0) / (z1 - z0) * (t[k] - t[k - 1]))
 
 
-def stepinfo(t, y, yinit: float = 0.0, yfinal: float | None = None, target: float | None = None,
-             settling_threshold: float = 0.02, rise_limits: tuple[float, float] = (0.1, 0.9)) -> StepInfo:
+def stepinfo(
+    t,
+    y,
+    yinit: float = 0.0,
+    yfinal: float | None = None,
+    target: float | None = None,
+    settling_threshold: float = 0.02,
+    rise_limits: tuple[float, float] = (0.1, 0.9),
+) -> StepInfo:
     """Characteristics of the step response ``y`` at times ``t`` (t[0] = the step).
 
     ``yfinal`` defaults to the last sample (as stepinfo(y, t)); ``target`` (the commanded
@@ -69,7 +77,7 @@ def stepinfo(t, y, yinit: float = 0.0, yfinal: float | None = None, target: floa
     if d == 0.0:
         return StepInfo(math.nan, math.nan, math.nan, math.nan, float(np.max(np.abs(y))), float(t[0]), 0.0)
     s = 1.0 if d > 0 else -1.0
-    z = s * (y - yinit) / abs(d)                 # normalised: 0 -> 1
+    z = s * (y - yinit) / abs(d)  # normalised: 0 -> 1
     t_lo = _first_crossing(t, z, rise_limits[0])
     t_hi = _first_crossing(t, z, rise_limits[1])
     rise = t_hi - t_lo

@@ -50,7 +50,7 @@ class _InThread:
         fut: Future = Future()
         try:
             fut.set_result(fn(*args, **kwargs))
-        except BaseException as exc:       # noqa: BLE001 (handed to whoever asks for the result)
+        except BaseException as exc:  # noqa: BLE001 (handed to whoever asks for the result)
             fut.set_exception(exc)
         return fut
 
@@ -83,4 +83,5 @@ def one_blas_thread():
     if any(v in os.environ for v in BLAS_VARS):
         return contextlib.nullcontext()
     from threadpoolctl import threadpool_limits
+
     return threadpool_limits(1, user_api="blas")

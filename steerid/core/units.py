@@ -27,9 +27,20 @@ UNITS: dict[str, dict[str, float | None]] = {
 }
 
 # the SI unit each quantity is held in after reading, as figures and pages label it
-_SI_LABEL = {"time": "s", "voltage": "V", "current": "A", "speed": "rad/s", "mass": "kg", "torque": "N m",
-             "force": "N", "steering_angle": "rad", "rack_position": "m", "force_ref": "N", "force_meas": "N",
-             "torsion_torque": "N m"}
+_SI_LABEL = {
+    "time": "s",
+    "voltage": "V",
+    "current": "A",
+    "speed": "rad/s",
+    "mass": "kg",
+    "torque": "N m",
+    "force": "N",
+    "steering_angle": "rad",
+    "rack_position": "m",
+    "force_ref": "N",
+    "force_meas": "N",
+    "torsion_torque": "N m",
+}
 
 
 def si_label(quantity: str, linear: bool = False) -> str:
@@ -64,8 +75,8 @@ def parse_column(name: str) -> Column | None:
     """Split ``name`` into quantity and unit; None when no known quantity and unit match."""
     for q in _QUANTITIES:
         prefix = q + "_"
-        if name.startswith(prefix) and name[len(prefix):] in UNITS[q]:
-            return Column(name, q, name[len(prefix):])
+        if name.startswith(prefix) and name[len(prefix) :] in UNITS[q]:
+            return Column(name, q, name[len(prefix) :])
     return None
 
 
@@ -75,7 +86,7 @@ def explain_bad_column(name: str) -> str:
         prefix = q + "_"
         if name.startswith(prefix):
             accepted = ", ".join(UNITS[q])
-            return f"unknown unit '{name[len(prefix):]}' for quantity '{q}' (accepted: {accepted})"
+            return f"unknown unit '{name[len(prefix) :]}' for quantity '{q}' (accepted: {accepted})"
     known = ", ".join(sorted(UNITS))
     return f"unknown quantity (a column is <quantity>_<unit>, quantities: {known})"
 

@@ -7,23 +7,54 @@ from ..result import Result, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
-    name="diagnose", output="diagnosis.yaml", help="What the model gets wrong, its physical cause and the gain.",
-    needs="loaded", kinds=kinds_of("loaded"), follows=("fit-load",),
+    name="diagnose",
+    output="diagnosis.yaml",
+    help="What the model gets wrong, its physical cause and the gain.",
+    needs="loaded",
+    kinds=kinds_of("loaded"),
+    follows=("fit-load",),
     figures=(("", "diagnose-candidates.png"),),
-    columns=(("cause", "diagnosis.cause", "s"), ("improvement %", "diagnosis.gain.improvement_pct", ".1f"),
-             ("adequate", "diagnosis.adequate", "s"), ("explained", "diagnosis.explained", "s"),
-             ("floors left", "diagnosis.remaining.floors", ".3g")))
+    columns=(
+        ("cause", "diagnosis.cause", "s"),
+        ("improvement %", "diagnosis.gain.improvement_pct", ".1f"),
+        ("adequate", "diagnosis.adequate", "s"),
+        ("explained", "diagnosis.explained", "s"),
+        ("floors left", "diagnosis.remaining.floors", ".3g"),
+    ),
+)
 
 
-def run(rs, model, holdout: tuple[str, ...] = (), max_effects: int = 2, progress=None, scheduler=None,
-        model_name: str = "<model>", motor_std: dict | None = None) -> Result:
+def run(
+    rs,
+    model,
+    holdout: tuple[str, ...] = (),
+    max_effects: int = 2,
+    progress=None,
+    scheduler=None,
+    model_name: str = "<model>",
+    motor_std: dict | None = None,
+) -> Result:
     """diagnose the model ``model`` on the set ``rs``: the :class:`~steerid.diagnosis.result.Diagnosis`,
     diagnosis.yaml's document, the figures; exit code 1 unless the final model is adequate."""
     from .document import diagnosis_doc
     from .run import diagnose
+
     diagnose_report = lazy("steerid.diagnosis.figures", "diagnose_report")
-    res = diagnose(rs, model, holdout=tuple(holdout), max_effects=int(max_effects), progress=progress,
-                   scheduler=scheduler, motor_std=motor_std)
-    return SPEC.result(res, diagnosis_doc(res, rs), (res.verdict(),), (),
-                       f"steerid {__version__} diagnose {rs.manifest} --model {model_name}",
-                       lambda f: diagnose_report(res, f, rs.rig.linear), 0 if res.adequate else 1)
+    res = diagnose(
+        rs,
+        model,
+        holdout=tuple(holdout),
+        max_effects=int(max_effects),
+        progress=progress,
+        scheduler=scheduler,
+        motor_std=motor_std,
+    )
+    return SPEC.result(
+        res,
+        diagnosis_doc(res, rs),
+        (res.verdict(),),
+        (),
+        f"steerid {__version__} diagnose {rs.manifest} --model {model_name}",
+        lambda f: diagnose_report(res, f, rs.rig.linear),
+        0 if res.adequate else 1,
+    )

@@ -14,7 +14,7 @@ from ..io.figures import new_figure, save, table
 
 
 def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, unit: str, note: str = "") -> Path:
-    rows = 1 + -(-len(a.conditions) // 3)          # the correlations and the text, then three conditions a row
+    rows = 1 + -(-len(a.conditions) // 3)  # the correlations and the text, then three conditions a row
     fig, ax = new_figure(rows, 3, (13, 3.2 * rows))
     acf, ccf = ax[0, 0], ax[0, 1]
     acf.bar(a.lags[1:], a.acf[1:], color="C0")
@@ -31,16 +31,29 @@ def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, u
     ccf.legend()
     txt = ax[0, 2]
     txt.axis("off")
-    lines = [f"position residual RMS {a.rms * scale:.3g} {unit}", f"speed residual RMS {a.speed_rms * scale:.3g} {unit}/s",
-             f"effective independent samples {a.n_eff:.0f}", "",
-             "structure (eta^2 >= 2 %, p < 1e-3):"]
-    lines += [f"  {c.name}: eta^2 {c.eta2 * 100:.1f} %, p {c.p:.1e}" + ("  <- structured" if c.structured else "")
-              for c in a.conditions]
+    lines = [
+        f"position residual RMS {a.rms * scale:.3g} {unit}",
+        f"speed residual RMS {a.speed_rms * scale:.3g} {unit}/s",
+        f"effective independent samples {a.n_eff:.0f}",
+        "",
+        "structure (eta^2 >= 2 %, p < 1e-3):",
+    ]
+    lines += [
+        f"  {c.name}: eta^2 {c.eta2 * 100:.1f} %, p {c.p:.1e}" + ("  <- structured" if c.structured else "")
+        for c in a.conditions
+    ]
     free = [ax[1 + k // 3, k % 3] for k in range(len(a.conditions), 3 * (rows - 1))]
     if note and not free:
         lines += [""] + textwrap.wrap(note, 56)
-    txt.text(0, 1, "\n".join(lines), va="top", fontsize=8 if not (note and not free) else 7, family="monospace",
-             transform=txt.transAxes)
+    txt.text(
+        0,
+        1,
+        "\n".join(lines),
+        va="top",
+        fontsize=8 if not (note and not free) else 7,
+        family="monospace",
+        transform=txt.transAxes,
+    )
     for k, c in enumerate(a.conditions):
         axk = ax[1 + k // 3, k % 3]
         means = np.array([m if m == m else 0.0 for m in c.means]) * scale
@@ -48,17 +61,16 @@ def _residuals(a: Analysis, title: str, folder: Path, name: str, scale: float, u
         axk.axhline(0, color="k", lw=0.8)
         # (the periodic condition's bins by their phase: its period is in the title)
         labels = [lb.split(" phase ")[-1] if c.per_rev else lb for lb in c.labels]
-        axk.set_xticks(range(len(c.labels)), [f"{textwrap.fill(lb, 10)}\n(n={n})" for lb, n in zip(labels, c.counts)],
-                       fontsize=7)
+        axk.set_xticks(
+            range(len(c.labels)), [f"{textwrap.fill(lb, 10)}\n(n={n})" for lb, n in zip(labels, c.counts)], fontsize=7
+        )
         what = f"{c.name} ({c.per_rev}/rev, phase)" if c.per_rev else c.name
-        axk.set_title(f"by {what}: eta^2 {c.eta2 * 100:.1f} %" + (" (structured)" if c.structured else ""),
-                      fontsize=9)
+        axk.set_title(f"by {what}: eta^2 {c.eta2 * 100:.1f} %" + (" (structured)" if c.structured else ""), fontsize=9)
         axk.set_ylabel(f"mean speed residual ({unit}/s)")
     for k in range(len(a.conditions), 3 * (rows - 1)):
         ax[1 + k // 3, k % 3].axis("off")
     if note and free:
-        free[0].text(0.02, 0.95, "\n".join(textwrap.wrap(note, 52)), va="top", fontsize=8,
-                     transform=free[0].transAxes)
+        free[0].text(0.02, 0.95, "\n".join(textwrap.wrap(note, 52)), va="top", fontsize=8, transform=free[0].transAxes)
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0, 1, 0.97))
     return save(fig, folder, name)
@@ -79,9 +91,12 @@ def _candidates(d: Diagnosis, folder: Path) -> Path:
         # (no candidate beat the base by BIC: none was cross-validated, an empty chart says nothing)
         b.set_xlim(-10.0, 100.0)
         small = [c.name for c in fitted if c.delta_bic == c.delta_bic and c.delta_bic < 0 and c.negligible]
-        why = ("no candidate was cross-validated: those that beat the base model by BIC are negligible "
-               f"({', '.join(small)}: their effect under 1 % of the friction)" if small else
-               "no candidate was cross-validated: none beat the base model by BIC")
+        why = (
+            "no candidate was cross-validated: those that beat the base model by BIC are negligible "
+            f"({', '.join(small)}: their effect under 1 % of the friction)"
+            if small
+            else "no candidate was cross-validated: none beat the base model by BIC"
+        )
         why = "\n".join(textwrap.wrap(why, 34))
         b.text(0.55, 0.5, why, ha="center", va="center", transform=b.transAxes, fontsize=8, color="C7")
     b.set_xlabel("held-out error improvement over the base model (%); grey: not better / not cross-validated")
@@ -143,12 +158,17 @@ def _why_no_cause(d: Diagnosis, a: Analysis, scale: float, unit: str) -> str:
     """Why a residual that is not white, or structured by a condition, names no cause (the verdict adequate)."""
     if d.cause != "none" or (a.white and not a.structured):
         return ""
-    seen = ", ".join(a.structured) if a.structured else "autocorrelation" + (
-        ", input correlation" if a.input_correlated else "")
-    return (f"Why no cause although the residual is not white ({seen}): the verdict is adequate. No candidate "
-            f"fitted to this structure beats the base model on the experiments it did not see by more than noise "
-            f"explains (held-out RMS {d.before * scale:.3g} {unit}, floor {d.noise * scale:.2g} {unit}). A position "
-            "residual sampled this fast is correlated from sample to sample even when the model is right.")
+    seen = (
+        ", ".join(a.structured)
+        if a.structured
+        else "autocorrelation" + (", input correlation" if a.input_correlated else "")
+    )
+    return (
+        f"Why no cause although the residual is not white ({seen}): the verdict is adequate. No candidate "
+        f"fitted to this structure beats the base model on the experiments it did not see by more than noise "
+        f"explains (held-out RMS {d.before * scale:.3g} {unit}, floor {d.noise * scale:.2g} {unit}). A position "
+        "residual sampled this fast is correlated from sample to sample even when the model is right."
+    )
 
 
 def diagnose_report(d: Diagnosis, folder: str | Path, linear: bool = False, overlays: int = 3) -> list[Path]:
@@ -156,12 +176,29 @@ def diagnose_report(d: Diagnosis, folder: str | Path, linear: bool = False, over
     folder = Path(folder)
     scale, unit = (1e3, "mm") if linear else (1.0, "rad")
     before = d.rounds[0].analysis_before
-    out = [_residuals(before, "residuals of the base model", folder, "diagnose-residuals-before", scale, unit,
-                      _why_no_cause(d, before, scale, unit))]
+    out = [
+        _residuals(
+            before,
+            "residuals of the base model",
+            folder,
+            "diagnose-residuals-before",
+            scale,
+            unit,
+            _why_no_cause(d, before, scale, unit),
+        )
+    ]
     after = next((r.analysis_after for r in reversed(d.rounds) if r.analysis_after is not None), None)
     if after is not None:
-        out.append(_residuals(after, "residuals of the extended model: " + " + ".join(n for n, _ in d.found),
-                              folder, "diagnose-residuals-after", scale, unit))
+        out.append(
+            _residuals(
+                after,
+                "residuals of the extended model: " + " + ".join(n for n, _ in d.found),
+                folder,
+                "diagnose-residuals-after",
+                scale,
+                unit,
+            )
+        )
     out.append(_candidates(d, folder))
     out.append(_gain(d, folder, scale, unit))
     gain = sorted(d.traces, key=lambda tr: -float(np.mean((tr.before - tr.y) ** 2) - np.mean((tr.after - tr.y) ** 2)))

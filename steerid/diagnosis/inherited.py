@@ -25,7 +25,7 @@ from ..models.params import Model
 from .residuals import analyse
 from .search import _bic, _n_params, _Search, _Structure
 
-DROP_SAME = 0.01       # held-out errors within this share are the same prediction
+DROP_SAME = 0.01  # held-out errors within this share are the same prediction
 
 
 @dataclass(frozen=True)
@@ -58,10 +58,15 @@ class Dropped:
 
     def as_dict(self) -> dict:
         """diagnosis.yaml's ``dropped`` entry."""
-        return {"name": self.name, "parameters": {k: float(v) for k, v in self.given.items()},
-                "refitted": {k: float(v) for k, v in self.refitted.items()}, "why": self.why,
-                "heldout_with": self.heldout_with, "heldout_without": self.heldout_without,
-                "delta_bic": self.delta_bic}
+        return {
+            "name": self.name,
+            "parameters": {k: float(v) for k, v in self.given.items()},
+            "refitted": {k: float(v) for k, v in self.refitted.items()},
+            "why": self.why,
+            "heldout_with": self.heldout_with,
+            "heldout_without": self.heldout_without,
+            "delta_bic": self.delta_bic,
+        }
 
 
 def _fit(search: _Search, model: Model, names: tuple[str, ...]):
@@ -101,8 +106,10 @@ def drop_inherited(search: _Search, model: Model) -> tuple[Model, tuple[Dropped,
         if effects.get(ext.name).negligible(refitted, search.ctx):
             why = "its refitted parameters leave it off: the loaded logs never show it"
         elif cv_o.rms <= cv_w.rms * (1 + DROP_SAME) and bic_o < bic_w:
-            why = ("the model without it predicts the held-out data as well or better and has the lower BIC: the "
-                   "loaded logs give it nothing to explain")
+            why = (
+                "the model without it predicts the held-out data as well or better and has the lower BIC: the "
+                "loaded logs give it nothing to explain"
+            )
         else:
             continue
         dropped.append(Dropped(ext.name, dict(ext.parameters), refitted, why, cv_w.rms, cv_o.rms, bic_o - bic_w))

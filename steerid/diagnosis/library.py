@@ -39,11 +39,11 @@ from ..effects.discovered import Discovered, bump_names, fitted, knot_names, par
 from ..load.fit import MOVING_FRACTION, drive_torque
 from ..models.layout import MAX_KNOTS
 
-POWERS = (1.5, 2.0, 3.0)     # the drag's powers tried
-N_CENTRES = 24               # a bump's centres across the travel (at least; a narrow bump's a width apart)
-WIDTHS = (1 / 64, 1 / 32, 1 / 16, 1 / 8, 1 / 4)   # a bump's widths, shares of the travel (a tight spot of 3 rad
+POWERS = (1.5, 2.0, 3.0)  # the drag's powers tried
+N_CENTRES = 24  # a bump's centres across the travel (at least; a narrow bump's a width apart)
+WIDTHS = (1 / 64, 1 / 32, 1 / 16, 1 / 8, 1 / 4)  # a bump's widths, shares of the travel (a tight spot of 3 rad
 #                                                    in 100 rad of travel is a 1/64 one)
-N_KNOTS = (6, 9, 12)         # a tabulated torque's knots across the travel (each count a term of its own)
+N_KNOTS = (6, 9, 12)  # a tabulated torque's knots across the travel (each count a term of its own)
 # the first term lowers the held-out inverse-dynamics error by at least MIN_GAIN, a second by MIN_GAIN_NEXT: the
 # residual torque carries the differentiated encoder's noise, so a drag equal to the viscous torque at top speed
 # lowers it by 5-7 % and a tight spot of 3 rad in 100 of travel by 0.7 %; the term is then judged by output error
@@ -62,7 +62,7 @@ class Term:
 
     kind: str
     label: str
-    columns: Callable[[np.ndarray, np.ndarray, np.ndarray], list[np.ndarray]]   # of (w, theta, session time)
+    columns: Callable[[np.ndarray, np.ndarray, np.ndarray], list[np.ndarray]]  # of (w, theta, session time)
     params: Callable[[np.ndarray], dict[str, float] | None]
     center: float = math.nan
     width: float = math.nan
@@ -74,18 +74,20 @@ def _drag(p: float) -> Term:
         return [np.where(w > 0, a, 0.0), np.where(w < 0, -a, 0.0)]
 
     def params(c):
-        if c[0] < 0 or c[1] < 0:        # a drag that pushes is no drag
+        if c[0] < 0 or c[1] < 0:  # a drag that pushes is no drag
             return None
         return {"drag_pos": float(c[0]), "drag_neg": float(c[1]), "drag_power": p}
+
     return Term("speed-power", f"drag |w|^{p:g}", cols, params)
 
 
 def _bump(c0: float, wd: float) -> Term:
     def cols(w, th, ts):
-        return [np.exp(-((th - c0) / wd) ** 2) * np.sign(w)]
+        return [np.exp(-(((th - c0) / wd) ** 2)) * np.sign(w)]
 
     def params(c):
         return {"height": float(c[0]), "center": c0, "width": wd}
+
     return Term("position-friction", f"bump at {c0:.3g} width {wd:.3g}", cols, params, float(c0), float(wd))
 
 
@@ -102,6 +104,7 @@ def _knots(knots: np.ndarray) -> Term:
 
     def params(c):
         return {"knots": knots.tolist(), "torques": [float(v) for v in c]}
+
     return Term("position-torque", f"torque on {len(knots)} knots", cols, params)
 
 
@@ -111,6 +114,7 @@ def _drift() -> Term:
 
     def params(c):
         return {"drift_rate": float(c[0])}
+
     return Term("drift", "friction drifting with the session time", cols, params)
 
 
@@ -142,8 +146,15 @@ def _rows(plant: FreeParameters, data: tuple[ExpData, ...]):
     for d in data:
         mask = moving_mask(d.st, MOVING_FRACTION * top)
         w, a, th = d.st.speed[mask], d.st.accel[mask], d.st.theta[mask]
-        out.append((np.column_stack([a, w, np.sign(w)]), w, th, (drive_torque(plant, d) - Jm * d.st.accel)[mask],
-                    d.session_s + d.t[mask]))
+        out.append(
+            (
+                np.column_stack([a, w, np.sign(w)]),
+                w,
+                th,
+                (drive_torque(plant, d) - Jm * d.st.accel)[mask],
+                d.session_s + d.t[mask],
+            )
+        )
     return out
 
 
@@ -229,8 +240,11 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
         for t in terms:
             if t in chosen or any(c.kind == t.kind and t.kind != "position-friction" for c in chosen):
                 continue
-            if sum(c.kind == "position-friction" for c in chosen) and t.kind == "position-friction" and \
-                    any(abs(c.center - t.center) < 2 * c.width for c in chosen if c.kind == t.kind):
+            if (
+                sum(c.kind == "position-friction" for c in chosen)
+                and t.kind == "position-friction"
+                and any(abs(c.center - t.center) < 2 * c.width for c in chosen if c.kind == t.kind)
+            ):
                 continue
             e = grams.heldout(idx + where[t.label])
             if e < best:
@@ -250,7 +264,7 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
     nb = 0
     for t in chosen:
         k = cols[t.label].shape[1]
-        got = t.params(beta[at:at + k])
+        got = t.params(beta[at : at + k])
         at += k
         if got is None:
             return None
@@ -305,7 +319,7 @@ class Shaped(Discovered):
                 out[k] = (span / 100, 2.0 * span)
             else:
                 out[k] = (-5.0 * scale, 5.0 * scale)
-        for k, (a, b) in out.items():         # (a start outside its bounds widens them: the start is the data's)
+        for k, (a, b) in out.items():  # (a start outside its bounds widens them: the start is the data's)
             v = self.p[k]
             out[k] = (min(a, v), max(b, v))
         return out
@@ -315,4 +329,3 @@ class Shaped(Discovered):
 
     def held(self, ctx):
         return ()
-

@@ -31,7 +31,7 @@ from ..core.plant import LOAD, FreeParameters
 from ..load.fit import MOVING_FRACTION, drive_torque
 
 
-WINDOW_S = 0.05        # the states' filter window, seconds
+WINDOW_S = 0.05  # the states' filter window, seconds
 
 
 def _wide(d: ExpData) -> ExpData:
@@ -47,7 +47,7 @@ def widened(data: tuple[ExpData, ...]) -> tuple[ExpData, ...]:
 def structure_start(plant: FreeParameters, data: tuple[ExpData, ...]) -> np.ndarray | None:
     """The parameters of ``plant`` (its names' order) by IDIM-LS, or None where an effect is not linear in its
     parameters, a parameter comes out unphysical, or the data do not determine them."""
-    data = widened(data)             # (already widened data pass through unfiltered again)
+    data = widened(data)  # (already widened data pass through unfiltered again)
     if not data:
         return None
     owners = [o for o, _ in plant.names if o != LOAD]
@@ -93,7 +93,7 @@ def structure_start(plant: FreeParameters, data: tuple[ExpData, ...]) -> np.ndar
     params = {}
     for e in effs:
         pre = f"{e.name}."
-        params[e.name] = e.from_idim({k[len(pre):]: v for k, v in c.items() if k.startswith(pre)}, ctx)
+        params[e.name] = e.from_idim({k[len(pre) :]: v for k, v in c.items() if k.startswith(pre)}, ctx)
     x = []
     for owner, name in plant.names:
         v = load.get(name, math.nan) if owner == LOAD else params.get(owner, {}).get(name, math.nan)

@@ -20,15 +20,21 @@ import numpy as np
 from scipy.ndimage import uniform_filter1d
 from scipy.special import fdtrc
 
-CONDITIONS = ("input level", "direction", "direction reversal", "speed near zero", "position in the range",
-              "time since a step")
-PERIODIC = "position, periodic"   # the speed residual by the angle modulo a period (cogging, gravity)
+CONDITIONS = (
+    "input level",
+    "direction",
+    "direction reversal",
+    "speed near zero",
+    "position in the range",
+    "time since a step",
+)
+PERIODIC = "position, periodic"  # the speed residual by the angle modulo a period (cogging, gravity)
 PERIODS_PER_REV = (1, 2, 3, 4, 6, 8, 12, 18, 24, 36)
 PHASE_BINS = 6
 ETA2_MIN = 0.02
 P_MAX = 1e-3
 MAX_LAG = 40
-HINT_WINDOW_S = 0.055    # the detent hint's high-pass: the speed residual less its moving mean over this long
+HINT_WINDOW_S = 0.055  # the detent hint's high-pass: the speed residual less its moving mean over this long
 
 
 @dataclass(frozen=True)
@@ -52,13 +58,14 @@ class Condition:
     per_rev : int
         The periodic condition's period: this many per revolution (0: not periodic).
     """
+
     name: str
     labels: tuple[str, ...]
-    means: tuple[float, ...]       # mean speed residual per bin (measured - model)
+    means: tuple[float, ...]  # mean speed residual per bin (measured - model)
     counts: tuple[int, ...]
     eta2: float
     p: float
-    per_rev: int = 0               # the periodic condition's period: this many per revolution (0: not periodic)
+    per_rev: int = 0  # the periodic condition's period: this many per revolution (0: not periodic)
 
     @property
     def structured(self) -> bool:
@@ -95,17 +102,18 @@ class Analysis:
     hint : tuple[int, float]
         (detents per revolution, p) of the fastest speed ripple.
     """
+
     lags: np.ndarray
     acf: np.ndarray
     ccf_lags: np.ndarray
     ccf: np.ndarray
     band: float
     conditions: tuple[Condition, ...]
-    rms: float                      # position residual RMS
+    rms: float  # position residual RMS
     speed_rms: float
-    n_eff: float                    # effective number of independent samples
-    n: int = 0                      # samples analysed
-    hint: tuple[int, float] = (0, 1.0)   # (detents per revolution, p) of the fastest speed ripple (_detent_hint)
+    n_eff: float  # effective number of independent samples
+    n: int = 0  # samples analysed
+    hint: tuple[int, float] = (0, 1.0)  # (detents per revolution, p) of the fastest speed ripple (_detent_hint)
 
     @property
     def eff_ratio(self) -> float:
@@ -159,7 +167,9 @@ def _ccf(x: np.ndarray, u: np.ndarray, L: int) -> np.ndarray:
     if d == 0.0:
         return np.zeros(2 * L + 1)
     n = len(x)
-    return np.array([float(x[max(0, -k):n - max(0, k)] @ u[max(0, k):n - max(0, -k)]) / d for k in range(-L, L + 1)])
+    return np.array(
+        [float(x[max(0, -k) : n - max(0, k)] @ u[max(0, k) : n - max(0, -k)]) / d for k in range(-L, L + 1)]
+    )
 
 
 def _since(events: np.ndarray, t: np.ndarray) -> np.ndarray:
@@ -182,12 +192,14 @@ def _bins(s: Series, w_max: float, u_max: float, pos: tuple[float, float]):
     nz = np.flatnonzero(sgn)
     rev = np.zeros(len(sgn), bool)
     if nz.size > 1:
-        flips = nz[1:][sgn[nz[1:]] != sgn[nz[:-1]]]     # first moving sample in the new direction
+        flips = nz[1:][sgn[nz[1:]] != sgn[nz[:-1]]]  # first moving sample in the new direction
         rev[flips] = True
     since = _since(rev, s.t)
     ridx = np.select([since < 0.05, since < 0.2, np.isfinite(since)], [0, 1, 2], 3)
-    out["direction reversal"] = (("< 50 ms after", "50-200 ms after", "> 200 ms after", "no reversal yet"),
-                                 np.where(on | moving, ridx, -1))
+    out["direction reversal"] = (
+        ("< 50 ms after", "50-200 ms after", "> 200 ms after", "no reversal yet"),
+        np.where(on | moving, ridx, -1),
+    )
     slow = np.abs(s.w) < 0.05 * w_max
     out["speed near zero"] = (("near zero", "moving"), np.where(on | moving, np.where(slow, 0, 1), -1))
     lo, hi = pos
@@ -230,9 +242,16 @@ def _periodic(series: list[Series], r_all: np.ndarray, ratio: float) -> Conditio
     best = None
     for n in PERIODS_PER_REV:
         period = 2.0 * math.pi / n
-        idx = np.concatenate([np.where(np.abs(s.w) > 0.02 * w_max,
-                                       np.minimum((np.mod(s.y, period) / period * PHASE_BINS).astype(int),
-                                                  PHASE_BINS - 1), -1) for s in series])
+        idx = np.concatenate(
+            [
+                np.where(
+                    np.abs(s.w) > 0.02 * w_max,
+                    np.minimum((np.mod(s.y, period) / period * PHASE_BINS).astype(int), PHASE_BINS - 1),
+                    -1,
+                )
+                for s in series
+            ]
+        )
         means, counts, eta2, p = _anova(r_all, idx, PHASE_BINS, ratio)
         if best is None or eta2 > best[3]:
             labels = tuple(f"{n}/rev phase {k + 1}/{PHASE_BINS}" for k in range(PHASE_BINS))
@@ -272,7 +291,7 @@ def _detent_hint(series: list[Series], w_max: float) -> tuple[int, float]:
     if N < 20 or ss_t <= 0.0 or ne <= 4.0:
         return 0, 1.0
     best = (1.0, 0)
-    for n in PERIODS_PER_REV:      # (every whole count 1-36 was tried: more chances to pick a wrong one, 7 for 6)
+    for n in PERIODS_PER_REV:  # (every whole count 1-36 was tried: more chances to pick a wrong one, 7 for 6)
         X = np.column_stack([np.cos(n * th), np.sin(n * th)])
         beta = np.linalg.lstsq(X, r, rcond=None)[0]
         ss_b = float(np.sum((X @ beta) ** 2))
@@ -309,6 +328,16 @@ def analyse(series: list[Series]) -> Analysis:
         conds.append(Condition(name, labels, means, counts, eta2, p))
     conds.append(_periodic(series, r_all, ratio))
     e_all = np.concatenate(e)
-    return Analysis(np.arange(L + 1), acf, np.arange(-L, L + 1), ccf, band, tuple(conds),
-                    float(np.sqrt(np.mean(e_all**2))), float(np.sqrt(np.mean(r_all**2))), N * ratio, int(N),
-                    _detent_hint(series, w_max))
+    return Analysis(
+        np.arange(L + 1),
+        acf,
+        np.arange(-L, L + 1),
+        ccf,
+        band,
+        tuple(conds),
+        float(np.sqrt(np.mean(e_all**2))),
+        float(np.sqrt(np.mean(r_all**2))),
+        N * ratio,
+        int(N),
+        _detent_hint(series, w_max),
+    )

@@ -69,19 +69,20 @@ class Candidate:
         rounded starts' and an effort log's input noise, as fit-load's; the cause, its ties, a found pair) or
         "white noise" (s^2 (J'J)^-1 alone, smaller: the other candidates).
     """
+
     name: str
-    status: str                      # "fitted" or why it was not tried
-    parameters: dict                 # the effect's parameters (docs/model.md names)
+    status: str  # "fitted" or why it was not tried
+    parameters: dict  # the effect's parameters (docs/model.md names)
     std: dict
-    rms: float = math.nan            # in-sample position RMS
-    delta_bic: float = math.nan      # BIC minus the base's (negative: better)
+    rms: float = math.nan  # in-sample position RMS
+    delta_bic: float = math.nan  # BIC minus the base's (negative: better)
     heldout_rms: float | None = None
     improvement_pct: float | None = None
     win_share: float | None = None
     qualifies: bool = False
-    removes: tuple[str, ...] = ()    # residual structures it removes
-    negligible: bool = False         # its parameters leave the effect off: any gain is the load terms'
-    explained: float | None = None   # share of the base's held-out squared error above noise it removes
+    removes: tuple[str, ...] = ()  # residual structures it removes
+    negligible: bool = False  # its parameters leave the effect off: any gain is the load terms'
+    explained: float | None = None  # share of the base's held-out squared error above noise it removes
     std_basis: str = "white noise"
 
 
@@ -106,9 +107,10 @@ class Round:
     analysis_after : Analysis | None
         The residual with the winner (None without one).
     """
-    base: str                        # "base model" or the effects found so far
+
+    base: str  # "base model" or the effects found so far
     heldout_before: float
-    candidates: tuple[Candidate, ...]   # ranked: qualifying by held-out error, then by BIC
+    candidates: tuple[Candidate, ...]  # ranked: qualifying by held-out error, then by BIC
     winner: str | None
     ties: tuple[str, ...]
     analysis_before: Analysis
@@ -138,6 +140,7 @@ class BeforeAfterTrace:
     speed_after : np.ndarray
         Speed of the extended model.
     """
+
     id: str
     t: np.ndarray
     y: np.ndarray
@@ -199,24 +202,24 @@ class Diagnosis:
         The final model's load terms at their bounds (no answer for them).
     """
 
-    __repr__ = short_repr      # (a field by its shape or length, not every sample)
-    cause: str                       # an effect name, "none" (adequate) or "unexplained"
+    __repr__ = short_repr  # (a field by its shape or length, not every sample)
+    cause: str  # an effect name, "none" (adequate) or "unexplained"
     parameters: dict
-    found: tuple[Found, ...]         # every effect found, in order
-    before: float                    # held-out position RMS, base model
-    after: float                     # held-out position RMS, extended model
+    found: tuple[Found, ...]  # every effect found, in order
+    before: float  # held-out position RMS, base model
+    after: float  # held-out position RMS, extended model
     model: Model
     rounds: tuple[Round, ...]
-    noise: float                     # the floor the verdict is judged against (the larger of the two below)
-    heldout: tuple[HeldOut, ...]     # per experiment: id, before, after
+    noise: float  # the floor the verdict is judged against (the larger of the two below)
+    heldout: tuple[HeldOut, ...]  # per experiment: id, before, after
     traces: tuple[BeforeAfterTrace, ...]
     folds: str
     notes: tuple[str, ...]
-    free_before: tuple[FreeRun, ...] = ()     # the free run (MATLAB compare) of the base model
-    free_after: tuple[FreeRun, ...] = ()      # ... and of the extended model
-    pairs: tuple[Candidate, ...] = ()         # effects fitted two at once, when no single one qualified
-    sensor_noise: float = math.nan            # the position error noise alone explains
-    repeat: Repeatability | None = None       # the replicate experiments' floor
+    free_before: tuple[FreeRun, ...] = ()  # the free run (MATLAB compare) of the base model
+    free_after: tuple[FreeRun, ...] = ()  # ... and of the extended model
+    pairs: tuple[Candidate, ...] = ()  # effects fitted two at once, when no single one qualified
+    sensor_noise: float = math.nan  # the position error noise alone explains
+    repeat: Repeatability | None = None  # the replicate experiments' floor
     adequacy: Adequacy | None = None
     explained: str = "no"
     dropped: tuple = ()
@@ -249,7 +252,7 @@ class Diagnosis:
 
     def structure(self) -> list[tuple[str, float]]:
         """(condition, eta^2) of the residual structure the final model leaves, largest first."""
-        r = self.rounds[-1]         # its base holds every earlier finding; its winner, if any, the last one
+        r = self.rounds[-1]  # its base holds every earlier finding; its winner, if any, the last one
         an = r.analysis_after if r.winner is not None else r.analysis_before
         return sorted(((c.name, c.eta2) for c in an.conditions if c.structured), key=lambda x: -x[1])
 
@@ -261,8 +264,11 @@ class Diagnosis:
         if not self.free_before:
             return ""
         how = {r.method for r in self.free_after}
-        what = "free run from each start (MATLAB compare)" if how == {"free run"} else \
-            "free run from each start, k-step prediction where the free run is no judge (MATLAB compare)"
+        what = (
+            "free run from each start (MATLAB compare)"
+            if how == {"free run"}
+            else "free run from each start, k-step prediction where the free run is no judge (MATLAB compare)"
+        )
         b = summary_figures(list(self.free_before))["median_fit_pct"]
         a = summary_figures(list(self.free_after))["median_fit_pct"]
         return f"; {what} {b:.1f} %" + (f" -> {a:.1f} %" if self.found or self.dropped else "")
@@ -273,8 +279,11 @@ class Diagnosis:
     @property
     def floor_name(self) -> str:
         """What the verdict is judged against: the larger of the sensor noise and the replicates' repeatability."""
-        return "repeatability floors" if self.repeat is not None and self.repeat.floor > self.sensor_noise \
+        return (
+            "repeatability floors"
+            if self.repeat is not None and self.repeat.floor > self.sensor_noise
             else "noise floors"
+        )
 
     @property
     def signal(self) -> str:
@@ -286,10 +295,15 @@ class Diagnosis:
             return ""
         n = sum(len(g) for g in self.repeat.groups)
         rel = self.repeat.floor / self.sensor_noise if self.sensor_noise > 0 else math.inf
-        return (f"; {n} replicate runs in {len(self.repeat.groups)} groups repeat to {self.repeat.floor:.2g} in "
-                f"{self.signal} ({rel:.0f}x the sensor noise {self.sensor_noise:.2g}): " +
-                ("the verdict is judged against the rig's repeatability" if self.floor_name.startswith("repeat")
-                 else "within the sensor noise"))
+        return (
+            f"; {n} replicate runs in {len(self.repeat.groups)} groups repeat to {self.repeat.floor:.2g} in "
+            f"{self.signal} ({rel:.0f}x the sensor noise {self.sensor_noise:.2g}): "
+            + (
+                "the verdict is judged against the rig's repeatability"
+                if self.floor_name.startswith("repeat")
+                else "within the sensor noise"
+            )
+        )
 
     def _left(self) -> str:
         """What remains: in the signal's units, its share of the range, in floors; the experiments below reach."""
@@ -305,58 +319,91 @@ class Diagnosis:
 
     def _where(self) -> str:
         st = self.structure()
-        return ("; the residual carries structure in " + ", ".join(f"{n} (eta2 {e:.2f})" for n, e in st)
-                if st else "; no residual condition carries structure")
+        return (
+            "; the residual carries structure in " + ", ".join(f"{n} (eta2 {e:.2f})" for n, e in st)
+            if st
+            else "; no residual condition carries structure"
+        )
 
     def _verdict(self) -> str:
         sig = f" {self.signal}" if self.signal != "position" else " position"
         if self.cause == "unexplained":
             r = self.rounds[0]
-            tried = sorted([c for c in list(r.candidates) + list(self.pairs) if c.improvement_pct is not None],
-                           key=lambda c: -c.improvement_pct)[:3]
-            best = "; best partial explanations: " + ", ".join(
-                f"{c.name} (held-out error {-c.improvement_pct:+.1f} %, {100 * max(c.explained or 0.0, 0.0):.0f} % "
-                "of the error above the floor)" for c in tried) if tried else ""
-            base = (f"the base model's held-out{sig} RMS {self.before:.3g} is {self.noise_ratio:.0f} "
-                    f"{self.floor_name} ({self.noise:.2g})" if self.noise_ratio > UNEXPLAINED_NOISE else
-                    f"the base model's held-out{sig} RMS {self.before:.3g} is within {UNEXPLAINED_NOISE:g} "
-                    f"{self.floor_name} ({self.noise:.2g}) but its free runs are not")
-            return (f"unexplained: {base} and no known effect, alone"
-                    f"{' or two together' if self.pairs else ''}, explains it"
-                    f"{self._where()}{best}{self._left()}{self._floor_text()}; to tell more, record "
-                    f"{next_experiment(self.structure(), self.repeat)}")
+            tried = sorted(
+                [c for c in list(r.candidates) + list(self.pairs) if c.improvement_pct is not None],
+                key=lambda c: -c.improvement_pct,
+            )[:3]
+            best = (
+                "; best partial explanations: "
+                + ", ".join(
+                    f"{c.name} (held-out error {-c.improvement_pct:+.1f} %, {100 * max(c.explained or 0.0, 0.0):.0f} % "
+                    "of the error above the floor)"
+                    for c in tried
+                )
+                if tried
+                else ""
+            )
+            base = (
+                f"the base model's held-out{sig} RMS {self.before:.3g} is {self.noise_ratio:.0f} "
+                f"{self.floor_name} ({self.noise:.2g})"
+                if self.noise_ratio > UNEXPLAINED_NOISE
+                else f"the base model's held-out{sig} RMS {self.before:.3g} is within {UNEXPLAINED_NOISE:g} "
+                f"{self.floor_name} ({self.noise:.2g}) but its free runs are not"
+            )
+            return (
+                f"unexplained: {base} and no known effect, alone"
+                f"{' or two together' if self.pairs else ''}, explains it"
+                f"{self._where()}{best}{self._left()}{self._floor_text()}; to tell more, record "
+                f"{next_experiment(self.structure(), self.repeat)}"
+            )
         if self.cause == "none":
             r = self.rounds[0]
             tried = [c for c in r.candidates if c.improvement_pct is not None]
             best = max(tried, key=lambda c: c.improvement_pct) if tried else None
-            extra = f"; the best candidate, {best.name}, changes held-out error by {-best.improvement_pct:+.1f} %" \
-                if best is not None else ""
+            extra = (
+                f"; the best candidate, {best.name}, changes held-out error by {-best.improvement_pct:+.1f} %"
+                if best is not None
+                else ""
+            )
             a = self.adequacy
-            judge = f"{a.text()}, {a.runs_text()}" if a is not None else \
-                f"held-out{sig} RMS {self.before:.3g}, {self.floor_name[:-1]} {self.noise:.2g}"
-            return (f"the model is adequate: no extension beats it on held-out data beyond what noise explains; "
-                    f"{judge}{extra}{self._pinned_text()}{self._floor_text()}")
-        together = len(self.found) > 1 and any(c.qualifies and c.name == " + ".join(sorted(self.effects))
-                                               or set(c.name.split(" + ")) == set(self.effects) for c in self.pairs)
+            judge = (
+                f"{a.text()}, {a.runs_text()}"
+                if a is not None
+                else f"held-out{sig} RMS {self.before:.3g}, {self.floor_name[:-1]} {self.noise:.2g}"
+            )
+            return (
+                f"the model is adequate: no extension beats it on held-out data beyond what noise explains; "
+                f"{judge}{extra}{self._pinned_text()}{self._floor_text()}"
+            )
+        together = len(self.found) > 1 and any(
+            c.qualifies and c.name == " + ".join(sorted(self.effects)) or set(c.name.split(" + ")) == set(self.effects)
+            for c in self.pairs
+        )
         names = (" + ".join if together else " then ".join)(n for n, _ in self.found)
         if together:
             names += " (fitted together: neither alone explains the data)"
-        tie = (f" ({', '.join(self.ties)} {'explains' if len(self.ties) == 1 else 'explain'} the data about equally; "
-               "steerid next-experiment --model diagnosis.yaml proposes the step that tells them apart, or says "
-               "none can)" if self.ties else "")
-        gain = (f"held-out{sig} RMS {self.before:.3g} -> {self.after:.3g} ({self.improvement_pct:.1f} % better)")
+        tie = (
+            f" ({', '.join(self.ties)} {'explains' if len(self.ties) == 1 else 'explain'} the data about equally; "
+            "steerid next-experiment --model diagnosis.yaml proposes the step that tells them apart, or says "
+            "none can)"
+            if self.ties
+            else ""
+        )
+        gain = f"held-out{sig} RMS {self.before:.3g} -> {self.after:.3g} ({self.improvement_pct:.1f} % better)"
         if self.explained == "fully":
             a = self.adequacy
             left = f"; adequate: {a.text()}, {a.runs_text()}" if a is not None else ""
             return f"cause: {names}{tie}; {gain}{left}{self._pinned_text()}{self._floor_text()}"
-        return (f"partly explained by {names}{tie}: {gain}, but the model is not adequate{self._left()}"
-                f"{self._where()}{self._floor_text()}")
+        return (
+            f"partly explained by {names}{tie}: {gain}, but the model is not adequate{self._left()}"
+            f"{self._where()}{self._floor_text()}"
+        )
 
 
-NEXT = {   # the residual condition that carries the structure -> what to record to tell the causes apart
+NEXT = {  # the residual condition that carries the structure -> what to record to tell the causes apart
     "direction": "steps of both signs at three or more levels each (friction per direction, a load)",
     "position in the range": "a slow sweep over the whole travel in both directions (a torque by angle: spring, "
-                             "gravity, a load that moves)",
+    "gravity, a load that moves)",
     PERIODIC: "a slow constant-speed run over several motor revolutions (a torque periodic in the angle: cogging)",
     "speed near zero": "slow reversals and break-away ramps (friction at low speed)",
     "direction reversal": "reversals at several speeds (play, static friction)",

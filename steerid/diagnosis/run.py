@@ -25,8 +25,7 @@ from typing import Callable
 import numpy as np
 
 from .. import effects
-from ..core.adequacy import (Fitted, assess, held_motor_models, judged_runs, motor_sensitivity, runs_like,
-                             signal_of)
+from ..core.adequacy import Fitted, assess, held_motor_models, judged_runs, motor_sensitivity, runs_like, signal_of
 from ..core.cluster import dask_executor
 from ..core.floors import shot_floor
 from ..core.freerun import judged_signal
@@ -43,13 +42,36 @@ from .inherited import drop_inherited
 from .library import MIN_GAIN, POWERS, Shaped, select as select_terms
 from .linear_start import widened
 from .result import UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Found, HeldOut, Round
-from .search import (MAX_NFEV, MIN_EXPLAINED_ALL, MIN_IMPROVEMENT_PCT, MIN_REMOVED_NOISE, Restart, _bic, _explained,
-                     _late_cogging, _n_params, _own, _pairs, _quiet, _round, _Search, _sse, _Structure, _with_eiv)
+from .search import (
+    MAX_NFEV,
+    MIN_EXPLAINED_ALL,
+    MIN_IMPROVEMENT_PCT,
+    MIN_REMOVED_NOISE,
+    Restart,
+    _bic,
+    _explained,
+    _late_cogging,
+    _n_params,
+    _own,
+    _pairs,
+    _quiet,
+    _round,
+    _Search,
+    _sse,
+    _Structure,
+    _with_eiv,
+)
 
 
-def diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...] = (), max_effects: int = 2,
-             progress: Callable[[str], None] | None = None, scheduler: str | None = None,
-             motor_std: dict | None = None) -> Diagnosis:
+def diagnose(
+    rset: RecordingSet,
+    model: Model,
+    holdout: tuple[str, ...] = (),
+    max_effects: int = 2,
+    progress: Callable[[str], None] | None = None,
+    scheduler: str | None = None,
+    motor_std: dict | None = None,
+) -> Diagnosis:
     """Diagnose ``model`` on the loaded experiments of ``rset`` (module docstring); with ``scheduler`` (a Dask
     scheduler's address) the candidate fits run on that cluster. ``motor_std``: the motor constants' standard
     errors (the motor file's), whose share the verdict's free-run floors include."""
@@ -70,11 +92,18 @@ class _Stage:
     found: list
     model: Model
     cv: object
-    fit: tuple          # (structure, OEFit)
+    fit: tuple  # (structure, OEFit)
 
 
-def _setup(rset: RecordingSet, model: Model, holdout: tuple[str, ...], progress, remote,
-           window: float | None = None, chain: int = CHAIN_WINDOWS):
+def _setup(
+    rset: RecordingSet,
+    model: Model,
+    holdout: tuple[str, ...],
+    progress,
+    remote,
+    window: float | None = None,
+    chain: int = CHAIN_WINDOWS,
+):
     """(the search over ``rset``'s loaded experiments, the model on the rig's axis, the experiments a free run
     judges, the notes, the sensor floor and the repeatability on the judged signal); ``window``: the shooting
     windows' length where the model's time constant does not set it (a horizon over which noise alone does not
@@ -85,19 +114,27 @@ def _setup(rset: RecordingSet, model: Model, holdout: tuple[str, ...], progress,
     known = [d.id for d in loaded_data.fitted + loaded_data.validation] + [r.id for r in loaded_data.breakaways]
     for h in holdout:
         if h not in known:
-            raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the loaded experiments "
-                             f"({', '.join(known)})")
+            raise InputError(
+                f"{rset.manifest}: --holdout {h!r}: not one of the loaded experiments ({', '.join(known)})"
+            )
     if loaded_data.effort and model.motor is not None:
-        model = replace(model, motor=None)      # an effort rig's load terms are the totals
+        model = replace(model, motor=None)  # an effort rig's load terms are the totals
     model = replace(model, gear_ratio=loaded_data.gear_ratio, axis=rset.rig.axis)
     # every experiment is evidence: the loaded break-away ramps show static friction that steps hide, the
     # closed-loop logs (their logged voltage, in windows) the small moves and reversals around a target
     data = loaded_data.fitted + loaded_data.validation + breakaway_data(rset, loaded_data)
     u_max = max(float(np.max(np.abs(d.u))) for d in data)
     w_max = max(float(np.max(np.abs(d.st.speed))) for d in data)
-    ctx = context(model, loaded_data.effort, u_max=u_max, w_max=w_max, pos_min=min(float(d.y.min()) for d in data),
-                  pos_max=max(float(d.y.max()) for d in data), dt=float(data[0].t[1] - data[0].t[0]),
-                  session_s=max(d.session_s + float(d.t[-1]) for d in data))
+    ctx = context(
+        model,
+        loaded_data.effort,
+        u_max=u_max,
+        w_max=w_max,
+        pos_min=min(float(d.y.min()) for d in data),
+        pos_max=max(float(d.y.max()) for d in data),
+        dt=float(data[0].t[1] - data[0].t[0]),
+        session_s=max(d.session_s + float(d.t[-1]) for d in data),
+    )
     q = rset.rig.position_quantum if not rset.rig.linear else None
     base_plant = FreeParameters(model, loaded_data.effort, [(LOAD, k) for k in NAMES], ctx)
     if window is None:
@@ -108,24 +145,41 @@ def _setup(rset: RecordingSet, model: Model, holdout: tuple[str, ...], progress,
     search = _Search(data, model, loaded_data.effort, ctx, window, q, holdout, progress, signal, chain)
     search.remote = remote
     search.idim_x = _idim_start(base_plant, loaded_data.fitted, model)
-    search.idim_data = widened(data)       # the states every structure's inverse-dynamics start uses
+    search.idim_data = widened(data)  # the states every structure's inverse-dynamics start uses
     st0 = _Structure(model, loaded_data.effort, ctx, ())
-    sensor = shot_floor(st0.plant, st0.plant.x_of(model), data, search.packed, window, q, effort_noise=True,
-                        chain=chain, speed=signal == "speed").of(signal)
+    sensor = shot_floor(
+        st0.plant,
+        st0.plant.x_of(model),
+        data,
+        search.packed,
+        window,
+        q,
+        effort_noise=True,
+        chain=chain,
+        speed=signal == "speed",
+    ).of(signal)
     rep = repeatability(data, search.shots, signal, tau=base_plant.tau(base_plant.x_of(model)))
     # the rules judge against the larger of the sensor noise and the rig's repeatability
     search.noise = max(sensor, rep.floor)
     return search, model, judged, list(loaded_data.notes), sensor, rep
 
 
-def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_effects: int,
-              progress: Callable[[str], None] | None, remote, motor_std: dict | None = None) -> Diagnosis:
+def _diagnose(
+    rset: RecordingSet,
+    model: Model,
+    holdout: tuple[str, ...],
+    max_effects: int,
+    progress: Callable[[str], None] | None,
+    remote,
+    motor_std: dict | None = None,
+) -> Diagnosis:
     progress = progress or _quiet
     given = model
     search, model, judged, notes, sensor, rep = _setup(rset, model, holdout, progress, remote)
     given = replace(given, gear_ratio=model.gear_ratio, axis=model.axis, motor=model.motor)
     setup_model = model
     model, dropped = drop_inherited(search, model)
+
     def check(cands, fits, base) -> None:
         """After the first round's candidate fits: a candidate with an unstable equilibrium (predictions over the
         windows' stretches decided by noise, where a wrong stable structure would win) sends the search back to
@@ -141,9 +195,11 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
         out = _rounds(search, model, max_effects, notes)
     except Restart as why:
         name, h, stretch = why.args
-        notes.append(f"{name} has an unstable equilibrium here (noise alone decides where its free run goes): the "
-                     f"search runs on windows of {h:g} s, each from its own speed (its k-step horizon), instead of "
-                     f"stretches of {stretch:.3g} s")
+        notes.append(
+            f"{name} has an unstable equilibrium here (noise alone decides where its free run goes): the "
+            f"search runs on windows of {h:g} s, each from its own speed (its k-step horizon), instead of "
+            f"stretches of {stretch:.3g} s"
+        )
         progress(notes[-1])
         search, model, judged, notes2, sensor, rep = _setup(rset, setup_model, holdout, progress, remote, h, 1)
         notes += [n for n in notes2 if n not in notes]
@@ -154,7 +210,7 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
     base_st, base_fit, base_cv = first_base
     carried = tuple(e.name for e in model.extensions)
     partial: list[_Stage] = []
-    judged_as: dict = {}            # each stage's judgement by its fit (the verdict reuses the last one)
+    judged_as: dict = {}  # each stage's judgement by its fit (the verdict reuses the last one)
 
     def judge(st: _Stage) -> _Judged:
         key = id(st.fit[1])
@@ -171,13 +227,17 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
         share = _explained(base_cv.rms, st.cv.rms, noise)
         names = " + ".join(n for n, _ in st.found)
         if share < MIN_EXPLAINED_ALL and st.cv.rms > UNEXPLAINED_NOISE * noise:
-            notes.append(f"{names} would remove {100 * share:.0f} % of the held-out squared error above the floor and "
-                         f"leave {st.cv.rms / noise:.0f} floors (a cause explains at least "
-                         f"{100 * MIN_EXPLAINED_ALL:.0f} % or leaves only noise): kept as a partial explanation while "
-                         "the search goes on")
+            notes.append(
+                f"{names} would remove {100 * share:.0f} % of the held-out squared error above the floor and "
+                f"leave {st.cv.rms / noise:.0f} floors (a cause explains at least "
+                f"{100 * MIN_EXPLAINED_ALL:.0f} % or leaves only noise): kept as a partial explanation while "
+                "the search goes on"
+            )
         elif st.cv.rms <= UNEXPLAINED_NOISE * noise and not judge(st).adequacy.adequate:
-            notes.append(f"{names}: held out within the floor, but the free runs are not at what the rig allows: kept "
-                         "as a partial explanation while the search goes on")
+            notes.append(
+                f"{names}: held out within the floor, but the free runs are not at what the rig allows: kept "
+                "as a partial explanation while the search goes on"
+            )
         else:
             return st
         partial.append(st)
@@ -202,10 +262,13 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
             st, f = pfit
             pair_model = st.plant.model(f.result.x)
             single = {c.name: c for c in first.candidates}
-            names = sorted([e.name for e in st.effects if e.name not in carried],
-                           key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic))
-            stage = story(_Stage([Found(e, dict(pair_model.extension(e).parameters)) for e in names], pair_model,
-                                 pcv, (st, f)))
+            names = sorted(
+                [e.name for e in st.effects if e.name not in carried],
+                key=lambda e: (-(single[e].improvement_pct or -math.inf), single[e].delta_bic),
+            )
+            stage = story(
+                _Stage([Found(e, dict(pair_model.extension(e).parameters)) for e in names], pair_model, pcv, (st, f))
+            )
     if base_fails and not (stage.found and judge(stage).adequacy.adequate):
         # no registry effect, alone or paired, is adequate: a term beyond the registry, found in the data, may be
         stage = _beyond(search, stage, partial, first_base, rounds, pair_cands, ratio, carried, notes, story)
@@ -214,8 +277,9 @@ def _diagnose(rset: RecordingSet, model: Model, holdout: tuple[str, ...], max_ef
         stage = _best_partial(partial + ([stage] if stage.found else []), noise)
         if stage in partial:
             notes.append(f"{' + '.join(n for n, _ in stage.found)}: the best partial explanation found")
-    return _verdict(search, rset, given, model, stage, first_base, rounds, pair_cands, judged, notes, rep, dropped,
-                    judge(stage))
+    return _verdict(
+        search, rset, given, model, stage, first_base, rounds, pair_cands, judged, notes, rep, dropped, judge(stage)
+    )
 
 
 def _shaped(stage: _Stage):
@@ -231,22 +295,31 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
         return None, "no library term beside a two-body effect (a discovered term is simulated on a rigid chain)"
     sel = select_terms(base_st.plant, search.idim_data)
     if sel is None:
-        return None, ("the library of terms beyond the registry: none lowers the held-out residual torque by "
-                      f"{100 * MIN_GAIN:g} %")
-    search.progress(f"a term beyond the registry: {', '.join(sel.labels)} (held-out residual torque "
-                    f"{sel.before:.3g} -> {sel.after:.3g}); refined by output error")
+        return None, (
+            "the library of terms beyond the registry: none lowers the held-out residual torque by "
+            f"{100 * MIN_GAIN:g} %"
+        )
+    search.progress(
+        f"a term beyond the registry: {', '.join(sel.labels)} (held-out residual torque "
+        f"{sel.before:.3g} -> {sel.after:.3g}); refined by output error"
+    )
     base_model = base_st.plant.model(base_fit.result.x)
     packed = replace(search.packed, w0=base_fit.w0)
     sels = [sel]
-    if "drag_power" in sel.parameters:      # (a drag's power is chosen by output error: each the library holds)
-        sels = [s for s in (select_terms(base_st.plant, search.idim_data, (p,)) for p in POWERS)
-                if s is not None and "drag_power" in s.parameters] or [sel]
+    if "drag_power" in sel.parameters:  # (a drag's power is chosen by output error: each the library holds)
+        sels = [
+            s
+            for s in (select_terms(base_st.plant, search.idim_data, (p,)) for p in POWERS)
+            if s is not None and "drag_power" in s.parameters
+        ] or [sel]
     best = None
     for s in sels:
         # (of the starts, the one closer to the data: one simulation each, one output-error fit)
         shape = Shaped(s.parameters)
-        starts = [(_Structure(m, search.effort, search.ctx, carried + ("discovered",), shape), m)
-                  for m in _term_starts(base_model, s)]
+        starts = [
+            (_Structure(m, search.effort, search.ctx, carried + ("discovered",), shape), m)
+            for m in _term_starts(base_model, s)
+        ]
         st, start = min(starts, key=lambda sm: _start_sse(sm[0], sm[1], packed))
         try:
             f = st.fit(packed, st.plant.x_of(start), MAX_NFEV)
@@ -264,13 +337,21 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     m = st.plant.model(f.result.x)
     params = dict(m.extension("discovered").parameters)
     _, stds = _own(st, f, "discovered")
-    cand = Candidate("discovered", "fitted", params, stds, f.result.rms,
-                     _bic(float(f.result.sse), n, _n_params(st.plant, search.packed), ratio) - bic_base,
-                     heldout_rms=cv.rms, improvement_pct=100.0 * (base_cv.rms - cv.rms) / base_cv.rms,
-                     explained=_explained(base_cv.rms, cv.rms, search.noise))
+    cand = Candidate(
+        "discovered",
+        "fitted",
+        params,
+        stds,
+        f.result.rms,
+        _bic(float(f.result.sse), n, _n_params(st.plant, search.packed), ratio) - bic_base,
+        heldout_rms=cv.rms,
+        improvement_pct=100.0 * (base_cv.rms - cv.rms) / base_cv.rms,
+        explained=_explained(base_cv.rms, cv.rms, search.noise),
+    )
     return (cand, _Stage([Found("discovered", params)], m, cv, (st, f))), (
         f"a term beyond the registry ({equation(params, search.ctx.linear)}): held-out "
-        f"{base_cv.rms:.3g} -> {cv.rms:.3g}")
+        f"{base_cv.rms:.3g} -> {cv.rms:.3g}"
+    )
 
 
 def _start_sse(st: _Structure, start, packed) -> float:
@@ -292,15 +373,26 @@ def _term_starts(base_model, sel) -> list:
         return out
     N = base_model.gear_ratio if base_model.motor is not None else 1.0
     dJ, db, dTc = sel.base_shift
-    moved = replace(load, J=max(load.J + dJ * N * N, 0.0), b=max(load.b + db * N * N, 0.0),
-                    Tc=max(load.Tc + dTc * N, 0.0))
+    moved = replace(
+        load, J=max(load.J + dJ * N * N, 0.0), b=max(load.b + db * N * N, 0.0), Tc=max(load.Tc + dTc * N, 0.0)
+    )
     if any(abs(getattr(moved, k) - getattr(load, k)) > 0.05 * abs(getattr(load, k)) for k in ("J", "b", "Tc")):
         out.append(replace(base_model, load=moved, extensions=ext))
     return out
 
 
-def _beyond(search: _Search, stage: _Stage, partial: list, first_base, rounds: list, pair_cands, ratio: float,
-            carried: tuple[str, ...], notes: list, story) -> _Stage:
+def _beyond(
+    search: _Search,
+    stage: _Stage,
+    partial: list,
+    first_base,
+    rounds: list,
+    pair_cands,
+    ratio: float,
+    carried: tuple[str, ...],
+    notes: list,
+    story,
+) -> _Stage:
     """The library search's term as the stage, where it beats every registry candidate (single and paired) by BIC
     and the best registry explanation's held-out error by a cause's rules (MIN_IMPROVEMENT_PCT lower, and
     MIN_REMOVED_NOISE floors removed); it is listed among the first round's candidates either way."""
@@ -314,26 +406,33 @@ def _beyond(search: _Search, stage: _Stage, partial: list, first_base, rounds: l
     rivals = partial + ([stage] if stage.found else [])
     best = min(rivals, key=lambda s: s.cv.rms) if rivals else None
     best_rms = best.cv.rms if best is not None else base_cv.rms
-    removed = math.sqrt(max(best_rms ** 2 - cand.heldout_rms ** 2, 0.0))
+    removed = math.sqrt(max(best_rms**2 - cand.heldout_rms**2, 0.0))
     bic_ok = cand.delta_bic < min([c.delta_bic for c in registry] + [0.0])
-    beats = (bic_ok and not effects.get("discovered").negligible(cand.parameters, search.ctx)
-             and cand.heldout_rms <= best_rms * (1 - MIN_IMPROVEMENT_PCT / 100)
-             and removed >= MIN_REMOVED_NOISE * search.noise)
+    beats = (
+        bic_ok
+        and not effects.get("discovered").negligible(cand.parameters, search.ctx)
+        and cand.heldout_rms <= best_rms * (1 - MIN_IMPROVEMENT_PCT / 100)
+        and removed >= MIN_REMOVED_NOISE * search.noise
+    )
     rounds[0] = replace(rounds[0], candidates=tuple(rounds[0].candidates) + (replace(cand, qualifies=beats),))
     rival = " + ".join(n for n, _ in best.found) if best is not None else "the base model"
     pct = 100.0 * (best_rms - cand.heldout_rms) / best_rms if best_rms > 0 else 0.0
     if not beats:
-        notes.append(f"the discovered term does not beat {rival} (held-out {cand.heldout_rms:.3g} against "
-                     f"{best_rms:.3g}, dBIC {cand.delta_bic:.4g}{'' if bic_ok else ', not the best by BIC'}): not kept")
+        notes.append(
+            f"the discovered term does not beat {rival} (held-out {cand.heldout_rms:.3g} against "
+            f"{best_rms:.3g}, dBIC {cand.delta_bic:.4g}{'' if bic_ok else ', not the best by BIC'}): not kept"
+        )
         return stage
-    notes.append(f"the discovered term beats {rival}: held-out {cand.heldout_rms:.3g} against {best_rms:.3g} "
-                 f"({pct:.0f} % lower), dBIC {cand.delta_bic:.4g}")
+    notes.append(
+        f"the discovered term beats {rival}: held-out {cand.heldout_rms:.3g} against {best_rms:.3g} "
+        f"({pct:.0f} % lower), dBIC {cand.delta_bic:.4g}"
+    )
     return story(lstage)
 
 
-UNSTABLE_TOP = 4        # the candidates (best by BIC) whose free runs are checked for an unstable equilibrium
-UNSTABLE_EXPS = 4       # ... on this many of the longest experiments
-UNSTABLE_DRAWS = 2      # ... by this many draws of the input's noise (noise deciding is no small effect)
+UNSTABLE_TOP = 4  # the candidates (best by BIC) whose free runs are checked for an unstable equilibrium
+UNSTABLE_EXPS = 4  # ... on this many of the longest experiments
+UNSTABLE_DRAWS = 2  # ... by this many draws of the input's noise (noise deciding is no small effect)
 
 
 def _unstable_horizon(search: _Search, cands, fits: dict, base, judged: tuple[ExpData, ...]):
@@ -342,18 +441,23 @@ def _unstable_horizon(search: _Search, cands, fits: dict, base, judged: tuple[Ex
     where it goes: an unstable equilibrium), else None; the shortest such horizon. ``fits``: the candidates' fits
     by name, ``base``: the base's (structure, fit)."""
     from ..core.adequacy import unstable_horizon
+
     exps = sorted(judged, key=lambda d: -len(d.t))[:UNSTABLE_EXPS]
     # (an unstable equilibrium needs a torque that grows with the angle away from it: the effects whose torque
     # depends on where the axis is; the base, with none, is checked as the model it is)
     fitted = [c for c in cands if c.status == "fitted" and fits.get(c.name) is not None]
-    ranked = sorted([c for c in fitted if c.delta_bic < 0 and effects.get(c.name).positional],
-                    key=lambda c: c.delta_bic)[:UNSTABLE_TOP]
+    ranked = sorted(
+        [c for c in fitted if c.delta_bic < 0 and effects.get(c.name).positional], key=lambda c: c.delta_bic
+    )[:UNSTABLE_TOP]
     models = [("the base model", base[0].plant.model(base[1].result.x))]
     models += [(c.name, fits[c.name][0].plant.model(fits[c.name][1].result.x)) for c in ranked]
     # and each candidate's inverse-dynamics answer where it has one: an output-error fit can land in a basin far from
     # it exactly where the simulation diverges, and then looks stable
-    models += [(name, st.plant.model(x)) for name, (st, x) in sorted(search.linear_starts.items())
-               if effects.get(name).positional and any(c.name == name for c in fitted)]
+    models += [
+        (name, st.plant.model(x))
+        for name, (st, x) in sorted(search.linear_starts.items())
+        if effects.get(name).positional and any(c.name == name for c in fitted)
+    ]
     best = None
     for name, m in models:
         h = unstable_horizon(m, exps, search.effort, search.quantum, draws=UNSTABLE_DRAWS)
@@ -368,7 +472,7 @@ def _best_partial(partial: list[_Stage], noise: float) -> _Stage:
     removed (more parameters buy a little error on any data)."""
     best = partial[0]
     for st in partial[1:]:
-        removed = math.sqrt(max(best.cv.rms ** 2 - st.cv.rms ** 2, 0.0))
+        removed = math.sqrt(max(best.cv.rms**2 - st.cv.rms**2, 0.0))
         if st.cv.rms <= best.cv.rms * (1 - MIN_IMPROVEMENT_PCT / 100) and removed >= MIN_REMOVED_NOISE * noise:
             best = st
     return best
@@ -394,8 +498,7 @@ def _rounds(search: _Search, model: Model, max_effects: int, notes: list):
             first_base = base_info
             stage = _Stage([], model, base_info[2], base_info[:2])
             if base_info[2].rms <= 1.5 * noise:
-                notes.append(f"the base model's held-out error ({base_info[2].rms:.3g}) is at the floor "
-                             f"({noise:.3g})")
+                notes.append(f"the base model's held-out error ({base_info[2].rms:.3g}) is at the floor ({noise:.3g})")
         if win is None:
             break
         (st, f), cv = win
@@ -404,8 +507,10 @@ def _rounds(search: _Search, model: Model, max_effects: int, notes: list):
         stage = _Stage(list(found), current, cv, (st, f))
         if len(found) < max_effects and cv.rms < 0.9 * MIN_REMOVED_NOISE * noise:
             # no further effect can qualify: it would have to remove at least MIN_REMOVED_NOISE noise floors
-            notes.append(f"no further round: the held-out error left ({cv.rms:.3g}) is below "
-                         f"{MIN_REMOVED_NOISE:g} floors ({noise:.3g}), less than any further cause must remove")
+            notes.append(
+                f"no further round: the held-out error left ({cv.rms:.3g}) is below "
+                f"{MIN_REMOVED_NOISE:g} floors ({noise:.3g}), less than any further cause must remove"
+            )
             break
     return stage, first_base, rounds, ratio
 
@@ -436,8 +541,7 @@ class _Judged:
     sensor: float
 
 
-def _judge_stage(search: _Search, stage: _Stage, first_base, judged: tuple[ExpData, ...], rep, motor_std
-                 ) -> _Judged:
+def _judge_stage(search: _Search, stage: _Stage, first_base, judged: tuple[ExpData, ...], rep, motor_std) -> _Judged:
     """The free runs (from each experiment's start, never restarted; a k-step prediction where noise alone decides
     where a free run goes) of ``stage``'s model with their floors, and its adequacy."""
     base_st, base_fit, _ = first_base
@@ -445,25 +549,49 @@ def _judge_stage(search: _Search, stage: _Stage, first_base, judged: tuple[ExpDa
     final = stage.model if stage.found else base_st.plant.model(base_fit.result.x)
     q = search.quantum
     linear = search.ctx.linear
-    if not f_f.eiv:          # (the base's fit: its stds as a found effect's, errors in variables)
+    if not f_f.eiv:  # (the base's fit: its stds as a found effect's, errors in variables)
         st_f, f_f = _with_eiv(search, st_f, f_f)
     # (the motor constants held in the fit, each moved by its standard error with the fit following it)
     keys, S, var = motor_sensitivity(st_f.plant, search.packed, f_f.result.x, f_f.w0, motor_std or {})
-    fitted_as = Fitted(st_f.plant.model, f_f.result.x, f_f.result.cov,
-                       held_motor_models(st_f.plant, f_f.result.x, keys, S, var))
+    fitted_as = Fitted(
+        st_f.plant.model, f_f.result.x, f_f.result.cov, held_motor_models(st_f.plant, f_f.result.x, keys, S, var)
+    )
     runs, floors = judged_runs(final, judged, search.effort, q, fitted=fitted_as)
     reach = reaches(groups(judged), lambda d: judged_signal(d, linear))
     # the floor of the final model: what the sensor and the logged input leave through its own dynamics (near an
     # unstable equilibrium the input's noise moves a model with it far more than the base)
-    own = shot_floor(st_f.plant, f_f.result.x, search.data, search.packed, search.window, q, effort_noise=True,
-                     chain=search.chain, speed=search.signal == "speed")
+    own = shot_floor(
+        st_f.plant,
+        f_f.result.x,
+        search.data,
+        search.packed,
+        search.window,
+        q,
+        effort_noise=True,
+        chain=search.chain,
+        speed=search.signal == "speed",
+    )
     sensor = own.of(search.signal)
-    return _Judged(runs, assess(runs, floors, search.signal, linear, sensor, rep.floor, stage.cv.rms, reach), st_f,
-                   f_f, sensor)
+    return _Judged(
+        runs, assess(runs, floors, search.signal, linear, sensor, rep.floor, stage.cv.rms, reach), st_f, f_f, sensor
+    )
 
 
-def _verdict(search: _Search, rset: RecordingSet, given: Model, model: Model, stage: _Stage, first_base, rounds,
-             pair_cands, judged: tuple[ExpData, ...], notes: list, rep, dropped, j: _Judged) -> Diagnosis:
+def _verdict(
+    search: _Search,
+    rset: RecordingSet,
+    given: Model,
+    model: Model,
+    stage: _Stage,
+    first_base,
+    rounds,
+    pair_cands,
+    judged: tuple[ExpData, ...],
+    notes: list,
+    rep,
+    dropped,
+    j: _Judged,
+) -> Diagnosis:
     """The final model judged by the one adequacy rule, and the Diagnosis."""
     base_st, base_fit, base_cv = first_base
     found, last_cv = stage.found, stage.cv
@@ -473,8 +601,13 @@ def _verdict(search: _Search, rset: RecordingSet, given: Model, model: Model, st
         th_after, om_after = base_fit.theta, base_fit.speed
     else:
         final = stage.model
-        st = _Structure(model, search.effort, search.ctx, tuple(e.name for e in model.extensions)
-                        + tuple(n for n, _ in found), _shaped(stage))
+        st = _Structure(
+            model,
+            search.effort,
+            search.ctx,
+            tuple(e.name for e in model.extensions) + tuple(n for n, _ in found),
+            _shaped(stage),
+        )
         th_after, om_after = st.plant(st.plant.x_of(final), search.packed, *_states(search, st, final))
     traces = []
     for d in search.data:
@@ -485,16 +618,36 @@ def _verdict(search: _Search, rset: RecordingSet, given: Model, model: Model, st
     free_after, adequacy, st_f, f_f, sensor = j.runs, j.adequacy, j.st, j.fit, j.sensor
     free_before = runs_like(given, judged, search.effort, search.quantum, free_after)
     pinned = _pinned(st_f, f_f, model)
-    if pinned:          # (said in the verdict and the notes: the data give that term no value of its own)
+    if pinned:  # (said in the verdict and the notes: the data give that term no value of its own)
         notes.append(f"the final model has {', '.join(pinned)}: the data do not determine it (no answer for it)")
     if found:
         cause = found[0].name
     else:
         cause = "none" if adequacy.adequate else "unexplained"
     explained = "fully" if adequacy.adequate else "partly" if found else "no"
-    return Diagnosis(cause, found[0].parameters if found else {}, tuple(found), base_cv.rms, last_cv.rms, final,
-                     tuple(rounds), search.noise, per, tuple(traces), search.fold_text, tuple(notes), free_before,
-                     free_after, pair_cands, sensor, rep, adequacy, explained, tuple(dropped), pinned)
+    return Diagnosis(
+        cause,
+        found[0].parameters if found else {},
+        tuple(found),
+        base_cv.rms,
+        last_cv.rms,
+        final,
+        tuple(rounds),
+        search.noise,
+        per,
+        tuple(traces),
+        search.fold_text,
+        tuple(notes),
+        free_before,
+        free_after,
+        pair_cands,
+        sensor,
+        rep,
+        adequacy,
+        explained,
+        tuple(dropped),
+        pinned,
+    )
 
 
 def _idim_start(plant: FreeParameters, data: tuple[ExpData, ...], model: Model) -> dict:

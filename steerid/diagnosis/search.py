@@ -47,18 +47,18 @@ from ..core.shots import Packed, pack
 from ..core.threads import tasks
 
 MIN_IMPROVEMENT_PCT = 10.0
-MIN_REMOVED_NOISE = 2.0      # the error an extension removes, sqrt(before^2 - after^2), in noise floors
+MIN_REMOVED_NOISE = 2.0  # the error an extension removes, sqrt(before^2 - after^2), in noise floors
 MIN_WIN_SHARE = 0.6
-HOLD_REL = 1e-9             # a held parameter's range in its first fit, relative
-MIN_EXPLAINED = 0.5          # a cause removes at least this share of the held-out squared error above noise
-MIN_EXPLAINED_ALL = 0.8      # ... and with whatever is found after it, this share, unless it leaves only noise
+HOLD_REL = 1e-9  # a held parameter's range in its first fit, relative
+MIN_EXPLAINED = 0.5  # a cause removes at least this share of the held-out squared error above noise
+MIN_EXPLAINED_ALL = 0.8  # ... and with whatever is found after it, this share, unless it leaves only noise
 TIE_PCT = 10.0
-SAME_REL = 1e-6             # held-out errors this close are the same number (_by_heldout)
+SAME_REL = 1e-6  # held-out errors this close are the same number (_by_heldout)
 CV_TOP = 3
-PAIR_TOP = 4                 # pairs are formed from this many of the best single candidates by BIC
+PAIR_TOP = 4  # pairs are formed from this many of the best single candidates by BIC
 MAX_FOLDS = 4
-FINE_DIFF_STEP = 1e-3        # relative Jacobian step for models on the fine-step path
-CANDIDATE_FTOL = 1e-6        # a candidate's fit stops when its cost changes by less (its BIC then moves < 0.01)
+FINE_DIFF_STEP = 1e-3  # relative Jacobian step for models on the fine-step path
+CANDIDATE_FTOL = 1e-6  # a candidate's fit stops when its cost changes by less (its BIC then moves < 0.01)
 # the held-out windows' free initial speeds are fitted to this relative tolerance: their cost to 1e-4 moves the
 # held-out RMS by 5e-5 of itself (the rules compare it in tens of per cent), and the 1e-8 default took 60 to 100
 # evaluations on EMPS's stick-slip windows for nothing more
@@ -72,19 +72,26 @@ SCREEN_EXPS = 12
 # does not carry to the other experiments, would take many more to converge: 10 rank it as 15 did on the 120 logs and
 # on 12-log screens of gravity and backlash truths, in two thirds of the simulations; the winner is then converged)
 POLISH_NFEV = 10
-MAX_NFEV = 50                # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
+MAX_NFEV = 50  # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
 
 
 # --- one model structure -----------------------------------------------------------------
 
+
 class _Structure:
     """Load terms plus the parameters of ``effect_names`` free over ``base``."""
 
-    def __init__(self, base: Model, effort: bool, ctx: effects.Context, effect_names: tuple[str, ...],
-                 shaped: effects.Effect | None = None):
+    def __init__(
+        self,
+        base: Model,
+        effort: bool,
+        ctx: effects.Context,
+        effect_names: tuple[str, ...],
+        shaped: effects.Effect | None = None,
+    ):
         # (``shaped``: the discovered extension of one library selection, its own parameters and bounds)
         effs = [shaped if shaped is not None and n == shaped.name else effects.get(n) for n in effect_names]
-        if shaped is not None and base.extension(shaped.name) is None:     # (its held parameters live in the base)
+        if shaped is not None and base.extension(shaped.name) is None:  # (its held parameters live in the base)
             base = replace(base, extensions=base.extensions + (Extension(shaped.name, dict(shaped.p)),))
         names = [(LOAD, k) for k in effects.load_terms(effect_names)]
         for e in effs:
@@ -120,9 +127,17 @@ class _Structure:
         return self._fit(packed, x0, max_nfev, self.lb, self.ub)
 
     def _fit(self, packed: Packed, x0: np.ndarray, max_nfev: int | None, lb: np.ndarray, ub: np.ndarray):
-        return fit_oe(self.plant, packed, x0, lb, ub, self.plant.labels, max_nfev=max_nfev,
-                      ftol=CANDIDATE_FTOL if max_nfev is not None else None,
-                      diff_step=self.diff_step)
+        return fit_oe(
+            self.plant,
+            packed,
+            x0,
+            lb,
+            ub,
+            self.plant.labels,
+            max_nfev=max_nfev,
+            ftol=CANDIDATE_FTOL if max_nfev is not None else None,
+            diff_step=self.diff_step,
+        )
 
 
 def _sse(plant: FreeParameters, x, packed: Packed) -> float:
@@ -148,25 +163,35 @@ class _CV:
     """Held-out errors of one structure, on the signal the verdict judges (:attr:`_Search.signal`)."""
 
     rms: float
-    units: dict[str, float]          # SSE per unit
-    per_exp: dict[str, float]        # RMS per experiment
+    units: dict[str, float]  # SSE per unit
+    per_exp: dict[str, float]  # RMS per experiment
     n: int
 
 
 class _Search:
-    def __init__(self, data: tuple[ExpData, ...], base: Model, effort: bool, ctx: effects.Context,
-                 window: float | None, quantum: float | None, holdout: tuple[str, ...],
-                 progress: Callable[[str], None], signal: str = "position", chain: int = CHAIN_WINDOWS):
+    def __init__(
+        self,
+        data: tuple[ExpData, ...],
+        base: Model,
+        effort: bool,
+        ctx: effects.Context,
+        window: float | None,
+        quantum: float | None,
+        holdout: tuple[str, ...],
+        progress: Callable[[str], None],
+        signal: str = "position",
+        chain: int = CHAIN_WINDOWS,
+    ):
         self.data, self.effort, self.ctx, self.progress = data, effort, ctx, progress
-        self.signal = signal          # the held-out errors' signal: position, or speed where the positions ramp
-        self.chain = chain            # windows whose states run on before a window's speed is fitted again
+        self.signal = signal  # the held-out errors' signal: position, or speed where the positions ramp
+        self.chain = chain  # windows whose states run on before a window's speed is fitted again
         self.window = window
-        self.idim_x: dict = {}        # the load terms' IDIM-LS start, where it differs from the model's
-        self.first_fits: dict = {}    # the first round's candidate fits by name (pairs are made of them)
+        self.idim_x: dict = {}  # the load terms' IDIM-LS start, where it differs from the model's
+        self.first_fits: dict = {}  # the first round's candidate fits by name (pairs are made of them)
         self.linear_starts: dict = {}  # each candidate's inverse-dynamics start by name: (structure, x)
-        self.after_fits = None        # called with the first round's candidates and fits (may raise Restart)
-        self.cost: dict = {}          # each candidate's last fit, seconds (a later round starts the slowest first)
-        self.remote = None            # an executor on a Dask cluster for the candidate fits (None: this machine)
+        self.after_fits = None  # called with the first round's candidates and fits (may raise Restart)
+        self.cost: dict = {}  # each candidate's last fit, seconds (a later round starts the slowest first)
+        self.remote = None  # an executor on a Dask cluster for the candidate fits (None: this machine)
         self.idim_data: tuple = data  # the experiments with the inverse-dynamics starts' states
         self.quantum = quantum
         self.shots = make_shots(data, window, quantum, chain)
@@ -180,15 +205,20 @@ class _Search:
         # ramps alone (rest to a break-away: no inertia, little viscous friction), so its windows are split as a
         # single long log's, the ramps always in the fit
         main = [d for d in data if d.kind != "loaded-breakaway"]
-        self.kept = tuple(s for s in self.shots if s.exp != main[0].id) \
-            if len(main) == 1 and main[0].kind not in SINGLE_SHOT and len(main) < len(data) else None
+        self.kept = (
+            tuple(s for s in self.shots if s.exp != main[0].id)
+            if len(main) == 1 and main[0].kind not in SINGLE_SHOT and len(main) < len(data)
+            else None
+        )
         if holdout:
             self.folds = [tuple(h for h in holdout)]
             self.fold_text = f"held out: {', '.join(holdout)}"
         elif self.kept is not None:
             self.folds, self.by_exp = [], False
-            self.fold_text = (f"one long log ({main[0].id}) beside break-away ramps: fit on half of its windows and "
-                              "the ramps, predict the other half")
+            self.fold_text = (
+                f"one long log ({main[0].id}) beside break-away ramps: fit on half of its windows and "
+                "the ramps, predict the other half"
+            )
         elif len(ids) >= 2:
             k = min(len(ids), MAX_FOLDS)
             self.folds = [tuple(ids[i::k]) for i in range(k)]
@@ -198,8 +228,10 @@ class _Search:
             self.fold_text = "one long log: fit on half of its windows, predict the other half"
         n_base_unit = len(self.shots)
         if not self.folds and n_base_unit < 4:
-            raise NoAnswerError(f"experiment '{ids[0]}': a single open-loop experiment cannot be held out; "
-                                "diagnose needs two or more loaded experiments")
+            raise NoAnswerError(
+                f"experiment '{ids[0]}': a single open-loop experiment cannot be held out; "
+                "diagnose needs two or more loaded experiments"
+            )
 
     def on_screen(self, w0: np.ndarray) -> Packed:
         """The screen's shots starting at ``w0`` (initial speeds of every shot of :attr:`packed`)."""
@@ -264,7 +296,7 @@ def _screen(data: tuple[ExpData, ...], shots: list) -> tuple[Packed | None, np.n
     ids = list(dict.fromkeys(d.id for d in data))
     if len(ids) < SCREEN_MIN_EXPS:
         return None, None
-    keep = set(ids[::math.ceil(len(ids) / SCREEN_EXPS)])
+    keep = set(ids[:: math.ceil(len(ids) / SCREEN_EXPS)])
     idx = np.array([i for i, s in enumerate(shots) if s.exp in keep])
     return pack([shots[i] for i in idx]), idx
 
@@ -288,16 +320,25 @@ def _quiet(msg: str) -> None:
     """No progress lines (a candidate fit on a cluster's worker)."""
 
 
-def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], fitted_x: dict, base_w0: np.ndarray,
-                   n: int, ratio: float, bic_base: float, name: str):
+def _fit_candidate(
+    search: _Search,
+    base_model: Model,
+    found: tuple[str, ...],
+    fitted_x: dict,
+    base_w0: np.ndarray,
+    n: int,
+    ratio: float,
+    bic_base: float,
+    name: str,
+):
     """Fit effect ``name`` on top of the base (from the best of its starts): its candidate entry and its fit."""
     t0 = time.perf_counter()
     ctx, packed = search.ctx, search.packed
-    judge = packed if search.screen is None else search.screen       # where the starts are judged
+    judge = packed if search.screen is None else search.screen  # where the starts are judged
     eff = effects.get(name)
     st = _Structure(base_model, search.effort, ctx, found + (name,))
     best, best_x, best_start, best_loads = math.inf, None, None, fitted_x
-    linear = False                    # the best start is the structure's inverse-dynamics one
+    linear = False  # the best start is the structure's inverse-dynamics one
     for stage in range(2):
         if stage == 1 and best_start is None:
             search.progress(f"  {name}: no starting value at this logging rate")
@@ -308,9 +349,18 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
             # load terms may start from the IDIM-LS start instead (a wrong structure's output-error fit can sit in a
             # basin far from it: an inertia 8x too large on long torque-step logs)
             for loads in ((fitted_x,) + ((search.idim_x,) if search.idim_x else ())) if stage == 0 else (best_loads,):
-                x = np.clip([start[nm[1]] if nm[0] == name else
-                             loads[nm] * start.get(effects.scale_key(nm[1]), 1.0) if nm[0] == LOAD else fitted_x[nm]
-                             for nm in st.plant.names], st.lb, st.ub)
+                x = np.clip(
+                    [
+                        start[nm[1]]
+                        if nm[0] == name
+                        else loads[nm] * start.get(effects.scale_key(nm[1]), 1.0)
+                        if nm[0] == LOAD
+                        else fitted_x[nm]
+                        for nm in st.plant.names
+                    ],
+                    st.lb,
+                    st.ub,
+                )
                 s = _sse(st.plant, x, judge)
                 if s < best:
                     best, best_x, best_start, best_loads, linear = s, x, start, loads, False
@@ -331,35 +381,52 @@ def _fit_candidate(search: _Search, base_model: Model, found: tuple[str, ...], f
     # the fit's window speeds start where the base fit left them (the effect changes them little); the
     # starts above are judged with the data's own (judged with the base's, compliance seed 3 of the
     # scorecard picked a start an octave off and converged there)
-    if best_x is None:                # every start breaks the simulation down
+    if best_x is None:  # every start breaks the simulation down
         return Candidate(name, "not tried: the model cannot be simulated from any of its starts", {}, {}), None
     nfev = 0
     try:
         # (an inverse-dynamics start owes nothing to the base fit: its window speeds are the data's own)
-        if search.screen is not None:         # the first fit on the screen's experiments, then all the data from it
+        if search.screen is not None:  # the first fit on the screen's experiments, then all the data from it
             first = st.fit(judge if linear else search.on_screen(base_w0), best_x)
             best_x, nfev = np.clip(first.result.x, st.lb, st.ub), first.nfev
-        f = st.fit(packed if linear else replace(packed, w0=base_w0), best_x,
-                   MAX_NFEV if search.screen is None else POLISH_NFEV)
+        f = st.fit(
+            packed if linear else replace(packed, w0=base_w0),
+            best_x,
+            MAX_NFEV if search.screen is None else POLISH_NFEV,
+        )
         st, f = _widened(st, f, eff, ctx, packed)
-    except NoAnswerError as exc:       # the fit ended where the simulation breaks down: no candidate
+    except NoAnswerError as exc:  # the fit ended where the simulation breaks down: no candidate
         search.progress(f"  {name}: {exc}")
         return Candidate(name, f"failed: {exc}", {}, {}), None
     params, stds = _own(st, f, name)
     search.cost[name] = time.perf_counter() - t0
-    search.progress(f"  {name}: fitted in {search.cost[name]:.1f} s ({f.nfev} simulations"
-                    + (f" of all the data, {nfev} of the screen's experiments)" if search.screen is not None else ")"))
-    return (Candidate(name, "fitted", params, stds, f.result.rms,
-                      _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
-                      negligible=eff.negligible(params, ctx)), (st, f))
+    search.progress(
+        f"  {name}: fitted in {search.cost[name]:.1f} s ({f.nfev} simulations"
+        + (f" of all the data, {nfev} of the screen's experiments)" if search.screen is not None else ")")
+    )
+    return (
+        Candidate(
+            name,
+            "fitted",
+            params,
+            stds,
+            f.result.rms,
+            _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
+            negligible=eff.negligible(params, ctx),
+        ),
+        (st, f),
+    )
 
 
 def _widened(st: _Structure, f: OEFit, eff, ctx: effects.Context, packed: Packed) -> tuple[_Structure, OEFit]:
     """The fit carried on to the effect's wider bounds where its answer ends at an upper bound that has one
     (:meth:`steerid.effects.base.Effect.wider_bounds`: gravity swung up at resonance); else as it is."""
     wide = eff.wider_bounds(ctx)
-    at = [i for i, nm in enumerate(st.plant.names) if nm[0] == eff.name and nm[1] in wide
-          and f.result.x[i] >= st.ub[i] * (1 - 1e-6)]
+    at = [
+        i
+        for i, nm in enumerate(st.plant.names)
+        if nm[0] == eff.name and nm[1] in wide and f.result.x[i] >= st.ub[i] * (1 - 1e-6)
+    ]
     if not at:
         return st, f
     st = copy.copy(st)
@@ -385,10 +452,16 @@ def _score(search: _Search, cands: list, base_cv: _CV, cvs: dict) -> None:
         imp = 100.0 * (base_cv.rms - cv.rms) / base_cv.rms if base_cv.rms > 0 else 0.0
         removed = math.sqrt(max(base_cv.rms**2 - cv.rms**2, 0.0))
         share = _explained(base_cv.rms, cv.rms, search.noise)
-        ok = (imp >= MIN_IMPROVEMENT_PCT and wins >= MIN_WIN_SHARE and c.delta_bic < 0
-              and removed >= MIN_REMOVED_NOISE * search.noise and share >= MIN_EXPLAINED)
-        cands[cands.index(c)] = replace(c, heldout_rms=cv.rms, improvement_pct=imp, win_share=wins, qualifies=ok,
-                                        explained=share)
+        ok = (
+            imp >= MIN_IMPROVEMENT_PCT
+            and wins >= MIN_WIN_SHARE
+            and c.delta_bic < 0
+            and removed >= MIN_REMOVED_NOISE * search.noise
+            and share >= MIN_EXPLAINED
+        )
+        cands[cands.index(c)] = replace(
+            c, heldout_rms=cv.rms, improvement_pct=imp, win_share=wins, qualifies=ok, explained=share
+        )
 
 
 def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: float | None):
@@ -411,7 +484,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     sse_base = float(base_fit.result.sse)
     bic_base = _bic(sse_base, n, p_base, ratio)
     base_model = base_st.plant.model(base_fit.result.x)
-    fitted_x = dict(zip(base_st.plant.names, base_fit.result.x))     # load terms and earlier findings
+    fitted_x = dict(zip(base_st.plant.names, base_fit.result.x))  # load terms and earlier findings
 
     cands: list[Candidate] = []
     todo = []
@@ -424,11 +497,10 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         else:
             todo.append(name)
     search.progress(f"fitting {len(todo)} candidates: {', '.join(todo)}")
-    todo.sort(key=lambda name: not effects.get(name).needs_two_body)   # the slowest first: two threads finish together
+    todo.sort(key=lambda name: not effects.get(name).needs_two_body)  # the slowest first: two threads finish together
     fits = {}
     if search.remote is None:
-        score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, base_fit.w0, n, ratio,
-                                  bic_base)
+        score = functools.partial(_fit_candidate, search, base_model, found, fitted_x, base_fit.w0, n, ratio, bic_base)
         # the slowest first (the last round's times; before any is known, the effects' own hints), so that the two
         # threads finish together; the candidates are listed in the order above whatever order they ran in
         order = sorted(todo, key=lambda nm: -search.cost.get(nm, effects.get(nm).cost_hint))
@@ -446,7 +518,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         cands.append(cand)
         fits[cand.name] = fit
     if search.after_fits is not None and not search.first_fits:
-        search.after_fits(cands, fits, (base_st, base_fit))      # (may stop the search: Restart)
+        search.after_fits(cands, fits, (base_st, base_fit))  # (may stop the search: Restart)
     # multi-start for the base: the load terms the best candidates ended at may be a better basin for the
     # base model too (a candidate must not win by having found a better load alone). The held-out
     # predictions of the base and the best candidates run beside those restarts; the base's is redone
@@ -488,7 +560,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         fits[winner.name] = st, f = _with_eiv(search, *_converged(search, *fits[winner.name]))
         after_an = analyse(search.series(f.theta, f.speed))
         cands[at] = winner = replace(_refreshed(winner, st, f), removes=_removes(base_an, after_an))
-    for name in ties:             # (what next-experiment weighs against the cause: their stds counted as the cause's)
+    for name in ties:  # (what next-experiment weighs against the cause: their stds counted as the cause's)
         k = next(i for i, c in enumerate(cands) if c.name == name)
         fits[name] = st_t, f_t = _with_eiv(search, *fits[name])
         cands[k] = _refreshed(cands[k], st_t, f_t)
@@ -514,7 +586,8 @@ def _with_eiv(search: _Search, st: _Structure, f: OEFit) -> tuple[_Structure, OE
     """A found effect's fit with its standard errors as fit-load's (docs/fit-load.md): the white noise's
     s^2 (J'J)^-1, its s^2 reduced to what the errors in variables leave, plus their covariance (the restored step
     levels, the shots' rounded starts, an effort log's input noise). The white part alone was 5 to 40 times smaller
-    than the found effect's error against the truth on short sets of restored steps (tests/test_next_experiment_effects.py)."""
+    than the found effect's error against the truth on short sets of restored steps
+    (tests/test_next_experiment_effects.py)."""
     eiv = level_covariance(st.plant, search.data, f, search.quantum)
     return st, replace(f, result=with_levels(f.result, eiv, search.quantum), eiv=eiv is not None)
 
@@ -527,8 +600,10 @@ def _basis(f: OEFit) -> str:
 def _own(st: _Structure, f: OEFit, name: str) -> tuple[dict, dict]:
     """Effect ``name``'s parameters and their stds in fit ``f`` of structure ``st``."""
     k = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
-    return ({st.plant.names[i][1]: float(f.result.x[i]) for i in k},
-            {st.plant.names[i][1]: float(f.result.std[i]) for i in k})
+    return (
+        {st.plant.names[i][1]: float(f.result.x[i]) for i in k},
+        {st.plant.names[i][1]: float(f.result.std[i]) for i in k},
+    )
 
 
 def _refreshed(c: Candidate, st: _Structure, f: OEFit) -> Candidate:
@@ -544,8 +619,9 @@ def _by_heldout(qual: list) -> list:
     if not qual:
         return []
     best = min(c.heldout_rms for c in qual)
-    return sorted(qual, key=lambda c: (max(c.heldout_rms, best * (1 + SAME_REL)), len(effects.get(c.name).params),
-                                       c.name))
+    return sorted(
+        qual, key=lambda c: (max(c.heldout_rms, best * (1 + SAME_REL)), len(effects.get(c.name).params), c.name)
+    )
 
 
 def _screened_restart(search: _Search, st: _Structure, base_fit: OEFit, starts: list) -> OEFit:
@@ -559,17 +635,23 @@ def _screened_restart(search: _Search, st: _Structure, base_fit: OEFit, starts: 
 
 def _removes(before: Analysis, after: Analysis) -> tuple[str, ...]:
     """The residual conditions structured before whose eta^2 the extension at least halves."""
-    return tuple(cn.name for cn in before.conditions if cn.structured and
-                 after.condition(cn.name).eta2 <= 0.5 * cn.eta2)
+    return tuple(
+        cn.name for cn in before.conditions if cn.structured and after.condition(cn.name).eta2 <= 0.5 * cn.eta2
+    )
 
 
 def _rank(cands: list, order: dict | None = None) -> None:
     """Sort a round's entries in place: qualifying (in ``order``, by name), then fitted, then the rest; each by
     held-out error, then BIC."""
     order = order or {}
-    cands.sort(key=lambda c: (0 if c.qualifies else 1 if c.status == "fitted" else 2,
-                              order.get(c.name, 0), c.heldout_rms if c.heldout_rms is not None else math.inf,
-                              c.delta_bic if math.isfinite(c.delta_bic) else math.inf))
+    cands.sort(
+        key=lambda c: (
+            0 if c.qualifies else 1 if c.status == "fitted" else 2,
+            order.get(c.name, 0),
+            c.heldout_rms if c.heldout_rms is not None else math.inf,
+            c.delta_bic if math.isfinite(c.delta_bic) else math.inf,
+        )
+    )
 
 
 def _late_cogging(search: _Search, first: Round, base_info, ratio: float, carried: tuple[str, ...]):
@@ -587,12 +669,22 @@ def _late_cogging(search: _Search, first: Round, base_info, ratio: float, carrie
         return first, None
     packed = search.packed
     n = int(packed.fitted.sum())
-    search.progress(f"nothing explains the data: cogging at {late.ctx.per_rev} detents a revolution (the speed "
-                    f"ripple's hint, p {first.analysis_before.hint[1]:.2g})")
+    search.progress(
+        f"nothing explains the data: cogging at {late.ctx.per_rev} detents a revolution (the speed "
+        f"ripple's hint, p {first.analysis_before.hint[1]:.2g})"
+    )
     bic_base = _bic(float(base_fit.result.sse), n, _n_params(base_st.plant, packed), ratio)
-    cand, fit = _fit_candidate(late, base_st.plant.model(base_fit.result.x), carried,
-                               dict(zip(base_st.plant.names, base_fit.result.x)), base_fit.w0, n, ratio, bic_base,
-                               "cogging")
+    cand, fit = _fit_candidate(
+        late,
+        base_st.plant.model(base_fit.result.x),
+        carried,
+        dict(zip(base_st.plant.names, base_fit.result.x)),
+        base_fit.w0,
+        n,
+        ratio,
+        bic_base,
+        "cogging",
+    )
     cv = None
     if fit is not None:
         search.first_fits = {**search.first_fits, "cogging": fit}
@@ -615,8 +707,11 @@ def compatible(a: str, b: str) -> bool:
     """Can effects ``a`` and ``b`` act in one model? (one two-body layout at most; each base friction term
     taken over by one effect at most)"""
     ea, eb = effects.get(a), effects.get(b)
-    return not ((ea.needs_two_body and eb.needs_two_body) or (ea.replaces_tc and eb.replaces_tc)
-                or (ea.replaces_b and eb.replaces_b))
+    return not (
+        (ea.needs_two_body and eb.needs_two_body)
+        or (ea.replaces_tc and eb.replaces_tc)
+        or (ea.replaces_b and eb.replaces_b)
+    )
 
 
 def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, found: tuple[str, ...]):
@@ -624,18 +719,17 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     the two single fits' parameters, and judged by the single effects' rules against the same base. Returns
     (the pairs' entries, the winner's (structure, fit), its CV) or (entries, None, None)."""
     base_st, base_fit, base_cv = base_info
-    usable = sorted([c for c in rnd.candidates if c.status == "fitted" and fits.get(c.name)],
-                    key=lambda c: c.delta_bic)
+    usable = sorted([c for c in rnd.candidates if c.status == "fitted" and fits.get(c.name)], key=lambda c: c.delta_bic)
     ranked = [c for c in usable if not c.negligible][:PAIR_TOP]
-    pairs = [(a.name, b.name) for i, a in enumerate(ranked) for b in ranked[i + 1:] if compatible(a.name, b.name)]
+    pairs = [(a.name, b.name) for i, a in enumerate(ranked) for b in ranked[i + 1 :] if compatible(a.name, b.name)]
     packed = search.packed
     n = int(packed.fitted.sum())
     # and every other pair whose inverse-dynamics start alone already beats the best single fit: two effects that
     # each look useless alone (friction per direction in its viscous part, beside its Coulomb part) can be the answer
     best_single = min((c.rms for c in usable), default=math.inf) ** 2 * n
-    screened: dict = {}             # pair -> (its inverse-dynamics start within the bounds, that start's SSE)
+    screened: dict = {}  # pair -> (its inverse-dynamics start within the bounds, that start's SSE)
     for i, a in enumerate(usable):
-        for b in usable[i + 1:]:
+        for b in usable[i + 1 :]:
             pair = (a.name, b.name)
             if pair in pairs or (b.name, a.name) in pairs or not compatible(*pair):
                 continue
@@ -650,8 +744,9 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     if not pairs:
         return (), None, None
     bic_base = _bic(float(base_fit.result.sse), n, _n_params(base_st.plant, packed), ratio)
-    search.progress(f"no single effect explains the data: fitting {len(pairs)} pairs: "
-                    + ", ".join(" + ".join(p) for p in pairs))
+    search.progress(
+        f"no single effect explains the data: fitting {len(pairs)} pairs: " + ", ".join(" + ".join(p) for p in pairs)
+    )
 
     def fit_pair(pair):
         st = _Structure(base_st.plant.base, search.effort, search.ctx, found + pair)
@@ -674,10 +769,19 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
             return Candidate(" + ".join(pair), f"failed: {exc}", {}, {}), None
         params = {f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.x) if nm[0] in pair}
         stds = {f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.std) if nm[0] in pair}
-        neg = any(effects.get(e).negligible({nm[1]: v for nm, v in zip(st.plant.names, f.result.x) if nm[0] == e},
-                                            search.ctx) for e in pair)
-        cand = Candidate(" + ".join(pair), "fitted", params, stds, f.result.rms,
-                         _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base, negligible=neg)
+        neg = any(
+            effects.get(e).negligible({nm[1]: v for nm, v in zip(st.plant.names, f.result.x) if nm[0] == e}, search.ctx)
+            for e in pair
+        )
+        cand = Candidate(
+            " + ".join(pair),
+            "fitted",
+            params,
+            stds,
+            f.result.rms,
+            _bic(float(f.result.sse), n, _n_params(st.plant, packed), ratio) - bic_base,
+            negligible=neg,
+        )
         return cand, (st, f)
 
     out = list(tasks().map(fit_pair, pairs))
@@ -687,14 +791,24 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     cvs = dict(zip([c.name for c in top], tasks().map(lambda c: search.cv(*pfits[c.name]), top)))
     _score(search, cands, base_cv, cvs)
     qual = sorted([c for c in cands if c.qualifies], key=lambda c: c.heldout_rms)
-    cands.sort(key=lambda c: (not c.qualifies, c.heldout_rms if c.heldout_rms is not None else math.inf,
-                              c.delta_bic if math.isfinite(c.delta_bic) else math.inf))
+    cands.sort(
+        key=lambda c: (
+            not c.qualifies,
+            c.heldout_rms if c.heldout_rms is not None else math.inf,
+            c.delta_bic if math.isfinite(c.delta_bic) else math.inf,
+        )
+    )
     if not qual:
         return tuple(cands), None, None
     w = qual[0]
     st, f = pfits[w.name] = _with_eiv(search, *pfits[w.name])
-    cands[cands.index(w)] = replace(w, std={f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.std)
-                                            if nm[0] in w.name.split(" + ")}, std_basis=_basis(f))
+    cands[cands.index(w)] = replace(
+        w,
+        std={
+            f"{nm[0]}.{nm[1]}": float(v) for nm, v in zip(st.plant.names, f.result.std) if nm[0] in w.name.split(" + ")
+        },
+        std_basis=_basis(f),
+    )
     return tuple(cands), pfits[w.name], cvs[w.name]
 
 

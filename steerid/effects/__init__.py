@@ -13,7 +13,7 @@ import pkgutil
 from .base import INERTIA_SHARE, TC_SCALE, Context, Effect, scale_key
 
 _REGISTRY: dict[str, Effect] = {}
-_BEYOND: dict[str, Effect] = {}       # extensions that are not registry candidates (``discovered``)
+_BEYOND: dict[str, Effect] = {}  # extensions that are not registry candidates (``discovered``)
 
 
 def registry() -> dict[str, Effect]:
@@ -53,8 +53,11 @@ def load_terms(names) -> tuple[str, ...]:
     (('J', 'Tc'), ('J', 'b', 'Tc'))
     """
     effs = [get(n) for n in names]
-    return tuple(k for k, taken in (("J", False), ("b", any(e.replaces_b for e in effs)),
-                                    ("Tc", any(e.replaces_tc for e in effs))) if not taken)
+    return tuple(
+        k
+        for k, taken in (("J", False), ("b", any(e.replaces_b for e in effs)), ("Tc", any(e.replaces_tc for e in effs)))
+        if not taken
+    )
 
 
 __all__ = ["Context", "Effect", "INERTIA_SHARE", "TC_SCALE", "registry", "known", "get", "load_terms", "scale_key"]

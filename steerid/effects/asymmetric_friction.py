@@ -6,6 +6,7 @@ from .base import Context, Effect
 
 class AsymmetricFriction(Effect):
     """Coulomb friction per direction (``coulomb_pos``, ``coulomb_neg``), replacing the load's Tc."""
+
     name = "asymmetric-friction"
     params = ("coulomb_pos", "coulomb_neg")
     units = ("N_m", "N_m")

@@ -8,6 +8,7 @@ from .base import Context, Effect
 
 class AsymmetricViscous(Effect):
     """Viscous friction per direction (``viscous_pos``, ``viscous_neg``), replacing the load's b."""
+
     name = "asymmetric-viscous"
     cost_hint = 1.5
     params = ("viscous_pos", "viscous_neg")

@@ -8,6 +8,7 @@ from .base import Context, Effect
 
 class Backlash(Effect):
     """A gap of width ``backlash`` (motor-shaft angle) between motor and steering."""
+
     name = "backlash"
     cost_hint = 5.0
     params = ("backlash",)
@@ -15,7 +16,7 @@ class Backlash(Effect):
     linear_units = ("m",)
     description = "free play between motor and steering (total gap width, motor-shaft angle)"
     needs_two_body = True
-    shot_state = True               # a log starts wherever the previous motion left the slack
+    shot_state = True  # a log starts wherever the previous motion left the slack
     step_s = 2.5e-4
     priority = 10
     evidence = ("direction reversal", "speed near zero")

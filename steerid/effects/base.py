@@ -10,12 +10,13 @@ import numpy as np
 
 from ..models.layout import X_JL, X_JM
 
+
 def scale_key(term: str) -> str:
     """Key of a start that multiplies the base model's fitted load term ``term`` (J, b, Tc) by its value."""
     return f"load.{term} scale"
 
 
-TC_SCALE = scale_key("Tc")     # a key of a start: multiply the base model's fitted Tc by it
+TC_SCALE = scale_key("Tc")  # a key of a start: multiply the base model's fitted Tc by it
 INERTIA_SHARE = "inertia_share"  # the driven (encoder) body's share of the total inertia, when it is fitted
 SHARE_STARTS = (0.15, 0.4)
 
@@ -24,23 +25,23 @@ SHARE_STARTS = (0.15, 0.4)
 class Context:
     """Facts an effect needs about the rig, the base model and the data (motor-shaft SI)."""
 
-    effort: bool                  # effort-driven rig (no voltage, no back-EMF)
-    linear: bool                  # linear axis: m, N instead of rad, N m
-    R: float | None               # motor resistance (voltage rigs)
+    effort: bool  # effort-driven rig (no voltage, no back-EMF)
+    linear: bool  # linear axis: m, N instead of rad, N m
+    R: float | None  # motor resistance (voltage rigs)
     kt: float | None
-    Jm: float                     # motor-side body (0 for an effort rig without motor)
+    Jm: float  # motor-side body (0 for an effort rig without motor)
     Tcm: float
-    J: float                      # totals on the motor shaft
+    J: float  # totals on the motor shaft
     b: float
     Tc: float
-    u_max: float = math.nan       # largest |input| in the data (V, or N m / N)
-    w_max: float = math.nan       # largest |speed| in the data
+    u_max: float = math.nan  # largest |input| in the data (V, or N m / N)
+    w_max: float = math.nan  # largest |speed| in the data
     pos_min: float = math.nan
     pos_max: float = math.nan
-    dt: float = math.nan          # logging step
-    gear_ratio: float = 1.0       # N: the steering turns theta / N for the motor's theta
-    per_rev: int = 0              # the period per revolution that structures the base's residual most (0: unknown)
-    session_s: float = math.nan   # the session's length the data span (s from the first experiment's start)
+    dt: float = math.nan  # logging step
+    gear_ratio: float = 1.0  # N: the steering turns theta / N for the motor's theta
+    per_rev: int = 0  # the period per revolution that structures the base's residual most (0: unknown)
+    session_s: float = math.nan  # the session's length the data span (s from the first experiment's start)
 
     @property
     def friction_scale(self) -> float:
@@ -82,7 +83,7 @@ class Context:
         return "m" if self.linear else "rad"
 
 
-MAX_PARAMETER = 1e9            # no effect parameter of a rig is larger in SI
+MAX_PARAMETER = 1e9  # no effect parameter of a rig is larger in SI
 
 
 class Effect:
@@ -100,16 +101,16 @@ class Effect:
     description: str = ""
     applies: tuple[str, ...] = ("voltage", "effort")
     needs_two_body: bool = False
-    replaces_tc: bool = False       # its parameters take over the base Coulomb friction
-    replaces_b: bool = False        # its parameters take over the base viscous friction
-    shot_state: bool = False        # each shot's start in the effect's state (the slack) is fitted
-    priority: int = 50              # order of application (two-body layouts first, Stribeck last)
-    step_s: float = math.inf        # largest sub-step the fine-step kernel may take with it
+    replaces_tc: bool = False  # its parameters take over the base Coulomb friction
+    replaces_b: bool = False  # its parameters take over the base viscous friction
+    shot_state: bool = False  # each shot's start in the effect's state (the slack) is fitted
+    priority: int = 50  # order of application (two-body layouts first, Stribeck last)
+    step_s: float = math.inf  # largest sub-step the fine-step kernel may take with it
     evidence: tuple[str, ...] = ()  # residual structures (residuals.CONDITIONS) it explains
-    signed: tuple[str, ...] = ()    # parameters that may be negative (a load's direction, a centre)
-    positional: bool = False        # its torque depends on where in the steering range the axis is
-    beyond_registry: bool = False   # not a registry candidate: a term diagnose's library search builds (discovered)
-    cost_hint: float = 1.0          # a candidate fit's time relative to a constant load's (the search starts the
+    signed: tuple[str, ...] = ()  # parameters that may be negative (a load's direction, a centre)
+    positional: bool = False  # its torque depends on where in the steering range the axis is
+    beyond_registry: bool = False  # not a registry candidate: a term diagnose's library search builds (discovered)
+    cost_hint: float = 1.0  # a candidate fit's time relative to a constant load's (the search starts the
     #                                 slowest first, so that two threads finish together)
 
     def check(self, p: Mapping[str, float]) -> str | None:
@@ -138,7 +139,8 @@ class Effect:
         return None
 
     def fitted_params(self, ctx: Context) -> tuple[str, ...]:
-        """The parameters fitted on this rig: the documented ones (docs/model.md), and for a two-body effect on an effort rig
+        """The parameters fitted on this rig: the documented ones (docs/model.md), and for a two-body effect on an
+        effort rig
         without motor constants the driven body's share of the inertia (:data:`INERTIA_SHARE`)."""
         if self.needs_two_body and ctx.split_fitted:
             return self.params + (INERTIA_SHARE,)

@@ -8,6 +8,7 @@ from .base import Context, Effect
 
 class CenteringSpring(Effect):
     """A spring of ``stiffness`` pulling the steering toward ``center``."""
+
     name = "centering-spring"
     cost_hint = 2.0
     params = ("stiffness", "center")
@@ -26,14 +27,19 @@ class CenteringSpring(Effect):
         span = ctx.pos_max - ctx.pos_min
         # a centre far outside the travel makes the spring a constant load in disguise (on a long ramp it fitted
         # the friction per direction with a centre 5,000 rad away): within a quarter of the travel beyond its ends
-        return {"stiffness": (0.0, 20.0 * ctx.friction_scale / self._half(ctx)),
-                "center": (ctx.pos_min - 0.25 * span, ctx.pos_max + 0.25 * span)}
+        return {
+            "stiffness": (0.0, 20.0 * ctx.friction_scale / self._half(ctx)),
+            "center": (ctx.pos_min - 0.25 * span, ctx.pos_max + 0.25 * span),
+        }
 
     def starts(self, ctx: Context):
         mid = 0.5 * (ctx.pos_min + ctx.pos_max)
         lo, hi = self.bounds(ctx)["center"]
-        return [{"stiffness": f * ctx.friction_scale / self._half(ctx), "center": c}
-                for f in (0.2, 0.6) for c in (mid, min(max(0.0, lo), hi))]
+        return [
+            {"stiffness": f * ctx.friction_scale / self._half(ctx), "center": c}
+            for f in (0.2, 0.6)
+            for c in (mid, min(max(0.0, lo), hi))
+        ]
 
     def idim_columns(self, w, theta, ctx):
         return [("k", theta), ("offset", np.ones_like(w))]

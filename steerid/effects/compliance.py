@@ -6,12 +6,13 @@ from ..models.layout import MODE_COMPLIANCE, X_DC, X_HL, X_JL, X_JM, X_KC, X_MOD
 from .base import Context, Effect
 
 
-H_MIN = 1e-5          # the smallest explicit sub-step a stiff or strongly damped link gets
-H_TURN = 1e-4         # the largest: a stop or reversal is resolved to this
+H_MIN = 1e-5  # the smallest explicit sub-step a stiff or strongly damped link gets
+H_TURN = 1e-4  # the largest: a stop or reversal is resolved to this
 
 
 class Compliance(Effect):
     """Motor and steering joined by a spring-damper (``stiffness``, ``damping``)."""
+
     name = "compliance"
     cost_hint = 4.0
     params = ("stiffness", "damping")
@@ -19,12 +20,12 @@ class Compliance(Effect):
     linear_units = ("N_per_m", "N_s_per_m")
     description = "motor and steering joined by a spring-damper (chain and column compliance)"
     needs_two_body = True
-    step_s = 1e-3          # the link is stepped exactly: the sub-step only holds friction and drive torque
+    step_s = 1e-3  # the link is stepped exactly: the sub-step only holds friction and drive torque
     priority = 10
     evidence = ("time since a step", "direction reversal")
 
     def _jred(self, ctx: Context) -> float:
-        if ctx.split_fitted:                        # effort rig, split fitted: scale by a nominal 30 / 70 split
+        if ctx.split_fitted:  # effort rig, split fitted: scale by a nominal 30 / 70 split
             return 0.3 * 0.7 * ctx.J
         return ctx.Jm * ctx.J_load / ctx.J
 
@@ -32,11 +33,12 @@ class Compliance(Effect):
         return (2 * math.pi * f_hz) ** 2 * self._jred(ctx)
 
     def bounds(self, ctx: Context):
-        k_hi = self._k(ctx, 0.4 / ctx.dt)          # resonance up to 0.4 x the logging rate
+        k_hi = self._k(ctx, 0.4 / ctx.dt)  # resonance up to 0.4 x the logging rate
         if ctx.split_fitted:
-            k_hi *= 4.0                             # the split is fitted: the reduced inertia may be larger
-        return self.share_bounds(ctx, {"stiffness": (self._k(ctx, 0.5), k_hi),
-                                       "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))})
+            k_hi *= 4.0  # the split is fitted: the reduced inertia may be larger
+        return self.share_bounds(
+            ctx, {"stiffness": (self._k(ctx, 0.5), k_hi), "damping": (0.0, 4.0 * math.sqrt(k_hi * self._jred(ctx)))}
+        )
 
     def _start(self, ctx: Context, f_hz: float) -> dict:
         k = self._k(ctx, f_hz)
@@ -55,9 +57,12 @@ class Compliance(Effect):
 
     def refine_starts(self, ctx: Context, best):
         f = math.sqrt(best["stiffness"] / self._jred(ctx)) / (2 * math.pi)
-        extra = {k: v for k, v in best.items() if k not in ("stiffness", "damping")}   # its share, scales
-        return [{**self._start(ctx, g), **extra} for g in (f / math.sqrt(2.0), f * math.sqrt(2.0))
-                if 5.0 / math.sqrt(2.0) < g < 0.4 / ctx.dt]
+        extra = {k: v for k, v in best.items() if k not in ("stiffness", "damping")}  # its share, scales
+        return [
+            {**self._start(ctx, g), **extra}
+            for g in (f / math.sqrt(2.0), f * math.sqrt(2.0))
+            if 5.0 / math.sqrt(2.0) < g < 0.4 / ctx.dt
+        ]
 
     def apply(self, E, p, ctx):
         self.split(E, p)

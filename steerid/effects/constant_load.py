@@ -8,6 +8,7 @@ from .base import Context, Effect
 
 class ConstantLoad(Effect):
     """A constant torque ``load`` on the steering."""
+
     name = "constant-load"
     params = ("load",)
     signed = ("load",)

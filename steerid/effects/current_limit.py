@@ -6,6 +6,7 @@ from .base import Context, Effect
 
 class CurrentLimit(Effect):
     """The drive's current clamped at ``current_limit``."""
+
     name = "current-limit"
     cost_hint = 1.5
     params = ("current_limit",)

@@ -5,6 +5,7 @@ from .base import Context, Effect
 
 class DeadTime(Effect):
     """The input applied ``delay`` seconds late."""
+
     name = "dead-time"
     cost_hint = 2.0
     params = ("delay",)

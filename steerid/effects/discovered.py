@@ -13,7 +13,7 @@ motor shaft, theta the encoder's angle and w its speed:
 - ``drift``: the Coulomb friction changing with the session time (s since the set's first experiment began,
   :meth:`steerid.core.recording.RecordingSet.session_times`), Tc(t) = Tc + ``drift_rate`` t, N m/s (a rig warming).
 
-The parameters are one flat mapping of floats (as every extension's); :func:`terms` gives the contract's
+The parameters are one flat mapping of floats (as every extension's); :func:`terms` gives model.yaml's
 ``terms`` list and :func:`equation` the line a person reads.
 """
 
@@ -23,14 +23,29 @@ import math
 import re
 from typing import Mapping
 
-from ..models.layout import (MAX_BUMPS, MAX_KNOTS, MODE_RIGID, X_BUMP, X_DRE, X_DRIFT, X_DRN, X_DRP, X_KNOT, X_KTQ,
-                             X_MODE, X_NBUMP, X_NKNOT)
+from ..models.layout import (
+    MAX_BUMPS,
+    MAX_KNOTS,
+    MODE_RIGID,
+    X_BUMP,
+    X_DRE,
+    X_DRIFT,
+    X_DRN,
+    X_DRP,
+    X_KNOT,
+    X_KTQ,
+    X_MODE,
+    X_NBUMP,
+    X_NKNOT,
+)
 from .base import Context, Effect
 
 DRAG = ("drag_pos", "drag_neg", "drag_power")
 BUMP = ("height", "center", "width")
-_NAME = re.compile(r"^(?:drag_(?:pos|neg|power)|drift_rate|bump([1-9][0-9]*)_(?:height|center|width)|"
-                   r"knot([1-9][0-9]*)_(?:rad|torque))$")
+_NAME = re.compile(
+    r"^(?:drag_(?:pos|neg|power)|drift_rate|bump([1-9][0-9]*)_(?:height|center|width)|"
+    r"knot([1-9][0-9]*)_(?:rad|torque))$"
+)
 
 
 def bump_names(i: int) -> tuple[str, str, str]:
@@ -66,7 +81,7 @@ class Discovered(Effect):
     step_s = 1e-3
     signed = ()
     positional = True
-    priority = 90           # after every registry effect (it needs the one rigid layout they leave)
+    priority = 90  # after every registry effect (it needs the one rigid layout they leave)
     beyond_registry = True
 
     def check(self, p: Mapping[str, float]) -> str | None:
@@ -74,8 +89,10 @@ class Discovered(Effect):
             return "no terms (a discovered extension holds drag_*, drift_rate, bump*_* or knot*_* parameters)"
         for k, v in p.items():
             if not _NAME.match(k):
-                return (f"parameter {k}: not a term of a discovered extension (drag_pos, drift_rate, bump1_height, "
-                        "knot1_rad, ...)")
+                return (
+                    f"parameter {k}: not a term of a discovered extension (drag_pos, drift_rate, bump1_height, "
+                    "knot1_rad, ...)"
+                )
             if not math.isfinite(v) or abs(v) > 1e9:
                 return f"parameter {k}: {v!r} is not a finite number of at most 1e9"
         drag, nb, nk = layout(p)
@@ -114,8 +131,7 @@ class Discovered(Effect):
 
     def apply(self, E, p, ctx):
         if E[X_MODE] != MODE_RIGID:
-            raise ValueError("a discovered term is simulated on a rigid chain only (not beside compliance or "
-                             "backlash)")
+            raise ValueError("a discovered term is simulated on a rigid chain only (not beside compliance or backlash)")
         drag, nb, nk = layout(p)
         if drag:
             E[X_DRP], E[X_DRN], E[X_DRE] = float(p["drag_pos"]), float(p["drag_neg"]), float(p["drag_power"])
@@ -135,8 +151,11 @@ class Discovered(Effect):
         w = ctx.w_max if math.isfinite(ctx.w_max) else 1.0
         size = max([p["drag_pos"] * w ** p["drag_power"], p["drag_neg"] * w ** p["drag_power"]] if drag else [0.0])
         span = ctx.session_s if math.isfinite(ctx.session_s) else 0.0
-        size = max([size, abs(p.get("drift_rate", 0.0)) * span] + [abs(p[f"bump{i}_height"]) for i in range(1, nb + 1)]
-                   + [abs(p[f"knot{i}_torque"]) for i in range(1, nk + 1)])
+        size = max(
+            [size, abs(p.get("drift_rate", 0.0)) * span]
+            + [abs(p[f"bump{i}_height"]) for i in range(1, nb + 1)]
+            + [abs(p[f"knot{i}_torque"]) for i in range(1, nk + 1)]
+        )
         return size < 0.01 * scale
 
 
@@ -162,16 +181,25 @@ def fitted(p: Mapping[str, float]) -> tuple[str, ...]:
 
 
 def terms(p: Mapping[str, float], friction_at_start: float = math.nan) -> list[dict]:
-    """The contract's ``terms`` list of a discovered extension's parameters ``p``; ``friction_at_start`` the model's
+    """model.yaml's ``terms`` list of a discovered extension's parameters ``p``; ``friction_at_start`` the model's
     Coulomb friction on the motor shaft (a drift's ``value_at_start``)."""
     drag, nb, nk = layout(p)
     out: list[dict] = []
     if nb:
-        out.append({"kind": "position-friction",
-                    "bumps": [{k: float(p[f"bump{i}_{k}"]) for k in BUMP} for i in range(1, nb + 1)]})
+        out.append(
+            {
+                "kind": "position-friction",
+                "bumps": [{k: float(p[f"bump{i}_{k}"]) for k in BUMP} for i in range(1, nb + 1)],
+            }
+        )
     if nk:
-        out.append({"kind": "position-torque", "knots_rad": [float(p[f"knot{i}_rad"]) for i in range(1, nk + 1)],
-                    "torque_N_m": [float(p[f"knot{i}_torque"]) for i in range(1, nk + 1)]})
+        out.append(
+            {
+                "kind": "position-torque",
+                "knots_rad": [float(p[f"knot{i}_rad"]) for i in range(1, nk + 1)],
+                "torque_N_m": [float(p[f"knot{i}_torque"]) for i in range(1, nk + 1)],
+            }
+        )
     if "drift_rate" in p:
         term = {"kind": "drift", "parameter": "Tc", "rate_per_s": float(p["drift_rate"])}
         if math.isfinite(friction_at_start):
@@ -186,7 +214,7 @@ def terms(p: Mapping[str, float], friction_at_start: float = math.nan) -> list[d
 
 
 def from_terms(items) -> dict[str, float]:
-    """The flat parameters of a contract ``terms`` list (what :func:`terms` writes); ValueError naming what is
+    """The flat parameters of a model.yaml ``terms`` list (what :func:`terms` writes); ValueError naming what is
     wrong."""
     p: dict[str, float] = {}
     for t in items or []:
@@ -221,14 +249,17 @@ def equation(p: Mapping[str, float], linear: bool = False) -> str:
     drag, nb, nk = layout(p)
     parts = []
     for i in range(1, nb + 1):
-        parts.append(f"extra friction {p[f'bump{i}_height']:.3g} {tq} * exp(-(({th} - {p[f'bump{i}_center']:.4g} "
-                     f"{ang}) / {p[f'bump{i}_width']:.3g} {ang})^2)")
+        parts.append(
+            f"extra friction {p[f'bump{i}_height']:.3g} {tq} * exp(-(({th} - {p[f'bump{i}_center']:.4g} "
+            f"{ang}) / {p[f'bump{i}_width']:.3g} {ang})^2)"
+        )
     if nk:
         pts = ", ".join(f"{p[f'knot{i}_rad']:.3g}: {p[f'knot{i}_torque']:.3g}" for i in range(1, nk + 1))
         parts.append(f"torque -T({th}), T tabulated on {nk} knots ({ang}: {tq}) {{{pts}}}")
     if "drift_rate" in p:
-        parts.append(f"friction drifting {p['drift_rate']:.3g} {tq}/s * t (t the time since the set's first "
-                     "experiment began)")
+        parts.append(
+            f"friction drifting {p['drift_rate']:.3g} {tq}/s * t (t the time since the set's first experiment began)"
+        )
     if drag:
         c, cn, e = p["drag_pos"], p["drag_neg"], p["drag_power"]
         coef = f"{c:.3g}" if c == cn else f"({c:.3g} forwards, {cn:.3g} backwards)"

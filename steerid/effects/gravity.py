@@ -11,6 +11,7 @@ from .base import Context, Effect
 
 class Gravity(Effect):
     """A pendulum torque -``gravity_torque`` sin(theta / N - ``zero_angle``) on the steering."""
+
     name = "gravity"
     cost_hint = 12.0
     params = ("gravity_torque", "zero_angle")
@@ -28,8 +29,11 @@ class Gravity(Effect):
         return super().usable(ctx)
 
     def _scale(self, ctx: Context) -> float:
-        return max(ctx.torque_max, ctx.friction_scale, 1e-12) if math.isfinite(ctx.torque_max) else \
-            max(ctx.friction_scale, 1e-12)
+        return (
+            max(ctx.torque_max, ctx.friction_scale, 1e-12)
+            if math.isfinite(ctx.torque_max)
+            else max(ctx.friction_scale, 1e-12)
+        )
 
     def bounds(self, ctx: Context):
         return {"gravity_torque": (0.0, 2.0 * self._scale(ctx)), "zero_angle": (-2.0 * math.pi, 2.0 * math.pi)}
@@ -40,8 +44,9 @@ class Gravity(Effect):
 
     def starts(self, ctx: Context):
         mags = sorted({0.5 * ctx.friction_scale, 0.3 * self._scale(ctx), 0.8 * self._scale(ctx)})
-        return [{"gravity_torque": g, "zero_angle": z} for g in mags
-                for z in (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)]
+        return [
+            {"gravity_torque": g, "zero_angle": z} for g in mags for z in (0.0, 0.5 * math.pi, math.pi, -0.5 * math.pi)
+        ]
 
     def idim_columns(self, w, theta, ctx):
         q = theta / (ctx.gear_ratio or 1.0)

@@ -6,6 +6,7 @@ from .base import Context, Effect
 
 class Inductance(Effect):
     """The motor current lagging the voltage with L/R (``inductance``)."""
+
     name = "inductance"
     cost_hint = 2.0
     params = ("inductance",)
@@ -16,7 +17,7 @@ class Inductance(Effect):
     evidence = ("time since a step", "input cross-correlation")
 
     def bounds(self, ctx: Context):
-        return {"inductance": (0.0, 0.1 * ctx.R)}          # L/R up to 100 ms
+        return {"inductance": (0.0, 0.1 * ctx.R)}  # L/R up to 100 ms
 
     def starts(self, ctx: Context):
         return [{"inductance": tau * ctx.R} for tau in (0.002, 0.005, 0.01, 0.02)]

@@ -6,6 +6,7 @@ from .base import TC_SCALE, Context, Effect
 
 class Stribeck(Effect):
     """Break-away friction ``static_friction`` fading to Coulomb with ``stribeck_speed``."""
+
     name = "stribeck"
     cost_hint = 6.0
     params = ("static_friction", "stribeck_speed")
@@ -17,15 +18,23 @@ class Stribeck(Effect):
     evidence = ("speed near zero", "time since a step", "direction reversal")
 
     def bounds(self, ctx: Context):
-        return {"static_friction": (0.0, 5.0 * ctx.friction_scale),
-                "stribeck_speed": (1e-3 * ctx.w_max, 0.5 * ctx.w_max)}
+        return {
+            "static_friction": (0.0, 5.0 * ctx.friction_scale),
+            "stribeck_speed": (1e-3 * ctx.w_max, 0.5 * ctx.w_max),
+        }
 
     def starts(self, ctx: Context):
-        near = [{"static_friction": r * ctx.friction_scale, "stribeck_speed": f * ctx.w_max}
-                for r in (1.2, 1.6) for f in (0.005, 0.02, 0.08)]
+        near = [
+            {"static_friction": r * ctx.friction_scale, "stribeck_speed": f * ctx.w_max}
+            for r in (1.2, 1.6)
+            for f in (0.005, 0.02, 0.08)
+        ]
         # a strong break-away pulls the base model's Tc up toward Ts: start sliding friction well below it
-        strong = [{"static_friction": ctx.friction_scale, "stribeck_speed": f * ctx.w_max, TC_SCALE: k}
-                  for k in (0.45, 0.7) for f in (0.005, 0.02)]
+        strong = [
+            {"static_friction": ctx.friction_scale, "stribeck_speed": f * ctx.w_max, TC_SCALE: k}
+            for k in (0.45, 0.7)
+            for f in (0.005, 0.02)
+        ]
         return near + strong
 
     def apply(self, E, p, ctx):

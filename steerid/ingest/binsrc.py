@@ -10,7 +10,7 @@ from ..errors import InputError
 from .channels import Channel, Source, as_vector, datetime_ns, need
 
 
-MAX_VALUES = 250_000_000       # values one binary source may hold (2 GiB as float64), checked before reading
+MAX_VALUES = 250_000_000  # values one binary source may hold (2 GiB as float64), checked before reading
 
 
 def read_tdms(path: Path) -> Source:
@@ -19,7 +19,7 @@ def read_tdms(path: Path) -> Source:
     nptdms = need("nptdms", path, "a TDMS file")
     try:
         f = nptdms.TdmsFile.read(path)
-    except Exception as exc:                      # npTDMS raises plain ValueError/KeyError on a bad file
+    except Exception as exc:  # npTDMS raises plain ValueError/KeyError on a bad file
         raise InputError(f"{path}: cannot read the TDMS file: {exc}") from None
     chans = {}
     for g in f.groups():
@@ -33,8 +33,9 @@ def read_tdms(path: Path) -> Source:
                 t = off + np.arange(len(v)) * inc
                 base = f"waveform: increment {inc:g} s"
                 if "wf_start_time" in props:
-                    start = int(datetime_ns([props["wf_start_time"]], f"{path}: channel '{name}': property "
-                                                                      f"'wf_start_time'")[0])
+                    start = int(
+                        datetime_ns([props["wf_start_time"]], f"{path}: channel '{name}': property 'wf_start_time'")[0]
+                    )
             unit = props.get("unit_string")
             chans[name] = Channel(name, v, str(unit) if unit not in (None, "") else None, t, base, start)
     return Source(path, "tdms", chans)
@@ -46,7 +47,7 @@ def read_mdf(path: Path) -> Source:
     asammdf = need("asammdf", path, "an MDF file")
     try:
         mdf = asammdf.MDF(path)
-    except Exception as exc:                      # asammdf raises MdfException and plain errors alike
+    except Exception as exc:  # asammdf raises MdfException and plain errors alike
         raise InputError(f"{path}: cannot read the MDF file: {exc}") from None
     chans = {}
     try:
@@ -55,7 +56,7 @@ def read_mdf(path: Path) -> Source:
         for name, entries in mdf.channels_db.items():
             for gi, ci in entries:
                 if masters.get(gi) == ci:
-                    continue                       # the group's time channel
+                    continue  # the group's time channel
                 sig = mdf.get(name, group=gi, index=ci)
                 v = as_vector(sig.samples, f"{path}: channel '{name}@{gi}'")
                 t = np.asarray(sig.timestamps, float)
@@ -65,7 +66,7 @@ def read_mdf(path: Path) -> Source:
         for key in chans:
             names.setdefault(key.rsplit("@", 1)[0], []).append(key)
         for plain, keys in names.items():
-            if len(keys) == 1:                     # a unique name needs no @group
+            if len(keys) == 1:  # a unique name needs no @group
                 ch = chans.pop(keys[0])
                 chans[plain] = Channel(plain, ch.values, ch.unit, ch.time, ch.base, ch.start_ns)
     finally:
@@ -89,17 +90,20 @@ def read_parquet(path: Path) -> Source:
     need("pyarrow", path, "a Parquet file")
     import pyarrow.parquet as pq
     import pyarrow.types as pat
+
     try:
         meta = pq.ParquetFile(path).metadata
         values = meta.num_rows * meta.num_columns
         if values > MAX_VALUES:
-            raise InputError(f"{path}: {meta.num_rows:,} rows x {meta.num_columns} columns: steerid imports at most "
-                             f"{MAX_VALUES:,} values from one file ({MAX_VALUES * 8 / 2**30:.0f} GiB as float64); "
-                             f"write the log as several files or cut it with window_s after splitting")
+            raise InputError(
+                f"{path}: {meta.num_rows:,} rows x {meta.num_columns} columns: steerid imports at most "
+                f"{MAX_VALUES:,} values from one file ({MAX_VALUES * 8 / 2**30:.0f} GiB as float64); "
+                f"write the log as several files or cut it with window_s after splitting"
+            )
         table = pq.read_table(path)
     except InputError:
         raise
-    except Exception as exc:                      # pyarrow raises ArrowInvalid on a bad file
+    except Exception as exc:  # pyarrow raises ArrowInvalid on a bad file
         raise InputError(f"{path}: cannot read the Parquet file: {exc}") from None
     names = _pandas_names(table.schema)
     stamps = [f.name for f in table.schema if pat.is_timestamp(f.type) or pat.is_date(f.type)]

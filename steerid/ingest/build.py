@@ -42,8 +42,10 @@ def _check_unit(ch: Channel, target: str, scale_given: bool, where: str) -> None
         return
     unit = parse_column(target).unit
     if stated != unit:
-        raise InputError(f"{where}: channel '{ch.name}' states unit '{ch.unit}', the target column '{target}' is in "
-                         f"'{unit}': give 'scale' (value = scale * raw + offset) or map another column")
+        raise InputError(
+            f"{where}: channel '{ch.name}' states unit '{ch.unit}', the target column '{target}' is in "
+            f"'{unit}': give 'scale' (value = scale * raw + offset) or map another column"
+        )
 
 
 def _time_of(src: Source, e: ExperimentMap, ch: Channel, where: str) -> np.ndarray | None:
@@ -51,19 +53,23 @@ def _time_of(src: Source, e: ExperimentMap, ch: Channel, where: str) -> np.ndarr
         tch = channel(src, e.time.channel, f"{where}: key 'time'")
         _check_unit(tch, "time_s", e.time.scale_given, f"{where}: key 'time'")
         if len(tch.values) != len(ch.values):
-            raise InputError(f"{where}: the time channel '{tch.name}' has {len(tch.values)} samples, channel "
-                             f"'{ch.name}' {len(ch.values)}: they are not on one time base")
+            raise InputError(
+                f"{where}: the time channel '{tch.name}' has {len(tch.values)} samples, channel "
+                f"'{ch.name}' {len(ch.values)}: they are not on one time base"
+            )
         return e.time.scale * tch.values.astype(float) + e.time.offset
     return ch.time
 
 
 def _resample(t_from: np.ndarray, v: np.ndarray, t_to: np.ndarray, method: str, name: str, where: str):
     if t_to[0] < t_from[0] - 1e-12 or t_to[-1] > t_from[-1] + 1e-12:
-        raise InputError(f"{where}: channel '{name}' covers {t_from[0]:g}..{t_from[-1]:g} s, the time base it is "
-                         f"resampled onto {t_to[0]:g}..{t_to[-1]:g} s: cut both with window_s")
+        raise InputError(
+            f"{where}: channel '{name}' covers {t_from[0]:g}..{t_from[-1]:g} s, the time base it is "
+            f"resampled onto {t_to[0]:g}..{t_to[-1]:g} s: cut both with window_s"
+        )
     if method == "linear":
         return np.interp(t_to, t_from, v.astype(float))
-    k = np.searchsorted(t_from, t_to + 1e-12, side="right") - 1      # the latest sample at or before
+    k = np.searchsorted(t_from, t_to + 1e-12, side="right") - 1  # the latest sample at or before
     return v[np.clip(k, 0, len(v) - 1)]
 
 
@@ -86,14 +92,20 @@ def _one_clock(src: Source, e: ExperimentMap, chans, times, w: str):
     if stated and len(stated) != len(timed):
         a = stated[0][0]
         b = next(x[0] for x in timed if x[2] is None)
-        raise InputError(f"{w}: channel '{a.name}' states its absolute start ({iso(stated[0][2])}), channel "
-                         f"'{b.name}' none: they cannot be placed on one clock; map channels with one kind of "
-                         f"time base, or name one with 'time: {{channel: ...}}'")
+        raise InputError(
+            f"{w}: channel '{a.name}' states its absolute start ({iso(stated[0][2])}), channel "
+            f"'{b.name}' none: they cannot be placed on one clock; map channels with one kind of "
+            f"time base, or name one with 'time: {{channel: ...}}'"
+        )
     ref = min(x[2] for x in stated) if stated else None
     shift = {ch.name: ((s - ref) / 1e9 if ref is not None else 0.0) for ch, _, s in timed}
     zero = min(float(t[0]) + shift[ch.name] for ch, t, _ in timed if len(t))
-    clock.update(start=(ref + round(zero * 1e9)) if ref is not None else None, zero=zero, ref=ref,
-                 shift={k: v - zero for k, v in shift.items()})
+    clock.update(
+        start=(ref + round(zero * 1e9)) if ref is not None else None,
+        zero=zero,
+        ref=ref,
+        shift={k: v - zero for k, v in shift.items()},
+    )
     out = []
     for (_, ch), t in zip(chans, times):
         d = clock["shift"].get(ch.name, 0.0) if t is not None else 0.0
@@ -106,8 +118,10 @@ def _shift_of(ch: Channel, clock: dict, w: str, key: str) -> float:
     if clock["ref"] is None and ch.start_ns is None:
         return -clock["zero"]
     if clock["ref"] is None or ch.start_ns is None:
-        raise InputError(f"{w}: key '{key}': channel '{ch.name}' and the mapped channels do not share a kind of "
-                         f"clock (one states an absolute start, the other none)")
+        raise InputError(
+            f"{w}: key '{key}': channel '{ch.name}' and the mapped channels do not share a kind of "
+            f"clock (one states an absolute start, the other none)"
+        )
     return (ch.start_ns - clock["ref"]) / 1e9 - clock["zero"]
 
 
@@ -121,8 +135,10 @@ def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
     times = [_time_of(src, e, ch, w) if needs_time else None for _, ch in chans]
     if needs_time and not explicit_time and any(t is None for t in times):
         ch = chans[[t is None for t in times].index(True)][1]
-        raise InputError(f"{w}: channel '{ch.name}' has no time base of its own: name one with "
-                         f"'time: {{channel: ...}}' or map a time_s column")
+        raise InputError(
+            f"{w}: channel '{ch.name}' has no time base of its own: name one with "
+            f"'time: {{channel: ...}}' or map a time_s column"
+        )
     times, clock = _one_clock(src, e, chans, times, w)
     values = [ch.values for _, ch in chans]
     base = None
@@ -137,18 +153,23 @@ def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
             base = base + d if d != 0.0 else base
             full = base
             if e.window is not None and not any(parse_column(s.target).unit == "ms" for s, _ in chans):
-                keep = (base >= e.window[0] - 1e-12) & (base <= e.window[1] + 1e-12)   # resample the window only
+                keep = (base >= e.window[0] - 1e-12) & (base <= e.window[1] + 1e-12)  # resample the window only
                 base = base[keep]
-            values = [(v if len(base) == len(full) else v[keep])
-                      if (t is not None and len(t) == len(full) and np.array_equal(t, full)) else
-                      _resample(t, v, base, method, ch.name, w) for (_, ch), t, v in zip(chans, times, values)]
+            values = [
+                (v if len(base) == len(full) else v[keep])
+                if (t is not None and len(t) == len(full) and np.array_equal(t, full))
+                else _resample(t, v, base, method, ch.name, w)
+                for (_, ch), t, v in zip(chans, times, values)
+            ]
         else:
             base = times[0]
             for (_, ch), t in zip(chans[1:], times[1:]):
                 if t is None or len(t) != len(base) or not np.array_equal(t, base):
-                    raise InputError(f"{w}: channels '{chans[0][1].name}' ({chans[0][1].base}) and '{ch.name}' "
-                                     f"({ch.base}) are on different time bases: add 'resample: {{to: CHANNEL, "
-                                     f"method: previous | linear}}' (nothing is interpolated silently)")
+                    raise InputError(
+                        f"{w}: channels '{chans[0][1].name}' ({chans[0][1].base}) and '{ch.name}' "
+                        f"({ch.base}) are on different time bases: add 'resample: {{to: CHANNEL, "
+                        f"method: previous | linear}}' (nothing is interpolated silently)"
+                    )
     n = {len(v) for v in values}
     if len(n) != 1:
         raise InputError(f"{w}: the mapped channels differ in length ({sorted(n)} samples)")
@@ -157,7 +178,7 @@ def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
         cols["time_s"] = base
     for (spec, _), v in zip(chans, values):
         cols[spec.target] = spec.scale * v + spec.offset if (spec.scale != 1.0 or spec.offset != 0.0) else v
-    if explicit_time:                  # a mapped time column counts from its first sample (the file's start)
+    if explicit_time:  # a mapped time column counts from its first sample (the file's start)
         tname = next(c for c in cols if parse_column(c).quantity == "time")
         clock["zero"] = float(np.min(cols[tname])) if len(cols[tname]) else 0.0
         if clock["zero"] != 0.0:
@@ -169,25 +190,38 @@ def _experiment(src: Source, e: ExperimentMap, where: str) -> SimExperiment:
         t_all = cols[tname] * (1e-3 if parse_column(tname).unit == "ms" else 1.0)
         a, b = e.window
         if a < t_all[0] - 1e-9 or b > t_all[-1] + 1e-9:
-            raise InputError(f"{w}: key 'window_s': [{a:g}, {b:g}] s is outside the record ({t_all[0]:g} to "
-                             f"{t_all[-1]:g} s)")
+            raise InputError(
+                f"{w}: key 'window_s': [{a:g}, {b:g}] s is outside the record ({t_all[0]:g} to {t_all[-1]:g} s)"
+            )
         keep = (t_all >= a - 1e-12) & (t_all <= b + 1e-12)
         cols = {c: v[keep] for c, v in cols.items()}
         for c in cols:
             col = parse_column(c)
             if col.quantity == "time":
                 cols[c] = cols[c] - (a * 1e3 if col.unit == "ms" else a)
-    prov = {"source": e.source_text, "sha256": _sha256(e.source), "format": src.format,
-            "channels": {s.target: {"channel": s.channel, "scale": s.scale, "offset": s.offset,
-                                    "unit": ch.unit} for s, ch in chans},
-            "time": ({"channel": e.time.channel, "scale": e.time.scale, "offset": e.time.offset} if e.time else
-                     ("the channels' own" if base is not None else "mapped column" if explicit_time else "none")),
-            "clock": {"start": iso(clock["start"]), "zero_s": clock["zero"],
-                      "channels": {sp.target: {"start": iso(ch.start_ns), "offset_s": clock["shift"].get(ch.name, 0.0)}
-                                   for sp, ch in chans}},
-            "window_s": list(e.window) if e.window else None,
-            "resample": {"to": e.resample[0], "method": e.resample[1]} if e.resample else None,
-            "imported_by": f"steerid {__version__}"}
+    prov = {
+        "source": e.source_text,
+        "sha256": _sha256(e.source),
+        "format": src.format,
+        "channels": {
+            s.target: {"channel": s.channel, "scale": s.scale, "offset": s.offset, "unit": ch.unit} for s, ch in chans
+        },
+        "time": (
+            {"channel": e.time.channel, "scale": e.time.scale, "offset": e.time.offset}
+            if e.time
+            else ("the channels' own" if base is not None else "mapped column" if explicit_time else "none")
+        ),
+        "clock": {
+            "start": iso(clock["start"]),
+            "zero_s": clock["zero"],
+            "channels": {
+                sp.target: {"start": iso(ch.start_ns), "offset_s": clock["shift"].get(ch.name, 0.0)} for sp, ch in chans
+            },
+        },
+        "window_s": list(e.window) if e.window else None,
+        "resample": {"to": e.resample[0], "method": e.resample[1]} if e.resample else None,
+        "imported_by": f"steerid {__version__}",
+    }
     return SimExperiment(e.id, e.kind, e.file, cols, {**e.keys, "provenance": prov})
 
 
@@ -210,8 +244,9 @@ def _in_map_terms(msg: str, written: Path, map_path: Path) -> str:
         msg = msg.replace(spelled, str(map_path))
     for spelled in (str(written.resolve()) + "/", str(written) + "/"):
         msg = msg.replace("file " + spelled, "the file it makes, ").replace(spelled, "")
-    msg = msg.replace("key 'rig.", "key 'rig: ").replace("missing required key of kind",
-                                                              "missing required key (under the experiment's 'keys') of kind")
+    msg = msg.replace("key 'rig.", "key 'rig: ").replace(
+        "missing required key of kind", "missing required key (under the experiment's 'keys') of kind"
+    )
     return msg
 
 
@@ -222,17 +257,19 @@ def import_set(map_path: Path, out: Path) -> tuple[Path, SimSet]:
     from ..io.atomic import exclusive, replace_dir, staged_dir
     from ..io.outputs import claim_dir
     from ..io.writeset import write_set
+
     out = Path(out)
-    imap = read_map(map_path)            # reads only; the output is judged with every input known
+    imap = read_map(map_path)  # reads only; the output is judged with every input known
     claim_dir(out, [map_path, *(e.source for e in imap.experiments)], option="-o/--out")
-    with exclusive(out.parent, out):     # from the first read to the rename: a second writer is refused
+    with exclusive(out.parent, out):  # from the first read to the rename: a second writer is refused
         sim = build(imap)
         stage = staged_dir(out)
         try:
-            written = write_set(sim, stage / "set", header=f"imported by steerid {__version__} from {map_path.name}",
-                                lock=False)
+            written = write_set(
+                sim, stage / "set", header=f"imported by steerid {__version__} from {map_path.name}", lock=False
+            )
             try:
-                read_set(written)            # what we wrote must read back through the reader
+                read_set(written)  # what we wrote must read back through the reader
             except InputError as exc:
                 raise InputError(_in_map_terms(str(exc), written, map_path)) from None
             replace_dir(written, out)

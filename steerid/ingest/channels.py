@@ -25,10 +25,10 @@ class Channel:
     name: str
     values: np.ndarray
     unit: str | None = None
-    time: np.ndarray | None = None        # seconds, where the source carries one for this channel
-    base: str = "rows"                    # the time-base group, as the listing shows it
-    start_ns: int | None = None           # the absolute instant of time 0 (ns since 1970 UTC), where the
-                                          # source states one (TDMS wf_start_time, MDF start, datetimes)
+    time: np.ndarray | None = None  # seconds, where the source carries one for this channel
+    base: str = "rows"  # the time-base group, as the listing shows it
+    start_ns: int | None = None  # the absolute instant of time 0 (ns since 1970 UTC), where the
+    # source states one (TDMS wf_start_time, MDF start, datetimes)
 
 
 @dataclass(frozen=True, eq=False)
@@ -46,21 +46,27 @@ class Source:
     tree : tuple[str, ...]
         A MAT file's variable tree, for ``--list``.
     """
+
     path: Path
     format: str
     channels: dict[str, Channel]
-    tree: tuple[str, ...] = field(default_factory=tuple)     # a MAT file's variable tree
+    tree: tuple[str, ...] = field(default_factory=tuple)  # a MAT file's variable tree
 
     def channel(self, name: str, where: str) -> Channel:
         """The channel ``name``; an error naming file and channel (and the nearest names) if absent."""
         ch = self.channels.get(name)
         if ch is None:
             near = difflib.get_close_matches(name, list(self.channels), n=3, cutoff=0.5)
-            hint = f"; did you mean {', '.join(repr(n) for n in near)}?" if near else \
-                f"; it holds {', '.join(repr(n) for n in list(self.channels)[:8])}" + \
-                (" ..." if len(self.channels) > 8 else "")
-            raise InputError(f"{where}: channel '{name}' is not in {self.path}{hint} "
-                             f"(steerid import --list {self.path} shows every name)")
+            hint = (
+                f"; did you mean {', '.join(repr(n) for n in near)}?"
+                if near
+                else f"; it holds {', '.join(repr(n) for n in list(self.channels)[:8])}"
+                + (" ..." if len(self.channels) > 8 else "")
+            )
+            raise InputError(
+                f"{where}: channel '{name}' is not in {self.path}{hint} "
+                f"(steerid import --list {self.path} shows every name)"
+            )
         return ch
 
 
@@ -73,21 +79,59 @@ def need(module: str, path: Path, what: str):
         return importlib.import_module(module)
     except ImportError:
         extra = EXTRAS.get(module.split(".")[0], "import")
-        raise InputError(f"{path}: reading {what} needs the Python package '{module.split('.')[0]}': "
-                         f"pip install 'steerid[{extra}]' (or steerid[import] for every reader)") from None
+        raise InputError(
+            f"{path}: reading {what} needs the Python package '{module.split('.')[0]}': "
+            f"pip install 'steerid[{extra}]' (or steerid[import] for every reader)"
+        ) from None
 
 
 # stated unit (lower case, spaces removed) -> the unit token of docs/recordings.md
 UNIT_ALIASES = {
-    "s": "s", "sec": "s", "second": "s", "seconds": "s", "ms": "ms",
-    "v": "V", "volt": "V", "volts": "V",
-    "a": "A", "amp": "A", "amps": "A", "ampere": "A",
-    "rad": "rad", "deg": "deg", "°": "deg", "degree": "deg", "degrees": "deg", "rev": "rev",
-    "counts": "counts", "count": "counts", "cnt": "counts", "cnts": "counts", "inc": "counts",
-    "increments": "counts", "ticks": "counts",
-    "rpm": "rpm", "1/min": "rpm", "u/min": "rpm", "min^-1": "rpm", "min-1": "rpm", "r/min": "rpm", "upm": "rpm", "rad/s": "rad_per_s", "rad_per_s": "rad_per_s",
-    "kg": "kg", "n": "N", "kn": "kN", "mm": "mm", "m": "m",
-    "nm": "N_m", "n·m": "N_m", "n*m": "N_m", "n.m": "N_m", "n_m": "N_m", "newtonmeter": "N_m",
+    "s": "s",
+    "sec": "s",
+    "second": "s",
+    "seconds": "s",
+    "ms": "ms",
+    "v": "V",
+    "volt": "V",
+    "volts": "V",
+    "a": "A",
+    "amp": "A",
+    "amps": "A",
+    "ampere": "A",
+    "rad": "rad",
+    "deg": "deg",
+    "°": "deg",
+    "degree": "deg",
+    "degrees": "deg",
+    "rev": "rev",
+    "counts": "counts",
+    "count": "counts",
+    "cnt": "counts",
+    "cnts": "counts",
+    "inc": "counts",
+    "increments": "counts",
+    "ticks": "counts",
+    "rpm": "rpm",
+    "1/min": "rpm",
+    "u/min": "rpm",
+    "min^-1": "rpm",
+    "min-1": "rpm",
+    "r/min": "rpm",
+    "upm": "rpm",
+    "rad/s": "rad_per_s",
+    "rad_per_s": "rad_per_s",
+    "kg": "kg",
+    "n": "N",
+    "kn": "kN",
+    "mm": "mm",
+    "m": "m",
+    "nm": "N_m",
+    "n·m": "N_m",
+    "n*m": "N_m",
+    "n.m": "N_m",
+    "n_m": "N_m",
+    "newtonmeter": "N_m",
 }
 
 
@@ -128,6 +172,7 @@ def datetime_ns(values, where: str) -> np.ndarray:
     a = np.asarray(values)
     if a.dtype.kind != "M":
         import pandas as pd
+
         a = pd.to_datetime(pd.Series(values), utc=True).dt.tz_convert(None).to_numpy()
     ns = a.astype("datetime64[ns]").astype(np.int64)
     bad = np.flatnonzero(ns == np.iinfo(np.int64).min)

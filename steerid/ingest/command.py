@@ -4,11 +4,16 @@ from __future__ import annotations
 
 from ..result import StepSpec
 
-SPEC = StepSpec(name="import", output="imported", help="A recording set from bench files (CSV, LVM, MAT, TDMS, "
-                "MDF, Parquet) as an import map says.", batch=False)
+SPEC = StepSpec(
+    name="import",
+    output="imported",
+    help="A recording set from bench files (CSV, LVM, MAT, TDMS, MDF, Parquet) as an import map says.",
+    batch=False,
+)
 
 
 def run(import_map, out):
     """Write the set the map ``import_map`` describes into ``out``: (the set's folder, the SimSet written)."""
     from .build import import_set
+
     return import_set(import_map, out)

@@ -22,13 +22,24 @@ def listing(src: Source) -> list[str]:
     if src.tree:
         out.append("variables:")
         out += ["  " + ln for ln in src.tree]
-    rows = [("channel (as the map writes it)", "unit", "samples", "rate", "time base", "start (UTC)", "first s",
-             "last s")]
+    rows = [
+        ("channel (as the map writes it)", "unit", "samples", "rate", "time base", "start (UTC)", "first s", "last s")
+    ]
     for ch in src.channels.values():
         rate, t0, t1 = _time_text(ch.time)
         base = ch.base if ch.time is not None else f"{ch.base}: no time of its own (name one with 'time')"
-        rows.append((ch.name, ch.unit or "-", str(len(ch.values)), rate or "-", base, iso(ch.start_ns) or "-",
-                     t0 or "-", t1 or "-"))
+        rows.append(
+            (
+                ch.name,
+                ch.unit or "-",
+                str(len(ch.values)),
+                rate or "-",
+                base,
+                iso(ch.start_ns) or "-",
+                t0 or "-",
+                t1 or "-",
+            )
+        )
     widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
     for r in rows:
         out.append("  ".join(c.ljust(wd) for c, wd in zip(r, widths)).rstrip())

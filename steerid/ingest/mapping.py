@@ -37,7 +37,8 @@ class ColumnSpec:
     scale_given : bool
         Whether the map gave the scale (a unit that disagrees is then accepted).
     """
-    target: str                    # quantity_unit
+
+    target: str  # quantity_unit
     channel: str
     scale: float = 1.0
     offset: float = 0.0
@@ -71,14 +72,15 @@ class ExperimentMap:
     file : str
         Where the CSV goes in the set.
     """
+
     id: str
     kind: str
-    source: Path                   # resolved
-    source_text: str               # as the map writes it
+    source: Path  # resolved
+    source_text: str  # as the map writes it
     columns: tuple[ColumnSpec, ...]
     window: tuple[float, float] | None = None
     time: ColumnSpec | None = None
-    resample: tuple[str, str] | None = None      # (onto channel, method)
+    resample: tuple[str, str] | None = None  # (onto channel, method)
     keys: dict[str, Any] = field(default_factory=dict)
     file: str = ""
 
@@ -98,6 +100,7 @@ class ImportMap:
     experiments : tuple[ExperimentMap, ...]
         The experiments to write.
     """
+
     path: Path
     name: str
     rig: dict[str, Any]
@@ -118,9 +121,13 @@ def _channel_spec(target: str, spec, where: str) -> ColumnSpec:
     bad = set(spec) - {"channel", "scale", "offset"}
     if bad:
         raise InputError(f"{where}: unknown key(s) {', '.join(sorted(map(str, bad)))} (known: channel, scale, offset)")
-    return ColumnSpec(target, spec["channel"],
-                      _number(spec["scale"], f"{where}.scale", nonzero=True) if "scale" in spec else 1.0,
-                      _number(spec["offset"], f"{where}.offset") if "offset" in spec else 0.0, "scale" in spec)
+    return ColumnSpec(
+        target,
+        spec["channel"],
+        _number(spec["scale"], f"{where}.scale", nonzero=True) if "scale" in spec else 1.0,
+        _number(spec["offset"], f"{where}.offset") if "offset" in spec else 0.0,
+        "scale" in spec,
+    )
 
 
 def _experiment(e, k: int, where: str, base: Path, seen: set) -> ExperimentMap:
@@ -135,11 +142,12 @@ def _experiment(e, k: int, where: str, base: Path, seen: set) -> ExperimentMap:
     seen.add(eid)
     bad = set(e) - EXP_KEYS
     if bad:
-        raise InputError(f"{w}: unknown key(s) {', '.join(sorted(map(str, bad)))} (known: {', '.join(sorted(EXP_KEYS))})")
+        raise InputError(
+            f"{w}: unknown key(s) {', '.join(sorted(map(str, bad)))} (known: {', '.join(sorted(EXP_KEYS))})"
+        )
     kind = e.get("kind")
     if not isinstance(kind, str) or kind not in KINDS:
-        raise InputError(f"{w}: key 'kind': {kind!r} is not a kind of docs/recordings.md "
-                         f"({', '.join(KINDS)})")
+        raise InputError(f"{w}: key 'kind': {kind!r} is not a kind of docs/recordings.md ({', '.join(KINDS)})")
     src = e.get("source")
     if not isinstance(src, str) or not src.strip():
         raise InputError(f"{w}: key 'source': a file path (relative to the map) expected, not {src!r}")
@@ -177,10 +185,16 @@ def _experiment(e, k: int, where: str, base: Path, seen: set) -> ExperimentMap:
         raise InputError(f"{w}: key 'keys': {', '.join(sorted(clash))} cannot be set there")
     group = KINDS[kind].group
     fname = e.get("file", f"{group}/{eid}.csv")
-    if not isinstance(fname, str) or not fname.endswith(".csv") or fname.startswith(("/", "..")) or ".." in Path(fname).parts:
+    if (
+        not isinstance(fname, str)
+        or not fname.endswith(".csv")
+        or fname.startswith(("/", ".."))
+        or ".." in Path(fname).parts
+    ):
         raise InputError(f"{w}: key 'file': a relative path ending in .csv expected, not {fname!r}")
-    return ExperimentMap(eid, kind, (base / src).resolve(), src, tuple(specs), window, time, resample, dict(keys),
-                         fname)
+    return ExperimentMap(
+        eid, kind, (base / src).resolve(), src, tuple(specs), window, time, resample, dict(keys), fname
+    )
 
 
 def read_map(path: Path) -> ImportMap:

@@ -42,14 +42,20 @@ class _Tree:
         """A matrix of signals (``data = [t u y]``): its columns as ``name(:,j)`` (MATLAB's 1-based
         indices), and its rows as ``name(i,:)`` where it is wider than tall (signals stored as rows)."""
         rows, cols = a.shape
-        self.lines.append("  " * depth + f"{name}  matrix {rows} x {cols}: columns {name}(:,1) .. {name}(:,{cols})"
-                          + (f", rows {name}(1,:) .. {name}({rows},:)" if cols > rows else ""))
+        self.lines.append(
+            "  " * depth
+            + f"{name}  matrix {rows} x {cols}: columns {name}(:,1) .. {name}(:,{cols})"
+            + (f", rows {name}(1,:) .. {name}({rows},:)" if cols > rows else "")
+        )
         for j in range(cols):
-            self.chans[f"{name}(:,{j + 1})"] = Channel(f"{name}(:,{j + 1})", as_vector(a[:, j], name), None, None, "rows")
+            self.chans[f"{name}(:,{j + 1})"] = Channel(
+                f"{name}(:,{j + 1})", as_vector(a[:, j], name), None, None, "rows"
+            )
         if cols > rows:
             for i in range(rows):
-                self.chans[f"{name}({i + 1},:)"] = Channel(f"{name}({i + 1},:)", as_vector(a[i, :], name), None, None,
-                                                           "rows")
+                self.chans[f"{name}({i + 1},:)"] = Channel(
+                    f"{name}({i + 1},:)", as_vector(a[i, :], name), None, None, "rows"
+                )
 
 
 def _signals_with_time(tree: _Tree, name: str, get, depth: int) -> bool:
@@ -82,6 +88,7 @@ def _signals_with_time(tree: _Tree, name: str, get, depth: int) -> bool:
 
 # ---- MAT v5 (scipy) -------------------------------------------------------------------------
 
+
 def _v5_get(obj):
     def get(field, elements=False):
         if field is None:
@@ -91,11 +98,13 @@ def _v5_get(obj):
             items = list(np.atleast_1d(v)) if isinstance(v, np.ndarray) and v.dtype == object else [v]
             return [_v5_get(e) for e in items]
         return v
+
     return get
 
 
 def _v5_walk(tree: _Tree, name: str, v, depth: int) -> None:
     from scipy.io.matlab import mat_struct
+
     if isinstance(v, mat_struct):
         if _signals_with_time(tree, name, _v5_get(v), depth):
             return
@@ -119,6 +128,7 @@ def read_mat(path: Path) -> Source:
     if b"MATLAB 7.3" in head or _is_hdf5(path):
         return read_mat73(path)
     from scipy.io import loadmat
+
     try:
         doc = loadmat(path, squeeze_me=True, struct_as_record=False, chars_as_strings=True)
     except (ValueError, TypeError, OSError, NotImplementedError) as exc:
@@ -132,6 +142,7 @@ def read_mat(path: Path) -> Source:
 
 # ---- MAT v7.3 (HDF5) ------------------------------------------------------------------------
 
+
 def _is_hdf5(path: Path) -> bool:
     with open(path, "rb") as fh:
         for off in (0, 512, 1024, 2048):
@@ -144,6 +155,7 @@ def _is_hdf5(path: Path) -> bool:
 def _h5_value(f, obj):
     """A dataset's value as MATLAB means it: chars as a string, references dereferenced."""
     import h5py
+
     if isinstance(obj, h5py.Group):
         return obj
     cls = obj.attrs.get("MATLAB_class", b"")
@@ -153,13 +165,14 @@ def _h5_value(f, obj):
         return [f[r] for r in np.asarray(data).ravel()]
     if cls == "char":
         return "".join(chr(c) for c in np.asarray(data).ravel())
-    return np.asarray(data).T                   # MATLAB stores column-major
+    return np.asarray(data).T  # MATLAB stores column-major
 
 
 def _h5_elements(f, node) -> list:
     """Getters of the elements of the struct (array) stored in group ``node``: a struct array keeps
     each field as a dataset of references, one per element."""
     import h5py
+
     fields = [k for k in node.keys() if not k.startswith("#")]
     first = node[fields[0]] if fields else None
     if isinstance(first, h5py.Dataset) and first.dtype == h5py.ref_dtype:
@@ -184,11 +197,13 @@ def _h5_get(f, node, index=None):
         if elements:
             return _h5_elements(f, target) if isinstance(target, h5py.Group) else []
         return target if isinstance(target, h5py.Group) else _h5_value(f, target)
+
     return get
 
 
 def _h5_walk(f, tree: _Tree, name: str, obj, depth: int) -> None:
     import h5py
+
     if isinstance(obj, h5py.Group):
         if _signals_with_time(tree, name, _h5_get(f, obj), depth):
             return

@@ -12,8 +12,19 @@ def _readers():
     from .binsrc import read_mdf, read_parquet, read_tdms
     from .matsrc import read_mat
     from .textsrc import read_csv, read_lvm
-    return {".csv": read_csv, ".txt": read_csv, ".lvm": read_lvm, ".mat": read_mat, ".tdms": read_tdms,
-            ".mdf": read_mdf, ".mf4": read_mdf, ".dat": read_mdf, ".parquet": read_parquet, ".pq": read_parquet}
+
+    return {
+        ".csv": read_csv,
+        ".txt": read_csv,
+        ".lvm": read_lvm,
+        ".mat": read_mat,
+        ".tdms": read_tdms,
+        ".mdf": read_mdf,
+        ".mf4": read_mdf,
+        ".dat": read_mdf,
+        ".parquet": read_parquet,
+        ".pq": read_parquet,
+    }
 
 
 SUFFIXES = (".csv", ".txt", ".lvm", ".mat", ".tdms", ".mdf", ".mf4", ".dat", ".parquet", ".pq")
@@ -38,4 +49,5 @@ def open_source(path: Path, where: str = "") -> Source:
 def channel(src: Source, name: str, where: str) -> Channel:
     """The channel ``name`` of ``src`` (an error naming ``where`` if there is none)."""
     from .binsrc import get_channel
+
     return get_channel(src, name, where)

@@ -18,17 +18,19 @@ _NUM = re.compile(r"^[+-]?([\d.,']*\d[\d.,']*|[.,]\d+)([eE][+-]?\d+)?$|^[+-]?(na
 _GROUPED = {m: re.compile(r"^[+-]?\d{1,3}(" + re.escape(m) + r"\d{3})+([.,]\d*)?([eE][+-]?\d+)?$") for m in ".,'"}
 
 
-MAX_TEXT_BYTES = 512 * 2**20   # a text source is parsed line by line in Python: about 10 times its size in memory
+MAX_TEXT_BYTES = 512 * 2**20  # a text source is parsed line by line in Python: about 10 times its size in memory
 
 
 def _text(path: Path) -> str:
     size = path.stat().st_size
     if size > MAX_TEXT_BYTES:
-        raise InputError(f"{path}: {size / 2**20:,.0f} MiB: steerid's CSV-dialect reader takes text files of up to "
-                         f"{MAX_TEXT_BYTES / 2**20:.0f} MiB (about 15 million rows of three columns); export the log "
-                         f"as Parquet, or as several files")
+        raise InputError(
+            f"{path}: {size / 2**20:,.0f} MiB: steerid's CSV-dialect reader takes text files of up to "
+            f"{MAX_TEXT_BYTES / 2**20:.0f} MiB (about 15 million rows of three columns); export the log "
+            f"as Parquet, or as several files"
+        )
     raw = path.read_bytes()
-    for enc in ("utf-8-sig", "cp1252"):                # a DAQ on Windows writes its code page
+    for enc in ("utf-8-sig", "cp1252"):  # a DAQ on Windows writes its code page
         try:
             return raw.decode(enc)
         except UnicodeDecodeError:
@@ -58,8 +60,9 @@ def _dialect(lines: list[str], path: Path) -> tuple[str, int]:
         if run and (best is None or (run, n) > (best[2], best[1])):
             best = (d, n, run)
     if best is None:
-        raise InputError(f"{path}: cannot tell the CSV dialect: the last rows do not split into numbers on "
-                         f"';', tab or ','")
+        raise InputError(
+            f"{path}: cannot tell the CSV dialect: the last rows do not split into numbers on ';', tab or ','"
+        )
     return best[0], best[1]
 
 
@@ -84,8 +87,10 @@ def _number(tok: str, decimal: str, thousands: str | None, where: str) -> float:
     threes is an error (it cannot be told from a decimal mark)."""
     if thousands and thousands in tok:
         if not _GROUPED[thousands].match(tok):
-            raise InputError(f"{where}: {tok!r} is not a number under this file's marks (decimal '{decimal}', "
-                             f"thousands '{thousands}')")
+            raise InputError(
+                f"{where}: {tok!r} is not a number under this file's marks (decimal '{decimal}', "
+                f"thousands '{thousands}')"
+            )
         tok = tok.replace(thousands, "")
     if decimal == ",":
         tok = tok.replace(",", ".")
@@ -118,7 +123,7 @@ def read_csv(path: Path) -> Source:
     head = _fields(lines[k - 1], d)
     units: list[str] | None = None
     if k >= 2 and len(_fields(lines[k - 2], d)) == nf and not all(_numeric(x) for x in _fields(lines[k - 2], d)):
-        units, head = head, _fields(lines[k - 2], d)        # a header row, then a row of units
+        units, head = head, _fields(lines[k - 2], d)  # a header row, then a row of units
     if len(head) != nf:
         raise InputError(f"{path}: the header row has {len(head)} fields, the data rows {nf}")
     rows = [_fields(ln, d) for ln in lines[k:]]
@@ -146,10 +151,11 @@ def read_lvm(path: Path) -> Source:
         raise InputError(f"{path}: not an LVM file (its first line is not 'LabVIEW Measurement')")
     ends = [i for i, ln in enumerate(lines) if ln.strip().startswith("***End_of_Header***")]
     if len(ends) < 2:
-        raise InputError(f"{path}: an LVM file needs a file header and a channel header, each ending in "
-                         f"***End_of_Header***")
+        raise InputError(
+            f"{path}: an LVM file needs a file header and a channel header, each ending in ***End_of_Header***"
+        )
     head = {}
-    for ln in lines[:ends[0]]:
+    for ln in lines[: ends[0]]:
         parts = ln.split("\t")
         if len(parts) >= 2:
             head[parts[0].strip()] = parts[1].strip()
@@ -157,12 +163,12 @@ def read_lvm(path: Path) -> Source:
     decimal = head.get("Decimal_Separator", ".") or "."
     xcols = head.get("X_Columns", "One")
     chead = {}
-    for ln in lines[ends[0] + 1:ends[1]]:
+    for ln in lines[ends[0] + 1 : ends[1]]:
         parts = ln.split(sep)
         if parts and parts[0].strip():
             chead[parts[0].strip()] = [p.strip() for p in parts[1:]]
     names_row = lines[ends[1] + 1].split(sep)
-    data = [ln.split(sep) for ln in lines[ends[1] + 2:] if ln.strip()]
+    data = [ln.split(sep) for ln in lines[ends[1] + 2 :] if ln.strip()]
     cols = [c.strip() for c in names_row]
     if cols and cols[-1] == "Comment":
         cols = cols[:-1]

@@ -31,7 +31,7 @@ def _alive(pid: int) -> bool:
         os.kill(pid, 0)
     except ProcessLookupError:
         return False
-    except PermissionError:      # someone else's process: alive
+    except PermissionError:  # someone else's process: alive
         return True
     return True
 
@@ -100,6 +100,7 @@ def replace_dir(new: Path, out: Path) -> None:
     ``new`` gets steerid's marker; ``out`` is replaced only when it is empty or carries the marker
     (:func:`steerid.io.outputs.claim_dir` refuses anything else, and nothing of it is touched)."""
     from .outputs import claim_dir, mark
+
     claim_dir(out)
     mark(new)
     if out.exists():
@@ -121,11 +122,12 @@ def exclusive(folder: Path, what: Path | None = None):
     over the first's). The lock is the kernel's (``flock``): a killed writer releases it.
     ``what`` names the output in the message (default ``folder``)."""
     from ..errors import InputError
+
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     try:
         import fcntl
-    except ImportError:                  # no flock on this system: nothing to hold
+    except ImportError:  # no flock on this system: nothing to hold
         yield
         return
     fd = os.open(folder, os.O_RDONLY)
@@ -133,8 +135,10 @@ def exclusive(folder: Path, what: Path | None = None):
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            raise InputError(f"{what or folder}: another steerid process is writing there now; wait for it to "
-                             f"finish, or write somewhere else") from None
+            raise InputError(
+                f"{what or folder}: another steerid process is writing there now; wait for it to "
+                f"finish, or write somewhere else"
+            ) from None
         yield
     finally:
-        os.close(fd)                     # closing the descriptor releases the lock
+        os.close(fd)  # closing the descriptor releases the lock

@@ -33,8 +33,17 @@ def collecting():
     finally:
         _COLLECTED.reset(token)
 
-STYLE = {"figure.dpi": 110, "savefig.dpi": 150, "axes.grid": True, "grid.alpha": 0.3, "font.size": 9,
-         "axes.titlesize": 10, "legend.fontsize": 8, "figure.autolayout": False}
+
+STYLE = {
+    "figure.dpi": 110,
+    "savefig.dpi": 150,
+    "axes.grid": True,
+    "grid.alpha": 0.3,
+    "font.size": 9,
+    "axes.titlesize": 10,
+    "legend.fontsize": 8,
+    "figure.autolayout": False,
+}
 
 
 def new_figure(rows: int = 2, cols: int = 1, size=(8.0, 6.0), heights=None, **kw):
@@ -44,8 +53,9 @@ def new_figure(rows: int = 2, cols: int = 1, size=(8.0, 6.0), heights=None, **kw
     return plt.subplots(rows, cols, figsize=size, gridspec_kw=gs, squeeze=False, **kw)
 
 
-def table(ax, rows, head, fontsize: float = 8, loc: str = "upper center", cell_loc: str = "center",
-          row_scale: float = 1.3):
+def table(
+    ax, rows, head, fontsize: float = 8, loc: str = "upper center", cell_loc: str = "center", row_scale: float = 1.3
+):
     """A table on ``ax`` whose columns are as wide as their widest text (matplotlib's default widths cut
     "asymmetric-viscous" and "inertia 80%, friction 120%")."""
     tab = ax.table(cellText=rows, colLabels=head, loc=loc, cellLoc=cell_loc)
@@ -70,7 +80,7 @@ def save(fig, folder: str | Path, name: str) -> Path:
         fig.set_label(name)
         collected.append((name, fig))
         return folder / f"{name}.png"
-    if not is_marked(folder):          # figures go only where steerid may write (io.outputs)
+    if not is_marked(folder):  # figures go only where steerid may write (io.outputs)
         mark(claim_dir(folder, option="--report"))
     path = folder / f"{name}.png"
     tmp = staged_file(path, ".png")

@@ -13,18 +13,37 @@ from ..models.params import Extension, LoadParams, Model, MotorParams
 from .recordings import load_yaml
 from .yamlio import figure
 
-MOTOR_UNITS = {"K": "rad_per_s_per_V", "kg": "V_s_per_rad", "kt": "N_m_per_A", "b": "N_m_s_per_rad",
-               "Tcf": "N_m", "tau": "s", "Jm": "kg_m2", "R": "ohm"}
+MOTOR_UNITS = {
+    "K": "rad_per_s_per_V",
+    "kg": "V_s_per_rad",
+    "kt": "N_m_per_A",
+    "b": "N_m_s_per_rad",
+    "Tcf": "N_m",
+    "tau": "s",
+    "Jm": "kg_m2",
+    "R": "ohm",
+}
 ROTARY_LOAD_UNITS = {"J": "kg_m2", "b": "N_m_s_per_rad", "Tc": "N_m"}
 LINEAR_LOAD_UNITS = {"J": "kg", "b": "N_s_per_m", "Tc": "N"}
 _PRIMARY = ("kt", "kg", "R", "Jm", "b", "Tcf")
 
 
 # the largest value of a constant in any rig (SI; a value above is a typo or a damaged file)
-LIMITS = {"K": 1e5, "kg": 1e4, "kt": 1e4, "b": 1e4, "Tcf": 1e5, "tau": 1e4, "Jm": 1e3, "R": 1e4,
-          "gear_ratio": 1e4, "J": 1e6, "Tc": 1e9}
-SMALLEST = 1e-12          # a constant that must be positive (kt, kg, R, Jm, N) is not a measurement below this;
-                          # friction and load terms may fit to any tiny value (a friction that is not there)
+LIMITS = {
+    "K": 1e5,
+    "kg": 1e4,
+    "kt": 1e4,
+    "b": 1e4,
+    "Tcf": 1e5,
+    "tau": 1e4,
+    "Jm": 1e3,
+    "R": 1e4,
+    "gear_ratio": 1e4,
+    "J": 1e6,
+    "Tc": 1e9,
+}
+SMALLEST = 1e-12  # a constant that must be positive (kt, kg, R, Jm, N) is not a measurement below this;
+# friction and load terms may fit to any tiny value (a friction that is not there)
 
 
 def _value(block: dict, key: str, unit: str, ctx: str, allow_zero: bool = True) -> float:
@@ -37,10 +56,16 @@ def _value(block: dict, key: str, unit: str, ctx: str, allow_zero: bool = True) 
         if "unit" in raw and unit and raw["unit"] != unit:
             raise InputError(f"{ctx}: key '{key}.unit': expected {unit!r}, not {raw['unit']!r}")
         raw = raw["value"]
-    if isinstance(raw, bool) or not isinstance(raw, (int, float)) or not math.isfinite(raw) \
-            or raw < 0 or (raw == 0 and not allow_zero):
-        raise InputError(f"{ctx}: key '{key}': must be a {'non-negative' if allow_zero else 'positive'} "
-                         f"number, not {raw!r}")
+    if (
+        isinstance(raw, bool)
+        or not isinstance(raw, (int, float))
+        or not math.isfinite(raw)
+        or raw < 0
+        or (raw == 0 and not allow_zero)
+    ):
+        raise InputError(
+            f"{ctx}: key '{key}': must be a {'non-negative' if allow_zero else 'positive'} number, not {raw!r}"
+        )
     limit = LIMITS.get(key, 1e9)
     if raw > limit or (not allow_zero and raw < SMALLEST):
         low = 0 if allow_zero else SMALLEST
@@ -93,10 +118,12 @@ def model_from_doc(doc: Any, path: Path) -> Model:
         name = e["name"]
         eff = effects.known().get(name) if isinstance(name, str) else None
         if eff is None:
-            raise InputError(f"{path}: key 'extensions[{i}].name': {name!r} is not an effect steerid knows "
-                             f"(known: {', '.join(effects.known())})")
+            raise InputError(
+                f"{path}: key 'extensions[{i}].name': {name!r} is not an effect steerid knows "
+                f"(known: {', '.join(effects.known())})"
+            )
         if name == "discovered" and not clean and e.get("terms"):
-            try:                   # (the terms as a person writes them: the flat parameters are derived)
+            try:  # (the terms as a person writes them: the flat parameters are derived)
                 clean = discovered.from_terms(e["terms"])
             except (KeyError, TypeError, ValueError) as exc:
                 raise InputError(f"{path}: key 'extensions[{i}].terms': {exc}") from None
@@ -126,8 +153,11 @@ def load_std(doc: Any) -> dict[str, float]:
     if isinstance(doc, dict) and "load" not in doc and isinstance(doc.get("model"), dict):
         doc = doc["model"]
     lb = doc.get("load") if isinstance(doc, dict) else None
-    return {str(k): float(v["std"]) for k, v in (lb or {}).items()
-            if isinstance(v, dict) and isinstance(v.get("std"), (int, float)) and math.isfinite(v["std"])}
+    return {
+        str(k): float(v["std"])
+        for k, v in (lb or {}).items()
+        if isinstance(v, dict) and isinstance(v.get("std"), (int, float)) and math.isfinite(v["std"])
+    }
 
 
 def read_model(path: str | Path, with_std: bool = False):

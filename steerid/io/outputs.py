@@ -33,9 +33,11 @@ from typing import Iterable
 from ..errors import InputError
 
 MARKER = ".steerid"
-MARKER_TEXT = ("This folder was written by steerid. steerid may replace it or write into it;\n"
-               "remove this file to keep steerid from touching the folder again.\n")
-_STAGING = ".steerid-"        # staging names of io.atomic: leftovers of steerid's own writers
+MARKER_TEXT = (
+    "This folder was written by steerid. steerid may replace it or write into it;\n"
+    "remove this file to keep steerid from touching the folder again.\n"
+)
+_STAGING = ".steerid-"  # staging names of io.atomic: leftovers of steerid's own writers
 
 
 def _resolved(p: str | Path) -> Path:
@@ -62,8 +64,9 @@ def _foreign(folder: Path) -> list[str]:
     leftovers, not a file with steerid's header (``-o results/motor.yaml --report results``)."""
     if is_marked(folder):
         return []
-    return sorted(p.name for p in folder.iterdir()
-                  if _STAGING not in p.name and not (p.is_file() and _written_by_steerid(p)))
+    return sorted(
+        p.name for p in folder.iterdir() if _STAGING not in p.name and not (p.is_file() and _written_by_steerid(p))
+    )
 
 
 def claim_dir(path: str | Path, inputs: Iterable[str | Path | None] = (), option: str = "--out") -> Path:
@@ -91,8 +94,10 @@ def claim_dir(path: str | Path, inputs: Iterable[str | Path | None] = (), option
         raise InputError(f"{head}: is a file, not a folder; give a folder for the output")
     cwd = _resolved(Path.cwd())
     if p == cwd or p in cwd.parents:
-        raise InputError(f"{head}: is the current folder or one of its parents; steerid never replaces or writes "
-                         f"into those; give a new folder, e.g. {option} out")
+        raise InputError(
+            f"{head}: is the current folder or one of its parents; steerid never replaces or writes "
+            f"into those; give a new folder, e.g. {option} out"
+        )
     home = _resolved(Path.home())
     if p == home or p in home.parents:
         raise InputError(f"{head}: is the home folder or one of its parents; give a new folder below it")
@@ -101,15 +106,19 @@ def claim_dir(path: str | Path, inputs: Iterable[str | Path | None] = (), option
             continue
         ip = _resolved(i)
         if ip == p or p in ip.parents:
-            raise InputError(f"{head}: holds an input of this run ({i}); steerid never writes where its inputs "
-                             f"are; give a new folder")
+            raise InputError(
+                f"{head}: holds an input of this run ({i}); steerid never writes where its inputs "
+                f"are; give a new folder"
+            )
     if p.is_dir():
         foreign = _foreign(p)
         if foreign:
             shown = ", ".join(foreign[:4]) + (f" and {len(foreign) - 4} more" if len(foreign) > 4 else "")
-            raise InputError(f"{head}: the folder holds files steerid did not write ({shown}); steerid replaces "
-                             f"or writes into a folder only when it is empty or steerid wrote it (marker "
-                             f"{MARKER}); give a new folder, or empty this one yourself")
+            raise InputError(
+                f"{head}: the folder holds files steerid did not write ({shown}); steerid replaces "
+                f"or writes into a folder only when it is empty or steerid wrote it (marker "
+                f"{MARKER}); give a new folder, or empty this one yourself"
+            )
     return given
 
 
@@ -123,11 +132,14 @@ def claim_file(path: str | Path, inputs: Iterable[str | Path | None] = (), optio
         raise InputError(f"{head}: is a folder; give a file name for the output (e.g. {given / 'out.yaml'})")
     for i in inputs:
         if i is not None and _resolved(i) == p:
-            raise InputError(f"{head}: is an input of this run; steerid never overwrites its inputs; give "
-                             f"another file name")
+            raise InputError(
+                f"{head}: is an input of this run; steerid never overwrites its inputs; give another file name"
+            )
     if p.is_file() and p.stat().st_size > 0 and not _written_by_steerid(p):
-        raise InputError(f"{head}: the file exists and steerid did not write it (its first line is not "
-                         f"steerid's header); give another file name, or remove it yourself")
+        raise InputError(
+            f"{head}: the file exists and steerid did not write it (its first line is not "
+            f"steerid's header); give another file name, or remove it yourself"
+        )
     return given
 
 
@@ -137,5 +149,8 @@ def _written_by_steerid(p: Path) -> bool:
             first = f.readline(200)
     except OSError:
         return False
-    return first.startswith(b"# steerid ") or first.startswith(b"# simulated by steerid") \
+    return (
+        first.startswith(b"# steerid ")
+        or first.startswith(b"# simulated by steerid")
         or first.startswith(b"# imported by steerid")
+    )

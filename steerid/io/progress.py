@@ -7,6 +7,7 @@ import sys
 
 class BatchProgress:
     """batch's progress on stderr: a bar on a terminal, a line per set otherwise, nothing when quiet."""
+
     def __init__(self, quiet: bool = False):
         self.quiet = quiet
         self.bar = None
@@ -27,8 +28,15 @@ class BatchProgress:
         if sys.stderr.isatty():
             from rich.console import Console
             from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-            self.bar = Progress(TextColumn("steerid batch"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
-                                TextColumn("{task.description}"), console=Console(stderr=True))
+
+            self.bar = Progress(
+                TextColumn("steerid batch"),
+                BarColumn(),
+                MofNCompleteColumn(),
+                TimeElapsedColumn(),
+                TextColumn("{task.description}"),
+                console=Console(stderr=True),
+            )
             self.bar.start()
             self.task = self.bar.add_task(engine, total=total, completed=cached)
         else:

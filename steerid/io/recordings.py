@@ -27,17 +27,36 @@ TOP_KEYS = ("format", "name", "rig", "experiments")
 # feedback sweep's peak value control)
 EXPERIMENT_KEYS = ("file", "kind", "id", "started_at", "notes", "vehicle_speed_kmh", "provenance", "pvc")
 # the largest value of a rig fact or key that any rig could have (a value above is a typo or a mutation)
-PLAUSIBLE = {"gear_ratio": 1e4, "encoder_counts_per_rev": 1e9, "motor_resistance_ohm": 1e4, "voltage_limit_V": 1e5,
-             "effort_limit": 1e7,
-             "arm_length_m": 100.0, "virtual_stiffness_N_per_mm": 1e6, "amplitude_N": 1e7, "offset_N": 1e7,
-             "inertia_mass_kg": 1e5, "delay_ms": 1e4,
-             "gain": 1e6, "rate_hz": 1e6, "speed": 1e7, "accel": 1e9}     # a controller's
-SMALLEST = {"gear_ratio": 1e-3, "encoder_counts_per_rev": 1.0, "motor_resistance_ohm": 1e-4, "voltage_limit_V": 1e-2,
-            "effort_limit": 1e-9}
-MAX_FILE_BYTES = 2**30        # the largest data file read (1 GiB)
-PLAIN_MAX_BYTES = 8 << 20    # plain files up to this size are read by numpy alone (larger: pandas' faster parser)
-NUMERIC_FIRST_BYTES = 0       # files above this are parsed to numbers first: every file (10x faster than text, bounded memory)
-MAX_MAGNITUDE = 1e15          # any data value beyond this is not a measurement
+PLAUSIBLE = {
+    "gear_ratio": 1e4,
+    "encoder_counts_per_rev": 1e9,
+    "motor_resistance_ohm": 1e4,
+    "voltage_limit_V": 1e5,
+    "effort_limit": 1e7,
+    "arm_length_m": 100.0,
+    "virtual_stiffness_N_per_mm": 1e6,
+    "amplitude_N": 1e7,
+    "offset_N": 1e7,
+    "inertia_mass_kg": 1e5,
+    "delay_ms": 1e4,
+    "gain": 1e6,
+    "rate_hz": 1e6,
+    "speed": 1e7,
+    "accel": 1e9,
+}  # a controller's
+SMALLEST = {
+    "gear_ratio": 1e-3,
+    "encoder_counts_per_rev": 1.0,
+    "motor_resistance_ohm": 1e-4,
+    "voltage_limit_V": 1e-2,
+    "effort_limit": 1e-9,
+}
+MAX_FILE_BYTES = 2**30  # the largest data file read (1 GiB)
+PLAIN_MAX_BYTES = 8 << 20  # plain files up to this size are read by numpy alone (larger: pandas' faster parser)
+NUMERIC_FIRST_BYTES = (
+    0  # files above this are parsed to numbers first: every file (10x faster than text, bounded memory)
+)
+MAX_MAGNITUDE = 1e15  # any data value beyond this is not a measurement
 
 
 def manifest_path(path: str | Path) -> Path:
@@ -70,15 +89,17 @@ def inside_set(mpath: Path, rel: str, at: str) -> Path:
     the entry (a set others contribute must not make steerid read any file of the machine)."""
     p = Path(rel)
     if p.is_absolute() or p.drive:
-        raise InputError(f"{at}: {rel!r} is an absolute path; a data file is named relative to the manifest, "
-                         f"inside the set's folder")
+        raise InputError(
+            f"{at}: {rel!r} is an absolute path; a data file is named relative to the manifest, inside the set's folder"
+        )
     root = mpath.parent.resolve()
     full = mpath.parent / p
     real = full.resolve()
     if real != root and root not in real.parents:
         how = "leads out of" if ".." not in p.parts else "climbs out of"
-        raise InputError(f"{at}: {rel!r} {how} the set's folder {mpath.parent} (to {real}); a data file must lie "
-                         f"inside it")
+        raise InputError(
+            f"{at}: {rel!r} {how} the set's folder {mpath.parent} (to {real}); a data file must lie inside it"
+        )
     return full
 
 
@@ -88,7 +109,7 @@ def read_set(path: str | Path) -> RecordingSet:
     doc = load_yaml(mpath, "manifest")
 
     def load(exp: dict, rid: str, rig: Rig):
-        fpath = inside_set(mpath, exp["file"], where(mpath, experiment=rid, key='file'))
+        fpath = inside_set(mpath, exp["file"], where(mpath, experiment=rid, key="file"))
         if fpath.is_dir():
             raise InputError(f"{where(mpath, experiment=rid, key='file')}: {fpath} is a folder, not a data file")
         if not fpath.is_file():
@@ -100,8 +121,9 @@ def read_set(path: str | Path) -> RecordingSet:
     return _parse_set(doc, mpath, load, needs_file=True)
 
 
-def recording_set(frames, rig: dict | None = None, experiments: list | None = None, name: str = "notebook"
-                  ) -> RecordingSet:
+def recording_set(
+    frames, rig: dict | None = None, experiments: list | None = None, name: str = "notebook"
+) -> RecordingSet:
     """A recording set from pandas DataFrames, checked as :func:`read_set` checks a set on disk.
 
     Parameters
@@ -137,8 +159,9 @@ def recording_set(frames, rig: dict | None = None, experiments: list | None = No
     exps = []
     for i, e in enumerate(experiments):
         if not isinstance(e, dict) or not isinstance(e.get("id"), str):
-            raise InputError(f"{where(mpath, experiment=f'#{i + 1}', key='id')}: every experiment needs an id "
-                             f"(the key of its frame)")
+            raise InputError(
+                f"{where(mpath, experiment=f'#{i + 1}', key='id')}: every experiment needs an id (the key of its frame)"
+            )
         if e["id"] not in frames:
             raise InputError(f"{where(mpath, experiment=e['id'])}: no frame for this experiment")
         exps.append({"file": f"{e['id']}.csv", **e})
@@ -149,6 +172,7 @@ def recording_set(frames, rig: dict | None = None, experiments: list | None = No
 
     def load(exp: dict, rid: str, rig: Rig):
         import pandas as pd
+
         frame = frames[rid]
         if not isinstance(frame, pd.DataFrame):
             raise InputError(f"{where(mpath, experiment=rid)}: a pandas DataFrame expected, not {type(frame).__name__}")
@@ -166,7 +190,9 @@ def _parse_set(doc: Any, mpath: Path, load, needs_file: bool) -> RecordingSet:
         if key not in doc:
             raise InputError(f"{where(mpath, key=key)}: missing required key")
     if doc["format"] != FORMAT:
-        raise InputError(f"{where(mpath, key='format')}: unknown format {doc['format']!r} (this steerid reads {FORMAT!r})")
+        raise InputError(
+            f"{where(mpath, key='format')}: unknown format {doc['format']!r} (this steerid reads {FORMAT!r})"
+        )
     name = doc["name"]
     if not isinstance(name, str) or "\n" in name or not name.strip():
         raise InputError(f"{where(mpath, key='name')}: must be free text on one line")
@@ -190,7 +216,7 @@ def unknown_keys(mpath: Path, doc: dict, recs: tuple[Recording, ...]) -> list[st
     for k in doc:
         if k not in TOP_KEYS:
             out.append(_unknown(where(mpath, key=str(k)), str(k), TOP_KEYS))
-    for k in (doc.get("rig") or {}):
+    for k in doc.get("rig") or {}:
         if k not in rig_known:
             out.append(_unknown(where(mpath, key=f"rig.{k}"), str(k), rig_known))
     for rec in recs:
@@ -198,13 +224,17 @@ def unknown_keys(mpath: Path, doc: dict, recs: tuple[Recording, ...]) -> list[st
         known = EXPERIMENT_KEYS + spec.keys
         for k in rec.keys:
             if k not in known:
-                out.append(_unknown(where(mpath, experiment=rec.id, key=str(k)), str(k), known,
-                                    f"not a key of kind {rec.kind}"))
+                out.append(
+                    _unknown(
+                        where(mpath, experiment=rec.id, key=str(k)), str(k), known, f"not a key of kind {rec.kind}"
+                    )
+                )
     return out
 
 
 def _unknown(at: str, key: str, known: tuple[str, ...], what: str = "unknown key") -> str:
     import difflib
+
     near = difflib.get_close_matches(key, known, n=1, cutoff=0.6)
     hint = f": did you mean '{near[0]}'?" if near else f" (known: {', '.join(known)})"
     return f"{at}: {what}, kept and not read{hint}"
@@ -217,8 +247,9 @@ def read_rig(mpath: Path | str, raw: Any) -> Rig:
     vals: dict[str, Any] = {}
     for key in _RIG_NUMBERS:
         if key in raw and raw[key] is not None:
-            vals[key] = _positive(raw[key], f"{where(mpath, key='rig.' + key)}", limit=PLAUSIBLE[key],
-                                  smallest=SMALLEST[key])
+            vals[key] = _positive(
+                raw[key], f"{where(mpath, key='rig.' + key)}", limit=PLAUSIBLE[key], smallest=SMALLEST[key]
+            )
     axis = raw.get("axis", "rotary")
     if axis not in ("rotary", "linear"):
         raise InputError(f"{where(mpath, key='rig.axis')}: must be 'rotary' or 'linear', not {axis!r}")
@@ -229,8 +260,7 @@ def read_rig(mpath: Path | str, raw: Any) -> Rig:
     return Rig(axis=axis, extra=extra, **vals)
 
 
-def _positive(value: Any, at: str, allow_zero: bool = False, limit: float = math.inf, smallest: float = 1e-12
-              ) -> float:
+def _positive(value: Any, at: str, allow_zero: bool = False, limit: float = math.inf, smallest: float = 1e-12) -> float:
     ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
     if not ok or value < 0 or (value == 0 and not allow_zero):
         need = "a non-negative" if allow_zero else "a positive"
@@ -264,13 +294,15 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
     if not isinstance(rid, str) or not rid:
         raise InputError(f"{where(mpath, experiment=label, key='id')}: must be a non-empty string")
     if rid in seen:
-        raise InputError(f"{where(mpath, experiment=rid, key='id')}: id used twice "
-                         f"(experiments #{seen[rid] + 1} and #{index + 1})")
+        raise InputError(
+            f"{where(mpath, experiment=rid, key='id')}: id used twice (experiments #{seen[rid] + 1} and #{index + 1})"
+        )
     seen[rid] = index
     kind = exp["kind"]
     if not isinstance(kind, str) or kind not in KINDS:
-        raise InputError(f"{where(mpath, experiment=rid, key='kind')}: unknown kind {kind!r} "
-                         f"(known: {', '.join(KINDS)})")
+        raise InputError(
+            f"{where(mpath, experiment=rid, key='kind')}: unknown kind {kind!r} (known: {', '.join(KINDS)})"
+        )
     spec = KINDS[kind]
     for key in spec.keys:
         if key not in exp or exp[key] is None:
@@ -278,10 +310,12 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
     for fact in spec.rig:
         if getattr(rig, fact) is None:
             import difflib
+
             near = difflib.get_close_matches(fact, [str(k) for k in rig.extra], n=1, cutoff=0.6)
             hint = f" (the rig block has '{near[0]}': misspelt?)" if near else ""
-            raise InputError(f"{where(mpath, experiment=rid, key='rig.' + fact)}: kind {kind} needs this rig fact"
-                             f"{hint}")
+            raise InputError(
+                f"{where(mpath, experiment=rid, key='rig.' + fact)}: kind {kind} needs this rig fact{hint}"
+            )
     fpath, file_at, data, headers = load(exp, rid, rig)
     _check_columns(file_at, kind, rig, data)
     check_plausible(file_at, kind, rig, data, headers)
@@ -289,8 +323,7 @@ def _read_experiment(mpath: Path, rig: Rig, exp: Any, index: int, seen: dict[str
     at = where(mpath, experiment=rid)
     _check_keys(at, kind, keys)
     controller = read_controller(at, keys["controller"]) if kind == "closed-loop" else None
-    return Recording(id=rid, kind=kind, file=fpath, data=data, keys=keys, controller=controller,
-                     columns=headers)
+    return Recording(id=rid, kind=kind, file=fpath, data=data, keys=keys, controller=controller, columns=headers)
 
 
 def _check_keys(at: str, kind: str, keys: dict) -> None:
@@ -300,12 +333,15 @@ def _check_keys(at: str, kind: str, keys: dict) -> None:
         except ValueError as exc:
             raise InputError(f"{at}: key 'started_at': {exc}") from None
     if kind == "torque-arm":
-        keys["arm_length_m"] = _positive(keys["arm_length_m"], f"{at}: key 'arm_length_m'",
-                                         limit=PLAUSIBLE["arm_length_m"])
+        keys["arm_length_m"] = _positive(
+            keys["arm_length_m"], f"{at}: key 'arm_length_m'", limit=PLAUSIBLE["arm_length_m"]
+        )
     elif kind == "guidance-sweep":
         keys["virtual_stiffness_N_per_mm"] = _positive(
-            keys["virtual_stiffness_N_per_mm"], f"{at}: key 'virtual_stiffness_N_per_mm'",
-            limit=PLAUSIBLE["virtual_stiffness_N_per_mm"])
+            keys["virtual_stiffness_N_per_mm"],
+            f"{at}: key 'virtual_stiffness_N_per_mm'",
+            limit=PLAUSIBLE["virtual_stiffness_N_per_mm"],
+        )
         comp = keys["compensation"]
         if not isinstance(comp, dict):
             raise InputError(f"{at}: key 'compensation': must be a mapping with inertia_mass_kg and delay_ms")
@@ -337,10 +373,18 @@ def read_controller(at: str, raw: Any) -> Controller:
         for sub in ("max_speed_rad_per_s", "max_accel_rad_per_s2"):
             if sub not in prof:
                 raise InputError(f"{at}: key 'controller.profile.{sub}': missing required key")
-        prof = Profile(_positive(prof["max_speed_rad_per_s"], f"{at}: key 'controller.profile.max_speed_rad_per_s'",
-                                 limit=PLAUSIBLE["speed"]),
-                       _positive(prof["max_accel_rad_per_s2"], f"{at}: key 'controller.profile.max_accel_rad_per_s2'",
-                                 limit=PLAUSIBLE["accel"]))
+        prof = Profile(
+            _positive(
+                prof["max_speed_rad_per_s"],
+                f"{at}: key 'controller.profile.max_speed_rad_per_s'",
+                limit=PLAUSIBLE["speed"],
+            ),
+            _positive(
+                prof["max_accel_rad_per_s2"],
+                f"{at}: key 'controller.profile.max_accel_rad_per_s2'",
+                limit=PLAUSIBLE["accel"],
+            ),
+        )
     deriv = raw.get("derivative", "error")
     if deriv not in ("error", "measurement"):
         raise InputError(f"{at}: key 'controller.derivative': must be 'error' or 'measurement', not {deriv!r}")
@@ -358,13 +402,16 @@ def read_csv(fpath: Path, rig: Rig, at: str | None = None) -> tuple[dict[str, np
     at = at or str(fpath)
     size = fpath.stat().st_size
     if size > MAX_FILE_BYTES:
-        raise InputError(f"{at}: {size / 2**20:.0f} MiB: steerid reads data files of up to {MAX_FILE_BYTES / 2**20:.0f} "
-                         "MiB (some 40 million rows of three columns); cut the log into experiments of their own")
+        raise InputError(
+            f"{at}: {size / 2**20:.0f} MiB: steerid reads data files of up to {MAX_FILE_BYTES / 2**20:.0f} "
+            "MiB (some 40 million rows of three columns); cut the log into experiments of their own"
+        )
     if size <= PLAIN_MAX_BYTES:
         plain = _read_plain(fpath)
         if plain is not None:
             return frame_data(plain, rig, at, owned=True)
-    import pandas as pd          # (here, not at the top: 0.5 s of every command's start-up, and a plain file needs none)
+    import pandas as pd  # (here, not at the top: 0.5 s of every command's start-up, and a plain file needs none)
+
     if size > NUMERIC_FIRST_BYTES:
         # read straight to float64 (8 bytes a value, not a Python string each; 3.5 ms for a 10,000-row log where
         # text and its conversion take 38); a file that does not parse so, or holds a non-finite value, is read
@@ -402,7 +449,7 @@ def _read_plain(fpath: Path) -> dict[str, np.ndarray] | None:
             if not all(names) or len(set(names)) != len(names):
                 return None
             with warnings.catch_warnings():
-                warnings.simplefilter("error")       # numpy warns (not raises) on a file with no data rows
+                warnings.simplefilter("error")  # numpy warns (not raises) on a file with no data rows
                 table = np.loadtxt(fh, delimiter=",", comments=None, ndmin=2, dtype=np.float64)
     except (ValueError, UnicodeDecodeError, UserWarning):
         return None
@@ -416,6 +463,7 @@ def _read_frame(fpath: Path, **kw) -> pd.DataFrame:
     """The file under the format's CSV rules; a row with more fields than the header raises pandas'
     ParserWarning as an error (pandas would drop the extra fields)."""
     import pandas as pd
+
     with warnings.catch_warnings():
         warnings.simplefilter("error", pd.errors.ParserWarning)
         return pd.read_csv(fpath, sep=",", header=0, index_col=False, encoding="utf-8", skipinitialspace=True, **kw)
@@ -428,8 +476,10 @@ def _ragged_line(fpath: Path) -> str:
         header = next(rows, [])
         for i, row in enumerate(rows, start=2):
             if len(row) > len(header):
-                return (f"line {i} has {len(row)} fields, the header {len(header)} "
-                        f"({', '.join(header)}): a row cannot have more fields than the header has columns")
+                return (
+                    f"line {i} has {len(row)} fields, the header {len(header)} "
+                    f"({', '.join(header)}): a row cannot have more fields than the header has columns"
+                )
     return "a row has more fields than the header has columns"
 
 
@@ -449,12 +499,13 @@ def _all_finite(v: np.ndarray) -> bool:
     """Every value finite and within MAX_MAGNITUDE, without a temporary array of the column's size."""
     if v.dtype.kind not in "biuf" or not len(v):
         return False
-    lo, hi = float(np.min(v)), float(np.max(v))         # nan propagates into both
+    lo, hi = float(np.min(v)), float(np.max(v))  # nan propagates into both
     return math.isfinite(lo) and math.isfinite(hi) and -MAX_MAGNITUDE <= lo and hi <= MAX_MAGNITUDE
 
 
-def frame_data(frame: pd.DataFrame | dict[str, np.ndarray], rig: Rig, at: str, owned: bool = False
-               ) -> tuple[dict[str, np.ndarray], dict[str, str]]:
+def frame_data(
+    frame: pd.DataFrame | dict[str, np.ndarray], rig: Rig, at: str, owned: bool = False
+) -> tuple[dict[str, np.ndarray], dict[str, str]]:
     """The columns of ``frame`` (a DataFrame of text as read from a CSV or of numbers, or header -> float64
     column) checked and in SI: quantity -> array, quantity -> header. ``owned``: the frame is the reader's own
     (its float columns may be converted in place, so a big file needs no second copy); a user's frame is never
@@ -475,51 +526,59 @@ def frame_data(frame: pd.DataFrame | dict[str, np.ndarray], rig: Rig, at: str, o
         if col is None:
             raise InputError(f"{at}: column '{name}': {explain_bad_column(name)}")
         if col.quantity in data:
-            raise InputError(f"{at}: column '{name}': quantity '{col.quantity}' appears twice "
-                             f"(also as '{headers[col.quantity]}')")
+            raise InputError(
+                f"{at}: column '{name}': quantity '{col.quantity}' appears twice (also as '{headers[col.quantity]}')"
+            )
         try:
             factor = si_factor(col, rig.axis, rig.encoder_counts_per_rev)
         except ValueError as exc:
             raise InputError(f"{at}: column '{name}': {exc}") from None
-        if raw.dtype == np.float64 and _all_finite(raw):          # numbers already: no copy, no mask
+        if raw.dtype == np.float64 and _all_finite(raw):  # numbers already: no copy, no mask
             values = raw
             bad = None
         else:
             import pandas as pd
+
             series = pd.Series(raw)
-            if series.dtype.kind not in "biuf":             # text as read from a CSV
+            if series.dtype.kind not in "biuf":  # text as read from a CSV
                 series = series.astype(str).str.strip()
             values = pd.to_numeric(series, errors="coerce").to_numpy(dtype=float)
             bad = ~np.isfinite(values) | (np.abs(values) > MAX_MAGNITUDE)
         if bad is not None and bad.any():
             row = int(np.argmax(bad))
-            raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): "
-                             f"value {_shown(raw[row])} is not a finite number of at most {MAX_MAGNITUDE:g}")
+            raise InputError(
+                f"{at}: column '{name}': row {row + 1} (line {row + 2}): "
+                f"value {_shown(raw[row])} is not a finite number of at most {MAX_MAGNITUDE:g}"
+            )
         if factor == 1.0:
             si = values if (owned or values is not raw) else values.copy()
         elif owned and values.flags.writeable:
             si = values
-            si *= factor                                  # the reader's own column: converted in place
+            si *= factor  # the reader's own column: converted in place
         else:
             si = values * factor
         if not _all_finite(si):
             row = int(np.argmax(~np.isfinite(si)))
-            raise InputError(f"{at}: column '{name}': row {row + 1} (line {row + 2}): value {_shown(raw[row])} is not "
-                             "finite in SI units")
+            raise InputError(
+                f"{at}: column '{name}': row {row + 1} (line {row + 2}): value {_shown(raw[row])} is not "
+                "finite in SI units"
+            )
         data[col.quantity] = si
         headers[col.quantity] = name
     if "time" in data:
         dt = np.diff(data["time"])
         if (dt <= 0).any():
             row = int(np.argmax(dt <= 0)) + 1
-            raise InputError(f"{at}: column '{headers['time']}': row {row + 1} (line {row + 2}): "
-                             f"time does not increase ({data['time'][row - 1]:g} s then {data['time'][row]:g} s)")
+            raise InputError(
+                f"{at}: column '{headers['time']}': row {row + 1} (line {row + 2}): "
+                f"time does not increase ({data['time'][row - 1]:g} s then {data['time'][row]:g} s)"
+            )
     return data, headers
 
 
-ENCODER_COUNT_RATE_HZ = 10e6   # a quadrature counter's ceiling, unless the rig states encoder_max_count_rate_Hz
-CURRENT_MARGIN = 2.2           # a reversal can draw (V + K w) / R, about twice the stall current V / R
-LINEAR_SPEED_LIMIT = 20.0      # m/s: beyond any steering rack or linear bench
+ENCODER_COUNT_RATE_HZ = 10e6  # a quadrature counter's ceiling, unless the rig states encoder_max_count_rate_Hz
+CURRENT_MARGIN = 2.2  # a reversal can draw (V + K w) / R, about twice the stall current V / R
+LINEAR_SPEED_LIMIT = 20.0  # m/s: beyond any steering rack or linear bench
 
 
 def _peak(values: np.ndarray) -> tuple[int, float]:
@@ -527,8 +586,8 @@ def _peak(values: np.ndarray) -> tuple[int, float]:
     return row, float(values[row])
 
 
-SPIKE_RUN = 3                  # samples beyond a rig's limit in runs this short are input spikes (counted, repaired)
-SPIKE_SHARE_MAX = 0.1          # ... as long as they are at most this share of the log
+SPIKE_RUN = 3  # samples beyond a rig's limit in runs this short are input spikes (counted, repaired)
+SPIKE_SHARE_MAX = 0.1  # ... as long as they are at most this share of the log
 
 
 def spikes_only(beyond: np.ndarray) -> bool:
@@ -549,9 +608,9 @@ def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> 
     ``rig.effort_limit``, a speed the encoder cannot count, a position stepping in another unit's counts. An
     InputError naming the column, the peak and its row, and the likely cause. Isolated spikes beyond a limit in a
     log (:func:`spikes_only`) are not an error: the fits count and repair them (input outliers)."""
+
     def fail(q: str, row: int, value: float, limit: str, cause: str) -> None:
-        raise InputError(f"{at}: column '{headers[q]}': row {row + 1} (line {row + 2}): {value:.6g} {limit}; "
-                         f"{cause}")
+        raise InputError(f"{at}: column '{headers[q]}': row {row + 1} (line {row + 2}): {value:.6g} {limit}; {cause}")
 
     logged = "time" in data
 
@@ -568,28 +627,45 @@ def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> 
         row = beyond("voltage", 1.1 * vmax)
         if row is not None:
             v = float(data["voltage"][row])
-            cause = ("logged in mV? (steerid import: give the channel scale 0.001)" if abs(v) / 1000 <= 1.1 * vmax
-                     else "a voltage in other units, or a wrong rig.voltage_limit_V?")
+            cause = (
+                "logged in mV? (steerid import: give the channel scale 0.001)"
+                if abs(v) / 1000 <= 1.1 * vmax
+                else "a voltage in other units, or a wrong rig.voltage_limit_V?"
+            )
             fail("voltage", row, v, f"V is beyond the rig's voltage_limit_V {vmax:g} V (+10 %)", cause)
     if "current" in data:
         stated = _rig_number(rig, "current_limit_A")
-        limit = stated * 1.1 if stated else (CURRENT_MARGIN * vmax / rig.motor_resistance_ohm
-                                             if vmax and rig.motor_resistance_ohm else None)
+        limit = (
+            stated * 1.1
+            if stated
+            else (CURRENT_MARGIN * vmax / rig.motor_resistance_ohm if vmax and rig.motor_resistance_ohm else None)
+        )
         row = beyond("current", limit) if limit else None
         if row is not None:
             i = float(data["current"][row])
-            what = (f"A is beyond the rig's current_limit_A {stated:g} A (+10 %)" if stated else
-                    f"A is beyond {CURRENT_MARGIN:g} x the stall current voltage_limit_V / motor_resistance_ohm "
-                    f"({vmax / rig.motor_resistance_ohm:.4g} A)")
-            cause = ("logged in mA? (steerid import: give the channel scale 0.001)" if abs(i) / 1000 <= limit
-                     else "a current in other units, or a wrong rig fact?")
+            what = (
+                f"A is beyond the rig's current_limit_A {stated:g} A (+10 %)"
+                if stated
+                else f"A is beyond {CURRENT_MARGIN:g} x the stall current voltage_limit_V / motor_resistance_ohm "
+                f"({vmax / rig.motor_resistance_ohm:.4g} A)"
+            )
+            cause = (
+                "logged in mA? (steerid import: give the channel scale 0.001)"
+                if abs(i) / 1000 <= limit
+                else "a current in other units, or a wrong rig fact?"
+            )
             fail("current", row, i, what, cause)
     if rig.effort_limit:
         for q in ("torque", "force"):
             row = beyond(q, 1.1 * rig.effort_limit) if q in data else None
             if row is not None:
-                fail(q, row, float(data[q][row]), f"is beyond the rig's effort_limit {rig.effort_limit:g} (+10 %) in "
-                     "more than isolated spikes", "an effort in other units (N mm, kN), or a wrong rig.effort_limit?")
+                fail(
+                    q,
+                    row,
+                    float(data[q][row]),
+                    f"is beyond the rig's effort_limit {rig.effort_limit:g} (+10 %) in more than isolated spikes",
+                    "an effort in other units (N mm, kN), or a wrong rig.effort_limit?",
+                )
     if "position" in data and "time" in data and len(data["time"]) > 1:
         w = _step_speeds(data["time"], data["position"])
         if rig.linear:
@@ -597,28 +673,35 @@ def check_plausible(at: str, kind: str, rig: Rig, data: dict, headers: dict) -> 
         elif rig.encoder_counts_per_rev:
             rate = _rig_number(rig, "encoder_max_count_rate_Hz") or ENCODER_COUNT_RATE_HZ
             limit = rate * 2 * np.pi / rig.encoder_counts_per_rev
-            what = (f"rad/s between rows is beyond what the encoder can count ({rate:g} counts/s at "
-                    f"{rig.encoder_counts_per_rev:g} counts/rev: {limit:.4g} rad/s)")
+            what = (
+                f"rad/s between rows is beyond what the encoder can count ({rate:g} counts/s at "
+                f"{rig.encoder_counts_per_rev:g} counts/rev: {limit:.4g} rad/s)"
+            )
         else:
             limit = None
         if limit is not None and np.max(w) > limit:
             row = int(np.argmax(w)) + 1
-            fail("position", row, float(w[row - 1]), what,
-                 "the position in other units than its column says (counts as rad? mm as m?)")
+            fail(
+                "position",
+                row,
+                float(w[row - 1]),
+                what,
+                "the position in other units than its column says (counts as rad? mm as m?)",
+            )
         if not rig.linear and rig.encoder_counts_per_rev:
             _check_count_steps(at, rig, data["position"], headers["position"])
 
 
 # the units a rotary position may have been logged in, as (name, its size in rad): what one encoder count reads as
 ROTARY_UNITS = (("rad", 1.0), ("deg", math.pi / 180.0), ("rev", 2.0 * math.pi), ("counts", None))
-COUNT_TOL = 0.02               # a position's steps are whole counts of a unit when they miss by at most this share
+COUNT_TOL = 0.02  # a position's steps are whole counts of a unit when they miss by at most this share
 
 
 def _count_unit(diffs: np.ndarray, cpr: float) -> str | None:
     """The unit (of ROTARY_UNITS) in which a position's sample-to-sample steps are whole encoder counts, where one
     is (an encoder's position changes by whole counts, whatever unit the logger wrote them in); None when the
     steps are not whole counts of any (a filtered or interpolated position)."""
-    q = 2.0 * math.pi / cpr                   # one count in rad
+    q = 2.0 * math.pi / cpr  # one count in rad
     # one count as the column's numbers would read it in each unit, the largest first (whole multiples of a larger
     # step are whole multiples of a step that divides it too: counts of 1 are 4096 counts of 1/4096 rev)
     steps = sorted(((name, 1.0 if size is None else q / size) for name, size in ROTARY_UNITS), key=lambda x: -x[1])
@@ -636,6 +719,7 @@ def _check_count_steps(at: str, rig: Rig, pos: np.ndarray, header: str) -> None:
     """A rotary position (``pos`` in rad, as read) whose steps are whole encoder counts of another unit than its
     column's (degrees or counts logged as rad): an InputError naming the column and the likely unit."""
     from ..core.units import parse_column
+
     col = parse_column(header)
     unit = col.unit if col is not None else "rad"
     size = dict(ROTARY_UNITS)
@@ -646,17 +730,19 @@ def _check_count_steps(at: str, rig: Rig, pos: np.ndarray, header: str) -> None:
     if d.size < 20:
         return
     q = 2.0 * math.pi / rig.encoder_counts_per_rev
-    raw = d / (size[unit] or q)                  # the steps in the column's own numbers
+    raw = d / (size[unit] or q)  # the steps in the column's own numbers
     found = _count_unit(raw, rig.encoder_counts_per_rev)
     if found is None or found == unit:
         return
     step = 1.0 if size[found] is None else q / size[found]
     own = 1.0 if size[unit] is None else q / size[unit]
-    if abs(step / own - 1.0) < 0.05:           # (one count/rev: a count is a revolution; the same steps)
+    if abs(step / own - 1.0) < 0.05:  # (one count/rev: a count is a revolution; the same steps)
         return
-    raise InputError(f"{at}: column '{header}': the position steps in whole multiples of {step:.6g}, one encoder "
-                     f"count ({rig.encoder_counts_per_rev:g} counts/rev) in {found}, not in {unit}: the position is "
-                     f"logged in {found}; name the column position_{found}")
+    raise InputError(
+        f"{at}: column '{header}': the position steps in whole multiples of {step:.6g}, one encoder "
+        f"count ({rig.encoder_counts_per_rev:g} counts/rev) in {found}, not in {unit}: the position is "
+        f"logged in {found}; name the column position_{found}"
+    )
 
 
 def _step_speeds(t: np.ndarray, pos: np.ndarray, chunk: int = 1 << 20) -> np.ndarray:
@@ -665,7 +751,7 @@ def _step_speeds(t: np.ndarray, pos: np.ndarray, chunk: int = 1 << 20) -> np.nda
     out = np.empty(len(t) - 1, np.float32)
     for a in range(0, len(t) - 1, chunk):
         b = min(a + chunk, len(t) - 1)
-        out[a:b] = np.abs(np.diff(pos[a:b + 1])) / np.diff(t[a:b + 1])
+        out[a:b] = np.abs(np.diff(pos[a : b + 1])) / np.diff(t[a : b + 1])
     return out
 
 
@@ -681,5 +767,7 @@ def _check_columns(at: str, kind: str, rig: Rig, data: dict) -> None:
         need.append("force" if rig.linear else "torque")
     missing = [q for q in need if q not in data]
     if missing:
-        raise InputError(f"{at}: kind {kind} needs column(s) "
-                         f"{', '.join(q + '_<unit>' for q in missing)}; the file has {', '.join(data)}")
+        raise InputError(
+            f"{at}: kind {kind} needs column(s) "
+            f"{', '.join(q + '_<unit>' for q in missing)}; the file has {', '.join(data)}"
+        )

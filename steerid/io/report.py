@@ -15,8 +15,7 @@ import os
 import re
 from pathlib import Path
 
-ORDER = ("fit-motor", "fit-load", "diagnose", "compare", "tune-pid", "next-experiment", "calibrate-bench",
-         "simulate")
+ORDER = ("fit-motor", "fit-load", "diagnose", "compare", "tune-pid", "next-experiment", "calibrate-bench", "simulate")
 _SECTION = re.compile(r"<!-- section:(?P<step>[\w-]+) -->(?P<body>.*?)<!-- /section -->", re.S)
 
 STYLE = """body{font-family:sans-serif;max-width:1300px;margin:2em auto;color:#222}
@@ -48,9 +47,11 @@ def _section(step: str, header: str, lines, warnings, figures) -> str:
         name = html.escape(Path(f).name)
         if Path(f).suffix.lower() in IMAGES:
             out.append(f'<figure><img src="{name}" alt="{name}"><figcaption>{name}</figcaption></figure>')
-        elif Path(f).suffix.lower() == ".md" and Path(f).is_file():      # (a table is a table, never an image)
-            out.append(f'<div class="tables">{markdown_tables_html(Path(f).read_text(encoding="utf-8"))}'
-                       f'<p><a href="{name}">{name}</a></p></div>')
+        elif Path(f).suffix.lower() == ".md" and Path(f).is_file():  # (a table is a table, never an image)
+            out.append(
+                f'<div class="tables">{markdown_tables_html(Path(f).read_text(encoding="utf-8"))}'
+                f'<p><a href="{name}">{name}</a></p></div>'
+            )
         else:
             out.append(f'<p><a href="{name}">{name}</a></p>')
     out += ["</section>", "<!-- /section -->"]
@@ -78,6 +79,7 @@ def markdown_tables_html(text: str) -> str:
             body_html = "".join("<tr>" + "".join(f"<td>{html.escape(c)}</td>" for c in r) + "</tr>" for r in body)
             out.append(f"<table><tr>{cells}</tr>{body_html}</table>")
             rows.clear()
+
     for line in text.splitlines():
         s = line.strip()
         if s.startswith("|"):
@@ -95,15 +97,17 @@ def markdown_tables_html(text: str) -> str:
 
 
 def _page(title: str, sections: list[str]) -> str:
-    return ("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-            f"<title>{html.escape(title)}</title><style>{STYLE}</style><script>{SCRIPT}</script></head>\n"
-            f"<body><h1>{html.escape(title)}</h1><p id=\"broken\"></p>\n" + "\n".join(sections) + "\n</body></html>\n")
+    return (
+        '<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8">'
+        f"<title>{html.escape(title)}</title><style>{STYLE}</style><script>{SCRIPT}</script></head>\n"
+        f'<body><h1>{html.escape(title)}</h1><p id="broken"></p>\n' + "\n".join(sections) + "\n</body></html>\n"
+    )
 
 
 def _write(path: Path, text: str) -> None:
     tmp = path.with_name(f".{path.name}.tmp")
     tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)                     # never a half-written page
+    os.replace(tmp, path)  # never a half-written page
 
 
 def write_report_page(folder: str | Path, step: str, header: str, lines, warnings, figures) -> Path:
@@ -154,15 +158,21 @@ def write_run_index(out: str | Path, pages: list[tuple[str, str]], headline: int
         page = out / rel
         sid = html.escape(re.sub(r"[^a-z0-9]+", "-", title.lower()).strip("-"))
         if not page.is_file():
-            secs.append(f'<section id="{sid}"><h2>{html.escape(title)}</h2><p>not written ({html.escape(rel)})</p>'
-                        "</section>")
+            secs.append(
+                f'<section id="{sid}"><h2>{html.escape(title)}</h2><p>not written ({html.escape(rel)})</p></section>'
+            )
             continue
         imgs = re.findall(r'<img src="([^"]+)"', page.read_text(encoding="utf-8"))[:headline]
         base = Path(rel).parent
-        figs = "".join(f'<figure><img src="{html.escape((base / s).as_posix())}" alt="{html.escape(s)}">'
-                       f"<figcaption>{html.escape(s)}</figcaption></figure>" for s in imgs)
-        secs.append(f'<section id="{sid}"><h2><a href="{html.escape(Path(rel).as_posix())}">{html.escape(title)}</a>'
-                    f'</h2><div class="headline">{figs}</div></section>')
+        figs = "".join(
+            f'<figure><img src="{html.escape((base / s).as_posix())}" alt="{html.escape(s)}">'
+            f"<figcaption>{html.escape(s)}</figcaption></figure>"
+            for s in imgs
+        )
+        secs.append(
+            f'<section id="{sid}"><h2><a href="{html.escape(Path(rel).as_posix())}">{html.escape(title)}</a>'
+            f'</h2><div class="headline">{figs}</div></section>'
+        )
     index = out / "index.html"
     _write(index, _page("steerid run: " + ", ".join(t for t, _ in pages), secs))
     return index
@@ -186,13 +196,20 @@ def batch_index_html(summary: dict) -> str:
         status = s["status"] + (" (cached)" if s.get("cached") else "")
         if s["status"] == "broken" and r.get("error"):
             status += ": " + str(r["error"])
-        rows.append(f"<tr class=\"{html.escape(s['status'])}\"><td>{html.escape(s['name'])}</td>"
-                    f"<td>{html.escape(status)}</td><td>{', '.join(steps) or '-'}</td><td>{checks}</td>"
-                    f"<td>{r.get('seconds', 0):.1f}</td></tr>")
+        rows.append(
+            f'<tr class="{html.escape(s["status"])}"><td>{html.escape(s["name"])}</td>'
+            f"<td>{html.escape(status)}</td><td>{', '.join(steps) or '-'}</td><td>{checks}</td>"
+            f"<td>{r.get('seconds', 0):.1f}</td></tr>"
+        )
     rows.append("</table>")
-    intro = (f"<p>{c['pass']} passed, {c['fail']} failed, {c['broken']} broken; steerid {html.escape(str(summary['steerid']))} "
-             f"on <code>{html.escape(str(summary['root']))}</code>; the tables of every step in "
-             f"<a href=\"summary.md\">summary.md</a>.</p>")
-    css = ("table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:left;"
-           "vertical-align:top}tr.fail td:nth-child(2),tr.broken td:nth-child(2){color:#a00;font-weight:bold}")
+    intro = (
+        f"<p>{c['pass']} passed, {c['fail']} failed, {c['broken']} broken; "
+        f"steerid {html.escape(str(summary['steerid']))} "
+        f"on <code>{html.escape(str(summary['root']))}</code>; the tables of every step in "
+        f'<a href="summary.md">summary.md</a>.</p>'
+    )
+    css = (
+        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:left;"
+        "vertical-align:top}tr.fail td:nth-child(2),tr.broken td:nth-child(2){color:#a00;font-weight:bold}"
+    )
     return _page("steerid batch", [f"<style>{css}</style>", intro, "\n".join(rows)])

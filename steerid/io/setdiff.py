@@ -16,8 +16,8 @@ import numpy as np
 import pandas as pd
 from .yamlio import parse
 
-SET_REL = 1e-6          # of a column's largest magnitude
-COUNT_ROWS = 0.01       # share of an encoder column's rows that may differ, by one count
+SET_REL = 1e-6  # of a column's largest magnitude
+COUNT_ROWS = 0.01  # share of an encoder column's rows that may differ, by one count
 
 
 def set_differences(a: str | Path, b: str | Path, documents: Callable | None = None) -> list[str]:

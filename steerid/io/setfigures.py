@@ -10,7 +10,7 @@ from ..core.recording import RecordingSet
 from ..core.units import si_label
 from .figures import new_figure, plt, save
 
-SHOWN = 12          # experiments drawn in one kind's figure at most (spread over the kind's list)
+SHOWN = 12  # experiments drawn in one kind's figure at most (spread over the kind's list)
 
 
 def _shown(recs: list) -> list:
@@ -41,14 +41,24 @@ def signal_figures(rset: RecordingSet, folder: str | Path, verb: str) -> list[Pa
         x_q = "time" if first.has("time") else next(iter(first.data))
         ys = [q for q in first.data if q != x_q]
         shown = _shown(recs)
-        colours = plt.cm.tab20(np.linspace(0.0, 1.0, 20))[:: max(1, 20 // len(shown))] if len(shown) > 10 else \
-            [None] * len(shown)
+        colours = (
+            plt.cm.tab20(np.linspace(0.0, 1.0, 20))[:: max(1, 20 // len(shown))]
+            if len(shown) > 10
+            else [None] * len(shown)
+        )
         fig, ax = new_figure(len(ys), 1, (8, 2.2 * len(ys) + 0.6), sharex=True)
         for i, q in enumerate(ys):
             a = ax[i, 0]
             for r, c in zip(shown, colours):
-                a.plot(r[x_q], r[q], ".-" if x_q != "time" else "-", lw=0.8, ms=3, color=c,
-                       label=r.id if i == 0 and len(recs) > 1 else None)
+                a.plot(
+                    r[x_q],
+                    r[q],
+                    ".-" if x_q != "time" else "-",
+                    lw=0.8,
+                    ms=3,
+                    color=c,
+                    label=r.id if i == 0 and len(recs) > 1 else None,
+                )
             a.set_ylabel(f"{q} ({si_label(q, linear)})")
         more = f" ({len(shown)} shown, spread over them)" if len(shown) < len(recs) else ""
         ax[0, 0].set_title(f"{verb} {kind}: {len(recs)} experiment{'' if len(recs) == 1 else 's'}{more}")

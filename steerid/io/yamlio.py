@@ -55,8 +55,9 @@ def _plain(v: Any) -> Any:
 
 def dump(doc: Any) -> str:
     """``doc`` as YAML text (numpy values as plain numbers, keys in order)."""
-    return yaml.dump(_plain(doc), Dumper=_DUMPER, sort_keys=False, default_flow_style=False, allow_unicode=True,
-                     width=100)
+    return yaml.dump(
+        _plain(doc), Dumper=_DUMPER, sort_keys=False, default_flow_style=False, allow_unicode=True, width=100
+    )
 
 
 def write_yaml(path: str | Path, doc: Any, header: str | None = None) -> Path:

@@ -7,13 +7,23 @@ from ..result import Result, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
-    name="fit-load", output="model.yaml", help="The loaded model (inertia, viscous and Coulomb friction) from loaded logs.",
-    needs="loaded", kinds=kinds_of("loaded"), follows=("fit-motor",),
+    name="fit-load",
+    output="model.yaml",
+    help="The loaded model (inertia, viscous and Coulomb friction) from loaded logs.",
+    needs="loaded",
+    kinds=kinds_of("loaded"),
+    follows=("fit-motor",),
     answer_keys=("load.J", "load.b", "load.Tc"),
     figures=(("", "load-summary.png"),),
-    columns=(("J", "load.J", ".4g"), ("b", "load.b", ".4g"), ("Tc", "load.Tc", ".4g"),
-             ("held-out fit %", "fit.holdout.median_fit_pct", ".2f"),
-             ("free-run fit %", "fit.free_run.median_fit_pct", ".2f"), ("adequate", "fit.adequacy.adequate", "s")))
+    columns=(
+        ("J", "load.J", ".4g"),
+        ("b", "load.b", ".4g"),
+        ("Tc", "load.Tc", ".4g"),
+        ("held-out fit %", "fit.holdout.median_fit_pct", ".2f"),
+        ("free-run fit %", "fit.free_run.median_fit_pct", ".2f"),
+        ("adequate", "fit.adequacy.adequate", "s"),
+    ),
+)
 
 
 def run(rs, motor=None, motor_std: dict | None = None, holdout: tuple[str, ...] = (), motor_name: str = "") -> Result:
@@ -21,8 +31,16 @@ def run(rs, motor=None, motor_std: dict | None = None, holdout: tuple[str, ...] 
     :class:`~steerid.load.fit.LoadFit`, model.yaml's document, the figures."""
     from .document import load_yaml_doc
     from .fit import fit_load
+
     load_report = lazy("steerid.load.figures", "load_report")
     res = fit_load(rs, motor, motor_std, holdout=tuple(holdout))
     head = f"steerid {__version__} fit-load {rs.manifest}" + (f" --motor {motor_name}" if motor_name else "")
-    return SPEC.result(res, load_yaml_doc(res, rs, motor_std), (res.summary(),), res.warnings, head,
-                       lambda f: load_report(res, f, rs.rig.linear), 1 if res.no_answer else 0)
+    return SPEC.result(
+        res,
+        load_yaml_doc(res, rs, motor_std),
+        (res.summary(),),
+        res.warnings,
+        head,
+        lambda f: load_report(res, f, rs.rig.linear),
+        1 if res.no_answer else 0,
+    )

@@ -24,8 +24,9 @@ def _overlay(tr: FitTrace, q, linear: bool, folder: Path) -> Path:
     a.plot(tr.t, tr.y * s, color="C0", lw=1.2, label="measured (encoder)")
     a.plot(tr.t, tr.theta * s, color="C3", lw=1.0, ls="--", label="model")
     if len(tr.starts) > 1:
-        a.plot(tr.starts, np.interp(tr.starts, tr.t, tr.y) * s, "|", color="grey", ms=8,
-               label="shot starts (logged state)")
+        a.plot(
+            tr.starts, np.interp(tr.starts, tr.t, tr.y) * s, "|", color="grey", ms=8, label="shot starts (logged state)"
+        )
     a.set_ylabel(f"position ({pu})")
     ho = f", held-out fit {q.heldout_fit_pct:.2f} %" if q.heldout_fit_pct is not None else ""
     a.set_title(f"{tr.id} ({tr.kind}, {ROLE_LABEL.get(q.role, q.role)}): position fit {q.fit_pct:.2f} %{ho}")
@@ -48,8 +49,13 @@ def _summary(res: LoadFit, linear: bool, folder: Path) -> Path:
     b, t = ax[0, 0], ax[0, 1]
     qs = res.quality
     x = np.arange(len(qs))
-    b.bar(x - 0.2, [q.fit_pct for q in qs], 0.4, label="model as fitted", color=[
-        "C0" if q.role == "fit" else "C1" if q.role == "held-out" else "C4" for q in qs])
+    b.bar(
+        x - 0.2,
+        [q.fit_pct for q in qs],
+        0.4,
+        label="model as fitted",
+        color=["C0" if q.role == "fit" else "C1" if q.role == "held-out" else "C4" for q in qs],
+    )
     ho = [q.heldout_fit_pct if q.heldout_fit_pct is not None else np.nan for q in qs]
     b.bar(x + 0.2, ho, 0.4, color="C2", label="left out of the fit, predicted")
     b.set_xticks(x, [f"{q.id} ({q.role})" for q in qs], rotation=90, fontsize=7)
@@ -57,20 +63,31 @@ def _summary(res: LoadFit, linear: bool, folder: Path) -> Path:
     b.set_ylim(max(0.0, min(lo - 2.0, 95.0)), 100.2)
     b.set_ylabel("position fit % (NRMSE, as MATLAB compare)")
     b.set_title(f"fit per experiment; hold-out: {res.holdout}", fontsize=8, pad=26)
-    b.legend(loc="lower center", bbox_to_anchor=(0.5, 1.01), ncol=2)     # (above the bars, not over them)
+    b.legend(loc="lower center", bbox_to_anchor=(0.5, 1.01), ncol=2)  # (above the bars, not over them)
     u = ("kg", "N s/m", "N") if linear else ("kg m^2", "N m s/rad", "N m")
     rows = []
     for i, k in enumerate(NAMES):
         jk = f"{res.jackknife_std[i]:.3g}" if res.jackknife_std is not None else "-"
-        rows.append([k, f"{res.result.x[i]:.5g}", f"{res.result.std[i]:.2g}", f"{res.data.std[i]:.2g}", jk,
-                     f"{res.start.x[i]:.5g}", u[i]])
+        rows.append(
+            [
+                k,
+                f"{res.result.x[i]:.5g}",
+                f"{res.result.std[i]:.2g}",
+                f"{res.data.std[i]:.2g}",
+                jk,
+                f"{res.start.x[i]:.5g}",
+                u[i],
+            ]
+        )
     t.axis("off")
     table(t, rows, ["", "fitted", "std", "std (data)", "std (jackknife)", "IDIM-LS start", "unit"], row_scale=1.5)
     c = res.data.corr
     lines = [f"correlations (data): J-b {c[0, 1]:+.3f}, J-Tc {c[0, 2]:+.3f}, b-Tc {c[1, 2]:+.3f}"]
     for br in res.breakaways:
-        lines.append(f"break-away '{br.id}': Tc = {br.Tc:.4g} +- {br.std:.2g} {u[2]} at {br.voltage:.3g} V "
-                     f"(fitted {res.result.x[2]:.4g})")
+        lines.append(
+            f"break-away '{br.id}': Tc = {br.Tc:.4g} +- {br.std:.2g} {u[2]} at {br.voltage:.3g} V "
+            f"(fitted {res.result.x[2]:.4g})"
+        )
     if res.window_s:
         lines.append(f"multiple shooting, windows of {res.window_s:.3g} s from logged states")
     side = "totals seen by the effort" if res.effort else "steering-column side"

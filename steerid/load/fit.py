@@ -34,8 +34,7 @@ from ..core.recording import RecordingSet
 from ..core.shots import Packed, Shot, pack
 from ..core.signal import fit_percent
 from ..core.threads import tasks
-from ..core.adequacy import (Adequacy, Fitted, assess, held_motor_models, judged_runs, motor_sensitivity,
-                             set_signal)
+from ..core.adequacy import Adequacy, Fitted, assess, held_motor_models, judged_runs, motor_sensitivity, set_signal
 from ..core.floors import shot_floor
 from ..core.freerun import FreeRun, free_run, judged_signal, warnings_of
 from ..core.repeat import groups, reaches, repeatability
@@ -43,13 +42,13 @@ from . import refine
 from .levels import level_covariance, with_levels
 
 NAMES = ("J", "b", "Tc")
-WIDE_STD = 0.10                # a standard error above this share of its value is named in the summary
-WINDOW_TAU = 0.4          # multiple-shooting window, in time constants of the IDIM start
+WIDE_STD = 0.10  # a standard error above this share of its value is named in the summary
+WINDOW_TAU = 0.4  # multiple-shooting window, in time constants of the IDIM start
 WINDOW_MAX_S = 1.0
-MOVING_FRACTION = 0.02    # IDIM uses samples faster than this share of the top speed
-FIT_NFEV = 300            # solver evaluations of a load fit: a right structure converges in well under a hundred;
-                          # a wrong one (gravity unmodelled) wanders for thousands, minutes of time, to no answer
-REFIT_NFEV = 30           # a leave-out refit starts at the full fit: it needs few steps (a wrong structure's would
+MOVING_FRACTION = 0.02  # IDIM uses samples faster than this share of the top speed
+FIT_NFEV = 300  # solver evaluations of a load fit: a right structure converges in well under a hundred;
+# a wrong one (gravity unmodelled) wanders for thousands, minutes of time, to no answer
+REFIT_NFEV = 30  # a leave-out refit starts at the full fit: it needs few steps (a wrong structure's would
 #                           run to scipy's 100 per unknown, window speeds included: minutes on a pendulum log)
 
 
@@ -59,14 +58,14 @@ class Quality:
 
     id: str
     kind: str
-    role: str                      # fit | held-out (not fitted, predicted) | validation (controller replayed)
+    role: str  # fit | held-out (not fitted, predicted) | validation (controller replayed)
     n: int
-    fit_pct: float                 # position, NRMSE fit % (MATLAB compare)
-    rms: float                     # position error RMS (rad or m)
-    speed_fit_pct: float           # speed against the smoothed derivative (plots only)
+    fit_pct: float  # position, NRMSE fit % (MATLAB compare)
+    rms: float  # position error RMS (rad or m)
+    speed_fit_pct: float  # speed against the smoothed derivative (plots only)
     heldout_fit_pct: float | None = None
     heldout_rms: float | None = None
-    outliers: object = None        # the logged input's spikes, repaired (core.load_data.Outliers)
+    outliers: object = None  # the logged input's spikes, repaired (core.load_data.Outliers)
 
 
 @dataclass(frozen=True, eq=False)
@@ -80,7 +79,7 @@ class FitTrace:
     theta: np.ndarray
     speed_meas: np.ndarray
     speed_sim: np.ndarray
-    starts: np.ndarray            # times where a shot starts from the logged state
+    starts: np.ndarray  # times where a shot starts from the logged state
 
 
 @dataclass(frozen=True)
@@ -98,10 +97,11 @@ class BreakawayCheck:
     voltage : float
         The break-away voltage.
     """
+
     id: str
     Tc: float
     std: float
-    voltage: float                # break-away voltage
+    voltage: float  # break-away voltage
 
 
 @dataclass(frozen=True, eq=False)
@@ -149,12 +149,12 @@ class LoadFit:
         Why the fit is no answer (a parameter at its bound, every free run below 0 %): fit-load exits 1.
     """
 
-    __repr__ = short_repr      # (a field by its shape or length, not every sample)
+    __repr__ = short_repr  # (a field by its shape or length, not every sample)
     model: Model
-    result: FitResult             # J, b, Tc; covariance from the Jacobian plus the motor constants' share
-    data: FitResult               # the same from the data alone (the Jacobian)
-    start: FitResult              # IDIM-LS start
-    tc_start: str                 # where Tc's start value came from
+    result: FitResult  # J, b, Tc; covariance from the Jacobian plus the motor constants' share
+    data: FitResult  # the same from the data alone (the Jacobian)
+    start: FitResult  # IDIM-LS start
+    tc_start: str  # where Tc's start value came from
     quality: tuple[Quality, ...]
     traces: tuple[FitTrace, ...]
     breakaways: tuple[BreakawayCheck, ...]
@@ -164,8 +164,8 @@ class LoadFit:
     effort: bool
     warnings: tuple[str, ...]
     notes: tuple[str, ...]
-    free_runs: tuple[FreeRun, ...] = ()   # the free-run figure (MATLAB compare) of every experiment
-    refinement: tuple[refine.Scored, ...] = ()   # the answers weighed (load/refine.py), the kept one marked
+    free_runs: tuple[FreeRun, ...] = ()  # the free-run figure (MATLAB compare) of every experiment
+    refinement: tuple[refine.Scored, ...] = ()  # the answers weighed (load/refine.py), the kept one marked
     adequacy: Adequacy | None = None
     no_answer: tuple[str, ...] = ()
 
@@ -182,49 +182,63 @@ class LoadFit:
             # predicts the data's part, the one more experiments lower)
             dstd = self.data.std[i]
             part = f": data {dstd:.2g}, the rest the motor constants'" if self.result.std[i] > 1.1 * dstd else ""
-            lines.append(f"  {k:3s} = {self.result.x[i]:.5g} {u[i]}  (std {self.result.std[i]:.2g}{part}"
-                         + (f", jackknife {jk:.2g})" if over else ")"))
+            lines.append(
+                f"  {k:3s} = {self.result.x[i]:.5g} {u[i]}  (std {self.result.std[i]:.2g}{part}"
+                + (f", jackknife {jk:.2g})" if over else ")")
+            )
             if over:
                 loose.append(k)
         if loose:
-            lines.append(f"  {', '.join(loose)}: the experiments left out one at a time move the answer "
-                         f"more than {JACKKNIFE_OVER:g}x the data's std: they disagree beyond their noise (the "
-                         "model lacks an effect or the rig changed between them); the jackknife is the honest "
-                         "spread, and steerid diagnose names what is missing")
+            lines.append(
+                f"  {', '.join(loose)}: the experiments left out one at a time move the answer "
+                f"more than {JACKKNIFE_OVER:g}x the data's std: they disagree beyond their noise (the "
+                "model lacks an effect or the rig changed between them); the jackknife is the honest "
+                "spread, and steerid diagnose names what is missing"
+            )
         runs = {r.id: r for r in self.free_runs}
         for q in self.quality:
             ho = f", held out {q.heldout_fit_pct:.1f} %" if q.heldout_fit_pct is not None else ""
             fr = runs.get(q.id)
             how = "free run" if fr is None or fr.horizon_s is None else f"{fr.horizon_s:g} s k-step"
-            free = (f"{how} {fr.figure:6.2f} % ({fr.judged_on})  " if fr is not None else "")
+            free = f"{how} {fr.figure:6.2f} % ({fr.judged_on})  " if fr is not None else ""
             lines.append(f"  {q.id:18s} {q.role:10s} {free}windowed fit {q.fit_pct:6.2f} %{ho}")
         if self.adequacy is not None:
             lines.append(f"  {self.adequacy.line()}")
             if not self.adequacy.adequate and self.model.extensions:
-                lines.append("  (fit-load holds the drive effects the motor file measured: "
-                             + ", ".join(e.name for e in self.model.extensions) + "; steerid diagnose refits them "
-                             "with the load, tries each away, and names what the model lacks)")
+                lines.append(
+                    "  (fit-load holds the drive effects the motor file measured: "
+                    + ", ".join(e.name for e in self.model.extensions)
+                    + "; steerid diagnose refits them "
+                    "with the load, tries each away, and names what the model lacks)"
+                )
         for why in self.no_answer:
             lines.append(f"  no answer: {why}")
         kept = [a for a in self.refinement if a.kept]
         if kept and kept[0] is not self.refinement[0]:
-            lines.append(f"  kept: {kept[0].name} (held-out free run {kept[0].heldout_free_run_pct:.1f} % against "
-                         f"{self.refinement[0].heldout_free_run_pct:.1f} % for {self.refinement[0].name})")
+            lines.append(
+                f"  kept: {kept[0].name} (held-out free run {kept[0].heldout_free_run_pct:.1f} % against "
+                f"{self.refinement[0].heldout_free_run_pct:.1f} % for {self.refinement[0].name})"
+            )
         for b in self.breakaways:
-            lines.append(f"  break-away {b.id}: Tc = {b.Tc:.4g} +- {b.std:.2g} {u[2]} "
-                         f"(fitted {self.result.x[2]:.4g})")
-        wide = [k for i, k in enumerate(NAMES)
-                if self.result.x[i] != 0 and self.result.std[i] > WIDE_STD * abs(self.result.x[i])]
+            lines.append(f"  break-away {b.id}: Tc = {b.Tc:.4g} +- {b.std:.2g} {u[2]} (fitted {self.result.x[2]:.4g})")
+        wide = [
+            k
+            for i, k in enumerate(NAMES)
+            if self.result.x[i] != 0 and self.result.std[i] > WIDE_STD * abs(self.result.x[i])
+        ]
         if wide and not self.effort:
-            lines.append(f"  {', '.join(wide)}: std above {WIDE_STD:.0%} of the value; steerid next-experiment "
-                         "proposes the open-loop steps that lower it, with the std predicted")
+            lines.append(
+                f"  {', '.join(wide)}: std above {WIDE_STD:.0%} of the value; steerid next-experiment "
+                "proposes the open-loop steps that lower it, with the std predicted"
+            )
         return "\n".join(lines)
 
 
-JACKKNIFE_OVER = 3.0    # a leave-one-out spread this many times the data's std is shown beside the std
+JACKKNIFE_OVER = 3.0  # a leave-one-out spread this many times the data's std is shown beside the std
 
 
 # --- the model as a function of the load parameters -------------------------------------
+
 
 def _plant(base: Model, effort: bool) -> FreeParameters:
     """The load terms J, b, Tc free over ``base`` (motor, gear, drive extensions)."""
@@ -263,8 +277,10 @@ def _regressors(plant: FreeParameters, d: ExpData):
 
 # --- steps of the fit -----------------------------------------------------------------------
 
+
 def idim_fit(plant: FreeParameters, data: tuple[ExpData, ...]) -> FitResult:
-    """The inverse-dynamics least-squares fit (IDIM-LS) of J, b, Tc on the moving samples: the output-error fit's start."""
+    """The inverse-dynamics least-squares fit (IDIM-LS) of J, b, Tc on the moving samples: the output-error fit's
+    start."""
     top = max(float(np.percentile(np.abs(d.st.speed), 99)) for d in data)
     rows, rhs = [], []
     for d in data:
@@ -274,8 +290,10 @@ def idim_fit(plant: FreeParameters, data: tuple[ExpData, ...]) -> FitResult:
         rhs.append(y[m])
     n = sum(len(r) for r in rhs)
     if n < 10:
-        raise NoAnswerError("the loaded experiments hardly move: too few moving samples for a fit "
-                            f"({n}; experiments {', '.join(d.id for d in data)})")
+        raise NoAnswerError(
+            "the loaded experiments hardly move: too few moving samples for a fit "
+            f"({n}; experiments {', '.join(d.id for d in data)})"
+        )
     return regress(rows, rhs, NAMES)
 
 
@@ -288,8 +306,10 @@ def _breakaways(loaded_data: LoadData, base: Model, quantum: float, warnings: li
         try:
             bf = fit_breakaway(rec, quantum, current=rec["voltage"] / m.R)
         except NoMotion as exc:
-            warnings.append(f"{exc}: the static torque there is above what the ramp gave; left out of the "
-                            "Coulomb friction's start (diagnose still simulates it)")
+            warnings.append(
+                f"{exc}: the static torque there is above what the ramp gave; left out of the "
+                "Coulomb friction's start (diagnose still simulates it)"
+            )
             continue
         Tc = loaded_data.gear_ratio * (m.kt * bf.i_break - m.Tcf)
         out.append(BreakawayCheck(rec.id, Tc, loaded_data.gear_ratio * m.kt * bf.i_break_std, bf.i_break * m.R))
@@ -297,16 +317,33 @@ def _breakaways(loaded_data: LoadData, base: Model, quantum: float, warnings: li
 
 
 def _quality(d: ExpData, th: np.ndarray, om: np.ndarray, role: str) -> Quality:
-    return Quality(d.id, d.kind, role, len(d.t), fit_percent(d.y[1:], th[1:]),
-                   float(np.sqrt(np.mean((d.y[1:] - th[1:]) ** 2))), fit_percent(d.st.speed, om),
-                   outliers=d.outliers)
+    return Quality(
+        d.id,
+        d.kind,
+        role,
+        len(d.t),
+        fit_percent(d.y[1:], th[1:]),
+        float(np.sqrt(np.mean((d.y[1:] - th[1:]) ** 2))),
+        fit_percent(d.st.speed, om),
+        outliers=d.outliers,
+    )
 
 
 def _replay(plant: FreeParameters, x, d: ExpData, v_limit: float, quantum: float | None):
     rec = d.rec
     E, delay = ext_params(plant.model(x), plant.effort, plant.ctx)
-    res = simulate_closed_loop(E, rec.controller, d.t, d.t, np.interp(d.t, rec.t, rec["reference"]), v_limit,
-                               theta0=float(d.y[0]), quantum=quantum or 0.0, delay=delay, session_s=d.session_s)
+    res = simulate_closed_loop(
+        E,
+        rec.controller,
+        d.t,
+        d.t,
+        np.interp(d.t, rec.t, rec["reference"]),
+        v_limit,
+        theta0=float(d.y[0]),
+        quantum=quantum or 0.0,
+        delay=delay,
+        session_s=d.session_s,
+    )
     return res.position, res.speed
 
 
@@ -320,7 +357,7 @@ def _start(plant, loaded_data, base: Model, q, notes: list, warnings: list):
     if brk:
         x0[2] = float(np.mean([b.Tc for b in brk]))
         tc_start = "loaded-breakaway"
-    floor = np.abs(x0) * 1e-3 + 1e-12             # an effort rig's inertia bound, from the start before clipping
+    floor = np.abs(x0) * 1e-3 + 1e-12  # an effort rig's inertia bound, from the start before clipping
     if np.any(x0 <= 0):
         bad = [NAMES[i] for i in range(3) if x0[i] <= 0]
         notes.append(f"IDIM-LS start not physical for {', '.join(bad)} ({x0.round(6).tolist()}); clipped")
@@ -358,8 +395,18 @@ def _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho: dict, 
         for d in held:
             th, om = per_experiment(hp, d, th_h, om_h)
             quality.append(_quality(d, th, om, "held-out"))
-            traces.append(FitTrace(d.id, d.kind, d.t, d.y, th, d.st.speed, om,
-                                   np.array([d.t[s.start] for s in hp.shots if s.exp == d.id])))
+            traces.append(
+                FitTrace(
+                    d.id,
+                    d.kind,
+                    d.t,
+                    d.y,
+                    th,
+                    d.st.speed,
+                    om,
+                    np.array([d.t[s.start] for s in hp.shots if s.exp == d.id]),
+                )
+            )
     for d in loaded_data.validation:
         th, om = _replay(plant, res.x, d, v_limit, q)
         quality.append(_quality(d, th, om, "validation"))
@@ -378,23 +425,32 @@ def _review(res, data_res, lb, x0, brk, quality, runs=()) -> list[str]:
     for i in range(3):
         for j in range(i + 1, 3):
             if abs(corr[i, j]) > 0.95:
-                warnings.append(f"load {NAMES[i]} and {NAMES[j]} are strongly correlated ({corr[i, j]:+.3f}): "
-                                "the experiments hardly separate them")
+                warnings.append(
+                    f"load {NAMES[i]} and {NAMES[j]} are strongly correlated ({corr[i, j]:+.3f}): "
+                    "the experiments hardly separate them"
+                )
     for b in brk:
         diff = abs(b.Tc - res.x[2])
         if diff > 3 * math.hypot(b.std, res.std[2]) + 0.1 * abs(res.x[2]):
-            warnings.append(f"break-away {b.id} gives Tc = {b.Tc:.4g}, the fit {res.x[2]:.4g}: they disagree "
-                            "(breakaway friction above sliding friction points at Stribeck friction)")
+            warnings.append(
+                f"break-away {b.id} gives Tc = {b.Tc:.4g}, the fit {res.x[2]:.4g}: they disagree "
+                "(breakaway friction above sliding friction points at Stribeck friction)"
+            )
     for qd in quality:
         if qd.fit_pct < 80:
-            warnings.append(f"experiment '{qd.id}': position fit only {qd.fit_pct:.1f} % ({qd.role}); "
-                            "run steerid diagnose")
+            warnings.append(
+                f"experiment '{qd.id}': position fit only {qd.fit_pct:.1f} % ({qd.role}); run steerid diagnose"
+            )
     warnings += warnings_of(runs)
     return warnings
 
 
-def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str, float] | None = None,
-             holdout: tuple[str, ...] = ()) -> LoadFit:
+def fit_load(
+    rset: RecordingSet,
+    motor: Model | None = None,
+    motor_std: dict[str, float] | None = None,
+    holdout: tuple[str, ...] = (),
+) -> LoadFit:
     """Fit the load of ``rset``'s loaded experiments.
 
     ``motor`` holds the motor constants of a voltage-driven rig (and drive effects among its
@@ -405,8 +461,9 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     known = [d.id for d in loaded_data.fitted]
     for h in holdout:
         if h not in known:
-            raise InputError(f"{rset.manifest}: --holdout {h!r}: not one of the fitted experiments "
-                             f"({', '.join(known)})")
+            raise InputError(
+                f"{rset.manifest}: --holdout {h!r}: not one of the fitted experiments ({', '.join(known)})"
+            )
     held = tuple(d for d in loaded_data.fitted if d.id in holdout)
     loaded_data = replace(loaded_data, fitted=tuple(d for d in loaded_data.fitted if d.id not in holdout))
     if not loaded_data.fitted:
@@ -429,21 +486,28 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
     shots = make_shots(loaded_data.fitted, window, q)
     packed = pack(shots)
-    whole = None                            # the index of the whole-experiment answer, where there is one
-    if windowed:                            # (the two refinements side by side)
+    whole = None  # the index of the whole-experiment answer, where there is one
+    if windowed:  # (the two refinements side by side)
         free_shots = make_shots(loaded_data.fitted, None, q)
         job = tasks().submit(fit_oe, plant, pack(free_shots), x0, lb, [np.inf] * 3, NAMES, max_nfev=FIT_NFEV)
     oe = fit_oe(plant, packed, x0, lb, [np.inf] * 3, NAMES, max_nfev=FIT_NFEV)
-    answers = [refine.Answer("output error, windows" if windowed else "output error", oe.result.x,
-                             _oe_refit(plant, shots, oe, lb))]
+    answers = [
+        refine.Answer(
+            "output error, windows" if windowed else "output error", oe.result.x, _oe_refit(plant, shots, oe, lb)
+        )
+    ]
     if windowed:
         oe_free = job.result()
         whole = len(answers)
-        answers.append(refine.Answer("output error, each experiment whole", oe_free.result.x,
-                                     _oe_refit(plant, free_shots, oe_free, lb)))
+        answers.append(
+            refine.Answer(
+                "output error, each experiment whole", oe_free.result.x, _oe_refit(plant, free_shots, oe_free, lb)
+            )
+        )
     idim = len(answers)
-    answers.append(refine.Answer("IDIM-LS start", x0, lambda held: _start_without(plant, loaded_data, held, x0,
-                                                                                  tc_start)))
+    answers.append(
+        refine.Answer("IDIM-LS start", x0, lambda held: _start_without(plant, loaded_data, held, x0, tc_start))
+    )
     kept, refinement = refine.choose(answers, plant.model, loaded_data.fitted, loaded_data.effort, q)
     refit = None
     if kept == whole:
@@ -452,18 +516,24 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
     elif kept == idim:
         th, om, w0 = predict(plant, packed, x0)[:3]
         oe = OEFit(replace(start, x=x0), w0, th, om, packed)
-        refit = lambda train: _start_without(plant, loaded_data, _ids(loaded_data.fitted) - _ids(train), x0,
-                                             tc_start)
-        notes.append("the output-error refinements ran worse than the IDIM-LS start on the free run of experiments "
-                     "they did not see: the start is the answer")
+
+        def refit(train):
+            return _start_without(plant, loaded_data, _ids(loaded_data.fitted) - _ids(train), x0, tc_start)
+
+        notes.append(
+            "the output-error refinements ran worse than the IDIM-LS start on the free run of experiments "
+            "they did not see: the start is the answer"
+        )
     res = oe.result
     if res.status == 0:
-        warnings.append(f"the load fit stopped at its {FIT_NFEV} solver evaluations before converging: the base "
-                        "model does not settle on these data (an effect it lacks: run steerid diagnose); the "
-                        "free-run figures say how far its answer is from the rig")
+        warnings.append(
+            f"the load fit stopped at its {FIT_NFEV} solver evaluations before converging: the base "
+            "model does not settle on these data (an effect it lacks: run steerid diagnose); the "
+            "free-run figures say how far its answer is from the rig"
+        )
     elif not res.success:
         raise NoAnswerError(f"the load fit did not converge: {res.message}")
-    if kept != idim:                       # the restored step levels' errors (errors in variables)
+    if kept != idim:  # the restored step levels' errors (errors in variables)
         res = with_levels(res, level_covariance(plant, loaded_data.fitted, oe, q), q)
     data_res = res
     held_motor: tuple = ()
@@ -475,23 +545,52 @@ def fit_load(rset: RecordingSet, motor: Model | None = None, motor_std: dict[str
 
     # --- quality, hold-out, validation ---
     ho, jk, holdout = _holdout(plant, loaded_data.fitted, shots, oe, lb, refit)
-    quality, traces = _quality_traces(plant, loaded_data, held, shots, packed, oe, res, ho, window, q,
-                                      rset.rig.voltage_limit_V)
+    quality, traces = _quality_traces(
+        plant, loaded_data, held, shots, packed, oe, res, ho, window, q, rset.rig.voltage_limit_V
+    )
     model = plant.model(res.x)
     # (the fitted experiments' free runs at the kept answer were run when it was chosen)
-    runs = refinement[kept].runs + tuple(free_run(model, d, loaded_data.effort, q)
-                                         for d in held + loaded_data.validation)
+    runs = refinement[kept].runs + tuple(
+        free_run(model, d, loaded_data.effort, q) for d in held + loaded_data.validation
+    )
     fitted_as = Fitted(plant.model, res.x, data_res.cov, held_motor)
-    adequacy, judged = _adequacy(plant, loaded_data, held, packed, oe, fitted_as, ho, window, q, runs,
-                                 rset.rig.linear)
+    adequacy, judged = _adequacy(plant, loaded_data, held, packed, oe, fitted_as, ho, window, q, runs, rset.rig.linear)
     warnings += _review(res, data_res, lb, x0, brk, quality, judged)
-    return LoadFit(model, res, data_res, start, tc_start, tuple(quality), tuple(traces), brk,
-                   window if long_logs else None, holdout, jk, loaded_data.effort, tuple(warnings), tuple(notes),
-                   judged, refinement, adequacy, _no_answer(res, lb, x0, judged))
+    return LoadFit(
+        model,
+        res,
+        data_res,
+        start,
+        tc_start,
+        tuple(quality),
+        tuple(traces),
+        brk,
+        window if long_logs else None,
+        holdout,
+        jk,
+        loaded_data.effort,
+        tuple(warnings),
+        tuple(notes),
+        judged,
+        refinement,
+        adequacy,
+        _no_answer(res, lb, x0, judged),
+    )
 
 
-def _adequacy(plant: FreeParameters, loaded_data: LoadData, held: tuple[ExpData, ...], packed: Packed, oe: OEFit,
-              fitted_as: Fitted, ho: dict, window: float, q: float | None, runs, linear: bool):
+def _adequacy(
+    plant: FreeParameters,
+    loaded_data: LoadData,
+    held: tuple[ExpData, ...],
+    packed: Packed,
+    oe: OEFit,
+    fitted_as: Fitted,
+    ho: dict,
+    window: float,
+    q: float | None,
+    runs,
+    linear: bool,
+):
     """(the fitted model's adequacy by the one rule (:mod:`steerid.core.adequacy`), every experiment's judging
     run): its held-out error against the floors on the signal the set is judged on, each experiment's free run
     (or k-step prediction) against what the rig allows it."""
@@ -499,16 +598,18 @@ def _adequacy(plant: FreeParameters, loaded_data: LoadData, held: tuple[ExpData,
     signal = set_signal(runs)
     floor = shot_floor(plant, oe.result.x, data, packed, window, q, effort_noise=True, speed=signal == "speed")
     reps = groups(data + held)
-    rep = repeatability(data, list(packed.shots), signal, [g for g in reps if all(d in data for d in g)],
-                        plant.tau(oe.result.x))
+    rep = repeatability(
+        data, list(packed.shots), signal, [g for g in reps if all(d in data for d in g)], plant.tau(oe.result.x)
+    )
     heldout = None
     if ho:
         k = 2 if signal == "speed" else 1
         n = sum(v[3] for v in ho.values())
         heldout = math.sqrt(sum(v[k] ** 2 * v[3] for v in ho.values()) / n)
     judged_data = data + held + loaded_data.validation
-    judged, floors = judged_runs(fitted_as.model_of(fitted_as.x),
-                                 judged_data, loaded_data.effort, q, runs=runs, fitted=fitted_as)
+    judged, floors = judged_runs(
+        fitted_as.model_of(fitted_as.x), judged_data, loaded_data.effort, q, runs=runs, fitted=fitted_as
+    )
     reach = reaches(reps, lambda d: judged_signal(d, linear))
     return assess(judged, floors, signal, linear, floor.of(signal), rep.floor, heldout, reach), judged
 
@@ -516,12 +617,20 @@ def _adequacy(plant: FreeParameters, loaded_data: LoadData, held: tuple[ExpData,
 def _no_answer(res: FitResult, lb, x0, judged) -> tuple[str, ...]:
     """Why the fit is no answer (docs/cli.md: fit-load exits 1): a parameter at its bound, or every experiment's
     free-run (or k-step) fit below 0 % (the mean of the data would predict it better)."""
-    why = [f"load {k} = {res.x[i]:.3g} ended at its bound {lb[i]:g}" for i, k in enumerate(NAMES)
-           if res.x[i] <= lb[i] + 1e-6 * max(abs(x0[i]), abs(lb[i]))]
+    why = [
+        f"load {k} = {res.x[i]:.3g} ended at its bound {lb[i]:g}"
+        for i, k in enumerate(NAMES)
+        if res.x[i] <= lb[i] + 1e-6 * max(abs(x0[i]), abs(lb[i]))
+    ]
     if judged and all(r.figure < 0 for r in judged):
-        why.append("every experiment's " + ("free-run" if all(r.horizon_s is None for r in judged) else "judging")
-                   + " fit is below 0 % (" + ", ".join(f"{r.id} {r.figure:.1f} %" for r in judged[:4])
-                   + (", ..." if len(judged) > 4 else "") + ")")
+        why.append(
+            "every experiment's "
+            + ("free-run" if all(r.horizon_s is None for r in judged) else "judging")
+            + " fit is below 0 % ("
+            + ", ".join(f"{r.id} {r.figure:.1f} %" for r in judged[:4])
+            + (", ..." if len(judged) > 4 else "")
+            + ")"
+        )
     return tuple(why)
 
 
@@ -532,13 +641,22 @@ def _ids(items) -> frozenset:
 def _oe_refit(plant: FreeParameters, shots: list[Shot], oe: OEFit, lb):
     """refit(held): the output-error answer without the experiments ``held`` (one Gauss-Newton step, a real
     refit where it crosses a bound)."""
+
     def refit(held: frozenset) -> np.ndarray:
         test = [s for s in shots if s.exp in held]
         x = oe.without(test)
         if x is None:
-            x = fit_oe(plant, pack([s for s in shots if s.exp not in held]), oe.result.x, lb, [np.inf] * 3,
-                       NAMES, max_nfev=REFIT_NFEV).result.x
+            x = fit_oe(
+                plant,
+                pack([s for s in shots if s.exp not in held]),
+                oe.result.x,
+                lb,
+                [np.inf] * 3,
+                NAMES,
+                max_nfev=REFIT_NFEV,
+            ).result.x
         return x
+
     return refit
 
 
@@ -566,10 +684,11 @@ def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot]
         groups = [(data[0].id, shots[h:], shots[:h]), (data[0].id, shots[:h], shots[h:])]
     else:
         return {}, None, "none: a single open-loop experiment cannot be split"
+
     def one(group):
         eid, train, test = group
         x = refit(train) if refit is not None else oe.without(test)
-        if x is None:              # the one-step refit crosses a bound: refit for real
+        if x is None:  # the one-step refit crosses a bound: refit for real
             x = fit_oe(plant, pack(train), oe.result.x, lb, [np.inf] * 3, NAMES, max_nfev=REFIT_NFEV).result.x
         tp = pack(test)
         th, om = predict(plant, tp, x)[:2]
@@ -578,8 +697,8 @@ def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot]
     out: dict[str, list] = {}
     xs = []
     if refit is None:
-        oe.without([])             # (the normal equations of all the data, once, before the threads need them)
-    for eid, x, y, yh, w, wh in tasks().map(one, groups):      # (the leave-outs side by side, in their order)
+        oe.without([])  # (the normal equations of all the data, once, before the threads need them)
+    for eid, x, y, yh, w, wh in tasks().map(one, groups):  # (the leave-outs side by side, in their order)
         xs.append(x)
         out.setdefault(eid, []).append((y, yh, w, wh))
     ho = {}
@@ -588,8 +707,12 @@ def _holdout(plant: FreeParameters, data: tuple[ExpData, ...], shots: list[Shot]
         yh = np.concatenate([p[1] for p in parts])
         w = np.concatenate([p[2] for p in parts])
         wh = np.concatenate([p[3] for p in parts])
-        ho[eid] = (fit_percent(y, yh), float(np.sqrt(np.mean((y - yh) ** 2))),
-                   float(np.sqrt(np.mean((w - wh) ** 2))), y.size)
+        ho[eid] = (
+            fit_percent(y, yh),
+            float(np.sqrt(np.mean((y - yh) ** 2))),
+            float(np.sqrt(np.mean((w - wh) ** 2))),
+            y.size,
+        )
     jk = None
     if len(data) >= 3:
         X = np.array(xs)

@@ -43,10 +43,10 @@ from ..core.oe import OEFit
 from ..core.plant import FreeParameters
 from ..core.threads import tasks
 
-H_VOLT = 0.01          # central differences of a level (a fine-step model is piecewise smooth)
-INPUT_DRAWS = 16       # draws of an effort log's input noise (each one simulation of the set)
-FIRST_DRAWS = 4        # ... drawn in batches of this many; after the first, none more where the share is below
-NEGLIGIBLE = 0.04      # this fraction of the white-noise variance of every parameter (2 % of its std)
+H_VOLT = 0.01  # central differences of a level (a fine-step model is piecewise smooth)
+INPUT_DRAWS = 16  # draws of an effort log's input noise (each one simulation of the set)
+FIRST_DRAWS = 4  # ... drawn in batches of this many; after the first, none more where the share is below
+NEGLIGIBLE = 0.04  # this fraction of the white-noise variance of every parameter (2 % of its std)
 
 
 def start_indicator(packed) -> sparse.csr_matrix:
@@ -67,12 +67,13 @@ def input_noise_draws(packed, sigmas: dict[str, float], respond, negligible) -> 
     out = list(tasks().map(respond, draws[:FIRST_DRAWS]))
     if not np.all(negligible(out)):
         for b in range(FIRST_DRAWS, INPUT_DRAWS, FIRST_DRAWS):
-            out += list(tasks().map(respond, draws[b:b + FIRST_DRAWS]))
+            out += list(tasks().map(respond, draws[b : b + FIRST_DRAWS]))
     return out
 
 
-def level_covariance(plant: FreeParameters, data: tuple[ExpData, ...], oe: OEFit, quantum: float | None = None
-                     ) -> tuple[np.ndarray, float] | None:
+def level_covariance(
+    plant: FreeParameters, data: tuple[ExpData, ...], oe: OEFit, quantum: float | None = None
+) -> tuple[np.ndarray, float] | None:
     """(the covariance the restored levels' errors and the shots' rounded start positions add to the physical
     parameters, the RSS they are expected to leave) at the output-error answer ``oe``; None when neither applies
     (no restored level, no encoder quantum) or the fit kept no Jacobian."""
@@ -88,12 +89,12 @@ def level_covariance(plant: FreeParameters, data: tuple[ExpData, ...], oe: OEFit
     if not s2 > 0:
         return None
     J = full.jac
-    C = full.cov / s2                              # (J'J)^-1 of every unknown
+    C = full.cov / s2  # (J'J)^-1 of every unknown
     x, n = oe.result.x, len(oe.result.x)
     fit = packed.fitted
     cov = np.zeros((n, n))
     v_in = 0.0
-    if quantum:                                    # every shot's start, rounded by the encoder (q^2/12 each)
+    if quantum:  # every shot's start, rounded by the encoder (q^2/12 each)
         var = quantum * quantum / 12.0
         G = start_indicator(packed)
         JG = J.T @ G
@@ -102,7 +103,7 @@ def level_covariance(plant: FreeParameters, data: tuple[ExpData, ...], oe: OEFit
         cov += var * DZ[:n] @ DZ[:n].T
         gg = np.asarray(G.sum(axis=0)).ravel()
         v_in += var * float(np.sum(np.maximum(gg - np.sum(JG * DZ, axis=0), 0.0)))
-    if noisy:                                      # an effort log's logged input noise, by seeded draws
+    if noisy:  # an effort log's logged input noise, by seeded draws
         base = plant(x, packed, oe.w0, oe.s0)[0][fit]
 
         def pull(e):
@@ -114,17 +115,28 @@ def level_covariance(plant: FreeParameters, data: tuple[ExpData, ...], oe: OEFit
             return dz[:n], max(float(g @ g - Jg @ dz), 0.0)
 
         white = np.diag(C)[:n] * s2
-        got = input_noise_draws(packed, noisy, pull,
-                                lambda rs: np.sum([r[0] ** 2 for r in rs], axis=0) / len(rs) <= NEGLIGIBLE * white)
+        got = input_noise_draws(
+            packed, noisy, pull, lambda rs: np.sum([r[0] ** 2 for r in rs], axis=0) / len(rs) <= NEGLIGIBLE * white
+        )
         cov += sum(np.outer(dz, dz) for dz, _ in got) / len(got)
         v_in += sum(v for _, v in got) / len(got)
     for d in restored:
         ks = [k for k, s in enumerate(packed.shots) if s.exp == d.id]
         tol = 1e-6 * float(d.t[1] - d.t[0])
         for a, b in zip(d.u_cuts[:-1], d.u_cuts[1:]):
-            idx = np.concatenate([packed.o_in[k] + np.flatnonzero((packed.shots[k].t_in >= d.t[a] - tol)
-                                                                   & (packed.shots[k].t_in <= d.t[b - 1] + tol))
-                                  for k in ks]) if ks else np.zeros(0, int)
+            idx = (
+                np.concatenate(
+                    [
+                        packed.o_in[k]
+                        + np.flatnonzero(
+                            (packed.shots[k].t_in >= d.t[a] - tol) & (packed.shots[k].t_in <= d.t[b - 1] + tol)
+                        )
+                        for k in ks
+                    ]
+                )
+                if ks
+                else np.zeros(0, int)
+            )
             if idx.size == 0:
                 continue
             sims = []
@@ -137,7 +149,7 @@ def level_covariance(plant: FreeParameters, data: tuple[ExpData, ...], oe: OEFit
                 continue
             Jg = np.asarray(J.T @ g).ravel()
             dz = C @ Jg
-            var = d.u_sigma ** 2 / max(int(b - a), 1)
+            var = d.u_sigma**2 / max(int(b - a), 1)
             cov += var * np.outer(dz[:n], dz[:n])
             v_in += var * max(float(g @ g - Jg @ dz), 0.0)
     return cov, v_in

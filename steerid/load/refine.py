@@ -65,15 +65,20 @@ class Scored:
     x: tuple[float, ...]
     heldout_free_run_pct: float
     free_run_pct: float
-    steady_speed_error: float        # median relative error of the steady speeds (nan: no held segment)
+    steady_speed_error: float  # median relative error of the steady speeds (nan: no held segment)
     kept: bool = False
-    runs: tuple = field(default=(), repr=False, compare=False)   # the free runs of the full answer, per experiment
+    runs: tuple = field(default=(), repr=False, compare=False)  # the free runs of the full answer, per experiment
 
     def as_dict(self, names: Sequence[str]) -> dict:
         """The refinement as model.yaml's ``fit.refinement`` lists it."""
-        return {"name": self.name, "parameters": dict(zip(names, self.x)),
-                "heldout_free_run_pct": self.heldout_free_run_pct, "free_run_pct": self.free_run_pct,
-                "steady_speed_error_pct": 100.0 * self.steady_speed_error, "kept": self.kept}
+        return {
+            "name": self.name,
+            "parameters": dict(zip(names, self.x)),
+            "heldout_free_run_pct": self.heldout_free_run_pct,
+            "free_run_pct": self.free_run_pct,
+            "steady_speed_error_pct": 100.0 * self.steady_speed_error,
+            "kept": self.kept,
+        }
 
 
 def _figure(model: Model, d: ExpData, effort: bool, quantum: float | None) -> tuple[float, list[float], FreeRun]:
@@ -91,15 +96,20 @@ def folds(ids: Sequence[str]) -> list[frozenset]:
     return [frozenset(ids[i::k]) for i in range(k)]
 
 
-def choose(answers: Sequence[Answer], model_of: Callable[[np.ndarray], Model], data: Sequence[ExpData],
-           effort: bool, quantum: float | None) -> tuple[int, tuple[Scored, ...]]:
+def choose(
+    answers: Sequence[Answer],
+    model_of: Callable[[np.ndarray], Model],
+    data: Sequence[ExpData],
+    effort: bool,
+    quantum: float | None,
+) -> tuple[int, tuple[Scored, ...]]:
     """(index of the answer kept, every answer scored), by the rules of the module docstring."""
     ids = [d.id for d in data]
     fl = folds(ids)
     scored = []
     for a in answers:
         full = model_of(a.x)
-        runs = list(tasks().map(lambda d: _figure(full, d, effort, quantum), data))     # (free runs side by side)
+        runs = list(tasks().map(lambda d: _figure(full, d, effort, quantum), data))  # (free runs side by side)
         inside = [f for f, _, _ in runs]
         steady = [e for _, errs, _ in runs for e in errs]
         if fl:
@@ -110,17 +120,29 @@ def choose(answers: Sequence[Answer], model_of: Callable[[np.ndarray], Model], d
                 except (ValueError, np.linalg.LinAlgError, SteeridError):
                     held += [-1e9] * len(f)
                     continue
-                held += [r[0] for r in tasks().map(lambda d: _figure(m, d, effort, quantum), [d for d in data
-                                                                                            if d.id in f])]
+                held += [
+                    r[0] for r in tasks().map(lambda d: _figure(m, d, effort, quantum), [d for d in data if d.id in f])
+                ]
         else:
             held = inside
-        scored.append(Scored(a.name, tuple(float(v) for v in a.x), float(np.median(held)), float(np.median(inside)),
-                             float(np.median(steady)) if steady else math.nan, runs=tuple(r for _, _, r in runs)))
+        scored.append(
+            Scored(
+                a.name,
+                tuple(float(v) for v in a.x),
+                float(np.median(held)),
+                float(np.median(inside)),
+                float(np.median(steady)) if steady else math.nan,
+                runs=tuple(r for _, _, r in runs),
+            )
+        )
     best = 0
     for i in range(1, len(scored)):
         s, b = scored[i], scored[best]
-        if (s.heldout_free_run_pct > b.heldout_free_run_pct + MARGIN_PCT and math.isfinite(s.steady_speed_error)
-                and s.steady_speed_error < b.steady_speed_error):
+        if (
+            s.heldout_free_run_pct > b.heldout_free_run_pct + MARGIN_PCT
+            and math.isfinite(s.steady_speed_error)
+            and s.steady_speed_error < b.steady_speed_error
+        ):
             best = i
     out = tuple(replace(s, kept=i == best) for i, s in enumerate(scored))
     return best, out

@@ -68,7 +68,7 @@ def drive_torque(u, w, T, E):
     """(torque held over the sub-step, extra linear damping) of the drive."""
     a, c, Tlim = E[X_A], E[X_C], E[X_TLIM]
     if E[X_TAUE] > 0.0:
-        return T, 0.0                      # the lagged torque state carries the back-EMF
+        return T, 0.0  # the lagged torque state carries the back-EMF
     raw = a * u - c * w
     if raw > Tlim:
         return Tlim, 0.0

@@ -22,7 +22,11 @@ from numba import njit
 
 from .ext_kernel import _advance_p, _exact_params, _rigid_exact
 from .kernel import N_CACHE
-from .layout import N_S, S_KEY, X_DRIFT, X_TNOW, X_TSESS
+from .layout import N_S, S_KEY, S_THL, S_THM, S_WM, X_DRIFT, X_TNOW, X_TSESS
+
+# the loop's events, at one instant in this order: a delayed output reaches the plant, the controller updates, a
+# sample is logged
+EV_APPLY, EV_UPDATE, EV_LOG = 0, 1, 2
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -55,7 +59,7 @@ def _setpoint(state, t, t_ref, ref, vprof, aprof):
     target = ref[k if k > 0 else 0]
     if vprof <= 0.0:
         return target
-    if target != state[0]:              # a new target: start a move from where the profile is now
+    if target != state[0]:  # a new target: start a move from where the profile is now
         state[1] = state[1] + trapezoid_distance(state[0] - state[1], vprof, aprof, t - state[2])
         state[2] = t
         state[0] = target
@@ -63,8 +67,28 @@ def _setpoint(state, t, t_ref, ref, vprof, aprof):
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, rate, t_log, t_ref, ref, vmax, theta0,
-                quantum, vprof, aprof):
+def closed_loop(
+    E,
+    delay,
+    kp,
+    ki,
+    kd,
+    tf,
+    deriv_meas,
+    aw_cond,
+    bw,
+    uf,
+    dband,
+    rate,
+    t_log,
+    t_ref,
+    ref,
+    vmax,
+    theta0,
+    quantum,
+    vprof,
+    aprof,
+):
     """Run the loop from t_log[0] to t_log[-1] and sample it at ``t_log``.
 
     ``bw`` weights the setpoint in the proportional term (kp (bw r - y); 1: the textbook PID);
@@ -90,10 +114,10 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, ra
     raw_tick = np.empty(n_ticks)
     st = np.zeros(N_S)
     p_exact, rigid = _exact_params(E), _rigid_exact(E)
-    cc = np.full(N_CACHE, np.nan)              # the exact kernel's coefficient cache
-    st[S_KEY + 3] = math.inf          # no exact link step cached yet
-    st[0] = theta0
-    st[2] = theta0
+    cc = np.full(N_CACHE, np.nan)  # the exact kernel's coefficient cache
+    st[S_KEY + 3] = math.inf  # no exact link step cached yet
+    st[S_THM] = theta0
+    st[S_THL] = theta0
     sps = np.array([ref[0], ref[0], t_ref[0]])
     m = int(math.ceil(delay / dt)) + 3
     pend_t = np.empty(m)
@@ -113,28 +137,28 @@ def closed_loop(E, delay, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, ra
         tk = t0 + k * dt if k < n_ticks else math.inf
         tl = t_log[i] if i < n else math.inf
         if tk <= tl + 1e-9:
-            t_ev, kind = tk, 1
+            t_ev, kind = tk, EV_UPDATE
         else:
-            t_ev, kind = tl, 2
+            t_ev, kind = tl, EV_LOG
         if head != tail and pend_t[head % m] <= t_ev:
-            t_ev, kind = pend_t[head % m], 0
+            t_ev, kind = pend_t[head % m], EV_APPLY
         if t_ev > t_now:
-            if E[X_DRIFT] != 0.0:        # (the caller's private copy: a drifting friction's session time)
+            if E[X_DRIFT] != 0.0:  # (the caller's private copy: a drifting friction's session time)
                 E[X_TNOW] = E[X_TSESS] + t_now
             _advance_p(st, applied, t_ev - t_now, E, p_exact, rigid, cc)
             t_now = t_ev
-        if kind == 0:
+        if kind == EV_APPLY:
             applied = pend_u[head % m]
             head += 1
             continue
-        if kind == 2:
-            pos[i] = st[0]
-            spd[i] = st[1]
+        if kind == EV_LOG:
+            pos[i] = st[S_THM]
+            spd[i] = st[S_WM]
             volt[i] = u_hold
             sp_log[i] = _setpoint(sps, t_now, t_ref, ref, vprof, aprof)
             i += 1
             continue
-        y = math.floor(st[0] / quantum) * quantum if quantum > 0.0 else st[0]
+        y = math.floor(st[S_THM] / quantum) * quantum if quantum > 0.0 else st[S_THM]
         r = _setpoint(sps, t_now, t_ref, ref, vprof, aprof)
         e = r - y
         if k == 0:
@@ -238,8 +262,38 @@ def loop_outcome(t, y, u, e, raw, vmax, Q, R, dt, big, still, start, m_ts, m_tar
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
-def loop_outcomes(Es, delays, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband, rate, t_log, t_ref, ref, vmax,
-                  theta0, quantum, vprof, aprof, Q, R, big, still, m_ts, m_target, m_i0, m_i1, m_k0, m_k1):
+def loop_outcomes(
+    Es,
+    delays,
+    kp,
+    ki,
+    kd,
+    tf,
+    deriv_meas,
+    aw_cond,
+    bw,
+    uf,
+    dband,
+    rate,
+    t_log,
+    t_ref,
+    ref,
+    vmax,
+    theta0,
+    quantum,
+    vprof,
+    aprof,
+    Q,
+    R,
+    big,
+    still,
+    m_ts,
+    m_target,
+    m_i0,
+    m_i1,
+    m_k0,
+    m_k1,
+):
     """:func:`closed_loop` and :func:`loop_outcome` for each plant (row of ``Es``, dead time in ``delays``)
     with one controller: per plant whether it is finite, its index, largest |e|, worst overshoot and the
     final error of every move (the tuning search's perturbed plants in one call)."""
@@ -251,11 +305,31 @@ def loop_outcomes(Es, delays, kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf, dband
     finals = np.empty((k, m_ts.shape[0]))
     dt = 1.0 / rate
     for j in range(k):
-        y, w, u, sp, t_tick, e, raw = closed_loop(Es[j], delays[j], kp, ki, kd, tf, deriv_meas, aw_cond, bw, uf,
-                                                  dband, rate, t_log, t_ref, ref, vmax, theta0, quantum, vprof,
-                                                  aprof)
-        f, ix, em, ov, fi, _, _, _ = loop_outcome(t_log, y, u, e, raw, vmax, Q, R, dt, big, still, theta0, m_ts,
-                                                  m_target, m_i0, m_i1, m_k0, m_k1)
+        y, w, u, sp, t_tick, e, raw = closed_loop(
+            Es[j],
+            delays[j],
+            kp,
+            ki,
+            kd,
+            tf,
+            deriv_meas,
+            aw_cond,
+            bw,
+            uf,
+            dband,
+            rate,
+            t_log,
+            t_ref,
+            ref,
+            vmax,
+            theta0,
+            quantum,
+            vprof,
+            aprof,
+        )
+        f, ix, em, ov, fi, _, _, _ = loop_outcome(
+            t_log, y, u, e, raw, vmax, Q, R, dt, big, still, theta0, m_ts, m_target, m_i0, m_i1, m_k0, m_k1
+        )
         finite[j] = f
         index[j] = ix
         e_max[j] = em

@@ -33,11 +33,70 @@ import numpy as np
 from numba import njit
 
 from .bodies import body_step, drive_torque
-from .kernel import C_BOTH, C_MOTOR, C_STEER, N_CACHE, N_P, P_A, P_B, P_BN, P_C, P_J, P_LOAD, P_TC, P_TCN, P_TLIM, advance
-from .layout import (MODE_BACKLASH, MODE_COMPLIANCE, MODE_RIGID, N_S, S_KEY, X_A, X_BL, X_BM, X_C, X_COG, X_DBN, X_DC,
-                     X_GAP, X_GRAV, X_H, X_HL, X_JL, X_JM, X_K, X_KC, X_LOAD, X_MODE, X_TAUE, X_TCM, X_TCN, X_TCP,
-                     X_TLIM, X_TNOW, X_TSESS, X_TSX, X_WS, X_X0, X_DRIFT, angle_dependent, at_session, cogging_torque,
-                     discovered_on, discovered_terms, gravity_torque)
+from .kernel import (
+    C_BOTH,
+    C_MOTOR,
+    C_STEER,
+    N_CACHE,
+    N_P,
+    P_A,
+    P_B,
+    P_BN,
+    P_C,
+    P_J,
+    P_LOAD,
+    P_TC,
+    P_TCN,
+    P_TLIM,
+    advance,
+)
+from .layout import (
+    S_ENG,
+    S_T,
+    S_THL,
+    S_THM,
+    S_WL,
+    S_WM,
+    MODE_BACKLASH,
+    MODE_COMPLIANCE,
+    MODE_RIGID,
+    N_S,
+    S_KEY,
+    X_A,
+    X_BL,
+    X_BM,
+    X_C,
+    X_COG,
+    X_DBN,
+    X_DC,
+    X_GAP,
+    X_GRAV,
+    X_H,
+    X_HL,
+    X_JL,
+    X_JM,
+    X_K,
+    X_KC,
+    X_LOAD,
+    X_MODE,
+    X_TAUE,
+    X_TCM,
+    X_TCN,
+    X_TCP,
+    X_TLIM,
+    X_TNOW,
+    X_TSESS,
+    X_TSX,
+    X_WS,
+    X_X0,
+    X_DRIFT,
+    angle_dependent,
+    at_session,
+    cogging_torque,
+    discovered_on,
+    discovered_terms,
+    gravity_torque,
+)
 from .link import link_exact
 from .slack import contact_opens, slack_exact
 
@@ -45,8 +104,13 @@ from .slack import contact_opens, slack_exact
 @njit(cache=True, nogil=True, error_model="numpy")
 def _rigid_exact(E) -> bool:
     """One rigid body without lag, Stribeck or spring: the exact kernel solves it at any step."""
-    return (E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0 and (E[X_WS] == 0.0 or E[X_TSX] == 0.0)
-            and not angle_dependent(E) and not discovered_on(E))
+    return (
+        E[X_MODE] == MODE_RIGID
+        and E[X_TAUE] == 0.0
+        and (E[X_WS] == 0.0 or E[X_TSX] == 0.0)
+        and not angle_dependent(E)
+        and not discovered_on(E)
+    )
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -69,8 +133,21 @@ def _rigid_substep(th, w, F, Bd, grav, h, E, cc, bump=0.0):
     Coulomb friction; the constant load and the spring from the angle (the rigid branch of both
     :func:`_rigid_steps` and :func:`_advance_p`)."""
     Fl = F - E[X_LOAD] - E[X_K] * (th - E[X_X0]) - grav
-    return body_step(th, w, Fl, E[X_BM] + E[X_BL] + Bd, E[X_JM] + E[X_JL], E[X_TCM] + E[X_TCP] + bump,
-                     E[X_TCM] + E[X_TCN] + bump, E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_BOTH)
+    return body_step(
+        th,
+        w,
+        Fl,
+        E[X_BM] + E[X_BL] + Bd,
+        E[X_JM] + E[X_JL],
+        E[X_TCM] + E[X_TCP] + bump,
+        E[X_TCM] + E[X_TCN] + bump,
+        E[X_TSX],
+        E[X_WS],
+        h,
+        E[X_DBN],
+        cc,
+        C_BOTH,
+    )
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -87,7 +164,7 @@ def _rigid_substep_discovered(th, w, F, Bd, grav, h, E, cc):
 def _rigid_steps(th, w, u, h_total, E, cc):
     """One rigid body without a lag, advanced by ``h_total`` in sub-steps (Stribeck, a spring, gravity,
     cogging), the state in locals."""
-    n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
+    n = int(math.ceil(h_total / E[X_H] - 1e-3))  # (0.1 % over: jittered logs keep a steady sub-step)
     if n < 1:
         n = 1
     h = h_total / n
@@ -118,12 +195,12 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
     kernel's parameters (:func:`_exact_params`), ``rigid`` whether it applies (:func:`_rigid_exact`) and ``cc``
     its coefficient cache."""
     if rigid:
-        th, w = advance(st[0], st[1], u, h_total, p, cc)
-        st[0], st[1], st[2], st[3] = th, w, th, w
+        th, w = advance(st[S_THM], st[S_WM], u, h_total, p, cc)
+        st[S_THM], st[S_WM], st[S_THL], st[S_WL] = th, w, th, w
         return
     if E[X_MODE] == MODE_BACKLASH and not angle_dependent(E) and slack_exact(st, u, h_total, E, cc):
         return
-    n = int(math.ceil(h_total / E[X_H] - 1e-3))         # (0.1 % over: jittered logs keep a steady sub-step)
+    n = int(math.ceil(h_total / E[X_H] - 1e-3))  # (0.1 % over: jittered logs keep a steady sub-step)
     if n < 1:
         n = 1
     h = h_total / n
@@ -134,10 +211,17 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
     load, k, x0 = E[X_LOAD], E[X_K], E[X_X0]
     taue = E[X_TAUE]
     dbn = E[X_DBN]
-    angular = E[X_GRAV] != 0.0 or E[X_COG] != 0.0     # the compliant pair's exact step holds no angle torques
+    angular = E[X_GRAV] != 0.0 or E[X_COG] != 0.0  # the compliant pair's exact step holds no angle torques
     disc = discovered_on(E)
-    g = math.exp(-h / taue) if taue > 0.0 else 0.0     # the lag's decay over one sub-step (all are h long)
-    thm, wm, thl, wl, T, eng = st[0], st[1], st[2], st[3], st[4], st[5]     # (in locals over the sub-steps)
+    g = math.exp(-h / taue) if taue > 0.0 else 0.0  # the lag's decay over one sub-step (all are h long)
+    thm, wm, thl, wl, T, eng = (
+        st[S_THM],
+        st[S_WM],
+        st[S_THL],
+        st[S_WL],
+        st[S_T],
+        st[S_ENG],
+    )  # (in locals over the sub-steps)
     for _ in range(n):
         F, Bd = drive_torque(u, wm, T, E)
         # cogging acts on the motor, gravity on the steering (held at the sub-step's midpoint angle in the rigid
@@ -151,7 +235,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                 thm, wm = _rigid_substep(thm, wm, F, Bd, grav, h, E, cc)
             thl, wl = thm, wm
         elif mode == MODE_COMPLIANCE:
-            st[0], st[1], st[2], st[3] = thm, wm, thl, wl      # the link's exact step advances the array
+            st[S_THM], st[S_WM], st[S_THL], st[S_WL] = thm, wm, thl, wl  # the link's exact step advances the array
             if angular or not link_exact(st, F, Bd, h, E):
                 # a body at rest or turning within the sub-step: explicit sub-steps (link torque held)
                 nf = max(1, int(math.ceil(h / E[X_HL] - 1e-9))) if E[X_HL] > 0.0 else 1
@@ -160,11 +244,12 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                     link = E[X_KC] * (thm - thl) + E[X_DC] * (wm - wl)
                     thm1, wm1 = body_step(thm, wm, F - link, Bm + Bd, Jm, Tcm, Tcm, 0.0, 0.0, hf, 0.0, cc, C_MOTOR)
                     grav = gravity_torque(thl, E) if angular else 0.0
-                    thl, wl = body_step(thl, wl, link - load - k * (thl - x0) - grav, Bl, Jl, tcp, tcn, tsx, ws, hf,
-                                        dbn, cc, C_STEER)
+                    thl, wl = body_step(
+                        thl, wl, link - load - k * (thl - x0) - grav, Bl, Jl, tcp, tcn, tsx, ws, hf, dbn, cc, C_STEER
+                    )
                     thm, wm = thm1, wm1
             else:
-                thm, wm, thl, wl = st[0], st[1], st[2], st[3]
+                thm, wm, thl, wl = st[S_THM], st[S_WM], st[S_THL], st[S_WL]
         else:
             half = 0.5 * E[X_GAP]
             Fl_ext = -load - k * (thl - x0) - grav
@@ -174,8 +259,9 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                 if contact_opens(eng, F, Bd, wm, Fl_ext, E):
                     eng = 0.0
                 else:
-                    thm, wm = body_step(thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn,
-                                         cc, C_BOTH)
+                    thm, wm = body_step(
+                        thm, wm, F + Fl_ext, Bm + Bl + Bd, J, Tcm + tcp, Tcm + tcn, tsx, ws, h, dbn, cc, C_BOTH
+                    )
                     thl, wl = thm - eng * half, wm
             if eng == 0.0:
                 d0 = thm - thl
@@ -193,8 +279,9 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                     wc = (Jm * (wm + f * (wm1 - wm)) + Jl * (wl + f * (wl1 - wl))) / (Jm + Jl)
                     rest = (1.0 - f) * h
                     if rest > 0.0:
-                        thm, wc = body_step(thm, wc, F + Fl_ext, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx,
-                                        ws, rest, dbn, cc, -1)
+                        thm, wc = body_step(
+                            thm, wc, F + Fl_ext, Bm + Bl + Bd, Jm + Jl, Tcm + tcp, Tcm + tcn, tsx, ws, rest, dbn, cc, -1
+                        )
                     wm, wl = wc, wc
                     thl = thm - eng * half
                 else:
@@ -207,7 +294,7 @@ def _advance_p(st, u, h_total, E, p, rigid, cc):
                 T = Tlim
             elif T < -Tlim:
                 T = -Tlim
-    st[0], st[1], st[2], st[3], st[4], st[5] = thm, wm, thl, wl, T, eng
+    st[S_THM], st[S_WM], st[S_THL], st[S_WL], st[S_T], st[S_ENG] = thm, wm, thl, wl, T, eng
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
@@ -215,16 +302,16 @@ def start_state(seg_t, seg_u, t0, theta0, w0, E, s0=0.0):
     """The state [th_m, w_m, th_l, w_l, T, engaged] a shot starts in: both bodies at ``theta0`` moving at
     ``w0`` (with backlash, the motor ``s0`` half-gaps ahead of the steering), the drive in its steady state."""
     st = np.zeros(N_S)
-    st[S_KEY + 3] = math.inf                           # no exact link step cached yet
-    st[0], st[1], st[2], st[3] = theta0, w0, theta0, w0
+    st[S_KEY + 3] = math.inf  # no exact link step cached yet
+    st[S_THM], st[S_WM], st[S_THL], st[S_WL] = theta0, w0, theta0, w0
     if E[X_MODE] == MODE_BACKLASH:
-        st[2] = theta0 - s0 * 0.5 * E[X_GAP]
+        st[S_THL] = theta0 - s0 * 0.5 * E[X_GAP]
     if E[X_TAUE] > 0.0:
         j = 0
         while j + 1 < seg_t.shape[0] and seg_t[j + 1] <= t0:
             j += 1
         raw = E[X_A] * seg_u[j] - E[X_C] * w0
-        st[4] = min(max(raw, -E[X_TLIM]), E[X_TLIM])
+        st[S_T] = min(max(raw, -E[X_TLIM]), E[X_TLIM])
     return st
 
 
@@ -238,15 +325,15 @@ def run_from(seg_t, seg_u, t_out, st, E):
     j = 0
     while j + 1 < m and seg_t[j + 1] <= t_out[0]:
         j += 1
-    th[0], om[0] = st[0], st[1]
+    th[0], om[0] = st[S_THM], st[S_WM]
     t_now = t_out[0]
     p, rigid = _exact_params(E), _rigid_exact(E)
-    drift = E[X_DRIFT] != 0.0       # (E is then the caller's private copy: the session time is written in it)
+    drift = E[X_DRIFT] != 0.0  # (E is then the caller's private copy: the session time is written in it)
     cc = np.full(N_CACHE, np.nan)
     if rigid or (E[X_MODE] == MODE_RIGID and E[X_TAUE] == 0.0):
         # one body, its state in locals: the exact kernel alone, or sub-steps (Stribeck, a spring, gravity,
         # cogging); the general loop's state array, written at every input change, made these 1.7x slower
-        x, w = st[0], st[1]
+        x, w = st[S_THM], st[S_WM]
         for k in range(1, n):
             t_end = t_out[k]
             if drift:
@@ -260,7 +347,7 @@ def run_from(seg_t, seg_u, t_out, st, E):
             x, w = _one_body(x, w, seg_u[j], t_end - t_now, E, p, rigid, cc)
             t_now = t_end
             th[k], om[k] = x, w
-        st[0], st[1], st[2], st[3] = x, w, x, w
+        st[S_THM], st[S_WM], st[S_THL], st[S_WL] = x, w, x, w
         return th, om
     for k in range(1, n):
         t_end = t_out[k]
@@ -274,7 +361,7 @@ def run_from(seg_t, seg_u, t_out, st, E):
             j += 1
         _advance_p(st, seg_u[j], t_end - t_now, E, p, rigid, cc)
         t_now = t_end
-        th[k], om[k] = st[0], st[1]
+        th[k], om[k] = st[S_THM], st[S_WM]
     return th, om
 
 
@@ -302,7 +389,7 @@ def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0
     the same, but both bodies' speeds shifted so that the motor starts at ``w0[s]``. ``t_session[s]``: the session
     time at which shot ``s``'s time 0 lies (:func:`simulate_ext`). Returns packed positions and speeds.
     """
-    E = at_session(E, 0.0)          # (each shot's session time written below)
+    E = at_session(E, 0.0)  # (each shot's session time written below)
     th = np.empty(t_out.shape[0])
     om = np.empty(t_out.shape[0])
     st = np.zeros(N_S)
@@ -313,13 +400,13 @@ def simulate_ext_packed(t_out, o_out, t_in, u_in, o_in, theta0, w0, E, delay, s0
         if E[X_DRIFT] != 0.0:
             E[X_TSESS] = t_session[s]
         if chain[s] != 0 and s > 0:
-            shift = theta0[s] - st[0]          # the encoder says where the motor is; the rest runs on
-            st[0] += shift
-            st[2] += shift
-            if chain[s] == 2:                  # a new stretch: its speed is w0[s], the inner states run on
-                dv = w0[s] - st[1]
-                st[1] += dv
-                st[3] += dv
+            shift = theta0[s] - st[S_THM]  # the encoder says where the motor is; the rest runs on
+            st[S_THM] += shift
+            st[S_THL] += shift
+            if chain[s] == 2:  # a new stretch: its speed is w0[s], the inner states run on
+                dv = w0[s] - st[S_WM]
+                st[S_WM] += dv
+                st[S_WL] += dv
         else:
             st = start_state(seg_t, u_in[c:d], t_out[a], theta0[s], w0[s], E, s0[s])
         x, v = run_from(seg_t, u_in[c:d], t_out[a:b], st, E)

@@ -27,7 +27,7 @@ from numba import njit
 
 P_J, P_B, P_TC, P_A, P_C, P_TLIM, P_TCN, P_LOAD, P_BN = range(9)
 N_P = 9
-N_CACHE = 25            # coefficient caches (:func:`_coeffs`), one per simulation (threads must not share one): slots
+N_CACHE = 25  # coefficient caches (:func:`_coeffs`), one per simulation (threads must not share one): slots
 #                         C_EXACT (two) advance's, C_BOTH, C_MOTOR and C_STEER the fine-step kernel's body steps (the
 #                         pair moving as one, the motor body, the steering body)
 C_EXACT, C_BOTH, C_MOTOR, C_STEER = 0, 10, 15, 20
@@ -83,8 +83,8 @@ def _regime(u, w, s, p):
         return 1
     if raw < -Tlim - tol:
         return -1
-    d = (a * u - s * Tc - p[P_LOAD] - (b + c) * w) / J      # acceleration if unlimited
-    if raw >= Tlim - tol and c * d < 0.0:       # at the upper boundary and heading into it
+    d = (a * u - s * Tc - p[P_LOAD] - (b + c) * w) / J  # acceleration if unlimited
+    if raw >= Tlim - tol and c * d < 0.0:  # at the upper boundary and heading into it
         return 1
     if raw <= -Tlim + tol and c * d > 0.0:
         return -1
@@ -106,8 +106,12 @@ def _cached(B, h, cc, o):
         x = B * dh
         if abs(x) < 1e-7 and abs(dh) < 1e-3 * h0:
             e0, f0 = cc[o + 2], cc[o + 3]
-            return (True, e0 * (1.0 - x + 0.5 * x * x), f0 + e0 * dh * (1.0 - 0.5 * x + x * x / 6.0),
-                    cc[o + 4] + f0 * dh + e0 * dh * dh * (0.5 - x / 6.0))
+            return (
+                True,
+                e0 * (1.0 - x + 0.5 * x * x),
+                f0 + e0 * dh * (1.0 - 0.5 * x + x * x / 6.0),
+                cc[o + 4] + f0 * dh + e0 * dh * dh * (0.5 - x / 6.0),
+            )
     return False, 0.0, 0.0, 0.0
 
 
@@ -153,7 +157,7 @@ def advance(theta, w, u, h, p, cc):
                 T0 = -Tlim
             T0 -= load
             if -p[P_TCN] <= T0 <= p[P_TC]:
-                return theta, 0.0            # stuck for the rest of the interval
+                return theta, 0.0  # stuck for the rest of the interval
             s = 1.0 if T0 > 0.0 else -1.0
         else:
             s = 1.0 if w > 0.0 else -1.0
@@ -167,7 +171,7 @@ def advance(theta, w, u, h, p, cc):
             A = (reg * Tlim - s * Tc - load) / J
             B = b / J
         e, f, g = _coeffs(B, remaining, cc, C_EXACT, 2)
-        w_end = w * e + A * f                 # the speed at the interval's end if no event comes first
+        w_end = w * e + A * f  # the speed at the interval's end if no event comes first
         t_ev = remaining
         event = 0
         w_event = 0.0
@@ -230,8 +234,9 @@ def kernel_params(J, b, Tc, a, c, Tlim=math.inf, Tc_neg=None, load=0.0, b_neg=No
     vals = {"J": J, "b": b, "Tc": Tc, "a": a, "c": c, "Tlim": Tlim, "Tc_neg": Tc_neg, "b_neg": b_neg}
     for name, v in vals.items():
         if not (v >= 0) or (name == "J" and not v > 0) or (name != "Tlim" and not math.isfinite(v)):
-            raise ValueError(f"kernel parameter {name} must be {'positive' if name == 'J' else 'non-negative'} "
-                             f"and finite, got {v!r}")
+            raise ValueError(
+                f"kernel parameter {name} must be {'positive' if name == 'J' else 'non-negative'} and finite, got {v!r}"
+            )
     if not math.isfinite(load):
         raise ValueError(f"kernel parameter load must be finite, got {load!r}")
     return np.array([J, b, Tc, a, c, Tlim, Tc_neg, load, b_neg], dtype=np.float64)

@@ -12,9 +12,42 @@ import numpy as np
 from numba import njit
 
 # parameter array layout (all on the motor shaft, SI)
-(X_JM, X_BM, X_TCM, X_JL, X_BL, X_TCP, X_TCN, X_TSX, X_WS, X_LOAD, X_K, X_X0,
- X_A, X_C, X_TLIM, X_TAUE, X_MODE, X_KC, X_DC, X_GAP, X_H, X_DBN, X_HL,
- X_GRAV, X_GN, X_GZ, X_COG, X_CK, X_CPH, X_DRP, X_DRN, X_DRE, X_NBUMP, X_NKNOT) = range(34)
+(
+    X_JM,
+    X_BM,
+    X_TCM,
+    X_JL,
+    X_BL,
+    X_TCP,
+    X_TCN,
+    X_TSX,
+    X_WS,
+    X_LOAD,
+    X_K,
+    X_X0,
+    X_A,
+    X_C,
+    X_TLIM,
+    X_TAUE,
+    X_MODE,
+    X_KC,
+    X_DC,
+    X_GAP,
+    X_H,
+    X_DBN,
+    X_HL,
+    X_GRAV,
+    X_GN,
+    X_GZ,
+    X_COG,
+    X_CK,
+    X_CPH,
+    X_DRP,
+    X_DRN,
+    X_DRE,
+    X_NBUMP,
+    X_NKNOT,
+) = range(34)
 # a discovered term's tables (steerid.effects.discovered), after the scalars: MAX_BUMPS bumps of Coulomb friction
 # (height, centre, width each) and a torque tabulated on MAX_KNOTS knots (their angles, then their torques)
 MAX_BUMPS = 3
@@ -27,7 +60,7 @@ X_KTQ = X_KNOT + MAX_KNOTS
 X_DRIFT = X_KTQ + MAX_KNOTS
 X_TSESS = X_DRIFT + 1
 X_TNOW = X_DRIFT + 2
-N_X = X_DRIFT + 3         # X_DBN: extra viscous friction of the steering body while it moves backwards;
+N_X = X_DRIFT + 3  # X_DBN: extra viscous friction of the steering body while it moves backwards;
 #                           X_HL: the compliant link's explicit sub-step, where its exact step does not apply;
 #                           gravity on the steering: X_GRAV sin(X_GN theta - X_GZ) (X_GN = 1/N);
 #                           cogging on the motor: X_COG sin(X_CK theta + X_CPH) (X_CK = 2 pi / period);
@@ -35,23 +68,58 @@ N_X = X_DRIFT + 3         # X_DBN: extra viscous friction of the steering body w
 #                           X_NBUMP bumps and X_NKNOT knots in use (rigid layout only)
 
 # E[X_MODE]: how the motor and the steering are joined
-MODE_RIGID = 0.0          # one body
-MODE_COMPLIANCE = 1.0     # a spring-damper between two bodies (compliance)
-MODE_BACKLASH = 2.0       # a gap: the bodies move apart until the slack is taken up (backlash)
+MODE_RIGID = 0.0  # one body
+MODE_COMPLIANCE = 1.0  # a spring-damper between two bodies (compliance)
+MODE_BACKLASH = 2.0  # a gap: the bodies move apart until the slack is taken up (backlash)
 
-# state layout: [th_m, w_m, th_l, w_l, T, engaged], then the compliant link's cached exact step
+# state layout: the motor's angle and speed, the steering's (motor-shaft units), the drive's torque state (a current
+# limit's or an inductance's), whether backlash's bodies are engaged; then the compliant link's cached exact step
 # (the sub-step, drive damping and steering damping it is for, and ||A||; Phi, Gam and A, 16 numbers each)
+S_THM, S_WM, S_THL, S_WL, S_T, S_ENG = 0, 1, 2, 3, 4, 5
 S_KEY, S_PHI, S_GAM, S_A = 6, 10, 26, 42
 N_S = 58
-DT_SLACK = 0.5         # a sub-step within 0.5 / ||A|| of the cached one: the cached step plus a Taylor correction
+DT_SLACK = 0.5  # a sub-step within 0.5 / ||A|| of the cached one: the cached step plus a Taylor correction
 #                       (a logger's clock jitters by 1e-8 s: a stiff link's ||A|| of 5e6/s made every step a new expm)
 
 
 def ext_array(**values: float) -> np.ndarray:
     """A parameter array with ``values`` by name (J_m=..., see the X_* constants) and defaults."""
-    names = ["JM", "BM", "TCM", "JL", "BL", "TCP", "TCN", "TSX", "WS", "LOAD", "K", "X0",
-             "A", "C", "TLIM", "TAUE", "MODE", "KC", "DC", "GAP", "H", "DBN", "HL",
-             "GRAV", "GN", "GZ", "COG", "CK", "CPH", "DRP", "DRN", "DRE", "NBUMP", "NKNOT"]
+    names = [
+        "JM",
+        "BM",
+        "TCM",
+        "JL",
+        "BL",
+        "TCP",
+        "TCN",
+        "TSX",
+        "WS",
+        "LOAD",
+        "K",
+        "X0",
+        "A",
+        "C",
+        "TLIM",
+        "TAUE",
+        "MODE",
+        "KC",
+        "DC",
+        "GAP",
+        "H",
+        "DBN",
+        "HL",
+        "GRAV",
+        "GN",
+        "GZ",
+        "COG",
+        "CK",
+        "CPH",
+        "DRP",
+        "DRN",
+        "DRE",
+        "NBUMP",
+        "NKNOT",
+    ]
     E = np.zeros(N_X)
     E[X_TLIM] = math.inf
     E[X_H] = 2e-4

@@ -20,11 +20,35 @@ import numpy as np
 from numba import njit
 
 from .bodies import stribeck_excess
-from .layout import (DT_SLACK, S_A, S_GAM, S_KEY, S_PHI, X_BL, X_BM, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_LOAD,
-                     X_TCM, X_TCN, X_TCP, X_TSX, X_WS, X_X0)
+from .layout import (
+    DT_SLACK,
+    S_A,
+    S_GAM,
+    S_KEY,
+    S_THL,
+    S_THM,
+    S_WL,
+    S_WM,
+    S_PHI,
+    X_BL,
+    X_BM,
+    X_DBN,
+    X_DC,
+    X_JL,
+    X_JM,
+    X_K,
+    X_KC,
+    X_LOAD,
+    X_TCM,
+    X_TCN,
+    X_TCP,
+    X_TSX,
+    X_WS,
+    X_X0,
+)
 
 TERMS = 12
-TAYLOR_TOL = 1e-14     # a cached step's Taylor correction stops when its next term is this small, relative
+TAYLOR_TOL = 1e-14  # a cached step's Taylor correction stops when its next term is this small, relative
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
@@ -57,7 +81,7 @@ def expm_pair(A, h, phi, gam):
     while norm > 0.25 and s < 60:
         norm *= 0.5
         s += 1
-    hs = h / 2.0 ** s
+    hs = h / 2.0**s
     M = A * hs
     term = np.eye(4)
     tmp = np.empty((4, 4))
@@ -108,7 +132,7 @@ def taylor_rest(st, z0, z1, z2, z3, f1, f3, delta):
     v1 = st[A + 4] * z0 + st[A + 5] * z1 + st[A + 6] * z2 + st[A + 7] * z3 + f1
     v2 = st[A + 8] * z0 + st[A + 9] * z1 + st[A + 10] * z2 + st[A + 11] * z3
     v3 = st[A + 12] * z0 + st[A + 13] * z1 + st[A + 14] * z2 + st[A + 15] * z3 + f3
-    x = abs(delta) * st[S_KEY + 3]                     # |A delta|: the n-th term is at most x^n / n! of the first
+    x = abs(delta) * st[S_KEY + 3]  # |A delta|: the n-th term is at most x^n / n! of the first
     bound = 1.0
     c = delta
     for n in range(1, 40):
@@ -135,24 +159,24 @@ def link_exact(st, F, Bd, h, E) -> bool:
     held by its static friction to the end of the sub-step: the motor's system against a fixed end.
     Both at rest and held: nothing moves (the held torques are constant).
     """
-    thm, wm, thl, wl = st[0], st[1], st[2], st[3]
+    thm, wm, thl, wl = st[S_THM], st[S_WM], st[S_THL], st[S_WL]
     Tcm, kc, dc = E[X_TCM], E[X_KC], E[X_DC]
     tcp, tcn, tsx, ws, dbn = E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS], E[X_DBN]
     load, k, x0 = E[X_LOAD], E[X_K], E[X_X0]
-    m_dir = Tcm > 0.0                                  # the motor's torques depend on its direction
+    m_dir = Tcm > 0.0  # the motor's torques depend on its direction
     l_dir = tcp > 0.0 or tcn > 0.0 or tsx > 0.0 or dbn > 0.0
-    pinned = l_dir and wl == 0.0                       # the steering at rest (Karnopp: held while it can be)
+    pinned = l_dir and wl == 0.0  # the steering at rest (Karnopp: held while it can be)
     if pinned:
         Fl = kc * (thm - thl) + dc * wm - load - k * (thl - x0)
         if Fl > tcp + tsx or Fl < -(tcn + tsx):
-            return False                               # it breaks away now: the explicit steps resolve it
+            return False  # it breaks away now: the explicit steps resolve it
         if wm == 0.0 and abs(F - kc * (thm - thl)) <= Tcm:
-            return True                                # both held: nothing moves
+            return True  # both held: nothing moves
     if m_dir and wm == 0.0:
         return False
     sm = 1.0 if wm >= 0.0 else -1.0
     sl = 1.0 if wl >= 0.0 else -1.0
-    Bls = -1.0 if pinned else E[X_BL] + (dbn if sl < 0.0 else 0.0)   # (the cache key; -1: the pinned system)
+    Bls = -1.0 if pinned else E[X_BL] + (dbn if sl < 0.0 else 0.0)  # (the cache key; -1: the pinned system)
     # logged times jitter: a sub-step close to the cached one reuses it and corrects for the difference
     delta = h - st[S_KEY]
     if not (abs(delta) * st[S_KEY + 3] <= DT_SLACK and st[S_KEY + 1] == Bd and st[S_KEY + 2] == Bls):
@@ -181,8 +205,7 @@ def link_exact(st, F, Bd, h, E) -> bool:
     n0 = st[P] * z0 + st[P + 1] * z1 + st[P + 2] * z2 + st[P + 3] * z3 + st[G + 1] * f1 + st[G + 3] * f3
     n1 = st[P + 4] * z0 + st[P + 5] * z1 + st[P + 6] * z2 + st[P + 7] * z3 + st[G + 5] * f1 + st[G + 7] * f3
     n2 = st[P + 8] * z0 + st[P + 9] * z1 + st[P + 10] * z2 + st[P + 11] * z3 + st[G + 9] * f1 + st[G + 11] * f3
-    n3 = (st[P + 12] * z0 + st[P + 13] * z1 + st[P + 14] * z2 + st[P + 15] * z3 + st[G + 13] * f1
-          + st[G + 15] * f3)
+    n3 = st[P + 12] * z0 + st[P + 13] * z1 + st[P + 14] * z2 + st[P + 15] * z3 + st[G + 13] * f1 + st[G + 15] * f3
     if delta != 0.0:
         n0, n1, n2, n3 = taylor_rest(st, n0, n1, n2, n3, f1, f3, delta)
     if m_dir and n1 * sm <= 0.0:
@@ -191,8 +214,8 @@ def link_exact(st, F, Bd, h, E) -> bool:
         n3 = 0.0
         Fl = kc * (n0 - n2) + dc * n1 - load - k * (thl - x0)
         if Fl > tcp + tsx or Fl < -(tcn + tsx):
-            return False                               # it broke away within the sub-step
+            return False  # it broke away within the sub-step
     elif l_dir and n3 * sl <= 0.0:
         return False
-    st[0], st[1], st[2], st[3] = r + n0, n1, r + n2, n3
+    st[S_THM], st[S_WM], st[S_THL], st[S_WL] = r + n0, n1, r + n2, n3
     return True

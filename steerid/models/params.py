@@ -6,8 +6,6 @@ from dataclasses import dataclass, field, replace
 from typing import Mapping
 
 
-
-
 @dataclass(frozen=True)
 class MotorParams:
     """Motor constants, SI: kt N m/A, kg V s/rad, R ohm, Jm kg m^2, b N m s/rad, Tcf N m."""
@@ -84,4 +82,3 @@ class Model:
             b += self.load.b / N**2
             Tc += self.load.Tc / N
         return J, b, Tc
-

@@ -8,7 +8,7 @@ import dataclasses
 
 import numpy as np
 
-LIMIT = 2000             # characters of a value object's repr at most
+LIMIT = 2000  # characters of a value object's repr at most
 
 
 def _brief(v) -> str:
@@ -42,4 +42,4 @@ def short_repr(obj) -> str:
     """
     parts = [f"{f.name}={_brief(getattr(obj, f.name))}" for f in dataclasses.fields(obj) if f.repr]
     text = f"{type(obj).__name__}({', '.join(parts)})"
-    return text if len(text) <= LIMIT else text[:LIMIT - 4] + " ...)"
+    return text if len(text) <= LIMIT else text[: LIMIT - 4] + " ...)"

@@ -6,7 +6,28 @@ from numba import njit
 
 from .bodies import body_step, drive_torque, stribeck_excess
 from .kernel import C_BOTH, C_MOTOR, C_STEER
-from .layout import X_BL, X_BM, X_DBN, X_GAP, X_JL, X_JM, X_K, X_LOAD, X_TAUE, X_TCM, X_TCN, X_TCP, X_TSX, X_WS
+from .layout import (
+    S_ENG,
+    S_T,
+    S_THL,
+    S_THM,
+    S_WL,
+    S_WM,
+    X_BL,
+    X_BM,
+    X_DBN,
+    X_GAP,
+    X_JL,
+    X_JM,
+    X_K,
+    X_LOAD,
+    X_TAUE,
+    X_TCM,
+    X_TCN,
+    X_TCP,
+    X_TSX,
+    X_WS,
+)
 
 
 @njit(cache=True, nogil=True, inline="always", error_model="numpy")
@@ -15,7 +36,7 @@ def contact_opens(eng, F, Bd, wm, Fl_ext, E) -> bool:
     moving the pair together needs would pull)?"""
     Tcm = E[X_TCM]
     if wm == 0.0:
-        return eng * F < -Tcm                       # the motor breaks away backwards on its own
+        return eng * F < -Tcm  # the motor breaks away backwards on its own
     tcp, tcn, tsx, ws, Bl = E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS], E[X_BL]
     s = 1.0 if wm > 0.0 else -1.0
     frl = (tcp if s > 0.0 else tcn) + stribeck_excess(wm, tsx, ws)
@@ -39,32 +60,46 @@ def slack_exact(st, u, h, E, cc) -> bool:
     the play left.
     """
     if E[X_K] != 0.0 or (E[X_WS] > 0.0 and E[X_TSX] > 0.0) or E[X_TAUE] > 0.0:
-        return False                                 # position- or time-dependent forces: sub-steps
-    thm, wm, thl, wl, eng = st[0], st[1], st[2], st[3], st[5]
-    F, Bd = drive_torque(u, wm, st[4], E)
+        return False  # position- or time-dependent forces: sub-steps
+    thm, wm, thl, wl, eng = st[S_THM], st[S_WM], st[S_THL], st[S_WL], st[S_ENG]
+    F, Bd = drive_torque(u, wm, st[S_T], E)
     Fl_ext = -E[X_LOAD]
     half = 0.5 * E[X_GAP]
     if eng != 0.0:
         if contact_opens(eng, F, Bd, wm, Fl_ext, E):
             return False
-        thm1, wm1 = body_step(thm, wm, F + Fl_ext, E[X_BM] + E[X_BL] + Bd, E[X_JM] + E[X_JL], E[X_TCM] + E[X_TCP],
-                          E[X_TCM] + E[X_TCN], E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_BOTH)
+        thm1, wm1 = body_step(
+            thm,
+            wm,
+            F + Fl_ext,
+            E[X_BM] + E[X_BL] + Bd,
+            E[X_JM] + E[X_JL],
+            E[X_TCM] + E[X_TCP],
+            E[X_TCM] + E[X_TCN],
+            E[X_TSX],
+            E[X_WS],
+            h,
+            E[X_DBN],
+            cc,
+            C_BOTH,
+        )
         if wm * wm1 < 0.0 or (wm == 0.0 and wm1 != 0.0):
-            return False                             # turned or broke away
-        F1, Bd1 = drive_torque(u, wm1, st[4], E)
+            return False  # turned or broke away
+        F1, Bd1 = drive_torque(u, wm1, st[S_T], E)
         if F1 != F or Bd1 != Bd or contact_opens(eng, F, Bd, wm1, Fl_ext, E):
             return False
-        st[0], st[1] = thm1, wm1
-        st[2], st[3] = thm1 - eng * half, wm1
+        st[S_THM], st[S_WM] = thm1, wm1
+        st[S_THL], st[S_WL] = thm1 - eng * half, wm1
         return True
     thm1, wm1 = body_step(thm, wm, F, E[X_BM] + Bd, E[X_JM], E[X_TCM], E[X_TCM], 0.0, 0.0, h, 0.0, cc, C_MOTOR)
-    F1, Bd1 = drive_torque(u, wm1, st[4], E)
+    F1, Bd1 = drive_torque(u, wm1, st[S_T], E)
     if F1 != F or Bd1 != Bd:
         return False
-    thl1, wl1 = body_step(thl, wl, Fl_ext, E[X_BL], E[X_JL], E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS], h, E[X_DBN], cc,
-                       C_STEER)
+    thl1, wl1 = body_step(
+        thl, wl, Fl_ext, E[X_BL], E[X_JL], E[X_TCP], E[X_TCN], E[X_TSX], E[X_WS], h, E[X_DBN], cc, C_STEER
+    )
     reach = h * (max(abs(wm), abs(wm1)) + max(abs(wl), abs(wl1)))
     if half - abs(thm - thl) <= reach:
         return False
-    st[0], st[1], st[2], st[3] = thm1, wm1, thl1, wl1
+    st[S_THM], st[S_WM], st[S_THL], st[S_WL] = thm1, wm1, thl1, wl1
     return True

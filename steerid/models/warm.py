@@ -18,19 +18,69 @@ def warm() -> None:
     simulate_zoh(t, u, 0.0, 0.0, p)
     o = np.array([0, 3], dtype=np.int64)
     for E in (ext_array(JM=1.0, A=1.0, TLIM=5.0), ext_array(JM=1.0, JL=1.0, A=1.0, MODE=2, GAP=0.1, TAUE=0.01)):
-        simulate_ext_packed(t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0, np.zeros(1), np.zeros(1, np.int64),
-                            np.zeros(1))
+        simulate_ext_packed(
+            t, o, t, u, o, np.zeros(1), np.zeros(1), E, 0.0, np.zeros(1), np.zeros(1, np.int64), np.zeros(1)
+        )
         simulate_ext(t, u, t, 0.0, 0.0, E, 0.0, 0.0)
     # the closed loop as fit-load's replays, simulate and tune-pid run it: their wrappers (core/pid.py,
     # tune/scenario.py) pass these types, so that this is the one signature compiled
-    closed_loop(ext_array(JM=1.0, A=1.0, TLIM=5.0), 0.0, 1.0, 0.1, 0.01, 0.0, 0, 1, 1.0, 0.0, 0.0, 100.0, t,
-                t[:1].copy(),
-                u[:1].copy(), 24.0, 0.0, 0.0, 1.0, 1.0)
+    closed_loop(
+        ext_array(JM=1.0, A=1.0, TLIM=5.0),
+        0.0,
+        1.0,
+        0.1,
+        0.01,
+        0.0,
+        0,
+        1,
+        1.0,
+        0.0,
+        0.0,
+        100.0,
+        t,
+        t[:1].copy(),
+        u[:1].copy(),
+        24.0,
+        0.0,
+        0.0,
+        1.0,
+        1.0,
+    )
     i = np.array([0], dtype=np.int64)
     loop_outcome(t, u, u, u, u, 24.0, 1.0, 0.1, 0.01, 10.0, 0.0, 0.0, t[:1].copy(), u[:1].copy(), i, i + 2, i, i + 2)
     Es = np.stack([ext_array(JM=1.0, A=1.0, TLIM=5.0)] * 2)
-    loop_outcomes(Es, np.zeros(2), 1.0, 0.1, 0.01, 0.0, 0, 1, 1.0, 0.0, 0.0, 100.0, t, t[:1].copy(), u[:1].copy(),
-                  24.0, 0.0, 0.0, 1.0, 1.0, 1.0, 0.1, 10.0, 0.0, t[:1].copy(), u[:1].copy(), i, i + 2, i, i + 2)
+    loop_outcomes(
+        Es,
+        np.zeros(2),
+        1.0,
+        0.1,
+        0.01,
+        0.0,
+        0,
+        1,
+        1.0,
+        0.0,
+        0.0,
+        100.0,
+        t,
+        t[:1].copy(),
+        u[:1].copy(),
+        24.0,
+        0.0,
+        0.0,
+        1.0,
+        1.0,
+        1.0,
+        0.1,
+        10.0,
+        0.0,
+        t[:1].copy(),
+        u[:1].copy(),
+        i,
+        i + 2,
+        i,
+        i + 2,
+    )
 
 
 if __name__ == "__main__":

@@ -33,11 +33,19 @@ def motor_yaml(res: MotorFit, rset: RecordingSet) -> dict:
     step_fits = res.steps
     if step_fits is not None:
         doc["steps"] = [
-            {"id": s.id, "voltage_V": s.V, "tau_s": float(step_fits.tau[i]), "tau_std_s": float(step_fits.tau_std[i]),
-             "steady_speed_rad_per_s": float(step_fits.wss[i]), "delay_s": float(step_fits.delay[i]),
-             "determines_tau": s.id in res.tau_steps,
-             "current_limited": bool(step_fits.limited[i]), "rms_position_error_rad": float(step_fits.rms[i])}
-            for i, s in enumerate(step_fits.steps)]
+            {
+                "id": s.id,
+                "voltage_V": s.V,
+                "tau_s": float(step_fits.tau[i]),
+                "tau_std_s": float(step_fits.tau_std[i]),
+                "steady_speed_rad_per_s": float(step_fits.wss[i]),
+                "delay_s": float(step_fits.delay[i]),
+                "determines_tau": s.id in res.tau_steps,
+                "current_limited": bool(step_fits.limited[i]),
+                "rms_position_error_rad": float(step_fits.rms[i]),
+            }
+            for i, s in enumerate(step_fits.steps)
+        ]
         if res.excluded_steps:
             doc["steps_excluded"] = list(res.excluded_steps)
     ev: dict = {}

@@ -27,7 +27,7 @@ def _line(res_fit, title, xlabel, ylabel, folder, name, xs=1.0, ys=1.0, label="f
     a.set_ylabel(ylabel)
     a.set_title(title)
     a.legend()
-    resid = (y - res_fit.predict * ys)
+    resid = y - res_fit.predict * ys
     r.plot(x[used][::step], resid[used][::step], ".", ms=3, color="C0")
     r.axhline(0, color="k", lw=0.8)
     r.set_xlabel(xlabel)
@@ -43,17 +43,42 @@ def motor_report(res: MotorFit, rset: RecordingSet, folder: str | Path) -> list[
         K, sK = m.K, res.std["K"]
         V = np.linspace(min(res.speed.x.min(), 0.0), max(res.speed.x.max(), 0.0), 801)
         w = speed_line(V, K, res.V0)
-        out.append(_line(res.speed, f"speed vs voltage '{res.speed.id}': K = {K:.4g} +- {sK:.2g} rad/s per V, "
-                         f"V0 = {res.V0:.3g} V", "voltage (V)", "steady speed (rad/s)", folder, "speed-vs-voltage",
-                         label="fit: w = K (V - sgn(V) V0), at rest for |V| < V0", curve=(V, w)))
+        out.append(
+            _line(
+                res.speed,
+                f"speed vs voltage '{res.speed.id}': K = {K:.4g} +- {sK:.2g} rad/s per V, V0 = {res.V0:.3g} V",
+                "voltage (V)",
+                "steady speed (rad/s)",
+                folder,
+                "speed-vs-voltage",
+                label="fit: w = K (V - sgn(V) V0), at rest for |V| < V0",
+                curve=(V, w),
+            )
+        )
     if res.generator is not None:
         g = res.generator.result
-        out.append(_line(res.generator, f"generator '{res.generator.id}': kg = {g.x[0]:.5g} +- {g.std[0]:.2g} V s/rad",
-                         "encoder speed, Savitzky-Golay (rad/s)", "generated voltage (V)", folder, "generator"))
+        out.append(
+            _line(
+                res.generator,
+                f"generator '{res.generator.id}': kg = {g.x[0]:.5g} +- {g.std[0]:.2g} V s/rad",
+                "encoder speed, Savitzky-Golay (rad/s)",
+                "generated voltage (V)",
+                folder,
+                "generator",
+            )
+        )
     if res.arm is not None:
-        out.append(_line(res.arm, f"torque arm '{res.arm.id}': kt = {m.kt:.5g} +- {res.std['kt']:.2g} N m/A, "
-                         f"intercept friction {res.Tcf_arm:.3g} N m", "load torque m g l (N m)", "current (A)",
-                         folder, "torque-arm"))
+        out.append(
+            _line(
+                res.arm,
+                f"torque arm '{res.arm.id}': kt = {m.kt:.5g} +- {res.std['kt']:.2g} N m/A, "
+                f"intercept friction {res.Tcf_arm:.3g} N m",
+                "load torque m g l (N m)",
+                "current (A)",
+                folder,
+                "torque-arm",
+            )
+        )
     if res.breakaways:
         out.append(_breakaway(res, folder))
     if res.steps is not None:
@@ -91,9 +116,10 @@ def _steps(res: MotorFit, folder) -> Path:
     # the residuals of at most six steps (the extremes and between), not twenty overlaid
     import matplotlib as mpl
     from matplotlib.lines import Line2D
+
     volts = np.array([s.V for s in step_fits.steps])
     lo, hi = (float(np.min(volts)), float(np.max(volts))) if len(volts) else (0.0, 1.0)
-    both = lo < 0 < hi                  # (steps both ways: a diverging map about 0 V; one way: a sequential one)
+    both = lo < 0 < hi  # (steps both ways: a diverging map about 0 V; one way: a sequential one)
     vmax = max(abs(lo), abs(hi), 1e-9)
     norm = mpl.colors.Normalize(-vmax, vmax) if both else mpl.colors.Normalize(lo, hi if hi > lo else lo + 1)
     cmap = mpl.colormaps["coolwarm" if both else "viridis"]
@@ -109,13 +135,28 @@ def _steps(res: MotorFit, folder) -> Path:
         if i in shown:
             r.plot(s.t, s.theta - th_fit, "-", color=c, lw=0.8, label=f"{s.V:.3g} V")
     fig.colorbar(mpl.cm.ScalarMappable(norm=norm, cmap=cmap), ax=a, label="step voltage (V)", pad=0.01)
-    a.legend([Line2D([], [], color="grey", lw=1.2), Line2D([], [], color="k", ls="--", lw=0.7)],
-             ["measured (S-G speed), colour: step voltage", "fitted"], fontsize=7, loc="lower right")
-    r.legend(fontsize=7, title=f"{len(shown)} of {len(volts)}\nsteps", title_fontsize=7, loc="upper left",
-             bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    a.legend(
+        [Line2D([], [], color="grey", lw=1.2), Line2D([], [], color="k", ls="--", lw=0.7)],
+        ["measured (S-G speed), colour: step voltage", "fitted"],
+        fontsize=7,
+        loc="lower right",
+    )
+    r.legend(
+        fontsize=7,
+        title=f"{len(shown)} of {len(volts)}\nsteps",
+        title_fontsize=7,
+        loc="upper left",
+        bbox_to_anchor=(1.01, 1.0),
+        borderaxespad=0.0,
+    )
     a.set_ylabel("speed (rad/s)")
-    lim = (f"current limit {ilim:.3g} A modelled" if np.isfinite(ilim) else
-           f"electrical lag L/R {step_fits.taue * 1e3:.3g} ms modelled" if step_fits.lag_detected else "no drive effect seen")
+    lim = (
+        f"current limit {ilim:.3g} A modelled"
+        if np.isfinite(ilim)
+        else f"electrical lag L/R {step_fits.taue * 1e3:.3g} ms modelled"
+        if step_fits.lag_detected
+        else "no drive effect seen"
+    )
     a.set_title(f"voltage steps: measured (solid, S-G speed) and fitted (dashed); {lim}")
     r.axhline(0, color="k", lw=0.8)
     r.set_xlabel("time from step (s)")
@@ -126,8 +167,13 @@ def _steps(res: MotorFit, folder) -> Path:
     if mark.any():
         tt.plot(Vs[mark], step_fits.tau[mark] * 1e3, "s", mfc="none", ms=8, color="C3", label="current-limited start")
     tt.axhline(m.tau * 1e3, color="k", lw=1, label=f"mean {m.tau * 1e3:.4g} ms")
-    tt.axhspan((m.tau - res.tau_spread) * 1e3, (m.tau + res.tau_spread) * 1e3, color="grey", alpha=0.2,
-               label=f"spread +- {res.tau_spread * 1e3:.2g} ms")
+    tt.axhspan(
+        (m.tau - res.tau_spread) * 1e3,
+        (m.tau + res.tau_spread) * 1e3,
+        color="grey",
+        alpha=0.2,
+        label=f"spread +- {res.tau_spread * 1e3:.2g} ms",
+    )
     tt.set_xlabel("step voltage (V)")
     tt.set_ylabel("tau (ms)")
     tt.legend(fontsize=7)

@@ -33,8 +33,8 @@ from ..core.recording import Recording, RecordingSet
 from ..core.signal import sg_derivative, sg_smooth, uniform
 
 G = 9.80665
-TAU_REL_MAX = 0.10       # a step whose tau has a larger relative standard error does not determine it
-DELAY_MIN = 1e-3         # a drive dead time shorter than this (or than 2 samples) is not modelled
+TAU_REL_MAX = 0.10  # a step whose tau has a larger relative standard error does not determine it
+DELAY_MIN = 1e-3  # a drive dead time shorter than this (or than 2 samples) is not modelled
 MOTOR_KINDS = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
 
 
@@ -75,6 +75,7 @@ class BreakawayFit:
     model : np.ndarray
         The cubic onset model over the window.
     """
+
     id: str
     t: np.ndarray
     current: np.ndarray
@@ -83,7 +84,7 @@ class BreakawayFit:
     i_break: float
     i_break_std: float
     window: slice
-    model: np.ndarray       # cubic onset model over the window
+    model: np.ndarray  # cubic onset model over the window
 
 
 @dataclass(frozen=True)
@@ -101,6 +102,7 @@ class ConsistencyCheck:
     values : dict
         The numbers, for motor.yaml.
     """
+
     name: str
     passed: bool
     message: str
@@ -165,7 +167,7 @@ class MotorFit:
         What the fit noticed.
     """
 
-    __repr__ = short_repr      # (a field by its shape or length, not every sample)
+    __repr__ = short_repr  # (a field by its shape or length, not every sample)
     motor: MotorParams
     std: dict
     tau_spread: float
@@ -174,11 +176,11 @@ class MotorFit:
     current_limit_std: float | None
     delay: float
     delay_std: float
-    delay_modelled: bool             # the dead time is significant and goes into the extensions
-    inductance: float | None         # H, when the steps show an electrical lag
+    delay_modelled: bool  # the dead time is significant and goes into the extensions
+    inductance: float | None  # H, when the steps show an electrical lag
     inductance_std: float | None
-    b_upper: float | None            # b not positive beyond its standard error: the bound reported
-    tau_steps: tuple[str, ...]       # the steps whose fit determines tau
+    b_upper: float | None  # b not positive beyond its standard error: the bound reported
+    tau_steps: tuple[str, ...]  # the steps whose fit determines tau
     speed: LineFit | None
     generator: LineFit | None
     arm: LineFit | None
@@ -195,18 +197,30 @@ class MotorFit:
     def summary(self) -> str:
         """The lines ``steerid fit-motor`` prints."""
         m, s = self.motor, self.std
-        rows = [("K", m.K, "rad/s/V"), ("kg", m.kg, "V s/rad"), ("kt", m.kt, "N m/A"), ("b", m.b, "N m s/rad"),
-                ("Tcf", m.Tcf, "N m"), ("tau", m.tau, "s"), ("Jm", m.Jm, "kg m^2"), ("R", m.R, "ohm")]
+        rows = [
+            ("K", m.K, "rad/s/V"),
+            ("kg", m.kg, "V s/rad"),
+            ("kt", m.kt, "N m/A"),
+            ("b", m.b, "N m s/rad"),
+            ("Tcf", m.Tcf, "N m"),
+            ("tau", m.tau, "s"),
+            ("Jm", m.Jm, "kg m^2"),
+            ("R", m.R, "ohm"),
+        ]
         lines = ["motor constants:"]
         for k, v, u in rows:
             sd = s.get(k)
             lines.append(f"  {k:4s} = {v:11.5g} {u:10s}" + (f" +- {sd:.2g}" if sd and math.isfinite(sd) else ""))
         if self.current_limit is not None:
-            lines.append(f"  drive current limit detected: {self.current_limit:.3g} A "
-                         f"+- {self.current_limit_std:.2g} (modelled in the step fits)")
+            lines.append(
+                f"  drive current limit detected: {self.current_limit:.3g} A "
+                f"+- {self.current_limit_std:.2g} (modelled in the step fits)"
+            )
         if self.inductance is not None:
-            lines.append(f"  electrical lag detected: L = {self.inductance:.3g} H +- {self.inductance_std:.2g} "
-                         f"(L/R = {self.inductance / self.motor.R * 1e3:.3g} ms, modelled in the step fits)")
+            lines.append(
+                f"  electrical lag detected: L = {self.inductance:.3g} H +- {self.inductance_std:.2g} "
+                f"(L/R = {self.inductance / self.motor.R * 1e3:.3g} ms, modelled in the step fits)"
+            )
         if self.delay_modelled:
             lines.append(f"  drive dead time detected: {self.delay * 1e3:.3g} ms +- {self.delay_std * 1e3:.2g}")
         if self.b_upper is not None:
@@ -266,8 +280,9 @@ def fit_generator(recs) -> tuple[LineFit, list[str]]:
             raise NoAnswerError(f"experiment '{rec.id}' (generator): {len(t)} samples, at least 20 needed")
         w = sg_derivative(t, th)
         if np.max(np.abs(w)) < 1.0:
-            raise NoAnswerError(f"experiment '{rec.id}' (generator): the shaft hardly turned "
-                                f"(peak speed {np.max(np.abs(w)):.2g} rad/s)")
+            raise NoAnswerError(
+                f"experiment '{rec.id}' (generator): the shaft hardly turned (peak speed {np.max(np.abs(w)):.2g} rad/s)"
+            )
         ws.append(w)
         vs.append(sg_smooth(t, V))
         wins.append(max(int(round(0.05 / (t[1] - t[0]))), 1))
@@ -306,12 +321,14 @@ def fit_breakaway(rec: Recording, quantum: float, current: np.ndarray | None = N
     th0 = float(np.median(th[:n0]))
     moved = np.abs(th - th0) >= 2 * quantum - 1e-12
     if not moved.any():
-        raise NoMotion(f"experiment '{rec.id}' ({rec.kind}): no motion; the shaft never turned "
-                            f"(current reached {np.max(i):.3g} A)")
+        raise NoMotion(
+            f"experiment '{rec.id}' ({rec.kind}): no motion; the shaft never turned (current reached {np.max(i):.3g} A)"
+        )
     kd = int(np.argmax(moved))
     if kd < 5:
-        raise NoAnswerError(f"experiment '{rec.id}' ({rec.kind}): the shaft moves from the first samples; "
-                            "it was not at rest")
+        raise NoAnswerError(
+            f"experiment '{rec.id}' ({rec.kind}): the shaft moves from the first samples; it was not at rest"
+        )
     sgn = math.copysign(1.0, th[kd] - th0)
     far = np.abs(th - th0) >= 20 * quantum
     k_end = int(np.argmax(far)) if far.any() else len(t) - 1
@@ -328,14 +345,13 @@ def fit_breakaway(rec: Recording, quantum: float, current: np.ndarray | None = N
     tb0 = float(t[kd])
     span = max(t[k_end] - tb0, dt)
     c0 = max(float(yw[-1]) / span**3, 1e-12)
-    res = fit(resid, [tb0 - 0.3 * span, c0], ("t_break", "c"),
-              ([t[k_start], 0.0], [t[kd], np.inf]), method="trf")
+    res = fit(resid, [tb0 - 0.3 * span, c0], ("t_break", "c"), ([t[k_start], 0.0], [t[kd], np.inf]), method="trf")
     tb = float(res.x[0])
     # current at the onset: a robust line through the ramp just before it
     pre = (t <= tb) & (t >= tb - 0.3)
     if pre.sum() < 5:
         pre = np.zeros_like(t, bool)
-        pre[max(0, kd - 10):kd + 1] = True
+        pre[max(0, kd - 10) : kd + 1] = True
     line = robust_linear(np.column_stack([t[pre] - tb, np.ones(pre.sum())]), i[pre])
     ib = float(line.x[1])
     slope = float(line.x[0])
@@ -383,8 +399,10 @@ def _cut_steps(rset: RecordingSet, quantum: float, warnings: list) -> tuple[list
         s = cut_step(r, quantum)
         if s is None:
             excluded.append(r.id)
-            warnings.append(f"experiment '{r.id}' (motor-step): the shaft did not move at "
-                            f"{np.max(np.abs(r['voltage'])):.3g} V (below break-away); step excluded")
+            warnings.append(
+                f"experiment '{r.id}' (motor-step): the shaft did not move at "
+                f"{np.max(np.abs(r['voltage'])):.3g} V (below break-away); step excluded"
+            )
         else:
             steps.append(s)
     return steps, excluded
@@ -419,26 +437,33 @@ def _time_constant(rset, steps, K: float, kg: float, R: float, model_limit: bool
         raise NoAnswerError(
             f"experiment '{step_fits.steps[i].id}' (motor-step): no step determines tau; the best, "
             f"tau = {step_fits.tau[i]:.3g} s over a {step_fits.steps[i].t_end:.3g} s level, has a relative standard "
-            f"error of {rel[i] * 100:.3g} % (at most {TAU_REL_MAX * 100:.0f} % needed: longer levels)")
+            f"error of {rel[i] * 100:.3g} % (at most {TAU_REL_MAX * 100:.0f} % needed: longer levels)"
+        )
     for i in np.flatnonzero(~good):
         s = step_fits.steps[i]
-        warnings.append(f"experiment '{s.id}' (motor-step): tau = {step_fits.tau[i]:.3g} s is not determined by a "
-                        f"{s.t_end:.3g} s level (relative standard error {rel[i] * 100:.3g} %); not used for tau")
+        warnings.append(
+            f"experiment '{s.id}' (motor-step): tau = {step_fits.tau[i]:.3g} s is not determined by a "
+            f"{s.t_end:.3g} s level (relative standard error {rel[i] * 100:.3g} %); not used for tau"
+        )
     tau, tau_spread, std["tau"] = _mean_spread(step_fits.tau[good])
     # the mean's std from the steps' spread, or from their own stds where those say more: two or three steps
     # can agree by chance far better than their noise allows (two steps of 1.6 % and 0.8 %: 0.036 % apart)
     own = float(np.sqrt(np.sum(step_fits.tau_std[good] ** 2)) / good.sum())
-    if not own <= std["tau"]:                # (one step: no spread, the std of the mean is nan)
+    if not own <= std["tau"]:  # (one step: no spread, the std of the mean is nan)
         std["tau"] = own
     if step_fits.detected:
         n_aff = int(step_fits.limited.sum())
-        warnings.append(f"drive current limit detected at {step_fits.ilim:.3g} A (+- {step_fits.ilim_std:.2g}): "
-                        f"{n_aff} of {len(step_fits.steps)} steps start with a ramp (V/R above the limit); "
-                        f"modelled in their fits (F = {step_fits.F:.3g})")
+        warnings.append(
+            f"drive current limit detected at {step_fits.ilim:.3g} A (+- {step_fits.ilim_std:.2g}): "
+            f"{n_aff} of {len(step_fits.steps)} steps start with a ramp (V/R above the limit); "
+            f"modelled in their fits (F = {step_fits.F:.3g})"
+        )
     if step_fits.lag_detected:
-        warnings.append(f"electrical lag detected: L/R = {step_fits.taue * 1e3:.3g} ms (+- "
-                        f"{step_fits.taue_std * 1e3:.2g}), L = {step_fits.taue * R:.3g} H: the steps start smoothly, "
-                        f"not at once; modelled in their fits (F = {step_fits.F_lag:.3g})")
+        warnings.append(
+            f"electrical lag detected: L/R = {step_fits.taue * 1e3:.3g} ms (+- "
+            f"{step_fits.taue_std * 1e3:.2g}), L = {step_fits.taue * R:.3g} H: the steps start smoothly, "
+            f"not at once; modelled in their fits (F = {step_fits.F_lag:.3g})"
+        )
     return step_fits, good, tau, tau_spread
 
 
@@ -463,14 +488,17 @@ def _coulomb(breaks, kt: float, Tcf_arm, Tcf_arm_std, V0: float, R: float, std: 
 def _viscous(kt: float, K: float, kg: float, R: float, std: dict, warnings: list) -> tuple[float, float | None]:
     """(b, an upper bound where b is not positive beyond its standard error): b = kt (1/K - kg)/R."""
     b = kt * (1.0 / K - kg) / R
-    std["b"] = math.sqrt(((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2
-                         + (kt / R * std["kg"]) ** 2)
+    std["b"] = math.sqrt(
+        ((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2 + (kt / R * std["kg"]) ** 2
+    )
     if b > std["b"]:
         return b, None
     b_upper = max(b, 0.0) + 2.0 * std["b"]
-    warnings.append(f"b = kt (1/K - kg)/R = {b:.3g} +- {std['b']:.2g} N m s/rad is not positive beyond its "
-                    f"standard error: the motor's viscous friction is below {b_upper:.3g} N m s/rad (b + 2 std), "
-                    "too small to separate from the back-EMF; the model uses b = 0")
+    warnings.append(
+        f"b = kt (1/K - kg)/R = {b:.3g} +- {std['b']:.2g} N m s/rad is not positive beyond its "
+        f"standard error: the motor's viscous friction is below {b_upper:.3g} N m s/rad (b + 2 std), "
+        "too small to separate from the back-EMF; the model uses b = 0"
+    )
     return 0.0, b_upper
 
 
@@ -478,13 +506,18 @@ def _dead_time(step_fits: StepFit, good: np.ndarray, warnings: list) -> tuple[fl
     """(delay, its standard error, whether it is carried as an extension)."""
     d_good = step_fits.delay[good]
     delay = float(np.median(d_good))
-    delay_se = (float(np.std(d_good, ddof=1)) / math.sqrt(len(d_good)) if len(d_good) > 2
-                else float(np.median(step_fits.delay_std[good])))
+    delay_se = (
+        float(np.std(d_good, ddof=1)) / math.sqrt(len(d_good))
+        if len(d_good) > 2
+        else float(np.median(step_fits.delay_std[good]))
+    )
     dt_steps = min(s.dt for s in step_fits.steps)
     delay_on = bool(delay > max(DELAY_MIN, 2 * dt_steps, 3 * delay_se))
     if delay_on:
-        warnings.append(f"drive dead time detected: {delay * 1e3:.3g} ms (+- {delay_se * 1e3:.2g}) between the logged "
-                        "step and the motion; carried in the model's extensions")
+        warnings.append(
+            f"drive dead time detected: {delay * 1e3:.3g} ms (+- {delay_se * 1e3:.2g}) between the logged "
+            "step and the motion; carried in the model's extensions"
+        )
     return delay, delay_se, delay_on
 
 
@@ -495,8 +528,9 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
         raise NoAnswerError(f"{rset.manifest}: no bare-motor experiments (kinds {', '.join(MOTOR_KINDS)})")
     R = rset.rig.motor_resistance_ohm
     if R is None:
-        raise InputError(f"{rset.manifest}: key 'rig.motor_resistance_ohm': fit-motor needs the measured "
-                         "terminal resistance")
+        raise InputError(
+            f"{rset.manifest}: key 'rig.motor_resistance_ohm': fit-motor needs the measured terminal resistance"
+        )
     quantum = rset.rig.position_quantum or 1e-4
     warnings: list[str] = []
     notes: list[str] = []
@@ -505,8 +539,10 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     def every(kind):
         recs = rset.of_kind(kind)
         if len(recs) > 1:
-            notes.append(f"{len(recs)} {kind} experiments ({', '.join(r.id for r in recs)}): one line through the "
-                         "points of all of them")
+            notes.append(
+                f"{len(recs)} {kind} experiments ({', '.join(r.id for r in recs)}): one line through the "
+                "points of all of them"
+            )
         return recs
 
     sv_recs, gen_recs, arm_recs = every("speed-vs-voltage"), every("generator"), every("torque-arm")
@@ -533,16 +569,33 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
         if not c.passed:
             warnings.append(f"check {c.name} failed: {c.message}")
     delay, delay_se, delay_on = _dead_time(step_fits, good, warnings)
-    return MotorFit(motor=motor, std=std, tau_spread=tau_spread, tau_trials=int(good.sum()),
-                    current_limit=step_fits.ilim if step_fits.detected else None,
-                    current_limit_std=step_fits.ilim_std if step_fits.detected else None,
-                    delay=delay, delay_std=delay_se, delay_modelled=delay_on,
-                    inductance=step_fits.taue * R if step_fits.lag_detected else None,
-                    inductance_std=step_fits.taue_std * R if step_fits.lag_detected else None, b_upper=b_upper,
-                    tau_steps=tuple(s.id for s, g in zip(step_fits.steps, good) if g),
-                    speed=speed, generator=gen, arm=arm, breakaways=breaks,
-                    steps=step_fits, excluded_steps=tuple(excluded), V0=V0, Tcf_arm=Tcf_arm, Tcf_arm_std=Tcf_arm_std,
-                    checks=tuple(checks), warnings=tuple(warnings), notes=tuple(notes))
+    return MotorFit(
+        motor=motor,
+        std=std,
+        tau_spread=tau_spread,
+        tau_trials=int(good.sum()),
+        current_limit=step_fits.ilim if step_fits.detected else None,
+        current_limit_std=step_fits.ilim_std if step_fits.detected else None,
+        delay=delay,
+        delay_std=delay_se,
+        delay_modelled=delay_on,
+        inductance=step_fits.taue * R if step_fits.lag_detected else None,
+        inductance_std=step_fits.taue_std * R if step_fits.lag_detected else None,
+        b_upper=b_upper,
+        tau_steps=tuple(s.id for s, g in zip(step_fits.steps, good) if g),
+        speed=speed,
+        generator=gen,
+        arm=arm,
+        breakaways=breaks,
+        steps=step_fits,
+        excluded_steps=tuple(excluded),
+        V0=V0,
+        Tcf_arm=Tcf_arm,
+        Tcf_arm_std=Tcf_arm_std,
+        checks=tuple(checks),
+        warnings=tuple(warnings),
+        notes=tuple(notes),
+    )
 
 
 def _agree(a: float, b: float, sa: float, sb: float, rel: float) -> tuple[bool, float, float]:
@@ -552,37 +605,70 @@ def _agree(a: float, b: float, sa: float, sb: float, rel: float) -> tuple[bool, 
     return diff <= max(rel * ref, 3.0 * sig), diff / ref * 100 if ref else 0.0, sig
 
 
-def _checks(m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std, breaks, step_fits: StepFit) -> list[ConsistencyCheck]:
+def _checks(
+    m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std, breaks, step_fits: StepFit
+) -> list[ConsistencyCheck]:
     out = []
     ok, pct, _ = _agree(m.kt, m.kg, std["kt"], std["kg"], 0.05)
-    out.append(ConsistencyCheck("kt_equals_kg", ok, f"kt = {m.kt:.4g} N m/A and kg = {m.kg:.4g} V s/rad differ by {pct:.1f} % "
-                     "(equal in SI units for a PM motor; limit 5 % or 3 sigma)", {"kt": m.kt, "kg": m.kg, "diff_pct": pct}))
+    out.append(
+        ConsistencyCheck(
+            "kt_equals_kg",
+            ok,
+            f"kt = {m.kt:.4g} N m/A and kg = {m.kg:.4g} V s/rad differ by {pct:.1f} % "
+            "(equal in SI units for a PM motor; limit 5 % or 3 sigma)",
+            {"kt": m.kt, "kg": m.kg, "diff_pct": pct},
+        )
+    )
     if Tcf_arm is not None and breaks:
         ok, pct, _ = _agree(Tcf_arm, m.Tcf, Tcf_arm_std, std["Tcf"], 0.25)
-        out.append(ConsistencyCheck("arm_intercept_equals_breakaway", ok,
-                         f"torque-arm intercept {Tcf_arm:.4g} N m vs break-away friction {m.Tcf:.4g} N m: "
-                         f"{pct:.1f} % apart (limit 25 % or 3 sigma)",
-                         {"arm_intercept_N_m": Tcf_arm, "breakaway_N_m": m.Tcf, "diff_pct": pct}))
+        out.append(
+            ConsistencyCheck(
+                "arm_intercept_equals_breakaway",
+                ok,
+                f"torque-arm intercept {Tcf_arm:.4g} N m vs break-away friction {m.Tcf:.4g} N m: "
+                f"{pct:.1f} % apart (limit 25 % or 3 sigma)",
+                {"arm_intercept_N_m": Tcf_arm, "breakaway_N_m": m.Tcf, "diff_pct": pct},
+            )
+        )
     if V0 is not None and breaks:
         Tc_line = m.kt * V0 / m.R
         ok, pct, _ = _agree(Tc_line, m.Tcf, 0.0, std["Tcf"], 0.25)
-        out.append(ConsistencyCheck("speed_line_intercept_equals_breakaway", ok,
-                         f"speed line starts at {V0:.3g} V, i.e. friction kt V0/R = {Tc_line:.4g} N m, vs break-away "
-                         f"{m.Tcf:.4g} N m: {pct:.1f} % apart (limit 25 %)",
-                         {"V0_V": V0, "friction_N_m": Tc_line, "diff_pct": pct}))
+        out.append(
+            ConsistencyCheck(
+                "speed_line_intercept_equals_breakaway",
+                ok,
+                f"speed line starts at {V0:.3g} V, i.e. friction kt V0/R = {Tc_line:.4g} N m, vs break-away "
+                f"{m.Tcf:.4g} N m: {pct:.1f} % apart (limit 25 %)",
+                {"V0_V": V0, "friction_N_m": Tc_line, "diff_pct": pct},
+            )
+        )
     if step_fits is not None:
         Vs = np.array([abs(s.V) for s in step_fits.steps])
         pred = speed_line(Vs, K, V0)
         dev = (step_fits.wss - pred) / np.maximum(pred, 1e-12) * 100
-        allowed = np.maximum(3.0, 300.0 * step_fits.wss_std / np.maximum(pred, 1e-12))   # 3 %, or 3 sigma of a short step
+        allowed = np.maximum(
+            3.0, 300.0 * step_fits.wss_std / np.maximum(pred, 1e-12)
+        )  # 3 %, or 3 sigma of a short step
         worst = int(np.argmax(np.abs(dev) / allowed))
         ok = bool(np.all(np.abs(dev) <= allowed))
-        out.append(ConsistencyCheck("step_speeds_follow_K", ok,
-                         f"steady speeds of the steps vs the speed line: worst {dev[worst]:+.1f} % at "
-                         f"{Vs[worst]:.3g} V ('{step_fits.steps[worst].id}'; limit 3 %)",
-                         {"worst_pct": float(dev[worst]), "worst_step": step_fits.steps[worst].id}))
+        out.append(
+            ConsistencyCheck(
+                "step_speeds_follow_K",
+                ok,
+                f"steady speeds of the steps vs the speed line: worst {dev[worst]:+.1f} % at "
+                f"{Vs[worst]:.3g} V ('{step_fits.steps[worst].id}'; limit 3 %)",
+                {"worst_pct": float(dev[worst]), "worst_step": step_fits.steps[worst].id},
+            )
+        )
     ok = 1.0 / K - m.kg > 0
     b_raw = m.kt * (1.0 / K - m.kg) / m.R
-    out.append(ConsistencyCheck("viscous_friction_positive", ok, f"1/K - kg = {1 / K - m.kg:.4g} V s/rad gives b = {b_raw:.4g} "
-                     "N m s/rad (must be > 0: otherwise K and kg disagree)", {"b": b_raw}))
+    out.append(
+        ConsistencyCheck(
+            "viscous_friction_positive",
+            ok,
+            f"1/K - kg = {1 / K - m.kg:.4g} V s/rad gives b = {b_raw:.4g} "
+            "N m s/rad (must be > 0: otherwise K and kg disagree)",
+            {"b": b_raw},
+        )
+    )
     return out

@@ -48,8 +48,9 @@ def _eig2(a: float, b: float, c: float, d: float) -> tuple[complex, complex]:
     return complex(half + root), complex(half - root)
 
 
-def step_position(t: np.ndarray, V: float, tau: float, wss: float, td: float, K: float, kg: float,
-                  R: float, ilim: float = np.inf) -> tuple[np.ndarray, np.ndarray]:
+def step_position(
+    t: np.ndarray, V: float, tau: float, wss: float, td: float, K: float, kg: float, R: float, ilim: float = np.inf
+) -> tuple[np.ndarray, np.ndarray]:
     """Position and speed after a step of ``V`` (either sign) applied at t = td, from rest at 0."""
     s = 1.0 if V >= 0 else -1.0
     V = abs(V)
@@ -64,7 +65,7 @@ def step_position(t: np.ndarray, V: float, tau: float, wss: float, td: float, K:
         A1 = (wss - K * (V - R * ilim)) / tau
         B1 = (1.0 - K * kg) / tau
         if A1 <= 0:
-            return theta, w                      # the limited torque cannot beat friction
+            return theta, w  # the limited torque cannot beat friction
         x = B1 * w_sw / A1
         t1 = np.inf if x >= 1 else (w_sw / A1 if abs(x) < 1e-9 else -np.log1p(-x) / B1)
         ph1 = h < t1
@@ -86,8 +87,9 @@ def step_position(t: np.ndarray, V: float, tau: float, wss: float, td: float, K:
     return s * theta, s * w
 
 
-def step_position_lag(t: np.ndarray, V: float, tau: float, wss: float, td: float, K: float, kg: float,
-                      taue: float) -> tuple[np.ndarray, np.ndarray]:
+def step_position_lag(
+    t: np.ndarray, V: float, tau: float, wss: float, td: float, K: float, kg: float, taue: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Position and speed after a step of ``V`` at t = td, from rest at 0, with an electrical lag.
 
     With the current as a state (time constant ``taue`` = L/R) and j = R i in volts, the base
@@ -111,10 +113,10 @@ def step_position_lag(t: np.ndarray, V: float, tau: float, wss: float, td: float
     # A = [[a, b], [c, d]]: eigenvalues in closed form, eigenvectors (b, lam - a) (b = K / tau > 0)
     a, b, c, d = -(1.0 - K * kg) / tau, K / tau, -kg / taue, -1.0 / taue
     lam1, lam2 = _eig2(a, b, c, d)
-    if abs(lam1 - lam2) < 1e-9 * max(abs(lam1), 1.0):       # repeated root: nudge (error ~1e-9)
+    if abs(lam1 - lam2) < 1e-9 * max(abs(lam1), 1.0):  # repeated root: nudge (error ~1e-9)
         a *= 1 + 1e-6
         lam1, lam2 = _eig2(a, b, c, d)
-    y0, y1 = -wss, (V - wss / K) - (V - kg * wss)                 # deviation from equilibrium
+    y0, y1 = -wss, (V - wss / K) - (V - kg * wss)  # deviation from equilibrium
     # (b, b; lam1 - a, lam2 - a) (c1, c2)' = (y0, y1)'
     det = b * (lam2 - lam1)
     c1 = (y0 * (lam2 - a) - b * y1) / det
@@ -127,7 +129,7 @@ def step_position_lag(t: np.ndarray, V: float, tau: float, wss: float, td: float
     return s * theta, s * w
 
 
-SKIP_SHARE = 0.99     # a shared effect is not fitted where every step with its own value keeps this share of the SSE
+SKIP_SHARE = 0.99  # a shared effect is not fitted where every step with its own value keeps this share of the SSE
 
 
 def _own_sse(steps, fn, x_start, lb, ub, lo, hi, own) -> float:
@@ -136,13 +138,17 @@ def _own_sse(steps, fn, x_start, lb, ub, lo, hi, own) -> float:
     total = 0.0
     for i, si in enumerate(steps):
         sli = slice(3 * i, 3 * i + 3)
-        one = fit(lambda x, si=si: fn(si, x[:3], x[3]) - si.theta, list(x_start[sli]) + [min(max(own(si), lo), hi)],
-                  bounds=(lb[sli] + [lo], ub[sli] + [hi]), method="trf")
+        one = fit(
+            lambda x, si=si: fn(si, x[:3], x[3]) - si.theta,
+            list(x_start[sli]) + [min(max(own(si), lo), hi)],
+            bounds=(lb[sli] + [lo], ub[sli] + [hi]),
+            method="trf",
+        )
         total += one.sse
     return total
 
 
-PROFILED = 2          # shared values whose profile (every step refitted under it) is computed
+PROFILED = 2  # shared values whose profile (every step refitted under it) is computed
 
 
 def _profile_start(steps, fn, x_start, lb, ub, top, best, shared):
@@ -157,14 +163,14 @@ def _profile_start(steps, fn, x_start, lb, ub, top, best, shared):
         if all(abs(v - c) > 1e-3 * max(abs(c), 1e-12) for c in cands):
             cands.append(v)
     x_top = np.array(x_start, float)
-    x_top[3 * top:3 * top + 3] = best.x[:3]
+    x_top[3 * top : 3 * top + 3] = best.x[:3]
 
     def sse_at(v):
-        return sum(float(np.sum((fn(si, x_top[3 * i:3 * i + 3], v) - si.theta) ** 2)) for i, si in enumerate(steps))
+        return sum(float(np.sum((fn(si, x_top[3 * i : 3 * i + 3], v) - si.theta) ** 2)) for i, si in enumerate(steps))
 
-    first = float(best.x[3])               # the top step's own answer, and the others by the ranking
+    first = float(best.x[3])  # the top step's own answer, and the others by the ranking
     others = [v for v in cands if abs(v - first) > 1e-3 * max(abs(first), 1e-12)]
-    ranked = [first] + sorted(others, key=lambda v: (not np.isfinite(e := sse_at(v)), e))[:PROFILED - 1]
+    ranked = [first] + sorted(others, key=lambda v: (not np.isfinite(e := sse_at(v)), e))[: PROFILED - 1]
     out = None
     for v in ranked:
         x0, sse = x_top.copy(), 0.0
@@ -174,7 +180,7 @@ def _profile_start(steps, fn, x_start, lb, ub, top, best, shared):
             x0[sli] = one.x
             sse += one.sse
             if out is not None and sse >= out[2]:
-                break                       # (already worse than the best candidate)
+                break  # (already worse than the best candidate)
         else:
             out = (x0, v, sse) if out is None or sse < out[2] else out
     return out[0], out[1]
@@ -185,11 +191,11 @@ class StepData:
     """One voltage step cut out of a motor-step experiment."""
 
     id: str
-    t: np.ndarray          # time since the logged step (s)
-    theta: np.ndarray      # position relative to the rest position before the step (rad)
-    V: float               # step voltage (mean of the logged level)
+    t: np.ndarray  # time since the logged step (s)
+    theta: np.ndarray  # position relative to the rest position before the step (rad)
+    V: float  # step voltage (mean of the logged level)
     dt: float
-    t_end: float           # time from the step to the end of the level
+    t_end: float  # time from the step to the end of the level
 
 
 @dataclass(frozen=True, eq=False)
@@ -204,24 +210,24 @@ class StepFit:
     wss_std: np.ndarray
     delay: np.ndarray
     delay_std: np.ndarray
-    rms: np.ndarray               # position residual rms per step (rad)
-    ilim: float                   # inf: none modelled
+    rms: np.ndarray  # position residual rms per step (rad)
+    ilim: float  # inf: none modelled
     ilim_std: float
-    limited: np.ndarray           # bool per step: the limit acts at its start
-    sse_free: float               # SSE of the first-order steps alone
-    sse_limited: float            # SSE with the fitted limit
-    detected: bool                # the current limit is detected and modelled
-    F: float                      # F statistic of the limit
-    result: FitResult             # the joint least-squares fit (before the count refits)
+    limited: np.ndarray  # bool per step: the limit acts at its start
+    sse_free: float  # SSE of the first-order steps alone
+    sse_limited: float  # SSE with the fitted limit
+    detected: bool  # the current limit is detected and modelled
+    F: float  # F statistic of the limit
+    result: FitResult  # the joint least-squares fit (before the count refits)
     K: float
     kg: float
     R: float
-    taue: float = 0.0             # electrical time constant L/R; 0: none modelled
+    taue: float = 0.0  # electrical time constant L/R; 0: none modelled
     taue_std: float = float("nan")
     lag_detected: bool = False
     F_lag: float = 0.0
     sse_lag: float = float("nan")
-    offset: np.ndarray | None = None   # per step: c of the count refit (rad; None or 0: none)
+    offset: np.ndarray | None = None  # per step: c of the count refit (rad; None or 0: none)
 
     def curve(self, t: np.ndarray, V: float, tau: float, wss: float, delay: float) -> tuple[np.ndarray, np.ndarray]:
         """Position and speed of a step of ``V`` from rest under the drive effect fitted (the lag or the limit)."""
@@ -250,8 +256,9 @@ def cut_step(rec: Recording, quantum: float) -> StepData | None:
         raise NoAnswerError(f"experiment '{rec.id}' (motor-step): the voltage never steps away from 0")
     k = int(np.argmax(hi))
     if k < 2:
-        raise NoAnswerError(f"experiment '{rec.id}' (motor-step): the step is at the first samples; "
-                            "no rest level before it")
+        raise NoAnswerError(
+            f"experiment '{rec.id}' (motor-step): the step is at the first samples; no rest level before it"
+        )
     lvl = float(np.median(V[hi]))
     same = np.abs(V[k:] - lvl) <= max(0.25 * abs(lvl), 5 * float(np.std(V[:k])) + 1e-9)
     end = k + (int(np.argmin(same)) if not same.all() else len(same))
@@ -259,8 +266,8 @@ def cut_step(rec: Recording, quantum: float) -> StepData | None:
     # middle of that interval and the fitted delay is unbiased to within +-dt/2
     ts = 0.5 * (t[k - 1] + t[k])
     rest = float(np.median(th[:k]))
-    tt = t[k - 1:end] - ts
-    rel = th[k - 1:end] - rest
+    tt = t[k - 1 : end] - ts
+    rel = th[k - 1 : end] - rest
     if np.max(np.abs(rel)) < 3 * quantum:
         return None
     return StepData(rec.id, tt, rel, float(np.mean(V[k:end])), float(np.median(np.diff(t))), float(tt[-1]))
@@ -271,7 +278,7 @@ def _initial(step: StepData) -> tuple[float, float]:
     n = len(step.t)
     tail = slice(2 * n // 3, n)
     t, th = step.t[tail], step.theta[tail]
-    if len(t) < 2 or np.ptp(t) <= 0:          # a tail of one instant: no slope to read (no RankWarning)
+    if len(t) < 2 or np.ptp(t) <= 0:  # a tail of one instant: no slope to read (no RankWarning)
         return 0.0, max(2 * step.dt, 0.05)
     (a, c), *_ = np.linalg.lstsq(np.column_stack([t, np.ones_like(t)]), th, rcond=None)
     wss = float(a)
@@ -280,8 +287,8 @@ def _initial(step: StepData) -> tuple[float, float]:
     return abs(wss), float(lag)
 
 
-F_MIN = 30.0          # a shared drive effect needs an F statistic this large ...
-SSE_GAIN = 0.95       # ... and at most this share of the first-order steps' squared error
+F_MIN = 30.0  # a shared drive effect needs an F statistic this large ...
+SSE_GAIN = 0.95  # ... and at most this share of the first-order steps' squared error
 
 
 def on_counts(st: StepData, q: float | None) -> bool:
@@ -306,12 +313,23 @@ def count_refit(st: StepData, fn, x: np.ndarray, lb, ub, q: float) -> FitResult:
     low at 2-3 V over 1.5-2 tau) and scatters with phi; the refit removes the bias
     (tests/test_fit_motor.py)."""
     after = (st.t >= 0).astype(float)
-    return fit(lambda z: fn(st, z[:3]) - st.theta - z[3] * after, np.concatenate([x, [0.0]]),
-               bounds=(list(lb) + [-q], list(ub) + [q]), method="trf")
+    return fit(
+        lambda z: fn(st, z[:3]) - st.theta - z[3] * after,
+        np.concatenate([x, [0.0]]),
+        bounds=(list(lb) + [-q], list(ub) + [q]),
+        method="trf",
+    )
 
 
-def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit: bool = True,
-              model_lag: bool = True, quantum: float | None = None) -> StepFit:
+def fit_steps(
+    steps: list[StepData],
+    K: float,
+    kg: float,
+    R: float,
+    model_limit: bool = True,
+    model_lag: bool = True,
+    quantum: float | None = None,
+) -> StepFit:
     """Fit every step (tau, w_ss, delay each); then, sharing one parameter over all steps, a drive
     current limit and an electrical lag (L/R). The drive effect that the data show (F statistic
     above F_MIN and a clear drop in squared error) and that fits best is kept. With the encoder's count
@@ -332,7 +350,7 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
     def resid(x, fn, shared):
         out = np.empty(N)
         for i, s in enumerate(steps):
-            out[offs[i]:offs[i + 1]] = fn(s, x[3 * i:3 * i + 3], shared) - s.theta
+            out[offs[i] : offs[i + 1]] = fn(s, x[3 * i : 3 * i + 3], shared) - s.theta
         return out
 
     x0, lb, ub, names = [], [], [], []
@@ -345,24 +363,32 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
         names += [f"tau[{s.id}]", f"wss[{s.id}]", f"delay[{s.id}]"]
     sparsity = lil_matrix((N, 3 * n + 1), dtype=int)
     for i in range(n):
-        sparsity[offs[i]:offs[i + 1], 3 * i:3 * i + 3] = 1
-        sparsity[offs[i]:offs[i + 1], 3 * n] = 1
+        sparsity[offs[i] : offs[i + 1], 3 * i : 3 * i + 3] = 1
+        sparsity[offs[i] : offs[i + 1], 3 * n] = 1
     # without a shared effect the steps are independent: one small fit each, then the joint covariance
     x_free = np.array(x0)
     for i, st in enumerate(steps):
         sl = slice(3 * i, 3 * i + 3)
-        one = fit(lambda x, st=st: first(st, x, np.inf) - st.theta, x_free[sl], bounds=(lb[sl], ub[sl]),
-                  method="trf")
+        one = fit(lambda x, st=st: first(st, x, np.inf) - st.theta, x_free[sl], bounds=(lb[sl], ub[sl]), method="trf")
         x_free[sl] = one.x
-    free = fit(lambda x: resid(x, first, np.inf), x_free, names, (lb, ub), jac_sparsity=sparsity[:, :3 * n],
-               method="trf", max_nfev=5)
+    free = fit(
+        lambda x: resid(x, first, np.inf),
+        x_free,
+        names,
+        (lb, ub),
+        jac_sparsity=sparsity[:, : 3 * n],
+        method="trf",
+        max_nfev=5,
+    )
 
     # a drive effect distorts some steps' first-order tau (a long current-limited start looks like a slow
     # motor): the shared fits start every step from the median tau where its own is far from it
     x_start = x_free.copy()
-    taus = x_start[0:3 * n:3]
+    taus = x_start[0 : 3 * n : 3]
     med = float(np.median(taus))
-    x_start[0:3 * n:3] = np.clip(np.where(np.abs(taus / med - 1.0) > 0.5, med, taus), lb[0:3 * n:3], ub[0:3 * n:3])
+    x_start[0 : 3 * n : 3] = np.clip(
+        np.where(np.abs(taus / med - 1.0) > 0.5, med, taus), lb[0 : 3 * n : 3], ub[0 : 3 * n : 3]
+    )
 
     def shared_fit(fn, name, fracs, scale, lo, hi, x_start=x_start, ub=ub, own=None, bar=np.inf):
         """Joint fit with one shared parameter, started where the profile of the whole set's squared error is
@@ -374,13 +400,27 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
         st, sl = steps[top], slice(3 * top, 3 * top + 3)
         if own is not None and _own_sse(steps, fn, x_start, lb, ub, lo, hi, own) > min(SKIP_SHARE * free.sse, bar):
             return None, 0.0
-        starts = [fit(lambda x: fn(st, x[:3], x[3]) - st.theta, list(x_start[sl]) + [f * scale],
-                      bounds=(lb[sl] + [lo], ub[sl] + [hi]), method="trf") for f in fracs]
+        starts = [
+            fit(
+                lambda x: fn(st, x[:3], x[3]) - st.theta,
+                list(x_start[sl]) + [f * scale],
+                bounds=(lb[sl] + [lo], ub[sl] + [hi]),
+                method="trf",
+            )
+            for f in fracs
+        ]
         best = min(starts, key=lambda r: r.sse)
-        x0, shared0 = _profile_start(steps, fn, x_start, lb, ub, top, best,
-                                     [float(r.x[3]) for r in starts] + [f * scale for f in fracs])
-        res = fit(lambda x: resid(x[:-1], fn, x[-1]), list(x0) + [shared0], names + [name],
-                  (lb + [lo], list(ub) + [hi]), jac_sparsity=sparsity, method="trf")
+        x0, shared0 = _profile_start(
+            steps, fn, x_start, lb, ub, top, best, [float(r.x[3]) for r in starts] + [f * scale for f in fracs]
+        )
+        res = fit(
+            lambda x: resid(x[:-1], fn, x[-1]),
+            list(x0) + [shared0],
+            names + [name],
+            (lb + [lo], list(ub) + [hi]),
+            jac_sparsity=sparsity,
+            method="trf",
+        )
         F = (free.sse - res.sse) / max(res.sse / max(N - len(res.x), 1), 1e-300)
         return res, float(F)
 
@@ -389,16 +429,15 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
     if model_limit:
         # (no lower bound first: a step's own limit is flat above its V/R, and those fits cost more than the joint)
         lim, F = shared_fit(first, "current_limit", (0.2, 0.4, 0.6, 0.8), vmax / R, 1e-6, 10 * vmax / R)
-        detected = bool(lim is not None and lim.x[-1] < vmax / R * 0.98 and F > F_MIN
-                        and lim.sse < SSE_GAIN * free.sse)
+        detected = bool(lim is not None and lim.x[-1] < vmax / R * 0.98 and F > F_MIN and lim.sse < SSE_GAIN * free.sse)
     taue, taue_std, F_lag, lag_ok, lag = 0.0, np.nan, 0.0, False, None
     if model_lag:
         dt = min(s.dt for s in steps)
         # an electrical lag looks like a delay to the first-order fit: start near the delays it found
-        d_free = max(float(np.median(free.x[2:3 * n:3])), 2 * dt)
+        d_free = max(float(np.median(free.x[2 : 3 * n : 3])), 2 * dt)
         t_end = min(s.t_end for s in steps)
         x_nodelay = x_start.copy()
-        x_nodelay[2:3 * n:3] = 0.0          # the lag takes over what the first-order fits saw as a delay
+        x_nodelay[2 : 3 * n : 3] = 0.0  # the lag takes over what the first-order fits saw as a delay
         # friction makes w_ss < K |V| (the lagged current must reach K V - w_ss before the shaft moves);
         # a short level's first-order fit may overshoot it
         ub_lag = list(ub)
@@ -406,11 +445,21 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
             top_w = (1.0 - 1e-6) * K * abs(st.V)
             ub_lag[3 * i + 1] = min(ub[3 * i + 1], top_w)
             x_nodelay[3 * i + 1] = min(x_nodelay[3 * i + 1], 0.97 * top_w)
-        lag, F_lag = shared_fit(lagged, "taue", (0.3, 0.7, 1.2), d_free, 0.1 * dt, 0.5 * t_end, x_nodelay, ub_lag,
-                                own=lambda st: d_free, bar=lim.sse if detected else np.inf)
+        lag, F_lag = shared_fit(
+            lagged,
+            "taue",
+            (0.3, 0.7, 1.2),
+            d_free,
+            0.1 * dt,
+            0.5 * t_end,
+            x_nodelay,
+            ub_lag,
+            own=lambda st: d_free,
+            bar=lim.sse if detected else np.inf,
+        )
         lag_ok = bool(lag is not None and lag.x[-1] > 0.5 * dt and F_lag > F_MIN and lag.sse < SSE_GAIN * free.sse)
     best = free
-    if detected and lag_ok:             # both explain something: keep the one that fits better
+    if detected and lag_ok:  # both explain something: keep the one that fits better
         if lag.sse < lim.sse:
             detected = False
         else:
@@ -429,10 +478,38 @@ def fit_steps(steps: list[StepData], K: float, kg: float, R: float, model_limit:
                 one = count_refit(st, model, x[sl], lb[sl], (ub_lag if lag_ok else ub)[sl], quantum)
                 if one.success and np.all(np.isfinite(one.std)):
                     x[sl], sd[sl], offset[i] = one.x[:3], one.std[:3], one.x[3]
-    tau, wss, td = x[0:3 * n:3], x[1:3 * n:3], x[2:3 * n:3]
-    rms = np.array([np.sqrt(np.mean((model(st, x[3 * i:3 * i + 3]) - st.theta - offset[i] * (st.t >= 0)) ** 2))
-                    for i, st in enumerate(steps)])
+    tau, wss, td = x[0 : 3 * n : 3], x[1 : 3 * n : 3], x[2 : 3 * n : 3]
+    rms = np.array(
+        [
+            np.sqrt(np.mean((model(st, x[3 * i : 3 * i + 3]) - st.theta - offset[i] * (st.t >= 0)) ** 2))
+            for i, st in enumerate(steps)
+        ]
+    )
     limited = np.array([np.isfinite(ilim) and abs(s.V) / R > ilim for s in steps])
-    return StepFit(tuple(steps), tau, sd[0:3 * n:3], wss, sd[1:3 * n:3], td, sd[2:3 * n:3], rms, ilim, ilim_std,
-                   limited, free.sse, lim.sse if detected else free.sse, detected, float(F), best, K, kg, R,
-                   taue, taue_std, lag_ok, float(F_lag), lag.sse if lag is not None else float("nan"), offset)
+    return StepFit(
+        tuple(steps),
+        tau,
+        sd[0 : 3 * n : 3],
+        wss,
+        sd[1 : 3 * n : 3],
+        td,
+        sd[2 : 3 * n : 3],
+        rms,
+        ilim,
+        ilim_std,
+        limited,
+        free.sse,
+        lim.sse if detected else free.sse,
+        detected,
+        float(F),
+        best,
+        K,
+        kg,
+        R,
+        taue,
+        taue_std,
+        lag_ok,
+        float(F_lag),
+        lag.sse if lag is not None else float("nan"),
+        offset,
+    )

@@ -7,11 +7,16 @@ from ..result import Result, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
-    name="next-experiment", output="next-plan.yaml",
+    name="next-experiment",
+    output="next-plan.yaml",
     help="The experiments to record next within a time budget, with the standard errors they bring.",
-    needs="loaded", kinds=kinds_of("loaded") + kinds_of("motor"), follows=("diagnose", "fit-load", "fit-motor"),
-    figures=(("", "next-experiment.png"),), columns=(("worst rel. std after", "prediction.criterion_after", ".3g"),),
-    batch=False)
+    needs="loaded",
+    kinds=kinds_of("loaded") + kinds_of("motor"),
+    follows=("diagnose", "fit-load", "fit-motor"),
+    figures=(("", "next-experiment.png"),),
+    columns=(("worst rel. std after", "prediction.criterion_after", ".3g"),),
+    batch=False,
+)
 
 
 def run(rs, model, budget_s: float = 120.0, competing=None, model_name: str = "<model>", planned=()) -> Result:
@@ -22,12 +27,15 @@ def run(rs, model, budget_s: float = 120.0, competing=None, model_name: str = "<
     if model.load is None and model.motor is not None:
         from .document import motor_plan_doc, motor_plan_lines
         from .motor import motor_plan
+
         motor_report = lazy("steerid.nextexp.figures", "motor_plan_report")
         mp = motor_plan(rs, budget_s)
-        return SPEC.result(mp, motor_plan_doc(mp, rs.name), motor_plan_lines(mp), mp.notes, head,
-                           lambda f: motor_report(mp, f))
+        return SPEC.result(
+            mp, motor_plan_doc(mp, rs.name), motor_plan_lines(mp), mp.notes, head, lambda f: motor_report(mp, f)
+        )
     from .document import plan_doc, plan_lines
     from .search import next_experiment
+
     plan_report = lazy("steerid.nextexp.figures", "plan_report")
     res = next_experiment(rs, model, budget_s, competing, tuple(planned))
     return SPEC.result(res, plan_doc(res, rs.name), plan_lines(res), res.notes, head, lambda f: plan_report(res, f))

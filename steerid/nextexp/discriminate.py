@@ -26,13 +26,20 @@ from .fisher import eiv_cov, jacobians, set_terms
 from .. import effects
 from ..models.params import Extension, LoadParams, Model
 
-SEPARABLE = 1.0           # noise floors: below this no recording of the candidate tells the pair apart
+SEPARABLE = 1.0  # noise floors: below this no recording of the candidate tells the pair apart
 FIT_NFEV = 200
-NOUN = {"open-loop-step": "open-loop step", "effort-log": "effort pulse",
-        "loaded-breakaway": "slow ramp through zero speed", "closed-loop": "closed-loop move"}
-SAME_TORQUE = {frozenset(("constant-load", "asymmetric-friction")):
-               "a constant load L and friction per direction Tc +- L are the same torque in a rigid model, moving "
-               "and at rest (while L stays below the friction), so no input separates them"}
+NOUN = {
+    "open-loop-step": "open-loop step",
+    "effort-log": "effort pulse",
+    "loaded-breakaway": "slow ramp through zero speed",
+    "closed-loop": "closed-loop move",
+}
+SAME_TORQUE = {
+    frozenset(
+        ("constant-load", "asymmetric-friction")
+    ): "a constant load L and friction per direction Tc +- L are the same torque in a rigid model, moving "
+    "and at rest (while L stays below the friction), so no input separates them"
+}
 
 
 @dataclass(frozen=True, eq=False)
@@ -69,13 +76,20 @@ class Pair:
     separation_range: tuple[float, float] = (0.0, 0.0)
 
 
-def _rival(model: Model, cause: str, rival: str, params: dict, data: tuple[ExpData, ...],
-           quantum: float | None, window: float | None = None) -> Model:
+def _rival(
+    model: Model,
+    cause: str,
+    rival: str,
+    params: dict,
+    data: tuple[ExpData, ...],
+    quantum: float | None,
+    window: float | None = None,
+) -> Model:
     """The diagnosed model with ``cause`` replaced by ``rival``, its effect and the load refitted."""
     ext = tuple(e for e in model.extensions if e.name != cause) + (Extension(rival, dict(params)),)
     eff = effects.get(rival)
     load = dict(vars(model.load))
-    if eff.replaces_tc:                         # its parameters take over the load's Coulomb friction
+    if eff.replaces_tc:  # its parameters take over the load's Coulomb friction
         load["Tc"] = 0.0
     if eff.replaces_b:
         load["b"] = 0.0
@@ -94,21 +108,30 @@ def _cause_plant(model: Model, cause: str) -> FreeParameters:
     """The diagnosed model's load terms (those its cause leaves) and its cause's parameters, free."""
     known = cause in effects.registry()
     ext = model.extension(cause) if known else None
-    names = [(LOAD, k) for k in effects.load_terms([cause] if known else [])] + \
-        ([(cause, k) for k in ext.parameters] if ext is not None else [])
+    names = [(LOAD, k) for k in effects.load_terms([cause] if known else [])] + (
+        [(cause, k) for k in ext.parameters] if ext is not None else []
+    )
     return FreeParameters(model, False, names, context(model, False))
 
 
-def _covariance(plant: FreeParameters, data: tuple[ExpData, ...], quantum: float | None, floor: float,
-                window: float | None = None) -> np.ndarray:
+def _covariance(
+    plant: FreeParameters, data: tuple[ExpData, ...], quantum: float | None, floor: float, window: float | None = None
+) -> np.ndarray:
     """The covariance of the diagnosed model's free parameters on the set, as fit-load counts it: white noise at
     ``floor`` plus the restored levels and the rounded starts as errors in variables (:func:`~.fisher.eiv_cov`)."""
     st = set_terms(plant, plant.x_of(plant.base), data, quantum, window)
     return eiv_cov(st.jtj, st.pulls, floor * floor)
 
 
-def _spread(plant: FreeParameters, cov: np.ndarray, c: ExpData, diff: np.ndarray, quantum: float | None,
-            floor: float, window: float | None = None) -> float:
+def _spread(
+    plant: FreeParameters,
+    cov: np.ndarray,
+    c: ExpData,
+    diff: np.ndarray,
+    quantum: float | None,
+    floor: float,
+    window: float | None = None,
+) -> float:
     """The standard deviation of the measured separation's square (noise floors^2) on the candidate ``c``.
 
     A recording y = m* + noise, m* the truth; the diagnosed model c = m* + J d (d its parameters' error, covariance
@@ -121,8 +144,9 @@ def _spread(plant: FreeParameters, cov: np.ndarray, c: ExpData, diff: np.ndarray
     return 2.0 * float(np.sqrt(max(v @ cov @ v, 0.0))) / (diff.size * floor * floor)
 
 
-def _positions(model: Model, data: tuple[ExpData, ...], quantum: float | None, window: float | None = None
-               ) -> np.ndarray:
+def _positions(
+    model: Model, data: tuple[ExpData, ...], quantum: float | None, window: float | None = None
+) -> np.ndarray:
     packed = pack(make_shots(data, window, quantum))
     plant = FreeParameters(model, False, [(LOAD, "J")], context(model, False))
     return plant(plant.x_of(model), packed, packed.w0)[0][packed.fitted]
@@ -132,16 +156,25 @@ def _rms(a: np.ndarray) -> float:
     return float(np.sqrt(np.mean(a * a))) if a.size else 0.0
 
 
-def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, ...], candidates: list[ExpData],
-          quantum: float | None, floor: float, window: float | None = None) -> list[Pair]:
+def pairs(
+    model: Model,
+    cause: str,
+    ties: dict[str, dict],
+    data: tuple[ExpData, ...],
+    candidates: list[ExpData],
+    quantum: float | None,
+    floor: float,
+    window: float | None = None,
+) -> list[Pair]:
     """A :class:`Pair` for each tie (name -> its fitted effect parameters) of ``cause``; the closed-loop logs and
     moves in diagnose's shooting windows of ``window`` s (None: every shot whole)."""
     out = []
     for rival, params in ties.items():
         other = _rival(model, cause, rival, params, data, quantum, window)
         now = _rms(_positions(model, data, quantum, window) - _positions(other, data, quantum, window)) / floor
-        diffs = [_positions(model, (c,), quantum, window) - _positions(other, (c,), quantum, window)
-                 for c in candidates]
+        diffs = [
+            _positions(model, (c,), quantum, window) - _positions(other, (c,), quantum, window) for c in candidates
+        ]
         seps = [_rms(d) / floor for d in diffs]
         k, best, rng = None, 0.0, (0.0, 0.0)
         if seps:
@@ -161,21 +194,29 @@ def pairs(model: Model, cause: str, ties: dict[str, dict], data: tuple[ExpData, 
         ok = best >= SEPARABLE
 
         if ok:
-            reason = f"the best candidate ({NOUN.get(candidates[k].kind, candidates[k].kind)}) makes the two differ " \
-                     f"by {best:.3g} noise floors"
+            reason = (
+                f"the best candidate ({NOUN.get(candidates[k].kind, candidates[k].kind)}) makes the two differ "
+                f"by {best:.3g} noise floors"
+            )
             if rng[0] < SEPARABLE:
-                reason += (f" (a recording is expected to show {rng[0]:.2g}-{rng[1]:.3g}: the set determines the "
-                           f"diagnosed model's own parameters poorly, and their error on the new experiment may hide "
-                           f"the difference)")
+                reason += (
+                    f" (a recording is expected to show {rng[0]:.2g}-{rng[1]:.3g}: the set determines the "
+                    f"diagnosed model's own parameters poorly, and their error on the new experiment may hide "
+                    f"the difference)"
+                )
         else:
             kinds = " or ".join(dict.fromkeys(NOUN.get(c.kind, c.kind) for c in candidates)) or "experiment"
-            reason = (f"no {kinds} within the drive's limit and the set's travel makes them differ by one "
-                      f"noise floor (at most {best:.2g})")
+            reason = (
+                f"no {kinds} within the drive's limit and the set's travel makes them differ by one "
+                f"noise floor (at most {best:.2g})"
+            )
             known = SAME_TORQUE.get(frozenset((cause, rival)))
             if known:
                 reason += f": {known}"
         free = effects.load_terms([rival])
-        rp = {**{k: float(v) for k, v in vars(other.load).items() if k in free},
-              **{k: float(v) for k, v in other.extension(rival).parameters.items()}}
+        rp = {
+            **{k: float(v) for k, v in vars(other.load).items() if k in free},
+            **{k: float(v) for k, v in other.extension(rival).parameters.items()},
+        }
         out.append(Pair((cause, rival), now, best, ok, k if ok else None, reason, rp, rng))
     return out

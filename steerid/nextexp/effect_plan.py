@@ -101,14 +101,27 @@ class EffectTerms:
         """One candidate's :class:`Info` (as the set's: whole shots, a closed-loop log's windows, the free initial
         speeds taken out)."""
         _, Jx, Jz = jacobians(self.plant, self.x, (d,), quantum, self.window)
-        terms = [level_terms(self.plant, self.x, d, quantum, self.sigma_u, Jx, Jz),
-                 start_terms(d, quantum, self.window, Jx, Jz)]
-        return Info(schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz), Jx.shape[0], Jz.shape[1],
-                    np.hstack([L for L, _ in terms]), sum(v for _, v in terms))
+        terms = [
+            level_terms(self.plant, self.x, d, quantum, self.sigma_u, Jx, Jz),
+            start_terms(d, quantum, self.window, Jx, Jz),
+        ]
+        return Info(
+            schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz),
+            Jx.shape[0],
+            Jz.shape[1],
+            np.hstack([L for L, _ in terms]),
+            sum(v for _, v in terms),
+        )
 
 
-def effect_terms(model: Model, planned: tuple[str, ...], data: tuple[ExpData, ...], quantum: float | None,
-                 sigma_u: float, window: float | None = None) -> EffectTerms | None:
+def effect_terms(
+    model: Model,
+    planned: tuple[str, ...],
+    data: tuple[ExpData, ...],
+    quantum: float | None,
+    sigma_u: float,
+    window: float | None = None,
+) -> EffectTerms | None:
     """The :class:`EffectTerms` of the effects ``planned`` (found by a diagnosis, carried by ``model``) on ``data``
     (the set's open-loop steps and loaded break-away ramps, or its closed-loop logs in diagnose's windows of
     ``window`` s); None where the model carries none of them or the set does not determine them."""
@@ -117,7 +130,7 @@ def effect_terms(model: Model, planned: tuple[str, ...], data: tuple[ExpData, ..
         return None
     names = [(LOAD, k) for k in effects.load_terms([e.name for e in model.extensions])]
     n_load = len(names)
-    for e in exts:         # (a discovered term's library choices, its drag's power and knots' angles, stay put)
+    for e in exts:  # (a discovered term's library choices, its drag's power and knots' angles, stay put)
         names += [(e.name, p) for p in (discovered.fitted(e.parameters) if e.name == "discovered" else e.parameters)]
     plant = FreeParameters(model, False, names, context(model, False))
     x = plant.x_of(model)
@@ -128,8 +141,9 @@ def effect_terms(model: Model, planned: tuple[str, ...], data: tuple[ExpData, ..
     taken = float(np.sum(pulls * (_inv(st.jtj) @ pulls)))
     # the white noise: what the set's residual leaves beyond its errors in variables' share, at least the encoder's
     # rounding (as fit-load's and diagnose's with_levels)
-    sigma_y2 = max((st.rss - max(left - taken, 0.0)) / (st.n - st.p), (quantum * quantum / 12.0) if quantum else 0.0,
-                   1e-300)
+    sigma_y2 = max(
+        (st.rss - max(left - taken, 0.0)) / (st.n - st.p), (quantum * quantum / 12.0) if quantum else 0.0, 1e-300
+    )
     rows = list(range(n_load, len(names)))
     judged = [i for i in rows if names[i][1] not in effects.get(names[i][0]).signed and x[i] != 0]
     return EffectTerms(plant, x, Info(st.jtj, st.n, st.p, pulls, left), sigma_y2, sigma_u, rows, judged, window)

@@ -49,6 +49,7 @@ def plan_report(p: NextPlan, folder: str | Path) -> list[Path]:
     b.set_xlabel("rig time (s), experiments end to end")
     unit = level_unit(p)
     b.set_ylabel(f"{'effort' if p.effort else 'voltage'} ({unit})")
-    b.set_title(f"{len(p.chosen)} {'effort pulses' if p.effort else 'experiments'}, {p.used_s:.3g} s of "
-                f"{p.budget_s:g} s")
+    b.set_title(
+        f"{len(p.chosen)} {'effort pulses' if p.effort else 'experiments'}, {p.used_s:.3g} s of {p.budget_s:g} s"
+    )
     return [save(fig, folder, "next-experiment")]

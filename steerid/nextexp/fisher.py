@@ -40,7 +40,7 @@ from ..core.oe import predict
 from ..core.shots import pack
 from ..load.levels import NEGLIGIBLE, input_noise_draws, start_indicator
 
-REL_STEP = 1e-3          # central differences, relative to the parameter (a fine-step model is piecewise smooth)
+REL_STEP = 1e-3  # central differences, relative to the parameter (a fine-step model is piecewise smooth)
 
 
 def schur(Axx: np.ndarray, Axz: np.ndarray, Azz: np.ndarray) -> np.ndarray:
@@ -50,13 +50,14 @@ def schur(Axx: np.ndarray, Axz: np.ndarray, Azz: np.ndarray) -> np.ndarray:
     return Axx - Axz @ np.linalg.solve(Azz, Axz.T)
 
 
-def jacobians(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None,
-              window: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def jacobians(
+    plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None, window: float | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(residuals at x, dtheta/dx, dtheta/dz) over the fitted samples of ``data``'s shots (whole experiments, or
     shooting windows of ``window`` s for long logs, as fit-load cuts them); z the free initial speeds."""
     packed = pack(make_shots(data, window, quantum))
     w0 = packed.w0.copy()
-    if packed.n_free:       # free initial speeds (windows', a step not from rest) as the fit ends with them
+    if packed.n_free:  # free initial speeds (windows', a step not from rest) as the fit ends with them
         w0 = np.array(predict(plant, packed, x)[2], float)
     fit = packed.fitted
 
@@ -67,7 +68,7 @@ def jacobians(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], q
     cols = []
     for j in range(x.size):
         h = REL_STEP * max(abs(x[j]), 1e-9)
-        lo = max(x[j] - h, 0.0) if x[j] >= 0 else x[j] - h         # (a parameter at its zero bound: one-sided)
+        lo = max(x[j] - h, 0.0) if x[j] >= 0 else x[j] - h  # (a parameter at its zero bound: one-sided)
         hi = x[j] + h
         xp, xm = x.copy(), x.copy()
         xp[j], xm[j] = hi, lo
@@ -114,8 +115,9 @@ class SetTerms:
     parts: list
 
 
-def set_terms(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None,
-              window: float | None = None) -> SetTerms:
+def set_terms(
+    plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None, window: float | None = None
+) -> SetTerms:
     """The :class:`SetTerms` of ``data`` over fit-load's shots (whole experiments, or windows of ``window`` s)."""
     k = len(plant.names)
     jtj, pulls, left, rss, n, p, parts = np.zeros((k, k)), [], 0.0, 0.0, 0, k, []
@@ -125,16 +127,25 @@ def set_terms(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], q
         n += r_d.size
         p += Jz.shape[1]
         jtj += schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
-        for L_d, left_d in (level_terms(plant, x, d, quantum, d.u_sigma, Jx, Jz),
-                            start_terms(d, quantum, window, Jx, Jz)):
+        for L_d, left_d in (
+            level_terms(plant, x, d, quantum, d.u_sigma, Jx, Jz),
+            start_terms(d, quantum, window, Jx, Jz),
+        ):
             pulls.append(L_d)
             left += left_d
         parts.append((Jx, Jz))
     return SetTerms(jtj, np.hstack(pulls) if pulls else np.zeros((k, 0)), left, rss, n, p, parts)
 
 
-def level_terms(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, sigma_u: float,
-                Jx: np.ndarray, Jz: np.ndarray) -> tuple[np.ndarray, float]:
+def level_terms(
+    plant: FreeParameters,
+    x: np.ndarray,
+    d: ExpData,
+    quantum: float | None,
+    sigma_u: float,
+    Jx: np.ndarray,
+    Jz: np.ndarray,
+) -> tuple[np.ndarray, float]:
     """The restored levels of ``d`` as errors in variables (:mod:`steerid.load.levels`): (the p x L matrix whose
     column l is sqrt(var_l) b_l, b_l = Jx~' g_l the level's pull on the physical parameters with ``d``'s
     nuisance initial speeds taken out, var_l = sigma_u^2 / n_l; the residual the levels leave beyond the
@@ -144,7 +155,7 @@ def level_terms(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float
         return np.zeros((p, 0)), 0.0
     cols, left = [], 0.0
     for (a, b), g in zip(zip(d.u_cuts[:-1], d.u_cuts[1:]), jacobians_u(plant, x, d, quantum)):
-        var = sigma_u ** 2 / max(int(b - a), 1)
+        var = sigma_u**2 / max(int(b - a), 1)
         bz = Jz.T @ g
         if Jz.shape[1]:
             proj = np.linalg.solve(Jz.T @ Jz, bz)
@@ -168,8 +179,9 @@ def _tilde(Jx: np.ndarray, Jz: np.ndarray, G: np.ndarray) -> tuple[np.ndarray, n
     return Jx.T @ G - (Jx.T @ Jz) @ proj, gg - np.sum(zg * proj, axis=0)
 
 
-def start_terms(d: ExpData, quantum: float | None, window: float | None, Jx: np.ndarray, Jz: np.ndarray
-                ) -> tuple[np.ndarray, float]:
+def start_terms(
+    d: ExpData, quantum: float | None, window: float | None, Jx: np.ndarray, Jz: np.ndarray
+) -> tuple[np.ndarray, float]:
     """The shots' logged start positions as errors in variables (:mod:`steerid.load.levels`): each rounded by the
     encoder (q^2/12), moving its shot's samples. (p x shots pulls, the residual they leave beyond the nuisance's
     share)."""
@@ -181,9 +193,16 @@ def start_terms(d: ExpData, quantum: float | None, window: float | None, Jx: np.
     return math.sqrt(var) * B, var * float(np.sum(np.maximum(left, 0.0)))
 
 
-def noise_terms(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...], quantum: float | None,
-                window: float | None, sigmas: dict[str, float], parts: list, white: np.ndarray | None
-                ) -> tuple[np.ndarray, float]:
+def noise_terms(
+    plant: FreeParameters,
+    x: np.ndarray,
+    data: tuple[ExpData, ...],
+    quantum: float | None,
+    window: float | None,
+    sigmas: dict[str, float],
+    parts: list,
+    white: np.ndarray | None,
+) -> tuple[np.ndarray, float]:
     """An effort log's logged input noise as errors in variables, by fit-load's very draws
     (:func:`steerid.load.levels.input_noise_draws`) over ``data`` packed as the fit packs it: (p x K pulls / sqrt(K),
     the residual they leave beyond the nuisance's share). ``parts``: each experiment's (Jx, Jz); ``white``: the
@@ -211,8 +230,11 @@ def noise_terms(plant: FreeParameters, x: np.ndarray, data: tuple[ExpData, ...],
         dz = Si @ b
         return dz * dz, left, b
 
-    negligible = (lambda rs: False) if white is None else \
-        (lambda rs: np.sum([r[0] for r in rs], axis=0) / len(rs) <= NEGLIGIBLE * white)
+    negligible = (
+        (lambda rs: False)
+        if white is None
+        else (lambda rs: np.sum([r[0] for r in rs], axis=0) / len(rs) <= NEGLIGIBLE * white)
+    )
     got = input_noise_draws(packed, sigmas, respond, negligible)
     B = np.column_stack([r[2] for r in got]) / math.sqrt(len(got))
     return B, sum(r[1] for r in got) / len(got)
@@ -228,8 +250,9 @@ def eiv_cov(S: np.ndarray, L: np.ndarray, sigma_y2: float) -> np.ndarray:
     return sigma_y2 * Si + SL @ SL.T
 
 
-def jacobians_u(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, h: float = 0.01
-                ) -> list[np.ndarray]:
+def jacobians_u(
+    plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, h: float = 0.01
+) -> list[np.ndarray]:
     """dtheta/du of each held level of ``d`` (central differences of ``h`` volts)."""
     out = []
     for a, b in zip(d.u_cuts[:-1], d.u_cuts[1:]):

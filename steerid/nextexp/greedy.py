@@ -32,15 +32,28 @@ class PlanBase:
 
 def check_budget(budget_s) -> float:
     """``budget_s`` as seconds of rig time, or InputError naming it."""
-    if isinstance(budget_s, bool) or not isinstance(budget_s, (int, float)) or not (budget_s > 0) or \
-            not math.isfinite(budget_s):
+    if (
+        isinstance(budget_s, bool)
+        or not isinstance(budget_s, (int, float))
+        or not (budget_s > 0)
+        or not math.isfinite(budget_s)
+    ):
         raise InputError(f"budget_s: a positive number of seconds, not {budget_s!r}")
     return float(budget_s)
 
 
-def greedy(cands: Sequence[C], criterion: Callable[[list], float], seconds: Callable[[C], float], budget_s: float,
-           chosen: Sequence[C] = (), used: float = 0.0, max_steps: int = 12, min_gain: float = 0.01,
-           tiebreak: Callable[[list], float] | None = None, pairs: bool = False) -> tuple[list[C], float, float]:
+def greedy(
+    cands: Sequence[C],
+    criterion: Callable[[list], float],
+    seconds: Callable[[C], float],
+    budget_s: float,
+    chosen: Sequence[C] = (),
+    used: float = 0.0,
+    max_steps: int = 12,
+    min_gain: float = 0.01,
+    tiebreak: Callable[[list], float] | None = None,
+    pairs: bool = False,
+) -> tuple[list[C], float, float]:
     """Add candidates to ``chosen`` one at a time, each the one whose criterion drop per second is largest,
     while the budget allows and a step lowers the criterion by at least ``min_gain`` of it; a candidate may
     be taken again (replicates). Between candidates whose drop per second is the same (to 1e-9 of the
@@ -84,7 +97,10 @@ def _best(options, criterion, seconds, left: float, chosen: list, crit: float, t
         gain = (crit - new) / sec
         if best is None or gain > best[0] + tie:
             best = (gain, opt, new)
-        elif tiebreak is not None and gain >= best[0] - tie and \
-                tiebreak(chosen + list(opt)) < tiebreak(chosen + list(best[1])):
+        elif (
+            tiebreak is not None
+            and gain >= best[0] - tie
+            and tiebreak(chosen + list(opt)) < tiebreak(chosen + list(best[1]))
+        ):
             best = (gain, opt, new)
     return best

@@ -7,16 +7,16 @@ kt (1/K - kg) / R is the small difference of two large terms, so its standard er
 kt's. Both are linear regressions, so X'WX adds exactly: a new point x adds x x'; the covariance fit-motor
 will report is s^2 (X'WX)^-1 with s^2 the pooled residual level, predicted with each new reading's
 variance from the line's own residuals (sd = c0 + c1 |y|: a reading error partly relative, as a
-tachometer's, so a fast point is noisier; with a constant s^2 the prediction was 1.3-2x optimistic). The candidates are pairs
-of speed points at +-V (V a half, 0.7, 0.9 and all of the drive's limit; 3 s of rig time each: spin up,
+tachometer's, so a fast point is noisier; with a constant s^2 the prediction was 1.3-2x optimistic). The candidates
+are pairs of speed points at +-V (V a half, 0.7, 0.9 and all of the drive's limit; 3 s of rig time each: spin up,
 settle, read), one more weight on the set's arm at its heaviest (10 s) and one more generator run like the set's
 most informative one (kg's line: the run's own filtered samples, its length plus 20 s), and motor steps at a
 quarter, a half, three quarters and all of the drive's limit, each held as long as the set's steps (tau and Jm:
 fit-motor's tau is the mean over the steps with the standard error of their spread (at least of their own
 stds), so the std after k more steps is the sum of squares expected about the mean of all of them, given the
 values the set's steps gave and new values scattered by their own stds, each new step's from its Fisher
-information in the closed-form step model as fit-motor fits it). The choice is greedy per second of rig time on the worst relative std of K, kt, kg, b, tau
-and Jm, as for the load (:mod:`.search`).
+information in the closed-form step model as fit-motor fits it). The choice is greedy per second of rig time on the
+worst relative std of K, kt, kg, b, tau and Jm, as for the load (:mod:`.search`).
 """
 
 from __future__ import annotations
@@ -34,11 +34,11 @@ from .greedy import PlanBase, check_budget, greedy
 
 SPEED_POINT_S = 3.0
 ARM_WEIGHT_S = 10.0
-GENERATOR_EXTRA_S = 20.0      # a generator run's rig time beyond its own length: terminals opened, logger set up
+GENERATOR_EXTRA_S = 20.0  # a generator run's rig time beyond its own length: terminals opened, logger set up
 FRACTIONS = (0.5, 0.7, 0.9, 1.0)
 STEP_FRACTIONS = (0.25, 0.5, 0.75, 1.0)
-STEP_AT_S = 0.05              # the rest logged before a step (simulate's step_at_s)
-STEP_SETUP_S = 3.0            # a motor step's rig time beyond its own log: the shaft stopped, the drive re-armed
+STEP_AT_S = 0.05  # the rest logged before a step (simulate's step_at_s)
+STEP_SETUP_S = 3.0  # a motor step's rig time beyond its own log: the shaft stopped, the drive re-armed
 MAX_STEPS = 40
 MIN_GAIN = 0.01
 
@@ -62,7 +62,7 @@ class MotorPlan(PlanBase):
     arm_length_m: float | None
     rig: dict
     notes: tuple[str, ...] = ()
-    step_level_s: float | None = None     # a proposed motor step's level and logging rate (the set's steps')
+    step_level_s: float | None = None  # a proposed motor step's level and logging rate (the set's steps')
     step_rate_hz: float | None = None
 
 
@@ -124,12 +124,12 @@ class _Steps:
     level_s: float
     dt: float
     noise: float
-    fit: StepFit          # (its model: the drive's limit or lag, K, kg, R)
+    fit: StepFit  # (its model: the drive's limit or lag, K, kg, R)
     tau: float
-    wss_per_V: float      # steady speed per volt above V0
+    wss_per_V: float  # steady speed per volt above V0
     V0: float
     delay: float
-    counts: bool          # the steps were fitted with their rest inside a count (a floored encoder)
+    counts: bool  # the steps were fitted with their rest inside a count (a floored encoder)
 
     def sigma_at(self, V: float) -> float:
         """A new step's tau std at ``V``, held as the set's steps are: noise^2 (J'J)^-1 of the closed-form step
@@ -166,9 +166,15 @@ class _Steps:
         n, k = o.size, s2.size
         N = n + k
         # (the new values scatter about the true tau, which is known to 1/sum(w) about mu: a shift they share)
-        ss = float(np.sum(o**2) + k * mu * mu + np.sum(s2) - (np.sum(o) + k * mu) ** 2 / N - np.sum(s2) / N
-                   + k * n / N / np.sum(w))
-        own = math.sqrt(float(np.sum(self.sigma**2) + np.sum(s2))) / N        # (fit-motor's floor: the steps' stds)
+        ss = float(
+            np.sum(o**2)
+            + k * mu * mu
+            + np.sum(s2)
+            - (np.sum(o) + k * mu) ** 2 / N
+            - np.sum(s2) / N
+            + k * n / N / np.sum(w)
+        )
+        own = math.sqrt(float(np.sum(self.sigma**2) + np.sum(s2))) / N  # (fit-motor's floor: the steps' stds)
         return max(math.sqrt(max(ss, 0.0) / (N - 1) / N), own)
 
 
@@ -186,13 +192,25 @@ def _steps(fit: MotorFit, q: float | None) -> _Steps | None:
     Vs = np.array([abs(s.V) for s in kept])
     V0 = fit.V0 if fit.V0 is not None else 0.0
     k = float(np.median(sf.wss[good] / np.maximum(Vs - V0, 1e-9)))
-    return _Steps(sf.tau[good], sf.tau_std[good], float(fit.std["tau"]),
-                  float(np.median([s.t_end for s in kept])), float(np.median([s.dt for s in sf.steps])), noise, sf,
-                  float(fit.motor.tau), k, V0, float(np.median(sf.delay[good])), counts)
+    return _Steps(
+        sf.tau[good],
+        sf.tau_std[good],
+        float(fit.std["tau"]),
+        float(np.median([s.t_end for s in kept])),
+        float(np.median([s.dt for s in sf.steps])),
+        noise,
+        sf,
+        float(fit.motor.tau),
+        k,
+        V0,
+        float(np.median(sf.delay[good])),
+        counts,
+    )
 
 
-def _stds(fit: MotorFit, cov_sv, cov_arm, cov_gen=None, steps: _Steps | None = None,
-          new_sigma: tuple = ()) -> np.ndarray:
+def _stds(
+    fit: MotorFit, cov_sv, cov_arm, cov_gen=None, steps: _Steps | None = None, new_sigma: tuple = ()
+) -> np.ndarray:
     """std of K, kt, kg, b (and tau and Jm with ``steps``) for the given covariances of the three lines (None:
     that line is not fitted; without a torque arm kt is kg, without a generator kg is kt, as fit-motor takes
     them) and the own stds ``new_sigma`` of new motor steps."""
@@ -200,7 +218,7 @@ def _stds(fit: MotorFit, cov_sv, cov_arm, cov_gen=None, steps: _Steps | None = N
     K = float(fit.speed.result.x[0])
     s_K = math.sqrt(cov_sv[0, 0]) if cov_sv is not None else fit.std["K"]
     s_kg = math.sqrt(cov_gen[0, 0]) if cov_gen is not None else fit.std["kg"]
-    s_kt = math.sqrt(cov_arm[0, 0]) * m.kt**2 if cov_arm is not None else s_kg       # (the arm's slope is 1/kt)
+    s_kt = math.sqrt(cov_arm[0, 0]) * m.kt**2 if cov_arm is not None else s_kg  # (the arm's slope is 1/kt)
     if cov_gen is None and cov_arm is not None:
         s_kg = s_kt
     kt, kg = m.kt, m.kg
@@ -208,7 +226,7 @@ def _stds(fit: MotorFit, cov_sv, cov_arm, cov_gen=None, steps: _Steps | None = N
     if steps is None:
         return np.array([s_K, s_kt, s_kg, s_b])
     s_tau = steps.std(list(new_sigma))
-    s_Jm = m.Jm * math.sqrt((s_tau / m.tau) ** 2 + (s_kt / kt) ** 2 + (s_K / K) ** 2)     # Jm = tau kt / (R K)
+    s_Jm = m.Jm * math.sqrt((s_tau / m.tau) ** 2 + (s_kt / kt) ** 2 + (s_K / K) ** 2)  # Jm = tau kt / (R K)
     return np.array([s_K, s_kt, s_kg, s_b, s_tau, s_Jm])
 
 
@@ -235,7 +253,7 @@ def _generator(fit: MotorFit, rset: RecordingSet) -> _Generator | None:
         line, _ = fit_generator([rec])
         ws = line.x
         dur = float(rec.t[-1] - rec.t[0])
-        win = max(int(round(0.05 * (ws.size - 1) / max(dur, 1e-12))), 1)     # fit_generator's window
+        win = max(int(round(0.05 * (ws.size - 1) / max(dur, 1e-12))), 1)  # fit_generator's window
         X = np.column_stack([ws, np.ones_like(ws)])
         info = X.T @ X / (s2 * win)
         if best is None or info[0, 0] / dur > best.run_info[0, 0] / best.duration_s:
@@ -249,8 +267,10 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
     budget_s = check_budget(budget_s)
     fit = fit_motor(rset)
     if fit.speed is None:
-        raise NoAnswerError(f"{rset.manifest}: no speed-vs-voltage experiment: K comes from the voltage steps, "
-                            "whose information next-experiment does not predict yet; record a speed sweep")
+        raise NoAnswerError(
+            f"{rset.manifest}: no speed-vs-voltage experiment: K comes from the voltage steps, "
+            "whose information next-experiment does not predict yet; record a speed sweep"
+        )
     m = fit.motor
     K = float(fit.speed.result.x[0])
     steps = _steps(fit, rset.rig.position_quantum or 0.0)
@@ -263,17 +283,22 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
     arm_len = float(arms[0].keys["arm_length_m"]) if arms else None
     heaviest = float(max(np.max(r["mass"]) for r in arms)) if arms else None
     vmax = rset.rig.voltage_limit_V or float(np.max(np.abs(fit.speed.x)))
-    cands = [MotorCandidate("speed-vs-voltage", (round(f * vmax, 2), -round(f * vmax, 2)), 2 * SPEED_POINT_S)
-             for f in FRACTIONS]
+    cands = [
+        MotorCandidate("speed-vs-voltage", (round(f * vmax, 2), -round(f * vmax, 2)), 2 * SPEED_POINT_S)
+        for f in FRACTIONS
+    ]
     if arms:
         cands.append(MotorCandidate("torque-arm", (heaviest,), ARM_WEIGHT_S))
     gen = _generator(fit, rset)
-    if gen is not None:               # one more run as the set's most informative one (its length, its speeds)
-        cands.append(MotorCandidate("generator", (round(gen.duration_s, 3), round(gen.peak, 1)),
-                                    gen.duration_s + GENERATOR_EXTRA_S))
+    if gen is not None:  # one more run as the set's most informative one (its length, its speeds)
+        cands.append(
+            MotorCandidate(
+                "generator", (round(gen.duration_s, 3), round(gen.peak, 1)), gen.duration_s + GENERATOR_EXTRA_S
+            )
+        )
 
     sigma_at = {}
-    if steps is not None:             # more steps like the set's, at a quarter to all of the drive's limit
+    if steps is not None:  # more steps like the set's, at a quarter to all of the drive's limit
         for f in STEP_FRACTIONS:
             V = round(f * vmax, 2)
             sig = steps.sigma_at(V)
@@ -287,13 +312,14 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
             if c.kind == "motor-step":
                 new_sigma.append(sigma_at[c.values[0]])
             elif c.kind == "speed-vs-voltage":
-                rows_sv += [(np.array([v, -math.copysign(1.0, v)]), K * (v - math.copysign(V0, v)))
-                            for v in c.values]
+                rows_sv += [(np.array([v, -math.copysign(1.0, v)]), K * (v - math.copysign(V0, v))) for v in c.values]
             elif c.kind == "generator":
                 runs += 1
             else:
-                rows_arm += [(np.array([mass * G * arm_len, 1.0]), float(fit.arm.result.x @ [mass * G * arm_len, 1.0]))
-                             for mass in c.values]
+                rows_arm += [
+                    (np.array([mass * G * arm_len, 1.0]), float(fit.arm.result.x @ [mass * G * arm_len, 1.0]))
+                    for mass in c.values
+                ]
         cov_gen = np.linalg.inv(gen.info + runs * gen.run_info) if gen is not None else None
         return sv.cov(rows_sv), (arm.cov(rows_arm) if arm is not None else None), cov_gen, steps, tuple(new_sigma)
 
@@ -303,21 +329,42 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
     def worst(chosen):
         return float(np.max(rel(chosen)))
 
-    def total(chosen):                # (between plans with the same worst: the lower sum of relative variances)
+    def total(chosen):  # (between plans with the same worst: the lower sum of relative variances)
         return float(np.sum(rel(chosen) ** 2))
 
     crit0 = worst([])
 
-    chosen, used, crit = greedy(cands, worst, lambda c: c.seconds, budget_s, max_steps=MAX_STEPS, min_gain=MIN_GAIN,
-                                tiebreak=total, pairs=True)
+    chosen, used, crit = greedy(
+        cands, worst, lambda c: c.seconds, budget_s, max_steps=MAX_STEPS, min_gain=MIN_GAIN, tiebreak=total, pairs=True
+    )
     notes = []
     if fit.b_upper is not None:
-        notes.append(f"b is not positive beyond its standard error now (below {fit.b_upper:.3g} N m s/rad): the "
-                     "prediction is of its std at the value fitted")
-    rig = {k: v for k, v in (("encoder_counts_per_rev", rset.rig.encoder_counts_per_rev),
-                             ("voltage_limit_V", rset.rig.voltage_limit_V),
-                             ("motor_resistance_ohm", rset.rig.motor_resistance_ohm)) if v is not None}
-    return MotorPlan(names, values, _stds(fit, *infos([])),
-                     _stds(fit, *infos(chosen)), tuple(chosen), crit0, crit, float(budget_s), used, arm_len, rig,
-                     tuple(notes), round(steps.level_s, 3) if steps else None,
-                     round(1.0 / steps.dt, 3) if steps else None)
+        notes.append(
+            f"b is not positive beyond its standard error now (below {fit.b_upper:.3g} N m s/rad): the "
+            "prediction is of its std at the value fitted"
+        )
+    rig = {
+        k: v
+        for k, v in (
+            ("encoder_counts_per_rev", rset.rig.encoder_counts_per_rev),
+            ("voltage_limit_V", rset.rig.voltage_limit_V),
+            ("motor_resistance_ohm", rset.rig.motor_resistance_ohm),
+        )
+        if v is not None
+    }
+    return MotorPlan(
+        names=names,
+        values=values,
+        std_now=_stds(fit, *infos([])),
+        std_after=_stds(fit, *infos(chosen)),
+        chosen=tuple(chosen),
+        criterion_now=crit0,
+        criterion_after=crit,
+        budget_s=float(budget_s),
+        used_s=used,
+        arm_length_m=arm_len,
+        rig=rig,
+        notes=tuple(notes),
+        step_level_s=round(steps.level_s, 3) if steps else None,
+        step_rate_hz=round(1.0 / steps.dt, 3) if steps else None,
+    )

@@ -27,9 +27,9 @@ from ..core.plant import ext_params
 from ..core.recording import Controller, Recording
 from ..models.params import Model
 
-AMPLITUDES = (0.1, 0.25, 0.5, 1.0)     # of half the room the travel leaves inside its margins
-HOLDS_S = (0.5, 1.0, 2.0, 4.0)      # 4 s: a hold long enough for the integral action to settle on a static torque
-LEAD_S = 0.2                           # at rest on the start before the first move
+AMPLITUDES = (0.1, 0.25, 0.5, 1.0)  # of half the room the travel leaves inside its margins
+HOLDS_S = (0.5, 1.0, 2.0, 4.0)  # 4 s: a hold long enough for the integral action to settle on a static torque
+LEAD_S = 0.2  # at rest on the start before the first move
 MIN_COUNTS = 20
 
 
@@ -41,12 +41,18 @@ def targets_of(start: float, amplitude: float, hold: float) -> tuple[tuple[float
     >>> targets_of(0.0, 2.0, 1.0)
     ((0.0, 0.0), (0.2, 2.0), (1.2, 0.0), (2.2, -2.0), (3.2, 0.0))
     """
-    return ((0.0, start), (LEAD_S, start + amplitude), (LEAD_S + hold, start),
-            (LEAD_S + 2 * hold, start - amplitude), (LEAD_S + 3 * hold, start))
+    return (
+        (0.0, start),
+        (LEAD_S, start + amplitude),
+        (LEAD_S + hold, start),
+        (LEAD_S + 2 * hold, start - amplitude),
+        (LEAD_S + 3 * hold, start),
+    )
 
 
-def move_data(model: Model, ctrl: Controller, targets, duration: float, rate: float, vmax: float,
-              quantum: float | None, eid: str) -> ExpData:
+def move_data(
+    model: Model, ctrl: Controller, targets, duration: float, rate: float, vmax: float, quantum: float | None, eid: str
+) -> ExpData:
     """A closed-loop move as fit-load would see it: the model's noise-free position in closed loop with ``ctrl``
     (encoder rounding ``quantum`` in the loop, the drive's limit ``vmax``) and the controller's voltage, logged at
     ``rate`` for ``duration`` s."""
@@ -57,13 +63,25 @@ def move_data(model: Model, ctrl: Controller, targets, duration: float, rate: fl
     res = simulate_closed_loop(E, ctrl, t, tt, rr, vmax, theta0=float(rr[0]), quantum=quantum or 0.0, delay=delay)
     th, u = np.asarray(res.position, float), np.asarray(res.voltage, float)
     ref = rr[np.maximum(np.searchsorted(tt, t, side="right") - 1, 0)]
-    rec = Recording(eid, "closed-loop", Path(f"{eid}.csv"), {"time": t, "position": th, "voltage": u,
-                                                             "reference": ref}, controller=ctrl)
+    rec = Recording(
+        eid,
+        "closed-loop",
+        Path(f"{eid}.csv"),
+        {"time": t, "position": th, "voltage": u, "reference": ref},
+        controller=ctrl,
+    )
     return ExpData(rec, t, th, u, False, states(t, th), False, noise_of(u), None)
 
 
-def moves(model: Model, ctrl: Controller, rate: float, vmax: float, travel: tuple[float, float], margin: float,
-          quantum: float | None) -> list[tuple[float, float, float, tuple, ExpData]]:
+def moves(
+    model: Model,
+    ctrl: Controller,
+    rate: float,
+    vmax: float,
+    travel: tuple[float, float],
+    margin: float,
+    quantum: float | None,
+) -> list[tuple[float, float, float, tuple, ExpData]]:
     """The closed-loop moves the rig can run: (amplitude rad, hold s, start rad, targets, the model's response) for
     each amplitude of AMPLITUDES and hold of HOLDS_S about the middle of ``travel`` (``margin`` of it from its ends),
     kept where the model's response is finite, moves the axis MIN_COUNTS and stays inside the travel."""

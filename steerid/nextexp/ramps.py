@@ -25,16 +25,15 @@ from ..core.plant import simulate_model
 from ..core.recording import Recording
 from ..models.params import Model
 
-PLACES = (0.0, 0.5, 1.0)          # where in the travel (inside its margins) a ramp starts
-BREAK_S = (1.0, 2.0, 4.0)         # the rate: the model's sliding friction reached after this long
-OVER = 1.3                        # the ramp runs to this many times the model's break-away time ...
-AFTER_S = 0.3                     # ... and this much longer (simulate's default length of a loaded-breakaway)
-REST_S = 0.1                      # a ramp whose axis moves this early did not start at rest there
-MIN_COUNTS = 20                   # the move that marks the break-away, in encoder counts
+PLACES = (0.0, 0.5, 1.0)  # where in the travel (inside its margins) a ramp starts
+BREAK_S = (1.0, 2.0, 4.0)  # the rate: the model's sliding friction reached after this long
+OVER = 1.3  # the ramp runs to this many times the model's break-away time ...
+AFTER_S = 0.3  # ... and this much longer (simulate's default length of a loaded-breakaway)
+RAMP_REST_S = 0.1  # a ramp whose axis moves this early did not start at rest there
+MIN_COUNTS = 20  # the move that marks the break-away, in encoder counts
 
 
-def ramp_data(model: Model, ramp: float, start: float, rate: float, vmax: float, duration: float, eid: str
-              ) -> ExpData:
+def ramp_data(model: Model, ramp: float, start: float, rate: float, vmax: float, duration: float, eid: str) -> ExpData:
     """A loaded break-away ramp as the fit would see it: the model's noise-free response from rest at ``start``
     (motor-shaft rad) to the voltage ``ramp`` t (V/s, either sign; clamped at the drive's limit ``vmax``), logged
     at ``rate`` for ``duration`` s."""
@@ -45,8 +44,9 @@ def ramp_data(model: Model, ramp: float, start: float, rate: float, vmax: float,
     return ExpData(rec, t, th, v, False, states(t, th), False, 0.0, None)
 
 
-def ramps(model: Model, rate: float, vmax: float, travel: tuple[float, float], margin: float,
-          quantum: float | None) -> list[tuple[float, float, float, ExpData]]:
+def ramps(
+    model: Model, rate: float, vmax: float, travel: tuple[float, float], margin: float, quantum: float | None
+) -> list[tuple[float, float, float, ExpData]]:
     """The ramps the rig can run on ``model``: (rate V/s, start rad, duration s, the model's response) for each
     place of PLACES in ``travel`` (``margin`` of it from its ends), both ways, at the rates of BREAK_S; kept where
     the model starts at rest there, breaks away before the drive's limit and stays inside the travel the set
@@ -55,7 +55,7 @@ def ramps(model: Model, rate: float, vmax: float, travel: tuple[float, float], m
     if m is None:
         return []
     _, _, tc = model.shaft()
-    v_slide = tc * m.R / m.kt                    # the model's sliding friction, in volts at the motor
+    v_slide = tc * m.R / m.kt  # the model's sliding friction, in volts at the motor
     if not v_slide > 0:
         return []
     lo, hi = travel
@@ -73,7 +73,7 @@ def ramps(model: Model, rate: float, vmax: float, travel: tuple[float, float], m
                 if not np.all(np.isfinite(probe.y)) or not off.any():
                     continue
                 t_break = float(probe.t[int(np.argmax(off))])
-                if t_break < REST_S:
+                if t_break < RAMP_REST_S:
                     continue
                 dur = round(min(OVER * t_break + AFTER_S, vmax / abs(r)), 2)
                 d = ramp_data(model, r, start, rate, vmax, dur, f"ramp-{r:g}Vps-at-{start:.3g}rad")

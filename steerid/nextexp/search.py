@@ -71,21 +71,21 @@ from ..load.fit import WINDOW_MAX_S, WINDOW_TAU, shooting_window
 
 NAMES = ("J", "b", "Tc")
 DEFAULT_BUDGET_S = 120.0
-LEVELS = (1 / 6, 0.25, 0.4, 0.6, 0.8, 1.0)        # of the drive's voltage limit
+LEVELS = (1 / 6, 0.25, 0.4, 0.6, 0.8, 1.0)  # of the drive's voltage limit
 HOLDS_S = (0.25, 0.5, 1.0, 2.0)
-REST_S = (0.2, 0.5, 0.5)                         # before, between and after the two pulses
-MIN_COUNTS = 20                                  # a candidate must move the axis at least this far
+PULSE_RESTS_S = (0.2, 0.5, 0.5)  # rest before, between and after the two pulses
+MIN_COUNTS = 20  # a candidate must move the axis at least this far
 TRAVEL_MARGIN = 0.05
-MIN_GAIN = 0.01                                  # a step that lowers the criterion by less is not taken
+MIN_GAIN = 0.01  # a step that lowers the criterion by less is not taken
 MAX_STEPS = 12
-SWEEP_LEVELS = (0.25, 0.5, 1.0)                  # square sweeps: of the drive's voltage limit
-SWEEP_BANDS = ((1.0, 10.0), (2.0, 25.0))         # Hz, rising
+SWEEP_LEVELS = (0.25, 0.5, 1.0)  # square sweeps: of the drive's voltage limit
+SWEEP_BANDS = ((1.0, 10.0), (2.0, 25.0))  # Hz, rising
 SWEEP_S = (2.0, 4.0)
-PLACES = (0.0, 0.5, 1.0)                         # where in the travel a step runs, for a position-dependent torque
+PLACES = (0.0, 0.5, 1.0)  # where in the travel a step runs, for a position-dependent torque
 
 
 @dataclass(frozen=True, eq=False)
-class Candidate:
+class ExperimentCandidate:
     """One open-loop step the rig could run.
 
     Attributes
@@ -154,7 +154,7 @@ class NextPlan(PlanBase):
         Their values in the model.
     std_now, std_after : ndarray
         The predicted standard errors from the set as it is and with the chosen experiments added.
-    chosen : tuple of Candidate
+    chosen : tuple of ExperimentCandidate
         In the order the greedy choice took them (a candidate may be chosen more than once: replicates).
     criterion_now, criterion_after : float
         The worst relative standard error, before and after.
@@ -184,7 +184,7 @@ class NextPlan(PlanBase):
         reports them, now and predicted after (:mod:`.effect_plan`); empty for a model.yaml.
     """
 
-    __repr__ = short_repr      # (a field by its shape or length, not every sample)
+    __repr__ = short_repr  # (a field by its shape or length, not every sample)
 
     noise_rad: float
     noise_V: float
@@ -220,8 +220,14 @@ class _Now:
         return eiv_cov(jtj, L, self.sigma_y2)
 
 
-def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: float | None, window: float | None,
-         sigmas: dict[str, float] | None = None) -> tuple[_Now, float, int, int]:
+def _now(
+    plant: FreeParameters,
+    x: np.ndarray,
+    fitted: tuple[ExpData, ...],
+    q: float | None,
+    window: float | None,
+    sigmas: dict[str, float] | None = None,
+) -> tuple[_Now, float, int, int]:
     """(the information, errors-in-variables pulls and white noise level of ``fitted``; its RSS; its residual count;
     its unknowns, free initial speeds included) over fit-load's shots (whole experiments, or windows of ``window``
     s). The pulls are fit-load's (steerid/load/levels.py): the restored levels, the shots' rounded starts, an effort
@@ -237,7 +243,7 @@ def _now(plant: FreeParameters, x: np.ndarray, fitted: tuple[ExpData, ...], q: f
         pulls.append(L_n)
         left += left_n
     L = np.hstack(pulls)
-    v_in = max(left - float(np.sum(L * (Si @ L))), 0.0)   # what the pulls leave beyond the parameters
+    v_in = max(left - float(np.sum(L * (Si @ L))), 0.0)  # what the pulls leave beyond the parameters
     floor = (q * q / 12.0) if q else 0.0
     return _Now(st.jtj, L, max((st.rss - v_in) / max(st.n - st.p, 1), floor, 1e-30)), st.rss, st.n, st.p
 
@@ -265,16 +271,19 @@ def _rewindowed(plant, x, data: LoadData, base: Model, q, window: float, chosen,
     logged = _as_logged(chosen, data.fitted, q)
     after = shooting_window(replace(data, fitted=data.fitted + logged), base, q)
     if abs(after - window) > 0.02 * window:
-        notes.append(f"fit-load's shooting windows move from {window:.3g} s to {after:.3g} s with the new logs (its "
-                     "IDIM-LS start moves): the prediction is made with the new windows")
+        notes.append(
+            f"fit-load's shooting windows move from {window:.3g} s to {after:.3g} s with the new logs (its "
+            "IDIM-LS start moves): the prediction is made with the new windows"
+        )
     return _now(plant, x, data.fitted + logged, q, after)[0].cov(())
 
 
-def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str, effort: bool = False
-               ) -> tuple[ExpData, np.ndarray]:
+def _synthetic(
+    model: Model, seq, t: np.ndarray, start: float, eid: str, effort: bool = False
+) -> tuple[ExpData, np.ndarray]:
     """The candidate as the fit would see it: the model's noise-free response, logged at ``t``, its command
     restored to the held levels (an effort log's effort is the fit's input as logged: no levels)."""
-    starts = level_starts(t, [d for _, d in seq])            # (as simulate runs the plan)
+    starts = level_starts(t, [d for _, d in seq])  # (as simulate runs the plan)
     seg_u = np.array([v for v, _ in seq], float)
     th, _ = simulate_model(model, effort, starts, seg_u, t, start)
     u = seg_u[np.searchsorted(starts, t, side="right") - 1]
@@ -287,9 +296,18 @@ def _synthetic(model: Model, seq, t: np.ndarray, start: float, eid: str, effort:
     return ExpData(rec, t, th, u, False, states(t, th), False, 0.0, cuts), th
 
 
-def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float, vmax: float,
-                travel: tuple[float, float], quantum: float | None, sigma_u: float, window: float | None = None,
-                places: tuple[float, ...] = (0.0,)) -> list[Candidate]:
+def _candidates(
+    plant: FreeParameters,
+    x: np.ndarray,
+    model: Model,
+    rate: float,
+    vmax: float,
+    travel: tuple[float, float],
+    quantum: float | None,
+    sigma_u: float,
+    window: float | None = None,
+    places: tuple[float, ...] = (0.0,),
+) -> list[ExperimentCandidate]:
     """The open-loop steps (effort pulses) the rig can run: each level and hold of LEVELS and HOLDS_S, placed at
     each of ``places`` (0: its move's lowest point at the travel's lower margin, 1: its highest at the upper one),
     kept where it moves the axis MIN_COUNTS and stays inside the travel the set covered."""
@@ -300,9 +318,15 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
     for frac in LEVELS:
         for hold in HOLDS_S:
             v = float(f"{frac * vmax:.3g}") if effort else round(frac * vmax, 2)
-            inputs.append((v, hold, ((0.0, REST_S[0]), (v, hold), (0.0, REST_S[1]), (-v, hold), (0.0, REST_S[2])),
-                           None))
-    if not effort:                               # square sweeps (compliance, a two-body resonance)
+            inputs.append(
+                (
+                    v,
+                    hold,
+                    ((0.0, PULSE_RESTS_S[0]), (v, hold), (0.0, PULSE_RESTS_S[1]), (-v, hold), (0.0, PULSE_RESTS_S[2])),
+                    None,
+                )
+            )
+    if not effort:  # square sweeps (compliance, a two-body resonance)
         inputs += [(v, d, seq, band) for v, d, band, seq in square_sweeps(vmax, rate)]
     out = []
     for v, hold, seq, band in inputs:
@@ -315,8 +339,7 @@ def _candidates(plant: FreeParameters, x: np.ndarray, model: Model, rate: float,
         first = lo + TRAVEL_MARGIN * (hi - lo) - float(np.min(th))
         last = hi - TRAVEL_MARGIN * (hi - lo) - float(np.max(th))
         # (one place where the room left is a tenth of the travel or less: the places would hardly differ)
-        starts = sorted({first + f * (last - first) for f in places} if last - first > 0.1 * (hi - lo) else
-                        {first})
+        starts = sorted({first + f * (last - first) for f in places} if last - first > 0.1 * (hi - lo) else {first})
         for start in starts:
             c = _candidate(plant, x, model, seq, t, start, v, hold, quantum, sigma_u, window, travel)
             if c is not None:
@@ -346,69 +369,120 @@ def square_sweeps(vmax: float, rate: float) -> list[tuple[float, float, tuple[fl
                     h = max(round(rate / (2 * f)), 1) / rate
                     halves.append((sign * v, h))
                     sign, t = -sign, t + h
-                out.append((v, length, (f_lo, f_hi), ((0.0, REST_S[0]), *halves, (0.0, REST_S[2]))))
+                out.append((v, length, (f_lo, f_hi), ((0.0, PULSE_RESTS_S[0]), *halves, (0.0, PULSE_RESTS_S[2]))))
     return out
 
 
-def _candidate(plant: FreeParameters, x: np.ndarray, model: Model, seq, t: np.ndarray, start: float, v: float,
-               hold: float, quantum: float | None, sigma_u: float, window: float | None,
-               travel: tuple[float, float]) -> Candidate | None:
+def _candidate(
+    plant: FreeParameters,
+    x: np.ndarray,
+    model: Model,
+    seq,
+    t: np.ndarray,
+    start: float,
+    v: float,
+    hold: float,
+    quantum: float | None,
+    sigma_u: float,
+    window: float | None,
+    travel: tuple[float, float],
+) -> ExperimentCandidate | None:
     """One step (effort pulse) from ``start``, with its information and pulls; None where the model's move from
     there leaves the travel (a position-dependent torque moves it otherwise than from the probe's place)."""
     effort = plant.effort
-    d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}{'E' if effort else 'V'}-{hold:g}s-at-{start:.4g}",
-                      effort)
+    d, _ = _synthetic(model, seq, t, start, f"candidate-{v:g}{'E' if effort else 'V'}-{hold:g}s-at-{start:.4g}", effort)
     if not (np.all(np.isfinite(d.y)) and travel[0] <= d.y.min() and d.y.max() <= travel[1]):
         return None
     jtj, L = _information(plant, x, d, quantum, sigma_u, window)
-    return Candidate(v, hold, start, seq, jtj, L, float(np.ptp(d.y)), d,
-                     kind="effort-log" if effort else "open-loop-step")
+    return ExperimentCandidate(
+        v, hold, start, seq, jtj, L, float(np.ptp(d.y)), d, kind="effort-log" if effort else "open-loop-step"
+    )
 
 
-def _information(plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, sigma_u: float,
-                 window: float | None) -> tuple[np.ndarray, np.ndarray]:
+def _information(
+    plant: FreeParameters, x: np.ndarray, d: ExpData, quantum: float | None, sigma_u: float, window: float | None
+) -> tuple[np.ndarray, np.ndarray]:
     """(J'J with the free initial speeds taken out, the errors in variables' pulls) of one candidate as fit-load
     fits it: its restored levels, its shots' rounded starts and, for an effort log, its logged effort's noise."""
     _, Jx, Jz = jacobians(plant, x, (d,), quantum, window)
     jtj = schur(Jx.T @ Jx, Jx.T @ Jz, Jz.T @ Jz)
-    L = np.hstack([level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)[0],
-                   start_terms(d, quantum, window, Jx, Jz)[0]] +
-                  ([noise_terms(plant, x, (d,), quantum, window, {d.id: sigma_u}, [(Jx, Jz)], None)[0]]
-                   if plant.effort else []))
+    L = np.hstack(
+        [level_terms(plant, x, d, quantum, sigma_u, Jx, Jz)[0], start_terms(d, quantum, window, Jx, Jz)[0]]
+        + ([noise_terms(plant, x, (d,), quantum, window, {d.id: sigma_u}, [(Jx, Jz)], None)[0]] if plant.effort else [])
+    )
     return jtj, L
 
 
-def _move_candidates(plant: FreeParameters, x: np.ndarray, model: Model, ctrl: Recording, rate: float, vmax: float,
-                     travel: tuple[float, float], quantum: float | None, window: float | None,
-                     informative: bool = True) -> list[Candidate]:
+def _move_candidates(
+    plant: FreeParameters,
+    x: np.ndarray,
+    model: Model,
+    ctrl: Recording,
+    rate: float,
+    vmax: float,
+    travel: tuple[float, float],
+    quantum: float | None,
+    window: float | None,
+    informative: bool = True,
+) -> list[ExperimentCandidate]:
     """The closed-loop moves of :func:`.moves.moves` with the set's controller (``ctrl``: a closed-loop log of the
     set), each with its information in fit-load's windows (``informative``: fit-load fits the closed-loop logs;
     else none, as for a ramp: fit-load fits the set's open-loop steps and keeps the logs for validation)."""
     out = []
     k = len(plant.names)
     for amp, hold, start, tg, d in moves(model, ctrl.controller, rate, vmax, travel, TRAVEL_MARGIN, quantum):
-        jtj, L = _information(plant, x, d, quantum, 0.0, window) if informative else (np.zeros((k, k)),
-                                                                                     np.zeros((k, 0)))
-        out.append(Candidate(amp, hold, start, ((amp, float(d.t[-1])),), jtj, L, float(np.ptp(d.y)), d,
-                             kind="closed-loop", targets=tg, controller=dict(ctrl.keys.get("controller", {}))))
+        jtj, L = (
+            _information(plant, x, d, quantum, 0.0, window) if informative else (np.zeros((k, k)), np.zeros((k, 0)))
+        )
+        out.append(
+            ExperimentCandidate(
+                amp,
+                hold,
+                start,
+                ((amp, float(d.t[-1])),),
+                jtj,
+                L,
+                float(np.ptp(d.y)),
+                d,
+                kind="closed-loop",
+                targets=tg,
+                controller=dict(ctrl.keys.get("controller", {})),
+            )
+        )
     return out
 
 
-def _ramp_candidates(model: Model, rate: float, vmax: float, travel: tuple[float, float], quantum: float | None,
-                     n_params: int) -> list[Candidate]:
+def _ramp_candidates(
+    model: Model, rate: float, vmax: float, travel: tuple[float, float], quantum: float | None, n_params: int
+) -> list[ExperimentCandidate]:
     """The slow ramps of :func:`.ramps.ramps` as candidates (zero information on the load parameters)."""
     out = []
     for r, start, dur, d in ramps(model, rate, vmax, travel, TRAVEL_MARGIN, quantum):
         v_end = float(np.clip(r * dur, -vmax, vmax))
-        out.append(Candidate(v_end, dur, start, ((v_end, dur),), np.zeros((n_params, n_params)),
-                             np.zeros((n_params, 0)), float(np.ptp(d.y)), d, kind="loaded-breakaway",
-                             ramp_V_per_s=r))
+        out.append(
+            ExperimentCandidate(
+                v_end,
+                dur,
+                start,
+                ((v_end, dur),),
+                np.zeros((n_params, n_params)),
+                np.zeros((n_params, 0)),
+                float(np.ptp(d.y)),
+                d,
+                kind="loaded-breakaway",
+                ramp_V_per_s=r,
+            )
+        )
     return out
 
 
-def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_BUDGET_S,
-                    competing: tuple[str, dict[str, dict]] | None = None, planned: tuple[str, ...] = ()
-                    ) -> NextPlan:
+def next_experiment(
+    rset: RecordingSet,
+    model: Model,
+    budget_s: float = DEFAULT_BUDGET_S,
+    competing: tuple[str, dict[str, dict]] | None = None,
+    planned: tuple[str, ...] = (),
+) -> NextPlan:
     """Propose the open-loop steps to record next on ``rset``'s rig for ``model``'s load parameters.
 
     Parameters
@@ -442,13 +516,17 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     """
     budget_s = check_budget(budget_s)
     if model.load is None:
-        raise InputError("next-experiment needs a model with a load block (model.yaml from fit-load or "
-                         "diagnosis.yaml), not a motor file alone")
+        raise InputError(
+            "next-experiment needs a model with a load block (model.yaml from fit-load or "
+            "diagnosis.yaml), not a motor file alone"
+        )
     data = select(rset, model if model.motor is not None else None)
     effort = data.effort
     if model.motor is None and not effort:
-        raise InputError(f"{rset.manifest}: the model has no motor block (an effort-driven rig's) but the set's loaded "
-                         "experiments are voltage-driven: give the model fit-load made of this set")
+        raise InputError(
+            f"{rset.manifest}: the model has no motor block (an effort-driven rig's) but the set's loaded "
+            "experiments are voltage-driven: give the model fit-load made of this set"
+        )
     q = rset.rig.position_quantum if not rset.rig.linear else None
     base = replace(model, gear_ratio=data.gear_ratio)
     # an effect that takes over the viscous or the Coulomb friction (asymmetric-viscous, stribeck, ...) leaves that
@@ -460,48 +538,58 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     windowed = any(d.kind not in SINGLE_SHOT for d in data.fitted)
     window = shooting_window(data, replace(base, load=None), q) if windowed else None
     if np.any(x <= 0):
-        zeros = ', '.join(f'{k} {v:g}' for k, v in zip(names, x))
-        raise NoAnswerError(f"the model's load has a zero parameter ({zeros}): "
-                            "its relative standard error is not defined")
+        zeros = ", ".join(f"{k} {v:g}" for k, v in zip(names, x))
+        raise NoAnswerError(
+            f"the model's load has a zero parameter ({zeros}): its relative standard error is not defined"
+        )
     now, rss, n, _ = _now(plant, x, data.fitted, q, window)
     if np.linalg.matrix_rank(now.jtj) < len(names):
-        raise NoAnswerError("the set's loaded experiments do not determine J, b and Tc together (the information "
-                            "matrix is singular): fit-load could not have fitted them")
+        raise NoAnswerError(
+            "the set's loaded experiments do not determine J, b and Tc together (the information "
+            "matrix is singular): fit-load could not have fitted them"
+        )
     sig_u = [d.u_sigma for d in data.fitted if d.u_cuts is not None and d.u_sigma > 0]
     sigma_u = float(np.median(sig_u)) if sig_u else 0.0
-    if effort:                     # (an effort log's noise: the set's, the new logs will carry it)
+    if effort:  # (an effort log's noise: the set's, the new logs will carry it)
         sigma_u = float(np.median([noise_of(d.u) for d in data.fitted]))
     cov_now = now.cov(())
     ys = np.concatenate([d.y for d in data.fitted])
     travel = (float(np.min(ys)), float(np.max(ys)))
     rate = float(np.median([1.0 / (d.t[1] - d.t[0]) for d in data.fitted]))
     notes = []
-    if effort:           # no effort limit among the rig's facts: the largest the set's own logs applied (99.5th pct)
+    if effort:  # no effort limit among the rig's facts: the largest the set's own logs applied (99.5th pct)
         vmax = float(np.percentile(np.abs(np.concatenate([d.u for d in data.fitted])), 99.5))
-        notes.append(f"effort-driven rig: pulses up to the largest effort the set applied ({vmax:.4g}), the limit a "
-                     "recording has shown the drive gives")
+        notes.append(
+            f"effort-driven rig: pulses up to the largest effort the set applied ({vmax:.4g}), the limit a "
+            "recording has shown the drive gives"
+        )
     else:
         vmax = rset.rig.voltage_limit_V or float(np.max(np.abs(np.concatenate([d.u for d in data.fitted]))))
     # where in the travel a step runs matters only where a torque depends on the position (a spring, gravity,
     # cogging: the model's, or a rival cause's): there the steps are placed at its low end, middle and high end
     rivals = (competing[0], *competing[1]) if competing is not None else ()
-    positional = any(effects.get(n).positional for n in (*(e.name for e in base.extensions), *rivals)
-                     if n in effects.known())
+    positional = any(
+        effects.get(n).positional for n in (*(e.name for e in base.extensions), *rivals) if n in effects.known()
+    )
     # a rig whose loaded experiments are closed-loop logs runs closed-loop moves (an open-loop step in the set would
     # make fit-load fit it instead of the logs: :mod:`.moves`)
     closed = not effort and all(d.kind == "closed-loop" for d in data.fitted)
     if closed:
         cands = _move_candidates(plant, x, base, data.fitted[0].rec, rate, vmax, travel, q, window)
-        notes.append("the set's loaded experiments are closed-loop logs: closed-loop moves with the set's controller "
-                     f"({data.fitted[0].id}'s) are proposed, fitted as fit-load fits the logs (their logged voltage, "
-                     "in its shooting windows); an open-loop step would make fit-load fit the steps instead")
+        notes.append(
+            "the set's loaded experiments are closed-loop logs: closed-loop moves with the set's controller "
+            f"({data.fitted[0].id}'s) are proposed, fitted as fit-load fits the logs (their logged voltage, "
+            "in its shooting windows); an open-loop step would make fit-load fit the steps instead"
+        )
     else:
         cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u, window, PLACES if positional else (0.0,))
     if not cands:
         what = "effort pulse" if effort else ("closed-loop move" if closed else "open-loop step")
-        raise NoAnswerError(f"no {what} fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "
-                            "at the motor) and moves the axis: record the set's own experiments again")
-    chosen: list[Candidate] = []
+        raise NoAnswerError(
+            f"no {what} fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "
+            "at the motor) and moves the axis: record the set's own experiments again"
+        )
+    chosen: list[ExperimentCandidate] = []
     used = 0.0
     found = ()
     floor = math.sqrt(rss / max(n, 1))
@@ -509,16 +597,19 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     # closed-loop logs, these in diagnose's windows: WINDOW_TAU time constants of the model, at most WINDOW_MAX_S)
     dwin = None if effort else min(WINDOW_TAU * plant.tau(x), WINDOW_MAX_S)
     seen = data.fitted + data.validation
-    et = effect_terms(base, planned, seen + breakaway_data(rset, data), q, sigma_u, dwin) \
-        if planned and not effort else None
+    et = (
+        effect_terms(base, planned, seen + breakaway_data(rset, data), q, sigma_u, dwin)
+        if planned and not effort
+        else None
+    )
     tied = competing is not None and bool(competing[1])
-    extra = []            # what diagnose fits and fit-load does not: slow ramps, closed-loop moves beside steps
-    if not effort and not closed and (et is not None or tied):     # (a closed-loop rig: its moves are the steps)
+    extra = []  # what diagnose fits and fit-load does not: slow ramps, closed-loop moves beside steps
+    if not effort and not closed and (et is not None or tied):  # (a closed-loop rig: its moves are the steps)
         extra = _ramp_candidates(base, rate, vmax, travel, q, len(names))
         ctrl = next((d.rec for d in data.validation if d.rec.controller is not None), None)
         if ctrl is not None:
             extra += _move_candidates(plant, x, base, ctrl, rate, vmax, travel, q, None, informative=False)
-    if et is not None:          # (every candidate, and so every one chosen, then carries what it tells of them)
+    if et is not None:  # (every candidate, and so every one chosen, then carries what it tells of them)
         cands = [replace(c, effect_info=et.of(c.data, q)) for c in cands + extra]
         extra = []
     if tied:
@@ -533,6 +624,7 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
                 used += pool[pr.best].duration_s
             elif pr.separable:
                 notes.append(f"the step that separates {pr.causes[0]} from {pr.causes[1]} does not fit the budget")
+
     def criterion(ch) -> float:
         load = _worst(now.cov(ch), x)
         if et is None:
@@ -546,9 +638,16 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     if effort:
         if chosen:
             cov_after = _rewindowed(plant, x, data, replace(base, load=None), q, window, chosen, notes)
-    rig = {k: v for k, v in (("encoder_counts_per_rev", rset.rig.encoder_counts_per_rev),
-                             ("voltage_limit_V", rset.rig.voltage_limit_V), ("gear_ratio", data.gear_ratio),
-                             ("motor_resistance_ohm", rset.rig.motor_resistance_ohm)) if v is not None}
+    rig = {
+        k: v
+        for k, v in (
+            ("encoder_counts_per_rev", rset.rig.encoder_counts_per_rev),
+            ("voltage_limit_V", rset.rig.voltage_limit_V),
+            ("gear_ratio", data.gear_ratio),
+            ("motor_resistance_ohm", rset.rig.motor_resistance_ohm),
+        )
+        if v is not None
+    }
     if rset.rig.linear:
         rig["axis"] = "linear"
     crit_now, crit_after = _worst(cov_now, x), _worst(cov_after, x)
@@ -556,8 +655,30 @@ def next_experiment(rset: RecordingSet, model: Model, budget_s: float = DEFAULT_
     if et is not None:
         added = [c.effect_info for c in chosen]
         crit_now, crit_after = max(crit_now, et.worst()), max(crit_after, et.worst(added))
-        eff = {"effect_names": tuple(et.names), "effect_values": et.x[et.rows], "effect_std_now": et.std(),
-               "effect_std_after": et.std(added)}
-    return NextPlan(names, x, np.sqrt(np.diag(cov_now)), np.sqrt(np.maximum(np.diag(cov_after), 0.0)), tuple(chosen),
-                    crit_now, crit_after, float(budget_s), used, math.sqrt(now.sigma_y2), sigma_u,
-                    rate, travel, rig, found, floor, tuple(notes), effort, **eff)
+        eff = {
+            "effect_names": tuple(et.names),
+            "effect_values": et.x[et.rows],
+            "effect_std_now": et.std(),
+            "effect_std_after": et.std(added),
+        }
+    return NextPlan(
+        names=names,
+        values=x,
+        std_now=np.sqrt(np.diag(cov_now)),
+        std_after=np.sqrt(np.maximum(np.diag(cov_after), 0.0)),
+        chosen=tuple(chosen),
+        criterion_now=crit_now,
+        criterion_after=crit_after,
+        budget_s=float(budget_s),
+        used_s=used,
+        noise_rad=math.sqrt(now.sigma_y2),
+        noise_V=sigma_u,
+        rate_hz=rate,
+        travel_rad=travel,
+        rig=rig,
+        pairs=found,
+        floor_rad=floor,
+        notes=tuple(notes),
+        effort=effort,
+        **eff,
+    )

@@ -35,13 +35,20 @@ from ..io.recordings import read_controller, read_rig
 from ..core.simexp import SimExperiment, SimSet, get_key as _get, number_pairs
 
 G = 9.80665
-MAX_SAMPLES = 5e7             # samples of one simulated experiment (400 MB per column)
-DEFAULT_NOISE = {"voltage_V": 0.02, "current_A": 0.005, "speed_rel": 0.003, "speed_rpm": 1.0,
-                 "time_jitter_s": 0.0,
-                 # bench sensors: load cell, rack position, steering angle
-                 "force_N": 2.0, "rack_mm": 0.0005, "angle_deg": 0.002,
-                 # a current-controlled drive's logged effort (N m, or N on a linear axis): its current estimate
-                 "effort": 0.0005}
+MAX_SAMPLES = 5e7  # samples of one simulated experiment (400 MB per column)
+DEFAULT_NOISE = {
+    "voltage_V": 0.02,
+    "current_A": 0.005,
+    "speed_rel": 0.003,
+    "speed_rpm": 1.0,
+    "time_jitter_s": 0.0,
+    # bench sensors: load cell, rack position, steering angle
+    "force_N": 2.0,
+    "rack_mm": 0.0005,
+    "angle_deg": 0.002,
+    # a current-controlled drive's logged effort (N m, or N on a linear axis): its current estimate
+    "effort": 0.0005,
+}
 
 
 class _PlanFacts:
@@ -60,14 +67,14 @@ class _PlanFacts:
         if any(v < 0 for v in self.noise.values()):
             raise InputError(f"{where}: key 'noise': noise levels cannot be negative ({noise!r})")
         raw_rig = plan.get("rig") or {}
-        read_rig(where, raw_rig)                     # the facts the manifest will carry must read back
-        rig = {k: v for k, v in raw_rig.items() if v is not None}   # a null fact reads as absent
+        read_rig(where, raw_rig)  # the facts the manifest will carry must read back
+        rig = {k: v for k, v in raw_rig.items() if v is not None}  # a null fact reads as absent
         if model is not None:
             if model.motor is not None:
                 rig.setdefault("motor_resistance_ohm", model.motor.R)
             rig.setdefault("gear_ratio", model.gear_ratio)
             rig.setdefault("encoder_counts_per_rev", 4096)
-            if model.motor is not None:                  # (an effort-driven rig has no voltage limit)
+            if model.motor is not None:  # (an effort-driven rig has no voltage limit)
                 rig.setdefault("voltage_limit_V", 24.0)
             if model.axis == "linear":
                 rig["axis"] = "linear"
@@ -86,8 +93,10 @@ class _PlanFacts:
     def times(self, duration: float, rate: float) -> np.ndarray:
         n = duration * rate
         if not (duration > 0 and rate > 0 and 1 <= n <= MAX_SAMPLES):
-            raise InputError(f"{self.where}: duration {duration:g} s at {rate:g} Hz: between 1 and {MAX_SAMPLES:g} "
-                             "samples per experiment can be simulated")
+            raise InputError(
+                f"{self.where}: duration {duration:g} s at {rate:g} Hz: between 1 and {MAX_SAMPLES:g} "
+                "samples per experiment can be simulated"
+            )
         t = np.arange(int(round(n)) + 1) / rate
         jit = float(self.noise["time_jitter_s"])
         if jit > 0:
@@ -107,8 +116,9 @@ def _check_volts(facts: _PlanFacts, volts, where: str) -> None:
             raise InputError(f"{where}: voltage {v:g} V exceeds rig.voltage_limit_V = {facts.vmax:g} V")
 
 
-def _run_voltage(model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarray,
-                 theta0: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def _run_voltage(
+    model: Model, t: np.ndarray, seg_t: np.ndarray, seg_u: np.ndarray, theta0: float = 0.0
+) -> tuple[np.ndarray, np.ndarray]:
     """Simulate a voltage-driven experiment, every extension of the model included."""
     return simulate_model(model, False, seg_t, seg_u, t, theta0)
 
@@ -136,8 +146,12 @@ def _speed_vs_voltage(facts: _PlanFacts, exp: dict, eid: str, where: str) -> Sim
     noisy = speeds * (1 + facts.rng.normal(0, facts.noise["speed_rel"], speeds.shape))
     noisy += facts.rng.normal(0, facts.noise["speed_rpm"] * 2 * math.pi / 60, speeds.shape)
     rpm = np.where(moving, noisy * 60 / (2 * math.pi), 0.0)
-    return SimExperiment(eid, "speed-vs-voltage", f"motor/{eid}.csv",
-                         {"voltage_V": facts.volts_logged(np.array(volts)), "speed_rpm": rpm})
+    return SimExperiment(
+        eid,
+        "speed-vs-voltage",
+        f"motor/{eid}.csv",
+        {"voltage_V": facts.volts_logged(np.array(volts)), "speed_rpm": rpm},
+    )
 
 
 def _generator(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
@@ -149,14 +163,21 @@ def _generator(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperim
     f = facts.rng.uniform(0.2, 1.2, 3)
     ph = facts.rng.uniform(0, 2 * math.pi, 3)
     amp = facts.rng.uniform(0.5, 1.0, 3)
-    env = np.sin(math.pi * t / dur) ** 2              # hand starts and ends at rest
+    env = np.sin(math.pi * t / dur) ** 2  # hand starts and ends at rest
     raw = sum(a * np.sin(2 * math.pi * fi * t + p) for a, fi, p in zip(amp, f, ph))
     w = env * raw
     w *= peak / max(np.max(np.abs(w)), 1e-12)
     theta = np.concatenate([[0.0], np.cumsum(0.5 * (w[1:] + w[:-1]) * np.diff(t))])
-    return SimExperiment(eid, "generator", f"motor/{eid}.csv",
-                         {"time_s": t, "position_counts": facts.counts(theta),
-                          "voltage_V": facts.volts_logged(facts.model.motor.kg * w)})
+    return SimExperiment(
+        eid,
+        "generator",
+        f"motor/{eid}.csv",
+        {
+            "time_s": t,
+            "position_counts": facts.counts(theta),
+            "voltage_V": facts.volts_logged(facts.model.motor.kg * w),
+        },
+    )
 
 
 def _torque_arm(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
@@ -166,8 +187,9 @@ def _torque_arm(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperi
     m = facts.model.motor
     cur = (masses * G * arm + m.Tcf) / m.kt
     cur = cur + facts.rng.normal(0, facts.noise["current_A"], cur.shape)
-    return SimExperiment(eid, "torque-arm", f"motor/{eid}.csv", {"mass_kg": masses, "current_A": cur},
-                         {"arm_length_m": arm})
+    return SimExperiment(
+        eid, "torque-arm", f"motor/{eid}.csv", {"mass_kg": masses, "current_A": cur}, {"arm_length_m": arm}
+    )
 
 
 def _breakaway(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
@@ -182,11 +204,15 @@ def _breakaway(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperim
     # a current-controlled test: the torque kt i is the applied effort, no back-EMF, no drive effects
     bare = replace(facts.model.without_load(), extensions=())
     th, _ = simulate_model(bare, True, t, m.kt * i, t, facts.free_angle())
-    turned = np.flatnonzero(th >= 4 * math.pi)      # the operator stops after two turns
+    turned = np.flatnonzero(th >= 4 * math.pi)  # the operator stops after two turns
     cut = slice(0, int(turned[0]) + 1 if turned.size else len(t))
     cur = i + facts.rng.normal(0, facts.noise["current_A"], i.shape)
-    return SimExperiment(eid, "breakaway", f"motor/{eid}.csv",
-                         {"time_s": t[cut], "current_A": cur[cut], "position_counts": facts.counts(th)[cut]})
+    return SimExperiment(
+        eid,
+        "breakaway",
+        f"motor/{eid}.csv",
+        {"time_s": t[cut], "current_A": cur[cut], "position_counts": facts.counts(th)[cut]},
+    )
 
 
 def _motor_steps(facts: _PlanFacts, exp: dict, eid: str, where: str) -> list[SimExperiment]:
@@ -208,9 +234,14 @@ def _motor_steps(facts: _PlanFacts, exp: dict, eid: str, where: str) -> list[Sim
             th, _ = _run_voltage(bare, t, np.array([0.0, t_cmd]), np.array([0.0, v]), facts.free_angle())
             logged = np.where(np.arange(len(t)) >= ks, v, 0.0)
             sid = f"{eid}-{'m' if v < 0 else ''}{abs(v):04.1f}V-{k + 1}".replace(".", "p")
-            out.append(SimExperiment(sid, "motor-step", f"motor/steps/{sid}.csv",
-                                     {"time_s": t, "voltage_V": facts.volts_logged(logged),
-                                      "position_counts": facts.counts(th)}))
+            out.append(
+                SimExperiment(
+                    sid,
+                    "motor-step",
+                    f"motor/steps/{sid}.csv",
+                    {"time_s": t, "voltage_V": facts.volts_logged(logged), "position_counts": facts.counts(th)},
+                )
+            )
     return out
 
 
@@ -218,8 +249,9 @@ def _sequence(exp: dict, where: str, level: str = "voltage_V") -> list[tuple[flo
     out = number_pairs(exp.get("sequence"), f"{where}: key 'sequence'", f"[{level}, duration_s]")
     for j, (_, dur) in enumerate(out):
         if dur <= 0:
-            raise InputError(f"{where}: key 'sequence[{j}]': [{level}, duration_s > 0] expected, not "
-                             f"{exp['sequence'][j]!r}")
+            raise InputError(
+                f"{where}: key 'sequence[{j}]': [{level}, duration_s > 0] expected, not {exp['sequence'][j]!r}"
+            )
     return out
 
 
@@ -234,13 +266,17 @@ def _open_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperim
     seg_u = np.array([v for v, _ in seq])
     th, _ = _run_voltage(facts.model, t, seg_t, seg_u, start)
     logged = seg_u[np.searchsorted(seg_t, t, side="right") - 1]
-    return SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
-                         {"time_s": t, "voltage_V": facts.volts_logged(logged), "position_counts": facts.counts(th)})
+    return SimExperiment(
+        eid,
+        "open-loop-step",
+        f"loaded/{eid}.csv",
+        {"time_s": t, "voltage_V": facts.volts_logged(logged), "position_counts": facts.counts(th)},
+    )
 
 
 def _loaded_breakaway(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
     _need_motor(facts, where)
-    ramp = _get(exp, "ramp_V_per_s", where, 1.0)          # either sign: a negative ramp breaks away backwards
+    ramp = _get(exp, "ramp_V_per_s", where, 1.0)  # either sign: a negative ramp breaks away backwards
     if ramp == 0.0:
         raise InputError(f"{where}: key 'ramp_V_per_s': a rate other than 0 expected (V/s, either sign)")
     rate = _get(exp, "rate_hz", where, 200.0)
@@ -252,14 +288,18 @@ def _loaded_breakaway(facts: _PlanFacts, exp: dict, eid: str, where: str) -> Sim
     t = facts.times(dur, rate)
     v = np.clip(ramp * t, -facts.vmax, facts.vmax)
     th, _ = _run_voltage(facts.model, t, t, v, start)
-    return SimExperiment(eid, "loaded-breakaway", f"loaded/{eid}.csv",
-                         {"time_s": t, "voltage_V": facts.volts_logged(v), "position_counts": facts.counts(th)})
+    return SimExperiment(
+        eid,
+        "loaded-breakaway",
+        f"loaded/{eid}.csv",
+        {"time_s": t, "voltage_V": facts.volts_logged(v), "position_counts": facts.counts(th)},
+    )
 
 
 def _closed_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
     _need_motor(facts, where)
     raw = exp.get("controller")
-    ctrl = read_controller(where, raw)          # as the reader will read it back
+    ctrl = read_controller(where, raw)  # as the reader will read it back
     targets = number_pairs(exp.get("targets"), f"{where}: key 'targets'", "[time_s, position_rad]")
     rate = _get(exp, "rate_hz", where, 200.0)
     dur = _get(exp, "duration_s", where)
@@ -268,13 +308,23 @@ def _closed_loop(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExper
     tt = np.array([float(a) for a, _ in targets])
     rr = np.array([float(b) for _, b in targets])
     E, delay = ext_params(facts.model, False)
-    res = simulate_closed_loop(E, ctrl, t, tt, rr, facts.vmax, theta0=start, quantum=2 * math.pi / facts.cpr,
-                               delay=delay)
+    res = simulate_closed_loop(
+        E, ctrl, t, tt, rr, facts.vmax, theta0=start, quantum=2 * math.pi / facts.cpr, delay=delay
+    )
     ref_logged = rr[np.maximum(np.searchsorted(tt, t, side="right") - 1, 0)]
     ctrl_doc = {k: v for k, v in raw.items()}
-    return SimExperiment(eid, "closed-loop", f"loaded/{eid}.csv",
-                         {"time_s": t, "reference_rad": ref_logged, "position_counts": facts.counts(res.position),
-                          "voltage_V": res.voltage}, {"controller": ctrl_doc})
+    return SimExperiment(
+        eid,
+        "closed-loop",
+        f"loaded/{eid}.csv",
+        {
+            "time_s": t,
+            "reference_rad": ref_logged,
+            "position_counts": facts.counts(res.position),
+            "voltage_V": res.voltage,
+        },
+        {"controller": ctrl_doc},
+    )
 
 
 def _effort_log(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
@@ -317,10 +367,9 @@ def simulate_plan(model: Model | None, plan: dict, plan_name: str = "plan") -> S
     if not isinstance(plan, dict) or not isinstance(plan.get("experiments"), list) or not plan["experiments"]:
         raise InputError(f"{plan_name}: key 'experiments': a plan needs a non-empty list of experiments")
     known = effects.known()
-    for ext in (model.extensions if model is not None else ()):
+    for ext in model.extensions if model is not None else ():
         if ext.name not in known:
-            raise InputError(f"model extension '{ext.name}' is not an effect steerid knows "
-                             f"(known: {', '.join(known)})")
+            raise InputError(f"model extension '{ext.name}' is not an effect steerid knows (known: {', '.join(known)})")
     facts = _PlanFacts(model, plan, plan_name)
     out: list[SimExperiment] = []
     for i, exp in enumerate(plan["experiments"]):

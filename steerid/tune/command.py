@@ -5,12 +5,22 @@ from __future__ import annotations
 from ..result import StepSpec, kinds_of
 
 SPEC = StepSpec(
-    name="tune-pid", output="pid.yaml",
+    name="tune-pid",
+    output="pid.yaml",
     help="PID gains by Nelder-Mead on J = sum(Q e^2 + R u^2) under the voltage limit and robustness constraints.",
-    needs="loaded", kinds=("closed-loop",) + kinds_of("loaded"), follows=("diagnose", "fit-load"),
+    needs="loaded",
+    kinds=("closed-loop",) + kinds_of("loaded"),
+    follows=("diagnose", "fit-load"),
     answer_keys=("pid.kp", "pid.ki", "pid.kd"),
     figures=(("margins", "tune-loop.png"), ("", "tune-scenario.png")),
-    columns=(("kp", "pid.kp", ".4g"), ("ki", "pid.ki", ".4g"), ("kd", "pid.kd", ".4g"),
-             ("rise (s)", "metrics.rise_time_s", ".3g"), ("overshoot %", "metrics.overshoot_pct", ".3g"),
-             ("phase margin (deg)", "margins.phase_margin_deg", ".3g"), ("Ms", "margins.peak_sensitivity", ".3g"),
-             ("baseline rise (s)", "baseline.rise_time_s", ".3g")))
+    columns=(
+        ("kp", "pid.kp", ".4g"),
+        ("ki", "pid.ki", ".4g"),
+        ("kd", "pid.kd", ".4g"),
+        ("rise (s)", "metrics.rise_time_s", ".3g"),
+        ("overshoot %", "metrics.overshoot_pct", ".3g"),
+        ("phase margin (deg)", "margins.phase_margin_deg", ".3g"),
+        ("Ms", "margins.peak_sensitivity", ".3g"),
+        ("baseline rise (s)", "baseline.rise_time_s", ".3g"),
+    ),
+)

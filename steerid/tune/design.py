@@ -42,27 +42,28 @@ class Design:
     rule : str
         Which rule.
     """
+
     gains: tuple[float, float, float]
     tau_c: float
     theta: float
     margins: LoopMargins
-    meets: bool                      # the margins meet the constraints
+    meets: bool  # the margins meet the constraints
     rule: str
 
 
 def simc(model: Model, plant: LinearPlant, d_filter: float, limits, steps: int = 40) -> Design:
     """SIMC gains for ``model`` sampled as ``plant``; ``limits`` = (gain margin dB, phase margin deg, Ms)."""
     E, delay = ext_params(model, model.motor is None)
-    J = E[X_JM] + E[X_JL]                      # the rigid equivalent: one body, the drive's damping included
-    damp = (E[X_BM] + E[X_BL] + E[X_C]) / J     # 1 / tau2
-    a_over_J = E[X_A] / J                      # k' / tau2
+    J = E[X_JM] + E[X_JL]  # the rigid equivalent: one body, the drive's damping included
+    damp = (E[X_BM] + E[X_BL] + E[X_C]) / J  # 1 / tau2
+    a_over_J = E[X_A] / J  # k' / tau2
     theta = delay + 0.5 * plant.T + E[X_TAUE] + d_filter
     gm_min, pm_min, ms_max = limits
     tau_c = theta
     best = None
     for _ in range(steps):
         h = tau_c + theta
-        if damp <= 0 or 1.0 / damp > 8 * h:                  # double integrating: k'' = a / J
+        if damp <= 0 or 1.0 / damp > 8 * h:  # double integrating: k'' = a / J
             Kc, ti, td = 1.0 / (4 * a_over_J * h * h), 4 * h, 4 * h
             rule = "SIMC, double integrating process"
         else:
@@ -71,7 +72,9 @@ def simc(model: Model, plant: LinearPlant, d_filter: float, limits, steps: int =
             rule = "SIMC, integrating process with lag"
         g = (Kc * (1 + td / ti), Kc / ti, Kc * td)
         m = analyse(plant, g, d_filter)
-        meets = m.stable and m.gain_margin_dB >= gm_min and m.phase_margin_deg >= pm_min and m.peak_sensitivity <= ms_max
+        meets = (
+            m.stable and m.gain_margin_dB >= gm_min and m.phase_margin_deg >= pm_min and m.peak_sensitivity <= ms_max
+        )
         best = Design(g, tau_c, theta, m, meets, rule)
         if meets:
             break

@@ -33,8 +33,7 @@ import numpy as np
 from scipy.linalg import expm
 
 from ..core.plant import ext_params
-from ..models.layout import (MODE_COMPLIANCE, X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_MODE,
-                             X_TAUE)
+from ..models.layout import MODE_COMPLIANCE, X_A, X_BL, X_BM, X_C, X_DBN, X_DC, X_JL, X_JM, X_K, X_KC, X_MODE, X_TAUE
 from ..models.params import Model
 
 N_FREQ = 1500
@@ -48,10 +47,10 @@ class LinearPlant:
     G0: np.ndarray
     G1: np.ndarray
     C: np.ndarray
-    lag: int                 # whole samples of dead time, l
-    T: float                 # controller period
-    w: np.ndarray            # frequency grid (rad/s), up to the Nyquist frequency
-    P: np.ndarray            # frequency response on the grid
+    lag: int  # whole samples of dead time, l
+    T: float  # controller period
+    w: np.ndarray  # frequency grid (rad/s), up to the Nyquist frequency
+    P: np.ndarray  # frequency response on the grid
     _bases: dict = field(default_factory=dict, repr=False)
 
     def loop_bases(self, tf: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -59,8 +58,8 @@ class LinearPlant:
         the loop gain of kp, ki, kd is kp P + ki I P + kd D P."""
         key = float(tf)
         if key not in self._bases:
-            I, D = pid_terms(self.T, self.w, tf)
-            self._bases[key] = (self.P, I * self.P, D * self.P)
+            integ, deriv = pid_terms(self.T, self.w, tf)
+            self._bases[key] = (self.P, integ * self.P, deriv * self.P)
         return self._bases[key]
 
     def loop_matrix_terms(self, tf: float) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
@@ -69,8 +68,10 @@ class LinearPlant:
         key = ("M", float(tf))
         if key not in self._bases:
             M0 = _loop_matrix(self, (0.0, 0.0, 0.0), tf)
-            self._bases[key] = (M0, *(_loop_matrix(self, g, tf) - M0
-                                      for g in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))))
+            self._bases[key] = (
+                M0,
+                *(_loop_matrix(self, g, tf) - M0 for g in ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))),
+            )
         return self._bases[key]
 
 
@@ -91,6 +92,7 @@ class LoopMargins:
     stable : bool
         Whether the closed loop is stable (its eigenvalues).
     """
+
     gain_margin_dB: float
     phase_margin_deg: float
     peak_sensitivity: float
@@ -99,28 +101,37 @@ class LoopMargins:
 
     def to_dict(self) -> dict:
         """The margins as pid.yaml writes them."""
-        return {"gain_margin_dB": self.gain_margin_dB, "phase_margin_deg": self.phase_margin_deg,
-                "peak_sensitivity": self.peak_sensitivity, "crossover_rad_per_s": self.crossover_rad_per_s,
-                "stable": self.stable}
+        return {
+            "gain_margin_dB": self.gain_margin_dB,
+            "phase_margin_deg": self.phase_margin_deg,
+            "peak_sensitivity": self.peak_sensitivity,
+            "crossover_rad_per_s": self.crossover_rad_per_s,
+            "stable": self.stable,
+        }
 
 
 def continuous_plant(model: Model) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """(A, B, C) of ``model`` linearised about its sliding regime: u (V or effort) -> motor angle."""
     E, _ = ext_params(model, model.motor is None)
     a, c, taue, k = E[X_A], E[X_C], E[X_TAUE], E[X_K]
-    bl = E[X_BL] + min(E[X_DBN], 0.0)          # direction-dependent viscous friction: the lighter one
-    if E[X_MODE] == MODE_COMPLIANCE:                        # compliance: two bodies, states th_m, w_m, th_l, w_l
+    bl = E[X_BL] + min(E[X_DBN], 0.0)  # direction-dependent viscous friction: the lighter one
+    if E[X_MODE] == MODE_COMPLIANCE:  # compliance: two bodies, states th_m, w_m, th_l, w_l
         Jm, Jl, kc, dc = E[X_JM], E[X_JL], E[X_KC], E[X_DC]
-        A = np.array([[0, 1, 0, 0],
-                      [-kc / Jm, -(E[X_BM] + dc) / Jm, kc / Jm, dc / Jm],
-                      [0, 0, 0, 1],
-                      [kc / Jl, dc / Jl, -(kc + k) / Jl, -(bl + dc) / Jl]], float)
+        A = np.array(
+            [
+                [0, 1, 0, 0],
+                [-kc / Jm, -(E[X_BM] + dc) / Jm, kc / Jm, dc / Jm],
+                [0, 0, 0, 1],
+                [kc / Jl, dc / Jl, -(kc + k) / Jl, -(bl + dc) / Jl],
+            ],
+            float,
+        )
         Jd = Jm
-    else:                                       # one rigid body (backlash linearised in contact)
+    else:  # one rigid body (backlash linearised in contact)
         Jd = E[X_JM] + E[X_JL]
         A = np.array([[0, 1], [-k / Jd, -(E[X_BM] + bl) / Jd]], float)
-    n = A.shape[0]                              # the drive acts on the motor body: row 1 is its acceleration
-    if taue > 0.0:                              # lagged drive torque T as a state: taue T' = a u - c w - T
+    n = A.shape[0]  # the drive acts on the motor body: row 1 is its acceleration
+    if taue > 0.0:  # lagged drive torque T as a state: taue T' = a u - c w - T
         A = np.pad(A, ((0, 1), (0, 1)))
         A[1, n] = 1.0 / Jd
         A[n, 1] = -c / taue
@@ -145,8 +156,9 @@ def _hold(A: np.ndarray, B: np.ndarray, h: float) -> tuple[np.ndarray, np.ndarra
     return X[:n, :n], X[:n, n]
 
 
-def plant_from_matrices(A: np.ndarray, B: np.ndarray, delay: float, T: float, C: np.ndarray | None = None
-                        ) -> LinearPlant:
+def plant_from_matrices(
+    A: np.ndarray, B: np.ndarray, delay: float, T: float, C: np.ndarray | None = None
+) -> LinearPlant:
     """The sampled plant of x' = A x + B u(t - delay), y = C x (default: the first state), input held over T."""
     if not (T > 0 and math.isfinite(T)):
         raise ValueError(f"T: the controller period must be positive, not {T!r}")
@@ -157,14 +169,14 @@ def plant_from_matrices(A: np.ndarray, B: np.ndarray, delay: float, T: float, C:
     lag = int(math.floor(delay / T + 1e-9))
     m = max(delay - lag * T, 0.0)
     Phi, _ = _hold(A, B, T)
-    Em, G0 = _hold(A, B, T - m)                  # the input of this period acts over its last T - m
+    Em, G0 = _hold(A, B, T - m)  # the input of this period acts over its last T - m
     Pm, Im = _hold(A, B, m)
-    G1 = Em @ Im                                 # the previous period's input acts over the first m
+    G1 = Em @ Im  # the previous period's input acts over the first m
     w = np.logspace(math.log10(1e-3 * math.pi / T), math.log10(math.pi / T * 0.9995), N_FREQ)
     z = np.exp(1j * w * T)
-    I = np.eye(A.shape[0])
-    X = np.linalg.solve(z[:, None, None] * I - Phi, np.stack([G0, G1], axis=1)[None, :, :] + 0j)
-    resp = (C @ X)                               # (n_freq, 2)
+    eye = np.eye(A.shape[0])
+    X = np.linalg.solve(z[:, None, None] * eye - Phi, np.stack([G0, G1], axis=1)[None, :, :] + 0j)
+    resp = C @ X  # (n_freq, 2)
     P = (resp[:, 0] + resp[:, 1] / z) * z ** (-lag)
     return LinearPlant(Phi, G0, G1, C, lag, float(T), w, P)
 
@@ -211,6 +223,7 @@ def to_control(model: Model, pade_order: int = 3):
         import control
     except ImportError:
         from ..errors import InputError
+
         raise InputError("to_control needs python-control: pip install 'steerid[control]'") from None
     if int(pade_order) < 1:
         raise ValueError(f"pade_order: at least 1, not {pade_order!r}")
@@ -246,8 +259,8 @@ def pid_terms(T: float, w: np.ndarray, tf: float = 0.0) -> tuple[np.ndarray, np.
 def pid_response(gains, T: float, w: np.ndarray, tf: float = 0.0) -> np.ndarray:
     """C(e^{j w T}) of the discrete PID."""
     kp, ki, kd = (abs(float(g)) for g in gains)
-    I, D = pid_terms(T, w, tf)
-    return kp + ki * I + kd * D
+    integ, deriv = pid_terms(T, w, tf)
+    return kp + ki * integ + kd * deriv
 
 
 def closed_loop_matrix(p: LinearPlant, gains, tf: float = 0.0) -> np.ndarray:
@@ -264,26 +277,26 @@ def closed_loop_matrix(p: LinearPlant, gains, tf: float = 0.0) -> np.ndarray:
 
 def _loop_matrix(p: LinearPlant, gains, tf: float) -> np.ndarray:
     """:func:`closed_loop_matrix` built from its blocks, the integral's state always kept."""
-    n, l = p.Phi.shape[0], p.lag
-    nb = l + 1
+    n, lag = p.Phi.shape[0], p.lag
+    nb = lag + 1
     Ac, Bc, Cc, Dc = pid_matrices(gains, p.T, tf)
     N = n + nb + 3
     M = np.zeros((N, N))
     # u[k] = Cc xc - Dc C x
     u_x = -Dc * p.C
     M[:n, :n] = p.Phi
-    if l == 0:
+    if lag == 0:
         M[:n, :n] += np.outer(p.G0, u_x)
-        M[:n, n + nb:] += np.outer(p.G0, Cc)
+        M[:n, n + nb :] += np.outer(p.G0, Cc)
     else:
-        M[:n, n + l - 1] += p.G0
-    M[:n, n + l] += p.G1
-    M[n, :n] = u_x                                # delay line: b1+ = u[k], bj+ = b(j-1)
-    M[n, n + nb:] = Cc
+        M[:n, n + lag - 1] += p.G0
+    M[:n, n + lag] += p.G1
+    M[n, :n] = u_x  # delay line: b1+ = u[k], bj+ = b(j-1)
+    M[n, n + nb :] = Cc
     for j in range(1, nb):
         M[n + j, n + j - 1] = 1.0
-    M[n + nb:, :n] = -np.outer(Bc, p.C)
-    M[n + nb:, n + nb:] = Ac
+    M[n + nb :, :n] = -np.outer(Bc, p.C)
+    M[n + nb :, n + nb :] = Ac
     return M
 
 

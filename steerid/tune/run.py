@@ -28,11 +28,13 @@ def _seconds(v: float) -> str:
 
 
 def _run_line(label: str, mt: Metrics, mg: LoopMargins) -> str:
-    return (f"{label} rise {_seconds(mt.rise_time_s)}, overshoot {mt.overshoot_pct:.3g} %, settling "
-            f"{_seconds(mt.settling_time_s)}, final error {mt.steady_state_error:.3g} rad, "
-            f"peak {mt.peak_voltage_V:.3g} V "
-            f"(demand {mt.peak_demand_V:.3g} V); margins {mg.gain_margin_dB:.3g} dB, {mg.phase_margin_deg:.3g} deg, "
-            f"Ms {mg.peak_sensitivity:.3g}")
+    return (
+        f"{label} rise {_seconds(mt.rise_time_s)}, overshoot {mt.overshoot_pct:.3g} %, settling "
+        f"{_seconds(mt.settling_time_s)}, final error {mt.steady_state_error:.3g} rad, "
+        f"peak {mt.peak_voltage_V:.3g} V "
+        f"(demand {mt.peak_demand_V:.3g} V); margins {mg.gain_margin_dB:.3g} dB, {mg.phase_margin_deg:.3g} deg, "
+        f"Ms {mg.peak_sensitivity:.3g}"
+    )
 
 
 def _lines(res: Tuning, sc: Scenario) -> list[str]:
@@ -42,19 +44,25 @@ def _lines(res: Tuning, sc: Scenario) -> list[str]:
         extra += f", setpoint weight {p.setpoint_weight:.3g}"
     if p.friction_V > 0:
         extra += f", friction compensation {p.friction_V:.3g} V outside {res.form.deadband_rad:.3g} rad"
-    lines = [f"pid: kp {p.kp:.4g} V/rad, ki {p.ki:.4g} V/(rad s), kd {p.kd:.4g} V s/rad{extra} at {sc.rate_hz:g} Hz "
-             f"(derivative of the {res.form.derivative}; R = {res.R:.3g}; search from the {res.start})",
-             _run_line("tuned:   ", res.metrics, res.margins)
-             + f"; {'within' if res.within_tolerance else 'NOT within'} the tolerance {res.tolerance_rad:.3g} rad"]
+    lines = [
+        f"pid: kp {p.kp:.4g} V/rad, ki {p.ki:.4g} V/(rad s), kd {p.kd:.4g} V s/rad{extra} at {sc.rate_hz:g} Hz "
+        f"(derivative of the {res.form.derivative}; R = {res.R:.3g}; search from the {res.start})",
+        _run_line("tuned:   ", res.metrics, res.margins)
+        + f"; {'within' if res.within_tolerance else 'NOT within'} the tolerance {res.tolerance_rad:.3g} rad",
+    ]
     d = res.design
-    lines.append(f"SIMC:     kp {d.gains[0]:.4g}, ki {d.gains[1]:.4g}, kd {d.gains[2]:.4g}: "
-                 + _run_line("", res.design_metrics, d.margins).strip())
+    lines.append(
+        f"SIMC:     kp {d.gains[0]:.4g}, ki {d.gains[1]:.4g}, kd {d.gains[2]:.4g}: "
+        + _run_line("", res.design_metrics, d.margins).strip()
+    )
     if res.baseline is not None:
         lines.append(_run_line("baseline:", res.baseline.metrics, res.baseline.margins))
     n = len(res.plants)
-    lines.append(f"robustness: stable on {sum(q.stable for q in res.plants)}/{n} plants, meets the constraints "
-                 f"(margins, tolerance) on {sum(q.meets for q in res.plants)}/{n} (model, inertia and friction "
-                 f"+-{res.constraints.perturbation:.0%}, base model, one more sample of delay)")
+    lines.append(
+        f"robustness: stable on {sum(q.stable for q in res.plants)}/{n} plants, meets the constraints "
+        f"(margins, tolerance) on {sum(q.meets for q in res.plants)}/{n} (model, inertia and friction "
+        f"+-{res.constraints.perturbation:.0%}, base model, one more sample of delay)"
+    )
     return lines
 
 
@@ -79,8 +87,18 @@ def tune_result(m: Model, model_arg, bset: RecordingSet | None, config: str | Pa
         x0 = (ctrl.kp, ctrl.ki, ctrl.kd)
     res = tune(m, sc, x0=x0, baseline=ctrl, constraints=cons)
     replay_run = replay(m, rec, sc.v_limit, sc.quantum or None) if rec is not None else None
-    replay_doc = {"experiment": replay_run.id, "fit_pct": replay_run.fit_pct, "rms_rad": replay_run.rms} if replay_run is not None else None
+    replay_doc = (
+        {"experiment": replay_run.id, "fit_pct": replay_run.fit_pct, "rms_rad": replay_run.rms}
+        if replay_run is not None
+        else None
+    )
     final_sc = dataclasses.replace(sc, R=res.R)
     name = model_arg if isinstance(model_arg, (str, Path)) else "<model>"
-    return SPEC.result(res, pid_doc(res, final_sc, replay_doc), _lines(res, sc), res.notes,
-                       f"steerid {__version__} tune-pid --model {name}", lambda f: tune_report(res, replay_run, f))
+    return SPEC.result(
+        res,
+        pid_doc(res, final_sc, replay_doc),
+        _lines(res, sc),
+        res.notes,
+        f"steerid {__version__} tune-pid --model {name}",
+        lambda f: tune_report(res, replay_run, f),
+    )

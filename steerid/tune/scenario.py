@@ -38,14 +38,23 @@ from ..models.layout import kernel_array
 from ..models.params import Model
 
 # motor-shaft rad: small (5 rad, 1 rad at a 5:1 column) and large (30 rad) moves, both ways
-DEFAULT_TARGETS = ((0.0, 0.0), (0.5, 5.0), (3.5, 0.0), (6.5, -5.0), (9.5, 0.0), (12.5, 30.0), (16.5, 0.0),
-                   (20.5, -30.0), (24.5, 0.0))
+DEFAULT_TARGETS = (
+    (0.0, 0.0),
+    (0.5, 5.0),
+    (3.5, 0.0),
+    (6.5, -5.0),
+    (9.5, 0.0),
+    (12.5, 30.0),
+    (16.5, 0.0),
+    (20.5, -30.0),
+    (24.5, 0.0),
+)
 DEFAULT_DURATION = 28.5
-PENALTY = 1e12                  # a diverging loop's index: finite, and above anything a bounded loop scores
-LOG_PER_TICK = 10               # samples per controller period in the reported responses
-SEARCH_LOG_PER_TICK = 2         # ... and in the search, where only the updates and the peaks count
-FINAL_WINDOW_S = 0.25           # the final error of a hold: the largest over its last 0.25 s (at least 3
-FINAL_TICKS = 3                 # controller updates, at most half the hold)
+PENALTY = 1e12  # a diverging loop's index: finite, and above anything a bounded loop scores
+LOG_PER_TICK = 10  # samples per controller period in the reported responses
+SEARCH_LOG_PER_TICK = 2  # ... and in the search, where only the updates and the peaks count
+FINAL_WINDOW_S = 0.25  # the final error of a hold: the largest over its last 0.25 s (at least 3
+FINAL_TICKS = 3  # controller updates, at most half the hold)
 
 
 @dataclass(frozen=True)
@@ -75,13 +84,19 @@ class Form:
     @property
     def free(self) -> tuple[str, ...]:
         """The form's parameters tuned with kp, ki, kd, in the order of the search vector."""
-        return tuple(k for k, v in (("setpoint_weight", self.setpoint_weight),
-                                    ("friction_compensation_V", self.friction_compensation_V)) if v is None)
+        return tuple(
+            k
+            for k, v in (
+                ("setpoint_weight", self.setpoint_weight),
+                ("friction_compensation_V", self.friction_compensation_V),
+            )
+            if v is None
+        )
 
     @property
     def plain(self) -> bool:
         """The textbook PID of a closed-loop log (docs/recordings.md)."""
-        return (self.derivative == "error" and self.setpoint_weight == 1.0 and self.friction_compensation_V == 0.0)
+        return self.derivative == "error" and self.setpoint_weight == 1.0 and self.friction_compensation_V == 0.0
 
     def settings(self, x) -> "Pid":
         """The :class:`Pid` of a search vector (kp, ki, kd, then the free parameters; |x| taken, b clipped to 1)."""
@@ -157,6 +172,7 @@ class Scenario:
     form : Form
         The controller's form (derivative, setpoint weight, friction compensation, anti-windup).
     """
+
     targets: tuple[tuple[float, float], ...] = DEFAULT_TARGETS
     duration: float = DEFAULT_DURATION
     start: float = 0.0
@@ -166,8 +182,8 @@ class Scenario:
     profile: Profile | None = None
     d_filter: float = 0.0
     Q: float = 1.0
-    R: float | None = None           # None: auto (Bryson's rule, see tune.search)
-    source: str = "default"          # "default", "config" or the recorded experiment's id
+    R: float | None = None  # None: auto (Bryson's rule, see tune.search)
+    source: str = "default"  # "default", "config" or the recorded experiment's id
     form: Form = Form()
 
     def largest_move(self) -> float:
@@ -181,12 +197,12 @@ class Outcome:
     """What one run of the scenario measures (cheap: no stepinfo)."""
 
     index: float
-    bounded: bool                    # finite, never 10 moves away, the last hold ending within half a move
-    overshoot_pct: float             # worst move
-    final_errors: np.ndarray         # |error| the encoder reads at the end of each hold (rad)
-    peak_demand: float               # largest |controller output| before the clamp
-    peak_u: float                    # ... after it
-    saturated_s: float               # time the controller's output is at the clamp
+    bounded: bool  # finite, never 10 moves away, the last hold ending within half a move
+    overshoot_pct: float  # worst move
+    final_errors: np.ndarray  # |error| the encoder reads at the end of each hold (rad)
+    peak_demand: float  # largest |controller output| before the clamp
+    peak_u: float  # ... after it
+    saturated_s: float  # time the controller's output is at the clamp
     t: np.ndarray
     y: np.ndarray
     u: np.ndarray
@@ -222,6 +238,7 @@ class Response:
     final_errors : np.ndarray
         Each hold's final error (rad).
     """
+
     t: np.ndarray
     y: np.ndarray
     u: np.ndarray
@@ -242,9 +259,17 @@ def from_log(rec: Recording, v_limit: float, quantum: float) -> Scenario:
     targets = [(0.0, float(ref[0]))] + [(float(t[k] - t[0]), float(ref[k])) for k in change]
     ctrl = rec.controller
     start = float(rec["position"][0]) + 0.5 * quantum
-    return Scenario(targets=tuple(targets), duration=float(t[-1] - t[0]), start=start, rate_hz=ctrl.rate_hz,
-                    v_limit=v_limit, quantum=quantum, profile=ctrl.profile, source=rec.id,
-                    form=Form(derivative=ctrl.derivative, anti_windup=ctrl.anti_windup))
+    return Scenario(
+        targets=tuple(targets),
+        duration=float(t[-1] - t[0]),
+        start=start,
+        rate_hz=ctrl.rate_hz,
+        v_limit=v_limit,
+        quantum=quantum,
+        profile=ctrl.profile,
+        source=rec.id,
+        form=Form(derivative=ctrl.derivative, anti_windup=ctrl.anti_windup),
+    )
 
 
 def move_sizes(sc: Scenario) -> np.ndarray:
@@ -274,8 +299,8 @@ class _Grid:
     t: np.ndarray
     t_ref: np.ndarray
     ref: np.ndarray
-    moves: tuple            # per move: (start time, target, slice of t, slice of the ticks)
-    arrays: tuple           # the same as arrays for the compiled outcome (models.closed_loop.loop_outcome)
+    moves: tuple  # per move: (start time, target, slice of t, slice of the ticks)
+    arrays: tuple  # the same as arrays for the compiled outcome (models.closed_loop.loop_outcome)
 
 
 @lru_cache(maxsize=32)
@@ -283,7 +308,7 @@ def _grid(sc: Scenario, log_per_tick: int) -> _Grid:
     dt = 1.0 / sc.rate_hz
     n_ticks = int(round(sc.duration * sc.rate_hz))
     t = np.arange(n_ticks * log_per_tick + 1) * (dt / log_per_tick)
-    t_tick = np.arange(int(math.floor(t[-1] / dt + 1e-9)) + 1) * dt       # the kernel's update times
+    t_tick = np.arange(int(math.floor(t[-1] / dt + 1e-9)) + 1) * dt  # the kernel's update times
     moves = []
     for ts, te, target in _moves(sc):
         i0, i1 = np.searchsorted(t, ts - 1e-9, "left"), np.searchsorted(t, te + 1e-9, "right")
@@ -294,11 +319,21 @@ def _grid(sc: Scenario, log_per_tick: int) -> _Grid:
             window = min(max(FINAL_WINDOW_S, FINAL_TICKS * dt), 0.5 * (te - ts))
             k0 = max(k0, int(np.searchsorted(t_tick, t_tick[k1 - 1] - window - 1e-9, "left")))
         moves.append((float(ts), float(target), slice(int(i0), int(i1)), slice(int(k0), int(k1))))
-    arrays = (np.array([m[0] for m in moves], float), np.array([m[1] for m in moves], float),
-              np.array([m[2].start for m in moves], np.int64), np.array([m[2].stop for m in moves], np.int64),
-              np.array([m[3].start for m in moves], np.int64), np.array([m[3].stop for m in moves], np.int64))
-    return _Grid(t, np.array([a for a, _ in sc.targets], float), np.array([b for _, b in sc.targets], float),
-                 tuple(moves), arrays)
+    arrays = (
+        np.array([m[0] for m in moves], float),
+        np.array([m[1] for m in moves], float),
+        np.array([m[2].start for m in moves], np.int64),
+        np.array([m[2].stop for m in moves], np.int64),
+        np.array([m[3].start for m in moves], np.int64),
+        np.array([m[3].stop for m in moves], np.int64),
+    )
+    return _Grid(
+        t,
+        np.array([a for a, _ in sc.targets], float),
+        np.array([b for _, b in sc.targets], float),
+        tuple(moves),
+        arrays,
+    )
 
 
 def kernel_plant(model: Model) -> tuple[np.ndarray, float]:
@@ -307,8 +342,14 @@ def kernel_plant(model: Model) -> tuple[np.ndarray, float]:
     return kernel_array(E), float(delay)
 
 
-def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TICK,
-        ctrl: Controller | None = None, plant: tuple[np.ndarray, float] | None = None) -> Outcome:
+def run(
+    model: Model,
+    gains,
+    sc: Scenario,
+    log_per_tick: int = SEARCH_LOG_PER_TICK,
+    ctrl: Controller | None = None,
+    plant: tuple[np.ndarray, float] | None = None,
+) -> Outcome:
     """Run the scenario with ``gains`` (a :class:`Pid`, or kp, ki, kd taken as |gains|) on ``model``
     under the scenario's :class:`Form`; ``ctrl`` gives a recorded controller's derivative and
     anti-windup variants instead (a textbook PID otherwise); ``plant`` is ``kernel_plant(model)``
@@ -319,20 +360,39 @@ def run(model: Model, gains, sc: Scenario, log_per_tick: int = SEARCH_LOG_PER_TI
     t = g.t
     vp, ap = (sc.profile.max_speed, sc.profile.max_accel) if sc.profile else (0.0, 0.0)
     pid = as_pid(gains)
-    derivative, anti_windup = (ctrl.derivative, ctrl.anti_windup) if ctrl is not None else \
-        (sc.form.derivative, sc.form.anti_windup)
+    derivative, anti_windup = (
+        (ctrl.derivative, ctrl.anti_windup) if ctrl is not None else (sc.form.derivative, sc.form.anti_windup)
+    )
     dmeas, aw = _switches(derivative, anti_windup)
     uf = pid.friction_V if ctrl is None else 0.0
     bw = pid.setpoint_weight if ctrl is None else 1.0
-    y, w, u, sp, t_tick, e, raw = closed_loop(E, delay, pid.kp, pid.ki, pid.kd,
-                                              float(sc.d_filter), dmeas, aw, float(bw), float(uf),
-                                              float(sc.form.deadband_rad), float(sc.rate_hz), t, g.t_ref, g.ref,
-                                              float(sc.v_limit), float(sc.start), float(sc.quantum), float(vp),
-                                              float(ap))
+    y, w, u, sp, t_tick, e, raw = closed_loop(
+        E,
+        delay,
+        pid.kp,
+        pid.ki,
+        pid.kd,
+        float(sc.d_filter),
+        dmeas,
+        aw,
+        float(bw),
+        float(uf),
+        float(sc.form.deadband_rad),
+        float(sc.rate_hz),
+        t,
+        g.t_ref,
+        g.ref,
+        float(sc.v_limit),
+        float(sc.start),
+        float(sc.quantum),
+        float(vp),
+        float(ap),
+    )
     R = sc.R if sc.R is not None else 0.0
     big = 10.0 * sc.largest_move()
     finite, index, e_max, over, finals, peak_d, peak_u, sat = loop_outcome(
-        t, y, u, e, raw, float(sc.v_limit), float(sc.Q), float(R), dt, big, _still(sc), float(sc.start), *g.arrays)
+        t, y, u, e, raw, float(sc.v_limit), float(sc.Q), float(R), dt, big, _still(sc), float(sc.start), *g.arrays
+    )
     if finite:
         index, ok = _verdict(index, e_max, finals, big)
         return Outcome(index, ok, over, finals, peak_d, peak_u, sat, t, y, u, sp)
@@ -372,11 +432,31 @@ def run_plants(plants: list[tuple[np.ndarray, float]], gains, sc: Scenario) -> l
     Es = np.ascontiguousarray(np.stack([E for E, _ in plants]))
     delays = np.array([d for _, d in plants], float)
     finite, index, e_max, over, finals = loop_outcomes(
-        Es, delays, pid.kp, pid.ki, pid.kd, float(sc.d_filter), *_switches(sc.form.derivative, sc.form.anti_windup),
-        float(pid.setpoint_weight), float(pid.friction_V),
-        float(sc.form.deadband_rad), float(sc.rate_hz), g.t, g.t_ref, g.ref, float(sc.v_limit), float(sc.start),
-        float(sc.quantum), float(vp), float(ap), float(sc.Q), float(sc.R if sc.R is not None else 0.0), big,
-        _still(sc), *g.arrays)
+        Es,
+        delays,
+        pid.kp,
+        pid.ki,
+        pid.kd,
+        float(sc.d_filter),
+        *_switches(sc.form.derivative, sc.form.anti_windup),
+        float(pid.setpoint_weight),
+        float(pid.friction_V),
+        float(sc.form.deadband_rad),
+        float(sc.rate_hz),
+        g.t,
+        g.t_ref,
+        g.ref,
+        float(sc.v_limit),
+        float(sc.start),
+        float(sc.quantum),
+        float(vp),
+        float(ap),
+        float(sc.Q),
+        float(sc.R if sc.R is not None else 0.0),
+        big,
+        _still(sc),
+        *g.arrays,
+    )
     out = []
     for j in range(len(plants)):
         if not finite[j]:
@@ -401,8 +481,9 @@ def simulate(model: Model, gains, sc: Scenario, ctrl: Controller | None = None) 
             continue
         s = stepinfo(t[m] - ts, y[m], yinit=y0, yfinal=target, target=target)
         steps.append(replace(s, steady_state_error=abs(target - float(y[m][-1]))))
-    return Response(t, y, o.u, o.sp, o.index, o.peak_u, o.peak_demand, o.saturated_s, tuple(steps), o.bounded,
-                    o.final_errors)
+    return Response(
+        t, y, o.u, o.sp, o.index, o.peak_u, o.peak_demand, o.saturated_s, tuple(steps), o.bounded, o.final_errors
+    )
 
 
 @dataclass(frozen=True)
@@ -428,6 +509,7 @@ class Metrics:
     saturated_s : float
         Time at the clamp (s).
     """
+
     rise_time_s: float
     overshoot_pct: float
     settling_time_s: float
@@ -440,12 +522,22 @@ class Metrics:
 
 def metrics(r: Response) -> Metrics:
     """Worst case over the scenario's moves."""
+
     def worst(attr):
         vals = [getattr(s, attr) for s in r.steps]
         return float(max(vals)) if vals and all(math.isfinite(v) for v in vals) else math.inf
+
     sse = float(np.max(r.final_errors)) if r.final_errors.size else math.nan
-    return Metrics(worst("rise_time"), worst("overshoot_pct"), worst("settling_time"), r.peak_u, sse, r.index,
-                   r.peak_demand, r.saturated_s)
+    return Metrics(
+        worst("rise_time"),
+        worst("overshoot_pct"),
+        worst("settling_time"),
+        r.peak_u,
+        sse,
+        r.index,
+        r.peak_demand,
+        r.saturated_s,
+    )
 
 
 @dataclass(frozen=True, eq=False)
@@ -467,6 +559,7 @@ class Replay:
     rms : float
         RMS difference (rad).
     """
+
     id: str
     t: np.ndarray
     recorded: np.ndarray
@@ -479,9 +572,19 @@ def replay(model: Model, rec: Recording, v_limit: float, quantum: float | None) 
     """A recorded closed-loop experiment simulated on ``model`` with its own controller."""
     from ..core.pid import simulate_closed_loop
     from ..core.signal import fit_percent
+
     E, delay = ext_params(model, False)
     y = rec["position"] + (0.5 * quantum if quantum else 0.0)
-    res = simulate_closed_loop(E, rec.controller, rec.t, rec.t, rec["reference"], v_limit, theta0=float(y[0]),
-                               quantum=quantum or 0.0, delay=delay)
+    res = simulate_closed_loop(
+        E,
+        rec.controller,
+        rec.t,
+        rec.t,
+        rec["reference"],
+        v_limit,
+        theta0=float(y[0]),
+        quantum=quantum or 0.0,
+        delay=delay,
+    )
     err = res.position - y
     return Replay(rec.id, rec.t, y, res.position, fit_percent(y, res.position), float(np.sqrt(np.mean(err**2))))

@@ -49,16 +49,27 @@ from ..models.params import Extension, LoadParams, Model
 from ..models.reprs import short_repr
 from .design import Design, simc
 from .linear import LinearPlant, LoopMargins, analyse, are_stable, linear_plant
-from .scenario import (Form, Metrics, Pid, Response, Scenario, kernel_plant, metrics, move_sizes, run, run_plants,
-                       simulate)
+from .scenario import (
+    Form,
+    Metrics,
+    Pid,
+    Response,
+    Scenario,
+    kernel_plant,
+    metrics,
+    move_sizes,
+    run,
+    run_plants,
+    simulate,
+)
 
-HARD = 1e9                      # objective scale of a point that breaks a hard constraint ...
-SOFT = 1e5                      # ... and of one that breaks only the tolerance (times the reference index)
+HARD = 1e9  # objective scale of a point that breaks a hard constraint ...
+SOFT = 1e5  # ... and of one that breaks only the tolerance (times the reference index)
 BRYSON_SCALE = 1e-2
-ACCEPT = 5e-3                   # a point within 0.5 % of every bound it misses is accepted (said so)
+ACCEPT = 5e-3  # a point within 0.5 % of every bound it misses is accepted (said so)
 SETPOINT_WEIGHT_START = 0.8
-NOMINAL_WEIGHT = 10.0          # the model's excess over the tolerance against a perturbed plant's
-FRICTION_START = 0.8            # the friction compensation starts at 0.8 of the model's break-away voltage
+NOMINAL_WEIGHT = 10.0  # the model's excess over the tolerance against a perturbed plant's
+FRICTION_START = 0.8  # the friction compensation starts at 0.8 of the model's break-away voltage
 
 
 @dataclass(frozen=True)
@@ -121,7 +132,7 @@ class Evaluation:
 
     hard: float
     soft: float
-    parts: dict                            # constraint name -> violation (0 where met)
+    parts: dict  # constraint name -> violation (0 where met)
     index: float
 
 
@@ -204,7 +215,7 @@ class Tuning:
         Warnings: tolerance missed, saturation, perturbed plants that miss the margins, ...
     """
 
-    __repr__ = short_repr      # (a field by its shape or length, not every sample)
+    __repr__ = short_repr  # (a field by its shape or length, not every sample)
 
     pid: Pid
     form: Form
@@ -263,9 +274,11 @@ def cases(model: Model, T: float, c: Constraints) -> list[Case]:
 
 def margin_parts(m: LoopMargins, c: Constraints) -> dict:
     """Relative violation of each margin constraint (0 where met)."""
-    return {"gain margin": max(0.0, c.gain_margin_dB - m.gain_margin_dB) / c.gain_margin_dB,
-            "phase margin": max(0.0, c.phase_margin_deg - m.phase_margin_deg) / c.phase_margin_deg,
-            "peak sensitivity": max(0.0, m.peak_sensitivity - c.peak_sensitivity) / c.peak_sensitivity}
+    return {
+        "gain margin": max(0.0, c.gain_margin_dB - m.gain_margin_dB) / c.gain_margin_dB,
+        "phase margin": max(0.0, c.phase_margin_deg - m.phase_margin_deg) / c.phase_margin_deg,
+        "peak sensitivity": max(0.0, m.peak_sensitivity - c.peak_sensitivity) / c.peak_sensitivity,
+    }
 
 
 def breakaway_voltage(model: Model) -> float:
@@ -283,10 +296,10 @@ class Problem:
         self.cases = cases(model, 1.0 / sc.rate_hz, c)
         self.tol = c.tolerance(sc.quantum)
         self.reach = 0.01 * c.reach_pct * move_sizes(sc)
-        self.scale = 1.0                  # the objective's tiers scale with a reference index (set by tune)
+        self.scale = 1.0  # the objective's tiers scale with a reference index (set by tune)
         self.nfev = 0
-        self.best: tuple[float, np.ndarray] | None = None     # the best point meeting everything (index, x)
-        self.near: tuple[float, np.ndarray] | None = None     # ... meeting the hard constraints (soft, x)
+        self.best: tuple[float, np.ndarray] | None = None  # the best point meeting everything (index, x)
+        self.near: tuple[float, np.ndarray] | None = None  # ... meeting the hard constraints (soft, x)
         self.closest: tuple[Evaluation, np.ndarray] | None = None  # the least infeasible point
 
     def _sim_parts(self, o, nominal: bool) -> tuple[dict, dict]:
@@ -317,7 +330,7 @@ class Problem:
             for k, v in d.items():
                 into[k] = into.get(k, 0.0) + float(v)
 
-        stable_plain = None                                # the plants without margins: one batched check
+        stable_plain = None  # the plants without margins: one batched check
         for i, cs in enumerate(self.cases):
             if cs.margins_apply:
                 m = analyse(cs.linear, pid.gains, self.sc.d_filter)
@@ -325,15 +338,18 @@ class Problem:
                 add(hard, margin_parts(m, self.c))
             else:
                 if stable_plain is None:
-                    stable_plain = iter(are_stable([c.linear for c in self.cases[i:] if not c.margins_apply],
-                                                   pid.gains, self.sc.d_filter))
+                    stable_plain = iter(
+                        are_stable(
+                            [c.linear for c in self.cases[i:] if not c.margins_apply], pid.gains, self.sc.d_filter
+                        )
+                    )
                 stable = next(stable_plain)
             if not stable:
                 add(hard, {"stability": 1.0})
             if i == 0 and sum(hard.values()) > 0 and not full:
-                break                                      # the perturbed plants are not analysed either
-        if sum(hard.values()) > 0 and not full:           # the simulations are not run for a loop the
-            add(hard, {"not simulated": 1.0})              # linear checks already reject
+                break  # the perturbed plants are not analysed either
+        if sum(hard.values()) > 0 and not full:  # the simulations are not run for a loop the
+            add(hard, {"not simulated": 1.0})  # linear checks already reject
             return Evaluation(sum(hard.values()), 0.0, {**hard}, math.inf)
         o = run(self.model, pid, self.sc, plant=self.cases[0].kernel)
         h, sft = self._sim_parts(o, True)
@@ -382,8 +398,9 @@ def _vector(gains, sc: Scenario, vb: float) -> tuple[float, ...]:
     return tuple(float(g) for g in gains) + tuple(extra[k] for k in sc.form.free)
 
 
-def tune(model: Model, sc: Scenario, x0=None, baseline: Controller | None = None,
-         constraints: Constraints = Constraints()) -> Tuning:
+def tune(
+    model: Model, sc: Scenario, x0=None, baseline: Controller | None = None, constraints: Constraints = Constraints()
+) -> Tuning:
     """Tune kp, ki, kd (and the form's free parameters) for ``model`` on scenario ``sc``.
 
     Parameters
@@ -427,10 +444,10 @@ def tune(model: Model, sc: Scenario, x0=None, baseline: Controller | None = None
         sc = replace(sc, form=replace(sc.form, deadband_rad=c.tolerance(sc.quantum)))
     prob = Problem(model, sc, c)
     vb = breakaway_voltage(model)
-    design = simc(model, prob.cases[0].linear, sc.d_filter,
-                  (c.gain_margin_dB, c.phase_margin_deg, c.peak_sensitivity))
-    ref = run(model, design.gains, replace(sc, form=replace(sc.form, setpoint_weight=1.0,
-                                                               friction_compensation_V=0.0))).index
+    design = simc(model, prob.cases[0].linear, sc.d_filter, (c.gain_margin_dB, c.phase_margin_deg, c.peak_sensitivity))
+    ref = run(
+        model, design.gains, replace(sc, form=replace(sc.form, setpoint_weight=1.0, friction_compensation_V=0.0))
+    ).index
     prob.scale = max(1.0, ref) if math.isfinite(ref) else 1.0
     # the start: the best of the initial gains, the SIMC design and a scan around it (a multi-start:
     # the constrained index has islands a simplex started at one point can miss)
@@ -455,47 +472,68 @@ def tune(model: Model, sc: Scenario, x0=None, baseline: Controller | None = None
         missed = {k: v for k, v in full.parts.items() if v > 0}
         if any(v > ACCEPT for k, v in missed.items() if k != "steady-state tolerance"):
             raise NoAnswerError(_no_answer(prob, x, full, sc))
-        notes.append("accepted within 0.5 % of a bound: " + ", ".join(_violation(prob, x, k) for k in missed
-                                                                      if k != "steady-state tolerance"))
+        notes.append(
+            "accepted within 0.5 % of a bound: "
+            + ", ".join(_violation(prob, x, k) for k in missed if k != "steady-state tolerance")
+        )
     pid = sc.form.settings(x)
     return _result(model, sc, prob, pid, design, baseline, name, r_rule, message, nit, vb, notes)
 
 
-def _result(model, sc, prob: Problem, pid: Pid, design: Design, baseline, start, r_rule, message, nit, vb,
-            notes) -> Tuning:
+def _result(
+    model, sc, prob: Problem, pid: Pid, design: Design, baseline, start, r_rule, message, nit, vb, notes
+) -> Tuning:
     c = prob.c
     resp = simulate(model, pid, sc)
     plants = []
     for cs in prob.cases:
-        r = resp if cs.model is model else simulate(cs.model, pid, sc)      # the first case is the model
+        r = resp if cs.model is model else simulate(cs.model, pid, sc)  # the first case is the model
         m = analyse(cs.linear, pid.gains, sc.d_filter)
-        plants.append(PlantCheck(cs.name, m, metrics(r), bool(r.stable and m.stable),
-                                 m.stable and not any(margin_parts(m, c).values()),
-                                 bool(np.all(r.final_errors <= prob.tol))))
+        plants.append(
+            PlantCheck(
+                cs.name,
+                m,
+                metrics(r),
+                bool(r.stable and m.stable),
+                m.stable and not any(margin_parts(m, c).values()),
+                bool(np.all(r.final_errors <= prob.tol)),
+            )
+        )
     within = all(p.within_tolerance for p in plants)
     if not within and c.tolerance_hard:
         raise NoAnswerError(_tolerance_message(prob, plants, sc, vb, hard=True))
     if not within:
         notes.append(_tolerance_message(prob, plants, sc, vb, hard=False))
     mt = plants[0].metrics
-    if mt.overshoot_pct > c.max_overshoot_pct:        # the search samples twice per update, the report ten times
-        notes.append(f"the overshoot sampled finely is {_fmt(mt.overshoot_pct, c.max_overshoot_pct)} % against a "
-                     f"bound of {c.max_overshoot_pct:g} % (" + ("within 0.5 %: accepted" if mt.overshoot_pct <=
-                                                           c.max_overshoot_pct * (1 + ACCEPT) else "beyond it") + ")")
+    if mt.overshoot_pct > c.max_overshoot_pct:  # the search samples twice per update, the report ten times
+        notes.append(
+            f"the overshoot sampled finely is {_fmt(mt.overshoot_pct, c.max_overshoot_pct)} % against a "
+            f"bound of {c.max_overshoot_pct:g} % ("
+            + ("within 0.5 %: accepted" if mt.overshoot_pct <= c.max_overshoot_pct * (1 + ACCEPT) else "beyond it")
+            + ")"
+        )
     if mt.saturated_s > 0:
-        notes.append(f"the controller saturates the drive: it asks for up to {mt.peak_demand_V:.3g} V for a "
-                     f"{sc.v_limit:g} V limit, clamped for {mt.saturated_s:.3g} s of the {sc.duration:g} s "
-                     f"scenario (simulated: the metrics are what the clamped drive gives)")
+        notes.append(
+            f"the controller saturates the drive: it asks for up to {mt.peak_demand_V:.3g} V for a "
+            f"{sc.v_limit:g} V limit, clamped for {mt.saturated_s:.3g} s of the {sc.duration:g} s "
+            f"scenario (simulated: the metrics are what the clamped drive gives)"
+        )
     weak = [p for p in plants[1:] if p.stable and not p.margins_met]
     if weak:
-        notes.append("stable but short of the margins on " + "; ".join(
-            f"{p.name} ({p.margins.gain_margin_dB:.3g} dB, {p.margins.phase_margin_deg:.3g} deg, Ms "
-            f"{p.margins.peak_sensitivity:.3g})" for p in weak))
+        notes.append(
+            "stable but short of the margins on "
+            + "; ".join(
+                f"{p.name} ({p.margins.gain_margin_dB:.3g} dB, {p.margins.phase_margin_deg:.3g} deg, Ms "
+                f"{p.margins.peak_sensitivity:.3g})"
+                for p in weak
+            )
+        )
     unstable = [p.name for p in plants if not p.stable]
     if unstable:
         notes.append("unstable on " + ", ".join(unstable))
-    dr = simulate(model, design.gains, replace(sc, form=replace(sc.form, setpoint_weight=1.0,
-                                                                friction_compensation_V=0.0)))
+    dr = simulate(
+        model, design.gains, replace(sc, form=replace(sc.form, setpoint_weight=1.0, friction_compensation_V=0.0))
+    )
     if not design.meets:
         notes.append(f"the SIMC reference design did not reach the margins (tau_c up to {design.tau_c:.3g} s)")
     base = None
@@ -506,12 +544,34 @@ def _result(model, sc, prob: Problem, pid: Pid, design: Design, baseline, start,
         bm = analyse(bl, (baseline.kp, baseline.ki, baseline.kd))
         base = BaselineRun(baseline, metrics(br), br, bm, bl)
         if not bm.stable or any(margin_parts(bm, c).values()):
-            notes.append(f"the original controller misses the margins on the model: gain margin "
-                         f"{bm.gain_margin_dB:.3g} dB, phase margin {bm.phase_margin_deg:.3g} deg, Ms "
-                         f"{bm.peak_sensitivity:.3g}{'' if bm.stable else ', unstable as linearised'}")
-    return Tuning(pid, sc.form, float(sc.R), metrics(resp), resp, plants[0].margins, within, prob.tol,
-                  tuple(plants), design, metrics(dr), dr, start, r_rule, message, prob.nfev, nit, c,
-                  prob.cases[0].linear, base, tuple(notes))
+            notes.append(
+                f"the original controller misses the margins on the model: gain margin "
+                f"{bm.gain_margin_dB:.3g} dB, phase margin {bm.phase_margin_deg:.3g} deg, Ms "
+                f"{bm.peak_sensitivity:.3g}{'' if bm.stable else ', unstable as linearised'}"
+            )
+    return Tuning(
+        pid,
+        sc.form,
+        float(sc.R),
+        metrics(resp),
+        resp,
+        plants[0].margins,
+        within,
+        prob.tol,
+        tuple(plants),
+        design,
+        metrics(dr),
+        dr,
+        start,
+        r_rule,
+        message,
+        prob.nfev,
+        nit,
+        c,
+        prob.cases[0].linear,
+        base,
+        tuple(notes),
+    )
 
 
 def _tolerance_message(prob: Problem, plants, sc: Scenario, vb: float, hard: bool) -> str:
@@ -521,14 +581,22 @@ def _tolerance_message(prob: Problem, plants, sc: Scenario, vb: float, hard: boo
     tol = f"{prob.tol:.3g} rad" + (f" ({prob.c.tolerance_counts:g} counts)" if sc.quantum > 0 else "")
     where = "the model" if worst.name == "model" else f"the plant with {worst.name}"
     form = "the textbook PID" if sc.form.plain else "this controller form"
-    head = (f"no gains of {form} reach the steady-state tolerance {tol}" if not hard else
-            f"no PID gains reach the steady-state tolerance {tol}, which tune.yaml makes hard")
-    fix = ("a longer hold, a friction compensation or a form with the integral finishing faster (tune.yaml "
-           "controller: friction_compensation_V: auto)" if sc.form.friction_compensation_V == 0.0 else
-           "longer holds in the scenario or a looser tolerance")
-    return (f"{head}: Coulomb friction of {vb:.3g} V break-away (the model's) stops the axis short, leaving up "
-            f"to {err:.3g} rad{counts} on {where} at the end of a hold; the best gains are written"
-            f"{'' if not hard else ' nowhere'}{' with within_tolerance: false' if not hard else ''}; consider {fix}")
+    head = (
+        f"no gains of {form} reach the steady-state tolerance {tol}"
+        if not hard
+        else f"no PID gains reach the steady-state tolerance {tol}, which tune.yaml makes hard"
+    )
+    fix = (
+        "a longer hold, a friction compensation or a form with the integral finishing faster (tune.yaml "
+        "controller: friction_compensation_V: auto)"
+        if sc.form.friction_compensation_V == 0.0
+        else "longer holds in the scenario or a looser tolerance"
+    )
+    return (
+        f"{head}: Coulomb friction of {vb:.3g} V break-away (the model's) stops the axis short, leaving up "
+        f"to {err:.3g} rad{counts} on {where} at the end of a hold; the best gains are written"
+        f"{'' if not hard else ' nowhere'}{' with within_tolerance: false' if not hard else ''}; consider {fix}"
+    )
 
 
 def _fmt(v: float, bound: float) -> str:
@@ -569,8 +637,7 @@ def _violation(prob: Problem, x, key: str) -> str:
             if r > worst:
                 worst, name = r, cs.name
         where = "the model" if name == "model" else name
-        return f"reach: a move ends {100 * worst:.3g} % of its size away on {where} " \
-               f"(<= {c.reach_pct:g} %)"
+        return f"reach: a move ends {100 * worst:.3g} % of its size away on {where} (<= {c.reach_pct:g} %)"
     if key == "steady-state tolerance":
         return f"steady-state tolerance ({prob.tol:.3g} rad)"
     return key
@@ -591,11 +658,13 @@ def _no_answer(prob: Problem, x, ch: Evaluation, sc: Scenario) -> str:
     m = analyse(prob.cases[0].linear, pid.gains, sc.d_filter)
     c = prob.c
     others = [_violation(prob, x, k) for k in missed if k != worst and missed[k] > ACCEPT]
-    return (f"no PID gains meet the constraints at {sc.rate_hz:g} Hz: the binding constraint is the "
-            f"{_violation(prob, x, worst)}{' (also ' + '; '.join(others) + ')' if others else ''} for the least "
-            f"infeasible gains kp {pid.kp:.4g}, ki {pid.ki:.4g}, kd {pid.kd:.4g}, which reach gain margin "
-            f"{_fmt(m.gain_margin_dB, c.gain_margin_dB)} dB (>= {c.gain_margin_dB:g}), phase margin "
-            f"{_fmt(m.phase_margin_deg, c.phase_margin_deg)} deg (>= {c.phase_margin_deg:g}), Ms "
-            f"{_fmt(m.peak_sensitivity, c.peak_sensitivity)} (<= {c.peak_sensitivity:g})"
-            f"{'' if m.stable else ', unstable'}; relax the constraints in tune.yaml, raise the controller rate "
-            f"or reduce the dead time")
+    return (
+        f"no PID gains meet the constraints at {sc.rate_hz:g} Hz: the binding constraint is the "
+        f"{_violation(prob, x, worst)}{' (also ' + '; '.join(others) + ')' if others else ''} for the least "
+        f"infeasible gains kp {pid.kp:.4g}, ki {pid.ki:.4g}, kd {pid.kd:.4g}, which reach gain margin "
+        f"{_fmt(m.gain_margin_dB, c.gain_margin_dB)} dB (>= {c.gain_margin_dB:g}), phase margin "
+        f"{_fmt(m.phase_margin_deg, c.phase_margin_deg)} deg (>= {c.phase_margin_deg:g}), Ms "
+        f"{_fmt(m.peak_sensitivity, c.peak_sensitivity)} (<= {c.peak_sensitivity:g})"
+        f"{'' if m.stable else ', unstable'}; relax the constraints in tune.yaml, raise the controller rate "
+        f"or reduce the dead time"
+    )

@@ -16,6 +16,7 @@ CONFIGS = ROOT / "configs"
 def subset(src: Path, dst: Path, ids) -> Path:
     """A copy of the recording set ``src`` at ``dst`` with only the experiments ``ids`` (files and manifest)."""
     import yaml
+
     man = yaml.safe_load((src / "manifest.yaml").read_text())
     man["experiments"] = [e for e in man["experiments"] if e["id"] in set(ids)]
     assert len(man["experiments"]) == len(set(ids)), f"{src}: not every one of {sorted(ids)} is in it"

@@ -29,7 +29,7 @@ def g_ff(f, bench: dict, k: float, mc: float = 0.0, tdc: float = 0.0) -> np.ndar
     if bench["loop"] == "ff-pi":
         C = bench["kp"] + bench["ki"] / np.where(s == 0, 1e-12, s)
         L = (bench["kff"] + C) * P / (1 + C * P)
-    else:                                           # a second-order loop with its delay
+    else:  # a second-order loop with its delay
         wl, z = 2 * math.pi * bench["fl"], bench["zeta"]
         L = wl**2 / (s**2 + 2 * z * wl * s + wl**2) * np.exp(-s * bench["tau"])
     ref = k * (1 + s * tdc) + mc * w**2 * K_D / (1 + s * T_D)
@@ -40,8 +40,19 @@ def g_ff(f, bench: dict, k: float, mc: float = 0.0, tdc: float = 0.0) -> np.ndar
     return G
 
 
-def guidance(bench: dict, k: float, mc: float, tdc: float, seed: int, duration: float = 30.0, rate: float = 200.0,
-             amplitude_m: float = 0.01, drift_N: float = 0.0, gain: float = 1.0, noise_N: float = 15.0):
+def guidance(
+    bench: dict,
+    k: float,
+    mc: float,
+    tdc: float,
+    seed: int,
+    duration: float = 30.0,
+    rate: float = 200.0,
+    amplitude_m: float = 0.01,
+    drift_N: float = 0.0,
+    gain: float = 1.0,
+    noise_N: float = 15.0,
+):
     """(t, x, force_ref, force_meas) of one guidance sweep of ``bench``."""
     rng = np.random.default_rng(seed)
     t = np.arange(int(round(duration * rate))) / rate
@@ -74,13 +85,27 @@ def bench_set(bench: dict, k: float, masses, delays_ms, seed: int, **effects):
     import pandas as pd
 
     import steerid
+
     plan = [(0.0, 0.0)] + [(mc, 0.0) for mc in masses] + [(masses[len(masses) // 2], d * 1e-3) for d in delays_ms]
     frames, exps = {}, []
     for i, (mc, tdc) in enumerate(plan):
         t, x, ref, meas = guidance(bench, k, mc, tdc, seed + i, **effects)
         eid = f"g{i:02d}"
-        frames[eid] = pd.DataFrame({"time_s": t, "steering_angle_deg": np.degrees(x / 8e-3), "rack_position_mm": 1e3 * x,
-                                    "force_ref_N": ref, "force_meas_N": meas})
-        exps.append({"id": eid, "kind": "guidance-sweep", "virtual_stiffness_N_per_mm": k / 1e3,
-                     "compensation": {"inertia_mass_kg": float(mc), "delay_ms": float(tdc * 1e3)}})
+        frames[eid] = pd.DataFrame(
+            {
+                "time_s": t,
+                "steering_angle_deg": np.degrees(x / 8e-3),
+                "rack_position_mm": 1e3 * x,
+                "force_ref_N": ref,
+                "force_meas_N": meas,
+            }
+        )
+        exps.append(
+            {
+                "id": eid,
+                "kind": "guidance-sweep",
+                "virtual_stiffness_N_per_mm": k / 1e3,
+                "compensation": {"inertia_mass_kg": float(mc), "delay_ms": float(tdc * 1e3)},
+            }
+        )
     return steerid.recording_set(frames, rig={}, experiments=exps, name="reference bench")

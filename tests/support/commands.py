@@ -17,6 +17,7 @@ def cli(*args):
     status without a Python start-up per call. An exception that is not steerid's propagates."""
     from typer.testing import CliRunner
     from steerid.cli import app
+
     result = CliRunner().invoke(app, [str(a) for a in args], catch_exceptions=False)
     return Ran(result)
 
@@ -30,5 +31,4 @@ def run(*args, cwd=None):
 
 def run_process(*args, cwd=None):
     """``python -m steerid ...`` as a user runs it: the entry point, its exit statuses, a fresh interpreter."""
-    return subprocess.run([sys.executable, "-m", "steerid", *map(str, args)], capture_output=True, text=True,
-                          cwd=cwd)
+    return subprocess.run([sys.executable, "-m", "steerid", *map(str, args)], capture_output=True, text=True, cwd=cwd)

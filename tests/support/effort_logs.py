@@ -27,8 +27,17 @@ def effort_logs(folder: Path, n: int, seed: int, steps: int, step_s: float, trut
         breaks = np.arange(steps) * step_s
         th = ref_simulate(t, breaks, levels, p, 0.0, 2e-5, 0.0)
         tq = levels[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 5e-4, t.shape)
-        exps.append(SimExperiment(f"ops-{k:02d}", "effort-log", f"logs/ops-{k:02d}.csv",
-                                  {"time_s": t, "position_counts": np.floor(th * 4096 / (2 * math.pi)).astype(np.int64),
-                                   "torque_N_m": tq}))
+        exps.append(
+            SimExperiment(
+                f"ops-{k:02d}",
+                "effort-log",
+                f"logs/ops-{k:02d}.csv",
+                {
+                    "time_s": t,
+                    "position_counts": np.floor(th * 4096 / (2 * math.pi)).astype(np.int64),
+                    "torque_N_m": tq,
+                },
+            )
+        )
     write_set(SimSet(f"{n}-effort-logs", {"gear_ratio": 1.0, "encoder_counts_per_rev": 4096}, tuple(exps)), folder)
     return folder

@@ -41,9 +41,16 @@ def _map(man: dict, exps: list[dict], source_of, columns_of, time_of=None) -> di
     out = []
     for k, x in enumerate(exps):
         e = x["entry"]
-        m = {"id": e["id"], "kind": e["kind"], "source": source_of(k, x), "file": e["file"],
-             "columns": {c: {"channel": columns_of(k, x, c)} for c in x["frame"].columns
-                         if not (time_of and c == "time_s")}, "keys": x["keys"]}
+        m = {
+            "id": e["id"],
+            "kind": e["kind"],
+            "source": source_of(k, x),
+            "file": e["file"],
+            "columns": {
+                c: {"channel": columns_of(k, x, c)} for c in x["frame"].columns if not (time_of and c == "time_s")
+            },
+            "keys": x["keys"],
+        }
         if time_of and _timed(x):
             t = time_of(k, x)
             if t is not None:
@@ -60,19 +67,19 @@ def to_csv_units_row(folder: Path, man, exps) -> dict:
         df = x["frame"]
         names = [channel_name(c) for c in df.columns]
         lines = [",".join(n for n, _ in names), ",".join(u for _, u in names)]
-        lines += [",".join(repr(float(v)) if not float(v).is_integer() else str(int(v)) for v in row)
-                  for row in df.itertuples(index=False)]
+        lines += [
+            ",".join(repr(float(v)) if not float(v).is_integer() else str(int(v)) for v in row)
+            for row in df.itertuples(index=False)
+        ]
         (folder / f"e{k}.csv").write_text("\n".join(lines) + "\n")
-    return _map(man, exps, lambda k, x: f"e{k}.csv", lambda k, x, c: channel_name(c)[0],
-                lambda k, x: "Time")
+    return _map(man, exps, lambda k, x: f"e{k}.csv", lambda k, x, c: channel_name(c)[0], lambda k, x: "Time")
 
 
 def to_csv_semicolon(folder: Path, man, exps) -> dict:
     """A European DAQ export: preamble lines, ';' separators, decimal commas, CRLF line ends."""
     for k, x in enumerate(exps):
         df = x["frame"]
-        lines = ["Device;DAQ-9000", "Operator;bench 3", f"Experiment;{x['entry']['id']}", "",
-                 ";".join(df.columns)]
+        lines = ["Device;DAQ-9000", "Operator;bench 3", f"Experiment;{x['entry']['id']}", "", ";".join(df.columns)]
         lines += [";".join(repr(float(v)).replace(".", ",") for v in row) for row in df.itertuples(index=False)]
         (folder / f"e{k}.txt").write_bytes(("\r\n".join(lines) + "\r\n").encode("cp1252"))
     return _map(man, exps, lambda k, x: f"e{k}.txt", lambda k, x, c: c)
@@ -98,6 +105,7 @@ def _uniform(t: np.ndarray) -> tuple[float, float]:
 def to_tdms(folder: Path, man, exps) -> dict:
     """One group per experiment; timed channels are waveforms (wf_start_offset, wf_increment)."""
     from nptdms import ChannelObject, TdmsWriter
+
     with TdmsWriter(folder / "run.tdms") as w:
         for k, x in enumerate(exps):
             df, objs = x["frame"], []
@@ -109,22 +117,26 @@ def to_tdms(folder: Path, man, exps) -> dict:
                 if c == "time_s":
                     continue
                 name, unit = channel_name(c)
-                objs.append(ChannelObject(f"exp{k}", name, df[c].to_numpy(float), properties={**props,
-                                                                                          "unit_string": unit}))
+                objs.append(
+                    ChannelObject(f"exp{k}", name, df[c].to_numpy(float), properties={**props, "unit_string": unit})
+                )
             w.write_segment(objs)
-    return _map(man, exps, lambda k, x: "run.tdms", lambda k, x, c: f"exp{k}/{channel_name(c)[0]}",
-                lambda k, x: None)
+    return _map(man, exps, lambda k, x: "run.tdms", lambda k, x, c: f"exp{k}/{channel_name(c)[0]}", lambda k, x: None)
 
 
 def to_mdf(folder: Path, man, exps, version: str = "4.10", name: str = "run.mf4") -> dict:
     """One group per experiment, the names repeating across groups (``name@group``)."""
     from asammdf import MDF, Signal
+
     mdf = MDF(version=version)
     for k, x in enumerate(exps):
         df = x["frame"]
         t = df["time_s"].to_numpy(float) if _timed(x) else np.arange(len(df), dtype=float)
-        sigs = [Signal(df[c].to_numpy(float), t, name=channel_name(c)[0], unit=channel_name(c)[1])
-                for c in df.columns if c != "time_s"]
+        sigs = [
+            Signal(df[c].to_numpy(float), t, name=channel_name(c)[0], unit=channel_name(c)[1])
+            for c in df.columns
+            if c != "time_s"
+        ]
         mdf.append(sigs)
     mdf.save(folder / name, overwrite=True)
     mdf.close()
@@ -134,16 +146,21 @@ def to_mdf(folder: Path, man, exps, version: str = "4.10", name: str = "run.mf4"
 def to_mat_plain(folder: Path, man, exps) -> dict:
     """MAT v5: a struct per experiment, one variable per column (e3.voltage), time named by ``time``."""
     from scipy.io import savemat
-    doc = {f"e{k}": {c.split("_")[0]: x["frame"][c].to_numpy(float) for c in x["frame"].columns}
-           for k, x in enumerate(exps)}
+
+    doc = {
+        f"e{k}": {c.split("_")[0]: x["frame"][c].to_numpy(float) for c in x["frame"].columns}
+        for k, x in enumerate(exps)
+    }
     savemat(folder / "plain.mat", doc)
-    return _map(man, exps, lambda k, x: "plain.mat", lambda k, x, c: f"e{k}.{c.split('_')[0]}",
-                lambda k, x: f"e{k}.time")
+    return _map(
+        man, exps, lambda k, x: "plain.mat", lambda k, x, c: f"e{k}.{c.split('_')[0]}", lambda k, x: f"e{k}.time"
+    )
 
 
 def to_mat_structures(folder: Path, man, exps) -> dict:
     """MAT v5: timed experiments as Simulink (even) and dSPACE (odd) structures with time, the others plain."""
     from scipy.io import savemat
+
     doc, chan = {}, {}
     for k, x in enumerate(exps):
         df = x["frame"]
@@ -152,13 +169,17 @@ def to_mat_structures(folder: Path, man, exps) -> dict:
             doc[f"p{k}"] = {c.split("_")[0]: df[c].to_numpy(float) for c in cols}
             chan[k] = lambda c, k=k: f"p{k}.{c.split('_')[0]}"
         elif k % 2 == 0:
-            sig = np.array([(df[c].to_numpy(float)[:, None], channel_name(c)[0]) for c in cols],
-                           dtype=[("values", object), ("label", object)])
+            sig = np.array(
+                [(df[c].to_numpy(float)[:, None], channel_name(c)[0]) for c in cols],
+                dtype=[("values", object), ("label", object)],
+            )
             doc[f"S{k}"] = {"time": df["time_s"].to_numpy(float)[:, None], "signals": sig}
             chan[k] = lambda c, k=k: f"S{k}.{channel_name(c)[0]}"
         else:
-            Y = np.array([(channel_name(c)[0], df[c].to_numpy(float)[None, :]) for c in cols],
-                         dtype=[("Name", object), ("Data", object)])
+            Y = np.array(
+                [(channel_name(c)[0], df[c].to_numpy(float)[None, :]) for c in cols],
+                dtype=[("Name", object), ("Data", object)],
+            )
             X = np.array([(df["time_s"].to_numpy(float)[None, :],)], dtype=[("Data", object)])
             doc[f"D{k}"] = {"X": X, "Y": Y}
             chan[k] = lambda c, k=k: f"D{k}.Y.{channel_name(c)[0]}"
@@ -170,6 +191,7 @@ def to_mat73(folder: Path, man, exps) -> dict:
     """MAT v7.3 as MATLAB writes it: HDF5 with a 512-byte header, structs as groups, vectors as 1 x N
     (stored N x 1, column-major), MATLAB_class attributes."""
     import h5py
+
     path = folder / "v73.mat"
     with h5py.File(path, "w", userblock_size=512) as f:
         for k, x in enumerate(exps):
@@ -181,21 +203,20 @@ def to_mat73(folder: Path, man, exps) -> dict:
     head = b"MATLAB 7.3 MAT-file, Platform: GLNXA64, Created on: Tue Dec 15 2026 HDF5 schema 1.00 ."
     with open(path, "r+b") as fh:
         fh.write(head.ljust(116, b" ") + b"\x00" * 8 + b"\x00\x02IM")
-    return _map(man, exps, lambda k, x: "v73.mat", lambda k, x, c: f"e{k}.{c.split('_')[0]}",
-                lambda k, x: f"e{k}.time")
+    return _map(man, exps, lambda k, x: "v73.mat", lambda k, x, c: f"e{k}.{c.split('_')[0]}", lambda k, x: f"e{k}.time")
 
 
 def to_parquet(folder: Path, man, exps) -> dict:
     """One file per experiment, the unit in each field's metadata."""
     import pyarrow as pa
     import pyarrow.parquet as pq
+
     for k, x in enumerate(exps):
         df = x["frame"]
         fields = [pa.field(channel_name(c)[0], pa.float64(), metadata={"unit": channel_name(c)[1]}) for c in df.columns]
         table = pa.table([pa.array(df[c].to_numpy(float)) for c in df.columns], schema=pa.schema(fields))
         pq.write_table(table, folder / f"e{k}.parquet")
-    return _map(man, exps, lambda k, x: f"e{k}.parquet", lambda k, x, c: channel_name(c)[0],
-                lambda k, x: "Time")
+    return _map(man, exps, lambda k, x: f"e{k}.parquet", lambda k, x, c: channel_name(c)[0], lambda k, x: "Time")
 
 
 def to_lvm(folder: Path, man, exps) -> dict:
@@ -205,21 +226,47 @@ def to_lvm(folder: Path, man, exps) -> dict:
         cols = [c for c in df.columns if c != "time_s"]
         n = len(cols)
         timed = _timed(x)
-        head = ["LabVIEW Measurement\t", "Writer_Version\t2", "Reader_Version\t2", "Separator\tTab",
-                "Decimal_Separator\t.", "Multi_Headings\tNo", f"X_Columns\t{'One' if timed else 'No'}",
-                "Time_Pref\tRelative", "Operator\tbench", "Date\t2026/12/15", "Time\t08:00:00",
-                "***End_of_Header***\t", "\t", f"Channels\t{n}\t", "Samples\t" + "\t".join([str(len(df))] * n),
-                "Y_Unit_Label\t" + "\t".join(channel_name(c)[1] for c in cols), "X_Dimension\t" + "\t".join(["Time"] * n),
-                "X0\t" + "\t".join(["0.0000000000000000E+0"] * n), "Delta_X\t" + "\t".join(["1.000000"] * n),
-                "***End_of_Header***\t",
-                ("X_Value\t" if timed else "") + "\t".join(channel_name(c)[0] for c in cols) + "\tComment"]
-        rows = ["\t".join(repr(float(v)) for v in row) for row in
-                (df.itertuples(index=False) if timed else df[cols].itertuples(index=False))]
+        head = [
+            "LabVIEW Measurement\t",
+            "Writer_Version\t2",
+            "Reader_Version\t2",
+            "Separator\tTab",
+            "Decimal_Separator\t.",
+            "Multi_Headings\tNo",
+            f"X_Columns\t{'One' if timed else 'No'}",
+            "Time_Pref\tRelative",
+            "Operator\tbench",
+            "Date\t2026/12/15",
+            "Time\t08:00:00",
+            "***End_of_Header***\t",
+            "\t",
+            f"Channels\t{n}\t",
+            "Samples\t" + "\t".join([str(len(df))] * n),
+            "Y_Unit_Label\t" + "\t".join(channel_name(c)[1] for c in cols),
+            "X_Dimension\t" + "\t".join(["Time"] * n),
+            "X0\t" + "\t".join(["0.0000000000000000E+0"] * n),
+            "Delta_X\t" + "\t".join(["1.000000"] * n),
+            "***End_of_Header***\t",
+            ("X_Value\t" if timed else "") + "\t".join(channel_name(c)[0] for c in cols) + "\tComment",
+        ]
+        rows = [
+            "\t".join(repr(float(v)) for v in row)
+            for row in (df.itertuples(index=False) if timed else df[cols].itertuples(index=False))
+        ]
         (folder / f"e{k}.lvm").write_text("\n".join(head + rows) + "\n")
     return _map(man, exps, lambda k, x: f"e{k}.lvm", lambda k, x, c: channel_name(c)[0], lambda k, x: None)
 
 
-FORMATS = {"csv-units-row": to_csv_units_row, "csv-semicolon": to_csv_semicolon, "csv-tab": to_csv_tab,
-           "tdms": to_tdms, "mf4": to_mdf, "mdf3": lambda f, m, e: to_mdf(f, m, e, "3.30", "run.mdf"),
-           "mat-v5-plain": to_mat_plain, "mat-v5-structures": to_mat_structures, "mat-v7.3": to_mat73,
-           "parquet": to_parquet, "lvm": to_lvm}
+FORMATS = {
+    "csv-units-row": to_csv_units_row,
+    "csv-semicolon": to_csv_semicolon,
+    "csv-tab": to_csv_tab,
+    "tdms": to_tdms,
+    "mf4": to_mdf,
+    "mdf3": lambda f, m, e: to_mdf(f, m, e, "3.30", "run.mdf"),
+    "mat-v5-plain": to_mat_plain,
+    "mat-v5-structures": to_mat_structures,
+    "mat-v7.3": to_mat73,
+    "parquet": to_parquet,
+    "lvm": to_lvm,
+}

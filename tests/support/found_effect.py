@@ -25,8 +25,9 @@ def found_effect_fit(model, cause: str, data, quantum, windowed: bool = False):
     window = min(WINDOW_TAU * plant.tau(x0), WINDOW_MAX_S) if windowed else None
     signed = effects.get(cause).signed
     lb = [-np.inf if nm[0] == cause and nm[1] in signed else 0.0 for nm in names]
-    oe = fit_oe(plant, pack(make_shots(data, window, quantum)), x0, lb, [np.inf] * len(names), plant.labels,
-                max_nfev=200)
+    oe = fit_oe(
+        plant, pack(make_shots(data, window, quantum)), x0, lb, [np.inf] * len(names), plant.labels, max_nfev=200
+    )
     res = with_levels(oe.result, level_covariance(plant, data, oe, quantum), quantum)
     keys = [f"{a}.{b}" for a, b in names]
     return plant.model(res.x), dict(zip(keys, res.std)), dict(zip(keys, res.x))

@@ -33,13 +33,62 @@ EXAMPLE = ROOT / "recordings" / "example"
 BENCH = ROOT / "recordings" / "bench-example"
 MAX_ROWS = 240
 # one experiment of every kind of the format, by id
-PICK = {EXAMPLE: ("speed-sweep", "generator", "torque-arm", "breakaway-1", "step-04p0V-1", "ol-06V",
-                  "loaded-breakaway", "closed-loop"),
-        BENCH: ("ratio", "uncompensated", "feedback")}
-CELLS = ("nan", "inf", "-inf", "1e308", "-1e308", "1e-320", "abc", "", "1,5", " 3 ", "0x10", "1e999", "--1",
-         "NaN", "\u00e9", "9" * 400)
-VALUES = (None, True, False, 0, -1, 1e308, -1e308, 1e-320, float("nan"), float("inf"), "", "text", [], [1, 2],
-          {}, {"a": 1}, "1e3", 10**30, -0.0, "rotary", "linear", "steerid/1", "counts")
+PICK = {
+    EXAMPLE: (
+        "speed-sweep",
+        "generator",
+        "torque-arm",
+        "breakaway-1",
+        "step-04p0V-1",
+        "ol-06V",
+        "loaded-breakaway",
+        "closed-loop",
+    ),
+    BENCH: ("ratio", "uncompensated", "feedback"),
+}
+CELLS = (
+    "nan",
+    "inf",
+    "-inf",
+    "1e308",
+    "-1e308",
+    "1e-320",
+    "abc",
+    "",
+    "1,5",
+    " 3 ",
+    "0x10",
+    "1e999",
+    "--1",
+    "NaN",
+    "\u00e9",
+    "9" * 400,
+)
+VALUES = (
+    None,
+    True,
+    False,
+    0,
+    -1,
+    1e308,
+    -1e308,
+    1e-320,
+    float("nan"),
+    float("inf"),
+    "",
+    "text",
+    [],
+    [1, 2],
+    {},
+    {"a": 1},
+    "1e3",
+    10**30,
+    -0.0,
+    "rotary",
+    "linear",
+    "steerid/1",
+    "counts",
+)
 
 
 def yaml_text(doc, **options):
@@ -67,12 +116,14 @@ def base_set() -> dict[str, bytes]:
             rel = f"{src.name}/{e['file']}"
             files[rel] = "".join(lines).encode()
             entries.append({**e, "file": rel, "id": i})
-    files["manifest.yaml"] = yaml_text({"format": "steerid/1", "name": "fuzz", "rig": rig,
-                                        "experiments": entries}, sort_keys=False).encode()
+    files["manifest.yaml"] = yaml_text(
+        {"format": "steerid/1", "name": "fuzz", "rig": rig, "experiments": entries}, sort_keys=False
+    ).encode()
     return files
 
 
 # --- mutations ----------------------------------------------------------------------------------
+
 
 def leaves(doc, path=()):
     """Every (path, value) of a YAML tree, mappings and lists included."""
@@ -158,8 +209,23 @@ def mutate_csv(data: bytes, rng: random.Random) -> tuple[bytes, str]:
     elif op == 3:
         cols = lines[0].split(",")
         i = rng.randrange(len(cols))
-        new = rng.choice(["time_s", "time_ms", "voltage_V", "position_counts", "position", "speed_furlongs", "",
-                          "voltage_V_V", "x", cols[(i + 1) % len(cols)], cols[i].upper(), "mass_kg", "\ufeffvoltage_V"])
+        new = rng.choice(
+            [
+                "time_s",
+                "time_ms",
+                "voltage_V",
+                "position_counts",
+                "position",
+                "speed_furlongs",
+                "",
+                "voltage_V_V",
+                "x",
+                cols[(i + 1) % len(cols)],
+                cols[i].upper(),
+                "mass_kg",
+                "\ufeffvoltage_V",
+            ]
+        )
         cols[i] = new
         lines[0] = ",".join(cols)
         what = f"header column {i + 1} -> {new!r}"
@@ -183,7 +249,7 @@ def mutate_csv(data: bytes, rng: random.Random) -> tuple[bytes, str]:
 class Case:
     seed: int
     mutations: list[str] = field(default_factory=list)
-    outcome: str = ""                # accepted | rejected | crash
+    outcome: str = ""  # accepted | rejected | crash
     message: str = ""
 
 
@@ -225,16 +291,19 @@ def make_case(base: dict[str, bytes], seed: int, folder: Path) -> Case:
 def _fit(rset) -> None:
     """The fit this set supports: the motor's, else the bench's."""
     from steerid.motor.fit import fit_motor
+
     kinds = rset.kinds()
     if kinds & {"speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step"}:
         fit_motor(rset)
     elif kinds & {"guidance-sweep", "feedback-sweep", "ratio-sweep"}:
         from steerid.bench.calibrate import calibrate
+
         calibrate(rset)
 
 
 def run_case(base, seed: int, folder: Path, fit: bool = False) -> Case:
     from steerid.io.recordings import read_set
+
     case = make_case(base, seed, folder)
     try:
         rset = read_set(folder)
@@ -252,6 +321,7 @@ def run_case(base, seed: int, folder: Path, fit: bool = False) -> Case:
 
 # --- YAML inputs ----------------------------------------------------------------------------------
 
+
 def yaml_inputs() -> dict[str, tuple[bytes, object]]:
     """Every YAML a command reads: a valid instance of each and how the command reads it (path -> anything)."""
     from steerid.batch.config import parse_batch_config as batch_config
@@ -262,6 +332,7 @@ def yaml_inputs() -> dict[str, tuple[bytes, object]]:
     from steerid.simulation.plan import simulate_plan
     from steerid.tune.document import read_config
     from steerid.tune.scenario import Scenario
+
     ref = ROOT / "tests" / "reference_outputs"
     model = read_model(ROOT / "configs" / "example-model.yaml")
 
@@ -394,8 +465,10 @@ def report(cases, crashes, limit: int = 20, full: bool = True) -> str:
     n = len(cases)
     acc = sum(c.outcome == "accepted" for c in cases)
     fits = sum(c.mutations and c.mutations[0] == "[read and fit]" for c in cases)
-    lines = [f"{n} cases: {acc} accepted ({fits} of them fitted), {n - acc - len(crashes)} rejected with "
-             f"steerid's own error, {len(crashes)} crashes"]
+    lines = [
+        f"{n} cases: {acc} accepted ({fits} of them fitted), {n - acc - len(crashes)} rejected with "
+        f"steerid's own error, {len(crashes)} crashes"
+    ]
     for c in crashes[:limit]:
         lines.append(f"- seed {c.seed}: {'; '.join(c.mutations)}\n{c.message if full else _last(c.message)}")
     return "\n".join(lines)
@@ -404,6 +477,7 @@ def report(cases, crashes, limit: int = 20, full: bool = True) -> str:
 if __name__ == "__main__":
     import tempfile
     import time
+
     n = int(sys.argv[1]) if len(sys.argv) > 1 else 20000
     first = int(sys.argv[2]) if len(sys.argv) > 2 else 1
     t0 = time.perf_counter()

@@ -21,18 +21,29 @@ def step(plant: dict, eid: str, seq, theta0: float, rng) -> SimExperiment:
     vals = np.array([float(v) for v, _ in seq])
     th = ref_simulate(t, breaks, vals, ref_params(**plant["params"]), plant["delay"], plant["h"], theta0)
     logged = vals[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 0.02, t.shape)
-    return SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
-                         {"time_s": t, "voltage_V": logged, "position_counts": np.floor(th * CPR / (2 * math.pi))
-                          .astype(np.int64)})
+    return SimExperiment(
+        eid,
+        "open-loop-step",
+        f"loaded/{eid}.csv",
+        {"time_s": t, "voltage_V": logged, "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64)},
+    )
 
 
-def ramp(plant: dict, eid: str, rate_v: float, duration: float, theta0: float, rng, vmax: float = 24.0
-         ) -> SimExperiment:
+def ramp(
+    plant: dict, eid: str, rate_v: float, duration: float, theta0: float, rng, vmax: float = 24.0
+) -> SimExperiment:
     """A loaded break-away ramp on the reference plant: from rest at ``theta0`` the voltage ``rate_v`` t (either
     sign, clamped at ``vmax``) for ``duration`` s, logged with 20 mV of noise, the encoder floored."""
     t = np.arange(int(round(duration * RATE)) + 1) / RATE
     v = np.clip(rate_v * t, -vmax, vmax)
     th = ref_simulate(t, t, v, ref_params(**plant["params"]), plant["delay"], plant["h"], theta0)
-    return SimExperiment(eid, "loaded-breakaway", f"loaded/{eid}.csv",
-                         {"time_s": t, "voltage_V": v + rng.normal(0, 0.02, t.shape),
-                          "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64)})
+    return SimExperiment(
+        eid,
+        "loaded-breakaway",
+        f"loaded/{eid}.csv",
+        {
+            "time_s": t,
+            "voltage_V": v + rng.normal(0, 0.02, t.shape),
+            "position_counts": np.floor(th * CPR / (2 * math.pi)).astype(np.int64),
+        },
+    )

@@ -24,7 +24,7 @@ from steerid import steps
 from steerid.io.writeset import write_set
 from support.reference_sets import whole_set
 
-UNKNOWN = "drift"            # the effect outside the registry (tests/support/reference_effects.py): never a named cause
+UNKNOWN = "drift"  # the effect outside the registry (tests/support/reference_effects.py): never a named cause
 SAME = {"constant-load": "asymmetric-friction", "asymmetric-friction": "constant-load"}
 _RUNS: dict = {}
 
@@ -56,9 +56,11 @@ def run_pipeline(tmp: Path, effect: str | None, seed: int, also: str | None = No
     folder = tmp / sim.name
     write_set(sim, folder)
     out = {"plant": plant, "effect": effect, "seed": seed, "errors": [], "seconds": {}, "set": folder}
-    for name, fn in (("fit-motor", lambda: steps.fit_motor_step(folder, tmp / "motor.yaml")),
-                     ("fit-load", lambda: steps.fit_load_step(folder, tmp / "motor.yaml", tmp / "model.yaml")),
-                     ("diagnose", lambda: steps.diagnose_step(folder, tmp / "model.yaml", tmp / "diagnosis.yaml"))):
+    for name, fn in (
+        ("fit-motor", lambda: steps.fit_motor_step(folder, tmp / "motor.yaml")),
+        ("fit-load", lambda: steps.fit_load_step(folder, tmp / "motor.yaml", tmp / "model.yaml")),
+        ("diagnose", lambda: steps.diagnose_step(folder, tmp / "model.yaml", tmp / "diagnosis.yaml")),
+    ):
         t0 = time.perf_counter()
         try:
             run = fn()
@@ -113,8 +115,13 @@ def judge(res: dict) -> dict:
         if got is None:
             continue
         # (a spring's centre against 20 rad of travel; a detent's phase, wrapped, against a detent: 2 pi)
-        e = 100 * (got - v) / 20.0 if k == "center" else \
-            100 * math.remainder(got - v, 2 * math.pi) / (2 * math.pi) if k == "cogging_phase" else _pct(got, v)
+        e = (
+            100 * (got - v) / 20.0
+            if k == "center"
+            else 100 * math.remainder(got - v, 2 * math.pi) / (2 * math.pi)
+            if k == "cogging_phase"
+            else _pct(got, v)
+        )
         worst = max(worst, abs(e))
         if abs(e) > 25:
             perr.append(f"{k} {e:+.1f} %")
@@ -132,28 +139,40 @@ def judge(res: dict) -> dict:
             lerr.append(f"{k} {e:+.1f} %")
     verdict["load"] = (not lerr, ", ".join(lerr) or "load J, b, Tc within 15/30/15 %")
     g = d["gain"]
-    verdict["gain"] = (True, f"held-out {g['before']:.3g} -> {g['after']:.3g} ({g['improvement_pct']:.1f} %), "
-                             f"{d['heldout_in_noise_floors']:.1f} noise floors left")
+    verdict["gain"] = (
+        True,
+        f"held-out {g['before']:.3g} -> {g['after']:.3g} ({g['improvement_pct']:.1f} %), "
+        f"{d['heldout_in_noise_floors']:.1f} noise floors left",
+    )
     return verdict
 
 
 def text(res: dict, verdict: dict) -> str:
     tag = f"{res['effect'] or 'clean'} seed {res['seed']}"
     secs = ", ".join(f"{k} {v:.1f} s" for k, v in res["seconds"].items())
-    return tag + ": " + "; ".join(f"{k} {'ok' if ok else 'FAIL'} ({msg})" for k, (ok, msg) in verdict.items()) + \
-        f" [{secs}]"
+    return (
+        tag
+        + ": "
+        + "; ".join(f"{k} {'ok' if ok else 'FAIL'} ({msg})" for k, (ok, msg) in verdict.items())
+        + f" [{secs}]"
+    )
 
 
 def run_effort_pipeline(tmp: Path, effect: str | None, seed: int, duration: float = 2.0) -> dict:
     """fit-load (no motor file) -> diagnose on a current-driven axis from tests/reference_sets.effort_set."""
     from support.reference_sets import effort_set
+
     sim, plant = effort_set(effect, seed, duration)
     folder = tmp / sim.name
     write_set(sim, folder)
     steps.fit_load_step(folder, None, tmp / "model.yaml")
     run = steps.diagnose_step(folder, tmp / "model.yaml", tmp / "diagnosis.yaml")
-    return {"plant": plant, "fit-load": yaml.safe_load((tmp / "model.yaml").read_text()),
-            "diagnose": yaml.safe_load(Path(run.out).read_text()), "exit": run.exit_code}
+    return {
+        "plant": plant,
+        "fit-load": yaml.safe_load((tmp / "model.yaml").read_text()),
+        "diagnose": yaml.safe_load(Path(run.out).read_text()),
+        "exit": run.exit_code,
+    }
 
 
 def run_tune(tmp: Path, res: dict, config: Path | None = None) -> dict:
@@ -161,17 +180,22 @@ def run_tune(tmp: Path, res: dict, config: Path | None = None) -> dict:
     model = tmp / ("diagnosis.yaml" if res.get("diagnose") and not res.get("exit") else "model.yaml")
     t0 = time.perf_counter()
     run = steps.tune_pid_step(model, tmp / "pid.yaml", config, res["set"])
-    return {"pid": yaml.safe_load(Path(run.out).read_text()), "seconds": time.perf_counter() - t0,
-            "warnings": run.warnings}
+    return {
+        "pid": yaml.safe_load(Path(run.out).read_text()),
+        "seconds": time.perf_counter() - t0,
+        "warnings": run.warnings,
+    }
 
 
 def judge_tune(res: dict, tuned: dict) -> dict:
     """The tuning criteria, on the truth plant (the reference simulator), never on the fitted model: the
     tuned loop on the recorded moves is bounded, stops within the tolerance of every target where pid.yaml
     claims it does (otherwise within 5 % of the move), overshoots less than 20 %, beats
-    the original on rise time or final error, keeps the voltage within the limit, and meets the margins on the truth's own linearisation
+    the original on rise time or final error, keeps the voltage within the limit, and meets the margins on the truth's
+    own linearisation
     (python-control, independent of steerid's)."""
     import numpy as np
+
     pid = tuned["pid"]
     tol = pid["metrics"]["steady_state_tolerance_rad"]
     runs = truth_runs(res, tuned)
@@ -183,22 +207,38 @@ def judge_tune(res: dict, tuned: dict) -> dict:
     claimed = pid["metrics"]["within_tolerance"]
     band = np.full_like(tu["sizes"], 2.0 * tol) if claimed else np.maximum(tol, 0.05 * tu["sizes"])
     reach = bool(np.all(tu["finals"] <= band + 1e-12))
-    out["reaches"] = (reach, ("within the tolerance claimed: " if claimed else "within 5 %: ") + "final errors " +
-                      ", ".join(f"{e:.3g}" for e in tu["finals"]) +
-                      " rad (original " + ", ".join(f"{e:.3g}" for e in og["finals"]) + ")")
+    out["reaches"] = (
+        reach,
+        ("within the tolerance claimed: " if claimed else "within 5 %: ")
+        + "final errors "
+        + ", ".join(f"{e:.3g}" for e in tu["finals"])
+        + " rad (original "
+        + ", ".join(f"{e:.3g}" for e in og["finals"])
+        + ")",
+    )
     out["overshoot"] = (tu["overshoot"] < 20.0, f"{tu['overshoot']:.1f} % (original {og['overshoot']:.1f} %)")
     better = tu["rise"] < og["rise"] or tu["finals"].max() < og["finals"].max()
-    out["beats original"] = (bool(better), f"rise {tu['rise']:.3g} vs {og['rise']:.3g} s, final error "
-                                           f"{tu['finals'].max():.3g} vs {og['finals'].max():.3g} rad")
+    out["beats original"] = (
+        bool(better),
+        f"rise {tu['rise']:.3g} vs {og['rise']:.3g} s, final error "
+        f"{tu['finals'].max():.3g} vs {og['finals'].max():.3g} rad",
+    )
     out["voltage"] = (tu["peak_u"] <= 24.0 + 1e-9, f"peak {tu['peak_u']:.3g} V")
     m = runs["margins"]
     c = pid["constraints"]
-    ok = m["stable"] and m["gm"] >= c["gain_margin_dB"] - 0.5 and m["pm"] >= c["phase_margin_deg"] - 3 and \
-        m["ms"] <= c["peak_sensitivity"] + 0.1
-    gm_model = pid["margins"]["gain_margin_dB"]        # null in YAML: an infinite gain margin
-    out["truth margins"] = (ok, f"{m['gm']:.3g} dB, {m['pm']:.3g} deg, Ms {m['ms']:.3g} on the truth "
-                                f"(model: {math.inf if gm_model is None else gm_model:.3g} dB, "
-                                f"{pid['margins']['phase_margin_deg']:.3g} deg)")
+    ok = (
+        m["stable"]
+        and m["gm"] >= c["gain_margin_dB"] - 0.5
+        and m["pm"] >= c["phase_margin_deg"] - 3
+        and m["ms"] <= c["peak_sensitivity"] + 0.1
+    )
+    gm_model = pid["margins"]["gain_margin_dB"]  # null in YAML: an infinite gain margin
+    out["truth margins"] = (
+        ok,
+        f"{m['gm']:.3g} dB, {m['pm']:.3g} deg, Ms {m['ms']:.3g} on the truth "
+        f"(model: {math.inf if gm_model is None else gm_model:.3g} dB, "
+        f"{pid['margins']['phase_margin_deg']:.3g} deg)",
+    )
     return out
 
 
@@ -206,6 +246,7 @@ def truth_runs(res: dict, tuned: dict) -> dict:
     """The tuned and the original gains on the truth plant's loop over pid.yaml's scenario, and the
     tuned loop's margins on the truth's linearisation."""
     from support.reference_sets import CPR, ORIGINAL, run_loop
+
     plant, pid = res["plant"], tuned["pid"]
     sc = pid["scenario"]
     targets = [tuple(p) for p in sc["targets"]]
@@ -220,6 +261,7 @@ def truth_runs(res: dict, tuned: dict) -> dict:
 
 def _loop_figures(t, y, u, targets, duration, q) -> dict:
     import numpy as np
+
     yq = np.floor(y / q) * q
     finals, sizes, over, rise = [], [], 0.0, 0.0
     start = y[0]
@@ -237,9 +279,15 @@ def _loop_figures(t, y, u, targets, duration, q) -> dict:
             k10, k90 = np.flatnonzero(z >= 0.1), np.flatnonzero(z >= 0.9)
             rise = max(rise, float(t[m][k90[0]] - t[m][k10[0]]) if k90.size else math.inf)
     err = np.abs(np.interp(t, [a for a, _ in targets], [b for _, b in targets]) - y)
-    return {"finals": np.array(finals), "sizes": np.array(sizes), "overshoot": over, "rise": rise,
-            "peak_u": float(np.max(np.abs(u))), "bounded": bool(np.all(np.isfinite(y)) and err.max() < 10 * 60),
-            "max_error": float(err.max())}
+    return {
+        "finals": np.array(finals),
+        "sizes": np.array(sizes),
+        "overshoot": over,
+        "rise": rise,
+        "peak_u": float(np.max(np.abs(u))),
+        "bounded": bool(np.all(np.isfinite(y)) and err.max() < 10 * 60),
+        "max_error": float(err.max()),
+    }
 
 
 def truth_margins(plant: dict, gains, T: float) -> dict:
@@ -248,21 +296,26 @@ def truth_margins(plant: dict, gains, T: float) -> dict:
     PID as a transfer function; Ms from the frequency response."""
     import control
     import numpy as np
+
     p = plant["params"]
     kt, kg, R, L = p["kt"], p["kg"], p["R"], p.get("L", 0.0)
     Jm, Jl, bm = p["Jm"], p["Jl"], p["bm"]
     bl = min(p["bl"], p.get("bl_neg", p["bl"]))
     k = p.get("k", 0.0)
-    if p.get("bodies", 0.0) == 1.0:          # compliance: th_m, w_m, th_l, w_l
+    if p.get("bodies", 0.0) == 1.0:  # compliance: th_m, w_m, th_l, w_l
         kc, dc = p["kc"], p["dc"]
-        A = [[0, 1, 0, 0], [-kc / Jm, -(bm + dc) / Jm, kc / Jm, dc / Jm], [0, 0, 0, 1],
-             [kc / Jl, dc / Jl, -(kc + k) / Jl, -(bl + dc) / Jl]]
+        A = [
+            [0, 1, 0, 0],
+            [-kc / Jm, -(bm + dc) / Jm, kc / Jm, dc / Jm],
+            [0, 0, 0, 1],
+            [kc / Jl, dc / Jl, -(kc + k) / Jl, -(bl + dc) / Jl],
+        ]
         Jd = Jm
     else:
         Jd = Jm + Jl
         A = [[0, 1], [-k / Jd, -(bm + bl) / Jd]]
     n = len(A)
-    if L > 0:                                 # the current as a state: L di/dt = u - R i - kg w
+    if L > 0:  # the current as a state: L di/dt = u - R i - kg w
         A = [row + [0.0] for row in A] + [[0.0] * (n + 1)]
         A[1][n] = kt / Jd
         A[n][1] = -kg / L
@@ -290,8 +343,12 @@ def truth_margins(plant: dict, gains, T: float) -> dict:
     Lw = Lz(np.exp(1j * w * T))
     cl = control.feedback(Lz, 1)
     stable = bool(np.all(np.abs(control.poles(cl)) < 1.0))
-    return {"gm": 20 * np.log10(gm) if np.isfinite(gm) else math.inf, "pm": float(pm),
-            "ms": float(np.max(np.abs(1 / (1 + Lw)))), "stable": stable}
+    return {
+        "gm": 20 * np.log10(gm) if np.isfinite(gm) else math.inf,
+        "pm": float(pm),
+        "ms": float(np.max(np.abs(1 / (1 + Lw)))),
+        "stable": stable,
+    }
 
 
 def check_two_effects(tmp: Path, effect: str, also: str, seed: int) -> None:

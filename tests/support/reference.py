@@ -20,7 +20,7 @@ def reference_zoh(t, u, J, b, Tc, a, c, Tlim=math.inf, theta0=0.0, rtol=1e-11, m
             T0 = float(np.clip(a * uk, -Tlim, Tlim))
             if w == 0.0:
                 if abs(T0) <= Tc:
-                    break                      # stuck for the rest of the interval
+                    break  # stuck for the rest of the interval
                 s = math.copysign(1.0, T0)
             else:
                 s = math.copysign(1.0, w)
@@ -31,12 +31,21 @@ def reference_zoh(t, u, J, b, Tc, a, c, Tlim=math.inf, theta0=0.0, rtol=1e-11, m
 
             def stop(_, y, s=s):
                 return y[1] * s - (1e-300 if w == 0.0 else 0.0)
+
             stop.terminal = True
             stop.direction = -1
-            sol = solve_ivp(rhs, (t0, t1), [th, w], method="DOP853", rtol=rtol, atol=1e-13,
-                            events=stop, max_step=max_step or (t1 - t0) / 4)
+            sol = solve_ivp(
+                rhs,
+                (t0, t1),
+                [th, w],
+                method="DOP853",
+                rtol=rtol,
+                atol=1e-13,
+                events=stop,
+                max_step=max_step or (t1 - t0) / 4,
+            )
             th, w = float(sol.y[0, -1]), float(sol.y[1, -1])
-            if sol.status == 1:                # reached zero speed
+            if sol.status == 1:  # reached zero speed
                 th, w = float(sol.y_events[0][0][0]), 0.0
                 t0 = float(sol.t_events[0][0])
                 if t1 - t0 < 1e-14:
@@ -58,7 +67,7 @@ def reference_piecewise(t_out, breaks, values, J, b, Tc, a, c, Tlim=math.inf, th
     out = np.empty_like(t_out)
     th, w = theta0, 0.0
     edges = list(np.asarray(breaks, float)[1:]) + [t_out[-1] + 1.0]
-    k = 0                                   # next output sample to fill
+    k = 0  # next output sample to fill
     t0 = float(t_out[0])
     for j, t1 in enumerate(edges):
         uk = float(values[j])
@@ -66,7 +75,7 @@ def reference_piecewise(t_out, breaks, values, J, b, Tc, a, c, Tlim=math.inf, th
         while t0 < t1:
             T0 = float(np.clip(a * uk, -Tlim, Tlim))
             if w == 0.0:
-                if abs(T0) <= Tc:               # stuck until the input changes
+                if abs(T0) <= Tc:  # stuck until the input changes
                     while k < len(t_out) and t_out[k] < t1:
                         out[k] = th
                         k += 1
@@ -82,10 +91,20 @@ def reference_piecewise(t_out, breaks, values, J, b, Tc, a, c, Tlim=math.inf, th
 
             def stop(_, y, s=s, w_start=w):
                 return y[1] * s - (1e-300 if w_start == 0.0 else 0.0)
+
             stop.terminal = True
             stop.direction = -1
-            sol = solve_ivp(rhs, (t0, t1), [th, w], method="DOP853", rtol=rtol, atol=1e-13, events=stop,
-                            dense_output=True, max_step=(t1 - t0) / 8)
+            sol = solve_ivp(
+                rhs,
+                (t0, t1),
+                [th, w],
+                method="DOP853",
+                rtol=rtol,
+                atol=1e-13,
+                events=stop,
+                dense_output=True,
+                max_step=(t1 - t0) / 8,
+            )
             t_end = float(sol.t_events[0][0]) if sol.status == 1 else t1
             while k < len(t_out) and t_out[k] < t_end:
                 out[k] = sol.sol(t_out[k])[0]

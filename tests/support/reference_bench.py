@@ -27,8 +27,9 @@ def gear(d, i0, e, ph):
     return x, r1, r2
 
 
-def guidance_reference(t_out, *, mass, loop_hz, zeta, delay, k, mass_c, t_dc, A, f0, f1, T,
-                       i0, e, ph, T_D=1.25e-3, K_D=1.0, hold=0.0):
+def guidance_reference(
+    t_out, *, mass, loop_hz, zeta, delay, k, mass_c, t_dc, A, f0, f1, T, i0, e, ph, T_D=1.25e-3, K_D=1.0, hold=0.0
+):
     """Load-cell force of a noise-free guidance sweep at times ``t_out`` (uniform)."""
     wl = 2 * math.pi * loop_hz
     dt = 50e-6
@@ -39,8 +40,9 @@ def guidance_reference(t_out, *, mass, loop_hz, zeta, delay, k, mass_c, t_dc, A,
         return gear(d, i0, e, ph)[1] * dd
 
     # 1. the acceleration filter: T_D z' = v - z from rest at v(0)
-    sol = solve_ivp(lambda tt, z: (vel(tt) - z) / T_D, (0.0, T), [vel(0.0)], t_eval=tf, max_step=dt,
-                    rtol=1e-9, atol=1e-12)
+    sol = solve_ivp(
+        lambda tt, z: (vel(tt) - z) / T_D, (0.0, T), [vel(0.0)], t_eval=tf, max_step=dt, rtol=1e-9, atol=1e-12
+    )
     v = vel(tf)
     a_est = K_D * (v - sol.y[0]) / T_D
     d, dd, ddd = chirp(tf, A, f0, f1, T)

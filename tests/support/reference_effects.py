@@ -12,18 +12,61 @@ import numpy as np
 from numba import njit
 
 # parameter vector of the reference (motor shaft, SI)
-NAMES = ("Jm", "bm", "Tcm", "Jl", "bl", "Tcl_pos", "Tcl_neg", "Ts_extra", "ws", "load", "k", "x0",
-         "kt", "kg", "R", "L", "ilim", "bodies", "kc", "dc", "gap", "effort", "bl_neg", "slack0", "cog", "ncog",
-         "grav", "gn", "gz", "drift", "spot_h", "spot_c", "spot_w", "drag2",
-         "ptq_a", "ptq_c", "ptq_w", "sdrift", "t0",
-         "dist_a", "dist_f1", "dist_p1", "dist_f2", "dist_p2", "dist_f3", "dist_p3")
+NAMES = (
+    "Jm",
+    "bm",
+    "Tcm",
+    "Jl",
+    "bl",
+    "Tcl_pos",
+    "Tcl_neg",
+    "Ts_extra",
+    "ws",
+    "load",
+    "k",
+    "x0",
+    "kt",
+    "kg",
+    "R",
+    "L",
+    "ilim",
+    "bodies",
+    "kc",
+    "dc",
+    "gap",
+    "effort",
+    "bl_neg",
+    "slack0",
+    "cog",
+    "ncog",
+    "grav",
+    "gn",
+    "gz",
+    "drift",
+    "spot_h",
+    "spot_c",
+    "spot_w",
+    "drag2",
+    "ptq_a",
+    "ptq_c",
+    "ptq_w",
+    "sdrift",
+    "t0",
+    "dist_a",
+    "dist_f1",
+    "dist_p1",
+    "dist_f2",
+    "dist_p2",
+    "dist_f3",
+    "dist_p3",
+)
 
 
 def ref_params(**kw):
     p = np.zeros(len(NAMES))
     p[NAMES.index("ilim")] = np.inf
     p[NAMES.index("R")] = 1.0
-    p[NAMES.index("bl_neg")] = np.nan          # nan: the same viscous friction both ways
+    p[NAMES.index("bl_neg")] = np.nan  # nan: the same viscous friction both ways
     for k, v in kw.items():
         p[NAMES.index(k)] = v
     if np.isnan(p[NAMES.index("bl_neg")]):
@@ -31,7 +74,7 @@ def ref_params(**kw):
     return p
 
 
-DRIFT_TRAVEL = 150.0      # rad of travel over which the drifting friction warms up (e-folding)
+DRIFT_TRAVEL = 150.0  # rad of travel over which the drifting friction warms up (e-folding)
 
 
 @njit(cache=True)
@@ -45,7 +88,7 @@ def _friction(w, F, tcp, tcn, tsx, ws):
         return s * ((tcp if s > 0 else tcn) + tsx), False
     s = 1.0 if w > 0 else -1.0
     tc = tcp if s > 0 else tcn
-    st = tsx * math.exp(-(w / ws) ** 2) if ws > 0 else 0.0
+    st = tsx * math.exp(-((w / ws) ** 2)) if ws > 0 else 0.0
     return s * (tc + st), False
 
 
@@ -56,19 +99,22 @@ def _step(s, u, dt, p, k_ct, d_ct):
     tcp, tcn, tsx, ws, load, k, x0 = p[5], p[6], p[7], p[8], p[9], p[10], p[11]
     kt, kg, R, L, ilim = p[12], p[13], p[14], p[15], p[16]
     bodies, kc, dc, gap, effort, bl_neg = p[17], p[18], p[19], p[20], p[21], p[22]
-    cog, ncog = p[24], p[25]          # cogging torque cog sin(ncog theta_m)
+    cog, ncog = p[24], p[25]  # cogging torque cog sin(ncog theta_m)
     grav, gn, gz = p[26], p[27], p[28]  # gravity on the steering: grav sin(gn theta_l - gz)
-    drift = p[29]                     # no effect of the registry: the steering's friction falls as it warms up,
-    if drift != 0.0:                  # by up to drift, with its travel since the log began (s[5], rad)
+    drift = p[29]  # no effect of the registry: the steering's friction falls as it warms up,
+    if drift != 0.0:  # by up to drift, with its travel since the log began (s[5], rad)
         f = 1.0 - drift * (1.0 - math.exp(-s[5] / DRIFT_TRAVEL))
         tcp, tcn, bl, bl_neg = f * tcp, f * tcn, f * bl, f * bl_neg
-    if p[37] != 0.0:                  # beyond the registry: the column's Coulomb friction drifting with the session time
-        extra = p[37] * (p[38] + s[6])   # (p[38] the session time the log began at, s[6] the time since)
+    if p[37] != 0.0:  # beyond the registry: the column's Coulomb friction drifting with the session time
+        extra = p[37] * (p[38] + s[6])  # (p[38] the session time the log began at, s[6] the time since)
         tcp, tcn = max(tcp + extra, 0.0), max(tcn + extra, 0.0)
-    dist = 0.0                        # outside the registry and the library: a random torque that never repeats (its
-    if p[39] != 0.0:                  # three tones drawn anew for every log), the unknown diagnose must not explain
-        dist = p[39] * (math.sin(p[40] * s[6] + p[41]) + math.sin(p[42] * s[6] + p[43])
-                        + math.sin(p[44] * s[6] + p[45])) / 3.0
+    dist = 0.0  # outside the registry and the library: a random torque that never repeats (its
+    if p[39] != 0.0:  # three tones drawn anew for every log), the unknown diagnose must not explain
+        dist = (
+            p[39]
+            * (math.sin(p[40] * s[6] + p[41]) + math.sin(p[42] * s[6] + p[43]) + math.sin(p[44] * s[6] + p[45]))
+            / 3.0
+        )
     s[6] += dt
     thm, wm, thl, wl, cur = s[0], s[1], s[2], s[3], s[4]
     if effort > 0:
@@ -86,15 +132,15 @@ def _step(s, u, dt, p, k_ct, d_ct):
     if cog != 0.0:
         T -= cog * math.sin(ncog * thm)
     T -= dist
-    spot_h, spot_c, spot_w, drag2 = p[30], p[31], p[32], p[33]   # beyond the registry: a tight spot (extra Coulomb
+    spot_h, spot_c, spot_w, drag2 = p[30], p[31], p[32], p[33]  # beyond the registry: a tight spot (extra Coulomb
     #                                 friction over a few radians of travel) and drag growing with the speed squared
     if bodies == 0:
         if spot_h != 0.0:
-            extra = spot_h * math.exp(-((thm - spot_c) / spot_w) ** 2)
+            extra = spot_h * math.exp(-(((thm - spot_c) / spot_w) ** 2))
             tcp, tcn = tcp + extra, tcn + extra
         F = T - load - k * (thm - x0) - grav * math.sin(gn * thm - gz) - drag2 * wm * abs(wm)
-        if p[34] != 0.0:              # beyond the registry: a torque of the angle in no textbook shape (a step-like
-            F -= p[34] * math.tanh((thm - p[35]) / p[36])     # pull across a detent of the rack)
+        if p[34] != 0.0:  # beyond the registry: a torque of the angle in no textbook shape (a step-like
+            F -= p[34] * math.tanh((thm - p[35]) / p[36])  # pull across a detent of the rack)
         bv = bm + (bl if wm >= 0 else bl_neg)
         fr, stuck = _friction(wm, F - bv * wm, Tcm + tcp, Tcm + tcn, tsx, ws)
         if stuck:
@@ -146,7 +192,7 @@ def _contact(p):
 def ref_simulate(t_out, breaks, values, p, delay, h, theta0):
     n = t_out.shape[0]
     out = np.empty(n)
-    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0, 0.0, 0.0])      # slack0: where in the gap the steering starts
+    s = np.array([theta0, 0.0, theta0 - p[23], 0.0, 0.0, 0.0, 0.0])  # slack0: where in the gap the steering starts
     t = t_out[0]
     j = 0
     sh = breaks + delay
@@ -172,7 +218,7 @@ def _profile(p0, target, t, vmax, amax):
         return target
     sgn = 1.0 if target > p0 else -1.0
     t_acc = vmax / amax
-    if amax * t_acc * t_acc >= dist:          # never reaches vmax: a triangle
+    if amax * t_acc * t_acc >= dist:  # never reaches vmax: a triangle
         t_acc = math.sqrt(dist / amax)
         t_flat = 0.0
     else:
@@ -193,8 +239,7 @@ def _profile(p0, target, t, vmax, amax):
 
 
 @njit(cache=True)
-def ref_closed_loop(p, delay, h, kp, ki, kd, rate, t_ref, ref, vmax, quantum, vprof, aprof, theta0, t_end,
-                    log_dt):
+def ref_closed_loop(p, delay, h, kp, ki, kd, rate, t_ref, ref, vmax, quantum, vprof, aprof, theta0, t_end, log_dt):
     """The rig's position loop around the reference plant, written from docs/recordings.md:
     every 1/rate the controller reads the encoder (floored to ``quantum``), e = setpoint - reading,
     u = kp e + ki sum(e dt) + kd (e - e_prev) / dt, clamps u to +-vmax and stops integrating while
@@ -222,7 +267,7 @@ def ref_closed_loop(p, delay, h, kp, ki, kd, rate, t_ref, ref, vmax, quantum, vp
     i_log = 0
     for k in range(n_tick):
         tk = k * T
-        if abs(t - tk) < 1e-7:                    # the sum of the Euler steps lands on the tick
+        if abs(t - tk) < 1e-7:  # the sum of the Euler steps lands on the tick
             t = tk
         # the controller at tick k
         j = 0
@@ -250,8 +295,11 @@ def ref_closed_loop(p, delay, h, kp, ki, kd, rate, t_ref, ref, vmax, quantum, vp
         # the plant until the next tick, logging on the way
         t_next = min((k + 1) * T, t_end)
         while True:
-            while i_log < n_log and t_log[i_log] <= t + 1e-12 and (t_log[i_log] < t_next - 1e-9 or
-                                                                   t_next >= t_end - 1e-12):
+            while (
+                i_log < n_log
+                and t_log[i_log] <= t + 1e-12
+                and (t_log[i_log] < t_next - 1e-9 or t_next >= t_end - 1e-12)
+            ):
                 y_log[i_log] = s[0]
                 r_log[i_log] = cur_target
                 u_log[i_log] = u
@@ -262,7 +310,7 @@ def ref_closed_loop(p, delay, h, kp, ki, kd, rate, t_ref, ref, vmax, quantum, vp
             ka = int(math.floor((t - delay) / T + 1e-9))
             ua = u_hist[ka] if ka >= 0 else 0.0
             stop = t_next
-            if delay > 0.0:                       # the next change of the applied input
+            if delay > 0.0:  # the next change of the applied input
                 tc = (ka + 1) * T + delay
                 if tc < stop:
                     stop = tc

@@ -17,7 +17,7 @@ def random_rig(seed: int) -> tuple[Model, float]:
     vr = float(plan["rig"]["voltage_limit_V"])
     rng = np.random.default_rng(seed + 1000)
     N = float(rng.uniform(3.0, 15.0))
-    kk = m.kt * m.kg / m.R                                 # electrical damping on the motor shaft
+    kk = m.kt * m.kg / m.R  # electrical damping on the motor shaft
     J_L = N**2 * m.Jm * rng.uniform(2.0, 30.0)
     b_L = N**2 * kk * rng.uniform(0.2, 1.5)
     v_break_motor = m.Tcf * m.R / m.kt
@@ -43,8 +43,20 @@ def rig_set(model: Model, vr: float, seed: int, cpr: int | None = None, rate: fl
         d = float(np.clip(3.0 * tau, 0.3, 2.0))
         seq = [(0.0, 0.2), (V, d), (0.0, max(0.5, 2 * tau)), (-V, d), (0.0, max(0.5, 2 * tau))]
         exps.append((f"ol-{i}", seq))
-    exps.append(("ol-mixed", [(0.0, 0.2), (0.5 * vr, 1.5 * tau), (-0.3 * vr, 2 * tau), (0.7 * vr, tau),
-                              (0.0, 1.0), (-0.9 * vr, 1.5 * tau), (0.0, 1.0)]))
+    exps.append(
+        (
+            "ol-mixed",
+            [
+                (0.0, 0.2),
+                (0.5 * vr, 1.5 * tau),
+                (-0.3 * vr, 2 * tau),
+                (0.7 * vr, tau),
+                (0.0, 1.0),
+                (-0.9 * vr, 1.5 * tau),
+                (0.0, 1.0),
+            ],
+        )
+    )
     out = []
     for eid, seq in exps:
         starts = np.concatenate([[0.0], np.cumsum([s[1] for s in seq])])
@@ -56,10 +68,20 @@ def rig_set(model: Model, vr: float, seed: int, cpr: int | None = None, rate: fl
         th = reference_piecewise(t, breaks, vals, J, b, Tc, a, c, Tlim, theta0)
         logged = vals[np.searchsorted(breaks, t, side="right") - 1] + rng.normal(0, 0.02, t.shape)
         counts = np.floor(th * cpr / (2 * math.pi)).astype(np.int64)
-        out.append(SimExperiment(eid, "open-loop-step", f"loaded/{eid}.csv",
-                                 {"time_s": t, "voltage_V": logged, "position_counts": counts}))
-    rig = {"gear_ratio": model.gear_ratio, "encoder_counts_per_rev": cpr, "voltage_limit_V": vr,
-           "motor_resistance_ohm": m.R}
+        out.append(
+            SimExperiment(
+                eid,
+                "open-loop-step",
+                f"loaded/{eid}.csv",
+                {"time_s": t, "voltage_V": logged, "position_counts": counts},
+            )
+        )
+    rig = {
+        "gear_ratio": model.gear_ratio,
+        "encoder_counts_per_rev": cpr,
+        "voltage_limit_V": vr,
+        "motor_resistance_ohm": m.R,
+    }
     return SimSet(f"random-rig-{seed}", rig, tuple(out))
 
 

@@ -24,9 +24,9 @@ import numpy as np
 from numba import njit
 
 DT = 25e-6
-CTRL_STEPS = 5                  # 125 us controller period
+CTRL_STEPS = 5  # 125 us controller period
 K_D, T_D = 1.0, 1.25e-3
-I0 = 8e-3                       # m of rack per rad of steering
+I0 = 8e-3  # m of rack per rad of steering
 BAND = (0.5, 4.5)
 
 
@@ -35,15 +35,14 @@ def rack(t: np.ndarray, duration: float, amplitude_m: float = 0.01, f0: float = 
     and speed vanish at both ends, so over the record FFT(xdot) = s FFT(x) and FFT(xddot) = s FFT(xdot) hold (a
     speed left at the end leaks into every bin of the acceleration)."""
     T = duration
-    ph = 2 * math.pi * (f0 * t + 0.5 * (f1 - f0) / T * t ** 2)
+    ph = 2 * math.pi * (f0 * t + 0.5 * (f1 - f0) / T * t**2)
     dph = 2 * math.pi * (f0 + (f1 - f0) / T * t)
     ddph = 2 * math.pi * (f1 - f0) / T
     w = math.pi / T
     tp, dtp, ddtp = np.sin(w * t) ** 2, w * np.sin(2 * w * t), 2 * w * w * np.cos(2 * w * t)
     x = amplitude_m * tp * np.sin(ph)
     v = amplitude_m * (dtp * np.sin(ph) + tp * np.cos(ph) * dph)
-    a = amplitude_m * (ddtp * np.sin(ph) + 2 * dtp * np.cos(ph) * dph
-                       + tp * (-np.sin(ph) * dph ** 2 + np.cos(ph) * ddph))
+    a = amplitude_m * (ddtp * np.sin(ph) + 2 * dtp * np.cos(ph) * dph + tp * (-np.sin(ph) * dph**2 + np.cos(ph) * ddph))
     return x, v, a
 
 
@@ -71,15 +70,23 @@ def _run(x, v, a, k, mc, tdc, kff, kp, ki, tau_steps, lag, m, mf, kf, cf, ff_fra
         M00, M01, M10, M11 = 1.0, 0.0, 0.0, 1.0
         T00, T01, T10, T11 = 1.0, 0.0, 0.0, 1.0
         for j in range(1, 13):
-            T00, T01, T10, T11 = ((T00 * A00 + T01 * A10) * s / j, (T00 * A01 + T01 * A11) * s / j,
-                                  (T10 * A00 + T11 * A10) * s / j, (T10 * A01 + T11 * A11) * s / j)
+            T00, T01, T10, T11 = (
+                (T00 * A00 + T01 * A10) * s / j,
+                (T00 * A01 + T01 * A11) * s / j,
+                (T10 * A00 + T11 * A10) * s / j,
+                (T10 * A01 + T11 * A11) * s / j,
+            )
             M00 += T00
             M01 += T01
             M10 += T10
             M11 += T11
         for _ in range(10):
-            M00, M01, M10, M11 = (M00 * M00 + M01 * M10, M00 * M01 + M01 * M11,
-                                  M10 * M00 + M11 * M10, M10 * M01 + M11 * M11)
+            M00, M01, M10, M11 = (
+                M00 * M00 + M01 * M10,
+                M00 * M01 + M01 * M11,
+                M10 * M00 + M11 * M10,
+                M10 * M01 + M11 * M11,
+            )
         # the held force's share: y_ss = -F / kf, so the step is y1 = y_ss + M (y0 - y_ss)
     for i in range(n):
         xe = x[i] - y
@@ -96,10 +103,10 @@ def _run(x, v, a, k, mc, tdc, kff, kp, ki, tau_steps, lag, m, mf, kf, cf, ff_fra
         # advance one step
         buf[head] = u
         head = (head + 1) % (tau_steps + 1)
-        ud = buf[head]                       # u of tau_steps steps ago
+        ud = buf[head]  # u of tau_steps steps ago
         F = ud + (F - ud) * el if lag > 0 else ud
-        if i + 1 < n:                        # the speed linear over the step (a held speed lags z by half a step,
-            beta = (v[i + 1] - v[i]) / DT    # 1 % of a_est at T_D = 1.25 ms)
+        if i + 1 < n:  # the speed linear over the step (a held speed lags z by half a step,
+            beta = (v[i + 1] - v[i]) / DT  # 1 % of a_est at T_D = 1.25 ms)
             z = v[i + 1] - beta * T_D + (z - v[i] + beta * T_D) * ez
         if ff_frame:
             yss = -F / kf
@@ -120,8 +127,24 @@ def simulate(bench: dict, k: float, mc: float, tdc: float, duration: float = 30.
     t, x, v, a = _motion(duration)
     frame = bench.get("frame")
     mf, kf, cf = (1.0, 1.0, 0.0) if not frame else frame_constants(*frame, bench.get("frame_mass", 400.0))
-    f, xe, fr = _run(x, v, a, k, mc, tdc, bench["kff"], bench["kp"], bench["ki"], int(round(bench["tau"] / DT)),
-                     bench["lag"], bench["m"], mf, kf, cf, bool(frame))
+    f, xe, fr = _run(
+        x,
+        v,
+        a,
+        k,
+        mc,
+        tdc,
+        bench["kff"],
+        bench["kp"],
+        bench["ki"],
+        int(round(bench["tau"] / DT)),
+        bench["lag"],
+        bench["m"],
+        mf,
+        kf,
+        cf,
+        bool(frame),
+    )
     return t, xe, fr, f, x
 
 
@@ -131,8 +154,18 @@ def frame_constants(f_hz: float, zeta: float, mass: float) -> tuple[float, float
     return mass, mass * w * w, 2 * zeta * mass * w
 
 
-def logged(bench: dict, k: float, mc: float, tdc: float, seed: int, duration: float = 30.0, rate: float = 200.0,
-           noise_N: float = 15.0, drift_N: float = 0.0, gain: float = 1.0):
+def logged(
+    bench: dict,
+    k: float,
+    mc: float,
+    tdc: float,
+    seed: int,
+    duration: float = 30.0,
+    rate: float = 200.0,
+    noise_N: float = 15.0,
+    drift_N: float = 0.0,
+    gain: float = 1.0,
+):
     """(t, x_enc, f_ref, f_meas, delta) as the bench logs them at ``rate``: the load cell's gain, drift and noise."""
     t, xe, fr, f, x = simulate(bench, k, mc, tdc, duration)
     step = int(round(1.0 / (rate * DT)))
@@ -142,8 +175,7 @@ def logged(bench: dict, k: float, mc: float, tdc: float, seed: int, duration: fl
     return t, xe, fr, gain * f + drift + rng.normal(0.0, noise_N, t.size), x / I0
 
 
-def g_ff(bench: dict, k: float, mc: float, tdc: float, gain: float = 1.0, duration: float = 30.0,
-         rate: float = 200.0):
+def g_ff(bench: dict, k: float, mc: float, tdc: float, gain: float = 1.0, duration: float = 30.0, rate: float = 200.0):
     """(f, G_FF) of the noise-free bench as its load cell reads it, at the band's FFT bins of the logged sweep."""
     t, xe, _, f, _ = logged(bench, k, mc, tdc, 0, duration, rate, noise_N=0.0, gain=gain)
     fr = np.fft.rfftfreq(t.size, 1.0 / rate)
@@ -190,12 +222,15 @@ def _golden(fun, lo: float, hi: float, tol: float) -> float:
 
 def brute_force(bench: dict, k: float, gain: float = 1.0) -> tuple[float, float]:
     """(mass, delay) minimising the stiffness error, then the phase error with that mass, on the bench itself."""
+
     def stiff(mc):
         return float(np.sum((np.abs(g_ff(bench, k, mc, 0.0, gain)[1]) / k - 1) ** 2))
+
     mass = _golden(stiff, 0.0, 400.0, 0.05)
 
     def phase(td):
         return float(np.sum(np.angle(g_ff(bench, k, mass, td, gain)[1]) ** 2))
+
     return mass, _golden(phase, 0.0, 0.03, 2e-6)
 
 
@@ -205,19 +240,34 @@ def bench_set(bench: dict, k: float, masses, delays_ms, seed: int, **effects):
     import pandas as pd
 
     import steerid
+
     plan = [(0.0, 0.0)] + [(mc, 0.0) for mc in masses] + [(masses[len(masses) // 2], d * 1e-3) for d in delays_ms]
     frames, exps = {}, []
     for i, (mc, tdc) in enumerate(plan):
         t, xe, fr, meas, delta = logged(bench, k, mc, tdc, seed + i, **effects)
         eid = f"g{i:02d}"
-        frames[eid] = pd.DataFrame({"time_s": t, "steering_angle_deg": np.degrees(delta), "rack_position_mm": 1e3 * xe,
-                                    "force_ref_N": fr, "force_meas_N": meas})
-        exps.append({"id": eid, "kind": "guidance-sweep", "virtual_stiffness_N_per_mm": k / 1e3,
-                     "compensation": {"inertia_mass_kg": float(mc), "delay_ms": float(tdc * 1e3)}})
+        frames[eid] = pd.DataFrame(
+            {
+                "time_s": t,
+                "steering_angle_deg": np.degrees(delta),
+                "rack_position_mm": 1e3 * xe,
+                "force_ref_N": fr,
+                "force_meas_N": meas,
+            }
+        )
+        exps.append(
+            {
+                "id": eid,
+                "kind": "guidance-sweep",
+                "virtual_stiffness_N_per_mm": k / 1e3,
+                "compensation": {"inertia_mass_kg": float(mc), "delay_ms": float(tdc * 1e3)},
+            }
+        )
     return steerid.recording_set(frames, rig={}, experiments=exps, name="time-domain reference bench")
 
 
 # --- feedback sweeps and peak value control -----------------------------------------------------------------
+
 
 @njit(cache=True)
 def _feedback(h, offset, kff, kp, ki, tau_steps, lag, m, ks, cs, pvc, thr):
@@ -239,16 +289,16 @@ def _feedback(h, offset, kff, kp, ki, tau_steps, lag, m, ks, cs, pvc, thr):
     ref = np.empty(n)
     meas = np.empty(n)
     lam_hi, lam_lo, lam = 1.0, 1.0, 1.0
-    t_hi, t_lo = 0.0, 0.0                      # the target's extreme of the current half-wave
+    t_hi, t_lo = 0.0, 0.0  # the target's extreme of the current half-wave
     m_hi, m_lo, armed_hi, armed_lo = 0.0, 0.0, False, False
-    seek_hi, seek_lo = True, True              # a high point is sought again only after the signal went below zero
+    seek_hi, seek_lo = True, True  # a high point is sought again only after the signal went below zero
     last_t_hi, last_t_lo = 0.0, 0.0
     for i in range(n):
         fm = -(ks * x + cs * xd)
         meas[i] = fm
         if i % CTRL_STEPS == 0:
             hv = h[i]
-            if i > 0 and (hv >= 0.0) != (h[i - CTRL_STEPS] >= 0.0):      # a half-wave of the target begins
+            if i > 0 and (hv >= 0.0) != (h[i - CTRL_STEPS] >= 0.0):  # a half-wave of the target begins
                 if hv >= 0.0:
                     last_t_lo, t_hi = t_lo, 0.0
                     lam = lam_hi
@@ -293,15 +343,35 @@ def _feedback(h, offset, kff, kp, ki, tau_steps, lag, m, ks, cs, pvc, thr):
     return ref, meas
 
 
-def feedback_sweep(bench: dict, amplitude: float, offset: float, duration: float, pvc: bool, thr: float,
-                   f0: float = 0.5, f1: float = 5.0):
+def feedback_sweep(
+    bench: dict,
+    amplitude: float,
+    offset: float,
+    duration: float,
+    pvc: bool,
+    thr: float,
+    f0: float = 0.5,
+    f1: float = 5.0,
+):
     """(t, reference, measured) at the integrator's steps of a feedback sweep: the target offset + amplitude
     sin(chirp) from f0 to f1 Hz, with or without peak value control."""
     t = np.arange(int(round(duration / DT))) * DT
-    ph = 2 * math.pi * (f0 * t + 0.5 * (f1 - f0) / duration * t ** 2)
+    ph = 2 * math.pi * (f0 * t + 0.5 * (f1 - f0) / duration * t**2)
     h = amplitude * np.sin(ph)
-    ref, meas = _feedback(h, offset, bench["kff"], bench["kp"], bench["ki"], int(round(bench["tau"] / DT)),
-                          bench["lag"], bench["m"], bench["ks"], bench["cs"], pvc, thr)
+    ref, meas = _feedback(
+        h,
+        offset,
+        bench["kff"],
+        bench["kp"],
+        bench["ki"],
+        int(round(bench["tau"] / DT)),
+        bench["lag"],
+        bench["m"],
+        bench["ks"],
+        bench["cs"],
+        pvc,
+        thr,
+    )
     return t, ref, meas
 
 

@@ -44,14 +44,14 @@ import re
 from pathlib import Path
 
 
-STD_SHARE = 0.25        # of a figure's own standard error
-REL = 2e-3              # of a plain float (stated relative tolerance)
+STD_SHARE = 0.25  # of a figure's own standard error
+REL = 2e-3  # of a plain float (stated relative tolerance)
 ABS = 1e-12
-UNC_REL = 0.05          # of a standard error or spread
-RMS_REL = 0.10          # of a residual's rms
-KEY_ABS = {"delay_s": 1e-6}      # s: a fitted delay of a step, 0.02 % of the 5 ms sample it is resolved within
+UNC_REL = 0.05  # of a standard error or spread
+RMS_REL = 0.10  # of a residual's rms
+KEY_ABS = {"delay_s": 1e-6}  # s: a fitted delay of a step, 0.02 % of the 5 ms sample it is resolved within
 EVALUATIONS = {"nfev", "njev", "nit", "iterations", "evaluations", "restarts", "seconds", "elapsed_s"}
-IGNORE = {"source", "manifest"}      # paths of the machine that wrote them
+IGNORE = {"source", "manifest"}  # paths of the machine that wrote them
 _NUM = re.compile(r"[-+]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][-+]?\d+)?")
 
 
@@ -74,7 +74,7 @@ def _strings(a: str, b: str, path: str) -> list[str]:
     if a == b:
         return []
     if _NUM.sub("#", a) != _NUM.sub("#", b) and not _NUM.sub("#", a).startswith(_NUM.sub("#", b)):
-        return [f"{path}: {a!r} vs {b!r}"]        # (a new text may go on after the stored one: it says more)
+        return [f"{path}: {a!r} vs {b!r}"]  # (a new text may go on after the stored one: it says more)
     for x, y in zip(_NUM.findall(a), _NUM.findall(b)):
         fx, fy = float(x), float(y)
         tol = max(REL * max(abs(fx), abs(fy)), 1.01 * max(_printed_unit(x), _printed_unit(y)))
@@ -92,7 +92,7 @@ def _stds(a: dict, b: dict, va: dict, vb: dict, path: str) -> list[str]:
             continue
         value = min(abs(float(va.get(k, 0.0) or 0.0)), abs(float(vb.get(k, 0.0) or 0.0)))
         if value < ABS or max(abs(x), abs(y)) >= value:
-            continue                          # not determined by the data: its std's size means nothing
+            continue  # not determined by the data: its std's size means nothing
         if not _close(float(x), float(y), UNC_REL * max(abs(x), abs(y))):
             out.append(f"{path}.{k}: {x} vs {y}")
     return out
@@ -136,24 +136,29 @@ def _std_of(a: dict, b: dict, k: str) -> float | None:
 
 def differences(a, b, path: str = "") -> list[str]:
     """Where the new document ``a`` differs from the stored ``b`` beyond what another CPU explains (empty:
-    the same). A key only ``a`` has is accepted: the contract adds keys, never drops them."""
+    the same). A key only ``a`` has is accepted: docs/cli.md's keys are added to, never dropped."""
     out: list[str] = []
     if isinstance(a, dict) and isinstance(b, dict):
         for k in sorted(set(a) | set(b), key=str):
             if k in IGNORE:
                 continue
             if k not in b:
-                continue                      # a key the stored output predates (keys are only ever added)
+                continue  # a key the stored output predates (keys are only ever added)
             if k not in a:
                 out.append(f"{path}.{k}: missing from the new output")
             elif k in ("parameters", "std") and a.get("negligible") is True and b.get("negligible") is True:
-                continue                      # a candidate whose fit left its effect off: numbers a flat cost left
-            elif k == "std" and isinstance(a[k], dict) and isinstance(b[k], dict) and isinstance(a.get("parameters"), dict):
+                continue  # a candidate whose fit left its effect off: numbers a flat cost left
+            elif (
+                k == "std"
+                and isinstance(a[k], dict)
+                and isinstance(b[k], dict)
+                and isinstance(a.get("parameters"), dict)
+            ):
                 out += _stds(a[k], b[k], a["parameters"], b.get("parameters") or {}, f"{path}.std")
             elif k == "parameters" and isinstance(a[k], dict) and isinstance(a.get("fitted"), dict):
                 out += _against(a[k], b[k], a["fitted"], b.get("fitted") or {}, f"{path}.parameters")
             elif k == "std" and _undetermined(a, b):
-                continue                      # a std at least its value: its size means nothing
+                continue  # a std at least its value: its size means nothing
             elif isinstance(a[k], float) and isinstance(b[k], float) and _std_of(a, b, k) is not None:
                 sd = _std_of(a, b, k)
                 tol = max(STD_SHARE * sd, REL * max(abs(a[k]), abs(b[k])), ABS)
@@ -175,8 +180,13 @@ def differences(a, b, path: str = "") -> list[str]:
             if a != b:
                 out.append(f"{path}: {a} vs {b}")
         elif key not in EVALUATIONS:
-            rel = UNC_REL if (key in ("std", "spread") or key.startswith("std") or "_std" in key) else \
-                RMS_REL if ("rms_" in key or key.startswith("rms") or key.endswith("residual")) else REL
+            rel = (
+                UNC_REL
+                if (key in ("std", "spread") or key.startswith("std") or "_std" in key)
+                else RMS_REL
+                if ("rms_" in key or key.startswith("rms") or key.endswith("residual"))
+                else REL
+            )
             tol = max(rel * max(abs(a), abs(b)), KEY_ABS.get(key, ABS))
             if not _close(float(a), float(b), tol):
                 out.append(f"{path}: {a} vs {b}")
@@ -191,6 +201,7 @@ def set_differences(a: Path, b: Path) -> list[str]:
     """Where recording sets ``a`` and ``b`` differ beyond a one-ulp difference of another CPU: the set
     comparison steerid's demo uses too (steerid.io.setdiff), with this module's document rule for YAML."""
     from steerid.io.setdiff import set_differences as sets
+
     return sets(a, b, documents=differences)
 
 
@@ -223,7 +234,10 @@ def tuning_differences(a: dict, b: dict) -> list[str]:
         m, c = doc["margins"], doc.get("constraints", {})
         gm, pm, ms = c.get("gain_margin_dB", 6.0), c.get("phase_margin_deg", 45.0), c.get("peak_sensitivity", 2.0)
         gm, pm, ms = (x.get("min", x.get("max")) if isinstance(x, dict) else x for x in (gm, pm, ms))
-        if not (m["gain_margin_dB"] >= gm - 0.05 and m["phase_margin_deg"] >= pm - 0.05
-                and m["peak_sensitivity"] <= ms + 0.01):
+        if not (
+            m["gain_margin_dB"] >= gm - 0.05
+            and m["phase_margin_deg"] >= pm - 0.05
+            and m["peak_sensitivity"] <= ms + 0.01
+        ):
             out.append(f"{name}: margins {m} miss the constraints")
     return out
