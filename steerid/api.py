@@ -34,6 +34,10 @@ from .io.recordings import recording_set
 from .result import Result
 from .core.threads import one_blas_thread
 from .models.params import Model
+from .bench.command import SPEC as BENCH_STEP
+from .compare.command import SPEC as COMPARE_STEP
+from .diagnosis.command import SPEC as DIAGNOSE_STEP
+from .nextexp.command import SPEC as NEXT_STEP
 
 if TYPE_CHECKING:  # (the steps' own result classes, for the annotations only: they load on a step's first call)
     from .bench.calibrate import BenchResult
@@ -199,7 +203,7 @@ def diagnose(
     rset,
     model,
     holdout=(),
-    max_effects: int = 2,
+    max_effects: int = DIAGNOSE_STEP.default("max_effects"),
     progress: Callable[[str], None] | None = None,
     scheduler: str | None = None,
 ) -> Result[Diagnosis]:
@@ -234,9 +238,8 @@ def diagnose(
 
     rs = _set(rset)
     m, std = _model(model)
-    if not 1 <= int(max_effects) <= 4:
-        raise InputError(f"max_effects: 1 to 4, not {max_effects!r}")
-    return run(rs, m, tuple(holdout), int(max_effects), progress, scheduler, _name(model), std)
+    max_effects = DIAGNOSE_STEP.option("max_effects").check(max_effects, "max_effects")
+    return run(rs, m, tuple(holdout), max_effects, progress, scheduler, _name(model), std)
 
 
 @_warns
@@ -277,7 +280,7 @@ def tune_pid(model, baseline=None, config: str | Path | Mapping | None = None) -
 
 
 @_warns
-def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result[BenchResult]:
+def calibrate_bench(rset, pvc_threshold: float = BENCH_STEP.default("pvc_threshold")) -> Result[BenchResult]:
     """The test bench's compensation settings from its sweeps (``steerid calibrate-bench``).
 
     Parameters
@@ -299,7 +302,7 @@ def calibrate_bench(rset, pvc_threshold: float = 0.05) -> Result[BenchResult]:
     """
     from .bench.command import run
 
-    return run(_set(rset), pvc_threshold)
+    return run(_set(rset), BENCH_STEP.option("pvc_threshold").check(pvc_threshold, "pvc_threshold"))
 
 
 def simulate(model, plan, u=None, theta0: float = 0.0, w0: float = 0.0):
@@ -457,6 +460,7 @@ def compare(rset, model, horizon_s: float | None = None) -> Result[Comparison]:
     """
     from .compare.command import run
 
+    horizon_s = COMPARE_STEP.option("horizon_s").check(horizon_s, "horizon_s")
     rs = _set(rset)
     return run(rs, _model(model)[0], _name(model), horizon_s, _load_std(model))
 
@@ -507,7 +511,7 @@ def _competing(model) -> tuple[str, dict] | None:
 
 
 @_warns
-def next_experiment(rset, model, budget_s: float = 120.0) -> Result[NextPlan | MotorPlan]:
+def next_experiment(rset, model, budget_s: float = NEXT_STEP.default("budget_s")) -> Result[NextPlan | MotorPlan]:
     """The experiments to record next and the standard errors they are predicted to bring
     (``steerid next-experiment``).
 
@@ -535,6 +539,7 @@ def next_experiment(rset, model, budget_s: float = 120.0) -> Result[NextPlan | M
     """
     from .nextexp.command import run
 
+    budget_s = NEXT_STEP.option("budget_s").check(budget_s, "budget_s")
     rs = _set(rset)
     m, _ = _model(model)
     motor_only = m.load is None and m.motor is not None

@@ -112,6 +112,22 @@ def _id_list(text: Optional[str]) -> tuple[str, ...]:
 REPORT_HELP = "Folder for PNG figures (none are written without it)."
 
 
+def _option(step: str, name: str):
+    """The command line's option for ``step``'s declared option ``name`` (:class:`steerid.result.StepOption`: its
+    flag, default, range and help, as batch.yaml and the API take it)."""
+    o = STEPS[step].spec.option(name)
+    if o.kind not in ("int", "float"):
+        return typer.Option(None, o.flag, help=o.help)
+
+    def check(value):
+        try:
+            return o.check(value, o.flag)
+        except SteeridError as exc:
+            raise typer.BadParameter(str(exc).split(": ", 1)[-1]) from None
+
+    return typer.Option(o.default, o.flag, help=o.help, min=o.low, max=o.high, callback=check)
+
+
 @app.command("fit-motor")
 @command
 def fit_motor_cmd(
@@ -140,13 +156,9 @@ def fit_motor_cmd(
 @command
 def fit_load_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    motor: Optional[Path] = typer.Option(
-        None, "--motor", help="motor.yaml from fit-motor (needed for voltage-driven experiments, not for effort-log)."
-    ),
+    motor: Optional[Path] = _option("fit-load", "motor"),
     out: Path = typer.Option(Path(STEPS["fit-load"].output), "-o", "--out", help="Where to write the model."),
-    holdout: Optional[str] = typer.Option(
-        None, "--holdout", help="Comma-separated experiment ids to leave out of the fit and only predict."
-    ),
+    holdout: Optional[str] = _option("fit-load", "holdout"),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -172,18 +184,10 @@ def diagnose_cmd(
     set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
     model: Path = typer.Option(..., "--model", help="model.yaml from fit-load (or a diagnosis.yaml)."),
     out: Path = typer.Option(Path(STEPS["diagnose"].output), "-o", "--out", help="Where to write the diagnosis."),
-    holdout: Optional[str] = typer.Option(
-        None, "--holdout", help="Comma-separated experiment ids to hold out (default: folds of experiments)."
-    ),
-    max_effects: int = typer.Option(2, "--max-effects", min=1, max=4, help="Effects to look for, one after the other."),
+    holdout: Optional[str] = _option("diagnose", "holdout"),
+    max_effects: int = _option("diagnose", "max_effects"),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    scheduler: Optional[str] = typer.Option(
-        None,
-        "--scheduler",
-        help="Address of a Dask distributed scheduler "
-        "(tcp://host:8786): the candidate fits run on its workers (pip install "
-        "'steerid[dask]'; steerid on every worker).",
-    ),
+    scheduler: Optional[str] = _option("diagnose", "scheduler"),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
     """Show what the model gets wrong on SET, name the physical cause, extend the model, measure the gain.
@@ -207,15 +211,8 @@ def diagnose_cmd(
 @command
 def tune_pid_cmd(
     model: Path = typer.Option(..., "--model", help="model.yaml from fit-load, or diagnosis.yaml (extended model)."),
-    config: Optional[Path] = typer.Option(
-        None,
-        "--config",
-        help="tune.yaml: scenario, controller rate and "
-        "profile, weights Q and R (or auto), initial gains, voltage limit.",
-    ),
-    baseline: Optional[Path] = typer.Option(
-        None, "--baseline", help="Recording set whose closed-loop experiment holds the original controller."
-    ),
+    config: Optional[Path] = _option("tune-pid", "config"),
+    baseline: Optional[Path] = _option("tune-pid", "baseline"),
     out: Path = typer.Option(
         Path(STEPS["tune-pid"].output), "-o", "--out", help="Where to write the gains and metrics."
     ),
@@ -244,13 +241,7 @@ def calibrate_bench_cmd(
     out: Path = typer.Option(
         Path(STEPS["calibrate-bench"].output), "-o", "--out", help="Where to write the calibration."
     ),
-    pvc_threshold: float = typer.Option(
-        0.05,
-        "--pvc-threshold",
-        min=0.001,
-        max=0.9,
-        help="Peak detector threshold of peak value control, as a fraction of a feedback sweep's amplitude.",
-    ),
+    pvc_threshold: float = _option("calibrate-bench", "pvc_threshold"),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -283,13 +274,7 @@ def compare_cmd(
         "--out",
         help="Where to write compare.yaml (the free-run figures per experiment).",
     ),
-    horizon_s: Optional[float] = typer.Option(
-        None,
-        "--horizon-s",
-        help="Also the k-step prediction: the model "
-        "restarted from the measured state every H seconds (MATLAB compare "
-        "with a prediction horizon).",
-    ),
+    horizon_s: Optional[float] = _option("compare", "horizon_s"),
     report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
     quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
 ) -> None:
@@ -318,7 +303,7 @@ def next_experiment_cmd(
         "--model",
         help="The fitted model: model.yaml (fit-load) or diagnosis.yaml (its effects held at their values).",
     ),
-    budget_s: float = typer.Option(120.0, "--budget-s", help="Rig time for the new experiments, seconds."),
+    budget_s: float = _option("next-experiment", "budget_s"),
     out: Path = typer.Option(
         Path(STEPS["next-experiment"].output),
         "-o",

@@ -36,6 +36,97 @@ def kinds_of(group: str) -> tuple[str, ...]:
     return tuple(k for k, spec in KINDS.items() if spec.group == group)
 
 
+OPTION_KINDS = ("int", "float", "path", "ids", "str")
+
+
+@dataclass(frozen=True)
+class StepOption:
+    """One option of a step, declared once in the step's :class:`StepSpec`: the API's keyword and batch.yaml's key
+    (``name``), the command line's flag, its kind, default, range and help. The CLI builds its option from it,
+    batch checks its config with :meth:`check`, the API checks its argument with it.
+
+    Attributes
+    ----------
+    name : str
+        The keyword (``max_effects``), and the key under batch.yaml's ``options.<step>``.
+    flag : str
+        The command line's option (``--max-effects``).
+    kind : str
+        ``int``, ``float``, ``path`` (a file; batch resolves it against its config's folder), ``ids`` (experiment
+        ids: a comma-separated list on the command line, a list or one id in batch.yaml) or ``str``.
+    default : object
+        Its value when not given (None: not given).
+    help : str
+        The command line's help text.
+    low, high : float or None
+        The inclusive range of a number (None: unbounded on that side).
+    positive : bool
+        A number that must be greater than zero.
+    batch : bool
+        Whether batch.yaml may set it.
+
+    Examples
+    --------
+    >>> o = StepOption("max_effects", "--max-effects", "int", 2, "Effects to look for.", low=1, high=4)
+    >>> o.check(3, "max_effects")
+    3
+    >>> o.check(5, "max_effects")
+    Traceback (most recent call last):
+    ...
+    steerid.errors.InputError: max_effects: a whole number from 1 to 4, not 5
+    """
+
+    name: str
+    flag: str
+    kind: str
+    default: Any
+    help: str
+    low: float | None = None
+    high: float | None = None
+    positive: bool = False
+    batch: bool = True
+
+    def __post_init__(self):
+        if self.kind not in OPTION_KINDS:
+            raise ValueError(f"option {self.name}: kind {self.kind!r} is not one of {OPTION_KINDS}")
+
+    def range_text(self) -> str:
+        """The range as a message says it ("from 1 to 4", "greater than 0")."""
+        if self.low is not None and self.high is not None:
+            return f"from {self.low:g} to {self.high:g}"
+        if self.positive:
+            return "greater than 0"
+        if self.low is not None:
+            return f"at least {self.low:g}"
+        return f"at most {self.high:g}" if self.high is not None else ""
+
+    def check(self, value: Any, where: str) -> Any:
+        """``value`` as the step takes it (an int, a float, a list of ids, a str), or InputError naming ``where``
+        and what is accepted. None passes as "not given"."""
+        if value is None:
+            return None
+        if self.kind in ("int", "float"):
+            whole = self.kind == "int"
+            ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+            ok = ok and (not whole or float(value).is_integer())
+            v = (int(value) if whole else float(value)) if ok else None
+            if ok:
+                ok = (self.low is None or v >= self.low) and (self.high is None or v <= self.high)
+                ok = ok and (not self.positive or v > 0)
+            if not ok:
+                what = "a whole number" if whole else "a number"
+                raise InputError(f"{where}: {what} {self.range_text()}, not {value!r}".replace("  ", " "))
+            return v
+        if self.kind == "ids":
+            ids = [value] if isinstance(value, str) else value
+            if not isinstance(ids, (list, tuple)) or not all(isinstance(x, str) and x for x in ids):
+                raise InputError(f"{where}: an experiment id or a list of them expected, not {value!r}")
+            return list(ids)
+        if not isinstance(value, (str, Path)) or not str(value):
+            raise InputError(f"{where}: a {'file name' if self.kind == 'path' else 'text'} expected, not {value!r}")
+        return value
+
+
 @dataclass(frozen=True)
 class StepSpec:
     """One pipeline step, declared once in its package.
@@ -63,6 +154,8 @@ class StepSpec:
         Its columns in batch's summary: header, output key, format.
     batch : bool
         Whether ``steerid batch`` runs it on every set whose kinds it needs.
+    options : tuple of StepOption
+        Its options beyond the set, the model and the output (the CLI's, batch.yaml's and the API's).
     """
 
     name: str
@@ -75,6 +168,18 @@ class StepSpec:
     figures: tuple[tuple[str, str], ...] = ()
     columns: tuple[tuple[str, str, str], ...] = ()
     batch: bool = True
+    options: tuple[StepOption, ...] = ()
+
+    def option(self, name: str) -> StepOption:
+        """The declared option ``name`` (KeyError naming the step's options if it has none by that name)."""
+        for o in self.options:
+            if o.name == name:
+                return o
+        raise KeyError(f"{self.name} has no option {name!r} (options: {', '.join(o.name for o in self.options)})")
+
+    def default(self, name: str) -> Any:
+        """The declared default of option ``name``."""
+        return self.option(name).default
 
     def result(
         self,

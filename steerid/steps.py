@@ -10,7 +10,16 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
+from .bench.command import SPEC as BENCH_STEP
+from .compare.command import SPEC as COMPARE_STEP
+from .diagnosis.command import SPEC as DIAGNOSE_STEP
+from .ingest.command import SPEC as IMPORT_STEP
+from .load.command import SPEC as LOAD_STEP
+from .motor.command import SPEC as MOTOR_STEP
+from .nextexp.command import SPEC as NEXT_STEP
 from .result import StepSpec
+from .simulation.command import SPEC as SIMULATE_STEP
+from .tune.command import SPEC as TUNE_STEP
 
 
 @dataclass
@@ -96,7 +105,7 @@ def diagnose_step(
     model: Path,
     out: Path,
     holdout: tuple[str, ...] = (),
-    max_effects: int = 2,
+    max_effects: int = DIAGNOSE_STEP.default("max_effects"),
     report: Path | None = None,
     progress: Callable[[str], None] | None = None,
     scheduler: str | None = None,
@@ -131,7 +140,9 @@ def tune_pid_step(
     return _written(api.tune_pid(Path(model), Path(baseline) if baseline is not None else None, config), out, report)
 
 
-def calibrate_bench_step(set_path: Path, out: Path, pvc_threshold: float = 0.05, report: Path | None = None) -> StepRun:
+def calibrate_bench_step(
+    set_path: Path, out: Path, pvc_threshold: float = BENCH_STEP.default("pvc_threshold"), report: Path | None = None
+) -> StepRun:
     """``steerid calibrate-bench``: claim the outputs, calibrate, write bench.yaml (and figures)."""
     from . import api
 
@@ -153,7 +164,7 @@ def compare_step(
 
 
 def next_experiment_step(
-    set_path: Path, model: Path, out: Path, budget_s: float = 120.0, report: Path | None = None
+    set_path: Path, model: Path, out: Path, budget_s: float = NEXT_STEP.default("budget_s"), report: Path | None = None
 ) -> StepRun:
     """``steerid next-experiment``: claim the outputs, plan, write next-plan.yaml (and figures)."""
     from . import api
@@ -290,16 +301,8 @@ class Step:
 
 
 def _steps() -> dict[str, Step]:
-    from .bench.command import SPEC as bench
-    from .compare.command import SPEC as compare
-    from .diagnosis.command import SPEC as diagnose
-    from .ingest.command import SPEC as imp
-    from .load.command import SPEC as load
-    from .motor.command import SPEC as motor
-    from .nextexp.command import SPEC as nextexp
-    from .simulation.command import SPEC as simulate
-    from .tune.command import SPEC as tune
-
+    bench, compare, diagnose, imp, load = BENCH_STEP, COMPARE_STEP, DIAGNOSE_STEP, IMPORT_STEP, LOAD_STEP
+    motor, nextexp, simulate, tune = MOTOR_STEP, NEXT_STEP, SIMULATE_STEP, TUNE_STEP
     return {
         s.name: s
         for s in (

@@ -38,15 +38,9 @@ from ..steps import STEPS
 from ..errors import InputError
 
 BATCH_STEPS = tuple(name for name, step in STEPS.items() if step.spec.batch)  # in pipeline order
-OPTIONS = {
-    "fit-motor": set(),
-    "fit-load": {"motor", "holdout"},
-    "diagnose": {"max_effects", "holdout"},
-    "tune-pid": {"config"},
-    "calibrate-bench": {"pvc_threshold"},
-}
+OPTIONS = {name: {o.name: o for o in STEPS[name].spec.options if o.batch} for name in BATCH_STEPS}
+"""batch.yaml's ``options.<step>`` keys: each step's declared options that batch may set (result.StepOption)."""
 CHECK_KEYS = {"reference", "within_pct", "min", "max", "allowed_causes", "accept_no_answer"}
-PATH_OPTIONS = {("fit-load", "motor"), ("tune-pid", "config")}
 
 
 @dataclass(frozen=True)
@@ -119,28 +113,17 @@ def _options(v: Any, f: str, path: tuple, root: Path) -> dict:
             if k not in OPTIONS[step]:
                 known = ", ".join(sorted(OPTIONS[step])) or "none"
                 raise InputError(f"{_at(f, *path, step, k)}: not an option of {step} (options: {known})")
-        o = dict(opts)
-        for s, k in PATH_OPTIONS:
-            if s == step and k in o:
-                p = (root / str(o[k])).resolve()
+        o = {}
+        for k, value in opts.items():
+            opt = OPTIONS[step][k]
+            if value is None:
+                raise InputError(f"{_at(f, *path, step, k)}: a value expected (leave the key out for its default)")
+            o[k] = opt.check(value, _at(f, *path, step, k))
+            if opt.kind == "path":
+                p = (root / str(value)).resolve()
                 if not p.is_file():
                     raise InputError(f"{_at(f, *path, step, k)}: file {p} does not exist")
                 o[k] = str(p)
-        if "holdout" in o:
-            h = o["holdout"]
-            h = [h] if isinstance(h, str) else h
-            if not isinstance(h, list) or not all(isinstance(x, str) and x for x in h):
-                raise InputError(
-                    f"{_at(f, *path, step, 'holdout')}: an experiment id or a list of them expected, "
-                    f"not {o['holdout']!r}"
-                )
-            o["holdout"] = list(h)
-        if "max_effects" in o and (isinstance(o["max_effects"], bool) or o["max_effects"] not in (1, 2, 3, 4)):
-            raise InputError(f"{_at(f, *path, step, 'max_effects')}: 1 to 4, not {o['max_effects']!r}")
-        if "pvc_threshold" in o:
-            t = o["pvc_threshold"]
-            if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0 < t < 1:
-                raise InputError(f"{_at(f, *path, step, 'pvc_threshold')}: a fraction between 0 and 1, not {t!r}")
         out[step] = o
     return out
 

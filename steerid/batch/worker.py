@@ -18,6 +18,11 @@ from ..steps import STEPS
 OUTPUT = {name: s.output for name, s in STEPS.items()}
 
 
+def _default(step: str, option: str):
+    """The declared default of ``step``'s ``option`` (result.StepOption), where batch.yaml does not set it."""
+    return STEPS[step].spec.default(option)
+
+
 def _groups(kinds: set[str]) -> set[str]:
     return {KINDS[k].group for k in kinds if k in KINDS}
 
@@ -134,7 +139,7 @@ def run_set(job: dict) -> dict:
                             model,
                             out("diagnose"),
                             tuple(d.get("holdout", ())),
-                            int(d.get("max_effects", 2)),
+                            d.get("max_effects", _default("diagnose", "max_effects")),
                             fig("diagnose"),
                         ),
                         rec,
@@ -158,7 +163,7 @@ def run_set(job: dict) -> dict:
                 out_dir,
             )
     if "calibrate-bench" in want and _applies("calibrate-bench", groups):
-        thr = float(opts.get("calibrate-bench", {}).get("pvc_threshold", 0.05))
+        thr = opts.get("calibrate-bench", {}).get("pvc_threshold", _default("calibrate-bench", "pvc_threshold"))
         _run_step(
             "calibrate-bench",
             lambda: S.calibrate_bench_step(folder, out("calibrate-bench"), thr, fig("calibrate-bench")),

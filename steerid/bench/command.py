@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepSpec, kinds_of
+from ..result import Result, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -24,10 +24,21 @@ SPEC = StepSpec(
         ("DC delay (ms)", "delay_compensation.delay_ms", ".2f"),
         ("method", "inertia_compensation.method", "s"),
     ),
+    options=(
+        StepOption(
+            "pvc_threshold",
+            "--pvc-threshold",
+            "float",
+            0.05,
+            "Peak detector threshold of peak value control, as a fraction of a feedback sweep's amplitude.",
+            low=0.001,
+            high=0.9,
+        ),
+    ),
 )
 
 
-def run(rs, pvc_threshold: float = 0.05) -> Result:
+def run(rs, pvc_threshold: float = SPEC.default("pvc_threshold")) -> Result:
     """calibrate-bench on the set ``rs``: the :class:`~steerid.bench.calibrate.BenchResult`, bench.yaml's
     document, the figures."""
     from .calibrate import calibrate

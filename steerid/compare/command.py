@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepSpec, kinds_of
+from ..result import Result, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -15,6 +15,17 @@ SPEC = StepSpec(
     follows=("diagnose", "fit-load"),
     figures=(("", "compare-"),),
     columns=(("free-run fit %", "free_run.median_fit_pct", ".2f"),),
+    options=(
+        StepOption(
+            "horizon_s",
+            "--horizon-s",
+            "float",
+            None,
+            "Also the k-step prediction: the model restarted from the measured state every H seconds (MATLAB compare "
+            "with a prediction horizon).",
+            positive=True,
+        ),
+    ),
     batch=False,
 )
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepSpec, kinds_of
+from ..result import Result, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -21,6 +21,27 @@ SPEC = StepSpec(
         ("explained", "diagnosis.explained", "s"),
         ("floors left", "diagnosis.remaining.floors", ".3g"),
     ),
+    options=(
+        StepOption(
+            "holdout",
+            "--holdout",
+            "ids",
+            (),
+            "Comma-separated experiment ids to hold out (default: folds of experiments).",
+        ),
+        StepOption(
+            "max_effects", "--max-effects", "int", 2, "Effects to look for, one after the other.", low=1, high=4
+        ),
+        StepOption(
+            "scheduler",
+            "--scheduler",
+            "str",
+            None,
+            "Address of a Dask distributed scheduler (tcp://host:8786): the candidate fits run on its workers "
+            "(pip install 'steerid[dask]'; steerid on every worker).",
+            batch=False,
+        ),
+    ),
 )
 
 
@@ -28,7 +49,7 @@ def run(
     rs,
     model,
     holdout: tuple[str, ...] = (),
-    max_effects: int = 2,
+    max_effects: int = SPEC.default("max_effects"),
     progress=None,
     scheduler=None,
     model_name: str = "<model>",

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepSpec, kinds_of
+from ..result import Result, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -22,6 +22,22 @@ SPEC = StepSpec(
         ("held-out fit %", "fit.holdout.median_fit_pct", ".2f"),
         ("free-run fit %", "fit.free_run.median_fit_pct", ".2f"),
         ("adequate", "fit.adequacy.adequate", "s"),
+    ),
+    options=(
+        StepOption(
+            "motor",
+            "--motor",
+            "path",
+            None,
+            "motor.yaml from fit-motor (needed for voltage-driven experiments, not for effort-log).",
+        ),
+        StepOption(
+            "holdout",
+            "--holdout",
+            "ids",
+            (),
+            "Comma-separated experiment ids to leave out of the fit and only predict.",
+        ),
     ),
 )
 

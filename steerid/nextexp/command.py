@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepSpec, kinds_of
+from ..result import Result, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -15,11 +15,18 @@ SPEC = StepSpec(
     follows=("diagnose", "fit-load", "fit-motor"),
     figures=(("", "next-experiment.png"),),
     columns=(("worst rel. std after", "prediction.criterion_after", ".3g"),),
+    options=(
+        StepOption(
+            "budget_s", "--budget-s", "float", 120.0, "Rig time for the new experiments, seconds.", positive=True
+        ),
+    ),
     batch=False,
 )
 
 
-def run(rs, model, budget_s: float = 120.0, competing=None, model_name: str = "<model>", planned=()) -> Result:
+def run(
+    rs, model, budget_s: float = SPEC.default("budget_s"), competing=None, model_name: str = "<model>", planned=()
+) -> Result:
     """The plan for ``model`` (a motor file: the motor constants'; else the load's) on ``rs`` within
     ``budget_s``; ``competing`` is a diagnosis's cause and ties (model discrimination), ``planned`` the effects
     it found (their parameters planned with the load's)."""

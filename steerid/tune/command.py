@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..result import StepSpec, kinds_of
+from ..result import StepOption, StepSpec, kinds_of
 
 SPEC = StepSpec(
     name="tune-pid",
@@ -22,5 +22,23 @@ SPEC = StepSpec(
         ("phase margin (deg)", "margins.phase_margin_deg", ".3g"),
         ("Ms", "margins.peak_sensitivity", ".3g"),
         ("baseline rise (s)", "baseline.rise_time_s", ".3g"),
+    ),
+    options=(
+        StepOption(
+            "config",
+            "--config",
+            "path",
+            None,
+            "tune.yaml: scenario, controller rate and profile, weights Q and R (or auto), initial gains, "
+            "voltage limit.",
+        ),
+        StepOption(
+            "baseline",
+            "--baseline",
+            "path",
+            None,
+            "Recording set whose closed-loop experiment holds the original controller.",
+            batch=False,
+        ),
     ),
 )

@@ -1,0 +1,76 @@
+"""Each step's options are declared once (result.StepOption in the step's SPEC): the command line's flags, batch.yaml's
+keys and the API's keywords are built from that declaration and reject the same bad values."""
+
+import inspect
+
+import pytest
+import typer
+
+import steerid
+from steerid.batch.config import OPTIONS, parse_batch_config
+from steerid.cli import app
+from steerid.errors import InputError
+from steerid.steps import STEPS
+from support import EXAMPLE
+from support.commands import cli
+
+DECLARED = [(name, o) for name, step in STEPS.items() for o in step.spec.options]
+
+
+def _command(name: str):
+    return typer.main.get_command(app).commands[name]
+
+
+@pytest.mark.parametrize("step,option", DECLARED, ids=[f"{n}:{o.name}" for n, o in DECLARED])
+def test_the_command_line_option_is_the_declared_one(step, option):
+    params = {p.name: p for p in _command(step).params}
+    p = params[option.name]
+    assert option.flag in p.opts and p.help == option.help
+    if option.kind in ("int", "float"):
+        assert p.default == option.default
+        if option.low is not None:
+            assert p.min == option.low and p.max == option.high
+
+
+def test_batch_takes_every_declared_batch_option_and_no_other():
+    for name, keys in OPTIONS.items():
+        assert set(keys) == {o.name for o in STEPS[name].spec.options if o.batch}, name
+
+
+@pytest.mark.parametrize(
+    "step,key,bad",
+    [("diagnose", "max_effects", 5), ("diagnose", "max_effects", True), ("calibrate-bench", "pvc_threshold", 0.95)],
+)
+def test_a_bad_value_is_refused_alike_by_batch_and_the_api(step, key, bad):
+    with pytest.raises(InputError, match=f"options.{step}.{key}"):
+        parse_batch_config({"options": {step: {key: bad}}}, None)
+    call = {
+        "diagnose": lambda: steerid.diagnose(EXAMPLE, "configs/example-model.yaml", max_effects=bad),
+        "calibrate-bench": lambda: steerid.calibrate_bench("recordings/bench-example", pvc_threshold=bad),
+    }[step]
+    with pytest.raises(InputError, match=key):
+        call()
+
+
+def test_the_command_line_refuses_a_budget_or_horizon_that_is_not_positive():
+    for args in (
+        ["next-experiment", EXAMPLE, "--model", "configs/example-model.yaml", "--budget-s", "0"],
+        ["compare", EXAMPLE, "--model", "configs/example-model.yaml", "--horizon-s", "-1"],
+    ):
+        p = cli(*args)
+        assert p.returncode == 2 and "greater than 0" in p.stderr, p.stderr
+
+
+def test_the_computations_defaults_are_the_declared_ones():
+    """The functions below the steps keep a default of their own (tests call them directly): the declared one."""
+    from steerid.bench.calibrate import calibrate
+    from steerid.diagnosis.run import diagnose
+    from steerid.nextexp.search import next_experiment
+
+    def default(fn, name):
+        return inspect.signature(fn).parameters[name].default
+
+    assert default(diagnose, "max_effects") == STEPS["diagnose"].spec.default("max_effects")
+    assert default(calibrate, "pvc_threshold") == STEPS["calibrate-bench"].spec.default("pvc_threshold")
+    assert default(next_experiment, "budget_s") == STEPS["next-experiment"].spec.default("budget_s")
+    assert default(steerid.diagnose, "max_effects") == STEPS["diagnose"].spec.default("max_effects")
