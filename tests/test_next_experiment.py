@@ -136,7 +136,10 @@ def test_a_bad_budget_is_a_clear_error(tmp_path):
         "-o",
         tmp_path / "p.yaml",
     )
-    assert p.returncode == 2 and "budget_s" in p.stderr and not (tmp_path / "p.yaml").exists()
+    # (named as the user typed it, refused before anything is read)
+    assert (
+        p.returncode == 2 and "'--budget-s': a number greater than 0" in p.stderr and not (tmp_path / "p.yaml").exists()
+    )
 
 
 def test_fit_load_names_the_command_where_a_std_is_wide(cases):

@@ -483,7 +483,15 @@ def next_experiment(
     competing: tuple[str, dict[str, dict]] | None = None,
     planned: tuple[str, ...] = (),
 ) -> NextPlan:
-    """Propose the open-loop steps to record next on ``rset``'s rig for ``model``'s load parameters.
+    """Propose the experiments to record next on ``rset``'s rig for ``model``'s load parameters: open-loop steps,
+    square sweeps and slow ramps on a voltage-driven rig, effort pulses on an effort-driven one, closed-loop moves
+    where the set's loaded experiments are closed-loop logs.
+
+    In named stages: the information the set holds now (:func:`_information_now`), the candidates the rig could run
+    (:func:`_candidate_pool`), a diagnosis's found effects and what diagnose fits beyond fit-load
+    (:func:`_found_effects`), the experiments that separate tied causes (:func:`_separating`), the greedy choice
+    per second of rig time on the worst relative standard error (:func:`.greedy.greedy`), and the plan with its
+    predictions (:func:`_plan`).
 
     Parameters
     ----------
@@ -515,6 +523,53 @@ def next_experiment(
         No candidate fits the rig's travel; the set's experiments do not determine the parameters.
     """
     budget_s = check_budget(budget_s)
+    rig = _information_now(rset, model)
+    notes: list[str] = []
+    pool = _candidate_pool(rig, rset, competing, notes)
+    et, extra = _found_effects(rig, rset, planned, competing, pool)
+    cands = pool.cands
+    if et is not None:  # (every candidate, and so every one chosen, then carries what it tells of them)
+        cands = [replace(c, effect_info=et.of(c.data, rig.q)) for c in cands + extra]
+        extra = []
+    chosen, used, found = _separating(rig, competing, cands + extra, budget_s, notes)
+
+    def criterion(ch) -> float:
+        load = _worst(rig.now.cov(ch), rig.x)
+        if et is None:
+            return load
+        return max(load, et.worst([c.effect_info for c in ch]))
+
+    chosen, used, _ = greedy(cands, criterion, lambda c: c.duration_s, budget_s, chosen, used, MAX_STEPS, MIN_GAIN)
+    if not chosen:
+        notes.append("no candidate within the budget lowers the worst relative standard error by 1 % or more")
+    return _plan(rig, rset, et, chosen, used, found, budget_s, notes)
+
+
+@dataclass(frozen=True, eq=False)
+class _Rig:
+    """What the set tells now, the first stage of :func:`next_experiment`: the data as fit-load fits them, the plant
+    on the load terms planned (``names`` at ``x``), the information now (``now``, its covariance ``cov_now``), the
+    residual floor, the noise of the logged input, the travel and rate the new experiments keep."""
+
+    data: LoadData
+    effort: bool
+    q: float | None
+    base: Model
+    names: tuple[str, ...]
+    plant: FreeParameters
+    x: np.ndarray
+    window: float | None
+    now: object
+    floor: float
+    sigma_u: float
+    cov_now: np.ndarray
+    travel: tuple[float, float]
+    rate: float
+    diagnose_window: float | None  # diagnose's shooting windows (WINDOW_TAU time constants, at most WINDOW_MAX_S)
+
+
+def _information_now(rset: RecordingSet, model: Model) -> _Rig:
+    """Stage 1: the set's loaded experiments as fit-load fits them, and the information they hold on the load."""
     if model.load is None:
         raise InputError(
             "next-experiment needs a model with a load block (model.yaml from fit-load or "
@@ -552,11 +607,40 @@ def next_experiment(
     sigma_u = float(np.median(sig_u)) if sig_u else 0.0
     if effort:  # (an effort log's noise: the set's, the new logs will carry it)
         sigma_u = float(np.median([noise_of(d.u) for d in data.fitted]))
-    cov_now = now.cov(())
     ys = np.concatenate([d.y for d in data.fitted])
-    travel = (float(np.min(ys)), float(np.max(ys)))
-    rate = float(np.median([1.0 / (d.t[1] - d.t[0]) for d in data.fitted]))
-    notes = []
+    return _Rig(
+        data=data,
+        effort=effort,
+        q=q,
+        base=base,
+        names=tuple(names),
+        plant=plant,
+        x=x,
+        window=window,
+        now=now,
+        floor=math.sqrt(rss / max(n, 1)),
+        sigma_u=sigma_u,
+        cov_now=now.cov(()),
+        travel=(float(np.min(ys)), float(np.max(ys))),
+        rate=float(np.median([1.0 / (d.t[1] - d.t[0]) for d in data.fitted])),
+        diagnose_window=None if effort else min(WINDOW_TAU * plant.tau(x), WINDOW_MAX_S),
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class _Pool:
+    """Stage 2's answer: the candidates fit-load's parameters are planned from, the largest input they apply, and
+    whether they are closed-loop moves (a rig whose loaded experiments are closed-loop logs)."""
+
+    cands: list
+    vmax: float
+    closed: bool
+
+
+def _candidate_pool(rig: _Rig, rset: RecordingSet, competing, notes: list[str]) -> _Pool:
+    """Stage 2: the experiments the rig could run that fit the travel the set covered (steps or effort pulses, placed
+    through the travel where a torque depends on the position; closed-loop moves on a closed-loop rig)."""
+    data, effort, travel, base, q = rig.data, rig.effort, rig.travel, rig.base, rig.q
     if effort:  # no effort limit among the rig's facts: the largest the set's own logs applied (99.5th pct)
         vmax = float(np.percentile(np.abs(np.concatenate([d.u for d in data.fitted])), 99.5))
         notes.append(
@@ -575,82 +659,90 @@ def next_experiment(
     # make fit-load fit it instead of the logs: :mod:`.moves`)
     closed = not effort and all(d.kind == "closed-loop" for d in data.fitted)
     if closed:
-        cands = _move_candidates(plant, x, base, data.fitted[0].rec, rate, vmax, travel, q, window)
+        cands = _move_candidates(rig.plant, rig.x, base, data.fitted[0].rec, rig.rate, vmax, travel, q, rig.window)
         notes.append(
             "the set's loaded experiments are closed-loop logs: closed-loop moves with the set's controller "
             f"({data.fitted[0].id}'s) are proposed, fitted as fit-load fits the logs (their logged voltage, "
             "in its shooting windows); an open-loop step would make fit-load fit the steps instead"
         )
     else:
-        cands = _candidates(plant, x, base, rate, vmax, travel, q, sigma_u, window, PLACES if positional else (0.0,))
+        places = PLACES if positional else (0.0,)
+        cands = _candidates(rig.plant, rig.x, base, rig.rate, vmax, travel, q, rig.sigma_u, rig.window, places)
     if not cands:
         what = "effort pulse" if effort else ("closed-loop move" if closed else "open-loop step")
         raise NoAnswerError(
             f"no {what} fits the travel the set covered ({travel[0]:.4g} to {travel[1]:.4g} rad "
             "at the motor) and moves the axis: record the set's own experiments again"
         )
-    chosen: list[ExperimentCandidate] = []
-    used = 0.0
-    found = ()
-    floor = math.sqrt(rss / max(n, 1))
-    # a diagnosis's found effects: their parameters as diagnose fits them (the steps, the break-away ramps and the
-    # closed-loop logs, these in diagnose's windows: WINDOW_TAU time constants of the model, at most WINDOW_MAX_S)
-    dwin = None if effort else min(WINDOW_TAU * plant.tau(x), WINDOW_MAX_S)
+    return _Pool(cands, vmax, closed)
+
+
+def _found_effects(rig: _Rig, rset: RecordingSet, planned, competing, pool: _Pool):
+    """Stage 3: a diagnosis's found effects as diagnose fits them (the steps, the break-away ramps and the closed-loop
+    logs, these in diagnose's windows: WINDOW_TAU time constants of the model, at most WINDOW_MAX_S), and the
+    candidates diagnose fits beyond fit-load's (slow ramps, closed-loop moves beside steps); (their terms or None,
+    those extra candidates)."""
+    data, effort, q = rig.data, rig.effort, rig.q
     seen = data.fitted + data.validation
     et = (
-        effect_terms(base, planned, seen + breakaway_data(rset, data), q, sigma_u, dwin)
+        effect_terms(rig.base, planned, seen + breakaway_data(rset, data), q, rig.sigma_u, rig.diagnose_window)
         if planned and not effort
         else None
     )
     tied = competing is not None and bool(competing[1])
-    extra = []  # what diagnose fits and fit-load does not: slow ramps, closed-loop moves beside steps
-    if not effort and not closed and (et is not None or tied):  # (a closed-loop rig: its moves are the steps)
-        extra = _ramp_candidates(base, rate, vmax, travel, q, len(names))
+    extra = []
+    if not effort and not pool.closed and (et is not None or tied):  # (a closed-loop rig: its moves are the steps)
+        extra = _ramp_candidates(rig.base, rig.rate, pool.vmax, rig.travel, q, len(rig.names))
         ctrl = next((d.rec for d in data.validation if d.rec.controller is not None), None)
         if ctrl is not None:
-            extra += _move_candidates(plant, x, base, ctrl, rate, vmax, travel, q, None, informative=False)
-    if et is not None:  # (every candidate, and so every one chosen, then carries what it tells of them)
-        cands = [replace(c, effect_info=et.of(c.data, q)) for c in cands + extra]
-        extra = []
-    if tied:
-        # the pairs' pool: the steps and, on a voltage-driven rig, slow ramps through zero speed at places in the
-        # travel (the static torque there, :mod:`.ramps`) and, with a closed-loop log's controller, closed-loop
-        # moves and holds (:mod:`.moves`): no information for fit-load's parameters where it fits the steps
-        pool = cands + extra
-        found = tuple(pairs(base, competing[0], competing[1], seen, [c.data for c in pool], q, floor, dwin))
-        for pr in found:
-            if pr.separable and used + pool[pr.best].duration_s <= budget_s + 1e-9:
-                chosen.append(replace(pool[pr.best], purpose=f"separates {pr.causes[0]} from {pr.causes[1]}"))
-                used += pool[pr.best].duration_s
-            elif pr.separable:
-                notes.append(f"the step that separates {pr.causes[0]} from {pr.causes[1]} does not fit the budget")
+            extra += _move_candidates(
+                rig.plant, rig.x, rig.base, ctrl, rig.rate, pool.vmax, rig.travel, q, None, informative=False
+            )
+    return et, extra
 
-    def criterion(ch) -> float:
-        load = _worst(now.cov(ch), x)
-        if et is None:
-            return load
-        return max(load, et.worst([c.effect_info for c in ch]))
 
-    chosen, used, _ = greedy(cands, criterion, lambda c: c.duration_s, budget_s, chosen, used, MAX_STEPS, MIN_GAIN)
-    if not chosen:
-        notes.append("no candidate within the budget lowers the worst relative standard error by 1 % or more")
-    cov_after = now.cov(chosen)
-    if effort:
-        if chosen:
-            cov_after = _rewindowed(plant, x, data, replace(base, load=None), q, window, chosen, notes)
-    rig = {
+def _separating(rig: _Rig, competing, pool: list, budget_s: float, notes: list[str]):
+    """Stage 4, for a diagnosis with ties: the experiment of ``pool`` that separates each pair of causes best, taken
+    first while the budget allows (:mod:`.discriminate`); (chosen, rig time used, the pairs)."""
+    chosen: list[ExperimentCandidate] = []
+    used = 0.0
+    if competing is None or not competing[1]:
+        return chosen, used, ()
+    # the pairs' pool: the steps and, on a voltage-driven rig, slow ramps through zero speed at places in the
+    # travel (the static torque there, :mod:`.ramps`) and, with a closed-loop log's controller, closed-loop
+    # moves and holds (:mod:`.moves`): no information for fit-load's parameters where it fits the steps
+    seen = rig.data.fitted + rig.data.validation
+    pool_data = [c.data for c in pool]
+    found = tuple(pairs(rig.base, competing[0], competing[1], seen, pool_data, rig.q, rig.floor, rig.diagnose_window))
+    for pr in found:
+        if pr.separable and used + pool[pr.best].duration_s <= budget_s + 1e-9:
+            chosen.append(replace(pool[pr.best], purpose=f"separates {pr.causes[0]} from {pr.causes[1]}"))
+            used += pool[pr.best].duration_s
+        elif pr.separable:
+            notes.append(f"the step that separates {pr.causes[0]} from {pr.causes[1]} does not fit the budget")
+    return chosen, used, found
+
+
+def _plan(rig: _Rig, rset: RecordingSet, et, chosen, used: float, found, budget_s: float, notes):
+    """Stage 6: the plan with the standard errors now and after the chosen experiments (an effort rig's refitted in
+    fit-load's windows with them), the rig facts the plan carries."""
+    x = rig.x
+    cov_after = rig.now.cov(chosen)
+    if rig.effort and chosen:
+        cov_after = _rewindowed(rig.plant, x, rig.data, replace(rig.base, load=None), rig.q, rig.window, chosen, notes)
+    facts = {
         k: v
         for k, v in (
             ("encoder_counts_per_rev", rset.rig.encoder_counts_per_rev),
             ("voltage_limit_V", rset.rig.voltage_limit_V),
-            ("gear_ratio", data.gear_ratio),
+            ("gear_ratio", rig.data.gear_ratio),
             ("motor_resistance_ohm", rset.rig.motor_resistance_ohm),
         )
         if v is not None
     }
     if rset.rig.linear:
-        rig["axis"] = "linear"
-    crit_now, crit_after = _worst(cov_now, x), _worst(cov_after, x)
+        facts["axis"] = "linear"
+    crit_now, crit_after = _worst(rig.cov_now, x), _worst(cov_after, x)
     eff = {}
     if et is not None:
         added = [c.effect_info for c in chosen]
@@ -662,23 +754,23 @@ def next_experiment(
             "effect_std_after": et.std(added),
         }
     return NextPlan(
-        names=names,
+        names=rig.names,
         values=x,
-        std_now=np.sqrt(np.diag(cov_now)),
+        std_now=np.sqrt(np.diag(rig.cov_now)),
         std_after=np.sqrt(np.maximum(np.diag(cov_after), 0.0)),
         chosen=tuple(chosen),
         criterion_now=crit_now,
         criterion_after=crit_after,
         budget_s=float(budget_s),
         used_s=used,
-        noise_rad=math.sqrt(now.sigma_y2),
-        noise_V=sigma_u,
-        rate_hz=rate,
-        travel_rad=travel,
-        rig=rig,
+        noise_rad=math.sqrt(rig.now.sigma_y2),
+        noise_V=rig.sigma_u,
+        rate_hz=rig.rate,
+        travel_rad=rig.travel,
+        rig=facts,
         pairs=found,
-        floor_rad=floor,
+        floor_rad=rig.floor,
         notes=tuple(notes),
-        effort=effort,
+        effort=rig.effort,
         **eff,
     )
