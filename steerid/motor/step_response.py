@@ -321,6 +321,177 @@ def count_refit(st: StepData, fn, x: np.ndarray, lb, ub, q: float) -> FitResult:
     )
 
 
+@dataclass(frozen=True, eq=False)
+class _Steps:
+    """The joint problem of :func:`fit_steps`: the steps stacked (``offs``, ``N`` samples), each step's (tau, w_ss,
+    delay) with its bounds and names, the Jacobian's sparsity with one shared column last, and the two step models
+    (first order with a current limit, and with an electrical lag)."""
+
+    steps: list
+    K: float
+    kg: float
+    R: float
+    offs: np.ndarray
+    N: int
+    x0: list
+    lb: list
+    ub: list
+    names: list
+    sparsity: object
+
+    def first(self, st, x, shared):
+        """The first-order step's position with ``shared`` the drive's current limit (inf: none)."""
+        return step_position(st.t, st.V, *x, self.K, self.kg, self.R, shared)[0]
+
+    def lagged(self, st, x, shared):
+        """The step's position with ``shared`` the electrical lag L/R."""
+        return step_position_lag(st.t, st.V, *x, self.K, self.kg, shared)[0]
+
+    def resid(self, x, fn, shared):
+        """Every step's residual, stacked, at per-step parameters ``x`` and the ``shared`` one."""
+        out = np.empty(self.N)
+        for i, st in enumerate(self.steps):
+            out[self.offs[i] : self.offs[i + 1]] = fn(st, x[3 * i : 3 * i + 3], shared) - st.theta
+        return out
+
+
+def _problem(steps: list[StepData], K: float, kg: float, R: float) -> _Steps:
+    """Stage 1: the starts, bounds and sparsity of the joint fit."""
+    n = len(steps)
+    offs = np.concatenate([[0], np.cumsum([len(s.t) for s in steps])])
+    x0, lb, ub, names = [], [], [], []
+    for s in steps:
+        wss, lag = _initial(s)
+        tau0 = max(min(lag, s.t_end / 3), 3 * s.dt)
+        x0 += [tau0, wss, 0.0]
+        lb += [0.5 * s.dt, 0.0, -0.5 * s.dt]
+        ub += [max(10 * s.t_end, s.dt), 10 * wss + 1.0, max(0.1 * s.t_end, 3 * s.dt)]
+        names += [f"tau[{s.id}]", f"wss[{s.id}]", f"delay[{s.id}]"]
+    sparsity = lil_matrix((offs[-1], 3 * n + 1), dtype=int)
+    for i in range(n):
+        sparsity[offs[i] : offs[i + 1], 3 * i : 3 * i + 3] = 1
+        sparsity[offs[i] : offs[i + 1], 3 * n] = 1
+    return _Steps(steps, K, kg, R, offs, int(offs[-1]), x0, lb, ub, names, sparsity)
+
+
+def _first_order(pb: _Steps) -> tuple[np.ndarray, FitResult]:
+    """Stage 2: without a shared effect the steps are independent: one small fit each, then the joint covariance;
+    (every step's answer, the joint result)."""
+    n, lb, ub = len(pb.steps), pb.lb, pb.ub
+    x_free = np.array(pb.x0)
+    for i, st in enumerate(pb.steps):
+        sl = slice(3 * i, 3 * i + 3)
+        one = fit(
+            lambda x, st=st: pb.first(st, x, np.inf) - st.theta, x_free[sl], bounds=(lb[sl], ub[sl]), method="trf"
+        )
+        x_free[sl] = one.x
+    free = fit(
+        lambda x: pb.resid(x, pb.first, np.inf),
+        x_free,
+        pb.names,
+        (lb, ub),
+        jac_sparsity=pb.sparsity[:, : 3 * n],
+        method="trf",
+        max_nfev=5,
+    )
+    return x_free, free
+
+
+def _shared_starts(pb: _Steps, x_free: np.ndarray) -> np.ndarray:
+    """A drive effect distorts some steps' first-order tau (a long current-limited start looks like a slow motor):
+    the shared fits start every step from the median tau where its own is far from it."""
+    n = len(pb.steps)
+    x_start = x_free.copy()
+    taus = x_start[0 : 3 * n : 3]
+    med = float(np.median(taus))
+    x_start[0 : 3 * n : 3] = np.clip(
+        np.where(np.abs(taus / med - 1.0) > 0.5, med, taus), pb.lb[0 : 3 * n : 3], pb.ub[0 : 3 * n : 3]
+    )
+    return x_start
+
+
+def _shared_fit(pb: _Steps, free: FitResult, fn, name, fracs, scale, lo, hi, x_start, ub, own=None, bar=np.inf):
+    """Joint fit with one shared parameter, started where the profile of the whole set's squared error is
+    lowest among the top step's answers from ``fracs * scale`` and those values themselves; (None, 0) without
+    fitting where every step given its own value (started at ``own(step)``) gains less than 1 - SKIP_SHARE of
+    the first-order steps' squared error, or stays above ``bar`` (the squared error of a rival effect): one
+    shared value cannot do better, so the effect could neither pass nor win. (The fit, its F statistic.)"""
+    steps, lb = pb.steps, pb.lb
+    top = int(np.argmax([abs(s.V) for s in steps]))
+    st, sl = steps[top], slice(3 * top, 3 * top + 3)
+    if own is not None and _own_sse(steps, fn, x_start, lb, ub, lo, hi, own) > min(SKIP_SHARE * free.sse, bar):
+        return None, 0.0
+    starts = [
+        fit(
+            lambda x: fn(st, x[:3], x[3]) - st.theta,
+            list(x_start[sl]) + [f * scale],
+            bounds=(lb[sl] + [lo], ub[sl] + [hi]),
+            method="trf",
+        )
+        for f in fracs
+    ]
+    best = min(starts, key=lambda r: r.sse)
+    x0, shared0 = _profile_start(
+        steps, fn, x_start, lb, ub, top, best, [float(r.x[3]) for r in starts] + [f * scale for f in fracs]
+    )
+    res = fit(
+        lambda x: pb.resid(x[:-1], fn, x[-1]),
+        list(x0) + [shared0],
+        pb.names + [name],
+        (lb + [lo], list(ub) + [hi]),
+        jac_sparsity=pb.sparsity,
+        method="trf",
+    )
+    F = (free.sse - res.sse) / max(res.sse / max(pb.N - len(res.x), 1), 1e-300)
+    return res, float(F)
+
+
+def _current_limit(pb: _Steps, free: FitResult, x_start: np.ndarray):
+    """Stage 3: one current limit shared by every step; (its fit or None, F, whether the data show it)."""
+    vmax, R = max(abs(s.V) for s in pb.steps), pb.R
+    # (no lower bound first: a step's own limit is flat above its V/R, and those fits cost more than the joint)
+    lim, F = _shared_fit(
+        pb, free, pb.first, "current_limit", (0.2, 0.4, 0.6, 0.8), vmax / R, 1e-6, 10 * vmax / R, x_start, pb.ub
+    )
+    detected = bool(lim is not None and lim.x[-1] < vmax / R * 0.98 and F > F_MIN and lim.sse < SSE_GAIN * free.sse)
+    return lim, F, detected
+
+
+def _electrical_lag(pb: _Steps, free: FitResult, x_start: np.ndarray, bar: float):
+    """Stage 4: one electrical lag L/R shared by every step, skipped where it could not beat ``bar`` (the current
+    limit's squared error); (its fit or None, F, whether the data show it, the bounds it was fitted in)."""
+    steps, n, K, ub = pb.steps, len(pb.steps), pb.K, pb.ub
+    dt = min(s.dt for s in steps)
+    # an electrical lag looks like a delay to the first-order fit: start near the delays it found
+    d_free = max(float(np.median(free.x[2 : 3 * n : 3])), 2 * dt)
+    t_end = min(s.t_end for s in steps)
+    x_nodelay = x_start.copy()
+    x_nodelay[2 : 3 * n : 3] = 0.0  # the lag takes over what the first-order fits saw as a delay
+    # friction makes w_ss < K |V| (the lagged current must reach K V - w_ss before the shaft moves);
+    # a short level's first-order fit may overshoot it
+    ub_lag = list(ub)
+    for i, st in enumerate(steps):
+        top_w = (1.0 - 1e-6) * K * abs(st.V)
+        ub_lag[3 * i + 1] = min(ub[3 * i + 1], top_w)
+        x_nodelay[3 * i + 1] = min(x_nodelay[3 * i + 1], 0.97 * top_w)
+    lag, F_lag = _shared_fit(
+        pb,
+        free,
+        pb.lagged,
+        "taue",
+        (0.3, 0.7, 1.2),
+        d_free,
+        0.1 * dt,
+        0.5 * t_end,
+        x_nodelay,
+        ub_lag,
+        own=lambda st: d_free,
+        bar=bar,
+    )
+    ok = bool(lag is not None and lag.x[-1] > 0.5 * dt and F_lag > F_MIN and lag.sse < SSE_GAIN * free.sse)
+    return lag, F_lag, ok, ub_lag
+
+
 def fit_steps(
     steps: list[StepData],
     K: float,
@@ -335,129 +506,21 @@ def fit_steps(
     above F_MIN and a clear drop in squared error) and that fits best is kept. With the encoder's count
     ``quantum`` (rad) and positions on whole counts, every step is then refitted with its rest's place inside
     its count (:func:`count_refit`, the shared effect held): its tau, speed and delay and their stds are that
-    refit's."""
+    refit's.
+
+    In named stages: the joint problem (:func:`_problem`), the first-order steps (:func:`_first_order`), the shared
+    fits' starts (:func:`_shared_starts`), the current limit (:func:`_current_limit`) and the electrical lag
+    (:func:`_electrical_lag`), the drive effect kept, and the count refits."""
     n = len(steps)
-    lens = [len(s.t) for s in steps]
-    offs = np.concatenate([[0], np.cumsum(lens)])
-    N = offs[-1]
-
-    def first(st, x, shared):
-        return step_position(st.t, st.V, *x, K, kg, R, shared)[0]
-
-    def lagged(st, x, shared):
-        return step_position_lag(st.t, st.V, *x, K, kg, shared)[0]
-
-    def resid(x, fn, shared):
-        out = np.empty(N)
-        for i, s in enumerate(steps):
-            out[offs[i] : offs[i + 1]] = fn(s, x[3 * i : 3 * i + 3], shared) - s.theta
-        return out
-
-    x0, lb, ub, names = [], [], [], []
-    for s in steps:
-        wss, lag = _initial(s)
-        tau0 = max(min(lag, s.t_end / 3), 3 * s.dt)
-        x0 += [tau0, wss, 0.0]
-        lb += [0.5 * s.dt, 0.0, -0.5 * s.dt]
-        ub += [max(10 * s.t_end, s.dt), 10 * wss + 1.0, max(0.1 * s.t_end, 3 * s.dt)]
-        names += [f"tau[{s.id}]", f"wss[{s.id}]", f"delay[{s.id}]"]
-    sparsity = lil_matrix((N, 3 * n + 1), dtype=int)
-    for i in range(n):
-        sparsity[offs[i] : offs[i + 1], 3 * i : 3 * i + 3] = 1
-        sparsity[offs[i] : offs[i + 1], 3 * n] = 1
-    # without a shared effect the steps are independent: one small fit each, then the joint covariance
-    x_free = np.array(x0)
-    for i, st in enumerate(steps):
-        sl = slice(3 * i, 3 * i + 3)
-        one = fit(lambda x, st=st: first(st, x, np.inf) - st.theta, x_free[sl], bounds=(lb[sl], ub[sl]), method="trf")
-        x_free[sl] = one.x
-    free = fit(
-        lambda x: resid(x, first, np.inf),
-        x_free,
-        names,
-        (lb, ub),
-        jac_sparsity=sparsity[:, : 3 * n],
-        method="trf",
-        max_nfev=5,
-    )
-
-    # a drive effect distorts some steps' first-order tau (a long current-limited start looks like a slow
-    # motor): the shared fits start every step from the median tau where its own is far from it
-    x_start = x_free.copy()
-    taus = x_start[0 : 3 * n : 3]
-    med = float(np.median(taus))
-    x_start[0 : 3 * n : 3] = np.clip(
-        np.where(np.abs(taus / med - 1.0) > 0.5, med, taus), lb[0 : 3 * n : 3], ub[0 : 3 * n : 3]
-    )
-
-    def shared_fit(fn, name, fracs, scale, lo, hi, x_start=x_start, ub=ub, own=None, bar=np.inf):
-        """Joint fit with one shared parameter, started where the profile of the whole set's squared error is
-        lowest among the top step's answers from ``fracs * scale`` and those values themselves; (None, 0) without
-        fitting where every step given its own value (started at ``own(step)``) gains less than 1 - SKIP_SHARE of
-        the first-order steps' squared error, or stays above ``bar`` (the squared error of a rival effect): one
-        shared value cannot do better, so the effect could neither pass nor win."""
-        top = int(np.argmax([abs(s.V) for s in steps]))
-        st, sl = steps[top], slice(3 * top, 3 * top + 3)
-        if own is not None and _own_sse(steps, fn, x_start, lb, ub, lo, hi, own) > min(SKIP_SHARE * free.sse, bar):
-            return None, 0.0
-        starts = [
-            fit(
-                lambda x: fn(st, x[:3], x[3]) - st.theta,
-                list(x_start[sl]) + [f * scale],
-                bounds=(lb[sl] + [lo], ub[sl] + [hi]),
-                method="trf",
-            )
-            for f in fracs
-        ]
-        best = min(starts, key=lambda r: r.sse)
-        x0, shared0 = _profile_start(
-            steps, fn, x_start, lb, ub, top, best, [float(r.x[3]) for r in starts] + [f * scale for f in fracs]
-        )
-        res = fit(
-            lambda x: resid(x[:-1], fn, x[-1]),
-            list(x0) + [shared0],
-            names + [name],
-            (lb + [lo], list(ub) + [hi]),
-            jac_sparsity=sparsity,
-            method="trf",
-        )
-        F = (free.sse - res.sse) / max(res.sse / max(N - len(res.x), 1), 1e-300)
-        return res, float(F)
-
-    vmax = max(abs(s.V) for s in steps)
+    pb = _problem(steps, K, kg, R)
+    x_free, free = _first_order(pb)
+    x_start = _shared_starts(pb, x_free)
     ilim, ilim_std, F, detected, lim = np.inf, np.nan, 0.0, False, None
     if model_limit:
-        # (no lower bound first: a step's own limit is flat above its V/R, and those fits cost more than the joint)
-        lim, F = shared_fit(first, "current_limit", (0.2, 0.4, 0.6, 0.8), vmax / R, 1e-6, 10 * vmax / R)
-        detected = bool(lim is not None and lim.x[-1] < vmax / R * 0.98 and F > F_MIN and lim.sse < SSE_GAIN * free.sse)
-    taue, taue_std, F_lag, lag_ok, lag = 0.0, np.nan, 0.0, False, None
+        lim, F, detected = _current_limit(pb, free, x_start)
+    taue, taue_std, F_lag, lag_ok, lag, ub_lag = 0.0, np.nan, 0.0, False, None, pb.ub
     if model_lag:
-        dt = min(s.dt for s in steps)
-        # an electrical lag looks like a delay to the first-order fit: start near the delays it found
-        d_free = max(float(np.median(free.x[2 : 3 * n : 3])), 2 * dt)
-        t_end = min(s.t_end for s in steps)
-        x_nodelay = x_start.copy()
-        x_nodelay[2 : 3 * n : 3] = 0.0  # the lag takes over what the first-order fits saw as a delay
-        # friction makes w_ss < K |V| (the lagged current must reach K V - w_ss before the shaft moves);
-        # a short level's first-order fit may overshoot it
-        ub_lag = list(ub)
-        for i, st in enumerate(steps):
-            top_w = (1.0 - 1e-6) * K * abs(st.V)
-            ub_lag[3 * i + 1] = min(ub[3 * i + 1], top_w)
-            x_nodelay[3 * i + 1] = min(x_nodelay[3 * i + 1], 0.97 * top_w)
-        lag, F_lag = shared_fit(
-            lagged,
-            "taue",
-            (0.3, 0.7, 1.2),
-            d_free,
-            0.1 * dt,
-            0.5 * t_end,
-            x_nodelay,
-            ub_lag,
-            own=lambda st: d_free,
-            bar=lim.sse if detected else np.inf,
-        )
-        lag_ok = bool(lag is not None and lag.x[-1] > 0.5 * dt and F_lag > F_MIN and lag.sse < SSE_GAIN * free.sse)
+        lag, F_lag, lag_ok, ub_lag = _electrical_lag(pb, free, x_start, lim.sse if detected else np.inf)
     best = free
     if detected and lag_ok:  # both explain something: keep the one that fits better
         if lag.sse < lim.sse:
@@ -469,13 +532,13 @@ def fit_steps(
     elif lag_ok:
         best, taue, taue_std = lag, float(lag.x[-1]), float(lag.std[-1])
     x, sd = best.x.copy(), best.std.copy()
-    model = (lambda st, z: lagged(st, z, taue)) if lag_ok else (lambda st, z: first(st, z, ilim))
+    model = (lambda st, z: pb.lagged(st, z, taue)) if lag_ok else (lambda st, z: pb.first(st, z, ilim))
     offset = np.zeros(n)
-    if quantum is not None:
+    if quantum is not None:  # the count refits, the drive effect held
         for i, st in enumerate(steps):
             if on_counts(st, quantum):
                 sl = slice(3 * i, 3 * i + 3)
-                one = count_refit(st, model, x[sl], lb[sl], (ub_lag if lag_ok else ub)[sl], quantum)
+                one = count_refit(st, model, x[sl], pb.lb[sl], (ub_lag if lag_ok else pb.ub)[sl], quantum)
                 if one.success and np.all(np.isfinite(one.std)):
                     x[sl], sd[sl], offset[i] = one.x[:3], one.std[:3], one.x[3]
     tau, wss, td = x[0 : 3 * n : 3], x[1 : 3 * n : 3], x[2 : 3 * n : 3]
