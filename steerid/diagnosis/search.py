@@ -169,6 +169,34 @@ class _CV:
 
 
 class _Search:
+    """One diagnose search's shared state: the loaded experiments as shots (packed, and the screen of a large set),
+    the held-out units and their folds, the Context the effects scale with, the progress callback, and what the
+    rounds learn (the first round's fits, the inverse-dynamics starts, each candidate's cost).
+
+    Parameters
+    ----------
+    data : tuple of ExpData
+        The loaded experiments the search fits.
+    base : Model
+        The base model (its structure; the rounds extend it).
+    effort : bool
+        An effort-driven rig (no motor model).
+    ctx : effects.Context
+        What the effects' bounds and starts scale with.
+    window : float or None
+        The shooting windows' length (None: whole experiments).
+    quantum : float or None
+        One encoder count (rad), where positions lie on whole counts.
+    holdout : tuple of str
+        Experiments the user holds out (else folds of experiments, or halves of a long log's windows).
+    progress : callable
+        Called with a line of text at every stage.
+    signal : str
+        The held-out errors' signal: ``position``, or ``speed`` where the positions ramp.
+    chain : int
+        Windows whose states run on before a window's speed is fitted again.
+    """
+
     def __init__(
         self,
         data: tuple[ExpData, ...],
@@ -183,8 +211,8 @@ class _Search:
         chain: int = CHAIN_WINDOWS,
     ):
         self.data, self.effort, self.ctx, self.progress = data, effort, ctx, progress
-        self.signal = signal  # the held-out errors' signal: position, or speed where the positions ramp
-        self.chain = chain  # windows whose states run on before a window's speed is fitted again
+        self.signal = signal
+        self.chain = chain
         self.window = window
         self.idim_x: dict = {}  # the load terms' IDIM-LS start, where it differs from the model's
         self.first_fits: dict = {}  # the first round's candidate fits by name (pairs are made of them)
@@ -197,41 +225,7 @@ class _Search:
         self.shots = make_shots(data, window, quantum, chain)
         self.packed = pack(self.shots)
         self.screen, self.screen_idx = _screen(data, self.shots)
-        # held-out units: whole experiments where there are runs from rest to rest (a long log among them is
-        # one unit too), else the windows of the long logs
-        self.by_exp = any(d.kind in SINGLE_SHOT for d in data)
-        ids = [d.id for d in data]
-        # one long log beside loaded break-away ramps only: held out whole, it would be predicted by a fit of the
-        # ramps alone (rest to a break-away: no inertia, little viscous friction), so its windows are split as a
-        # single long log's, the ramps always in the fit
-        main = [d for d in data if d.kind != "loaded-breakaway"]
-        self.kept = (
-            tuple(s for s in self.shots if s.exp != main[0].id)
-            if len(main) == 1 and main[0].kind not in SINGLE_SHOT and len(main) < len(data)
-            else None
-        )
-        if holdout:
-            self.folds = [tuple(h for h in holdout)]
-            self.fold_text = f"held out: {', '.join(holdout)}"
-        elif self.kept is not None:
-            self.folds, self.by_exp = [], False
-            self.fold_text = (
-                f"one long log ({main[0].id}) beside break-away ramps: fit on half of its windows and "
-                "the ramps, predict the other half"
-            )
-        elif len(ids) >= 2:
-            k = min(len(ids), MAX_FOLDS)
-            self.folds = [tuple(ids[i::k]) for i in range(k)]
-            self.fold_text = f"{k}-fold leave-experiments-out"
-        else:
-            self.folds = []
-            self.fold_text = "one long log: fit on half of its windows, predict the other half"
-        n_base_unit = len(self.shots)
-        if not self.folds and n_base_unit < 4:
-            raise NoAnswerError(
-                f"experiment '{ids[0]}': a single open-loop experiment cannot be held out; "
-                "diagnose needs two or more loaded experiments"
-            )
+        self.folds, self.fold_text, self.by_exp, self.kept = _held_out_units(data, self.shots, holdout)
 
     def on_screen(self, w0: np.ndarray) -> Packed:
         """The screen's shots starting at ``w0`` (initial speeds of every shot of :attr:`packed`)."""
@@ -287,6 +281,43 @@ class _Search:
             T, W = per_experiment(self.packed, d, th, om)
             out.append(Series(d.t, d.u, d.y, d.st.speed, T, W))
         return out
+
+
+def _held_out_units(data: tuple[ExpData, ...], shots: list, holdout: tuple[str, ...]):
+    """How the search holds data out: (the folds of experiment ids, how the document says it, whether a held-out
+    unit is a whole experiment rather than a window, the shots always kept in the fit or None). Whole experiments
+    where there are runs from rest to rest (a long log among them is one unit too), else the windows of the long
+    logs, in halves."""
+    by_exp = any(d.kind in SINGLE_SHOT for d in data)
+    ids = [d.id for d in data]
+    # one long log beside loaded break-away ramps only: held out whole, it would be predicted by a fit of the
+    # ramps alone (rest to a break-away: no inertia, little viscous friction), so its windows are split as a
+    # single long log's, the ramps always in the fit
+    main = [d for d in data if d.kind != "loaded-breakaway"]
+    kept = (
+        tuple(s for s in shots if s.exp != main[0].id)
+        if len(main) == 1 and main[0].kind not in SINGLE_SHOT and len(main) < len(data)
+        else None
+    )
+    if holdout:
+        folds, text = [tuple(h for h in holdout)], f"held out: {', '.join(holdout)}"
+    elif kept is not None:
+        folds, by_exp = [], False
+        text = (
+            f"one long log ({main[0].id}) beside break-away ramps: fit on half of its windows and "
+            "the ramps, predict the other half"
+        )
+    elif len(ids) >= 2:
+        k = min(len(ids), MAX_FOLDS)
+        folds, text = [tuple(ids[i::k]) for i in range(k)], f"{k}-fold leave-experiments-out"
+    else:
+        folds, text = [], "one long log: fit on half of its windows, predict the other half"
+    if not folds and len(shots) < 4:
+        raise NoAnswerError(
+            f"experiment '{ids[0]}': a single open-loop experiment cannot be held out; "
+            "diagnose needs two or more loaded experiments"
+        )
+    return folds, text, by_exp, kept
 
 
 def _screen(data: tuple[ExpData, ...], shots: list) -> tuple[Packed | None, np.ndarray | None]:
