@@ -133,7 +133,7 @@ def _model(model, what: str = "model") -> tuple[Model, dict | None]:
     """(model, motor std) from a Result, a Model or a path."""
     if isinstance(model, Result):
         doc = model.as_read()
-        return model.model, motor_std(doc if model.step != "diagnose" else doc["model"])
+        return model.model, motor_std(doc)
     if isinstance(model, Model):
         return model, None
     if isinstance(model, (str, Path)):
@@ -471,7 +471,7 @@ def _load_std(model) -> dict:
 
     if isinstance(model, Result):
         doc = model.as_read()
-        return load_std(doc if model.step != "diagnose" else doc["model"])
+        return load_std(doc)
     if isinstance(model, (str, Path)):
         from .io.recordings import load_yaml
 

@@ -356,12 +356,9 @@ class Result(Generic[T]):
     @property
     def model(self) -> Model:
         """The model this step hands on, read from its document as the next command reads the file."""
-        doc = self.as_read()
-        if self.step == "diagnose":
-            doc = doc["model"]
         from .io.models import model_from_doc
 
-        return model_from_doc(doc, Path(f"<{self.step} result>"))
+        return model_from_doc(self.as_read(), Path(f"<{self.step} result>"))
 
     def as_read(self) -> dict:
         """The document as the next command reads it back from the YAML (numbers as written)."""

@@ -73,12 +73,27 @@ def _value(block: dict, key: str, unit: str, ctx: str, allow_zero: bool = True) 
     return float(raw)
 
 
+def model_document(doc: Any) -> Any:
+    """The model part of a parsed file: a diagnosis.yaml's ``model`` block (the extended model), else the document
+    itself (model.yaml, motor.yaml). The one place that knows a diagnosis nests its model.
+
+    Examples
+    --------
+    >>> model_document({"diagnosis": {"cause": "none"}, "model": {"load": {}}})
+    {'load': {}}
+    >>> model_document({"load": {}})
+    {'load': {}}
+    """
+    if isinstance(doc, dict) and "motor" not in doc and "load" not in doc and isinstance(doc.get("model"), dict):
+        return doc["model"]
+    return doc
+
+
 def model_from_doc(doc: Any, path: Path) -> Model:
     """Build a Model from a parsed model file; a diagnosis file's ``model`` block is taken as well."""
     if not isinstance(doc, dict):
         raise InputError(f"{path}: a model file must be a YAML mapping")
-    if "model" in doc and isinstance(doc["model"], dict) and "motor" not in doc:
-        doc = doc["model"]
+    doc = model_document(doc)
     axis = doc.get("axis", "rotary")
     if axis not in ("rotary", "linear"):
         raise InputError(f"{path}: key 'axis': must be rotary or linear, not {axis!r}")
@@ -138,8 +153,7 @@ def model_from_doc(doc: Any, path: Path) -> Model:
 
 def motor_std(doc: Any) -> dict[str, float]:
     """Standard errors the file gives for the motor constants (``motor.<key>.std``)."""
-    if isinstance(doc, dict) and "motor" not in doc and isinstance(doc.get("model"), dict):
-        doc = doc["model"]
+    doc = model_document(doc)
     mb = doc.get("motor") if isinstance(doc, dict) else None
     out = {}
     for k, v in (mb or {}).items():
@@ -150,8 +164,7 @@ def motor_std(doc: Any) -> dict[str, float]:
 
 def load_std(doc: Any) -> dict[str, float]:
     """Standard errors the file gives for the load terms (``load.<key>.std``)."""
-    if isinstance(doc, dict) and "load" not in doc and isinstance(doc.get("model"), dict):
-        doc = doc["model"]
+    doc = model_document(doc)
     lb = doc.get("load") if isinstance(doc, dict) else None
     return {
         str(k): float(v["std"])
