@@ -5,7 +5,7 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 OUT ?= demo-out
 
-.PHONY: install demo test check lint fuzz bench example reference clean
+.PHONY: install demo test scorecards check lint fuzz bench example reference clean
 
 $(STAMP): pyproject.toml
 	$(PY) -m venv $(VENV)
@@ -21,13 +21,18 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/python -m steerid.demo recordings/example $(OUT)
 
-## test: the whole test suite (CI), on both cores, each file's tests in one worker (one steerid thread each: the workers fill the cores)
+## test: the test suite (CI) but the scorecards, on both cores, each file's tests in one worker (one steerid thread
+## each: the workers fill the cores); under 8 min on 2 cores
 test: $(STAMP)
-	STEERID_THREADS=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -n 2 --dist loadfile
+	STEERID_THREADS=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -n 2 --dist loadfile -m "not scorecard"
 
-## check: the fast inner loop: every module, one seed per scorecard (tests not marked slow), about 2 min
+## scorecards: the end-to-end scorecards and long tests (marked scorecard; CI runs them after make test), about 20 min
+scorecards: $(STAMP)
+	STEERID_THREADS=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -n 2 --dist loadfile -m scorecard
+
+## check: the fast inner loop: every module, the tests under 4 s (not slow, not scorecard), under 90 s on 2 cores
 check: $(STAMP)
-	STEERID_THREADS=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slow" -n 2
+	STEERID_THREADS=1 OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 $(BIN)/python -m pytest -q -m "not slow and not scorecard" -n 2
 
 ## lint: ruff's lint (pyflakes, pycodestyle at 120 columns) and its formatter's check, as CI runs them
 lint: $(STAMP)

@@ -39,6 +39,7 @@ def _diagnosed(tmp_path, sim, name="d"):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_replicate_torque_steps_judge_a_wrong_base_not_adequate_and_a_right_one_adequate(tmp_path):
     """Three runs each of two torque-step sequences, the friction 3 % apart run to run: the positions ramp over
     hundreds of radians, so the verdict is on speed, against the replicates' repeatability in speed. Forward
@@ -79,6 +80,7 @@ def test_replicate_torque_steps_judge_a_wrong_base_not_adequate_and_a_right_one_
     assert "repeatability" in dd["verdict"]
 
 
+@pytest.mark.scorecard
 def test_a_motor_files_current_limit_the_rig_lacks_is_dropped_and_the_load_is_right(tmp_path):
     """A clean rig of the reference plant (no current limit), fitted with a motor file that carries one at 5 A:
     fit-load's load is far off and not adequate; diagnose tries the inherited limit away, drops it (listed in
@@ -108,6 +110,7 @@ def test_a_motor_files_current_limit_the_rig_lacks_is_dropped_and_the_load_is_ri
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_swing_up_is_judged_on_k_step_with_gravity_and_its_spikes_change_nothing(tmp_path):
     """The pendulum swung up to its inverted position by its energy (12 N m actuator, 8 N m of unbalance): near the
     top noise alone decides which way it falls, so no model's free run can judge it. Diagnose judges on a k-step
@@ -154,6 +157,7 @@ def test_degrees_in_a_radian_column_are_an_input_error_naming_the_column_and_the
     assert not (tmp_path / "model.yaml").exists()
 
 
+@pytest.mark.slow
 def test_a_misspelt_rig_key_warns_with_the_nearest_known_one(tmp_path):
     """Unknown keys are kept and each warned of with the nearest known key; where the misspelt fact is one a kind
     needs, the error that it is missing names the misspelling."""

@@ -50,6 +50,7 @@ def _ref(name):
     return yaml.safe_load((REF / name).read_text())
 
 
+@pytest.mark.slow
 def test_the_walk_gives_what_the_commands_wrote(walk):
     ns, out = walk
     for var, ref in (
@@ -70,6 +71,7 @@ def test_the_walk_gives_what_the_commands_wrote(walk):
     assert ns["diagnosis"].exit_code == 0 and "adequate" in ns["diagnosis"].summary()
 
 
+@pytest.mark.slow
 def test_a_result_hands_on_the_model_the_file_would(walk, tmp_path):
     ns, _ = walk
     from steerid.io.models import read_model
@@ -79,6 +81,7 @@ def test_a_result_hands_on_the_model_the_file_would(walk, tmp_path):
     assert ns["motor"].model.motor == read_model(ns["motor"].to_yaml(tmp_path / "motor.yaml")).motor
 
 
+@pytest.mark.slow
 def test_recording_set_from_frames_fits_as_read_set():
     """The example's motor experiments as DataFrames: the same fit as from the files."""
     man = yaml.safe_load((EXAMPLE / "manifest.yaml").read_text())
@@ -113,6 +116,7 @@ def test_recording_set_checks_as_the_reader_does():
 
 
 @pytest.mark.parametrize("module", ["steerid", "steerid.api", "steerid.io.recordings", "steerid.tune.linear"])
+@pytest.mark.slow
 def test_doctests(module, monkeypatch):
     monkeypatch.chdir(ROOT)
     res = doctest.testmod(importlib.import_module(module), optionflags=doctest.ELLIPSIS)

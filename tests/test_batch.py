@@ -106,6 +106,7 @@ def fleet(tmp_path_factory):
     return {"root": root, "recs": recs, "cfg": cfg, "out": out, "proc": p}
 
 
+@pytest.mark.scorecard
 def test_batch_says_exactly_which_sets_fail(fleet):
     p, out = fleet["proc"], fleet["out"]
     assert p.returncode == 1, p.stdout + p.stderr
@@ -199,6 +200,7 @@ def _results(out, recs=None):
     return res
 
 
+@pytest.mark.scorecard
 def test_rerun_skips_unchanged_sets_and_reruns_a_changed_one(fleet, tmp_path):
     out = tmp_path / "out"
     shutil.copytree(fleet["out"], out)
@@ -219,6 +221,7 @@ def test_rerun_skips_unchanged_sets_and_reruns_a_changed_one(fleet, tmp_path):
         man.write_text(original)
 
 
+@pytest.mark.scorecard
 def test_the_same_run_on_a_local_dask_cluster_gives_the_same_results(fleet, tmp_path):
     """The fleet but its whole-pipeline set (vehicle/example: a minute of the suite, and no step the motor sets
     and the bench do not also send to the cluster) on a local Dask cluster: the same decisions and files."""
@@ -295,6 +298,7 @@ def _no_partial_file(folder):
     return staged
 
 
+@pytest.mark.scorecard
 def test_batch_killed_mid_run_resumes_and_leaves_no_partial_file(tmp_path):
     recs = tmp_path / "recs"
     for i in range(3):
@@ -374,6 +378,7 @@ KILLED = {
 
 
 @pytest.mark.parametrize("command", sorted(KILLED))
+@pytest.mark.scorecard
 def test_a_command_killed_while_writing_leaves_whole_files_only(tmp_path, command):
     """SIGKILL as soon as the command's first output (a figure, or the staged set) appears: every file under
     a real name is whole; the rerun succeeds and sweeps what the killed process left."""
@@ -401,6 +406,7 @@ def test_a_command_killed_while_writing_leaves_whole_files_only(tmp_path, comman
     assert _no_partial_file(tmp_path) == []  # the killed writer's staging swept
 
 
+@pytest.mark.scorecard
 def test_the_batch_index_links_every_set_to_its_step_pages(fleet):
     """index.html over the sets: every set with its status, each step linked to the design-review page its
     --report folder holds, the failed checks by name; every link resolves to a page whose figures exist."""

@@ -57,6 +57,7 @@ SWEEP = dict(duration_s=30.0, rate_hz=500.0, amplitude_deg=20.0)
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_guidance_simulation_matches_an_independent_ode_reference():
     m = BenchModel(
         moving_mass=170,
@@ -197,6 +198,7 @@ def _brute_force(m: BenchModel, k: float) -> tuple[float, ...]:
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", sorted(BENCHES))
+@pytest.mark.scorecard
 def test_calibration_finds_the_brute_force_optimum(tmp_path, name):
     spec = BENCHES[name]
     m = bench_from_yaml(spec["yaml"], "test")
@@ -232,6 +234,7 @@ def test_calibration_finds_the_brute_force_optimum(tmp_path, name):
     assert np.ptp(ratios) / m.ratio > 1.5 * m.gimbal_error  # the gimbal error is in the table
 
 
+@pytest.mark.scorecard
 def test_calibration_from_one_uncompensated_sweep_alone(tmp_path):
     spec = BENCHES["light-fast"]
     plan = _plan(spec["yaml"], spec["k"], [], [], 0, seed=11)
@@ -273,6 +276,7 @@ def test_pvc_keeps_a_resonant_feedback_sweep_within_10_percent():
     assert np.mean(on["force_meas"]) == pytest.approx(150.0, abs=10.0)
 
 
+@pytest.mark.scorecard
 def test_calibrate_predicts_pvc_from_a_recorded_feedback_sweep(tmp_path):
     bench = {
         "moving_mass_kg": 210.0,

@@ -46,6 +46,7 @@ BENCHES = [
 
 
 @pytest.mark.parametrize("bench", BENCHES)
+@pytest.mark.scorecard
 def test_a_feed_forward_pi_bench_gets_the_brute_force_mass_or_none(sweep, bench):
     """The force loop's structure is chosen by held-out bands; its optimum against the brute force on the
     closed form. Measured: within 0.6-2 % of it (e.g. 244.0 against 247.8 kg, 170.6 against 172.7 kg, where
@@ -64,6 +65,7 @@ def test_a_feed_forward_pi_bench_gets_the_brute_force_mass_or_none(sweep, bench)
         assert mo.withheld
 
 
+@pytest.mark.scorecard
 def test_the_example_bench_keeps_its_structure_and_answer(sweep):
     """The shipped bench (a second-order loop): that structure chosen, the mass 202.8 kg as before; its std now
     carries the other structures that explain the sweep (feed-forward + PI puts 185.7 kg): 8.6 kg, where the
@@ -78,6 +80,7 @@ def test_the_example_bench_keeps_its_structure_and_answer(sweep):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_an_unknown_structure_frame_and_gain_error_stay_within_the_stated_std(sweep):
     """Closed-form benches (three feed-forward + PI loops x load-cell gain 1 and 0.99 x no frame and a frame
     mode at 25 Hz; docs/calibrate-bench.md has all 27 with gain 1.01 and a 70 Hz frame): the answer against the
@@ -103,6 +106,7 @@ def test_an_unknown_structure_frame_and_gain_error_stay_within_the_stated_std(sw
     assert len(z) >= 10 and max(abs(v) for v in z) <= 2.0, z
 
 
+@pytest.mark.slow
 def test_a_frame_mode_in_the_band_withholds_the_model_answer(sweep):
     G = _g_ff(sweep.f, 200, 1.0, 0.3, 20, 6e-3, 1.5e-3, frame=(3.0, 0.05))
     mo = _model(replace(sweep, id="frame", G=G, k_virt=K, mass_c=0.0, t_dc=0.0), np.random.default_rng(1))
@@ -120,6 +124,7 @@ def test_a_collapsed_fit_is_withheld_not_answered():
     assert "not determined" in _withheld(0.01, 20.0, 25.0, 7e-3, 1e-4, 25.0)
 
 
+@pytest.mark.slow
 def test_repeated_sweeps_check_the_model_answer(sweep):
     """Two uncompensated sweeps of one bench (new noise): the answer's std covers their spread; two sweeps that
     disagree (the second of a bench 25 % heavier: the rig changed between them) widen it past the answer's

@@ -22,6 +22,7 @@ EFFECTS = {"clean": {}, "drift 40 N": {"drift_N": 40.0}, "gain 1.01": {"gain": 1
 
 @pytest.mark.slow
 @pytest.mark.parametrize("bench", list(BENCHES))
+@pytest.mark.scorecard
 def test_calibrate_bench_against_the_brute_force(bench):
     """Measured (mass kg; brute force / sweeps / model +- std): ff-pi 172.0 / 172.0 / 152.3 +- 27.0, with drift
     172.0 / 172.0 / 153.4 +- 28.3; ff-pi weak 247.0 / 247.4 / 234.7 +- 8.7; second-order 170.7 / 170.5 /
@@ -57,6 +58,7 @@ def test_calibrate_bench_against_the_brute_force(bench):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_the_dcvar_table_against_the_brute_force():
     """The frequency-dependent delay table (per breakpoint, bins within +-0.25 Hz) from delay sweeps at 0-28 ms
     against the brute force at the same inertia-compensation mass. Measured: within 0.07 ms at 1.5-4.5 Hz on

@@ -38,6 +38,7 @@ def test_the_time_domain_bench_is_its_closed_form():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("name", list(BENCHES))
+@pytest.mark.scorecard
 def test_calibrate_bench_on_a_frame_that_moves(name):
     """Measured (mass kg / delay ms: brute force, sweeps, model +- std): 25 Hz 170.60 / 7.86, 170.41 / 8.16,
     126.1 +- 30.2 / 5.92 +- 1.68; 70 Hz 171.69 / 8.22, 171.38 / 8.59, 131.8 +- 30.2 / 5.80 +- 1.71; weak loop
@@ -95,6 +96,7 @@ def _feedback_set(b: dict, amp: float, off: float, thr: float):
 
 
 @pytest.mark.parametrize("f_steer, zeta", [(2.9, 0.35), (3.5, 0.25)])
+@pytest.mark.scorecard
 def test_pvc_on_the_time_domain_bench(f_steer, zeta):
     """A feedback sweep (400 N about 150 N, 0.5-5 Hz over 40 s) on the time-domain bench with the steering as a
     spring-damper resonating in the band. calibrate-bench, from the sweep recorded without PVC: the measured
@@ -125,6 +127,7 @@ def test_pvc_on_the_time_domain_bench(f_steer, zeta):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_the_dcvar_table_and_a_drifting_cell_on_a_frame_that_moves():
     """The frequency-dependent delay table (breakpoints 0.5-4.5 Hz, bins within +-0.25 Hz) from delay sweeps at
     0-28 ms on the 25 Hz frame bench, against the brute force per breakpoint on the bench itself at the same

@@ -38,6 +38,7 @@ def test_help_explains_with_an_example():
         assert "Example:" in h.stdout and f"steerid {cmd}" in h.stdout
 
 
+@pytest.mark.slow
 def test_fit_motor_writes_contract_keys_and_figures(tmp_path):
     out = tmp_path / "motor.yaml"
     p = run("fit-motor", EXAMPLE, "-o", out, "--report", tmp_path / "fig")

@@ -1,5 +1,6 @@
 """calibrate-bench and the bench kinds of simulate on the command line (docs/cli.md)."""
 
+import pytest
 import shutil
 
 import yaml
@@ -9,6 +10,7 @@ from support import BENCH_EXAMPLE, CONFIGS, EXAMPLE
 from support.commands import run
 
 
+@pytest.mark.slow
 def test_calibrate_bench_writes_the_contract_keys_and_figures(tmp_path):
     out = tmp_path / "bench.yaml"
     p = run("calibrate-bench", BENCH_EXAMPLE, "-o", out, "--report", tmp_path / "fig")
@@ -61,6 +63,7 @@ def test_calibrate_bench_bad_manifest_names_experiment_and_key(tmp_path):
     assert p.returncode == 2 and "experiment 'ic-160'" in p.stderr and "compensation.delay_ms" in p.stderr
 
 
+@pytest.mark.slow
 def test_shipped_bench_example_is_what_its_plan_gives(tmp_path):
     p = run("simulate", "--plan", CONFIGS / "bench-plan.yaml", "--out", tmp_path / "b")
     assert p.returncode == 0, p.stderr

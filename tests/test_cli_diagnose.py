@@ -9,6 +9,7 @@ from support.commands import run
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_diagnose_names_the_current_limit_a_motor_file_did_not_know(tmp_path, motor_yaml):  # noqa: F811
     """The G-CART story: a model without the drive's limit matches at 6 V, not at 20 V; diagnose says why."""
     doc = yaml.safe_load(motor_yaml.read_text())
@@ -60,6 +61,7 @@ def test_diagnose_names_the_current_limit_a_motor_file_did_not_know(tmp_path, mo
     assert s.returncode == 0, s.stderr
 
 
+@pytest.mark.slow
 def test_diagnose_the_example_model_is_adequate(tmp_path, motor_yaml):  # noqa: F811
     assert run("fit-load", EXAMPLE, "--motor", motor_yaml, "-o", tmp_path / "model.yaml", "-q").returncode == 0
     out = tmp_path / "diagnosis.yaml"

@@ -21,6 +21,7 @@ def loaded_set(tmp_path, experiments, name="set"):
     return write_set(simulate_plan(model, plan), tmp_path / name)
 
 
+@pytest.mark.slow
 def test_fit_load_writes_contract_keys_and_figures(tmp_path, motor_yaml):
     out = tmp_path / "model.yaml"
     p = run("fit-load", EXAMPLE, "--motor", motor_yaml, "-o", out, "--report", tmp_path / "fig")

@@ -35,6 +35,7 @@ def _same(a, b, where):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_candidate_fits_on_a_cluster_give_the_same_diagnosis():
     """The G-CART story (a model that does not know the drive's current limit) diagnosed here and with its
     candidate fits on two worker processes of a local cluster: the same cause, parameters and scores."""

@@ -55,6 +55,7 @@ def test_registry_holds_the_twelve_effects_of_the_contract():
 
 
 @pytest.mark.parametrize("name", sorted(CONTRACT_PARAMS))
+@pytest.mark.scorecard
 def test_registry_contract(name):
     """Every member: units per parameter, bounds that hold its starts, and a change to the simulation."""
     eff = effects.get(name)
@@ -155,6 +156,7 @@ REF_CASES = {
 
 
 @pytest.mark.parametrize("name", sorted(REF_CASES))
+@pytest.mark.slow
 def test_simulate_runs_every_effect_as_the_independent_reference(name):
     """steerid's extended kernel against tests/support/reference_effects.py (fine Euler steps, two real bodies)."""
     model = _example_model()
@@ -194,6 +196,7 @@ def _named(d, effect):
 @pytest.mark.parametrize(
     "effect", [e if e == "dead-time" else pytest.param(e, marks=pytest.mark.slow) for e in EFFECT_NAMES]
 )  # make check: one effect
+@pytest.mark.scorecard
 def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
     d, truth = _diagnosed(tmp_path, effect, seed)
     assert _named(d, effect), f"{effect} seed {seed}: diagnosed {d.cause} (ties {d.ties})"
@@ -206,6 +209,7 @@ def test_hidden_effect_is_found_and_measured(tmp_path, effect, seed):
 
 
 @pytest.mark.parametrize("seed", [1, pytest.param(3, marks=pytest.mark.slow)])
+@pytest.mark.scorecard
 def test_cogging_at_200_hz_is_found_though_its_ripple_is_not_significant(tmp_path, seed):
     """Six detents a revolution, 0.3-0.5 of the Coulomb friction, in 200 Hz open-loop steps: the speed ripple
     is below a count of speed quantisation (its periodic condition never reaches p < 1e-3), the base model's
@@ -226,6 +230,7 @@ def test_cogging_at_200_hz_is_found_though_its_ripple_is_not_significant(tmp_pat
 @pytest.mark.parametrize(
     "seed", [11, pytest.param(12, marks=pytest.mark.slow), pytest.param(13, marks=pytest.mark.slow)]
 )
+@pytest.mark.slow
 def test_clean_sets_are_adequate(tmp_path, seed):
     d, _ = _diagnosed(tmp_path, None, seed)
     assert d.cause == "none" and not d.found, d.verdict()
@@ -233,6 +238,7 @@ def test_clean_sets_are_adequate(tmp_path, seed):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
     """Real data: the benchmark's authors report friction per direction with no offset (screw fatigue),
     Fv+ 166.71 and Fv- 240.42 N s/m; diagnose arrives at their model and gains on the pulses file."""
@@ -258,6 +264,7 @@ def test_emps_direction_dependent_friction_and_its_gain_on_the_pulses():
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_second_effect_is_found_after_the_first(tmp_path):
     """Two effects hidden at once: the second round finds the one the first left."""
     sim, truth, _ = hidden_set("dead-time", 1, also="centering-spring")

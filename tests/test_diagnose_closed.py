@@ -24,6 +24,7 @@ def _set(tmp, cause, seed):
 
 
 @pytest.mark.parametrize("cause,seed", [("constant-load", 1), ("centering-spring", 2), ("gravity", 1)])
+@pytest.mark.scorecard
 def test_a_closed_loop_rig_gets_its_cause_named(tmp_path, cause, seed):
     """Measured: constant-load 0.0256 for 0.0256 (tie asymmetric-friction), the spring's stiffness and centre and
     gravity's torque and zero angle within 0.1 %."""
@@ -36,6 +37,7 @@ def test_a_closed_loop_rig_gets_its_cause_named(tmp_path, cause, seed):
         assert d["parameters"][k] == pytest.approx(v, rel=0.05, abs=0.01 * abs(v) + 1e-9), k
 
 
+@pytest.mark.slow
 def test_a_clean_closed_loop_rig_is_adequate_from_the_files(tmp_path):
     """From the files, as a user runs it: fit-load's model.yaml, then `steerid diagnose` exits 0 with `none`."""
     _, _, folder, fit = _set(tmp_path, None, 1)
@@ -47,6 +49,7 @@ def test_a_clean_closed_loop_rig_is_adequate_from_the_files(tmp_path):
     assert d["cause"] == "none" and d["effects"] == []
 
 
+@pytest.mark.slow
 def test_the_examples_closed_loop_log_beside_its_ramp_is_adequate(tmp_path):
     """The shipped example without its open-loop steps: one closed-loop log and the loaded break-away ramp. Held
     out whole, the log was predicted by a fit of the ramp alone and the verdict was `unexplained` (9 noise floors,

@@ -11,6 +11,7 @@ from support.effort_logs import effort_logs
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_screened_search_names_what_the_full_search_names(tmp_path, monkeypatch):
     # the screen from 12 logs on, of every second one (its rules as from 24, every k-th: the same path at half the
     # suite's time); 12 logs of three 1 s torque steps
@@ -38,6 +39,7 @@ def test_a_screened_search_names_what_the_full_search_names(tmp_path, monkeypatc
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_screened_search_reports_its_winner_converged_on_all_the_data(tmp_path, monkeypatch):
     # backlash (0.02 rad, a third of the inertia before it) on 12 logs of the same torque steps: the candidates'
     # polish stops at POLISH_NFEV short of backlash's optimum on all the data (0.0208 against 0.0210 here), and the

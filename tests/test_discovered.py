@@ -149,6 +149,7 @@ def _whole(tmp_path, effect, seed):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("effect", ["tight-spot", "quadratic-drag"])
+@pytest.mark.scorecard
 def test_a_term_beyond_the_registry_is_found_with_its_gain(tmp_path, effect):
     """The tight spot: centre within 20 % of its width, height within 25 %; the drag: power 2, coefficient within
     25 %. Named ``discovered`` (its equation in units in diagnosis.yaml's model), adequate (exit 0), the gain on
@@ -176,6 +177,7 @@ def test_a_term_beyond_the_registry_is_found_with_its_gain(tmp_path, effect):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_friction_drifting_over_the_session_is_found_with_its_rate(tmp_path):
     """The column's friction drifting 20-50 % over a session of experiments with their started_at: named
     ``discovered`` with its rate within 25 %, adequate (exit 0), and model.yaml's term says so in units."""
@@ -193,6 +195,7 @@ def test_a_friction_drifting_over_the_session_is_found_with_its_rate(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_torque_of_the_angle_in_no_registry_shape_is_tabulated(tmp_path):
     """A pull a tanh((theta - c)/w) across the travel (no spring, gravity or cogging shape): diagnose tabulates it
     on knots (``position-torque``), the torque's sign change within a width of c and its two levels within 25 % of
@@ -214,6 +217,7 @@ def test_a_torque_of_the_angle_in_no_registry_shape_is_tabulated(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_random_disturbance_stays_unexplained(tmp_path):
     """The unknown outside both the registry and the library: a torque of three random tones, new in every log (no
     function of the angle, the speed or the session time). diagnose finds no term for it: unexplained, not

@@ -83,6 +83,7 @@ def results():
         ]
 
 
+@pytest.mark.scorecard
 def test_no_figure_draws_text_over_text(results):
     import matplotlib.pyplot as plt
 
@@ -96,6 +97,7 @@ def test_no_figure_draws_text_over_text(results):
     assert not problems, "\n".join(problems)
 
 
+@pytest.mark.slow
 def test_a_sets_signal_figures_draw_no_text_over_text(tmp_path):
     """simulate's and import's figures (io.setfigures): every kind of the example, the bench example and EMPS (a
     linear axis, its positions in m)."""
@@ -145,6 +147,7 @@ def test_the_checker_sees_an_overlap_and_a_cut_cell():
     assert any("over" in p for p in found) and any("cell cuts" in p for p in found), found
 
 
+@pytest.mark.slow
 def test_an_adequate_verdict_says_on_its_residual_figure_why_the_structure_is_no_cause(results):
     """The example's diagnosis is adequate while its position residual is not white: the figure says why."""
     import matplotlib.pyplot as plt

@@ -130,6 +130,7 @@ def test_emps_recovers_the_published_parameters():
 
 
 @pytest.mark.parametrize("which", ["example", "emps"])
+@pytest.mark.slow
 def test_one_step_leave_out_refits_agree_with_real_refits(which, monkeypatch):
     """fit-load's leave-one-experiment-out refits each training set by one Gauss-Newton step from the full
     fit; against real refits (scipy to convergence from the full fit) the parameters agree within 2 % (1.3 %
@@ -183,6 +184,7 @@ def test_a_loaded_breakaway_that_never_turned_is_left_out_with_a_warning(tmp_pat
     assert res.model.load.J == pytest.approx(truth.J, rel=0.15)
 
 
+@pytest.mark.slow
 def test_a_base_model_that_lacks_an_effect_shows_the_jackknife_beside_its_std(example_fit, tmp_path):
     """Twelve effort logs of a rig with friction per direction, fitted with the base model (one Coulomb
     friction): the data's std says J to 0.1 %, the experiments left out one at a time move it 16x further; the

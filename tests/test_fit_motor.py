@@ -72,6 +72,7 @@ def test_without_current_limit_modelling_the_high_steps_bias_tau():
     assert np.all(naive.steps.rms[top] > 3 * good.steps.rms[top])  # and the fit is visibly wrong
 
 
+@pytest.mark.slow
 def test_every_speed_sweep_counts(tmp_path):
     """A set with two speed-vs-voltage experiments (the old sweep and a new one): both enter one line (the
     second was silently dropped before), so K is known about sqrt(2) better than from either alone and the
@@ -139,6 +140,7 @@ def test_the_electrical_lag_step_is_the_ode_solution(tau, taue):
         (4096, 2.0, 1.5),
     ],
 )  # a fine one, a slow short step
+@pytest.mark.scorecard
 def test_a_floored_encoders_steps_give_tau_without_bias_and_an_honest_std(tmp_path, cpr, volts, level_tau):
     """Forty steps of the reference motor (its own simulator), each from rest at a random place inside a
     count, the encoder floored: tau's mean within 0.4 % of the truth and each step's std as large as the

@@ -83,6 +83,7 @@ def test_a_moving_start_has_its_speed_estimated():
     assert r.w0 == pytest.approx(w_true, rel=0.01) and r.position_fit_pct > 99.5
 
 
+@pytest.mark.slow
 def test_compare_writes_the_free_run_keys(tmp_path):
     p = run(
         "compare",
@@ -122,6 +123,7 @@ def test_fit_load_reports_the_free_run_beside_the_windowed_figure(tmp_path):
     assert "free run" in res.summary() and "windowed fit" in res.summary()
 
 
+@pytest.mark.scorecard
 def test_diagnose_reports_the_free_run_before_and_after_and_every_effect_named():
     from steerid.diagnosis.document import diagnosis_doc
     from steerid.diagnosis.run import diagnose

@@ -37,6 +37,7 @@ def test_mutated_sets_and_yaml_inputs_never_crash(tmp_path):
     assert not crashes, text
 
 
+@pytest.mark.slow
 def test_every_rejection_names_where(tmp_path):
     """A rejected set's message names the manifest or the file, and a key, column, line or experiment."""
     base = fuzz.base_set()
@@ -167,6 +168,7 @@ def _paths(doc):
 
 @settings(max_examples=200 * SCALE, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(data=st.data())
+@pytest.mark.slow
 def test_manifest_values_of_any_type_give_steerid_errors(tmp_path_factory, data):
     folder = tmp_path_factory.mktemp("m")
     base = fuzz.base_set()
@@ -208,6 +210,7 @@ def test_yaml_inputs_with_values_of_any_type_give_steerid_errors(tmp_path_factor
     value=st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-(10**40), 10**40)),
     key=st.sampled_from(["K", "kg", "kt", "b", "Tcf", "tau", "Jm", "R"]),
 )
+@pytest.mark.slow
 def test_a_model_file_holds_only_physical_numbers(tmp_path_factory, value, key):
     """A motor constant read from a file is finite, in range and of the right sign, or the reader says which key."""
     doc = parse((fuzz.ROOT / "tests" / "reference_outputs" / "example-model.yaml").read_text())

@@ -278,6 +278,7 @@ def test_the_python_api_imports_a_set_as_the_command_does(tmp_path, exported):
         assert (tmp_path / "api" / f.relative_to(tmp_path / "cli")).read_bytes() == f.read_bytes()
 
 
+@pytest.mark.slow
 def test_import_report_shows_each_channel_as_mapped_and_the_signals_read_back(tmp_path, exported):
     """--report: the page names each experiment's source and every column's channel (with its stated unit and
     the map's conversion), one figure per kind; a report folder inside the set it replaces is refused first."""

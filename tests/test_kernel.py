@@ -26,6 +26,7 @@ def params(case, ilim=math.inf):
     return kernel_params(c["J"], c["b"], c["Tc"], KT / R, KT * KG / R, KT * ilim)
 
 
+@pytest.mark.slow
 def test_linear_regime_closed_form():
     """Steady speed (kt V/R - Tc)/(b + kt kg/R) and exponential approach with tau = J/(b + kt kg/R)."""
     for case in CASES:
@@ -41,6 +42,7 @@ def test_linear_regime_closed_form():
 
 
 @pytest.mark.parametrize("delay", [0.0, 3.1e-4])
+@pytest.mark.scorecard
 def test_a_jittered_clock_keeps_the_closed_form(delay):
     """A logger's clock jitters (EMPS: 1 ms +- 30 ns), so no two intervals are equal: the kernel then steps its
     cached coefficients by the exact identities for the tiny difference (kernel._cached), and with a dead time
@@ -129,6 +131,7 @@ def test_against_fine_step_reference(case, ilim, seed):
     assert np.all((ref_w == 0) <= (np.abs(w) < 1e-6))
 
 
+@pytest.mark.slow
 def test_effort_drive_matches_reference():
     rng = np.random.default_rng(7)
     t = np.arange(0, 3.0, 0.001)
@@ -406,6 +409,7 @@ def test_angle_torques_against_the_reference(case):
     assert np.max(np.abs(plain - ref)) > 30 * err
 
 
+@pytest.mark.scorecard
 def test_the_commands_call_each_kernel_with_the_one_signature_make_install_compiles():
     """numba compiles a kernel anew for every argument type (a read-only array is another): after
     steerid.models.warm, fit-load, diagnose and tune-pid on the example add no signature, so the first run

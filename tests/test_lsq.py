@@ -111,6 +111,7 @@ def test_the_schur_step_is_the_least_squares_step():
 
 
 @pytest.mark.parametrize("which", ["example", "emps"])
+@pytest.mark.slow
 def test_threads_do_not_change_an_answer(which, monkeypatch):
     """fit-load on one thread and on two (Jacobian columns, refinements, leave-outs and free runs side by side):
     the same numbers to the last bit."""

@@ -47,6 +47,7 @@ def cases(tmp_path_factory):
     return [_case(tmp, seed) for seed in range(1, 11)]
 
 
+@pytest.mark.scorecard
 def test_the_prediction_of_the_set_as_it_is_is_fit_loads_own_standard_error(cases):
     """The information is formed from the shots and the simulator fit-load uses: its std_now is the fit's
     data standard error."""
@@ -56,6 +57,7 @@ def test_the_prediction_of_the_set_as_it_is_is_fit_loads_own_standard_error(case
             assert pred[k]["std_now"] == pytest.approx(std, rel=0.02), k
 
 
+@pytest.mark.slow
 def test_the_plan_run_on_the_reference_plant_gives_the_predicted_standard_errors(cases):
     """The scorecard over ten rigs: the std the refit reports against the predicted std_after, within 30 % on
     at least 80 % of the 30 cases. Both are fit-load's errors-in-variables covariance (the restored levels'
@@ -74,6 +76,7 @@ def test_the_plan_run_on_the_reference_plant_gives_the_predicted_standard_errors
     assert np.all((ratios > 0.5) & (ratios < 2.0)), ratios
 
 
+@pytest.mark.slow
 def test_the_standard_errors_are_honest_against_the_truth(cases):
     """fit-load's std against the reference plant's truth, before and after the plan: the errors over their
     std have an RMS near one on each parameter (measured 0.8-1.3 over ten rigs; a fit that takes the
@@ -84,6 +87,7 @@ def test_the_standard_errors_are_honest_against_the_truth(cases):
         assert np.all((rms > 0.5) & (rms < 2.0)), (which, rms)
 
 
+@pytest.mark.slow
 def test_the_worst_determined_parameter_gets_closer_to_the_truth(cases):
     """The parameter with the largest relative std before (b on every rig here): its error against the truth
     shrinks on at least eight of the ten rigs and in the median."""
@@ -142,6 +146,7 @@ def test_a_bad_budget_is_a_clear_error(tmp_path):
     )
 
 
+@pytest.mark.slow
 def test_fit_load_names_the_command_where_a_std_is_wide(cases):
     """A load parameter whose std is above 10 % of its value: fit-load's summary says next-experiment helps."""
     from dataclasses import replace
@@ -163,6 +168,7 @@ def constant_load(tmp_path_factory):
     return tmp, res
 
 
+@pytest.mark.slow
 def test_a_constant_load_and_friction_per_direction_are_said_not_separable(constant_load):
     tmp, res = constant_load
     d = res["diagnose"]["diagnosis"]
@@ -181,6 +187,7 @@ def test_a_constant_load_and_friction_per_direction_are_said_not_separable(const
     assert not any("separates" in e["notes"] for e in plan["experiments"])
 
 
+@pytest.mark.scorecard
 def test_a_separable_pair_gets_the_step_that_separates_it_and_the_rig_shows_it(constant_load, tmp_path):
     """The same set with the centering spring as the tie (it qualified there too): a spring's torque moves
     with the position, so a long move separates it from the constant load. The proposed step, run on the
@@ -260,6 +267,7 @@ def _arm_readings(plant, masses, arm, rng) -> SimExperiment:
     )
 
 
+@pytest.mark.scorecard
 def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     """Eight reference motors (tests/support/reference_sets.py's bare-motor experiments): the plan for 60 s, its speed
     points read on the reference motor, fit-motor again: b's std (the worst relative one) within 30 % of the
@@ -326,6 +334,7 @@ def _generator_run(plant, eid, duration, peak, rng, noise_v):
     )
 
 
+@pytest.mark.scorecard
 def test_a_short_noisy_generator_run_gets_more_runs_and_kgs_std_falls_as_predicted(tmp_path):
     """Eight reference motors whose generator run is short, slow and read with a noisy voltmeter (2 s, 8 rad/s,
     0.3 V): kg's std (4-5 %) is then the worst, and b's through it. The plan proposes more runs like the set's
@@ -387,6 +396,7 @@ def test_a_motor_files_plan_on_the_command_line(tmp_path):
     assert sim.returncode == 0, sim.stderr
 
 
+@pytest.mark.scorecard
 def test_few_short_steps_on_a_coarse_encoder_get_more_steps_and_taus_std_falls_as_predicted(tmp_path):
     """Sixteen reference motors whose voltage steps are two short ones at low voltage on a coarse encoder (3 and
     5 V held 1.5 tau (at least 60 ms), 256 counts a turn, each from rest at a random place in a count), tau's std then

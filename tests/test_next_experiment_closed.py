@@ -50,6 +50,7 @@ def cases(tmp_path_factory):
     return [_case(tmp, seed) for seed in range(1, 11)]
 
 
+@pytest.mark.scorecard
 def test_the_candidates_are_closed_loop_moves_with_the_sets_controller(cases):
     """An open-loop step would make fit-load fit it instead of the logs: the plan keeps the loop closed, runs the
     set's controller, stays within the budget and the travel the set covered, and says why."""
@@ -62,6 +63,7 @@ def test_the_candidates_are_closed_loop_moves_with_the_sets_controller(cases):
         assert any("closed-loop moves" in n for n in doc["notes"])
 
 
+@pytest.mark.slow
 def test_the_prediction_now_is_fit_loads_own_standard_error(cases):
     """The set's closed-loop log in fit-load's shooting windows: std_now is fit-load's std_data (whole-log shots,
     as before 2026-12-22, gave b's std 2.8 times too small and Tc's 4.3 times on the example's log)."""
@@ -71,6 +73,7 @@ def test_the_prediction_now_is_fit_loads_own_standard_error(cases):
             assert pred[k]["std_now"] == pytest.approx(std, rel=0.02), k
 
 
+@pytest.mark.slow
 def test_the_moves_run_on_the_reference_plant_give_the_predicted_standard_errors(cases):
     """The scorecard over ten rigs: the std the refit reports against std_after, within 30 % on at least 80 % of
     the 30 cases (measured: 30 of 30, ratios 0.89-1.18), and every plan lowering the worst relative std."""
@@ -84,6 +87,7 @@ def test_the_moves_run_on_the_reference_plant_give_the_predicted_standard_errors
     assert np.all((ratios > 0.5) & (ratios < 2.0)), ratios
 
 
+@pytest.mark.slow
 def test_the_standard_errors_are_honest_against_the_truth(cases):
     """fit-load's std against the plant's truth, before and after the plan: the errors over their std stay of
     order one (RMS below 3 on each parameter over the ten rigs; measured 0.90-0.97 before, 1.1-1.7 after)."""
@@ -93,6 +97,7 @@ def test_the_standard_errors_are_honest_against_the_truth(cases):
         assert np.all(rms < 3.0), (which, rms)
 
 
+@pytest.mark.slow
 def test_the_worst_determined_parameter_gets_closer_to_the_truth(cases):
     """The parameter with the largest relative std before (b on every rig here): its error against the truth
     shrinks on at least seven of the ten rigs and in the median (measured: 8 of 10, median 0.022 % -> 0.015 %)."""
@@ -107,6 +112,7 @@ def test_the_worst_determined_parameter_gets_closer_to_the_truth(cases):
     assert float(np.median(after_err)) < float(np.median(before_err))
 
 
+@pytest.mark.slow
 def test_the_command_writes_a_closed_loop_plan_simulate_runs(cases, tmp_path):
     """On the command line, from the files: the plan's closed-loop entries run in simulate as written."""
     _, before, _, _, folder = cases[0]
@@ -134,6 +140,7 @@ def _joint_fit(model, cause, rs):
 
 
 @pytest.mark.parametrize("cause,seeds", [("centering-spring", range(1, 6)), ("gravity", range(1, 5))])
+@pytest.mark.scorecard
 def test_a_found_effects_std_falls_as_predicted_with_closed_loop_moves(tmp_path, cause, seeds):
     """A spring or gravity found on a closed-loop rig (one +-10 rad move): the effect planned with the load, the
     moves run on the reference plant's loop, the effect refitted. std_now is the fit's own (within 2 %), the
@@ -163,6 +170,7 @@ def test_a_found_effects_std_falls_as_predicted_with_closed_loop_moves(tmp_path,
             assert 0.7 <= std_after[k] / b <= 1.3, (seed, k, std_after[k], b)
 
 
+@pytest.mark.slow
 def test_a_move_chosen_to_separate_two_causes_keeps_its_description(cases):
     """A plan entry's notes say what the operator runs and why: for a move chosen to separate a pair, both (the
     purpose once replaced the whole note)."""

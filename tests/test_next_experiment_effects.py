@@ -75,6 +75,7 @@ def cases(tmp_path_factory):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_found_effects_parameters_get_their_std_predicted_as_the_refit_reports_it(cases):
     """Fifteen plants (gravity seeds 1-8, a centering spring seeds 1-7), 20 s of budget; the stds as diagnose reports
     a found effect's (errors in variables counted as fit-load counts them). std now: the set's, reproduced by the

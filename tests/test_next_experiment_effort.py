@@ -77,6 +77,7 @@ def cases(tmp_path_factory):
     return [_case(tmp, seed) for seed in range(1, 7)]
 
 
+@pytest.mark.scorecard
 def test_an_effort_rigs_std_now_is_fit_loads_own(cases):
     """The same shots (fit-load's shooting windows of the effort logs, its window from the IDIM-LS start) and the
     same simulator: std_now is fit-load's std_data within 2 %."""
@@ -86,6 +87,7 @@ def test_an_effort_rigs_std_now_is_fit_loads_own(cases):
             assert pred[k]["std_now"] == pytest.approx(std, rel=0.02), k
 
 
+@pytest.mark.slow
 def test_effort_pulses_run_on_the_reference_plant_give_the_predicted_std(cases):
     """Six rigs, eighteen parameters: the refit's std_data against std_after within 30 % on at least 80 % of
     them, every plan an effort-log plan within the budget, the worst relative std lowered, and the parameters'
@@ -106,6 +108,7 @@ def test_effort_pulses_run_on_the_reference_plant_give_the_predicted_std(cases):
     assert float(np.median(err_after)) < float(np.median(err_before)), (err_before, err_after)
 
 
+@pytest.mark.slow
 def test_an_effort_fits_std_is_honest_against_the_truth(cases):
     """fit-load's std_data against the reference plant's truth, before and after the plan: the errors over their std
     have an RMS near one on each parameter (measured 1.24-1.33 before, 0.82-1.48 after). Before the shots' rounded
@@ -119,6 +122,7 @@ def test_an_effort_fits_std_is_honest_against_the_truth(cases):
         assert np.all((rms > 0.4) & (rms < 2.2)), (which, rms)
 
 
+@pytest.mark.scorecard
 def test_the_command_plans_an_effort_rig_and_simulate_runs_the_plan(cases, tmp_path):
     """From the files: fit-load's model.yaml of an effort set, next-experiment's plan of effort-log pulses,
     simulate running that plan on the fitted model (its effort logs read back as the set's kind); EMPS (real,

@@ -82,6 +82,7 @@ def cases(tmp_path_factory):
     return [(c, _case(tmp, *c)) for c in CASES]
 
 
+@pytest.mark.slow
 def test_the_step_proposed_for_a_near_tie_separates_the_pair_as_predicted(cases):
     """Five near-ties (the set separates the pair by less than 3 noise floors): each gets an experiment predicted
     to separate it, and the recording of that experiment on the reference plant leaves the rival more than one noise

@@ -38,6 +38,7 @@ def test_plot_returns_open_figures_and_writes_nothing(motor, tmp_path, monkeypat
             plt.close(f)
 
 
+@pytest.mark.scorecard
 def test_save_writes_the_figures_plot_returns(motor, tmp_path):
     paths = motor.save(tmp_path / "fig")
     assert [p.stem for p in paths][:2] == ["speed-vs-voltage", "generator"]

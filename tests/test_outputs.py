@@ -174,6 +174,7 @@ def _held(folder) -> bool:
     )
 
 
+@pytest.mark.slow
 def test_two_writers_of_one_set_one_whole_the_other_an_error(tmp_path):
     out = tmp_path / "set"
     cmd = [sys.executable, "-m", "steerid", "simulate", "--model", str(MODEL), "--plan", str(PLAN), "--out", str(out)]

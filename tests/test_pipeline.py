@@ -15,6 +15,7 @@ from support.reference_sets import WHOLE_EFFECTS
 
 @pytest.mark.slow
 @pytest.mark.parametrize("effect,seed", [(e, 1) for e in WHOLE_EFFECTS] + [(None, 1), (None, 2)])
+@pytest.mark.scorecard
 def test_pipeline_names_the_cause_and_measures_it(tmp_path_factory, effect, seed):
     _, res = pipeline_once(tmp_path_factory, effect, seed)
     verdict = judge(res)
@@ -22,6 +23,7 @@ def test_pipeline_names_the_cause_and_measures_it(tmp_path_factory, effect, seed
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_an_effect_outside_the_registry_is_partly_explained_not_adequate(tmp_path):
     """Friction drifting down by 30-45 % with the travel (seed 2): every known effect removes part of it, friction
     per direction in its viscous part most (half the held-out error), and no pair more; the verdict is partly
@@ -39,6 +41,7 @@ def test_an_effect_outside_the_registry_is_partly_explained_not_adequate(tmp_pat
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_resonance_between_the_starts_is_found():
     """Compliance seed 3 (25 Hz): with starts an octave apart the fit converged to 41 Hz (+177 % stiffness,
     and confident: 1 % standard error); the half-octave grid of starts finds it."""
@@ -53,6 +56,7 @@ def test_a_resonance_between_the_starts_is_found():
 
 @pytest.mark.slow
 @pytest.mark.parametrize("effect", ["compliance", None])
+@pytest.mark.scorecard
 def test_a_current_driven_axis_without_motor_constants(tmp_path, effect):
     """Open-loop torque sines 0.5-20 Hz on an axis with a belt: the rigid model fits the slow sines and
     fails the fast ones; diagnose tries compliance with the split of the inertia fitted and names it (or
@@ -73,6 +77,7 @@ def test_a_current_driven_axis_without_motor_constants(tmp_path, effect):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_what_fit_motor_writes_on_a_warning_path_the_next_steps_read(tmp_path):
     """A motor with no viscous friction of its own: b = kt (1/K - kg)/R comes out at zero within its
     standard error (it was written negative before, and fit-load refused the file). fit-motor reports an

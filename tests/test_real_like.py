@@ -13,6 +13,7 @@ from support.real_like import pendulum_set, torque_step_set
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_spiky_pendulum_is_diagnosed_as_gravity_with_its_published_inertia(tmp_path):
     sim, pl = pendulum_set(0, duration=8.0)
     folder = tmp_path / sim.name
@@ -35,6 +36,7 @@ def test_a_spiky_pendulum_is_diagnosed_as_gravity_with_its_published_inertia(tmp
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_replicates_whose_friction_differs_run_to_run_set_the_floor(tmp_path):
     """Three runs of each of two torque-step sequences, the friction drawn +-10 % per run: the replicates repeat
     to far more than the encoder's noise, the verdict is judged against that, and the base model (right in
@@ -64,6 +66,7 @@ def test_replicates_whose_friction_differs_run_to_run_set_the_floor(tmp_path):
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_torque_steps_with_friction_per_direction_in_both_parts(tmp_path):
     """The measured torque-driven motor (catalogue J 1.2e-4; forward Coulomb 0.037 N m and viscous 9.5e-5, backward
     0.003 and 1.75e-4), one run of each of four torque-step sequences at 500 Hz: the base model's windowed fit
@@ -95,6 +98,7 @@ def test_torque_steps_with_friction_per_direction_in_both_parts(tmp_path):
     assert any(c["qualifies"] for c in d["combinations"])
 
 
+@pytest.mark.slow
 def test_same_input_with_its_cheap_refusal_is_the_plain_definition():
     """The probe that refuses most pairs from 64 samples never changes an answer: against the definition
     (the 0.999 quantile of |a - b| within 1 % of the span plus six times the two logs' noise) on random pairs,

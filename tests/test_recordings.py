@@ -496,6 +496,7 @@ def test_a_file_beyond_the_size_limit_is_refused_with_the_limit(tmp_path, monkey
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_ten_million_rows_read_in_bounded_memory_and_fit_load_names_its_limit(tmp_path):
     """A 10-million-row effort log (280 MB) reads in seconds under 1.5 GB; fit-load refuses it with its limit."""
     import subprocess

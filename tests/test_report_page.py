@@ -41,6 +41,7 @@ def report(tmp_path_factory):
     return fig
 
 
+@pytest.mark.scorecard
 def test_one_page_holds_every_step_in_pipeline_order_with_its_figures_and_warnings(report):
     page = (report / "index.html").read_text()
     parsed = _Images()
@@ -78,6 +79,7 @@ def _dom(page):
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+@pytest.mark.slow
 def test_chromium_loads_every_figure_and_draws_the_page(report, tmp_path):
     dom, console = _load(report / "index.html")
     assert console == [], console  # no console message, no script error
@@ -106,6 +108,7 @@ def test_chromium_loads_every_figure_and_draws_the_page(report, tmp_path):
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+@pytest.mark.slow
 def test_a_page_with_a_missing_figure_says_so(report, tmp_path):
     copy = tmp_path / "review"
     shutil.copytree(report, copy)
@@ -124,6 +127,7 @@ def test_the_console_check_sees_a_script_error(tmp_path):
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+@pytest.mark.scorecard
 def test_the_bench_page_shows_its_tables_as_tables_and_loads_every_figure(tmp_path):
     """calibrate-bench's page: its tables (bench-tables.md) an HTML table and a link, never an image (the browser
     said "1 of 8 figures did not load"); every figure it embeds loads."""
@@ -142,6 +146,7 @@ def test_the_bench_page_shows_its_tables_as_tables_and_loads_every_figure(tmp_pa
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+@pytest.mark.slow
 def test_one_index_links_every_steps_page_with_its_headline_figures(report, tmp_path):
     """make demo's one index (io.report.write_run_index): every step's page linked in pipeline order with its first
     figures, which load from the index's folder; a page that was not written is named as such."""
@@ -163,6 +168,7 @@ def test_one_index_links_every_steps_page_with_its_headline_figures(report, tmp_
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")
+@pytest.mark.scorecard
 def test_every_commands_page_loads_every_figure(tmp_path):
     """fit-load, diagnose, compare, next-experiment, simulate and import with --report on the example: each page
     loads in the browser with every figure it embeds, no console message."""

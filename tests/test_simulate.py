@@ -71,6 +71,7 @@ def test_integral_removes_the_friction_offset_and_anti_windup_limits_overshoot()
     assert wind.position.max() > aw.position.max()
 
 
+@pytest.mark.slow
 def test_simulate_report(tmp_path):
     import subprocess
     import sys

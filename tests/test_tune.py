@@ -168,6 +168,7 @@ def test_tuned_gains_meet_the_constraints_and_beat_the_original(example_tuning):
     assert tu.metrics.saturated_s > 0 and tu.metrics.peak_demand_V > 24.0
 
 
+@pytest.mark.slow
 def test_tune_pid_command_writes_the_contract_keys(tmp_path):
     out = tmp_path / "pid.yaml"
     p = run(
@@ -266,6 +267,7 @@ def test_a_rig_that_allows_it_gets_friction_compensation_and_no_derivative_kick(
 
 
 @pytest.mark.parametrize("seed", [1, 2, 3, 4, 5, 6])
+@pytest.mark.slow
 def test_a_current_limited_rigid_plant_at_20_hz_is_tuned_not_refused(seed):
     """The refusal of a 4.8 A current-limited rig (every figure in its message met its bound) came from a
     final-error test the message did not name and a 'still following' test that took a slow last move for a
@@ -291,6 +293,7 @@ def test_a_current_limited_rigid_plant_at_20_hz_is_tuned_not_refused(seed):
         assert any("within 0.5 %: accepted" in n for n in tu.notes)
 
 
+@pytest.mark.scorecard
 def test_plants_with_a_feasible_simc_design_are_never_refused():
     """A sweep of simple plants (inertia, friction, dead time): wherever the SIMC design itself meets every
     hard constraint, a feasible PID is known to exist, and tune-pid answers one at least as good."""
@@ -323,6 +326,7 @@ def test_plants_with_a_feasible_simc_design_are_never_refused():
     assert known >= 3
 
 
+@pytest.mark.slow
 def test_linearised_margins_match_python_control(tmp_path):
     """steerid's sampled loop (exact dead time, electrical lag) against python-control's (ZOH of the ODE,
     the dead time as a 9th-order Pade approximant), on reference plants."""
@@ -355,6 +359,7 @@ def test_linearised_margins_match_python_control(tmp_path):
             assert mine.peak_sensitivity == pytest.approx(ref["ms"], rel=1e-3), (effect, gains)
 
 
+@pytest.mark.slow
 def test_the_reference_loop_and_steerids_loop_agree():
     """Two implementations of the rig's loop (tests/reference_effects.ref_closed_loop and steerid's compiled
     loop) on the same plant, controller, profile and encoder: within one encoder count over 16 s."""
@@ -414,6 +419,7 @@ TRUTH_CASES = [
 
 @pytest.mark.slow
 @pytest.mark.parametrize("effect", TRUTH_CASES)
+@pytest.mark.scorecard
 def test_tuned_on_the_fitted_model_judged_on_the_truth(tmp_path_factory, effect):
     """fit-motor -> fit-load -> diagnose -> tune-pid --baseline SET on a whole reference set (one seed per
     effect), the tuned and the original controllers then run on the truth plant's own loop (the reference
@@ -430,6 +436,7 @@ def test_tuned_on_the_fitted_model_judged_on_the_truth(tmp_path_factory, effect)
 
 
 @pytest.mark.slow
+@pytest.mark.scorecard
 def test_a_compliant_chain_at_20_hz_gets_the_best_slow_loop_with_its_shortfall_named(tmp_path_factory):
     """The compliance plant (a spring of 0.67 N m/rad): at 20 Hz the margins allow only a slow loop, which
     cannot finish the moves in their holds. That is not infeasible: tune-pid answers the best such loop

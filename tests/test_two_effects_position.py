@@ -18,5 +18,6 @@ PAIRS = [
 
 @pytest.mark.slow
 @pytest.mark.parametrize("effect,also,seed", PAIRS, ids=[f"{a}+{b}-{s}" for a, b, s in PAIRS])
+@pytest.mark.scorecard
 def test_two_effects_are_both_named(tmp_path, effect, also, seed):
     check_two_effects(tmp_path, effect, also, seed)
