@@ -74,26 +74,9 @@ RUN_PAGES = [
 ]
 
 
-def main(argv: list[str]) -> int:
-    """``make demo``: every command on the set in ``argv[0]``, outputs in ``argv[1]``; the exit status."""
-    if len(argv) != 2:
-        print(__doc__)
-        return 2
-    set_dir, out = Path(argv[0]), Path(argv[1])
-    try:
-        mark(claim_dir(out, [set_dir, EXAMPLE_MODEL, EXAMPLE_PLAN], option="the demo's output folder"))
-    except SteeridError as exc:
-        print(f"steerid demo: error: {exc}", file=sys.stderr)
-        return 2
+def _simulate(set_dir: Path, out: Path) -> int:
+    """The shipped set is exactly what its documented model and plan give; failures."""
     failures = 0
-    print(f"steerid demo on {set_dir} -> {out}/")
-    truth = None
-    if Path(EXAMPLE_MODEL).exists():
-        from .io.models import read_model
-
-        truth = read_model(EXAMPLE_MODEL)
-
-    # 1. simulate: the shipped set is exactly what its documented model and plan give
     if Path(EXAMPLE_MODEL).exists() and Path(EXAMPLE_PLAN).exists():
         rc, dt = _run(
             ["simulate", "--model", EXAMPLE_MODEL, "--plan", EXAMPLE_PLAN, "--out", str(out / "regenerated"), "-q"]
@@ -111,8 +94,12 @@ def main(argv: list[str]) -> int:
                 else "DIFFERS from the shipped set" + (f" ({diff[0]})" if diff else "")
             )
         )
+    return failures
 
-    # 2. fit-motor
+
+def _fit_motor(set_dir: Path, out: Path, truth) -> int | None:
+    """fit-motor with its figures, against the truth; failures, or None where the demo cannot go on."""
+    failures = 0
     rc, dt = _run(
         ["fit-motor", str(set_dir), "-o", str(out / OUT["fit-motor"]), "--report", str(out / "figures"), "-q"]
     )
@@ -135,9 +122,13 @@ def main(argv: list[str]) -> int:
         print(f"            figures in {out / 'figures'}/")
     else:
         print(f"[fit-motor] FAILED (exit {rc})")
-        return 1
+        return None
+    return failures
 
-    # 3. fit-load with the motor constants just found
+
+def _fit_load(set_dir: Path, out: Path, truth) -> int | None:
+    """fit-load with the motor constants just found; failures, or None where the demo cannot go on."""
+    failures = 0
     rc, dt = _run(
         [
             "fit-load",
@@ -180,9 +171,13 @@ def main(argv: list[str]) -> int:
             )
     else:
         print(f"[fit-load]  FAILED (exit {rc})")
-        return 1
+        return None
+    return failures
 
-    # 4. diagnose the fitted model, then the G-CART story: a motor file that does not know the drive's limit
+
+def _diagnose(set_dir: Path, out: Path) -> int:
+    """diagnose the fitted model; failures."""
+    failures = 0
     rc, dt = _run(
         [
             "diagnose",
@@ -200,6 +195,12 @@ def main(argv: list[str]) -> int:
     if rc == 0:
         diag = parse((out / OUT["diagnose"]).read_text())["diagnosis"]
         print(f"[diagnose]  {dt:5.1f} s  {diag['verdict']}")
+    return failures
+
+
+def _without_limit(set_dir: Path, out: Path) -> int:
+    """The G-CART story: the same set with a motor file that does not know the drive's limit; failures."""
+    failures = 0
     plain = parse((out / OUT["fit-motor"]).read_text())
     if plain.get("extensions"):
         plain["extensions"] = []
@@ -235,7 +236,12 @@ def main(argv: list[str]) -> int:
             print(f"[diagnose]  {dt2:5.1f} s  the same set with a motor file that does not know the drive's limit:")
             print(f"            {doc['verdict']}")
             print(f"            {doc['cause']}: {par}  (figures in {out / 'figures' / 'diagnose-without-limit'}/)")
-    # 5. tune-pid on the diagnosed model, against the original controller of the closed-loop log
+    return failures
+
+
+def _tune(set_dir: Path, out: Path) -> int:
+    """tune-pid on the diagnosed model, against the original controller of the closed-loop log; failures."""
+    failures = 0
     rc, dt = _run(
         [
             "tune-pid",
@@ -280,6 +286,35 @@ def main(argv: list[str]) -> int:
         )
     else:
         print(f"[tune-pid]  FAILED (exit {rc})")
+    return failures
+
+
+def main(argv: list[str]) -> int:
+    """``make demo``: every command on the set in ``argv[0]``, outputs in ``argv[1]``; the exit status."""
+    if len(argv) != 2:
+        print(__doc__)
+        return 2
+    set_dir, out = Path(argv[0]), Path(argv[1])
+    try:
+        mark(claim_dir(out, [set_dir, EXAMPLE_MODEL, EXAMPLE_PLAN], option="the demo's output folder"))
+    except SteeridError as exc:
+        print(f"steerid demo: error: {exc}", file=sys.stderr)
+        return 2
+    failures = 0
+    print(f"steerid demo on {set_dir} -> {out}/")
+    truth = None
+    if Path(EXAMPLE_MODEL).exists():
+        from .io.models import read_model
+
+        truth = read_model(EXAMPLE_MODEL)
+
+    failures += _simulate(set_dir, out)
+    for stage in (_fit_motor, _fit_load):
+        more = stage(set_dir, out, truth)
+        if more is None:
+            return 1
+        failures += more
+    failures += _diagnose(set_dir, out) + _without_limit(set_dir, out) + _tune(set_dir, out)
     failures += _next(set_dir, out)
     failures += _bench(out)
     failures += _batch(out)
