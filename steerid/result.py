@@ -128,6 +128,31 @@ class StepOption:
 
 
 @dataclass(frozen=True)
+class StepInput:
+    """A file a step reads from an earlier step of a pipeline (batch), declared in its :class:`StepSpec`.
+
+    Attributes
+    ----------
+    name : str
+        The runner's keyword (``motor``, ``model``); a batch option of the same name gives it where no step
+        writing it ran.
+    steps : tuple of str
+        The steps that write it, in order of preference: the first of them that ran on the set is the source.
+    no_answer : bool
+        Whether the source's output serves when the data gave no answer there (diagnose builds on fit-load's: it
+        is what names what the base model lacks).
+    needed_by : tuple of str
+        The experiment kinds that need it (empty: the step always does); a set without them runs the step
+        without it (fit-load on effort logs needs no motor file).
+    """
+
+    name: str
+    steps: tuple[str, ...]
+    no_answer: bool = False
+    needed_by: tuple[str, ...] = ()
+
+
+@dataclass(frozen=True)
 class StepSpec:
     """One pipeline step, declared once in its package.
 
@@ -156,6 +181,8 @@ class StepSpec:
         Whether ``steerid batch`` runs it on every set whose kinds it needs.
     options : tuple of StepOption
         Its options beyond the set, the model and the output (the CLI's, batch.yaml's and the API's).
+    inputs : tuple of StepInput
+        The files it reads from earlier steps (batch chains the steps by them).
     """
 
     name: str
@@ -169,6 +196,7 @@ class StepSpec:
     columns: tuple[tuple[str, str, str], ...] = ()
     batch: bool = True
     options: tuple[StepOption, ...] = ()
+    inputs: tuple[StepInput, ...] = ()
 
     def option(self, name: str) -> StepOption:
         """The declared option ``name`` (KeyError naming the step's options if it has none by that name)."""

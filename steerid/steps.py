@@ -278,6 +278,10 @@ class Step:
 
     spec: StepSpec
     runner: Callable[..., StepRun]
+    # in a pipeline (batch): why this rig has no use for the step (None: it has), given the rig, its kinds and
+    # whether a motor file is at hand; and what the step takes from the set beyond its declared inputs
+    not_applicable: Callable[..., str | None] | None = None
+    from_set: Callable[..., dict] | None = None
 
     @property
     def name(self) -> str:
@@ -300,6 +304,19 @@ class Step:
         return self.spec.columns
 
 
+def _tune_not_applicable(rset, kinds: set[str], have_motor: bool) -> str | None:
+    """tune-pid tunes a voltage-driven rotary motor's loop: a linear axis, or effort logs without motor constants,
+    have none."""
+    if rset.rig.linear or ("effort-log" in kinds and not have_motor):
+        return "the PID tuning needs a voltage-driven rotary motor model"
+    return None
+
+
+def _tune_baseline(folder: Path, kinds: set[str]) -> dict:
+    """tune-pid's baseline in a pipeline: the set itself where it holds the original controller's closed-loop log."""
+    return {"baseline": folder if "closed-loop" in kinds else None}
+
+
 def _steps() -> dict[str, Step]:
     bench, compare, diagnose, imp, load = BENCH_STEP, COMPARE_STEP, DIAGNOSE_STEP, IMPORT_STEP, LOAD_STEP
     motor, nextexp, simulate, tune = MOTOR_STEP, NEXT_STEP, SIMULATE_STEP, TUNE_STEP
@@ -309,7 +326,7 @@ def _steps() -> dict[str, Step]:
             Step(motor, fit_motor_step),
             Step(load, fit_load_step),
             Step(diagnose, diagnose_step),
-            Step(tune, tune_pid_step),
+            Step(tune, tune_pid_step, _tune_not_applicable, _tune_baseline),
             Step(bench, calibrate_bench_step),
             Step(compare, compare_step),
             Step(nextexp, next_experiment_step),

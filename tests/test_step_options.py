@@ -74,3 +74,27 @@ def test_the_computations_defaults_are_the_declared_ones():
     assert default(calibrate, "pvc_threshold") == STEPS["calibrate-bench"].spec.default("pvc_threshold")
     assert default(next_experiment, "budget_s") == STEPS["next-experiment"].spec.default("budget_s")
     assert default(steerid.diagnose, "max_effects") == STEPS["diagnose"].spec.default("max_effects")
+
+
+def test_batch_chains_the_steps_by_their_declared_inputs(tmp_path):
+    """batch's worker takes a step's input from the first of its declared source steps that ran: its output where
+    it answered (or gave a no answer the input accepts), else the batch option of the same name, else the step is
+    skipped saying why; a set without the kinds that need the input runs the step without it."""
+    from steerid.batch.worker import _input
+
+    motor = STEPS["fit-load"].spec.inputs[0]
+    model_d, model_t = STEPS["diagnose"].spec.inputs[0], STEPS["tune-pid"].spec.inputs[0]
+    ok, failed, no = {"status": "ok"}, {"status": "failed"}, {"status": "no answer"}
+    volts = {"open-loop-step"}
+    assert _input(motor, {"fit-motor": ok}, {}, volts, tmp_path) == (tmp_path / "motor.yaml", None)
+    assert _input(motor, {"fit-motor": failed}, {"motor": "m.yaml"}, volts, tmp_path)[0].name == "m.yaml"
+    assert _input(motor, {"fit-motor": failed}, {}, volts, tmp_path) == (None, "no motor: fit-motor failed")
+    assert _input(motor, {}, {}, {"effort-log"}, tmp_path) == (None, None)  # effort logs need no motor file
+    assert "no step writing it (fit-motor) ran" in _input(motor, {}, {}, volts, tmp_path)[1]
+    assert _input(model_d, {"fit-load": no}, {}, volts, tmp_path)[0].name == "model.yaml"  # diagnose names the lack
+    assert _input(model_t, {"fit-load": no}, {}, volts, tmp_path) == (None, "no model: fit-load no answer")
+    assert _input(model_t, {"diagnose": ok, "fit-load": ok}, {}, volts, tmp_path)[0].name == "diagnosis.yaml"
+    assert _input(model_t, {"diagnose": no, "fit-load": ok}, {}, volts, tmp_path) == (
+        None,
+        "no model: diagnose no answer",
+    )

@@ -6,6 +6,7 @@ fails is recorded with its message and exit status; the steps that needed it are
 
 from __future__ import annotations
 
+import inspect
 import time
 import traceback
 from pathlib import Path
@@ -14,13 +15,9 @@ from ..core.recording import KINDS
 from ..errors import SteeridError
 
 from ..steps import STEPS
+from .config import BATCH_STEPS
 
 OUTPUT = {name: s.output for name, s in STEPS.items()}
-
-
-def _default(step: str, option: str):
-    """The declared default of ``step``'s ``option`` (result.StepOption), where batch.yaml does not set it."""
-    return STEPS[step].spec.default(option)
 
 
 def _groups(kinds: set[str]) -> set[str]:
@@ -68,9 +65,66 @@ def _skip(step: str, why: str, record: list, status: str = "skipped") -> None:
     record.append({"step": step, "status": status, "reason": why, "output": OUTPUT[step], "figures": []})
 
 
+def _input(inp, produced: dict, opts: dict, kinds: set[str], out_dir: Path) -> tuple[Path | None, str | None]:
+    """A declared input of a step (result.StepInput): (its file, None), or (None, why the step is skipped). The
+    first of its source steps that ran on the set gives it (where that step answered, or gave no answer the input
+    accepts); where none ran, the batch option of the same name; a set without the kinds that need it goes
+    without."""
+    ran = [s for s in inp.steps if s in produced]
+    if ran:
+        e = produced[ran[0]]
+        if e["status"] == "ok" or (inp.no_answer and e["status"] == "no answer"):
+            return out_dir / OUTPUT[ran[0]], None
+    if opts.get(inp.name):
+        return Path(opts[inp.name]), None
+    if inp.needed_by and not kinds & set(inp.needed_by):
+        return None, None
+    if ran:
+        status = produced[ran[0]]["status"]
+        return None, f"no {inp.name}: {ran[0]} {status}"
+    return None, f"no {inp.name}: no step writing it ({', '.join(inp.steps)}) ran and no option '{inp.name}'"
+
+
+def _run_declared(name, folder, rset, kinds, all_opts, produced, rec, out_dir, report) -> None:
+    """Run step ``name`` on the set as its declaration says: its inputs from the steps before it, its options from
+    batch.yaml (or their declared defaults), its output and figures in the set's folder of results."""
+    step, opts = STEPS[name], all_opts.get(name, {})
+    kwargs = {}
+    for inp in step.spec.inputs:
+        path, why = _input(inp, produced, opts, kinds, out_dir)
+        if why is not None:
+            _skip(name, why, rec)
+            produced[name] = rec[-1]
+            return
+        kwargs[inp.name] = path
+    if step.not_applicable is not None:
+        # (a motor file at hand: fit-motor's answer, or the one batch.yaml gives fit-load)
+        have_motor = produced.get("fit-motor", {}).get("status") == "ok" or bool(
+            all_opts.get("fit-load", {}).get("motor")
+        )
+        why = step.not_applicable(rset, kinds, have_motor)
+        if why is not None:
+            _skip(name, why, rec, "not-applicable")
+            produced[name] = rec[-1]
+            return
+    inputs = {i.name for i in step.spec.inputs}
+    for o in step.spec.options:
+        if o.batch and o.name not in inputs:
+            v = opts.get(o.name, o.default)
+            kwargs[o.name] = tuple(v or ()) if o.kind == "ids" else Path(v) if o.kind == "path" and v else v
+    if step.from_set is not None:
+        kwargs.update(step.from_set(folder, kinds))
+    params = inspect.signature(step.runner).parameters
+    if "set_path" in params:
+        kwargs["set_path"] = folder
+    kwargs["out"] = out_dir / OUTPUT[name]
+    kwargs["report"] = out_dir / "figures" / name if report else None
+    _run_step(name, lambda: step.runner(**kwargs), rec, out_dir)
+    produced[name] = rec[-1]
+
+
 def run_set(job: dict) -> dict:
     """Run the steps of one set. ``job``: name, folder, out, steps, options, report (bool)."""
-    from .. import steps as S
     from ..io.recordings import read_set
 
     out_dir = Path(job["out"])
@@ -92,84 +146,10 @@ def run_set(job: dict) -> dict:
     groups = _groups(kinds)
     rec = res["steps"]
 
-    def fig(step):
-        return out_dir / "figures" / step if job.get("report", True) else None
-
-    def out(step):
-        return out_dir / OUTPUT[step]
-
-    motor = None
-    if "fit-motor" in want and _applies("fit-motor", groups):
-        if _run_step("fit-motor", lambda: S.fit_motor_step(folder, out("fit-motor"), fig("fit-motor")), rec, out_dir):
-            motor = out("fit-motor")
-    loaded = _applies("fit-load", groups)
-    model = None  # the model the next step builds on: fit-load's, then diagnose's
-    if "fit-load" in want and loaded:
-        effort_only = not kinds & {"open-loop-step", "loaded-breakaway", "closed-loop"}
-        if motor is None and opts.get("fit-load", {}).get("motor"):
-            motor = Path(opts["fit-load"]["motor"])
-        if motor is None and not effort_only:
-            why = (
-                "fit-motor failed"
-                if any(s["step"] == "fit-motor" for s in rec)
-                else "no motor constants: no motor experiments and no options.fit-load.motor"
-            )
-            _skip("fit-load", why, rec)
-        else:
-            hold = tuple(opts.get("fit-load", {}).get("holdout", ()))
-            if (
-                _run_step(
-                    "fit-load",
-                    lambda: S.fit_load_step(folder, motor, out("fit-load"), hold, fig("fit-load")),
-                    rec,
-                    out_dir,
-                )
-                or rec[-1]["status"] == "no answer"
-            ):
-                model = out("fit-load")  # (no answer: diagnose is what names what the base model lacks)
-            if "diagnose" in want:
-                if model is None:
-                    _skip("diagnose", "fit-load failed", rec)
-                else:
-                    d = opts.get("diagnose", {})
-                    ok = _run_step(
-                        "diagnose",
-                        lambda: S.diagnose_step(
-                            folder,
-                            model,
-                            out("diagnose"),
-                            tuple(d.get("holdout", ())),
-                            d.get("max_effects", _default("diagnose", "max_effects")),
-                            fig("diagnose"),
-                        ),
-                        rec,
-                        out_dir,
-                    )
-                    model = out("diagnose") if ok else None  # (later steps never build on a model not adequate)
-    if "tune-pid" in want and _applies("tune-pid", groups):
-        if model is not None and rec and rec[-1]["step"] == "fit-load" and rec[-1]["status"] == "no answer":
-            model = None
-        if model is None:
-            _skip("tune-pid", "no model: an earlier step failed or was skipped", rec)
-        elif rset.rig.linear or ("effort-log" in kinds and motor is None):
-            _skip("tune-pid", "the PID tuning needs a voltage-driven rotary motor model", rec, "not-applicable")
-        else:
-            base = folder if "closed-loop" in kinds else None
-            cfg = opts.get("tune-pid", {}).get("config")
-            _run_step(
-                "tune-pid",
-                lambda: S.tune_pid_step(model, out("tune-pid"), Path(cfg) if cfg else None, base, fig("tune-pid")),
-                rec,
-                out_dir,
-            )
-    if "calibrate-bench" in want and _applies("calibrate-bench", groups):
-        thr = opts.get("calibrate-bench", {}).get("pvc_threshold", _default("calibrate-bench", "pvc_threshold"))
-        _run_step(
-            "calibrate-bench",
-            lambda: S.calibrate_bench_step(folder, out("calibrate-bench"), thr, fig("calibrate-bench")),
-            rec,
-            out_dir,
-        )
+    produced: dict[str, dict] = {}  # each step run on this set by name: its record entry
+    for name in BATCH_STEPS:
+        if name in want and _applies(name, groups):
+            _run_declared(name, folder, rset, kinds, opts, produced, rec, out_dir, job.get("report", True))
     if not rec:
         res.update(
             status="broken",

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepOption, StepSpec, kinds_of
+from ..result import Result, StepInput, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -13,6 +13,7 @@ SPEC = StepSpec(
     needs="loaded",
     kinds=kinds_of("loaded"),
     follows=("diagnose", "fit-load"),
+    inputs=(StepInput("model", ("diagnose", "fit-load")),),
     figures=(("", "compare-"),),
     columns=(("free-run fit %", "free_run.median_fit_pct", ".2f"),),
     options=(

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepOption, StepSpec, kinds_of
+from ..result import Result, StepInput, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -13,6 +13,7 @@ SPEC = StepSpec(
     needs="loaded",
     kinds=kinds_of("loaded"),
     follows=("fit-load",),
+    inputs=(StepInput("model", ("fit-load",), no_answer=True),),
     figures=(("", "diagnose-candidates.png"),),
     columns=(
         ("cause", "diagnosis.cause", "s"),

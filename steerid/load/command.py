@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepOption, StepSpec, kinds_of
+from ..result import Result, StepInput, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -13,6 +13,7 @@ SPEC = StepSpec(
     needs="loaded",
     kinds=kinds_of("loaded"),
     follows=("fit-motor",),
+    inputs=(StepInput("motor", ("fit-motor",), needed_by=("open-loop-step", "loaded-breakaway", "closed-loop")),),
     answer_keys=("load.J", "load.b", "load.Tc"),
     figures=(("", "load-summary.png"),),
     columns=(

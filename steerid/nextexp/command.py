@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepOption, StepSpec, kinds_of
+from ..result import Result, StepInput, StepOption, StepSpec, kinds_of
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -13,6 +13,7 @@ SPEC = StepSpec(
     needs="loaded",
     kinds=kinds_of("loaded") + kinds_of("motor"),
     follows=("diagnose", "fit-load", "fit-motor"),
+    inputs=(StepInput("model", ("diagnose", "fit-load")),),
     figures=(("", "next-experiment.png"),),
     columns=(("worst rel. std after", "prediction.criterion_after", ".3g"),),
     options=(

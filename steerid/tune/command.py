@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..result import StepOption, StepSpec, kinds_of
+from ..result import StepInput, StepOption, StepSpec, kinds_of
 
 SPEC = StepSpec(
     name="tune-pid",
@@ -11,6 +11,7 @@ SPEC = StepSpec(
     needs="loaded",
     kinds=("closed-loop",) + kinds_of("loaded"),
     follows=("diagnose", "fit-load"),
+    inputs=(StepInput("model", ("diagnose", "fit-load")),),
     answer_keys=("pid.kp", "pid.ki", "pid.kd"),
     figures=(("margins", "tune-loop.png"), ("", "tune-scenario.png")),
     columns=(
