@@ -163,9 +163,9 @@ def fit_motor(rset) -> Result[MotorFit]:
     >>> [e.name for e in fit.model.extensions]          # the drive's current limit, measured on the bare motor
     ['current-limit']
     """
-    from .motor.command import run
+    from .motor.command import fit_motor_result
 
-    return run(_set(rset))
+    return fit_motor_result(_set(rset))
 
 
 @_warns
@@ -191,11 +191,11 @@ def fit_load(rset, motor=None, holdout=()) -> Result[LoadFit]:
     >>> {k: round(v["value"], 3) for k, v in fit.to_dict()["load"].items() if isinstance(v, dict)}
     {'J': 0.05, 'b': 0.05, 'Tc': 0.4}
     """
-    from .load.command import run
+    from .load.command import fit_load_result
 
     rs = _set(rset)
     m, std = _model(motor, "motor") if motor is not None else (None, None)
-    return run(rs, m, std, tuple(holdout), str(motor) if isinstance(motor, (str, Path)) else "")
+    return fit_load_result(rs, m, std, tuple(holdout), str(motor) if isinstance(motor, (str, Path)) else "")
 
 
 @_warns
@@ -234,12 +234,12 @@ def diagnose(
     >>> d.to_dict()["diagnosis"]["cause"], d.exit_code
     ('none', 0)
     """
-    from .diagnosis.command import run
+    from .diagnosis.command import diagnose_result
 
     rs = _set(rset)
     m, std = _model(model)
     max_effects = DIAGNOSE_STEP.option("max_effects").check(max_effects, "max_effects")
-    return run(rs, m, tuple(holdout), max_effects, progress, scheduler, _name(model), std)
+    return diagnose_result(rs, m, tuple(holdout), max_effects, progress, scheduler, _name(model), std)
 
 
 @_warns
@@ -300,9 +300,9 @@ def calibrate_bench(rset, pvc_threshold: float = BENCH_STEP.default("pvc_thresho
     >>> round(b["inertia_compensation"]["mass_kg"]), round(b["delay_compensation"]["delay_ms"], 1)
     (203, 7.3)
     """
-    from .bench.command import run
+    from .bench.command import calibrate_bench_result
 
-    return run(_set(rset), BENCH_STEP.option("pvc_threshold").check(pvc_threshold, "pvc_threshold"))
+    return calibrate_bench_result(_set(rset), BENCH_STEP.option("pvc_threshold").check(pvc_threshold, "pvc_threshold"))
 
 
 def simulate(model, plan, u=None, theta0: float = 0.0, w0: float = 0.0):
@@ -351,7 +351,7 @@ def simulate(model, plan, u=None, theta0: float = 0.0, w0: float = 0.0):
     """
     if u is not None or not isinstance(plan, (Mapping, str, Path)):
         return _simulate_arrays(model, plan, u, theta0, w0)
-    from .simulation.command import run
+    from .simulation.command import simulate_plan_set
     from .io.recordings import load_yaml
 
     m = None if model is None else _model(model)[0]
@@ -359,7 +359,7 @@ def simulate(model, plan, u=None, theta0: float = 0.0, w0: float = 0.0):
     if isinstance(plan, (str, Path)):
         name = Path(plan).name
         plan = load_yaml(Path(plan), "plan")
-    sim = run(m, plan, name)
+    sim = simulate_plan_set(m, plan, name)
     frames = {e.id: __import__("pandas").DataFrame(e.columns) for e in sim.experiments}
     exps = [{"id": e.id, "kind": e.kind, **e.keys} for e in sim.experiments]
     return recording_set(frames, rig=sim.rig, experiments=exps, name=sim.name)
@@ -458,11 +458,11 @@ def compare(rset, model, horizon_s: float | None = None) -> Result[Comparison]:
     >>> e["free_run"]["position_fit_pct"] > 99, e["kstep"]["horizon_s"], c.to_dict()["adequate"]
     (True, 0.5, True)
     """
-    from .compare.command import run
+    from .compare.command import compare_result
 
     horizon_s = COMPARE_STEP.option("horizon_s").check(horizon_s, "horizon_s")
     rs = _set(rset)
-    return run(rs, _model(model)[0], _name(model), horizon_s, _load_std(model))
+    return compare_result(rs, _model(model)[0], _name(model), horizon_s, _load_std(model))
 
 
 def _load_std(model) -> dict:
@@ -537,13 +537,13 @@ def next_experiment(rset, model, budget_s: float = NEXT_STEP.default("budget_s")
     >>> p.to_dict()["used_s"] <= 20 and p.to_dict()["experiments"][0]["kind"]
     'open-loop-step'
     """
-    from .nextexp.command import run
+    from .nextexp.command import next_experiment_result
 
     budget_s = NEXT_STEP.option("budget_s").check(budget_s, "budget_s")
     rs = _set(rset)
     m, _ = _model(model)
     motor_only = m.load is None and m.motor is not None
-    return run(
+    return next_experiment_result(
         rs, m, budget_s, None if motor_only else _competing(model), _name(model), () if motor_only else _found(model)
     )
 
@@ -583,9 +583,9 @@ def import_set(import_map, out) -> RecordingSet:
     >>> rset.by_id("step-6V")["position"].round(4).tolist()          # rad on the motor shaft
     [0.0, 0.0, 0.0184, 0.0614]
     """
-    from .ingest.command import run
+    from .ingest.command import import_files
 
-    path, _ = run(Path(import_map), Path(out))
+    path, _ = import_files(Path(import_map), Path(out))
     return _read(path)
 
 

@@ -182,7 +182,7 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
     from .io.models import read_model
     from .io.recordings import load_yaml, read_set
     from .io.writeset import write_set
-    from .simulation.command import run
+    from .simulation.command import simulate_plan_set
     from .version import __version__
 
     _claim(out, report, model, plan, folder=True)
@@ -191,7 +191,7 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
     if doc is None:
         raise SteeridError(f"{plan}: plan file does not exist or is empty")
     with exclusive(out.parent, out):  # a second writer of the same folder is refused while this one runs
-        sim = run(m, doc, str(plan))
+        sim = simulate_plan_set(m, doc, str(plan))
         source = f"{model.name} and {plan.name}" if model is not None else plan.name
         write_set(
             sim, out, header=f"simulated by steerid {__version__} from {source}", inputs=[model, plan], lock=False
@@ -220,7 +220,7 @@ def import_step(import_map: Path, out: Path, report: Path | None = None) -> Step
     report's folder here against the same inputs), and with ``report`` its page: each experiment's channels
     as mapped, and its signals as read back."""
     from .errors import InputError
-    from .ingest.command import run
+    from .ingest.command import import_files
     from .ingest.mapping import read_map
     from .io.outputs import claim_dir
     from .io.recordings import read_set
@@ -234,7 +234,7 @@ def import_step(import_map: Path, out: Path, report: Path | None = None) -> Step
                 "whole; give a folder beside it"
             )
         _claim_report(report, *inputs)
-    path, sim = run(import_map, out)
+    path, sim = import_files(import_map, out)
     folder = Path(path) if Path(path).is_dir() else Path(path).parent
     done = StepRun(folder, wrote=f"{_experiments(len(sim.experiments))} to {folder}")
     if report is not None:

@@ -102,7 +102,7 @@ def test_closed_loop_matches_the_discrete_linear_recursion():
 def test_the_forms_setpoint_weight_measured_derivative_and_friction_compensation_by_hand():
     """The tuning loop's other forms against the same hand recursion: u = kp (b r - y) + ki sum(e T)
     - kd (y - y_prev) / T + uf sign(e) while |e| > deadband."""
-    from steerid.tune.scenario import Form, Pid, run
+    from steerid.tune.scenario import Form, Pid, run_scenario
 
     T = 0.05
     model, Ad, Bd = _frictionless(T)
@@ -118,7 +118,7 @@ def test_the_forms_setpoint_weight_measured_derivative_and_friction_compensation
         x = Ad @ x + Bd * u
     form = Form(derivative="measurement", setpoint_weight=None, friction_compensation_V=None, deadband_rad=band)
     sc = Scenario(targets=((0.0, r),), duration=3.0, start=0.0, v_limit=1e6, form=form)
-    o = run(model, Pid(kp, ki, kd, bw, uf), sc, log_per_tick=1)
+    o = run_scenario(model, Pid(kp, ki, kd, bw, uf), sc, log_per_tick=1)
     assert np.max(np.abs(o.y - np.array(ys))) < 1e-9 * r
     assert form.free == ("setpoint_weight", "friction_compensation_V")
     assert form.settings((kp, ki, kd, 1.7, -uf)) == Pid(kp, ki, kd, 1.0, uf)  # b clipped to 1, |uf|

@@ -38,7 +38,7 @@ SPEC = StepSpec(
 )
 
 
-def run(rs, pvc_threshold: float = SPEC.default("pvc_threshold")) -> Result:
+def calibrate_bench_result(rs, pvc_threshold: float = SPEC.default("pvc_threshold")) -> Result:
     """calibrate-bench on the set ``rs``: the :class:`~steerid.bench.calibrate.BenchResult`, bench.yaml's
     document, the figures."""
     from .calibrate import calibrate

@@ -31,7 +31,9 @@ SPEC = StepSpec(
 )
 
 
-def run(rs, model, model_name: str = "<model>", horizon_s: float | None = None, load_std: dict | None = None) -> Result:
+def compare_result(
+    rs, model, model_name: str = "<model>", horizon_s: float | None = None, load_std: dict | None = None
+) -> Result:
     """The free run of ``model`` on ``rs`` (and its k-step prediction with ``horizon_s``): the
     :class:`~steerid.compare.run.Comparison`, compare.yaml's document, the figures."""
     from .document import compare_doc

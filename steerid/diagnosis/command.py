@@ -46,7 +46,7 @@ SPEC = StepSpec(
 )
 
 
-def run(
+def diagnose_result(
     rs,
     model,
     holdout: tuple[str, ...] = (),

@@ -12,7 +12,7 @@ SPEC = StepSpec(
 )
 
 
-def run(import_map, out):
+def import_files(import_map, out):
     """Write the set the map ``import_map`` describes into ``out``: (the set's folder, the SimSet written)."""
     from .build import import_set
 

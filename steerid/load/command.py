@@ -43,7 +43,9 @@ SPEC = StepSpec(
 )
 
 
-def run(rs, motor=None, motor_std: dict | None = None, holdout: tuple[str, ...] = (), motor_name: str = "") -> Result:
+def fit_load_result(
+    rs, motor=None, motor_std: dict | None = None, holdout: tuple[str, ...] = (), motor_name: str = ""
+) -> Result:
     """fit-load on the set ``rs`` with the motor model ``motor`` (None for effort logs): the
     :class:`~steerid.load.fit.LoadFit`, model.yaml's document, the figures."""
     from .document import load_yaml_doc

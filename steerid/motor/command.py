@@ -33,7 +33,7 @@ SPEC = StepSpec(
 )
 
 
-def run(rs) -> Result:
+def fit_motor_result(rs) -> Result:
     """fit-motor on the set ``rs``: :class:`~steerid.motor.fit.MotorFit`, motor.yaml's document, the figures."""
     from .document import motor_yaml
     from .fit import fit_motor

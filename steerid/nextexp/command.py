@@ -25,7 +25,7 @@ SPEC = StepSpec(
 )
 
 
-def run(
+def next_experiment_result(
     rs, model, budget_s: float = SPEC.default("budget_s"), competing=None, model_name: str = "<model>", planned=()
 ) -> Result:
     """The plan for ``model`` (a motor file: the motor constants'; else the load's) on ``rs`` within

@@ -13,7 +13,7 @@ SPEC = StepSpec(
 )
 
 
-def run(model, plan: dict, plan_name: str):
+def simulate_plan_set(model, plan: dict, plan_name: str):
     """The plan's experiments simulated on ``model`` (None for bench kinds only): a SimSet to write."""
     from .plan import simulate_plan
 

@@ -6,7 +6,7 @@ resolution. With a recorded closed-loop experiment (``--baseline``) it is that l
 moves: targets, directions, hold times, start and profile (:func:`from_log`). Without one
 it spans small and large moves both ways (:data:`DEFAULT_TARGETS`).
 
-:func:`run` is the loop as the rig runs it (:func:`steerid.models.closed_loop.closed_loop`,
+:func:`run_scenario` is the loop as the rig runs it (:func:`steerid.models.closed_loop.closed_loop`,
 the quantised encoder, the clamp, conditional anti-windup, the model's dead time) and
 returns an :class:`Outcome`: the index J = sum (Q e^2 + R u^2) dt over every controller
 update (holds included, so a loop that sticks short of a target pays for it), whether the
@@ -337,12 +337,12 @@ def _grid(sc: Scenario, log_per_tick: int) -> _Grid:
 
 
 def kernel_plant(model: Model) -> tuple[np.ndarray, float]:
-    """(kernel parameter array, dead time) of ``model``, as :func:`run` takes them precomputed."""
+    """(kernel parameter array, dead time) of ``model``, as :func:`run_scenario` takes them precomputed."""
     E, delay = ext_params(model, model.motor is None)
     return kernel_array(E), float(delay)
 
 
-def run(
+def run_scenario(
     model: Model,
     gains,
     sc: Scenario,
@@ -424,7 +424,7 @@ class Brief:
 
 def run_plants(plants: list[tuple[np.ndarray, float]], gains, sc: Scenario) -> list[Brief]:
     """The scenario on several plants (``kernel_plant`` of each) with one setting, in one compiled call: the
-    same bounded, overshoot and final errors :func:`run` gives, without its logs."""
+    same bounded, overshoot and final errors :func:`run_scenario` gives, without its logs."""
     pid = as_pid(gains)
     g = _grid(sc, SEARCH_LOG_PER_TICK)
     vp, ap = (sc.profile.max_speed, sc.profile.max_accel) if sc.profile else (0.0, 0.0)
@@ -468,8 +468,8 @@ def run_plants(plants: list[tuple[np.ndarray, float]], gains, sc: Scenario) -> l
 
 
 def simulate(model: Model, gains, sc: Scenario, ctrl: Controller | None = None) -> Response:
-    """:func:`run` sampled finely, with MATLAB ``stepinfo`` of every move."""
-    o = run(model, gains, sc, LOG_PER_TICK, ctrl)
+    """:func:`run_scenario` sampled finely, with MATLAB ``stepinfo`` of every move."""
+    o = run_scenario(model, gains, sc, LOG_PER_TICK, ctrl)
     t, y = o.t, o.y
     steps = []
     for i, (ts, te, target) in enumerate(_moves(sc)):

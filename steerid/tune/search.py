@@ -58,8 +58,8 @@ from .scenario import (
     kernel_plant,
     metrics,
     move_sizes,
-    run,
     run_plants,
+    run_scenario,
     simulate,
 )
 
@@ -351,7 +351,7 @@ class Problem:
         if sum(hard.values()) > 0 and not full:  # the simulations are not run for a loop the
             add(hard, {"not simulated": 1.0})  # linear checks already reject
             return Evaluation(sum(hard.values()), 0.0, {**hard}, math.inf)
-        o = run(self.model, pid, self.sc, plant=self.cases[0].kernel)
+        o = run_scenario(self.model, pid, self.sc, plant=self.cases[0].kernel)
         h, sft = self._sim_parts(o, True)
         add(hard, h)
         add(soft, sft)
@@ -445,7 +445,7 @@ def tune(
     prob = Problem(model, sc, c)
     vb = breakaway_voltage(model)
     design = simc(model, prob.cases[0].linear, sc.d_filter, (c.gain_margin_dB, c.phase_margin_deg, c.peak_sensitivity))
-    ref = run(
+    ref = run_scenario(
         model, design.gains, replace(sc, form=replace(sc.form, setpoint_weight=1.0, friction_compensation_V=0.0))
     ).index
     prob.scale = max(1.0, ref) if math.isfinite(ref) else 1.0
@@ -620,10 +620,10 @@ def _violation(prob: Problem, x, key: str) -> str:
     if key == "peak sensitivity":
         return f"Ms {_fmt(m.peak_sensitivity, c.peak_sensitivity)} (<= {c.peak_sensitivity:g})"
     if key == "overshoot":
-        o = run(prob.model, pid, prob.sc)
+        o = run_scenario(prob.model, pid, prob.sc)
         return f"overshoot {_fmt(o.overshoot_pct, c.max_overshoot_pct)} % (<= {c.max_overshoot_pct:g})"
     if key == "bounded":
-        bad = [cs.name for cs in prob.cases if not run(cs.model, pid, prob.sc).bounded]
+        bad = [cs.name for cs in prob.cases if not run_scenario(cs.model, pid, prob.sc).bounded]
         return "bounded loop (not on " + ", ".join(bad) + ")"
     if key == "stability":
         bad = [cs.name for cs in prob.cases if not analyse(cs.linear, pid.gains, prob.sc.d_filter).stable]
@@ -632,7 +632,7 @@ def _violation(prob: Problem, x, key: str) -> str:
         sizes = np.maximum(move_sizes(prob.sc), 1e-12)
         worst, name = 0.0, ""
         for cs in prob.cases:
-            f = run(cs.model, pid, prob.sc).final_errors
+            f = run_scenario(cs.model, pid, prob.sc).final_errors
             r = float(np.max(np.where(sizes > prob.tol, f / sizes, 0.0))) if f.size == sizes.size else math.inf
             if r > worst:
                 worst, name = r, cs.name
