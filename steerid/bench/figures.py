@@ -35,117 +35,138 @@ def _bode(ax_mag, ax_ph, gs: list[Guidance], label, title: str) -> None:
     ax_mag.legend(ncol=1, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
 
 
-def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
-    """Draw calibrate-bench's figures into ``folder``; their paths."""
-    folder = Path(folder)
-    out: list[Path] = []
+def _gff_figure(res: BenchResult, folder: Path) -> list[Path]:
+    """G_FF uncompensated against the best recorded setting and the model's prediction (fig. 7 of the paper)."""
     gs = list(res.guidance)
     plain = [g for g in gs if g.mass_c == 0 and g.t_dc == 0]
-    if gs:
-        # fig. 7 of the paper: uncompensated against the calibrated compensation
-        fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
-        best = sorted(gs, key=lambda g: g.stiffness_error + g.phase_error)[:1]
-        sel = plain[:1] + [g for g in best if g not in plain[:1]]
-        _bode(
-            ax[0, 0],
-            ax[1, 0],
-            sel,
-            lambda g: f"{g.id}: m_c {g.mass_c:g} kg, t_dc {g.t_dc * 1e3:g} ms",
-            "G_FF, rack position to load-cell force: uncompensated and the best recorded setting",
+    if not gs:
+        return []
+    # fig. 7 of the paper: uncompensated against the calibrated compensation
+    fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
+    best = sorted(gs, key=lambda g: g.stiffness_error + g.phase_error)[:1]
+    sel = plain[:1] + [g for g in best if g not in plain[:1]]
+    _bode(
+        ax[0, 0],
+        ax[1, 0],
+        sel,
+        lambda g: f"{g.id}: m_c {g.mass_c:g} kg, t_dc {g.t_dc * 1e3:g} ms",
+        "G_FF, rack position to load-cell force: uncompensated and the best recorded setting",
+    )
+    if res.model is not None and res.model.usable:
+        mo, g0 = res.model, res.model.fit.model
+        f = np.linspace(0.1, 6.0, 300)
+        k = gs[0].k_virt
+        Gp = g_ff_model(g0, f, k, mo.mass, mo.delay)
+        ax[0, 0].plot(
+            f,
+            np.abs(Gp) / k,
+            color="k",
+            ls="--",
+            lw=1.0,
+            label=f"model prediction, m_c {mo.mass:.1f} kg, t_dc {mo.delay * 1e3:.2f} ms",
         )
-        if res.model is not None and res.model.usable:
-            mo, g0 = res.model, res.model.fit.model
-            f = np.linspace(0.1, 6.0, 300)
-            k = gs[0].k_virt
-            Gp = g_ff_model(g0, f, k, mo.mass, mo.delay)
-            ax[0, 0].plot(
-                f,
-                np.abs(Gp) / k,
-                color="k",
+        ax[1, 0].plot(f, np.degrees(np.angle(Gp)), color="k", ls="--", lw=1.0)
+        ax[0, 0].legend(ncol=1, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
+    return [save(fig, folder, "bench-gff")]
+
+
+def _mass_figure(res: BenchResult, folder: Path) -> list[Path]:
+    """The inertia-compensation sweeps' G_FF (fig. 14b)."""
+    gs = list(res.guidance)
+    if res.mass_grid is None:
+        return []
+    group = [g for g in gs if g.id in res.mass_grid.ids]
+    fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
+    _bode(
+        ax[0, 0],
+        ax[1, 0],
+        sorted(group, key=lambda g: g.mass_c),
+        lambda g: f"m_c {g.mass_c:g} kg",
+        f"inertia compensation ({PAPER}, fig. 14b): optimum {res.mass_grid.value:.1f} kg between the grid points",
+    )
+    return [save(fig, folder, "bench-inertia-compensation")]
+
+
+def _delay_figure(res: BenchResult, folder: Path) -> list[Path]:
+    """The delay-compensation sweeps' G_FF (fig. 15b)."""
+    gs = list(res.guidance)
+    if res.delay_grid is None:
+        return []
+    group = [g for g in gs if g.id in res.delay_grid.ids]
+    fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
+    _bode(
+        ax[0, 0],
+        ax[1, 0],
+        sorted(group, key=lambda g: g.t_dc),
+        lambda g: f"t_dc {g.t_dc * 1e3:g} ms",
+        f"delay compensation at m_c {res.delay_grid.held:g} kg ({PAPER}, fig. 15b): optimum "
+        f"{res.delay_grid.value * 1e3:.2f} ms",
+    )
+    return [save(fig, folder, "bench-delay-compensation")]
+
+
+def _optimum_figure(res: BenchResult, folder: Path) -> list[Path]:
+    """The error over the grid of settings, the bench model's optimum, and the delay table."""
+    if res.mass_grid is None and res.delay_grid is None and res.model is None:
+        return []
+    fig, ax = new_figure(1, 3, (13, 4))
+    usable = res.model is not None and res.model.usable
+    for a, grid, scale, unit, what, mval in (
+        (
+            ax[0, 0],
+            res.mass_grid,
+            1.0,
+            "kg",
+            ("stiffness error (-)", "sum over the bins of (|G_FF|/k_virt - 1)^2"),
+            res.model.mass if usable else None,
+        ),
+        (
+            ax[0, 1],
+            res.delay_grid,
+            1e-3,
+            "ms",
+            ("phase error (rad^2)", "sum over the bins of (arg G_FF)^2"),
+            res.model.delay if usable else None,
+        ),
+    ):
+        if grid is not None:
+            s = np.array(grid.settings) / scale
+            a.plot(s, grid.errors, "o-", color="C0", label="sweeps")
+            a.axvline(
+                grid.value / scale,
+                color="C0",
                 ls="--",
-                lw=1.0,
-                label=f"model prediction, m_c {mo.mass:.1f} kg, t_dc {mo.delay * 1e3:.2f} ms",
+                lw=1,
+                label=f"between grid points {grid.value / scale:.2f} {unit}",
             )
-            ax[1, 0].plot(f, np.degrees(np.angle(Gp)), color="k", ls="--", lw=1.0)
-            ax[0, 0].legend(ncol=1, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
-        out.append(save(fig, folder, "bench-gff"))
-    if res.mass_grid is not None:
-        group = [g for g in gs if g.id in res.mass_grid.ids]
-        fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
-        _bode(
-            ax[0, 0],
-            ax[1, 0],
-            sorted(group, key=lambda g: g.mass_c),
-            lambda g: f"m_c {g.mass_c:g} kg",
-            f"inertia compensation ({PAPER}, fig. 14b): optimum {res.mass_grid.value:.1f} kg between the grid points",
+        if mval is not None:
+            a.axvline(mval / scale, color="C3", ls=":", lw=1.5, label=f"bench model {mval / scale:.2f} {unit}")
+        a.set_xlabel(f"{'inertia compensation mass' if unit == 'kg' else 'delay compensation time'} ({unit})")
+        a.set_ylabel(what[0])
+        a.set_title(what[1], fontsize=8)
+        a.set_yscale("log")
+        a.legend(fontsize=7, loc="upper right")  # (the sweeps fall from the left: the corner is free)
+    a = ax[0, 2]
+    if res.table is not None:
+        rows, how = res.table
+        a.plot([f for f, _ in rows], [d * 1e3 for _, d in rows], "o-", color="C0", label=f"DCvar ({how})")
+    if res.model is not None and res.model.usable and res.table is not None and res.table[1] != "model":
+        a.plot(
+            [f for f, _ in res.model.table],
+            [d * 1e3 for _, d in res.model.table],
+            "s--",
+            color="C3",
+            label="DCvar (bench model)",
         )
-        out.append(save(fig, folder, "bench-inertia-compensation"))
-    if res.delay_grid is not None:
-        group = [g for g in gs if g.id in res.delay_grid.ids]
-        fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
-        _bode(
-            ax[0, 0],
-            ax[1, 0],
-            sorted(group, key=lambda g: g.t_dc),
-            lambda g: f"t_dc {g.t_dc * 1e3:g} ms",
-            f"delay compensation at m_c {res.delay_grid.held:g} kg ({PAPER}, fig. 15b): optimum "
-            f"{res.delay_grid.value * 1e3:.2f} ms",
-        )
-        out.append(save(fig, folder, "bench-delay-compensation"))
-    if res.mass_grid is not None or res.delay_grid is not None or res.model is not None:
-        fig, ax = new_figure(1, 3, (13, 4))
-        usable = res.model is not None and res.model.usable
-        for a, grid, scale, unit, what, mval in (
-            (
-                ax[0, 0],
-                res.mass_grid,
-                1.0,
-                "kg",
-                ("stiffness error (-)", "sum over the bins of (|G_FF|/k_virt - 1)^2"),
-                res.model.mass if usable else None,
-            ),
-            (
-                ax[0, 1],
-                res.delay_grid,
-                1e-3,
-                "ms",
-                ("phase error (rad^2)", "sum over the bins of (arg G_FF)^2"),
-                res.model.delay if usable else None,
-            ),
-        ):
-            if grid is not None:
-                s = np.array(grid.settings) / scale
-                a.plot(s, grid.errors, "o-", color="C0", label="sweeps")
-                a.axvline(
-                    grid.value / scale,
-                    color="C0",
-                    ls="--",
-                    lw=1,
-                    label=f"between grid points {grid.value / scale:.2f} {unit}",
-                )
-            if mval is not None:
-                a.axvline(mval / scale, color="C3", ls=":", lw=1.5, label=f"bench model {mval / scale:.2f} {unit}")
-            a.set_xlabel(f"{'inertia compensation mass' if unit == 'kg' else 'delay compensation time'} ({unit})")
-            a.set_ylabel(what[0])
-            a.set_title(what[1], fontsize=8)
-            a.set_yscale("log")
-            a.legend(fontsize=7, loc="upper right")  # (the sweeps fall from the left: the corner is free)
-        a = ax[0, 2]
-        if res.table is not None:
-            rows, how = res.table
-            a.plot([f for f, _ in rows], [d * 1e3 for _, d in rows], "o-", color="C0", label=f"DCvar ({how})")
-        if res.model is not None and res.model.usable and res.table is not None and res.table[1] != "model":
-            a.plot(
-                [f for f, _ in res.model.table],
-                [d * 1e3 for _, d in res.model.table],
-                "s--",
-                color="C3",
-                label="DCvar (bench model)",
-            )
-        a.set_xlabel("frequency (Hz)")
-        a.set_ylabel("delay compensation (ms)")
-        a.legend()
-        out.append(save(fig, folder, "bench-optimum"))
+    a.set_xlabel("frequency (Hz)")
+    a.set_ylabel("delay compensation (ms)")
+    a.legend()
+    return [save(fig, folder, "bench-optimum")]
+
+
+def _feedback_figures(res: BenchResult, folder: Path) -> list[Path]:
+    """Each feedback sweep's G_FB against the fitted bench and peak value control simulated on it."""
+    out = []
     for fb in res.feedback:
         fig, ax = new_figure(3, 1, (9, 8.5), heights=[2, 1.4, 2.4])
         fig.subplots_adjust(hspace=0.45)
@@ -170,14 +191,29 @@ def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
         tt.set_title(f"peak value control on the fitted bench (measured without: {fb.deviation[0]:.1f} %)")
         tt.legend(loc="upper left")
         out.append(save(fig, folder, f"bench-feedback-{fb.id.replace('/', '_')}"))
-    if res.ratio:
-        fig, ax = new_figure(1, 1, (9, 3.5))
-        a = ax[0, 0]
-        a.plot([math.degrees(x) for x, _ in res.ratio], [r * 1e3 for _, r in res.ratio], "o-", ms=3)
-        a.set_xlabel("steering angle (deg)")
-        a.set_ylabel("ratio (mm/rad)")
-        a.set_title(f"{res.ratio_id}: rack travel per steering-wheel radian (universal-joint error included)")
-        out.append(save(fig, folder, "bench-ratio"))
+    return out
+
+
+def _ratio_figure(res: BenchResult, folder: Path) -> list[Path]:
+    """The ratio table: rack travel per steering-wheel radian over the steering angle."""
+    if not res.ratio:
+        return []
+    fig, ax = new_figure(1, 1, (9, 3.5))
+    a = ax[0, 0]
+    a.plot([math.degrees(x) for x, _ in res.ratio], [r * 1e3 for _, r in res.ratio], "o-", ms=3)
+    a.set_xlabel("steering angle (deg)")
+    a.set_ylabel("ratio (mm/rad)")
+    a.set_title(f"{res.ratio_id}: rack travel per steering-wheel radian (universal-joint error included)")
+    return [save(fig, folder, "bench-ratio")]
+
+
+def bench_report(res: BenchResult, folder: str | Path) -> list[Path]:
+    """Draw calibrate-bench's figures into ``folder`` (each where the calibration has its data) and write its tables;
+    their paths."""
+    folder = Path(folder)
+    out: list[Path] = []
+    for draw in (_gff_figure, _mass_figure, _delay_figure, _optimum_figure, _feedback_figures, _ratio_figure):
+        out += draw(res, folder)
     if not collecting_figures():  # (Result.plot: the figures only, nothing written)
         folder.mkdir(parents=True, exist_ok=True)
         out.append(atomic_write_text(folder / "bench-tables.md", tables_md(res)))
