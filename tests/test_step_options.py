@@ -98,3 +98,27 @@ def test_batch_chains_the_steps_by_their_declared_inputs(tmp_path):
         None,
         "no model: diagnose no answer",
     )
+
+
+def test_batchs_summary_shows_what_a_no_answer_found(tmp_path):
+    """A diagnosis that is no answer (partly explained, exit 1) is written: summary.md's diagnose table shows its
+    cause and what is left, where it showed dashes."""
+    from steerid.batch.summary import summary_md
+
+    (tmp_path / "emps").mkdir()
+    (tmp_path / "emps" / "diagnosis.yaml").write_text(
+        "diagnosis:\n  cause: asymmetric-viscous\n  adequate: false\n  explained: partly\n"
+        "  gain: {improvement_pct: 70.2}\n  remaining: {floors: 140.0}\n"
+    )
+    step = {"step": "diagnose", "status": "no answer", "figures": []}
+    summary = {
+        "out": str(tmp_path),
+        "counts": {"pass": 1, "fail": 0, "broken": 0},
+        "steerid": "0",
+        "root": "r",
+        "engine": "local",
+        "cached": 0,
+        "sets": [{"name": "emps", "status": "pass", "cached": False, "checks": [], "result": {"steps": [step]}}],
+    }
+    row = next(line for line in summary_md(summary).splitlines() if line.startswith("| emps | no answer"))
+    assert "asymmetric-viscous" in row and "partly" in row and "140" in row and "70.2" in row, row

@@ -90,7 +90,8 @@ def summary_md(summary: dict) -> str:
         ]
         for s in rows:
             st = next(x for x in s["result"]["steps"] if x["step"] == step)
-            doc = _load(out, s["name"], step) if st["status"] == "ok" else None
+            # (a no answer is written too: its document says what was found, and what is left)
+            doc = _load(out, s["name"], step) if st["status"] in ("ok", "no answer") else None
             cells = [_cell(doc, k, f) if doc is not None else "-" for _, k, f in cols]
             failed = [x for x in s["checks"] if x["step"] == step and not x["passed"]]
             status = st["status"] + (f", {len(failed)} check(s) failed" if failed else "")
