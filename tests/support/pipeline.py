@@ -1,9 +1,9 @@
 """The whole pipeline on a whole reference set, from the files, as a user runs it.
 
-``run_pipeline`` writes a set from tests/support/reference_sets.py, then runs the commands' own step
-functions (the code the CLI and batch run): fit-motor -> motor.yaml -> fit-load -> model.yaml
--> diagnose -> diagnosis.yaml, and reads the YAML files back. ``judge`` applies the scorecard's
-criteria to the outcome: the cause named right (constant-load and asymmetric-friction count as
+``run_pipeline`` writes a set from tests/support/reference_sets.py, then runs batch's chain of the steps'
+declarations on it (the commands' own step functions, each step's inputs from the steps before it): fit-motor ->
+motor.yaml -> fit-load -> model.yaml -> diagnose -> diagnosis.yaml, and reads the YAML files back. ``judge``
+applies the scorecard's criteria to the outcome: the cause named right (constant-load and asymmetric-friction count as
 one answer), effect parameters within 25 %, the final model's J, b, Tc within 15/30/15 %, the
 motor constants within 10 % (b: within 3 standard errors), no command failing.
 """
@@ -19,8 +19,8 @@ from pathlib import Path
 
 import yaml
 
-from steerid.errors import SteeridError
 from steerid import steps
+from steerid.batch.worker import run_set
 from steerid.io.writeset import write_set
 from support.reference_sets import whole_set
 
@@ -56,22 +56,29 @@ def run_pipeline(tmp: Path, effect: str | None, seed: int, also: str | None = No
     folder = tmp / sim.name
     write_set(sim, folder)
     out = {"plant": plant, "effect": effect, "seed": seed, "errors": [], "seconds": {}, "set": folder}
-    for name, fn in (
-        ("fit-motor", lambda: steps.fit_motor_step(folder, tmp / "motor.yaml")),
-        ("fit-load", lambda: steps.fit_load_step(folder, tmp / "motor.yaml", tmp / "model.yaml")),
-        ("diagnose", lambda: steps.diagnose_step(folder, tmp / "model.yaml", tmp / "diagnosis.yaml")),
-    ):
-        t0 = time.perf_counter()
-        try:
-            run = fn()
-        except SteeridError as exc:
-            out["errors"].append(f"{name}: exit {exc.exit_code}: {exc}")
+    # the chain batch runs, from the steps' declarations (each step's inputs from the steps before it)
+    done = run_set(
+        {
+            "name": sim.name,
+            "folder": str(folder),
+            "out": str(tmp),
+            "report": False,
+            "steps": ["fit-motor", "fit-load", "diagnose"],
+            "options": {},
+        }
+    )
+    if done.get("status") == "broken":
+        out["errors"].append(f"reading the set: exit {done.get('exit_code')}: {done.get('error')}")
+        return out
+    for rec in done["steps"]:
+        name = rec["step"]
+        if rec["status"] in ("failed", "skipped"):
+            out["errors"].append(f"{name}: exit {rec.get('exit_code')}: {rec.get('error') or rec.get('reason')}")
             return out
-        out["seconds"][name] = time.perf_counter() - t0
-        doc = yaml.safe_load(Path(run.out).read_text())
-        out[name] = doc
-        if run.exit_code:
-            out["exit"] = (name, run.exit_code, run.error)
+        out["seconds"][name] = rec["seconds"]
+        out[name] = yaml.safe_load((tmp / rec["output"]).read_text())
+        if rec.get("exit_code"):
+            out["exit"] = (name, rec["exit_code"], rec.get("error"))
     return out
 
 
