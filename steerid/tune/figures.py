@@ -126,7 +126,8 @@ def _loop(tu: Tuning, folder: Path) -> Path:
     nyq.tick_params(labelbottom=True, labelleft=True)
     nyq.set_xlabel("Re L(jw)")
     nyq.set_ylabel("Im L(jw)")
-    nyq.legend(fontsize=7, loc="lower right")
+    # (below the plane: inside, it covered the curves that come in from the third quadrant)
+    nyq.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.18), borderaxespad=0.0)
     return save(fig, folder, "tune-loop")
 
 
