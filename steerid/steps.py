@@ -318,20 +318,18 @@ def _tune_baseline(folder: Path, kinds: set[str]) -> dict:
 
 
 def _steps() -> dict[str, Step]:
-    bench, compare, diagnose, imp, load = BENCH_STEP, COMPARE_STEP, DIAGNOSE_STEP, IMPORT_STEP, LOAD_STEP
-    motor, nextexp, simulate, tune = MOTOR_STEP, NEXT_STEP, SIMULATE_STEP, TUNE_STEP
     return {
         s.name: s
         for s in (
-            Step(motor, fit_motor_step),
-            Step(load, fit_load_step),
-            Step(diagnose, diagnose_step),
-            Step(tune, tune_pid_step, _tune_not_applicable, _tune_baseline),
-            Step(bench, calibrate_bench_step),
-            Step(compare, compare_step),
-            Step(nextexp, next_experiment_step),
-            Step(simulate, simulate_step),
-            Step(imp, import_step),
+            Step(MOTOR_STEP, fit_motor_step),
+            Step(LOAD_STEP, fit_load_step),
+            Step(DIAGNOSE_STEP, diagnose_step),
+            Step(TUNE_STEP, tune_pid_step, _tune_not_applicable, _tune_baseline),
+            Step(BENCH_STEP, calibrate_bench_step),
+            Step(COMPARE_STEP, compare_step),
+            Step(NEXT_STEP, next_experiment_step),
+            Step(SIMULATE_STEP, simulate_step),
+            Step(IMPORT_STEP, import_step),
         )
     }
 

@@ -70,39 +70,43 @@ def _gff_figure(res: BenchResult, folder: Path) -> list[Path]:
     return [save(fig, folder, "bench-gff")]
 
 
+def _grid_figure(res: BenchResult, folder: Path, grid, setting, label, title, name: str) -> list[Path]:
+    """G_FF of the sweeps run at several values of one compensation ``setting`` (the ``grid``'s), in its order;
+    ``title(grid)`` the figure's title."""
+    if grid is None:
+        return []
+    group = sorted((g for g in res.guidance if g.id in grid.ids), key=setting)
+    fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
+    _bode(ax[0, 0], ax[1, 0], group, label, title(grid))
+    return [save(fig, folder, name)]
+
+
 def _mass_figure(res: BenchResult, folder: Path) -> list[Path]:
     """The inertia-compensation sweeps' G_FF (fig. 14b)."""
-    gs = list(res.guidance)
-    if res.mass_grid is None:
-        return []
-    group = [g for g in gs if g.id in res.mass_grid.ids]
-    fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
-    _bode(
-        ax[0, 0],
-        ax[1, 0],
-        sorted(group, key=lambda g: g.mass_c),
+    return _grid_figure(
+        res,
+        folder,
+        res.mass_grid,
+        lambda g: g.mass_c,
         lambda g: f"m_c {g.mass_c:g} kg",
-        f"inertia compensation ({PAPER}, fig. 14b): optimum {res.mass_grid.value:.1f} kg between the grid points",
+        lambda grid: f"inertia compensation ({PAPER}, fig. 14b): optimum {grid.value:.1f} kg between the grid points",
+        "bench-inertia-compensation",
     )
-    return [save(fig, folder, "bench-inertia-compensation")]
 
 
 def _delay_figure(res: BenchResult, folder: Path) -> list[Path]:
     """The delay-compensation sweeps' G_FF (fig. 15b)."""
-    gs = list(res.guidance)
-    if res.delay_grid is None:
-        return []
-    group = [g for g in gs if g.id in res.delay_grid.ids]
-    fig, ax = new_figure(2, 1, (9, 6.5), sharex=True)
-    _bode(
-        ax[0, 0],
-        ax[1, 0],
-        sorted(group, key=lambda g: g.t_dc),
+    return _grid_figure(
+        res,
+        folder,
+        res.delay_grid,
+        lambda g: g.t_dc,
         lambda g: f"t_dc {g.t_dc * 1e3:g} ms",
-        f"delay compensation at m_c {res.delay_grid.held:g} kg ({PAPER}, fig. 15b): optimum "
-        f"{res.delay_grid.value * 1e3:.2f} ms",
+        lambda grid: (
+            f"delay compensation at m_c {grid.held:g} kg ({PAPER}, fig. 15b): optimum {grid.value * 1e3:.2f} ms"
+        ),
+        "bench-delay-compensation",
     )
-    return [save(fig, folder, "bench-delay-compensation")]
 
 
 def _optimum_figure(res: BenchResult, folder: Path) -> list[Path]:
