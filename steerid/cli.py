@@ -7,6 +7,7 @@ Library errors become a one-line message on stderr and the exit status of docs/c
 from __future__ import annotations
 
 import functools
+import inspect
 import os
 import sys
 
@@ -24,6 +25,7 @@ import typer
 
 from .version import __version__
 from .errors import SteeridError
+from .result import StepOption, StepSpec
 from .steps import STEPS
 
 app = typer.Typer(
@@ -98,7 +100,8 @@ def _echo_run(run, quiet: bool) -> None:
     if not quiet:
         for line in run.lines:
             typer.echo(line)
-        typer.echo(f"wrote {run.wrote or run.out}")
+        if run.out is not None:
+            typer.echo(f"wrote {run.wrote or run.out}")
     if run.exit_code:
         _err(run.error)
         raise typer.Exit(run.exit_code)
@@ -110,12 +113,19 @@ def _id_list(text: Optional[str]) -> tuple[str, ...]:
 
 
 REPORT_HELP = "Folder for PNG figures (none are written without it)."
+QUIET_HELP = "Print nothing but warnings and errors."
+_TYPES = {"int": int, "float": float, "path": Optional[Path], "ids": Optional[str], "str": Optional[str], "flag": bool}
 
 
-def _option(step: str, name: str):
-    """The command line's option for ``step``'s declared option ``name`` (:class:`steerid.result.StepOption`: its
-    flag, default, range and help, as batch.yaml and the API take it)."""
-    o = STEPS[step].spec.option(name)
+def _option(o: StepOption):
+    """The command line's parameter for the declared option or argument ``o`` (:class:`steerid.result.StepOption`:
+    its flag, default, range and help, as batch.yaml and the API take it)."""
+    if not o.flag:
+        return typer.Argument(..., metavar=o.metavar, help=o.help)
+    if o.required:
+        return typer.Option(..., o.flag, help=o.help)
+    if o.kind == "flag":
+        return typer.Option(False, o.flag, help=o.help)
     if o.kind not in ("int", "float"):
         return typer.Option(None, o.flag, help=o.help)
 
@@ -128,203 +138,55 @@ def _option(step: str, name: str):
     return typer.Option(o.default, o.flag, help=o.help, min=o.low, max=o.high, callback=check)
 
 
-@app.command("fit-motor")
-@command
-def fit_motor_cmd(
-    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    out: Path = typer.Option(
-        Path(STEPS["fit-motor"].output), "-o", "--out", help="Where to write the motor constants."
-    ),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
-) -> None:
-    """Derive the motor constants K, kg, kt, b, Tcf, tau, Jm (and R) from bare-motor experiments.
-
-    Reads speed-vs-voltage, generator, torque-arm, breakaway and motor-step experiments;
-    writes motor.yaml with each constant's value, unit and standard error, plus the
-    consistency checks. A drive current limit seen in the voltage steps is detected and
-    modelled.
-
-    Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/
-    """
-    from .steps import fit_motor_step
-
-    _echo_run(fit_motor_step(set_path, out, report), quiet)
+def _out_option(spec: StepSpec):
+    """``-o/--out`` as the step declares it (:attr:`steerid.result.StepSpec.out_option`)."""
+    first = {"default": Path(spec.output), "required": ..., "optional": None}[spec.out_option]
+    return typer.Option(first, "-o", "--out", help=spec.out_help)
 
 
-@app.command("fit-load")
-@command
-def fit_load_cmd(
-    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    motor: Optional[Path] = _option("fit-load", "motor"),
-    out: Path = typer.Option(Path(STEPS["fit-load"].output), "-o", "--out", help="Where to write the model."),
-    holdout: Optional[str] = _option("fit-load", "holdout"),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
-) -> None:
-    """Fit the steering-column load J, b, Tc to the loaded experiments of SET.
+def _parameters(spec: StepSpec) -> list[inspect.Parameter]:
+    """The command's parameters, in its help's order: what it reads, -o, its options, --report, -q."""
 
-    Voltage-driven open-loop-step experiments are simulated with the motor constants of
-    --motor held fixed; effort-log experiments of a current-controlled drive need no motor
-    file. The simulated position is fitted to the encoder by bounded least squares from an
-    inverse-dynamics (IDIM-LS) start; long closed-loop logs are cut into windows that each
-    start from the logged state (multiple shooting). Writes model.yaml with standard errors,
-    correlations, fit % per experiment (as MATLAB compare) and the hold-out errors.
+    def param(name, annotation, default):
+        return inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=default, annotation=annotation)
 
-    Example:  steerid fit-load recordings/example --motor motor.yaml -o model.yaml --report figures/
-    """
-    from .steps import fit_load_step
-
-    _echo_run(fit_load_step(set_path, motor, out, _id_list(holdout), report), quiet)
+    reads = [param(o.name, Path if o.required else Optional[Path], _option(o)) for o in spec.reads]
+    out = param("out", Optional[Path] if spec.out_option == "optional" else Path, _out_option(spec))
+    opts = [param(o.name, _TYPES[o.kind], _option(o)) for o in spec.options]
+    return (
+        reads
+        + [out]
+        + opts
+        + [
+            param("report", Optional[Path], typer.Option(None, "--report", help=REPORT_HELP)),
+            param("quiet", bool, typer.Option(False, "-q", "--quiet", help=QUIET_HELP)),
+        ]
+    )
 
 
-@app.command("diagnose")
-@command
-def diagnose_cmd(
-    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    model: Path = typer.Option(..., "--model", help="model.yaml from fit-load (or a diagnosis.yaml)."),
-    out: Path = typer.Option(Path(STEPS["diagnose"].output), "-o", "--out", help="Where to write the diagnosis."),
-    holdout: Optional[str] = _option("diagnose", "holdout"),
-    max_effects: int = _option("diagnose", "max_effects"),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    scheduler: Optional[str] = _option("diagnose", "scheduler"),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
-) -> None:
-    """Show what the model gets wrong on SET, name the physical cause, extend the model, measure the gain.
+def _step_command(spec: StepSpec) -> None:
+    """Add the step's command to the app, built from its declaration: its parameters (:func:`_parameters`), its
+    help (``description``) and the runner of :data:`steerid.steps.STEPS` (looked up when the command runs); a
+    runner that reports progress gets it on stderr unless -q."""
+    ids = {o.name for o in spec.options if o.kind == "ids"}
 
-    Simulates every loaded experiment, analyses the residuals (whiteness, correlation with
-    the input, structure by input level, direction, reversals, low speed, position, time
-    since a step), fits every effect of the registry with the load terms, and compares them
-    on experiments the fit did not see and by BIC. Writes diagnosis.yaml with the cause (or
-    'none' when the model is adequate), its parameters, the held-out error before and after,
-    every candidate's score and the extended model.
+    def run(**kwargs) -> None:
+        runner = STEPS[spec.name].runner
+        quiet = kwargs.pop("quiet")
+        for name in ids:
+            kwargs[name] = _id_list(kwargs[name])
+        if "progress" in inspect.signature(runner).parameters:
+            kwargs["progress"] = None if quiet else (lambda msg: typer.echo(f"steerid: {spec.name}: {msg}", err=True))
+        _echo_run(runner(**kwargs), quiet)
 
-    Example:  steerid diagnose recordings/example --model model.yaml -o diagnosis.yaml --report figures/
-    """
-    from .steps import diagnose_step
-
-    progress = None if quiet else (lambda msg: typer.echo(f"steerid: diagnose: {msg}", err=True))
-    _echo_run(diagnose_step(set_path, model, out, _id_list(holdout), max_effects, report, progress, scheduler), quiet)
+    run.__signature__ = inspect.Signature(_parameters(spec))
+    run.__doc__ = spec.description
+    run.__name__ = f"{spec.name.replace('-', '_')}_cmd"
+    app.command(spec.name)(command(run))
 
 
-@app.command("tune-pid")
-@command
-def tune_pid_cmd(
-    model: Path = typer.Option(..., "--model", help="model.yaml from fit-load, or diagnosis.yaml (extended model)."),
-    config: Optional[Path] = _option("tune-pid", "config"),
-    baseline: Optional[Path] = _option("tune-pid", "baseline"),
-    out: Path = typer.Option(
-        Path(STEPS["tune-pid"].output), "-o", "--out", help="Where to write the gains and metrics."
-    ),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
-) -> None:
-    """Tune the position loop's PID gains on the model by Nelder-Mead (fminsearch's rules).
-
-    Minimises J = sum (Q e^2 + R u^2) dt over a step scenario in both directions, the
-    voltage clamped at the limit; with R: auto (the default) the effort weight is the
-    smallest for which the tuned loop never asks for more than the limit. Reports stepinfo
-    metrics, the original controller's beside them (--baseline), the worst case on plants
-    with inertia and friction +-20 %, and the linearised gain and phase margins.
-
-    Example:  steerid tune-pid --model diagnosis.yaml --baseline recordings/example -o pid.yaml --report figures/
-    """
-    from .steps import tune_pid_step
-
-    _echo_run(tune_pid_step(model, out, config, baseline, report), quiet)
-
-
-@app.command("calibrate-bench")
-@command
-def calibrate_bench_cmd(
-    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    out: Path = typer.Option(
-        Path(STEPS["calibrate-bench"].output), "-o", "--out", help="Where to write the calibration."
-    ),
-    pvc_threshold: float = _option("calibrate-bench", "pvc_threshold"),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
-) -> None:
-    """Calibrate a steering HiL test bench from its sweeps (Haas et al. 2023, docs/calibrate-bench.md).
-
-    Ratio table from a ratio-sweep; G_FF and G_FB (the FFT bins of docs/calibrate-bench.md and H1 with coherence)
-    with the stiffness deviation and phase delay of every sweep; the inertia-compensation mass
-    and delay-compensation time between the grid points of sweeps run at several settings and,
-    from one uncompensated sweep, by fitting a bench model (moving mass, force loop, delay);
-    the frequency-dependent delay table; peak value control simulated on the fitted bench for
-    every feedback sweep. Writes bench.yaml.
-
-    Example:  steerid calibrate-bench recordings/bench-example -o bench.yaml --report figures/
-    """
-    from .steps import calibrate_bench_step
-
-    _echo_run(calibrate_bench_step(set_path, out, pvc_threshold, report), quiet)
-
-
-@app.command("compare")
-@command
-def compare_cmd(
-    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    model: Path = typer.Option(
-        ..., "--model", help="The model to judge: model.yaml (fit-load) or diagnosis.yaml (its extended model)."
-    ),
-    out: Path = typer.Option(
-        Path(STEPS["compare"].output),
-        "-o",
-        "--out",
-        help="Where to write compare.yaml (the free-run figures per experiment).",
-    ),
-    horizon_s: Optional[float] = _option("compare", "horizon_s"),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
-) -> None:
-    """Run a model on a set's loaded experiments, nothing refitted, as MATLAB's compare does.
-
-    Each experiment is simulated from its start with only the initial speed estimated and
-    never restarted in windows: the position and speed fit % (a position that ramps over
-    many revolutions is judged on speed) and, for every segment where the input is held long
-    enough to settle, the steady speed the rig ran and the one the model predicts. With
-    --horizon-s also the k-step prediction. The model is judged adequate or not by the one
-    rule fit-load and diagnose use (docs/cli.md).
-
-    Example:  steerid compare recordings/example --model model.yaml -o compare.yaml --report figures/
-    """
-    from .steps import compare_step
-
-    _echo_run(compare_step(set_path, model, out, report, horizon_s), quiet)
-
-
-@app.command("next-experiment")
-@command
-def next_experiment_cmd(
-    set_path: Path = typer.Argument(..., metavar="SET", help=SET_HELP),
-    model: Path = typer.Option(
-        ...,
-        "--model",
-        help="The fitted model: model.yaml (fit-load) or diagnosis.yaml (its effects held at their values).",
-    ),
-    budget_s: float = _option("next-experiment", "budget_s"),
-    out: Path = typer.Option(
-        Path(STEPS["next-experiment"].output),
-        "-o",
-        "--out",
-        help="Where to write the plan (simulate's plan format, with its predictions).",
-    ),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but warnings and errors."),
-) -> None:
-    """Propose the experiments to record next, with the standard errors they are predicted to bring.
-
-    From the model's sensitivities (the information of the output-error fit fit-load solves, with
-    the residual the model leaves on the set), open-loop steps within the drive's limit and the
-    travel the set covered are chosen greedily to lower the worst relative standard error of the
-    load's J, b and Tc within the budget. The plan runs as it is in `steerid simulate` or on the rig.
-
-    Example:  steerid next-experiment recordings/example --model model.yaml --budget-s 60 -o next-plan.yaml
-    """
-    from .steps import next_experiment_step
-
-    _echo_run(next_experiment_step(set_path, model, out, budget_s, report), quiet)
+for _step in STEPS.values():
+    _step_command(_step.spec)
 
 
 @app.command("batch")
@@ -408,74 +270,6 @@ def batch_cmd(
             typer.echo(f"wrote {p}")
     if c["fail"] or c["broken"]:
         raise typer.Exit(1)
-
-
-@app.command("simulate")
-@command
-def simulate_cmd(
-    model: Optional[Path] = typer.Option(
-        None,
-        "--model",
-        help="Model file (model.yaml schema; motor.yaml works too); not needed for a plan of bench kinds only.",
-    ),
-    plan: Path = typer.Option(
-        ...,
-        "--plan",
-        help="Plan: experiments, voltages, durations, rates, noise, seed; a bench block for the bench kinds.",
-    ),
-    out: Path = typer.Option(..., "-o", "--out", help="Folder to write the recording set into (replaced)."),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but errors."),
-) -> None:
-    """Write a recording set (format steerid/1) simulated from a model and a plan.
-
-    The simulation is the exact stick-slip base model plus any of the twelve effects the model
-    lists under extensions (docs/model.md); encoder counts are quantised and voltages and currents carry noise drawn
-    from the plan's seed, so the same inputs give the same files. Bench kinds (ratio-, guidance- and
-    feedback-sweep) run on the test-bench model of the plan's bench block (docs/calibrate-bench.md).
-
-    Example:  steerid simulate --model configs/example-model.yaml --plan configs/example-plan.yaml --out sim
-    """
-    from .steps import simulate_step
-
-    _echo_run(simulate_step(model, plan, out, report), quiet)
-
-
-@app.command("import")
-@command
-def import_cmd(
-    target: Path = typer.Argument(
-        ..., metavar="MAP_OR_FILE", help="The import map (MAP.yaml), or with --list a source file."
-    ),
-    out: Optional[Path] = typer.Option(
-        None, "-o", "--out", help="Folder to write the recording set into (replaced whole)."
-    ),
-    list_: bool = typer.Option(
-        False,
-        "--list",
-        help="Print what the source file holds (channels as a map names "
-        "them, unit, samples, rate, time base, first and last time) and exit.",
-    ),
-    report: Optional[Path] = typer.Option(None, "--report", help=REPORT_HELP),
-    quiet: bool = typer.Option(False, "-q", "--quiet", help="Print nothing but errors."),
-) -> None:
-    """Turn the files a bench wrote (CSV dialects, LVM, MAT v5/v7.3, TDMS, MDF 3/4, Parquet) into a
-    recording set, as an import map says (docs/recordings.md).
-
-    Examples:  steerid import --list raw/run3.tdms
-               steerid import map.yaml -o recordings/gcart-2026-03-10 --report figures/import
-    """
-    if list_:
-        from .ingest.listing import list_file
-
-        for line in list_file(target):
-            typer.echo(line)
-        return
-    if out is None:
-        raise SteeridError("import: -o/--out SET_DIR is needed (or --list FILE to see what a file holds)")
-    from .steps import import_step
-
-    _echo_run(import_step(target, out, report), quiet)
 
 
 def main() -> None:

@@ -35,6 +35,28 @@ def _outputs() -> dict[str, str]:
 OUT = _outputs()
 
 
+def _step(
+    name: str, out: Path, written: dict, report: str | None = None, target: Path | None = None, **given
+) -> tuple[int, float]:
+    """Run step ``name`` as its declaration spells its command (:func:`steerid.steps.command_line`): its output
+    ``target`` (default ``out/OUT[name]``), its figures in ``out/figures/report``, the files it reads from the
+    steps the demo ran (``written``; a file ``given`` wins), and the rest of ``given``; ``written`` learns its
+    output. A file it needs that no step wrote: not run (exit 1)."""
+    from .steps import chained_inputs, command_line
+
+    target = target if target is not None else out / OUT[name]
+    figures = out / "figures" / report if report is not None else None
+    try:
+        args = command_line(name, target, figures, **{**chained_inputs(name, written), **given})
+    except TypeError as exc:
+        print(f"[{name}] not run: {exc}")
+        return 1, 0.0
+    rc, dt = _run(args)
+    if rc == 0:
+        written[name] = target
+    return rc, dt
+
+
 def _run(args: list[str]) -> tuple[int, float]:
     """Run one steerid command; its output is shown only when it fails."""
     t0 = time.perf_counter()
@@ -78,9 +100,7 @@ def _simulate(set_dir: Path, out: Path) -> int:
     """The shipped set is exactly what its documented model and plan give; failures."""
     failures = 0
     if Path(EXAMPLE_MODEL).exists() and Path(EXAMPLE_PLAN).exists():
-        rc, dt = _run(
-            ["simulate", "--model", EXAMPLE_MODEL, "--plan", EXAMPLE_PLAN, "--out", str(out / "regenerated"), "-q"]
-        )
+        rc, dt = _step("simulate", out, {}, target=out / "regenerated", model=EXAMPLE_MODEL, plan=EXAMPLE_PLAN)
         same = rc == 0 and _same_tree(set_dir, out / "regenerated")
         diff = set_differences(set_dir, out / "regenerated") if rc == 0 and not same else []
         failures += rc != 0
@@ -97,12 +117,10 @@ def _simulate(set_dir: Path, out: Path) -> int:
     return failures
 
 
-def _fit_motor(set_dir: Path, out: Path, truth) -> int | None:
+def _fit_motor(set_dir: Path, out: Path, truth, written: dict) -> int | None:
     """fit-motor with its figures, against the truth; failures, or None where the demo cannot go on."""
     failures = 0
-    rc, dt = _run(
-        ["fit-motor", str(set_dir), "-o", str(out / OUT["fit-motor"]), "--report", str(out / "figures"), "-q"]
-    )
+    rc, dt = _step("fit-motor", out, written, "", set_path=set_dir)
     failures += rc != 0
     if rc == 0:
         doc = parse((out / OUT["fit-motor"]).read_text())
@@ -126,22 +144,10 @@ def _fit_motor(set_dir: Path, out: Path, truth) -> int | None:
     return failures
 
 
-def _fit_load(set_dir: Path, out: Path, truth) -> int | None:
+def _fit_load(set_dir: Path, out: Path, truth, written: dict) -> int | None:
     """fit-load with the motor constants just found; failures, or None where the demo cannot go on."""
     failures = 0
-    rc, dt = _run(
-        [
-            "fit-load",
-            str(set_dir),
-            "--motor",
-            str(out / OUT["fit-motor"]),
-            "-o",
-            str(out / OUT["fit-load"]),
-            "--report",
-            str(out / "figures"),
-            "-q",
-        ]
-    )
+    rc, dt = _step("fit-load", out, written, "", set_path=set_dir)
     failures += rc != 0
     if rc == 0:
         doc = parse((out / OUT["fit-load"]).read_text())
@@ -175,22 +181,10 @@ def _fit_load(set_dir: Path, out: Path, truth) -> int | None:
     return failures
 
 
-def _diagnose(set_dir: Path, out: Path) -> int:
+def _diagnose(set_dir: Path, out: Path, written: dict) -> int:
     """diagnose the fitted model; failures."""
     failures = 0
-    rc, dt = _run(
-        [
-            "diagnose",
-            str(set_dir),
-            "--model",
-            str(out / OUT["fit-load"]),
-            "-o",
-            str(out / OUT["diagnose"]),
-            "--report",
-            str(out / "figures" / "diagnose"),
-            "-q",
-        ]
-    )
+    rc, dt = _step("diagnose", out, written, "diagnose", set_path=set_dir)
     failures += rc != 0
     if rc == 0:
         diag = parse((out / OUT["diagnose"]).read_text())["diagnosis"]
@@ -205,29 +199,15 @@ def _without_limit(set_dir: Path, out: Path) -> int:
     if plain.get("extensions"):
         plain["extensions"] = []
         (out / "motor-without-limit.yaml").write_text(dump(plain))
-        rc1, dt1 = _run(
-            [
-                "fit-load",
-                str(set_dir),
-                "--motor",
-                str(out / "motor-without-limit.yaml"),
-                "-o",
-                str(out / "model-without-limit.yaml"),
-                "-q",
-            ]
-        )
-        rc2, dt2 = _run(
-            [
-                "diagnose",
-                str(set_dir),
-                "--model",
-                str(out / "model-without-limit.yaml"),
-                "-o",
-                str(out / "diagnosis-without-limit.yaml"),
-                "--report",
-                str(out / "figures" / "diagnose-without-limit"),
-                "-q",
-            ]
+        mine: dict[str, Path] = {"fit-motor": out / "motor-without-limit.yaml"}
+        rc1, dt1 = _step("fit-load", out, mine, target=out / "model-without-limit.yaml", set_path=set_dir)
+        rc2, dt2 = _step(
+            "diagnose",
+            out,
+            mine,
+            "diagnose-without-limit",
+            target=out / "diagnosis-without-limit.yaml",
+            set_path=set_dir,
         )
         failures += (rc1 != 0) + (rc2 != 0)
         if rc1 == 0 and rc2 == 0:
@@ -239,23 +219,10 @@ def _without_limit(set_dir: Path, out: Path) -> int:
     return failures
 
 
-def _tune(set_dir: Path, out: Path) -> int:
+def _tune(set_dir: Path, out: Path, written: dict) -> int:
     """tune-pid on the diagnosed model, against the original controller of the closed-loop log; failures."""
     failures = 0
-    rc, dt = _run(
-        [
-            "tune-pid",
-            "--model",
-            str(out / OUT["diagnose"]),
-            "--baseline",
-            str(set_dir),
-            "-o",
-            str(out / OUT["tune-pid"]),
-            "--report",
-            str(out / "figures" / "tune"),
-            "-q",
-        ]
-    )
+    rc, dt = _step("tune-pid", out, written, "tune", baseline=set_dir)
     failures += rc != 0
     if rc == 0:
         doc = parse((out / OUT["tune-pid"]).read_text())
@@ -309,13 +276,14 @@ def main(argv: list[str]) -> int:
         truth = read_model(EXAMPLE_MODEL)
 
     failures += _simulate(set_dir, out)
+    written: dict[str, Path] = {}  # step -> what it wrote (the next steps' inputs, as their declarations say)
     for stage in (_fit_motor, _fit_load):
-        more = stage(set_dir, out, truth)
+        more = stage(set_dir, out, truth, written)
         if more is None:
             return 1
         failures += more
-    failures += _diagnose(set_dir, out) + _without_limit(set_dir, out) + _tune(set_dir, out)
-    failures += _next(set_dir, out)
+    failures += _diagnose(set_dir, out, written) + _without_limit(set_dir, out) + _tune(set_dir, out, written)
+    failures += _next(set_dir, out, written)
     failures += _bench(out)
     failures += _batch(out)
     index = write_run_index(out, RUN_PAGES)
@@ -349,22 +317,11 @@ def _batch(out: Path) -> int:
     return 0 if rc == 0 else 1
 
 
-def _next(set_dir: Path, out: Path) -> int:
-    """next-experiment on the fitted load: the open-loop steps to record next and the std they would bring."""
-    rc, dt = _run(
-        [
-            "next-experiment",
-            str(set_dir),
-            "--model",
-            str(out / OUT["fit-load"]),
-            "--budget-s",
-            "60",
-            "-o",
-            str(out / OUT["next-experiment"]),
-            "--report",
-            str(out / "figures" / "next"),
-            "-q",
-        ]
+def _next(set_dir: Path, out: Path, written: dict) -> int:
+    """next-experiment on the fitted load (not the diagnosis its declaration prefers: the example's plan for the
+    base model's J, b, Tc): the open-loop steps to record next and the std they would bring."""
+    rc, dt = _step(
+        "next-experiment", out, written, "next", set_path=set_dir, model=written.get("fit-load"), budget_s=60
     )
     if rc != 0:
         print(f"[next-experiment]  FAILED (exit {rc})")
@@ -386,24 +343,14 @@ def _bench(out: Path) -> int:
         return 0
     failures = 0
     if Path(BENCH_PLAN).exists():
-        rc, dt = _run(["simulate", "--plan", BENCH_PLAN, "--out", str(out / "bench-regenerated"), "-q"])
+        rc, dt = _step("simulate", out, {}, target=out / "bench-regenerated", plan=BENCH_PLAN)
         same = rc == 0 and _same_tree(bench_set, out / "bench-regenerated")
         failures += rc != 0
         print(
             f"[simulate]  {dt:5.1f} s  regenerated the bench example from {BENCH_PLAN}: "
             f"{'byte-identical to the shipped set' if same else 'DIFFERS from the shipped set'}"
         )
-    rc, dt = _run(
-        [
-            "calibrate-bench",
-            str(bench_set),
-            "-o",
-            str(out / OUT["calibrate-bench"]),
-            "--report",
-            str(out / "figures" / "bench"),
-            "-q",
-        ]
-    )
+    rc, dt = _step("calibrate-bench", out, {}, "bench", set_path=bench_set)
     failures += rc != 0
     if rc != 0:
         print(f"[calibrate-bench] FAILED (exit {rc})")

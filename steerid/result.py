@@ -36,7 +36,7 @@ def kinds_of(group: str) -> tuple[str, ...]:
     return tuple(k for k, spec in KINDS.items() if spec.group == group)
 
 
-OPTION_KINDS = ("int", "float", "path", "ids", "str")
+OPTION_KINDS = ("int", "float", "path", "ids", "str", "flag")
 
 
 @dataclass(frozen=True)
@@ -50,10 +50,12 @@ class StepOption:
     name : str
         The keyword (``max_effects``), and the key under batch.yaml's ``options.<step>``.
     flag : str
-        The command line's option (``--max-effects``).
+        The command line's option (``--max-effects``); "" for its positional argument (the set, named by
+        ``metavar``).
     kind : str
         ``int``, ``float``, ``path`` (a file; batch resolves it against its config's folder), ``ids`` (experiment
-        ids: a comma-separated list on the command line, a list or one id in batch.yaml) or ``str``.
+        ids: a comma-separated list on the command line, a list or one id in batch.yaml), ``str`` or ``flag`` (a
+        switch, False unless given).
     default : object
         Its value when not given (None: not given).
     help : str
@@ -64,6 +66,10 @@ class StepOption:
         A number that must be greater than zero.
     batch : bool
         Whether batch.yaml may set it.
+    required : bool
+        Whether the command needs it (``--model`` of diagnose).
+    metavar : str or None
+        How the command's usage line names a positional argument (``SET``).
 
     Examples
     --------
@@ -85,6 +91,8 @@ class StepOption:
     high: float | None = None
     positive: bool = False
     batch: bool = True
+    required: bool = False
+    metavar: str | None = None
 
     def __post_init__(self):
         if self.kind not in OPTION_KINDS:
@@ -105,6 +113,10 @@ class StepOption:
         and what is accepted. None passes as "not given"."""
         if value is None:
             return None
+        if self.kind == "flag":
+            if not isinstance(value, bool):
+                raise InputError(f"{where}: true or false expected, not {value!r}")
+            return value
         if self.kind in ("int", "float"):
             whole = self.kind == "int"
             ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
@@ -125,6 +137,19 @@ class StepOption:
         if not isinstance(value, (str, Path)) or not str(value):
             raise InputError(f"{where}: a {'file name' if self.kind == 'path' else 'text'} expected, not {value!r}")
         return value
+
+
+def set_argument(
+    metavar: str = "SET", help: str = "Recording set: its folder or its manifest.yaml.", name: str = "set_path"
+) -> StepOption:
+    """A command's positional argument: the set it reads (the runner's keyword ``name``)."""
+    return StepOption(name, "", "path", None, help, batch=False, required=True, metavar=metavar)
+
+
+def file_option(name: str, flag: str, help: str, required: bool = True) -> StepOption:
+    """A file a command is given (``--model``, ``--plan``): the runner's keyword ``name``; batch gives it from the
+    step before (:class:`StepInput`), never from batch.yaml."""
+    return StepOption(name, flag, "path", None, help, batch=False, required=required)
 
 
 @dataclass(frozen=True)
@@ -183,6 +208,16 @@ class StepSpec:
         Its options beyond the set, the model and the output (the CLI's, batch.yaml's and the API's).
     inputs : tuple of StepInput
         The files it reads from earlier steps (batch chains the steps by them).
+    reads : tuple of StepOption
+        What its command reads besides the options: the set (the positional argument) and the files it is given
+        (``--model``, ``--plan``); the runner's keywords of the same names (:data:`steerid.steps.STEPS`).
+    out_help : str
+        The help of its ``-o/--out``.
+    out_option : str
+        How ``-o/--out`` is given: ``default`` (``output`` unless given), ``required`` (a folder it replaces) or
+        ``optional`` (None unless given: the runner says when it needs one).
+    description : str
+        Its command's help (``steerid <name> --help``): a first line, what it reads and writes, an example.
     """
 
     name: str
@@ -197,6 +232,10 @@ class StepSpec:
     batch: bool = True
     options: tuple[StepOption, ...] = ()
     inputs: tuple[StepInput, ...] = ()
+    reads: tuple[StepOption, ...] = ()
+    out_help: str = "Where to write its document."
+    out_option: str = "default"
+    description: str = ""
 
     def option(self, name: str) -> StepOption:
         """The declared option ``name`` (KeyError naming the step's options if it has none by that name)."""

@@ -24,9 +24,10 @@ from .tune.command import SPEC as TUNE_STEP
 
 @dataclass
 class StepRun:
-    """What one step wrote (``out``, ``figures``), its warnings and its summary lines."""
+    """What one step wrote (``out``, ``figures``; ``out`` None: nothing, as ``import --list``), its warnings and its
+    summary lines."""
 
-    out: Path
+    out: Path | None
     figures: list[Path] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     lines: list[str] = field(default_factory=list)
@@ -215,15 +216,24 @@ def simulate_step(model: Path | None, plan: Path, out: Path, report: Path | None
     return done
 
 
-def import_step(import_map: Path, out: Path, report: Path | None = None) -> StepRun:
-    """``steerid import``: the set the map describes, written into ``out`` (claimed by the import itself, the
-    report's folder here against the same inputs), and with ``report`` its page: each experiment's channels
-    as mapped, and its signals as read back."""
-    from .errors import InputError
+def import_step(target: Path, out: Path | None, report: Path | None = None, list_file: bool = False) -> StepRun:
+    """``steerid import``: the set the map ``target`` describes, written into ``out`` (claimed by the import
+    itself, the report's folder here against the same inputs), and with ``report`` its page: each experiment's
+    channels as mapped, and its signals as read back. With ``list_file``: what the source file ``target`` holds,
+    nothing written."""
+    from .errors import InputError, SteeridError
     from .ingest.command import import_files
     from .ingest.mapping import read_map
     from .io.outputs import claim_dir
     from .io.recordings import read_set
+
+    if list_file:
+        from .ingest.listing import list_file as listing
+
+        return StepRun(None, lines=list(listing(target)))
+    if out is None:
+        raise SteeridError("import: -o/--out SET_DIR is needed (or --list FILE to see what a file holds)")
+    import_map = target
 
     if report is not None:
         inputs = (import_map, *(e.source for e in read_map(import_map).experiments))
@@ -336,3 +346,43 @@ def _steps() -> dict[str, Step]:
 
 STEPS: dict[str, Step] = _steps()
 """Every step, in pipeline order: the one table the CLI, batch and the demo read."""
+
+
+def command_line(name: str, out: Path, report: Path | None = None, quiet: bool = True, **given) -> list[str]:
+    """The arguments of ``steerid`` that run step ``name`` as its declaration spells them: ``given`` by keyword
+    (the set, the files it reads and its options, by their declared names; None or False: not given), then
+    ``-o out``, ``--report`` and ``-q``.
+
+    Examples
+    --------
+    >>> command_line("diagnose", Path("d.yaml"), set_path=Path("rec"), model=Path("m.yaml"), max_effects=1)
+    ['diagnose', 'rec', '--model', 'm.yaml', '--max-effects', '1', '-o', 'd.yaml', '-q']
+    """
+    spec = STEPS[name].spec
+    unknown = set(given) - {o.name for o in spec.reads + spec.options}
+    if unknown:
+        raise TypeError(f"{name} takes no {', '.join(sorted(unknown))}")
+    args = [name]
+    for o in sorted(spec.reads + spec.options, key=lambda o: bool(o.flag)):  # (the positional argument first)
+        v = given.get(o.name)
+        if v is None or v is False or (o.kind == "ids" and not v):
+            if o.required:
+                raise TypeError(f"{name} needs {o.name}")
+        elif not o.flag:
+            args.append(str(v))
+        elif o.kind == "flag":
+            args.append(o.flag)
+        else:
+            args += [o.flag, ",".join(v) if o.kind == "ids" else str(v)]
+    return args + ["-o", str(out)] + (["--report", str(report)] if report is not None else []) + (["-q"] * quiet)
+
+
+def chained_inputs(name: str, written: dict[str, Path]) -> dict[str, Path]:
+    """The files step ``name`` reads from the steps before it (its declared inputs, :class:`~steerid.result.StepInput`):
+    each from the first of the steps writing it that wrote it, by ``written`` (step -> its output)."""
+    out = {}
+    for inp in STEPS[name].spec.inputs:
+        source = next((s for s in inp.steps if s in written), None)
+        if source is not None:
+            out[inp.name] = written[source]
+    return out

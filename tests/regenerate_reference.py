@@ -20,31 +20,29 @@ ROOT = Path(__file__).resolve().parents[1]
 REF = "tests/reference_outputs"
 
 
+# (set, step, output under OUT): each step reads what the steps before it on the same set wrote, as its
+# declaration's inputs say (steerid.steps.chained_inputs), and writes OUT/<set>-<output>
+CHAINS = [
+    ("example", ("fit-motor", "fit-load", "diagnose", "tune-pid")),
+    ("bench-example", ("calibrate-bench",)),
+    ("emps", ("fit-load", "diagnose")),
+]
+STORED = {"fit-motor": "motor.yaml", "fit-load": "model.yaml", "diagnose": "diagnosis.yaml", "tune-pid": "pid.yaml"}
+
+
 def commands(out: str) -> list[list[str]]:
-    return [
-        ["fit-motor", "recordings/example", "-o", f"{out}/example-motor.yaml"],
-        ["fit-load", "recordings/example", "--motor", f"{out}/example-motor.yaml", "-o", f"{out}/example-model.yaml"],
-        [
-            "diagnose",
-            "recordings/example",
-            "--model",
-            f"{out}/example-model.yaml",
-            "-o",
-            f"{out}/example-diagnosis.yaml",
-        ],
-        [
-            "tune-pid",
-            "--model",
-            f"{out}/example-diagnosis.yaml",
-            "--baseline",
-            "recordings/example",
-            "-o",
-            f"{out}/example-pid.yaml",
-        ],
-        ["calibrate-bench", "recordings/bench-example", "-o", f"{out}/bench-example-bench.yaml"],
-        ["fit-load", "recordings/emps", "-o", f"{out}/emps-model.yaml"],
-        ["diagnose", "recordings/emps", "--model", f"{out}/emps-model.yaml", "-o", f"{out}/emps-diagnosis.yaml"],
-    ]
+    """The command lines, built from the steps' declarations (steerid.steps.command_line)."""
+    from steerid.steps import chained_inputs, command_line
+
+    lines = []
+    for name, chain in CHAINS:
+        written: dict[str, Path] = {}
+        for step in chain:
+            target = Path(out) / f"{name}-{STORED.get(step, 'bench.yaml')}"
+            given = {"set_path": f"recordings/{name}"} if step != "tune-pid" else {"baseline": f"recordings/{name}"}
+            lines.append(command_line(step, target, quiet=False, **chained_inputs(step, written), **given))
+            written[step] = target
+    return lines
 
 
 def environment() -> str:

@@ -159,6 +159,7 @@ def test_a_null_rig_fact_in_a_plan_reads_as_absent(tmp_path):
 
 def test_a_defect_is_exit_3_one_line_and_the_traceback_only_with_debug(monkeypatch, capsys, tmp_path):
     """docs/cli.md: exit 3 names command and input in one line; --debug (anywhere) adds the traceback."""
+    import dataclasses
     import sys
     from steerid import cli
     from steerid import steps
@@ -166,7 +167,7 @@ def test_a_defect_is_exit_3_one_line_and_the_traceback_only_with_debug(monkeypat
     def broken(*a, **k):
         raise ZeroDivisionError("a defect")
 
-    monkeypatch.setattr(steps, "fit_motor_step", broken)
+    monkeypatch.setitem(steps.STEPS, "fit-motor", dataclasses.replace(steps.STEPS["fit-motor"], runner=broken))
     for extra, traceback in (([], False), (["--debug"], True)):
         monkeypatch.setattr(sys, "argv", ["steerid", "fit-motor", str(EXAMPLE), "-o", str(tmp_path / "m.yaml")] + extra)
         with pytest.raises(SystemExit) as exc:

@@ -2,6 +2,7 @@
 keys and the API's keywords are built from that declaration and reject the same bad values."""
 
 import inspect
+from pathlib import Path
 
 import pytest
 import typer
@@ -10,7 +11,7 @@ import steerid
 from steerid.batch.config import OPTIONS, parse_batch_config
 from steerid.cli import app
 from steerid.errors import InputError
-from steerid.steps import STEPS
+from steerid.steps import STEPS, chained_inputs, command_line
 from support import EXAMPLE
 from support.commands import cli
 
@@ -122,3 +123,50 @@ def test_batchs_summary_shows_what_a_no_answer_found(tmp_path):
     }
     row = next(line for line in summary_md(summary).splitlines() if line.startswith("| emps | no answer"))
     assert "asymmetric-viscous" in row and "partly" in row and "140" in row and "70.2" in row, row
+
+
+def _sample(o):
+    """A value of declared option ``o`` (and how the command line's parser gives it back)."""
+    if o.kind in ("int", "float"):
+        v = o.default if o.default is not None else (o.low if o.low is not None else 1)
+        return v, v
+    return {
+        "path": (Path("some/file.yaml"), Path("some/file.yaml")),
+        "ids": (("a", "b"), "a,b"),
+        "str": ("tcp://host:8786", "tcp://host:8786"),
+        "flag": (True, True),
+    }[o.kind]
+
+
+@pytest.mark.parametrize("name", list(STEPS))
+def test_every_step_command_is_built_from_its_declaration(name):
+    """The command's arguments, -o and help are the declaration's; steps.command_line spells a call the command
+    parses back to the values given."""
+    spec = STEPS[name].spec
+    cmd = _command(name)
+    params = {p.name: p for p in cmd.params}
+    assert cmd.help == spec.description and "steerid " + name in spec.description
+    for o in spec.reads:
+        p = params[o.name]
+        assert p.required == o.required and p.help == o.help
+        assert (o.flag in p.opts) if o.flag else (p.param_type_name == "argument" and p.metavar == o.metavar)
+    out = params["out"]
+    assert out.help == spec.out_help and out.required == (spec.out_option == "required")
+    assert out.default == (Path(spec.output) if spec.out_option == "default" else None)
+    given = {o.name: _sample(o) for o in spec.reads + spec.options}
+    args = command_line(name, Path("o.yaml"), Path("figs"), **{k: v for k, (v, _) in given.items()})
+    ctx = cmd.make_context(name, args[1:])
+    for k, (_, parsed) in given.items():
+        assert ctx.params[k] == parsed, k
+    assert ctx.params["out"] == Path("o.yaml") and ctx.params["report"] == Path("figs") and ctx.params["quiet"]
+
+
+def test_command_line_refuses_what_the_step_does_not_take_and_needs():
+    with pytest.raises(TypeError, match="takes no budget_s"):
+        command_line("diagnose", Path("d.yaml"), set_path="s", model="m", budget_s=3)
+    with pytest.raises(TypeError, match="needs model"):
+        command_line("diagnose", Path("d.yaml"), set_path="s")
+    assert chained_inputs("diagnose", {"fit-load": Path("m.yaml")}) == {"model": Path("m.yaml")}
+    assert chained_inputs("tune-pid", {"fit-load": Path("m.yaml"), "diagnose": Path("d.yaml")}) == {
+        "model": Path("d.yaml")
+    }

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepOption, StepSpec, kinds_of
+from ..result import Result, StepOption, StepSpec, kinds_of, set_argument
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -34,6 +34,21 @@ SPEC = StepSpec(
             low=0.001,
             high=0.9,
         ),
+    ),
+    reads=(set_argument(),),
+    out_help="Where to write the calibration.",
+    description=(
+        "Calibrate a steering HiL test bench from its sweeps (Haas et al. 2023, docs/calibrate-bench.md).\n"
+        "\n"
+        "Ratio table from a ratio-sweep; G_FF and G_FB (the FFT bins of docs/calibrate-bench.md and H1 with\n"
+        "coherence)\n"
+        "with the stiffness deviation and phase delay of every sweep; the inertia-compensation mass\n"
+        "and delay-compensation time between the grid points of sweeps run at several settings and,\n"
+        "from one uncompensated sweep, by fitting a bench model (moving mass, force loop, delay);\n"
+        "the frequency-dependent delay table; peak value control simulated on the fitted bench for\n"
+        "every feedback sweep. Writes bench.yaml.\n"
+        "\n"
+        "Example:  steerid calibrate-bench recordings/bench-example -o bench.yaml --report figures/"
     ),
 )
 

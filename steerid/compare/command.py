@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepInput, StepOption, StepSpec, kinds_of
+from ..result import Result, StepInput, StepOption, StepSpec, file_option, kinds_of, set_argument
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -28,6 +28,25 @@ SPEC = StepSpec(
         ),
     ),
     batch=False,
+    reads=(
+        set_argument(),
+        file_option(
+            "model", "--model", "The model to judge: model.yaml (fit-load) or diagnosis.yaml (its extended model)."
+        ),
+    ),
+    out_help="Where to write compare.yaml (the free-run figures per experiment).",
+    description=(
+        "Run a model on a set's loaded experiments, nothing refitted, as MATLAB's compare does.\n"
+        "\n"
+        "Each experiment is simulated from its start with only the initial speed estimated and\n"
+        "never restarted in windows: the position and speed fit % (a position that ramps over\n"
+        "many revolutions is judged on speed) and, for every segment where the input is held long\n"
+        "enough to settle, the steady speed the rig ran and the one the model predicts. With\n"
+        "--horizon-s also the k-step prediction. The model is judged adequate or not by the one\n"
+        "rule fit-load and diagnose use (docs/cli.md).\n"
+        "\n"
+        "Example:  steerid compare recordings/example --model model.yaml -o compare.yaml --report figures/"
+    ),
 )
 
 

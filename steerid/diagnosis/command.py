@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepInput, StepOption, StepSpec, kinds_of
+from ..result import Result, StepInput, StepOption, StepSpec, file_option, kinds_of, set_argument
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -42,6 +42,23 @@ SPEC = StepSpec(
             "(pip install 'steerid[dask]'; steerid on every worker).",
             batch=False,
         ),
+    ),
+    reads=(
+        set_argument(),
+        file_option("model", "--model", "model.yaml from fit-load (or a diagnosis.yaml)."),
+    ),
+    out_help="Where to write the diagnosis.",
+    description=(
+        "Show what the model gets wrong on SET, name the physical cause, extend the model, measure the gain.\n"
+        "\n"
+        "Simulates every loaded experiment, analyses the residuals (whiteness, correlation with\n"
+        "the input, structure by input level, direction, reversals, low speed, position, time\n"
+        "since a step), fits every effect of the registry with the load terms, and compares them\n"
+        "on experiments the fit did not see and by BIC. Writes diagnosis.yaml with the cause (or\n"
+        "'none' when the model is adequate), its parameters, the held-out error before and after,\n"
+        "every candidate's score and the extended model.\n"
+        "\n"
+        "Example:  steerid diagnose recordings/example --model model.yaml -o diagnosis.yaml --report figures/"
     ),
 )
 

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepInput, StepOption, StepSpec, kinds_of
+from ..result import Result, StepInput, StepOption, StepSpec, kinds_of, set_argument
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -39,6 +39,20 @@ SPEC = StepSpec(
             (),
             "Comma-separated experiment ids to leave out of the fit and only predict.",
         ),
+    ),
+    reads=(set_argument(),),
+    out_help="Where to write the model.",
+    description=(
+        "Fit the steering-column load J, b, Tc to the loaded experiments of SET.\n"
+        "\n"
+        "Voltage-driven open-loop-step experiments are simulated with the motor constants of\n"
+        "--motor held fixed; effort-log experiments of a current-controlled drive need no motor\n"
+        "file. The simulated position is fitted to the encoder by bounded least squares from an\n"
+        "inverse-dynamics (IDIM-LS) start; long closed-loop logs are cut into windows that each\n"
+        "start from the logged state (multiple shooting). Writes model.yaml with standard errors,\n"
+        "correlations, fit % per experiment (as MATLAB compare) and the hold-out errors.\n"
+        "\n"
+        "Example:  steerid fit-load recordings/example --motor motor.yaml -o model.yaml --report figures/"
     ),
 )
 

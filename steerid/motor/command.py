@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepSpec, kinds_of
+from ..result import Result, StepSpec, kinds_of, set_argument
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -29,6 +29,18 @@ SPEC = StepSpec(
         ("tau (s)", "motor.tau", ".4g"),
         ("Jm", "motor.Jm", ".4g"),
         ("Tcf", "motor.Tcf", ".4g"),
+    ),
+    reads=(set_argument(),),
+    out_help="Where to write the motor constants.",
+    description=(
+        "Derive the motor constants K, kg, kt, b, Tcf, tau, Jm (and R) from bare-motor experiments.\n"
+        "\n"
+        "Reads speed-vs-voltage, generator, torque-arm, breakaway and motor-step experiments;\n"
+        "writes motor.yaml with each constant's value, unit and standard error, plus the\n"
+        "consistency checks. A drive current limit seen in the voltage steps is detected and\n"
+        "modelled.\n"
+        "\n"
+        "Example:  steerid fit-motor recordings/example -o motor.yaml --report figures/"
     ),
 )
 

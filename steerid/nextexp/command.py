@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from ..lazy import lazy
-from ..result import Result, StepInput, StepOption, StepSpec, kinds_of
+from ..result import Result, StepInput, StepOption, StepSpec, file_option, kinds_of, set_argument
 from ..version import __version__
 
 SPEC = StepSpec(
@@ -22,6 +22,25 @@ SPEC = StepSpec(
         ),
     ),
     batch=False,
+    reads=(
+        set_argument(),
+        file_option(
+            "model",
+            "--model",
+            "The fitted model: model.yaml (fit-load) or diagnosis.yaml (its effects held at their values).",
+        ),
+    ),
+    out_help="Where to write the plan (simulate's plan format, with its predictions).",
+    description=(
+        "Propose the experiments to record next, with the standard errors they are predicted to bring.\n"
+        "\n"
+        "From the model's sensitivities (the information of the output-error fit fit-load solves, with\n"
+        "the residual the model leaves on the set), open-loop steps within the drive's limit and the\n"
+        "travel the set covered are chosen greedily to lower the worst relative standard error of the\n"
+        "load's J, b and Tc within the budget. The plan runs as it is in `steerid simulate` or on the rig.\n"
+        "\n"
+        "Example:  steerid next-experiment recordings/example --model model.yaml --budget-s 60 -o next-plan.yaml"
+    ),
 )
 
 

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from ..result import StepInput, StepOption, StepSpec, kinds_of
+from ..result import StepInput, StepOption, StepSpec, file_option, kinds_of
 
 SPEC = StepSpec(
     name="tune-pid",
@@ -41,5 +41,18 @@ SPEC = StepSpec(
             "Recording set whose closed-loop experiment holds the original controller.",
             batch=False,
         ),
+    ),
+    reads=(file_option("model", "--model", "model.yaml from fit-load, or diagnosis.yaml (extended model)."),),
+    out_help="Where to write the gains and metrics.",
+    description=(
+        "Tune the position loop's PID gains on the model by Nelder-Mead (fminsearch's rules).\n"
+        "\n"
+        "Minimises J = sum (Q e^2 + R u^2) dt over a step scenario in both directions, the\n"
+        "voltage clamped at the limit; with R: auto (the default) the effort weight is the\n"
+        "smallest for which the tuned loop never asks for more than the limit. Reports stepinfo\n"
+        "metrics, the original controller's beside them (--baseline), the worst case on plants\n"
+        "with inertia and friction +-20 %, and the linearised gain and phase margins.\n"
+        "\n"
+        "Example:  steerid tune-pid --model diagnosis.yaml --baseline recordings/example -o pid.yaml --report figures/"
     ),
 )
