@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from typing import Callable
 
 import numpy as np
 
@@ -456,18 +457,12 @@ def fit_load(
     ``motor`` holds the motor constants of a voltage-driven rig (and drive effects among its
     extensions); ``motor_std`` their standard errors, which are propagated into the load's.
     ``holdout`` names experiments to leave out of the fit and only predict.
+
+    The stages: the experiments fitted and held out (:func:`_held_apart`), the IDIM-LS start, the output-error
+    refinements and the one kept (:func:`_refined`), its covariance (:func:`_covariance`), then the hold-out,
+    the quality per experiment and the adequacy.
     """
-    loaded_data = select(rset, motor)
-    known = [d.id for d in loaded_data.fitted]
-    for h in holdout:
-        if h not in known:
-            raise InputError(
-                f"{rset.manifest}: --holdout {h!r}: not one of the fitted experiments ({', '.join(known)})"
-            )
-    held = tuple(d for d in loaded_data.fitted if d.id in holdout)
-    loaded_data = replace(loaded_data, fitted=tuple(d for d in loaded_data.fitted if d.id not in holdout))
-    if not loaded_data.fitted:
-        raise InputError(f"{rset.manifest}: --holdout leaves no experiment to fit")
+    loaded_data, held = _held_apart(rset, select(rset, motor), holdout)
     base = motor if motor is not None else Model(motor=None, axis=rset.rig.axis)
     if base.axis != rset.rig.axis:
         base = replace(base, axis=rset.rig.axis)
@@ -480,10 +475,92 @@ def fit_load(
         notes.append(f"the model's dead time ({delay * 1e3:.3g} ms) is simulated; the IDIM start ignores it")
 
     start, x0, tc_start, brk, floor = _start(plant, loaded_data, base, q, notes, warnings)
-    window = _window(plant, x0)
-    long_logs = any(d.kind != "open-loop-step" for d in loaded_data.fitted + held)
-    windowed = any(d.kind not in SINGLE_SHOT for d in loaded_data.fitted)
     lb = [0.0 if base.motor is not None else floor[0], 0.0, 0.0]
+    r = _refined(plant, loaded_data, x0, lb, q, start, tc_start, notes)
+    long_logs = r.window is not None and any(d.kind != "open-loop-step" for d in loaded_data.fitted + held)
+    oe = r.oe
+    res, data_res, held_motor = _covariance(plant, loaded_data, r, q, motor_std if base.motor is not None else None)
+    if oe.result.status == 0:
+        warnings.append(
+            f"the load fit stopped at its {FIT_NFEV} solver evaluations before converging: the base "
+            "model does not settle on these data (an effect it lacks: run steerid diagnose); the "
+            "free-run figures say how far its answer is from the rig"
+        )
+
+    # --- quality, hold-out, validation ---
+    ho, jk, holdout = _holdout(plant, loaded_data.fitted, r.shots, oe, lb, r.refit)
+    quality, traces = _quality_traces(
+        plant, loaded_data, held, r.shots, oe.packed, oe, res, ho, r.window, q, rset.rig.voltage_limit_V
+    )
+    model = plant.model(res.x)
+    # (the fitted experiments' free runs at the kept answer were run when it was chosen)
+    runs = r.refinement[r.kept].runs + tuple(
+        free_run(model, d, loaded_data.effort, q) for d in held + loaded_data.validation
+    )
+    fitted_as = Fitted(plant.model, res.x, data_res.cov, held_motor)
+    adequacy, judged = _adequacy(
+        plant, loaded_data, held, oe.packed, oe, fitted_as, ho, r.window, q, runs, rset.rig.linear
+    )
+    warnings += _review(res, data_res, lb, x0, brk, quality, judged)
+    return LoadFit(
+        model,
+        res,
+        data_res,
+        start,
+        tc_start,
+        tuple(quality),
+        tuple(traces),
+        brk,
+        r.window if long_logs else None,
+        holdout,
+        jk,
+        loaded_data.effort,
+        tuple(warnings),
+        tuple(notes),
+        judged,
+        r.refinement,
+        adequacy,
+        _no_answer(res, lb, x0, judged),
+    )
+
+
+def _held_apart(rset: RecordingSet, loaded_data: LoadData, holdout: tuple[str, ...]):
+    """(the data to fit, the experiments ``holdout`` names, only predicted); InputError for an id that is not one
+    of the fitted experiments, or a hold-out of all of them."""
+    known = [d.id for d in loaded_data.fitted]
+    for h in holdout:
+        if h not in known:
+            raise InputError(
+                f"{rset.manifest}: --holdout {h!r}: not one of the fitted experiments ({', '.join(known)})"
+            )
+    held = tuple(d for d in loaded_data.fitted if d.id in holdout)
+    loaded_data = replace(loaded_data, fitted=tuple(d for d in loaded_data.fitted if d.id not in holdout))
+    if not loaded_data.fitted:
+        raise InputError(f"{rset.manifest}: --holdout leaves no experiment to fit")
+    return loaded_data, held
+
+
+@dataclass(frozen=True)
+class _Refinement:
+    """The answer :func:`_refined` kept: its fit (``oe``, on ``shots``), the window its shots were cut in (None:
+    each experiment whole), the refit without some experiments its hold-out uses (None: the output-error fit's
+    own), which answer of ``refinement`` it is and whether that is the IDIM-LS start."""
+
+    oe: OEFit
+    shots: list
+    window: float | None
+    refit: Callable | None
+    kept: int
+    refinement: tuple
+    is_start: bool
+
+
+def _refined(plant, loaded_data: LoadData, x0, lb, q, start, tc_start, notes: list) -> _Refinement:
+    """The output-error refinements of the IDIM-LS start ``x0`` (on windows of long logs and, beside it, each
+    experiment whole) and the start itself, and the one that runs best on the free run of experiments it did
+    not see (:func:`steerid.load.refine.choose`)."""
+    window = _window(plant, x0)
+    windowed = any(d.kind not in SINGLE_SHOT for d in loaded_data.fitted)
     shots = make_shots(loaded_data.fitted, window, q)
     packed = pack(shots)
     whole = None  # the index of the whole-experiment answer, where there is one
@@ -511,8 +588,7 @@ def fit_load(
     kept, refinement = refine.choose(answers, plant.model, loaded_data.fitted, loaded_data.effort, q)
     refit = None
     if kept == whole:
-        oe, shots, window, long_logs = oe_free, free_shots, None, False
-        packed = oe.packed
+        oe, shots, window = oe_free, free_shots, None
     elif kept == idim:
         th, om, w0 = predict(plant, packed, x0)[:3]
         oe = OEFit(replace(start, x=x0), w0, th, om, packed)
@@ -524,58 +600,26 @@ def fit_load(
             "the output-error refinements ran worse than the IDIM-LS start on the free run of experiments "
             "they did not see: the start is the answer"
         )
-    res = oe.result
-    if res.status == 0:
-        warnings.append(
-            f"the load fit stopped at its {FIT_NFEV} solver evaluations before converging: the base "
-            "model does not settle on these data (an effect it lacks: run steerid diagnose); the "
-            "free-run figures say how far its answer is from the rig"
-        )
-    elif not res.success:
+    return _Refinement(oe, shots, window, refit, kept, refinement, kept == idim)
+
+
+def _covariance(plant, loaded_data: LoadData, r: _Refinement, q, motor_std: dict | None):
+    """(the kept answer with its covariance: the restored step levels' errors in variables and the motor
+    constants' errors propagated, the same with the data's alone, the models at the motor's held values);
+    NoAnswerError where the fit did not converge."""
+    res = r.oe.result
+    if res.status != 0 and not res.success:
         raise NoAnswerError(f"the load fit did not converge: {res.message}")
-    if kept != idim:  # the restored step levels' errors (errors in variables)
-        res = with_levels(res, level_covariance(plant, loaded_data.fitted, oe, q), q)
+    if not r.is_start:  # the restored step levels' errors (errors in variables)
+        res = with_levels(res, level_covariance(plant, loaded_data.fitted, r.oe, q), q)
     data_res = res
     held_motor: tuple = ()
-    if motor_std and base.motor is not None:
-        keys, S, var = motor_sensitivity(plant, packed, oe.result.x, oe.w0, motor_std)
+    if motor_std:
+        keys, S, var = motor_sensitivity(plant, r.oe.packed, r.oe.result.x, r.oe.w0, motor_std)
         cov = res.cov + (S * var) @ S.T
         res = replace(res, cov=cov, std=np.sqrt(np.diag(cov)))
         held_motor = held_motor_models(plant, res.x, keys, S, var)
-
-    # --- quality, hold-out, validation ---
-    ho, jk, holdout = _holdout(plant, loaded_data.fitted, shots, oe, lb, refit)
-    quality, traces = _quality_traces(
-        plant, loaded_data, held, shots, packed, oe, res, ho, window, q, rset.rig.voltage_limit_V
-    )
-    model = plant.model(res.x)
-    # (the fitted experiments' free runs at the kept answer were run when it was chosen)
-    runs = refinement[kept].runs + tuple(
-        free_run(model, d, loaded_data.effort, q) for d in held + loaded_data.validation
-    )
-    fitted_as = Fitted(plant.model, res.x, data_res.cov, held_motor)
-    adequacy, judged = _adequacy(plant, loaded_data, held, packed, oe, fitted_as, ho, window, q, runs, rset.rig.linear)
-    warnings += _review(res, data_res, lb, x0, brk, quality, judged)
-    return LoadFit(
-        model,
-        res,
-        data_res,
-        start,
-        tc_start,
-        tuple(quality),
-        tuple(traces),
-        brk,
-        window if long_logs else None,
-        holdout,
-        jk,
-        loaded_data.effort,
-        tuple(warnings),
-        tuple(notes),
-        judged,
-        refinement,
-        adequacy,
-        _no_answer(res, lb, x0, judged),
-    )
+    return res, data_res, held_motor
 
 
 def _adequacy(
