@@ -31,6 +31,7 @@ KINDS: dict[str, KindSpec] = {
         KindSpec("torque-arm", ("mass", "current"), keys=("arm_length_m",)),
         KindSpec("breakaway", ("time", "current", "position")),
         KindSpec("motor-step", ("time", "voltage", "position")),
+        KindSpec("no-load-current", ("speed", "current"), optional=("voltage",)),
         KindSpec("open-loop-step", ("time", "voltage", "position"), group="loaded"),
         KindSpec("loaded-breakaway", ("time", "voltage", "position"), rig=("motor_resistance_ohm",), group="loaded"),
         KindSpec(

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 from .fit import MotorFit
 from ..core.recording import RecordingSet
 from ..io.models import motor_doc
@@ -55,6 +57,14 @@ def motor_yaml(res: MotorFit, rset: RecordingSet) -> dict:
         ev["torque_arm_intercept"] = figure(res.Tcf_arm, "N_m", res.Tcf_arm_std)
     if res.breakaways:
         ev["breakaway_current"] = [{"id": b.id, **figure(b.i_break, "A", b.i_break_std)} for b in res.breakaways]
+    if res.no_load is not None:
+        x, s = res.no_load.result.x, res.no_load.result.std
+        kt, skt = res.motor.kt, res.std["kt"]
+        ev["no_load_current"] = {
+            "b": figure(kt * x[0], "N_m_s_per_rad", float(math.hypot(x[0] * skt, kt * s[0]))),
+            "Tcf": figure(kt * x[1], "N_m", float(math.hypot(x[1] * skt, kt * s[1]))),
+            "points": int(res.no_load.used.sum()),
+        }
     if res.generator is not None:
         ev["generator_offset"] = figure(res.generator.result.x[1], "V", res.generator.result.std[1])
     doc["evidence"] = ev

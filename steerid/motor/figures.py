@@ -79,6 +79,22 @@ def motor_report(res: MotorFit, rset: RecordingSet, folder: str | Path) -> list[
                 "torque-arm",
             )
         )
+    if res.no_load is not None:
+        x = res.no_load.result.x
+        ws = np.linspace(min(res.no_load.x.min(), 0.0), max(res.no_load.x.max(), 0.0), 801)
+        out.append(
+            _line(
+                res.no_load,
+                f"no-load currents '{res.no_load.id}': b = {m.kt * x[0]:.4g} N m s/rad, Tcf = {m.kt * x[1]:.3g} N m "
+                f"(b with the speed line: {m.b:.4g} +- {res.std['b']:.2g})",
+                "steady speed (rad/s)",
+                "current (A)",
+                folder,
+                "no-load-current",
+                label="fit: i = (b w + Tcf sgn(w)) / kt",
+                curve=(ws, np.where(ws != 0.0, x[0] * ws + x[1] * np.sign(ws), np.nan)),
+            )
+        )
     if res.breakaways:
         out.append(_breakaway(res, folder))
     if res.steps is not None:

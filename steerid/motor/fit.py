@@ -35,7 +35,7 @@ from ..core.signal import sg_derivative, sg_smooth, uniform
 G = 9.80665
 TAU_REL_MAX = 0.10  # a step whose tau has a larger relative standard error does not determine it
 DELAY_MIN = 1e-3  # a drive dead time shorter than this (or than 2 samples) is not modelled
-MOTOR_KINDS = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
+MOTOR_KINDS = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step", "no-load-current")
 
 
 @dataclass(frozen=True, eq=False)
@@ -147,6 +147,8 @@ class MotorFit:
         The generator line.
     arm : LineFit | None
         The torque-arm line.
+    no_load : LineFit | None
+        The no-load currents' line, i = (b w + Tcf sgn(w)) / kt (its x: b/kt, Tcf/kt).
     breakaways : tuple[BreakawayFit, ...]
         The break-away ramps' onsets.
     steps : StepFit | None
@@ -184,6 +186,7 @@ class MotorFit:
     speed: LineFit | None
     generator: LineFit | None
     arm: LineFit | None
+    no_load: LineFit | None
     breakaways: tuple[BreakawayFit, ...]
     steps: StepFit | None
     excluded_steps: tuple[str, ...]
@@ -308,6 +311,22 @@ def fit_torque_arm(recs) -> LineFit:
     X = np.column_stack([torque, np.ones_like(torque)])
     res = robust_linear(X, i, ("1/kt", "Tcf/kt"))
     return LineFit(rid, torque, i, np.ones_like(i, bool), res, X @ res.x)
+
+
+def fit_no_load_current(recs) -> LineFit:
+    """b/kt and Tcf/kt from every no-load-current experiment in ``recs``: the current the bare motor draws at steady
+    speeds, one line i = (b w + Tcf sgn(w)) / kt through the points of all of them (the shaft turning)."""
+    recs = _many(recs)
+    w = np.concatenate([r["speed"] for r in recs])
+    i = np.concatenate([r["current"] for r in recs])
+    rid, kind = _ids(recs), recs[0].kind
+    moving = np.abs(w) > 1e-9 * max(1.0, float(np.max(np.abs(w))))
+    _need_points(int(moving.sum()), 3, rid, kind, "points with the shaft turning")
+    if len(np.unique(np.round(np.abs(w[moving]), 6))) < 2:
+        raise NoAnswerError(f"experiment '{rid}' ({kind}): every point at one speed; no slope")
+    X = np.column_stack([w, np.sign(w)])
+    res = robust_linear(X[moving], i[moving], ("b/kt", "Tcf/kt"))
+    return LineFit(rid, w, i, moving, res, np.where(moving, X @ res.x, 0.0))
 
 
 class NoMotion(NoAnswerError):
@@ -485,17 +504,32 @@ def _coulomb(breaks, kt: float, Tcf_arm, Tcf_arm_std, V0: float, R: float, std: 
     return kt * V0 / R
 
 
-def _viscous(kt: float, K: float, kg: float, R: float, std: dict, warnings: list) -> tuple[float, float | None]:
-    """(b, an upper bound where b is not positive beyond its standard error): b = kt (1/K - kg)/R."""
+def _viscous(
+    kt: float, K: float, kg: float, R: float, no_load: LineFit | None, std: dict, warnings: list
+) -> tuple[float, float | None]:
+    """(b, an upper bound where b is not positive beyond its standard error): b = kt (1/K - kg)/R, and where
+    no-load currents were measured b = kt (b/kt) from their line, the two combined by their variances."""
     b = kt * (1.0 / K - kg) / R
     std["b"] = math.sqrt(
         ((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2 + (kt / R * std["kg"]) ** 2
     )
+    if no_load is not None:
+        slope, s_slope = float(no_load.result.x[0]), float(no_load.result.std[0])
+        b_i = kt * slope
+        s_i = math.hypot(slope * std["kt"], kt * s_slope)
+        # (inverse-variance weights; both share kt's error, which the speed line's b carries scaled by
+        # (1/K - kg)/R and the current line's by its slope: small beside the lines' own where b matters)
+        if s_i > 0 and std["b"] > 0:
+            w1, w2 = 1.0 / std["b"] ** 2, 1.0 / s_i**2
+            b, std["b"] = (w1 * b + w2 * b_i) / (w1 + w2), math.sqrt(1.0 / (w1 + w2))
+        else:
+            b, std["b"] = b_i, s_i
     if b > std["b"]:
         return b, None
     b_upper = max(b, 0.0) + 2.0 * std["b"]
+    how = "b = kt (1/K - kg)/R" + (" and the no-load currents' line" if no_load is not None else "")
     warnings.append(
-        f"b = kt (1/K - kg)/R = {b:.3g} +- {std['b']:.2g} N m s/rad is not positive beyond its "
+        f"{how}: b = {b:.3g} +- {std['b']:.2g} N m s/rad is not positive beyond its "
         f"standard error: the motor's viscous friction is below {b_upper:.3g} N m s/rad (b + 2 std), "
         "too small to separate from the back-EMF; the model uses b = 0"
     )
@@ -552,6 +586,8 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
         gen, n = fit_generator(gen_recs)
         notes += n
     arm = fit_torque_arm(arm_recs) if arm_recs else None
+    nl_recs = every("no-load-current")
+    no_load = fit_no_load_current(nl_recs) if nl_recs else None
     breaks = tuple(fit_breakaway(r, quantum) for r in rset.of_kind("breakaway"))
 
     kg, kt, Tcf_arm, Tcf_arm_std = _gains(gen, arm, std, warnings, rset.manifest)
@@ -559,12 +595,12 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
     K, V0 = _speed_constant(speed, steps, kg, R, std, warnings, rset.manifest)
     step_fits, good, tau, tau_spread = _time_constant(rset, steps, K, kg, R, model_limit, std, warnings)
     Tcf = _coulomb(breaks, kt, Tcf_arm, Tcf_arm_std, V0, R, std, warnings)
-    b, b_upper = _viscous(kt, K, kg, R, std, warnings)
+    b, b_upper = _viscous(kt, K, kg, R, no_load, std, warnings)
     Jm = tau * kt / (R * K)
     std["Jm"] = Jm * math.sqrt((std["tau"] / tau) ** 2 + (std["kt"] / kt) ** 2 + (std["K"] / K) ** 2)
     motor = MotorParams(kt=kt, kg=kg, R=R, Jm=Jm, b=b, Tcf=Tcf)
     # std of tau as reported is of the mean; K is then reported as measured
-    checks = _checks(motor, std, K, V0, Tcf_arm, Tcf_arm_std, breaks, step_fits)
+    checks = _checks(motor, std, K, V0, Tcf_arm, Tcf_arm_std, breaks, step_fits, no_load)
     for c in checks:
         if not c.passed:
             warnings.append(f"check {c.name} failed: {c.message}")
@@ -586,6 +622,7 @@ def fit_motor(rset: RecordingSet, model_limit: bool = True) -> MotorFit:
         speed=speed,
         generator=gen,
         arm=arm,
+        no_load=no_load,
         breakaways=breaks,
         steps=step_fits,
         excluded_steps=tuple(excluded),
@@ -606,7 +643,15 @@ def _agree(a: float, b: float, sa: float, sb: float, rel: float) -> tuple[bool, 
 
 
 def _checks(
-    m: MotorParams, std: dict, K: float, V0: float, Tcf_arm, Tcf_arm_std, breaks, step_fits: StepFit
+    m: MotorParams,
+    std: dict,
+    K: float,
+    V0: float,
+    Tcf_arm,
+    Tcf_arm_std,
+    breaks,
+    step_fits: StepFit,
+    no_load: LineFit | None = None,
 ) -> list[ConsistencyCheck]:
     out = []
     ok, pct, _ = _agree(m.kt, m.kg, std["kt"], std["kg"], 0.05)
@@ -671,4 +716,24 @@ def _checks(
             {"b": b_raw},
         )
     )
+    if no_load is not None:
+        # the two ways to b: the small difference of the speed line and the generator, and the current the motor
+        # draws turning free (they disagree where a reading is biased, not only scattered)
+        slope, s_slope = float(no_load.result.x[0]), float(no_load.result.std[0])
+        b_i, s_i = m.kt * slope, math.hypot(slope * std["kt"], m.kt * s_slope)
+        s_raw = math.sqrt(
+            ((1.0 / K - m.kg) / m.R * std["kt"]) ** 2
+            + (m.kt / (m.R * K * K) * std["K"]) ** 2
+            + (m.kt / m.R * std["kg"]) ** 2
+        )
+        ok, pct, sig = _agree(b_raw, b_i, s_raw, s_i, 0.25)
+        out.append(
+            ConsistencyCheck(
+                "no_load_current_b_agrees",
+                ok,
+                f"b from the no-load currents {b_i:.4g} +- {s_i:.2g} vs kt (1/K - kg)/R {b_raw:.4g} +- "
+                f"{s_raw:.2g} N m s/rad (limit 25 % or 3 sigma)",
+                {"b_current": b_i, "b_speed_line": b_raw, "diff_pct": pct},
+            )
+        )
     return out

@@ -154,6 +154,31 @@ def _speed_vs_voltage(facts: _PlanFacts, exp: dict, eid: str, where: str) -> Sim
     )
 
 
+def _no_load_current(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
+    """The bare motor at steady speeds, with the current it draws there: the torque balance kt i = b w + Tcf sgn(w)
+    (a current meter's noise on i; the speed read as a speed-vs-voltage point's)."""
+    _need_motor(facts, where)
+    volts = _get(exp, "voltages_V", where, kind=list)
+    _check_volts(facts, volts, where)
+    settle = _get(exp, "settle_s", where, 3.0)
+    bare = facts.model.without_load()
+    m = facts.model.motor
+    speeds = np.array(
+        [_run_voltage(bare, np.array([0.0, settle]), np.array([0.0]), np.array([v]))[1][-1] for v in volts]
+    )
+    cur = np.where(speeds != 0.0, (m.b * speeds + m.Tcf * np.sign(speeds)) / m.kt, 0.0)
+    cur = cur + facts.rng.normal(0, facts.noise["current_A"], cur.shape)
+    noisy = speeds * (1 + facts.rng.normal(0, facts.noise["speed_rel"], speeds.shape))
+    noisy += facts.rng.normal(0, facts.noise["speed_rpm"] * 2 * math.pi / 60, speeds.shape)
+    rpm = np.where(speeds != 0.0, noisy * 60 / (2 * math.pi), 0.0)
+    return SimExperiment(
+        eid,
+        "no-load-current",
+        f"motor/{eid}.csv",
+        {"voltage_V": facts.volts_logged(np.array(volts)), "speed_rpm": rpm, "current_A": cur},
+    )
+
+
 def _generator(facts: _PlanFacts, exp: dict, eid: str, where: str) -> SimExperiment:
     _need_motor(facts, where)
     dur = _get(exp, "duration_s", where, 8.0)
@@ -353,6 +378,7 @@ _GENERATORS = {
     "torque-arm": _torque_arm,
     "breakaway": _breakaway,
     "motor-step": _motor_steps,
+    "no-load-current": _no_load_current,
     "open-loop-step": _open_loop,
     "loaded-breakaway": _loaded_breakaway,
     "closed-loop": _closed_loop,
