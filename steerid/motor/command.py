@@ -35,7 +35,8 @@ SPEC = StepSpec(
     description=(
         "Derive the motor constants K, kg, kt, b, Tcf, tau, Jm (and R) from bare-motor experiments.\n"
         "\n"
-        "Reads speed-vs-voltage, generator, torque-arm, breakaway and motor-step experiments;\n"
+        "Reads speed-vs-voltage, generator, torque-arm, breakaway, motor-step and no-load-current\n"
+        "experiments (the last measures b directly);\n"
         "writes motor.yaml with each constant's value, unit and standard error, plus the\n"
         "consistency checks. A drive current limit seen in the voltage steps is detected and\n"
         "modelled.\n"

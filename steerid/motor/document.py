@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import math
-
-from .fit import MotorFit
+from .fit import MotorFit, current_line
 from ..core.recording import RecordingSet
 from ..io.models import motor_doc
 from ..io.yamlio import figure
@@ -58,11 +56,10 @@ def motor_yaml(res: MotorFit, rset: RecordingSet) -> dict:
     if res.breakaways:
         ev["breakaway_current"] = [{"id": b.id, **figure(b.i_break, "A", b.i_break_std)} for b in res.breakaways]
     if res.no_load is not None:
-        x, s = res.no_load.result.x, res.no_load.result.std
-        kt, skt = res.motor.kt, res.std["kt"]
+        b, sb, tcf, stcf = current_line(res.motor.kt, res.std["kt"], res.no_load)
         ev["no_load_current"] = {
-            "b": figure(kt * x[0], "N_m_s_per_rad", float(math.hypot(x[0] * skt, kt * s[0]))),
-            "Tcf": figure(kt * x[1], "N_m", float(math.hypot(x[1] * skt, kt * s[1]))),
+            "b": figure(b, "N_m_s_per_rad", sb),
+            "Tcf": figure(tcf, "N_m", stcf),
             "points": int(res.no_load.used.sum()),
         }
     if res.generator is not None:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .fit import MotorFit, speed_line
+from .fit import MotorFit, current_line, speed_line
 from ..core.recording import RecordingSet
 from ..core.signal import sg_derivative, uniform
 from ..io.figures import new_figure, save
@@ -81,11 +81,12 @@ def motor_report(res: MotorFit, rset: RecordingSet, folder: str | Path) -> list[
         )
     if res.no_load is not None:
         x = res.no_load.result.x
+        b_i, _, tcf_i, _ = current_line(m.kt, res.std["kt"], res.no_load)
         ws = np.linspace(min(res.no_load.x.min(), 0.0), max(res.no_load.x.max(), 0.0), 801)
         out.append(
             _line(
                 res.no_load,
-                f"no-load currents '{res.no_load.id}': b = {m.kt * x[0]:.4g} N m s/rad, Tcf = {m.kt * x[1]:.3g} N m "
+                f"no-load currents '{res.no_load.id}': b = {b_i:.4g} N m s/rad, Tcf = {tcf_i:.3g} N m "
                 f"(b with the speed line: {m.b:.4g} +- {res.std['b']:.2g})",
                 "steady speed (rad/s)",
                 "current (A)",

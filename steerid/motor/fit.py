@@ -504,19 +504,36 @@ def _coulomb(breaks, kt: float, Tcf_arm, Tcf_arm_std, V0: float, R: float, std: 
     return kt * V0 / R
 
 
+def speed_line_b(kt: float, K: float, kg: float, R: float, std: dict) -> tuple[float, float]:
+    """(b, its std) as the speed line and the generator give it: b = kt (1/K - kg)/R, the errors of K, kg and kt
+    (``std``) propagated to first order."""
+    b = kt * (1.0 / K - kg) / R
+    s = math.sqrt(
+        ((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2 + (kt / R * std["kg"]) ** 2
+    )
+    return b, s
+
+
+def current_line(kt: float, s_kt: float, no_load: LineFit) -> tuple[float, float, float, float]:
+    """(b, its std, Tcf, its std) from the no-load currents' line i = (b w + Tcf sgn(w))/kt: kt times its slope
+    and intercept, kt's error ``s_kt`` and the line's propagated."""
+    (slope, icpt), (s_slope, s_icpt) = no_load.result.x, no_load.result.std
+    return (
+        kt * float(slope),
+        math.hypot(float(slope) * s_kt, kt * float(s_slope)),
+        kt * float(icpt),
+        math.hypot(float(icpt) * s_kt, kt * float(s_icpt)),
+    )
+
+
 def _viscous(
     kt: float, K: float, kg: float, R: float, no_load: LineFit | None, std: dict, warnings: list
 ) -> tuple[float, float | None]:
     """(b, an upper bound where b is not positive beyond its standard error): b = kt (1/K - kg)/R, and where
     no-load currents were measured b = kt (b/kt) from their line, the two combined by their variances."""
-    b = kt * (1.0 / K - kg) / R
-    std["b"] = math.sqrt(
-        ((1.0 / K - kg) / R * std["kt"]) ** 2 + (kt / (R * K * K) * std["K"]) ** 2 + (kt / R * std["kg"]) ** 2
-    )
+    b, std["b"] = speed_line_b(kt, K, kg, R, std)
     if no_load is not None:
-        slope, s_slope = float(no_load.result.x[0]), float(no_load.result.std[0])
-        b_i = kt * slope
-        s_i = math.hypot(slope * std["kt"], kt * s_slope)
+        b_i, s_i = current_line(kt, std["kt"], no_load)[:2]
         # (inverse-variance weights; both share kt's error, which the speed line's b carries scaled by
         # (1/K - kg)/R and the current line's by its slope: small beside the lines' own where b matters)
         if s_i > 0 and std["b"] > 0:
@@ -719,13 +736,8 @@ def _checks(
     if no_load is not None:
         # the two ways to b: the small difference of the speed line and the generator, and the current the motor
         # draws turning free (they disagree where a reading is biased, not only scattered)
-        slope, s_slope = float(no_load.result.x[0]), float(no_load.result.std[0])
-        b_i, s_i = m.kt * slope, math.hypot(slope * std["kt"], m.kt * s_slope)
-        s_raw = math.sqrt(
-            ((1.0 / K - m.kg) / m.R * std["kt"]) ** 2
-            + (m.kt / (m.R * K * K) * std["K"]) ** 2
-            + (m.kt / m.R * std["kg"]) ** 2
-        )
+        b_i, s_i = current_line(m.kt, std["kt"], no_load)[:2]
+        s_raw = speed_line_b(m.kt, K, m.kg, m.R, std)[1]
         ok, pct, sig = _agree(b_raw, b_i, s_raw, s_i, 0.25)
         out.append(
             ConsistencyCheck(
