@@ -343,6 +343,11 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
             f"b is not positive beyond its standard error now (below {fit.b_upper:.3g} N m s/rad): the "
             "prediction is of its std at the value fitted"
         )
+    if fit.no_load is not None:
+        notes.append(
+            "fit-motor combines b with the no-load currents' line; this plan does not yet propose no-load "
+            "currents, and its b std is of kt (1/K - kg)/R alone (larger than the combined std fit-motor reports)"
+        )
     rig = {
         k: v
         for k, v in (
