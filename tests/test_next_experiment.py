@@ -267,15 +267,46 @@ def _arm_readings(plant, masses, arm, rng) -> SimExperiment:
     )
 
 
+def _no_load_points(plant, volts, rng) -> SimExperiment:
+    """The reference motor's no-load currents at ``volts``: its steady speeds (read as the sweep's: 0.3 % and 1 rpm)
+    and the current the free shaft draws there, kt i = b w + Tcf sgn(w), on the torque arm's ammeter (5 mA)."""
+    m = plant["motor"]
+    kt, kg, R, bm, Tcm = m["kt"], m["kg"], m["R"], m["b"], m["Tcf"]
+    v = np.asarray(volts, float)
+    w = np.where(kt * np.abs(v) / R > Tcm, np.sign(v) * (kt * np.abs(v) / R - Tcm) / (bm + kt * kg / R), 0.0)
+    i = np.where(w != 0, (bm * w + Tcm * np.sign(w)) / kt, 0.0) + rng.normal(0, 0.005, w.shape)
+    w = np.where(w != 0, w * (1 + rng.normal(0, 0.003, w.shape)) + rng.normal(0, 2 * math.pi / 60, w.shape), 0.0)
+    return SimExperiment(
+        "next-no-load",
+        "no-load-current",
+        "motor/next-no-load.csv",
+        {"voltage_V": v + rng.normal(0, 0.02, v.shape), "speed_rpm": w * 60 / (2 * math.pi), "current_A": i},
+    )
+
+
+def _recorded(plant, plan: dict, rng) -> list[SimExperiment]:
+    """A motor plan's speed points, weights and no-load currents recorded on the reference motor (a motor step
+    informs tau, not b: its scorecard is below)."""
+    new = []
+    for e in plan["experiments"]:
+        if e["kind"] == "speed-vs-voltage":
+            new.append(_speed_points(plant, e["voltages_V"], rng))
+        elif e["kind"] == "torque-arm":
+            new.append(_arm_readings(plant, e["masses_kg"], e["arm_length_m"], rng))
+        elif e["kind"] == "no-load-current":
+            new.append(_no_load_points(plant, e["voltages_V"], rng))
+    return new
+
+
 @pytest.mark.scorecard
 def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     """Eight reference motors (tests/support/reference_sets.py's bare-motor experiments): the plan for 60 s, its speed
-    points read on the reference motor, fit-motor again: b's std (the worst relative one) within 30 % of the
-    prediction on at least 80 % of the rigs with a plan, and lower than before on all but one. Measured: 8
-    plans, ratios 0.94, 0.90, 1.76, 0.73, 0.94, 1.06, 1.02, 0.81: 7 of 8 within 30 % (the 0.73 rig's plan is
-    the two-candidate lookahead's, two sets of speed points: b and tau nearly tied, no single addition lowered
-    the worst by 1 %); on the 1.76 rig the std rose (its sweep showed no relative reading error; the new fast
-    readings carried one)."""
+    points, weights and no-load currents read on the reference motor, fit-motor again: b's std (the worst relative
+    one) within 30 % of the prediction on at least 80 % of the rigs with a plan, and lower than before on all but
+    one. Measured (2026-12-24, the plans now no-load currents): 8 plans, ratios 0.83, 0.76, 1.22, 0.85, 0.78,
+    0.96, 0.97, 0.81, 8 of 8 within 30 %, the std lower on all 8 (with speed points alone, before no-load currents
+    were a candidate: 0.94, 0.90, 1.76, 0.73, 0.94, 1.06, 1.02, 0.81, the std higher on the 1.76 rig, whose sweep
+    showed no relative reading error that its new fast readings carried)."""
     from support.reference_sets import whole_set
     from steerid.motor.fit import fit_motor
 
@@ -290,14 +321,7 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
             motor = steerid.fit_motor(rs)
             plan = steerid.next_experiment(rs, motor, budget_s=60).to_dict()
         pred = plan["prediction"]["parameters"]["b"]
-        rng = np.random.default_rng(900 + seed)
-        new = []
-        for e in plan["experiments"]:
-            if e["kind"] == "speed-vs-voltage":
-                new.append(_speed_points(plant, e["voltages_V"], rng))
-            elif e["kind"] == "torque-arm":
-                new.append(_arm_readings(plant, e["masses_kg"], e["arm_length_m"], rng))
-            # (a motor step informs tau, not b: its scorecard is below)
+        new = _recorded(plant, plan, np.random.default_rng(900 + seed))
         if not new:  # nothing lowers the worst relative std by 1 %: a plan of nothing
             assert plan["prediction"]["criterion_after"] == plan["prediction"]["criterion_now"]
             empty += 1
@@ -310,6 +334,59 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     assert len(ratios) >= 6
     assert sum(0.7 <= r <= 1.3 for r in ratios) >= 0.8 * len(ratios), [f"{r:.2f}" for r in ratios]
     assert sum(fell) >= len(fell) - 1  # the 1.76 rig: its fast readings noisier than the sweep showed
+
+
+# the motors' own viscous friction of the weak-b rigs (N m s/rad): fit-motor's kt (1/K - kg)/R answers it with a
+# std of 1.4e-6 to 4.5e-6 (at its bound 0 on one)
+WEAK_B = (5e-6, 1e-5, 2e-5, 3e-5, 5e-6, 1e-5, 2e-5, 3e-5, 1e-5, 2e-5)
+
+
+@pytest.mark.scorecard
+def test_no_load_currents_lower_bs_std_as_predicted_weak_or_well_determined(tmp_path):
+    """Ten reference motors whose b is a hundredth to a tenth of the usual (b = kt (1/K - kg)/R ill-determined,
+    at its bound on one) and five with the usual b: the plan for 120 s, recorded on the reference motor (no-load
+    currents on the torque arm's ammeter, speeds read as the sweep's), fit-motor again. Predicted std after within
+    30 % of the refit's on at least 8 of the 10 weak rigs and 4 of the 5 others, b's error smaller on at least 8 of
+    the 10, b's std lower on every rig. Measured (2026-12-24): every plan 40 no-load currents; ratios 0.93, 0.73,
+    1.36, 1.14, 1.07, 0.84, 1.17, 0.90, 1.32, 1.15 (weak: 8 of 10) and 1.09, 0.98, 0.93, 1.49, 0.98 (4 of 5); b's
+    error smaller on 9 of the 10 weak rigs (on the tenth 7.8e-8 -> 8.2e-8) and on all 5; std 1.4e-6..4.5e-6 ->
+    2.9e-7..7.4e-7."""
+    from support.reference_sets import whole_set
+    from steerid.motor.fit import fit_motor
+
+    kinds = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
+    rows = []
+    for seed, b in zip(range(1, 16), WEAK_B + (None,) * 5):
+        sim, plant = whole_set(None, seed, motor_b=b)
+        exps = tuple(e for e in sim.experiments if e.kind in kinds)
+        rs = steerid.read_set(write_set(SimSet(sim.name, sim.rig, exps), tmp_path / f"b{seed}"))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            motor = steerid.fit_motor(rs)
+            plan = steerid.next_experiment(rs, motor, budget_s=120).to_dict()
+        pred = plan["prediction"]["parameters"]["b"]
+        assert pred["std_now"] == pytest.approx(motor.value.std["b"], rel=1e-6)
+        assert any(e["kind"] == "no-load-current" for e in plan["experiments"]), plan["experiments"]
+        new = _recorded(plant, plan, np.random.default_rng(900 + seed))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            more = write_set(SimSet(sim.name, sim.rig, exps + tuple(new)), tmp_path / f"b{seed}+")
+            after = fit_motor(steerid.read_set(more))
+        truth = plant["motor"]["b"]
+        rows.append(
+            (
+                b is not None,
+                after.std["b"] / pred["std_after"],
+                abs(after.motor.b - truth) < abs(motor.value.motor.b - truth),
+                after.std["b"] < motor.value.std["b"],
+            )
+        )
+    weak = [r for r in rows if r[0]]
+    well = [r for r in rows if not r[0]]
+    table = [f"{r[1]:.2f}" for r in rows]
+    assert sum(0.7 <= r[1] <= 1.3 for r in weak) >= 8, table
+    assert sum(0.7 <= r[1] <= 1.3 for r in well) >= 4, table
+    assert sum(r[2] for r in weak) >= 8 and all(r[3] for r in rows), rows
 
 
 def _generator_run(plant, eid, duration, peak, rng, noise_v):
@@ -388,9 +465,10 @@ def test_a_motor_files_plan_on_the_command_line(tmp_path):
     )
     assert p.returncode == 0, p.stderr
     doc = yaml.safe_load(out.read_text())
-    assert [e["kind"] for e in doc["experiments"]] == ["speed-vs-voltage"]
+    # (no-load currents measure b directly: 2.41e-6 -> 1.05e-6 in 30 s, where speed points gave 2.05e-6)
+    assert [e["kind"] for e in doc["experiments"]] == ["no-load-current"]
     b = doc["prediction"]["parameters"]["b"]
-    assert b["std_after"] < 0.9 * b["std_now"] and doc["used_s"] <= 30  # 2.41e-6 -> 2.05e-6 in 30 s
+    assert b["std_after"] < 0.6 * b["std_now"] and doc["used_s"] <= 30
     assert (tmp_path / "fig" / "next-experiment.png").is_file() and "b: std" in p.stdout
     sim = run("simulate", "--model", CONFIGS / "example-model.yaml", "--plan", out, "--out", tmp_path / "sim", "-q")
     assert sim.returncode == 0, sim.stderr

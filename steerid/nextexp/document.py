@@ -218,6 +218,16 @@ def motor_plan_doc(p, set_name: str) -> dict:
                 "notes": f"{len(volts)} steady-speed readings at the drive's upper voltages, both ways",
             }
         )
+    currents = [v for c in p.chosen if c.kind == "no-load-current" for v in c.values]
+    if currents:
+        exps.append(
+            {
+                "kind": "no-load-current",
+                "id": "next-no-load",
+                "voltages_V": [float(v) for v in currents],
+                "notes": f"{len(currents)} steady speeds with the current the free shaft draws at each (b directly)",
+            }
+        )
     if masses:
         exps.append(
             {
@@ -284,7 +294,9 @@ def motor_plan_doc(p, set_name: str) -> dict:
             "for kg): their information plus x x' / s^2 of each new point, s^2 the "
             "line's residual variance (a generator run: the set's most informative "
             "run's filtered samples over the samples per filter window); "
-            "b = kt (1/K - kg)/R propagated as fit-motor does; tau: the steps' "
+            "b = kt (1/K - kg)/R propagated as fit-motor does, and with no-load currents combined by "
+            "inverse variance with kt times their line's slope (a line not yet begun: its readings "
+            "scattered as the torque arm's currents); tau: the steps' "
             "sum of squares about their mean expected with the new steps (the set's "
             "tau values as they are, a new step's std from its Fisher information in "
             "the closed-form step model), over sqrt(steps (steps - 1)), at least the "
@@ -307,6 +319,9 @@ def motor_plan_lines(p) -> list[str]:
     volts = [v for c in p.chosen if c.kind == "speed-vs-voltage" for v in c.values]
     if volts:
         lines.append(f"  record steady speeds at {', '.join(f'{v:g}' for v in volts)} V")
+    currents = [v for c in p.chosen if c.kind == "no-load-current" for v in c.values]
+    if currents:
+        lines.append(f"  record the no-load current at steady speeds at {', '.join(f'{v:g}' for v in currents)} V")
     n = sum(len(c.values) for c in p.chosen if c.kind == "torque-arm")
     if n:
         lines.append(f"  record {n} more torque-arm readings at the heaviest weight")

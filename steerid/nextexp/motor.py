@@ -1,5 +1,5 @@
-"""next-experiment for a motor file: the speed-vs-voltage points, torque-arm weights and generator runs that most
-lower the motor constants' worst relative standard error, b's above all.
+"""next-experiment for a motor file: the speed-vs-voltage points, no-load currents, torque-arm weights and generator
+runs that most lower the motor constants' worst relative standard error, b's above all.
 
 fit-motor takes K from one line through every speed-vs-voltage point (w = K (V - sgn(V) V0), robust
 regression) and kt from one line through every torque-arm weight (i = torque / kt + Tcf / kt); b =
@@ -16,7 +16,9 @@ fit-motor's tau is the mean over the steps with the standard error of their spre
 stds), so the std after k more steps is the sum of squares expected about the mean of all of them, given the
 values the set's steps gave and new values scattered by their own stds, each new step's from its Fisher
 information in the closed-form step model as fit-motor fits it). The choice is greedy per second of rig time on the
-worst relative std of K, kt, kg, b, tau and Jm, as for the load (:mod:`.search`).
+worst relative std of K, kt, kg, b, tau and Jm, as for the load (:mod:`.search`). No-load currents measure b
+directly (i = (b w + Tcf sgn(w)) / kt, fit-motor combining it with the speed line's by inverse variance): pairs at
++-V and, for a line not yet begun, four readings at two speeds (:class:`_NewCurrents`).
 """
 
 from __future__ import annotations
@@ -45,8 +47,9 @@ MIN_GAIN = 0.01
 
 @dataclass(frozen=True, eq=False)
 class MotorCandidate:
-    """Points to add: ``kind`` "speed-vs-voltage" (``values`` volts), "torque-arm" (``values`` kg), "generator"
-    (``values`` (duration s, peak speed rad/s) of one more hand-turned run) or "motor-step" (``values`` (volts,))."""
+    """Points to add: ``kind`` "speed-vs-voltage" or "no-load-current" (``values`` volts), "torque-arm" (``values``
+    kg), "generator" (``values`` (duration s, peak speed rad/s) of one more hand-turned run) or "motor-step"
+    (``values`` (volts,))."""
 
     kind: str
     values: tuple[float, ...]
@@ -82,15 +85,23 @@ class _Line:
         sd = self.c[0] + self.c[1] * abs(yhat)
         return sd * sd if sd > 0 else self.rss / max(self.sw - 2.0, 1.0)
 
+    def row_variance(self, x: np.ndarray, y: float) -> float:
+        """A new reading's expected squared residual at regressors ``x`` and predicted value ``y``."""
+        return self.variance(y)
+
     def cov(self, rows: list[tuple[np.ndarray, float]]) -> np.ndarray:
         """fit-motor's covariance after adding ``rows`` (x, predicted y): s^2 (X'WX)^-1, s^2 the pooled
-        residual level with each new reading's expected variance."""
+        residual level with each new reading's expected variance (a line with no reading yet: their mean, the
+        level its fit expects); infinite where the rows do not determine the line."""
         xtwx, rss, sw = self.xtwx.copy(), self.rss, self.sw
         for x, y in rows:
             xtwx += np.outer(x, x)
-            rss += self.variance(y)
+            rss += self.row_variance(x, y)
             sw += 1.0
-        return rss / max(sw - xtwx.shape[0], 1.0) * np.linalg.inv(xtwx)
+        if np.linalg.matrix_rank(xtwx) < xtwx.shape[0]:
+            return np.full(xtwx.shape, np.inf)
+        s2 = rss / max(sw - xtwx.shape[0], 1.0) if self.sw > 0 else rss / max(sw, 1.0)
+        return s2 * np.linalg.inv(xtwx)
 
 
 def _line(lf) -> _Line:
@@ -209,11 +220,19 @@ def _steps(fit: MotorFit, q: float | None) -> _Steps | None:
 
 
 def _stds(
-    fit: MotorFit, cov_sv, cov_arm, cov_gen=None, steps: _Steps | None = None, new_sigma: tuple = ()
+    fit: MotorFit,
+    cov_sv,
+    cov_arm,
+    cov_gen=None,
+    steps: _Steps | None = None,
+    new_sigma: tuple = (),
+    cov_nl=None,
+    nl_slope: float = 0.0,
 ) -> np.ndarray:
     """std of K, kt, kg, b (and tau and Jm with ``steps``) for the given covariances of the three lines (None:
     that line is not fitted; without a torque arm kt is kg, without a generator kg is kt, as fit-motor takes
-    them) and the own stds ``new_sigma`` of new motor steps."""
+    them) and the own stds ``new_sigma`` of new motor steps; with the no-load currents' line (``cov_nl``, its
+    slope b/kt ``nl_slope``) b combined with its direct value by inverse variance, as fit-motor combines them."""
     m, R = fit.motor, fit.motor.R
     K = float(fit.speed.result.x[0])
     s_K = math.sqrt(cov_sv[0, 0]) if cov_sv is not None else fit.std["K"]
@@ -223,6 +242,9 @@ def _stds(
         s_kg = s_kt
     kt, kg = m.kt, m.kg
     s_b = math.sqrt(((1.0 / K - kg) / R * s_kt) ** 2 + (kt / (R * K * K) * s_K) ** 2 + (kt / R * s_kg) ** 2)
+    if cov_nl is not None and math.isfinite(cov_nl[0, 0]):
+        s_i = math.hypot(nl_slope * s_kt, kt * math.sqrt(cov_nl[0, 0]))
+        s_b = 1.0 / math.sqrt(1.0 / s_b**2 + 1.0 / s_i**2) if s_i > 0 and s_b > 0 else min(s_b, s_i)
     if steps is None:
         return np.array([s_K, s_kt, s_kg, s_b])
     s_tau = steps.std(list(new_sigma))
@@ -261,9 +283,41 @@ def _generator(fit: MotorFit, rset: RecordingSet) -> _Generator | None:
     return best
 
 
+@dataclass(frozen=True, eq=False)
+class _NewCurrents(_Line):
+    """A no-load currents' line with no reading yet: a reading's residual is the ammeter's scatter (the torque
+    arm's pooled residual variance ``s2_current``, the same meter) and the speed reading's (the speed line's
+    reading error at that speed, ``speed``) through the slope b/kt."""
+
+    s2_current: float = 0.0
+    slope: float = 0.0
+    speed: _Line | None = None
+
+    def row_variance(self, x: np.ndarray, y: float) -> float:
+        sd_w = math.sqrt(self.speed.variance(float(x[0]))) if self.speed is not None else 0.0
+        return self.s2_current + (self.slope * sd_w) ** 2
+
+
+def _no_load(fit: MotorFit, speed: _Line) -> tuple[_Line | None, float, float]:
+    """The no-load currents' line as the prediction needs it, with its slope b/kt and intercept Tcf/kt: fit-motor's
+    line where the set has one; else a line with no reading yet (:class:`_NewCurrents`), at the fitted b and Tcf;
+    (None, 0, 0) without a torque arm either (no current reading's scatter known)."""
+    if fit.no_load is not None:
+        x = fit.no_load.result.x
+        return _line(fit.no_load), float(x[0]), float(x[1])
+    if fit.arm is None:
+        return None, 0.0, 0.0
+    m = fit.motor
+    b = m.b if m.b > 0 else fit.std["b"]  # (at its bound: the line planned at b's std, as the criterion is)
+    arm = _line(fit.arm)
+    s2 = arm.rss / max(arm.sw - 2.0, 1.0)
+    new = _NewCurrents(np.zeros((2, 2)), 0.0, 0.0, arm.c, s2_current=s2, slope=b / m.kt, speed=speed)
+    return new, b / m.kt, m.Tcf / m.kt
+
+
 def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
-    """Propose speed-vs-voltage points, torque-arm weights, generator runs and motor steps for ``rset``'s motor
-    (fit-motor refitted)."""
+    """Propose speed-vs-voltage points, no-load currents, torque-arm weights, generator runs and motor steps for
+    ``rset``'s motor (fit-motor refitted)."""
     budget_s = check_budget(budget_s)
     fit = fit_motor(rset)
     if fit.speed is None:
@@ -297,6 +351,16 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
             )
         )
 
+    nl, nl_slope, nl_icpt = _no_load(fit, sv)
+    if nl is not None:  # no-load currents at +-V (and, for a line not yet begun, four points: two speeds)
+        if fit.no_load is None:
+            top, half = round(vmax, 2), round(0.5 * vmax, 2)
+            cands.append(MotorCandidate("no-load-current", (top, -top, half, -half), 4 * SPEED_POINT_S))
+        cands += [
+            MotorCandidate("no-load-current", (round(f * vmax, 2), -round(f * vmax, 2)), 2 * SPEED_POINT_S)
+            for f in FRACTIONS
+        ]
+
     sigma_at = {}
     if steps is not None:  # more steps like the set's, at a quarter to all of the drive's limit
         for f in STEP_FRACTIONS:
@@ -307,9 +371,13 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
                 cands.append(MotorCandidate("motor-step", (V,), round(steps.level_s + STEP_AT_S, 3) + STEP_SETUP_S))
 
     def infos(chosen):
-        rows_sv, rows_arm, runs, new_sigma = [], [], 0, []
+        rows_sv, rows_arm, rows_nl, runs, new_sigma = [], [], [], 0, []
         for c in chosen:
-            if c.kind == "motor-step":
+            if c.kind == "no-load-current":
+                for v in c.values:
+                    w = K * (v - math.copysign(V0, v))
+                    rows_nl.append((np.array([w, math.copysign(1.0, w)]), nl_slope * w + math.copysign(nl_icpt, w)))
+            elif c.kind == "motor-step":
                 new_sigma.append(sigma_at[c.values[0]])
             elif c.kind == "speed-vs-voltage":
                 rows_sv += [(np.array([v, -math.copysign(1.0, v)]), K * (v - math.copysign(V0, v))) for v in c.values]
@@ -321,7 +389,16 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
                     for mass in c.values
                 ]
         cov_gen = np.linalg.inv(gen.info + runs * gen.run_info) if gen is not None else None
-        return sv.cov(rows_sv), (arm.cov(rows_arm) if arm is not None else None), cov_gen, steps, tuple(new_sigma)
+        cov_nl = nl.cov(rows_nl) if nl is not None and (rows_nl or fit.no_load is not None) else None
+        return (
+            sv.cov(rows_sv),
+            (arm.cov(rows_arm) if arm is not None else None),
+            cov_gen,
+            steps,
+            tuple(new_sigma),
+            cov_nl,
+            nl_slope,
+        )
 
     def rel(chosen):
         return _stds(fit, *infos(chosen)) / np.abs(values)
@@ -343,10 +420,10 @@ def motor_plan(rset: RecordingSet, budget_s: float) -> MotorPlan:
             f"b is not positive beyond its standard error now (below {fit.b_upper:.3g} N m s/rad): the "
             "prediction is of its std at the value fitted"
         )
-    if fit.no_load is not None:
+    if nl is None:
         notes.append(
-            "fit-motor combines b with the no-load currents' line; this plan does not yet propose no-load "
-            "currents, and its b std is of kt (1/K - kg)/R alone (larger than the combined std fit-motor reports)"
+            "no-load currents (b measured directly) are not proposed: the set holds neither a no-load-current nor "
+            "a torque-arm experiment, so the current readings' noise is not known"
         )
     rig = {
         k: v
