@@ -251,6 +251,24 @@ def _tune(set_dir: Path, out: Path, written: dict) -> int:
             f"{sum(r['meets_constraints'] for r in rob)}/{len(rob)}; the model replays the original "
             f"loop with fit {b.get('model_vs_recorded', {}).get('fit_pct', float('nan')):.2f} %"
         )
+        alt = doc.get("alternative")
+        if alt is not None:  # the way forward where the rig's form misses its tolerance (tune-pid's summary says why)
+            ap, am = alt["pid"], alt["metrics"]
+            print(
+                f"            best form the rig's controller can take: derivative of the {ap['derivative']}, friction "
+                f"compensation {ap['friction_compensation_V']:.3g} V: final error {am['steady_state_error_rad']:.3g} "
+                f"rad ({'within' if am['within_tolerance'] else 'NOT within'}), demand {am['peak_demand_V']:.3g} V, "
+                f"meets the constraints on {alt['plants_meeting_constraints']} (figures/tune/tune-forms.png)"
+            )
+            lo = alt.get("on_longer_holds")
+            if lo is not None:
+                verdict = (
+                    "within the tolerance on every plant" if lo["tuned_again_within_tolerance"] else "still NOT within"
+                )
+                print(
+                    f"            on holds {lo['hold_factor']:g} x as long, tuned again: final error "
+                    f"{lo['tuned_again_error_rad']:.3g} rad ({verdict})"
+                )
     else:
         print(f"[tune-pid]  FAILED (exit {rc})")
     return failures

@@ -48,7 +48,7 @@ def test_one_page_holds_every_step_in_pipeline_order_with_its_figures_and_warnin
     parsed.feed(page)
     assert parsed.sections == ["fit-motor", "tune-pid"]  # pipeline order, not the order they ran
     pngs = {p.name for p in report.glob("*.png")}
-    assert set(parsed.src) == pngs and len(pngs) == 9
+    assert set(parsed.src) == pngs and len(pngs) == 10  # (5 of fit-motor, 5 of tune-pid: tune-forms.png beside its own)
     assert "warning: drive current limit detected" in page and "steady-state tolerance" in page
     assert (report / "report-fit-motor.html").is_file() and (report / "report-tune-pid.html").is_file()
 
@@ -84,7 +84,7 @@ def test_chromium_loads_every_figure_and_draws_the_page(report, tmp_path):
     dom, console = _load(report / "index.html")
     assert console == [], console  # no console message, no script error
     m = re.search(r'data-figures-loaded="(\d+)" data-figures="(\d+)"', dom)
-    assert m and m.group(1) == m.group(2) == "9", dom[:300]
+    assert m and m.group(1) == m.group(2) == "10", dom[:300]
     shot = tmp_path / "page.png"
     subprocess.run(
         [
@@ -114,8 +114,8 @@ def test_a_page_with_a_missing_figure_says_so(report, tmp_path):
     shutil.copytree(report, copy)
     (copy / "tune-loop.png").unlink()
     dom = _dom(copy / "index.html")
-    assert 'data-figures-loaded="8" data-figures="9"' in dom
-    assert "1 of 9 figures did not load" in dom
+    assert 'data-figures-loaded="9" data-figures="10"' in dom
+    assert "1 of 10 figures did not load" in dom
 
 
 @pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (.ci/run installs it)")

@@ -210,6 +210,7 @@ def test_tune_pid_command_writes_the_contract_keys(tmp_path):
         "tune-baseline-replay.png",
         "tune-robustness.png",
         "tune-loop.png",
+        "tune-forms.png",  # (the rig's form misses its tolerance: the best form beside it)
     }
 
 

@@ -242,6 +242,42 @@ def _margins(m: LoopMargins) -> dict:
     return m.to_dict()
 
 
+def alternative_doc(alt: Tuning, sc: Scenario, factor: float = 2.0, longer: tuple | None = None) -> dict:
+    """pid.yaml's ``alternative``: the best form the rig's controller can take where its textbook PID misses the
+    tolerance (tune-pid's summary says why): its gains and form, metrics, margins and the plants it meets; and where
+    it misses too, ``longer``: the same form on holds ``factor`` times as long (its gains as they are, tuned again)."""
+    p = alt.pid
+    out = {
+        "why": "the rig's textbook PID misses its steady-state tolerance on the recorded moves",
+        "pid": {
+            "kp": p.kp,
+            "ki": p.ki,
+            "kd": p.kd,
+            "rate_hz": sc.rate_hz,
+            "derivative": alt.form.derivative,
+            "anti_windup": alt.form.anti_windup,
+            "setpoint_weight": p.setpoint_weight,
+            "friction_compensation_V": p.friction_V,
+            "deadband_rad": alt.form.deadband_rad if p.friction_V > 0 else 0.0,
+        },
+        "metrics": {
+            **_metrics(alt.metrics, sc.quantum, alt.tolerance_rad),
+            "within_tolerance": alt.within_tolerance,
+            "steady_state_tolerance_rad": alt.tolerance_rad,
+        },
+        "margins": _margins(alt.margins),
+        "plants_meeting_constraints": f"{sum(q.meets for q in alt.plants)}/{len(alt.plants)}",
+    }
+    if longer is not None:
+        out["on_longer_holds"] = {
+            "hold_factor": factor,
+            "same_gains_error_rad": longer[0],
+            "tuned_again_error_rad": longer[1],
+            "tuned_again_within_tolerance": bool(longer[2]),
+        }
+    return out
+
+
 def pid_doc(tu: Tuning, sc: Scenario, replay: dict | None = None) -> dict:
     """pid.yaml's document: the gains and their form, margins, metrics, constraints, robustness, baseline."""
     p, f = tu.pid, tu.form

@@ -203,10 +203,42 @@ def _replay(replay_run: Replay, folder: Path) -> Path:
     return save(fig, folder, "tune-baseline-replay")
 
 
-def tune_report(tu: Tuning, replay_run: Replay | None, folder: str | Path) -> list[Path]:
-    """Draw tune-pid's figures (scenario, loop, robustness, the replay) into ``folder``; their paths."""
+def _forms(tu: Tuning, alt: Tuning, folder: Path) -> Path:
+    """The rig's textbook form and the best form its controller can take, on the same moves: positions with the
+    tolerance band about each target, and the controller outputs (demand clamped by the drive)."""
+    fig, ax = new_figure(2, 1, (10, 7), heights=[3, 2], sharex=True)
+    p, u = ax[0, 0], ax[1, 0]
+    r = tu.response
+    p.plot(r.t, r.sp, color="k", lw=0.8, ls=":", label="setpoint")
+    tol = tu.tolerance_rad
+    p.fill_between(r.t, r.sp - tol, r.sp + tol, color="k", alpha=0.12, lw=0, label=f"tolerance +-{tol:.3g} rad")
+    for t_, col, lab in (
+        (tu, "C2", f"rig's form (derivative of the error): final error {tu.metrics.steady_state_error:.3g} rad"),
+        (
+            alt,
+            "C0",
+            f"derivative of the measurement, friction compensation {alt.pid.friction_V:.3g} V: final error "
+            f"{alt.metrics.steady_state_error:.3g} rad",
+        ),
+    ):
+        p.plot(t_.response.t, t_.response.y, color=col, lw=1.1, label=lab)
+        u.plot(t_.response.t, t_.response.u, color=col, lw=0.9)
+    p.set_ylabel("motor-shaft position (rad)")
+    p.set_title("the rig's textbook PID against the best form its controller can take (tuned alike)")
+    u.set_ylabel("controller output (V)")
+    u.set_xlabel("time (s)")
+    # (below the axes: inside, it covered the moves)
+    u.legend(*p.get_legend_handles_labels(), fontsize=8, loc="upper center", bbox_to_anchor=(0.5, -0.25), ncol=2)
+    return save(fig, folder, "tune-forms")
+
+
+def tune_report(tu: Tuning, replay_run: Replay | None, folder: str | Path, alt: Tuning | None = None) -> list[Path]:
+    """Draw tune-pid's figures (scenario, loop, robustness, the replay and, where the rig's form misses its
+    tolerance, the best form beside it) into ``folder``; their paths."""
     folder = Path(folder)
     out = [_scenario(tu, folder), _loop(tu, folder), _robustness(tu, folder)]
     if replay_run is not None:
         out.append(_replay(replay_run, folder))
+    if alt is not None:
+        out.append(_forms(tu, alt, folder))
     return out

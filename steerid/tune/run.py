@@ -9,15 +9,15 @@ from pathlib import Path
 from typing import Mapping
 
 from ..core.recording import RecordingSet
-from ..errors import InputError
+from ..errors import InputError, NoAnswerError
 from ..result import Result
 from .command import SPEC
 from ..lazy import lazy
 from ..models.params import Model
 from ..version import __version__
-from .document import parse_tune_config, pid_doc, read_config
+from .document import alternative_doc, parse_tune_config, pid_doc, read_config
 from .linear import LoopMargins
-from .scenario import Metrics, Scenario, from_log, replay
+from .scenario import Metrics, Scenario, from_log, metrics, replay, simulate
 from .search import Tuning, tune
 
 tune_report = lazy("steerid.tune.figures", "tune_report")
@@ -66,6 +66,99 @@ def _lines(res: Tuning, sc: Scenario) -> list[str]:
     return lines
 
 
+# the best form a rig's controller can take beside its textbook PID (docs/recordings.md's controller block:
+# ``derivative: measurement``; a friction compensation steerid tunes with the gains, docs/tune-pid.md)
+ALTERNATIVE_FORM = {"derivative": "measurement", "friction_compensation_V": None}
+
+
+def _alternative(m: Model, sc: Scenario, x0, cons, res: Tuning) -> tuple[Tuning | None, str]:
+    """Where the rig's textbook form misses its tolerance on the recorded moves: the same search on the best form
+    its controller can take (:data:`ALTERNATIVE_FORM`), and a line why none was found; (None, "") otherwise."""
+    if res.within_tolerance or not sc.form.plain:
+        return None, ""
+    alt_sc = dataclasses.replace(sc, form=dataclasses.replace(sc.form, **ALTERNATIVE_FORM))
+    try:
+        return tune(m, alt_sc, x0=x0, constraints=cons), ""
+    except NoAnswerError as exc:
+        return None, f"the derivative of the measurement with a friction compensation: no answer ({exc})"
+
+
+LONGER = 2.0  # the way forward's holds, relative to the recorded moves'
+
+
+def _on_longer_holds(m: Model, tu: Tuning, sc: Scenario, cons) -> tuple[float, float, bool]:
+    """``tu``'s form when every hold of ``sc`` lasts LONGER times as long: (the final error of its gains as they are,
+    of its gains tuned again on those holds, and whether those meet the tolerance on every plant); rad."""
+    longer = dataclasses.replace(
+        sc, targets=tuple((LONGER * t, a) for t, a in sc.targets), duration=LONGER * sc.duration, form=tu.form
+    )
+    same = float(metrics(simulate(m, tu.pid, dataclasses.replace(longer, R=tu.R))).steady_state_error)
+    try:
+        again = tune(m, longer, x0=(tu.pid.kp, tu.pid.ki, tu.pid.kd), constraints=cons)
+    except NoAnswerError:
+        return same, math.nan, False
+    return same, float(again.metrics.steady_state_error), again.within_tolerance
+
+
+def _way_forward(res: Tuning, alt: Tuning | None, why_not: str, sc: Scenario, longer) -> list[str]:
+    """The summary's lines where the rig's form misses its tolerance: by how much, why (friction against the
+    integral in the holds, the derivative of the setpoint steps asking more than the drive gives) and the best
+    form the rig's controller can take, with its figures."""
+    if res.within_tolerance:
+        return []
+    mt, tol = res.metrics, res.tolerance_rad
+    moves = sc.targets[1:] if len(sc.targets) > 1 else sc.targets  # (the first target: the hold at the start)
+    holds = [b[0] - a[0] for a, b in zip(moves, moves[1:])] + [sc.duration - moves[-1][0]]
+    span = f"{min(holds):.3g}" + (f"-{max(holds):.3g}" if max(holds) > min(holds) * 1.01 else "")
+    lines = [
+        f"short of the tolerance: final error {mt.steady_state_error:.3g} rad against {tol:.3g} rad "
+        f"({mt.steady_state_error / tol:.3g} x): Coulomb friction holds the axis short while the integral builds "
+        f"up, in holds of {span} s (the recorded moves')"
+    ]
+    if mt.peak_demand_V > sc.v_limit * (1 + 1e-9):
+        kick = res.pid.kd * sc.largest_move() * sc.rate_hz
+        src = (
+            f"the derivative of each setpoint step (kd x step x rate = {kick:.3g} V)"
+            if res.form.derivative == "error"
+            else "the proportional and integral action"
+        )
+        lines.append(
+            f"its demand {mt.peak_demand_V:.3g} V against the drive's {sc.v_limit:g} V: {src}, clamped by the drive"
+        )
+    if alt is None:
+        if why_not:
+            lines.append(why_not)
+        return lines
+    am = alt.metrics
+    lines.append(
+        f"best form the rig's controller can take: derivative of the measurement, friction compensation "
+        f"{alt.pid.friction_V:.3g} V (kp {alt.pid.kp:.4g}, ki {alt.pid.ki:.4g}, kd {alt.pid.kd:.4g}): final error "
+        f"{am.steady_state_error:.3g} rad ({'within' if alt.within_tolerance else 'NOT within'} {tol:.3g}), demand "
+        f"{am.peak_demand_V:.3g} V"
+        + (
+            f" (no derivative kick: kp x step = {alt.pid.kp * sc.largest_move():.3g} V, clamped by the drive)"
+            if am.peak_demand_V > sc.v_limit * (1 + 1e-9)
+            else ""
+        )
+        + f", margins {alt.margins.gain_margin_dB:.3g} dB, {alt.margins.phase_margin_deg:.3g} "
+        f"deg; meets the constraints on {sum(q.meets for q in alt.plants)}/{len(alt.plants)} plants "
+        "(pid.yaml's alternative, tune-forms.png)"
+    )
+    if longer is not None:
+        same, again, ok = longer
+        lines.append(
+            f"still {am.steady_state_error / tol:.3g} x the tolerance in these holds; on holds {LONGER:g} x as long "
+            f"the best form's gains as they are leave {same:.3g} rad, tuned again on them {again:.3g} rad "
+            + (
+                f"(within {tol:.3g} on every plant): record the moves held longer and tune on them"
+                if ok
+                else f"(NOT within {tol:.3g} on every plant): loosen the tolerance (tune.yaml constraints) or "
+                "lower the friction"
+            )
+        )
+    return lines
+
+
 def tune_result(m: Model, model_arg, bset: RecordingSet | None, config: str | Path | Mapping | None) -> Result:
     """Tune ``m``; ``bset`` holds the original controller's closed-loop log, ``config`` is tune.yaml
     (a path or its parsed mapping)."""
@@ -86,6 +179,8 @@ def tune_result(m: Model, model_arg, bset: RecordingSet | None, config: str | Pa
     if x0 is None and ctrl is not None:
         x0 = (ctrl.kp, ctrl.ki, ctrl.kd)
     res = tune(m, sc, x0=x0, baseline=ctrl, constraints=cons)
+    alt, why_not = _alternative(m, sc, x0, cons, res)
+    longer = _on_longer_holds(m, alt, sc, cons) if alt is not None and not alt.within_tolerance else None
     replay_run = replay(m, rec, sc.v_limit, sc.quantum or None) if rec is not None else None
     replay_doc = (
         {"experiment": replay_run.id, "fit_pct": replay_run.fit_pct, "rms_rad": replay_run.rms}
@@ -94,11 +189,14 @@ def tune_result(m: Model, model_arg, bset: RecordingSet | None, config: str | Pa
     )
     final_sc = dataclasses.replace(sc, R=res.R)
     name = model_arg if isinstance(model_arg, (str, Path)) else "<model>"
+    doc = pid_doc(res, final_sc, replay_doc)
+    if alt is not None:
+        doc["alternative"] = alternative_doc(alt, dataclasses.replace(sc, R=alt.R), LONGER, longer)
     return SPEC.result(
         res,
-        pid_doc(res, final_sc, replay_doc),
-        _lines(res, sc),
+        doc,
+        _lines(res, sc) + _way_forward(res, alt, why_not, sc, longer),
         res.notes,
         f"steerid {__version__} tune-pid --model {name}",
-        lambda f: tune_report(res, replay_run, f),
+        lambda f: tune_report(res, replay_run, f, alt),
     )
