@@ -219,6 +219,15 @@ def _without_limit(set_dir: Path, out: Path) -> int:
     return failures
 
 
+def _kick(doc: dict) -> str:
+    """What a demand beyond the drive comes from, as pid.yaml's form says ("" within the drive)."""
+    sat = doc.get("saturation", {})
+    if not sat.get("saturates") or sat.get("peak_demand_V", 0.0) <= sat.get("voltage_limit_V", float("inf")):
+        return ""
+    src = "the derivative of each setpoint step" if doc["pid"]["derivative"] == "error" else "kp x each setpoint step"
+    return f": {src}, clamped at the drive's {sat['voltage_limit_V']:g} V"
+
+
 def _tune(set_dir: Path, out: Path, written: dict) -> int:
     """tune-pid on the diagnosed model, against the original controller of the closed-loop log; failures."""
     failures = 0
@@ -243,7 +252,7 @@ def _tune(set_dir: Path, out: Path, written: dict) -> int:
             f"final error {m['steady_state_error_rad']:.3g} rad (original "
             f"{b.get('steady_state_error_rad', float('nan')):.3g} rad; "
             f"{'within' if m['within_tolerance'] else 'NOT within'} the {m['steady_state_tolerance_rad']:.2g} rad "
-            f"tolerance), peak {m['peak_voltage_V']:.3g} V (demand {m['peak_demand_V']:.3g} V)"
+            f"tolerance), peak {m['peak_voltage_V']:.3g} V (demand {m['peak_demand_V']:.3g} V{_kick(doc)})"
         )
         rob = doc["robustness"]
         print(
