@@ -298,6 +298,22 @@ def _recorded(plant, plan: dict, rng) -> list[SimExperiment]:
     return new
 
 
+def _motor_plan_on(seed: int, motor_b: float | None, budget_s: float, folder):
+    """The reference set ``seed``'s bare-motor experiments (the motor's b ``motor_b``, None: the plant's own),
+    fit-motor on them and next-experiment's plan for ``budget_s``: (sim, plant, experiments, motor, plan)."""
+    from support.reference_sets import whole_set
+
+    kinds = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
+    sim, plant = whole_set(None, seed, motor_b=motor_b)
+    exps = tuple(e for e in sim.experiments if e.kind in kinds)
+    rs = steerid.read_set(write_set(SimSet(sim.name, sim.rig, exps), folder))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        motor = steerid.fit_motor(rs)
+        plan = steerid.next_experiment(rs, motor, budget_s=budget_s).to_dict()
+    return sim, plant, exps, motor, plan
+
+
 @pytest.mark.scorecard
 def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     """Eight reference motors (tests/support/reference_sets.py's bare-motor experiments): the plan for 60 s, its speed
@@ -307,19 +323,11 @@ def test_a_motor_files_plan_lowers_bs_std_as_predicted(tmp_path):
     0.96, 0.97, 0.81, 8 of 8 within 30 %, the std lower on all 8 (with speed points alone, before no-load currents
     were a candidate: 0.94, 0.90, 1.76, 0.73, 0.94, 1.06, 1.02, 0.81, the std higher on the 1.76 rig, whose sweep
     showed no relative reading error that its new fast readings carried)."""
-    from support.reference_sets import whole_set
     from steerid.motor.fit import fit_motor
 
-    kinds = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
     ratios, fell, empty = [], [], 0
     for seed in range(1, 9):
-        sim, plant = whole_set(None, seed)
-        exps = tuple(e for e in sim.experiments if e.kind in kinds)
-        rs = steerid.read_set(write_set(SimSet(sim.name, sim.rig, exps), tmp_path / f"m{seed}"))
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            motor = steerid.fit_motor(rs)
-            plan = steerid.next_experiment(rs, motor, budget_s=60).to_dict()
+        sim, plant, exps, motor, plan = _motor_plan_on(seed, None, 60, tmp_path / f"m{seed}")
         pred = plan["prediction"]["parameters"]["b"]
         new = _recorded(plant, plan, np.random.default_rng(900 + seed))
         if not new:  # nothing lowers the worst relative std by 1 %: a plan of nothing
@@ -351,19 +359,11 @@ def test_no_load_currents_lower_bs_std_as_predicted_weak_or_well_determined(tmp_
     1.36, 1.14, 1.07, 0.84, 1.17, 0.90, 1.32, 1.15 (weak: 8 of 10) and 1.09, 0.98, 0.93, 1.49, 0.98 (4 of 5); b's
     error smaller on 9 of the 10 weak rigs (on the tenth 7.8e-8 -> 8.2e-8) and on all 5; std 1.4e-6..4.5e-6 ->
     2.9e-7..7.4e-7."""
-    from support.reference_sets import whole_set
     from steerid.motor.fit import fit_motor
 
-    kinds = ("speed-vs-voltage", "generator", "torque-arm", "breakaway", "motor-step")
     rows = []
     for seed, b in zip(range(1, 16), WEAK_B + (None,) * 5):
-        sim, plant = whole_set(None, seed, motor_b=b)
-        exps = tuple(e for e in sim.experiments if e.kind in kinds)
-        rs = steerid.read_set(write_set(SimSet(sim.name, sim.rig, exps), tmp_path / f"b{seed}"))
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            motor = steerid.fit_motor(rs)
-            plan = steerid.next_experiment(rs, motor, budget_s=120).to_dict()
+        sim, plant, exps, motor, plan = _motor_plan_on(seed, b, 120, tmp_path / f"b{seed}")
         pred = plan["prediction"]["parameters"]["b"]
         assert pred["std_now"] == pytest.approx(motor.value.std["b"], rel=1e-6)
         assert any(e["kind"] == "no-load-current" for e in plan["experiments"]), plan["experiments"]

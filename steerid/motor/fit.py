@@ -253,6 +253,16 @@ def _many(recs) -> list[Recording]:
     return [recs] if isinstance(recs, Recording) else list(recs)
 
 
+def _turning(w: np.ndarray, x: np.ndarray, rid: str, kind: str, what: str) -> np.ndarray:
+    """The points with the shaft turning (``w`` not 0), at least 3 of them at 2 values of ``x`` (one: no slope,
+    NoAnswerError naming the experiment and ``what`` the points share)."""
+    moving = np.abs(w) > 1e-9 * max(1.0, float(np.max(np.abs(w))))
+    _need_points(int(moving.sum()), 3, rid, kind, "points with the shaft turning")
+    if len(np.unique(np.round(x[moving], 6))) < 2:
+        raise NoAnswerError(f"experiment '{rid}' ({kind}): {what}; no slope")
+    return moving
+
+
 def fit_speed_voltage(recs) -> LineFit:
     """K and V0 from the points of every speed-vs-voltage experiment in ``recs`` (a Recording or several):
     one line through all of them."""
@@ -260,10 +270,7 @@ def fit_speed_voltage(recs) -> LineFit:
     V = np.concatenate([r["voltage"] for r in recs])
     w = np.concatenate([r["speed"] for r in recs])
     rid, kind = _ids(recs), recs[0].kind
-    moving = np.abs(w) > 1e-9 * max(1.0, float(np.max(np.abs(w))))
-    _need_points(int(moving.sum()), 3, rid, kind, "points with the shaft turning")
-    if len(np.unique(np.round(V[moving], 6))) < 2:
-        raise NoAnswerError(f"experiment '{rid}' ({kind}): all points at one voltage; no slope")
+    moving = _turning(w, V, rid, kind, "all points at one voltage")
     X = np.column_stack([V, -np.sign(V)])
     res = robust_linear(X[moving], w[moving], ("K", "K*V0"))
     return LineFit(rid, V, w, moving, res, np.where(moving, X @ res.x, 0.0))
@@ -320,10 +327,7 @@ def fit_no_load_current(recs) -> LineFit:
     w = np.concatenate([r["speed"] for r in recs])
     i = np.concatenate([r["current"] for r in recs])
     rid, kind = _ids(recs), recs[0].kind
-    moving = np.abs(w) > 1e-9 * max(1.0, float(np.max(np.abs(w))))
-    _need_points(int(moving.sum()), 3, rid, kind, "points with the shaft turning")
-    if len(np.unique(np.round(np.abs(w[moving]), 6))) < 2:
-        raise NoAnswerError(f"experiment '{rid}' ({kind}): every point at one speed; no slope")
+    moving = _turning(w, np.abs(w), rid, kind, "every point at one speed")
     X = np.column_stack([w, np.sign(w)])
     res = robust_linear(X[moving], i[moving], ("b/kt", "Tcf/kt"))
     return LineFit(rid, w, i, moving, res, np.where(moving, X @ res.x, 0.0))
