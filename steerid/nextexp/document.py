@@ -200,14 +200,19 @@ def plan_lines(p: NextPlan) -> list[str]:
     return lines
 
 
+def _chosen_values(p, kind: str) -> list:
+    """Every value (volts, kg) of a motor plan's chosen additions of ``kind``, in the order chosen."""
+    return [v for c in p.chosen if c.kind == kind for v in c.values]
+
+
 def motor_plan_doc(p, set_name: str) -> dict:
     """next-plan.yaml of a motor plan (:mod:`.motor`): one speed-vs-voltage experiment with every point
     chosen, one torque-arm experiment with every weight chosen, one generator entry per run and one motor-step
     entry per voltage (its steps as trials)."""
     from .motor import STEP_AT_S  # (the load's plans do not import the motor's fits)
 
-    volts = [v for c in p.chosen if c.kind == "speed-vs-voltage" for v in c.values]
-    masses = [v for c in p.chosen if c.kind == "torque-arm" for v in c.values]
+    volts = _chosen_values(p, "speed-vs-voltage")
+    masses = _chosen_values(p, "torque-arm")
     exps = []
     if volts:
         exps.append(
@@ -218,7 +223,7 @@ def motor_plan_doc(p, set_name: str) -> dict:
                 "notes": f"{len(volts)} steady-speed readings at the drive's upper voltages, both ways",
             }
         )
-    currents = [v for c in p.chosen if c.kind == "no-load-current" for v in c.values]
+    currents = _chosen_values(p, "no-load-current")
     if currents:
         exps.append(
             {
@@ -316,13 +321,13 @@ def motor_plan_lines(p) -> list[str]:
     ]
     for k, a, b, v in zip(p.names, p.std_now, p.std_after, p.values):
         lines.append(f"  {k}: std {a:.3g} -> {b:.3g} ({100 * a / abs(v):.3g} % -> {100 * b / abs(v):.3g} %)")
-    volts = [v for c in p.chosen if c.kind == "speed-vs-voltage" for v in c.values]
+    volts = _chosen_values(p, "speed-vs-voltage")
     if volts:
         lines.append(f"  record steady speeds at {', '.join(f'{v:g}' for v in volts)} V")
-    currents = [v for c in p.chosen if c.kind == "no-load-current" for v in c.values]
+    currents = _chosen_values(p, "no-load-current")
     if currents:
         lines.append(f"  record the no-load current at steady speeds at {', '.join(f'{v:g}' for v in currents)} V")
-    n = sum(len(c.values) for c in p.chosen if c.kind == "torque-arm")
+    n = len(_chosen_values(p, "torque-arm"))
     if n:
         lines.append(f"  record {n} more torque-arm readings at the heaviest weight")
     for c in (c for c in p.chosen if c.kind == "generator"):
