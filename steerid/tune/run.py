@@ -17,7 +17,7 @@ from ..models.params import Model
 from ..version import __version__
 from .document import alternative_doc, parse_tune_config, pid_doc, read_config
 from .linear import LoopMargins
-from .scenario import Metrics, Scenario, from_log, metrics, replay, simulate
+from .scenario import Metrics, Scenario, from_log, metrics, replay, simulate, step_holds
 from .search import Tuning, tune
 
 tune_report = lazy("steerid.tune.figures", "tune_report")
@@ -107,8 +107,7 @@ def _way_forward(res: Tuning, alt: Tuning | None, why_not: str, sc: Scenario, lo
     if res.within_tolerance:
         return []
     mt, tol = res.metrics, res.tolerance_rad
-    moves = sc.targets[1:] if len(sc.targets) > 1 else sc.targets  # (the first target: the hold at the start)
-    holds = [b[0] - a[0] for a, b in zip(moves, moves[1:])] + [sc.duration - moves[-1][0]]
+    holds = step_holds(sc) or [sc.duration]
     span = f"{min(holds):.3g}" + (f"-{max(holds):.3g}" if max(holds) > min(holds) * 1.01 else "")
     lines = [
         f"short of the tolerance: final error {mt.steady_state_error:.3g} rad against {tol:.3g} rad "

@@ -292,6 +292,13 @@ def _moves(sc: Scenario):
     return out
 
 
+def step_holds(sc: Scenario) -> list[float]:
+    """How long the loop holds each step's target (s): the moves larger than a hold (two encoder counts), each until
+    the next target or the scenario's end."""
+    sizes = move_sizes(sc)
+    return [te - ts for (ts, te, _), size in zip(_moves(sc), sizes) if size > _still(sc)]
+
+
 @dataclass(frozen=True, eq=False)
 class _Grid:
     """What every run of one scenario shares: the log and tick times and each move's slices of them."""
