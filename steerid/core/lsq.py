@@ -12,6 +12,7 @@ from scipy.optimize import least_squares
 
 from ..errors import NoAnswerError
 from .fdjac import Differences
+from .trf import NORMAL_MAX, minimize_normal
 
 # a sparse-structured Jacobian is solved dense (the exact trust-region step, one SVD per iteration) while that SVD
 # costs less than LSMR's iterations: rows x columns^2 up to this (fit-motor's shared step fits, 7101 x 61: 20-28 ms
@@ -160,11 +161,27 @@ def sparse_jacobian(
     """(``fun`` remembering its last value, least_squares' ``jac`` and ``tr_solver`` options): the Jacobian scipy
     would form from ``sparsity``, its structure indexed once (core.fdjac); dense, with the exact trust-region step,
     while that SVD costs less than LSMR's iterations (rows x columns^2 up to ``dense_max``, rows up to
-    DENSE_ROWS)."""
+    DENSE_ROWS); else sparse, with LSMR's subspace step solved from the normal matrix (``"normal"``: core.trf) while
+    the unknowns are at most NORMAL_MAX, LSMR's own beyond."""
     m, n = sparsity.shape
     dense = m * n * n <= dense_max and m <= DENSE_ROWS
     d = Differences(fun, sparsity, bounds, diff_step, workers, dense)
-    return d, {"jac": d.jac, "tr_solver": "exact" if dense else "lsmr"}
+    return d, {"jac": d.jac, "tr_solver": "exact" if dense else "normal" if n <= NORMAL_MAX else "lsmr"}
+
+
+def solve(fun: Callable[[np.ndarray], np.ndarray], x0: np.ndarray, bounds, **options):
+    """scipy's ``least_squares(fun, x0, bounds=bounds, **options)``, or :func:`steerid.core.trf.minimize_normal`
+    where ``tr_solver`` is ``"normal"`` (its tolerances, ``max_nfev`` and ``x_scale`` taken from ``options``;
+    ``diff_step`` is the Jacobian's own, ``method`` must be trf)."""
+    if options.get("tr_solver") != "normal":
+        return least_squares(fun, x0, bounds=bounds, **options)
+    opts = dict(options)
+    opts.pop("tr_solver")
+    opts.pop("diff_step", None)
+    if opts.pop("method", "trf") != "trf":
+        raise ValueError("the normal-matrix step is a trust-region reflective one (method trf)")
+    jac = opts.pop("jac")
+    return minimize_normal(fun, jac, x0, bounds, **opts)
 
 
 def fit(
@@ -204,7 +221,7 @@ def fit(
         options.setdefault("tr_solver", jac_opts["tr_solver"])
     elif sp is not None:
         options["jac_sparsity"] = sp
-    res = least_squares(fun, x0, bounds=(lb, ub), **options)
+    res = solve(fun, x0, (lb, ub), **options)
     r = res.fun
     n, p = r.size, x0.size
     s2 = float(np.sum(r**2) / max(n - p, 1))

@@ -19,11 +19,10 @@ from typing import Callable, Sequence
 import numpy as np
 
 from ..errors import NoAnswerError
-from scipy.optimize import least_squares
 from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
-from .lsq import SHOTS_DENSE_MAX, FitResult, fit, sparse_jacobian
+from .lsq import SHOTS_DENSE_MAX, FitResult, fit, solve, sparse_jacobian
 from .threads import columns
 from .shots import Packed
 
@@ -310,7 +309,7 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray, tol: float = 1e-8):
         fun, opts = resid, {"workers": columns()}
         if nf + ns > 1:
             fun, opts = sparse_jacobian(resid, _sparsity(packed, 0, ns), bounds, None, columns(), SHOTS_DENSE_MAX)
-        sol = least_squares(fun, z0, x_scale="jac", bounds=bounds, ftol=tol, xtol=tol, **opts)
+        sol = solve(fun, z0, bounds, x_scale="jac", ftol=tol, xtol=tol, **opts)
         _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, slack)
     th, om = sim(x, packed, w0, s0)
     return th, om, w0, s0

@@ -66,6 +66,7 @@ class Term:
     params: Callable[[np.ndarray], dict[str, float] | None]
     center: float = math.nan
     width: float = math.nan
+    power: float = math.nan  # a drag's
 
 
 def _drag(p: float) -> Term:
@@ -78,7 +79,7 @@ def _drag(p: float) -> Term:
             return None
         return {"drag_pos": float(c[0]), "drag_neg": float(c[1]), "drag_power": p}
 
-    return Term("speed-power", f"drag |w|^{p:g}", cols, params)
+    return Term("speed-power", f"drag |w|^{p:g}", cols, params, power=p)
 
 
 def _bump(c0: float, wd: float) -> Term:
@@ -172,14 +173,19 @@ class _Grams:
     a held-out error of any subset of columns is then a few small solves, not a pass over the samples."""
 
     def __init__(self, A: np.ndarray, y: np.ndarray, fold: np.ndarray):
-        sc = np.linalg.norm(A, axis=0)
+        # (the folds' rows gathered once, each fold's Gram then a symmetric product of one contiguous slice with
+        # itself; the columns scaled after: a product of the scaled columns is the product scaled)
+        order = np.argsort(fold, kind="stable")
+        A, y, fold = A[order], y[order], fold[order]
+        self.keys, starts = np.unique(fold, return_index=True)
+        ends = np.append(starts[1:], len(fold))
+        G = {k: A[a:b].T @ A[a:b] for k, a, b in zip(self.keys, starts, ends)}
+        sc = np.sqrt(sum(np.diag(g) for g in G.values()))
         sc[sc == 0] = 1.0
-        A = A / sc
-        self.keys = np.unique(fold)
-        self.n = {k: int(np.sum(fold == k)) for k in self.keys}
-        self.G = {k: A[fold == k].T @ A[fold == k] for k in self.keys}
-        self.h = {k: A[fold == k].T @ y[fold == k] for k in self.keys}
-        self.s = {k: float(y[fold == k] @ y[fold == k]) for k in self.keys}
+        self.n = {k: int(b - a) for k, a, b in zip(self.keys, starts, ends)}
+        self.G = {k: g / np.outer(sc, sc) for k, g in G.items()}
+        self.h = {k: (A[a:b].T @ y[a:b]) / sc for k, a, b in zip(self.keys, starts, ends)}
+        self.s = {k: float(y[a:b] @ y[a:b]) for k, a, b in zip(self.keys, starts, ends)}
         self.Gt, self.ht, self.nt = sum(self.G.values()), sum(self.h.values()), sum(self.n.values())
 
     def heldout(self, idx) -> float:
@@ -211,9 +217,21 @@ class Selection:
     base_shift: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
-def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...] = POWERS) -> Selection | None:
-    """The library terms the residual torque of ``data`` carries (see the module's docstring), or None; ``powers``:
-    the drag's powers in the library."""
+@dataclass(frozen=True)
+class _Library:
+    """The library over one set's moving samples: the base columns, the residual torque, each term's columns and
+    their places among the Grams' columns."""
+
+    base: np.ndarray
+    y: np.ndarray
+    terms: list
+    cols: dict
+    where: dict
+    grams: _Grams
+
+
+def _build(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...]) -> _Library | None:
+    """The library of ``data``'s residual torque with drags of ``powers``; None with too few moving samples."""
     if not data:
         return None
     rows = _rows(plant, data)
@@ -232,8 +250,33 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
         where[t.label] = list(range(at, at + cols[t.label].shape[1]))
         at += cols[t.label].shape[1]
     grams = _Grams(np.column_stack([base] + [cols[t.label] for t in terms]), y, fold)
+    return _Library(base, y, terms, cols, where, grams)
+
+
+def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...] = POWERS) -> Selection | None:
+    """The library terms the residual torque of ``data`` carries (see the module's docstring), or None; ``powers``:
+    the drag's powers in the library."""
+    lib = _build(plant, data, powers)
+    return None if lib is None else _forward(lib, lib.terms)
+
+
+def select_per_power(
+    plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...] = POWERS
+) -> list[Selection | None]:
+    """``select(plant, data, (p,))`` for each drag power p of ``powers`` (the library without the other powers'
+    drags), from one library."""
+    lib = _build(plant, data, powers)
+    if lib is None:
+        return [None] * len(powers)
+    return [_forward(lib, [t for t in lib.terms if t.kind != "speed-power" or t.power == p]) for p in powers]
+
+
+def _forward(lib: _Library, terms: list) -> Selection | None:
+    """The forward selection over ``terms`` of the library ``lib`` (module docstring, 3.) and the chosen terms'
+    coefficients as parameters."""
+    grams, where = lib.grams, lib.where
     chosen: list[Term] = []
-    idx = list(range(base.shape[1]))
+    idx = list(range(lib.base.shape[1]))
     before = now = grams.heldout(idx)
     for _ in range(MAX_TERMS):
         best, best_t = now, None
@@ -256,14 +299,20 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
         now = best
     if not chosen:
         return None
-    X = np.column_stack([base] + [cols[c.label] for c in chosen])
-    beta = _lstsq(X, y)
-    beta0 = _lstsq(base, y)
+    return _selection(lib, chosen, before, now)
+
+
+def _selection(lib: _Library, chosen: list, before: float, now: float) -> Selection | None:
+    """The chosen terms refitted by least squares beside the base's columns, as the discovered parameters (None
+    where a term's coefficients break its physics)."""
+    X = np.column_stack([lib.base] + [lib.cols[c.label] for c in chosen])
+    beta = _lstsq(X, lib.y)
+    beta0 = _lstsq(lib.base, lib.y)
     p: dict[str, float] = {}
     at = 3
     nb = 0
     for t in chosen:
-        k = cols[t.label].shape[1]
+        k = lib.cols[t.label].shape[1]
         got = t.params(beta[at : at + k])
         at += k
         if got is None:

@@ -18,6 +18,7 @@ The stages, each a function of :mod:`.search` or of this module:
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, replace
 from typing import Callable
@@ -34,12 +35,14 @@ from ..core.oe import OEFit, predict
 from ..core.plant import LOAD, FreeParameters, context
 from ..core.recording import RecordingSet
 from ..core.repeat import groups, reaches, repeatability
+from ..core.threads import tasks
 from ..errors import InputError, NoAnswerError
 from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU, idim_fit
 from ..effects.discovered import equation
 from ..models.params import Extension, Model
 from .inherited import drop_inherited
-from .library import MIN_GAIN, POWERS, Shaped, select as select_terms
+from .library import MIN_GAIN, Shaped, select_per_power
+from .library import select as select_terms
 from .linear_start import widened
 from .result import UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Found, HeldOut, Round
 from .search import (
@@ -191,8 +194,23 @@ def _diagnose(
             raise Restart(name, min(h, search.window) if search.window is not None else h, stretch)
 
     search.after_fits = check
+    early: dict = {}  # the library search started beside the later rounds, by the first round's base fit
+
+    def speculate(s: _Search, first_base, ratio: float, win) -> None:
+        """Where the first round leaves the data well beyond the floor (the base, and its winner if any), the later
+        rounds will most likely not be adequate and the search beyond the registry will be wanted: it needs only the
+        first round's base, so it starts now, beside them, on a copy of the search as it stands (progress lines
+        kept for when its answer is taken)."""
+        floor = UNEXPLAINED_NOISE * s.noise
+        if first_base[2].rms > floor and (win is None or win[1].rms > floor):
+            lines: list[str] = []
+            quiet = copy.copy(s)
+            quiet.progress = lines.append
+            carried = tuple(e.name for e in model.extensions)
+            early[id(first_base[1])] = (tasks().submit(_library, quiet, first_base, ratio, carried), lines)
+
     try:
-        out = _rounds(search, model, max_effects, notes)
+        out = _rounds(search, model, max_effects, notes, speculate)
     except Restart as why:
         name, h, stretch = why.args
         notes.append(
@@ -204,7 +222,7 @@ def _diagnose(
         search, model, judged, notes2, sensor, rep = _setup(rset, setup_model, holdout, progress, remote, h, 1)
         notes += [n for n in notes2 if n not in notes]
         model, dropped = drop_inherited(search, model)
-        out = _rounds(search, model, max_effects, notes)
+        out = _rounds(search, model, max_effects, notes, speculate)
     stage, first_base, rounds, ratio = out
     noise = search.noise
     base_st, base_fit, base_cv = first_base
@@ -271,7 +289,21 @@ def _diagnose(
             )
     if base_fails and not (stage.found and judge(stage).adequacy.adequate):
         # no registry effect, alone or paired, is adequate: a term beyond the registry, found in the data, may be
-        stage = _beyond(search, stage, partial, first_base, rounds, pair_cands, ratio, carried, notes, story)
+        stage = _beyond(
+            search,
+            stage,
+            partial,
+            first_base,
+            rounds,
+            pair_cands,
+            ratio,
+            carried,
+            notes,
+            story,
+            early.pop(id(first_base[1]), None),
+        )
+    for job, _ in early.values():  # (started and not wanted: cancelled where it has not begun)
+        job.cancel()
     if partial and not (stage.found and judge(stage).adequacy.adequate):
         # (a later answer, adequate or not, replaces an earlier partial one only where it beats it by a cause's rules)
         stage = _best_partial(partial + ([stage] if stage.found else []), noise)
@@ -307,11 +339,8 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     packed = replace(search.packed, w0=base_fit.w0)
     sels = [sel]
     if "drag_power" in sel.parameters:  # (a drag's power is chosen by output error: each the library holds)
-        sels = [
-            s
-            for s in (select_terms(base_st.plant, search.idim_data, (p,)) for p in POWERS)
-            if s is not None and "drag_power" in s.parameters
-        ] or [sel]
+        each = select_per_power(base_st.plant, search.idim_data)
+        sels = [s for s in each if s is not None and "drag_power" in s.parameters] or [sel]
     best = None
     for s in sels:
         # (of the starts, the one closer to the data: one simulation each, one output-error fit)
@@ -392,11 +421,19 @@ def _beyond(
     carried: tuple[str, ...],
     notes: list,
     story,
+    early=None,
 ) -> _Stage:
     """The library search's term as the stage, where it beats every registry candidate (single and paired) by BIC
     and the best registry explanation's held-out error by a cause's rules (MIN_IMPROVEMENT_PCT lower, and
-    MIN_REMOVED_NOISE floors removed); it is listed among the first round's candidates either way."""
-    lib, line = _library(search, first_base, ratio, carried)
+    MIN_REMOVED_NOISE floors removed); it is listed among the first round's candidates either way. ``early``: the
+    library search already started (its future and its progress lines), else it runs now."""
+    if early is None:
+        lib, line = _library(search, first_base, ratio, carried)
+    else:
+        job, lines = early
+        lib, line = job.result()
+        for text in lines:
+            search.progress(text)
     notes.append(line)
     if lib is None:
         return stage
@@ -478,9 +515,10 @@ def _best_partial(partial: list[_Stage], noise: float) -> _Stage:
     return best
 
 
-def _rounds(search: _Search, model: Model, max_effects: int, notes: list):
+def _rounds(search: _Search, model: Model, max_effects: int, notes: list, after_first=None):
     """The rounds of the search (at most ``max_effects``): (the stage reached, the first round's base (structure,
-    fit, held-out errors), the rounds, the effective share of independent samples)."""
+    fit, held-out errors), the rounds, the effective share of independent samples). ``after_first(search, first
+    round's base, ratio, its winner's ((structure, fit), held-out errors) or None)`` is called after the first."""
     noise = search.noise
     rounds: list[Round] = []
     found: list[Found] = []
@@ -499,6 +537,8 @@ def _rounds(search: _Search, model: Model, max_effects: int, notes: list):
             stage = _Stage([], model, base_info[2], base_info[:2])
             if base_info[2].rms <= 1.5 * noise:
                 notes.append(f"the base model's held-out error ({base_info[2].rms:.3g}) is at the floor ({noise:.3g})")
+            if after_first is not None:
+                after_first(search, first_base, ratio, win)
         if win is None:
             break
         (st, f), cv = win

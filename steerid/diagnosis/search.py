@@ -564,7 +564,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
     pool = tasks()
     if search.screen is None:
-        restarts = [pool.submit(base_st.fit, packed, x0, None) for x0 in starts]
+        restarts = [pool.submit(base_st.fit, packed, x0) for x0 in starts]
     else:
         restarts = [pool.submit(_screened_restart, search, base_st, base_fit, starts)] if starts else []
     cv_jobs = {c.name: pool.submit(search.cv, *fits[c.name]) for c in top}
@@ -574,6 +574,8 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
         alt = job.result()
         if alt.result.sse < base_fit.result.sse * (1 - 1e-6):
             base_fit, refit = alt, True
+    if refit and search.screen is None:  # (the restarts stop as a candidate's fit does: the better one converged)
+        base_fit = base_st.fit(replace(packed, w0=base_fit.w0), base_fit.result.x, None)
     if refit:
         base_an = analyse(search.series(base_fit.theta, base_fit.speed))
         new_bic = _bic(float(base_fit.result.sse), n, p_base, ratio)
