@@ -32,6 +32,7 @@ from .freerun import FreeRun, free_run, judged_signal, kstep
 from .load_data import ExpData
 from .plant import FreeParameters, simulate_model
 from .shots import Packed
+from .threads import each
 
 UNEXPLAINED_NOISE = 3.0  # an error above this many floors is not noise
 # an experiment's free run against its own floor: four of them (a whole log compounds its parameters' 1-sigma
@@ -427,11 +428,14 @@ def unstable_horizon(
     """The k-step horizon of ``model`` where its free run is no judge on an experiment of ``data`` (noise alone
     decides where it goes: an unstable equilibrium); the shortest of them. None where the free run judges all.
     ``draws``: of the input's noise, for the free run's floor."""
-    hs = []
-    for d in data:
+
+    def one(d: ExpData) -> float | None:
         run, fl = _judge(model, d, effort, quantum, None, None, None, (), draws)
-        if not free_run_judges(fl, d, run.judged_on):
-            hs.append(_horizon(model, d, effort, quantum, run.judged_on, None, ())[0].horizon_s)
+        if free_run_judges(fl, d, run.judged_on):
+            return None
+        return _horizon(model, d, effort, quantum, run.judged_on, None, ())[0].horizon_s
+
+    hs = [h for h in each(one, data) if h is not None]
     return min(hs) if hs else None
 
 
@@ -450,17 +454,19 @@ def judged_runs(
     each experiment as these runs were (the same method and horizon: a model before beside the model after);
     ``fitted``: the model's free parameters and covariance, whose share the floors include."""
     shifted = fitted.shifted() if fitted is not None else ()
-    out, floors = [], []
-    for i, d in enumerate(data):
+
+    def one(i: int):
+        d = data[i]
         h = horizon_s if like is None else like[i].horizon_s
         run, fl = _judge(
             model, d, effort, quantum, h, runs[i] if runs is not None and h is None else None, fitted, shifted
         )
         if like is None and horizon_s is None and not free_run_judges(fl, d, run.judged_on):
             run, fl = _horizon(model, d, effort, quantum, run.judged_on, fitted, shifted)
-        out.append(run)
-        floors.append(fl)
-    return tuple(out), tuple(floors)
+        return run, fl
+
+    judged = each(one, range(len(data)))  # (each experiment's draws seeded by its id: the same in any order)
+    return tuple(r for r, _ in judged), tuple(f for _, f in judged)
 
 
 def assess(

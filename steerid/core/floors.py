@@ -32,6 +32,7 @@ import numpy as np
 from .idim import states
 from .load_data import CHAIN_WINDOWS, ExpData, make_shots
 from .shots import Packed, pack
+from .threads import each
 
 SEED = 20261213
 DRAWS = 4  # seeded input perturbations per experiment for its free-run floor
@@ -235,28 +236,34 @@ def shot_floor(
     q = quantum / math.sqrt(12.0) if quantum else 0.0
     d2 = np.concatenate([np.diff(d.y, 2) for d in data])
     pos = max(q, 1.4826 * float(np.median(np.abs(d2 - np.median(d2)))) / math.sqrt(6.0))
-    spd = []
-    for d in data if speed else ():
+
+    def speed_sq(d: ExpData) -> float:
         # (the sensor's share on speed from each experiment's free run: a smooth motion of the model, one filter pass
         # per experiment rather than per window)
         th, om = sim.free_run(x, d)
-        spd.append(sensor(d.t, th, om, quantum, 0.0 if quantum else pos)[1] ** 2 * len(d.t))
+        return sensor(d.t, th, om, quantum, 0.0 if quantum else pos)[1] ** 2 * len(d.t)
+
+    spd = each(speed_sq, data) if speed else []
     n = sum(len(d.t) for d in data)
     speed = (math.sqrt(sum(spd) / n) if spd else 0.0) if speed else math.nan
     sigmas = {d.id: d.u_sigma if d.u_sigma > 0 or not (effort_noise and d.effort) else _sigma(d) for d in data}
     if not any(v > 0 for v in sigmas.values()):
         return ShotFloor(pos, speed, pos, speed)
     rng = np.random.Generator(np.random.PCG64(SEED))
-    sq_p, sq_w = [], []
+    packs = []
     for _ in range(SHOT_DRAWS):
         pert = []
         for d in data:  # (every experiment draws, a noiseless one zeros: the same stream whatever is noisy)
             pert.append(replace(d, u=d.u + _draw(d, rng, sigmas[d.id])))
-        pk = pack(make_shots(tuple(pert), window, quantum, chain))
+        packs.append(pack(make_shots(tuple(pert), window, quantum, chain)))
+
+    def run(pk: Packed):
         if chain == 1:
-            th, om = predict(sim, replace(pk, w0=packed.w0), x, tol=1e-4)[:2]
-        else:
-            th, om = sim(x, pk, packed.w0)
+            return predict(sim, replace(pk, w0=packed.w0), x, tol=1e-4)[:2]
+        return sim(x, pk, packed.w0)
+
+    sq_p, sq_w = [], []
+    for th, om in each(run, packs):  # (the draws made in turn above, simulated side by side)
         sq_p.append(float(np.mean(((th - th0)[packed.fitted]) ** 2)))
         sq_w.append(float(np.mean(((om - om0)[packed.fitted]) ** 2)))
     return ShotFloor(math.sqrt(pos**2 + float(np.mean(sq_p))), math.sqrt(speed**2 + float(np.mean(sq_w))), pos, speed)

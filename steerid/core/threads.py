@@ -18,6 +18,7 @@ from typing import Callable
 _POOLS: dict[str, ThreadPoolExecutor | None] = {}
 _LOCK = threading.Lock()
 TASK_PREFIX = "steerid-task"
+JAC_PREFIX = "steerid-jac"
 
 
 def n_threads() -> int:
@@ -65,9 +66,19 @@ def tasks():
 
 
 def columns() -> Callable | None:
-    """The map for a Jacobian's finite-difference columns (scipy's ``workers``), None on one core."""
+    """The map for a Jacobian's finite-difference columns (scipy's ``workers``), None on one core or on a
+    columns thread itself (a map there could wait for the threads it occupies)."""
     pool = _pool("jac")
-    return pool.map if pool is not None else None
+    if pool is None or threading.current_thread().name.startswith(JAC_PREFIX):
+        return None
+    return pool.map
+
+
+def each(fn: Callable, items) -> list:
+    """``[fn(x) for x in items]``, the calls side by side on the columns' threads (independent simulations outside
+    a fit: an experiment's free run, a draw of the input's noise), the results in the items' order."""
+    run = columns()
+    return list(run(fn, items)) if run is not None else [fn(x) for x in items]
 
 
 BLAS_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")

@@ -289,19 +289,8 @@ def _diagnose(
             )
     if base_fails and not (stage.found and judge(stage).adequacy.adequate):
         # no registry effect, alone or paired, is adequate: a term beyond the registry, found in the data, may be
-        stage = _beyond(
-            search,
-            stage,
-            partial,
-            first_base,
-            rounds,
-            pair_cands,
-            ratio,
-            carried,
-            notes,
-            story,
-            early.pop(id(first_base[1]), None),
-        )
+        started = early.pop(id(first_base[1]), None)
+        stage = _beyond(search, stage, partial, first_base, rounds, pair_cands, ratio, carried, notes, story, started)
     for job, _ in early.values():  # (started and not wanted: cancelled where it has not begun)
         job.cancel()
     if partial and not (stage.found and judge(stage).adequacy.adequate):

@@ -564,7 +564,7 @@ def _round(search: _Search, base: Model, found: tuple[str, ...], ratio_hint: flo
     search.progress("held-out predictions of the base model" + "".join(f", {c.name}" for c in top))
     pool = tasks()
     if search.screen is None:
-        restarts = [pool.submit(base_st.fit, packed, x0) for x0 in starts]
+        restarts = [pool.submit(base_st.fit, replace(packed, w0=base_fit.w0), x0) for x0 in starts]
     else:
         restarts = [pool.submit(_screened_restart, search, base_st, base_fit, starts)] if starts else []
     cv_jobs = {c.name: pool.submit(search.cv, *fits[c.name]) for c in top}
