@@ -28,7 +28,8 @@ SHOTS_DENSE_MAX = 5_000_000
 # ... and while it has at most this many rows: the SVD's cost per row (forming U, rows x columns, at 20-30 ns a
 # row and column on one core) grows with the rows where LSMR's grows with the nonzeros only; twelve whole 10k-sample
 # effort logs (120,000 x 15, four nonzeros a row) took 80 ms an SVD, 1.83 s a fit, 0.78 s with LSMR for the same
-# answer within 0.1 of its std
+# answer within 0.1 of its std (LSMR's steps, since 2026-12-24 with their direction solved from the normal matrix,
+# core/trf.py: the twelve logs' LSMR iterations were a third of their fits' time)
 DENSE_ROWS = 60_000
 DENSE_COV_MAX = 20_000_000  # entries of a sparse Jacobian that may be made dense for its covariance (160 MB)
 
