@@ -205,6 +205,11 @@ def _chosen_values(p, kind: str) -> list:
     return [v for c in p.chosen if c.kind == kind for v in c.values]
 
 
+def _at_voltages(kind: str, exp_id: str, volts: list, what: str) -> dict:
+    """A plan's experiment of steady readings at the voltages ``volts`` (``what``: its notes after the count)."""
+    return {"kind": kind, "id": exp_id, "voltages_V": [float(v) for v in volts], "notes": f"{len(volts)} {what}"}
+
+
 def motor_plan_doc(p, set_name: str) -> dict:
     """next-plan.yaml of a motor plan (:mod:`.motor`): one speed-vs-voltage experiment with every point
     chosen, one torque-arm experiment with every weight chosen, one generator entry per run and one motor-step
@@ -215,24 +220,12 @@ def motor_plan_doc(p, set_name: str) -> dict:
     masses = _chosen_values(p, "torque-arm")
     exps = []
     if volts:
-        exps.append(
-            {
-                "kind": "speed-vs-voltage",
-                "id": "next-speed",
-                "voltages_V": [float(v) for v in volts],
-                "notes": f"{len(volts)} steady-speed readings at the drive's upper voltages, both ways",
-            }
-        )
+        what = "steady-speed readings at the drive's upper voltages, both ways"
+        exps.append(_at_voltages("speed-vs-voltage", "next-speed", volts, what))
     currents = _chosen_values(p, "no-load-current")
     if currents:
-        exps.append(
-            {
-                "kind": "no-load-current",
-                "id": "next-no-load",
-                "voltages_V": [float(v) for v in currents],
-                "notes": f"{len(currents)} steady speeds with the current the free shaft draws at each (b directly)",
-            }
-        )
+        what = "steady speeds with the current the free shaft draws at each (b directly)"
+        exps.append(_at_voltages("no-load-current", "next-no-load", currents, what))
     if masses:
         exps.append(
             {
