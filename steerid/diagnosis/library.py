@@ -260,15 +260,18 @@ def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
     return None if lib is None else _forward(lib, lib.terms)
 
 
-def select_per_power(
+def selections(
     plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...] = POWERS
-) -> list[Selection | None]:
-    """``select(plant, data, (p,))`` for each drag power p of ``powers`` (the library without the other powers'
-    drags), from one library."""
+) -> tuple[Selection | None, list[Selection | None]]:
+    """:func:`select` of ``data`` and, where it chose a drag, ``select(plant, data, (p,))`` for each drag power p of
+    ``powers`` (the library without the other powers' drags; else an empty list), all from one library."""
     lib = _build(plant, data, powers)
     if lib is None:
-        return [None] * len(powers)
-    return [_forward(lib, [t for t in lib.terms if t.kind != "speed-power" or t.power == p]) for p in powers]
+        return None, []
+    sel = _forward(lib, lib.terms)
+    if sel is None or "drag_power" not in sel.parameters:
+        return sel, []
+    return sel, [_forward(lib, [t for t in lib.terms if t.kind != "speed-power" or t.power == p]) for p in powers]
 
 
 def _forward(lib: _Library, terms: list) -> Selection | None:

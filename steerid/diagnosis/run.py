@@ -41,8 +41,7 @@ from ..load.fit import NAMES, WINDOW_MAX_S, WINDOW_TAU, idim_fit
 from ..effects.discovered import equation
 from ..models.params import Extension, Model
 from .inherited import drop_inherited
-from .library import MIN_GAIN, Shaped, select_per_power
-from .library import select as select_terms
+from .library import MIN_GAIN, Shaped, selections
 from .linear_start import widened
 from .result import UNEXPLAINED_NOISE, BeforeAfterTrace, Candidate, Diagnosis, Found, HeldOut, Round
 from .search import (
@@ -314,7 +313,7 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     base_st, base_fit, base_cv = first_base
     if any(effects.get(n).needs_two_body for n in carried):
         return None, "no library term beside a two-body effect (a discovered term is simulated on a rigid chain)"
-    sel = select_terms(base_st.plant, search.idim_data)
+    sel, each = selections(base_st.plant, search.idim_data)
     if sel is None:
         return None, (
             "the library of terms beyond the registry: none lowers the held-out residual torque by "
@@ -326,10 +325,8 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     )
     base_model = base_st.plant.model(base_fit.result.x)
     packed = replace(search.packed, w0=base_fit.w0)
-    sels = [sel]
-    if "drag_power" in sel.parameters:  # (a drag's power is chosen by output error: each the library holds)
-        each = select_per_power(base_st.plant, search.idim_data)
-        sels = [s for s in each if s is not None and "drag_power" in s.parameters] or [sel]
+    # (a drag's power is chosen by output error: each the library holds)
+    sels = [s for s in each if s is not None and "drag_power" in s.parameters] or [sel]
     best = None
     for s in sels:
         # (of the starts, the one closer to the data: one simulation each, one output-error fit)
