@@ -91,7 +91,9 @@ SET_HELP = "Recording set: its folder or its manifest.yaml."
 
 
 def _echo_run(run, quiet: bool) -> None:
-    """Print what a step wrote: figures, warnings, its summary lines."""
+    """Print what a step wrote: figures, warnings, its summary lines; what it was asked to list, -q or not."""
+    for line in run.listing:
+        typer.echo(line)
     for p in run.figures:
         if not quiet:
             typer.echo(f"figure: {p}")

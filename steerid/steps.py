@@ -31,6 +31,7 @@ class StepRun:
     figures: list[Path] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
     lines: list[str] = field(default_factory=list)
+    listing: list[str] = field(default_factory=list)  # what the command was asked to print (import --list): -q too
     exit_code: int = 0  # 1: the output is written but says the data allow no answer
     error: str = ""  # why, when exit_code is not 0
     wrote: str = ""  # what the "wrote ..." line says, when more than ``out``
@@ -230,7 +231,7 @@ def import_step(target: Path, out: Path | None, report: Path | None = None, list
     if list_file:
         from .ingest.listing import list_file as listing
 
-        return StepRun(None, lines=list(listing(target)))
+        return StepRun(None, listing=list(listing(target)))
     if out is None:
         raise SteeridError("import: -o/--out SET_DIR is needed (or --list FILE to see what a file holds)")
     import_map = target

@@ -103,6 +103,9 @@ def test_list_shows_what_a_map_must_write(exported, fmt, expect):
     for word in expect:
         assert word in p.stdout, (word, p.stdout[:2000])
     assert "channel (as the map writes it)" in p.stdout and "samples" in p.stdout
+    # the listing is what was asked for: -q keeps it (and drops nothing else, there is nothing else)
+    quiet = run("import", "--list", src, "-q")
+    assert quiet.returncode == 0 and quiet.stdout == p.stdout, quiet.stderr
 
 
 def _one(tmp_path, exported, fmt, k=6, **change):
