@@ -115,9 +115,7 @@ def test_recording_set_checks_as_the_reader_does():
         steerid.recording_set(frames, experiments=[{"id": "sv", "kind": "speed-vs-voltage"}])
 
 
-@pytest.mark.parametrize(
-    "module", ["steerid", "steerid.api", "steerid.io.recordings", "steerid.tune.linear", "steerid.core.polar"]
-)
+@pytest.mark.parametrize("module", ["steerid", "steerid.api", "steerid.io.recordings", "steerid.tune.linear"])
 @pytest.mark.slow
 def test_doctests(module, monkeypatch):
     monkeypatch.chdir(ROOT)

@@ -38,8 +38,7 @@ from ..errors import NoAnswerError
 from ..models.params import Extension, Model
 from ..core.load_data import CHAIN_WINDOWS, SINGLE_SHOT, ExpData, make_shots, measured_speed, per_experiment
 from ..load.levels import level_covariance, with_levels
-from ..core.oe import OEFit, finite_residual, predict
-from ..core.polar import fit_polar
+from ..core.oe import OEFit, finite_residual, fit_oe, predict
 from ..core.plant import LOAD, FreeParameters
 from .linear_start import structure_start
 from .residuals import PERIODIC, Analysis, Series, analyse
@@ -110,9 +109,6 @@ class _Structure:
             lb += [bd[p][0] for p in e.fitted_params(ctx)]
             ub += [bd[p][1] for p in e.fitted_params(ctx)]
         self.lb, self.ub = np.array(lb), np.array(ub)
-        # (magnitude, angle) pairs fitted on their Cartesian components (Effect.polar)
-        at = {nm: i for i, nm in enumerate(names)}
-        self.polar = tuple((at[e.name, e.polar[0]], at[e.name, e.polar[1]]) for e in effs if e.polar)
         # a model on the fine-step path changes in small jumps as an event moves across a sub-step
         self.diff_step = FINE_DIFF_STEP if any(math.isfinite(e.step_s) for e in effs) else None
 
@@ -131,14 +127,13 @@ class _Structure:
         return self._fit(packed, x0, max_nfev, self.lb, self.ub)
 
     def _fit(self, packed: Packed, x0: np.ndarray, max_nfev: int | None, lb: np.ndarray, ub: np.ndarray):
-        return fit_polar(
+        return fit_oe(
             self.plant,
             packed,
             x0,
             lb,
             ub,
             self.plant.labels,
-            self.polar,
             max_nfev=max_nfev,
             ftol=CANDIDATE_FTOL if max_nfev is not None else None,
             diff_step=self.diff_step,

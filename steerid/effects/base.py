@@ -109,9 +109,6 @@ class Effect:
     evidence: tuple[str, ...] = ()  # residual structures (residuals.CONDITIONS) it explains
     signed: tuple[str, ...] = ()  # parameters that may be negative (a load's direction, a centre)
     positional: bool = False  # its torque depends on where in the steering range the axis is
-    # (magnitude, angle) parameters whose torque is linear in magnitude x cos(angle) and magnitude x sin(angle):
-    # fitted on those components (steerid.core.polar), where the pair's own valley is curved
-    polar: tuple[str, str] | None = None
     beyond_registry: bool = False  # not a registry candidate: a term diagnose's library search builds (discovered)
     cost_hint: float = 1.0  # a candidate fit's time relative to a constant load's (the search starts the
     #                                 slowest first, so that two threads finish together)

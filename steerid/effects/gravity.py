@@ -16,7 +16,6 @@ class Gravity(Effect):
     cost_hint = 12.0
     params = ("gravity_torque", "zero_angle")
     signed = ("zero_angle",)
-    polar = ("gravity_torque", "zero_angle")  # G sin(q - z) = G cos z sin q - G sin z cos q
     units = ("N_m", "rad")
     description = "a torque that varies with the steering angle as a pendulum's (an unbalanced mass, jacking torque)"
     applies = ("voltage", "effort")
