@@ -106,6 +106,50 @@ def pack(shots: list[Shot] | tuple[Shot, ...]) -> Packed:
     )
 
 
+def parts(packed: Packed, k: int) -> tuple[Packed, ...]:
+    """``packed`` cut into at most ``k`` parts of about equal samples, each at a shot that starts afresh (chain 0),
+    so that every part simulates as its shots do within the whole (the same arrays, sliced).
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 1.0, 11)
+    >>> shots = [Shot(e, 0, t, t, t, t, 0.0, False) for e in "abcd"]
+    >>> [len(p.shots) for p in parts(pack(shots), 2)]
+    [2, 2]
+    """
+    fresh = np.flatnonzero(packed.chain == 0)
+    if k <= 1 or fresh.size <= 1:
+        return (packed,)
+    # the fresh shots nearest each k-th of the samples
+    at = packed.o_out[fresh]
+    goals = packed.o_out[-1] * np.arange(1, k) / k
+    cuts = sorted({int(fresh[np.argmin(np.abs(at - g))]) for g in goals} - {0})
+    bounds = [0, *cuts, len(packed.shots)]
+    return tuple(_slice(packed, a, b) for a, b in zip(bounds[:-1], bounds[1:]))
+
+
+def _slice(packed: Packed, a: int, b: int) -> Packed:
+    """Shots ``a`` to ``b`` (exclusive) of ``packed``, its arrays sliced and its offsets taken from their start."""
+    oa, ob = int(packed.o_out[a]), int(packed.o_out[b])
+    ia, ib = int(packed.o_in[a]), int(packed.o_in[b])
+    free = packed.free[(packed.free >= a) & (packed.free < b)] - a
+    return Packed(
+        packed.shots[a:b],
+        packed.t_out[oa:ob],
+        packed.o_out[a : b + 1] - oa,
+        packed.t_in[ia:ib],
+        packed.u_in[ia:ib],
+        packed.o_in[a : b + 1] - ia,
+        packed.theta0[a:b],
+        packed.w0[a:b],
+        free,
+        packed.y[oa:ob],
+        packed.fitted[oa:ob],
+        packed.chain[a:b],
+        packed.session_s[a:b],
+    )
+
+
 def follows(a: Shot, b: Shot) -> bool:
     """``b`` is the window right after ``a`` in the same log (its first sample is a's last)."""
     return a.exp == b.exp and a.start + len(a.t) - 1 == b.start

@@ -43,7 +43,7 @@ from ..core.plant import LOAD, FreeParameters
 from .linear_start import structure_start
 from .residuals import PERIODIC, Analysis, Series, analyse
 from .result import Candidate, Round
-from ..core.shots import Packed, pack
+from ..core.shots import Packed, pack, parts
 from ..core.threads import tasks
 
 MIN_IMPROVEMENT_PCT = 10.0
@@ -72,6 +72,8 @@ SCREEN_EXPS = 12
 # does not carry to the other experiments, would take many more to converge: 10 rank it as 15 did on the 120 logs and
 # on 12-log screens of gravity and backlash truths, in two thirds of the simulations; the winner is then converged)
 POLISH_NFEV = 10
+# a candidate's starts are judged on the shots in this many parts, a start given up once its SSE passes the best's
+JUDGE_PARTS = 6
 MAX_NFEV = 50  # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
 
 
@@ -144,6 +146,20 @@ def _sse(plant: FreeParameters, x, packed: Packed) -> float:
     th, _ = plant(x, packed, packed.w0)
     r = finite_residual((th - packed.y)[packed.fitted], packed.y)
     return float(r @ r)
+
+
+def _sse_below(plant: FreeParameters, x, parts: tuple[Packed, ...], y: np.ndarray, bound: float) -> float:
+    """:func:`_sse` of the shots cut into ``parts`` (core.shots.parts; ``y`` the whole's positions, whose span caps a
+    residual), given up where it reaches ``bound``: a start worse than the best so far is simulated only until it
+    is, and the same start wins."""
+    total = 0.0
+    for p in parts:
+        th, _ = plant(x, p, p.w0)
+        r = finite_residual((th - p.y)[p.fitted], y)
+        total += float(r @ r)
+        if total > bound:  # (an equal one is judged in full: a tie is decided by the starts' order)
+            break
+    return total
 
 
 def _unit_sse(packed: Packed, sim: np.ndarray, meas: np.ndarray, by_exp: bool) -> dict[str, float]:
@@ -226,6 +242,13 @@ class _Search:
         self.packed = pack(self.shots)
         self.screen, self.screen_idx = _screen(data, self.shots)
         self.folds, self.fold_text, self.by_exp, self.kept = _held_out_units(data, self.shots, holdout)
+
+    def parts_of(self, packed: Packed) -> tuple[Packed, ...]:
+        """``packed`` (:attr:`packed` or :attr:`screen`) cut into JUDGE_PARTS parts at fresh starts, once."""
+        cache = self.__dict__.setdefault("_parts", {})
+        if id(packed) not in cache:
+            cache[id(packed)] = (packed, parts(packed, JUDGE_PARTS))
+        return cache[id(packed)][1]
 
     def on_screen(self, w0: np.ndarray) -> Packed:
         """The screen's shots starting at ``w0`` (initial speeds of every shot of :attr:`packed`)."""
@@ -366,49 +389,31 @@ def _fit_candidate(
     t0 = time.perf_counter()
     ctx, packed = search.ctx, search.packed
     judge = packed if search.screen is None else search.screen  # where the starts are judged
+    judged = search.parts_of(judge)  # (judge cut into parts: a worse start given up early)
     eff = effects.get(name)
     st = _Structure(base_model, search.effort, ctx, found + (name,))
     best, best_x, best_start, best_loads = math.inf, None, None, fitted_x
     linear = False  # the best start is the structure's inverse-dynamics one
+    # an effect without a second stage of starts needs no best of the first stage's own: its inverse-dynamics
+    # starts are judged first and the grid's are given up as soon as they are worse (the same start wins: a grid
+    # start that equals one of them still does, as it did when judged first)
+    idim_first = type(eff).refine_starts is effects.Effect.refine_starts
     for stage in range(2):
         if stage == 1 and best_start is None:
             search.progress(f"  {name}: no starting value at this logging rate")
             return Candidate(name, "not tried: no starting value at this logging rate", {}, {}), None
-        for start in eff.starts(ctx) if stage == 0 else eff.refine_starts(ctx, best_start):
-            # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
-            # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts); and the
-            # load terms may start from the IDIM-LS start instead (a wrong structure's output-error fit can sit in a
-            # basin far from it: an inertia 8x too large on long torque-step logs)
-            for loads in ((fitted_x,) + ((search.idim_x,) if search.idim_x else ())) if stage == 0 else (best_loads,):
-                x = np.clip(
-                    [
-                        start[nm[1]]
-                        if nm[0] == name
-                        else loads[nm] * start.get(effects.scale_key(nm[1]), 1.0)
-                        if nm[0] == LOAD
-                        else fitted_x[nm]
-                        for nm in st.plant.names
-                    ],
-                    st.lb,
-                    st.ub,
-                )
-                s = _sse(st.plant, x, judge)
-                if s < best:
-                    best, best_x, best_start, best_loads, linear = s, x, start, loads, False
-        if stage == 0:
-            # the structure's own inverse-dynamics start, where every effect in it is linear in its parameters
-            x = structure_start(st.plant, search.idim_data)
-            if x is not None:
-                # (kept: a structure's inverse-dynamics answer does not diverge where its simulation does)
-                search.linear_starts[name] = (st, np.clip(x, st.lb, st.ub))
-                own = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
-                for v in eff.idim_variants({st.plant.names[i][1]: float(x[i]) for i in own}, ctx):
-                    xv = np.array(x, float)
-                    xv[own] = [v[st.plant.names[i][1]] for i in own]
-                    xv = np.clip(xv, st.lb, st.ub)
-                    s = _sse(st.plant, xv, judge)
+        grid = _grid_starts(st, eff, ctx, search, fitted_x, best_start, best_loads, stage)
+        linear_xs = _linear_starts(st, eff, ctx, search, name) if stage == 0 else []
+        for xs in (linear_xs, grid) if idim_first else (grid, linear_xs):
+            for x, start, loads in xs:
+                s = _sse_below(st.plant, x, judged, judge.y, best)
+                if start is None:  # an inverse-dynamics start
                     if s < best:
-                        best, best_x, linear = s, xv, True
+                        best, best_x, linear = s, x, True
+                elif s < best or (s == best and linear):
+                    best, best_x, best_start, best_loads, linear = s, x, start, loads, False
+                elif best_start is None:  # (a grid start judged after a better inverse-dynamics one)
+                    best_start, best_loads = start, loads
     # the fit's window speeds start where the base fit left them (the effect changes them little); the
     # starts above are judged with the data's own (judged with the base's, compliance seed 3 of the
     # scorecard picked a start an octave off and converged there)
@@ -447,6 +452,45 @@ def _fit_candidate(
         ),
         (st, f),
     )
+
+
+def _grid_starts(st: _Structure, eff, ctx, search: _Search, fitted_x, best_start, best_loads, stage: int) -> list:
+    """The effect's starts of ``stage`` (0: :meth:`~steerid.effects.base.Effect.starts`, 1: its refinements of
+    ``best_start``) as (x, start, load terms' values) triples within the bounds."""
+    out = []
+    for start in eff.starts(ctx) if stage == 0 else eff.refine_starts(ctx, best_start):
+        # a start may also rescale the base's fitted load terms (effects.scale_key): a strong effect can
+        # have pulled them far from where the effect leaves them (Stribeck: the base Tc sits near Ts); and the
+        # load terms may start from the IDIM-LS start instead (a wrong structure's output-error fit can sit in a
+        # basin far from it: an inertia 8x too large on long torque-step logs)
+        for loads in ((fitted_x,) + ((search.idim_x,) if search.idim_x else ())) if stage == 0 else (best_loads,):
+            x = [
+                start[nm[1]]
+                if nm[0] == eff.name
+                else loads[nm] * start.get(effects.scale_key(nm[1]), 1.0)
+                if nm[0] == LOAD
+                else fitted_x[nm]
+                for nm in st.plant.names
+            ]
+            out.append((np.clip(x, st.lb, st.ub), start, loads))
+    return out
+
+
+def _linear_starts(st: _Structure, eff, ctx, search: _Search, name: str) -> list:
+    """The structure's own inverse-dynamics start and its variants (Effect.idim_variants), where every effect in it
+    is linear in its parameters, as (x, None, None) triples; the start kept in ``search.linear_starts``."""
+    x = structure_start(st.plant, search.idim_data)
+    if x is None:
+        return []
+    # (kept: a structure's inverse-dynamics answer does not diverge where its simulation does)
+    search.linear_starts[name] = (st, np.clip(x, st.lb, st.ub))
+    own = [i for i, nm in enumerate(st.plant.names) if nm[0] == name]
+    out = []
+    for v in eff.idim_variants({st.plant.names[i][1]: float(x[i]) for i in own}, ctx):
+        xv = np.array(x, float)
+        xv[own] = [v[st.plant.names[i][1]] for i in own]
+        out.append((np.clip(xv, st.lb, st.ub), None, None))
+    return out
 
 
 def _widened(st: _Structure, f: OEFit, eff, ctx: effects.Context, packed: Packed) -> tuple[_Structure, OEFit]:
@@ -760,7 +804,7 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     # and every other pair whose inverse-dynamics start alone already beats the best single fit: two effects that
     # each look useless alone (friction per direction in its viscous part, beside its Coulomb part) can be the answer
     best_single = min((c.rms for c in usable), default=math.inf) ** 2 * n
-    screened: dict = {}  # pair -> (its inverse-dynamics start within the bounds, that start's SSE)
+    screened: dict = {}  # pair -> (its inverse-dynamics start's SSE, in full where below the best single; the start)
     for i, a in enumerate(usable):
         for b in usable[i + 1 :]:
             pair = (a.name, b.name)
@@ -771,7 +815,8 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
             if lin is None:
                 continue
             x0 = np.clip(lin, st.lb, st.ub)
-            screened[pair] = (_sse(st.plant, x0, packed), x0)
+            # (given up where it passes the best single fit: only those below it are kept, in full)
+            screened[pair] = (_sse_below(st.plant, x0, search.parts_of(packed), packed.y, best_single), x0)
             if screened[pair][0] < best_single:
                 pairs.append(pair)
     if not pairs:
