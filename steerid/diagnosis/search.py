@@ -143,9 +143,8 @@ class _Structure:
 
 
 def _sse(plant: FreeParameters, x, packed: Packed) -> float:
-    th, _ = plant(x, packed, packed.w0)
-    r = finite_residual((th - packed.y)[packed.fitted], packed.y)
-    return float(r @ r)
+    """The squared error of the simulation at ``x`` over the shots of ``packed``, from their own initial speeds."""
+    return _sse_below(plant, x, (packed,), packed.y, math.inf)
 
 
 def _sse_below(plant: FreeParameters, x, parts: tuple[Packed, ...], y: np.ndarray, bound: float) -> float:
