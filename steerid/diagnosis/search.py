@@ -28,6 +28,7 @@ import copy
 import functools
 import math
 import time
+import weakref
 from dataclasses import dataclass, replace
 from typing import Callable
 
@@ -74,6 +75,7 @@ SCREEN_EXPS = 12
 POLISH_NFEV = 10
 # a candidate's starts are judged on the shots in this many parts, a start given up once its SSE passes the best's
 JUDGE_PARTS = 6
+_PARTS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()  # packed shots -> their parts (_Search.parts_of)
 MAX_NFEV = 50  # solver evaluations per fit (each costs 1 + parameters simulations with its Jacobian)
 
 
@@ -242,12 +244,14 @@ class _Search:
         self.screen, self.screen_idx = _screen(data, self.shots)
         self.folds, self.fold_text, self.by_exp, self.kept = _held_out_units(data, self.shots, holdout)
 
-    def parts_of(self, packed: Packed) -> tuple[Packed, ...]:
-        """``packed`` (:attr:`packed` or :attr:`screen`) cut into JUDGE_PARTS parts at fresh starts, once."""
-        cache = self.__dict__.setdefault("_parts", {})
-        if id(packed) not in cache:
-            cache[id(packed)] = (packed, parts(packed, JUDGE_PARTS))
-        return cache[id(packed)][1]
+    @staticmethod
+    def parts_of(packed: Packed) -> tuple[Packed, ...]:
+        """``packed`` (:attr:`packed` or :attr:`screen`) cut into JUDGE_PARTS parts at fresh starts, once (kept
+        beside it, not in the search: a search sent to a cluster's workers carries no second copy of its data)."""
+        got = _PARTS.get(packed)
+        if got is None:
+            got = _PARTS[packed] = parts(packed, JUDGE_PARTS)
+        return got
 
     def on_screen(self, w0: np.ndarray) -> Packed:
         """The screen's shots starting at ``w0`` (initial speeds of every shot of :attr:`packed`)."""
