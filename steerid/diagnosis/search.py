@@ -149,12 +149,12 @@ def _sse(plant: FreeParameters, x, packed: Packed) -> float:
     return _sse_below(plant, x, (packed,), packed.y, math.inf)
 
 
-def _sse_below(plant: FreeParameters, x, parts: tuple[Packed, ...], y: np.ndarray, bound: float) -> float:
-    """:func:`_sse` of the shots cut into ``parts`` (core.shots.parts; ``y`` the whole's positions, whose span caps a
-    residual), given up where it reaches ``bound``: a start worse than the best so far is simulated only until it
+def _sse_below(plant: FreeParameters, x, pieces: tuple[Packed, ...], y: np.ndarray, bound: float) -> float:
+    """:func:`_sse` of the shots cut into ``pieces`` (core.shots.parts; ``y`` the whole's positions, whose span caps
+    a residual), given up where it passes ``bound``: a start worse than the best so far is simulated only until it
     is, and the same start wins."""
     total = 0.0
-    for p in parts:
+    for p in pieces:
         th, _ = plant(x, p, p.w0)
         r = finite_residual((th - p.y)[p.fitted], y)
         total += float(r @ r)
@@ -807,7 +807,7 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
     # and every other pair whose inverse-dynamics start alone already beats the best single fit: two effects that
     # each look useless alone (friction per direction in its viscous part, beside its Coulomb part) can be the answer
     best_single = min((c.rms for c in usable), default=math.inf) ** 2 * n
-    screened: dict = {}  # pair -> (its inverse-dynamics start's SSE, in full where below the best single; the start)
+    screened: dict = {}  # pair -> (its inverse-dynamics start's SSE, that start), where it beats the best single fit
     for i, a in enumerate(usable):
         for b in usable[i + 1 :]:
             pair = (a.name, b.name)
@@ -818,9 +818,10 @@ def _pairs(search: _Search, rnd: Round, fits: dict, base_info, ratio: float, fou
             if lin is None:
                 continue
             x0 = np.clip(lin, st.lb, st.ub)
-            # (given up where it passes the best single fit: only those below it are kept, in full)
-            screened[pair] = (_sse_below(st.plant, x0, search.parts_of(packed), packed.y, best_single), x0)
-            if screened[pair][0] < best_single:
+            # (given up where it passes the best single fit: only a start below it is kept)
+            sse = _sse_below(st.plant, x0, search.parts_of(packed), packed.y, best_single)
+            if sse < best_single:
+                screened[pair] = (sse, x0)
                 pairs.append(pair)
     if not pairs:
         return (), None, None
