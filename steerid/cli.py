@@ -115,7 +115,7 @@ def _id_list(text: Optional[str]) -> tuple[str, ...]:
 
 
 REPORT_HELP = "Folder for PNG figures (none are written without it)."
-QUIET_HELP = "Print nothing but warnings and errors."
+QUIET_HELP = "Print nothing but warnings and errors (and a listing asked for: import --list)."
 _TYPES = {"int": int, "float": float, "path": Optional[Path], "ids": Optional[str], "str": Optional[str], "flag": bool}
 
 
