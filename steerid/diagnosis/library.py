@@ -12,7 +12,7 @@ data:
    exp(-((theta - c)/width)^2) sgn w on a grid of centres and widths across the travel, a torque tabulated on knots
    across the travel (hat functions), a Coulomb friction drifting with the session time (t sgn w, t the time since
    the set's first experiment began).
-3. **Selection** (:func:`select`): forward, one term at a time (at most MAX_TERMS), each kept only where it lowers
+3. **Selection** (:func:`selections`): forward, one term at a time (at most MAX_TERMS), each kept only where it lowers
    the held-out inverse-dynamics error (experiments as folds) by at least MIN_GAIN (a second term by
    MIN_GAIN_NEXT); a term's sign where physics
    gives one (a drag that pushes, a negative friction) is refused.
@@ -253,18 +253,12 @@ def _build(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float
     return _Library(base, y, terms, cols, where, grams)
 
 
-def select(plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...] = POWERS) -> Selection | None:
-    """The library terms the residual torque of ``data`` carries (see the module's docstring), or None; ``powers``:
-    the drag's powers in the library."""
-    lib = _build(plant, data, powers)
-    return None if lib is None else _forward(lib, lib.terms)
-
-
 def selections(
     plant: FreeParameters, data: tuple[ExpData, ...], powers: tuple[float, ...] = POWERS
 ) -> tuple[Selection | None, list[Selection | None]]:
-    """:func:`select` of ``data`` and, where it chose a drag, ``select(plant, data, (p,))`` for each drag power p of
-    ``powers`` (the library without the other powers' drags; else an empty list), all from one library."""
+    """The library terms the residual torque of ``data`` carries (see the module's docstring), or None; and, where
+    they hold a drag, the selection for each drag power p of ``powers`` alone (the library without the other
+    powers' drags; else an empty list), all from one library."""
     lib = _build(plant, data, powers)
     if lib is None:
         return None, []

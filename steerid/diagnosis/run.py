@@ -313,7 +313,7 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     base_st, base_fit, base_cv = first_base
     if any(effects.get(n).needs_two_body for n in carried):
         return None, "no library term beside a two-body effect (a discovered term is simulated on a rigid chain)"
-    sel, each = selections(base_st.plant, search.idim_data)
+    sel, per_power = selections(base_st.plant, search.idim_data)
     if sel is None:
         return None, (
             "the library of terms beyond the registry: none lowers the held-out residual torque by "
@@ -326,7 +326,7 @@ def _library(search: _Search, first_base, ratio: float, carried: tuple[str, ...]
     base_model = base_st.plant.model(base_fit.result.x)
     packed = replace(search.packed, w0=base_fit.w0)
     # (a drag's power is chosen by output error: each the library holds)
-    sels = [s for s in each if s is not None and "drag_power" in s.parameters] or [sel]
+    sels = [s for s in per_power if s is not None and "drag_power" in s.parameters] or [sel]
     best = None
     for s in sels:
         # (of the starts, the one closer to the data: one simulation each, one output-error fit)
