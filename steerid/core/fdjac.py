@@ -17,6 +17,8 @@ import numpy as np
 from scipy import sparse
 from scipy.optimize._numdiff import _adjust_scheme_to_bounds, _compute_absolute_step, group_columns
 
+from ..models.jacobian import quotients
+
 
 class Differences:
     """``fun`` (remembering its last value) and its forward-difference Jacobian over ``sparsity``.
@@ -89,9 +91,11 @@ class Differences:
         for g in range(self.n_groups):
             cols = self.groups == g
             dx[cols] = points[g][cols] - x[cols]
-        data = np.take(df.ravel(), self.flat_entry) / np.take(dx, self.indices)
+        data = quotients(df.ravel(), self.flat_entry, dx, self.indices)
         if self.dense:
             J = np.zeros(self.shape)
             J[self.rows, self.indices] = data
             return J
-        return sparse.csr_matrix((data, self.indices, self.indptr), shape=self.shape)
+        J = sparse.csr_matrix((data, self.indices, self.indptr), shape=self.shape)
+        J.has_canonical_format = True  # (the structure's: its duplicates summed, its indices sorted)
+        return J

@@ -22,6 +22,7 @@ from ..errors import NoAnswerError
 from scipy import sparse
 from scipy.sparse import csr_matrix, hstack
 
+from ..models.jacobian import gradient, normal
 from .lsq import SHOTS_DENSE_MAX, FitResult, fit, solve, sparse_jacobian
 from .threads import columns
 from .shots import Packed
@@ -89,8 +90,7 @@ def normal_equations(jac, resid: np.ndarray, rows: np.ndarray | None) -> tuple[n
     if rows is not None:
         jac = jac[rows] if sparse.issparse(jac) else np.asarray(jac)[rows]
         resid = resid[rows]
-    N = jac.T @ jac
-    return (N.toarray() if sparse.issparse(N) else np.asarray(N)), np.asarray(jac.T @ resid).ravel()
+    return normal(jac), gradient(jac, resid)
 
 
 def gauss_newton_step(
@@ -224,12 +224,13 @@ def fit_oe(
     nf, ns = packed.n_free, slack.size
     y = packed.y[packed.fitted]
     calls = itertools.count()  # (thread-safe: the Jacobian's columns run on several threads)
+    cap = residual_cap(y)
 
     def resid(z):
         next(calls)
         x, w0, s0 = _split(z, n_phys, packed, slack)
         th, _ = sim(x, packed, w0, s0)
-        return finite_residual(th[packed.fitted] - y, y)
+        return finite_residual(th[packed.fitted] - y, y, cap)
 
     z0 = np.concatenate([np.asarray(x0, float), packed.w0[packed.free], np.zeros(ns)])
     lo = np.concatenate([np.asarray(lb, float), np.full(nf, -np.inf), np.full(ns, -1.0)])
@@ -273,11 +274,17 @@ def fit_oe(
 PENALTY = 1e3  # a sample the model cannot simulate counts as this many times the data's span
 
 
-def finite_residual(r: np.ndarray, y: np.ndarray) -> np.ndarray:
+def residual_cap(y: np.ndarray) -> float:
+    """PENALTY times the span of the data ``y``: :func:`finite_residual`'s cap."""
+    return PENALTY * (float(np.ptp(y)) + 1e-12)
+
+
+def finite_residual(r: np.ndarray, y: np.ndarray, cap: float | None = None) -> np.ndarray:
     """``r`` with every non-finite entry (a trial point where the model's simulation breaks down: a
     vanishing inertia, a stiffness at a degenerate bound), and every one beyond PENALTY times the data's
-    span, replaced by that much, so the solver turns away from it instead of stopping."""
-    cap = PENALTY * (float(np.ptp(y)) + 1e-12)
+    span, replaced by that much, so the solver turns away from it instead of stopping; ``cap``: that
+    bound where it is already known (:func:`residual_cap` of ``y``)."""
+    cap = residual_cap(y) if cap is None else cap
     bad = ~(np.abs(r) <= cap)  # (and a finite value beyond it: its square would overflow the cost)
     if bad.any():
         r = np.where(bad, np.where(r < 0, -cap, cap), r)
@@ -294,11 +301,11 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray, tol: float = 1e-8):
     w0, s0 = packed.w0, None
     if nf + ns:
         y = packed.y[packed.fitted]
+        cap = residual_cap(y)
 
         def resid(z):
-            return finite_residual(
-                sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])[0][packed.fitted] - y, y
-            )
+            th = sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])[0]
+            return finite_residual(th[packed.fitted] - y, y, cap)
 
         z0 = np.concatenate([packed.w0[packed.free], np.zeros(ns)])
         bounds = (

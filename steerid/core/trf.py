@@ -23,7 +23,6 @@ from typing import Callable
 
 import numpy as np
 from numpy.linalg import norm
-from scipy import sparse
 from scipy.optimize import OptimizeResult
 from scipy.optimize._lsq.common import (
     CL_scaling_vector,
@@ -38,14 +37,10 @@ from scipy.optimize._lsq.common import (
 from scipy.optimize._lsq.least_squares import TERMINATION_MESSAGES
 from scipy.optimize._lsq.trf import select_step
 
+from ..models.jacobian import gradient, normal
+
 # at most this many unknowns: two eigen-decompositions of n x n a step (n^3 flops) stay below a Jacobian's cost
 NORMAL_MAX = 1500
-
-
-def _normal(J) -> np.ndarray:
-    """J'J as a dense array (from a sparse or dense J)."""
-    N = J.T @ J
-    return N.toarray() if sparse.issparse(N) else np.asarray(N)
 
 
 def _factor(N: np.ndarray, eps: float = 1e-300) -> np.ndarray:
@@ -100,9 +95,9 @@ def minimize_normal(
     J = jac(x)
     nfev = njev = 1
     n = J.shape[1]
-    N = _normal(J)
+    N = normal(J)
     cost = 0.5 * np.dot(f, f)
-    g = J.T.dot(f)
+    g = gradient(J, f)
     jac_scale = isinstance(x_scale, str) and x_scale == "jac"
     if jac_scale:
         scale_inv = np.sqrt(np.diag(N)).copy()
@@ -163,9 +158,9 @@ def minimize_normal(
             x, f, cost = x_new, f_new, cost_new
             J = jac(x)
             njev += 1
-            N = _normal(J)
+            N = normal(J)
             R = _factor(N)
-            g = J.T.dot(f)
+            g = gradient(J, f)
             if jac_scale:
                 scale_inv = np.maximum(scale_inv, np.sqrt(np.diag(N)))
                 scale = 1 / scale_inv

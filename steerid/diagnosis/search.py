@@ -39,7 +39,7 @@ from ..errors import NoAnswerError
 from ..models.params import Extension, Model
 from ..core.load_data import CHAIN_WINDOWS, SINGLE_SHOT, ExpData, make_shots, measured_speed, per_experiment
 from ..load.levels import level_covariance, with_levels
-from ..core.oe import OEFit, finite_residual, fit_oe, predict
+from ..core.oe import OEFit, finite_residual, fit_oe, predict, residual_cap
 from ..core.plant import LOAD, FreeParameters
 from .linear_start import structure_start
 from .residuals import PERIODIC, Analysis, Series, analyse
@@ -154,9 +154,10 @@ def _sse_below(plant: FreeParameters, x, pieces: tuple[Packed, ...], y: np.ndarr
     a residual), given up where it passes ``bound``: a start worse than the best so far is simulated only until it
     is, and the same start wins."""
     total = 0.0
+    cap = residual_cap(y)
     for p in pieces:
         th, _ = plant(x, p, p.w0)
-        r = finite_residual((th - p.y)[p.fitted], y)
+        r = finite_residual((th - p.y)[p.fitted], y, cap)
         total += float(r @ r)
         if total > bound:  # (an equal one is judged in full: a tie is decided by the starts' order)
             break

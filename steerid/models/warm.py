@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy import sparse
 
 from .closed_loop import closed_loop, loop_outcome, loop_outcomes
 from .ext_kernel import simulate_ext, simulate_ext_packed
+from .jacobian import gradient, normal, quotients
 from .layout import ext_array
 from .kernel import kernel_params, simulate_zoh
 
@@ -46,6 +48,12 @@ def warm() -> None:
         1.0,
         1.0,
     )
+    # a fit's sparse Jacobian as core.fdjac builds it (int32 indices, as scipy's CSR): its entries, J'J and J'f
+    ptr, col = np.array([0, 2, 3], dtype=np.int32), np.array([0, 1, 1], dtype=np.int32)
+    data = quotients(np.ones(6), np.array([0, 3, 4], dtype=np.intp), np.ones(2), col)
+    J = sparse.csr_matrix((data, col, ptr), shape=(2, 2))
+    normal(J)
+    gradient(J, np.ones(2))
     i = np.array([0], dtype=np.int64)
     loop_outcome(t, u, u, u, u, 24.0, 1.0, 0.1, 0.01, 10.0, 0.0, 0.0, t[:1].copy(), u[:1].copy(), i, i + 2, i, i + 2)
     Es = np.stack([ext_array(JM=1.0, A=1.0, TLIM=5.0)] * 2)
