@@ -36,6 +36,17 @@ def test_normal_and_gradient_are_scipys_to_the_bit(seed):
     assert np.array_equal(gradient(J, f), J.T.dot(f))
 
 
+def test_rows_without_a_common_lead():
+    """A Jacobian whose rows share no leading columns (some rows empty) is summed through its indices alone."""
+    rng = np.random.default_rng(11)
+    J = sparse.random(500, 9, density=0.3, format="csr", random_state=rng)
+    J = J[np.r_[0:100, 400:500]]  # (fewer rows)
+    J = sparse.vstack([J, sparse.csr_matrix((3, 9))], format="csr")
+    J.sort_indices()
+    assert J.has_canonical_format
+    assert np.array_equal(normal(J), (J.T @ J).toarray())
+
+
 def test_other_forms_take_scipys_products():
     rng = np.random.default_rng(5)
     J = _shots_like(rng, 400, 3, 5)

@@ -11,6 +11,7 @@ from scipy import sparse
 from scipy.optimize import least_squares
 
 from ..errors import NoAnswerError
+from ..models.jacobian import normal
 from .fdjac import Differences
 from .trf import NORMAL_MAX, minimize_normal
 
@@ -85,9 +86,12 @@ def scaled_normal(J, cols: np.ndarray, norms: np.ndarray):
     """Eigen-decomposition of the normal matrix of ``J``'s columns ``cols`` scaled to unit norm:
     (d, eigenvalues ascending, eigenvectors, the scaled columns), d the scale 1 / norm of each column."""
     d = 1.0 / norms[cols]
-    Js = (J[:, cols] @ sparse.diags(d)) if sparse.issparse(J) else np.asarray(J)[:, cols] * d
-    N = Js.T @ Js
-    lam, v = np.linalg.eigh(N.toarray() if sparse.issparse(N) else N)
+    if sparse.issparse(J):
+        Js = (J[:, cols] @ sparse.diags(d)).tocsr()
+        Js.sort_indices()  # (canonical: J'J by the kernel, scipy's sums)
+    else:
+        Js = np.asarray(J)[:, cols] * d
+    lam, v = np.linalg.eigh(normal(Js))
     return d, lam, v, Js
 
 

@@ -12,6 +12,7 @@ correlations of the physical parameters come from the Jacobian at the solution
 from __future__ import annotations
 
 import itertools
+import threading
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Callable, Sequence
@@ -200,6 +201,22 @@ def _split(z: np.ndarray, n_phys: int, packed: Packed, slack: np.ndarray):
     return z[:n_phys], w0, s0
 
 
+class _Last:
+    """The last simulation a solver's own thread ran (its trial points; a Jacobian's columns run on other threads),
+    by its unknowns, so that the simulation at the answer is not run a second time."""
+
+    def __init__(self):
+        self.owner, self.z, self.out = threading.get_ident(), None, None
+
+    def keep(self, z: np.ndarray, out: tuple) -> None:
+        if threading.get_ident() == self.owner:
+            self.z, self.out = np.array(z, copy=True), out
+
+    def at(self, z: np.ndarray) -> tuple | None:
+        """The simulation at unknowns ``z`` if it was the last one kept, else None."""
+        return self.out if self.z is not None and np.array_equal(self.z, z) else None
+
+
 def fit_oe(
     sim: Simulator,
     packed: Packed,
@@ -225,12 +242,14 @@ def fit_oe(
     y = packed.y[packed.fitted]
     calls = itertools.count()  # (thread-safe: the Jacobian's columns run on several threads)
     cap = residual_cap(y)
+    last = _Last()
 
     def resid(z):
         next(calls)
         x, w0, s0 = _split(z, n_phys, packed, slack)
-        th, _ = sim(x, packed, w0, s0)
-        return finite_residual(th[packed.fitted] - y, y, cap)
+        out = sim(x, packed, w0, s0)
+        last.keep(z, out)
+        return finite_residual(out[0][packed.fitted] - y, y, cap)
 
     z0 = np.concatenate([np.asarray(x0, float), packed.w0[packed.free], np.zeros(ns)])
     lo = np.concatenate([np.asarray(lb, float), np.full(nf, -np.inf), np.full(ns, -1.0)])
@@ -261,7 +280,7 @@ def fit_oe(
         status=full.status,
     )
     _, w0, s0 = _split(full.x, n_phys, packed, slack)
-    th, om = sim(res.x, packed, w0, s0)
+    th, om = last.at(full.x) or sim(res.x, packed, w0, s0)
     if not np.all(np.isfinite(th[packed.fitted])):
         raise NoAnswerError(
             f"the model cannot be simulated at the parameters the fit ended at "
@@ -302,10 +321,12 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray, tol: float = 1e-8):
     if nf + ns:
         y = packed.y[packed.fitted]
         cap = residual_cap(y)
+        last = _Last()
 
         def resid(z):
-            th = sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])[0]
-            return finite_residual(th[packed.fitted] - y, y, cap)
+            out = sim(x, packed, *_split(np.concatenate([x, z]), x.size, packed, slack)[1:])
+            last.keep(z, out)
+            return finite_residual(out[0][packed.fitted] - y, y, cap)
 
         z0 = np.concatenate([packed.w0[packed.free], np.zeros(ns)])
         bounds = (
@@ -318,5 +339,8 @@ def predict(sim: Simulator, packed: Packed, x: np.ndarray, tol: float = 1e-8):
             fun, opts = sparse_jacobian(resid, _sparsity(packed, 0, ns), bounds, None, columns(), SHOTS_DENSE_MAX)
         sol = solve(fun, z0, bounds, x_scale="jac", ftol=tol, xtol=tol, **opts)
         _, w0, s0 = _split(np.concatenate([x, sol.x]), x.size, packed, slack)
+        done = last.at(sol.x)
+        if done is not None:
+            return done[0], done[1], w0, s0
     th, om = sim(x, packed, w0, s0)
     return th, om, w0, s0

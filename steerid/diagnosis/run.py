@@ -634,7 +634,7 @@ def _verdict(
             tuple(e.name for e in model.extensions) + tuple(n for n, _ in found),
             _shaped(stage),
         )
-        th_after, om_after = st.plant(st.plant.x_of(final), search.packed, *_states(search, st, final))
+        th_after, om_after = _simulated(search, st, final)
     traces = []
     for d in search.data:
         T0, W0 = per_experiment(search.packed, d, base_fit.theta, base_fit.speed)
@@ -689,9 +689,10 @@ def _idim_start(plant: FreeParameters, data: tuple[ExpData, ...], model: Model) 
     return {(LOAD, k): float(v) for k, v in zip(NAMES, x)}
 
 
-def _states(search: _Search, st: _Structure, model: Model) -> tuple[np.ndarray, np.ndarray | None]:
-    """Initial states of the final model's simulation (speeds of windows, starts in the slack; fitted as
-    in a prediction)."""
+def _simulated(search: _Search, st: _Structure, model: Model) -> tuple[np.ndarray, np.ndarray]:
+    """The final model's simulation (positions, speeds) of the packed shots, from initial states (speeds of windows,
+    starts in the slack) fitted as in a prediction."""
+    x = st.plant.x_of(model)
     if not search.packed.n_free and not st.plant.slack:
-        return search.packed.w0, None
-    return predict(st.plant, search.packed, st.plant.x_of(model))[2:]
+        return st.plant(x, search.packed, search.packed.w0, None)
+    return predict(st.plant, search.packed, x)[:2]

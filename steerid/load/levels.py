@@ -104,7 +104,7 @@ def level_covariance(
         gg = np.asarray(G.sum(axis=0)).ravel()
         v_in += var * float(np.sum(np.maximum(gg - np.sum(JG * DZ, axis=0), 0.0)))
     if noisy:  # an effort log's logged input noise, by seeded draws
-        base = plant(x, packed, oe.w0, oe.s0)[0][fit]
+        base = oe.theta[fit]  # (the fit's own simulation at x)
 
         def pull(e):
             g = plant(x, replace(packed, u_in=packed.u_in + e), oe.w0, oe.s0)[0][fit] - base

@@ -30,12 +30,36 @@ from scipy import sparse
 
 
 @njit(cache=True, nogil=True, error_model="numpy")
+def _leading(indptr, indices, n):
+    """How many columns 0, 1, ... every row stores first (a packed fit's physical parameters: every row has them)."""
+    lead = n
+    for r in range(indptr.size - 1):
+        a, end = indptr[r], indptr[r + 1]
+        k = 0
+        while k < lead and a + k < end and indices[a + k] == k:
+            k += 1
+        lead = k
+        if lead == 0:
+            break
+    return lead
+
+
+@njit(cache=True, nogil=True, error_model="numpy")
 def _normal_csr(indptr, indices, data, n):
-    """J'J of the CSR arrays of J (n columns; each row's column indices ascending, none twice)."""
+    """J'J of the CSR arrays of J (n columns; each row's column indices ascending, none twice). The columns every
+    row leads with are addressed by their place in the row (twice as fast as through the indices, the same sums)."""
+    lead = _leading(indptr, indices, n)
     N = np.zeros((n, n))
     for r in range(indptr.size - 1):
-        end = indptr[r + 1]
-        for u in range(indptr[r], end):
+        a, end = indptr[r], indptr[r + 1]
+        d = a + lead
+        for u in range(a, d):
+            i, v = u - a, data[u]
+            for w in range(u, d):
+                N[i, w - a] += v * data[w]
+            for w in range(d, end):
+                N[i, indices[w]] += v * data[w]
+        for u in range(d, end):
             i, v = indices[u], data[u]
             for w in range(u, end):
                 N[i, indices[w]] += v * data[w]
